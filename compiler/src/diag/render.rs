@@ -1,0 +1,116 @@
+//! Plain-text rendering of diagnostics.
+//!
+//! ```text
+//! models/x.snn:3:5: error[E0301]: unknown name `fingr`
+//!    |
+//!  3 |     fingr[p] -> command[j]
+//!    |     ^^^^^ not declared in this scope
+//!    = help: did you mean `finger`?
+//! ```
+//!
+//! Hand-written rather than delegated to codespan-reporting or annotate-snippets because
+//! neither prints the `FILE:LINE:COL: severity[CODE]` first line that editors and CI
+//! log parsers jump to.
+
+use super::{Diagnostic, Label, Severity};
+use crate::source::SourceMap;
+use std::fmt::Write;
+use unicode_width::UnicodeWidthChar;
+
+pub fn render(d: &Diagnostic, sources: &SourceMap) -> String {
+    let mut out = String::new();
+    let sev = match d.severity {
+        Severity::Error => "error",
+        Severity::Warning => "warning",
+    };
+    match &d.primary {
+        Some(l) => {
+            let f = sources.get(l.span.file);
+            let (line, col) = f.line_col(l.span.start as usize);
+            let _ = writeln!(out, "{}:{line}:{col}: {sev}[{}]: {}", f.path.display(), d.code, d.message);
+        }
+        None => {
+            let _ = writeln!(out, "{sev}[{}]: {}", d.code, d.message);
+        }
+    }
+    let labels: Vec<&Label> = d.primary.iter().chain(d.secondary.iter()).collect();
+    let gutter = labels
+        .iter()
+        .map(|l| sources.get(l.span.file).line_col(l.span.start as usize).0.to_string().len())
+        .max()
+        .unwrap_or(1);
+    let pad = " ".repeat(gutter);
+    for (i, l) in labels.iter().enumerate() {
+        let f = sources.get(l.span.file);
+        let (line, col) = f.line_col(l.span.start as usize);
+        if i > 0 {
+            // Secondary labels may be in another file (a table, a used library).
+            let _ = writeln!(out, "{pad}--> {}:{line}:{col}", f.path.display());
+        }
+        let text = f.line_text(line);
+        let shown = expand_tabs(text);
+        let _ = writeln!(out, "{pad} |");
+        let _ = writeln!(out, "{line:>gutter$} | {}", shown.trim_end());
+        // Underline from the span start to its end or the end of the line.
+        let line_start = f.line_start(line);
+        let start = l.span.start as usize - line_start;
+        let end = (l.span.end as usize).saturating_sub(line_start).min(text.len()).max(start);
+        let lead = display_width(&text[..floor(text, start)]);
+        let width = display_width(&text[floor(text, start)..floor(text, end)]).max(1);
+        let mark = if i == 0 { '^' } else { '-' };
+        let underline = format!("{}{} {}", " ".repeat(lead), mark.to_string().repeat(width), l.text);
+        let _ = writeln!(out, "{pad} | {}", underline.trim_end());
+    }
+    for n in &d.notes {
+        let _ = writeln!(out, "{pad} = note: {n}");
+    }
+    if let Some(h) = &d.help {
+        let _ = writeln!(out, "{pad} = help: {h}");
+    }
+    out
+}
+
+fn floor(s: &str, mut i: usize) -> usize {
+    i = i.min(s.len());
+    while i > 0 && !s.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+fn expand_tabs(s: &str) -> String {
+    s.replace('\t', "    ")
+}
+
+fn display_width(s: &str) -> usize {
+    s.chars().map(|c| if c == '\t' { 4 } else { c.width().unwrap_or(0) }).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Span;
+
+    #[test]
+    fn renders_location_snippet_and_help() {
+        let mut sm = SourceMap::new();
+        let f = sm.add("m.snn", "model m\nfingr -> x\n".to_string());
+        let d = Diagnostic::error("E0301", "unknown name `fingr`")
+            .at(Span::new(f, 8, 13), "not declared in this scope")
+            .help("did you mean `finger`?");
+        let text = render(&d, &sm);
+        assert_eq!(
+            text,
+            "m.snn:2:1: error[E0301]: unknown name `fingr`\n  |\n2 | fingr -> x\n  | ^^^^^ not declared in this scope\n  = help: did you mean `finger`?\n"
+        );
+    }
+
+    #[test]
+    fn underline_accounts_for_wide_and_tab_characters() {
+        let mut sm = SourceMap::new();
+        let f = sm.add("m.snn", "\tµ x\n".to_string());
+        let d = Diagnostic::error("E0001", "m").at(Span::new(f, 4, 5), "");
+        let text = render(&d, &sm);
+        assert!(text.contains("|       ^\n"), "{text}");
+    }
+}

@@ -1,0 +1,1 @@
+//! `snnc fmt`: canonical layout of a `.snn` file.

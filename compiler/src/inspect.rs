@@ -1,0 +1,1 @@
+//! `snnc inspect`: what a model builds.

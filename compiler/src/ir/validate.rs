@@ -1,0 +1,1 @@
+//! Structural checks on a finished [`Model`](super::Model).

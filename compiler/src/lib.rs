@@ -1,0 +1,20 @@
+//! snnc: a compiler for spiking neural network controllers.
+//!
+//! Stages, each in its own module and each depending only on the ones before it:
+//! [`syntax`] (text → AST) → [`resolve`] (AST + tables → [`ir`]) → later stages
+//! (NEF build, simulation, code generation). [`load`] drives the front end; [`cli`] is
+//! the `snnc` command.
+
+pub mod cli;
+pub mod diag;
+pub mod fmt;
+pub mod inspect;
+pub mod ir;
+pub mod load;
+pub mod resolve;
+pub mod source;
+pub mod syntax;
+pub mod tables;
+pub mod units;
+
+pub use load::{check_file, Checked};

@@ -1,0 +1,1 @@
+//! AST + tables → IR.
