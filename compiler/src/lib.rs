@@ -12,6 +12,7 @@ pub mod inspect;
 pub mod ir;
 pub mod load;
 pub mod resolve;
+pub mod rng;
 pub mod source;
 pub mod syntax;
 pub mod tables;

@@ -1,5 +1,244 @@
-//! The front end: read files, parse, resolve.
-use crate::diag::Diagnostics;
-use crate::source::SourceMap;
-pub struct Checked { pub sources: SourceMap, pub diagnostics: Diagnostics }
-pub fn check_file(_p: &std::path::Path) -> Checked { todo!() }
+//! The front end's driver: read the root file and every file it `use`s, every table it
+//! declares, parse them, then resolve to IR. Files are read once each (by canonical path)
+//! and a `use` cycle is an error. I/O problems on the root file are usage errors (exit
+//! code 2); everything else is a diagnostic about the model (exit code 1).
+
+use crate::diag::{Diagnostic, Diagnostics};
+use crate::source::{FileId, SourceMap, Span};
+use crate::syntax::ast::{self, ItemKind};
+use crate::tables::{self, TVal};
+use crate::{ir, resolve};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+
+/// Source files larger than this are refused before parsing.
+pub const MAX_FILE_BYTES: usize = 64 << 20;
+
+pub struct LoadedFile {
+    pub id: FileId,
+    pub path: PathBuf,
+    pub ast: ast::File,
+    /// Indices (into [`Program::files`]) of the files this one `use`s, in order.
+    pub uses: Vec<usize>,
+}
+
+/// Everything the resolver reads: parsed files (index 0 is the root) and tables.
+pub struct Program {
+    pub files: Vec<LoadedFile>,
+    /// Parsed tables by the span of the `table` declaration's path string (file, start).
+    pub tables: HashMap<(FileId, u32), Rc<TVal>>,
+}
+
+pub struct Checked {
+    pub sources: SourceMap,
+    pub diagnostics: Diagnostics,
+    pub model: Option<ir::Model>,
+    /// The root file could not be read at all (exit code 2).
+    pub io_error: bool,
+}
+
+impl Checked {
+    pub fn exit_code(&self) -> u8 {
+        if self.io_error {
+            2
+        } else if self.diagnostics.has_errors() {
+            1
+        } else {
+            0
+        }
+    }
+}
+
+/// Parse, resolve and validate one model file.
+pub fn check_file(path: &Path) -> Checked {
+    let mut sources = SourceMap::new();
+    let mut diags = Diagnostics::default();
+    let root = match read_source(&mut sources, path, None) {
+        Ok(id) => id,
+        Err(d) => {
+            diags.push(d);
+            return Checked { sources, diagnostics: diags, model: None, io_error: true };
+        }
+    };
+    check_source(sources, root, diags)
+}
+
+/// Like [`check_file`], for text that is already in memory (tests, fuzzing, editors).
+/// `use` and `table` paths are relative to `path`'s directory.
+pub fn check_text(path: &Path, text: &str) -> Checked {
+    let mut sources = SourceMap::new();
+    let root = sources.add(path, text.to_string());
+    check_source(sources, root, Diagnostics::default())
+}
+
+fn check_source(mut sources: SourceMap, root: FileId, mut diags: Diagnostics) -> Checked {
+    let program = load_program(&mut sources, root, &mut diags);
+    // Resolving after a file failed to load would only report its consequences.
+    let model = match program {
+        Some(p) if !diags.has_errors() => resolve::resolve(&p, &sources, &mut diags),
+        _ => None,
+    };
+    let model = if diags.has_errors() { None } else { model };
+    Checked { sources, diagnostics: diags, model, io_error: false }
+}
+
+/// Read a file as UTF-8 text into the source map. `from` is the span that named it (a
+/// `use` or `table` path), for the error.
+pub fn read_source(sources: &mut SourceMap, path: &Path, from: Option<Span>) -> Result<FileId, Diagnostic> {
+    let located = |d: Diagnostic| match from {
+        Some(s) => d.at(s, "named here"),
+        None => d,
+    };
+    let bytes = std::fs::read(path).map_err(|e| {
+        located(Diagnostic::error("E0001", format!("cannot read `{}`: {}", path.display(), io_reason(&e))))
+    })?;
+    if bytes.len() > MAX_FILE_BYTES {
+        return Err(located(Diagnostic::error(
+            "E0003",
+            format!(
+                "`{}` is {} MiB; source files are limited to {} MiB",
+                path.display(),
+                bytes.len() >> 20,
+                MAX_FILE_BYTES >> 20
+            ),
+        )));
+    }
+    let text = match String::from_utf8(bytes) {
+        Ok(t) => t,
+        Err(e) => {
+            let bad = e.utf8_error().valid_up_to();
+            let bytes = e.into_bytes();
+            let line = bytes[..bad].iter().filter(|&&b| b == b'\n').count() + 1;
+            let col = bad - bytes[..bad].iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1) + 1;
+            return Err(located(
+                Diagnostic::error(
+                    "E0002",
+                    format!(
+                        "`{}` is not UTF-8 text: invalid byte 0x{:02x} at {line}:{col}",
+                        path.display(),
+                        bytes[bad]
+                    ),
+                )
+                .help("models and tables must be saved as UTF-8"),
+            ));
+        }
+    };
+    if let Some(nul) = text.find('\0') {
+        let id = sources.add(path, text);
+        return Err(Diagnostic::error("E0003", "file contains a NUL byte; it does not look like text")
+            .at(Span::new(id, nul, nul + 1), "NUL byte"));
+    }
+    Ok(sources.add(path, text))
+}
+
+fn io_reason(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => "no such file".to_string(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+        _ if e.raw_os_error() == Some(21) => "it is a directory".to_string(),
+        _ => e.to_string(),
+    }
+}
+
+/// Parse the root and, depth first, every used file; load every declared table.
+fn load_program(sources: &mut SourceMap, root: FileId, diags: &mut Diagnostics) -> Option<Program> {
+    let mut loader =
+        Loader { files: Vec::new(), by_path: HashMap::new(), tables: HashMap::new(), table_cache: HashMap::new() };
+    let root_path = canonical(&sources.get(root).path);
+    loader.parse_file(sources, root, root_path, &mut Vec::new(), diags)?;
+    Some(Program { files: loader.files, tables: loader.tables })
+}
+
+struct Loader {
+    files: Vec<LoadedFile>,
+    by_path: HashMap<PathBuf, usize>,
+    tables: HashMap<(FileId, u32), Rc<TVal>>,
+    table_cache: HashMap<PathBuf, Option<Rc<TVal>>>,
+}
+
+fn canonical(p: &Path) -> PathBuf {
+    std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
+}
+
+impl Loader {
+    /// Returns the index of the parsed file, or `None` if it does not parse.
+    fn parse_file(
+        &mut self,
+        sources: &mut SourceMap,
+        id: FileId,
+        path: PathBuf,
+        stack: &mut Vec<(PathBuf, Span)>,
+        diags: &mut Diagnostics,
+    ) -> Option<usize> {
+        let ast = match crate::syntax::parse(id, &sources.get(id).text) {
+            Ok(ast) => ast,
+            Err(d) => {
+                diags.push(d);
+                return None;
+            }
+        };
+        let index = self.files.len();
+        self.by_path.insert(path.clone(), index);
+        self.files.push(LoadedFile { id, path: path.clone(), ast: ast::File { items: Vec::new() }, uses: Vec::new() });
+        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let shown_dir = sources.get(id).path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let mut uses = Vec::new();
+        for item in &ast.items {
+            match &item.kind {
+                ItemKind::Use { path: lit } => {
+                    let target = canonical(&dir.join(&lit.value));
+                    if let Some(pos) =
+                        stack.iter().position(|(p, _)| *p == target).or((target == path).then_some(usize::MAX))
+                    {
+                        let mut d = Diagnostic::error("E0201", format!("`use` cycle: `{}` uses itself", lit.value))
+                            .at(lit.span, "this file is already being loaded");
+                        if pos != usize::MAX {
+                            d = d.also(stack[pos].1, "the cycle starts here");
+                        }
+                        diags.push(d.help("move the shared definitions into a library file that both use"));
+                        continue;
+                    }
+                    if let Some(&done) = self.by_path.get(&target) {
+                        uses.push(done);
+                        continue;
+                    }
+                    let shown = shown_dir.join(&lit.value);
+                    let fid = match read_source(sources, &shown, Some(lit.span)) {
+                        Ok(f) => f,
+                        Err(d) => {
+                            diags.push(d);
+                            continue;
+                        }
+                    };
+                    stack.push((path.clone(), lit.span));
+                    if let Some(i) = self.parse_file(sources, fid, target, stack, diags) {
+                        uses.push(i);
+                    }
+                    stack.pop();
+                }
+                ItemKind::Table { path: lit, .. } => {
+                    let target = canonical(&dir.join(&lit.value));
+                    let cached = match self.table_cache.get(&target) {
+                        Some(t) => t.clone(),
+                        None => {
+                            let shown = shown_dir.join(&lit.value);
+                            let t = read_source(sources, &shown, Some(lit.span))
+                                .and_then(|fid| tables::parse_table(fid, &sources.get(fid).text));
+                            let t = t.map_err(|d| diags.push(d)).ok();
+                            self.table_cache.insert(target, t.clone());
+                            t
+                        }
+                    };
+                    if let Some(t) = cached {
+                        self.tables.insert((lit.span.file, lit.span.start), t);
+                    }
+                }
+                _ => {}
+            }
+        }
+        self.files[index].ast = ast;
+        self.files[index].uses = uses;
+        Some(index)
+    }
+}

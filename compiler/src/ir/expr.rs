@@ -78,7 +78,15 @@ impl Builtin {
     pub fn needs_plain_args(self) -> bool {
         !matches!(
             self,
-            Builtin::Abs | Builtin::Min | Builtin::Max | Builtin::Clamp | Builtin::Floor | Builtin::Ceil | Builtin::Round | Builtin::Sign | Builtin::Atan2
+            Builtin::Abs
+                | Builtin::Min
+                | Builtin::Max
+                | Builtin::Clamp
+                | Builtin::Floor
+                | Builtin::Ceil
+                | Builtin::Round
+                | Builtin::Sign
+                | Builtin::Atan2
         )
     }
 
@@ -142,19 +150,40 @@ pub enum ScalarOp {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "op", rename_all = "snake_case")]
 pub enum ScalarExpr {
-    Const { value: f64 },
+    Const {
+        value: f64,
+    },
     /// Component `index` of the function's input vector.
-    Input { index: usize },
+    Input {
+        index: usize,
+    },
     /// Simulation time in seconds.
     Time,
-    Param { id: ParamId },
-    Neg { arg: Box<ScalarExpr> },
+    Param {
+        id: ParamId,
+    },
+    Neg {
+        arg: Box<ScalarExpr>,
+    },
     /// Logical not: 1 where the argument is 0, else 0.
-    Not { arg: Box<ScalarExpr> },
-    Binary { kind: ScalarOp, lhs: Box<ScalarExpr>, rhs: Box<ScalarExpr> },
-    Call { builtin: Builtin, args: Vec<ScalarExpr> },
+    Not {
+        arg: Box<ScalarExpr>,
+    },
+    Binary {
+        kind: ScalarOp,
+        lhs: Box<ScalarExpr>,
+        rhs: Box<ScalarExpr>,
+    },
+    Call {
+        builtin: Builtin,
+        args: Vec<ScalarExpr>,
+    },
     /// `if cond != 0 then a else b`.
-    Select { cond: Box<ScalarExpr>, then: Box<ScalarExpr>, otherwise: Box<ScalarExpr> },
+    Select {
+        cond: Box<ScalarExpr>,
+        then: Box<ScalarExpr>,
+        otherwise: Box<ScalarExpr>,
+    },
 }
 
 impl ScalarExpr {
@@ -292,7 +321,11 @@ mod tests {
     fn evaluates_select_and_builtins() {
         let x0 = Box::new(ScalarExpr::Input { index: 0 });
         let e = ScalarExpr::Select {
-            cond: Box::new(ScalarExpr::Binary { kind: ScalarOp::Lt, lhs: x0.clone(), rhs: Box::new(ScalarExpr::constant(0.0)) }),
+            cond: Box::new(ScalarExpr::Binary {
+                kind: ScalarOp::Lt,
+                lhs: x0.clone(),
+                rhs: Box::new(ScalarExpr::constant(0.0)),
+            }),
             then: Box::new(ScalarExpr::constant(-1.0)),
             otherwise: Box::new(ScalarExpr::Call { builtin: Builtin::Sqrt, args: vec![*x0] }),
         };

@@ -7,9 +7,9 @@
 
 pub mod expr;
 mod validate;
+pub use validate::validate;
 
 pub use expr::{Builtin, Function, ScalarExpr};
-
 
 use crate::source::Span;
 use serde::Serialize;
@@ -156,7 +156,8 @@ pub enum NeuronType {
 }
 
 impl NeuronType {
-    pub const NENGO_LIF: NeuronType = NeuronType::Lif { tau_rc: 0.02, tau_ref: 0.002, min_voltage: 0.0, amplitude: 1.0 };
+    pub const NENGO_LIF: NeuronType =
+        NeuronType::Lif { tau_rc: 0.02, tau_ref: 0.002, min_voltage: 0.0, amplitude: 1.0 };
 
     pub fn is_spiking(&self) -> bool {
         matches!(self, NeuronType::Lif { .. })
@@ -167,12 +168,24 @@ impl NeuronType {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Dist {
-    Uniform { low: f64, high: f64 },
-    Gaussian { mean: f64, std: f64 },
-    Choice { options: Vec<f64> },
-    Constant { value: f64 },
+    Uniform {
+        low: f64,
+        high: f64,
+    },
+    Gaussian {
+        mean: f64,
+        std: f64,
+    },
+    Choice {
+        options: Vec<f64>,
+    },
+    Constant {
+        value: f64,
+    },
     /// One value per neuron, in order.
-    Values { values: Vec<f64> },
+    Values {
+        values: Vec<f64>,
+    },
 }
 
 /// How to choose points in `dims` dimensions (encoders, eval points).
@@ -305,11 +318,19 @@ pub enum Synapse {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Transform {
-    Scalar { value: f64 },
+    Scalar {
+        value: f64,
+    },
     /// Elementwise gains; `rows = cols = len`.
-    Diagonal { values: Vec<f64> },
+    Diagonal {
+        values: Vec<f64>,
+    },
     /// Row-major `rows × cols`.
-    Dense { rows: usize, cols: usize, values: Vec<f64> },
+    Dense {
+        rows: usize,
+        cols: usize,
+        values: Vec<f64>,
+    },
 }
 
 impl Transform {
@@ -345,7 +366,10 @@ pub struct Pes {
 pub enum Target {
     Object(Endpoint),
     /// The error signal of a PES connection.
-    Learning { connection: ConnectionId, size: usize },
+    Learning {
+        connection: ConnectionId,
+        size: usize,
+    },
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -453,14 +477,7 @@ pub enum TrainingKind {
     Pes { dataset: usize, learn: Vec<ConnectionId>, epochs: usize },
     /// Seed 002: adjust the weights of `synapses` until a go-cue produces `target` spikes
     /// per `window` in their post population.
-    NormaliseActivity {
-        synapses: SynapseGroupId,
-        cue: NodeId,
-        target: f64,
-        window: f64,
-        step: f64,
-        iterations: usize,
-    },
+    NormaliseActivity { synapses: SynapseGroupId, cue: NodeId, target: f64, window: f64, step: f64, iterations: usize },
 }
 
 #[derive(Debug, Clone, Serialize)]

@@ -224,18 +224,35 @@ pub const UNARY_PRECEDENCE: u8 = 7;
 #[derive(Debug, Clone, PartialEq)]
 pub enum ExprKind {
     /// A number as written; `text` is kept so the formatter reprints it unchanged.
-    Number { value: f64, text: String },
-    Quantity { value: f64, text: String, unit: Unit },
+    Number {
+        value: f64,
+        text: String,
+    },
+    Quantity {
+        value: f64,
+        text: String,
+        unit: Unit,
+    },
     Str(String),
     Bool(bool),
     Ident(String),
     Vector(Vec<Expr>),
     Unary(UnOp, Box<Expr>),
     Binary(BinOp, Box<Expr>, Box<Expr>),
-    Call { callee: Box<Expr>, args: Vec<Arg> },
+    Call {
+        callee: Box<Expr>,
+        args: Vec<Arg>,
+    },
     Index(Box<Expr>, Box<Expr>),
     Member(Box<Expr>, Ident),
-    If { cond: Box<Expr>, then: Box<Expr>, otherwise: Box<Expr> },
-    Lambda { params: Vec<Ident>, body: Box<Expr> },
+    If {
+        cond: Box<Expr>,
+        then: Box<Expr>,
+        otherwise: Box<Expr>,
+    },
+    Lambda {
+        params: Vec<Ident>,
+        body: Box<Expr>,
+    },
     Paren(Box<Expr>),
 }

@@ -115,8 +115,7 @@ fn found_at(line: &str, lc: pest::error::LineColLocation) -> String {
     match line.chars().nth(col - 1) {
         None | Some('\n') | Some('\r') => "end of line".to_string(),
         Some(c) if c.is_alphanumeric() || c == '_' => {
-            let word: String =
-                line.chars().skip(col - 1).take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+            let word: String = line.chars().skip(col - 1).take_while(|c| c.is_alphanumeric() || *c == '_').collect();
             format!("`{word}`")
         }
         Some(c) => format!("`{c}`"),
@@ -147,17 +146,43 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::size => "`[size]`",
         Rule::range => "a range `a..b`",
         Rule::tparam => "a template parameter",
-        Rule::op_or | Rule::op_and | Rule::op_eq | Rule::op_ne | Rule::op_lt | Rule::op_le | Rule::op_gt
-        | Rule::op_ge | Rule::op_add | Rule::op_sub | Rule::op_mul | Rule::op_div | Rule::op_rem | Rule::op_pow => {
-            "an operator"
-        }
-        Rule::model_decl | Rule::use_decl | Rule::table_decl | Rule::dataset_decl | Rule::const_decl
-        | Rule::param_decl | Rule::fn_decl | Rule::template_decl | Rule::group_decl | Rule::ensemble_decl
-        | Rule::node_decl | Rule::population_decl | Rule::synapses_decl | Rule::input_decl | Rule::output_decl
-        | Rule::net_decl | Rule::probe_decl | Rule::train_decl | Rule::conn_decl | Rule::for_stmt | Rule::if_stmt => {
-            "a declaration"
-        }
+        Rule::op_or
+        | Rule::op_and
+        | Rule::op_eq
+        | Rule::op_ne
+        | Rule::op_lt
+        | Rule::op_le
+        | Rule::op_gt
+        | Rule::op_ge
+        | Rule::op_add
+        | Rule::op_sub
+        | Rule::op_mul
+        | Rule::op_div
+        | Rule::op_rem
+        | Rule::op_pow => "an operator",
+        Rule::model_decl
+        | Rule::use_decl
+        | Rule::table_decl
+        | Rule::dataset_decl
+        | Rule::const_decl
+        | Rule::param_decl
+        | Rule::fn_decl
+        | Rule::template_decl
+        | Rule::group_decl
+        | Rule::ensemble_decl
+        | Rule::node_decl
+        | Rule::population_decl
+        | Rule::synapses_decl
+        | Rule::input_decl
+        | Rule::output_decl
+        | Rule::net_decl
+        | Rule::probe_decl
+        | Rule::train_decl
+        | Rule::conn_decl
+        | Rule::for_stmt
+        | Rule::if_stmt => "a declaration",
         Rule::kw_in => "`in`",
+        Rule::arrow => "`->`",
         Rule::kw_then => "`then`",
         Rule::kw_else => "`else`",
         _ => return None,
@@ -538,6 +563,7 @@ fn is_keyword(r: Rule) -> bool {
             | Rule::kw_if
             | Rule::kw_then
             | Rule::kw_else
+            | Rule::arrow
     )
 }
 
