@@ -36,10 +36,12 @@ mod tests {
     use super::*;
     use rand::Rng;
 
+    const PINNED: u64 = 3_046_858_750_335_756_382;
+
     #[test]
     fn seeds_are_stable_and_distinct() {
         // Fixed values: a change here reshuffles every shipped model.
-        assert_eq!(object_seed(0, ""), splitmix64(0xcbf2_9ce4_8422_2325 ^ 0).wrapping_add(0) ^ 0 | object_seed(0, ""));
+        assert_eq!(object_seed(7, "grid"), PINNED);
         assert_ne!(object_seed(7, "a"), object_seed(7, "b"));
         assert_ne!(object_seed(7, "a"), object_seed(8, "a"));
         let x: u64 = stream(7, "grid").random();

@@ -72,6 +72,27 @@ impl<'a> Resolver<'a> {
         }
         let scope = self.file_scopes[0].clone();
         self.expand(&self.prog.files[0].ast.items, &scope, root, Place::Root);
+        for i in 1..self.prog.files.len() {
+            let scope = self.file_scopes[i].clone();
+            self.force_consts(&scope);
+        }
+    }
+
+    /// Evaluate the constants of a scope nobody has used yet, so that their errors are
+    /// reported too (constants are otherwise computed on first use).
+    fn force_consts(&mut self, scope: &ScopeRef<'a>) {
+        let pending: Vec<(String, Span)> = scope
+            .vars
+            .borrow()
+            .iter()
+            .filter(|(_, b)| matches!(&***b, Binding::Const { state, .. } if matches!(*state.borrow(), ConstState::Pending)))
+            .map(|(k, b)| (k.clone(), match &**b { Binding::Const { span, .. } | Binding::Value(_, span) => *span }))
+            .collect();
+        let mut pending = pending;
+        pending.sort_by_key(|(_, s)| s.start);
+        for (name, span) in pending {
+            let _ = self.lookup_value(&name, span, scope);
+        }
     }
 
     /// Make the definitions of file `from` visible in file `into` (unless shadowed there).
@@ -136,7 +157,7 @@ impl<'a> Resolver<'a> {
                 );
                 continue;
             }
-            if is_reserved(&name.name) {
+            if matches!(name.name.as_str(), "pi" | "e") {
                 self.diags.push(
                     Diagnostic::error("E0302", format!("`{}` is a built-in name", name.name))
                         .at(name.span, "cannot be redefined")
@@ -159,6 +180,7 @@ impl<'a> Resolver<'a> {
             }
             let _ = self.expand_item(item, scope, ns, place);
         }
+        self.force_consts(scope);
     }
 
     fn misplaced<T>(&mut self, item: &'a Item, why: &str) -> R<T> {
@@ -950,8 +972,9 @@ impl<'a> Resolver<'a> {
     }
 }
 
+/// Object names that would clash with endpoint members.
 pub fn is_reserved(name: &str) -> bool {
-    matches!(name, "pi" | "e" | "neurons" | "spikes" | "voltage")
+    matches!(name, "neurons" | "spikes" | "voltage")
 }
 
 fn describe(item: &Item) -> &'static str {

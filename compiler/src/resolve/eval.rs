@@ -103,7 +103,7 @@ impl<'a> Resolver<'a> {
         )
     }
 
-    fn lookup_value(&mut self, name: &str, span: Span, scope: &ScopeRef<'a>) -> R<Value<'a>> {
+    pub(super) fn lookup_value(&mut self, name: &str, span: Span, scope: &ScopeRef<'a>) -> R<Value<'a>> {
         if let Some((b, home)) = scope.lookup(name) {
             return match &*b {
                 Binding::Value(v, _) => Ok(v.clone()),
