@@ -5,6 +5,9 @@
 //! (NEF build, simulation, code generation). [`load`] drives the front end; [`cli`] is
 //! the `snnc` command.
 
+// Diagnostics are large on purpose (labels, notes, help) and only travel the error path.
+#![allow(clippy::result_large_err)]
+
 pub mod cli;
 pub mod diag;
 pub mod fmt;

@@ -11,7 +11,7 @@ pub struct FileId(pub u32);
 /// Equality of spans is always true: syntax trees compare by meaning, not by position
 /// (`parse(fmt(x)) == parse(x)` must hold although `fmt` moves everything). Code that
 /// needs positional equality compares [`Span::range`] explicitly.
-#[derive(Debug, Clone, Copy, Default, Hash)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Span {
     pub file: FileId,
     pub start: u32,

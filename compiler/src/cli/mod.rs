@@ -44,6 +44,8 @@ enum Command {
         #[arg(long, conflicts_with = "check")]
         stdout: bool,
     },
+    /// Explain a diagnostic code, e.g. `snnc explain E0401`.
+    Explain { code: String },
 }
 
 /// Exit codes: 0 success, 1 invalid model (or unformatted with `fmt --check`), 2 usage
@@ -70,6 +72,16 @@ fn run() -> u8 {
         Command::Check { files, time } => check(&files, time),
         Command::Inspect { file, json } => inspect(&file, json),
         Command::Fmt { files, check, stdout } => fmt(&files, check, stdout),
+        Command::Explain { code } => match crate::diag::codes::explain(&code) {
+            Some(text) => {
+                println!("{}: {text}", code.to_ascii_uppercase());
+                0
+            }
+            None => {
+                eprintln!("error: unknown diagnostic code `{code}`");
+                2
+            }
+        },
     }
 }
 

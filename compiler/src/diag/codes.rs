@@ -1,1 +1,74 @@
-//! Error codes.
+//! Every diagnostic code with a one-line explanation (`snnc explain CODE`). A test keeps
+//! this list and the codes used in the compiler in step.
+
+pub const CODES: &[(&str, &str)] = &[
+    ("E0001", "a file cannot be read (missing, a directory, no permission)"),
+    ("E0002", "a file is not UTF-8 text"),
+    ("E0003", "a file is too large or contains NUL bytes"),
+    ("E0101", "syntax error: the text does not follow the grammar"),
+    ("E0102", "brackets nested too deeply, or an expression too long"),
+    ("E0201", "`use` files form a cycle"),
+    ("E0211", "a table file is not valid TOML"),
+    ("E0212", "a table row or table has no such field"),
+    ("E0213", "a dataset file is missing"),
+    ("E0301", "unknown name, object, function or template"),
+    ("E0302", "a name is declared twice, or is reserved"),
+    ("E0303", "a name refers to the wrong kind of thing"),
+    ("E0304", "a path member does not exist or cannot follow"),
+    ("E0305", "a constant is defined in terms of itself"),
+    ("E0306", "functions or templates recurse without end"),
+    ("E0401", "units do not match (time, frequency, plain number)"),
+    ("E0402", "sizes do not match (dimensions, vector lengths, transforms)"),
+    ("E0403", "a value has the wrong type"),
+    ("E0404", "a number is out of range (sizes, limits, overflow)"),
+    ("E0405", "an index is out of range"),
+    ("E0406", "an index must be known at compile time"),
+    ("E0407", "an argument is unknown, repeated or misplaced"),
+    ("E0408", "the number of arguments is wrong, or a required one is missing"),
+    ("E0501", "unknown property"),
+    ("E0502", "a property is missing, repeated, or conflicts with another"),
+    ("E0503", "a property value is not valid in this place"),
+    ("E0602", "a declaration stands where it is not allowed"),
+    ("E0701", "connections between nodes form a loop with no delay"),
+    ("W0001", "an input is never used"),
+    ("W0002", "an output is never driven"),
+];
+
+pub fn explain(code: &str) -> Option<&'static str> {
+    CODES.iter().find(|(c, _)| c.eq_ignore_ascii_case(code)).map(|(_, e)| *e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::CODES;
+    use std::collections::BTreeSet;
+
+    fn used_codes(dir: &std::path::Path, out: &mut BTreeSet<String>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let p = entry.unwrap().path();
+            if p.is_dir() {
+                used_codes(&p, out);
+            } else if p.extension().is_some_and(|e| e == "rs") && !p.ends_with("codes.rs") {
+                let text = std::fs::read_to_string(&p).unwrap();
+                for (i, _) in text.match_indices('"') {
+                    let code = text.get(i + 1..i + 6).unwrap_or("");
+                    let is_code = code.len() == 5
+                        && (code.starts_with('E') || code.starts_with('W'))
+                        && code[1..].bytes().all(|b| b.is_ascii_digit())
+                        && text.get(i + 6..i + 7) == Some("\"");
+                    if is_code {
+                        out.insert(code.to_string());
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_used_code_is_listed_and_every_listed_code_used() {
+        let mut used = BTreeSet::new();
+        used_codes(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src"), &mut used);
+        let listed: BTreeSet<String> = CODES.iter().map(|(c, _)| c.to_string()).collect();
+        assert_eq!(used, listed);
+    }
+}

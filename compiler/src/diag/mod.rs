@@ -111,7 +111,7 @@ impl Diagnostics {
 
 /// The closest candidate by edit distance, for "did you mean" help.
 pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    let limit = (name.chars().count() + 2) / 3;
+    let limit = name.chars().count().div_ceil(3);
     candidates
         .into_iter()
         .map(|c| (edit_distance(name, c), c))

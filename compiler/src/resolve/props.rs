@@ -117,7 +117,7 @@ impl<'a> Resolver<'a> {
                     Diagnostic::error("E0401", format!("`{what}` must be {}, found {}", dim.name(), d.name()))
                         .at(span, format!("this is {}", d.name()));
                 if *d == Dim::NONE && dim != Dim::NONE {
-                    diag = diag.help(format!("add a unit, {}{}", dim.example(), if *x != 0.0 { "" } else { "" }));
+                    diag = diag.help(format!("add a unit, {} (this is {x} without one)", dim.example()));
                 }
                 self.fail(diag)
             }

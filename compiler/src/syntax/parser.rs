@@ -7,6 +7,7 @@ use crate::source::{FileId, Span};
 use pest::iterators::Pair;
 use pest::pratt_parser::{Assoc, Op, PrattParser};
 use pest::Parser as _;
+use std::cell::RefCell;
 use std::sync::OnceLock;
 
 #[derive(pest_derive::Parser)]
@@ -17,14 +18,21 @@ struct SnnParser;
 /// recursive and would otherwise run out of stack on hostile input.
 pub const MAX_NESTING: usize = 128;
 
+/// Operators and operands in one expression. Trees are evaluated recursively, so their
+/// depth must stay small; real models use a few dozen.
+pub const MAX_EXPR_TERMS: usize = 1024;
+
 /// Parse one file. `text` must already be valid UTF-8 (see [`crate::load`]).
 pub fn parse(file: FileId, text: &str) -> Result<File, Diagnostic> {
     check_nesting(file, text)?;
     let mut pairs = SnnParser::parse(Rule::file, text).map_err(|e| syntax_error(file, e))?;
     let root = pairs.next().expect("file rule always yields one pair");
-    let b = Builder { file };
+    let b = Builder { file, error: RefCell::new(None) };
     let items = root.into_inner().filter(|p| p.as_rule() != Rule::EOI).map(|p| b.item(p)).collect();
-    Ok(File { items })
+    match b.error.into_inner() {
+        Some(d) => Err(d),
+        None => Ok(File { items }),
+    }
 }
 
 /// Parse a lone expression (used by tests and by `--set` style overrides).
@@ -37,7 +45,12 @@ pub fn parse_expr(file: FileId, text: &str) -> Result<Expr, Diagnostic> {
         return Err(Diagnostic::error("E0101", "unexpected text after the expression")
             .at(Span::new(file, at, text.len()), "not part of the expression"));
     }
-    Ok(Builder { file }.expr(pair))
+    let b = Builder { file, error: RefCell::new(None) };
+    let e = b.expr(pair);
+    match b.error.into_inner() {
+        Some(d) => Err(d),
+        None => Ok(e),
+    }
 }
 
 fn check_nesting(file: FileId, text: &str) -> Result<(), Diagnostic> {
@@ -87,14 +100,12 @@ fn syntax_error(file: FileId, e: pest::error::Error<Rule>) -> Diagnostic {
         InputLocation::Span((a, b)) => (a, b),
     };
     let (message, label) = match &e.variant {
-        ErrorVariant::ParsingError { positives, negatives } => {
+        ErrorVariant::ParsingError { positives, .. } => {
             let mut want: Vec<&str> = positives.iter().filter_map(|r| describe(*r)).collect();
             want.sort_unstable();
             want.dedup();
             let found = found_at(e.line(), e.line_col.clone());
-            let msg = if want.is_empty() && !negatives.is_empty() {
-                format!("unexpected {found}")
-            } else if want.is_empty() {
+            let msg = if want.is_empty() {
                 format!("unexpected {found}")
             } else {
                 format!("expected {}, found {found}", join_or(&want))
@@ -212,6 +223,8 @@ fn pratt() -> &'static PrattParser<Rule> {
 
 struct Builder {
     file: FileId,
+    /// The first structural error met while building (an over-long expression).
+    error: RefCell<Option<Diagnostic>>,
 }
 
 impl Builder {
@@ -453,6 +466,15 @@ impl Builder {
     fn expr(&self, p: Pair<Rule>) -> Expr {
         debug_assert_eq!(p.as_rule(), Rule::expr);
         let file = self.file;
+        let terms = p.clone().into_inner().count();
+        if terms > MAX_EXPR_TERMS {
+            let span = self.span(&p);
+            let d = Diagnostic::error("E0102", format!("expression too long: {terms} terms, at most {MAX_EXPR_TERMS}"))
+                .at(Span { end: span.start + 1, ..span }, "this expression")
+                .help("split it with `const` or `fn` definitions");
+            self.error.borrow_mut().get_or_insert(d);
+            return Expr { kind: ExprKind::Number { value: 0.0, text: "0".into() }, span };
+        }
         pratt()
             .map_primary(|prim| self.primary(prim))
             .map_prefix(move |op, rhs| {
@@ -699,6 +721,16 @@ mod tests {
         assert_eq!(d.code, "E0101");
         assert!(d.message.starts_with("expected an expression"), "{}", d.message);
         assert_eq!(d.primary.unwrap().span.start, 23);
+    }
+
+    #[test]
+    fn long_expressions_are_refused() {
+        let src = format!("const x = {}1", "1 + ".repeat(100_000));
+        assert_eq!(parse(FileId(0), &src).unwrap_err().code, "E0102");
+        let src = format!("const x = {}1", "-".repeat(100_000));
+        assert_eq!(parse(FileId(0), &src).unwrap_err().code, "E0102");
+        let src = format!("const x = {}1", "1 + ".repeat(500));
+        assert!(parse(FileId(0), &src).is_ok());
     }
 
     #[test]
