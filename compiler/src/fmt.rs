@@ -8,11 +8,18 @@
 //! that lie before the position it has reached, so each comment is printed exactly once and
 //! in its original order.
 //!
+//! Lines are kept within [`MAX_WIDTH`] columns by breaking bracketed lists (see [`Doc`]): a
+//! call's arguments, a vector's elements or a template's parameters that do not fit on
+//! their line go one per line, one level deeper, with a trailing comma, and the closing
+//! bracket on a line of its own; lists inside them break by the same rule. Nothing else is
+//! broken (operators, lambdas, `if … then … else`), so a line can only be longer when no
+//! list on it is left to break.
+//!
 //! Where a comment ends up:
 //! - before a statement (own line, at the statement's indentation) if it precedes it;
 //! - at the end of the line just printed if it follows a statement on the same source line;
 //! - above the statement if it sits inside the statement's header (in an expression, between
-//!   keywords), since expressions are always printed on one line;
+//!   keywords), even when the expression is broken over several lines;
 //! - in a multi-line property block, relative to the property, by the same rules;
 //! - at the end of a block if nothing follows it there (comments between `}` and `else` join
 //!   the block before them); after the last statement, at the end of the file.
@@ -30,7 +37,8 @@ use crate::syntax::parse;
 use unicode_width::UnicodeWidthStr;
 
 const INDENT: &str = "    ";
-/// A statement whose properties fit in this many columns (indentation included)…
+/// Lines are kept within this many columns (indentation included) where lists can be
+/// broken; a statement whose properties fit in it…
 const MAX_WIDTH: usize = 100;
 /// …and has at most this many of them keeps them on its own line.
 const MAX_INLINE_PROPS: usize = 3;
@@ -55,11 +63,219 @@ pub fn format_file(file: &File) -> String {
 
 /// Print one expression on one line.
 pub fn format_expr(e: &Expr) -> String {
-    let mut out = String::new();
-    expr_into(&mut out, e, true);
-    out
+    expr_doc(e).flat()
 }
 
+/// The layout of a statement's line(s): text, with the lists that may be broken.
+#[derive(Debug)]
+enum Doc {
+    Text(String),
+    Concat(Vec<Doc>),
+    /// `open item, item close` on one line, or broken: `open`, each item on a line of its
+    /// own one level deeper and followed by a comma, then `close` at the opening line's
+    /// indentation. Never empty: an empty list is just text.
+    List { open: &'static str, items: Vec<Doc>, close: &'static str },
+}
+
+/// Builds a [`Doc`] left to right.
+#[derive(Default)]
+struct DocBuf {
+    parts: Vec<Doc>,
+}
+
+impl DocBuf {
+    fn push_str(&mut self, s: &str) {
+        match self.parts.last_mut() {
+            Some(Doc::Text(t)) => t.push_str(s),
+            _ => self.parts.push(Doc::Text(s.to_string())),
+        }
+    }
+
+    fn push(&mut self, c: char) {
+        self.push_str(c.encode_utf8(&mut [0; 4]));
+    }
+
+    fn doc(&mut self, d: Doc) {
+        match d {
+            Doc::Text(t) => self.push_str(&t),
+            Doc::Concat(parts) => parts.into_iter().for_each(|p| self.doc(p)),
+            list => self.parts.push(list),
+        }
+    }
+
+    /// `open`, each of `items` printed by `each`, `close`.
+    fn list<T>(&mut self, open: &'static str, items: &[T], close: &'static str, mut each: impl FnMut(&mut DocBuf, &T)) {
+        if items.is_empty() {
+            self.push_str(open);
+            self.push_str(close);
+            return;
+        }
+        let items = items
+            .iter()
+            .map(|item| {
+                let mut b = DocBuf::default();
+                each(&mut b, item);
+                b.finish()
+            })
+            .collect();
+        self.parts.push(Doc::List { open, items, close });
+    }
+
+    fn finish(mut self) -> Doc {
+        match self.parts.len() {
+            1 => self.parts.pop().expect("one part"),
+            _ => Doc::Concat(self.parts),
+        }
+    }
+}
+
+/// A piece of a document waiting to be printed, see [`Doc::layout`].
+#[derive(Clone, Copy)]
+enum Piece<'d> {
+    Doc(&'d Doc),
+    Str(&'static str),
+    /// A line break, then this many levels of indentation beyond the first line's.
+    Newline(usize),
+}
+
+impl Doc {
+    fn text(s: impl Into<String>) -> Doc {
+        Doc::Text(s.into())
+    }
+
+    fn cat(parts: impl IntoIterator<Item = Doc>) -> Doc {
+        let mut b = DocBuf::default();
+        parts.into_iter().for_each(|p| b.doc(p));
+        b.finish()
+    }
+
+    /// Everything on one line.
+    fn flat(&self) -> String {
+        fn go(d: &Doc, out: &mut String) {
+            match d {
+                Doc::Text(t) => out.push_str(t),
+                Doc::Concat(parts) => parts.iter().for_each(|p| go(p, out)),
+                Doc::List { open, items, close } => {
+                    out.push_str(open);
+                    for (i, item) in items.iter().enumerate() {
+                        if i > 0 {
+                            out.push_str(", ");
+                        }
+                        go(item, out);
+                    }
+                    out.push_str(close);
+                }
+            }
+        }
+        let mut out = String::new();
+        go(self, &mut out);
+        out
+    }
+
+    fn flat_width(&self) -> usize {
+        match self {
+            Doc::Text(t) => t.width(),
+            Doc::Concat(parts) => parts.iter().map(Doc::flat_width).sum(),
+            Doc::List { open, items, close } => {
+                open.len() + close.len() + 2 * (items.len() - 1) + items.iter().map(Doc::flat_width).sum::<usize>()
+            }
+        }
+    }
+
+    /// The lines of the document when its first line starts at column `start` (after the
+    /// indentation the caller prints); later lines start with their indentation relative to
+    /// the first line's.
+    ///
+    /// Lists are decided left to right: one stays on its line if it fits there together
+    /// with what follows it up to the next place a line may break (a comma after a broken
+    /// list's item, or the opening bracket of a later list), and is broken otherwise.
+    fn layout(&self, start: usize) -> Vec<String> {
+        let mut lines = vec![String::new()];
+        let mut col = start;
+        // Indentation (in levels beyond the first line's) of the current line.
+        let mut depth = 0;
+        // Pieces still to print, the next one last; `true` for those inside a list that
+        // stays on one line.
+        let mut todo = vec![(Piece::Doc(self), false)];
+        while let Some((piece, flat)) = todo.pop() {
+            let line = lines.last_mut().expect("never empty");
+            match piece {
+                Piece::Str(s) => {
+                    line.push_str(s);
+                    col += s.width();
+                }
+                Piece::Newline(d) => {
+                    depth = d;
+                    lines.push(INDENT.repeat(depth));
+                    col = start + depth * INDENT.len();
+                }
+                Piece::Doc(Doc::Text(t)) => {
+                    line.push_str(t);
+                    col += t.width();
+                }
+                Piece::Doc(Doc::Concat(parts)) => todo.extend(parts.iter().rev().map(|p| (Piece::Doc(p), flat))),
+                Piece::Doc(Doc::List { open, items, close }) => {
+                    if flat || fits(MAX_WIDTH.saturating_sub(col), piece, &todo) {
+                        todo.push((Piece::Str(close), true));
+                        for (i, item) in items.iter().enumerate().rev() {
+                            todo.push((Piece::Doc(item), true));
+                            if i > 0 {
+                                todo.push((Piece::Str(", "), true));
+                            }
+                        }
+                        todo.push((Piece::Str(open), true));
+                    } else {
+                        todo.push((Piece::Str(close), false));
+                        todo.push((Piece::Newline(depth), false));
+                        for item in items.iter().rev() {
+                            todo.push((Piece::Str(","), false));
+                            todo.push((Piece::Doc(item), false));
+                            todo.push((Piece::Newline(depth + 1), false));
+                        }
+                        todo.push((Piece::Str(open), false));
+                    }
+                }
+            }
+        }
+        lines
+    }
+}
+
+/// Does `piece` fit in `room` columns on one line, together with what follows it in `todo`
+/// up to the next place a line may break?
+fn fits(room: usize, piece: Piece, todo: &[(Piece, bool)]) -> bool {
+    let mut room = room as isize;
+    if let Some(done) = measure(piece, true, &mut room) {
+        return done;
+    }
+    for &(p, flat) in todo.iter().rev() {
+        if let Some(done) = measure(p, flat, &mut room) {
+            return done;
+        }
+    }
+    true
+}
+
+/// Take the width of `piece` off `room`. `Some(fits)` once the answer is known: at a
+/// place where the line may break, or when there is no room left.
+fn measure(piece: Piece, flat: bool, room: &mut isize) -> Option<bool> {
+    let width = match piece {
+        Piece::Str(s) => s.width(),
+        Piece::Newline(_) => return Some(true),
+        Piece::Doc(Doc::Text(t)) => t.width(),
+        Piece::Doc(Doc::Concat(parts)) => {
+            return parts.iter().find_map(|p| measure(Piece::Doc(p), flat, room));
+        }
+        Piece::Doc(list @ Doc::List { .. }) if flat => list.flat_width(),
+        // A list whose layout is not decided yet may break right after its opening bracket.
+        Piece::Doc(Doc::List { open, .. }) => {
+            *room -= open.width() as isize;
+            return Some(*room >= 0);
+        }
+    };
+    *room -= width as isize;
+    (*room < 0).then_some(false)
+}
 /// Writes lines at the current indentation and re-inserts comments and blank lines.
 struct Printer<'a> {
     src: &'a str,
@@ -77,15 +293,7 @@ struct Printer<'a> {
 
 impl<'a> Printer<'a> {
     fn new(src: &'a str, comments: &'a [Comment]) -> Printer<'a> {
-        Printer {
-            src,
-            comments,
-            next: 0,
-            out: String::new(),
-            depth: 0,
-            last_end: 0,
-            fresh: true,
-        }
+        Printer { src, comments, next: 0, out: String::new(), depth: 0, last_end: 0, fresh: true }
     }
 
     fn line(&mut self, text: &str) {
@@ -110,11 +318,7 @@ impl<'a> Printer<'a> {
 
     /// Is there an unprinted comment strictly inside `(open, close)`?
     fn comment_within(&self, open: usize, close: usize) -> bool {
-        self.comments[self.next..]
-            .iter()
-            .map(|c| c.span.start as usize)
-            .take_while(|&s| s < close)
-            .any(|s| s > open)
+        self.comments[self.next..].iter().map(|c| c.span.start as usize).take_while(|&s| s < close).any(|s| s > open)
     }
 
     /// Where the code of `span` ends. The parser's spans of rules that end in an optional or
@@ -127,13 +331,9 @@ impl<'a> Printer<'a> {
             end = start + self.src.get(start..end).unwrap_or("").trim_end().len();
             // If `end` now falls in the last comment before it (a line comment's span also
             // covers the blanks after its text), the code stopped before that comment.
-            let i = self
-                .comments
-                .partition_point(|c| (c.span.start as usize) < end);
+            let i = self.comments.partition_point(|c| (c.span.start as usize) < end);
             match i.checked_sub(1).map(|i| &self.comments[i]) {
-                Some(c) if c.span.start as usize >= start && c.span.end as usize >= end => {
-                    end = c.span.start as usize
-                }
+                Some(c) if c.span.start as usize >= start && c.span.end as usize >= end => end = c.span.start as usize,
                 _ => return end,
             }
         }
@@ -194,31 +394,34 @@ impl<'a> Printer<'a> {
         self.own_line_comments(end);
     }
 
+
+    /// Print `doc` from the current indentation on, breaking its lists where needed.
+    fn emit(&mut self, doc: &Doc) {
+        for line in doc.layout(self.depth * INDENT.len()) {
+            self.line(&line);
+        }
+    }
+
     fn item(&mut self, item: &Item) {
         match &item.kind {
             ItemKind::Template { name, params, body } => {
-                let params: Vec<String> = params
-                    .iter()
-                    .map(|p| match &p.default {
-                        Some(d) => format!("{} = {}", p.name.name, format_expr(d)),
-                        None => p.name.name.clone(),
-                    })
-                    .collect();
-                self.compound(
-                    format!("template {}({}) ", name.name, params.join(", ")),
-                    body,
-                );
+                let mut head = DocBuf::default();
+                head.push_str("template ");
+                head.push_str(&name.name);
+                head.list("(", params, ")", |out, p| {
+                    out.push_str(&p.name.name);
+                    if let Some(d) = &p.default {
+                        out.push_str(" = ");
+                        expr_into(out, d, true);
+                    }
+                });
+                head.push(' ');
+                self.compound(head.finish(), body);
             }
-            ItemKind::Group { name, body } => {
-                self.compound(format!("group {} ", name_text(name)), body)
-            }
-            ItemKind::For {
-                var,
-                iter,
-                filter,
-                body,
-            } => {
-                let mut head = format!("for {} in ", var.name);
+            ItemKind::Group { name, body } => self.compound(Doc::text(format!("group {} ", name_text(name))), body),
+            ItemKind::For { var, iter, filter, body } => {
+                let mut head = DocBuf::default();
+                head.push_str(&format!("for {} in ", var.name));
                 match iter {
                     Iterable::Range(a, b) => range_into(&mut head, a, b),
                     Iterable::Expr(e) => expr_into(&mut head, e, true),
@@ -228,7 +431,7 @@ impl<'a> Printer<'a> {
                     expr_into(&mut head, f, true);
                 }
                 head.push(' ');
-                self.compound(head, body);
+                self.compound(head.finish(), body);
             }
             ItemKind::If { .. } => self.if_chain(item),
             _ => self.simple(item),
@@ -236,43 +439,38 @@ impl<'a> Printer<'a> {
     }
 
     /// A statement ending in one block.
-    fn compound(&mut self, head: String, body: &Block) {
+    fn compound(&mut self, head: Doc, body: &Block) {
         self.moved_comments(body.span.start as usize);
         let close = self.block(head, body, body.span.end as usize);
-        self.line(&close);
+        self.emit(&close);
     }
 
-    /// Print `head {`, the block's statements and comments before `bound`, and return the
-    /// text that starts the closing line (`}`), for the caller to finish (`} else {`).
+    /// Print `head {`, the block's statements and comments before `bound`, and return what
+    /// starts the closing line (`}`), for the caller to finish (`} else {`).
     /// A block with nothing in it stays on the opening line: `head {}`.
-    fn block(&mut self, head: String, body: &Block, bound: usize) -> String {
+    fn block(&mut self, head: Doc, body: &Block, bound: usize) -> Doc {
         if body.items.is_empty() && self.peek().is_none_or(|c| c.span.start as usize >= bound) {
-            return head + "{}";
+            return Doc::cat([head, Doc::text("{}")]);
         }
-        self.line(&(head + "{"));
+        self.emit(&Doc::cat([head, Doc::text("{")]));
         self.depth += 1;
         self.fresh = true;
         self.last_end = body.span.start as usize + 1;
         self.items(&body.items, bound);
         self.depth -= 1;
-        "}".to_string()
+        Doc::text("}")
     }
 
     /// `if … { } else if … { } else { }`. Comments between a `}` and the next `{` are printed
     /// at the end of the block before them: there is no line of their own to put them on.
     fn if_chain(&mut self, item: &Item) {
-        let mut head = String::new();
+        let mut head = DocBuf::default();
         let mut current = item;
         loop {
-            let ItemKind::If {
-                cond,
-                then,
-                otherwise,
-            } = &current.kind
-            else {
+            let ItemKind::If { cond, then, otherwise } = &current.kind else {
                 unreachable!("else-if holds an if statement")
             };
-            if head.is_empty() {
+            if std::ptr::eq(current, item) {
                 self.moved_comments(then.span.start as usize);
             }
             head.push_str("if ");
@@ -286,47 +484,48 @@ impl<'a> Printer<'a> {
                     _ => unreachable!("else-if holds an if statement"),
                 },
             };
-            let close = self.block(head, then, bound);
+            let close = self.block(head.finish(), then, bound);
             match otherwise {
-                None => return self.line(&close),
+                None => return self.emit(&close),
                 Some(Else::Block(b)) => {
-                    let close = self.block(close + " else ", b, b.span.end as usize);
-                    return self.line(&close);
+                    let close = self.block(Doc::cat([close, Doc::text(" else ")]), b, b.span.end as usize);
+                    return self.emit(&close);
                 }
                 Some(Else::If(next)) => {
-                    head = close + " else ";
+                    head = DocBuf::default();
+                    head.doc(close);
+                    head.push_str(" else ");
                     current = next;
                 }
             }
         }
     }
 
-    /// A statement without a block: a header line, then perhaps properties.
+    /// A statement without a block: a header, then perhaps properties.
     fn simple(&mut self, item: &Item) {
         let (head, props) = header(item);
         let end = self.end_of(item.span);
         let Some(props) = props else {
             self.moved_comments(end);
-            return self.line(&head);
+            return self.emit(&head);
         };
         let (open, close) = (props.span.start as usize, props.span.end as usize);
         // A comment inside the braces needs lines of its own, so it forces the block layout.
         let commented = self.comment_within(open, close);
-        if !commented {
-            let inline = if props.props.is_empty() {
-                format!("{head} {{}}")
-            } else {
-                let list: Vec<String> = props.props.iter().map(prop_text).collect();
-                format!("{head} {{ {} }}", list.join(", "))
-            };
-            let width = self.depth * INDENT.len() + inline.width();
-            if props.props.len() <= MAX_INLINE_PROPS && width <= MAX_WIDTH {
+        if !commented && props.props.is_empty() {
+            self.moved_comments(end);
+            return self.emit(&Doc::cat([head, Doc::text(" {}")]));
+        }
+        if !commented && props.props.len() <= MAX_INLINE_PROPS {
+            let list: Vec<String> = props.props.iter().map(|p| prop_doc(p).flat()).collect();
+            let inline = format!("{} {{ {} }}", head.flat(), list.join(", "));
+            if self.depth * INDENT.len() + inline.width() <= MAX_WIDTH {
                 self.moved_comments(end);
                 return self.line(&inline);
             }
         }
         self.moved_comments(open);
-        self.line(&format!("{head} {{"));
+        self.emit(&Doc::cat([head, Doc::text(" {")]));
         self.depth += 1;
         self.fresh = true;
         self.last_end = open + 1;
@@ -336,7 +535,7 @@ impl<'a> Printer<'a> {
             self.blank_line_before(start);
             let end = self.end_of(p.span);
             self.moved_comments(end);
-            self.line(&prop_text(p));
+            self.emit(&prop_doc(p));
             self.last_end = end;
             self.trailing_comments(close);
         }
@@ -360,113 +559,73 @@ fn has_blank_line(gap: &str) -> bool {
     false
 }
 
-/// The text of a block-less statement before its properties, and the properties.
-fn header(item: &Item) -> (String, Option<&Props>) {
+/// The layout of a block-less statement before its properties, and the properties.
+fn header(item: &Item) -> (Doc, Option<&Props>) {
     use ItemKind as K;
-    let decl = |kw: &str, name: &Name| format!("{kw} {}", name_text(name));
+    let text = |s: String| Doc::Text(s);
+    let decl = |kw: &str, name: &Name| text(format!("{kw} {}", name_text(name)));
+    let with_expr = |head: String, e: &Expr| {
+        let mut out = DocBuf::default();
+        out.push_str(&head);
+        expr_into(&mut out, e, true);
+        out.finish()
+    };
     match &item.kind {
-        K::Model { name, props } => (format!("model {}", name.name), props.as_ref()),
-        K::Use { path } => (format!("use {}", string_text(&path.value)), None),
-        K::Table { name, path } => (
-            format!("table {} = {}", name.name, string_text(&path.value)),
-            None,
-        ),
-        K::Dataset { name, path, props } => (
-            format!("dataset {} = {}", name.name, string_text(&path.value)),
-            props.as_ref(),
-        ),
-        K::Const { name, value } => (
-            format!("const {} = {}", name.name, format_expr(value)),
-            None,
-        ),
-        K::Param { name, value, props } => (
-            format!("param {} = {}", name_text(name), format_expr(value)),
-            props.as_ref(),
-        ),
+        K::Model { name, props } => (text(format!("model {}", name.name)), props.as_ref()),
+        K::Use { path } => (text(format!("use {}", string_text(&path.value))), None),
+        K::Table { name, path } => (text(format!("table {} = {}", name.name, string_text(&path.value))), None),
+        K::Dataset { name, path, props } => {
+            (text(format!("dataset {} = {}", name.name, string_text(&path.value))), props.as_ref())
+        }
+        K::Const { name, value } => (with_expr(format!("const {} = ", name.name), value), None),
+        K::Param { name, value, props } => (with_expr(format!("param {} = ", name_text(name)), value), props.as_ref()),
         K::Fn { name, params, body } => {
+            // No trailing comma is allowed after the last parameter, so the list stays whole.
             let params: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
-            (
-                format!(
-                    "fn {}({}) = {}",
-                    name.name,
-                    params.join(", "),
-                    format_expr(body)
-                ),
-                None,
-            )
+            (with_expr(format!("fn {}({}) = ", name.name, params.join(", ")), body), None)
         }
         K::Ensemble { name, props } => (decl("ensemble", name), props.as_ref()),
         K::Node { name, props } => (decl("node", name), props.as_ref()),
         K::Population { name, props } => (decl("population", name), props.as_ref()),
-        K::Synapses {
-            name,
-            pre,
-            post,
-            props,
-        } => {
-            let head = format!(
-                "synapses {}: {} -> {}",
-                name_text(name),
-                endpoint_text(pre),
-                endpoint_text(post)
-            );
-            (head, props.as_ref())
+        K::Synapses { name, pre, post, props } => {
+            let head = format!("synapses {}: {} -> {}", name_text(name), endpoint_text(pre), endpoint_text(post));
+            (text(head), props.as_ref())
         }
         K::Input { name, size, props } | K::Output { name, size, props } => {
-            let kw = if matches!(item.kind, K::Input { .. }) {
-                "input"
-            } else {
-                "output"
-            };
-            let mut head = format!("{kw} {}", name.name);
+            let kw = if matches!(item.kind, K::Input { .. }) { "input" } else { "output" };
+            let mut head = DocBuf::default();
+            head.push_str(&format!("{kw} {}", name.name));
             if let Some(size) = size {
                 head.push('[');
                 expr_into(&mut head, size, true);
                 head.push(']');
             }
-            (head, props.as_ref())
+            (head.finish(), props.as_ref())
         }
-        K::Net {
-            name,
-            template,
-            args,
-        } => {
-            let mut head = format!("net {} = {}", name_text(name), template.name);
+        K::Net { name, template, args } => {
+            let mut head = DocBuf::default();
+            head.push_str(&format!("net {} = {}", name_text(name), template.name));
             args_into(&mut head, args);
-            (head, None)
+            (head.finish(), None)
         }
-        K::Probe {
-            name,
-            target,
-            props,
-        } => {
+        K::Probe { name, target, props } => {
             let head = match name {
                 Some(n) => format!("probe {} = {}", name_text(n), endpoint_text(target)),
                 None => format!("probe {}", endpoint_text(target)),
             };
-            (head, props.as_ref())
+            (text(head), props.as_ref())
         }
-        K::Train { name, props } => (format!("train {}", name.name), Some(props)),
-        K::Conn {
-            name,
-            pre,
-            post,
-            function,
-            props,
-        } => {
+        K::Train { name, props } => (text(format!("train {}", name.name)), Some(props)),
+        K::Conn { name, pre, post, function, props } => {
             let mut head = String::new();
             if let Some(n) = name {
                 head = format!("conn {} = ", name_text(n));
             }
-            head.push_str(&format!(
-                "{} -> {}",
-                endpoint_text(pre),
-                endpoint_text(post)
-            ));
-            if let Some(f) = function {
-                head.push_str(" : ");
-                expr_into(&mut head, f, true);
-            }
+            head.push_str(&format!("{} -> {}", endpoint_text(pre), endpoint_text(post)));
+            let head = match function {
+                Some(f) => with_expr(head + " : ", f),
+                None => text(head),
+            };
             (head, props.as_ref())
         }
         K::Template { .. } | K::Group { .. } | K::For { .. } | K::If { .. } => {
@@ -475,22 +634,34 @@ fn header(item: &Item) -> (String, Option<&Props>) {
     }
 }
 
-fn prop_text(p: &Prop) -> String {
-    format!("{} = {}", p.key.name, format_expr(&p.value))
+fn prop_doc(p: &Prop) -> Doc {
+    let mut out = DocBuf::default();
+    out.push_str(&p.key.name);
+    out.push_str(" = ");
+    expr_into(&mut out, &p.value, true);
+    out.finish()
 }
 
+/// Names and endpoints are always printed on one line.
 fn name_text(n: &Name) -> String {
-    let mut out = n.ident.name.clone();
+    let mut out = DocBuf::default();
+    out.push_str(&n.ident.name);
     if !n.index.is_empty() {
         out.push('[');
-        list_into(&mut out, &n.index, |out, e| expr_into(out, e, true));
+        for (i, e) in n.index.iter().enumerate() {
+            if i > 0 {
+                out.push_str(", ");
+            }
+            expr_into(&mut out, e, true);
+        }
         out.push(']');
     }
-    out
+    out.finish().flat()
 }
 
 fn endpoint_text(ep: &Endpoint) -> String {
-    let mut out = ep.root.name.clone();
+    let mut out = DocBuf::default();
+    out.push_str(&ep.root.name);
     for seg in &ep.segments {
         match seg {
             Segment::Index(e) => {
@@ -509,11 +680,11 @@ fn endpoint_text(ep: &Endpoint) -> String {
             }
         }
     }
-    out
+    out.finish().flat()
 }
 
 /// `a..b`: nothing in an expression continues with `..`, so neither end needs parentheses.
-fn range_into(out: &mut String, a: &Expr, b: &Expr) {
+fn range_into(out: &mut DocBuf, a: &Expr, b: &Expr) {
     expr_into(out, a, true);
     out.push_str("..");
     expr_into(out, b, true);
@@ -535,31 +706,26 @@ fn string_text(s: &str) -> String {
     out
 }
 
-fn list_into<T>(out: &mut String, items: &[T], mut each: impl FnMut(&mut String, &T)) {
-    for (i, item) in items.iter().enumerate() {
-        if i > 0 {
-            out.push_str(", ");
-        }
-        each(out, item);
-    }
-}
-
-fn args_into(out: &mut String, args: &[Arg]) {
-    out.push('(');
-    list_into(out, args, |out, a| {
+fn args_into(out: &mut DocBuf, args: &[Arg]) {
+    out.list("(", args, ")", |out, a| {
         if let Some(n) = &a.name {
             out.push_str(&n.name);
             out.push_str(" = ");
         }
         expr_into(out, &a.value, true);
     });
-    out.push(')');
+}
+
+fn expr_doc(e: &Expr) -> Doc {
+    let mut out = DocBuf::default();
+    expr_into(&mut out, e, true);
+    out.finish()
 }
 
 /// Print `e`. `tail` says nothing of the enclosing expression follows it: a lambda body or
 /// an `else` branch extends as far right as it can, so when something does follow, such an
 /// expression must be parenthesised to end where the tree says it ends.
-fn expr_into(out: &mut String, e: &Expr, tail: bool) {
+fn expr_into(out: &mut DocBuf, e: &Expr, tail: bool) {
     match &e.kind {
         ExprKind::Number { text, .. } => out.push_str(text),
         ExprKind::Quantity { text, unit, .. } => {
@@ -570,27 +736,20 @@ fn expr_into(out: &mut String, e: &Expr, tail: bool) {
         ExprKind::Str(s) => out.push_str(&string_text(s)),
         ExprKind::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
         ExprKind::Ident(name) => out.push_str(name),
-        ExprKind::Vector(items) => {
-            out.push('[');
-            list_into(out, items, |out, e| expr_into(out, e, true));
-            out.push(']');
-        }
+        ExprKind::Vector(items) => out.list("[", items, "]", |out, e| expr_into(out, e, true)),
         ExprKind::Unary(op, x) => {
             out.push(match op {
                 UnOp::Neg => '-',
                 UnOp::Not => '!',
             });
             // Only `^` binds tighter than a prefix operator.
-            let parens =
-                matches!(&x.kind, ExprKind::Binary(b, ..) if b.precedence() < UNARY_PRECEDENCE);
+            let parens = matches!(&x.kind, ExprKind::Binary(b, ..) if b.precedence() < UNARY_PRECEDENCE);
             operand_into(out, x, parens, tail);
         }
         ExprKind::Binary(op, l, r) => {
             let prec = op.precedence();
             let left_parens = match &l.kind {
-                ExprKind::Binary(o, ..) => {
-                    o.precedence() < prec || (o.precedence() == prec && op.right_assoc())
-                }
+                ExprKind::Binary(o, ..) => o.precedence() < prec || (o.precedence() == prec && op.right_assoc()),
                 // `(-x)^2`: `-x^2` is `-(x^2)`.
                 ExprKind::Unary(..) => UNARY_PRECEDENCE < prec,
                 _ => false,
@@ -623,11 +782,7 @@ fn expr_into(out: &mut String, e: &Expr, tail: bool) {
             out.push('.');
             out.push_str(&member.name);
         }
-        ExprKind::If {
-            cond,
-            then,
-            otherwise,
-        } => {
+        ExprKind::If { cond, then, otherwise } => {
             // `then` and `else` close the first two parts, so only the last is open-ended.
             out.push_str("if ");
             expr_into(out, cond, true);
@@ -639,10 +794,10 @@ fn expr_into(out: &mut String, e: &Expr, tail: bool) {
         ExprKind::Lambda { params, body } => {
             match params.as_slice() {
                 [one] => out.push_str(&one.name),
+                // No trailing comma is allowed here either: the parameters stay on one line.
                 _ => {
-                    out.push('(');
-                    list_into(out, params, |out, p| out.push_str(&p.name));
-                    out.push(')');
+                    let names: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
+                    out.push_str(&format!("({})", names.join(", ")));
                 }
             }
             out.push_str(" => ");
@@ -656,7 +811,7 @@ fn expr_into(out: &mut String, e: &Expr, tail: bool) {
     }
 }
 
-fn operand_into(out: &mut String, e: &Expr, parens: bool, tail: bool) {
+fn operand_into(out: &mut DocBuf, e: &Expr, parens: bool, tail: bool) {
     let open_ended = matches!(e.kind, ExprKind::If { .. } | ExprKind::Lambda { .. });
     if parens || (open_ended && !tail) {
         out.push('(');
@@ -668,10 +823,11 @@ fn operand_into(out: &mut String, e: &Expr, parens: bool, tail: bool) {
 }
 
 /// The expression a call, index or member applies to: operators bind looser than postfix.
-fn postfix_base_into(out: &mut String, e: &Expr) {
+fn postfix_base_into(out: &mut DocBuf, e: &Expr) {
     let parens = matches!(e.kind, ExprKind::Unary(..) | ExprKind::Binary(..));
     operand_into(out, e, parens, false);
 }
+
 
 #[cfg(test)]
 mod tests {
@@ -689,21 +845,13 @@ mod tests {
         let before = parse(FileId(0), src).unwrap();
         let after = parse(FileId(0), &out).unwrap_or_else(|d| panic!("{}\n{out}", d.message));
         assert_eq!(before, after, "meaning changed:\n{out}");
-        let texts = |s: &str| {
-            comments::collect(FileId(0), s)
-                .into_iter()
-                .map(|c| c.text)
-                .collect::<Vec<_>>()
-        };
+        let texts = |s: &str| comments::collect(FileId(0), s).into_iter().map(|c| c.text).collect::<Vec<_>>();
         assert_eq!(texts(src), texts(&out), "comments changed:\n{out}");
         out
     }
 
     fn ex(kind: ExprKind) -> Expr {
-        Expr {
-            kind,
-            span: Span::default(),
-        }
+        Expr { kind, span: Span::default() }
     }
     fn id(n: &str) -> Expr {
         ex(ExprKind::Ident(n.into()))
@@ -715,13 +863,7 @@ mod tests {
         ex(ExprKind::Unary(UnOp::Neg, Box::new(a)))
     }
     fn lambda(p: &str, body: Expr) -> Expr {
-        ex(ExprKind::Lambda {
-            params: vec![Ident {
-                name: p.into(),
-                span: Span::default(),
-            }],
-            body: Box::new(body),
-        })
+        ex(ExprKind::Lambda { params: vec![Ident { name: p.into(), span: Span::default() }], body: Box::new(body) })
     }
 
     /// Printed text of a synthetic tree, and a check that it parses back to that tree with
@@ -733,28 +875,13 @@ mod tests {
                 ExprKind::Paren(x) => return strip(x),
                 ExprKind::Unary(op, x) => ExprKind::Unary(*op, b(x)),
                 ExprKind::Binary(op, l, r) => ExprKind::Binary(*op, b(l), b(r)),
-                ExprKind::Lambda { params, body } => ExprKind::Lambda {
-                    params: params.clone(),
-                    body: b(body),
-                },
-                ExprKind::If {
-                    cond,
-                    then,
-                    otherwise,
-                } => ExprKind::If {
-                    cond: b(cond),
-                    then: b(then),
-                    otherwise: b(otherwise),
-                },
+                ExprKind::Lambda { params, body } => ExprKind::Lambda { params: params.clone(), body: b(body) },
+                ExprKind::If { cond, then, otherwise } => {
+                    ExprKind::If { cond: b(cond), then: b(then), otherwise: b(otherwise) }
+                }
                 ExprKind::Call { callee, args } => ExprKind::Call {
                     callee: b(callee),
-                    args: args
-                        .iter()
-                        .map(|a| Arg {
-                            name: a.name.clone(),
-                            value: strip(&a.value),
-                        })
-                        .collect(),
+                    args: args.iter().map(|a| Arg { name: a.name.clone(), value: strip(&a.value) }).collect(),
                 },
                 ExprKind::Index(x, i) => ExprKind::Index(b(x), b(i)),
                 ExprKind::Member(x, m) => ExprKind::Member(b(x), m.clone()),
@@ -776,14 +903,8 @@ mod tests {
             ("(-x)^2", "(-x)^2"),
             ("a-(b-c)", "a - (b - c)"),
             ("!c&&a<=b||d!=e", "!c && a <= b || d != e"),
-            (
-                "uniform(200Hz,high=400  Hz)",
-                "uniform(200 Hz, high = 400 Hz)",
-            ),
-            (
-                "(t,x)=>if t<10ms then x else 0",
-                "(t, x) => if t < 10 ms then x else 0",
-            ),
+            ("uniform(200Hz,high=400  Hz)", "uniform(200 Hz, high = 400 Hz)"),
+            ("(t,x)=>if t<10ms then x else 0", "(t, x) => if t < 10 ms then x else 0"),
             ("x=>[x[1],-x[0],]", "x => [x[1], -x[0]]"),
             ("() => 1e-4 * 10_000", "() => 1e-4 * 10_000"),
             ("grasp[a].min[p]", "grasp[a].min[p]"),
@@ -803,54 +924,27 @@ mod tests {
     fn synthetic_trees_get_the_parentheses_they_need() {
         let (a, b, c) = (id("a"), id("b"), id("c"));
         let cases = [
-            (
-                bin(BinOp::Mul, bin(BinOp::Add, a.clone(), b.clone()), c.clone()),
-                "(a + b) * c",
-            ),
-            (
-                bin(BinOp::Sub, a.clone(), bin(BinOp::Sub, b.clone(), c.clone())),
-                "a - (b - c)",
-            ),
-            (
-                bin(BinOp::Pow, bin(BinOp::Pow, a.clone(), b.clone()), c.clone()),
-                "(a^b)^c",
-            ),
-            (
-                bin(BinOp::Pow, a.clone(), bin(BinOp::Pow, b.clone(), c.clone())),
-                "a^b^c",
-            ),
+            (bin(BinOp::Mul, bin(BinOp::Add, a.clone(), b.clone()), c.clone()), "(a + b) * c"),
+            (bin(BinOp::Sub, a.clone(), bin(BinOp::Sub, b.clone(), c.clone())), "a - (b - c)"),
+            (bin(BinOp::Pow, bin(BinOp::Pow, a.clone(), b.clone()), c.clone()), "(a^b)^c"),
+            (bin(BinOp::Pow, a.clone(), bin(BinOp::Pow, b.clone(), c.clone())), "a^b^c"),
             (bin(BinOp::Pow, neg(a.clone()), b.clone()), "(-a)^b"),
             (neg(bin(BinOp::Mul, a.clone(), b.clone())), "-(a * b)"),
             (neg(bin(BinOp::Pow, a.clone(), b.clone())), "-a^b"),
-            (
-                bin(BinOp::Add, lambda("x", id("x")), c.clone()),
-                "(x => x) + c",
-            ),
-            (
-                bin(BinOp::Add, c.clone(), lambda("x", id("x"))),
-                "c + x => x",
-            ),
-            (
-                bin(BinOp::Add, neg(lambda("x", id("x"))), c.clone()),
-                "-(x => x) + c",
-            ),
+            (bin(BinOp::Add, lambda("x", id("x")), c.clone()), "(x => x) + c"),
+            (bin(BinOp::Add, c.clone(), lambda("x", id("x"))), "c + x => x"),
+            (bin(BinOp::Add, neg(lambda("x", id("x"))), c.clone()), "-(x => x) + c"),
             (
                 ex(ExprKind::Member(
                     Box::new(bin(BinOp::Add, a.clone(), b.clone())),
-                    Ident {
-                        name: "y".into(),
-                        span: Span::default(),
-                    },
+                    Ident { name: "y".into(), span: Span::default() },
                 )),
                 "(a + b).y",
             ),
             (
                 ex(ExprKind::Call {
                     callee: Box::new(lambda("x", id("x"))),
-                    args: vec![Arg {
-                        name: None,
-                        value: c.clone(),
-                    }],
+                    args: vec![Arg { name: None, value: c.clone() }],
                 }),
                 "(x => x)(c)",
             ),
@@ -921,7 +1015,8 @@ net osc[a] = oneshot(period = 2 s, 400)
 
     #[test]
     fn blocks_nest_and_empty_ones_stay_closed() {
-        let src = "for j in robot.joints if j.primitive != \"none\" { position[j] -> a : x => x * 2 { synapse = 10 ms } }\n\
+        let src =
+            "for j in robot.joints if j.primitive != \"none\" { position[j] -> a : x => x * 2 { synapse = 10 ms } }\n\
                    for i in 0..5 { group g[i] { ensemble s[i] { neurons = 100 } } }\n\
                    if a { } else if b { probe x } else { }\n\
                    template osc(period, neurons = 400,) { input start output u }\n\
@@ -949,7 +1044,10 @@ group empty {}
     #[test]
     fn blank_lines_are_kept_but_collapsed() {
         let src = "\n\nmodel m\n\n\n\nconst a = 1\nconst b = 2\n   \n  \nfor i in 0..2 {\n\n  probe a\n\n\n  probe b\n\n}\n\n";
-        assert_eq!(check(src), "model m\n\nconst a = 1\nconst b = 2\n\nfor i in 0..2 {\n    probe a\n\n    probe b\n}\n");
+        assert_eq!(
+            check(src),
+            "model m\n\nconst a = 1\nconst b = 2\n\nfor i in 0..2 {\n    probe a\n\n    probe b\n}\n"
+        );
     }
 
     #[test]

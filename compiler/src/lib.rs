@@ -14,6 +14,7 @@ pub mod fmt;
 pub mod inspect;
 pub mod ir;
 pub mod load;
+pub mod nef;
 pub mod resolve;
 pub mod rng;
 pub mod source;

@@ -28,6 +28,9 @@ pub struct Program {
     pub files: Vec<LoadedFile>,
     /// Parsed tables by the span of the `table` declaration's path string (file, start).
     pub tables: HashMap<(FileId, u32), Rc<TVal>>,
+    /// Column names of each dataset's header, by the `dataset` path string's position;
+    /// the header line is in the source map so columns can be pointed at.
+    pub datasets: HashMap<(FileId, u32), Vec<(String, Span)>>,
 }
 
 pub struct Checked {
@@ -132,6 +135,34 @@ pub fn read_source(sources: &mut SourceMap, path: &Path, from: Option<Span>) -> 
     Ok(sources.add(path, text))
 }
 
+/// The header line of a CSV file, registered in the source map, split into columns.
+fn read_header(sources: &mut SourceMap, path: &Path, from: Span) -> Result<Vec<(String, Span)>, Diagnostic> {
+    use std::io::{BufRead, Read};
+    let file = std::fs::File::open(path).map_err(|e| {
+        Diagnostic::error("E0213", format!("cannot read dataset `{}`: {}", path.display(), io_reason(&e))).at(from, "named here")
+    })?;
+    let mut line = String::new();
+    std::io::BufReader::new(file.take(1 << 20)).read_line(&mut line).map_err(|e| {
+        Diagnostic::error("E0213", format!("cannot read the header of `{}`: {e}", path.display())).at(from, "named here")
+    })?;
+    let header = line.trim_end_matches(['\n', '\r']).to_string();
+    if header.trim().is_empty() {
+        return Err(Diagnostic::error("E0213", format!("dataset `{}` has no header line", path.display()))
+            .at(from, "named here")
+            .help("the first line names the columns, e.g. `t,emg[0],emg[1]`"));
+    }
+    let id = sources.add(path, header.clone());
+    let mut cols = Vec::new();
+    let mut start = 0;
+    for part in header.split(',') {
+        let lead = part.len() - part.trim_start().len();
+        let name = part.trim();
+        cols.push((name.to_string(), Span::new(id, start + lead, start + lead + name.len().max(1))));
+        start += part.len() + 1;
+    }
+    Ok(cols)
+}
+
 fn io_reason(e: &std::io::Error) -> String {
     match e.kind() {
         std::io::ErrorKind::NotFound => "no such file".to_string(),
@@ -143,11 +174,16 @@ fn io_reason(e: &std::io::Error) -> String {
 
 /// Parse the root and, depth first, every used file; load every declared table.
 fn load_program(sources: &mut SourceMap, root: FileId, diags: &mut Diagnostics) -> Option<Program> {
-    let mut loader =
-        Loader { files: Vec::new(), by_path: HashMap::new(), tables: HashMap::new(), table_cache: HashMap::new() };
+    let mut loader = Loader {
+        files: Vec::new(),
+        by_path: HashMap::new(),
+        tables: HashMap::new(),
+        table_cache: HashMap::new(),
+        datasets: HashMap::new(),
+    };
     let root_path = canonical(&sources.get(root).path);
     loader.parse_file(sources, root, root_path, &mut Vec::new(), diags)?;
-    Some(Program { files: loader.files, tables: loader.tables })
+    Some(Program { files: loader.files, tables: loader.tables, datasets: loader.datasets })
 }
 
 struct Loader {
@@ -155,6 +191,7 @@ struct Loader {
     by_path: HashMap<PathBuf, usize>,
     tables: HashMap<(FileId, u32), Rc<TVal>>,
     table_cache: HashMap<PathBuf, Option<Rc<TVal>>>,
+    datasets: HashMap<(FileId, u32), Vec<(String, Span)>>,
 }
 
 fn canonical(p: &Path) -> PathBuf {
@@ -217,6 +254,12 @@ impl Loader {
                     }
                     stack.pop();
                 }
+                ItemKind::Dataset { path: lit, .. } => match read_header(sources, &shown_dir.join(&lit.value), lit.span) {
+                    Ok(cols) => {
+                        self.datasets.insert((lit.span.file, lit.span.start), cols);
+                    }
+                    Err(d) => diags.push(d),
+                },
                 ItemKind::Table { path: lit, .. } => {
                     let target = canonical(&dir.join(&lit.value));
                     let cached = match self.table_cache.get(&target) {

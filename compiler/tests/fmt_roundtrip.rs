@@ -61,42 +61,18 @@ cached!(ws, {
 cached!(ows, prop_oneof![3 => s(""), 2 => ws()].boxed());
 
 fn pick(options: &'static [&'static str]) -> S {
-    proptest::sample::select(options)
-        .prop_map(str::to_string)
-        .boxed()
+    proptest::sample::select(options).prop_map(str::to_string).boxed()
 }
 
 // Names, including ones that start with a keyword.
 cached!(
     ident,
-    pick(&[
-        "a",
-        "b",
-        "x",
-        "t",
-        "foo",
-        "bar_2",
-        "_z",
-        "u1",
-        "inx",
-        "iff",
-        "formats",
-        "model_a",
-        "elsewhere",
-        "e",
-        "pi"
-    ])
+    pick(&["a", "b", "x", "t", "foo", "bar_2", "_z", "u1", "inx", "iff", "formats", "model_a", "elsewhere", "e", "pi"])
 );
 
-cached!(
-    member,
-    pick(&["x", "y", "neurons", "joints", "min", "spikes", "name"])
-);
+cached!(member, pick(&["x", "y", "neurons", "joints", "min", "spikes", "name"]));
 
-cached!(
-    number,
-    pick(&["0", "1", "2", "42", "2.5", "0.25", "1e-4", "3E2", "10_000", "6.02e+23"])
-);
+cached!(number, pick(&["0", "1", "2", "42", "2.5", "0.25", "1e-4", "3E2", "10_000", "6.02e+23"]));
 
 cached!(
     string_lit,
@@ -117,10 +93,7 @@ cached!(
 /// `items` separated by `sep` (each separator is `ows , ows` or as given), possibly with
 /// a trailing comma.
 fn list(item: S, max: usize, trailing_comma: bool) -> S {
-    (
-        prop::collection::vec((item, ows(), ows()), 0..=max),
-        any::<bool>(),
-    )
+    (prop::collection::vec((item, ows(), ows()), 0..=max), any::<bool>())
         .prop_map(move |(items, trail)| {
             let mut out = String::new();
             let n = items.len();
@@ -143,9 +116,7 @@ fn args(expr: S) -> S {
         1 => (ident(), ows(), ows(), expr).prop_map(|(n, a, b, e)| format!("{n}{a}={b}{e}")),
     ]
     .boxed();
-    (ows(), list(arg, 3, true), ows())
-        .prop_map(|(a, l, b)| format!("({a}{l}{b})"))
-        .boxed()
+    (ows(), list(arg, 3, true), ows()).prop_map(|(a, l, b)| format!("({a}{l}{b})")).boxed()
 }
 
 fn lambda_params() -> S {
@@ -159,11 +130,7 @@ fn lambda_params() -> S {
 cached!(expr, expr_uncached());
 
 fn expr_uncached() -> S {
-    let quantity = (
-        number(),
-        pick(&["", " ", "\t"]),
-        pick(&["s", "ms", "us", "Hz", "kHz"]),
-    )
+    let quantity = (number(), pick(&["", " ", "\t"]), pick(&["s", "ms", "us", "Hz", "kHz"]))
         .prop_map(|(n, sp, u)| format!("{n}{sp}{u}"));
     let leaf = prop_oneof![
         3 => number(),
@@ -172,9 +139,7 @@ fn expr_uncached() -> S {
         1 => string_lit(),
         1 => pick(&["true", "false"]),
     ];
-    let binop = pick(&[
-        "||", "&&", "==", "!=", "<", "<=", ">", ">=", "+", "-", "*", "/", "%", "^",
-    ]);
+    let binop = pick(&["||", "&&", "==", "!=", "<", "<=", ">", ">=", "+", "-", "*", "/", "%", "^"]);
     let unop = pick(&["-", "!"]);
     let params = lambda_params();
     leaf.prop_recursive(3, 20, 3, move |inner| {
@@ -207,15 +172,12 @@ fn name(e: &S) -> S {
 }
 
 fn range(e: &S) -> S {
-    (e.clone(), ows(), ows(), e.clone())
-        .prop_map(|(a, s1, s2, b)| format!("{a}{s1}..{s2}{b}"))
-        .boxed()
+    (e.clone(), ows(), ows(), e.clone()).prop_map(|(a, s1, s2, b)| format!("{a}{s1}..{s2}{b}")).boxed()
 }
 
 fn endpoint(e: &S) -> S {
     let segment = prop_oneof![
-        (ows(), prop_oneof![e.clone(), range(e)], ows())
-            .prop_map(|(a, e, b)| format!("[{a}{e}{b}]")),
+        (ows(), prop_oneof![e.clone(), range(e)], ows()).prop_map(|(a, e, b)| format!("[{a}{e}{b}]")),
         (ows(), member()).prop_map(|(s, m)| format!("{s}.{m}")),
     ];
     (ident(), prop::collection::vec((ows(), segment), 0..=2))
@@ -240,12 +202,7 @@ fn opt_props(e: &S) -> S {
 }
 
 fn simple_item(e: &S) -> S {
-    let kw_name_props = (
-        pick(&["ensemble", "node", "population"]),
-        ws(),
-        name(e),
-        opt_props(e),
-    )
+    let kw_name_props = (pick(&["ensemble", "node", "population"]), ws(), name(e), opt_props(e))
         .prop_map(|(k, s, n, p)| format!("{k}{s}{n}{p}"));
     let io = (
         pick(&["input", "output"]),
@@ -256,18 +213,12 @@ fn simple_item(e: &S) -> S {
     )
         .prop_map(|(k, s, n, size, p)| format!("{k}{s}{n}{size}{p}"));
     let conn = (
-        prop_oneof![
-            s(""),
-            (ws(), name(e), ows(), ows()).prop_map(|(a, n, b, c)| format!("conn{a}{n}{b}={c}"))
-        ],
+        prop_oneof![s(""), (ws(), name(e), ows(), ows()).prop_map(|(a, n, b, c)| format!("conn{a}{n}{b}={c}"))],
         endpoint(e),
         ows(),
         ows(),
         endpoint(e),
-        prop_oneof![
-            s(""),
-            (ows(), ows(), e.clone()).prop_map(|(a, b, e)| format!("{a}:{b}{e}"))
-        ],
+        prop_oneof![s(""), (ows(), ows(), e.clone()).prop_map(|(a, b, e)| format!("{a}:{b}{e}"))],
         opt_props(e),
     )
         .prop_map(|(n, pre, a, b, post, f, p)| format!("{n}{pre}{a}->{b}{post}{f}{p}"));
@@ -308,57 +259,31 @@ fn block(item: S) -> S {
 fn item(e: &S) -> S {
     // Everything that does not depend on `inner` is built once, outside the closure.
     let iterable = prop_oneof![range(e), e.clone()].boxed();
-    let filter = prop_oneof![
-        s(""),
-        (ws(), ws(), e.clone()).prop_map(|(a, b, e)| format!("{a}if{b}{e}"))
-    ]
-    .boxed();
+    let filter = prop_oneof![s(""), (ws(), ws(), e.clone()).prop_map(|(a, b, e)| format!("{a}if{b}{e}"))].boxed();
     let group_name = name(e);
-    let tparam = prop_oneof![
-        ident(),
-        (ident(), ows(), ows(), e.clone()).prop_map(|(n, a, b, e)| format!("{n}{a}={b}{e}")),
-    ]
-    .boxed();
+    let tparam =
+        prop_oneof![ident(), (ident(), ows(), ows(), e.clone()).prop_map(|(n, a, b, e)| format!("{n}{a}={b}{e}")),]
+            .boxed();
     let tparams = list(tparam, 3, true);
     let cond = e.clone();
     simple_item(e)
         .prop_recursive(2, 8, 3, move |inner| {
-            let for_loop = (
-                ws(),
-                ident(),
-                ws(),
-                ws(),
-                iterable.clone(),
-                filter.clone(),
-                ows(),
-                block(inner.clone()),
-            )
+            let for_loop = (ws(), ident(), ws(), ws(), iterable.clone(), filter.clone(), ows(), block(inner.clone()))
                 .prop_map(|(a, v, b, c, it, f, d, bl)| format!("for{a}{v}{b}in{c}{it}{f}{d}{bl}"));
-            let branch = (ws(), cond.clone(), ows(), block(inner.clone()))
-                .prop_map(|(a, c, b, bl)| format!("if{a}{c}{b}{bl}"));
+            let branch =
+                (ws(), cond.clone(), ows(), block(inner.clone())).prop_map(|(a, c, b, bl)| format!("if{a}{c}{b}{bl}"));
             let if_stmt = (
                 prop::collection::vec(branch, 1..=3),
                 prop_oneof![
                     s(""),
-                    (ws(), ows(), block(inner.clone()))
-                        .prop_map(|(a, b, bl)| format!("{a}else{b}{bl}"))
+                    (ws(), ows(), block(inner.clone())).prop_map(|(a, b, bl)| format!("{a}else{b}{bl}"))
                 ],
                 ws(),
             )
-                .prop_map(|(branches, last, sep)| {
-                    branches.join(&format!("{sep}else{sep}")) + &last
-                });
+                .prop_map(|(branches, last, sep)| branches.join(&format!("{sep}else{sep}")) + &last);
             let group = (ws(), group_name.clone(), ows(), block(inner.clone()))
                 .prop_map(|(a, n, b, bl)| format!("group{a}{n}{b}{bl}"));
-            let template = (
-                ws(),
-                ident(),
-                ows(),
-                ows(),
-                tparams.clone(),
-                ows(),
-                block(inner),
-            )
+            let template = (ws(), ident(), ows(), ows(), tparams.clone(), ows(), block(inner))
                 .prop_map(|(a, n, b, c, ps, d, bl)| format!("template{a}{n}{b}({c}{ps}){d}{bl}"));
             prop_oneof![for_loop, if_stmt, group, template]
         })
@@ -385,10 +310,7 @@ fn source() -> S {
 }
 
 fn comment_texts(src: &str) -> Vec<String> {
-    comments::collect(FileId(0), src)
-        .into_iter()
-        .map(|c| c.text)
-        .collect()
+    comments::collect(FileId(0), src).into_iter().map(|c| c.text).collect()
 }
 
 /// For each comment, how many statements (at any depth) end before it. The formatter keeps
@@ -398,10 +320,7 @@ fn statements_before_comments(src: &str, tree: &File) -> Vec<usize> {
     let comments = comments::collect(FileId(0), src);
     let mut ends = Vec::new();
     collect_ends(src, &comments, &tree.items, &mut ends);
-    comments
-        .iter()
-        .map(|c| ends.iter().filter(|&&e| e <= c.span.start as usize).count())
-        .collect()
+    comments.iter().map(|c| ends.iter().filter(|&&e| e <= c.span.start as usize).count()).collect()
 }
 
 fn collect_ends(src: &str, comments: &[comments::Comment], items: &[Item], ends: &mut Vec<usize>) {
@@ -412,9 +331,8 @@ fn collect_ends(src: &str, comments: &[comments::Comment], items: &[Item], ends:
         let mut end = item.span.end as usize;
         loop {
             end = start + src[start..end].trim_end().len();
-            let inside = |c: &&comments::Comment| {
-                (start..end).contains(&(c.span.start as usize)) && c.span.end as usize >= end
-            };
+            let inside =
+                |c: &&comments::Comment| (start..end).contains(&(c.span.start as usize)) && c.span.end as usize >= end;
             match comments.iter().rfind(inside) {
                 Some(c) => end = c.span.start as usize,
                 None => break,
@@ -422,18 +340,14 @@ fn collect_ends(src: &str, comments: &[comments::Comment], items: &[Item], ends:
         }
         ends.push(end);
         match &item.kind {
-            ItemKind::Template { body, .. }
-            | ItemKind::Group { body, .. }
-            | ItemKind::For { body, .. } => collect_ends(src, comments, &body.items, ends),
-            ItemKind::If {
-                then, otherwise, ..
-            } => {
+            ItemKind::Template { body, .. } | ItemKind::Group { body, .. } | ItemKind::For { body, .. } => {
+                collect_ends(src, comments, &body.items, ends)
+            }
+            ItemKind::If { then, otherwise, .. } => {
                 collect_ends(src, comments, &then.items, ends);
                 match otherwise {
                     Some(Else::Block(b)) => collect_ends(src, comments, &b.items, ends),
-                    Some(Else::If(next)) => {
-                        collect_ends(src, comments, std::slice::from_ref(&**next), ends)
-                    }
+                    Some(Else::If(next)) => collect_ends(src, comments, std::slice::from_ref(&**next), ends),
                     None => {}
                 }
             }

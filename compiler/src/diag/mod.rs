@@ -88,7 +88,13 @@ pub struct Diagnostics {
 pub const MAX_ERRORS: usize = 50;
 
 impl Diagnostics {
+    /// Add a diagnostic unless the same one is already here (a mistake inside a loop
+    /// body would otherwise be reported once per iteration).
     pub fn push(&mut self, d: Diagnostic) {
+        let key = |x: &Diagnostic| (x.code, x.primary.as_ref().map(|l| (l.span.file, l.span.start, l.span.end)));
+        if self.list.iter().any(|o| key(o) == key(&d) && o.message == d.message) {
+            return;
+        }
         if self.error_count() < MAX_ERRORS || !d.is_error() {
             self.list.push(d);
         }

@@ -430,7 +430,10 @@ pub struct SynapseGroup {
 #[derive(Debug, Clone, Serialize)]
 pub struct Param {
     pub path: String,
+    /// In SI units.
     pub default: f64,
+    /// Power of seconds of the value's unit (0 plain, 1 time, −1 frequency).
+    pub unit: i8,
     pub min: Option<f64>,
     pub max: Option<f64>,
     #[serde(skip)]
@@ -465,6 +468,9 @@ pub struct Dataset {
     pub path: std::path::PathBuf,
     /// Sampling rate in Hz, when the file has no time column.
     pub rate: Option<f64>,
+    /// Header columns and where they stand (in the source map).
+    #[serde(skip)]
+    pub columns: Vec<(String, Span)>,
     #[serde(skip)]
     pub span: Span,
 }

@@ -346,20 +346,21 @@ impl<'a> Resolver<'a> {
         scope: &ScopeRef<'a>,
     ) -> R<Resolved> {
         enum Cur {
-            Family(SubnetId, String),
+            /// A family and the index keys given so far (`e[k, q]` is reached as `e[k][q]`).
+            Family(SubnetId, String, Vec<String>),
             Ent(Entity),
         }
         let (owner, _) = self.lookup_object(scope.ns, root, root_span)?;
         let mut cur = match &self.ns[owner.index()].entries[root].entry {
             Entry::Single(e) => Cur::Ent(*e),
-            Entry::Family(_) => Cur::Family(owner, root.to_string()),
+            Entry::Family(_) => Cur::Family(owner, root.to_string(), Vec::new()),
         };
         let mut port = EpPort::Value;
         let mut select: Option<Vec<usize>> = None;
         let mut text = root.to_string();
         for seg in segs {
             match (&cur, seg) {
-                (Cur::Family(ns, base), Seg::Index(e)) => {
+                (Cur::Family(ns, base, given), Seg::Index(e)) => {
                     // `finger[thumb]`: a bare name that is not a variable is a member key.
                     let key = match &e.kind {
                         ExprKind::Ident(k) if scope.lookup(k).is_none() => k.clone(),
@@ -369,9 +370,18 @@ impl<'a> Resolver<'a> {
                         }
                     };
                     let Entry::Family(m) = &self.ns[ns.index()].entries[base.as_str()].entry else { unreachable!() };
+                    let arity = m.keys().next().map_or(1, |k| k.split(',').count());
+                    let mut keys = given.clone();
+                    keys.push(key);
+                    let key = keys.join(",");
+                    if keys.len() < arity {
+                        text = format!("{text}[{}]", keys.last().unwrap());
+                        cur = Cur::Family(*ns, base.clone(), keys);
+                        continue;
+                    }
                     match m.get(&key) {
                         Some(ent) => {
-                            text = format!("{text}[{key}]");
+                            text = format!("{text}[{}]", keys.last().unwrap());
                             cur = Cur::Ent(*ent);
                         }
                         None => {
@@ -386,7 +396,7 @@ impl<'a> Resolver<'a> {
                         }
                     }
                 }
-                (Cur::Family(_, base), _) => {
+                (Cur::Family(_, base, _), _) => {
                     let base = base.clone();
                     return self.fail(
                         Diagnostic::error("E0304", format!("`{base}` is a family; pick a member first"))
@@ -398,7 +408,7 @@ impl<'a> Resolver<'a> {
                     let sub = *sub;
                     match self.ns[sub.index()].entries.get(m).map(|e| match &e.entry {
                         Entry::Single(x) => Cur::Ent(*x),
-                        Entry::Family(_) => Cur::Family(sub, m.to_string()),
+                        Entry::Family(_) => Cur::Family(sub, m.to_string(), Vec::new()),
                     }) {
                         Some(c) => {
                             text = format!("{text}.{m}");
@@ -487,7 +497,7 @@ impl<'a> Resolver<'a> {
         }
         match cur {
             Cur::Ent(ent) => Ok(Resolved { ent, port, select, span }),
-            Cur::Family(_, base) => self.fail(
+            Cur::Family(_, base, _) => self.fail(
                 Diagnostic::error("E0304", format!("`{base}` is a family of objects; name one member"))
                     .at(span, "needs an index")
                     .help(format!("e.g. `{base}[…]`")),
@@ -627,7 +637,7 @@ impl<'a> Resolver<'a> {
         let (post_ep, _) = self.ir_endpoint(&post_r, Role::Post)?;
         let path = match &label {
             Some((_, _, path)) => path.clone(),
-            None => format!("{}{} -> {}", self.ns[ns.index()].prefix, self.text(pre.span), self.text(post.span)),
+            None => self.unique_conn_path(format!("{} -> {}", self.ep_label(&pre_ep), self.ep_label(&post_ep))),
         };
         let mut p = PropReader::new(self, props.as_ref(), "connection");
         let fn_expr = match (function, p.expr("function")) {
@@ -783,6 +793,74 @@ impl<'a> Resolver<'a> {
             self.register(ns, &base, keys, Entity::Conn(id), item.span)?;
         }
         Ok(())
+    }
+
+    /// `finger[thumb].neurons`, `position[2]`, `emg[0..4]`: an endpoint as users write it.
+    fn ep_label(&self, ep: &Endpoint) -> String {
+        let mut s = self.model.obj_path(ep.obj).to_string();
+        if ep.port == Port::Neurons && !matches!(ep.obj, ObjRef::Population(_)) {
+            s.push_str(".neurons");
+        }
+        if let Some(sel) = &ep.select {
+            let contiguous = sel.windows(2).all(|w| w[1] == w[0] + 1);
+            match sel.as_slice() {
+                [one] => s.push_str(&format!("[{one}]")),
+                [first, .., last] if contiguous => s.push_str(&format!("[{first}..{}]", last + 1)),
+                _ => s.push_str(&format!("[{}]", sel.iter().map(usize::to_string).collect::<Vec<_>>().join(","))),
+            }
+        }
+        s
+    }
+
+    /// Connections between the same endpoints get `#2`, `#3`, … so every path is unique
+    /// (paths seed the connection's random streams).
+    fn unique_conn_path(&mut self, base: String) -> String {
+        let n = self.conn_paths.entry(base.clone()).or_insert(0);
+        *n += 1;
+        if *n == 1 {
+            base
+        } else {
+            format!("{base} #{n}")
+        }
+    }
+
+    /// Every dataset column must be `t` or a model input channel: `name` (size 1),
+    /// `name[i]`, or `name[row]` for inputs sized by a table.
+    fn check_columns(&mut self, dataset: usize) -> R<()> {
+        let mut channels: Vec<String> = vec!["t".to_string()];
+        for (_, n) in self.model.inputs() {
+            let labels = match &n.kind {
+                NodeKind::Input { labels, .. } => labels.clone(),
+                _ => None,
+            };
+            if n.size_out == 1 {
+                channels.push(n.path.clone());
+            }
+            for i in 0..n.size_out {
+                channels.push(format!("{}[{i}]", n.path));
+                if let Some(l) = &labels {
+                    channels.push(format!("{}[{}]", n.path, l[i]));
+                }
+            }
+        }
+        let columns = self.model.datasets[dataset].columns.clone();
+        let mut bad = false;
+        for (name, span) in &columns {
+            if !channels.iter().any(|c| c == name) {
+                let mut d = Diagnostic::error("E0214", format!("dataset column `{name}` is not a model input"))
+                    .at(*span, "no input with this name");
+                if let Some(s) = suggest(name, channels.iter().map(String::as_str)) {
+                    d = d.help(format!("did you mean `{s}`?"));
+                }
+                self.diags.push(d);
+                bad = true;
+            }
+        }
+        if bad {
+            Err(super::Reported)
+        } else {
+            Ok(())
+        }
     }
 
     fn lower_conn_fn(&mut self, f: Value<'a>, size_in: usize, span: Span) -> R<Function> {
@@ -1242,6 +1320,7 @@ impl<'a> Resolver<'a> {
                 }
                 learn.push(id);
             }
+            self.check_columns(dataset)?;
             TrainingKind::Pes { dataset, learn, epochs }
         } else {
             let mut need = |r: &mut Self, k: &str| -> R<&'a Expr> {
@@ -1253,13 +1332,13 @@ impl<'a> Resolver<'a> {
                     ),
                 }
             };
-            let syn_e = need(self, "synapses")?;
+            let syn_e = need(self, "adjust")?;
             let cue_e = need(self, "cue")?;
             let target_e = need(self, "target")?;
             let window_e = need(self, "window")?;
             let step_e = need(self, "step")?;
             let iter_e = need(self, "iterations")?;
-            p.finish(self, &["kind", "synapses", "cue", "target", "window", "step", "iterations"]);
+            p.finish(self, &["kind", "adjust", "cue", "target", "window", "step", "iterations"]);
             let syn = self.resolve_expr_object(syn_e, scope)?;
             let Entity::Synapses(synapses) = syn.ent else {
                 return self.type_error("a synapse rule", &Value::Symbol(syn.ent.kind_name().into()), syn_e.span);

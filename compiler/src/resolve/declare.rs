@@ -331,12 +331,7 @@ impl<'a> Resolver<'a> {
     ) -> R<()> {
         let dir = self.sources.get(path.span.file).path.parent().map(|p| p.to_path_buf()).unwrap_or_default();
         let full = dir.join(&path.value);
-        if !full.is_file() {
-            return self.fail(
-                Diagnostic::error("E0213", format!("dataset file `{}` not found", full.display()))
-                    .at(path.span, "named here"),
-            );
-        }
+        let columns = self.prog.datasets.get(&(path.span.file, path.span.start)).cloned().unwrap_or_default();
         let mut p = PropReader::new(self, props, "dataset");
         let rate = match p.expr("rate") {
             Some(e) => Some(self.eval_positive(e, scope, Dim::FREQ, "rate", false)?),
@@ -344,7 +339,7 @@ impl<'a> Resolver<'a> {
         };
         p.finish(self, &["rate"]);
         let index = self.model.datasets.len();
-        self.model.datasets.push(ir::Dataset { name: name.name.clone(), path: full, rate, span: name.span });
+        self.model.datasets.push(ir::Dataset { name: name.name.clone(), path: full, rate, columns, span: name.span });
         if let Some(prev) = scope.span_of(&name.name) {
             return self.fail(
                 Diagnostic::error("E0302", format!("`{}` is defined twice", name.name))
@@ -366,18 +361,18 @@ impl<'a> Resolver<'a> {
     ) -> R<()> {
         let (base, keys, path) = self.decl_name(name, scope, ns)?;
         let v = self.eval(value, scope)?;
-        let default = match v {
-            Value::Num(x, _) => x,
-            Value::Param(_, x) => x,
+        let (default, unit) = match v {
+            Value::Num(x, d) => (x, d),
+            Value::Param(id, x) => (x, Dim(self.model.params[id].unit)),
             other => return self.type_error("a number", &other, value.span),
         };
         let mut p = PropReader::new(self, props, "parameter");
         let mut bound = |r: &mut Self, k: &str| -> R<Option<f64>> {
             match p.expr(k) {
-                Some(e) => match r.eval(e, scope)? {
-                    Value::Num(x, _) => Ok(Some(x)),
-                    other => r.type_error("a number", &other, e.span),
-                },
+                Some(e) => {
+                    let v = r.eval(e, scope)?;
+                    r.as_quantity(&v, unit, k, e.span).map(Some)
+                }
                 None => Ok(None),
             }
         };
@@ -390,7 +385,7 @@ impl<'a> Resolver<'a> {
                     .at(value.span, "out of range"),
             );
         }
-        let id = self.model.params.push(Param { path, default, min, max, span: name.span });
+        let id = self.model.params.push(Param { path, default, unit: unit.0, min, max, span: name.span });
         self.register(ns, &base, keys, Entity::Param(id), name.span)
     }
 

@@ -207,7 +207,7 @@ impl<'a> Resolver<'a> {
     fn unary(&mut self, op: UnOp, v: Value<'a>, span: Span) -> R<Value<'a>> {
         match (op, v) {
             (UnOp::Neg, Value::Num(x, d)) => Ok(Value::Num(-x, d)),
-            (UnOp::Neg, Value::Param(_, x)) => Ok(Value::Num(-x, Dim::NONE)),
+            (UnOp::Neg, Value::Param(id, x)) => Ok(Value::Num(-x, Dim(self.model.params[id].unit))),
             (UnOp::Neg, Value::Sym(s, d)) => {
                 Ok(Value::Sym(Rc::new(ScalarExpr::Neg { arg: Box::new((*s).clone()) }), d))
             }
@@ -233,7 +233,7 @@ impl<'a> Resolver<'a> {
             Value::Num(x, d) => Some((ScalarExpr::constant(*x), *d)),
             Value::Bool(b) => Some((ScalarExpr::constant(f64::from(*b)), Dim::NONE)),
             Value::Sym(s, d) => Some(((**s).clone(), *d)),
-            Value::Param(id, _) => Some((ScalarExpr::Param { id: *id }, Dim::NONE)),
+            Value::Param(id, _) => Some((ScalarExpr::Param { id: *id }, Dim(self.model.params[*id].unit))),
             _ => None,
         }
     }

@@ -65,6 +65,8 @@ pub struct Resolver<'a> {
     objects: usize,
     iterations: usize,
     synapse_count: usize,
+    /// How many unnamed connections have each path, for [`connect`]'s unique names.
+    conn_paths: HashMap<String, usize>,
 }
 
 /// Resolve a loaded program. Returns `None` when errors were reported.
@@ -104,6 +106,7 @@ pub fn resolve(prog: &Program, sources: &SourceMap, diags: &mut Diagnostics) -> 
         objects: 0,
         iterations: 0,
         synapse_count: 0,
+        conn_paths: HashMap::new(),
     };
     r.declare_program(root);
     r.connect_all();

@@ -111,7 +111,7 @@ impl<'a> Resolver<'a> {
     pub fn as_quantity(&mut self, v: &Value<'a>, dim: Dim, what: &str, span: Span) -> R<f64> {
         match v {
             Value::Num(x, d) if *d == dim => Ok(*x),
-            Value::Param(_, x) if dim == Dim::NONE => Ok(*x),
+            Value::Param(id, x) if Dim(self.model.params[*id].unit) == dim => Ok(*x),
             Value::Num(x, d) => {
                 let mut diag =
                     Diagnostic::error("E0401", format!("`{what}` must be {}, found {}", dim.name(), d.name()))

@@ -97,14 +97,7 @@ fn tables_drive_loops_names_and_folded_functions() {
     let paths: Vec<&str> = m.ensembles.values().map(|e| e.path.as_str()).collect();
     assert_eq!(paths, ["h[pinch]", "finger[thumb]", "finger[index]"]);
     // index primitive in pinch: 0 + f(x) * 0.9, evaluated at x = 1 gives 0.9.
-    let c = m
-        .connections
-        .values()
-        .find(|c| {
-            c.path == "h[a] -> finger[p]"
-                && matches!(c.post, Target::Object(ref e) if e.obj == ObjRef::Ensemble(crate::ir::Id::new(2)))
-        })
-        .unwrap();
+    let c = m.connections.values().find(|c| c.path == "h[pinch] -> finger[index]").unwrap();
     let f = c.function.as_ref().unwrap();
     assert!((f.outputs[0].eval(0.0, &[1.0], &[]) - 0.9).abs() < 1e-12);
     assert!((f.outputs[0].eval(0.0, &[0.0], &[]) - 0.0).abs() < 1e-12);
@@ -123,6 +116,8 @@ fn tables_drive_loops_names_and_folded_functions() {
         })
         .collect();
     assert_eq!(to_cmd, [vec![0], vec![1]]);
+    let paths: Vec<&str> = m.connections.values().map(|c| c.path.as_str()).collect();
+    assert!(paths.contains(&"finger[thumb] -> command[0]"), "{paths:?}");
     assert_eq!(m.connections.values().filter(|c| c.synapse == Synapse::Lowpass { tau: 0.01 }).count(), 2);
 }
 

@@ -8,6 +8,7 @@ use pest::iterators::Pair;
 use pest::pratt_parser::{Assoc, Op, PrattParser};
 use pest::Parser as _;
 use std::cell::RefCell;
+use std::collections::HashMap;
 use std::sync::OnceLock;
 
 #[derive(pest_derive::Parser)]
@@ -27,7 +28,7 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Diagnostic> {
     check_nesting(file, text)?;
     let mut pairs = SnnParser::parse(Rule::file, text).map_err(|e| syntax_error(file, e))?;
     let root = pairs.next().expect("file rule always yields one pair");
-    let b = Builder { file, error: RefCell::new(None) };
+    let b = Builder::new(file, text);
     let items = root.into_inner().filter(|p| p.as_rule() != Rule::EOI).map(|p| b.item(p)).collect();
     match b.error.into_inner() {
         Some(d) => Err(d),
@@ -45,7 +46,7 @@ pub fn parse_expr(file: FileId, text: &str) -> Result<Expr, Diagnostic> {
         return Err(Diagnostic::error("E0101", "unexpected text after the expression")
             .at(Span::new(file, at, text.len()), "not part of the expression"));
     }
-    let b = Builder { file, error: RefCell::new(None) };
+    let b = Builder::new(file, text);
     let e = b.expr(pair);
     match b.error.into_inner() {
         Some(d) => Err(d),
@@ -221,16 +222,32 @@ fn pratt() -> &'static PrattParser<Rule> {
     })
 }
 
-struct Builder {
+struct Builder<'t> {
     file: FileId,
+    text: &'t str,
+    /// Where each comment's text ends → where it starts, for trimming spans.
+    comment_ends: HashMap<usize, usize>,
     /// The first structural error met while building (an over-long expression).
     error: RefCell<Option<Diagnostic>>,
 }
 
-impl Builder {
+impl Builder<'_> {
+    /// The pair's span without the whitespace and comments pest skipped after its last
+    /// token (a rule ending in `x?` or `x*` includes them).
     fn span(&self, p: &Pair<Rule>) -> Span {
         let s = p.as_span();
-        Span::new(self.file, s.start(), s.end())
+        let bytes = self.text.as_bytes();
+        let mut end = s.end();
+        loop {
+            while end > s.start() && bytes[end - 1].is_ascii_whitespace() {
+                end -= 1;
+            }
+            match self.comment_ends.get(&end) {
+                Some(&start) if start >= s.start() && start < end => end = start,
+                _ => break,
+            }
+        }
+        Span::new(self.file, s.start(), end)
     }
 
     fn ident(&self, p: Pair<Rule>) -> Ident {
@@ -555,6 +572,16 @@ impl Builder {
             r => unreachable!("primary {r:?}"),
         };
         Expr { kind, span }
+    }
+}
+
+impl<'t> Builder<'t> {
+    fn new(file: FileId, text: &'t str) -> Builder<'t> {
+        let comment_ends = super::comments::collect(file, text)
+            .into_iter()
+            .map(|c| (c.span.start as usize + c.text.len(), c.span.start as usize))
+            .collect();
+        Builder { file, text, comment_ends, error: RefCell::new(None) }
     }
 }
 

@@ -1,0 +1,354 @@
+//! The NEF build: every random choice and every solved weight of a model.
+//!
+//! For each ensemble (Nengo 4.1's `build_ensemble`): encoders (spread on the sphere,
+//! normalised), max rates and intercepts → gain and bias, evaluation points (Nengo's count
+//! rule, scaled by the radius), initial voltages U(0, 1). For each connection decoded from
+//! an ensemble: activities at the evaluation points, targets `f(points)`, decoders by
+//! regularised least squares exactly as Nengo's `LstsqL2` (σ = reg·max A, λ = m·σ²,
+//! Cholesky on the primal or, when there are fewer points than neurons, the dual form),
+//! then the transform folded in: weights = transform · decoders.
+//!
+//! Connections from one ensemble with the same evaluation points and regularisation share
+//! one Cholesky factorisation (Nengo refactors per connection): a controller decodes many
+//! functions from the same ensembles, so this is most of the build time saved.
+//!
+//! Randomness: each object has streams derived from the model seed and its path (an
+//! explicit `seed` replaces the model seed for that object); each purpose (encoders,
+//! rates, intercepts, points, voltages) has its own stream, so changing the number of
+//! evaluation points does not change the encoders.
+
+pub mod dists;
+pub mod neurons;
+mod solve;
+
+use crate::diag::Diagnostic;
+use crate::ir::{self, Dist, Model, NeuronType, ObjRef, Points, Port, Solver, Transform};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::collections::HashMap;
+
+/// Row-major dense matrix.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Matrix {
+    pub rows: usize,
+    pub cols: usize,
+    pub data: Vec<f64>,
+}
+
+impl Matrix {
+    pub fn zeros(rows: usize, cols: usize) -> Matrix {
+        Matrix { rows, cols, data: vec![0.0; rows * cols] }
+    }
+    pub fn at(&self, r: usize, c: usize) -> f64 {
+        self.data[r * self.cols + c]
+    }
+    pub fn row(&self, r: usize) -> &[f64] {
+        &self.data[r * self.cols..(r + 1) * self.cols]
+    }
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuiltEnsemble {
+    /// Unit-length encoders, `n × d`.
+    pub encoders: Matrix,
+    /// `encoders · gain / radius`, what multiplies the decoded input.
+    pub scaled_encoders: Matrix,
+    pub gain: Vec<f64>,
+    pub bias: Vec<f64>,
+    pub max_rates: Vec<f64>,
+    pub intercepts: Vec<f64>,
+    /// Evaluation points, `m × d`, already scaled by the radius.
+    pub eval_points: Matrix,
+    pub initial_voltage: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuiltPopulation {
+    pub initial_voltage: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuiltConnection {
+    /// What multiplies the pre quantity: for decoded connections `rows × n_pre`
+    /// (transform · decoders), otherwise the dense transform `rows × size_mid`.
+    pub weights: Matrix,
+    /// Decoders before the transform (`size_mid × n_pre`), for decoded connections.
+    pub decoders: Option<Matrix>,
+    /// Solver RMSE per decoded dimension at the evaluation points.
+    pub rmse: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuiltModel {
+    pub ensembles: Vec<BuiltEnsemble>,
+    pub populations: Vec<BuiltPopulation>,
+    pub connections: Vec<BuiltConnection>,
+}
+
+/// Streams of one object for one purpose.
+fn stream(model: &Model, path: &str, seed: Option<u64>, purpose: &str) -> ChaCha8Rng {
+    match seed {
+        Some(s) => crate::rng::stream(s, purpose),
+        None => crate::rng::stream(model.seed, &format!("{path}/{purpose}")),
+    }
+}
+
+/// Nengo's default number of evaluation points.
+pub fn default_eval_count(n_neurons: usize, dims: usize) -> usize {
+    (500 * dims).clamp(750, 2500).max(2 * n_neurons)
+}
+
+fn points(p: &Points, n: usize, d: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    match p {
+        Points::Sphere => dists::scattered(n, d, true, rng),
+        Points::Ball => dists::scattered(n, d, false, rng),
+        Points::Each { dist } => dists::sample_dist(dist, n * d, rng),
+        Points::Given { values, .. } => values.clone(),
+    }
+}
+
+fn build_ensemble(model: &Model, e: &ir::Ensemble) -> Result<BuiltEnsemble, Diagnostic> {
+    let (n, d) = (e.n_neurons, e.dims);
+    let mut enc = points(&e.encoders, n, d, &mut stream(model, &e.path, e.seed, "encoders"));
+    if e.normalize_encoders {
+        for row in enc.chunks_mut(d) {
+            let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if norm == 0.0 {
+                return Err(Diagnostic::error("E0801", format!("ensemble `{}` has a zero-length encoder", e.path))
+                    .at(e.span, "cannot normalise")
+                    .help("give every neuron a non-zero encoder, or set `normalize_encoders = false`"));
+            }
+            row.iter_mut().for_each(|x| *x /= norm);
+        }
+    }
+    let (gain, bias, max_rates, intercepts) = match &e.gain_bias {
+        Some((g, b)) => (g.clone(), b.clone(), vec![f64::NAN; n], vec![f64::NAN; n]),
+        None => {
+            let max_rates = sample_scalar(&e.max_rates, n, &mut stream(model, &e.path, e.seed, "max_rates"));
+            let intercepts = sample_scalar(&e.intercepts, n, &mut stream(model, &e.path, e.seed, "intercepts"));
+            let mut gain = Vec::with_capacity(n);
+            let mut bias = Vec::with_capacity(n);
+            for i in 0..n {
+                let Some((g, b)) = neurons::gain_bias(&e.neuron, max_rates[i], intercepts[i]) else {
+                    return Err(Diagnostic::error(
+                        "E0802",
+                        format!(
+                            "ensemble `{}`: neuron {i} has no valid gain (max rate {:.1} Hz, intercept {:.3})",
+                            e.path, max_rates[i], intercepts[i]
+                        ),
+                    )
+                    .at(e.span, "tuning cannot be met")
+                    .help("keep intercepts below 1 and max rates below 1/tau_ref"));
+                };
+                gain.push(g);
+                bias.push(b);
+            }
+            (gain, bias, max_rates, intercepts)
+        }
+    };
+    let mut scaled = enc.clone();
+    for (i, row) in scaled.chunks_mut(d).enumerate() {
+        let s = gain[i] / e.radius;
+        row.iter_mut().for_each(|x| *x *= s);
+    }
+    let m = match &e.eval_points {
+        Points::Given { rows, .. } => *rows,
+        _ => e.eval_count.unwrap_or_else(|| default_eval_count(n, d)),
+    };
+    let mut ep = points(&e.eval_points, m, d, &mut stream(model, &e.path, e.seed, "eval_points"));
+    ep.iter_mut().for_each(|x| *x *= e.radius);
+    let mut vrng = stream(model, &e.path, e.seed, "voltage");
+    let initial_voltage = dists::sample_dist(&Dist::Uniform { low: 0.0, high: 1.0 }, n, &mut vrng);
+    Ok(BuiltEnsemble {
+        encoders: Matrix { rows: n, cols: d, data: enc },
+        scaled_encoders: Matrix { rows: n, cols: d, data: scaled },
+        gain,
+        bias,
+        max_rates,
+        intercepts,
+        eval_points: Matrix { rows: m, cols: d, data: ep },
+        initial_voltage,
+    })
+}
+
+fn sample_scalar(d: &Dist, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    dists::sample_dist(d, n, rng)
+}
+
+/// Activities of an ensemble's neurons at points (`m × d`): `m × n`, row-major.
+pub fn activities(e: &ir::Ensemble, b: &BuiltEnsemble, points: &Matrix) -> Matrix {
+    let (n, d) = (e.n_neurons, e.dims);
+    let mut a = Matrix::zeros(points.rows, n);
+    for p in 0..points.rows {
+        let x = points.row(p);
+        for i in 0..n {
+            // Nengo: x·(encoders/radius), then gain·x + bias.
+            let enc = b.encoders.row(i);
+            let mut dot = 0.0;
+            for k in 0..d {
+                dot += x[k] * (enc[k] / e.radius);
+            }
+            a.data[p * n + i] = neurons::rate(&e.neuron, b.gain[i] * dot + b.bias[i]);
+        }
+    }
+    a
+}
+
+/// Build the whole model. Errors carry the span of the offending object.
+pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
+    let mut errors = Vec::new();
+    let mut ensembles = Vec::with_capacity(model.ensembles.len());
+    for e in model.ensembles.values() {
+        match build_ensemble(model, e) {
+            Ok(b) => ensembles.push(b),
+            Err(d) => errors.push(d),
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let populations = model
+        .populations
+        .values()
+        .map(|p| {
+            let mut r = stream(model, &p.path, p.seed, "voltage");
+            BuiltPopulation {
+                initial_voltage: dists::sample_dist(&Dist::Uniform { low: 0.0, high: 1.0 }, p.size, &mut r),
+            }
+        })
+        .collect();
+    let mut cache: HashMap<(usize, u64), solve::Factored> = HashMap::new();
+    let mut connections = Vec::with_capacity(model.connections.len());
+    for c in model.connections.values() {
+        match build_connection(model, &ensembles, c, &mut cache) {
+            Ok(b) => connections.push(b),
+            Err(d) => errors.push(d),
+        }
+    }
+    if errors.is_empty() {
+        Ok(BuiltModel { ensembles, populations, connections })
+    } else {
+        Err(errors)
+    }
+}
+
+fn dense_transform(t: &Transform, cols: usize) -> Matrix {
+    match t {
+        Transform::Scalar { value } => {
+            let mut m = Matrix::zeros(cols, cols);
+            (0..cols).for_each(|i| m.data[i * cols + i] = *value);
+            m
+        }
+        Transform::Diagonal { values } => {
+            let n = values.len();
+            let mut m = Matrix::zeros(n, n);
+            (0..n).for_each(|i| m.data[i * n + i] = values[i]);
+            m
+        }
+        Transform::Dense { rows, cols, values } => Matrix { rows: *rows, cols: *cols, data: values.clone() },
+    }
+}
+
+fn build_connection(
+    model: &Model,
+    ens: &[BuiltEnsemble],
+    c: &ir::Connection,
+    cache: &mut HashMap<(usize, u64), solve::Factored>,
+) -> Result<BuiltConnection, Diagnostic> {
+    let transform = dense_transform(&c.transform, c.size_mid);
+    let ObjRef::Ensemble(eid) = c.pre.obj else {
+        return Ok(BuiltConnection { weights: transform, decoders: None, rmse: None });
+    };
+    if c.pre.port != Port::Value {
+        return Ok(BuiltConnection { weights: transform, decoders: None, rmse: None });
+    }
+    let e = &model.ensembles[eid];
+    let be = &ens[eid.index()];
+    let Solver::LstsqL2 { reg } = c.solver;
+    // Evaluation points: the ensemble's, or the connection's own.
+    let own_points;
+    let pts = match &c.eval_points {
+        None => &be.eval_points,
+        Some(p) => {
+            let m = match p {
+                Points::Given { rows, .. } => *rows,
+                _ => e.eval_count.unwrap_or_else(|| default_eval_count(e.n_neurons, e.dims)),
+            };
+            let mut data = points(p, m, e.dims, &mut stream(model, &c.path, None, "eval_points"));
+            data.iter_mut().for_each(|x| *x *= e.radius);
+            own_points = Matrix { rows: m, cols: e.dims, data };
+            &own_points
+        }
+    };
+    // Targets: f(points[select]) or the selected components themselves.
+    let sel: Vec<usize> = c.pre.select.clone().unwrap_or_else(|| (0..e.dims).collect());
+    let mut targets = Matrix::zeros(pts.rows, c.size_mid);
+    let mut x = vec![0.0; sel.len()];
+    let params = defaults(model);
+    for p in 0..pts.rows {
+        for (k, &s) in sel.iter().enumerate() {
+            x[k] = pts.at(p, s);
+        }
+        let row = &mut targets.data[p * c.size_mid..(p + 1) * c.size_mid];
+        match &c.function {
+            Some(f) => f.eval_into(0.0, &x, &params, row),
+            None => row.copy_from_slice(&x),
+        }
+    }
+    if targets.data.iter().any(|v| !v.is_finite()) {
+        return Err(Diagnostic::error(
+            "E0803",
+            format!("the function of `{}` is not finite at some evaluation points", c.path),
+        )
+        .at(c.span, "function gives NaN or infinity")
+        .help("guard divisions and square roots, e.g. with `max(x, 1e-6)`"));
+    }
+    let key = (eid.index(), reg.to_bits());
+    let shared = c.eval_points.is_none();
+    let fresh;
+    let fac = if shared {
+        if !cache.contains_key(&key) {
+            let a = activities(e, be, pts);
+            cache.insert(key, solve::Factored::new(a, reg).map_err(|m| solver_error(c, &m))?);
+        }
+        &cache[&key]
+    } else {
+        fresh = solve::Factored::new(activities(e, be, pts), reg).map_err(|m| solver_error(c, &m))?;
+        &fresh
+    };
+    let (decoders, rmse) = fac.solve(&targets);
+    // weights = transform · decoders: (rows × size_mid) · (size_mid × n).
+    let n = e.n_neurons;
+    let mut weights = Matrix::zeros(transform.rows, n);
+    for r in 0..transform.rows {
+        for k in 0..c.size_mid {
+            let t = transform.at(r, k);
+            if t == 0.0 {
+                continue;
+            }
+            let drow = decoders.row(k);
+            let wrow = &mut weights.data[r * n..(r + 1) * n];
+            for i in 0..n {
+                wrow[i] += t * drow[i];
+            }
+        }
+    }
+    Ok(BuiltConnection { weights, decoders: Some(decoders), rmse: Some(rmse) })
+}
+
+fn solver_error(c: &ir::Connection, msg: &str) -> Diagnostic {
+    Diagnostic::error("E0804", format!("cannot solve decoders for `{}`: {msg}", c.path)).at(c.span, "this connection")
+}
+
+/// Parameter defaults, for evaluating functions at build time.
+fn defaults(model: &Model) -> Vec<f64> {
+    model.params.values().map(|p| p.default).collect()
+}
+
+pub fn neuron_kind(n: &NeuronType) -> &'static str {
+    match n {
+        NeuronType::Lif { .. } => "lif",
+        NeuronType::LifRate { .. } => "lif_rate",
+        NeuronType::Relu { .. } => "relu",
+    }
+}

@@ -1,0 +1,82 @@
+//! Regularised least squares for decoders, as Nengo 4.1's `LstsqL2` with its `Cholesky`
+//! solver: σ = reg·max(A), λ = m·σ²; primal `(AᵀA + λI) X = AᵀY` when there are at least
+//! as many points as neurons, dual `X = Aᵀ (AAᵀ + λI)⁻¹ Y` otherwise. The factorisation
+//! is kept so that every function decoded from the same activities reuses it.
+
+use super::Matrix;
+use faer::linalg::solvers::{Llt, Solve};
+use faer::{Mat, Side};
+
+pub struct Factored {
+    /// Activities, `m × n`.
+    a: Mat<f64>,
+    llt: Llt<f64>,
+    dual: bool,
+}
+
+impl Factored {
+    pub fn new(a: Matrix, reg: f64) -> Result<Factored, String> {
+        let (m, n) = (a.rows, a.cols);
+        let max = a.data.iter().copied().fold(0.0f64, f64::max);
+        if max <= 0.0 {
+            return Err("no neuron is active at any evaluation point".into());
+        }
+        let a = Mat::from_fn(m, n, |i, j| a.data[i * n + j]);
+        let sigma = reg * max;
+        let lambda = m as f64 * sigma * sigma;
+        let dual = m < n;
+        let mut g = if dual { &a * a.transpose() } else { a.transpose() * &a };
+        for i in 0..g.nrows() {
+            g[(i, i)] += lambda;
+        }
+        let llt = g
+            .llt(Side::Lower)
+            .map_err(|_| "the regularised Gram matrix is not positive definite (reg = 0?)".to_string())?;
+        Ok(Factored { a, llt, dual })
+    }
+
+    /// Decoders (`d × n`, one row per target dimension) and the RMSE per dimension.
+    pub fn solve(&self, targets: &Matrix) -> (Matrix, Vec<f64>) {
+        let (m, n) = (self.a.nrows(), self.a.ncols());
+        let d = targets.cols;
+        let y = Mat::from_fn(m, d, |i, j| targets.data[i * d + j]);
+        let x: Mat<f64> = if self.dual {
+            let z = self.llt.solve(&y);
+            self.a.transpose() * &z
+        } else {
+            let aty = self.a.transpose() * &y;
+            self.llt.solve(&aty)
+        };
+        let fit = &self.a * &x;
+        let rmse = (0..d)
+            .map(|j| ((0..m).map(|i| (y[(i, j)] - fit[(i, j)]).powi(2)).sum::<f64>() / m as f64).sqrt())
+            .collect();
+        let dec = Matrix {
+            rows: d,
+            cols: n,
+            data: (0..d).flat_map(|j| (0..n).map(move |i| (j, i))).map(|(j, i)| x[(i, j)]).collect(),
+        };
+        (dec, rmse)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn primal_and_dual_agree_with_the_normal_equations() {
+        // A tiny system solved by hand: A = [[1, 0], [0, 2], [1, 1]], Y = [1, 2, 2].
+        let a = Matrix { rows: 3, cols: 2, data: vec![1.0, 0.0, 0.0, 2.0, 1.0, 1.0] };
+        let y = Matrix { rows: 3, cols: 1, data: vec![1.0, 2.0, 2.0] };
+        let f = Factored::new(a.clone(), 0.0).unwrap();
+        let (x, rmse) = f.solve(&y);
+        // AᵀA = [[2, 1], [1, 5]], AᵀY = [3, 6] → x = [1, 1], exact fit.
+        assert!((x.data[0] - 1.0).abs() < 1e-12 && (x.data[1] - 1.0).abs() < 1e-12);
+        assert!(rmse[0] < 1e-12);
+        // Dual form on the transposed-shape problem gives the minimum-norm solution.
+        let wide = Matrix { rows: 1, cols: 2, data: vec![1.0, 1.0] };
+        let (x, _) = Factored::new(wide, 0.0).map(|f| f.solve(&Matrix { rows: 1, cols: 1, data: vec![2.0] })).unwrap();
+        assert!((x.data[0] - 1.0).abs() < 1e-12 && (x.data[1] - 1.0).abs() < 1e-12);
+    }
+}
