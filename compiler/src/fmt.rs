@@ -8,18 +8,27 @@
 //! that lie before the position it has reached, so each comment is printed exactly once and
 //! in its original order.
 //!
-//! Lines are kept within [`MAX_WIDTH`] columns by breaking bracketed lists (see [`Doc`]): a
-//! call's arguments, a vector's elements or a template's parameters that do not fit on
-//! their line go one per line, one level deeper, with a trailing comma, and the closing
-//! bracket on a line of its own; lists inside them break by the same rule. Nothing else is
-//! broken (operators, lambdas, `if … then … else`), so a line can only be longer when no
-//! list on it is left to break.
+//! Lines are kept within [`MAX_WIDTH`] columns by breaking lists (see [`Doc::layout`]): the
+//! arguments of a call, the elements of a vector or the parameters of a template that do not
+//! fit on their line go one per line, one level deeper, each followed by a comma, and the
+//! closing bracket gets a line of its own at the indentation of the line that opened it.
+//! Items that still do not fit break their own lists the same way. Only a list that ends its
+//! part of the line can break: the last operand of an operator, a lambda body, an `else`
+//! branch, an argument, an element, a property value, the end of a statement header; one
+//! followed by more of its expression (`f(x) + 1`, `f(x).y`, `if f(x) then …`) and names and
+//! endpoints (`hand[a]`) stay on one line, as do operators, lambdas and `if … then … else`
+//! themselves. A list whose opening bracket would already be past the limit is not broken
+//! either: that would only add lines that are no shorter.
 //!
 //! Where a comment ends up:
 //! - before a statement (own line, at the statement's indentation) if it precedes it;
 //! - at the end of the line just printed if it follows a statement on the same source line;
-//! - above the statement if it sits inside the statement's header (in an expression, between
-//!   keywords), even when the expression is broken over several lines;
+//! - in a broken list (a comment in a list forces it to break), on a line of its own before
+//!   the item it precedes, or after an item's comma if it followed that item on its line;
+//!   one in the part of an item that cannot break goes above the item;
+//! - above the statement if it sits elsewhere in the statement's header (in a part of an
+//!   expression that cannot break, between keywords); one between a list that holds comments
+//!   and the end of the header goes at the end of that list, to stay after them;
 //! - in a multi-line property block, relative to the property, by the same rules;
 //! - at the end of a block if nothing follows it there (comments between `}` and `else` join
 //!   the block before them); after the last statement, at the end of the file.
@@ -37,8 +46,8 @@ use crate::syntax::parse;
 use unicode_width::UnicodeWidthStr;
 
 const INDENT: &str = "    ";
-/// Lines are kept within this many columns (indentation included) where lists can be
-/// broken; a statement whose properties fit in it…
+/// Lines stay within this many columns (indentation included) where lists can be broken;
+/// a statement whose properties fit in it…
 const MAX_WIDTH: usize = 100;
 /// …and has at most this many of them keeps them on its own line.
 const MAX_INLINE_PROPS: usize = 3;
@@ -63,27 +72,57 @@ pub fn format_file(file: &File) -> String {
 
 /// Print one expression on one line.
 pub fn format_expr(e: &Expr) -> String {
-    expr_doc(e).flat()
+    let mut out = DocBuf::flat();
+    Printer::new("", &[]).expr_into(&mut out, e, true);
+    out.finish().flat()
 }
 
-/// The layout of a statement's line(s): text, with the lists that may be broken.
+/// The layout of a statement's line(s): text, and the lists that may be broken.
 #[derive(Debug)]
 enum Doc {
     Text(String),
     Concat(Vec<Doc>),
-    /// `open item, item close` on one line, or broken: `open`, each item on a line of its
-    /// own one level deeper and followed by a comma, then `close` at the opening line's
-    /// indentation. Never empty: an empty list is just text.
-    List { open: &'static str, items: Vec<Doc>, close: &'static str },
+    List(List),
+}
+
+/// `open item, item close` on one line, or broken: `open`, each item on a line of its own
+/// one level deeper and followed by a comma, the `end` comments, then `close` at the
+/// indentation of the opening line. Never empty: an empty list is just text.
+#[derive(Debug)]
+struct List {
+    open: &'static str,
+    items: Vec<ListItem>,
+    /// Comments after the last item, each on a line of its own.
+    end: Vec<String>,
+    close: &'static str,
+    /// It holds a comment, so it must break (and so must every list around it).
+    forced: bool,
+}
+
+#[derive(Debug)]
+struct ListItem {
+    /// Comments on lines of their own before the item.
+    leading: Vec<String>,
+    doc: Doc,
+    /// Comments after the item's comma, each with a space before it.
+    trailing: String,
 }
 
 /// Builds a [`Doc`] left to right.
 #[derive(Default)]
 struct DocBuf {
     parts: Vec<Doc>,
+    /// Everything is to stay on one line: lists become text and take no comments.
+    flat: bool,
+    /// Comments met before the first list in this part of the line; they go above it.
+    leading: Vec<String>,
 }
 
 impl DocBuf {
+    fn flat() -> DocBuf {
+        DocBuf { flat: true, ..DocBuf::default() }
+    }
+
     fn push_str(&mut self, s: &str) {
         match self.parts.last_mut() {
             Some(Doc::Text(t)) => t.push_str(s),
@@ -103,22 +142,16 @@ impl DocBuf {
         }
     }
 
-    /// `open`, each of `items` printed by `each`, `close`.
-    fn list<T>(&mut self, open: &'static str, items: &[T], close: &'static str, mut each: impl FnMut(&mut DocBuf, &T)) {
-        if items.is_empty() {
-            self.push_str(open);
-            self.push_str(close);
-            return;
-        }
-        let items = items
-            .iter()
-            .map(|item| {
-                let mut b = DocBuf::default();
-                each(&mut b, item);
-                b.finish()
-            })
-            .collect();
-        self.parts.push(Doc::List { open, items, close });
+    fn has_list(&self) -> bool {
+        self.parts.iter().any(|p| matches!(p, Doc::List(_)))
+    }
+
+    /// The last list, which (see the module documentation) is the one that can break.
+    fn last_list(&mut self) -> Option<&mut List> {
+        self.parts.iter_mut().rev().find_map(|p| match p {
+            Doc::List(l) => Some(l),
+            _ => None,
+        })
     }
 
     fn finish(mut self) -> Doc {
@@ -133,7 +166,7 @@ impl DocBuf {
 #[derive(Clone, Copy)]
 enum Piece<'d> {
     Doc(&'d Doc),
-    Str(&'static str),
+    Str(&'d str),
     /// A line break, then this many levels of indentation beyond the first line's.
     Newline(usize),
 }
@@ -149,21 +182,30 @@ impl Doc {
         b.finish()
     }
 
-    /// Everything on one line.
+    /// Does it hold a list that must break?
+    fn forced(&self) -> bool {
+        match self {
+            Doc::Text(_) => false,
+            Doc::Concat(parts) => parts.iter().any(Doc::forced),
+            Doc::List(l) => l.forced,
+        }
+    }
+
+    /// Everything on one line (comments in lists left out).
     fn flat(&self) -> String {
         fn go(d: &Doc, out: &mut String) {
             match d {
                 Doc::Text(t) => out.push_str(t),
                 Doc::Concat(parts) => parts.iter().for_each(|p| go(p, out)),
-                Doc::List { open, items, close } => {
-                    out.push_str(open);
-                    for (i, item) in items.iter().enumerate() {
+                Doc::List(l) => {
+                    out.push_str(l.open);
+                    for (i, item) in l.items.iter().enumerate() {
                         if i > 0 {
                             out.push_str(", ");
                         }
-                        go(item, out);
+                        go(&item.doc, out);
                     }
-                    out.push_str(close);
+                    out.push_str(l.close);
                 }
             }
         }
@@ -176,8 +218,9 @@ impl Doc {
         match self {
             Doc::Text(t) => t.width(),
             Doc::Concat(parts) => parts.iter().map(Doc::flat_width).sum(),
-            Doc::List { open, items, close } => {
-                open.len() + close.len() + 2 * (items.len() - 1) + items.iter().map(Doc::flat_width).sum::<usize>()
+            Doc::List(l) => {
+                let items: usize = l.items.iter().map(|i| i.doc.flat_width()).sum();
+                l.open.width() + items + 2 * (l.items.len() - 1) + l.close.width()
             }
         }
     }
@@ -186,9 +229,10 @@ impl Doc {
     /// indentation the caller prints); later lines start with their indentation relative to
     /// the first line's.
     ///
-    /// Lists are decided left to right: one stays on its line if it fits there together
-    /// with what follows it up to the next place a line may break (a comma after a broken
-    /// list's item, or the opening bracket of a later list), and is broken otherwise.
+    /// Lists are decided left to right. One stays on its line if it fits there together
+    /// with what follows it up to the next place the line may break (the comma after an
+    /// item of a broken list, or the opening bracket of a later list) and holds no comment;
+    /// otherwise it is broken, unless its opening bracket would end past the limit already.
     fn layout(&self, start: usize) -> Vec<String> {
         let mut lines = vec![String::new()];
         let mut col = start;
@@ -198,51 +242,62 @@ impl Doc {
         // stays on one line.
         let mut todo = vec![(Piece::Doc(self), false)];
         while let Some((piece, flat)) = todo.pop() {
-            let line = lines.last_mut().expect("never empty");
-            match piece {
-                Piece::Str(s) => {
-                    line.push_str(s);
-                    col += s.width();
-                }
+            let text = match piece {
+                Piece::Str(s) => s,
+                Piece::Doc(Doc::Text(t)) => t,
                 Piece::Newline(d) => {
                     depth = d;
                     lines.push(INDENT.repeat(depth));
                     col = start + depth * INDENT.len();
+                    continue;
                 }
-                Piece::Doc(Doc::Text(t)) => {
-                    line.push_str(t);
-                    col += t.width();
+                Piece::Doc(Doc::Concat(parts)) => {
+                    todo.extend(parts.iter().rev().map(|p| (Piece::Doc(p), flat)));
+                    continue;
                 }
-                Piece::Doc(Doc::Concat(parts)) => todo.extend(parts.iter().rev().map(|p| (Piece::Doc(p), flat))),
-                Piece::Doc(Doc::List { open, items, close }) => {
-                    if flat || fits(MAX_WIDTH.saturating_sub(col), piece, &todo) {
-                        todo.push((Piece::Str(close), true));
-                        for (i, item) in items.iter().enumerate().rev() {
-                            todo.push((Piece::Doc(item), true));
+                Piece::Doc(Doc::List(l)) => {
+                    let room = MAX_WIDTH.saturating_sub(col);
+                    let one_line = flat || fits(room, piece, &todo);
+                    if one_line || (!l.forced && l.open.width() > room) {
+                        todo.push((Piece::Str(l.close), true));
+                        for (i, item) in l.items.iter().enumerate().rev() {
+                            todo.push((Piece::Doc(&item.doc), true));
                             if i > 0 {
                                 todo.push((Piece::Str(", "), true));
                             }
                         }
-                        todo.push((Piece::Str(open), true));
+                        todo.push((Piece::Str(l.open), true));
                     } else {
-                        todo.push((Piece::Str(close), false));
+                        todo.push((Piece::Str(l.close), false));
                         todo.push((Piece::Newline(depth), false));
-                        for item in items.iter().rev() {
-                            todo.push((Piece::Str(","), false));
-                            todo.push((Piece::Doc(item), false));
+                        for comment in l.end.iter().rev() {
+                            todo.push((Piece::Str(comment), false));
                             todo.push((Piece::Newline(depth + 1), false));
                         }
-                        todo.push((Piece::Str(open), false));
+                        for item in l.items.iter().rev() {
+                            todo.push((Piece::Str(&item.trailing), false));
+                            todo.push((Piece::Str(","), false));
+                            todo.push((Piece::Doc(&item.doc), false));
+                            todo.push((Piece::Newline(depth + 1), false));
+                            for comment in item.leading.iter().rev() {
+                                todo.push((Piece::Str(comment), false));
+                                todo.push((Piece::Newline(depth + 1), false));
+                            }
+                        }
+                        todo.push((Piece::Str(l.open), false));
                     }
+                    continue;
                 }
-            }
+            };
+            lines.last_mut().expect("never empty").push_str(text);
+            col += text.width();
         }
         lines
     }
 }
 
 /// Does `piece` fit in `room` columns on one line, together with what follows it in `todo`
-/// up to the next place a line may break?
+/// up to the next place the line may break?
 fn fits(room: usize, piece: Piece, todo: &[(Piece, bool)]) -> bool {
     let mut room = room as isize;
     if let Some(done) = measure(piece, true, &mut room) {
@@ -256,26 +311,30 @@ fn fits(room: usize, piece: Piece, todo: &[(Piece, bool)]) -> bool {
     true
 }
 
-/// Take the width of `piece` off `room`. `Some(fits)` once the answer is known: at a
-/// place where the line may break, or when there is no room left.
+/// Take the width of `piece` off `room`. `Some(fits)` once the answer is known: at a place
+/// where the line may break, or when there is no room left.
 fn measure(piece: Piece, flat: bool, room: &mut isize) -> Option<bool> {
     let width = match piece {
         Piece::Str(s) => s.width(),
         Piece::Newline(_) => return Some(true),
         Piece::Doc(Doc::Text(t)) => t.width(),
-        Piece::Doc(Doc::Concat(parts)) => {
-            return parts.iter().find_map(|p| measure(Piece::Doc(p), flat, room));
+        Piece::Doc(Doc::Concat(parts)) => return parts.iter().find_map(|p| measure(Piece::Doc(p), flat, room)),
+        Piece::Doc(d @ Doc::List(l)) if flat => {
+            if l.forced {
+                return Some(false);
+            }
+            d.flat_width()
         }
-        Piece::Doc(list @ Doc::List { .. }) if flat => list.flat_width(),
-        // A list whose layout is not decided yet may break right after its opening bracket.
-        Piece::Doc(Doc::List { open, .. }) => {
-            *room -= open.width() as isize;
+        // A list not decided yet may break right after its opening bracket.
+        Piece::Doc(Doc::List(l)) => {
+            *room -= l.open.width() as isize;
             return Some(*room >= 0);
         }
     };
     *room -= width as isize;
     (*room < 0).then_some(false)
 }
+
 /// Writes lines at the current indentation and re-inserts comments and blank lines.
 struct Printer<'a> {
     src: &'a str,
@@ -394,11 +453,144 @@ impl<'a> Printer<'a> {
         self.own_line_comments(end);
     }
 
-
     /// Print `doc` from the current indentation on, breaking its lists where needed.
     fn emit(&mut self, doc: &Doc) {
         for line in doc.layout(self.depth * INDENT.len()) {
             self.line(&line);
+        }
+    }
+
+    /// Finish a statement header (or a property) built into `out`, which ends at `end` in
+    /// the source. The comments met in it outside its lists, and those after them up to
+    /// `end`, are printed above it; but if a list holds comments, those after it join its
+    /// end, so that they stay after the ones in it.
+    fn finish_head(&mut self, mut out: DocBuf, end: usize) -> Doc {
+        for c in std::mem::take(&mut out.leading) {
+            self.line(&c);
+        }
+        if out.parts.iter().any(Doc::forced) {
+            let mut rest = Vec::new();
+            while let Some(c) = self.take_before(end) {
+                rest.push(c.text.clone());
+            }
+            out.last_list().expect("a list holds the comments").end.extend(rest);
+        } else {
+            self.moved_comments(end);
+        }
+        out.finish()
+    }
+
+    /// The first position from `pos` on that is not blank, a comma or in a comment.
+    fn next_code(&self, mut pos: usize) -> usize {
+        let bytes = self.src.as_bytes();
+        while pos < bytes.len() {
+            let i = self.comments.partition_point(|c| (c.span.start as usize) < pos);
+            match self.comments.get(i) {
+                Some(c) if c.span.start as usize == pos => pos = c.span.end as usize,
+                _ if matches!(bytes[pos], b' ' | b'\t' | b'\r' | b'\n' | b',') => pos += 1,
+                _ => break,
+            }
+        }
+        pos
+    }
+
+    /// Only blanks and commas between the two positions: the same source line.
+    fn adjacent(&self, from: usize, to: usize) -> bool {
+        self.src.get(from..to).is_some_and(|gap| gap.chars().all(|ch| matches!(ch, ' ' | '\t' | ',')))
+    }
+
+    /// A breakable list: `open`, the items printed by `each`, `close`. In the source, the
+    /// opening bracket is the first code from `open_from` on, and `bounds` gives where an
+    /// item starts and ends.
+    ///
+    /// A comment before an item (after the opening bracket or the previous item) goes after
+    /// the previous item if it followed it on its line, and on a line of its own before the
+    /// item otherwise; one in a part of the item that cannot break goes before the item too,
+    /// unless the item has a list and it follows that list. Comments after the last item
+    /// stay after it on its line or go on lines of their own before `close`.
+    #[allow(clippy::too_many_arguments)]
+    fn list_into<T>(
+        &mut self,
+        out: &mut DocBuf,
+        open: &'static str,
+        close: &'static str,
+        items: &[T],
+        open_from: usize,
+        bounds: impl Fn(&Self, &T) -> (usize, usize),
+        mut each: impl FnMut(&mut Self, &mut DocBuf, &T),
+    ) {
+        if out.flat || items.is_empty() {
+            out.push_str(open);
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(", ");
+                }
+                each(self, out, item);
+            }
+            out.push_str(close);
+            return;
+        }
+        debug_assert!(!out.has_list(), "one breakable list per line");
+        if self.peek().is_some() {
+            let open_pos = self.next_code(open_from);
+            while let Some(c) = self.take_before(open_pos) {
+                out.leading.push(c.text.clone());
+            }
+        }
+        let mut built: Vec<ListItem> = Vec::with_capacity(items.len());
+        // Where the previous item, or the last comment after it on its line, ends.
+        let mut prev_end = None;
+        for item in items {
+            let mut leading = Vec::new();
+            let mut end = 0;
+            if self.peek().is_some() {
+                let start;
+                (start, end) = bounds(self, item);
+                self.comments_between(start, &mut prev_end, built.last_mut(), &mut leading);
+            }
+            let mut b = DocBuf { leading, ..DocBuf::default() };
+            each(self, &mut b, item);
+            let mut trailing = String::new();
+            while let Some(c) = self.take_before(end) {
+                if b.has_list() {
+                    trailing.push(' ');
+                    trailing.push_str(&c.text);
+                } else {
+                    b.leading.push(c.text.clone());
+                }
+            }
+            prev_end = Some(end);
+            let leading = std::mem::take(&mut b.leading);
+            built.push(ListItem { leading, doc: b.finish(), trailing });
+        }
+        let mut end = Vec::new();
+        if self.peek().is_some() {
+            let close_pos = self.next_code(prev_end.unwrap_or(0));
+            self.comments_between(close_pos, &mut prev_end, built.last_mut(), &mut end);
+        }
+        let forced =
+            !end.is_empty() || built.iter().any(|i| !i.leading.is_empty() || !i.trailing.is_empty() || i.doc.forced());
+        out.parts.push(Doc::List(List { open, items: built, end, close, forced }));
+    }
+
+    /// Sort the comments before `pos` in a list: those on the line of the previous item
+    /// (which ends at `prev_end`) go after it, the others into `own_lines`.
+    fn comments_between(
+        &mut self,
+        pos: usize,
+        prev_end: &mut Option<usize>,
+        mut prev: Option<&mut ListItem>,
+        own_lines: &mut Vec<String>,
+    ) {
+        while let Some(c) = self.take_before(pos) {
+            match (prev.as_deref_mut(), *prev_end) {
+                (Some(item), Some(e)) if own_lines.is_empty() && self.adjacent(e, c.span.start as usize) => {
+                    item.trailing.push(' ');
+                    item.trailing.push_str(&c.text);
+                    *prev_end = Some(c.span.end as usize);
+                }
+                _ => own_lines.push(c.text.clone()),
+            }
         }
     }
 
@@ -408,30 +600,47 @@ impl<'a> Printer<'a> {
                 let mut head = DocBuf::default();
                 head.push_str("template ");
                 head.push_str(&name.name);
-                head.list("(", params, ")", |out, p| {
-                    out.push_str(&p.name.name);
-                    if let Some(d) = &p.default {
+                let bounds = |p: &Self, t: &TemplateParam| {
+                    let end = t.default.as_ref().map_or(t.name.span, |d| d.span);
+                    (t.name.span.start as usize, p.end_of(end))
+                };
+                let open_from = self.end_of(name.span);
+                self.list_into(&mut head, "(", ")", params, open_from, bounds, |p, out, t| {
+                    out.push_str(&t.name.name);
+                    if let Some(d) = &t.default {
                         out.push_str(" = ");
-                        expr_into(out, d, true);
+                        p.expr_into(out, d, true);
                     }
                 });
                 head.push(' ');
-                self.compound(head.finish(), body);
+                self.compound(head, body);
             }
-            ItemKind::Group { name, body } => self.compound(Doc::text(format!("group {} ", name_text(name))), body),
+            ItemKind::Group { name, body } => {
+                let mut head = DocBuf::default();
+                head.push_str("group ");
+                self.name_into(&mut head, name);
+                head.push(' ');
+                self.compound(head, body)
+            }
             ItemKind::For { var, iter, filter, body } => {
                 let mut head = DocBuf::default();
                 head.push_str(&format!("for {} in ", var.name));
                 match iter {
-                    Iterable::Range(a, b) => range_into(&mut head, a, b),
-                    Iterable::Expr(e) => expr_into(&mut head, e, true),
+                    Iterable::Range(a, b) => {
+                        self.flat_into(&mut head, a, true);
+                        head.push_str("..");
+                        self.flat_into(&mut head, b, true);
+                    }
+                    // Only the last part of the line can break.
+                    Iterable::Expr(e) if filter.is_some() => self.flat_into(&mut head, e, true),
+                    Iterable::Expr(e) => self.expr_into(&mut head, e, true),
                 }
                 if let Some(f) = filter {
                     head.push_str(" if ");
-                    expr_into(&mut head, f, true);
+                    self.expr_into(&mut head, f, true);
                 }
                 head.push(' ');
-                self.compound(head.finish(), body);
+                self.compound(head, body);
             }
             ItemKind::If { .. } => self.if_chain(item),
             _ => self.simple(item),
@@ -439,8 +648,8 @@ impl<'a> Printer<'a> {
     }
 
     /// A statement ending in one block.
-    fn compound(&mut self, head: Doc, body: &Block) {
-        self.moved_comments(body.span.start as usize);
+    fn compound(&mut self, head: DocBuf, body: &Block) {
+        let head = self.finish_head(head, body.span.start as usize);
         let close = self.block(head, body, body.span.end as usize);
         self.emit(&close);
     }
@@ -470,12 +679,11 @@ impl<'a> Printer<'a> {
             let ItemKind::If { cond, then, otherwise } = &current.kind else {
                 unreachable!("else-if holds an if statement")
             };
-            if std::ptr::eq(current, item) {
-                self.moved_comments(then.span.start as usize);
-            }
             head.push_str("if ");
-            expr_into(&mut head, cond, true);
+            self.expr_into(&mut head, cond, true);
             head.push(' ');
+            // After the first `if`, the block before has taken the comments up to here.
+            let head_doc = self.finish_head(head, then.span.start as usize);
             let bound = match otherwise {
                 None => then.span.end as usize,
                 Some(Else::Block(b)) => b.span.start as usize,
@@ -484,7 +692,7 @@ impl<'a> Printer<'a> {
                     _ => unreachable!("else-if holds an if statement"),
                 },
             };
-            let close = self.block(head.finish(), then, bound);
+            let close = self.block(head_doc, then, bound);
             match otherwise {
                 None => return self.emit(&close),
                 Some(Else::Block(b)) => {
@@ -503,28 +711,27 @@ impl<'a> Printer<'a> {
 
     /// A statement without a block: a header, then perhaps properties.
     fn simple(&mut self, item: &Item) {
-        let (head, props) = header(item);
+        let mut head = DocBuf::default();
+        let props = self.header(item, &mut head);
         let end = self.end_of(item.span);
         let Some(props) = props else {
-            self.moved_comments(end);
+            let head = self.finish_head(head, end);
             return self.emit(&head);
         };
         let (open, close) = (props.span.start as usize, props.span.end as usize);
+        let head = self.finish_head(head, open);
         // A comment inside the braces needs lines of its own, so it forces the block layout.
         let commented = self.comment_within(open, close);
         if !commented && props.props.is_empty() {
-            self.moved_comments(end);
             return self.emit(&Doc::cat([head, Doc::text(" {}")]));
         }
-        if !commented && props.props.len() <= MAX_INLINE_PROPS {
-            let list: Vec<String> = props.props.iter().map(|p| prop_doc(p).flat()).collect();
+        if !commented && !head.forced() && props.props.len() <= MAX_INLINE_PROPS {
+            let list: Vec<String> = props.props.iter().map(prop_text).collect();
             let inline = format!("{} {{ {} }}", head.flat(), list.join(", "));
             if self.depth * INDENT.len() + inline.width() <= MAX_WIDTH {
-                self.moved_comments(end);
                 return self.line(&inline);
             }
         }
-        self.moved_comments(open);
         self.emit(&Doc::cat([head, Doc::text(" {")]));
         self.depth += 1;
         self.fresh = true;
@@ -534,14 +741,313 @@ impl<'a> Printer<'a> {
             self.own_line_comments(start);
             self.blank_line_before(start);
             let end = self.end_of(p.span);
-            self.moved_comments(end);
-            self.emit(&prop_doc(p));
+            let mut out = DocBuf::default();
+            out.push_str(&p.key.name);
+            out.push_str(" = ");
+            self.expr_into(&mut out, &p.value, true);
+            let doc = self.finish_head(out, end);
+            self.emit(&doc);
             self.last_end = end;
             self.trailing_comments(close);
         }
         self.own_line_comments(close);
         self.depth -= 1;
         self.line("}");
+    }
+
+    /// Build the header of a block-less statement (before its properties) into `out`, and
+    /// return the properties.
+    fn header<'i>(&mut self, item: &'i Item, out: &mut DocBuf) -> Option<&'i Props> {
+        use ItemKind as K;
+        match &item.kind {
+            K::Model { name, props } => {
+                out.push_str(&format!("model {}", name.name));
+                props.as_ref()
+            }
+            K::Use { path } => {
+                out.push_str(&format!("use {}", string_text(&path.value)));
+                None
+            }
+            K::Table { name, path } => {
+                out.push_str(&format!("table {} = {}", name.name, string_text(&path.value)));
+                None
+            }
+            K::Dataset { name, path, props } => {
+                out.push_str(&format!("dataset {} = {}", name.name, string_text(&path.value)));
+                props.as_ref()
+            }
+            K::Const { name, value } => {
+                out.push_str(&format!("const {} = ", name.name));
+                self.expr_into(out, value, true);
+                None
+            }
+            K::Param { name, value, props } => {
+                out.push_str("param ");
+                self.name_into(out, name);
+                out.push_str(" = ");
+                self.expr_into(out, value, true);
+                props.as_ref()
+            }
+            K::Fn { name, params, body } => {
+                // No trailing comma may follow the last parameter, so they stay on one line.
+                let params: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
+                out.push_str(&format!("fn {}({}) = ", name.name, params.join(", ")));
+                self.expr_into(out, body, true);
+                None
+            }
+            K::Ensemble { name, props } | K::Node { name, props } | K::Population { name, props } => {
+                out.push_str(match item.kind {
+                    K::Ensemble { .. } => "ensemble ",
+                    K::Node { .. } => "node ",
+                    _ => "population ",
+                });
+                self.name_into(out, name);
+                props.as_ref()
+            }
+            K::Synapses { name, pre, post, props } => {
+                out.push_str("synapses ");
+                self.name_into(out, name);
+                out.push_str(": ");
+                self.endpoint_into(out, pre);
+                out.push_str(" -> ");
+                self.endpoint_into(out, post);
+                props.as_ref()
+            }
+            K::Input { name, size, props } | K::Output { name, size, props } => {
+                let kw = if matches!(item.kind, K::Input { .. }) { "input" } else { "output" };
+                out.push_str(&format!("{kw} {}", name.name));
+                if let Some(size) = size {
+                    out.push('[');
+                    self.flat_into(out, size, true);
+                    out.push(']');
+                }
+                props.as_ref()
+            }
+            K::Net { name, template, args } => {
+                out.push_str("net ");
+                self.name_into(out, name);
+                out.push_str(" = ");
+                out.push_str(&template.name);
+                self.args_into(out, args, template.span.end as usize);
+                None
+            }
+            K::Probe { name, target, props } => {
+                out.push_str("probe ");
+                if let Some(n) = name {
+                    self.name_into(out, n);
+                    out.push_str(" = ");
+                }
+                self.endpoint_into(out, target);
+                props.as_ref()
+            }
+            K::Train { name, props } => {
+                out.push_str(&format!("train {}", name.name));
+                Some(props)
+            }
+            K::Conn { name, pre, post, function, props } => {
+                if let Some(n) = name {
+                    out.push_str("conn ");
+                    self.name_into(out, n);
+                    out.push_str(" = ");
+                }
+                self.endpoint_into(out, pre);
+                out.push_str(" -> ");
+                self.endpoint_into(out, post);
+                if let Some(f) = function {
+                    out.push_str(" : ");
+                    self.expr_into(out, f, true);
+                }
+                props.as_ref()
+            }
+            K::Template { .. } | K::Group { .. } | K::For { .. } | K::If { .. } => {
+                unreachable!("statements with blocks are printed by Printer::item")
+            }
+        }
+    }
+
+    /// Names and endpoints stay on one line.
+    fn name_into(&mut self, out: &mut DocBuf, n: &Name) {
+        out.push_str(&n.ident.name);
+        if !n.index.is_empty() {
+            out.push('[');
+            for (i, e) in n.index.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(", ");
+                }
+                self.flat_into(out, e, true);
+            }
+            out.push(']');
+        }
+    }
+
+    fn endpoint_into(&mut self, out: &mut DocBuf, ep: &Endpoint) {
+        out.push_str(&ep.root.name);
+        for seg in &ep.segments {
+            match seg {
+                Segment::Index(e) => {
+                    out.push('[');
+                    self.flat_into(out, e, true);
+                    out.push(']');
+                }
+                // `a..b`: nothing in an expression continues with `..`, so neither end needs
+                // parentheses.
+                Segment::Range(a, b) => {
+                    out.push('[');
+                    self.flat_into(out, a, true);
+                    out.push_str("..");
+                    self.flat_into(out, b, true);
+                    out.push(']');
+                }
+                Segment::Member(m) => {
+                    out.push('.');
+                    out.push_str(&m.name);
+                }
+            }
+        }
+    }
+
+    /// `(args)`; the opening parenthesis is the first code from `open_from` on.
+    fn args_into(&mut self, out: &mut DocBuf, args: &[Arg], open_from: usize) {
+        let bounds = |p: &Self, a: &Arg| {
+            let start = a.name.as_ref().map_or(a.value.span.start, |n| n.span.start);
+            (start as usize, p.end_of(a.value.span))
+        };
+        self.list_into(out, "(", ")", args, open_from, bounds, |p, out, a| {
+            if let Some(n) = &a.name {
+                out.push_str(&n.name);
+                out.push_str(" = ");
+            }
+            p.expr_into(out, &a.value, true);
+        });
+    }
+
+    /// Print `e` where it cannot break: followed by more of its expression.
+    fn flat_into(&mut self, out: &mut DocBuf, e: &Expr, tail: bool) {
+        if out.flat {
+            return self.expr_into(out, e, tail);
+        }
+        let mut b = DocBuf::flat();
+        self.expr_into(&mut b, e, tail);
+        out.push_str(&b.finish().flat());
+    }
+
+    /// Print `e`. `tail` says nothing of the enclosing expression follows it: a lambda body or
+    /// an `else` branch extends as far right as it can, so when something does follow, such
+    /// an expression must be parenthesised to end where the tree says it ends.
+    ///
+    /// Only the last part of an expression can break (see the module documentation): the
+    /// parts before it are printed with [`Printer::flat_into`].
+    fn expr_into(&mut self, out: &mut DocBuf, e: &Expr, tail: bool) {
+        match &e.kind {
+            ExprKind::Number { text, .. } => out.push_str(text),
+            ExprKind::Quantity { text, unit, .. } => {
+                out.push_str(text);
+                out.push(' ');
+                out.push_str(unit.text());
+            }
+            ExprKind::Str(s) => out.push_str(&string_text(s)),
+            ExprKind::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
+            ExprKind::Ident(name) => out.push_str(name),
+            ExprKind::Vector(items) => {
+                let bounds = |p: &Self, e: &Expr| (e.span.start as usize, p.end_of(e.span));
+                self.list_into(out, "[", "]", items, e.span.start as usize, bounds, |p, out, e| {
+                    p.expr_into(out, e, true)
+                });
+            }
+            ExprKind::Unary(op, x) => {
+                out.push(match op {
+                    UnOp::Neg => '-',
+                    UnOp::Not => '!',
+                });
+                // Only `^` binds tighter than a prefix operator.
+                let parens = matches!(&x.kind, ExprKind::Binary(b, ..) if b.precedence() < UNARY_PRECEDENCE);
+                self.operand_into(out, x, parens, tail);
+            }
+            ExprKind::Binary(op, l, r) => {
+                let prec = op.precedence();
+                let left_parens = match &l.kind {
+                    ExprKind::Binary(o, ..) => o.precedence() < prec || (o.precedence() == prec && op.right_assoc()),
+                    // `(-x)^2`: `-x^2` is `-(x^2)`.
+                    ExprKind::Unary(..) => UNARY_PRECEDENCE < prec,
+                    _ => false,
+                };
+                let mut left = DocBuf::flat();
+                self.operand_into(&mut left, l, left_parens, false);
+                out.push_str(&left.finish().flat());
+                if *op == BinOp::Pow {
+                    out.push('^');
+                } else {
+                    out.push(' ');
+                    out.push_str(op.text());
+                    out.push(' ');
+                }
+                // A prefix operator on the right is fine as is: it takes only what binds tighter.
+                let right_parens = matches!(&r.kind,
+                    ExprKind::Binary(o, ..) if o.precedence() < prec || (o.precedence() == prec && !op.right_assoc()));
+                self.operand_into(out, r, right_parens, tail);
+            }
+            ExprKind::Call { callee, args } => {
+                self.postfix_base_into(out, callee);
+                self.args_into(out, args, self.end_of(callee.span));
+            }
+            ExprKind::Index(base, index) => {
+                self.postfix_base_into(out, base);
+                out.push('[');
+                self.flat_into(out, index, true);
+                out.push(']');
+            }
+            ExprKind::Member(base, member) => {
+                self.postfix_base_into(out, base);
+                out.push('.');
+                out.push_str(&member.name);
+            }
+            ExprKind::If { cond, then, otherwise } => {
+                // `then` and `else` close the first two parts, so only the last is open-ended.
+                out.push_str("if ");
+                self.flat_into(out, cond, true);
+                out.push_str(" then ");
+                self.flat_into(out, then, true);
+                out.push_str(" else ");
+                self.expr_into(out, otherwise, tail);
+            }
+            ExprKind::Lambda { params, body } => {
+                match params.as_slice() {
+                    [one] => out.push_str(&one.name),
+                    // No trailing comma may follow the last parameter either.
+                    _ => {
+                        let names: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
+                        out.push_str(&format!("({})", names.join(", ")));
+                    }
+                }
+                out.push_str(" => ");
+                self.expr_into(out, body, tail);
+            }
+            ExprKind::Paren(x) => {
+                out.push('(');
+                self.expr_into(out, x, true);
+                out.push(')');
+            }
+        }
+    }
+
+    fn operand_into(&mut self, out: &mut DocBuf, e: &Expr, parens: bool, tail: bool) {
+        let open_ended = matches!(e.kind, ExprKind::If { .. } | ExprKind::Lambda { .. });
+        if parens || (open_ended && !tail) {
+            out.push('(');
+            self.expr_into(out, e, true);
+            out.push(')');
+        } else {
+            self.expr_into(out, e, tail);
+        }
+    }
+
+    /// The expression a call, index or member applies to: operators bind looser than
+    /// postfix. It is followed by more of its expression, so it cannot break.
+    fn postfix_base_into(&mut self, out: &mut DocBuf, e: &Expr) {
+        let parens = matches!(e.kind, ExprKind::Unary(..) | ExprKind::Binary(..));
+        let mut b = DocBuf { flat: true, ..DocBuf::default() };
+        self.operand_into(&mut b, e, parens, false);
+        out.push_str(&b.finish().flat());
     }
 }
 
@@ -559,135 +1065,9 @@ fn has_blank_line(gap: &str) -> bool {
     false
 }
 
-/// The layout of a block-less statement before its properties, and the properties.
-fn header(item: &Item) -> (Doc, Option<&Props>) {
-    use ItemKind as K;
-    let text = |s: String| Doc::Text(s);
-    let decl = |kw: &str, name: &Name| text(format!("{kw} {}", name_text(name)));
-    let with_expr = |head: String, e: &Expr| {
-        let mut out = DocBuf::default();
-        out.push_str(&head);
-        expr_into(&mut out, e, true);
-        out.finish()
-    };
-    match &item.kind {
-        K::Model { name, props } => (text(format!("model {}", name.name)), props.as_ref()),
-        K::Use { path } => (text(format!("use {}", string_text(&path.value))), None),
-        K::Table { name, path } => (text(format!("table {} = {}", name.name, string_text(&path.value))), None),
-        K::Dataset { name, path, props } => {
-            (text(format!("dataset {} = {}", name.name, string_text(&path.value))), props.as_ref())
-        }
-        K::Const { name, value } => (with_expr(format!("const {} = ", name.name), value), None),
-        K::Param { name, value, props } => (with_expr(format!("param {} = ", name_text(name)), value), props.as_ref()),
-        K::Fn { name, params, body } => {
-            // No trailing comma is allowed after the last parameter, so the list stays whole.
-            let params: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
-            (with_expr(format!("fn {}({}) = ", name.name, params.join(", ")), body), None)
-        }
-        K::Ensemble { name, props } => (decl("ensemble", name), props.as_ref()),
-        K::Node { name, props } => (decl("node", name), props.as_ref()),
-        K::Population { name, props } => (decl("population", name), props.as_ref()),
-        K::Synapses { name, pre, post, props } => {
-            let head = format!("synapses {}: {} -> {}", name_text(name), endpoint_text(pre), endpoint_text(post));
-            (text(head), props.as_ref())
-        }
-        K::Input { name, size, props } | K::Output { name, size, props } => {
-            let kw = if matches!(item.kind, K::Input { .. }) { "input" } else { "output" };
-            let mut head = DocBuf::default();
-            head.push_str(&format!("{kw} {}", name.name));
-            if let Some(size) = size {
-                head.push('[');
-                expr_into(&mut head, size, true);
-                head.push(']');
-            }
-            (head.finish(), props.as_ref())
-        }
-        K::Net { name, template, args } => {
-            let mut head = DocBuf::default();
-            head.push_str(&format!("net {} = {}", name_text(name), template.name));
-            args_into(&mut head, args);
-            (head.finish(), None)
-        }
-        K::Probe { name, target, props } => {
-            let head = match name {
-                Some(n) => format!("probe {} = {}", name_text(n), endpoint_text(target)),
-                None => format!("probe {}", endpoint_text(target)),
-            };
-            (text(head), props.as_ref())
-        }
-        K::Train { name, props } => (text(format!("train {}", name.name)), Some(props)),
-        K::Conn { name, pre, post, function, props } => {
-            let mut head = String::new();
-            if let Some(n) = name {
-                head = format!("conn {} = ", name_text(n));
-            }
-            head.push_str(&format!("{} -> {}", endpoint_text(pre), endpoint_text(post)));
-            let head = match function {
-                Some(f) => with_expr(head + " : ", f),
-                None => text(head),
-            };
-            (head, props.as_ref())
-        }
-        K::Template { .. } | K::Group { .. } | K::For { .. } | K::If { .. } => {
-            unreachable!("statements with blocks are printed by Printer::item")
-        }
-    }
-}
-
-fn prop_doc(p: &Prop) -> Doc {
-    let mut out = DocBuf::default();
-    out.push_str(&p.key.name);
-    out.push_str(" = ");
-    expr_into(&mut out, &p.value, true);
-    out.finish()
-}
-
-/// Names and endpoints are always printed on one line.
-fn name_text(n: &Name) -> String {
-    let mut out = DocBuf::default();
-    out.push_str(&n.ident.name);
-    if !n.index.is_empty() {
-        out.push('[');
-        for (i, e) in n.index.iter().enumerate() {
-            if i > 0 {
-                out.push_str(", ");
-            }
-            expr_into(&mut out, e, true);
-        }
-        out.push(']');
-    }
-    out.finish().flat()
-}
-
-fn endpoint_text(ep: &Endpoint) -> String {
-    let mut out = DocBuf::default();
-    out.push_str(&ep.root.name);
-    for seg in &ep.segments {
-        match seg {
-            Segment::Index(e) => {
-                out.push('[');
-                expr_into(&mut out, e, true);
-                out.push(']');
-            }
-            Segment::Range(a, b) => {
-                out.push('[');
-                range_into(&mut out, a, b);
-                out.push(']');
-            }
-            Segment::Member(m) => {
-                out.push('.');
-                out.push_str(&m.name);
-            }
-        }
-    }
-    out.finish().flat()
-}
-
-/// `a..b`: nothing in an expression continues with `..`, so neither end needs parentheses.
-fn range_into(out: &mut DocBuf, a: &Expr, b: &Expr) {
-    expr_into(out, a, true);
-    out.push_str("..");
-    expr_into(out, b, true);
+/// A property on one line.
+fn prop_text(p: &Prop) -> String {
+    format!("{} = {}", p.key.name, format_expr(&p.value))
 }
 
 fn string_text(s: &str) -> String {
@@ -705,129 +1085,6 @@ fn string_text(s: &str) -> String {
     out.push('"');
     out
 }
-
-fn args_into(out: &mut DocBuf, args: &[Arg]) {
-    out.list("(", args, ")", |out, a| {
-        if let Some(n) = &a.name {
-            out.push_str(&n.name);
-            out.push_str(" = ");
-        }
-        expr_into(out, &a.value, true);
-    });
-}
-
-fn expr_doc(e: &Expr) -> Doc {
-    let mut out = DocBuf::default();
-    expr_into(&mut out, e, true);
-    out.finish()
-}
-
-/// Print `e`. `tail` says nothing of the enclosing expression follows it: a lambda body or
-/// an `else` branch extends as far right as it can, so when something does follow, such an
-/// expression must be parenthesised to end where the tree says it ends.
-fn expr_into(out: &mut DocBuf, e: &Expr, tail: bool) {
-    match &e.kind {
-        ExprKind::Number { text, .. } => out.push_str(text),
-        ExprKind::Quantity { text, unit, .. } => {
-            out.push_str(text);
-            out.push(' ');
-            out.push_str(unit.text());
-        }
-        ExprKind::Str(s) => out.push_str(&string_text(s)),
-        ExprKind::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
-        ExprKind::Ident(name) => out.push_str(name),
-        ExprKind::Vector(items) => out.list("[", items, "]", |out, e| expr_into(out, e, true)),
-        ExprKind::Unary(op, x) => {
-            out.push(match op {
-                UnOp::Neg => '-',
-                UnOp::Not => '!',
-            });
-            // Only `^` binds tighter than a prefix operator.
-            let parens = matches!(&x.kind, ExprKind::Binary(b, ..) if b.precedence() < UNARY_PRECEDENCE);
-            operand_into(out, x, parens, tail);
-        }
-        ExprKind::Binary(op, l, r) => {
-            let prec = op.precedence();
-            let left_parens = match &l.kind {
-                ExprKind::Binary(o, ..) => o.precedence() < prec || (o.precedence() == prec && op.right_assoc()),
-                // `(-x)^2`: `-x^2` is `-(x^2)`.
-                ExprKind::Unary(..) => UNARY_PRECEDENCE < prec,
-                _ => false,
-            };
-            operand_into(out, l, left_parens, false);
-            if *op == BinOp::Pow {
-                out.push('^');
-            } else {
-                out.push(' ');
-                out.push_str(op.text());
-                out.push(' ');
-            }
-            // A prefix operator on the right is fine as is: it takes only what binds tighter.
-            let right_parens = matches!(&r.kind,
-                ExprKind::Binary(o, ..) if o.precedence() < prec || (o.precedence() == prec && !op.right_assoc()));
-            operand_into(out, r, right_parens, tail);
-        }
-        ExprKind::Call { callee, args } => {
-            postfix_base_into(out, callee);
-            args_into(out, args);
-        }
-        ExprKind::Index(base, index) => {
-            postfix_base_into(out, base);
-            out.push('[');
-            expr_into(out, index, true);
-            out.push(']');
-        }
-        ExprKind::Member(base, member) => {
-            postfix_base_into(out, base);
-            out.push('.');
-            out.push_str(&member.name);
-        }
-        ExprKind::If { cond, then, otherwise } => {
-            // `then` and `else` close the first two parts, so only the last is open-ended.
-            out.push_str("if ");
-            expr_into(out, cond, true);
-            out.push_str(" then ");
-            expr_into(out, then, true);
-            out.push_str(" else ");
-            expr_into(out, otherwise, tail);
-        }
-        ExprKind::Lambda { params, body } => {
-            match params.as_slice() {
-                [one] => out.push_str(&one.name),
-                // No trailing comma is allowed here either: the parameters stay on one line.
-                _ => {
-                    let names: Vec<&str> = params.iter().map(|p| p.name.as_str()).collect();
-                    out.push_str(&format!("({})", names.join(", ")));
-                }
-            }
-            out.push_str(" => ");
-            expr_into(out, body, tail);
-        }
-        ExprKind::Paren(x) => {
-            out.push('(');
-            expr_into(out, x, true);
-            out.push(')');
-        }
-    }
-}
-
-fn operand_into(out: &mut DocBuf, e: &Expr, parens: bool, tail: bool) {
-    let open_ended = matches!(e.kind, ExprKind::If { .. } | ExprKind::Lambda { .. });
-    if parens || (open_ended && !tail) {
-        out.push('(');
-        expr_into(out, e, true);
-        out.push(')');
-    } else {
-        expr_into(out, e, tail);
-    }
-}
-
-/// The expression a call, index or member applies to: operators bind looser than postfix.
-fn postfix_base_into(out: &mut DocBuf, e: &Expr) {
-    let parens = matches!(e.kind, ExprKind::Unary(..) | ExprKind::Binary(..));
-    operand_into(out, e, parens, false);
-}
-
 
 #[cfg(test)]
 mod tests {

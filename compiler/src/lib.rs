@@ -17,6 +17,7 @@ pub mod load;
 pub mod nef;
 pub mod resolve;
 pub mod rng;
+pub mod sim;
 pub mod source;
 pub mod syntax;
 pub mod tables;

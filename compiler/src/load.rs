@@ -139,11 +139,13 @@ pub fn read_source(sources: &mut SourceMap, path: &Path, from: Option<Span>) -> 
 fn read_header(sources: &mut SourceMap, path: &Path, from: Span) -> Result<Vec<(String, Span)>, Diagnostic> {
     use std::io::{BufRead, Read};
     let file = std::fs::File::open(path).map_err(|e| {
-        Diagnostic::error("E0213", format!("cannot read dataset `{}`: {}", path.display(), io_reason(&e))).at(from, "named here")
+        Diagnostic::error("E0213", format!("cannot read dataset `{}`: {}", path.display(), io_reason(&e)))
+            .at(from, "named here")
     })?;
     let mut line = String::new();
     std::io::BufReader::new(file.take(1 << 20)).read_line(&mut line).map_err(|e| {
-        Diagnostic::error("E0213", format!("cannot read the header of `{}`: {e}", path.display())).at(from, "named here")
+        Diagnostic::error("E0213", format!("cannot read the header of `{}`: {e}", path.display()))
+            .at(from, "named here")
     })?;
     let header = line.trim_end_matches(['\n', '\r']).to_string();
     if header.trim().is_empty() {
@@ -254,12 +256,14 @@ impl Loader {
                     }
                     stack.pop();
                 }
-                ItemKind::Dataset { path: lit, .. } => match read_header(sources, &shown_dir.join(&lit.value), lit.span) {
-                    Ok(cols) => {
-                        self.datasets.insert((lit.span.file, lit.span.start), cols);
+                ItemKind::Dataset { path: lit, .. } => {
+                    match read_header(sources, &shown_dir.join(&lit.value), lit.span) {
+                        Ok(cols) => {
+                            self.datasets.insert((lit.span.file, lit.span.start), cols);
+                        }
+                        Err(d) => diags.push(d),
                     }
-                    Err(d) => diags.push(d),
-                },
+                }
                 ItemKind::Table { path: lit, .. } => {
                     let target = canonical(&dir.join(&lit.value));
                     let cached = match self.table_cache.get(&target) {

@@ -83,6 +83,9 @@ pub struct BuiltModel {
     pub ensembles: Vec<BuiltEnsemble>,
     pub populations: Vec<BuiltPopulation>,
     pub connections: Vec<BuiltConnection>,
+    /// Decoders (`size × n`) of probes on an ensemble's value, as Nengo solves them for a
+    /// probe (identity at the ensemble's points, default regularisation); `None` otherwise.
+    pub probes: Vec<Option<Matrix>>,
 }
 
 /// Streams of one object for one purpose.
@@ -217,7 +220,7 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
             }
         })
         .collect();
-    let mut cache: HashMap<(usize, u64), solve::Factored> = HashMap::new();
+    let mut cache: Cache = HashMap::new();
     let mut connections = Vec::with_capacity(model.connections.len());
     for c in model.connections.values() {
         match build_connection(model, &ensembles, c, &mut cache) {
@@ -225,8 +228,34 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
             Err(d) => errors.push(d),
         }
     }
+    let mut probes = Vec::with_capacity(model.probes.len());
+    for p in &model.probes {
+        let decoded = match (p.obj, p.what) {
+            (ObjRef::Ensemble(eid), ir::ProbeWhat::Value) => {
+                let job = Decode {
+                    ens: eid,
+                    select: p.select.as_deref(),
+                    function: None,
+                    size_out: p.size,
+                    points: None,
+                    reg: 0.1,
+                    span: p.span,
+                    what: &p.name,
+                };
+                match decode(model, &ensembles, job, &mut cache) {
+                    Ok((d, _)) => Some(d),
+                    Err(d) => {
+                        errors.push(d);
+                        None
+                    }
+                }
+            }
+            _ => None,
+        };
+        probes.push(decoded);
+    }
     if errors.is_empty() {
-        Ok(BuiltModel { ensembles, populations, connections })
+        Ok(BuiltModel { ensembles, populations, connections, probes })
     } else {
         Err(errors)
     }
@@ -249,11 +278,90 @@ fn dense_transform(t: &Transform, cols: usize) -> Matrix {
     }
 }
 
+/// Shared factorisations: (ensemble, regularisation) → Cholesky of its Gram matrix.
+type Cache = HashMap<(usize, u64), solve::Factored>;
+
+/// What to decode from an ensemble: the components `select` (all if `None`) through
+/// `function`, at the ensemble's evaluation points or at `points`.
+struct Decode<'m> {
+    ens: ir::EnsembleId,
+    select: Option<&'m [usize]>,
+    function: Option<&'m ir::Function>,
+    size_out: usize,
+    points: Option<(&'m Points, &'m str)>,
+    reg: f64,
+    span: crate::source::Span,
+    what: &'m str,
+}
+
+fn decode(
+    model: &Model,
+    ens: &[BuiltEnsemble],
+    job: Decode,
+    cache: &mut Cache,
+) -> Result<(Matrix, Vec<f64>), Diagnostic> {
+    let eid = job.ens;
+    let e = &model.ensembles[eid];
+    let be = &ens[eid.index()];
+    let own_points;
+    let pts = match job.points {
+        None => &be.eval_points,
+        Some((p, path)) => {
+            let m = match p {
+                Points::Given { rows, .. } => *rows,
+                _ => e.eval_count.unwrap_or_else(|| default_eval_count(e.n_neurons, e.dims)),
+            };
+            let mut data = points(p, m, e.dims, &mut stream(model, path, None, "eval_points"));
+            data.iter_mut().for_each(|x| *x *= e.radius);
+            own_points = Matrix { rows: m, cols: e.dims, data };
+            &own_points
+        }
+    };
+    // Targets: f(points[select]) or the selected components themselves.
+    let all: Vec<usize> = (0..e.dims).collect();
+    let sel = job.select.unwrap_or(&all);
+    let mut targets = Matrix::zeros(pts.rows, job.size_out);
+    let mut x = vec![0.0; sel.len()];
+    let params = defaults(model);
+    for p in 0..pts.rows {
+        for (k, &s) in sel.iter().enumerate() {
+            x[k] = pts.at(p, s);
+        }
+        let row = &mut targets.data[p * job.size_out..(p + 1) * job.size_out];
+        match job.function {
+            Some(f) => f.eval_into(0.0, &x, &params, row),
+            None => row.copy_from_slice(&x),
+        }
+    }
+    if targets.data.iter().any(|v| !v.is_finite()) {
+        return Err(Diagnostic::error(
+            "E0803",
+            format!("the function of `{}` is not finite at some evaluation points", job.what),
+        )
+        .at(job.span, "function gives NaN or infinity")
+        .help("guard divisions and square roots, e.g. with `max(x, 1e-6)`"));
+    }
+    let fail = |m: String| {
+        Diagnostic::error("E0804", format!("cannot solve decoders for `{}`: {m}", job.what))
+            .at(job.span, "decoded here")
+    };
+    let key = (eid.index(), job.reg.to_bits());
+    if job.points.is_some() {
+        let f = solve::Factored::new(activities(e, be, pts), job.reg).map_err(fail)?;
+        return Ok(f.solve(&targets));
+    }
+    if !cache.contains_key(&key) {
+        let f = solve::Factored::new(activities(e, be, pts), job.reg).map_err(fail)?;
+        cache.insert(key, f);
+    }
+    Ok(cache[&key].solve(&targets))
+}
+
 fn build_connection(
     model: &Model,
     ens: &[BuiltEnsemble],
     c: &ir::Connection,
-    cache: &mut HashMap<(usize, u64), solve::Factored>,
+    cache: &mut Cache,
 ) -> Result<BuiltConnection, Diagnostic> {
     let transform = dense_transform(&c.transform, c.size_mid);
     let ObjRef::Ensemble(eid) = c.pre.obj else {
@@ -262,63 +370,20 @@ fn build_connection(
     if c.pre.port != Port::Value {
         return Ok(BuiltConnection { weights: transform, decoders: None, rmse: None });
     }
-    let e = &model.ensembles[eid];
-    let be = &ens[eid.index()];
     let Solver::LstsqL2 { reg } = c.solver;
-    // Evaluation points: the ensemble's, or the connection's own.
-    let own_points;
-    let pts = match &c.eval_points {
-        None => &be.eval_points,
-        Some(p) => {
-            let m = match p {
-                Points::Given { rows, .. } => *rows,
-                _ => e.eval_count.unwrap_or_else(|| default_eval_count(e.n_neurons, e.dims)),
-            };
-            let mut data = points(p, m, e.dims, &mut stream(model, &c.path, None, "eval_points"));
-            data.iter_mut().for_each(|x| *x *= e.radius);
-            own_points = Matrix { rows: m, cols: e.dims, data };
-            &own_points
-        }
+    let job = Decode {
+        ens: eid,
+        select: c.pre.select.as_deref(),
+        function: c.function.as_ref(),
+        size_out: c.size_mid,
+        points: c.eval_points.as_ref().map(|p| (p, c.path.as_str())),
+        reg,
+        span: c.span,
+        what: &c.path,
     };
-    // Targets: f(points[select]) or the selected components themselves.
-    let sel: Vec<usize> = c.pre.select.clone().unwrap_or_else(|| (0..e.dims).collect());
-    let mut targets = Matrix::zeros(pts.rows, c.size_mid);
-    let mut x = vec![0.0; sel.len()];
-    let params = defaults(model);
-    for p in 0..pts.rows {
-        for (k, &s) in sel.iter().enumerate() {
-            x[k] = pts.at(p, s);
-        }
-        let row = &mut targets.data[p * c.size_mid..(p + 1) * c.size_mid];
-        match &c.function {
-            Some(f) => f.eval_into(0.0, &x, &params, row),
-            None => row.copy_from_slice(&x),
-        }
-    }
-    if targets.data.iter().any(|v| !v.is_finite()) {
-        return Err(Diagnostic::error(
-            "E0803",
-            format!("the function of `{}` is not finite at some evaluation points", c.path),
-        )
-        .at(c.span, "function gives NaN or infinity")
-        .help("guard divisions and square roots, e.g. with `max(x, 1e-6)`"));
-    }
-    let key = (eid.index(), reg.to_bits());
-    let shared = c.eval_points.is_none();
-    let fresh;
-    let fac = if shared {
-        if !cache.contains_key(&key) {
-            let a = activities(e, be, pts);
-            cache.insert(key, solve::Factored::new(a, reg).map_err(|m| solver_error(c, &m))?);
-        }
-        &cache[&key]
-    } else {
-        fresh = solve::Factored::new(activities(e, be, pts), reg).map_err(|m| solver_error(c, &m))?;
-        &fresh
-    };
-    let (decoders, rmse) = fac.solve(&targets);
+    let (decoders, rmse) = decode(model, ens, job, cache)?;
     // weights = transform · decoders: (rows × size_mid) · (size_mid × n).
-    let n = e.n_neurons;
+    let n = model.ensembles[eid].n_neurons;
     let mut weights = Matrix::zeros(transform.rows, n);
     for r in 0..transform.rows {
         for k in 0..c.size_mid {
@@ -334,10 +399,6 @@ fn build_connection(
         }
     }
     Ok(BuiltConnection { weights, decoders: Some(decoders), rmse: Some(rmse) })
-}
-
-fn solver_error(c: &ir::Connection, msg: &str) -> Diagnostic {
-    Diagnostic::error("E0804", format!("cannot solve decoders for `{}`: {msg}", c.path)).at(c.span, "this connection")
 }
 
 /// Parameter defaults, for evaluating functions at build time.

@@ -894,7 +894,18 @@ impl<'a> Resolver<'a> {
     fn transform(&mut self, e: &'a Expr, scope: &ScopeRef<'a>, cols: usize) -> R<(Transform, Option<ir::ParamId>)> {
         let v = self.eval(e, scope)?;
         match &v {
-            Value::Param(id, x) => Ok((Transform::Scalar { value: *x }, Some(*id))),
+            // The parameter scales the connection at run time; the weights carry 1.
+            Value::Param(id, _) => {
+                if self.model.params[*id].unit != 0 {
+                    return self.type_error("a plain number", &v, e.span);
+                }
+                Ok((Transform::Scalar { value: 1.0 }, Some(*id)))
+            }
+            Value::Sym(s, _) if !s.uses().0 && !s.uses().1 => self.fail(
+                Diagnostic::error("E0503", "a transform may be a parameter, not an expression of one")
+                    .at(e.span, "computed from a parameter")
+                    .help("declare the product as its own `param`, e.g. `param k2 = 2 * k`"),
+            ),
             Value::Num(x, Dim::NONE) => Ok((Transform::Scalar { value: *x }, None)),
             Value::List(items) if items.iter().all(|i| !matches!(i, Value::List(_))) => {
                 let values = self.as_numbers(&v, Some(cols), "transform", e.span)?;

@@ -1,0 +1,839 @@
+//! The reference simulator: Nengo 4.1's step loop over a built model, written to be
+//! obviously correct rather than fast. It is the oracle the generated code is tested
+//! against, and in `f64` it reproduces Nengo's numbers.
+//!
+//! One step (`t = k·dt`, the first step is `t = dt`), in Nengo's order:
+//! 1. PES: `weights += delta` of the previous step.
+//! 2. Objects in dependency order (only connections without synapse and delay constrain
+//!    the order): gather inputs, run neurons or node functions, then compute each
+//!    outgoing connection's `weighted = W · pre`. An input reads, for a connection with
+//!    a synapse, the synapse output of the *previous* step (Nengo's one-step delay), or
+//!    with `delay = D` steps, the output of D steps before that; without a synapse,
+//!    this step's `weighted`.
+//! 3. Learning: `delta = outer(−κ·dt/n · error, â)`, reading the error and the filtered
+//!    pre activities â as they were before this step's update.
+//! 4. Updates: every synapse `x ← a·x + b·weighted` (zero-order hold: a = e^(−dt/τ),
+//!    b = −expm1(−dt/τ)), delay lines, PES activity filters.
+//! 5. Probes record (a probe with a synapse records its filter's previous output, as in
+//!    Nengo).
+//!
+//! Connections into an ensemble's `.neurons` are scaled by the post neurons' gains, as in
+//! Nengo. LIF neurons step exactly as Nengo's `LIF.step` (sub-step refractory period and
+//! spike-time interpolation); initial voltages come from the build.
+
+pub mod filters;
+pub mod real;
+
+use crate::ir::{self, Model, NeuronType, NodeKind, ObjRef, Port, ProbeWhat, Synapse, Target};
+use crate::nef::BuiltModel;
+use filters::FilterState;
+pub use real::Real;
+
+/// Coefficients of a synapse at step `dt`.
+#[derive(Debug, Clone, Copy)]
+enum Filter<F: Real> {
+    None,
+    /// `x ← a·x + b·u`, output x.
+    Lowpass {
+        a: F,
+        b: F,
+    },
+    /// Nengo's `NoD` form of 1/(τs + 1)²: `x ← A·x + B·u`, output x₂.
+    Alpha {
+        a: [[F; 2]; 2],
+        b: [F; 2],
+    },
+}
+
+impl<F: Real> Filter<F> {
+    fn new(s: Synapse, dt: f64) -> Filter<F> {
+        match s {
+            Synapse::None => Filter::None,
+            Synapse::Lowpass { tau } => {
+                Filter::Lowpass { a: F::from_f64((-dt / tau).exp()), b: F::from_f64(-(-dt / tau).exp_m1()) }
+            }
+            Synapse::Alpha { tau } => {
+                let e = (-dt / tau).exp();
+                let h = dt / tau;
+                Filter::Alpha {
+                    a: [[F::from_f64(e), F::ZERO], [F::from_f64(h * e), F::from_f64(e)]],
+                    b: [F::from_f64(1.0 - e), F::from_f64(1.0 - e * (1.0 + h))],
+                }
+            }
+        }
+    }
+
+    fn states(&self) -> usize {
+        match self {
+            Filter::None => 0,
+            Filter::Lowpass { .. } => 1,
+            Filter::Alpha { .. } => 2,
+        }
+    }
+
+    /// Advance `x` (`states × len`) with input `u`; the output is the last state row.
+    fn update(&self, x: &mut [F], u: &[F]) {
+        let n = u.len();
+        match *self {
+            Filter::None => {}
+            Filter::Lowpass { a, b } => {
+                for i in 0..n {
+                    x[i] = a * x[i] + b * u[i];
+                }
+            }
+            Filter::Alpha { a, b } => {
+                for i in 0..n {
+                    let (x1, x2) = (x[i], x[n + i]);
+                    x[i] = a[0][0] * x1 + a[0][1] * x2 + b[0] * u[i];
+                    x[n + i] = a[1][0] * x1 + a[1][1] * x2 + b[1] * u[i];
+                }
+            }
+        }
+    }
+}
+
+/// State of one set of neurons (an ensemble's or a population's).
+struct Neurons<F: Real> {
+    kind: NeuronType,
+    bias: Vec<F>,
+    current: Vec<F>,
+    voltage: Vec<F>,
+    refractory: Vec<F>,
+    out: Vec<F>,
+}
+
+impl<F: Real> Neurons<F> {
+    fn new(kind: NeuronType, bias: &[f64], v0: &[f64]) -> Neurons<F> {
+        let n = bias.len();
+        Neurons {
+            kind,
+            bias: bias.iter().map(|&b| F::from_f64(b)).collect(),
+            current: vec![F::ZERO; n],
+            voltage: v0.iter().map(|&v| F::from_f64(v)).collect(),
+            refractory: vec![F::ZERO; n],
+            out: vec![F::ZERO; n],
+        }
+    }
+
+    /// One step of the neuron model on `current`.
+    fn step(&mut self, dt: F) {
+        match self.kind {
+            NeuronType::Lif { tau_rc, tau_ref, min_voltage, amplitude } => {
+                let (tau_rc, tau_ref) = (F::from_f64(tau_rc), F::from_f64(tau_ref));
+                let (vmin, spike) = (F::from_f64(min_voltage), F::from_f64(amplitude) / dt);
+                for i in 0..self.current.len() {
+                    let j = self.current[i];
+                    let mut v = self.voltage[i];
+                    let r = self.refractory[i] - dt;
+                    let mut delta = dt - r;
+                    if delta < F::ZERO {
+                        delta = F::ZERO;
+                    }
+                    if delta > dt {
+                        delta = dt;
+                    }
+                    v -= (j - v) * (-delta / tau_rc).expm1();
+                    if v > F::ONE {
+                        self.out[i] = spike;
+                        let t_spike = dt + tau_rc * (-(v - F::ONE) / (j - F::ONE)).log1p();
+                        self.voltage[i] = F::ZERO;
+                        self.refractory[i] = tau_ref + t_spike;
+                    } else {
+                        self.out[i] = F::ZERO;
+                        if v < vmin {
+                            v = vmin;
+                        }
+                        self.voltage[i] = v;
+                        self.refractory[i] = r;
+                    }
+                }
+            }
+            NeuronType::LifRate { tau_rc, tau_ref, amplitude } => {
+                for i in 0..self.current.len() {
+                    let j = self.current[i] - F::ONE;
+                    self.out[i] = if j > F::ZERO {
+                        F::from_f64(amplitude) / (F::from_f64(tau_ref) + F::from_f64(tau_rc) * (F::ONE / j).log1p())
+                    } else {
+                        F::ZERO
+                    };
+                }
+            }
+            NeuronType::Relu { amplitude } => {
+                for i in 0..self.current.len() {
+                    let j = self.current[i];
+                    self.out[i] = if j > F::ZERO { F::from_f64(amplitude) * j } else { F::ZERO };
+                }
+            }
+        }
+    }
+}
+
+struct NodeState<F: Real> {
+    input: Vec<F>,
+    output: Vec<F>,
+    /// One filter chain per channel (filter nodes).
+    chains: Vec<Vec<FilterState<F>>>,
+}
+
+/// A delay line of `slots` vectors: reading gives what was written `slots` writes ago.
+struct DelayLine<F: Real> {
+    data: Vec<F>,
+    len: usize,
+    head: usize,
+    slots: usize,
+}
+
+impl<F: Real> DelayLine<F> {
+    fn new(slots: usize, len: usize) -> DelayLine<F> {
+        DelayLine { data: vec![F::ZERO; slots * len], len, head: 0, slots }
+    }
+    fn read(&self) -> &[F] {
+        &self.data[self.head * self.len..(self.head + 1) * self.len]
+    }
+    fn write(&mut self, v: &[F]) {
+        self.data[self.head * self.len..(self.head + 1) * self.len].copy_from_slice(v);
+        self.head = (self.head + 1) % self.slots;
+    }
+}
+
+struct Pes<F: Real> {
+    rate: f64,
+    rate_param: Option<ir::ParamId>,
+    enabled: bool,
+    delta: Vec<F>,
+    /// Pre activities filtered by the pre synapse (state of `filter`).
+    acts: Vec<F>,
+    filter: Filter<F>,
+    error: Vec<F>,
+}
+
+struct ConnState<F: Real> {
+    weights: Vec<F>,
+    rows: usize,
+    cols: usize,
+    weighted: Vec<F>,
+    filter: Filter<F>,
+    state: Vec<F>,
+    /// `None` without delay and synapse: post reads `weighted` in the same step.
+    line: Option<DelayLine<F>>,
+    pes: Option<Pes<F>>,
+}
+
+struct GroupState<F: Real> {
+    /// Outgoing synapses of each pre neuron: (post, weight, delay).
+    fanout: Vec<Vec<(u32, F, u32)>>,
+    /// Arrivals per future step (`max delay + 1` rows of post size).
+    arrivals: Vec<F>,
+    rows: usize,
+    weighted: Vec<F>,
+    filter: Filter<F>,
+    state: Vec<F>,
+    line: Option<DelayLine<F>>,
+}
+
+struct ProbeState<F: Real> {
+    decoders: Option<Vec<F>>,
+    filter: Filter<F>,
+    state: Vec<F>,
+    value: Vec<F>,
+    data: Vec<f64>,
+}
+
+pub struct Simulator<'m, F: Real> {
+    pub model: &'m Model,
+    dt: F,
+    steps: u64,
+    params: Vec<f64>,
+    ens: Vec<Neurons<F>>,
+    pops: Vec<Neurons<F>>,
+    nodes: Vec<NodeState<F>>,
+    conns: Vec<ConnState<F>>,
+    groups: Vec<GroupState<F>>,
+    probes: Vec<ProbeState<F>>,
+    order: Vec<ObjRef>,
+    /// Incoming connections of each object, in declaration order.
+    incoming: std::collections::HashMap<ObjRef, Vec<usize>>,
+    incoming_groups: std::collections::HashMap<ObjRef, Vec<usize>>,
+    outgoing: std::collections::HashMap<ObjRef, Vec<usize>>,
+    outgoing_groups: std::collections::HashMap<ObjRef, Vec<usize>>,
+    /// Error connections of each learned connection.
+    errors: Vec<Vec<usize>>,
+    /// Scaled encoders (n × d) and gains of each ensemble.
+    enc: Vec<Vec<F>>,
+    gain: Vec<Vec<F>>,
+}
+
+fn is_instant(s: Synapse, delay: usize) -> bool {
+    s == Synapse::None && delay == 0
+}
+
+impl<'m, F: Real> Simulator<'m, F> {
+    pub fn new(model: &'m Model, built: &BuiltModel) -> Simulator<'m, F> {
+        let dt = model.dt;
+        let ens: Vec<Neurons<F>> = model
+            .ensembles
+            .values()
+            .zip(&built.ensembles)
+            .map(|(e, b)| Neurons::new(e.neuron, &b.bias, &b.initial_voltage))
+            .collect();
+        let pops = model
+            .populations
+            .values()
+            .zip(&built.populations)
+            .map(|(p, b)| Neurons::new(p.neuron, &p.bias, &b.initial_voltage))
+            .collect();
+        let nodes = model
+            .nodes
+            .values()
+            .map(|n| NodeState {
+                input: vec![F::ZERO; n.size_in],
+                output: vec![F::ZERO; n.size_out],
+                chains: match &n.kind {
+                    NodeKind::Filters { chain } => {
+                        (0..n.size_in).map(|_| chain.iter().map(|f| FilterState::new(f, dt)).collect()).collect()
+                    }
+                    _ => Vec::new(),
+                },
+            })
+            .collect();
+        let conns = model
+            .connections
+            .values()
+            .zip(&built.connections)
+            .map(|(c, b)| {
+                let rows = b.weights.rows;
+                let filter = Filter::new(c.synapse, dt);
+                let line = if is_instant(c.synapse, c.delay_steps) {
+                    None
+                } else if c.synapse == Synapse::None {
+                    Some(DelayLine::new(c.delay_steps, rows))
+                } else {
+                    Some(DelayLine::new(c.delay_steps + 1, rows))
+                };
+                let pes = c.learning.as_ref().map(|l| {
+                    let n = b.weights.cols;
+                    let f = Filter::new(l.pre_synapse, dt);
+                    Pes {
+                        rate: l.rate,
+                        rate_param: l.rate_param,
+                        enabled: l.online,
+                        delta: vec![F::ZERO; rows * n],
+                        acts: vec![F::ZERO; n * f.states().max(1)],
+                        filter: f,
+                        error: vec![F::ZERO; rows],
+                    }
+                });
+                ConnState {
+                    weights: b.weights.data.iter().map(|&w| F::from_f64(w)).collect(),
+                    rows,
+                    cols: b.weights.cols,
+                    weighted: vec![F::ZERO; rows],
+                    state: vec![F::ZERO; rows * filter.states()],
+                    filter,
+                    line,
+                    pes,
+                }
+            })
+            .collect();
+        let groups = model
+            .synapse_groups
+            .values()
+            .map(|g| {
+                let n_pre = model.neuron_count(g.pre);
+                let rows = model.neuron_count(g.post);
+                let mut fanout = vec![Vec::new(); n_pre];
+                let mut max_delay = 0;
+                for s in &g.synapses {
+                    fanout[s.pre as usize].push((s.post, F::from_f64(s.weight), s.delay_steps));
+                    max_delay = max_delay.max(s.delay_steps as usize);
+                }
+                let filter = Filter::new(g.synapse, dt);
+                let line = if g.synapse == Synapse::None { None } else { Some(DelayLine::new(1, rows)) };
+                GroupState {
+                    fanout,
+                    arrivals: vec![F::ZERO; (max_delay + 1) * rows],
+                    rows,
+                    weighted: vec![F::ZERO; rows],
+                    state: vec![F::ZERO; rows * filter.states()],
+                    filter,
+                    line,
+                }
+            })
+            .collect();
+        let probes = model
+            .probes
+            .iter()
+            .zip(&built.probes)
+            .map(|(p, d)| {
+                let filter = Filter::new(p.synapse, dt);
+                ProbeState {
+                    decoders: d.as_ref().map(|m| m.data.iter().map(|&w| F::from_f64(w)).collect()),
+                    state: vec![F::ZERO; p.size * filter.states()],
+                    filter,
+                    value: vec![F::ZERO; p.size],
+                    data: Vec::new(),
+                }
+            })
+            .collect();
+        let mut incoming: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
+        let mut outgoing: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
+        let mut errors = vec![Vec::new(); model.connections.len()];
+        for (id, c) in model.connections.iter() {
+            outgoing.entry(c.pre.obj).or_default().push(id.index());
+            match &c.post {
+                Target::Object(e) => incoming.entry(e.obj).or_default().push(id.index()),
+                Target::Learning { connection, .. } => errors[connection.index()].push(id.index()),
+            }
+        }
+        let mut incoming_groups: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
+        let mut outgoing_groups: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
+        for (id, g) in model.synapse_groups.iter() {
+            outgoing_groups.entry(g.pre).or_default().push(id.index());
+            incoming_groups.entry(g.post).or_default().push(id.index());
+        }
+        let order = dependency_order(model);
+        Simulator {
+            model,
+            dt: F::from_f64(dt),
+            steps: 0,
+            params: model.params.values().map(|p| p.default).collect(),
+            ens,
+            pops,
+            nodes,
+            conns,
+            groups,
+            probes,
+            order,
+            incoming,
+            incoming_groups,
+            outgoing,
+            outgoing_groups,
+            errors,
+            enc: built
+                .ensembles
+                .iter()
+                .map(|b| b.scaled_encoders.data.iter().map(|&x| F::from_f64(x)).collect())
+                .collect(),
+            gain: built.ensembles.iter().map(|b| b.gain.iter().map(|&x| F::from_f64(x)).collect()).collect(),
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.model.dt
+    }
+
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Set a model input's channels for the coming steps.
+    pub fn set_input(&mut self, node: ir::NodeId, values: &[f64]) {
+        for (o, v) in self.nodes[node.index()].output.iter_mut().zip(values) {
+            *o = F::from_f64(*v);
+        }
+    }
+
+    pub fn set_param(&mut self, p: ir::ParamId, value: f64) {
+        self.params[p.index()] = value;
+    }
+
+    /// Turn PES learning of a connection on or off (offline training turns it on).
+    pub fn set_learning(&mut self, c: ir::ConnectionId, on: bool) {
+        if let Some(p) = &mut self.conns[c.index()].pes {
+            p.enabled = on;
+        }
+    }
+
+    /// Current weights of a connection (`rows × cols`, row-major).
+    pub fn weights(&self, c: ir::ConnectionId) -> Vec<f64> {
+        self.conns[c.index()].weights.iter().map(|w| w.to_f64()).collect()
+    }
+
+    /// Recorded probe data, `steps × size`, row-major.
+    pub fn probe_data(&self, i: usize) -> &[f64] {
+        &self.probes[i].data
+    }
+
+    pub fn spikes(&self, obj: ObjRef) -> Vec<f64> {
+        let n = match obj {
+            ObjRef::Ensemble(id) => &self.ens[id.index()],
+            ObjRef::Population(id) => &self.pops[id.index()],
+            ObjRef::Node(_) => return Vec::new(),
+        };
+        n.out.iter().map(|x| x.to_f64()).collect()
+    }
+
+    /// What connection `c` delivers to its post object this step.
+    fn delivered(&self, c: usize) -> &[F] {
+        let s = &self.conns[c];
+        match &s.line {
+            None => &s.weighted,
+            Some(l) => l.read(),
+        }
+    }
+
+    fn group_delivered(&self, g: usize) -> &[F] {
+        let s = &self.groups[g];
+        match &s.line {
+            None => &s.weighted,
+            Some(l) => l.read(),
+        }
+    }
+
+    pub fn step(&mut self) {
+        self.steps += 1;
+        let t = self.time();
+        let dt = self.dt;
+        // 1. PES deltas of the previous step.
+        for c in &mut self.conns {
+            if let Some(p) = &c.pes {
+                for (w, d) in c.weights.iter_mut().zip(&p.delta) {
+                    *w += *d;
+                }
+            }
+        }
+        // 2. Objects in dependency order.
+        for k in 0..self.order.len() {
+            let obj = self.order[k];
+            self.gather(obj);
+            self.compute(obj, t, dt);
+            self.emit(obj);
+        }
+        // 3. Learning.
+        self.learn();
+        // 4. Synapse and delay updates.
+        for c in &mut self.conns {
+            if let Some(line) = &mut c.line {
+                if c.filter.states() == 0 {
+                    line.write(&c.weighted);
+                } else {
+                    c.filter.update(&mut c.state, &c.weighted);
+                    let out = &c.state[c.state.len() - c.rows..];
+                    line.write(out);
+                }
+            }
+        }
+        for g in &mut self.groups {
+            if let Some(line) = &mut g.line {
+                g.filter.update(&mut g.state, &g.weighted);
+                line.write(&g.state[g.state.len() - g.rows..]);
+            }
+        }
+        // 5. Probes.
+        self.record();
+    }
+
+    fn gather(&mut self, obj: ObjRef) {
+        let conns = self.incoming.get(&obj).cloned().unwrap_or_default();
+        let groups = self.incoming_groups.get(&obj).cloned().unwrap_or_default();
+        match obj {
+            ObjRef::Ensemble(id) => {
+                let i = id.index();
+                let d = self.model.ensembles[id].dims;
+                let mut input = vec![F::ZERO; d];
+                let mut neuron_in: Vec<(usize, Vec<F>)> = Vec::new();
+                for c in conns {
+                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
+                    let v = self.delivered(c).to_vec();
+                    match post.port {
+                        Port::Value => add_selected(&mut input, &post.select, &v),
+                        Port::Neurons => neuron_in.push((c, v)),
+                    }
+                }
+                let n = self.ens[i].bias.len();
+                let enc = &self.enc[i];
+                let ens = &mut self.ens[i];
+                for k in 0..n {
+                    let mut dot = F::ZERO;
+                    for j in 0..d {
+                        dot += enc[k * d + j] * input[j];
+                    }
+                    ens.current[k] = ens.bias[k] + dot;
+                }
+                for (c, v) in neuron_in {
+                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
+                    let gain = &self.gain[i];
+                    match &post.select {
+                        None => (0..n).for_each(|k| ens.current[k] += gain[k] * v[k]),
+                        Some(sel) => sel.iter().enumerate().for_each(|(q, &k)| ens.current[k] += gain[k] * v[q]),
+                    }
+                }
+            }
+            ObjRef::Population(id) => {
+                let i = id.index();
+                let n = self.pops[i].bias.len();
+                let mut current: Vec<F> = self.pops[i].bias.clone();
+                for c in conns {
+                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
+                    let v = self.delivered(c).to_vec();
+                    add_selected(&mut current, &post.select, &v);
+                }
+                for g in groups {
+                    let v = self.group_delivered(g);
+                    for k in 0..n {
+                        current[k] += v[k];
+                    }
+                }
+                self.pops[i].current = current;
+            }
+            ObjRef::Node(id) => {
+                let i = id.index();
+                if matches!(self.model.nodes[id].kind, NodeKind::Input { .. }) {
+                    return;
+                }
+                let mut input = vec![F::ZERO; self.nodes[i].input.len()];
+                for c in conns {
+                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
+                    let v = self.delivered(c).to_vec();
+                    add_selected(&mut input, &post.select, &v);
+                }
+                self.nodes[i].input = input;
+            }
+        }
+    }
+
+    fn compute(&mut self, obj: ObjRef, t: f64, dt: F) {
+        match obj {
+            ObjRef::Ensemble(id) => self.ens[id.index()].step(dt),
+            ObjRef::Population(id) => self.pops[id.index()].step(dt),
+            ObjRef::Node(id) => {
+                let node = &self.model.nodes[id];
+                let st = &mut self.nodes[id.index()];
+                match &node.kind {
+                    NodeKind::Input { .. } => {}
+                    NodeKind::Output { .. } | NodeKind::Passthrough => st.output.copy_from_slice(&st.input),
+                    NodeKind::Function { function } => {
+                        let x: Vec<f64> = st.input.iter().map(|v| v.to_f64()).collect();
+                        for (o, e) in st.output.iter_mut().zip(&function.outputs) {
+                            *o = F::from_f64(e.eval(t, &x, &self.params));
+                        }
+                    }
+                    NodeKind::Filters { .. } => {
+                        for (k, chain) in st.chains.iter_mut().enumerate() {
+                            let mut v = st.input[k];
+                            for f in chain.iter_mut() {
+                                v = f.step(v, dt);
+                            }
+                            st.output[k] = v;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The pre quantity of a connection: spikes/rates or a node's output, selected.
+    fn pre_vector(&self, c: &ir::Connection) -> Vec<F> {
+        let full: &[F] = match c.pre.obj {
+            ObjRef::Ensemble(id) => &self.ens[id.index()].out,
+            ObjRef::Population(id) => &self.pops[id.index()].out,
+            ObjRef::Node(id) => &self.nodes[id.index()].output,
+        };
+        let decoded = matches!(c.pre.obj, ObjRef::Ensemble(_)) && c.pre.port == Port::Value;
+        if decoded {
+            return full.to_vec();
+        }
+        let x: Vec<F> = match &c.pre.select {
+            None => full.to_vec(),
+            Some(sel) => sel.iter().map(|&i| full[i]).collect(),
+        };
+        match &c.function {
+            // A function of a node's output, computed directly (nothing to decode).
+            Some(f) => {
+                let xf: Vec<f64> = x.iter().map(|v| v.to_f64()).collect();
+                f.outputs.iter().map(|e| F::from_f64(e.eval(0.0, &xf, &self.params))).collect()
+            }
+            None => x,
+        }
+    }
+
+    fn emit(&mut self, obj: ObjRef) {
+        for c in self.outgoing.get(&obj).cloned().unwrap_or_default() {
+            let conn = &self.model.connections[ir::Id::new(c)];
+            let x = self.pre_vector(conn);
+            let gain = conn.gain_param.map(|p| F::from_f64(self.params[p.index()]));
+            let s = &mut self.conns[c];
+            for r in 0..s.rows {
+                let row = &s.weights[r * s.cols..(r + 1) * s.cols];
+                let mut acc = F::ZERO;
+                for k in 0..s.cols {
+                    acc += row[k] * x[k];
+                }
+                s.weighted[r] = match gain {
+                    Some(g) => g * acc,
+                    None => acc,
+                };
+            }
+        }
+        for g in self.outgoing_groups.get(&obj).cloned().unwrap_or_default() {
+            let spikes: Vec<F> = match obj {
+                ObjRef::Ensemble(id) => self.ens[id.index()].out.clone(),
+                ObjRef::Population(id) => self.pops[id.index()].out.clone(),
+                ObjRef::Node(_) => continue,
+            };
+            let st = &mut self.groups[g];
+            let slots = st.arrivals.len() / st.rows;
+            let now = (self.steps as usize) % slots;
+            for (i, s) in spikes.iter().enumerate() {
+                if *s == F::ZERO {
+                    continue;
+                }
+                for &(post, w, d) in &st.fanout[i] {
+                    let slot = (now + d as usize) % slots;
+                    st.arrivals[slot * st.rows + post as usize] += w * *s;
+                }
+            }
+            let row = &mut st.arrivals[now * st.rows..(now + 1) * st.rows];
+            st.weighted.copy_from_slice(row);
+            row.iter_mut().for_each(|x| *x = F::ZERO);
+        }
+    }
+
+    fn learn(&mut self) {
+        for c in 0..self.conns.len() {
+            if self.conns[c].pes.is_none() {
+                continue;
+            }
+            let mut error = vec![F::ZERO; self.conns[c].rows];
+            for &e in &self.errors[c] {
+                let v = self.delivered(e);
+                for (a, b) in error.iter_mut().zip(v) {
+                    *a += *b;
+                }
+            }
+            let conn = &self.model.connections[ir::Id::new(c)];
+            let spikes: Vec<F> = match conn.pre.obj {
+                ObjRef::Ensemble(id) => self.ens[id.index()].out.clone(),
+                _ => continue,
+            };
+            let params = &self.params;
+            let dt = self.model.dt;
+            let s = &mut self.conns[c];
+            let cols = s.cols;
+            let p = s.pes.as_mut().expect("checked above");
+            let rate = p.rate_param.map_or(p.rate, |id| params[id.index()]);
+            p.error = error;
+            // â before this step's update (Nengo's SimPES reads it before the filter runs).
+            let acts: Vec<F> =
+                if p.filter.states() == 0 { spikes.clone() } else { p.acts[p.acts.len() - cols..].to_vec() };
+            if p.enabled {
+                let alpha = F::from_f64(-rate * dt / cols as f64);
+                for r in 0..s.rows {
+                    let ae = alpha * p.error[r];
+                    for k in 0..cols {
+                        p.delta[r * cols + k] = ae * acts[k];
+                    }
+                }
+            } else {
+                p.delta.iter_mut().for_each(|d| *d = F::ZERO);
+            }
+            if p.filter.states() > 0 {
+                p.filter.update(&mut p.acts, &spikes);
+            }
+        }
+    }
+
+    fn record(&mut self) {
+        for (i, p) in self.model.probes.iter().enumerate() {
+            let raw: Vec<F> = match (p.obj, p.what) {
+                (ObjRef::Ensemble(id), ProbeWhat::Value) => {
+                    let d = self.probes[i].decoders.as_ref().expect("decoded probe has decoders");
+                    let s = &self.ens[id.index()].out;
+                    let n = s.len();
+                    (0..p.size)
+                        .map(|r| {
+                            let mut acc = F::ZERO;
+                            for k in 0..n {
+                                acc += d[r * n + k] * s[k];
+                            }
+                            acc
+                        })
+                        .collect()
+                }
+                (obj, what) => {
+                    let full: Vec<F> = match (obj, what) {
+                        (ObjRef::Node(id), _) => self.nodes[id.index()].output.clone(),
+                        (ObjRef::Ensemble(id), ProbeWhat::Voltage) => self.ens[id.index()].voltage.clone(),
+                        (ObjRef::Population(id), ProbeWhat::Voltage) => self.pops[id.index()].voltage.clone(),
+                        (ObjRef::Ensemble(id), _) => self.ens[id.index()].out.clone(),
+                        (ObjRef::Population(id), _) => self.pops[id.index()].out.clone(),
+                    };
+                    match &p.select {
+                        None => full,
+                        Some(sel) => sel.iter().map(|&k| full[k]).collect(),
+                    }
+                }
+            };
+            let st = &mut self.probes[i];
+            if st.filter.states() == 0 {
+                st.value = raw;
+            } else {
+                // Nengo copies the filter's previous output, then updates the filter.
+                let n = p.size;
+                st.value.copy_from_slice(&st.state[st.state.len() - n..]);
+                st.filter.update(&mut st.state, &raw);
+            }
+            st.data.extend(st.value.iter().map(|v| v.to_f64()));
+        }
+    }
+}
+
+fn add_selected<F: Real>(into: &mut [F], select: &Option<Vec<usize>>, v: &[F]) {
+    match select {
+        None => into.iter_mut().zip(v).for_each(|(a, b)| *a += *b),
+        Some(sel) => sel.iter().zip(v).for_each(|(&k, b)| into[k] += *b),
+    }
+}
+
+/// Objects in an order where the pre of every connection without synapse or delay comes
+/// before its post (validation has rejected cycles of such connections). Otherwise
+/// declaration order: inputs and nodes, ensembles, populations.
+pub fn dependency_order(m: &Model) -> Vec<ObjRef> {
+    let mut all: Vec<ObjRef> = Vec::new();
+    all.extend(m.nodes.iter().map(|(id, _)| ObjRef::Node(id)));
+    all.extend(m.ensembles.iter().map(|(id, _)| ObjRef::Ensemble(id)));
+    all.extend(m.populations.iter().map(|(id, _)| ObjRef::Population(id)));
+    let index: std::collections::HashMap<ObjRef, usize> = all.iter().enumerate().map(|(i, o)| (*o, i)).collect();
+    let mut deps: Vec<Vec<usize>> = vec![Vec::new(); all.len()];
+    for c in m.connections.values() {
+        if let Target::Object(post) = &c.post {
+            if is_instant(c.synapse, c.delay_steps) && post.obj != c.pre.obj {
+                deps[index[&post.obj]].push(index[&c.pre.obj]);
+            }
+        }
+    }
+    for g in m.synapse_groups.values() {
+        let instant = g.synapse == Synapse::None && g.synapses.iter().all(|s| s.delay_steps == 0);
+        if instant && g.post != g.pre {
+            deps[index[&g.post]].push(index[&g.pre]);
+        }
+    }
+    // Depth-first post-order, iteratively.
+    let mut done = vec![false; all.len()];
+    let mut out = Vec::with_capacity(all.len());
+    for start in 0..all.len() {
+        if done[start] {
+            continue;
+        }
+        let mut stack = vec![(start, 0usize)];
+        while let Some(&mut (n, ref mut next)) = stack.last_mut() {
+            if *next < deps[n].len() {
+                let d = deps[n][*next];
+                *next += 1;
+                if !done[d] && !stack.iter().any(|(s, _)| *s == d) {
+                    stack.push((d, 0));
+                }
+            } else {
+                stack.pop();
+                if !done[n] {
+                    done[n] = true;
+                    out.push(all[n]);
+                }
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests;

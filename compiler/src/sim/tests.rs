@@ -1,0 +1,122 @@
+//! Behaviour of the reference simulator on small networks. Agreement with Nengo itself is
+//! checked by the cross-check suite (tests/nengo); these tests pin the semantics.
+
+use super::Simulator;
+use crate::ir::{Model, ObjRef};
+use crate::nef::{self, BuiltModel};
+
+fn build(src: &str) -> (Model, BuiltModel) {
+    let c = crate::load::check_text(std::path::Path::new("test.snn"), src);
+    let msgs: Vec<String> =
+        c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| crate::diag::render(d, &c.sources)).collect();
+    assert!(msgs.is_empty(), "{}", msgs.join("\n"));
+    let m = c.model.unwrap();
+    let b = nef::build(&m).unwrap_or_else(|e| panic!("{}", e[0].message));
+    (m, b)
+}
+
+fn probe(sim: &Simulator<'_, f64>, i: usize, size: usize) -> Vec<Vec<f64>> {
+    sim.probe_data(i).chunks(size).map(<[f64]>::to_vec).collect()
+}
+
+#[test]
+fn a_lif_neuron_at_j_10_fires_at_its_analytic_rate() {
+    // gain 9, bias 1 at input 1 gives J = 10; rate = 1/(τref + τrc·ln(1 + 1/9)) = 243.47 Hz.
+    let (m, b) = build("node one { function = t => 1 }\nensemble e { neurons = 1, gain = [9], bias = [1], encoders = [1] }\none -> e { synapse = none }\nprobe e.spikes");
+    let mut sim = Simulator::<f64>::new(&m, &b);
+    for _ in 0..10_000 {
+        sim.step();
+    }
+    let spikes = sim.probe_data(0).iter().filter(|&&s| s > 0.0).count();
+    assert!((spikes as f64 - 2434.7).abs() <= 2.0, "{spikes} spikes in 10 s");
+    // Spikes are 1/dt high, as in Nengo.
+    assert!(sim.probe_data(0).iter().all(|&s| s == 0.0 || s == 1000.0));
+}
+
+#[test]
+fn an_ensemble_decodes_a_function_of_its_input() {
+    let (m, b) = build(
+        "fn f(u) = sin(u*pi - pi/2)/2 + 1/2\nnode u { function = t => 0.5 }\nensemble a { neurons = 200 }\nensemble out { neurons = 200 }\nu -> a\na -> out : x => f(x)\nprobe y = out { synapse = 20 ms }",
+    );
+    let mut sim = Simulator::<f64>::new(&m, &b);
+    for _ in 0..500 {
+        sim.step();
+    }
+    let y = probe(&sim, 0, 1);
+    let tail: f64 = y[400..].iter().map(|v| v[0]).sum::<f64>() / 100.0;
+    assert!((tail - 0.5).abs() < 0.05, "f(0.5) = 0.5, decoded {tail}");
+}
+
+#[test]
+fn synapses_delay_by_one_step_and_delays_add_whole_steps() {
+    // Node → node: a step input seen through a lowpass (one step late) and a delay.
+    let (m, b) = build(
+        "node u { function = t => if t > 1.5 ms then 1 else 0 }\nnode direct { size_in = 1 }\nnode filt { size_in = 1 }\nnode late { size_in = 1 }\nu -> direct { synapse = none }\nu -> filt { synapse = 1 ms }\nu -> late { synapse = none, delay = 3 ms }\nprobe direct\nprobe filt\nprobe late",
+    );
+    let mut sim = Simulator::<f64>::new(&m, &b);
+    for _ in 0..8 {
+        sim.step();
+    }
+    let d: Vec<f64> = sim.probe_data(0).to_vec();
+    let f: Vec<f64> = sim.probe_data(1).to_vec();
+    let l: Vec<f64> = sim.probe_data(2).to_vec();
+    // Steps are t = 1, 2, 3, … ms; u switches on at t = 2 ms.
+    assert_eq!(d, [0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]);
+    assert_eq!(f[1], 0.0, "a synapse's output is read one step later");
+    assert!((f[2] - (1.0 - (-1.0f64).exp())).abs() < 1e-15, "{f:?}");
+    assert_eq!(l, [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]);
+}
+
+#[test]
+fn f32_tracks_f64() {
+    let src = "node u { function = t => sin(2*pi*t / 1 s) }\nensemble a { neurons = 100 }\nu -> a\nprobe a { synapse = 10 ms }";
+    let (m, b) = build(src);
+    let mut s64 = Simulator::<f64>::new(&m, &b);
+    let mut s32 = Simulator::<f32>::new(&m, &b);
+    for _ in 0..300 {
+        s64.step();
+        s32.step();
+    }
+    let err = s64.probe_data(0).iter().zip(s32.probe_data(0)).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(err < 0.05, "{err}");
+}
+
+#[test]
+fn inhibiting_neurons_silences_an_ensemble() {
+    let (m, b) = build(
+        "node on { function = t => 1 }\nensemble a { neurons = 50 }\nensemble c { neurons = 20, intercepts = uniform(0.1, 0.5) }\non -> c\nc -> a.neurons { transform = -5 }\nprobe a.spikes",
+    );
+    let mut sim = Simulator::<f64>::new(&m, &b);
+    for _ in 0..200 {
+        sim.step();
+    }
+    let late: f64 = sim.probe_data(0)[100 * 50..].iter().sum();
+    assert_eq!(late, 0.0, "inhibited ensemble still fires");
+    assert!(sim.spikes(ObjRef::Ensemble(crate::ir::Id::new(1))).iter().any(|&s| s > 0.0), "the inhibitor is silent");
+}
+
+#[test]
+fn pes_learns_a_channel() {
+    let (m, b) = build(
+        r#"
+        node u { function = t => sin(2*pi*t / 1 s) }
+        ensemble pre { neurons = 100 }
+        ensemble post { neurons = 100 }
+        ensemble err { neurons = 100 }
+        u -> pre
+        conn l = pre -> post : x => 0 { learn = pes(rate = 1e-3, error = err) }
+        post -> err
+        u -> err { transform = -1 }
+        probe e = err { synapse = 10 ms }
+        "#,
+    );
+    let mut sim = Simulator::<f64>::new(&m, &b);
+    for _ in 0..4000 {
+        sim.step();
+    }
+    let e = sim.probe_data(0);
+    let rms = |a: &[f64]| (a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64).sqrt();
+    let early = rms(&e[100..600]);
+    let late = rms(&e[3000..4000]);
+    assert!(late < 0.5 * early && late < 0.15, "error rms {early} → {late}");
+}
