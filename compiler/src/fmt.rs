@@ -530,11 +530,19 @@ impl<'a> Printer<'a> {
             out.push_str(close);
             return;
         }
-        debug_assert!(!out.has_list(), "one breakable list per line");
         if self.peek().is_some() {
             let open_pos = self.next_code(open_from);
             while let Some(c) = self.take_before(open_pos) {
-                out.leading.push(c.text.clone());
+                // Only `if f(…) {} else if g(…) {` puts two lists on a line, and the block
+                // between them takes the comments; but should an earlier list be followed by
+                // comments, they join its end, to stay after those in it.
+                match out.last_list() {
+                    Some(earlier) => {
+                        earlier.end.push(c.text.clone());
+                        earlier.forced = true;
+                    }
+                    None => out.leading.push(c.text.clone()),
+                }
             }
         }
         let mut built: Vec<ListItem> = Vec::with_capacity(items.len());
@@ -1396,6 +1404,193 @@ node n {
         assert_eq!(body.len(), 100);
         assert_eq!(check(&body).lines().count(), 1);
         assert_eq!(check(&format!("group g {{ {body} }}")).lines().count(), 5);
+    }
+
+    #[test]
+    fn calls_that_do_not_fit_take_one_argument_per_line() {
+        let src = "group reflexes {\n    for c in gains.joints {\n        net control[c] = pi_controller(kp = c.p, \
+                   ki = c.i, fast_factor = c.fast_factor, fast_offset = c.fast_offset, effort_radius = \
+                   j.effort_limit, tau_fast = gains.tau_fast * 1 s, tau_slow = gains.tau_slow * 1 s, \
+                   y_radius = gains.y_radius)\n    }\n}\n";
+        let want = r#"group reflexes {
+    for c in gains.joints {
+        net control[c] = pi_controller(
+            kp = c.p,
+            ki = c.i,
+            fast_factor = c.fast_factor,
+            fast_offset = c.fast_offset,
+            effort_radius = j.effort_limit,
+            tau_fast = gains.tau_fast * 1 s,
+            tau_slow = gains.tau_slow * 1 s,
+            y_radius = gains.y_radius,
+        )
+    }
+}
+"#;
+        assert_eq!(check(src), want);
+        // Up to 100 columns stay on one line, one more breaks.
+        let fits = format!("const aaaaaa = f({})", ["argument_0"; 7].join(", "));
+        assert_eq!(fits.len(), 100);
+        assert_eq!(check(&fits), fits.clone() + "\n");
+        let over = fits.replace("f(", "ff(");
+        assert_eq!(check(&over), format!("const aaaaaa = ff(\n{}\n)\n", ["    argument_0,"; 7].join("\n")));
+        // Template parameters break the same way.
+        let src = format!("template t({}) {{}}", ["parameter = 100 ms"; 6].join(", "));
+        assert_eq!(check(&src), format!("template t(\n{}\n) {{}}\n", ["    parameter = 100 ms,"; 6].join("\n")));
+    }
+
+    #[test]
+    fn vectors_that_do_not_fit_take_one_element_per_line_and_matrices_one_row() {
+        let rows = [
+            "[1, 0, 0]",
+            "[0, 1, 0]",
+            "[0, 0, 1]",
+            "[1, 1, 0]",
+            "[0, 1, 1]",
+            "[1, 0, 1]",
+            "[1, 1, 1]",
+            "[0, 0, 0]",
+            "[2, 0, 0]",
+            "[0, 2, 0]",
+            "[0, 0, 2]",
+            "[2, 2, 0]",
+            "[0, 2, 2]",
+            "[2, 0, 2]",
+            "[2, 2, 2]",
+        ];
+        let src = format!("a -> b {{ transform = [{}] }}", rows.join(", "));
+        let want = r#"a -> b {
+    transform = [
+        [1, 0, 0],
+        [0, 1, 0],
+        [0, 0, 1],
+        [1, 1, 0],
+        [0, 1, 1],
+        [1, 0, 1],
+        [1, 1, 1],
+        [0, 0, 0],
+        [2, 0, 0],
+        [0, 2, 0],
+        [0, 0, 2],
+        [2, 2, 0],
+        [0, 2, 2],
+        [2, 0, 2],
+        [2, 2, 2],
+    ]
+}
+"#;
+        assert_eq!(check(&src), want);
+        // A small matrix stays as it is.
+        let small = "a -> b { transform = [[1, 0, 0], [0, 1, 0]], synapse = 5 ms }\n";
+        assert_eq!(check(small), small);
+        // A row that does not fit breaks too.
+        let long_row = ["0.125"; 17].join(", ");
+        let want = format!("const w = [\n    [\n{}\n    ],\n    [2],\n]\n", ["        0.125,"; 17].join("\n"));
+        assert_eq!(check(&format!("const w = [[{long_row}], [2]]")), want);
+    }
+
+    #[test]
+    fn lists_inside_broken_lists_break_only_if_they_do_not_fit_either() {
+        let src = "const q = outer(alpha, inner(first_argument_number_one, second_argument_number_two, \
+                   third_argument_three), [first_element_of_the_vector, second_element_of_the_vector, \
+                   third_element_of_it, and_one_more_element])";
+        let want = r#"const q = outer(
+    alpha,
+    inner(first_argument_number_one, second_argument_number_two, third_argument_three),
+    [
+        first_element_of_the_vector,
+        second_element_of_the_vector,
+        third_element_of_it,
+        and_one_more_element,
+    ],
+)
+"#;
+        assert_eq!(check(src), want);
+    }
+
+    #[test]
+    fn only_the_list_that_ends_an_expression_breaks() {
+        // A lambda body: the vector breaks, the lambda stays on the opening line.
+        let src = "node n { function = x => [strongest(x, 0), strongest(x, 1), strongest(x, 2), \
+                   strongest(x, 3), strongest(x, 4)] }";
+        let want = r#"node n {
+    function = x => [
+        strongest(x, 0),
+        strongest(x, 1),
+        strongest(x, 2),
+        strongest(x, 3),
+        strongest(x, 4),
+    ]
+}
+"#;
+        assert_eq!(check(src), want);
+        let src =
+            "const s = f(first_argument_number_one, second_argument_number_two) + g(third_argument, fourth, fifth)";
+        let want = r#"const s = f(first_argument_number_one, second_argument_number_two) + g(
+    third_argument,
+    fourth,
+    fifth,
+)
+"#;
+        assert_eq!(check(src), want);
+        // Lists followed by more of their expression, operators and `if … then … else`
+        // stay on one line; so does a list that would open past the limit.
+        for src in [
+            "const m = lookup(first_argument_number_one, second_argument_number_two, third_argument_three).y",
+            "const m = lookup(first_argument_number_one, second_argument_number_two, third_argument_three) * 2",
+            "fn osc_rate(x, hold, rest, stop) = if osc_stopping(x) then -stop else if osc_idle(x) then -rest \
+             else hold * (1 - osc_r2(x))",
+            "const a = b + ccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccccc + f(x, y)",
+            "param gain[f(first_argument_number_one, second_argument_number_two, third_argument_number_three)] = 1",
+        ] {
+            assert_eq!(check(src), format!("{src}\n"));
+        }
+        assert_eq!(
+            format_expr(&parse_expr(FileId(0), &format!("f({})", ["a"; 60].join(", "))).unwrap()).lines().count(),
+            1
+        );
+    }
+
+    #[test]
+    fn comments_in_lists_stay_with_their_items() {
+        let src = r#"template pi_controller(
+    kp,                     // P part
+    ki, fast_factor,
+    // Neurons:
+    n_error = 500, n_fast = 1000 /* thousand */
+) // after the list
+{
+}
+net n = tmpl(a, // first
+  b)
+const c = f(a + /* in a */ b, g(x, // in g
+  y))
+"#;
+        let want = r#"template pi_controller(
+    kp, // P part
+    ki,
+    fast_factor,
+    // Neurons:
+    n_error = 500,
+    n_fast = 1000, /* thousand */
+    // after the list
+) {}
+net n = tmpl(
+    a, // first
+    b,
+)
+const c = f(
+    /* in a */
+    a + b,
+    g(
+        x, // in g
+        y,
+    ),
+)
+"#;
+        assert_eq!(check(src), want);
+        // Comments where the header cannot break still go above the statement.
+        assert_eq!(check("const c = f(x) + /* c */ g(y)"), "/* c */\nconst c = f(x) + g(y)\n");
     }
 
     #[test]

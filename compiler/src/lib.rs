@@ -15,6 +15,7 @@ pub mod inspect;
 pub mod ir;
 pub mod load;
 pub mod nef;
+pub mod plot;
 pub mod resolve;
 pub mod rng;
 pub mod sim;

@@ -44,6 +44,38 @@ enum Command {
         #[arg(long, conflicts_with = "check")]
         stdout: bool,
     },
+    /// Solve the NEF build (and run the model's training steps); print a build report.
+    Build {
+        file: PathBuf,
+        /// Write every built parameter (gains, biases, encoders, eval points, decoders,
+        /// initial voltages) and the IR as JSON.
+        #[arg(long)]
+        export: Option<PathBuf>,
+        /// Skip the model's offline training steps.
+        #[arg(long)]
+        no_train: bool,
+    },
+    /// Run the reference simulator.
+    Simulate {
+        file: PathBuf,
+        /// Number of steps.
+        #[arg(long, conflicts_with = "duration", required_unless_present = "duration")]
+        steps: Option<u64>,
+        /// Simulated time, e.g. `2.5` (seconds).
+        #[arg(long)]
+        duration: Option<f64>,
+        /// Input CSV (see docs/simulate.md).
+        #[arg(long)]
+        input: Option<PathBuf>,
+        /// Write probe traces as CSV.
+        #[arg(long)]
+        probe_out: Option<PathBuf>,
+        /// Plot the probes (.svg or .png).
+        #[arg(long)]
+        plot: Option<PathBuf>,
+        #[arg(long, value_enum, default_value = "f64")]
+        precision: Precision,
+    },
     /// Explain a diagnostic code, e.g. `snnc explain E0401`.
     Explain { code: String },
 }
@@ -72,6 +104,11 @@ fn run() -> u8 {
         Command::Check { files, time } => check(&files, time),
         Command::Inspect { file, json } => inspect(&file, json),
         Command::Fmt { files, check, stdout } => fmt(&files, check, stdout),
+        Command::Build { file, export, no_train } => build(&file, export.as_deref(), !no_train),
+        Command::Simulate { file, steps, duration, input, probe_out, plot, precision } => {
+            let opts = SimOptions { steps, duration, input, probe_out, plot, precision };
+            simulate(&file, &opts)
+        }
         Command::Explain { code } => match crate::diag::codes::explain(&code) {
             Some(text) => {
                 println!("{}: {text}", code.to_ascii_uppercase());
@@ -83,6 +120,21 @@ fn run() -> u8 {
             }
         },
     }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Precision {
+    F32,
+    F64,
+}
+
+struct SimOptions {
+    steps: Option<u64>,
+    duration: Option<f64>,
+    input: Option<PathBuf>,
+    probe_out: Option<PathBuf>,
+    plot: Option<PathBuf>,
+    precision: Precision,
 }
 
 fn print_diagnostics(c: &Checked) {
@@ -169,6 +221,138 @@ fn fmt(files: &[PathBuf], check: bool, stdout: bool) -> u8 {
         }
     }
     worst
+}
+
+fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} ({eta})")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Check, build and train a model; diagnostics are printed. `Err` is the exit code.
+fn built(file: &Path, train: bool) -> Result<(Checked, crate::nef::BuiltModel), u8> {
+    let mut c = load::check_file(file);
+    print_diagnostics(&c);
+    let Some(model) = &c.model else { return Err(c.exit_code()) };
+    let mut b = match crate::nef::build(model) {
+        Ok(b) => b,
+        Err(ds) => {
+            for d in &ds {
+                eprint!("{}", render(d, &c.sources));
+            }
+            return Err(1);
+        }
+    };
+    if train && !model.trainings.is_empty() {
+        let mut bars: Option<indicatif::ProgressBar> = None;
+        let mut progress = |name: &str, done: usize, total: usize| {
+            let bar = bars.get_or_insert_with(|| progress_bar(total as u64, &format!("training {name}")));
+            bar.set_position(done as u64);
+            if done == total {
+                bar.finish_and_clear();
+                bars = None;
+            }
+        };
+        let model = c.model.clone().expect("checked");
+        if let Err(d) = crate::sim::train::run(&model, &mut b, &mut c.sources, &mut progress) {
+            eprint!("{}", render(&d, &c.sources));
+            return Err(1);
+        }
+    }
+    Ok((c, b))
+}
+
+fn build(file: &Path, export: Option<&Path>, train: bool) -> u8 {
+    let start = Instant::now();
+    let (c, b) = match built(file, train) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let m = c.model.as_ref().expect("built");
+    let elapsed = start.elapsed();
+    print!("{}", crate::nef::report::render(m, &b));
+    println!("built in {:.1} ms", elapsed.as_secs_f64() * 1e3);
+    if let Some(path) = export {
+        let json = serde_json::json!({ "model": m, "built": b });
+        if let Err(e) = std::fs::write(path, serde_json::to_string(&json).expect("serialisable")) {
+            eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
+            return 2;
+        }
+    }
+    0
+}
+
+fn simulate(file: &Path, o: &SimOptions) -> u8 {
+    let (mut c, b) = match built(file, true) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let m = c.model.clone().expect("built");
+    let table = match &o.input {
+        Some(p) => match crate::sim::io::read_inputs(&m, p, &mut c.sources) {
+            Ok(t) => Some(t),
+            Err(d) => {
+                eprint!("{}", render(&d, &c.sources));
+                return if d.code == "E0001" { 2 } else { 1 };
+            }
+        },
+        None => None,
+    };
+    let steps = match (o.steps, o.duration) {
+        (Some(s), _) => s,
+        (None, Some(d)) if d.is_finite() && d >= 0.0 => (d / m.dt).round() as u64,
+        _ => {
+            eprintln!("error: give --steps N or --duration SECONDS (a finite, non-negative number)");
+            return 2;
+        }
+    };
+    let data = match o.precision {
+        Precision::F64 => run_sim::<f64>(&m, &b, table.as_ref(), steps),
+        Precision::F32 => run_sim::<f32>(&m, &b, table.as_ref(), steps),
+    };
+    let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
+    if let Some(path) = &o.probe_out {
+        let mut out = Vec::new();
+        crate::sim::io::write_probes(&m, &refs, steps as usize, &mut out).expect("writing to memory");
+        if let Err(e) = write_atomically(path, &String::from_utf8(out).expect("CSV is UTF-8")) {
+            eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
+            return 2;
+        }
+    }
+    if let Some(path) = &o.plot {
+        if let Err(e) = crate::plot::probes(&m, &refs, steps as usize, path) {
+            eprintln!("error[E0001]: cannot plot to `{}`: {e}", path.display());
+            return 2;
+        }
+    }
+    eprintln!("simulated {} steps ({:.3} s) of {}", steps, steps as f64 * m.dt, m.name);
+    0
+}
+
+fn run_sim<F: crate::sim::Real>(
+    m: &crate::ir::Model,
+    b: &crate::nef::BuiltModel,
+    table: Option<&crate::sim::io::InputTable>,
+    steps: u64,
+) -> Vec<Vec<f64>> {
+    let mut sim = crate::sim::Simulator::<F>::new(m, b);
+    let bar = progress_bar(steps, "simulating");
+    for k in 1..=steps {
+        if let Some(t) = table {
+            crate::sim::train::feed(&mut sim, t, k);
+        }
+        sim.step();
+        if k % 1000 == 0 {
+            bar.set_position(k);
+        }
+    }
+    bar.finish_and_clear();
+    (0..m.probes.len()).map(|i| sim.probe_data(i).to_vec()).collect()
 }
 
 /// Write through a temporary file and rename, so an interrupted write never leaves a

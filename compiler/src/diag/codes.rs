@@ -35,6 +35,9 @@ pub const CODES: &[(&str, &str)] = &[
     ("E0802", "a neuron's max rate and intercept admit no gain and bias"),
     ("E0803", "a decoded function is not finite at some evaluation points"),
     ("E0804", "decoders cannot be solved (no activity, or a singular system)"),
+    ("E0901", "a CSV file is malformed"),
+    ("E0902", "a CSV column names no model input"),
+    ("E0903", "a CSV value is not a finite number, or times decrease"),
     ("W0001", "an input is never used"),
     ("W0002", "an output is never driven"),
 ];

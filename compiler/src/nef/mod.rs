@@ -19,6 +19,7 @@
 
 pub mod dists;
 pub mod neurons;
+pub mod report;
 mod solve;
 
 use crate::diag::Diagnostic;
@@ -86,6 +87,9 @@ pub struct BuiltModel {
     /// Decoders (`size × n`) of probes on an ensemble's value, as Nengo solves them for a
     /// probe (identity at the ensemble's points, default regularisation); `None` otherwise.
     pub probes: Vec<Option<Matrix>>,
+    /// Weights of each synapse group's synapses, in the IR's order; training steps may
+    /// change them.
+    pub synapse_weights: Vec<Vec<f64>>,
 }
 
 /// Streams of one object for one purpose.
@@ -181,17 +185,19 @@ fn sample_scalar(d: &Dist, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
 /// Activities of an ensemble's neurons at points (`m × d`): `m × n`, row-major.
 pub fn activities(e: &ir::Ensemble, b: &BuiltEnsemble, points: &Matrix) -> Matrix {
     let (n, d) = (e.n_neurons, e.dims);
+    // Nengo: x·(encoders/radius), then gain·x + bias.
+    let enc: Vec<f64> = b.encoders.data.iter().map(|v| v / e.radius).collect();
     let mut a = Matrix::zeros(points.rows, n);
     for p in 0..points.rows {
         let x = points.row(p);
+        let row = &mut a.data[p * n..(p + 1) * n];
         for i in 0..n {
-            // Nengo: x·(encoders/radius), then gain·x + bias.
-            let enc = b.encoders.row(i);
+            let enc = &enc[i * d..(i + 1) * d];
             let mut dot = 0.0;
             for k in 0..d {
-                dot += x[k] * (enc[k] / e.radius);
+                dot += x[k] * enc[k];
             }
-            a.data[p * n + i] = neurons::rate(&e.neuron, b.gain[i] * dot + b.bias[i]);
+            row[i] = neurons::rate(&e.neuron, b.gain[i] * dot + b.bias[i]);
         }
     }
     a
@@ -220,7 +226,7 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
             }
         })
         .collect();
-    let mut cache: Cache = HashMap::new();
+    let mut cache = factorise_shared(model, &ensembles);
     let mut connections = Vec::with_capacity(model.connections.len());
     for c in model.connections.values() {
         match build_connection(model, &ensembles, c, &mut cache) {
@@ -255,7 +261,9 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
         probes.push(decoded);
     }
     if errors.is_empty() {
-        Ok(BuiltModel { ensembles, populations, connections, probes })
+        let synapse_weights =
+            model.synapse_groups.values().map(|g| g.synapses.iter().map(|s| s.weight).collect()).collect();
+        Ok(BuiltModel { ensembles, populations, connections, probes, synapse_weights })
     } else {
         Err(errors)
     }
@@ -355,6 +363,49 @@ fn decode(
         cache.insert(key, f);
     }
     Ok(cache[&key].solve(&targets))
+}
+
+/// Factorise, in parallel, every (ensemble, regularisation) pair that connections and
+/// probes decode at the ensemble's own points. Each factorisation is computed by one
+/// thread alone, so the result does not depend on the thread count.
+fn factorise_shared(model: &Model, ens: &[BuiltEnsemble]) -> Cache {
+    let mut keys: Vec<(usize, u64)> = Vec::new();
+    for c in model.connections.values() {
+        if let (ObjRef::Ensemble(e), Port::Value, None) = (c.pre.obj, c.pre.port, &c.eval_points) {
+            let Solver::LstsqL2 { reg } = c.solver;
+            keys.push((e.index(), reg.to_bits()));
+        }
+    }
+    for p in &model.probes {
+        if let (ObjRef::Ensemble(e), ir::ProbeWhat::Value) = (p.obj, p.what) {
+            keys.push((e.index(), 0.1f64.to_bits()));
+        }
+    }
+    keys.sort_unstable();
+    keys.dedup();
+    // Largest first, dealt round-robin, to balance the threads.
+    keys.sort_by_key(|&(e, _)| std::cmp::Reverse(ens[e].eval_points.rows * ens[e].gain.len() * ens[e].gain.len()));
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(keys.len().max(1));
+    let results: Vec<Vec<((usize, u64), solve::Factored)>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let keys = &keys;
+                s.spawn(move || {
+                    keys.iter()
+                        .skip(t)
+                        .step_by(threads)
+                        .filter_map(|&(e, reg)| {
+                            let id = ir::Id::new(e);
+                            let a = activities(&model.ensembles[id], &ens[e], &ens[e].eval_points);
+                            solve::Factored::new(a, f64::from_bits(reg)).ok().map(|f| ((e, reg), f))
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().expect("factorisation thread")).collect()
+    });
+    results.into_iter().flatten().collect()
 }
 
 fn build_connection(

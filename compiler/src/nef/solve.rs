@@ -4,8 +4,11 @@
 //! is kept so that every function decoded from the same activities reuses it.
 
 use super::Matrix;
+use faer::linalg::matmul::triangular::{
+    self, BlockStructure::Rectangular as Full, BlockStructure::TriangularLower as Lower,
+};
 use faer::linalg::solvers::{Llt, Solve};
-use faer::{Mat, Side};
+use faer::{Accum, Mat, Par, Side};
 
 pub struct Factored {
     /// Activities, `m × n`.
@@ -25,7 +28,14 @@ impl Factored {
         let sigma = reg * max;
         let lambda = m as f64 * sigma * sigma;
         let dual = m < n;
-        let mut g = if dual { &a * a.transpose() } else { a.transpose() * &a };
+        // Only the lower triangle: the factorisation reads no more.
+        let k = if dual { m } else { n };
+        let mut g = Mat::<f64>::zeros(k, k);
+        if dual {
+            triangular::matmul(g.as_mut(), Lower, Accum::Replace, &a, Full, a.transpose(), Full, 1.0, Par::Seq);
+        } else {
+            triangular::matmul(g.as_mut(), Lower, Accum::Replace, a.transpose(), Full, &a, Full, 1.0, Par::Seq);
+        }
         for i in 0..g.nrows() {
             g[(i, i)] += lambda;
         }

@@ -56,7 +56,9 @@ impl<'a> Resolver<'a> {
         // Node functions first: connections need the nodes' sizes.
         for p in &pending {
             if let Pending::Node { id, props, scope } = p {
-                let _ = self.node(*id, *props, scope);
+                if self.node(*id, *props, scope).is_err() {
+                    self.poisoned.insert(*id);
+                }
             }
         }
         for p in &pending {
@@ -576,6 +578,10 @@ impl<'a> Resolver<'a> {
             (Port::Neurons, _, _) => self.model.neuron_count(obj),
         };
         if let ObjRef::Node(id) = obj {
+            // Its own error was reported; its connections would only repeat it.
+            if self.poisoned.contains(&id) {
+                return Err(super::Reported);
+            }
             let node = &self.model.nodes[id];
             let path = node.path.clone();
             match (&node.kind, role) {

@@ -67,6 +67,8 @@ pub struct Resolver<'a> {
     synapse_count: usize,
     /// How many unnamed connections have each path, for [`connect`]'s unique names.
     conn_paths: HashMap<String, usize>,
+    /// Nodes whose declaration failed: connections to them are skipped silently.
+    poisoned: std::collections::HashSet<NodeId>,
 }
 
 /// Resolve a loaded program. Returns `None` when errors were reported.
@@ -107,6 +109,7 @@ pub fn resolve(prog: &Program, sources: &SourceMap, diags: &mut Diagnostics) -> 
         iterations: 0,
         synapse_count: 0,
         conn_paths: HashMap::new(),
+        poisoned: Default::default(),
     };
     r.declare_program(root);
     r.connect_all();

@@ -10,8 +10,9 @@
 //!    a synapse, the synapse output of the *previous* step (Nengo's one-step delay), or
 //!    with `delay = D` steps, the output of D steps before that; without a synapse,
 //!    this step's `weighted`.
-//! 3. Learning: `delta = outer(−κ·dt/n · error, â)`, reading the error and the filtered
-//!    pre activities â as they were before this step's update.
+//! 3. Learning: `delta = outer(−κ·dt/n · error, â)`, reading the error as delivered this
+//!    step and the pre activities â filtered *including* this step's spikes (Nengo runs
+//!    the PES pre synapse in "set" mode).
 //! 4. Updates: every synapse `x ← a·x + b·weighted` (zero-order hold: a = e^(−dt/τ),
 //!    b = −expm1(−dt/τ)), delay lines, PES activity filters.
 //! 5. Probes record (a probe with a synapse records its filter's previous output, as in
@@ -22,7 +23,9 @@
 //! spike-time interpolation); initial voltages come from the build.
 
 pub mod filters;
+pub mod io;
 pub mod real;
+pub mod train;
 
 use crate::ir::{self, Model, NeuronType, NodeKind, ObjRef, Port, ProbeWhat, Synapse, Target};
 use crate::nef::BuiltModel;
@@ -338,13 +341,14 @@ impl<'m, F: Real> Simulator<'m, F> {
         let groups = model
             .synapse_groups
             .values()
-            .map(|g| {
+            .zip(&built.synapse_weights)
+            .map(|(g, weights)| {
                 let n_pre = model.neuron_count(g.pre);
                 let rows = model.neuron_count(g.post);
                 let mut fanout = vec![Vec::new(); n_pre];
                 let mut max_delay = 0;
-                for s in &g.synapses {
-                    fanout[s.pre as usize].push((s.post, F::from_f64(s.weight), s.delay_steps));
+                for (s, &w) in g.synapses.iter().zip(weights) {
+                    fanout[s.pre as usize].push((s.post, F::from_f64(w), s.delay_steps));
                     max_delay = max_delay.max(s.delay_steps as usize);
                 }
                 let filter = Filter::new(g.synapse, dt);
@@ -713,9 +717,12 @@ impl<'m, F: Real> Simulator<'m, F> {
             let p = s.pes.as_mut().expect("checked above");
             let rate = p.rate_param.map_or(p.rate, |id| params[id.index()]);
             p.error = error;
-            // â before this step's update (Nengo's SimPES reads it before the filter runs).
-            let acts: Vec<F> =
-                if p.filter.states() == 0 { spikes.clone() } else { p.acts[p.acts.len() - cols..].to_vec() };
+            // â includes this step's spikes: Nengo builds the pre synapse of PES in "set"
+            // mode, so it runs before SimPES reads it (unlike connection synapses).
+            if p.filter.states() > 0 {
+                p.filter.update(&mut p.acts, &spikes);
+            }
+            let acts: &[F] = if p.filter.states() == 0 { &spikes } else { &p.acts[p.acts.len() - cols..] };
             if p.enabled {
                 let alpha = F::from_f64(-rate * dt / cols as f64);
                 for r in 0..s.rows {
@@ -726,9 +733,6 @@ impl<'m, F: Real> Simulator<'m, F> {
                 }
             } else {
                 p.delta.iter_mut().for_each(|d| *d = F::ZERO);
-            }
-            if p.filter.states() > 0 {
-                p.filter.update(&mut p.acts, &spikes);
             }
         }
     }

@@ -1,0 +1,189 @@
+//! CSV in and out of simulations.
+//!
+//! **Input**: a header naming model input channels — `name` (a size-1 input), `name[i]`,
+//! or `name[row]` for inputs sized by a table — then one row of numbers per step. If the
+//! first column is `t`, each row instead holds from its time until the next row's time
+//! (zero-order hold), so a recording at any rate drives a model at its own step. Channels
+//! the file does not name are 0. **Probes**: `t`, then one column per probe component
+//! (`name` for size 1, else `name[i]`), one row per step, numbers in the shortest form
+//! that reads back to the same `f64`.
+
+use crate::diag::Diagnostic;
+use crate::ir::{Model, NodeId, NodeKind};
+use crate::source::{FileId, SourceMap, Span};
+use std::io::Write;
+use std::path::Path;
+
+/// A parsed input file.
+pub struct InputTable {
+    /// For each column: the input node and channel it drives.
+    pub columns: Vec<(NodeId, usize)>,
+    pub times: Option<Vec<f64>>,
+    /// Row-major values, `rows × columns.len()`.
+    pub values: Vec<f64>,
+    pub rows: usize,
+}
+
+/// Map a column name to an input channel.
+pub fn channel(model: &Model, name: &str) -> Option<(NodeId, usize)> {
+    let (base, index) = match name.split_once('[') {
+        Some((b, rest)) => (b, Some(rest.strip_suffix(']')?)),
+        None => (name, None),
+    };
+    let (id, node) = model.inputs().find(|(_, n)| n.path == base)?;
+    match index {
+        None if node.size_out == 1 => Some((id, 0)),
+        None => None,
+        Some(i) => {
+            if let Ok(k) = i.parse::<usize>() {
+                return (k < node.size_out).then_some((id, k));
+            }
+            match &node.kind {
+                NodeKind::Input { labels: Some(l), .. } => l.iter().position(|x| x == i).map(|k| (id, k)),
+                _ => None,
+            }
+        }
+    }
+}
+
+/// Read an input CSV. Errors point into the file (registered in `sources`).
+pub fn read_inputs(model: &Model, path: &Path, sources: &mut SourceMap) -> Result<InputTable, Diagnostic> {
+    let id = crate::load::read_source(sources, path, None)?;
+    parse_inputs(model, id, &sources.get(id).text.clone())
+}
+
+fn at(file: FileId, text: &str, line: usize, col: usize) -> Span {
+    // Byte offset of 1-based line and column (columns counted in fields here).
+    let start: usize = text.split_inclusive('\n').take(line - 1).map(str::len).sum();
+    let line_text = text[start..].lines().next().unwrap_or("");
+    let mut offset = 0;
+    for (i, field) in line_text.split(',').enumerate() {
+        if i + 1 == col {
+            return Span::new(file, start + offset, start + offset + field.len().max(1));
+        }
+        offset += field.len() + 1;
+    }
+    Span::new(file, start, start + line_text.len().max(1))
+}
+
+pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTable, Diagnostic> {
+    let mut reader = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let headers = reader
+        .headers()
+        .map_err(|e| {
+            Diagnostic::error("E0901", format!("cannot read the CSV header: {e}")).at(at(file, text, 1, 1), "here")
+        })?
+        .clone();
+    let timed = headers.get(0) == Some("t");
+    let mut columns = Vec::new();
+    for (i, h) in headers.iter().enumerate().skip(usize::from(timed)) {
+        match channel(model, h) {
+            Some(c) => columns.push(c),
+            None => {
+                let names: Vec<String> = model
+                    .inputs()
+                    .map(
+                        |(_, n)| {
+                            if n.size_out == 1 {
+                                n.path.clone()
+                            } else {
+                                format!("{}[0..{}]", n.path, n.size_out)
+                            }
+                        },
+                    )
+                    .collect();
+                return Err(Diagnostic::error("E0902", format!("column `{h}` is not a model input channel"))
+                    .at(at(file, text, 1, i + 1), "unknown column")
+                    .note(format!("inputs: {}", if names.is_empty() { "none".into() } else { names.join(", ") })));
+            }
+        }
+    }
+    let mut values = Vec::new();
+    let mut times = Vec::new();
+    let mut rows = 0;
+    for (r, rec) in reader.records().enumerate() {
+        let line = r + 2;
+        let rec = rec.map_err(|e| {
+            Diagnostic::error("E0901", format!("malformed CSV row: {e}")).at(at(file, text, line, 1), "here")
+        })?;
+        if rec.len() != headers.len() {
+            return Err(Diagnostic::error(
+                "E0901",
+                format!("row has {} fields, the header has {}", rec.len(), headers.len()),
+            )
+            .at(at(file, text, line, 1), "this row"));
+        }
+        for (c, field) in rec.iter().enumerate() {
+            let v: f64 = field.parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| {
+                Diagnostic::error("E0903", format!("`{field}` is not a finite number"))
+                    .at(at(file, text, line, c + 1), "here")
+            })?;
+            if timed && c == 0 {
+                if times.last().is_some_and(|&p| v < p) {
+                    return Err(Diagnostic::error("E0903", "times must not decrease")
+                        .at(at(file, text, line, 1), "earlier than the row above"));
+                }
+                times.push(v);
+            } else {
+                values.push(v);
+            }
+        }
+        rows += 1;
+    }
+    Ok(InputTable { columns, times: timed.then_some(times), values, rows })
+}
+
+impl InputTable {
+    /// The row in force at step `k` (1-based; time `k·dt`), if any.
+    pub fn row_at(&self, k: u64, dt: f64) -> Option<&[f64]> {
+        if self.rows == 0 {
+            return None;
+        }
+        let r = match &self.times {
+            // Last row whose time is at or before this step (with a tolerance for times
+            // written in decimal).
+            Some(ts) => {
+                let t = k as f64 * dt + 1e-9 * dt;
+                match ts.partition_point(|&x| x <= t) {
+                    0 => return None,
+                    n => n - 1,
+                }
+            }
+            None => (k as usize - 1).min(self.rows - 1),
+        };
+        let w = self.columns.len();
+        Some(&self.values[r * w..(r + 1) * w])
+    }
+}
+
+/// Header names of the probe CSV.
+pub fn probe_columns(model: &Model) -> Vec<String> {
+    let mut out = vec!["t".to_string()];
+    for p in &model.probes {
+        if p.size == 1 {
+            out.push(p.name.clone());
+        } else {
+            out.extend((0..p.size).map(|i| format!("{}[{i}]", p.name)));
+        }
+    }
+    out
+}
+
+/// Write probe data (`data[p]` is `steps × size` of probe p) as CSV.
+pub fn write_probes(model: &Model, data: &[&[f64]], steps: usize, out: &mut impl Write) -> std::io::Result<()> {
+    let cols = probe_columns(model);
+    writeln!(out, "{}", cols.join(","))?;
+    let mut line = String::new();
+    for k in 0..steps {
+        line.clear();
+        line.push_str(&format!("{}", (k + 1) as f64 * model.dt));
+        for (p, d) in model.probes.iter().zip(data) {
+            for v in &d[k * p.size..(k + 1) * p.size] {
+                line.push(',');
+                line.push_str(&format!("{v:?}"));
+            }
+        }
+        writeln!(out, "{line}")?;
+    }
+    Ok(())
+}
