@@ -1,6 +1,7 @@
 """Cross-check snnc's NEF build and reference simulator against Nengo 4.1.
 
 Usage: python3 crosscheck.py CASE.json [CASE.json ...] > result.json
+       python3 crosscheck.py --stats SPEC_JSON > stats.json
 
 Each CASE.json is written by `tests/tests/nengo.rs`: the snnc IR of a test network, every
 built parameter (gains, biases, encoders, evaluation points, weights, probe decoders,
@@ -14,6 +15,10 @@ ensemble) over `steps` steps. This script builds the same network in Nengo twice
    and probes equal to rounding.
 
 It prints one JSON object per case with the largest differences found.
+
+With --stats it measures Nengo with its *own* sampling, for comparing statistics with
+snnc's own sampling: decoding RMSE of f(u) = sin(uπ − π/2)/2 + 1/2 on a grid, averaged
+over seeds, per neuron count; and the frequency of a 2-D NEF oscillator.
 """
 
 import json
@@ -267,7 +272,59 @@ def check(case):
     return out
 
 
+
+
+# ---- statistics with each side's own sampling -----------------------------------------
+
+def f_target(u):
+    return np.sin(u * np.pi - np.pi / 2) / 2 + 0.5
+
+
+def nengo_rmse(n, seed, grid):
+    with nengo.Network(seed=seed) as net:
+        a = nengo.Ensemble(n, 1)
+        b = nengo.Node(size_in=1)
+        c = nengo.Connection(a, b, function=f_target)
+    with nengo.Simulator(net, progress_bar=False) as sim:
+        acts = nengo.builder.ensemble.get_activities(sim.data[a], a, grid[:, None])
+        dec = sim.data[c].weights
+    return float(np.sqrt(np.mean((acts @ dec.T - f_target(grid)[:, None]) ** 2)))
+
+
+def frequency(t, xy):
+    """Mean rotation rate of (x, y) in Hz: the slope of the unwrapped phase (robust to
+    the noise that makes zero crossings jitter)."""
+    phase = np.unwrap(np.arctan2(xy[:, 1], xy[:, 0]))
+    return float((phase[-1] - phase[0]) / (2 * np.pi * (t[-1] - t[0])))
+
+
+def nengo_oscillator(seed, hz, tau, seconds):
+    w = 2 * np.pi * hz
+    with nengo.Network(seed=seed) as net:
+        kick = nengo.Node(lambda t: [1.0, 0.0] if t < 0.1 else [0.0, 0.0])
+        osc = nengo.Ensemble(200, 2)
+        nengo.Connection(kick, osc)
+        nengo.Connection(osc, osc, synapse=tau,
+                         function=lambda x: [x[0] - w * tau * x[1], x[1] + w * tau * x[0]])
+        p = nengo.Probe(osc, synapse=0.01)
+    with nengo.Simulator(net, progress_bar=False) as sim:
+        sim.run(seconds)
+    keep = sim.trange() > 1.0
+    return frequency(sim.trange()[keep], sim.data[p][keep])
+
+
+def stats(spec):
+    grid = np.linspace(-1, 1, spec["grid"])
+    rmse = {str(n): float(np.mean([nengo_rmse(n, s, grid) for s in range(spec["seeds"])])) for n in spec["ns"]}
+    o = spec["oscillator"]
+    freqs = [nengo_oscillator(s, o["hz"], o["tau"], o["seconds"]) for s in range(o["seeds"])]
+    return {"rmse": rmse, "oscillator_hz": float(np.mean(freqs))}
+
+
 def main():
+    if sys.argv[1:2] == ["--stats"]:
+        json.dump(stats(json.loads(sys.argv[2])), sys.stdout, indent=1)
+        return
     results = []
     for path in sys.argv[1:]:
         with open(path) as f:

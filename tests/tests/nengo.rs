@@ -89,3 +89,104 @@ fn nengo_reproduces_snnc_builds_and_spikes() {
     }
     assert!(failures.is_empty(), "differences beyond tolerance in: {failures:?}");
 }
+
+/// RMSE of decoding f(u) = sin(uπ − π/2)/2 + 1/2 on a grid, from rates, for snnc's own
+/// sampling (mean over seeds).
+fn snnc_rmse(n: usize, seeds: u64, grid: &[f64]) -> f64 {
+    let mut total = 0.0;
+    for seed in 0..seeds {
+        let src = format!(
+            "model m {{ seed = {seed} }}\nfn f(u) = sin(u*pi - pi/2)/2 + 1/2\nensemble a {{ neurons = {n} }}\nnode b {{ size_in = 1 }}\na -> b : x => f(x)"
+        );
+        let m = snnc::load::check_text(Path::new("stats.snn"), &src).model.expect("valid");
+        let b = snnc::nef::build(&m).expect("builds");
+        let e = &m.ensembles[snnc::ir::Id::new(0)];
+        let points = snnc::nef::Matrix { rows: grid.len(), cols: 1, data: grid.to_vec() };
+        let acts = snnc::nef::activities(e, &b.ensembles[0], &points);
+        let dec = &b.connections[0].weights;
+        let mut se = 0.0;
+        for (p, &u) in grid.iter().enumerate() {
+            let y: f64 = (0..n).map(|i| acts.at(p, i) * dec.at(0, i)).sum();
+            let f = (u * std::f64::consts::PI - std::f64::consts::FRAC_PI_2).sin() / 2.0 + 0.5;
+            se += (y - f).powi(2);
+        }
+        total += (se / grid.len() as f64).sqrt();
+    }
+    total / seeds as f64
+}
+
+/// Frequency of snnc's 2-D oscillator (the same network Nengo builds in crosscheck.py).
+fn snnc_oscillator(seeds: u64, hz: f64, tau: f64, seconds: f64) -> f64 {
+    let mut total = 0.0;
+    for seed in 0..seeds {
+        let src = format!(
+            "model m {{ seed = {seed} }}\nconst w = 2*pi * {hz} Hz\nconst tau = {tau} s\nnode kick {{ function = t => if t < 100 ms then [1, 0] else [0, 0] }}\nensemble osc {{ neurons = 200, dims = 2 }}\nkick -> osc\nosc -> osc : x => [x[0] - w*tau*x[1], x[1] + w*tau*x[0]] {{ synapse = tau }}\nprobe xy = osc {{ synapse = 10 ms }}"
+        );
+        let m = snnc::load::check_text(Path::new("osc.snn"), &src).model.expect("valid");
+        let b = snnc::nef::build(&m).expect("builds");
+        let mut sim = snnc::sim::Simulator::<f64>::new(&m, &b);
+        let steps = (seconds / m.dt).round() as usize;
+        for _ in 0..steps {
+            sim.step();
+        }
+        // Slope of the unwrapped phase of (x, y) after the first second, as crosscheck.py.
+        let data = sim.probe_data(0);
+        let first = (1.0 / m.dt).round() as usize;
+        let mut phase = data[2 * first + 1].atan2(data[2 * first]);
+        let start = phase;
+        for k in first + 1..steps {
+            let p = data[2 * k + 1].atan2(data[2 * k]);
+            let mut d = p - phase.rem_euclid(2.0 * std::f64::consts::PI);
+            d = (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+            phase += d;
+        }
+        let span = (steps - 1 - first) as f64 * m.dt;
+        total += (phase - start) / (2.0 * std::f64::consts::PI * span);
+    }
+    total / seeds as f64
+}
+
+#[test]
+fn statistics_with_own_sampling_match_nengo() {
+    if !nengo_available() {
+        eprintln!("skipped: python3 with nengo 4.1.0 not found");
+        return;
+    }
+    let ns = [50usize, 100, 200, 400, 800];
+    let seeds = 8u64;
+    let grid: Vec<f64> = (0..1001).map(|i| -1.0 + 2.0 * i as f64 / 1000.0).collect();
+    let (hz, tau, seconds, osc_seeds) = (1.0, 0.1, 6.0, 3u64);
+    let spec = serde_json::json!({
+        "ns": ns, "seeds": seeds, "grid": grid.len(),
+        "oscillator": { "hz": hz, "tau": tau, "seconds": seconds, "seeds": osc_seeds },
+    });
+    let dir = workspace().join("tests/nengo");
+    let out =
+        Command::new("python3").arg(dir.join("crosscheck.py")).arg("--stats").arg(spec.to_string()).output().unwrap();
+    assert!(out.status.success(), "crosscheck.py --stats failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    let theirs: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut bad = Vec::new();
+    for n in ns {
+        let ours = snnc_rmse(n, seeds, &grid);
+        let nengo = theirs["rmse"][n.to_string()].as_f64().unwrap();
+        let rel = (ours - nengo).abs() / nengo;
+        eprintln!(
+            "decode RMSE n = {n:>3}: snnc {ours:.5}, Nengo {nengo:.5} ({:+.1} %)",
+            100.0 * (ours - nengo) / nengo
+        );
+        if rel > 0.10 {
+            bad.push(format!("rmse n={n}"));
+        }
+    }
+    let ours = snnc_oscillator(osc_seeds, hz, tau, seconds);
+    let nengo = theirs["oscillator_hz"].as_f64().unwrap();
+    let rel = (ours - nengo).abs() / nengo;
+    eprintln!(
+        "oscillator: snnc {ours:.4} Hz, Nengo {nengo:.4} Hz, target {hz} Hz ({:+.2} % vs Nengo)",
+        100.0 * (ours - nengo) / nengo
+    );
+    if rel > 0.01 {
+        bad.push("oscillator frequency".into());
+    }
+    assert!(bad.is_empty(), "outside tolerance: {bad:?}");
+}
