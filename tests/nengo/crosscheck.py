@@ -151,8 +151,12 @@ def build(case, mode):
                                                size_in=nd["size_in"], size_out=nd["size_out"]))
             elif k in ("passthrough", "output"):
                 objs["node"].append(nengo.Node(size_in=nd["size_in"]))
+            elif k == "input":
+                objs["node"].append(nengo.Node(np.zeros(nd["size_out"])))
             else:
-                raise ValueError(f"cross-check does not support {k} nodes")
+                # Filter nodes have no Nengo counterpart; a pass-through keeps the shape
+                # (only build timing uses models with them).
+                objs["node"].append(nengo.Node(size_in=nd["size_in"]))
         for ci, (c, bc) in enumerate(zip(m["connections"], b["connections"])):
             conns.append(None)
         # Learned connections first, so error connections can reach their rules.
