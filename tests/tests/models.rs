@@ -1,0 +1,80 @@
+//! The shipped models: they check cleanly, their sizes are the papers', they are laid out
+//! as `snnc fmt` lays them out, and they build.
+
+use std::path::{Path, PathBuf};
+
+fn models() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("models")
+}
+
+fn report(name: &str) -> snnc::inspect::Report {
+    let c = snnc::load::check_file(&models().join(name));
+    let errors: Vec<String> = c.diagnostics.list.iter().map(|d| snnc::diag::render(d, &c.sources)).collect();
+    assert!(errors.is_empty(), "{name}:\n{}", errors.join("\n"));
+    snnc::inspect::report(c.model.as_ref().unwrap())
+}
+
+fn group<'r>(r: &'r snnc::inspect::Report, path: &str) -> &'r snnc::inspect::Counts {
+    &r.subnets.iter().find(|s| s.path == path).unwrap_or_else(|| panic!("no sub-network `{path}`")).counts
+}
+
+#[test]
+fn softgrasp_has_the_papers_sizes() {
+    // Seed 001, Sec. III-D: primitives 22 ensembles / 4 400 neurons; reflexes with the
+    // classical PI controller 36 / 20 700.
+    let r = report("softgrasp.snn");
+    let p = group(&r, "primitives");
+    assert_eq!((p.ensembles, p.neurons), (22, 4400));
+    let x = group(&r, "reflexes");
+    assert_eq!((x.ensembles, x.neurons), (36, 20700));
+    assert_eq!(r.outputs[0].labels.as_ref().unwrap().len(), 9, "the SVH's nine joints");
+}
+
+#[test]
+fn adaptive_softgrasp_has_the_papers_sizes() {
+    // Adaptive controller variant: 21 ensembles / 7 350 neurons, PES online.
+    let r = report("softgrasp_adaptive.snn");
+    let x = group(&r, "reflexes");
+    assert_eq!((x.ensembles, x.neurons), (21, 7350));
+    assert!(x.learning_connections > 0);
+    assert_eq!(group(&r, "primitives").neurons, 4400);
+}
+
+#[test]
+fn pointing_has_450_neurons_and_about_20000_synapses() {
+    let r = report("pointing.snn");
+    assert_eq!(r.totals.population_neurons, 450);
+    assert!((18_000..=22_000).contains(&r.totals.synapses), "{} synapses", r.totals.synapses);
+    assert_eq!(r.trainings.len(), 1, "activity normalisation");
+}
+
+#[test]
+fn emg_reflex_has_the_classification_chain() {
+    let r = report("emg_reflex.snn");
+    let sizes: Vec<usize> =
+        r.ensembles.iter().filter(|e| e.path.starts_with("classification.")).map(|e| e.neurons).collect();
+    assert_eq!(sizes, [800, 500, 500, 500]);
+    assert_eq!(r.trainings.len(), 1, "offline PES on the recording");
+}
+
+#[test]
+fn semg_regression_checks() {
+    let r = report("semg_regression.snn");
+    assert_eq!(r.outputs.iter().map(|o| o.size).sum::<usize>(), 15, "the UB Hand's 15 joints");
+}
+
+#[test]
+fn shipped_models_are_formatted() {
+    let mut unformatted = Vec::new();
+    for entry in std::fs::read_dir(models()).unwrap().chain(std::fs::read_dir(models().join("lib")).unwrap()) {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "snn") {
+            let text = std::fs::read_to_string(&p).unwrap();
+            let formatted = snnc::fmt::format_source(snnc::source::FileId(0), &text).unwrap();
+            if formatted != text {
+                unformatted.push(p.display().to_string());
+            }
+        }
+    }
+    assert!(unformatted.is_empty(), "run `snnc fmt` on: {unformatted:?}");
+}
