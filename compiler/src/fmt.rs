@@ -12,20 +12,23 @@
 //! arguments of a call, the elements of a vector or the parameters of a template that do not
 //! fit on their line go one per line, one level deeper, each followed by a comma, and the
 //! closing bracket gets a line of its own at the indentation of the line that opened it.
-//! Items that still do not fit break their own lists the same way. Only a list that ends its
-//! part of the line can break: the last operand of an operator, a lambda body, an `else`
-//! branch, an argument, an element, a property value, the end of a statement header; one
-//! followed by more of its expression (`f(x) + 1`, `f(x).y`, `if f(x) then …`) and names and
-//! endpoints (`hand[a]`) stay on one line, as do operators, lambdas and `if … then … else`
-//! themselves. A list whose opening bracket would already be past the limit is not broken
-//! either: that would only add lines that are no shorter.
+//! Items that still do not fit break their own lists the same way. Nothing else breaks
+//! (operators, lambdas, `if … then … else`), and only a list that ends its part of the line
+//! can: one that ends an argument, an element, a property value or a statement header,
+//! possibly as the last operand of operators, a lambda body or an `else` branch
+//! (`x => [ … ]`, `a + f( … )`). Lists followed by more of their expression (`f(x) + 1`,
+//! `f(x).y`, `if f(x) then …`), indices, and names and endpoints (`hand[a]`) stay on one
+//! line. So does a list whose opening bracket would already be past the limit: its first
+//! line would be too long anyway, and a short list broken at the end of a long line
+//! (`… else hold * (1 - osc_r2(x))`) reads worse than the long line.
 //!
 //! Where a comment ends up:
 //! - before a statement (own line, at the statement's indentation) if it precedes it;
 //! - at the end of the line just printed if it follows a statement on the same source line;
 //! - in a broken list (a comment in a list forces it to break), on a line of its own before
-//!   the item it precedes, or after an item's comma if it followed that item on its line;
-//!   one in the part of an item that cannot break goes above the item;
+//!   the item it precedes, or after an item's comma if it followed that item on its line
+//!   (or the item's own list: `(g(…) /* c */)`); one in the part of an item that cannot
+//!   break goes above the item;
 //! - above the statement if it sits elsewhere in the statement's header (in a part of an
 //!   expression that cannot break, between keywords); one between a list that holds comments
 //!   and the end of the header goes at the end of that list, to stay after them;
@@ -106,6 +109,16 @@ struct ListItem {
     doc: Doc,
     /// Comments after the item's comma, each with a space before it.
     trailing: String,
+    /// `trailing` ends in a line comment: nothing more can follow on the line.
+    closed: bool,
+}
+
+impl ListItem {
+    fn trail(&mut self, comment: &str) {
+        self.trailing.push(' ');
+        self.trailing.push_str(comment);
+        self.closed = comment.starts_with("//");
+    }
 }
 
 /// Builds a [`Doc`] left to right.
@@ -116,6 +129,8 @@ struct DocBuf {
     flat: bool,
     /// Comments met before the first list in this part of the line; they go above it.
     leading: Vec<String>,
+    /// Where in the source the last list ends, once it has taken its comments.
+    after_list: Option<usize>,
 }
 
 impl DocBuf {
@@ -140,10 +155,6 @@ impl DocBuf {
             Doc::Concat(parts) => parts.into_iter().for_each(|p| self.doc(p)),
             list => self.parts.push(list),
         }
-    }
-
-    fn has_list(&self) -> bool {
-        self.parts.iter().any(|p| matches!(p, Doc::List(_)))
     }
 
     /// The last list, which (see the module documentation) is the one that can break.
@@ -473,7 +484,9 @@ impl<'a> Printer<'a> {
             while let Some(c) = self.take_before(end) {
                 rest.push(c.text.clone());
             }
-            out.last_list().expect("a list holds the comments").end.extend(rest);
+            let last = out.last_list().expect("a list holds the comments");
+            last.forced |= !rest.is_empty();
+            last.end.extend(rest);
         } else {
             self.moved_comments(end);
         }
@@ -548,8 +561,10 @@ impl<'a> Printer<'a> {
         let mut built: Vec<ListItem> = Vec::with_capacity(items.len());
         // Where the previous item, or the last comment after it on its line, ends.
         let mut prev_end = None;
+        // Comments in the previous item after its list, for lines of their own after it.
+        let mut after = Vec::new();
         for item in items {
-            let mut leading = Vec::new();
+            let mut leading = std::mem::take(&mut after);
             let mut end = 0;
             if self.peek().is_some() {
                 let start;
@@ -558,23 +573,30 @@ impl<'a> Printer<'a> {
             }
             let mut b = DocBuf { leading, ..DocBuf::default() };
             each(self, &mut b, item);
-            let mut trailing = String::new();
+            let mut item = ListItem { leading: Vec::new(), doc: Doc::text(""), trailing: String::new(), closed: false };
+            // Comments in the part of the item that cannot break go above it, those after
+            // its list after it (on its line if they were on the line the list ends).
+            let mut list_end = b.after_list;
             while let Some(c) = self.take_before(end) {
-                if b.has_list() {
-                    trailing.push(' ');
-                    trailing.push_str(&c.text);
-                } else {
-                    b.leading.push(c.text.clone());
+                match list_end {
+                    None => b.leading.push(c.text.clone()),
+                    Some(e) if after.is_empty() && !item.closed && self.adjacent(e, c.span.start as usize) => {
+                        item.trail(&c.text);
+                        list_end = Some(c.span.end as usize);
+                    }
+                    Some(_) => after.push(c.text.clone()),
                 }
             }
             prev_end = Some(end);
-            let leading = std::mem::take(&mut b.leading);
-            built.push(ListItem { leading, doc: b.finish(), trailing });
+            item.leading = std::mem::take(&mut b.leading);
+            item.doc = b.finish();
+            built.push(item);
         }
-        let mut end = Vec::new();
+        let mut end = after;
         if self.peek().is_some() {
             let close_pos = self.next_code(prev_end.unwrap_or(0));
             self.comments_between(close_pos, &mut prev_end, built.last_mut(), &mut end);
+            out.after_list = Some(close_pos + 1);
         }
         let forced =
             !end.is_empty() || built.iter().any(|i| !i.leading.is_empty() || !i.trailing.is_empty() || i.doc.forced());
@@ -592,9 +614,10 @@ impl<'a> Printer<'a> {
     ) {
         while let Some(c) = self.take_before(pos) {
             match (prev.as_deref_mut(), *prev_end) {
-                (Some(item), Some(e)) if own_lines.is_empty() && self.adjacent(e, c.span.start as usize) => {
-                    item.trailing.push(' ');
-                    item.trailing.push_str(&c.text);
+                (Some(item), Some(e))
+                    if own_lines.is_empty() && !item.closed && self.adjacent(e, c.span.start as usize) =>
+                {
+                    item.trail(&c.text);
                     *prev_end = Some(c.span.end as usize);
                 }
                 _ => own_lines.push(c.text.clone()),
@@ -1053,7 +1076,7 @@ impl<'a> Printer<'a> {
     /// postfix. It is followed by more of its expression, so it cannot break.
     fn postfix_base_into(&mut self, out: &mut DocBuf, e: &Expr) {
         let parens = matches!(e.kind, ExprKind::Unary(..) | ExprKind::Binary(..));
-        let mut b = DocBuf { flat: true, ..DocBuf::default() };
+        let mut b = DocBuf::flat();
         self.operand_into(&mut b, e, parens, false);
         out.push_str(&b.finish().flat());
     }
@@ -1586,6 +1609,20 @@ const c = f(
         x, // in g
         y,
     ),
+)
+"#;
+        assert_eq!(check(src), want);
+        // After an item's own list: on its line while that holds, then on lines of their own.
+        let src = "const c = f(a, (e(x, y // inner\n) // after e\n// own line\n) /* after ) */, b)";
+        let want = r#"const c = f(
+    a,
+    (e(
+        x,
+        y, // inner
+    )), // after e
+    // own line
+    /* after ) */
+    b,
 )
 "#;
         assert_eq!(check(src), want);

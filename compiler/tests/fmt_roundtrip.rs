@@ -600,6 +600,11 @@ proptest! {
     fn formatting_keeps_meaning_and_comments_and_is_idempotent(src in source()) {
         check_formatting(&src)?;
     }
+}
+
+proptest! {
+    // Its sources are larger; fewer of them keep the two tests at a few seconds each.
+    #![proptest_config(ProptestConfig::with_cases(128))]
 
     #[test]
     fn lines_fit_unless_a_token_is_too_long(src in wide_source()) {

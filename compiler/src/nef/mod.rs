@@ -358,11 +358,13 @@ fn decode(
         let f = solve::Factored::new(activities(e, be, pts), job.reg).map_err(fail)?;
         return Ok(f.solve(&targets));
     }
-    if !cache.contains_key(&key) {
-        let f = solve::Factored::new(activities(e, be, pts), job.reg).map_err(fail)?;
-        cache.insert(key, f);
-    }
-    Ok(cache[&key].solve(&targets))
+    let f = match cache.entry(key) {
+        std::collections::hash_map::Entry::Occupied(o) => o.into_mut(),
+        std::collections::hash_map::Entry::Vacant(v) => {
+            v.insert(solve::Factored::new(activities(e, be, pts), job.reg).map_err(fail)?)
+        }
+    };
+    Ok(f.solve(&targets))
 }
 
 /// Factorise, in parallel, every (ensemble, regularisation) pair that connections and

@@ -727,8 +727,8 @@ impl<'m, F: Real> Simulator<'m, F> {
                 let alpha = F::from_f64(-rate * dt / cols as f64);
                 for r in 0..s.rows {
                     let ae = alpha * p.error[r];
-                    for k in 0..cols {
-                        p.delta[r * cols + k] = ae * acts[k];
+                    for (d, a) in p.delta[r * cols..(r + 1) * cols].iter_mut().zip(acts) {
+                        *d = ae * *a;
                     }
                 }
             } else {
