@@ -27,8 +27,8 @@ pub fn render(m: &Model, b: &BuiltModel) -> String {
         let _ = writeln!(s, "  solver RMSE at the evaluation points: mean {mean:.4}");
         let mut worst = decoded.clone();
         worst.sort_by(|a, b| b.1.total_cmp(&a.1));
-        let _ = writeln!(s, "  largest:");
-        for (i, r) in worst.iter().take(8) {
+        let _ = writeln!(s, "  per connection, largest first:");
+        for (i, r) in worst.iter() {
             let _ = writeln!(s, "    {r:.4}  {}", m.connections[crate::ir::Id::new(*i)].path);
         }
     }
