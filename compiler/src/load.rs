@@ -60,8 +60,10 @@ pub fn check_file(path: &Path) -> Checked {
     let root = match read_source(&mut sources, path, None) {
         Ok(id) => id,
         Err(d) => {
+            // Unreadable is an I/O error (exit 2); readable but not text is a bad model (1).
+            let io_error = d.code == "E0001";
             diags.push(d);
-            return Checked { sources, diagnostics: diags, model: None, io_error: true };
+            return Checked { sources, diagnostics: diags, model: None, io_error };
         }
     };
     check_source(sources, root, diags)
@@ -230,8 +232,14 @@ impl Loader {
                     if let Some(pos) =
                         stack.iter().position(|(p, _)| *p == target).or((target == path).then_some(usize::MAX))
                     {
-                        let mut d = Diagnostic::error("E0201", format!("`use` cycle: `{}` uses itself", lit.value))
-                            .at(lit.span, "this file is already being loaded");
+                        let mut d = Diagnostic::error(
+                            "E0201",
+                            format!(
+                                "`use` cycle: `{}` is already being loaded by a file that uses this one",
+                                lit.value
+                            ),
+                        )
+                        .at(lit.span, "closes the cycle");
                         if pos != usize::MAX {
                             d = d.also(stack[pos].1, "the cycle starts here");
                         }

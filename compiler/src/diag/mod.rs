@@ -115,14 +115,22 @@ impl Diagnostics {
     }
 }
 
-/// The closest candidate by edit distance, for "did you mean" help.
+/// The closest candidate by edit distance, for "did you mean" help; ties go to the
+/// longer common prefix (`sinn` → `sin`, not `sign`). Names longer than 64 characters get
+/// no suggestion: nobody mistypes those, and the comparison is quadratic.
 pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    let limit = name.chars().count().div_ceil(3);
+    let len = name.chars().count();
+    if len > 64 {
+        return None;
+    }
+    let limit = len.div_ceil(3);
+    let prefix = |c: &str| name.chars().zip(c.chars()).take_while(|(a, b)| a == b).count();
     candidates
         .into_iter()
+        .filter(|c| c.chars().count().abs_diff(len) <= limit)
         .map(|c| (edit_distance(name, c), c))
         .filter(|(d, _)| *d <= limit)
-        .min_by(|a, b| a.0.cmp(&b.0).then(a.1.cmp(b.1)))
+        .min_by(|a, b| a.0.cmp(&b.0).then(prefix(b.1).cmp(&prefix(a.1))).then(a.1.cmp(b.1)))
         .map(|(_, c)| c)
 }
 
@@ -150,5 +158,8 @@ mod tests {
         assert_eq!(suggest("fingr", names), Some("finger"));
         assert_eq!(suggest("hnad", names), Some("hand"));
         assert_eq!(suggest("completely_else", names), None);
+        assert_eq!(suggest("sinn", ["sign", "sin"]), Some("sin"));
+        let long = "x".repeat(100_000);
+        assert_eq!(suggest(&long, [long.as_str()]), None);
     }
 }

@@ -390,7 +390,9 @@ impl<'a> Resolver<'a> {
                             let keys: Vec<String> = m.keys().cloned().collect();
                             let mut d = Diagnostic::error("E0304", format!("`{base}` has no member `{base}[{key}]`"))
                                 .at(e.span, "no such member");
-                            d = match suggest(&key, keys.iter().map(String::as_str)) {
+                            // Near numbers are no better guesses than far ones.
+                            let numeric = key.parse::<f64>().is_ok();
+                            d = match suggest(&key, keys.iter().map(String::as_str)).filter(|_| !numeric) {
                                 Some(s) => d.help(format!("did you mean `{base}[{s}]`?")),
                                 None => d.note(format!("members: {}", truncate_list(&keys))),
                             };
@@ -482,6 +484,13 @@ impl<'a> Resolver<'a> {
                     }
                     select = Some(compose(&select, (lo..hi).collect()));
                     text = format!("{text}[{lo}..{hi}]");
+                }
+                (Cur::Ent(Entity::Node(id)), Seg::Member(m @ ("neurons" | "spikes" | "voltage"), mspan)) => {
+                    let path = self.model.nodes[*id].path.clone();
+                    return self.fail(
+                        Diagnostic::error("E0304", format!("node `{path}` has no neurons"))
+                            .at(mspan, format!("`.{m}` needs an ensemble or a population")),
+                    );
                 }
                 (Cur::Ent(ent), seg) => {
                     let kind = ent.kind_name();

@@ -53,7 +53,7 @@ impl<'a> Resolver<'a> {
         // File scopes: each file sees its own top-level definitions and those of the files
         // it uses directly.
         for i in 0..self.prog.files.len() {
-            self.file_scopes.push(Scope::root(root, i));
+            self.file_scopes.push(self.record_scope(Scope::root(root, i)));
         }
         for i in 0..self.prog.files.len() {
             let scope = self.file_scopes[i].clone();
@@ -217,7 +217,7 @@ impl<'a> Resolver<'a> {
                 let local = member_path("", &base, &keys);
                 let sub = self.new_subnet(ns, &local, None, true, name.span);
                 self.register(ns, &base, keys, Entity::Subnet(sub), name.span)?;
-                let inner = Scope::child(scope, sub);
+                let inner = self.child_scope(scope, sub);
                 self.expand(&body.items, &inner, sub, place.nested());
                 Ok(())
             }
@@ -271,13 +271,13 @@ impl<'a> Resolver<'a> {
                 let mut otherwise = otherwise;
                 loop {
                     if c {
-                        self.expand(&then.items, &Scope::child(scope, ns), ns, place.nested());
+                        self.expand(&then.items, &self.child_scope(scope, ns), ns, place.nested());
                         return Ok(());
                     }
                     match otherwise {
                         None => return Ok(()),
                         Some(ast::Else::Block(b)) => {
-                            self.expand(&b.items, &Scope::child(scope, ns), ns, place.nested());
+                            self.expand(&b.items, &self.child_scope(scope, ns), ns, place.nested());
                             return Ok(());
                         }
                         Some(ast::Else::If(next)) => {
@@ -442,7 +442,7 @@ impl<'a> Resolver<'a> {
                     .at(span, "declared again here")
                     .also(first, "first declared here");
                 if keys.is_empty() {
-                    d = d.help(format!("inside a loop, index the name with the loop variable: `{base}[…]`"));
+                    d = d.help(format!("if this is inside a loop, index the name with the loop variable: `{base}[…]`"));
                 }
                 self.fail(d)
             }
@@ -828,7 +828,7 @@ impl<'a> Resolver<'a> {
         let sub = self.new_subnet(ns, &local, Some(template.name.clone()), false, name.span);
         self.register(ns, &base, keys, Entity::Subnet(sub), name.span)?;
         // Arguments are evaluated where the instance is written; defaults inside the template.
-        let inner = Scope::child(&home, sub);
+        let inner = self.child_scope(&home, sub);
         let mut given: Vec<Option<(Value<'a>, Span)>> = vec![None; params.len()];
         let mut positional = 0;
         for a in args {
@@ -864,7 +864,12 @@ impl<'a> Resolver<'a> {
                 }
             };
             if given[slot].is_some() {
-                return self.fail(Diagnostic::error("E0407", "parameter given twice").at(a.value.span, "again here"));
+                let pname = &params[slot].name.name;
+                let at = a.name.as_ref().map_or(a.value.span, |n| n.span);
+                return self.fail(
+                    Diagnostic::error("E0407", format!("template parameter `{pname}` is given twice"))
+                        .at(at, "given again here"),
+                );
             }
             given[slot] = Some((self.eval(&a.value, scope)?, a.value.span));
         }
@@ -946,12 +951,16 @@ impl<'a> Resolver<'a> {
         for v in values {
             self.iterations += 1;
             if self.iterations > MAX_ITERATIONS {
+                if std::mem::replace(&mut self.iteration_limit_reported, true) {
+                    return Err(super::Reported);
+                }
                 return self.fail(
-                    Diagnostic::error("E0404", format!("more than {MAX_ITERATIONS} loop iterations"))
-                        .at(var.span, "limit reached"),
+                    Diagnostic::error("E0404", format!("the loops run more than {MAX_ITERATIONS} iterations in all"))
+                        .at(var.span, "limit reached in this loop")
+                        .help("check the loop bounds and table sizes"),
                 );
             }
-            let inner = Scope::child(scope, ns);
+            let inner = self.child_scope(scope, ns);
             inner.vars.borrow_mut().insert(var.name.clone(), Rc::new(Binding::Value(v, var.span)));
             if let Some(f) = filter {
                 if !self.eval_bool(f, &inner)? {

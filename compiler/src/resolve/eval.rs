@@ -6,7 +6,7 @@
 //! function such as `x => lo + f(x) * (hi - lo)` with `lo`, `hi` read from a table
 //! lowers to a tree with those two numbers in it.
 
-use super::scope::{Binding, ConstState, Entity, Entry, Scope, ScopeRef};
+use super::scope::{Binding, ConstState, Entity, Entry, ScopeRef};
 use super::value::{Ctor, CtorArg, FnVal, Value, CTORS, SPECIALS, SYMBOLS};
 use super::{Reported, Resolver, R};
 use crate::diag::{suggest, Diagnostic};
@@ -176,7 +176,9 @@ impl<'a> Resolver<'a> {
         names.extend(["pi", "e"].map(String::from));
         let hint = suggest(name, names.iter().map(String::as_str)).map(|s| format!("did you mean `{s}`?"));
         let mut d = Diagnostic::error("E0301", format!("unknown name `{name}`")).at(span, "not defined here");
-        if let Some(h) = hint {
+        if matches!(name, "s" | "ms" | "us" | "Hz" | "kHz") {
+            d = d.help(format!("a unit follows a number on the same line: `1 {name}`"));
+        } else if let Some(h) = hint {
             d = d.help(h);
         }
         self.fail(d)
@@ -425,9 +427,12 @@ impl<'a> Resolver<'a> {
 
     fn missing_field<T>(&mut self, t: &Rc<TVal>, field: &str, fspan: Span, what: &str) -> R<T> {
         let keys = t.keys();
-        let mut d = Diagnostic::error("E0212", format!("table {what} has no field `{field}`"))
-            .at(fspan, "read here")
-            .also(t.span, format!("this {what} has no `{field}`"));
+        let noun = if what == "row" { "table row" } else { "table" };
+        let mut d = Diagnostic::error("E0212", format!("the {noun} has no field `{field}`")).at(fspan, "read here");
+        // The whole file is the root table: pointing at its first line says nothing.
+        if t.span.start > 0 {
+            d = d.also(t.span, format!("this {what} has no `{field}`"));
+        }
         if let Some(s) = suggest(field, keys.iter().copied()) {
             d = d.help(format!("did you mean `{s}`?"));
         } else if !keys.is_empty() {
@@ -611,7 +616,7 @@ impl<'a> Resolver<'a> {
                     .help("functions are inlined at compile time, so they cannot call themselves"),
             );
         }
-        let scope = Scope::child(home, home.ns);
+        let scope = self.child_scope(home, home.ns);
         for (p, (v, s)) in params.iter().zip(args) {
             scope.vars.borrow_mut().insert(p.name.clone(), Rc::new(Binding::Value(v, s)));
         }

@@ -78,10 +78,16 @@ impl<'a> Resolver<'a> {
     pub fn as_count(&mut self, v: &Value<'a>, what: &str, min: usize, max: usize, span: Span) -> R<usize> {
         match v {
             Value::Num(x, Dim::NONE) if x.fract() == 0.0 && *x >= min as f64 && *x <= max as f64 => Ok(*x as usize),
-            Value::Num(x, Dim::NONE) => self.fail(
-                Diagnostic::error("E0404", format!("`{what}` must be a whole number from {min} to {max}, found {x}"))
-                    .at(span, "out of range"),
-            ),
+            Value::Num(x, Dim::NONE) => {
+                let label = if x.fract() != 0.0 { "not a whole number" } else { "out of range" };
+                self.fail(
+                    Diagnostic::error(
+                        "E0404",
+                        format!("`{what}` must be a whole number from {min} to {max}, found {x}"),
+                    )
+                    .at(span, label),
+                )
+            }
             Value::Toml(t) if matches!(t.kind, crate::tables::TKind::Array(_)) => {
                 let n = match &t.kind {
                     crate::tables::TKind::Array(a) => a.len(),

@@ -54,16 +54,26 @@ pub fn parse_expr(file: FileId, text: &str) -> Result<Expr, Diagnostic> {
     }
 }
 
+/// A scan before pest: unterminated strings and block comments, unbalanced or too deeply
+/// nested brackets. Its messages name the opening bracket or quote, which pest's
+/// "expected …" at the far end of the file cannot.
 fn check_nesting(file: FileId, text: &str) -> Result<(), Diagnostic> {
     let bytes = text.as_bytes();
-    let mut depth = 0usize;
+    let at = |i: usize| Span::new(file, i, i + 1);
+    let mut open: Vec<(u8, usize)> = Vec::new();
     let mut i = 0;
     while i < bytes.len() {
         match bytes[i] {
             b'"' => {
+                let start = i;
                 i += 1;
                 while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
                     i += if bytes[i] == b'\\' { 2 } else { 1 };
+                }
+                if i >= bytes.len() || bytes[i] != b'"' {
+                    return Err(Diagnostic::error("E0103", "unterminated string")
+                        .at(at(start), "this string is not closed on its line")
+                        .help("close it with `\"`; strings cannot span lines"));
                 }
             }
             b'/' if bytes.get(i + 1) == Some(&b'/') => {
@@ -72,26 +82,65 @@ fn check_nesting(file: FileId, text: &str) -> Result<(), Diagnostic> {
                 }
             }
             b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                let start = i;
                 i += 2;
                 while i + 1 < bytes.len() && !(bytes[i] == b'*' && bytes[i + 1] == b'/') {
                     i += 1;
                 }
+                if i + 1 >= bytes.len() {
+                    return Err(Diagnostic::error("E0103", "unterminated block comment")
+                        .at(Span::new(file, start, start + 2), "this comment is never closed")
+                        .help("close it with `*/`"));
+                }
                 i += 1;
             }
-            b'(' | b'[' | b'{' => {
-                depth += 1;
-                if depth > MAX_NESTING {
+            c @ (b'(' | b'[' | b'{') => {
+                open.push((c, i));
+                if open.len() > MAX_NESTING {
                     return Err(Diagnostic::error("E0102", "brackets are nested too deeply")
-                        .at(Span::new(file, i, i + 1), format!("more than {MAX_NESTING} levels deep here"))
+                        .at(at(i), format!("more than {MAX_NESTING} levels deep here"))
                         .help("split the expression with `const` or `fn` definitions"));
                 }
             }
-            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            c @ (b')' | b']' | b'}') => {
+                let want = match c {
+                    b')' => b'(',
+                    b']' => b'[',
+                    _ => b'{',
+                };
+                match open.pop() {
+                    Some((o, _)) if o == want => {}
+                    Some((o, pos)) => {
+                        return Err(Diagnostic::error(
+                            "E0101",
+                            format!("mismatched brackets: `{}` closes `{}`", c as char, o as char),
+                        )
+                        .at(at(i), format!("expected `{}`", closer(o) as char))
+                        .also(at(pos), "opened here"))
+                    }
+                    None => {
+                        return Err(Diagnostic::error("E0101", format!("unexpected `{}`", c as char))
+                            .at(at(i), "no bracket is open here"))
+                    }
+                }
+            }
             _ => {}
         }
         i += 1;
     }
+    if let Some(&(o, pos)) = open.last() {
+        return Err(Diagnostic::error("E0101", format!("unclosed `{}`", o as char))
+            .at(at(pos), format!("opened here; expected `{}` before the end of the file", closer(o) as char)));
+    }
     Ok(())
+}
+
+fn closer(open: u8) -> u8 {
+    match open {
+        b'(' => b')',
+        b'[' => b']',
+        _ => b'}',
+    }
 }
 
 fn syntax_error(file: FileId, e: pest::error::Error<Rule>) -> Diagnostic {
@@ -112,6 +161,12 @@ fn syntax_error(file: FileId, e: pest::error::Error<Rule>) -> Diagnostic {
                 format!("expected {}, found {found}", join_or(&want))
             };
             (msg, "unexpected here".to_string())
+        }
+        // pest's own guard against deep recursion (e.g. 100 000 chained `if … else if`).
+        ErrorVariant::CustomError { message } if message.contains("stack limit") => {
+            return Diagnostic::error("E0102", "the text is nested too deeply")
+                .at(Span::new(file, start, start + 1), "too deep here")
+                .help("split it with `const` or `fn` definitions");
         }
         ErrorVariant::CustomError { message } => (message.clone(), String::new()),
     };
@@ -229,6 +284,8 @@ struct Builder<'t> {
     comment_ends: HashMap<usize, usize>,
     /// The first structural error met while building (an over-long expression).
     error: RefCell<Option<Diagnostic>>,
+    /// Current recursion depth through expressions and `else if` chains.
+    depth: std::cell::Cell<usize>,
 }
 
 impl Builder<'_> {
@@ -454,7 +511,16 @@ impl Builder<'_> {
                 let cond = self.expr(next().unwrap());
                 let then = self.block(next().unwrap());
                 let otherwise = next().map(|e| match e.as_rule() {
-                    Rule::if_stmt => Else::If(Box::new(self.item(e))),
+                    Rule::if_stmt if self.depth.get() >= MAX_NESTING => {
+                        self.too_deep(self.span(&e));
+                        Else::Block(Block { items: Vec::new(), span })
+                    }
+                    Rule::if_stmt => {
+                        self.depth.set(self.depth.get() + 1);
+                        let item = self.item(e);
+                        self.depth.set(self.depth.get() - 1);
+                        Else::If(Box::new(item))
+                    }
                     _ => Else::Block(self.block(e)),
                 });
                 ItemKind::If { cond, then, otherwise }
@@ -482,13 +548,36 @@ impl Builder<'_> {
 
     fn expr(&self, p: Pair<Rule>) -> Expr {
         debug_assert_eq!(p.as_rule(), Rule::expr);
+        // Lambdas and `if … then … else` nest without brackets; bound the recursion.
+        let span = self.span(&p);
+        if self.depth.get() >= MAX_NESTING {
+            return self.too_deep(span);
+        }
+        self.depth.set(self.depth.get() + 1);
+        let e = self.expr_inner(p);
+        self.depth.set(self.depth.get() - 1);
+        e
+    }
+
+    fn too_deep(&self, span: Span) -> Expr {
+        let d = Diagnostic::error("E0102", format!("expressions nest more than {MAX_NESTING} deep"))
+            .at(Span { end: span.start + 1, ..span }, "too deep here")
+            .help("split it with `const` or `fn` definitions");
+        self.error.borrow_mut().get_or_insert(d);
+        Expr { kind: ExprKind::Number { value: 0.0, text: "0".into() }, span }
+    }
+
+    fn expr_inner(&self, p: Pair<Rule>) -> Expr {
         let file = self.file;
         let terms = p.clone().into_inner().count();
         if terms > MAX_EXPR_TERMS {
             let span = self.span(&p);
-            let d = Diagnostic::error("E0102", format!("expression too long: {terms} terms, at most {MAX_EXPR_TERMS}"))
-                .at(Span { end: span.start + 1, ..span }, "this expression")
-                .help("split it with `const` or `fn` definitions");
+            let d = Diagnostic::error(
+                "E0102",
+                format!("expression too long: more than {MAX_EXPR_TERMS} operators and operands"),
+            )
+            .at(Span { end: span.start + 1, ..span }, "this expression")
+            .help("split it with `const` or `fn` definitions");
             self.error.borrow_mut().get_or_insert(d);
             return Expr { kind: ExprKind::Number { value: 0.0, text: "0".into() }, span };
         }
@@ -581,7 +670,7 @@ impl<'t> Builder<'t> {
             .into_iter()
             .map(|c| (c.span.start as usize + c.text.len(), c.span.start as usize))
             .collect();
-        Builder { file, text, comment_ends, error: RefCell::new(None) }
+        Builder { file, text, comment_ends, error: RefCell::new(None), depth: Default::default() }
     }
 }
 

@@ -1,0 +1,162 @@
+//! The malformed-model corpus: every `tests/malformed/*.snn` must be rejected with a clear,
+//! correctly located diagnostic, without panicking.
+//!
+//! Each case is checked with [`snnc::load::check_file`]; all its diagnostics are rendered
+//! (paths relative to the workspace root, so snapshots do not depend on the checkout's
+//! location), followed by the exit code, and compared with the snapshot in
+//! `tests/tests/snapshots/malformed__malformed@NAME.snn.snap`.
+//!
+//! Helper files that cases read (`use`d libraries, tables, recordings) live in
+//! `tests/malformed/lib/` and `tests/malformed/tables/`; only the top-level `*.snn` files
+//! are cases.
+//!
+//! To add a case, drop `NAME.snn` into `tests/malformed/` (start it with a `//` comment that
+//! says what is wrong) and re-bless. To re-bless after a deliberate change of wording:
+//!
+//! ```text
+//! INSTA_UPDATE=always cargo test -p snnc-tests --test malformed
+//! git diff tests/tests/snapshots/      # review every changed message
+//! ```
+//!
+//! (`cargo insta` is not installed; the environment variable does the same job.) A new case
+//! without a snapshot fails under the default `INSTA_UPDATE` setting on CI; locally insta
+//! writes a `.snap.new` file next to the snapshots for review.
+
+use snnc::diag::{render, Severity};
+use snnc::load::{check_file, check_text};
+use std::path::{Path, PathBuf};
+
+/// Stack for the front end: it recurses over expressions. The CLI uses 256 MiB; the
+/// corpus needs far less, but a default 2 MiB test thread is too tight in debug builds.
+const STACK: usize = 64 << 20;
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("tests/ is inside the workspace").to_path_buf()
+}
+
+/// What the check of one case produced.
+struct Outcome {
+    /// Rendered diagnostics and the exit code, with workspace-relative paths.
+    report: String,
+    exit_code: u8,
+    errors: usize,
+    unlocated: Vec<String>,
+    has_model: bool,
+}
+
+/// Check `path` on a big-stack thread; `Err` carries the panic message.
+fn check_case(path: &Path) -> Result<Outcome, String> {
+    let path = path.to_path_buf();
+    let root = workspace_root();
+    let worker = std::thread::Builder::new()
+        .name(format!("check {}", path.display()))
+        .stack_size(STACK)
+        .spawn(move || {
+            let checked = check_file(&path);
+            let mut report = String::new();
+            let mut unlocated = Vec::new();
+            for d in &checked.diagnostics.list {
+                let text = render(d, &checked.sources);
+                if d.primary.is_none() {
+                    unlocated.push(text.clone());
+                }
+                report.push_str(&text);
+            }
+            let exit_code = checked.exit_code();
+            report.push_str(&format!("exit code: {exit_code}\n"));
+            let prefix = format!("{}{}", root.display(), std::path::MAIN_SEPARATOR);
+            Outcome {
+                report: report.replace(&prefix, ""),
+                exit_code,
+                errors: checked.diagnostics.list.iter().filter(|d| d.severity == Severity::Error).count(),
+                unlocated,
+                has_model: checked.model.is_some(),
+            }
+        })
+        .expect("spawn checker thread");
+    worker.join().map_err(|e| {
+        e.downcast_ref::<String>()
+            .cloned()
+            .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_else(|| "panic with a non-string payload".to_string())
+    })
+}
+
+#[test]
+fn malformed() {
+    insta::glob!("../malformed", "*.snn", |path| {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let out = match check_case(path) {
+            Ok(out) => out,
+            Err(msg) => panic!("{name}: the compiler panicked: {msg}"),
+        };
+        insta::assert_snapshot!(out.report);
+        assert_eq!(out.exit_code, 1, "{name}: a malformed model exits with 1\n{}", out.report);
+        assert!(out.errors >= 1, "{name}: expected at least one error\n{}", out.report);
+        assert!(!out.has_model, "{name}: no model may be produced when there are errors");
+        assert!(out.unlocated.is_empty(), "{name}: every diagnostic should point into a file:\n{:?}", out.unlocated);
+        // The first line of every diagnostic is `FILE:LINE:COL: error[CODE]: message`.
+        let first = out.report.lines().next().unwrap_or_default();
+        let mut parts = first.splitn(4, ':');
+        let file = parts.next().unwrap_or_default();
+        assert!(file.ends_with(".snn") || file.ends_with(".toml"), "{name}: bad first line {first:?}");
+        for _ in 0..2 {
+            let n = parts.next().unwrap_or_default();
+            assert!(n.parse::<usize>().is_ok_and(|n| n >= 1), "{name}: bad line/column in {first:?}");
+        }
+        assert!(parts.next().unwrap_or_default().starts_with(" error[E"), "{name}: bad first line {first:?}");
+    });
+}
+
+/// Every case file says what is wrong with it in a leading `//` comment, and there are
+/// enough of them for the corpus to mean something.
+#[test]
+fn corpus_is_documented() {
+    let dir = workspace_root().join("tests/malformed");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "snn") {
+            count += 1;
+            let text = std::fs::read_to_string(&path).unwrap();
+            let explained = text.lines().any(|l| l.trim_start().starts_with("//") || l.trim_start().starts_with("/*"));
+            assert!(explained, "{}: add a comment saying what is wrong", path.display());
+        }
+    }
+    assert!(count >= 45, "only {count} malformed cases");
+}
+
+/// Edge cases that look suspicious but are valid models.
+#[test]
+fn valid_edge_cases() {
+    let cases: &[(&str, &str)] = &[
+        ("empty file", ""),
+        ("only whitespace", " \n\t\n\r\n   "),
+        ("only a line comment", "// nothing here"),
+        ("only a block comment", "/* nothing\n here */\n"),
+        ("nested-looking comment", "/* /* */\n"),
+        ("header only", "model m { dt = 1 ms, seed = 7 }\n"),
+        ("empty header", "model m {}\n"),
+        ("one ensemble", "ensemble a { neurons = 1 }"),
+        ("no trailing newline", "ensemble a { neurons = 10 }\nensemble b { neurons = 10 }\na -> b"),
+        ("crlf line ends", "ensemble a { neurons = 10 }\r\nensemble b { neurons = 10 }\r\na -> b\r\n"),
+        ("commas everywhere", "ensemble a { neurons = 10, dims = 1, }\n"),
+        ("unit after tab", "const tau = 10\tms\nensemble a { neurons = 10 }\na -> a { synapse = tau }\n"),
+        ("underscores in numbers", "ensemble a { neurons = 10_000 }\n"),
+        ("unicode in comments and strings", "// π ≈ 3.14159 — ok\noutput y { description = \"Größe\" }\n"),
+        ("empty loop", "for i in 0..0 { ensemble e[i] { neurons = 10 } }\n"),
+        ("empty group", "group g {}\n"),
+    ];
+    for (what, text) in cases {
+        let text = text.to_string();
+        let path = workspace_root().join("tests/malformed/valid_edge_case.snn");
+        let worker = std::thread::Builder::new().stack_size(STACK).spawn(move || {
+            let c = check_text(&path, &text);
+            let rendered: String = c.diagnostics.list.iter().map(|d| render(d, &c.sources)).collect();
+            (c.exit_code(), c.model.is_some(), rendered)
+        });
+        let (code, model, rendered) = worker.unwrap().join().unwrap_or_else(|_| panic!("{what}: panicked"));
+        assert_eq!(code, 0, "{what}: expected a valid model, got:\n{rendered}");
+        assert!(model, "{what}: a valid model must produce IR");
+    }
+}
