@@ -278,8 +278,10 @@ impl Loader {
                         Some(t) => t.clone(),
                         None => {
                             let shown = shown_dir.join(&lit.value);
-                            let t = read_source(sources, &shown, Some(lit.span))
-                                .and_then(|fid| tables::parse_table(fid, &sources.get(fid).text));
+                            let t = read_source(sources, &shown, Some(lit.span)).and_then(|fid| {
+                                tables::parse_table(fid, &sources.get(fid).text)
+                                    .map_err(|d| d.also(lit.span, "the table is declared here"))
+                            });
                             let t = t.map_err(|d| diags.push(d)).ok();
                             self.table_cache.insert(target, t.clone());
                             t

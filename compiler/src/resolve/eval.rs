@@ -91,7 +91,13 @@ impl<'a> Resolver<'a> {
         }
     }
 
-    pub fn fail<T>(&mut self, d: Diagnostic) -> R<T> {
+    pub fn fail<T>(&mut self, mut d: Diagnostic) -> R<T> {
+        // An error about a value read from a table also points at the table line.
+        if let Some(l) = &d.primary {
+            if let Some(&origin) = self.toml_origin.get(&(l.span.file, l.span.start, l.span.end)) {
+                d = d.also(origin, "the value comes from here");
+            }
+        }
         self.diags.push(d);
         Err(Reported)
     }
@@ -396,13 +402,13 @@ impl<'a> Resolver<'a> {
     pub fn member(&mut self, base: Value<'a>, field: &str, fspan: Span, span: Span) -> R<Value<'a>> {
         match &base {
             Value::Toml(t) => match t.get(field) {
-                Some(v) => Ok(self.from_toml(v)),
+                Some(v) => Ok(self.toml_value(v, span)),
                 None => self.missing_field(t, field, fspan, "table"),
             },
             Value::Row { .. } => {
                 let row = base.row_tval().cloned().expect("row in range");
                 match row.get(field) {
-                    Some(v) => Ok(self.from_toml(v)),
+                    Some(v) => Ok(self.toml_value(v, span)),
                     None => self.missing_field(&row, field, fspan, "row"),
                 }
             }
@@ -439,6 +445,14 @@ impl<'a> Resolver<'a> {
             d = d.note(format!("it has: {}", keys.join(", ")));
         }
         self.fail(d)
+    }
+
+    /// A table value read by the expression at `span`, remembering where it came from.
+    fn toml_value(&mut self, v: &Rc<TVal>, span: Span) -> Value<'a> {
+        if !matches!(v.kind, TKind::Table(_)) {
+            self.toml_origin.insert((span.file, span.start, span.end), v.span);
+        }
+        self.from_toml(v)
     }
 
     /// TOML → value: numbers, strings, booleans directly; arrays of plain values as

@@ -74,6 +74,8 @@ pub struct Resolver<'a> {
     scopes: std::cell::RefCell<Vec<ScopeRef<'a>>>,
     /// The iteration limit was reported (nested loops would report it once per level).
     iteration_limit_reported: bool,
+    /// Expressions (by span) that read a scalar from a table → where it stands there.
+    toml_origin: HashMap<(FileId, u32, u32), Span>,
 }
 
 /// Resolve a loaded program. Returns `None` when errors were reported.
@@ -117,6 +119,7 @@ pub fn resolve(prog: &Program, sources: &SourceMap, diags: &mut Diagnostics) -> 
         poisoned: Default::default(),
         scopes: Default::default(),
         iteration_limit_reported: false,
+        toml_origin: HashMap::new(),
     };
     r.declare_program(root);
     r.connect_all();
