@@ -422,7 +422,6 @@ impl<'a> Resolver<'a> {
             },
             other => {
                 let what = other.kind_name();
-                let _ = span;
                 self.fail(
                     Diagnostic::error("E0403", format!("{what} has no fields"))
                         .at(fspan, format!("`.{field}` on {what}")),
