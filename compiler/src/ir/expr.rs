@@ -73,21 +73,16 @@ impl Builtin {
         }
     }
 
-    /// Whether the arguments must be plain numbers (transcendental functions) or may
-    /// carry a unit that the result keeps (abs, min, max, clamp, rounding, sign → plain).
+    /// The result has the unit of the arguments (abs, min, max, clamp, rounding).
+    pub fn keeps_unit(self) -> bool {
+        use Builtin::*;
+        matches!(self, Abs | Min | Max | Clamp | Floor | Ceil | Round)
+    }
+
+    /// Whether the arguments must be plain numbers: all but the unit-keeping functions,
+    /// `sign` and `atan2` (whose arguments only need one unit between them).
     pub fn needs_plain_args(self) -> bool {
-        !matches!(
-            self,
-            Builtin::Abs
-                | Builtin::Min
-                | Builtin::Max
-                | Builtin::Clamp
-                | Builtin::Floor
-                | Builtin::Ceil
-                | Builtin::Round
-                | Builtin::Sign
-                | Builtin::Atan2
-        )
+        !(self.keeps_unit() || matches!(self, Builtin::Sign | Builtin::Atan2))
     }
 
     /// Deterministic on every platform: the libm crate, not the system's libm.

@@ -1017,8 +1017,8 @@ impl<'a> Resolver<'a> {
             Some(e) => self.delay_steps(e, scope)?,
             None => 0,
         };
-        let seed = match p.expr("seed") {
-            Some(e) => self.eval_count(e, scope, "seed", 0, u32::MAX as usize)? as u64,
+        let seed = match self.seed_prop(&mut p, scope)? {
+            Some(s) => s,
             None => crate::rng::object_seed(self.model.seed, &path),
         };
         p.finish(self, &["where", "rule", "weight", "synapse", "delay", "seed"]);

@@ -501,10 +501,7 @@ impl<'a> Resolver<'a> {
             Some(e) => self.eval_positive(e, scope, Dim::NONE, "radius", false)?,
             None => 1.0,
         };
-        let neuron = match p.expr("neuron") {
-            Some(e) => self.neuron_type(e, scope)?,
-            None => ir::NeuronType::NENGO_LIF,
-        };
+        let neuron = self.neuron_prop(&mut p, scope)?;
         let max_rates = match p.expr("max_rates") {
             Some(e) => self.dist(e, scope, Dim::FREQ, "max_rates", n)?,
             None => Dist::Uniform { low: 200.0, high: 400.0 },
@@ -544,10 +541,7 @@ impl<'a> Resolver<'a> {
             Some(e) => self.eval_bool(e, scope)?,
             None => true,
         };
-        let seed = match p.expr("seed") {
-            Some(e) => Some(self.eval_count(e, scope, "seed", 0, u32::MAX as usize)? as u64),
-            None => None,
-        };
+        let seed = self.seed_prop(&mut p, scope)?;
         p.finish(
             self,
             &[
@@ -668,10 +662,7 @@ impl<'a> Resolver<'a> {
             );
         };
         self.count_neurons(size, name.span)?;
-        let neuron = match p.expr("neuron") {
-            Some(e) => self.neuron_type(e, scope)?,
-            None => ir::NeuronType::NENGO_LIF,
-        };
+        let neuron = self.neuron_prop(&mut p, scope)?;
         let bias = match p.expr("bias") {
             Some(e) => match self.eval(e, scope)? {
                 Value::Num(b, Dim::NONE) => vec![b; size],
@@ -679,10 +670,7 @@ impl<'a> Resolver<'a> {
             },
             None => vec![0.0; size],
         };
-        let seed = match p.expr("seed") {
-            Some(e) => Some(self.eval_count(e, scope, "seed", 0, u32::MAX as usize)? as u64),
-            None => None,
-        };
+        let seed = self.seed_prop(&mut p, scope)?;
         p.finish(self, &["size", "shape", "neuron", "bias", "seed"]);
         let id = self.model.populations.push(Population {
             path,

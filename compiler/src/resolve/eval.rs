@@ -690,16 +690,7 @@ impl<'a> Resolver<'a> {
             dim = Some(d);
             exprs.push(e);
         }
-        let out_dim = match b {
-            Builtin::Abs
-            | Builtin::Min
-            | Builtin::Max
-            | Builtin::Clamp
-            | Builtin::Floor
-            | Builtin::Ceil
-            | Builtin::Round => dim.unwrap_or(Dim::NONE),
-            _ => Dim::NONE,
-        };
+        let out_dim = if b.keeps_unit() { dim.unwrap_or(Dim::NONE) } else { Dim::NONE };
         if exprs.iter().all(|e| e.as_const().is_some()) {
             let vals: Vec<f64> = exprs.iter().map(|e| e.as_const().unwrap()).collect();
             let r = b.apply(&vals);

@@ -280,6 +280,22 @@ impl<'a> Resolver<'a> {
         }
     }
 
+    /// An optional `seed = k` (a whole number below 2³²).
+    pub fn seed_prop(&mut self, p: &mut PropReader<'a>, scope: &ScopeRef<'a>) -> R<Option<u64>> {
+        match p.expr("seed") {
+            Some(e) => Ok(Some(self.eval_count(e, scope, "seed", 0, u32::MAX as usize)? as u64)),
+            None => Ok(None),
+        }
+    }
+
+    /// An optional `neuron = …`, Nengo's LIF by default.
+    pub fn neuron_prop(&mut self, p: &mut PropReader<'a>, scope: &ScopeRef<'a>) -> R<NeuronType> {
+        match p.expr("neuron") {
+            Some(e) => self.neuron_type(e, scope),
+            None => Ok(NeuronType::NENGO_LIF),
+        }
+    }
+
     /// `synapse = 10 ms | lowpass(10 ms) | alpha(5 ms) | none`.
     pub fn synapse(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<Synapse> {
         let v = self.eval(e, scope)?;
