@@ -1,0 +1,126 @@
+//! The `snnc` binary: exit codes, outputs and files, as a user sees them.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn snnc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_snnc")).args(args).current_dir(root()).output().expect("snnc runs")
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+fn scratch(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("snnc-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn check_exit_codes_distinguish_valid_invalid_and_unreadable() {
+    let ok = snnc(&["check", "models/softgrasp.snn"]);
+    assert_eq!(ok.status.code(), Some(0), "{}", text(&ok.stderr));
+    assert!(text(&ok.stderr).contains("ok: models/softgrasp.snn"));
+    let bad = scratch("bad.snn", "ensemble a { neurons = 10 }\na -> missing\n");
+    let out = snnc(&["check", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(err.contains("bad.snn:2:6: error[E0301]: unknown object `missing`"), "{err}");
+    let out = snnc(&["check", "no/such/file.snn"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("error[E0001]: cannot read `no/such/file.snn`: no such file"));
+    let out = snnc(&["check"]);
+    assert_eq!(out.status.code(), Some(2), "usage error");
+}
+
+#[test]
+fn inspect_json_has_the_documented_keys() {
+    let out = snnc(&["inspect", "--json", "models/pointing.snn"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in
+        ["model", "dt", "seed", "totals", "inputs", "outputs", "probes", "params", "trainings", "subnets", "ensembles"]
+    {
+        assert!(v.get(key).is_some(), "missing key {key}");
+    }
+    assert_eq!(v["totals"]["population_neurons"], 450);
+}
+
+#[test]
+fn fmt_check_reports_and_fmt_rewrites_in_place() {
+    let messy = scratch("messy.snn", "ensemble   a{neurons=10}\n");
+    let out = snnc(&["fmt", "--check", messy.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(std::fs::read_to_string(&messy).unwrap(), "ensemble   a{neurons=10}\n", "--check changes nothing");
+    assert_eq!(snnc(&["fmt", messy.to_str().unwrap()]).status.code(), Some(0));
+    assert_eq!(std::fs::read_to_string(&messy).unwrap(), "ensemble a { neurons = 10 }\n");
+    assert_eq!(snnc(&["fmt", "--check", messy.to_str().unwrap()]).status.code(), Some(0));
+    // A file that does not parse is left untouched.
+    let broken = scratch("broken.snn", "ensemble a { neurons = }\n");
+    assert_eq!(snnc(&["fmt", broken.to_str().unwrap()]).status.code(), Some(1));
+    assert_eq!(std::fs::read_to_string(&broken).unwrap(), "ensemble a { neurons = }\n");
+}
+
+#[test]
+fn simulate_writes_the_same_csv_twice_and_reads_inputs() {
+    let model = scratch(
+        "sim.snn",
+        "model s { seed = 3 }\ninput u\nensemble a { neurons = 50 }\nu -> a\nprobe y = a { synapse = 10 ms }\nprobe u\n",
+    );
+    let input = scratch("in.csv", "t,u\n0,0\n0.05,1\n");
+    let out1 = scratch("out1.csv", "");
+    let out2 = scratch("out2.csv", "");
+    for out in [&out1, &out2] {
+        let r = snnc(&[
+            "simulate",
+            model.to_str().unwrap(),
+            "--steps",
+            "100",
+            "--input",
+            input.to_str().unwrap(),
+            "--probe-out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(r.status.code(), Some(0), "{}", text(&r.stderr));
+    }
+    let a = std::fs::read_to_string(&out1).unwrap();
+    assert_eq!(a, std::fs::read_to_string(&out2).unwrap(), "deterministic output");
+    let lines: Vec<&str> = a.lines().collect();
+    assert_eq!(lines[0], "t,y,u");
+    assert_eq!(lines.len(), 101);
+    // Zero-order hold: u is 0 until t = 0.05 s, then 1.
+    assert!(lines[49].ends_with(",0.0") && lines[50].ends_with(",1.0"), "{}\n{}", lines[49], lines[50]);
+    let bad = scratch("bad.csv", "t,v\n0,1\n");
+    let r = snnc(&["simulate", model.to_str().unwrap(), "--steps", "1", "--input", bad.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(1));
+    assert!(text(&r.stderr).contains("bad.csv:1:3: error[E0902]: column `v` is not a model input channel"));
+}
+
+#[test]
+fn build_export_is_json_with_every_parameter() {
+    let export = scratch("params.json", "");
+    let r = snnc(&["build", "--export", export.to_str().unwrap(), "tests/nengo/decode_1d.snn"]);
+    assert_eq!(r.status.code(), Some(0), "{}", text(&r.stderr));
+    assert!(text(&r.stdout).contains("solver RMSE"));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&export).unwrap()).unwrap();
+    let e = &v["built"]["ensembles"][0];
+    for key in ["gain", "bias", "encoders", "eval_points", "initial_voltage"] {
+        assert!(!e[key].is_null(), "missing {key}");
+    }
+    assert!(v["built"]["connections"][1]["decoders"].is_object());
+}
+
+#[test]
+fn explain_knows_every_code() {
+    let out = snnc(&["explain", "e0401"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(text(&out.stdout).starts_with("E0401: units do not match"));
+    assert_eq!(snnc(&["explain", "E9999"]).status.code(), Some(2));
+}
