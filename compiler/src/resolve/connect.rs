@@ -1030,13 +1030,16 @@ impl<'a> Resolver<'a> {
                 return self.fail(Diagnostic::error("E0502", "give either `where` or `rule`").at(r.span, "both given"));
             }
             (Some(w), None) => {
-                if n_pre.saturating_mul(n_post) > MAX_RULE_PAIRS {
+                // The limit is for the whole model, so many rules cannot add up to hours.
+                let pairs = n_pre.saturating_mul(n_post);
+                self.rule_pairs = self.rule_pairs.saturating_add(pairs);
+                if self.rule_pairs > MAX_RULE_PAIRS {
                     return self.fail(
                         Diagnostic::error(
                             "E0404",
                             format!(
-                                "`where` would examine {} pairs; the limit is {MAX_RULE_PAIRS}",
-                                n_pre as u128 * n_post as u128
+                                "`where` rules would examine {} pairs in all; the limit is {MAX_RULE_PAIRS}",
+                                self.rule_pairs
                             ),
                         )
                         .at(w.span, "too many pairs")
