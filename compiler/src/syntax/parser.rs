@@ -154,11 +154,17 @@ fn syntax_error(file: FileId, e: pest::error::Error<Rule>) -> Diagnostic {
             let mut want: Vec<&str> = positives.iter().filter_map(|r| describe(*r)).collect();
             want.sort_unstable();
             want.dedup();
+            // After a complete expression an operator or a call could always follow; saying
+            // so only hides what is really missing.
+            if want.iter().any(|w| *w != "`(`" && *w != "an operator") {
+                want.retain(|w| *w != "`(`" && *w != "an operator");
+            }
             let found = found_at(e.line(), e.line_col.clone());
-            let msg = if want.is_empty() {
-                format!("unexpected {found}")
-            } else {
-                format!("expected {}, found {found}", join_or(&want))
+            let keyword = found.strip_prefix('`').and_then(|f| f.strip_suffix('`')).filter(|w| is_keyword_text(w));
+            let msg = match keyword {
+                Some(k) if want.contains(&"a name") => format!("`{k}` is a keyword and cannot be used as a name"),
+                _ if want.is_empty() => format!("unexpected {found}"),
+                _ => format!("expected {}, found {found}", join_or(&want)),
             };
             (msg, "unexpected here".to_string())
         }
@@ -172,7 +178,11 @@ fn syntax_error(file: FileId, e: pest::error::Error<Rule>) -> Diagnostic {
     };
     // Point at one character so the label lands where the parser stopped.
     let end = end.max(start + 1);
-    Diagnostic::error("E0101", message).at(Span::new(file, start, end), label)
+    let d = Diagnostic::error("E0101", message.clone()).at(Span::new(file, start, end), label);
+    if ["`s`", "`ms`", "`us`", "`Hz`", "`kHz`"].iter().any(|u| message.ends_with(&format!("found {u}"))) {
+        return d.help("a unit must follow its number on the same line: `5 ms`");
+    }
+    d
 }
 
 fn found_at(line: &str, lc: pest::error::LineColLocation) -> String {
@@ -672,6 +682,11 @@ impl<'t> Builder<'t> {
             .collect();
         Builder { file, text, comment_ends, error: RefCell::new(None), depth: Default::default() }
     }
+}
+
+/// The words the grammar reserves (see `keyword` in snn.pest).
+fn is_keyword_text(w: &str) -> bool {
+    SnnParser::parse(Rule::keyword, w).is_ok_and(|p| p.as_str() == w)
 }
 
 fn is_keyword(r: Rule) -> bool {
