@@ -95,8 +95,8 @@ fn simulate_writes_the_same_csv_twice_and_reads_inputs() {
     let lines: Vec<&str> = a.lines().collect();
     assert_eq!(lines[0], "t,y,u");
     assert_eq!(lines.len(), 101);
-    // Zero-order hold: u is 0 until t = 0.05 s, then 1.
-    assert!(lines[49].ends_with(",0.0") && lines[50].ends_with(",1.0"), "{}\n{}", lines[49], lines[50]);
+    // Zero-order hold: the row at t = 0.05 s drives the step that starts then (step 51).
+    assert!(lines[50].ends_with(",0.0") && lines[51].ends_with(",1.0"), "{}\n{}", lines[50], lines[51]);
     let bad = scratch("bad.csv", "t,v\n0,1\n");
     let r = snnc(&["simulate", model.to_str().unwrap(), "--steps", "1", "--input", bad.to_str().unwrap()]);
     assert_eq!(r.status.code(), Some(1));

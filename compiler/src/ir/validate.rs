@@ -2,7 +2,7 @@
 //! delay between nodes (they have no step order), outputs nothing drives, inputs nothing
 //! reads.
 
-use super::{Model, NodeKind, ObjRef, Port, Synapse, Target};
+use super::{Model, NodeKind, ObjRef, Synapse, Target};
 use crate::diag::{Diagnostic, Diagnostics};
 use std::collections::HashMap;
 
@@ -11,30 +11,47 @@ pub fn validate(m: &Model, diags: &mut Diagnostics) {
     unconnected_ports(m, diags);
 }
 
-/// Nodes pass values on within a step, so a cycle of node → node connections without a
-/// synapse or delay has no order to compute it in. Through an ensemble or a synapse a
-/// cycle is a recurrence and fine.
+/// A connection without synapse or delay passes its value on within the step, so a cycle
+/// of them (through nodes, ensembles or populations, or an object onto itself) has no
+/// order to compute it in; Nengo refuses such cycles too. A synapse or delay anywhere on
+/// the cycle makes it a recurrence, which is fine.
 fn zero_delay_cycles(m: &Model, diags: &mut Diagnostics) {
-    let mut edges: HashMap<usize, Vec<(usize, usize)>> = HashMap::new();
-    for (cid, c) in m.connections.iter() {
-        let (ObjRef::Node(a), Target::Object(post)) = (c.pre.obj, &c.post) else { continue };
-        let ObjRef::Node(b) = post.obj else { continue };
-        if c.synapse == Synapse::None && c.delay_steps == 0 && post.port == Port::Value {
-            edges.entry(a.index()).or_default().push((b.index(), cid.index()));
+    let mut index: HashMap<ObjRef, usize> = HashMap::new();
+    let objs: Vec<ObjRef> = m
+        .nodes
+        .iter()
+        .map(|(id, _)| ObjRef::Node(id))
+        .chain(m.ensembles.iter().map(|(id, _)| ObjRef::Ensemble(id)))
+        .chain(m.populations.iter().map(|(id, _)| ObjRef::Population(id)))
+        .collect();
+    for (i, o) in objs.iter().enumerate() {
+        index.insert(*o, i);
+    }
+    // Edges pre → post, each with the span that closes a cycle through it.
+    let mut edges: Vec<Vec<(usize, crate::source::Span)>> = vec![Vec::new(); objs.len()];
+    for c in m.connections.values() {
+        if let Target::Object(post) = &c.post {
+            if c.synapse == Synapse::None && c.delay_steps == 0 {
+                edges[index[&c.pre.obj]].push((index[&post.obj], c.span));
+            }
+        }
+    }
+    for g in m.synapse_groups.values() {
+        if g.synapse == Synapse::None && g.synapses.iter().all(|s| s.delay_steps == 0) && !g.synapses.is_empty() {
+            edges[index[&g.pre]].push((index[&g.post], g.span));
         }
     }
     // Iterative DFS with colours: 0 unseen, 1 on the stack, 2 done.
-    let mut colour = vec![0u8; m.nodes.len()];
-    for start in 0..m.nodes.len() {
+    let mut colour = vec![0u8; objs.len()];
+    for start in 0..objs.len() {
         if colour[start] != 0 {
             continue;
         }
         let mut stack: Vec<(usize, usize)> = vec![(start, 0)];
         colour[start] = 1;
         while let Some(&mut (n, ref mut next)) = stack.last_mut() {
-            let out = edges.get(&n).map(Vec::as_slice).unwrap_or(&[]);
-            if *next < out.len() {
-                let (to, conn) = out[*next];
+            if *next < edges[n].len() {
+                let (to, span) = edges[n][*next];
                 *next += 1;
                 match colour[to] {
                     0 => {
@@ -42,11 +59,10 @@ fn zero_delay_cycles(m: &Model, diags: &mut Diagnostics) {
                         stack.push((to, 0));
                     }
                     1 => {
-                        let c = &m.connections[super::Id::new(conn)];
                         diags.push(
-                            Diagnostic::error("E0701", "connections between nodes form a loop with no delay")
-                                .at(c.span, "closes the loop")
-                                .note(format!("the loop runs through `{}`", m.nodes[super::Id::new(to)].path))
+                            Diagnostic::error("E0701", "connections form a loop with no synapse or delay")
+                                .at(span, "closes the loop")
+                                .note(format!("the loop runs through `{}`", m.obj_path(objs[to])))
                                 .help("give one connection in the loop a `synapse` or a `delay`"),
                         );
                         return;

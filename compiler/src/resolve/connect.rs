@@ -682,10 +682,10 @@ impl<'a> Resolver<'a> {
             Some(e) => self.transform(e, scope, size_mid)?,
             None => (Transform::Scalar { value: 1.0 }, None),
         };
-        // A scalar onto several targets from one value: every target gets it (the usual
-        // way to inhibit a whole ensemble: `c -> e.neurons { transform = -3 }`).
+        // A scalar from one value onto many neurons: every neuron gets it (the usual way
+        // to inhibit a whole ensemble: `c -> e.neurons { transform = -3 }`).
         if let Transform::Scalar { value } = transform {
-            if size_mid == 1 && post_ep.size > 1 {
+            if size_mid == 1 && post_ep.size > 1 && post_ep.port == Port::Neurons {
                 transform = Transform::Dense { rows: post_ep.size, cols: 1, values: vec![value; post_ep.size] };
             }
         }
@@ -731,7 +731,8 @@ impl<'a> Resolver<'a> {
         };
         let decoded = matches!(pre_ep.obj, ObjRef::Ensemble(_)) && pre_ep.port == Port::Value;
         let eval_points = match p.expr("eval_points") {
-            Some(e) if decoded => Some(self.points(e, scope, 0, pre_ep.size, "eval_points")?),
+            // Like Nengo: points live in the pre ensemble's space; the selection applies after.
+            Some(e) if decoded => Some(self.points(e, scope, 0, self.model.value_size(pre_ep.obj), "eval_points")?),
             Some(e) => {
                 return self.fail(
                     Diagnostic::error("E0503", "`eval_points` only apply to connections from an ensemble")
@@ -967,7 +968,7 @@ impl<'a> Resolver<'a> {
         let a = self.ctor_args(&c, &["rate", "error", "pre_synapse", "error_synapse"])?;
         let (rate, rate_param) = match a[0] {
             Some(r) => match self.eval(r, &s)? {
-                Value::Param(id, x) => (x, Some(id)),
+                Value::Param(id, x) if self.model.params[id].unit == 0 && x >= 0.0 => (x, Some(id)),
                 Value::Num(x, Dim::NONE) if x >= 0.0 => (x, None),
                 other => return self.type_error("a learning rate (a plain number ≥ 0)", &other, r.span),
             },
@@ -1372,6 +1373,16 @@ impl<'a> Resolver<'a> {
             let Entity::Synapses(synapses) = syn.ent else {
                 return self.type_error("a synapse rule", &Value::Symbol(syn.ent.kind_name().into()), syn_e.span);
             };
+            if self.model.synapse_groups[synapses].synapses.iter().any(|s| s.weight > 0.0) {
+                return self.fail(
+                    Diagnostic::error(
+                        "E0503",
+                        "`normalise_activity` tunes inhibition: the adjusted weights must be ≤ 0",
+                    )
+                    .at(syn_e.span, "has excitatory weights")
+                    .also(self.model.synapse_groups[synapses].span, "declared here"),
+                );
+            }
             let cue = self.resolve_expr_object(cue_e, scope)?;
             let Entity::Node(cue) = cue.ent else {
                 return self.type_error("a node (the go-cue)", &Value::Symbol(cue.ent.kind_name().into()), cue_e.span);

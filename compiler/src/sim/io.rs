@@ -78,6 +78,10 @@ pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTabl
     let mut columns = Vec::new();
     for (i, h) in headers.iter().enumerate().skip(usize::from(timed)) {
         match channel(model, h) {
+            Some(c) if columns.contains(&c) => {
+                return Err(Diagnostic::error("E0902", format!("column `{h}` drives a channel another column drives"))
+                    .at(at(file, text, 1, i + 1), "duplicate channel"));
+            }
             Some(c) => columns.push(c),
             None => {
                 let names: Vec<String> = model
@@ -102,10 +106,12 @@ pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTabl
     let mut times = Vec::new();
     let mut rows = 0;
     for (r, rec) in reader.records().enumerate() {
-        let line = r + 2;
         let rec = rec.map_err(|e| {
+            let line = e.position().map_or(r + 2, |p| p.line() as usize);
             Diagnostic::error("E0901", format!("malformed CSV row: {e}")).at(at(file, text, line, 1), "here")
         })?;
+        // The reader skips blank lines; its own line count is the one to report.
+        let line = rec.position().map_or(r + 2, |p| p.line() as usize);
         if rec.len() != headers.len() {
             return Err(Diagnostic::error(
                 "E0901",
@@ -134,16 +140,17 @@ pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTabl
 }
 
 impl InputTable {
-    /// The row in force at step `k` (1-based; time `k·dt`), if any.
+    /// The row in force during step `k` (1-based; the step from `(k−1)·dt` to `k·dt`),
+    /// if any: the last row whose time is at or before the step's start, as Nengo's
+    /// `PresentInput` presents row 0 at the first step.
     pub fn row_at(&self, k: u64, dt: f64) -> Option<&[f64]> {
         if self.rows == 0 {
             return None;
         }
         let r = match &self.times {
-            // Last row whose time is at or before this step (with a tolerance for times
-            // written in decimal).
+            // With a tolerance for times written in decimal.
             Some(ts) => {
-                let t = k as f64 * dt + 1e-9 * dt;
+                let t = (k - 1) as f64 * dt + 1e-9 * dt;
                 match ts.partition_point(|&x| x <= t) {
                     0 => return None,
                     n => n - 1,

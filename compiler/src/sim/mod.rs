@@ -476,10 +476,15 @@ impl<'m, F: Real> Simulator<'m, F> {
         }
     }
 
+    /// What a synapse group delivers this step: without a synapse, what arrives now
+    /// (spikes `delay` steps ago); with one, the filter's previous output.
     fn group_delivered(&self, g: usize) -> &[F] {
         let s = &self.groups[g];
         match &s.line {
-            None => &s.weighted,
+            None => {
+                let now = self.steps as usize % (s.arrivals.len() / s.rows);
+                &s.arrivals[now * s.rows..(now + 1) * s.rows]
+            }
             Some(l) => l.read(),
         }
     }
@@ -517,7 +522,12 @@ impl<'m, F: Real> Simulator<'m, F> {
                 }
             }
         }
+        // Arrivals of this step are used up only now, after every object has read them.
         for g in &mut self.groups {
+            let now = self.steps as usize % (g.arrivals.len() / g.rows);
+            let row = &mut g.arrivals[now * g.rows..(now + 1) * g.rows];
+            g.weighted.copy_from_slice(row);
+            row.iter_mut().for_each(|x| *x = F::ZERO);
             if let Some(line) = &mut g.line {
                 g.filter.update(&mut g.state, &g.weighted);
                 line.write(&g.state[g.state.len() - g.rows..]);
@@ -553,6 +563,20 @@ impl<'m, F: Real> Simulator<'m, F> {
                         dot += enc[k * d + j] * input[j];
                     }
                     ens.current[k] = ens.bias[k] + dot;
+                }
+                // Explicit synapse weights are currents: not scaled by gain.
+                for g in groups {
+                    let v = match &self.groups[g].line {
+                        None => {
+                            let s = &self.groups[g];
+                            let now = self.steps as usize % (s.arrivals.len() / s.rows);
+                            &s.arrivals[now * s.rows..(now + 1) * s.rows]
+                        }
+                        Some(l) => l.read(),
+                    };
+                    for k in 0..n {
+                        ens.current[k] += v[k];
+                    }
                 }
                 for (c, v) in neuron_in {
                     let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
@@ -687,9 +711,6 @@ impl<'m, F: Real> Simulator<'m, F> {
                     st.arrivals[slot * st.rows + post as usize] += w * *s;
                 }
             }
-            let row = &mut st.arrivals[now * st.rows..(now + 1) * st.rows];
-            st.weighted.copy_from_slice(row);
-            row.iter_mut().for_each(|x| *x = F::ZERO);
         }
     }
 

@@ -219,3 +219,81 @@ fn builds_are_deterministic_and_objects_keep_their_samples_when_others_change() 
     let (m4, b4) = build(&base.replace("seed = 4", "seed = 5"));
     assert_ne!(b1.ensembles[idx(&m1, "a")].gain, b4.ensembles[idx(&m4, "a")].gain);
 }
+
+#[test]
+fn connection_eval_points_live_in_the_pre_space_even_with_a_selection() {
+    let (m, b) = build(
+        "ensemble a { neurons = 50, dims = 2 }\nensemble b { neurons = 50 }\na[1] -> b { eval_points = [[0, -0.9], [0, -0.5], [0, 0], [0, 0.5], [0, 0.9], [0.3, 0.2]] }",
+    );
+    let mut sim = Simulator::<f64>::new(&m, &b);
+    sim.step();
+    assert_eq!(b.connections[0].weights.rows, 1);
+}
+
+#[test]
+fn synapse_rules_deliver_after_their_delay_whatever_the_declaration_order() {
+    // A spike of `a` reaches `b` exactly `delay` steps later, with or without `b` first.
+    for order in [["a", "b"], ["b", "a"]] {
+        let decl = |n: &str| {
+            if n == "a" {
+                "population a { size = 1, bias = 30 }\n".to_string()
+            } else {
+                "population b { size = 1, neuron = relu() }\n".to_string()
+            }
+        };
+        let src = format!(
+            "{}{}synapses s: a -> b {{ rule = one_to_one, weight = 1, delay = 2 ms, synapse = none }}\nprobe sa = a.spikes\nprobe rb = b.neurons",
+            decl(order[0]),
+            decl(order[1])
+        );
+        let (m, b) = build(&src);
+        let mut sim = Simulator::<f64>::new(&m, &b);
+        for _ in 0..40 {
+            sim.step();
+        }
+        let first_spike = sim.probe_data(0).iter().position(|&s| s > 0.0).expect("a fires");
+        let first_rate = sim.probe_data(1).iter().position(|&r| r > 0.0).expect("b responds");
+        assert_eq!(first_rate, first_spike + 2, "order {order:?}");
+    }
+}
+
+#[test]
+fn synapse_rules_into_ensemble_neurons_reach_them() {
+    let src = |w: f64| {
+        format!(
+            "population p {{ size = 5, bias = 30 }}\nensemble e {{ neurons = 5 }}\nsynapses s: p -> e.neurons {{ rule = one_to_one, weight = {w}, synapse = 5 ms }}\nprobe sp = e.spikes"
+        )
+    };
+    let run = |w: f64| {
+        let (m, b) = build(&src(w));
+        let mut sim = Simulator::<f64>::new(&m, &b);
+        for _ in 0..100 {
+            sim.step();
+        }
+        sim.probe_data(0).iter().filter(|&&s| s > 0.0).count()
+    };
+    assert!(run(-1.0) < run(0.0), "inhibitory synapses reduce spiking");
+}
+
+#[test]
+fn instant_loops_through_ensembles_are_rejected() {
+    let c = crate::load::check_text(
+        std::path::Path::new("t.snn"),
+        "ensemble a { neurons = 10 }\nensemble b { neurons = 10 }\na -> b { synapse = none }\nb -> a { synapse = none }",
+    );
+    assert_eq!(c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| d.code).collect::<Vec<_>>(), ["E0701"]);
+    let c = crate::load::check_text(
+        std::path::Path::new("t.snn"),
+        "ensemble a { neurons = 10 }\na -> a { synapse = none }",
+    );
+    assert!(c.model.is_none(), "a self-loop without synapse has no order either");
+}
+
+#[test]
+fn activity_normalisation_only_tunes_inhibition() {
+    let c = crate::load::check_text(
+        std::path::Path::new("t.snn"),
+        "node cue { function = t => 1 }\npopulation g { size = 4 }\ncue -> g.neurons[0] { synapse = none }\nsynapses e: g -> g { rule = all_to_all, weight = 0.5 }\ntrain n { kind = normalise_activity, adjust = e, cue = cue, target = 10, window = 50 ms, step = 0.1, iterations = 2 }",
+    );
+    assert_eq!(c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| d.code).collect::<Vec<_>>(), ["E0503"]);
+}

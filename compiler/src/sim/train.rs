@@ -74,7 +74,8 @@ pub fn run(
     Ok(())
 }
 
-/// Steps needed to play a table: one per row, or until the last row's time.
+/// Steps needed to play a table: one per row, or up to the step that starts at the last
+/// row's time.
 pub fn steps_of(table: &InputTable, dt: f64) -> usize {
     match &table.times {
         Some(ts) => ts.last().map_or(0, |&t| (t / dt).round() as usize + 1),
