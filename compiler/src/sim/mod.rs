@@ -574,8 +574,8 @@ impl<'m, F: Real> Simulator<'m, F> {
                         }
                         Some(l) => l.read(),
                     };
-                    for k in 0..n {
-                        ens.current[k] += v[k];
+                    for (c, x) in ens.current.iter_mut().zip(v) {
+                        *c += *x;
                     }
                 }
                 for (c, v) in neuron_in {
