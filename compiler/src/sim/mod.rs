@@ -220,6 +220,35 @@ struct ConnState<F: Real> {
     /// `None` without delay and synapse: post reads `weighted` in the same step.
     line: Option<DelayLine<F>>,
     pes: Option<Pes<F>>,
+    /// Scratch for the pre quantity when it is not an ensemble's spikes as they are.
+    pre: Vec<F>,
+}
+
+impl<F: Real> ConnState<F> {
+    /// What the connection delivers to its post object this step.
+    fn output(&self) -> &[F] {
+        match &self.line {
+            None => &self.weighted,
+            Some(l) => l.read(),
+        }
+    }
+}
+
+impl<F: Real> GroupState<F> {
+    /// The arrivals row of step `steps` (spikes sent `delay` steps before).
+    fn arrivals_now(&self, steps: u64) -> &[F] {
+        let now = steps as usize % (self.arrivals.len() / self.rows);
+        &self.arrivals[now * self.rows..(now + 1) * self.rows]
+    }
+
+    /// What the group delivers this step: without a synapse, what arrives now; with one,
+    /// the filter's previous output.
+    fn output(&self, steps: u64) -> &[F] {
+        match &self.line {
+            None => self.arrivals_now(steps),
+            Some(l) => l.read(),
+        }
+    }
 }
 
 struct GroupState<F: Real> {
@@ -261,6 +290,8 @@ pub struct Simulator<'m, F: Real> {
     outgoing_groups: std::collections::HashMap<ObjRef, Vec<usize>>,
     /// Error connections of each learned connection.
     errors: Vec<Vec<usize>>,
+    /// Decoded input of each ensemble (scratch, refilled every step).
+    ens_input: Vec<Vec<F>>,
     /// Scaled encoders (n × d) and gains of each ensemble.
     enc: Vec<Vec<F>>,
     gain: Vec<Vec<F>>,
@@ -335,6 +366,7 @@ impl<'m, F: Real> Simulator<'m, F> {
                     filter,
                     line,
                     pes,
+                    pre: Vec::new(),
                 }
             })
             .collect();
@@ -413,6 +445,7 @@ impl<'m, F: Real> Simulator<'m, F> {
             outgoing,
             outgoing_groups,
             errors,
+            ens_input: model.ensembles.values().map(|e| vec![F::ZERO; e.dims]).collect(),
             enc: built
                 .ensembles
                 .iter()
@@ -467,28 +500,6 @@ impl<'m, F: Real> Simulator<'m, F> {
         n.out.iter().map(|x| x.to_f64()).collect()
     }
 
-    /// What connection `c` delivers to its post object this step.
-    fn delivered(&self, c: usize) -> &[F] {
-        let s = &self.conns[c];
-        match &s.line {
-            None => &s.weighted,
-            Some(l) => l.read(),
-        }
-    }
-
-    /// What a synapse group delivers this step: without a synapse, what arrives now
-    /// (spikes `delay` steps ago); with one, the filter's previous output.
-    fn group_delivered(&self, g: usize) -> &[F] {
-        let s = &self.groups[g];
-        match &s.line {
-            None => {
-                let now = self.steps as usize % (s.arrivals.len() / s.rows);
-                &s.arrivals[now * s.rows..(now + 1) * s.rows]
-            }
-            Some(l) => l.read(),
-        }
-    }
-
     pub fn step(&mut self) {
         self.steps += 1;
         let t = self.time();
@@ -537,85 +548,79 @@ impl<'m, F: Real> Simulator<'m, F> {
         self.record();
     }
 
+    /// Sum what the object's incoming connections and synapse groups deliver into its
+    /// input (ensembles: decoded input, then currents; populations: currents; nodes:
+    /// input), in declaration order. Fields are borrowed one by one so nothing is copied.
     fn gather(&mut self, obj: ObjRef) {
-        let conns = self.incoming.get(&obj).cloned().unwrap_or_default();
-        let groups = self.incoming_groups.get(&obj).cloned().unwrap_or_default();
+        let empty: Vec<usize> = Vec::new();
+        let conns = self.incoming.get(&obj).unwrap_or(&empty);
+        let groups = self.incoming_groups.get(&obj).unwrap_or(&empty);
+        let model = self.model;
+        let post_of = |c: usize| match &model.connections[ir::Id::new(c)].post {
+            Target::Object(e) => Some(e),
+            Target::Learning { .. } => None,
+        };
         match obj {
             ObjRef::Ensemble(id) => {
                 let i = id.index();
-                let d = self.model.ensembles[id].dims;
-                let mut input = vec![F::ZERO; d];
-                let mut neuron_in: Vec<(usize, Vec<F>)> = Vec::new();
-                for c in conns {
-                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
-                    let v = self.delivered(c).to_vec();
-                    match post.port {
-                        Port::Value => add_selected(&mut input, &post.select, &v),
-                        Port::Neurons => neuron_in.push((c, v)),
+                let d = model.ensembles[id].dims;
+                let input = &mut self.ens_input[i];
+                input.iter_mut().for_each(|x| *x = F::ZERO);
+                for &c in conns {
+                    if let Some(post) = post_of(c).filter(|p| p.port == Port::Value) {
+                        add_selected(input, &post.select, self.conns[c].output());
                     }
                 }
-                let n = self.ens[i].bias.len();
                 let enc = &self.enc[i];
                 let ens = &mut self.ens[i];
-                for k in 0..n {
+                for (k, cur) in ens.current.iter_mut().enumerate() {
                     let mut dot = F::ZERO;
                     for j in 0..d {
                         dot += enc[k * d + j] * input[j];
                     }
-                    ens.current[k] = ens.bias[k] + dot;
+                    *cur = ens.bias[k] + dot;
                 }
                 // Explicit synapse weights are currents: not scaled by gain.
-                for g in groups {
-                    let v = match &self.groups[g].line {
-                        None => {
-                            let s = &self.groups[g];
-                            let now = self.steps as usize % (s.arrivals.len() / s.rows);
-                            &s.arrivals[now * s.rows..(now + 1) * s.rows]
-                        }
-                        Some(l) => l.read(),
-                    };
-                    for (c, x) in ens.current.iter_mut().zip(v) {
+                for &g in groups {
+                    for (c, x) in ens.current.iter_mut().zip(self.groups[g].output(self.steps)) {
                         *c += *x;
                     }
                 }
-                for (c, v) in neuron_in {
-                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
-                    let gain = &self.gain[i];
+                let gain = &self.gain[i];
+                for &c in conns {
+                    let Some(post) = post_of(c).filter(|p| p.port == Port::Neurons) else { continue };
+                    let v = self.conns[c].output();
                     match &post.select {
-                        None => (0..n).for_each(|k| ens.current[k] += gain[k] * v[k]),
-                        Some(sel) => sel.iter().enumerate().for_each(|(q, &k)| ens.current[k] += gain[k] * v[q]),
+                        None => ens.current.iter_mut().zip(gain).zip(v).for_each(|((j, g), x)| *j += *g * *x),
+                        Some(sel) => sel.iter().zip(v).for_each(|(&k, x)| ens.current[k] += gain[k] * *x),
                     }
                 }
             }
             ObjRef::Population(id) => {
-                let i = id.index();
-                let n = self.pops[i].bias.len();
-                let mut current: Vec<F> = self.pops[i].bias.clone();
-                for c in conns {
-                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
-                    let v = self.delivered(c).to_vec();
-                    add_selected(&mut current, &post.select, &v);
-                }
-                for g in groups {
-                    let v = self.group_delivered(g);
-                    for k in 0..n {
-                        current[k] += v[k];
+                let pop = &mut self.pops[id.index()];
+                pop.current.copy_from_slice(&pop.bias);
+                for &c in conns {
+                    if let Some(post) = post_of(c) {
+                        add_selected(&mut pop.current, &post.select, self.conns[c].output());
                     }
                 }
-                self.pops[i].current = current;
+                for &g in groups {
+                    for (c, x) in pop.current.iter_mut().zip(self.groups[g].output(self.steps)) {
+                        *c += *x;
+                    }
+                }
             }
             ObjRef::Node(id) => {
-                let i = id.index();
-                if matches!(self.model.nodes[id].kind, NodeKind::Input { .. }) {
+                if matches!(model.nodes[id].kind, NodeKind::Input { .. }) {
                     return;
                 }
-                let mut input = vec![F::ZERO; self.nodes[i].input.len()];
-                for c in conns {
-                    let Target::Object(post) = &self.model.connections[ir::Id::new(c)].post else { continue };
-                    let v = self.delivered(c).to_vec();
-                    add_selected(&mut input, &post.select, &v);
+                let input = &mut self.nodes[id.index()].input;
+                input.iter_mut().for_each(|x| *x = F::ZERO);
+                for &c in conns {
+                    if let Some(post) = post_of(c) {
+                        add_selected(input, &post.select, self.conns[c].output());
+                    }
                 }
-                self.nodes[i].input = input;
             }
         }
     }
@@ -650,42 +655,41 @@ impl<'m, F: Real> Simulator<'m, F> {
         }
     }
 
-    /// The pre quantity of a connection: spikes/rates or a node's output, selected.
-    fn pre_vector(&self, c: &ir::Connection) -> Vec<F> {
-        let full: &[F] = match c.pre.obj {
+    /// Compute `weighted = W · pre` for the object's outgoing connections and send its
+    /// spikes into its synapse groups. The pre quantity is an ensemble's spikes as they
+    /// are (decoded connections), or the selected output — passed through a function for
+    /// connections from nodes — built in the connection's scratch.
+    fn emit(&mut self, obj: ObjRef) {
+        let empty: Vec<usize> = Vec::new();
+        let full: &[F] = match obj {
             ObjRef::Ensemble(id) => &self.ens[id.index()].out,
             ObjRef::Population(id) => &self.pops[id.index()].out,
             ObjRef::Node(id) => &self.nodes[id.index()].output,
         };
-        let decoded = matches!(c.pre.obj, ObjRef::Ensemble(_)) && c.pre.port == Port::Value;
-        if decoded {
-            return full.to_vec();
-        }
-        let x: Vec<F> = match &c.pre.select {
-            None => full.to_vec(),
-            Some(sel) => sel.iter().map(|&i| full[i]).collect(),
-        };
-        match &c.function {
-            // A function of a node's output, computed directly (nothing to decode).
-            Some(f) => {
-                let xf: Vec<f64> = x.iter().map(|v| v.to_f64()).collect();
-                f.outputs.iter().map(|e| F::from_f64(e.eval(0.0, &xf, &self.params))).collect()
-            }
-            None => x,
-        }
-    }
-
-    fn emit(&mut self, obj: ObjRef) {
-        for c in self.outgoing.get(&obj).cloned().unwrap_or_default() {
+        for &c in self.outgoing.get(&obj).unwrap_or(&empty) {
             let conn = &self.model.connections[ir::Id::new(c)];
-            let x = self.pre_vector(conn);
-            let gain = conn.gain_param.map(|p| F::from_f64(self.params[p.index()]));
             let s = &mut self.conns[c];
+            let decoded = matches!(obj, ObjRef::Ensemble(_)) && conn.pre.port == Port::Value;
+            if !decoded {
+                s.pre.clear();
+                match &conn.pre.select {
+                    None => s.pre.extend_from_slice(full),
+                    Some(sel) => s.pre.extend(sel.iter().map(|&i| full[i])),
+                }
+                // A function of a node's output, computed directly (nothing to decode).
+                if let Some(f) = &conn.function {
+                    let xf: Vec<f64> = s.pre.iter().map(|v| v.to_f64()).collect();
+                    s.pre.clear();
+                    s.pre.extend(f.outputs.iter().map(|e| F::from_f64(e.eval(0.0, &xf, &self.params))));
+                }
+            }
+            let x: &[F] = if decoded { full } else { &s.pre };
+            let gain = conn.gain_param.map(|p| F::from_f64(self.params[p.index()]));
             for r in 0..s.rows {
                 let row = &s.weights[r * s.cols..(r + 1) * s.cols];
                 let mut acc = F::ZERO;
-                for k in 0..s.cols {
-                    acc += row[k] * x[k];
+                for (w, v) in row.iter().zip(x) {
+                    acc += *w * *v;
                 }
                 s.weighted[r] = match gain {
                     Some(g) => g * acc,
@@ -693,16 +697,11 @@ impl<'m, F: Real> Simulator<'m, F> {
                 };
             }
         }
-        for g in self.outgoing_groups.get(&obj).cloned().unwrap_or_default() {
-            let spikes: Vec<F> = match obj {
-                ObjRef::Ensemble(id) => self.ens[id.index()].out.clone(),
-                ObjRef::Population(id) => self.pops[id.index()].out.clone(),
-                ObjRef::Node(_) => continue,
-            };
+        for &g in self.outgoing_groups.get(&obj).unwrap_or(&empty) {
             let st = &mut self.groups[g];
             let slots = st.arrivals.len() / st.rows;
             let now = (self.steps as usize) % slots;
-            for (i, s) in spikes.iter().enumerate() {
+            for (i, s) in full.iter().enumerate() {
                 if *s == F::ZERO {
                     continue;
                 }
@@ -716,36 +715,30 @@ impl<'m, F: Real> Simulator<'m, F> {
 
     fn learn(&mut self) {
         for c in 0..self.conns.len() {
-            if self.conns[c].pes.is_none() {
-                continue;
-            }
-            let mut error = vec![F::ZERO; self.conns[c].rows];
+            let Some(mut p) = self.conns[c].pes.take() else { continue };
+            // The error as delivered this step, summed over the error connections.
+            p.error.iter_mut().for_each(|e| *e = F::ZERO);
             for &e in &self.errors[c] {
-                let v = self.delivered(e);
-                for (a, b) in error.iter_mut().zip(v) {
+                for (a, b) in p.error.iter_mut().zip(self.conns[e].output()) {
                     *a += *b;
                 }
             }
-            let conn = &self.model.connections[ir::Id::new(c)];
-            let spikes: Vec<F> = match conn.pre.obj {
-                ObjRef::Ensemble(id) => self.ens[id.index()].out.clone(),
-                _ => continue,
+            let ObjRef::Ensemble(pre) = self.model.connections[ir::Id::new(c)].pre.obj else {
+                self.conns[c].pes = Some(p);
+                continue;
             };
-            let params = &self.params;
-            let dt = self.model.dt;
+            let spikes = &self.ens[pre.index()].out;
             let s = &mut self.conns[c];
             let cols = s.cols;
-            let p = s.pes.as_mut().expect("checked above");
-            let rate = p.rate_param.map_or(p.rate, |id| params[id.index()]);
-            p.error = error;
+            let rate = p.rate_param.map_or(p.rate, |id| self.params[id.index()]);
             // â includes this step's spikes: Nengo builds the pre synapse of PES in "set"
             // mode, so it runs before SimPES reads it (unlike connection synapses).
             if p.filter.states() > 0 {
-                p.filter.update(&mut p.acts, &spikes);
+                p.filter.update(&mut p.acts, spikes);
             }
-            let acts: &[F] = if p.filter.states() == 0 { &spikes } else { &p.acts[p.acts.len() - cols..] };
+            let acts: &[F] = if p.filter.states() == 0 { spikes } else { &p.acts[p.acts.len() - cols..] };
             if p.enabled {
-                let alpha = F::from_f64(-rate * dt / cols as f64);
+                let alpha = F::from_f64(-rate * self.model.dt / cols as f64);
                 for r in 0..s.rows {
                     let ae = alpha * p.error[r];
                     for (d, a) in p.delta[r * cols..(r + 1) * cols].iter_mut().zip(acts) {
@@ -755,6 +748,7 @@ impl<'m, F: Real> Simulator<'m, F> {
             } else {
                 p.delta.iter_mut().for_each(|d| *d = F::ZERO);
             }
+            s.pes = Some(p);
         }
     }
 
