@@ -56,7 +56,6 @@ const MAX_WIDTH: usize = 100;
 const MAX_INLINE_PROPS: usize = 3;
 
 /// Parse `text` and print it in canonical layout, keeping every comment.
-// The error is the parser's own `Diagnostic`, returned unboxed like `parse` does.
 pub fn format_source(file: FileId, text: &str) -> Result<String, Diagnostic> {
     let tree = parse(file, text)?;
     let comments = comments::collect(file, text);
