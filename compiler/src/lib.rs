@@ -9,6 +9,7 @@
 #![allow(clippy::result_large_err)]
 
 pub mod cli;
+pub mod codegen;
 pub mod diag;
 pub mod fmt;
 pub mod inspect;
@@ -24,4 +25,5 @@ pub mod syntax;
 pub mod tables;
 pub mod units;
 
+pub use codegen::Compiler;
 pub use load::{check_file, Checked};

@@ -1,1 +1,2 @@
 //! Helpers shared by the workspace tests.
+pub mod random_model;

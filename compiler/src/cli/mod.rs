@@ -76,6 +76,18 @@ enum Command {
         #[arg(long, value_enum, default_value = "f64")]
         precision: Precision,
     },
+    /// Compile a model to a Rust crate (network, typed inputs/outputs, `replay` binary).
+    Compile {
+        file: PathBuf,
+        /// Crate directory (default `generated/<model>/`).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[arg(long, value_enum, default_value = "f64")]
+        precision: Precision,
+        /// Skip the model's offline training steps.
+        #[arg(long)]
+        no_train: bool,
+    },
     /// Explain a diagnostic code, e.g. `snnc explain E0401`.
     Explain { code: String },
 }
@@ -109,6 +121,7 @@ fn run() -> u8 {
             let opts = SimOptions { steps, duration, input, probe_out, plot, precision };
             simulate(&file, &opts)
         }
+        Command::Compile { file, out, precision, no_train } => compile(&file, out.as_deref(), precision, !no_train),
         Command::Explain { code } => match crate::diag::codes::explain(&code) {
             Some(text) => {
                 println!("{}: {text}", code.to_ascii_uppercase());
@@ -122,11 +135,7 @@ fn run() -> u8 {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Precision {
-    F32,
-    F64,
-}
+pub use crate::codegen::Precision;
 
 struct SimOptions {
     steps: Option<u64>,
@@ -285,6 +294,60 @@ fn build(file: &Path, export: Option<&Path>, train: bool) -> u8 {
         }
     }
     0
+}
+
+fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool) -> u8 {
+    let start = Instant::now();
+    let compiler = crate::Compiler::new().precision(precision).train(train);
+    let dir = match out {
+        Some(d) => d.to_path_buf(),
+        None => {
+            // The model's name is only known after checking; peek at it cheaply.
+            let c = load::check_file(file);
+            match &c.model {
+                Some(m) => Path::new("generated").join(crate::codegen::network::ident_from(&m.name)),
+                None => {
+                    print_diagnostics(&c);
+                    return c.exit_code();
+                }
+            }
+        }
+    };
+    match compiler.compile_crate(file, &dir) {
+        Ok(c) => {
+            eprint!("{}", c.warnings);
+            let r = &c.report;
+            println!("compiled {} into {}", c.name, dir.display());
+            println!("  neurons            {}", r.neurons);
+            println!("  state              {} bytes", r.state_bytes);
+            println!("  constants          {} bytes", r.constant_bytes);
+            println!(
+                "  spiking objects    {} (event-driven decoding, {} fused columns)",
+                r.event_driven_objects, r.fused_columns
+            );
+            println!("  rate objects       {} (dense decoding)", r.dense_objects);
+            println!("  lowpass synapses   {} in {} merged groups", r.lowpass_filters, r.lowpass_groups);
+            if !r.dropped_objects.is_empty() {
+                println!(
+                    "  dropped            {} objects, {} neurons (reach no output or probe): {}",
+                    r.dropped_objects.len(),
+                    r.dropped_neurons,
+                    r.dropped_objects.join(", ")
+                );
+            }
+            println!(
+                "  time               {:.0} ms (build {:.0} ms, code {:.0} ms)",
+                start.elapsed().as_secs_f64() * 1e3,
+                c.build_ms,
+                c.codegen_ms
+            );
+            0
+        }
+        Err(e) => {
+            eprint!("{}", e.message);
+            e.exit_code
+        }
+    }
 }
 
 fn simulate(file: &Path, o: &SimOptions) -> u8 {

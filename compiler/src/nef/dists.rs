@@ -73,7 +73,7 @@ fn tfww(c: &[f64], d: usize) -> Vec<f64> {
         x[1] = p.sin();
         return x;
     }
-    let even = d % 2 == 0;
+    let even = d.is_multiple_of(2);
     let m = if even { d / 2 } else { (d - 1) / 2 };
     let mut g = vec![0.0; m + 1];
     g[m] = 1.0;

@@ -760,7 +760,7 @@ impl<'a> Resolver<'a> {
                 self.special("sum", vec![(prod, span)], span)
             }
             "piecewise" => {
-                if args.len() % 2 == 0 {
+                if args.len().is_multiple_of(2) {
                     return self.fail(
                         Diagnostic::error("E0408", "`piecewise` takes pairs `cond, value` and a final default")
                             .at(span, format!("{} argument(s) given", args.len())),

@@ -8,8 +8,33 @@ use std::f64::consts::PI;
 /// One second-order section, normalised so a0 = 1.
 #[derive(Debug, Clone, Copy)]
 pub struct Biquad {
-    b: [f64; 3],
-    a: [f64; 2],
+    pub b: [f64; 3],
+    pub a: [f64; 2],
+}
+
+/// What a filter is made of at step `dt`: the code generator emits the same pieces.
+#[derive(Debug, Clone)]
+pub enum Design {
+    Sections(Vec<Biquad>),
+    /// A window of `len` samples, averaging squares (RMS) or values.
+    Window {
+        len: usize,
+        rms: bool,
+    },
+    Integrate,
+}
+
+pub fn design(f: &Filter, dt: f64) -> Design {
+    let fs = 1.0 / dt;
+    match *f {
+        Filter::Notch { freq, q } => Design::Sections(vec![notch(freq, q, fs)]),
+        Filter::Highpass { cutoff, order } => Design::Sections(butterworth(cutoff, order, fs, true)),
+        Filter::Lowpass { cutoff, order } => Design::Sections(butterworth(cutoff, order, fs, false)),
+        Filter::Rms { window } | Filter::MovingAverage { window } => {
+            Design::Window { len: ((window / dt).round() as usize).max(1), rms: matches!(f, Filter::Rms { .. }) }
+        }
+        Filter::Integrate => Design::Integrate,
+    }
 }
 
 fn notch(f0: f64, q: f64, fs: f64) -> Biquad {
@@ -29,7 +54,7 @@ fn butterworth(fc: f64, order: usize, fs: f64, high: bool) -> Vec<Biquad> {
     for k in 0..order / 2 {
         // Pole angles from the negative real axis: (2k+1)π/2N for even orders, (k+1)π/N
         // for odd ones (whose remaining pole is real).
-        let theta = if order % 2 == 0 {
+        let theta = if order.is_multiple_of(2) {
             PI * (2 * k + 1) as f64 / (2 * order) as f64
         } else {
             PI * (k + 1) as f64 / order as f64
@@ -60,23 +85,13 @@ pub enum FilterState<F: Real> {
 
 impl<F: Real> FilterState<F> {
     pub fn new(f: &Filter, dt: f64) -> FilterState<F> {
-        let fs = 1.0 / dt;
-        let sections = match *f {
-            Filter::Notch { freq, q } => vec![notch(freq, q, fs)],
-            Filter::Highpass { cutoff, order } => butterworth(cutoff, order, fs, true),
-            Filter::Lowpass { cutoff, order } => butterworth(cutoff, order, fs, false),
-            Filter::Rms { window } | Filter::MovingAverage { window } => {
-                let n = ((window / dt).round() as usize).max(1);
-                return FilterState::Window {
-                    buf: vec![F::ZERO; n],
-                    pos: 0,
-                    filled: 0,
-                    rms: matches!(f, Filter::Rms { .. }),
-                };
+        match design(f, dt) {
+            Design::Sections(sections) => {
+                FilterState::Sections { sections: sections.into_iter().map(|s| (s, [F::ZERO; 2])).collect() }
             }
-            Filter::Integrate => return FilterState::Integrate { acc: F::ZERO },
-        };
-        FilterState::Sections { sections: sections.into_iter().map(|s| (s, [F::ZERO; 2])).collect() }
+            Design::Window { len, rms } => FilterState::Window { buf: vec![F::ZERO; len], pos: 0, filled: 0, rms },
+            Design::Integrate => FilterState::Integrate { acc: F::ZERO },
+        }
     }
 
     /// Filter one sample.

@@ -53,15 +53,12 @@ impl<F: Real> Filter<F> {
         match s {
             Synapse::None => Filter::None,
             Synapse::Lowpass { tau } => {
-                Filter::Lowpass { a: F::from_f64((-dt / tau).exp()), b: F::from_f64(-(-dt / tau).exp_m1()) }
+                let (a, b) = lowpass_coefficients(tau, dt);
+                Filter::Lowpass { a: F::from_f64(a), b: F::from_f64(b) }
             }
             Synapse::Alpha { tau } => {
-                let e = (-dt / tau).exp();
-                let h = dt / tau;
-                Filter::Alpha {
-                    a: [[F::from_f64(e), F::ZERO], [F::from_f64(h * e), F::from_f64(e)]],
-                    b: [F::from_f64(1.0 - e), F::from_f64(1.0 - e * (1.0 + h))],
-                }
+                let (a, b) = alpha_coefficients(tau, dt);
+                Filter::Alpha { a: a.map(|row| row.map(F::from_f64)), b: b.map(F::from_f64) }
             }
         }
     }
@@ -93,6 +90,18 @@ impl<F: Real> Filter<F> {
             }
         }
     }
+}
+
+/// `x ← a·x + b·u` of a lowpass synapse at step `dt` (zero-order hold).
+pub fn lowpass_coefficients(tau: f64, dt: f64) -> (f64, f64) {
+    ((-dt / tau).exp(), -(-dt / tau).exp_m1())
+}
+
+/// `x ← A·x + B·u` of an alpha synapse (Nengo's `NoD` form); the output is `x₂`.
+pub fn alpha_coefficients(tau: f64, dt: f64) -> ([[f64; 2]; 2], [f64; 2]) {
+    let e = (-dt / tau).exp();
+    let h = dt / tau;
+    ([[e, 0.0], [h * e, e]], [1.0 - e, 1.0 - e * (1.0 + h)])
 }
 
 /// State of one set of neurons (an ensemble's or a population's).

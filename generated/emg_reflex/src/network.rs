@@ -1,0 +1,2603 @@
+/// The precision this network was compiled for.
+pub type F = f64;
+/// Step in seconds.
+pub const DT: f64 = 0.001f64;
+/// The model's name.
+pub const NAME: &str = "emg_reflex";
+/// Probe CSV columns after `t`, in the order of [`Network::probe_values`].
+pub const PROBE_COLUMNS: [&str; 17] = [
+    "classification.cls[0]",
+    "classification.cls[1]",
+    "classification.cls[2]",
+    "classification.cls[3]",
+    "classification.cls[4]",
+    "hand_activation[0]",
+    "hand_activation[1]",
+    "hand_activation[2]",
+    "hand_activation[3]",
+    "hand_activation[4]",
+    "commands[0]",
+    "commands[1]",
+    "commands[2]",
+    "commands[3]",
+    "commands[4]",
+    "commands[5]",
+    "commands[6]",
+];
+#[cfg(target_endian = "big")]
+compile_error!("the constant pool is little-endian");
+static BLOB: snnc_runtime::blob::Aligned<[u8; 421312]> = snnc_runtime::blob::Aligned(
+    *include_bytes!("constants.bin"),
+);
+/// Fused outgoing columns of `classification.emg_in` (spike height folded in).
+static E0_CLASSIFICATION_EMG_IN_COLS: &[[F; 5]; 800] = unsafe {
+    &*(BLOB.0.as_ptr().add(0) as *const [[F; 5]; 800])
+};
+/// Fused outgoing columns of `classification.cls` (spike height folded in).
+static E1_CLASSIFICATION_CLS_COLS: &[[F; 10]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(32000) as *const [[F; 10]; 500])
+};
+/// Fused outgoing columns of `classification.refined` (spike height folded in).
+static E2_CLASSIFICATION_REFINED_COLS: &[[F; 5]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(72000) as *const [[F; 5]; 500])
+};
+/// Fused outgoing columns of `classification.hand` (spike height folded in).
+static E3_CLASSIFICATION_HAND_COLS: &[[F; 10]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(92032) as *const [[F; 10]; 500])
+};
+/// Fused outgoing columns of `reflexes.finger[thumb]` (spike height folded in).
+static E4_REFLEXES_FINGER_THUMB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(132032) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.osc[thumb].osc` (spike height folded in).
+static E5_REFLEXES_OSC_THUMB_OSC_COLS: &[[F; 5]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(133632) as *const [[F; 5]; 200])
+};
+/// Fused outgoing columns of `reflexes.primitive[thumb]` (spike height folded in).
+static E6_REFLEXES_PRIMITIVE_THUMB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(141632) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.finger[index]` (spike height folded in).
+static E7_REFLEXES_FINGER_INDEX_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(143232) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.osc[index].osc` (spike height folded in).
+static E8_REFLEXES_OSC_INDEX_OSC_COLS: &[[F; 5]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(144832) as *const [[F; 5]; 200])
+};
+/// Fused outgoing columns of `reflexes.primitive[index]` (spike height folded in).
+static E9_REFLEXES_PRIMITIVE_INDEX_COLS: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(152832) as *const [[F; 2]; 200])
+};
+/// Fused outgoing columns of `reflexes.finger[middle]` (spike height folded in).
+static E10_REFLEXES_FINGER_MIDDLE_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(156032) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.osc[middle].osc` (spike height folded in).
+static E11_REFLEXES_OSC_MIDDLE_OSC_COLS: &[[F; 5]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(157632) as *const [[F; 5]; 200])
+};
+/// Fused outgoing columns of `reflexes.primitive[middle]` (spike height folded in).
+static E12_REFLEXES_PRIMITIVE_MIDDLE_COLS: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(165632) as *const [[F; 2]; 200])
+};
+/// Fused outgoing columns of `reflexes.finger[ring]` (spike height folded in).
+static E13_REFLEXES_FINGER_RING_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(168832) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.osc[ring].osc` (spike height folded in).
+static E14_REFLEXES_OSC_RING_OSC_COLS: &[[F; 5]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(170432) as *const [[F; 5]; 200])
+};
+/// Fused outgoing columns of `reflexes.primitive[ring]` (spike height folded in).
+static E15_REFLEXES_PRIMITIVE_RING_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(178432) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.finger[pinky]` (spike height folded in).
+static E16_REFLEXES_FINGER_PINKY_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(180032) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.osc[pinky].osc` (spike height folded in).
+static E17_REFLEXES_OSC_PINKY_OSC_COLS: &[[F; 5]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(181632) as *const [[F; 5]; 200])
+};
+/// Fused outgoing columns of `reflexes.primitive[pinky]` (spike height folded in).
+static E18_REFLEXES_PRIMITIVE_PINKY_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(189632) as *const [[F; 1]; 200])
+};
+/// Weights of `emg -> classification.emg_in` (by pre column).
+static C0_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(191232) as *const [[F; 8]; 8])
+};
+/// Weights of `reflexes.osc[thumb].start -> reflexes.osc[thumb].kick` (by pre column).
+static C10_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(191744) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[thumb].start -> reflexes.osc[thumb].kick #2` (by pre column).
+static C11_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(191808) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[thumb].u -> reflexes.primitive[thumb]` (by pre column).
+static C17_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(191872) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[thumb].kick -> reflexes.osc[thumb].osc` (by pre column).
+static C12_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(191936) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.osc[index].start -> reflexes.osc[index].kick` (by pre column).
+static C21_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192000) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[index].start -> reflexes.osc[index].kick #2` (by pre column).
+static C22_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192064) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[index].u -> reflexes.primitive[index]` (by pre column).
+static C28_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192128) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[index].kick -> reflexes.osc[index].osc` (by pre column).
+static C23_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192192) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.osc[middle].start -> reflexes.osc[middle].kick` (by pre column).
+static C32_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192256) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[middle].start -> reflexes.osc[middle].kick #2` (by pre column).
+static C33_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192320) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[middle].u -> reflexes.primitive[middle]` (by pre column).
+static C39_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192384) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[middle].kick -> reflexes.osc[middle].osc` (by pre column).
+static C34_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192448) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.osc[ring].start -> reflexes.osc[ring].kick` (by pre column).
+static C43_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192512) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[ring].start -> reflexes.osc[ring].kick #2` (by pre column).
+static C44_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192576) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[ring].u -> reflexes.primitive[ring]` (by pre column).
+static C50_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192640) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[ring].kick -> reflexes.osc[ring].osc` (by pre column).
+static C45_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192704) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.osc[pinky].start -> reflexes.osc[pinky].kick` (by pre column).
+static C54_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192768) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[pinky].start -> reflexes.osc[pinky].kick #2` (by pre column).
+static C55_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192832) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[pinky].u -> reflexes.primitive[pinky]` (by pre column).
+static C61_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192896) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.osc[pinky].kick -> reflexes.osc[pinky].osc` (by pre column).
+static C56_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(192960) as *const [[F; 2]; 1])
+};
+/// Scaled encoders (gain / radius) of `classification.emg_in`.
+static E0_CLASSIFICATION_EMG_IN_ENC: &[[F; 8]; 800] = unsafe {
+    &*(BLOB.0.as_ptr().add(193024) as *const [[F; 8]; 800])
+};
+/// Bias currents of `classification.emg_in`.
+static E0_CLASSIFICATION_EMG_IN_BIAS: &[F; 800] = unsafe {
+    &*(BLOB.0.as_ptr().add(244224) as *const [F; 800])
+};
+/// Initial voltages of `classification.emg_in`.
+static E0_CLASSIFICATION_EMG_IN_V0: &[F; 800] = unsafe {
+    &*(BLOB.0.as_ptr().add(250624) as *const [F; 800])
+};
+const E0_CLASSIFICATION_EMG_IN_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `classification.cls`.
+static E1_CLASSIFICATION_CLS_ENC: &[[F; 5]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(257024) as *const [[F; 5]; 500])
+};
+/// Bias currents of `classification.cls`.
+static E1_CLASSIFICATION_CLS_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(277056) as *const [F; 500])
+};
+/// Initial voltages of `classification.cls`.
+static E1_CLASSIFICATION_CLS_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(281088) as *const [F; 500])
+};
+const E1_CLASSIFICATION_CLS_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `classification.refined`.
+static E2_CLASSIFICATION_REFINED_ENC: &[[F; 5]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(285120) as *const [[F; 5]; 500])
+};
+/// Bias currents of `classification.refined`.
+static E2_CLASSIFICATION_REFINED_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(305152) as *const [F; 500])
+};
+/// Initial voltages of `classification.refined`.
+static E2_CLASSIFICATION_REFINED_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(309184) as *const [F; 500])
+};
+const E2_CLASSIFICATION_REFINED_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `classification.hand`.
+static E3_CLASSIFICATION_HAND_ENC: &[[F; 5]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(313216) as *const [[F; 5]; 500])
+};
+/// Bias currents of `classification.hand`.
+static E3_CLASSIFICATION_HAND_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(333248) as *const [F; 500])
+};
+/// Initial voltages of `classification.hand`.
+static E3_CLASSIFICATION_HAND_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(337280) as *const [F; 500])
+};
+const E3_CLASSIFICATION_HAND_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.finger[thumb]`.
+static E4_REFLEXES_FINGER_THUMB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(341312) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.finger[thumb]`.
+static E4_REFLEXES_FINGER_THUMB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(342912) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.finger[thumb]`.
+static E4_REFLEXES_FINGER_THUMB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(344512) as *const [F; 200])
+};
+const E4_REFLEXES_FINGER_THUMB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.osc[thumb].osc`.
+static E5_REFLEXES_OSC_THUMB_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(346112) as *const [[F; 2]; 200])
+};
+/// Bias currents of `reflexes.osc[thumb].osc`.
+static E5_REFLEXES_OSC_THUMB_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(349312) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.osc[thumb].osc`.
+static E5_REFLEXES_OSC_THUMB_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(350912) as *const [F; 200])
+};
+const E5_REFLEXES_OSC_THUMB_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.primitive[thumb]`.
+static E6_REFLEXES_PRIMITIVE_THUMB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(352512) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.primitive[thumb]`.
+static E6_REFLEXES_PRIMITIVE_THUMB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(354112) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.primitive[thumb]`.
+static E6_REFLEXES_PRIMITIVE_THUMB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(355712) as *const [F; 200])
+};
+const E6_REFLEXES_PRIMITIVE_THUMB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.finger[index]`.
+static E7_REFLEXES_FINGER_INDEX_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(357312) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.finger[index]`.
+static E7_REFLEXES_FINGER_INDEX_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(358912) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.finger[index]`.
+static E7_REFLEXES_FINGER_INDEX_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(360512) as *const [F; 200])
+};
+const E7_REFLEXES_FINGER_INDEX_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.osc[index].osc`.
+static E8_REFLEXES_OSC_INDEX_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(362112) as *const [[F; 2]; 200])
+};
+/// Bias currents of `reflexes.osc[index].osc`.
+static E8_REFLEXES_OSC_INDEX_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(365312) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.osc[index].osc`.
+static E8_REFLEXES_OSC_INDEX_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(366912) as *const [F; 200])
+};
+const E8_REFLEXES_OSC_INDEX_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.primitive[index]`.
+static E9_REFLEXES_PRIMITIVE_INDEX_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(368512) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.primitive[index]`.
+static E9_REFLEXES_PRIMITIVE_INDEX_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(370112) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.primitive[index]`.
+static E9_REFLEXES_PRIMITIVE_INDEX_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(371712) as *const [F; 200])
+};
+const E9_REFLEXES_PRIMITIVE_INDEX_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.finger[middle]`.
+static E10_REFLEXES_FINGER_MIDDLE_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(373312) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.finger[middle]`.
+static E10_REFLEXES_FINGER_MIDDLE_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(374912) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.finger[middle]`.
+static E10_REFLEXES_FINGER_MIDDLE_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(376512) as *const [F; 200])
+};
+const E10_REFLEXES_FINGER_MIDDLE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.osc[middle].osc`.
+static E11_REFLEXES_OSC_MIDDLE_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(378112) as *const [[F; 2]; 200])
+};
+/// Bias currents of `reflexes.osc[middle].osc`.
+static E11_REFLEXES_OSC_MIDDLE_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(381312) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.osc[middle].osc`.
+static E11_REFLEXES_OSC_MIDDLE_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(382912) as *const [F; 200])
+};
+const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.primitive[middle]`.
+static E12_REFLEXES_PRIMITIVE_MIDDLE_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(384512) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.primitive[middle]`.
+static E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(386112) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.primitive[middle]`.
+static E12_REFLEXES_PRIMITIVE_MIDDLE_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(387712) as *const [F; 200])
+};
+const E12_REFLEXES_PRIMITIVE_MIDDLE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.finger[ring]`.
+static E13_REFLEXES_FINGER_RING_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(389312) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.finger[ring]`.
+static E13_REFLEXES_FINGER_RING_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(390912) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.finger[ring]`.
+static E13_REFLEXES_FINGER_RING_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(392512) as *const [F; 200])
+};
+const E13_REFLEXES_FINGER_RING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.osc[ring].osc`.
+static E14_REFLEXES_OSC_RING_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(394112) as *const [[F; 2]; 200])
+};
+/// Bias currents of `reflexes.osc[ring].osc`.
+static E14_REFLEXES_OSC_RING_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(397312) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.osc[ring].osc`.
+static E14_REFLEXES_OSC_RING_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(398912) as *const [F; 200])
+};
+const E14_REFLEXES_OSC_RING_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.primitive[ring]`.
+static E15_REFLEXES_PRIMITIVE_RING_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(400512) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.primitive[ring]`.
+static E15_REFLEXES_PRIMITIVE_RING_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(402112) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.primitive[ring]`.
+static E15_REFLEXES_PRIMITIVE_RING_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(403712) as *const [F; 200])
+};
+const E15_REFLEXES_PRIMITIVE_RING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.finger[pinky]`.
+static E16_REFLEXES_FINGER_PINKY_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(405312) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.finger[pinky]`.
+static E16_REFLEXES_FINGER_PINKY_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(406912) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.finger[pinky]`.
+static E16_REFLEXES_FINGER_PINKY_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(408512) as *const [F; 200])
+};
+const E16_REFLEXES_FINGER_PINKY_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.osc[pinky].osc`.
+static E17_REFLEXES_OSC_PINKY_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(410112) as *const [[F; 2]; 200])
+};
+/// Bias currents of `reflexes.osc[pinky].osc`.
+static E17_REFLEXES_OSC_PINKY_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(413312) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.osc[pinky].osc`.
+static E17_REFLEXES_OSC_PINKY_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(414912) as *const [F; 200])
+};
+const E17_REFLEXES_OSC_PINKY_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.primitive[pinky]`.
+static E18_REFLEXES_PRIMITIVE_PINKY_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(416512) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.primitive[pinky]`.
+static E18_REFLEXES_PRIMITIVE_PINKY_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(418112) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.primitive[pinky]`.
+static E18_REFLEXES_PRIMITIVE_PINKY_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(419712) as *const [F; 200])
+};
+const E18_REFLEXES_PRIMITIVE_PINKY_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// `emg` (8 channels); ros_topic = "/myo_raw/emg", ros_field = "data", ros_type = "std_msgs/Int8MultiArray", description = "raw sEMG of the Myo armband's 8 channels (int8), held between its 200 Hz samples"
+    pub emg: [F; 8],
+    /// `label` (5 channels); description = "training labels (thumb, index, middle, ring, pinky); only the dataset replay drives them"
+    pub label: [F; 5],
+}
+impl Inputs {
+    pub const ZERO: Inputs = Inputs {
+        emg: [0.0; 8],
+        label: [0.0; 5],
+    };
+}
+impl Default for Inputs {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+/// The model's outputs after the last step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    /// `command` (7 channels); ros_topic = "/right_hand/joint_trajectory", ros_field = "positions", ros_type = "trajectory_msgs/JointTrajectory"
+    pub command: [F; 7],
+}
+impl Outputs {
+    pub const ZERO: Outputs = Outputs { command: [0.0; 7] };
+    /// Table rows of `command`, in channel order.
+    pub const COMMAND_ROWS: [&'static str; 7] = [
+        "Right_Hand_Thumb_Flexion",
+        "Right_Hand_Index_Finger_Distal",
+        "Right_Hand_Index_Finger_Proximal",
+        "Right_Hand_Middle_Finger_Distal",
+        "Right_Hand_Middle_Finger_Proximal",
+        "Right_Hand_Ring_Finger",
+        "Right_Hand_Pinky",
+    ];
+    pub const COMMAND_RIGHT_HAND_THUMB_FLEXION: usize = 0;
+    pub const COMMAND_RIGHT_HAND_INDEX_FINGER_DISTAL: usize = 1;
+    pub const COMMAND_RIGHT_HAND_INDEX_FINGER_PROXIMAL: usize = 2;
+    pub const COMMAND_RIGHT_HAND_MIDDLE_FINGER_DISTAL: usize = 3;
+    pub const COMMAND_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL: usize = 4;
+    pub const COMMAND_RIGHT_HAND_RING_FINGER: usize = 5;
+    pub const COMMAND_RIGHT_HAND_PINKY: usize = 6;
+}
+impl Default for Outputs {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+/// Run-time parameters (`param` in the model): change them between steps
+/// without recompiling.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {}
+impl Params {
+    pub const DEFAULT: Params = Params {};
+}
+impl Default for Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+/// The network's state. Every size is a constant and every table a `static`:
+/// `step` allocates nothing and has no panicking path.
+pub struct Network {
+    pub inputs: Inputs,
+    pub outputs: Outputs,
+    pub params: Params,
+    steps: u64,
+    /// inputs (`weighted`) of lowpass group 0 (344 bytes)
+    lp0_u: [F; 43],
+    /// states (outputs) of lowpass group 0 (344 bytes)
+    lp0_x: [F; 43],
+    /// inputs (`weighted`) of lowpass group 1 (240 bytes)
+    lp1_u: [F; 30],
+    /// states (outputs) of lowpass group 1 (240 bytes)
+    lp1_x: [F; 30],
+    /// inputs (`weighted`) of lowpass group 2 (40 bytes)
+    lp2_u: [F; 5],
+    /// states (outputs) of lowpass group 2 (40 bytes)
+    lp2_x: [F; 5],
+    /// inputs (`weighted`) of lowpass group 3 (40 bytes)
+    lp3_u: [F; 5],
+    /// states (outputs) of lowpass group 3 (40 bytes)
+    lp3_x: [F; 5],
+    /// inputs (`weighted`) of lowpass group 4 (56 bytes)
+    lp4_u: [F; 7],
+    /// states (outputs) of lowpass group 4 (56 bytes)
+    lp4_x: [F; 7],
+    /// fused weighted sums of classification.emg_in (40 bytes)
+    e0_classification_emg_in_acc: [F; 5],
+    /// fused weighted sums of classification.cls (80 bytes)
+    e1_classification_cls_acc: [F; 10],
+    /// fused weighted sums of classification.refined (40 bytes)
+    e2_classification_refined_acc: [F; 5],
+    /// fused weighted sums of classification.hand (80 bytes)
+    e3_classification_hand_acc: [F; 10],
+    /// fused weighted sums of reflexes.finger[thumb] (8 bytes)
+    e4_reflexes_finger_thumb_acc: [F; 1],
+    /// fused weighted sums of reflexes.osc[thumb].osc (40 bytes)
+    e5_reflexes_osc_thumb_osc_acc: [F; 5],
+    /// fused weighted sums of reflexes.primitive[thumb] (8 bytes)
+    e6_reflexes_primitive_thumb_acc: [F; 1],
+    /// fused weighted sums of reflexes.finger[index] (8 bytes)
+    e7_reflexes_finger_index_acc: [F; 1],
+    /// fused weighted sums of reflexes.osc[index].osc (40 bytes)
+    e8_reflexes_osc_index_osc_acc: [F; 5],
+    /// fused weighted sums of reflexes.primitive[index] (16 bytes)
+    e9_reflexes_primitive_index_acc: [F; 2],
+    /// fused weighted sums of reflexes.finger[middle] (8 bytes)
+    e10_reflexes_finger_middle_acc: [F; 1],
+    /// fused weighted sums of reflexes.osc[middle].osc (40 bytes)
+    e11_reflexes_osc_middle_osc_acc: [F; 5],
+    /// fused weighted sums of reflexes.primitive[middle] (16 bytes)
+    e12_reflexes_primitive_middle_acc: [F; 2],
+    /// fused weighted sums of reflexes.finger[ring] (8 bytes)
+    e13_reflexes_finger_ring_acc: [F; 1],
+    /// fused weighted sums of reflexes.osc[ring].osc (40 bytes)
+    e14_reflexes_osc_ring_osc_acc: [F; 5],
+    /// fused weighted sums of reflexes.primitive[ring] (8 bytes)
+    e15_reflexes_primitive_ring_acc: [F; 1],
+    /// fused weighted sums of reflexes.finger[pinky] (8 bytes)
+    e16_reflexes_finger_pinky_acc: [F; 1],
+    /// fused weighted sums of reflexes.osc[pinky].osc (40 bytes)
+    e17_reflexes_osc_pinky_osc_acc: [F; 5],
+    /// fused weighted sums of reflexes.primitive[pinky] (8 bytes)
+    e18_reflexes_primitive_pinky_acc: [F; 1],
+    /// input of command (56 bytes)
+    n2_command_in: [F; 7],
+    /// input of reflexes.osc[thumb].start (8 bytes)
+    n4_reflexes_osc_thumb_start_in: [F; 1],
+    /// output of reflexes.osc[thumb].start (8 bytes)
+    n4_reflexes_osc_thumb_start_out: [F; 1],
+    /// input of reflexes.osc[thumb].u (8 bytes)
+    n5_reflexes_osc_thumb_u_in: [F; 1],
+    /// output of reflexes.osc[thumb].u (8 bytes)
+    n5_reflexes_osc_thumb_u_out: [F; 1],
+    /// input of reflexes.osc[thumb].kick (8 bytes)
+    n8_reflexes_osc_thumb_kick_in: [F; 1],
+    /// output of reflexes.osc[thumb].kick (8 bytes)
+    n8_reflexes_osc_thumb_kick_out: [F; 1],
+    /// input of reflexes.osc[index].start (8 bytes)
+    n9_reflexes_osc_index_start_in: [F; 1],
+    /// output of reflexes.osc[index].start (8 bytes)
+    n9_reflexes_osc_index_start_out: [F; 1],
+    /// input of reflexes.osc[index].u (8 bytes)
+    n10_reflexes_osc_index_u_in: [F; 1],
+    /// output of reflexes.osc[index].u (8 bytes)
+    n10_reflexes_osc_index_u_out: [F; 1],
+    /// input of reflexes.osc[index].kick (8 bytes)
+    n13_reflexes_osc_index_kick_in: [F; 1],
+    /// output of reflexes.osc[index].kick (8 bytes)
+    n13_reflexes_osc_index_kick_out: [F; 1],
+    /// input of reflexes.osc[middle].start (8 bytes)
+    n14_reflexes_osc_middle_start_in: [F; 1],
+    /// output of reflexes.osc[middle].start (8 bytes)
+    n14_reflexes_osc_middle_start_out: [F; 1],
+    /// input of reflexes.osc[middle].u (8 bytes)
+    n15_reflexes_osc_middle_u_in: [F; 1],
+    /// output of reflexes.osc[middle].u (8 bytes)
+    n15_reflexes_osc_middle_u_out: [F; 1],
+    /// input of reflexes.osc[middle].kick (8 bytes)
+    n18_reflexes_osc_middle_kick_in: [F; 1],
+    /// output of reflexes.osc[middle].kick (8 bytes)
+    n18_reflexes_osc_middle_kick_out: [F; 1],
+    /// input of reflexes.osc[ring].start (8 bytes)
+    n19_reflexes_osc_ring_start_in: [F; 1],
+    /// output of reflexes.osc[ring].start (8 bytes)
+    n19_reflexes_osc_ring_start_out: [F; 1],
+    /// input of reflexes.osc[ring].u (8 bytes)
+    n20_reflexes_osc_ring_u_in: [F; 1],
+    /// output of reflexes.osc[ring].u (8 bytes)
+    n20_reflexes_osc_ring_u_out: [F; 1],
+    /// input of reflexes.osc[ring].kick (8 bytes)
+    n23_reflexes_osc_ring_kick_in: [F; 1],
+    /// output of reflexes.osc[ring].kick (8 bytes)
+    n23_reflexes_osc_ring_kick_out: [F; 1],
+    /// input of reflexes.osc[pinky].start (8 bytes)
+    n24_reflexes_osc_pinky_start_in: [F; 1],
+    /// output of reflexes.osc[pinky].start (8 bytes)
+    n24_reflexes_osc_pinky_start_out: [F; 1],
+    /// input of reflexes.osc[pinky].u (8 bytes)
+    n25_reflexes_osc_pinky_u_in: [F; 1],
+    /// output of reflexes.osc[pinky].u (8 bytes)
+    n25_reflexes_osc_pinky_u_out: [F; 1],
+    /// input of reflexes.osc[pinky].kick (8 bytes)
+    n28_reflexes_osc_pinky_kick_in: [F; 1],
+    /// output of reflexes.osc[pinky].kick (8 bytes)
+    n28_reflexes_osc_pinky_kick_out: [F; 1],
+    /// decoded input of classification.emg_in (64 bytes)
+    e0_classification_emg_in_in: [F; 8],
+    /// input currents of classification.emg_in (6400 bytes)
+    e0_classification_emg_in_j: [F; 800],
+    /// neuron outputs of classification.emg_in (6400 bytes)
+    e0_classification_emg_in_out: [F; 800],
+    /// voltages of classification.emg_in (6400 bytes)
+    e0_classification_emg_in_v: [F; 800],
+    /// refractory times of classification.emg_in (6400 bytes)
+    e0_classification_emg_in_r: [F; 800],
+    /// neurons of classification.emg_in that spiked this step (3208 bytes)
+    e0_classification_emg_in_spk: snnc_runtime::Spikes<800>,
+    /// decoded input of classification.cls (40 bytes)
+    e1_classification_cls_in: [F; 5],
+    /// input currents of classification.cls (4000 bytes)
+    e1_classification_cls_j: [F; 500],
+    /// neuron outputs of classification.cls (4000 bytes)
+    e1_classification_cls_out: [F; 500],
+    /// voltages of classification.cls (4000 bytes)
+    e1_classification_cls_v: [F; 500],
+    /// refractory times of classification.cls (4000 bytes)
+    e1_classification_cls_r: [F; 500],
+    /// neurons of classification.cls that spiked this step (2008 bytes)
+    e1_classification_cls_spk: snnc_runtime::Spikes<500>,
+    /// decoded input of classification.refined (40 bytes)
+    e2_classification_refined_in: [F; 5],
+    /// input currents of classification.refined (4000 bytes)
+    e2_classification_refined_j: [F; 500],
+    /// neuron outputs of classification.refined (4000 bytes)
+    e2_classification_refined_out: [F; 500],
+    /// voltages of classification.refined (4000 bytes)
+    e2_classification_refined_v: [F; 500],
+    /// refractory times of classification.refined (4000 bytes)
+    e2_classification_refined_r: [F; 500],
+    /// neurons of classification.refined that spiked this step (2008 bytes)
+    e2_classification_refined_spk: snnc_runtime::Spikes<500>,
+    /// decoded input of classification.hand (40 bytes)
+    e3_classification_hand_in: [F; 5],
+    /// input currents of classification.hand (4000 bytes)
+    e3_classification_hand_j: [F; 500],
+    /// neuron outputs of classification.hand (4000 bytes)
+    e3_classification_hand_out: [F; 500],
+    /// voltages of classification.hand (4000 bytes)
+    e3_classification_hand_v: [F; 500],
+    /// refractory times of classification.hand (4000 bytes)
+    e3_classification_hand_r: [F; 500],
+    /// neurons of classification.hand that spiked this step (2008 bytes)
+    e3_classification_hand_spk: snnc_runtime::Spikes<500>,
+    /// decoded input of reflexes.finger[thumb] (8 bytes)
+    e4_reflexes_finger_thumb_in: [F; 1],
+    /// input currents of reflexes.finger[thumb] (1600 bytes)
+    e4_reflexes_finger_thumb_j: [F; 200],
+    /// neuron outputs of reflexes.finger[thumb] (1600 bytes)
+    e4_reflexes_finger_thumb_out: [F; 200],
+    /// voltages of reflexes.finger[thumb] (1600 bytes)
+    e4_reflexes_finger_thumb_v: [F; 200],
+    /// refractory times of reflexes.finger[thumb] (1600 bytes)
+    e4_reflexes_finger_thumb_r: [F; 200],
+    /// neurons of reflexes.finger[thumb] that spiked this step (808 bytes)
+    e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.osc[thumb].osc (16 bytes)
+    e5_reflexes_osc_thumb_osc_in: [F; 2],
+    /// input currents of reflexes.osc[thumb].osc (1600 bytes)
+    e5_reflexes_osc_thumb_osc_j: [F; 200],
+    /// neuron outputs of reflexes.osc[thumb].osc (1600 bytes)
+    e5_reflexes_osc_thumb_osc_out: [F; 200],
+    /// voltages of reflexes.osc[thumb].osc (1600 bytes)
+    e5_reflexes_osc_thumb_osc_v: [F; 200],
+    /// refractory times of reflexes.osc[thumb].osc (1600 bytes)
+    e5_reflexes_osc_thumb_osc_r: [F; 200],
+    /// neurons of reflexes.osc[thumb].osc that spiked this step (808 bytes)
+    e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.primitive[thumb] (8 bytes)
+    e6_reflexes_primitive_thumb_in: [F; 1],
+    /// input currents of reflexes.primitive[thumb] (1600 bytes)
+    e6_reflexes_primitive_thumb_j: [F; 200],
+    /// neuron outputs of reflexes.primitive[thumb] (1600 bytes)
+    e6_reflexes_primitive_thumb_out: [F; 200],
+    /// voltages of reflexes.primitive[thumb] (1600 bytes)
+    e6_reflexes_primitive_thumb_v: [F; 200],
+    /// refractory times of reflexes.primitive[thumb] (1600 bytes)
+    e6_reflexes_primitive_thumb_r: [F; 200],
+    /// neurons of reflexes.primitive[thumb] that spiked this step (808 bytes)
+    e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.finger[index] (8 bytes)
+    e7_reflexes_finger_index_in: [F; 1],
+    /// input currents of reflexes.finger[index] (1600 bytes)
+    e7_reflexes_finger_index_j: [F; 200],
+    /// neuron outputs of reflexes.finger[index] (1600 bytes)
+    e7_reflexes_finger_index_out: [F; 200],
+    /// voltages of reflexes.finger[index] (1600 bytes)
+    e7_reflexes_finger_index_v: [F; 200],
+    /// refractory times of reflexes.finger[index] (1600 bytes)
+    e7_reflexes_finger_index_r: [F; 200],
+    /// neurons of reflexes.finger[index] that spiked this step (808 bytes)
+    e7_reflexes_finger_index_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.osc[index].osc (16 bytes)
+    e8_reflexes_osc_index_osc_in: [F; 2],
+    /// input currents of reflexes.osc[index].osc (1600 bytes)
+    e8_reflexes_osc_index_osc_j: [F; 200],
+    /// neuron outputs of reflexes.osc[index].osc (1600 bytes)
+    e8_reflexes_osc_index_osc_out: [F; 200],
+    /// voltages of reflexes.osc[index].osc (1600 bytes)
+    e8_reflexes_osc_index_osc_v: [F; 200],
+    /// refractory times of reflexes.osc[index].osc (1600 bytes)
+    e8_reflexes_osc_index_osc_r: [F; 200],
+    /// neurons of reflexes.osc[index].osc that spiked this step (808 bytes)
+    e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.primitive[index] (8 bytes)
+    e9_reflexes_primitive_index_in: [F; 1],
+    /// input currents of reflexes.primitive[index] (1600 bytes)
+    e9_reflexes_primitive_index_j: [F; 200],
+    /// neuron outputs of reflexes.primitive[index] (1600 bytes)
+    e9_reflexes_primitive_index_out: [F; 200],
+    /// voltages of reflexes.primitive[index] (1600 bytes)
+    e9_reflexes_primitive_index_v: [F; 200],
+    /// refractory times of reflexes.primitive[index] (1600 bytes)
+    e9_reflexes_primitive_index_r: [F; 200],
+    /// neurons of reflexes.primitive[index] that spiked this step (808 bytes)
+    e9_reflexes_primitive_index_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.finger[middle] (8 bytes)
+    e10_reflexes_finger_middle_in: [F; 1],
+    /// input currents of reflexes.finger[middle] (1600 bytes)
+    e10_reflexes_finger_middle_j: [F; 200],
+    /// neuron outputs of reflexes.finger[middle] (1600 bytes)
+    e10_reflexes_finger_middle_out: [F; 200],
+    /// voltages of reflexes.finger[middle] (1600 bytes)
+    e10_reflexes_finger_middle_v: [F; 200],
+    /// refractory times of reflexes.finger[middle] (1600 bytes)
+    e10_reflexes_finger_middle_r: [F; 200],
+    /// neurons of reflexes.finger[middle] that spiked this step (808 bytes)
+    e10_reflexes_finger_middle_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.osc[middle].osc (16 bytes)
+    e11_reflexes_osc_middle_osc_in: [F; 2],
+    /// input currents of reflexes.osc[middle].osc (1600 bytes)
+    e11_reflexes_osc_middle_osc_j: [F; 200],
+    /// neuron outputs of reflexes.osc[middle].osc (1600 bytes)
+    e11_reflexes_osc_middle_osc_out: [F; 200],
+    /// voltages of reflexes.osc[middle].osc (1600 bytes)
+    e11_reflexes_osc_middle_osc_v: [F; 200],
+    /// refractory times of reflexes.osc[middle].osc (1600 bytes)
+    e11_reflexes_osc_middle_osc_r: [F; 200],
+    /// neurons of reflexes.osc[middle].osc that spiked this step (808 bytes)
+    e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.primitive[middle] (8 bytes)
+    e12_reflexes_primitive_middle_in: [F; 1],
+    /// input currents of reflexes.primitive[middle] (1600 bytes)
+    e12_reflexes_primitive_middle_j: [F; 200],
+    /// neuron outputs of reflexes.primitive[middle] (1600 bytes)
+    e12_reflexes_primitive_middle_out: [F; 200],
+    /// voltages of reflexes.primitive[middle] (1600 bytes)
+    e12_reflexes_primitive_middle_v: [F; 200],
+    /// refractory times of reflexes.primitive[middle] (1600 bytes)
+    e12_reflexes_primitive_middle_r: [F; 200],
+    /// neurons of reflexes.primitive[middle] that spiked this step (808 bytes)
+    e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.finger[ring] (8 bytes)
+    e13_reflexes_finger_ring_in: [F; 1],
+    /// input currents of reflexes.finger[ring] (1600 bytes)
+    e13_reflexes_finger_ring_j: [F; 200],
+    /// neuron outputs of reflexes.finger[ring] (1600 bytes)
+    e13_reflexes_finger_ring_out: [F; 200],
+    /// voltages of reflexes.finger[ring] (1600 bytes)
+    e13_reflexes_finger_ring_v: [F; 200],
+    /// refractory times of reflexes.finger[ring] (1600 bytes)
+    e13_reflexes_finger_ring_r: [F; 200],
+    /// neurons of reflexes.finger[ring] that spiked this step (808 bytes)
+    e13_reflexes_finger_ring_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.osc[ring].osc (16 bytes)
+    e14_reflexes_osc_ring_osc_in: [F; 2],
+    /// input currents of reflexes.osc[ring].osc (1600 bytes)
+    e14_reflexes_osc_ring_osc_j: [F; 200],
+    /// neuron outputs of reflexes.osc[ring].osc (1600 bytes)
+    e14_reflexes_osc_ring_osc_out: [F; 200],
+    /// voltages of reflexes.osc[ring].osc (1600 bytes)
+    e14_reflexes_osc_ring_osc_v: [F; 200],
+    /// refractory times of reflexes.osc[ring].osc (1600 bytes)
+    e14_reflexes_osc_ring_osc_r: [F; 200],
+    /// neurons of reflexes.osc[ring].osc that spiked this step (808 bytes)
+    e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.primitive[ring] (8 bytes)
+    e15_reflexes_primitive_ring_in: [F; 1],
+    /// input currents of reflexes.primitive[ring] (1600 bytes)
+    e15_reflexes_primitive_ring_j: [F; 200],
+    /// neuron outputs of reflexes.primitive[ring] (1600 bytes)
+    e15_reflexes_primitive_ring_out: [F; 200],
+    /// voltages of reflexes.primitive[ring] (1600 bytes)
+    e15_reflexes_primitive_ring_v: [F; 200],
+    /// refractory times of reflexes.primitive[ring] (1600 bytes)
+    e15_reflexes_primitive_ring_r: [F; 200],
+    /// neurons of reflexes.primitive[ring] that spiked this step (808 bytes)
+    e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.finger[pinky] (8 bytes)
+    e16_reflexes_finger_pinky_in: [F; 1],
+    /// input currents of reflexes.finger[pinky] (1600 bytes)
+    e16_reflexes_finger_pinky_j: [F; 200],
+    /// neuron outputs of reflexes.finger[pinky] (1600 bytes)
+    e16_reflexes_finger_pinky_out: [F; 200],
+    /// voltages of reflexes.finger[pinky] (1600 bytes)
+    e16_reflexes_finger_pinky_v: [F; 200],
+    /// refractory times of reflexes.finger[pinky] (1600 bytes)
+    e16_reflexes_finger_pinky_r: [F; 200],
+    /// neurons of reflexes.finger[pinky] that spiked this step (808 bytes)
+    e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.osc[pinky].osc (16 bytes)
+    e17_reflexes_osc_pinky_osc_in: [F; 2],
+    /// input currents of reflexes.osc[pinky].osc (1600 bytes)
+    e17_reflexes_osc_pinky_osc_j: [F; 200],
+    /// neuron outputs of reflexes.osc[pinky].osc (1600 bytes)
+    e17_reflexes_osc_pinky_osc_out: [F; 200],
+    /// voltages of reflexes.osc[pinky].osc (1600 bytes)
+    e17_reflexes_osc_pinky_osc_v: [F; 200],
+    /// refractory times of reflexes.osc[pinky].osc (1600 bytes)
+    e17_reflexes_osc_pinky_osc_r: [F; 200],
+    /// neurons of reflexes.osc[pinky].osc that spiked this step (808 bytes)
+    e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.primitive[pinky] (8 bytes)
+    e18_reflexes_primitive_pinky_in: [F; 1],
+    /// input currents of reflexes.primitive[pinky] (1600 bytes)
+    e18_reflexes_primitive_pinky_j: [F; 200],
+    /// neuron outputs of reflexes.primitive[pinky] (1600 bytes)
+    e18_reflexes_primitive_pinky_out: [F; 200],
+    /// voltages of reflexes.primitive[pinky] (1600 bytes)
+    e18_reflexes_primitive_pinky_v: [F; 200],
+    /// refractory times of reflexes.primitive[pinky] (1600 bytes)
+    e18_reflexes_primitive_pinky_r: [F; 200],
+    /// neurons of reflexes.primitive[pinky] that spiked this step (808 bytes)
+    e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes<200>,
+    /// value of probe `classification.cls` this step (40 bytes)
+    probe0_classification_cls: [F; 5],
+    /// value of probe `hand_activation` this step (40 bytes)
+    probe1_hand_activation: [F; 5],
+    /// value of probe `commands` this step (56 bytes)
+    probe2_commands: [F; 7],
+}
+unsafe impl snnc_runtime::Zeroable for Network {}
+impl Default for Network {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+impl Network {
+    /// A network in its initial state. It is large for big models: see [`Network::boxed`].
+    pub fn new() -> Network {
+        Network {
+            inputs: Inputs::ZERO,
+            outputs: Outputs::ZERO,
+            params: Params::DEFAULT,
+            steps: 0,
+            lp0_u: [0.0; 43],
+            lp0_x: [0.0; 43],
+            lp1_u: [0.0; 30],
+            lp1_x: [0.0; 30],
+            lp2_u: [0.0; 5],
+            lp2_x: [0.0; 5],
+            lp3_u: [0.0; 5],
+            lp3_x: [0.0; 5],
+            lp4_u: [0.0; 7],
+            lp4_x: [0.0; 7],
+            e0_classification_emg_in_acc: [0.0; 5],
+            e1_classification_cls_acc: [0.0; 10],
+            e2_classification_refined_acc: [0.0; 5],
+            e3_classification_hand_acc: [0.0; 10],
+            e4_reflexes_finger_thumb_acc: [0.0; 1],
+            e5_reflexes_osc_thumb_osc_acc: [0.0; 5],
+            e6_reflexes_primitive_thumb_acc: [0.0; 1],
+            e7_reflexes_finger_index_acc: [0.0; 1],
+            e8_reflexes_osc_index_osc_acc: [0.0; 5],
+            e9_reflexes_primitive_index_acc: [0.0; 2],
+            e10_reflexes_finger_middle_acc: [0.0; 1],
+            e11_reflexes_osc_middle_osc_acc: [0.0; 5],
+            e12_reflexes_primitive_middle_acc: [0.0; 2],
+            e13_reflexes_finger_ring_acc: [0.0; 1],
+            e14_reflexes_osc_ring_osc_acc: [0.0; 5],
+            e15_reflexes_primitive_ring_acc: [0.0; 1],
+            e16_reflexes_finger_pinky_acc: [0.0; 1],
+            e17_reflexes_osc_pinky_osc_acc: [0.0; 5],
+            e18_reflexes_primitive_pinky_acc: [0.0; 1],
+            n2_command_in: [0.0; 7],
+            n4_reflexes_osc_thumb_start_in: [0.0; 1],
+            n4_reflexes_osc_thumb_start_out: [0.0; 1],
+            n5_reflexes_osc_thumb_u_in: [0.0; 1],
+            n5_reflexes_osc_thumb_u_out: [0.0; 1],
+            n8_reflexes_osc_thumb_kick_in: [0.0; 1],
+            n8_reflexes_osc_thumb_kick_out: [0.0; 1],
+            n9_reflexes_osc_index_start_in: [0.0; 1],
+            n9_reflexes_osc_index_start_out: [0.0; 1],
+            n10_reflexes_osc_index_u_in: [0.0; 1],
+            n10_reflexes_osc_index_u_out: [0.0; 1],
+            n13_reflexes_osc_index_kick_in: [0.0; 1],
+            n13_reflexes_osc_index_kick_out: [0.0; 1],
+            n14_reflexes_osc_middle_start_in: [0.0; 1],
+            n14_reflexes_osc_middle_start_out: [0.0; 1],
+            n15_reflexes_osc_middle_u_in: [0.0; 1],
+            n15_reflexes_osc_middle_u_out: [0.0; 1],
+            n18_reflexes_osc_middle_kick_in: [0.0; 1],
+            n18_reflexes_osc_middle_kick_out: [0.0; 1],
+            n19_reflexes_osc_ring_start_in: [0.0; 1],
+            n19_reflexes_osc_ring_start_out: [0.0; 1],
+            n20_reflexes_osc_ring_u_in: [0.0; 1],
+            n20_reflexes_osc_ring_u_out: [0.0; 1],
+            n23_reflexes_osc_ring_kick_in: [0.0; 1],
+            n23_reflexes_osc_ring_kick_out: [0.0; 1],
+            n24_reflexes_osc_pinky_start_in: [0.0; 1],
+            n24_reflexes_osc_pinky_start_out: [0.0; 1],
+            n25_reflexes_osc_pinky_u_in: [0.0; 1],
+            n25_reflexes_osc_pinky_u_out: [0.0; 1],
+            n28_reflexes_osc_pinky_kick_in: [0.0; 1],
+            n28_reflexes_osc_pinky_kick_out: [0.0; 1],
+            e0_classification_emg_in_in: [0.0; 8],
+            e0_classification_emg_in_j: [0.0; 800],
+            e0_classification_emg_in_out: [0.0; 800],
+            e0_classification_emg_in_v: *E0_CLASSIFICATION_EMG_IN_V0,
+            e0_classification_emg_in_r: [0.0; 800],
+            e0_classification_emg_in_spk: snnc_runtime::Spikes::new(),
+            e1_classification_cls_in: [0.0; 5],
+            e1_classification_cls_j: [0.0; 500],
+            e1_classification_cls_out: [0.0; 500],
+            e1_classification_cls_v: *E1_CLASSIFICATION_CLS_V0,
+            e1_classification_cls_r: [0.0; 500],
+            e1_classification_cls_spk: snnc_runtime::Spikes::new(),
+            e2_classification_refined_in: [0.0; 5],
+            e2_classification_refined_j: [0.0; 500],
+            e2_classification_refined_out: [0.0; 500],
+            e2_classification_refined_v: *E2_CLASSIFICATION_REFINED_V0,
+            e2_classification_refined_r: [0.0; 500],
+            e2_classification_refined_spk: snnc_runtime::Spikes::new(),
+            e3_classification_hand_in: [0.0; 5],
+            e3_classification_hand_j: [0.0; 500],
+            e3_classification_hand_out: [0.0; 500],
+            e3_classification_hand_v: *E3_CLASSIFICATION_HAND_V0,
+            e3_classification_hand_r: [0.0; 500],
+            e3_classification_hand_spk: snnc_runtime::Spikes::new(),
+            e4_reflexes_finger_thumb_in: [0.0; 1],
+            e4_reflexes_finger_thumb_j: [0.0; 200],
+            e4_reflexes_finger_thumb_out: [0.0; 200],
+            e4_reflexes_finger_thumb_v: *E4_REFLEXES_FINGER_THUMB_V0,
+            e4_reflexes_finger_thumb_r: [0.0; 200],
+            e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes::new(),
+            e5_reflexes_osc_thumb_osc_in: [0.0; 2],
+            e5_reflexes_osc_thumb_osc_j: [0.0; 200],
+            e5_reflexes_osc_thumb_osc_out: [0.0; 200],
+            e5_reflexes_osc_thumb_osc_v: *E5_REFLEXES_OSC_THUMB_OSC_V0,
+            e5_reflexes_osc_thumb_osc_r: [0.0; 200],
+            e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes::new(),
+            e6_reflexes_primitive_thumb_in: [0.0; 1],
+            e6_reflexes_primitive_thumb_j: [0.0; 200],
+            e6_reflexes_primitive_thumb_out: [0.0; 200],
+            e6_reflexes_primitive_thumb_v: *E6_REFLEXES_PRIMITIVE_THUMB_V0,
+            e6_reflexes_primitive_thumb_r: [0.0; 200],
+            e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes::new(),
+            e7_reflexes_finger_index_in: [0.0; 1],
+            e7_reflexes_finger_index_j: [0.0; 200],
+            e7_reflexes_finger_index_out: [0.0; 200],
+            e7_reflexes_finger_index_v: *E7_REFLEXES_FINGER_INDEX_V0,
+            e7_reflexes_finger_index_r: [0.0; 200],
+            e7_reflexes_finger_index_spk: snnc_runtime::Spikes::new(),
+            e8_reflexes_osc_index_osc_in: [0.0; 2],
+            e8_reflexes_osc_index_osc_j: [0.0; 200],
+            e8_reflexes_osc_index_osc_out: [0.0; 200],
+            e8_reflexes_osc_index_osc_v: *E8_REFLEXES_OSC_INDEX_OSC_V0,
+            e8_reflexes_osc_index_osc_r: [0.0; 200],
+            e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes::new(),
+            e9_reflexes_primitive_index_in: [0.0; 1],
+            e9_reflexes_primitive_index_j: [0.0; 200],
+            e9_reflexes_primitive_index_out: [0.0; 200],
+            e9_reflexes_primitive_index_v: *E9_REFLEXES_PRIMITIVE_INDEX_V0,
+            e9_reflexes_primitive_index_r: [0.0; 200],
+            e9_reflexes_primitive_index_spk: snnc_runtime::Spikes::new(),
+            e10_reflexes_finger_middle_in: [0.0; 1],
+            e10_reflexes_finger_middle_j: [0.0; 200],
+            e10_reflexes_finger_middle_out: [0.0; 200],
+            e10_reflexes_finger_middle_v: *E10_REFLEXES_FINGER_MIDDLE_V0,
+            e10_reflexes_finger_middle_r: [0.0; 200],
+            e10_reflexes_finger_middle_spk: snnc_runtime::Spikes::new(),
+            e11_reflexes_osc_middle_osc_in: [0.0; 2],
+            e11_reflexes_osc_middle_osc_j: [0.0; 200],
+            e11_reflexes_osc_middle_osc_out: [0.0; 200],
+            e11_reflexes_osc_middle_osc_v: *E11_REFLEXES_OSC_MIDDLE_OSC_V0,
+            e11_reflexes_osc_middle_osc_r: [0.0; 200],
+            e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes::new(),
+            e12_reflexes_primitive_middle_in: [0.0; 1],
+            e12_reflexes_primitive_middle_j: [0.0; 200],
+            e12_reflexes_primitive_middle_out: [0.0; 200],
+            e12_reflexes_primitive_middle_v: *E12_REFLEXES_PRIMITIVE_MIDDLE_V0,
+            e12_reflexes_primitive_middle_r: [0.0; 200],
+            e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes::new(),
+            e13_reflexes_finger_ring_in: [0.0; 1],
+            e13_reflexes_finger_ring_j: [0.0; 200],
+            e13_reflexes_finger_ring_out: [0.0; 200],
+            e13_reflexes_finger_ring_v: *E13_REFLEXES_FINGER_RING_V0,
+            e13_reflexes_finger_ring_r: [0.0; 200],
+            e13_reflexes_finger_ring_spk: snnc_runtime::Spikes::new(),
+            e14_reflexes_osc_ring_osc_in: [0.0; 2],
+            e14_reflexes_osc_ring_osc_j: [0.0; 200],
+            e14_reflexes_osc_ring_osc_out: [0.0; 200],
+            e14_reflexes_osc_ring_osc_v: *E14_REFLEXES_OSC_RING_OSC_V0,
+            e14_reflexes_osc_ring_osc_r: [0.0; 200],
+            e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes::new(),
+            e15_reflexes_primitive_ring_in: [0.0; 1],
+            e15_reflexes_primitive_ring_j: [0.0; 200],
+            e15_reflexes_primitive_ring_out: [0.0; 200],
+            e15_reflexes_primitive_ring_v: *E15_REFLEXES_PRIMITIVE_RING_V0,
+            e15_reflexes_primitive_ring_r: [0.0; 200],
+            e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes::new(),
+            e16_reflexes_finger_pinky_in: [0.0; 1],
+            e16_reflexes_finger_pinky_j: [0.0; 200],
+            e16_reflexes_finger_pinky_out: [0.0; 200],
+            e16_reflexes_finger_pinky_v: *E16_REFLEXES_FINGER_PINKY_V0,
+            e16_reflexes_finger_pinky_r: [0.0; 200],
+            e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes::new(),
+            e17_reflexes_osc_pinky_osc_in: [0.0; 2],
+            e17_reflexes_osc_pinky_osc_j: [0.0; 200],
+            e17_reflexes_osc_pinky_osc_out: [0.0; 200],
+            e17_reflexes_osc_pinky_osc_v: *E17_REFLEXES_OSC_PINKY_OSC_V0,
+            e17_reflexes_osc_pinky_osc_r: [0.0; 200],
+            e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes::new(),
+            e18_reflexes_primitive_pinky_in: [0.0; 1],
+            e18_reflexes_primitive_pinky_j: [0.0; 200],
+            e18_reflexes_primitive_pinky_out: [0.0; 200],
+            e18_reflexes_primitive_pinky_v: *E18_REFLEXES_PRIMITIVE_PINKY_V0,
+            e18_reflexes_primitive_pinky_r: [0.0; 200],
+            e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes::new(),
+            probe0_classification_cls: [0.0; 5],
+            probe1_hand_activation: [0.0; 5],
+            probe2_commands: [0.0; 7],
+        }
+    }
+    /// A network in its initial state, built on the heap.
+    #[cfg(feature = "std")]
+    pub fn boxed() -> std::boxed::Box<Network> {
+        let mut n = snnc_runtime::zeroed::boxed_zeroed::<Network>();
+        n.reset();
+        n.params = Params::DEFAULT;
+        n
+    }
+    /// Back to the initial state; inputs and outputs are zeroed, parameters kept.
+    pub fn reset(&mut self) {
+        self.inputs = Inputs::ZERO;
+        self.outputs = Outputs::ZERO;
+        self.steps = 0;
+        self.lp0_u = [0.0; 43];
+        self.lp0_x = [0.0; 43];
+        self.lp1_u = [0.0; 30];
+        self.lp1_x = [0.0; 30];
+        self.lp2_u = [0.0; 5];
+        self.lp2_x = [0.0; 5];
+        self.lp3_u = [0.0; 5];
+        self.lp3_x = [0.0; 5];
+        self.lp4_u = [0.0; 7];
+        self.lp4_x = [0.0; 7];
+        self.e0_classification_emg_in_acc = [0.0; 5];
+        self.e1_classification_cls_acc = [0.0; 10];
+        self.e2_classification_refined_acc = [0.0; 5];
+        self.e3_classification_hand_acc = [0.0; 10];
+        self.e4_reflexes_finger_thumb_acc = [0.0; 1];
+        self.e5_reflexes_osc_thumb_osc_acc = [0.0; 5];
+        self.e6_reflexes_primitive_thumb_acc = [0.0; 1];
+        self.e7_reflexes_finger_index_acc = [0.0; 1];
+        self.e8_reflexes_osc_index_osc_acc = [0.0; 5];
+        self.e9_reflexes_primitive_index_acc = [0.0; 2];
+        self.e10_reflexes_finger_middle_acc = [0.0; 1];
+        self.e11_reflexes_osc_middle_osc_acc = [0.0; 5];
+        self.e12_reflexes_primitive_middle_acc = [0.0; 2];
+        self.e13_reflexes_finger_ring_acc = [0.0; 1];
+        self.e14_reflexes_osc_ring_osc_acc = [0.0; 5];
+        self.e15_reflexes_primitive_ring_acc = [0.0; 1];
+        self.e16_reflexes_finger_pinky_acc = [0.0; 1];
+        self.e17_reflexes_osc_pinky_osc_acc = [0.0; 5];
+        self.e18_reflexes_primitive_pinky_acc = [0.0; 1];
+        self.n2_command_in = [0.0; 7];
+        self.n4_reflexes_osc_thumb_start_in = [0.0; 1];
+        self.n4_reflexes_osc_thumb_start_out = [0.0; 1];
+        self.n5_reflexes_osc_thumb_u_in = [0.0; 1];
+        self.n5_reflexes_osc_thumb_u_out = [0.0; 1];
+        self.n8_reflexes_osc_thumb_kick_in = [0.0; 1];
+        self.n8_reflexes_osc_thumb_kick_out = [0.0; 1];
+        self.n9_reflexes_osc_index_start_in = [0.0; 1];
+        self.n9_reflexes_osc_index_start_out = [0.0; 1];
+        self.n10_reflexes_osc_index_u_in = [0.0; 1];
+        self.n10_reflexes_osc_index_u_out = [0.0; 1];
+        self.n13_reflexes_osc_index_kick_in = [0.0; 1];
+        self.n13_reflexes_osc_index_kick_out = [0.0; 1];
+        self.n14_reflexes_osc_middle_start_in = [0.0; 1];
+        self.n14_reflexes_osc_middle_start_out = [0.0; 1];
+        self.n15_reflexes_osc_middle_u_in = [0.0; 1];
+        self.n15_reflexes_osc_middle_u_out = [0.0; 1];
+        self.n18_reflexes_osc_middle_kick_in = [0.0; 1];
+        self.n18_reflexes_osc_middle_kick_out = [0.0; 1];
+        self.n19_reflexes_osc_ring_start_in = [0.0; 1];
+        self.n19_reflexes_osc_ring_start_out = [0.0; 1];
+        self.n20_reflexes_osc_ring_u_in = [0.0; 1];
+        self.n20_reflexes_osc_ring_u_out = [0.0; 1];
+        self.n23_reflexes_osc_ring_kick_in = [0.0; 1];
+        self.n23_reflexes_osc_ring_kick_out = [0.0; 1];
+        self.n24_reflexes_osc_pinky_start_in = [0.0; 1];
+        self.n24_reflexes_osc_pinky_start_out = [0.0; 1];
+        self.n25_reflexes_osc_pinky_u_in = [0.0; 1];
+        self.n25_reflexes_osc_pinky_u_out = [0.0; 1];
+        self.n28_reflexes_osc_pinky_kick_in = [0.0; 1];
+        self.n28_reflexes_osc_pinky_kick_out = [0.0; 1];
+        self.e0_classification_emg_in_in = [0.0; 8];
+        self.e0_classification_emg_in_j = [0.0; 800];
+        self.e0_classification_emg_in_out = [0.0; 800];
+        self.e0_classification_emg_in_v = *E0_CLASSIFICATION_EMG_IN_V0;
+        self.e0_classification_emg_in_r = [0.0; 800];
+        self.e0_classification_emg_in_spk = snnc_runtime::Spikes::new();
+        self.e1_classification_cls_in = [0.0; 5];
+        self.e1_classification_cls_j = [0.0; 500];
+        self.e1_classification_cls_out = [0.0; 500];
+        self.e1_classification_cls_v = *E1_CLASSIFICATION_CLS_V0;
+        self.e1_classification_cls_r = [0.0; 500];
+        self.e1_classification_cls_spk = snnc_runtime::Spikes::new();
+        self.e2_classification_refined_in = [0.0; 5];
+        self.e2_classification_refined_j = [0.0; 500];
+        self.e2_classification_refined_out = [0.0; 500];
+        self.e2_classification_refined_v = *E2_CLASSIFICATION_REFINED_V0;
+        self.e2_classification_refined_r = [0.0; 500];
+        self.e2_classification_refined_spk = snnc_runtime::Spikes::new();
+        self.e3_classification_hand_in = [0.0; 5];
+        self.e3_classification_hand_j = [0.0; 500];
+        self.e3_classification_hand_out = [0.0; 500];
+        self.e3_classification_hand_v = *E3_CLASSIFICATION_HAND_V0;
+        self.e3_classification_hand_r = [0.0; 500];
+        self.e3_classification_hand_spk = snnc_runtime::Spikes::new();
+        self.e4_reflexes_finger_thumb_in = [0.0; 1];
+        self.e4_reflexes_finger_thumb_j = [0.0; 200];
+        self.e4_reflexes_finger_thumb_out = [0.0; 200];
+        self.e4_reflexes_finger_thumb_v = *E4_REFLEXES_FINGER_THUMB_V0;
+        self.e4_reflexes_finger_thumb_r = [0.0; 200];
+        self.e4_reflexes_finger_thumb_spk = snnc_runtime::Spikes::new();
+        self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
+        self.e5_reflexes_osc_thumb_osc_j = [0.0; 200];
+        self.e5_reflexes_osc_thumb_osc_out = [0.0; 200];
+        self.e5_reflexes_osc_thumb_osc_v = *E5_REFLEXES_OSC_THUMB_OSC_V0;
+        self.e5_reflexes_osc_thumb_osc_r = [0.0; 200];
+        self.e5_reflexes_osc_thumb_osc_spk = snnc_runtime::Spikes::new();
+        self.e6_reflexes_primitive_thumb_in = [0.0; 1];
+        self.e6_reflexes_primitive_thumb_j = [0.0; 200];
+        self.e6_reflexes_primitive_thumb_out = [0.0; 200];
+        self.e6_reflexes_primitive_thumb_v = *E6_REFLEXES_PRIMITIVE_THUMB_V0;
+        self.e6_reflexes_primitive_thumb_r = [0.0; 200];
+        self.e6_reflexes_primitive_thumb_spk = snnc_runtime::Spikes::new();
+        self.e7_reflexes_finger_index_in = [0.0; 1];
+        self.e7_reflexes_finger_index_j = [0.0; 200];
+        self.e7_reflexes_finger_index_out = [0.0; 200];
+        self.e7_reflexes_finger_index_v = *E7_REFLEXES_FINGER_INDEX_V0;
+        self.e7_reflexes_finger_index_r = [0.0; 200];
+        self.e7_reflexes_finger_index_spk = snnc_runtime::Spikes::new();
+        self.e8_reflexes_osc_index_osc_in = [0.0; 2];
+        self.e8_reflexes_osc_index_osc_j = [0.0; 200];
+        self.e8_reflexes_osc_index_osc_out = [0.0; 200];
+        self.e8_reflexes_osc_index_osc_v = *E8_REFLEXES_OSC_INDEX_OSC_V0;
+        self.e8_reflexes_osc_index_osc_r = [0.0; 200];
+        self.e8_reflexes_osc_index_osc_spk = snnc_runtime::Spikes::new();
+        self.e9_reflexes_primitive_index_in = [0.0; 1];
+        self.e9_reflexes_primitive_index_j = [0.0; 200];
+        self.e9_reflexes_primitive_index_out = [0.0; 200];
+        self.e9_reflexes_primitive_index_v = *E9_REFLEXES_PRIMITIVE_INDEX_V0;
+        self.e9_reflexes_primitive_index_r = [0.0; 200];
+        self.e9_reflexes_primitive_index_spk = snnc_runtime::Spikes::new();
+        self.e10_reflexes_finger_middle_in = [0.0; 1];
+        self.e10_reflexes_finger_middle_j = [0.0; 200];
+        self.e10_reflexes_finger_middle_out = [0.0; 200];
+        self.e10_reflexes_finger_middle_v = *E10_REFLEXES_FINGER_MIDDLE_V0;
+        self.e10_reflexes_finger_middle_r = [0.0; 200];
+        self.e10_reflexes_finger_middle_spk = snnc_runtime::Spikes::new();
+        self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
+        self.e11_reflexes_osc_middle_osc_j = [0.0; 200];
+        self.e11_reflexes_osc_middle_osc_out = [0.0; 200];
+        self.e11_reflexes_osc_middle_osc_v = *E11_REFLEXES_OSC_MIDDLE_OSC_V0;
+        self.e11_reflexes_osc_middle_osc_r = [0.0; 200];
+        self.e11_reflexes_osc_middle_osc_spk = snnc_runtime::Spikes::new();
+        self.e12_reflexes_primitive_middle_in = [0.0; 1];
+        self.e12_reflexes_primitive_middle_j = [0.0; 200];
+        self.e12_reflexes_primitive_middle_out = [0.0; 200];
+        self.e12_reflexes_primitive_middle_v = *E12_REFLEXES_PRIMITIVE_MIDDLE_V0;
+        self.e12_reflexes_primitive_middle_r = [0.0; 200];
+        self.e12_reflexes_primitive_middle_spk = snnc_runtime::Spikes::new();
+        self.e13_reflexes_finger_ring_in = [0.0; 1];
+        self.e13_reflexes_finger_ring_j = [0.0; 200];
+        self.e13_reflexes_finger_ring_out = [0.0; 200];
+        self.e13_reflexes_finger_ring_v = *E13_REFLEXES_FINGER_RING_V0;
+        self.e13_reflexes_finger_ring_r = [0.0; 200];
+        self.e13_reflexes_finger_ring_spk = snnc_runtime::Spikes::new();
+        self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
+        self.e14_reflexes_osc_ring_osc_j = [0.0; 200];
+        self.e14_reflexes_osc_ring_osc_out = [0.0; 200];
+        self.e14_reflexes_osc_ring_osc_v = *E14_REFLEXES_OSC_RING_OSC_V0;
+        self.e14_reflexes_osc_ring_osc_r = [0.0; 200];
+        self.e14_reflexes_osc_ring_osc_spk = snnc_runtime::Spikes::new();
+        self.e15_reflexes_primitive_ring_in = [0.0; 1];
+        self.e15_reflexes_primitive_ring_j = [0.0; 200];
+        self.e15_reflexes_primitive_ring_out = [0.0; 200];
+        self.e15_reflexes_primitive_ring_v = *E15_REFLEXES_PRIMITIVE_RING_V0;
+        self.e15_reflexes_primitive_ring_r = [0.0; 200];
+        self.e15_reflexes_primitive_ring_spk = snnc_runtime::Spikes::new();
+        self.e16_reflexes_finger_pinky_in = [0.0; 1];
+        self.e16_reflexes_finger_pinky_j = [0.0; 200];
+        self.e16_reflexes_finger_pinky_out = [0.0; 200];
+        self.e16_reflexes_finger_pinky_v = *E16_REFLEXES_FINGER_PINKY_V0;
+        self.e16_reflexes_finger_pinky_r = [0.0; 200];
+        self.e16_reflexes_finger_pinky_spk = snnc_runtime::Spikes::new();
+        self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
+        self.e17_reflexes_osc_pinky_osc_j = [0.0; 200];
+        self.e17_reflexes_osc_pinky_osc_out = [0.0; 200];
+        self.e17_reflexes_osc_pinky_osc_v = *E17_REFLEXES_OSC_PINKY_OSC_V0;
+        self.e17_reflexes_osc_pinky_osc_r = [0.0; 200];
+        self.e17_reflexes_osc_pinky_osc_spk = snnc_runtime::Spikes::new();
+        self.e18_reflexes_primitive_pinky_in = [0.0; 1];
+        self.e18_reflexes_primitive_pinky_j = [0.0; 200];
+        self.e18_reflexes_primitive_pinky_out = [0.0; 200];
+        self.e18_reflexes_primitive_pinky_v = *E18_REFLEXES_PRIMITIVE_PINKY_V0;
+        self.e18_reflexes_primitive_pinky_r = [0.0; 200];
+        self.e18_reflexes_primitive_pinky_spk = snnc_runtime::Spikes::new();
+        self.probe0_classification_cls = [0.0; 5];
+        self.probe1_hand_activation = [0.0; 5];
+        self.probe2_commands = [0.0; 7];
+    }
+    /// Steps taken since the start.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Simulated time in seconds.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * DT
+    }
+    /// Advance one step of `DT`.
+    #[inline(never)]
+    pub fn step(&mut self) -> &Outputs {
+        self.steps += 1;
+        let t = self.steps as f64 * DT;
+        let _ = t;
+        // emg (node)
+        {
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.inputs.emg[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.lp0_u[r] = acc[r];
+                }
+            }
+        }
+        // command (node)
+        {
+            self.n2_command_in = [0.0; 7];
+            self.n2_command_in[0] += self.lp4_x[0];
+            self.n2_command_in[1] += self.lp4_x[1];
+            self.n2_command_in[2] += self.lp4_x[2];
+            self.n2_command_in[3] += self.lp4_x[3];
+            self.n2_command_in[4] += self.lp4_x[4];
+            self.n2_command_in[5] += self.lp4_x[5];
+            self.n2_command_in[6] += self.lp4_x[6];
+            self.outputs.command = self.n2_command_in;
+        }
+        // reflexes.osc[thumb].start (node)
+        {
+            self.n4_reflexes_osc_thumb_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n4_reflexes_osc_thumb_start_in[r] += self.lp0_x[25 + r];
+            }
+            self.n4_reflexes_osc_thumb_start_out = self.n4_reflexes_osc_thumb_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n4_reflexes_osc_thumb_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n4_reflexes_osc_thumb_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[thumb].u (node)
+        {
+            self.n5_reflexes_osc_thumb_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n5_reflexes_osc_thumb_u_in[r] += self.lp0_x[24 + r];
+            }
+            self.n5_reflexes_osc_thumb_u_out = self.n5_reflexes_osc_thumb_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n5_reflexes_osc_thumb_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp0_u[26 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[thumb].kick (node)
+        {
+            self.n8_reflexes_osc_thumb_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n8_reflexes_osc_thumb_kick_in[r] += self.lp2_x[r];
+            }
+            for r in 0..1 {
+                self.n8_reflexes_osc_thumb_kick_in[r] += self.lp3_x[r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n8_reflexes_osc_thumb_kick_in[i],
+            ));
+            let _ = &x;
+            self.n8_reflexes_osc_thumb_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n8_reflexes_osc_thumb_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp1_u[4 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[index].start (node)
+        {
+            self.n9_reflexes_osc_index_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n9_reflexes_osc_index_start_in[r] += self.lp0_x[29 + r];
+            }
+            self.n9_reflexes_osc_index_start_out = self.n9_reflexes_osc_index_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n9_reflexes_osc_index_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[1 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n9_reflexes_osc_index_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[index].u (node)
+        {
+            self.n10_reflexes_osc_index_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n10_reflexes_osc_index_u_in[r] += self.lp0_x[28 + r];
+            }
+            self.n10_reflexes_osc_index_u_out = self.n10_reflexes_osc_index_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n10_reflexes_osc_index_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp0_u[30 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[index].kick (node)
+        {
+            self.n13_reflexes_osc_index_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n13_reflexes_osc_index_kick_in[r] += self.lp2_x[1 + r];
+            }
+            for r in 0..1 {
+                self.n13_reflexes_osc_index_kick_in[r] += self.lp3_x[1 + r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n13_reflexes_osc_index_kick_in[i],
+            ));
+            let _ = &x;
+            self.n13_reflexes_osc_index_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n13_reflexes_osc_index_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp1_u[10 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[middle].start (node)
+        {
+            self.n14_reflexes_osc_middle_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n14_reflexes_osc_middle_start_in[r] += self.lp0_x[33 + r];
+            }
+            self.n14_reflexes_osc_middle_start_out = self
+                .n14_reflexes_osc_middle_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n14_reflexes_osc_middle_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[2 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n14_reflexes_osc_middle_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[2 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[middle].u (node)
+        {
+            self.n15_reflexes_osc_middle_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n15_reflexes_osc_middle_u_in[r] += self.lp0_x[32 + r];
+            }
+            self.n15_reflexes_osc_middle_u_out = self.n15_reflexes_osc_middle_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n15_reflexes_osc_middle_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C39_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp0_u[34 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[middle].kick (node)
+        {
+            self.n18_reflexes_osc_middle_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n18_reflexes_osc_middle_kick_in[r] += self.lp2_x[2 + r];
+            }
+            for r in 0..1 {
+                self.n18_reflexes_osc_middle_kick_in[r] += self.lp3_x[2 + r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n18_reflexes_osc_middle_kick_in[i],
+            ));
+            let _ = &x;
+            self.n18_reflexes_osc_middle_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n18_reflexes_osc_middle_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp1_u[16 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[ring].start (node)
+        {
+            self.n19_reflexes_osc_ring_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n19_reflexes_osc_ring_start_in[r] += self.lp0_x[37 + r];
+            }
+            self.n19_reflexes_osc_ring_start_out = self.n19_reflexes_osc_ring_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n19_reflexes_osc_ring_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[3 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n19_reflexes_osc_ring_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C44_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[3 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[ring].u (node)
+        {
+            self.n20_reflexes_osc_ring_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n20_reflexes_osc_ring_u_in[r] += self.lp0_x[36 + r];
+            }
+            self.n20_reflexes_osc_ring_u_out = self.n20_reflexes_osc_ring_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n20_reflexes_osc_ring_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp0_u[38 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[ring].kick (node)
+        {
+            self.n23_reflexes_osc_ring_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n23_reflexes_osc_ring_kick_in[r] += self.lp2_x[3 + r];
+            }
+            for r in 0..1 {
+                self.n23_reflexes_osc_ring_kick_in[r] += self.lp3_x[3 + r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n23_reflexes_osc_ring_kick_in[i],
+            ));
+            let _ = &x;
+            self.n23_reflexes_osc_ring_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n23_reflexes_osc_ring_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C45_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp1_u[22 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[pinky].start (node)
+        {
+            self.n24_reflexes_osc_pinky_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n24_reflexes_osc_pinky_start_in[r] += self.lp0_x[41 + r];
+            }
+            self.n24_reflexes_osc_pinky_start_out = self.n24_reflexes_osc_pinky_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n24_reflexes_osc_pinky_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C54_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[4 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n24_reflexes_osc_pinky_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C55_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[4 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[pinky].u (node)
+        {
+            self.n25_reflexes_osc_pinky_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n25_reflexes_osc_pinky_u_in[r] += self.lp0_x[40 + r];
+            }
+            self.n25_reflexes_osc_pinky_u_out = self.n25_reflexes_osc_pinky_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n25_reflexes_osc_pinky_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp0_u[42 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.osc[pinky].kick (node)
+        {
+            self.n28_reflexes_osc_pinky_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n28_reflexes_osc_pinky_kick_in[r] += self.lp2_x[4 + r];
+            }
+            for r in 0..1 {
+                self.n28_reflexes_osc_pinky_kick_in[r] += self.lp3_x[4 + r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n28_reflexes_osc_pinky_kick_in[i],
+            ));
+            let _ = &x;
+            self.n28_reflexes_osc_pinky_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n28_reflexes_osc_pinky_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp1_u[28 + r] = acc[r];
+                }
+            }
+        }
+        // classification.emg_in (ensemble, 800 neurons)
+        {
+            self.e0_classification_emg_in_in = [0.0; 8];
+            for r in 0..8 {
+                self.e0_classification_emg_in_in[r] += self.lp0_x[r];
+            }
+            snnc_runtime::decode::encode(
+                E0_CLASSIFICATION_EMG_IN_ENC,
+                E0_CLASSIFICATION_EMG_IN_BIAS,
+                &self.e0_classification_emg_in_in,
+                &mut self.e0_classification_emg_in_j,
+            );
+            E0_CLASSIFICATION_EMG_IN_LIF
+                .step(
+                    &self.e0_classification_emg_in_j,
+                    &mut self.e0_classification_emg_in_v,
+                    &mut self.e0_classification_emg_in_r,
+                    &mut self.e0_classification_emg_in_out,
+                    &mut self.e0_classification_emg_in_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E0_CLASSIFICATION_EMG_IN_COLS,
+                &self.e0_classification_emg_in_spk,
+                &mut self.e0_classification_emg_in_acc,
+            );
+            for r in 0..5 {
+                self.lp0_u[18 + r] = self.e0_classification_emg_in_acc[r];
+            }
+        }
+        // classification.cls (ensemble, 500 neurons)
+        {
+            self.e1_classification_cls_in = [0.0; 5];
+            for r in 0..5 {
+                self.e1_classification_cls_in[r] += self.lp0_x[18 + r];
+            }
+            snnc_runtime::decode::encode(
+                E1_CLASSIFICATION_CLS_ENC,
+                E1_CLASSIFICATION_CLS_BIAS,
+                &self.e1_classification_cls_in,
+                &mut self.e1_classification_cls_j,
+            );
+            E1_CLASSIFICATION_CLS_LIF
+                .step(
+                    &self.e1_classification_cls_j,
+                    &mut self.e1_classification_cls_v,
+                    &mut self.e1_classification_cls_r,
+                    &mut self.e1_classification_cls_out,
+                    &mut self.e1_classification_cls_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E1_CLASSIFICATION_CLS_COLS,
+                &self.e1_classification_cls_spk,
+                &mut self.e1_classification_cls_acc,
+            );
+            for r in 0..5 {
+                self.lp0_u[8 + r] = self.e1_classification_cls_acc[r];
+            }
+        }
+        // classification.refined (ensemble, 500 neurons)
+        {
+            self.e2_classification_refined_in = [0.0; 5];
+            for r in 0..5 {
+                self.e2_classification_refined_in[r] += self.lp0_x[8 + r];
+            }
+            snnc_runtime::decode::encode(
+                E2_CLASSIFICATION_REFINED_ENC,
+                E2_CLASSIFICATION_REFINED_BIAS,
+                &self.e2_classification_refined_in,
+                &mut self.e2_classification_refined_j,
+            );
+            E2_CLASSIFICATION_REFINED_LIF
+                .step(
+                    &self.e2_classification_refined_j,
+                    &mut self.e2_classification_refined_v,
+                    &mut self.e2_classification_refined_r,
+                    &mut self.e2_classification_refined_out,
+                    &mut self.e2_classification_refined_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E2_CLASSIFICATION_REFINED_COLS,
+                &self.e2_classification_refined_spk,
+                &mut self.e2_classification_refined_acc,
+            );
+            for r in 0..5 {
+                self.lp0_u[13 + r] = self.e2_classification_refined_acc[r];
+            }
+        }
+        // classification.hand (ensemble, 500 neurons)
+        {
+            self.e3_classification_hand_in = [0.0; 5];
+            for r in 0..5 {
+                self.e3_classification_hand_in[r] += self.lp0_x[13 + r];
+            }
+            snnc_runtime::decode::encode(
+                E3_CLASSIFICATION_HAND_ENC,
+                E3_CLASSIFICATION_HAND_BIAS,
+                &self.e3_classification_hand_in,
+                &mut self.e3_classification_hand_j,
+            );
+            E3_CLASSIFICATION_HAND_LIF
+                .step(
+                    &self.e3_classification_hand_j,
+                    &mut self.e3_classification_hand_v,
+                    &mut self.e3_classification_hand_r,
+                    &mut self.e3_classification_hand_out,
+                    &mut self.e3_classification_hand_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E3_CLASSIFICATION_HAND_COLS,
+                &self.e3_classification_hand_spk,
+                &mut self.e3_classification_hand_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[23 + r] = self.e3_classification_hand_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[27 + r] = self.e3_classification_hand_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[31 + r] = self.e3_classification_hand_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[35 + r] = self.e3_classification_hand_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[39 + r] = self.e3_classification_hand_acc[4 + r];
+            }
+        }
+        // reflexes.finger[thumb] (ensemble, 200 neurons)
+        {
+            self.e4_reflexes_finger_thumb_in = [0.0; 1];
+            for r in 0..1 {
+                self.e4_reflexes_finger_thumb_in[r] += self.lp0_x[23 + r];
+            }
+            snnc_runtime::decode::encode(
+                E4_REFLEXES_FINGER_THUMB_ENC,
+                E4_REFLEXES_FINGER_THUMB_BIAS,
+                &self.e4_reflexes_finger_thumb_in,
+                &mut self.e4_reflexes_finger_thumb_j,
+            );
+            E4_REFLEXES_FINGER_THUMB_LIF
+                .step(
+                    &self.e4_reflexes_finger_thumb_j,
+                    &mut self.e4_reflexes_finger_thumb_v,
+                    &mut self.e4_reflexes_finger_thumb_r,
+                    &mut self.e4_reflexes_finger_thumb_out,
+                    &mut self.e4_reflexes_finger_thumb_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E4_REFLEXES_FINGER_THUMB_COLS,
+                &self.e4_reflexes_finger_thumb_spk,
+                &mut self.e4_reflexes_finger_thumb_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[25 + r] = self.e4_reflexes_finger_thumb_acc[r];
+            }
+        }
+        // reflexes.osc[thumb].osc (ensemble, 200 neurons)
+        {
+            self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e5_reflexes_osc_thumb_osc_in[r] += self.lp1_x[r];
+            }
+            for r in 0..2 {
+                self.e5_reflexes_osc_thumb_osc_in[r] += self.lp1_x[2 + r];
+            }
+            for r in 0..2 {
+                self.e5_reflexes_osc_thumb_osc_in[r] += self.lp1_x[4 + r];
+            }
+            snnc_runtime::decode::encode(
+                E5_REFLEXES_OSC_THUMB_OSC_ENC,
+                E5_REFLEXES_OSC_THUMB_OSC_BIAS,
+                &self.e5_reflexes_osc_thumb_osc_in,
+                &mut self.e5_reflexes_osc_thumb_osc_j,
+            );
+            E5_REFLEXES_OSC_THUMB_OSC_LIF
+                .step(
+                    &self.e5_reflexes_osc_thumb_osc_j,
+                    &mut self.e5_reflexes_osc_thumb_osc_v,
+                    &mut self.e5_reflexes_osc_thumb_osc_r,
+                    &mut self.e5_reflexes_osc_thumb_osc_out,
+                    &mut self.e5_reflexes_osc_thumb_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E5_REFLEXES_OSC_THUMB_OSC_COLS,
+                &self.e5_reflexes_osc_thumb_osc_spk,
+                &mut self.e5_reflexes_osc_thumb_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp1_u[r] = self.e5_reflexes_osc_thumb_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp1_u[2 + r] = self.e5_reflexes_osc_thumb_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[24 + r] = self.e5_reflexes_osc_thumb_osc_acc[4 + r];
+            }
+        }
+        // reflexes.primitive[thumb] (ensemble, 200 neurons)
+        {
+            self.e6_reflexes_primitive_thumb_in = [0.0; 1];
+            for r in 0..1 {
+                self.e6_reflexes_primitive_thumb_in[r] += self.lp0_x[26 + r];
+            }
+            snnc_runtime::decode::encode(
+                E6_REFLEXES_PRIMITIVE_THUMB_ENC,
+                E6_REFLEXES_PRIMITIVE_THUMB_BIAS,
+                &self.e6_reflexes_primitive_thumb_in,
+                &mut self.e6_reflexes_primitive_thumb_j,
+            );
+            E6_REFLEXES_PRIMITIVE_THUMB_LIF
+                .step(
+                    &self.e6_reflexes_primitive_thumb_j,
+                    &mut self.e6_reflexes_primitive_thumb_v,
+                    &mut self.e6_reflexes_primitive_thumb_r,
+                    &mut self.e6_reflexes_primitive_thumb_out,
+                    &mut self.e6_reflexes_primitive_thumb_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E6_REFLEXES_PRIMITIVE_THUMB_COLS,
+                &self.e6_reflexes_primitive_thumb_spk,
+                &mut self.e6_reflexes_primitive_thumb_acc,
+            );
+            for r in 0..1 {
+                self.lp4_u[r] = self.e6_reflexes_primitive_thumb_acc[r];
+            }
+        }
+        // reflexes.finger[index] (ensemble, 200 neurons)
+        {
+            self.e7_reflexes_finger_index_in = [0.0; 1];
+            for r in 0..1 {
+                self.e7_reflexes_finger_index_in[r] += self.lp0_x[27 + r];
+            }
+            snnc_runtime::decode::encode(
+                E7_REFLEXES_FINGER_INDEX_ENC,
+                E7_REFLEXES_FINGER_INDEX_BIAS,
+                &self.e7_reflexes_finger_index_in,
+                &mut self.e7_reflexes_finger_index_j,
+            );
+            E7_REFLEXES_FINGER_INDEX_LIF
+                .step(
+                    &self.e7_reflexes_finger_index_j,
+                    &mut self.e7_reflexes_finger_index_v,
+                    &mut self.e7_reflexes_finger_index_r,
+                    &mut self.e7_reflexes_finger_index_out,
+                    &mut self.e7_reflexes_finger_index_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E7_REFLEXES_FINGER_INDEX_COLS,
+                &self.e7_reflexes_finger_index_spk,
+                &mut self.e7_reflexes_finger_index_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[29 + r] = self.e7_reflexes_finger_index_acc[r];
+            }
+        }
+        // reflexes.osc[index].osc (ensemble, 200 neurons)
+        {
+            self.e8_reflexes_osc_index_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e8_reflexes_osc_index_osc_in[r] += self.lp1_x[6 + r];
+            }
+            for r in 0..2 {
+                self.e8_reflexes_osc_index_osc_in[r] += self.lp1_x[8 + r];
+            }
+            for r in 0..2 {
+                self.e8_reflexes_osc_index_osc_in[r] += self.lp1_x[10 + r];
+            }
+            snnc_runtime::decode::encode(
+                E8_REFLEXES_OSC_INDEX_OSC_ENC,
+                E8_REFLEXES_OSC_INDEX_OSC_BIAS,
+                &self.e8_reflexes_osc_index_osc_in,
+                &mut self.e8_reflexes_osc_index_osc_j,
+            );
+            E8_REFLEXES_OSC_INDEX_OSC_LIF
+                .step(
+                    &self.e8_reflexes_osc_index_osc_j,
+                    &mut self.e8_reflexes_osc_index_osc_v,
+                    &mut self.e8_reflexes_osc_index_osc_r,
+                    &mut self.e8_reflexes_osc_index_osc_out,
+                    &mut self.e8_reflexes_osc_index_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E8_REFLEXES_OSC_INDEX_OSC_COLS,
+                &self.e8_reflexes_osc_index_osc_spk,
+                &mut self.e8_reflexes_osc_index_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp1_u[6 + r] = self.e8_reflexes_osc_index_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp1_u[8 + r] = self.e8_reflexes_osc_index_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[28 + r] = self.e8_reflexes_osc_index_osc_acc[4 + r];
+            }
+        }
+        // reflexes.primitive[index] (ensemble, 200 neurons)
+        {
+            self.e9_reflexes_primitive_index_in = [0.0; 1];
+            for r in 0..1 {
+                self.e9_reflexes_primitive_index_in[r] += self.lp0_x[30 + r];
+            }
+            snnc_runtime::decode::encode(
+                E9_REFLEXES_PRIMITIVE_INDEX_ENC,
+                E9_REFLEXES_PRIMITIVE_INDEX_BIAS,
+                &self.e9_reflexes_primitive_index_in,
+                &mut self.e9_reflexes_primitive_index_j,
+            );
+            E9_REFLEXES_PRIMITIVE_INDEX_LIF
+                .step(
+                    &self.e9_reflexes_primitive_index_j,
+                    &mut self.e9_reflexes_primitive_index_v,
+                    &mut self.e9_reflexes_primitive_index_r,
+                    &mut self.e9_reflexes_primitive_index_out,
+                    &mut self.e9_reflexes_primitive_index_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E9_REFLEXES_PRIMITIVE_INDEX_COLS,
+                &self.e9_reflexes_primitive_index_spk,
+                &mut self.e9_reflexes_primitive_index_acc,
+            );
+            for r in 0..1 {
+                self.lp4_u[1 + r] = self.e9_reflexes_primitive_index_acc[r];
+            }
+            for r in 0..1 {
+                self.lp4_u[2 + r] = self.e9_reflexes_primitive_index_acc[1 + r];
+            }
+        }
+        // reflexes.finger[middle] (ensemble, 200 neurons)
+        {
+            self.e10_reflexes_finger_middle_in = [0.0; 1];
+            for r in 0..1 {
+                self.e10_reflexes_finger_middle_in[r] += self.lp0_x[31 + r];
+            }
+            snnc_runtime::decode::encode(
+                E10_REFLEXES_FINGER_MIDDLE_ENC,
+                E10_REFLEXES_FINGER_MIDDLE_BIAS,
+                &self.e10_reflexes_finger_middle_in,
+                &mut self.e10_reflexes_finger_middle_j,
+            );
+            E10_REFLEXES_FINGER_MIDDLE_LIF
+                .step(
+                    &self.e10_reflexes_finger_middle_j,
+                    &mut self.e10_reflexes_finger_middle_v,
+                    &mut self.e10_reflexes_finger_middle_r,
+                    &mut self.e10_reflexes_finger_middle_out,
+                    &mut self.e10_reflexes_finger_middle_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E10_REFLEXES_FINGER_MIDDLE_COLS,
+                &self.e10_reflexes_finger_middle_spk,
+                &mut self.e10_reflexes_finger_middle_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[33 + r] = self.e10_reflexes_finger_middle_acc[r];
+            }
+        }
+        // reflexes.osc[middle].osc (ensemble, 200 neurons)
+        {
+            self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e11_reflexes_osc_middle_osc_in[r] += self.lp1_x[12 + r];
+            }
+            for r in 0..2 {
+                self.e11_reflexes_osc_middle_osc_in[r] += self.lp1_x[14 + r];
+            }
+            for r in 0..2 {
+                self.e11_reflexes_osc_middle_osc_in[r] += self.lp1_x[16 + r];
+            }
+            snnc_runtime::decode::encode(
+                E11_REFLEXES_OSC_MIDDLE_OSC_ENC,
+                E11_REFLEXES_OSC_MIDDLE_OSC_BIAS,
+                &self.e11_reflexes_osc_middle_osc_in,
+                &mut self.e11_reflexes_osc_middle_osc_j,
+            );
+            E11_REFLEXES_OSC_MIDDLE_OSC_LIF
+                .step(
+                    &self.e11_reflexes_osc_middle_osc_j,
+                    &mut self.e11_reflexes_osc_middle_osc_v,
+                    &mut self.e11_reflexes_osc_middle_osc_r,
+                    &mut self.e11_reflexes_osc_middle_osc_out,
+                    &mut self.e11_reflexes_osc_middle_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E11_REFLEXES_OSC_MIDDLE_OSC_COLS,
+                &self.e11_reflexes_osc_middle_osc_spk,
+                &mut self.e11_reflexes_osc_middle_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp1_u[12 + r] = self.e11_reflexes_osc_middle_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp1_u[14 + r] = self.e11_reflexes_osc_middle_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[32 + r] = self.e11_reflexes_osc_middle_osc_acc[4 + r];
+            }
+        }
+        // reflexes.primitive[middle] (ensemble, 200 neurons)
+        {
+            self.e12_reflexes_primitive_middle_in = [0.0; 1];
+            for r in 0..1 {
+                self.e12_reflexes_primitive_middle_in[r] += self.lp0_x[34 + r];
+            }
+            snnc_runtime::decode::encode(
+                E12_REFLEXES_PRIMITIVE_MIDDLE_ENC,
+                E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS,
+                &self.e12_reflexes_primitive_middle_in,
+                &mut self.e12_reflexes_primitive_middle_j,
+            );
+            E12_REFLEXES_PRIMITIVE_MIDDLE_LIF
+                .step(
+                    &self.e12_reflexes_primitive_middle_j,
+                    &mut self.e12_reflexes_primitive_middle_v,
+                    &mut self.e12_reflexes_primitive_middle_r,
+                    &mut self.e12_reflexes_primitive_middle_out,
+                    &mut self.e12_reflexes_primitive_middle_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E12_REFLEXES_PRIMITIVE_MIDDLE_COLS,
+                &self.e12_reflexes_primitive_middle_spk,
+                &mut self.e12_reflexes_primitive_middle_acc,
+            );
+            for r in 0..1 {
+                self.lp4_u[3 + r] = self.e12_reflexes_primitive_middle_acc[r];
+            }
+            for r in 0..1 {
+                self.lp4_u[4 + r] = self.e12_reflexes_primitive_middle_acc[1 + r];
+            }
+        }
+        // reflexes.finger[ring] (ensemble, 200 neurons)
+        {
+            self.e13_reflexes_finger_ring_in = [0.0; 1];
+            for r in 0..1 {
+                self.e13_reflexes_finger_ring_in[r] += self.lp0_x[35 + r];
+            }
+            snnc_runtime::decode::encode(
+                E13_REFLEXES_FINGER_RING_ENC,
+                E13_REFLEXES_FINGER_RING_BIAS,
+                &self.e13_reflexes_finger_ring_in,
+                &mut self.e13_reflexes_finger_ring_j,
+            );
+            E13_REFLEXES_FINGER_RING_LIF
+                .step(
+                    &self.e13_reflexes_finger_ring_j,
+                    &mut self.e13_reflexes_finger_ring_v,
+                    &mut self.e13_reflexes_finger_ring_r,
+                    &mut self.e13_reflexes_finger_ring_out,
+                    &mut self.e13_reflexes_finger_ring_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E13_REFLEXES_FINGER_RING_COLS,
+                &self.e13_reflexes_finger_ring_spk,
+                &mut self.e13_reflexes_finger_ring_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[37 + r] = self.e13_reflexes_finger_ring_acc[r];
+            }
+        }
+        // reflexes.osc[ring].osc (ensemble, 200 neurons)
+        {
+            self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e14_reflexes_osc_ring_osc_in[r] += self.lp1_x[18 + r];
+            }
+            for r in 0..2 {
+                self.e14_reflexes_osc_ring_osc_in[r] += self.lp1_x[20 + r];
+            }
+            for r in 0..2 {
+                self.e14_reflexes_osc_ring_osc_in[r] += self.lp1_x[22 + r];
+            }
+            snnc_runtime::decode::encode(
+                E14_REFLEXES_OSC_RING_OSC_ENC,
+                E14_REFLEXES_OSC_RING_OSC_BIAS,
+                &self.e14_reflexes_osc_ring_osc_in,
+                &mut self.e14_reflexes_osc_ring_osc_j,
+            );
+            E14_REFLEXES_OSC_RING_OSC_LIF
+                .step(
+                    &self.e14_reflexes_osc_ring_osc_j,
+                    &mut self.e14_reflexes_osc_ring_osc_v,
+                    &mut self.e14_reflexes_osc_ring_osc_r,
+                    &mut self.e14_reflexes_osc_ring_osc_out,
+                    &mut self.e14_reflexes_osc_ring_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E14_REFLEXES_OSC_RING_OSC_COLS,
+                &self.e14_reflexes_osc_ring_osc_spk,
+                &mut self.e14_reflexes_osc_ring_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp1_u[18 + r] = self.e14_reflexes_osc_ring_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp1_u[20 + r] = self.e14_reflexes_osc_ring_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[36 + r] = self.e14_reflexes_osc_ring_osc_acc[4 + r];
+            }
+        }
+        // reflexes.primitive[ring] (ensemble, 200 neurons)
+        {
+            self.e15_reflexes_primitive_ring_in = [0.0; 1];
+            for r in 0..1 {
+                self.e15_reflexes_primitive_ring_in[r] += self.lp0_x[38 + r];
+            }
+            snnc_runtime::decode::encode(
+                E15_REFLEXES_PRIMITIVE_RING_ENC,
+                E15_REFLEXES_PRIMITIVE_RING_BIAS,
+                &self.e15_reflexes_primitive_ring_in,
+                &mut self.e15_reflexes_primitive_ring_j,
+            );
+            E15_REFLEXES_PRIMITIVE_RING_LIF
+                .step(
+                    &self.e15_reflexes_primitive_ring_j,
+                    &mut self.e15_reflexes_primitive_ring_v,
+                    &mut self.e15_reflexes_primitive_ring_r,
+                    &mut self.e15_reflexes_primitive_ring_out,
+                    &mut self.e15_reflexes_primitive_ring_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E15_REFLEXES_PRIMITIVE_RING_COLS,
+                &self.e15_reflexes_primitive_ring_spk,
+                &mut self.e15_reflexes_primitive_ring_acc,
+            );
+            for r in 0..1 {
+                self.lp4_u[5 + r] = self.e15_reflexes_primitive_ring_acc[r];
+            }
+        }
+        // reflexes.finger[pinky] (ensemble, 200 neurons)
+        {
+            self.e16_reflexes_finger_pinky_in = [0.0; 1];
+            for r in 0..1 {
+                self.e16_reflexes_finger_pinky_in[r] += self.lp0_x[39 + r];
+            }
+            snnc_runtime::decode::encode(
+                E16_REFLEXES_FINGER_PINKY_ENC,
+                E16_REFLEXES_FINGER_PINKY_BIAS,
+                &self.e16_reflexes_finger_pinky_in,
+                &mut self.e16_reflexes_finger_pinky_j,
+            );
+            E16_REFLEXES_FINGER_PINKY_LIF
+                .step(
+                    &self.e16_reflexes_finger_pinky_j,
+                    &mut self.e16_reflexes_finger_pinky_v,
+                    &mut self.e16_reflexes_finger_pinky_r,
+                    &mut self.e16_reflexes_finger_pinky_out,
+                    &mut self.e16_reflexes_finger_pinky_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E16_REFLEXES_FINGER_PINKY_COLS,
+                &self.e16_reflexes_finger_pinky_spk,
+                &mut self.e16_reflexes_finger_pinky_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[41 + r] = self.e16_reflexes_finger_pinky_acc[r];
+            }
+        }
+        // reflexes.osc[pinky].osc (ensemble, 200 neurons)
+        {
+            self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e17_reflexes_osc_pinky_osc_in[r] += self.lp1_x[24 + r];
+            }
+            for r in 0..2 {
+                self.e17_reflexes_osc_pinky_osc_in[r] += self.lp1_x[26 + r];
+            }
+            for r in 0..2 {
+                self.e17_reflexes_osc_pinky_osc_in[r] += self.lp1_x[28 + r];
+            }
+            snnc_runtime::decode::encode(
+                E17_REFLEXES_OSC_PINKY_OSC_ENC,
+                E17_REFLEXES_OSC_PINKY_OSC_BIAS,
+                &self.e17_reflexes_osc_pinky_osc_in,
+                &mut self.e17_reflexes_osc_pinky_osc_j,
+            );
+            E17_REFLEXES_OSC_PINKY_OSC_LIF
+                .step(
+                    &self.e17_reflexes_osc_pinky_osc_j,
+                    &mut self.e17_reflexes_osc_pinky_osc_v,
+                    &mut self.e17_reflexes_osc_pinky_osc_r,
+                    &mut self.e17_reflexes_osc_pinky_osc_out,
+                    &mut self.e17_reflexes_osc_pinky_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E17_REFLEXES_OSC_PINKY_OSC_COLS,
+                &self.e17_reflexes_osc_pinky_osc_spk,
+                &mut self.e17_reflexes_osc_pinky_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp1_u[24 + r] = self.e17_reflexes_osc_pinky_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp1_u[26 + r] = self.e17_reflexes_osc_pinky_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp0_u[40 + r] = self.e17_reflexes_osc_pinky_osc_acc[4 + r];
+            }
+        }
+        // reflexes.primitive[pinky] (ensemble, 200 neurons)
+        {
+            self.e18_reflexes_primitive_pinky_in = [0.0; 1];
+            for r in 0..1 {
+                self.e18_reflexes_primitive_pinky_in[r] += self.lp0_x[42 + r];
+            }
+            snnc_runtime::decode::encode(
+                E18_REFLEXES_PRIMITIVE_PINKY_ENC,
+                E18_REFLEXES_PRIMITIVE_PINKY_BIAS,
+                &self.e18_reflexes_primitive_pinky_in,
+                &mut self.e18_reflexes_primitive_pinky_j,
+            );
+            E18_REFLEXES_PRIMITIVE_PINKY_LIF
+                .step(
+                    &self.e18_reflexes_primitive_pinky_j,
+                    &mut self.e18_reflexes_primitive_pinky_v,
+                    &mut self.e18_reflexes_primitive_pinky_r,
+                    &mut self.e18_reflexes_primitive_pinky_out,
+                    &mut self.e18_reflexes_primitive_pinky_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E18_REFLEXES_PRIMITIVE_PINKY_COLS,
+                &self.e18_reflexes_primitive_pinky_spk,
+                &mut self.e18_reflexes_primitive_pinky_acc,
+            );
+            for r in 0..1 {
+                self.lp4_u[6 + r] = self.e18_reflexes_primitive_pinky_acc[r];
+            }
+        }
+        snnc_runtime::synapse::lowpass(
+            0.951229424500714f64,
+            0.04877057549928599f64,
+            &mut self.lp4_x,
+            &self.lp4_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.9801986733067553f64,
+            0.0198013266932447f64,
+            &mut self.lp3_x,
+            &self.lp3_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut self.lp2_x,
+            &self.lp2_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.9900498337491681f64,
+            0.009950166250831947f64,
+            &mut self.lp1_x,
+            &self.lp1_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut self.lp0_x,
+            &self.lp0_u,
+        );
+        // probe `classification.cls`
+        {
+            let raw: [F; 5] = core::array::from_fn(|r| {
+                self.e1_classification_cls_acc[5 + r]
+            });
+            self.probe0_classification_cls = raw;
+        }
+        // probe `hand_activation`
+        {
+            let raw: [F; 5] = core::array::from_fn(|r| {
+                self.e3_classification_hand_acc[5 + r]
+            });
+            self.probe1_hand_activation = raw;
+        }
+        // probe `commands`
+        {
+            let raw: [F; 7] = core::array::from_fn(|r| self.outputs.command[r]);
+            self.probe2_commands = raw;
+        }
+        &self.outputs
+    }
+    /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
+    pub fn probe_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(
+                core::iter::empty::<&F>()
+                    .chain(self.probe0_classification_cls.iter())
+                    .chain(self.probe1_hand_activation.iter())
+                    .chain(self.probe2_commands.iter()),
+            )
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
+    }
+    /// Probe `classification.cls` (Value of `classification.cls`) this step.
+    pub fn probe_classification_cls(&self) -> &[F; 5] {
+        &self.probe0_classification_cls
+    }
+    /// Probe `hand_activation` (Value of `classification.hand`) this step.
+    pub fn probe_hand_activation(&self) -> &[F; 5] {
+        &self.probe1_hand_activation
+    }
+    /// Probe `commands` (Value of `command`) this step.
+    pub fn probe_commands(&self) -> &[F; 7] {
+        &self.probe2_commands
+    }
+}
+impl snnc_runtime::Model for Network {
+    const NAME: &'static str = NAME;
+    const DT: f64 = DT;
+    const NEURONS: usize = 5300;
+    const INPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 0,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 1,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 2,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 3,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 4,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 5,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 6,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 7,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "label",
+            size: 5,
+            index: 0,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "label",
+            size: 5,
+            index: 1,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "label",
+            size: 5,
+            index: 2,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "label",
+            size: 5,
+            index: 3,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "label",
+            size: 5,
+            index: 4,
+            label: None,
+        },
+    ];
+    const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
+    fn reset(&mut self) {
+        Network::reset(self)
+    }
+    fn init(&mut self) {
+        Network::reset(self);
+        self.params = Params::DEFAULT;
+    }
+    fn set_channel(&mut self, ch: usize, value: f64) {
+        match ch {
+            c if c < 8 => {
+                if let Some(x) = self.inputs.emg.get_mut(c - 0) {
+                    *x = <F as snnc_runtime::Real>::from_f64(value);
+                }
+            }
+            c if c < 13 => {
+                if let Some(x) = self.inputs.label.get_mut(c - 8) {
+                    *x = <F as snnc_runtime::Real>::from_f64(value);
+                }
+            }
+            _ => {}
+        }
+    }
+    fn advance(&mut self) {
+        self.step();
+    }
+    fn probe_values(&self, out: &mut [f64]) {
+        Network::probe_values(self, out)
+    }
+}

@@ -1,0 +1,1606 @@
+/// The precision this network was compiled for.
+pub type F = f64;
+/// Step in seconds.
+pub const DT: f64 = 0.001f64;
+/// The model's name.
+pub const NAME: &str = "semg_regression";
+/// Probe CSV columns after `t`, in the order of [`Network::probe_values`].
+pub const PROBE_COLUMNS: [&str; 19] = [
+    "nmf",
+    "ae",
+    "softdtw",
+    "closure",
+    "commands[0]",
+    "commands[1]",
+    "commands[2]",
+    "commands[3]",
+    "commands[4]",
+    "commands[5]",
+    "commands[6]",
+    "commands[7]",
+    "commands[8]",
+    "commands[9]",
+    "commands[10]",
+    "commands[11]",
+    "commands[12]",
+    "commands[13]",
+    "commands[14]",
+];
+#[cfg(target_endian = "big")]
+compile_error!("the constant pool is little-endian");
+static BLOB: snnc_runtime::blob::Aligned<[u8; 227456]> = snnc_runtime::blob::Aligned(
+    *include_bytes!("constants.bin"),
+);
+/// Fused outgoing columns of `synergy.rho` (spike height folded in).
+static E0_SYNERGY_RHO_COLS: &[[F; 7]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(0) as *const [[F; 7]; 500])
+};
+/// Fused outgoing columns of `synergy.closure[power]` (spike height folded in).
+static E1_SYNERGY_CLOSURE_POWER_COLS: &[[F; 15]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(28032) as *const [[F; 15]; 400])
+};
+/// Fused outgoing columns of `synergy.closure[tripod]` (spike height folded in).
+static E2_SYNERGY_CLOSURE_TRIPOD_COLS: &[[F; 15]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(76032) as *const [[F; 15]; 400])
+};
+/// Fused outgoing columns of `synergy.closure[ulnar]` (spike height folded in).
+static E3_SYNERGY_CLOSURE_ULNAR_COLS: &[[F; 15]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(124032) as *const [[F; 15]; 400])
+};
+/// Weights of `emg -> features.filtered` (by pre column).
+static C0_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(172032) as *const [[F; 8]; 8])
+};
+/// Weights of `grasp[0] -> synergy.closure[power]` (by pre column).
+static C18_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(172544) as *const [[F; 2]; 1])
+};
+/// Weights of `grasp[1] -> synergy.closure[tripod]` (by pre column).
+static C35_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(172608) as *const [[F; 2]; 1])
+};
+/// Weights of `grasp[2] -> synergy.closure[ulnar]` (by pre column).
+static C52_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(172672) as *const [[F; 2]; 1])
+};
+const N3_FEATURES_FILTERED_BQ0: [snnc_runtime::filters::Biquad<F>; 1] = [
+    snnc_runtime::filters::Biquad {
+        b: [0.9948761062644452f64, (-1.8923668075383004f64), 0.9948761062644452f64],
+        a: [(-1.8923668075383004f64), 0.9897522125288903f64],
+    },
+];
+const N3_FEATURES_FILTERED_BQ1: [snnc_runtime::filters::Biquad<F>; 1] = [
+    snnc_runtime::filters::Biquad {
+        b: [0.9149691441130826f64, (-1.8299382882261652f64), 0.9149691441130826f64],
+        a: [(-1.822694925196308f64), 0.8371816512560225f64],
+    },
+];
+/// Weights of `features.filtered -> features.e` (by pre column).
+static C1_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(172736) as *const [[F; 8]; 8])
+};
+/// Weights of `features.e -> regression.nmf_drives` (by pre column).
+static C2_COLS: &[[F; 2]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(173248) as *const [[F; 2]; 8])
+};
+/// Weights of `features.e -> regression.ae_latent` (by pre column).
+static C4_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(173376) as *const [[F; 8]; 8])
+};
+/// Weights of `features.e -> regression.hidden[0]` (by pre column).
+static C6_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(173888) as *const [[F; 8]; 8])
+};
+/// Weights of `features.e -> regression.hidden[1]` (by pre column).
+static C8_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(174400) as *const [[F; 8]; 8])
+};
+/// Weights of `features.e -> regression.hidden[2]` (by pre column).
+static C10_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(174912) as *const [[F; 8]; 8])
+};
+/// Weights of `features.e -> regression.hidden[3]` (by pre column).
+static C12_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(175424) as *const [[F; 8]; 8])
+};
+/// Weights of `features.e -> regression.hidden[4]` (by pre column).
+static C14_COLS: &[[F; 8]; 8] = unsafe {
+    &*(BLOB.0.as_ptr().add(175936) as *const [[F; 8]; 8])
+};
+/// Weights of `regression.nmf_drives -> regression.nmf` (by pre column).
+static C3_COLS: &[[F; 2]; 2] = unsafe {
+    &*(BLOB.0.as_ptr().add(176448) as *const [[F; 2]; 2])
+};
+/// Weights of `regression.ae_latent -> regression.ae` (by pre column).
+static C5_COLS: &[[F; 2]; 2] = unsafe {
+    &*(BLOB.0.as_ptr().add(176512) as *const [[F; 2]; 2])
+};
+/// Weights of `regression.hidden[0] -> regression.softdtw` (by pre column).
+static C7_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(176576) as *const [[F; 1]; 1])
+};
+/// Weights of `regression.hidden[1] -> regression.softdtw` (by pre column).
+static C9_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(176640) as *const [[F; 1]; 1])
+};
+/// Weights of `regression.hidden[2] -> regression.softdtw` (by pre column).
+static C11_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(176704) as *const [[F; 1]; 1])
+};
+/// Weights of `regression.hidden[3] -> regression.softdtw` (by pre column).
+static C13_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(176768) as *const [[F; 1]; 1])
+};
+/// Weights of `regression.hidden[4] -> regression.softdtw` (by pre column).
+static C15_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(176832) as *const [[F; 1]; 1])
+};
+/// Weights of `regression.softdtw -> synergy.rho` (by pre column).
+static C16_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(176896) as *const [[F; 1]; 1])
+};
+/// Scaled encoders (gain / radius) of `synergy.rho`.
+static E0_SYNERGY_RHO_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(176960) as *const [[F; 1]; 500])
+};
+/// Bias currents of `synergy.rho`.
+static E0_SYNERGY_RHO_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(180992) as *const [F; 500])
+};
+/// Initial voltages of `synergy.rho`.
+static E0_SYNERGY_RHO_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(185024) as *const [F; 500])
+};
+const E0_SYNERGY_RHO_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `synergy.closure[power]`.
+static E1_SYNERGY_CLOSURE_POWER_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(189056) as *const [[F; 2]; 400])
+};
+/// Bias currents of `synergy.closure[power]`.
+static E1_SYNERGY_CLOSURE_POWER_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(195456) as *const [F; 400])
+};
+/// Initial voltages of `synergy.closure[power]`.
+static E1_SYNERGY_CLOSURE_POWER_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(198656) as *const [F; 400])
+};
+const E1_SYNERGY_CLOSURE_POWER_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `synergy.closure[tripod]`.
+static E2_SYNERGY_CLOSURE_TRIPOD_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(201856) as *const [[F; 2]; 400])
+};
+/// Bias currents of `synergy.closure[tripod]`.
+static E2_SYNERGY_CLOSURE_TRIPOD_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(208256) as *const [F; 400])
+};
+/// Initial voltages of `synergy.closure[tripod]`.
+static E2_SYNERGY_CLOSURE_TRIPOD_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(211456) as *const [F; 400])
+};
+const E2_SYNERGY_CLOSURE_TRIPOD_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `synergy.closure[ulnar]`.
+static E3_SYNERGY_CLOSURE_ULNAR_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(214656) as *const [[F; 2]; 400])
+};
+/// Bias currents of `synergy.closure[ulnar]`.
+static E3_SYNERGY_CLOSURE_ULNAR_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(221056) as *const [F; 400])
+};
+/// Initial voltages of `synergy.closure[ulnar]`.
+static E3_SYNERGY_CLOSURE_ULNAR_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(224256) as *const [F; 400])
+};
+const E3_SYNERGY_CLOSURE_ULNAR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// `emg` (8 channels); ros_topic = "/gforce/emg", ros_field = "data", ros_type = "std_msgs/Float64MultiArray", description = "raw 8-channel sEMG of the gForcePro armband at 1 kHz"
+    pub emg: [F; 8],
+    /// `grasp` (3 channels); ros_topic = "/semg_regression/grasp", ros_field = "data", ros_type = "std_msgs/Float64MultiArray", description = "one-hot: which grasp's synergy maps the closure to the joints"
+    pub grasp: [F; 3],
+}
+impl Inputs {
+    pub const ZERO: Inputs = Inputs {
+        emg: [0.0; 8],
+        grasp: [0.0; 3],
+    };
+    /// Table rows of `grasp`, in channel order.
+    pub const GRASP_ROWS: [&'static str; 3] = ["power", "tripod", "ulnar"];
+    pub const GRASP_POWER: usize = 0;
+    pub const GRASP_TRIPOD: usize = 1;
+    pub const GRASP_ULNAR: usize = 2;
+}
+impl Default for Inputs {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+/// The model's outputs after the last step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    /// `command` (15 channels); ros_topic = "/ub_hand/joint_trajectory", ros_field = "positions", ros_type = "trajectory_msgs/JointTrajectory"
+    pub command: [F; 15],
+}
+impl Outputs {
+    pub const ZERO: Outputs = Outputs { command: [0.0; 15] };
+    /// Table rows of `command`, in channel order.
+    pub const COMMAND_ROWS: [&'static str; 15] = [
+        "thumb_rotation",
+        "thumb_mcp",
+        "thumb_ip",
+        "index_abduction",
+        "index_mcp",
+        "index_pip",
+        "middle_abduction",
+        "middle_mcp",
+        "middle_pip",
+        "ring_abduction",
+        "ring_mcp",
+        "ring_pip",
+        "little_abduction",
+        "little_mcp",
+        "little_pip",
+    ];
+    pub const COMMAND_THUMB_ROTATION: usize = 0;
+    pub const COMMAND_THUMB_MCP: usize = 1;
+    pub const COMMAND_THUMB_IP: usize = 2;
+    pub const COMMAND_INDEX_ABDUCTION: usize = 3;
+    pub const COMMAND_INDEX_MCP: usize = 4;
+    pub const COMMAND_INDEX_PIP: usize = 5;
+    pub const COMMAND_MIDDLE_ABDUCTION: usize = 6;
+    pub const COMMAND_MIDDLE_MCP: usize = 7;
+    pub const COMMAND_MIDDLE_PIP: usize = 8;
+    pub const COMMAND_RING_ABDUCTION: usize = 9;
+    pub const COMMAND_RING_MCP: usize = 10;
+    pub const COMMAND_RING_PIP: usize = 11;
+    pub const COMMAND_LITTLE_ABDUCTION: usize = 12;
+    pub const COMMAND_LITTLE_MCP: usize = 13;
+    pub const COMMAND_LITTLE_PIP: usize = 14;
+}
+impl Default for Outputs {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+/// Run-time parameters (`param` in the model): change them between steps
+/// without recompiling.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {}
+impl Params {
+    pub const DEFAULT: Params = Params {};
+}
+impl Default for Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+/// The network's state. Every size is a constant and every table a `static`:
+/// `step` allocates nothing and has no panicking path.
+pub struct Network {
+    pub inputs: Inputs,
+    pub outputs: Outputs,
+    pub params: Params,
+    steps: u64,
+    /// `weighted` of emg -> features.filtered (64 bytes)
+    c0_emg_features_filtered_w: [F; 8],
+    /// `weighted` of features.filtered -> features.e (64 bytes)
+    c1_features_filtered_features_e_w: [F; 8],
+    /// `weighted` of features.e -> regression.nmf_drives (16 bytes)
+    c2_features_e_regression_nmf_drives_w: [F; 2],
+    /// `weighted` of regression.nmf_drives -> regression.nmf (16 bytes)
+    c3_regression_nmf_drives_regression_nmf_w: [F; 2],
+    /// `weighted` of features.e -> regression.ae_latent (64 bytes)
+    c4_features_e_regression_ae_latent_w: [F; 8],
+    /// `weighted` of regression.ae_latent -> regression.ae (16 bytes)
+    c5_regression_ae_latent_regression_ae_w: [F; 2],
+    /// `weighted` of features.e -> regression.hidden[0] (64 bytes)
+    c6_features_e_regression_hidden_0_w: [F; 8],
+    /// `weighted` of regression.hidden[0] -> regression.softdtw (8 bytes)
+    c7_regression_hidden_0_regression_softdtw_w: [F; 1],
+    /// `weighted` of features.e -> regression.hidden[1] (64 bytes)
+    c8_features_e_regression_hidden_1_w: [F; 8],
+    /// `weighted` of regression.hidden[1] -> regression.softdtw (8 bytes)
+    c9_regression_hidden_1_regression_softdtw_w: [F; 1],
+    /// `weighted` of features.e -> regression.hidden[2] (64 bytes)
+    c10_features_e_regression_hidden_2_w: [F; 8],
+    /// `weighted` of regression.hidden[2] -> regression.softdtw (8 bytes)
+    c11_regression_hidden_2_regression_softdtw_w: [F; 1],
+    /// `weighted` of features.e -> regression.hidden[3] (64 bytes)
+    c12_features_e_regression_hidden_3_w: [F; 8],
+    /// `weighted` of regression.hidden[3] -> regression.softdtw (8 bytes)
+    c13_regression_hidden_3_regression_softdtw_w: [F; 1],
+    /// `weighted` of features.e -> regression.hidden[4] (64 bytes)
+    c14_features_e_regression_hidden_4_w: [F; 8],
+    /// `weighted` of regression.hidden[4] -> regression.softdtw (8 bytes)
+    c15_regression_hidden_4_regression_softdtw_w: [F; 1],
+    /// inputs (`weighted`) of lowpass group 0 (104 bytes)
+    lp0_u: [F; 13],
+    /// states (outputs) of lowpass group 0 (104 bytes)
+    lp0_x: [F; 13],
+    /// inputs (`weighted`) of lowpass group 1 (360 bytes)
+    lp1_u: [F; 45],
+    /// states (outputs) of lowpass group 1 (360 bytes)
+    lp1_x: [F; 45],
+    /// fused weighted sums of synergy.rho (56 bytes)
+    e0_synergy_rho_acc: [F; 7],
+    /// fused weighted sums of synergy.closure[power] (120 bytes)
+    e1_synergy_closure_power_acc: [F; 15],
+    /// fused weighted sums of synergy.closure[tripod] (120 bytes)
+    e2_synergy_closure_tripod_acc: [F; 15],
+    /// fused weighted sums of synergy.closure[ulnar] (120 bytes)
+    e3_synergy_closure_ulnar_acc: [F; 15],
+    /// input of command (120 bytes)
+    n2_command_in: [F; 15],
+    /// input of features.filtered (64 bytes)
+    n3_features_filtered_in: [F; 8],
+    /// output of features.filtered (64 bytes)
+    n3_features_filtered_out: [F; 8],
+    /// biquad states of features.filtered (filter 0) (128 bytes)
+    n3_features_filtered_z0: [[[F; 2]; 1]; 8],
+    /// biquad states of features.filtered (filter 1) (128 bytes)
+    n3_features_filtered_z1: [[[F; 2]; 1]; 8],
+    /// window of features.filtered (filter 2) (12864 bytes)
+    n3_features_filtered_w2: [snnc_runtime::filters::Window<F, 200>; 8],
+    /// input of features.e (64 bytes)
+    n4_features_e_in: [F; 8],
+    /// output of features.e (64 bytes)
+    n4_features_e_out: [F; 8],
+    /// input of regression.nmf_drives (16 bytes)
+    n5_regression_nmf_drives_in: [F; 2],
+    /// output of regression.nmf_drives (16 bytes)
+    n5_regression_nmf_drives_out: [F; 2],
+    /// input of regression.nmf (16 bytes)
+    n6_regression_nmf_in: [F; 2],
+    /// output of regression.nmf (8 bytes)
+    n6_regression_nmf_out: [F; 1],
+    /// input of regression.ae_latent (64 bytes)
+    n7_regression_ae_latent_in: [F; 8],
+    /// output of regression.ae_latent (16 bytes)
+    n7_regression_ae_latent_out: [F; 2],
+    /// input of regression.ae (16 bytes)
+    n8_regression_ae_in: [F; 2],
+    /// output of regression.ae (8 bytes)
+    n8_regression_ae_out: [F; 1],
+    /// input of regression.hidden[0] (64 bytes)
+    n10_regression_hidden_0_in: [F; 8],
+    /// output of regression.hidden[0] (8 bytes)
+    n10_regression_hidden_0_out: [F; 1],
+    /// input of regression.hidden[1] (64 bytes)
+    n11_regression_hidden_1_in: [F; 8],
+    /// output of regression.hidden[1] (8 bytes)
+    n11_regression_hidden_1_out: [F; 1],
+    /// input of regression.hidden[2] (64 bytes)
+    n12_regression_hidden_2_in: [F; 8],
+    /// output of regression.hidden[2] (8 bytes)
+    n12_regression_hidden_2_out: [F; 1],
+    /// input of regression.hidden[3] (64 bytes)
+    n13_regression_hidden_3_in: [F; 8],
+    /// output of regression.hidden[3] (8 bytes)
+    n13_regression_hidden_3_out: [F; 1],
+    /// input of regression.hidden[4] (64 bytes)
+    n14_regression_hidden_4_in: [F; 8],
+    /// output of regression.hidden[4] (8 bytes)
+    n14_regression_hidden_4_out: [F; 1],
+    /// input of regression.softdtw (8 bytes)
+    n9_regression_softdtw_in: [F; 1],
+    /// output of regression.softdtw (8 bytes)
+    n9_regression_softdtw_out: [F; 1],
+    /// decoded input of synergy.rho (8 bytes)
+    e0_synergy_rho_in: [F; 1],
+    /// input currents of synergy.rho (4000 bytes)
+    e0_synergy_rho_j: [F; 500],
+    /// neuron outputs of synergy.rho (4000 bytes)
+    e0_synergy_rho_out: [F; 500],
+    /// voltages of synergy.rho (4000 bytes)
+    e0_synergy_rho_v: [F; 500],
+    /// refractory times of synergy.rho (4000 bytes)
+    e0_synergy_rho_r: [F; 500],
+    /// neurons of synergy.rho that spiked this step (2008 bytes)
+    e0_synergy_rho_spk: snnc_runtime::Spikes<500>,
+    /// decoded input of synergy.closure[power] (16 bytes)
+    e1_synergy_closure_power_in: [F; 2],
+    /// input currents of synergy.closure[power] (3200 bytes)
+    e1_synergy_closure_power_j: [F; 400],
+    /// neuron outputs of synergy.closure[power] (3200 bytes)
+    e1_synergy_closure_power_out: [F; 400],
+    /// voltages of synergy.closure[power] (3200 bytes)
+    e1_synergy_closure_power_v: [F; 400],
+    /// refractory times of synergy.closure[power] (3200 bytes)
+    e1_synergy_closure_power_r: [F; 400],
+    /// neurons of synergy.closure[power] that spiked this step (1608 bytes)
+    e1_synergy_closure_power_spk: snnc_runtime::Spikes<400>,
+    /// decoded input of synergy.closure[tripod] (16 bytes)
+    e2_synergy_closure_tripod_in: [F; 2],
+    /// input currents of synergy.closure[tripod] (3200 bytes)
+    e2_synergy_closure_tripod_j: [F; 400],
+    /// neuron outputs of synergy.closure[tripod] (3200 bytes)
+    e2_synergy_closure_tripod_out: [F; 400],
+    /// voltages of synergy.closure[tripod] (3200 bytes)
+    e2_synergy_closure_tripod_v: [F; 400],
+    /// refractory times of synergy.closure[tripod] (3200 bytes)
+    e2_synergy_closure_tripod_r: [F; 400],
+    /// neurons of synergy.closure[tripod] that spiked this step (1608 bytes)
+    e2_synergy_closure_tripod_spk: snnc_runtime::Spikes<400>,
+    /// decoded input of synergy.closure[ulnar] (16 bytes)
+    e3_synergy_closure_ulnar_in: [F; 2],
+    /// input currents of synergy.closure[ulnar] (3200 bytes)
+    e3_synergy_closure_ulnar_j: [F; 400],
+    /// neuron outputs of synergy.closure[ulnar] (3200 bytes)
+    e3_synergy_closure_ulnar_out: [F; 400],
+    /// voltages of synergy.closure[ulnar] (3200 bytes)
+    e3_synergy_closure_ulnar_v: [F; 400],
+    /// refractory times of synergy.closure[ulnar] (3200 bytes)
+    e3_synergy_closure_ulnar_r: [F; 400],
+    /// neurons of synergy.closure[ulnar] that spiked this step (1608 bytes)
+    e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes<400>,
+    /// value of probe `nmf` this step (8 bytes)
+    probe0_nmf: [F; 1],
+    /// value of probe `ae` this step (8 bytes)
+    probe1_ae: [F; 1],
+    /// value of probe `softdtw` this step (8 bytes)
+    probe2_softdtw: [F; 1],
+    /// value of probe `closure` this step (8 bytes)
+    probe3_closure: [F; 1],
+    /// value of probe `commands` this step (120 bytes)
+    probe4_commands: [F; 15],
+}
+unsafe impl snnc_runtime::Zeroable for Network {}
+impl Default for Network {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+impl Network {
+    /// A network in its initial state. It is large for big models: see [`Network::boxed`].
+    pub fn new() -> Network {
+        Network {
+            inputs: Inputs::ZERO,
+            outputs: Outputs::ZERO,
+            params: Params::DEFAULT,
+            steps: 0,
+            c0_emg_features_filtered_w: [0.0; 8],
+            c1_features_filtered_features_e_w: [0.0; 8],
+            c2_features_e_regression_nmf_drives_w: [0.0; 2],
+            c3_regression_nmf_drives_regression_nmf_w: [0.0; 2],
+            c4_features_e_regression_ae_latent_w: [0.0; 8],
+            c5_regression_ae_latent_regression_ae_w: [0.0; 2],
+            c6_features_e_regression_hidden_0_w: [0.0; 8],
+            c7_regression_hidden_0_regression_softdtw_w: [0.0; 1],
+            c8_features_e_regression_hidden_1_w: [0.0; 8],
+            c9_regression_hidden_1_regression_softdtw_w: [0.0; 1],
+            c10_features_e_regression_hidden_2_w: [0.0; 8],
+            c11_regression_hidden_2_regression_softdtw_w: [0.0; 1],
+            c12_features_e_regression_hidden_3_w: [0.0; 8],
+            c13_regression_hidden_3_regression_softdtw_w: [0.0; 1],
+            c14_features_e_regression_hidden_4_w: [0.0; 8],
+            c15_regression_hidden_4_regression_softdtw_w: [0.0; 1],
+            lp0_u: [0.0; 13],
+            lp0_x: [0.0; 13],
+            lp1_u: [0.0; 45],
+            lp1_x: [0.0; 45],
+            e0_synergy_rho_acc: [0.0; 7],
+            e1_synergy_closure_power_acc: [0.0; 15],
+            e2_synergy_closure_tripod_acc: [0.0; 15],
+            e3_synergy_closure_ulnar_acc: [0.0; 15],
+            n2_command_in: [0.0; 15],
+            n3_features_filtered_in: [0.0; 8],
+            n3_features_filtered_out: [0.0; 8],
+            n3_features_filtered_z0: [[[0.0; 2]; 1]; 8],
+            n3_features_filtered_z1: [[[0.0; 2]; 1]; 8],
+            n3_features_filtered_w2: [snnc_runtime::filters::Window::new(); 8],
+            n4_features_e_in: [0.0; 8],
+            n4_features_e_out: [0.0; 8],
+            n5_regression_nmf_drives_in: [0.0; 2],
+            n5_regression_nmf_drives_out: [0.0; 2],
+            n6_regression_nmf_in: [0.0; 2],
+            n6_regression_nmf_out: [0.0; 1],
+            n7_regression_ae_latent_in: [0.0; 8],
+            n7_regression_ae_latent_out: [0.0; 2],
+            n8_regression_ae_in: [0.0; 2],
+            n8_regression_ae_out: [0.0; 1],
+            n10_regression_hidden_0_in: [0.0; 8],
+            n10_regression_hidden_0_out: [0.0; 1],
+            n11_regression_hidden_1_in: [0.0; 8],
+            n11_regression_hidden_1_out: [0.0; 1],
+            n12_regression_hidden_2_in: [0.0; 8],
+            n12_regression_hidden_2_out: [0.0; 1],
+            n13_regression_hidden_3_in: [0.0; 8],
+            n13_regression_hidden_3_out: [0.0; 1],
+            n14_regression_hidden_4_in: [0.0; 8],
+            n14_regression_hidden_4_out: [0.0; 1],
+            n9_regression_softdtw_in: [0.0; 1],
+            n9_regression_softdtw_out: [0.0; 1],
+            e0_synergy_rho_in: [0.0; 1],
+            e0_synergy_rho_j: [0.0; 500],
+            e0_synergy_rho_out: [0.0; 500],
+            e0_synergy_rho_v: *E0_SYNERGY_RHO_V0,
+            e0_synergy_rho_r: [0.0; 500],
+            e0_synergy_rho_spk: snnc_runtime::Spikes::new(),
+            e1_synergy_closure_power_in: [0.0; 2],
+            e1_synergy_closure_power_j: [0.0; 400],
+            e1_synergy_closure_power_out: [0.0; 400],
+            e1_synergy_closure_power_v: *E1_SYNERGY_CLOSURE_POWER_V0,
+            e1_synergy_closure_power_r: [0.0; 400],
+            e1_synergy_closure_power_spk: snnc_runtime::Spikes::new(),
+            e2_synergy_closure_tripod_in: [0.0; 2],
+            e2_synergy_closure_tripod_j: [0.0; 400],
+            e2_synergy_closure_tripod_out: [0.0; 400],
+            e2_synergy_closure_tripod_v: *E2_SYNERGY_CLOSURE_TRIPOD_V0,
+            e2_synergy_closure_tripod_r: [0.0; 400],
+            e2_synergy_closure_tripod_spk: snnc_runtime::Spikes::new(),
+            e3_synergy_closure_ulnar_in: [0.0; 2],
+            e3_synergy_closure_ulnar_j: [0.0; 400],
+            e3_synergy_closure_ulnar_out: [0.0; 400],
+            e3_synergy_closure_ulnar_v: *E3_SYNERGY_CLOSURE_ULNAR_V0,
+            e3_synergy_closure_ulnar_r: [0.0; 400],
+            e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes::new(),
+            probe0_nmf: [0.0; 1],
+            probe1_ae: [0.0; 1],
+            probe2_softdtw: [0.0; 1],
+            probe3_closure: [0.0; 1],
+            probe4_commands: [0.0; 15],
+        }
+    }
+    /// A network in its initial state, built on the heap.
+    #[cfg(feature = "std")]
+    pub fn boxed() -> std::boxed::Box<Network> {
+        let mut n = snnc_runtime::zeroed::boxed_zeroed::<Network>();
+        n.reset();
+        n.params = Params::DEFAULT;
+        n
+    }
+    /// Back to the initial state; inputs and outputs are zeroed, parameters kept.
+    pub fn reset(&mut self) {
+        self.inputs = Inputs::ZERO;
+        self.outputs = Outputs::ZERO;
+        self.steps = 0;
+        self.c0_emg_features_filtered_w = [0.0; 8];
+        self.c1_features_filtered_features_e_w = [0.0; 8];
+        self.c2_features_e_regression_nmf_drives_w = [0.0; 2];
+        self.c3_regression_nmf_drives_regression_nmf_w = [0.0; 2];
+        self.c4_features_e_regression_ae_latent_w = [0.0; 8];
+        self.c5_regression_ae_latent_regression_ae_w = [0.0; 2];
+        self.c6_features_e_regression_hidden_0_w = [0.0; 8];
+        self.c7_regression_hidden_0_regression_softdtw_w = [0.0; 1];
+        self.c8_features_e_regression_hidden_1_w = [0.0; 8];
+        self.c9_regression_hidden_1_regression_softdtw_w = [0.0; 1];
+        self.c10_features_e_regression_hidden_2_w = [0.0; 8];
+        self.c11_regression_hidden_2_regression_softdtw_w = [0.0; 1];
+        self.c12_features_e_regression_hidden_3_w = [0.0; 8];
+        self.c13_regression_hidden_3_regression_softdtw_w = [0.0; 1];
+        self.c14_features_e_regression_hidden_4_w = [0.0; 8];
+        self.c15_regression_hidden_4_regression_softdtw_w = [0.0; 1];
+        self.lp0_u = [0.0; 13];
+        self.lp0_x = [0.0; 13];
+        self.lp1_u = [0.0; 45];
+        self.lp1_x = [0.0; 45];
+        self.e0_synergy_rho_acc = [0.0; 7];
+        self.e1_synergy_closure_power_acc = [0.0; 15];
+        self.e2_synergy_closure_tripod_acc = [0.0; 15];
+        self.e3_synergy_closure_ulnar_acc = [0.0; 15];
+        self.n2_command_in = [0.0; 15];
+        self.n3_features_filtered_in = [0.0; 8];
+        self.n3_features_filtered_out = [0.0; 8];
+        self.n3_features_filtered_z0 = [[[0.0; 2]; 1]; 8];
+        self.n3_features_filtered_z1 = [[[0.0; 2]; 1]; 8];
+        self.n3_features_filtered_w2 = [snnc_runtime::filters::Window::new(); 8];
+        self.n4_features_e_in = [0.0; 8];
+        self.n4_features_e_out = [0.0; 8];
+        self.n5_regression_nmf_drives_in = [0.0; 2];
+        self.n5_regression_nmf_drives_out = [0.0; 2];
+        self.n6_regression_nmf_in = [0.0; 2];
+        self.n6_regression_nmf_out = [0.0; 1];
+        self.n7_regression_ae_latent_in = [0.0; 8];
+        self.n7_regression_ae_latent_out = [0.0; 2];
+        self.n8_regression_ae_in = [0.0; 2];
+        self.n8_regression_ae_out = [0.0; 1];
+        self.n10_regression_hidden_0_in = [0.0; 8];
+        self.n10_regression_hidden_0_out = [0.0; 1];
+        self.n11_regression_hidden_1_in = [0.0; 8];
+        self.n11_regression_hidden_1_out = [0.0; 1];
+        self.n12_regression_hidden_2_in = [0.0; 8];
+        self.n12_regression_hidden_2_out = [0.0; 1];
+        self.n13_regression_hidden_3_in = [0.0; 8];
+        self.n13_regression_hidden_3_out = [0.0; 1];
+        self.n14_regression_hidden_4_in = [0.0; 8];
+        self.n14_regression_hidden_4_out = [0.0; 1];
+        self.n9_regression_softdtw_in = [0.0; 1];
+        self.n9_regression_softdtw_out = [0.0; 1];
+        self.e0_synergy_rho_in = [0.0; 1];
+        self.e0_synergy_rho_j = [0.0; 500];
+        self.e0_synergy_rho_out = [0.0; 500];
+        self.e0_synergy_rho_v = *E0_SYNERGY_RHO_V0;
+        self.e0_synergy_rho_r = [0.0; 500];
+        self.e0_synergy_rho_spk = snnc_runtime::Spikes::new();
+        self.e1_synergy_closure_power_in = [0.0; 2];
+        self.e1_synergy_closure_power_j = [0.0; 400];
+        self.e1_synergy_closure_power_out = [0.0; 400];
+        self.e1_synergy_closure_power_v = *E1_SYNERGY_CLOSURE_POWER_V0;
+        self.e1_synergy_closure_power_r = [0.0; 400];
+        self.e1_synergy_closure_power_spk = snnc_runtime::Spikes::new();
+        self.e2_synergy_closure_tripod_in = [0.0; 2];
+        self.e2_synergy_closure_tripod_j = [0.0; 400];
+        self.e2_synergy_closure_tripod_out = [0.0; 400];
+        self.e2_synergy_closure_tripod_v = *E2_SYNERGY_CLOSURE_TRIPOD_V0;
+        self.e2_synergy_closure_tripod_r = [0.0; 400];
+        self.e2_synergy_closure_tripod_spk = snnc_runtime::Spikes::new();
+        self.e3_synergy_closure_ulnar_in = [0.0; 2];
+        self.e3_synergy_closure_ulnar_j = [0.0; 400];
+        self.e3_synergy_closure_ulnar_out = [0.0; 400];
+        self.e3_synergy_closure_ulnar_v = *E3_SYNERGY_CLOSURE_ULNAR_V0;
+        self.e3_synergy_closure_ulnar_r = [0.0; 400];
+        self.e3_synergy_closure_ulnar_spk = snnc_runtime::Spikes::new();
+        self.probe0_nmf = [0.0; 1];
+        self.probe1_ae = [0.0; 1];
+        self.probe2_softdtw = [0.0; 1];
+        self.probe3_closure = [0.0; 1];
+        self.probe4_commands = [0.0; 15];
+    }
+    /// Steps taken since the start.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Simulated time in seconds.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * DT
+    }
+    /// Advance one step of `DT`.
+    #[inline(never)]
+    pub fn step(&mut self) -> &Outputs {
+        self.steps += 1;
+        let t = self.steps as f64 * DT;
+        let _ = t;
+        // emg (node)
+        {
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.inputs.emg[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c0_emg_features_filtered_w[r] = acc[r];
+                }
+            }
+        }
+        // grasp (node)
+        {
+            {
+                let pre: [F; 1] = [self.inputs.grasp[0]];
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp0_u[3 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.grasp[1]];
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp0_u[7 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.grasp[2]];
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp0_u[11 + r] = acc[r];
+                }
+            }
+        }
+        // command (node)
+        {
+            self.n2_command_in = [0.0; 15];
+            self.n2_command_in[0] += self.lp1_x[0];
+            self.n2_command_in[1] += self.lp1_x[1];
+            self.n2_command_in[2] += self.lp1_x[2];
+            self.n2_command_in[3] += self.lp1_x[3];
+            self.n2_command_in[4] += self.lp1_x[4];
+            self.n2_command_in[5] += self.lp1_x[5];
+            self.n2_command_in[6] += self.lp1_x[6];
+            self.n2_command_in[7] += self.lp1_x[7];
+            self.n2_command_in[8] += self.lp1_x[8];
+            self.n2_command_in[9] += self.lp1_x[9];
+            self.n2_command_in[10] += self.lp1_x[10];
+            self.n2_command_in[11] += self.lp1_x[11];
+            self.n2_command_in[12] += self.lp1_x[12];
+            self.n2_command_in[13] += self.lp1_x[13];
+            self.n2_command_in[14] += self.lp1_x[14];
+            self.n2_command_in[0] += self.lp1_x[15];
+            self.n2_command_in[1] += self.lp1_x[16];
+            self.n2_command_in[2] += self.lp1_x[17];
+            self.n2_command_in[3] += self.lp1_x[18];
+            self.n2_command_in[4] += self.lp1_x[19];
+            self.n2_command_in[5] += self.lp1_x[20];
+            self.n2_command_in[6] += self.lp1_x[21];
+            self.n2_command_in[7] += self.lp1_x[22];
+            self.n2_command_in[8] += self.lp1_x[23];
+            self.n2_command_in[9] += self.lp1_x[24];
+            self.n2_command_in[10] += self.lp1_x[25];
+            self.n2_command_in[11] += self.lp1_x[26];
+            self.n2_command_in[12] += self.lp1_x[27];
+            self.n2_command_in[13] += self.lp1_x[28];
+            self.n2_command_in[14] += self.lp1_x[29];
+            self.n2_command_in[0] += self.lp1_x[30];
+            self.n2_command_in[1] += self.lp1_x[31];
+            self.n2_command_in[2] += self.lp1_x[32];
+            self.n2_command_in[3] += self.lp1_x[33];
+            self.n2_command_in[4] += self.lp1_x[34];
+            self.n2_command_in[5] += self.lp1_x[35];
+            self.n2_command_in[6] += self.lp1_x[36];
+            self.n2_command_in[7] += self.lp1_x[37];
+            self.n2_command_in[8] += self.lp1_x[38];
+            self.n2_command_in[9] += self.lp1_x[39];
+            self.n2_command_in[10] += self.lp1_x[40];
+            self.n2_command_in[11] += self.lp1_x[41];
+            self.n2_command_in[12] += self.lp1_x[42];
+            self.n2_command_in[13] += self.lp1_x[43];
+            self.n2_command_in[14] += self.lp1_x[44];
+            self.outputs.command = self.n2_command_in;
+        }
+        // features.filtered (node)
+        {
+            self.n3_features_filtered_in = [0.0; 8];
+            for r in 0..8 {
+                self.n3_features_filtered_in[r] += self.c0_emg_features_filtered_w[r];
+            }
+            for c in 0..8 {
+                let mut v = self.n3_features_filtered_in[c];
+                if let Some(zs) = self.n3_features_filtered_z0.get_mut(c) {
+                    for (s, z) in N3_FEATURES_FILTERED_BQ0.iter().zip(zs.iter_mut()) {
+                        v = s.step(z, v);
+                    }
+                }
+                if let Some(zs) = self.n3_features_filtered_z1.get_mut(c) {
+                    for (s, z) in N3_FEATURES_FILTERED_BQ1.iter().zip(zs.iter_mut()) {
+                        v = s.step(z, v);
+                    }
+                }
+                if let Some(w) = self.n3_features_filtered_w2.get_mut(c) {
+                    v = w.step(v, true);
+                }
+                self.n3_features_filtered_out[c] = v;
+            }
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| {
+                    self.n3_features_filtered_out[r]
+                });
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c1_features_filtered_features_e_w[r] = acc[r];
+                }
+            }
+        }
+        // features.e (node)
+        {
+            self.n4_features_e_in = [0.0; 8];
+            for r in 0..8 {
+                self.n4_features_e_in[r] += self.c1_features_filtered_features_e_w[r];
+            }
+            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n4_features_e_in[i],
+            ));
+            let _ = &x;
+            self.n4_features_e_out[0] = <F as snnc_runtime::Real>::from_f64(x[0]);
+            self.n4_features_e_out[1] = <F as snnc_runtime::Real>::from_f64(x[1]);
+            self.n4_features_e_out[2] = <F as snnc_runtime::Real>::from_f64(x[2]);
+            self.n4_features_e_out[3] = <F as snnc_runtime::Real>::from_f64(x[3]);
+            self.n4_features_e_out[4] = <F as snnc_runtime::Real>::from_f64(x[4]);
+            self.n4_features_e_out[5] = <F as snnc_runtime::Real>::from_f64(x[5]);
+            self.n4_features_e_out[6] = <F as snnc_runtime::Real>::from_f64(x[6]);
+            self.n4_features_e_out[7] = <F as snnc_runtime::Real>::from_f64(x[7]);
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.c2_features_e_regression_nmf_drives_w[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c4_features_e_regression_ae_latent_w[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c6_features_e_regression_hidden_0_w[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c8_features_e_regression_hidden_1_w[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c10_features_e_regression_hidden_2_w[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c12_features_e_regression_hidden_3_w[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
+                let mut acc = [0.0; 8];
+                snnc_runtime::decode::dense(C14_COLS, &pre, &mut acc);
+                for r in 0..8 {
+                    self.c14_features_e_regression_hidden_4_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.nmf_drives (node)
+        {
+            self.n5_regression_nmf_drives_in = [0.0; 2];
+            for r in 0..2 {
+                self.n5_regression_nmf_drives_in[r]
+                    += self.c2_features_e_regression_nmf_drives_w[r];
+            }
+            let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n5_regression_nmf_drives_in[i],
+            ));
+            let _ = &x;
+            self.n5_regression_nmf_drives_out[0] = <F as snnc_runtime::Real>::from_f64(
+                x[0],
+            );
+            self.n5_regression_nmf_drives_out[1] = <F as snnc_runtime::Real>::from_f64(
+                x[1],
+            );
+            {
+                let pre: [F; 2] = core::array::from_fn(|r| {
+                    self.n5_regression_nmf_drives_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.c3_regression_nmf_drives_regression_nmf_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.nmf (node)
+        {
+            self.n6_regression_nmf_in = [0.0; 2];
+            for r in 0..2 {
+                self.n6_regression_nmf_in[r]
+                    += self.c3_regression_nmf_drives_regression_nmf_w[r];
+            }
+            let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n6_regression_nmf_in[i],
+            ));
+            let _ = &x;
+            self.n6_regression_nmf_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::min(f64::max(((1.0f64 * x[1]) - (0.5f64 * x[0])), 0.0f64), 1.0f64),
+            );
+        }
+        // regression.ae_latent (node)
+        {
+            self.n7_regression_ae_latent_in = [0.0; 8];
+            for r in 0..8 {
+                self.n7_regression_ae_latent_in[r]
+                    += self.c4_features_e_regression_ae_latent_w[r];
+            }
+            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n7_regression_ae_latent_in[i],
+            ));
+            let _ = &x;
+            self.n7_regression_ae_latent_out[0] = <F as snnc_runtime::Real>::from_f64(
+                (1.0f64
+                    / (1.0f64
+                        + libm::exp(
+                            (-(((((((((1.5694f64 * x[0]) + (1.8818f64 * x[1]))
+                                + (1.5262f64 * x[2])) + (0.5818f64 * x[3]))
+                                + ((-0.7292f64) * x[4])) + ((-1.1453f64) * x[5]))
+                                + ((-0.837f64) * x[6])) + (0.2165f64 * x[7]))
+                                + (-1.0392f64))),
+                        ))),
+            );
+            self.n7_regression_ae_latent_out[1] = <F as snnc_runtime::Real>::from_f64(
+                (1.0f64
+                    / (1.0f64
+                        + libm::exp(
+                            (-((((((((((-0.5629f64) * x[0]) + ((-0.8406f64) * x[1]))
+                                + ((-0.7217f64) * x[2])) + (0.0573f64 * x[3]))
+                                + (1.6643f64 * x[4])) + (2.1662f64 * x[5]))
+                                + (1.8013f64 * x[6])) + (0.7094f64 * x[7])) + (-0.9729f64))),
+                        ))),
+            );
+            {
+                let pre: [F; 2] = core::array::from_fn(|r| {
+                    self.n7_regression_ae_latent_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.c5_regression_ae_latent_regression_ae_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.ae (node)
+        {
+            self.n8_regression_ae_in = [0.0; 2];
+            for r in 0..2 {
+                self.n8_regression_ae_in[r]
+                    += self.c5_regression_ae_latent_regression_ae_w[r];
+            }
+            let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n8_regression_ae_in[i],
+            ));
+            let _ = &x;
+            self.n8_regression_ae_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::min(f64::max(((1.6f64 * (x[1] - x[0])) + 0.1f64), 0.0f64), 1.0f64),
+            );
+        }
+        // regression.hidden[0] (node)
+        {
+            self.n10_regression_hidden_0_in = [0.0; 8];
+            for r in 0..8 {
+                self.n10_regression_hidden_0_in[r]
+                    += self.c6_features_e_regression_hidden_0_w[r];
+            }
+            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n10_regression_hidden_0_in[i],
+            ));
+            let _ = &x;
+            self.n10_regression_hidden_0_out[0] = <F as snnc_runtime::Real>::from_f64(
+                libm::tanh(
+                    ((((((((((-0.2887f64) * x[0]) + ((-0.4507f64) * x[1]))
+                        + ((-0.3899f64) * x[2])) + (0.1596f64 * x[3]))
+                        + (1.1345f64 * x[4])) + (1.3994f64 * x[5])) + (1.2404f64 * x[6]))
+                        + (0.495f64 * x[7])) + 0.0395f64),
+                ),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n10_regression_hidden_0_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.c7_regression_hidden_0_regression_softdtw_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.hidden[1] (node)
+        {
+            self.n11_regression_hidden_1_in = [0.0; 8];
+            for r in 0..8 {
+                self.n11_regression_hidden_1_in[r]
+                    += self.c8_features_e_regression_hidden_1_w[r];
+            }
+            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n11_regression_hidden_1_in[i],
+            ));
+            let _ = &x;
+            self.n11_regression_hidden_1_out[0] = <F as snnc_runtime::Real>::from_f64(
+                libm::tanh(
+                    (((((((((1.1034f64 * x[0]) + (1.2585f64 * x[1]))
+                        + (1.0541f64 * x[2])) + (0.4042f64 * x[3]))
+                        + ((-0.3664f64) * x[4])) + ((-0.5593f64) * x[5]))
+                        + ((-0.3576f64) * x[6])) + (0.1619f64 * x[7])) + (-0.0679f64)),
+                ),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n11_regression_hidden_1_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.c9_regression_hidden_1_regression_softdtw_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.hidden[2] (node)
+        {
+            self.n12_regression_hidden_2_in = [0.0; 8];
+            for r in 0..8 {
+                self.n12_regression_hidden_2_in[r]
+                    += self.c10_features_e_regression_hidden_2_w[r];
+            }
+            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n12_regression_hidden_2_in[i],
+            ));
+            let _ = &x;
+            self.n12_regression_hidden_2_out[0] = <F as snnc_runtime::Real>::from_f64(
+                libm::tanh(
+                    ((((((((((-0.3485f64) * x[0]) + ((-0.0377f64) * x[1]))
+                        + ((-0.5524f64) * x[2])) + ((-0.3657f64) * x[3]))
+                        + (0.5594f64 * x[4])) + (0.2442f64 * x[5])) + (0.5645f64 * x[6]))
+                        + (0.0299f64 * x[7])) + 0.0037f64),
+                ),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n12_regression_hidden_2_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.c11_regression_hidden_2_regression_softdtw_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.hidden[3] (node)
+        {
+            self.n13_regression_hidden_3_in = [0.0; 8];
+            for r in 0..8 {
+                self.n13_regression_hidden_3_in[r]
+                    += self.c12_features_e_regression_hidden_3_w[r];
+            }
+            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n13_regression_hidden_3_in[i],
+            ));
+            let _ = &x;
+            self.n13_regression_hidden_3_out[0] = <F as snnc_runtime::Real>::from_f64(
+                libm::tanh(
+                    ((((((((((-0.1518f64) * x[0]) + ((-0.1984f64) * x[1]))
+                        + (0.1147f64 * x[2])) + (0.1916f64 * x[3])) + (0.3139f64 * x[4]))
+                        + (0.0221f64 * x[5])) + (0.0217f64 * x[6])) + (0.5182f64 * x[7]))
+                        + 0.1368f64),
+                ),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n13_regression_hidden_3_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C13_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.c13_regression_hidden_3_regression_softdtw_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.hidden[4] (node)
+        {
+            self.n14_regression_hidden_4_in = [0.0; 8];
+            for r in 0..8 {
+                self.n14_regression_hidden_4_in[r]
+                    += self.c14_features_e_regression_hidden_4_w[r];
+            }
+            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n14_regression_hidden_4_in[i],
+            ));
+            let _ = &x;
+            self.n14_regression_hidden_4_out[0] = <F as snnc_runtime::Real>::from_f64(
+                libm::tanh(
+                    (((((((((0.2197f64 * x[0]) + ((-0.5355f64) * x[1]))
+                        + ((-0.0934f64) * x[2])) + ((-0.419f64) * x[3]))
+                        + ((-0.1722f64) * x[4])) + ((-0.1648f64) * x[5]))
+                        + (0.1893f64 * x[6])) + ((-0.3979f64) * x[7])) + (-0.0201f64)),
+                ),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n14_regression_hidden_4_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.c15_regression_hidden_4_regression_softdtw_w[r] = acc[r];
+                }
+            }
+        }
+        // regression.softdtw (node)
+        {
+            self.n9_regression_softdtw_in = [0.0; 1];
+            for r in 0..1 {
+                self.n9_regression_softdtw_in[r]
+                    += self.c7_regression_hidden_0_regression_softdtw_w[r];
+            }
+            for r in 0..1 {
+                self.n9_regression_softdtw_in[r]
+                    += self.c9_regression_hidden_1_regression_softdtw_w[r];
+            }
+            for r in 0..1 {
+                self.n9_regression_softdtw_in[r]
+                    += self.c11_regression_hidden_2_regression_softdtw_w[r];
+            }
+            for r in 0..1 {
+                self.n9_regression_softdtw_in[r]
+                    += self.c13_regression_hidden_3_regression_softdtw_w[r];
+            }
+            for r in 0..1 {
+                self.n9_regression_softdtw_in[r]
+                    += self.c15_regression_hidden_4_regression_softdtw_w[r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n9_regression_softdtw_in[i],
+            ));
+            let _ = &x;
+            self.n9_regression_softdtw_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::min(f64::max((x[0] + 0.3f64), 0.0f64), 1.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n9_regression_softdtw_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp0_u[r] = acc[r];
+                }
+            }
+        }
+        // synergy.rho (ensemble, 500 neurons)
+        {
+            self.e0_synergy_rho_in = [0.0; 1];
+            for r in 0..1 {
+                self.e0_synergy_rho_in[r] += self.lp0_x[r];
+            }
+            snnc_runtime::decode::encode(
+                E0_SYNERGY_RHO_ENC,
+                E0_SYNERGY_RHO_BIAS,
+                &self.e0_synergy_rho_in,
+                &mut self.e0_synergy_rho_j,
+            );
+            E0_SYNERGY_RHO_LIF
+                .step(
+                    &self.e0_synergy_rho_j,
+                    &mut self.e0_synergy_rho_v,
+                    &mut self.e0_synergy_rho_r,
+                    &mut self.e0_synergy_rho_out,
+                    &mut self.e0_synergy_rho_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E0_SYNERGY_RHO_COLS,
+                &self.e0_synergy_rho_spk,
+                &mut self.e0_synergy_rho_acc,
+            );
+            for r in 0..2 {
+                self.lp0_u[1 + r] = self.e0_synergy_rho_acc[r];
+            }
+            for r in 0..2 {
+                self.lp0_u[5 + r] = self.e0_synergy_rho_acc[2 + r];
+            }
+            for r in 0..2 {
+                self.lp0_u[9 + r] = self.e0_synergy_rho_acc[4 + r];
+            }
+        }
+        // synergy.closure[power] (ensemble, 400 neurons)
+        {
+            self.e1_synergy_closure_power_in = [0.0; 2];
+            for r in 0..2 {
+                self.e1_synergy_closure_power_in[r] += self.lp0_x[1 + r];
+            }
+            for r in 0..2 {
+                self.e1_synergy_closure_power_in[r] += self.lp0_x[3 + r];
+            }
+            snnc_runtime::decode::encode(
+                E1_SYNERGY_CLOSURE_POWER_ENC,
+                E1_SYNERGY_CLOSURE_POWER_BIAS,
+                &self.e1_synergy_closure_power_in,
+                &mut self.e1_synergy_closure_power_j,
+            );
+            E1_SYNERGY_CLOSURE_POWER_LIF
+                .step(
+                    &self.e1_synergy_closure_power_j,
+                    &mut self.e1_synergy_closure_power_v,
+                    &mut self.e1_synergy_closure_power_r,
+                    &mut self.e1_synergy_closure_power_out,
+                    &mut self.e1_synergy_closure_power_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E1_SYNERGY_CLOSURE_POWER_COLS,
+                &self.e1_synergy_closure_power_spk,
+                &mut self.e1_synergy_closure_power_acc,
+            );
+            for r in 0..1 {
+                self.lp1_u[r] = self.e1_synergy_closure_power_acc[r];
+            }
+            for r in 0..1 {
+                self.lp1_u[1 + r] = self.e1_synergy_closure_power_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[2 + r] = self.e1_synergy_closure_power_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[3 + r] = self.e1_synergy_closure_power_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[4 + r] = self.e1_synergy_closure_power_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[5 + r] = self.e1_synergy_closure_power_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[6 + r] = self.e1_synergy_closure_power_acc[6 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[7 + r] = self.e1_synergy_closure_power_acc[7 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[8 + r] = self.e1_synergy_closure_power_acc[8 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[9 + r] = self.e1_synergy_closure_power_acc[9 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[10 + r] = self.e1_synergy_closure_power_acc[10 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[11 + r] = self.e1_synergy_closure_power_acc[11 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[12 + r] = self.e1_synergy_closure_power_acc[12 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[13 + r] = self.e1_synergy_closure_power_acc[13 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[14 + r] = self.e1_synergy_closure_power_acc[14 + r];
+            }
+        }
+        // synergy.closure[tripod] (ensemble, 400 neurons)
+        {
+            self.e2_synergy_closure_tripod_in = [0.0; 2];
+            for r in 0..2 {
+                self.e2_synergy_closure_tripod_in[r] += self.lp0_x[5 + r];
+            }
+            for r in 0..2 {
+                self.e2_synergy_closure_tripod_in[r] += self.lp0_x[7 + r];
+            }
+            snnc_runtime::decode::encode(
+                E2_SYNERGY_CLOSURE_TRIPOD_ENC,
+                E2_SYNERGY_CLOSURE_TRIPOD_BIAS,
+                &self.e2_synergy_closure_tripod_in,
+                &mut self.e2_synergy_closure_tripod_j,
+            );
+            E2_SYNERGY_CLOSURE_TRIPOD_LIF
+                .step(
+                    &self.e2_synergy_closure_tripod_j,
+                    &mut self.e2_synergy_closure_tripod_v,
+                    &mut self.e2_synergy_closure_tripod_r,
+                    &mut self.e2_synergy_closure_tripod_out,
+                    &mut self.e2_synergy_closure_tripod_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E2_SYNERGY_CLOSURE_TRIPOD_COLS,
+                &self.e2_synergy_closure_tripod_spk,
+                &mut self.e2_synergy_closure_tripod_acc,
+            );
+            for r in 0..1 {
+                self.lp1_u[15 + r] = self.e2_synergy_closure_tripod_acc[r];
+            }
+            for r in 0..1 {
+                self.lp1_u[16 + r] = self.e2_synergy_closure_tripod_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[17 + r] = self.e2_synergy_closure_tripod_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[18 + r] = self.e2_synergy_closure_tripod_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[19 + r] = self.e2_synergy_closure_tripod_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[20 + r] = self.e2_synergy_closure_tripod_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[21 + r] = self.e2_synergy_closure_tripod_acc[6 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[22 + r] = self.e2_synergy_closure_tripod_acc[7 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[23 + r] = self.e2_synergy_closure_tripod_acc[8 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[24 + r] = self.e2_synergy_closure_tripod_acc[9 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[25 + r] = self.e2_synergy_closure_tripod_acc[10 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[26 + r] = self.e2_synergy_closure_tripod_acc[11 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[27 + r] = self.e2_synergy_closure_tripod_acc[12 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[28 + r] = self.e2_synergy_closure_tripod_acc[13 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[29 + r] = self.e2_synergy_closure_tripod_acc[14 + r];
+            }
+        }
+        // synergy.closure[ulnar] (ensemble, 400 neurons)
+        {
+            self.e3_synergy_closure_ulnar_in = [0.0; 2];
+            for r in 0..2 {
+                self.e3_synergy_closure_ulnar_in[r] += self.lp0_x[9 + r];
+            }
+            for r in 0..2 {
+                self.e3_synergy_closure_ulnar_in[r] += self.lp0_x[11 + r];
+            }
+            snnc_runtime::decode::encode(
+                E3_SYNERGY_CLOSURE_ULNAR_ENC,
+                E3_SYNERGY_CLOSURE_ULNAR_BIAS,
+                &self.e3_synergy_closure_ulnar_in,
+                &mut self.e3_synergy_closure_ulnar_j,
+            );
+            E3_SYNERGY_CLOSURE_ULNAR_LIF
+                .step(
+                    &self.e3_synergy_closure_ulnar_j,
+                    &mut self.e3_synergy_closure_ulnar_v,
+                    &mut self.e3_synergy_closure_ulnar_r,
+                    &mut self.e3_synergy_closure_ulnar_out,
+                    &mut self.e3_synergy_closure_ulnar_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E3_SYNERGY_CLOSURE_ULNAR_COLS,
+                &self.e3_synergy_closure_ulnar_spk,
+                &mut self.e3_synergy_closure_ulnar_acc,
+            );
+            for r in 0..1 {
+                self.lp1_u[30 + r] = self.e3_synergy_closure_ulnar_acc[r];
+            }
+            for r in 0..1 {
+                self.lp1_u[31 + r] = self.e3_synergy_closure_ulnar_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[32 + r] = self.e3_synergy_closure_ulnar_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[33 + r] = self.e3_synergy_closure_ulnar_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[34 + r] = self.e3_synergy_closure_ulnar_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[35 + r] = self.e3_synergy_closure_ulnar_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[36 + r] = self.e3_synergy_closure_ulnar_acc[6 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[37 + r] = self.e3_synergy_closure_ulnar_acc[7 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[38 + r] = self.e3_synergy_closure_ulnar_acc[8 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[39 + r] = self.e3_synergy_closure_ulnar_acc[9 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[40 + r] = self.e3_synergy_closure_ulnar_acc[10 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[41 + r] = self.e3_synergy_closure_ulnar_acc[11 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[42 + r] = self.e3_synergy_closure_ulnar_acc[12 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[43 + r] = self.e3_synergy_closure_ulnar_acc[13 + r];
+            }
+            for r in 0..1 {
+                self.lp1_u[44 + r] = self.e3_synergy_closure_ulnar_acc[14 + r];
+            }
+        }
+        snnc_runtime::synapse::lowpass(
+            0.951229424500714f64,
+            0.04877057549928599f64,
+            &mut self.lp1_x,
+            &self.lp1_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut self.lp0_x,
+            &self.lp0_u,
+        );
+        // probe `nmf`
+        {
+            let raw: [F; 1] = core::array::from_fn(|r| self.n6_regression_nmf_out[r]);
+            self.probe0_nmf = raw;
+        }
+        // probe `ae`
+        {
+            let raw: [F; 1] = core::array::from_fn(|r| self.n8_regression_ae_out[r]);
+            self.probe1_ae = raw;
+        }
+        // probe `softdtw`
+        {
+            let raw: [F; 1] = core::array::from_fn(|r| {
+                self.n9_regression_softdtw_out[r]
+            });
+            self.probe2_softdtw = raw;
+        }
+        // probe `closure`
+        {
+            let raw: [F; 1] = core::array::from_fn(|r| self.e0_synergy_rho_acc[6 + r]);
+            self.probe3_closure = raw;
+        }
+        // probe `commands`
+        {
+            let raw: [F; 15] = core::array::from_fn(|r| self.outputs.command[r]);
+            self.probe4_commands = raw;
+        }
+        &self.outputs
+    }
+    /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
+    pub fn probe_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(
+                core::iter::empty::<&F>()
+                    .chain(self.probe0_nmf.iter())
+                    .chain(self.probe1_ae.iter())
+                    .chain(self.probe2_softdtw.iter())
+                    .chain(self.probe3_closure.iter())
+                    .chain(self.probe4_commands.iter()),
+            )
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
+    }
+    /// Probe `nmf` (Value of `regression.nmf`) this step.
+    pub fn probe_nmf(&self) -> &[F; 1] {
+        &self.probe0_nmf
+    }
+    /// Probe `ae` (Value of `regression.ae`) this step.
+    pub fn probe_ae(&self) -> &[F; 1] {
+        &self.probe1_ae
+    }
+    /// Probe `softdtw` (Value of `regression.softdtw`) this step.
+    pub fn probe_softdtw(&self) -> &[F; 1] {
+        &self.probe2_softdtw
+    }
+    /// Probe `closure` (Value of `synergy.rho`) this step.
+    pub fn probe_closure(&self) -> &[F; 1] {
+        &self.probe3_closure
+    }
+    /// Probe `commands` (Value of `command`) this step.
+    pub fn probe_commands(&self) -> &[F; 15] {
+        &self.probe4_commands
+    }
+}
+impl snnc_runtime::Model for Network {
+    const NAME: &'static str = NAME;
+    const DT: f64 = DT;
+    const NEURONS: usize = 1700;
+    const INPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 0,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 1,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 2,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 3,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 4,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 5,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 6,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "emg",
+            size: 8,
+            index: 7,
+            label: None,
+        },
+        snnc_runtime::Channel {
+            input: "grasp",
+            size: 3,
+            index: 0,
+            label: Some("power"),
+        },
+        snnc_runtime::Channel {
+            input: "grasp",
+            size: 3,
+            index: 1,
+            label: Some("tripod"),
+        },
+        snnc_runtime::Channel {
+            input: "grasp",
+            size: 3,
+            index: 2,
+            label: Some("ulnar"),
+        },
+    ];
+    const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
+    fn reset(&mut self) {
+        Network::reset(self)
+    }
+    fn init(&mut self) {
+        Network::reset(self);
+        self.params = Params::DEFAULT;
+    }
+    fn set_channel(&mut self, ch: usize, value: f64) {
+        match ch {
+            c if c < 8 => {
+                if let Some(x) = self.inputs.emg.get_mut(c - 0) {
+                    *x = <F as snnc_runtime::Real>::from_f64(value);
+                }
+            }
+            c if c < 11 => {
+                if let Some(x) = self.inputs.grasp.get_mut(c - 8) {
+                    *x = <F as snnc_runtime::Real>::from_f64(value);
+                }
+            }
+            _ => {}
+        }
+    }
+    fn advance(&mut self) {
+        self.step();
+    }
+    fn probe_values(&self, out: &mut [f64]) {
+        Network::probe_values(self, out)
+    }
+}

@@ -1,0 +1,11711 @@
+/// The precision this network was compiled for.
+pub type F = f64;
+/// Step in seconds.
+pub const DT: f64 = 0.001f64;
+/// The model's name.
+pub const NAME: &str = "softgrasp";
+/// Probe CSV columns after `t`, in the order of [`Network::probe_values`].
+pub const PROBE_COLUMNS: [&str; 13] = [
+    "activation[0]",
+    "activation[1]",
+    "activation[2]",
+    "activation[3]",
+    "commands[0]",
+    "commands[1]",
+    "commands[2]",
+    "commands[3]",
+    "commands[4]",
+    "commands[5]",
+    "commands[6]",
+    "commands[7]",
+    "commands[8]",
+];
+#[cfg(target_endian = "big")]
+compile_error!("the constant pool is little-endian");
+static BLOB: snnc_runtime::blob::Aligned<[u8; 5416560]> = snnc_runtime::blob::Aligned(
+    *include_bytes!("constants.bin"),
+);
+/// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(0) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.hand[cylinder].state` (spike height folded in).
+static E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(11200) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.hand[pinch].osc.osc` (spike height folded in).
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(22400) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.hand[pinch].state` (spike height folded in).
+static E3_PRIMITIVES_HAND_PINCH_STATE_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(33600) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.hand[sphere].osc.osc` (spike height folded in).
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(44800) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.hand[sphere].state` (spike height folded in).
+static E5_PRIMITIVES_HAND_SPHERE_STATE_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(56000) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.hand[rest].osc.osc` (spike height folded in).
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(67200) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.hand[rest].state` (spike height folded in).
+static E7_PRIMITIVES_HAND_REST_STATE_COLS: &[[F; 7]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(78400) as *const [[F; 7]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[thumb].error` (spike height folded in).
+static E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(89600) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[thumb].act` (spike height folded in).
+static E9_PRIMITIVES_FINGER_THUMB_ACT_COLS: &[[F; 3]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(91200) as *const [[F; 3]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[thumb_opposition].error` (spike height folded in).
+static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(96000) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[thumb_opposition].act` (spike height folded in).
+static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS: &[[F; 3]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(97600) as *const [[F; 3]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[index].error` (spike height folded in).
+static E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(102400) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[index].act` (spike height folded in).
+static E13_PRIMITIVES_FINGER_INDEX_ACT_COLS: &[[F; 4]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(104000) as *const [[F; 4]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[middle].error` (spike height folded in).
+static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(110400) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[middle].act` (spike height folded in).
+static E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS: &[[F; 4]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(112000) as *const [[F; 4]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[ring].error` (spike height folded in).
+static E16_PRIMITIVES_FINGER_RING_ERROR_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(118400) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[ring].act` (spike height folded in).
+static E17_PRIMITIVES_FINGER_RING_ACT_COLS: &[[F; 3]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(120000) as *const [[F; 3]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[pinky].error` (spike height folded in).
+static E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(124800) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[pinky].act` (spike height folded in).
+static E19_PRIMITIVES_FINGER_PINKY_ACT_COLS: &[[F; 3]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(126400) as *const [[F; 3]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[finger_spread].error` (spike height folded in).
+static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(131200) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `primitives.finger[finger_spread].act` (spike height folded in).
+static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS: &[[F; 3]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(132800) as *const [[F; 3]; 200])
+};
+/// Fused outgoing columns of `reflexes.opening` (spike height folded in).
+static E22_REFLEXES_OPENING_COLS: &[[F; 5]; 350] = unsafe {
+    &*(BLOB.0.as_ptr().add(137600) as *const [[F; 5]; 350])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].motion` (spike height folded in).
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS: &[[F; 202]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(151616) as *const [[F; 202]; 500])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (spike height folded in).
+static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(959616) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
+static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(961216) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].error` (spike height folded in).
+static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(962816) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (spike height folded in).
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(974848) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (spike height folded in).
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(990848) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].out` (spike height folded in).
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1010048) as *const [[F; 1]; 470])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1013824) as *const [[F; 202]; 500])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1821824) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
+static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1823424) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (spike height folded in).
+static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1825024) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (spike height folded in).
+static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1837056) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (spike height folded in).
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1853056) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (spike height folded in).
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1872256) as *const [[F; 1]; 470])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
+static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1876032) as *const [[F; 202]; 500])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
+static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2684032) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
+static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2685632) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (spike height folded in).
+static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2687232) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (spike height folded in).
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2699264) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (spike height folded in).
+static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2715264) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (spike height folded in).
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2734464) as *const [[F; 1]; 470])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2738240) as *const [[F; 202]; 500])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(3546240) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(3547840) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (spike height folded in).
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(3549440) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (spike height folded in).
+static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(3561472) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (spike height folded in).
+static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(3577472) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (spike height folded in).
+static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(3596672) as *const [[F; 1]; 470])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
+static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(3600448) as *const [[F; 202]; 500])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
+static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4408448) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4410048) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (spike height folded in).
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4411648) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (spike height folded in).
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4423680) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (spike height folded in).
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4439680) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (spike height folded in).
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(4458880) as *const [[F; 1]; 470])
+};
+/// Weights of `activate[0] -> primitives.hand[cylinder].start` (by pre column).
+static C12_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4462656) as *const [[F; 1]; 1])
+};
+/// Weights of `activate[1] -> primitives.hand[pinch].start` (by pre column).
+static C25_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4462720) as *const [[F; 1]; 1])
+};
+/// Weights of `activate[2] -> primitives.hand[sphere].start` (by pre column).
+static C38_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4462784) as *const [[F; 1]; 1])
+};
+/// Weights of `activate[3] -> primitives.hand[rest].start` (by pre column).
+static C51_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4462848) as *const [[F; 1]; 1])
+};
+/// Weights of `position[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].position` (by pre column).
+static C135_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4462912) as *const [[F; 1]; 1])
+};
+/// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
+static C174_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4462976) as *const [[F; 1]; 1])
+};
+/// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
+static C213_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463040) as *const [[F; 1]; 1])
+};
+/// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
+static C252_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463104) as *const [[F; 1]; 1])
+};
+/// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
+static C291_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463168) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
+static C136_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463232) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
+static C164_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463296) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
+static C175_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463360) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
+static C203_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463424) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
+static C214_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463488) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
+static C242_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463552) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
+static C253_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463616) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
+static C281_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463680) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
+static C292_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463744) as *const [[F; 1]; 1])
+};
+/// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
+static C320_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463808) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
+static C8_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463872) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[cylinder].opening -> reflexes.opening` (by pre column).
+static C124_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4463936) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick` (by pre column).
+static C2_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464000) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick #2` (by pre column).
+static C3_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464064) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[cylinder].osc.u -> primitives.hand[cylinder].state` (by pre column).
+static C9_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464128) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[cylinder].osc.active -> primitives.hand[cylinder].state` (by pre column).
+static C10_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464192) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[cylinder].osc.opening -> primitives.hand[cylinder].opening` (by pre column).
+static C11_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464256) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[cylinder].osc.kick -> primitives.hand[cylinder].osc.osc` (by pre column).
+static C4_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464320) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].osc.start` (by pre column).
+static C21_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464384) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[pinch].opening -> reflexes.opening` (by pre column).
+static C125_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464448) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick` (by pre column).
+static C15_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464512) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick #2` (by pre column).
+static C16_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464576) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[pinch].osc.u -> primitives.hand[pinch].state` (by pre column).
+static C22_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464640) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[pinch].osc.active -> primitives.hand[pinch].state` (by pre column).
+static C23_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464704) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[pinch].osc.opening -> primitives.hand[pinch].opening` (by pre column).
+static C24_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464768) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[pinch].osc.kick -> primitives.hand[pinch].osc.osc` (by pre column).
+static C17_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464832) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].osc.start` (by pre column).
+static C34_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464896) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[sphere].opening -> reflexes.opening` (by pre column).
+static C126_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4464960) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick` (by pre column).
+static C28_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465024) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick #2` (by pre column).
+static C29_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465088) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[sphere].osc.u -> primitives.hand[sphere].state` (by pre column).
+static C35_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465152) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[sphere].osc.active -> primitives.hand[sphere].state` (by pre column).
+static C36_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465216) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[sphere].osc.opening -> primitives.hand[sphere].opening` (by pre column).
+static C37_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465280) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[sphere].osc.kick -> primitives.hand[sphere].osc.osc` (by pre column).
+static C30_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465344) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[rest].start -> primitives.hand[rest].osc.start` (by pre column).
+static C47_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465408) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[rest].opening -> reflexes.opening` (by pre column).
+static C127_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465472) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick` (by pre column).
+static C41_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465536) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick #2` (by pre column).
+static C42_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465600) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[rest].osc.u -> primitives.hand[rest].state` (by pre column).
+static C48_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465664) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[rest].osc.active -> primitives.hand[rest].state` (by pre column).
+static C49_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465728) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.hand[rest].osc.opening -> primitives.hand[rest].opening` (by pre column).
+static C50_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465792) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.hand[rest].osc.kick -> primitives.hand[rest].osc.osc` (by pre column).
+static C43_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465856) as *const [[F; 2]; 1])
+};
+/// Weights of `primitives.finger[thumb].u -> primitives.finger[thumb].error` (by pre column).
+static C52_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465920) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.finger[thumb].inhibit -> primitives.finger[thumb].error.neurons` (by pre column).
+static C56_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4465984) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[thumb_opposition].u -> primitives.finger[thumb_opposition].error` (by pre column).
+static C61_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4467584) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.finger[thumb_opposition].inhibit -> primitives.finger[thumb_opposition].error.neurons` (by pre column).
+static C65_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4467648) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[index].u -> primitives.finger[index].error` (by pre column).
+static C70_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4469248) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.finger[index].inhibit -> primitives.finger[index].error.neurons` (by pre column).
+static C74_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4469312) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[middle].u -> primitives.finger[middle].error` (by pre column).
+static C79_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4470912) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.finger[middle].inhibit -> primitives.finger[middle].error.neurons` (by pre column).
+static C83_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4470976) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[ring].u -> primitives.finger[ring].error` (by pre column).
+static C88_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4472576) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.finger[ring].inhibit -> primitives.finger[ring].error.neurons` (by pre column).
+static C92_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4472640) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[pinky].u -> primitives.finger[pinky].error` (by pre column).
+static C97_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4474240) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.finger[pinky].inhibit -> primitives.finger[pinky].error.neurons` (by pre column).
+static C101_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4474304) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[finger_spread].u -> primitives.finger[finger_spread].error` (by pre column).
+static C106_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4475904) as *const [[F; 1]; 1])
+};
+/// Weights of `primitives.finger[finger_spread].inhibit -> primitives.finger[finger_spread].error.neurons` (by pre column).
+static C110_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4475968) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].position -> reflexes.contact[Right_Hand_Thumb_Flexion].motion` (by pre column).
+static C128_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4477568) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].effort -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
+static C130_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4477632) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].release -> reflexes.contact[Right_Hand_Thumb_Flexion].inter.neurons` (by pre column).
+static C133_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4477696) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> primitives.finger[thumb].inhibit` (by pre column).
+static C138_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4479296) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
+static C142_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4479360) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
+static C131_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4479424) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
+static C140_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4479488) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
+static C165_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4481088) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
+static C139_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4481152) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
+static C143_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4481216) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
+static C144_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4481280) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].error.neurons` (by pre column).
+static C159_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4481344) as *const [[F; 500]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset` (by pre column).
+static C160_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4485376) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset` (by pre column).
+static C161_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4485440) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].out.neurons` (by pre column).
+static C162_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4485504) as *const [[F; 470]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
+static C166_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4489280) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (by pre column).
+static C145_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4489344) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state.neurons` (by pre column).
+static C147_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4489408) as *const [[F; 1000]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
+static C156_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4497408) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (by pre column).
+static C150_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4497472) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state.neurons` (by pre column).
+static C152_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4497536) as *const [[F; 1200]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
+static C157_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4507136) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
+static C163_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4507200) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
+static C167_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4507264) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
+static C169_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4507328) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
+static C172_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4507392) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
+static C177_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4508992) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
+static C181_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4509056) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
+static C170_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4509120) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
+static C179_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4509184) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
+static C204_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4510784) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
+static C178_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4510848) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
+static C182_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4510912) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
+static C183_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4510976) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].error.neurons` (by pre column).
+static C198_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4511040) as *const [[F; 500]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset` (by pre column).
+static C199_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4515072) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset` (by pre column).
+static C200_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4515136) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].out.neurons` (by pre column).
+static C201_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4515200) as *const [[F; 470]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
+static C205_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4518976) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (by pre column).
+static C184_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4519040) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state.neurons` (by pre column).
+static C186_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4519104) as *const [[F; 1000]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
+static C195_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4527104) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (by pre column).
+static C189_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4527168) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state.neurons` (by pre column).
+static C191_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4527232) as *const [[F; 1200]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
+static C196_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4536832) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
+static C202_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4536896) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
+static C206_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4536960) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
+static C208_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4537024) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
+static C211_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4537088) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
+static C216_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4538688) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
+static C220_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4538752) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
+static C209_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4538816) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
+static C218_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4538880) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
+static C243_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4540480) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
+static C217_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4540544) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
+static C221_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4540608) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
+static C222_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4540672) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].error.neurons` (by pre column).
+static C237_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4540736) as *const [[F; 500]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset` (by pre column).
+static C238_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4544768) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset` (by pre column).
+static C239_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4544832) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].out.neurons` (by pre column).
+static C240_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4544896) as *const [[F; 470]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
+static C244_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4548672) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (by pre column).
+static C223_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4548736) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state.neurons` (by pre column).
+static C225_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4548800) as *const [[F; 1000]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
+static C234_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4556800) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (by pre column).
+static C228_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4556864) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state.neurons` (by pre column).
+static C230_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4556928) as *const [[F; 1200]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
+static C235_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4566528) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
+static C241_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4566592) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
+static C245_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4566656) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
+static C247_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4566720) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
+static C250_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4566784) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
+static C255_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4568384) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
+static C259_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4568448) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
+static C248_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4568512) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
+static C257_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4568576) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
+static C282_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4570176) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
+static C256_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4570240) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
+static C260_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4570304) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
+static C261_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4570368) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error.neurons` (by pre column).
+static C276_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4570432) as *const [[F; 500]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset` (by pre column).
+static C277_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4574464) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset` (by pre column).
+static C278_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4574528) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out.neurons` (by pre column).
+static C279_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4574592) as *const [[F; 470]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
+static C283_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4578368) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (by pre column).
+static C262_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4578432) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state.neurons` (by pre column).
+static C264_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4578496) as *const [[F; 1000]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
+static C273_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4586496) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (by pre column).
+static C267_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4586560) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state.neurons` (by pre column).
+static C269_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4586624) as *const [[F; 1200]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
+static C274_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4596224) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
+static C280_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4596288) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
+static C284_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4596352) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
+static C286_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4596416) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
+static C289_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4596480) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
+static C294_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4598080) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
+static C298_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4598144) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
+static C287_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4598208) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
+static C296_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4598272) as *const [[F; 200]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
+static C321_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4599872) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
+static C295_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4599936) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
+static C299_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4600000) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
+static C300_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4600064) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].error.neurons` (by pre column).
+static C315_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4600128) as *const [[F; 500]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset` (by pre column).
+static C316_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4604160) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset` (by pre column).
+static C317_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4604224) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].out.neurons` (by pre column).
+static C318_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4604288) as *const [[F; 470]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
+static C322_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4608064) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (by pre column).
+static C301_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4608128) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state.neurons` (by pre column).
+static C303_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4608192) as *const [[F; 1000]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
+static C312_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4616192) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (by pre column).
+static C306_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4616256) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state.neurons` (by pre column).
+static C308_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4616320) as *const [[F; 1200]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
+static C313_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4625920) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
+static C319_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(4625984) as *const [[F; 1]; 1])
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4626048) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[cylinder].osc.osc`.
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4629248) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[cylinder].osc.osc`.
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4630848) as *const [F; 200])
+};
+const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
+static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4632448) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[cylinder].state`.
+static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4635648) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[cylinder].state`.
+static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4637248) as *const [F; 200])
+};
+const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4638848) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[pinch].osc.osc`.
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4642048) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[pinch].osc.osc`.
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4643648) as *const [F; 200])
+};
+const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
+static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4645248) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[pinch].state`.
+static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4648448) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[pinch].state`.
+static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4650048) as *const [F; 200])
+};
+const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4651648) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[sphere].osc.osc`.
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4654848) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[sphere].osc.osc`.
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4656448) as *const [F; 200])
+};
+const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
+static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4658048) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[sphere].state`.
+static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4661248) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[sphere].state`.
+static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4662848) as *const [F; 200])
+};
+const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4664448) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[rest].osc.osc`.
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4667648) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[rest].osc.osc`.
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4669248) as *const [F; 200])
+};
+const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
+static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4670848) as *const [[F; 2]; 200])
+};
+/// Bias currents of `primitives.hand[rest].state`.
+static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4674048) as *const [F; 200])
+};
+/// Initial voltages of `primitives.hand[rest].state`.
+static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4675648) as *const [F; 200])
+};
+const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
+static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4677248) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[thumb].error`.
+static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4678848) as *const [F; 200])
+};
+/// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
+static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4680448) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[thumb].error`.
+static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4682048) as *const [F; 200])
+};
+const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
+static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4683648) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[thumb].act`.
+static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4685248) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[thumb].act`.
+static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4686848) as *const [F; 200])
+};
+const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
+static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4688448) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[thumb_opposition].error`.
+static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4690048) as *const [F; 200])
+};
+/// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
+static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4691648) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[thumb_opposition].error`.
+static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4693248) as *const [F; 200])
+};
+const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
+static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4694848) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[thumb_opposition].act`.
+static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4696448) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[thumb_opposition].act`.
+static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4698048) as *const [F; 200])
+};
+const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
+static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4699648) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[index].error`.
+static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4701248) as *const [F; 200])
+};
+/// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
+static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4702848) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[index].error`.
+static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4704448) as *const [F; 200])
+};
+const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
+static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4706048) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[index].act`.
+static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4707648) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[index].act`.
+static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4709248) as *const [F; 200])
+};
+const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
+static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4710848) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[middle].error`.
+static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4712448) as *const [F; 200])
+};
+/// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
+static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4714048) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[middle].error`.
+static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4715648) as *const [F; 200])
+};
+const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
+static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4717248) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[middle].act`.
+static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4718848) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[middle].act`.
+static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4720448) as *const [F; 200])
+};
+const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
+static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4722048) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[ring].error`.
+static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4723648) as *const [F; 200])
+};
+/// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
+static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4725248) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[ring].error`.
+static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4726848) as *const [F; 200])
+};
+const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
+static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4728448) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[ring].act`.
+static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4730048) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[ring].act`.
+static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4731648) as *const [F; 200])
+};
+const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
+static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4733248) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[pinky].error`.
+static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4734848) as *const [F; 200])
+};
+/// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
+static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4736448) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[pinky].error`.
+static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4738048) as *const [F; 200])
+};
+const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
+static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4739648) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[pinky].act`.
+static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4741248) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[pinky].act`.
+static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4742848) as *const [F; 200])
+};
+const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
+static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4744448) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[finger_spread].error`.
+static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4746048) as *const [F; 200])
+};
+/// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
+static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4747648) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[finger_spread].error`.
+static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4749248) as *const [F; 200])
+};
+const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
+static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4750848) as *const [[F; 1]; 200])
+};
+/// Bias currents of `primitives.finger[finger_spread].act`.
+static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4752448) as *const [F; 200])
+};
+/// Initial voltages of `primitives.finger[finger_spread].act`.
+static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4754048) as *const [F; 200])
+};
+const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.opening`.
+static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
+    &*(BLOB.0.as_ptr().add(4755648) as *const [[F; 1]; 350])
+};
+/// Bias currents of `reflexes.opening`.
+static E22_REFLEXES_OPENING_BIAS: &[F; 350] = unsafe {
+    &*(BLOB.0.as_ptr().add(4758464) as *const [F; 350])
+};
+/// Initial voltages of `reflexes.opening`.
+static E22_REFLEXES_OPENING_V0: &[F; 350] = unsafe {
+    &*(BLOB.0.as_ptr().add(4761280) as *const [F; 350])
+};
+const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4764096) as *const [[F; 2]; 500])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4772096) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4776128) as *const [F; 500])
+};
+const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
+static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4780160) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
+static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4781760) as *const [F; 200])
+};
+/// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
+static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4783360) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
+static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4784960) as *const [F; 200])
+};
+const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4786560) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4788160) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
+static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4789760) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4791360) as *const [F; 200])
+};
+const E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
+static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4792960) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
+static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4796992) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].error` (scale inputs into its neurons).
+static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4801024) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
+static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4805056) as *const [F; 500])
+};
+const E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4809088) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4817088) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (scale inputs into its neurons).
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4825088) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4833088) as *const [F; 1000])
+};
+const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4841088) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4850688) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (scale inputs into its neurons).
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4860288) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4869888) as *const [F; 1200])
+};
+const E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(4879488) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(4883264) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].out` (scale inputs into its neurons).
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(4887040) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(4890816) as *const [F; 470])
+};
+const E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4894592) as *const [[F; 2]; 500])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4902592) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4906624) as *const [F; 500])
+};
+const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4910656) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4912256) as *const [F; 200])
+};
+/// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4913856) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4915456) as *const [F; 200])
+};
+const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4917056) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4918656) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
+static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4920256) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4921856) as *const [F; 200])
+};
+const E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
+static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4923456) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
+static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4927488) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (scale inputs into its neurons).
+static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4931520) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
+static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(4935552) as *const [F; 500])
+};
+const E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
+static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4939584) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
+static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4947584) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (scale inputs into its neurons).
+static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4955584) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
+static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(4963584) as *const [F; 1000])
+};
+const E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4971584) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4981184) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (scale inputs into its neurons).
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(4990784) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5000384) as *const [F; 1200])
+};
+const E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5009984) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5013760) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (scale inputs into its neurons).
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5017536) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5021312) as *const [F; 470])
+};
+const E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
+static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5025088) as *const [[F; 2]; 500])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
+static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5033088) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
+static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5037120) as *const [F; 500])
+};
+const E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
+static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5041152) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
+static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5042752) as *const [F; 200])
+};
+/// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
+static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5044352) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
+static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5045952) as *const [F; 200])
+};
+const E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5047552) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5049152) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
+static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5050752) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5052352) as *const [F; 200])
+};
+const E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
+static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5053952) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
+static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5057984) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (scale inputs into its neurons).
+static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5062016) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
+static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5066048) as *const [F; 500])
+};
+const E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5070080) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5078080) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5086080) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5094080) as *const [F; 1000])
+};
+const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
+static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5102080) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
+static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5111680) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
+static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5121280) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
+static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5130880) as *const [F; 1200])
+};
+const E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5140480) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5144256) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (scale inputs into its neurons).
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5148032) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5151808) as *const [F; 470])
+};
+const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5155584) as *const [[F; 2]; 500])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5163584) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5167616) as *const [F; 500])
+};
+const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5171648) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5173248) as *const [F; 200])
+};
+/// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5174848) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5176448) as *const [F; 200])
+};
+const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5178048) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5179648) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5181248) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5182848) as *const [F; 200])
+};
+const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5184448) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5188480) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (scale inputs into its neurons).
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5192512) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5196544) as *const [F; 500])
+};
+const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
+static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5200576) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
+static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5208576) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
+static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5216576) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
+static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5224576) as *const [F; 1000])
+};
+const E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
+static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5232576) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
+static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5242176) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
+static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5251776) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
+static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5261376) as *const [F; 1200])
+};
+const E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
+static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5270976) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
+static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5274752) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (scale inputs into its neurons).
+static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5278528) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
+static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5282304) as *const [F; 470])
+};
+const E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
+static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5286080) as *const [[F; 2]; 500])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
+static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5294080) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
+static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5298112) as *const [F; 500])
+};
+const E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
+static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5302144) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
+static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5303744) as *const [F; 200])
+};
+/// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
+static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5305344) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
+static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5306944) as *const [F; 200])
+};
+const E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5308544) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5310144) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5311744) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5313344) as *const [F; 200])
+};
+const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5314944) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5318976) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (scale inputs into its neurons).
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5323008) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(5327040) as *const [F; 500])
+};
+const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5331072) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5339072) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (scale inputs into its neurons).
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5347072) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(5355072) as *const [F; 1000])
+};
+const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5363072) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5372672) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (scale inputs into its neurons).
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5382272) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(5391872) as *const [F; 1200])
+};
+const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5401472) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5405248) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (scale inputs into its neurons).
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5409024) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(5412800) as *const [F; 470])
+};
+const E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// `activate` (4 channels); ros_topic = "/softgrasp/affordance", ros_field = "data", ros_type = "std_msgs/Float64MultiArray", description = "activation signal per hand primitive; a rising edge starts one grasp"
+    pub activate: [F; 4],
+    /// `position` (9 channels); ros_topic = "/joint_states", ros_field = "position", ros_type = "sensor_msgs/JointState"
+    pub position: [F; 9],
+    /// `effort` (9 channels); ros_topic = "/joint_states", ros_field = "effort", ros_type = "sensor_msgs/JointState"
+    pub effort: [F; 9],
+}
+impl Inputs {
+    pub const ZERO: Inputs = Inputs {
+        activate: [0.0; 4],
+        position: [0.0; 9],
+        effort: [0.0; 9],
+    };
+    /// Table rows of `activate`, in channel order.
+    pub const ACTIVATE_ROWS: [&'static str; 4] = ["cylinder", "pinch", "sphere", "rest"];
+    pub const ACTIVATE_CYLINDER: usize = 0;
+    pub const ACTIVATE_PINCH: usize = 1;
+    pub const ACTIVATE_SPHERE: usize = 2;
+    pub const ACTIVATE_REST: usize = 3;
+    /// Table rows of `position`, in channel order.
+    pub const POSITION_ROWS: [&'static str; 9] = [
+        "Right_Hand_Thumb_Flexion",
+        "Right_Hand_Thumb_Opposition",
+        "Right_Hand_Index_Finger_Distal",
+        "Right_Hand_Index_Finger_Proximal",
+        "Right_Hand_Middle_Finger_Distal",
+        "Right_Hand_Middle_Finger_Proximal",
+        "Right_Hand_Ring_Finger",
+        "Right_Hand_Pinky",
+        "Right_Hand_Finger_Spread",
+    ];
+    pub const POSITION_RIGHT_HAND_THUMB_FLEXION: usize = 0;
+    pub const POSITION_RIGHT_HAND_THUMB_OPPOSITION: usize = 1;
+    pub const POSITION_RIGHT_HAND_INDEX_FINGER_DISTAL: usize = 2;
+    pub const POSITION_RIGHT_HAND_INDEX_FINGER_PROXIMAL: usize = 3;
+    pub const POSITION_RIGHT_HAND_MIDDLE_FINGER_DISTAL: usize = 4;
+    pub const POSITION_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL: usize = 5;
+    pub const POSITION_RIGHT_HAND_RING_FINGER: usize = 6;
+    pub const POSITION_RIGHT_HAND_PINKY: usize = 7;
+    pub const POSITION_RIGHT_HAND_FINGER_SPREAD: usize = 8;
+    /// Table rows of `effort`, in channel order.
+    pub const EFFORT_ROWS: [&'static str; 9] = [
+        "Right_Hand_Thumb_Flexion",
+        "Right_Hand_Thumb_Opposition",
+        "Right_Hand_Index_Finger_Distal",
+        "Right_Hand_Index_Finger_Proximal",
+        "Right_Hand_Middle_Finger_Distal",
+        "Right_Hand_Middle_Finger_Proximal",
+        "Right_Hand_Ring_Finger",
+        "Right_Hand_Pinky",
+        "Right_Hand_Finger_Spread",
+    ];
+    pub const EFFORT_RIGHT_HAND_THUMB_FLEXION: usize = 0;
+    pub const EFFORT_RIGHT_HAND_THUMB_OPPOSITION: usize = 1;
+    pub const EFFORT_RIGHT_HAND_INDEX_FINGER_DISTAL: usize = 2;
+    pub const EFFORT_RIGHT_HAND_INDEX_FINGER_PROXIMAL: usize = 3;
+    pub const EFFORT_RIGHT_HAND_MIDDLE_FINGER_DISTAL: usize = 4;
+    pub const EFFORT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL: usize = 5;
+    pub const EFFORT_RIGHT_HAND_RING_FINGER: usize = 6;
+    pub const EFFORT_RIGHT_HAND_PINKY: usize = 7;
+    pub const EFFORT_RIGHT_HAND_FINGER_SPREAD: usize = 8;
+}
+impl Default for Inputs {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+/// The model's outputs after the last step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    /// `command` (9 channels); ros_topic = "/right_hand/joint_trajectory", ros_field = "positions", ros_type = "trajectory_msgs/JointTrajectory"
+    pub command: [F; 9],
+}
+impl Outputs {
+    pub const ZERO: Outputs = Outputs { command: [0.0; 9] };
+    /// Table rows of `command`, in channel order.
+    pub const COMMAND_ROWS: [&'static str; 9] = [
+        "Right_Hand_Thumb_Flexion",
+        "Right_Hand_Thumb_Opposition",
+        "Right_Hand_Index_Finger_Distal",
+        "Right_Hand_Index_Finger_Proximal",
+        "Right_Hand_Middle_Finger_Distal",
+        "Right_Hand_Middle_Finger_Proximal",
+        "Right_Hand_Ring_Finger",
+        "Right_Hand_Pinky",
+        "Right_Hand_Finger_Spread",
+    ];
+    pub const COMMAND_RIGHT_HAND_THUMB_FLEXION: usize = 0;
+    pub const COMMAND_RIGHT_HAND_THUMB_OPPOSITION: usize = 1;
+    pub const COMMAND_RIGHT_HAND_INDEX_FINGER_DISTAL: usize = 2;
+    pub const COMMAND_RIGHT_HAND_INDEX_FINGER_PROXIMAL: usize = 3;
+    pub const COMMAND_RIGHT_HAND_MIDDLE_FINGER_DISTAL: usize = 4;
+    pub const COMMAND_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL: usize = 5;
+    pub const COMMAND_RIGHT_HAND_RING_FINGER: usize = 6;
+    pub const COMMAND_RIGHT_HAND_PINKY: usize = 7;
+    pub const COMMAND_RIGHT_HAND_FINGER_SPREAD: usize = 8;
+}
+impl Default for Outputs {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+/// Run-time parameters (`param` in the model): change them between steps
+/// without recompiling.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    /// `effort_target[Right_Hand_Thumb_Flexion]`: default 3, range 0..6
+    pub effort_target_right_hand_thumb_flexion: f64,
+    /// `effort_target[Right_Hand_Index_Finger_Distal]`: default 2, range 0..4.1
+    pub effort_target_right_hand_index_finger_distal: f64,
+    /// `effort_target[Right_Hand_Index_Finger_Proximal]`: default 2.5, range 0..5.5
+    pub effort_target_right_hand_index_finger_proximal: f64,
+    /// `effort_target[Right_Hand_Middle_Finger_Proximal]`: default 2.5, range 0..5.5
+    pub effort_target_right_hand_middle_finger_proximal: f64,
+    /// `effort_target[Right_Hand_Middle_Finger_Distal]`: default 2, range 0..4.1
+    pub effort_target_right_hand_middle_finger_distal: f64,
+}
+impl Params {
+    pub const DEFAULT: Params = Params {
+        effort_target_right_hand_thumb_flexion: 3.0f64,
+        effort_target_right_hand_index_finger_distal: 2.0f64,
+        effort_target_right_hand_index_finger_proximal: 2.5f64,
+        effort_target_right_hand_middle_finger_proximal: 2.5f64,
+        effort_target_right_hand_middle_finger_distal: 2.0f64,
+    };
+}
+impl Default for Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+/// The network's state. Every size is a constant and every table a `static`:
+/// `step` allocates nothing and has no panicking path.
+pub struct Network {
+    pub inputs: Inputs,
+    pub outputs: Outputs,
+    pub params: Params,
+    steps: u64,
+    /// delay line (200 steps) of reflexes.contact[Right_Hand_Thumb_Flexion].motion -> reflexes.contact[Right_Hand_Thumb_Flexion].motion (3224 bytes)
+    c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay<
+        F,
+        201,
+        2,
+    >,
+    /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Distal].motion -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3224 bytes)
+    c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+        F,
+        201,
+        2,
+    >,
+    /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3224 bytes)
+    c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+        F,
+        201,
+        2,
+    >,
+    /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3224 bytes)
+    c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+        F,
+        201,
+        2,
+    >,
+    /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3224 bytes)
+    c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+        F,
+        201,
+        2,
+    >,
+    /// inputs (`weighted`) of lowpass group 0 (304 bytes)
+    lp0_u: [F; 38],
+    /// states (outputs) of lowpass group 0 (304 bytes)
+    lp0_x: [F; 38],
+    /// inputs (`weighted`) of lowpass group 1 (32 bytes)
+    lp1_u: [F; 4],
+    /// states (outputs) of lowpass group 1 (32 bytes)
+    lp1_x: [F; 4],
+    /// inputs (`weighted`) of lowpass group 2 (112 bytes)
+    lp2_u: [F; 14],
+    /// states (outputs) of lowpass group 2 (112 bytes)
+    lp2_x: [F; 14],
+    /// inputs (`weighted`) of lowpass group 3 (163848 bytes)
+    lp3_u: [F; 20481],
+    /// states (outputs) of lowpass group 3 (163848 bytes)
+    lp3_x: [F; 20481],
+    /// inputs (`weighted`) of lowpass group 4 (112 bytes)
+    lp4_u: [F; 14],
+    /// states (outputs) of lowpass group 4 (112 bytes)
+    lp4_x: [F; 14],
+    /// inputs (`weighted`) of lowpass group 5 (80 bytes)
+    lp5_u: [F; 10],
+    /// states (outputs) of lowpass group 5 (80 bytes)
+    lp5_x: [F; 10],
+    /// fused weighted sums of primitives.hand[cylinder].osc.osc (56 bytes)
+    e0_primitives_hand_cylinder_osc_osc_acc: [F; 7],
+    /// fused weighted sums of primitives.hand[cylinder].state (56 bytes)
+    e1_primitives_hand_cylinder_state_acc: [F; 7],
+    /// fused weighted sums of primitives.hand[pinch].osc.osc (56 bytes)
+    e2_primitives_hand_pinch_osc_osc_acc: [F; 7],
+    /// fused weighted sums of primitives.hand[pinch].state (56 bytes)
+    e3_primitives_hand_pinch_state_acc: [F; 7],
+    /// fused weighted sums of primitives.hand[sphere].osc.osc (56 bytes)
+    e4_primitives_hand_sphere_osc_osc_acc: [F; 7],
+    /// fused weighted sums of primitives.hand[sphere].state (56 bytes)
+    e5_primitives_hand_sphere_state_acc: [F; 7],
+    /// fused weighted sums of primitives.hand[rest].osc.osc (56 bytes)
+    e6_primitives_hand_rest_osc_osc_acc: [F; 7],
+    /// fused weighted sums of primitives.hand[rest].state (56 bytes)
+    e7_primitives_hand_rest_state_acc: [F; 7],
+    /// fused weighted sums of primitives.finger[thumb].error (8 bytes)
+    e8_primitives_finger_thumb_error_acc: [F; 1],
+    /// fused weighted sums of primitives.finger[thumb].act (24 bytes)
+    e9_primitives_finger_thumb_act_acc: [F; 3],
+    /// fused weighted sums of primitives.finger[thumb_opposition].error (8 bytes)
+    e10_primitives_finger_thumb_opposition_error_acc: [F; 1],
+    /// fused weighted sums of primitives.finger[thumb_opposition].act (24 bytes)
+    e11_primitives_finger_thumb_opposition_act_acc: [F; 3],
+    /// fused weighted sums of primitives.finger[index].error (8 bytes)
+    e12_primitives_finger_index_error_acc: [F; 1],
+    /// fused weighted sums of primitives.finger[index].act (32 bytes)
+    e13_primitives_finger_index_act_acc: [F; 4],
+    /// fused weighted sums of primitives.finger[middle].error (8 bytes)
+    e14_primitives_finger_middle_error_acc: [F; 1],
+    /// fused weighted sums of primitives.finger[middle].act (32 bytes)
+    e15_primitives_finger_middle_act_acc: [F; 4],
+    /// fused weighted sums of primitives.finger[ring].error (8 bytes)
+    e16_primitives_finger_ring_error_acc: [F; 1],
+    /// fused weighted sums of primitives.finger[ring].act (24 bytes)
+    e17_primitives_finger_ring_act_acc: [F; 3],
+    /// fused weighted sums of primitives.finger[pinky].error (8 bytes)
+    e18_primitives_finger_pinky_error_acc: [F; 1],
+    /// fused weighted sums of primitives.finger[pinky].act (24 bytes)
+    e19_primitives_finger_pinky_act_acc: [F; 3],
+    /// fused weighted sums of primitives.finger[finger_spread].error (8 bytes)
+    e20_primitives_finger_finger_spread_error_acc: [F; 1],
+    /// fused weighted sums of primitives.finger[finger_spread].act (24 bytes)
+    e21_primitives_finger_finger_spread_act_acc: [F; 3],
+    /// fused weighted sums of reflexes.opening (40 bytes)
+    e22_reflexes_opening_acc: [F; 5],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].motion (1616 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [F; 202],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
+    e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].error (24 bytes)
+    e26_reflexes_control_right_hand_thumb_flexion_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (16 bytes)
+    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (16 bytes)
+    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
+    e29_reflexes_control_right_hand_thumb_flexion_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (1616 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 202],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
+    e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].error (24 bytes)
+    e33_reflexes_control_right_hand_index_finger_distal_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (16 bytes)
+    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (16 bytes)
+    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
+    e36_reflexes_control_right_hand_index_finger_distal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (1616 bytes)
+    e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 202],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
+    e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
+    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].error (24 bytes)
+    e40_reflexes_control_right_hand_index_finger_proximal_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (16 bytes)
+    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (16 bytes)
+    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (1616 bytes)
+    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 202],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (24 bytes)
+    e47_reflexes_control_right_hand_middle_finger_proximal_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (16 bytes)
+    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (16 bytes)
+    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
+    e50_reflexes_control_right_hand_middle_finger_proximal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (1616 bytes)
+    e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 202],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
+    e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].error (24 bytes)
+    e54_reflexes_control_right_hand_middle_finger_distal_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (16 bytes)
+    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (16 bytes)
+    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].out (8 bytes)
+    e57_reflexes_control_right_hand_middle_finger_distal_out_acc: [F; 1],
+    /// input of command (72 bytes)
+    n3_command_in: [F; 9],
+    /// input of primitives.hand[cylinder].start (8 bytes)
+    n4_primitives_hand_cylinder_start_in: [F; 1],
+    /// output of primitives.hand[cylinder].start (8 bytes)
+    n4_primitives_hand_cylinder_start_out: [F; 1],
+    /// input of primitives.hand[cylinder].opening (8 bytes)
+    n5_primitives_hand_cylinder_opening_in: [F; 1],
+    /// output of primitives.hand[cylinder].opening (8 bytes)
+    n5_primitives_hand_cylinder_opening_out: [F; 1],
+    /// input of primitives.hand[cylinder].osc.start (8 bytes)
+    n6_primitives_hand_cylinder_osc_start_in: [F; 1],
+    /// output of primitives.hand[cylinder].osc.start (8 bytes)
+    n6_primitives_hand_cylinder_osc_start_out: [F; 1],
+    /// input of primitives.hand[cylinder].osc.u (8 bytes)
+    n7_primitives_hand_cylinder_osc_u_in: [F; 1],
+    /// output of primitives.hand[cylinder].osc.u (8 bytes)
+    n7_primitives_hand_cylinder_osc_u_out: [F; 1],
+    /// input of primitives.hand[cylinder].osc.active (8 bytes)
+    n8_primitives_hand_cylinder_osc_active_in: [F; 1],
+    /// output of primitives.hand[cylinder].osc.active (8 bytes)
+    n8_primitives_hand_cylinder_osc_active_out: [F; 1],
+    /// input of primitives.hand[cylinder].osc.opening (8 bytes)
+    n9_primitives_hand_cylinder_osc_opening_in: [F; 1],
+    /// output of primitives.hand[cylinder].osc.opening (8 bytes)
+    n9_primitives_hand_cylinder_osc_opening_out: [F; 1],
+    /// input of primitives.hand[cylinder].osc.kick (8 bytes)
+    n10_primitives_hand_cylinder_osc_kick_in: [F; 1],
+    /// output of primitives.hand[cylinder].osc.kick (8 bytes)
+    n10_primitives_hand_cylinder_osc_kick_out: [F; 1],
+    /// input of primitives.hand[pinch].start (8 bytes)
+    n11_primitives_hand_pinch_start_in: [F; 1],
+    /// output of primitives.hand[pinch].start (8 bytes)
+    n11_primitives_hand_pinch_start_out: [F; 1],
+    /// input of primitives.hand[pinch].opening (8 bytes)
+    n12_primitives_hand_pinch_opening_in: [F; 1],
+    /// output of primitives.hand[pinch].opening (8 bytes)
+    n12_primitives_hand_pinch_opening_out: [F; 1],
+    /// input of primitives.hand[pinch].osc.start (8 bytes)
+    n13_primitives_hand_pinch_osc_start_in: [F; 1],
+    /// output of primitives.hand[pinch].osc.start (8 bytes)
+    n13_primitives_hand_pinch_osc_start_out: [F; 1],
+    /// input of primitives.hand[pinch].osc.u (8 bytes)
+    n14_primitives_hand_pinch_osc_u_in: [F; 1],
+    /// output of primitives.hand[pinch].osc.u (8 bytes)
+    n14_primitives_hand_pinch_osc_u_out: [F; 1],
+    /// input of primitives.hand[pinch].osc.active (8 bytes)
+    n15_primitives_hand_pinch_osc_active_in: [F; 1],
+    /// output of primitives.hand[pinch].osc.active (8 bytes)
+    n15_primitives_hand_pinch_osc_active_out: [F; 1],
+    /// input of primitives.hand[pinch].osc.opening (8 bytes)
+    n16_primitives_hand_pinch_osc_opening_in: [F; 1],
+    /// output of primitives.hand[pinch].osc.opening (8 bytes)
+    n16_primitives_hand_pinch_osc_opening_out: [F; 1],
+    /// input of primitives.hand[pinch].osc.kick (8 bytes)
+    n17_primitives_hand_pinch_osc_kick_in: [F; 1],
+    /// output of primitives.hand[pinch].osc.kick (8 bytes)
+    n17_primitives_hand_pinch_osc_kick_out: [F; 1],
+    /// input of primitives.hand[sphere].start (8 bytes)
+    n18_primitives_hand_sphere_start_in: [F; 1],
+    /// output of primitives.hand[sphere].start (8 bytes)
+    n18_primitives_hand_sphere_start_out: [F; 1],
+    /// input of primitives.hand[sphere].opening (8 bytes)
+    n19_primitives_hand_sphere_opening_in: [F; 1],
+    /// output of primitives.hand[sphere].opening (8 bytes)
+    n19_primitives_hand_sphere_opening_out: [F; 1],
+    /// input of primitives.hand[sphere].osc.start (8 bytes)
+    n20_primitives_hand_sphere_osc_start_in: [F; 1],
+    /// output of primitives.hand[sphere].osc.start (8 bytes)
+    n20_primitives_hand_sphere_osc_start_out: [F; 1],
+    /// input of primitives.hand[sphere].osc.u (8 bytes)
+    n21_primitives_hand_sphere_osc_u_in: [F; 1],
+    /// output of primitives.hand[sphere].osc.u (8 bytes)
+    n21_primitives_hand_sphere_osc_u_out: [F; 1],
+    /// input of primitives.hand[sphere].osc.active (8 bytes)
+    n22_primitives_hand_sphere_osc_active_in: [F; 1],
+    /// output of primitives.hand[sphere].osc.active (8 bytes)
+    n22_primitives_hand_sphere_osc_active_out: [F; 1],
+    /// input of primitives.hand[sphere].osc.opening (8 bytes)
+    n23_primitives_hand_sphere_osc_opening_in: [F; 1],
+    /// output of primitives.hand[sphere].osc.opening (8 bytes)
+    n23_primitives_hand_sphere_osc_opening_out: [F; 1],
+    /// input of primitives.hand[sphere].osc.kick (8 bytes)
+    n24_primitives_hand_sphere_osc_kick_in: [F; 1],
+    /// output of primitives.hand[sphere].osc.kick (8 bytes)
+    n24_primitives_hand_sphere_osc_kick_out: [F; 1],
+    /// input of primitives.hand[rest].start (8 bytes)
+    n25_primitives_hand_rest_start_in: [F; 1],
+    /// output of primitives.hand[rest].start (8 bytes)
+    n25_primitives_hand_rest_start_out: [F; 1],
+    /// input of primitives.hand[rest].opening (8 bytes)
+    n26_primitives_hand_rest_opening_in: [F; 1],
+    /// output of primitives.hand[rest].opening (8 bytes)
+    n26_primitives_hand_rest_opening_out: [F; 1],
+    /// input of primitives.hand[rest].osc.start (8 bytes)
+    n27_primitives_hand_rest_osc_start_in: [F; 1],
+    /// output of primitives.hand[rest].osc.start (8 bytes)
+    n27_primitives_hand_rest_osc_start_out: [F; 1],
+    /// input of primitives.hand[rest].osc.u (8 bytes)
+    n28_primitives_hand_rest_osc_u_in: [F; 1],
+    /// output of primitives.hand[rest].osc.u (8 bytes)
+    n28_primitives_hand_rest_osc_u_out: [F; 1],
+    /// input of primitives.hand[rest].osc.active (8 bytes)
+    n29_primitives_hand_rest_osc_active_in: [F; 1],
+    /// output of primitives.hand[rest].osc.active (8 bytes)
+    n29_primitives_hand_rest_osc_active_out: [F; 1],
+    /// input of primitives.hand[rest].osc.opening (8 bytes)
+    n30_primitives_hand_rest_osc_opening_in: [F; 1],
+    /// output of primitives.hand[rest].osc.opening (8 bytes)
+    n30_primitives_hand_rest_osc_opening_out: [F; 1],
+    /// input of primitives.hand[rest].osc.kick (8 bytes)
+    n31_primitives_hand_rest_osc_kick_in: [F; 1],
+    /// output of primitives.hand[rest].osc.kick (8 bytes)
+    n31_primitives_hand_rest_osc_kick_out: [F; 1],
+    /// input of primitives.finger[thumb].u (8 bytes)
+    n32_primitives_finger_thumb_u_in: [F; 1],
+    /// output of primitives.finger[thumb].u (8 bytes)
+    n32_primitives_finger_thumb_u_out: [F; 1],
+    /// input of primitives.finger[thumb].inhibit (8 bytes)
+    n33_primitives_finger_thumb_inhibit_in: [F; 1],
+    /// output of primitives.finger[thumb].inhibit (8 bytes)
+    n33_primitives_finger_thumb_inhibit_out: [F; 1],
+    /// input of primitives.finger[thumb_opposition].u (8 bytes)
+    n34_primitives_finger_thumb_opposition_u_in: [F; 1],
+    /// output of primitives.finger[thumb_opposition].u (8 bytes)
+    n34_primitives_finger_thumb_opposition_u_out: [F; 1],
+    /// input of primitives.finger[thumb_opposition].inhibit (8 bytes)
+    n35_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
+    /// output of primitives.finger[thumb_opposition].inhibit (8 bytes)
+    n35_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
+    /// input of primitives.finger[index].u (8 bytes)
+    n36_primitives_finger_index_u_in: [F; 1],
+    /// output of primitives.finger[index].u (8 bytes)
+    n36_primitives_finger_index_u_out: [F; 1],
+    /// input of primitives.finger[index].inhibit (8 bytes)
+    n37_primitives_finger_index_inhibit_in: [F; 1],
+    /// output of primitives.finger[index].inhibit (8 bytes)
+    n37_primitives_finger_index_inhibit_out: [F; 1],
+    /// input of primitives.finger[middle].u (8 bytes)
+    n38_primitives_finger_middle_u_in: [F; 1],
+    /// output of primitives.finger[middle].u (8 bytes)
+    n38_primitives_finger_middle_u_out: [F; 1],
+    /// input of primitives.finger[middle].inhibit (8 bytes)
+    n39_primitives_finger_middle_inhibit_in: [F; 1],
+    /// output of primitives.finger[middle].inhibit (8 bytes)
+    n39_primitives_finger_middle_inhibit_out: [F; 1],
+    /// input of primitives.finger[ring].u (8 bytes)
+    n40_primitives_finger_ring_u_in: [F; 1],
+    /// output of primitives.finger[ring].u (8 bytes)
+    n40_primitives_finger_ring_u_out: [F; 1],
+    /// input of primitives.finger[ring].inhibit (8 bytes)
+    n41_primitives_finger_ring_inhibit_in: [F; 1],
+    /// output of primitives.finger[ring].inhibit (8 bytes)
+    n41_primitives_finger_ring_inhibit_out: [F; 1],
+    /// input of primitives.finger[pinky].u (8 bytes)
+    n42_primitives_finger_pinky_u_in: [F; 1],
+    /// output of primitives.finger[pinky].u (8 bytes)
+    n42_primitives_finger_pinky_u_out: [F; 1],
+    /// input of primitives.finger[pinky].inhibit (8 bytes)
+    n43_primitives_finger_pinky_inhibit_in: [F; 1],
+    /// output of primitives.finger[pinky].inhibit (8 bytes)
+    n43_primitives_finger_pinky_inhibit_out: [F; 1],
+    /// input of primitives.finger[finger_spread].u (8 bytes)
+    n44_primitives_finger_finger_spread_u_in: [F; 1],
+    /// output of primitives.finger[finger_spread].u (8 bytes)
+    n44_primitives_finger_finger_spread_u_out: [F; 1],
+    /// input of primitives.finger[finger_spread].inhibit (8 bytes)
+    n45_primitives_finger_finger_spread_inhibit_in: [F; 1],
+    /// output of primitives.finger[finger_spread].inhibit (8 bytes)
+    n45_primitives_finger_finger_spread_inhibit_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
+    n46_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
+    n46_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n47_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n47_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
+    n48_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
+    n48_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n49_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n49_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Thumb_Flexion].one (0 bytes)
+    n50_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
+    /// output of reflexes.contact[Right_Hand_Thumb_Flexion].one (8 bytes)
+    n50_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n51_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n51_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
+    n52_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
+    n52_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
+    n53_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
+    n53_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
+    n54_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
+    n54_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n55_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n55_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
+    n56_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
+    n56_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
+    n57_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
+    n57_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
+    n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
+    n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
+    n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
+    n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
+    n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
+    n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
+    n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
+    n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
+    n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
+    n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
+    n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
+    n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
+    n64_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
+    n64_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
+    n65_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
+    n65_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n66_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n66_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
+    n67_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
+    n67_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n68_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n68_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].one (0 bytes)
+    n69_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].one (8 bytes)
+    n69_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n70_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n70_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
+    n71_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
+    n71_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
+    n72_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
+    n72_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
+    n73_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
+    n73_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n74_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n74_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
+    n75_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
+    n75_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
+    n76_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
+    n76_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
+    n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
+    n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
+    n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
+    n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
+    n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
+    n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
+    n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
+    n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
+    n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
+    n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
+    n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
+    n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
+    n83_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
+    n83_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
+    n84_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
+    n84_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n85_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n85_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
+    n86_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
+    n86_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n87_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n87_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (0 bytes)
+    n88_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
+    /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (8 bytes)
+    n88_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n89_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n89_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
+    n90_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
+    n90_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
+    n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
+    n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
+    n92_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
+    n92_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n93_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n93_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
+    n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
+    n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
+    n95_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
+    n95_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
+    n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
+    n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
+    n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
+    n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
+    n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
+    n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
+    n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
+    n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
+    n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
+    n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
+    n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
+    n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
+    n102_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
+    n102_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
+    n103_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
+    n103_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
+    n105_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
+    n105_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (0 bytes)
+    n107_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (8 bytes)
+    n107_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
+    n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
+    n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
+    n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
+    n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
+    n111_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
+    n111_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n112_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n112_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
+    n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
+    n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
+    n114_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
+    n114_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
+    n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
+    n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
+    n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
+    n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
+    n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
+    n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
+    n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
+    n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
+    n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
+    n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
+    n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
+    n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
+    n121_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
+    n121_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
+    n122_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
+    n122_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
+    n123_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
+    n123_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
+    n124_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
+    n124_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
+    n125_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
+    n125_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
+    /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (0 bytes)
+    n126_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
+    /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (8 bytes)
+    n126_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
+    n127_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
+    n127_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
+    n128_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
+    n128_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (0 bytes)
+    n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (8 bytes)
+    n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
+    n130_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
+    n130_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
+    n131_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
+    n131_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
+    n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
+    n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
+    n133_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
+    n133_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (8 bytes)
+    n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (8 bytes)
+    n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (8 bytes)
+    n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (8 bytes)
+    n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (8 bytes)
+    n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (8 bytes)
+    n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (8 bytes)
+    n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (8 bytes)
+    n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (8 bytes)
+    n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (8 bytes)
+    n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (8 bytes)
+    n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (8 bytes)
+    n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Middle_Finger_Distal] (0 bytes)
+    n140_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Middle_Finger_Distal] (8 bytes)
+    n140_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
+    /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
+    e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
+    /// input currents of primitives.hand[cylinder].osc.osc (1600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_j: [F; 200],
+    /// neuron outputs of primitives.hand[cylinder].osc.osc (1600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_out: [F; 200],
+    /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
+    /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (808 bytes)
+    e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.hand[cylinder].state (16 bytes)
+    e1_primitives_hand_cylinder_state_in: [F; 2],
+    /// input currents of primitives.hand[cylinder].state (1600 bytes)
+    e1_primitives_hand_cylinder_state_j: [F; 200],
+    /// neuron outputs of primitives.hand[cylinder].state (1600 bytes)
+    e1_primitives_hand_cylinder_state_out: [F; 200],
+    /// voltages of primitives.hand[cylinder].state (1600 bytes)
+    e1_primitives_hand_cylinder_state_v: [F; 200],
+    /// refractory times of primitives.hand[cylinder].state (1600 bytes)
+    e1_primitives_hand_cylinder_state_r: [F; 200],
+    /// neurons of primitives.hand[cylinder].state that spiked this step (808 bytes)
+    e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
+    e2_primitives_hand_pinch_osc_osc_in: [F; 2],
+    /// input currents of primitives.hand[pinch].osc.osc (1600 bytes)
+    e2_primitives_hand_pinch_osc_osc_j: [F; 200],
+    /// neuron outputs of primitives.hand[pinch].osc.osc (1600 bytes)
+    e2_primitives_hand_pinch_osc_osc_out: [F; 200],
+    /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
+    e2_primitives_hand_pinch_osc_osc_v: [F; 200],
+    /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
+    e2_primitives_hand_pinch_osc_osc_r: [F; 200],
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (808 bytes)
+    e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.hand[pinch].state (16 bytes)
+    e3_primitives_hand_pinch_state_in: [F; 2],
+    /// input currents of primitives.hand[pinch].state (1600 bytes)
+    e3_primitives_hand_pinch_state_j: [F; 200],
+    /// neuron outputs of primitives.hand[pinch].state (1600 bytes)
+    e3_primitives_hand_pinch_state_out: [F; 200],
+    /// voltages of primitives.hand[pinch].state (1600 bytes)
+    e3_primitives_hand_pinch_state_v: [F; 200],
+    /// refractory times of primitives.hand[pinch].state (1600 bytes)
+    e3_primitives_hand_pinch_state_r: [F; 200],
+    /// neurons of primitives.hand[pinch].state that spiked this step (808 bytes)
+    e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
+    e4_primitives_hand_sphere_osc_osc_in: [F; 2],
+    /// input currents of primitives.hand[sphere].osc.osc (1600 bytes)
+    e4_primitives_hand_sphere_osc_osc_j: [F; 200],
+    /// neuron outputs of primitives.hand[sphere].osc.osc (1600 bytes)
+    e4_primitives_hand_sphere_osc_osc_out: [F; 200],
+    /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
+    e4_primitives_hand_sphere_osc_osc_v: [F; 200],
+    /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
+    e4_primitives_hand_sphere_osc_osc_r: [F; 200],
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (808 bytes)
+    e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.hand[sphere].state (16 bytes)
+    e5_primitives_hand_sphere_state_in: [F; 2],
+    /// input currents of primitives.hand[sphere].state (1600 bytes)
+    e5_primitives_hand_sphere_state_j: [F; 200],
+    /// neuron outputs of primitives.hand[sphere].state (1600 bytes)
+    e5_primitives_hand_sphere_state_out: [F; 200],
+    /// voltages of primitives.hand[sphere].state (1600 bytes)
+    e5_primitives_hand_sphere_state_v: [F; 200],
+    /// refractory times of primitives.hand[sphere].state (1600 bytes)
+    e5_primitives_hand_sphere_state_r: [F; 200],
+    /// neurons of primitives.hand[sphere].state that spiked this step (808 bytes)
+    e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
+    e6_primitives_hand_rest_osc_osc_in: [F; 2],
+    /// input currents of primitives.hand[rest].osc.osc (1600 bytes)
+    e6_primitives_hand_rest_osc_osc_j: [F; 200],
+    /// neuron outputs of primitives.hand[rest].osc.osc (1600 bytes)
+    e6_primitives_hand_rest_osc_osc_out: [F; 200],
+    /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
+    e6_primitives_hand_rest_osc_osc_v: [F; 200],
+    /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
+    e6_primitives_hand_rest_osc_osc_r: [F; 200],
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (808 bytes)
+    e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.hand[rest].state (16 bytes)
+    e7_primitives_hand_rest_state_in: [F; 2],
+    /// input currents of primitives.hand[rest].state (1600 bytes)
+    e7_primitives_hand_rest_state_j: [F; 200],
+    /// neuron outputs of primitives.hand[rest].state (1600 bytes)
+    e7_primitives_hand_rest_state_out: [F; 200],
+    /// voltages of primitives.hand[rest].state (1600 bytes)
+    e7_primitives_hand_rest_state_v: [F; 200],
+    /// refractory times of primitives.hand[rest].state (1600 bytes)
+    e7_primitives_hand_rest_state_r: [F; 200],
+    /// neurons of primitives.hand[rest].state that spiked this step (808 bytes)
+    e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[thumb].error (8 bytes)
+    e8_primitives_finger_thumb_error_in: [F; 1],
+    /// input currents of primitives.finger[thumb].error (1600 bytes)
+    e8_primitives_finger_thumb_error_j: [F; 200],
+    /// neuron outputs of primitives.finger[thumb].error (1600 bytes)
+    e8_primitives_finger_thumb_error_out: [F; 200],
+    /// voltages of primitives.finger[thumb].error (1600 bytes)
+    e8_primitives_finger_thumb_error_v: [F; 200],
+    /// refractory times of primitives.finger[thumb].error (1600 bytes)
+    e8_primitives_finger_thumb_error_r: [F; 200],
+    /// neurons of primitives.finger[thumb].error that spiked this step (808 bytes)
+    e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[thumb].act (8 bytes)
+    e9_primitives_finger_thumb_act_in: [F; 1],
+    /// input currents of primitives.finger[thumb].act (1600 bytes)
+    e9_primitives_finger_thumb_act_j: [F; 200],
+    /// neuron outputs of primitives.finger[thumb].act (1600 bytes)
+    e9_primitives_finger_thumb_act_out: [F; 200],
+    /// voltages of primitives.finger[thumb].act (1600 bytes)
+    e9_primitives_finger_thumb_act_v: [F; 200],
+    /// refractory times of primitives.finger[thumb].act (1600 bytes)
+    e9_primitives_finger_thumb_act_r: [F; 200],
+    /// neurons of primitives.finger[thumb].act that spiked this step (808 bytes)
+    e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
+    e10_primitives_finger_thumb_opposition_error_in: [F; 1],
+    /// input currents of primitives.finger[thumb_opposition].error (1600 bytes)
+    e10_primitives_finger_thumb_opposition_error_j: [F; 200],
+    /// neuron outputs of primitives.finger[thumb_opposition].error (1600 bytes)
+    e10_primitives_finger_thumb_opposition_error_out: [F; 200],
+    /// voltages of primitives.finger[thumb_opposition].error (1600 bytes)
+    e10_primitives_finger_thumb_opposition_error_v: [F; 200],
+    /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
+    e10_primitives_finger_thumb_opposition_error_r: [F; 200],
+    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (808 bytes)
+    e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
+    e11_primitives_finger_thumb_opposition_act_in: [F; 1],
+    /// input currents of primitives.finger[thumb_opposition].act (1600 bytes)
+    e11_primitives_finger_thumb_opposition_act_j: [F; 200],
+    /// neuron outputs of primitives.finger[thumb_opposition].act (1600 bytes)
+    e11_primitives_finger_thumb_opposition_act_out: [F; 200],
+    /// voltages of primitives.finger[thumb_opposition].act (1600 bytes)
+    e11_primitives_finger_thumb_opposition_act_v: [F; 200],
+    /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
+    e11_primitives_finger_thumb_opposition_act_r: [F; 200],
+    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (808 bytes)
+    e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[index].error (8 bytes)
+    e12_primitives_finger_index_error_in: [F; 1],
+    /// input currents of primitives.finger[index].error (1600 bytes)
+    e12_primitives_finger_index_error_j: [F; 200],
+    /// neuron outputs of primitives.finger[index].error (1600 bytes)
+    e12_primitives_finger_index_error_out: [F; 200],
+    /// voltages of primitives.finger[index].error (1600 bytes)
+    e12_primitives_finger_index_error_v: [F; 200],
+    /// refractory times of primitives.finger[index].error (1600 bytes)
+    e12_primitives_finger_index_error_r: [F; 200],
+    /// neurons of primitives.finger[index].error that spiked this step (808 bytes)
+    e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[index].act (8 bytes)
+    e13_primitives_finger_index_act_in: [F; 1],
+    /// input currents of primitives.finger[index].act (1600 bytes)
+    e13_primitives_finger_index_act_j: [F; 200],
+    /// neuron outputs of primitives.finger[index].act (1600 bytes)
+    e13_primitives_finger_index_act_out: [F; 200],
+    /// voltages of primitives.finger[index].act (1600 bytes)
+    e13_primitives_finger_index_act_v: [F; 200],
+    /// refractory times of primitives.finger[index].act (1600 bytes)
+    e13_primitives_finger_index_act_r: [F; 200],
+    /// neurons of primitives.finger[index].act that spiked this step (808 bytes)
+    e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[middle].error (8 bytes)
+    e14_primitives_finger_middle_error_in: [F; 1],
+    /// input currents of primitives.finger[middle].error (1600 bytes)
+    e14_primitives_finger_middle_error_j: [F; 200],
+    /// neuron outputs of primitives.finger[middle].error (1600 bytes)
+    e14_primitives_finger_middle_error_out: [F; 200],
+    /// voltages of primitives.finger[middle].error (1600 bytes)
+    e14_primitives_finger_middle_error_v: [F; 200],
+    /// refractory times of primitives.finger[middle].error (1600 bytes)
+    e14_primitives_finger_middle_error_r: [F; 200],
+    /// neurons of primitives.finger[middle].error that spiked this step (808 bytes)
+    e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[middle].act (8 bytes)
+    e15_primitives_finger_middle_act_in: [F; 1],
+    /// input currents of primitives.finger[middle].act (1600 bytes)
+    e15_primitives_finger_middle_act_j: [F; 200],
+    /// neuron outputs of primitives.finger[middle].act (1600 bytes)
+    e15_primitives_finger_middle_act_out: [F; 200],
+    /// voltages of primitives.finger[middle].act (1600 bytes)
+    e15_primitives_finger_middle_act_v: [F; 200],
+    /// refractory times of primitives.finger[middle].act (1600 bytes)
+    e15_primitives_finger_middle_act_r: [F; 200],
+    /// neurons of primitives.finger[middle].act that spiked this step (808 bytes)
+    e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[ring].error (8 bytes)
+    e16_primitives_finger_ring_error_in: [F; 1],
+    /// input currents of primitives.finger[ring].error (1600 bytes)
+    e16_primitives_finger_ring_error_j: [F; 200],
+    /// neuron outputs of primitives.finger[ring].error (1600 bytes)
+    e16_primitives_finger_ring_error_out: [F; 200],
+    /// voltages of primitives.finger[ring].error (1600 bytes)
+    e16_primitives_finger_ring_error_v: [F; 200],
+    /// refractory times of primitives.finger[ring].error (1600 bytes)
+    e16_primitives_finger_ring_error_r: [F; 200],
+    /// neurons of primitives.finger[ring].error that spiked this step (808 bytes)
+    e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[ring].act (8 bytes)
+    e17_primitives_finger_ring_act_in: [F; 1],
+    /// input currents of primitives.finger[ring].act (1600 bytes)
+    e17_primitives_finger_ring_act_j: [F; 200],
+    /// neuron outputs of primitives.finger[ring].act (1600 bytes)
+    e17_primitives_finger_ring_act_out: [F; 200],
+    /// voltages of primitives.finger[ring].act (1600 bytes)
+    e17_primitives_finger_ring_act_v: [F; 200],
+    /// refractory times of primitives.finger[ring].act (1600 bytes)
+    e17_primitives_finger_ring_act_r: [F; 200],
+    /// neurons of primitives.finger[ring].act that spiked this step (808 bytes)
+    e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[pinky].error (8 bytes)
+    e18_primitives_finger_pinky_error_in: [F; 1],
+    /// input currents of primitives.finger[pinky].error (1600 bytes)
+    e18_primitives_finger_pinky_error_j: [F; 200],
+    /// neuron outputs of primitives.finger[pinky].error (1600 bytes)
+    e18_primitives_finger_pinky_error_out: [F; 200],
+    /// voltages of primitives.finger[pinky].error (1600 bytes)
+    e18_primitives_finger_pinky_error_v: [F; 200],
+    /// refractory times of primitives.finger[pinky].error (1600 bytes)
+    e18_primitives_finger_pinky_error_r: [F; 200],
+    /// neurons of primitives.finger[pinky].error that spiked this step (808 bytes)
+    e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[pinky].act (8 bytes)
+    e19_primitives_finger_pinky_act_in: [F; 1],
+    /// input currents of primitives.finger[pinky].act (1600 bytes)
+    e19_primitives_finger_pinky_act_j: [F; 200],
+    /// neuron outputs of primitives.finger[pinky].act (1600 bytes)
+    e19_primitives_finger_pinky_act_out: [F; 200],
+    /// voltages of primitives.finger[pinky].act (1600 bytes)
+    e19_primitives_finger_pinky_act_v: [F; 200],
+    /// refractory times of primitives.finger[pinky].act (1600 bytes)
+    e19_primitives_finger_pinky_act_r: [F; 200],
+    /// neurons of primitives.finger[pinky].act that spiked this step (808 bytes)
+    e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[finger_spread].error (8 bytes)
+    e20_primitives_finger_finger_spread_error_in: [F; 1],
+    /// input currents of primitives.finger[finger_spread].error (1600 bytes)
+    e20_primitives_finger_finger_spread_error_j: [F; 200],
+    /// neuron outputs of primitives.finger[finger_spread].error (1600 bytes)
+    e20_primitives_finger_finger_spread_error_out: [F; 200],
+    /// voltages of primitives.finger[finger_spread].error (1600 bytes)
+    e20_primitives_finger_finger_spread_error_v: [F; 200],
+    /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
+    e20_primitives_finger_finger_spread_error_r: [F; 200],
+    /// neurons of primitives.finger[finger_spread].error that spiked this step (808 bytes)
+    e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of primitives.finger[finger_spread].act (8 bytes)
+    e21_primitives_finger_finger_spread_act_in: [F; 1],
+    /// input currents of primitives.finger[finger_spread].act (1600 bytes)
+    e21_primitives_finger_finger_spread_act_j: [F; 200],
+    /// neuron outputs of primitives.finger[finger_spread].act (1600 bytes)
+    e21_primitives_finger_finger_spread_act_out: [F; 200],
+    /// voltages of primitives.finger[finger_spread].act (1600 bytes)
+    e21_primitives_finger_finger_spread_act_v: [F; 200],
+    /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
+    e21_primitives_finger_finger_spread_act_r: [F; 200],
+    /// neurons of primitives.finger[finger_spread].act that spiked this step (808 bytes)
+    e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.opening (8 bytes)
+    e22_reflexes_opening_in: [F; 1],
+    /// input currents of reflexes.opening (2800 bytes)
+    e22_reflexes_opening_j: [F; 350],
+    /// neuron outputs of reflexes.opening (2800 bytes)
+    e22_reflexes_opening_out: [F; 350],
+    /// voltages of reflexes.opening (2800 bytes)
+    e22_reflexes_opening_v: [F; 350],
+    /// refractory times of reflexes.opening (2800 bytes)
+    e22_reflexes_opening_r: [F; 350],
+    /// neurons of reflexes.opening that spiked this step (1408 bytes)
+    e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
+    /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [F; 500],
+    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 500],
+    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 500],
+    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 500],
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<500>,
+    /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [F; 200],
+    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_out: [F; 200],
+    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
+    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (808 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
+    e25_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e25_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
+    /// neuron outputs of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e25_reflexes_gate_right_hand_thumb_flexion_inhib_out: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e25_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e25_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (808 bytes)
+    e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
+    e26_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e26_reflexes_control_right_hand_thumb_flexion_error_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e26_reflexes_control_right_hand_thumb_flexion_error_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e26_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e26_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2008 bytes)
+    e26_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
+    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [F; 1000],
+    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (4008 bytes)
+    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (8 bytes)
+    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [F; 1200],
+    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (4808 bytes)
+    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
+    e29_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e29_reflexes_control_right_hand_thumb_flexion_out_j: [F; 470],
+    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e29_reflexes_control_right_hand_thumb_flexion_out_out: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e29_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e29_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (1888 bytes)
+    e29_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_motion_j: [F; 500],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 500],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 500],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 500],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_inter_out: [F; 200],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (808 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
+    e32_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e32_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
+    /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e32_reflexes_gate_right_hand_index_finger_distal_inhib_out: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e32_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e32_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (808 bytes)
+    e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].error (8 bytes)
+    e33_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e33_reflexes_control_right_hand_index_finger_distal_error_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e33_reflexes_control_right_hand_index_finger_distal_error_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e33_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e33_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2008 bytes)
+    e33_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8 bytes)
+    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [F; 1000],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (4008 bytes)
+    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (8 bytes)
+    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [F; 1200],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (4808 bytes)
+    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
+    e36_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e36_reflexes_control_right_hand_index_finger_distal_out_j: [F; 470],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e36_reflexes_control_right_hand_index_finger_distal_out_out: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e36_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e36_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (1888 bytes)
+    e36_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
+        470,
+    >,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
+    e37_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
+    e37_reflexes_contact_right_hand_index_finger_proximal_motion_j: [F; 500],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
+    e37_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 500],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
+    e37_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 500],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
+    e37_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 500],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
+    e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
+    e38_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
+    e38_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
+    e38_reflexes_contact_right_hand_index_finger_proximal_inter_out: [F; 200],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
+    e38_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
+    e38_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (808 bytes)
+    e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
+    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
+    /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (808 bytes)
+    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].error (8 bytes)
+    e40_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e40_reflexes_control_right_hand_index_finger_proximal_error_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e40_reflexes_control_right_hand_index_finger_proximal_error_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e40_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e40_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2008 bytes)
+    e40_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8 bytes)
+    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [F; 1000],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (4008 bytes)
+    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (8 bytes)
+    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [F; 1200],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (4808 bytes)
+    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_out_j: [F; 470],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_out_out: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (1888 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
+        470,
+    >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
+    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
+    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [F; 500],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
+    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 500],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
+    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 500],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
+    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 500],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
+    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [F; 200],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (808 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
+    /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (808 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (8 bytes)
+    e47_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e47_reflexes_control_right_hand_middle_finger_proximal_error_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e47_reflexes_control_right_hand_middle_finger_proximal_error_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e47_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e47_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2008 bytes)
+    e47_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8 bytes)
+    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [F; 1000],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (4008 bytes)
+    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (8 bytes)
+    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [F; 1200],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (4808 bytes)
+    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
+    e50_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e50_reflexes_control_right_hand_middle_finger_proximal_out_j: [F; 470],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e50_reflexes_control_right_hand_middle_finger_proximal_out_out: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e50_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e50_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (1888 bytes)
+    e50_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
+        470,
+    >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
+    e51_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
+    e51_reflexes_contact_right_hand_middle_finger_distal_motion_j: [F; 500],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
+    e51_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 500],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
+    e51_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 500],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
+    e51_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 500],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
+    e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
+    e52_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
+    e52_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
+    e52_reflexes_contact_right_hand_middle_finger_distal_inter_out: [F; 200],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
+    e52_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
+    e52_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (808 bytes)
+    e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
+    /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (808 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].error (8 bytes)
+    e54_reflexes_control_right_hand_middle_finger_distal_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_distal_error_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_distal_error_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_distal_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_distal_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2008 bytes)
+    e54_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8 bytes)
+    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [F; 1000],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (4008 bytes)
+    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (8 bytes)
+    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [F; 1200],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (4808 bytes)
+    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].out (8 bytes)
+    e57_reflexes_control_right_hand_middle_finger_distal_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_distal_out_j: [F; 470],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_distal_out_out: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_distal_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_distal_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (1888 bytes)
+    e57_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes<
+        470,
+    >,
+    /// value of probe `activation` this step (32 bytes)
+    probe0_activation: [F; 4],
+    /// value of probe `commands` this step (72 bytes)
+    probe1_commands: [F; 9],
+}
+unsafe impl snnc_runtime::Zeroable for Network {}
+impl Default for Network {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+impl Network {
+    /// A network in its initial state. It is large for big models: see [`Network::boxed`].
+    pub fn new() -> Network {
+        Network {
+            inputs: Inputs::ZERO,
+            outputs: Outputs::ZERO,
+            params: Params::DEFAULT,
+            steps: 0,
+            c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay::new(),
+            c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            lp0_u: [0.0; 38],
+            lp0_x: [0.0; 38],
+            lp1_u: [0.0; 4],
+            lp1_x: [0.0; 4],
+            lp2_u: [0.0; 14],
+            lp2_x: [0.0; 14],
+            lp3_u: [0.0; 20481],
+            lp3_x: [0.0; 20481],
+            lp4_u: [0.0; 14],
+            lp4_x: [0.0; 14],
+            lp5_u: [0.0; 10],
+            lp5_x: [0.0; 10],
+            e0_primitives_hand_cylinder_osc_osc_acc: [0.0; 7],
+            e1_primitives_hand_cylinder_state_acc: [0.0; 7],
+            e2_primitives_hand_pinch_osc_osc_acc: [0.0; 7],
+            e3_primitives_hand_pinch_state_acc: [0.0; 7],
+            e4_primitives_hand_sphere_osc_osc_acc: [0.0; 7],
+            e5_primitives_hand_sphere_state_acc: [0.0; 7],
+            e6_primitives_hand_rest_osc_osc_acc: [0.0; 7],
+            e7_primitives_hand_rest_state_acc: [0.0; 7],
+            e8_primitives_finger_thumb_error_acc: [0.0; 1],
+            e9_primitives_finger_thumb_act_acc: [0.0; 3],
+            e10_primitives_finger_thumb_opposition_error_acc: [0.0; 1],
+            e11_primitives_finger_thumb_opposition_act_acc: [0.0; 3],
+            e12_primitives_finger_index_error_acc: [0.0; 1],
+            e13_primitives_finger_index_act_acc: [0.0; 4],
+            e14_primitives_finger_middle_error_acc: [0.0; 1],
+            e15_primitives_finger_middle_act_acc: [0.0; 4],
+            e16_primitives_finger_ring_error_acc: [0.0; 1],
+            e17_primitives_finger_ring_act_acc: [0.0; 3],
+            e18_primitives_finger_pinky_error_acc: [0.0; 1],
+            e19_primitives_finger_pinky_act_acc: [0.0; 3],
+            e20_primitives_finger_finger_spread_error_acc: [0.0; 1],
+            e21_primitives_finger_finger_spread_act_acc: [0.0; 3],
+            e22_reflexes_opening_acc: [0.0; 5],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 202],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [0.0; 1],
+            e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
+            e26_reflexes_control_right_hand_thumb_flexion_error_acc: [0.0; 3],
+            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [0.0; 2],
+            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [0.0; 2],
+            e29_reflexes_control_right_hand_thumb_flexion_out_acc: [0.0; 1],
+            e30_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 202],
+            e31_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
+            e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
+            e33_reflexes_control_right_hand_index_finger_distal_error_acc: [0.0; 3],
+            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [0.0; 2],
+            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [0.0; 2],
+            e36_reflexes_control_right_hand_index_finger_distal_out_acc: [0.0; 1],
+            e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 202],
+            e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
+            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
+            e40_reflexes_control_right_hand_index_finger_proximal_error_acc: [0.0; 3],
+            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [0.0; 2],
+            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [0.0; 2],
+            e43_reflexes_control_right_hand_index_finger_proximal_out_acc: [0.0; 1],
+            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 202],
+            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
+            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
+            e47_reflexes_control_right_hand_middle_finger_proximal_error_acc: [0.0; 3],
+            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [0.0; 2],
+            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [0.0; 2],
+            e50_reflexes_control_right_hand_middle_finger_proximal_out_acc: [0.0; 1],
+            e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 202],
+            e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
+            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
+            e54_reflexes_control_right_hand_middle_finger_distal_error_acc: [0.0; 3],
+            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [0.0; 2],
+            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc: [0.0; 2],
+            e57_reflexes_control_right_hand_middle_finger_distal_out_acc: [0.0; 1],
+            n3_command_in: [0.0; 9],
+            n4_primitives_hand_cylinder_start_in: [0.0; 1],
+            n4_primitives_hand_cylinder_start_out: [0.0; 1],
+            n5_primitives_hand_cylinder_opening_in: [0.0; 1],
+            n5_primitives_hand_cylinder_opening_out: [0.0; 1],
+            n6_primitives_hand_cylinder_osc_start_in: [0.0; 1],
+            n6_primitives_hand_cylinder_osc_start_out: [0.0; 1],
+            n7_primitives_hand_cylinder_osc_u_in: [0.0; 1],
+            n7_primitives_hand_cylinder_osc_u_out: [0.0; 1],
+            n8_primitives_hand_cylinder_osc_active_in: [0.0; 1],
+            n8_primitives_hand_cylinder_osc_active_out: [0.0; 1],
+            n9_primitives_hand_cylinder_osc_opening_in: [0.0; 1],
+            n9_primitives_hand_cylinder_osc_opening_out: [0.0; 1],
+            n10_primitives_hand_cylinder_osc_kick_in: [0.0; 1],
+            n10_primitives_hand_cylinder_osc_kick_out: [0.0; 1],
+            n11_primitives_hand_pinch_start_in: [0.0; 1],
+            n11_primitives_hand_pinch_start_out: [0.0; 1],
+            n12_primitives_hand_pinch_opening_in: [0.0; 1],
+            n12_primitives_hand_pinch_opening_out: [0.0; 1],
+            n13_primitives_hand_pinch_osc_start_in: [0.0; 1],
+            n13_primitives_hand_pinch_osc_start_out: [0.0; 1],
+            n14_primitives_hand_pinch_osc_u_in: [0.0; 1],
+            n14_primitives_hand_pinch_osc_u_out: [0.0; 1],
+            n15_primitives_hand_pinch_osc_active_in: [0.0; 1],
+            n15_primitives_hand_pinch_osc_active_out: [0.0; 1],
+            n16_primitives_hand_pinch_osc_opening_in: [0.0; 1],
+            n16_primitives_hand_pinch_osc_opening_out: [0.0; 1],
+            n17_primitives_hand_pinch_osc_kick_in: [0.0; 1],
+            n17_primitives_hand_pinch_osc_kick_out: [0.0; 1],
+            n18_primitives_hand_sphere_start_in: [0.0; 1],
+            n18_primitives_hand_sphere_start_out: [0.0; 1],
+            n19_primitives_hand_sphere_opening_in: [0.0; 1],
+            n19_primitives_hand_sphere_opening_out: [0.0; 1],
+            n20_primitives_hand_sphere_osc_start_in: [0.0; 1],
+            n20_primitives_hand_sphere_osc_start_out: [0.0; 1],
+            n21_primitives_hand_sphere_osc_u_in: [0.0; 1],
+            n21_primitives_hand_sphere_osc_u_out: [0.0; 1],
+            n22_primitives_hand_sphere_osc_active_in: [0.0; 1],
+            n22_primitives_hand_sphere_osc_active_out: [0.0; 1],
+            n23_primitives_hand_sphere_osc_opening_in: [0.0; 1],
+            n23_primitives_hand_sphere_osc_opening_out: [0.0; 1],
+            n24_primitives_hand_sphere_osc_kick_in: [0.0; 1],
+            n24_primitives_hand_sphere_osc_kick_out: [0.0; 1],
+            n25_primitives_hand_rest_start_in: [0.0; 1],
+            n25_primitives_hand_rest_start_out: [0.0; 1],
+            n26_primitives_hand_rest_opening_in: [0.0; 1],
+            n26_primitives_hand_rest_opening_out: [0.0; 1],
+            n27_primitives_hand_rest_osc_start_in: [0.0; 1],
+            n27_primitives_hand_rest_osc_start_out: [0.0; 1],
+            n28_primitives_hand_rest_osc_u_in: [0.0; 1],
+            n28_primitives_hand_rest_osc_u_out: [0.0; 1],
+            n29_primitives_hand_rest_osc_active_in: [0.0; 1],
+            n29_primitives_hand_rest_osc_active_out: [0.0; 1],
+            n30_primitives_hand_rest_osc_opening_in: [0.0; 1],
+            n30_primitives_hand_rest_osc_opening_out: [0.0; 1],
+            n31_primitives_hand_rest_osc_kick_in: [0.0; 1],
+            n31_primitives_hand_rest_osc_kick_out: [0.0; 1],
+            n32_primitives_finger_thumb_u_in: [0.0; 1],
+            n32_primitives_finger_thumb_u_out: [0.0; 1],
+            n33_primitives_finger_thumb_inhibit_in: [0.0; 1],
+            n33_primitives_finger_thumb_inhibit_out: [0.0; 1],
+            n34_primitives_finger_thumb_opposition_u_in: [0.0; 1],
+            n34_primitives_finger_thumb_opposition_u_out: [0.0; 1],
+            n35_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
+            n35_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
+            n36_primitives_finger_index_u_in: [0.0; 1],
+            n36_primitives_finger_index_u_out: [0.0; 1],
+            n37_primitives_finger_index_inhibit_in: [0.0; 1],
+            n37_primitives_finger_index_inhibit_out: [0.0; 1],
+            n38_primitives_finger_middle_u_in: [0.0; 1],
+            n38_primitives_finger_middle_u_out: [0.0; 1],
+            n39_primitives_finger_middle_inhibit_in: [0.0; 1],
+            n39_primitives_finger_middle_inhibit_out: [0.0; 1],
+            n40_primitives_finger_ring_u_in: [0.0; 1],
+            n40_primitives_finger_ring_u_out: [0.0; 1],
+            n41_primitives_finger_ring_inhibit_in: [0.0; 1],
+            n41_primitives_finger_ring_inhibit_out: [0.0; 1],
+            n42_primitives_finger_pinky_u_in: [0.0; 1],
+            n42_primitives_finger_pinky_u_out: [0.0; 1],
+            n43_primitives_finger_pinky_inhibit_in: [0.0; 1],
+            n43_primitives_finger_pinky_inhibit_out: [0.0; 1],
+            n44_primitives_finger_finger_spread_u_in: [0.0; 1],
+            n44_primitives_finger_finger_spread_u_out: [0.0; 1],
+            n45_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
+            n45_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
+            n46_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
+            n46_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
+            n47_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n47_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n48_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
+            n48_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
+            n49_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n49_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n50_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
+            n50_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
+            n51_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n51_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n52_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
+            n52_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
+            n53_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
+            n53_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
+            n54_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
+            n54_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
+            n55_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n55_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n56_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
+            n56_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
+            n57_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
+            n57_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
+            n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [0.0; 1],
+            n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [0.0; 1],
+            n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [0.0; 1],
+            n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [0.0; 1],
+            n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [0.0; 1],
+            n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [0.0; 1],
+            n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [0.0; 1],
+            n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [0.0; 1],
+            n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [0.0; 1],
+            n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [0.0; 1],
+            n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [0.0; 1],
+            n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [0.0; 1],
+            n64_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
+            n64_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n69_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
+            n69_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
+            n70_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n70_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n71_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
+            n71_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
+            n72_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
+            n72_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
+            n73_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
+            n73_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
+            n74_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n74_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n75_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
+            n75_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
+            n76_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
+            n76_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
+            n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [0.0; 1],
+            n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [0.0; 1],
+            n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [0.0; 1],
+            n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [0.0; 1],
+            n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [0.0; 1],
+            n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [0.0; 1],
+            n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [0.0; 1],
+            n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [0.0; 1],
+            n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [0.0; 1],
+            n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [0.0; 1],
+            n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [0.0; 1],
+            n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [0.0; 1],
+            n83_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
+            n83_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
+            n84_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
+            n84_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
+            n85_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n85_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n86_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
+            n86_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
+            n87_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n87_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n88_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
+            n88_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
+            n89_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n89_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n90_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
+            n90_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
+            n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
+            n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
+            n92_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
+            n92_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
+            n93_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n93_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
+            n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
+            n95_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
+            n95_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
+            n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [0.0; 1],
+            n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [0.0; 1],
+            n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [0.0; 1],
+            n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [0.0; 1],
+            n102_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
+            n102_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
+            n103_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
+            n103_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
+            n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n105_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
+            n105_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
+            n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n107_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
+            n107_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
+            n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
+            n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
+            n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
+            n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
+            n111_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
+            n111_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
+            n112_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n112_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
+            n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
+            n114_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
+            n114_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
+            n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [0.0; 1],
+            n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [0.0; 1],
+            n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [0.0; 1],
+            n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [0.0; 1],
+            n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [0.0; 1],
+            n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [0.0; 1],
+            n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [0.0; 1],
+            n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [0.0; 1],
+            n121_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
+            n121_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
+            n122_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
+            n122_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
+            n123_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n123_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n124_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
+            n124_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
+            n125_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n125_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n126_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
+            n126_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n127_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n127_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n128_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
+            n128_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
+            n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
+            n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
+            n130_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
+            n130_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
+            n131_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n131_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
+            n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
+            n133_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
+            n133_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
+            n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [0.0; 1],
+            n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [0.0; 1],
+            n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [0.0; 1],
+            n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [0.0; 1],
+            n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [0.0; 1],
+            n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [0.0; 1],
+            n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [0.0; 1],
+            n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [0.0; 1],
+            n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [0.0; 1],
+            n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [0.0; 1],
+            n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [0.0; 1],
+            n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [0.0; 1],
+            n140_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
+            n140_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
+            e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
+            e0_primitives_hand_cylinder_osc_osc_j: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_out: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
+            e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
+            e1_primitives_hand_cylinder_state_in: [0.0; 2],
+            e1_primitives_hand_cylinder_state_j: [0.0; 200],
+            e1_primitives_hand_cylinder_state_out: [0.0; 200],
+            e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
+            e1_primitives_hand_cylinder_state_r: [0.0; 200],
+            e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
+            e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
+            e2_primitives_hand_pinch_osc_osc_j: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_out: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
+            e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
+            e3_primitives_hand_pinch_state_in: [0.0; 2],
+            e3_primitives_hand_pinch_state_j: [0.0; 200],
+            e3_primitives_hand_pinch_state_out: [0.0; 200],
+            e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
+            e3_primitives_hand_pinch_state_r: [0.0; 200],
+            e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
+            e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
+            e4_primitives_hand_sphere_osc_osc_j: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_out: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
+            e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
+            e5_primitives_hand_sphere_state_in: [0.0; 2],
+            e5_primitives_hand_sphere_state_j: [0.0; 200],
+            e5_primitives_hand_sphere_state_out: [0.0; 200],
+            e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
+            e5_primitives_hand_sphere_state_r: [0.0; 200],
+            e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
+            e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
+            e6_primitives_hand_rest_osc_osc_j: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_out: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
+            e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
+            e7_primitives_hand_rest_state_in: [0.0; 2],
+            e7_primitives_hand_rest_state_j: [0.0; 200],
+            e7_primitives_hand_rest_state_out: [0.0; 200],
+            e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
+            e7_primitives_hand_rest_state_r: [0.0; 200],
+            e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes::new(),
+            e8_primitives_finger_thumb_error_in: [0.0; 1],
+            e8_primitives_finger_thumb_error_j: [0.0; 200],
+            e8_primitives_finger_thumb_error_out: [0.0; 200],
+            e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
+            e8_primitives_finger_thumb_error_r: [0.0; 200],
+            e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
+            e9_primitives_finger_thumb_act_in: [0.0; 1],
+            e9_primitives_finger_thumb_act_j: [0.0; 200],
+            e9_primitives_finger_thumb_act_out: [0.0; 200],
+            e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
+            e9_primitives_finger_thumb_act_r: [0.0; 200],
+            e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes::new(),
+            e10_primitives_finger_thumb_opposition_error_in: [0.0; 1],
+            e10_primitives_finger_thumb_opposition_error_j: [0.0; 200],
+            e10_primitives_finger_thumb_opposition_error_out: [0.0; 200],
+            e10_primitives_finger_thumb_opposition_error_v: *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0,
+            e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
+            e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
+            e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
+            e11_primitives_finger_thumb_opposition_act_j: [0.0; 200],
+            e11_primitives_finger_thumb_opposition_act_out: [0.0; 200],
+            e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
+            e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
+            e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes::new(),
+            e12_primitives_finger_index_error_in: [0.0; 1],
+            e12_primitives_finger_index_error_j: [0.0; 200],
+            e12_primitives_finger_index_error_out: [0.0; 200],
+            e12_primitives_finger_index_error_v: *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0,
+            e12_primitives_finger_index_error_r: [0.0; 200],
+            e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
+            e13_primitives_finger_index_act_in: [0.0; 1],
+            e13_primitives_finger_index_act_j: [0.0; 200],
+            e13_primitives_finger_index_act_out: [0.0; 200],
+            e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
+            e13_primitives_finger_index_act_r: [0.0; 200],
+            e13_primitives_finger_index_act_spk: snnc_runtime::Spikes::new(),
+            e14_primitives_finger_middle_error_in: [0.0; 1],
+            e14_primitives_finger_middle_error_j: [0.0; 200],
+            e14_primitives_finger_middle_error_out: [0.0; 200],
+            e14_primitives_finger_middle_error_v: *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0,
+            e14_primitives_finger_middle_error_r: [0.0; 200],
+            e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
+            e15_primitives_finger_middle_act_in: [0.0; 1],
+            e15_primitives_finger_middle_act_j: [0.0; 200],
+            e15_primitives_finger_middle_act_out: [0.0; 200],
+            e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
+            e15_primitives_finger_middle_act_r: [0.0; 200],
+            e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes::new(),
+            e16_primitives_finger_ring_error_in: [0.0; 1],
+            e16_primitives_finger_ring_error_j: [0.0; 200],
+            e16_primitives_finger_ring_error_out: [0.0; 200],
+            e16_primitives_finger_ring_error_v: *E16_PRIMITIVES_FINGER_RING_ERROR_V0,
+            e16_primitives_finger_ring_error_r: [0.0; 200],
+            e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
+            e17_primitives_finger_ring_act_in: [0.0; 1],
+            e17_primitives_finger_ring_act_j: [0.0; 200],
+            e17_primitives_finger_ring_act_out: [0.0; 200],
+            e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
+            e17_primitives_finger_ring_act_r: [0.0; 200],
+            e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes::new(),
+            e18_primitives_finger_pinky_error_in: [0.0; 1],
+            e18_primitives_finger_pinky_error_j: [0.0; 200],
+            e18_primitives_finger_pinky_error_out: [0.0; 200],
+            e18_primitives_finger_pinky_error_v: *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0,
+            e18_primitives_finger_pinky_error_r: [0.0; 200],
+            e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
+            e19_primitives_finger_pinky_act_in: [0.0; 1],
+            e19_primitives_finger_pinky_act_j: [0.0; 200],
+            e19_primitives_finger_pinky_act_out: [0.0; 200],
+            e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
+            e19_primitives_finger_pinky_act_r: [0.0; 200],
+            e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes::new(),
+            e20_primitives_finger_finger_spread_error_in: [0.0; 1],
+            e20_primitives_finger_finger_spread_error_j: [0.0; 200],
+            e20_primitives_finger_finger_spread_error_out: [0.0; 200],
+            e20_primitives_finger_finger_spread_error_v: *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0,
+            e20_primitives_finger_finger_spread_error_r: [0.0; 200],
+            e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
+            e21_primitives_finger_finger_spread_act_in: [0.0; 1],
+            e21_primitives_finger_finger_spread_act_j: [0.0; 200],
+            e21_primitives_finger_finger_spread_act_out: [0.0; 200],
+            e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
+            e21_primitives_finger_finger_spread_act_r: [0.0; 200],
+            e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
+            e22_reflexes_opening_in: [0.0; 1],
+            e22_reflexes_opening_j: [0.0; 350],
+            e22_reflexes_opening_out: [0.0; 350],
+            e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
+            e22_reflexes_opening_r: [0.0; 350],
+            e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [0.0; 500],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 500],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 500],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [0.0; 200],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_out: [0.0; 200],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
+            e25_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
+            e25_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
+            e25_reflexes_gate_right_hand_thumb_flexion_inhib_out: [0.0; 200],
+            e25_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
+            e25_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
+            e26_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
+            e26_reflexes_control_right_hand_thumb_flexion_error_j: [0.0; 500],
+            e26_reflexes_control_right_hand_thumb_flexion_error_out: [0.0; 500],
+            e26_reflexes_control_right_hand_thumb_flexion_error_v: *E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
+            e26_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
+            e26_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
+            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
+            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [0.0; 1000],
+            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [0.0; 1000],
+            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
+            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
+            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
+            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [0.0; 1200],
+            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [0.0; 1200],
+            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
+            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
+            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e29_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
+            e29_reflexes_control_right_hand_thumb_flexion_out_j: [0.0; 470],
+            e29_reflexes_control_right_hand_thumb_flexion_out_out: [0.0; 470],
+            e29_reflexes_control_right_hand_thumb_flexion_out_v: *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
+            e29_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
+            e29_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
+            e30_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
+            e30_reflexes_contact_right_hand_index_finger_distal_motion_j: [0.0; 500],
+            e30_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 500],
+            e30_reflexes_contact_right_hand_index_finger_distal_motion_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
+            e30_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 500],
+            e30_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e31_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
+            e31_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
+            e31_reflexes_contact_right_hand_index_finger_distal_inter_out: [0.0; 200],
+            e31_reflexes_contact_right_hand_index_finger_distal_inter_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
+            e31_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e31_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e32_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
+            e32_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
+            e32_reflexes_gate_right_hand_index_finger_distal_inhib_out: [0.0; 200],
+            e32_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
+            e32_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e33_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
+            e33_reflexes_control_right_hand_index_finger_distal_error_j: [0.0; 500],
+            e33_reflexes_control_right_hand_index_finger_distal_error_out: [0.0; 500],
+            e33_reflexes_control_right_hand_index_finger_distal_error_v: *E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
+            e33_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
+            e33_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
+            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
+            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [0.0; 1000],
+            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [0.0; 1000],
+            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
+            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
+            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
+            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [0.0; 1200],
+            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [0.0; 1200],
+            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
+            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
+            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e36_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
+            e36_reflexes_control_right_hand_index_finger_distal_out_j: [0.0; 470],
+            e36_reflexes_control_right_hand_index_finger_distal_out_out: [0.0; 470],
+            e36_reflexes_control_right_hand_index_finger_distal_out_v: *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
+            e36_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
+            e36_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
+            e37_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
+            e37_reflexes_contact_right_hand_index_finger_proximal_motion_j: [0.0; 500],
+            e37_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 500],
+            e37_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
+            e37_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 500],
+            e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e38_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
+            e38_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
+            e38_reflexes_contact_right_hand_index_finger_proximal_inter_out: [0.0; 200],
+            e38_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
+            e38_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
+            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
+            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [0.0; 200],
+            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
+            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e40_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
+            e40_reflexes_control_right_hand_index_finger_proximal_error_j: [0.0; 500],
+            e40_reflexes_control_right_hand_index_finger_proximal_error_out: [0.0; 500],
+            e40_reflexes_control_right_hand_index_finger_proximal_error_v: *E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
+            e40_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
+            e40_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
+            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
+            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [0.0; 1000],
+            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [0.0; 1000],
+            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
+            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
+            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [0.0; 1200],
+            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [0.0; 1200],
+            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
+            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e43_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
+            e43_reflexes_control_right_hand_index_finger_proximal_out_j: [0.0; 470],
+            e43_reflexes_control_right_hand_index_finger_proximal_out_out: [0.0; 470],
+            e43_reflexes_control_right_hand_index_finger_proximal_out_v: *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
+            e43_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
+            e43_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
+            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
+            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [0.0; 500],
+            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 500],
+            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
+            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 500],
+            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
+            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
+            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [0.0; 200],
+            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
+            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
+            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
+            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e47_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
+            e47_reflexes_control_right_hand_middle_finger_proximal_error_j: [0.0; 500],
+            e47_reflexes_control_right_hand_middle_finger_proximal_error_out: [0.0; 500],
+            e47_reflexes_control_right_hand_middle_finger_proximal_error_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
+            e47_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
+            e47_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
+            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
+            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [0.0; 1000],
+            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [0.0; 1000],
+            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
+            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
+            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [0.0; 1200],
+            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [0.0; 1200],
+            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
+            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e50_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
+            e50_reflexes_control_right_hand_middle_finger_proximal_out_j: [0.0; 470],
+            e50_reflexes_control_right_hand_middle_finger_proximal_out_out: [0.0; 470],
+            e50_reflexes_control_right_hand_middle_finger_proximal_out_v: *E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
+            e50_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
+            e50_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
+            e51_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
+            e51_reflexes_contact_right_hand_middle_finger_distal_motion_j: [0.0; 500],
+            e51_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 500],
+            e51_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
+            e51_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 500],
+            e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e52_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
+            e52_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
+            e52_reflexes_contact_right_hand_middle_finger_distal_inter_out: [0.0; 200],
+            e52_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
+            e52_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
+            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
+            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [0.0; 200],
+            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
+            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
+            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e54_reflexes_control_right_hand_middle_finger_distal_error_in: [0.0; 1],
+            e54_reflexes_control_right_hand_middle_finger_distal_error_j: [0.0; 500],
+            e54_reflexes_control_right_hand_middle_finger_distal_error_out: [0.0; 500],
+            e54_reflexes_control_right_hand_middle_finger_distal_error_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0,
+            e54_reflexes_control_right_hand_middle_finger_distal_error_r: [0.0; 500],
+            e54_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes::new(),
+            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [0.0; 1],
+            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [0.0; 1000],
+            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [0.0; 1000],
+            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0,
+            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [0.0; 1000],
+            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [0.0; 1],
+            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [0.0; 1200],
+            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [0.0; 1200],
+            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0,
+            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [0.0; 1200],
+            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e57_reflexes_control_right_hand_middle_finger_distal_out_in: [0.0; 1],
+            e57_reflexes_control_right_hand_middle_finger_distal_out_j: [0.0; 470],
+            e57_reflexes_control_right_hand_middle_finger_distal_out_out: [0.0; 470],
+            e57_reflexes_control_right_hand_middle_finger_distal_out_v: *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0,
+            e57_reflexes_control_right_hand_middle_finger_distal_out_r: [0.0; 470],
+            e57_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes::new(),
+            probe0_activation: [0.0; 4],
+            probe1_commands: [0.0; 9],
+        }
+    }
+    /// A network in its initial state, built on the heap.
+    #[cfg(feature = "std")]
+    pub fn boxed() -> std::boxed::Box<Network> {
+        let mut n = snnc_runtime::zeroed::boxed_zeroed::<Network>();
+        n.reset();
+        n.params = Params::DEFAULT;
+        n
+    }
+    /// Back to the initial state; inputs and outputs are zeroed, parameters kept.
+    pub fn reset(&mut self) {
+        self.inputs = Inputs::ZERO;
+        self.outputs = Outputs::ZERO;
+        self.steps = 0;
+        self
+            .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = snnc_runtime::synapse::Delay::new();
+        self
+            .c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+        self
+            .c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+        self
+            .c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+        self
+            .c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+        self.lp0_u = [0.0; 38];
+        self.lp0_x = [0.0; 38];
+        self.lp1_u = [0.0; 4];
+        self.lp1_x = [0.0; 4];
+        self.lp2_u = [0.0; 14];
+        self.lp2_x = [0.0; 14];
+        self.lp3_u = [0.0; 20481];
+        self.lp3_x = [0.0; 20481];
+        self.lp4_u = [0.0; 14];
+        self.lp4_x = [0.0; 14];
+        self.lp5_u = [0.0; 10];
+        self.lp5_x = [0.0; 10];
+        self.e0_primitives_hand_cylinder_osc_osc_acc = [0.0; 7];
+        self.e1_primitives_hand_cylinder_state_acc = [0.0; 7];
+        self.e2_primitives_hand_pinch_osc_osc_acc = [0.0; 7];
+        self.e3_primitives_hand_pinch_state_acc = [0.0; 7];
+        self.e4_primitives_hand_sphere_osc_osc_acc = [0.0; 7];
+        self.e5_primitives_hand_sphere_state_acc = [0.0; 7];
+        self.e6_primitives_hand_rest_osc_osc_acc = [0.0; 7];
+        self.e7_primitives_hand_rest_state_acc = [0.0; 7];
+        self.e8_primitives_finger_thumb_error_acc = [0.0; 1];
+        self.e9_primitives_finger_thumb_act_acc = [0.0; 3];
+        self.e10_primitives_finger_thumb_opposition_error_acc = [0.0; 1];
+        self.e11_primitives_finger_thumb_opposition_act_acc = [0.0; 3];
+        self.e12_primitives_finger_index_error_acc = [0.0; 1];
+        self.e13_primitives_finger_index_act_acc = [0.0; 4];
+        self.e14_primitives_finger_middle_error_acc = [0.0; 1];
+        self.e15_primitives_finger_middle_act_acc = [0.0; 4];
+        self.e16_primitives_finger_ring_error_acc = [0.0; 1];
+        self.e17_primitives_finger_ring_act_acc = [0.0; 3];
+        self.e18_primitives_finger_pinky_error_acc = [0.0; 1];
+        self.e19_primitives_finger_pinky_act_acc = [0.0; 3];
+        self.e20_primitives_finger_finger_spread_error_acc = [0.0; 1];
+        self.e21_primitives_finger_finger_spread_act_acc = [0.0; 3];
+        self.e22_reflexes_opening_acc = [0.0; 5];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 202];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc = [0.0; 1];
+        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
+        self.e26_reflexes_control_right_hand_thumb_flexion_error_acc = [0.0; 3];
+        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc = [0.0; 2];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc = [0.0; 2];
+        self.e29_reflexes_control_right_hand_thumb_flexion_out_acc = [0.0; 1];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 202];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
+        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
+        self.e33_reflexes_control_right_hand_index_finger_distal_error_acc = [0.0; 3];
+        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc = [0.0; 2];
+        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc = [0.0; 2];
+        self.e36_reflexes_control_right_hand_index_finger_distal_out_acc = [0.0; 1];
+        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 202];
+        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
+        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
+        self.e40_reflexes_control_right_hand_index_finger_proximal_error_acc = [0.0; 3];
+        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc = [0.0; 2];
+        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc = [0.0; 2];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_out_acc = [0.0; 1];
+        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 202];
+        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
+        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
+        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_acc = [0.0; 3];
+        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc = [0.0; 2];
+        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc = [0.0; 2];
+        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_acc = [0.0; 1];
+        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 202];
+        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
+        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
+        self.e54_reflexes_control_right_hand_middle_finger_distal_error_acc = [0.0; 3];
+        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc = [0.0; 2];
+        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc = [0.0; 2];
+        self.e57_reflexes_control_right_hand_middle_finger_distal_out_acc = [0.0; 1];
+        self.n3_command_in = [0.0; 9];
+        self.n4_primitives_hand_cylinder_start_in = [0.0; 1];
+        self.n4_primitives_hand_cylinder_start_out = [0.0; 1];
+        self.n5_primitives_hand_cylinder_opening_in = [0.0; 1];
+        self.n5_primitives_hand_cylinder_opening_out = [0.0; 1];
+        self.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
+        self.n6_primitives_hand_cylinder_osc_start_out = [0.0; 1];
+        self.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
+        self.n7_primitives_hand_cylinder_osc_u_out = [0.0; 1];
+        self.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
+        self.n8_primitives_hand_cylinder_osc_active_out = [0.0; 1];
+        self.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
+        self.n9_primitives_hand_cylinder_osc_opening_out = [0.0; 1];
+        self.n10_primitives_hand_cylinder_osc_kick_in = [0.0; 1];
+        self.n10_primitives_hand_cylinder_osc_kick_out = [0.0; 1];
+        self.n11_primitives_hand_pinch_start_in = [0.0; 1];
+        self.n11_primitives_hand_pinch_start_out = [0.0; 1];
+        self.n12_primitives_hand_pinch_opening_in = [0.0; 1];
+        self.n12_primitives_hand_pinch_opening_out = [0.0; 1];
+        self.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
+        self.n13_primitives_hand_pinch_osc_start_out = [0.0; 1];
+        self.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
+        self.n14_primitives_hand_pinch_osc_u_out = [0.0; 1];
+        self.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
+        self.n15_primitives_hand_pinch_osc_active_out = [0.0; 1];
+        self.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
+        self.n16_primitives_hand_pinch_osc_opening_out = [0.0; 1];
+        self.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
+        self.n17_primitives_hand_pinch_osc_kick_out = [0.0; 1];
+        self.n18_primitives_hand_sphere_start_in = [0.0; 1];
+        self.n18_primitives_hand_sphere_start_out = [0.0; 1];
+        self.n19_primitives_hand_sphere_opening_in = [0.0; 1];
+        self.n19_primitives_hand_sphere_opening_out = [0.0; 1];
+        self.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
+        self.n20_primitives_hand_sphere_osc_start_out = [0.0; 1];
+        self.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
+        self.n21_primitives_hand_sphere_osc_u_out = [0.0; 1];
+        self.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
+        self.n22_primitives_hand_sphere_osc_active_out = [0.0; 1];
+        self.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
+        self.n23_primitives_hand_sphere_osc_opening_out = [0.0; 1];
+        self.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
+        self.n24_primitives_hand_sphere_osc_kick_out = [0.0; 1];
+        self.n25_primitives_hand_rest_start_in = [0.0; 1];
+        self.n25_primitives_hand_rest_start_out = [0.0; 1];
+        self.n26_primitives_hand_rest_opening_in = [0.0; 1];
+        self.n26_primitives_hand_rest_opening_out = [0.0; 1];
+        self.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
+        self.n27_primitives_hand_rest_osc_start_out = [0.0; 1];
+        self.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
+        self.n28_primitives_hand_rest_osc_u_out = [0.0; 1];
+        self.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
+        self.n29_primitives_hand_rest_osc_active_out = [0.0; 1];
+        self.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
+        self.n30_primitives_hand_rest_osc_opening_out = [0.0; 1];
+        self.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
+        self.n31_primitives_hand_rest_osc_kick_out = [0.0; 1];
+        self.n32_primitives_finger_thumb_u_in = [0.0; 1];
+        self.n32_primitives_finger_thumb_u_out = [0.0; 1];
+        self.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
+        self.n33_primitives_finger_thumb_inhibit_out = [0.0; 1];
+        self.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        self.n34_primitives_finger_thumb_opposition_u_out = [0.0; 1];
+        self.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        self.n35_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
+        self.n36_primitives_finger_index_u_in = [0.0; 1];
+        self.n36_primitives_finger_index_u_out = [0.0; 1];
+        self.n37_primitives_finger_index_inhibit_in = [0.0; 1];
+        self.n37_primitives_finger_index_inhibit_out = [0.0; 1];
+        self.n38_primitives_finger_middle_u_in = [0.0; 1];
+        self.n38_primitives_finger_middle_u_out = [0.0; 1];
+        self.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
+        self.n39_primitives_finger_middle_inhibit_out = [0.0; 1];
+        self.n40_primitives_finger_ring_u_in = [0.0; 1];
+        self.n40_primitives_finger_ring_u_out = [0.0; 1];
+        self.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
+        self.n41_primitives_finger_ring_inhibit_out = [0.0; 1];
+        self.n42_primitives_finger_pinky_u_in = [0.0; 1];
+        self.n42_primitives_finger_pinky_u_out = [0.0; 1];
+        self.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        self.n43_primitives_finger_pinky_inhibit_out = [0.0; 1];
+        self.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
+        self.n44_primitives_finger_finger_spread_u_out = [0.0; 1];
+        self.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        self.n45_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
+        self.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        self.n46_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
+        self.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        self.n48_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
+        self.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        self.n50_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
+        self.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        self.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
+        self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
+        self.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        self.n54_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
+        self.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n55_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
+        self.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        self.n57_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
+        self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+        self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = [0.0; 1];
+        self.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+        self.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = [0.0; 1];
+        self.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+        self.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = [0.0; 1];
+        self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+        self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = [0.0; 1];
+        self.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+        self.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = [0.0; 1];
+        self.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+        self.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = [0.0; 1];
+        self.n64_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        self.n64_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        self.n69_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
+        self.n70_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n70_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n71_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        self.n71_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
+        self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
+        self.n73_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        self.n73_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
+        self.n74_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n74_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n75_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        self.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
+        self.n76_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        self.n76_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
+        self.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+        self.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = [0.0; 1];
+        self.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+        self.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = [0.0; 1];
+        self.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+        self.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = [0.0; 1];
+        self.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+        self.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = [0.0; 1];
+        self.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+        self.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = [0.0; 1];
+        self.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+        self.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = [0.0; 1];
+        self.n83_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        self.n83_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
+        self.n84_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        self.n84_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
+        self.n85_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n85_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n86_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        self.n86_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
+        self.n87_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n87_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n88_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        self.n88_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
+        self.n89_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n89_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
+        self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
+        self.n92_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        self.n92_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
+        self.n93_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n93_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        self.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
+        self.n95_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        self.n95_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
+        self.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n102_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        self.n102_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
+        self.n103_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        self.n103_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
+        self.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n105_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        self.n105_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
+        self.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n107_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        self.n107_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
+        self.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
+        self.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        self.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
+        self.n111_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        self.n111_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
+        self.n112_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n112_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        self.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
+        self.n114_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        self.n114_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
+        self.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n121_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        self.n121_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
+        self.n122_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        self.n122_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
+        self.n123_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n123_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n124_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        self.n124_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
+        self.n125_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n125_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n126_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        self.n126_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n127_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n127_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
+        self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
+        self.n130_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        self.n130_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
+        self.n131_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n131_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        self.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
+        self.n133_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        self.n133_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
+        self.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
+        self.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = [0.0; 1];
+        self.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
+        self.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = [0.0; 1];
+        self.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
+        self.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = [0.0; 1];
+        self.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
+        self.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = [0.0; 1];
+        self.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
+        self.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = [0.0; 1];
+        self.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
+        self.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = [0.0; 1];
+        self.n140_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        self.n140_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
+        self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
+        self.e0_primitives_hand_cylinder_osc_osc_j = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_out = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
+        self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
+        self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
+        self.e1_primitives_hand_cylinder_state_j = [0.0; 200];
+        self.e1_primitives_hand_cylinder_state_out = [0.0; 200];
+        self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
+        self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
+        self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
+        self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
+        self.e2_primitives_hand_pinch_osc_osc_j = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_out = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
+        self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
+        self.e3_primitives_hand_pinch_state_in = [0.0; 2];
+        self.e3_primitives_hand_pinch_state_j = [0.0; 200];
+        self.e3_primitives_hand_pinch_state_out = [0.0; 200];
+        self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
+        self.e3_primitives_hand_pinch_state_r = [0.0; 200];
+        self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
+        self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
+        self.e4_primitives_hand_sphere_osc_osc_j = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_out = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
+        self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
+        self.e5_primitives_hand_sphere_state_in = [0.0; 2];
+        self.e5_primitives_hand_sphere_state_j = [0.0; 200];
+        self.e5_primitives_hand_sphere_state_out = [0.0; 200];
+        self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
+        self.e5_primitives_hand_sphere_state_r = [0.0; 200];
+        self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
+        self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
+        self.e6_primitives_hand_rest_osc_osc_j = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_out = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
+        self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
+        self.e7_primitives_hand_rest_state_in = [0.0; 2];
+        self.e7_primitives_hand_rest_state_j = [0.0; 200];
+        self.e7_primitives_hand_rest_state_out = [0.0; 200];
+        self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
+        self.e7_primitives_hand_rest_state_r = [0.0; 200];
+        self.e7_primitives_hand_rest_state_spk = snnc_runtime::Spikes::new();
+        self.e8_primitives_finger_thumb_error_in = [0.0; 1];
+        self.e8_primitives_finger_thumb_error_j = [0.0; 200];
+        self.e8_primitives_finger_thumb_error_out = [0.0; 200];
+        self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
+        self.e8_primitives_finger_thumb_error_r = [0.0; 200];
+        self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
+        self.e9_primitives_finger_thumb_act_in = [0.0; 1];
+        self.e9_primitives_finger_thumb_act_j = [0.0; 200];
+        self.e9_primitives_finger_thumb_act_out = [0.0; 200];
+        self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
+        self.e9_primitives_finger_thumb_act_r = [0.0; 200];
+        self.e9_primitives_finger_thumb_act_spk = snnc_runtime::Spikes::new();
+        self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
+        self.e10_primitives_finger_thumb_opposition_error_j = [0.0; 200];
+        self.e10_primitives_finger_thumb_opposition_error_out = [0.0; 200];
+        self.e10_primitives_finger_thumb_opposition_error_v = *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0;
+        self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
+        self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
+        self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
+        self.e11_primitives_finger_thumb_opposition_act_j = [0.0; 200];
+        self.e11_primitives_finger_thumb_opposition_act_out = [0.0; 200];
+        self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
+        self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
+        self.e11_primitives_finger_thumb_opposition_act_spk = snnc_runtime::Spikes::new();
+        self.e12_primitives_finger_index_error_in = [0.0; 1];
+        self.e12_primitives_finger_index_error_j = [0.0; 200];
+        self.e12_primitives_finger_index_error_out = [0.0; 200];
+        self.e12_primitives_finger_index_error_v = *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0;
+        self.e12_primitives_finger_index_error_r = [0.0; 200];
+        self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
+        self.e13_primitives_finger_index_act_in = [0.0; 1];
+        self.e13_primitives_finger_index_act_j = [0.0; 200];
+        self.e13_primitives_finger_index_act_out = [0.0; 200];
+        self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
+        self.e13_primitives_finger_index_act_r = [0.0; 200];
+        self.e13_primitives_finger_index_act_spk = snnc_runtime::Spikes::new();
+        self.e14_primitives_finger_middle_error_in = [0.0; 1];
+        self.e14_primitives_finger_middle_error_j = [0.0; 200];
+        self.e14_primitives_finger_middle_error_out = [0.0; 200];
+        self.e14_primitives_finger_middle_error_v = *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0;
+        self.e14_primitives_finger_middle_error_r = [0.0; 200];
+        self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
+        self.e15_primitives_finger_middle_act_in = [0.0; 1];
+        self.e15_primitives_finger_middle_act_j = [0.0; 200];
+        self.e15_primitives_finger_middle_act_out = [0.0; 200];
+        self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
+        self.e15_primitives_finger_middle_act_r = [0.0; 200];
+        self.e15_primitives_finger_middle_act_spk = snnc_runtime::Spikes::new();
+        self.e16_primitives_finger_ring_error_in = [0.0; 1];
+        self.e16_primitives_finger_ring_error_j = [0.0; 200];
+        self.e16_primitives_finger_ring_error_out = [0.0; 200];
+        self.e16_primitives_finger_ring_error_v = *E16_PRIMITIVES_FINGER_RING_ERROR_V0;
+        self.e16_primitives_finger_ring_error_r = [0.0; 200];
+        self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
+        self.e17_primitives_finger_ring_act_in = [0.0; 1];
+        self.e17_primitives_finger_ring_act_j = [0.0; 200];
+        self.e17_primitives_finger_ring_act_out = [0.0; 200];
+        self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
+        self.e17_primitives_finger_ring_act_r = [0.0; 200];
+        self.e17_primitives_finger_ring_act_spk = snnc_runtime::Spikes::new();
+        self.e18_primitives_finger_pinky_error_in = [0.0; 1];
+        self.e18_primitives_finger_pinky_error_j = [0.0; 200];
+        self.e18_primitives_finger_pinky_error_out = [0.0; 200];
+        self.e18_primitives_finger_pinky_error_v = *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0;
+        self.e18_primitives_finger_pinky_error_r = [0.0; 200];
+        self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
+        self.e19_primitives_finger_pinky_act_in = [0.0; 1];
+        self.e19_primitives_finger_pinky_act_j = [0.0; 200];
+        self.e19_primitives_finger_pinky_act_out = [0.0; 200];
+        self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
+        self.e19_primitives_finger_pinky_act_r = [0.0; 200];
+        self.e19_primitives_finger_pinky_act_spk = snnc_runtime::Spikes::new();
+        self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
+        self.e20_primitives_finger_finger_spread_error_j = [0.0; 200];
+        self.e20_primitives_finger_finger_spread_error_out = [0.0; 200];
+        self.e20_primitives_finger_finger_spread_error_v = *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0;
+        self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
+        self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
+        self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
+        self.e21_primitives_finger_finger_spread_act_j = [0.0; 200];
+        self.e21_primitives_finger_finger_spread_act_out = [0.0; 200];
+        self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
+        self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
+        self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
+        self.e22_reflexes_opening_in = [0.0; 1];
+        self.e22_reflexes_opening_j = [0.0; 350];
+        self.e22_reflexes_opening_out = [0.0; 350];
+        self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
+        self.e22_reflexes_opening_r = [0.0; 350];
+        self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j = [0.0; 500];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 500];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 500];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j = [0.0; 200];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_out = [0.0; 200];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
+        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
+        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out = [0.0; 200];
+        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
+        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
+        self.e26_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
+        self.e26_reflexes_control_right_hand_thumb_flexion_error_j = [0.0; 500];
+        self.e26_reflexes_control_right_hand_thumb_flexion_error_out = [0.0; 500];
+        self.e26_reflexes_control_right_hand_thumb_flexion_error_v = *E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
+        self.e26_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
+        self.e26_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
+        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
+        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j = [0.0; 1000];
+        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out = [0.0; 1000];
+        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
+        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
+        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j = [0.0; 1200];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out = [0.0; 1200];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e29_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
+        self.e29_reflexes_control_right_hand_thumb_flexion_out_j = [0.0; 470];
+        self.e29_reflexes_control_right_hand_thumb_flexion_out_out = [0.0; 470];
+        self.e29_reflexes_control_right_hand_thumb_flexion_out_v = *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
+        self.e29_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
+        self.e29_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
+        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_j = [0.0; 500];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 500];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
+        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 500];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_out = [0.0; 200];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
+        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
+        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_out = [0.0; 200];
+        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
+        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e33_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
+        self.e33_reflexes_control_right_hand_index_finger_distal_error_j = [0.0; 500];
+        self.e33_reflexes_control_right_hand_index_finger_distal_error_out = [0.0; 500];
+        self.e33_reflexes_control_right_hand_index_finger_distal_error_v = *E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
+        self.e33_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
+        self.e33_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
+        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
+        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j = [0.0; 1000];
+        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out = [0.0; 1000];
+        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
+        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
+        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j = [0.0; 1200];
+        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out = [0.0; 1200];
+        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
+        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e36_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
+        self.e36_reflexes_control_right_hand_index_finger_distal_out_j = [0.0; 470];
+        self.e36_reflexes_control_right_hand_index_finger_distal_out_out = [0.0; 470];
+        self.e36_reflexes_control_right_hand_index_finger_distal_out_v = *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
+        self.e36_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
+        self.e36_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
+        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_j = [0.0; 500];
+        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 500];
+        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
+        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 500];
+        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
+        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_out = [0.0; 200];
+        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
+        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
+        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out = [0.0; 200];
+        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
+        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e40_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
+        self.e40_reflexes_control_right_hand_index_finger_proximal_error_j = [0.0; 500];
+        self.e40_reflexes_control_right_hand_index_finger_proximal_error_out = [0.0; 500];
+        self.e40_reflexes_control_right_hand_index_finger_proximal_error_v = *E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
+        self.e40_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
+        self.e40_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
+        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
+        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j = [0.0; 1000];
+        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out = [0.0; 1000];
+        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
+        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
+        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j = [0.0; 1200];
+        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out = [0.0; 1200];
+        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
+        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e43_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_out_j = [0.0; 470];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_out_out = [0.0; 470];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_out_v = *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
+        self.e43_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
+        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j = [0.0; 500];
+        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 500];
+        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
+        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 500];
+        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
+        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out = [0.0; 200];
+        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
+        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
+        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
+        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_j = [0.0; 500];
+        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_out = [0.0; 500];
+        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
+        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
+        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
+        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
+        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j = [0.0; 1000];
+        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out = [0.0; 1000];
+        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
+        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
+        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j = [0.0; 1200];
+        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out = [0.0; 1200];
+        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
+        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
+        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_j = [0.0; 470];
+        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_out = [0.0; 470];
+        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_v = *E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
+        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
+        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
+        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_j = [0.0; 500];
+        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 500];
+        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
+        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 500];
+        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
+        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_out = [0.0; 200];
+        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
+        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
+        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
+        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out = [0.0; 200];
+        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
+        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
+        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e54_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
+        self.e54_reflexes_control_right_hand_middle_finger_distal_error_j = [0.0; 500];
+        self.e54_reflexes_control_right_hand_middle_finger_distal_error_out = [0.0; 500];
+        self.e54_reflexes_control_right_hand_middle_finger_distal_error_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0;
+        self.e54_reflexes_control_right_hand_middle_finger_distal_error_r = [0.0; 500];
+        self.e54_reflexes_control_right_hand_middle_finger_distal_error_spk = snnc_runtime::Spikes::new();
+        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
+        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j = [0.0; 1000];
+        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out = [0.0; 1000];
+        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v = *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0;
+        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
+        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j = [0.0; 1200];
+        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out = [0.0; 1200];
+        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v = *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0;
+        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e57_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
+        self.e57_reflexes_control_right_hand_middle_finger_distal_out_j = [0.0; 470];
+        self.e57_reflexes_control_right_hand_middle_finger_distal_out_out = [0.0; 470];
+        self.e57_reflexes_control_right_hand_middle_finger_distal_out_v = *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0;
+        self.e57_reflexes_control_right_hand_middle_finger_distal_out_r = [0.0; 470];
+        self.e57_reflexes_control_right_hand_middle_finger_distal_out_spk = snnc_runtime::Spikes::new();
+        self.probe0_activation = [0.0; 4];
+        self.probe1_commands = [0.0; 9];
+    }
+    /// Steps taken since the start.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Simulated time in seconds.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * DT
+    }
+    /// Advance one step of `DT`.
+    #[inline(never)]
+    pub fn step(&mut self) -> &Outputs {
+        self.steps += 1;
+        let t = self.steps as f64 * DT;
+        let _ = t;
+        // activate (node)
+        {
+            {
+                let pre: [F; 1] = [self.inputs.activate[0]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.activate[1]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[19 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.activate[2]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C38_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[29 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.activate[3]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C51_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[39 + r] = acc[r];
+                }
+            }
+        }
+        // position (node)
+        {
+            {
+                let pre: [F; 1] = [self.inputs.position[0]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C135_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1893 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.position[2]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5692 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.position[3]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9491 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.position[5]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13290 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.position[4]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[17089 + r] = acc[r];
+                }
+            }
+        }
+        // effort (node)
+        {
+            {
+                let pre: [F; 1] = [self.inputs.effort[0]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C136_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1894 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[0]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5283 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[2]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5693 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[2]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9082 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[3]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9492 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[3]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[12881 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[5]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13291 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[5]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C281_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[16680 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[4]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[17090 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = [self.inputs.effort[4]];
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C320_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[20479 + r] = acc[r];
+                }
+            }
+        }
+        // command (node)
+        {
+            self.n3_command_in = [0.0; 9];
+            self.n3_command_in[0] += self.lp4_x[0];
+            self.n3_command_in[1] += self.lp4_x[1];
+            self.n3_command_in[2] += self.lp4_x[2];
+            self.n3_command_in[3] += self.lp4_x[3];
+            self.n3_command_in[4] += self.lp4_x[4];
+            self.n3_command_in[5] += self.lp4_x[5];
+            self.n3_command_in[6] += self.lp4_x[6];
+            self.n3_command_in[7] += self.lp4_x[7];
+            self.n3_command_in[8] += self.lp4_x[8];
+            self.n3_command_in[0] += self.lp4_x[9];
+            self.n3_command_in[2] += self.lp4_x[10];
+            self.n3_command_in[3] += self.lp4_x[11];
+            self.n3_command_in[5] += self.lp4_x[12];
+            self.n3_command_in[4] += self.lp4_x[13];
+            self.outputs.command = self.n3_command_in;
+        }
+        // primitives.hand[cylinder].start (node)
+        {
+            self.n4_primitives_hand_cylinder_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n4_primitives_hand_cylinder_start_in[r] += self.lp3_x[9 + r];
+            }
+            self.n4_primitives_hand_cylinder_start_out = self
+                .n4_primitives_hand_cylinder_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n4_primitives_hand_cylinder_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[3 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[cylinder].opening (node)
+        {
+            self.n5_primitives_hand_cylinder_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n5_primitives_hand_cylinder_opening_in[r] += self.lp3_x[8 + r];
+            }
+            self.n5_primitives_hand_cylinder_opening_out = self
+                .n5_primitives_hand_cylinder_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n5_primitives_hand_cylinder_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C124_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1482 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[cylinder].osc.start (node)
+        {
+            self.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n6_primitives_hand_cylinder_osc_start_in[r] += self.lp3_x[3 + r];
+            }
+            self.n6_primitives_hand_cylinder_osc_start_out = self
+                .n6_primitives_hand_cylinder_osc_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n6_primitives_hand_cylinder_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp1_u[r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n6_primitives_hand_cylinder_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[cylinder].osc.u (node)
+        {
+            self.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n7_primitives_hand_cylinder_osc_u_in[r] += self.lp3_x[r];
+            }
+            self.n7_primitives_hand_cylinder_osc_u_out = self
+                .n7_primitives_hand_cylinder_osc_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n7_primitives_hand_cylinder_osc_u_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[4 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[cylinder].osc.active (node)
+        {
+            self.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
+            for r in 0..1 {
+                self.n8_primitives_hand_cylinder_osc_active_in[r] += self.lp3_x[1 + r];
+            }
+            self.n8_primitives_hand_cylinder_osc_active_out = self
+                .n8_primitives_hand_cylinder_osc_active_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n8_primitives_hand_cylinder_osc_active_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[6 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[cylinder].osc.opening (node)
+        {
+            self.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n9_primitives_hand_cylinder_osc_opening_in[r] += self.lp3_x[2 + r];
+            }
+            self.n9_primitives_hand_cylinder_osc_opening_out = self
+                .n9_primitives_hand_cylinder_osc_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n9_primitives_hand_cylinder_osc_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[8 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[cylinder].osc.kick (node)
+        {
+            self.n10_primitives_hand_cylinder_osc_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n10_primitives_hand_cylinder_osc_kick_in[r] += self.lp1_x[r];
+            }
+            for r in 0..1 {
+                self.n10_primitives_hand_cylinder_osc_kick_in[r] += self.lp2_x[r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n10_primitives_hand_cylinder_osc_kick_in[i],
+            ));
+            let _ = &x;
+            self.n10_primitives_hand_cylinder_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n10_primitives_hand_cylinder_osc_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp0_u[4 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[pinch].start (node)
+        {
+            self.n11_primitives_hand_pinch_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n11_primitives_hand_pinch_start_in[r] += self.lp3_x[19 + r];
+            }
+            self.n11_primitives_hand_pinch_start_out = self
+                .n11_primitives_hand_pinch_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n11_primitives_hand_pinch_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[pinch].opening (node)
+        {
+            self.n12_primitives_hand_pinch_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n12_primitives_hand_pinch_opening_in[r] += self.lp3_x[18 + r];
+            }
+            self.n12_primitives_hand_pinch_opening_out = self
+                .n12_primitives_hand_pinch_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n12_primitives_hand_pinch_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C125_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1483 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[pinch].osc.start (node)
+        {
+            self.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n13_primitives_hand_pinch_osc_start_in[r] += self.lp3_x[13 + r];
+            }
+            self.n13_primitives_hand_pinch_osc_start_out = self
+                .n13_primitives_hand_pinch_osc_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n13_primitives_hand_pinch_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp1_u[1 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n13_primitives_hand_pinch_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[1 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[pinch].osc.u (node)
+        {
+            self.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n14_primitives_hand_pinch_osc_u_in[r] += self.lp3_x[10 + r];
+            }
+            self.n14_primitives_hand_pinch_osc_u_out = self
+                .n14_primitives_hand_pinch_osc_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n14_primitives_hand_pinch_osc_u_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[14 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[pinch].osc.active (node)
+        {
+            self.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
+            for r in 0..1 {
+                self.n15_primitives_hand_pinch_osc_active_in[r] += self.lp3_x[11 + r];
+            }
+            self.n15_primitives_hand_pinch_osc_active_out = self
+                .n15_primitives_hand_pinch_osc_active_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n15_primitives_hand_pinch_osc_active_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[16 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[pinch].osc.opening (node)
+        {
+            self.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n16_primitives_hand_pinch_osc_opening_in[r] += self.lp3_x[12 + r];
+            }
+            self.n16_primitives_hand_pinch_osc_opening_out = self
+                .n16_primitives_hand_pinch_osc_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n16_primitives_hand_pinch_osc_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C24_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[18 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[pinch].osc.kick (node)
+        {
+            self.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n17_primitives_hand_pinch_osc_kick_in[r] += self.lp1_x[1 + r];
+            }
+            for r in 0..1 {
+                self.n17_primitives_hand_pinch_osc_kick_in[r] += self.lp2_x[1 + r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n17_primitives_hand_pinch_osc_kick_in[i],
+            ));
+            let _ = &x;
+            self.n17_primitives_hand_pinch_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n17_primitives_hand_pinch_osc_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp0_u[10 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[sphere].start (node)
+        {
+            self.n18_primitives_hand_sphere_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n18_primitives_hand_sphere_start_in[r] += self.lp3_x[29 + r];
+            }
+            self.n18_primitives_hand_sphere_start_out = self
+                .n18_primitives_hand_sphere_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n18_primitives_hand_sphere_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[23 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[sphere].opening (node)
+        {
+            self.n19_primitives_hand_sphere_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n19_primitives_hand_sphere_opening_in[r] += self.lp3_x[28 + r];
+            }
+            self.n19_primitives_hand_sphere_opening_out = self
+                .n19_primitives_hand_sphere_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n19_primitives_hand_sphere_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C126_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1484 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[sphere].osc.start (node)
+        {
+            self.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n20_primitives_hand_sphere_osc_start_in[r] += self.lp3_x[23 + r];
+            }
+            self.n20_primitives_hand_sphere_osc_start_out = self
+                .n20_primitives_hand_sphere_osc_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n20_primitives_hand_sphere_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp1_u[2 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n20_primitives_hand_sphere_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C29_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[2 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[sphere].osc.u (node)
+        {
+            self.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n21_primitives_hand_sphere_osc_u_in[r] += self.lp3_x[20 + r];
+            }
+            self.n21_primitives_hand_sphere_osc_u_out = self
+                .n21_primitives_hand_sphere_osc_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n21_primitives_hand_sphere_osc_u_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[24 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[sphere].osc.active (node)
+        {
+            self.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
+            for r in 0..1 {
+                self.n22_primitives_hand_sphere_osc_active_in[r] += self.lp3_x[21 + r];
+            }
+            self.n22_primitives_hand_sphere_osc_active_out = self
+                .n22_primitives_hand_sphere_osc_active_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n22_primitives_hand_sphere_osc_active_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C36_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[26 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[sphere].osc.opening (node)
+        {
+            self.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n23_primitives_hand_sphere_osc_opening_in[r] += self.lp3_x[22 + r];
+            }
+            self.n23_primitives_hand_sphere_osc_opening_out = self
+                .n23_primitives_hand_sphere_osc_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n23_primitives_hand_sphere_osc_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C37_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[28 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[sphere].osc.kick (node)
+        {
+            self.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n24_primitives_hand_sphere_osc_kick_in[r] += self.lp1_x[2 + r];
+            }
+            for r in 0..1 {
+                self.n24_primitives_hand_sphere_osc_kick_in[r] += self.lp2_x[2 + r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n24_primitives_hand_sphere_osc_kick_in[i],
+            ));
+            let _ = &x;
+            self.n24_primitives_hand_sphere_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n24_primitives_hand_sphere_osc_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C30_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp0_u[16 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[rest].start (node)
+        {
+            self.n25_primitives_hand_rest_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n25_primitives_hand_rest_start_in[r] += self.lp3_x[39 + r];
+            }
+            self.n25_primitives_hand_rest_start_out = self
+                .n25_primitives_hand_rest_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n25_primitives_hand_rest_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C47_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[33 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[rest].opening (node)
+        {
+            self.n26_primitives_hand_rest_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n26_primitives_hand_rest_opening_in[r] += self.lp3_x[38 + r];
+            }
+            self.n26_primitives_hand_rest_opening_out = self
+                .n26_primitives_hand_rest_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n26_primitives_hand_rest_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C127_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1485 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[rest].osc.start (node)
+        {
+            self.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
+            for r in 0..1 {
+                self.n27_primitives_hand_rest_osc_start_in[r] += self.lp3_x[33 + r];
+            }
+            self.n27_primitives_hand_rest_osc_start_out = self
+                .n27_primitives_hand_rest_osc_start_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n27_primitives_hand_rest_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp1_u[3 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n27_primitives_hand_rest_osc_start_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[3 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[rest].osc.u (node)
+        {
+            self.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n28_primitives_hand_rest_osc_u_in[r] += self.lp3_x[30 + r];
+            }
+            self.n28_primitives_hand_rest_osc_u_out = self
+                .n28_primitives_hand_rest_osc_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n28_primitives_hand_rest_osc_u_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[34 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[rest].osc.active (node)
+        {
+            self.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
+            for r in 0..1 {
+                self.n29_primitives_hand_rest_osc_active_in[r] += self.lp3_x[31 + r];
+            }
+            self.n29_primitives_hand_rest_osc_active_out = self
+                .n29_primitives_hand_rest_osc_active_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n29_primitives_hand_rest_osc_active_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[36 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[rest].osc.opening (node)
+        {
+            self.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.n30_primitives_hand_rest_osc_opening_in[r] += self.lp3_x[32 + r];
+            }
+            self.n30_primitives_hand_rest_osc_opening_out = self
+                .n30_primitives_hand_rest_osc_opening_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n30_primitives_hand_rest_osc_opening_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[38 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[rest].osc.kick (node)
+        {
+            self.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
+            for r in 0..1 {
+                self.n31_primitives_hand_rest_osc_kick_in[r] += self.lp1_x[3 + r];
+            }
+            for r in 0..1 {
+                self.n31_primitives_hand_rest_osc_kick_in[r] += self.lp2_x[3 + r];
+            }
+            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n31_primitives_hand_rest_osc_kick_in[i],
+            ));
+            let _ = &x;
+            self.n31_primitives_hand_rest_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n31_primitives_hand_rest_osc_kick_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp0_u[22 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[thumb].u (node)
+        {
+            self.n32_primitives_finger_thumb_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[242 + r];
+            }
+            for r in 0..1 {
+                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[243 + r];
+            }
+            for r in 0..1 {
+                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[244 + r];
+            }
+            for r in 0..1 {
+                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[245 + r];
+            }
+            self.n32_primitives_finger_thumb_u_out = self
+                .n32_primitives_finger_thumb_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n32_primitives_finger_thumb_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[40 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[thumb].inhibit (node)
+        {
+            self.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self.n33_primitives_finger_thumb_inhibit_in[r] += self.lp3_x[1896 + r];
+            }
+            self.n33_primitives_finger_thumb_inhibit_out = self
+                .n33_primitives_finger_thumb_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n33_primitives_finger_thumb_inhibit_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[42 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[thumb_opposition].u (node)
+        {
+            self.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n34_primitives_finger_thumb_opposition_u_in[r]
+                    += self.lp3_x[448 + r];
+            }
+            for r in 0..1 {
+                self.n34_primitives_finger_thumb_opposition_u_in[r]
+                    += self.lp3_x[449 + r];
+            }
+            for r in 0..1 {
+                self.n34_primitives_finger_thumb_opposition_u_in[r]
+                    += self.lp3_x[450 + r];
+            }
+            for r in 0..1 {
+                self.n34_primitives_finger_thumb_opposition_u_in[r]
+                    += self.lp3_x[451 + r];
+            }
+            self.n34_primitives_finger_thumb_opposition_u_out = self
+                .n34_primitives_finger_thumb_opposition_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n34_primitives_finger_thumb_opposition_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[246 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[thumb_opposition].inhibit (node)
+        {
+            self.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+            self.n35_primitives_finger_thumb_opposition_inhibit_out = self
+                .n35_primitives_finger_thumb_opposition_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n35_primitives_finger_thumb_opposition_inhibit_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C65_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[248 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[index].u (node)
+        {
+            self.n36_primitives_finger_index_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[654 + r];
+            }
+            for r in 0..1 {
+                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[655 + r];
+            }
+            for r in 0..1 {
+                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[656 + r];
+            }
+            for r in 0..1 {
+                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[657 + r];
+            }
+            self.n36_primitives_finger_index_u_out = self
+                .n36_primitives_finger_index_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n36_primitives_finger_index_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C70_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[452 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[index].inhibit (node)
+        {
+            self.n37_primitives_finger_index_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self.n37_primitives_finger_index_inhibit_in[r] += self.lp3_x[5695 + r];
+            }
+            for r in 0..1 {
+                self.n37_primitives_finger_index_inhibit_in[r] += self.lp3_x[9494 + r];
+            }
+            self.n37_primitives_finger_index_inhibit_out = self
+                .n37_primitives_finger_index_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n37_primitives_finger_index_inhibit_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C74_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[454 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[middle].u (node)
+        {
+            self.n38_primitives_finger_middle_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[860 + r];
+            }
+            for r in 0..1 {
+                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[861 + r];
+            }
+            for r in 0..1 {
+                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[862 + r];
+            }
+            for r in 0..1 {
+                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[863 + r];
+            }
+            self.n38_primitives_finger_middle_u_out = self
+                .n38_primitives_finger_middle_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n38_primitives_finger_middle_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C79_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[658 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[middle].inhibit (node)
+        {
+            self.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self.n39_primitives_finger_middle_inhibit_in[r] += self.lp3_x[13293 + r];
+            }
+            for r in 0..1 {
+                self.n39_primitives_finger_middle_inhibit_in[r] += self.lp3_x[17092 + r];
+            }
+            self.n39_primitives_finger_middle_inhibit_out = self
+                .n39_primitives_finger_middle_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n39_primitives_finger_middle_inhibit_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C83_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[660 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[ring].u (node)
+        {
+            self.n40_primitives_finger_ring_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1066 + r];
+            }
+            for r in 0..1 {
+                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1067 + r];
+            }
+            for r in 0..1 {
+                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1068 + r];
+            }
+            for r in 0..1 {
+                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1069 + r];
+            }
+            self.n40_primitives_finger_ring_u_out = self.n40_primitives_finger_ring_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n40_primitives_finger_ring_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C88_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[864 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[ring].inhibit (node)
+        {
+            self.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
+            self.n41_primitives_finger_ring_inhibit_out = self
+                .n41_primitives_finger_ring_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n41_primitives_finger_ring_inhibit_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[866 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[pinky].u (node)
+        {
+            self.n42_primitives_finger_pinky_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1272 + r];
+            }
+            for r in 0..1 {
+                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1273 + r];
+            }
+            for r in 0..1 {
+                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1274 + r];
+            }
+            for r in 0..1 {
+                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1275 + r];
+            }
+            self.n42_primitives_finger_pinky_u_out = self
+                .n42_primitives_finger_pinky_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n42_primitives_finger_pinky_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1070 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[pinky].inhibit (node)
+        {
+            self.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
+            self.n43_primitives_finger_pinky_inhibit_out = self
+                .n43_primitives_finger_pinky_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n43_primitives_finger_pinky_inhibit_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C101_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[1072 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[finger_spread].u (node)
+        {
+            self.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1478 + r];
+            }
+            for r in 0..1 {
+                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1479 + r];
+            }
+            for r in 0..1 {
+                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1480 + r];
+            }
+            for r in 0..1 {
+                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1481 + r];
+            }
+            self.n44_primitives_finger_finger_spread_u_out = self
+                .n44_primitives_finger_finger_spread_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n44_primitives_finger_finger_spread_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1276 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.finger[finger_spread].inhibit (node)
+        {
+            self.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+            self.n45_primitives_finger_finger_spread_inhibit_out = self
+                .n45_primitives_finger_finger_spread_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n45_primitives_finger_finger_spread_inhibit_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C110_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[1278 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Thumb_Flexion].position (node)
+        {
+            self.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+            for r in 0..1 {
+                self.n46_reflexes_contact_right_hand_thumb_flexion_position_in[r]
+                    += self.lp3_x[1893 + r];
+            }
+            self.n46_reflexes_contact_right_hand_thumb_flexion_position_out = self
+                .n46_reflexes_contact_right_hand_thumb_flexion_position_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n46_reflexes_contact_right_hand_thumb_flexion_position_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C128_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[1486 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Thumb_Flexion].effort (node)
+        {
+            self.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n47_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
+                    += self.lp3_x[1894 + r];
+            }
+            self.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = self
+                .n47_reflexes_contact_right_hand_thumb_flexion_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n47_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C130_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1490 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Thumb_Flexion].release (node)
+        {
+            self.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+            for r in 0..1 {
+                self.n48_reflexes_contact_right_hand_thumb_flexion_release_in[r]
+                    += self.lp3_x[1895 + r];
+            }
+            self.n48_reflexes_contact_right_hand_thumb_flexion_release_out = self
+                .n48_reflexes_contact_right_hand_thumb_flexion_release_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n48_reflexes_contact_right_hand_thumb_flexion_release_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[1692 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Thumb_Flexion].contact (node)
+        {
+            self.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n49_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
+                    += self.lp3_x[1892 + r];
+            }
+            self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = self
+                .n49_reflexes_contact_right_hand_thumb_flexion_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C138_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1896 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[2099 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
+        {
+            self.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n50_reflexes_contact_right_hand_thumb_flexion_one_in[i],
+            ));
+            let _ = &x;
+            self.n50_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n50_reflexes_contact_right_hand_thumb_flexion_one_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1491 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+        {
+            self.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n51_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                    += self.lp3_x[2099 + r];
+            }
+            self.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = self
+                .n51_reflexes_gate_right_hand_thumb_flexion_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n51_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C140_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[1898 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
+        {
+            self.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+            for r in 0..1 {
+                self.n52_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                    += self.lp3_x[2098 + r];
+            }
+            self.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = self
+                .n52_reflexes_gate_right_hand_thumb_flexion_gate_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n52_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5284 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
+        {
+            self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
+            ));
+            let _ = &x;
+            self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C139_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[1897 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
+        {
+            self.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+            for r in 0..1 {
+                self.n54_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                    += self.lp3_x[5282 + r];
+            }
+            self.n54_reflexes_control_right_hand_thumb_flexion_target_out = self
+                .n54_reflexes_control_right_hand_thumb_flexion_target_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n54_reflexes_control_right_hand_thumb_flexion_target_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C143_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[2100 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
+        {
+            self.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n55_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                    += self.lp3_x[5283 + r];
+            }
+            self.n55_reflexes_control_right_hand_thumb_flexion_effort_out = self
+                .n55_reflexes_control_right_hand_thumb_flexion_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n55_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[2101 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
+        {
+            self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                    += self.lp3_x[5284 + r];
+            }
+            self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = self
+                .n56_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                });
+                let mut acc = [0.0; 500];
+                snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
+                for r in 0..500 {
+                    self.lp3_u[4310 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[4810 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C161_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[4811 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                });
+                let mut acc = [0.0; 470];
+                snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+                for r in 0..470 {
+                    self.lp3_u[4812 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
+        {
+            self.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+            for r in 0..1 {
+                self.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                    += self.lp3_x[4309 + r];
+            }
+            self.n57_reflexes_control_right_hand_thumb_flexion_y_out = self
+                .n57_reflexes_control_right_hand_thumb_flexion_y_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n57_reflexes_control_right_hand_thumb_flexion_y_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp4_u[9 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (node)
+        {
+            self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
+                    += self.lp3_x[3103 + r];
+            }
+            self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = self
+                .n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[4 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (node)
+        {
+            self.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
+                    += self.lp3_x[4810 + r];
+            }
+            self.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = self
+                .n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
+                });
+                let mut acc = [0.0; 1000];
+                snnc_runtime::decode::dense(C147_COLS, &pre, &mut acc);
+                for r in 0..1000 {
+                    self.lp3_u[2102 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (node)
+        {
+            self.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+            for r in 0..1 {
+                self.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
+                    += self.lp3_x[3102 + r];
+            }
+            self.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = self
+                .n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[4307 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (node)
+        {
+            self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
+                    += self.lp3_x[4305 + r];
+            }
+            self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = self
+                .n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp5_u[r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (node)
+        {
+            self.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
+                    += self.lp3_x[4811 + r];
+            }
+            self.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = self
+                .n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
+                });
+                let mut acc = [0.0; 1200];
+                snnc_runtime::decode::dense(C152_COLS, &pre, &mut acc);
+                for r in 0..1200 {
+                    self.lp3_u[3104 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (node)
+        {
+            self.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+            for r in 0..1 {
+                self.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
+                    += self.lp3_x[4304 + r];
+            }
+            self.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = self
+                .n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[4308 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.target[Right_Hand_Thumb_Flexion] (node)
+        {
+            self.n64_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n64_reflexes_target_right_hand_thumb_flexion_in[i],
+            ));
+            let _ = &x;
+            self.n64_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
+                self.params.effort_target_right_hand_thumb_flexion,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n64_reflexes_target_right_hand_thumb_flexion_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C163_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5282 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
+        {
+            self.n65_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+            for r in 0..1 {
+                self.n65_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                    += self.lp3_x[5692 + r];
+            }
+            self.n65_reflexes_contact_right_hand_index_finger_distal_position_out = self
+                .n65_reflexes_contact_right_hand_index_finger_distal_position_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n65_reflexes_contact_right_hand_index_finger_distal_position_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[5285 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
+        {
+            self.n66_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n66_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                    += self.lp3_x[5693 + r];
+            }
+            self.n66_reflexes_contact_right_hand_index_finger_distal_effort_out = self
+                .n66_reflexes_contact_right_hand_index_finger_distal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n66_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5289 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
+        {
+            self.n67_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+            for r in 0..1 {
+                self.n67_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                    += self.lp3_x[5694 + r];
+            }
+            self.n67_reflexes_contact_right_hand_index_finger_distal_release_out = self
+                .n67_reflexes_contact_right_hand_index_finger_distal_release_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n67_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[5491 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
+        {
+            self.n68_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n68_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                    += self.lp3_x[5691 + r];
+            }
+            self.n68_reflexes_contact_right_hand_index_finger_distal_contact_out = self
+                .n68_reflexes_contact_right_hand_index_finger_distal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n68_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5695 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n68_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5898 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
+        {
+            self.n69_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n69_reflexes_contact_right_hand_index_finger_distal_one_in[i],
+            ));
+            let _ = &x;
+            self.n69_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n69_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C170_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5290 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
+        {
+            self.n70_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n70_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                    += self.lp3_x[5898 + r];
+            }
+            self.n70_reflexes_gate_right_hand_index_finger_distal_contact_out = self
+                .n70_reflexes_gate_right_hand_index_finger_distal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n70_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[5697 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
+        {
+            self.n71_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+            for r in 0..1 {
+                self.n71_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                    += self.lp3_x[5897 + r];
+            }
+            self.n71_reflexes_gate_right_hand_index_finger_distal_gate_out = self
+                .n71_reflexes_gate_right_hand_index_finger_distal_gate_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n71_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9083 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
+        {
+            self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
+            ));
+            let _ = &x;
+            self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5696 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
+        {
+            self.n73_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+            for r in 0..1 {
+                self.n73_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                    += self.lp3_x[9081 + r];
+            }
+            self.n73_reflexes_control_right_hand_index_finger_distal_target_out = self
+                .n73_reflexes_control_right_hand_index_finger_distal_target_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n73_reflexes_control_right_hand_index_finger_distal_target_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5899 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
+        {
+            self.n74_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n74_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                    += self.lp3_x[9082 + r];
+            }
+            self.n74_reflexes_control_right_hand_index_finger_distal_effort_out = self
+                .n74_reflexes_control_right_hand_index_finger_distal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n74_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C183_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[5900 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
+        {
+            self.n75_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self.n75_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                    += self.lp3_x[9083 + r];
+            }
+            self.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out = self
+                .n75_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 500];
+                snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
+                for r in 0..500 {
+                    self.lp3_u[8109 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[8609 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C200_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[8610 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 470];
+                snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
+                for r in 0..470 {
+                    self.lp3_u[8611 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
+        {
+            self.n76_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+            for r in 0..1 {
+                self.n76_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                    += self.lp3_x[8108 + r];
+            }
+            self.n76_reflexes_control_right_hand_index_finger_distal_y_out = self
+                .n76_reflexes_control_right_hand_index_finger_distal_y_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n76_reflexes_control_right_hand_index_finger_distal_y_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp4_u[10 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (node)
+        {
+            self.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
+                    += self.lp3_x[6902 + r];
+            }
+            self.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = self
+                .n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[6 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (node)
+        {
+            self.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
+                    += self.lp3_x[8609 + r];
+            }
+            self.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = self
+                .n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
+                });
+                let mut acc = [0.0; 1000];
+                snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
+                for r in 0..1000 {
+                    self.lp3_u[5901 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (node)
+        {
+            self.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
+                    += self.lp3_x[6901 + r];
+            }
+            self.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = self
+                .n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[8106 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (node)
+        {
+            self.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
+                    += self.lp3_x[8104 + r];
+            }
+            self.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = self
+                .n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp5_u[2 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (node)
+        {
+            self.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
+                    += self.lp3_x[8610 + r];
+            }
+            self.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = self
+                .n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
+                });
+                let mut acc = [0.0; 1200];
+                snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
+                for r in 0..1200 {
+                    self.lp3_u[6903 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (node)
+        {
+            self.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
+                    += self.lp3_x[8103 + r];
+            }
+            self.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = self
+                .n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[8107 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
+        {
+            self.n83_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n83_reflexes_target_right_hand_index_finger_distal_in[i],
+            ));
+            let _ = &x;
+            self.n83_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+                self.params.effort_target_right_hand_index_finger_distal,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n83_reflexes_target_right_hand_index_finger_distal_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9081 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
+        {
+            self.n84_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+            for r in 0..1 {
+                self.n84_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                    += self.lp3_x[9491 + r];
+            }
+            self.n84_reflexes_contact_right_hand_index_finger_proximal_position_out = self
+                .n84_reflexes_contact_right_hand_index_finger_proximal_position_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n84_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[9084 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
+        {
+            self.n85_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n85_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                    += self.lp3_x[9492 + r];
+            }
+            self.n85_reflexes_contact_right_hand_index_finger_proximal_effort_out = self
+                .n85_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n85_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9088 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
+        {
+            self.n86_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+            for r in 0..1 {
+                self.n86_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                    += self.lp3_x[9493 + r];
+            }
+            self.n86_reflexes_contact_right_hand_index_finger_proximal_release_out = self
+                .n86_reflexes_contact_right_hand_index_finger_proximal_release_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n86_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[9290 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
+        {
+            self.n87_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n87_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                    += self.lp3_x[9490 + r];
+            }
+            self.n87_reflexes_contact_right_hand_index_finger_proximal_contact_out = self
+                .n87_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n87_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9494 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n87_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9697 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
+        {
+            self.n88_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n88_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
+            ));
+            let _ = &x;
+            self.n88_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n88_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9089 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
+        {
+            self.n89_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n89_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                    += self.lp3_x[9697 + r];
+            }
+            self.n89_reflexes_gate_right_hand_index_finger_proximal_contact_out = self
+                .n89_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n89_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[9496 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
+        {
+            self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+            for r in 0..1 {
+                self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                    += self.lp3_x[9696 + r];
+            }
+            self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_out = self
+                .n90_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C243_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[12882 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
+        {
+            self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
+            ));
+            let _ = &x;
+            self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9495 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
+        {
+            self.n92_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+            for r in 0..1 {
+                self.n92_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                    += self.lp3_x[12880 + r];
+            }
+            self.n92_reflexes_control_right_hand_index_finger_proximal_target_out = self
+                .n92_reflexes_control_right_hand_index_finger_proximal_target_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n92_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9698 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
+        {
+            self.n93_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n93_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                    += self.lp3_x[12881 + r];
+            }
+            self.n93_reflexes_control_right_hand_index_finger_proximal_effort_out = self
+                .n93_reflexes_control_right_hand_index_finger_proximal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n93_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[9699 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
+        {
+            self.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                    += self.lp3_x[12882 + r];
+            }
+            self.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out = self
+                .n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 500];
+                snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+                for r in 0..500 {
+                    self.lp3_u[11908 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[12408 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[12409 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 470];
+                snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
+                for r in 0..470 {
+                    self.lp3_u[12410 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
+        {
+            self.n95_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+            for r in 0..1 {
+                self.n95_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                    += self.lp3_x[11907 + r];
+            }
+            self.n95_reflexes_control_right_hand_index_finger_proximal_y_out = self
+                .n95_reflexes_control_right_hand_index_finger_proximal_y_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n95_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp4_u[11 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (node)
+        {
+            self.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
+                    += self.lp3_x[10701 + r];
+            }
+            self.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = self
+                .n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[8 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (node)
+        {
+            self.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
+                    += self.lp3_x[12408 + r];
+            }
+            self
+                .n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = self
+                .n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
+                });
+                let mut acc = [0.0; 1000];
+                snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
+                for r in 0..1000 {
+                    self.lp3_u[9700 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (node)
+        {
+            self.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
+                    += self.lp3_x[10700 + r];
+            }
+            self
+                .n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = self
+                .n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[11905 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (node)
+        {
+            self.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
+                    += self.lp3_x[11903 + r];
+            }
+            self.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = self
+                .n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp5_u[4 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (node)
+        {
+            self
+                .n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
+                    += self.lp3_x[12409 + r];
+            }
+            self
+                .n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = self
+                .n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
+                });
+                let mut acc = [0.0; 1200];
+                snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+                for r in 0..1200 {
+                    self.lp3_u[10702 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (node)
+        {
+            self
+                .n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
+                    += self.lp3_x[11902 + r];
+            }
+            self
+                .n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = self
+                .n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[11906 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
+        {
+            self.n102_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n102_reflexes_target_right_hand_index_finger_proximal_in[i],
+            ));
+            let _ = &x;
+            self.n102_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+                self.params.effort_target_right_hand_index_finger_proximal,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n102_reflexes_target_right_hand_index_finger_proximal_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C241_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[12880 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
+        {
+            self.n103_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n103_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                    += self.lp3_x[13290 + r];
+            }
+            self.n103_reflexes_contact_right_hand_middle_finger_proximal_position_out = self
+                .n103_reflexes_contact_right_hand_middle_finger_proximal_position_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n103_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[12883 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
+        {
+            self.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                    += self.lp3_x[13291 + r];
+            }
+            self.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out = self
+                .n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[12887 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
+        {
+            self.n105_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n105_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                    += self.lp3_x[13292 + r];
+            }
+            self.n105_reflexes_contact_right_hand_middle_finger_proximal_release_out = self
+                .n105_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n105_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[13089 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
+        {
+            self.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                    += self.lp3_x[13289 + r];
+            }
+            self.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out = self
+                .n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13293 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13496 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
+        {
+            self.n107_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n107_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
+            ));
+            let _ = &x;
+            self.n107_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n107_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[12888 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
+        {
+            self.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                    += self.lp3_x[13496 + r];
+            }
+            self.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out = self
+                .n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[13295 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
+        {
+            self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+            for r in 0..1 {
+                self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                    += self.lp3_x[13495 + r];
+            }
+            self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out = self
+                .n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C282_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[16681 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
+        {
+            self.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
+            ));
+            let _ = &x;
+            self.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13294 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
+        {
+            self.n111_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+            for r in 0..1 {
+                self.n111_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                    += self.lp3_x[16679 + r];
+            }
+            self.n111_reflexes_control_right_hand_middle_finger_proximal_target_out = self
+                .n111_reflexes_control_right_hand_middle_finger_proximal_target_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n111_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13497 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
+        {
+            self.n112_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n112_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                    += self.lp3_x[16680 + r];
+            }
+            self.n112_reflexes_control_right_hand_middle_finger_proximal_effort_out = self
+                .n112_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n112_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[13498 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
+        {
+            self.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                    += self.lp3_x[16681 + r];
+            }
+            self.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = self
+                .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 500];
+                snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
+                for r in 0..500 {
+                    self.lp3_u[15707 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[16207 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[16208 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 470];
+                snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
+                for r in 0..470 {
+                    self.lp3_u[16209 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
+        {
+            self.n114_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+            for r in 0..1 {
+                self.n114_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                    += self.lp3_x[15706 + r];
+            }
+            self.n114_reflexes_control_right_hand_middle_finger_proximal_y_out = self
+                .n114_reflexes_control_right_hand_middle_finger_proximal_y_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n114_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C283_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp4_u[12 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (node)
+        {
+            self.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
+                    += self.lp3_x[14500 + r];
+            }
+            self.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = self
+                .n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[10 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (node)
+        {
+            self
+                .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
+                    += self.lp3_x[16207 + r];
+            }
+            self
+                .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = self
+                .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
+                });
+                let mut acc = [0.0; 1000];
+                snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+                for r in 0..1000 {
+                    self.lp3_u[13499 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (node)
+        {
+            self
+                .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
+                    += self.lp3_x[14499 + r];
+            }
+            self
+                .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = self
+                .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[15704 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (node)
+        {
+            self.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
+                    += self.lp3_x[15702 + r];
+            }
+            self.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = self
+                .n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C267_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp5_u[6 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (node)
+        {
+            self
+                .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
+                    += self.lp3_x[16208 + r];
+            }
+            self
+                .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = self
+                .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
+                });
+                let mut acc = [0.0; 1200];
+                snnc_runtime::decode::dense(C269_COLS, &pre, &mut acc);
+                for r in 0..1200 {
+                    self.lp3_u[14501 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (node)
+        {
+            self
+                .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
+                    += self.lp3_x[15701 + r];
+            }
+            self
+                .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = self
+                .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[15705 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
+        {
+            self.n121_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n121_reflexes_target_right_hand_middle_finger_proximal_in[i],
+            ));
+            let _ = &x;
+            self.n121_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+                self.params.effort_target_right_hand_middle_finger_proximal,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n121_reflexes_target_right_hand_middle_finger_proximal_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[16679 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
+        {
+            self.n122_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+            for r in 0..1 {
+                self.n122_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                    += self.lp3_x[17089 + r];
+            }
+            self.n122_reflexes_contact_right_hand_middle_finger_distal_position_out = self
+                .n122_reflexes_contact_right_hand_middle_finger_distal_position_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n122_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+                });
+                let mut acc = [0.0; 2];
+                snnc_runtime::decode::dense(C284_COLS, &pre, &mut acc);
+                for r in 0..2 {
+                    self.lp3_u[16682 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
+        {
+            self.n123_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n123_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                    += self.lp3_x[17090 + r];
+            }
+            self.n123_reflexes_contact_right_hand_middle_finger_distal_effort_out = self
+                .n123_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n123_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C286_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[16686 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
+        {
+            self.n124_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+            for r in 0..1 {
+                self.n124_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                    += self.lp3_x[17091 + r];
+            }
+            self.n124_reflexes_contact_right_hand_middle_finger_distal_release_out = self
+                .n124_reflexes_contact_right_hand_middle_finger_distal_release_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n124_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C289_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[16888 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
+        {
+            self.n125_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n125_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                    += self.lp3_x[17088 + r];
+            }
+            self.n125_reflexes_contact_right_hand_middle_finger_distal_contact_out = self
+                .n125_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n125_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[17092 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n125_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C298_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[17295 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
+        {
+            self.n126_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n126_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
+            ));
+            let _ = &x;
+            self.n126_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n126_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[16687 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (node)
+        {
+            self.n127_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+            for r in 0..1 {
+                self.n127_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                    += self.lp3_x[17295 + r];
+            }
+            self.n127_reflexes_gate_right_hand_middle_finger_distal_contact_out = self
+                .n127_reflexes_gate_right_hand_middle_finger_distal_contact_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n127_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
+                });
+                let mut acc = [0.0; 200];
+                snnc_runtime::decode::dense(C296_COLS, &pre, &mut acc);
+                for r in 0..200 {
+                    self.lp3_u[17094 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (node)
+        {
+            self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+            for r in 0..1 {
+                self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
+                    += self.lp3_x[17294 + r];
+            }
+            self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_out = self
+                .n128_reflexes_gate_right_hand_middle_finger_distal_gate_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C321_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[20480 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (node)
+        {
+            self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
+            ));
+            let _ = &x;
+            self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+                1.0f64,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[17093 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].target (node)
+        {
+            self.n130_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+            for r in 0..1 {
+                self.n130_reflexes_control_right_hand_middle_finger_distal_target_in[r]
+                    += self.lp3_x[20478 + r];
+            }
+            self.n130_reflexes_control_right_hand_middle_finger_distal_target_out = self
+                .n130_reflexes_control_right_hand_middle_finger_distal_target_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n130_reflexes_control_right_hand_middle_finger_distal_target_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C299_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[17296 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].effort (node)
+        {
+            self.n131_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+            for r in 0..1 {
+                self.n131_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
+                    += self.lp3_x[20479 + r];
+            }
+            self.n131_reflexes_control_right_hand_middle_finger_distal_effort_out = self
+                .n131_reflexes_control_right_hand_middle_finger_distal_effort_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n131_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[17297 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (node)
+        {
+            self.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+            for r in 0..1 {
+                self.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
+                    += self.lp3_x[20480 + r];
+            }
+            self.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out = self
+                .n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 500];
+                snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
+                for r in 0..500 {
+                    self.lp3_u[19506 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C316_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[20006 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[20007 + r] = acc[r];
+                }
+            }
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                });
+                let mut acc = [0.0; 470];
+                snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
+                for r in 0..470 {
+                    self.lp3_u[20008 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].y (node)
+        {
+            self.n133_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+            for r in 0..1 {
+                self.n133_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+                    += self.lp3_x[19505 + r];
+            }
+            self.n133_reflexes_control_right_hand_middle_finger_distal_y_out = self
+                .n133_reflexes_control_right_hand_middle_finger_distal_y_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n133_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp4_u[13 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (node)
+        {
+            self.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in[r]
+                    += self.lp3_x[18299 + r];
+            }
+            self.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = self
+                .n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C301_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp2_u[12 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (node)
+        {
+            self.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in[r]
+                    += self.lp3_x[20006 + r];
+            }
+            self
+                .n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = self
+                .n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out[r]
+                });
+                let mut acc = [0.0; 1000];
+                snnc_runtime::decode::dense(C303_COLS, &pre, &mut acc);
+                for r in 0..1000 {
+                    self.lp3_u[17298 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (node)
+        {
+            self.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in[r]
+                    += self.lp3_x[18298 + r];
+            }
+            self
+                .n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = self
+                .n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C312_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[19503 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (node)
+        {
+            self.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
+            for r in 0..1 {
+                self.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in[r]
+                    += self.lp3_x[19501 + r];
+            }
+            self.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = self
+                .n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C306_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp5_u[8 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (node)
+        {
+            self.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in[r]
+                    += self.lp3_x[20007 + r];
+            }
+            self
+                .n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = self
+                .n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out[r]
+                });
+                let mut acc = [0.0; 1200];
+                snnc_runtime::decode::dense(C308_COLS, &pre, &mut acc);
+                for r in 0..1200 {
+                    self.lp3_u[18300 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (node)
+        {
+            self.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in[r]
+                    += self.lp3_x[19500 + r];
+            }
+            self
+                .n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = self
+                .n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in;
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self
+                        .n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C313_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[19504 + r] = acc[r];
+                }
+            }
+        }
+        // reflexes.target[Right_Hand_Middle_Finger_Distal] (node)
+        {
+            self.n140_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+                self.n140_reflexes_target_right_hand_middle_finger_distal_in[i],
+            ));
+            let _ = &x;
+            self.n140_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+                self.params.effort_target_right_hand_middle_finger_distal,
+            );
+            {
+                let pre: [F; 1] = core::array::from_fn(|r| {
+                    self.n140_reflexes_target_right_hand_middle_finger_distal_out[r]
+                });
+                let mut acc = [0.0; 1];
+                snnc_runtime::decode::dense(C319_COLS, &pre, &mut acc);
+                for r in 0..1 {
+                    self.lp3_u[20478 + r] = acc[r];
+                }
+            }
+        }
+        // primitives.hand[cylinder].osc.osc (ensemble, 200 neurons)
+        {
+            self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e0_primitives_hand_cylinder_osc_osc_in[r] += self.lp0_x[r];
+            }
+            for r in 0..2 {
+                self.e0_primitives_hand_cylinder_osc_osc_in[r] += self.lp0_x[2 + r];
+            }
+            for r in 0..2 {
+                self.e0_primitives_hand_cylinder_osc_osc_in[r] += self.lp0_x[4 + r];
+            }
+            snnc_runtime::decode::encode(
+                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
+                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
+                &self.e0_primitives_hand_cylinder_osc_osc_in,
+                &mut self.e0_primitives_hand_cylinder_osc_osc_j,
+            );
+            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF
+                .step(
+                    &self.e0_primitives_hand_cylinder_osc_osc_j,
+                    &mut self.e0_primitives_hand_cylinder_osc_osc_v,
+                    &mut self.e0_primitives_hand_cylinder_osc_osc_r,
+                    &mut self.e0_primitives_hand_cylinder_osc_osc_out,
+                    &mut self.e0_primitives_hand_cylinder_osc_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS,
+                &self.e0_primitives_hand_cylinder_osc_osc_spk,
+                &mut self.e0_primitives_hand_cylinder_osc_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp0_u[r] = self.e0_primitives_hand_cylinder_osc_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp0_u[2 + r] = self.e0_primitives_hand_cylinder_osc_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[r] = self.e0_primitives_hand_cylinder_osc_osc_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1 + r] = self.e0_primitives_hand_cylinder_osc_osc_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[2 + r] = self.e0_primitives_hand_cylinder_osc_osc_acc[6 + r];
+            }
+        }
+        // primitives.hand[cylinder].state (ensemble, 200 neurons)
+        {
+            self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
+            for r in 0..2 {
+                self.e1_primitives_hand_cylinder_state_in[r] += self.lp3_x[4 + r];
+            }
+            for r in 0..2 {
+                self.e1_primitives_hand_cylinder_state_in[r] += self.lp3_x[6 + r];
+            }
+            snnc_runtime::decode::encode(
+                E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
+                E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
+                &self.e1_primitives_hand_cylinder_state_in,
+                &mut self.e1_primitives_hand_cylinder_state_j,
+            );
+            E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF
+                .step(
+                    &self.e1_primitives_hand_cylinder_state_j,
+                    &mut self.e1_primitives_hand_cylinder_state_v,
+                    &mut self.e1_primitives_hand_cylinder_state_r,
+                    &mut self.e1_primitives_hand_cylinder_state_out,
+                    &mut self.e1_primitives_hand_cylinder_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS,
+                &self.e1_primitives_hand_cylinder_state_spk,
+                &mut self.e1_primitives_hand_cylinder_state_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[242 + r] = self.e1_primitives_hand_cylinder_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[448 + r] = self.e1_primitives_hand_cylinder_state_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[654 + r] = self.e1_primitives_hand_cylinder_state_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[860 + r] = self.e1_primitives_hand_cylinder_state_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1066 + r] = self.e1_primitives_hand_cylinder_state_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1272 + r] = self.e1_primitives_hand_cylinder_state_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1478 + r] = self.e1_primitives_hand_cylinder_state_acc[6 + r];
+            }
+        }
+        // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
+        {
+            self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e2_primitives_hand_pinch_osc_osc_in[r] += self.lp0_x[6 + r];
+            }
+            for r in 0..2 {
+                self.e2_primitives_hand_pinch_osc_osc_in[r] += self.lp0_x[8 + r];
+            }
+            for r in 0..2 {
+                self.e2_primitives_hand_pinch_osc_osc_in[r] += self.lp0_x[10 + r];
+            }
+            snnc_runtime::decode::encode(
+                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
+                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
+                &self.e2_primitives_hand_pinch_osc_osc_in,
+                &mut self.e2_primitives_hand_pinch_osc_osc_j,
+            );
+            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF
+                .step(
+                    &self.e2_primitives_hand_pinch_osc_osc_j,
+                    &mut self.e2_primitives_hand_pinch_osc_osc_v,
+                    &mut self.e2_primitives_hand_pinch_osc_osc_r,
+                    &mut self.e2_primitives_hand_pinch_osc_osc_out,
+                    &mut self.e2_primitives_hand_pinch_osc_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS,
+                &self.e2_primitives_hand_pinch_osc_osc_spk,
+                &mut self.e2_primitives_hand_pinch_osc_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp0_u[6 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp0_u[8 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[10 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[11 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[12 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[6 + r];
+            }
+        }
+        // primitives.hand[pinch].state (ensemble, 200 neurons)
+        {
+            self.e3_primitives_hand_pinch_state_in = [0.0; 2];
+            for r in 0..2 {
+                self.e3_primitives_hand_pinch_state_in[r] += self.lp3_x[14 + r];
+            }
+            for r in 0..2 {
+                self.e3_primitives_hand_pinch_state_in[r] += self.lp3_x[16 + r];
+            }
+            snnc_runtime::decode::encode(
+                E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
+                E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
+                &self.e3_primitives_hand_pinch_state_in,
+                &mut self.e3_primitives_hand_pinch_state_j,
+            );
+            E3_PRIMITIVES_HAND_PINCH_STATE_LIF
+                .step(
+                    &self.e3_primitives_hand_pinch_state_j,
+                    &mut self.e3_primitives_hand_pinch_state_v,
+                    &mut self.e3_primitives_hand_pinch_state_r,
+                    &mut self.e3_primitives_hand_pinch_state_out,
+                    &mut self.e3_primitives_hand_pinch_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E3_PRIMITIVES_HAND_PINCH_STATE_COLS,
+                &self.e3_primitives_hand_pinch_state_spk,
+                &mut self.e3_primitives_hand_pinch_state_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[243 + r] = self.e3_primitives_hand_pinch_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[449 + r] = self.e3_primitives_hand_pinch_state_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[655 + r] = self.e3_primitives_hand_pinch_state_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[861 + r] = self.e3_primitives_hand_pinch_state_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1067 + r] = self.e3_primitives_hand_pinch_state_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1273 + r] = self.e3_primitives_hand_pinch_state_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1479 + r] = self.e3_primitives_hand_pinch_state_acc[6 + r];
+            }
+        }
+        // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
+        {
+            self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e4_primitives_hand_sphere_osc_osc_in[r] += self.lp0_x[12 + r];
+            }
+            for r in 0..2 {
+                self.e4_primitives_hand_sphere_osc_osc_in[r] += self.lp0_x[14 + r];
+            }
+            for r in 0..2 {
+                self.e4_primitives_hand_sphere_osc_osc_in[r] += self.lp0_x[16 + r];
+            }
+            snnc_runtime::decode::encode(
+                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
+                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
+                &self.e4_primitives_hand_sphere_osc_osc_in,
+                &mut self.e4_primitives_hand_sphere_osc_osc_j,
+            );
+            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF
+                .step(
+                    &self.e4_primitives_hand_sphere_osc_osc_j,
+                    &mut self.e4_primitives_hand_sphere_osc_osc_v,
+                    &mut self.e4_primitives_hand_sphere_osc_osc_r,
+                    &mut self.e4_primitives_hand_sphere_osc_osc_out,
+                    &mut self.e4_primitives_hand_sphere_osc_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS,
+                &self.e4_primitives_hand_sphere_osc_osc_spk,
+                &mut self.e4_primitives_hand_sphere_osc_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp0_u[12 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp0_u[14 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[20 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[21 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[22 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[6 + r];
+            }
+        }
+        // primitives.hand[sphere].state (ensemble, 200 neurons)
+        {
+            self.e5_primitives_hand_sphere_state_in = [0.0; 2];
+            for r in 0..2 {
+                self.e5_primitives_hand_sphere_state_in[r] += self.lp3_x[24 + r];
+            }
+            for r in 0..2 {
+                self.e5_primitives_hand_sphere_state_in[r] += self.lp3_x[26 + r];
+            }
+            snnc_runtime::decode::encode(
+                E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
+                E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
+                &self.e5_primitives_hand_sphere_state_in,
+                &mut self.e5_primitives_hand_sphere_state_j,
+            );
+            E5_PRIMITIVES_HAND_SPHERE_STATE_LIF
+                .step(
+                    &self.e5_primitives_hand_sphere_state_j,
+                    &mut self.e5_primitives_hand_sphere_state_v,
+                    &mut self.e5_primitives_hand_sphere_state_r,
+                    &mut self.e5_primitives_hand_sphere_state_out,
+                    &mut self.e5_primitives_hand_sphere_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E5_PRIMITIVES_HAND_SPHERE_STATE_COLS,
+                &self.e5_primitives_hand_sphere_state_spk,
+                &mut self.e5_primitives_hand_sphere_state_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[244 + r] = self.e5_primitives_hand_sphere_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[450 + r] = self.e5_primitives_hand_sphere_state_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[656 + r] = self.e5_primitives_hand_sphere_state_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[862 + r] = self.e5_primitives_hand_sphere_state_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1068 + r] = self.e5_primitives_hand_sphere_state_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1274 + r] = self.e5_primitives_hand_sphere_state_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1480 + r] = self.e5_primitives_hand_sphere_state_acc[6 + r];
+            }
+        }
+        // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
+        {
+            self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
+            for r in 0..2 {
+                self.e6_primitives_hand_rest_osc_osc_in[r] += self.lp0_x[18 + r];
+            }
+            for r in 0..2 {
+                self.e6_primitives_hand_rest_osc_osc_in[r] += self.lp0_x[20 + r];
+            }
+            for r in 0..2 {
+                self.e6_primitives_hand_rest_osc_osc_in[r] += self.lp0_x[22 + r];
+            }
+            snnc_runtime::decode::encode(
+                E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
+                E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
+                &self.e6_primitives_hand_rest_osc_osc_in,
+                &mut self.e6_primitives_hand_rest_osc_osc_j,
+            );
+            E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF
+                .step(
+                    &self.e6_primitives_hand_rest_osc_osc_j,
+                    &mut self.e6_primitives_hand_rest_osc_osc_v,
+                    &mut self.e6_primitives_hand_rest_osc_osc_r,
+                    &mut self.e6_primitives_hand_rest_osc_osc_out,
+                    &mut self.e6_primitives_hand_rest_osc_osc_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS,
+                &self.e6_primitives_hand_rest_osc_osc_spk,
+                &mut self.e6_primitives_hand_rest_osc_osc_acc,
+            );
+            for r in 0..2 {
+                self.lp0_u[18 + r] = self.e6_primitives_hand_rest_osc_osc_acc[r];
+            }
+            for r in 0..2 {
+                self.lp0_u[20 + r] = self.e6_primitives_hand_rest_osc_osc_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[30 + r] = self.e6_primitives_hand_rest_osc_osc_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[31 + r] = self.e6_primitives_hand_rest_osc_osc_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[32 + r] = self.e6_primitives_hand_rest_osc_osc_acc[6 + r];
+            }
+        }
+        // primitives.hand[rest].state (ensemble, 200 neurons)
+        {
+            self.e7_primitives_hand_rest_state_in = [0.0; 2];
+            for r in 0..2 {
+                self.e7_primitives_hand_rest_state_in[r] += self.lp3_x[34 + r];
+            }
+            for r in 0..2 {
+                self.e7_primitives_hand_rest_state_in[r] += self.lp3_x[36 + r];
+            }
+            snnc_runtime::decode::encode(
+                E7_PRIMITIVES_HAND_REST_STATE_ENC,
+                E7_PRIMITIVES_HAND_REST_STATE_BIAS,
+                &self.e7_primitives_hand_rest_state_in,
+                &mut self.e7_primitives_hand_rest_state_j,
+            );
+            E7_PRIMITIVES_HAND_REST_STATE_LIF
+                .step(
+                    &self.e7_primitives_hand_rest_state_j,
+                    &mut self.e7_primitives_hand_rest_state_v,
+                    &mut self.e7_primitives_hand_rest_state_r,
+                    &mut self.e7_primitives_hand_rest_state_out,
+                    &mut self.e7_primitives_hand_rest_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E7_PRIMITIVES_HAND_REST_STATE_COLS,
+                &self.e7_primitives_hand_rest_state_spk,
+                &mut self.e7_primitives_hand_rest_state_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[245 + r] = self.e7_primitives_hand_rest_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[451 + r] = self.e7_primitives_hand_rest_state_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[657 + r] = self.e7_primitives_hand_rest_state_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[863 + r] = self.e7_primitives_hand_rest_state_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1069 + r] = self.e7_primitives_hand_rest_state_acc[4 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1275 + r] = self.e7_primitives_hand_rest_state_acc[5 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[1481 + r] = self.e7_primitives_hand_rest_state_acc[6 + r];
+            }
+        }
+        // primitives.finger[thumb].error (ensemble, 200 neurons)
+        {
+            self.e8_primitives_finger_thumb_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e8_primitives_finger_thumb_error_in[r] += self.lp3_x[40 + r];
+            }
+            for r in 0..1 {
+                self.e8_primitives_finger_thumb_error_in[r] += self.lp3_x[41 + r];
+            }
+            snnc_runtime::decode::encode(
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
+                &self.e8_primitives_finger_thumb_error_in,
+                &mut self.e8_primitives_finger_thumb_error_j,
+            );
+            for r in 0..200 {
+                self.e8_primitives_finger_thumb_error_j[r]
+                    += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * self.lp3_x[42 + r];
+            }
+            E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF
+                .step(
+                    &self.e8_primitives_finger_thumb_error_j,
+                    &mut self.e8_primitives_finger_thumb_error_v,
+                    &mut self.e8_primitives_finger_thumb_error_r,
+                    &mut self.e8_primitives_finger_thumb_error_out,
+                    &mut self.e8_primitives_finger_thumb_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS,
+                &self.e8_primitives_finger_thumb_error_spk,
+                &mut self.e8_primitives_finger_thumb_error_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[24 + r] = self.e8_primitives_finger_thumb_error_acc[r];
+            }
+        }
+        // primitives.finger[thumb].act (ensemble, 200 neurons)
+        {
+            self.e9_primitives_finger_thumb_act_in = [0.0; 1];
+            for r in 0..1 {
+                self.e9_primitives_finger_thumb_act_in[r] += self.lp0_x[24 + r];
+            }
+            for r in 0..1 {
+                self.e9_primitives_finger_thumb_act_in[r] += self.lp0_x[25 + r];
+            }
+            snnc_runtime::decode::encode(
+                E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
+                E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
+                &self.e9_primitives_finger_thumb_act_in,
+                &mut self.e9_primitives_finger_thumb_act_j,
+            );
+            E9_PRIMITIVES_FINGER_THUMB_ACT_LIF
+                .step(
+                    &self.e9_primitives_finger_thumb_act_j,
+                    &mut self.e9_primitives_finger_thumb_act_v,
+                    &mut self.e9_primitives_finger_thumb_act_r,
+                    &mut self.e9_primitives_finger_thumb_act_out,
+                    &mut self.e9_primitives_finger_thumb_act_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E9_PRIMITIVES_FINGER_THUMB_ACT_COLS,
+                &self.e9_primitives_finger_thumb_act_spk,
+                &mut self.e9_primitives_finger_thumb_act_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[41 + r] = self.e9_primitives_finger_thumb_act_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[25 + r] = self.e9_primitives_finger_thumb_act_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[r] = self.e9_primitives_finger_thumb_act_acc[2 + r];
+            }
+        }
+        // primitives.finger[thumb_opposition].error (ensemble, 200 neurons)
+        {
+            self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e10_primitives_finger_thumb_opposition_error_in[r]
+                    += self.lp3_x[246 + r];
+            }
+            for r in 0..1 {
+                self.e10_primitives_finger_thumb_opposition_error_in[r]
+                    += self.lp3_x[247 + r];
+            }
+            snnc_runtime::decode::encode(
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
+                &self.e10_primitives_finger_thumb_opposition_error_in,
+                &mut self.e10_primitives_finger_thumb_opposition_error_j,
+            );
+            for r in 0..200 {
+                self.e10_primitives_finger_thumb_opposition_error_j[r]
+                    += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r]
+                        * self.lp3_x[248 + r];
+            }
+            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
+                .step(
+                    &self.e10_primitives_finger_thumb_opposition_error_j,
+                    &mut self.e10_primitives_finger_thumb_opposition_error_v,
+                    &mut self.e10_primitives_finger_thumb_opposition_error_r,
+                    &mut self.e10_primitives_finger_thumb_opposition_error_out,
+                    &mut self.e10_primitives_finger_thumb_opposition_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS,
+                &self.e10_primitives_finger_thumb_opposition_error_spk,
+                &mut self.e10_primitives_finger_thumb_opposition_error_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[26 + r] = self
+                    .e10_primitives_finger_thumb_opposition_error_acc[r];
+            }
+        }
+        // primitives.finger[thumb_opposition].act (ensemble, 200 neurons)
+        {
+            self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
+            for r in 0..1 {
+                self.e11_primitives_finger_thumb_opposition_act_in[r]
+                    += self.lp0_x[26 + r];
+            }
+            for r in 0..1 {
+                self.e11_primitives_finger_thumb_opposition_act_in[r]
+                    += self.lp0_x[27 + r];
+            }
+            snnc_runtime::decode::encode(
+                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
+                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
+                &self.e11_primitives_finger_thumb_opposition_act_in,
+                &mut self.e11_primitives_finger_thumb_opposition_act_j,
+            );
+            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF
+                .step(
+                    &self.e11_primitives_finger_thumb_opposition_act_j,
+                    &mut self.e11_primitives_finger_thumb_opposition_act_v,
+                    &mut self.e11_primitives_finger_thumb_opposition_act_r,
+                    &mut self.e11_primitives_finger_thumb_opposition_act_out,
+                    &mut self.e11_primitives_finger_thumb_opposition_act_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS,
+                &self.e11_primitives_finger_thumb_opposition_act_spk,
+                &mut self.e11_primitives_finger_thumb_opposition_act_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[247 + r] = self
+                    .e11_primitives_finger_thumb_opposition_act_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[27 + r] = self
+                    .e11_primitives_finger_thumb_opposition_act_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[1 + r] = self
+                    .e11_primitives_finger_thumb_opposition_act_acc[2 + r];
+            }
+        }
+        // primitives.finger[index].error (ensemble, 200 neurons)
+        {
+            self.e12_primitives_finger_index_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e12_primitives_finger_index_error_in[r] += self.lp3_x[452 + r];
+            }
+            for r in 0..1 {
+                self.e12_primitives_finger_index_error_in[r] += self.lp3_x[453 + r];
+            }
+            snnc_runtime::decode::encode(
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
+                &self.e12_primitives_finger_index_error_in,
+                &mut self.e12_primitives_finger_index_error_j,
+            );
+            for r in 0..200 {
+                self.e12_primitives_finger_index_error_j[r]
+                    += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * self.lp3_x[454 + r];
+            }
+            E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
+                .step(
+                    &self.e12_primitives_finger_index_error_j,
+                    &mut self.e12_primitives_finger_index_error_v,
+                    &mut self.e12_primitives_finger_index_error_r,
+                    &mut self.e12_primitives_finger_index_error_out,
+                    &mut self.e12_primitives_finger_index_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS,
+                &self.e12_primitives_finger_index_error_spk,
+                &mut self.e12_primitives_finger_index_error_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[28 + r] = self.e12_primitives_finger_index_error_acc[r];
+            }
+        }
+        // primitives.finger[index].act (ensemble, 200 neurons)
+        {
+            self.e13_primitives_finger_index_act_in = [0.0; 1];
+            for r in 0..1 {
+                self.e13_primitives_finger_index_act_in[r] += self.lp0_x[28 + r];
+            }
+            for r in 0..1 {
+                self.e13_primitives_finger_index_act_in[r] += self.lp0_x[29 + r];
+            }
+            snnc_runtime::decode::encode(
+                E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
+                E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
+                &self.e13_primitives_finger_index_act_in,
+                &mut self.e13_primitives_finger_index_act_j,
+            );
+            E13_PRIMITIVES_FINGER_INDEX_ACT_LIF
+                .step(
+                    &self.e13_primitives_finger_index_act_j,
+                    &mut self.e13_primitives_finger_index_act_v,
+                    &mut self.e13_primitives_finger_index_act_r,
+                    &mut self.e13_primitives_finger_index_act_out,
+                    &mut self.e13_primitives_finger_index_act_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E13_PRIMITIVES_FINGER_INDEX_ACT_COLS,
+                &self.e13_primitives_finger_index_act_spk,
+                &mut self.e13_primitives_finger_index_act_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[453 + r] = self.e13_primitives_finger_index_act_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[29 + r] = self.e13_primitives_finger_index_act_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[2 + r] = self.e13_primitives_finger_index_act_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[3 + r] = self.e13_primitives_finger_index_act_acc[3 + r];
+            }
+        }
+        // primitives.finger[middle].error (ensemble, 200 neurons)
+        {
+            self.e14_primitives_finger_middle_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e14_primitives_finger_middle_error_in[r] += self.lp3_x[658 + r];
+            }
+            for r in 0..1 {
+                self.e14_primitives_finger_middle_error_in[r] += self.lp3_x[659 + r];
+            }
+            snnc_runtime::decode::encode(
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
+                &self.e14_primitives_finger_middle_error_in,
+                &mut self.e14_primitives_finger_middle_error_j,
+            );
+            for r in 0..200 {
+                self.e14_primitives_finger_middle_error_j[r]
+                    += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * self.lp3_x[660 + r];
+            }
+            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
+                .step(
+                    &self.e14_primitives_finger_middle_error_j,
+                    &mut self.e14_primitives_finger_middle_error_v,
+                    &mut self.e14_primitives_finger_middle_error_r,
+                    &mut self.e14_primitives_finger_middle_error_out,
+                    &mut self.e14_primitives_finger_middle_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS,
+                &self.e14_primitives_finger_middle_error_spk,
+                &mut self.e14_primitives_finger_middle_error_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[30 + r] = self.e14_primitives_finger_middle_error_acc[r];
+            }
+        }
+        // primitives.finger[middle].act (ensemble, 200 neurons)
+        {
+            self.e15_primitives_finger_middle_act_in = [0.0; 1];
+            for r in 0..1 {
+                self.e15_primitives_finger_middle_act_in[r] += self.lp0_x[30 + r];
+            }
+            for r in 0..1 {
+                self.e15_primitives_finger_middle_act_in[r] += self.lp0_x[31 + r];
+            }
+            snnc_runtime::decode::encode(
+                E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
+                E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
+                &self.e15_primitives_finger_middle_act_in,
+                &mut self.e15_primitives_finger_middle_act_j,
+            );
+            E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF
+                .step(
+                    &self.e15_primitives_finger_middle_act_j,
+                    &mut self.e15_primitives_finger_middle_act_v,
+                    &mut self.e15_primitives_finger_middle_act_r,
+                    &mut self.e15_primitives_finger_middle_act_out,
+                    &mut self.e15_primitives_finger_middle_act_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS,
+                &self.e15_primitives_finger_middle_act_spk,
+                &mut self.e15_primitives_finger_middle_act_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[659 + r] = self.e15_primitives_finger_middle_act_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[31 + r] = self.e15_primitives_finger_middle_act_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[4 + r] = self.e15_primitives_finger_middle_act_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[5 + r] = self.e15_primitives_finger_middle_act_acc[3 + r];
+            }
+        }
+        // primitives.finger[ring].error (ensemble, 200 neurons)
+        {
+            self.e16_primitives_finger_ring_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e16_primitives_finger_ring_error_in[r] += self.lp3_x[864 + r];
+            }
+            for r in 0..1 {
+                self.e16_primitives_finger_ring_error_in[r] += self.lp3_x[865 + r];
+            }
+            snnc_runtime::decode::encode(
+                E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
+                E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
+                &self.e16_primitives_finger_ring_error_in,
+                &mut self.e16_primitives_finger_ring_error_j,
+            );
+            for r in 0..200 {
+                self.e16_primitives_finger_ring_error_j[r]
+                    += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * self.lp3_x[866 + r];
+            }
+            E16_PRIMITIVES_FINGER_RING_ERROR_LIF
+                .step(
+                    &self.e16_primitives_finger_ring_error_j,
+                    &mut self.e16_primitives_finger_ring_error_v,
+                    &mut self.e16_primitives_finger_ring_error_r,
+                    &mut self.e16_primitives_finger_ring_error_out,
+                    &mut self.e16_primitives_finger_ring_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E16_PRIMITIVES_FINGER_RING_ERROR_COLS,
+                &self.e16_primitives_finger_ring_error_spk,
+                &mut self.e16_primitives_finger_ring_error_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[32 + r] = self.e16_primitives_finger_ring_error_acc[r];
+            }
+        }
+        // primitives.finger[ring].act (ensemble, 200 neurons)
+        {
+            self.e17_primitives_finger_ring_act_in = [0.0; 1];
+            for r in 0..1 {
+                self.e17_primitives_finger_ring_act_in[r] += self.lp0_x[32 + r];
+            }
+            for r in 0..1 {
+                self.e17_primitives_finger_ring_act_in[r] += self.lp0_x[33 + r];
+            }
+            snnc_runtime::decode::encode(
+                E17_PRIMITIVES_FINGER_RING_ACT_ENC,
+                E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
+                &self.e17_primitives_finger_ring_act_in,
+                &mut self.e17_primitives_finger_ring_act_j,
+            );
+            E17_PRIMITIVES_FINGER_RING_ACT_LIF
+                .step(
+                    &self.e17_primitives_finger_ring_act_j,
+                    &mut self.e17_primitives_finger_ring_act_v,
+                    &mut self.e17_primitives_finger_ring_act_r,
+                    &mut self.e17_primitives_finger_ring_act_out,
+                    &mut self.e17_primitives_finger_ring_act_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E17_PRIMITIVES_FINGER_RING_ACT_COLS,
+                &self.e17_primitives_finger_ring_act_spk,
+                &mut self.e17_primitives_finger_ring_act_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[865 + r] = self.e17_primitives_finger_ring_act_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[33 + r] = self.e17_primitives_finger_ring_act_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[6 + r] = self.e17_primitives_finger_ring_act_acc[2 + r];
+            }
+        }
+        // primitives.finger[pinky].error (ensemble, 200 neurons)
+        {
+            self.e18_primitives_finger_pinky_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e18_primitives_finger_pinky_error_in[r] += self.lp3_x[1070 + r];
+            }
+            for r in 0..1 {
+                self.e18_primitives_finger_pinky_error_in[r] += self.lp3_x[1071 + r];
+            }
+            snnc_runtime::decode::encode(
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
+                &self.e18_primitives_finger_pinky_error_in,
+                &mut self.e18_primitives_finger_pinky_error_j,
+            );
+            for r in 0..200 {
+                self.e18_primitives_finger_pinky_error_j[r]
+                    += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * self.lp3_x[1072 + r];
+            }
+            E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
+                .step(
+                    &self.e18_primitives_finger_pinky_error_j,
+                    &mut self.e18_primitives_finger_pinky_error_v,
+                    &mut self.e18_primitives_finger_pinky_error_r,
+                    &mut self.e18_primitives_finger_pinky_error_out,
+                    &mut self.e18_primitives_finger_pinky_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS,
+                &self.e18_primitives_finger_pinky_error_spk,
+                &mut self.e18_primitives_finger_pinky_error_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[34 + r] = self.e18_primitives_finger_pinky_error_acc[r];
+            }
+        }
+        // primitives.finger[pinky].act (ensemble, 200 neurons)
+        {
+            self.e19_primitives_finger_pinky_act_in = [0.0; 1];
+            for r in 0..1 {
+                self.e19_primitives_finger_pinky_act_in[r] += self.lp0_x[34 + r];
+            }
+            for r in 0..1 {
+                self.e19_primitives_finger_pinky_act_in[r] += self.lp0_x[35 + r];
+            }
+            snnc_runtime::decode::encode(
+                E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
+                E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
+                &self.e19_primitives_finger_pinky_act_in,
+                &mut self.e19_primitives_finger_pinky_act_j,
+            );
+            E19_PRIMITIVES_FINGER_PINKY_ACT_LIF
+                .step(
+                    &self.e19_primitives_finger_pinky_act_j,
+                    &mut self.e19_primitives_finger_pinky_act_v,
+                    &mut self.e19_primitives_finger_pinky_act_r,
+                    &mut self.e19_primitives_finger_pinky_act_out,
+                    &mut self.e19_primitives_finger_pinky_act_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E19_PRIMITIVES_FINGER_PINKY_ACT_COLS,
+                &self.e19_primitives_finger_pinky_act_spk,
+                &mut self.e19_primitives_finger_pinky_act_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[1071 + r] = self.e19_primitives_finger_pinky_act_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[35 + r] = self.e19_primitives_finger_pinky_act_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[7 + r] = self.e19_primitives_finger_pinky_act_acc[2 + r];
+            }
+        }
+        // primitives.finger[finger_spread].error (ensemble, 200 neurons)
+        {
+            self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e20_primitives_finger_finger_spread_error_in[r]
+                    += self.lp3_x[1276 + r];
+            }
+            for r in 0..1 {
+                self.e20_primitives_finger_finger_spread_error_in[r]
+                    += self.lp3_x[1277 + r];
+            }
+            snnc_runtime::decode::encode(
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
+                &self.e20_primitives_finger_finger_spread_error_in,
+                &mut self.e20_primitives_finger_finger_spread_error_j,
+            );
+            for r in 0..200 {
+                self.e20_primitives_finger_finger_spread_error_j[r]
+                    += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r]
+                        * self.lp3_x[1278 + r];
+            }
+            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
+                .step(
+                    &self.e20_primitives_finger_finger_spread_error_j,
+                    &mut self.e20_primitives_finger_finger_spread_error_v,
+                    &mut self.e20_primitives_finger_finger_spread_error_r,
+                    &mut self.e20_primitives_finger_finger_spread_error_out,
+                    &mut self.e20_primitives_finger_finger_spread_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS,
+                &self.e20_primitives_finger_finger_spread_error_spk,
+                &mut self.e20_primitives_finger_finger_spread_error_acc,
+            );
+            for r in 0..1 {
+                self.lp0_u[36 + r] = self
+                    .e20_primitives_finger_finger_spread_error_acc[r];
+            }
+        }
+        // primitives.finger[finger_spread].act (ensemble, 200 neurons)
+        {
+            self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
+            for r in 0..1 {
+                self.e21_primitives_finger_finger_spread_act_in[r] += self.lp0_x[36 + r];
+            }
+            for r in 0..1 {
+                self.e21_primitives_finger_finger_spread_act_in[r] += self.lp0_x[37 + r];
+            }
+            snnc_runtime::decode::encode(
+                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
+                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
+                &self.e21_primitives_finger_finger_spread_act_in,
+                &mut self.e21_primitives_finger_finger_spread_act_j,
+            );
+            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF
+                .step(
+                    &self.e21_primitives_finger_finger_spread_act_j,
+                    &mut self.e21_primitives_finger_finger_spread_act_v,
+                    &mut self.e21_primitives_finger_finger_spread_act_r,
+                    &mut self.e21_primitives_finger_finger_spread_act_out,
+                    &mut self.e21_primitives_finger_finger_spread_act_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS,
+                &self.e21_primitives_finger_finger_spread_act_spk,
+                &mut self.e21_primitives_finger_finger_spread_act_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[1277 + r] = self
+                    .e21_primitives_finger_finger_spread_act_acc[r];
+            }
+            for r in 0..1 {
+                self.lp0_u[37 + r] = self
+                    .e21_primitives_finger_finger_spread_act_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp4_u[8 + r] = self
+                    .e21_primitives_finger_finger_spread_act_acc[2 + r];
+            }
+        }
+        // reflexes.opening (ensemble, 350 neurons)
+        {
+            self.e22_reflexes_opening_in = [0.0; 1];
+            for r in 0..1 {
+                self.e22_reflexes_opening_in[r] += self.lp3_x[1482 + r];
+            }
+            for r in 0..1 {
+                self.e22_reflexes_opening_in[r] += self.lp3_x[1483 + r];
+            }
+            for r in 0..1 {
+                self.e22_reflexes_opening_in[r] += self.lp3_x[1484 + r];
+            }
+            for r in 0..1 {
+                self.e22_reflexes_opening_in[r] += self.lp3_x[1485 + r];
+            }
+            snnc_runtime::decode::encode(
+                E22_REFLEXES_OPENING_ENC,
+                E22_REFLEXES_OPENING_BIAS,
+                &self.e22_reflexes_opening_in,
+                &mut self.e22_reflexes_opening_j,
+            );
+            E22_REFLEXES_OPENING_LIF
+                .step(
+                    &self.e22_reflexes_opening_j,
+                    &mut self.e22_reflexes_opening_v,
+                    &mut self.e22_reflexes_opening_r,
+                    &mut self.e22_reflexes_opening_out,
+                    &mut self.e22_reflexes_opening_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E22_REFLEXES_OPENING_COLS,
+                &self.e22_reflexes_opening_spk,
+                &mut self.e22_reflexes_opening_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[1895 + r] = self.e22_reflexes_opening_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[5694 + r] = self.e22_reflexes_opening_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[9493 + r] = self.e22_reflexes_opening_acc[2 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[13292 + r] = self.e22_reflexes_opening_acc[3 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[17091 + r] = self.e22_reflexes_opening_acc[4 + r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 500 neurons)
+        {
+            self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
+            for r in 0..2 {
+                self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
+                    += self.lp3_x[1486 + r];
+            }
+            for r in 0..2 {
+                self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
+                    += self
+                        .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+                        .read()[r];
+            }
+            snnc_runtime::decode::encode(
+                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
+                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
+                &self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
+                &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
+            );
+            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF
+                .step(
+                    &self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
+                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
+                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
+                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out,
+                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS,
+                &self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
+                &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
+            );
+            for r in 0..2 {
+                self.lp3_u[1488 + r] = self
+                    .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
+            }
+            for r in 0..200 {
+                self.lp3_u[1492 + r] = self
+                    .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Thumb_Flexion].inter (ensemble, 200 neurons)
+        {
+            self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
+            for r in 0..1 {
+                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
+                    += self.lp3_x[1490 + r];
+            }
+            for r in 0..1 {
+                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
+                    += self.lp3_x[1491 + r];
+            }
+            snnc_runtime::decode::encode(
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
+                &self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
+                &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
+            );
+            for r in 0..200 {
+                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
+                        * self.lp3_x[1492 + r];
+            }
+            for r in 0..200 {
+                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
+                        * self.lp3_x[1692 + r];
+            }
+            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
+                .step(
+                    &self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
+                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
+                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
+                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_out,
+                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS,
+                &self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
+                &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[1892 + r] = self
+                    .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
+            }
+        }
+        // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
+        {
+            self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+            for r in 0..1 {
+                self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
+                    += self.lp3_x[1897 + r];
+            }
+            snnc_runtime::decode::encode(
+                E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+                E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+                &self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+                &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+            );
+            for r in 0..200 {
+                self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                    += E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
+                        * self.lp3_x[1898 + r];
+            }
+            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
+                .step(
+                    &self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v,
+                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r,
+                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out,
+                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
+                &self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+                &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[2098 + r] = self
+                    .e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].error (ensemble, 500 neurons)
+        {
+            self.e26_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e26_reflexes_control_right_hand_thumb_flexion_error_in[r]
+                    += self.lp3_x[2100 + r];
+            }
+            for r in 0..1 {
+                self.e26_reflexes_control_right_hand_thumb_flexion_error_in[r]
+                    += self.lp3_x[2101 + r];
+            }
+            snnc_runtime::decode::encode(
+                E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
+                E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
+                &self.e26_reflexes_control_right_hand_thumb_flexion_error_in,
+                &mut self.e26_reflexes_control_right_hand_thumb_flexion_error_j,
+            );
+            for r in 0..500 {
+                self.e26_reflexes_control_right_hand_thumb_flexion_error_j[r]
+                    += E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r]
+                        * self.lp3_x[4310 + r];
+            }
+            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF
+                .step(
+                    &self.e26_reflexes_control_right_hand_thumb_flexion_error_j,
+                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_error_v,
+                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_error_r,
+                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_error_out,
+                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS,
+                &self.e26_reflexes_control_right_hand_thumb_flexion_error_spk,
+                &mut self.e26_reflexes_control_right_hand_thumb_flexion_error_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[3103 + r] = self
+                    .e26_reflexes_control_right_hand_thumb_flexion_error_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[4305 + r] = self
+                    .e26_reflexes_control_right_hand_thumb_flexion_error_acc[1 + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[4306 + r] = self
+                    .e26_reflexes_control_right_hand_thumb_flexion_error_acc[2 + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (ensemble, 1000 neurons)
+        {
+            self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
+            for r in 0..1 {
+                self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
+                    += self.lp2_x[4 + r];
+            }
+            for r in 0..1 {
+                self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
+                    += self.lp2_x[5 + r];
+            }
+            snnc_runtime::decode::encode(
+                E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC,
+                E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
+                &self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
+                &mut self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
+            );
+            for r in 0..1000 {
+                self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
+                    += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
+                        * self.lp3_x[2102 + r];
+            }
+            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF
+                .step(
+                    &self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
+                    &mut self
+                        .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
+                    &mut self
+                        .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
+                    &mut self
+                        .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out,
+                    &mut self
+                        .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS,
+                &self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
+                &mut self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc,
+            );
+            for r in 0..1 {
+                self.lp2_u[5 + r] = self
+                    .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[3102 + r] = self
+                    .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (ensemble, 1200 neurons)
+        {
+            self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
+            for r in 0..1 {
+                self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
+                    += self.lp5_x[r];
+            }
+            for r in 0..1 {
+                self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
+                    += self.lp5_x[1 + r];
+            }
+            snnc_runtime::decode::encode(
+                E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC,
+                E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
+                &self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
+                &mut self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
+            );
+            for r in 0..1200 {
+                self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
+                    += E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
+                        * self.lp3_x[3104 + r];
+            }
+            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF
+                .step(
+                    &self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
+                    &mut self
+                        .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
+                    &mut self
+                        .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
+                    &mut self
+                        .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out,
+                    &mut self
+                        .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS,
+                &self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
+                &mut self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc,
+            );
+            for r in 0..1 {
+                self.lp5_u[1 + r] = self
+                    .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[4304 + r] = self
+                    .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Thumb_Flexion].out (ensemble, 470 neurons)
+        {
+            self.e29_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
+            for r in 0..1 {
+                self.e29_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                    += self.lp3_x[4306 + r];
+            }
+            for r in 0..1 {
+                self.e29_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                    += self.lp3_x[4307 + r];
+            }
+            for r in 0..1 {
+                self.e29_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                    += self.lp3_x[4308 + r];
+            }
+            snnc_runtime::decode::encode(
+                E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
+                E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
+                &self.e29_reflexes_control_right_hand_thumb_flexion_out_in,
+                &mut self.e29_reflexes_control_right_hand_thumb_flexion_out_j,
+            );
+            for r in 0..470 {
+                self.e29_reflexes_control_right_hand_thumb_flexion_out_j[r]
+                    += E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r]
+                        * self.lp3_x[4812 + r];
+            }
+            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF
+                .step(
+                    &self.e29_reflexes_control_right_hand_thumb_flexion_out_j,
+                    &mut self.e29_reflexes_control_right_hand_thumb_flexion_out_v,
+                    &mut self.e29_reflexes_control_right_hand_thumb_flexion_out_r,
+                    &mut self.e29_reflexes_control_right_hand_thumb_flexion_out_out,
+                    &mut self.e29_reflexes_control_right_hand_thumb_flexion_out_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS,
+                &self.e29_reflexes_control_right_hand_thumb_flexion_out_spk,
+                &mut self.e29_reflexes_control_right_hand_thumb_flexion_out_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[4309 + r] = self
+                    .e29_reflexes_control_right_hand_thumb_flexion_out_acc[r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 500 neurons)
+        {
+            self.e30_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+            for r in 0..2 {
+                self.e30_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                    += self.lp3_x[5285 + r];
+            }
+            for r in 0..2 {
+                self.e30_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                    += self
+                        .c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                        .read()[r];
+            }
+            snnc_runtime::decode::encode(
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+                &self.e30_reflexes_contact_right_hand_index_finger_distal_motion_in,
+                &mut self.e30_reflexes_contact_right_hand_index_finger_distal_motion_j,
+            );
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
+                .step(
+                    &self.e30_reflexes_contact_right_hand_index_finger_distal_motion_j,
+                    &mut self
+                        .e30_reflexes_contact_right_hand_index_finger_distal_motion_v,
+                    &mut self
+                        .e30_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                    &mut self
+                        .e30_reflexes_contact_right_hand_index_finger_distal_motion_out,
+                    &mut self
+                        .e30_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
+                &self.e30_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+                &mut self.e30_reflexes_contact_right_hand_index_finger_distal_motion_acc,
+            );
+            for r in 0..2 {
+                self.lp3_u[5287 + r] = self
+                    .e30_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
+            }
+            for r in 0..200 {
+                self.lp3_u[5291 + r] = self
+                    .e30_reflexes_contact_right_hand_index_finger_distal_motion_acc[2
+                    + r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Distal].inter (ensemble, 200 neurons)
+        {
+            self.e31_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+            for r in 0..1 {
+                self.e31_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                    += self.lp3_x[5289 + r];
+            }
+            for r in 0..1 {
+                self.e31_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                    += self.lp3_x[5290 + r];
+            }
+            snnc_runtime::decode::encode(
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+                &self.e31_reflexes_contact_right_hand_index_finger_distal_inter_in,
+                &mut self.e31_reflexes_contact_right_hand_index_finger_distal_inter_j,
+            );
+            for r in 0..200 {
+                self.e31_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * self.lp3_x[5291 + r];
+            }
+            for r in 0..200 {
+                self.e31_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * self.lp3_x[5491 + r];
+            }
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
+                .step(
+                    &self.e31_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                    &mut self
+                        .e31_reflexes_contact_right_hand_index_finger_distal_inter_v,
+                    &mut self
+                        .e31_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                    &mut self
+                        .e31_reflexes_contact_right_hand_index_finger_distal_inter_out,
+                    &mut self
+                        .e31_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
+                &self.e31_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+                &mut self.e31_reflexes_contact_right_hand_index_finger_distal_inter_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[5691 + r] = self
+                    .e31_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
+        {
+            self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+            for r in 0..1 {
+                self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
+                    += self.lp3_x[5696 + r];
+            }
+            snnc_runtime::decode::encode(
+                E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+                E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+                &self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+                &mut self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+            );
+            for r in 0..200 {
+                self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                    += E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
+                        * self.lp3_x[5697 + r];
+            }
+            E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
+                .step(
+                    &self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                    &mut self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_v,
+                    &mut self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_r,
+                    &mut self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_out,
+                    &mut self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
+                &self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+                &mut self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[5897 + r] = self
+                    .e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].error (ensemble, 500 neurons)
+        {
+            self.e33_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e33_reflexes_control_right_hand_index_finger_distal_error_in[r]
+                    += self.lp3_x[5899 + r];
+            }
+            for r in 0..1 {
+                self.e33_reflexes_control_right_hand_index_finger_distal_error_in[r]
+                    += self.lp3_x[5900 + r];
+            }
+            snnc_runtime::decode::encode(
+                E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
+                E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
+                &self.e33_reflexes_control_right_hand_index_finger_distal_error_in,
+                &mut self.e33_reflexes_control_right_hand_index_finger_distal_error_j,
+            );
+            for r in 0..500 {
+                self.e33_reflexes_control_right_hand_index_finger_distal_error_j[r]
+                    += E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
+                        * self.lp3_x[8109 + r];
+            }
+            E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF
+                .step(
+                    &self.e33_reflexes_control_right_hand_index_finger_distal_error_j,
+                    &mut self
+                        .e33_reflexes_control_right_hand_index_finger_distal_error_v,
+                    &mut self
+                        .e33_reflexes_control_right_hand_index_finger_distal_error_r,
+                    &mut self
+                        .e33_reflexes_control_right_hand_index_finger_distal_error_out,
+                    &mut self
+                        .e33_reflexes_control_right_hand_index_finger_distal_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS,
+                &self.e33_reflexes_control_right_hand_index_finger_distal_error_spk,
+                &mut self.e33_reflexes_control_right_hand_index_finger_distal_error_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[6902 + r] = self
+                    .e33_reflexes_control_right_hand_index_finger_distal_error_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[8104 + r] = self
+                    .e33_reflexes_control_right_hand_index_finger_distal_error_acc[1
+                    + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[8105 + r] = self
+                    .e33_reflexes_control_right_hand_index_finger_distal_error_acc[2
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (ensemble, 1000 neurons)
+        {
+            self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
+                    += self.lp2_x[6 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
+                    += self.lp2_x[7 + r];
+            }
+            snnc_runtime::decode::encode(
+                E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC,
+                E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
+                &self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
+                &mut self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
+            );
+            for r in 0..1000 {
+                self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
+                    += E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
+                        * self.lp3_x[5901 + r];
+            }
+            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF
+                .step(
+                    &self
+                        .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
+                    &mut self
+                        .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
+                    &mut self
+                        .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r,
+                    &mut self
+                        .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out,
+                    &mut self
+                        .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS,
+                &self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
+                &mut self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc,
+            );
+            for r in 0..1 {
+                self.lp2_u[7 + r] = self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[6901 + r] = self
+                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (ensemble, 1200 neurons)
+        {
+            self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
+                    += self.lp5_x[2 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
+                    += self.lp5_x[3 + r];
+            }
+            snnc_runtime::decode::encode(
+                E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC,
+                E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
+                &self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
+                &mut self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
+            );
+            for r in 0..1200 {
+                self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
+                    += E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
+                        * self.lp3_x[6903 + r];
+            }
+            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF
+                .step(
+                    &self
+                        .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
+                    &mut self
+                        .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
+                    &mut self
+                        .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r,
+                    &mut self
+                        .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out,
+                    &mut self
+                        .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS,
+                &self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
+                &mut self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc,
+            );
+            for r in 0..1 {
+                self.lp5_u[3 + r] = self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[8103 + r] = self
+                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Distal].out (ensemble, 470 neurons)
+        {
+            self.e36_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
+            for r in 0..1 {
+                self.e36_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                    += self.lp3_x[8105 + r];
+            }
+            for r in 0..1 {
+                self.e36_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                    += self.lp3_x[8106 + r];
+            }
+            for r in 0..1 {
+                self.e36_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                    += self.lp3_x[8107 + r];
+            }
+            snnc_runtime::decode::encode(
+                E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
+                E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
+                &self.e36_reflexes_control_right_hand_index_finger_distal_out_in,
+                &mut self.e36_reflexes_control_right_hand_index_finger_distal_out_j,
+            );
+            for r in 0..470 {
+                self.e36_reflexes_control_right_hand_index_finger_distal_out_j[r]
+                    += E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
+                        * self.lp3_x[8611 + r];
+            }
+            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF
+                .step(
+                    &self.e36_reflexes_control_right_hand_index_finger_distal_out_j,
+                    &mut self.e36_reflexes_control_right_hand_index_finger_distal_out_v,
+                    &mut self.e36_reflexes_control_right_hand_index_finger_distal_out_r,
+                    &mut self
+                        .e36_reflexes_control_right_hand_index_finger_distal_out_out,
+                    &mut self.e36_reflexes_control_right_hand_index_finger_distal_out_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS,
+                &self.e36_reflexes_control_right_hand_index_finger_distal_out_spk,
+                &mut self.e36_reflexes_control_right_hand_index_finger_distal_out_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[8108 + r] = self
+                    .e36_reflexes_control_right_hand_index_finger_distal_out_acc[r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 500 neurons)
+        {
+            self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+            for r in 0..2 {
+                self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                    += self.lp3_x[9084 + r];
+            }
+            for r in 0..2 {
+                self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                    += self
+                        .c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                        .read()[r];
+            }
+            snnc_runtime::decode::encode(
+                E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+                E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+                &self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+                &mut self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+            );
+            E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
+                .step(
+                    &self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+                    &mut self
+                        .e37_reflexes_contact_right_hand_index_finger_proximal_motion_v,
+                    &mut self
+                        .e37_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                    &mut self
+                        .e37_reflexes_contact_right_hand_index_finger_proximal_motion_out,
+                    &mut self
+                        .e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
+                &self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+                &mut self
+                    .e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
+            );
+            for r in 0..2 {
+                self.lp3_u[9086 + r] = self
+                    .e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
+            }
+            for r in 0..200 {
+                self.lp3_u[9090 + r] = self
+                    .e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2
+                    + r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
+        {
+            self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+            for r in 0..1 {
+                self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                    += self.lp3_x[9088 + r];
+            }
+            for r in 0..1 {
+                self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                    += self.lp3_x[9089 + r];
+            }
+            snnc_runtime::decode::encode(
+                E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+                E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+                &self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+                &mut self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+            );
+            for r in 0..200 {
+                self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * self.lp3_x[9090 + r];
+            }
+            for r in 0..200 {
+                self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * self.lp3_x[9290 + r];
+            }
+            E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
+                .step(
+                    &self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                    &mut self
+                        .e38_reflexes_contact_right_hand_index_finger_proximal_inter_v,
+                    &mut self
+                        .e38_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                    &mut self
+                        .e38_reflexes_contact_right_hand_index_finger_proximal_inter_out,
+                    &mut self
+                        .e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
+                &self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+                &mut self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[9490 + r] = self
+                    .e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+            }
+        }
+        // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
+        {
+            self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+            for r in 0..1 {
+                self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
+                    += self.lp3_x[9495 + r];
+            }
+            snnc_runtime::decode::encode(
+                E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+                E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+                &self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+                &mut self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+            );
+            for r in 0..200 {
+                self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                    += E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * self.lp3_x[9496 + r];
+            }
+            E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
+                .step(
+                    &self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                    &mut self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
+                    &mut self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                    &mut self
+                        .e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
+                    &mut self
+                        .e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
+                &self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+                &mut self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[9696 + r] = self
+                    .e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].error (ensemble, 500 neurons)
+        {
+            self.e40_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e40_reflexes_control_right_hand_index_finger_proximal_error_in[r]
+                    += self.lp3_x[9698 + r];
+            }
+            for r in 0..1 {
+                self.e40_reflexes_control_right_hand_index_finger_proximal_error_in[r]
+                    += self.lp3_x[9699 + r];
+            }
+            snnc_runtime::decode::encode(
+                E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
+                E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
+                &self.e40_reflexes_control_right_hand_index_finger_proximal_error_in,
+                &mut self.e40_reflexes_control_right_hand_index_finger_proximal_error_j,
+            );
+            for r in 0..500 {
+                self.e40_reflexes_control_right_hand_index_finger_proximal_error_j[r]
+                    += E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
+                        * self.lp3_x[11908 + r];
+            }
+            E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF
+                .step(
+                    &self.e40_reflexes_control_right_hand_index_finger_proximal_error_j,
+                    &mut self
+                        .e40_reflexes_control_right_hand_index_finger_proximal_error_v,
+                    &mut self
+                        .e40_reflexes_control_right_hand_index_finger_proximal_error_r,
+                    &mut self
+                        .e40_reflexes_control_right_hand_index_finger_proximal_error_out,
+                    &mut self
+                        .e40_reflexes_control_right_hand_index_finger_proximal_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS,
+                &self.e40_reflexes_control_right_hand_index_finger_proximal_error_spk,
+                &mut self.e40_reflexes_control_right_hand_index_finger_proximal_error_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[10701 + r] = self
+                    .e40_reflexes_control_right_hand_index_finger_proximal_error_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[11903 + r] = self
+                    .e40_reflexes_control_right_hand_index_finger_proximal_error_acc[1
+                    + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[11904 + r] = self
+                    .e40_reflexes_control_right_hand_index_finger_proximal_error_acc[2
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (ensemble, 1000 neurons)
+        {
+            self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
+                    += self.lp2_x[8 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
+                    += self.lp2_x[9 + r];
+            }
+            snnc_runtime::decode::encode(
+                E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+                E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
+                &self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
+                &mut self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
+            );
+            for r in 0..1000 {
+                self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
+                    += E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                        * self.lp3_x[9700 + r];
+            }
+            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF
+                .step(
+                    &self
+                        .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
+                    &mut self
+                        .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
+                    &mut self
+                        .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r,
+                    &mut self
+                        .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out,
+                    &mut self
+                        .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS,
+                &self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
+                &mut self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc,
+            );
+            for r in 0..1 {
+                self.lp2_u[9 + r] = self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[10700 + r] = self
+                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (ensemble, 1200 neurons)
+        {
+            self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
+                    += self.lp5_x[4 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
+                    += self.lp5_x[5 + r];
+            }
+            snnc_runtime::decode::encode(
+                E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+                E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
+                &self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
+                &mut self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
+            );
+            for r in 0..1200 {
+                self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
+                    += E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                        * self.lp3_x[10702 + r];
+            }
+            E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF
+                .step(
+                    &self
+                        .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
+                    &mut self
+                        .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
+                    &mut self
+                        .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r,
+                    &mut self
+                        .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out,
+                    &mut self
+                        .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
+                &self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
+                &mut self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc,
+            );
+            for r in 0..1 {
+                self.lp5_u[5 + r] = self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[11902 + r] = self
+                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Index_Finger_Proximal].out (ensemble, 470 neurons)
+        {
+            self.e43_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
+            for r in 0..1 {
+                self.e43_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                    += self.lp3_x[11904 + r];
+            }
+            for r in 0..1 {
+                self.e43_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                    += self.lp3_x[11905 + r];
+            }
+            for r in 0..1 {
+                self.e43_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                    += self.lp3_x[11906 + r];
+            }
+            snnc_runtime::decode::encode(
+                E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
+                E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
+                &self.e43_reflexes_control_right_hand_index_finger_proximal_out_in,
+                &mut self.e43_reflexes_control_right_hand_index_finger_proximal_out_j,
+            );
+            for r in 0..470 {
+                self.e43_reflexes_control_right_hand_index_finger_proximal_out_j[r]
+                    += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
+                        * self.lp3_x[12410 + r];
+            }
+            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF
+                .step(
+                    &self.e43_reflexes_control_right_hand_index_finger_proximal_out_j,
+                    &mut self
+                        .e43_reflexes_control_right_hand_index_finger_proximal_out_v,
+                    &mut self
+                        .e43_reflexes_control_right_hand_index_finger_proximal_out_r,
+                    &mut self
+                        .e43_reflexes_control_right_hand_index_finger_proximal_out_out,
+                    &mut self
+                        .e43_reflexes_control_right_hand_index_finger_proximal_out_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS,
+                &self.e43_reflexes_control_right_hand_index_finger_proximal_out_spk,
+                &mut self.e43_reflexes_control_right_hand_index_finger_proximal_out_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[11907 + r] = self
+                    .e43_reflexes_control_right_hand_index_finger_proximal_out_acc[r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 500 neurons)
+        {
+            self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+            for r in 0..2 {
+                self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+                    += self.lp3_x[12883 + r];
+            }
+            for r in 0..2 {
+                self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+                    += self
+                        .c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+                        .read()[r];
+            }
+            snnc_runtime::decode::encode(
+                E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+                E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+                &self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+                &mut self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+            );
+            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
+                .step(
+                    &self
+                        .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+                    &mut self
+                        .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
+                    &mut self
+                        .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
+                    &mut self
+                        .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
+                    &mut self
+                        .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
+                &self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+                &mut self
+                    .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
+            );
+            for r in 0..2 {
+                self.lp3_u[12885 + r] = self
+                    .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
+            }
+            for r in 0..200 {
+                self.lp3_u[12889 + r] = self
+                    .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
+                    + r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
+        {
+            self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+            for r in 0..1 {
+                self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                    += self.lp3_x[12887 + r];
+            }
+            for r in 0..1 {
+                self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                    += self.lp3_x[12888 + r];
+            }
+            snnc_runtime::decode::encode(
+                E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+                E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+                &self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+                &mut self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+            );
+            for r in 0..200 {
+                self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * self.lp3_x[12889 + r];
+            }
+            for r in 0..200 {
+                self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * self.lp3_x[13089 + r];
+            }
+            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
+                .step(
+                    &self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                    &mut self
+                        .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
+                    &mut self
+                        .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                    &mut self
+                        .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
+                    &mut self
+                        .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
+                &self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+                &mut self
+                    .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[13289 + r] = self
+                    .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
+        {
+            self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+            for r in 0..1 {
+                self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
+                    += self.lp3_x[13294 + r];
+            }
+            snnc_runtime::decode::encode(
+                E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+                E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+                &self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+                &mut self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+            );
+            for r in 0..200 {
+                self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                    += E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * self.lp3_x[13295 + r];
+            }
+            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
+                .step(
+                    &self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                    &mut self
+                        .e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
+                    &mut self
+                        .e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                    &mut self
+                        .e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
+                    &mut self
+                        .e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
+                &self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+                &mut self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[13495 + r] = self
+                    .e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].error (ensemble, 500 neurons)
+        {
+            self.e47_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e47_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
+                    += self.lp3_x[13497 + r];
+            }
+            for r in 0..1 {
+                self.e47_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
+                    += self.lp3_x[13498 + r];
+            }
+            snnc_runtime::decode::encode(
+                E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
+                E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
+                &self.e47_reflexes_control_right_hand_middle_finger_proximal_error_in,
+                &mut self.e47_reflexes_control_right_hand_middle_finger_proximal_error_j,
+            );
+            for r in 0..500 {
+                self.e47_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
+                    += E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
+                        * self.lp3_x[15707 + r];
+            }
+            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF
+                .step(
+                    &self.e47_reflexes_control_right_hand_middle_finger_proximal_error_j,
+                    &mut self
+                        .e47_reflexes_control_right_hand_middle_finger_proximal_error_v,
+                    &mut self
+                        .e47_reflexes_control_right_hand_middle_finger_proximal_error_r,
+                    &mut self
+                        .e47_reflexes_control_right_hand_middle_finger_proximal_error_out,
+                    &mut self
+                        .e47_reflexes_control_right_hand_middle_finger_proximal_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS,
+                &self.e47_reflexes_control_right_hand_middle_finger_proximal_error_spk,
+                &mut self
+                    .e47_reflexes_control_right_hand_middle_finger_proximal_error_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[14500 + r] = self
+                    .e47_reflexes_control_right_hand_middle_finger_proximal_error_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[15702 + r] = self
+                    .e47_reflexes_control_right_hand_middle_finger_proximal_error_acc[1
+                    + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[15703 + r] = self
+                    .e47_reflexes_control_right_hand_middle_finger_proximal_error_acc[2
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (ensemble, 1000 neurons)
+        {
+            self
+                .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
+                    += self.lp2_x[10 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
+                    += self.lp2_x[11 + r];
+            }
+            snnc_runtime::decode::encode(
+                E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+                E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
+                &self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
+                &mut self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
+            );
+            for r in 0..1000 {
+                self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
+                    += E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                        * self.lp3_x[13499 + r];
+            }
+            E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF
+                .step(
+                    &self
+                        .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
+                    &mut self
+                        .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
+                    &mut self
+                        .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r,
+                    &mut self
+                        .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out,
+                    &mut self
+                        .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS,
+                &self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
+                &mut self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc,
+            );
+            for r in 0..1 {
+                self.lp2_u[11 + r] = self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[14499 + r] = self
+                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (ensemble, 1200 neurons)
+        {
+            self
+                .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
+                    += self.lp5_x[6 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
+                    += self.lp5_x[7 + r];
+            }
+            snnc_runtime::decode::encode(
+                E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+                E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
+                &self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
+                &mut self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
+            );
+            for r in 0..1200 {
+                self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
+                    += E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                        * self.lp3_x[14501 + r];
+            }
+            E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF
+                .step(
+                    &self
+                        .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
+                    &mut self
+                        .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
+                    &mut self
+                        .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r,
+                    &mut self
+                        .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out,
+                    &mut self
+                        .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
+                &self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
+                &mut self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc,
+            );
+            for r in 0..1 {
+                self.lp5_u[7 + r] = self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[15701 + r] = self
+                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Proximal].out (ensemble, 470 neurons)
+        {
+            self.e50_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
+            for r in 0..1 {
+                self.e50_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                    += self.lp3_x[15703 + r];
+            }
+            for r in 0..1 {
+                self.e50_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                    += self.lp3_x[15704 + r];
+            }
+            for r in 0..1 {
+                self.e50_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                    += self.lp3_x[15705 + r];
+            }
+            snnc_runtime::decode::encode(
+                E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
+                E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
+                &self.e50_reflexes_control_right_hand_middle_finger_proximal_out_in,
+                &mut self.e50_reflexes_control_right_hand_middle_finger_proximal_out_j,
+            );
+            for r in 0..470 {
+                self.e50_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
+                    += E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
+                        * self.lp3_x[16209 + r];
+            }
+            E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF
+                .step(
+                    &self.e50_reflexes_control_right_hand_middle_finger_proximal_out_j,
+                    &mut self
+                        .e50_reflexes_control_right_hand_middle_finger_proximal_out_v,
+                    &mut self
+                        .e50_reflexes_control_right_hand_middle_finger_proximal_out_r,
+                    &mut self
+                        .e50_reflexes_control_right_hand_middle_finger_proximal_out_out,
+                    &mut self
+                        .e50_reflexes_control_right_hand_middle_finger_proximal_out_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS,
+                &self.e50_reflexes_control_right_hand_middle_finger_proximal_out_spk,
+                &mut self.e50_reflexes_control_right_hand_middle_finger_proximal_out_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[15706 + r] = self
+                    .e50_reflexes_control_right_hand_middle_finger_proximal_out_acc[r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 500 neurons)
+        {
+            self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+            for r in 0..2 {
+                self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                    += self.lp3_x[16682 + r];
+            }
+            for r in 0..2 {
+                self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                    += self
+                        .c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                        .read()[r];
+            }
+            snnc_runtime::decode::encode(
+                E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+                E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+                &self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+                &mut self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+            );
+            E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
+                .step(
+                    &self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+                    &mut self
+                        .e51_reflexes_contact_right_hand_middle_finger_distal_motion_v,
+                    &mut self
+                        .e51_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                    &mut self
+                        .e51_reflexes_contact_right_hand_middle_finger_distal_motion_out,
+                    &mut self
+                        .e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
+                &self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+                &mut self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
+            );
+            for r in 0..2 {
+                self.lp3_u[16684 + r] = self
+                    .e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
+            }
+            for r in 0..200 {
+                self.lp3_u[16688 + r] = self
+                    .e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2
+                    + r];
+            }
+        }
+        // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
+        {
+            self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+            for r in 0..1 {
+                self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                    += self.lp3_x[16686 + r];
+            }
+            for r in 0..1 {
+                self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                    += self.lp3_x[16687 + r];
+            }
+            snnc_runtime::decode::encode(
+                E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+                E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+                &self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+                &mut self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+            );
+            for r in 0..200 {
+                self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * self.lp3_x[16688 + r];
+            }
+            for r in 0..200 {
+                self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * self.lp3_x[16888 + r];
+            }
+            E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
+                .step(
+                    &self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                    &mut self
+                        .e52_reflexes_contact_right_hand_middle_finger_distal_inter_v,
+                    &mut self
+                        .e52_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                    &mut self
+                        .e52_reflexes_contact_right_hand_middle_finger_distal_inter_out,
+                    &mut self
+                        .e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
+                &self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+                &mut self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[17088 + r] = self
+                    .e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+            }
+        }
+        // reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (ensemble, 200 neurons)
+        {
+            self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
+            for r in 0..1 {
+                self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
+                    += self.lp3_x[17093 + r];
+            }
+            snnc_runtime::decode::encode(
+                E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
+                E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
+                &self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
+                &mut self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+            );
+            for r in 0..200 {
+                self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
+                    += E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
+                        * self.lp3_x[17094 + r];
+            }
+            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
+                .step(
+                    &self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+                    &mut self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
+                    &mut self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
+                    &mut self
+                        .e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
+                    &mut self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
+                &self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+                &mut self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[17294 + r] = self
+                    .e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].error (ensemble, 500 neurons)
+        {
+            self.e54_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
+            for r in 0..1 {
+                self.e54_reflexes_control_right_hand_middle_finger_distal_error_in[r]
+                    += self.lp3_x[17296 + r];
+            }
+            for r in 0..1 {
+                self.e54_reflexes_control_right_hand_middle_finger_distal_error_in[r]
+                    += self.lp3_x[17297 + r];
+            }
+            snnc_runtime::decode::encode(
+                E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC,
+                E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS,
+                &self.e54_reflexes_control_right_hand_middle_finger_distal_error_in,
+                &mut self.e54_reflexes_control_right_hand_middle_finger_distal_error_j,
+            );
+            for r in 0..500 {
+                self.e54_reflexes_control_right_hand_middle_finger_distal_error_j[r]
+                    += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN[r]
+                        * self.lp3_x[19506 + r];
+            }
+            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF
+                .step(
+                    &self.e54_reflexes_control_right_hand_middle_finger_distal_error_j,
+                    &mut self
+                        .e54_reflexes_control_right_hand_middle_finger_distal_error_v,
+                    &mut self
+                        .e54_reflexes_control_right_hand_middle_finger_distal_error_r,
+                    &mut self
+                        .e54_reflexes_control_right_hand_middle_finger_distal_error_out,
+                    &mut self
+                        .e54_reflexes_control_right_hand_middle_finger_distal_error_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS,
+                &self.e54_reflexes_control_right_hand_middle_finger_distal_error_spk,
+                &mut self.e54_reflexes_control_right_hand_middle_finger_distal_error_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[18299 + r] = self
+                    .e54_reflexes_control_right_hand_middle_finger_distal_error_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[19501 + r] = self
+                    .e54_reflexes_control_right_hand_middle_finger_distal_error_acc[1
+                    + r];
+            }
+            for r in 0..1 {
+                self.lp3_u[19502 + r] = self
+                    .e54_reflexes_control_right_hand_middle_finger_distal_error_acc[2
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (ensemble, 1000 neurons)
+        {
+            self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in[r]
+                    += self.lp2_x[12 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in[r]
+                    += self.lp2_x[13 + r];
+            }
+            snnc_runtime::decode::encode(
+                E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC,
+                E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS,
+                &self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in,
+                &mut self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
+            );
+            for r in 0..1000 {
+                self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j[r]
+                    += E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
+                        * self.lp3_x[17298 + r];
+            }
+            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF
+                .step(
+                    &self
+                        .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
+                    &mut self
+                        .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v,
+                    &mut self
+                        .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r,
+                    &mut self
+                        .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out,
+                    &mut self
+                        .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS,
+                &self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
+                &mut self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc,
+            );
+            for r in 0..1 {
+                self.lp2_u[13 + r] = self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[18298 + r] = self
+                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (ensemble, 1200 neurons)
+        {
+            self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
+            for r in 0..1 {
+                self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
+                    += self.lp5_x[8 + r];
+            }
+            for r in 0..1 {
+                self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
+                    += self.lp5_x[9 + r];
+            }
+            snnc_runtime::decode::encode(
+                E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC,
+                E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS,
+                &self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in,
+                &mut self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
+            );
+            for r in 0..1200 {
+                self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j[r]
+                    += E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
+                        * self.lp3_x[18300 + r];
+            }
+            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF
+                .step(
+                    &self
+                        .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
+                    &mut self
+                        .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v,
+                    &mut self
+                        .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r,
+                    &mut self
+                        .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out,
+                    &mut self
+                        .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS,
+                &self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
+                &mut self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc,
+            );
+            for r in 0..1 {
+                self.lp5_u[9 + r] = self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[r];
+            }
+            for r in 0..1 {
+                self.lp3_u[19500 + r] = self
+                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[1
+                    + r];
+            }
+        }
+        // reflexes.control[Right_Hand_Middle_Finger_Distal].out (ensemble, 470 neurons)
+        {
+            self.e57_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
+            for r in 0..1 {
+                self.e57_reflexes_control_right_hand_middle_finger_distal_out_in[r]
+                    += self.lp3_x[19502 + r];
+            }
+            for r in 0..1 {
+                self.e57_reflexes_control_right_hand_middle_finger_distal_out_in[r]
+                    += self.lp3_x[19503 + r];
+            }
+            for r in 0..1 {
+                self.e57_reflexes_control_right_hand_middle_finger_distal_out_in[r]
+                    += self.lp3_x[19504 + r];
+            }
+            snnc_runtime::decode::encode(
+                E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC,
+                E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS,
+                &self.e57_reflexes_control_right_hand_middle_finger_distal_out_in,
+                &mut self.e57_reflexes_control_right_hand_middle_finger_distal_out_j,
+            );
+            for r in 0..470 {
+                self.e57_reflexes_control_right_hand_middle_finger_distal_out_j[r]
+                    += E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN[r]
+                        * self.lp3_x[20008 + r];
+            }
+            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF
+                .step(
+                    &self.e57_reflexes_control_right_hand_middle_finger_distal_out_j,
+                    &mut self.e57_reflexes_control_right_hand_middle_finger_distal_out_v,
+                    &mut self.e57_reflexes_control_right_hand_middle_finger_distal_out_r,
+                    &mut self
+                        .e57_reflexes_control_right_hand_middle_finger_distal_out_out,
+                    &mut self
+                        .e57_reflexes_control_right_hand_middle_finger_distal_out_spk,
+                );
+            snnc_runtime::decode::spikes(
+                E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS,
+                &self.e57_reflexes_control_right_hand_middle_finger_distal_out_spk,
+                &mut self.e57_reflexes_control_right_hand_middle_finger_distal_out_acc,
+            );
+            for r in 0..1 {
+                self.lp3_u[19505 + r] = self
+                    .e57_reflexes_control_right_hand_middle_finger_distal_out_acc[r];
+            }
+        }
+        snnc_runtime::synapse::lowpass(
+            0.9966722160545233f64,
+            0.0033277839454766787f64,
+            &mut self.lp5_x,
+            &self.lp5_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.951229424500714f64,
+            0.04877057549928599f64,
+            &mut self.lp4_x,
+            &self.lp4_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut self.lp3_x,
+            &self.lp3_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.9801986733067553f64,
+            0.0198013266932447f64,
+            &mut self.lp2_x,
+            &self.lp2_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut self.lp1_x,
+            &self.lp1_u,
+        );
+        snnc_runtime::synapse::lowpass(
+            0.9900498337491681f64,
+            0.009950166250831947f64,
+            &mut self.lp0_x,
+            &self.lp0_u,
+        );
+        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[1488 + r]);
+        self.c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+            .write(&v);
+        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[5287 + r]);
+        self.c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+            .write(&v);
+        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[9086 + r]);
+        self.c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+            .write(&v);
+        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[12885 + r]);
+        self.c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+            .write(&v);
+        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[16684 + r]);
+        self.c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+            .write(&v);
+        // probe `activation`
+        {
+            let raw: [F; 4] = core::array::from_fn(|r| self.inputs.activate[r]);
+            self.probe0_activation = raw;
+        }
+        // probe `commands`
+        {
+            let raw: [F; 9] = core::array::from_fn(|r| self.outputs.command[r]);
+            self.probe1_commands = raw;
+        }
+        &self.outputs
+    }
+    /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
+    pub fn probe_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(
+                core::iter::empty::<&F>()
+                    .chain(self.probe0_activation.iter())
+                    .chain(self.probe1_commands.iter()),
+            )
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
+    }
+    /// Probe `activation` (Value of `activate`) this step.
+    pub fn probe_activation(&self) -> &[F; 4] {
+        &self.probe0_activation
+    }
+    /// Probe `commands` (Value of `command`) this step.
+    pub fn probe_commands(&self) -> &[F; 9] {
+        &self.probe1_commands
+    }
+}
+impl snnc_runtime::Model for Network {
+    const NAME: &'static str = NAME;
+    const DT: f64 = DT;
+    const NEURONS: usize = 25100;
+    const INPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "activate",
+            size: 4,
+            index: 0,
+            label: Some("cylinder"),
+        },
+        snnc_runtime::Channel {
+            input: "activate",
+            size: 4,
+            index: 1,
+            label: Some("pinch"),
+        },
+        snnc_runtime::Channel {
+            input: "activate",
+            size: 4,
+            index: 2,
+            label: Some("sphere"),
+        },
+        snnc_runtime::Channel {
+            input: "activate",
+            size: 4,
+            index: 3,
+            label: Some("rest"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 0,
+            label: Some("Right_Hand_Thumb_Flexion"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 1,
+            label: Some("Right_Hand_Thumb_Opposition"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 2,
+            label: Some("Right_Hand_Index_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 3,
+            label: Some("Right_Hand_Index_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 4,
+            label: Some("Right_Hand_Middle_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 5,
+            label: Some("Right_Hand_Middle_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 6,
+            label: Some("Right_Hand_Ring_Finger"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 7,
+            label: Some("Right_Hand_Pinky"),
+        },
+        snnc_runtime::Channel {
+            input: "position",
+            size: 9,
+            index: 8,
+            label: Some("Right_Hand_Finger_Spread"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 0,
+            label: Some("Right_Hand_Thumb_Flexion"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 1,
+            label: Some("Right_Hand_Thumb_Opposition"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 2,
+            label: Some("Right_Hand_Index_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 3,
+            label: Some("Right_Hand_Index_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 4,
+            label: Some("Right_Hand_Middle_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 5,
+            label: Some("Right_Hand_Middle_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 6,
+            label: Some("Right_Hand_Ring_Finger"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 7,
+            label: Some("Right_Hand_Pinky"),
+        },
+        snnc_runtime::Channel {
+            input: "effort",
+            size: 9,
+            index: 8,
+            label: Some("Right_Hand_Finger_Spread"),
+        },
+    ];
+    const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
+    fn reset(&mut self) {
+        Network::reset(self)
+    }
+    fn init(&mut self) {
+        Network::reset(self);
+        self.params = Params::DEFAULT;
+    }
+    fn set_channel(&mut self, ch: usize, value: f64) {
+        match ch {
+            c if c < 4 => {
+                if let Some(x) = self.inputs.activate.get_mut(c - 0) {
+                    *x = <F as snnc_runtime::Real>::from_f64(value);
+                }
+            }
+            c if c < 13 => {
+                if let Some(x) = self.inputs.position.get_mut(c - 4) {
+                    *x = <F as snnc_runtime::Real>::from_f64(value);
+                }
+            }
+            c if c < 22 => {
+                if let Some(x) = self.inputs.effort.get_mut(c - 13) {
+                    *x = <F as snnc_runtime::Real>::from_f64(value);
+                }
+            }
+            _ => {}
+        }
+    }
+    fn advance(&mut self) {
+        self.step();
+    }
+    fn probe_values(&self, out: &mut [f64]) {
+        Network::probe_values(self, out)
+    }
+}

@@ -1,0 +1,223 @@
+//! The `replay` binary of a generated crate: reads the input CSV `snnc simulate` reads
+//! and writes the probe CSV it writes (same columns, same number formatting), so the two
+//! can be compared byte for byte. Format: docs/simulate.md.
+
+use crate::model::{channel_of, Model};
+use clap::Parser;
+use std::format;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::string::String;
+use std::vec;
+use std::vec::Vec;
+use std::{eprintln, println};
+
+#[derive(Parser)]
+#[command(about = "Run the generated network on an input CSV and write its probes as CSV")]
+struct Args {
+    /// Number of steps.
+    #[arg(long, conflicts_with = "duration", required_unless_present = "duration")]
+    steps: Option<u64>,
+    /// Simulated time in seconds.
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Input CSV (columns named after model input channels; optional `t` first).
+    #[arg(long)]
+    input: Option<PathBuf>,
+    /// Where to write the probe CSV (standard output if absent).
+    #[arg(long)]
+    probe_out: Option<PathBuf>,
+    /// Only time the steps (no probe CSV): print the median µs per step and ns per
+    /// neuron-step over batches of 100 steps.
+    #[arg(long)]
+    bench: bool,
+}
+
+/// A parsed input table: which channel each column drives and the rows.
+pub struct Inputs {
+    pub columns: Vec<usize>,
+    pub times: Option<Vec<f64>>,
+    pub values: Vec<f64>,
+    pub rows: usize,
+}
+
+/// An error in a data file, located at `line:col` (1-based; columns count fields).
+#[derive(Debug)]
+pub struct DataError {
+    pub line: usize,
+    pub col: usize,
+    pub message: String,
+}
+
+impl Inputs {
+    pub fn parse<M: Model>(text: &str) -> Result<Inputs, DataError> {
+        let err = |line: usize, col: usize, message: String| DataError { line, col, message };
+        let mut reader = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+        let headers = reader.headers().map_err(|e| err(1, 1, format!("cannot read the CSV header: {e}")))?.clone();
+        let timed = headers.get(0) == Some("t");
+        let mut columns = Vec::new();
+        for (i, h) in headers.iter().enumerate().skip(usize::from(timed)) {
+            match channel_of(M::INPUT_CHANNELS, h) {
+                Some(c) if columns.contains(&c) => {
+                    return Err(err(1, i + 1, format!("column `{h}` drives a channel another column drives")))
+                }
+                Some(c) => columns.push(c),
+                None => return Err(err(1, i + 1, format!("column `{h}` is not a model input channel"))),
+            }
+        }
+        let (mut values, mut times, mut rows) = (Vec::new(), Vec::new(), 0);
+        for (r, rec) in reader.records().enumerate() {
+            let rec = rec.map_err(|e| {
+                let line = e.position().map_or(r + 2, |p| p.line() as usize);
+                err(line, 1, format!("malformed CSV row: {e}"))
+            })?;
+            let line = rec.position().map_or(r + 2, |p| p.line() as usize);
+            if rec.len() != headers.len() {
+                return Err(err(line, 1, format!("row has {} fields, the header has {}", rec.len(), headers.len())));
+            }
+            for (c, field) in rec.iter().enumerate() {
+                let v: f64 = field
+                    .parse()
+                    .ok()
+                    .filter(|v: &f64| v.is_finite())
+                    .ok_or_else(|| err(line, c + 1, format!("`{field}` is not a finite number")))?;
+                if timed && c == 0 {
+                    if times.last().is_some_and(|&p| v < p) {
+                        return Err(err(line, 1, "times must not decrease".into()));
+                    }
+                    times.push(v);
+                } else {
+                    values.push(v);
+                }
+            }
+            rows += 1;
+        }
+        Ok(Inputs { columns, times: timed.then_some(times), values, rows })
+    }
+
+    /// The row in force during step `k` (1-based): the last row whose time is at or
+    /// before the step's start (as `snnc simulate`), or row k−1 without a time column.
+    pub fn row_at(&self, k: u64, dt: f64) -> Option<&[f64]> {
+        if self.rows == 0 {
+            return None;
+        }
+        let r = match &self.times {
+            Some(ts) => {
+                let t = (k - 1) as f64 * dt + 1e-9 * dt;
+                ts.partition_point(|&x| x <= t).checked_sub(1)?
+            }
+            None => (k as usize - 1).min(self.rows - 1),
+        };
+        let w = self.columns.len();
+        self.values.get(r * w..(r + 1) * w)
+    }
+}
+
+/// Run `M` as `snnc simulate` would and collect the probe CSV.
+pub fn run<M: Model>(net: &mut M, inputs: Option<&Inputs>, steps: u64) -> String {
+    let mut out = String::from("t");
+    for c in M::PROBE_COLUMNS {
+        out.push(',');
+        out.push_str(c);
+    }
+    out.push('\n');
+    let mut probes = vec![0.0; M::PROBE_COLUMNS.len()];
+    for k in 1..=steps {
+        if let Some(row) = inputs.and_then(|t| t.row_at(k, M::DT)) {
+            for (&ch, &v) in inputs.map(|t| &t.columns[..]).unwrap_or(&[]).iter().zip(row) {
+                net.set_channel(ch, v);
+            }
+        }
+        net.advance();
+        net.probe_values(&mut probes);
+        out.push_str(&format!("{}", k as f64 * M::DT));
+        for v in &probes {
+            out.push_str(&format!(",{v:?}"));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// `main` of the replay binary. Exit codes as `snnc`: 1 for a bad data file, 2 for usage
+/// or I/O errors.
+pub fn main<M: Model>() -> ExitCode {
+    let args = Args::parse();
+    let steps = match (args.steps, args.duration) {
+        (Some(s), _) => s,
+        (None, Some(d)) if d.is_finite() && d >= 0.0 => (d / M::DT).round() as u64,
+        _ => {
+            eprintln!("error: give --steps N or --duration SECONDS (a finite, non-negative number)");
+            return ExitCode::from(2);
+        }
+    };
+    let inputs = match &args.input {
+        None => None,
+        Some(p) => {
+            let text = match std::fs::read_to_string(p) {
+                Ok(t) => t,
+                Err(e) => {
+                    eprintln!("error: cannot read `{}`: {e}", p.display());
+                    return ExitCode::from(2);
+                }
+            };
+            match Inputs::parse::<M>(&text) {
+                Ok(t) => Some(t),
+                Err(e) => {
+                    eprintln!("{}:{}:{}: error: {}", p.display(), e.line, e.col, e.message);
+                    return ExitCode::from(1);
+                }
+            }
+        }
+    };
+    let mut net = crate::zeroed::boxed_zeroed::<M>();
+    net.init();
+    if args.bench {
+        let mut batches = Vec::new();
+        let mut done = 0;
+        while done < steps.max(100) {
+            let start = std::time::Instant::now();
+            for _ in 0..100 {
+                net.advance();
+            }
+            batches.push(start.elapsed().as_secs_f64() / 100.0);
+            done += 100;
+        }
+        batches.sort_by(f64::total_cmp);
+        let median = batches[batches.len() / 2];
+        println!(
+            "{}: {:.2} µs/step median over {} batches of 100 steps ({:.3} ns per neuron-step, {} neurons)",
+            M::NAME,
+            median * 1e6,
+            batches.len(),
+            median * 1e9 / M::NEURONS.max(1) as f64,
+            M::NEURONS
+        );
+        return ExitCode::SUCCESS;
+    }
+    let start = std::time::Instant::now();
+    let csv = run(&mut *net, inputs.as_ref(), steps);
+    let elapsed = start.elapsed();
+    let written = match &args.probe_out {
+        Some(p) => write_atomically(p, &csv),
+        None => std::io::stdout().write_all(csv.as_bytes()),
+    };
+    if let Err(e) = written {
+        eprintln!("error: cannot write the probes: {e}");
+        return ExitCode::from(2);
+    }
+    eprintln!("replayed {steps} steps of {} in {:.3} s (including CSV formatting)", M::NAME, elapsed.as_secs_f64());
+    ExitCode::SUCCESS
+}
+
+/// Through a temporary file and a rename, so an interrupted run leaves the old file.
+fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.replay.tmp"));
+    std::fs::write(&tmp, text)?;
+    std::fs::rename(&tmp, path).inspect_err(|_| {
+        let _ = std::fs::remove_file(&tmp);
+    })
+}

@@ -1,0 +1,218 @@
+//! The code generator against the reference simulator, bit for bit:
+//! - the shipped models' generated crates (`generated/`, linked here) against
+//!   `sim::Simulator` on the same inputs, in process;
+//! - 50 random networks (`snnc_tests::random_model`), half in f32, compiled into a
+//!   temporary workspace, whose `replay` binaries must write the very probe CSV that
+//!   `snnc simulate` writes;
+//! - `generated/` is what the compiler emits today (a stale crate fails), and compiling
+//!   twice gives the same bytes.
+
+use snnc::codegen::{Precision, Runtime};
+use snnc::ir::{Id, Model};
+use snnc::nef::BuiltModel;
+use snnc::sim::{Real, Simulator};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+const SHIPPED: [&str; 5] = ["softgrasp", "softgrasp_adaptive", "emg_reflex", "pointing", "semg_regression"];
+
+fn load(path: &Path) -> (Model, BuiltModel) {
+    let (m, b, _) = snnc::Compiler::new().load(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    (m, b)
+}
+
+/// A deterministic input for channel `ch` at step `k`: steps, ramps and a sine, so
+/// every input moves (and the affordance signals of the grasp models switch on).
+fn drive(k: u64, ch: usize) -> f64 {
+    let t = k as f64 * 1e-3;
+    match ch % 3 {
+        0 => f64::from(u8::from((0.05..0.25).contains(&t))),
+        1 => 0.6 * (2.0 * std::f64::consts::PI * t / (0.3 + 0.05 * ch as f64)).sin(),
+        _ => (t * (1.0 + ch as f64 * 0.1)).min(1.5),
+    }
+}
+
+/// Step the simulator and the generated network side by side; every probe value of every
+/// step must have the same bits.
+fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
+    let path = workspace().join(format!("models/{model}.snn"));
+    let (m, b) = load(&path);
+    let mut sim = Simulator::<f64>::new(&m, &b);
+    let mut net = snnc_runtime::zeroed::boxed_zeroed::<N>();
+    net.init();
+    let inputs: Vec<(Id<snnc::ir::Node>, usize)> = m.inputs().map(|(id, n)| (id, n.size_out)).collect();
+    assert_eq!(N::INPUT_CHANNELS.len(), inputs.iter().map(|x| x.1).sum::<usize>());
+    let cols = N::PROBE_COLUMNS.len();
+    let mut got = vec![0.0; cols];
+    for k in 1..=steps {
+        let mut ch = 0;
+        for &(id, size) in &inputs {
+            let v: Vec<f64> = (ch..ch + size).map(|c| drive(k, c)).collect();
+            sim.set_input(id, &v);
+            for (i, x) in v.iter().enumerate() {
+                net.set_channel(ch + i, *x);
+            }
+            ch += size;
+        }
+        sim.step();
+        net.advance();
+        net.probe_values(&mut got);
+        let mut c = 0;
+        for (p, probe) in m.probes.iter().enumerate() {
+            let data = sim.probe_data(p);
+            let want = &data[data.len() - probe.size..];
+            for (i, w) in want.iter().enumerate() {
+                assert_eq!(
+                    w.to_bits(),
+                    got[c].to_bits(),
+                    "{model}: step {k}, {} = {w} in the simulator, {} generated",
+                    N::PROBE_COLUMNS[c],
+                    got[c]
+                );
+                let _ = i;
+                c += 1;
+            }
+        }
+        assert_eq!(c, cols);
+    }
+}
+
+#[test]
+fn generated_softgrasp_matches_the_simulator() {
+    compare::<softgrasp::Network>("softgrasp", 400);
+}
+
+#[test]
+fn generated_softgrasp_adaptive_matches_the_simulator() {
+    compare::<softgrasp_adaptive::Network>("softgrasp_adaptive", 400);
+}
+
+#[test]
+fn generated_emg_reflex_matches_the_simulator() {
+    compare::<emg_reflex::Network>("emg_reflex", 400);
+}
+
+#[test]
+fn generated_pointing_matches_the_simulator() {
+    compare::<pointing::Network>("pointing", 400);
+}
+
+#[test]
+fn generated_semg_regression_matches_the_simulator() {
+    compare::<semg_regression::Network>("semg_regression", 400);
+}
+
+fn read_tree(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut out = Vec::new();
+    for rel in ["Cargo.toml", "src/lib.rs", "src/network.rs", "src/constants.bin", "src/bin/replay.rs"] {
+        out.push((rel.to_string(), std::fs::read(dir.join(rel)).unwrap_or_default()));
+    }
+    out
+}
+
+#[test]
+fn generated_crates_are_fresh_and_compiling_is_deterministic() {
+    let tmp = std::env::temp_dir().join(format!("snnc-fresh-{}", std::process::id()));
+    // The crate records the model path as given (`snnc compile models/x.snn` at the
+    // workspace root); the other tests use absolute paths.
+    std::env::set_current_dir(workspace()).unwrap();
+    for model in SHIPPED {
+        let src = PathBuf::from(format!("models/{model}.snn"));
+        let out = tmp.join(model);
+        let c = snnc::Compiler::new().runtime(Runtime::Path("../../runtime".into()));
+        c.compile_crate(&src, &out).unwrap_or_else(|e| panic!("{model}: {e}"));
+        let fresh = read_tree(&out);
+        let shipped = read_tree(&workspace().join("generated").join(model));
+        for ((name, a), (_, b)) in fresh.iter().zip(&shipped) {
+            assert!(
+                a == b,
+                "generated/{model}/{name} is stale: run `cargo run --release -p snnc -- compile models/{model}.snn`"
+            );
+        }
+        if model == "softgrasp" {
+            let again = tmp.join("again");
+            c.compile_crate(&src, &again).unwrap();
+            assert!(read_tree(&again) == fresh, "compiling twice gave different bytes");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// Reference probe CSV from the simulator at precision `F`.
+fn simulate<F: Real>(m: &Model, b: &BuiltModel, steps: u64) -> Vec<u8> {
+    let mut sim = Simulator::<F>::new(m, b);
+    for _ in 0..steps {
+        sim.step();
+    }
+    let data: Vec<Vec<f64>> = (0..m.probes.len()).map(|i| sim.probe_data(i).to_vec()).collect();
+    let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
+    let mut out = Vec::new();
+    snnc::sim::io::write_probes(m, &refs, steps as usize, &mut out).unwrap();
+    out
+}
+
+#[test]
+fn fifty_random_networks_replay_bit_identical_to_simulate() {
+    const N: u64 = 50;
+    const STEPS: u64 = 300;
+    let dir = workspace().join("target/random-networks");
+    let _ = std::fs::remove_dir_all(dir.join("nets"));
+    std::fs::create_dir_all(dir.join("nets")).unwrap();
+    let runtime = workspace().join("runtime");
+    let mut members = Vec::new();
+    let mut expected = Vec::new();
+    for seed in 0..N {
+        let text = snnc_tests::random_model::random_model(seed);
+        let name = format!("r{seed}");
+        let file = dir.join("nets").join(format!("{name}.snn"));
+        std::fs::write(&file, &text).unwrap();
+        let (m, b) = load(&file);
+        let precision = if seed % 2 == 0 { Precision::F64 } else { Precision::F32 };
+        let want = match precision {
+            Precision::F64 => simulate::<f64>(&m, &b, STEPS),
+            Precision::F32 => simulate::<f32>(&m, &b, STEPS),
+        };
+        snnc::Compiler::new()
+            .precision(precision)
+            .runtime(Runtime::Path(runtime.clone()))
+            .compile_crate(&file, &dir.join("nets").join(&name))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        members.push(format!("\"nets/{name}\""));
+        expected.push((name, want, text));
+    }
+    std::fs::write(
+        dir.join("Cargo.toml"),
+        format!(
+            "[workspace]\nresolver = \"2\"\nmembers = [{}]\n\n[profile.release]\nopt-level = 1\ndebug = false\n",
+            members.join(", ")
+        ),
+    )
+    .unwrap();
+    // The workspace's own lock file: the same pinned versions, nothing fetched.
+    std::fs::copy(workspace().join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--offline", "--bins", "-q"])
+        .current_dir(&dir)
+        .env("CARGO_TARGET_DIR", dir.join("target"))
+        .status()
+        .expect("cargo runs");
+    assert!(status.success(), "the generated crates must build");
+    for (name, want, text) in expected {
+        let csv = dir.join(format!("{name}.csv"));
+        let out = Command::new(dir.join(format!("target/release/{name}-replay")))
+            .args(["--steps", &STEPS.to_string(), "--probe-out"])
+            .arg(&csv)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        let got = std::fs::read(&csv).unwrap();
+        if got != want {
+            let line = got.split(|&c| c == b'\n').zip(want.split(|&c| c == b'\n')).position(|(a, b)| a != b);
+            panic!("{name}: replay differs from simulate (first at CSV line {line:?})\n{text}");
+        }
+    }
+}
