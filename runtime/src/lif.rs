@@ -17,6 +17,7 @@ use crate::spikes::Spikes;
 
 /// Lanes per vector body (8 × f64 is one AVX-512 register, two AVX2 ones).
 pub const LANES: usize = 8;
+const _: () = assert!(LANES == 8, "lane masks are one byte per lane in a u64");
 
 #[derive(Debug, Clone, Copy)]
 pub struct Lif<F> {
@@ -66,7 +67,9 @@ impl<F: Real> Lif<F> {
     }
 
     /// Step N neurons with input currents `j`; `out` gets spike heights, `spikes` the
-    /// indices of the neurons that spiked, in order.
+    /// indices of the neurons that spiked, in order. Inlined so it is compiled with the
+    /// caller's target features.
+    #[inline]
     pub fn step<const N: usize>(
         &self,
         j: &[F; N],
@@ -97,12 +100,12 @@ impl<F: Real> Lif<F> {
 
     /// The branch-free body. Neurons with a partial sub-step are left untouched; neurons
     /// that spiked keep their pre-reset voltage for [`Self::finish`]. Returns the lane
-    /// masks (spiked, partial).
+    /// masks (spiked, partial), one byte per lane (so the comparisons vectorise).
     #[inline(always)]
-    fn lanes(&self, j: &[F; LANES], v: &mut [F; LANES], r: &mut [F; LANES], out: &mut [F; LANES]) -> (u32, u32) {
+    fn lanes(&self, j: &[F; LANES], v: &mut [F; LANES], r: &mut [F; LANES], out: &mut [F; LANES]) -> (u64, u64) {
         let dt = self.dt;
-        let mut fired = 0u32;
-        let mut partial = 0u32;
+        let mut fired = [0u8; LANES];
+        let mut partial = [0u8; LANES];
         for l in 0..LANES {
             let (jj, v0, r0) = (j[l], v[l], r[l]);
             let rr = r0 - dt;
@@ -124,10 +127,10 @@ impl<F: Real> Lif<F> {
             };
             r[l] = if part { r0 } else { rr };
             out[l] = if f { self.spike } else { F::ZERO };
-            fired |= u32::from(f) << l;
-            partial |= u32::from(part) << l;
+            fired[l] = u8::from(f);
+            partial[l] = u8::from(part);
         }
-        (fired, partial)
+        (u64::from_le_bytes(fired), u64::from_le_bytes(partial))
     }
 
     /// The scalar rest of a lane group: partial sub-steps by the reference formula,
@@ -137,8 +140,8 @@ impl<F: Real> Lif<F> {
     fn finish<const N: usize>(
         &self,
         base: usize,
-        mut fired: u32,
-        partial: u32,
+        mut fired: u64,
+        partial: u64,
         j: &[F; LANES],
         v: &mut [F; LANES],
         r: &mut [F; LANES],
@@ -153,7 +156,7 @@ impl<F: Real> Lif<F> {
         }
         for l in bits(partial) {
             if self.step_one(j[l], &mut v[l], &mut r[l], &mut out[l]) {
-                fired |= 1 << l;
+                fired |= 1 << (8 * l);
             }
         }
         for l in bits(fired) {
@@ -162,13 +165,13 @@ impl<F: Real> Lif<F> {
     }
 }
 
-/// Indices of the set bits, lowest first.
+/// Lanes whose mask byte is set, lowest first.
 #[inline]
-fn bits(mut m: u32) -> impl Iterator<Item = usize> {
+fn bits(mut m: u64) -> impl Iterator<Item = usize> {
     core::iter::from_fn(move || {
         (m != 0).then(|| {
-            let l = m.trailing_zeros() as usize;
-            m &= m - 1;
+            let l = m.trailing_zeros() as usize / 8;
+            m &= !(0xFF << (8 * l));
             l
         })
     })

@@ -77,8 +77,8 @@ fn main() {
     }
     let _ = std::fs::remove_file(&export);
 
-    // Opt-in: rustc needs a great deal of memory for the million-neuron step function
-    // (one function over 1000 ensembles); see docs/codegen.md.
+    // Opt-in: the million-neuron crate takes about a minute to build (NEF) and about ten
+    // to compile (rustc on one step over 1000 ensembles); see docs/codegen.md.
     if std::env::var_os("SNNC_BENCH_1M").is_some() {
         million();
     } else {
@@ -102,7 +102,7 @@ fn million() {
     text += "probe out = e999 { synapse = 10 ms }\n";
     let file = dir.join("million.snn");
     std::fs::write(&file, text).unwrap();
-    for (precision, name) in [(snnc::codegen::Precision::F32, "f32"), (snnc::codegen::Precision::F64, "f64")] {
+    for (precision, name) in [(snnc::codegen::Precision::F32, "f32")] {
         let out = dir.join(name);
         let start = Instant::now();
         snnc::Compiler::new()
@@ -111,10 +111,11 @@ fn million() {
             .compile_crate(&file, &out)
             .expect("the million-neuron model compiles");
         let compile = start.elapsed().as_secs_f64();
-        let _ = std::fs::write(out.join("Cargo.toml"), {
-            let t = std::fs::read_to_string(out.join("Cargo.toml")).unwrap();
-            t + "\n[workspace]\n"
-        });
+        // Its own workspace: it lives under target/, inside this one.
+        let manifest = std::fs::read_to_string(out.join("Cargo.toml")).unwrap();
+        if !manifest.contains("[workspace]") {
+            std::fs::write(out.join("Cargo.toml"), manifest + "\n[workspace]\n").unwrap();
+        }
         let _ = std::fs::copy(root().join("Cargo.lock"), out.join("Cargo.lock"));
         let status = Command::new(env!("CARGO"))
             .args(["build", "--release", "--offline", "-q"])

@@ -316,31 +316,37 @@ fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool) -
     match compiler.compile_crate(file, &dir) {
         Ok(c) => {
             eprint!("{}", c.warnings);
+            let mut out = String::new();
             let r = &c.report;
-            println!("compiled {} into {}", c.name, dir.display());
-            println!("  neurons            {}", r.neurons);
-            println!("  state              {} bytes", r.state_bytes);
-            println!("  constants          {} bytes", r.constant_bytes);
-            println!(
-                "  spiking objects    {} (event-driven decoding, {} fused columns)",
+            out.push_str(&format!("compiled {} into {}\n", c.name, dir.display()));
+            out.push_str(&format!("  neurons            {}\n", r.neurons));
+            out.push_str(&format!("  state              {} bytes\n", r.state_bytes));
+            out.push_str(&format!("  constants          {} bytes\n", r.constant_bytes));
+            out.push_str(&format!(
+                "  spiking objects    {} (event-driven decoding, {} fused columns)\n",
                 r.event_driven_objects, r.fused_columns
-            );
-            println!("  rate objects       {} (dense decoding)", r.dense_objects);
-            println!("  lowpass synapses   {} in {} merged groups", r.lowpass_filters, r.lowpass_groups);
+            ));
+            out.push_str(&format!("  rate objects       {} (dense decoding)\n", r.dense_objects));
+            out.push_str(&format!(
+                "  lowpass synapses   {} in {} merged groups\n",
+                r.lowpass_filters, r.lowpass_groups
+            ));
             if !r.dropped_objects.is_empty() {
-                println!(
-                    "  dropped            {} objects, {} neurons (reach no output or probe): {}",
+                out.push_str(&format!(
+                    "  dropped            {} objects, {} neurons (reach no output or probe): {}\n",
                     r.dropped_objects.len(),
                     r.dropped_neurons,
                     r.dropped_objects.join(", ")
-                );
+                ));
             }
-            println!(
-                "  time               {:.0} ms (build {:.0} ms, code {:.0} ms)",
+            out.push_str(&format!(
+                "  time               {:.0} ms (build {:.0} ms, code {:.0} ms)\n",
                 start.elapsed().as_secs_f64() * 1e3,
                 c.build_ms,
                 c.codegen_ms
-            );
+            ));
+            // A closed stdout (`| head`) is not an error of the compile.
+            let _ = std::io::stdout().write_all(out.as_bytes());
             0
         }
         Err(e) => {

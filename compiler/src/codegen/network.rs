@@ -1279,6 +1279,20 @@ impl<'a, F: Emit> Gen<'a, F> {
         let (pes_apply, objects, learn, update, lines, record) =
             (&self.pes_apply, &self.objects, &self.learn, &self.update, &self.update_lines, &self.record);
         let n_probe = lit(probe_cols.len());
+        let step_body = self_to(
+            quote! {
+                self.steps += 1;
+                let t = self.steps as f64 * DT;
+                let _ = t;
+                #(#pes_apply)*
+                #(#objects)*
+                #(#learn)*
+                #(#update)*
+                #(#lines)*
+                #(#record)*
+            },
+            "net",
+        );
         let neurons = lit(m.total_neurons());
         let items = quote! {
             /// The precision this network was compiled for.
@@ -1375,18 +1389,13 @@ impl<'a, F: Emit> Gen<'a, F> {
                 /// Simulated time in seconds.
                 pub fn time(&self) -> f64 { self.steps as f64 * DT }
 
-                /// Advance one step of `DT`.
-                #[inline(never)]
+                /// Advance one step of `DT`. With the `std` feature the body runs in the
+                /// version compiled for the best SIMD extension this CPU has (AVX-512,
+                /// AVX2, NEON), chosen once at run time; every version computes the
+                /// same bits (no FMA contraction, no reassociation).
+                #[inline]
                 pub fn step(&mut self) -> &Outputs {
-                    self.steps += 1;
-                    let t = self.steps as f64 * DT;
-                    let _ = t;
-                    #(#pes_apply)*
-                    #(#objects)*
-                    #(#learn)*
-                    #(#update)*
-                    #(#lines)*
-                    #(#record)*
+                    step_body(self);
                     &self.outputs
                 }
 
@@ -1398,6 +1407,15 @@ impl<'a, F: Emit> Gen<'a, F> {
                 }
 
                 #(#probe_getters)*
+            }
+
+            #[multiversion::multiversion(targets(
+                "x86_64+avx512f+avx512vl+avx512bw+avx512dq",
+                "x86_64+avx2+fma",
+                "aarch64+neon",
+            ))]
+            fn step_body(net: &mut Network) {
+                #step_body
             }
 
             impl snnc_runtime::Model for Network {
@@ -1423,6 +1441,24 @@ impl<'a, F: Emit> Gen<'a, F> {
         };
         Network { items, blob: self.pool.bytes, report: self.report }
     }
+}
+
+/// `tokens` with every `self` renamed (the step body becomes a free function, which
+/// multiversion needs).
+fn self_to(tokens: TokenStream, name: &str) -> TokenStream {
+    use proc_macro2::{Group, TokenTree};
+    tokens
+        .into_iter()
+        .map(|t| match t {
+            TokenTree::Ident(i) if i == "self" => TokenTree::Ident(Ident::new(name, i.span())),
+            TokenTree::Group(g) => {
+                let mut n = Group::new(g.delimiter(), self_to(g.stream(), name));
+                n.set_span(g.span());
+                TokenTree::Group(n)
+            }
+            other => other,
+        })
+        .collect()
 }
 
 fn dedup_getters(g: Vec<TokenStream>) -> Vec<TokenStream> {

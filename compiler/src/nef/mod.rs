@@ -226,18 +226,23 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
             }
         })
         .collect();
-    let mut cache = factorise_shared(model, &ensembles);
-    let mut connections = Vec::with_capacity(model.connections.len());
-    for c in model.connections.values() {
-        match build_connection(model, &ensembles, c, &mut cache) {
-            Ok(b) => connections.push(b),
-            Err(d) => errors.push(d),
+    // Factorisations are held only for a batch of ensembles at a time (each holds its
+    // activity matrix and Cholesky factor: a million neurons at once would need tens of
+    // gigabytes); results do not depend on the batching.
+    let mut conn_out: Vec<Option<Result<BuiltConnection, Diagnostic>>> = vec![None; model.connections.len()];
+    let mut probe_out: Vec<Option<Option<Matrix>>> = vec![None; model.probes.len()];
+    for batch in batches(&ensembles, 1 << 30) {
+        let mut cache = factorise_shared(model, &ensembles, &batch);
+        for (i, c) in model.connections.values().enumerate() {
+            if matches!(c.pre.obj, ObjRef::Ensemble(e) if batch.contains(&e.index())) {
+                conn_out[i] = Some(build_connection(model, &ensembles, c, &mut cache));
+            }
         }
-    }
-    let mut probes = Vec::with_capacity(model.probes.len());
-    for p in &model.probes {
-        let decoded = match (p.obj, p.what) {
-            (ObjRef::Ensemble(eid), ir::ProbeWhat::Value) => {
+        for (i, p) in model.probes.iter().enumerate() {
+            if let (ObjRef::Ensemble(eid), ir::ProbeWhat::Value) = (p.obj, p.what) {
+                if !batch.contains(&eid.index()) {
+                    continue;
+                }
                 let job = Decode {
                     ens: eid,
                     select: p.select.as_deref(),
@@ -248,18 +253,25 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
                     span: p.span,
                     what: &p.name,
                 };
-                match decode(model, &ensembles, job, &mut cache) {
+                probe_out[i] = Some(match decode(model, &ensembles, job, &mut cache) {
                     Ok((d, _)) => Some(d),
                     Err(d) => {
                         errors.push(d);
                         None
                     }
-                }
+                });
             }
-            _ => None,
-        };
-        probes.push(decoded);
+        }
     }
+    let mut none = Cache::new();
+    let mut connections = Vec::with_capacity(model.connections.len());
+    for (c, slot) in model.connections.values().zip(conn_out) {
+        match slot.unwrap_or_else(|| build_connection(model, &ensembles, c, &mut none)) {
+            Ok(b) => connections.push(b),
+            Err(d) => errors.push(d),
+        }
+    }
+    let probes: Vec<Option<Matrix>> = probe_out.into_iter().map(Option::flatten).collect();
     if errors.is_empty() {
         let synapse_weights =
             model.synapse_groups.values().map(|g| g.synapses.iter().map(|s| s.weight).collect()).collect();
@@ -370,7 +382,25 @@ fn decode(
 /// Factorise, in parallel, every (ensemble, regularisation) pair that connections and
 /// probes decode at the ensemble's own points. Each factorisation is computed by one
 /// thread alone, so the result does not depend on the thread count.
-fn factorise_shared(model: &Model, ens: &[BuiltEnsemble]) -> Cache {
+/// Ensembles in index order, cut into batches whose factorisations need at most about
+/// `budget` bytes (at least one ensemble per batch).
+fn batches(ens: &[BuiltEnsemble], budget: usize) -> Vec<std::collections::HashSet<usize>> {
+    let mut out = vec![std::collections::HashSet::new()];
+    let mut used = 0;
+    for (i, e) in ens.iter().enumerate() {
+        let n = e.gain.len();
+        let bytes = (e.eval_points.rows * n + n * n) * 8;
+        if used + bytes > budget && !out.last().is_some_and(|b| b.is_empty()) {
+            out.push(std::collections::HashSet::new());
+            used = 0;
+        }
+        used += bytes;
+        out.last_mut().expect("one batch").insert(i);
+    }
+    out
+}
+
+fn factorise_shared(model: &Model, ens: &[BuiltEnsemble], only: &std::collections::HashSet<usize>) -> Cache {
     let mut keys: Vec<(usize, u64)> = Vec::new();
     for c in model.connections.values() {
         if let (ObjRef::Ensemble(e), Port::Value, None) = (c.pre.obj, c.pre.port, &c.eval_points) {
@@ -383,6 +413,7 @@ fn factorise_shared(model: &Model, ens: &[BuiltEnsemble]) -> Cache {
             keys.push((e.index(), 0.1f64.to_bits()));
         }
     }
+    keys.retain(|(e, _)| only.contains(e));
     keys.sort_unstable();
     keys.dedup();
     // Largest first, dealt round-robin, to balance the threads.

@@ -1385,1079 +1385,13 @@ impl Network {
     pub fn time(&self) -> f64 {
         self.steps as f64 * DT
     }
-    /// Advance one step of `DT`.
-    #[inline(never)]
+    /// Advance one step of `DT`. With the `std` feature the body runs in the
+    /// version compiled for the best SIMD extension this CPU has (AVX-512,
+    /// AVX2, NEON), chosen once at run time; every version computes the
+    /// same bits (no FMA contraction, no reassociation).
+    #[inline]
     pub fn step(&mut self) -> &Outputs {
-        self.steps += 1;
-        let t = self.steps as f64 * DT;
-        let _ = t;
-        // emg (node)
-        {
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.inputs.emg[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.lp0_u[r] = acc[r];
-                }
-            }
-        }
-        // command (node)
-        {
-            self.n2_command_in = [0.0; 7];
-            self.n2_command_in[0] += self.lp4_x[0];
-            self.n2_command_in[1] += self.lp4_x[1];
-            self.n2_command_in[2] += self.lp4_x[2];
-            self.n2_command_in[3] += self.lp4_x[3];
-            self.n2_command_in[4] += self.lp4_x[4];
-            self.n2_command_in[5] += self.lp4_x[5];
-            self.n2_command_in[6] += self.lp4_x[6];
-            self.outputs.command = self.n2_command_in;
-        }
-        // reflexes.osc[thumb].start (node)
-        {
-            self.n4_reflexes_osc_thumb_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n4_reflexes_osc_thumb_start_in[r] += self.lp0_x[25 + r];
-            }
-            self.n4_reflexes_osc_thumb_start_out = self.n4_reflexes_osc_thumb_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n4_reflexes_osc_thumb_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n4_reflexes_osc_thumb_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[thumb].u (node)
-        {
-            self.n5_reflexes_osc_thumb_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n5_reflexes_osc_thumb_u_in[r] += self.lp0_x[24 + r];
-            }
-            self.n5_reflexes_osc_thumb_u_out = self.n5_reflexes_osc_thumb_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n5_reflexes_osc_thumb_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp0_u[26 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[thumb].kick (node)
-        {
-            self.n8_reflexes_osc_thumb_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n8_reflexes_osc_thumb_kick_in[r] += self.lp2_x[r];
-            }
-            for r in 0..1 {
-                self.n8_reflexes_osc_thumb_kick_in[r] += self.lp3_x[r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n8_reflexes_osc_thumb_kick_in[i],
-            ));
-            let _ = &x;
-            self.n8_reflexes_osc_thumb_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n8_reflexes_osc_thumb_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp1_u[4 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[index].start (node)
-        {
-            self.n9_reflexes_osc_index_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n9_reflexes_osc_index_start_in[r] += self.lp0_x[29 + r];
-            }
-            self.n9_reflexes_osc_index_start_out = self.n9_reflexes_osc_index_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n9_reflexes_osc_index_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[1 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n9_reflexes_osc_index_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[index].u (node)
-        {
-            self.n10_reflexes_osc_index_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n10_reflexes_osc_index_u_in[r] += self.lp0_x[28 + r];
-            }
-            self.n10_reflexes_osc_index_u_out = self.n10_reflexes_osc_index_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n10_reflexes_osc_index_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp0_u[30 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[index].kick (node)
-        {
-            self.n13_reflexes_osc_index_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n13_reflexes_osc_index_kick_in[r] += self.lp2_x[1 + r];
-            }
-            for r in 0..1 {
-                self.n13_reflexes_osc_index_kick_in[r] += self.lp3_x[1 + r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n13_reflexes_osc_index_kick_in[i],
-            ));
-            let _ = &x;
-            self.n13_reflexes_osc_index_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n13_reflexes_osc_index_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp1_u[10 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[middle].start (node)
-        {
-            self.n14_reflexes_osc_middle_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n14_reflexes_osc_middle_start_in[r] += self.lp0_x[33 + r];
-            }
-            self.n14_reflexes_osc_middle_start_out = self
-                .n14_reflexes_osc_middle_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n14_reflexes_osc_middle_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[2 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n14_reflexes_osc_middle_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[middle].u (node)
-        {
-            self.n15_reflexes_osc_middle_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n15_reflexes_osc_middle_u_in[r] += self.lp0_x[32 + r];
-            }
-            self.n15_reflexes_osc_middle_u_out = self.n15_reflexes_osc_middle_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n15_reflexes_osc_middle_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C39_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp0_u[34 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[middle].kick (node)
-        {
-            self.n18_reflexes_osc_middle_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n18_reflexes_osc_middle_kick_in[r] += self.lp2_x[2 + r];
-            }
-            for r in 0..1 {
-                self.n18_reflexes_osc_middle_kick_in[r] += self.lp3_x[2 + r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n18_reflexes_osc_middle_kick_in[i],
-            ));
-            let _ = &x;
-            self.n18_reflexes_osc_middle_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n18_reflexes_osc_middle_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp1_u[16 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[ring].start (node)
-        {
-            self.n19_reflexes_osc_ring_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n19_reflexes_osc_ring_start_in[r] += self.lp0_x[37 + r];
-            }
-            self.n19_reflexes_osc_ring_start_out = self.n19_reflexes_osc_ring_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n19_reflexes_osc_ring_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[3 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n19_reflexes_osc_ring_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C44_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[ring].u (node)
-        {
-            self.n20_reflexes_osc_ring_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n20_reflexes_osc_ring_u_in[r] += self.lp0_x[36 + r];
-            }
-            self.n20_reflexes_osc_ring_u_out = self.n20_reflexes_osc_ring_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n20_reflexes_osc_ring_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp0_u[38 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[ring].kick (node)
-        {
-            self.n23_reflexes_osc_ring_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n23_reflexes_osc_ring_kick_in[r] += self.lp2_x[3 + r];
-            }
-            for r in 0..1 {
-                self.n23_reflexes_osc_ring_kick_in[r] += self.lp3_x[3 + r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n23_reflexes_osc_ring_kick_in[i],
-            ));
-            let _ = &x;
-            self.n23_reflexes_osc_ring_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n23_reflexes_osc_ring_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C45_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp1_u[22 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[pinky].start (node)
-        {
-            self.n24_reflexes_osc_pinky_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n24_reflexes_osc_pinky_start_in[r] += self.lp0_x[41 + r];
-            }
-            self.n24_reflexes_osc_pinky_start_out = self.n24_reflexes_osc_pinky_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n24_reflexes_osc_pinky_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C54_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[4 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n24_reflexes_osc_pinky_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C55_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[pinky].u (node)
-        {
-            self.n25_reflexes_osc_pinky_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n25_reflexes_osc_pinky_u_in[r] += self.lp0_x[40 + r];
-            }
-            self.n25_reflexes_osc_pinky_u_out = self.n25_reflexes_osc_pinky_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n25_reflexes_osc_pinky_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp0_u[42 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.osc[pinky].kick (node)
-        {
-            self.n28_reflexes_osc_pinky_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n28_reflexes_osc_pinky_kick_in[r] += self.lp2_x[4 + r];
-            }
-            for r in 0..1 {
-                self.n28_reflexes_osc_pinky_kick_in[r] += self.lp3_x[4 + r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n28_reflexes_osc_pinky_kick_in[i],
-            ));
-            let _ = &x;
-            self.n28_reflexes_osc_pinky_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n28_reflexes_osc_pinky_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp1_u[28 + r] = acc[r];
-                }
-            }
-        }
-        // classification.emg_in (ensemble, 800 neurons)
-        {
-            self.e0_classification_emg_in_in = [0.0; 8];
-            for r in 0..8 {
-                self.e0_classification_emg_in_in[r] += self.lp0_x[r];
-            }
-            snnc_runtime::decode::encode(
-                E0_CLASSIFICATION_EMG_IN_ENC,
-                E0_CLASSIFICATION_EMG_IN_BIAS,
-                &self.e0_classification_emg_in_in,
-                &mut self.e0_classification_emg_in_j,
-            );
-            E0_CLASSIFICATION_EMG_IN_LIF
-                .step(
-                    &self.e0_classification_emg_in_j,
-                    &mut self.e0_classification_emg_in_v,
-                    &mut self.e0_classification_emg_in_r,
-                    &mut self.e0_classification_emg_in_out,
-                    &mut self.e0_classification_emg_in_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E0_CLASSIFICATION_EMG_IN_COLS,
-                &self.e0_classification_emg_in_spk,
-                &mut self.e0_classification_emg_in_acc,
-            );
-            for r in 0..5 {
-                self.lp0_u[18 + r] = self.e0_classification_emg_in_acc[r];
-            }
-        }
-        // classification.cls (ensemble, 500 neurons)
-        {
-            self.e1_classification_cls_in = [0.0; 5];
-            for r in 0..5 {
-                self.e1_classification_cls_in[r] += self.lp0_x[18 + r];
-            }
-            snnc_runtime::decode::encode(
-                E1_CLASSIFICATION_CLS_ENC,
-                E1_CLASSIFICATION_CLS_BIAS,
-                &self.e1_classification_cls_in,
-                &mut self.e1_classification_cls_j,
-            );
-            E1_CLASSIFICATION_CLS_LIF
-                .step(
-                    &self.e1_classification_cls_j,
-                    &mut self.e1_classification_cls_v,
-                    &mut self.e1_classification_cls_r,
-                    &mut self.e1_classification_cls_out,
-                    &mut self.e1_classification_cls_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E1_CLASSIFICATION_CLS_COLS,
-                &self.e1_classification_cls_spk,
-                &mut self.e1_classification_cls_acc,
-            );
-            for r in 0..5 {
-                self.lp0_u[8 + r] = self.e1_classification_cls_acc[r];
-            }
-        }
-        // classification.refined (ensemble, 500 neurons)
-        {
-            self.e2_classification_refined_in = [0.0; 5];
-            for r in 0..5 {
-                self.e2_classification_refined_in[r] += self.lp0_x[8 + r];
-            }
-            snnc_runtime::decode::encode(
-                E2_CLASSIFICATION_REFINED_ENC,
-                E2_CLASSIFICATION_REFINED_BIAS,
-                &self.e2_classification_refined_in,
-                &mut self.e2_classification_refined_j,
-            );
-            E2_CLASSIFICATION_REFINED_LIF
-                .step(
-                    &self.e2_classification_refined_j,
-                    &mut self.e2_classification_refined_v,
-                    &mut self.e2_classification_refined_r,
-                    &mut self.e2_classification_refined_out,
-                    &mut self.e2_classification_refined_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E2_CLASSIFICATION_REFINED_COLS,
-                &self.e2_classification_refined_spk,
-                &mut self.e2_classification_refined_acc,
-            );
-            for r in 0..5 {
-                self.lp0_u[13 + r] = self.e2_classification_refined_acc[r];
-            }
-        }
-        // classification.hand (ensemble, 500 neurons)
-        {
-            self.e3_classification_hand_in = [0.0; 5];
-            for r in 0..5 {
-                self.e3_classification_hand_in[r] += self.lp0_x[13 + r];
-            }
-            snnc_runtime::decode::encode(
-                E3_CLASSIFICATION_HAND_ENC,
-                E3_CLASSIFICATION_HAND_BIAS,
-                &self.e3_classification_hand_in,
-                &mut self.e3_classification_hand_j,
-            );
-            E3_CLASSIFICATION_HAND_LIF
-                .step(
-                    &self.e3_classification_hand_j,
-                    &mut self.e3_classification_hand_v,
-                    &mut self.e3_classification_hand_r,
-                    &mut self.e3_classification_hand_out,
-                    &mut self.e3_classification_hand_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E3_CLASSIFICATION_HAND_COLS,
-                &self.e3_classification_hand_spk,
-                &mut self.e3_classification_hand_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[23 + r] = self.e3_classification_hand_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[27 + r] = self.e3_classification_hand_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[31 + r] = self.e3_classification_hand_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[35 + r] = self.e3_classification_hand_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[39 + r] = self.e3_classification_hand_acc[4 + r];
-            }
-        }
-        // reflexes.finger[thumb] (ensemble, 200 neurons)
-        {
-            self.e4_reflexes_finger_thumb_in = [0.0; 1];
-            for r in 0..1 {
-                self.e4_reflexes_finger_thumb_in[r] += self.lp0_x[23 + r];
-            }
-            snnc_runtime::decode::encode(
-                E4_REFLEXES_FINGER_THUMB_ENC,
-                E4_REFLEXES_FINGER_THUMB_BIAS,
-                &self.e4_reflexes_finger_thumb_in,
-                &mut self.e4_reflexes_finger_thumb_j,
-            );
-            E4_REFLEXES_FINGER_THUMB_LIF
-                .step(
-                    &self.e4_reflexes_finger_thumb_j,
-                    &mut self.e4_reflexes_finger_thumb_v,
-                    &mut self.e4_reflexes_finger_thumb_r,
-                    &mut self.e4_reflexes_finger_thumb_out,
-                    &mut self.e4_reflexes_finger_thumb_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E4_REFLEXES_FINGER_THUMB_COLS,
-                &self.e4_reflexes_finger_thumb_spk,
-                &mut self.e4_reflexes_finger_thumb_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[25 + r] = self.e4_reflexes_finger_thumb_acc[r];
-            }
-        }
-        // reflexes.osc[thumb].osc (ensemble, 200 neurons)
-        {
-            self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e5_reflexes_osc_thumb_osc_in[r] += self.lp1_x[r];
-            }
-            for r in 0..2 {
-                self.e5_reflexes_osc_thumb_osc_in[r] += self.lp1_x[2 + r];
-            }
-            for r in 0..2 {
-                self.e5_reflexes_osc_thumb_osc_in[r] += self.lp1_x[4 + r];
-            }
-            snnc_runtime::decode::encode(
-                E5_REFLEXES_OSC_THUMB_OSC_ENC,
-                E5_REFLEXES_OSC_THUMB_OSC_BIAS,
-                &self.e5_reflexes_osc_thumb_osc_in,
-                &mut self.e5_reflexes_osc_thumb_osc_j,
-            );
-            E5_REFLEXES_OSC_THUMB_OSC_LIF
-                .step(
-                    &self.e5_reflexes_osc_thumb_osc_j,
-                    &mut self.e5_reflexes_osc_thumb_osc_v,
-                    &mut self.e5_reflexes_osc_thumb_osc_r,
-                    &mut self.e5_reflexes_osc_thumb_osc_out,
-                    &mut self.e5_reflexes_osc_thumb_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E5_REFLEXES_OSC_THUMB_OSC_COLS,
-                &self.e5_reflexes_osc_thumb_osc_spk,
-                &mut self.e5_reflexes_osc_thumb_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp1_u[r] = self.e5_reflexes_osc_thumb_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp1_u[2 + r] = self.e5_reflexes_osc_thumb_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[24 + r] = self.e5_reflexes_osc_thumb_osc_acc[4 + r];
-            }
-        }
-        // reflexes.primitive[thumb] (ensemble, 200 neurons)
-        {
-            self.e6_reflexes_primitive_thumb_in = [0.0; 1];
-            for r in 0..1 {
-                self.e6_reflexes_primitive_thumb_in[r] += self.lp0_x[26 + r];
-            }
-            snnc_runtime::decode::encode(
-                E6_REFLEXES_PRIMITIVE_THUMB_ENC,
-                E6_REFLEXES_PRIMITIVE_THUMB_BIAS,
-                &self.e6_reflexes_primitive_thumb_in,
-                &mut self.e6_reflexes_primitive_thumb_j,
-            );
-            E6_REFLEXES_PRIMITIVE_THUMB_LIF
-                .step(
-                    &self.e6_reflexes_primitive_thumb_j,
-                    &mut self.e6_reflexes_primitive_thumb_v,
-                    &mut self.e6_reflexes_primitive_thumb_r,
-                    &mut self.e6_reflexes_primitive_thumb_out,
-                    &mut self.e6_reflexes_primitive_thumb_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E6_REFLEXES_PRIMITIVE_THUMB_COLS,
-                &self.e6_reflexes_primitive_thumb_spk,
-                &mut self.e6_reflexes_primitive_thumb_acc,
-            );
-            for r in 0..1 {
-                self.lp4_u[r] = self.e6_reflexes_primitive_thumb_acc[r];
-            }
-        }
-        // reflexes.finger[index] (ensemble, 200 neurons)
-        {
-            self.e7_reflexes_finger_index_in = [0.0; 1];
-            for r in 0..1 {
-                self.e7_reflexes_finger_index_in[r] += self.lp0_x[27 + r];
-            }
-            snnc_runtime::decode::encode(
-                E7_REFLEXES_FINGER_INDEX_ENC,
-                E7_REFLEXES_FINGER_INDEX_BIAS,
-                &self.e7_reflexes_finger_index_in,
-                &mut self.e7_reflexes_finger_index_j,
-            );
-            E7_REFLEXES_FINGER_INDEX_LIF
-                .step(
-                    &self.e7_reflexes_finger_index_j,
-                    &mut self.e7_reflexes_finger_index_v,
-                    &mut self.e7_reflexes_finger_index_r,
-                    &mut self.e7_reflexes_finger_index_out,
-                    &mut self.e7_reflexes_finger_index_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E7_REFLEXES_FINGER_INDEX_COLS,
-                &self.e7_reflexes_finger_index_spk,
-                &mut self.e7_reflexes_finger_index_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[29 + r] = self.e7_reflexes_finger_index_acc[r];
-            }
-        }
-        // reflexes.osc[index].osc (ensemble, 200 neurons)
-        {
-            self.e8_reflexes_osc_index_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e8_reflexes_osc_index_osc_in[r] += self.lp1_x[6 + r];
-            }
-            for r in 0..2 {
-                self.e8_reflexes_osc_index_osc_in[r] += self.lp1_x[8 + r];
-            }
-            for r in 0..2 {
-                self.e8_reflexes_osc_index_osc_in[r] += self.lp1_x[10 + r];
-            }
-            snnc_runtime::decode::encode(
-                E8_REFLEXES_OSC_INDEX_OSC_ENC,
-                E8_REFLEXES_OSC_INDEX_OSC_BIAS,
-                &self.e8_reflexes_osc_index_osc_in,
-                &mut self.e8_reflexes_osc_index_osc_j,
-            );
-            E8_REFLEXES_OSC_INDEX_OSC_LIF
-                .step(
-                    &self.e8_reflexes_osc_index_osc_j,
-                    &mut self.e8_reflexes_osc_index_osc_v,
-                    &mut self.e8_reflexes_osc_index_osc_r,
-                    &mut self.e8_reflexes_osc_index_osc_out,
-                    &mut self.e8_reflexes_osc_index_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E8_REFLEXES_OSC_INDEX_OSC_COLS,
-                &self.e8_reflexes_osc_index_osc_spk,
-                &mut self.e8_reflexes_osc_index_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp1_u[6 + r] = self.e8_reflexes_osc_index_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp1_u[8 + r] = self.e8_reflexes_osc_index_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[28 + r] = self.e8_reflexes_osc_index_osc_acc[4 + r];
-            }
-        }
-        // reflexes.primitive[index] (ensemble, 200 neurons)
-        {
-            self.e9_reflexes_primitive_index_in = [0.0; 1];
-            for r in 0..1 {
-                self.e9_reflexes_primitive_index_in[r] += self.lp0_x[30 + r];
-            }
-            snnc_runtime::decode::encode(
-                E9_REFLEXES_PRIMITIVE_INDEX_ENC,
-                E9_REFLEXES_PRIMITIVE_INDEX_BIAS,
-                &self.e9_reflexes_primitive_index_in,
-                &mut self.e9_reflexes_primitive_index_j,
-            );
-            E9_REFLEXES_PRIMITIVE_INDEX_LIF
-                .step(
-                    &self.e9_reflexes_primitive_index_j,
-                    &mut self.e9_reflexes_primitive_index_v,
-                    &mut self.e9_reflexes_primitive_index_r,
-                    &mut self.e9_reflexes_primitive_index_out,
-                    &mut self.e9_reflexes_primitive_index_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E9_REFLEXES_PRIMITIVE_INDEX_COLS,
-                &self.e9_reflexes_primitive_index_spk,
-                &mut self.e9_reflexes_primitive_index_acc,
-            );
-            for r in 0..1 {
-                self.lp4_u[1 + r] = self.e9_reflexes_primitive_index_acc[r];
-            }
-            for r in 0..1 {
-                self.lp4_u[2 + r] = self.e9_reflexes_primitive_index_acc[1 + r];
-            }
-        }
-        // reflexes.finger[middle] (ensemble, 200 neurons)
-        {
-            self.e10_reflexes_finger_middle_in = [0.0; 1];
-            for r in 0..1 {
-                self.e10_reflexes_finger_middle_in[r] += self.lp0_x[31 + r];
-            }
-            snnc_runtime::decode::encode(
-                E10_REFLEXES_FINGER_MIDDLE_ENC,
-                E10_REFLEXES_FINGER_MIDDLE_BIAS,
-                &self.e10_reflexes_finger_middle_in,
-                &mut self.e10_reflexes_finger_middle_j,
-            );
-            E10_REFLEXES_FINGER_MIDDLE_LIF
-                .step(
-                    &self.e10_reflexes_finger_middle_j,
-                    &mut self.e10_reflexes_finger_middle_v,
-                    &mut self.e10_reflexes_finger_middle_r,
-                    &mut self.e10_reflexes_finger_middle_out,
-                    &mut self.e10_reflexes_finger_middle_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E10_REFLEXES_FINGER_MIDDLE_COLS,
-                &self.e10_reflexes_finger_middle_spk,
-                &mut self.e10_reflexes_finger_middle_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[33 + r] = self.e10_reflexes_finger_middle_acc[r];
-            }
-        }
-        // reflexes.osc[middle].osc (ensemble, 200 neurons)
-        {
-            self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e11_reflexes_osc_middle_osc_in[r] += self.lp1_x[12 + r];
-            }
-            for r in 0..2 {
-                self.e11_reflexes_osc_middle_osc_in[r] += self.lp1_x[14 + r];
-            }
-            for r in 0..2 {
-                self.e11_reflexes_osc_middle_osc_in[r] += self.lp1_x[16 + r];
-            }
-            snnc_runtime::decode::encode(
-                E11_REFLEXES_OSC_MIDDLE_OSC_ENC,
-                E11_REFLEXES_OSC_MIDDLE_OSC_BIAS,
-                &self.e11_reflexes_osc_middle_osc_in,
-                &mut self.e11_reflexes_osc_middle_osc_j,
-            );
-            E11_REFLEXES_OSC_MIDDLE_OSC_LIF
-                .step(
-                    &self.e11_reflexes_osc_middle_osc_j,
-                    &mut self.e11_reflexes_osc_middle_osc_v,
-                    &mut self.e11_reflexes_osc_middle_osc_r,
-                    &mut self.e11_reflexes_osc_middle_osc_out,
-                    &mut self.e11_reflexes_osc_middle_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E11_REFLEXES_OSC_MIDDLE_OSC_COLS,
-                &self.e11_reflexes_osc_middle_osc_spk,
-                &mut self.e11_reflexes_osc_middle_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp1_u[12 + r] = self.e11_reflexes_osc_middle_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp1_u[14 + r] = self.e11_reflexes_osc_middle_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[32 + r] = self.e11_reflexes_osc_middle_osc_acc[4 + r];
-            }
-        }
-        // reflexes.primitive[middle] (ensemble, 200 neurons)
-        {
-            self.e12_reflexes_primitive_middle_in = [0.0; 1];
-            for r in 0..1 {
-                self.e12_reflexes_primitive_middle_in[r] += self.lp0_x[34 + r];
-            }
-            snnc_runtime::decode::encode(
-                E12_REFLEXES_PRIMITIVE_MIDDLE_ENC,
-                E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS,
-                &self.e12_reflexes_primitive_middle_in,
-                &mut self.e12_reflexes_primitive_middle_j,
-            );
-            E12_REFLEXES_PRIMITIVE_MIDDLE_LIF
-                .step(
-                    &self.e12_reflexes_primitive_middle_j,
-                    &mut self.e12_reflexes_primitive_middle_v,
-                    &mut self.e12_reflexes_primitive_middle_r,
-                    &mut self.e12_reflexes_primitive_middle_out,
-                    &mut self.e12_reflexes_primitive_middle_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E12_REFLEXES_PRIMITIVE_MIDDLE_COLS,
-                &self.e12_reflexes_primitive_middle_spk,
-                &mut self.e12_reflexes_primitive_middle_acc,
-            );
-            for r in 0..1 {
-                self.lp4_u[3 + r] = self.e12_reflexes_primitive_middle_acc[r];
-            }
-            for r in 0..1 {
-                self.lp4_u[4 + r] = self.e12_reflexes_primitive_middle_acc[1 + r];
-            }
-        }
-        // reflexes.finger[ring] (ensemble, 200 neurons)
-        {
-            self.e13_reflexes_finger_ring_in = [0.0; 1];
-            for r in 0..1 {
-                self.e13_reflexes_finger_ring_in[r] += self.lp0_x[35 + r];
-            }
-            snnc_runtime::decode::encode(
-                E13_REFLEXES_FINGER_RING_ENC,
-                E13_REFLEXES_FINGER_RING_BIAS,
-                &self.e13_reflexes_finger_ring_in,
-                &mut self.e13_reflexes_finger_ring_j,
-            );
-            E13_REFLEXES_FINGER_RING_LIF
-                .step(
-                    &self.e13_reflexes_finger_ring_j,
-                    &mut self.e13_reflexes_finger_ring_v,
-                    &mut self.e13_reflexes_finger_ring_r,
-                    &mut self.e13_reflexes_finger_ring_out,
-                    &mut self.e13_reflexes_finger_ring_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E13_REFLEXES_FINGER_RING_COLS,
-                &self.e13_reflexes_finger_ring_spk,
-                &mut self.e13_reflexes_finger_ring_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[37 + r] = self.e13_reflexes_finger_ring_acc[r];
-            }
-        }
-        // reflexes.osc[ring].osc (ensemble, 200 neurons)
-        {
-            self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e14_reflexes_osc_ring_osc_in[r] += self.lp1_x[18 + r];
-            }
-            for r in 0..2 {
-                self.e14_reflexes_osc_ring_osc_in[r] += self.lp1_x[20 + r];
-            }
-            for r in 0..2 {
-                self.e14_reflexes_osc_ring_osc_in[r] += self.lp1_x[22 + r];
-            }
-            snnc_runtime::decode::encode(
-                E14_REFLEXES_OSC_RING_OSC_ENC,
-                E14_REFLEXES_OSC_RING_OSC_BIAS,
-                &self.e14_reflexes_osc_ring_osc_in,
-                &mut self.e14_reflexes_osc_ring_osc_j,
-            );
-            E14_REFLEXES_OSC_RING_OSC_LIF
-                .step(
-                    &self.e14_reflexes_osc_ring_osc_j,
-                    &mut self.e14_reflexes_osc_ring_osc_v,
-                    &mut self.e14_reflexes_osc_ring_osc_r,
-                    &mut self.e14_reflexes_osc_ring_osc_out,
-                    &mut self.e14_reflexes_osc_ring_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E14_REFLEXES_OSC_RING_OSC_COLS,
-                &self.e14_reflexes_osc_ring_osc_spk,
-                &mut self.e14_reflexes_osc_ring_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp1_u[18 + r] = self.e14_reflexes_osc_ring_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp1_u[20 + r] = self.e14_reflexes_osc_ring_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[36 + r] = self.e14_reflexes_osc_ring_osc_acc[4 + r];
-            }
-        }
-        // reflexes.primitive[ring] (ensemble, 200 neurons)
-        {
-            self.e15_reflexes_primitive_ring_in = [0.0; 1];
-            for r in 0..1 {
-                self.e15_reflexes_primitive_ring_in[r] += self.lp0_x[38 + r];
-            }
-            snnc_runtime::decode::encode(
-                E15_REFLEXES_PRIMITIVE_RING_ENC,
-                E15_REFLEXES_PRIMITIVE_RING_BIAS,
-                &self.e15_reflexes_primitive_ring_in,
-                &mut self.e15_reflexes_primitive_ring_j,
-            );
-            E15_REFLEXES_PRIMITIVE_RING_LIF
-                .step(
-                    &self.e15_reflexes_primitive_ring_j,
-                    &mut self.e15_reflexes_primitive_ring_v,
-                    &mut self.e15_reflexes_primitive_ring_r,
-                    &mut self.e15_reflexes_primitive_ring_out,
-                    &mut self.e15_reflexes_primitive_ring_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E15_REFLEXES_PRIMITIVE_RING_COLS,
-                &self.e15_reflexes_primitive_ring_spk,
-                &mut self.e15_reflexes_primitive_ring_acc,
-            );
-            for r in 0..1 {
-                self.lp4_u[5 + r] = self.e15_reflexes_primitive_ring_acc[r];
-            }
-        }
-        // reflexes.finger[pinky] (ensemble, 200 neurons)
-        {
-            self.e16_reflexes_finger_pinky_in = [0.0; 1];
-            for r in 0..1 {
-                self.e16_reflexes_finger_pinky_in[r] += self.lp0_x[39 + r];
-            }
-            snnc_runtime::decode::encode(
-                E16_REFLEXES_FINGER_PINKY_ENC,
-                E16_REFLEXES_FINGER_PINKY_BIAS,
-                &self.e16_reflexes_finger_pinky_in,
-                &mut self.e16_reflexes_finger_pinky_j,
-            );
-            E16_REFLEXES_FINGER_PINKY_LIF
-                .step(
-                    &self.e16_reflexes_finger_pinky_j,
-                    &mut self.e16_reflexes_finger_pinky_v,
-                    &mut self.e16_reflexes_finger_pinky_r,
-                    &mut self.e16_reflexes_finger_pinky_out,
-                    &mut self.e16_reflexes_finger_pinky_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E16_REFLEXES_FINGER_PINKY_COLS,
-                &self.e16_reflexes_finger_pinky_spk,
-                &mut self.e16_reflexes_finger_pinky_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[41 + r] = self.e16_reflexes_finger_pinky_acc[r];
-            }
-        }
-        // reflexes.osc[pinky].osc (ensemble, 200 neurons)
-        {
-            self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e17_reflexes_osc_pinky_osc_in[r] += self.lp1_x[24 + r];
-            }
-            for r in 0..2 {
-                self.e17_reflexes_osc_pinky_osc_in[r] += self.lp1_x[26 + r];
-            }
-            for r in 0..2 {
-                self.e17_reflexes_osc_pinky_osc_in[r] += self.lp1_x[28 + r];
-            }
-            snnc_runtime::decode::encode(
-                E17_REFLEXES_OSC_PINKY_OSC_ENC,
-                E17_REFLEXES_OSC_PINKY_OSC_BIAS,
-                &self.e17_reflexes_osc_pinky_osc_in,
-                &mut self.e17_reflexes_osc_pinky_osc_j,
-            );
-            E17_REFLEXES_OSC_PINKY_OSC_LIF
-                .step(
-                    &self.e17_reflexes_osc_pinky_osc_j,
-                    &mut self.e17_reflexes_osc_pinky_osc_v,
-                    &mut self.e17_reflexes_osc_pinky_osc_r,
-                    &mut self.e17_reflexes_osc_pinky_osc_out,
-                    &mut self.e17_reflexes_osc_pinky_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E17_REFLEXES_OSC_PINKY_OSC_COLS,
-                &self.e17_reflexes_osc_pinky_osc_spk,
-                &mut self.e17_reflexes_osc_pinky_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp1_u[24 + r] = self.e17_reflexes_osc_pinky_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp1_u[26 + r] = self.e17_reflexes_osc_pinky_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp0_u[40 + r] = self.e17_reflexes_osc_pinky_osc_acc[4 + r];
-            }
-        }
-        // reflexes.primitive[pinky] (ensemble, 200 neurons)
-        {
-            self.e18_reflexes_primitive_pinky_in = [0.0; 1];
-            for r in 0..1 {
-                self.e18_reflexes_primitive_pinky_in[r] += self.lp0_x[42 + r];
-            }
-            snnc_runtime::decode::encode(
-                E18_REFLEXES_PRIMITIVE_PINKY_ENC,
-                E18_REFLEXES_PRIMITIVE_PINKY_BIAS,
-                &self.e18_reflexes_primitive_pinky_in,
-                &mut self.e18_reflexes_primitive_pinky_j,
-            );
-            E18_REFLEXES_PRIMITIVE_PINKY_LIF
-                .step(
-                    &self.e18_reflexes_primitive_pinky_j,
-                    &mut self.e18_reflexes_primitive_pinky_v,
-                    &mut self.e18_reflexes_primitive_pinky_r,
-                    &mut self.e18_reflexes_primitive_pinky_out,
-                    &mut self.e18_reflexes_primitive_pinky_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E18_REFLEXES_PRIMITIVE_PINKY_COLS,
-                &self.e18_reflexes_primitive_pinky_spk,
-                &mut self.e18_reflexes_primitive_pinky_acc,
-            );
-            for r in 0..1 {
-                self.lp4_u[6 + r] = self.e18_reflexes_primitive_pinky_acc[r];
-            }
-        }
-        snnc_runtime::synapse::lowpass(
-            0.951229424500714f64,
-            0.04877057549928599f64,
-            &mut self.lp4_x,
-            &self.lp4_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.9801986733067553f64,
-            0.0198013266932447f64,
-            &mut self.lp3_x,
-            &self.lp3_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.9048374180359595f64,
-            0.09516258196404043f64,
-            &mut self.lp2_x,
-            &self.lp2_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.9900498337491681f64,
-            0.009950166250831947f64,
-            &mut self.lp1_x,
-            &self.lp1_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.lp0_x,
-            &self.lp0_u,
-        );
-        // probe `classification.cls`
-        {
-            let raw: [F; 5] = core::array::from_fn(|r| {
-                self.e1_classification_cls_acc[5 + r]
-            });
-            self.probe0_classification_cls = raw;
-        }
-        // probe `hand_activation`
-        {
-            let raw: [F; 5] = core::array::from_fn(|r| {
-                self.e3_classification_hand_acc[5 + r]
-            });
-            self.probe1_hand_activation = raw;
-        }
-        // probe `commands`
-        {
-            let raw: [F; 7] = core::array::from_fn(|r| self.outputs.command[r]);
-            self.probe2_commands = raw;
-        }
+        step_body(self);
         &self.outputs
     }
     /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
@@ -2485,6 +1419,1082 @@ impl Network {
     /// Probe `commands` (Value of `command`) this step.
     pub fn probe_commands(&self) -> &[F; 7] {
         &self.probe2_commands
+    }
+}
+#[multiversion::multiversion(
+    targets(
+        "x86_64+avx512f+avx512vl+avx512bw+avx512dq",
+        "x86_64+avx2+fma",
+        "aarch64+neon",
+    )
+)]
+fn step_body(net: &mut Network) {
+    net.steps += 1;
+    let t = net.steps as f64 * DT;
+    let _ = t;
+    // emg (node)
+    {
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.inputs.emg[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.lp0_u[r] = acc[r];
+            }
+        }
+    }
+    // command (node)
+    {
+        net.n2_command_in = [0.0; 7];
+        net.n2_command_in[0] += net.lp4_x[0];
+        net.n2_command_in[1] += net.lp4_x[1];
+        net.n2_command_in[2] += net.lp4_x[2];
+        net.n2_command_in[3] += net.lp4_x[3];
+        net.n2_command_in[4] += net.lp4_x[4];
+        net.n2_command_in[5] += net.lp4_x[5];
+        net.n2_command_in[6] += net.lp4_x[6];
+        net.outputs.command = net.n2_command_in;
+    }
+    // reflexes.osc[thumb].start (node)
+    {
+        net.n4_reflexes_osc_thumb_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n4_reflexes_osc_thumb_start_in[r] += net.lp0_x[25 + r];
+        }
+        net.n4_reflexes_osc_thumb_start_out = net.n4_reflexes_osc_thumb_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n4_reflexes_osc_thumb_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n4_reflexes_osc_thumb_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[thumb].u (node)
+    {
+        net.n5_reflexes_osc_thumb_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n5_reflexes_osc_thumb_u_in[r] += net.lp0_x[24 + r];
+        }
+        net.n5_reflexes_osc_thumb_u_out = net.n5_reflexes_osc_thumb_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n5_reflexes_osc_thumb_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[26 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[thumb].kick (node)
+    {
+        net.n8_reflexes_osc_thumb_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n8_reflexes_osc_thumb_kick_in[r] += net.lp2_x[r];
+        }
+        for r in 0..1 {
+            net.n8_reflexes_osc_thumb_kick_in[r] += net.lp3_x[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n8_reflexes_osc_thumb_kick_in[i],
+        ));
+        let _ = &x;
+        net.n8_reflexes_osc_thumb_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n8_reflexes_osc_thumb_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp1_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[index].start (node)
+    {
+        net.n9_reflexes_osc_index_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n9_reflexes_osc_index_start_in[r] += net.lp0_x[29 + r];
+        }
+        net.n9_reflexes_osc_index_start_out = net.n9_reflexes_osc_index_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n9_reflexes_osc_index_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[1 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n9_reflexes_osc_index_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[index].u (node)
+    {
+        net.n10_reflexes_osc_index_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n10_reflexes_osc_index_u_in[r] += net.lp0_x[28 + r];
+        }
+        net.n10_reflexes_osc_index_u_out = net.n10_reflexes_osc_index_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n10_reflexes_osc_index_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[30 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[index].kick (node)
+    {
+        net.n13_reflexes_osc_index_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n13_reflexes_osc_index_kick_in[r] += net.lp2_x[1 + r];
+        }
+        for r in 0..1 {
+            net.n13_reflexes_osc_index_kick_in[r] += net.lp3_x[1 + r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n13_reflexes_osc_index_kick_in[i],
+        ));
+        let _ = &x;
+        net.n13_reflexes_osc_index_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n13_reflexes_osc_index_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp1_u[10 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[middle].start (node)
+    {
+        net.n14_reflexes_osc_middle_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n14_reflexes_osc_middle_start_in[r] += net.lp0_x[33 + r];
+        }
+        net.n14_reflexes_osc_middle_start_out = net.n14_reflexes_osc_middle_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n14_reflexes_osc_middle_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[2 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n14_reflexes_osc_middle_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[middle].u (node)
+    {
+        net.n15_reflexes_osc_middle_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n15_reflexes_osc_middle_u_in[r] += net.lp0_x[32 + r];
+        }
+        net.n15_reflexes_osc_middle_u_out = net.n15_reflexes_osc_middle_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n15_reflexes_osc_middle_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C39_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[34 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[middle].kick (node)
+    {
+        net.n18_reflexes_osc_middle_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n18_reflexes_osc_middle_kick_in[r] += net.lp2_x[2 + r];
+        }
+        for r in 0..1 {
+            net.n18_reflexes_osc_middle_kick_in[r] += net.lp3_x[2 + r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n18_reflexes_osc_middle_kick_in[i],
+        ));
+        let _ = &x;
+        net.n18_reflexes_osc_middle_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n18_reflexes_osc_middle_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp1_u[16 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[ring].start (node)
+    {
+        net.n19_reflexes_osc_ring_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n19_reflexes_osc_ring_start_in[r] += net.lp0_x[37 + r];
+        }
+        net.n19_reflexes_osc_ring_start_out = net.n19_reflexes_osc_ring_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n19_reflexes_osc_ring_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[3 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n19_reflexes_osc_ring_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C44_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[ring].u (node)
+    {
+        net.n20_reflexes_osc_ring_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n20_reflexes_osc_ring_u_in[r] += net.lp0_x[36 + r];
+        }
+        net.n20_reflexes_osc_ring_u_out = net.n20_reflexes_osc_ring_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n20_reflexes_osc_ring_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[38 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[ring].kick (node)
+    {
+        net.n23_reflexes_osc_ring_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n23_reflexes_osc_ring_kick_in[r] += net.lp2_x[3 + r];
+        }
+        for r in 0..1 {
+            net.n23_reflexes_osc_ring_kick_in[r] += net.lp3_x[3 + r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n23_reflexes_osc_ring_kick_in[i],
+        ));
+        let _ = &x;
+        net.n23_reflexes_osc_ring_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n23_reflexes_osc_ring_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C45_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp1_u[22 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[pinky].start (node)
+    {
+        net.n24_reflexes_osc_pinky_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n24_reflexes_osc_pinky_start_in[r] += net.lp0_x[41 + r];
+        }
+        net.n24_reflexes_osc_pinky_start_out = net.n24_reflexes_osc_pinky_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n24_reflexes_osc_pinky_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C54_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[4 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n24_reflexes_osc_pinky_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C55_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[pinky].u (node)
+    {
+        net.n25_reflexes_osc_pinky_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n25_reflexes_osc_pinky_u_in[r] += net.lp0_x[40 + r];
+        }
+        net.n25_reflexes_osc_pinky_u_out = net.n25_reflexes_osc_pinky_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n25_reflexes_osc_pinky_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[42 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.osc[pinky].kick (node)
+    {
+        net.n28_reflexes_osc_pinky_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n28_reflexes_osc_pinky_kick_in[r] += net.lp2_x[4 + r];
+        }
+        for r in 0..1 {
+            net.n28_reflexes_osc_pinky_kick_in[r] += net.lp3_x[4 + r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n28_reflexes_osc_pinky_kick_in[i],
+        ));
+        let _ = &x;
+        net.n28_reflexes_osc_pinky_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n28_reflexes_osc_pinky_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp1_u[28 + r] = acc[r];
+            }
+        }
+    }
+    // classification.emg_in (ensemble, 800 neurons)
+    {
+        net.e0_classification_emg_in_in = [0.0; 8];
+        for r in 0..8 {
+            net.e0_classification_emg_in_in[r] += net.lp0_x[r];
+        }
+        snnc_runtime::decode::encode(
+            E0_CLASSIFICATION_EMG_IN_ENC,
+            E0_CLASSIFICATION_EMG_IN_BIAS,
+            &net.e0_classification_emg_in_in,
+            &mut net.e0_classification_emg_in_j,
+        );
+        E0_CLASSIFICATION_EMG_IN_LIF
+            .step(
+                &net.e0_classification_emg_in_j,
+                &mut net.e0_classification_emg_in_v,
+                &mut net.e0_classification_emg_in_r,
+                &mut net.e0_classification_emg_in_out,
+                &mut net.e0_classification_emg_in_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E0_CLASSIFICATION_EMG_IN_COLS,
+            &net.e0_classification_emg_in_spk,
+            &mut net.e0_classification_emg_in_acc,
+        );
+        for r in 0..5 {
+            net.lp0_u[18 + r] = net.e0_classification_emg_in_acc[r];
+        }
+    }
+    // classification.cls (ensemble, 500 neurons)
+    {
+        net.e1_classification_cls_in = [0.0; 5];
+        for r in 0..5 {
+            net.e1_classification_cls_in[r] += net.lp0_x[18 + r];
+        }
+        snnc_runtime::decode::encode(
+            E1_CLASSIFICATION_CLS_ENC,
+            E1_CLASSIFICATION_CLS_BIAS,
+            &net.e1_classification_cls_in,
+            &mut net.e1_classification_cls_j,
+        );
+        E1_CLASSIFICATION_CLS_LIF
+            .step(
+                &net.e1_classification_cls_j,
+                &mut net.e1_classification_cls_v,
+                &mut net.e1_classification_cls_r,
+                &mut net.e1_classification_cls_out,
+                &mut net.e1_classification_cls_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E1_CLASSIFICATION_CLS_COLS,
+            &net.e1_classification_cls_spk,
+            &mut net.e1_classification_cls_acc,
+        );
+        for r in 0..5 {
+            net.lp0_u[8 + r] = net.e1_classification_cls_acc[r];
+        }
+    }
+    // classification.refined (ensemble, 500 neurons)
+    {
+        net.e2_classification_refined_in = [0.0; 5];
+        for r in 0..5 {
+            net.e2_classification_refined_in[r] += net.lp0_x[8 + r];
+        }
+        snnc_runtime::decode::encode(
+            E2_CLASSIFICATION_REFINED_ENC,
+            E2_CLASSIFICATION_REFINED_BIAS,
+            &net.e2_classification_refined_in,
+            &mut net.e2_classification_refined_j,
+        );
+        E2_CLASSIFICATION_REFINED_LIF
+            .step(
+                &net.e2_classification_refined_j,
+                &mut net.e2_classification_refined_v,
+                &mut net.e2_classification_refined_r,
+                &mut net.e2_classification_refined_out,
+                &mut net.e2_classification_refined_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E2_CLASSIFICATION_REFINED_COLS,
+            &net.e2_classification_refined_spk,
+            &mut net.e2_classification_refined_acc,
+        );
+        for r in 0..5 {
+            net.lp0_u[13 + r] = net.e2_classification_refined_acc[r];
+        }
+    }
+    // classification.hand (ensemble, 500 neurons)
+    {
+        net.e3_classification_hand_in = [0.0; 5];
+        for r in 0..5 {
+            net.e3_classification_hand_in[r] += net.lp0_x[13 + r];
+        }
+        snnc_runtime::decode::encode(
+            E3_CLASSIFICATION_HAND_ENC,
+            E3_CLASSIFICATION_HAND_BIAS,
+            &net.e3_classification_hand_in,
+            &mut net.e3_classification_hand_j,
+        );
+        E3_CLASSIFICATION_HAND_LIF
+            .step(
+                &net.e3_classification_hand_j,
+                &mut net.e3_classification_hand_v,
+                &mut net.e3_classification_hand_r,
+                &mut net.e3_classification_hand_out,
+                &mut net.e3_classification_hand_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E3_CLASSIFICATION_HAND_COLS,
+            &net.e3_classification_hand_spk,
+            &mut net.e3_classification_hand_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[23 + r] = net.e3_classification_hand_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[27 + r] = net.e3_classification_hand_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[31 + r] = net.e3_classification_hand_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[35 + r] = net.e3_classification_hand_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[39 + r] = net.e3_classification_hand_acc[4 + r];
+        }
+    }
+    // reflexes.finger[thumb] (ensemble, 200 neurons)
+    {
+        net.e4_reflexes_finger_thumb_in = [0.0; 1];
+        for r in 0..1 {
+            net.e4_reflexes_finger_thumb_in[r] += net.lp0_x[23 + r];
+        }
+        snnc_runtime::decode::encode(
+            E4_REFLEXES_FINGER_THUMB_ENC,
+            E4_REFLEXES_FINGER_THUMB_BIAS,
+            &net.e4_reflexes_finger_thumb_in,
+            &mut net.e4_reflexes_finger_thumb_j,
+        );
+        E4_REFLEXES_FINGER_THUMB_LIF
+            .step(
+                &net.e4_reflexes_finger_thumb_j,
+                &mut net.e4_reflexes_finger_thumb_v,
+                &mut net.e4_reflexes_finger_thumb_r,
+                &mut net.e4_reflexes_finger_thumb_out,
+                &mut net.e4_reflexes_finger_thumb_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E4_REFLEXES_FINGER_THUMB_COLS,
+            &net.e4_reflexes_finger_thumb_spk,
+            &mut net.e4_reflexes_finger_thumb_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[25 + r] = net.e4_reflexes_finger_thumb_acc[r];
+        }
+    }
+    // reflexes.osc[thumb].osc (ensemble, 200 neurons)
+    {
+        net.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e5_reflexes_osc_thumb_osc_in[r] += net.lp1_x[r];
+        }
+        for r in 0..2 {
+            net.e5_reflexes_osc_thumb_osc_in[r] += net.lp1_x[2 + r];
+        }
+        for r in 0..2 {
+            net.e5_reflexes_osc_thumb_osc_in[r] += net.lp1_x[4 + r];
+        }
+        snnc_runtime::decode::encode(
+            E5_REFLEXES_OSC_THUMB_OSC_ENC,
+            E5_REFLEXES_OSC_THUMB_OSC_BIAS,
+            &net.e5_reflexes_osc_thumb_osc_in,
+            &mut net.e5_reflexes_osc_thumb_osc_j,
+        );
+        E5_REFLEXES_OSC_THUMB_OSC_LIF
+            .step(
+                &net.e5_reflexes_osc_thumb_osc_j,
+                &mut net.e5_reflexes_osc_thumb_osc_v,
+                &mut net.e5_reflexes_osc_thumb_osc_r,
+                &mut net.e5_reflexes_osc_thumb_osc_out,
+                &mut net.e5_reflexes_osc_thumb_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E5_REFLEXES_OSC_THUMB_OSC_COLS,
+            &net.e5_reflexes_osc_thumb_osc_spk,
+            &mut net.e5_reflexes_osc_thumb_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp1_u[r] = net.e5_reflexes_osc_thumb_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp1_u[2 + r] = net.e5_reflexes_osc_thumb_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[24 + r] = net.e5_reflexes_osc_thumb_osc_acc[4 + r];
+        }
+    }
+    // reflexes.primitive[thumb] (ensemble, 200 neurons)
+    {
+        net.e6_reflexes_primitive_thumb_in = [0.0; 1];
+        for r in 0..1 {
+            net.e6_reflexes_primitive_thumb_in[r] += net.lp0_x[26 + r];
+        }
+        snnc_runtime::decode::encode(
+            E6_REFLEXES_PRIMITIVE_THUMB_ENC,
+            E6_REFLEXES_PRIMITIVE_THUMB_BIAS,
+            &net.e6_reflexes_primitive_thumb_in,
+            &mut net.e6_reflexes_primitive_thumb_j,
+        );
+        E6_REFLEXES_PRIMITIVE_THUMB_LIF
+            .step(
+                &net.e6_reflexes_primitive_thumb_j,
+                &mut net.e6_reflexes_primitive_thumb_v,
+                &mut net.e6_reflexes_primitive_thumb_r,
+                &mut net.e6_reflexes_primitive_thumb_out,
+                &mut net.e6_reflexes_primitive_thumb_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E6_REFLEXES_PRIMITIVE_THUMB_COLS,
+            &net.e6_reflexes_primitive_thumb_spk,
+            &mut net.e6_reflexes_primitive_thumb_acc,
+        );
+        for r in 0..1 {
+            net.lp4_u[r] = net.e6_reflexes_primitive_thumb_acc[r];
+        }
+    }
+    // reflexes.finger[index] (ensemble, 200 neurons)
+    {
+        net.e7_reflexes_finger_index_in = [0.0; 1];
+        for r in 0..1 {
+            net.e7_reflexes_finger_index_in[r] += net.lp0_x[27 + r];
+        }
+        snnc_runtime::decode::encode(
+            E7_REFLEXES_FINGER_INDEX_ENC,
+            E7_REFLEXES_FINGER_INDEX_BIAS,
+            &net.e7_reflexes_finger_index_in,
+            &mut net.e7_reflexes_finger_index_j,
+        );
+        E7_REFLEXES_FINGER_INDEX_LIF
+            .step(
+                &net.e7_reflexes_finger_index_j,
+                &mut net.e7_reflexes_finger_index_v,
+                &mut net.e7_reflexes_finger_index_r,
+                &mut net.e7_reflexes_finger_index_out,
+                &mut net.e7_reflexes_finger_index_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E7_REFLEXES_FINGER_INDEX_COLS,
+            &net.e7_reflexes_finger_index_spk,
+            &mut net.e7_reflexes_finger_index_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[29 + r] = net.e7_reflexes_finger_index_acc[r];
+        }
+    }
+    // reflexes.osc[index].osc (ensemble, 200 neurons)
+    {
+        net.e8_reflexes_osc_index_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e8_reflexes_osc_index_osc_in[r] += net.lp1_x[6 + r];
+        }
+        for r in 0..2 {
+            net.e8_reflexes_osc_index_osc_in[r] += net.lp1_x[8 + r];
+        }
+        for r in 0..2 {
+            net.e8_reflexes_osc_index_osc_in[r] += net.lp1_x[10 + r];
+        }
+        snnc_runtime::decode::encode(
+            E8_REFLEXES_OSC_INDEX_OSC_ENC,
+            E8_REFLEXES_OSC_INDEX_OSC_BIAS,
+            &net.e8_reflexes_osc_index_osc_in,
+            &mut net.e8_reflexes_osc_index_osc_j,
+        );
+        E8_REFLEXES_OSC_INDEX_OSC_LIF
+            .step(
+                &net.e8_reflexes_osc_index_osc_j,
+                &mut net.e8_reflexes_osc_index_osc_v,
+                &mut net.e8_reflexes_osc_index_osc_r,
+                &mut net.e8_reflexes_osc_index_osc_out,
+                &mut net.e8_reflexes_osc_index_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E8_REFLEXES_OSC_INDEX_OSC_COLS,
+            &net.e8_reflexes_osc_index_osc_spk,
+            &mut net.e8_reflexes_osc_index_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp1_u[6 + r] = net.e8_reflexes_osc_index_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp1_u[8 + r] = net.e8_reflexes_osc_index_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[28 + r] = net.e8_reflexes_osc_index_osc_acc[4 + r];
+        }
+    }
+    // reflexes.primitive[index] (ensemble, 200 neurons)
+    {
+        net.e9_reflexes_primitive_index_in = [0.0; 1];
+        for r in 0..1 {
+            net.e9_reflexes_primitive_index_in[r] += net.lp0_x[30 + r];
+        }
+        snnc_runtime::decode::encode(
+            E9_REFLEXES_PRIMITIVE_INDEX_ENC,
+            E9_REFLEXES_PRIMITIVE_INDEX_BIAS,
+            &net.e9_reflexes_primitive_index_in,
+            &mut net.e9_reflexes_primitive_index_j,
+        );
+        E9_REFLEXES_PRIMITIVE_INDEX_LIF
+            .step(
+                &net.e9_reflexes_primitive_index_j,
+                &mut net.e9_reflexes_primitive_index_v,
+                &mut net.e9_reflexes_primitive_index_r,
+                &mut net.e9_reflexes_primitive_index_out,
+                &mut net.e9_reflexes_primitive_index_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E9_REFLEXES_PRIMITIVE_INDEX_COLS,
+            &net.e9_reflexes_primitive_index_spk,
+            &mut net.e9_reflexes_primitive_index_acc,
+        );
+        for r in 0..1 {
+            net.lp4_u[1 + r] = net.e9_reflexes_primitive_index_acc[r];
+        }
+        for r in 0..1 {
+            net.lp4_u[2 + r] = net.e9_reflexes_primitive_index_acc[1 + r];
+        }
+    }
+    // reflexes.finger[middle] (ensemble, 200 neurons)
+    {
+        net.e10_reflexes_finger_middle_in = [0.0; 1];
+        for r in 0..1 {
+            net.e10_reflexes_finger_middle_in[r] += net.lp0_x[31 + r];
+        }
+        snnc_runtime::decode::encode(
+            E10_REFLEXES_FINGER_MIDDLE_ENC,
+            E10_REFLEXES_FINGER_MIDDLE_BIAS,
+            &net.e10_reflexes_finger_middle_in,
+            &mut net.e10_reflexes_finger_middle_j,
+        );
+        E10_REFLEXES_FINGER_MIDDLE_LIF
+            .step(
+                &net.e10_reflexes_finger_middle_j,
+                &mut net.e10_reflexes_finger_middle_v,
+                &mut net.e10_reflexes_finger_middle_r,
+                &mut net.e10_reflexes_finger_middle_out,
+                &mut net.e10_reflexes_finger_middle_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E10_REFLEXES_FINGER_MIDDLE_COLS,
+            &net.e10_reflexes_finger_middle_spk,
+            &mut net.e10_reflexes_finger_middle_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[33 + r] = net.e10_reflexes_finger_middle_acc[r];
+        }
+    }
+    // reflexes.osc[middle].osc (ensemble, 200 neurons)
+    {
+        net.e11_reflexes_osc_middle_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e11_reflexes_osc_middle_osc_in[r] += net.lp1_x[12 + r];
+        }
+        for r in 0..2 {
+            net.e11_reflexes_osc_middle_osc_in[r] += net.lp1_x[14 + r];
+        }
+        for r in 0..2 {
+            net.e11_reflexes_osc_middle_osc_in[r] += net.lp1_x[16 + r];
+        }
+        snnc_runtime::decode::encode(
+            E11_REFLEXES_OSC_MIDDLE_OSC_ENC,
+            E11_REFLEXES_OSC_MIDDLE_OSC_BIAS,
+            &net.e11_reflexes_osc_middle_osc_in,
+            &mut net.e11_reflexes_osc_middle_osc_j,
+        );
+        E11_REFLEXES_OSC_MIDDLE_OSC_LIF
+            .step(
+                &net.e11_reflexes_osc_middle_osc_j,
+                &mut net.e11_reflexes_osc_middle_osc_v,
+                &mut net.e11_reflexes_osc_middle_osc_r,
+                &mut net.e11_reflexes_osc_middle_osc_out,
+                &mut net.e11_reflexes_osc_middle_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E11_REFLEXES_OSC_MIDDLE_OSC_COLS,
+            &net.e11_reflexes_osc_middle_osc_spk,
+            &mut net.e11_reflexes_osc_middle_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp1_u[12 + r] = net.e11_reflexes_osc_middle_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp1_u[14 + r] = net.e11_reflexes_osc_middle_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[32 + r] = net.e11_reflexes_osc_middle_osc_acc[4 + r];
+        }
+    }
+    // reflexes.primitive[middle] (ensemble, 200 neurons)
+    {
+        net.e12_reflexes_primitive_middle_in = [0.0; 1];
+        for r in 0..1 {
+            net.e12_reflexes_primitive_middle_in[r] += net.lp0_x[34 + r];
+        }
+        snnc_runtime::decode::encode(
+            E12_REFLEXES_PRIMITIVE_MIDDLE_ENC,
+            E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS,
+            &net.e12_reflexes_primitive_middle_in,
+            &mut net.e12_reflexes_primitive_middle_j,
+        );
+        E12_REFLEXES_PRIMITIVE_MIDDLE_LIF
+            .step(
+                &net.e12_reflexes_primitive_middle_j,
+                &mut net.e12_reflexes_primitive_middle_v,
+                &mut net.e12_reflexes_primitive_middle_r,
+                &mut net.e12_reflexes_primitive_middle_out,
+                &mut net.e12_reflexes_primitive_middle_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E12_REFLEXES_PRIMITIVE_MIDDLE_COLS,
+            &net.e12_reflexes_primitive_middle_spk,
+            &mut net.e12_reflexes_primitive_middle_acc,
+        );
+        for r in 0..1 {
+            net.lp4_u[3 + r] = net.e12_reflexes_primitive_middle_acc[r];
+        }
+        for r in 0..1 {
+            net.lp4_u[4 + r] = net.e12_reflexes_primitive_middle_acc[1 + r];
+        }
+    }
+    // reflexes.finger[ring] (ensemble, 200 neurons)
+    {
+        net.e13_reflexes_finger_ring_in = [0.0; 1];
+        for r in 0..1 {
+            net.e13_reflexes_finger_ring_in[r] += net.lp0_x[35 + r];
+        }
+        snnc_runtime::decode::encode(
+            E13_REFLEXES_FINGER_RING_ENC,
+            E13_REFLEXES_FINGER_RING_BIAS,
+            &net.e13_reflexes_finger_ring_in,
+            &mut net.e13_reflexes_finger_ring_j,
+        );
+        E13_REFLEXES_FINGER_RING_LIF
+            .step(
+                &net.e13_reflexes_finger_ring_j,
+                &mut net.e13_reflexes_finger_ring_v,
+                &mut net.e13_reflexes_finger_ring_r,
+                &mut net.e13_reflexes_finger_ring_out,
+                &mut net.e13_reflexes_finger_ring_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E13_REFLEXES_FINGER_RING_COLS,
+            &net.e13_reflexes_finger_ring_spk,
+            &mut net.e13_reflexes_finger_ring_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[37 + r] = net.e13_reflexes_finger_ring_acc[r];
+        }
+    }
+    // reflexes.osc[ring].osc (ensemble, 200 neurons)
+    {
+        net.e14_reflexes_osc_ring_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e14_reflexes_osc_ring_osc_in[r] += net.lp1_x[18 + r];
+        }
+        for r in 0..2 {
+            net.e14_reflexes_osc_ring_osc_in[r] += net.lp1_x[20 + r];
+        }
+        for r in 0..2 {
+            net.e14_reflexes_osc_ring_osc_in[r] += net.lp1_x[22 + r];
+        }
+        snnc_runtime::decode::encode(
+            E14_REFLEXES_OSC_RING_OSC_ENC,
+            E14_REFLEXES_OSC_RING_OSC_BIAS,
+            &net.e14_reflexes_osc_ring_osc_in,
+            &mut net.e14_reflexes_osc_ring_osc_j,
+        );
+        E14_REFLEXES_OSC_RING_OSC_LIF
+            .step(
+                &net.e14_reflexes_osc_ring_osc_j,
+                &mut net.e14_reflexes_osc_ring_osc_v,
+                &mut net.e14_reflexes_osc_ring_osc_r,
+                &mut net.e14_reflexes_osc_ring_osc_out,
+                &mut net.e14_reflexes_osc_ring_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E14_REFLEXES_OSC_RING_OSC_COLS,
+            &net.e14_reflexes_osc_ring_osc_spk,
+            &mut net.e14_reflexes_osc_ring_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp1_u[18 + r] = net.e14_reflexes_osc_ring_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp1_u[20 + r] = net.e14_reflexes_osc_ring_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[36 + r] = net.e14_reflexes_osc_ring_osc_acc[4 + r];
+        }
+    }
+    // reflexes.primitive[ring] (ensemble, 200 neurons)
+    {
+        net.e15_reflexes_primitive_ring_in = [0.0; 1];
+        for r in 0..1 {
+            net.e15_reflexes_primitive_ring_in[r] += net.lp0_x[38 + r];
+        }
+        snnc_runtime::decode::encode(
+            E15_REFLEXES_PRIMITIVE_RING_ENC,
+            E15_REFLEXES_PRIMITIVE_RING_BIAS,
+            &net.e15_reflexes_primitive_ring_in,
+            &mut net.e15_reflexes_primitive_ring_j,
+        );
+        E15_REFLEXES_PRIMITIVE_RING_LIF
+            .step(
+                &net.e15_reflexes_primitive_ring_j,
+                &mut net.e15_reflexes_primitive_ring_v,
+                &mut net.e15_reflexes_primitive_ring_r,
+                &mut net.e15_reflexes_primitive_ring_out,
+                &mut net.e15_reflexes_primitive_ring_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E15_REFLEXES_PRIMITIVE_RING_COLS,
+            &net.e15_reflexes_primitive_ring_spk,
+            &mut net.e15_reflexes_primitive_ring_acc,
+        );
+        for r in 0..1 {
+            net.lp4_u[5 + r] = net.e15_reflexes_primitive_ring_acc[r];
+        }
+    }
+    // reflexes.finger[pinky] (ensemble, 200 neurons)
+    {
+        net.e16_reflexes_finger_pinky_in = [0.0; 1];
+        for r in 0..1 {
+            net.e16_reflexes_finger_pinky_in[r] += net.lp0_x[39 + r];
+        }
+        snnc_runtime::decode::encode(
+            E16_REFLEXES_FINGER_PINKY_ENC,
+            E16_REFLEXES_FINGER_PINKY_BIAS,
+            &net.e16_reflexes_finger_pinky_in,
+            &mut net.e16_reflexes_finger_pinky_j,
+        );
+        E16_REFLEXES_FINGER_PINKY_LIF
+            .step(
+                &net.e16_reflexes_finger_pinky_j,
+                &mut net.e16_reflexes_finger_pinky_v,
+                &mut net.e16_reflexes_finger_pinky_r,
+                &mut net.e16_reflexes_finger_pinky_out,
+                &mut net.e16_reflexes_finger_pinky_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E16_REFLEXES_FINGER_PINKY_COLS,
+            &net.e16_reflexes_finger_pinky_spk,
+            &mut net.e16_reflexes_finger_pinky_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[41 + r] = net.e16_reflexes_finger_pinky_acc[r];
+        }
+    }
+    // reflexes.osc[pinky].osc (ensemble, 200 neurons)
+    {
+        net.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e17_reflexes_osc_pinky_osc_in[r] += net.lp1_x[24 + r];
+        }
+        for r in 0..2 {
+            net.e17_reflexes_osc_pinky_osc_in[r] += net.lp1_x[26 + r];
+        }
+        for r in 0..2 {
+            net.e17_reflexes_osc_pinky_osc_in[r] += net.lp1_x[28 + r];
+        }
+        snnc_runtime::decode::encode(
+            E17_REFLEXES_OSC_PINKY_OSC_ENC,
+            E17_REFLEXES_OSC_PINKY_OSC_BIAS,
+            &net.e17_reflexes_osc_pinky_osc_in,
+            &mut net.e17_reflexes_osc_pinky_osc_j,
+        );
+        E17_REFLEXES_OSC_PINKY_OSC_LIF
+            .step(
+                &net.e17_reflexes_osc_pinky_osc_j,
+                &mut net.e17_reflexes_osc_pinky_osc_v,
+                &mut net.e17_reflexes_osc_pinky_osc_r,
+                &mut net.e17_reflexes_osc_pinky_osc_out,
+                &mut net.e17_reflexes_osc_pinky_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E17_REFLEXES_OSC_PINKY_OSC_COLS,
+            &net.e17_reflexes_osc_pinky_osc_spk,
+            &mut net.e17_reflexes_osc_pinky_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp1_u[24 + r] = net.e17_reflexes_osc_pinky_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp1_u[26 + r] = net.e17_reflexes_osc_pinky_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp0_u[40 + r] = net.e17_reflexes_osc_pinky_osc_acc[4 + r];
+        }
+    }
+    // reflexes.primitive[pinky] (ensemble, 200 neurons)
+    {
+        net.e18_reflexes_primitive_pinky_in = [0.0; 1];
+        for r in 0..1 {
+            net.e18_reflexes_primitive_pinky_in[r] += net.lp0_x[42 + r];
+        }
+        snnc_runtime::decode::encode(
+            E18_REFLEXES_PRIMITIVE_PINKY_ENC,
+            E18_REFLEXES_PRIMITIVE_PINKY_BIAS,
+            &net.e18_reflexes_primitive_pinky_in,
+            &mut net.e18_reflexes_primitive_pinky_j,
+        );
+        E18_REFLEXES_PRIMITIVE_PINKY_LIF
+            .step(
+                &net.e18_reflexes_primitive_pinky_j,
+                &mut net.e18_reflexes_primitive_pinky_v,
+                &mut net.e18_reflexes_primitive_pinky_r,
+                &mut net.e18_reflexes_primitive_pinky_out,
+                &mut net.e18_reflexes_primitive_pinky_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E18_REFLEXES_PRIMITIVE_PINKY_COLS,
+            &net.e18_reflexes_primitive_pinky_spk,
+            &mut net.e18_reflexes_primitive_pinky_acc,
+        );
+        for r in 0..1 {
+            net.lp4_u[6 + r] = net.e18_reflexes_primitive_pinky_acc[r];
+        }
+    }
+    snnc_runtime::synapse::lowpass(
+        0.951229424500714f64,
+        0.04877057549928599f64,
+        &mut net.lp4_x,
+        &net.lp4_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.9801986733067553f64,
+        0.0198013266932447f64,
+        &mut net.lp3_x,
+        &net.lp3_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.9048374180359595f64,
+        0.09516258196404043f64,
+        &mut net.lp2_x,
+        &net.lp2_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.9900498337491681f64,
+        0.009950166250831947f64,
+        &mut net.lp1_x,
+        &net.lp1_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.lp0_x,
+        &net.lp0_u,
+    );
+    // probe `classification.cls`
+    {
+        let raw: [F; 5] = core::array::from_fn(|r| net.e1_classification_cls_acc[5 + r]);
+        net.probe0_classification_cls = raw;
+    }
+    // probe `hand_activation`
+    {
+        let raw: [F; 5] = core::array::from_fn(|r| {
+            net.e3_classification_hand_acc[5 + r]
+        });
+        net.probe1_hand_activation = raw;
+    }
+    // probe `commands`
+    {
+        let raw: [F; 7] = core::array::from_fn(|r| net.outputs.command[r]);
+        net.probe2_commands = raw;
     }
 }
 impl snnc_runtime::Model for Network {

@@ -2023,1341 +2023,13 @@ impl Network {
     pub fn time(&self) -> f64 {
         self.steps as f64 * DT
     }
-    /// Advance one step of `DT`.
-    #[inline(never)]
+    /// Advance one step of `DT`. With the `std` feature the body runs in the
+    /// version compiled for the best SIMD extension this CPU has (AVX-512,
+    /// AVX2, NEON), chosen once at run time; every version computes the
+    /// same bits (no FMA contraction, no reassociation).
+    #[inline]
     pub fn step(&mut self) -> &Outputs {
-        self.steps += 1;
-        let t = self.steps as f64 * DT;
-        let _ = t;
-        // target (node)
-        {
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[2 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[4 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[6 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[8 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[10 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[12 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[14 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[16 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[18 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[20 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| self.inputs.target[r]);
-                let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-                let _ = &xf;
-                let pre: [F; 1] = [
-                    <F as snnc_runtime::Real>::from_f64(
-                        (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
-                    ),
-                ];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[22 + r] = acc[r];
-                }
-            }
-        }
-        // motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (population, 2 neurons)
-        {
-            self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j = *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-            for r in 0..2 {
-                self
-                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j[r]
-                    += self.g4_x[r];
-            }
-            P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-                .step(
-                    &self
-                        .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j,
-                    &mut self
-                        .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v,
-                    &mut self
-                        .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r,
-                    &mut self
-                        .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_out,
-                    &mut self
-                        .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
-                &self
-                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
-                &mut self
-                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = self
-                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc[r];
-            }
-        }
-        // motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (population, 2 neurons)
-        {
-            self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j = *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-            for r in 0..2 {
-                self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
-                    += self.lp0_x[r];
-            }
-            for r in 0..2 {
-                self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
-                    += self.g7_x[r];
-            }
-            P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-                .step(
-                    &self
-                        .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j,
-                    &mut self
-                        .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v,
-                    &mut self
-                        .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r,
-                    &mut self
-                        .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_out,
-                    &mut self
-                        .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
-                &self
-                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
-                &mut self
-                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c14_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = self
-                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_acc[r];
-            }
-        }
-        // motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (population, 2 neurons)
-        {
-            self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j = *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-            for r in 0..2 {
-                self
-                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
-                    += self.lp0_x[6 + r];
-            }
-            for r in 0..2 {
-                self
-                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
-                    += self.g10_x[r];
-            }
-            P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-                .step(
-                    &self
-                        .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j,
-                    &mut self
-                        .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v,
-                    &mut self
-                        .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r,
-                    &mut self
-                        .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_out,
-                    &mut self
-                        .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
-                &self
-                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
-                &mut self
-                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c15_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = self
-                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_acc[r];
-            }
-        }
-        // motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (population, 2 neurons)
-        {
-            self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j = *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-            for r in 0..2 {
-                self
-                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
-                    += self.lp0_x[12 + r];
-            }
-            for r in 0..2 {
-                self
-                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
-                    += self.g13_x[r];
-            }
-            P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-                .step(
-                    &self
-                        .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j,
-                    &mut self
-                        .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v,
-                    &mut self
-                        .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r,
-                    &mut self
-                        .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_out,
-                    &mut self
-                        .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
-                &self
-                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
-                &mut self
-                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c16_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = self
-                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_acc[r];
-            }
-        }
-        // motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (population, 2 neurons)
-        {
-            self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j = *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-            for r in 0..2 {
-                self
-                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
-                    += self.lp0_x[18 + r];
-            }
-            for r in 0..2 {
-                self
-                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
-                    += self.g16_x[r];
-            }
-            P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-                .step(
-                    &self
-                        .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j,
-                    &mut self
-                        .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v,
-                    &mut self
-                        .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r,
-                    &mut self
-                        .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_out,
-                    &mut self
-                        .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
-                &self
-                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
-                &mut self
-                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c17_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = self
-                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_acc[r];
-            }
-        }
-        // displacement[right_arm_shoulder_pitch] (node)
-        {
-            self.n3_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
-            for r in 0..1 {
-                self.n3_displacement_right_arm_shoulder_pitch_in[r]
-                    += self
-                        .c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
-            }
-            for r in 0..1 {
-                self.n3_displacement_right_arm_shoulder_pitch_in[r]
-                    += self
-                        .c14_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
-            }
-            for r in 0..1 {
-                self.n3_displacement_right_arm_shoulder_pitch_in[r]
-                    += self
-                        .c15_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
-            }
-            for r in 0..1 {
-                self.n3_displacement_right_arm_shoulder_pitch_in[r]
-                    += self
-                        .c16_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
-            }
-            for r in 0..1 {
-                self.n3_displacement_right_arm_shoulder_pitch_in[r]
-                    += self
-                        .c17_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
-            }
-            for c in 0..1 {
-                let mut v = self.n3_displacement_right_arm_shoulder_pitch_in[c];
-                if let Some(a) = self
-                    .n3_displacement_right_arm_shoulder_pitch_acc0
-                    .get_mut(c)
-                {
-                    v = snnc_runtime::filters::integrate(a, 0.001f64, v);
-                }
-                self.n3_displacement_right_arm_shoulder_pitch_out[c] = v;
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n3_displacement_right_arm_shoulder_pitch_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c18_displacement_right_arm_shoulder_pitch_command_0_w[r] = acc[r];
-                }
-            }
-        }
-        // start_pose[right_arm_shoulder_pitch] (node)
-        {
-            self.n4_start_pose_right_arm_shoulder_pitch_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n4_start_pose_right_arm_shoulder_pitch_in[i],
-            ));
-            let _ = &x;
-            self.n4_start_pose_right_arm_shoulder_pitch_out[0] = <F as snnc_runtime::Real>::from_f64(
-                0.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n4_start_pose_right_arm_shoulder_pitch_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C19_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c19_start_pose_right_arm_shoulder_pitch_command_0_w[r] = acc[r];
-                }
-            }
-        }
-        // motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (population, 2 neurons)
-        {
-            self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j = *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-            for r in 0..2 {
-                self
-                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j[r]
-                    += self.g5_x[r];
-            }
-            P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-                .step(
-                    &self
-                        .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j,
-                    &mut self
-                        .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v,
-                    &mut self
-                        .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r,
-                    &mut self
-                        .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_out,
-                    &mut self
-                        .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
-                &self
-                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
-                &mut self
-                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c20_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = self
-                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc[r];
-            }
-        }
-        // motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (population, 2 neurons)
-        {
-            self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j = *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-            for r in 0..2 {
-                self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
-                    += self.lp0_x[2 + r];
-            }
-            for r in 0..2 {
-                self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
-                    += self.g8_x[r];
-            }
-            P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-                .step(
-                    &self
-                        .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j,
-                    &mut self
-                        .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v,
-                    &mut self
-                        .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r,
-                    &mut self
-                        .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_out,
-                    &mut self
-                        .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
-                &self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
-                &mut self
-                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c21_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = self
-                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_acc[r];
-            }
-        }
-        // motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (population, 2 neurons)
-        {
-            self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j = *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-            for r in 0..2 {
-                self
-                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
-                    += self.lp0_x[8 + r];
-            }
-            for r in 0..2 {
-                self
-                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
-                    += self.g11_x[r];
-            }
-            P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-                .step(
-                    &self
-                        .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j,
-                    &mut self
-                        .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v,
-                    &mut self
-                        .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r,
-                    &mut self
-                        .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_out,
-                    &mut self
-                        .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
-                &self
-                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
-                &mut self
-                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c22_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = self
-                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_acc[r];
-            }
-        }
-        // motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (population, 2 neurons)
-        {
-            self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j = *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-            for r in 0..2 {
-                self
-                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
-                    += self.lp0_x[14 + r];
-            }
-            for r in 0..2 {
-                self
-                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
-                    += self.g14_x[r];
-            }
-            P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-                .step(
-                    &self
-                        .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j,
-                    &mut self
-                        .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v,
-                    &mut self
-                        .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r,
-                    &mut self
-                        .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_out,
-                    &mut self
-                        .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
-                &self
-                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
-                &mut self
-                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c23_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = self
-                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_acc[r];
-            }
-        }
-        // motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (population, 2 neurons)
-        {
-            self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j = *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-            for r in 0..2 {
-                self
-                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
-                    += self.lp0_x[20 + r];
-            }
-            for r in 0..2 {
-                self
-                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
-                    += self.g17_x[r];
-            }
-            P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-                .step(
-                    &self
-                        .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j,
-                    &mut self
-                        .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v,
-                    &mut self
-                        .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r,
-                    &mut self
-                        .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_out,
-                    &mut self
-                        .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
-                &self
-                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
-                &mut self
-                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c24_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = self
-                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_acc[r];
-            }
-        }
-        // displacement[right_arm_shoulder_roll] (node)
-        {
-            self.n5_displacement_right_arm_shoulder_roll_in = [0.0; 1];
-            for r in 0..1 {
-                self.n5_displacement_right_arm_shoulder_roll_in[r]
-                    += self
-                        .c20_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
-            }
-            for r in 0..1 {
-                self.n5_displacement_right_arm_shoulder_roll_in[r]
-                    += self
-                        .c21_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
-            }
-            for r in 0..1 {
-                self.n5_displacement_right_arm_shoulder_roll_in[r]
-                    += self
-                        .c22_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
-            }
-            for r in 0..1 {
-                self.n5_displacement_right_arm_shoulder_roll_in[r]
-                    += self
-                        .c23_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
-            }
-            for r in 0..1 {
-                self.n5_displacement_right_arm_shoulder_roll_in[r]
-                    += self
-                        .c24_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
-            }
-            for c in 0..1 {
-                let mut v = self.n5_displacement_right_arm_shoulder_roll_in[c];
-                if let Some(a) = self
-                    .n5_displacement_right_arm_shoulder_roll_acc0
-                    .get_mut(c)
-                {
-                    v = snnc_runtime::filters::integrate(a, 0.001f64, v);
-                }
-                self.n5_displacement_right_arm_shoulder_roll_out[c] = v;
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n5_displacement_right_arm_shoulder_roll_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c25_displacement_right_arm_shoulder_roll_command_1_w[r] = acc[r];
-                }
-            }
-        }
-        // start_pose[right_arm_shoulder_roll] (node)
-        {
-            self.n6_start_pose_right_arm_shoulder_roll_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n6_start_pose_right_arm_shoulder_roll_in[i],
-            ));
-            let _ = &x;
-            self.n6_start_pose_right_arm_shoulder_roll_out[0] = <F as snnc_runtime::Real>::from_f64(
-                0.1f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n6_start_pose_right_arm_shoulder_roll_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C26_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c26_start_pose_right_arm_shoulder_roll_command_1_w[r] = acc[r];
-                }
-            }
-        }
-        // motor_primitives.primitive[base].motor[right_arm_elbow] (population, 2 neurons)
-        {
-            self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j = *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-            for r in 0..2 {
-                self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j[r]
-                    += self.g6_x[r];
-            }
-            P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_LIF
-                .step(
-                    &self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j,
-                    &mut self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v,
-                    &mut self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r,
-                    &mut self
-                        .p4_motor_primitives_primitive_base_motor_right_arm_elbow_out,
-                    &mut self
-                        .p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_COLS,
-                &self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
-                &mut self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c27_motor_primitives_primitive_base_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = self
-                    .p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc[r];
-            }
-        }
-        // motor_primitives.primitive[up].motor[right_arm_elbow] (population, 2 neurons)
-        {
-            self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j = *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-            for r in 0..2 {
-                self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
-                    += self.lp0_x[4 + r];
-            }
-            for r in 0..2 {
-                self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
-                    += self.g9_x[r];
-            }
-            P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_LIF
-                .step(
-                    &self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j,
-                    &mut self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v,
-                    &mut self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r,
-                    &mut self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_out,
-                    &mut self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_COLS,
-                &self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
-                &mut self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c28_motor_primitives_primitive_up_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = self
-                    .p7_motor_primitives_primitive_up_motor_right_arm_elbow_acc[r];
-            }
-        }
-        // motor_primitives.primitive[down].motor[right_arm_elbow] (population, 2 neurons)
-        {
-            self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j = *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-            for r in 0..2 {
-                self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
-                    += self.lp0_x[10 + r];
-            }
-            for r in 0..2 {
-                self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
-                    += self.g12_x[r];
-            }
-            P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_LIF
-                .step(
-                    &self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j,
-                    &mut self
-                        .p10_motor_primitives_primitive_down_motor_right_arm_elbow_v,
-                    &mut self
-                        .p10_motor_primitives_primitive_down_motor_right_arm_elbow_r,
-                    &mut self
-                        .p10_motor_primitives_primitive_down_motor_right_arm_elbow_out,
-                    &mut self
-                        .p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_COLS,
-                &self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
-                &mut self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c29_motor_primitives_primitive_down_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = self
-                    .p10_motor_primitives_primitive_down_motor_right_arm_elbow_acc[r];
-            }
-        }
-        // motor_primitives.primitive[left].motor[right_arm_elbow] (population, 2 neurons)
-        {
-            self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j = *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-            for r in 0..2 {
-                self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
-                    += self.lp0_x[16 + r];
-            }
-            for r in 0..2 {
-                self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
-                    += self.g15_x[r];
-            }
-            P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_LIF
-                .step(
-                    &self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j,
-                    &mut self
-                        .p13_motor_primitives_primitive_left_motor_right_arm_elbow_v,
-                    &mut self
-                        .p13_motor_primitives_primitive_left_motor_right_arm_elbow_r,
-                    &mut self
-                        .p13_motor_primitives_primitive_left_motor_right_arm_elbow_out,
-                    &mut self
-                        .p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_COLS,
-                &self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
-                &mut self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c30_motor_primitives_primitive_left_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = self
-                    .p13_motor_primitives_primitive_left_motor_right_arm_elbow_acc[r];
-            }
-        }
-        // motor_primitives.primitive[right].motor[right_arm_elbow] (population, 2 neurons)
-        {
-            self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j = *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-            for r in 0..2 {
-                self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
-                    += self.lp0_x[22 + r];
-            }
-            for r in 0..2 {
-                self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
-                    += self.g18_x[r];
-            }
-            P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF
-                .step(
-                    &self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j,
-                    &mut self
-                        .p16_motor_primitives_primitive_right_motor_right_arm_elbow_v,
-                    &mut self
-                        .p16_motor_primitives_primitive_right_motor_right_arm_elbow_r,
-                    &mut self
-                        .p16_motor_primitives_primitive_right_motor_right_arm_elbow_out,
-                    &mut self
-                        .p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
-                );
-            snnc_runtime::decode::spikes(
-                P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_COLS,
-                &self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
-                &mut self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc,
-            );
-            for r in 0..1 {
-                self
-                    .c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = self
-                    .p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc[r];
-            }
-        }
-        // displacement[right_arm_elbow] (node)
-        {
-            self.n7_displacement_right_arm_elbow_in = [0.0; 1];
-            for r in 0..1 {
-                self.n7_displacement_right_arm_elbow_in[r]
-                    += self
-                        .c27_motor_primitives_primitive_base_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
-            }
-            for r in 0..1 {
-                self.n7_displacement_right_arm_elbow_in[r]
-                    += self
-                        .c28_motor_primitives_primitive_up_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
-            }
-            for r in 0..1 {
-                self.n7_displacement_right_arm_elbow_in[r]
-                    += self
-                        .c29_motor_primitives_primitive_down_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
-            }
-            for r in 0..1 {
-                self.n7_displacement_right_arm_elbow_in[r]
-                    += self
-                        .c30_motor_primitives_primitive_left_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
-            }
-            for r in 0..1 {
-                self.n7_displacement_right_arm_elbow_in[r]
-                    += self
-                        .c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
-            }
-            for c in 0..1 {
-                let mut v = self.n7_displacement_right_arm_elbow_in[c];
-                if let Some(a) = self.n7_displacement_right_arm_elbow_acc0.get_mut(c) {
-                    v = snnc_runtime::filters::integrate(a, 0.001f64, v);
-                }
-                self.n7_displacement_right_arm_elbow_out[c] = v;
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n7_displacement_right_arm_elbow_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c32_displacement_right_arm_elbow_command_2_w[r] = acc[r];
-                }
-            }
-        }
-        // start_pose[right_arm_elbow] (node)
-        {
-            self.n8_start_pose_right_arm_elbow_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n8_start_pose_right_arm_elbow_in[i],
-            ));
-            let _ = &x;
-            self.n8_start_pose_right_arm_elbow_out[0] = <F as snnc_runtime::Real>::from_f64(
-                0.3f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n8_start_pose_right_arm_elbow_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c33_start_pose_right_arm_elbow_command_2_w[r] = acc[r];
-                }
-            }
-        }
-        // command (node)
-        {
-            self.n1_command_in = [0.0; 3];
-            self.n1_command_in[0]
-                += self.c18_displacement_right_arm_shoulder_pitch_command_0_w[0];
-            self.n1_command_in[0]
-                += self.c19_start_pose_right_arm_shoulder_pitch_command_0_w[0];
-            self.n1_command_in[1]
-                += self.c25_displacement_right_arm_shoulder_roll_command_1_w[0];
-            self.n1_command_in[1]
-                += self.c26_start_pose_right_arm_shoulder_roll_command_1_w[0];
-            self.n1_command_in[2]
-                += self.c32_displacement_right_arm_elbow_command_2_w[0];
-            self.n1_command_in[2] += self.c33_start_pose_right_arm_elbow_command_2_w[0];
-            self.outputs.command = self.n1_command_in;
-        }
-        // motion_generation.go_cue (node)
-        {
-            self.n2_motion_generation_go_cue_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n2_motion_generation_go_cue_in[i],
-            ));
-            let _ = &x;
-            self.n2_motion_generation_go_cue_out[0] = <F as snnc_runtime::Real>::from_f64(
-                (if f64::from(
-                    f64::from(t >= 0.1f64) != 0.0 && f64::from(t < 0.11f64) != 0.0,
-                ) != 0.0
-                {
-                    1.0f64
-                } else {
-                    0.0f64
-                }),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n2_motion_generation_go_cue_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c0_motion_generation_go_cue_motion_generation_grid_215_w[r] = acc[r];
-                }
-            }
-        }
-        // motion_generation.grid (population, 400 neurons)
-        {
-            self.p0_motion_generation_grid_j = *P0_MOTION_GENERATION_GRID_BIAS;
-            self.p0_motion_generation_grid_j[215]
-                += self.c0_motion_generation_go_cue_motion_generation_grid_215_w[0];
-            for r in 0..400 {
-                self.p0_motion_generation_grid_j[r] += self.g0_x[r];
-            }
-            for r in 0..400 {
-                self.p0_motion_generation_grid_j[r] += self.g1_x[r];
-            }
-            for r in 0..400 {
-                self.p0_motion_generation_grid_j[r] += self.g3_x[r];
-            }
-            P0_MOTION_GENERATION_GRID_LIF
-                .step(
-                    &self.p0_motion_generation_grid_j,
-                    &mut self.p0_motion_generation_grid_v,
-                    &mut self.p0_motion_generation_grid_r,
-                    &mut self.p0_motion_generation_grid_out,
-                    &mut self.p0_motion_generation_grid_spk,
-                );
-            self.g0_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G0_OFFSETS,
-                    G0_POST,
-                    G0_WEIGHT,
-                    G0_DELAY,
-                );
-            self.g1_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G1_OFFSETS,
-                    G1_POST,
-                    G1_WEIGHT,
-                    G1_DELAY,
-                );
-            self.g2_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G2_OFFSETS,
-                    G2_POST,
-                    G2_WEIGHT,
-                    G2_DELAY,
-                );
-            self.g4_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G4_OFFSETS,
-                    G4_POST,
-                    G4_WEIGHT,
-                    G4_DELAY,
-                );
-            self.g5_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G5_OFFSETS,
-                    G5_POST,
-                    G5_WEIGHT,
-                    G5_DELAY,
-                );
-            self.g6_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G6_OFFSETS,
-                    G6_POST,
-                    G6_WEIGHT,
-                    G6_DELAY,
-                );
-            self.g7_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G7_OFFSETS,
-                    G7_POST,
-                    G7_WEIGHT,
-                    G7_DELAY,
-                );
-            self.g8_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G8_OFFSETS,
-                    G8_POST,
-                    G8_WEIGHT,
-                    G8_DELAY,
-                );
-            self.g9_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G9_OFFSETS,
-                    G9_POST,
-                    G9_WEIGHT,
-                    G9_DELAY,
-                );
-            self.g10_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G10_OFFSETS,
-                    G10_POST,
-                    G10_WEIGHT,
-                    G10_DELAY,
-                );
-            self.g11_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G11_OFFSETS,
-                    G11_POST,
-                    G11_WEIGHT,
-                    G11_DELAY,
-                );
-            self.g12_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G12_OFFSETS,
-                    G12_POST,
-                    G12_WEIGHT,
-                    G12_DELAY,
-                );
-            self.g13_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G13_OFFSETS,
-                    G13_POST,
-                    G13_WEIGHT,
-                    G13_DELAY,
-                );
-            self.g14_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G14_OFFSETS,
-                    G14_POST,
-                    G14_WEIGHT,
-                    G14_DELAY,
-                );
-            self.g15_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G15_OFFSETS,
-                    G15_POST,
-                    G15_WEIGHT,
-                    G15_DELAY,
-                );
-            self.g16_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G16_OFFSETS,
-                    G16_POST,
-                    G16_WEIGHT,
-                    G16_DELAY,
-                );
-            self.g17_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G17_OFFSETS,
-                    G17_POST,
-                    G17_WEIGHT,
-                    G17_DELAY,
-                );
-            self.g18_arr
-                .deliver(
-                    self.steps,
-                    &self.p0_motion_generation_grid_out,
-                    G18_OFFSETS,
-                    G18_POST,
-                    G18_WEIGHT,
-                    G18_DELAY,
-                );
-        }
-        // motion_generation.inh (population, 20 neurons)
-        {
-            self.p1_motion_generation_inh_j = *P1_MOTION_GENERATION_INH_BIAS;
-            for r in 0..20 {
-                self.p1_motion_generation_inh_j[r] += self.g2_x[r];
-            }
-            P1_MOTION_GENERATION_INH_LIF
-                .step(
-                    &self.p1_motion_generation_inh_j,
-                    &mut self.p1_motion_generation_inh_v,
-                    &mut self.p1_motion_generation_inh_r,
-                    &mut self.p1_motion_generation_inh_out,
-                    &mut self.p1_motion_generation_inh_spk,
-                );
-            self.g3_arr
-                .deliver(
-                    self.steps,
-                    &self.p1_motion_generation_inh_out,
-                    G3_OFFSETS,
-                    G3_POST,
-                    G3_WEIGHT,
-                    G3_DELAY,
-                );
-        }
-        snnc_runtime::synapse::lowpass(
-            0.9048374180359595f64,
-            0.09516258196404043f64,
-            &mut self.lp0_x,
-            &self.lp0_u,
-        );
-        let w = self.g0_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.6065306597126334f64,
-            0.3934693402873666f64,
-            &mut self.g0_x,
-            &w,
-        );
-        let w = self.g1_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g1_x,
-            &w,
-        );
-        let w = self.g2_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g2_x,
-            &w,
-        );
-        let w = self.g4_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g4_x,
-            &w,
-        );
-        let w = self.g5_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g5_x,
-            &w,
-        );
-        let w = self.g6_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g6_x,
-            &w,
-        );
-        let w = self.g7_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g7_x,
-            &w,
-        );
-        let w = self.g8_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g8_x,
-            &w,
-        );
-        let w = self.g9_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g9_x,
-            &w,
-        );
-        let w = self.g10_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g10_x,
-            &w,
-        );
-        let w = self.g11_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g11_x,
-            &w,
-        );
-        let w = self.g12_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g12_x,
-            &w,
-        );
-        let w = self.g13_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g13_x,
-            &w,
-        );
-        let w = self.g14_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g14_x,
-            &w,
-        );
-        let w = self.g15_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g15_x,
-            &w,
-        );
-        let w = self.g16_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g16_x,
-            &w,
-        );
-        let w = self.g17_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g17_x,
-            &w,
-        );
-        let w = self.g18_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g18_x,
-            &w,
-        );
-        let w = self.g3_arr.take(self.steps);
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.g3_x,
-            &w,
-        );
-        // probe `grid_spikes`
-        {
-            let raw: [F; 400] = core::array::from_fn(|r| {
-                self.p0_motion_generation_grid_out[r]
-            });
-            self.probe0_grid_spikes = raw;
-        }
-        // probe `commands`
-        {
-            let raw: [F; 3] = core::array::from_fn(|r| self.outputs.command[r]);
-            self.probe1_commands = raw;
-        }
+        step_body(self);
         &self.outputs
     }
     /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
@@ -3380,6 +2052,1293 @@ impl Network {
     /// Probe `commands` (Value of `command`) this step.
     pub fn probe_commands(&self) -> &[F; 3] {
         &self.probe1_commands
+    }
+}
+#[multiversion::multiversion(
+    targets(
+        "x86_64+avx512f+avx512vl+avx512bw+avx512dq",
+        "x86_64+avx2+fma",
+        "aarch64+neon",
+    )
+)]
+fn step_body(net: &mut Network) {
+    net.steps += 1;
+    let t = net.steps as f64 * DT;
+    let _ = t;
+    // target (node)
+    {
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[2 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[4 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[6 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[8 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[10 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[12 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[14 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[16 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[18 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[20 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let _ = &xf;
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[22 + r] = acc[r];
+            }
+        }
+    }
+    // motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (population, 2 neurons)
+    {
+        net.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j = *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
+        for r in 0..2 {
+            net.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j[r]
+                += net.g4_x[r];
+        }
+        P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
+            .step(
+                &net.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j,
+                &mut net
+                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v,
+                &mut net
+                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_out,
+                &mut net
+                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
+            &net.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
+            &mut net
+                .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc,
+        );
+        for r in 0..1 {
+            net
+                .c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = net
+                .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc[r];
+        }
+    }
+    // motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (population, 2 neurons)
+    {
+        net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j = *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
+        for r in 0..2 {
+            net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[r];
+        }
+        for r in 0..2 {
+            net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
+                += net.g7_x[r];
+        }
+        P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
+            .step(
+                &net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j,
+                &mut net
+                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v,
+                &mut net
+                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_out,
+                &mut net
+                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
+            &net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
+            &mut net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_acc,
+        );
+        for r in 0..1 {
+            net
+                .c14_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = net
+                .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_acc[r];
+        }
+    }
+    // motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (population, 2 neurons)
+    {
+        net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j = *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
+        for r in 0..2 {
+            net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[6 + r];
+        }
+        for r in 0..2 {
+            net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
+                += net.g10_x[r];
+        }
+        P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
+            .step(
+                &net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j,
+                &mut net
+                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v,
+                &mut net
+                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_out,
+                &mut net
+                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
+            &net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
+            &mut net
+                .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_acc,
+        );
+        for r in 0..1 {
+            net
+                .c15_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = net
+                .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_acc[r];
+        }
+    }
+    // motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (population, 2 neurons)
+    {
+        net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j = *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
+        for r in 0..2 {
+            net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[12 + r];
+        }
+        for r in 0..2 {
+            net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
+                += net.g13_x[r];
+        }
+        P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
+            .step(
+                &net
+                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j,
+                &mut net
+                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v,
+                &mut net
+                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_out,
+                &mut net
+                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
+            &net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
+            &mut net
+                .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_acc,
+        );
+        for r in 0..1 {
+            net
+                .c16_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = net
+                .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_acc[r];
+        }
+    }
+    // motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (population, 2 neurons)
+    {
+        net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j = *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
+        for r in 0..2 {
+            net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[18 + r];
+        }
+        for r in 0..2 {
+            net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
+                += net.g16_x[r];
+        }
+        P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
+            .step(
+                &net
+                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j,
+                &mut net
+                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v,
+                &mut net
+                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_out,
+                &mut net
+                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
+            &net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
+            &mut net
+                .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_acc,
+        );
+        for r in 0..1 {
+            net
+                .c17_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r] = net
+                .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_acc[r];
+        }
+    }
+    // displacement[right_arm_shoulder_pitch] (node)
+    {
+        net.n3_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
+        for r in 0..1 {
+            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+                += net
+                    .c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
+        }
+        for r in 0..1 {
+            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+                += net
+                    .c14_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
+        }
+        for r in 0..1 {
+            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+                += net
+                    .c15_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
+        }
+        for r in 0..1 {
+            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+                += net
+                    .c16_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
+        }
+        for r in 0..1 {
+            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+                += net
+                    .c17_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
+        }
+        for c in 0..1 {
+            let mut v = net.n3_displacement_right_arm_shoulder_pitch_in[c];
+            if let Some(a) = net.n3_displacement_right_arm_shoulder_pitch_acc0.get_mut(c)
+            {
+                v = snnc_runtime::filters::integrate(a, 0.001f64, v);
+            }
+            net.n3_displacement_right_arm_shoulder_pitch_out[c] = v;
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n3_displacement_right_arm_shoulder_pitch_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c18_displacement_right_arm_shoulder_pitch_command_0_w[r] = acc[r];
+            }
+        }
+    }
+    // start_pose[right_arm_shoulder_pitch] (node)
+    {
+        net.n4_start_pose_right_arm_shoulder_pitch_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n4_start_pose_right_arm_shoulder_pitch_in[i],
+        ));
+        let _ = &x;
+        net.n4_start_pose_right_arm_shoulder_pitch_out[0] = <F as snnc_runtime::Real>::from_f64(
+            0.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n4_start_pose_right_arm_shoulder_pitch_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C19_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c19_start_pose_right_arm_shoulder_pitch_command_0_w[r] = acc[r];
+            }
+        }
+    }
+    // motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (population, 2 neurons)
+    {
+        net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j = *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
+        for r in 0..2 {
+            net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j[r]
+                += net.g5_x[r];
+        }
+        P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
+            .step(
+                &net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j,
+                &mut net
+                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v,
+                &mut net
+                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_out,
+                &mut net
+                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
+            &net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
+            &mut net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc,
+        );
+        for r in 0..1 {
+            net
+                .c20_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = net
+                .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc[r];
+        }
+    }
+    // motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (population, 2 neurons)
+    {
+        net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j = *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
+        for r in 0..2 {
+            net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[2 + r];
+        }
+        for r in 0..2 {
+            net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
+                += net.g8_x[r];
+        }
+        P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
+            .step(
+                &net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j,
+                &mut net
+                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v,
+                &mut net
+                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_out,
+                &mut net
+                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
+            &net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
+            &mut net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_acc,
+        );
+        for r in 0..1 {
+            net
+                .c21_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = net
+                .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_acc[r];
+        }
+    }
+    // motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (population, 2 neurons)
+    {
+        net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j = *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
+        for r in 0..2 {
+            net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[8 + r];
+        }
+        for r in 0..2 {
+            net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
+                += net.g11_x[r];
+        }
+        P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
+            .step(
+                &net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j,
+                &mut net
+                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v,
+                &mut net
+                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_out,
+                &mut net
+                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
+            &net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
+            &mut net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_acc,
+        );
+        for r in 0..1 {
+            net
+                .c22_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = net
+                .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_acc[r];
+        }
+    }
+    // motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (population, 2 neurons)
+    {
+        net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j = *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
+        for r in 0..2 {
+            net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[14 + r];
+        }
+        for r in 0..2 {
+            net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
+                += net.g14_x[r];
+        }
+        P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
+            .step(
+                &net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j,
+                &mut net
+                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v,
+                &mut net
+                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_out,
+                &mut net
+                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
+            &net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
+            &mut net
+                .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_acc,
+        );
+        for r in 0..1 {
+            net
+                .c23_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = net
+                .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_acc[r];
+        }
+    }
+    // motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (population, 2 neurons)
+    {
+        net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j = *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
+        for r in 0..2 {
+            net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[20 + r];
+        }
+        for r in 0..2 {
+            net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
+                += net.g17_x[r];
+        }
+        P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
+            .step(
+                &net
+                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j,
+                &mut net
+                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v,
+                &mut net
+                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_out,
+                &mut net
+                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
+            &net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
+            &mut net
+                .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_acc,
+        );
+        for r in 0..1 {
+            net
+                .c24_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r] = net
+                .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_acc[r];
+        }
+    }
+    // displacement[right_arm_shoulder_roll] (node)
+    {
+        net.n5_displacement_right_arm_shoulder_roll_in = [0.0; 1];
+        for r in 0..1 {
+            net.n5_displacement_right_arm_shoulder_roll_in[r]
+                += net
+                    .c20_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
+        }
+        for r in 0..1 {
+            net.n5_displacement_right_arm_shoulder_roll_in[r]
+                += net
+                    .c21_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
+        }
+        for r in 0..1 {
+            net.n5_displacement_right_arm_shoulder_roll_in[r]
+                += net
+                    .c22_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
+        }
+        for r in 0..1 {
+            net.n5_displacement_right_arm_shoulder_roll_in[r]
+                += net
+                    .c23_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
+        }
+        for r in 0..1 {
+            net.n5_displacement_right_arm_shoulder_roll_in[r]
+                += net
+                    .c24_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
+        }
+        for c in 0..1 {
+            let mut v = net.n5_displacement_right_arm_shoulder_roll_in[c];
+            if let Some(a) = net.n5_displacement_right_arm_shoulder_roll_acc0.get_mut(c)
+            {
+                v = snnc_runtime::filters::integrate(a, 0.001f64, v);
+            }
+            net.n5_displacement_right_arm_shoulder_roll_out[c] = v;
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n5_displacement_right_arm_shoulder_roll_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c25_displacement_right_arm_shoulder_roll_command_1_w[r] = acc[r];
+            }
+        }
+    }
+    // start_pose[right_arm_shoulder_roll] (node)
+    {
+        net.n6_start_pose_right_arm_shoulder_roll_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n6_start_pose_right_arm_shoulder_roll_in[i],
+        ));
+        let _ = &x;
+        net.n6_start_pose_right_arm_shoulder_roll_out[0] = <F as snnc_runtime::Real>::from_f64(
+            0.1f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n6_start_pose_right_arm_shoulder_roll_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C26_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c26_start_pose_right_arm_shoulder_roll_command_1_w[r] = acc[r];
+            }
+        }
+    }
+    // motor_primitives.primitive[base].motor[right_arm_elbow] (population, 2 neurons)
+    {
+        net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j = *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_BIAS;
+        for r in 0..2 {
+            net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j[r]
+                += net.g6_x[r];
+        }
+        P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_LIF
+            .step(
+                &net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j,
+                &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v,
+                &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r,
+                &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_out,
+                &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_COLS,
+            &net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
+            &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc,
+        );
+        for r in 0..1 {
+            net
+                .c27_motor_primitives_primitive_base_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = net
+                .p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc[r];
+        }
+    }
+    // motor_primitives.primitive[up].motor[right_arm_elbow] (population, 2 neurons)
+    {
+        net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j = *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_BIAS;
+        for r in 0..2 {
+            net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
+                += net.lp0_x[4 + r];
+        }
+        for r in 0..2 {
+            net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
+                += net.g9_x[r];
+        }
+        P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_LIF
+            .step(
+                &net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j,
+                &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v,
+                &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r,
+                &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_out,
+                &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_COLS,
+            &net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
+            &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_acc,
+        );
+        for r in 0..1 {
+            net
+                .c28_motor_primitives_primitive_up_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = net
+                .p7_motor_primitives_primitive_up_motor_right_arm_elbow_acc[r];
+        }
+    }
+    // motor_primitives.primitive[down].motor[right_arm_elbow] (population, 2 neurons)
+    {
+        net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j = *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_BIAS;
+        for r in 0..2 {
+            net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
+                += net.lp0_x[10 + r];
+        }
+        for r in 0..2 {
+            net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
+                += net.g12_x[r];
+        }
+        P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_LIF
+            .step(
+                &net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j,
+                &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_v,
+                &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r,
+                &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_out,
+                &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_COLS,
+            &net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
+            &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_acc,
+        );
+        for r in 0..1 {
+            net
+                .c29_motor_primitives_primitive_down_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = net
+                .p10_motor_primitives_primitive_down_motor_right_arm_elbow_acc[r];
+        }
+    }
+    // motor_primitives.primitive[left].motor[right_arm_elbow] (population, 2 neurons)
+    {
+        net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j = *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
+        for r in 0..2 {
+            net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
+                += net.lp0_x[16 + r];
+        }
+        for r in 0..2 {
+            net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
+                += net.g15_x[r];
+        }
+        P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_LIF
+            .step(
+                &net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j,
+                &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_v,
+                &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r,
+                &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_out,
+                &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_COLS,
+            &net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
+            &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_acc,
+        );
+        for r in 0..1 {
+            net
+                .c30_motor_primitives_primitive_left_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = net
+                .p13_motor_primitives_primitive_left_motor_right_arm_elbow_acc[r];
+        }
+    }
+    // motor_primitives.primitive[right].motor[right_arm_elbow] (population, 2 neurons)
+    {
+        net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j = *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
+        for r in 0..2 {
+            net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
+                += net.lp0_x[22 + r];
+        }
+        for r in 0..2 {
+            net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
+                += net.g18_x[r];
+        }
+        P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF
+            .step(
+                &net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j,
+                &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_v,
+                &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r,
+                &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_out,
+                &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
+            );
+        snnc_runtime::decode::spikes(
+            P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_COLS,
+            &net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
+            &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc,
+        );
+        for r in 0..1 {
+            net
+                .c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w[r] = net
+                .p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc[r];
+        }
+    }
+    // displacement[right_arm_elbow] (node)
+    {
+        net.n7_displacement_right_arm_elbow_in = [0.0; 1];
+        for r in 0..1 {
+            net.n7_displacement_right_arm_elbow_in[r]
+                += net
+                    .c27_motor_primitives_primitive_base_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
+        }
+        for r in 0..1 {
+            net.n7_displacement_right_arm_elbow_in[r]
+                += net
+                    .c28_motor_primitives_primitive_up_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
+        }
+        for r in 0..1 {
+            net.n7_displacement_right_arm_elbow_in[r]
+                += net
+                    .c29_motor_primitives_primitive_down_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
+        }
+        for r in 0..1 {
+            net.n7_displacement_right_arm_elbow_in[r]
+                += net
+                    .c30_motor_primitives_primitive_left_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
+        }
+        for r in 0..1 {
+            net.n7_displacement_right_arm_elbow_in[r]
+                += net
+                    .c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
+        }
+        for c in 0..1 {
+            let mut v = net.n7_displacement_right_arm_elbow_in[c];
+            if let Some(a) = net.n7_displacement_right_arm_elbow_acc0.get_mut(c) {
+                v = snnc_runtime::filters::integrate(a, 0.001f64, v);
+            }
+            net.n7_displacement_right_arm_elbow_out[c] = v;
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n7_displacement_right_arm_elbow_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c32_displacement_right_arm_elbow_command_2_w[r] = acc[r];
+            }
+        }
+    }
+    // start_pose[right_arm_elbow] (node)
+    {
+        net.n8_start_pose_right_arm_elbow_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n8_start_pose_right_arm_elbow_in[i],
+        ));
+        let _ = &x;
+        net.n8_start_pose_right_arm_elbow_out[0] = <F as snnc_runtime::Real>::from_f64(
+            0.3f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n8_start_pose_right_arm_elbow_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c33_start_pose_right_arm_elbow_command_2_w[r] = acc[r];
+            }
+        }
+    }
+    // command (node)
+    {
+        net.n1_command_in = [0.0; 3];
+        net.n1_command_in[0]
+            += net.c18_displacement_right_arm_shoulder_pitch_command_0_w[0];
+        net.n1_command_in[0]
+            += net.c19_start_pose_right_arm_shoulder_pitch_command_0_w[0];
+        net.n1_command_in[1]
+            += net.c25_displacement_right_arm_shoulder_roll_command_1_w[0];
+        net.n1_command_in[1]
+            += net.c26_start_pose_right_arm_shoulder_roll_command_1_w[0];
+        net.n1_command_in[2] += net.c32_displacement_right_arm_elbow_command_2_w[0];
+        net.n1_command_in[2] += net.c33_start_pose_right_arm_elbow_command_2_w[0];
+        net.outputs.command = net.n1_command_in;
+    }
+    // motion_generation.go_cue (node)
+    {
+        net.n2_motion_generation_go_cue_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n2_motion_generation_go_cue_in[i],
+        ));
+        let _ = &x;
+        net.n2_motion_generation_go_cue_out[0] = <F as snnc_runtime::Real>::from_f64(
+            (if f64::from(f64::from(t >= 0.1f64) != 0.0 && f64::from(t < 0.11f64) != 0.0)
+                != 0.0
+            {
+                1.0f64
+            } else {
+                0.0f64
+            }),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n2_motion_generation_go_cue_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c0_motion_generation_go_cue_motion_generation_grid_215_w[r] = acc[r];
+            }
+        }
+    }
+    // motion_generation.grid (population, 400 neurons)
+    {
+        net.p0_motion_generation_grid_j = *P0_MOTION_GENERATION_GRID_BIAS;
+        net.p0_motion_generation_grid_j[215]
+            += net.c0_motion_generation_go_cue_motion_generation_grid_215_w[0];
+        for r in 0..400 {
+            net.p0_motion_generation_grid_j[r] += net.g0_x[r];
+        }
+        for r in 0..400 {
+            net.p0_motion_generation_grid_j[r] += net.g1_x[r];
+        }
+        for r in 0..400 {
+            net.p0_motion_generation_grid_j[r] += net.g3_x[r];
+        }
+        P0_MOTION_GENERATION_GRID_LIF
+            .step(
+                &net.p0_motion_generation_grid_j,
+                &mut net.p0_motion_generation_grid_v,
+                &mut net.p0_motion_generation_grid_r,
+                &mut net.p0_motion_generation_grid_out,
+                &mut net.p0_motion_generation_grid_spk,
+            );
+        net.g0_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G0_OFFSETS,
+                G0_POST,
+                G0_WEIGHT,
+                G0_DELAY,
+            );
+        net.g1_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G1_OFFSETS,
+                G1_POST,
+                G1_WEIGHT,
+                G1_DELAY,
+            );
+        net.g2_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G2_OFFSETS,
+                G2_POST,
+                G2_WEIGHT,
+                G2_DELAY,
+            );
+        net.g4_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G4_OFFSETS,
+                G4_POST,
+                G4_WEIGHT,
+                G4_DELAY,
+            );
+        net.g5_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G5_OFFSETS,
+                G5_POST,
+                G5_WEIGHT,
+                G5_DELAY,
+            );
+        net.g6_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G6_OFFSETS,
+                G6_POST,
+                G6_WEIGHT,
+                G6_DELAY,
+            );
+        net.g7_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G7_OFFSETS,
+                G7_POST,
+                G7_WEIGHT,
+                G7_DELAY,
+            );
+        net.g8_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G8_OFFSETS,
+                G8_POST,
+                G8_WEIGHT,
+                G8_DELAY,
+            );
+        net.g9_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G9_OFFSETS,
+                G9_POST,
+                G9_WEIGHT,
+                G9_DELAY,
+            );
+        net.g10_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G10_OFFSETS,
+                G10_POST,
+                G10_WEIGHT,
+                G10_DELAY,
+            );
+        net.g11_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G11_OFFSETS,
+                G11_POST,
+                G11_WEIGHT,
+                G11_DELAY,
+            );
+        net.g12_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G12_OFFSETS,
+                G12_POST,
+                G12_WEIGHT,
+                G12_DELAY,
+            );
+        net.g13_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G13_OFFSETS,
+                G13_POST,
+                G13_WEIGHT,
+                G13_DELAY,
+            );
+        net.g14_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G14_OFFSETS,
+                G14_POST,
+                G14_WEIGHT,
+                G14_DELAY,
+            );
+        net.g15_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G15_OFFSETS,
+                G15_POST,
+                G15_WEIGHT,
+                G15_DELAY,
+            );
+        net.g16_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G16_OFFSETS,
+                G16_POST,
+                G16_WEIGHT,
+                G16_DELAY,
+            );
+        net.g17_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G17_OFFSETS,
+                G17_POST,
+                G17_WEIGHT,
+                G17_DELAY,
+            );
+        net.g18_arr
+            .deliver(
+                net.steps,
+                &net.p0_motion_generation_grid_out,
+                G18_OFFSETS,
+                G18_POST,
+                G18_WEIGHT,
+                G18_DELAY,
+            );
+    }
+    // motion_generation.inh (population, 20 neurons)
+    {
+        net.p1_motion_generation_inh_j = *P1_MOTION_GENERATION_INH_BIAS;
+        for r in 0..20 {
+            net.p1_motion_generation_inh_j[r] += net.g2_x[r];
+        }
+        P1_MOTION_GENERATION_INH_LIF
+            .step(
+                &net.p1_motion_generation_inh_j,
+                &mut net.p1_motion_generation_inh_v,
+                &mut net.p1_motion_generation_inh_r,
+                &mut net.p1_motion_generation_inh_out,
+                &mut net.p1_motion_generation_inh_spk,
+            );
+        net.g3_arr
+            .deliver(
+                net.steps,
+                &net.p1_motion_generation_inh_out,
+                G3_OFFSETS,
+                G3_POST,
+                G3_WEIGHT,
+                G3_DELAY,
+            );
+    }
+    snnc_runtime::synapse::lowpass(
+        0.9048374180359595f64,
+        0.09516258196404043f64,
+        &mut net.lp0_x,
+        &net.lp0_u,
+    );
+    let w = net.g0_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.6065306597126334f64,
+        0.3934693402873666f64,
+        &mut net.g0_x,
+        &w,
+    );
+    let w = net.g1_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g1_x,
+        &w,
+    );
+    let w = net.g2_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g2_x,
+        &w,
+    );
+    let w = net.g4_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g4_x,
+        &w,
+    );
+    let w = net.g5_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g5_x,
+        &w,
+    );
+    let w = net.g6_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g6_x,
+        &w,
+    );
+    let w = net.g7_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g7_x,
+        &w,
+    );
+    let w = net.g8_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g8_x,
+        &w,
+    );
+    let w = net.g9_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g9_x,
+        &w,
+    );
+    let w = net.g10_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g10_x,
+        &w,
+    );
+    let w = net.g11_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g11_x,
+        &w,
+    );
+    let w = net.g12_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g12_x,
+        &w,
+    );
+    let w = net.g13_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g13_x,
+        &w,
+    );
+    let w = net.g14_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g14_x,
+        &w,
+    );
+    let w = net.g15_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g15_x,
+        &w,
+    );
+    let w = net.g16_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g16_x,
+        &w,
+    );
+    let w = net.g17_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g17_x,
+        &w,
+    );
+    let w = net.g18_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g18_x,
+        &w,
+    );
+    let w = net.g3_arr.take(net.steps);
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.g3_x,
+        &w,
+    );
+    // probe `grid_spikes`
+    {
+        let raw: [F; 400] = core::array::from_fn(|r| {
+            net.p0_motion_generation_grid_out[r]
+        });
+        net.probe0_grid_spikes = raw;
+    }
+    // probe `commands`
+    {
+        let raw: [F; 3] = core::array::from_fn(|r| net.outputs.command[r]);
+        net.probe1_commands = raw;
     }
 }
 impl snnc_runtime::Model for Network {

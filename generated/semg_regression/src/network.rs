@@ -672,797 +672,13 @@ impl Network {
     pub fn time(&self) -> f64 {
         self.steps as f64 * DT
     }
-    /// Advance one step of `DT`.
-    #[inline(never)]
+    /// Advance one step of `DT`. With the `std` feature the body runs in the
+    /// version compiled for the best SIMD extension this CPU has (AVX-512,
+    /// AVX2, NEON), chosen once at run time; every version computes the
+    /// same bits (no FMA contraction, no reassociation).
+    #[inline]
     pub fn step(&mut self) -> &Outputs {
-        self.steps += 1;
-        let t = self.steps as f64 * DT;
-        let _ = t;
-        // emg (node)
-        {
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.inputs.emg[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c0_emg_features_filtered_w[r] = acc[r];
-                }
-            }
-        }
-        // grasp (node)
-        {
-            {
-                let pre: [F; 1] = [self.inputs.grasp[0]];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[3 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.grasp[1]];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[7 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.grasp[2]];
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[11 + r] = acc[r];
-                }
-            }
-        }
-        // command (node)
-        {
-            self.n2_command_in = [0.0; 15];
-            self.n2_command_in[0] += self.lp1_x[0];
-            self.n2_command_in[1] += self.lp1_x[1];
-            self.n2_command_in[2] += self.lp1_x[2];
-            self.n2_command_in[3] += self.lp1_x[3];
-            self.n2_command_in[4] += self.lp1_x[4];
-            self.n2_command_in[5] += self.lp1_x[5];
-            self.n2_command_in[6] += self.lp1_x[6];
-            self.n2_command_in[7] += self.lp1_x[7];
-            self.n2_command_in[8] += self.lp1_x[8];
-            self.n2_command_in[9] += self.lp1_x[9];
-            self.n2_command_in[10] += self.lp1_x[10];
-            self.n2_command_in[11] += self.lp1_x[11];
-            self.n2_command_in[12] += self.lp1_x[12];
-            self.n2_command_in[13] += self.lp1_x[13];
-            self.n2_command_in[14] += self.lp1_x[14];
-            self.n2_command_in[0] += self.lp1_x[15];
-            self.n2_command_in[1] += self.lp1_x[16];
-            self.n2_command_in[2] += self.lp1_x[17];
-            self.n2_command_in[3] += self.lp1_x[18];
-            self.n2_command_in[4] += self.lp1_x[19];
-            self.n2_command_in[5] += self.lp1_x[20];
-            self.n2_command_in[6] += self.lp1_x[21];
-            self.n2_command_in[7] += self.lp1_x[22];
-            self.n2_command_in[8] += self.lp1_x[23];
-            self.n2_command_in[9] += self.lp1_x[24];
-            self.n2_command_in[10] += self.lp1_x[25];
-            self.n2_command_in[11] += self.lp1_x[26];
-            self.n2_command_in[12] += self.lp1_x[27];
-            self.n2_command_in[13] += self.lp1_x[28];
-            self.n2_command_in[14] += self.lp1_x[29];
-            self.n2_command_in[0] += self.lp1_x[30];
-            self.n2_command_in[1] += self.lp1_x[31];
-            self.n2_command_in[2] += self.lp1_x[32];
-            self.n2_command_in[3] += self.lp1_x[33];
-            self.n2_command_in[4] += self.lp1_x[34];
-            self.n2_command_in[5] += self.lp1_x[35];
-            self.n2_command_in[6] += self.lp1_x[36];
-            self.n2_command_in[7] += self.lp1_x[37];
-            self.n2_command_in[8] += self.lp1_x[38];
-            self.n2_command_in[9] += self.lp1_x[39];
-            self.n2_command_in[10] += self.lp1_x[40];
-            self.n2_command_in[11] += self.lp1_x[41];
-            self.n2_command_in[12] += self.lp1_x[42];
-            self.n2_command_in[13] += self.lp1_x[43];
-            self.n2_command_in[14] += self.lp1_x[44];
-            self.outputs.command = self.n2_command_in;
-        }
-        // features.filtered (node)
-        {
-            self.n3_features_filtered_in = [0.0; 8];
-            for r in 0..8 {
-                self.n3_features_filtered_in[r] += self.c0_emg_features_filtered_w[r];
-            }
-            for c in 0..8 {
-                let mut v = self.n3_features_filtered_in[c];
-                if let Some(zs) = self.n3_features_filtered_z0.get_mut(c) {
-                    for (s, z) in N3_FEATURES_FILTERED_BQ0.iter().zip(zs.iter_mut()) {
-                        v = s.step(z, v);
-                    }
-                }
-                if let Some(zs) = self.n3_features_filtered_z1.get_mut(c) {
-                    for (s, z) in N3_FEATURES_FILTERED_BQ1.iter().zip(zs.iter_mut()) {
-                        v = s.step(z, v);
-                    }
-                }
-                if let Some(w) = self.n3_features_filtered_w2.get_mut(c) {
-                    v = w.step(v, true);
-                }
-                self.n3_features_filtered_out[c] = v;
-            }
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| {
-                    self.n3_features_filtered_out[r]
-                });
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c1_features_filtered_features_e_w[r] = acc[r];
-                }
-            }
-        }
-        // features.e (node)
-        {
-            self.n4_features_e_in = [0.0; 8];
-            for r in 0..8 {
-                self.n4_features_e_in[r] += self.c1_features_filtered_features_e_w[r];
-            }
-            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n4_features_e_in[i],
-            ));
-            let _ = &x;
-            self.n4_features_e_out[0] = <F as snnc_runtime::Real>::from_f64(x[0]);
-            self.n4_features_e_out[1] = <F as snnc_runtime::Real>::from_f64(x[1]);
-            self.n4_features_e_out[2] = <F as snnc_runtime::Real>::from_f64(x[2]);
-            self.n4_features_e_out[3] = <F as snnc_runtime::Real>::from_f64(x[3]);
-            self.n4_features_e_out[4] = <F as snnc_runtime::Real>::from_f64(x[4]);
-            self.n4_features_e_out[5] = <F as snnc_runtime::Real>::from_f64(x[5]);
-            self.n4_features_e_out[6] = <F as snnc_runtime::Real>::from_f64(x[6]);
-            self.n4_features_e_out[7] = <F as snnc_runtime::Real>::from_f64(x[7]);
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.c2_features_e_regression_nmf_drives_w[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c4_features_e_regression_ae_latent_w[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c6_features_e_regression_hidden_0_w[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c8_features_e_regression_hidden_1_w[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c10_features_e_regression_hidden_2_w[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c12_features_e_regression_hidden_3_w[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 8] = core::array::from_fn(|r| self.n4_features_e_out[r]);
-                let mut acc = [0.0; 8];
-                snnc_runtime::decode::dense(C14_COLS, &pre, &mut acc);
-                for r in 0..8 {
-                    self.c14_features_e_regression_hidden_4_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.nmf_drives (node)
-        {
-            self.n5_regression_nmf_drives_in = [0.0; 2];
-            for r in 0..2 {
-                self.n5_regression_nmf_drives_in[r]
-                    += self.c2_features_e_regression_nmf_drives_w[r];
-            }
-            let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n5_regression_nmf_drives_in[i],
-            ));
-            let _ = &x;
-            self.n5_regression_nmf_drives_out[0] = <F as snnc_runtime::Real>::from_f64(
-                x[0],
-            );
-            self.n5_regression_nmf_drives_out[1] = <F as snnc_runtime::Real>::from_f64(
-                x[1],
-            );
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| {
-                    self.n5_regression_nmf_drives_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.c3_regression_nmf_drives_regression_nmf_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.nmf (node)
-        {
-            self.n6_regression_nmf_in = [0.0; 2];
-            for r in 0..2 {
-                self.n6_regression_nmf_in[r]
-                    += self.c3_regression_nmf_drives_regression_nmf_w[r];
-            }
-            let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n6_regression_nmf_in[i],
-            ));
-            let _ = &x;
-            self.n6_regression_nmf_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::min(f64::max(((1.0f64 * x[1]) - (0.5f64 * x[0])), 0.0f64), 1.0f64),
-            );
-        }
-        // regression.ae_latent (node)
-        {
-            self.n7_regression_ae_latent_in = [0.0; 8];
-            for r in 0..8 {
-                self.n7_regression_ae_latent_in[r]
-                    += self.c4_features_e_regression_ae_latent_w[r];
-            }
-            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n7_regression_ae_latent_in[i],
-            ));
-            let _ = &x;
-            self.n7_regression_ae_latent_out[0] = <F as snnc_runtime::Real>::from_f64(
-                (1.0f64
-                    / (1.0f64
-                        + libm::exp(
-                            (-(((((((((1.5694f64 * x[0]) + (1.8818f64 * x[1]))
-                                + (1.5262f64 * x[2])) + (0.5818f64 * x[3]))
-                                + ((-0.7292f64) * x[4])) + ((-1.1453f64) * x[5]))
-                                + ((-0.837f64) * x[6])) + (0.2165f64 * x[7]))
-                                + (-1.0392f64))),
-                        ))),
-            );
-            self.n7_regression_ae_latent_out[1] = <F as snnc_runtime::Real>::from_f64(
-                (1.0f64
-                    / (1.0f64
-                        + libm::exp(
-                            (-((((((((((-0.5629f64) * x[0]) + ((-0.8406f64) * x[1]))
-                                + ((-0.7217f64) * x[2])) + (0.0573f64 * x[3]))
-                                + (1.6643f64 * x[4])) + (2.1662f64 * x[5]))
-                                + (1.8013f64 * x[6])) + (0.7094f64 * x[7])) + (-0.9729f64))),
-                        ))),
-            );
-            {
-                let pre: [F; 2] = core::array::from_fn(|r| {
-                    self.n7_regression_ae_latent_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.c5_regression_ae_latent_regression_ae_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.ae (node)
-        {
-            self.n8_regression_ae_in = [0.0; 2];
-            for r in 0..2 {
-                self.n8_regression_ae_in[r]
-                    += self.c5_regression_ae_latent_regression_ae_w[r];
-            }
-            let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n8_regression_ae_in[i],
-            ));
-            let _ = &x;
-            self.n8_regression_ae_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::min(f64::max(((1.6f64 * (x[1] - x[0])) + 0.1f64), 0.0f64), 1.0f64),
-            );
-        }
-        // regression.hidden[0] (node)
-        {
-            self.n10_regression_hidden_0_in = [0.0; 8];
-            for r in 0..8 {
-                self.n10_regression_hidden_0_in[r]
-                    += self.c6_features_e_regression_hidden_0_w[r];
-            }
-            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n10_regression_hidden_0_in[i],
-            ));
-            let _ = &x;
-            self.n10_regression_hidden_0_out[0] = <F as snnc_runtime::Real>::from_f64(
-                libm::tanh(
-                    ((((((((((-0.2887f64) * x[0]) + ((-0.4507f64) * x[1]))
-                        + ((-0.3899f64) * x[2])) + (0.1596f64 * x[3]))
-                        + (1.1345f64 * x[4])) + (1.3994f64 * x[5])) + (1.2404f64 * x[6]))
-                        + (0.495f64 * x[7])) + 0.0395f64),
-                ),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n10_regression_hidden_0_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c7_regression_hidden_0_regression_softdtw_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.hidden[1] (node)
-        {
-            self.n11_regression_hidden_1_in = [0.0; 8];
-            for r in 0..8 {
-                self.n11_regression_hidden_1_in[r]
-                    += self.c8_features_e_regression_hidden_1_w[r];
-            }
-            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n11_regression_hidden_1_in[i],
-            ));
-            let _ = &x;
-            self.n11_regression_hidden_1_out[0] = <F as snnc_runtime::Real>::from_f64(
-                libm::tanh(
-                    (((((((((1.1034f64 * x[0]) + (1.2585f64 * x[1]))
-                        + (1.0541f64 * x[2])) + (0.4042f64 * x[3]))
-                        + ((-0.3664f64) * x[4])) + ((-0.5593f64) * x[5]))
-                        + ((-0.3576f64) * x[6])) + (0.1619f64 * x[7])) + (-0.0679f64)),
-                ),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n11_regression_hidden_1_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c9_regression_hidden_1_regression_softdtw_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.hidden[2] (node)
-        {
-            self.n12_regression_hidden_2_in = [0.0; 8];
-            for r in 0..8 {
-                self.n12_regression_hidden_2_in[r]
-                    += self.c10_features_e_regression_hidden_2_w[r];
-            }
-            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n12_regression_hidden_2_in[i],
-            ));
-            let _ = &x;
-            self.n12_regression_hidden_2_out[0] = <F as snnc_runtime::Real>::from_f64(
-                libm::tanh(
-                    ((((((((((-0.3485f64) * x[0]) + ((-0.0377f64) * x[1]))
-                        + ((-0.5524f64) * x[2])) + ((-0.3657f64) * x[3]))
-                        + (0.5594f64 * x[4])) + (0.2442f64 * x[5])) + (0.5645f64 * x[6]))
-                        + (0.0299f64 * x[7])) + 0.0037f64),
-                ),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n12_regression_hidden_2_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c11_regression_hidden_2_regression_softdtw_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.hidden[3] (node)
-        {
-            self.n13_regression_hidden_3_in = [0.0; 8];
-            for r in 0..8 {
-                self.n13_regression_hidden_3_in[r]
-                    += self.c12_features_e_regression_hidden_3_w[r];
-            }
-            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n13_regression_hidden_3_in[i],
-            ));
-            let _ = &x;
-            self.n13_regression_hidden_3_out[0] = <F as snnc_runtime::Real>::from_f64(
-                libm::tanh(
-                    ((((((((((-0.1518f64) * x[0]) + ((-0.1984f64) * x[1]))
-                        + (0.1147f64 * x[2])) + (0.1916f64 * x[3])) + (0.3139f64 * x[4]))
-                        + (0.0221f64 * x[5])) + (0.0217f64 * x[6])) + (0.5182f64 * x[7]))
-                        + 0.1368f64),
-                ),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n13_regression_hidden_3_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C13_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c13_regression_hidden_3_regression_softdtw_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.hidden[4] (node)
-        {
-            self.n14_regression_hidden_4_in = [0.0; 8];
-            for r in 0..8 {
-                self.n14_regression_hidden_4_in[r]
-                    += self.c14_features_e_regression_hidden_4_w[r];
-            }
-            let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n14_regression_hidden_4_in[i],
-            ));
-            let _ = &x;
-            self.n14_regression_hidden_4_out[0] = <F as snnc_runtime::Real>::from_f64(
-                libm::tanh(
-                    (((((((((0.2197f64 * x[0]) + ((-0.5355f64) * x[1]))
-                        + ((-0.0934f64) * x[2])) + ((-0.419f64) * x[3]))
-                        + ((-0.1722f64) * x[4])) + ((-0.1648f64) * x[5]))
-                        + (0.1893f64 * x[6])) + ((-0.3979f64) * x[7])) + (-0.0201f64)),
-                ),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n14_regression_hidden_4_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.c15_regression_hidden_4_regression_softdtw_w[r] = acc[r];
-                }
-            }
-        }
-        // regression.softdtw (node)
-        {
-            self.n9_regression_softdtw_in = [0.0; 1];
-            for r in 0..1 {
-                self.n9_regression_softdtw_in[r]
-                    += self.c7_regression_hidden_0_regression_softdtw_w[r];
-            }
-            for r in 0..1 {
-                self.n9_regression_softdtw_in[r]
-                    += self.c9_regression_hidden_1_regression_softdtw_w[r];
-            }
-            for r in 0..1 {
-                self.n9_regression_softdtw_in[r]
-                    += self.c11_regression_hidden_2_regression_softdtw_w[r];
-            }
-            for r in 0..1 {
-                self.n9_regression_softdtw_in[r]
-                    += self.c13_regression_hidden_3_regression_softdtw_w[r];
-            }
-            for r in 0..1 {
-                self.n9_regression_softdtw_in[r]
-                    += self.c15_regression_hidden_4_regression_softdtw_w[r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n9_regression_softdtw_in[i],
-            ));
-            let _ = &x;
-            self.n9_regression_softdtw_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::min(f64::max((x[0] + 0.3f64), 0.0f64), 1.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n9_regression_softdtw_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp0_u[r] = acc[r];
-                }
-            }
-        }
-        // synergy.rho (ensemble, 500 neurons)
-        {
-            self.e0_synergy_rho_in = [0.0; 1];
-            for r in 0..1 {
-                self.e0_synergy_rho_in[r] += self.lp0_x[r];
-            }
-            snnc_runtime::decode::encode(
-                E0_SYNERGY_RHO_ENC,
-                E0_SYNERGY_RHO_BIAS,
-                &self.e0_synergy_rho_in,
-                &mut self.e0_synergy_rho_j,
-            );
-            E0_SYNERGY_RHO_LIF
-                .step(
-                    &self.e0_synergy_rho_j,
-                    &mut self.e0_synergy_rho_v,
-                    &mut self.e0_synergy_rho_r,
-                    &mut self.e0_synergy_rho_out,
-                    &mut self.e0_synergy_rho_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E0_SYNERGY_RHO_COLS,
-                &self.e0_synergy_rho_spk,
-                &mut self.e0_synergy_rho_acc,
-            );
-            for r in 0..2 {
-                self.lp0_u[1 + r] = self.e0_synergy_rho_acc[r];
-            }
-            for r in 0..2 {
-                self.lp0_u[5 + r] = self.e0_synergy_rho_acc[2 + r];
-            }
-            for r in 0..2 {
-                self.lp0_u[9 + r] = self.e0_synergy_rho_acc[4 + r];
-            }
-        }
-        // synergy.closure[power] (ensemble, 400 neurons)
-        {
-            self.e1_synergy_closure_power_in = [0.0; 2];
-            for r in 0..2 {
-                self.e1_synergy_closure_power_in[r] += self.lp0_x[1 + r];
-            }
-            for r in 0..2 {
-                self.e1_synergy_closure_power_in[r] += self.lp0_x[3 + r];
-            }
-            snnc_runtime::decode::encode(
-                E1_SYNERGY_CLOSURE_POWER_ENC,
-                E1_SYNERGY_CLOSURE_POWER_BIAS,
-                &self.e1_synergy_closure_power_in,
-                &mut self.e1_synergy_closure_power_j,
-            );
-            E1_SYNERGY_CLOSURE_POWER_LIF
-                .step(
-                    &self.e1_synergy_closure_power_j,
-                    &mut self.e1_synergy_closure_power_v,
-                    &mut self.e1_synergy_closure_power_r,
-                    &mut self.e1_synergy_closure_power_out,
-                    &mut self.e1_synergy_closure_power_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E1_SYNERGY_CLOSURE_POWER_COLS,
-                &self.e1_synergy_closure_power_spk,
-                &mut self.e1_synergy_closure_power_acc,
-            );
-            for r in 0..1 {
-                self.lp1_u[r] = self.e1_synergy_closure_power_acc[r];
-            }
-            for r in 0..1 {
-                self.lp1_u[1 + r] = self.e1_synergy_closure_power_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[2 + r] = self.e1_synergy_closure_power_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[3 + r] = self.e1_synergy_closure_power_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[4 + r] = self.e1_synergy_closure_power_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[5 + r] = self.e1_synergy_closure_power_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[6 + r] = self.e1_synergy_closure_power_acc[6 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[7 + r] = self.e1_synergy_closure_power_acc[7 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[8 + r] = self.e1_synergy_closure_power_acc[8 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[9 + r] = self.e1_synergy_closure_power_acc[9 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[10 + r] = self.e1_synergy_closure_power_acc[10 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[11 + r] = self.e1_synergy_closure_power_acc[11 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[12 + r] = self.e1_synergy_closure_power_acc[12 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[13 + r] = self.e1_synergy_closure_power_acc[13 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[14 + r] = self.e1_synergy_closure_power_acc[14 + r];
-            }
-        }
-        // synergy.closure[tripod] (ensemble, 400 neurons)
-        {
-            self.e2_synergy_closure_tripod_in = [0.0; 2];
-            for r in 0..2 {
-                self.e2_synergy_closure_tripod_in[r] += self.lp0_x[5 + r];
-            }
-            for r in 0..2 {
-                self.e2_synergy_closure_tripod_in[r] += self.lp0_x[7 + r];
-            }
-            snnc_runtime::decode::encode(
-                E2_SYNERGY_CLOSURE_TRIPOD_ENC,
-                E2_SYNERGY_CLOSURE_TRIPOD_BIAS,
-                &self.e2_synergy_closure_tripod_in,
-                &mut self.e2_synergy_closure_tripod_j,
-            );
-            E2_SYNERGY_CLOSURE_TRIPOD_LIF
-                .step(
-                    &self.e2_synergy_closure_tripod_j,
-                    &mut self.e2_synergy_closure_tripod_v,
-                    &mut self.e2_synergy_closure_tripod_r,
-                    &mut self.e2_synergy_closure_tripod_out,
-                    &mut self.e2_synergy_closure_tripod_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E2_SYNERGY_CLOSURE_TRIPOD_COLS,
-                &self.e2_synergy_closure_tripod_spk,
-                &mut self.e2_synergy_closure_tripod_acc,
-            );
-            for r in 0..1 {
-                self.lp1_u[15 + r] = self.e2_synergy_closure_tripod_acc[r];
-            }
-            for r in 0..1 {
-                self.lp1_u[16 + r] = self.e2_synergy_closure_tripod_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[17 + r] = self.e2_synergy_closure_tripod_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[18 + r] = self.e2_synergy_closure_tripod_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[19 + r] = self.e2_synergy_closure_tripod_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[20 + r] = self.e2_synergy_closure_tripod_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[21 + r] = self.e2_synergy_closure_tripod_acc[6 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[22 + r] = self.e2_synergy_closure_tripod_acc[7 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[23 + r] = self.e2_synergy_closure_tripod_acc[8 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[24 + r] = self.e2_synergy_closure_tripod_acc[9 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[25 + r] = self.e2_synergy_closure_tripod_acc[10 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[26 + r] = self.e2_synergy_closure_tripod_acc[11 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[27 + r] = self.e2_synergy_closure_tripod_acc[12 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[28 + r] = self.e2_synergy_closure_tripod_acc[13 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[29 + r] = self.e2_synergy_closure_tripod_acc[14 + r];
-            }
-        }
-        // synergy.closure[ulnar] (ensemble, 400 neurons)
-        {
-            self.e3_synergy_closure_ulnar_in = [0.0; 2];
-            for r in 0..2 {
-                self.e3_synergy_closure_ulnar_in[r] += self.lp0_x[9 + r];
-            }
-            for r in 0..2 {
-                self.e3_synergy_closure_ulnar_in[r] += self.lp0_x[11 + r];
-            }
-            snnc_runtime::decode::encode(
-                E3_SYNERGY_CLOSURE_ULNAR_ENC,
-                E3_SYNERGY_CLOSURE_ULNAR_BIAS,
-                &self.e3_synergy_closure_ulnar_in,
-                &mut self.e3_synergy_closure_ulnar_j,
-            );
-            E3_SYNERGY_CLOSURE_ULNAR_LIF
-                .step(
-                    &self.e3_synergy_closure_ulnar_j,
-                    &mut self.e3_synergy_closure_ulnar_v,
-                    &mut self.e3_synergy_closure_ulnar_r,
-                    &mut self.e3_synergy_closure_ulnar_out,
-                    &mut self.e3_synergy_closure_ulnar_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E3_SYNERGY_CLOSURE_ULNAR_COLS,
-                &self.e3_synergy_closure_ulnar_spk,
-                &mut self.e3_synergy_closure_ulnar_acc,
-            );
-            for r in 0..1 {
-                self.lp1_u[30 + r] = self.e3_synergy_closure_ulnar_acc[r];
-            }
-            for r in 0..1 {
-                self.lp1_u[31 + r] = self.e3_synergy_closure_ulnar_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[32 + r] = self.e3_synergy_closure_ulnar_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[33 + r] = self.e3_synergy_closure_ulnar_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[34 + r] = self.e3_synergy_closure_ulnar_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[35 + r] = self.e3_synergy_closure_ulnar_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[36 + r] = self.e3_synergy_closure_ulnar_acc[6 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[37 + r] = self.e3_synergy_closure_ulnar_acc[7 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[38 + r] = self.e3_synergy_closure_ulnar_acc[8 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[39 + r] = self.e3_synergy_closure_ulnar_acc[9 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[40 + r] = self.e3_synergy_closure_ulnar_acc[10 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[41 + r] = self.e3_synergy_closure_ulnar_acc[11 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[42 + r] = self.e3_synergy_closure_ulnar_acc[12 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[43 + r] = self.e3_synergy_closure_ulnar_acc[13 + r];
-            }
-            for r in 0..1 {
-                self.lp1_u[44 + r] = self.e3_synergy_closure_ulnar_acc[14 + r];
-            }
-        }
-        snnc_runtime::synapse::lowpass(
-            0.951229424500714f64,
-            0.04877057549928599f64,
-            &mut self.lp1_x,
-            &self.lp1_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.lp0_x,
-            &self.lp0_u,
-        );
-        // probe `nmf`
-        {
-            let raw: [F; 1] = core::array::from_fn(|r| self.n6_regression_nmf_out[r]);
-            self.probe0_nmf = raw;
-        }
-        // probe `ae`
-        {
-            let raw: [F; 1] = core::array::from_fn(|r| self.n8_regression_ae_out[r]);
-            self.probe1_ae = raw;
-        }
-        // probe `softdtw`
-        {
-            let raw: [F; 1] = core::array::from_fn(|r| {
-                self.n9_regression_softdtw_out[r]
-            });
-            self.probe2_softdtw = raw;
-        }
-        // probe `closure`
-        {
-            let raw: [F; 1] = core::array::from_fn(|r| self.e0_synergy_rho_acc[6 + r]);
-            self.probe3_closure = raw;
-        }
-        // probe `commands`
-        {
-            let raw: [F; 15] = core::array::from_fn(|r| self.outputs.command[r]);
-            self.probe4_commands = raw;
-        }
+        step_body(self);
         &self.outputs
     }
     /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
@@ -1500,6 +716,792 @@ impl Network {
     /// Probe `commands` (Value of `command`) this step.
     pub fn probe_commands(&self) -> &[F; 15] {
         &self.probe4_commands
+    }
+}
+#[multiversion::multiversion(
+    targets(
+        "x86_64+avx512f+avx512vl+avx512bw+avx512dq",
+        "x86_64+avx2+fma",
+        "aarch64+neon",
+    )
+)]
+fn step_body(net: &mut Network) {
+    net.steps += 1;
+    let t = net.steps as f64 * DT;
+    let _ = t;
+    // emg (node)
+    {
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.inputs.emg[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c0_emg_features_filtered_w[r] = acc[r];
+            }
+        }
+    }
+    // grasp (node)
+    {
+        {
+            let pre: [F; 1] = [net.inputs.grasp[0]];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[3 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.grasp[1]];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[7 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.grasp[2]];
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[11 + r] = acc[r];
+            }
+        }
+    }
+    // command (node)
+    {
+        net.n2_command_in = [0.0; 15];
+        net.n2_command_in[0] += net.lp1_x[0];
+        net.n2_command_in[1] += net.lp1_x[1];
+        net.n2_command_in[2] += net.lp1_x[2];
+        net.n2_command_in[3] += net.lp1_x[3];
+        net.n2_command_in[4] += net.lp1_x[4];
+        net.n2_command_in[5] += net.lp1_x[5];
+        net.n2_command_in[6] += net.lp1_x[6];
+        net.n2_command_in[7] += net.lp1_x[7];
+        net.n2_command_in[8] += net.lp1_x[8];
+        net.n2_command_in[9] += net.lp1_x[9];
+        net.n2_command_in[10] += net.lp1_x[10];
+        net.n2_command_in[11] += net.lp1_x[11];
+        net.n2_command_in[12] += net.lp1_x[12];
+        net.n2_command_in[13] += net.lp1_x[13];
+        net.n2_command_in[14] += net.lp1_x[14];
+        net.n2_command_in[0] += net.lp1_x[15];
+        net.n2_command_in[1] += net.lp1_x[16];
+        net.n2_command_in[2] += net.lp1_x[17];
+        net.n2_command_in[3] += net.lp1_x[18];
+        net.n2_command_in[4] += net.lp1_x[19];
+        net.n2_command_in[5] += net.lp1_x[20];
+        net.n2_command_in[6] += net.lp1_x[21];
+        net.n2_command_in[7] += net.lp1_x[22];
+        net.n2_command_in[8] += net.lp1_x[23];
+        net.n2_command_in[9] += net.lp1_x[24];
+        net.n2_command_in[10] += net.lp1_x[25];
+        net.n2_command_in[11] += net.lp1_x[26];
+        net.n2_command_in[12] += net.lp1_x[27];
+        net.n2_command_in[13] += net.lp1_x[28];
+        net.n2_command_in[14] += net.lp1_x[29];
+        net.n2_command_in[0] += net.lp1_x[30];
+        net.n2_command_in[1] += net.lp1_x[31];
+        net.n2_command_in[2] += net.lp1_x[32];
+        net.n2_command_in[3] += net.lp1_x[33];
+        net.n2_command_in[4] += net.lp1_x[34];
+        net.n2_command_in[5] += net.lp1_x[35];
+        net.n2_command_in[6] += net.lp1_x[36];
+        net.n2_command_in[7] += net.lp1_x[37];
+        net.n2_command_in[8] += net.lp1_x[38];
+        net.n2_command_in[9] += net.lp1_x[39];
+        net.n2_command_in[10] += net.lp1_x[40];
+        net.n2_command_in[11] += net.lp1_x[41];
+        net.n2_command_in[12] += net.lp1_x[42];
+        net.n2_command_in[13] += net.lp1_x[43];
+        net.n2_command_in[14] += net.lp1_x[44];
+        net.outputs.command = net.n2_command_in;
+    }
+    // features.filtered (node)
+    {
+        net.n3_features_filtered_in = [0.0; 8];
+        for r in 0..8 {
+            net.n3_features_filtered_in[r] += net.c0_emg_features_filtered_w[r];
+        }
+        for c in 0..8 {
+            let mut v = net.n3_features_filtered_in[c];
+            if let Some(zs) = net.n3_features_filtered_z0.get_mut(c) {
+                for (s, z) in N3_FEATURES_FILTERED_BQ0.iter().zip(zs.iter_mut()) {
+                    v = s.step(z, v);
+                }
+            }
+            if let Some(zs) = net.n3_features_filtered_z1.get_mut(c) {
+                for (s, z) in N3_FEATURES_FILTERED_BQ1.iter().zip(zs.iter_mut()) {
+                    v = s.step(z, v);
+                }
+            }
+            if let Some(w) = net.n3_features_filtered_w2.get_mut(c) {
+                v = w.step(v, true);
+            }
+            net.n3_features_filtered_out[c] = v;
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n3_features_filtered_out[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c1_features_filtered_features_e_w[r] = acc[r];
+            }
+        }
+    }
+    // features.e (node)
+    {
+        net.n4_features_e_in = [0.0; 8];
+        for r in 0..8 {
+            net.n4_features_e_in[r] += net.c1_features_filtered_features_e_w[r];
+        }
+        let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n4_features_e_in[i],
+        ));
+        let _ = &x;
+        net.n4_features_e_out[0] = <F as snnc_runtime::Real>::from_f64(x[0]);
+        net.n4_features_e_out[1] = <F as snnc_runtime::Real>::from_f64(x[1]);
+        net.n4_features_e_out[2] = <F as snnc_runtime::Real>::from_f64(x[2]);
+        net.n4_features_e_out[3] = <F as snnc_runtime::Real>::from_f64(x[3]);
+        net.n4_features_e_out[4] = <F as snnc_runtime::Real>::from_f64(x[4]);
+        net.n4_features_e_out[5] = <F as snnc_runtime::Real>::from_f64(x[5]);
+        net.n4_features_e_out[6] = <F as snnc_runtime::Real>::from_f64(x[6]);
+        net.n4_features_e_out[7] = <F as snnc_runtime::Real>::from_f64(x[7]);
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.c2_features_e_regression_nmf_drives_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c4_features_e_regression_ae_latent_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c6_features_e_regression_hidden_0_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c8_features_e_regression_hidden_1_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c10_features_e_regression_hidden_2_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c12_features_e_regression_hidden_3_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let mut acc = [0.0; 8];
+            snnc_runtime::decode::dense(C14_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c14_features_e_regression_hidden_4_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.nmf_drives (node)
+    {
+        net.n5_regression_nmf_drives_in = [0.0; 2];
+        for r in 0..2 {
+            net.n5_regression_nmf_drives_in[r]
+                += net.c2_features_e_regression_nmf_drives_w[r];
+        }
+        let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n5_regression_nmf_drives_in[i],
+        ));
+        let _ = &x;
+        net.n5_regression_nmf_drives_out[0] = <F as snnc_runtime::Real>::from_f64(x[0]);
+        net.n5_regression_nmf_drives_out[1] = <F as snnc_runtime::Real>::from_f64(x[1]);
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| {
+                net.n5_regression_nmf_drives_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.c3_regression_nmf_drives_regression_nmf_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.nmf (node)
+    {
+        net.n6_regression_nmf_in = [0.0; 2];
+        for r in 0..2 {
+            net.n6_regression_nmf_in[r]
+                += net.c3_regression_nmf_drives_regression_nmf_w[r];
+        }
+        let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n6_regression_nmf_in[i],
+        ));
+        let _ = &x;
+        net.n6_regression_nmf_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::min(f64::max(((1.0f64 * x[1]) - (0.5f64 * x[0])), 0.0f64), 1.0f64),
+        );
+    }
+    // regression.ae_latent (node)
+    {
+        net.n7_regression_ae_latent_in = [0.0; 8];
+        for r in 0..8 {
+            net.n7_regression_ae_latent_in[r]
+                += net.c4_features_e_regression_ae_latent_w[r];
+        }
+        let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n7_regression_ae_latent_in[i],
+        ));
+        let _ = &x;
+        net.n7_regression_ae_latent_out[0] = <F as snnc_runtime::Real>::from_f64(
+            (1.0f64
+                / (1.0f64
+                    + libm::exp(
+                        (-(((((((((1.5694f64 * x[0]) + (1.8818f64 * x[1]))
+                            + (1.5262f64 * x[2])) + (0.5818f64 * x[3]))
+                            + ((-0.7292f64) * x[4])) + ((-1.1453f64) * x[5]))
+                            + ((-0.837f64) * x[6])) + (0.2165f64 * x[7]))
+                            + (-1.0392f64))),
+                    ))),
+        );
+        net.n7_regression_ae_latent_out[1] = <F as snnc_runtime::Real>::from_f64(
+            (1.0f64
+                / (1.0f64
+                    + libm::exp(
+                        (-((((((((((-0.5629f64) * x[0]) + ((-0.8406f64) * x[1]))
+                            + ((-0.7217f64) * x[2])) + (0.0573f64 * x[3]))
+                            + (1.6643f64 * x[4])) + (2.1662f64 * x[5]))
+                            + (1.8013f64 * x[6])) + (0.7094f64 * x[7])) + (-0.9729f64))),
+                    ))),
+        );
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| {
+                net.n7_regression_ae_latent_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.c5_regression_ae_latent_regression_ae_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.ae (node)
+    {
+        net.n8_regression_ae_in = [0.0; 2];
+        for r in 0..2 {
+            net.n8_regression_ae_in[r] += net.c5_regression_ae_latent_regression_ae_w[r];
+        }
+        let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n8_regression_ae_in[i],
+        ));
+        let _ = &x;
+        net.n8_regression_ae_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::min(f64::max(((1.6f64 * (x[1] - x[0])) + 0.1f64), 0.0f64), 1.0f64),
+        );
+    }
+    // regression.hidden[0] (node)
+    {
+        net.n10_regression_hidden_0_in = [0.0; 8];
+        for r in 0..8 {
+            net.n10_regression_hidden_0_in[r]
+                += net.c6_features_e_regression_hidden_0_w[r];
+        }
+        let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n10_regression_hidden_0_in[i],
+        ));
+        let _ = &x;
+        net.n10_regression_hidden_0_out[0] = <F as snnc_runtime::Real>::from_f64(
+            libm::tanh(
+                ((((((((((-0.2887f64) * x[0]) + ((-0.4507f64) * x[1]))
+                    + ((-0.3899f64) * x[2])) + (0.1596f64 * x[3])) + (1.1345f64 * x[4]))
+                    + (1.3994f64 * x[5])) + (1.2404f64 * x[6])) + (0.495f64 * x[7]))
+                    + 0.0395f64),
+            ),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n10_regression_hidden_0_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c7_regression_hidden_0_regression_softdtw_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.hidden[1] (node)
+    {
+        net.n11_regression_hidden_1_in = [0.0; 8];
+        for r in 0..8 {
+            net.n11_regression_hidden_1_in[r]
+                += net.c8_features_e_regression_hidden_1_w[r];
+        }
+        let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n11_regression_hidden_1_in[i],
+        ));
+        let _ = &x;
+        net.n11_regression_hidden_1_out[0] = <F as snnc_runtime::Real>::from_f64(
+            libm::tanh(
+                (((((((((1.1034f64 * x[0]) + (1.2585f64 * x[1])) + (1.0541f64 * x[2]))
+                    + (0.4042f64 * x[3])) + ((-0.3664f64) * x[4]))
+                    + ((-0.5593f64) * x[5])) + ((-0.3576f64) * x[6]))
+                    + (0.1619f64 * x[7])) + (-0.0679f64)),
+            ),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n11_regression_hidden_1_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c9_regression_hidden_1_regression_softdtw_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.hidden[2] (node)
+    {
+        net.n12_regression_hidden_2_in = [0.0; 8];
+        for r in 0..8 {
+            net.n12_regression_hidden_2_in[r]
+                += net.c10_features_e_regression_hidden_2_w[r];
+        }
+        let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n12_regression_hidden_2_in[i],
+        ));
+        let _ = &x;
+        net.n12_regression_hidden_2_out[0] = <F as snnc_runtime::Real>::from_f64(
+            libm::tanh(
+                ((((((((((-0.3485f64) * x[0]) + ((-0.0377f64) * x[1]))
+                    + ((-0.5524f64) * x[2])) + ((-0.3657f64) * x[3]))
+                    + (0.5594f64 * x[4])) + (0.2442f64 * x[5])) + (0.5645f64 * x[6]))
+                    + (0.0299f64 * x[7])) + 0.0037f64),
+            ),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n12_regression_hidden_2_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c11_regression_hidden_2_regression_softdtw_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.hidden[3] (node)
+    {
+        net.n13_regression_hidden_3_in = [0.0; 8];
+        for r in 0..8 {
+            net.n13_regression_hidden_3_in[r]
+                += net.c12_features_e_regression_hidden_3_w[r];
+        }
+        let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n13_regression_hidden_3_in[i],
+        ));
+        let _ = &x;
+        net.n13_regression_hidden_3_out[0] = <F as snnc_runtime::Real>::from_f64(
+            libm::tanh(
+                ((((((((((-0.1518f64) * x[0]) + ((-0.1984f64) * x[1]))
+                    + (0.1147f64 * x[2])) + (0.1916f64 * x[3])) + (0.3139f64 * x[4]))
+                    + (0.0221f64 * x[5])) + (0.0217f64 * x[6])) + (0.5182f64 * x[7]))
+                    + 0.1368f64),
+            ),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n13_regression_hidden_3_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C13_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c13_regression_hidden_3_regression_softdtw_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.hidden[4] (node)
+    {
+        net.n14_regression_hidden_4_in = [0.0; 8];
+        for r in 0..8 {
+            net.n14_regression_hidden_4_in[r]
+                += net.c14_features_e_regression_hidden_4_w[r];
+        }
+        let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n14_regression_hidden_4_in[i],
+        ));
+        let _ = &x;
+        net.n14_regression_hidden_4_out[0] = <F as snnc_runtime::Real>::from_f64(
+            libm::tanh(
+                (((((((((0.2197f64 * x[0]) + ((-0.5355f64) * x[1]))
+                    + ((-0.0934f64) * x[2])) + ((-0.419f64) * x[3]))
+                    + ((-0.1722f64) * x[4])) + ((-0.1648f64) * x[5]))
+                    + (0.1893f64 * x[6])) + ((-0.3979f64) * x[7])) + (-0.0201f64)),
+            ),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n14_regression_hidden_4_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c15_regression_hidden_4_regression_softdtw_w[r] = acc[r];
+            }
+        }
+    }
+    // regression.softdtw (node)
+    {
+        net.n9_regression_softdtw_in = [0.0; 1];
+        for r in 0..1 {
+            net.n9_regression_softdtw_in[r]
+                += net.c7_regression_hidden_0_regression_softdtw_w[r];
+        }
+        for r in 0..1 {
+            net.n9_regression_softdtw_in[r]
+                += net.c9_regression_hidden_1_regression_softdtw_w[r];
+        }
+        for r in 0..1 {
+            net.n9_regression_softdtw_in[r]
+                += net.c11_regression_hidden_2_regression_softdtw_w[r];
+        }
+        for r in 0..1 {
+            net.n9_regression_softdtw_in[r]
+                += net.c13_regression_hidden_3_regression_softdtw_w[r];
+        }
+        for r in 0..1 {
+            net.n9_regression_softdtw_in[r]
+                += net.c15_regression_hidden_4_regression_softdtw_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n9_regression_softdtw_in[i],
+        ));
+        let _ = &x;
+        net.n9_regression_softdtw_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::min(f64::max((x[0] + 0.3f64), 0.0f64), 1.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| net.n9_regression_softdtw_out[r]);
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[r] = acc[r];
+            }
+        }
+    }
+    // synergy.rho (ensemble, 500 neurons)
+    {
+        net.e0_synergy_rho_in = [0.0; 1];
+        for r in 0..1 {
+            net.e0_synergy_rho_in[r] += net.lp0_x[r];
+        }
+        snnc_runtime::decode::encode(
+            E0_SYNERGY_RHO_ENC,
+            E0_SYNERGY_RHO_BIAS,
+            &net.e0_synergy_rho_in,
+            &mut net.e0_synergy_rho_j,
+        );
+        E0_SYNERGY_RHO_LIF
+            .step(
+                &net.e0_synergy_rho_j,
+                &mut net.e0_synergy_rho_v,
+                &mut net.e0_synergy_rho_r,
+                &mut net.e0_synergy_rho_out,
+                &mut net.e0_synergy_rho_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E0_SYNERGY_RHO_COLS,
+            &net.e0_synergy_rho_spk,
+            &mut net.e0_synergy_rho_acc,
+        );
+        for r in 0..2 {
+            net.lp0_u[1 + r] = net.e0_synergy_rho_acc[r];
+        }
+        for r in 0..2 {
+            net.lp0_u[5 + r] = net.e0_synergy_rho_acc[2 + r];
+        }
+        for r in 0..2 {
+            net.lp0_u[9 + r] = net.e0_synergy_rho_acc[4 + r];
+        }
+    }
+    // synergy.closure[power] (ensemble, 400 neurons)
+    {
+        net.e1_synergy_closure_power_in = [0.0; 2];
+        for r in 0..2 {
+            net.e1_synergy_closure_power_in[r] += net.lp0_x[1 + r];
+        }
+        for r in 0..2 {
+            net.e1_synergy_closure_power_in[r] += net.lp0_x[3 + r];
+        }
+        snnc_runtime::decode::encode(
+            E1_SYNERGY_CLOSURE_POWER_ENC,
+            E1_SYNERGY_CLOSURE_POWER_BIAS,
+            &net.e1_synergy_closure_power_in,
+            &mut net.e1_synergy_closure_power_j,
+        );
+        E1_SYNERGY_CLOSURE_POWER_LIF
+            .step(
+                &net.e1_synergy_closure_power_j,
+                &mut net.e1_synergy_closure_power_v,
+                &mut net.e1_synergy_closure_power_r,
+                &mut net.e1_synergy_closure_power_out,
+                &mut net.e1_synergy_closure_power_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E1_SYNERGY_CLOSURE_POWER_COLS,
+            &net.e1_synergy_closure_power_spk,
+            &mut net.e1_synergy_closure_power_acc,
+        );
+        for r in 0..1 {
+            net.lp1_u[r] = net.e1_synergy_closure_power_acc[r];
+        }
+        for r in 0..1 {
+            net.lp1_u[1 + r] = net.e1_synergy_closure_power_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[2 + r] = net.e1_synergy_closure_power_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[3 + r] = net.e1_synergy_closure_power_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[4 + r] = net.e1_synergy_closure_power_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[5 + r] = net.e1_synergy_closure_power_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[6 + r] = net.e1_synergy_closure_power_acc[6 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[7 + r] = net.e1_synergy_closure_power_acc[7 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[8 + r] = net.e1_synergy_closure_power_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[9 + r] = net.e1_synergy_closure_power_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[10 + r] = net.e1_synergy_closure_power_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[11 + r] = net.e1_synergy_closure_power_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[12 + r] = net.e1_synergy_closure_power_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[13 + r] = net.e1_synergy_closure_power_acc[13 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[14 + r] = net.e1_synergy_closure_power_acc[14 + r];
+        }
+    }
+    // synergy.closure[tripod] (ensemble, 400 neurons)
+    {
+        net.e2_synergy_closure_tripod_in = [0.0; 2];
+        for r in 0..2 {
+            net.e2_synergy_closure_tripod_in[r] += net.lp0_x[5 + r];
+        }
+        for r in 0..2 {
+            net.e2_synergy_closure_tripod_in[r] += net.lp0_x[7 + r];
+        }
+        snnc_runtime::decode::encode(
+            E2_SYNERGY_CLOSURE_TRIPOD_ENC,
+            E2_SYNERGY_CLOSURE_TRIPOD_BIAS,
+            &net.e2_synergy_closure_tripod_in,
+            &mut net.e2_synergy_closure_tripod_j,
+        );
+        E2_SYNERGY_CLOSURE_TRIPOD_LIF
+            .step(
+                &net.e2_synergy_closure_tripod_j,
+                &mut net.e2_synergy_closure_tripod_v,
+                &mut net.e2_synergy_closure_tripod_r,
+                &mut net.e2_synergy_closure_tripod_out,
+                &mut net.e2_synergy_closure_tripod_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E2_SYNERGY_CLOSURE_TRIPOD_COLS,
+            &net.e2_synergy_closure_tripod_spk,
+            &mut net.e2_synergy_closure_tripod_acc,
+        );
+        for r in 0..1 {
+            net.lp1_u[15 + r] = net.e2_synergy_closure_tripod_acc[r];
+        }
+        for r in 0..1 {
+            net.lp1_u[16 + r] = net.e2_synergy_closure_tripod_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[17 + r] = net.e2_synergy_closure_tripod_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[18 + r] = net.e2_synergy_closure_tripod_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[19 + r] = net.e2_synergy_closure_tripod_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[20 + r] = net.e2_synergy_closure_tripod_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[21 + r] = net.e2_synergy_closure_tripod_acc[6 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[22 + r] = net.e2_synergy_closure_tripod_acc[7 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[23 + r] = net.e2_synergy_closure_tripod_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[24 + r] = net.e2_synergy_closure_tripod_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[25 + r] = net.e2_synergy_closure_tripod_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[26 + r] = net.e2_synergy_closure_tripod_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[27 + r] = net.e2_synergy_closure_tripod_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[28 + r] = net.e2_synergy_closure_tripod_acc[13 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[29 + r] = net.e2_synergy_closure_tripod_acc[14 + r];
+        }
+    }
+    // synergy.closure[ulnar] (ensemble, 400 neurons)
+    {
+        net.e3_synergy_closure_ulnar_in = [0.0; 2];
+        for r in 0..2 {
+            net.e3_synergy_closure_ulnar_in[r] += net.lp0_x[9 + r];
+        }
+        for r in 0..2 {
+            net.e3_synergy_closure_ulnar_in[r] += net.lp0_x[11 + r];
+        }
+        snnc_runtime::decode::encode(
+            E3_SYNERGY_CLOSURE_ULNAR_ENC,
+            E3_SYNERGY_CLOSURE_ULNAR_BIAS,
+            &net.e3_synergy_closure_ulnar_in,
+            &mut net.e3_synergy_closure_ulnar_j,
+        );
+        E3_SYNERGY_CLOSURE_ULNAR_LIF
+            .step(
+                &net.e3_synergy_closure_ulnar_j,
+                &mut net.e3_synergy_closure_ulnar_v,
+                &mut net.e3_synergy_closure_ulnar_r,
+                &mut net.e3_synergy_closure_ulnar_out,
+                &mut net.e3_synergy_closure_ulnar_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E3_SYNERGY_CLOSURE_ULNAR_COLS,
+            &net.e3_synergy_closure_ulnar_spk,
+            &mut net.e3_synergy_closure_ulnar_acc,
+        );
+        for r in 0..1 {
+            net.lp1_u[30 + r] = net.e3_synergy_closure_ulnar_acc[r];
+        }
+        for r in 0..1 {
+            net.lp1_u[31 + r] = net.e3_synergy_closure_ulnar_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[32 + r] = net.e3_synergy_closure_ulnar_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[33 + r] = net.e3_synergy_closure_ulnar_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[34 + r] = net.e3_synergy_closure_ulnar_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[35 + r] = net.e3_synergy_closure_ulnar_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[36 + r] = net.e3_synergy_closure_ulnar_acc[6 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[37 + r] = net.e3_synergy_closure_ulnar_acc[7 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[38 + r] = net.e3_synergy_closure_ulnar_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[39 + r] = net.e3_synergy_closure_ulnar_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[40 + r] = net.e3_synergy_closure_ulnar_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[41 + r] = net.e3_synergy_closure_ulnar_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[42 + r] = net.e3_synergy_closure_ulnar_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[43 + r] = net.e3_synergy_closure_ulnar_acc[13 + r];
+        }
+        for r in 0..1 {
+            net.lp1_u[44 + r] = net.e3_synergy_closure_ulnar_acc[14 + r];
+        }
+    }
+    snnc_runtime::synapse::lowpass(
+        0.951229424500714f64,
+        0.04877057549928599f64,
+        &mut net.lp1_x,
+        &net.lp1_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.lp0_x,
+        &net.lp0_u,
+    );
+    // probe `nmf`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| net.n6_regression_nmf_out[r]);
+        net.probe0_nmf = raw;
+    }
+    // probe `ae`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| net.n8_regression_ae_out[r]);
+        net.probe1_ae = raw;
+    }
+    // probe `softdtw`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| net.n9_regression_softdtw_out[r]);
+        net.probe2_softdtw = raw;
+    }
+    // probe `closure`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| net.e0_synergy_rho_acc[6 + r]);
+        net.probe3_closure = raw;
+    }
+    // probe `commands`
+    {
+        let raw: [F; 15] = core::array::from_fn(|r| net.outputs.command[r]);
+        net.probe4_commands = raw;
     }
 }
 impl snnc_runtime::Model for Network {

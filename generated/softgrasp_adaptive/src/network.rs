@@ -4295,4806 +4295,13 @@ impl Network {
     pub fn time(&self) -> f64 {
         self.steps as f64 * DT
     }
-    /// Advance one step of `DT`.
-    #[inline(never)]
+    /// Advance one step of `DT`. With the `std` feature the body runs in the
+    /// version compiled for the best SIMD extension this CPU has (AVX-512,
+    /// AVX2, NEON), chosen once at run time; every version computes the
+    /// same bits (no FMA contraction, no reassociation).
+    #[inline]
     pub fn step(&mut self) -> &Outputs {
-        self.steps += 1;
-        let t = self.steps as f64 * DT;
-        let _ = t;
-        for (w, d) in self
-            .c147_wts
-            .iter_mut()
-            .flatten()
-            .zip(self.c147_delta.iter().flatten())
-        {
-            *w += *d;
-        }
-        for (w, d) in self
-            .c173_wts
-            .iter_mut()
-            .flatten()
-            .zip(self.c173_delta.iter().flatten())
-        {
-            *w += *d;
-        }
-        for (w, d) in self
-            .c199_wts
-            .iter_mut()
-            .flatten()
-            .zip(self.c199_delta.iter().flatten())
-        {
-            *w += *d;
-        }
-        for (w, d) in self
-            .c225_wts
-            .iter_mut()
-            .flatten()
-            .zip(self.c225_delta.iter().flatten())
-        {
-            *w += *d;
-        }
-        for (w, d) in self
-            .c251_wts
-            .iter_mut()
-            .flatten()
-            .zip(self.c251_delta.iter().flatten())
-        {
-            *w += *d;
-        }
-        // activate (node)
-        {
-            {
-                let pre: [F; 1] = [self.inputs.activate[0]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[9 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.activate[1]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[19 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.activate[2]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C38_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[29 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.activate[3]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C51_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[39 + r] = acc[r];
-                }
-            }
-        }
-        // position (node)
-        {
-            {
-                let pre: [F; 1] = [self.inputs.position[0]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C135_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1893 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.position[2]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C161_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3015 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.position[3]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4137 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.position[5]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5259 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.position[4]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[6381 + r] = acc[r];
-                }
-            }
-        }
-        // effort (node)
-        {
-            {
-                let pre: [F; 1] = [self.inputs.effort[0]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C136_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1894 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[0]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2606 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[2]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3016 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[2]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3728 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[3]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4138 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[3]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4850 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[5]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5260 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[5]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5972 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[4]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[6382 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = [self.inputs.effort[4]];
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[7094 + r] = acc[r];
-                }
-            }
-        }
-        // command (node)
-        {
-            self.n3_command_in = [0.0; 9];
-            self.n3_command_in[0] += self.lp4_x[0];
-            self.n3_command_in[1] += self.lp4_x[1];
-            self.n3_command_in[2] += self.lp4_x[2];
-            self.n3_command_in[3] += self.lp4_x[3];
-            self.n3_command_in[4] += self.lp4_x[4];
-            self.n3_command_in[5] += self.lp4_x[5];
-            self.n3_command_in[6] += self.lp4_x[6];
-            self.n3_command_in[7] += self.lp4_x[7];
-            self.n3_command_in[8] += self.lp4_x[8];
-            self.n3_command_in[0] += self.lp4_x[9];
-            self.n3_command_in[2] += self.lp4_x[10];
-            self.n3_command_in[3] += self.lp4_x[11];
-            self.n3_command_in[5] += self.lp4_x[12];
-            self.n3_command_in[4] += self.lp4_x[13];
-            self.outputs.command = self.n3_command_in;
-        }
-        // primitives.hand[cylinder].start (node)
-        {
-            self.n4_primitives_hand_cylinder_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n4_primitives_hand_cylinder_start_in[r] += self.lp3_x[9 + r];
-            }
-            self.n4_primitives_hand_cylinder_start_out = self
-                .n4_primitives_hand_cylinder_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n4_primitives_hand_cylinder_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[cylinder].opening (node)
-        {
-            self.n5_primitives_hand_cylinder_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n5_primitives_hand_cylinder_opening_in[r] += self.lp3_x[8 + r];
-            }
-            self.n5_primitives_hand_cylinder_opening_out = self
-                .n5_primitives_hand_cylinder_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n5_primitives_hand_cylinder_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C124_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1482 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[cylinder].osc.start (node)
-        {
-            self.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n6_primitives_hand_cylinder_osc_start_in[r] += self.lp3_x[3 + r];
-            }
-            self.n6_primitives_hand_cylinder_osc_start_out = self
-                .n6_primitives_hand_cylinder_osc_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n6_primitives_hand_cylinder_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp1_u[r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n6_primitives_hand_cylinder_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[cylinder].osc.u (node)
-        {
-            self.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n7_primitives_hand_cylinder_osc_u_in[r] += self.lp3_x[r];
-            }
-            self.n7_primitives_hand_cylinder_osc_u_out = self
-                .n7_primitives_hand_cylinder_osc_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n7_primitives_hand_cylinder_osc_u_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[4 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[cylinder].osc.active (node)
-        {
-            self.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
-            for r in 0..1 {
-                self.n8_primitives_hand_cylinder_osc_active_in[r] += self.lp3_x[1 + r];
-            }
-            self.n8_primitives_hand_cylinder_osc_active_out = self
-                .n8_primitives_hand_cylinder_osc_active_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n8_primitives_hand_cylinder_osc_active_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[6 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[cylinder].osc.opening (node)
-        {
-            self.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n9_primitives_hand_cylinder_osc_opening_in[r] += self.lp3_x[2 + r];
-            }
-            self.n9_primitives_hand_cylinder_osc_opening_out = self
-                .n9_primitives_hand_cylinder_osc_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n9_primitives_hand_cylinder_osc_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[8 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[cylinder].osc.kick (node)
-        {
-            self.n10_primitives_hand_cylinder_osc_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n10_primitives_hand_cylinder_osc_kick_in[r] += self.lp1_x[r];
-            }
-            for r in 0..1 {
-                self.n10_primitives_hand_cylinder_osc_kick_in[r] += self.lp2_x[r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n10_primitives_hand_cylinder_osc_kick_in[i],
-            ));
-            let _ = &x;
-            self.n10_primitives_hand_cylinder_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n10_primitives_hand_cylinder_osc_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[4 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[pinch].start (node)
-        {
-            self.n11_primitives_hand_pinch_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n11_primitives_hand_pinch_start_in[r] += self.lp3_x[19 + r];
-            }
-            self.n11_primitives_hand_pinch_start_out = self
-                .n11_primitives_hand_pinch_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n11_primitives_hand_pinch_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[13 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[pinch].opening (node)
-        {
-            self.n12_primitives_hand_pinch_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n12_primitives_hand_pinch_opening_in[r] += self.lp3_x[18 + r];
-            }
-            self.n12_primitives_hand_pinch_opening_out = self
-                .n12_primitives_hand_pinch_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n12_primitives_hand_pinch_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C125_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1483 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[pinch].osc.start (node)
-        {
-            self.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n13_primitives_hand_pinch_osc_start_in[r] += self.lp3_x[13 + r];
-            }
-            self.n13_primitives_hand_pinch_osc_start_out = self
-                .n13_primitives_hand_pinch_osc_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n13_primitives_hand_pinch_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp1_u[1 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n13_primitives_hand_pinch_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[1 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[pinch].osc.u (node)
-        {
-            self.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n14_primitives_hand_pinch_osc_u_in[r] += self.lp3_x[10 + r];
-            }
-            self.n14_primitives_hand_pinch_osc_u_out = self
-                .n14_primitives_hand_pinch_osc_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n14_primitives_hand_pinch_osc_u_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[14 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[pinch].osc.active (node)
-        {
-            self.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
-            for r in 0..1 {
-                self.n15_primitives_hand_pinch_osc_active_in[r] += self.lp3_x[11 + r];
-            }
-            self.n15_primitives_hand_pinch_osc_active_out = self
-                .n15_primitives_hand_pinch_osc_active_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n15_primitives_hand_pinch_osc_active_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[16 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[pinch].osc.opening (node)
-        {
-            self.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n16_primitives_hand_pinch_osc_opening_in[r] += self.lp3_x[12 + r];
-            }
-            self.n16_primitives_hand_pinch_osc_opening_out = self
-                .n16_primitives_hand_pinch_osc_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n16_primitives_hand_pinch_osc_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C24_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[18 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[pinch].osc.kick (node)
-        {
-            self.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n17_primitives_hand_pinch_osc_kick_in[r] += self.lp1_x[1 + r];
-            }
-            for r in 0..1 {
-                self.n17_primitives_hand_pinch_osc_kick_in[r] += self.lp2_x[1 + r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n17_primitives_hand_pinch_osc_kick_in[i],
-            ));
-            let _ = &x;
-            self.n17_primitives_hand_pinch_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n17_primitives_hand_pinch_osc_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[10 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[sphere].start (node)
-        {
-            self.n18_primitives_hand_sphere_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n18_primitives_hand_sphere_start_in[r] += self.lp3_x[29 + r];
-            }
-            self.n18_primitives_hand_sphere_start_out = self
-                .n18_primitives_hand_sphere_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n18_primitives_hand_sphere_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[23 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[sphere].opening (node)
-        {
-            self.n19_primitives_hand_sphere_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n19_primitives_hand_sphere_opening_in[r] += self.lp3_x[28 + r];
-            }
-            self.n19_primitives_hand_sphere_opening_out = self
-                .n19_primitives_hand_sphere_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n19_primitives_hand_sphere_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C126_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1484 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[sphere].osc.start (node)
-        {
-            self.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n20_primitives_hand_sphere_osc_start_in[r] += self.lp3_x[23 + r];
-            }
-            self.n20_primitives_hand_sphere_osc_start_out = self
-                .n20_primitives_hand_sphere_osc_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n20_primitives_hand_sphere_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp1_u[2 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n20_primitives_hand_sphere_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C29_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[2 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[sphere].osc.u (node)
-        {
-            self.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n21_primitives_hand_sphere_osc_u_in[r] += self.lp3_x[20 + r];
-            }
-            self.n21_primitives_hand_sphere_osc_u_out = self
-                .n21_primitives_hand_sphere_osc_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n21_primitives_hand_sphere_osc_u_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[24 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[sphere].osc.active (node)
-        {
-            self.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
-            for r in 0..1 {
-                self.n22_primitives_hand_sphere_osc_active_in[r] += self.lp3_x[21 + r];
-            }
-            self.n22_primitives_hand_sphere_osc_active_out = self
-                .n22_primitives_hand_sphere_osc_active_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n22_primitives_hand_sphere_osc_active_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C36_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[26 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[sphere].osc.opening (node)
-        {
-            self.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n23_primitives_hand_sphere_osc_opening_in[r] += self.lp3_x[22 + r];
-            }
-            self.n23_primitives_hand_sphere_osc_opening_out = self
-                .n23_primitives_hand_sphere_osc_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n23_primitives_hand_sphere_osc_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C37_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[28 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[sphere].osc.kick (node)
-        {
-            self.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n24_primitives_hand_sphere_osc_kick_in[r] += self.lp1_x[2 + r];
-            }
-            for r in 0..1 {
-                self.n24_primitives_hand_sphere_osc_kick_in[r] += self.lp2_x[2 + r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n24_primitives_hand_sphere_osc_kick_in[i],
-            ));
-            let _ = &x;
-            self.n24_primitives_hand_sphere_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n24_primitives_hand_sphere_osc_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C30_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[16 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[rest].start (node)
-        {
-            self.n25_primitives_hand_rest_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n25_primitives_hand_rest_start_in[r] += self.lp3_x[39 + r];
-            }
-            self.n25_primitives_hand_rest_start_out = self
-                .n25_primitives_hand_rest_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n25_primitives_hand_rest_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C47_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[33 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[rest].opening (node)
-        {
-            self.n26_primitives_hand_rest_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n26_primitives_hand_rest_opening_in[r] += self.lp3_x[38 + r];
-            }
-            self.n26_primitives_hand_rest_opening_out = self
-                .n26_primitives_hand_rest_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n26_primitives_hand_rest_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C127_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1485 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[rest].osc.start (node)
-        {
-            self.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
-            for r in 0..1 {
-                self.n27_primitives_hand_rest_osc_start_in[r] += self.lp3_x[33 + r];
-            }
-            self.n27_primitives_hand_rest_osc_start_out = self
-                .n27_primitives_hand_rest_osc_start_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n27_primitives_hand_rest_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp1_u[3 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n27_primitives_hand_rest_osc_start_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp2_u[3 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[rest].osc.u (node)
-        {
-            self.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n28_primitives_hand_rest_osc_u_in[r] += self.lp3_x[30 + r];
-            }
-            self.n28_primitives_hand_rest_osc_u_out = self
-                .n28_primitives_hand_rest_osc_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n28_primitives_hand_rest_osc_u_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[34 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[rest].osc.active (node)
-        {
-            self.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
-            for r in 0..1 {
-                self.n29_primitives_hand_rest_osc_active_in[r] += self.lp3_x[31 + r];
-            }
-            self.n29_primitives_hand_rest_osc_active_out = self
-                .n29_primitives_hand_rest_osc_active_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n29_primitives_hand_rest_osc_active_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[36 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[rest].osc.opening (node)
-        {
-            self.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.n30_primitives_hand_rest_osc_opening_in[r] += self.lp3_x[32 + r];
-            }
-            self.n30_primitives_hand_rest_osc_opening_out = self
-                .n30_primitives_hand_rest_osc_opening_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n30_primitives_hand_rest_osc_opening_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[38 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[rest].osc.kick (node)
-        {
-            self.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
-            for r in 0..1 {
-                self.n31_primitives_hand_rest_osc_kick_in[r] += self.lp1_x[3 + r];
-            }
-            for r in 0..1 {
-                self.n31_primitives_hand_rest_osc_kick_in[r] += self.lp2_x[3 + r];
-            }
-            let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n31_primitives_hand_rest_osc_kick_in[i],
-            ));
-            let _ = &x;
-            self.n31_primitives_hand_rest_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
-                f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n31_primitives_hand_rest_osc_kick_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp0_u[22 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[thumb].u (node)
-        {
-            self.n32_primitives_finger_thumb_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[242 + r];
-            }
-            for r in 0..1 {
-                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[243 + r];
-            }
-            for r in 0..1 {
-                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[244 + r];
-            }
-            for r in 0..1 {
-                self.n32_primitives_finger_thumb_u_in[r] += self.lp3_x[245 + r];
-            }
-            self.n32_primitives_finger_thumb_u_out = self
-                .n32_primitives_finger_thumb_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n32_primitives_finger_thumb_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[40 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[thumb].inhibit (node)
-        {
-            self.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n33_primitives_finger_thumb_inhibit_in[r] += self.lp3_x[1896 + r];
-            }
-            self.n33_primitives_finger_thumb_inhibit_out = self
-                .n33_primitives_finger_thumb_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n33_primitives_finger_thumb_inhibit_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[42 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[thumb_opposition].u (node)
-        {
-            self.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n34_primitives_finger_thumb_opposition_u_in[r]
-                    += self.lp3_x[448 + r];
-            }
-            for r in 0..1 {
-                self.n34_primitives_finger_thumb_opposition_u_in[r]
-                    += self.lp3_x[449 + r];
-            }
-            for r in 0..1 {
-                self.n34_primitives_finger_thumb_opposition_u_in[r]
-                    += self.lp3_x[450 + r];
-            }
-            for r in 0..1 {
-                self.n34_primitives_finger_thumb_opposition_u_in[r]
-                    += self.lp3_x[451 + r];
-            }
-            self.n34_primitives_finger_thumb_opposition_u_out = self
-                .n34_primitives_finger_thumb_opposition_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n34_primitives_finger_thumb_opposition_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[246 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[thumb_opposition].inhibit (node)
-        {
-            self.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-            self.n35_primitives_finger_thumb_opposition_inhibit_out = self
-                .n35_primitives_finger_thumb_opposition_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n35_primitives_finger_thumb_opposition_inhibit_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C65_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[248 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[index].u (node)
-        {
-            self.n36_primitives_finger_index_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[654 + r];
-            }
-            for r in 0..1 {
-                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[655 + r];
-            }
-            for r in 0..1 {
-                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[656 + r];
-            }
-            for r in 0..1 {
-                self.n36_primitives_finger_index_u_in[r] += self.lp3_x[657 + r];
-            }
-            self.n36_primitives_finger_index_u_out = self
-                .n36_primitives_finger_index_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n36_primitives_finger_index_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C70_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[452 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[index].inhibit (node)
-        {
-            self.n37_primitives_finger_index_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n37_primitives_finger_index_inhibit_in[r] += self.lp3_x[3018 + r];
-            }
-            for r in 0..1 {
-                self.n37_primitives_finger_index_inhibit_in[r] += self.lp3_x[4140 + r];
-            }
-            self.n37_primitives_finger_index_inhibit_out = self
-                .n37_primitives_finger_index_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n37_primitives_finger_index_inhibit_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C74_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[454 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[middle].u (node)
-        {
-            self.n38_primitives_finger_middle_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[860 + r];
-            }
-            for r in 0..1 {
-                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[861 + r];
-            }
-            for r in 0..1 {
-                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[862 + r];
-            }
-            for r in 0..1 {
-                self.n38_primitives_finger_middle_u_in[r] += self.lp3_x[863 + r];
-            }
-            self.n38_primitives_finger_middle_u_out = self
-                .n38_primitives_finger_middle_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n38_primitives_finger_middle_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C79_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[658 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[middle].inhibit (node)
-        {
-            self.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n39_primitives_finger_middle_inhibit_in[r] += self.lp3_x[5262 + r];
-            }
-            for r in 0..1 {
-                self.n39_primitives_finger_middle_inhibit_in[r] += self.lp3_x[6384 + r];
-            }
-            self.n39_primitives_finger_middle_inhibit_out = self
-                .n39_primitives_finger_middle_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n39_primitives_finger_middle_inhibit_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C83_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[660 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[ring].u (node)
-        {
-            self.n40_primitives_finger_ring_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1066 + r];
-            }
-            for r in 0..1 {
-                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1067 + r];
-            }
-            for r in 0..1 {
-                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1068 + r];
-            }
-            for r in 0..1 {
-                self.n40_primitives_finger_ring_u_in[r] += self.lp3_x[1069 + r];
-            }
-            self.n40_primitives_finger_ring_u_out = self.n40_primitives_finger_ring_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n40_primitives_finger_ring_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C88_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[864 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[ring].inhibit (node)
-        {
-            self.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
-            self.n41_primitives_finger_ring_inhibit_out = self
-                .n41_primitives_finger_ring_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n41_primitives_finger_ring_inhibit_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[866 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[pinky].u (node)
-        {
-            self.n42_primitives_finger_pinky_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1272 + r];
-            }
-            for r in 0..1 {
-                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1273 + r];
-            }
-            for r in 0..1 {
-                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1274 + r];
-            }
-            for r in 0..1 {
-                self.n42_primitives_finger_pinky_u_in[r] += self.lp3_x[1275 + r];
-            }
-            self.n42_primitives_finger_pinky_u_out = self
-                .n42_primitives_finger_pinky_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n42_primitives_finger_pinky_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1070 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[pinky].inhibit (node)
-        {
-            self.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
-            self.n43_primitives_finger_pinky_inhibit_out = self
-                .n43_primitives_finger_pinky_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n43_primitives_finger_pinky_inhibit_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C101_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[1072 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[finger_spread].u (node)
-        {
-            self.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
-            for r in 0..1 {
-                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1478 + r];
-            }
-            for r in 0..1 {
-                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1479 + r];
-            }
-            for r in 0..1 {
-                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1480 + r];
-            }
-            for r in 0..1 {
-                self.n44_primitives_finger_finger_spread_u_in[r] += self.lp3_x[1481 + r];
-            }
-            self.n44_primitives_finger_finger_spread_u_out = self
-                .n44_primitives_finger_finger_spread_u_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n44_primitives_finger_finger_spread_u_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1276 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.finger[finger_spread].inhibit (node)
-        {
-            self.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-            self.n45_primitives_finger_finger_spread_inhibit_out = self
-                .n45_primitives_finger_finger_spread_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n45_primitives_finger_finger_spread_inhibit_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C110_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[1278 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Thumb_Flexion].position (node)
-        {
-            self.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
-            for r in 0..1 {
-                self.n46_reflexes_contact_right_hand_thumb_flexion_position_in[r]
-                    += self.lp3_x[1893 + r];
-            }
-            self.n46_reflexes_contact_right_hand_thumb_flexion_position_out = self
-                .n46_reflexes_contact_right_hand_thumb_flexion_position_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n46_reflexes_contact_right_hand_thumb_flexion_position_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C128_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[1486 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Thumb_Flexion].effort (node)
-        {
-            self.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n47_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
-                    += self.lp3_x[1894 + r];
-            }
-            self.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = self
-                .n47_reflexes_contact_right_hand_thumb_flexion_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n47_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C130_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1490 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Thumb_Flexion].release (node)
-        {
-            self.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
-            for r in 0..1 {
-                self.n48_reflexes_contact_right_hand_thumb_flexion_release_in[r]
-                    += self.lp3_x[1895 + r];
-            }
-            self.n48_reflexes_contact_right_hand_thumb_flexion_release_out = self
-                .n48_reflexes_contact_right_hand_thumb_flexion_release_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n48_reflexes_contact_right_hand_thumb_flexion_release_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[1692 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Thumb_Flexion].contact (node)
-        {
-            self.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n49_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
-                    += self.lp3_x[1892 + r];
-            }
-            self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = self
-                .n49_reflexes_contact_right_hand_thumb_flexion_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C138_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1896 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2099 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
-        {
-            self.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n50_reflexes_contact_right_hand_thumb_flexion_one_in[i],
-            ));
-            let _ = &x;
-            self.n50_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n50_reflexes_contact_right_hand_thumb_flexion_one_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1491 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
-        {
-            self.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n51_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                    += self.lp3_x[2099 + r];
-            }
-            self.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = self
-                .n51_reflexes_gate_right_hand_thumb_flexion_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n51_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C140_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[1898 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
-        {
-            self.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-            for r in 0..1 {
-                self.n52_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                    += self.lp3_x[2098 + r];
-            }
-            self.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = self
-                .n52_reflexes_gate_right_hand_thumb_flexion_gate_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n52_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C152_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2607 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
-        {
-            self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
-            ));
-            let _ = &x;
-            self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C139_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[1897 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
-        {
-            self.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-            for r in 0..1 {
-                self.n54_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                    += self.lp3_x[2605 + r];
-            }
-            self.n54_reflexes_control_right_hand_thumb_flexion_target_out = self
-                .n54_reflexes_control_right_hand_thumb_flexion_target_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n54_reflexes_control_right_hand_thumb_flexion_target_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2101 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
-        {
-            self.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n55_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                    += self.lp3_x[2606 + r];
-            }
-            self.n55_reflexes_control_right_hand_thumb_flexion_effort_out = self
-                .n55_reflexes_control_right_hand_thumb_flexion_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n55_reflexes_control_right_hand_thumb_flexion_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C143_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2100 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
-        {
-            self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                    += self.lp3_x[2607 + r];
-            }
-            self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = self
-                .n56_reflexes_control_right_hand_thumb_flexion_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
-                });
-                let mut acc = [0.0; 500];
-                snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
-                for r in 0..500 {
-                    self.lp3_u[2102 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Thumb_Flexion].correction (node)
-        {
-            self.n58_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
-            for r in 0..1 {
-                self.n58_reflexes_control_right_hand_thumb_flexion_correction_in[r]
-                    += self.lp3_x[2603 + r];
-            }
-            self.n58_reflexes_control_right_hand_thumb_flexion_correction_out = self
-                .n58_reflexes_control_right_hand_thumb_flexion_correction_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n58_reflexes_control_right_hand_thumb_flexion_correction_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C149_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self
-                        .c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
-        {
-            self.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-            for r in 0..1 {
-                self.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                    += self.lp3_x[2602 + r];
-            }
-            for r in 0..1 {
-                self.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                    += self
-                        .c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
-            }
-            self.n57_reflexes_control_right_hand_thumb_flexion_y_out = self
-                .n57_reflexes_control_right_hand_thumb_flexion_y_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n57_reflexes_control_right_hand_thumb_flexion_y_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp4_u[9 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.target[Right_Hand_Thumb_Flexion] (node)
-        {
-            self.n59_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n59_reflexes_target_right_hand_thumb_flexion_in[i],
-            ));
-            let _ = &x;
-            self.n59_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
-                self.params.effort_target_right_hand_thumb_flexion,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n59_reflexes_target_right_hand_thumb_flexion_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2605 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
-        {
-            self.n60_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-            for r in 0..1 {
-                self.n60_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                    += self.lp3_x[3015 + r];
-            }
-            self.n60_reflexes_contact_right_hand_index_finger_distal_position_out = self
-                .n60_reflexes_contact_right_hand_index_finger_distal_position_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n60_reflexes_contact_right_hand_index_finger_distal_position_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[2608 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
-        {
-            self.n61_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n61_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                    += self.lp3_x[3016 + r];
-            }
-            self.n61_reflexes_contact_right_hand_index_finger_distal_effort_out = self
-                .n61_reflexes_contact_right_hand_index_finger_distal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n61_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2612 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
-        {
-            self.n62_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-            for r in 0..1 {
-                self.n62_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                    += self.lp3_x[3017 + r];
-            }
-            self.n62_reflexes_contact_right_hand_index_finger_distal_release_out = self
-                .n62_reflexes_contact_right_hand_index_finger_distal_release_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n62_reflexes_contact_right_hand_index_finger_distal_release_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[2814 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
-        {
-            self.n63_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n63_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                    += self.lp3_x[3014 + r];
-            }
-            self.n63_reflexes_contact_right_hand_index_finger_distal_contact_out = self
-                .n63_reflexes_contact_right_hand_index_finger_distal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n63_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3018 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n63_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3221 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
-        {
-            self.n64_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n64_reflexes_contact_right_hand_index_finger_distal_one_in[i],
-            ));
-            let _ = &x;
-            self.n64_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n64_reflexes_contact_right_hand_index_finger_distal_one_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[2613 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
-        {
-            self.n65_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n65_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                    += self.lp3_x[3221 + r];
-            }
-            self.n65_reflexes_gate_right_hand_index_finger_distal_contact_out = self
-                .n65_reflexes_gate_right_hand_index_finger_distal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n65_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[3020 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
-        {
-            self.n66_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-            for r in 0..1 {
-                self.n66_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                    += self.lp3_x[3220 + r];
-            }
-            self.n66_reflexes_gate_right_hand_index_finger_distal_gate_out = self
-                .n66_reflexes_gate_right_hand_index_finger_distal_gate_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n66_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3729 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
-        {
-            self.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
-            ));
-            let _ = &x;
-            self.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3019 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
-        {
-            self.n68_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-            for r in 0..1 {
-                self.n68_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                    += self.lp3_x[3727 + r];
-            }
-            self.n68_reflexes_control_right_hand_index_finger_distal_target_out = self
-                .n68_reflexes_control_right_hand_index_finger_distal_target_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n68_reflexes_control_right_hand_index_finger_distal_target_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C170_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3223 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
-        {
-            self.n69_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n69_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                    += self.lp3_x[3728 + r];
-            }
-            self.n69_reflexes_control_right_hand_index_finger_distal_effort_out = self
-                .n69_reflexes_control_right_hand_index_finger_distal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n69_reflexes_control_right_hand_index_finger_distal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3222 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
-        {
-            self.n70_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n70_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                    += self.lp3_x[3729 + r];
-            }
-            self.n70_reflexes_control_right_hand_index_finger_distal_inhibit_out = self
-                .n70_reflexes_control_right_hand_index_finger_distal_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n70_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
-                });
-                let mut acc = [0.0; 500];
-                snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
-                for r in 0..500 {
-                    self.lp3_u[3224 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Distal].correction (node)
-        {
-            self.n72_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
-            for r in 0..1 {
-                self.n72_reflexes_control_right_hand_index_finger_distal_correction_in[r]
-                    += self.lp3_x[3725 + r];
-            }
-            self.n72_reflexes_control_right_hand_index_finger_distal_correction_out = self
-                .n72_reflexes_control_right_hand_index_finger_distal_correction_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n72_reflexes_control_right_hand_index_finger_distal_correction_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self
-                        .c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
-        {
-            self.n71_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-            for r in 0..1 {
-                self.n71_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                    += self.lp3_x[3724 + r];
-            }
-            for r in 0..1 {
-                self.n71_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                    += self
-                        .c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
-            }
-            self.n71_reflexes_control_right_hand_index_finger_distal_y_out = self
-                .n71_reflexes_control_right_hand_index_finger_distal_y_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n71_reflexes_control_right_hand_index_finger_distal_y_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp4_u[10 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
-        {
-            self.n73_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n73_reflexes_target_right_hand_index_finger_distal_in[i],
-            ));
-            let _ = &x;
-            self.n73_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
-                self.params.effort_target_right_hand_index_finger_distal,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n73_reflexes_target_right_hand_index_finger_distal_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3727 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
-        {
-            self.n74_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-            for r in 0..1 {
-                self.n74_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                    += self.lp3_x[4137 + r];
-            }
-            self.n74_reflexes_contact_right_hand_index_finger_proximal_position_out = self
-                .n74_reflexes_contact_right_hand_index_finger_proximal_position_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n74_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[3730 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
-        {
-            self.n75_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n75_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                    += self.lp3_x[4138 + r];
-            }
-            self.n75_reflexes_contact_right_hand_index_finger_proximal_effort_out = self
-                .n75_reflexes_contact_right_hand_index_finger_proximal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n75_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3734 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
-        {
-            self.n76_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-            for r in 0..1 {
-                self.n76_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                    += self.lp3_x[4139 + r];
-            }
-            self.n76_reflexes_contact_right_hand_index_finger_proximal_release_out = self
-                .n76_reflexes_contact_right_hand_index_finger_proximal_release_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n76_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[3936 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
-        {
-            self.n77_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n77_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                    += self.lp3_x[4136 + r];
-            }
-            self.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out = self
-                .n77_reflexes_contact_right_hand_index_finger_proximal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n77_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4140 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n77_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4343 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
-        {
-            self.n78_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n78_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
-            ));
-            let _ = &x;
-            self.n78_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n78_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C183_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[3735 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
-        {
-            self.n79_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n79_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                    += self.lp3_x[4343 + r];
-            }
-            self.n79_reflexes_gate_right_hand_index_finger_proximal_contact_out = self
-                .n79_reflexes_gate_right_hand_index_finger_proximal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n79_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[4142 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
-        {
-            self.n80_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-            for r in 0..1 {
-                self.n80_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                    += self.lp3_x[4342 + r];
-            }
-            self.n80_reflexes_gate_right_hand_index_finger_proximal_gate_out = self
-                .n80_reflexes_gate_right_hand_index_finger_proximal_gate_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n80_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4851 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
-        {
-            self.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
-            ));
-            let _ = &x;
-            self.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4141 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
-        {
-            self.n82_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-            for r in 0..1 {
-                self.n82_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                    += self.lp3_x[4849 + r];
-            }
-            self.n82_reflexes_control_right_hand_index_finger_proximal_target_out = self
-                .n82_reflexes_control_right_hand_index_finger_proximal_target_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n82_reflexes_control_right_hand_index_finger_proximal_target_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4345 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
-        {
-            self.n83_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n83_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                    += self.lp3_x[4850 + r];
-            }
-            self.n83_reflexes_control_right_hand_index_finger_proximal_effort_out = self
-                .n83_reflexes_control_right_hand_index_finger_proximal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n83_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4344 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
-        {
-            self.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                    += self.lp3_x[4851 + r];
-            }
-            self.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out = self
-                .n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
-                });
-                let mut acc = [0.0; 500];
-                snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
-                for r in 0..500 {
-                    self.lp3_u[4346 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Proximal].correction (node)
-        {
-            self.n86_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
-            for r in 0..1 {
-                self
-                    .n86_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
-                    += self.lp3_x[4847 + r];
-            }
-            self.n86_reflexes_control_right_hand_index_finger_proximal_correction_out = self
-                .n86_reflexes_control_right_hand_index_finger_proximal_correction_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n86_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self
-                        .c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
-        {
-            self.n85_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-            for r in 0..1 {
-                self.n85_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                    += self.lp3_x[4846 + r];
-            }
-            for r in 0..1 {
-                self.n85_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                    += self
-                        .c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
-            }
-            self.n85_reflexes_control_right_hand_index_finger_proximal_y_out = self
-                .n85_reflexes_control_right_hand_index_finger_proximal_y_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n85_reflexes_control_right_hand_index_finger_proximal_y_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp4_u[11 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
-        {
-            self.n87_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n87_reflexes_target_right_hand_index_finger_proximal_in[i],
-            ));
-            let _ = &x;
-            self.n87_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
-                self.params.effort_target_right_hand_index_finger_proximal,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n87_reflexes_target_right_hand_index_finger_proximal_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4849 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
-        {
-            self.n88_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-            for r in 0..1 {
-                self
-                    .n88_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                    += self.lp3_x[5259 + r];
-            }
-            self.n88_reflexes_contact_right_hand_middle_finger_proximal_position_out = self
-                .n88_reflexes_contact_right_hand_middle_finger_proximal_position_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n88_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[4852 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
-        {
-            self.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                    += self.lp3_x[5260 + r];
-            }
-            self.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out = self
-                .n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4856 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
-        {
-            self.n90_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-            for r in 0..1 {
-                self.n90_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                    += self.lp3_x[5261 + r];
-            }
-            self.n90_reflexes_contact_right_hand_middle_finger_proximal_release_out = self
-                .n90_reflexes_contact_right_hand_middle_finger_proximal_release_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n90_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[5058 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
-        {
-            self.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                    += self.lp3_x[5258 + r];
-            }
-            self.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out = self
-                .n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5262 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5465 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
-        {
-            self.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
-            ));
-            let _ = &x;
-            self.n92_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n92_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[4857 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
-        {
-            self.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                    += self.lp3_x[5465 + r];
-            }
-            self.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out = self
-                .n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[5264 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
-        {
-            self.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-            for r in 0..1 {
-                self.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                    += self.lp3_x[5464 + r];
-            }
-            self.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out = self
-                .n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5973 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
-        {
-            self.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
-            ));
-            let _ = &x;
-            self.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5263 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
-        {
-            self.n96_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-            for r in 0..1 {
-                self.n96_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                    += self.lp3_x[5971 + r];
-            }
-            self.n96_reflexes_control_right_hand_middle_finger_proximal_target_out = self
-                .n96_reflexes_control_right_hand_middle_finger_proximal_target_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n96_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5467 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
-        {
-            self.n97_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n97_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                    += self.lp3_x[5972 + r];
-            }
-            self.n97_reflexes_control_right_hand_middle_finger_proximal_effort_out = self
-                .n97_reflexes_control_right_hand_middle_finger_proximal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n97_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5466 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
-        {
-            self.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                    += self.lp3_x[5973 + r];
-            }
-            self.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = self
-                .n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
-                });
-                let mut acc = [0.0; 500];
-                snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
-                for r in 0..500 {
-                    self.lp3_u[5468 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (node)
-        {
-            self.n100_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
-            for r in 0..1 {
-                self
-                    .n100_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
-                    += self.lp3_x[5969 + r];
-            }
-            self
-                .n100_reflexes_control_right_hand_middle_finger_proximal_correction_out = self
-                .n100_reflexes_control_right_hand_middle_finger_proximal_correction_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n100_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C227_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self
-                        .c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
-        {
-            self.n99_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-            for r in 0..1 {
-                self.n99_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                    += self.lp3_x[5968 + r];
-            }
-            for r in 0..1 {
-                self.n99_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                    += self
-                        .c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
-            }
-            self.n99_reflexes_control_right_hand_middle_finger_proximal_y_out = self
-                .n99_reflexes_control_right_hand_middle_finger_proximal_y_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n99_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp4_u[12 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
-        {
-            self.n101_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n101_reflexes_target_right_hand_middle_finger_proximal_in[i],
-            ));
-            let _ = &x;
-            self.n101_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
-                self.params.effort_target_right_hand_middle_finger_proximal,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n101_reflexes_target_right_hand_middle_finger_proximal_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5971 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
-        {
-            self.n102_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-            for r in 0..1 {
-                self.n102_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                    += self.lp3_x[6381 + r];
-            }
-            self.n102_reflexes_contact_right_hand_middle_finger_distal_position_out = self
-                .n102_reflexes_contact_right_hand_middle_finger_distal_position_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n102_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
-                });
-                let mut acc = [0.0; 2];
-                snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
-                for r in 0..2 {
-                    self.lp3_u[5974 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
-        {
-            self.n103_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n103_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                    += self.lp3_x[6382 + r];
-            }
-            self.n103_reflexes_contact_right_hand_middle_finger_distal_effort_out = self
-                .n103_reflexes_contact_right_hand_middle_finger_distal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n103_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5978 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
-        {
-            self.n104_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-            for r in 0..1 {
-                self.n104_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                    += self.lp3_x[6383 + r];
-            }
-            self.n104_reflexes_contact_right_hand_middle_finger_distal_release_out = self
-                .n104_reflexes_contact_right_hand_middle_finger_distal_release_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n104_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[6180 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
-        {
-            self.n105_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n105_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                    += self.lp3_x[6380 + r];
-            }
-            self.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out = self
-                .n105_reflexes_contact_right_hand_middle_finger_distal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n105_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[6384 + r] = acc[r];
-                }
-            }
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n105_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[6587 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
-        {
-            self.n106_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n106_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
-            ));
-            let _ = &x;
-            self.n106_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n106_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[5979 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (node)
-        {
-            self.n107_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-            for r in 0..1 {
-                self.n107_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                    += self.lp3_x[6587 + r];
-            }
-            self.n107_reflexes_gate_right_hand_middle_finger_distal_contact_out = self
-                .n107_reflexes_gate_right_hand_middle_finger_distal_contact_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n107_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
-                });
-                let mut acc = [0.0; 200];
-                snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
-                for r in 0..200 {
-                    self.lp3_u[6386 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (node)
-        {
-            self.n108_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
-            for r in 0..1 {
-                self.n108_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                    += self.lp3_x[6586 + r];
-            }
-            self.n108_reflexes_gate_right_hand_middle_finger_distal_gate_out = self
-                .n108_reflexes_gate_right_hand_middle_finger_distal_gate_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n108_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[7095 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (node)
-        {
-            self.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
-            ));
-            let _ = &x;
-            self.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-                1.0f64,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C243_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[6385 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Distal].target (node)
-        {
-            self.n110_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
-            for r in 0..1 {
-                self.n110_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                    += self.lp3_x[7093 + r];
-            }
-            self.n110_reflexes_control_right_hand_middle_finger_distal_target_out = self
-                .n110_reflexes_control_right_hand_middle_finger_distal_target_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n110_reflexes_control_right_hand_middle_finger_distal_target_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[6589 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Distal].effort (node)
-        {
-            self.n111_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-            for r in 0..1 {
-                self.n111_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                    += self.lp3_x[7094 + r];
-            }
-            self.n111_reflexes_control_right_hand_middle_finger_distal_effort_out = self
-                .n111_reflexes_control_right_hand_middle_finger_distal_effort_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n111_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[6588 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (node)
-        {
-            self.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
-            for r in 0..1 {
-                self.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                    += self.lp3_x[7095 + r];
-            }
-            self.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out = self
-                .n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
-                });
-                let mut acc = [0.0; 500];
-                snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
-                for r in 0..500 {
-                    self.lp3_u[6590 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Distal].correction (node)
-        {
-            self.n114_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
-            for r in 0..1 {
-                self
-                    .n114_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
-                    += self.lp3_x[7091 + r];
-            }
-            self.n114_reflexes_control_right_hand_middle_finger_distal_correction_out = self
-                .n114_reflexes_control_right_hand_middle_finger_distal_correction_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self
-                        .n114_reflexes_control_right_hand_middle_finger_distal_correction_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self
-                        .c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
-                }
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Distal].y (node)
-        {
-            self.n113_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
-            for r in 0..1 {
-                self.n113_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                    += self.lp3_x[7090 + r];
-            }
-            for r in 0..1 {
-                self.n113_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                    += self
-                        .c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
-            }
-            self.n113_reflexes_control_right_hand_middle_finger_distal_y_out = self
-                .n113_reflexes_control_right_hand_middle_finger_distal_y_in;
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n113_reflexes_control_right_hand_middle_finger_distal_y_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp4_u[13 + r] = acc[r];
-                }
-            }
-        }
-        // reflexes.target[Right_Hand_Middle_Finger_Distal] (node)
-        {
-            self.n115_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
-            let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-                self.n115_reflexes_target_right_hand_middle_finger_distal_in[i],
-            ));
-            let _ = &x;
-            self.n115_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
-                self.params.effort_target_right_hand_middle_finger_distal,
-            );
-            {
-                let pre: [F; 1] = core::array::from_fn(|r| {
-                    self.n115_reflexes_target_right_hand_middle_finger_distal_out[r]
-                });
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
-                for r in 0..1 {
-                    self.lp3_u[7093 + r] = acc[r];
-                }
-            }
-        }
-        // primitives.hand[cylinder].osc.osc (ensemble, 200 neurons)
-        {
-            self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e0_primitives_hand_cylinder_osc_osc_in[r] += self.lp0_x[r];
-            }
-            for r in 0..2 {
-                self.e0_primitives_hand_cylinder_osc_osc_in[r] += self.lp0_x[2 + r];
-            }
-            for r in 0..2 {
-                self.e0_primitives_hand_cylinder_osc_osc_in[r] += self.lp0_x[4 + r];
-            }
-            snnc_runtime::decode::encode(
-                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
-                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
-                &self.e0_primitives_hand_cylinder_osc_osc_in,
-                &mut self.e0_primitives_hand_cylinder_osc_osc_j,
-            );
-            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF
-                .step(
-                    &self.e0_primitives_hand_cylinder_osc_osc_j,
-                    &mut self.e0_primitives_hand_cylinder_osc_osc_v,
-                    &mut self.e0_primitives_hand_cylinder_osc_osc_r,
-                    &mut self.e0_primitives_hand_cylinder_osc_osc_out,
-                    &mut self.e0_primitives_hand_cylinder_osc_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS,
-                &self.e0_primitives_hand_cylinder_osc_osc_spk,
-                &mut self.e0_primitives_hand_cylinder_osc_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp0_u[r] = self.e0_primitives_hand_cylinder_osc_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp0_u[2 + r] = self.e0_primitives_hand_cylinder_osc_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[r] = self.e0_primitives_hand_cylinder_osc_osc_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1 + r] = self.e0_primitives_hand_cylinder_osc_osc_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[2 + r] = self.e0_primitives_hand_cylinder_osc_osc_acc[6 + r];
-            }
-        }
-        // primitives.hand[cylinder].state (ensemble, 200 neurons)
-        {
-            self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
-            for r in 0..2 {
-                self.e1_primitives_hand_cylinder_state_in[r] += self.lp3_x[4 + r];
-            }
-            for r in 0..2 {
-                self.e1_primitives_hand_cylinder_state_in[r] += self.lp3_x[6 + r];
-            }
-            snnc_runtime::decode::encode(
-                E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
-                E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
-                &self.e1_primitives_hand_cylinder_state_in,
-                &mut self.e1_primitives_hand_cylinder_state_j,
-            );
-            E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF
-                .step(
-                    &self.e1_primitives_hand_cylinder_state_j,
-                    &mut self.e1_primitives_hand_cylinder_state_v,
-                    &mut self.e1_primitives_hand_cylinder_state_r,
-                    &mut self.e1_primitives_hand_cylinder_state_out,
-                    &mut self.e1_primitives_hand_cylinder_state_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS,
-                &self.e1_primitives_hand_cylinder_state_spk,
-                &mut self.e1_primitives_hand_cylinder_state_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[242 + r] = self.e1_primitives_hand_cylinder_state_acc[r];
-            }
-            for r in 0..1 {
-                self.lp3_u[448 + r] = self.e1_primitives_hand_cylinder_state_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[654 + r] = self.e1_primitives_hand_cylinder_state_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[860 + r] = self.e1_primitives_hand_cylinder_state_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1066 + r] = self.e1_primitives_hand_cylinder_state_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1272 + r] = self.e1_primitives_hand_cylinder_state_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1478 + r] = self.e1_primitives_hand_cylinder_state_acc[6 + r];
-            }
-        }
-        // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
-        {
-            self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e2_primitives_hand_pinch_osc_osc_in[r] += self.lp0_x[6 + r];
-            }
-            for r in 0..2 {
-                self.e2_primitives_hand_pinch_osc_osc_in[r] += self.lp0_x[8 + r];
-            }
-            for r in 0..2 {
-                self.e2_primitives_hand_pinch_osc_osc_in[r] += self.lp0_x[10 + r];
-            }
-            snnc_runtime::decode::encode(
-                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
-                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
-                &self.e2_primitives_hand_pinch_osc_osc_in,
-                &mut self.e2_primitives_hand_pinch_osc_osc_j,
-            );
-            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF
-                .step(
-                    &self.e2_primitives_hand_pinch_osc_osc_j,
-                    &mut self.e2_primitives_hand_pinch_osc_osc_v,
-                    &mut self.e2_primitives_hand_pinch_osc_osc_r,
-                    &mut self.e2_primitives_hand_pinch_osc_osc_out,
-                    &mut self.e2_primitives_hand_pinch_osc_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS,
-                &self.e2_primitives_hand_pinch_osc_osc_spk,
-                &mut self.e2_primitives_hand_pinch_osc_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp0_u[6 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp0_u[8 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[10 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[11 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[12 + r] = self.e2_primitives_hand_pinch_osc_osc_acc[6 + r];
-            }
-        }
-        // primitives.hand[pinch].state (ensemble, 200 neurons)
-        {
-            self.e3_primitives_hand_pinch_state_in = [0.0; 2];
-            for r in 0..2 {
-                self.e3_primitives_hand_pinch_state_in[r] += self.lp3_x[14 + r];
-            }
-            for r in 0..2 {
-                self.e3_primitives_hand_pinch_state_in[r] += self.lp3_x[16 + r];
-            }
-            snnc_runtime::decode::encode(
-                E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
-                E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
-                &self.e3_primitives_hand_pinch_state_in,
-                &mut self.e3_primitives_hand_pinch_state_j,
-            );
-            E3_PRIMITIVES_HAND_PINCH_STATE_LIF
-                .step(
-                    &self.e3_primitives_hand_pinch_state_j,
-                    &mut self.e3_primitives_hand_pinch_state_v,
-                    &mut self.e3_primitives_hand_pinch_state_r,
-                    &mut self.e3_primitives_hand_pinch_state_out,
-                    &mut self.e3_primitives_hand_pinch_state_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E3_PRIMITIVES_HAND_PINCH_STATE_COLS,
-                &self.e3_primitives_hand_pinch_state_spk,
-                &mut self.e3_primitives_hand_pinch_state_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[243 + r] = self.e3_primitives_hand_pinch_state_acc[r];
-            }
-            for r in 0..1 {
-                self.lp3_u[449 + r] = self.e3_primitives_hand_pinch_state_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[655 + r] = self.e3_primitives_hand_pinch_state_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[861 + r] = self.e3_primitives_hand_pinch_state_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1067 + r] = self.e3_primitives_hand_pinch_state_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1273 + r] = self.e3_primitives_hand_pinch_state_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1479 + r] = self.e3_primitives_hand_pinch_state_acc[6 + r];
-            }
-        }
-        // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
-        {
-            self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e4_primitives_hand_sphere_osc_osc_in[r] += self.lp0_x[12 + r];
-            }
-            for r in 0..2 {
-                self.e4_primitives_hand_sphere_osc_osc_in[r] += self.lp0_x[14 + r];
-            }
-            for r in 0..2 {
-                self.e4_primitives_hand_sphere_osc_osc_in[r] += self.lp0_x[16 + r];
-            }
-            snnc_runtime::decode::encode(
-                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
-                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
-                &self.e4_primitives_hand_sphere_osc_osc_in,
-                &mut self.e4_primitives_hand_sphere_osc_osc_j,
-            );
-            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF
-                .step(
-                    &self.e4_primitives_hand_sphere_osc_osc_j,
-                    &mut self.e4_primitives_hand_sphere_osc_osc_v,
-                    &mut self.e4_primitives_hand_sphere_osc_osc_r,
-                    &mut self.e4_primitives_hand_sphere_osc_osc_out,
-                    &mut self.e4_primitives_hand_sphere_osc_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS,
-                &self.e4_primitives_hand_sphere_osc_osc_spk,
-                &mut self.e4_primitives_hand_sphere_osc_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp0_u[12 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp0_u[14 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[20 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[21 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[22 + r] = self.e4_primitives_hand_sphere_osc_osc_acc[6 + r];
-            }
-        }
-        // primitives.hand[sphere].state (ensemble, 200 neurons)
-        {
-            self.e5_primitives_hand_sphere_state_in = [0.0; 2];
-            for r in 0..2 {
-                self.e5_primitives_hand_sphere_state_in[r] += self.lp3_x[24 + r];
-            }
-            for r in 0..2 {
-                self.e5_primitives_hand_sphere_state_in[r] += self.lp3_x[26 + r];
-            }
-            snnc_runtime::decode::encode(
-                E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
-                E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
-                &self.e5_primitives_hand_sphere_state_in,
-                &mut self.e5_primitives_hand_sphere_state_j,
-            );
-            E5_PRIMITIVES_HAND_SPHERE_STATE_LIF
-                .step(
-                    &self.e5_primitives_hand_sphere_state_j,
-                    &mut self.e5_primitives_hand_sphere_state_v,
-                    &mut self.e5_primitives_hand_sphere_state_r,
-                    &mut self.e5_primitives_hand_sphere_state_out,
-                    &mut self.e5_primitives_hand_sphere_state_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E5_PRIMITIVES_HAND_SPHERE_STATE_COLS,
-                &self.e5_primitives_hand_sphere_state_spk,
-                &mut self.e5_primitives_hand_sphere_state_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[244 + r] = self.e5_primitives_hand_sphere_state_acc[r];
-            }
-            for r in 0..1 {
-                self.lp3_u[450 + r] = self.e5_primitives_hand_sphere_state_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[656 + r] = self.e5_primitives_hand_sphere_state_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[862 + r] = self.e5_primitives_hand_sphere_state_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1068 + r] = self.e5_primitives_hand_sphere_state_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1274 + r] = self.e5_primitives_hand_sphere_state_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1480 + r] = self.e5_primitives_hand_sphere_state_acc[6 + r];
-            }
-        }
-        // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
-        {
-            self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
-            for r in 0..2 {
-                self.e6_primitives_hand_rest_osc_osc_in[r] += self.lp0_x[18 + r];
-            }
-            for r in 0..2 {
-                self.e6_primitives_hand_rest_osc_osc_in[r] += self.lp0_x[20 + r];
-            }
-            for r in 0..2 {
-                self.e6_primitives_hand_rest_osc_osc_in[r] += self.lp0_x[22 + r];
-            }
-            snnc_runtime::decode::encode(
-                E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
-                E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
-                &self.e6_primitives_hand_rest_osc_osc_in,
-                &mut self.e6_primitives_hand_rest_osc_osc_j,
-            );
-            E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF
-                .step(
-                    &self.e6_primitives_hand_rest_osc_osc_j,
-                    &mut self.e6_primitives_hand_rest_osc_osc_v,
-                    &mut self.e6_primitives_hand_rest_osc_osc_r,
-                    &mut self.e6_primitives_hand_rest_osc_osc_out,
-                    &mut self.e6_primitives_hand_rest_osc_osc_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS,
-                &self.e6_primitives_hand_rest_osc_osc_spk,
-                &mut self.e6_primitives_hand_rest_osc_osc_acc,
-            );
-            for r in 0..2 {
-                self.lp0_u[18 + r] = self.e6_primitives_hand_rest_osc_osc_acc[r];
-            }
-            for r in 0..2 {
-                self.lp0_u[20 + r] = self.e6_primitives_hand_rest_osc_osc_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[30 + r] = self.e6_primitives_hand_rest_osc_osc_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[31 + r] = self.e6_primitives_hand_rest_osc_osc_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[32 + r] = self.e6_primitives_hand_rest_osc_osc_acc[6 + r];
-            }
-        }
-        // primitives.hand[rest].state (ensemble, 200 neurons)
-        {
-            self.e7_primitives_hand_rest_state_in = [0.0; 2];
-            for r in 0..2 {
-                self.e7_primitives_hand_rest_state_in[r] += self.lp3_x[34 + r];
-            }
-            for r in 0..2 {
-                self.e7_primitives_hand_rest_state_in[r] += self.lp3_x[36 + r];
-            }
-            snnc_runtime::decode::encode(
-                E7_PRIMITIVES_HAND_REST_STATE_ENC,
-                E7_PRIMITIVES_HAND_REST_STATE_BIAS,
-                &self.e7_primitives_hand_rest_state_in,
-                &mut self.e7_primitives_hand_rest_state_j,
-            );
-            E7_PRIMITIVES_HAND_REST_STATE_LIF
-                .step(
-                    &self.e7_primitives_hand_rest_state_j,
-                    &mut self.e7_primitives_hand_rest_state_v,
-                    &mut self.e7_primitives_hand_rest_state_r,
-                    &mut self.e7_primitives_hand_rest_state_out,
-                    &mut self.e7_primitives_hand_rest_state_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E7_PRIMITIVES_HAND_REST_STATE_COLS,
-                &self.e7_primitives_hand_rest_state_spk,
-                &mut self.e7_primitives_hand_rest_state_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[245 + r] = self.e7_primitives_hand_rest_state_acc[r];
-            }
-            for r in 0..1 {
-                self.lp3_u[451 + r] = self.e7_primitives_hand_rest_state_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[657 + r] = self.e7_primitives_hand_rest_state_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[863 + r] = self.e7_primitives_hand_rest_state_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1069 + r] = self.e7_primitives_hand_rest_state_acc[4 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1275 + r] = self.e7_primitives_hand_rest_state_acc[5 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[1481 + r] = self.e7_primitives_hand_rest_state_acc[6 + r];
-            }
-        }
-        // primitives.finger[thumb].error (ensemble, 200 neurons)
-        {
-            self.e8_primitives_finger_thumb_error_in = [0.0; 1];
-            for r in 0..1 {
-                self.e8_primitives_finger_thumb_error_in[r] += self.lp3_x[40 + r];
-            }
-            for r in 0..1 {
-                self.e8_primitives_finger_thumb_error_in[r] += self.lp3_x[41 + r];
-            }
-            snnc_runtime::decode::encode(
-                E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
-                E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
-                &self.e8_primitives_finger_thumb_error_in,
-                &mut self.e8_primitives_finger_thumb_error_j,
-            );
-            for r in 0..200 {
-                self.e8_primitives_finger_thumb_error_j[r]
-                    += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * self.lp3_x[42 + r];
-            }
-            E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF
-                .step(
-                    &self.e8_primitives_finger_thumb_error_j,
-                    &mut self.e8_primitives_finger_thumb_error_v,
-                    &mut self.e8_primitives_finger_thumb_error_r,
-                    &mut self.e8_primitives_finger_thumb_error_out,
-                    &mut self.e8_primitives_finger_thumb_error_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS,
-                &self.e8_primitives_finger_thumb_error_spk,
-                &mut self.e8_primitives_finger_thumb_error_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[24 + r] = self.e8_primitives_finger_thumb_error_acc[r];
-            }
-        }
-        // primitives.finger[thumb].act (ensemble, 200 neurons)
-        {
-            self.e9_primitives_finger_thumb_act_in = [0.0; 1];
-            for r in 0..1 {
-                self.e9_primitives_finger_thumb_act_in[r] += self.lp0_x[24 + r];
-            }
-            for r in 0..1 {
-                self.e9_primitives_finger_thumb_act_in[r] += self.lp0_x[25 + r];
-            }
-            snnc_runtime::decode::encode(
-                E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
-                E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
-                &self.e9_primitives_finger_thumb_act_in,
-                &mut self.e9_primitives_finger_thumb_act_j,
-            );
-            E9_PRIMITIVES_FINGER_THUMB_ACT_LIF
-                .step(
-                    &self.e9_primitives_finger_thumb_act_j,
-                    &mut self.e9_primitives_finger_thumb_act_v,
-                    &mut self.e9_primitives_finger_thumb_act_r,
-                    &mut self.e9_primitives_finger_thumb_act_out,
-                    &mut self.e9_primitives_finger_thumb_act_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E9_PRIMITIVES_FINGER_THUMB_ACT_COLS,
-                &self.e9_primitives_finger_thumb_act_spk,
-                &mut self.e9_primitives_finger_thumb_act_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[41 + r] = self.e9_primitives_finger_thumb_act_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[25 + r] = self.e9_primitives_finger_thumb_act_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[r] = self.e9_primitives_finger_thumb_act_acc[2 + r];
-            }
-        }
-        // primitives.finger[thumb_opposition].error (ensemble, 200 neurons)
-        {
-            self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
-            for r in 0..1 {
-                self.e10_primitives_finger_thumb_opposition_error_in[r]
-                    += self.lp3_x[246 + r];
-            }
-            for r in 0..1 {
-                self.e10_primitives_finger_thumb_opposition_error_in[r]
-                    += self.lp3_x[247 + r];
-            }
-            snnc_runtime::decode::encode(
-                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
-                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
-                &self.e10_primitives_finger_thumb_opposition_error_in,
-                &mut self.e10_primitives_finger_thumb_opposition_error_j,
-            );
-            for r in 0..200 {
-                self.e10_primitives_finger_thumb_opposition_error_j[r]
-                    += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r]
-                        * self.lp3_x[248 + r];
-            }
-            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
-                .step(
-                    &self.e10_primitives_finger_thumb_opposition_error_j,
-                    &mut self.e10_primitives_finger_thumb_opposition_error_v,
-                    &mut self.e10_primitives_finger_thumb_opposition_error_r,
-                    &mut self.e10_primitives_finger_thumb_opposition_error_out,
-                    &mut self.e10_primitives_finger_thumb_opposition_error_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS,
-                &self.e10_primitives_finger_thumb_opposition_error_spk,
-                &mut self.e10_primitives_finger_thumb_opposition_error_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[26 + r] = self
-                    .e10_primitives_finger_thumb_opposition_error_acc[r];
-            }
-        }
-        // primitives.finger[thumb_opposition].act (ensemble, 200 neurons)
-        {
-            self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
-            for r in 0..1 {
-                self.e11_primitives_finger_thumb_opposition_act_in[r]
-                    += self.lp0_x[26 + r];
-            }
-            for r in 0..1 {
-                self.e11_primitives_finger_thumb_opposition_act_in[r]
-                    += self.lp0_x[27 + r];
-            }
-            snnc_runtime::decode::encode(
-                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
-                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
-                &self.e11_primitives_finger_thumb_opposition_act_in,
-                &mut self.e11_primitives_finger_thumb_opposition_act_j,
-            );
-            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF
-                .step(
-                    &self.e11_primitives_finger_thumb_opposition_act_j,
-                    &mut self.e11_primitives_finger_thumb_opposition_act_v,
-                    &mut self.e11_primitives_finger_thumb_opposition_act_r,
-                    &mut self.e11_primitives_finger_thumb_opposition_act_out,
-                    &mut self.e11_primitives_finger_thumb_opposition_act_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS,
-                &self.e11_primitives_finger_thumb_opposition_act_spk,
-                &mut self.e11_primitives_finger_thumb_opposition_act_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[247 + r] = self
-                    .e11_primitives_finger_thumb_opposition_act_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[27 + r] = self
-                    .e11_primitives_finger_thumb_opposition_act_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[1 + r] = self
-                    .e11_primitives_finger_thumb_opposition_act_acc[2 + r];
-            }
-        }
-        // primitives.finger[index].error (ensemble, 200 neurons)
-        {
-            self.e12_primitives_finger_index_error_in = [0.0; 1];
-            for r in 0..1 {
-                self.e12_primitives_finger_index_error_in[r] += self.lp3_x[452 + r];
-            }
-            for r in 0..1 {
-                self.e12_primitives_finger_index_error_in[r] += self.lp3_x[453 + r];
-            }
-            snnc_runtime::decode::encode(
-                E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
-                E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
-                &self.e12_primitives_finger_index_error_in,
-                &mut self.e12_primitives_finger_index_error_j,
-            );
-            for r in 0..200 {
-                self.e12_primitives_finger_index_error_j[r]
-                    += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * self.lp3_x[454 + r];
-            }
-            E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
-                .step(
-                    &self.e12_primitives_finger_index_error_j,
-                    &mut self.e12_primitives_finger_index_error_v,
-                    &mut self.e12_primitives_finger_index_error_r,
-                    &mut self.e12_primitives_finger_index_error_out,
-                    &mut self.e12_primitives_finger_index_error_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS,
-                &self.e12_primitives_finger_index_error_spk,
-                &mut self.e12_primitives_finger_index_error_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[28 + r] = self.e12_primitives_finger_index_error_acc[r];
-            }
-        }
-        // primitives.finger[index].act (ensemble, 200 neurons)
-        {
-            self.e13_primitives_finger_index_act_in = [0.0; 1];
-            for r in 0..1 {
-                self.e13_primitives_finger_index_act_in[r] += self.lp0_x[28 + r];
-            }
-            for r in 0..1 {
-                self.e13_primitives_finger_index_act_in[r] += self.lp0_x[29 + r];
-            }
-            snnc_runtime::decode::encode(
-                E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
-                E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
-                &self.e13_primitives_finger_index_act_in,
-                &mut self.e13_primitives_finger_index_act_j,
-            );
-            E13_PRIMITIVES_FINGER_INDEX_ACT_LIF
-                .step(
-                    &self.e13_primitives_finger_index_act_j,
-                    &mut self.e13_primitives_finger_index_act_v,
-                    &mut self.e13_primitives_finger_index_act_r,
-                    &mut self.e13_primitives_finger_index_act_out,
-                    &mut self.e13_primitives_finger_index_act_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E13_PRIMITIVES_FINGER_INDEX_ACT_COLS,
-                &self.e13_primitives_finger_index_act_spk,
-                &mut self.e13_primitives_finger_index_act_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[453 + r] = self.e13_primitives_finger_index_act_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[29 + r] = self.e13_primitives_finger_index_act_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[2 + r] = self.e13_primitives_finger_index_act_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[3 + r] = self.e13_primitives_finger_index_act_acc[3 + r];
-            }
-        }
-        // primitives.finger[middle].error (ensemble, 200 neurons)
-        {
-            self.e14_primitives_finger_middle_error_in = [0.0; 1];
-            for r in 0..1 {
-                self.e14_primitives_finger_middle_error_in[r] += self.lp3_x[658 + r];
-            }
-            for r in 0..1 {
-                self.e14_primitives_finger_middle_error_in[r] += self.lp3_x[659 + r];
-            }
-            snnc_runtime::decode::encode(
-                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
-                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
-                &self.e14_primitives_finger_middle_error_in,
-                &mut self.e14_primitives_finger_middle_error_j,
-            );
-            for r in 0..200 {
-                self.e14_primitives_finger_middle_error_j[r]
-                    += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * self.lp3_x[660 + r];
-            }
-            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
-                .step(
-                    &self.e14_primitives_finger_middle_error_j,
-                    &mut self.e14_primitives_finger_middle_error_v,
-                    &mut self.e14_primitives_finger_middle_error_r,
-                    &mut self.e14_primitives_finger_middle_error_out,
-                    &mut self.e14_primitives_finger_middle_error_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS,
-                &self.e14_primitives_finger_middle_error_spk,
-                &mut self.e14_primitives_finger_middle_error_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[30 + r] = self.e14_primitives_finger_middle_error_acc[r];
-            }
-        }
-        // primitives.finger[middle].act (ensemble, 200 neurons)
-        {
-            self.e15_primitives_finger_middle_act_in = [0.0; 1];
-            for r in 0..1 {
-                self.e15_primitives_finger_middle_act_in[r] += self.lp0_x[30 + r];
-            }
-            for r in 0..1 {
-                self.e15_primitives_finger_middle_act_in[r] += self.lp0_x[31 + r];
-            }
-            snnc_runtime::decode::encode(
-                E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
-                E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
-                &self.e15_primitives_finger_middle_act_in,
-                &mut self.e15_primitives_finger_middle_act_j,
-            );
-            E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF
-                .step(
-                    &self.e15_primitives_finger_middle_act_j,
-                    &mut self.e15_primitives_finger_middle_act_v,
-                    &mut self.e15_primitives_finger_middle_act_r,
-                    &mut self.e15_primitives_finger_middle_act_out,
-                    &mut self.e15_primitives_finger_middle_act_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS,
-                &self.e15_primitives_finger_middle_act_spk,
-                &mut self.e15_primitives_finger_middle_act_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[659 + r] = self.e15_primitives_finger_middle_act_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[31 + r] = self.e15_primitives_finger_middle_act_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[4 + r] = self.e15_primitives_finger_middle_act_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[5 + r] = self.e15_primitives_finger_middle_act_acc[3 + r];
-            }
-        }
-        // primitives.finger[ring].error (ensemble, 200 neurons)
-        {
-            self.e16_primitives_finger_ring_error_in = [0.0; 1];
-            for r in 0..1 {
-                self.e16_primitives_finger_ring_error_in[r] += self.lp3_x[864 + r];
-            }
-            for r in 0..1 {
-                self.e16_primitives_finger_ring_error_in[r] += self.lp3_x[865 + r];
-            }
-            snnc_runtime::decode::encode(
-                E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
-                E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
-                &self.e16_primitives_finger_ring_error_in,
-                &mut self.e16_primitives_finger_ring_error_j,
-            );
-            for r in 0..200 {
-                self.e16_primitives_finger_ring_error_j[r]
-                    += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * self.lp3_x[866 + r];
-            }
-            E16_PRIMITIVES_FINGER_RING_ERROR_LIF
-                .step(
-                    &self.e16_primitives_finger_ring_error_j,
-                    &mut self.e16_primitives_finger_ring_error_v,
-                    &mut self.e16_primitives_finger_ring_error_r,
-                    &mut self.e16_primitives_finger_ring_error_out,
-                    &mut self.e16_primitives_finger_ring_error_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E16_PRIMITIVES_FINGER_RING_ERROR_COLS,
-                &self.e16_primitives_finger_ring_error_spk,
-                &mut self.e16_primitives_finger_ring_error_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[32 + r] = self.e16_primitives_finger_ring_error_acc[r];
-            }
-        }
-        // primitives.finger[ring].act (ensemble, 200 neurons)
-        {
-            self.e17_primitives_finger_ring_act_in = [0.0; 1];
-            for r in 0..1 {
-                self.e17_primitives_finger_ring_act_in[r] += self.lp0_x[32 + r];
-            }
-            for r in 0..1 {
-                self.e17_primitives_finger_ring_act_in[r] += self.lp0_x[33 + r];
-            }
-            snnc_runtime::decode::encode(
-                E17_PRIMITIVES_FINGER_RING_ACT_ENC,
-                E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
-                &self.e17_primitives_finger_ring_act_in,
-                &mut self.e17_primitives_finger_ring_act_j,
-            );
-            E17_PRIMITIVES_FINGER_RING_ACT_LIF
-                .step(
-                    &self.e17_primitives_finger_ring_act_j,
-                    &mut self.e17_primitives_finger_ring_act_v,
-                    &mut self.e17_primitives_finger_ring_act_r,
-                    &mut self.e17_primitives_finger_ring_act_out,
-                    &mut self.e17_primitives_finger_ring_act_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E17_PRIMITIVES_FINGER_RING_ACT_COLS,
-                &self.e17_primitives_finger_ring_act_spk,
-                &mut self.e17_primitives_finger_ring_act_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[865 + r] = self.e17_primitives_finger_ring_act_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[33 + r] = self.e17_primitives_finger_ring_act_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[6 + r] = self.e17_primitives_finger_ring_act_acc[2 + r];
-            }
-        }
-        // primitives.finger[pinky].error (ensemble, 200 neurons)
-        {
-            self.e18_primitives_finger_pinky_error_in = [0.0; 1];
-            for r in 0..1 {
-                self.e18_primitives_finger_pinky_error_in[r] += self.lp3_x[1070 + r];
-            }
-            for r in 0..1 {
-                self.e18_primitives_finger_pinky_error_in[r] += self.lp3_x[1071 + r];
-            }
-            snnc_runtime::decode::encode(
-                E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
-                E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
-                &self.e18_primitives_finger_pinky_error_in,
-                &mut self.e18_primitives_finger_pinky_error_j,
-            );
-            for r in 0..200 {
-                self.e18_primitives_finger_pinky_error_j[r]
-                    += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * self.lp3_x[1072 + r];
-            }
-            E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
-                .step(
-                    &self.e18_primitives_finger_pinky_error_j,
-                    &mut self.e18_primitives_finger_pinky_error_v,
-                    &mut self.e18_primitives_finger_pinky_error_r,
-                    &mut self.e18_primitives_finger_pinky_error_out,
-                    &mut self.e18_primitives_finger_pinky_error_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS,
-                &self.e18_primitives_finger_pinky_error_spk,
-                &mut self.e18_primitives_finger_pinky_error_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[34 + r] = self.e18_primitives_finger_pinky_error_acc[r];
-            }
-        }
-        // primitives.finger[pinky].act (ensemble, 200 neurons)
-        {
-            self.e19_primitives_finger_pinky_act_in = [0.0; 1];
-            for r in 0..1 {
-                self.e19_primitives_finger_pinky_act_in[r] += self.lp0_x[34 + r];
-            }
-            for r in 0..1 {
-                self.e19_primitives_finger_pinky_act_in[r] += self.lp0_x[35 + r];
-            }
-            snnc_runtime::decode::encode(
-                E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
-                E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
-                &self.e19_primitives_finger_pinky_act_in,
-                &mut self.e19_primitives_finger_pinky_act_j,
-            );
-            E19_PRIMITIVES_FINGER_PINKY_ACT_LIF
-                .step(
-                    &self.e19_primitives_finger_pinky_act_j,
-                    &mut self.e19_primitives_finger_pinky_act_v,
-                    &mut self.e19_primitives_finger_pinky_act_r,
-                    &mut self.e19_primitives_finger_pinky_act_out,
-                    &mut self.e19_primitives_finger_pinky_act_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E19_PRIMITIVES_FINGER_PINKY_ACT_COLS,
-                &self.e19_primitives_finger_pinky_act_spk,
-                &mut self.e19_primitives_finger_pinky_act_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[1071 + r] = self.e19_primitives_finger_pinky_act_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[35 + r] = self.e19_primitives_finger_pinky_act_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[7 + r] = self.e19_primitives_finger_pinky_act_acc[2 + r];
-            }
-        }
-        // primitives.finger[finger_spread].error (ensemble, 200 neurons)
-        {
-            self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
-            for r in 0..1 {
-                self.e20_primitives_finger_finger_spread_error_in[r]
-                    += self.lp3_x[1276 + r];
-            }
-            for r in 0..1 {
-                self.e20_primitives_finger_finger_spread_error_in[r]
-                    += self.lp3_x[1277 + r];
-            }
-            snnc_runtime::decode::encode(
-                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
-                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
-                &self.e20_primitives_finger_finger_spread_error_in,
-                &mut self.e20_primitives_finger_finger_spread_error_j,
-            );
-            for r in 0..200 {
-                self.e20_primitives_finger_finger_spread_error_j[r]
-                    += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r]
-                        * self.lp3_x[1278 + r];
-            }
-            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
-                .step(
-                    &self.e20_primitives_finger_finger_spread_error_j,
-                    &mut self.e20_primitives_finger_finger_spread_error_v,
-                    &mut self.e20_primitives_finger_finger_spread_error_r,
-                    &mut self.e20_primitives_finger_finger_spread_error_out,
-                    &mut self.e20_primitives_finger_finger_spread_error_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS,
-                &self.e20_primitives_finger_finger_spread_error_spk,
-                &mut self.e20_primitives_finger_finger_spread_error_acc,
-            );
-            for r in 0..1 {
-                self.lp0_u[36 + r] = self
-                    .e20_primitives_finger_finger_spread_error_acc[r];
-            }
-        }
-        // primitives.finger[finger_spread].act (ensemble, 200 neurons)
-        {
-            self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
-            for r in 0..1 {
-                self.e21_primitives_finger_finger_spread_act_in[r] += self.lp0_x[36 + r];
-            }
-            for r in 0..1 {
-                self.e21_primitives_finger_finger_spread_act_in[r] += self.lp0_x[37 + r];
-            }
-            snnc_runtime::decode::encode(
-                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
-                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
-                &self.e21_primitives_finger_finger_spread_act_in,
-                &mut self.e21_primitives_finger_finger_spread_act_j,
-            );
-            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF
-                .step(
-                    &self.e21_primitives_finger_finger_spread_act_j,
-                    &mut self.e21_primitives_finger_finger_spread_act_v,
-                    &mut self.e21_primitives_finger_finger_spread_act_r,
-                    &mut self.e21_primitives_finger_finger_spread_act_out,
-                    &mut self.e21_primitives_finger_finger_spread_act_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS,
-                &self.e21_primitives_finger_finger_spread_act_spk,
-                &mut self.e21_primitives_finger_finger_spread_act_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[1277 + r] = self
-                    .e21_primitives_finger_finger_spread_act_acc[r];
-            }
-            for r in 0..1 {
-                self.lp0_u[37 + r] = self
-                    .e21_primitives_finger_finger_spread_act_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp4_u[8 + r] = self
-                    .e21_primitives_finger_finger_spread_act_acc[2 + r];
-            }
-        }
-        // reflexes.opening (ensemble, 350 neurons)
-        {
-            self.e22_reflexes_opening_in = [0.0; 1];
-            for r in 0..1 {
-                self.e22_reflexes_opening_in[r] += self.lp3_x[1482 + r];
-            }
-            for r in 0..1 {
-                self.e22_reflexes_opening_in[r] += self.lp3_x[1483 + r];
-            }
-            for r in 0..1 {
-                self.e22_reflexes_opening_in[r] += self.lp3_x[1484 + r];
-            }
-            for r in 0..1 {
-                self.e22_reflexes_opening_in[r] += self.lp3_x[1485 + r];
-            }
-            snnc_runtime::decode::encode(
-                E22_REFLEXES_OPENING_ENC,
-                E22_REFLEXES_OPENING_BIAS,
-                &self.e22_reflexes_opening_in,
-                &mut self.e22_reflexes_opening_j,
-            );
-            E22_REFLEXES_OPENING_LIF
-                .step(
-                    &self.e22_reflexes_opening_j,
-                    &mut self.e22_reflexes_opening_v,
-                    &mut self.e22_reflexes_opening_r,
-                    &mut self.e22_reflexes_opening_out,
-                    &mut self.e22_reflexes_opening_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E22_REFLEXES_OPENING_COLS,
-                &self.e22_reflexes_opening_spk,
-                &mut self.e22_reflexes_opening_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[1895 + r] = self.e22_reflexes_opening_acc[r];
-            }
-            for r in 0..1 {
-                self.lp3_u[3017 + r] = self.e22_reflexes_opening_acc[1 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[4139 + r] = self.e22_reflexes_opening_acc[2 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[5261 + r] = self.e22_reflexes_opening_acc[3 + r];
-            }
-            for r in 0..1 {
-                self.lp3_u[6383 + r] = self.e22_reflexes_opening_acc[4 + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 500 neurons)
-        {
-            self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
-            for r in 0..2 {
-                self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                    += self.lp3_x[1486 + r];
-            }
-            for r in 0..2 {
-                self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                    += self
-                        .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
-                        .read()[r];
-            }
-            snnc_runtime::decode::encode(
-                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
-                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
-                &self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
-                &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
-            );
-            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF
-                .step(
-                    &self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
-                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
-                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
-                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out,
-                    &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS,
-                &self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
-                &mut self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
-            );
-            for r in 0..2 {
-                self.lp3_u[1488 + r] = self
-                    .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
-            }
-            for r in 0..200 {
-                self.lp3_u[1492 + r] = self
-                    .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Thumb_Flexion].inter (ensemble, 200 neurons)
-        {
-            self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
-            for r in 0..1 {
-                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                    += self.lp3_x[1490 + r];
-            }
-            for r in 0..1 {
-                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                    += self.lp3_x[1491 + r];
-            }
-            snnc_runtime::decode::encode(
-                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
-                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
-                &self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
-                &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
-            );
-            for r in 0..200 {
-                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                        * self.lp3_x[1492 + r];
-            }
-            for r in 0..200 {
-                self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                        * self.lp3_x[1692 + r];
-            }
-            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
-                .step(
-                    &self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
-                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
-                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
-                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_out,
-                    &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS,
-                &self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
-                &mut self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[1892 + r] = self
-                    .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
-            }
-        }
-        // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
-        {
-            self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-            for r in 0..1 {
-                self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                    += self.lp3_x[1897 + r];
-            }
-            snnc_runtime::decode::encode(
-                E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
-                E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
-                &self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in,
-                &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-            );
-            for r in 0..200 {
-                self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                    += E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
-                        * self.lp3_x[1898 + r];
-            }
-            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
-                .step(
-                    &self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v,
-                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r,
-                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out,
-                    &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
-                &self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-                &mut self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[2098 + r] = self
-                    .e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
-            }
-        }
-        // reflexes.control[Right_Hand_Thumb_Flexion].xi (ensemble, 500 neurons)
-        {
-            self.e26_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
-            for r in 0..1 {
-                self.e26_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                    += self.lp3_x[2100 + r];
-            }
-            for r in 0..1 {
-                self.e26_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                    += self.lp3_x[2101 + r];
-            }
-            snnc_runtime::decode::encode(
-                E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
-                E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
-                &self.e26_reflexes_control_right_hand_thumb_flexion_xi_in,
-                &mut self.e26_reflexes_control_right_hand_thumb_flexion_xi_j,
-            );
-            for r in 0..500 {
-                self.e26_reflexes_control_right_hand_thumb_flexion_xi_j[r]
-                    += E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r]
-                        * self.lp3_x[2102 + r];
-            }
-            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF
-                .step(
-                    &self.e26_reflexes_control_right_hand_thumb_flexion_xi_j,
-                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_xi_v,
-                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_xi_r,
-                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_xi_out,
-                    &mut self.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS,
-                &self.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
-                &mut self.e26_reflexes_control_right_hand_thumb_flexion_xi_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[2602 + r] = self
-                    .e26_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
-            }
-            {
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::spikes_scaled(
-                    &self.c147_wts,
-                    &self.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
-                    1000.0f64,
-                    &mut acc,
-                );
-                for r in 0..1 {
-                    self.lp3_u[2603 + r] = acc[r];
-                }
-            }
-            for r in 0..1 {
-                self.lp3_u[2604 + r] = self
-                    .e26_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 500 neurons)
-        {
-            self.e27_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-            for r in 0..2 {
-                self.e27_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                    += self.lp3_x[2608 + r];
-            }
-            for r in 0..2 {
-                self.e27_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                    += self
-                        .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
-                        .read()[r];
-            }
-            snnc_runtime::decode::encode(
-                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
-                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
-                &self.e27_reflexes_contact_right_hand_index_finger_distal_motion_in,
-                &mut self.e27_reflexes_contact_right_hand_index_finger_distal_motion_j,
-            );
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
-                .step(
-                    &self.e27_reflexes_contact_right_hand_index_finger_distal_motion_j,
-                    &mut self
-                        .e27_reflexes_contact_right_hand_index_finger_distal_motion_v,
-                    &mut self
-                        .e27_reflexes_contact_right_hand_index_finger_distal_motion_r,
-                    &mut self
-                        .e27_reflexes_contact_right_hand_index_finger_distal_motion_out,
-                    &mut self
-                        .e27_reflexes_contact_right_hand_index_finger_distal_motion_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
-                &self.e27_reflexes_contact_right_hand_index_finger_distal_motion_spk,
-                &mut self.e27_reflexes_contact_right_hand_index_finger_distal_motion_acc,
-            );
-            for r in 0..2 {
-                self.lp3_u[2610 + r] = self
-                    .e27_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
-            }
-            for r in 0..200 {
-                self.lp3_u[2614 + r] = self
-                    .e27_reflexes_contact_right_hand_index_finger_distal_motion_acc[2
-                    + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Distal].inter (ensemble, 200 neurons)
-        {
-            self.e28_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
-            for r in 0..1 {
-                self.e28_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                    += self.lp3_x[2612 + r];
-            }
-            for r in 0..1 {
-                self.e28_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                    += self.lp3_x[2613 + r];
-            }
-            snnc_runtime::decode::encode(
-                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
-                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
-                &self.e28_reflexes_contact_right_hand_index_finger_distal_inter_in,
-                &mut self.e28_reflexes_contact_right_hand_index_finger_distal_inter_j,
-            );
-            for r in 0..200 {
-                self.e28_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                        * self.lp3_x[2614 + r];
-            }
-            for r in 0..200 {
-                self.e28_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                        * self.lp3_x[2814 + r];
-            }
-            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
-                .step(
-                    &self.e28_reflexes_contact_right_hand_index_finger_distal_inter_j,
-                    &mut self
-                        .e28_reflexes_contact_right_hand_index_finger_distal_inter_v,
-                    &mut self
-                        .e28_reflexes_contact_right_hand_index_finger_distal_inter_r,
-                    &mut self
-                        .e28_reflexes_contact_right_hand_index_finger_distal_inter_out,
-                    &mut self
-                        .e28_reflexes_contact_right_hand_index_finger_distal_inter_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
-                &self.e28_reflexes_contact_right_hand_index_finger_distal_inter_spk,
-                &mut self.e28_reflexes_contact_right_hand_index_finger_distal_inter_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[3014 + r] = self
-                    .e28_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
-        {
-            self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-            for r in 0..1 {
-                self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                    += self.lp3_x[3019 + r];
-            }
-            snnc_runtime::decode::encode(
-                E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
-                E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
-                &self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in,
-                &mut self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-            );
-            for r in 0..200 {
-                self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                    += E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                        * self.lp3_x[3020 + r];
-            }
-            E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
-                .step(
-                    &self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-                    &mut self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_v,
-                    &mut self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_r,
-                    &mut self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_out,
-                    &mut self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
-                &self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-                &mut self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[3220 + r] = self
-                    .e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Distal].xi (ensemble, 500 neurons)
-        {
-            self.e30_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
-            for r in 0..1 {
-                self.e30_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                    += self.lp3_x[3222 + r];
-            }
-            for r in 0..1 {
-                self.e30_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                    += self.lp3_x[3223 + r];
-            }
-            snnc_runtime::decode::encode(
-                E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
-                E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
-                &self.e30_reflexes_control_right_hand_index_finger_distal_xi_in,
-                &mut self.e30_reflexes_control_right_hand_index_finger_distal_xi_j,
-            );
-            for r in 0..500 {
-                self.e30_reflexes_control_right_hand_index_finger_distal_xi_j[r]
-                    += E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
-                        * self.lp3_x[3224 + r];
-            }
-            E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF
-                .step(
-                    &self.e30_reflexes_control_right_hand_index_finger_distal_xi_j,
-                    &mut self.e30_reflexes_control_right_hand_index_finger_distal_xi_v,
-                    &mut self.e30_reflexes_control_right_hand_index_finger_distal_xi_r,
-                    &mut self.e30_reflexes_control_right_hand_index_finger_distal_xi_out,
-                    &mut self.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS,
-                &self.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
-                &mut self.e30_reflexes_control_right_hand_index_finger_distal_xi_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[3724 + r] = self
-                    .e30_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
-            }
-            {
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::spikes_scaled(
-                    &self.c173_wts,
-                    &self.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
-                    1000.0f64,
-                    &mut acc,
-                );
-                for r in 0..1 {
-                    self.lp3_u[3725 + r] = acc[r];
-                }
-            }
-            for r in 0..1 {
-                self.lp3_u[3726 + r] = self
-                    .e30_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 500 neurons)
-        {
-            self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-            for r in 0..2 {
-                self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                    += self.lp3_x[3730 + r];
-            }
-            for r in 0..2 {
-                self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                    += self
-                        .c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
-                        .read()[r];
-            }
-            snnc_runtime::decode::encode(
-                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
-                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
-                &self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in,
-                &mut self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_j,
-            );
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
-                .step(
-                    &self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_j,
-                    &mut self
-                        .e31_reflexes_contact_right_hand_index_finger_proximal_motion_v,
-                    &mut self
-                        .e31_reflexes_contact_right_hand_index_finger_proximal_motion_r,
-                    &mut self
-                        .e31_reflexes_contact_right_hand_index_finger_proximal_motion_out,
-                    &mut self
-                        .e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
-                &self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
-                &mut self
-                    .e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
-            );
-            for r in 0..2 {
-                self.lp3_u[3732 + r] = self
-                    .e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
-            }
-            for r in 0..200 {
-                self.lp3_u[3736 + r] = self
-                    .e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2
-                    + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
-        {
-            self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
-            for r in 0..1 {
-                self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                    += self.lp3_x[3734 + r];
-            }
-            for r in 0..1 {
-                self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                    += self.lp3_x[3735 + r];
-            }
-            snnc_runtime::decode::encode(
-                E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
-                E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
-                &self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in,
-                &mut self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-            );
-            for r in 0..200 {
-                self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * self.lp3_x[3736 + r];
-            }
-            for r in 0..200 {
-                self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * self.lp3_x[3936 + r];
-            }
-            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
-                .step(
-                    &self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-                    &mut self
-                        .e32_reflexes_contact_right_hand_index_finger_proximal_inter_v,
-                    &mut self
-                        .e32_reflexes_contact_right_hand_index_finger_proximal_inter_r,
-                    &mut self
-                        .e32_reflexes_contact_right_hand_index_finger_proximal_inter_out,
-                    &mut self
-                        .e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
-                &self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
-                &mut self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[4136 + r] = self
-                    .e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
-            }
-        }
-        // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
-        {
-            self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-            for r in 0..1 {
-                self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                    += self.lp3_x[4141 + r];
-            }
-            snnc_runtime::decode::encode(
-                E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
-                E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
-                &self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
-                &mut self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-            );
-            for r in 0..200 {
-                self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                    += E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * self.lp3_x[4142 + r];
-            }
-            E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
-                .step(
-                    &self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-                    &mut self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
-                    &mut self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
-                    &mut self
-                        .e33_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
-                    &mut self
-                        .e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
-                &self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
-                &mut self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[4342 + r] = self
-                    .e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
-            }
-        }
-        // reflexes.control[Right_Hand_Index_Finger_Proximal].xi (ensemble, 500 neurons)
-        {
-            self.e34_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
-            for r in 0..1 {
-                self.e34_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                    += self.lp3_x[4344 + r];
-            }
-            for r in 0..1 {
-                self.e34_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                    += self.lp3_x[4345 + r];
-            }
-            snnc_runtime::decode::encode(
-                E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
-                E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
-                &self.e34_reflexes_control_right_hand_index_finger_proximal_xi_in,
-                &mut self.e34_reflexes_control_right_hand_index_finger_proximal_xi_j,
-            );
-            for r in 0..500 {
-                self.e34_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
-                    += E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
-                        * self.lp3_x[4346 + r];
-            }
-            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF
-                .step(
-                    &self.e34_reflexes_control_right_hand_index_finger_proximal_xi_j,
-                    &mut self.e34_reflexes_control_right_hand_index_finger_proximal_xi_v,
-                    &mut self.e34_reflexes_control_right_hand_index_finger_proximal_xi_r,
-                    &mut self
-                        .e34_reflexes_control_right_hand_index_finger_proximal_xi_out,
-                    &mut self
-                        .e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS,
-                &self.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
-                &mut self.e34_reflexes_control_right_hand_index_finger_proximal_xi_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[4846 + r] = self
-                    .e34_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
-            }
-            {
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::spikes_scaled(
-                    &self.c199_wts,
-                    &self.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
-                    1000.0f64,
-                    &mut acc,
-                );
-                for r in 0..1 {
-                    self.lp3_u[4847 + r] = acc[r];
-                }
-            }
-            for r in 0..1 {
-                self.lp3_u[4848 + r] = self
-                    .e34_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 500 neurons)
-        {
-            self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-            for r in 0..2 {
-                self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                    += self.lp3_x[4852 + r];
-            }
-            for r in 0..2 {
-                self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                    += self
-                        .c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
-                        .read()[r];
-            }
-            snnc_runtime::decode::encode(
-                E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
-                E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
-                &self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
-                &mut self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
-            );
-            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
-                .step(
-                    &self
-                        .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
-                    &mut self
-                        .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
-                    &mut self
-                        .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
-                    &mut self
-                        .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
-                    &mut self
-                        .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
-                &self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
-                &mut self
-                    .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
-            );
-            for r in 0..2 {
-                self.lp3_u[4854 + r] = self
-                    .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
-            }
-            for r in 0..200 {
-                self.lp3_u[4858 + r] = self
-                    .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
-                    + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
-        {
-            self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-            for r in 0..1 {
-                self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                    += self.lp3_x[4856 + r];
-            }
-            for r in 0..1 {
-                self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                    += self.lp3_x[4857 + r];
-            }
-            snnc_runtime::decode::encode(
-                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
-                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
-                &self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
-                &mut self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-            );
-            for r in 0..200 {
-                self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * self.lp3_x[4858 + r];
-            }
-            for r in 0..200 {
-                self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * self.lp3_x[5058 + r];
-            }
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
-                .step(
-                    &self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-                    &mut self
-                        .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
-                    &mut self
-                        .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
-                    &mut self
-                        .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
-                    &mut self
-                        .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
-                &self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
-                &mut self
-                    .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[5258 + r] = self
-                    .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
-        {
-            self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-            for r in 0..1 {
-                self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                    += self.lp3_x[5263 + r];
-            }
-            snnc_runtime::decode::encode(
-                E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
-                E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
-                &self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
-                &mut self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-            );
-            for r in 0..200 {
-                self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                    += E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * self.lp3_x[5264 + r];
-            }
-            E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
-                .step(
-                    &self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-                    &mut self
-                        .e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
-                    &mut self
-                        .e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
-                    &mut self
-                        .e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
-                    &mut self
-                        .e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
-                &self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
-                &mut self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[5464 + r] = self
-                    .e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (ensemble, 500 neurons)
-        {
-            self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
-            for r in 0..1 {
-                self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                    += self.lp3_x[5466 + r];
-            }
-            for r in 0..1 {
-                self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                    += self.lp3_x[5467 + r];
-            }
-            snnc_runtime::decode::encode(
-                E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
-                E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
-                &self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in,
-                &mut self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j,
-            );
-            for r in 0..500 {
-                self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
-                    += E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
-                        * self.lp3_x[5468 + r];
-            }
-            E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF
-                .step(
-                    &self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j,
-                    &mut self
-                        .e38_reflexes_control_right_hand_middle_finger_proximal_xi_v,
-                    &mut self
-                        .e38_reflexes_control_right_hand_middle_finger_proximal_xi_r,
-                    &mut self
-                        .e38_reflexes_control_right_hand_middle_finger_proximal_xi_out,
-                    &mut self
-                        .e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS,
-                &self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
-                &mut self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[5968 + r] = self
-                    .e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
-            }
-            {
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::spikes_scaled(
-                    &self.c225_wts,
-                    &self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
-                    1000.0f64,
-                    &mut acc,
-                );
-                for r in 0..1 {
-                    self.lp3_u[5969 + r] = acc[r];
-                }
-            }
-            for r in 0..1 {
-                self.lp3_u[5970 + r] = self
-                    .e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1
-                    + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 500 neurons)
-        {
-            self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-            for r in 0..2 {
-                self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                    += self.lp3_x[5974 + r];
-            }
-            for r in 0..2 {
-                self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                    += self
-                        .c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
-                        .read()[r];
-            }
-            snnc_runtime::decode::encode(
-                E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
-                E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
-                &self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in,
-                &mut self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_j,
-            );
-            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
-                .step(
-                    &self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_j,
-                    &mut self
-                        .e39_reflexes_contact_right_hand_middle_finger_distal_motion_v,
-                    &mut self
-                        .e39_reflexes_contact_right_hand_middle_finger_distal_motion_r,
-                    &mut self
-                        .e39_reflexes_contact_right_hand_middle_finger_distal_motion_out,
-                    &mut self
-                        .e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
-                &self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-                &mut self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
-            );
-            for r in 0..2 {
-                self.lp3_u[5976 + r] = self
-                    .e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
-            }
-            for r in 0..200 {
-                self.lp3_u[5980 + r] = self
-                    .e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2
-                    + r];
-            }
-        }
-        // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
-        {
-            self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-            for r in 0..1 {
-                self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                    += self.lp3_x[5978 + r];
-            }
-            for r in 0..1 {
-                self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                    += self.lp3_x[5979 + r];
-            }
-            snnc_runtime::decode::encode(
-                E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
-                E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
-                &self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in,
-                &mut self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-            );
-            for r in 0..200 {
-                self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * self.lp3_x[5980 + r];
-            }
-            for r in 0..200 {
-                self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * self.lp3_x[6180 + r];
-            }
-            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
-                .step(
-                    &self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-                    &mut self
-                        .e40_reflexes_contact_right_hand_middle_finger_distal_inter_v,
-                    &mut self
-                        .e40_reflexes_contact_right_hand_middle_finger_distal_inter_r,
-                    &mut self
-                        .e40_reflexes_contact_right_hand_middle_finger_distal_inter_out,
-                    &mut self
-                        .e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
-                &self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
-                &mut self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[6380 + r] = self
-                    .e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
-            }
-        }
-        // reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (ensemble, 200 neurons)
-        {
-            self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
-            for r in 0..1 {
-                self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                    += self.lp3_x[6385 + r];
-            }
-            snnc_runtime::decode::encode(
-                E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
-                E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
-                &self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
-                &mut self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
-            );
-            for r in 0..200 {
-                self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
-                    += E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
-                        * self.lp3_x[6386 + r];
-            }
-            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
-                .step(
-                    &self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
-                    &mut self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
-                    &mut self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
-                    &mut self
-                        .e41_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
-                    &mut self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
-                &self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
-                &mut self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[6586 + r] = self
-                    .e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
-            }
-        }
-        // reflexes.control[Right_Hand_Middle_Finger_Distal].xi (ensemble, 500 neurons)
-        {
-            self.e42_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
-            for r in 0..1 {
-                self.e42_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                    += self.lp3_x[6588 + r];
-            }
-            for r in 0..1 {
-                self.e42_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                    += self.lp3_x[6589 + r];
-            }
-            snnc_runtime::decode::encode(
-                E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
-                E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS,
-                &self.e42_reflexes_control_right_hand_middle_finger_distal_xi_in,
-                &mut self.e42_reflexes_control_right_hand_middle_finger_distal_xi_j,
-            );
-            for r in 0..500 {
-                self.e42_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
-                    += E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
-                        * self.lp3_x[6590 + r];
-            }
-            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF
-                .step(
-                    &self.e42_reflexes_control_right_hand_middle_finger_distal_xi_j,
-                    &mut self.e42_reflexes_control_right_hand_middle_finger_distal_xi_v,
-                    &mut self.e42_reflexes_control_right_hand_middle_finger_distal_xi_r,
-                    &mut self
-                        .e42_reflexes_control_right_hand_middle_finger_distal_xi_out,
-                    &mut self.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
-                );
-            snnc_runtime::decode::spikes(
-                E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS,
-                &self.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
-                &mut self.e42_reflexes_control_right_hand_middle_finger_distal_xi_acc,
-            );
-            for r in 0..1 {
-                self.lp3_u[7090 + r] = self
-                    .e42_reflexes_control_right_hand_middle_finger_distal_xi_acc[r];
-            }
-            {
-                let mut acc = [0.0; 1];
-                snnc_runtime::decode::spikes_scaled(
-                    &self.c251_wts,
-                    &self.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
-                    1000.0f64,
-                    &mut acc,
-                );
-                for r in 0..1 {
-                    self.lp3_u[7091 + r] = acc[r];
-                }
-            }
-            for r in 0..1 {
-                self.lp3_u[7092 + r] = self
-                    .e42_reflexes_control_right_hand_middle_finger_distal_xi_acc[1 + r];
-            }
-        }
-        // PES of reflexes.control[Right_Hand_Thumb_Flexion].adapt
-        {
-            self.c147_err = [0.0; 1];
-            for r in 0..1 {
-                self.c147_err[r] += self.lp3_x[2604 + r];
-            }
-            snnc_runtime::synapse::lowpass(
-                0.8187307530779818f64,
-                0.18126924692201815f64,
-                &mut self.c147_acts,
-                &self.e26_reflexes_control_right_hand_thumb_flexion_xi_out,
-            );
-            let alpha = <F as snnc_runtime::Real>::from_f64(
-                -self.params.reflexes_control_right_hand_thumb_flexion_learning_rate
-                    * 0.001f64 / 500.0f64,
-            );
-            for (col, a) in self.c147_delta.iter_mut().zip(&self.c147_acts) {
-                for (d, e) in col.iter_mut().zip(&self.c147_err) {
-                    *d = alpha * *e * *a;
-                }
-            }
-        }
-        // PES of reflexes.control[Right_Hand_Index_Finger_Distal].adapt
-        {
-            self.c173_err = [0.0; 1];
-            for r in 0..1 {
-                self.c173_err[r] += self.lp3_x[3726 + r];
-            }
-            snnc_runtime::synapse::lowpass(
-                0.8187307530779818f64,
-                0.18126924692201815f64,
-                &mut self.c173_acts,
-                &self.e30_reflexes_control_right_hand_index_finger_distal_xi_out,
-            );
-            let alpha = <F as snnc_runtime::Real>::from_f64(
-                -self
-                    .params
-                    .reflexes_control_right_hand_index_finger_distal_learning_rate
-                    * 0.001f64 / 500.0f64,
-            );
-            for (col, a) in self.c173_delta.iter_mut().zip(&self.c173_acts) {
-                for (d, e) in col.iter_mut().zip(&self.c173_err) {
-                    *d = alpha * *e * *a;
-                }
-            }
-        }
-        // PES of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt
-        {
-            self.c199_err = [0.0; 1];
-            for r in 0..1 {
-                self.c199_err[r] += self.lp3_x[4848 + r];
-            }
-            snnc_runtime::synapse::lowpass(
-                0.8187307530779818f64,
-                0.18126924692201815f64,
-                &mut self.c199_acts,
-                &self.e34_reflexes_control_right_hand_index_finger_proximal_xi_out,
-            );
-            let alpha = <F as snnc_runtime::Real>::from_f64(
-                -self
-                    .params
-                    .reflexes_control_right_hand_index_finger_proximal_learning_rate
-                    * 0.001f64 / 500.0f64,
-            );
-            for (col, a) in self.c199_delta.iter_mut().zip(&self.c199_acts) {
-                for (d, e) in col.iter_mut().zip(&self.c199_err) {
-                    *d = alpha * *e * *a;
-                }
-            }
-        }
-        // PES of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt
-        {
-            self.c225_err = [0.0; 1];
-            for r in 0..1 {
-                self.c225_err[r] += self.lp3_x[5970 + r];
-            }
-            snnc_runtime::synapse::lowpass(
-                0.8187307530779818f64,
-                0.18126924692201815f64,
-                &mut self.c225_acts,
-                &self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_out,
-            );
-            let alpha = <F as snnc_runtime::Real>::from_f64(
-                -self
-                    .params
-                    .reflexes_control_right_hand_middle_finger_proximal_learning_rate
-                    * 0.001f64 / 500.0f64,
-            );
-            for (col, a) in self.c225_delta.iter_mut().zip(&self.c225_acts) {
-                for (d, e) in col.iter_mut().zip(&self.c225_err) {
-                    *d = alpha * *e * *a;
-                }
-            }
-        }
-        // PES of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt
-        {
-            self.c251_err = [0.0; 1];
-            for r in 0..1 {
-                self.c251_err[r] += self.lp3_x[7092 + r];
-            }
-            snnc_runtime::synapse::lowpass(
-                0.8187307530779818f64,
-                0.18126924692201815f64,
-                &mut self.c251_acts,
-                &self.e42_reflexes_control_right_hand_middle_finger_distal_xi_out,
-            );
-            let alpha = <F as snnc_runtime::Real>::from_f64(
-                -self
-                    .params
-                    .reflexes_control_right_hand_middle_finger_distal_learning_rate
-                    * 0.001f64 / 500.0f64,
-            );
-            for (col, a) in self.c251_delta.iter_mut().zip(&self.c251_acts) {
-                for (d, e) in col.iter_mut().zip(&self.c251_err) {
-                    *d = alpha * *e * *a;
-                }
-            }
-        }
-        snnc_runtime::synapse::lowpass(
-            0.951229424500714f64,
-            0.04877057549928599f64,
-            &mut self.lp4_x,
-            &self.lp4_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.8187307530779818f64,
-            0.18126924692201815f64,
-            &mut self.lp3_x,
-            &self.lp3_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.9801986733067553f64,
-            0.0198013266932447f64,
-            &mut self.lp2_x,
-            &self.lp2_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.9048374180359595f64,
-            0.09516258196404043f64,
-            &mut self.lp1_x,
-            &self.lp1_u,
-        );
-        snnc_runtime::synapse::lowpass(
-            0.9900498337491681f64,
-            0.009950166250831947f64,
-            &mut self.lp0_x,
-            &self.lp0_u,
-        );
-        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[1488 + r]);
-        self.c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
-            .write(&v);
-        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[2610 + r]);
-        self.c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
-            .write(&v);
-        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[3732 + r]);
-        self.c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
-            .write(&v);
-        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[4854 + r]);
-        self.c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
-            .write(&v);
-        let v: [F; 2] = core::array::from_fn(|r| self.lp3_x[5976 + r]);
-        self.c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
-            .write(&v);
-        // probe `activation`
-        {
-            let raw: [F; 4] = core::array::from_fn(|r| self.inputs.activate[r]);
-            self.probe0_activation = raw;
-        }
-        // probe `commands`
-        {
-            let raw: [F; 9] = core::array::from_fn(|r| self.outputs.command[r]);
-            self.probe1_commands = raw;
-        }
-        // probe `correction`
-        {
-            let raw: [F; 1] = core::array::from_fn(|r| {
-                self
-                    .n72_reflexes_control_right_hand_index_finger_distal_correction_out[r]
-            });
-            self.probe2_correction = raw;
-        }
+        step_body(self);
         &self.outputs
     }
     /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
@@ -9122,6 +4329,4667 @@ impl Network {
     /// Probe `correction` (Value of `reflexes.control[Right_Hand_Index_Finger_Distal].correction`) this step.
     pub fn probe_correction(&self) -> &[F; 1] {
         &self.probe2_correction
+    }
+}
+#[multiversion::multiversion(
+    targets(
+        "x86_64+avx512f+avx512vl+avx512bw+avx512dq",
+        "x86_64+avx2+fma",
+        "aarch64+neon",
+    )
+)]
+fn step_body(net: &mut Network) {
+    net.steps += 1;
+    let t = net.steps as f64 * DT;
+    let _ = t;
+    for (w, d) in net.c147_wts.iter_mut().flatten().zip(net.c147_delta.iter().flatten())
+    {
+        *w += *d;
+    }
+    for (w, d) in net.c173_wts.iter_mut().flatten().zip(net.c173_delta.iter().flatten())
+    {
+        *w += *d;
+    }
+    for (w, d) in net.c199_wts.iter_mut().flatten().zip(net.c199_delta.iter().flatten())
+    {
+        *w += *d;
+    }
+    for (w, d) in net.c225_wts.iter_mut().flatten().zip(net.c225_delta.iter().flatten())
+    {
+        *w += *d;
+    }
+    for (w, d) in net.c251_wts.iter_mut().flatten().zip(net.c251_delta.iter().flatten())
+    {
+        *w += *d;
+    }
+    // activate (node)
+    {
+        {
+            let pre: [F; 1] = [net.inputs.activate[0]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[9 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.activate[1]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[19 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.activate[2]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C38_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[29 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.activate[3]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C51_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[39 + r] = acc[r];
+            }
+        }
+    }
+    // position (node)
+    {
+        {
+            let pre: [F; 1] = [net.inputs.position[0]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C135_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1893 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.position[2]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C161_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3015 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.position[3]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4137 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.position[5]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5259 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.position[4]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[6381 + r] = acc[r];
+            }
+        }
+    }
+    // effort (node)
+    {
+        {
+            let pre: [F; 1] = [net.inputs.effort[0]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C136_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1894 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[0]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2606 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[2]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3016 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[2]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3728 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[3]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4138 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[3]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4850 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[5]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5260 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[5]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5972 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[4]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[6382 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[4]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[7094 + r] = acc[r];
+            }
+        }
+    }
+    // command (node)
+    {
+        net.n3_command_in = [0.0; 9];
+        net.n3_command_in[0] += net.lp4_x[0];
+        net.n3_command_in[1] += net.lp4_x[1];
+        net.n3_command_in[2] += net.lp4_x[2];
+        net.n3_command_in[3] += net.lp4_x[3];
+        net.n3_command_in[4] += net.lp4_x[4];
+        net.n3_command_in[5] += net.lp4_x[5];
+        net.n3_command_in[6] += net.lp4_x[6];
+        net.n3_command_in[7] += net.lp4_x[7];
+        net.n3_command_in[8] += net.lp4_x[8];
+        net.n3_command_in[0] += net.lp4_x[9];
+        net.n3_command_in[2] += net.lp4_x[10];
+        net.n3_command_in[3] += net.lp4_x[11];
+        net.n3_command_in[5] += net.lp4_x[12];
+        net.n3_command_in[4] += net.lp4_x[13];
+        net.outputs.command = net.n3_command_in;
+    }
+    // primitives.hand[cylinder].start (node)
+    {
+        net.n4_primitives_hand_cylinder_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n4_primitives_hand_cylinder_start_in[r] += net.lp3_x[9 + r];
+        }
+        net.n4_primitives_hand_cylinder_start_out = net
+            .n4_primitives_hand_cylinder_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n4_primitives_hand_cylinder_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[cylinder].opening (node)
+    {
+        net.n5_primitives_hand_cylinder_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n5_primitives_hand_cylinder_opening_in[r] += net.lp3_x[8 + r];
+        }
+        net.n5_primitives_hand_cylinder_opening_out = net
+            .n5_primitives_hand_cylinder_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n5_primitives_hand_cylinder_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C124_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1482 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[cylinder].osc.start (node)
+    {
+        net.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n6_primitives_hand_cylinder_osc_start_in[r] += net.lp3_x[3 + r];
+        }
+        net.n6_primitives_hand_cylinder_osc_start_out = net
+            .n6_primitives_hand_cylinder_osc_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n6_primitives_hand_cylinder_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp1_u[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n6_primitives_hand_cylinder_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[cylinder].osc.u (node)
+    {
+        net.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n7_primitives_hand_cylinder_osc_u_in[r] += net.lp3_x[r];
+        }
+        net.n7_primitives_hand_cylinder_osc_u_out = net
+            .n7_primitives_hand_cylinder_osc_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n7_primitives_hand_cylinder_osc_u_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[cylinder].osc.active (node)
+    {
+        net.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
+        for r in 0..1 {
+            net.n8_primitives_hand_cylinder_osc_active_in[r] += net.lp3_x[1 + r];
+        }
+        net.n8_primitives_hand_cylinder_osc_active_out = net
+            .n8_primitives_hand_cylinder_osc_active_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n8_primitives_hand_cylinder_osc_active_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[6 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[cylinder].osc.opening (node)
+    {
+        net.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n9_primitives_hand_cylinder_osc_opening_in[r] += net.lp3_x[2 + r];
+        }
+        net.n9_primitives_hand_cylinder_osc_opening_out = net
+            .n9_primitives_hand_cylinder_osc_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n9_primitives_hand_cylinder_osc_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[8 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[cylinder].osc.kick (node)
+    {
+        net.n10_primitives_hand_cylinder_osc_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n10_primitives_hand_cylinder_osc_kick_in[r] += net.lp1_x[r];
+        }
+        for r in 0..1 {
+            net.n10_primitives_hand_cylinder_osc_kick_in[r] += net.lp2_x[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n10_primitives_hand_cylinder_osc_kick_in[i],
+        ));
+        let _ = &x;
+        net.n10_primitives_hand_cylinder_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n10_primitives_hand_cylinder_osc_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].start (node)
+    {
+        net.n11_primitives_hand_pinch_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n11_primitives_hand_pinch_start_in[r] += net.lp3_x[19 + r];
+        }
+        net.n11_primitives_hand_pinch_start_out = net.n11_primitives_hand_pinch_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n11_primitives_hand_pinch_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[13 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].opening (node)
+    {
+        net.n12_primitives_hand_pinch_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n12_primitives_hand_pinch_opening_in[r] += net.lp3_x[18 + r];
+        }
+        net.n12_primitives_hand_pinch_opening_out = net
+            .n12_primitives_hand_pinch_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n12_primitives_hand_pinch_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C125_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1483 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].osc.start (node)
+    {
+        net.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n13_primitives_hand_pinch_osc_start_in[r] += net.lp3_x[13 + r];
+        }
+        net.n13_primitives_hand_pinch_osc_start_out = net
+            .n13_primitives_hand_pinch_osc_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n13_primitives_hand_pinch_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp1_u[1 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n13_primitives_hand_pinch_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[1 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].osc.u (node)
+    {
+        net.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n14_primitives_hand_pinch_osc_u_in[r] += net.lp3_x[10 + r];
+        }
+        net.n14_primitives_hand_pinch_osc_u_out = net.n14_primitives_hand_pinch_osc_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n14_primitives_hand_pinch_osc_u_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[14 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].osc.active (node)
+    {
+        net.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
+        for r in 0..1 {
+            net.n15_primitives_hand_pinch_osc_active_in[r] += net.lp3_x[11 + r];
+        }
+        net.n15_primitives_hand_pinch_osc_active_out = net
+            .n15_primitives_hand_pinch_osc_active_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n15_primitives_hand_pinch_osc_active_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[16 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].osc.opening (node)
+    {
+        net.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n16_primitives_hand_pinch_osc_opening_in[r] += net.lp3_x[12 + r];
+        }
+        net.n16_primitives_hand_pinch_osc_opening_out = net
+            .n16_primitives_hand_pinch_osc_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n16_primitives_hand_pinch_osc_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C24_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[18 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].osc.kick (node)
+    {
+        net.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n17_primitives_hand_pinch_osc_kick_in[r] += net.lp1_x[1 + r];
+        }
+        for r in 0..1 {
+            net.n17_primitives_hand_pinch_osc_kick_in[r] += net.lp2_x[1 + r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n17_primitives_hand_pinch_osc_kick_in[i],
+        ));
+        let _ = &x;
+        net.n17_primitives_hand_pinch_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n17_primitives_hand_pinch_osc_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[10 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].start (node)
+    {
+        net.n18_primitives_hand_sphere_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n18_primitives_hand_sphere_start_in[r] += net.lp3_x[29 + r];
+        }
+        net.n18_primitives_hand_sphere_start_out = net
+            .n18_primitives_hand_sphere_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n18_primitives_hand_sphere_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[23 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].opening (node)
+    {
+        net.n19_primitives_hand_sphere_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n19_primitives_hand_sphere_opening_in[r] += net.lp3_x[28 + r];
+        }
+        net.n19_primitives_hand_sphere_opening_out = net
+            .n19_primitives_hand_sphere_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n19_primitives_hand_sphere_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C126_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1484 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].osc.start (node)
+    {
+        net.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n20_primitives_hand_sphere_osc_start_in[r] += net.lp3_x[23 + r];
+        }
+        net.n20_primitives_hand_sphere_osc_start_out = net
+            .n20_primitives_hand_sphere_osc_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n20_primitives_hand_sphere_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp1_u[2 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n20_primitives_hand_sphere_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C29_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[2 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].osc.u (node)
+    {
+        net.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n21_primitives_hand_sphere_osc_u_in[r] += net.lp3_x[20 + r];
+        }
+        net.n21_primitives_hand_sphere_osc_u_out = net
+            .n21_primitives_hand_sphere_osc_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n21_primitives_hand_sphere_osc_u_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[24 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].osc.active (node)
+    {
+        net.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
+        for r in 0..1 {
+            net.n22_primitives_hand_sphere_osc_active_in[r] += net.lp3_x[21 + r];
+        }
+        net.n22_primitives_hand_sphere_osc_active_out = net
+            .n22_primitives_hand_sphere_osc_active_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n22_primitives_hand_sphere_osc_active_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C36_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[26 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].osc.opening (node)
+    {
+        net.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n23_primitives_hand_sphere_osc_opening_in[r] += net.lp3_x[22 + r];
+        }
+        net.n23_primitives_hand_sphere_osc_opening_out = net
+            .n23_primitives_hand_sphere_osc_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n23_primitives_hand_sphere_osc_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C37_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[28 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].osc.kick (node)
+    {
+        net.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n24_primitives_hand_sphere_osc_kick_in[r] += net.lp1_x[2 + r];
+        }
+        for r in 0..1 {
+            net.n24_primitives_hand_sphere_osc_kick_in[r] += net.lp2_x[2 + r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n24_primitives_hand_sphere_osc_kick_in[i],
+        ));
+        let _ = &x;
+        net.n24_primitives_hand_sphere_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n24_primitives_hand_sphere_osc_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C30_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[16 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].start (node)
+    {
+        net.n25_primitives_hand_rest_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n25_primitives_hand_rest_start_in[r] += net.lp3_x[39 + r];
+        }
+        net.n25_primitives_hand_rest_start_out = net.n25_primitives_hand_rest_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n25_primitives_hand_rest_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C47_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[33 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].opening (node)
+    {
+        net.n26_primitives_hand_rest_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n26_primitives_hand_rest_opening_in[r] += net.lp3_x[38 + r];
+        }
+        net.n26_primitives_hand_rest_opening_out = net
+            .n26_primitives_hand_rest_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n26_primitives_hand_rest_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C127_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1485 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].osc.start (node)
+    {
+        net.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n27_primitives_hand_rest_osc_start_in[r] += net.lp3_x[33 + r];
+        }
+        net.n27_primitives_hand_rest_osc_start_out = net
+            .n27_primitives_hand_rest_osc_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n27_primitives_hand_rest_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp1_u[3 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n27_primitives_hand_rest_osc_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[3 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].osc.u (node)
+    {
+        net.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n28_primitives_hand_rest_osc_u_in[r] += net.lp3_x[30 + r];
+        }
+        net.n28_primitives_hand_rest_osc_u_out = net.n28_primitives_hand_rest_osc_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n28_primitives_hand_rest_osc_u_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[34 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].osc.active (node)
+    {
+        net.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
+        for r in 0..1 {
+            net.n29_primitives_hand_rest_osc_active_in[r] += net.lp3_x[31 + r];
+        }
+        net.n29_primitives_hand_rest_osc_active_out = net
+            .n29_primitives_hand_rest_osc_active_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n29_primitives_hand_rest_osc_active_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[36 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].osc.opening (node)
+    {
+        net.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.n30_primitives_hand_rest_osc_opening_in[r] += net.lp3_x[32 + r];
+        }
+        net.n30_primitives_hand_rest_osc_opening_out = net
+            .n30_primitives_hand_rest_osc_opening_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n30_primitives_hand_rest_osc_opening_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[38 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].osc.kick (node)
+    {
+        net.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
+        for r in 0..1 {
+            net.n31_primitives_hand_rest_osc_kick_in[r] += net.lp1_x[3 + r];
+        }
+        for r in 0..1 {
+            net.n31_primitives_hand_rest_osc_kick_in[r] += net.lp2_x[3 + r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n31_primitives_hand_rest_osc_kick_in[i],
+        ));
+        let _ = &x;
+        net.n31_primitives_hand_rest_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
+            f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n31_primitives_hand_rest_osc_kick_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[22 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb].u (node)
+    {
+        net.n32_primitives_finger_thumb_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[242 + r];
+        }
+        for r in 0..1 {
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[243 + r];
+        }
+        for r in 0..1 {
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[244 + r];
+        }
+        for r in 0..1 {
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[245 + r];
+        }
+        net.n32_primitives_finger_thumb_u_out = net.n32_primitives_finger_thumb_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n32_primitives_finger_thumb_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[40 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb].inhibit (node)
+    {
+        net.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[1896 + r];
+        }
+        net.n33_primitives_finger_thumb_inhibit_out = net
+            .n33_primitives_finger_thumb_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n33_primitives_finger_thumb_inhibit_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[42 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb_opposition].u (node)
+    {
+        net.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[448 + r];
+        }
+        for r in 0..1 {
+            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[449 + r];
+        }
+        for r in 0..1 {
+            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[450 + r];
+        }
+        for r in 0..1 {
+            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[451 + r];
+        }
+        net.n34_primitives_finger_thumb_opposition_u_out = net
+            .n34_primitives_finger_thumb_opposition_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n34_primitives_finger_thumb_opposition_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[246 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb_opposition].inhibit (node)
+    {
+        net.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        net.n35_primitives_finger_thumb_opposition_inhibit_out = net
+            .n35_primitives_finger_thumb_opposition_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n35_primitives_finger_thumb_opposition_inhibit_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C65_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[248 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[index].u (node)
+    {
+        net.n36_primitives_finger_index_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[654 + r];
+        }
+        for r in 0..1 {
+            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[655 + r];
+        }
+        for r in 0..1 {
+            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[656 + r];
+        }
+        for r in 0..1 {
+            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[657 + r];
+        }
+        net.n36_primitives_finger_index_u_out = net.n36_primitives_finger_index_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n36_primitives_finger_index_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C70_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[452 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[index].inhibit (node)
+    {
+        net.n37_primitives_finger_index_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n37_primitives_finger_index_inhibit_in[r] += net.lp3_x[3018 + r];
+        }
+        for r in 0..1 {
+            net.n37_primitives_finger_index_inhibit_in[r] += net.lp3_x[4140 + r];
+        }
+        net.n37_primitives_finger_index_inhibit_out = net
+            .n37_primitives_finger_index_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n37_primitives_finger_index_inhibit_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C74_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[454 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[middle].u (node)
+    {
+        net.n38_primitives_finger_middle_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[860 + r];
+        }
+        for r in 0..1 {
+            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[861 + r];
+        }
+        for r in 0..1 {
+            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[862 + r];
+        }
+        for r in 0..1 {
+            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[863 + r];
+        }
+        net.n38_primitives_finger_middle_u_out = net.n38_primitives_finger_middle_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n38_primitives_finger_middle_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C79_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[658 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[middle].inhibit (node)
+    {
+        net.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n39_primitives_finger_middle_inhibit_in[r] += net.lp3_x[5262 + r];
+        }
+        for r in 0..1 {
+            net.n39_primitives_finger_middle_inhibit_in[r] += net.lp3_x[6384 + r];
+        }
+        net.n39_primitives_finger_middle_inhibit_out = net
+            .n39_primitives_finger_middle_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n39_primitives_finger_middle_inhibit_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C83_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[660 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[ring].u (node)
+    {
+        net.n40_primitives_finger_ring_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1066 + r];
+        }
+        for r in 0..1 {
+            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1067 + r];
+        }
+        for r in 0..1 {
+            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1068 + r];
+        }
+        for r in 0..1 {
+            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1069 + r];
+        }
+        net.n40_primitives_finger_ring_u_out = net.n40_primitives_finger_ring_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n40_primitives_finger_ring_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C88_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[864 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[ring].inhibit (node)
+    {
+        net.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
+        net.n41_primitives_finger_ring_inhibit_out = net
+            .n41_primitives_finger_ring_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n41_primitives_finger_ring_inhibit_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[866 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[pinky].u (node)
+    {
+        net.n42_primitives_finger_pinky_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1272 + r];
+        }
+        for r in 0..1 {
+            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1273 + r];
+        }
+        for r in 0..1 {
+            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1274 + r];
+        }
+        for r in 0..1 {
+            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1275 + r];
+        }
+        net.n42_primitives_finger_pinky_u_out = net.n42_primitives_finger_pinky_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n42_primitives_finger_pinky_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1070 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[pinky].inhibit (node)
+    {
+        net.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        net.n43_primitives_finger_pinky_inhibit_out = net
+            .n43_primitives_finger_pinky_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n43_primitives_finger_pinky_inhibit_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C101_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[1072 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[finger_spread].u (node)
+    {
+        net.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1478 + r];
+        }
+        for r in 0..1 {
+            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1479 + r];
+        }
+        for r in 0..1 {
+            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1480 + r];
+        }
+        for r in 0..1 {
+            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1481 + r];
+        }
+        net.n44_primitives_finger_finger_spread_u_out = net
+            .n44_primitives_finger_finger_spread_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n44_primitives_finger_finger_spread_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1276 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[finger_spread].inhibit (node)
+    {
+        net.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        net.n45_primitives_finger_finger_spread_inhibit_out = net
+            .n45_primitives_finger_finger_spread_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n45_primitives_finger_finger_spread_inhibit_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C110_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[1278 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].position (node)
+    {
+        net.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n46_reflexes_contact_right_hand_thumb_flexion_position_in[r]
+                += net.lp3_x[1893 + r];
+        }
+        net.n46_reflexes_contact_right_hand_thumb_flexion_position_out = net
+            .n46_reflexes_contact_right_hand_thumb_flexion_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n46_reflexes_contact_right_hand_thumb_flexion_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C128_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[1486 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].effort (node)
+    {
+        net.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n47_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[1894 + r];
+        }
+        net.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = net
+            .n47_reflexes_contact_right_hand_thumb_flexion_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n47_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C130_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1490 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].release (node)
+    {
+        net.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n48_reflexes_contact_right_hand_thumb_flexion_release_in[r]
+                += net.lp3_x[1895 + r];
+        }
+        net.n48_reflexes_contact_right_hand_thumb_flexion_release_out = net
+            .n48_reflexes_contact_right_hand_thumb_flexion_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n48_reflexes_contact_right_hand_thumb_flexion_release_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[1692 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].contact (node)
+    {
+        net.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n49_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[1892 + r];
+        }
+        net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = net
+            .n49_reflexes_contact_right_hand_thumb_flexion_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C138_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1896 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2099 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
+    {
+        net.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n50_reflexes_contact_right_hand_thumb_flexion_one_in[i],
+        ));
+        let _ = &x;
+        net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1491 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+    {
+        net.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n51_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[2099 + r];
+        }
+        net.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = net
+            .n51_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n51_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C140_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[1898 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
+    {
+        net.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n52_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                += net.lp3_x[2098 + r];
+        }
+        net.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = net
+            .n52_reflexes_gate_right_hand_thumb_flexion_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n52_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C152_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2607 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
+    {
+        net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
+        ));
+        let _ = &x;
+        net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C139_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1897 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
+    {
+        net.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n54_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                += net.lp3_x[2605 + r];
+        }
+        net.n54_reflexes_control_right_hand_thumb_flexion_target_out = net
+            .n54_reflexes_control_right_hand_thumb_flexion_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n54_reflexes_control_right_hand_thumb_flexion_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2101 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
+    {
+        net.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n55_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[2606 + r];
+        }
+        net.n55_reflexes_control_right_hand_thumb_flexion_effort_out = net
+            .n55_reflexes_control_right_hand_thumb_flexion_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n55_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C143_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2100 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
+    {
+        net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                += net.lp3_x[2607 + r];
+        }
+        net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
+            .n56_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+            });
+            let mut acc = [0.0; 500];
+            snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
+            for r in 0..500 {
+                net.lp3_u[2102 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].correction (node)
+    {
+        net.n58_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n58_reflexes_control_right_hand_thumb_flexion_correction_in[r]
+                += net.lp3_x[2603 + r];
+        }
+        net.n58_reflexes_control_right_hand_thumb_flexion_correction_out = net
+            .n58_reflexes_control_right_hand_thumb_flexion_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n58_reflexes_control_right_hand_thumb_flexion_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C149_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
+    {
+        net.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net.lp3_x[2602 + r];
+        }
+        for r in 0..1 {
+            net.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net
+                    .c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
+        }
+        net.n57_reflexes_control_right_hand_thumb_flexion_y_out = net
+            .n57_reflexes_control_right_hand_thumb_flexion_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n57_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[9 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Thumb_Flexion] (node)
+    {
+        net.n59_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n59_reflexes_target_right_hand_thumb_flexion_in[i],
+        ));
+        let _ = &x;
+        net.n59_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_thumb_flexion,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n59_reflexes_target_right_hand_thumb_flexion_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2605 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
+    {
+        net.n60_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n60_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                += net.lp3_x[3015 + r];
+        }
+        net.n60_reflexes_contact_right_hand_index_finger_distal_position_out = net
+            .n60_reflexes_contact_right_hand_index_finger_distal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n60_reflexes_contact_right_hand_index_finger_distal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[2608 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
+    {
+        net.n61_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n61_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[3016 + r];
+        }
+        net.n61_reflexes_contact_right_hand_index_finger_distal_effort_out = net
+            .n61_reflexes_contact_right_hand_index_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n61_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2612 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
+    {
+        net.n62_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n62_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                += net.lp3_x[3017 + r];
+        }
+        net.n62_reflexes_contact_right_hand_index_finger_distal_release_out = net
+            .n62_reflexes_contact_right_hand_index_finger_distal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n62_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[2814 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
+    {
+        net.n63_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n63_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[3014 + r];
+        }
+        net.n63_reflexes_contact_right_hand_index_finger_distal_contact_out = net
+            .n63_reflexes_contact_right_hand_index_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n63_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3018 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n63_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3221 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
+    {
+        net.n64_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n64_reflexes_contact_right_hand_index_finger_distal_one_in[i],
+        ));
+        let _ = &x;
+        net.n64_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n64_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[2613 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
+    {
+        net.n65_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n65_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[3221 + r];
+        }
+        net.n65_reflexes_gate_right_hand_index_finger_distal_contact_out = net
+            .n65_reflexes_gate_right_hand_index_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n65_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[3020 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
+    {
+        net.n66_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n66_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                += net.lp3_x[3220 + r];
+        }
+        net.n66_reflexes_gate_right_hand_index_finger_distal_gate_out = net
+            .n66_reflexes_gate_right_hand_index_finger_distal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n66_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3729 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
+    {
+        net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
+        ));
+        let _ = &x;
+        net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3019 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
+    {
+        net.n68_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n68_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                += net.lp3_x[3727 + r];
+        }
+        net.n68_reflexes_control_right_hand_index_finger_distal_target_out = net
+            .n68_reflexes_control_right_hand_index_finger_distal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n68_reflexes_control_right_hand_index_finger_distal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C170_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3223 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
+    {
+        net.n69_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n69_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[3728 + r];
+        }
+        net.n69_reflexes_control_right_hand_index_finger_distal_effort_out = net
+            .n69_reflexes_control_right_hand_index_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n69_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3222 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
+    {
+        net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                += net.lp3_x[3729 + r];
+        }
+        net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
+            .n70_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 500];
+            snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
+            for r in 0..500 {
+                net.lp3_u[3224 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].correction (node)
+    {
+        net.n72_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n72_reflexes_control_right_hand_index_finger_distal_correction_in[r]
+                += net.lp3_x[3725 + r];
+        }
+        net.n72_reflexes_control_right_hand_index_finger_distal_correction_out = net
+            .n72_reflexes_control_right_hand_index_finger_distal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n72_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
+    {
+        net.n71_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n71_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net.lp3_x[3724 + r];
+        }
+        for r in 0..1 {
+            net.n71_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net
+                    .c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
+        }
+        net.n71_reflexes_control_right_hand_index_finger_distal_y_out = net
+            .n71_reflexes_control_right_hand_index_finger_distal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n71_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[10 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
+    {
+        net.n73_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n73_reflexes_target_right_hand_index_finger_distal_in[i],
+        ));
+        let _ = &x;
+        net.n73_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_distal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n73_reflexes_target_right_hand_index_finger_distal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3727 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
+    {
+        net.n74_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n74_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                += net.lp3_x[4137 + r];
+        }
+        net.n74_reflexes_contact_right_hand_index_finger_proximal_position_out = net
+            .n74_reflexes_contact_right_hand_index_finger_proximal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n74_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[3730 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
+    {
+        net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[4138 + r];
+        }
+        net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
+            .n75_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3734 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
+    {
+        net.n76_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n76_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                += net.lp3_x[4139 + r];
+        }
+        net.n76_reflexes_contact_right_hand_index_finger_proximal_release_out = net
+            .n76_reflexes_contact_right_hand_index_finger_proximal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n76_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[3936 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
+    {
+        net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[4136 + r];
+        }
+        net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
+            .n77_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4140 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4343 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
+    {
+        net.n78_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n78_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
+        ));
+        let _ = &x;
+        net.n78_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n78_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C183_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[3735 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
+    {
+        net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[4343 + r];
+        }
+        net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
+            .n79_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[4142 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
+    {
+        net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                += net.lp3_x[4342 + r];
+        }
+        net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
+            .n80_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4851 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
+    {
+        net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
+        ));
+        let _ = &x;
+        net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4141 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
+    {
+        net.n82_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n82_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                += net.lp3_x[4849 + r];
+        }
+        net.n82_reflexes_control_right_hand_index_finger_proximal_target_out = net
+            .n82_reflexes_control_right_hand_index_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n82_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4345 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
+    {
+        net.n83_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n83_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[4850 + r];
+        }
+        net.n83_reflexes_control_right_hand_index_finger_proximal_effort_out = net
+            .n83_reflexes_control_right_hand_index_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n83_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4344 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
+    {
+        net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                += net.lp3_x[4851 + r];
+        }
+        net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
+            .n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 500];
+            snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
+            for r in 0..500 {
+                net.lp3_u[4346 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].correction (node)
+    {
+        net.n86_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n86_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
+                += net.lp3_x[4847 + r];
+        }
+        net.n86_reflexes_control_right_hand_index_finger_proximal_correction_out = net
+            .n86_reflexes_control_right_hand_index_finger_proximal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n86_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
+    {
+        net.n85_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n85_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net.lp3_x[4846 + r];
+        }
+        for r in 0..1 {
+            net.n85_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net
+                    .c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
+        }
+        net.n85_reflexes_control_right_hand_index_finger_proximal_y_out = net
+            .n85_reflexes_control_right_hand_index_finger_proximal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n85_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[11 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
+    {
+        net.n87_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n87_reflexes_target_right_hand_index_finger_proximal_in[i],
+        ));
+        let _ = &x;
+        net.n87_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_proximal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n87_reflexes_target_right_hand_index_finger_proximal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4849 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
+    {
+        net.n88_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n88_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                += net.lp3_x[5259 + r];
+        }
+        net.n88_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
+            .n88_reflexes_contact_right_hand_middle_finger_proximal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n88_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[4852 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
+    {
+        net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[5260 + r];
+        }
+        net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
+            .n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4856 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
+    {
+        net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                += net.lp3_x[5261 + r];
+        }
+        net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
+            .n90_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[5058 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
+    {
+        net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[5258 + r];
+        }
+        net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
+            .n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5262 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5465 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
+    {
+        net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
+        ));
+        let _ = &x;
+        net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[4857 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
+    {
+        net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[5465 + r];
+        }
+        net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
+            .n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[5264 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
+    {
+        net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                += net.lp3_x[5464 + r];
+        }
+        net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
+            .n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5973 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
+    {
+        net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
+        ));
+        let _ = &x;
+        net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5263 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
+    {
+        net.n96_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n96_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                += net.lp3_x[5971 + r];
+        }
+        net.n96_reflexes_control_right_hand_middle_finger_proximal_target_out = net
+            .n96_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n96_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5467 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
+    {
+        net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[5972 + r];
+        }
+        net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
+            .n97_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5466 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
+    {
+        net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                += net.lp3_x[5973 + r];
+        }
+        net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
+            .n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 500];
+            snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            for r in 0..500 {
+                net.lp3_u[5468 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (node)
+    {
+        net.n100_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n100_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
+                += net.lp3_x[5969 + r];
+        }
+        net.n100_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
+            .n100_reflexes_control_right_hand_middle_finger_proximal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n100_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C227_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
+    {
+        net.n99_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n99_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net.lp3_x[5968 + r];
+        }
+        for r in 0..1 {
+            net.n99_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net
+                    .c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
+        }
+        net.n99_reflexes_control_right_hand_middle_finger_proximal_y_out = net
+            .n99_reflexes_control_right_hand_middle_finger_proximal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n99_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[12 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
+    {
+        net.n101_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n101_reflexes_target_right_hand_middle_finger_proximal_in[i],
+        ));
+        let _ = &x;
+        net.n101_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_middle_finger_proximal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n101_reflexes_target_right_hand_middle_finger_proximal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5971 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
+    {
+        net.n102_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n102_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                += net.lp3_x[6381 + r];
+        }
+        net.n102_reflexes_contact_right_hand_middle_finger_distal_position_out = net
+            .n102_reflexes_contact_right_hand_middle_finger_distal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n102_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[5974 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
+    {
+        net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[6382 + r];
+        }
+        net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
+            .n103_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5978 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
+    {
+        net.n104_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n104_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                += net.lp3_x[6383 + r];
+        }
+        net.n104_reflexes_contact_right_hand_middle_finger_distal_release_out = net
+            .n104_reflexes_contact_right_hand_middle_finger_distal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n104_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[6180 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
+    {
+        net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[6380 + r];
+        }
+        net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
+            .n105_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[6384 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[6587 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
+    {
+        net.n106_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n106_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
+        ));
+        let _ = &x;
+        net.n106_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n106_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[5979 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (node)
+    {
+        net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[6587 + r];
+        }
+        net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
+            .n107_reflexes_gate_right_hand_middle_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 200];
+            snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
+            for r in 0..200 {
+                net.lp3_u[6386 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (node)
+    {
+        net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
+                += net.lp3_x[6586 + r];
+        }
+        net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
+            .n108_reflexes_gate_right_hand_middle_finger_distal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[7095 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (node)
+    {
+        net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
+        ));
+        let _ = &x;
+        net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C243_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[6385 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Distal].target (node)
+    {
+        net.n110_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n110_reflexes_control_right_hand_middle_finger_distal_target_in[r]
+                += net.lp3_x[7093 + r];
+        }
+        net.n110_reflexes_control_right_hand_middle_finger_distal_target_out = net
+            .n110_reflexes_control_right_hand_middle_finger_distal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n110_reflexes_control_right_hand_middle_finger_distal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[6589 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Distal].effort (node)
+    {
+        net.n111_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n111_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[7094 + r];
+        }
+        net.n111_reflexes_control_right_hand_middle_finger_distal_effort_out = net
+            .n111_reflexes_control_right_hand_middle_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n111_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[6588 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (node)
+    {
+        net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
+                += net.lp3_x[7095 + r];
+        }
+        net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
+            .n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 500];
+            snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
+            for r in 0..500 {
+                net.lp3_u[6590 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Distal].correction (node)
+    {
+        net.n114_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n114_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
+                += net.lp3_x[7091 + r];
+        }
+        net.n114_reflexes_control_right_hand_middle_finger_distal_correction_out = net
+            .n114_reflexes_control_right_hand_middle_finger_distal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n114_reflexes_control_right_hand_middle_finger_distal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Distal].y (node)
+    {
+        net.n113_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n113_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+                += net.lp3_x[7090 + r];
+        }
+        for r in 0..1 {
+            net.n113_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+                += net
+                    .c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
+        }
+        net.n113_reflexes_control_right_hand_middle_finger_distal_y_out = net
+            .n113_reflexes_control_right_hand_middle_finger_distal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n113_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[13 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Middle_Finger_Distal] (node)
+    {
+        net.n115_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n115_reflexes_target_right_hand_middle_finger_distal_in[i],
+        ));
+        let _ = &x;
+        net.n115_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_middle_finger_distal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n115_reflexes_target_right_hand_middle_finger_distal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[7093 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[cylinder].osc.osc (ensemble, 200 neurons)
+    {
+        net.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[r];
+        }
+        for r in 0..2 {
+            net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[2 + r];
+        }
+        for r in 0..2 {
+            net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[4 + r];
+        }
+        snnc_runtime::decode::encode(
+            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
+            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
+            &net.e0_primitives_hand_cylinder_osc_osc_in,
+            &mut net.e0_primitives_hand_cylinder_osc_osc_j,
+        );
+        E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF
+            .step(
+                &net.e0_primitives_hand_cylinder_osc_osc_j,
+                &mut net.e0_primitives_hand_cylinder_osc_osc_v,
+                &mut net.e0_primitives_hand_cylinder_osc_osc_r,
+                &mut net.e0_primitives_hand_cylinder_osc_osc_out,
+                &mut net.e0_primitives_hand_cylinder_osc_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS,
+            &net.e0_primitives_hand_cylinder_osc_osc_spk,
+            &mut net.e0_primitives_hand_cylinder_osc_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp0_u[r] = net.e0_primitives_hand_cylinder_osc_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp0_u[2 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[r] = net.e0_primitives_hand_cylinder_osc_osc_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[2 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[6 + r];
+        }
+    }
+    // primitives.hand[cylinder].state (ensemble, 200 neurons)
+    {
+        net.e1_primitives_hand_cylinder_state_in = [0.0; 2];
+        for r in 0..2 {
+            net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[4 + r];
+        }
+        for r in 0..2 {
+            net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[6 + r];
+        }
+        snnc_runtime::decode::encode(
+            E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
+            E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
+            &net.e1_primitives_hand_cylinder_state_in,
+            &mut net.e1_primitives_hand_cylinder_state_j,
+        );
+        E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF
+            .step(
+                &net.e1_primitives_hand_cylinder_state_j,
+                &mut net.e1_primitives_hand_cylinder_state_v,
+                &mut net.e1_primitives_hand_cylinder_state_r,
+                &mut net.e1_primitives_hand_cylinder_state_out,
+                &mut net.e1_primitives_hand_cylinder_state_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS,
+            &net.e1_primitives_hand_cylinder_state_spk,
+            &mut net.e1_primitives_hand_cylinder_state_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[242 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[448 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[654 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[860 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1066 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1272 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1478 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
+        }
+    }
+    // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
+    {
+        net.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[6 + r];
+        }
+        for r in 0..2 {
+            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[8 + r];
+        }
+        for r in 0..2 {
+            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[10 + r];
+        }
+        snnc_runtime::decode::encode(
+            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
+            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
+            &net.e2_primitives_hand_pinch_osc_osc_in,
+            &mut net.e2_primitives_hand_pinch_osc_osc_j,
+        );
+        E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF
+            .step(
+                &net.e2_primitives_hand_pinch_osc_osc_j,
+                &mut net.e2_primitives_hand_pinch_osc_osc_v,
+                &mut net.e2_primitives_hand_pinch_osc_osc_r,
+                &mut net.e2_primitives_hand_pinch_osc_osc_out,
+                &mut net.e2_primitives_hand_pinch_osc_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS,
+            &net.e2_primitives_hand_pinch_osc_osc_spk,
+            &mut net.e2_primitives_hand_pinch_osc_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp0_u[6 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp0_u[8 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[10 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[11 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[12 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[6 + r];
+        }
+    }
+    // primitives.hand[pinch].state (ensemble, 200 neurons)
+    {
+        net.e3_primitives_hand_pinch_state_in = [0.0; 2];
+        for r in 0..2 {
+            net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[14 + r];
+        }
+        for r in 0..2 {
+            net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[16 + r];
+        }
+        snnc_runtime::decode::encode(
+            E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
+            E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
+            &net.e3_primitives_hand_pinch_state_in,
+            &mut net.e3_primitives_hand_pinch_state_j,
+        );
+        E3_PRIMITIVES_HAND_PINCH_STATE_LIF
+            .step(
+                &net.e3_primitives_hand_pinch_state_j,
+                &mut net.e3_primitives_hand_pinch_state_v,
+                &mut net.e3_primitives_hand_pinch_state_r,
+                &mut net.e3_primitives_hand_pinch_state_out,
+                &mut net.e3_primitives_hand_pinch_state_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E3_PRIMITIVES_HAND_PINCH_STATE_COLS,
+            &net.e3_primitives_hand_pinch_state_spk,
+            &mut net.e3_primitives_hand_pinch_state_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[243 + r] = net.e3_primitives_hand_pinch_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[449 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[655 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[861 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1067 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1273 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1479 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
+        }
+    }
+    // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
+    {
+        net.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[12 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[14 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[16 + r];
+        }
+        snnc_runtime::decode::encode(
+            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
+            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
+            &net.e4_primitives_hand_sphere_osc_osc_in,
+            &mut net.e4_primitives_hand_sphere_osc_osc_j,
+        );
+        E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF
+            .step(
+                &net.e4_primitives_hand_sphere_osc_osc_j,
+                &mut net.e4_primitives_hand_sphere_osc_osc_v,
+                &mut net.e4_primitives_hand_sphere_osc_osc_r,
+                &mut net.e4_primitives_hand_sphere_osc_osc_out,
+                &mut net.e4_primitives_hand_sphere_osc_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS,
+            &net.e4_primitives_hand_sphere_osc_osc_spk,
+            &mut net.e4_primitives_hand_sphere_osc_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp0_u[12 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp0_u[14 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[20 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[21 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[22 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[6 + r];
+        }
+    }
+    // primitives.hand[sphere].state (ensemble, 200 neurons)
+    {
+        net.e5_primitives_hand_sphere_state_in = [0.0; 2];
+        for r in 0..2 {
+            net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[24 + r];
+        }
+        for r in 0..2 {
+            net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[26 + r];
+        }
+        snnc_runtime::decode::encode(
+            E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
+            E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
+            &net.e5_primitives_hand_sphere_state_in,
+            &mut net.e5_primitives_hand_sphere_state_j,
+        );
+        E5_PRIMITIVES_HAND_SPHERE_STATE_LIF
+            .step(
+                &net.e5_primitives_hand_sphere_state_j,
+                &mut net.e5_primitives_hand_sphere_state_v,
+                &mut net.e5_primitives_hand_sphere_state_r,
+                &mut net.e5_primitives_hand_sphere_state_out,
+                &mut net.e5_primitives_hand_sphere_state_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E5_PRIMITIVES_HAND_SPHERE_STATE_COLS,
+            &net.e5_primitives_hand_sphere_state_spk,
+            &mut net.e5_primitives_hand_sphere_state_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[244 + r] = net.e5_primitives_hand_sphere_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[450 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[656 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[862 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1068 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1274 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1480 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
+        }
+    }
+    // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
+    {
+        net.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
+        for r in 0..2 {
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[18 + r];
+        }
+        for r in 0..2 {
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[20 + r];
+        }
+        for r in 0..2 {
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[22 + r];
+        }
+        snnc_runtime::decode::encode(
+            E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
+            E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
+            &net.e6_primitives_hand_rest_osc_osc_in,
+            &mut net.e6_primitives_hand_rest_osc_osc_j,
+        );
+        E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF
+            .step(
+                &net.e6_primitives_hand_rest_osc_osc_j,
+                &mut net.e6_primitives_hand_rest_osc_osc_v,
+                &mut net.e6_primitives_hand_rest_osc_osc_r,
+                &mut net.e6_primitives_hand_rest_osc_osc_out,
+                &mut net.e6_primitives_hand_rest_osc_osc_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS,
+            &net.e6_primitives_hand_rest_osc_osc_spk,
+            &mut net.e6_primitives_hand_rest_osc_osc_acc,
+        );
+        for r in 0..2 {
+            net.lp0_u[18 + r] = net.e6_primitives_hand_rest_osc_osc_acc[r];
+        }
+        for r in 0..2 {
+            net.lp0_u[20 + r] = net.e6_primitives_hand_rest_osc_osc_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[30 + r] = net.e6_primitives_hand_rest_osc_osc_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[31 + r] = net.e6_primitives_hand_rest_osc_osc_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[32 + r] = net.e6_primitives_hand_rest_osc_osc_acc[6 + r];
+        }
+    }
+    // primitives.hand[rest].state (ensemble, 200 neurons)
+    {
+        net.e7_primitives_hand_rest_state_in = [0.0; 2];
+        for r in 0..2 {
+            net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[34 + r];
+        }
+        for r in 0..2 {
+            net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[36 + r];
+        }
+        snnc_runtime::decode::encode(
+            E7_PRIMITIVES_HAND_REST_STATE_ENC,
+            E7_PRIMITIVES_HAND_REST_STATE_BIAS,
+            &net.e7_primitives_hand_rest_state_in,
+            &mut net.e7_primitives_hand_rest_state_j,
+        );
+        E7_PRIMITIVES_HAND_REST_STATE_LIF
+            .step(
+                &net.e7_primitives_hand_rest_state_j,
+                &mut net.e7_primitives_hand_rest_state_v,
+                &mut net.e7_primitives_hand_rest_state_r,
+                &mut net.e7_primitives_hand_rest_state_out,
+                &mut net.e7_primitives_hand_rest_state_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E7_PRIMITIVES_HAND_REST_STATE_COLS,
+            &net.e7_primitives_hand_rest_state_spk,
+            &mut net.e7_primitives_hand_rest_state_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[245 + r] = net.e7_primitives_hand_rest_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[451 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[657 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[863 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1069 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1275 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1481 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
+        }
+    }
+    // primitives.finger[thumb].error (ensemble, 200 neurons)
+    {
+        net.e8_primitives_finger_thumb_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[40 + r];
+        }
+        for r in 0..1 {
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[41 + r];
+        }
+        snnc_runtime::decode::encode(
+            E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
+            E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
+            &net.e8_primitives_finger_thumb_error_in,
+            &mut net.e8_primitives_finger_thumb_error_j,
+        );
+        for r in 0..200 {
+            net.e8_primitives_finger_thumb_error_j[r]
+                += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * net.lp3_x[42 + r];
+        }
+        E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF
+            .step(
+                &net.e8_primitives_finger_thumb_error_j,
+                &mut net.e8_primitives_finger_thumb_error_v,
+                &mut net.e8_primitives_finger_thumb_error_r,
+                &mut net.e8_primitives_finger_thumb_error_out,
+                &mut net.e8_primitives_finger_thumb_error_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS,
+            &net.e8_primitives_finger_thumb_error_spk,
+            &mut net.e8_primitives_finger_thumb_error_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[24 + r] = net.e8_primitives_finger_thumb_error_acc[r];
+        }
+    }
+    // primitives.finger[thumb].act (ensemble, 200 neurons)
+    {
+        net.e9_primitives_finger_thumb_act_in = [0.0; 1];
+        for r in 0..1 {
+            net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[24 + r];
+        }
+        for r in 0..1 {
+            net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[25 + r];
+        }
+        snnc_runtime::decode::encode(
+            E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
+            E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
+            &net.e9_primitives_finger_thumb_act_in,
+            &mut net.e9_primitives_finger_thumb_act_j,
+        );
+        E9_PRIMITIVES_FINGER_THUMB_ACT_LIF
+            .step(
+                &net.e9_primitives_finger_thumb_act_j,
+                &mut net.e9_primitives_finger_thumb_act_v,
+                &mut net.e9_primitives_finger_thumb_act_r,
+                &mut net.e9_primitives_finger_thumb_act_out,
+                &mut net.e9_primitives_finger_thumb_act_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E9_PRIMITIVES_FINGER_THUMB_ACT_COLS,
+            &net.e9_primitives_finger_thumb_act_spk,
+            &mut net.e9_primitives_finger_thumb_act_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[41 + r] = net.e9_primitives_finger_thumb_act_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[25 + r] = net.e9_primitives_finger_thumb_act_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[r] = net.e9_primitives_finger_thumb_act_acc[2 + r];
+        }
+    }
+    // primitives.finger[thumb_opposition].error (ensemble, 200 neurons)
+    {
+        net.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[246 + r];
+        }
+        for r in 0..1 {
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[247 + r];
+        }
+        snnc_runtime::decode::encode(
+            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
+            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
+            &net.e10_primitives_finger_thumb_opposition_error_in,
+            &mut net.e10_primitives_finger_thumb_opposition_error_j,
+        );
+        for r in 0..200 {
+            net.e10_primitives_finger_thumb_opposition_error_j[r]
+                += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r]
+                    * net.lp3_x[248 + r];
+        }
+        E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
+            .step(
+                &net.e10_primitives_finger_thumb_opposition_error_j,
+                &mut net.e10_primitives_finger_thumb_opposition_error_v,
+                &mut net.e10_primitives_finger_thumb_opposition_error_r,
+                &mut net.e10_primitives_finger_thumb_opposition_error_out,
+                &mut net.e10_primitives_finger_thumb_opposition_error_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS,
+            &net.e10_primitives_finger_thumb_opposition_error_spk,
+            &mut net.e10_primitives_finger_thumb_opposition_error_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[26 + r] = net.e10_primitives_finger_thumb_opposition_error_acc[r];
+        }
+    }
+    // primitives.finger[thumb_opposition].act (ensemble, 200 neurons)
+    {
+        net.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
+        for r in 0..1 {
+            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[26 + r];
+        }
+        for r in 0..1 {
+            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[27 + r];
+        }
+        snnc_runtime::decode::encode(
+            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
+            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
+            &net.e11_primitives_finger_thumb_opposition_act_in,
+            &mut net.e11_primitives_finger_thumb_opposition_act_j,
+        );
+        E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF
+            .step(
+                &net.e11_primitives_finger_thumb_opposition_act_j,
+                &mut net.e11_primitives_finger_thumb_opposition_act_v,
+                &mut net.e11_primitives_finger_thumb_opposition_act_r,
+                &mut net.e11_primitives_finger_thumb_opposition_act_out,
+                &mut net.e11_primitives_finger_thumb_opposition_act_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS,
+            &net.e11_primitives_finger_thumb_opposition_act_spk,
+            &mut net.e11_primitives_finger_thumb_opposition_act_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[247 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[27 + r] = net
+                .e11_primitives_finger_thumb_opposition_act_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[1 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[2 + r];
+        }
+    }
+    // primitives.finger[index].error (ensemble, 200 neurons)
+    {
+        net.e12_primitives_finger_index_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[452 + r];
+        }
+        for r in 0..1 {
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[453 + r];
+        }
+        snnc_runtime::decode::encode(
+            E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
+            E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
+            &net.e12_primitives_finger_index_error_in,
+            &mut net.e12_primitives_finger_index_error_j,
+        );
+        for r in 0..200 {
+            net.e12_primitives_finger_index_error_j[r]
+                += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * net.lp3_x[454 + r];
+        }
+        E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
+            .step(
+                &net.e12_primitives_finger_index_error_j,
+                &mut net.e12_primitives_finger_index_error_v,
+                &mut net.e12_primitives_finger_index_error_r,
+                &mut net.e12_primitives_finger_index_error_out,
+                &mut net.e12_primitives_finger_index_error_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS,
+            &net.e12_primitives_finger_index_error_spk,
+            &mut net.e12_primitives_finger_index_error_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[28 + r] = net.e12_primitives_finger_index_error_acc[r];
+        }
+    }
+    // primitives.finger[index].act (ensemble, 200 neurons)
+    {
+        net.e13_primitives_finger_index_act_in = [0.0; 1];
+        for r in 0..1 {
+            net.e13_primitives_finger_index_act_in[r] += net.lp0_x[28 + r];
+        }
+        for r in 0..1 {
+            net.e13_primitives_finger_index_act_in[r] += net.lp0_x[29 + r];
+        }
+        snnc_runtime::decode::encode(
+            E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
+            E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
+            &net.e13_primitives_finger_index_act_in,
+            &mut net.e13_primitives_finger_index_act_j,
+        );
+        E13_PRIMITIVES_FINGER_INDEX_ACT_LIF
+            .step(
+                &net.e13_primitives_finger_index_act_j,
+                &mut net.e13_primitives_finger_index_act_v,
+                &mut net.e13_primitives_finger_index_act_r,
+                &mut net.e13_primitives_finger_index_act_out,
+                &mut net.e13_primitives_finger_index_act_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E13_PRIMITIVES_FINGER_INDEX_ACT_COLS,
+            &net.e13_primitives_finger_index_act_spk,
+            &mut net.e13_primitives_finger_index_act_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[453 + r] = net.e13_primitives_finger_index_act_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[29 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[2 + r] = net.e13_primitives_finger_index_act_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[3 + r] = net.e13_primitives_finger_index_act_acc[3 + r];
+        }
+    }
+    // primitives.finger[middle].error (ensemble, 200 neurons)
+    {
+        net.e14_primitives_finger_middle_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[658 + r];
+        }
+        for r in 0..1 {
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[659 + r];
+        }
+        snnc_runtime::decode::encode(
+            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
+            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
+            &net.e14_primitives_finger_middle_error_in,
+            &mut net.e14_primitives_finger_middle_error_j,
+        );
+        for r in 0..200 {
+            net.e14_primitives_finger_middle_error_j[r]
+                += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * net.lp3_x[660 + r];
+        }
+        E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
+            .step(
+                &net.e14_primitives_finger_middle_error_j,
+                &mut net.e14_primitives_finger_middle_error_v,
+                &mut net.e14_primitives_finger_middle_error_r,
+                &mut net.e14_primitives_finger_middle_error_out,
+                &mut net.e14_primitives_finger_middle_error_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS,
+            &net.e14_primitives_finger_middle_error_spk,
+            &mut net.e14_primitives_finger_middle_error_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[30 + r] = net.e14_primitives_finger_middle_error_acc[r];
+        }
+    }
+    // primitives.finger[middle].act (ensemble, 200 neurons)
+    {
+        net.e15_primitives_finger_middle_act_in = [0.0; 1];
+        for r in 0..1 {
+            net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[30 + r];
+        }
+        for r in 0..1 {
+            net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[31 + r];
+        }
+        snnc_runtime::decode::encode(
+            E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
+            E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
+            &net.e15_primitives_finger_middle_act_in,
+            &mut net.e15_primitives_finger_middle_act_j,
+        );
+        E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF
+            .step(
+                &net.e15_primitives_finger_middle_act_j,
+                &mut net.e15_primitives_finger_middle_act_v,
+                &mut net.e15_primitives_finger_middle_act_r,
+                &mut net.e15_primitives_finger_middle_act_out,
+                &mut net.e15_primitives_finger_middle_act_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS,
+            &net.e15_primitives_finger_middle_act_spk,
+            &mut net.e15_primitives_finger_middle_act_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[659 + r] = net.e15_primitives_finger_middle_act_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[31 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[4 + r] = net.e15_primitives_finger_middle_act_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[5 + r] = net.e15_primitives_finger_middle_act_acc[3 + r];
+        }
+    }
+    // primitives.finger[ring].error (ensemble, 200 neurons)
+    {
+        net.e16_primitives_finger_ring_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[864 + r];
+        }
+        for r in 0..1 {
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[865 + r];
+        }
+        snnc_runtime::decode::encode(
+            E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
+            E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
+            &net.e16_primitives_finger_ring_error_in,
+            &mut net.e16_primitives_finger_ring_error_j,
+        );
+        for r in 0..200 {
+            net.e16_primitives_finger_ring_error_j[r]
+                += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * net.lp3_x[866 + r];
+        }
+        E16_PRIMITIVES_FINGER_RING_ERROR_LIF
+            .step(
+                &net.e16_primitives_finger_ring_error_j,
+                &mut net.e16_primitives_finger_ring_error_v,
+                &mut net.e16_primitives_finger_ring_error_r,
+                &mut net.e16_primitives_finger_ring_error_out,
+                &mut net.e16_primitives_finger_ring_error_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E16_PRIMITIVES_FINGER_RING_ERROR_COLS,
+            &net.e16_primitives_finger_ring_error_spk,
+            &mut net.e16_primitives_finger_ring_error_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[32 + r] = net.e16_primitives_finger_ring_error_acc[r];
+        }
+    }
+    // primitives.finger[ring].act (ensemble, 200 neurons)
+    {
+        net.e17_primitives_finger_ring_act_in = [0.0; 1];
+        for r in 0..1 {
+            net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[32 + r];
+        }
+        for r in 0..1 {
+            net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[33 + r];
+        }
+        snnc_runtime::decode::encode(
+            E17_PRIMITIVES_FINGER_RING_ACT_ENC,
+            E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
+            &net.e17_primitives_finger_ring_act_in,
+            &mut net.e17_primitives_finger_ring_act_j,
+        );
+        E17_PRIMITIVES_FINGER_RING_ACT_LIF
+            .step(
+                &net.e17_primitives_finger_ring_act_j,
+                &mut net.e17_primitives_finger_ring_act_v,
+                &mut net.e17_primitives_finger_ring_act_r,
+                &mut net.e17_primitives_finger_ring_act_out,
+                &mut net.e17_primitives_finger_ring_act_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E17_PRIMITIVES_FINGER_RING_ACT_COLS,
+            &net.e17_primitives_finger_ring_act_spk,
+            &mut net.e17_primitives_finger_ring_act_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[865 + r] = net.e17_primitives_finger_ring_act_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[33 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[6 + r] = net.e17_primitives_finger_ring_act_acc[2 + r];
+        }
+    }
+    // primitives.finger[pinky].error (ensemble, 200 neurons)
+    {
+        net.e18_primitives_finger_pinky_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1070 + r];
+        }
+        for r in 0..1 {
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1071 + r];
+        }
+        snnc_runtime::decode::encode(
+            E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
+            E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
+            &net.e18_primitives_finger_pinky_error_in,
+            &mut net.e18_primitives_finger_pinky_error_j,
+        );
+        for r in 0..200 {
+            net.e18_primitives_finger_pinky_error_j[r]
+                += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * net.lp3_x[1072 + r];
+        }
+        E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
+            .step(
+                &net.e18_primitives_finger_pinky_error_j,
+                &mut net.e18_primitives_finger_pinky_error_v,
+                &mut net.e18_primitives_finger_pinky_error_r,
+                &mut net.e18_primitives_finger_pinky_error_out,
+                &mut net.e18_primitives_finger_pinky_error_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS,
+            &net.e18_primitives_finger_pinky_error_spk,
+            &mut net.e18_primitives_finger_pinky_error_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[34 + r] = net.e18_primitives_finger_pinky_error_acc[r];
+        }
+    }
+    // primitives.finger[pinky].act (ensemble, 200 neurons)
+    {
+        net.e19_primitives_finger_pinky_act_in = [0.0; 1];
+        for r in 0..1 {
+            net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[34 + r];
+        }
+        for r in 0..1 {
+            net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[35 + r];
+        }
+        snnc_runtime::decode::encode(
+            E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
+            E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
+            &net.e19_primitives_finger_pinky_act_in,
+            &mut net.e19_primitives_finger_pinky_act_j,
+        );
+        E19_PRIMITIVES_FINGER_PINKY_ACT_LIF
+            .step(
+                &net.e19_primitives_finger_pinky_act_j,
+                &mut net.e19_primitives_finger_pinky_act_v,
+                &mut net.e19_primitives_finger_pinky_act_r,
+                &mut net.e19_primitives_finger_pinky_act_out,
+                &mut net.e19_primitives_finger_pinky_act_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E19_PRIMITIVES_FINGER_PINKY_ACT_COLS,
+            &net.e19_primitives_finger_pinky_act_spk,
+            &mut net.e19_primitives_finger_pinky_act_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[1071 + r] = net.e19_primitives_finger_pinky_act_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[35 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[7 + r] = net.e19_primitives_finger_pinky_act_acc[2 + r];
+        }
+    }
+    // primitives.finger[finger_spread].error (ensemble, 200 neurons)
+    {
+        net.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1276 + r];
+        }
+        for r in 0..1 {
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1277 + r];
+        }
+        snnc_runtime::decode::encode(
+            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
+            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
+            &net.e20_primitives_finger_finger_spread_error_in,
+            &mut net.e20_primitives_finger_finger_spread_error_j,
+        );
+        for r in 0..200 {
+            net.e20_primitives_finger_finger_spread_error_j[r]
+                += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r]
+                    * net.lp3_x[1278 + r];
+        }
+        E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
+            .step(
+                &net.e20_primitives_finger_finger_spread_error_j,
+                &mut net.e20_primitives_finger_finger_spread_error_v,
+                &mut net.e20_primitives_finger_finger_spread_error_r,
+                &mut net.e20_primitives_finger_finger_spread_error_out,
+                &mut net.e20_primitives_finger_finger_spread_error_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS,
+            &net.e20_primitives_finger_finger_spread_error_spk,
+            &mut net.e20_primitives_finger_finger_spread_error_acc,
+        );
+        for r in 0..1 {
+            net.lp0_u[36 + r] = net.e20_primitives_finger_finger_spread_error_acc[r];
+        }
+    }
+    // primitives.finger[finger_spread].act (ensemble, 200 neurons)
+    {
+        net.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
+        for r in 0..1 {
+            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[36 + r];
+        }
+        for r in 0..1 {
+            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[37 + r];
+        }
+        snnc_runtime::decode::encode(
+            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
+            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
+            &net.e21_primitives_finger_finger_spread_act_in,
+            &mut net.e21_primitives_finger_finger_spread_act_j,
+        );
+        E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF
+            .step(
+                &net.e21_primitives_finger_finger_spread_act_j,
+                &mut net.e21_primitives_finger_finger_spread_act_v,
+                &mut net.e21_primitives_finger_finger_spread_act_r,
+                &mut net.e21_primitives_finger_finger_spread_act_out,
+                &mut net.e21_primitives_finger_finger_spread_act_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS,
+            &net.e21_primitives_finger_finger_spread_act_spk,
+            &mut net.e21_primitives_finger_finger_spread_act_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[1277 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
+        }
+        for r in 0..1 {
+            net.lp0_u[37 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp4_u[8 + r] = net.e21_primitives_finger_finger_spread_act_acc[2 + r];
+        }
+    }
+    // reflexes.opening (ensemble, 350 neurons)
+    {
+        net.e22_reflexes_opening_in = [0.0; 1];
+        for r in 0..1 {
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1482 + r];
+        }
+        for r in 0..1 {
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1483 + r];
+        }
+        for r in 0..1 {
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1484 + r];
+        }
+        for r in 0..1 {
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1485 + r];
+        }
+        snnc_runtime::decode::encode(
+            E22_REFLEXES_OPENING_ENC,
+            E22_REFLEXES_OPENING_BIAS,
+            &net.e22_reflexes_opening_in,
+            &mut net.e22_reflexes_opening_j,
+        );
+        E22_REFLEXES_OPENING_LIF
+            .step(
+                &net.e22_reflexes_opening_j,
+                &mut net.e22_reflexes_opening_v,
+                &mut net.e22_reflexes_opening_r,
+                &mut net.e22_reflexes_opening_out,
+                &mut net.e22_reflexes_opening_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E22_REFLEXES_OPENING_COLS,
+            &net.e22_reflexes_opening_spk,
+            &mut net.e22_reflexes_opening_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[1895 + r] = net.e22_reflexes_opening_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[3017 + r] = net.e22_reflexes_opening_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[4139 + r] = net.e22_reflexes_opening_acc[2 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[5261 + r] = net.e22_reflexes_opening_acc[3 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[6383 + r] = net.e22_reflexes_opening_acc[4 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 500 neurons)
+    {
+        net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
+                += net.lp3_x[1486 + r];
+        }
+        for r in 0..2 {
+            net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
+                += net
+                    .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+                    .read()[r];
+        }
+        snnc_runtime::decode::encode(
+            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
+            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
+            &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
+            &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
+        );
+        E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF
+            .step(
+                &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
+                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
+                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
+                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_out,
+                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS,
+            &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
+            &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[1488 + r] = net
+                .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
+        }
+        for r in 0..200 {
+            net.lp3_u[1492 + r] = net
+                .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].inter (ensemble, 200 neurons)
+    {
+        net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
+                += net.lp3_x[1490 + r];
+        }
+        for r in 0..1 {
+            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
+                += net.lp3_x[1491 + r];
+        }
+        snnc_runtime::decode::encode(
+            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
+            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
+            &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
+            &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
+        );
+        for r in 0..200 {
+            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
+                    * net.lp3_x[1492 + r];
+        }
+        for r in 0..200 {
+            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
+                    * net.lp3_x[1692 + r];
+        }
+        E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
+            .step(
+                &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
+                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
+                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
+                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_out,
+                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS,
+            &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
+            &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[1892 + r] = net
+                .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
+    {
+        net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
+                += net.lp3_x[1897 + r];
+        }
+        snnc_runtime::decode::encode(
+            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+            &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+            &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+        );
+        for r in 0..200 {
+            net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                += E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
+                    * net.lp3_x[1898 + r];
+        }
+        E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
+            .step(
+                &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v,
+                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r,
+                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out,
+                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
+            &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+            &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[2098 + r] = net
+                .e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].xi (ensemble, 500 neurons)
+    {
+        net.e26_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
+        for r in 0..1 {
+            net.e26_reflexes_control_right_hand_thumb_flexion_xi_in[r]
+                += net.lp3_x[2100 + r];
+        }
+        for r in 0..1 {
+            net.e26_reflexes_control_right_hand_thumb_flexion_xi_in[r]
+                += net.lp3_x[2101 + r];
+        }
+        snnc_runtime::decode::encode(
+            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
+            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
+            &net.e26_reflexes_control_right_hand_thumb_flexion_xi_in,
+            &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_j,
+        );
+        for r in 0..500 {
+            net.e26_reflexes_control_right_hand_thumb_flexion_xi_j[r]
+                += E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r]
+                    * net.lp3_x[2102 + r];
+        }
+        E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF
+            .step(
+                &net.e26_reflexes_control_right_hand_thumb_flexion_xi_j,
+                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_v,
+                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_r,
+                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_out,
+                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS,
+            &net.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
+            &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[2602 + r] = net
+                .e26_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
+        }
+        {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::spikes_scaled(
+                &net.c147_wts,
+                &net.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
+                1000.0f64,
+                &mut acc,
+            );
+            for r in 0..1 {
+                net.lp3_u[2603 + r] = acc[r];
+            }
+        }
+        for r in 0..1 {
+            net.lp3_u[2604 + r] = net
+                .e26_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 500 neurons)
+    {
+        net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                += net.lp3_x[2608 + r];
+        }
+        for r in 0..2 {
+            net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                += net
+                    .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                    .read()[r];
+        }
+        snnc_runtime::decode::encode(
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+            &net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in,
+            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_j,
+        );
+        E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
+            .step(
+                &net.e27_reflexes_contact_right_hand_index_finger_distal_motion_j,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_v,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_out,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
+            &net.e27_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[2610 + r] = net
+                .e27_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
+        }
+        for r in 0..200 {
+            net.lp3_u[2614 + r] = net
+                .e27_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].inter (ensemble, 200 neurons)
+    {
+        net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp3_x[2612 + r];
+        }
+        for r in 0..1 {
+            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp3_x[2613 + r];
+        }
+        snnc_runtime::decode::encode(
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+            &net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in,
+            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j,
+        );
+        for r in 0..200 {
+            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                += E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[2614 + r];
+        }
+        for r in 0..200 {
+            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                += E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[2814 + r];
+        }
+        E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
+            .step(
+                &net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_v,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_out,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
+            &net.e28_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[3014 + r] = net
+                .e28_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
+    {
+        net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
+                += net.lp3_x[3019 + r];
+        }
+        snnc_runtime::decode::encode(
+            E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+            E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+            &net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+            &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+        );
+        for r in 0..200 {
+            net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                += E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
+                    * net.lp3_x[3020 + r];
+        }
+        E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
+            .step(
+                &net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_v,
+                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_r,
+                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_out,
+                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
+            &net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+            &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[3220 + r] = net
+                .e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].xi (ensemble, 500 neurons)
+    {
+        net.e30_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
+        for r in 0..1 {
+            net.e30_reflexes_control_right_hand_index_finger_distal_xi_in[r]
+                += net.lp3_x[3222 + r];
+        }
+        for r in 0..1 {
+            net.e30_reflexes_control_right_hand_index_finger_distal_xi_in[r]
+                += net.lp3_x[3223 + r];
+        }
+        snnc_runtime::decode::encode(
+            E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
+            E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
+            &net.e30_reflexes_control_right_hand_index_finger_distal_xi_in,
+            &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_j,
+        );
+        for r in 0..500 {
+            net.e30_reflexes_control_right_hand_index_finger_distal_xi_j[r]
+                += E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
+                    * net.lp3_x[3224 + r];
+        }
+        E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF
+            .step(
+                &net.e30_reflexes_control_right_hand_index_finger_distal_xi_j,
+                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_v,
+                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_r,
+                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_out,
+                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS,
+            &net.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
+            &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[3724 + r] = net
+                .e30_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
+        }
+        {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::spikes_scaled(
+                &net.c173_wts,
+                &net.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
+                1000.0f64,
+                &mut acc,
+            );
+            for r in 0..1 {
+                net.lp3_u[3725 + r] = acc[r];
+            }
+        }
+        for r in 0..1 {
+            net.lp3_u[3726 + r] = net
+                .e30_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 500 neurons)
+    {
+        net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                += net.lp3_x[3730 + r];
+        }
+        for r in 0..2 {
+            net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                += net
+                    .c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .read()[r];
+        }
+        snnc_runtime::decode::encode(
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+            &net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+            &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+        );
+        E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
+            .step(
+                &net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_v,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &mut net
+                    .e31_reflexes_contact_right_hand_index_finger_proximal_motion_out,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+            &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[3732 + r] = net
+                .e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
+        }
+        for r in 0..200 {
+            net.lp3_u[3736 + r] = net
+                .e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
+    {
+        net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp3_x[3734 + r];
+        }
+        for r in 0..1 {
+            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp3_x[3735 + r];
+        }
+        snnc_runtime::decode::encode(
+            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+            &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+        );
+        for r in 0..200 {
+            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[3736 + r];
+        }
+        for r in 0..200 {
+            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[3936 + r];
+        }
+        E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
+            .step(
+                &net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_v,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_out,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
+            &net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+            &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[4136 + r] = net
+                .e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
+    {
+        net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
+                += net.lp3_x[4141 + r];
+        }
+        snnc_runtime::decode::encode(
+            E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+            E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+            &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+        );
+        for r in 0..200 {
+            net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                += E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
+                    * net.lp3_x[4142 + r];
+        }
+        E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
+            .step(
+                &net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
+                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
+                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+            &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[4342 + r] = net
+                .e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].xi (ensemble, 500 neurons)
+    {
+        net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
+        for r in 0..1 {
+            net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+                += net.lp3_x[4344 + r];
+        }
+        for r in 0..1 {
+            net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+                += net.lp3_x[4345 + r];
+        }
+        snnc_runtime::decode::encode(
+            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
+            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
+            &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in,
+            &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_j,
+        );
+        for r in 0..500 {
+            net.e34_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
+                += E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
+                    * net.lp3_x[4346 + r];
+        }
+        E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF
+            .step(
+                &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_j,
+                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_v,
+                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_r,
+                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_out,
+                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS,
+            &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+            &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[4846 + r] = net
+                .e34_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
+        }
+        {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::spikes_scaled(
+                &net.c199_wts,
+                &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+                1000.0f64,
+                &mut acc,
+            );
+            for r in 0..1 {
+                net.lp3_u[4847 + r] = acc[r];
+            }
+        }
+        for r in 0..1 {
+            net.lp3_u[4848 + r] = net
+                .e34_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 500 neurons)
+    {
+        net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+                += net.lp3_x[4852 + r];
+        }
+        for r in 0..2 {
+            net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+                += net
+                    .c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+                    .read()[r];
+        }
+        snnc_runtime::decode::encode(
+            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+            &net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+            &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+        );
+        E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
+            .step(
+                &net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
+                &mut net
+                    .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
+                &mut net
+                    .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+            &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[4854 + r] = net
+                .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
+        }
+        for r in 0..200 {
+            net.lp3_u[4858 + r] = net
+                .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
+                + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
+    {
+        net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp3_x[4856 + r];
+        }
+        for r in 0..1 {
+            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp3_x[4857 + r];
+        }
+        snnc_runtime::decode::encode(
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+            &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+        );
+        for r in 0..200 {
+            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[4858 + r];
+        }
+        for r in 0..200 {
+            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[5058 + r];
+        }
+        E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
+            .step(
+                &net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &mut net
+                    .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
+            &net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+            &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[5258 + r] = net
+                .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
+    {
+        net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
+                += net.lp3_x[5263 + r];
+        }
+        snnc_runtime::decode::encode(
+            E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+            E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+            &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+        );
+        for r in 0..200 {
+            net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                += E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                    * net.lp3_x[5264 + r];
+        }
+        E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
+            .step(
+                &net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
+                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
+                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+            &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[5464 + r] = net
+                .e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (ensemble, 500 neurons)
+    {
+        net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
+        for r in 0..1 {
+            net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
+                += net.lp3_x[5466 + r];
+        }
+        for r in 0..1 {
+            net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
+                += net.lp3_x[5467 + r];
+        }
+        snnc_runtime::decode::encode(
+            E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
+            E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
+            &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in,
+            &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j,
+        );
+        for r in 0..500 {
+            net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
+                += E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
+                    * net.lp3_x[5468 + r];
+        }
+        E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF
+            .step(
+                &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j,
+                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_v,
+                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_r,
+                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_out,
+                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS,
+            &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+            &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[5968 + r] = net
+                .e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
+        }
+        {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::spikes_scaled(
+                &net.c225_wts,
+                &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+                1000.0f64,
+                &mut acc,
+            );
+            for r in 0..1 {
+                net.lp3_u[5969 + r] = acc[r];
+            }
+        }
+        for r in 0..1 {
+            net.lp3_u[5970 + r] = net
+                .e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 500 neurons)
+    {
+        net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net.lp3_x[5974 + r];
+        }
+        for r in 0..2 {
+            net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net
+                    .c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                    .read()[r];
+        }
+        snnc_runtime::decode::encode(
+            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+            &net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+            &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+        );
+        E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
+            .step(
+                &net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_v,
+                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_out,
+                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
+            &net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[5976 + r] = net
+                .e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
+        }
+        for r in 0..200 {
+            net.lp3_u[5980 + r] = net
+                .e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
+    {
+        net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp3_x[5978 + r];
+        }
+        for r in 0..1 {
+            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp3_x[5979 + r];
+        }
+        snnc_runtime::decode::encode(
+            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+            &net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+            &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+        );
+        for r in 0..200 {
+            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                += E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[5980 + r];
+        }
+        for r in 0..200 {
+            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                += E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[6180 + r];
+        }
+        E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
+            .step(
+                &net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_v,
+                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_out,
+                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
+            &net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+            &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[6380 + r] = net
+                .e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (ensemble, 200 neurons)
+    {
+        net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
+                += net.lp3_x[6385 + r];
+        }
+        snnc_runtime::decode::encode(
+            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
+            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
+            &net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
+            &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+        );
+        for r in 0..200 {
+            net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
+                += E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
+                    * net.lp3_x[6386 + r];
+        }
+        E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
+            .step(
+                &net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
+            &net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+            &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[6586 + r] = net
+                .e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Distal].xi (ensemble, 500 neurons)
+    {
+        net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
+        for r in 0..1 {
+            net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
+                += net.lp3_x[6588 + r];
+        }
+        for r in 0..1 {
+            net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
+                += net.lp3_x[6589 + r];
+        }
+        snnc_runtime::decode::encode(
+            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
+            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS,
+            &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in,
+            &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_j,
+        );
+        for r in 0..500 {
+            net.e42_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
+                += E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
+                    * net.lp3_x[6590 + r];
+        }
+        E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF
+            .step(
+                &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_j,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_v,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_r,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_out,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS,
+            &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
+            &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[7090 + r] = net
+                .e42_reflexes_control_right_hand_middle_finger_distal_xi_acc[r];
+        }
+        {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::spikes_scaled(
+                &net.c251_wts,
+                &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
+                1000.0f64,
+                &mut acc,
+            );
+            for r in 0..1 {
+                net.lp3_u[7091 + r] = acc[r];
+            }
+        }
+        for r in 0..1 {
+            net.lp3_u[7092 + r] = net
+                .e42_reflexes_control_right_hand_middle_finger_distal_xi_acc[1 + r];
+        }
+    }
+    // PES of reflexes.control[Right_Hand_Thumb_Flexion].adapt
+    {
+        net.c147_err = [0.0; 1];
+        for r in 0..1 {
+            net.c147_err[r] += net.lp3_x[2604 + r];
+        }
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut net.c147_acts,
+            &net.e26_reflexes_control_right_hand_thumb_flexion_xi_out,
+        );
+        let alpha = <F as snnc_runtime::Real>::from_f64(
+            -net.params.reflexes_control_right_hand_thumb_flexion_learning_rate
+                * 0.001f64 / 500.0f64,
+        );
+        for (col, a) in net.c147_delta.iter_mut().zip(&net.c147_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c147_err) {
+                *d = alpha * *e * *a;
+            }
+        }
+    }
+    // PES of reflexes.control[Right_Hand_Index_Finger_Distal].adapt
+    {
+        net.c173_err = [0.0; 1];
+        for r in 0..1 {
+            net.c173_err[r] += net.lp3_x[3726 + r];
+        }
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut net.c173_acts,
+            &net.e30_reflexes_control_right_hand_index_finger_distal_xi_out,
+        );
+        let alpha = <F as snnc_runtime::Real>::from_f64(
+            -net.params.reflexes_control_right_hand_index_finger_distal_learning_rate
+                * 0.001f64 / 500.0f64,
+        );
+        for (col, a) in net.c173_delta.iter_mut().zip(&net.c173_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c173_err) {
+                *d = alpha * *e * *a;
+            }
+        }
+    }
+    // PES of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt
+    {
+        net.c199_err = [0.0; 1];
+        for r in 0..1 {
+            net.c199_err[r] += net.lp3_x[4848 + r];
+        }
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut net.c199_acts,
+            &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_out,
+        );
+        let alpha = <F as snnc_runtime::Real>::from_f64(
+            -net.params.reflexes_control_right_hand_index_finger_proximal_learning_rate
+                * 0.001f64 / 500.0f64,
+        );
+        for (col, a) in net.c199_delta.iter_mut().zip(&net.c199_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c199_err) {
+                *d = alpha * *e * *a;
+            }
+        }
+    }
+    // PES of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt
+    {
+        net.c225_err = [0.0; 1];
+        for r in 0..1 {
+            net.c225_err[r] += net.lp3_x[5970 + r];
+        }
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut net.c225_acts,
+            &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_out,
+        );
+        let alpha = <F as snnc_runtime::Real>::from_f64(
+            -net.params.reflexes_control_right_hand_middle_finger_proximal_learning_rate
+                * 0.001f64 / 500.0f64,
+        );
+        for (col, a) in net.c225_delta.iter_mut().zip(&net.c225_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c225_err) {
+                *d = alpha * *e * *a;
+            }
+        }
+    }
+    // PES of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt
+    {
+        net.c251_err = [0.0; 1];
+        for r in 0..1 {
+            net.c251_err[r] += net.lp3_x[7092 + r];
+        }
+        snnc_runtime::synapse::lowpass(
+            0.8187307530779818f64,
+            0.18126924692201815f64,
+            &mut net.c251_acts,
+            &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_out,
+        );
+        let alpha = <F as snnc_runtime::Real>::from_f64(
+            -net.params.reflexes_control_right_hand_middle_finger_distal_learning_rate
+                * 0.001f64 / 500.0f64,
+        );
+        for (col, a) in net.c251_delta.iter_mut().zip(&net.c251_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c251_err) {
+                *d = alpha * *e * *a;
+            }
+        }
+    }
+    snnc_runtime::synapse::lowpass(
+        0.951229424500714f64,
+        0.04877057549928599f64,
+        &mut net.lp4_x,
+        &net.lp4_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.8187307530779818f64,
+        0.18126924692201815f64,
+        &mut net.lp3_x,
+        &net.lp3_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.9801986733067553f64,
+        0.0198013266932447f64,
+        &mut net.lp2_x,
+        &net.lp2_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.9048374180359595f64,
+        0.09516258196404043f64,
+        &mut net.lp1_x,
+        &net.lp1_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.9900498337491681f64,
+        0.009950166250831947f64,
+        &mut net.lp0_x,
+        &net.lp0_u,
+    );
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[1488 + r]);
+    net.c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+        .write(&v);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[2610 + r]);
+    net.c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+        .write(&v);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[3732 + r]);
+    net.c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+        .write(&v);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[4854 + r]);
+    net.c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+        .write(&v);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[5976 + r]);
+    net.c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+        .write(&v);
+    // probe `activation`
+    {
+        let raw: [F; 4] = core::array::from_fn(|r| net.inputs.activate[r]);
+        net.probe0_activation = raw;
+    }
+    // probe `commands`
+    {
+        let raw: [F; 9] = core::array::from_fn(|r| net.outputs.command[r]);
+        net.probe1_commands = raw;
+    }
+    // probe `correction`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n72_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+        });
+        net.probe2_correction = raw;
     }
 }
 impl snnc_runtime::Model for Network {
