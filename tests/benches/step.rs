@@ -102,31 +102,29 @@ fn million() {
     text += "probe out = e999 { synapse = 10 ms }\n";
     let file = dir.join("million.snn");
     std::fs::write(&file, text).unwrap();
-    for (precision, name) in [(snnc::codegen::Precision::F32, "f32")] {
-        let out = dir.join(name);
-        let start = Instant::now();
-        snnc::Compiler::new()
-            .precision(precision)
-            .runtime(snnc::codegen::Runtime::Path(root().join("runtime")))
-            .compile_crate(&file, &out)
-            .expect("the million-neuron model compiles");
-        let compile = start.elapsed().as_secs_f64();
-        // Its own workspace: it lives under target/, inside this one.
-        let manifest = std::fs::read_to_string(out.join("Cargo.toml")).unwrap();
-        if !manifest.contains("[workspace]") {
-            std::fs::write(out.join("Cargo.toml"), manifest + "\n[workspace]\n").unwrap();
-        }
-        let _ = std::fs::copy(root().join("Cargo.lock"), out.join("Cargo.lock"));
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "--release", "--offline", "-q"])
-            .current_dir(&out)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success());
-        let bench = Command::new(out.join("target/release/million-replay"))
-            .args(["--steps", "1000", "--bench"])
-            .output()
-            .unwrap();
-        print!("1M-neuron ring ({name}, compiled in {compile:.1} s): {}", String::from_utf8_lossy(&bench.stdout));
+    // f32: the precision a controller of this size would use.
+    let (precision, name) = (snnc::codegen::Precision::F32, "f32");
+    let out = dir.join(name);
+    let start = Instant::now();
+    snnc::Compiler::new()
+        .precision(precision)
+        .runtime(snnc::codegen::Runtime::Path(root().join("runtime")))
+        .compile_crate(&file, &out)
+        .expect("the million-neuron model compiles");
+    let compile = start.elapsed().as_secs_f64();
+    // Its own workspace: it lives under target/, inside this one.
+    let manifest = std::fs::read_to_string(out.join("Cargo.toml")).unwrap();
+    if !manifest.contains("[workspace]") {
+        std::fs::write(out.join("Cargo.toml"), manifest + "\n[workspace]\n").unwrap();
     }
+    let _ = std::fs::copy(root().join("Cargo.lock"), out.join("Cargo.lock"));
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--offline", "-q"])
+        .current_dir(&out)
+        .status()
+        .expect("cargo runs");
+    assert!(status.success());
+    let bench =
+        Command::new(out.join("target/release/million-replay")).args(["--steps", "1000", "--bench"]).output().unwrap();
+    print!("1M-neuron ring ({name}, compiled in {compile:.1} s): {}", String::from_utf8_lossy(&bench.stdout));
 }
