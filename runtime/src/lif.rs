@@ -67,9 +67,9 @@ impl<F: Real> Lif<F> {
     }
 
     /// Step N neurons with input currents `j`; `out` gets spike heights, `spikes` the
-    /// indices of the neurons that spiked, in order. Inlined so it is compiled with the
-    /// caller's target features.
-    #[inline]
+    /// indices of the neurons that spiked, in order. Always inlined, so it is compiled
+    /// with the target features of the caller (the multiversioned step).
+    #[inline(always)]
     pub fn step<const N: usize>(
         &self,
         j: &[F; N],
