@@ -54,3 +54,21 @@ pub fn channel_of(channels: &[Channel], name: &str) -> Option<usize> {
             }
     })
 }
+
+/// The row of an input table in force during step `k` (1-based: the step from
+/// `(k−1)·dt` to `k·dt`). With a time column, the last row whose time is at or before the
+/// step's start (Nengo's `PresentInput` presents row 0 at the first step), with a
+/// tolerance for times written in decimal; without one, row `k−1`, the last row held
+/// after the end. The one rule `snnc simulate` and `replay` both use.
+pub fn row_at(times: Option<&[f64]>, rows: usize, k: u64, dt: f64) -> Option<usize> {
+    if rows == 0 || k == 0 {
+        return None;
+    }
+    match times {
+        Some(ts) => {
+            let t = (k - 1) as f64 * dt + 1e-9 * dt;
+            ts.partition_point(|&x| x <= t).checked_sub(1)
+        }
+        None => Some((k as usize - 1).min(rows - 1)),
+    }
+}

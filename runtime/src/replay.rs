@@ -96,19 +96,9 @@ impl Inputs {
         Ok(Inputs { columns, times: timed.then_some(times), values, rows })
     }
 
-    /// The row in force during step `k` (1-based): the last row whose time is at or
-    /// before the step's start (as `snnc simulate`), or row k−1 without a time column.
+    /// The row in force during step `k` (1-based), by [`crate::model::row_at`].
     pub fn row_at(&self, k: u64, dt: f64) -> Option<&[f64]> {
-        if self.rows == 0 {
-            return None;
-        }
-        let r = match &self.times {
-            Some(ts) => {
-                let t = (k - 1) as f64 * dt + 1e-9 * dt;
-                ts.partition_point(|&x| x <= t).checked_sub(1)?
-            }
-            None => (k as usize - 1).min(self.rows - 1),
-        };
+        let r = crate::model::row_at(self.times.as_deref(), self.rows, k, dt)?;
         let w = self.columns.len();
         self.values.get(r * w..(r + 1) * w)
     }

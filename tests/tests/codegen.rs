@@ -65,7 +65,7 @@ fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
         for (p, probe) in m.probes.iter().enumerate() {
             let data = sim.probe_data(p);
             let want = &data[data.len() - probe.size..];
-            for (i, w) in want.iter().enumerate() {
+            for w in want {
                 assert_eq!(
                     w.to_bits(),
                     got[c].to_bits(),
@@ -73,7 +73,6 @@ fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
                     N::PROBE_COLUMNS[c],
                     got[c]
                 );
-                let _ = i;
                 c += 1;
             }
         }

@@ -34,6 +34,16 @@ pub struct Report {
     pub lowpass_filters: usize,
 }
 
+/// Where the generated items will live.
+#[derive(Debug, Clone)]
+pub struct Layout {
+    /// File name of the constant pool, beside the items' file (`include_bytes!`).
+    pub blob_file: String,
+    /// Gate `Network::boxed` behind the crate's `std` feature (a generated crate); a
+    /// build-script module lives in a std crate and always has it.
+    pub std_feature: bool,
+}
+
 pub struct Network {
     /// Items of the network module (no inner attributes).
     pub items: TokenStream,
@@ -88,6 +98,7 @@ struct Gen<'a, F: Emit> {
     m: &'a Model,
     b: &'a BuiltModel,
     live: Live,
+    layout: &'a Layout,
     pool: Pool,
     fields: Vec<Field>,
     params: Vec<Ident>,
@@ -137,12 +148,13 @@ fn lit(n: usize) -> Literal {
     usize_lit(n)
 }
 
-pub fn generate<F: Emit>(m: &Model, b: &BuiltModel) -> Network {
+pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network {
     let live = live::analyse(m);
     let mut g = Gen::<F> {
         m,
         b,
         live,
+        layout,
         pool: Pool::default(),
         fields: Vec::new(),
         params: unique_idents(m.params.values().map(|p| p.path.as_str())),
@@ -724,7 +736,6 @@ impl<'a, F: Emit> Gen<'a, F> {
                         let n = lit(node.size_in);
                         quote! {
                             let x: [f64; #n] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(self.#input[i]));
-                            let _ = &x;
                             #(#stmts)*
                         }
                     }
@@ -742,6 +753,8 @@ impl<'a, F: Emit> Gen<'a, F> {
         let chl = lit(ch);
         let (input, out) = (self.name(obj, "in"), self.name(obj, "out"));
         self.zeros(&out, node.size_out, format!("output of {}", node.path));
+        // Per filter: its state field (and coefficients), and its step on channel `c`.
+        let mut body = Vec::new();
         for (k, f) in chain.iter().enumerate() {
             match design(f, m.dt) {
                 Design::Sections(s) => {
@@ -765,8 +778,13 @@ impl<'a, F: Emit> Gen<'a, F> {
                         ch * s.len() * 2 * Self::fsize(),
                         format!("biquad states of {} (filter {k})", node.path),
                     );
+                    body.push(quote! {
+                        if let Some(zs) = self.#z.get_mut(c) {
+                            for (s, z) in #name.iter().zip(zs.iter_mut()) { v = s.step(z, v); }
+                        }
+                    });
                 }
-                Design::Window { len, .. } => {
+                Design::Window { len, rms } => {
                     let w = self.name(obj, &format!("w{k}"));
                     let l = lit(len);
                     self.field(
@@ -776,33 +794,13 @@ impl<'a, F: Emit> Gen<'a, F> {
                         ch * (len * Self::fsize() + 8),
                         format!("window of {} (filter {k})", node.path),
                     );
-                }
-                Design::Integrate => {
-                    let a = self.name(obj, &format!("acc{k}"));
-                    self.zeros(&a, ch, format!("integrator of {} (filter {k})", node.path));
-                }
-            }
-        }
-        let mut body = Vec::new();
-        for (k, f) in chain.iter().enumerate() {
-            match design(f, m.dt) {
-                Design::Sections(_) => {
-                    let name = self.static_name(obj, &format!("BQ{k}"));
-                    let z = self.name(obj, &format!("z{k}"));
-                    body.push(quote! {
-                        if let Some(zs) = self.#z.get_mut(c) {
-                            for (s, z) in #name.iter().zip(zs.iter_mut()) { v = s.step(z, v); }
-                        }
-                    });
-                }
-                Design::Window { rms, .. } => {
-                    let w = self.name(obj, &format!("w{k}"));
                     body.push(quote! {
                         if let Some(w) = self.#w.get_mut(c) { v = w.step(v, #rms); }
                     });
                 }
                 Design::Integrate => {
                     let a = self.name(obj, &format!("acc{k}"));
+                    self.zeros(&a, ch, format!("integrator of {} (filter {k})", node.path));
                     let dt = self.dt.lit();
                     body.push(quote! {
                         if let Some(a) = self.#a.get_mut(c) { v = snnc_runtime::filters::integrate(a, #dt, v); }
@@ -923,7 +921,6 @@ impl<'a, F: Emit> Gen<'a, F> {
                 let nin = lit(conn.pre.size);
                 stmts.push(quote! {
                     let xf: [f64; #nin] = pre.map(snnc_runtime::Real::to_f64);
-                    let _ = &xf;
                     let pre: [F; #cl] = [#(#items),*];
                 });
             }
@@ -1105,7 +1102,6 @@ impl<'a, F: Emit> Gen<'a, F> {
             let val = format_ident!("probe{}_{}", i, ident_from(&p.name));
             self.zeros(&val, p.size, format!("value of probe `{}` this step", p.name));
             let raw = format_ident!("raw");
-            let sl = lit(p.size);
             let mut code = Vec::new();
             if let Some(f) = self.fused_probes.get(&i) {
                 let acc = self.name(p.obj, "acc");
@@ -1147,7 +1143,6 @@ impl<'a, F: Emit> Gen<'a, F> {
                     });
                 }
             }
-            let _ = sl;
             let doc = format!("@ probe `{}`", p.name);
             self.record.push(quote!(#[doc = #doc] { #(#code)* }));
         }
@@ -1247,14 +1242,21 @@ impl<'a, F: Emit> Gen<'a, F> {
             })
             .collect();
         let probe_chain = probe_vals.iter().fold(quote!(core::iter::empty::<&F>()), |acc, p| quote!(#acc.chain(#p)));
-        let probe_getters = m.probes.iter().enumerate().map(|(i, p)| {
-            let v = format_ident!("probe{}_{}", i, ident_from(&p.name));
-            let getter = format_ident!("probe_{}", ident_from(&p.name));
-            let l = lit(p.size);
-            let doc = format!(" Probe `{}` ({:?} of `{}`) this step.", p.name, p.what, m.obj_path(p.obj));
-            quote!(#[doc = #doc] pub fn #getter(&self) -> &[F; #l] { &self.#v })
-        });
-        let probe_getters: Vec<TokenStream> = dedup_getters(probe_getters.collect());
+        // One getter per probe name (two probes whose names map to one identifier: the first).
+        let mut getter_names = std::collections::HashSet::new();
+        let probe_getters: Vec<TokenStream> = m
+            .probes
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| getter_names.insert(ident_from(&p.name)))
+            .map(|(i, p)| {
+                let v = format_ident!("probe{}_{}", i, ident_from(&p.name));
+                let getter = format_ident!("probe_{}", ident_from(&p.name));
+                let l = lit(p.size);
+                let doc = format!(" Probe `{}` ({:?} of `{}`) this step.", p.name, p.what, m.obj_path(p.obj));
+                quote!(#[doc = #doc] pub fn #getter(&self) -> &[F; #l] { &self.#v })
+            })
+            .collect();
         self.report.constant_bytes = self.pool.bytes.len();
         let state_fields = self.fields.iter().map(|f| {
             let (n, t, d) = (&f.name, &f.ty, format!(" {} ({} bytes)", f.doc, f.bytes));
@@ -1279,11 +1281,12 @@ impl<'a, F: Emit> Gen<'a, F> {
         let (pes_apply, objects, learn, update, lines, record) =
             (&self.pes_apply, &self.objects, &self.learn, &self.update, &self.update_lines, &self.record);
         let n_probe = lit(probe_cols.len());
+        let blob_file = &self.layout.blob_file;
+        let boxed_gate = if self.layout.std_feature { quote!(#[cfg(feature = "std")]) } else { quote!() };
         let step_body = self_to(
             quote! {
                 self.steps += 1;
                 let t = self.steps as f64 * DT;
-                let _ = t;
                 #(#pes_apply)*
                 #(#objects)*
                 #(#learn)*
@@ -1308,7 +1311,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             compile_error!("the constant pool is little-endian");
 
             static BLOB: snnc_runtime::blob::Aligned<[u8; #blob_len]> =
-                snnc_runtime::blob::Aligned(*include_bytes!("constants.bin"));
+                snnc_runtime::blob::Aligned(*include_bytes!(#blob_file));
 
             #(#statics)*
 
@@ -1367,7 +1370,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                 }
 
                 /// A network in its initial state, built on the heap.
-                #[cfg(feature = "std")]
+                #boxed_gate
                 pub fn boxed() -> std::boxed::Box<Network> {
                     let mut n = snnc_runtime::zeroed::boxed_zeroed::<Network>();
                     n.reset();
@@ -1457,17 +1460,6 @@ fn self_to(tokens: TokenStream, name: &str) -> TokenStream {
                 TokenTree::Group(n)
             }
             other => other,
-        })
-        .collect()
-}
-
-fn dedup_getters(g: Vec<TokenStream>) -> Vec<TokenStream> {
-    let mut seen = std::collections::HashSet::new();
-    g.into_iter()
-        .filter(|t| {
-            let s = t.to_string();
-            let name = s.split("pub fn").nth(1).and_then(|r| r.split('(').next()).unwrap_or("").trim().to_string();
-            seen.insert(name)
         })
         .collect()
 }

@@ -1,7 +1,7 @@
 //! Streaming filters for filter nodes: biquad sections (RBJ cookbook, bilinear
 //! transform with pre-warping), running RMS and mean over a window, and an integrator.
 
-use super::real::Real;
+use super::Real;
 use crate::ir::Filter;
 use std::f64::consts::PI;
 

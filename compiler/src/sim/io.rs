@@ -140,24 +140,10 @@ pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTabl
 }
 
 impl InputTable {
-    /// The row in force during step `k` (1-based; the step from `(k−1)·dt` to `k·dt`),
-    /// if any: the last row whose time is at or before the step's start, as Nengo's
-    /// `PresentInput` presents row 0 at the first step.
+    /// The row in force during step `k` (1-based), by the rule the generated `replay`
+    /// binary shares ([`snnc_runtime::model::row_at`]).
     pub fn row_at(&self, k: u64, dt: f64) -> Option<&[f64]> {
-        if self.rows == 0 {
-            return None;
-        }
-        let r = match &self.times {
-            // With a tolerance for times written in decimal.
-            Some(ts) => {
-                let t = (k - 1) as f64 * dt + 1e-9 * dt;
-                match ts.partition_point(|&x| x <= t) {
-                    0 => return None,
-                    n => n - 1,
-                }
-            }
-            None => (k as usize - 1).min(self.rows - 1),
-        };
+        let r = snnc_runtime::model::row_at(self.times.as_deref(), self.rows, k, dt)?;
         let w = self.columns.len();
         Some(&self.values[r * w..(r + 1) * w])
     }

@@ -24,13 +24,14 @@
 
 pub mod filters;
 pub mod io;
-pub mod real;
 pub mod train;
 
 use crate::ir::{self, Model, NeuronType, NodeKind, ObjRef, Port, ProbeWhat, Synapse, Target};
 use crate::nef::BuiltModel;
 use filters::FilterState;
-pub use real::Real;
+/// The precisions (f64, Nengo-exact; f32): the runtime's trait, so the simulator and
+/// generated code share one libm-backed definition.
+pub use snnc_runtime::Real;
 
 /// Coefficients of a synapse at step `dt`.
 #[derive(Debug, Clone, Copy)]

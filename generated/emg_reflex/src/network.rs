@@ -1431,7 +1431,6 @@ impl Network {
 fn step_body(net: &mut Network) {
     net.steps += 1;
     let t = net.steps as f64 * DT;
-    let _ = t;
     // emg (node)
     {
         {
@@ -1513,7 +1512,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n8_reflexes_osc_thumb_kick_in[i],
         ));
-        let _ = &x;
         net.n8_reflexes_osc_thumb_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -1586,7 +1584,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n13_reflexes_osc_index_kick_in[i],
         ));
-        let _ = &x;
         net.n13_reflexes_osc_index_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -1659,7 +1656,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n18_reflexes_osc_middle_kick_in[i],
         ));
-        let _ = &x;
         net.n18_reflexes_osc_middle_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -1732,7 +1728,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n23_reflexes_osc_ring_kick_in[i],
         ));
-        let _ = &x;
         net.n23_reflexes_osc_ring_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -1805,7 +1800,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n28_reflexes_osc_pinky_kick_in[i],
         ));
-        let _ = &x;
         net.n28_reflexes_osc_pinky_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );

@@ -2064,13 +2064,11 @@ impl Network {
 fn step_body(net: &mut Network) {
     net.steps += 1;
     let t = net.steps as f64 * DT;
-    let _ = t;
     // target (node)
     {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
@@ -2085,7 +2083,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
@@ -2100,7 +2097,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
@@ -2115,7 +2111,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
@@ -2130,7 +2125,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
@@ -2145,7 +2139,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
@@ -2160,7 +2153,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
@@ -2175,7 +2167,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
@@ -2190,7 +2181,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
@@ -2205,7 +2195,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
@@ -2220,7 +2209,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
@@ -2235,7 +2223,6 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let _ = &xf;
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
@@ -2473,7 +2460,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n4_start_pose_right_arm_shoulder_pitch_in[i],
         ));
-        let _ = &x;
         net.n4_start_pose_right_arm_shoulder_pitch_out[0] = <F as snnc_runtime::Real>::from_f64(
             0.0f64,
         );
@@ -2710,7 +2696,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n6_start_pose_right_arm_shoulder_roll_in[i],
         ));
-        let _ = &x;
         net.n6_start_pose_right_arm_shoulder_roll_out[0] = <F as snnc_runtime::Real>::from_f64(
             0.1f64,
         );
@@ -2923,7 +2908,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n8_start_pose_right_arm_elbow_in[i],
         ));
-        let _ = &x;
         net.n8_start_pose_right_arm_elbow_out[0] = <F as snnc_runtime::Real>::from_f64(
             0.3f64,
         );
@@ -2959,7 +2943,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n2_motion_generation_go_cue_in[i],
         ));
-        let _ = &x;
         net.n2_motion_generation_go_cue_out[0] = <F as snnc_runtime::Real>::from_f64(
             (if f64::from(f64::from(t >= 0.1f64) != 0.0 && f64::from(t < 0.11f64) != 0.0)
                 != 0.0

@@ -728,7 +728,6 @@ impl Network {
 fn step_body(net: &mut Network) {
     net.steps += 1;
     let t = net.steps as f64 * DT;
-    let _ = t;
     // emg (node)
     {
         {
@@ -858,7 +857,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n4_features_e_in[i],
         ));
-        let _ = &x;
         net.n4_features_e_out[0] = <F as snnc_runtime::Real>::from_f64(x[0]);
         net.n4_features_e_out[1] = <F as snnc_runtime::Real>::from_f64(x[1]);
         net.n4_features_e_out[2] = <F as snnc_runtime::Real>::from_f64(x[2]);
@@ -934,7 +932,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n5_regression_nmf_drives_in[i],
         ));
-        let _ = &x;
         net.n5_regression_nmf_drives_out[0] = <F as snnc_runtime::Real>::from_f64(x[0]);
         net.n5_regression_nmf_drives_out[1] = <F as snnc_runtime::Real>::from_f64(x[1]);
         {
@@ -958,7 +955,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n6_regression_nmf_in[i],
         ));
-        let _ = &x;
         net.n6_regression_nmf_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::min(f64::max(((1.0f64 * x[1]) - (0.5f64 * x[0])), 0.0f64), 1.0f64),
         );
@@ -973,7 +969,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n7_regression_ae_latent_in[i],
         ));
-        let _ = &x;
         net.n7_regression_ae_latent_out[0] = <F as snnc_runtime::Real>::from_f64(
             (1.0f64
                 / (1.0f64
@@ -1015,7 +1010,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 2] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n8_regression_ae_in[i],
         ));
-        let _ = &x;
         net.n8_regression_ae_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::min(f64::max(((1.6f64 * (x[1] - x[0])) + 0.1f64), 0.0f64), 1.0f64),
         );
@@ -1030,7 +1024,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n10_regression_hidden_0_in[i],
         ));
-        let _ = &x;
         net.n10_regression_hidden_0_out[0] = <F as snnc_runtime::Real>::from_f64(
             libm::tanh(
                 ((((((((((-0.2887f64) * x[0]) + ((-0.4507f64) * x[1]))
@@ -1060,7 +1053,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n11_regression_hidden_1_in[i],
         ));
-        let _ = &x;
         net.n11_regression_hidden_1_out[0] = <F as snnc_runtime::Real>::from_f64(
             libm::tanh(
                 (((((((((1.1034f64 * x[0]) + (1.2585f64 * x[1])) + (1.0541f64 * x[2]))
@@ -1090,7 +1082,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n12_regression_hidden_2_in[i],
         ));
-        let _ = &x;
         net.n12_regression_hidden_2_out[0] = <F as snnc_runtime::Real>::from_f64(
             libm::tanh(
                 ((((((((((-0.3485f64) * x[0]) + ((-0.0377f64) * x[1]))
@@ -1120,7 +1111,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n13_regression_hidden_3_in[i],
         ));
-        let _ = &x;
         net.n13_regression_hidden_3_out[0] = <F as snnc_runtime::Real>::from_f64(
             libm::tanh(
                 ((((((((((-0.1518f64) * x[0]) + ((-0.1984f64) * x[1]))
@@ -1150,7 +1140,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 8] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n14_regression_hidden_4_in[i],
         ));
-        let _ = &x;
         net.n14_regression_hidden_4_out[0] = <F as snnc_runtime::Real>::from_f64(
             libm::tanh(
                 (((((((((0.2197f64 * x[0]) + ((-0.5355f64) * x[1]))
@@ -1196,7 +1185,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n9_regression_softdtw_in[i],
         ));
-        let _ = &x;
         net.n9_regression_softdtw_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::min(f64::max((x[0] + 0.3f64), 0.0f64), 1.0f64),
         );

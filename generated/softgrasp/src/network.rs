@@ -5457,7 +5457,6 @@ impl Network {
 fn step_body(net: &mut Network) {
     net.steps += 1;
     let t = net.steps as f64 * DT;
-    let _ = t;
     // activate (node)
     {
         {
@@ -5774,7 +5773,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n10_primitives_hand_cylinder_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n10_primitives_hand_cylinder_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -5923,7 +5921,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n17_primitives_hand_pinch_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n17_primitives_hand_pinch_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -6074,7 +6071,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n24_primitives_hand_sphere_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n24_primitives_hand_sphere_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -6223,7 +6219,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n31_primitives_hand_rest_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n31_primitives_hand_rest_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -6652,7 +6647,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n50_reflexes_contact_right_hand_thumb_flexion_one_in[i],
         ));
-        let _ = &x;
         net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6713,7 +6707,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
         ));
-        let _ = &x;
         net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6964,7 +6957,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n64_reflexes_target_right_hand_thumb_flexion_in[i],
         ));
-        let _ = &x;
         net.n64_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_thumb_flexion,
         );
@@ -7075,7 +7067,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n69_reflexes_contact_right_hand_index_finger_distal_one_in[i],
         ));
-        let _ = &x;
         net.n69_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -7136,7 +7127,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n72_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
         ));
-        let _ = &x;
         net.n72_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -7391,7 +7381,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n83_reflexes_target_right_hand_index_finger_distal_in[i],
         ));
-        let _ = &x;
         net.n83_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_distal,
         );
@@ -7502,7 +7491,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n88_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
         ));
-        let _ = &x;
         net.n88_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -7563,7 +7551,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
         ));
-        let _ = &x;
         net.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -7818,7 +7805,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n102_reflexes_target_right_hand_index_finger_proximal_in[i],
         ));
-        let _ = &x;
         net.n102_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_proximal,
         );
@@ -7933,7 +7919,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n107_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
         ));
-        let _ = &x;
         net.n107_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -7994,7 +7979,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
         ));
-        let _ = &x;
         net.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -8259,7 +8243,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n121_reflexes_target_right_hand_middle_finger_proximal_in[i],
         ));
-        let _ = &x;
         net.n121_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_proximal,
         );
@@ -8370,7 +8353,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n126_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
         ));
-        let _ = &x;
         net.n126_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -8431,7 +8413,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
         ));
-        let _ = &x;
         net.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -8686,7 +8667,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n140_reflexes_target_right_hand_middle_finger_distal_in[i],
         ));
-        let _ = &x;
         net.n140_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_distal,
         );

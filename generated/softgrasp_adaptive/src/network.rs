@@ -4341,7 +4341,6 @@ impl Network {
 fn step_body(net: &mut Network) {
     net.steps += 1;
     let t = net.steps as f64 * DT;
-    let _ = t;
     for (w, d) in net.c147_wts.iter_mut().flatten().zip(net.c147_delta.iter().flatten())
     {
         *w += *d;
@@ -4678,7 +4677,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n10_primitives_hand_cylinder_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n10_primitives_hand_cylinder_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -4827,7 +4825,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n17_primitives_hand_pinch_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n17_primitives_hand_pinch_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -4978,7 +4975,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n24_primitives_hand_sphere_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n24_primitives_hand_sphere_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -5127,7 +5123,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 1] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n31_primitives_hand_rest_osc_kick_in[i],
         ));
-        let _ = &x;
         net.n31_primitives_hand_rest_osc_kick_out[0] = <F as snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
@@ -5556,7 +5551,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n50_reflexes_contact_right_hand_thumb_flexion_one_in[i],
         ));
-        let _ = &x;
         net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -5617,7 +5611,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
         ));
-        let _ = &x;
         net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -5744,7 +5737,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n59_reflexes_target_right_hand_thumb_flexion_in[i],
         ));
-        let _ = &x;
         net.n59_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_thumb_flexion,
         );
@@ -5855,7 +5847,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n64_reflexes_contact_right_hand_index_finger_distal_one_in[i],
         ));
-        let _ = &x;
         net.n64_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -5916,7 +5907,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
         ));
-        let _ = &x;
         net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6043,7 +6033,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n73_reflexes_target_right_hand_index_finger_distal_in[i],
         ));
-        let _ = &x;
         net.n73_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_distal,
         );
@@ -6154,7 +6143,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n78_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
         ));
-        let _ = &x;
         net.n78_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6215,7 +6203,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
         ));
-        let _ = &x;
         net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6343,7 +6330,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n87_reflexes_target_right_hand_index_finger_proximal_in[i],
         ));
-        let _ = &x;
         net.n87_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_proximal,
         );
@@ -6455,7 +6441,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
         ));
-        let _ = &x;
         net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6516,7 +6501,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
         ));
-        let _ = &x;
         net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6644,7 +6628,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n101_reflexes_target_right_hand_middle_finger_proximal_in[i],
         ));
-        let _ = &x;
         net.n101_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_proximal,
         );
@@ -6755,7 +6738,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n106_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
         ));
-        let _ = &x;
         net.n106_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6816,7 +6798,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
         ));
-        let _ = &x;
         net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
@@ -6944,7 +6925,6 @@ fn step_body(net: &mut Network) {
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
             net.n115_reflexes_target_right_hand_middle_finger_distal_in[i],
         ));
-        let _ = &x;
         net.n115_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_distal,
         );
