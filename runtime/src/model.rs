@@ -23,6 +23,10 @@ pub trait Model: Zeroable {
     /// Neurons in the model (before unused objects were dropped).
     const NEURONS: usize;
     const INPUT_CHANNELS: &'static [Channel];
+    /// Every output component, in the order of `output_values` (`input` names the output).
+    const OUTPUT_CHANNELS: &'static [Channel];
+    /// Run-time parameters (`param` paths in the model), in the order of `set_param`.
+    const PARAMS: &'static [&'static str];
     /// Probe CSV columns after `t`: `name` for size 1, else `name[i]`.
     const PROBE_COLUMNS: &'static [&'static str];
     /// Back to the state after the build (parameters keep their values).
@@ -31,8 +35,12 @@ pub trait Model: Zeroable {
     fn init(&mut self);
     /// Set channel `ch` of `INPUT_CHANNELS`; it holds until set again.
     fn set_channel(&mut self, ch: usize, value: f64);
+    /// Set parameter `i` of `PARAMS`; it holds until set again (`reset` keeps it).
+    fn set_param(&mut self, i: usize, value: f64);
     /// Advance one step.
     fn advance(&mut self);
+    /// The outputs after the last step, `OUTPUT_CHANNELS.len()` of them.
+    fn output_values(&self, out: &mut [f64]);
     /// This step's probe values, `PROBE_COLUMNS.len()` of them.
     fn probe_values(&self, out: &mut [f64]);
 }

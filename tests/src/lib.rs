@@ -1,2 +1,3 @@
 //! Helpers shared by the workspace tests.
+pub mod closed_loop;
 pub mod random_model;

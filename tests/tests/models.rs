@@ -21,21 +21,24 @@ fn group<'r>(r: &'r snnc::inspect::Report, path: &str) -> &'r snnc::inspect::Cou
 #[test]
 fn softgrasp_has_the_papers_sizes() {
     // Seed 001, Sec. III-D: primitives 22 ensembles / 4 400 neurons; reflexes with the
-    // classical PI controller 36 / 20 700.
+    // classical PI controller 36 / 20 700. Here 41 ensembles: each of the five contact
+    // detectors has a 100-neuron joint-speed ensemble taken from its motion ensemble
+    // (lib/contact.snn), so the neuron total stays the paper's.
     let r = report("softgrasp.snn");
     let p = group(&r, "primitives");
     assert_eq!((p.ensembles, p.neurons), (22, 4400));
     let x = group(&r, "reflexes");
-    assert_eq!((x.ensembles, x.neurons), (36, 20700));
+    assert_eq!((x.ensembles, x.neurons), (41, 20700));
     assert_eq!(r.outputs[0].labels.as_ref().unwrap().len(), 9, "the SVH's nine joints");
 }
 
 #[test]
 fn adaptive_softgrasp_has_the_papers_sizes() {
-    // Adaptive controller variant: 21 ensembles / 7 350 neurons, PES online.
+    // Adaptive controller variant: 21 ensembles / 7 350 neurons, PES online (here 26:
+    // the five joint-speed ensembles, as above).
     let r = report("softgrasp_adaptive.snn");
     let x = group(&r, "reflexes");
-    assert_eq!((x.ensembles, x.neurons), (21, 7350));
+    assert_eq!((x.ensembles, x.neurons), (26, 7350));
     assert!(x.learning_connections > 0);
     assert_eq!(group(&r, "primitives").neurons, 4400);
 }

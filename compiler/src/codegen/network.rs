@@ -1231,6 +1231,31 @@ impl<'a, F: Emit> Gen<'a, F> {
             });
             start += n.size_out;
         }
+        let mut out_channels = Vec::new();
+        let mut out_values = Vec::new();
+        for (id, n) in m.outputs() {
+            let labels = match &n.kind {
+                NodeKind::Output { labels, .. } => labels.clone(),
+                _ => None,
+            };
+            for k in 0..n.size_out {
+                let (output, size, index) = (&n.path, lit(n.size_out), lit(k));
+                let label = match labels.as_ref().and_then(|l| l.get(k)) {
+                    Some(l) => quote!(Some(#l)),
+                    None => quote!(None),
+                };
+                out_channels
+                    .push(quote!(snnc_runtime::Channel { input: #output, size: #size, index: #index, label: #label }));
+            }
+            let f = format_ident!("{}", io_field(m, id));
+            out_values.push(quote!(self.outputs.#f.iter()));
+        }
+        let out_chain = out_values.iter().fold(quote!(core::iter::empty::<&F>()), |acc, p| quote!(#acc.chain(#p)));
+        let param_paths = m.params.values().map(|p| p.path.as_str());
+        let param_arms = self.params.iter().enumerate().map(|(i, id)| {
+            let i = lit(i);
+            quote!(#i => self.params.#id = value,)
+        });
         let probe_cols: Vec<String> = crate::sim::io::probe_columns(m).into_iter().skip(1).collect();
         let probe_vals: Vec<TokenStream> = m
             .probes
@@ -1426,6 +1451,8 @@ impl<'a, F: Emit> Gen<'a, F> {
                 const DT: f64 = DT;
                 const NEURONS: usize = #neurons;
                 const INPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[#(#channels),*];
+                const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[#(#out_channels),*];
+                const PARAMS: &'static [&'static str] = &[#(#param_paths),*];
                 const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
                 fn reset(&mut self) { Network::reset(self) }
                 fn init(&mut self) {
@@ -1438,7 +1465,18 @@ impl<'a, F: Emit> Gen<'a, F> {
                         _ => {}
                     }
                 }
+                fn set_param(&mut self, i: usize, value: f64) {
+                    match i {
+                        #(#param_arms)*
+                        _ => {}
+                    }
+                }
                 fn advance(&mut self) { self.step(); }
+                fn output_values(&self, out: &mut [f64]) {
+                    for (o, v) in out.iter_mut().zip(#out_chain) {
+                        *o = snnc_runtime::Real::to_f64(*v);
+                    }
+                }
                 fn probe_values(&self, out: &mut [f64]) { Network::probe_values(self, out) }
             }
         };

@@ -2575,6 +2575,51 @@ impl snnc_runtime::Model for Network {
             label: None,
         },
     ];
+    const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "command",
+            size: 7,
+            index: 0,
+            label: Some("Right_Hand_Thumb_Flexion"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 7,
+            index: 1,
+            label: Some("Right_Hand_Index_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 7,
+            index: 2,
+            label: Some("Right_Hand_Index_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 7,
+            index: 3,
+            label: Some("Right_Hand_Middle_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 7,
+            index: 4,
+            label: Some("Right_Hand_Middle_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 7,
+            index: 5,
+            label: Some("Right_Hand_Ring_Finger"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 7,
+            index: 6,
+            label: Some("Right_Hand_Pinky"),
+        },
+    ];
+    const PARAMS: &'static [&'static str] = &[];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -2598,8 +2643,21 @@ impl snnc_runtime::Model for Network {
             _ => {}
         }
     }
+    fn set_param(&mut self, i: usize, value: f64) {
+        match i {
+            _ => {}
+        }
+    }
     fn advance(&mut self) {
         self.step();
+    }
+    fn output_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(core::iter::empty::<&F>().chain(self.outputs.command.iter()))
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
     }
     fn probe_values(&self, out: &mut [f64]) {
         Network::probe_values(self, out)

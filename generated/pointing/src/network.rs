@@ -3342,6 +3342,27 @@ impl snnc_runtime::Model for Network {
             label: None,
         },
     ];
+    const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "command",
+            size: 3,
+            index: 0,
+            label: Some("right_arm_shoulder_pitch"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 3,
+            index: 1,
+            label: Some("right_arm_shoulder_roll"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 3,
+            index: 2,
+            label: Some("right_arm_elbow"),
+        },
+    ];
+    const PARAMS: &'static [&'static str] = &[];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -3360,8 +3381,21 @@ impl snnc_runtime::Model for Network {
             _ => {}
         }
     }
+    fn set_param(&mut self, i: usize, value: f64) {
+        match i {
+            _ => {}
+        }
+    }
     fn advance(&mut self) {
         self.step();
+    }
+    fn output_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(core::iter::empty::<&F>().chain(self.outputs.command.iter()))
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
     }
     fn probe_values(&self, out: &mut [f64]) {
         Network::probe_values(self, out)

@@ -1564,6 +1564,99 @@ impl snnc_runtime::Model for Network {
             label: Some("ulnar"),
         },
     ];
+    const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 0,
+            label: Some("thumb_rotation"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 1,
+            label: Some("thumb_mcp"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 2,
+            label: Some("thumb_ip"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 3,
+            label: Some("index_abduction"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 4,
+            label: Some("index_mcp"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 5,
+            label: Some("index_pip"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 6,
+            label: Some("middle_abduction"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 7,
+            label: Some("middle_mcp"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 8,
+            label: Some("middle_pip"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 9,
+            label: Some("ring_abduction"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 10,
+            label: Some("ring_mcp"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 11,
+            label: Some("ring_pip"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 12,
+            label: Some("little_abduction"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 13,
+            label: Some("little_mcp"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 15,
+            index: 14,
+            label: Some("little_pip"),
+        },
+    ];
+    const PARAMS: &'static [&'static str] = &[];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -1587,8 +1680,21 @@ impl snnc_runtime::Model for Network {
             _ => {}
         }
     }
+    fn set_param(&mut self, i: usize, value: f64) {
+        match i {
+            _ => {}
+        }
+    }
     fn advance(&mut self) {
         self.step();
+    }
+    fn output_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(core::iter::empty::<&F>().chain(self.outputs.command.iter()))
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
     }
     fn probe_values(&self, out: &mut [f64]) {
         Network::probe_values(self, out)

@@ -5,7 +5,17 @@ pub const DT: f64 = 0.001f64;
 /// The model's name.
 pub const NAME: &str = "softgrasp";
 /// Probe CSV columns after `t`, in the order of [`Network::probe_values`].
-pub const PROBE_COLUMNS: [&str; 13] = [
+pub const PROBE_COLUMNS: [&str; 23] = [
+    "contact[Right_Hand_Thumb_Flexion]",
+    "correction_y[Right_Hand_Thumb_Flexion]",
+    "contact[Right_Hand_Index_Finger_Distal]",
+    "correction_y[Right_Hand_Index_Finger_Distal]",
+    "contact[Right_Hand_Index_Finger_Proximal]",
+    "correction_y[Right_Hand_Index_Finger_Proximal]",
+    "contact[Right_Hand_Middle_Finger_Proximal]",
+    "correction_y[Right_Hand_Middle_Finger_Proximal]",
+    "contact[Right_Hand_Middle_Finger_Distal]",
+    "correction_y[Right_Hand_Middle_Finger_Distal]",
     "activation[0]",
     "activation[1]",
     "activation[2]",
@@ -22,7 +32,7 @@ pub const PROBE_COLUMNS: [&str; 13] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: snnc_runtime::blob::Aligned<[u8; 5416560]> = snnc_runtime::blob::Aligned(
+static BLOB: snnc_runtime::blob::Aligned<[u8; 2240752]> = snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
@@ -114,880 +124,928 @@ static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS: &[[F; 3]; 200] = unsafe {
     &*(BLOB.0.as_ptr().add(132800) as *const [[F; 3]; 200])
 };
 /// Fused outgoing columns of `reflexes.opening` (spike height folded in).
-static E22_REFLEXES_OPENING_COLS: &[[F; 5]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(137600) as *const [[F; 5]; 350])
+static E22_REFLEXES_OPENING_COLS: &[[F; 12]; 350] = unsafe {
+    &*(BLOB.0.as_ptr().add(137600) as *const [[F; 12]; 350])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].motion` (spike height folded in).
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(151616) as *const [[F; 202]; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(171200) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (spike height folded in).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(959616) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(180800) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].speed` (spike height folded in).
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(182400) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(961216) as *const [[F; 1]; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(342400) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].error` (spike height folded in).
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(962816) as *const [[F; 3]; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(344000) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (spike height folded in).
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(974848) as *const [[F; 2]; 1000])
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(356032) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (spike height folded in).
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(990848) as *const [[F; 2]; 1200])
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(372032) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].out` (spike height folded in).
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1010048) as *const [[F; 1]; 470])
+static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(391232) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1013824) as *const [[F; 202]; 500])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(395008) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1821824) as *const [[F; 1]; 200])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(404608) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(406208) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
-static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1823424) as *const [[F; 1]; 200])
+static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(566208) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (spike height folded in).
-static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1825024) as *const [[F; 3]; 500])
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(567808) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (spike height folded in).
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1837056) as *const [[F; 2]; 1000])
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(579840) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (spike height folded in).
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1853056) as *const [[F; 2]; 1200])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(595840) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (spike height folded in).
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1872256) as *const [[F; 1]; 470])
+static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(615040) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
-static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1876032) as *const [[F; 202]; 500])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(618816) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
-static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2684032) as *const [[F; 1]; 200])
+static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(628416) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
+static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(630016) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
-static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2685632) as *const [[F; 1]; 200])
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(790016) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (spike height folded in).
-static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2687232) as *const [[F; 3]; 500])
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(791616) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (spike height folded in).
-static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2699264) as *const [[F; 2]; 1000])
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(803648) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (spike height folded in).
-static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2715264) as *const [[F; 2]; 1200])
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(819648) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (spike height folded in).
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2734464) as *const [[F; 1]; 470])
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(838848) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2738240) as *const [[F; 202]; 500])
+static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(842624) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(3546240) as *const [[F; 1]; 200])
+static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(852224) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
+static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(853824) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
-static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(3547840) as *const [[F; 1]; 200])
+static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1013824) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (spike height folded in).
-static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(3549440) as *const [[F; 3]; 500])
+static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1015424) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (spike height folded in).
-static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(3561472) as *const [[F; 2]; 1000])
+static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1027456) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (spike height folded in).
-static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(3577472) as *const [[F; 2]; 1200])
+static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1043456) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (spike height folded in).
-static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(3596672) as *const [[F; 1]; 470])
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1062656) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
-static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(3600448) as *const [[F; 202]; 500])
+static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1066432) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
-static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4408448) as *const [[F; 1]; 200])
+static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076032) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
+static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1077632) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
-static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4410048) as *const [[F; 1]; 200])
+static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1237632) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (spike height folded in).
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4411648) as *const [[F; 3]; 500])
+static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1239232) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (spike height folded in).
-static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4423680) as *const [[F; 2]; 1000])
+static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1251264) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (spike height folded in).
-static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4439680) as *const [[F; 2]; 1200])
+static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1267264) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (spike height folded in).
-static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(4458880) as *const [[F; 1]; 470])
+static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1286464) as *const [[F; 1]; 470])
 };
 /// Weights of `activate[0] -> primitives.hand[cylinder].start` (by pre column).
 static C12_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4462656) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1290240) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[1] -> primitives.hand[pinch].start` (by pre column).
 static C25_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4462720) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1290304) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[2] -> primitives.hand[sphere].start` (by pre column).
 static C38_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4462784) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1290368) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[3] -> primitives.hand[rest].start` (by pre column).
 static C51_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4462848) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1290432) as *const [[F; 1]; 1])
 };
 /// Weights of `position[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].position` (by pre column).
-static C135_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4462912) as *const [[F; 1]; 1])
+static C150_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290496) as *const [[F; 1]; 1])
 };
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
-static C174_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4462976) as *const [[F; 1]; 1])
+static C190_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290560) as *const [[F; 1]; 1])
 };
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
-static C213_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463040) as *const [[F; 1]; 1])
+static C230_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290624) as *const [[F; 1]; 1])
 };
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
-static C252_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463104) as *const [[F; 1]; 1])
+static C270_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290688) as *const [[F; 1]; 1])
 };
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
-static C291_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463168) as *const [[F; 1]; 1])
+static C310_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290752) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C136_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463232) as *const [[F; 1]; 1])
+static C151_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290816) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C164_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463296) as *const [[F; 1]; 1])
+static C179_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290880) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C175_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463360) as *const [[F; 1]; 1])
+static C191_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290944) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C203_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463424) as *const [[F; 1]; 1])
+static C219_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291008) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C214_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463488) as *const [[F; 1]; 1])
+static C231_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291072) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C242_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463552) as *const [[F; 1]; 1])
+static C259_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291136) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C253_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463616) as *const [[F; 1]; 1])
+static C271_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291200) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C281_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463680) as *const [[F; 1]; 1])
+static C299_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291264) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C292_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463744) as *const [[F; 1]; 1])
+static C311_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291328) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C320_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463808) as *const [[F; 1]; 1])
+static C339_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291392) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
 static C8_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463872) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1291456) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].opening -> reflexes.opening` (by pre column).
-static C124_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463936) as *const [[F; 1]; 1])
+static C131_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291520) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick` (by pre column).
 static C2_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464000) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1291584) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick #2` (by pre column).
 static C3_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464064) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1291648) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.u -> primitives.hand[cylinder].state` (by pre column).
 static C9_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464128) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1291712) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.active -> primitives.hand[cylinder].state` (by pre column).
 static C10_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464192) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1291776) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.opening -> primitives.hand[cylinder].opening` (by pre column).
 static C11_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464256) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1291840) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.kick -> primitives.hand[cylinder].osc.osc` (by pre column).
 static C4_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464320) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1291904) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].osc.start` (by pre column).
 static C21_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464384) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1291968) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].opening -> reflexes.opening` (by pre column).
-static C125_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464448) as *const [[F; 1]; 1])
+static C132_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1292032) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick` (by pre column).
 static C15_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464512) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292096) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick #2` (by pre column).
 static C16_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464576) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292160) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.u -> primitives.hand[pinch].state` (by pre column).
 static C22_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464640) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1292224) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.active -> primitives.hand[pinch].state` (by pre column).
 static C23_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464704) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1292288) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.opening -> primitives.hand[pinch].opening` (by pre column).
 static C24_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464768) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292352) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.kick -> primitives.hand[pinch].osc.osc` (by pre column).
 static C17_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464832) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1292416) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].osc.start` (by pre column).
 static C34_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464896) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292480) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].opening -> reflexes.opening` (by pre column).
-static C126_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464960) as *const [[F; 1]; 1])
+static C133_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1292544) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick` (by pre column).
 static C28_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465024) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292608) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick #2` (by pre column).
 static C29_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465088) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292672) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.u -> primitives.hand[sphere].state` (by pre column).
 static C35_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465152) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1292736) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.active -> primitives.hand[sphere].state` (by pre column).
 static C36_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465216) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1292800) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.opening -> primitives.hand[sphere].opening` (by pre column).
 static C37_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465280) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292864) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.kick -> primitives.hand[sphere].osc.osc` (by pre column).
 static C30_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465344) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1292928) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].start -> primitives.hand[rest].osc.start` (by pre column).
 static C47_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465408) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1292992) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].opening -> reflexes.opening` (by pre column).
-static C127_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465472) as *const [[F; 1]; 1])
+static C134_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1293056) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick` (by pre column).
 static C41_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465536) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1293120) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick #2` (by pre column).
 static C42_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465600) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1293184) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.u -> primitives.hand[rest].state` (by pre column).
 static C48_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465664) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1293248) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.active -> primitives.hand[rest].state` (by pre column).
 static C49_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465728) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1293312) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.opening -> primitives.hand[rest].opening` (by pre column).
 static C50_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465792) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1293376) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.kick -> primitives.hand[rest].osc.osc` (by pre column).
 static C43_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465856) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1293440) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.finger[thumb].u -> primitives.finger[thumb].error` (by pre column).
 static C52_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465920) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1293504) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb].inhibit -> primitives.finger[thumb].error.neurons` (by pre column).
 static C56_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4465984) as *const [[F; 200]; 1])
+    &*(BLOB.0.as_ptr().add(1293568) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[thumb].open -> primitives.finger[thumb].error` (by pre column).
+static C57_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1295168) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].u -> primitives.finger[thumb_opposition].error` (by pre column).
-static C61_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4467584) as *const [[F; 1]; 1])
+static C62_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1295232) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].inhibit -> primitives.finger[thumb_opposition].error.neurons` (by pre column).
-static C65_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4467648) as *const [[F; 200]; 1])
+static C66_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1295296) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[thumb_opposition].open -> primitives.finger[thumb_opposition].error` (by pre column).
+static C67_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1296896) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].u -> primitives.finger[index].error` (by pre column).
-static C70_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4469248) as *const [[F; 1]; 1])
+static C72_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1296960) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].inhibit -> primitives.finger[index].error.neurons` (by pre column).
-static C74_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4469312) as *const [[F; 200]; 1])
+static C76_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1297024) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[index].open -> primitives.finger[index].error` (by pre column).
+static C77_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1298624) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].u -> primitives.finger[middle].error` (by pre column).
-static C79_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4470912) as *const [[F; 1]; 1])
+static C82_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1298688) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].inhibit -> primitives.finger[middle].error.neurons` (by pre column).
-static C83_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4470976) as *const [[F; 200]; 1])
+static C86_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1298752) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[middle].open -> primitives.finger[middle].error` (by pre column).
+static C87_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1300352) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].u -> primitives.finger[ring].error` (by pre column).
-static C88_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4472576) as *const [[F; 1]; 1])
+static C92_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1300416) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].inhibit -> primitives.finger[ring].error.neurons` (by pre column).
-static C92_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4472640) as *const [[F; 200]; 1])
+static C96_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1300480) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[ring].open -> primitives.finger[ring].error` (by pre column).
+static C97_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1302080) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].u -> primitives.finger[pinky].error` (by pre column).
-static C97_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4474240) as *const [[F; 1]; 1])
+static C102_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1302144) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].inhibit -> primitives.finger[pinky].error.neurons` (by pre column).
-static C101_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4474304) as *const [[F; 200]; 1])
+static C106_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1302208) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[pinky].open -> primitives.finger[pinky].error` (by pre column).
+static C107_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1303808) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].u -> primitives.finger[finger_spread].error` (by pre column).
-static C106_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4475904) as *const [[F; 1]; 1])
+static C112_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1303872) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].inhibit -> primitives.finger[finger_spread].error.neurons` (by pre column).
-static C110_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4475968) as *const [[F; 200]; 1])
+static C116_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1303936) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[finger_spread].open -> primitives.finger[finger_spread].error` (by pre column).
+static C117_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1305536) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].position -> reflexes.contact[Right_Hand_Thumb_Flexion].motion` (by pre column).
-static C128_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4477568) as *const [[F; 2]; 1])
+static C142_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1305600) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].effort -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C130_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4477632) as *const [[F; 1]; 1])
+static C144_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1305664) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].release -> reflexes.contact[Right_Hand_Thumb_Flexion].inter.neurons` (by pre column).
-static C133_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4477696) as *const [[F; 200]; 1])
+static C148_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1305728) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> primitives.finger[thumb].inhibit` (by pre column).
-static C138_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4479296) as *const [[F; 1]; 1])
+static C153_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1307328) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
-static C142_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4479360) as *const [[F; 1]; 1])
+static C157_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1307392) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C131_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4479424) as *const [[F; 1]; 1])
+static C145_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1307456) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C140_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4479488) as *const [[F; 200]; 1])
+static C155_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1307520) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
-static C165_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4481088) as *const [[F; 1]; 1])
+static C180_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1309120) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
-static C139_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4481152) as *const [[F; 1]; 1])
+static C154_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1309184) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
-static C143_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4481216) as *const [[F; 1]; 1])
+static C158_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1309248) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
-static C144_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4481280) as *const [[F; 1]; 1])
+static C159_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1309312) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].error.neurons` (by pre column).
-static C159_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4481344) as *const [[F; 500]; 1])
+static C174_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1309376) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset` (by pre column).
-static C160_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4485376) as *const [[F; 1]; 1])
+static C175_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1313408) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset` (by pre column).
-static C161_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4485440) as *const [[F; 1]; 1])
+static C176_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1313472) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].out.neurons` (by pre column).
-static C162_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4485504) as *const [[F; 470]; 1])
+static C177_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1313536) as *const [[F; 470]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
-static C166_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4489280) as *const [[F; 1]; 1])
+static C181_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1317312) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (by pre column).
-static C145_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4489344) as *const [[F; 1]; 1])
+static C160_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1317376) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state.neurons` (by pre column).
-static C147_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4489408) as *const [[F; 1000]; 1])
+static C162_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1317440) as *const [[F; 1000]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
-static C156_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4497408) as *const [[F; 1]; 1])
+static C171_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1325440) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (by pre column).
-static C150_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4497472) as *const [[F; 1]; 1])
+static C165_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1325504) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state.neurons` (by pre column).
-static C152_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4497536) as *const [[F; 1200]; 1])
+static C167_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1325568) as *const [[F; 1200]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
-static C157_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4507136) as *const [[F; 1]; 1])
+static C172_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1335168) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
-static C163_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4507200) as *const [[F; 1]; 1])
+static C178_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1335232) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
-static C167_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4507264) as *const [[F; 2]; 1])
+static C182_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1335296) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C169_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4507328) as *const [[F; 1]; 1])
+static C184_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1335360) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C172_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4507392) as *const [[F; 200]; 1])
+static C188_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1335424) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C177_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4508992) as *const [[F; 1]; 1])
+static C193_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1337024) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C181_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4509056) as *const [[F; 1]; 1])
+static C197_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1337088) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C170_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4509120) as *const [[F; 1]; 1])
+static C185_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1337152) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C179_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4509184) as *const [[F; 200]; 1])
+static C195_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1337216) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
-static C204_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4510784) as *const [[F; 1]; 1])
+static C220_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1338816) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
-static C178_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4510848) as *const [[F; 1]; 1])
+static C194_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1338880) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
-static C182_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4510912) as *const [[F; 1]; 1])
+static C198_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1338944) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
-static C183_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4510976) as *const [[F; 1]; 1])
+static C199_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1339008) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].error.neurons` (by pre column).
-static C198_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4511040) as *const [[F; 500]; 1])
+static C214_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1339072) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset` (by pre column).
-static C199_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4515072) as *const [[F; 1]; 1])
+static C215_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1343104) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset` (by pre column).
-static C200_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4515136) as *const [[F; 1]; 1])
+static C216_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1343168) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].out.neurons` (by pre column).
-static C201_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4515200) as *const [[F; 470]; 1])
+static C217_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1343232) as *const [[F; 470]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
-static C205_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4518976) as *const [[F; 1]; 1])
+static C221_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1347008) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (by pre column).
-static C184_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4519040) as *const [[F; 1]; 1])
+static C200_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1347072) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C186_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4519104) as *const [[F; 1000]; 1])
+static C202_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1347136) as *const [[F; 1000]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
-static C195_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4527104) as *const [[F; 1]; 1])
+static C211_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1355136) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (by pre column).
-static C189_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4527168) as *const [[F; 1]; 1])
+static C205_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1355200) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C191_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4527232) as *const [[F; 1200]; 1])
+static C207_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1355264) as *const [[F; 1200]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
-static C196_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4536832) as *const [[F; 1]; 1])
+static C212_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1364864) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
-static C202_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4536896) as *const [[F; 1]; 1])
+static C218_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1364928) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
-static C206_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4536960) as *const [[F; 2]; 1])
+static C222_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1364992) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C208_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4537024) as *const [[F; 1]; 1])
+static C224_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1365056) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C211_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4537088) as *const [[F; 200]; 1])
+static C228_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1365120) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C216_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4538688) as *const [[F; 1]; 1])
+static C233_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1366720) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C220_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4538752) as *const [[F; 1]; 1])
+static C237_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1366784) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C209_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4538816) as *const [[F; 1]; 1])
+static C225_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1366848) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C218_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4538880) as *const [[F; 200]; 1])
+static C235_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1366912) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
-static C243_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4540480) as *const [[F; 1]; 1])
+static C260_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1368512) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
-static C217_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4540544) as *const [[F; 1]; 1])
+static C234_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1368576) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
-static C221_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4540608) as *const [[F; 1]; 1])
+static C238_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1368640) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
-static C222_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4540672) as *const [[F; 1]; 1])
+static C239_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1368704) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].error.neurons` (by pre column).
-static C237_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4540736) as *const [[F; 500]; 1])
+static C254_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1368768) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset` (by pre column).
-static C238_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4544768) as *const [[F; 1]; 1])
+static C255_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1372800) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset` (by pre column).
-static C239_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4544832) as *const [[F; 1]; 1])
+static C256_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1372864) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].out.neurons` (by pre column).
-static C240_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4544896) as *const [[F; 470]; 1])
+static C257_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1372928) as *const [[F; 470]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
-static C244_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4548672) as *const [[F; 1]; 1])
+static C261_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1376704) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (by pre column).
-static C223_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4548736) as *const [[F; 1]; 1])
+static C240_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1376768) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C225_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4548800) as *const [[F; 1000]; 1])
+static C242_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1376832) as *const [[F; 1000]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
-static C234_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4556800) as *const [[F; 1]; 1])
+static C251_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1384832) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (by pre column).
-static C228_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4556864) as *const [[F; 1]; 1])
+static C245_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1384896) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C230_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4556928) as *const [[F; 1200]; 1])
+static C247_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1384960) as *const [[F; 1200]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
-static C235_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4566528) as *const [[F; 1]; 1])
+static C252_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1394560) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
-static C241_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4566592) as *const [[F; 1]; 1])
+static C258_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1394624) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
-static C245_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4566656) as *const [[F; 2]; 1])
+static C262_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1394688) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C247_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4566720) as *const [[F; 1]; 1])
+static C264_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1394752) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C250_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4566784) as *const [[F; 200]; 1])
+static C268_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1394816) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C255_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4568384) as *const [[F; 1]; 1])
+static C273_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1396416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C259_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4568448) as *const [[F; 1]; 1])
+static C277_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1396480) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C248_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4568512) as *const [[F; 1]; 1])
+static C265_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1396544) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C257_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4568576) as *const [[F; 200]; 1])
+static C275_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1396608) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
-static C282_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4570176) as *const [[F; 1]; 1])
+static C300_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1398208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
-static C256_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4570240) as *const [[F; 1]; 1])
+static C274_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1398272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
-static C260_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4570304) as *const [[F; 1]; 1])
+static C278_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1398336) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
-static C261_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4570368) as *const [[F; 1]; 1])
+static C279_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1398400) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error.neurons` (by pre column).
-static C276_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4570432) as *const [[F; 500]; 1])
+static C294_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1398464) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset` (by pre column).
-static C277_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4574464) as *const [[F; 1]; 1])
+static C295_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1402496) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset` (by pre column).
-static C278_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4574528) as *const [[F; 1]; 1])
+static C296_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1402560) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out.neurons` (by pre column).
-static C279_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4574592) as *const [[F; 470]; 1])
+static C297_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1402624) as *const [[F; 470]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
-static C283_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4578368) as *const [[F; 1]; 1])
+static C301_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1406400) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (by pre column).
-static C262_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4578432) as *const [[F; 1]; 1])
+static C280_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1406464) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C264_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4578496) as *const [[F; 1000]; 1])
+static C282_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1406528) as *const [[F; 1000]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
-static C273_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4586496) as *const [[F; 1]; 1])
+static C291_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1414528) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (by pre column).
-static C267_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4586560) as *const [[F; 1]; 1])
+static C285_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1414592) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C269_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4586624) as *const [[F; 1200]; 1])
+static C287_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1414656) as *const [[F; 1200]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
-static C274_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4596224) as *const [[F; 1]; 1])
+static C292_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1424256) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
-static C280_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4596288) as *const [[F; 1]; 1])
+static C298_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1424320) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
-static C284_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4596352) as *const [[F; 2]; 1])
+static C302_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1424384) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C286_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4596416) as *const [[F; 1]; 1])
+static C304_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1424448) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C289_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4596480) as *const [[F; 200]; 1])
+static C308_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1424512) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C294_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4598080) as *const [[F; 1]; 1])
+static C313_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1426112) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C298_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4598144) as *const [[F; 1]; 1])
+static C317_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1426176) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C287_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4598208) as *const [[F; 1]; 1])
+static C305_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1426240) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C296_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4598272) as *const [[F; 200]; 1])
+static C315_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1426304) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
-static C321_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4599872) as *const [[F; 1]; 1])
+static C340_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1427904) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
-static C295_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4599936) as *const [[F; 1]; 1])
+static C314_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1427968) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
-static C299_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4600000) as *const [[F; 1]; 1])
+static C318_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1428032) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
-static C300_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4600064) as *const [[F; 1]; 1])
+static C319_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1428096) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].error.neurons` (by pre column).
-static C315_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4600128) as *const [[F; 500]; 1])
+static C334_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1428160) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset` (by pre column).
-static C316_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4604160) as *const [[F; 1]; 1])
+static C335_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1432192) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset` (by pre column).
-static C317_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4604224) as *const [[F; 1]; 1])
+static C336_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1432256) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].out.neurons` (by pre column).
-static C318_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4604288) as *const [[F; 470]; 1])
+static C337_COLS: &[[F; 470]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1432320) as *const [[F; 470]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
-static C322_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4608064) as *const [[F; 1]; 1])
+static C341_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1436096) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (by pre column).
-static C301_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4608128) as *const [[F; 1]; 1])
+static C320_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1436160) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C303_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4608192) as *const [[F; 1000]; 1])
+static C322_COLS: &[[F; 1000]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1436224) as *const [[F; 1000]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
-static C312_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4616192) as *const [[F; 1]; 1])
+static C331_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1444224) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (by pre column).
-static C306_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4616256) as *const [[F; 1]; 1])
+static C325_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1444288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C308_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4616320) as *const [[F; 1200]; 1])
+static C327_COLS: &[[F; 1200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1444352) as *const [[F; 1200]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
-static C313_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4625920) as *const [[F; 1]; 1])
+static C332_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1453952) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
-static C319_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4625984) as *const [[F; 1]; 1])
+static C338_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1454016) as *const [[F; 1]; 1])
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4626048) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1454080) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4629248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1457280) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4630848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1458880) as *const [F; 200])
 };
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -999,15 +1057,15 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4632448) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1460480) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4635648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1463680) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4637248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1465280) as *const [F; 200])
 };
 const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1019,15 +1077,15 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4638848) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1466880) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4642048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1470080) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4643648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1471680) as *const [F; 200])
 };
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1039,15 +1097,15 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4645248) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1473280) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4648448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1476480) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4650048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1478080) as *const [F; 200])
 };
 const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1059,15 +1117,15 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4651648) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1479680) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4654848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1482880) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4656448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1484480) as *const [F; 200])
 };
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1079,15 +1137,15 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4658048) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1486080) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4661248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1489280) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4662848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1490880) as *const [F; 200])
 };
 const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1099,15 +1157,15 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4664448) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1492480) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4667648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1495680) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4669248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1497280) as *const [F; 200])
 };
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1119,15 +1177,15 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4670848) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1498880) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4674048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1502080) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4675648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1503680) as *const [F; 200])
 };
 const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1139,19 +1197,19 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4677248) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1505280) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4678848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1506880) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4680448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1508480) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4682048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1510080) as *const [F; 200])
 };
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1163,15 +1221,15 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4683648) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1511680) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4685248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1513280) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4686848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1514880) as *const [F; 200])
 };
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1183,19 +1241,19 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4688448) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1516480) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4690048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1518080) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4691648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1519680) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4693248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1521280) as *const [F; 200])
 };
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1207,15 +1265,15 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4694848) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1522880) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4696448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1524480) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4698048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1526080) as *const [F; 200])
 };
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1227,19 +1285,19 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4699648) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1527680) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4701248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1529280) as *const [F; 200])
 };
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4702848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1530880) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4704448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1532480) as *const [F; 200])
 };
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1251,15 +1309,15 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4706048) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1534080) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4707648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1535680) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4709248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1537280) as *const [F; 200])
 };
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1271,19 +1329,19 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4710848) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1538880) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4712448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1540480) as *const [F; 200])
 };
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4714048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1542080) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4715648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1543680) as *const [F; 200])
 };
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1295,15 +1353,15 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4717248) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1545280) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4718848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1546880) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4720448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1548480) as *const [F; 200])
 };
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1315,19 +1373,19 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4722048) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1550080) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4723648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1551680) as *const [F; 200])
 };
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4725248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1553280) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4726848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1554880) as *const [F; 200])
 };
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1339,15 +1397,15 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4728448) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1556480) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4730048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1558080) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4731648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1559680) as *const [F; 200])
 };
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1359,19 +1417,19 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4733248) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1561280) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4734848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1562880) as *const [F; 200])
 };
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4736448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1564480) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4738048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1566080) as *const [F; 200])
 };
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1383,15 +1441,15 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4739648) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1567680) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4741248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1569280) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4742848) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1570880) as *const [F; 200])
 };
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1403,19 +1461,19 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4744448) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1572480) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4746048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1574080) as *const [F; 200])
 };
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4747648) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1575680) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4749248) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1577280) as *const [F; 200])
 };
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1427,15 +1485,15 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4750848) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1578880) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4752448) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1580480) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4754048) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1582080) as *const [F; 200])
 };
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1447,15 +1505,15 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(4755648) as *const [[F; 1]; 350])
+    &*(BLOB.0.as_ptr().add(1583680) as *const [[F; 1]; 350])
 };
 /// Bias currents of `reflexes.opening`.
 static E22_REFLEXES_OPENING_BIAS: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(4758464) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(1586496) as *const [F; 350])
 };
 /// Initial voltages of `reflexes.opening`.
 static E22_REFLEXES_OPENING_V0: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(4761280) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(1589312) as *const [F; 350])
 };
 const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1466,16 +1524,16 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4764096) as *const [[F; 2]; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1592128) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4772096) as *const [F; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1598528) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4776128) as *const [F; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1601728) as *const [F; 400])
 };
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1489,19 +1547,19 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4780160) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1604928) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4781760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1606528) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4783360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1608128) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4784960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1609728) as *const [F; 200])
 };
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1513,23 +1571,45 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
 };
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1611328) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1612160) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1612992) as *const [F; 100])
+};
+const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4786560) as *const [[F; 1]; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1613824) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4788160) as *const [F; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1615424) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4789760) as *const [F; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1617024) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4791360) as *const [F; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1618624) as *const [F; 200])
 };
-const E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -1538,22 +1618,22 @@ const E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4792960) as *const [[F; 1]; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1620224) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4796992) as *const [F; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1624256) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].error` (scale inputs into its neurons).
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4801024) as *const [F; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1628288) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4805056) as *const [F; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1632320) as *const [F; 500])
 };
-const E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif::Lif<
+const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1564,22 +1644,22 @@ const E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4809088) as *const [[F; 1]; 1000])
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1636352) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4817088) as *const [F; 1000])
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1644352) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (scale inputs into its neurons).
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4825088) as *const [F; 1000])
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1652352) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4833088) as *const [F; 1000])
+static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1660352) as *const [F; 1000])
 };
-const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+const E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1590,22 +1670,22 @@ const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4841088) as *const [[F; 1]; 1200])
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1668352) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4850688) as *const [F; 1200])
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1677952) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (scale inputs into its neurons).
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4860288) as *const [F; 1200])
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1687552) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4869888) as *const [F; 1200])
+static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1697152) as *const [F; 1200])
 };
-const E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+const E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1616,22 +1696,22 @@ const E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(4879488) as *const [[F; 1]; 470])
+static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1706752) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(4883264) as *const [F; 470])
+static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1710528) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].out` (scale inputs into its neurons).
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(4887040) as *const [F; 470])
+static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1714304) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(4890816) as *const [F; 470])
+static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1718080) as *const [F; 470])
 };
-const E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+const E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -1640,18 +1720,18 @@ const E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4894592) as *const [[F; 2]; 500])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1721856) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4902592) as *const [F; 500])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1728256) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4906624) as *const [F; 500])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1731456) as *const [F; 400])
 };
-const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1662,22 +1742,44 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4910656) as *const [[F; 1]; 200])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1734656) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4912256) as *const [F; 200])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1736256) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4913856) as *const [F; 200])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1737856) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4915456) as *const [F; 200])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1739456) as *const [F; 200])
 };
-const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1741056) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1741888) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1742720) as *const [F; 100])
+};
+const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1688,22 +1790,22 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4917056) as *const [[F; 1]; 200])
+static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1743552) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4918656) as *const [F; 200])
+static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1745152) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
-static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4920256) as *const [F; 200])
+static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1746752) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4921856) as *const [F; 200])
+static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1748352) as *const [F; 200])
 };
-const E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1714,22 +1816,22 @@ const E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
-static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4923456) as *const [[F; 1]; 500])
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1749952) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
-static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4927488) as *const [F; 500])
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1753984) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (scale inputs into its neurons).
-static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4931520) as *const [F; 500])
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1758016) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
-static E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4935552) as *const [F; 500])
+static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1762048) as *const [F; 500])
 };
-const E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
+const E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1740,22 +1842,22 @@ const E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4939584) as *const [[F; 1]; 1000])
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1766080) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4947584) as *const [F; 1000])
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1774080) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (scale inputs into its neurons).
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4955584) as *const [F; 1000])
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1782080) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(4963584) as *const [F; 1000])
+static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1790080) as *const [F; 1000])
 };
-const E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+const E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1766,22 +1868,22 @@ const E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4971584) as *const [[F; 1]; 1200])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1798080) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4981184) as *const [F; 1200])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1807680) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (scale inputs into its neurons).
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4990784) as *const [F; 1200])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1817280) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5000384) as *const [F; 1200])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1826880) as *const [F; 1200])
 };
-const E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1792,22 +1894,22 @@ const E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5009984) as *const [[F; 1]; 470])
+static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1836480) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5013760) as *const [F; 470])
+static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1840256) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (scale inputs into its neurons).
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5017536) as *const [F; 470])
+static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1844032) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5021312) as *const [F; 470])
+static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1847808) as *const [F; 470])
 };
-const E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
+const E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1818,18 +1920,18 @@ const E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime:
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5025088) as *const [[F; 2]; 500])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1851584) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5033088) as *const [F; 500])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1857984) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5037120) as *const [F; 500])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1861184) as *const [F; 400])
 };
-const E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1840,22 +1942,44 @@ const E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5041152) as *const [[F; 1]; 200])
+static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1864384) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5042752) as *const [F; 200])
+static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1865984) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
-static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5044352) as *const [F; 200])
+static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1867584) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5045952) as *const [F; 200])
+static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1869184) as *const [F; 200])
 };
-const E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
+static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1870784) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
+static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1871616) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
+static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1872448) as *const [F; 100])
+};
+const E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1866,22 +1990,22 @@ const E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5047552) as *const [[F; 1]; 200])
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1873280) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5049152) as *const [F; 200])
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1874880) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5050752) as *const [F; 200])
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1876480) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5052352) as *const [F; 200])
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1878080) as *const [F; 200])
 };
-const E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1892,22 +2016,22 @@ const E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
-static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5053952) as *const [[F; 1]; 500])
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1879680) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
-static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5057984) as *const [F; 500])
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1883712) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (scale inputs into its neurons).
-static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5062016) as *const [F; 500])
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1887744) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
-static E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5066048) as *const [F; 500])
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1891776) as *const [F; 500])
 };
-const E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
+const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1918,22 +2042,22 @@ const E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
-static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5070080) as *const [[F; 1]; 1000])
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1895808) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
-static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5078080) as *const [F; 1000])
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1903808) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
-static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5086080) as *const [F; 1000])
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1911808) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
-static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5094080) as *const [F; 1000])
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1919808) as *const [F; 1000])
 };
-const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1944,22 +2068,22 @@ const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: sn
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5102080) as *const [[F; 1]; 1200])
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1927808) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5111680) as *const [F; 1200])
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1937408) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
-static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5121280) as *const [F; 1200])
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1947008) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5130880) as *const [F; 1200])
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1956608) as *const [F; 1200])
 };
-const E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1970,22 +2094,22 @@ const E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: sn
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5140480) as *const [[F; 1]; 470])
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1966208) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5144256) as *const [F; 470])
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1969984) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (scale inputs into its neurons).
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5148032) as *const [F; 470])
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1973760) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5151808) as *const [F; 470])
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1977536) as *const [F; 470])
 };
-const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
+const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1996,18 +2120,18 @@ const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5155584) as *const [[F; 2]; 500])
+static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1981312) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5163584) as *const [F; 500])
+static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1987712) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5167616) as *const [F; 500])
+static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1990912) as *const [F; 400])
 };
-const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2018,22 +2142,44 @@ const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5171648) as *const [[F; 1]; 200])
+static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1994112) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5173248) as *const [F; 200])
+static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1995712) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5174848) as *const [F; 200])
+static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1997312) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5176448) as *const [F; 200])
+static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1998912) as *const [F; 200])
 };
-const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
+static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(2000512) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
+static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(2001344) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
+static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(2002176) as *const [F; 100])
+};
+const E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2044,22 +2190,22 @@ const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5178048) as *const [[F; 1]; 200])
+static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2003008) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5179648) as *const [F; 200])
+static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2004608) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5181248) as *const [F; 200])
+static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2006208) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5182848) as *const [F; 200])
+static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2007808) as *const [F; 200])
 };
-const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2070,22 +2216,22 @@ const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
-static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5184448) as *const [[F; 1]; 500])
+static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2009408) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
-static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5188480) as *const [F; 500])
+static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2013440) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (scale inputs into its neurons).
-static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5192512) as *const [F; 500])
+static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2017472) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
-static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5196544) as *const [F; 500])
+static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2021504) as *const [F; 500])
 };
-const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
+const E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2096,22 +2242,22 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
-static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5200576) as *const [[F; 1]; 1000])
+static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2025536) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
-static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5208576) as *const [F; 1000])
+static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2033536) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
-static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5216576) as *const [F; 1000])
+static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2041536) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
-static E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5224576) as *const [F; 1000])
+static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2049536) as *const [F; 1000])
 };
-const E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+const E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2122,22 +2268,22 @@ const E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: s
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
-static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5232576) as *const [[F; 1]; 1200])
+static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2057536) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
-static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5242176) as *const [F; 1200])
+static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2067136) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
-static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5251776) as *const [F; 1200])
+static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2076736) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
-static E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5261376) as *const [F; 1200])
+static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2086336) as *const [F; 1200])
 };
-const E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+const E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2148,22 +2294,22 @@ const E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: s
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
-static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5270976) as *const [[F; 1]; 470])
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2095936) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
-static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5274752) as *const [F; 470])
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2099712) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (scale inputs into its neurons).
-static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5278528) as *const [F; 470])
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2103488) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
-static E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5282304) as *const [F; 470])
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2107264) as *const [F; 470])
 };
-const E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
+const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2174,18 +2320,18 @@ const E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5286080) as *const [[F; 2]; 500])
+static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(2111040) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5294080) as *const [F; 500])
+static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(2117440) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5298112) as *const [F; 500])
+static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(2120640) as *const [F; 400])
 };
-const E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2196,22 +2342,44 @@ const E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5302144) as *const [[F; 1]; 200])
+static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2123840) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5303744) as *const [F; 200])
+static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2125440) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
-static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5305344) as *const [F; 200])
+static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2127040) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5306944) as *const [F; 200])
+static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2128640) as *const [F; 200])
 };
-const E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
+static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(2130240) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
+static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(2131072) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
+static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(2131904) as *const [F; 100])
+};
+const E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2222,22 +2390,22 @@ const E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
-static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5308544) as *const [[F; 1]; 200])
+static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2132736) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
-static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5310144) as *const [F; 200])
+static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2134336) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
-static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5311744) as *const [F; 200])
+static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2135936) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
-static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5313344) as *const [F; 200])
+static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2137536) as *const [F; 200])
 };
-const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2248,22 +2416,22 @@ const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5314944) as *const [[F; 1]; 500])
+static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2139136) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5318976) as *const [F; 500])
+static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2143168) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (scale inputs into its neurons).
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5323008) as *const [F; 500])
+static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2147200) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(5327040) as *const [F; 500])
+static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(2151232) as *const [F; 500])
 };
-const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
+const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2274,22 +2442,22 @@ const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
-static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5331072) as *const [[F; 1]; 1000])
+static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2155264) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
-static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5339072) as *const [F; 1000])
+static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2163264) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (scale inputs into its neurons).
-static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5347072) as *const [F; 1000])
+static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2171264) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
-static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(5355072) as *const [F; 1000])
+static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(2179264) as *const [F; 1000])
 };
-const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2300,22 +2468,22 @@ const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snn
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
-static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5363072) as *const [[F; 1]; 1200])
+static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2187264) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
-static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5372672) as *const [F; 1200])
+static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2196864) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (scale inputs into its neurons).
-static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5382272) as *const [F; 1200])
+static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2206464) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
-static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(5391872) as *const [F; 1200])
+static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(2216064) as *const [F; 1200])
 };
-const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2326,22 +2494,22 @@ const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snn
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
-static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5401472) as *const [[F; 1]; 470])
+static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2225664) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
-static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5405248) as *const [F; 470])
+static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2229440) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (scale inputs into its neurons).
-static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5409024) as *const [F; 470])
+static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2233216) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
-static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(5412800) as *const [F; 470])
+static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(2236992) as *const [F; 470])
 };
-const E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
+const E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2493,31 +2661,31 @@ pub struct Network {
     pub params: Params,
     steps: u64,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Thumb_Flexion].motion -> reflexes.contact[Right_Hand_Thumb_Flexion].motion (3224 bytes)
-    c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay<
+    c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Distal].motion -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3224 bytes)
-    c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3224 bytes)
-    c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3224 bytes)
-    c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3224 bytes)
-    c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
@@ -2534,18 +2702,22 @@ pub struct Network {
     lp2_u: [F; 14],
     /// states (outputs) of lowpass group 2 (112 bytes)
     lp2_x: [F; 14],
-    /// inputs (`weighted`) of lowpass group 3 (163848 bytes)
-    lp3_u: [F; 20481],
-    /// states (outputs) of lowpass group 3 (163848 bytes)
-    lp3_x: [F; 20481],
+    /// inputs (`weighted`) of lowpass group 3 (163960 bytes)
+    lp3_u: [F; 20495],
+    /// states (outputs) of lowpass group 3 (163960 bytes)
+    lp3_x: [F; 20495],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
     lp4_x: [F; 14],
-    /// inputs (`weighted`) of lowpass group 5 (80 bytes)
-    lp5_u: [F; 10],
-    /// states (outputs) of lowpass group 5 (80 bytes)
-    lp5_x: [F; 10],
+    /// inputs (`weighted`) of lowpass group 5 (40 bytes)
+    lp5_u: [F; 5],
+    /// states (outputs) of lowpass group 5 (40 bytes)
+    lp5_x: [F; 5],
+    /// inputs (`weighted`) of lowpass group 6 (80 bytes)
+    lp6_u: [F; 10],
+    /// states (outputs) of lowpass group 6 (80 bytes)
+    lp6_x: [F; 10],
     /// fused weighted sums of primitives.hand[cylinder].osc.osc (56 bytes)
     e0_primitives_hand_cylinder_osc_osc_acc: [F; 7],
     /// fused weighted sums of primitives.hand[cylinder].state (56 bytes)
@@ -2590,78 +2762,88 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_acc: [F; 1],
     /// fused weighted sums of primitives.finger[finger_spread].act (24 bytes)
     e21_primitives_finger_finger_spread_act_acc: [F; 3],
-    /// fused weighted sums of reflexes.opening (40 bytes)
-    e22_reflexes_opening_acc: [F; 5],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].motion (1616 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [F; 202],
+    /// fused weighted sums of reflexes.opening (96 bytes)
+    e22_reflexes_opening_acc: [F; 12],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].motion (24 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (1600 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].error (24 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_error_acc: [F; 3],
+    e27_reflexes_control_right_hand_thumb_flexion_error_acc: [F; 3],
     /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (16 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [F; 2],
+    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (16 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [F; 2],
+    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_out_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (1616 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 202],
+    e30_reflexes_control_right_hand_thumb_flexion_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (24 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
+    e32_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (1600 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
+    e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].error (24 bytes)
-    e33_reflexes_control_right_hand_index_finger_distal_error_acc: [F; 3],
+    e35_reflexes_control_right_hand_index_finger_distal_error_acc: [F; 3],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (16 bytes)
-    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [F; 2],
+    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (16 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [F; 2],
+    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_out_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (1616 bytes)
-    e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 202],
+    e38_reflexes_control_right_hand_index_finger_distal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (24 bytes)
+    e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
+    e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (1600 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].error (24 bytes)
-    e40_reflexes_control_right_hand_index_finger_proximal_error_acc: [F; 3],
+    e43_reflexes_control_right_hand_index_finger_proximal_error_acc: [F; 3],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (16 bytes)
-    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [F; 2],
+    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (16 bytes)
-    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [F; 2],
+    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_out_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (1616 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 202],
+    e46_reflexes_control_right_hand_index_finger_proximal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (24 bytes)
+    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
+    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (1600 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
+    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (24 bytes)
-    e47_reflexes_control_right_hand_middle_finger_proximal_error_acc: [F; 3],
+    e51_reflexes_control_right_hand_middle_finger_proximal_error_acc: [F; 3],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (16 bytes)
-    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [F; 2],
+    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (16 bytes)
-    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [F; 2],
+    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
-    e50_reflexes_control_right_hand_middle_finger_proximal_out_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (1616 bytes)
-    e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 202],
+    e54_reflexes_control_right_hand_middle_finger_proximal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (24 bytes)
+    e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
+    e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (1600 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].error (24 bytes)
-    e54_reflexes_control_right_hand_middle_finger_distal_error_acc: [F; 3],
+    e59_reflexes_control_right_hand_middle_finger_distal_error_acc: [F; 3],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (16 bytes)
-    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [F; 2],
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (16 bytes)
-    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc: [F; 2],
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc: [F; 2],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].out (8 bytes)
-    e57_reflexes_control_right_hand_middle_finger_distal_out_acc: [F; 1],
+    e62_reflexes_control_right_hand_middle_finger_distal_out_acc: [F; 1],
     /// input of command (72 bytes)
     n3_command_in: [F; 9],
     /// input of primitives.hand[cylinder].start (8 bytes)
@@ -2784,434 +2966,462 @@ pub struct Network {
     n33_primitives_finger_thumb_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb].inhibit (8 bytes)
     n33_primitives_finger_thumb_inhibit_out: [F; 1],
+    /// input of primitives.finger[thumb].open (8 bytes)
+    n34_primitives_finger_thumb_open_in: [F; 1],
+    /// output of primitives.finger[thumb].open (8 bytes)
+    n34_primitives_finger_thumb_open_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].u (8 bytes)
-    n34_primitives_finger_thumb_opposition_u_in: [F; 1],
+    n35_primitives_finger_thumb_opposition_u_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].u (8 bytes)
-    n34_primitives_finger_thumb_opposition_u_out: [F; 1],
+    n35_primitives_finger_thumb_opposition_u_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n35_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
+    n36_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n35_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
+    n36_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
+    /// input of primitives.finger[thumb_opposition].open (8 bytes)
+    n37_primitives_finger_thumb_opposition_open_in: [F; 1],
+    /// output of primitives.finger[thumb_opposition].open (8 bytes)
+    n37_primitives_finger_thumb_opposition_open_out: [F; 1],
     /// input of primitives.finger[index].u (8 bytes)
-    n36_primitives_finger_index_u_in: [F; 1],
+    n38_primitives_finger_index_u_in: [F; 1],
     /// output of primitives.finger[index].u (8 bytes)
-    n36_primitives_finger_index_u_out: [F; 1],
+    n38_primitives_finger_index_u_out: [F; 1],
     /// input of primitives.finger[index].inhibit (8 bytes)
-    n37_primitives_finger_index_inhibit_in: [F; 1],
+    n39_primitives_finger_index_inhibit_in: [F; 1],
     /// output of primitives.finger[index].inhibit (8 bytes)
-    n37_primitives_finger_index_inhibit_out: [F; 1],
+    n39_primitives_finger_index_inhibit_out: [F; 1],
+    /// input of primitives.finger[index].open (8 bytes)
+    n40_primitives_finger_index_open_in: [F; 1],
+    /// output of primitives.finger[index].open (8 bytes)
+    n40_primitives_finger_index_open_out: [F; 1],
     /// input of primitives.finger[middle].u (8 bytes)
-    n38_primitives_finger_middle_u_in: [F; 1],
+    n41_primitives_finger_middle_u_in: [F; 1],
     /// output of primitives.finger[middle].u (8 bytes)
-    n38_primitives_finger_middle_u_out: [F; 1],
+    n41_primitives_finger_middle_u_out: [F; 1],
     /// input of primitives.finger[middle].inhibit (8 bytes)
-    n39_primitives_finger_middle_inhibit_in: [F; 1],
+    n42_primitives_finger_middle_inhibit_in: [F; 1],
     /// output of primitives.finger[middle].inhibit (8 bytes)
-    n39_primitives_finger_middle_inhibit_out: [F; 1],
+    n42_primitives_finger_middle_inhibit_out: [F; 1],
+    /// input of primitives.finger[middle].open (8 bytes)
+    n43_primitives_finger_middle_open_in: [F; 1],
+    /// output of primitives.finger[middle].open (8 bytes)
+    n43_primitives_finger_middle_open_out: [F; 1],
     /// input of primitives.finger[ring].u (8 bytes)
-    n40_primitives_finger_ring_u_in: [F; 1],
+    n44_primitives_finger_ring_u_in: [F; 1],
     /// output of primitives.finger[ring].u (8 bytes)
-    n40_primitives_finger_ring_u_out: [F; 1],
+    n44_primitives_finger_ring_u_out: [F; 1],
     /// input of primitives.finger[ring].inhibit (8 bytes)
-    n41_primitives_finger_ring_inhibit_in: [F; 1],
+    n45_primitives_finger_ring_inhibit_in: [F; 1],
     /// output of primitives.finger[ring].inhibit (8 bytes)
-    n41_primitives_finger_ring_inhibit_out: [F; 1],
+    n45_primitives_finger_ring_inhibit_out: [F; 1],
+    /// input of primitives.finger[ring].open (8 bytes)
+    n46_primitives_finger_ring_open_in: [F; 1],
+    /// output of primitives.finger[ring].open (8 bytes)
+    n46_primitives_finger_ring_open_out: [F; 1],
     /// input of primitives.finger[pinky].u (8 bytes)
-    n42_primitives_finger_pinky_u_in: [F; 1],
+    n47_primitives_finger_pinky_u_in: [F; 1],
     /// output of primitives.finger[pinky].u (8 bytes)
-    n42_primitives_finger_pinky_u_out: [F; 1],
+    n47_primitives_finger_pinky_u_out: [F; 1],
     /// input of primitives.finger[pinky].inhibit (8 bytes)
-    n43_primitives_finger_pinky_inhibit_in: [F; 1],
+    n48_primitives_finger_pinky_inhibit_in: [F; 1],
     /// output of primitives.finger[pinky].inhibit (8 bytes)
-    n43_primitives_finger_pinky_inhibit_out: [F; 1],
+    n48_primitives_finger_pinky_inhibit_out: [F; 1],
+    /// input of primitives.finger[pinky].open (8 bytes)
+    n49_primitives_finger_pinky_open_in: [F; 1],
+    /// output of primitives.finger[pinky].open (8 bytes)
+    n49_primitives_finger_pinky_open_out: [F; 1],
     /// input of primitives.finger[finger_spread].u (8 bytes)
-    n44_primitives_finger_finger_spread_u_in: [F; 1],
+    n50_primitives_finger_finger_spread_u_in: [F; 1],
     /// output of primitives.finger[finger_spread].u (8 bytes)
-    n44_primitives_finger_finger_spread_u_out: [F; 1],
+    n50_primitives_finger_finger_spread_u_out: [F; 1],
     /// input of primitives.finger[finger_spread].inhibit (8 bytes)
-    n45_primitives_finger_finger_spread_inhibit_in: [F; 1],
+    n51_primitives_finger_finger_spread_inhibit_in: [F; 1],
     /// output of primitives.finger[finger_spread].inhibit (8 bytes)
-    n45_primitives_finger_finger_spread_inhibit_out: [F; 1],
+    n51_primitives_finger_finger_spread_inhibit_out: [F; 1],
+    /// input of primitives.finger[finger_spread].open (8 bytes)
+    n52_primitives_finger_finger_spread_open_in: [F; 1],
+    /// output of primitives.finger[finger_spread].open (8 bytes)
+    n52_primitives_finger_finger_spread_open_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n46_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
+    n53_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n46_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
+    n53_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n47_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
+    n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n47_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
+    n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n48_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
+    n55_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n48_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
+    n55_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n49_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
+    n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n49_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
+    n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].one (0 bytes)
-    n50_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
+    n57_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].one (8 bytes)
-    n50_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
+    n57_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n51_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
+    n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n51_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
+    n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n52_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
+    n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n52_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
+    n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
-    n53_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
+    n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
-    n53_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
+    n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n54_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
+    n61_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n54_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
+    n61_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n55_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
+    n62_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n55_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
+    n62_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n56_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
+    n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n56_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
+    n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n57_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
+    n64_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n57_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
+    n64_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
-    n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [F; 1],
+    n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
-    n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [F; 1],
+    n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
-    n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [F; 1],
+    n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
-    n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [F; 1],
+    n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
-    n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [F; 1],
+    n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
-    n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [F; 1],
+    n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
-    n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [F; 1],
+    n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
-    n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [F; 1],
+    n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
-    n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [F; 1],
+    n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
-    n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [F; 1],
+    n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
-    n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [F; 1],
+    n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
-    n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [F; 1],
+    n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
-    n64_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
+    n71_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
-    n64_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
+    n71_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n65_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
+    n72_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n65_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
+    n72_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n66_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
+    n73_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n66_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
+    n73_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n67_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
+    n74_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n67_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
+    n74_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n68_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
+    n75_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n68_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
+    n75_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].one (0 bytes)
-    n69_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
+    n76_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].one (8 bytes)
-    n69_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
+    n76_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n70_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
+    n77_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n70_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
+    n77_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n71_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
+    n78_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n71_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
+    n78_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
-    n72_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
+    n79_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
-    n72_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
+    n79_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n73_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
+    n80_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n73_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
+    n80_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n74_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
+    n81_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n74_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
+    n81_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n75_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
+    n82_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n75_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
+    n82_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n76_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
+    n83_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n76_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
+    n83_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
-    n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [F; 1],
+    n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
-    n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [F; 1],
+    n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
-    n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [F; 1],
+    n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
-    n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [F; 1],
+    n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
-    n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [F; 1],
+    n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
-    n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [F; 1],
+    n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
-    n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [F; 1],
+    n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
-    n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [F; 1],
+    n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
-    n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [F; 1],
+    n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
-    n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [F; 1],
+    n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
-    n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [F; 1],
+    n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
-    n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [F; 1],
+    n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
-    n83_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
+    n90_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
-    n83_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    n90_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n84_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
+    n91_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n84_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
+    n91_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n85_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n92_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n85_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n92_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n86_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
+    n93_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n86_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
+    n93_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n87_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n94_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n87_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n94_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (0 bytes)
-    n88_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
+    n95_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (8 bytes)
-    n88_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
+    n95_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n89_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n89_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n90_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
+    n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n90_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
+    n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
-    n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
+    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
-    n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
+    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n92_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
+    n99_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n92_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
+    n99_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n93_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n93_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
+    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
+    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n95_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
+    n102_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n95_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
+    n102_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
-    n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [F; 1],
+    n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
-    n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [F; 1],
+    n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
-    n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [F; 1],
+    n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
-    n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [F; 1],
+    n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
-    n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [F; 1],
+    n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
-    n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [F; 1],
+    n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [F; 1],
+    n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [F; 1],
+    n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [F; 1],
+    n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [F; 1],
+    n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [F; 1],
+    n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [F; 1],
+    n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
-    n102_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
+    n109_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
-    n102_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    n109_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n103_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
+    n110_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n103_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
+    n110_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n105_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
+    n112_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n105_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
+    n112_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (0 bytes)
-    n107_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
+    n114_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (8 bytes)
-    n107_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
+    n114_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
+    n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
+    n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
-    n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
+    n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
-    n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
+    n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n111_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
+    n118_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n111_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
+    n118_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n112_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n119_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n112_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n119_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
+    n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
+    n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n114_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
+    n121_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n114_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
+    n121_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
-    n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [F; 1],
+    n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
-    n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [F; 1],
+    n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
-    n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [F; 1],
+    n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
-    n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [F; 1],
+    n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
-    n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [F; 1],
+    n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
-    n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [F; 1],
+    n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
-    n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [F; 1],
+    n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
-    n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [F; 1],
+    n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
-    n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [F; 1],
+    n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
-    n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [F; 1],
+    n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
-    n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [F; 1],
+    n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
-    n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [F; 1],
+    n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
-    n121_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
+    n128_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
-    n121_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
+    n128_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n122_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
+    n129_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n122_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
+    n129_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n123_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n130_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n123_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n130_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n124_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
+    n131_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n124_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
+    n131_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n125_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n132_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n125_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n132_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (0 bytes)
-    n126_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
+    n133_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (8 bytes)
-    n126_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    n133_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n127_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n134_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n127_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n134_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n128_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
+    n135_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n128_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
+    n135_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (0 bytes)
-    n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
+    n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (8 bytes)
-    n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
+    n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n130_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
+    n137_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n130_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
+    n137_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n131_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n138_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n131_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n138_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
+    n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
+    n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n133_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
+    n140_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n133_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
+    n140_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (8 bytes)
-    n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [F; 1],
+    n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (8 bytes)
-    n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [F; 1],
+    n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (8 bytes)
-    n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [F; 1],
+    n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (8 bytes)
-    n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [F; 1],
+    n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (8 bytes)
-    n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [F; 1],
+    n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (8 bytes)
-    n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [F; 1],
+    n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (8 bytes)
-    n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [F; 1],
+    n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (8 bytes)
-    n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [F; 1],
+    n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (8 bytes)
-    n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [F; 1],
+    n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (8 bytes)
-    n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [F; 1],
+    n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (8 bytes)
-    n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [F; 1],
+    n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (8 bytes)
-    n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [F; 1],
+    n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Distal] (0 bytes)
-    n140_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
+    n147_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Distal] (8 bytes)
-    n140_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
+    n147_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
     /// input currents of primitives.hand[cylinder].osc.osc (1600 bytes)
@@ -3490,16 +3700,16 @@ pub struct Network {
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<500>,
+    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (1608 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
@@ -3512,466 +3722,574 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (808 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (408 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_out: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (808 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
+    e27_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_error_j: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_error_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_error_out: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2008 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
+    e27_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
+    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [F; 1000],
+    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [F; 1000],
     /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [F; 1000],
+    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
+    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
+    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (4008 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
+    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (8 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
+    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [F; 1200],
+    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [F; 1200],
     /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [F; 1200],
+    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
+    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
+    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (4808 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
+    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
+    e30_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_out_j: [F; 470],
+    e30_reflexes_control_right_hand_thumb_flexion_out_j: [F; 470],
     /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_out_out: [F; 470],
+    e30_reflexes_control_right_hand_thumb_flexion_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
+    e30_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
+    e30_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (1888 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
+    e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (1608 bytes)
+    e31_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
+    e32_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
+    e32_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_inter_out: [F; 200],
+    e32_reflexes_contact_right_hand_index_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
+    e32_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    e32_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (808 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e32_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (408 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e32_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
+    e34_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e32_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
+    e34_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e32_reflexes_gate_right_hand_index_finger_distal_inhib_out: [F; 200],
+    e34_reflexes_gate_right_hand_index_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e32_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
+    e34_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e32_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    e34_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (808 bytes)
-    e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
+    e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].error (8 bytes)
-    e33_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
+    e35_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e33_reflexes_control_right_hand_index_finger_distal_error_j: [F; 500],
+    e35_reflexes_control_right_hand_index_finger_distal_error_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e33_reflexes_control_right_hand_index_finger_distal_error_out: [F; 500],
+    e35_reflexes_control_right_hand_index_finger_distal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e33_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
+    e35_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e33_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
+    e35_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2008 bytes)
-    e33_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
+    e35_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8 bytes)
-    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
+    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [F; 1000],
+    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [F; 1000],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [F; 1000],
+    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
+    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
+    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (4008 bytes)
-    e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
+    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (8 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
+    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [F; 1200],
+    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [F; 1200],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [F; 1200],
+    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
+    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
+    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (4808 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
+    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
+    e38_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_out_j: [F; 470],
+    e38_reflexes_control_right_hand_index_finger_distal_out_j: [F; 470],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_out_out: [F; 470],
+    e38_reflexes_control_right_hand_index_finger_distal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
+    e38_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
+    e38_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (1888 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
+    e38_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
-    e37_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e37_reflexes_contact_right_hand_index_finger_proximal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e37_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e37_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e37_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e39_reflexes_contact_right_hand_index_finger_proximal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e39_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e39_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (1608 bytes)
+    e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e38_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
+    e40_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e38_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
+    e40_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e38_reflexes_contact_right_hand_index_finger_proximal_inter_out: [F; 200],
+    e40_reflexes_contact_right_hand_index_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e38_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
+    e40_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e38_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    e40_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (808 bytes)
-    e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (408 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [F; 200],
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (808 bytes)
-    e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].error (8 bytes)
-    e40_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
+    e43_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e40_reflexes_control_right_hand_index_finger_proximal_error_j: [F; 500],
+    e43_reflexes_control_right_hand_index_finger_proximal_error_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e40_reflexes_control_right_hand_index_finger_proximal_error_out: [F; 500],
+    e43_reflexes_control_right_hand_index_finger_proximal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e40_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
+    e43_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e40_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
+    e43_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2008 bytes)
-    e40_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
+    e43_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8 bytes)
-    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
+    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [F; 1000],
+    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [F; 1000],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [F; 1000],
+    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
+    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
+    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (4008 bytes)
-    e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
+    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (8 bytes)
-    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
+    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [F; 1200],
+    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [F; 1200],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [F; 1200],
+    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
+    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
+    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (4808 bytes)
-    e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
+    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
+    e46_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_out_j: [F; 470],
+    e46_reflexes_control_right_hand_index_finger_proximal_out_j: [F; 470],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_out_out: [F; 470],
+    e46_reflexes_control_right_hand_index_finger_proximal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
+    e46_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
+    e46_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (1888 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
+    e46_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (1608 bytes)
+    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
+    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
+    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [F; 200],
+    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
+    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (808 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (408 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
+    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
+    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [F; 200],
+    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
+    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (808 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (8 bytes)
-    e47_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
+    e51_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e47_reflexes_control_right_hand_middle_finger_proximal_error_j: [F; 500],
+    e51_reflexes_control_right_hand_middle_finger_proximal_error_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e47_reflexes_control_right_hand_middle_finger_proximal_error_out: [F; 500],
+    e51_reflexes_control_right_hand_middle_finger_proximal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e47_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
+    e51_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e47_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
+    e51_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2008 bytes)
-    e47_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
+    e51_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8 bytes)
-    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
+    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [F; 1000],
+    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [F; 1000],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [F; 1000],
+    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
+    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
+    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (4008 bytes)
-    e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
+    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (8 bytes)
-    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
+    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [F; 1200],
+    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [F; 1200],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [F; 1200],
+    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
+    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
+    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (4808 bytes)
-    e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
+    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
-    e50_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
+    e54_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e50_reflexes_control_right_hand_middle_finger_proximal_out_j: [F; 470],
+    e54_reflexes_control_right_hand_middle_finger_proximal_out_j: [F; 470],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e50_reflexes_control_right_hand_middle_finger_proximal_out_out: [F; 470],
+    e54_reflexes_control_right_hand_middle_finger_proximal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e50_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
+    e54_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e50_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
+    e54_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (1888 bytes)
-    e50_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
+    e54_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
-    e51_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e51_reflexes_contact_right_hand_middle_finger_distal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e51_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e51_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e51_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
-    e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e55_reflexes_contact_right_hand_middle_finger_distal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e55_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e55_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (1608 bytes)
+    e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e52_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
+    e56_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e52_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
+    e56_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e52_reflexes_contact_right_hand_middle_finger_distal_inter_out: [F; 200],
+    e56_reflexes_contact_right_hand_middle_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e52_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
+    e56_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e52_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    e56_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (808 bytes)
-    e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (408 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [F; 200],
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (808 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].error (8 bytes)
-    e54_reflexes_control_right_hand_middle_finger_distal_error_in: [F; 1],
+    e59_reflexes_control_right_hand_middle_finger_distal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
-    e54_reflexes_control_right_hand_middle_finger_distal_error_j: [F; 500],
+    e59_reflexes_control_right_hand_middle_finger_distal_error_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
-    e54_reflexes_control_right_hand_middle_finger_distal_error_out: [F; 500],
+    e59_reflexes_control_right_hand_middle_finger_distal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
-    e54_reflexes_control_right_hand_middle_finger_distal_error_v: [F; 500],
+    e59_reflexes_control_right_hand_middle_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
-    e54_reflexes_control_right_hand_middle_finger_distal_error_r: [F; 500],
+    e59_reflexes_control_right_hand_middle_finger_distal_error_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2008 bytes)
-    e54_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes<
+    e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8 bytes)
-    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [F; 1],
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
-    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [F; 1000],
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [F; 1000],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
-    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [F; 1000],
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
-    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: [F; 1000],
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
-    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [F; 1000],
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (4008 bytes)
-    e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (8 bytes)
-    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [F; 1],
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
-    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [F; 1200],
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [F; 1200],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
-    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [F; 1200],
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
-    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: [F; 1200],
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
-    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [F; 1200],
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (4808 bytes)
-    e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].out (8 bytes)
-    e57_reflexes_control_right_hand_middle_finger_distal_out_in: [F; 1],
+    e62_reflexes_control_right_hand_middle_finger_distal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
-    e57_reflexes_control_right_hand_middle_finger_distal_out_j: [F; 470],
+    e62_reflexes_control_right_hand_middle_finger_distal_out_j: [F; 470],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
-    e57_reflexes_control_right_hand_middle_finger_distal_out_out: [F; 470],
+    e62_reflexes_control_right_hand_middle_finger_distal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
-    e57_reflexes_control_right_hand_middle_finger_distal_out_v: [F; 470],
+    e62_reflexes_control_right_hand_middle_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
-    e57_reflexes_control_right_hand_middle_finger_distal_out_r: [F; 470],
+    e62_reflexes_control_right_hand_middle_finger_distal_out_r: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (1888 bytes)
-    e57_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes<
+    e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
+    /// value of probe `contact[Right_Hand_Thumb_Flexion]` this step (8 bytes)
+    probe0_contact_right_hand_thumb_flexion: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Thumb_Flexion]` (8 bytes)
+    probe0_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Thumb_Flexion]` this step (8 bytes)
+    probe1_correction_y_right_hand_thumb_flexion: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Thumb_Flexion]` (8 bytes)
+    probe1_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Index_Finger_Distal]` this step (8 bytes)
+    probe2_contact_right_hand_index_finger_distal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Index_Finger_Distal]` (8 bytes)
+    probe2_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Index_Finger_Distal]` this step (8 bytes)
+    probe3_correction_y_right_hand_index_finger_distal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Index_Finger_Distal]` (8 bytes)
+    probe3_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Index_Finger_Proximal]` this step (8 bytes)
+    probe4_contact_right_hand_index_finger_proximal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Index_Finger_Proximal]` (8 bytes)
+    probe4_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Index_Finger_Proximal]` this step (8 bytes)
+    probe5_correction_y_right_hand_index_finger_proximal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Index_Finger_Proximal]` (8 bytes)
+    probe5_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Middle_Finger_Proximal]` this step (8 bytes)
+    probe6_contact_right_hand_middle_finger_proximal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Middle_Finger_Proximal]` (8 bytes)
+    probe6_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Middle_Finger_Proximal]` this step (8 bytes)
+    probe7_correction_y_right_hand_middle_finger_proximal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Middle_Finger_Proximal]` (8 bytes)
+    probe7_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Middle_Finger_Distal]` this step (8 bytes)
+    probe8_contact_right_hand_middle_finger_distal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Middle_Finger_Distal]` (8 bytes)
+    probe8_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Middle_Finger_Distal]` this step (8 bytes)
+    probe9_correction_y_right_hand_middle_finger_distal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Middle_Finger_Distal]` (8 bytes)
+    probe9_x: [F; 1],
     /// value of probe `activation` this step (32 bytes)
-    probe0_activation: [F; 4],
+    probe10_activation: [F; 4],
     /// value of probe `commands` this step (72 bytes)
-    probe1_commands: [F; 9],
+    probe11_commands: [F; 9],
 }
 unsafe impl snnc_runtime::Zeroable for Network {}
 impl Default for Network {
@@ -3987,23 +4305,25 @@ impl Network {
             outputs: Outputs::ZERO,
             params: Params::DEFAULT,
             steps: 0,
-            c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay::new(),
-            c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay::new(),
+            c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
             lp0_u: [0.0; 38],
             lp0_x: [0.0; 38],
             lp1_u: [0.0; 4],
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 14],
             lp2_x: [0.0; 14],
-            lp3_u: [0.0; 20481],
-            lp3_x: [0.0; 20481],
+            lp3_u: [0.0; 20495],
+            lp3_x: [0.0; 20495],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
-            lp5_u: [0.0; 10],
-            lp5_x: [0.0; 10],
+            lp5_u: [0.0; 5],
+            lp5_x: [0.0; 5],
+            lp6_u: [0.0; 10],
+            lp6_x: [0.0; 10],
             e0_primitives_hand_cylinder_osc_osc_acc: [0.0; 7],
             e1_primitives_hand_cylinder_state_acc: [0.0; 7],
             e2_primitives_hand_pinch_osc_osc_acc: [0.0; 7],
@@ -4026,42 +4346,47 @@ impl Network {
             e19_primitives_finger_pinky_act_acc: [0.0; 3],
             e20_primitives_finger_finger_spread_error_acc: [0.0; 1],
             e21_primitives_finger_finger_spread_act_acc: [0.0; 3],
-            e22_reflexes_opening_acc: [0.0; 5],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 202],
+            e22_reflexes_opening_acc: [0.0; 12],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 3],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [0.0; 1],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
-            e26_reflexes_control_right_hand_thumb_flexion_error_acc: [0.0; 3],
-            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [0.0; 2],
-            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [0.0; 2],
-            e29_reflexes_control_right_hand_thumb_flexion_out_acc: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 202],
-            e31_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
-            e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
-            e33_reflexes_control_right_hand_index_finger_distal_error_acc: [0.0; 3],
-            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [0.0; 2],
-            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [0.0; 2],
-            e36_reflexes_control_right_hand_index_finger_distal_out_acc: [0.0; 1],
-            e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 202],
-            e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
-            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
-            e40_reflexes_control_right_hand_index_finger_proximal_error_acc: [0.0; 3],
-            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [0.0; 2],
-            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [0.0; 2],
-            e43_reflexes_control_right_hand_index_finger_proximal_out_acc: [0.0; 1],
-            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 202],
-            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
-            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
-            e47_reflexes_control_right_hand_middle_finger_proximal_error_acc: [0.0; 3],
-            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [0.0; 2],
-            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [0.0; 2],
-            e50_reflexes_control_right_hand_middle_finger_proximal_out_acc: [0.0; 1],
-            e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 202],
-            e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
-            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
-            e54_reflexes_control_right_hand_middle_finger_distal_error_acc: [0.0; 3],
-            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [0.0; 2],
-            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc: [0.0; 2],
-            e57_reflexes_control_right_hand_middle_finger_distal_out_acc: [0.0; 1],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
+            e27_reflexes_control_right_hand_thumb_flexion_error_acc: [0.0; 3],
+            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [0.0; 2],
+            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [0.0; 2],
+            e30_reflexes_control_right_hand_thumb_flexion_out_acc: [0.0; 1],
+            e31_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
+            e32_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 200],
+            e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
+            e35_reflexes_control_right_hand_index_finger_distal_error_acc: [0.0; 3],
+            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [0.0; 2],
+            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [0.0; 2],
+            e38_reflexes_control_right_hand_index_finger_distal_out_acc: [0.0; 1],
+            e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
+            e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 200],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
+            e43_reflexes_control_right_hand_index_finger_proximal_error_acc: [0.0; 3],
+            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [0.0; 2],
+            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [0.0; 2],
+            e46_reflexes_control_right_hand_index_finger_proximal_out_acc: [0.0; 1],
+            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
+            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 200],
+            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
+            e51_reflexes_control_right_hand_middle_finger_proximal_error_acc: [0.0; 3],
+            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [0.0; 2],
+            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [0.0; 2],
+            e54_reflexes_control_right_hand_middle_finger_proximal_out_acc: [0.0; 1],
+            e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
+            e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 200],
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
+            e59_reflexes_control_right_hand_middle_finger_distal_error_acc: [0.0; 3],
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [0.0; 2],
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc: [0.0; 2],
+            e62_reflexes_control_right_hand_middle_finger_distal_out_acc: [0.0; 1],
             n3_command_in: [0.0; 9],
             n4_primitives_hand_cylinder_start_in: [0.0; 1],
             n4_primitives_hand_cylinder_start_out: [0.0; 1],
@@ -4123,220 +4448,234 @@ impl Network {
             n32_primitives_finger_thumb_u_out: [0.0; 1],
             n33_primitives_finger_thumb_inhibit_in: [0.0; 1],
             n33_primitives_finger_thumb_inhibit_out: [0.0; 1],
-            n34_primitives_finger_thumb_opposition_u_in: [0.0; 1],
-            n34_primitives_finger_thumb_opposition_u_out: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
-            n36_primitives_finger_index_u_in: [0.0; 1],
-            n36_primitives_finger_index_u_out: [0.0; 1],
-            n37_primitives_finger_index_inhibit_in: [0.0; 1],
-            n37_primitives_finger_index_inhibit_out: [0.0; 1],
-            n38_primitives_finger_middle_u_in: [0.0; 1],
-            n38_primitives_finger_middle_u_out: [0.0; 1],
-            n39_primitives_finger_middle_inhibit_in: [0.0; 1],
-            n39_primitives_finger_middle_inhibit_out: [0.0; 1],
-            n40_primitives_finger_ring_u_in: [0.0; 1],
-            n40_primitives_finger_ring_u_out: [0.0; 1],
-            n41_primitives_finger_ring_inhibit_in: [0.0; 1],
-            n41_primitives_finger_ring_inhibit_out: [0.0; 1],
-            n42_primitives_finger_pinky_u_in: [0.0; 1],
-            n42_primitives_finger_pinky_u_out: [0.0; 1],
-            n43_primitives_finger_pinky_inhibit_in: [0.0; 1],
-            n43_primitives_finger_pinky_inhibit_out: [0.0; 1],
-            n44_primitives_finger_finger_spread_u_in: [0.0; 1],
-            n44_primitives_finger_finger_spread_u_out: [0.0; 1],
-            n45_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
-            n45_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
-            n46_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
-            n46_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
-            n47_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n47_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n48_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
-            n48_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
-            n49_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n49_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n50_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
-            n50_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
-            n51_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n51_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n52_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
-            n52_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
-            n53_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
-            n53_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
-            n54_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
-            n54_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
-            n55_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n55_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n56_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
-            n56_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
-            n57_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
-            n57_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
-            n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [0.0; 1],
-            n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [0.0; 1],
-            n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [0.0; 1],
-            n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [0.0; 1],
-            n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [0.0; 1],
-            n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [0.0; 1],
-            n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [0.0; 1],
-            n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [0.0; 1],
-            n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [0.0; 1],
-            n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [0.0; 1],
-            n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [0.0; 1],
-            n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [0.0; 1],
-            n64_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
-            n64_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
-            n65_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
-            n65_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
-            n66_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n66_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n67_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
-            n67_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
-            n68_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n68_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n69_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
-            n69_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
-            n70_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n70_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n71_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
-            n71_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
-            n72_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
-            n72_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
-            n73_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
-            n73_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
-            n74_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n74_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n75_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
-            n75_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
-            n76_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
-            n76_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
-            n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [0.0; 1],
-            n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [0.0; 1],
-            n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [0.0; 1],
-            n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [0.0; 1],
-            n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [0.0; 1],
-            n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [0.0; 1],
-            n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [0.0; 1],
-            n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [0.0; 1],
-            n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [0.0; 1],
-            n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [0.0; 1],
-            n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [0.0; 1],
-            n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [0.0; 1],
-            n83_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
-            n83_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
-            n84_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
-            n84_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
-            n85_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n85_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n86_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
-            n86_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
-            n87_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n87_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n88_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
-            n88_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
-            n89_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n89_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n90_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
-            n90_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
-            n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
-            n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
-            n92_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
-            n92_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
-            n93_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n93_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
-            n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
-            n95_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
-            n95_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
-            n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [0.0; 1],
-            n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [0.0; 1],
-            n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [0.0; 1],
-            n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [0.0; 1],
-            n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [0.0; 1],
-            n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [0.0; 1],
-            n102_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
-            n102_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
-            n103_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
-            n103_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
-            n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n105_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
-            n105_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
-            n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n107_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
-            n107_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
-            n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
-            n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
-            n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
-            n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
-            n111_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
-            n111_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
-            n112_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n112_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
-            n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
-            n114_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
-            n114_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
-            n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [0.0; 1],
-            n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [0.0; 1],
-            n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [0.0; 1],
-            n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [0.0; 1],
-            n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [0.0; 1],
-            n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [0.0; 1],
-            n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [0.0; 1],
-            n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [0.0; 1],
-            n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [0.0; 1],
-            n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [0.0; 1],
-            n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [0.0; 1],
-            n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [0.0; 1],
-            n121_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
-            n121_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
-            n122_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
-            n122_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
-            n123_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n123_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n124_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
-            n124_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
-            n125_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n125_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n126_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
-            n126_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
-            n127_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n127_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n128_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
-            n128_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
-            n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
-            n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
-            n130_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
-            n130_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
-            n131_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n131_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
-            n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
-            n133_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
-            n133_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
-            n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [0.0; 1],
-            n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [0.0; 1],
-            n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [0.0; 1],
-            n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [0.0; 1],
-            n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [0.0; 1],
-            n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [0.0; 1],
-            n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [0.0; 1],
-            n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [0.0; 1],
-            n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [0.0; 1],
-            n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [0.0; 1],
-            n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [0.0; 1],
-            n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [0.0; 1],
-            n140_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
-            n140_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
+            n34_primitives_finger_thumb_open_in: [0.0; 1],
+            n34_primitives_finger_thumb_open_out: [0.0; 1],
+            n35_primitives_finger_thumb_opposition_u_in: [0.0; 1],
+            n35_primitives_finger_thumb_opposition_u_out: [0.0; 1],
+            n36_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
+            n36_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
+            n37_primitives_finger_thumb_opposition_open_in: [0.0; 1],
+            n37_primitives_finger_thumb_opposition_open_out: [0.0; 1],
+            n38_primitives_finger_index_u_in: [0.0; 1],
+            n38_primitives_finger_index_u_out: [0.0; 1],
+            n39_primitives_finger_index_inhibit_in: [0.0; 1],
+            n39_primitives_finger_index_inhibit_out: [0.0; 1],
+            n40_primitives_finger_index_open_in: [0.0; 1],
+            n40_primitives_finger_index_open_out: [0.0; 1],
+            n41_primitives_finger_middle_u_in: [0.0; 1],
+            n41_primitives_finger_middle_u_out: [0.0; 1],
+            n42_primitives_finger_middle_inhibit_in: [0.0; 1],
+            n42_primitives_finger_middle_inhibit_out: [0.0; 1],
+            n43_primitives_finger_middle_open_in: [0.0; 1],
+            n43_primitives_finger_middle_open_out: [0.0; 1],
+            n44_primitives_finger_ring_u_in: [0.0; 1],
+            n44_primitives_finger_ring_u_out: [0.0; 1],
+            n45_primitives_finger_ring_inhibit_in: [0.0; 1],
+            n45_primitives_finger_ring_inhibit_out: [0.0; 1],
+            n46_primitives_finger_ring_open_in: [0.0; 1],
+            n46_primitives_finger_ring_open_out: [0.0; 1],
+            n47_primitives_finger_pinky_u_in: [0.0; 1],
+            n47_primitives_finger_pinky_u_out: [0.0; 1],
+            n48_primitives_finger_pinky_inhibit_in: [0.0; 1],
+            n48_primitives_finger_pinky_inhibit_out: [0.0; 1],
+            n49_primitives_finger_pinky_open_in: [0.0; 1],
+            n49_primitives_finger_pinky_open_out: [0.0; 1],
+            n50_primitives_finger_finger_spread_u_in: [0.0; 1],
+            n50_primitives_finger_finger_spread_u_out: [0.0; 1],
+            n51_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
+            n51_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
+            n52_primitives_finger_finger_spread_open_in: [0.0; 1],
+            n52_primitives_finger_finger_spread_open_out: [0.0; 1],
+            n53_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
+            n53_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
+            n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n55_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
+            n55_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
+            n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n57_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
+            n57_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
+            n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
+            n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
+            n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
+            n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
+            n61_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
+            n61_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
+            n62_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n62_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
+            n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
+            n64_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
+            n64_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
+            n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [0.0; 1],
+            n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [0.0; 1],
+            n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [0.0; 1],
+            n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [0.0; 1],
+            n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [0.0; 1],
+            n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [0.0; 1],
+            n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [0.0; 1],
+            n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [0.0; 1],
+            n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [0.0; 1],
+            n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [0.0; 1],
+            n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [0.0; 1],
+            n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [0.0; 1],
+            n71_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
+            n71_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
+            n72_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
+            n72_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
+            n73_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n73_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n74_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
+            n74_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
+            n75_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n75_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n76_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
+            n76_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
+            n77_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n77_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n78_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
+            n78_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
+            n79_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
+            n79_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
+            n80_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
+            n80_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
+            n81_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n81_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n82_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
+            n82_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
+            n83_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
+            n83_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
+            n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [0.0; 1],
+            n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [0.0; 1],
+            n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [0.0; 1],
+            n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [0.0; 1],
+            n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [0.0; 1],
+            n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [0.0; 1],
+            n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [0.0; 1],
+            n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [0.0; 1],
+            n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [0.0; 1],
+            n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [0.0; 1],
+            n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [0.0; 1],
+            n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [0.0; 1],
+            n90_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
+            n90_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
+            n91_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
+            n91_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
+            n92_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n92_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n93_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
+            n93_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
+            n94_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n94_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n95_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
+            n95_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
+            n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
+            n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
+            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
+            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [0.0; 1],
+            n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [0.0; 1],
+            n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [0.0; 1],
+            n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [0.0; 1],
+            n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [0.0; 1],
+            n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [0.0; 1],
+            n109_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
+            n109_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
+            n110_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
+            n110_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
+            n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n112_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
+            n112_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
+            n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n114_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
+            n114_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
+            n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
+            n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
+            n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
+            n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
+            n118_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
+            n118_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
+            n119_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n119_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
+            n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
+            n121_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
+            n121_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
+            n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [0.0; 1],
+            n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [0.0; 1],
+            n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [0.0; 1],
+            n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [0.0; 1],
+            n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [0.0; 1],
+            n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [0.0; 1],
+            n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [0.0; 1],
+            n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [0.0; 1],
+            n128_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
+            n128_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
+            n129_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
+            n129_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
+            n130_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n130_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n131_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
+            n131_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
+            n132_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n132_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n133_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
+            n133_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n134_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n134_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n135_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
+            n135_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
+            n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
+            n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
+            n137_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
+            n137_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
+            n138_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n138_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
+            n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
+            n140_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
+            n140_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
+            n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [0.0; 1],
+            n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [0.0; 1],
+            n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [0.0; 1],
+            n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [0.0; 1],
+            n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [0.0; 1],
+            n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [0.0; 1],
+            n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [0.0; 1],
+            n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [0.0; 1],
+            n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [0.0; 1],
+            n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [0.0; 1],
+            n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [0.0; 1],
+            n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [0.0; 1],
+            n147_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
+            n147_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
             e0_primitives_hand_cylinder_osc_osc_j: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_out: [0.0; 200],
@@ -4476,10 +4815,10 @@ impl Network {
             e22_reflexes_opening_r: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [0.0; 500],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 500],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [0.0; 400],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 500],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
             e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [0.0; 200],
@@ -4487,206 +4826,256 @@ impl Network {
             e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_out: [0.0; 200],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
-            e26_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
-            e26_reflexes_control_right_hand_thumb_flexion_error_j: [0.0; 500],
-            e26_reflexes_control_right_hand_thumb_flexion_error_out: [0.0; 500],
-            e26_reflexes_control_right_hand_thumb_flexion_error_v: *E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
-            e26_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
-            e26_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
-            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
-            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [0.0; 1000],
-            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [0.0; 1000],
-            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
-            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
-            e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
-            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [0.0; 1200],
-            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [0.0; 1200],
-            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
-            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
-            e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e29_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
-            e29_reflexes_control_right_hand_thumb_flexion_out_j: [0.0; 470],
-            e29_reflexes_control_right_hand_thumb_flexion_out_out: [0.0; 470],
-            e29_reflexes_control_right_hand_thumb_flexion_out_v: *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
-            e29_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
-            e29_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
-            e30_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e30_reflexes_contact_right_hand_index_finger_distal_motion_j: [0.0; 500],
-            e30_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 500],
-            e30_reflexes_contact_right_hand_index_finger_distal_motion_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
-            e30_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 500],
-            e30_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e31_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
-            e31_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
-            e31_reflexes_contact_right_hand_index_finger_distal_inter_out: [0.0; 200],
-            e31_reflexes_contact_right_hand_index_finger_distal_inter_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
-            e31_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
-            e31_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e32_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
-            e32_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
-            e32_reflexes_gate_right_hand_index_finger_distal_inhib_out: [0.0; 200],
-            e32_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
-            e32_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
-            e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
-            e33_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
-            e33_reflexes_control_right_hand_index_finger_distal_error_j: [0.0; 500],
-            e33_reflexes_control_right_hand_index_finger_distal_error_out: [0.0; 500],
-            e33_reflexes_control_right_hand_index_finger_distal_error_v: *E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
-            e33_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
-            e33_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
-            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
-            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [0.0; 1000],
-            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [0.0; 1000],
-            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
-            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
-            e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
-            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [0.0; 1200],
-            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [0.0; 1200],
-            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
-            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
-            e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e36_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
-            e36_reflexes_control_right_hand_index_finger_distal_out_j: [0.0; 470],
-            e36_reflexes_control_right_hand_index_finger_distal_out_out: [0.0; 470],
-            e36_reflexes_control_right_hand_index_finger_distal_out_v: *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
-            e36_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
-            e36_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
-            e37_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e37_reflexes_contact_right_hand_index_finger_proximal_motion_j: [0.0; 500],
-            e37_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 500],
-            e37_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
-            e37_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 500],
-            e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e38_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
-            e38_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
-            e38_reflexes_contact_right_hand_index_finger_proximal_inter_out: [0.0; 200],
-            e38_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
-            e38_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
-            e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
-            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
-            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [0.0; 200],
-            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
-            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
-            e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e40_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
-            e40_reflexes_control_right_hand_index_finger_proximal_error_j: [0.0; 500],
-            e40_reflexes_control_right_hand_index_finger_proximal_error_out: [0.0; 500],
-            e40_reflexes_control_right_hand_index_finger_proximal_error_v: *E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
-            e40_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
-            e40_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
-            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
-            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [0.0; 1000],
-            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [0.0; 1000],
-            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
-            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
-            e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
-            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [0.0; 1200],
-            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [0.0; 1200],
-            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
-            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
-            e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e43_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
-            e43_reflexes_control_right_hand_index_finger_proximal_out_j: [0.0; 470],
-            e43_reflexes_control_right_hand_index_finger_proximal_out_out: [0.0; 470],
-            e43_reflexes_control_right_hand_index_finger_proximal_out_v: *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
-            e43_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
-            e43_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
-            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [0.0; 500],
-            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 500],
-            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
-            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 500],
-            e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
-            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
-            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [0.0; 200],
-            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
-            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
-            e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
-            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
-            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [0.0; 200],
-            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
-            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
-            e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e47_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
-            e47_reflexes_control_right_hand_middle_finger_proximal_error_j: [0.0; 500],
-            e47_reflexes_control_right_hand_middle_finger_proximal_error_out: [0.0; 500],
-            e47_reflexes_control_right_hand_middle_finger_proximal_error_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
-            e47_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
-            e47_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
-            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
-            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [0.0; 1000],
-            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [0.0; 1000],
-            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
-            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
-            e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
-            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [0.0; 1200],
-            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [0.0; 1200],
-            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
-            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
-            e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e50_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
-            e50_reflexes_control_right_hand_middle_finger_proximal_out_j: [0.0; 470],
-            e50_reflexes_control_right_hand_middle_finger_proximal_out_out: [0.0; 470],
-            e50_reflexes_control_right_hand_middle_finger_proximal_out_v: *E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
-            e50_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
-            e50_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
-            e51_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e51_reflexes_contact_right_hand_middle_finger_distal_motion_j: [0.0; 500],
-            e51_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 500],
-            e51_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
-            e51_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 500],
-            e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e52_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
-            e52_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
-            e52_reflexes_contact_right_hand_middle_finger_distal_inter_out: [0.0; 200],
-            e52_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
-            e52_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
-            e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
-            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
-            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [0.0; 200],
-            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
-            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
-            e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
-            e54_reflexes_control_right_hand_middle_finger_distal_error_in: [0.0; 1],
-            e54_reflexes_control_right_hand_middle_finger_distal_error_j: [0.0; 500],
-            e54_reflexes_control_right_hand_middle_finger_distal_error_out: [0.0; 500],
-            e54_reflexes_control_right_hand_middle_finger_distal_error_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0,
-            e54_reflexes_control_right_hand_middle_finger_distal_error_r: [0.0; 500],
-            e54_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes::new(),
-            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [0.0; 1],
-            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [0.0; 1000],
-            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [0.0; 1000],
-            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0,
-            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [0.0; 1000],
-            e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [0.0; 1],
-            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [0.0; 1200],
-            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [0.0; 1200],
-            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0,
-            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [0.0; 1200],
-            e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e57_reflexes_control_right_hand_middle_finger_distal_out_in: [0.0; 1],
-            e57_reflexes_control_right_hand_middle_finger_distal_out_j: [0.0; 470],
-            e57_reflexes_control_right_hand_middle_finger_distal_out_out: [0.0; 470],
-            e57_reflexes_control_right_hand_middle_finger_distal_out_v: *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0,
-            e57_reflexes_control_right_hand_middle_finger_distal_out_r: [0.0; 470],
-            e57_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes::new(),
-            probe0_activation: [0.0; 4],
-            probe1_commands: [0.0; 9],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
+            e27_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
+            e27_reflexes_control_right_hand_thumb_flexion_error_j: [0.0; 500],
+            e27_reflexes_control_right_hand_thumb_flexion_error_out: [0.0; 500],
+            e27_reflexes_control_right_hand_thumb_flexion_error_v: *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
+            e27_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
+            e27_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
+            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
+            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [0.0; 1000],
+            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [0.0; 1000],
+            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
+            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
+            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
+            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [0.0; 1200],
+            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [0.0; 1200],
+            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
+            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
+            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e30_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
+            e30_reflexes_control_right_hand_thumb_flexion_out_j: [0.0; 470],
+            e30_reflexes_control_right_hand_thumb_flexion_out_out: [0.0; 470],
+            e30_reflexes_control_right_hand_thumb_flexion_out_v: *E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
+            e30_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
+            e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
+            e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
+            e31_reflexes_contact_right_hand_index_finger_distal_motion_j: [0.0; 400],
+            e31_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 400],
+            e31_reflexes_contact_right_hand_index_finger_distal_motion_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
+            e31_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
+            e31_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e32_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
+            e32_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
+            e32_reflexes_contact_right_hand_index_finger_distal_inter_out: [0.0; 200],
+            e32_reflexes_contact_right_hand_index_finger_distal_inter_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
+            e32_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e32_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_j: [0.0; 100],
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_out: [0.0; 100],
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e34_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
+            e34_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
+            e34_reflexes_gate_right_hand_index_finger_distal_inhib_out: [0.0; 200],
+            e34_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
+            e34_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e35_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
+            e35_reflexes_control_right_hand_index_finger_distal_error_j: [0.0; 500],
+            e35_reflexes_control_right_hand_index_finger_distal_error_out: [0.0; 500],
+            e35_reflexes_control_right_hand_index_finger_distal_error_v: *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
+            e35_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
+            e35_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
+            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
+            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [0.0; 1000],
+            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [0.0; 1000],
+            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
+            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
+            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
+            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [0.0; 1200],
+            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [0.0; 1200],
+            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
+            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
+            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e38_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
+            e38_reflexes_control_right_hand_index_finger_distal_out_j: [0.0; 470],
+            e38_reflexes_control_right_hand_index_finger_distal_out_out: [0.0; 470],
+            e38_reflexes_control_right_hand_index_finger_distal_out_v: *E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
+            e38_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
+            e38_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
+            e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
+            e39_reflexes_contact_right_hand_index_finger_proximal_motion_j: [0.0; 400],
+            e39_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 400],
+            e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
+            e39_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
+            e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e40_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
+            e40_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
+            e40_reflexes_contact_right_hand_index_finger_proximal_inter_out: [0.0; 200],
+            e40_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
+            e40_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_j: [0.0; 100],
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_out: [0.0; 100],
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [0.0; 200],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e43_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
+            e43_reflexes_control_right_hand_index_finger_proximal_error_j: [0.0; 500],
+            e43_reflexes_control_right_hand_index_finger_proximal_error_out: [0.0; 500],
+            e43_reflexes_control_right_hand_index_finger_proximal_error_v: *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
+            e43_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
+            e43_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
+            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
+            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [0.0; 1000],
+            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [0.0; 1000],
+            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
+            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
+            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [0.0; 1200],
+            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [0.0; 1200],
+            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
+            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e46_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
+            e46_reflexes_control_right_hand_index_finger_proximal_out_j: [0.0; 470],
+            e46_reflexes_control_right_hand_index_finger_proximal_out_out: [0.0; 470],
+            e46_reflexes_control_right_hand_index_finger_proximal_out_v: *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
+            e46_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
+            e46_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
+            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
+            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [0.0; 400],
+            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 400],
+            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
+            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
+            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
+            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
+            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [0.0; 200],
+            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
+            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [0.0; 100],
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [0.0; 100],
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
+            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
+            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [0.0; 200],
+            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
+            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e51_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
+            e51_reflexes_control_right_hand_middle_finger_proximal_error_j: [0.0; 500],
+            e51_reflexes_control_right_hand_middle_finger_proximal_error_out: [0.0; 500],
+            e51_reflexes_control_right_hand_middle_finger_proximal_error_v: *E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
+            e51_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
+            e51_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
+            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
+            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [0.0; 1000],
+            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [0.0; 1000],
+            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
+            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
+            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [0.0; 1200],
+            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [0.0; 1200],
+            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
+            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e54_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
+            e54_reflexes_control_right_hand_middle_finger_proximal_out_j: [0.0; 470],
+            e54_reflexes_control_right_hand_middle_finger_proximal_out_out: [0.0; 470],
+            e54_reflexes_control_right_hand_middle_finger_proximal_out_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
+            e54_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
+            e54_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
+            e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
+            e55_reflexes_contact_right_hand_middle_finger_distal_motion_j: [0.0; 400],
+            e55_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 400],
+            e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
+            e55_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
+            e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e56_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
+            e56_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
+            e56_reflexes_contact_right_hand_middle_finger_distal_inter_out: [0.0; 200],
+            e56_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
+            e56_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_j: [0.0; 100],
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_out: [0.0; 100],
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [0.0; 200],
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e59_reflexes_control_right_hand_middle_finger_distal_error_in: [0.0; 1],
+            e59_reflexes_control_right_hand_middle_finger_distal_error_j: [0.0; 500],
+            e59_reflexes_control_right_hand_middle_finger_distal_error_out: [0.0; 500],
+            e59_reflexes_control_right_hand_middle_finger_distal_error_v: *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0,
+            e59_reflexes_control_right_hand_middle_finger_distal_error_r: [0.0; 500],
+            e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes::new(),
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [0.0; 1],
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [0.0; 1000],
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [0.0; 1000],
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0,
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [0.0; 1000],
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [0.0; 1],
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [0.0; 1200],
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [0.0; 1200],
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0,
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [0.0; 1200],
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e62_reflexes_control_right_hand_middle_finger_distal_out_in: [0.0; 1],
+            e62_reflexes_control_right_hand_middle_finger_distal_out_j: [0.0; 470],
+            e62_reflexes_control_right_hand_middle_finger_distal_out_out: [0.0; 470],
+            e62_reflexes_control_right_hand_middle_finger_distal_out_v: *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0,
+            e62_reflexes_control_right_hand_middle_finger_distal_out_r: [0.0; 470],
+            e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes::new(),
+            probe0_contact_right_hand_thumb_flexion: [0.0; 1],
+            probe0_x: [0.0; 1],
+            probe1_correction_y_right_hand_thumb_flexion: [0.0; 1],
+            probe1_x: [0.0; 1],
+            probe2_contact_right_hand_index_finger_distal: [0.0; 1],
+            probe2_x: [0.0; 1],
+            probe3_correction_y_right_hand_index_finger_distal: [0.0; 1],
+            probe3_x: [0.0; 1],
+            probe4_contact_right_hand_index_finger_proximal: [0.0; 1],
+            probe4_x: [0.0; 1],
+            probe5_correction_y_right_hand_index_finger_proximal: [0.0; 1],
+            probe5_x: [0.0; 1],
+            probe6_contact_right_hand_middle_finger_proximal: [0.0; 1],
+            probe6_x: [0.0; 1],
+            probe7_correction_y_right_hand_middle_finger_proximal: [0.0; 1],
+            probe7_x: [0.0; 1],
+            probe8_contact_right_hand_middle_finger_distal: [0.0; 1],
+            probe8_x: [0.0; 1],
+            probe9_correction_y_right_hand_middle_finger_distal: [0.0; 1],
+            probe9_x: [0.0; 1],
+            probe10_activation: [0.0; 4],
+            probe11_commands: [0.0; 9],
         }
     }
     /// A network in its initial state, built on the heap.
@@ -4703,27 +5092,29 @@ impl Network {
         self.outputs = Outputs::ZERO;
         self.steps = 0;
         self
-            .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = snnc_runtime::synapse::Delay::new();
+            .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self.lp0_u = [0.0; 38];
         self.lp0_x = [0.0; 38];
         self.lp1_u = [0.0; 4];
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 14];
         self.lp2_x = [0.0; 14];
-        self.lp3_u = [0.0; 20481];
-        self.lp3_x = [0.0; 20481];
+        self.lp3_u = [0.0; 20495];
+        self.lp3_x = [0.0; 20495];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
-        self.lp5_u = [0.0; 10];
-        self.lp5_x = [0.0; 10];
+        self.lp5_u = [0.0; 5];
+        self.lp5_x = [0.0; 5];
+        self.lp6_u = [0.0; 10];
+        self.lp6_x = [0.0; 10];
         self.e0_primitives_hand_cylinder_osc_osc_acc = [0.0; 7];
         self.e1_primitives_hand_cylinder_state_acc = [0.0; 7];
         self.e2_primitives_hand_pinch_osc_osc_acc = [0.0; 7];
@@ -4746,42 +5137,47 @@ impl Network {
         self.e19_primitives_finger_pinky_act_acc = [0.0; 3];
         self.e20_primitives_finger_finger_spread_error_acc = [0.0; 1];
         self.e21_primitives_finger_finger_spread_act_acc = [0.0; 3];
-        self.e22_reflexes_opening_acc = [0.0; 5];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 202];
+        self.e22_reflexes_opening_acc = [0.0; 12];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 3];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc = [0.0; 1];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
-        self.e26_reflexes_control_right_hand_thumb_flexion_error_acc = [0.0; 3];
-        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc = [0.0; 2];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc = [0.0; 2];
-        self.e29_reflexes_control_right_hand_thumb_flexion_out_acc = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 202];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
-        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
-        self.e33_reflexes_control_right_hand_index_finger_distal_error_acc = [0.0; 3];
-        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc = [0.0; 2];
-        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc = [0.0; 2];
-        self.e36_reflexes_control_right_hand_index_finger_distal_out_acc = [0.0; 1];
-        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 202];
-        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
-        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
-        self.e40_reflexes_control_right_hand_index_finger_proximal_error_acc = [0.0; 3];
-        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc = [0.0; 2];
-        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc = [0.0; 2];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_out_acc = [0.0; 1];
-        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 202];
-        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
-        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
-        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_acc = [0.0; 3];
-        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc = [0.0; 2];
-        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc = [0.0; 2];
-        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_acc = [0.0; 1];
-        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 202];
-        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
-        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
-        self.e54_reflexes_control_right_hand_middle_finger_distal_error_acc = [0.0; 3];
-        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc = [0.0; 2];
-        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc = [0.0; 2];
-        self.e57_reflexes_control_right_hand_middle_finger_distal_out_acc = [0.0; 1];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
+        self.e27_reflexes_control_right_hand_thumb_flexion_error_acc = [0.0; 3];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc = [0.0; 2];
+        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc = [0.0; 2];
+        self.e30_reflexes_control_right_hand_thumb_flexion_out_acc = [0.0; 1];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
+        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 200];
+        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
+        self.e35_reflexes_control_right_hand_index_finger_distal_error_acc = [0.0; 3];
+        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc = [0.0; 2];
+        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc = [0.0; 2];
+        self.e38_reflexes_control_right_hand_index_finger_distal_out_acc = [0.0; 1];
+        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
+        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 200];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_error_acc = [0.0; 3];
+        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc = [0.0; 2];
+        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc = [0.0; 2];
+        self.e46_reflexes_control_right_hand_index_finger_proximal_out_acc = [0.0; 1];
+        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
+        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 200];
+        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
+        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_acc = [0.0; 3];
+        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc = [0.0; 2];
+        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc = [0.0; 2];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_acc = [0.0; 1];
+        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
+        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 200];
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_acc = [0.0; 3];
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc = [0.0; 2];
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc = [0.0; 2];
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_acc = [0.0; 1];
         self.n3_command_in = [0.0; 9];
         self.n4_primitives_hand_cylinder_start_in = [0.0; 1];
         self.n4_primitives_hand_cylinder_start_out = [0.0; 1];
@@ -4843,220 +5239,234 @@ impl Network {
         self.n32_primitives_finger_thumb_u_out = [0.0; 1];
         self.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
         self.n33_primitives_finger_thumb_inhibit_out = [0.0; 1];
-        self.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
-        self.n34_primitives_finger_thumb_opposition_u_out = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
-        self.n36_primitives_finger_index_u_in = [0.0; 1];
-        self.n36_primitives_finger_index_u_out = [0.0; 1];
-        self.n37_primitives_finger_index_inhibit_in = [0.0; 1];
-        self.n37_primitives_finger_index_inhibit_out = [0.0; 1];
-        self.n38_primitives_finger_middle_u_in = [0.0; 1];
-        self.n38_primitives_finger_middle_u_out = [0.0; 1];
-        self.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
-        self.n39_primitives_finger_middle_inhibit_out = [0.0; 1];
-        self.n40_primitives_finger_ring_u_in = [0.0; 1];
-        self.n40_primitives_finger_ring_u_out = [0.0; 1];
-        self.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
-        self.n41_primitives_finger_ring_inhibit_out = [0.0; 1];
-        self.n42_primitives_finger_pinky_u_in = [0.0; 1];
-        self.n42_primitives_finger_pinky_u_out = [0.0; 1];
-        self.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        self.n43_primitives_finger_pinky_inhibit_out = [0.0; 1];
-        self.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
-        self.n44_primitives_finger_finger_spread_u_out = [0.0; 1];
-        self.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        self.n45_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
-        self.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
-        self.n46_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
-        self.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
-        self.n48_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
-        self.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
-        self.n50_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
-        self.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        self.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
-        self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
-        self.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        self.n54_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
-        self.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n55_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
-        self.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        self.n57_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
-        self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
-        self.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = [0.0; 1];
-        self.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
-        self.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = [0.0; 1];
-        self.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
-        self.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = [0.0; 1];
-        self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
-        self.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = [0.0; 1];
-        self.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
-        self.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = [0.0; 1];
-        self.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
-        self.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = [0.0; 1];
-        self.n64_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        self.n64_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
-        self.n65_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        self.n65_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
-        self.n66_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n66_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n67_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        self.n67_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n69_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        self.n69_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
-        self.n70_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n70_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n71_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        self.n71_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
-        self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        self.n72_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
-        self.n73_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        self.n73_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
-        self.n74_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n74_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n75_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        self.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
-        self.n76_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        self.n76_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
-        self.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
-        self.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = [0.0; 1];
-        self.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
-        self.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = [0.0; 1];
-        self.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
-        self.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = [0.0; 1];
-        self.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
-        self.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = [0.0; 1];
-        self.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
-        self.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = [0.0; 1];
-        self.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
-        self.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = [0.0; 1];
-        self.n83_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        self.n83_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
-        self.n84_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        self.n84_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
-        self.n85_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n85_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n86_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        self.n86_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
-        self.n87_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n87_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n88_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        self.n88_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
-        self.n89_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n89_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        self.n90_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
-        self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        self.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
-        self.n92_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        self.n92_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
-        self.n93_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n93_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        self.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
-        self.n95_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        self.n95_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
-        self.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
-        self.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = [0.0; 1];
-        self.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
-        self.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = [0.0; 1];
-        self.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
-        self.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = [0.0; 1];
-        self.n102_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        self.n102_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
-        self.n103_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        self.n103_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
-        self.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n105_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        self.n105_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
-        self.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n107_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        self.n107_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
-        self.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        self.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
-        self.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        self.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
-        self.n111_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        self.n111_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
-        self.n112_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n112_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        self.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
-        self.n114_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        self.n114_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
-        self.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
-        self.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = [0.0; 1];
-        self.n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
-        self.n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = [0.0; 1];
-        self.n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
-        self.n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = [0.0; 1];
-        self.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
-        self.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = [0.0; 1];
-        self.n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
-        self.n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = [0.0; 1];
-        self.n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
-        self.n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = [0.0; 1];
-        self.n121_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        self.n121_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
-        self.n122_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        self.n122_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
-        self.n123_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n123_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n124_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        self.n124_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
-        self.n125_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n125_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n126_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        self.n126_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
-        self.n127_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n127_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
-        self.n128_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
-        self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
-        self.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
-        self.n130_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
-        self.n130_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
-        self.n131_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n131_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
-        self.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
-        self.n133_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
-        self.n133_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
-        self.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
-        self.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = [0.0; 1];
-        self.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
-        self.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = [0.0; 1];
-        self.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
-        self.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = [0.0; 1];
-        self.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
-        self.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = [0.0; 1];
-        self.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
-        self.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = [0.0; 1];
-        self.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
-        self.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = [0.0; 1];
-        self.n140_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
-        self.n140_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
+        self.n34_primitives_finger_thumb_open_in = [0.0; 1];
+        self.n34_primitives_finger_thumb_open_out = [0.0; 1];
+        self.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        self.n35_primitives_finger_thumb_opposition_u_out = [0.0; 1];
+        self.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        self.n36_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
+        self.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        self.n37_primitives_finger_thumb_opposition_open_out = [0.0; 1];
+        self.n38_primitives_finger_index_u_in = [0.0; 1];
+        self.n38_primitives_finger_index_u_out = [0.0; 1];
+        self.n39_primitives_finger_index_inhibit_in = [0.0; 1];
+        self.n39_primitives_finger_index_inhibit_out = [0.0; 1];
+        self.n40_primitives_finger_index_open_in = [0.0; 1];
+        self.n40_primitives_finger_index_open_out = [0.0; 1];
+        self.n41_primitives_finger_middle_u_in = [0.0; 1];
+        self.n41_primitives_finger_middle_u_out = [0.0; 1];
+        self.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
+        self.n42_primitives_finger_middle_inhibit_out = [0.0; 1];
+        self.n43_primitives_finger_middle_open_in = [0.0; 1];
+        self.n43_primitives_finger_middle_open_out = [0.0; 1];
+        self.n44_primitives_finger_ring_u_in = [0.0; 1];
+        self.n44_primitives_finger_ring_u_out = [0.0; 1];
+        self.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
+        self.n45_primitives_finger_ring_inhibit_out = [0.0; 1];
+        self.n46_primitives_finger_ring_open_in = [0.0; 1];
+        self.n46_primitives_finger_ring_open_out = [0.0; 1];
+        self.n47_primitives_finger_pinky_u_in = [0.0; 1];
+        self.n47_primitives_finger_pinky_u_out = [0.0; 1];
+        self.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        self.n48_primitives_finger_pinky_inhibit_out = [0.0; 1];
+        self.n49_primitives_finger_pinky_open_in = [0.0; 1];
+        self.n49_primitives_finger_pinky_open_out = [0.0; 1];
+        self.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
+        self.n50_primitives_finger_finger_spread_u_out = [0.0; 1];
+        self.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        self.n51_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
+        self.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
+        self.n52_primitives_finger_finger_spread_open_out = [0.0; 1];
+        self.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        self.n53_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
+        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        self.n55_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
+        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
+        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
+        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
+        self.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        self.n61_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
+        self.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n62_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
+        self.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        self.n64_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
+        self.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+        self.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = [0.0; 1];
+        self.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+        self.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = [0.0; 1];
+        self.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+        self.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = [0.0; 1];
+        self.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+        self.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = [0.0; 1];
+        self.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+        self.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = [0.0; 1];
+        self.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+        self.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = [0.0; 1];
+        self.n71_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        self.n71_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n76_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        self.n76_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
+        self.n77_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n77_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n78_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        self.n78_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
+        self.n79_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        self.n79_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
+        self.n80_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        self.n80_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
+        self.n81_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n81_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        self.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
+        self.n83_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        self.n83_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
+        self.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+        self.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = [0.0; 1];
+        self.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+        self.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = [0.0; 1];
+        self.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+        self.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = [0.0; 1];
+        self.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+        self.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = [0.0; 1];
+        self.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+        self.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = [0.0; 1];
+        self.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+        self.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = [0.0; 1];
+        self.n90_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        self.n90_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
+        self.n91_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        self.n91_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
+        self.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n92_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n93_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        self.n93_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
+        self.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n95_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        self.n95_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
+        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
+        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n109_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        self.n109_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
+        self.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        self.n110_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
+        self.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        self.n112_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
+        self.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n114_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        self.n114_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
+        self.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        self.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
+        self.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        self.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
+        self.n118_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        self.n118_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
+        self.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n119_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        self.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
+        self.n121_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        self.n121_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
+        self.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n128_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        self.n128_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
+        self.n129_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        self.n129_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
+        self.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n130_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n131_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        self.n131_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
+        self.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n133_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        self.n133_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        self.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
+        self.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        self.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
+        self.n137_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        self.n137_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
+        self.n138_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n138_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        self.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
+        self.n140_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        self.n140_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
+        self.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
+        self.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = [0.0; 1];
+        self.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
+        self.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = [0.0; 1];
+        self.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
+        self.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = [0.0; 1];
+        self.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
+        self.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = [0.0; 1];
+        self.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
+        self.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = [0.0; 1];
+        self.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
+        self.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = [0.0; 1];
+        self.n147_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        self.n147_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         self.e0_primitives_hand_cylinder_osc_osc_j = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_out = [0.0; 200];
@@ -5196,10 +5606,10 @@ impl Network {
         self.e22_reflexes_opening_r = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j = [0.0; 500];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 500];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j = [0.0; 400];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 500];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j = [0.0; 200];
@@ -5207,206 +5617,256 @@ impl Network {
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out = [0.0; 200];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
-        self.e26_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
-        self.e26_reflexes_control_right_hand_thumb_flexion_error_j = [0.0; 500];
-        self.e26_reflexes_control_right_hand_thumb_flexion_error_out = [0.0; 500];
-        self.e26_reflexes_control_right_hand_thumb_flexion_error_v = *E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
-        self.e26_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
-        self.e26_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
-        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
-        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j = [0.0; 1000];
-        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out = [0.0; 1000];
-        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
-        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
-        self.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j = [0.0; 1200];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out = [0.0; 1200];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e29_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
-        self.e29_reflexes_control_right_hand_thumb_flexion_out_j = [0.0; 470];
-        self.e29_reflexes_control_right_hand_thumb_flexion_out_out = [0.0; 470];
-        self.e29_reflexes_control_right_hand_thumb_flexion_out_v = *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
-        self.e29_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
-        self.e29_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
-        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_j = [0.0; 500];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 500];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
-        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 500];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_out = [0.0; 200];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
-        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
-        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_out = [0.0; 200];
-        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
-        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
-        self.e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e33_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
-        self.e33_reflexes_control_right_hand_index_finger_distal_error_j = [0.0; 500];
-        self.e33_reflexes_control_right_hand_index_finger_distal_error_out = [0.0; 500];
-        self.e33_reflexes_control_right_hand_index_finger_distal_error_v = *E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
-        self.e33_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
-        self.e33_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
-        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
-        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j = [0.0; 1000];
-        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out = [0.0; 1000];
-        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
-        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
-        self.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
-        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j = [0.0; 1200];
-        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out = [0.0; 1200];
-        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
-        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
-        self.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e36_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
-        self.e36_reflexes_control_right_hand_index_finger_distal_out_j = [0.0; 470];
-        self.e36_reflexes_control_right_hand_index_finger_distal_out_out = [0.0; 470];
-        self.e36_reflexes_control_right_hand_index_finger_distal_out_v = *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
-        self.e36_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
-        self.e36_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
-        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_j = [0.0; 500];
-        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 500];
-        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
-        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 500];
-        self.e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
-        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
-        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_out = [0.0; 200];
-        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
-        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
-        self.e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
-        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out = [0.0; 200];
-        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
-        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
-        self.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e40_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
-        self.e40_reflexes_control_right_hand_index_finger_proximal_error_j = [0.0; 500];
-        self.e40_reflexes_control_right_hand_index_finger_proximal_error_out = [0.0; 500];
-        self.e40_reflexes_control_right_hand_index_finger_proximal_error_v = *E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
-        self.e40_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
-        self.e40_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
-        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
-        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j = [0.0; 1000];
-        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out = [0.0; 1000];
-        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
-        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
-        self.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
-        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j = [0.0; 1200];
-        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out = [0.0; 1200];
-        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
-        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
-        self.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e43_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_out_j = [0.0; 470];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_out_out = [0.0; 470];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_out_v = *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
-        self.e43_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
-        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j = [0.0; 500];
-        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 500];
-        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
-        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 500];
-        self.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
-        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out = [0.0; 200];
-        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
-        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
-        self.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
-        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out = [0.0; 200];
-        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
-        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
-        self.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
-        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_j = [0.0; 500];
-        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_out = [0.0; 500];
-        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
-        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
-        self.e47_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
-        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
-        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j = [0.0; 1000];
-        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out = [0.0; 1000];
-        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
-        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
-        self.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
-        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j = [0.0; 1200];
-        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out = [0.0; 1200];
-        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
-        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
-        self.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
-        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_j = [0.0; 470];
-        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_out = [0.0; 470];
-        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_v = *E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
-        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
-        self.e50_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
-        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_j = [0.0; 500];
-        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 500];
-        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
-        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 500];
-        self.e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
-        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_out = [0.0; 200];
-        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
-        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
-        self.e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
-        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
-        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out = [0.0; 200];
-        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
-        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
-        self.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e54_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
-        self.e54_reflexes_control_right_hand_middle_finger_distal_error_j = [0.0; 500];
-        self.e54_reflexes_control_right_hand_middle_finger_distal_error_out = [0.0; 500];
-        self.e54_reflexes_control_right_hand_middle_finger_distal_error_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0;
-        self.e54_reflexes_control_right_hand_middle_finger_distal_error_r = [0.0; 500];
-        self.e54_reflexes_control_right_hand_middle_finger_distal_error_spk = snnc_runtime::Spikes::new();
-        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
-        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j = [0.0; 1000];
-        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out = [0.0; 1000];
-        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v = *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0;
-        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r = [0.0; 1000];
-        self.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
-        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j = [0.0; 1200];
-        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out = [0.0; 1200];
-        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v = *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0;
-        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r = [0.0; 1200];
-        self.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e57_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
-        self.e57_reflexes_control_right_hand_middle_finger_distal_out_j = [0.0; 470];
-        self.e57_reflexes_control_right_hand_middle_finger_distal_out_out = [0.0; 470];
-        self.e57_reflexes_control_right_hand_middle_finger_distal_out_v = *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0;
-        self.e57_reflexes_control_right_hand_middle_finger_distal_out_r = [0.0; 470];
-        self.e57_reflexes_control_right_hand_middle_finger_distal_out_spk = snnc_runtime::Spikes::new();
-        self.probe0_activation = [0.0; 4];
-        self.probe1_commands = [0.0; 9];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_j = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_out = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
+        self.e27_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
+        self.e27_reflexes_control_right_hand_thumb_flexion_error_j = [0.0; 500];
+        self.e27_reflexes_control_right_hand_thumb_flexion_error_out = [0.0; 500];
+        self.e27_reflexes_control_right_hand_thumb_flexion_error_v = *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
+        self.e27_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
+        self.e27_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j = [0.0; 1000];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out = [0.0; 1000];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
+        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
+        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j = [0.0; 1200];
+        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out = [0.0; 1200];
+        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
+        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
+        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e30_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
+        self.e30_reflexes_control_right_hand_thumb_flexion_out_j = [0.0; 470];
+        self.e30_reflexes_control_right_hand_thumb_flexion_out_out = [0.0; 470];
+        self.e30_reflexes_control_right_hand_thumb_flexion_out_v = *E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
+        self.e30_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
+        self.e30_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
+        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_j = [0.0; 400];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 400];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
+        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
+        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
+        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_out = [0.0; 200];
+        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
+        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_j = [0.0; 100];
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_out = [0.0; 100];
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
+        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_out = [0.0; 200];
+        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
+        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e35_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
+        self.e35_reflexes_control_right_hand_index_finger_distal_error_j = [0.0; 500];
+        self.e35_reflexes_control_right_hand_index_finger_distal_error_out = [0.0; 500];
+        self.e35_reflexes_control_right_hand_index_finger_distal_error_v = *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
+        self.e35_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
+        self.e35_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
+        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
+        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j = [0.0; 1000];
+        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out = [0.0; 1000];
+        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
+        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
+        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j = [0.0; 1200];
+        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out = [0.0; 1200];
+        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
+        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e38_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
+        self.e38_reflexes_control_right_hand_index_finger_distal_out_j = [0.0; 470];
+        self.e38_reflexes_control_right_hand_index_finger_distal_out_out = [0.0; 470];
+        self.e38_reflexes_control_right_hand_index_finger_distal_out_v = *E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
+        self.e38_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
+        self.e38_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
+        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_j = [0.0; 400];
+        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 400];
+        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
+        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
+        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
+        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_out = [0.0; 200];
+        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
+        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_j = [0.0; 100];
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_out = [0.0; 100];
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out = [0.0; 200];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e43_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_error_j = [0.0; 500];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_error_out = [0.0; 500];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_error_v = *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
+        self.e43_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
+        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
+        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j = [0.0; 1000];
+        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out = [0.0; 1000];
+        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
+        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
+        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j = [0.0; 1200];
+        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out = [0.0; 1200];
+        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
+        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e46_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
+        self.e46_reflexes_control_right_hand_index_finger_proximal_out_j = [0.0; 470];
+        self.e46_reflexes_control_right_hand_index_finger_proximal_out_out = [0.0; 470];
+        self.e46_reflexes_control_right_hand_index_finger_proximal_out_v = *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
+        self.e46_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
+        self.e46_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
+        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j = [0.0; 400];
+        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 400];
+        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
+        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
+        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
+        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out = [0.0; 200];
+        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
+        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j = [0.0; 100];
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out = [0.0; 100];
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
+        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out = [0.0; 200];
+        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
+        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
+        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_j = [0.0; 500];
+        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_out = [0.0; 500];
+        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_v = *E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
+        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
+        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
+        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
+        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j = [0.0; 1000];
+        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out = [0.0; 1000];
+        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
+        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
+        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j = [0.0; 1200];
+        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out = [0.0; 1200];
+        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
+        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_j = [0.0; 470];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_out = [0.0; 470];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
+        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_j = [0.0; 400];
+        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 400];
+        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
+        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
+        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
+        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_out = [0.0; 200];
+        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
+        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_j = [0.0; 100];
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_out = [0.0; 100];
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out = [0.0; 200];
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_j = [0.0; 500];
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_out = [0.0; 500];
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_v = *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0;
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_r = [0.0; 500];
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_spk = snnc_runtime::Spikes::new();
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j = [0.0; 1000];
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out = [0.0; 1000];
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v = *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0;
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j = [0.0; 1200];
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out = [0.0; 1200];
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v = *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0;
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_j = [0.0; 470];
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_out = [0.0; 470];
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_v = *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0;
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_r = [0.0; 470];
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_spk = snnc_runtime::Spikes::new();
+        self.probe0_contact_right_hand_thumb_flexion = [0.0; 1];
+        self.probe0_x = [0.0; 1];
+        self.probe1_correction_y_right_hand_thumb_flexion = [0.0; 1];
+        self.probe1_x = [0.0; 1];
+        self.probe2_contact_right_hand_index_finger_distal = [0.0; 1];
+        self.probe2_x = [0.0; 1];
+        self.probe3_correction_y_right_hand_index_finger_distal = [0.0; 1];
+        self.probe3_x = [0.0; 1];
+        self.probe4_contact_right_hand_index_finger_proximal = [0.0; 1];
+        self.probe4_x = [0.0; 1];
+        self.probe5_correction_y_right_hand_index_finger_proximal = [0.0; 1];
+        self.probe5_x = [0.0; 1];
+        self.probe6_contact_right_hand_middle_finger_proximal = [0.0; 1];
+        self.probe6_x = [0.0; 1];
+        self.probe7_correction_y_right_hand_middle_finger_proximal = [0.0; 1];
+        self.probe7_x = [0.0; 1];
+        self.probe8_contact_right_hand_middle_finger_distal = [0.0; 1];
+        self.probe8_x = [0.0; 1];
+        self.probe9_correction_y_right_hand_middle_finger_distal = [0.0; 1];
+        self.probe9_x = [0.0; 1];
+        self.probe10_activation = [0.0; 4];
+        self.probe11_commands = [0.0; 9];
     }
     /// Steps taken since the start.
     pub fn steps(&self) -> u64 {
@@ -5431,20 +5891,78 @@ impl Network {
             .iter_mut()
             .zip(
                 core::iter::empty::<&F>()
-                    .chain(self.probe0_activation.iter())
-                    .chain(self.probe1_commands.iter()),
+                    .chain(self.probe0_contact_right_hand_thumb_flexion.iter())
+                    .chain(self.probe1_correction_y_right_hand_thumb_flexion.iter())
+                    .chain(self.probe2_contact_right_hand_index_finger_distal.iter())
+                    .chain(
+                        self.probe3_correction_y_right_hand_index_finger_distal.iter(),
+                    )
+                    .chain(self.probe4_contact_right_hand_index_finger_proximal.iter())
+                    .chain(
+                        self.probe5_correction_y_right_hand_index_finger_proximal.iter(),
+                    )
+                    .chain(self.probe6_contact_right_hand_middle_finger_proximal.iter())
+                    .chain(
+                        self.probe7_correction_y_right_hand_middle_finger_proximal.iter(),
+                    )
+                    .chain(self.probe8_contact_right_hand_middle_finger_distal.iter())
+                    .chain(
+                        self.probe9_correction_y_right_hand_middle_finger_distal.iter(),
+                    )
+                    .chain(self.probe10_activation.iter())
+                    .chain(self.probe11_commands.iter()),
             )
         {
             *o = snnc_runtime::Real::to_f64(*v);
         }
     }
+    /// Probe `contact[Right_Hand_Thumb_Flexion]` (Value of `reflexes.contact[Right_Hand_Thumb_Flexion].contact`) this step.
+    pub fn probe_contact_right_hand_thumb_flexion(&self) -> &[F; 1] {
+        &self.probe0_contact_right_hand_thumb_flexion
+    }
+    /// Probe `correction_y[Right_Hand_Thumb_Flexion]` (Value of `reflexes.control[Right_Hand_Thumb_Flexion].y`) this step.
+    pub fn probe_correction_y_right_hand_thumb_flexion(&self) -> &[F; 1] {
+        &self.probe1_correction_y_right_hand_thumb_flexion
+    }
+    /// Probe `contact[Right_Hand_Index_Finger_Distal]` (Value of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact`) this step.
+    pub fn probe_contact_right_hand_index_finger_distal(&self) -> &[F; 1] {
+        &self.probe2_contact_right_hand_index_finger_distal
+    }
+    /// Probe `correction_y[Right_Hand_Index_Finger_Distal]` (Value of `reflexes.control[Right_Hand_Index_Finger_Distal].y`) this step.
+    pub fn probe_correction_y_right_hand_index_finger_distal(&self) -> &[F; 1] {
+        &self.probe3_correction_y_right_hand_index_finger_distal
+    }
+    /// Probe `contact[Right_Hand_Index_Finger_Proximal]` (Value of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact`) this step.
+    pub fn probe_contact_right_hand_index_finger_proximal(&self) -> &[F; 1] {
+        &self.probe4_contact_right_hand_index_finger_proximal
+    }
+    /// Probe `correction_y[Right_Hand_Index_Finger_Proximal]` (Value of `reflexes.control[Right_Hand_Index_Finger_Proximal].y`) this step.
+    pub fn probe_correction_y_right_hand_index_finger_proximal(&self) -> &[F; 1] {
+        &self.probe5_correction_y_right_hand_index_finger_proximal
+    }
+    /// Probe `contact[Right_Hand_Middle_Finger_Proximal]` (Value of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact`) this step.
+    pub fn probe_contact_right_hand_middle_finger_proximal(&self) -> &[F; 1] {
+        &self.probe6_contact_right_hand_middle_finger_proximal
+    }
+    /// Probe `correction_y[Right_Hand_Middle_Finger_Proximal]` (Value of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y`) this step.
+    pub fn probe_correction_y_right_hand_middle_finger_proximal(&self) -> &[F; 1] {
+        &self.probe7_correction_y_right_hand_middle_finger_proximal
+    }
+    /// Probe `contact[Right_Hand_Middle_Finger_Distal]` (Value of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact`) this step.
+    pub fn probe_contact_right_hand_middle_finger_distal(&self) -> &[F; 1] {
+        &self.probe8_contact_right_hand_middle_finger_distal
+    }
+    /// Probe `correction_y[Right_Hand_Middle_Finger_Distal]` (Value of `reflexes.control[Right_Hand_Middle_Finger_Distal].y`) this step.
+    pub fn probe_correction_y_right_hand_middle_finger_distal(&self) -> &[F; 1] {
+        &self.probe9_correction_y_right_hand_middle_finger_distal
+    }
     /// Probe `activation` (Value of `activate`) this step.
     pub fn probe_activation(&self) -> &[F; 4] {
-        &self.probe0_activation
+        &self.probe10_activation
     }
     /// Probe `commands` (Value of `command`) this step.
     pub fn probe_commands(&self) -> &[F; 9] {
-        &self.probe1_commands
+        &self.probe11_commands
     }
 }
 #[multiversion::multiversion(
@@ -5497,41 +6015,41 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.position[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C135_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1893 + r] = acc[r];
+                net.lp3_u[1907 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5692 + r] = acc[r];
+                net.lp3_u[5706 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9491 + r] = acc[r];
+                net.lp3_u[9505 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C270_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13290 + r] = acc[r];
+                net.lp3_u[13304 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C310_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17089 + r] = acc[r];
+                net.lp3_u[17103 + r] = acc[r];
             }
         }
     }
@@ -5540,81 +6058,81 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C136_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1894 + r] = acc[r];
+                net.lp3_u[1908 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5283 + r] = acc[r];
+                net.lp3_u[5297 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5693 + r] = acc[r];
+                net.lp3_u[5707 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9082 + r] = acc[r];
+                net.lp3_u[9096 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9492 + r] = acc[r];
+                net.lp3_u[9506 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12881 + r] = acc[r];
+                net.lp3_u[12895 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13291 + r] = acc[r];
+                net.lp3_u[13305 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C281_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C299_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16680 + r] = acc[r];
+                net.lp3_u[16694 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C311_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17090 + r] = acc[r];
+                net.lp3_u[17104 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C320_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C339_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20479 + r] = acc[r];
+                net.lp3_u[20493 + r] = acc[r];
             }
         }
     }
@@ -5669,9 +6187,9 @@ fn step_body(net: &mut Network) {
                 net.n5_primitives_hand_cylinder_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C124_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1482 + r] = acc[r];
+                net.lp3_u[1489 + r] = acc[r];
             }
         }
     }
@@ -5818,9 +6336,9 @@ fn step_body(net: &mut Network) {
                 net.n12_primitives_hand_pinch_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C125_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C132_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1483 + r] = acc[r];
+                net.lp3_u[1490 + r] = acc[r];
             }
         }
     }
@@ -5967,9 +6485,9 @@ fn step_body(net: &mut Network) {
                 net.n19_primitives_hand_sphere_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C126_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1484 + r] = acc[r];
+                net.lp3_u[1491 + r] = acc[r];
             }
         }
     }
@@ -6116,9 +6634,9 @@ fn step_body(net: &mut Network) {
                 net.n26_primitives_hand_rest_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C127_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C134_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1485 + r] = acc[r];
+                net.lp3_u[1492 + r] = acc[r];
             }
         }
     }
@@ -6237,9 +6755,6 @@ fn step_body(net: &mut Network) {
     {
         net.n32_primitives_finger_thumb_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[242 + r];
-        }
-        for r in 0..1 {
             net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[243 + r];
         }
         for r in 0..1 {
@@ -6247,6 +6762,9 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[245 + r];
+        }
+        for r in 0..1 {
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[246 + r];
         }
         net.n32_primitives_finger_thumb_u_out = net.n32_primitives_finger_thumb_u_in;
         {
@@ -6264,7 +6782,7 @@ fn step_body(net: &mut Network) {
     {
         net.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[1896 + r];
+            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[1910 + r];
         }
         net.n33_primitives_finger_thumb_inhibit_out = net
             .n33_primitives_finger_thumb_inhibit_in;
@@ -6279,210 +6797,277 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.finger[thumb_opposition].u (node)
+    // primitives.finger[thumb].open (node)
     {
-        net.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        net.n34_primitives_finger_thumb_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[448 + r];
+            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[1493 + r];
         }
-        for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[449 + r];
-        }
-        for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[450 + r];
-        }
-        for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[451 + r];
-        }
-        net.n34_primitives_finger_thumb_opposition_u_out = net
-            .n34_primitives_finger_thumb_opposition_u_in;
+        net.n34_primitives_finger_thumb_open_out = net
+            .n34_primitives_finger_thumb_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n34_primitives_finger_thumb_opposition_u_out[r]
+                net.n34_primitives_finger_thumb_open_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[246 + r] = acc[r];
+                net.lp3_u[242 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb_opposition].u (node)
+    {
+        net.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[450 + r];
+        }
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[451 + r];
+        }
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[452 + r];
+        }
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[453 + r];
+        }
+        net.n35_primitives_finger_thumb_opposition_u_out = net
+            .n35_primitives_finger_thumb_opposition_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n35_primitives_finger_thumb_opposition_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C62_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[247 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].inhibit (node)
     {
-        net.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        net.n35_primitives_finger_thumb_opposition_inhibit_out = net
-            .n35_primitives_finger_thumb_opposition_inhibit_in;
+        net.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        net.n36_primitives_finger_thumb_opposition_inhibit_out = net
+            .n36_primitives_finger_thumb_opposition_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n35_primitives_finger_thumb_opposition_inhibit_out[r]
+                net.n36_primitives_finger_thumb_opposition_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C65_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C66_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[248 + r] = acc[r];
+                net.lp3_u[249 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb_opposition].open (node)
+    {
+        net.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[1494 + r];
+        }
+        net.n37_primitives_finger_thumb_opposition_open_out = net
+            .n37_primitives_finger_thumb_opposition_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n37_primitives_finger_thumb_opposition_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C67_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[449 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].u (node)
     {
-        net.n36_primitives_finger_index_u_in = [0.0; 1];
+        net.n38_primitives_finger_index_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[654 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[657 + r];
         }
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[655 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[658 + r];
         }
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[656 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[659 + r];
         }
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[657 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[660 + r];
         }
-        net.n36_primitives_finger_index_u_out = net.n36_primitives_finger_index_u_in;
+        net.n38_primitives_finger_index_u_out = net.n38_primitives_finger_index_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n36_primitives_finger_index_u_out[r]
+                net.n38_primitives_finger_index_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C70_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C72_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[452 + r] = acc[r];
+                net.lp3_u[454 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].inhibit (node)
     {
-        net.n37_primitives_finger_index_inhibit_in = [0.0; 1];
+        net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n37_primitives_finger_index_inhibit_in[r] += net.lp3_x[5695 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[5709 + r];
         }
         for r in 0..1 {
-            net.n37_primitives_finger_index_inhibit_in[r] += net.lp3_x[9494 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[9508 + r];
         }
-        net.n37_primitives_finger_index_inhibit_out = net
-            .n37_primitives_finger_index_inhibit_in;
+        net.n39_primitives_finger_index_inhibit_out = net
+            .n39_primitives_finger_index_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n37_primitives_finger_index_inhibit_out[r]
+                net.n39_primitives_finger_index_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C74_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C76_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[454 + r] = acc[r];
+                net.lp3_u[456 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[index].open (node)
+    {
+        net.n40_primitives_finger_index_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[1495 + r];
+        }
+        net.n40_primitives_finger_index_open_out = net
+            .n40_primitives_finger_index_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n40_primitives_finger_index_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C77_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[656 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].u (node)
     {
-        net.n38_primitives_finger_middle_u_in = [0.0; 1];
+        net.n41_primitives_finger_middle_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[860 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[864 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[861 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[865 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[862 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[866 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[863 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[867 + r];
         }
-        net.n38_primitives_finger_middle_u_out = net.n38_primitives_finger_middle_u_in;
+        net.n41_primitives_finger_middle_u_out = net.n41_primitives_finger_middle_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n38_primitives_finger_middle_u_out[r]
+                net.n41_primitives_finger_middle_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C79_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C82_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[658 + r] = acc[r];
+                net.lp3_u[661 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].inhibit (node)
     {
-        net.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
+        net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_middle_inhibit_in[r] += net.lp3_x[13293 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[13307 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_middle_inhibit_in[r] += net.lp3_x[17092 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[17106 + r];
         }
-        net.n39_primitives_finger_middle_inhibit_out = net
-            .n39_primitives_finger_middle_inhibit_in;
+        net.n42_primitives_finger_middle_inhibit_out = net
+            .n42_primitives_finger_middle_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n39_primitives_finger_middle_inhibit_out[r]
+                net.n42_primitives_finger_middle_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C83_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C86_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[660 + r] = acc[r];
+                net.lp3_u[663 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[middle].open (node)
+    {
+        net.n43_primitives_finger_middle_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[1496 + r];
+        }
+        net.n43_primitives_finger_middle_open_out = net
+            .n43_primitives_finger_middle_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n43_primitives_finger_middle_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C87_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[863 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].u (node)
     {
-        net.n40_primitives_finger_ring_u_in = [0.0; 1];
+        net.n44_primitives_finger_ring_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1066 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1071 + r];
         }
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1067 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1072 + r];
         }
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1068 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1073 + r];
         }
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1069 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1074 + r];
         }
-        net.n40_primitives_finger_ring_u_out = net.n40_primitives_finger_ring_u_in;
+        net.n44_primitives_finger_ring_u_out = net.n44_primitives_finger_ring_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n40_primitives_finger_ring_u_out[r]
+                net.n44_primitives_finger_ring_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C88_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[864 + r] = acc[r];
+                net.lp3_u[868 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].inhibit (node)
     {
-        net.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
-        net.n41_primitives_finger_ring_inhibit_out = net
-            .n41_primitives_finger_ring_inhibit_in;
+        net.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
+        net.n45_primitives_finger_ring_inhibit_out = net
+            .n45_primitives_finger_ring_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n41_primitives_finger_ring_inhibit_out[r]
+                net.n45_primitives_finger_ring_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C96_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[866 + r] = acc[r];
+                net.lp3_u[870 + r] = acc[r];
             }
         }
     }
-    // primitives.finger[pinky].u (node)
+    // primitives.finger[ring].open (node)
     {
-        net.n42_primitives_finger_pinky_u_in = [0.0; 1];
+        net.n46_primitives_finger_ring_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1272 + r];
+            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[1497 + r];
         }
-        for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1273 + r];
-        }
-        for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1274 + r];
-        }
-        for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1275 + r];
-        }
-        net.n42_primitives_finger_pinky_u_out = net.n42_primitives_finger_pinky_u_in;
+        net.n46_primitives_finger_ring_open_out = net.n46_primitives_finger_ring_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n42_primitives_finger_pinky_u_out[r]
+                net.n46_primitives_finger_ring_open_out[r]
             });
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
@@ -6491,341 +7076,406 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.finger[pinky].inhibit (node)
+    // primitives.finger[pinky].u (node)
     {
-        net.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        net.n43_primitives_finger_pinky_inhibit_out = net
-            .n43_primitives_finger_pinky_inhibit_in;
+        net.n47_primitives_finger_pinky_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1278 + r];
+        }
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1279 + r];
+        }
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1280 + r];
+        }
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1281 + r];
+        }
+        net.n47_primitives_finger_pinky_u_out = net.n47_primitives_finger_pinky_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n43_primitives_finger_pinky_inhibit_out[r]
+                net.n47_primitives_finger_pinky_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C102_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1075 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[pinky].inhibit (node)
+    {
+        net.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        net.n48_primitives_finger_pinky_inhibit_out = net
+            .n48_primitives_finger_pinky_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n48_primitives_finger_pinky_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C101_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1072 + r] = acc[r];
+                net.lp3_u[1077 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[pinky].open (node)
+    {
+        net.n49_primitives_finger_pinky_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[1498 + r];
+        }
+        net.n49_primitives_finger_pinky_open_out = net
+            .n49_primitives_finger_pinky_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n49_primitives_finger_pinky_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C107_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1277 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].u (node)
     {
-        net.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
+        net.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1478 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1485 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1479 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1486 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1480 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1487 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1481 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1488 + r];
         }
-        net.n44_primitives_finger_finger_spread_u_out = net
-            .n44_primitives_finger_finger_spread_u_in;
+        net.n50_primitives_finger_finger_spread_u_out = net
+            .n50_primitives_finger_finger_spread_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n44_primitives_finger_finger_spread_u_out[r]
+                net.n50_primitives_finger_finger_spread_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C112_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1276 + r] = acc[r];
+                net.lp3_u[1282 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].inhibit (node)
     {
-        net.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        net.n45_primitives_finger_finger_spread_inhibit_out = net
-            .n45_primitives_finger_finger_spread_inhibit_in;
+        net.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        net.n51_primitives_finger_finger_spread_inhibit_out = net
+            .n51_primitives_finger_finger_spread_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n45_primitives_finger_finger_spread_inhibit_out[r]
+                net.n51_primitives_finger_finger_spread_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C110_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C116_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1278 + r] = acc[r];
+                net.lp3_u[1284 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[finger_spread].open (node)
+    {
+        net.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[1499 + r];
+        }
+        net.n52_primitives_finger_finger_spread_open_out = net
+            .n52_primitives_finger_finger_spread_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n52_primitives_finger_finger_spread_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C117_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1484 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].position (node)
     {
-        net.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        net.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n46_reflexes_contact_right_hand_thumb_flexion_position_in[r]
-                += net.lp3_x[1893 + r];
+            net.n53_reflexes_contact_right_hand_thumb_flexion_position_in[r]
+                += net.lp3_x[1907 + r];
         }
-        net.n46_reflexes_contact_right_hand_thumb_flexion_position_out = net
-            .n46_reflexes_contact_right_hand_thumb_flexion_position_in;
+        net.n53_reflexes_contact_right_hand_thumb_flexion_position_out = net
+            .n53_reflexes_contact_right_hand_thumb_flexion_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n46_reflexes_contact_right_hand_thumb_flexion_position_out[r]
+                net.n53_reflexes_contact_right_hand_thumb_flexion_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C128_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[1486 + r] = acc[r];
+                net.lp3_u[1500 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].effort (node)
     {
-        net.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n47_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[1894 + r];
+            net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[1908 + r];
         }
-        net.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = net
-            .n47_reflexes_contact_right_hand_thumb_flexion_effort_in;
+        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = net
+            .n54_reflexes_contact_right_hand_thumb_flexion_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n47_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
+                net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C130_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1490 + r] = acc[r];
+                net.lp5_u[r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].release (node)
     {
-        net.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        net.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n48_reflexes_contact_right_hand_thumb_flexion_release_in[r]
-                += net.lp3_x[1895 + r];
+            net.n55_reflexes_contact_right_hand_thumb_flexion_release_in[r]
+                += net.lp3_x[1909 + r];
         }
-        net.n48_reflexes_contact_right_hand_thumb_flexion_release_out = net
-            .n48_reflexes_contact_right_hand_thumb_flexion_release_in;
+        net.n55_reflexes_contact_right_hand_thumb_flexion_release_out = net
+            .n55_reflexes_contact_right_hand_thumb_flexion_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n48_reflexes_contact_right_hand_thumb_flexion_release_out[r]
+                net.n55_reflexes_contact_right_hand_thumb_flexion_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C148_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1692 + r] = acc[r];
+                net.lp3_u[1706 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].contact (node)
     {
-        net.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n49_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[1892 + r];
+            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[1906 + r];
         }
-        net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = net
-            .n49_reflexes_contact_right_hand_thumb_flexion_contact_in;
+        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = net
+            .n56_reflexes_contact_right_hand_thumb_flexion_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C138_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1896 + r] = acc[r];
+                net.lp3_u[1910 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2099 + r] = acc[r];
+                net.lp3_u[2113 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
     {
-        net.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        net.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n50_reflexes_contact_right_hand_thumb_flexion_one_in[i],
+            net.n57_reflexes_contact_right_hand_thumb_flexion_one_in[i],
         ));
-        net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[r]
+                net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1491 + r] = acc[r];
+                net.lp3_u[1504 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
     {
-        net.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n51_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[2099 + r];
+            net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[2113 + r];
         }
-        net.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = net
-            .n51_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = net
+            .n58_reflexes_gate_right_hand_thumb_flexion_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n51_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+                net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C140_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C155_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1898 + r] = acc[r];
+                net.lp3_u[1912 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
     {
-        net.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n52_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[2098 + r];
+            net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                += net.lp3_x[2112 + r];
         }
-        net.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = net
-            .n52_reflexes_gate_right_hand_thumb_flexion_gate_in;
+        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = net
+            .n59_reflexes_gate_right_hand_thumb_flexion_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n52_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+                net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5284 + r] = acc[r];
+                net.lp3_u[5298 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
     {
-        net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
+            net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
         ));
-        net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+                net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C139_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1897 + r] = acc[r];
+                net.lp3_u[1911 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
     {
-        net.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        net.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n54_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[5282 + r];
+            net.n61_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                += net.lp3_x[5296 + r];
         }
-        net.n54_reflexes_control_right_hand_thumb_flexion_target_out = net
-            .n54_reflexes_control_right_hand_thumb_flexion_target_in;
+        net.n61_reflexes_control_right_hand_thumb_flexion_target_out = net
+            .n61_reflexes_control_right_hand_thumb_flexion_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n54_reflexes_control_right_hand_thumb_flexion_target_out[r]
+                net.n61_reflexes_control_right_hand_thumb_flexion_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C143_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2100 + r] = acc[r];
+                net.lp3_u[2114 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
     {
-        net.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n55_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[5283 + r];
+            net.n62_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[5297 + r];
         }
-        net.n55_reflexes_control_right_hand_thumb_flexion_effort_out = net
-            .n55_reflexes_control_right_hand_thumb_flexion_effort_in;
+        net.n62_reflexes_control_right_hand_thumb_flexion_effort_out = net
+            .n62_reflexes_control_right_hand_thumb_flexion_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n55_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+                net.n62_reflexes_control_right_hand_thumb_flexion_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2101 + r] = acc[r];
+                net.lp3_u[2115 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
     {
-        net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[5284 + r];
+            net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                += net.lp3_x[5298 + r];
         }
-        net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
-            .n56_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
+            .n63_reflexes_control_right_hand_thumb_flexion_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[4310 + r] = acc[r];
+                net.lp3_u[4324 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4810 + r] = acc[r];
+                net.lp3_u[4824 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C161_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4811 + r] = acc[r];
+                net.lp3_u[4825 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 470];
-            snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
             for r in 0..470 {
-                net.lp3_u[4812 + r] = acc[r];
+                net.lp3_u[4826 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
     {
-        net.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        net.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[4309 + r];
+            net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net.lp3_x[4323 + r];
         }
-        net.n57_reflexes_control_right_hand_thumb_flexion_y_out = net
-            .n57_reflexes_control_right_hand_thumb_flexion_y_in;
+        net.n64_reflexes_control_right_hand_thumb_flexion_y_out = net
+            .n64_reflexes_control_right_hand_thumb_flexion_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n57_reflexes_control_right_hand_thumb_flexion_y_out[r]
+                net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[9 + r] = acc[r];
             }
@@ -6833,19 +7483,19 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (node)
     {
-        net.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+        net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
-                += net.lp3_x[3103 + r];
+            net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
+                += net.lp3_x[3117 + r];
         }
-        net.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = net
-            .n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
+        net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = net
+            .n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n58_reflexes_control_right_hand_thumb_flexion_i_fast_u_out[r]
+                net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[4 + r] = acc[r];
             }
@@ -6853,399 +7503,399 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (node)
     {
-        net.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+        net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
-                += net.lp3_x[4810 + r];
+            net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
+                += net.lp3_x[4824 + r];
         }
-        net.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = net
-            .n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
+        net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = net
+            .n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n59_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
+                net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1000];
-            snnc_runtime::decode::dense(C147_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
             for r in 0..1000 {
-                net.lp3_u[2102 + r] = acc[r];
+                net.lp3_u[2116 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (node)
     {
-        net.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+        net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
-                += net.lp3_x[3102 + r];
+            net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
+                += net.lp3_x[3116 + r];
         }
-        net.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = net
-            .n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
+        net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = net
+            .n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n60_reflexes_control_right_hand_thumb_flexion_i_fast_value_out[r]
+                net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4307 + r] = acc[r];
+                net.lp3_u[4321 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (node)
     {
-        net.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+        net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
-                += net.lp3_x[4305 + r];
+            net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
+                += net.lp3_x[4319 + r];
         }
-        net.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = net
-            .n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
+        net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = net
+            .n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_control_right_hand_thumb_flexion_i_slow_u_out[r]
+                net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp5_u[r] = acc[r];
+                net.lp6_u[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (node)
     {
-        net.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+        net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
-                += net.lp3_x[4811 + r];
+            net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
+                += net.lp3_x[4825 + r];
         }
-        net.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = net
-            .n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
+        net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = net
+            .n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n62_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
+                net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1200];
-            snnc_runtime::decode::dense(C152_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
             for r in 0..1200 {
-                net.lp3_u[3104 + r] = acc[r];
+                net.lp3_u[3118 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (node)
     {
-        net.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+        net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
-                += net.lp3_x[4304 + r];
+            net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
+                += net.lp3_x[4318 + r];
         }
-        net.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = net
-            .n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
+        net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = net
+            .n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_control_right_hand_thumb_flexion_i_slow_value_out[r]
+                net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4308 + r] = acc[r];
+                net.lp3_u[4322 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Thumb_Flexion] (node)
     {
-        net.n64_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        net.n71_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n64_reflexes_target_right_hand_thumb_flexion_in[i],
+            net.n71_reflexes_target_right_hand_thumb_flexion_in[i],
         ));
-        net.n64_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n71_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_thumb_flexion,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n64_reflexes_target_right_hand_thumb_flexion_out[r]
+                net.n71_reflexes_target_right_hand_thumb_flexion_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C163_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5282 + r] = acc[r];
+                net.lp3_u[5296 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
     {
-        net.n65_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        net.n72_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n65_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[5692 + r];
+            net.n72_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                += net.lp3_x[5706 + r];
         }
-        net.n65_reflexes_contact_right_hand_index_finger_distal_position_out = net
-            .n65_reflexes_contact_right_hand_index_finger_distal_position_in;
+        net.n72_reflexes_contact_right_hand_index_finger_distal_position_out = net
+            .n72_reflexes_contact_right_hand_index_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n65_reflexes_contact_right_hand_index_finger_distal_position_out[r]
+                net.n72_reflexes_contact_right_hand_index_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[5285 + r] = acc[r];
+                net.lp3_u[5299 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n66_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        net.n73_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n66_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[5693 + r];
+            net.n73_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[5707 + r];
         }
-        net.n66_reflexes_contact_right_hand_index_finger_distal_effort_out = net
-            .n66_reflexes_contact_right_hand_index_finger_distal_effort_in;
+        net.n73_reflexes_contact_right_hand_index_finger_distal_effort_out = net
+            .n73_reflexes_contact_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
+                net.n73_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5289 + r] = acc[r];
+                net.lp5_u[1 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
     {
-        net.n67_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        net.n74_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n67_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[5694 + r];
+            net.n74_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                += net.lp3_x[5708 + r];
         }
-        net.n67_reflexes_contact_right_hand_index_finger_distal_release_out = net
-            .n67_reflexes_contact_right_hand_index_finger_distal_release_in;
+        net.n74_reflexes_contact_right_hand_index_finger_distal_release_out = net
+            .n74_reflexes_contact_right_hand_index_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n67_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+                net.n74_reflexes_contact_right_hand_index_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[5491 + r] = acc[r];
+                net.lp3_u[5505 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
     {
-        net.n68_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        net.n75_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n68_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[5691 + r];
+            net.n75_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[5705 + r];
         }
-        net.n68_reflexes_contact_right_hand_index_finger_distal_contact_out = net
-            .n68_reflexes_contact_right_hand_index_finger_distal_contact_in;
+        net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out = net
+            .n75_reflexes_contact_right_hand_index_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n68_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5695 + r] = acc[r];
+                net.lp3_u[5709 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n68_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5898 + r] = acc[r];
+                net.lp3_u[5912 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
     {
-        net.n69_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        net.n76_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n69_reflexes_contact_right_hand_index_finger_distal_one_in[i],
+            net.n76_reflexes_contact_right_hand_index_finger_distal_one_in[i],
         ));
-        net.n69_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n76_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n69_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+                net.n76_reflexes_contact_right_hand_index_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C170_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5290 + r] = acc[r];
+                net.lp3_u[5303 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
     {
-        net.n70_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        net.n77_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n70_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[5898 + r];
+            net.n77_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[5912 + r];
         }
-        net.n70_reflexes_gate_right_hand_index_finger_distal_contact_out = net
-            .n70_reflexes_gate_right_hand_index_finger_distal_contact_in;
+        net.n77_reflexes_gate_right_hand_index_finger_distal_contact_out = net
+            .n77_reflexes_gate_right_hand_index_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n70_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+                net.n77_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[5697 + r] = acc[r];
+                net.lp3_u[5711 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
     {
-        net.n71_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        net.n78_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n71_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[5897 + r];
+            net.n78_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                += net.lp3_x[5911 + r];
         }
-        net.n71_reflexes_gate_right_hand_index_finger_distal_gate_out = net
-            .n71_reflexes_gate_right_hand_index_finger_distal_gate_in;
+        net.n78_reflexes_gate_right_hand_index_finger_distal_gate_out = net
+            .n78_reflexes_gate_right_hand_index_finger_distal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+                net.n78_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9083 + r] = acc[r];
+                net.lp3_u[9097 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
     {
-        net.n72_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n72_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
+            net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
         ));
-        net.n72_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n72_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+                net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5696 + r] = acc[r];
+                net.lp3_u[5710 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
     {
-        net.n73_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        net.n80_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n73_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[9081 + r];
+            net.n80_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                += net.lp3_x[9095 + r];
         }
-        net.n73_reflexes_control_right_hand_index_finger_distal_target_out = net
-            .n73_reflexes_control_right_hand_index_finger_distal_target_in;
+        net.n80_reflexes_control_right_hand_index_finger_distal_target_out = net
+            .n80_reflexes_control_right_hand_index_finger_distal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n73_reflexes_control_right_hand_index_finger_distal_target_out[r]
+                net.n80_reflexes_control_right_hand_index_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5899 + r] = acc[r];
+                net.lp3_u[5913 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n74_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        net.n81_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n74_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[9082 + r];
+            net.n81_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[9096 + r];
         }
-        net.n74_reflexes_control_right_hand_index_finger_distal_effort_out = net
-            .n74_reflexes_control_right_hand_index_finger_distal_effort_in;
+        net.n81_reflexes_control_right_hand_index_finger_distal_effort_out = net
+            .n81_reflexes_control_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n74_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+                net.n81_reflexes_control_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C183_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5900 + r] = acc[r];
+                net.lp3_u[5914 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
     {
-        net.n75_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n75_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[9083 + r];
+            net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                += net.lp3_x[9097 + r];
         }
-        net.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
-            .n75_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+        net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
+            .n82_reflexes_control_right_hand_index_finger_distal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[8109 + r] = acc[r];
+                net.lp3_u[8123 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8609 + r] = acc[r];
+                net.lp3_u[8623 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C200_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8610 + r] = acc[r];
+                net.lp3_u[8624 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 470];
-            snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
             for r in 0..470 {
-                net.lp3_u[8611 + r] = acc[r];
+                net.lp3_u[8625 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
     {
-        net.n76_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        net.n83_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n76_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[8108 + r];
+            net.n83_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net.lp3_x[8122 + r];
         }
-        net.n76_reflexes_control_right_hand_index_finger_distal_y_out = net
-            .n76_reflexes_control_right_hand_index_finger_distal_y_in;
+        net.n83_reflexes_control_right_hand_index_finger_distal_y_out = net
+            .n83_reflexes_control_right_hand_index_finger_distal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_control_right_hand_index_finger_distal_y_out[r]
+                net.n83_reflexes_control_right_hand_index_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[10 + r] = acc[r];
             }
@@ -7253,19 +7903,19 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (node)
     {
-        net.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+        net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[6902 + r];
+            net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
+                += net.lp3_x[6916 + r];
         }
-        net.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = net
-            .n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
+        net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = net
+            .n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n77_reflexes_control_right_hand_index_finger_distal_i_fast_u_out[r]
+                net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C200_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[6 + r] = acc[r];
             }
@@ -7273,403 +7923,403 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (node)
     {
-        net.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+        net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[8609 + r];
+            net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
+                += net.lp3_x[8623 + r];
         }
-        net.n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = net
-            .n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
+        net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = net
+            .n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n78_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
+                    .n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1000];
-            snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
             for r in 0..1000 {
-                net.lp3_u[5901 + r] = acc[r];
+                net.lp3_u[5915 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (node)
     {
-        net.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+        net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[6901 + r];
+            net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
+                += net.lp3_x[6915 + r];
         }
-        net.n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = net
-            .n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
+        net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = net
+            .n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n79_reflexes_control_right_hand_index_finger_distal_i_fast_value_out[r]
+                    .n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8106 + r] = acc[r];
+                net.lp3_u[8120 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (node)
     {
-        net.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+        net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[8104 + r];
+            net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
+                += net.lp3_x[8118 + r];
         }
-        net.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = net
-            .n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
+        net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = net
+            .n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n80_reflexes_control_right_hand_index_finger_distal_i_slow_u_out[r]
+                net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp5_u[2 + r] = acc[r];
+                net.lp6_u[2 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (node)
     {
-        net.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+        net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[8610 + r];
+            net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
+                += net.lp3_x[8624 + r];
         }
-        net.n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = net
-            .n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
+        net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = net
+            .n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n81_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
+                    .n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1200];
-            snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
             for r in 0..1200 {
-                net.lp3_u[6903 + r] = acc[r];
+                net.lp3_u[6917 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (node)
     {
-        net.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+        net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[8103 + r];
+            net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
+                += net.lp3_x[8117 + r];
         }
-        net.n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = net
-            .n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
+        net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = net
+            .n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n82_reflexes_control_right_hand_index_finger_distal_i_slow_value_out[r]
+                    .n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8107 + r] = acc[r];
+                net.lp3_u[8121 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
     {
-        net.n83_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        net.n90_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n83_reflexes_target_right_hand_index_finger_distal_in[i],
+            net.n90_reflexes_target_right_hand_index_finger_distal_in[i],
         ));
-        net.n83_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n90_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_distal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_target_right_hand_index_finger_distal_out[r]
+                net.n90_reflexes_target_right_hand_index_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9081 + r] = acc[r];
+                net.lp3_u[9095 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
     {
-        net.n84_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        net.n91_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n84_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[9491 + r];
+            net.n91_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                += net.lp3_x[9505 + r];
         }
-        net.n84_reflexes_contact_right_hand_index_finger_proximal_position_out = net
-            .n84_reflexes_contact_right_hand_index_finger_proximal_position_in;
+        net.n91_reflexes_contact_right_hand_index_finger_proximal_position_out = net
+            .n91_reflexes_contact_right_hand_index_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n84_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+                net.n91_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[9084 + r] = acc[r];
+                net.lp3_u[9098 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
     {
-        net.n85_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n85_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[9492 + r];
+            net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[9506 + r];
         }
-        net.n85_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
-            .n85_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+        net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
+            .n92_reflexes_contact_right_hand_index_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n85_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+                net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C224_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9088 + r] = acc[r];
+                net.lp5_u[2 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
     {
-        net.n86_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        net.n93_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n86_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[9493 + r];
+            net.n93_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                += net.lp3_x[9507 + r];
         }
-        net.n86_reflexes_contact_right_hand_index_finger_proximal_release_out = net
-            .n86_reflexes_contact_right_hand_index_finger_proximal_release_in;
+        net.n93_reflexes_contact_right_hand_index_finger_proximal_release_out = net
+            .n93_reflexes_contact_right_hand_index_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n86_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+                net.n93_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[9290 + r] = acc[r];
+                net.lp3_u[9304 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
     {
-        net.n87_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n87_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[9490 + r];
+            net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[9504 + r];
         }
-        net.n87_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
-            .n87_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+        net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
+            .n94_reflexes_contact_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n87_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9494 + r] = acc[r];
+                net.lp3_u[9508 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n87_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9697 + r] = acc[r];
+                net.lp3_u[9711 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
     {
-        net.n88_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        net.n95_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n88_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
+            net.n95_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
         ));
-        net.n88_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n95_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n88_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
+                net.n95_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9089 + r] = acc[r];
+                net.lp3_u[9102 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
     {
-        net.n89_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n89_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[9697 + r];
+            net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[9711 + r];
         }
-        net.n89_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
-            .n89_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
+            .n96_reflexes_gate_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n89_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+                net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[9496 + r] = acc[r];
+                net.lp3_u[9510 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
     {
-        net.n90_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n90_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[9696 + r];
+            net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                += net.lp3_x[9710 + r];
         }
-        net.n90_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
-            .n90_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
+            .n97_reflexes_gate_right_hand_index_finger_proximal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n90_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+                net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C243_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12882 + r] = acc[r];
+                net.lp3_u[12896 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
     {
-        net.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
+            net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
         ));
-        net.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n91_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+                net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9495 + r] = acc[r];
+                net.lp3_u[9509 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
     {
-        net.n92_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        net.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n92_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[12880 + r];
+            net.n99_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                += net.lp3_x[12894 + r];
         }
-        net.n92_reflexes_control_right_hand_index_finger_proximal_target_out = net
-            .n92_reflexes_control_right_hand_index_finger_proximal_target_in;
+        net.n99_reflexes_control_right_hand_index_finger_proximal_target_out = net
+            .n99_reflexes_control_right_hand_index_finger_proximal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n92_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+                net.n99_reflexes_control_right_hand_index_finger_proximal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9698 + r] = acc[r];
+                net.lp3_u[9712 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
     {
-        net.n93_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n93_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[12881 + r];
+            net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[12895 + r];
         }
-        net.n93_reflexes_control_right_hand_index_finger_proximal_effort_out = net
-            .n93_reflexes_control_right_hand_index_finger_proximal_effort_in;
+        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = net
+            .n100_reflexes_control_right_hand_index_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n93_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+                net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9699 + r] = acc[r];
+                net.lp3_u[9713 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
     {
-        net.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[12882 + r];
+            net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                += net.lp3_x[12896 + r];
         }
-        net.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
-            .n94_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
+            .n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[11908 + r] = acc[r];
+                net.lp3_u[11922 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12408 + r] = acc[r];
+                net.lp3_u[12422 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12409 + r] = acc[r];
+                net.lp3_u[12423 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 470];
-            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
             for r in 0..470 {
-                net.lp3_u[12410 + r] = acc[r];
+                net.lp3_u[12424 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
     {
-        net.n95_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        net.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n95_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[11907 + r];
+            net.n102_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net.lp3_x[11921 + r];
         }
-        net.n95_reflexes_control_right_hand_index_finger_proximal_y_out = net
-            .n95_reflexes_control_right_hand_index_finger_proximal_y_in;
+        net.n102_reflexes_control_right_hand_index_finger_proximal_y_out = net
+            .n102_reflexes_control_right_hand_index_finger_proximal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n95_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+                net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[11 + r] = acc[r];
             }
@@ -7677,19 +8327,20 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (node)
     {
-        net.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+        net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[10701 + r];
+            net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
+                += net.lp3_x[10715 + r];
         }
-        net.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = net
-            .n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
+        net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = net
+            .n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n96_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out[r]
+                net
+                    .n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[8 + r] = acc[r];
             }
@@ -7697,411 +8348,412 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (node)
     {
-        net.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+        net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[12408 + r];
+            net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
+                += net.lp3_x[12422 + r];
         }
-        net.n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = net
-            .n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
+        net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = net
+            .n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n97_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
+                    .n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1000];
-            snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
             for r in 0..1000 {
-                net.lp3_u[9700 + r] = acc[r];
+                net.lp3_u[9714 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (node)
     {
-        net.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+        net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[10700 + r];
+            net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
+                += net.lp3_x[10714 + r];
         }
-        net.n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = net
-            .n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
+        net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = net
+            .n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n98_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out[r]
+                    .n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C251_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[11905 + r] = acc[r];
+                net.lp3_u[11919 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (node)
     {
-        net.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+        net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[11903 + r];
+            net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
+                += net.lp3_x[11917 + r];
         }
-        net.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = net
-            .n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
+        net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = net
+            .n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n99_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out[r]
+                net
+                    .n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp5_u[4 + r] = acc[r];
+                net.lp6_u[4 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (node)
     {
-        net.n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+        net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[12409 + r];
+            net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
+                += net.lp3_x[12423 + r];
         }
-        net.n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = net
-            .n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
+        net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = net
+            .n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n100_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
+                    .n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1200];
-            snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
             for r in 0..1200 {
-                net.lp3_u[10702 + r] = acc[r];
+                net.lp3_u[10716 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (node)
     {
-        net.n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+        net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[11902 + r];
+            net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
+                += net.lp3_x[11916 + r];
         }
-        net.n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = net
-            .n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
+        net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = net
+            .n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n101_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out[r]
+                    .n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[11906 + r] = acc[r];
+                net.lp3_u[11920 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
     {
-        net.n102_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        net.n109_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n102_reflexes_target_right_hand_index_finger_proximal_in[i],
+            net.n109_reflexes_target_right_hand_index_finger_proximal_in[i],
         ));
-        net.n102_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n109_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_proximal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n102_reflexes_target_right_hand_index_finger_proximal_out[r]
+                net.n109_reflexes_target_right_hand_index_finger_proximal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C241_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12880 + r] = acc[r];
+                net.lp3_u[12894 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
     {
-        net.n103_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n103_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[13290 + r];
+            net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                += net.lp3_x[13304 + r];
         }
-        net.n103_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
-            .n103_reflexes_contact_right_hand_middle_finger_proximal_position_in;
+        net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
+            .n110_reflexes_contact_right_hand_middle_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n103_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
+                    .n110_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[12883 + r] = acc[r];
+                net.lp3_u[12897 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[13291 + r];
+            net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[13305 + r];
         }
-        net.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
-            .n104_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
+        net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
+            .n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n104_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
+                net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12887 + r] = acc[r];
+                net.lp5_u[3 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
     {
-        net.n105_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n105_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[13292 + r];
+            net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                += net.lp3_x[13306 + r];
         }
-        net.n105_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
-            .n105_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+        net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
+            .n112_reflexes_contact_right_hand_middle_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n105_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+                    .n112_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[13089 + r] = acc[r];
+                net.lp3_u[13103 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
     {
-        net.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[13289 + r];
+            net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[13303 + r];
         }
-        net.n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
-            .n106_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+        net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
+            .n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                    .n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13293 + r] = acc[r];
+                net.lp3_u[13307 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n106_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                    .n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13496 + r] = acc[r];
+                net.lp3_u[13510 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
     {
-        net.n107_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n107_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
+            net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
         ));
-        net.n107_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n107_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
+                net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12888 + r] = acc[r];
+                net.lp3_u[12901 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
     {
-        net.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[13496 + r];
+            net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[13510 + r];
         }
-        net.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
-            .n108_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+        net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
+            .n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n108_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+                net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C275_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[13295 + r] = acc[r];
+                net.lp3_u[13309 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
     {
-        net.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[13495 + r];
+            net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                += net.lp3_x[13509 + r];
         }
-        net.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
-            .n109_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+        net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
+            .n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n109_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+                net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C282_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16681 + r] = acc[r];
+                net.lp3_u[16695 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
     {
-        net.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
+            net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
         ));
-        net.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n110_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+                net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13294 + r] = acc[r];
+                net.lp3_u[13308 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
     {
-        net.n111_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        net.n118_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n111_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[16679 + r];
+            net.n118_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                += net.lp3_x[16693 + r];
         }
-        net.n111_reflexes_control_right_hand_middle_finger_proximal_target_out = net
-            .n111_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        net.n118_reflexes_control_right_hand_middle_finger_proximal_target_out = net
+            .n118_reflexes_control_right_hand_middle_finger_proximal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+                net.n118_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13497 + r] = acc[r];
+                net.lp3_u[13511 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n112_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n112_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[16680 + r];
+            net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[16694 + r];
         }
-        net.n112_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
-            .n112_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
+            .n119_reflexes_control_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n112_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+                net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13498 + r] = acc[r];
+                net.lp3_u[13512 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
     {
-        net.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[16681 + r];
+            net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                += net.lp3_x[16695 + r];
         }
-        net.n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
-            .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+        net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
+            .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[15707 + r] = acc[r];
+                net.lp3_u[15721 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16207 + r] = acc[r];
+                net.lp3_u[16221 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C296_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16208 + r] = acc[r];
+                net.lp3_u[16222 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n113_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 470];
-            snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C297_COLS, &pre, &mut acc);
             for r in 0..470 {
-                net.lp3_u[16209 + r] = acc[r];
+                net.lp3_u[16223 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
     {
-        net.n114_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        net.n121_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n114_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[15706 + r];
+            net.n121_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net.lp3_x[15720 + r];
         }
-        net.n114_reflexes_control_right_hand_middle_finger_proximal_y_out = net
-            .n114_reflexes_control_right_hand_middle_finger_proximal_y_in;
+        net.n121_reflexes_control_right_hand_middle_finger_proximal_y_out = net
+            .n121_reflexes_control_right_hand_middle_finger_proximal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n114_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+                net.n121_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C283_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C301_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[12 + r] = acc[r];
             }
@@ -8109,20 +8761,20 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (node)
     {
-        net.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+        net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[14500 + r];
+            net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
+                += net.lp3_x[14514 + r];
         }
-        net.n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = net
-            .n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
+        net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = net
+            .n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n115_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out[r]
+                    .n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[10 + r] = acc[r];
             }
@@ -8130,408 +8782,408 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (node)
     {
-        net.n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+        net.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[16207 + r];
+                .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
+                += net.lp3_x[16221 + r];
         }
-        net.n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = net
-            .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
+        net.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = net
+            .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n116_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
+                    .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1000];
-            snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C282_COLS, &pre, &mut acc);
             for r in 0..1000 {
-                net.lp3_u[13499 + r] = acc[r];
+                net.lp3_u[13513 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (node)
     {
-        net.n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+        net.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[14499 + r];
+                .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
+                += net.lp3_x[14513 + r];
         }
-        net.n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = net
-            .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
+        net.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = net
+            .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n117_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out[r]
+                    .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[15704 + r] = acc[r];
+                net.lp3_u[15718 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (node)
     {
-        net.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+        net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[15702 + r];
+            net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
+                += net.lp3_x[15716 + r];
         }
-        net.n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = net
-            .n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
+        net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = net
+            .n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n118_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out[r]
+                    .n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C267_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C285_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp5_u[6 + r] = acc[r];
+                net.lp6_u[6 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (node)
     {
-        net.n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+        net.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[16208 + r];
+                .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
+                += net.lp3_x[16222 + r];
         }
-        net.n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = net
-            .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
+        net.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = net
+            .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n119_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
+                    .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1200];
-            snnc_runtime::decode::dense(C269_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
             for r in 0..1200 {
-                net.lp3_u[14501 + r] = acc[r];
+                net.lp3_u[14515 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (node)
     {
-        net.n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[15701 + r];
+                .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
+                += net.lp3_x[15715 + r];
         }
-        net.n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = net
-            .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
+        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = net
+            .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n120_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out[r]
+                    .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[15705 + r] = acc[r];
+                net.lp3_u[15719 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
     {
-        net.n121_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        net.n128_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n121_reflexes_target_right_hand_middle_finger_proximal_in[i],
+            net.n128_reflexes_target_right_hand_middle_finger_proximal_in[i],
         ));
-        net.n121_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n128_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_proximal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n121_reflexes_target_right_hand_middle_finger_proximal_out[r]
+                net.n128_reflexes_target_right_hand_middle_finger_proximal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C298_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16679 + r] = acc[r];
+                net.lp3_u[16693 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
     {
-        net.n122_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        net.n129_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n122_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[17089 + r];
+            net.n129_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                += net.lp3_x[17103 + r];
         }
-        net.n122_reflexes_contact_right_hand_middle_finger_distal_position_out = net
-            .n122_reflexes_contact_right_hand_middle_finger_distal_position_in;
+        net.n129_reflexes_contact_right_hand_middle_finger_distal_position_out = net
+            .n129_reflexes_contact_right_hand_middle_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n122_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+                net.n129_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C284_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C302_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[16682 + r] = acc[r];
+                net.lp3_u[16696 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n123_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n123_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[17090 + r];
+            net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[17104 + r];
         }
-        net.n123_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
-            .n123_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+        net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
+            .n130_reflexes_contact_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n123_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+                net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C286_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C304_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16686 + r] = acc[r];
+                net.lp5_u[4 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
     {
-        net.n124_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        net.n131_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n124_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[17091 + r];
+            net.n131_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                += net.lp3_x[17105 + r];
         }
-        net.n124_reflexes_contact_right_hand_middle_finger_distal_release_out = net
-            .n124_reflexes_contact_right_hand_middle_finger_distal_release_in;
+        net.n131_reflexes_contact_right_hand_middle_finger_distal_release_out = net
+            .n131_reflexes_contact_right_hand_middle_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n124_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+                net.n131_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C289_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C308_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[16888 + r] = acc[r];
+                net.lp3_u[16902 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n125_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n125_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[17088 + r];
+            net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[17102 + r];
         }
-        net.n125_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
-            .n125_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+        net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
+            .n132_reflexes_contact_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n125_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C313_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17092 + r] = acc[r];
+                net.lp3_u[17106 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n125_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C298_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17295 + r] = acc[r];
+                net.lp3_u[17309 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
     {
-        net.n126_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        net.n133_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n126_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
+            net.n133_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
         ));
-        net.n126_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n133_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n126_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+                net.n133_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C305_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16687 + r] = acc[r];
+                net.lp3_u[16700 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n127_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n127_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[17295 + r];
+            net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[17309 + r];
         }
-        net.n127_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
-            .n127_reflexes_gate_right_hand_middle_finger_distal_contact_in;
+        net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
+            .n134_reflexes_gate_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n127_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
+                net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C296_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[17094 + r] = acc[r];
+                net.lp3_u[17108 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (node)
     {
-        net.n128_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n128_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[17294 + r];
+            net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
+                += net.lp3_x[17308 + r];
         }
-        net.n128_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
-            .n128_reflexes_gate_right_hand_middle_finger_distal_gate_in;
+        net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
+            .n135_reflexes_gate_right_hand_middle_finger_distal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n128_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
+                net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C321_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C340_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20480 + r] = acc[r];
+                net.lp3_u[20494 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (node)
     {
-        net.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
+            net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
         ));
-        net.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n129_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
+                net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C314_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17093 + r] = acc[r];
+                net.lp3_u[17107 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].target (node)
     {
-        net.n130_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        net.n137_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n130_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[20478 + r];
+            net.n137_reflexes_control_right_hand_middle_finger_distal_target_in[r]
+                += net.lp3_x[20492 + r];
         }
-        net.n130_reflexes_control_right_hand_middle_finger_distal_target_out = net
-            .n130_reflexes_control_right_hand_middle_finger_distal_target_in;
+        net.n137_reflexes_control_right_hand_middle_finger_distal_target_out = net
+            .n137_reflexes_control_right_hand_middle_finger_distal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n130_reflexes_control_right_hand_middle_finger_distal_target_out[r]
+                net.n137_reflexes_control_right_hand_middle_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C299_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17296 + r] = acc[r];
+                net.lp3_u[17310 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n131_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n131_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[20479 + r];
+            net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[20493 + r];
         }
-        net.n131_reflexes_control_right_hand_middle_finger_distal_effort_out = net
-            .n131_reflexes_control_right_hand_middle_finger_distal_effort_in;
+        net.n138_reflexes_control_right_hand_middle_finger_distal_effort_out = net
+            .n138_reflexes_control_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n131_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
+                net.n138_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C319_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17297 + r] = acc[r];
+                net.lp3_u[17311 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (node)
     {
-        net.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[20480 + r];
+            net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
+                += net.lp3_x[20494 + r];
         }
-        net.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
-            .n132_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
+        net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
+            .n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C334_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[19506 + r] = acc[r];
+                net.lp3_u[19520 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C316_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C335_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20006 + r] = acc[r];
+                net.lp3_u[20020 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C336_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20007 + r] = acc[r];
+                net.lp3_u[20021 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n132_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 470];
-            snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C337_COLS, &pre, &mut acc);
             for r in 0..470 {
-                net.lp3_u[20008 + r] = acc[r];
+                net.lp3_u[20022 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].y (node)
     {
-        net.n133_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        net.n140_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n133_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[19505 + r];
+            net.n140_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+                += net.lp3_x[19519 + r];
         }
-        net.n133_reflexes_control_right_hand_middle_finger_distal_y_out = net
-            .n133_reflexes_control_right_hand_middle_finger_distal_y_in;
+        net.n140_reflexes_control_right_hand_middle_finger_distal_y_out = net
+            .n140_reflexes_control_right_hand_middle_finger_distal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n133_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+                net.n140_reflexes_control_right_hand_middle_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C341_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[13 + r] = acc[r];
             }
@@ -8539,19 +9191,19 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (node)
     {
-        net.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
+        net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[18299 + r];
+            net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in[r]
+                += net.lp3_x[18313 + r];
         }
-        net.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = net
-            .n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in;
+        net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = net
+            .n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n134_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out[r]
+                net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C301_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C320_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[12 + r] = acc[r];
             }
@@ -8559,125 +9211,125 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (node)
     {
-        net.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
+        net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[20006 + r];
+            net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in[r]
+                += net.lp3_x[20020 + r];
         }
-        net.n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = net
-            .n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in;
+        net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = net
+            .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n135_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out[r]
+                    .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1000];
-            snnc_runtime::decode::dense(C303_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
             for r in 0..1000 {
-                net.lp3_u[17298 + r] = acc[r];
+                net.lp3_u[17312 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (node)
     {
-        net.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
+        net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[18298 + r];
+            net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in[r]
+                += net.lp3_x[18312 + r];
         }
-        net.n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = net
-            .n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in;
+        net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = net
+            .n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n136_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out[r]
+                    .n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C312_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C331_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[19503 + r] = acc[r];
+                net.lp3_u[19517 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (node)
     {
-        net.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
+        net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[19501 + r];
+            net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in[r]
+                += net.lp3_x[19515 + r];
         }
-        net.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = net
-            .n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in;
+        net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = net
+            .n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n137_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out[r]
+                net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C306_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C325_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp5_u[8 + r] = acc[r];
+                net.lp6_u[8 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (node)
     {
-        net.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
+        net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[20007 + r];
+            net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in[r]
+                += net.lp3_x[20021 + r];
         }
-        net.n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = net
-            .n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in;
+        net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = net
+            .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n138_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out[r]
+                    .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1200];
-            snnc_runtime::decode::dense(C308_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C327_COLS, &pre, &mut acc);
             for r in 0..1200 {
-                net.lp3_u[18300 + r] = acc[r];
+                net.lp3_u[18314 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (node)
     {
-        net.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
+        net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[19500 + r];
+            net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in[r]
+                += net.lp3_x[19514 + r];
         }
-        net.n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = net
-            .n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in;
+        net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = net
+            .n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n139_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out[r]
+                    .n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C313_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C332_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[19504 + r] = acc[r];
+                net.lp3_u[19518 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Middle_Finger_Distal] (node)
     {
-        net.n140_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        net.n147_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n140_reflexes_target_right_hand_middle_finger_distal_in[i],
+            net.n147_reflexes_target_right_hand_middle_finger_distal_in[i],
         ));
-        net.n140_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n147_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_distal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n140_reflexes_target_right_hand_middle_finger_distal_out[r]
+                net.n147_reflexes_target_right_hand_middle_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C319_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C338_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20478 + r] = acc[r];
+                net.lp3_u[20492 + r] = acc[r];
             }
         }
     }
@@ -8757,25 +9409,25 @@ fn step_body(net: &mut Network) {
             &mut net.e1_primitives_hand_cylinder_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[242 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
+            net.lp3_u[243 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[448 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
+            net.lp3_u[450 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[654 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
+            net.lp3_u[657 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[860 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
+            net.lp3_u[864 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1066 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
+            net.lp3_u[1071 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1272 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
+            net.lp3_u[1278 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1478 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
+            net.lp3_u[1485 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
         }
     }
     // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
@@ -8854,25 +9506,25 @@ fn step_body(net: &mut Network) {
             &mut net.e3_primitives_hand_pinch_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[243 + r] = net.e3_primitives_hand_pinch_state_acc[r];
+            net.lp3_u[244 + r] = net.e3_primitives_hand_pinch_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[449 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
+            net.lp3_u[451 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[655 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
+            net.lp3_u[658 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[861 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
+            net.lp3_u[865 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1067 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
+            net.lp3_u[1072 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1273 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
+            net.lp3_u[1279 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1479 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
+            net.lp3_u[1486 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
         }
     }
     // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
@@ -8951,25 +9603,25 @@ fn step_body(net: &mut Network) {
             &mut net.e5_primitives_hand_sphere_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[244 + r] = net.e5_primitives_hand_sphere_state_acc[r];
+            net.lp3_u[245 + r] = net.e5_primitives_hand_sphere_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[450 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
+            net.lp3_u[452 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[656 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
+            net.lp3_u[659 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[862 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
+            net.lp3_u[866 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1068 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
+            net.lp3_u[1073 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1274 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
+            net.lp3_u[1280 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1480 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
+            net.lp3_u[1487 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
         }
     }
     // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
@@ -9048,25 +9700,25 @@ fn step_body(net: &mut Network) {
             &mut net.e7_primitives_hand_rest_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[245 + r] = net.e7_primitives_hand_rest_state_acc[r];
+            net.lp3_u[246 + r] = net.e7_primitives_hand_rest_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[451 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
+            net.lp3_u[453 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[657 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
+            net.lp3_u[660 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[863 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
+            net.lp3_u[867 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1069 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
+            net.lp3_u[1074 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1275 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
+            net.lp3_u[1281 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1481 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
+            net.lp3_u[1488 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
         }
     }
     // primitives.finger[thumb].error (ensemble, 200 neurons)
@@ -9077,6 +9729,9 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[41 + r];
+        }
+        for r in 0..1 {
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[242 + r];
         }
         snnc_runtime::decode::encode(
             E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
@@ -9147,10 +9802,13 @@ fn step_body(net: &mut Network) {
     {
         net.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[246 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[247 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[247 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[248 + r];
+        }
+        for r in 0..1 {
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[449 + r];
         }
         snnc_runtime::decode::encode(
             E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
@@ -9161,7 +9819,7 @@ fn step_body(net: &mut Network) {
         for r in 0..200 {
             net.e10_primitives_finger_thumb_opposition_error_j[r]
                 += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r]
-                    * net.lp3_x[248 + r];
+                    * net.lp3_x[249 + r];
         }
         E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
             .step(
@@ -9209,7 +9867,7 @@ fn step_body(net: &mut Network) {
             &mut net.e11_primitives_finger_thumb_opposition_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[247 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
+            net.lp3_u[248 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[27 + r] = net
@@ -9223,10 +9881,13 @@ fn step_body(net: &mut Network) {
     {
         net.e12_primitives_finger_index_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[452 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[454 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[453 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[455 + r];
+        }
+        for r in 0..1 {
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[656 + r];
         }
         snnc_runtime::decode::encode(
             E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
@@ -9236,7 +9897,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e12_primitives_finger_index_error_j[r]
-                += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * net.lp3_x[454 + r];
+                += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * net.lp3_x[456 + r];
         }
         E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
             .step(
@@ -9284,7 +9945,7 @@ fn step_body(net: &mut Network) {
             &mut net.e13_primitives_finger_index_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[453 + r] = net.e13_primitives_finger_index_act_acc[r];
+            net.lp3_u[455 + r] = net.e13_primitives_finger_index_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[29 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
@@ -9300,10 +9961,13 @@ fn step_body(net: &mut Network) {
     {
         net.e14_primitives_finger_middle_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[658 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[661 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[659 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[662 + r];
+        }
+        for r in 0..1 {
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[863 + r];
         }
         snnc_runtime::decode::encode(
             E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
@@ -9313,7 +9977,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e14_primitives_finger_middle_error_j[r]
-                += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * net.lp3_x[660 + r];
+                += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * net.lp3_x[663 + r];
         }
         E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
             .step(
@@ -9361,7 +10025,7 @@ fn step_body(net: &mut Network) {
             &mut net.e15_primitives_finger_middle_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[659 + r] = net.e15_primitives_finger_middle_act_acc[r];
+            net.lp3_u[662 + r] = net.e15_primitives_finger_middle_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[31 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
@@ -9377,10 +10041,13 @@ fn step_body(net: &mut Network) {
     {
         net.e16_primitives_finger_ring_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[864 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[868 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[865 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[869 + r];
+        }
+        for r in 0..1 {
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[1070 + r];
         }
         snnc_runtime::decode::encode(
             E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
@@ -9390,7 +10057,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e16_primitives_finger_ring_error_j[r]
-                += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * net.lp3_x[866 + r];
+                += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * net.lp3_x[870 + r];
         }
         E16_PRIMITIVES_FINGER_RING_ERROR_LIF
             .step(
@@ -9438,7 +10105,7 @@ fn step_body(net: &mut Network) {
             &mut net.e17_primitives_finger_ring_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[865 + r] = net.e17_primitives_finger_ring_act_acc[r];
+            net.lp3_u[869 + r] = net.e17_primitives_finger_ring_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[33 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
@@ -9451,10 +10118,13 @@ fn step_body(net: &mut Network) {
     {
         net.e18_primitives_finger_pinky_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1070 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1075 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1071 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1076 + r];
+        }
+        for r in 0..1 {
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1277 + r];
         }
         snnc_runtime::decode::encode(
             E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
@@ -9464,7 +10134,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e18_primitives_finger_pinky_error_j[r]
-                += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * net.lp3_x[1072 + r];
+                += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * net.lp3_x[1077 + r];
         }
         E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
             .step(
@@ -9512,7 +10182,7 @@ fn step_body(net: &mut Network) {
             &mut net.e19_primitives_finger_pinky_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1071 + r] = net.e19_primitives_finger_pinky_act_acc[r];
+            net.lp3_u[1076 + r] = net.e19_primitives_finger_pinky_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[35 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
@@ -9525,10 +10195,13 @@ fn step_body(net: &mut Network) {
     {
         net.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1276 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1282 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1277 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1283 + r];
+        }
+        for r in 0..1 {
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1484 + r];
         }
         snnc_runtime::decode::encode(
             E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
@@ -9539,7 +10212,7 @@ fn step_body(net: &mut Network) {
         for r in 0..200 {
             net.e20_primitives_finger_finger_spread_error_j[r]
                 += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r]
-                    * net.lp3_x[1278 + r];
+                    * net.lp3_x[1284 + r];
         }
         E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
             .step(
@@ -9587,7 +10260,7 @@ fn step_body(net: &mut Network) {
             &mut net.e21_primitives_finger_finger_spread_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1277 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
+            net.lp3_u[1283 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[37 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
@@ -9600,16 +10273,16 @@ fn step_body(net: &mut Network) {
     {
         net.e22_reflexes_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1482 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1489 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1483 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1490 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1484 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1491 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1485 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1492 + r];
         }
         snnc_runtime::decode::encode(
             E22_REFLEXES_OPENING_ENC,
@@ -9631,32 +10304,53 @@ fn step_body(net: &mut Network) {
             &mut net.e22_reflexes_opening_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1895 + r] = net.e22_reflexes_opening_acc[r];
+            net.lp3_u[1493 + r] = net.e22_reflexes_opening_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[5694 + r] = net.e22_reflexes_opening_acc[1 + r];
+            net.lp3_u[1494 + r] = net.e22_reflexes_opening_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[9493 + r] = net.e22_reflexes_opening_acc[2 + r];
+            net.lp3_u[1495 + r] = net.e22_reflexes_opening_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[13292 + r] = net.e22_reflexes_opening_acc[3 + r];
+            net.lp3_u[1496 + r] = net.e22_reflexes_opening_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[17091 + r] = net.e22_reflexes_opening_acc[4 + r];
+            net.lp3_u[1497 + r] = net.e22_reflexes_opening_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1498 + r] = net.e22_reflexes_opening_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1499 + r] = net.e22_reflexes_opening_acc[6 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1909 + r] = net.e22_reflexes_opening_acc[7 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[5708 + r] = net.e22_reflexes_opening_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[9507 + r] = net.e22_reflexes_opening_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[13306 + r] = net.e22_reflexes_opening_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[17105 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
     {
         net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                += net.lp3_x[1486 + r];
+                += net.lp3_x[1500 + r];
         }
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
                 += net
-                    .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+                    .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
@@ -9679,11 +10373,11 @@ fn step_body(net: &mut Network) {
             &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[1488 + r] = net
+            net.lp3_u[1502 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[1492 + r] = net
+        for r in 0..1 {
+            net.lp3_u[1505 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
         }
     }
@@ -9692,11 +10386,11 @@ fn step_body(net: &mut Network) {
         net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[1490 + r];
+                += net.lp5_x[r];
         }
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[1491 + r];
+                += net.lp3_x[1504 + r];
         }
         snnc_runtime::decode::encode(
             E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
@@ -9707,12 +10401,12 @@ fn step_body(net: &mut Network) {
         for r in 0..200 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
                 += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1492 + r];
+                    * net.lp3_x[1506 + r];
         }
         for r in 0..200 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
                 += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1692 + r];
+                    * net.lp3_x[1706 + r];
         }
         E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
             .step(
@@ -9728,1495 +10422,1657 @@ fn step_body(net: &mut Network) {
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1892 + r] = net
+            net.lp3_u[1906 + r] = net
                 .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].speed (ensemble, 100 neurons)
+    {
+        net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
+                += net.lp3_x[1505 + r];
+        }
+        snnc_runtime::decode::encode(
+            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
+            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
+            &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
+            &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
+        );
+        E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF
+            .step(
+                &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_out,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS,
+            &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
+            &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[1506 + r] = net
+                .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
     {
-        net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[1897 + r];
+            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
+                += net.lp3_x[1911 + r];
         }
         snnc_runtime::decode::encode(
-            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
-            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
-            &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in,
-            &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
         );
         for r in 0..200 {
-            net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                += E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
-                    * net.lp3_x[1898 + r];
+            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
+                    * net.lp3_x[1912 + r];
         }
-        E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
+        E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
             .step(
-                &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+                &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
-            &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-            &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
+            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
+            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[2098 + r] = net
-                .e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
+            net.lp3_u[2112 + r] = net
+                .e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].error (ensemble, 500 neurons)
     {
-        net.e26_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
+        net.e27_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e26_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[2100 + r];
+            net.e27_reflexes_control_right_hand_thumb_flexion_error_in[r]
+                += net.lp3_x[2114 + r];
         }
         for r in 0..1 {
-            net.e26_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[2101 + r];
+            net.e27_reflexes_control_right_hand_thumb_flexion_error_in[r]
+                += net.lp3_x[2115 + r];
         }
         snnc_runtime::decode::encode(
-            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
-            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
-            &net.e26_reflexes_control_right_hand_thumb_flexion_error_in,
-            &mut net.e26_reflexes_control_right_hand_thumb_flexion_error_j,
+            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
+            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
+            &net.e27_reflexes_control_right_hand_thumb_flexion_error_in,
+            &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_j,
         );
         for r in 0..500 {
-            net.e26_reflexes_control_right_hand_thumb_flexion_error_j[r]
-                += E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r]
-                    * net.lp3_x[4310 + r];
+            net.e27_reflexes_control_right_hand_thumb_flexion_error_j[r]
+                += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r]
+                    * net.lp3_x[4324 + r];
         }
-        E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF
+        E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF
             .step(
-                &net.e26_reflexes_control_right_hand_thumb_flexion_error_j,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_error_v,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_error_r,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_error_out,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_error_spk,
+                &net.e27_reflexes_control_right_hand_thumb_flexion_error_j,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_v,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_r,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_out,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_spk,
             );
         snnc_runtime::decode::spikes(
-            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS,
-            &net.e26_reflexes_control_right_hand_thumb_flexion_error_spk,
-            &mut net.e26_reflexes_control_right_hand_thumb_flexion_error_acc,
+            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS,
+            &net.e27_reflexes_control_right_hand_thumb_flexion_error_spk,
+            &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3103 + r] = net
-                .e26_reflexes_control_right_hand_thumb_flexion_error_acc[r];
+            net.lp3_u[3117 + r] = net
+                .e27_reflexes_control_right_hand_thumb_flexion_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[4305 + r] = net
-                .e26_reflexes_control_right_hand_thumb_flexion_error_acc[1 + r];
+            net.lp3_u[4319 + r] = net
+                .e27_reflexes_control_right_hand_thumb_flexion_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[4306 + r] = net
-                .e26_reflexes_control_right_hand_thumb_flexion_error_acc[2 + r];
+            net.lp3_u[4320 + r] = net
+                .e27_reflexes_control_right_hand_thumb_flexion_error_acc[2 + r];
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (ensemble, 1000 neurons)
     {
-        net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
+        net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
+            net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
                 += net.lp2_x[4 + r];
         }
         for r in 0..1 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
+            net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
                 += net.lp2_x[5 + r];
         }
         snnc_runtime::decode::encode(
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC,
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
-            &net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
-            &mut net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
+            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC,
+            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
+            &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
+            &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
         );
         for r in 0..1000 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
-                += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[2102 + r];
+            net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
+                += E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
+                    * net.lp3_x[2116 + r];
         }
-        E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF
+        E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF
             .step(
-                &net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_out,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
+                &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
+                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
+                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
+                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out,
+                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS,
-            &net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
-            &mut net.e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc,
+            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS,
+            &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
+            &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc,
         );
         for r in 0..1 {
             net.lp2_u[5 + r] = net
-                .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[r];
+                .e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[3102 + r] = net
-                .e27_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[1 + r];
+            net.lp3_u[3116 + r] = net
+                .e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[1 + r];
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (ensemble, 1200 neurons)
     {
-        net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
+        net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
-                += net.lp5_x[r];
+            net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
+                += net.lp6_x[r];
         }
         for r in 0..1 {
-            net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
-                += net.lp5_x[1 + r];
+            net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
+                += net.lp6_x[1 + r];
         }
         snnc_runtime::decode::encode(
-            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC,
-            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
-            &net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
-            &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
+            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC,
+            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
+            &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
+            &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
         );
         for r in 0..1200 {
-            net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
-                += E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[3104 + r];
+            net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
+                += E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
+                    * net.lp3_x[3118 + r];
         }
-        E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF
+        E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF
             .step(
-                &net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_out,
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
+                &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
+                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
+                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
+                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out,
+                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS,
-            &net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
-            &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc,
+            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS,
+            &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
+            &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp5_u[1 + r] = net
-                .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[r];
+            net.lp6_u[1 + r] = net
+                .e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[4304 + r] = net
-                .e28_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[1 + r];
+            net.lp3_u[4318 + r] = net
+                .e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[1 + r];
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].out (ensemble, 470 neurons)
     {
-        net.e29_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
+        net.e30_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
         for r in 0..1 {
-            net.e29_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[4306 + r];
+            net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                += net.lp3_x[4320 + r];
         }
         for r in 0..1 {
-            net.e29_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[4307 + r];
+            net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                += net.lp3_x[4321 + r];
         }
         for r in 0..1 {
-            net.e29_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[4308 + r];
+            net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                += net.lp3_x[4322 + r];
         }
         snnc_runtime::decode::encode(
-            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
-            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
-            &net.e29_reflexes_control_right_hand_thumb_flexion_out_in,
-            &mut net.e29_reflexes_control_right_hand_thumb_flexion_out_j,
+            E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
+            E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
+            &net.e30_reflexes_control_right_hand_thumb_flexion_out_in,
+            &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_j,
         );
         for r in 0..470 {
-            net.e29_reflexes_control_right_hand_thumb_flexion_out_j[r]
-                += E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r]
-                    * net.lp3_x[4812 + r];
+            net.e30_reflexes_control_right_hand_thumb_flexion_out_j[r]
+                += E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r]
+                    * net.lp3_x[4826 + r];
         }
-        E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF
+        E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF
             .step(
-                &net.e29_reflexes_control_right_hand_thumb_flexion_out_j,
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_out_v,
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_out_r,
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_out_out,
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_out_spk,
+                &net.e30_reflexes_control_right_hand_thumb_flexion_out_j,
+                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_v,
+                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_r,
+                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_out,
+                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_spk,
             );
         snnc_runtime::decode::spikes(
-            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS,
-            &net.e29_reflexes_control_right_hand_thumb_flexion_out_spk,
-            &mut net.e29_reflexes_control_right_hand_thumb_flexion_out_acc,
+            E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS,
+            &net.e30_reflexes_control_right_hand_thumb_flexion_out_spk,
+            &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4309 + r] = net
-                .e29_reflexes_control_right_hand_thumb_flexion_out_acc[r];
+            net.lp3_u[4323 + r] = net
+                .e30_reflexes_control_right_hand_thumb_flexion_out_acc[r];
         }
     }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 400 neurons)
     {
-        net.e30_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e30_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[5285 + r];
+            net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                += net.lp3_x[5299 + r];
         }
         for r in 0..2 {
-            net.e30_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+            net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
                 += net
-                    .c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                    .c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
-            &net.e30_reflexes_contact_right_hand_index_finger_distal_motion_in,
-            &mut net.e30_reflexes_contact_right_hand_index_finger_distal_motion_j,
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+            &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in,
+            &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_j,
         );
-        E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
+        E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
             .step(
-                &net.e30_reflexes_contact_right_hand_index_finger_distal_motion_j,
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_motion_v,
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_motion_r,
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_motion_out,
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+                &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_j,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_v,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_out,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
-            &net.e30_reflexes_contact_right_hand_index_finger_distal_motion_spk,
-            &mut net.e30_reflexes_contact_right_hand_index_finger_distal_motion_acc,
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
+            &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+            &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[5287 + r] = net
-                .e30_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
+            net.lp3_u[5301 + r] = net
+                .e31_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[5291 + r] = net
-                .e30_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
+        for r in 0..1 {
+            net.lp3_u[5304 + r] = net
+                .e31_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].inter (ensemble, 200 neurons)
     {
-        net.e31_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e31_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[5289 + r];
+            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp5_x[1 + r];
         }
         for r in 0..1 {
-            net.e31_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[5290 + r];
+            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp3_x[5303 + r];
         }
         snnc_runtime::decode::encode(
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
-            &net.e31_reflexes_contact_right_hand_index_finger_distal_inter_in,
-            &mut net.e31_reflexes_contact_right_hand_index_finger_distal_inter_j,
+            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+            &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in,
+            &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j,
         );
         for r in 0..200 {
-            net.e31_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[5291 + r];
+            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[5305 + r];
         }
         for r in 0..200 {
-            net.e31_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[5491 + r];
+            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[5505 + r];
         }
-        E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
+        E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
             .step(
-                &net.e31_reflexes_contact_right_hand_index_finger_distal_inter_j,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_inter_v,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_inter_r,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_inter_out,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+                &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_v,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_out,
+                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
-            &net.e31_reflexes_contact_right_hand_index_finger_distal_inter_spk,
-            &mut net.e31_reflexes_contact_right_hand_index_finger_distal_inter_acc,
+            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
+            &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+            &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5691 + r] = net
-                .e31_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+            net.lp3_u[5705 + r] = net
+                .e32_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].speed (ensemble, 100 neurons)
+    {
+        net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
+                += net.lp3_x[5304 + r];
+        }
+        snnc_runtime::decode::encode(
+            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
+            &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in,
+            &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_j,
+        );
+        E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF
+            .step(
+                &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_j,
+                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_v,
+                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_r,
+                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_out,
+                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
+            &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+            &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[5305 + r] = net
+                .e33_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
     {
-        net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                += net.lp3_x[5696 + r];
+            net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
+                += net.lp3_x[5710 + r];
         }
         snnc_runtime::decode::encode(
-            E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
-            E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
-            &net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_in,
-            &mut net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+            E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+            E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+            &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+            &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j,
         );
         for r in 0..200 {
-            net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                += E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[5697 + r];
+            net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                += E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
+                    * net.lp3_x[5711 + r];
         }
-        E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
+        E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
             .step(
-                &net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-                &mut net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_v,
-                &mut net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_r,
-                &mut net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_out,
-                &mut net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+                &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_v,
+                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_r,
+                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_out,
+                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E32_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
-            &net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-            &mut net.e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
+            E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
+            &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+            &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5897 + r] = net
-                .e32_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
+            net.lp3_u[5911 + r] = net
+                .e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].error (ensemble, 500 neurons)
     {
-        net.e33_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
+        net.e35_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e33_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[5899 + r];
+            net.e35_reflexes_control_right_hand_index_finger_distal_error_in[r]
+                += net.lp3_x[5913 + r];
         }
         for r in 0..1 {
-            net.e33_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[5900 + r];
+            net.e35_reflexes_control_right_hand_index_finger_distal_error_in[r]
+                += net.lp3_x[5914 + r];
         }
         snnc_runtime::decode::encode(
-            E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
-            E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
-            &net.e33_reflexes_control_right_hand_index_finger_distal_error_in,
-            &mut net.e33_reflexes_control_right_hand_index_finger_distal_error_j,
+            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
+            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
+            &net.e35_reflexes_control_right_hand_index_finger_distal_error_in,
+            &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_j,
         );
         for r in 0..500 {
-            net.e33_reflexes_control_right_hand_index_finger_distal_error_j[r]
-                += E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
-                    * net.lp3_x[8109 + r];
+            net.e35_reflexes_control_right_hand_index_finger_distal_error_j[r]
+                += E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
+                    * net.lp3_x[8123 + r];
         }
-        E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF
+        E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF
             .step(
-                &net.e33_reflexes_control_right_hand_index_finger_distal_error_j,
-                &mut net.e33_reflexes_control_right_hand_index_finger_distal_error_v,
-                &mut net.e33_reflexes_control_right_hand_index_finger_distal_error_r,
-                &mut net.e33_reflexes_control_right_hand_index_finger_distal_error_out,
-                &mut net.e33_reflexes_control_right_hand_index_finger_distal_error_spk,
+                &net.e35_reflexes_control_right_hand_index_finger_distal_error_j,
+                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_v,
+                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_r,
+                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_out,
+                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_spk,
             );
         snnc_runtime::decode::spikes(
-            E33_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS,
-            &net.e33_reflexes_control_right_hand_index_finger_distal_error_spk,
-            &mut net.e33_reflexes_control_right_hand_index_finger_distal_error_acc,
+            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS,
+            &net.e35_reflexes_control_right_hand_index_finger_distal_error_spk,
+            &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[6902 + r] = net
-                .e33_reflexes_control_right_hand_index_finger_distal_error_acc[r];
+            net.lp3_u[6916 + r] = net
+                .e35_reflexes_control_right_hand_index_finger_distal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[8104 + r] = net
-                .e33_reflexes_control_right_hand_index_finger_distal_error_acc[1 + r];
+            net.lp3_u[8118 + r] = net
+                .e35_reflexes_control_right_hand_index_finger_distal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[8105 + r] = net
-                .e33_reflexes_control_right_hand_index_finger_distal_error_acc[2 + r];
+            net.lp3_u[8119 + r] = net
+                .e35_reflexes_control_right_hand_index_finger_distal_error_acc[2 + r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (ensemble, 1000 neurons)
     {
-        net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
+        net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
+            net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
                 += net.lp2_x[6 + r];
         }
         for r in 0..1 {
-            net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
+            net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
                 += net.lp2_x[7 + r];
         }
         snnc_runtime::decode::encode(
-            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC,
-            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
-            &net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
-            &mut net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
+            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC,
+            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
+            &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
+            &mut net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
         );
         for r in 0..1000 {
-            net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
-                += E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[5901 + r];
+            net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
+                += E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
+                    * net.lp3_x[5915 + r];
         }
-        E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF
+        E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF
             .step(
-                &net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
+                &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
                 &mut net
-                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
+                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
                 &mut net
-                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_r,
+                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r,
                 &mut net
-                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_out,
+                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out,
                 &mut net
-                    .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
+                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS,
-            &net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
-            &mut net.e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc,
+            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS,
+            &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
+            &mut net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc,
         );
         for r in 0..1 {
             net.lp2_u[7 + r] = net
-                .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[r];
+                .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[6901 + r] = net
-                .e34_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[1
+            net.lp3_u[6915 + r] = net
+                .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (ensemble, 1200 neurons)
     {
-        net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
+        net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
-                += net.lp5_x[2 + r];
+            net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
+                += net.lp6_x[2 + r];
         }
         for r in 0..1 {
-            net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
-                += net.lp5_x[3 + r];
+            net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
+                += net.lp6_x[3 + r];
         }
         snnc_runtime::decode::encode(
-            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC,
-            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
-            &net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
-            &mut net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
+            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC,
+            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
+            &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
+            &mut net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
         );
         for r in 0..1200 {
-            net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
-                += E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[6903 + r];
+            net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
+                += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
+                    * net.lp3_x[6917 + r];
         }
-        E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF
+        E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF
             .step(
-                &net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
+                &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
                 &mut net
-                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
+                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
                 &mut net
-                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_r,
+                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r,
                 &mut net
-                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_out,
+                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out,
                 &mut net
-                    .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
+                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS,
-            &net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
-            &mut net.e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc,
+            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS,
+            &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
+            &mut net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp5_u[3 + r] = net
-                .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[r];
+            net.lp6_u[3 + r] = net
+                .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[8103 + r] = net
-                .e35_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[1
+            net.lp3_u[8117 + r] = net
+                .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].out (ensemble, 470 neurons)
     {
-        net.e36_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
+        net.e38_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
         for r in 0..1 {
-            net.e36_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[8105 + r];
+            net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                += net.lp3_x[8119 + r];
         }
         for r in 0..1 {
-            net.e36_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[8106 + r];
+            net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                += net.lp3_x[8120 + r];
         }
         for r in 0..1 {
-            net.e36_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[8107 + r];
+            net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                += net.lp3_x[8121 + r];
         }
         snnc_runtime::decode::encode(
-            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
-            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
-            &net.e36_reflexes_control_right_hand_index_finger_distal_out_in,
-            &mut net.e36_reflexes_control_right_hand_index_finger_distal_out_j,
+            E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
+            E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
+            &net.e38_reflexes_control_right_hand_index_finger_distal_out_in,
+            &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_j,
         );
         for r in 0..470 {
-            net.e36_reflexes_control_right_hand_index_finger_distal_out_j[r]
-                += E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
-                    * net.lp3_x[8611 + r];
+            net.e38_reflexes_control_right_hand_index_finger_distal_out_j[r]
+                += E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
+                    * net.lp3_x[8625 + r];
         }
-        E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF
+        E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF
             .step(
-                &net.e36_reflexes_control_right_hand_index_finger_distal_out_j,
-                &mut net.e36_reflexes_control_right_hand_index_finger_distal_out_v,
-                &mut net.e36_reflexes_control_right_hand_index_finger_distal_out_r,
-                &mut net.e36_reflexes_control_right_hand_index_finger_distal_out_out,
-                &mut net.e36_reflexes_control_right_hand_index_finger_distal_out_spk,
+                &net.e38_reflexes_control_right_hand_index_finger_distal_out_j,
+                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_v,
+                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_r,
+                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_out,
+                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_spk,
             );
         snnc_runtime::decode::spikes(
-            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS,
-            &net.e36_reflexes_control_right_hand_index_finger_distal_out_spk,
-            &mut net.e36_reflexes_control_right_hand_index_finger_distal_out_acc,
+            E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS,
+            &net.e38_reflexes_control_right_hand_index_finger_distal_out_spk,
+            &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[8108 + r] = net
-                .e36_reflexes_control_right_hand_index_finger_distal_out_acc[r];
+            net.lp3_u[8122 + r] = net
+                .e38_reflexes_control_right_hand_index_finger_distal_out_acc[r];
         }
     }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 400 neurons)
     {
-        net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[9084 + r];
+            net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                += net.lp3_x[9098 + r];
         }
         for r in 0..2 {
-            net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+            net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
                 += net
-                    .c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
-            E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_in,
-            &mut net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+            E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+            E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+            &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+            &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_j,
         );
-        E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
+        E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
             .step(
-                &net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_j,
-                &mut net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_v,
-                &mut net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+                &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v,
+                &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r,
                 &mut net
-                    .e37_reflexes_contact_right_hand_index_finger_proximal_motion_out,
-                &mut net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+                    .e39_reflexes_contact_right_hand_index_finger_proximal_motion_out,
+                &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E37_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
-            &mut net.e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
+            E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+            &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[9086 + r] = net
-                .e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
+            net.lp3_u[9100 + r] = net
+                .e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[9090 + r] = net
-                .e37_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
+        for r in 0..1 {
+            net.lp3_u[9103 + r] = net
+                .e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
     {
-        net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[9088 + r];
+            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp5_x[2 + r];
         }
         for r in 0..1 {
-            net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[9089 + r];
+            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp3_x[9102 + r];
         }
         snnc_runtime::decode::encode(
-            E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
-            E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_in,
-            &mut net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+            E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+            E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+            &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j,
         );
         for r in 0..200 {
-            net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[9090 + r];
+            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[9104 + r];
         }
         for r in 0..200 {
-            net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[9290 + r];
+            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[9304 + r];
         }
-        E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
+        E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
             .step(
-                &net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-                &mut net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_v,
-                &mut net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_r,
-                &mut net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_out,
-                &mut net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+                &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_v,
+                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_out,
+                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E38_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
-            &net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
-            &mut net.e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
+            E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
+            &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+            &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[9490 + r] = net
-                .e38_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+            net.lp3_u[9504 + r] = net
+                .e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (ensemble, 100 neurons)
+    {
+        net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
+                += net.lp3_x[9103 + r];
+        }
+        snnc_runtime::decode::encode(
+            E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
+            E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
+            &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in,
+            &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_j,
+        );
+        E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF
+            .step(
+                &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_j,
+                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v,
+                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r,
+                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_out,
+                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+            &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[9104 + r] = net
+                .e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
     {
-        net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                += net.lp3_x[9495 + r];
+            net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
+                += net.lp3_x[9509 + r];
         }
         snnc_runtime::decode::encode(
-            E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
-            E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
-            &mut net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+            &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
         );
         for r in 0..200 {
-            net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                += E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[9496 + r];
+            net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                += E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
+                    * net.lp3_x[9510 + r];
         }
-        E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
+        E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
             .step(
-                &net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-                &mut net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
-                &mut net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
-                &mut net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
-                &mut net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+                &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E39_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
-            &mut net.e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
+            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+            &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[9696 + r] = net
-                .e39_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
+            net.lp3_u[9710 + r] = net
+                .e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].error (ensemble, 500 neurons)
     {
-        net.e40_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
+        net.e43_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e40_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[9698 + r];
+            net.e43_reflexes_control_right_hand_index_finger_proximal_error_in[r]
+                += net.lp3_x[9712 + r];
         }
         for r in 0..1 {
-            net.e40_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[9699 + r];
+            net.e43_reflexes_control_right_hand_index_finger_proximal_error_in[r]
+                += net.lp3_x[9713 + r];
         }
         snnc_runtime::decode::encode(
-            E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
-            E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
-            &net.e40_reflexes_control_right_hand_index_finger_proximal_error_in,
-            &mut net.e40_reflexes_control_right_hand_index_finger_proximal_error_j,
+            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
+            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
+            &net.e43_reflexes_control_right_hand_index_finger_proximal_error_in,
+            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_j,
         );
         for r in 0..500 {
-            net.e40_reflexes_control_right_hand_index_finger_proximal_error_j[r]
-                += E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
-                    * net.lp3_x[11908 + r];
+            net.e43_reflexes_control_right_hand_index_finger_proximal_error_j[r]
+                += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
+                    * net.lp3_x[11922 + r];
         }
-        E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF
+        E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF
             .step(
-                &net.e40_reflexes_control_right_hand_index_finger_proximal_error_j,
-                &mut net.e40_reflexes_control_right_hand_index_finger_proximal_error_v,
-                &mut net.e40_reflexes_control_right_hand_index_finger_proximal_error_r,
-                &mut net.e40_reflexes_control_right_hand_index_finger_proximal_error_out,
-                &mut net.e40_reflexes_control_right_hand_index_finger_proximal_error_spk,
+                &net.e43_reflexes_control_right_hand_index_finger_proximal_error_j,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_v,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_r,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_out,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_spk,
             );
         snnc_runtime::decode::spikes(
-            E40_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS,
-            &net.e40_reflexes_control_right_hand_index_finger_proximal_error_spk,
-            &mut net.e40_reflexes_control_right_hand_index_finger_proximal_error_acc,
+            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS,
+            &net.e43_reflexes_control_right_hand_index_finger_proximal_error_spk,
+            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[10701 + r] = net
-                .e40_reflexes_control_right_hand_index_finger_proximal_error_acc[r];
+            net.lp3_u[10715 + r] = net
+                .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[11903 + r] = net
-                .e40_reflexes_control_right_hand_index_finger_proximal_error_acc[1 + r];
+            net.lp3_u[11917 + r] = net
+                .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[11904 + r] = net
-                .e40_reflexes_control_right_hand_index_finger_proximal_error_acc[2 + r];
+            net.lp3_u[11918 + r] = net
+                .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[2 + r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (ensemble, 1000 neurons)
     {
-        net.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
+        net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
+            net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[8 + r];
         }
         for r in 0..1 {
-            net.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
+            net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[9 + r];
         }
         snnc_runtime::decode::encode(
-            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC,
-            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
-            &net.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
-            &mut net.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
+            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
+            &net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
+            &mut net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
         );
         for r in 0..1000 {
-            net.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
-                += E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[9700 + r];
+            net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
+                += E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                    * net.lp3_x[9714 + r];
         }
-        E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF
+        E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF
             .step(
                 &net
-                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
+                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
                 &mut net
-                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
+                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
                 &mut net
-                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r,
+                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r,
                 &mut net
-                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out,
+                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out,
                 &mut net
-                    .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
+                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS,
-            &net.e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
+            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS,
+            &net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
             &mut net
-                .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc,
+                .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc,
         );
         for r in 0..1 {
             net.lp2_u[9 + r] = net
-                .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[r];
+                .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[10700 + r] = net
-                .e41_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[1
+            net.lp3_u[10714 + r] = net
+                .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (ensemble, 1200 neurons)
     {
-        net.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
+        net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
-                += net.lp5_x[4 + r];
+            net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
+                += net.lp6_x[4 + r];
         }
         for r in 0..1 {
-            net.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
-                += net.lp5_x[5 + r];
+            net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
+                += net.lp6_x[5 + r];
         }
         snnc_runtime::decode::encode(
-            E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
-            E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
-            &net.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
-            &mut net.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
+            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
+            &net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
+            &mut net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
         );
         for r in 0..1200 {
-            net.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
-                += E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[10702 + r];
+            net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
+                += E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                    * net.lp3_x[10716 + r];
         }
-        E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF
+        E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF
             .step(
                 &net
-                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
+                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
                 &mut net
-                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
+                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
                 &mut net
-                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r,
+                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r,
                 &mut net
-                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out,
+                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out,
                 &mut net
-                    .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
+                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E42_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
-            &net.e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
+            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
+            &net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
             &mut net
-                .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc,
+                .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp5_u[5 + r] = net
-                .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[r];
+            net.lp6_u[5 + r] = net
+                .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[11902 + r] = net
-                .e42_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[1
+            net.lp3_u[11916 + r] = net
+                .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].out (ensemble, 470 neurons)
     {
-        net.e43_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
+        net.e46_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
         for r in 0..1 {
-            net.e43_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[11904 + r];
+            net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                += net.lp3_x[11918 + r];
         }
         for r in 0..1 {
-            net.e43_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[11905 + r];
+            net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                += net.lp3_x[11919 + r];
         }
         for r in 0..1 {
-            net.e43_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[11906 + r];
+            net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                += net.lp3_x[11920 + r];
         }
         snnc_runtime::decode::encode(
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
-            &net.e43_reflexes_control_right_hand_index_finger_proximal_out_in,
-            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_out_j,
+            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
+            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
+            &net.e46_reflexes_control_right_hand_index_finger_proximal_out_in,
+            &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_j,
         );
         for r in 0..470 {
-            net.e43_reflexes_control_right_hand_index_finger_proximal_out_j[r]
-                += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
-                    * net.lp3_x[12410 + r];
+            net.e46_reflexes_control_right_hand_index_finger_proximal_out_j[r]
+                += E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
+                    * net.lp3_x[12424 + r];
         }
-        E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF
+        E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF
             .step(
-                &net.e43_reflexes_control_right_hand_index_finger_proximal_out_j,
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_out_v,
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_out_r,
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_out_out,
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_out_spk,
+                &net.e46_reflexes_control_right_hand_index_finger_proximal_out_j,
+                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_v,
+                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_r,
+                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_out,
+                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_spk,
             );
         snnc_runtime::decode::spikes(
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS,
-            &net.e43_reflexes_control_right_hand_index_finger_proximal_out_spk,
-            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_out_acc,
+            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS,
+            &net.e46_reflexes_control_right_hand_index_finger_proximal_out_spk,
+            &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[11907 + r] = net
-                .e43_reflexes_control_right_hand_index_finger_proximal_out_acc[r];
+            net.lp3_u[11921 + r] = net
+                .e46_reflexes_control_right_hand_index_finger_proximal_out_acc[r];
         }
     }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 400 neurons)
     {
-        net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net.lp3_x[12883 + r];
+            net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+                += net.lp3_x[12897 + r];
         }
         for r in 0..2 {
-            net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+            net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
                 += net
-                    .c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+                    .c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
-            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
-            &mut net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+            E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+            E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+            &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+            &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
         );
-        E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
+        E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
             .step(
-                &net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
-                &mut net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
-                &mut net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
+                &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+                &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
+                &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
                 &mut net
-                    .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
+                    .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
                 &mut net
-                    .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+                    .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
-            &mut net.e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
+            E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+            &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[12885 + r] = net
-                .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
+            net.lp3_u[12899 + r] = net
+                .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[12889 + r] = net
-                .e44_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
+        for r in 0..1 {
+            net.lp3_u[12902 + r] = net
+                .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
                 + r];
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
     {
-        net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[12887 + r];
+            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp5_x[3 + r];
         }
         for r in 0..1 {
-            net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[12888 + r];
+            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp3_x[12901 + r];
         }
         snnc_runtime::decode::encode(
-            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
-            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
-            &mut net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+            E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+            E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+            &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
         );
         for r in 0..200 {
-            net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[12889 + r];
+            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[12903 + r];
         }
         for r in 0..200 {
-            net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[13089 + r];
+            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[13103 + r];
         }
-        E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
+        E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
             .step(
-                &net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-                &mut net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
-                &mut net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
+                &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
                 &mut net
-                    .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
-                &mut net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+                    .e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
+                &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
-            &net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
-            &mut net.e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
+            E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
+            &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+            &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[13289 + r] = net
-                .e45_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+            net.lp3_u[13303 + r] = net
+                .e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (ensemble, 100 neurons)
+    {
+        net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
+                += net.lp3_x[12902 + r];
+        }
+        snnc_runtime::decode::encode(
+            E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
+            E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
+            &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
+            &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
+        );
+        E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF
+            .step(
+                &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
+                &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
+                &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
+                &mut net
+                    .e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out,
+                &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+            &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[12903 + r] = net
+                .e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
     {
-        net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[13294 + r];
+            net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
+                += net.lp3_x[13308 + r];
         }
         snnc_runtime::decode::encode(
-            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
-            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
-            &mut net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+            E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+            E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+            &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
         );
         for r in 0..200 {
-            net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                += E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[13295 + r];
+            net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                += E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                    * net.lp3_x[13309 + r];
         }
-        E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
+        E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
             .step(
-                &net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-                &mut net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
-                &mut net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
-                &mut net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
-                &mut net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+                &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
+                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
+                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
-            &mut net.e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
+            E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+            &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[13495 + r] = net
-                .e46_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
+            net.lp3_u[13509 + r] = net
+                .e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].error (ensemble, 500 neurons)
     {
-        net.e47_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
+        net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e47_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[13497 + r];
+            net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
+                += net.lp3_x[13511 + r];
         }
         for r in 0..1 {
-            net.e47_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[13498 + r];
+            net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
+                += net.lp3_x[13512 + r];
         }
         snnc_runtime::decode::encode(
-            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
-            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
-            &net.e47_reflexes_control_right_hand_middle_finger_proximal_error_in,
-            &mut net.e47_reflexes_control_right_hand_middle_finger_proximal_error_j,
+            E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
+            E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
+            &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in,
+            &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j,
         );
         for r in 0..500 {
-            net.e47_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
-                += E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
-                    * net.lp3_x[15707 + r];
+            net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
+                += E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
+                    * net.lp3_x[15721 + r];
         }
-        E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF
+        E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF
             .step(
-                &net.e47_reflexes_control_right_hand_middle_finger_proximal_error_j,
-                &mut net.e47_reflexes_control_right_hand_middle_finger_proximal_error_v,
-                &mut net.e47_reflexes_control_right_hand_middle_finger_proximal_error_r,
+                &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j,
+                &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_v,
+                &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_r,
                 &mut net
-                    .e47_reflexes_control_right_hand_middle_finger_proximal_error_out,
-                &mut net.e47_reflexes_control_right_hand_middle_finger_proximal_error_spk,
+                    .e51_reflexes_control_right_hand_middle_finger_proximal_error_out,
+                &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk,
             );
         snnc_runtime::decode::spikes(
-            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS,
-            &net.e47_reflexes_control_right_hand_middle_finger_proximal_error_spk,
-            &mut net.e47_reflexes_control_right_hand_middle_finger_proximal_error_acc,
+            E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS,
+            &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk,
+            &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[14500 + r] = net
-                .e47_reflexes_control_right_hand_middle_finger_proximal_error_acc[r];
+            net.lp3_u[14514 + r] = net
+                .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[15702 + r] = net
-                .e47_reflexes_control_right_hand_middle_finger_proximal_error_acc[1 + r];
+            net.lp3_u[15716 + r] = net
+                .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[15703 + r] = net
-                .e47_reflexes_control_right_hand_middle_finger_proximal_error_acc[2 + r];
+            net.lp3_u[15717 + r] = net
+                .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[2 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (ensemble, 1000 neurons)
     {
-        net.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
+        net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
+            net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[10 + r];
         }
         for r in 0..1 {
-            net.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
+            net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[11 + r];
         }
         snnc_runtime::decode::encode(
-            E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC,
-            E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
-            &net.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
+            E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+            E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
+            &net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
             &mut net
-                .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
+                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
         );
         for r in 0..1000 {
-            net.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
-                += E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[13499 + r];
+            net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
+                += E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                    * net.lp3_x[13513 + r];
         }
-        E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF
+        E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF
             .step(
                 &net
-                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
+                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
                 &mut net
-                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
+                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
                 &mut net
-                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r,
+                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r,
                 &mut net
-                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out,
+                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out,
                 &mut net
-                    .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
+                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E48_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS,
-            &net.e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
+            E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS,
+            &net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
             &mut net
-                .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc,
+                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc,
         );
         for r in 0..1 {
             net.lp2_u[11 + r] = net
-                .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[r];
+                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[14499 + r] = net
-                .e48_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[1
+            net.lp3_u[14513 + r] = net
+                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (ensemble, 1200 neurons)
     {
-        net.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
+        net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
-                += net.lp5_x[6 + r];
+            net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
+                += net.lp6_x[6 + r];
         }
         for r in 0..1 {
-            net.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
-                += net.lp5_x[7 + r];
+            net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
+                += net.lp6_x[7 + r];
         }
         snnc_runtime::decode::encode(
-            E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
-            E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
-            &net.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
+            E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+            E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
+            &net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
             &mut net
-                .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
+                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
         );
         for r in 0..1200 {
-            net.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
-                += E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[14501 + r];
+            net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
+                += E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                    * net.lp3_x[14515 + r];
         }
-        E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF
+        E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF
             .step(
                 &net
-                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
+                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
                 &mut net
-                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
+                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
                 &mut net
-                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r,
+                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r,
                 &mut net
-                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out,
+                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out,
                 &mut net
-                    .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
+                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E49_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
-            &net.e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
+            E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
+            &net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
             &mut net
-                .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc,
+                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp5_u[7 + r] = net
-                .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[r];
+            net.lp6_u[7 + r] = net
+                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[15701 + r] = net
-                .e49_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[1
+            net.lp3_u[15715 + r] = net
+                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].out (ensemble, 470 neurons)
     {
-        net.e50_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
+        net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
         for r in 0..1 {
-            net.e50_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[15703 + r];
+            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                += net.lp3_x[15717 + r];
         }
         for r in 0..1 {
-            net.e50_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[15704 + r];
+            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                += net.lp3_x[15718 + r];
         }
         for r in 0..1 {
-            net.e50_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[15705 + r];
+            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                += net.lp3_x[15719 + r];
         }
         snnc_runtime::decode::encode(
-            E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
-            E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
-            &net.e50_reflexes_control_right_hand_middle_finger_proximal_out_in,
-            &mut net.e50_reflexes_control_right_hand_middle_finger_proximal_out_j,
+            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
+            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
+            &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in,
+            &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j,
         );
         for r in 0..470 {
-            net.e50_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
-                += E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
-                    * net.lp3_x[16209 + r];
+            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
+                += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
+                    * net.lp3_x[16223 + r];
         }
-        E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF
+        E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF
             .step(
-                &net.e50_reflexes_control_right_hand_middle_finger_proximal_out_j,
-                &mut net.e50_reflexes_control_right_hand_middle_finger_proximal_out_v,
-                &mut net.e50_reflexes_control_right_hand_middle_finger_proximal_out_r,
-                &mut net.e50_reflexes_control_right_hand_middle_finger_proximal_out_out,
-                &mut net.e50_reflexes_control_right_hand_middle_finger_proximal_out_spk,
+                &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_v,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_r,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_out,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk,
             );
         snnc_runtime::decode::spikes(
-            E50_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS,
-            &net.e50_reflexes_control_right_hand_middle_finger_proximal_out_spk,
-            &mut net.e50_reflexes_control_right_hand_middle_finger_proximal_out_acc,
+            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS,
+            &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk,
+            &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[15706 + r] = net
-                .e50_reflexes_control_right_hand_middle_finger_proximal_out_acc[r];
+            net.lp3_u[15720 + r] = net
+                .e54_reflexes_control_right_hand_middle_finger_proximal_out_acc[r];
         }
     }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 400 neurons)
     {
-        net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[16682 + r];
+            net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net.lp3_x[16696 + r];
         }
         for r in 0..2 {
-            net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+            net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
                 += net
-                    .c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                    .c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
-            E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
-            &net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_in,
-            &mut net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+            E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+            E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+            &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+            &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_j,
         );
-        E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
+        E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
             .step(
-                &net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_j,
-                &mut net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_v,
-                &mut net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_r,
-                &mut net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_out,
-                &mut net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+                &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v,
+                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_out,
+                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E51_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
-            &net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-            &mut net.e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
+            E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
+            &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[16684 + r] = net
-                .e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
+            net.lp3_u[16698 + r] = net
+                .e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[16688 + r] = net
-                .e51_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
+        for r in 0..1 {
+            net.lp3_u[16701 + r] = net
+                .e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
     {
-        net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[16686 + r];
+            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp5_x[4 + r];
         }
         for r in 0..1 {
-            net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[16687 + r];
+            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp3_x[16700 + r];
         }
         snnc_runtime::decode::encode(
-            E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
-            E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
-            &net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_in,
-            &mut net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+            E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+            E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+            &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+            &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j,
         );
         for r in 0..200 {
-            net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[16688 + r];
+            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[16702 + r];
         }
         for r in 0..200 {
-            net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[16888 + r];
+            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[16902 + r];
         }
-        E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
+        E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
             .step(
-                &net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-                &mut net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_v,
-                &mut net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_r,
-                &mut net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_out,
-                &mut net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+                &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_v,
+                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_out,
+                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E52_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
-            &net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
-            &mut net.e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
+            E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
+            &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+            &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[17088 + r] = net
-                .e52_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+            net.lp3_u[17102 + r] = net
+                .e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (ensemble, 100 neurons)
+    {
+        net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
+                += net.lp3_x[16701 + r];
+        }
+        snnc_runtime::decode::encode(
+            E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
+            E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
+            &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in,
+            &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_j,
+        );
+        E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF
+            .step(
+                &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_j,
+                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v,
+                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r,
+                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_out,
+                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
+            &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[16702 + r] = net
+                .e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (ensemble, 200 neurons)
     {
-        net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
+        net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[17093 + r];
+            net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
+                += net.lp3_x[17107 + r];
         }
         snnc_runtime::decode::encode(
-            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
-            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
-            &net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
-            &mut net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+            E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
+            E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
+            &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
+            &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
         );
         for r in 0..200 {
-            net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
-                += E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[17094 + r];
+            net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
+                += E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
+                    * net.lp3_x[17108 + r];
         }
-        E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
+        E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
             .step(
-                &net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
-                &mut net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
-                &mut net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
-                &mut net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
-                &mut net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+                &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+                &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
+                &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
+                &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
+                &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
-            &net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
-            &mut net.e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
+            E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
+            &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+            &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[17294 + r] = net
-                .e53_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
+            net.lp3_u[17308 + r] = net
+                .e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].error (ensemble, 500 neurons)
     {
-        net.e54_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
+        net.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e54_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[17296 + r];
+            net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
+                += net.lp3_x[17310 + r];
         }
         for r in 0..1 {
-            net.e54_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[17297 + r];
+            net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
+                += net.lp3_x[17311 + r];
         }
         snnc_runtime::decode::encode(
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC,
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS,
-            &net.e54_reflexes_control_right_hand_middle_finger_distal_error_in,
-            &mut net.e54_reflexes_control_right_hand_middle_finger_distal_error_j,
+            E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC,
+            E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS,
+            &net.e59_reflexes_control_right_hand_middle_finger_distal_error_in,
+            &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
         );
         for r in 0..500 {
-            net.e54_reflexes_control_right_hand_middle_finger_distal_error_j[r]
-                += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN[r]
-                    * net.lp3_x[19506 + r];
+            net.e59_reflexes_control_right_hand_middle_finger_distal_error_j[r]
+                += E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN[r]
+                    * net.lp3_x[19520 + r];
         }
-        E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF
+        E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF
             .step(
-                &net.e54_reflexes_control_right_hand_middle_finger_distal_error_j,
-                &mut net.e54_reflexes_control_right_hand_middle_finger_distal_error_v,
-                &mut net.e54_reflexes_control_right_hand_middle_finger_distal_error_r,
-                &mut net.e54_reflexes_control_right_hand_middle_finger_distal_error_out,
-                &mut net.e54_reflexes_control_right_hand_middle_finger_distal_error_spk,
+                &net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
+                &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_v,
+                &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_r,
+                &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_out,
+                &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_spk,
             );
         snnc_runtime::decode::spikes(
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS,
-            &net.e54_reflexes_control_right_hand_middle_finger_distal_error_spk,
-            &mut net.e54_reflexes_control_right_hand_middle_finger_distal_error_acc,
+            E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS,
+            &net.e59_reflexes_control_right_hand_middle_finger_distal_error_spk,
+            &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[18299 + r] = net
-                .e54_reflexes_control_right_hand_middle_finger_distal_error_acc[r];
+            net.lp3_u[18313 + r] = net
+                .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[19501 + r] = net
-                .e54_reflexes_control_right_hand_middle_finger_distal_error_acc[1 + r];
+            net.lp3_u[19515 + r] = net
+                .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[19502 + r] = net
-                .e54_reflexes_control_right_hand_middle_finger_distal_error_acc[2 + r];
+            net.lp3_u[19516 + r] = net
+                .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[2 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (ensemble, 1000 neurons)
     {
-        net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
+        net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in[r]
+            net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in[r]
                 += net.lp2_x[12 + r];
         }
         for r in 0..1 {
-            net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in[r]
+            net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in[r]
                 += net.lp2_x[13 + r];
         }
         snnc_runtime::decode::encode(
-            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC,
-            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS,
-            &net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in,
-            &mut net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
+            E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC,
+            E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS,
+            &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in,
+            &mut net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
         );
         for r in 0..1000 {
-            net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j[r]
-                += E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[17298 + r];
+            net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j[r]
+                += E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
+                    * net.lp3_x[17312 + r];
         }
-        E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF
+        E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF
             .step(
-                &net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
+                &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
                 &mut net
-                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v,
+                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v,
                 &mut net
-                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r,
+                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r,
                 &mut net
-                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out,
+                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out,
                 &mut net
-                    .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
+                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS,
-            &net.e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
+            E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS,
+            &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
             &mut net
-                .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc,
+                .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc,
         );
         for r in 0..1 {
             net.lp2_u[13 + r] = net
-                .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[r];
+                .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[18298 + r] = net
-                .e55_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[1
+            net.lp3_u[18312 + r] = net
+                .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (ensemble, 1200 neurons)
     {
-        net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
+        net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
-                += net.lp5_x[8 + r];
+            net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
+                += net.lp6_x[8 + r];
         }
         for r in 0..1 {
-            net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
-                += net.lp5_x[9 + r];
+            net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
+                += net.lp6_x[9 + r];
         }
         snnc_runtime::decode::encode(
-            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC,
-            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS,
-            &net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in,
-            &mut net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
+            E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC,
+            E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS,
+            &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in,
+            &mut net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
         );
         for r in 0..1200 {
-            net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j[r]
-                += E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[18300 + r];
+            net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j[r]
+                += E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
+                    * net.lp3_x[18314 + r];
         }
-        E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF
+        E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF
             .step(
-                &net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
+                &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
                 &mut net
-                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v,
+                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v,
                 &mut net
-                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r,
+                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r,
                 &mut net
-                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out,
+                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out,
                 &mut net
-                    .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
+                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
             );
         snnc_runtime::decode::spikes(
-            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS,
-            &net.e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
+            E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS,
+            &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
             &mut net
-                .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc,
+                .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp5_u[9 + r] = net
-                .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[r];
+            net.lp6_u[9 + r] = net
+                .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[19500 + r] = net
-                .e56_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[1
+            net.lp3_u[19514 + r] = net
+                .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].out (ensemble, 470 neurons)
     {
-        net.e57_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
+        net.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
         for r in 0..1 {
-            net.e57_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[19502 + r];
+            net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
+                += net.lp3_x[19516 + r];
         }
         for r in 0..1 {
-            net.e57_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[19503 + r];
+            net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
+                += net.lp3_x[19517 + r];
         }
         for r in 0..1 {
-            net.e57_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[19504 + r];
+            net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
+                += net.lp3_x[19518 + r];
         }
         snnc_runtime::decode::encode(
-            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC,
-            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS,
-            &net.e57_reflexes_control_right_hand_middle_finger_distal_out_in,
-            &mut net.e57_reflexes_control_right_hand_middle_finger_distal_out_j,
+            E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC,
+            E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS,
+            &net.e62_reflexes_control_right_hand_middle_finger_distal_out_in,
+            &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
         );
         for r in 0..470 {
-            net.e57_reflexes_control_right_hand_middle_finger_distal_out_j[r]
-                += E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN[r]
-                    * net.lp3_x[20008 + r];
+            net.e62_reflexes_control_right_hand_middle_finger_distal_out_j[r]
+                += E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN[r]
+                    * net.lp3_x[20022 + r];
         }
-        E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF
+        E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF
             .step(
-                &net.e57_reflexes_control_right_hand_middle_finger_distal_out_j,
-                &mut net.e57_reflexes_control_right_hand_middle_finger_distal_out_v,
-                &mut net.e57_reflexes_control_right_hand_middle_finger_distal_out_r,
-                &mut net.e57_reflexes_control_right_hand_middle_finger_distal_out_out,
-                &mut net.e57_reflexes_control_right_hand_middle_finger_distal_out_spk,
+                &net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
+                &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_v,
+                &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_r,
+                &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_out,
+                &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_spk,
             );
         snnc_runtime::decode::spikes(
-            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS,
-            &net.e57_reflexes_control_right_hand_middle_finger_distal_out_spk,
-            &mut net.e57_reflexes_control_right_hand_middle_finger_distal_out_acc,
+            E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS,
+            &net.e62_reflexes_control_right_hand_middle_finger_distal_out_spk,
+            &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[19505 + r] = net
-                .e57_reflexes_control_right_hand_middle_finger_distal_out_acc[r];
+            net.lp3_u[19519 + r] = net
+                .e62_reflexes_control_right_hand_middle_finger_distal_out_acc[r];
         }
     }
     snnc_runtime::synapse::lowpass(
         0.9966722160545233f64,
         0.0033277839454766787f64,
+        &mut net.lp6_x,
+        &net.lp6_u,
+    );
+    snnc_runtime::synapse::lowpass(
+        0.9672161004820059f64,
+        0.0327838995179941f64,
         &mut net.lp5_x,
         &net.lp5_u,
     );
@@ -11250,30 +12106,160 @@ fn step_body(net: &mut Network) {
         &mut net.lp0_x,
         &net.lp0_u,
     );
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[1488 + r]);
-    net.c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[1502 + r]);
+    net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[5287 + r]);
-    net.c168_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[5301 + r]);
+    net.c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[9086 + r]);
-    net.c207_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[9100 + r]);
+    net.c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[12885 + r]);
-    net.c246_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[12899 + r]);
+    net.c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[16684 + r]);
-    net.c285_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[16698 + r]);
+    net.c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
+    // probe `contact[Right_Hand_Thumb_Flexion]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+        });
+        net.probe0_contact_right_hand_thumb_flexion = net.probe0_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe0_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Thumb_Flexion]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
+        });
+        net.probe1_correction_y_right_hand_thumb_flexion = net.probe1_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe1_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Index_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+        });
+        net.probe2_contact_right_hand_index_finger_distal = net.probe2_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe2_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Index_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n83_reflexes_control_right_hand_index_finger_distal_y_out[r]
+        });
+        net.probe3_correction_y_right_hand_index_finger_distal = net.probe3_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe3_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Index_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+        });
+        net.probe4_contact_right_hand_index_finger_proximal = net.probe4_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe4_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Index_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+        });
+        net.probe5_correction_y_right_hand_index_finger_proximal = net.probe5_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe5_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Middle_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+        });
+        net.probe6_contact_right_hand_middle_finger_proximal = net.probe6_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe6_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Middle_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n121_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+        });
+        net.probe7_correction_y_right_hand_middle_finger_proximal = net.probe7_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe7_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Middle_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+        });
+        net.probe8_contact_right_hand_middle_finger_distal = net.probe8_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe8_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Middle_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n140_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+        });
+        net.probe9_correction_y_right_hand_middle_finger_distal = net.probe9_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe9_x,
+            &raw,
+        );
+    }
     // probe `activation`
     {
         let raw: [F; 4] = core::array::from_fn(|r| net.inputs.activate[r]);
-        net.probe0_activation = raw;
+        net.probe10_activation = raw;
     }
     // probe `commands`
     {
         let raw: [F; 9] = core::array::from_fn(|r| net.outputs.command[r]);
-        net.probe1_commands = raw;
+        net.probe11_commands = raw;
     }
 }
 impl snnc_runtime::Model for Network {
@@ -11414,6 +12400,69 @@ impl snnc_runtime::Model for Network {
             label: Some("Right_Hand_Finger_Spread"),
         },
     ];
+    const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 0,
+            label: Some("Right_Hand_Thumb_Flexion"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 1,
+            label: Some("Right_Hand_Thumb_Opposition"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 2,
+            label: Some("Right_Hand_Index_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 3,
+            label: Some("Right_Hand_Index_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 4,
+            label: Some("Right_Hand_Middle_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 5,
+            label: Some("Right_Hand_Middle_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 6,
+            label: Some("Right_Hand_Ring_Finger"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 7,
+            label: Some("Right_Hand_Pinky"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 8,
+            label: Some("Right_Hand_Finger_Spread"),
+        },
+    ];
+    const PARAMS: &'static [&'static str] = &[
+        "effort_target[Right_Hand_Thumb_Flexion]",
+        "effort_target[Right_Hand_Index_Finger_Distal]",
+        "effort_target[Right_Hand_Index_Finger_Proximal]",
+        "effort_target[Right_Hand_Middle_Finger_Proximal]",
+        "effort_target[Right_Hand_Middle_Finger_Distal]",
+    ];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -11442,8 +12491,26 @@ impl snnc_runtime::Model for Network {
             _ => {}
         }
     }
+    fn set_param(&mut self, i: usize, value: f64) {
+        match i {
+            0 => self.params.effort_target_right_hand_thumb_flexion = value,
+            1 => self.params.effort_target_right_hand_index_finger_distal = value,
+            2 => self.params.effort_target_right_hand_index_finger_proximal = value,
+            3 => self.params.effort_target_right_hand_middle_finger_proximal = value,
+            4 => self.params.effort_target_right_hand_middle_finger_distal = value,
+            _ => {}
+        }
+    }
     fn advance(&mut self) {
         self.step();
+    }
+    fn output_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(core::iter::empty::<&F>().chain(self.outputs.command.iter()))
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
     }
     fn probe_values(&self, out: &mut [f64]) {
         Network::probe_values(self, out)

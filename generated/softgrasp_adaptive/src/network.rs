@@ -5,7 +5,17 @@ pub const DT: f64 = 0.001f64;
 /// The model's name.
 pub const NAME: &str = "softgrasp_adaptive";
 /// Probe CSV columns after `t`, in the order of [`Network::probe_values`].
-pub const PROBE_COLUMNS: [&str; 14] = [
+pub const PROBE_COLUMNS: [&str; 24] = [
+    "contact[Right_Hand_Thumb_Flexion]",
+    "correction_y[Right_Hand_Thumb_Flexion]",
+    "contact[Right_Hand_Index_Finger_Distal]",
+    "correction_y[Right_Hand_Index_Finger_Distal]",
+    "contact[Right_Hand_Index_Finger_Proximal]",
+    "correction_y[Right_Hand_Index_Finger_Proximal]",
+    "contact[Right_Hand_Middle_Finger_Proximal]",
+    "correction_y[Right_Hand_Middle_Finger_Proximal]",
+    "contact[Right_Hand_Middle_Finger_Distal]",
+    "correction_y[Right_Hand_Middle_Finger_Distal]",
     "activation[0]",
     "activation[1]",
     "activation[2]",
@@ -23,7 +33,7 @@ pub const PROBE_COLUMNS: [&str; 14] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: snnc_runtime::blob::Aligned<[u8; 4685664]> = snnc_runtime::blob::Aligned(
+static BLOB: snnc_runtime::blob::Aligned<[u8; 1509856]> = snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
@@ -115,660 +125,708 @@ static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS: &[[F; 3]; 200] = unsafe {
     &*(BLOB.0.as_ptr().add(132800) as *const [[F; 3]; 200])
 };
 /// Fused outgoing columns of `reflexes.opening` (spike height folded in).
-static E22_REFLEXES_OPENING_COLS: &[[F; 5]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(137600) as *const [[F; 5]; 350])
+static E22_REFLEXES_OPENING_COLS: &[[F; 12]; 350] = unsafe {
+    &*(BLOB.0.as_ptr().add(137600) as *const [[F; 12]; 350])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].motion` (spike height folded in).
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(151616) as *const [[F; 202]; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(171200) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (spike height folded in).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(959616) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(180800) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].speed` (spike height folded in).
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(182400) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(961216) as *const [[F; 1]; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(342400) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (spike height folded in).
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(962816) as *const [[F; 2]; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(344000) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
-static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(970816) as *const [[F; 202]; 500])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(352000) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1778816) as *const [[F; 1]; 200])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(361600) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(363200) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
-static E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1780416) as *const [[F; 1]; 200])
+static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(523200) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (spike height folded in).
-static E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1782016) as *const [[F; 2]; 500])
+static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(524800) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1790016) as *const [[F; 202]; 500])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(532800) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2598016) as *const [[F; 1]; 200])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(542400) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
+static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(544000) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
-static E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2599616) as *const [[F; 1]; 200])
+static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(704000) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (spike height folded in).
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2601216) as *const [[F; 2]; 500])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(705600) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
-static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2609216) as *const [[F; 202]; 500])
+static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(713600) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
-static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(3417216) as *const [[F; 1]; 200])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(723200) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
+static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(724800) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
-static E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(3418816) as *const [[F; 1]; 200])
+static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(884800) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (spike height folded in).
-static E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(3420416) as *const [[F; 2]; 500])
+static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(886400) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 202]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(3428416) as *const [[F; 202]; 500])
+static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(894400) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4236416) as *const [[F; 1]; 200])
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(904000) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(905600) as *const [[F; 200]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4238016) as *const [[F; 1]; 200])
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1065600) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (spike height folded in).
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4239616) as *const [[F; 2]; 500])
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1067200) as *const [[F; 2]; 500])
 };
 /// Weights of `activate[0] -> primitives.hand[cylinder].start` (by pre column).
 static C12_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4247616) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1075200) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[1] -> primitives.hand[pinch].start` (by pre column).
 static C25_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4247680) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1075264) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[2] -> primitives.hand[sphere].start` (by pre column).
 static C38_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4247744) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1075328) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[3] -> primitives.hand[rest].start` (by pre column).
 static C51_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4247808) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1075392) as *const [[F; 1]; 1])
 };
 /// Weights of `position[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].position` (by pre column).
-static C135_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4247872) as *const [[F; 1]; 1])
+static C150_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075456) as *const [[F; 1]; 1])
 };
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
-static C161_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4247936) as *const [[F; 1]; 1])
+static C177_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075520) as *const [[F; 1]; 1])
 };
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
-static C187_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248000) as *const [[F; 1]; 1])
+static C204_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075584) as *const [[F; 1]; 1])
 };
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
-static C213_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248064) as *const [[F; 1]; 1])
+static C231_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075648) as *const [[F; 1]; 1])
 };
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
-static C239_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248128) as *const [[F; 1]; 1])
+static C258_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075712) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C136_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248192) as *const [[F; 1]; 1])
+static C151_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075776) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C151_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248256) as *const [[F; 1]; 1])
+static C166_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075840) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C162_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248320) as *const [[F; 1]; 1])
+static C178_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075904) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C177_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248384) as *const [[F; 1]; 1])
+static C193_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1075968) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C188_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248448) as *const [[F; 1]; 1])
+static C205_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076032) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C203_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248512) as *const [[F; 1]; 1])
+static C220_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076096) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C214_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248576) as *const [[F; 1]; 1])
+static C232_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076160) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C229_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248640) as *const [[F; 1]; 1])
+static C247_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076224) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C240_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248704) as *const [[F; 1]; 1])
+static C259_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076288) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C255_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248768) as *const [[F; 1]; 1])
+static C274_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076352) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
 static C8_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248832) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1076416) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].opening -> reflexes.opening` (by pre column).
-static C124_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248896) as *const [[F; 1]; 1])
+static C131_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076480) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick` (by pre column).
 static C2_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4248960) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1076544) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick #2` (by pre column).
 static C3_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249024) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1076608) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.u -> primitives.hand[cylinder].state` (by pre column).
 static C9_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249088) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1076672) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.active -> primitives.hand[cylinder].state` (by pre column).
 static C10_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249152) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1076736) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.opening -> primitives.hand[cylinder].opening` (by pre column).
 static C11_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249216) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1076800) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.kick -> primitives.hand[cylinder].osc.osc` (by pre column).
 static C4_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249280) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1076864) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].osc.start` (by pre column).
 static C21_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249344) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1076928) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].opening -> reflexes.opening` (by pre column).
-static C125_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249408) as *const [[F; 1]; 1])
+static C132_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1076992) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick` (by pre column).
 static C15_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249472) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077056) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick #2` (by pre column).
 static C16_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249536) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077120) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.u -> primitives.hand[pinch].state` (by pre column).
 static C22_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249600) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1077184) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.active -> primitives.hand[pinch].state` (by pre column).
 static C23_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249664) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1077248) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.opening -> primitives.hand[pinch].opening` (by pre column).
 static C24_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249728) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077312) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.kick -> primitives.hand[pinch].osc.osc` (by pre column).
 static C17_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249792) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1077376) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].osc.start` (by pre column).
 static C34_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249856) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077440) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].opening -> reflexes.opening` (by pre column).
-static C126_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249920) as *const [[F; 1]; 1])
+static C133_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1077504) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick` (by pre column).
 static C28_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4249984) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077568) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick #2` (by pre column).
 static C29_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250048) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077632) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.u -> primitives.hand[sphere].state` (by pre column).
 static C35_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250112) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1077696) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.active -> primitives.hand[sphere].state` (by pre column).
 static C36_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250176) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1077760) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.opening -> primitives.hand[sphere].opening` (by pre column).
 static C37_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250240) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077824) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.kick -> primitives.hand[sphere].osc.osc` (by pre column).
 static C30_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250304) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1077888) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].start -> primitives.hand[rest].osc.start` (by pre column).
 static C47_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250368) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1077952) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].opening -> reflexes.opening` (by pre column).
-static C127_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250432) as *const [[F; 1]; 1])
+static C134_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1078016) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick` (by pre column).
 static C41_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1078080) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick #2` (by pre column).
 static C42_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250560) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1078144) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.u -> primitives.hand[rest].state` (by pre column).
 static C48_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250624) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1078208) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.active -> primitives.hand[rest].state` (by pre column).
 static C49_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250688) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1078272) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.opening -> primitives.hand[rest].opening` (by pre column).
 static C50_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250752) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1078336) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.kick -> primitives.hand[rest].osc.osc` (by pre column).
 static C43_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250816) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(1078400) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.finger[thumb].u -> primitives.finger[thumb].error` (by pre column).
 static C52_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250880) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(1078464) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb].inhibit -> primitives.finger[thumb].error.neurons` (by pre column).
 static C56_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4250944) as *const [[F; 200]; 1])
+    &*(BLOB.0.as_ptr().add(1078528) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[thumb].open -> primitives.finger[thumb].error` (by pre column).
+static C57_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1080128) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].u -> primitives.finger[thumb_opposition].error` (by pre column).
-static C61_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4252544) as *const [[F; 1]; 1])
+static C62_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1080192) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].inhibit -> primitives.finger[thumb_opposition].error.neurons` (by pre column).
-static C65_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4252608) as *const [[F; 200]; 1])
+static C66_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1080256) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[thumb_opposition].open -> primitives.finger[thumb_opposition].error` (by pre column).
+static C67_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1081856) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].u -> primitives.finger[index].error` (by pre column).
-static C70_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4254208) as *const [[F; 1]; 1])
+static C72_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1081920) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].inhibit -> primitives.finger[index].error.neurons` (by pre column).
-static C74_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4254272) as *const [[F; 200]; 1])
+static C76_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1081984) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[index].open -> primitives.finger[index].error` (by pre column).
+static C77_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1083584) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].u -> primitives.finger[middle].error` (by pre column).
-static C79_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4255872) as *const [[F; 1]; 1])
+static C82_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1083648) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].inhibit -> primitives.finger[middle].error.neurons` (by pre column).
-static C83_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4255936) as *const [[F; 200]; 1])
+static C86_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1083712) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[middle].open -> primitives.finger[middle].error` (by pre column).
+static C87_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1085312) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].u -> primitives.finger[ring].error` (by pre column).
-static C88_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4257536) as *const [[F; 1]; 1])
+static C92_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1085376) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].inhibit -> primitives.finger[ring].error.neurons` (by pre column).
-static C92_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4257600) as *const [[F; 200]; 1])
+static C96_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1085440) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[ring].open -> primitives.finger[ring].error` (by pre column).
+static C97_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1087040) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].u -> primitives.finger[pinky].error` (by pre column).
-static C97_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4259200) as *const [[F; 1]; 1])
+static C102_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1087104) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].inhibit -> primitives.finger[pinky].error.neurons` (by pre column).
-static C101_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4259264) as *const [[F; 200]; 1])
+static C106_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1087168) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[pinky].open -> primitives.finger[pinky].error` (by pre column).
+static C107_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1088768) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].u -> primitives.finger[finger_spread].error` (by pre column).
-static C106_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4260864) as *const [[F; 1]; 1])
+static C112_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1088832) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].inhibit -> primitives.finger[finger_spread].error.neurons` (by pre column).
-static C110_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4260928) as *const [[F; 200]; 1])
+static C116_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1088896) as *const [[F; 200]; 1])
+};
+/// Weights of `primitives.finger[finger_spread].open -> primitives.finger[finger_spread].error` (by pre column).
+static C117_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1090496) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].position -> reflexes.contact[Right_Hand_Thumb_Flexion].motion` (by pre column).
-static C128_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4262528) as *const [[F; 2]; 1])
+static C142_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1090560) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].effort -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C130_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4262592) as *const [[F; 1]; 1])
+static C144_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1090624) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].release -> reflexes.contact[Right_Hand_Thumb_Flexion].inter.neurons` (by pre column).
-static C133_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4262656) as *const [[F; 200]; 1])
+static C148_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1090688) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> primitives.finger[thumb].inhibit` (by pre column).
-static C138_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4264256) as *const [[F; 1]; 1])
+static C153_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1092288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
-static C142_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4264320) as *const [[F; 1]; 1])
+static C157_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1092352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C131_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4264384) as *const [[F; 1]; 1])
+static C145_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1092416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C140_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4264448) as *const [[F; 200]; 1])
+static C155_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1092480) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
-static C152_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4266048) as *const [[F; 1]; 1])
+static C167_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1094080) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
-static C139_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4266112) as *const [[F; 1]; 1])
+static C154_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1094144) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
-static C144_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4266176) as *const [[F; 1]; 1])
+static C159_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1094208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
-static C143_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4266240) as *const [[F; 1]; 1])
+static C158_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1094272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].xi.neurons` (by pre column).
-static C145_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4266304) as *const [[F; 500]; 1])
+static C160_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1094336) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y` (by pre column).
-static C149_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4270336) as *const [[F; 1]; 1])
+static C164_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1098368) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
-static C153_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4270400) as *const [[F; 1]; 1])
+static C168_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1098432) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
-static C150_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4270464) as *const [[F; 1]; 1])
+static C165_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1098496) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
-static C154_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4270528) as *const [[F; 2]; 1])
+static C169_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1098560) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C156_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4270592) as *const [[F; 1]; 1])
+static C171_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1098624) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C159_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4270656) as *const [[F; 200]; 1])
+static C175_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1098688) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C164_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4272256) as *const [[F; 1]; 1])
+static C180_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1100288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C168_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4272320) as *const [[F; 1]; 1])
+static C184_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1100352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C157_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4272384) as *const [[F; 1]; 1])
+static C172_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1100416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C166_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4272448) as *const [[F; 200]; 1])
+static C182_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1100480) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
-static C178_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4274048) as *const [[F; 1]; 1])
+static C194_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1102080) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
-static C165_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4274112) as *const [[F; 1]; 1])
+static C181_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1102144) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
-static C170_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4274176) as *const [[F; 1]; 1])
+static C186_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1102208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
-static C169_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4274240) as *const [[F; 1]; 1])
+static C185_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1102272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].xi.neurons` (by pre column).
-static C171_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4274304) as *const [[F; 500]; 1])
+static C187_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1102336) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y` (by pre column).
-static C175_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4278336) as *const [[F; 1]; 1])
+static C191_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1106368) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
-static C179_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4278400) as *const [[F; 1]; 1])
+static C195_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1106432) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
-static C176_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4278464) as *const [[F; 1]; 1])
+static C192_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1106496) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
-static C180_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4278528) as *const [[F; 2]; 1])
+static C196_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1106560) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C182_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4278592) as *const [[F; 1]; 1])
+static C198_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1106624) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C185_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4278656) as *const [[F; 200]; 1])
+static C202_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1106688) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C190_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4280256) as *const [[F; 1]; 1])
+static C207_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1108288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C194_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4280320) as *const [[F; 1]; 1])
+static C211_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1108352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C183_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4280384) as *const [[F; 1]; 1])
+static C199_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1108416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C192_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4280448) as *const [[F; 200]; 1])
+static C209_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1108480) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
-static C204_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4282048) as *const [[F; 1]; 1])
+static C221_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1110080) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
-static C191_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4282112) as *const [[F; 1]; 1])
+static C208_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1110144) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
-static C196_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4282176) as *const [[F; 1]; 1])
+static C213_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1110208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
-static C195_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4282240) as *const [[F; 1]; 1])
+static C212_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1110272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi.neurons` (by pre column).
-static C197_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4282304) as *const [[F; 500]; 1])
+static C214_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1110336) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y` (by pre column).
-static C201_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4286336) as *const [[F; 1]; 1])
+static C218_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1114368) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
-static C205_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4286400) as *const [[F; 1]; 1])
+static C222_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1114432) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
-static C202_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4286464) as *const [[F; 1]; 1])
+static C219_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1114496) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
-static C206_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4286528) as *const [[F; 2]; 1])
+static C223_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1114560) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C208_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4286592) as *const [[F; 1]; 1])
+static C225_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1114624) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C211_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4286656) as *const [[F; 200]; 1])
+static C229_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1114688) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C216_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4288256) as *const [[F; 1]; 1])
+static C234_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1116288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C220_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4288320) as *const [[F; 1]; 1])
+static C238_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1116352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C209_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4288384) as *const [[F; 1]; 1])
+static C226_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1116416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C218_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4288448) as *const [[F; 200]; 1])
+static C236_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1116480) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
-static C230_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4290048) as *const [[F; 1]; 1])
+static C248_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1118080) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
-static C217_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4290112) as *const [[F; 1]; 1])
+static C235_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1118144) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
-static C222_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4290176) as *const [[F; 1]; 1])
+static C240_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1118208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
-static C221_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4290240) as *const [[F; 1]; 1])
+static C239_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1118272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi.neurons` (by pre column).
-static C223_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4290304) as *const [[F; 500]; 1])
+static C241_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1118336) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y` (by pre column).
-static C227_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4294336) as *const [[F; 1]; 1])
+static C245_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1122368) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
-static C231_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4294400) as *const [[F; 1]; 1])
+static C249_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1122432) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
-static C228_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4294464) as *const [[F; 1]; 1])
+static C246_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1122496) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
-static C232_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4294528) as *const [[F; 2]; 1])
+static C250_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1122560) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C234_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4294592) as *const [[F; 1]; 1])
+static C252_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1122624) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C237_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4294656) as *const [[F; 200]; 1])
+static C256_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1122688) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C242_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4296256) as *const [[F; 1]; 1])
+static C261_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1124288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C246_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4296320) as *const [[F; 1]; 1])
+static C265_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1124352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C235_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4296384) as *const [[F; 1]; 1])
+static C253_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1124416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C244_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4296448) as *const [[F; 200]; 1])
+static C263_COLS: &[[F; 200]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1124480) as *const [[F; 200]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
-static C256_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4298048) as *const [[F; 1]; 1])
+static C275_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1126080) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
-static C243_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4298112) as *const [[F; 1]; 1])
+static C262_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1126144) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
-static C248_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4298176) as *const [[F; 1]; 1])
+static C267_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1126208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
-static C247_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4298240) as *const [[F; 1]; 1])
+static C266_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1126272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi.neurons` (by pre column).
-static C249_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4298304) as *const [[F; 500]; 1])
+static C268_COLS: &[[F; 500]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1126336) as *const [[F; 500]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y` (by pre column).
-static C253_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4302336) as *const [[F; 1]; 1])
+static C272_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1130368) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
-static C257_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4302400) as *const [[F; 1]; 1])
+static C276_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1130432) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
-static C254_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(4302464) as *const [[F; 1]; 1])
+static C273_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1130496) as *const [[F; 1]; 1])
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4302528) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1130560) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4305728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1133760) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4307328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1135360) as *const [F; 200])
 };
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -780,15 +838,15 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4308928) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1136960) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4312128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1140160) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4313728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1141760) as *const [F; 200])
 };
 const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -800,15 +858,15 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4315328) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1143360) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4318528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1146560) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4320128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1148160) as *const [F; 200])
 };
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -820,15 +878,15 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4321728) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1149760) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4324928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1152960) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4326528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1154560) as *const [F; 200])
 };
 const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -840,15 +898,15 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4328128) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1156160) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4331328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1159360) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4332928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1160960) as *const [F; 200])
 };
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -860,15 +918,15 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4334528) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1162560) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4337728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1165760) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4339328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1167360) as *const [F; 200])
 };
 const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -880,15 +938,15 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4340928) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1168960) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4344128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1172160) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4345728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1173760) as *const [F; 200])
 };
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -900,15 +958,15 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4347328) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(1175360) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4350528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1178560) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4352128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1180160) as *const [F; 200])
 };
 const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -920,19 +978,19 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4353728) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1181760) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4355328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1183360) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4356928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1184960) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4358528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1186560) as *const [F; 200])
 };
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -944,15 +1002,15 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4360128) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1188160) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4361728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1189760) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4363328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1191360) as *const [F; 200])
 };
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -964,19 +1022,19 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4364928) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1192960) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4366528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1194560) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4368128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1196160) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4369728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1197760) as *const [F; 200])
 };
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -988,15 +1046,15 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4371328) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1199360) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4372928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1200960) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4374528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1202560) as *const [F; 200])
 };
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1008,19 +1066,19 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4376128) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1204160) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4377728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1205760) as *const [F; 200])
 };
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4379328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1207360) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4380928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1208960) as *const [F; 200])
 };
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1032,15 +1090,15 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4382528) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1210560) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4384128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1212160) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4385728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1213760) as *const [F; 200])
 };
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1052,19 +1110,19 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4387328) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1215360) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4388928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1216960) as *const [F; 200])
 };
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4390528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1218560) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4392128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1220160) as *const [F; 200])
 };
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1076,15 +1134,15 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4393728) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1221760) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4395328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1223360) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4396928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1224960) as *const [F; 200])
 };
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1096,19 +1154,19 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4398528) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1226560) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4400128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1228160) as *const [F; 200])
 };
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4401728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1229760) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4403328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1231360) as *const [F; 200])
 };
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1120,15 +1178,15 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4404928) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1232960) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4406528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1234560) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4408128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1236160) as *const [F; 200])
 };
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1140,19 +1198,19 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4409728) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1237760) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4411328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1239360) as *const [F; 200])
 };
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4412928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1240960) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4414528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1242560) as *const [F; 200])
 };
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1164,15 +1222,15 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4416128) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1244160) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4417728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1245760) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4419328) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1247360) as *const [F; 200])
 };
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1184,19 +1242,19 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4420928) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1248960) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4422528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1250560) as *const [F; 200])
 };
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4424128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1252160) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4425728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1253760) as *const [F; 200])
 };
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1208,15 +1266,15 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4427328) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1255360) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4428928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1256960) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4430528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1258560) as *const [F; 200])
 };
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1228,15 +1286,15 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(4432128) as *const [[F; 1]; 350])
+    &*(BLOB.0.as_ptr().add(1260160) as *const [[F; 1]; 350])
 };
 /// Bias currents of `reflexes.opening`.
 static E22_REFLEXES_OPENING_BIAS: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(4434944) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(1262976) as *const [F; 350])
 };
 /// Initial voltages of `reflexes.opening`.
 static E22_REFLEXES_OPENING_V0: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(4437760) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(1265792) as *const [F; 350])
 };
 const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1247,16 +1305,16 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4440576) as *const [[F; 2]; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1268608) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4448576) as *const [F; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1275008) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
-static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4452608) as *const [F; 500])
+static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1278208) as *const [F; 400])
 };
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1270,19 +1328,19 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4456640) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1281408) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4458240) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1283008) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4459840) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1284608) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4461440) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1286208) as *const [F; 200])
 };
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1294,23 +1352,45 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
 };
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1287808) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1288640) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1289472) as *const [F; 100])
+};
+const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4463040) as *const [[F; 1]; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1290304) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4464640) as *const [F; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1291904) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4466240) as *const [F; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1293504) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4467840) as *const [F; 200])
+static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1295104) as *const [F; 200])
 };
-const E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -1319,22 +1399,22 @@ const E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4469440) as *const [[F; 1]; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1296704) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4473472) as *const [F; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1300736) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (scale inputs into its neurons).
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4477504) as *const [F; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1304768) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
-static E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4481536) as *const [F; 500])
+static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1308800) as *const [F; 500])
 };
-const E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -1343,22 +1423,22 @@ const E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::L
     decay: (-0.04877057549928599f64),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Thumb_Flexion].adapt` (by pre neuron).
-static C147_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4485568) as *const [[F; 1]; 500])
+static C162_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1312832) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4489600) as *const [[F; 2]; 500])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1316864) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4497600) as *const [F; 500])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1323264) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4501632) as *const [F; 500])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1326464) as *const [F; 400])
 };
-const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1369,22 +1449,44 @@ const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4505664) as *const [[F; 1]; 200])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1329664) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4507264) as *const [F; 200])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1331264) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4508864) as *const [F; 200])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1332864) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4510464) as *const [F; 200])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1334464) as *const [F; 200])
 };
-const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1336064) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1336896) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1337728) as *const [F; 100])
+};
+const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1395,22 +1497,22 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4512064) as *const [[F; 1]; 200])
+static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1338560) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4513664) as *const [F; 200])
+static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1340160) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
-static E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4515264) as *const [F; 200])
+static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1341760) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4516864) as *const [F; 200])
+static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1343360) as *const [F; 200])
 };
-const E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1421,22 +1523,22 @@ const E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
-static E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4518464) as *const [[F; 1]; 500])
+static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1344960) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
-static E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4522496) as *const [F; 500])
+static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1348992) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (scale inputs into its neurons).
-static E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4526528) as *const [F; 500])
+static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1353024) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
-static E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4530560) as *const [F; 500])
+static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1357056) as *const [F; 500])
 };
-const E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
+const E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1447,22 +1549,22 @@ const E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::
     decay: (-0.04877057549928599f64),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Distal].adapt` (by pre neuron).
-static C173_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4534592) as *const [[F; 1]; 500])
+static C189_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1361088) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4538624) as *const [[F; 2]; 500])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1365120) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4546624) as *const [F; 500])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1371520) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4550656) as *const [F; 500])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1374720) as *const [F; 400])
 };
-const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1473,22 +1575,44 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4554688) as *const [[F; 1]; 200])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1377920) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4556288) as *const [F; 200])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1379520) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4557888) as *const [F; 200])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1381120) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4559488) as *const [F; 200])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1382720) as *const [F; 200])
 };
-const E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
+static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1384320) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
+static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1385152) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
+static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1385984) as *const [F; 100])
+};
+const E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1499,22 +1623,22 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4561088) as *const [[F; 1]; 200])
+static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1386816) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4562688) as *const [F; 200])
+static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1388416) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4564288) as *const [F; 200])
+static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1390016) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4565888) as *const [F; 200])
+static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1391616) as *const [F; 200])
 };
-const E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1525,22 +1649,22 @@ const E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4567488) as *const [[F; 1]; 500])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1393216) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4571520) as *const [F; 500])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1397248) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (scale inputs into its neurons).
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4575552) as *const [F; 500])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1401280) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
-static E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4579584) as *const [F; 500])
+static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1405312) as *const [F; 500])
 };
-const E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
+const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1551,22 +1675,22 @@ const E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime
     decay: (-0.04877057549928599f64),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].adapt` (by pre neuron).
-static C199_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4583616) as *const [[F; 1]; 500])
+static C216_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1409344) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4587648) as *const [[F; 2]; 500])
+static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1413376) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4595648) as *const [F; 500])
+static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1419776) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4599680) as *const [F; 500])
+static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1422976) as *const [F; 400])
 };
-const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1577,22 +1701,44 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4603712) as *const [[F; 1]; 200])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1426176) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4605312) as *const [F; 200])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1427776) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
-static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4606912) as *const [F; 200])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1429376) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4608512) as *const [F; 200])
+static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1430976) as *const [F; 200])
 };
-const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
+static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1432576) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
+static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1433408) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
+static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1434240) as *const [F; 100])
+};
+const E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1603,22 +1749,22 @@ const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4610112) as *const [[F; 1]; 200])
+static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1435072) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4611712) as *const [F; 200])
+static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1436672) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4613312) as *const [F; 200])
+static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1438272) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4614912) as *const [F; 200])
+static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1439872) as *const [F; 200])
 };
-const E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1629,22 +1775,22 @@ const E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
-static E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4616512) as *const [[F; 1]; 500])
+static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1441472) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
-static E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4620544) as *const [F; 500])
+static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1445504) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (scale inputs into its neurons).
-static E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4624576) as *const [F; 500])
+static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1449536) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
-static E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4628608) as *const [F; 500])
+static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1453568) as *const [F; 500])
 };
-const E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
+const E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1655,22 +1801,22 @@ const E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt` (by pre neuron).
-static C225_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4632640) as *const [[F; 1]; 500])
+static C243_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1457600) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4636672) as *const [[F; 2]; 500])
+static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1461632) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4644672) as *const [F; 500])
+static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1468032) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4648704) as *const [F; 500])
+static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(1471232) as *const [F; 400])
 };
-const E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1681,22 +1827,44 @@ const E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4652736) as *const [[F; 1]; 200])
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1474432) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4654336) as *const [F; 200])
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1476032) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4655936) as *const [F; 200])
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1477632) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4657536) as *const [F; 200])
+static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1479232) as *const [F; 200])
 };
-const E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1480832) as *const [[F; 1]; 100])
+};
+/// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1481664) as *const [F; 100])
+};
+/// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(1482496) as *const [F; 100])
+};
+const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1707,22 +1875,22 @@ const E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4659136) as *const [[F; 1]; 200])
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1483328) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4660736) as *const [F; 200])
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1484928) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4662336) as *const [F; 200])
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1486528) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(4663936) as *const [F; 200])
+static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1488128) as *const [F; 200])
 };
-const E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1733,22 +1901,22 @@ const E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4665536) as *const [[F; 1]; 500])
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1489728) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4669568) as *const [F; 500])
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1493760) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (scale inputs into its neurons).
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4673600) as *const [F; 500])
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1497792) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4677632) as *const [F; 500])
+static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1501824) as *const [F; 500])
 };
-const E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
+const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1759,8 +1927,8 @@ const E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime:
     decay: (-0.04877057549928599f64),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].adapt` (by pre neuron).
-static C251_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(4681664) as *const [[F; 1]; 500])
+static C270_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1505856) as *const [[F; 1]; 500])
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -1919,45 +2087,45 @@ pub struct Network {
     pub params: Params,
     steps: u64,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Thumb_Flexion].motion -> reflexes.contact[Right_Hand_Thumb_Flexion].motion (3224 bytes)
-    c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay<
+    c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// `weighted` of reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [F; 1],
+    c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Distal].motion -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3224 bytes)
-    c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [F; 1],
+    c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3224 bytes)
-    c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [F; 1],
+    c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3224 bytes)
-    c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// `weighted` of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [F; 1],
+    c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3224 bytes)
-    c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// `weighted` of reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [F; 1],
+    c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [F; 1],
     /// inputs (`weighted`) of lowpass group 0 (304 bytes)
     lp0_u: [F; 38],
     /// states (outputs) of lowpass group 0 (304 bytes)
@@ -1970,14 +2138,18 @@ pub struct Network {
     lp2_u: [F; 4],
     /// states (outputs) of lowpass group 2 (32 bytes)
     lp2_x: [F; 4],
-    /// inputs (`weighted`) of lowpass group 3 (56768 bytes)
-    lp3_u: [F; 7096],
-    /// states (outputs) of lowpass group 3 (56768 bytes)
-    lp3_x: [F; 7096],
+    /// inputs (`weighted`) of lowpass group 3 (56880 bytes)
+    lp3_u: [F; 7110],
+    /// states (outputs) of lowpass group 3 (56880 bytes)
+    lp3_x: [F; 7110],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
     lp4_x: [F; 14],
+    /// inputs (`weighted`) of lowpass group 5 (40 bytes)
+    lp5_u: [F; 5],
+    /// states (outputs) of lowpass group 5 (40 bytes)
+    lp5_x: [F; 5],
     /// fused weighted sums of primitives.hand[cylinder].osc.osc (56 bytes)
     e0_primitives_hand_cylinder_osc_osc_acc: [F; 7],
     /// fused weighted sums of primitives.hand[cylinder].state (56 bytes)
@@ -2022,48 +2194,58 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_acc: [F; 1],
     /// fused weighted sums of primitives.finger[finger_spread].act (24 bytes)
     e21_primitives_finger_finger_spread_act_acc: [F; 3],
-    /// fused weighted sums of reflexes.opening (40 bytes)
-    e22_reflexes_opening_acc: [F; 5],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].motion (1616 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [F; 202],
+    /// fused weighted sums of reflexes.opening (96 bytes)
+    e22_reflexes_opening_acc: [F; 12],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].motion (24 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (1600 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].xi (16 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_xi_acc: [F; 2],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (1616 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 202],
+    e27_reflexes_control_right_hand_thumb_flexion_xi_acc: [F; 2],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (24 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
+    e29_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (1600 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
+    e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].xi (16 bytes)
-    e30_reflexes_control_right_hand_index_finger_distal_xi_acc: [F; 2],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (1616 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 202],
+    e32_reflexes_control_right_hand_index_finger_distal_xi_acc: [F; 2],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (24 bytes)
+    e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
+    e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (1600 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
+    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (16 bytes)
-    e34_reflexes_control_right_hand_index_finger_proximal_xi_acc: [F; 2],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (1616 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 202],
+    e37_reflexes_control_right_hand_index_finger_proximal_xi_acc: [F; 2],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (24 bytes)
+    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
+    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (1600 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
+    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (16 bytes)
-    e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [F; 2],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (1616 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 202],
+    e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [F; 2],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (24 bytes)
+    e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
+    e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (1600 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 200],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (16 bytes)
-    e42_reflexes_control_right_hand_middle_finger_distal_xi_acc: [F; 2],
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_acc: [F; 2],
     /// input of command (72 bytes)
     n3_command_in: [F; 9],
     /// input of primitives.hand[cylinder].start (8 bytes)
@@ -2186,334 +2368,362 @@ pub struct Network {
     n33_primitives_finger_thumb_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb].inhibit (8 bytes)
     n33_primitives_finger_thumb_inhibit_out: [F; 1],
+    /// input of primitives.finger[thumb].open (8 bytes)
+    n34_primitives_finger_thumb_open_in: [F; 1],
+    /// output of primitives.finger[thumb].open (8 bytes)
+    n34_primitives_finger_thumb_open_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].u (8 bytes)
-    n34_primitives_finger_thumb_opposition_u_in: [F; 1],
+    n35_primitives_finger_thumb_opposition_u_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].u (8 bytes)
-    n34_primitives_finger_thumb_opposition_u_out: [F; 1],
+    n35_primitives_finger_thumb_opposition_u_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n35_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
+    n36_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n35_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
+    n36_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
+    /// input of primitives.finger[thumb_opposition].open (8 bytes)
+    n37_primitives_finger_thumb_opposition_open_in: [F; 1],
+    /// output of primitives.finger[thumb_opposition].open (8 bytes)
+    n37_primitives_finger_thumb_opposition_open_out: [F; 1],
     /// input of primitives.finger[index].u (8 bytes)
-    n36_primitives_finger_index_u_in: [F; 1],
+    n38_primitives_finger_index_u_in: [F; 1],
     /// output of primitives.finger[index].u (8 bytes)
-    n36_primitives_finger_index_u_out: [F; 1],
+    n38_primitives_finger_index_u_out: [F; 1],
     /// input of primitives.finger[index].inhibit (8 bytes)
-    n37_primitives_finger_index_inhibit_in: [F; 1],
+    n39_primitives_finger_index_inhibit_in: [F; 1],
     /// output of primitives.finger[index].inhibit (8 bytes)
-    n37_primitives_finger_index_inhibit_out: [F; 1],
+    n39_primitives_finger_index_inhibit_out: [F; 1],
+    /// input of primitives.finger[index].open (8 bytes)
+    n40_primitives_finger_index_open_in: [F; 1],
+    /// output of primitives.finger[index].open (8 bytes)
+    n40_primitives_finger_index_open_out: [F; 1],
     /// input of primitives.finger[middle].u (8 bytes)
-    n38_primitives_finger_middle_u_in: [F; 1],
+    n41_primitives_finger_middle_u_in: [F; 1],
     /// output of primitives.finger[middle].u (8 bytes)
-    n38_primitives_finger_middle_u_out: [F; 1],
+    n41_primitives_finger_middle_u_out: [F; 1],
     /// input of primitives.finger[middle].inhibit (8 bytes)
-    n39_primitives_finger_middle_inhibit_in: [F; 1],
+    n42_primitives_finger_middle_inhibit_in: [F; 1],
     /// output of primitives.finger[middle].inhibit (8 bytes)
-    n39_primitives_finger_middle_inhibit_out: [F; 1],
+    n42_primitives_finger_middle_inhibit_out: [F; 1],
+    /// input of primitives.finger[middle].open (8 bytes)
+    n43_primitives_finger_middle_open_in: [F; 1],
+    /// output of primitives.finger[middle].open (8 bytes)
+    n43_primitives_finger_middle_open_out: [F; 1],
     /// input of primitives.finger[ring].u (8 bytes)
-    n40_primitives_finger_ring_u_in: [F; 1],
+    n44_primitives_finger_ring_u_in: [F; 1],
     /// output of primitives.finger[ring].u (8 bytes)
-    n40_primitives_finger_ring_u_out: [F; 1],
+    n44_primitives_finger_ring_u_out: [F; 1],
     /// input of primitives.finger[ring].inhibit (8 bytes)
-    n41_primitives_finger_ring_inhibit_in: [F; 1],
+    n45_primitives_finger_ring_inhibit_in: [F; 1],
     /// output of primitives.finger[ring].inhibit (8 bytes)
-    n41_primitives_finger_ring_inhibit_out: [F; 1],
+    n45_primitives_finger_ring_inhibit_out: [F; 1],
+    /// input of primitives.finger[ring].open (8 bytes)
+    n46_primitives_finger_ring_open_in: [F; 1],
+    /// output of primitives.finger[ring].open (8 bytes)
+    n46_primitives_finger_ring_open_out: [F; 1],
     /// input of primitives.finger[pinky].u (8 bytes)
-    n42_primitives_finger_pinky_u_in: [F; 1],
+    n47_primitives_finger_pinky_u_in: [F; 1],
     /// output of primitives.finger[pinky].u (8 bytes)
-    n42_primitives_finger_pinky_u_out: [F; 1],
+    n47_primitives_finger_pinky_u_out: [F; 1],
     /// input of primitives.finger[pinky].inhibit (8 bytes)
-    n43_primitives_finger_pinky_inhibit_in: [F; 1],
+    n48_primitives_finger_pinky_inhibit_in: [F; 1],
     /// output of primitives.finger[pinky].inhibit (8 bytes)
-    n43_primitives_finger_pinky_inhibit_out: [F; 1],
+    n48_primitives_finger_pinky_inhibit_out: [F; 1],
+    /// input of primitives.finger[pinky].open (8 bytes)
+    n49_primitives_finger_pinky_open_in: [F; 1],
+    /// output of primitives.finger[pinky].open (8 bytes)
+    n49_primitives_finger_pinky_open_out: [F; 1],
     /// input of primitives.finger[finger_spread].u (8 bytes)
-    n44_primitives_finger_finger_spread_u_in: [F; 1],
+    n50_primitives_finger_finger_spread_u_in: [F; 1],
     /// output of primitives.finger[finger_spread].u (8 bytes)
-    n44_primitives_finger_finger_spread_u_out: [F; 1],
+    n50_primitives_finger_finger_spread_u_out: [F; 1],
     /// input of primitives.finger[finger_spread].inhibit (8 bytes)
-    n45_primitives_finger_finger_spread_inhibit_in: [F; 1],
+    n51_primitives_finger_finger_spread_inhibit_in: [F; 1],
     /// output of primitives.finger[finger_spread].inhibit (8 bytes)
-    n45_primitives_finger_finger_spread_inhibit_out: [F; 1],
+    n51_primitives_finger_finger_spread_inhibit_out: [F; 1],
+    /// input of primitives.finger[finger_spread].open (8 bytes)
+    n52_primitives_finger_finger_spread_open_in: [F; 1],
+    /// output of primitives.finger[finger_spread].open (8 bytes)
+    n52_primitives_finger_finger_spread_open_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n46_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
+    n53_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n46_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
+    n53_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n47_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
+    n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n47_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
+    n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n48_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
+    n55_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n48_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
+    n55_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n49_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
+    n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n49_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
+    n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].one (0 bytes)
-    n50_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
+    n57_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].one (8 bytes)
-    n50_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
+    n57_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n51_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
+    n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n51_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
+    n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n52_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
+    n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n52_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
+    n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
-    n53_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
+    n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
-    n53_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
+    n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n54_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
+    n61_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n54_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
+    n61_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n55_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
+    n62_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n55_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
+    n62_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n56_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
+    n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n56_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
+    n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
-    n58_reflexes_control_right_hand_thumb_flexion_correction_in: [F; 1],
+    n65_reflexes_control_right_hand_thumb_flexion_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
-    n58_reflexes_control_right_hand_thumb_flexion_correction_out: [F; 1],
+    n65_reflexes_control_right_hand_thumb_flexion_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n57_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
+    n64_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n57_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
+    n64_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
-    n59_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
+    n66_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
-    n59_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
+    n66_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n60_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n60_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n61_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
+    n68_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n61_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
+    n68_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n62_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
+    n69_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n62_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
+    n69_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n63_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
+    n70_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n63_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
+    n70_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].one (0 bytes)
-    n64_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
+    n71_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].one (8 bytes)
-    n64_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
+    n71_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n65_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
+    n72_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n65_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
+    n72_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n66_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
+    n73_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n66_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
+    n73_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
-    n67_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
+    n74_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
-    n67_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
+    n74_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n68_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
+    n75_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n68_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
+    n75_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n69_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
+    n76_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n69_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
+    n76_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n70_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
+    n77_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n70_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
+    n77_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
-    n72_reflexes_control_right_hand_index_finger_distal_correction_in: [F; 1],
+    n79_reflexes_control_right_hand_index_finger_distal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
-    n72_reflexes_control_right_hand_index_finger_distal_correction_out: [F; 1],
+    n79_reflexes_control_right_hand_index_finger_distal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n71_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
+    n78_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n71_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
+    n78_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
-    n73_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
+    n80_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
-    n73_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    n80_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n74_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
+    n81_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n74_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
+    n81_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n75_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n82_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n75_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n82_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n76_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
+    n83_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n76_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
+    n83_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n77_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n84_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n77_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n84_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (0 bytes)
-    n78_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
+    n85_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (8 bytes)
-    n78_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
+    n85_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n79_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n86_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n79_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n86_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n80_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
+    n87_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n80_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
+    n87_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
-    n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
+    n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
-    n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
+    n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n82_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
+    n89_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n82_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
+    n89_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n83_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n90_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n83_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n90_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
+    n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
+    n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
-    n86_reflexes_control_right_hand_index_finger_proximal_correction_in: [F; 1],
+    n93_reflexes_control_right_hand_index_finger_proximal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
-    n86_reflexes_control_right_hand_index_finger_proximal_correction_out: [F; 1],
+    n93_reflexes_control_right_hand_index_finger_proximal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n85_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
+    n92_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n85_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
+    n92_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
-    n87_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
+    n94_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
-    n87_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    n94_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n88_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
+    n95_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n88_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
+    n95_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n90_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
+    n97_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n90_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
+    n97_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (0 bytes)
-    n92_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
+    n99_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (8 bytes)
-    n92_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
+    n99_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
+    n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
+    n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
-    n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
+    n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
-    n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
+    n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n96_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
+    n103_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n96_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
+    n103_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n97_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n104_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n97_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n104_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
+    n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
+    n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
-    n100_reflexes_control_right_hand_middle_finger_proximal_correction_in: [F; 1],
+    n107_reflexes_control_right_hand_middle_finger_proximal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
-    n100_reflexes_control_right_hand_middle_finger_proximal_correction_out: [F; 1],
+    n107_reflexes_control_right_hand_middle_finger_proximal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n99_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
+    n106_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n99_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
+    n106_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
-    n101_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
+    n108_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
-    n101_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
+    n108_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n102_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
+    n109_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n102_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
+    n109_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n103_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n110_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n103_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n110_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n104_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
+    n111_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n104_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
+    n111_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n105_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n112_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n105_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n112_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (0 bytes)
-    n106_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
+    n113_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (8 bytes)
-    n106_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    n113_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n107_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n114_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n107_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n114_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n108_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
+    n115_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n108_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
+    n115_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (0 bytes)
-    n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
+    n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (8 bytes)
-    n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
+    n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n110_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
+    n117_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n110_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
+    n117_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n111_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n118_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n111_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n118_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
+    n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
+    n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].correction (8 bytes)
-    n114_reflexes_control_right_hand_middle_finger_distal_correction_in: [F; 1],
+    n121_reflexes_control_right_hand_middle_finger_distal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].correction (8 bytes)
-    n114_reflexes_control_right_hand_middle_finger_distal_correction_out: [F; 1],
+    n121_reflexes_control_right_hand_middle_finger_distal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n113_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
+    n120_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n113_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
+    n120_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Distal] (0 bytes)
-    n115_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
+    n122_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Distal] (8 bytes)
-    n115_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
+    n122_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
     /// input currents of primitives.hand[cylinder].osc.osc (1600 bytes)
@@ -2792,16 +3002,16 @@ pub struct Network {
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (4000 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<500>,
+    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (1608 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
@@ -2814,300 +3024,408 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (808 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (408 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_out: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (808 bytes)
-    e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
+    e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].xi (8 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_xi_in: [F; 1],
+    e27_reflexes_control_right_hand_thumb_flexion_xi_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_xi_j: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_xi_out: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_xi_v: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_xi_r: [F; 500],
+    e27_reflexes_control_right_hand_thumb_flexion_xi_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2008 bytes)
-    e26_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes<500>,
+    e27_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes<500>,
     /// learned weights of reflexes.control[Right_Hand_Thumb_Flexion].adapt (by pre neuron) (4000 bytes)
-    c147_wts: [[F; 1]; 500],
+    c162_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Thumb_Flexion].adapt for the next step (4000 bytes)
-    c147_delta: [[F; 1]; 500],
+    c162_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (4000 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (1608 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
+    e29_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
+    e29_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_inter_out: [F; 200],
+    e29_reflexes_contact_right_hand_index_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
+    e29_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    e29_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (808 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e29_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (408 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e29_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
+    e31_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e29_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
+    e31_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e29_reflexes_gate_right_hand_index_finger_distal_inhib_out: [F; 200],
+    e31_reflexes_gate_right_hand_index_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e29_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
+    e31_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e29_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    e31_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (808 bytes)
-    e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
+    e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].xi (8 bytes)
-    e30_reflexes_control_right_hand_index_finger_distal_xi_in: [F; 1],
+    e32_reflexes_control_right_hand_index_finger_distal_xi_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e30_reflexes_control_right_hand_index_finger_distal_xi_j: [F; 500],
+    e32_reflexes_control_right_hand_index_finger_distal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e30_reflexes_control_right_hand_index_finger_distal_xi_out: [F; 500],
+    e32_reflexes_control_right_hand_index_finger_distal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e30_reflexes_control_right_hand_index_finger_distal_xi_v: [F; 500],
+    e32_reflexes_control_right_hand_index_finger_distal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e30_reflexes_control_right_hand_index_finger_distal_xi_r: [F; 500],
+    e32_reflexes_control_right_hand_index_finger_distal_xi_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2008 bytes)
-    e30_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes<
+    e32_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (by pre neuron) (4000 bytes)
-    c173_wts: [[F; 1]; 500],
+    c189_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Index_Finger_Distal].adapt for the next step (4000 bytes)
-    c173_delta: [[F; 1]; 500],
+    c189_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (4000 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e33_reflexes_contact_right_hand_index_finger_proximal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e33_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e33_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (1608 bytes)
+    e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e32_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
+    e34_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
+    e34_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_proximal_inter_out: [F; 200],
+    e34_reflexes_contact_right_hand_index_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
+    e34_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    e34_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (808 bytes)
-    e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (408 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
+    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
+    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e33_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [F; 200],
+    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e33_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
+    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e33_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (808 bytes)
-    e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (8 bytes)
-    e34_reflexes_control_right_hand_index_finger_proximal_xi_in: [F; 1],
+    e37_reflexes_control_right_hand_index_finger_proximal_xi_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e34_reflexes_control_right_hand_index_finger_proximal_xi_j: [F; 500],
+    e37_reflexes_control_right_hand_index_finger_proximal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e34_reflexes_control_right_hand_index_finger_proximal_xi_out: [F; 500],
+    e37_reflexes_control_right_hand_index_finger_proximal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e34_reflexes_control_right_hand_index_finger_proximal_xi_v: [F; 500],
+    e37_reflexes_control_right_hand_index_finger_proximal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e34_reflexes_control_right_hand_index_finger_proximal_xi_r: [F; 500],
+    e37_reflexes_control_right_hand_index_finger_proximal_xi_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2008 bytes)
-    e34_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes<
+    e37_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
-    c199_wts: [[F; 1]; 500],
+    c216_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt for the next step (4000 bytes)
-    c199_delta: [[F; 1]; 500],
+    c216_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (4000 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (1608 bytes)
+    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
+    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
+    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [F; 200],
+    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
+    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (808 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (408 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
+    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
+    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [F; 200],
+    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
+    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (808 bytes)
-    e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (8 bytes)
-    e38_reflexes_control_right_hand_middle_finger_proximal_xi_in: [F; 1],
+    e42_reflexes_control_right_hand_middle_finger_proximal_xi_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e38_reflexes_control_right_hand_middle_finger_proximal_xi_j: [F; 500],
+    e42_reflexes_control_right_hand_middle_finger_proximal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e38_reflexes_control_right_hand_middle_finger_proximal_xi_out: [F; 500],
+    e42_reflexes_control_right_hand_middle_finger_proximal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e38_reflexes_control_right_hand_middle_finger_proximal_xi_v: [F; 500],
+    e42_reflexes_control_right_hand_middle_finger_proximal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e38_reflexes_control_right_hand_middle_finger_proximal_xi_r: [F; 500],
+    e42_reflexes_control_right_hand_middle_finger_proximal_xi_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2008 bytes)
-    e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes<
+    e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
-    c225_wts: [[F; 1]; 500],
+    c243_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt for the next step (4000 bytes)
-    c225_delta: [[F; 1]; 500],
+    c243_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_distal_motion_j: [F; 500],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 500],
-    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 500],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (4000 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 500],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
-        500,
+    e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e43_reflexes_contact_right_hand_middle_finger_distal_motion_j: [F; 400],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e43_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 400],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e43_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (1608 bytes)
+    e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
+        400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
+    e44_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
+    e44_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_distal_inter_out: [F; 200],
+    e44_reflexes_contact_right_hand_middle_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
+    e44_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    e44_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (808 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
+    /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
+    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_j: [F; 100],
+    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_out: [F; 100],
+    /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
+    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (408 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
+        100,
+    >,
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
     /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [F; 200],
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (808 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (8 bytes)
-    e42_reflexes_control_right_hand_middle_finger_distal_xi_in: [F; 1],
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_distal_xi_j: [F; 500],
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_distal_xi_out: [F; 500],
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_distal_xi_v: [F; 500],
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_distal_xi_r: [F; 500],
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].xi that spiked this step (2008 bytes)
-    e42_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes<
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (by pre neuron) (4000 bytes)
-    c251_wts: [[F; 1]; 500],
+    c270_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt for the next step (4000 bytes)
-    c251_delta: [[F; 1]; 500],
+    c270_delta: [[F; 1]; 500],
     /// PES error of reflexes.control[Right_Hand_Thumb_Flexion].adapt (8 bytes)
-    c147_err: [F; 1],
+    c162_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Thumb_Flexion].adapt (PES) (4000 bytes)
-    c147_acts: [F; 500],
+    c162_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (8 bytes)
-    c173_err: [F; 1],
+    c189_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (PES) (4000 bytes)
-    c173_acts: [F; 500],
+    c189_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (8 bytes)
-    c199_err: [F; 1],
+    c216_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (PES) (4000 bytes)
-    c199_acts: [F; 500],
+    c216_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (8 bytes)
-    c225_err: [F; 1],
+    c243_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (PES) (4000 bytes)
-    c225_acts: [F; 500],
+    c243_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (8 bytes)
-    c251_err: [F; 1],
+    c270_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (PES) (4000 bytes)
-    c251_acts: [F; 500],
+    c270_acts: [F; 500],
+    /// value of probe `contact[Right_Hand_Thumb_Flexion]` this step (8 bytes)
+    probe0_contact_right_hand_thumb_flexion: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Thumb_Flexion]` (8 bytes)
+    probe0_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Thumb_Flexion]` this step (8 bytes)
+    probe1_correction_y_right_hand_thumb_flexion: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Thumb_Flexion]` (8 bytes)
+    probe1_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Index_Finger_Distal]` this step (8 bytes)
+    probe2_contact_right_hand_index_finger_distal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Index_Finger_Distal]` (8 bytes)
+    probe2_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Index_Finger_Distal]` this step (8 bytes)
+    probe3_correction_y_right_hand_index_finger_distal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Index_Finger_Distal]` (8 bytes)
+    probe3_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Index_Finger_Proximal]` this step (8 bytes)
+    probe4_contact_right_hand_index_finger_proximal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Index_Finger_Proximal]` (8 bytes)
+    probe4_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Index_Finger_Proximal]` this step (8 bytes)
+    probe5_correction_y_right_hand_index_finger_proximal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Index_Finger_Proximal]` (8 bytes)
+    probe5_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Middle_Finger_Proximal]` this step (8 bytes)
+    probe6_contact_right_hand_middle_finger_proximal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Middle_Finger_Proximal]` (8 bytes)
+    probe6_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Middle_Finger_Proximal]` this step (8 bytes)
+    probe7_correction_y_right_hand_middle_finger_proximal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Middle_Finger_Proximal]` (8 bytes)
+    probe7_x: [F; 1],
+    /// value of probe `contact[Right_Hand_Middle_Finger_Distal]` this step (8 bytes)
+    probe8_contact_right_hand_middle_finger_distal: [F; 1],
+    /// synapse of probe `contact[Right_Hand_Middle_Finger_Distal]` (8 bytes)
+    probe8_x: [F; 1],
+    /// value of probe `correction_y[Right_Hand_Middle_Finger_Distal]` this step (8 bytes)
+    probe9_correction_y_right_hand_middle_finger_distal: [F; 1],
+    /// synapse of probe `correction_y[Right_Hand_Middle_Finger_Distal]` (8 bytes)
+    probe9_x: [F; 1],
     /// value of probe `activation` this step (32 bytes)
-    probe0_activation: [F; 4],
+    probe10_activation: [F; 4],
     /// value of probe `commands` this step (72 bytes)
-    probe1_commands: [F; 9],
+    probe11_commands: [F; 9],
     /// value of probe `correction` this step (8 bytes)
-    probe2_correction: [F; 1],
+    probe12_correction: [F; 1],
 }
 unsafe impl snnc_runtime::Zeroable for Network {}
 impl Default for Network {
@@ -3123,26 +3441,28 @@ impl Network {
             outputs: Outputs::ZERO,
             params: Params::DEFAULT,
             steps: 0,
-            c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay::new(),
-            c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [0.0; 1],
-            c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [0.0; 1],
-            c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [0.0; 1],
-            c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [0.0; 1],
-            c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [0.0; 1],
+            c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay::new(),
+            c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [0.0; 1],
+            c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [0.0; 1],
+            c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [0.0; 1],
+            c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [0.0; 1],
+            c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [0.0; 1],
             lp0_u: [0.0; 38],
             lp0_x: [0.0; 38],
             lp1_u: [0.0; 4],
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 4],
             lp2_x: [0.0; 4],
-            lp3_u: [0.0; 7096],
-            lp3_x: [0.0; 7096],
+            lp3_u: [0.0; 7110],
+            lp3_x: [0.0; 7110],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
+            lp5_u: [0.0; 5],
+            lp5_x: [0.0; 5],
             e0_primitives_hand_cylinder_osc_osc_acc: [0.0; 7],
             e1_primitives_hand_cylinder_state_acc: [0.0; 7],
             e2_primitives_hand_pinch_osc_osc_acc: [0.0; 7],
@@ -3165,27 +3485,32 @@ impl Network {
             e19_primitives_finger_pinky_act_acc: [0.0; 3],
             e20_primitives_finger_finger_spread_error_acc: [0.0; 1],
             e21_primitives_finger_finger_spread_act_acc: [0.0; 3],
-            e22_reflexes_opening_acc: [0.0; 5],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 202],
+            e22_reflexes_opening_acc: [0.0; 12],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 3],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [0.0; 1],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
-            e26_reflexes_control_right_hand_thumb_flexion_xi_acc: [0.0; 2],
-            e27_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 202],
-            e28_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
-            e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
-            e30_reflexes_control_right_hand_index_finger_distal_xi_acc: [0.0; 2],
-            e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 202],
-            e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
-            e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
-            e34_reflexes_control_right_hand_index_finger_proximal_xi_acc: [0.0; 2],
-            e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 202],
-            e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
-            e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
-            e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [0.0; 2],
-            e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 202],
-            e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
-            e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
-            e42_reflexes_control_right_hand_middle_finger_distal_xi_acc: [0.0; 2],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
+            e27_reflexes_control_right_hand_thumb_flexion_xi_acc: [0.0; 2],
+            e28_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
+            e29_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 200],
+            e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
+            e32_reflexes_control_right_hand_index_finger_distal_xi_acc: [0.0; 2],
+            e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
+            e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 200],
+            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
+            e37_reflexes_control_right_hand_index_finger_proximal_xi_acc: [0.0; 2],
+            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
+            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 200],
+            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
+            e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [0.0; 2],
+            e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
+            e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_acc: [0.0; 2],
             n3_command_in: [0.0; 9],
             n4_primitives_hand_cylinder_start_in: [0.0; 1],
             n4_primitives_hand_cylinder_start_out: [0.0; 1],
@@ -3247,170 +3572,184 @@ impl Network {
             n32_primitives_finger_thumb_u_out: [0.0; 1],
             n33_primitives_finger_thumb_inhibit_in: [0.0; 1],
             n33_primitives_finger_thumb_inhibit_out: [0.0; 1],
-            n34_primitives_finger_thumb_opposition_u_in: [0.0; 1],
-            n34_primitives_finger_thumb_opposition_u_out: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
-            n36_primitives_finger_index_u_in: [0.0; 1],
-            n36_primitives_finger_index_u_out: [0.0; 1],
-            n37_primitives_finger_index_inhibit_in: [0.0; 1],
-            n37_primitives_finger_index_inhibit_out: [0.0; 1],
-            n38_primitives_finger_middle_u_in: [0.0; 1],
-            n38_primitives_finger_middle_u_out: [0.0; 1],
-            n39_primitives_finger_middle_inhibit_in: [0.0; 1],
-            n39_primitives_finger_middle_inhibit_out: [0.0; 1],
-            n40_primitives_finger_ring_u_in: [0.0; 1],
-            n40_primitives_finger_ring_u_out: [0.0; 1],
-            n41_primitives_finger_ring_inhibit_in: [0.0; 1],
-            n41_primitives_finger_ring_inhibit_out: [0.0; 1],
-            n42_primitives_finger_pinky_u_in: [0.0; 1],
-            n42_primitives_finger_pinky_u_out: [0.0; 1],
-            n43_primitives_finger_pinky_inhibit_in: [0.0; 1],
-            n43_primitives_finger_pinky_inhibit_out: [0.0; 1],
-            n44_primitives_finger_finger_spread_u_in: [0.0; 1],
-            n44_primitives_finger_finger_spread_u_out: [0.0; 1],
-            n45_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
-            n45_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
-            n46_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
-            n46_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
-            n47_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n47_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n48_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
-            n48_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
-            n49_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n49_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n50_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
-            n50_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
-            n51_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n51_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n52_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
-            n52_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
-            n53_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
-            n53_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
-            n54_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
-            n54_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
-            n55_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n55_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n56_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
-            n56_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
-            n58_reflexes_control_right_hand_thumb_flexion_correction_in: [0.0; 1],
-            n58_reflexes_control_right_hand_thumb_flexion_correction_out: [0.0; 1],
-            n57_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
-            n57_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
-            n59_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
-            n59_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
-            n60_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
-            n60_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
-            n61_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n61_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n62_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
-            n62_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
-            n63_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n63_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n64_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
-            n64_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
-            n65_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n65_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n66_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
-            n66_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
-            n67_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
-            n67_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
-            n68_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
-            n68_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
-            n69_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n69_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n70_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
-            n70_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
-            n72_reflexes_control_right_hand_index_finger_distal_correction_in: [0.0; 1],
-            n72_reflexes_control_right_hand_index_finger_distal_correction_out: [0.0; 1],
-            n71_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
-            n71_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
-            n73_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
-            n73_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
-            n74_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
-            n74_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
-            n75_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n75_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n76_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
-            n76_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
-            n77_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n77_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n78_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
-            n78_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
-            n79_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n79_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n80_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
-            n80_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
-            n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
-            n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
-            n82_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
-            n82_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
-            n83_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n83_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
-            n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
-            n86_reflexes_control_right_hand_index_finger_proximal_correction_in: [0.0; 1],
-            n86_reflexes_control_right_hand_index_finger_proximal_correction_out: [0.0; 1],
-            n85_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
-            n85_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
-            n87_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
-            n87_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
-            n88_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
-            n88_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
-            n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n90_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
-            n90_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
-            n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n92_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
-            n92_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
-            n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
-            n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
-            n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
-            n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
-            n96_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
-            n96_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
-            n97_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n97_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
-            n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
-            n100_reflexes_control_right_hand_middle_finger_proximal_correction_in: [0.0; 1],
-            n100_reflexes_control_right_hand_middle_finger_proximal_correction_out: [0.0; 1],
-            n99_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
-            n99_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
-            n101_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
-            n101_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
-            n102_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
-            n102_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
-            n103_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n103_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n104_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
-            n104_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
-            n105_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n105_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n106_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
-            n106_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
-            n107_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n107_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n108_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
-            n108_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
-            n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
-            n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
-            n110_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
-            n110_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
-            n111_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n111_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
-            n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
-            n114_reflexes_control_right_hand_middle_finger_distal_correction_in: [0.0; 1],
-            n114_reflexes_control_right_hand_middle_finger_distal_correction_out: [0.0; 1],
-            n113_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
-            n113_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
-            n115_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
-            n115_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
+            n34_primitives_finger_thumb_open_in: [0.0; 1],
+            n34_primitives_finger_thumb_open_out: [0.0; 1],
+            n35_primitives_finger_thumb_opposition_u_in: [0.0; 1],
+            n35_primitives_finger_thumb_opposition_u_out: [0.0; 1],
+            n36_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
+            n36_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
+            n37_primitives_finger_thumb_opposition_open_in: [0.0; 1],
+            n37_primitives_finger_thumb_opposition_open_out: [0.0; 1],
+            n38_primitives_finger_index_u_in: [0.0; 1],
+            n38_primitives_finger_index_u_out: [0.0; 1],
+            n39_primitives_finger_index_inhibit_in: [0.0; 1],
+            n39_primitives_finger_index_inhibit_out: [0.0; 1],
+            n40_primitives_finger_index_open_in: [0.0; 1],
+            n40_primitives_finger_index_open_out: [0.0; 1],
+            n41_primitives_finger_middle_u_in: [0.0; 1],
+            n41_primitives_finger_middle_u_out: [0.0; 1],
+            n42_primitives_finger_middle_inhibit_in: [0.0; 1],
+            n42_primitives_finger_middle_inhibit_out: [0.0; 1],
+            n43_primitives_finger_middle_open_in: [0.0; 1],
+            n43_primitives_finger_middle_open_out: [0.0; 1],
+            n44_primitives_finger_ring_u_in: [0.0; 1],
+            n44_primitives_finger_ring_u_out: [0.0; 1],
+            n45_primitives_finger_ring_inhibit_in: [0.0; 1],
+            n45_primitives_finger_ring_inhibit_out: [0.0; 1],
+            n46_primitives_finger_ring_open_in: [0.0; 1],
+            n46_primitives_finger_ring_open_out: [0.0; 1],
+            n47_primitives_finger_pinky_u_in: [0.0; 1],
+            n47_primitives_finger_pinky_u_out: [0.0; 1],
+            n48_primitives_finger_pinky_inhibit_in: [0.0; 1],
+            n48_primitives_finger_pinky_inhibit_out: [0.0; 1],
+            n49_primitives_finger_pinky_open_in: [0.0; 1],
+            n49_primitives_finger_pinky_open_out: [0.0; 1],
+            n50_primitives_finger_finger_spread_u_in: [0.0; 1],
+            n50_primitives_finger_finger_spread_u_out: [0.0; 1],
+            n51_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
+            n51_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
+            n52_primitives_finger_finger_spread_open_in: [0.0; 1],
+            n52_primitives_finger_finger_spread_open_out: [0.0; 1],
+            n53_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
+            n53_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
+            n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n55_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
+            n55_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
+            n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n57_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
+            n57_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
+            n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
+            n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
+            n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
+            n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
+            n61_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
+            n61_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
+            n62_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n62_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
+            n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
+            n65_reflexes_control_right_hand_thumb_flexion_correction_in: [0.0; 1],
+            n65_reflexes_control_right_hand_thumb_flexion_correction_out: [0.0; 1],
+            n64_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
+            n64_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
+            n66_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
+            n66_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n69_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
+            n69_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
+            n70_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n70_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n71_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
+            n71_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
+            n72_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n72_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n73_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
+            n73_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
+            n74_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
+            n74_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
+            n75_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
+            n75_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
+            n76_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n76_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n77_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
+            n77_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
+            n79_reflexes_control_right_hand_index_finger_distal_correction_in: [0.0; 1],
+            n79_reflexes_control_right_hand_index_finger_distal_correction_out: [0.0; 1],
+            n78_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
+            n78_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
+            n80_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
+            n80_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
+            n81_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
+            n81_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
+            n82_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n82_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n83_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
+            n83_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
+            n84_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n84_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n85_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
+            n85_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
+            n86_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n86_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n87_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
+            n87_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
+            n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
+            n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
+            n89_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
+            n89_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
+            n90_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n90_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
+            n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
+            n93_reflexes_control_right_hand_index_finger_proximal_correction_in: [0.0; 1],
+            n93_reflexes_control_right_hand_index_finger_proximal_correction_out: [0.0; 1],
+            n92_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
+            n92_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
+            n94_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
+            n94_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
+            n95_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
+            n95_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
+            n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n97_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
+            n97_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
+            n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n99_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
+            n99_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
+            n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
+            n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
+            n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
+            n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
+            n103_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
+            n103_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
+            n104_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n104_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
+            n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
+            n107_reflexes_control_right_hand_middle_finger_proximal_correction_in: [0.0; 1],
+            n107_reflexes_control_right_hand_middle_finger_proximal_correction_out: [0.0; 1],
+            n106_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
+            n106_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
+            n108_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
+            n108_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
+            n109_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
+            n109_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
+            n110_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n110_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n111_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
+            n111_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
+            n112_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n112_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n113_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
+            n113_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n114_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n114_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n115_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
+            n115_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
+            n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
+            n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
+            n117_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
+            n117_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
+            n118_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n118_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
+            n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
+            n121_reflexes_control_right_hand_middle_finger_distal_correction_in: [0.0; 1],
+            n121_reflexes_control_right_hand_middle_finger_distal_correction_out: [0.0; 1],
+            n120_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
+            n120_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
+            n122_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
+            n122_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
             e0_primitives_hand_cylinder_osc_osc_j: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_out: [0.0; 200],
@@ -3550,10 +3889,10 @@ impl Network {
             e22_reflexes_opening_r: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [0.0; 500],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 500],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [0.0; 400],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 500],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
             e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [0.0; 200],
@@ -3561,137 +3900,187 @@ impl Network {
             e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_out: [0.0; 200],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
-            e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
-            e26_reflexes_control_right_hand_thumb_flexion_xi_in: [0.0; 1],
-            e26_reflexes_control_right_hand_thumb_flexion_xi_j: [0.0; 500],
-            e26_reflexes_control_right_hand_thumb_flexion_xi_out: [0.0; 500],
-            e26_reflexes_control_right_hand_thumb_flexion_xi_v: *E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0,
-            e26_reflexes_control_right_hand_thumb_flexion_xi_r: [0.0; 500],
-            e26_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes::new(),
-            c147_wts: *C147_COLS,
-            c147_delta: [[0.0; 1]; 500],
-            e27_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e27_reflexes_contact_right_hand_index_finger_distal_motion_j: [0.0; 500],
-            e27_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 500],
-            e27_reflexes_contact_right_hand_index_finger_distal_motion_v: *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
-            e27_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 500],
-            e27_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e28_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
-            e28_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
-            e28_reflexes_contact_right_hand_index_finger_distal_inter_out: [0.0; 200],
-            e28_reflexes_contact_right_hand_index_finger_distal_inter_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
-            e28_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
-            e28_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e29_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
-            e29_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
-            e29_reflexes_gate_right_hand_index_finger_distal_inhib_out: [0.0; 200],
-            e29_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
-            e29_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
-            e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
-            e30_reflexes_control_right_hand_index_finger_distal_xi_in: [0.0; 1],
-            e30_reflexes_control_right_hand_index_finger_distal_xi_j: [0.0; 500],
-            e30_reflexes_control_right_hand_index_finger_distal_xi_out: [0.0; 500],
-            e30_reflexes_control_right_hand_index_finger_distal_xi_v: *E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0,
-            e30_reflexes_control_right_hand_index_finger_distal_xi_r: [0.0; 500],
-            e30_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
-            c173_wts: *C173_COLS,
-            c173_delta: [[0.0; 1]; 500],
-            e31_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e31_reflexes_contact_right_hand_index_finger_proximal_motion_j: [0.0; 500],
-            e31_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 500],
-            e31_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
-            e31_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 500],
-            e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e32_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
-            e32_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
-            e32_reflexes_contact_right_hand_index_finger_proximal_inter_out: [0.0; 200],
-            e32_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
-            e32_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
-            e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
-            e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
-            e33_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [0.0; 200],
-            e33_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
-            e33_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
-            e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e34_reflexes_control_right_hand_index_finger_proximal_xi_in: [0.0; 1],
-            e34_reflexes_control_right_hand_index_finger_proximal_xi_j: [0.0; 500],
-            e34_reflexes_control_right_hand_index_finger_proximal_xi_out: [0.0; 500],
-            e34_reflexes_control_right_hand_index_finger_proximal_xi_v: *E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0,
-            e34_reflexes_control_right_hand_index_finger_proximal_xi_r: [0.0; 500],
-            e34_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
-            c199_wts: *C199_COLS,
-            c199_delta: [[0.0; 1]; 500],
-            e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [0.0; 500],
-            e35_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 500],
-            e35_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
-            e35_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 500],
-            e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
-            e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
-            e36_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [0.0; 200],
-            e36_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
-            e36_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
-            e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
-            e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
-            e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [0.0; 200],
-            e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
-            e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
-            e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e38_reflexes_control_right_hand_middle_finger_proximal_xi_in: [0.0; 1],
-            e38_reflexes_control_right_hand_middle_finger_proximal_xi_j: [0.0; 500],
-            e38_reflexes_control_right_hand_middle_finger_proximal_xi_out: [0.0; 500],
-            e38_reflexes_control_right_hand_middle_finger_proximal_xi_v: *E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0,
-            e38_reflexes_control_right_hand_middle_finger_proximal_xi_r: [0.0; 500],
-            e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
-            c225_wts: *C225_COLS,
-            c225_delta: [[0.0; 1]; 500],
-            e39_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e39_reflexes_contact_right_hand_middle_finger_distal_motion_j: [0.0; 500],
-            e39_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 500],
-            e39_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
-            e39_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 500],
-            e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e40_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
-            e40_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
-            e40_reflexes_contact_right_hand_middle_finger_distal_inter_out: [0.0; 200],
-            e40_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
-            e40_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
-            e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
-            e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
-            e41_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [0.0; 200],
-            e41_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
-            e41_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
-            e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
-            e42_reflexes_control_right_hand_middle_finger_distal_xi_in: [0.0; 1],
-            e42_reflexes_control_right_hand_middle_finger_distal_xi_j: [0.0; 500],
-            e42_reflexes_control_right_hand_middle_finger_distal_xi_out: [0.0; 500],
-            e42_reflexes_control_right_hand_middle_finger_distal_xi_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0,
-            e42_reflexes_control_right_hand_middle_finger_distal_xi_r: [0.0; 500],
-            e42_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
-            c251_wts: *C251_COLS,
-            c251_delta: [[0.0; 1]; 500],
-            c147_err: [0.0; 1],
-            c147_acts: [0.0; 500],
-            c173_err: [0.0; 1],
-            c173_acts: [0.0; 500],
-            c199_err: [0.0; 1],
-            c199_acts: [0.0; 500],
-            c225_err: [0.0; 1],
-            c225_acts: [0.0; 500],
-            c251_err: [0.0; 1],
-            c251_acts: [0.0; 500],
-            probe0_activation: [0.0; 4],
-            probe1_commands: [0.0; 9],
-            probe2_correction: [0.0; 1],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
+            e27_reflexes_control_right_hand_thumb_flexion_xi_in: [0.0; 1],
+            e27_reflexes_control_right_hand_thumb_flexion_xi_j: [0.0; 500],
+            e27_reflexes_control_right_hand_thumb_flexion_xi_out: [0.0; 500],
+            e27_reflexes_control_right_hand_thumb_flexion_xi_v: *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0,
+            e27_reflexes_control_right_hand_thumb_flexion_xi_r: [0.0; 500],
+            e27_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes::new(),
+            c162_wts: *C162_COLS,
+            c162_delta: [[0.0; 1]; 500],
+            e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
+            e28_reflexes_contact_right_hand_index_finger_distal_motion_j: [0.0; 400],
+            e28_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 400],
+            e28_reflexes_contact_right_hand_index_finger_distal_motion_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
+            e28_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
+            e28_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e29_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
+            e29_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
+            e29_reflexes_contact_right_hand_index_finger_distal_inter_out: [0.0; 200],
+            e29_reflexes_contact_right_hand_index_finger_distal_inter_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
+            e29_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e29_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_j: [0.0; 100],
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_out: [0.0; 100],
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e31_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
+            e31_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
+            e31_reflexes_gate_right_hand_index_finger_distal_inhib_out: [0.0; 200],
+            e31_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
+            e31_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e32_reflexes_control_right_hand_index_finger_distal_xi_in: [0.0; 1],
+            e32_reflexes_control_right_hand_index_finger_distal_xi_j: [0.0; 500],
+            e32_reflexes_control_right_hand_index_finger_distal_xi_out: [0.0; 500],
+            e32_reflexes_control_right_hand_index_finger_distal_xi_v: *E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0,
+            e32_reflexes_control_right_hand_index_finger_distal_xi_r: [0.0; 500],
+            e32_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
+            c189_wts: *C189_COLS,
+            c189_delta: [[0.0; 1]; 500],
+            e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
+            e33_reflexes_contact_right_hand_index_finger_proximal_motion_j: [0.0; 400],
+            e33_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 400],
+            e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
+            e33_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
+            e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e34_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
+            e34_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
+            e34_reflexes_contact_right_hand_index_finger_proximal_inter_out: [0.0; 200],
+            e34_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
+            e34_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_j: [0.0; 100],
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_out: [0.0; 100],
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
+            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
+            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [0.0; 200],
+            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
+            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e37_reflexes_control_right_hand_index_finger_proximal_xi_in: [0.0; 1],
+            e37_reflexes_control_right_hand_index_finger_proximal_xi_j: [0.0; 500],
+            e37_reflexes_control_right_hand_index_finger_proximal_xi_out: [0.0; 500],
+            e37_reflexes_control_right_hand_index_finger_proximal_xi_v: *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0,
+            e37_reflexes_control_right_hand_index_finger_proximal_xi_r: [0.0; 500],
+            e37_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
+            c216_wts: *C216_COLS,
+            c216_delta: [[0.0; 1]; 500],
+            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
+            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [0.0; 400],
+            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 400],
+            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
+            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
+            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
+            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
+            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [0.0; 200],
+            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
+            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [0.0; 100],
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [0.0; 100],
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
+            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
+            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [0.0; 200],
+            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
+            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e42_reflexes_control_right_hand_middle_finger_proximal_xi_in: [0.0; 1],
+            e42_reflexes_control_right_hand_middle_finger_proximal_xi_j: [0.0; 500],
+            e42_reflexes_control_right_hand_middle_finger_proximal_xi_out: [0.0; 500],
+            e42_reflexes_control_right_hand_middle_finger_proximal_xi_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0,
+            e42_reflexes_control_right_hand_middle_finger_proximal_xi_r: [0.0; 500],
+            e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
+            c243_wts: *C243_COLS,
+            c243_delta: [[0.0; 1]; 500],
+            e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
+            e43_reflexes_contact_right_hand_middle_finger_distal_motion_j: [0.0; 400],
+            e43_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 400],
+            e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
+            e43_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
+            e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e44_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
+            e44_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
+            e44_reflexes_contact_right_hand_middle_finger_distal_inter_out: [0.0; 200],
+            e44_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
+            e44_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_j: [0.0; 100],
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_out: [0.0; 100],
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_in: [0.0; 1],
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_j: [0.0; 500],
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_out: [0.0; 500],
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0,
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [0.0; 500],
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
+            c270_wts: *C270_COLS,
+            c270_delta: [[0.0; 1]; 500],
+            c162_err: [0.0; 1],
+            c162_acts: [0.0; 500],
+            c189_err: [0.0; 1],
+            c189_acts: [0.0; 500],
+            c216_err: [0.0; 1],
+            c216_acts: [0.0; 500],
+            c243_err: [0.0; 1],
+            c243_acts: [0.0; 500],
+            c270_err: [0.0; 1],
+            c270_acts: [0.0; 500],
+            probe0_contact_right_hand_thumb_flexion: [0.0; 1],
+            probe0_x: [0.0; 1],
+            probe1_correction_y_right_hand_thumb_flexion: [0.0; 1],
+            probe1_x: [0.0; 1],
+            probe2_contact_right_hand_index_finger_distal: [0.0; 1],
+            probe2_x: [0.0; 1],
+            probe3_correction_y_right_hand_index_finger_distal: [0.0; 1],
+            probe3_x: [0.0; 1],
+            probe4_contact_right_hand_index_finger_proximal: [0.0; 1],
+            probe4_x: [0.0; 1],
+            probe5_correction_y_right_hand_index_finger_proximal: [0.0; 1],
+            probe5_x: [0.0; 1],
+            probe6_contact_right_hand_middle_finger_proximal: [0.0; 1],
+            probe6_x: [0.0; 1],
+            probe7_correction_y_right_hand_middle_finger_proximal: [0.0; 1],
+            probe7_x: [0.0; 1],
+            probe8_contact_right_hand_middle_finger_distal: [0.0; 1],
+            probe8_x: [0.0; 1],
+            probe9_correction_y_right_hand_middle_finger_distal: [0.0; 1],
+            probe9_x: [0.0; 1],
+            probe10_activation: [0.0; 4],
+            probe11_commands: [0.0; 9],
+            probe12_correction: [0.0; 1],
         }
     }
     /// A network in its initial state, built on the heap.
@@ -3708,35 +4097,37 @@ impl Network {
         self.outputs = Outputs::ZERO;
         self.steps = 0;
         self
-            .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = snnc_runtime::synapse::Delay::new();
+            .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w = [0.0; 1];
+            .c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w = [0.0; 1];
         self
-            .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w = [0.0; 1];
+            .c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w = [0.0; 1];
         self
-            .c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w = [0.0; 1];
+            .c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w = [0.0; 1];
         self
-            .c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w = [0.0; 1];
+            .c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w = [0.0; 1];
         self
-            .c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w = [0.0; 1];
+            .c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w = [0.0; 1];
         self.lp0_u = [0.0; 38];
         self.lp0_x = [0.0; 38];
         self.lp1_u = [0.0; 4];
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 4];
         self.lp2_x = [0.0; 4];
-        self.lp3_u = [0.0; 7096];
-        self.lp3_x = [0.0; 7096];
+        self.lp3_u = [0.0; 7110];
+        self.lp3_x = [0.0; 7110];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
+        self.lp5_u = [0.0; 5];
+        self.lp5_x = [0.0; 5];
         self.e0_primitives_hand_cylinder_osc_osc_acc = [0.0; 7];
         self.e1_primitives_hand_cylinder_state_acc = [0.0; 7];
         self.e2_primitives_hand_pinch_osc_osc_acc = [0.0; 7];
@@ -3759,27 +4150,32 @@ impl Network {
         self.e19_primitives_finger_pinky_act_acc = [0.0; 3];
         self.e20_primitives_finger_finger_spread_error_acc = [0.0; 1];
         self.e21_primitives_finger_finger_spread_act_acc = [0.0; 3];
-        self.e22_reflexes_opening_acc = [0.0; 5];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 202];
+        self.e22_reflexes_opening_acc = [0.0; 12];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 3];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc = [0.0; 1];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
-        self.e26_reflexes_control_right_hand_thumb_flexion_xi_acc = [0.0; 2];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 202];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
-        self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
-        self.e30_reflexes_control_right_hand_index_finger_distal_xi_acc = [0.0; 2];
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 202];
-        self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
-        self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
-        self.e34_reflexes_control_right_hand_index_finger_proximal_xi_acc = [0.0; 2];
-        self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 202];
-        self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
-        self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
-        self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc = [0.0; 2];
-        self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 202];
-        self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
-        self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
-        self.e42_reflexes_control_right_hand_middle_finger_distal_xi_acc = [0.0; 2];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
+        self.e27_reflexes_control_right_hand_thumb_flexion_xi_acc = [0.0; 2];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
+        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 200];
+        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
+        self.e32_reflexes_control_right_hand_index_finger_distal_xi_acc = [0.0; 2];
+        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
+        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 200];
+        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
+        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_acc = [0.0; 2];
+        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
+        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 200];
+        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
+        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc = [0.0; 2];
+        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
+        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_acc = [0.0; 2];
         self.n3_command_in = [0.0; 9];
         self.n4_primitives_hand_cylinder_start_in = [0.0; 1];
         self.n4_primitives_hand_cylinder_start_out = [0.0; 1];
@@ -3841,170 +4237,184 @@ impl Network {
         self.n32_primitives_finger_thumb_u_out = [0.0; 1];
         self.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
         self.n33_primitives_finger_thumb_inhibit_out = [0.0; 1];
-        self.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
-        self.n34_primitives_finger_thumb_opposition_u_out = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
-        self.n36_primitives_finger_index_u_in = [0.0; 1];
-        self.n36_primitives_finger_index_u_out = [0.0; 1];
-        self.n37_primitives_finger_index_inhibit_in = [0.0; 1];
-        self.n37_primitives_finger_index_inhibit_out = [0.0; 1];
-        self.n38_primitives_finger_middle_u_in = [0.0; 1];
-        self.n38_primitives_finger_middle_u_out = [0.0; 1];
-        self.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
-        self.n39_primitives_finger_middle_inhibit_out = [0.0; 1];
-        self.n40_primitives_finger_ring_u_in = [0.0; 1];
-        self.n40_primitives_finger_ring_u_out = [0.0; 1];
-        self.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
-        self.n41_primitives_finger_ring_inhibit_out = [0.0; 1];
-        self.n42_primitives_finger_pinky_u_in = [0.0; 1];
-        self.n42_primitives_finger_pinky_u_out = [0.0; 1];
-        self.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        self.n43_primitives_finger_pinky_inhibit_out = [0.0; 1];
-        self.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
-        self.n44_primitives_finger_finger_spread_u_out = [0.0; 1];
-        self.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        self.n45_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
-        self.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
-        self.n46_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
-        self.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
-        self.n48_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
-        self.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
-        self.n50_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
-        self.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        self.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
-        self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        self.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
-        self.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        self.n54_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
-        self.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n55_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        self.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
-        self.n58_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
-        self.n58_reflexes_control_right_hand_thumb_flexion_correction_out = [0.0; 1];
-        self.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        self.n57_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
-        self.n59_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        self.n59_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
-        self.n60_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        self.n60_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
-        self.n61_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n61_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n62_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        self.n62_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
-        self.n63_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n63_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n64_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        self.n64_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
-        self.n65_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n65_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n66_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        self.n66_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
-        self.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        self.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
-        self.n68_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        self.n68_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
-        self.n69_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n69_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n70_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        self.n70_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
-        self.n72_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
-        self.n72_reflexes_control_right_hand_index_finger_distal_correction_out = [0.0; 1];
-        self.n71_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        self.n71_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
-        self.n73_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        self.n73_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n76_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        self.n76_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
-        self.n77_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n78_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        self.n78_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
-        self.n79_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n79_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n80_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        self.n80_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
-        self.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        self.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
-        self.n82_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        self.n82_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
-        self.n83_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n83_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        self.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
-        self.n86_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
-        self.n86_reflexes_control_right_hand_index_finger_proximal_correction_out = [0.0; 1];
-        self.n85_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        self.n85_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
-        self.n87_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        self.n87_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
-        self.n88_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        self.n88_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
-        self.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n90_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        self.n90_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
-        self.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        self.n92_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
-        self.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        self.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
-        self.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        self.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
-        self.n96_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        self.n96_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
-        self.n97_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n97_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        self.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
-        self.n100_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
-        self.n100_reflexes_control_right_hand_middle_finger_proximal_correction_out = [0.0; 1];
-        self.n99_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        self.n99_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
-        self.n101_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        self.n101_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
-        self.n102_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        self.n102_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
-        self.n103_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n103_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n104_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        self.n104_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
-        self.n105_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n106_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        self.n106_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
-        self.n107_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n107_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n108_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
-        self.n108_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
-        self.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
-        self.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
-        self.n110_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
-        self.n110_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
-        self.n111_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n111_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
-        self.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
-        self.n114_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
-        self.n114_reflexes_control_right_hand_middle_finger_distal_correction_out = [0.0; 1];
-        self.n113_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
-        self.n113_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
-        self.n115_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
-        self.n115_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
+        self.n34_primitives_finger_thumb_open_in = [0.0; 1];
+        self.n34_primitives_finger_thumb_open_out = [0.0; 1];
+        self.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        self.n35_primitives_finger_thumb_opposition_u_out = [0.0; 1];
+        self.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        self.n36_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
+        self.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        self.n37_primitives_finger_thumb_opposition_open_out = [0.0; 1];
+        self.n38_primitives_finger_index_u_in = [0.0; 1];
+        self.n38_primitives_finger_index_u_out = [0.0; 1];
+        self.n39_primitives_finger_index_inhibit_in = [0.0; 1];
+        self.n39_primitives_finger_index_inhibit_out = [0.0; 1];
+        self.n40_primitives_finger_index_open_in = [0.0; 1];
+        self.n40_primitives_finger_index_open_out = [0.0; 1];
+        self.n41_primitives_finger_middle_u_in = [0.0; 1];
+        self.n41_primitives_finger_middle_u_out = [0.0; 1];
+        self.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
+        self.n42_primitives_finger_middle_inhibit_out = [0.0; 1];
+        self.n43_primitives_finger_middle_open_in = [0.0; 1];
+        self.n43_primitives_finger_middle_open_out = [0.0; 1];
+        self.n44_primitives_finger_ring_u_in = [0.0; 1];
+        self.n44_primitives_finger_ring_u_out = [0.0; 1];
+        self.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
+        self.n45_primitives_finger_ring_inhibit_out = [0.0; 1];
+        self.n46_primitives_finger_ring_open_in = [0.0; 1];
+        self.n46_primitives_finger_ring_open_out = [0.0; 1];
+        self.n47_primitives_finger_pinky_u_in = [0.0; 1];
+        self.n47_primitives_finger_pinky_u_out = [0.0; 1];
+        self.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        self.n48_primitives_finger_pinky_inhibit_out = [0.0; 1];
+        self.n49_primitives_finger_pinky_open_in = [0.0; 1];
+        self.n49_primitives_finger_pinky_open_out = [0.0; 1];
+        self.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
+        self.n50_primitives_finger_finger_spread_u_out = [0.0; 1];
+        self.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        self.n51_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
+        self.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
+        self.n52_primitives_finger_finger_spread_open_out = [0.0; 1];
+        self.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        self.n53_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
+        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        self.n55_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
+        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
+        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
+        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
+        self.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        self.n61_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
+        self.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n62_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
+        self.n65_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
+        self.n65_reflexes_control_right_hand_thumb_flexion_correction_out = [0.0; 1];
+        self.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        self.n64_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
+        self.n66_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        self.n66_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n71_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        self.n71_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
+        self.n72_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n72_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n73_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        self.n73_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
+        self.n74_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        self.n74_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
+        self.n75_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        self.n75_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
+        self.n76_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n76_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        self.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
+        self.n79_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
+        self.n79_reflexes_control_right_hand_index_finger_distal_correction_out = [0.0; 1];
+        self.n78_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        self.n78_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
+        self.n80_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        self.n80_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
+        self.n81_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        self.n81_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
+        self.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n82_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n83_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        self.n83_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
+        self.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n85_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        self.n85_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
+        self.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        self.n87_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
+        self.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        self.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
+        self.n89_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        self.n89_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
+        self.n90_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n90_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        self.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
+        self.n93_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
+        self.n93_reflexes_control_right_hand_index_finger_proximal_correction_out = [0.0; 1];
+        self.n92_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        self.n92_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
+        self.n94_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        self.n94_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
+        self.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        self.n95_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
+        self.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        self.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
+        self.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n99_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        self.n99_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
+        self.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        self.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
+        self.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        self.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
+        self.n103_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        self.n103_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
+        self.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n104_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        self.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
+        self.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
+        self.n107_reflexes_control_right_hand_middle_finger_proximal_correction_out = [0.0; 1];
+        self.n106_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        self.n106_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
+        self.n108_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        self.n108_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
+        self.n109_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        self.n109_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
+        self.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n110_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n111_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        self.n111_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
+        self.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n113_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        self.n113_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        self.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
+        self.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        self.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
+        self.n117_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        self.n117_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
+        self.n118_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n118_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        self.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
+        self.n121_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
+        self.n121_reflexes_control_right_hand_middle_finger_distal_correction_out = [0.0; 1];
+        self.n120_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        self.n120_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
+        self.n122_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        self.n122_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         self.e0_primitives_hand_cylinder_osc_osc_j = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_out = [0.0; 200];
@@ -4144,10 +4554,10 @@ impl Network {
         self.e22_reflexes_opening_r = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j = [0.0; 500];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 500];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j = [0.0; 400];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 500];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j = [0.0; 200];
@@ -4155,137 +4565,187 @@ impl Network {
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out = [0.0; 200];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
-        self.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
-        self.e26_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
-        self.e26_reflexes_control_right_hand_thumb_flexion_xi_j = [0.0; 500];
-        self.e26_reflexes_control_right_hand_thumb_flexion_xi_out = [0.0; 500];
-        self.e26_reflexes_control_right_hand_thumb_flexion_xi_v = *E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0;
-        self.e26_reflexes_control_right_hand_thumb_flexion_xi_r = [0.0; 500];
-        self.e26_reflexes_control_right_hand_thumb_flexion_xi_spk = snnc_runtime::Spikes::new();
-        self.c147_wts = *C147_COLS;
-        self.c147_delta = [[0.0; 1]; 500];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_motion_j = [0.0; 500];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 500];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_motion_v = *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
-        self.e27_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 500];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e28_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_inter_out = [0.0; 200];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_inter_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
-        self.e28_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
-        self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_out = [0.0; 200];
-        self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
-        self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
-        self.e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e30_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
-        self.e30_reflexes_control_right_hand_index_finger_distal_xi_j = [0.0; 500];
-        self.e30_reflexes_control_right_hand_index_finger_distal_xi_out = [0.0; 500];
-        self.e30_reflexes_control_right_hand_index_finger_distal_xi_v = *E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0;
-        self.e30_reflexes_control_right_hand_index_finger_distal_xi_r = [0.0; 500];
-        self.e30_reflexes_control_right_hand_index_finger_distal_xi_spk = snnc_runtime::Spikes::new();
-        self.c173_wts = *C173_COLS;
-        self.c173_delta = [[0.0; 1]; 500];
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_j = [0.0; 500];
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 500];
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 500];
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
-        self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
-        self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_out = [0.0; 200];
-        self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
-        self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
-        self.e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-        self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
-        self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_out = [0.0; 200];
-        self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
-        self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
-        self.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e34_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
-        self.e34_reflexes_control_right_hand_index_finger_proximal_xi_j = [0.0; 500];
-        self.e34_reflexes_control_right_hand_index_finger_proximal_xi_out = [0.0; 500];
-        self.e34_reflexes_control_right_hand_index_finger_proximal_xi_v = *E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0;
-        self.e34_reflexes_control_right_hand_index_finger_proximal_xi_r = [0.0; 500];
-        self.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
-        self.c199_wts = *C199_COLS;
-        self.c199_delta = [[0.0; 1]; 500];
-        self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j = [0.0; 500];
-        self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 500];
-        self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
-        self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 500];
-        self.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-        self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
-        self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_out = [0.0; 200];
-        self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
-        self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
-        self.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-        self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
-        self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_out = [0.0; 200];
-        self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
-        self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
-        self.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
-        self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j = [0.0; 500];
-        self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_out = [0.0; 500];
-        self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_v = *E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0;
-        self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_r = [0.0; 500];
-        self.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
-        self.c225_wts = *C225_COLS;
-        self.c225_delta = [[0.0; 1]; 500];
-        self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_j = [0.0; 500];
-        self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 500];
-        self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
-        self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 500];
-        self.e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
-        self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_out = [0.0; 200];
-        self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
-        self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
-        self.e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
-        self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
-        self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_out = [0.0; 200];
-        self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
-        self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
-        self.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e42_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
-        self.e42_reflexes_control_right_hand_middle_finger_distal_xi_j = [0.0; 500];
-        self.e42_reflexes_control_right_hand_middle_finger_distal_xi_out = [0.0; 500];
-        self.e42_reflexes_control_right_hand_middle_finger_distal_xi_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0;
-        self.e42_reflexes_control_right_hand_middle_finger_distal_xi_r = [0.0; 500];
-        self.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk = snnc_runtime::Spikes::new();
-        self.c251_wts = *C251_COLS;
-        self.c251_delta = [[0.0; 1]; 500];
-        self.c147_err = [0.0; 1];
-        self.c147_acts = [0.0; 500];
-        self.c173_err = [0.0; 1];
-        self.c173_acts = [0.0; 500];
-        self.c199_err = [0.0; 1];
-        self.c199_acts = [0.0; 500];
-        self.c225_err = [0.0; 1];
-        self.c225_acts = [0.0; 500];
-        self.c251_err = [0.0; 1];
-        self.c251_acts = [0.0; 500];
-        self.probe0_activation = [0.0; 4];
-        self.probe1_commands = [0.0; 9];
-        self.probe2_correction = [0.0; 1];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_j = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_out = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
+        self.e27_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
+        self.e27_reflexes_control_right_hand_thumb_flexion_xi_j = [0.0; 500];
+        self.e27_reflexes_control_right_hand_thumb_flexion_xi_out = [0.0; 500];
+        self.e27_reflexes_control_right_hand_thumb_flexion_xi_v = *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0;
+        self.e27_reflexes_control_right_hand_thumb_flexion_xi_r = [0.0; 500];
+        self.e27_reflexes_control_right_hand_thumb_flexion_xi_spk = snnc_runtime::Spikes::new();
+        self.c162_wts = *C162_COLS;
+        self.c162_delta = [[0.0; 1]; 500];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_j = [0.0; 400];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 400];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
+        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
+        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_out = [0.0; 200];
+        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
+        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_j = [0.0; 100];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_out = [0.0; 100];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
+        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_out = [0.0; 200];
+        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
+        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e32_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
+        self.e32_reflexes_control_right_hand_index_finger_distal_xi_j = [0.0; 500];
+        self.e32_reflexes_control_right_hand_index_finger_distal_xi_out = [0.0; 500];
+        self.e32_reflexes_control_right_hand_index_finger_distal_xi_v = *E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0;
+        self.e32_reflexes_control_right_hand_index_finger_distal_xi_r = [0.0; 500];
+        self.e32_reflexes_control_right_hand_index_finger_distal_xi_spk = snnc_runtime::Spikes::new();
+        self.c189_wts = *C189_COLS;
+        self.c189_delta = [[0.0; 1]; 500];
+        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_j = [0.0; 400];
+        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 400];
+        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
+        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
+        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
+        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_out = [0.0; 200];
+        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
+        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_j = [0.0; 100];
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_out = [0.0; 100];
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
+        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out = [0.0; 200];
+        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
+        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
+        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_j = [0.0; 500];
+        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_out = [0.0; 500];
+        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_v = *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0;
+        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_r = [0.0; 500];
+        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
+        self.c216_wts = *C216_COLS;
+        self.c216_delta = [[0.0; 1]; 500];
+        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j = [0.0; 400];
+        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 400];
+        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
+        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
+        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
+        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out = [0.0; 200];
+        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
+        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j = [0.0; 100];
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out = [0.0; 100];
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
+        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out = [0.0; 200];
+        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
+        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
+        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j = [0.0; 500];
+        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_out = [0.0; 500];
+        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0;
+        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_r = [0.0; 500];
+        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
+        self.c243_wts = *C243_COLS;
+        self.c243_delta = [[0.0; 1]; 500];
+        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_j = [0.0; 400];
+        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 400];
+        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
+        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
+        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
+        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_out = [0.0; 200];
+        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
+        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_j = [0.0; 100];
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_out = [0.0; 100];
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_j = [0.0; 500];
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_out = [0.0; 500];
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0;
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_r = [0.0; 500];
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk = snnc_runtime::Spikes::new();
+        self.c270_wts = *C270_COLS;
+        self.c270_delta = [[0.0; 1]; 500];
+        self.c162_err = [0.0; 1];
+        self.c162_acts = [0.0; 500];
+        self.c189_err = [0.0; 1];
+        self.c189_acts = [0.0; 500];
+        self.c216_err = [0.0; 1];
+        self.c216_acts = [0.0; 500];
+        self.c243_err = [0.0; 1];
+        self.c243_acts = [0.0; 500];
+        self.c270_err = [0.0; 1];
+        self.c270_acts = [0.0; 500];
+        self.probe0_contact_right_hand_thumb_flexion = [0.0; 1];
+        self.probe0_x = [0.0; 1];
+        self.probe1_correction_y_right_hand_thumb_flexion = [0.0; 1];
+        self.probe1_x = [0.0; 1];
+        self.probe2_contact_right_hand_index_finger_distal = [0.0; 1];
+        self.probe2_x = [0.0; 1];
+        self.probe3_correction_y_right_hand_index_finger_distal = [0.0; 1];
+        self.probe3_x = [0.0; 1];
+        self.probe4_contact_right_hand_index_finger_proximal = [0.0; 1];
+        self.probe4_x = [0.0; 1];
+        self.probe5_correction_y_right_hand_index_finger_proximal = [0.0; 1];
+        self.probe5_x = [0.0; 1];
+        self.probe6_contact_right_hand_middle_finger_proximal = [0.0; 1];
+        self.probe6_x = [0.0; 1];
+        self.probe7_correction_y_right_hand_middle_finger_proximal = [0.0; 1];
+        self.probe7_x = [0.0; 1];
+        self.probe8_contact_right_hand_middle_finger_distal = [0.0; 1];
+        self.probe8_x = [0.0; 1];
+        self.probe9_correction_y_right_hand_middle_finger_distal = [0.0; 1];
+        self.probe9_x = [0.0; 1];
+        self.probe10_activation = [0.0; 4];
+        self.probe11_commands = [0.0; 9];
+        self.probe12_correction = [0.0; 1];
     }
     /// Steps taken since the start.
     pub fn steps(&self) -> u64 {
@@ -4310,25 +4770,83 @@ impl Network {
             .iter_mut()
             .zip(
                 core::iter::empty::<&F>()
-                    .chain(self.probe0_activation.iter())
-                    .chain(self.probe1_commands.iter())
-                    .chain(self.probe2_correction.iter()),
+                    .chain(self.probe0_contact_right_hand_thumb_flexion.iter())
+                    .chain(self.probe1_correction_y_right_hand_thumb_flexion.iter())
+                    .chain(self.probe2_contact_right_hand_index_finger_distal.iter())
+                    .chain(
+                        self.probe3_correction_y_right_hand_index_finger_distal.iter(),
+                    )
+                    .chain(self.probe4_contact_right_hand_index_finger_proximal.iter())
+                    .chain(
+                        self.probe5_correction_y_right_hand_index_finger_proximal.iter(),
+                    )
+                    .chain(self.probe6_contact_right_hand_middle_finger_proximal.iter())
+                    .chain(
+                        self.probe7_correction_y_right_hand_middle_finger_proximal.iter(),
+                    )
+                    .chain(self.probe8_contact_right_hand_middle_finger_distal.iter())
+                    .chain(
+                        self.probe9_correction_y_right_hand_middle_finger_distal.iter(),
+                    )
+                    .chain(self.probe10_activation.iter())
+                    .chain(self.probe11_commands.iter())
+                    .chain(self.probe12_correction.iter()),
             )
         {
             *o = snnc_runtime::Real::to_f64(*v);
         }
     }
+    /// Probe `contact[Right_Hand_Thumb_Flexion]` (Value of `reflexes.contact[Right_Hand_Thumb_Flexion].contact`) this step.
+    pub fn probe_contact_right_hand_thumb_flexion(&self) -> &[F; 1] {
+        &self.probe0_contact_right_hand_thumb_flexion
+    }
+    /// Probe `correction_y[Right_Hand_Thumb_Flexion]` (Value of `reflexes.control[Right_Hand_Thumb_Flexion].y`) this step.
+    pub fn probe_correction_y_right_hand_thumb_flexion(&self) -> &[F; 1] {
+        &self.probe1_correction_y_right_hand_thumb_flexion
+    }
+    /// Probe `contact[Right_Hand_Index_Finger_Distal]` (Value of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact`) this step.
+    pub fn probe_contact_right_hand_index_finger_distal(&self) -> &[F; 1] {
+        &self.probe2_contact_right_hand_index_finger_distal
+    }
+    /// Probe `correction_y[Right_Hand_Index_Finger_Distal]` (Value of `reflexes.control[Right_Hand_Index_Finger_Distal].y`) this step.
+    pub fn probe_correction_y_right_hand_index_finger_distal(&self) -> &[F; 1] {
+        &self.probe3_correction_y_right_hand_index_finger_distal
+    }
+    /// Probe `contact[Right_Hand_Index_Finger_Proximal]` (Value of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact`) this step.
+    pub fn probe_contact_right_hand_index_finger_proximal(&self) -> &[F; 1] {
+        &self.probe4_contact_right_hand_index_finger_proximal
+    }
+    /// Probe `correction_y[Right_Hand_Index_Finger_Proximal]` (Value of `reflexes.control[Right_Hand_Index_Finger_Proximal].y`) this step.
+    pub fn probe_correction_y_right_hand_index_finger_proximal(&self) -> &[F; 1] {
+        &self.probe5_correction_y_right_hand_index_finger_proximal
+    }
+    /// Probe `contact[Right_Hand_Middle_Finger_Proximal]` (Value of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact`) this step.
+    pub fn probe_contact_right_hand_middle_finger_proximal(&self) -> &[F; 1] {
+        &self.probe6_contact_right_hand_middle_finger_proximal
+    }
+    /// Probe `correction_y[Right_Hand_Middle_Finger_Proximal]` (Value of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y`) this step.
+    pub fn probe_correction_y_right_hand_middle_finger_proximal(&self) -> &[F; 1] {
+        &self.probe7_correction_y_right_hand_middle_finger_proximal
+    }
+    /// Probe `contact[Right_Hand_Middle_Finger_Distal]` (Value of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact`) this step.
+    pub fn probe_contact_right_hand_middle_finger_distal(&self) -> &[F; 1] {
+        &self.probe8_contact_right_hand_middle_finger_distal
+    }
+    /// Probe `correction_y[Right_Hand_Middle_Finger_Distal]` (Value of `reflexes.control[Right_Hand_Middle_Finger_Distal].y`) this step.
+    pub fn probe_correction_y_right_hand_middle_finger_distal(&self) -> &[F; 1] {
+        &self.probe9_correction_y_right_hand_middle_finger_distal
+    }
     /// Probe `activation` (Value of `activate`) this step.
     pub fn probe_activation(&self) -> &[F; 4] {
-        &self.probe0_activation
+        &self.probe10_activation
     }
     /// Probe `commands` (Value of `command`) this step.
     pub fn probe_commands(&self) -> &[F; 9] {
-        &self.probe1_commands
+        &self.probe11_commands
     }
     /// Probe `correction` (Value of `reflexes.control[Right_Hand_Index_Finger_Distal].correction`) this step.
     pub fn probe_correction(&self) -> &[F; 1] {
-        &self.probe2_correction
+        &self.probe12_correction
     }
 }
 #[multiversion::multiversion(
@@ -4341,23 +4859,23 @@ impl Network {
 fn step_body(net: &mut Network) {
     net.steps += 1;
     let t = net.steps as f64 * DT;
-    for (w, d) in net.c147_wts.iter_mut().flatten().zip(net.c147_delta.iter().flatten())
+    for (w, d) in net.c162_wts.iter_mut().flatten().zip(net.c162_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c173_wts.iter_mut().flatten().zip(net.c173_delta.iter().flatten())
+    for (w, d) in net.c189_wts.iter_mut().flatten().zip(net.c189_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c199_wts.iter_mut().flatten().zip(net.c199_delta.iter().flatten())
+    for (w, d) in net.c216_wts.iter_mut().flatten().zip(net.c216_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c225_wts.iter_mut().flatten().zip(net.c225_delta.iter().flatten())
+    for (w, d) in net.c243_wts.iter_mut().flatten().zip(net.c243_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c251_wts.iter_mut().flatten().zip(net.c251_delta.iter().flatten())
+    for (w, d) in net.c270_wts.iter_mut().flatten().zip(net.c270_delta.iter().flatten())
     {
         *w += *d;
     }
@@ -4401,41 +4919,41 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.position[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C135_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1893 + r] = acc[r];
+                net.lp3_u[1907 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C161_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3015 + r] = acc[r];
+                net.lp3_u[3029 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4137 + r] = acc[r];
+                net.lp3_u[4151 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5259 + r] = acc[r];
+                net.lp3_u[5273 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6381 + r] = acc[r];
+                net.lp3_u[6395 + r] = acc[r];
             }
         }
     }
@@ -4444,81 +4962,81 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C136_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1894 + r] = acc[r];
+                net.lp3_u[1908 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2606 + r] = acc[r];
+                net.lp3_u[2620 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3016 + r] = acc[r];
+                net.lp3_u[3030 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3728 + r] = acc[r];
+                net.lp3_u[3742 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4138 + r] = acc[r];
+                net.lp3_u[4152 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4850 + r] = acc[r];
+                net.lp3_u[4864 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5260 + r] = acc[r];
+                net.lp3_u[5274 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5972 + r] = acc[r];
+                net.lp3_u[5986 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6382 + r] = acc[r];
+                net.lp3_u[6396 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[7094 + r] = acc[r];
+                net.lp3_u[7108 + r] = acc[r];
             }
         }
     }
@@ -4573,9 +5091,9 @@ fn step_body(net: &mut Network) {
                 net.n5_primitives_hand_cylinder_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C124_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1482 + r] = acc[r];
+                net.lp3_u[1489 + r] = acc[r];
             }
         }
     }
@@ -4722,9 +5240,9 @@ fn step_body(net: &mut Network) {
                 net.n12_primitives_hand_pinch_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C125_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C132_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1483 + r] = acc[r];
+                net.lp3_u[1490 + r] = acc[r];
             }
         }
     }
@@ -4871,9 +5389,9 @@ fn step_body(net: &mut Network) {
                 net.n19_primitives_hand_sphere_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C126_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1484 + r] = acc[r];
+                net.lp3_u[1491 + r] = acc[r];
             }
         }
     }
@@ -5020,9 +5538,9 @@ fn step_body(net: &mut Network) {
                 net.n26_primitives_hand_rest_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C127_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C134_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1485 + r] = acc[r];
+                net.lp3_u[1492 + r] = acc[r];
             }
         }
     }
@@ -5141,9 +5659,6 @@ fn step_body(net: &mut Network) {
     {
         net.n32_primitives_finger_thumb_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[242 + r];
-        }
-        for r in 0..1 {
             net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[243 + r];
         }
         for r in 0..1 {
@@ -5151,6 +5666,9 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[245 + r];
+        }
+        for r in 0..1 {
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[246 + r];
         }
         net.n32_primitives_finger_thumb_u_out = net.n32_primitives_finger_thumb_u_in;
         {
@@ -5168,7 +5686,7 @@ fn step_body(net: &mut Network) {
     {
         net.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[1896 + r];
+            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[1910 + r];
         }
         net.n33_primitives_finger_thumb_inhibit_out = net
             .n33_primitives_finger_thumb_inhibit_in;
@@ -5183,210 +5701,277 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.finger[thumb_opposition].u (node)
+    // primitives.finger[thumb].open (node)
     {
-        net.n34_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        net.n34_primitives_finger_thumb_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[448 + r];
+            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[1493 + r];
         }
-        for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[449 + r];
-        }
-        for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[450 + r];
-        }
-        for r in 0..1 {
-            net.n34_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[451 + r];
-        }
-        net.n34_primitives_finger_thumb_opposition_u_out = net
-            .n34_primitives_finger_thumb_opposition_u_in;
+        net.n34_primitives_finger_thumb_open_out = net
+            .n34_primitives_finger_thumb_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n34_primitives_finger_thumb_opposition_u_out[r]
+                net.n34_primitives_finger_thumb_open_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[246 + r] = acc[r];
+                net.lp3_u[242 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb_opposition].u (node)
+    {
+        net.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[450 + r];
+        }
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[451 + r];
+        }
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[452 + r];
+        }
+        for r in 0..1 {
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[453 + r];
+        }
+        net.n35_primitives_finger_thumb_opposition_u_out = net
+            .n35_primitives_finger_thumb_opposition_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n35_primitives_finger_thumb_opposition_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C62_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[247 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].inhibit (node)
     {
-        net.n35_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        net.n35_primitives_finger_thumb_opposition_inhibit_out = net
-            .n35_primitives_finger_thumb_opposition_inhibit_in;
+        net.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        net.n36_primitives_finger_thumb_opposition_inhibit_out = net
+            .n36_primitives_finger_thumb_opposition_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n35_primitives_finger_thumb_opposition_inhibit_out[r]
+                net.n36_primitives_finger_thumb_opposition_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C65_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C66_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[248 + r] = acc[r];
+                net.lp3_u[249 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[thumb_opposition].open (node)
+    {
+        net.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[1494 + r];
+        }
+        net.n37_primitives_finger_thumb_opposition_open_out = net
+            .n37_primitives_finger_thumb_opposition_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n37_primitives_finger_thumb_opposition_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C67_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[449 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].u (node)
     {
-        net.n36_primitives_finger_index_u_in = [0.0; 1];
+        net.n38_primitives_finger_index_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[654 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[657 + r];
         }
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[655 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[658 + r];
         }
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[656 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[659 + r];
         }
         for r in 0..1 {
-            net.n36_primitives_finger_index_u_in[r] += net.lp3_x[657 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[660 + r];
         }
-        net.n36_primitives_finger_index_u_out = net.n36_primitives_finger_index_u_in;
+        net.n38_primitives_finger_index_u_out = net.n38_primitives_finger_index_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n36_primitives_finger_index_u_out[r]
+                net.n38_primitives_finger_index_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C70_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C72_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[452 + r] = acc[r];
+                net.lp3_u[454 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].inhibit (node)
     {
-        net.n37_primitives_finger_index_inhibit_in = [0.0; 1];
+        net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n37_primitives_finger_index_inhibit_in[r] += net.lp3_x[3018 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[3032 + r];
         }
         for r in 0..1 {
-            net.n37_primitives_finger_index_inhibit_in[r] += net.lp3_x[4140 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[4154 + r];
         }
-        net.n37_primitives_finger_index_inhibit_out = net
-            .n37_primitives_finger_index_inhibit_in;
+        net.n39_primitives_finger_index_inhibit_out = net
+            .n39_primitives_finger_index_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n37_primitives_finger_index_inhibit_out[r]
+                net.n39_primitives_finger_index_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C74_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C76_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[454 + r] = acc[r];
+                net.lp3_u[456 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[index].open (node)
+    {
+        net.n40_primitives_finger_index_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[1495 + r];
+        }
+        net.n40_primitives_finger_index_open_out = net
+            .n40_primitives_finger_index_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n40_primitives_finger_index_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C77_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[656 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].u (node)
     {
-        net.n38_primitives_finger_middle_u_in = [0.0; 1];
+        net.n41_primitives_finger_middle_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[860 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[864 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[861 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[865 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[862 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[866 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_middle_u_in[r] += net.lp3_x[863 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[867 + r];
         }
-        net.n38_primitives_finger_middle_u_out = net.n38_primitives_finger_middle_u_in;
+        net.n41_primitives_finger_middle_u_out = net.n41_primitives_finger_middle_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n38_primitives_finger_middle_u_out[r]
+                net.n41_primitives_finger_middle_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C79_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C82_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[658 + r] = acc[r];
+                net.lp3_u[661 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].inhibit (node)
     {
-        net.n39_primitives_finger_middle_inhibit_in = [0.0; 1];
+        net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_middle_inhibit_in[r] += net.lp3_x[5262 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[5276 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_middle_inhibit_in[r] += net.lp3_x[6384 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[6398 + r];
         }
-        net.n39_primitives_finger_middle_inhibit_out = net
-            .n39_primitives_finger_middle_inhibit_in;
+        net.n42_primitives_finger_middle_inhibit_out = net
+            .n42_primitives_finger_middle_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n39_primitives_finger_middle_inhibit_out[r]
+                net.n42_primitives_finger_middle_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C83_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C86_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[660 + r] = acc[r];
+                net.lp3_u[663 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[middle].open (node)
+    {
+        net.n43_primitives_finger_middle_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[1496 + r];
+        }
+        net.n43_primitives_finger_middle_open_out = net
+            .n43_primitives_finger_middle_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n43_primitives_finger_middle_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C87_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[863 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].u (node)
     {
-        net.n40_primitives_finger_ring_u_in = [0.0; 1];
+        net.n44_primitives_finger_ring_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1066 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1071 + r];
         }
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1067 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1072 + r];
         }
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1068 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1073 + r];
         }
         for r in 0..1 {
-            net.n40_primitives_finger_ring_u_in[r] += net.lp3_x[1069 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1074 + r];
         }
-        net.n40_primitives_finger_ring_u_out = net.n40_primitives_finger_ring_u_in;
+        net.n44_primitives_finger_ring_u_out = net.n44_primitives_finger_ring_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n40_primitives_finger_ring_u_out[r]
+                net.n44_primitives_finger_ring_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C88_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[864 + r] = acc[r];
+                net.lp3_u[868 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].inhibit (node)
     {
-        net.n41_primitives_finger_ring_inhibit_in = [0.0; 1];
-        net.n41_primitives_finger_ring_inhibit_out = net
-            .n41_primitives_finger_ring_inhibit_in;
+        net.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
+        net.n45_primitives_finger_ring_inhibit_out = net
+            .n45_primitives_finger_ring_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n41_primitives_finger_ring_inhibit_out[r]
+                net.n45_primitives_finger_ring_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C96_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[866 + r] = acc[r];
+                net.lp3_u[870 + r] = acc[r];
             }
         }
     }
-    // primitives.finger[pinky].u (node)
+    // primitives.finger[ring].open (node)
     {
-        net.n42_primitives_finger_pinky_u_in = [0.0; 1];
+        net.n46_primitives_finger_ring_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1272 + r];
+            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[1497 + r];
         }
-        for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1273 + r];
-        }
-        for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1274 + r];
-        }
-        for r in 0..1 {
-            net.n42_primitives_finger_pinky_u_in[r] += net.lp3_x[1275 + r];
-        }
-        net.n42_primitives_finger_pinky_u_out = net.n42_primitives_finger_pinky_u_in;
+        net.n46_primitives_finger_ring_open_out = net.n46_primitives_finger_ring_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n42_primitives_finger_pinky_u_out[r]
+                net.n46_primitives_finger_ring_open_out[r]
             });
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
@@ -5395,337 +5980,402 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.finger[pinky].inhibit (node)
+    // primitives.finger[pinky].u (node)
     {
-        net.n43_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        net.n43_primitives_finger_pinky_inhibit_out = net
-            .n43_primitives_finger_pinky_inhibit_in;
+        net.n47_primitives_finger_pinky_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1278 + r];
+        }
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1279 + r];
+        }
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1280 + r];
+        }
+        for r in 0..1 {
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1281 + r];
+        }
+        net.n47_primitives_finger_pinky_u_out = net.n47_primitives_finger_pinky_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n43_primitives_finger_pinky_inhibit_out[r]
+                net.n47_primitives_finger_pinky_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C102_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1075 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[pinky].inhibit (node)
+    {
+        net.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        net.n48_primitives_finger_pinky_inhibit_out = net
+            .n48_primitives_finger_pinky_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n48_primitives_finger_pinky_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C101_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1072 + r] = acc[r];
+                net.lp3_u[1077 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[pinky].open (node)
+    {
+        net.n49_primitives_finger_pinky_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[1498 + r];
+        }
+        net.n49_primitives_finger_pinky_open_out = net
+            .n49_primitives_finger_pinky_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n49_primitives_finger_pinky_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C107_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1277 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].u (node)
     {
-        net.n44_primitives_finger_finger_spread_u_in = [0.0; 1];
+        net.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1478 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1485 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1479 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1486 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1480 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1487 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1481 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1488 + r];
         }
-        net.n44_primitives_finger_finger_spread_u_out = net
-            .n44_primitives_finger_finger_spread_u_in;
+        net.n50_primitives_finger_finger_spread_u_out = net
+            .n50_primitives_finger_finger_spread_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n44_primitives_finger_finger_spread_u_out[r]
+                net.n50_primitives_finger_finger_spread_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C112_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1276 + r] = acc[r];
+                net.lp3_u[1282 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].inhibit (node)
     {
-        net.n45_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        net.n45_primitives_finger_finger_spread_inhibit_out = net
-            .n45_primitives_finger_finger_spread_inhibit_in;
+        net.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        net.n51_primitives_finger_finger_spread_inhibit_out = net
+            .n51_primitives_finger_finger_spread_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n45_primitives_finger_finger_spread_inhibit_out[r]
+                net.n51_primitives_finger_finger_spread_inhibit_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C110_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C116_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1278 + r] = acc[r];
+                net.lp3_u[1284 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.finger[finger_spread].open (node)
+    {
+        net.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
+        for r in 0..1 {
+            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[1499 + r];
+        }
+        net.n52_primitives_finger_finger_spread_open_out = net
+            .n52_primitives_finger_finger_spread_open_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n52_primitives_finger_finger_spread_open_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C117_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[1484 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].position (node)
     {
-        net.n46_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        net.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n46_reflexes_contact_right_hand_thumb_flexion_position_in[r]
-                += net.lp3_x[1893 + r];
+            net.n53_reflexes_contact_right_hand_thumb_flexion_position_in[r]
+                += net.lp3_x[1907 + r];
         }
-        net.n46_reflexes_contact_right_hand_thumb_flexion_position_out = net
-            .n46_reflexes_contact_right_hand_thumb_flexion_position_in;
+        net.n53_reflexes_contact_right_hand_thumb_flexion_position_out = net
+            .n53_reflexes_contact_right_hand_thumb_flexion_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n46_reflexes_contact_right_hand_thumb_flexion_position_out[r]
+                net.n53_reflexes_contact_right_hand_thumb_flexion_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C128_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[1486 + r] = acc[r];
+                net.lp3_u[1500 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].effort (node)
     {
-        net.n47_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n47_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[1894 + r];
+            net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[1908 + r];
         }
-        net.n47_reflexes_contact_right_hand_thumb_flexion_effort_out = net
-            .n47_reflexes_contact_right_hand_thumb_flexion_effort_in;
+        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = net
+            .n54_reflexes_contact_right_hand_thumb_flexion_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n47_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
+                net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C130_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1490 + r] = acc[r];
+                net.lp5_u[r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].release (node)
     {
-        net.n48_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        net.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n48_reflexes_contact_right_hand_thumb_flexion_release_in[r]
-                += net.lp3_x[1895 + r];
+            net.n55_reflexes_contact_right_hand_thumb_flexion_release_in[r]
+                += net.lp3_x[1909 + r];
         }
-        net.n48_reflexes_contact_right_hand_thumb_flexion_release_out = net
-            .n48_reflexes_contact_right_hand_thumb_flexion_release_in;
+        net.n55_reflexes_contact_right_hand_thumb_flexion_release_out = net
+            .n55_reflexes_contact_right_hand_thumb_flexion_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n48_reflexes_contact_right_hand_thumb_flexion_release_out[r]
+                net.n55_reflexes_contact_right_hand_thumb_flexion_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C148_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1692 + r] = acc[r];
+                net.lp3_u[1706 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].contact (node)
     {
-        net.n49_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n49_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[1892 + r];
+            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[1906 + r];
         }
-        net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out = net
-            .n49_reflexes_contact_right_hand_thumb_flexion_contact_in;
+        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = net
+            .n56_reflexes_contact_right_hand_thumb_flexion_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C138_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1896 + r] = acc[r];
+                net.lp3_u[1910 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n49_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2099 + r] = acc[r];
+                net.lp3_u[2113 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
     {
-        net.n50_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        net.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n50_reflexes_contact_right_hand_thumb_flexion_one_in[i],
+            net.n57_reflexes_contact_right_hand_thumb_flexion_one_in[i],
         ));
-        net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n50_reflexes_contact_right_hand_thumb_flexion_one_out[r]
+                net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1491 + r] = acc[r];
+                net.lp3_u[1504 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
     {
-        net.n51_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n51_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[2099 + r];
+            net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[2113 + r];
         }
-        net.n51_reflexes_gate_right_hand_thumb_flexion_contact_out = net
-            .n51_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = net
+            .n58_reflexes_gate_right_hand_thumb_flexion_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n51_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+                net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C140_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C155_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[1898 + r] = acc[r];
+                net.lp3_u[1912 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
     {
-        net.n52_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n52_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[2098 + r];
+            net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                += net.lp3_x[2112 + r];
         }
-        net.n52_reflexes_gate_right_hand_thumb_flexion_gate_out = net
-            .n52_reflexes_gate_right_hand_thumb_flexion_gate_in;
+        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = net
+            .n59_reflexes_gate_right_hand_thumb_flexion_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n52_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+                net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C152_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2607 + r] = acc[r];
+                net.lp3_u[2621 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
     {
-        net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
+            net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
         ));
-        net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n53_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+                net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C139_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1897 + r] = acc[r];
+                net.lp3_u[1911 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
     {
-        net.n54_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        net.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n54_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[2605 + r];
+            net.n61_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                += net.lp3_x[2619 + r];
         }
-        net.n54_reflexes_control_right_hand_thumb_flexion_target_out = net
-            .n54_reflexes_control_right_hand_thumb_flexion_target_in;
+        net.n61_reflexes_control_right_hand_thumb_flexion_target_out = net
+            .n61_reflexes_control_right_hand_thumb_flexion_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n54_reflexes_control_right_hand_thumb_flexion_target_out[r]
+                net.n61_reflexes_control_right_hand_thumb_flexion_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2101 + r] = acc[r];
+                net.lp3_u[2115 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
     {
-        net.n55_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n55_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[2606 + r];
+            net.n62_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[2620 + r];
         }
-        net.n55_reflexes_control_right_hand_thumb_flexion_effort_out = net
-            .n55_reflexes_control_right_hand_thumb_flexion_effort_in;
+        net.n62_reflexes_control_right_hand_thumb_flexion_effort_out = net
+            .n62_reflexes_control_right_hand_thumb_flexion_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n55_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+                net.n62_reflexes_control_right_hand_thumb_flexion_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C143_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2100 + r] = acc[r];
+                net.lp3_u[2114 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
     {
-        net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[2607 + r];
+            net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                += net.lp3_x[2621 + r];
         }
-        net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
-            .n56_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
+            .n63_reflexes_control_right_hand_thumb_flexion_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[2102 + r] = acc[r];
+                net.lp3_u[2116 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].correction (node)
     {
-        net.n58_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
+        net.n65_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
         for r in 0..1 {
-            net.n58_reflexes_control_right_hand_thumb_flexion_correction_in[r]
-                += net.lp3_x[2603 + r];
+            net.n65_reflexes_control_right_hand_thumb_flexion_correction_in[r]
+                += net.lp3_x[2617 + r];
         }
-        net.n58_reflexes_control_right_hand_thumb_flexion_correction_out = net
-            .n58_reflexes_control_right_hand_thumb_flexion_correction_in;
+        net.n65_reflexes_control_right_hand_thumb_flexion_correction_out = net
+            .n65_reflexes_control_right_hand_thumb_flexion_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n58_reflexes_control_right_hand_thumb_flexion_correction_out[r]
+                net.n65_reflexes_control_right_hand_thumb_flexion_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C149_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
+                    .c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
     {
-        net.n57_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        net.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[2602 + r];
+            net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net.lp3_x[2616 + r];
         }
         for r in 0..1 {
-            net.n57_reflexes_control_right_hand_thumb_flexion_y_in[r]
+            net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
                 += net
-                    .c149_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
+                    .c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
         }
-        net.n57_reflexes_control_right_hand_thumb_flexion_y_out = net
-            .n57_reflexes_control_right_hand_thumb_flexion_y_in;
+        net.n64_reflexes_control_right_hand_thumb_flexion_y_out = net
+            .n64_reflexes_control_right_hand_thumb_flexion_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n57_reflexes_control_right_hand_thumb_flexion_y_out[r]
+                net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[9 + r] = acc[r];
             }
@@ -5733,295 +6383,295 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.target[Right_Hand_Thumb_Flexion] (node)
     {
-        net.n59_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        net.n66_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n59_reflexes_target_right_hand_thumb_flexion_in[i],
+            net.n66_reflexes_target_right_hand_thumb_flexion_in[i],
         ));
-        net.n59_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n66_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_thumb_flexion,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n59_reflexes_target_right_hand_thumb_flexion_out[r]
+                net.n66_reflexes_target_right_hand_thumb_flexion_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2605 + r] = acc[r];
+                net.lp3_u[2619 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
     {
-        net.n60_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        net.n67_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n60_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[3015 + r];
+            net.n67_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                += net.lp3_x[3029 + r];
         }
-        net.n60_reflexes_contact_right_hand_index_finger_distal_position_out = net
-            .n60_reflexes_contact_right_hand_index_finger_distal_position_in;
+        net.n67_reflexes_contact_right_hand_index_finger_distal_position_out = net
+            .n67_reflexes_contact_right_hand_index_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n60_reflexes_contact_right_hand_index_finger_distal_position_out[r]
+                net.n67_reflexes_contact_right_hand_index_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[2608 + r] = acc[r];
+                net.lp3_u[2622 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n61_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        net.n68_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n61_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[3016 + r];
+            net.n68_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[3030 + r];
         }
-        net.n61_reflexes_contact_right_hand_index_finger_distal_effort_out = net
-            .n61_reflexes_contact_right_hand_index_finger_distal_effort_in;
+        net.n68_reflexes_contact_right_hand_index_finger_distal_effort_out = net
+            .n68_reflexes_contact_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
+                net.n68_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2612 + r] = acc[r];
+                net.lp5_u[1 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
     {
-        net.n62_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        net.n69_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n62_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[3017 + r];
+            net.n69_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                += net.lp3_x[3031 + r];
         }
-        net.n62_reflexes_contact_right_hand_index_finger_distal_release_out = net
-            .n62_reflexes_contact_right_hand_index_finger_distal_release_in;
+        net.n69_reflexes_contact_right_hand_index_finger_distal_release_out = net
+            .n69_reflexes_contact_right_hand_index_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n62_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+                net.n69_reflexes_contact_right_hand_index_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[2814 + r] = acc[r];
+                net.lp3_u[2828 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
     {
-        net.n63_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        net.n70_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n63_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[3014 + r];
+            net.n70_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[3028 + r];
         }
-        net.n63_reflexes_contact_right_hand_index_finger_distal_contact_out = net
-            .n63_reflexes_contact_right_hand_index_finger_distal_contact_in;
+        net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out = net
+            .n70_reflexes_contact_right_hand_index_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3018 + r] = acc[r];
+                net.lp3_u[3032 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3221 + r] = acc[r];
+                net.lp3_u[3235 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
     {
-        net.n64_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        net.n71_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n64_reflexes_contact_right_hand_index_finger_distal_one_in[i],
+            net.n71_reflexes_contact_right_hand_index_finger_distal_one_in[i],
         ));
-        net.n64_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n71_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n64_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+                net.n71_reflexes_contact_right_hand_index_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2613 + r] = acc[r];
+                net.lp3_u[2626 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
     {
-        net.n65_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        net.n72_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n65_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[3221 + r];
+            net.n72_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[3235 + r];
         }
-        net.n65_reflexes_gate_right_hand_index_finger_distal_contact_out = net
-            .n65_reflexes_gate_right_hand_index_finger_distal_contact_in;
+        net.n72_reflexes_gate_right_hand_index_finger_distal_contact_out = net
+            .n72_reflexes_gate_right_hand_index_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n65_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+                net.n72_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[3020 + r] = acc[r];
+                net.lp3_u[3034 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
     {
-        net.n66_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        net.n73_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n66_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[3220 + r];
+            net.n73_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                += net.lp3_x[3234 + r];
         }
-        net.n66_reflexes_gate_right_hand_index_finger_distal_gate_out = net
-            .n66_reflexes_gate_right_hand_index_finger_distal_gate_in;
+        net.n73_reflexes_gate_right_hand_index_finger_distal_gate_out = net
+            .n73_reflexes_gate_right_hand_index_finger_distal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+                net.n73_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3729 + r] = acc[r];
+                net.lp3_u[3743 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
     {
-        net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
+            net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
         ));
-        net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n67_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+                net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3019 + r] = acc[r];
+                net.lp3_u[3033 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
     {
-        net.n68_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        net.n75_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n68_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[3727 + r];
+            net.n75_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                += net.lp3_x[3741 + r];
         }
-        net.n68_reflexes_control_right_hand_index_finger_distal_target_out = net
-            .n68_reflexes_control_right_hand_index_finger_distal_target_in;
+        net.n75_reflexes_control_right_hand_index_finger_distal_target_out = net
+            .n75_reflexes_control_right_hand_index_finger_distal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n68_reflexes_control_right_hand_index_finger_distal_target_out[r]
+                net.n75_reflexes_control_right_hand_index_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C170_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3223 + r] = acc[r];
+                net.lp3_u[3237 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n69_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        net.n76_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n69_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[3728 + r];
+            net.n76_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[3742 + r];
         }
-        net.n69_reflexes_control_right_hand_index_finger_distal_effort_out = net
-            .n69_reflexes_control_right_hand_index_finger_distal_effort_in;
+        net.n76_reflexes_control_right_hand_index_finger_distal_effort_out = net
+            .n76_reflexes_control_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n69_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+                net.n76_reflexes_control_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3222 + r] = acc[r];
+                net.lp3_u[3236 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
     {
-        net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[3729 + r];
+            net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                += net.lp3_x[3743 + r];
         }
-        net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
-            .n70_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+        net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
+            .n77_reflexes_control_right_hand_index_finger_distal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n70_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[3224 + r] = acc[r];
+                net.lp3_u[3238 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].correction (node)
     {
-        net.n72_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
+        net.n79_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
         for r in 0..1 {
-            net.n72_reflexes_control_right_hand_index_finger_distal_correction_in[r]
-                += net.lp3_x[3725 + r];
+            net.n79_reflexes_control_right_hand_index_finger_distal_correction_in[r]
+                += net.lp3_x[3739 + r];
         }
-        net.n72_reflexes_control_right_hand_index_finger_distal_correction_out = net
-            .n72_reflexes_control_right_hand_index_finger_distal_correction_in;
+        net.n79_reflexes_control_right_hand_index_finger_distal_correction_out = net
+            .n79_reflexes_control_right_hand_index_finger_distal_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n72_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+                net.n79_reflexes_control_right_hand_index_finger_distal_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
+                    .c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
     {
-        net.n71_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        net.n78_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n71_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[3724 + r];
+            net.n78_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net.lp3_x[3738 + r];
         }
         for r in 0..1 {
-            net.n71_reflexes_control_right_hand_index_finger_distal_y_in[r]
+            net.n78_reflexes_control_right_hand_index_finger_distal_y_in[r]
                 += net
-                    .c175_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
+                    .c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
         }
-        net.n71_reflexes_control_right_hand_index_finger_distal_y_out = net
-            .n71_reflexes_control_right_hand_index_finger_distal_y_in;
+        net.n78_reflexes_control_right_hand_index_finger_distal_y_out = net
+            .n78_reflexes_control_right_hand_index_finger_distal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_control_right_hand_index_finger_distal_y_out[r]
+                net.n78_reflexes_control_right_hand_index_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[10 + r] = acc[r];
             }
@@ -6029,296 +6679,296 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
     {
-        net.n73_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        net.n80_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n73_reflexes_target_right_hand_index_finger_distal_in[i],
+            net.n80_reflexes_target_right_hand_index_finger_distal_in[i],
         ));
-        net.n73_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n80_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_distal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n73_reflexes_target_right_hand_index_finger_distal_out[r]
+                net.n80_reflexes_target_right_hand_index_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3727 + r] = acc[r];
+                net.lp3_u[3741 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
     {
-        net.n74_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        net.n81_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n74_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[4137 + r];
+            net.n81_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                += net.lp3_x[4151 + r];
         }
-        net.n74_reflexes_contact_right_hand_index_finger_proximal_position_out = net
-            .n74_reflexes_contact_right_hand_index_finger_proximal_position_in;
+        net.n81_reflexes_contact_right_hand_index_finger_proximal_position_out = net
+            .n81_reflexes_contact_right_hand_index_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n74_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+                net.n81_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[3730 + r] = acc[r];
+                net.lp3_u[3744 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
     {
-        net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[4138 + r];
+            net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[4152 + r];
         }
-        net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
-            .n75_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+        net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
+            .n82_reflexes_contact_right_hand_index_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+                net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3734 + r] = acc[r];
+                net.lp5_u[2 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
     {
-        net.n76_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        net.n83_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n76_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[4139 + r];
+            net.n83_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                += net.lp3_x[4153 + r];
         }
-        net.n76_reflexes_contact_right_hand_index_finger_proximal_release_out = net
-            .n76_reflexes_contact_right_hand_index_finger_proximal_release_in;
+        net.n83_reflexes_contact_right_hand_index_finger_proximal_release_out = net
+            .n83_reflexes_contact_right_hand_index_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+                net.n83_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[3936 + r] = acc[r];
+                net.lp3_u[3950 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
     {
-        net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[4136 + r];
+            net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[4150 + r];
         }
-        net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
-            .n77_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+        net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
+            .n84_reflexes_contact_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4140 + r] = acc[r];
+                net.lp3_u[4154 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n77_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4343 + r] = acc[r];
+                net.lp3_u[4357 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
     {
-        net.n78_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        net.n85_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n78_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
+            net.n85_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
         ));
-        net.n78_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n85_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n78_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
+                net.n85_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C183_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3735 + r] = acc[r];
+                net.lp3_u[3748 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
     {
-        net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[4343 + r];
+            net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[4357 + r];
         }
-        net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
-            .n79_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+        net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
+            .n86_reflexes_gate_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n79_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+                net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[4142 + r] = acc[r];
+                net.lp3_u[4156 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
     {
-        net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[4342 + r];
+            net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                += net.lp3_x[4356 + r];
         }
-        net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
-            .n80_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+        net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
+            .n87_reflexes_gate_right_hand_index_finger_proximal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n80_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+                net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4851 + r] = acc[r];
+                net.lp3_u[4865 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
     {
-        net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
+            net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
         ));
-        net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n81_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+                net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4141 + r] = acc[r];
+                net.lp3_u[4155 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
     {
-        net.n82_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        net.n89_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n82_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[4849 + r];
+            net.n89_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                += net.lp3_x[4863 + r];
         }
-        net.n82_reflexes_control_right_hand_index_finger_proximal_target_out = net
-            .n82_reflexes_control_right_hand_index_finger_proximal_target_in;
+        net.n89_reflexes_control_right_hand_index_finger_proximal_target_out = net
+            .n89_reflexes_control_right_hand_index_finger_proximal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+                net.n89_reflexes_control_right_hand_index_finger_proximal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4345 + r] = acc[r];
+                net.lp3_u[4359 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
     {
-        net.n83_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        net.n90_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n83_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[4850 + r];
+            net.n90_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[4864 + r];
         }
-        net.n83_reflexes_control_right_hand_index_finger_proximal_effort_out = net
-            .n83_reflexes_control_right_hand_index_finger_proximal_effort_in;
+        net.n90_reflexes_control_right_hand_index_finger_proximal_effort_out = net
+            .n90_reflexes_control_right_hand_index_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+                net.n90_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4344 + r] = acc[r];
+                net.lp3_u[4358 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
     {
-        net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[4851 + r];
+            net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                += net.lp3_x[4865 + r];
         }
-        net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
-            .n84_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+        net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
+            .n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n84_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[4346 + r] = acc[r];
+                net.lp3_u[4360 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].correction (node)
     {
-        net.n86_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
+        net.n93_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
         for r in 0..1 {
-            net.n86_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
-                += net.lp3_x[4847 + r];
+            net.n93_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
+                += net.lp3_x[4861 + r];
         }
-        net.n86_reflexes_control_right_hand_index_finger_proximal_correction_out = net
-            .n86_reflexes_control_right_hand_index_finger_proximal_correction_in;
+        net.n93_reflexes_control_right_hand_index_finger_proximal_correction_out = net
+            .n93_reflexes_control_right_hand_index_finger_proximal_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n86_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
+                    .n93_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
+                    .c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
     {
-        net.n85_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        net.n92_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n85_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[4846 + r];
+            net.n92_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net.lp3_x[4860 + r];
         }
         for r in 0..1 {
-            net.n85_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+            net.n92_reflexes_control_right_hand_index_finger_proximal_y_in[r]
                 += net
-                    .c201_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
+                    .c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
         }
-        net.n85_reflexes_control_right_hand_index_finger_proximal_y_out = net
-            .n85_reflexes_control_right_hand_index_finger_proximal_y_in;
+        net.n92_reflexes_control_right_hand_index_finger_proximal_y_out = net
+            .n92_reflexes_control_right_hand_index_finger_proximal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n85_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+                net.n92_reflexes_control_right_hand_index_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[11 + r] = acc[r];
             }
@@ -6326,297 +6976,298 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
     {
-        net.n87_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        net.n94_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n87_reflexes_target_right_hand_index_finger_proximal_in[i],
+            net.n94_reflexes_target_right_hand_index_finger_proximal_in[i],
         ));
-        net.n87_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n94_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_proximal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n87_reflexes_target_right_hand_index_finger_proximal_out[r]
+                net.n94_reflexes_target_right_hand_index_finger_proximal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4849 + r] = acc[r];
+                net.lp3_u[4863 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
     {
-        net.n88_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n88_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[5259 + r];
+            net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                += net.lp3_x[5273 + r];
         }
-        net.n88_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
-            .n88_reflexes_contact_right_hand_middle_finger_proximal_position_in;
+        net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
+            .n95_reflexes_contact_right_hand_middle_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n88_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
+                    .n95_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[4852 + r] = acc[r];
+                net.lp3_u[4866 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[5260 + r];
+            net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[5274 + r];
         }
-        net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
-            .n89_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
+        net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
+            .n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n89_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
+                net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4856 + r] = acc[r];
+                net.lp5_u[3 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
     {
-        net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[5261 + r];
+            net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                += net.lp3_x[5275 + r];
         }
-        net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
-            .n90_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+        net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
+            .n97_reflexes_contact_right_hand_middle_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n90_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+                net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[5058 + r] = acc[r];
+                net.lp3_u[5072 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
     {
-        net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[5258 + r];
+            net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[5272 + r];
         }
-        net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
-            .n91_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+        net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
+            .n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5262 + r] = acc[r];
+                net.lp3_u[5276 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n91_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5465 + r] = acc[r];
+                net.lp3_u[5479 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
     {
-        net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
+            net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
         ));
-        net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n92_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
+                net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C226_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4857 + r] = acc[r];
+                net.lp3_u[4870 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
     {
-        net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[5465 + r];
+            net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[5479 + r];
         }
-        net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
-            .n93_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+        net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
+            .n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n93_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+                net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[5264 + r] = acc[r];
+                net.lp3_u[5278 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
     {
-        net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[5464 + r];
+            net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                += net.lp3_x[5478 + r];
         }
-        net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
-            .n94_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+        net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
+            .n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+                net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5973 + r] = acc[r];
+                net.lp3_u[5987 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
     {
-        net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
+            net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
         ));
-        net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n95_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+                net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5263 + r] = acc[r];
+                net.lp3_u[5277 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
     {
-        net.n96_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        net.n103_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n96_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[5971 + r];
+            net.n103_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                += net.lp3_x[5985 + r];
         }
-        net.n96_reflexes_control_right_hand_middle_finger_proximal_target_out = net
-            .n96_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        net.n103_reflexes_control_right_hand_middle_finger_proximal_target_out = net
+            .n103_reflexes_control_right_hand_middle_finger_proximal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n96_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+                net.n103_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5467 + r] = acc[r];
+                net.lp3_u[5481 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[5972 + r];
+            net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[5986 + r];
         }
-        net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
-            .n97_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
+            .n104_reflexes_control_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+                net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5466 + r] = acc[r];
+                net.lp3_u[5480 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
     {
-        net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[5973 + r];
+            net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                += net.lp3_x[5987 + r];
         }
-        net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
-            .n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+        net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
+            .n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n98_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                net
+                    .n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C241_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[5468 + r] = acc[r];
+                net.lp3_u[5482 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (node)
     {
-        net.n100_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
+        net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
         for r in 0..1 {
-            net.n100_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
-                += net.lp3_x[5969 + r];
+            net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
+                += net.lp3_x[5983 + r];
         }
-        net.n100_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
-            .n100_reflexes_control_right_hand_middle_finger_proximal_correction_in;
+        net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
+            .n107_reflexes_control_right_hand_middle_finger_proximal_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n100_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
+                    .n107_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C227_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
+                    .c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
     {
-        net.n99_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n99_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[5968 + r];
+            net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net.lp3_x[5982 + r];
         }
         for r in 0..1 {
-            net.n99_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+            net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
                 += net
-                    .c227_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
+                    .c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
         }
-        net.n99_reflexes_control_right_hand_middle_finger_proximal_y_out = net
-            .n99_reflexes_control_right_hand_middle_finger_proximal_y_in;
+        net.n106_reflexes_control_right_hand_middle_finger_proximal_y_out = net
+            .n106_reflexes_control_right_hand_middle_finger_proximal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n99_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+                net.n106_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[12 + r] = acc[r];
             }
@@ -6624,296 +7275,296 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
     {
-        net.n101_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        net.n108_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n101_reflexes_target_right_hand_middle_finger_proximal_in[i],
+            net.n108_reflexes_target_right_hand_middle_finger_proximal_in[i],
         ));
-        net.n101_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n108_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_proximal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n101_reflexes_target_right_hand_middle_finger_proximal_out[r]
+                net.n108_reflexes_target_right_hand_middle_finger_proximal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5971 + r] = acc[r];
+                net.lp3_u[5985 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
     {
-        net.n102_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        net.n109_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n102_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[6381 + r];
+            net.n109_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                += net.lp3_x[6395 + r];
         }
-        net.n102_reflexes_contact_right_hand_middle_finger_distal_position_out = net
-            .n102_reflexes_contact_right_hand_middle_finger_distal_position_in;
+        net.n109_reflexes_contact_right_hand_middle_finger_distal_position_out = net
+            .n109_reflexes_contact_right_hand_middle_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n102_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+                net.n109_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[5974 + r] = acc[r];
+                net.lp3_u[5988 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[6382 + r];
+            net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[6396 + r];
         }
-        net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
-            .n103_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+        net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
+            .n110_reflexes_contact_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n103_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+                net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5978 + r] = acc[r];
+                net.lp5_u[4 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
     {
-        net.n104_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        net.n111_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n104_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[6383 + r];
+            net.n111_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                += net.lp3_x[6397 + r];
         }
-        net.n104_reflexes_contact_right_hand_middle_finger_distal_release_out = net
-            .n104_reflexes_contact_right_hand_middle_finger_distal_release_in;
+        net.n111_reflexes_contact_right_hand_middle_finger_distal_release_out = net
+            .n111_reflexes_contact_right_hand_middle_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n104_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+                net.n111_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[6180 + r] = acc[r];
+                net.lp3_u[6194 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[6380 + r];
+            net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[6394 + r];
         }
-        net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
-            .n105_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+        net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
+            .n112_reflexes_contact_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6384 + r] = acc[r];
+                net.lp3_u[6398 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n105_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6587 + r] = acc[r];
+                net.lp3_u[6601 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
     {
-        net.n106_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        net.n113_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n106_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
+            net.n113_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
         ));
-        net.n106_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n113_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n106_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+                net.n113_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5979 + r] = acc[r];
+                net.lp3_u[5992 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[6587 + r];
+            net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[6601 + r];
         }
-        net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
-            .n107_reflexes_gate_right_hand_middle_finger_distal_contact_in;
+        net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
+            .n114_reflexes_gate_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n107_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
+                net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 200];
-            snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
             for r in 0..200 {
-                net.lp3_u[6386 + r] = acc[r];
+                net.lp3_u[6400 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (node)
     {
-        net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[6586 + r];
+            net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
+                += net.lp3_x[6600 + r];
         }
-        net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
-            .n108_reflexes_gate_right_hand_middle_finger_distal_gate_in;
+        net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
+            .n115_reflexes_gate_right_hand_middle_finger_distal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n108_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
+                net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C275_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[7095 + r] = acc[r];
+                net.lp3_u[7109 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (node)
     {
-        net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
+            net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in[i],
         ));
-        net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n109_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
+                net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C243_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6385 + r] = acc[r];
+                net.lp3_u[6399 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].target (node)
     {
-        net.n110_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        net.n117_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n110_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[7093 + r];
+            net.n117_reflexes_control_right_hand_middle_finger_distal_target_in[r]
+                += net.lp3_x[7107 + r];
         }
-        net.n110_reflexes_control_right_hand_middle_finger_distal_target_out = net
-            .n110_reflexes_control_right_hand_middle_finger_distal_target_in;
+        net.n117_reflexes_control_right_hand_middle_finger_distal_target_out = net
+            .n117_reflexes_control_right_hand_middle_finger_distal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n110_reflexes_control_right_hand_middle_finger_distal_target_out[r]
+                net.n117_reflexes_control_right_hand_middle_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C267_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6589 + r] = acc[r];
+                net.lp3_u[6603 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n111_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n111_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[7094 + r];
+            net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[7108 + r];
         }
-        net.n111_reflexes_control_right_hand_middle_finger_distal_effort_out = net
-            .n111_reflexes_control_right_hand_middle_finger_distal_effort_in;
+        net.n118_reflexes_control_right_hand_middle_finger_distal_effort_out = net
+            .n118_reflexes_control_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
+                net.n118_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6588 + r] = acc[r];
+                net.lp3_u[6602 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (node)
     {
-        net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[7095 + r];
+            net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
+                += net.lp3_x[7109 + r];
         }
-        net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
-            .n112_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
+        net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
+            .n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n112_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 500];
-            snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
             for r in 0..500 {
-                net.lp3_u[6590 + r] = acc[r];
+                net.lp3_u[6604 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].correction (node)
     {
-        net.n114_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
+        net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
         for r in 0..1 {
-            net.n114_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
-                += net.lp3_x[7091 + r];
+            net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
+                += net.lp3_x[7105 + r];
         }
-        net.n114_reflexes_control_right_hand_middle_finger_distal_correction_out = net
-            .n114_reflexes_control_right_hand_middle_finger_distal_correction_in;
+        net.n121_reflexes_control_right_hand_middle_finger_distal_correction_out = net
+            .n121_reflexes_control_right_hand_middle_finger_distal_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n114_reflexes_control_right_hand_middle_finger_distal_correction_out[r]
+                    .n121_reflexes_control_right_hand_middle_finger_distal_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C272_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
+                    .c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].y (node)
     {
-        net.n113_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        net.n120_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n113_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[7090 + r];
+            net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+                += net.lp3_x[7104 + r];
         }
         for r in 0..1 {
-            net.n113_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+            net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
                 += net
-                    .c253_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
+                    .c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
         }
-        net.n113_reflexes_control_right_hand_middle_finger_distal_y_out = net
-            .n113_reflexes_control_right_hand_middle_finger_distal_y_in;
+        net.n120_reflexes_control_right_hand_middle_finger_distal_y_out = net
+            .n120_reflexes_control_right_hand_middle_finger_distal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n113_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+                net.n120_reflexes_control_right_hand_middle_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[13 + r] = acc[r];
             }
@@ -6921,21 +7572,21 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.target[Right_Hand_Middle_Finger_Distal] (node)
     {
-        net.n115_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        net.n122_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n115_reflexes_target_right_hand_middle_finger_distal_in[i],
+            net.n122_reflexes_target_right_hand_middle_finger_distal_in[i],
         ));
-        net.n115_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n122_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_distal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n115_reflexes_target_right_hand_middle_finger_distal_out[r]
+                net.n122_reflexes_target_right_hand_middle_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[7093 + r] = acc[r];
+                net.lp3_u[7107 + r] = acc[r];
             }
         }
     }
@@ -7015,25 +7666,25 @@ fn step_body(net: &mut Network) {
             &mut net.e1_primitives_hand_cylinder_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[242 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
+            net.lp3_u[243 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[448 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
+            net.lp3_u[450 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[654 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
+            net.lp3_u[657 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[860 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
+            net.lp3_u[864 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1066 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
+            net.lp3_u[1071 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1272 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
+            net.lp3_u[1278 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1478 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
+            net.lp3_u[1485 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
         }
     }
     // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
@@ -7112,25 +7763,25 @@ fn step_body(net: &mut Network) {
             &mut net.e3_primitives_hand_pinch_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[243 + r] = net.e3_primitives_hand_pinch_state_acc[r];
+            net.lp3_u[244 + r] = net.e3_primitives_hand_pinch_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[449 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
+            net.lp3_u[451 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[655 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
+            net.lp3_u[658 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[861 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
+            net.lp3_u[865 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1067 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
+            net.lp3_u[1072 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1273 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
+            net.lp3_u[1279 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1479 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
+            net.lp3_u[1486 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
         }
     }
     // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
@@ -7209,25 +7860,25 @@ fn step_body(net: &mut Network) {
             &mut net.e5_primitives_hand_sphere_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[244 + r] = net.e5_primitives_hand_sphere_state_acc[r];
+            net.lp3_u[245 + r] = net.e5_primitives_hand_sphere_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[450 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
+            net.lp3_u[452 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[656 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
+            net.lp3_u[659 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[862 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
+            net.lp3_u[866 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1068 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
+            net.lp3_u[1073 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1274 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
+            net.lp3_u[1280 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1480 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
+            net.lp3_u[1487 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
         }
     }
     // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
@@ -7306,25 +7957,25 @@ fn step_body(net: &mut Network) {
             &mut net.e7_primitives_hand_rest_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[245 + r] = net.e7_primitives_hand_rest_state_acc[r];
+            net.lp3_u[246 + r] = net.e7_primitives_hand_rest_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[451 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
+            net.lp3_u[453 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[657 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
+            net.lp3_u[660 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[863 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
+            net.lp3_u[867 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1069 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
+            net.lp3_u[1074 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1275 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
+            net.lp3_u[1281 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1481 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
+            net.lp3_u[1488 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
         }
     }
     // primitives.finger[thumb].error (ensemble, 200 neurons)
@@ -7335,6 +7986,9 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[41 + r];
+        }
+        for r in 0..1 {
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[242 + r];
         }
         snnc_runtime::decode::encode(
             E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
@@ -7405,10 +8059,13 @@ fn step_body(net: &mut Network) {
     {
         net.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[246 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[247 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[247 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[248 + r];
+        }
+        for r in 0..1 {
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[449 + r];
         }
         snnc_runtime::decode::encode(
             E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
@@ -7419,7 +8076,7 @@ fn step_body(net: &mut Network) {
         for r in 0..200 {
             net.e10_primitives_finger_thumb_opposition_error_j[r]
                 += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r]
-                    * net.lp3_x[248 + r];
+                    * net.lp3_x[249 + r];
         }
         E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
             .step(
@@ -7467,7 +8124,7 @@ fn step_body(net: &mut Network) {
             &mut net.e11_primitives_finger_thumb_opposition_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[247 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
+            net.lp3_u[248 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[27 + r] = net
@@ -7481,10 +8138,13 @@ fn step_body(net: &mut Network) {
     {
         net.e12_primitives_finger_index_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[452 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[454 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[453 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[455 + r];
+        }
+        for r in 0..1 {
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[656 + r];
         }
         snnc_runtime::decode::encode(
             E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
@@ -7494,7 +8154,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e12_primitives_finger_index_error_j[r]
-                += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * net.lp3_x[454 + r];
+                += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * net.lp3_x[456 + r];
         }
         E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
             .step(
@@ -7542,7 +8202,7 @@ fn step_body(net: &mut Network) {
             &mut net.e13_primitives_finger_index_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[453 + r] = net.e13_primitives_finger_index_act_acc[r];
+            net.lp3_u[455 + r] = net.e13_primitives_finger_index_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[29 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
@@ -7558,10 +8218,13 @@ fn step_body(net: &mut Network) {
     {
         net.e14_primitives_finger_middle_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[658 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[661 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[659 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[662 + r];
+        }
+        for r in 0..1 {
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[863 + r];
         }
         snnc_runtime::decode::encode(
             E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
@@ -7571,7 +8234,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e14_primitives_finger_middle_error_j[r]
-                += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * net.lp3_x[660 + r];
+                += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * net.lp3_x[663 + r];
         }
         E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
             .step(
@@ -7619,7 +8282,7 @@ fn step_body(net: &mut Network) {
             &mut net.e15_primitives_finger_middle_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[659 + r] = net.e15_primitives_finger_middle_act_acc[r];
+            net.lp3_u[662 + r] = net.e15_primitives_finger_middle_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[31 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
@@ -7635,10 +8298,13 @@ fn step_body(net: &mut Network) {
     {
         net.e16_primitives_finger_ring_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[864 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[868 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[865 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[869 + r];
+        }
+        for r in 0..1 {
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[1070 + r];
         }
         snnc_runtime::decode::encode(
             E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
@@ -7648,7 +8314,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e16_primitives_finger_ring_error_j[r]
-                += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * net.lp3_x[866 + r];
+                += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * net.lp3_x[870 + r];
         }
         E16_PRIMITIVES_FINGER_RING_ERROR_LIF
             .step(
@@ -7696,7 +8362,7 @@ fn step_body(net: &mut Network) {
             &mut net.e17_primitives_finger_ring_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[865 + r] = net.e17_primitives_finger_ring_act_acc[r];
+            net.lp3_u[869 + r] = net.e17_primitives_finger_ring_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[33 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
@@ -7709,10 +8375,13 @@ fn step_body(net: &mut Network) {
     {
         net.e18_primitives_finger_pinky_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1070 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1075 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1071 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1076 + r];
+        }
+        for r in 0..1 {
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1277 + r];
         }
         snnc_runtime::decode::encode(
             E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
@@ -7722,7 +8391,7 @@ fn step_body(net: &mut Network) {
         );
         for r in 0..200 {
             net.e18_primitives_finger_pinky_error_j[r]
-                += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * net.lp3_x[1072 + r];
+                += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * net.lp3_x[1077 + r];
         }
         E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
             .step(
@@ -7770,7 +8439,7 @@ fn step_body(net: &mut Network) {
             &mut net.e19_primitives_finger_pinky_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1071 + r] = net.e19_primitives_finger_pinky_act_acc[r];
+            net.lp3_u[1076 + r] = net.e19_primitives_finger_pinky_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[35 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
@@ -7783,10 +8452,13 @@ fn step_body(net: &mut Network) {
     {
         net.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1276 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1282 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1277 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1283 + r];
+        }
+        for r in 0..1 {
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1484 + r];
         }
         snnc_runtime::decode::encode(
             E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
@@ -7797,7 +8469,7 @@ fn step_body(net: &mut Network) {
         for r in 0..200 {
             net.e20_primitives_finger_finger_spread_error_j[r]
                 += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r]
-                    * net.lp3_x[1278 + r];
+                    * net.lp3_x[1284 + r];
         }
         E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
             .step(
@@ -7845,7 +8517,7 @@ fn step_body(net: &mut Network) {
             &mut net.e21_primitives_finger_finger_spread_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1277 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
+            net.lp3_u[1283 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[37 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
@@ -7858,16 +8530,16 @@ fn step_body(net: &mut Network) {
     {
         net.e22_reflexes_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1482 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1489 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1483 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1490 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1484 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1491 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1485 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[1492 + r];
         }
         snnc_runtime::decode::encode(
             E22_REFLEXES_OPENING_ENC,
@@ -7889,32 +8561,53 @@ fn step_body(net: &mut Network) {
             &mut net.e22_reflexes_opening_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1895 + r] = net.e22_reflexes_opening_acc[r];
+            net.lp3_u[1493 + r] = net.e22_reflexes_opening_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[3017 + r] = net.e22_reflexes_opening_acc[1 + r];
+            net.lp3_u[1494 + r] = net.e22_reflexes_opening_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[4139 + r] = net.e22_reflexes_opening_acc[2 + r];
+            net.lp3_u[1495 + r] = net.e22_reflexes_opening_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[5261 + r] = net.e22_reflexes_opening_acc[3 + r];
+            net.lp3_u[1496 + r] = net.e22_reflexes_opening_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[6383 + r] = net.e22_reflexes_opening_acc[4 + r];
+            net.lp3_u[1497 + r] = net.e22_reflexes_opening_acc[4 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1498 + r] = net.e22_reflexes_opening_acc[5 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1499 + r] = net.e22_reflexes_opening_acc[6 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[1909 + r] = net.e22_reflexes_opening_acc[7 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[3031 + r] = net.e22_reflexes_opening_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[4153 + r] = net.e22_reflexes_opening_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[5275 + r] = net.e22_reflexes_opening_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[6397 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
     {
         net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                += net.lp3_x[1486 + r];
+                += net.lp3_x[1500 + r];
         }
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
                 += net
-                    .c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+                    .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
@@ -7937,11 +8630,11 @@ fn step_body(net: &mut Network) {
             &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[1488 + r] = net
+            net.lp3_u[1502 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[1492 + r] = net
+        for r in 0..1 {
+            net.lp3_u[1505 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
         }
     }
@@ -7950,11 +8643,11 @@ fn step_body(net: &mut Network) {
         net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[1490 + r];
+                += net.lp5_x[r];
         }
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[1491 + r];
+                += net.lp3_x[1504 + r];
         }
         snnc_runtime::decode::encode(
             E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
@@ -7965,12 +8658,12 @@ fn step_body(net: &mut Network) {
         for r in 0..200 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
                 += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1492 + r];
+                    * net.lp3_x[1506 + r];
         }
         for r in 0..200 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
                 += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1692 + r];
+                    * net.lp3_x[1706 + r];
         }
         E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
             .step(
@@ -7986,929 +8679,1091 @@ fn step_body(net: &mut Network) {
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1892 + r] = net
+            net.lp3_u[1906 + r] = net
                 .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Thumb_Flexion].speed (ensemble, 100 neurons)
+    {
+        net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
+                += net.lp3_x[1505 + r];
+        }
+        snnc_runtime::decode::encode(
+            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
+            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
+            &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
+            &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
+        );
+        E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF
+            .step(
+                &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_out,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS,
+            &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
+            &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[1506 + r] = net
+                .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
     {
-        net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[1897 + r];
+            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
+                += net.lp3_x[1911 + r];
         }
         snnc_runtime::decode::encode(
-            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
-            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
-            &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_in,
-            &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
         );
         for r in 0..200 {
-            net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                += E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
-                    * net.lp3_x[1898 + r];
+            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
+                    * net.lp3_x[1912 + r];
         }
-        E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
+        E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
             .step(
-                &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_v,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_r,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_out,
-                &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+                &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out,
+                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E25_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
-            &net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-            &mut net.e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
+            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
+            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[2098 + r] = net
-                .e25_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
+            net.lp3_u[2112 + r] = net
+                .e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].xi (ensemble, 500 neurons)
     {
-        net.e26_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
+        net.e27_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
         for r in 0..1 {
-            net.e26_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[2100 + r];
+            net.e27_reflexes_control_right_hand_thumb_flexion_xi_in[r]
+                += net.lp3_x[2114 + r];
         }
         for r in 0..1 {
-            net.e26_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[2101 + r];
+            net.e27_reflexes_control_right_hand_thumb_flexion_xi_in[r]
+                += net.lp3_x[2115 + r];
         }
         snnc_runtime::decode::encode(
-            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
-            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
-            &net.e26_reflexes_control_right_hand_thumb_flexion_xi_in,
-            &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_j,
+            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
+            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
+            &net.e27_reflexes_control_right_hand_thumb_flexion_xi_in,
+            &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_j,
         );
         for r in 0..500 {
-            net.e26_reflexes_control_right_hand_thumb_flexion_xi_j[r]
-                += E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r]
-                    * net.lp3_x[2102 + r];
+            net.e27_reflexes_control_right_hand_thumb_flexion_xi_j[r]
+                += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r]
+                    * net.lp3_x[2116 + r];
         }
-        E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF
+        E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF
             .step(
-                &net.e26_reflexes_control_right_hand_thumb_flexion_xi_j,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_v,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_r,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_out,
-                &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
+                &net.e27_reflexes_control_right_hand_thumb_flexion_xi_j,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_v,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_r,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_out,
+                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
             );
         snnc_runtime::decode::spikes(
-            E26_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS,
-            &net.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
-            &mut net.e26_reflexes_control_right_hand_thumb_flexion_xi_acc,
+            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS,
+            &net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
+            &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[2602 + r] = net
-                .e26_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
+            net.lp3_u[2616 + r] = net
+                .e27_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c147_wts,
-                &net.e26_reflexes_control_right_hand_thumb_flexion_xi_spk,
+                &net.c162_wts,
+                &net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[2603 + r] = acc[r];
+                net.lp3_u[2617 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[2604 + r] = net
-                .e26_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
+            net.lp3_u[2618 + r] = net
+                .e27_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 400 neurons)
     {
-        net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[2608 + r];
+            net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                += net.lp3_x[2622 + r];
         }
         for r in 0..2 {
-            net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+            net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
                 += net
-                    .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                    .c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
-            &net.e27_reflexes_contact_right_hand_index_finger_distal_motion_in,
-            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_j,
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+            &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in,
+            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_j,
         );
-        E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
+        E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
             .step(
-                &net.e27_reflexes_contact_right_hand_index_finger_distal_motion_j,
-                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_v,
-                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_r,
-                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_out,
-                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+                &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_j,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_v,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_out,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
-            &net.e27_reflexes_contact_right_hand_index_finger_distal_motion_spk,
-            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_motion_acc,
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
+            &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[2610 + r] = net
-                .e27_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
+            net.lp3_u[2624 + r] = net
+                .e28_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[2614 + r] = net
-                .e27_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
+        for r in 0..1 {
+            net.lp3_u[2627 + r] = net
+                .e28_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].inter (ensemble, 200 neurons)
     {
-        net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[2612 + r];
+            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp5_x[1 + r];
         }
         for r in 0..1 {
-            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[2613 + r];
+            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp3_x[2626 + r];
         }
         snnc_runtime::decode::encode(
-            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
-            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
-            &net.e28_reflexes_contact_right_hand_index_finger_distal_inter_in,
-            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j,
+            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+            &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in,
+            &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j,
         );
         for r in 0..200 {
-            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[2614 + r];
+            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[2628 + r];
         }
         for r in 0..200 {
-            net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[2814 + r];
+            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[2828 + r];
         }
-        E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
+        E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
             .step(
-                &net.e28_reflexes_contact_right_hand_index_finger_distal_inter_j,
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_v,
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_r,
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_out,
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+                &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_v,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_out,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
-            &net.e28_reflexes_contact_right_hand_index_finger_distal_inter_spk,
-            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_inter_acc,
+            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
+            &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+            &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3014 + r] = net
-                .e28_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+            net.lp3_u[3028 + r] = net
+                .e29_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].speed (ensemble, 100 neurons)
+    {
+        net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
+                += net.lp3_x[2627 + r];
+        }
+        snnc_runtime::decode::encode(
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
+            &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in,
+            &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_j,
+        );
+        E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF
+            .step(
+                &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_j,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_v,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_r,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_out,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
+            &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+            &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[2628 + r] = net
+                .e30_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
     {
-        net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                += net.lp3_x[3019 + r];
+            net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
+                += net.lp3_x[3033 + r];
         }
         snnc_runtime::decode::encode(
-            E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
-            E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
-            &net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_in,
-            &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+            E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+            E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+            &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+            &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j,
         );
         for r in 0..200 {
-            net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                += E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[3020 + r];
+            net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                += E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
+                    * net.lp3_x[3034 + r];
         }
-        E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
+        E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
             .step(
-                &net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_v,
-                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_r,
-                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_out,
-                &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+                &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_v,
+                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_r,
+                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_out,
+                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E29_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
-            &net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-            &mut net.e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
+            E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
+            &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+            &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3220 + r] = net
-                .e29_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
+            net.lp3_u[3234 + r] = net
+                .e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].xi (ensemble, 500 neurons)
     {
-        net.e30_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
+        net.e32_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
         for r in 0..1 {
-            net.e30_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[3222 + r];
+            net.e32_reflexes_control_right_hand_index_finger_distal_xi_in[r]
+                += net.lp3_x[3236 + r];
         }
         for r in 0..1 {
-            net.e30_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[3223 + r];
+            net.e32_reflexes_control_right_hand_index_finger_distal_xi_in[r]
+                += net.lp3_x[3237 + r];
         }
         snnc_runtime::decode::encode(
-            E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
-            E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
-            &net.e30_reflexes_control_right_hand_index_finger_distal_xi_in,
-            &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_j,
+            E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
+            E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
+            &net.e32_reflexes_control_right_hand_index_finger_distal_xi_in,
+            &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_j,
         );
         for r in 0..500 {
-            net.e30_reflexes_control_right_hand_index_finger_distal_xi_j[r]
-                += E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
-                    * net.lp3_x[3224 + r];
+            net.e32_reflexes_control_right_hand_index_finger_distal_xi_j[r]
+                += E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
+                    * net.lp3_x[3238 + r];
         }
-        E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF
+        E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF
             .step(
-                &net.e30_reflexes_control_right_hand_index_finger_distal_xi_j,
-                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_v,
-                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_r,
-                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_out,
-                &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
+                &net.e32_reflexes_control_right_hand_index_finger_distal_xi_j,
+                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_v,
+                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_r,
+                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_out,
+                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
             );
         snnc_runtime::decode::spikes(
-            E30_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS,
-            &net.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
-            &mut net.e30_reflexes_control_right_hand_index_finger_distal_xi_acc,
+            E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS,
+            &net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
+            &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3724 + r] = net
-                .e30_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
+            net.lp3_u[3738 + r] = net
+                .e32_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c173_wts,
-                &net.e30_reflexes_control_right_hand_index_finger_distal_xi_spk,
+                &net.c189_wts,
+                &net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[3725 + r] = acc[r];
+                net.lp3_u[3739 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[3726 + r] = net
-                .e30_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
+            net.lp3_u[3740 + r] = net
+                .e32_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 400 neurons)
     {
-        net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[3730 + r];
+            net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                += net.lp3_x[3744 + r];
         }
         for r in 0..2 {
-            net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+            net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
                 += net
-                    .c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_in,
-            &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+            &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+            &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_j,
         );
-        E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
+        E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
             .step(
-                &net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_j,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_v,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+                &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v,
+                &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r,
                 &mut net
-                    .e31_reflexes_contact_right_hand_index_finger_proximal_motion_out,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+                    .e33_reflexes_contact_right_hand_index_finger_proximal_motion_out,
+                &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
-            &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+            &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[3732 + r] = net
-                .e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
+            net.lp3_u[3746 + r] = net
+                .e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[3736 + r] = net
-                .e31_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
+        for r in 0..1 {
+            net.lp3_u[3749 + r] = net
+                .e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
     {
-        net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[3734 + r];
+            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp5_x[2 + r];
         }
         for r in 0..1 {
-            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[3735 + r];
+            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp3_x[3748 + r];
         }
         snnc_runtime::decode::encode(
-            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
-            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_in,
-            &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+            E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+            E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+            &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j,
         );
         for r in 0..200 {
-            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[3736 + r];
+            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[3750 + r];
         }
         for r in 0..200 {
-            net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[3936 + r];
+            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[3950 + r];
         }
-        E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
+        E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
             .step(
-                &net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_v,
-                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_r,
-                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_out,
-                &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+                &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_v,
+                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_out,
+                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
-            &net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
-            &mut net.e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
+            E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
+            &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+            &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4136 + r] = net
-                .e32_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+            net.lp3_u[4150 + r] = net
+                .e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (ensemble, 100 neurons)
+    {
+        net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
+                += net.lp3_x[3749 + r];
+        }
+        snnc_runtime::decode::encode(
+            E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
+            E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
+            &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in,
+            &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_j,
+        );
+        E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF
+            .step(
+                &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_j,
+                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v,
+                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r,
+                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_out,
+                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+            &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[3750 + r] = net
+                .e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
     {
-        net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                += net.lp3_x[4141 + r];
+            net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
+                += net.lp3_x[4155 + r];
         }
         snnc_runtime::decode::encode(
-            E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
-            E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
-            &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+            E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+            E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+            &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
         );
         for r in 0..200 {
-            net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                += E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[4142 + r];
+            net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                += E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
+                    * net.lp3_x[4156 + r];
         }
-        E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
+        E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
             .step(
-                &net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
-                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
-                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
-                &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+                &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
+                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
+                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E33_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
-            &mut net.e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
+            E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+            &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4342 + r] = net
-                .e33_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
+            net.lp3_u[4356 + r] = net
+                .e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].xi (ensemble, 500 neurons)
     {
-        net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
+        net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
         for r in 0..1 {
-            net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                += net.lp3_x[4344 + r];
+            net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+                += net.lp3_x[4358 + r];
         }
         for r in 0..1 {
-            net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                += net.lp3_x[4345 + r];
+            net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+                += net.lp3_x[4359 + r];
         }
         snnc_runtime::decode::encode(
-            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
-            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
-            &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_in,
-            &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_j,
+            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
+            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
+            &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in,
+            &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j,
         );
         for r in 0..500 {
-            net.e34_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
-                += E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
-                    * net.lp3_x[4346 + r];
+            net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
+                += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
+                    * net.lp3_x[4360 + r];
         }
-        E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF
+        E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF
             .step(
-                &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_j,
-                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_v,
-                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_r,
-                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_out,
-                &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+                &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j,
+                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_v,
+                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_r,
+                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_out,
+                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
             );
         snnc_runtime::decode::spikes(
-            E34_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS,
-            &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
-            &mut net.e34_reflexes_control_right_hand_index_finger_proximal_xi_acc,
+            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS,
+            &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+            &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4846 + r] = net
-                .e34_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
+            net.lp3_u[4860 + r] = net
+                .e37_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c199_wts,
-                &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+                &net.c216_wts,
+                &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[4847 + r] = acc[r];
+                net.lp3_u[4861 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[4848 + r] = net
-                .e34_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
+            net.lp3_u[4862 + r] = net
+                .e37_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 400 neurons)
     {
-        net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net.lp3_x[4852 + r];
+            net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+                += net.lp3_x[4866 + r];
         }
         for r in 0..2 {
-            net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+            net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
                 += net
-                    .c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+                    .c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
-            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
-            &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+            E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+            E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+            &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+            &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
         );
-        E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
+        E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
             .step(
-                &net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
-                &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
-                &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
+                &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+                &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
+                &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
                 &mut net
-                    .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
+                    .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
                 &mut net
-                    .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+                    .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
-            &mut net.e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
+            E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+            &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[4854 + r] = net
-                .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
+            net.lp3_u[4868 + r] = net
+                .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[4858 + r] = net
-                .e35_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
+        for r in 0..1 {
+            net.lp3_u[4871 + r] = net
+                .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
                 + r];
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
     {
-        net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[4856 + r];
+            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp5_x[3 + r];
         }
         for r in 0..1 {
-            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[4857 + r];
+            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp3_x[4870 + r];
         }
         snnc_runtime::decode::encode(
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
-            &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+            &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
         );
         for r in 0..200 {
-            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[4858 + r];
+            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[4872 + r];
         }
         for r in 0..200 {
-            net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[5058 + r];
+            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                    * net.lp3_x[5072 + r];
         }
-        E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
+        E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
             .step(
-                &net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-                &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
-                &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
+                &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
                 &mut net
-                    .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
-                &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+                    .e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
+                &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
-            &net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
-            &mut net.e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
+            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
+            &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+            &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5258 + r] = net
-                .e36_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+            net.lp3_u[5272 + r] = net
+                .e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (ensemble, 100 neurons)
+    {
+        net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
+                += net.lp3_x[4871 + r];
+        }
+        snnc_runtime::decode::encode(
+            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
+            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
+            &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
+            &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
+        );
+        E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF
+            .step(
+                &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
+                &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
+                &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
+                &mut net
+                    .e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out,
+                &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+            &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[4872 + r] = net
+                .e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
     {
-        net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[5263 + r];
+            net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
+                += net.lp3_x[5277 + r];
         }
         snnc_runtime::decode::encode(
-            E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
-            E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
-            &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+            &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
         );
         for r in 0..200 {
-            net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                += E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[5264 + r];
+            net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                += E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                    * net.lp3_x[5278 + r];
         }
-        E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
+        E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
             .step(
-                &net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
-                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
-                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
-                &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+                &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
+                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E37_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
-            &mut net.e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
+            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+            &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5464 + r] = net
-                .e37_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
+            net.lp3_u[5478 + r] = net
+                .e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (ensemble, 500 neurons)
     {
-        net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
+        net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
         for r in 0..1 {
-            net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[5466 + r];
+            net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
+                += net.lp3_x[5480 + r];
         }
         for r in 0..1 {
-            net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[5467 + r];
+            net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
+                += net.lp3_x[5481 + r];
         }
         snnc_runtime::decode::encode(
-            E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
-            E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
-            &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_in,
-            &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j,
+            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
+            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
+            &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in,
+            &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j,
         );
         for r in 0..500 {
-            net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
-                += E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
-                    * net.lp3_x[5468 + r];
+            net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
+                += E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
+                    * net.lp3_x[5482 + r];
         }
-        E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF
+        E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF
             .step(
-                &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_j,
-                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_v,
-                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_r,
-                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_out,
-                &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+                &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_v,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_r,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_out,
+                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
             );
         snnc_runtime::decode::spikes(
-            E38_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS,
-            &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
-            &mut net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
+            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS,
+            &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+            &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5968 + r] = net
-                .e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
+            net.lp3_u[5982 + r] = net
+                .e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c225_wts,
-                &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+                &net.c243_wts,
+                &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[5969 + r] = acc[r];
+                net.lp3_u[5983 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[5970 + r] = net
-                .e38_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1 + r];
+            net.lp3_u[5984 + r] = net
+                .e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 500 neurons)
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 400 neurons)
     {
-        net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[5974 + r];
+            net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net.lp3_x[5988 + r];
         }
         for r in 0..2 {
-            net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+            net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
                 += net
-                    .c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                    .c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
                     .read()[r];
         }
         snnc_runtime::decode::encode(
-            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
-            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
-            &net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_in,
-            &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+            E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+            E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+            &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+            &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_j,
         );
-        E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
+        E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
             .step(
-                &net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_j,
-                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_v,
-                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_r,
-                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_out,
-                &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+                &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v,
+                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_out,
+                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
         snnc_runtime::decode::spikes(
-            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
-            &net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-            &mut net.e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
+            E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
+            &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[5976 + r] = net
-                .e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
+            net.lp3_u[5990 + r] = net
+                .e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
         }
-        for r in 0..200 {
-            net.lp3_u[5980 + r] = net
-                .e39_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
+        for r in 0..1 {
+            net.lp3_u[5993 + r] = net
+                .e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
     {
-        net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[5978 + r];
+            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp5_x[4 + r];
         }
         for r in 0..1 {
-            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[5979 + r];
+            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp3_x[5992 + r];
         }
         snnc_runtime::decode::encode(
-            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
-            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
-            &net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_in,
-            &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+            &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+            &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j,
         );
         for r in 0..200 {
-            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[5980 + r];
+            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[5994 + r];
         }
         for r in 0..200 {
-            net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[6180 + r];
+            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                    * net.lp3_x[6194 + r];
         }
-        E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
+        E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
             .step(
-                &net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_v,
-                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_r,
-                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_out,
-                &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+                &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_v,
+                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_out,
+                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
         snnc_runtime::decode::spikes(
-            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
-            &net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
-            &mut net.e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
+            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
+            &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+            &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[6380 + r] = net
-                .e40_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+            net.lp3_u[6394 + r] = net
+                .e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (ensemble, 100 neurons)
+    {
+        net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
+                += net.lp3_x[5993 + r];
+        }
+        snnc_runtime::decode::encode(
+            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
+            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
+            &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in,
+            &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_j,
+        );
+        E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF
+            .step(
+                &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_j,
+                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v,
+                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r,
+                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_out,
+                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            );
+        snnc_runtime::decode::spikes(
+            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
+            &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
+        );
+        for r in 0..200 {
+            net.lp3_u[5994 + r] = net
+                .e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (ensemble, 200 neurons)
     {
-        net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
+        net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[6385 + r];
+            net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
+                += net.lp3_x[6399 + r];
         }
         snnc_runtime::decode::encode(
-            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
-            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
-            &net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
-            &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
+            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
+            &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
+            &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
         );
         for r in 0..200 {
-            net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
-                += E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[6386 + r];
+            net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
+                += E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
+                    * net.lp3_x[6400 + r];
         }
-        E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
+        E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
             .step(
-                &net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+                &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+                &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
+                &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
+                &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
+                &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
         snnc_runtime::decode::spikes(
-            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
-            &net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
-            &mut net.e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
+            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
+            &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
+            &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[6586 + r] = net
-                .e41_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
+            net.lp3_u[6600 + r] = net
+                .e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].xi (ensemble, 500 neurons)
     {
-        net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
+        net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
         for r in 0..1 {
-            net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[6588 + r];
+            net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
+                += net.lp3_x[6602 + r];
         }
         for r in 0..1 {
-            net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[6589 + r];
+            net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
+                += net.lp3_x[6603 + r];
         }
         snnc_runtime::decode::encode(
-            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
-            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS,
-            &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_in,
-            &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_j,
+            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
+            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS,
+            &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in,
+            &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j,
         );
         for r in 0..500 {
-            net.e42_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
-                += E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
-                    * net.lp3_x[6590 + r];
+            net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
+                += E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
+                    * net.lp3_x[6604 + r];
         }
-        E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF
+        E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF
             .step(
-                &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_j,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_v,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_r,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_out,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
+                &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j,
+                &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_v,
+                &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_r,
+                &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_out,
+                &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
             );
         snnc_runtime::decode::spikes(
-            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS,
-            &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
-            &mut net.e42_reflexes_control_right_hand_middle_finger_distal_xi_acc,
+            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS,
+            &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
+            &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[7090 + r] = net
-                .e42_reflexes_control_right_hand_middle_finger_distal_xi_acc[r];
+            net.lp3_u[7104 + r] = net
+                .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c251_wts,
-                &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_spk,
+                &net.c270_wts,
+                &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[7091 + r] = acc[r];
+                net.lp3_u[7105 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[7092 + r] = net
-                .e42_reflexes_control_right_hand_middle_finger_distal_xi_acc[1 + r];
+            net.lp3_u[7106 + r] = net
+                .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[1 + r];
         }
     }
     // PES of reflexes.control[Right_Hand_Thumb_Flexion].adapt
     {
-        net.c147_err = [0.0; 1];
+        net.c162_err = [0.0; 1];
         for r in 0..1 {
-            net.c147_err[r] += net.lp3_x[2604 + r];
+            net.c162_err[r] += net.lp3_x[2618 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c147_acts,
-            &net.e26_reflexes_control_right_hand_thumb_flexion_xi_out,
+            &mut net.c162_acts,
+            &net.e27_reflexes_control_right_hand_thumb_flexion_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_thumb_flexion_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c147_delta.iter_mut().zip(&net.c147_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c147_err) {
+        for (col, a) in net.c162_delta.iter_mut().zip(&net.c162_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c162_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Index_Finger_Distal].adapt
     {
-        net.c173_err = [0.0; 1];
+        net.c189_err = [0.0; 1];
         for r in 0..1 {
-            net.c173_err[r] += net.lp3_x[3726 + r];
+            net.c189_err[r] += net.lp3_x[3740 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c173_acts,
-            &net.e30_reflexes_control_right_hand_index_finger_distal_xi_out,
+            &mut net.c189_acts,
+            &net.e32_reflexes_control_right_hand_index_finger_distal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_index_finger_distal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c173_delta.iter_mut().zip(&net.c173_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c173_err) {
+        for (col, a) in net.c189_delta.iter_mut().zip(&net.c189_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c189_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt
     {
-        net.c199_err = [0.0; 1];
+        net.c216_err = [0.0; 1];
         for r in 0..1 {
-            net.c199_err[r] += net.lp3_x[4848 + r];
+            net.c216_err[r] += net.lp3_x[4862 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c199_acts,
-            &net.e34_reflexes_control_right_hand_index_finger_proximal_xi_out,
+            &mut net.c216_acts,
+            &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_index_finger_proximal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c199_delta.iter_mut().zip(&net.c199_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c199_err) {
+        for (col, a) in net.c216_delta.iter_mut().zip(&net.c216_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c216_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt
     {
-        net.c225_err = [0.0; 1];
+        net.c243_err = [0.0; 1];
         for r in 0..1 {
-            net.c225_err[r] += net.lp3_x[5970 + r];
+            net.c243_err[r] += net.lp3_x[5984 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c225_acts,
-            &net.e38_reflexes_control_right_hand_middle_finger_proximal_xi_out,
+            &mut net.c243_acts,
+            &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_middle_finger_proximal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c225_delta.iter_mut().zip(&net.c225_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c225_err) {
+        for (col, a) in net.c243_delta.iter_mut().zip(&net.c243_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c243_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt
     {
-        net.c251_err = [0.0; 1];
+        net.c270_err = [0.0; 1];
         for r in 0..1 {
-            net.c251_err[r] += net.lp3_x[7092 + r];
+            net.c270_err[r] += net.lp3_x[7106 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c251_acts,
-            &net.e42_reflexes_control_right_hand_middle_finger_distal_xi_out,
+            &mut net.c270_acts,
+            &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_middle_finger_distal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c251_delta.iter_mut().zip(&net.c251_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c251_err) {
+        for (col, a) in net.c270_delta.iter_mut().zip(&net.c270_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c270_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
+    snnc_runtime::synapse::lowpass(
+        0.9672161004820059f64,
+        0.0327838995179941f64,
+        &mut net.lp5_x,
+        &net.lp5_u,
+    );
     snnc_runtime::synapse::lowpass(
         0.951229424500714f64,
         0.04877057549928599f64,
@@ -8939,37 +9794,167 @@ fn step_body(net: &mut Network) {
         &mut net.lp0_x,
         &net.lp0_u,
     );
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[1488 + r]);
-    net.c129_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[1502 + r]);
+    net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[2610 + r]);
-    net.c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[2624 + r]);
+    net.c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[3732 + r]);
-    net.c181_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[3746 + r]);
+    net.c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[4854 + r]);
-    net.c207_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[4868 + r]);
+    net.c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[5976 + r]);
-    net.c233_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[5990 + r]);
+    net.c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
+    // probe `contact[Right_Hand_Thumb_Flexion]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+        });
+        net.probe0_contact_right_hand_thumb_flexion = net.probe0_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe0_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Thumb_Flexion]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
+        });
+        net.probe1_correction_y_right_hand_thumb_flexion = net.probe1_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe1_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Index_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+        });
+        net.probe2_contact_right_hand_index_finger_distal = net.probe2_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe2_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Index_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n78_reflexes_control_right_hand_index_finger_distal_y_out[r]
+        });
+        net.probe3_correction_y_right_hand_index_finger_distal = net.probe3_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe3_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Index_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+        });
+        net.probe4_contact_right_hand_index_finger_proximal = net.probe4_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe4_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Index_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n92_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+        });
+        net.probe5_correction_y_right_hand_index_finger_proximal = net.probe5_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe5_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Middle_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+        });
+        net.probe6_contact_right_hand_middle_finger_proximal = net.probe6_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe6_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Middle_Finger_Proximal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n106_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+        });
+        net.probe7_correction_y_right_hand_middle_finger_proximal = net.probe7_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe7_x,
+            &raw,
+        );
+    }
+    // probe `contact[Right_Hand_Middle_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+        });
+        net.probe8_contact_right_hand_middle_finger_distal = net.probe8_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe8_x,
+            &raw,
+        );
+    }
+    // probe `correction_y[Right_Hand_Middle_Finger_Distal]`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| {
+            net.n120_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+        });
+        net.probe9_correction_y_right_hand_middle_finger_distal = net.probe9_x;
+        snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe9_x,
+            &raw,
+        );
+    }
     // probe `activation`
     {
         let raw: [F; 4] = core::array::from_fn(|r| net.inputs.activate[r]);
-        net.probe0_activation = raw;
+        net.probe10_activation = raw;
     }
     // probe `commands`
     {
         let raw: [F; 9] = core::array::from_fn(|r| net.outputs.command[r]);
-        net.probe1_commands = raw;
+        net.probe11_commands = raw;
     }
     // probe `correction`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n72_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+            net.n79_reflexes_control_right_hand_index_finger_distal_correction_out[r]
         });
-        net.probe2_correction = raw;
+        net.probe12_correction = raw;
     }
 }
 impl snnc_runtime::Model for Network {
@@ -9110,6 +10095,74 @@ impl snnc_runtime::Model for Network {
             label: Some("Right_Hand_Finger_Spread"),
         },
     ];
+    const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 0,
+            label: Some("Right_Hand_Thumb_Flexion"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 1,
+            label: Some("Right_Hand_Thumb_Opposition"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 2,
+            label: Some("Right_Hand_Index_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 3,
+            label: Some("Right_Hand_Index_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 4,
+            label: Some("Right_Hand_Middle_Finger_Distal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 5,
+            label: Some("Right_Hand_Middle_Finger_Proximal"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 6,
+            label: Some("Right_Hand_Ring_Finger"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 7,
+            label: Some("Right_Hand_Pinky"),
+        },
+        snnc_runtime::Channel {
+            input: "command",
+            size: 9,
+            index: 8,
+            label: Some("Right_Hand_Finger_Spread"),
+        },
+    ];
+    const PARAMS: &'static [&'static str] = &[
+        "effort_target[Right_Hand_Thumb_Flexion]",
+        "effort_target[Right_Hand_Index_Finger_Distal]",
+        "effort_target[Right_Hand_Index_Finger_Proximal]",
+        "effort_target[Right_Hand_Middle_Finger_Proximal]",
+        "effort_target[Right_Hand_Middle_Finger_Distal]",
+        "reflexes.control[Right_Hand_Thumb_Flexion].learning_rate",
+        "reflexes.control[Right_Hand_Index_Finger_Distal].learning_rate",
+        "reflexes.control[Right_Hand_Index_Finger_Proximal].learning_rate",
+        "reflexes.control[Right_Hand_Middle_Finger_Proximal].learning_rate",
+        "reflexes.control[Right_Hand_Middle_Finger_Distal].learning_rate",
+    ];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -9138,8 +10191,49 @@ impl snnc_runtime::Model for Network {
             _ => {}
         }
     }
+    fn set_param(&mut self, i: usize, value: f64) {
+        match i {
+            0 => self.params.effort_target_right_hand_thumb_flexion = value,
+            1 => self.params.effort_target_right_hand_index_finger_distal = value,
+            2 => self.params.effort_target_right_hand_index_finger_proximal = value,
+            3 => self.params.effort_target_right_hand_middle_finger_proximal = value,
+            4 => self.params.effort_target_right_hand_middle_finger_distal = value,
+            5 => {
+                self.params.reflexes_control_right_hand_thumb_flexion_learning_rate = value;
+            }
+            6 => {
+                self
+                    .params
+                    .reflexes_control_right_hand_index_finger_distal_learning_rate = value;
+            }
+            7 => {
+                self
+                    .params
+                    .reflexes_control_right_hand_index_finger_proximal_learning_rate = value;
+            }
+            8 => {
+                self
+                    .params
+                    .reflexes_control_right_hand_middle_finger_proximal_learning_rate = value;
+            }
+            9 => {
+                self
+                    .params
+                    .reflexes_control_right_hand_middle_finger_distal_learning_rate = value;
+            }
+            _ => {}
+        }
+    }
     fn advance(&mut self) {
         self.step();
+    }
+    fn output_values(&self, out: &mut [f64]) {
+        for (o, v) in out
+            .iter_mut()
+            .zip(core::iter::empty::<&F>().chain(self.outputs.command.iter()))
+        {
+            *o = snnc_runtime::Real::to_f64(*v);
+        }
     }
     fn probe_values(&self, out: &mut [f64]) {
         Network::probe_values(self, out)

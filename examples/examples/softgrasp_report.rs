@@ -1,0 +1,203 @@
+//! Reproduces the soft-grasping experiments of seed 001 (Sec. III) on the simulated SVH
+//! hand with the compiled controllers, prints the figures and writes plots to docs/softgrasp/:
+//!
+//!     cargo run --release -p snnc-examples --example softgrasp_report
+//!
+//! 1. free closing: each affordance's final joint values against the tables;
+//! 2. each object with its grasp: efforts held around the targets (seed 001: ±0.5);
+//! 3. the balloon: a high effort target crushes it, a low one holds it;
+//! 4. repeated grasps: time for the control error to stay within 0.05, PI and adaptive.
+
+use std::path::Path;
+use svh_sim::episode::{self, Controller, Run, Scenario};
+use svh_sim::{plot, report, Compiled, Hand};
+
+const DT: f64 = 1e-3;
+const PERIOD: f64 = 8.0;
+
+fn activation(u: f64) -> f64 {
+    (u.clamp(0.0, 1.0) * std::f64::consts::PI - std::f64::consts::FRAC_PI_2).sin() / 2.0 + 0.5
+}
+
+#[derive(serde::Deserialize)]
+struct Robot {
+    joints: Vec<RJoint>,
+}
+#[derive(serde::Deserialize)]
+struct RJoint {
+    name: String,
+    primitive: String,
+    theta_min: f64,
+    theta_max: f64,
+}
+#[derive(serde::Deserialize)]
+struct Grasps {
+    affordances: Vec<Affordance>,
+}
+#[derive(serde::Deserialize)]
+struct Affordance {
+    name: String,
+    max: std::collections::BTreeMap<String, f64>,
+}
+
+/// Final joint values of an affordance: eq. (2) of the finger primitive at the hand
+/// primitive's closed activation.
+fn table_final(robot: &Robot, a: &Affordance) -> Vec<(String, f64)> {
+    robot
+        .joints
+        .iter()
+        .map(|j| (j.name.clone(), j.theta_min + activation(a.max[&j.primitive]) * (j.theta_max - j.theta_min)))
+        .collect()
+}
+
+fn pi() -> Box<dyn Controller> {
+    Box::new(Compiled::<softgrasp::Network>::new())
+}
+
+fn adaptive() -> Box<dyn Controller> {
+    Box::new(Compiled::<softgrasp_adaptive::Network>::new())
+}
+
+fn targets(value: Option<f64>) -> Vec<(String, f64)> {
+    // Table defaults unless `value` is given (chosen for all controlled joints).
+    let defaults = [
+        ("Right_Hand_Thumb_Flexion", 3.0),
+        ("Right_Hand_Index_Finger_Distal", 2.0),
+        ("Right_Hand_Index_Finger_Proximal", 2.5),
+        ("Right_Hand_Middle_Finger_Proximal", 2.5),
+        ("Right_Hand_Middle_Finger_Distal", 2.0),
+    ];
+    defaults.iter().map(|(j, v)| (j.to_string(), value.unwrap_or(*v))).collect()
+}
+
+fn main() -> Result<(), String> {
+    let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/softgrasp");
+    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    let tables = svh_sim::table::tables_dir();
+    let robot: Robot = svh_sim::table::read(&tables.join("schunk_svh.toml")).map_err(|e| e.to_string())?;
+    let grasps: Grasps = svh_sim::table::read(&tables.join("affordances.toml")).map_err(|e| e.to_string())?;
+
+    println!("## 1. Free closing (no object): joint position at the top of the cycle vs the table");
+    println!("{:<10} {:>10} {:>12}  worst joint", "affordance", "max |err|", "mean |err|");
+    for a in &grasps.affordances {
+        let mut hand = Hand::svh(None, 1).map_err(|e| e.to_string())?;
+        let run = episode::run(pi().as_mut(), &mut hand, &Scenario::grasp(&a.name, PERIOD))?;
+        let want = table_final(&robot, a);
+        // The top of the cycle: u = 1 at 0.1 s + T/2; mean over ±0.2 s.
+        let (from, to) = (((0.1 + PERIOD / 2.0 - 0.2) / DT) as usize, ((0.1 + PERIOD / 2.0 + 0.2) / DT) as usize);
+        let mut worst = (0.0, String::new());
+        let mut sum = 0.0;
+        for (j, v) in &want {
+            let k = run.joint(j).ok_or("joint")?;
+            let got = run.samples[from..to].iter().map(|s| s.position[k]).sum::<f64>() / (to - from) as f64;
+            let e = (got - v).abs();
+            sum += e;
+            if e > worst.0 {
+                worst = (e, format!("{} ({got:.3} vs {v:.3})", j.trim_start_matches("Right_Hand_")));
+            }
+        }
+        println!("{:<10} {:>10.3} {:>12.3}  {}", a.name, worst.0, sum / want.len() as f64, worst.1);
+        if a.name == "sphere" {
+            let names: Vec<String> = want.iter().map(|w| w.0.clone()).collect();
+            let t: Vec<f64> = want.iter().map(|w| w.1).collect();
+            let panels = vec![plot::grasp_panels(&run, &names, &t).remove(0)];
+            plot::draw(&panels, DT, &out.join("free_closing_sphere.png"))?;
+        }
+    }
+
+    println!("\n## 2. Objects: effort during the hold (contact + 0.5 s .. reopening), PI controller");
+    println!(
+        "{:<12} {:<9} {:<34} {:>7} {:>7} {:>7} {:>9}",
+        "object", "grasp", "joint", "target", "mean", "max|e|", "in ±0.5"
+    );
+    for (object, grasp) in [
+        ("tennis_ball", "sphere"),
+        ("balloon", "sphere"),
+        ("bottle", "cylinder"),
+        ("pen", "pinch"),
+        ("sponge", "cylinder"),
+    ] {
+        let mut ctl = pi();
+        let mut hand = Hand::svh(Some(object), 1).map_err(|e| e.to_string())?;
+        let mut sc = Scenario::grasp(grasp, PERIOD);
+        sc.effort_targets = targets(None);
+        let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
+        hold_table(&run, &sc.effort_targets, object, grasp);
+        if object == "tennis_ball" || object == "sponge" {
+            draw(&run, &sc.effort_targets, &out.join(format!("{object}_{grasp}_pi.png")))?;
+        }
+    }
+
+    println!("\n## 3. The balloon: effort target vs crushing (sphere, PI)");
+    for target in [None, Some(1.0), Some(6.0)] {
+        let mut ctl = pi();
+        let mut hand = Hand::svh(Some("balloon"), 1).map_err(|e| e.to_string())?;
+        let mut sc = Scenario::grasp("sphere", PERIOD);
+        sc.effort_targets = targets(target);
+        let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
+        let label = target.map_or("table defaults (2-3)".to_string(), |t| format!("{t} on every joint"));
+        match run.crushed_at {
+            Some(t) => println!("target {label:<22}: burst at {t:.2} s (peak finger force {:.1} N)", run.peak_force),
+            None => println!("target {label:<22}: intact, peak finger force {:.1} N", run.peak_force),
+        }
+        if target == Some(1.0) {
+            draw(&run, &sc.effort_targets, &out.join("balloon_sphere_low_target.png"))?;
+        }
+    }
+
+    println!("\n## 4. Repeated grasps (sponge, cylinder): time from contact until the control");
+    println!("##    error (100 ms mean) stays within 0.05 until the reopening; '-' = not within the hold");
+    for (name, make) in [("PI", pi as fn() -> Box<dyn Controller>), ("adaptive", adaptive)] {
+        let mut ctl = make();
+        let mut hand = Hand::svh(Some("sponge"), 1).map_err(|e| e.to_string())?;
+        let mut sc = Scenario::repeated("cylinder", 5, PERIOD);
+        sc.effort_targets = targets(None);
+        let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
+        let mut line = format!("{name:<9}");
+        for (j, target) in &sc.effort_targets {
+            let k = run.joint(j).ok_or("joint")?;
+            let err: Vec<f64> =
+                report::moving_mean(&run.samples.iter().map(|s| target - s.effort[k]).collect::<Vec<_>>(), 100);
+            let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
+            let mut cells = Vec::new();
+            for g in 0..5 {
+                let start = (g as f64 * PERIOD / DT) as usize;
+                let end = (((g as f64 + 0.5) * PERIOD + 0.1) / DT) as usize;
+                let cell = report::first_above(&contact[..end], start, 0.5)
+                    .and_then(|c| report::settles(&err, c, end, 0.05).map(|s| format!("{:.2}", (s - c) as f64 * DT)))
+                    .unwrap_or_else(|| "-".into());
+                cells.push(cell);
+            }
+            line += &format!(" {}: {}", j.trim_start_matches("Right_Hand_"), cells.join(" "));
+            line += " |";
+        }
+        println!("{line}");
+        draw(&run, &sc.effort_targets, &out.join(format!("sponge_cylinder_5x_{}.png", name.to_lowercase())))?;
+    }
+    Ok(())
+}
+
+fn draw(run: &Run, targets: &[(String, f64)], path: &Path) -> Result<(), String> {
+    let names: Vec<String> = targets.iter().map(|t| t.0.clone()).collect();
+    let values: Vec<f64> = targets.iter().map(|t| t.1).collect();
+    plot::draw(&plot::grasp_panels(run, &names, &values), DT, path)
+}
+
+fn hold_table(run: &Run, targets: &[(String, f64)], object: &str, grasp: &str) {
+    let end = ((0.1 + PERIOD / 2.0) / DT) as usize;
+    for (j, target) in targets {
+        let Some(k) = run.joint(j) else { continue };
+        let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
+        let Some(c) = report::first_above(&contact[..end], 0, 0.5) else {
+            println!("{object:<12} {grasp:<9} {j:<34} {target:>7.2}   no contact");
+            continue;
+        };
+        let from = (c + 500).min(end);
+        let mean = report::moving_mean(&run.samples.iter().map(|s| s.effort[k]).collect::<Vec<_>>(), 100);
+        let hold = &mean[from..end];
+        let avg = hold.iter().sum::<f64>() / hold.len().max(1) as f64;
+        let maxe = report::max_abs(&hold.iter().map(|e| e - target).collect::<Vec<_>>(), 0, hold.len());
+        let inside = hold.iter().filter(|e| (*e - target).abs() <= 0.5).count() as f64 / hold.len().max(1) as f64;
+        println!("{object:<12} {grasp:<9} {j:<34} {target:>7.2} {avg:>7.2} {maxe:>7.2} {:>8.0}%", inside * 100.0);
+    }
+}

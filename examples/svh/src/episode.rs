@@ -1,0 +1,237 @@
+//! The closed loop: a grasp controller (a compiled network, or the reference simulator)
+//! reads the hand's positions and efforts, its commands drive the hand, every
+//! millisecond. Joints are matched by name, never by index.
+
+use crate::hand::Hand;
+use snnc_runtime::Model;
+
+/// A grasp controller with the soft-grasping models' interface: inputs `activate`
+/// (per affordance), `position` and `effort` (per joint), output `command` (per joint),
+/// parameters `effort_target[joint]`.
+pub trait Controller {
+    /// Step in seconds.
+    fn dt(&self) -> f64;
+    /// Row names of an input or output (`activate`, `position`, `effort`, `command`).
+    fn rows(&self, port: &str) -> Vec<String>;
+    /// Set row `row` of input `port`.
+    fn set_input(&mut self, port: &str, row: usize, value: f64);
+    /// Set a run-time parameter by its model path; false when there is none.
+    fn set_param(&mut self, path: &str, value: f64) -> bool;
+    /// Advance one step; `command` receives the `command` output.
+    fn step(&mut self, command: &mut [f64]);
+    /// Probe columns and this step's values.
+    fn probe_columns(&self) -> Vec<String>;
+    fn probe_values(&self, out: &mut [f64]);
+}
+
+/// Any compiled network (`snnc_runtime::Model`) as a controller.
+pub struct Compiled<M: Model> {
+    pub net: Box<M>,
+    outputs: Vec<f64>,
+    command: Vec<usize>,
+}
+
+impl<M: Model> Compiled<M> {
+    pub fn new() -> Compiled<M> {
+        let mut net = snnc_runtime::zeroed::boxed_zeroed::<M>();
+        net.init();
+        let command = (0..M::OUTPUT_CHANNELS.len()).filter(|&i| M::OUTPUT_CHANNELS[i].input == "command").collect();
+        Compiled { net, outputs: vec![0.0; M::OUTPUT_CHANNELS.len()], command }
+    }
+}
+
+impl<M: Model> Default for Compiled<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+fn label(c: &snnc_runtime::Channel) -> String {
+    c.label.map_or_else(|| c.index.to_string(), str::to_string)
+}
+
+impl<M: Model> Controller for Compiled<M> {
+    fn dt(&self) -> f64 {
+        M::DT
+    }
+
+    fn rows(&self, port: &str) -> Vec<String> {
+        let chans = M::INPUT_CHANNELS.iter().chain(M::OUTPUT_CHANNELS);
+        chans.filter(|c| c.input == port).map(label).collect()
+    }
+
+    fn set_input(&mut self, port: &str, row: usize, value: f64) {
+        if let Some(ch) = M::INPUT_CHANNELS.iter().position(|c| c.input == port && c.index == row) {
+            self.net.set_channel(ch, value);
+        }
+    }
+
+    fn set_param(&mut self, path: &str, value: f64) -> bool {
+        match M::PARAMS.iter().position(|p| *p == path) {
+            Some(i) => {
+                self.net.set_param(i, value);
+                true
+            }
+            None => false,
+        }
+    }
+
+    fn step(&mut self, command: &mut [f64]) {
+        self.net.advance();
+        self.net.output_values(&mut self.outputs);
+        for (c, &i) in command.iter_mut().zip(&self.command) {
+            *c = self.outputs[i];
+        }
+    }
+
+    fn probe_columns(&self) -> Vec<String> {
+        M::PROBE_COLUMNS.iter().map(|s| s.to_string()).collect()
+    }
+
+    fn probe_values(&self, out: &mut [f64]) {
+        self.net.probe_values(out);
+    }
+}
+
+/// When each affordance's activation signal is on: `(affordance, from, to)` in seconds.
+#[derive(Debug, Clone, Default)]
+pub struct Scenario {
+    pub activations: Vec<(String, f64, f64)>,
+    /// Effort targets set at the start: `(joint, value)`.
+    pub effort_targets: Vec<(String, f64)>,
+    pub duration: f64,
+}
+
+impl Scenario {
+    /// One grasp: the affordance's signal on from 0.1 s for `hold` seconds.
+    pub fn grasp(affordance: &str, duration: f64) -> Scenario {
+        Scenario { activations: vec![(affordance.to_string(), 0.1, 1.1)], effort_targets: vec![], duration }
+    }
+
+    /// `n` grasps of the same affordance, `period` seconds apart.
+    pub fn repeated(affordance: &str, n: usize, period: f64) -> Scenario {
+        let activations = (0..n).map(|k| (affordance.to_string(), 0.1 + k as f64 * period, 1.1 + k as f64 * period));
+        Scenario { activations: activations.collect(), effort_targets: vec![], duration: n as f64 * period }
+    }
+}
+
+/// One step of the loop, in the hand's joint order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    pub position: Vec<f64>,
+    pub effort: Vec<f64>,
+    pub command: Vec<f64>,
+    pub probes: Vec<f64>,
+}
+
+/// A finished run.
+#[derive(Debug, Clone)]
+pub struct Run {
+    pub joints: Vec<String>,
+    pub probe_columns: Vec<String>,
+    pub samples: Vec<Sample>,
+    pub crushed_at: Option<f64>,
+    pub peak_force: f64,
+}
+
+/// Index of each of `names` in `of`, by name.
+pub fn match_names(names: &[String], of: &[String], what: &str) -> Result<Vec<usize>, String> {
+    names.iter().map(|n| of.iter().position(|o| o == n).ok_or_else(|| format!("{what}: no joint `{n}`"))).collect()
+}
+
+/// Run `scenario` with `ctl` driving `hand`. Feedback measured after step k is the
+/// controller's input at step k+1 (one step of transport delay, as through a driver).
+pub fn run(ctl: &mut dyn Controller, hand: &mut Hand, scenario: &Scenario) -> Result<Run, String> {
+    let joints = hand.names();
+    let dt = ctl.dt();
+    let pos_map = match_names(&ctl.rows("position"), &joints, "controller input `position`")?;
+    let eff_map = match_names(&ctl.rows("effort"), &joints, "controller input `effort`")?;
+    let cmd_rows = ctl.rows("command");
+    let cmd_map = match_names(&cmd_rows, &joints, "controller output `command`")?;
+    let affordances = ctl.rows("activate");
+    let mut acts = Vec::new();
+    for (a, from, to) in &scenario.activations {
+        let i = affordances
+            .iter()
+            .position(|x| x == a)
+            .ok_or_else(|| format!("no affordance `{a}`; the controller has {}", affordances.join(", ")))?;
+        acts.push((i, *from, *to));
+    }
+    for (j, v) in &scenario.effort_targets {
+        if !ctl.set_param(&format!("effort_target[{j}]"), *v) {
+            return Err(format!("joint `{j}` has no effort target"));
+        }
+    }
+    let probe_columns = ctl.probe_columns();
+    let mut probes = vec![0.0; probe_columns.len()];
+    let mut raw = vec![0.0; cmd_rows.len()];
+    // Until the controller speaks, the driver holds the open hand.
+    let mut command: Vec<f64> = hand.joints.iter().map(|j| j.q).collect();
+    let steps = (scenario.duration / dt).round() as u64;
+    let mut samples = Vec::with_capacity(steps as usize);
+    let mut fb = hand.feedback();
+    for k in 1..=steps {
+        let t0 = (k - 1) as f64 * dt;
+        for a in 0..affordances.len() {
+            let on = acts.iter().any(|&(i, from, to)| i == a && t0 >= from && t0 < to);
+            ctl.set_input("activate", a, f64::from(u8::from(on)));
+        }
+        for (row, &j) in pos_map.iter().enumerate() {
+            ctl.set_input("position", row, fb.position[j]);
+        }
+        for (row, &j) in eff_map.iter().enumerate() {
+            ctl.set_input("effort", row, fb.effort[j]);
+        }
+        ctl.step(&mut raw);
+        for (row, &j) in cmd_map.iter().enumerate() {
+            command[j] = raw[row];
+        }
+        hand.step(&command, dt);
+        fb = hand.feedback();
+        ctl.probe_values(&mut probes);
+        samples.push(Sample {
+            t: k as f64 * dt,
+            position: fb.position.clone(),
+            effort: fb.effort.clone(),
+            command: command.clone(),
+            probes: probes.clone(),
+        });
+    }
+    Ok(Run { joints, probe_columns, samples, crushed_at: hand.crushed(), peak_force: hand.peak_force() })
+}
+
+impl Run {
+    /// The run as CSV: `t`, then per joint `position[j]`, `effort[j]`, `command[j]`, then
+    /// the probes. Values in Rust's shortest round-trip form, so the file is exact.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("t");
+        for what in ["position", "effort", "command"] {
+            for j in &self.joints {
+                s += &format!(",{what}[{j}]");
+            }
+        }
+        for p in &self.probe_columns {
+            s += &format!(",{p}");
+        }
+        s.push('\n');
+        for x in &self.samples {
+            s += &format!("{:?}", x.t);
+            for v in x.position.iter().chain(&x.effort).chain(&x.command).chain(&x.probes) {
+                s += &format!(",{v:?}");
+            }
+            s.push('\n');
+        }
+        s
+    }
+
+    /// Column `name` of a probe over time.
+    pub fn probe(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.probe_columns.iter().position(|c| c == name)?;
+        Some(self.samples.iter().map(|s| s.probes[i]).collect())
+    }
+
+    pub fn joint(&self, name: &str) -> Option<usize> {
+        self.joints.iter().position(|j| j == name)
+    }
+}

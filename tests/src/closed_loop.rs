@@ -1,0 +1,99 @@
+//! The reference simulator as a grasp controller of the simulated SVH hand, so closed-loop
+//! runs of a model can be checked against the generated crate step for step.
+
+use snnc::ir::{Model, NodeKind};
+use snnc::nef::BuiltModel;
+use snnc::sim::Simulator;
+use svh_sim::Controller;
+
+pub struct SimController<'m> {
+    model: &'m Model,
+    sim: Simulator<'m, f64>,
+    /// Per model input: its node, row labels and current values.
+    inputs: Vec<(snnc::ir::NodeId, Vec<String>, Vec<f64>)>,
+    command_probe: usize,
+    columns: Vec<String>,
+}
+
+impl<'m> SimController<'m> {
+    /// `model` must probe its `command` output raw (the soft-grasping models' `commands`).
+    pub fn new(model: &'m Model, built: &BuiltModel) -> Result<SimController<'m>, String> {
+        let inputs = model
+            .inputs()
+            .map(|(id, n)| {
+                let labels = match &n.kind {
+                    NodeKind::Input { labels: Some(l), .. } => l.clone(),
+                    _ => (0..n.size_out).map(|i| i.to_string()).collect(),
+                };
+                (id, labels, vec![0.0; n.size_out])
+            })
+            .collect();
+        let command = model.outputs().find(|(_, n)| n.path == "command").ok_or("the model has no output `command`")?;
+        let command_probe = model
+            .probes
+            .iter()
+            .position(|p| p.obj == snnc::ir::ObjRef::Node(command.0) && p.synapse == snnc::ir::Synapse::None)
+            .ok_or("the model does not probe `command` unfiltered")?;
+        let columns = snnc::sim::io::probe_columns(model).into_iter().skip(1).collect();
+        Ok(SimController { model, sim: Simulator::new(model, built), inputs, command_probe, columns })
+    }
+}
+
+impl Controller for SimController<'_> {
+    fn dt(&self) -> f64 {
+        self.model.dt
+    }
+
+    fn rows(&self, port: &str) -> Vec<String> {
+        let node = self.model.inputs().chain(self.model.outputs()).find(|(_, n)| n.path == port);
+        match node.map(|(_, n)| &n.kind) {
+            Some(NodeKind::Input { labels: Some(l), .. } | NodeKind::Output { labels: Some(l), .. }) => l.clone(),
+            Some(_) => (0..node.map_or(0, |(_, n)| n.size_out)).map(|i| i.to_string()).collect(),
+            None => vec![],
+        }
+    }
+
+    fn set_input(&mut self, port: &str, row: usize, value: f64) {
+        let model = self.model;
+        if let Some((_, _, v)) = self.inputs.iter_mut().find(|(id, _, _)| model.nodes[*id].path == port) {
+            if let Some(x) = v.get_mut(row) {
+                *x = value;
+            }
+        }
+    }
+
+    fn set_param(&mut self, path: &str, value: f64) -> bool {
+        match self.model.params.iter().find(|(_, p)| p.path == path) {
+            Some((id, _)) => {
+                self.sim.set_param(id, value);
+                true
+            }
+            None => false,
+        }
+    }
+
+    fn step(&mut self, command: &mut [f64]) {
+        for (id, _, v) in &self.inputs {
+            self.sim.set_input(*id, v);
+        }
+        self.sim.step();
+        let size = self.model.probes[self.command_probe].size;
+        let data = self.sim.probe_data(self.command_probe);
+        command.copy_from_slice(&data[data.len() - size..]);
+    }
+
+    fn probe_columns(&self) -> Vec<String> {
+        self.columns.clone()
+    }
+
+    fn probe_values(&self, out: &mut [f64]) {
+        let mut c = 0;
+        for (i, p) in self.model.probes.iter().enumerate() {
+            let data = self.sim.probe_data(i);
+            for v in &data[data.len() - p.size..] {
+                out[c] = *v;
+                c += 1;
+            }
+        }
+    }
+}

@@ -1,0 +1,87 @@
+//! Adding a grasp affordance is a table edit (seed 001's hand primitives are table rows):
+//! copy the shipped soft-grasping model and its tables, add a "tripod" row to
+//! affordances.toml, rebuild the model without touching any .snn file, and close the
+//! simulated hand with the new grasp: every joint must come to its table value.
+
+use snnc_tests::closed_loop::SimController;
+use std::path::{Path, PathBuf};
+use svh_sim::{episode, Hand, Scenario};
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let dest = to.join(e.file_name());
+        if e.file_type().unwrap().is_dir() {
+            copy_dir(&e.path(), &dest);
+        } else {
+            std::fs::copy(e.path(), dest).unwrap();
+        }
+    }
+}
+
+const TRIPOD: &str = r#"
+[[affordances]]
+name = "tripod"
+period = 8.0
+min = { thumb = 0.0, thumb_opposition = 0.6, index = 0.0, middle = 0.0, ring = 0.0, pinky = 0.0, finger_spread = 0.2 }
+max = { thumb = 0.5, thumb_opposition = 0.6, index = 0.7, middle = 0.7, ring = 0.0, pinky = 0.0, finger_spread = 0.2 }
+"#;
+
+/// eq. (1) and (2): the joint value at the closed activation `a` of its finger primitive.
+fn final_value(lo: f64, hi: f64, a: f64) -> f64 {
+    lo + ((a * std::f64::consts::PI - std::f64::consts::FRAC_PI_2).sin() / 2.0 + 0.5) * (hi - lo)
+}
+
+#[test]
+fn a_new_affordance_row_is_a_new_grasp() {
+    let dir = std::env::temp_dir().join(format!("snnc-tripod-{}", std::process::id()));
+    let models = dir.join("models");
+    copy_dir(&workspace().join("models/lib"), &models.join("lib"));
+    copy_dir(&workspace().join("models/tables"), &models.join("tables"));
+    std::fs::copy(workspace().join("models/softgrasp.snn"), models.join("softgrasp.snn")).unwrap();
+    let table = models.join("tables/affordances.toml");
+    let mut text = std::fs::read_to_string(&table).unwrap();
+    text += TRIPOD;
+    std::fs::write(&table, text).unwrap();
+
+    let (m, b, _) = snnc::Compiler::new().load(&models.join("softgrasp.snn")).unwrap();
+    let mut ctl = SimController::new(&m, &b).unwrap();
+    let mut hand = Hand::from_tables(&models.join("tables"), "schunk_svh.toml", None, 1).unwrap();
+    // The top of the cycle (u = 1) is at 0.1 s + T/2 = 4.1 s.
+    let run = episode::run(&mut ctl, &mut hand, &Scenario::grasp("tripod", 4.3)).unwrap();
+
+    let want = [
+        ("Right_Hand_Thumb_Flexion", final_value(0.1, 0.9, 0.5)),
+        ("Right_Hand_Thumb_Opposition", final_value(0.25, 0.9, 0.6)),
+        ("Right_Hand_Index_Finger_Distal", final_value(0.1, 1.33, 0.7)),
+        ("Right_Hand_Index_Finger_Proximal", final_value(0.1, 0.8, 0.7)),
+        ("Right_Hand_Middle_Finger_Distal", final_value(0.1, 1.33, 0.7)),
+        ("Right_Hand_Middle_Finger_Proximal", final_value(0.1, 0.8, 0.7)),
+        ("Right_Hand_Ring_Finger", final_value(0.1, 0.9, 0.0)),
+        ("Right_Hand_Pinky", final_value(0.1, 0.9, 0.0)),
+        ("Right_Hand_Finger_Spread", final_value(0.2, 0.5, 0.2)),
+    ];
+    let window = &run.samples[3900..4300];
+    let mut report = String::new();
+    let mut worst: f64 = 0.0;
+    for (j, v) in want {
+        let k = run.joint(j).unwrap();
+        let got = window.iter().map(|s| s.position[k]).sum::<f64>() / window.len() as f64;
+        worst = worst.max((got - v).abs());
+        report += &format!("\n  {j}: {got:.3} (table {v:.3})");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+    // The shipped grasps close to within 0.08-0.20 rad of their table values (worst joint,
+    // docs/softgrasp.md); the new one must do as well.
+    assert!(worst < 0.25, "tripod closes off its table values by {worst:.3} rad:{report}");
+    // And the grasp is the tripod's, not another one's: the ring finger stays open while
+    // the index closes.
+    let (ring, index) =
+        (run.joint("Right_Hand_Ring_Finger").unwrap(), run.joint("Right_Hand_Index_Finger_Distal").unwrap());
+    assert!(window[0].position[index] > 0.6 && window[0].position[ring] < 0.2, "{report}");
+}
