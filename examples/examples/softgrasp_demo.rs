@@ -35,7 +35,7 @@ struct Args {
     /// Number of grasps (one activation per affordance period).
     #[arg(long, default_value_t = 1)]
     grasps: usize,
-    /// Seconds per grasp (default: the affordance's period, 8 s).
+    /// Seconds per grasp (the shipped affordances' period is 8 s).
     #[arg(long, default_value_t = 8.0)]
     period: f64,
     /// Effort target for every controlled joint (default: the table's per joint).

@@ -103,7 +103,8 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// One grasp: the affordance's signal on from 0.1 s for `hold` seconds.
+    /// One grasp: the affordance's signal on from 0.1 s to 1.1 s (a rising edge starts
+    /// one cycle of its oscillator), run for `duration` seconds.
     pub fn grasp(affordance: &str, duration: f64) -> Scenario {
         Scenario { activations: vec![(affordance.to_string(), 0.1, 1.1)], effort_targets: vec![], duration }
     }
