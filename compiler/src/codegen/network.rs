@@ -1204,24 +1204,29 @@ impl<'a, F: Emit> Gen<'a, F> {
             let v = super::pool::float_lit(p.default, "f64");
             quote!(#id: #v,)
         });
-        // Channels for the replay tool.
+        // Channels of inputs and outputs (`snnc_runtime::Channel`), for tools that drive
+        // any model by name: replay, the closed loop, ROS.
+        let channel_items = |n: &ir::Node| -> Vec<TokenStream> {
+            let labels = match &n.kind {
+                NodeKind::Input { labels, .. } | NodeKind::Output { labels, .. } => labels.as_ref(),
+                _ => None,
+            };
+            (0..n.size_out)
+                .map(|k| {
+                    let (name, size, index) = (&n.path, lit(n.size_out), lit(k));
+                    let label = match labels.and_then(|l| l.get(k)) {
+                        Some(l) => quote!(Some(#l)),
+                        None => quote!(None),
+                    };
+                    quote!(snnc_runtime::Channel { input: #name, size: #size, index: #index, label: #label })
+                })
+                .collect()
+        };
         let mut channels = Vec::new();
         let mut set_arms = Vec::new();
         let mut start = 0usize;
         for (id, n) in m.inputs() {
-            let labels = match &n.kind {
-                NodeKind::Input { labels, .. } => labels.clone(),
-                _ => None,
-            };
-            for k in 0..n.size_out {
-                let (input, size, index) = (&n.path, lit(n.size_out), lit(k));
-                let label = match labels.as_ref().and_then(|l| l.get(k)) {
-                    Some(l) => quote!(Some(#l)),
-                    None => quote!(None),
-                };
-                channels
-                    .push(quote!(snnc_runtime::Channel { input: #input, size: #size, index: #index, label: #label }));
-            }
+            channels.extend(channel_items(n));
             let f = format_ident!("{}", io_field(m, id));
             let (s, e) = (lit(start), lit(start + n.size_out));
             set_arms.push(quote! {
@@ -1234,19 +1239,7 @@ impl<'a, F: Emit> Gen<'a, F> {
         let mut out_channels = Vec::new();
         let mut out_values = Vec::new();
         for (id, n) in m.outputs() {
-            let labels = match &n.kind {
-                NodeKind::Output { labels, .. } => labels.clone(),
-                _ => None,
-            };
-            for k in 0..n.size_out {
-                let (output, size, index) = (&n.path, lit(n.size_out), lit(k));
-                let label = match labels.as_ref().and_then(|l| l.get(k)) {
-                    Some(l) => quote!(Some(#l)),
-                    None => quote!(None),
-                };
-                out_channels
-                    .push(quote!(snnc_runtime::Channel { input: #output, size: #size, index: #index, label: #label }));
-            }
+            out_channels.extend(channel_items(n));
             let f = format_ident!("{}", io_field(m, id));
             out_values.push(quote!(self.outputs.#f.iter()));
         }
