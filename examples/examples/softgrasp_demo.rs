@@ -7,10 +7,21 @@
 //! and writes a plot of positions, efforts, contact signals and control error.
 
 use clap::{Parser, ValueEnum};
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use svh_sim::episode::{self, Controller, Run, Scenario};
 use svh_sim::{plot, report, Compiled, Hand};
+
+/// `println!` that ends the program quietly when stdout is closed (`… | head`) instead of
+/// panicking.
+macro_rules! say {
+    ($($t:tt)*) => {
+        if writeln!(std::io::stdout(), $($t)*).is_err() {
+            std::process::exit(0)
+        }
+    };
+}
 
 #[derive(Clone, Copy, ValueEnum, PartialEq, Debug)]
 enum Variant {
@@ -52,14 +63,6 @@ struct Args {
     csv: Option<PathBuf>,
 }
 
-/// Effort-controlled joints and their targets: the controller's `effort_target` params.
-fn controlled(joints: &[String], args: &Args, defaults: &[(String, f64)]) -> Vec<(String, f64)> {
-    joints
-        .iter()
-        .filter_map(|j| defaults.iter().find(|d| &d.0 == j).map(|d| (j.clone(), args.effort_target.unwrap_or(d.1))))
-        .collect()
-}
-
 fn main() -> ExitCode {
     let args = Args::parse();
     match demo(&args) {
@@ -74,18 +77,19 @@ fn main() -> ExitCode {
 fn demo(args: &Args) -> Result<(), String> {
     let object = (args.object != "none").then_some(args.object.as_str());
     let mut hand = Hand::svh(object, args.seed).map_err(|e| e.to_string())?;
-    let (mut ctl, defaults): (Box<dyn Controller>, Vec<(String, f64)>) = match args.controller {
-        Variant::Pi => (Box::new(Compiled::<softgrasp::Network>::new()), pi_targets()),
-        Variant::Adaptive => (Box::new(Compiled::<softgrasp_adaptive::Network>::new()), adaptive_targets()),
+    let mut ctl: Box<dyn Controller> = match args.controller {
+        Variant::Pi => Box::new(Compiled::<softgrasp::Network>::new()),
+        Variant::Adaptive => Box::new(Compiled::<softgrasp_adaptive::Network>::new()),
     };
-    let joints = hand.names();
-    let targets = controlled(&joints, args, &defaults);
+    // The effort-controlled joints and their targets (pi_gains.toml, or --effort-target).
+    let defaults = svh_sim::table::effort_targets(&svh_sim::table::tables_dir()).map_err(|e| e.to_string())?;
+    let targets: Vec<(String, f64)> = defaults.into_iter().map(|(j, v)| (j, args.effort_target.unwrap_or(v))).collect();
     let mut scenario = Scenario::repeated(&args.grasp, args.grasps.max(1), args.period);
     scenario.effort_targets = targets.clone();
     let wall = std::time::Instant::now();
     let run = episode::run(ctl.as_mut(), &mut hand, &scenario)?;
     let secs = wall.elapsed().as_secs_f64();
-    println!(
+    say!(
         "{} grasp(s) of `{}` on `{}` with the {:?} controller: {} steps in {secs:.2} s ({:.0} µs/step incl. hand)",
         args.grasps.max(1),
         args.grasp,
@@ -99,57 +103,31 @@ fn demo(args: &Args) -> Result<(), String> {
     let values: Vec<f64> = targets.iter().map(|t| t.1).collect();
     let panels = plot::grasp_panels(&run, &names, &values);
     plot::draw(&panels, 1e-3, &args.plot)?;
-    println!("plot: {}", args.plot.display());
+    say!("plot: {}", args.plot.display());
     if let Some(p) = &args.csv {
         std::fs::write(p, run.to_csv()).map_err(|e| format!("{}: {e}", p.display()))?;
-        println!("samples: {}", p.display());
+        say!("samples: {}", p.display());
     }
     Ok(())
 }
 
-fn params_of<M: snnc_runtime::Model>(defaults: &[(&str, f64)]) -> Vec<(String, f64)> {
-    M::PARAMS
-        .iter()
-        .filter_map(|p| {
-            let j = p.strip_prefix("effort_target[")?.strip_suffix(']')?;
-            let v = defaults.iter().find(|d| d.0 == j).map_or(f64::NAN, |d| d.1);
-            Some((j.to_string(), v))
-        })
-        .collect()
-}
-
-fn pi_targets() -> Vec<(String, f64)> {
-    let p = softgrasp::Params::DEFAULT;
-    params_of::<softgrasp::Network>(&[
-        ("Right_Hand_Thumb_Flexion", p.effort_target_right_hand_thumb_flexion),
-        ("Right_Hand_Index_Finger_Distal", p.effort_target_right_hand_index_finger_distal),
-        ("Right_Hand_Index_Finger_Proximal", p.effort_target_right_hand_index_finger_proximal),
-        ("Right_Hand_Middle_Finger_Proximal", p.effort_target_right_hand_middle_finger_proximal),
-        ("Right_Hand_Middle_Finger_Distal", p.effort_target_right_hand_middle_finger_distal),
-    ])
-}
-
-fn adaptive_targets() -> Vec<(String, f64)> {
-    let p = softgrasp_adaptive::Params::DEFAULT;
-    params_of::<softgrasp_adaptive::Network>(&[
-        ("Right_Hand_Thumb_Flexion", p.effort_target_right_hand_thumb_flexion),
-        ("Right_Hand_Index_Finger_Distal", p.effort_target_right_hand_index_finger_distal),
-        ("Right_Hand_Index_Finger_Proximal", p.effort_target_right_hand_index_finger_proximal),
-        ("Right_Hand_Middle_Finger_Proximal", p.effort_target_right_hand_middle_finger_proximal),
-        ("Right_Hand_Middle_Finger_Distal", p.effort_target_right_hand_middle_finger_distal),
-    ])
-}
-
 fn summary(run: &Run, targets: &[(String, f64)], period: f64, grasps: usize) {
     let dt = 1e-3;
-    println!(
+    say!(
         "{:<34} {:>5} {:>9} {:>9} {:>9} {:>9} {:>10}",
-        "joint (per grasp)", "grasp", "contact s", "effort", "min", "max", "settle s"
+        "joint (per grasp)",
+        "grasp",
+        "contact s",
+        "effort",
+        "min",
+        "max",
+        "settle s"
     );
     for (j, target) in targets {
         let Some(k) = run.joint(j) else { continue };
         let effort: Vec<f64> = run.samples.iter().map(|s| s.effort[k]).collect();
         let err = report::moving_mean(&effort.iter().map(|e| target - e).collect::<Vec<_>>(), 100);
+        let mean = report::moving_mean(&effort, 100);
         let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
         for g in 0..grasps {
             let start = ((g as f64 * period) / dt) as usize;
@@ -157,13 +135,12 @@ fn summary(run: &Run, targets: &[(String, f64)], period: f64, grasps: usize) {
             let end = end.min(effort.len());
             match report::first_above(&contact[..end.min(contact.len())], start, 0.5) {
                 Some(c) => {
-                    let mean = report::moving_mean(&effort, 100);
                     let hold = &mean[(c + 500).min(end)..end];
                     let (lo, hi) =
                         hold.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
                     let avg = hold.iter().sum::<f64>() / hold.len().max(1) as f64;
                     let settle = report::settles(&err, c, end, 0.05).map(|i| (i - c) as f64 * dt);
-                    println!(
+                    say!(
                         "{:<34} {:>5} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>10}",
                         j,
                         g + 1,
@@ -174,12 +151,12 @@ fn summary(run: &Run, targets: &[(String, f64)], period: f64, grasps: usize) {
                         settle.map_or("-".to_string(), |s| format!("{s:.2}"))
                     );
                 }
-                None => println!("{:<34} {:>5} {:>9}", j, g + 1, "none"),
+                None => say!("{:<34} {:>5} {:>9}", j, g + 1, "none"),
             }
         }
     }
     match run.crushed_at {
-        Some(t) => println!("object crushed at {t:.2} s (peak force {:.1} N)", run.peak_force),
-        None => println!("object intact (peak finger force {:.1} N)", run.peak_force),
+        Some(t) => say!("object crushed at {t:.2} s (peak force {:.1} N)", run.peak_force),
+        None => say!("object intact (peak finger force {:.1} N)", run.peak_force),
     }
 }

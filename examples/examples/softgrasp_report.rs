@@ -8,9 +8,20 @@
 //! 3. the balloon: a high effort target crushes it, a low one holds it;
 //! 4. repeated grasps: time for the control error to stay within 0.05, PI and adaptive.
 
+use std::io::Write as _;
 use std::path::Path;
 use svh_sim::episode::{self, Controller, Run, Scenario};
 use svh_sim::{plot, report, Compiled, Hand};
+
+/// `println!` that ends the program quietly when stdout is closed (`… | head`) instead of
+/// panicking.
+macro_rules! say {
+    ($($t:tt)*) => {
+        if writeln!(std::io::stdout(), $($t)*).is_err() {
+            std::process::exit(0)
+        }
+    };
+}
 
 const DT: f64 = 1e-3;
 const PERIOD: f64 = 8.0;
@@ -58,16 +69,10 @@ fn adaptive() -> Box<dyn Controller> {
     Box::new(Compiled::<softgrasp_adaptive::Network>::new())
 }
 
-fn targets(value: Option<f64>) -> Vec<(String, f64)> {
-    // Table defaults unless `value` is given (chosen for all controlled joints).
-    let defaults = [
-        ("Right_Hand_Thumb_Flexion", 3.0),
-        ("Right_Hand_Index_Finger_Distal", 2.0),
-        ("Right_Hand_Index_Finger_Proximal", 2.5),
-        ("Right_Hand_Middle_Finger_Proximal", 2.5),
-        ("Right_Hand_Middle_Finger_Distal", 2.0),
-    ];
-    defaults.iter().map(|(j, v)| (j.to_string(), value.unwrap_or(*v))).collect()
+/// The effort-controlled joints with the table's targets (pi_gains.toml), or `value` on all.
+fn targets(value: Option<f64>) -> Result<Vec<(String, f64)>, String> {
+    let t = svh_sim::table::effort_targets(&svh_sim::table::tables_dir()).map_err(|e| e.to_string())?;
+    Ok(t.into_iter().map(|(j, v)| (j, value.unwrap_or(v))).collect())
 }
 
 fn main() -> Result<(), String> {
@@ -77,8 +82,8 @@ fn main() -> Result<(), String> {
     let robot: Robot = svh_sim::table::read(&tables.join("schunk_svh.toml")).map_err(|e| e.to_string())?;
     let grasps: Grasps = svh_sim::table::read(&tables.join("affordances.toml")).map_err(|e| e.to_string())?;
 
-    println!("## 1. Free closing (no object): joint position at the top of the cycle vs the table");
-    println!("{:<10} {:>10} {:>12}  worst joint", "affordance", "max |err|", "mean |err|");
+    say!("## 1. Free closing (no object): joint position at the top of the cycle vs the table");
+    say!("{:<10} {:>10} {:>12}  worst joint", "affordance", "max |err|", "mean |err|");
     for a in &grasps.affordances {
         let mut hand = Hand::svh(None, 1).map_err(|e| e.to_string())?;
         let run = episode::run(pi().as_mut(), &mut hand, &Scenario::grasp(&a.name, PERIOD))?;
@@ -96,7 +101,7 @@ fn main() -> Result<(), String> {
                 worst = (e, format!("{} ({got:.3} vs {v:.3})", j.trim_start_matches("Right_Hand_")));
             }
         }
-        println!("{:<10} {:>10.3} {:>12.3}  {}", a.name, worst.0, sum / want.len() as f64, worst.1);
+        say!("{:<10} {:>10.3} {:>12.3}  {}", a.name, worst.0, sum / want.len() as f64, worst.1);
         if a.name == "sphere" {
             let names: Vec<String> = want.iter().map(|w| w.0.clone()).collect();
             let t: Vec<f64> = want.iter().map(|w| w.1).collect();
@@ -105,10 +110,16 @@ fn main() -> Result<(), String> {
         }
     }
 
-    println!("\n## 2. Objects: effort during the hold (contact + 0.5 s .. reopening), PI controller");
-    println!(
+    say!("\n## 2. Objects: effort during the hold (contact + 0.5 s .. reopening), PI controller");
+    say!(
         "{:<12} {:<9} {:<34} {:>7} {:>7} {:>7} {:>9}",
-        "object", "grasp", "joint", "target", "mean", "max|e|", "in ±0.5"
+        "object",
+        "grasp",
+        "joint",
+        "target",
+        "mean",
+        "max|e|",
+        "in ±0.5"
     );
     for (object, grasp) in [
         ("tennis_ball", "sphere"),
@@ -120,7 +131,7 @@ fn main() -> Result<(), String> {
         let mut ctl = pi();
         let mut hand = Hand::svh(Some(object), 1).map_err(|e| e.to_string())?;
         let mut sc = Scenario::grasp(grasp, PERIOD);
-        sc.effort_targets = targets(None);
+        sc.effort_targets = targets(None)?;
         let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
         hold_table(&run, &sc.effort_targets, object, grasp);
         if object == "tennis_ball" || object == "sponge" {
@@ -128,30 +139,30 @@ fn main() -> Result<(), String> {
         }
     }
 
-    println!("\n## 3. The balloon: effort target vs crushing (sphere, PI)");
+    say!("\n## 3. The balloon: effort target vs crushing (sphere, PI)");
     for target in [None, Some(1.0), Some(6.0)] {
         let mut ctl = pi();
         let mut hand = Hand::svh(Some("balloon"), 1).map_err(|e| e.to_string())?;
         let mut sc = Scenario::grasp("sphere", PERIOD);
-        sc.effort_targets = targets(target);
+        sc.effort_targets = targets(target)?;
         let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
         let label = target.map_or("table defaults (2-3)".to_string(), |t| format!("{t} on every joint"));
         match run.crushed_at {
-            Some(t) => println!("target {label:<22}: burst at {t:.2} s (peak finger force {:.1} N)", run.peak_force),
-            None => println!("target {label:<22}: intact, peak finger force {:.1} N", run.peak_force),
+            Some(t) => say!("target {label:<22}: burst at {t:.2} s (peak finger force {:.1} N)", run.peak_force),
+            None => say!("target {label:<22}: intact, peak finger force {:.1} N", run.peak_force),
         }
         if target == Some(1.0) {
             draw(&run, &sc.effort_targets, &out.join("balloon_sphere_low_target.png"))?;
         }
     }
 
-    println!("\n## 4. Repeated grasps (sponge, cylinder): time from contact until the control");
-    println!("##    error (100 ms mean) stays within 0.05 until the reopening; '-' = not within the hold");
+    say!("\n## 4. Repeated grasps (sponge, cylinder): time from contact until the control");
+    say!("##    error (100 ms mean) stays within 0.05 until the reopening; '-' = not within the hold");
     for (name, make) in [("PI", pi as fn() -> Box<dyn Controller>), ("adaptive", adaptive)] {
         let mut ctl = make();
         let mut hand = Hand::svh(Some("sponge"), 1).map_err(|e| e.to_string())?;
         let mut sc = Scenario::repeated("cylinder", 5, PERIOD);
-        sc.effort_targets = targets(None);
+        sc.effort_targets = targets(None)?;
         let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
         let mut line = format!("{name:<9}");
         for (j, target) in &sc.effort_targets {
@@ -171,7 +182,7 @@ fn main() -> Result<(), String> {
             line += &format!(" {}: {}", j.trim_start_matches("Right_Hand_"), cells.join(" "));
             line += " |";
         }
-        println!("{line}");
+        say!("{line}");
         draw(&run, &sc.effort_targets, &out.join(format!("sponge_cylinder_5x_{}.png", name.to_lowercase())))?;
     }
     Ok(())
@@ -189,7 +200,7 @@ fn hold_table(run: &Run, targets: &[(String, f64)], object: &str, grasp: &str) {
         let Some(k) = run.joint(j) else { continue };
         let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
         let Some(c) = report::first_above(&contact[..end], 0, 0.5) else {
-            println!("{object:<12} {grasp:<9} {j:<34} {target:>7.2}   no contact");
+            say!("{object:<12} {grasp:<9} {j:<34} {target:>7.2}   no contact");
             continue;
         };
         let from = (c + 500).min(end);
@@ -198,6 +209,6 @@ fn hold_table(run: &Run, targets: &[(String, f64)], object: &str, grasp: &str) {
         let avg = hold.iter().sum::<f64>() / hold.len().max(1) as f64;
         let maxe = report::max_abs(&hold.iter().map(|e| e - target).collect::<Vec<_>>(), 0, hold.len());
         let inside = hold.iter().filter(|e| (*e - target).abs() <= 0.5).count() as f64 / hold.len().max(1) as f64;
-        println!("{object:<12} {grasp:<9} {j:<34} {target:>7.2} {avg:>7.2} {maxe:>7.2} {:>8.0}%", inside * 100.0);
+        say!("{object:<12} {grasp:<9} {j:<34} {target:>7.2} {avg:>7.2} {maxe:>7.2} {:>8.0}%", inside * 100.0);
     }
 }

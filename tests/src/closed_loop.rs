@@ -9,8 +9,10 @@ use svh_sim::Controller;
 pub struct SimController<'m> {
     model: &'m Model,
     sim: Simulator<'m, f64>,
-    /// Per model input: its node, row labels and current values.
-    inputs: Vec<(snnc::ir::NodeId, Vec<String>, Vec<f64>)>,
+    /// Per model input: its node and the offset of its rows in `values`.
+    inputs: Vec<(snnc::ir::NodeId, usize)>,
+    /// Every input channel's current value, inputs in model order.
+    values: Vec<f64>,
     command_probe: usize,
     columns: Vec<String>,
 }
@@ -18,16 +20,12 @@ pub struct SimController<'m> {
 impl<'m> SimController<'m> {
     /// `model` must probe its `command` output raw (the soft-grasping models' `commands`).
     pub fn new(model: &'m Model, built: &BuiltModel) -> Result<SimController<'m>, String> {
-        let inputs = model
-            .inputs()
-            .map(|(id, n)| {
-                let labels = match &n.kind {
-                    NodeKind::Input { labels: Some(l), .. } => l.clone(),
-                    _ => (0..n.size_out).map(|i| i.to_string()).collect(),
-                };
-                (id, labels, vec![0.0; n.size_out])
-            })
-            .collect();
+        let mut inputs = Vec::new();
+        let mut width = 0;
+        for (id, n) in model.inputs() {
+            inputs.push((id, width));
+            width += n.size_out;
+        }
         let command = model.outputs().find(|(_, n)| n.path == "command").ok_or("the model has no output `command`")?;
         let command_probe = model
             .probes
@@ -35,7 +33,14 @@ impl<'m> SimController<'m> {
             .position(|p| p.obj == snnc::ir::ObjRef::Node(command.0) && p.synapse == snnc::ir::Synapse::None)
             .ok_or("the model does not probe `command` unfiltered")?;
         let columns = snnc::sim::io::probe_columns(model).into_iter().skip(1).collect();
-        Ok(SimController { model, sim: Simulator::new(model, built), inputs, command_probe, columns })
+        Ok(SimController {
+            model,
+            sim: Simulator::new(model, built),
+            inputs,
+            values: vec![0.0; width],
+            command_probe,
+            columns,
+        })
     }
 }
 
@@ -53,12 +58,14 @@ impl Controller for SimController<'_> {
         }
     }
 
-    fn set_input(&mut self, port: &str, row: usize, value: f64) {
-        let model = self.model;
-        if let Some((_, _, v)) = self.inputs.iter_mut().find(|(id, _, _)| model.nodes[*id].path == port) {
-            if let Some(x) = v.get_mut(row) {
-                *x = value;
-            }
+    fn input(&self, port: &str, row: usize) -> Option<usize> {
+        let &(id, offset) = self.inputs.iter().find(|(id, _)| self.model.nodes[*id].path == port)?;
+        (row < self.model.nodes[id].size_out).then_some(offset + row)
+    }
+
+    fn set_input(&mut self, channel: usize, value: f64) {
+        if let Some(x) = self.values.get_mut(channel) {
+            *x = value;
         }
     }
 
@@ -73,8 +80,8 @@ impl Controller for SimController<'_> {
     }
 
     fn step(&mut self, command: &mut [f64]) {
-        for (id, _, v) in &self.inputs {
-            self.sim.set_input(*id, v);
+        for &(id, offset) in &self.inputs {
+            self.sim.set_input(id, &self.values[offset..offset + self.model.nodes[id].size_out]);
         }
         self.sim.step();
         let size = self.model.probes[self.command_probe].size;

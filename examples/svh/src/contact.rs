@@ -15,6 +15,8 @@ pub struct Contact {
     discs: Vec<Option<([f64; 2], f64)>>,
     /// Per finger and link: the previous penetration, for δ̇.
     depth: Vec<Vec<f64>>,
+    /// Per finger and link: the joint position (scratch, so a sub-step allocates nothing).
+    bases: Vec<Vec<[f64; 2]>>,
     pub finger_force: Vec<f64>,
     pub peak_force: f64,
     /// When the object was crushed (s since the start).
@@ -46,6 +48,7 @@ impl Contact {
             object: object.clone(),
             discs,
             depth: fingers.iter().map(|f| vec![0.0; f.links.len()]).collect(),
+            bases: fingers.iter().map(|f| vec![[0.0; 2]; f.links.len()]).collect(),
             finger_force: vec![0.0; fingers.len()],
             peak_force: 0.0,
             crushed_at: None,
@@ -53,11 +56,10 @@ impl Contact {
         })
     }
 
-    /// Torques (N·m, positive = flexing) on the actuated joints for the current posture,
-    /// advancing the contact state by `h` seconds.
-    pub fn torques(&mut self, fingers: &[FingerChain], joints: &[Joint], h: f64) -> Vec<f64> {
+    /// Load torques (N·m, positive = against flexion) on the actuated joints for the
+    /// current posture, added into `tau`; advances the contact state by `h` seconds.
+    pub fn torques(&mut self, fingers: &[FingerChain], joints: &[Joint], h: f64, tau: &mut [f64]) {
         self.time += h;
-        let mut tau = vec![0.0; joints.len()];
         let stiffness = match self.crushed_at {
             Some(_) => self.object.stiffness * self.object.crushed_stiffness,
             None => self.object.stiffness,
@@ -68,11 +70,11 @@ impl Contact {
             // Joint positions and absolute link angles along the chain.
             let mut p = [0.0, 0.0];
             let mut phi = 0.0;
-            let mut bases = Vec::with_capacity(f.links.len());
+            let bases = &mut self.bases[fi];
             for (li, &(len, j, ratio, offset)) in f.links.iter().enumerate() {
                 phi += ratio * joints[j].q + offset;
                 let d = [len * phi.cos(), len * phi.sin()];
-                bases.push(p);
+                bases[li] = p;
                 // Closest point of the link segment to the disc's centre.
                 let rel = [c[0] - p[0], c[1] - p[1]];
                 let t = ((rel[0] * d[0] + rel[1] * d[1]) / (len * len)).clamp(0.0, 1.0);
@@ -87,7 +89,7 @@ impl Contact {
                     self.finger_force[fi] += force;
                     let fv = [force * n[0] / dist, force * n[1] / dist];
                     // Moment about every joint up to this link, onto its actuated joint.
-                    for (k, b) in bases.iter().enumerate() {
+                    for (k, b) in bases[..=li].iter().enumerate() {
                         let arm = [q[0] - b[0], q[1] - b[1]];
                         let moment = arm[0] * fv[1] - arm[1] * fv[0];
                         let (_, jk, rk, _) = f.links[k];
@@ -102,6 +104,5 @@ impl Contact {
                 self.crushed_at = Some(self.time);
             }
         }
-        tau
     }
 }

@@ -13,8 +13,10 @@ pub trait Controller {
     fn dt(&self) -> f64;
     /// Row names of an input or output (`activate`, `position`, `effort`, `command`).
     fn rows(&self, port: &str) -> Vec<String>;
-    /// Set row `row` of input `port`.
-    fn set_input(&mut self, port: &str, row: usize, value: f64);
+    /// The channel of row `row` of input `port`, for `set_input` (resolved once, not per step).
+    fn input(&self, port: &str, row: usize) -> Option<usize>;
+    /// Set an input channel; it holds until set again.
+    fn set_input(&mut self, channel: usize, value: f64);
     /// Set a run-time parameter by its model path; false when there is none.
     fn set_param(&mut self, path: &str, value: f64) -> bool;
     /// Advance one step; `command` receives the `command` output.
@@ -60,10 +62,12 @@ impl<M: Model> Controller for Compiled<M> {
         chans.filter(|c| c.input == port).map(label).collect()
     }
 
-    fn set_input(&mut self, port: &str, row: usize, value: f64) {
-        if let Some(ch) = M::INPUT_CHANNELS.iter().position(|c| c.input == port && c.index == row) {
-            self.net.set_channel(ch, value);
-        }
+    fn input(&self, port: &str, row: usize) -> Option<usize> {
+        M::INPUT_CHANNELS.iter().position(|c| c.input == port && c.index == row)
+    }
+
+    fn set_input(&mut self, channel: usize, value: f64) {
+        self.net.set_channel(channel, value);
     }
 
     fn set_param(&mut self, path: &str, value: f64) -> bool {
@@ -151,6 +155,14 @@ pub fn run(ctl: &mut dyn Controller, hand: &mut Hand, scenario: &Scenario) -> Re
     let cmd_rows = ctl.rows("command");
     let cmd_map = match_names(&cmd_rows, &joints, "controller output `command`")?;
     let affordances = ctl.rows("activate");
+    let channels = |port: &str, rows: usize| -> Result<Vec<usize>, String> {
+        (0..rows)
+            .map(|r| ctl.input(port, r).ok_or_else(|| format!("controller input `{port}` has no row {r}")))
+            .collect()
+    };
+    let act_ch = channels("activate", affordances.len())?;
+    let pos_ch = channels("position", pos_map.len())?;
+    let eff_ch = channels("effort", eff_map.len())?;
     let mut acts = Vec::new();
     for (a, from, to) in &scenario.activations {
         let i = affordances
@@ -174,15 +186,15 @@ pub fn run(ctl: &mut dyn Controller, hand: &mut Hand, scenario: &Scenario) -> Re
     let mut fb = hand.feedback();
     for k in 1..=steps {
         let t0 = (k - 1) as f64 * dt;
-        for a in 0..affordances.len() {
+        for (a, &ch) in act_ch.iter().enumerate() {
             let on = acts.iter().any(|&(i, from, to)| i == a && t0 >= from && t0 < to);
-            ctl.set_input("activate", a, f64::from(u8::from(on)));
+            ctl.set_input(ch, f64::from(u8::from(on)));
         }
-        for (row, &j) in pos_map.iter().enumerate() {
-            ctl.set_input("position", row, fb.position[j]);
+        for (&ch, &j) in pos_ch.iter().zip(&pos_map) {
+            ctl.set_input(ch, fb.position[j]);
         }
-        for (row, &j) in eff_map.iter().enumerate() {
-            ctl.set_input("effort", row, fb.effort[j]);
+        for (&ch, &j) in eff_ch.iter().zip(&eff_map) {
+            ctl.set_input(ch, fb.effort[j]);
         }
         ctl.step(&mut raw);
         for (row, &j) in cmd_map.iter().enumerate() {

@@ -45,6 +45,8 @@ pub struct Hand {
     pub joints: Vec<Joint>,
     pub fingers: Vec<FingerChain>,
     pub contact: Option<Contact>,
+    /// Contact load per actuated joint (N·m), refilled every sub-step.
+    load: Vec<f64>,
     effort_per_nm: f64,
     substeps: usize,
     noise: Option<Normal<f64>>,
@@ -120,6 +122,7 @@ impl Hand {
             _ => None,
         };
         Ok(Hand {
+            load: vec![0.0; joints.len()],
             joints,
             fingers,
             contact,
@@ -167,10 +170,10 @@ impl Hand {
             j.clipped = false;
         }
         for _ in 0..self.substeps {
-            let torques = match &mut self.contact {
-                Some(c) => c.torques(&self.fingers, &self.joints, h),
-                None => vec![0.0; self.joints.len()],
-            };
+            self.load.fill(0.0);
+            if let Some(c) = &mut self.contact {
+                c.torques(&self.fingers, &self.joints, h, &mut self.load);
+            }
             for (k, j) in self.joints.iter_mut().enumerate() {
                 let target = match command.get(k) {
                     Some(c) if c.is_finite() => c.clamp(j.lower, j.upper),
@@ -183,7 +186,7 @@ impl Hand {
                 j.clipped |= demand.abs() > j.limit;
                 // Coulomb friction as a smooth sign (stiction is not modelled).
                 let friction = j.servo.viscous * j.qd + j.servo.coulomb * (j.qd / 0.02).tanh();
-                let load = torques[k] * self.effort_per_nm;
+                let load = self.load[k] * self.effort_per_nm;
                 let qdd = (j.current - friction - load) / j.servo.inertia;
                 j.qd += qdd * h;
                 j.q += j.qd * h;

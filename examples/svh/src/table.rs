@@ -170,6 +170,25 @@ pub struct Object {
     pub crushed_stiffness: f64,
 }
 
+/// `pi_gains.toml`, the part a closed loop needs: the effort-controlled joints and the
+/// default of each one's `effort_target` param (the soft-grasping models read the same rows).
+#[derive(Debug, Deserialize)]
+pub struct GainsTable {
+    pub joints: Vec<GainsJoint>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct GainsJoint {
+    pub name: String,
+    pub effort_target: f64,
+}
+
+/// The effort-controlled joints of `dir/pi_gains.toml` with their default targets.
+pub fn effort_targets(dir: &Path) -> Result<Vec<(String, f64)>, TableError> {
+    let t: GainsTable = read(&dir.join("pi_gains.toml"))?;
+    Ok(t.joints.into_iter().map(|j| (j.name, j.effort_target)).collect())
+}
+
 /// Where the shipped tables are.
 pub fn tables_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/tables")
@@ -205,6 +224,7 @@ mod tests {
         let d = tables_dir();
         read::<RobotTable>(&d.join("schunk_svh.toml")).unwrap();
         read::<SimTable>(&d.join("svh_sim.toml")).unwrap();
+        assert_eq!(effort_targets(&d).unwrap().len(), 5, "five effort-controlled joints");
         let o = read::<ObjectTable>(&d.join("objects.toml")).unwrap();
         for name in ["tennis_ball", "balloon", "bottle", "pen", "sponge"] {
             assert!(o.get(name).is_some(), "{name}");
