@@ -23,7 +23,7 @@ pub mod zeroed;
 
 /// Node functions call libm directly, as the compiler's evaluator does.
 pub use libm;
-pub use model::{Channel, Model};
+pub use model::{Channel, Model, Param, Port};
 pub use real::Real;
 pub use spikes::Spikes;
 pub use zeroed::Zeroable;

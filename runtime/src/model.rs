@@ -16,6 +16,42 @@ pub struct Channel {
     pub label: Option<&'static str>,
 }
 
+/// A run-time parameter (`param` in the model).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Param {
+    pub path: &'static str,
+    /// In SI units.
+    pub default: f64,
+    /// Declared range (`-inf`/`inf` where none was declared).
+    pub min: f64,
+    pub max: f64,
+}
+
+impl Param {
+    /// `value` limited to the declared range; `None` for NaN.
+    pub fn clamp(&self, value: f64) -> Option<f64> {
+        (!value.is_nan()).then(|| value.max(self.min).min(self.max))
+    }
+}
+
+/// A model input or output with the `key = "value"` attributes declared on it (for
+/// example `ros_topic`), so bindings such as ROS come from the model, not from code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Port {
+    pub name: &'static str,
+    pub size: usize,
+    /// Table row names of the components, when sized by a table (else empty).
+    pub labels: &'static [&'static str],
+    pub meta: &'static [(&'static str, &'static str)],
+}
+
+impl Port {
+    /// The value of attribute `key`.
+    pub fn meta(&self, key: &str) -> Option<&'static str> {
+        self.meta.iter().find(|(k, _)| *k == key).map(|(_, v)| *v)
+    }
+}
+
 pub trait Model: Zeroable {
     const NAME: &'static str;
     /// Step in seconds.
@@ -25,8 +61,12 @@ pub trait Model: Zeroable {
     const INPUT_CHANNELS: &'static [Channel];
     /// Every output component, in the order of `output_values` (`input` names the output).
     const OUTPUT_CHANNELS: &'static [Channel];
-    /// Run-time parameters (`param` paths in the model), in the order of `set_param`.
-    const PARAMS: &'static [&'static str];
+    /// Inputs and outputs with their attributes; their channels are consecutive in
+    /// `INPUT_CHANNELS` / `OUTPUT_CHANNELS`, in this order.
+    const INPUTS: &'static [Port];
+    const OUTPUTS: &'static [Port];
+    /// Run-time parameters, in the order of `set_param`.
+    const PARAMS: &'static [Param];
     /// Probe CSV columns after `t`: `name` for size 1, else `name[i]`.
     const PROBE_COLUMNS: &'static [&'static str];
     /// Back to the state after the build (parameters keep their values).
@@ -35,7 +75,8 @@ pub trait Model: Zeroable {
     fn init(&mut self);
     /// Set channel `ch` of `INPUT_CHANNELS`; it holds until set again.
     fn set_channel(&mut self, ch: usize, value: f64);
-    /// Set parameter `i` of `PARAMS`; it holds until set again (`reset` keeps it).
+    /// Set parameter `i` of `PARAMS`, limited to its range (NaN is ignored); it holds
+    /// until set again (`reset` keeps it).
     fn set_param(&mut self, i: usize, value: f64);
     /// Advance one step.
     fn advance(&mut self);

@@ -1222,6 +1222,19 @@ impl<'a, F: Emit> Gen<'a, F> {
                 })
                 .collect()
         };
+        let port_item = |n: &ir::Node| -> TokenStream {
+            let (labels, meta) = match &n.kind {
+                NodeKind::Input { labels, meta } | NodeKind::Output { labels, meta } => {
+                    (labels.as_deref().unwrap_or(&[]), &meta[..])
+                }
+                _ => (&[][..], &[][..]),
+            };
+            let (name, size) = (&n.path, lit(n.size_out));
+            let meta = meta.iter().map(|(k, v)| quote!((#k, #v)));
+            quote!(snnc_runtime::Port { name: #name, size: #size, labels: &[#(#labels),*], meta: &[#(#meta),*] })
+        };
+        let in_ports: Vec<TokenStream> = m.inputs().map(|(_, n)| port_item(n)).collect();
+        let out_ports: Vec<TokenStream> = m.outputs().map(|(_, n)| port_item(n)).collect();
         let mut channels = Vec::new();
         let mut set_arms = Vec::new();
         let mut start = 0usize;
@@ -1244,10 +1257,19 @@ impl<'a, F: Emit> Gen<'a, F> {
             out_values.push(quote!(self.outputs.#f.iter()));
         }
         let out_chain = out_values.iter().fold(quote!(core::iter::empty::<&F>()), |acc, p| quote!(#acc.chain(#p)));
-        let param_paths = m.params.values().map(|p| p.path.as_str());
+        let param_items = m.params.values().map(|p| {
+            let bound = |b: Option<f64>, inf: TokenStream| match b {
+                Some(x) => super::pool::float_lit(x, "f64"),
+                None => inf,
+            };
+            let (path, default) = (p.path.as_str(), super::pool::float_lit(p.default, "f64"));
+            let min = bound(p.min, quote!(f64::NEG_INFINITY));
+            let max = bound(p.max, quote!(f64::INFINITY));
+            quote!(snnc_runtime::Param { path: #path, default: #default, min: #min, max: #max })
+        });
         let param_arms = self.params.iter().enumerate().map(|(i, id)| {
             let i = lit(i);
-            quote!(#i => self.params.#id = value,)
+            quote!(#i => self.params.#id = v,)
         });
         let probe_cols: Vec<String> = crate::sim::io::probe_columns(m).into_iter().skip(1).collect();
         let probe_vals: Vec<TokenStream> = m
@@ -1445,7 +1467,9 @@ impl<'a, F: Emit> Gen<'a, F> {
                 const NEURONS: usize = #neurons;
                 const INPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[#(#channels),*];
                 const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[#(#out_channels),*];
-                const PARAMS: &'static [&'static str] = &[#(#param_paths),*];
+                const INPUTS: &'static [snnc_runtime::Port] = &[#(#in_ports),*];
+                const OUTPUTS: &'static [snnc_runtime::Port] = &[#(#out_ports),*];
+                const PARAMS: &'static [snnc_runtime::Param] = &[#(#param_items),*];
                 const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
                 fn reset(&mut self) { Network::reset(self) }
                 fn init(&mut self) {
@@ -1459,6 +1483,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     }
                 }
                 fn set_param(&mut self, i: usize, value: f64) {
+                    let Some(v) = Self::PARAMS.get(i).and_then(|p| p.clamp(value)) else { return };
                     match i {
                         #(#param_arms)*
                         _ => {}

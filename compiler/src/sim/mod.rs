@@ -480,8 +480,15 @@ impl<'m, F: Real> Simulator<'m, F> {
         }
     }
 
+    /// Set a parameter, limited to its declared range (NaN is ignored), as generated
+    /// crates do.
     pub fn set_param(&mut self, p: ir::ParamId, value: f64) {
-        self.params[p.index()] = value;
+        if value.is_nan() {
+            return;
+        }
+        let decl = &self.model.params[p];
+        let v = value.max(decl.min.unwrap_or(f64::NEG_INFINITY)).min(decl.max.unwrap_or(f64::INFINITY));
+        self.params[p.index()] = v;
     }
 
     /// Turn PES learning of a connection on or off (offline training turns it on).

@@ -71,7 +71,7 @@ impl<M: Model> Controller for Compiled<M> {
     }
 
     fn set_param(&mut self, path: &str, value: f64) -> bool {
-        match M::PARAMS.iter().position(|p| *p == path) {
+        match M::PARAMS.iter().position(|p| p.path == path) {
             Some(i) => {
                 self.net.set_param(i, value);
                 true

@@ -78,19 +78,19 @@ impl Hand {
                 coulomb: s.coulomb.unwrap_or(d.coulomb),
                 current_limit: d.current_limit,
             };
-            if !(servo.kp > 0.0 && servo.inertia > 0.0 && s.lower < s.upper && s.max_velocity > 0.0) {
+            if !(servo.kp > 0.0 && servo.inertia > 0.0 && r.lower < r.upper && s.max_velocity > 0.0) {
                 return Err(format!("joint `{}`: need kp > 0, inertia > 0, lower < upper, max_velocity > 0", r.name));
             }
             joints.push(Joint {
                 name: r.name.clone(),
                 servo,
                 limit: r.effort_limit.unwrap_or(d.current_limit),
-                lower: s.lower,
-                upper: s.upper,
+                lower: r.lower,
+                upper: r.upper,
                 max_velocity: s.max_velocity,
-                q: s.lower,
+                q: r.lower,
                 qd: 0.0,
-                w: s.lower,
+                w: r.lower,
                 current: 0.0,
                 clipped: false,
             });

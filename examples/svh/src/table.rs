@@ -54,6 +54,9 @@ pub struct RobotTable {
 #[derive(Debug, Deserialize)]
 pub struct RobotJoint {
     pub name: String,
+    /// Mechanical range (rad).
+    pub lower: f64,
+    pub upper: f64,
     /// The driver's current limit, when the paper gives one.
     pub effort_limit: Option<f64>,
 }
@@ -97,9 +100,6 @@ pub struct Servo {
 pub struct SimJoint {
     /// A joint of the robot table.
     pub name: String,
-    /// Mechanical range (rad).
-    pub lower: f64,
-    pub upper: f64,
     /// Fastest set-point motion (rad/s): the driver's ramp (`dwmx` × rad per tick).
     pub max_velocity: f64,
     pub kp: Option<f64>,

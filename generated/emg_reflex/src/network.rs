@@ -2619,7 +2619,54 @@ impl snnc_runtime::Model for Network {
             label: Some("Right_Hand_Pinky"),
         },
     ];
-    const PARAMS: &'static [&'static str] = &[];
+    const INPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "emg",
+            size: 8,
+            labels: &[],
+            meta: &[
+                ("ros_topic", "/myo_raw/emg"),
+                ("ros_field", "data"),
+                ("ros_type", "std_msgs/Int8MultiArray"),
+                (
+                    "description",
+                    "raw sEMG of the Myo armband's 8 channels (int8), held between its 200 Hz samples",
+                ),
+            ],
+        },
+        snnc_runtime::Port {
+            name: "label",
+            size: 5,
+            labels: &[],
+            meta: &[
+                (
+                    "description",
+                    "training labels (thumb, index, middle, ring, pinky); only the dataset replay drives them",
+                ),
+            ],
+        },
+    ];
+    const OUTPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "command",
+            size: 7,
+            labels: &[
+                "Right_Hand_Thumb_Flexion",
+                "Right_Hand_Index_Finger_Distal",
+                "Right_Hand_Index_Finger_Proximal",
+                "Right_Hand_Middle_Finger_Distal",
+                "Right_Hand_Middle_Finger_Proximal",
+                "Right_Hand_Ring_Finger",
+                "Right_Hand_Pinky",
+            ],
+            meta: &[
+                ("ros_topic", "/right_hand/joint_trajectory"),
+                ("ros_field", "positions"),
+                ("ros_type", "trajectory_msgs/JointTrajectory"),
+            ],
+        },
+    ];
+    const PARAMS: &'static [snnc_runtime::Param] = &[];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -2644,6 +2691,7 @@ impl snnc_runtime::Model for Network {
         }
     }
     fn set_param(&mut self, i: usize, value: f64) {
+        let Some(v) = Self::PARAMS.get(i).and_then(|p| p.clamp(value)) else { return };
         match i {
             _ => {}
         }

@@ -3362,7 +3362,39 @@ impl snnc_runtime::Model for Network {
             label: Some("right_arm_elbow"),
         },
     ];
-    const PARAMS: &'static [&'static str] = &[];
+    const INPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "target",
+            size: 2,
+            labels: &[],
+            meta: &[
+                ("ros_topic", "/pointing/target"),
+                ("ros_field", "data"),
+                ("ros_type", "std_msgs/Float64MultiArray"),
+                (
+                    "description",
+                    "target relative to the base target, x right and y up, 1 = one correction (25 cm)",
+                ),
+            ],
+        },
+    ];
+    const OUTPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "command",
+            size: 3,
+            labels: &[
+                "right_arm_shoulder_pitch",
+                "right_arm_shoulder_roll",
+                "right_arm_elbow",
+            ],
+            meta: &[
+                ("ros_topic", "/hollie/right_arm/joint_trajectory"),
+                ("ros_field", "positions"),
+                ("ros_type", "trajectory_msgs/JointTrajectory"),
+            ],
+        },
+    ];
+    const PARAMS: &'static [snnc_runtime::Param] = &[];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -3382,6 +3414,7 @@ impl snnc_runtime::Model for Network {
         }
     }
     fn set_param(&mut self, i: usize, value: f64) {
+        let Some(v) = Self::PARAMS.get(i).and_then(|p| p.clamp(value)) else { return };
         match i {
             _ => {}
         }

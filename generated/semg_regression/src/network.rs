@@ -1656,7 +1656,62 @@ impl snnc_runtime::Model for Network {
             label: Some("little_pip"),
         },
     ];
-    const PARAMS: &'static [&'static str] = &[];
+    const INPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "emg",
+            size: 8,
+            labels: &[],
+            meta: &[
+                ("ros_topic", "/gforce/emg"),
+                ("ros_field", "data"),
+                ("ros_type", "std_msgs/Float64MultiArray"),
+                ("description", "raw 8-channel sEMG of the gForcePro armband at 1 kHz"),
+            ],
+        },
+        snnc_runtime::Port {
+            name: "grasp",
+            size: 3,
+            labels: &["power", "tripod", "ulnar"],
+            meta: &[
+                ("ros_topic", "/semg_regression/grasp"),
+                ("ros_field", "data"),
+                ("ros_type", "std_msgs/Float64MultiArray"),
+                (
+                    "description",
+                    "one-hot: which grasp's synergy maps the closure to the joints",
+                ),
+            ],
+        },
+    ];
+    const OUTPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "command",
+            size: 15,
+            labels: &[
+                "thumb_rotation",
+                "thumb_mcp",
+                "thumb_ip",
+                "index_abduction",
+                "index_mcp",
+                "index_pip",
+                "middle_abduction",
+                "middle_mcp",
+                "middle_pip",
+                "ring_abduction",
+                "ring_mcp",
+                "ring_pip",
+                "little_abduction",
+                "little_mcp",
+                "little_pip",
+            ],
+            meta: &[
+                ("ros_topic", "/ub_hand/joint_trajectory"),
+                ("ros_field", "positions"),
+                ("ros_type", "trajectory_msgs/JointTrajectory"),
+            ],
+        },
+    ];
+    const PARAMS: &'static [snnc_runtime::Param] = &[];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
         Network::reset(self)
@@ -1681,6 +1736,7 @@ impl snnc_runtime::Model for Network {
         }
     }
     fn set_param(&mut self, i: usize, value: f64) {
+        let Some(v) = Self::PARAMS.get(i).and_then(|p| p.clamp(value)) else { return };
         match i {
             _ => {}
         }

@@ -12456,12 +12456,115 @@ impl snnc_runtime::Model for Network {
             label: Some("Right_Hand_Finger_Spread"),
         },
     ];
-    const PARAMS: &'static [&'static str] = &[
-        "effort_target[Right_Hand_Thumb_Flexion]",
-        "effort_target[Right_Hand_Index_Finger_Distal]",
-        "effort_target[Right_Hand_Index_Finger_Proximal]",
-        "effort_target[Right_Hand_Middle_Finger_Proximal]",
-        "effort_target[Right_Hand_Middle_Finger_Distal]",
+    const INPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "activate",
+            size: 4,
+            labels: &["cylinder", "pinch", "sphere", "rest"],
+            meta: &[
+                ("ros_topic", "/softgrasp/affordance"),
+                ("ros_field", "data"),
+                ("ros_type", "std_msgs/Float64MultiArray"),
+                (
+                    "description",
+                    "activation signal per hand primitive; a rising edge starts one grasp",
+                ),
+            ],
+        },
+        snnc_runtime::Port {
+            name: "position",
+            size: 9,
+            labels: &[
+                "Right_Hand_Thumb_Flexion",
+                "Right_Hand_Thumb_Opposition",
+                "Right_Hand_Index_Finger_Distal",
+                "Right_Hand_Index_Finger_Proximal",
+                "Right_Hand_Middle_Finger_Distal",
+                "Right_Hand_Middle_Finger_Proximal",
+                "Right_Hand_Ring_Finger",
+                "Right_Hand_Pinky",
+                "Right_Hand_Finger_Spread",
+            ],
+            meta: &[
+                ("ros_topic", "/joint_states"),
+                ("ros_field", "position"),
+                ("ros_type", "sensor_msgs/JointState"),
+            ],
+        },
+        snnc_runtime::Port {
+            name: "effort",
+            size: 9,
+            labels: &[
+                "Right_Hand_Thumb_Flexion",
+                "Right_Hand_Thumb_Opposition",
+                "Right_Hand_Index_Finger_Distal",
+                "Right_Hand_Index_Finger_Proximal",
+                "Right_Hand_Middle_Finger_Distal",
+                "Right_Hand_Middle_Finger_Proximal",
+                "Right_Hand_Ring_Finger",
+                "Right_Hand_Pinky",
+                "Right_Hand_Finger_Spread",
+            ],
+            meta: &[
+                ("ros_topic", "/joint_states"),
+                ("ros_field", "effort"),
+                ("ros_type", "sensor_msgs/JointState"),
+            ],
+        },
+    ];
+    const OUTPUTS: &'static [snnc_runtime::Port] = &[
+        snnc_runtime::Port {
+            name: "command",
+            size: 9,
+            labels: &[
+                "Right_Hand_Thumb_Flexion",
+                "Right_Hand_Thumb_Opposition",
+                "Right_Hand_Index_Finger_Distal",
+                "Right_Hand_Index_Finger_Proximal",
+                "Right_Hand_Middle_Finger_Distal",
+                "Right_Hand_Middle_Finger_Proximal",
+                "Right_Hand_Ring_Finger",
+                "Right_Hand_Pinky",
+                "Right_Hand_Finger_Spread",
+            ],
+            meta: &[
+                ("ros_topic", "/right_hand/joint_trajectory"),
+                ("ros_field", "positions"),
+                ("ros_type", "trajectory_msgs/JointTrajectory"),
+            ],
+        },
+    ];
+    const PARAMS: &'static [snnc_runtime::Param] = &[
+        snnc_runtime::Param {
+            path: "effort_target[Right_Hand_Thumb_Flexion]",
+            default: 3.0f64,
+            min: 0.0f64,
+            max: 6.0f64,
+        },
+        snnc_runtime::Param {
+            path: "effort_target[Right_Hand_Index_Finger_Distal]",
+            default: 2.0f64,
+            min: 0.0f64,
+            max: 4.1f64,
+        },
+        snnc_runtime::Param {
+            path: "effort_target[Right_Hand_Index_Finger_Proximal]",
+            default: 2.5f64,
+            min: 0.0f64,
+            max: 5.5f64,
+        },
+        snnc_runtime::Param {
+            path: "effort_target[Right_Hand_Middle_Finger_Proximal]",
+            default: 2.5f64,
+            min: 0.0f64,
+            max: 5.5f64,
+        },
+        snnc_runtime::Param {
+            path: "effort_target[Right_Hand_Middle_Finger_Distal]",
+            default: 2.0f64,
+            min: 0.0f64,
+            max: 4.1f64,
+        },
     ];
     const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
     fn reset(&mut self) {
@@ -12492,12 +12595,13 @@ impl snnc_runtime::Model for Network {
         }
     }
     fn set_param(&mut self, i: usize, value: f64) {
+        let Some(v) = Self::PARAMS.get(i).and_then(|p| p.clamp(value)) else { return };
         match i {
-            0 => self.params.effort_target_right_hand_thumb_flexion = value,
-            1 => self.params.effort_target_right_hand_index_finger_distal = value,
-            2 => self.params.effort_target_right_hand_index_finger_proximal = value,
-            3 => self.params.effort_target_right_hand_middle_finger_proximal = value,
-            4 => self.params.effort_target_right_hand_middle_finger_distal = value,
+            0 => self.params.effort_target_right_hand_thumb_flexion = v,
+            1 => self.params.effort_target_right_hand_index_finger_distal = v,
+            2 => self.params.effort_target_right_hand_index_finger_proximal = v,
+            3 => self.params.effort_target_right_hand_middle_finger_proximal = v,
+            4 => self.params.effort_target_right_hand_middle_finger_distal = v,
             _ => {}
         }
     }
