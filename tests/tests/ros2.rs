@@ -474,7 +474,7 @@ fn malformed_and_stale_joint_states_hold_the_last_safe_command() {
             assert_eq!(n, want, "`{what}` in\n{reports}");
         }
         // Stale: the silent phase, and the end of the run.
-        let stale = reports.lines().filter(|l| l.contains("no valid message for")).count();
+        let stale = reports.lines().filter(|l| l.contains("no valid message for") && l.contains("holding [")).count();
         assert!((1..=2).contains(&stale), "{stale} stale reports in\n{reports}");
         // Every command within the robot table's joint limits.
         let robot =

@@ -65,6 +65,19 @@ impl Condition {
     }
 }
 
+impl Condition {
+    /// What makes two reports "the same" for rate limiting: the kind, and the joint and
+    /// field where there is one (a NaN in one joint and an inf in another both count).
+    pub fn report_key(&self) -> String {
+        match self {
+            Condition::MissingJoint { joint } => format!("{} {joint}", self.kind()),
+            Condition::NonFinite { joint, field, .. } => format!("{} {joint} {field}", self.kind()),
+            Condition::LengthMismatch { field, .. } => format!("{} {field}", self.kind()),
+            _ => self.kind().to_string(),
+        }
+    }
+}
+
 impl std::fmt::Display for Condition {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {

@@ -39,7 +39,7 @@ struct Sensor {
     /// When this topic last reported each kind of event (a condition, or `valid`), and
     /// how many reports were held back since: a peer alternating good and bad messages
     /// gets a line a second, not one per message; a new kind is always reported.
-    last_report: BTreeMap<&'static str, (Instant, u64)>,
+    last_report: BTreeMap<String, (Instant, u64)>,
 }
 
 /// Reports per sensor topic at most this often.
@@ -240,7 +240,7 @@ impl<M: Model> Core<M> {
                 if let Some(c) = s.condition.take() {
                     if !matches!(c, Condition::Waiting) {
                         let text = format!("{}: valid again (was: {c})", self.plan.inputs[i].topic);
-                        self.sensor_report(i, "valid", now, text);
+                        self.sensor_report(i, "valid".into(), now, text);
                     }
                 }
             }
@@ -249,10 +249,10 @@ impl<M: Model> Core<M> {
         self.scratch = scratch;
     }
 
-    /// Report `text` for sensor topic `i`, each `kind` at most once per `REPORT_EVERY`.
-    fn sensor_report(&mut self, i: usize, kind: &'static str, now: Instant, text: String) {
+    /// Report `text` for sensor topic `i`, each `kind` (a report key) at most once per `REPORT_EVERY`.
+    fn sensor_report(&mut self, i: usize, kind: String, now: Instant, text: String) {
         let log = &mut self.sensors[i].last_report;
-        let held_back = match log.get_mut(kind) {
+        let held_back = match log.get_mut(&kind) {
             Some((at, n)) if now.saturating_duration_since(*at) < REPORT_EVERY => {
                 *n += 1;
                 return;
@@ -329,9 +329,9 @@ impl<M: Model> Core<M> {
             if sensor { "holding" } else { "previous value kept" }
         );
         if sensor {
-            if self.sensors[i].condition.as_ref().map(Condition::kind) != Some(c.kind()) {
+            if self.sensors[i].condition.as_ref().map(Condition::report_key) != Some(c.report_key()) {
                 let text = format!("{text} [{} so far]", self.counters[c.kind()]);
-                self.sensor_report(i, c.kind(), now, text);
+                self.sensor_report(i, c.report_key(), now, text);
             }
             self.sensors[i].condition = Some(c);
         } else {
@@ -556,9 +556,19 @@ mod tests {
             core.receive_joint_state(0, &state([0.1, 0.2]), t0, Time::default());
             core.receive_joint_state(0, &nan, t0, Time::default());
         }
-        let lines = |what: &str| core.reports.iter().filter(|r| r.contains(what)).count();
-        assert_eq!((lines("is NaN); holding"), lines("valid again")), (1, 1), "{:?}", core.reports);
+        let lines = |reports: &[String], what: &str| reports.iter().filter(|r| r.contains(what)).count();
+        assert_eq!(
+            (lines(&core.reports, "is NaN); holding"), lines(&core.reports, "valid again")),
+            (1, 1),
+            "{:?}",
+            core.reports
+        );
         assert_eq!(core.counters["non_finite"], 50);
+        // A different defect within the second is a new report.
+        let mut inf = state([0.1, 0.2]);
+        inf.effort[0] = f64::INFINITY;
+        core.receive_joint_state(0, &inf, t0, Time::default());
+        assert_eq!(lines(&core.reports, "effort of `R_b` is inf"), 1, "{:?}", core.reports);
     }
 
     #[test]
