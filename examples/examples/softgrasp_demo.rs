@@ -134,8 +134,12 @@ fn summary(run: &Run, targets: &[(String, f64)], period: f64, grasps: usize) {
             let end = (((g as f64 + 0.5) * period + 0.1) / dt) as usize;
             let end = end.min(effort.len());
             match report::first_above(&contact[..end.min(contact.len())], start, 0.5) {
+                Some(c) if c + 500 >= end => {
+                    // Contact too late for a hold window (0.5 s after contact until reopening).
+                    say!("{:<34} {:>5} {:>9.2} {:>9}", j, g + 1, c as f64 * dt - g as f64 * period, "no hold")
+                }
                 Some(c) => {
-                    let hold = &mean[(c + 500).min(end)..end];
+                    let hold = &mean[c + 500..end];
                     let (lo, hi) =
                         hold.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
                     let avg = hold.iter().sum::<f64>() / hold.len().max(1) as f64;
