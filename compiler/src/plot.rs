@@ -1,4 +1,5 @@
-//! Plots of probe traces: one panel per probe, one line per component, against time.
+//! Plots against time: stacked panels of named lines (`panels`), and probe traces, one
+//! panel per probe and one line per component (`probes`).
 //! Labels need a TrueType font (DejaVu Sans or Liberation Sans from the usual system
 //! paths); without one, SVG plots are drawn without labels and PNG plots are refused.
 
@@ -16,21 +17,52 @@ const FONTS: &[&str] = &[
 
 /// Plot `data[p]` (`steps × size` of probe p) to an .svg or .png file.
 pub fn probes(model: &Model, data: &[&[f64]], steps: usize, path: &Path) -> Result<(), String> {
-    let panels = model.probes.len().max(1);
-    let size = (1000, (220 * panels as u32).clamp(300, 4000));
-    let ext = path.extension().and_then(|e| e.to_str());
-    if !matches!(ext, Some("svg" | "png")) {
-        return Err("the plot file must end in .svg or .png".into());
-    }
+    let list: Vec<Panel> = model
+        .probes
+        .iter()
+        .zip(data)
+        .map(|(p, d)| Panel {
+            title: p.name.clone(),
+            lines: (0..p.size.min(24))
+                .map(|k| Line {
+                    name: format!("{}[{k}]", p.name),
+                    values: (0..steps).map(|s| d[s * p.size + k]).collect(),
+                    secondary: false,
+                })
+                .collect(),
+            legend: false,
+        })
+        .collect();
+    panels(&list, model.dt, path)
+}
+
+/// One panel: a title and named lines over time.
+pub struct Panel {
+    pub title: String,
+    pub lines: Vec<Line>,
+    /// Name the primary lines in a legend.
+    pub legend: bool,
+}
+
+/// Samples `values[i]` at time `(i + 1) · dt`.
+pub struct Line {
+    pub name: String,
+    pub values: Vec<f64>,
+    /// Drawn thin in the colour of the primary line before it (a command, a target).
+    pub secondary: bool,
+}
+
+/// Draw `panels` stacked, over `dt`-spaced samples, to an .svg or .png file.
+pub fn panels(panels: &[Panel], dt: f64, path: &Path) -> Result<(), String> {
+    let size = (1100, (240 * panels.len().max(1) as u32).clamp(300, 4000));
     let labels = register_font();
-    if ext == Some("svg") {
-        let root = SVGBackend::new(path, size).into_drawing_area();
-        draw(&root, model, data, steps, labels)
-    } else if labels {
-        let root = BitMapBackend::new(path, size).into_drawing_area();
-        draw(&root, model, data, steps, labels)
-    } else {
-        Err("PNG plots need a TrueType font (DejaVu Sans or Liberation Sans); write .svg instead".into())
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("svg") => draw(&SVGBackend::new(path, size).into_drawing_area(), panels, dt, labels),
+        Some("png") if labels => draw(&BitMapBackend::new(path, size).into_drawing_area(), panels, dt, labels),
+        Some("png") => {
+            Err("PNG plots need a TrueType font (DejaVu Sans or Liberation Sans); write .svg instead".into())
+        }
+        _ => Err(format!("{}: the plot file must end in .svg or .png", path.display())),
     }
 }
 
@@ -47,9 +79,8 @@ fn register_font() -> bool {
 
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    model: &Model,
-    data: &[&[f64]],
-    steps: usize,
+    panels: &[Panel],
+    dt: f64,
     labels: bool,
 ) -> Result<(), String>
 where
@@ -57,11 +88,16 @@ where
 {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     root.fill(&WHITE).map_err(err)?;
-    let areas = root.split_evenly((model.probes.len().max(1), 1));
-    let t_end = steps as f64 * model.dt;
-    for ((p, d), area) in model.probes.iter().zip(data).zip(&areas) {
-        let (mut lo, mut hi) = d.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
-        if !lo.is_finite() || !hi.is_finite() {
+    let areas = root.split_evenly((panels.len().max(1), 1));
+    for (p, area) in panels.iter().zip(&areas) {
+        let n = p.lines.iter().map(|l| l.values.len()).max().unwrap_or(0);
+        let (mut lo, mut hi) = p
+            .lines
+            .iter()
+            .flat_map(|l| l.values.iter())
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        if !lo.is_finite() {
             (lo, hi) = (0.0, 1.0);
         }
         if hi - lo < 1e-9 {
@@ -72,16 +108,36 @@ where
         let mut builder = ChartBuilder::on(area);
         builder.margin(8);
         if labels {
-            builder.caption(&p.name, ("sans-serif", 16)).x_label_area_size(28).y_label_area_size(52);
+            builder.caption(&p.title, ("sans-serif", 16)).x_label_area_size(28).y_label_area_size(52);
         }
-        let mut chart = builder.build_cartesian_2d(0.0..t_end.max(model.dt), (lo - pad)..(hi + pad)).map_err(err)?;
+        let t_end = (n as f64 * dt).max(dt);
+        let mut chart = builder.build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad)).map_err(err)?;
         if labels {
             chart.configure_mesh().x_desc("t [s]").light_line_style(WHITE.mix(0.0)).draw().map_err(err)?;
         }
-        for k in 0..p.size.min(24) {
-            let colour = Palette99::pick(k);
-            let points = (0..steps).map(|s| ((s + 1) as f64 * model.dt, d[s * p.size + k]));
-            chart.draw_series(LineSeries::new(points, colour.stroke_width(1))).map_err(err)?;
+        let mut colour_index = 0;
+        for (k, line) in p.lines.iter().enumerate() {
+            if !line.secondary && k > 0 {
+                colour_index += 1;
+            }
+            let colour = Palette99::pick(colour_index);
+            let style = colour.stroke_width(if line.secondary { 1 } else { 2 });
+            let points = line.values.iter().enumerate().map(|(i, &y)| ((i + 1) as f64 * dt, y));
+            let series = chart.draw_series(LineSeries::new(points, style)).map_err(err)?;
+            if labels && p.legend && !line.secondary {
+                series
+                    .label(line.name.clone())
+                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
+            }
+        }
+        if labels && p.legend {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK.mix(0.3))
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()
+                .map_err(err)?;
         }
     }
     root.present().map_err(err)?;

@@ -4,12 +4,10 @@
 //! simulated hand with the new grasp: every joint must come to its table value.
 
 use snnc_tests::closed_loop::SimController;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use svh_sim::{episode, Hand, Scenario};
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
+use snnc_tests::workspace;
 
 fn copy_dir(from: &Path, to: &Path) {
     std::fs::create_dir_all(to).unwrap();

@@ -14,9 +14,7 @@ use snnc::sim::{Real, Simulator};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
+use snnc_tests::workspace;
 
 const SHIPPED: [&str; 5] = ["softgrasp", "softgrasp_adaptive", "emg_reflex", "pointing", "semg_regression"];
 

@@ -10,9 +10,7 @@ use std::process::Command;
 
 const STEPS: u64 = 1000;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
+use snnc_tests::workspace;
 
 fn nengo_available() -> bool {
     let ok = Command::new("python3")

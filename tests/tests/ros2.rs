@@ -12,9 +12,7 @@ use std::time::{Duration, Instant};
 
 use serde_json::Value;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
+use snnc_tests::workspace;
 
 /// One DDS test at a time: they share the two cores, and timing matters.
 static SERIAL: Mutex<()> = Mutex::new(());
@@ -138,11 +136,17 @@ fn node_with(config: &Path, extra: &[&str]) -> Child {
         .unwrap()
 }
 
+/// Wait for a peer script and require it to succeed.
+fn succeeded(child: Child, secs: u64, what: &str) -> Output {
+    let out = wait(child, secs, what);
+    assert!(out.status.success(), "{what} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    out
+}
+
 /// The node's JSON summary (stdout's last line) and its reports (stderr).
 fn finished(child: Child, secs: u64, what: &str) -> (Value, String) {
-    let out = wait(child, secs, what);
+    let out = succeeded(child, secs, what);
     let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert!(out.status.success(), "{what} failed:\n{err}\n{}", String::from_utf8_lossy(&out.stdout));
     let summary = String::from_utf8_lossy(&out.stdout)
         .lines()
         .last()
@@ -378,8 +382,7 @@ fn a_fake_svh_driver_closes_the_loop_and_the_hand_grasps() {
                 out.to_str().unwrap(),
             ],
         );
-        let d = wait(driver, 60, "fake_svh.py");
-        assert!(d.status.success(), "{}", String::from_utf8_lossy(&d.stderr));
+        succeeded(driver, 60, "fake_svh.py");
         let (summary, reports) = finished(n, 60, "softgrasp_node");
         eprintln!("{reports}\n{summary}");
         let s = read_json(&out);
@@ -411,8 +414,7 @@ fn malformed_and_stale_joint_states_hold_the_last_safe_command() {
         let out = scratch("bad_peer.json");
         let n = node(&["--duration", "9.5", "--timeout-ms", "100"]);
         let peer = python("bad_peer.py", &["--out", out.to_str().unwrap()]);
-        let p = wait(peer, 60, "bad_peer.py");
-        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+        succeeded(peer, 60, "bad_peer.py");
         let (summary, reports) = finished(n, 60, "softgrasp_node");
         eprintln!("{reports}\n{summary}");
         let r = read_json(&out);
@@ -540,8 +542,7 @@ fn one_kilohertz_both_ways_without_loss() {
                 out.to_str().unwrap(),
             ],
         );
-        let p = wait(peer, 60, "flood.py");
-        assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+        succeeded(peer, 60, "flood.py");
         let (summary, reports) = finished(n, 60, "softgrasp_node");
         let f = read_json(&out);
         eprintln!("{reports}\nnode: {summary}\npeer: {f}");

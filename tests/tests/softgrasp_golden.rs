@@ -7,7 +7,6 @@
 //!     SNNC_BLESS=1 cargo test -p snnc-tests --test softgrasp_golden
 
 use snnc_tests::closed_loop::SimController;
-use std::path::{Path, PathBuf};
 use svh_sim::{episode, Compiled, Controller, Hand, Scenario};
 
 const OBJECT: &str = "balloon";
@@ -16,9 +15,7 @@ const SECONDS: f64 = 4.5;
 const SEED: u64 = 1;
 const EVERY: usize = 10;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
+use snnc_tests::workspace;
 
 fn trace(ctl: &mut dyn Controller) -> String {
     let mut hand = Hand::svh(Some(OBJECT), SEED).unwrap();

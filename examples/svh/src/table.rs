@@ -32,16 +32,10 @@ impl TableError {
 pub fn read<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, TableError> {
     let text = std::fs::read_to_string(path).map_err(|e| TableError::new(path, e.to_string()))?;
     toml::from_str(&text).map_err(|e| {
-        let at = e.span().map(|s| line_col(&text, s.start)).map(|(l, c)| format!("{l}:{c}: ")).unwrap_or_default();
+        let source = snnc::source::SourceFile::new(path.to_path_buf(), text.clone());
+        let at = e.span().map(|s| source.line_col(s.start)).map(|(l, c)| format!("{l}:{c}: ")).unwrap_or_default();
         TableError::new(path, format!("{at}{}", e.message()))
     })
-}
-
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, col)
 }
 
 /// `schunk_svh.toml`, the part the hand needs.

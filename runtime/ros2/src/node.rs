@@ -265,19 +265,21 @@ impl<M: Model> Core<M> {
     }
 
     pub fn receive_array(&mut self, i: usize, m: &Float64MultiArray) {
-        let mut scratch = std::mem::take(&mut self.scratch);
-        let result = guard::array(&self.plan.inputs[i].ports[0], m, &mut scratch);
-        match result {
-            Ok(()) => scratch.iter().for_each(|&(ch, v)| self.net.set_channel(ch, v)),
-            Err(c) => self.refuse(i, c, Instant::now()),
-        }
-        self.scratch = scratch;
+        self.receive_vector(i, |p, out| guard::array(p, m, out));
     }
 
     pub fn receive_int8(&mut self, i: usize, m: &msg::Int8MultiArray) {
+        self.receive_vector(i, |p, out| guard::int8_array(p, m, out));
+    }
+
+    /// A vector message on input topic `i`: `check` fills the channels or refuses it.
+    fn receive_vector(
+        &mut self,
+        i: usize,
+        check: impl FnOnce(&crate::binding::PortBinding, &mut Vec<(usize, f64)>) -> Result<(), Condition>,
+    ) {
         let mut scratch = std::mem::take(&mut self.scratch);
-        let result = guard::int8_array(&self.plan.inputs[i].ports[0], m, &mut scratch);
-        match result {
+        match check(&self.plan.inputs[i].ports[0], &mut scratch) {
             Ok(()) => scratch.iter().for_each(|&(ch, v)| self.net.set_channel(ch, v)),
             Err(c) => self.refuse(i, c, Instant::now()),
         }
