@@ -12,6 +12,7 @@ extern crate std;
 pub mod blob;
 pub mod decode;
 pub mod filters;
+pub mod lanes;
 pub mod lif;
 pub mod model;
 pub mod real;

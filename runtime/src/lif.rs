@@ -1,8 +1,5 @@
-//! Nengo's `LIF.step`, bit for bit, fast: lanes of 8 neurons go through a branch-free
-//! body the optimiser vectorises; the rare neurons whose refractory period ends inside
-//! the step (a partial sub-step, which needs `expm1` of a run-time value) and the
-//! neurons that spiked (whose spike time needs `log1p`) are finished on a scalar path
-//! afterwards. Every neuron gets exactly the operations of the reference formula:
+//! Nengo's `LIF.step`, bit for bit, fast. Every neuron gets exactly the operations of
+//! the reference formula:
 //!
 //! ```text
 //! r ← r − dt;  δ ← clip(dt − r, 0, dt);  v ← v − (J − v)·expm1(−δ/τ_rc)
@@ -10,14 +7,23 @@
 //! else:   v ← max(v, v_min)
 //! ```
 //!
-//! With δ = dt the factor is the constant `decay`; with δ = 0 it is expm1(−0) = −0.
+//! in three passes: a branch-free loop over all neurons the optimiser vectorises (with
+//! δ = dt the factor is the constant `decay`, with δ = 0 it is expm1(−0) = −0), which
+//! flags the neurons whose refractory period ends inside the step (a partial sub-step:
+//! expm1 of a run-time value) and those that spiked; then the partial sub-steps, and the
+//! spike times (log1p), each eight neurons at a time through [`Real::expm1_lanes`] and
+//! [`Real::log1p_lanes`] (for f64 vectorised, [`crate::lanes`]).
 
 use crate::real::Real;
 use crate::spikes::Spikes;
 
-/// Lanes per vector body (8 × f64 is one AVX-512 register, two AVX2 ones).
+/// Lanes per batch of the partial and spike passes.
 pub const LANES: usize = 8;
-const _: () = assert!(LANES == 8, "lane masks are one byte per lane in a u64");
+
+/// Flag: the neuron spiked (its voltage is the pre-reset one until the spike pass).
+pub(crate) const FIRED: u8 = 1;
+/// Flag: the neuron's refractory period ends inside this step (untouched by the body).
+pub(crate) const PARTIAL: u8 = 2;
 
 #[derive(Debug, Clone, Copy)]
 pub struct Lif<F> {
@@ -29,6 +35,38 @@ pub struct Lif<F> {
     pub spike: F,
     /// expm1(−dt/τ_rc).
     pub decay: F,
+}
+
+/// Up to eight neuron indices gathered for one lane call.
+struct Batch {
+    idx: [usize; LANES],
+    len: usize,
+}
+
+impl Batch {
+    fn new() -> Batch {
+        Batch { idx: [0; LANES], len: 0 }
+    }
+    /// Adds `i`; true when the batch is full.
+    #[inline(always)]
+    fn push(&mut self, i: usize) -> bool {
+        if let Some(slot) = self.idx.get_mut(self.len) {
+            *slot = i;
+            self.len += 1;
+        }
+        self.len == LANES
+    }
+    /// The neuron of lane `k`, below `N` (unused lanes repeat the first neuron; their
+    /// results are dropped). The clamp lets the optimiser drop bounds checks.
+    #[inline(always)]
+    fn at<const N: usize>(&self, k: usize) -> usize {
+        let i = if k < self.len { self.idx[k] } else { self.idx[0] };
+        if i < N {
+            i
+        } else {
+            0
+        }
+    }
 }
 
 impl<F: Real> Lif<F> {
@@ -79,35 +117,54 @@ impl<F: Real> Lif<F> {
         spikes: &mut Spikes<N>,
     ) {
         spikes.clear();
-        let (jc, jt) = j.as_chunks::<LANES>();
-        let (vc, vt) = v.as_chunks_mut::<LANES>();
-        let (rc, rt) = r.as_chunks_mut::<LANES>();
-        let (oc, ot) = out.as_chunks_mut::<LANES>();
-        for (c, (((jl, vl), rl), ol)) in jc.iter().zip(vc.iter_mut()).zip(rc.iter_mut()).zip(oc.iter_mut()).enumerate()
-        {
-            let (fired, partial) = self.lanes(jl, vl, rl, ol);
-            if fired | partial != 0 {
-                self.finish(c * LANES, fired, partial, jl, vl, rl, ol, spikes);
+        let Spikes { idx, len, flags } = spikes;
+        let mut any = self.body(j, v, r, out, flags);
+        if any & PARTIAL != 0 {
+            let mut batch = Batch::new();
+            for_each_flagged(flags, PARTIAL, |flags, i| {
+                if batch.push(i) {
+                    any |= self.partial(&batch, j, v, r, out, flags);
+                    batch.len = 0;
+                }
+            });
+            if batch.len > 0 {
+                any |= self.partial(&batch, j, v, r, out, flags);
             }
         }
-        let base = jc.len() * LANES;
-        for (k, (((j, v), r), o)) in jt.iter().zip(vt.iter_mut()).zip(rt.iter_mut()).zip(ot.iter_mut()).enumerate() {
-            if self.step_one(*j, v, r, o) {
-                spikes.push(base + k);
+        if any & FIRED != 0 {
+            let mut batch = Batch::new();
+            for_each_flagged(flags, FIRED, |_, i| {
+                if let Some(slot) = idx.get_mut(*len) {
+                    *slot = i as u32;
+                    *len += 1;
+                }
+                if batch.push(i) {
+                    self.spike_times(&batch, j, v, r);
+                    batch.len = 0;
+                }
+            });
+            if batch.len > 0 {
+                self.spike_times(&batch, j, v, r);
             }
         }
     }
 
-    /// The branch-free body. Neurons with a partial sub-step are left untouched; neurons
-    /// that spiked keep their pre-reset voltage for [`Self::finish`]. Returns the lane
-    /// masks (spiked, partial), one byte per lane (so the comparisons vectorise).
+    /// The branch-free pass over every neuron. Neurons with a partial sub-step are left
+    /// untouched; neurons that spiked keep their pre-reset voltage. Returns the union of
+    /// the flags.
     #[inline(always)]
-    fn lanes(&self, j: &[F; LANES], v: &mut [F; LANES], r: &mut [F; LANES], out: &mut [F; LANES]) -> (u64, u64) {
+    fn body<const N: usize>(
+        &self,
+        j: &[F; N],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        flags: &mut [u8; N],
+    ) -> u8 {
         let dt = self.dt;
-        let mut fired = [0u8; LANES];
-        let mut partial = [0u8; LANES];
-        for l in 0..LANES {
-            let (jj, v0, r0) = (j[l], v[l], r[l]);
+        let mut any = 0u8;
+        for i in 0..N {
+            let (jj, v0, r0) = (j[i], v[i], r[i]);
             let rr = r0 - dt;
             let mut delta = dt - rr;
             delta = if delta < F::ZERO { F::ZERO } else { delta };
@@ -118,63 +175,105 @@ impl<F: Real> Lif<F> {
             let vn = v0 - (jj - v0) * e;
             let f = (vn > F::ONE) & !part;
             let kept = if vn < self.min_voltage { self.min_voltage } else { vn };
-            v[l] = if part {
+            v[i] = if part {
                 v0
             } else if f {
                 vn
             } else {
                 kept
             };
-            r[l] = if part { r0 } else { rr };
-            out[l] = if f { self.spike } else { F::ZERO };
-            fired[l] = u8::from(f);
-            partial[l] = u8::from(part);
+            r[i] = if part { r0 } else { rr };
+            out[i] = if f { self.spike } else { F::ZERO };
+            let flag = u8::from(f) | (u8::from(part) << 1);
+            flags[i] = flag;
+            any |= flag;
         }
-        (u64::from_le_bytes(fired), u64::from_le_bytes(partial))
+        any
     }
 
-    /// The scalar rest of a lane group: partial sub-steps by the reference formula,
-    /// spike times of the others, then the spike indices in order.
-    #[allow(clippy::too_many_arguments)]
-    #[inline(never)]
-    fn finish<const N: usize>(
+    /// Partial sub-steps of up to eight neurons by the reference formula; those that
+    /// spike are flagged and keep their pre-reset voltage. Returns FIRED if one did.
+    #[inline(always)]
+    fn partial<const N: usize>(
         &self,
-        base: usize,
-        mut fired: u64,
-        partial: u64,
-        j: &[F; LANES],
-        v: &mut [F; LANES],
-        r: &mut [F; LANES],
-        out: &mut [F; LANES],
-        spikes: &mut Spikes<N>,
-    ) {
-        for l in bits(fired) {
-            let vn = v[l];
-            let t_spike = self.dt + self.tau_rc * (-(vn - F::ONE) / (j[l] - F::ONE)).log1p();
-            v[l] = F::ZERO;
-            r[l] = self.tau_ref + t_spike;
-        }
-        for l in bits(partial) {
-            if self.step_one(j[l], &mut v[l], &mut r[l], &mut out[l]) {
-                fired |= 1 << (8 * l);
+        b: &Batch,
+        j: &[F; N],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        flags: &mut [u8; N],
+    ) -> u8 {
+        let dt = self.dt;
+        let rr: [F; LANES] = core::array::from_fn(|k| r[b.at::<N>(k)] - dt);
+        let arg: [F; LANES] = core::array::from_fn(|k| {
+            let mut delta = dt - rr[k];
+            if delta < F::ZERO {
+                delta = F::ZERO;
+            }
+            if delta > dt {
+                delta = dt;
+            }
+            -delta / self.tau_rc
+        });
+        let e = F::expm1_lanes(arg);
+        let mut fired = 0;
+        for k in 0..b.len.min(LANES) {
+            let i = b.at::<N>(k);
+            let vv = v[i] - (j[i] - v[i]) * e[k];
+            if vv > F::ONE {
+                out[i] = self.spike;
+                v[i] = vv;
+                flags[i] |= FIRED;
+                fired = FIRED;
+            } else {
+                out[i] = F::ZERO;
+                v[i] = if vv < self.min_voltage { self.min_voltage } else { vv };
+                r[i] = rr[k];
             }
         }
-        for l in bits(fired) {
-            spikes.push(base + l);
+        fired
+    }
+
+    /// Spike times of up to eight neurons that spiked; resets their voltage.
+    #[inline(always)]
+    fn spike_times<const N: usize>(&self, b: &Batch, j: &[F; N], v: &mut [F; N], r: &mut [F; N]) {
+        let x: [F; LANES] = core::array::from_fn(|k| {
+            let i = b.at::<N>(k);
+            -(v[i] - F::ONE) / (j[i] - F::ONE)
+        });
+        let l = F::log1p_lanes(x);
+        for (k, &lk) in l.iter().enumerate().take(b.len) {
+            let i = b.at::<N>(k);
+            let t_spike = self.dt + self.tau_rc * lk;
+            v[i] = F::ZERO;
+            r[i] = self.tau_ref + t_spike;
         }
     }
 }
 
-/// Lanes whose mask byte is set, lowest first.
-#[inline]
-fn bits(mut m: u64) -> impl Iterator<Item = usize> {
-    core::iter::from_fn(move || {
-        (m != 0).then(|| {
+/// Calls `f` with the index of every neuron whose flags have `bit`, in order (skipping
+/// eight clear neurons at a time); `f` may change flags of the neuron it is given.
+#[inline(always)]
+fn for_each_flagged<const N: usize>(flags: &mut [u8; N], bit: u8, mut f: impl FnMut(&mut [u8; N], usize)) {
+    let mask = u64::from_le_bytes([bit; 8]);
+    let words = N / 8;
+    for w in 0..words {
+        let mut word = [0u8; 8];
+        if let Some(b) = flags.get(w * 8..w * 8 + 8) {
+            word.copy_from_slice(b);
+        }
+        let mut m = u64::from_le_bytes(word) & mask;
+        while m != 0 {
             let l = m.trailing_zeros() as usize / 8;
-            m &= !(0xFF << (8 * l));
-            l
-        })
-    })
+            m &= m - 1;
+            f(flags, w * 8 + l);
+        }
+    }
+    for i in words * 8..N {
+        if flags[i] & bit != 0 {
+            f(flags, i);
+        }
+    }
 }
 
 #[cfg(test)]

@@ -30,6 +30,16 @@ pub trait Real:
     fn expm1(self) -> Self;
     fn log1p(self) -> Self;
     fn sqrt(self) -> Self;
+    /// [`Real::expm1`] of eight values, bit for bit ([`crate::lanes`]).
+    #[inline(always)]
+    fn expm1_lanes(x: [Self; 8]) -> [Self; 8] {
+        x.map(Self::expm1)
+    }
+    /// [`Real::log1p`] of eight values, bit for bit ([`crate::lanes`]).
+    #[inline(always)]
+    fn log1p_lanes(x: [Self; 8]) -> [Self; 8] {
+        x.map(Self::log1p)
+    }
 }
 
 impl Real for f64 {
@@ -56,6 +66,14 @@ impl Real for f64 {
     fn sqrt(self) -> f64 {
         libm::sqrt(self)
     }
+    #[inline(always)]
+    fn expm1_lanes(x: [f64; 8]) -> [f64; 8] {
+        crate::lanes::expm1(x)
+    }
+    #[inline(always)]
+    fn log1p_lanes(x: [f64; 8]) -> [f64; 8] {
+        crate::lanes::log1p(x)
+    }
 }
 
 impl Real for f32 {
@@ -81,5 +99,13 @@ impl Real for f32 {
     #[inline]
     fn sqrt(self) -> f32 {
         libm::sqrtf(self)
+    }
+    #[inline(always)]
+    fn expm1_lanes(x: [f32; 8]) -> [f32; 8] {
+        crate::lanes::expm1f(x)
+    }
+    #[inline(always)]
+    fn log1p_lanes(x: [f32; 8]) -> [f32; 8] {
+        crate::lanes::log1pf(x)
     }
 }

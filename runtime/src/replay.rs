@@ -28,8 +28,8 @@ struct Args {
     /// Where to write the probe CSV (standard output if absent).
     #[arg(long)]
     probe_out: Option<PathBuf>,
-    /// Only time the steps (no probe CSV): print the median µs per step and ns per
-    /// neuron-step over batches of 100 steps.
+    /// Only time the steps (no probe CSV; inputs from `--input` are applied): print the
+    /// median µs per step and ns per neuron-step over batches of 100 steps.
     #[arg(long)]
     bench: bool,
 }
@@ -104,6 +104,17 @@ impl Inputs {
     }
 }
 
+/// Set the input row in force during step `k`.
+fn apply<M: Model>(net: &mut M, inputs: Option<&Inputs>, k: u64) {
+    if let Some(t) = inputs {
+        if let Some(row) = t.row_at(k, M::DT) {
+            for (&ch, &v) in t.columns.iter().zip(row) {
+                net.set_channel(ch, v);
+            }
+        }
+    }
+}
+
 /// Run `M` as `snnc simulate` would and collect the probe CSV.
 pub fn run<M: Model>(net: &mut M, inputs: Option<&Inputs>, steps: u64) -> String {
     let mut out = String::from("t");
@@ -114,11 +125,7 @@ pub fn run<M: Model>(net: &mut M, inputs: Option<&Inputs>, steps: u64) -> String
     out.push('\n');
     let mut probes = vec![0.0; M::PROBE_COLUMNS.len()];
     for k in 1..=steps {
-        if let Some(row) = inputs.and_then(|t| t.row_at(k, M::DT)) {
-            for (&ch, &v) in inputs.map(|t| &t.columns[..]).unwrap_or(&[]).iter().zip(row) {
-                net.set_channel(ch, v);
-            }
-        }
+        apply(net, inputs, k);
         net.advance();
         net.probe_values(&mut probes);
         out.push_str(&format!("{}", k as f64 * M::DT));
@@ -168,7 +175,8 @@ pub fn main<M: Model>() -> ExitCode {
         let mut done = 0;
         while done < steps.max(100) {
             let start = std::time::Instant::now();
-            for _ in 0..100 {
+            for k in done + 1..=done + 100 {
+                apply(&mut *net, inputs.as_ref(), k);
                 net.advance();
             }
             batches.push(start.elapsed().as_secs_f64() / 100.0);

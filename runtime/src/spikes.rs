@@ -3,13 +3,15 @@
 
 #[derive(Clone, Copy)]
 pub struct Spikes<const N: usize> {
-    idx: [u32; N],
-    len: usize,
+    pub(crate) idx: [u32; N],
+    pub(crate) len: usize,
+    /// Per neuron, scratch of the LIF kernel within one step (`lif::FIRED`, `lif::PARTIAL`).
+    pub(crate) flags: [u8; N],
 }
 
 impl<const N: usize> Spikes<N> {
     pub const fn new() -> Self {
-        Spikes { idx: [0; N], len: 0 }
+        Spikes { idx: [0; N], len: 0, flags: [0; N] }
     }
 
     #[inline]

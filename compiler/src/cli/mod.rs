@@ -331,6 +331,12 @@ fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool) -
                 "  lowpass synapses   {} in {} merged groups\n",
                 r.lowpass_filters, r.lowpass_groups
             ));
+            if r.broadcast_connections > 0 {
+                out.push_str(&format!(
+                    "  broadcast          {} connections into neurons carry one row ({} rows fewer)\n",
+                    r.broadcast_connections, r.broadcast_rows_saved
+                ));
+            }
             if !r.dropped_objects.is_empty() {
                 out.push_str(&format!(
                     "  dropped            {} objects, {} neurons (reach no output or probe): {}\n",

@@ -7,6 +7,10 @@
 //!   neuron-level weights, decoded probes) are fused into one column per neuron, and a
 //!   spiking object adds the columns of the neurons that spiked (spike height folded in);
 //! - lowpass synapses with equal coefficients share one state vector and one loop;
+//! - a connection into neurons whose weight rows are all bit-identical (a uniform
+//!   inhibition such as `reset -> state.neurons`) carries one row: every post neuron's
+//!   row would hold the same sum and the same synapse state, so one is kept and read
+//!   by all (exact, not an approximation);
 //! - objects that reach no output or probe are dropped.
 
 use super::expr::{self, Vars};
@@ -32,6 +36,10 @@ pub struct Report {
     pub fused_columns: usize,
     pub lowpass_groups: usize,
     pub lowpass_filters: usize,
+    /// Connections into neurons with identical weight rows, carried as one row.
+    pub broadcast_connections: usize,
+    /// Rows (weighted sums, synapse states) those connections no longer carry.
+    pub broadcast_rows_saved: usize,
 }
 
 /// Where the generated items will live.
@@ -51,21 +59,33 @@ pub struct Network {
     pub report: Report,
 }
 
-/// An `len`-vector at `base[off..]`.
+/// An `len`-vector at `base[off..]`, or (`broadcast`) one value at `base[off]` read as
+/// `len` equal elements.
 #[derive(Clone)]
 struct Place {
     base: TokenStream,
     off: usize,
     len: usize,
+    broadcast: bool,
 }
 
 impl Place {
+    fn new(base: TokenStream, off: usize, len: usize) -> Place {
+        Place { base, off, len, broadcast: false }
+    }
     fn field(name: &Ident, len: usize) -> Place {
-        Place { base: quote!(self.#name), off: 0, len }
+        Place::new(quote!(self.#name), 0, len)
+    }
+    /// The same storage read as `len` copies of its first element.
+    fn broadcast(self, len: usize) -> Place {
+        Place { len, broadcast: true, ..self }
     }
     /// Element `r` (an expression).
     fn at(&self, r: TokenStream) -> TokenStream {
         let b = &self.base;
+        if self.broadcast {
+            return self.at_lit(0);
+        }
         if self.off == 0 {
             quote!(#b[#r])
         } else {
@@ -75,7 +95,7 @@ impl Place {
     }
     fn at_lit(&self, r: usize) -> TokenStream {
         let b = &self.base;
-        let i = usize_lit(self.off + r);
+        let i = usize_lit(self.off + if self.broadcast { 0 } else { r });
         quote!(#b[#i])
     }
 }
@@ -106,6 +126,8 @@ struct Gen<'a, F: Emit> {
     /// Per connection: where `weighted` is written, and what its post reads.
     weighted: Vec<Option<Place>>,
     reads: Vec<Option<Place>>,
+    /// Per connection: whether it carries one row read by every post neuron.
+    broadcast: Vec<bool>,
     /// Per connection taken from its pre's fused columns: offset and rows.
     fused: HashMap<usize, Fused>,
     /// Decoded probes taken from fused columns.
@@ -161,6 +183,7 @@ pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network 
         dt: F::from_f64(m.dt),
         weighted: vec![None; m.connections.len()],
         reads: vec![None; m.connections.len()],
+        broadcast: vec![false; m.connections.len()],
         fused: HashMap::new(),
         fused_probes: HashMap::new(),
         lowpass: Vec::new(),
@@ -179,6 +202,7 @@ pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network 
         record: Vec::new(),
     };
     g.index();
+    g.plan_broadcast();
     g.plan_connections();
     g.plan_fused();
     for obj in crate::sim::dependency_order(m) {
@@ -274,11 +298,11 @@ impl<'a, F: Emit> Gen<'a, F> {
                 match &n.kind {
                     NodeKind::Input { .. } => {
                         let f = format_ident!("{}", io_field(m, id));
-                        Place { base: quote!(self.inputs.#f), off: 0, len: n.size_out }
+                        Place::new(quote!(self.inputs.#f), 0, n.size_out)
                     }
                     NodeKind::Output { .. } => {
                         let f = format_ident!("{}", io_field(m, id));
-                        Place { base: quote!(self.outputs.#f), off: 0, len: n.size_out }
+                        Place::new(quote!(self.outputs.#f), 0, n.size_out)
                     }
                     _ => Place::field(&self.name(obj, "out"), n.size_out),
                 }
@@ -292,7 +316,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             if !self.live.connections[i] {
                 continue;
             }
-            let rows = self.b.connections[i].weights.rows;
+            let rows = self.rows(i);
             let r = lit(rows);
             let base = format!("c{}_{}", i, ident_from(&c.path));
             let line = format_ident!("{}_line", base);
@@ -320,7 +344,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     self.lowpass[k].2 += rows;
                     self.report.lowpass_filters += 1;
                     let (u, x) = (format_ident!("lp{}_u", k), format_ident!("lp{}_x", k));
-                    (Place { base: quote!(self.#u), off, len: rows }, Place { base: quote!(self.#x), off, len: rows })
+                    (Place::new(quote!(self.#u), off, rows), Place::new(quote!(self.#x), off, rows))
                 }
                 Synapse::Alpha { .. } => {
                     let (u, x1, x2) =
@@ -350,10 +374,11 @@ impl<'a, F: Emit> Gen<'a, F> {
                     self.#line.write(&v);
                 };
                 self.update_lines.push(write);
-                Place { base: quote!(self.#line.read()), off: 0, len: rows }
+                Place::new(quote!(self.#line.read()), 0, rows)
             };
+            let logical = self.b.connections[i].weights.rows;
             self.weighted[i] = Some(weighted);
-            self.reads[i] = Some(reads);
+            self.reads[i] = Some(if self.broadcast[i] { reads.broadcast(logical) } else { reads });
         }
         for (k, (_, _, size)) in self.lowpass.clone().iter().enumerate() {
             let (u, x) = (format_ident!("lp{}_u", k), format_ident!("lp{}_x", k));
@@ -361,6 +386,40 @@ impl<'a, F: Emit> Gen<'a, F> {
             self.zeros(&x, *size, format!("states (outputs) of lowpass group {k}"));
         }
         self.report.lowpass_groups = self.lowpass.len();
+    }
+
+    /// Connections into neurons (no selection, not learned) whose weight rows are all
+    /// bit-identical carry one row.
+    fn plan_broadcast(&mut self) {
+        let m = self.m;
+        for (i, (_, c)) in m.connections.iter().enumerate() {
+            let w = &self.b.connections[i].weights;
+            let into_neurons = match &c.post {
+                Target::Object(e) => {
+                    e.select.is_none()
+                        && match e.obj {
+                            ObjRef::Ensemble(_) => e.port == Port::Neurons,
+                            ObjRef::Population(_) => true,
+                            ObjRef::Node(_) => false,
+                        }
+                }
+                Target::Learning { .. } => false,
+            };
+            if self.live.connections[i] && into_neurons && w.rows > 1 && !live::learns(m, i) && identical_rows(w) {
+                self.broadcast[i] = true;
+                self.report.broadcast_connections += 1;
+                self.report.broadcast_rows_saved += w.rows - 1;
+            }
+        }
+    }
+
+    /// Rows connection `c` carries: one if it is broadcast.
+    fn rows(&self, c: usize) -> usize {
+        if self.broadcast[c] {
+            1
+        } else {
+            self.b.connections[c].weights.rows
+        }
     }
 
     /// Whether connection `c` reads its pre's outputs as they are (so it can be fused).
@@ -418,6 +477,13 @@ impl<'a, F: Emit> Gen<'a, F> {
             for &c in self.outgoing.get(&obj).cloned().unwrap_or_default().iter() {
                 if self.fusable(c) {
                     let w = &self.b.connections[c].weights;
+                    let first;
+                    let w = if self.broadcast[c] {
+                        first = crate::nef::Matrix { rows: 1, cols: w.cols, data: w.row(0).to_vec() };
+                        &first
+                    } else {
+                        w
+                    };
                     self.fused.insert(c, Fused { offset: rows_total, rows: w.rows });
                     push(w, &mut columns);
                     rows_total += w.rows;
@@ -452,6 +518,14 @@ impl<'a, F: Emit> Gen<'a, F> {
     /// `dst[sel[r]] += scale[sel[r]] · src[r]` (or without selection / scale).
     fn add_into(&mut self, dst: &Place, src: &Place, sel: Option<&[usize]>, scale: Option<&Ident>) -> TokenStream {
         match sel {
+            None if src.broadcast => {
+                // One value for every row: read it once.
+                let (n, d, s) = (lit(src.len), dst.at(quote!(r)), src.at_lit(0));
+                match scale {
+                    None => quote!({ let s = #s; for r in 0..#n { #d += s; } }),
+                    Some(g) => quote!({ let s = #s; for r in 0..#n { #d += #g[r] * s; } }),
+                }
+            }
             None => {
                 let n = lit(src.len);
                 let (d, s) = (dst.at(quote!(r)), src.at(quote!(r)));
@@ -542,7 +616,7 @@ impl<'a, F: Emit> Gen<'a, F> {
         match gr.synapse {
             Synapse::None => {
                 let a = format_ident!("g{}_arr", g);
-                Place { base: quote!(self.#a.now(self.steps)), off: 0, len: rows }
+                Place::new(quote!(self.#a.now(self.steps)), 0, rows)
             }
             Synapse::Lowpass { .. } => Place::field(&format_ident!("g{}_x", g), rows),
             Synapse::Alpha { .. } => Place::field(&format_ident!("g{}_x2", g), rows),
@@ -671,7 +745,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     &spk,
                     quote!(snnc_runtime::Spikes<#nl>),
                     quote!(snnc_runtime::Spikes::new()),
-                    n * 4 + 8,
+                    n * 5 + 8,
                     format!("neurons of {path} that spiked this step"),
                 );
                 self.report.event_driven_objects += 1;
@@ -855,10 +929,10 @@ impl<'a, F: Emit> Gen<'a, F> {
         for c in self.outgoing.get(&obj).cloned().unwrap_or_default() {
             let conn = &m.connections[ir::Id::new(c)];
             let bc = &self.b.connections[c];
-            let (rows, cols) = (bc.weights.rows, bc.weights.cols);
+            let (rows, cols) = (self.rows(c), bc.weights.cols);
             if let Some(f) = self.fused.get(&c) {
                 let acc = self.name(obj, "acc");
-                let src = Place { base: quote!(self.#acc), off: f.offset, len: f.rows };
+                let src = Place::new(quote!(self.#acc), f.offset, f.rows);
                 out.push(self.deliver(c, &src));
                 continue;
             }
@@ -903,7 +977,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     let fb = &full.base;
                     quote!(snnc_runtime::decode::dense(&self.#wts, &#fb, &mut acc);)
                 };
-                let d = self.deliver(c, &Place { base: quote!(acc), off: 0, len: rows });
+                let d = self.deliver(c, &Place::new(quote!(acc), 0, rows));
                 out.push(quote!({ let mut acc = [0.0; #rl]; #src #d }));
                 continue;
             }
@@ -924,7 +998,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     let pre: [F; #cl] = [#(#items),*];
                 });
             }
-            let d = self.deliver(c, &Place { base: quote!(acc), off: 0, len: rows });
+            let d = self.deliver(c, &Place::new(quote!(acc), 0, rows));
             out.push(quote!({
                 #(#stmts)*
                 let mut acc = [0.0; #rl];
@@ -1105,7 +1179,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             let mut code = Vec::new();
             if let Some(f) = self.fused_probes.get(&i) {
                 let acc = self.name(p.obj, "acc");
-                let src = Place { base: quote!(self.#acc), off: f.offset, len: f.rows };
+                let src = Place::new(quote!(self.#acc), f.offset, f.rows);
                 code.push(self.selected(&raw, &src, &None));
             } else {
                 let src = match (p.obj, p.what) {
@@ -1504,6 +1578,11 @@ impl<'a, F: Emit> Gen<'a, F> {
 
 /// `tokens` with every `self` renamed (the step body becomes a free function, which
 /// multiversion needs).
+/// Whether every row of `w` is bit-identical to the first.
+fn identical_rows(w: &crate::nef::Matrix) -> bool {
+    (1..w.rows).all(|r| (0..w.cols).all(|j| w.at(r, j).to_bits() == w.at(0, j).to_bits()))
+}
+
 fn self_to(tokens: TokenStream, name: &str) -> TokenStream {
     use proc_macro2::{Group, TokenTree};
     tokens

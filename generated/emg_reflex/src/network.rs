@@ -768,7 +768,7 @@ pub struct Network {
     e0_classification_emg_in_v: [F; 800],
     /// refractory times of classification.emg_in (6400 bytes)
     e0_classification_emg_in_r: [F; 800],
-    /// neurons of classification.emg_in that spiked this step (3208 bytes)
+    /// neurons of classification.emg_in that spiked this step (4008 bytes)
     e0_classification_emg_in_spk: snnc_runtime::Spikes<800>,
     /// decoded input of classification.cls (40 bytes)
     e1_classification_cls_in: [F; 5],
@@ -780,7 +780,7 @@ pub struct Network {
     e1_classification_cls_v: [F; 500],
     /// refractory times of classification.cls (4000 bytes)
     e1_classification_cls_r: [F; 500],
-    /// neurons of classification.cls that spiked this step (2008 bytes)
+    /// neurons of classification.cls that spiked this step (2508 bytes)
     e1_classification_cls_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.refined (40 bytes)
     e2_classification_refined_in: [F; 5],
@@ -792,7 +792,7 @@ pub struct Network {
     e2_classification_refined_v: [F; 500],
     /// refractory times of classification.refined (4000 bytes)
     e2_classification_refined_r: [F; 500],
-    /// neurons of classification.refined that spiked this step (2008 bytes)
+    /// neurons of classification.refined that spiked this step (2508 bytes)
     e2_classification_refined_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.hand (40 bytes)
     e3_classification_hand_in: [F; 5],
@@ -804,7 +804,7 @@ pub struct Network {
     e3_classification_hand_v: [F; 500],
     /// refractory times of classification.hand (4000 bytes)
     e3_classification_hand_r: [F; 500],
-    /// neurons of classification.hand that spiked this step (2008 bytes)
+    /// neurons of classification.hand that spiked this step (2508 bytes)
     e3_classification_hand_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.finger[thumb] (8 bytes)
     e4_reflexes_finger_thumb_in: [F; 1],
@@ -816,7 +816,7 @@ pub struct Network {
     e4_reflexes_finger_thumb_v: [F; 200],
     /// refractory times of reflexes.finger[thumb] (1600 bytes)
     e4_reflexes_finger_thumb_r: [F; 200],
-    /// neurons of reflexes.finger[thumb] that spiked this step (808 bytes)
+    /// neurons of reflexes.finger[thumb] that spiked this step (1008 bytes)
     e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[thumb].osc (16 bytes)
     e5_reflexes_osc_thumb_osc_in: [F; 2],
@@ -828,7 +828,7 @@ pub struct Network {
     e5_reflexes_osc_thumb_osc_v: [F; 200],
     /// refractory times of reflexes.osc[thumb].osc (1600 bytes)
     e5_reflexes_osc_thumb_osc_r: [F; 200],
-    /// neurons of reflexes.osc[thumb].osc that spiked this step (808 bytes)
+    /// neurons of reflexes.osc[thumb].osc that spiked this step (1008 bytes)
     e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[thumb] (8 bytes)
     e6_reflexes_primitive_thumb_in: [F; 1],
@@ -840,7 +840,7 @@ pub struct Network {
     e6_reflexes_primitive_thumb_v: [F; 200],
     /// refractory times of reflexes.primitive[thumb] (1600 bytes)
     e6_reflexes_primitive_thumb_r: [F; 200],
-    /// neurons of reflexes.primitive[thumb] that spiked this step (808 bytes)
+    /// neurons of reflexes.primitive[thumb] that spiked this step (1008 bytes)
     e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[index] (8 bytes)
     e7_reflexes_finger_index_in: [F; 1],
@@ -852,7 +852,7 @@ pub struct Network {
     e7_reflexes_finger_index_v: [F; 200],
     /// refractory times of reflexes.finger[index] (1600 bytes)
     e7_reflexes_finger_index_r: [F; 200],
-    /// neurons of reflexes.finger[index] that spiked this step (808 bytes)
+    /// neurons of reflexes.finger[index] that spiked this step (1008 bytes)
     e7_reflexes_finger_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[index].osc (16 bytes)
     e8_reflexes_osc_index_osc_in: [F; 2],
@@ -864,7 +864,7 @@ pub struct Network {
     e8_reflexes_osc_index_osc_v: [F; 200],
     /// refractory times of reflexes.osc[index].osc (1600 bytes)
     e8_reflexes_osc_index_osc_r: [F; 200],
-    /// neurons of reflexes.osc[index].osc that spiked this step (808 bytes)
+    /// neurons of reflexes.osc[index].osc that spiked this step (1008 bytes)
     e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[index] (8 bytes)
     e9_reflexes_primitive_index_in: [F; 1],
@@ -876,7 +876,7 @@ pub struct Network {
     e9_reflexes_primitive_index_v: [F; 200],
     /// refractory times of reflexes.primitive[index] (1600 bytes)
     e9_reflexes_primitive_index_r: [F; 200],
-    /// neurons of reflexes.primitive[index] that spiked this step (808 bytes)
+    /// neurons of reflexes.primitive[index] that spiked this step (1008 bytes)
     e9_reflexes_primitive_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[middle] (8 bytes)
     e10_reflexes_finger_middle_in: [F; 1],
@@ -888,7 +888,7 @@ pub struct Network {
     e10_reflexes_finger_middle_v: [F; 200],
     /// refractory times of reflexes.finger[middle] (1600 bytes)
     e10_reflexes_finger_middle_r: [F; 200],
-    /// neurons of reflexes.finger[middle] that spiked this step (808 bytes)
+    /// neurons of reflexes.finger[middle] that spiked this step (1008 bytes)
     e10_reflexes_finger_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[middle].osc (16 bytes)
     e11_reflexes_osc_middle_osc_in: [F; 2],
@@ -900,7 +900,7 @@ pub struct Network {
     e11_reflexes_osc_middle_osc_v: [F; 200],
     /// refractory times of reflexes.osc[middle].osc (1600 bytes)
     e11_reflexes_osc_middle_osc_r: [F; 200],
-    /// neurons of reflexes.osc[middle].osc that spiked this step (808 bytes)
+    /// neurons of reflexes.osc[middle].osc that spiked this step (1008 bytes)
     e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[middle] (8 bytes)
     e12_reflexes_primitive_middle_in: [F; 1],
@@ -912,7 +912,7 @@ pub struct Network {
     e12_reflexes_primitive_middle_v: [F; 200],
     /// refractory times of reflexes.primitive[middle] (1600 bytes)
     e12_reflexes_primitive_middle_r: [F; 200],
-    /// neurons of reflexes.primitive[middle] that spiked this step (808 bytes)
+    /// neurons of reflexes.primitive[middle] that spiked this step (1008 bytes)
     e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[ring] (8 bytes)
     e13_reflexes_finger_ring_in: [F; 1],
@@ -924,7 +924,7 @@ pub struct Network {
     e13_reflexes_finger_ring_v: [F; 200],
     /// refractory times of reflexes.finger[ring] (1600 bytes)
     e13_reflexes_finger_ring_r: [F; 200],
-    /// neurons of reflexes.finger[ring] that spiked this step (808 bytes)
+    /// neurons of reflexes.finger[ring] that spiked this step (1008 bytes)
     e13_reflexes_finger_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[ring].osc (16 bytes)
     e14_reflexes_osc_ring_osc_in: [F; 2],
@@ -936,7 +936,7 @@ pub struct Network {
     e14_reflexes_osc_ring_osc_v: [F; 200],
     /// refractory times of reflexes.osc[ring].osc (1600 bytes)
     e14_reflexes_osc_ring_osc_r: [F; 200],
-    /// neurons of reflexes.osc[ring].osc that spiked this step (808 bytes)
+    /// neurons of reflexes.osc[ring].osc that spiked this step (1008 bytes)
     e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[ring] (8 bytes)
     e15_reflexes_primitive_ring_in: [F; 1],
@@ -948,7 +948,7 @@ pub struct Network {
     e15_reflexes_primitive_ring_v: [F; 200],
     /// refractory times of reflexes.primitive[ring] (1600 bytes)
     e15_reflexes_primitive_ring_r: [F; 200],
-    /// neurons of reflexes.primitive[ring] that spiked this step (808 bytes)
+    /// neurons of reflexes.primitive[ring] that spiked this step (1008 bytes)
     e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[pinky] (8 bytes)
     e16_reflexes_finger_pinky_in: [F; 1],
@@ -960,7 +960,7 @@ pub struct Network {
     e16_reflexes_finger_pinky_v: [F; 200],
     /// refractory times of reflexes.finger[pinky] (1600 bytes)
     e16_reflexes_finger_pinky_r: [F; 200],
-    /// neurons of reflexes.finger[pinky] that spiked this step (808 bytes)
+    /// neurons of reflexes.finger[pinky] that spiked this step (1008 bytes)
     e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[pinky].osc (16 bytes)
     e17_reflexes_osc_pinky_osc_in: [F; 2],
@@ -972,7 +972,7 @@ pub struct Network {
     e17_reflexes_osc_pinky_osc_v: [F; 200],
     /// refractory times of reflexes.osc[pinky].osc (1600 bytes)
     e17_reflexes_osc_pinky_osc_r: [F; 200],
-    /// neurons of reflexes.osc[pinky].osc that spiked this step (808 bytes)
+    /// neurons of reflexes.osc[pinky].osc that spiked this step (1008 bytes)
     e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[pinky] (8 bytes)
     e18_reflexes_primitive_pinky_in: [F; 1],
@@ -984,7 +984,7 @@ pub struct Network {
     e18_reflexes_primitive_pinky_v: [F; 200],
     /// refractory times of reflexes.primitive[pinky] (1600 bytes)
     e18_reflexes_primitive_pinky_r: [F; 200],
-    /// neurons of reflexes.primitive[pinky] that spiked this step (808 bytes)
+    /// neurons of reflexes.primitive[pinky] that spiked this step (1008 bytes)
     e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes<200>,
     /// value of probe `classification.cls` this step (40 bytes)
     probe0_classification_cls: [F; 5],

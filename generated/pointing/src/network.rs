@@ -476,52 +476,52 @@ static P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_COLS: &[[F; 1]
     &*(BLOB.0.as_ptr().add(896) as *const [[F; 1]; 2])
 };
 /// Weights of `target -> motor_primitives.primitive[up].motor[right_arm_shoulder_pitch]` (by pre column).
-static C1_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(960) as *const [[F; 2]; 1])
+static C1_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(960) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[up].motor[right_arm_shoulder_roll]` (by pre column).
-static C2_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1024) as *const [[F; 2]; 1])
+static C2_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1024) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[up].motor[right_arm_elbow]` (by pre column).
-static C3_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1088) as *const [[F; 2]; 1])
+static C3_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1088) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[down].motor[right_arm_shoulder_pitch]` (by pre column).
-static C4_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1152) as *const [[F; 2]; 1])
+static C4_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1152) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[down].motor[right_arm_shoulder_roll]` (by pre column).
-static C5_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1216) as *const [[F; 2]; 1])
+static C5_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1216) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[down].motor[right_arm_elbow]` (by pre column).
-static C6_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1280) as *const [[F; 2]; 1])
+static C6_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1280) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[left].motor[right_arm_shoulder_pitch]` (by pre column).
-static C7_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1344) as *const [[F; 2]; 1])
+static C7_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1344) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[left].motor[right_arm_shoulder_roll]` (by pre column).
-static C8_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1408) as *const [[F; 2]; 1])
+static C8_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1408) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[left].motor[right_arm_elbow]` (by pre column).
-static C9_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1472) as *const [[F; 2]; 1])
+static C9_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1472) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[right].motor[right_arm_shoulder_pitch]` (by pre column).
-static C10_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1536) as *const [[F; 2]; 1])
+static C10_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1536) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[right].motor[right_arm_shoulder_roll]` (by pre column).
-static C11_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1600) as *const [[F; 2]; 1])
+static C11_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1600) as *const [[F; 1]; 1])
 };
 /// Weights of `target -> motor_primitives.primitive[right].motor[right_arm_elbow]` (by pre column).
-static C12_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1664) as *const [[F; 2]; 1])
+static C12_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(1664) as *const [[F; 1]; 1])
 };
 /// Bias currents of `motor_primitives.primitive[base].motor[right_arm_shoulder_pitch]`.
 static P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -1257,10 +1257,10 @@ pub struct Network {
     c32_displacement_right_arm_elbow_command_2_w: [F; 1],
     /// `weighted` of start_pose[right_arm_elbow] -> command[2] (8 bytes)
     c33_start_pose_right_arm_elbow_command_2_w: [F; 1],
-    /// inputs (`weighted`) of lowpass group 0 (192 bytes)
-    lp0_u: [F; 24],
-    /// states (outputs) of lowpass group 0 (192 bytes)
-    lp0_x: [F; 24],
+    /// inputs (`weighted`) of lowpass group 0 (96 bytes)
+    lp0_u: [F; 12],
+    /// states (outputs) of lowpass group 0 (96 bytes)
+    lp0_x: [F; 12],
     /// fused weighted sums of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (8 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc: [F; 1],
     /// fused weighted sums of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (8 bytes)
@@ -1299,7 +1299,7 @@ pub struct Network {
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [F; 2],
-    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1311,7 +1311,7 @@ pub struct Network {
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [F; 2],
-    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1323,7 +1323,7 @@ pub struct Network {
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [F; 2],
-    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1335,7 +1335,7 @@ pub struct Network {
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [F; 2],
-    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1347,7 +1347,7 @@ pub struct Network {
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [F; 2],
-    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1369,7 +1369,7 @@ pub struct Network {
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [F; 2],
-    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1381,7 +1381,7 @@ pub struct Network {
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [F; 2],
-    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1393,7 +1393,7 @@ pub struct Network {
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [F; 2],
-    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1405,7 +1405,7 @@ pub struct Network {
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [F; 2],
-    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1417,7 +1417,7 @@ pub struct Network {
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [F; 2],
-    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1439,7 +1439,7 @@ pub struct Network {
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [F; 2],
-    /// neurons of motor_primitives.primitive[base].motor[right_arm_elbow] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[base].motor[right_arm_elbow] that spiked this step (18 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1451,7 +1451,7 @@ pub struct Network {
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [F; 2],
-    /// neurons of motor_primitives.primitive[up].motor[right_arm_elbow] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[up].motor[right_arm_elbow] that spiked this step (18 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk: snnc_runtime::Spikes<2>,
     /// input currents of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_j: [F; 2],
@@ -1461,7 +1461,7 @@ pub struct Network {
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [F; 2],
-    /// neurons of motor_primitives.primitive[down].motor[right_arm_elbow] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[down].motor[right_arm_elbow] that spiked this step (18 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1473,7 +1473,7 @@ pub struct Network {
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [F; 2],
-    /// neurons of motor_primitives.primitive[left].motor[right_arm_elbow] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[left].motor[right_arm_elbow] that spiked this step (18 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1485,7 +1485,7 @@ pub struct Network {
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [F; 2],
-    /// neurons of motor_primitives.primitive[right].motor[right_arm_elbow] that spiked this step (16 bytes)
+    /// neurons of motor_primitives.primitive[right].motor[right_arm_elbow] that spiked this step (18 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1513,7 +1513,7 @@ pub struct Network {
     p0_motion_generation_grid_v: [F; 400],
     /// refractory times of motion_generation.grid (3200 bytes)
     p0_motion_generation_grid_r: [F; 400],
-    /// neurons of motion_generation.grid that spiked this step (1608 bytes)
+    /// neurons of motion_generation.grid that spiked this step (2008 bytes)
     p0_motion_generation_grid_spk: snnc_runtime::Spikes<400>,
     /// arrivals of motion_generation.grid_exc per coming step (6400 bytes)
     g0_arr: snnc_runtime::synapse::Arrivals<F, 400, 2>,
@@ -1595,7 +1595,7 @@ pub struct Network {
     p1_motion_generation_inh_v: [F; 20],
     /// refractory times of motion_generation.inh (160 bytes)
     p1_motion_generation_inh_r: [F; 20],
-    /// neurons of motion_generation.inh that spiked this step (88 bytes)
+    /// neurons of motion_generation.inh that spiked this step (108 bytes)
     p1_motion_generation_inh_spk: snnc_runtime::Spikes<20>,
     /// arrivals of motion_generation.from_inh per coming step (3200 bytes)
     g3_arr: snnc_runtime::synapse::Arrivals<F, 400, 1>,
@@ -1642,8 +1642,8 @@ impl Network {
             c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w: [0.0; 1],
             c32_displacement_right_arm_elbow_command_2_w: [0.0; 1],
             c33_start_pose_right_arm_elbow_command_2_w: [0.0; 1],
-            lp0_u: [0.0; 24],
-            lp0_x: [0.0; 24],
+            lp0_u: [0.0; 12],
+            lp0_x: [0.0; 12],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc: [0.0; 1],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc: [0.0; 1],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc: [0.0; 1],
@@ -1854,8 +1854,8 @@ impl Network {
             .c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w = [0.0; 1];
         self.c32_displacement_right_arm_elbow_command_2_w = [0.0; 1];
         self.c33_start_pose_right_arm_elbow_command_2_w = [0.0; 1];
-        self.lp0_u = [0.0; 24];
-        self.lp0_x = [0.0; 24];
+        self.lp0_u = [0.0; 12];
+        self.lp0_x = [0.0; 12];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc = [0.0; 1];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc = [0.0; 1];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc = [0.0; 1];
@@ -2074,9 +2074,9 @@ fn step_body(net: &mut Network) {
                     (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
                 ),
             ];
-            let mut acc = [0.0; 2];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
-            for r in 0..2 {
+            for r in 0..1 {
                 net.lp0_u[r] = acc[r];
             }
         }
@@ -2088,10 +2088,10 @@ fn step_body(net: &mut Network) {
                     (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
                 ),
             ];
-            let mut acc = [0.0; 2];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp0_u[2 + r] = acc[r];
+            for r in 0..1 {
+                net.lp0_u[1 + r] = acc[r];
             }
         }
         {
@@ -2102,9 +2102,37 @@ fn step_body(net: &mut Network) {
                     (1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64)),
                 ),
             ];
-            let mut acc = [0.0; 2];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
-            for r in 0..2 {
+            for r in 0..1 {
+                net.lp0_u[2 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[3 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
+            for r in 0..1 {
                 net.lp0_u[4 + r] = acc[r];
             }
         }
@@ -2116,9 +2144,23 @@ fn step_body(net: &mut Network) {
                     (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
                 ),
             ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
-            for r in 0..2 {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[5 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
+            for r in 0..1 {
                 net.lp0_u[6 + r] = acc[r];
             }
         }
@@ -2127,12 +2169,26 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
-                    (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
+                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
                 ),
             ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
-            for r in 0..2 {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[7 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+            for r in 0..1 {
                 net.lp0_u[8 + r] = acc[r];
             }
         }
@@ -2141,12 +2197,26 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
-                    (1.0f64 - f64::min(f64::max((-xf[1]), 0.0f64), 1.0f64)),
+                    (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
                 ),
             ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
-            for r in 0..2 {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp0_u[9 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as snnc_runtime::Real>::from_f64(
+                    (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
+                ),
+            ];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..1 {
                 net.lp0_u[10 + r] = acc[r];
             }
         }
@@ -2155,83 +2225,13 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as snnc_runtime::Real>::from_f64(
-                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
-                ),
-            ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp0_u[12 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as snnc_runtime::Real>::from_f64(
-                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
-                ),
-            ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp0_u[14 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as snnc_runtime::Real>::from_f64(
-                    (1.0f64 - f64::min(f64::max((-xf[0]), 0.0f64), 1.0f64)),
-                ),
-            ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp0_u[16 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as snnc_runtime::Real>::from_f64(
                     (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
                 ),
             ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp0_u[18 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as snnc_runtime::Real>::from_f64(
-                    (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
-                ),
-            ];
-            let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp0_u[20 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as snnc_runtime::Real>::from_f64(
-                    (1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64)),
-                ),
-            ];
-            let mut acc = [0.0; 2];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp0_u[22 + r] = acc[r];
+            for r in 0..1 {
+                net.lp0_u[11 + r] = acc[r];
             }
         }
     }
@@ -2269,9 +2269,12 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j = *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        for r in 0..2 {
-            net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
-                += net.lp0_x[r];
+        {
+            let s = net.lp0_x[0];
+            for r in 0..2 {
+                net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
@@ -2303,9 +2306,13 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j = *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        for r in 0..2 {
-            net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
-                += net.lp0_x[6 + r];
+        {
+            let s = net.lp0_x[3];
+            for r in 0..2 {
+                net
+                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
@@ -2338,9 +2345,13 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j = *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        for r in 0..2 {
-            net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
-                += net.lp0_x[12 + r];
+        {
+            let s = net.lp0_x[6];
+            for r in 0..2 {
+                net
+                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
@@ -2374,9 +2385,13 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j = *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        for r in 0..2 {
-            net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
-                += net.lp0_x[18 + r];
+        {
+            let s = net.lp0_x[9];
+            for r in 0..2 {
+                net
+                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
@@ -2507,9 +2522,12 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j = *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        for r in 0..2 {
-            net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
-                += net.lp0_x[2 + r];
+        {
+            let s = net.lp0_x[1];
+            for r in 0..2 {
+                net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
@@ -2541,9 +2559,12 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j = *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        for r in 0..2 {
-            net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
-                += net.lp0_x[8 + r];
+        {
+            let s = net.lp0_x[4];
+            for r in 0..2 {
+                net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
@@ -2575,9 +2596,13 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j = *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        for r in 0..2 {
-            net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
-                += net.lp0_x[14 + r];
+        {
+            let s = net.lp0_x[7];
+            for r in 0..2 {
+                net
+                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
@@ -2610,9 +2635,13 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j = *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        for r in 0..2 {
-            net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
-                += net.lp0_x[20 + r];
+        {
+            let s = net.lp0_x[10];
+            for r in 0..2 {
+                net
+                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
+                    += s;
+            }
         }
         for r in 0..2 {
             net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
@@ -2739,9 +2768,11 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[up].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j = *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        for r in 0..2 {
-            net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
-                += net.lp0_x[4 + r];
+        {
+            let s = net.lp0_x[2];
+            for r in 0..2 {
+                net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r] += s;
+            }
         }
         for r in 0..2 {
             net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
@@ -2769,9 +2800,11 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[down].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j = *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        for r in 0..2 {
-            net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
-                += net.lp0_x[10 + r];
+        {
+            let s = net.lp0_x[5];
+            for r in 0..2 {
+                net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r] += s;
+            }
         }
         for r in 0..2 {
             net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
@@ -2799,9 +2832,11 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[left].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j = *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        for r in 0..2 {
-            net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
-                += net.lp0_x[16 + r];
+        {
+            let s = net.lp0_x[8];
+            for r in 0..2 {
+                net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r] += s;
+            }
         }
         for r in 0..2 {
             net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
@@ -2829,9 +2864,11 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[right].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j = *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        for r in 0..2 {
-            net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
-                += net.lp0_x[22 + r];
+        {
+            let s = net.lp0_x[11];
+            for r in 0..2 {
+                net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r] += s;
+            }
         }
         for r in 0..2 {
             net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]

@@ -423,7 +423,7 @@ pub struct Network {
     e0_synergy_rho_v: [F; 500],
     /// refractory times of synergy.rho (4000 bytes)
     e0_synergy_rho_r: [F; 500],
-    /// neurons of synergy.rho that spiked this step (2008 bytes)
+    /// neurons of synergy.rho that spiked this step (2508 bytes)
     e0_synergy_rho_spk: snnc_runtime::Spikes<500>,
     /// decoded input of synergy.closure[power] (16 bytes)
     e1_synergy_closure_power_in: [F; 2],
@@ -435,7 +435,7 @@ pub struct Network {
     e1_synergy_closure_power_v: [F; 400],
     /// refractory times of synergy.closure[power] (3200 bytes)
     e1_synergy_closure_power_r: [F; 400],
-    /// neurons of synergy.closure[power] that spiked this step (1608 bytes)
+    /// neurons of synergy.closure[power] that spiked this step (2008 bytes)
     e1_synergy_closure_power_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[tripod] (16 bytes)
     e2_synergy_closure_tripod_in: [F; 2],
@@ -447,7 +447,7 @@ pub struct Network {
     e2_synergy_closure_tripod_v: [F; 400],
     /// refractory times of synergy.closure[tripod] (3200 bytes)
     e2_synergy_closure_tripod_r: [F; 400],
-    /// neurons of synergy.closure[tripod] that spiked this step (1608 bytes)
+    /// neurons of synergy.closure[tripod] that spiked this step (2008 bytes)
     e2_synergy_closure_tripod_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[ulnar] (16 bytes)
     e3_synergy_closure_ulnar_in: [F; 2],
@@ -459,7 +459,7 @@ pub struct Network {
     e3_synergy_closure_ulnar_v: [F; 400],
     /// refractory times of synergy.closure[ulnar] (3200 bytes)
     e3_synergy_closure_ulnar_r: [F; 400],
-    /// neurons of synergy.closure[ulnar] that spiked this step (1608 bytes)
+    /// neurons of synergy.closure[ulnar] that spiked this step (2008 bytes)
     e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes<400>,
     /// value of probe `nmf` this step (8 bytes)
     probe0_nmf: [F; 1],

@@ -32,7 +32,7 @@ pub const PROBE_COLUMNS: [&str; 23] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: snnc_runtime::blob::Aligned<[u8; 2240752]> = snnc_runtime::blob::Aligned(
+static BLOB: snnc_runtime::blob::Aligned<[u8; 1293040]> = snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
@@ -136,916 +136,916 @@ static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] 
     &*(BLOB.0.as_ptr().add(180800) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].speed` (spike height folded in).
-static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(182400) as *const [[F; 200]; 100])
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(182400) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(342400) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(183232) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].error` (spike height folded in).
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(344000) as *const [[F; 3]; 500])
+    &*(BLOB.0.as_ptr().add(184832) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (spike height folded in).
 static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(356032) as *const [[F; 2]; 1000])
+    &*(BLOB.0.as_ptr().add(196864) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (spike height folded in).
 static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(372032) as *const [[F; 2]; 1200])
+    &*(BLOB.0.as_ptr().add(212864) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].out` (spike height folded in).
 static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(391232) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(232064) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(395008) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(235840) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
 static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(404608) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(245440) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(406208) as *const [[F; 200]; 100])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(247040) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
 static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(566208) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(247872) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (spike height folded in).
 static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(567808) as *const [[F; 3]; 500])
+    &*(BLOB.0.as_ptr().add(249472) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (spike height folded in).
 static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(579840) as *const [[F; 2]; 1000])
+    &*(BLOB.0.as_ptr().add(261504) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (spike height folded in).
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(595840) as *const [[F; 2]; 1200])
+    &*(BLOB.0.as_ptr().add(277504) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (spike height folded in).
 static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(615040) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(296704) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
 static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(618816) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(300480) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
 static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(628416) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(310080) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
-static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(630016) as *const [[F; 200]; 100])
+static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(311680) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(790016) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(312512) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (spike height folded in).
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(791616) as *const [[F; 3]; 500])
+    &*(BLOB.0.as_ptr().add(314112) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (spike height folded in).
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(803648) as *const [[F; 2]; 1000])
+    &*(BLOB.0.as_ptr().add(326144) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (spike height folded in).
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(819648) as *const [[F; 2]; 1200])
+    &*(BLOB.0.as_ptr().add(342144) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (spike height folded in).
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(838848) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(361344) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
 static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(842624) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(365120) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
 static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(852224) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(374720) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
-static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(853824) as *const [[F; 200]; 100])
+static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(376320) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
 static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1013824) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(377152) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (spike height folded in).
 static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1015424) as *const [[F; 3]; 500])
+    &*(BLOB.0.as_ptr().add(378752) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (spike height folded in).
 static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1027456) as *const [[F; 2]; 1000])
+    &*(BLOB.0.as_ptr().add(390784) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (spike height folded in).
 static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1043456) as *const [[F; 2]; 1200])
+    &*(BLOB.0.as_ptr().add(406784) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (spike height folded in).
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1062656) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(425984) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
 static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1066432) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(429760) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
 static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076032) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(439360) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
-static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077632) as *const [[F; 200]; 100])
+static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(440960) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1237632) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(441792) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (spike height folded in).
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1239232) as *const [[F; 3]; 500])
+    &*(BLOB.0.as_ptr().add(443392) as *const [[F; 3]; 500])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (spike height folded in).
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1251264) as *const [[F; 2]; 1000])
+    &*(BLOB.0.as_ptr().add(455424) as *const [[F; 2]; 1000])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (spike height folded in).
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1267264) as *const [[F; 2]; 1200])
+    &*(BLOB.0.as_ptr().add(471424) as *const [[F; 2]; 1200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (spike height folded in).
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1286464) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(490624) as *const [[F; 1]; 470])
 };
 /// Weights of `activate[0] -> primitives.hand[cylinder].start` (by pre column).
 static C12_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290240) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494400) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[1] -> primitives.hand[pinch].start` (by pre column).
 static C25_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290304) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494464) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[2] -> primitives.hand[sphere].start` (by pre column).
 static C38_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290368) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494528) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[3] -> primitives.hand[rest].start` (by pre column).
 static C51_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290432) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494592) as *const [[F; 1]; 1])
 };
 /// Weights of `position[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].position` (by pre column).
 static C150_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494656) as *const [[F; 1]; 1])
 };
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
 static C190_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290560) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494720) as *const [[F; 1]; 1])
 };
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
 static C230_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494784) as *const [[F; 1]; 1])
 };
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
 static C270_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290688) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494848) as *const [[F; 1]; 1])
 };
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
 static C310_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290752) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494912) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
 static C151_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290816) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(494976) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
 static C179_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290880) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495040) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
 static C191_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290944) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495104) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
 static C219_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291008) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495168) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
 static C231_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291072) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495232) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
 static C259_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291136) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495296) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
 static C271_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291200) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495360) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
 static C299_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291264) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495424) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
 static C311_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291328) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495488) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
 static C339_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291392) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495552) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
 static C8_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291456) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495616) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].opening -> reflexes.opening` (by pre column).
 static C131_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291520) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495680) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick` (by pre column).
 static C2_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291584) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495744) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick #2` (by pre column).
 static C3_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291648) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(495808) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.u -> primitives.hand[cylinder].state` (by pre column).
 static C9_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291712) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(495872) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.active -> primitives.hand[cylinder].state` (by pre column).
 static C10_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291776) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(495936) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.opening -> primitives.hand[cylinder].opening` (by pre column).
 static C11_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291840) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496000) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.kick -> primitives.hand[cylinder].osc.osc` (by pre column).
 static C4_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291904) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(496064) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].osc.start` (by pre column).
 static C21_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291968) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496128) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].opening -> reflexes.opening` (by pre column).
 static C132_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292032) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496192) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick` (by pre column).
 static C15_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292096) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496256) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick #2` (by pre column).
 static C16_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292160) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496320) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.u -> primitives.hand[pinch].state` (by pre column).
 static C22_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292224) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(496384) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.active -> primitives.hand[pinch].state` (by pre column).
 static C23_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292288) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(496448) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.opening -> primitives.hand[pinch].opening` (by pre column).
 static C24_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496512) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.kick -> primitives.hand[pinch].osc.osc` (by pre column).
 static C17_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292416) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(496576) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].osc.start` (by pre column).
 static C34_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292480) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496640) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].opening -> reflexes.opening` (by pre column).
 static C133_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292544) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496704) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick` (by pre column).
 static C28_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292608) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496768) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick #2` (by pre column).
 static C29_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292672) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(496832) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.u -> primitives.hand[sphere].state` (by pre column).
 static C35_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292736) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(496896) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.active -> primitives.hand[sphere].state` (by pre column).
 static C36_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292800) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(496960) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.opening -> primitives.hand[sphere].opening` (by pre column).
 static C37_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292864) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497024) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.kick -> primitives.hand[sphere].osc.osc` (by pre column).
 static C30_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292928) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(497088) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].start -> primitives.hand[rest].osc.start` (by pre column).
 static C47_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1292992) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497152) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].opening -> reflexes.opening` (by pre column).
 static C134_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293056) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497216) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick` (by pre column).
 static C41_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293120) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497280) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick #2` (by pre column).
 static C42_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293184) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497344) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.u -> primitives.hand[rest].state` (by pre column).
 static C48_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293248) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(497408) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.active -> primitives.hand[rest].state` (by pre column).
 static C49_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293312) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(497472) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.opening -> primitives.hand[rest].opening` (by pre column).
 static C50_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293376) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497536) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.kick -> primitives.hand[rest].osc.osc` (by pre column).
 static C43_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293440) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(497600) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.finger[thumb].u -> primitives.finger[thumb].error` (by pre column).
 static C52_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293504) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497664) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb].inhibit -> primitives.finger[thumb].error.neurons` (by pre column).
-static C56_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293568) as *const [[F; 200]; 1])
+static C56_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(497728) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb].open -> primitives.finger[thumb].error` (by pre column).
 static C57_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1295168) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497792) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].u -> primitives.finger[thumb_opposition].error` (by pre column).
 static C62_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1295232) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497856) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].inhibit -> primitives.finger[thumb_opposition].error.neurons` (by pre column).
-static C66_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1295296) as *const [[F; 200]; 1])
+static C66_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(497920) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].open -> primitives.finger[thumb_opposition].error` (by pre column).
 static C67_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1296896) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(497984) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].u -> primitives.finger[index].error` (by pre column).
 static C72_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1296960) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498048) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].inhibit -> primitives.finger[index].error.neurons` (by pre column).
-static C76_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1297024) as *const [[F; 200]; 1])
+static C76_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(498112) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].open -> primitives.finger[index].error` (by pre column).
 static C77_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1298624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498176) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].u -> primitives.finger[middle].error` (by pre column).
 static C82_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1298688) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498240) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].inhibit -> primitives.finger[middle].error.neurons` (by pre column).
-static C86_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1298752) as *const [[F; 200]; 1])
+static C86_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(498304) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].open -> primitives.finger[middle].error` (by pre column).
 static C87_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1300352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498368) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].u -> primitives.finger[ring].error` (by pre column).
 static C92_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1300416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498432) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].inhibit -> primitives.finger[ring].error.neurons` (by pre column).
-static C96_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1300480) as *const [[F; 200]; 1])
+static C96_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(498496) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].open -> primitives.finger[ring].error` (by pre column).
 static C97_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1302080) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498560) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].u -> primitives.finger[pinky].error` (by pre column).
 static C102_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1302144) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498624) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].inhibit -> primitives.finger[pinky].error.neurons` (by pre column).
-static C106_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1302208) as *const [[F; 200]; 1])
+static C106_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(498688) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].open -> primitives.finger[pinky].error` (by pre column).
 static C107_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1303808) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498752) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].u -> primitives.finger[finger_spread].error` (by pre column).
 static C112_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1303872) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498816) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].inhibit -> primitives.finger[finger_spread].error.neurons` (by pre column).
-static C116_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1303936) as *const [[F; 200]; 1])
+static C116_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(498880) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].open -> primitives.finger[finger_spread].error` (by pre column).
 static C117_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1305536) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(498944) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].position -> reflexes.contact[Right_Hand_Thumb_Flexion].motion` (by pre column).
 static C142_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1305600) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(499008) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].effort -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
 static C144_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1305664) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499072) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].release -> reflexes.contact[Right_Hand_Thumb_Flexion].inter.neurons` (by pre column).
-static C148_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1305728) as *const [[F; 200]; 1])
+static C148_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499136) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> primitives.finger[thumb].inhibit` (by pre column).
 static C153_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1307328) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499200) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
 static C157_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1307392) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499264) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
 static C145_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1307456) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499328) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C155_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1307520) as *const [[F; 200]; 1])
+static C155_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499392) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
 static C180_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1309120) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499456) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
 static C154_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1309184) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499520) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
 static C158_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1309248) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499584) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
 static C159_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1309312) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499648) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].error.neurons` (by pre column).
-static C174_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1309376) as *const [[F; 500]; 1])
+static C174_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499712) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset` (by pre column).
 static C175_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1313408) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499776) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset` (by pre column).
 static C176_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1313472) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499840) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].out.neurons` (by pre column).
-static C177_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1313536) as *const [[F; 470]; 1])
+static C177_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499904) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
 static C181_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1317312) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(499968) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (by pre column).
 static C160_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1317376) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500032) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state.neurons` (by pre column).
-static C162_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1317440) as *const [[F; 1000]; 1])
+static C162_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500096) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
 static C171_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1325440) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500160) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (by pre column).
 static C165_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1325504) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500224) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state.neurons` (by pre column).
-static C167_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1325568) as *const [[F; 1200]; 1])
+static C167_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
 static C172_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1335168) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
 static C178_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1335232) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
 static C182_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1335296) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(500480) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
 static C184_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1335360) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500544) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C188_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1335424) as *const [[F; 200]; 1])
+static C188_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500608) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
 static C193_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1337024) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500672) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
 static C197_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1337088) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500736) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
 static C185_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1337152) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500800) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C195_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1337216) as *const [[F; 200]; 1])
+static C195_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500864) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
 static C220_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1338816) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500928) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
 static C194_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1338880) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(500992) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
 static C198_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1338944) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501056) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
 static C199_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1339008) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501120) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].error.neurons` (by pre column).
-static C214_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1339072) as *const [[F; 500]; 1])
+static C214_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501184) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset` (by pre column).
 static C215_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1343104) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501248) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset` (by pre column).
 static C216_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1343168) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501312) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].out.neurons` (by pre column).
-static C217_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1343232) as *const [[F; 470]; 1])
+static C217_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501376) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
 static C221_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1347008) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501440) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (by pre column).
 static C200_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1347072) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501504) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C202_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1347136) as *const [[F; 1000]; 1])
+static C202_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501568) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
 static C211_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1355136) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501632) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (by pre column).
 static C205_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1355200) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501696) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C207_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1355264) as *const [[F; 1200]; 1])
+static C207_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501760) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
 static C212_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1364864) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501824) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
 static C218_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1364928) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(501888) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
 static C222_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1364992) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(501952) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
 static C224_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1365056) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502016) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C228_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1365120) as *const [[F; 200]; 1])
+static C228_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502080) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
 static C233_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1366720) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502144) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
 static C237_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1366784) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
 static C225_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1366848) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C235_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1366912) as *const [[F; 200]; 1])
+static C235_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502336) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
 static C260_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1368512) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502400) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
 static C234_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1368576) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502464) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
 static C238_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1368640) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502528) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
 static C239_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1368704) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502592) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].error.neurons` (by pre column).
-static C254_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1368768) as *const [[F; 500]; 1])
+static C254_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502656) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset` (by pre column).
 static C255_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1372800) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502720) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset` (by pre column).
 static C256_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1372864) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502784) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].out.neurons` (by pre column).
-static C257_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1372928) as *const [[F; 470]; 1])
+static C257_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502848) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
 static C261_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1376704) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502912) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (by pre column).
 static C240_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1376768) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(502976) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C242_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1376832) as *const [[F; 1000]; 1])
+static C242_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503040) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
 static C251_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1384832) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503104) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (by pre column).
 static C245_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1384896) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503168) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C247_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1384960) as *const [[F; 1200]; 1])
+static C247_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503232) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
 static C252_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1394560) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503296) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
 static C258_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1394624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503360) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
 static C262_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1394688) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(503424) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
 static C264_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1394752) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503488) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C268_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1394816) as *const [[F; 200]; 1])
+static C268_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503552) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
 static C273_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1396416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503616) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
 static C277_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1396480) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503680) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
 static C265_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1396544) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503744) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C275_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1396608) as *const [[F; 200]; 1])
+static C275_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503808) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
 static C300_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1398208) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503872) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
 static C274_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1398272) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(503936) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
 static C278_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1398336) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504000) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
 static C279_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1398400) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504064) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error.neurons` (by pre column).
-static C294_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1398464) as *const [[F; 500]; 1])
+static C294_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504128) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset` (by pre column).
 static C295_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1402496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504192) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset` (by pre column).
 static C296_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1402560) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504256) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out.neurons` (by pre column).
-static C297_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1402624) as *const [[F; 470]; 1])
+static C297_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504320) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
 static C301_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1406400) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504384) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (by pre column).
 static C280_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1406464) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504448) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C282_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1406528) as *const [[F; 1000]; 1])
+static C282_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504512) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
 static C291_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1414528) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504576) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (by pre column).
 static C285_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1414592) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504640) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C287_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1414656) as *const [[F; 1200]; 1])
+static C287_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504704) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
 static C292_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1424256) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504768) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
 static C298_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1424320) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504832) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
 static C302_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1424384) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(504896) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
 static C304_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1424448) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(504960) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C308_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1424512) as *const [[F; 200]; 1])
+static C308_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505024) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
 static C313_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1426112) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505088) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
 static C317_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1426176) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505152) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
 static C305_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1426240) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505216) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C315_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1426304) as *const [[F; 200]; 1])
+static C315_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505280) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
 static C340_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1427904) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505344) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
 static C314_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1427968) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505408) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
 static C318_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1428032) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505472) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
 static C319_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1428096) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505536) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].error.neurons` (by pre column).
-static C334_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1428160) as *const [[F; 500]; 1])
+static C334_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505600) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset` (by pre column).
 static C335_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1432192) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505664) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset` (by pre column).
 static C336_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1432256) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505728) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].out.neurons` (by pre column).
-static C337_COLS: &[[F; 470]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1432320) as *const [[F; 470]; 1])
+static C337_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505792) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
 static C341_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1436096) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505856) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (by pre column).
 static C320_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1436160) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(505920) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C322_COLS: &[[F; 1000]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1436224) as *const [[F; 1000]; 1])
+static C322_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505984) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
 static C331_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1444224) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(506048) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (by pre column).
 static C325_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1444288) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(506112) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C327_COLS: &[[F; 1200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1444352) as *const [[F; 1200]; 1])
+static C327_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(506176) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
 static C332_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1453952) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(506240) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
 static C338_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1454016) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(506304) as *const [[F; 1]; 1])
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1454080) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(506368) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1457280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(509568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1458880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(511168) as *const [F; 200])
 };
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1057,15 +1057,15 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1460480) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(512768) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1463680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(515968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1465280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(517568) as *const [F; 200])
 };
 const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1077,15 +1077,15 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1466880) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(519168) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1470080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(522368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1471680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(523968) as *const [F; 200])
 };
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1097,15 +1097,15 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1473280) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(525568) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1476480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(528768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1478080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(530368) as *const [F; 200])
 };
 const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1117,15 +1117,15 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1479680) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(531968) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1482880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(535168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1484480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(536768) as *const [F; 200])
 };
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1137,15 +1137,15 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1486080) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(538368) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1489280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(541568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1490880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(543168) as *const [F; 200])
 };
 const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1157,15 +1157,15 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1492480) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(544768) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1495680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(547968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1497280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(549568) as *const [F; 200])
 };
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1177,15 +1177,15 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1498880) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(551168) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1502080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(554368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1503680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(555968) as *const [F; 200])
 };
 const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1197,19 +1197,19 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1505280) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(557568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1506880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(559168) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1508480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(560768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1510080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(562368) as *const [F; 200])
 };
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1221,15 +1221,15 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1511680) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(563968) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1513280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(565568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1514880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(567168) as *const [F; 200])
 };
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1241,19 +1241,19 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1516480) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(568768) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1518080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(570368) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1519680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(571968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1521280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(573568) as *const [F; 200])
 };
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1265,15 +1265,15 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1522880) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(575168) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1524480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(576768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1526080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(578368) as *const [F; 200])
 };
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1285,19 +1285,19 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1527680) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(579968) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1529280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(581568) as *const [F; 200])
 };
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1530880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(583168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1532480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(584768) as *const [F; 200])
 };
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1309,15 +1309,15 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1534080) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(586368) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1535680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(587968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1537280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(589568) as *const [F; 200])
 };
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1329,19 +1329,19 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1538880) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(591168) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1540480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(592768) as *const [F; 200])
 };
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1542080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(594368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1543680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(595968) as *const [F; 200])
 };
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1353,15 +1353,15 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1545280) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(597568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1546880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(599168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1548480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(600768) as *const [F; 200])
 };
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1373,19 +1373,19 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1550080) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(602368) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1551680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(603968) as *const [F; 200])
 };
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1553280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(605568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1554880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(607168) as *const [F; 200])
 };
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1397,15 +1397,15 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1556480) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(608768) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1558080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(610368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1559680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(611968) as *const [F; 200])
 };
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1417,19 +1417,19 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1561280) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(613568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1562880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(615168) as *const [F; 200])
 };
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1564480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(616768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1566080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(618368) as *const [F; 200])
 };
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1441,15 +1441,15 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1567680) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(619968) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1569280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(621568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1570880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(623168) as *const [F; 200])
 };
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1461,19 +1461,19 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1572480) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(624768) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1574080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(626368) as *const [F; 200])
 };
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1575680) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(627968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1577280) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(629568) as *const [F; 200])
 };
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1485,15 +1485,15 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1578880) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(631168) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1580480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(632768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1582080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(634368) as *const [F; 200])
 };
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1505,15 +1505,15 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(1583680) as *const [[F; 1]; 350])
+    &*(BLOB.0.as_ptr().add(635968) as *const [[F; 1]; 350])
 };
 /// Bias currents of `reflexes.opening`.
 static E22_REFLEXES_OPENING_BIAS: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(1586496) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(638784) as *const [F; 350])
 };
 /// Initial voltages of `reflexes.opening`.
 static E22_REFLEXES_OPENING_V0: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(1589312) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(641600) as *const [F; 350])
 };
 const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1525,15 +1525,15 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1592128) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(644416) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1598528) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(650816) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1601728) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(654016) as *const [F; 400])
 };
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1547,19 +1547,19 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1604928) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(657216) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1606528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(658816) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1608128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(660416) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1609728) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(662016) as *const [F; 200])
 };
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1573,15 +1573,15 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1611328) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(663616) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1612160) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(664448) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1612992) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(665280) as *const [F; 100])
 };
 const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1595,19 +1595,19 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1613824) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(666112) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1615424) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(667712) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1617024) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(669312) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1618624) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(670912) as *const [F; 200])
 };
 const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1619,19 +1619,19 @@ const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1620224) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(672512) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1624256) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(676544) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].error` (scale inputs into its neurons).
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1628288) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(680576) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1632320) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(684608) as *const [F; 500])
 };
 const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1645,19 +1645,19 @@ const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1636352) as *const [[F; 1]; 1000])
+    &*(BLOB.0.as_ptr().add(688640) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1644352) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(696640) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (scale inputs into its neurons).
 static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1652352) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(704640) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1660352) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(712640) as *const [F; 1000])
 };
 const E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1671,19 +1671,19 @@ const E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1668352) as *const [[F; 1]; 1200])
+    &*(BLOB.0.as_ptr().add(720640) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1677952) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(730240) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (scale inputs into its neurons).
 static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1687552) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(739840) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1697152) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(749440) as *const [F; 1200])
 };
 const E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1697,19 +1697,19 @@ const E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1706752) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(759040) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1710528) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(762816) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].out` (scale inputs into its neurons).
 static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1714304) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(766592) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1718080) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(770368) as *const [F; 470])
 };
 const E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1721,15 +1721,15 @@ const E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1721856) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(774144) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1728256) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(780544) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1731456) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(783744) as *const [F; 400])
 };
 const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1743,19 +1743,19 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1734656) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(786944) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1736256) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(788544) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
 static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1737856) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(790144) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1739456) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(791744) as *const [F; 200])
 };
 const E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1769,15 +1769,15 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1741056) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(793344) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1741888) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(794176) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1742720) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(795008) as *const [F; 100])
 };
 const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1791,19 +1791,19 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1743552) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(795840) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1745152) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(797440) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
 static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1746752) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(799040) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1748352) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(800640) as *const [F; 200])
 };
 const E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1817,19 +1817,19 @@ const E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1749952) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(802240) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1753984) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(806272) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (scale inputs into its neurons).
 static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1758016) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(810304) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1762048) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(814336) as *const [F; 500])
 };
 const E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1843,19 +1843,19 @@ const E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1766080) as *const [[F; 1]; 1000])
+    &*(BLOB.0.as_ptr().add(818368) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1774080) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(826368) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (scale inputs into its neurons).
 static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1782080) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(834368) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1790080) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(842368) as *const [F; 1000])
 };
 const E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1869,19 +1869,19 @@ const E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1798080) as *const [[F; 1]; 1200])
+    &*(BLOB.0.as_ptr().add(850368) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1807680) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(859968) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (scale inputs into its neurons).
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1817280) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(869568) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1826880) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(879168) as *const [F; 1200])
 };
 const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1895,19 +1895,19 @@ const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1836480) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(888768) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1840256) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(892544) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (scale inputs into its neurons).
 static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1844032) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(896320) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1847808) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(900096) as *const [F; 470])
 };
 const E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1921,15 +1921,15 @@ const E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime:
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1851584) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(903872) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1857984) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(910272) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1861184) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(913472) as *const [F; 400])
 };
 const E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1943,19 +1943,19 @@ const E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1864384) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(916672) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1865984) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(918272) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
 static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1867584) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(919872) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1869184) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(921472) as *const [F; 200])
 };
 const E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1969,15 +1969,15 @@ const E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1870784) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(923072) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1871616) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(923904) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1872448) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(924736) as *const [F; 100])
 };
 const E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1991,19 +1991,19 @@ const E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runt
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1873280) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(925568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1874880) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(927168) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1876480) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(928768) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1878080) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(930368) as *const [F; 200])
 };
 const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2017,19 +2017,19 @@ const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1879680) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(931968) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1883712) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(936000) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (scale inputs into its neurons).
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1887744) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(940032) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1891776) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(944064) as *const [F; 500])
 };
 const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2043,19 +2043,19 @@ const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runt
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1895808) as *const [[F; 1]; 1000])
+    &*(BLOB.0.as_ptr().add(948096) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1903808) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(956096) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1911808) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(964096) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1919808) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(972096) as *const [F; 1000])
 };
 const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2069,19 +2069,19 @@ const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: sn
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1927808) as *const [[F; 1]; 1200])
+    &*(BLOB.0.as_ptr().add(980096) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1937408) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(989696) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1947008) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(999296) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1956608) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1008896) as *const [F; 1200])
 };
 const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2095,19 +2095,19 @@ const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: sn
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1966208) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(1018496) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1969984) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1022272) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (scale inputs into its neurons).
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1973760) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1026048) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1977536) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1029824) as *const [F; 470])
 };
 const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2121,15 +2121,15 @@ const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1981312) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(1033600) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1987712) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(1040000) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1990912) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(1043200) as *const [F; 400])
 };
 const E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2143,19 +2143,19 @@ const E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1994112) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1046400) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1995712) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1048000) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
 static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1997312) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1049600) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1998912) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1051200) as *const [F; 200])
 };
 const E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2169,15 +2169,15 @@ const E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(2000512) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(1052800) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(2001344) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(1053632) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(2002176) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(1054464) as *const [F; 100])
 };
 const E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2191,19 +2191,19 @@ const E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_run
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2003008) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1055296) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2004608) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1056896) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2006208) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1058496) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2007808) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1060096) as *const [F; 200])
 };
 const E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2217,19 +2217,19 @@ const E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2009408) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(1061696) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2013440) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1065728) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (scale inputs into its neurons).
 static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2017472) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1069760) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2021504) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1073792) as *const [F; 500])
 };
 const E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2243,19 +2243,19 @@ const E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_run
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2025536) as *const [[F; 1]; 1000])
+    &*(BLOB.0.as_ptr().add(1077824) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2033536) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1085824) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
 static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2041536) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1093824) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2049536) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1101824) as *const [F; 1000])
 };
 const E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2269,19 +2269,19 @@ const E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: s
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2057536) as *const [[F; 1]; 1200])
+    &*(BLOB.0.as_ptr().add(1109824) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2067136) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1119424) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
 static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2076736) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1129024) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2086336) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1138624) as *const [F; 1200])
 };
 const E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2295,19 +2295,19 @@ const E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: s
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2095936) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(1148224) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2099712) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1152000) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (scale inputs into its neurons).
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2103488) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1155776) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2107264) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1159552) as *const [F; 470])
 };
 const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2321,15 +2321,15 @@ const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(2111040) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(1163328) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(2117440) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(1169728) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(2120640) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(1172928) as *const [F; 400])
 };
 const E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2343,19 +2343,19 @@ const E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2123840) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1176128) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2125440) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1177728) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
 static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2127040) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1179328) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2128640) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1180928) as *const [F; 200])
 };
 const E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2369,15 +2369,15 @@ const E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(2130240) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(1182528) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(2131072) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(1183360) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(2131904) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(1184192) as *const [F; 100])
 };
 const E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2391,19 +2391,19 @@ const E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2132736) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1185024) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2134336) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1186624) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2135936) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1188224) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2137536) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1189824) as *const [F; 200])
 };
 const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2417,19 +2417,19 @@ const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2139136) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(1191424) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2143168) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1195456) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (scale inputs into its neurons).
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2147200) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1199488) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(2151232) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1203520) as *const [F; 500])
 };
 const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2443,19 +2443,19 @@ const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2155264) as *const [[F; 1]; 1000])
+    &*(BLOB.0.as_ptr().add(1207552) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2163264) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1215552) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (scale inputs into its neurons).
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2171264) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1223552) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(2179264) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1231552) as *const [F; 1000])
 };
 const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2469,19 +2469,19 @@ const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snn
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2187264) as *const [[F; 1]; 1200])
+    &*(BLOB.0.as_ptr().add(1239552) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2196864) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1249152) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (scale inputs into its neurons).
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2206464) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1258752) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(2216064) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1268352) as *const [F; 1200])
 };
 const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2495,19 +2495,19 @@ const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snn
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2225664) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(1277952) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2229440) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1281728) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (scale inputs into its neurons).
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2233216) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1285504) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(2236992) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1289280) as *const [F; 470])
 };
 const E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2702,10 +2702,10 @@ pub struct Network {
     lp2_u: [F; 14],
     /// states (outputs) of lowpass group 2 (112 bytes)
     lp2_x: [F; 14],
-    /// inputs (`weighted`) of lowpass group 3 (163960 bytes)
-    lp3_u: [F; 20495],
-    /// states (outputs) of lowpass group 3 (163960 bytes)
-    lp3_x: [F; 20495],
+    /// inputs (`weighted`) of lowpass group 3 (2296 bytes)
+    lp3_u: [F; 287],
+    /// states (outputs) of lowpass group 3 (2296 bytes)
+    lp3_x: [F; 287],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
@@ -2768,8 +2768,8 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (1600 bytes)
-    e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].error (24 bytes)
@@ -2784,8 +2784,8 @@ pub struct Network {
     e31_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
     e32_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (1600 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
+    e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
     e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].error (24 bytes)
@@ -2800,8 +2800,8 @@ pub struct Network {
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
     e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (1600 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
+    e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].error (24 bytes)
@@ -2816,8 +2816,8 @@ pub struct Network {
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
     e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (1600 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
+    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
     e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (24 bytes)
@@ -2832,8 +2832,8 @@ pub struct Network {
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
     e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (1600 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
+    e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].error (24 bytes)
@@ -3432,7 +3432,7 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1008 bytes)
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
@@ -3444,7 +3444,7 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_r: [F; 200],
-    /// neurons of primitives.hand[cylinder].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[cylinder].state that spiked this step (1008 bytes)
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
@@ -3456,7 +3456,7 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1008 bytes)
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
@@ -3468,7 +3468,7 @@ pub struct Network {
     e3_primitives_hand_pinch_state_v: [F; 200],
     /// refractory times of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_r: [F; 200],
-    /// neurons of primitives.hand[pinch].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[pinch].state that spiked this step (1008 bytes)
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
@@ -3480,7 +3480,7 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1008 bytes)
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
@@ -3492,7 +3492,7 @@ pub struct Network {
     e5_primitives_hand_sphere_state_v: [F; 200],
     /// refractory times of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_r: [F; 200],
-    /// neurons of primitives.hand[sphere].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[sphere].state that spiked this step (1008 bytes)
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
@@ -3504,7 +3504,7 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[rest].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (1008 bytes)
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
@@ -3516,7 +3516,7 @@ pub struct Network {
     e7_primitives_hand_rest_state_v: [F; 200],
     /// refractory times of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_r: [F; 200],
-    /// neurons of primitives.hand[rest].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[rest].state that spiked this step (1008 bytes)
     e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
@@ -3528,7 +3528,7 @@ pub struct Network {
     e8_primitives_finger_thumb_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_r: [F; 200],
-    /// neurons of primitives.finger[thumb].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb].error that spiked this step (1008 bytes)
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
@@ -3540,7 +3540,7 @@ pub struct Network {
     e9_primitives_finger_thumb_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_r: [F; 200],
-    /// neurons of primitives.finger[thumb].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb].act that spiked this step (1008 bytes)
     e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
@@ -3552,7 +3552,7 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_r: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1008 bytes)
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
@@ -3564,7 +3564,7 @@ pub struct Network {
     e11_primitives_finger_thumb_opposition_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_r: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1008 bytes)
     e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].error (8 bytes)
     e12_primitives_finger_index_error_in: [F; 1],
@@ -3576,7 +3576,7 @@ pub struct Network {
     e12_primitives_finger_index_error_v: [F; 200],
     /// refractory times of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_r: [F; 200],
-    /// neurons of primitives.finger[index].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[index].error that spiked this step (1008 bytes)
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
@@ -3588,7 +3588,7 @@ pub struct Network {
     e13_primitives_finger_index_act_v: [F; 200],
     /// refractory times of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_r: [F; 200],
-    /// neurons of primitives.finger[index].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[index].act that spiked this step (1008 bytes)
     e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].error (8 bytes)
     e14_primitives_finger_middle_error_in: [F; 1],
@@ -3600,7 +3600,7 @@ pub struct Network {
     e14_primitives_finger_middle_error_v: [F; 200],
     /// refractory times of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_r: [F; 200],
-    /// neurons of primitives.finger[middle].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[middle].error that spiked this step (1008 bytes)
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
@@ -3612,7 +3612,7 @@ pub struct Network {
     e15_primitives_finger_middle_act_v: [F; 200],
     /// refractory times of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_r: [F; 200],
-    /// neurons of primitives.finger[middle].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[middle].act that spiked this step (1008 bytes)
     e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].error (8 bytes)
     e16_primitives_finger_ring_error_in: [F; 1],
@@ -3624,7 +3624,7 @@ pub struct Network {
     e16_primitives_finger_ring_error_v: [F; 200],
     /// refractory times of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_r: [F; 200],
-    /// neurons of primitives.finger[ring].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[ring].error that spiked this step (1008 bytes)
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
@@ -3636,7 +3636,7 @@ pub struct Network {
     e17_primitives_finger_ring_act_v: [F; 200],
     /// refractory times of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_r: [F; 200],
-    /// neurons of primitives.finger[ring].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[ring].act that spiked this step (1008 bytes)
     e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].error (8 bytes)
     e18_primitives_finger_pinky_error_in: [F; 1],
@@ -3648,7 +3648,7 @@ pub struct Network {
     e18_primitives_finger_pinky_error_v: [F; 200],
     /// refractory times of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_r: [F; 200],
-    /// neurons of primitives.finger[pinky].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[pinky].error that spiked this step (1008 bytes)
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
@@ -3660,7 +3660,7 @@ pub struct Network {
     e19_primitives_finger_pinky_act_v: [F; 200],
     /// refractory times of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_r: [F; 200],
-    /// neurons of primitives.finger[pinky].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[pinky].act that spiked this step (1008 bytes)
     e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].error (8 bytes)
     e20_primitives_finger_finger_spread_error_in: [F; 1],
@@ -3672,7 +3672,7 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_r: [F; 200],
-    /// neurons of primitives.finger[finger_spread].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[finger_spread].error that spiked this step (1008 bytes)
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
@@ -3684,7 +3684,7 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_r: [F; 200],
-    /// neurons of primitives.finger[finger_spread].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[finger_spread].act that spiked this step (1008 bytes)
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
@@ -3696,7 +3696,7 @@ pub struct Network {
     e22_reflexes_opening_v: [F; 350],
     /// refractory times of reflexes.opening (2800 bytes)
     e22_reflexes_opening_r: [F; 350],
-    /// neurons of reflexes.opening that spiked this step (1408 bytes)
+    /// neurons of reflexes.opening that spiked this step (1758 bytes)
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
@@ -3708,7 +3708,7 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
@@ -3720,7 +3720,7 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1008 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
@@ -3732,7 +3732,7 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
@@ -3744,7 +3744,7 @@ pub struct Network {
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
@@ -3756,7 +3756,7 @@ pub struct Network {
     e27_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2508 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
     e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
@@ -3768,7 +3768,7 @@ pub struct Network {
     e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (4008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (5008 bytes)
     e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -3782,7 +3782,7 @@ pub struct Network {
     e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (4808 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (6008 bytes)
     e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -3796,7 +3796,7 @@ pub struct Network {
     e30_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e30_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (1888 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (2358 bytes)
     e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
@@ -3808,7 +3808,7 @@ pub struct Network {
     e31_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e31_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
     e31_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3822,7 +3822,7 @@ pub struct Network {
     e32_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e32_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
     e32_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3836,7 +3836,7 @@ pub struct Network {
     e33_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e33_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
     e33_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3850,7 +3850,7 @@ pub struct Network {
     e34_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e34_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
     e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3864,7 +3864,7 @@ pub struct Network {
     e35_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e35_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2508 bytes)
     e35_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3878,7 +3878,7 @@ pub struct Network {
     e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (4008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
     e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -3892,7 +3892,7 @@ pub struct Network {
     e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (4808 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
     e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -3906,7 +3906,7 @@ pub struct Network {
     e38_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e38_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (1888 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (2358 bytes)
     e38_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -3920,7 +3920,7 @@ pub struct Network {
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3934,7 +3934,7 @@ pub struct Network {
     e40_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e40_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
     e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3948,7 +3948,7 @@ pub struct Network {
     e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e41_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
     e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3962,7 +3962,7 @@ pub struct Network {
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3976,7 +3976,7 @@ pub struct Network {
     e43_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2508 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3990,7 +3990,7 @@ pub struct Network {
     e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (4008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
     e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4004,7 +4004,7 @@ pub struct Network {
     e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (4808 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
     e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4018,7 +4018,7 @@ pub struct Network {
     e46_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e46_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (1888 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (2358 bytes)
     e46_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4032,7 +4032,7 @@ pub struct Network {
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -4046,7 +4046,7 @@ pub struct Network {
     e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
     e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4060,7 +4060,7 @@ pub struct Network {
     e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
     e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4074,7 +4074,7 @@ pub struct Network {
     e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4088,7 +4088,7 @@ pub struct Network {
     e51_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e51_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2508 bytes)
     e51_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4102,7 +4102,7 @@ pub struct Network {
     e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (4008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
     e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4116,7 +4116,7 @@ pub struct Network {
     e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (4808 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
     e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4130,7 +4130,7 @@ pub struct Network {
     e54_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (1888 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (2358 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4144,7 +4144,7 @@ pub struct Network {
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -4158,7 +4158,7 @@ pub struct Network {
     e56_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e56_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
     e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4172,7 +4172,7 @@ pub struct Network {
     e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e57_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
     e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4186,7 +4186,7 @@ pub struct Network {
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1008 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4200,7 +4200,7 @@ pub struct Network {
     e59_reflexes_control_right_hand_middle_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2508 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4214,7 +4214,7 @@ pub struct Network {
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (4008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4228,7 +4228,7 @@ pub struct Network {
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (4808 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4242,7 +4242,7 @@ pub struct Network {
     e62_reflexes_control_right_hand_middle_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (1888 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (2358 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4316,8 +4316,8 @@ impl Network {
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 14],
             lp2_x: [0.0; 14],
-            lp3_u: [0.0; 20495],
-            lp3_x: [0.0; 20495],
+            lp3_u: [0.0; 287],
+            lp3_x: [0.0; 287],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
             lp5_u: [0.0; 5],
@@ -4349,7 +4349,7 @@ impl Network {
             e22_reflexes_opening_acc: [0.0; 12],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 3],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [0.0; 1],
-            e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 200],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 1],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
             e27_reflexes_control_right_hand_thumb_flexion_error_acc: [0.0; 3],
             e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [0.0; 2],
@@ -4357,7 +4357,7 @@ impl Network {
             e30_reflexes_control_right_hand_thumb_flexion_out_acc: [0.0; 1],
             e31_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
             e32_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 200],
+            e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 1],
             e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
             e35_reflexes_control_right_hand_index_finger_distal_error_acc: [0.0; 3],
             e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [0.0; 2],
@@ -4365,7 +4365,7 @@ impl Network {
             e38_reflexes_control_right_hand_index_finger_distal_out_acc: [0.0; 1],
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 200],
+            e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 1],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
             e43_reflexes_control_right_hand_index_finger_proximal_error_acc: [0.0; 3],
             e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [0.0; 2],
@@ -4373,7 +4373,7 @@ impl Network {
             e46_reflexes_control_right_hand_index_finger_proximal_out_acc: [0.0; 1],
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 200],
+            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 1],
             e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
             e51_reflexes_control_right_hand_middle_finger_proximal_error_acc: [0.0; 3],
             e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [0.0; 2],
@@ -4381,7 +4381,7 @@ impl Network {
             e54_reflexes_control_right_hand_middle_finger_proximal_out_acc: [0.0; 1],
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 200],
+            e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 1],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
             e59_reflexes_control_right_hand_middle_finger_distal_error_acc: [0.0; 3],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [0.0; 2],
@@ -5107,8 +5107,8 @@ impl Network {
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 14];
         self.lp2_x = [0.0; 14];
-        self.lp3_u = [0.0; 20495];
-        self.lp3_x = [0.0; 20495];
+        self.lp3_u = [0.0; 287];
+        self.lp3_x = [0.0; 287];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
         self.lp5_u = [0.0; 5];
@@ -5140,7 +5140,7 @@ impl Network {
         self.e22_reflexes_opening_acc = [0.0; 12];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 3];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc = [0.0; 1];
-        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 200];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 1];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
         self.e27_reflexes_control_right_hand_thumb_flexion_error_acc = [0.0; 3];
         self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc = [0.0; 2];
@@ -5148,7 +5148,7 @@ impl Network {
         self.e30_reflexes_control_right_hand_thumb_flexion_out_acc = [0.0; 1];
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 1];
         self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
         self.e35_reflexes_control_right_hand_index_finger_distal_error_acc = [0.0; 3];
         self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc = [0.0; 2];
@@ -5156,7 +5156,7 @@ impl Network {
         self.e38_reflexes_control_right_hand_index_finger_distal_out_acc = [0.0; 1];
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 200];
+        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 1];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
         self.e43_reflexes_control_right_hand_index_finger_proximal_error_acc = [0.0; 3];
         self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc = [0.0; 2];
@@ -5164,7 +5164,7 @@ impl Network {
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_acc = [0.0; 1];
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 200];
+        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 1];
         self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
         self.e51_reflexes_control_right_hand_middle_finger_proximal_error_acc = [0.0; 3];
         self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc = [0.0; 2];
@@ -5172,7 +5172,7 @@ impl Network {
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_acc = [0.0; 1];
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 200];
+        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 1];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_acc = [0.0; 3];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc = [0.0; 2];
@@ -6017,7 +6017,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1907 + r] = acc[r];
+                net.lp3_u[116 + r] = acc[r];
             }
         }
         {
@@ -6025,7 +6025,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5706 + r] = acc[r];
+                net.lp3_u[152 + r] = acc[r];
             }
         }
         {
@@ -6033,7 +6033,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9505 + r] = acc[r];
+                net.lp3_u[188 + r] = acc[r];
             }
         }
         {
@@ -6041,7 +6041,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C270_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13304 + r] = acc[r];
+                net.lp3_u[224 + r] = acc[r];
             }
         }
         {
@@ -6049,7 +6049,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C310_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17103 + r] = acc[r];
+                net.lp3_u[260 + r] = acc[r];
             }
         }
     }
@@ -6060,7 +6060,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1908 + r] = acc[r];
+                net.lp3_u[117 + r] = acc[r];
             }
         }
         {
@@ -6068,7 +6068,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5297 + r] = acc[r];
+                net.lp3_u[141 + r] = acc[r];
             }
         }
         {
@@ -6076,7 +6076,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5707 + r] = acc[r];
+                net.lp3_u[153 + r] = acc[r];
             }
         }
         {
@@ -6084,7 +6084,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9096 + r] = acc[r];
+                net.lp3_u[177 + r] = acc[r];
             }
         }
         {
@@ -6092,7 +6092,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9506 + r] = acc[r];
+                net.lp3_u[189 + r] = acc[r];
             }
         }
         {
@@ -6100,7 +6100,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12895 + r] = acc[r];
+                net.lp3_u[213 + r] = acc[r];
             }
         }
         {
@@ -6108,7 +6108,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13305 + r] = acc[r];
+                net.lp3_u[225 + r] = acc[r];
             }
         }
         {
@@ -6116,7 +6116,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C299_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16694 + r] = acc[r];
+                net.lp3_u[249 + r] = acc[r];
             }
         }
         {
@@ -6124,7 +6124,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C311_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17104 + r] = acc[r];
+                net.lp3_u[261 + r] = acc[r];
             }
         }
         {
@@ -6132,7 +6132,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C339_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20493 + r] = acc[r];
+                net.lp3_u[285 + r] = acc[r];
             }
         }
     }
@@ -6189,7 +6189,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1489 + r] = acc[r];
+                net.lp3_u[96 + r] = acc[r];
             }
         }
     }
@@ -6338,7 +6338,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C132_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1490 + r] = acc[r];
+                net.lp3_u[97 + r] = acc[r];
             }
         }
     }
@@ -6487,7 +6487,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1491 + r] = acc[r];
+                net.lp3_u[98 + r] = acc[r];
             }
         }
     }
@@ -6636,7 +6636,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C134_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1492 + r] = acc[r];
+                net.lp3_u[99 + r] = acc[r];
             }
         }
     }
@@ -6755,16 +6755,16 @@ fn step_body(net: &mut Network) {
     {
         net.n32_primitives_finger_thumb_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[243 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[44 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[244 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[45 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[245 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[46 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[246 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[47 + r];
         }
         net.n32_primitives_finger_thumb_u_out = net.n32_primitives_finger_thumb_u_in;
         {
@@ -6782,7 +6782,7 @@ fn step_body(net: &mut Network) {
     {
         net.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[1910 + r];
+            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[119 + r];
         }
         net.n33_primitives_finger_thumb_inhibit_out = net
             .n33_primitives_finger_thumb_inhibit_in;
@@ -6790,9 +6790,9 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n33_primitives_finger_thumb_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
-            for r in 0..200 {
+            for r in 0..1 {
                 net.lp3_u[42 + r] = acc[r];
             }
         }
@@ -6801,7 +6801,7 @@ fn step_body(net: &mut Network) {
     {
         net.n34_primitives_finger_thumb_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[1493 + r];
+            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[100 + r];
         }
         net.n34_primitives_finger_thumb_open_out = net
             .n34_primitives_finger_thumb_open_in;
@@ -6812,7 +6812,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[242 + r] = acc[r];
+                net.lp3_u[43 + r] = acc[r];
             }
         }
     }
@@ -6820,16 +6820,16 @@ fn step_body(net: &mut Network) {
     {
         net.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[450 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[52 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[451 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[53 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[452 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[54 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[453 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[55 + r];
         }
         net.n35_primitives_finger_thumb_opposition_u_out = net
             .n35_primitives_finger_thumb_opposition_u_in;
@@ -6840,7 +6840,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C62_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[247 + r] = acc[r];
+                net.lp3_u[48 + r] = acc[r];
             }
         }
     }
@@ -6853,10 +6853,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n36_primitives_finger_thumb_opposition_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C66_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[249 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[50 + r] = acc[r];
             }
         }
     }
@@ -6864,7 +6864,7 @@ fn step_body(net: &mut Network) {
     {
         net.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[1494 + r];
+            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[101 + r];
         }
         net.n37_primitives_finger_thumb_opposition_open_out = net
             .n37_primitives_finger_thumb_opposition_open_in;
@@ -6875,7 +6875,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C67_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[449 + r] = acc[r];
+                net.lp3_u[51 + r] = acc[r];
             }
         }
     }
@@ -6883,16 +6883,16 @@ fn step_body(net: &mut Network) {
     {
         net.n38_primitives_finger_index_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[657 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[60 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[658 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[61 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[659 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[62 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[660 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[63 + r];
         }
         net.n38_primitives_finger_index_u_out = net.n38_primitives_finger_index_u_in;
         {
@@ -6902,7 +6902,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C72_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[454 + r] = acc[r];
+                net.lp3_u[56 + r] = acc[r];
             }
         }
     }
@@ -6910,10 +6910,10 @@ fn step_body(net: &mut Network) {
     {
         net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[5709 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[155 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[9508 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[191 + r];
         }
         net.n39_primitives_finger_index_inhibit_out = net
             .n39_primitives_finger_index_inhibit_in;
@@ -6921,10 +6921,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n39_primitives_finger_index_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C76_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[456 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[58 + r] = acc[r];
             }
         }
     }
@@ -6932,7 +6932,7 @@ fn step_body(net: &mut Network) {
     {
         net.n40_primitives_finger_index_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[1495 + r];
+            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[102 + r];
         }
         net.n40_primitives_finger_index_open_out = net
             .n40_primitives_finger_index_open_in;
@@ -6943,7 +6943,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C77_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[656 + r] = acc[r];
+                net.lp3_u[59 + r] = acc[r];
             }
         }
     }
@@ -6951,16 +6951,16 @@ fn step_body(net: &mut Network) {
     {
         net.n41_primitives_finger_middle_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[864 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[68 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[865 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[69 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[866 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[70 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[867 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[71 + r];
         }
         net.n41_primitives_finger_middle_u_out = net.n41_primitives_finger_middle_u_in;
         {
@@ -6970,7 +6970,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C82_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[661 + r] = acc[r];
+                net.lp3_u[64 + r] = acc[r];
             }
         }
     }
@@ -6978,10 +6978,10 @@ fn step_body(net: &mut Network) {
     {
         net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[13307 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[227 + r];
         }
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[17106 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[263 + r];
         }
         net.n42_primitives_finger_middle_inhibit_out = net
             .n42_primitives_finger_middle_inhibit_in;
@@ -6989,10 +6989,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n42_primitives_finger_middle_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C86_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[663 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[66 + r] = acc[r];
             }
         }
     }
@@ -7000,7 +7000,7 @@ fn step_body(net: &mut Network) {
     {
         net.n43_primitives_finger_middle_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[1496 + r];
+            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[103 + r];
         }
         net.n43_primitives_finger_middle_open_out = net
             .n43_primitives_finger_middle_open_in;
@@ -7011,7 +7011,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C87_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[863 + r] = acc[r];
+                net.lp3_u[67 + r] = acc[r];
             }
         }
     }
@@ -7019,16 +7019,16 @@ fn step_body(net: &mut Network) {
     {
         net.n44_primitives_finger_ring_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1071 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[76 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1072 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[77 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1073 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[78 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1074 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[79 + r];
         }
         net.n44_primitives_finger_ring_u_out = net.n44_primitives_finger_ring_u_in;
         {
@@ -7038,7 +7038,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[868 + r] = acc[r];
+                net.lp3_u[72 + r] = acc[r];
             }
         }
     }
@@ -7051,10 +7051,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n45_primitives_finger_ring_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C96_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[870 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[74 + r] = acc[r];
             }
         }
     }
@@ -7062,7 +7062,7 @@ fn step_body(net: &mut Network) {
     {
         net.n46_primitives_finger_ring_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[1497 + r];
+            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[104 + r];
         }
         net.n46_primitives_finger_ring_open_out = net.n46_primitives_finger_ring_open_in;
         {
@@ -7072,7 +7072,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1070 + r] = acc[r];
+                net.lp3_u[75 + r] = acc[r];
             }
         }
     }
@@ -7080,16 +7080,16 @@ fn step_body(net: &mut Network) {
     {
         net.n47_primitives_finger_pinky_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1278 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[84 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1279 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[85 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1280 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[86 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1281 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[87 + r];
         }
         net.n47_primitives_finger_pinky_u_out = net.n47_primitives_finger_pinky_u_in;
         {
@@ -7099,7 +7099,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C102_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1075 + r] = acc[r];
+                net.lp3_u[80 + r] = acc[r];
             }
         }
     }
@@ -7112,10 +7112,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n48_primitives_finger_pinky_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1077 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[82 + r] = acc[r];
             }
         }
     }
@@ -7123,7 +7123,7 @@ fn step_body(net: &mut Network) {
     {
         net.n49_primitives_finger_pinky_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[1498 + r];
+            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[105 + r];
         }
         net.n49_primitives_finger_pinky_open_out = net
             .n49_primitives_finger_pinky_open_in;
@@ -7134,7 +7134,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C107_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1277 + r] = acc[r];
+                net.lp3_u[83 + r] = acc[r];
             }
         }
     }
@@ -7142,16 +7142,16 @@ fn step_body(net: &mut Network) {
     {
         net.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1485 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[92 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1486 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[93 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1487 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[94 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1488 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[95 + r];
         }
         net.n50_primitives_finger_finger_spread_u_out = net
             .n50_primitives_finger_finger_spread_u_in;
@@ -7162,7 +7162,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C112_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1282 + r] = acc[r];
+                net.lp3_u[88 + r] = acc[r];
             }
         }
     }
@@ -7175,10 +7175,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n51_primitives_finger_finger_spread_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C116_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1284 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[90 + r] = acc[r];
             }
         }
     }
@@ -7186,7 +7186,7 @@ fn step_body(net: &mut Network) {
     {
         net.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[1499 + r];
+            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[106 + r];
         }
         net.n52_primitives_finger_finger_spread_open_out = net
             .n52_primitives_finger_finger_spread_open_in;
@@ -7197,7 +7197,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C117_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1484 + r] = acc[r];
+                net.lp3_u[91 + r] = acc[r];
             }
         }
     }
@@ -7206,7 +7206,7 @@ fn step_body(net: &mut Network) {
         net.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
         for r in 0..1 {
             net.n53_reflexes_contact_right_hand_thumb_flexion_position_in[r]
-                += net.lp3_x[1907 + r];
+                += net.lp3_x[116 + r];
         }
         net.n53_reflexes_contact_right_hand_thumb_flexion_position_out = net
             .n53_reflexes_contact_right_hand_thumb_flexion_position_in;
@@ -7217,7 +7217,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[1500 + r] = acc[r];
+                net.lp3_u[107 + r] = acc[r];
             }
         }
     }
@@ -7226,7 +7226,7 @@ fn step_body(net: &mut Network) {
         net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[1908 + r];
+                += net.lp3_x[117 + r];
         }
         net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = net
             .n54_reflexes_contact_right_hand_thumb_flexion_effort_in;
@@ -7246,7 +7246,7 @@ fn step_body(net: &mut Network) {
         net.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
         for r in 0..1 {
             net.n55_reflexes_contact_right_hand_thumb_flexion_release_in[r]
-                += net.lp3_x[1909 + r];
+                += net.lp3_x[118 + r];
         }
         net.n55_reflexes_contact_right_hand_thumb_flexion_release_out = net
             .n55_reflexes_contact_right_hand_thumb_flexion_release_in;
@@ -7254,10 +7254,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n55_reflexes_contact_right_hand_thumb_flexion_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C148_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1706 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[114 + r] = acc[r];
             }
         }
     }
@@ -7266,7 +7266,7 @@ fn step_body(net: &mut Network) {
         net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[1906 + r];
+                += net.lp3_x[115 + r];
         }
         net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = net
             .n56_reflexes_contact_right_hand_thumb_flexion_contact_in;
@@ -7277,7 +7277,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1910 + r] = acc[r];
+                net.lp3_u[119 + r] = acc[r];
             }
         }
         {
@@ -7287,7 +7287,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2113 + r] = acc[r];
+                net.lp3_u[123 + r] = acc[r];
             }
         }
     }
@@ -7307,7 +7307,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1504 + r] = acc[r];
+                net.lp3_u[111 + r] = acc[r];
             }
         }
     }
@@ -7316,7 +7316,7 @@ fn step_body(net: &mut Network) {
         net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[2113 + r];
+                += net.lp3_x[123 + r];
         }
         net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = net
             .n58_reflexes_gate_right_hand_thumb_flexion_contact_in;
@@ -7324,10 +7324,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C155_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1912 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[121 + r] = acc[r];
             }
         }
     }
@@ -7336,7 +7336,7 @@ fn step_body(net: &mut Network) {
         net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[2112 + r];
+                += net.lp3_x[122 + r];
         }
         net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = net
             .n59_reflexes_gate_right_hand_thumb_flexion_gate_in;
@@ -7347,7 +7347,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5298 + r] = acc[r];
+                net.lp3_u[142 + r] = acc[r];
             }
         }
     }
@@ -7367,7 +7367,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1911 + r] = acc[r];
+                net.lp3_u[120 + r] = acc[r];
             }
         }
     }
@@ -7376,7 +7376,7 @@ fn step_body(net: &mut Network) {
         net.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
         for r in 0..1 {
             net.n61_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[5296 + r];
+                += net.lp3_x[140 + r];
         }
         net.n61_reflexes_control_right_hand_thumb_flexion_target_out = net
             .n61_reflexes_control_right_hand_thumb_flexion_target_in;
@@ -7387,7 +7387,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2114 + r] = acc[r];
+                net.lp3_u[124 + r] = acc[r];
             }
         }
     }
@@ -7396,7 +7396,7 @@ fn step_body(net: &mut Network) {
         net.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n62_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[5297 + r];
+                += net.lp3_x[141 + r];
         }
         net.n62_reflexes_control_right_hand_thumb_flexion_effort_out = net
             .n62_reflexes_control_right_hand_thumb_flexion_effort_in;
@@ -7407,7 +7407,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2115 + r] = acc[r];
+                net.lp3_u[125 + r] = acc[r];
             }
         }
     }
@@ -7416,7 +7416,7 @@ fn step_body(net: &mut Network) {
         net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[5298 + r];
+                += net.lp3_x[142 + r];
         }
         net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
             .n63_reflexes_control_right_hand_thumb_flexion_inhibit_in;
@@ -7424,10 +7424,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[4324 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[136 + r] = acc[r];
             }
         }
         {
@@ -7437,7 +7437,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4824 + r] = acc[r];
+                net.lp3_u[137 + r] = acc[r];
             }
         }
         {
@@ -7447,17 +7447,17 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4825 + r] = acc[r];
+                net.lp3_u[138 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
-            let mut acc = [0.0; 470];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
-            for r in 0..470 {
-                net.lp3_u[4826 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[139 + r] = acc[r];
             }
         }
     }
@@ -7466,7 +7466,7 @@ fn step_body(net: &mut Network) {
         net.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
         for r in 0..1 {
             net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[4323 + r];
+                += net.lp3_x[135 + r];
         }
         net.n64_reflexes_control_right_hand_thumb_flexion_y_out = net
             .n64_reflexes_control_right_hand_thumb_flexion_y_in;
@@ -7486,7 +7486,7 @@ fn step_body(net: &mut Network) {
         net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
             net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
-                += net.lp3_x[3117 + r];
+                += net.lp3_x[128 + r];
         }
         net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = net
             .n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
@@ -7506,7 +7506,7 @@ fn step_body(net: &mut Network) {
         net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
-                += net.lp3_x[4824 + r];
+                += net.lp3_x[137 + r];
         }
         net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = net
             .n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
@@ -7514,10 +7514,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
             });
-            let mut acc = [0.0; 1000];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
-            for r in 0..1000 {
-                net.lp3_u[2116 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[126 + r] = acc[r];
             }
         }
     }
@@ -7526,7 +7526,7 @@ fn step_body(net: &mut Network) {
         net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
             net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
-                += net.lp3_x[3116 + r];
+                += net.lp3_x[127 + r];
         }
         net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = net
             .n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
@@ -7537,7 +7537,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4321 + r] = acc[r];
+                net.lp3_u[133 + r] = acc[r];
             }
         }
     }
@@ -7546,7 +7546,7 @@ fn step_body(net: &mut Network) {
         net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
             net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
-                += net.lp3_x[4319 + r];
+                += net.lp3_x[131 + r];
         }
         net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = net
             .n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
@@ -7566,7 +7566,7 @@ fn step_body(net: &mut Network) {
         net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
-                += net.lp3_x[4825 + r];
+                += net.lp3_x[138 + r];
         }
         net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = net
             .n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
@@ -7574,10 +7574,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
             });
-            let mut acc = [0.0; 1200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
-            for r in 0..1200 {
-                net.lp3_u[3118 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[129 + r] = acc[r];
             }
         }
     }
@@ -7586,7 +7586,7 @@ fn step_body(net: &mut Network) {
         net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
             net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
-                += net.lp3_x[4318 + r];
+                += net.lp3_x[130 + r];
         }
         net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = net
             .n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
@@ -7597,7 +7597,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4322 + r] = acc[r];
+                net.lp3_u[134 + r] = acc[r];
             }
         }
     }
@@ -7617,7 +7617,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5296 + r] = acc[r];
+                net.lp3_u[140 + r] = acc[r];
             }
         }
     }
@@ -7626,7 +7626,7 @@ fn step_body(net: &mut Network) {
         net.n72_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n72_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[5706 + r];
+                += net.lp3_x[152 + r];
         }
         net.n72_reflexes_contact_right_hand_index_finger_distal_position_out = net
             .n72_reflexes_contact_right_hand_index_finger_distal_position_in;
@@ -7637,7 +7637,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[5299 + r] = acc[r];
+                net.lp3_u[143 + r] = acc[r];
             }
         }
     }
@@ -7646,7 +7646,7 @@ fn step_body(net: &mut Network) {
         net.n73_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n73_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[5707 + r];
+                += net.lp3_x[153 + r];
         }
         net.n73_reflexes_contact_right_hand_index_finger_distal_effort_out = net
             .n73_reflexes_contact_right_hand_index_finger_distal_effort_in;
@@ -7666,7 +7666,7 @@ fn step_body(net: &mut Network) {
         net.n74_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n74_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[5708 + r];
+                += net.lp3_x[154 + r];
         }
         net.n74_reflexes_contact_right_hand_index_finger_distal_release_out = net
             .n74_reflexes_contact_right_hand_index_finger_distal_release_in;
@@ -7674,10 +7674,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n74_reflexes_contact_right_hand_index_finger_distal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[5505 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[150 + r] = acc[r];
             }
         }
     }
@@ -7686,7 +7686,7 @@ fn step_body(net: &mut Network) {
         net.n75_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n75_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[5705 + r];
+                += net.lp3_x[151 + r];
         }
         net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out = net
             .n75_reflexes_contact_right_hand_index_finger_distal_contact_in;
@@ -7697,7 +7697,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5709 + r] = acc[r];
+                net.lp3_u[155 + r] = acc[r];
             }
         }
         {
@@ -7707,7 +7707,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5912 + r] = acc[r];
+                net.lp3_u[159 + r] = acc[r];
             }
         }
     }
@@ -7727,7 +7727,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5303 + r] = acc[r];
+                net.lp3_u[147 + r] = acc[r];
             }
         }
     }
@@ -7736,7 +7736,7 @@ fn step_body(net: &mut Network) {
         net.n77_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n77_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[5912 + r];
+                += net.lp3_x[159 + r];
         }
         net.n77_reflexes_gate_right_hand_index_finger_distal_contact_out = net
             .n77_reflexes_gate_right_hand_index_finger_distal_contact_in;
@@ -7744,10 +7744,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n77_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[5711 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[157 + r] = acc[r];
             }
         }
     }
@@ -7756,7 +7756,7 @@ fn step_body(net: &mut Network) {
         net.n78_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n78_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[5911 + r];
+                += net.lp3_x[158 + r];
         }
         net.n78_reflexes_gate_right_hand_index_finger_distal_gate_out = net
             .n78_reflexes_gate_right_hand_index_finger_distal_gate_in;
@@ -7767,7 +7767,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9097 + r] = acc[r];
+                net.lp3_u[178 + r] = acc[r];
             }
         }
     }
@@ -7787,7 +7787,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5710 + r] = acc[r];
+                net.lp3_u[156 + r] = acc[r];
             }
         }
     }
@@ -7796,7 +7796,7 @@ fn step_body(net: &mut Network) {
         net.n80_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n80_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[9095 + r];
+                += net.lp3_x[176 + r];
         }
         net.n80_reflexes_control_right_hand_index_finger_distal_target_out = net
             .n80_reflexes_control_right_hand_index_finger_distal_target_in;
@@ -7807,7 +7807,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5913 + r] = acc[r];
+                net.lp3_u[160 + r] = acc[r];
             }
         }
     }
@@ -7816,7 +7816,7 @@ fn step_body(net: &mut Network) {
         net.n81_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n81_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[9096 + r];
+                += net.lp3_x[177 + r];
         }
         net.n81_reflexes_control_right_hand_index_finger_distal_effort_out = net
             .n81_reflexes_control_right_hand_index_finger_distal_effort_in;
@@ -7827,7 +7827,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5914 + r] = acc[r];
+                net.lp3_u[161 + r] = acc[r];
             }
         }
     }
@@ -7836,7 +7836,7 @@ fn step_body(net: &mut Network) {
         net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[9097 + r];
+                += net.lp3_x[178 + r];
         }
         net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
             .n82_reflexes_control_right_hand_index_finger_distal_inhibit_in;
@@ -7844,10 +7844,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[8123 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[172 + r] = acc[r];
             }
         }
         {
@@ -7857,7 +7857,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8623 + r] = acc[r];
+                net.lp3_u[173 + r] = acc[r];
             }
         }
         {
@@ -7867,17 +7867,17 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8624 + r] = acc[r];
+                net.lp3_u[174 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
-            let mut acc = [0.0; 470];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
-            for r in 0..470 {
-                net.lp3_u[8625 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[175 + r] = acc[r];
             }
         }
     }
@@ -7886,7 +7886,7 @@ fn step_body(net: &mut Network) {
         net.n83_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n83_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[8122 + r];
+                += net.lp3_x[171 + r];
         }
         net.n83_reflexes_control_right_hand_index_finger_distal_y_out = net
             .n83_reflexes_control_right_hand_index_finger_distal_y_in;
@@ -7906,7 +7906,7 @@ fn step_body(net: &mut Network) {
         net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
             net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[6916 + r];
+                += net.lp3_x[164 + r];
         }
         net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = net
             .n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
@@ -7926,7 +7926,7 @@ fn step_body(net: &mut Network) {
         net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[8623 + r];
+                += net.lp3_x[173 + r];
         }
         net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = net
             .n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
@@ -7935,10 +7935,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
             });
-            let mut acc = [0.0; 1000];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
-            for r in 0..1000 {
-                net.lp3_u[5915 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[162 + r] = acc[r];
             }
         }
     }
@@ -7947,7 +7947,7 @@ fn step_body(net: &mut Network) {
         net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
             net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[6915 + r];
+                += net.lp3_x[163 + r];
         }
         net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = net
             .n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
@@ -7959,7 +7959,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8120 + r] = acc[r];
+                net.lp3_u[169 + r] = acc[r];
             }
         }
     }
@@ -7968,7 +7968,7 @@ fn step_body(net: &mut Network) {
         net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
             net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[8118 + r];
+                += net.lp3_x[167 + r];
         }
         net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = net
             .n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
@@ -7988,7 +7988,7 @@ fn step_body(net: &mut Network) {
         net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[8624 + r];
+                += net.lp3_x[174 + r];
         }
         net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = net
             .n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
@@ -7997,10 +7997,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
             });
-            let mut acc = [0.0; 1200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
-            for r in 0..1200 {
-                net.lp3_u[6917 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[165 + r] = acc[r];
             }
         }
     }
@@ -8009,7 +8009,7 @@ fn step_body(net: &mut Network) {
         net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
             net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[8117 + r];
+                += net.lp3_x[166 + r];
         }
         net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = net
             .n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
@@ -8021,7 +8021,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8121 + r] = acc[r];
+                net.lp3_u[170 + r] = acc[r];
             }
         }
     }
@@ -8041,7 +8041,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9095 + r] = acc[r];
+                net.lp3_u[176 + r] = acc[r];
             }
         }
     }
@@ -8050,7 +8050,7 @@ fn step_body(net: &mut Network) {
         net.n91_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n91_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[9505 + r];
+                += net.lp3_x[188 + r];
         }
         net.n91_reflexes_contact_right_hand_index_finger_proximal_position_out = net
             .n91_reflexes_contact_right_hand_index_finger_proximal_position_in;
@@ -8061,7 +8061,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[9098 + r] = acc[r];
+                net.lp3_u[179 + r] = acc[r];
             }
         }
     }
@@ -8070,7 +8070,7 @@ fn step_body(net: &mut Network) {
         net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[9506 + r];
+                += net.lp3_x[189 + r];
         }
         net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
             .n92_reflexes_contact_right_hand_index_finger_proximal_effort_in;
@@ -8090,7 +8090,7 @@ fn step_body(net: &mut Network) {
         net.n93_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n93_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[9507 + r];
+                += net.lp3_x[190 + r];
         }
         net.n93_reflexes_contact_right_hand_index_finger_proximal_release_out = net
             .n93_reflexes_contact_right_hand_index_finger_proximal_release_in;
@@ -8098,10 +8098,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n93_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[9304 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[186 + r] = acc[r];
             }
         }
     }
@@ -8110,7 +8110,7 @@ fn step_body(net: &mut Network) {
         net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[9504 + r];
+                += net.lp3_x[187 + r];
         }
         net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
             .n94_reflexes_contact_right_hand_index_finger_proximal_contact_in;
@@ -8121,7 +8121,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9508 + r] = acc[r];
+                net.lp3_u[191 + r] = acc[r];
             }
         }
         {
@@ -8131,7 +8131,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9711 + r] = acc[r];
+                net.lp3_u[195 + r] = acc[r];
             }
         }
     }
@@ -8151,7 +8151,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9102 + r] = acc[r];
+                net.lp3_u[183 + r] = acc[r];
             }
         }
     }
@@ -8160,7 +8160,7 @@ fn step_body(net: &mut Network) {
         net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[9711 + r];
+                += net.lp3_x[195 + r];
         }
         net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
             .n96_reflexes_gate_right_hand_index_finger_proximal_contact_in;
@@ -8168,10 +8168,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[9510 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[193 + r] = acc[r];
             }
         }
     }
@@ -8180,7 +8180,7 @@ fn step_body(net: &mut Network) {
         net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[9710 + r];
+                += net.lp3_x[194 + r];
         }
         net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
             .n97_reflexes_gate_right_hand_index_finger_proximal_gate_in;
@@ -8191,7 +8191,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12896 + r] = acc[r];
+                net.lp3_u[214 + r] = acc[r];
             }
         }
     }
@@ -8211,7 +8211,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9509 + r] = acc[r];
+                net.lp3_u[192 + r] = acc[r];
             }
         }
     }
@@ -8220,7 +8220,7 @@ fn step_body(net: &mut Network) {
         net.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n99_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[12894 + r];
+                += net.lp3_x[212 + r];
         }
         net.n99_reflexes_control_right_hand_index_finger_proximal_target_out = net
             .n99_reflexes_control_right_hand_index_finger_proximal_target_in;
@@ -8231,7 +8231,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9712 + r] = acc[r];
+                net.lp3_u[196 + r] = acc[r];
             }
         }
     }
@@ -8240,7 +8240,7 @@ fn step_body(net: &mut Network) {
         net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[12895 + r];
+                += net.lp3_x[213 + r];
         }
         net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = net
             .n100_reflexes_control_right_hand_index_finger_proximal_effort_in;
@@ -8251,7 +8251,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9713 + r] = acc[r];
+                net.lp3_u[197 + r] = acc[r];
             }
         }
     }
@@ -8260,7 +8260,7 @@ fn step_body(net: &mut Network) {
         net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[12896 + r];
+                += net.lp3_x[214 + r];
         }
         net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
             .n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
@@ -8268,10 +8268,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[11922 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[208 + r] = acc[r];
             }
         }
         {
@@ -8281,7 +8281,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12422 + r] = acc[r];
+                net.lp3_u[209 + r] = acc[r];
             }
         }
         {
@@ -8291,17 +8291,17 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12423 + r] = acc[r];
+                net.lp3_u[210 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
-            let mut acc = [0.0; 470];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
-            for r in 0..470 {
-                net.lp3_u[12424 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[211 + r] = acc[r];
             }
         }
     }
@@ -8310,7 +8310,7 @@ fn step_body(net: &mut Network) {
         net.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n102_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[11921 + r];
+                += net.lp3_x[207 + r];
         }
         net.n102_reflexes_control_right_hand_index_finger_proximal_y_out = net
             .n102_reflexes_control_right_hand_index_finger_proximal_y_in;
@@ -8330,7 +8330,7 @@ fn step_body(net: &mut Network) {
         net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
             net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[10715 + r];
+                += net.lp3_x[200 + r];
         }
         net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = net
             .n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
@@ -8351,7 +8351,7 @@ fn step_body(net: &mut Network) {
         net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[12422 + r];
+                += net.lp3_x[209 + r];
         }
         net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = net
             .n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
@@ -8360,10 +8360,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
             });
-            let mut acc = [0.0; 1000];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
-            for r in 0..1000 {
-                net.lp3_u[9714 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[198 + r] = acc[r];
             }
         }
     }
@@ -8372,7 +8372,7 @@ fn step_body(net: &mut Network) {
         net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
             net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[10714 + r];
+                += net.lp3_x[199 + r];
         }
         net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = net
             .n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
@@ -8384,7 +8384,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C251_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[11919 + r] = acc[r];
+                net.lp3_u[205 + r] = acc[r];
             }
         }
     }
@@ -8393,7 +8393,7 @@ fn step_body(net: &mut Network) {
         net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
             net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[11917 + r];
+                += net.lp3_x[203 + r];
         }
         net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = net
             .n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
@@ -8414,7 +8414,7 @@ fn step_body(net: &mut Network) {
         net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[12423 + r];
+                += net.lp3_x[210 + r];
         }
         net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = net
             .n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
@@ -8423,10 +8423,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
             });
-            let mut acc = [0.0; 1200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
-            for r in 0..1200 {
-                net.lp3_u[10716 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[201 + r] = acc[r];
             }
         }
     }
@@ -8435,7 +8435,7 @@ fn step_body(net: &mut Network) {
         net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
             net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[11916 + r];
+                += net.lp3_x[202 + r];
         }
         net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = net
             .n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
@@ -8447,7 +8447,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[11920 + r] = acc[r];
+                net.lp3_u[206 + r] = acc[r];
             }
         }
     }
@@ -8467,7 +8467,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12894 + r] = acc[r];
+                net.lp3_u[212 + r] = acc[r];
             }
         }
     }
@@ -8476,7 +8476,7 @@ fn step_body(net: &mut Network) {
         net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[13304 + r];
+                += net.lp3_x[224 + r];
         }
         net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
             .n110_reflexes_contact_right_hand_middle_finger_proximal_position_in;
@@ -8488,7 +8488,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[12897 + r] = acc[r];
+                net.lp3_u[215 + r] = acc[r];
             }
         }
     }
@@ -8497,7 +8497,7 @@ fn step_body(net: &mut Network) {
         net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[13305 + r];
+                += net.lp3_x[225 + r];
         }
         net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
             .n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
@@ -8517,7 +8517,7 @@ fn step_body(net: &mut Network) {
         net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[13306 + r];
+                += net.lp3_x[226 + r];
         }
         net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
             .n112_reflexes_contact_right_hand_middle_finger_proximal_release_in;
@@ -8526,10 +8526,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n112_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[13103 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[222 + r] = acc[r];
             }
         }
     }
@@ -8538,7 +8538,7 @@ fn step_body(net: &mut Network) {
         net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[13303 + r];
+                += net.lp3_x[223 + r];
         }
         net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
             .n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
@@ -8550,7 +8550,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13307 + r] = acc[r];
+                net.lp3_u[227 + r] = acc[r];
             }
         }
         {
@@ -8561,7 +8561,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13510 + r] = acc[r];
+                net.lp3_u[231 + r] = acc[r];
             }
         }
     }
@@ -8581,7 +8581,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[12901 + r] = acc[r];
+                net.lp3_u[219 + r] = acc[r];
             }
         }
     }
@@ -8590,7 +8590,7 @@ fn step_body(net: &mut Network) {
         net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[13510 + r];
+                += net.lp3_x[231 + r];
         }
         net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
             .n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
@@ -8598,10 +8598,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C275_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[13309 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[229 + r] = acc[r];
             }
         }
     }
@@ -8610,7 +8610,7 @@ fn step_body(net: &mut Network) {
         net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[13509 + r];
+                += net.lp3_x[230 + r];
         }
         net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
             .n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
@@ -8621,7 +8621,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16695 + r] = acc[r];
+                net.lp3_u[250 + r] = acc[r];
             }
         }
     }
@@ -8641,7 +8641,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13308 + r] = acc[r];
+                net.lp3_u[228 + r] = acc[r];
             }
         }
     }
@@ -8650,7 +8650,7 @@ fn step_body(net: &mut Network) {
         net.n118_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n118_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[16693 + r];
+                += net.lp3_x[248 + r];
         }
         net.n118_reflexes_control_right_hand_middle_finger_proximal_target_out = net
             .n118_reflexes_control_right_hand_middle_finger_proximal_target_in;
@@ -8661,7 +8661,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13511 + r] = acc[r];
+                net.lp3_u[232 + r] = acc[r];
             }
         }
     }
@@ -8670,7 +8670,7 @@ fn step_body(net: &mut Network) {
         net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[16694 + r];
+                += net.lp3_x[249 + r];
         }
         net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
             .n119_reflexes_control_right_hand_middle_finger_proximal_effort_in;
@@ -8681,7 +8681,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13512 + r] = acc[r];
+                net.lp3_u[233 + r] = acc[r];
             }
         }
     }
@@ -8690,7 +8690,7 @@ fn step_body(net: &mut Network) {
         net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[16695 + r];
+                += net.lp3_x[250 + r];
         }
         net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
             .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
@@ -8699,10 +8699,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[15721 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[244 + r] = acc[r];
             }
         }
         {
@@ -8713,7 +8713,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16221 + r] = acc[r];
+                net.lp3_u[245 + r] = acc[r];
             }
         }
         {
@@ -8724,7 +8724,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C296_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16222 + r] = acc[r];
+                net.lp3_u[246 + r] = acc[r];
             }
         }
         {
@@ -8732,10 +8732,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
-            let mut acc = [0.0; 470];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C297_COLS, &pre, &mut acc);
-            for r in 0..470 {
-                net.lp3_u[16223 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[247 + r] = acc[r];
             }
         }
     }
@@ -8744,7 +8744,7 @@ fn step_body(net: &mut Network) {
         net.n121_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n121_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[15720 + r];
+                += net.lp3_x[243 + r];
         }
         net.n121_reflexes_control_right_hand_middle_finger_proximal_y_out = net
             .n121_reflexes_control_right_hand_middle_finger_proximal_y_in;
@@ -8764,7 +8764,7 @@ fn step_body(net: &mut Network) {
         net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
             net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[14514 + r];
+                += net.lp3_x[236 + r];
         }
         net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = net
             .n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
@@ -8786,7 +8786,7 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net
                 .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[16221 + r];
+                += net.lp3_x[245 + r];
         }
         net.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = net
             .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
@@ -8795,10 +8795,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
             });
-            let mut acc = [0.0; 1000];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C282_COLS, &pre, &mut acc);
-            for r in 0..1000 {
-                net.lp3_u[13513 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[234 + r] = acc[r];
             }
         }
     }
@@ -8808,7 +8808,7 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net
                 .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[14513 + r];
+                += net.lp3_x[235 + r];
         }
         net.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = net
             .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
@@ -8820,7 +8820,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[15718 + r] = acc[r];
+                net.lp3_u[241 + r] = acc[r];
             }
         }
     }
@@ -8829,7 +8829,7 @@ fn step_body(net: &mut Network) {
         net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
             net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[15716 + r];
+                += net.lp3_x[239 + r];
         }
         net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = net
             .n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
@@ -8851,7 +8851,7 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net
                 .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[16222 + r];
+                += net.lp3_x[246 + r];
         }
         net.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = net
             .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
@@ -8860,10 +8860,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
             });
-            let mut acc = [0.0; 1200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
-            for r in 0..1200 {
-                net.lp3_u[14515 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[237 + r] = acc[r];
             }
         }
     }
@@ -8873,7 +8873,7 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net
                 .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[15715 + r];
+                += net.lp3_x[238 + r];
         }
         net.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = net
             .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
@@ -8885,7 +8885,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[15719 + r] = acc[r];
+                net.lp3_u[242 + r] = acc[r];
             }
         }
     }
@@ -8905,7 +8905,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C298_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16693 + r] = acc[r];
+                net.lp3_u[248 + r] = acc[r];
             }
         }
     }
@@ -8914,7 +8914,7 @@ fn step_body(net: &mut Network) {
         net.n129_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n129_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[17103 + r];
+                += net.lp3_x[260 + r];
         }
         net.n129_reflexes_contact_right_hand_middle_finger_distal_position_out = net
             .n129_reflexes_contact_right_hand_middle_finger_distal_position_in;
@@ -8925,7 +8925,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C302_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[16696 + r] = acc[r];
+                net.lp3_u[251 + r] = acc[r];
             }
         }
     }
@@ -8934,7 +8934,7 @@ fn step_body(net: &mut Network) {
         net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[17104 + r];
+                += net.lp3_x[261 + r];
         }
         net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
             .n130_reflexes_contact_right_hand_middle_finger_distal_effort_in;
@@ -8954,7 +8954,7 @@ fn step_body(net: &mut Network) {
         net.n131_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n131_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[17105 + r];
+                += net.lp3_x[262 + r];
         }
         net.n131_reflexes_contact_right_hand_middle_finger_distal_release_out = net
             .n131_reflexes_contact_right_hand_middle_finger_distal_release_in;
@@ -8962,10 +8962,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n131_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C308_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[16902 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[258 + r] = acc[r];
             }
         }
     }
@@ -8974,7 +8974,7 @@ fn step_body(net: &mut Network) {
         net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[17102 + r];
+                += net.lp3_x[259 + r];
         }
         net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
             .n132_reflexes_contact_right_hand_middle_finger_distal_contact_in;
@@ -8985,7 +8985,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C313_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17106 + r] = acc[r];
+                net.lp3_u[263 + r] = acc[r];
             }
         }
         {
@@ -8995,7 +8995,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17309 + r] = acc[r];
+                net.lp3_u[267 + r] = acc[r];
             }
         }
     }
@@ -9015,7 +9015,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C305_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[16700 + r] = acc[r];
+                net.lp3_u[255 + r] = acc[r];
             }
         }
     }
@@ -9024,7 +9024,7 @@ fn step_body(net: &mut Network) {
         net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[17309 + r];
+                += net.lp3_x[267 + r];
         }
         net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
             .n134_reflexes_gate_right_hand_middle_finger_distal_contact_in;
@@ -9032,10 +9032,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[17108 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[265 + r] = acc[r];
             }
         }
     }
@@ -9044,7 +9044,7 @@ fn step_body(net: &mut Network) {
         net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[17308 + r];
+                += net.lp3_x[266 + r];
         }
         net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
             .n135_reflexes_gate_right_hand_middle_finger_distal_gate_in;
@@ -9055,7 +9055,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C340_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20494 + r] = acc[r];
+                net.lp3_u[286 + r] = acc[r];
             }
         }
     }
@@ -9075,7 +9075,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C314_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17107 + r] = acc[r];
+                net.lp3_u[264 + r] = acc[r];
             }
         }
     }
@@ -9084,7 +9084,7 @@ fn step_body(net: &mut Network) {
         net.n137_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n137_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[20492 + r];
+                += net.lp3_x[284 + r];
         }
         net.n137_reflexes_control_right_hand_middle_finger_distal_target_out = net
             .n137_reflexes_control_right_hand_middle_finger_distal_target_in;
@@ -9095,7 +9095,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17310 + r] = acc[r];
+                net.lp3_u[268 + r] = acc[r];
             }
         }
     }
@@ -9104,7 +9104,7 @@ fn step_body(net: &mut Network) {
         net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[20493 + r];
+                += net.lp3_x[285 + r];
         }
         net.n138_reflexes_control_right_hand_middle_finger_distal_effort_out = net
             .n138_reflexes_control_right_hand_middle_finger_distal_effort_in;
@@ -9115,7 +9115,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C319_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[17311 + r] = acc[r];
+                net.lp3_u[269 + r] = acc[r];
             }
         }
     }
@@ -9124,7 +9124,7 @@ fn step_body(net: &mut Network) {
         net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[20494 + r];
+                += net.lp3_x[286 + r];
         }
         net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
             .n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
@@ -9132,10 +9132,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C334_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[19520 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[280 + r] = acc[r];
             }
         }
         {
@@ -9145,7 +9145,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C335_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20020 + r] = acc[r];
+                net.lp3_u[281 + r] = acc[r];
             }
         }
         {
@@ -9155,17 +9155,17 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C336_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20021 + r] = acc[r];
+                net.lp3_u[282 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
-            let mut acc = [0.0; 470];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C337_COLS, &pre, &mut acc);
-            for r in 0..470 {
-                net.lp3_u[20022 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[283 + r] = acc[r];
             }
         }
     }
@@ -9174,7 +9174,7 @@ fn step_body(net: &mut Network) {
         net.n140_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n140_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[19519 + r];
+                += net.lp3_x[279 + r];
         }
         net.n140_reflexes_control_right_hand_middle_finger_distal_y_out = net
             .n140_reflexes_control_right_hand_middle_finger_distal_y_in;
@@ -9194,7 +9194,7 @@ fn step_body(net: &mut Network) {
         net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
             net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[18313 + r];
+                += net.lp3_x[272 + r];
         }
         net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = net
             .n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in;
@@ -9214,7 +9214,7 @@ fn step_body(net: &mut Network) {
         net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[20020 + r];
+                += net.lp3_x[281 + r];
         }
         net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = net
             .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in;
@@ -9223,10 +9223,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out[r]
             });
-            let mut acc = [0.0; 1000];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
-            for r in 0..1000 {
-                net.lp3_u[17312 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[270 + r] = acc[r];
             }
         }
     }
@@ -9235,7 +9235,7 @@ fn step_body(net: &mut Network) {
         net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
             net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[18312 + r];
+                += net.lp3_x[271 + r];
         }
         net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = net
             .n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in;
@@ -9247,7 +9247,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C331_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[19517 + r] = acc[r];
+                net.lp3_u[277 + r] = acc[r];
             }
         }
     }
@@ -9256,7 +9256,7 @@ fn step_body(net: &mut Network) {
         net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
             net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[19515 + r];
+                += net.lp3_x[275 + r];
         }
         net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = net
             .n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in;
@@ -9276,7 +9276,7 @@ fn step_body(net: &mut Network) {
         net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[20021 + r];
+                += net.lp3_x[282 + r];
         }
         net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = net
             .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in;
@@ -9285,10 +9285,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out[r]
             });
-            let mut acc = [0.0; 1200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C327_COLS, &pre, &mut acc);
-            for r in 0..1200 {
-                net.lp3_u[18314 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[273 + r] = acc[r];
             }
         }
     }
@@ -9297,7 +9297,7 @@ fn step_body(net: &mut Network) {
         net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
             net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[19514 + r];
+                += net.lp3_x[274 + r];
         }
         net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = net
             .n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in;
@@ -9309,7 +9309,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C332_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[19518 + r] = acc[r];
+                net.lp3_u[278 + r] = acc[r];
             }
         }
     }
@@ -9329,7 +9329,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C338_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[20492 + r] = acc[r];
+                net.lp3_u[284 + r] = acc[r];
             }
         }
     }
@@ -9409,25 +9409,25 @@ fn step_body(net: &mut Network) {
             &mut net.e1_primitives_hand_cylinder_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[243 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
+            net.lp3_u[44 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[450 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
+            net.lp3_u[52 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[657 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
+            net.lp3_u[60 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[864 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
+            net.lp3_u[68 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1071 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
+            net.lp3_u[76 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1278 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
+            net.lp3_u[84 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1485 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
+            net.lp3_u[92 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
         }
     }
     // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
@@ -9506,25 +9506,25 @@ fn step_body(net: &mut Network) {
             &mut net.e3_primitives_hand_pinch_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[244 + r] = net.e3_primitives_hand_pinch_state_acc[r];
+            net.lp3_u[45 + r] = net.e3_primitives_hand_pinch_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[451 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
+            net.lp3_u[53 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[658 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
+            net.lp3_u[61 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[865 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
+            net.lp3_u[69 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1072 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
+            net.lp3_u[77 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1279 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
+            net.lp3_u[85 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1486 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
+            net.lp3_u[93 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
         }
     }
     // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
@@ -9603,25 +9603,25 @@ fn step_body(net: &mut Network) {
             &mut net.e5_primitives_hand_sphere_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[245 + r] = net.e5_primitives_hand_sphere_state_acc[r];
+            net.lp3_u[46 + r] = net.e5_primitives_hand_sphere_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[452 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
+            net.lp3_u[54 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[659 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
+            net.lp3_u[62 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[866 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
+            net.lp3_u[70 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1073 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
+            net.lp3_u[78 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1280 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
+            net.lp3_u[86 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1487 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
+            net.lp3_u[94 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
         }
     }
     // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
@@ -9700,25 +9700,25 @@ fn step_body(net: &mut Network) {
             &mut net.e7_primitives_hand_rest_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[246 + r] = net.e7_primitives_hand_rest_state_acc[r];
+            net.lp3_u[47 + r] = net.e7_primitives_hand_rest_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[453 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
+            net.lp3_u[55 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[660 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
+            net.lp3_u[63 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[867 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
+            net.lp3_u[71 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1074 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
+            net.lp3_u[79 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1281 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
+            net.lp3_u[87 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1488 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
+            net.lp3_u[95 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
         }
     }
     // primitives.finger[thumb].error (ensemble, 200 neurons)
@@ -9731,7 +9731,7 @@ fn step_body(net: &mut Network) {
             net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[41 + r];
         }
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[242 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[43 + r];
         }
         snnc_runtime::decode::encode(
             E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
@@ -9739,9 +9739,12 @@ fn step_body(net: &mut Network) {
             &net.e8_primitives_finger_thumb_error_in,
             &mut net.e8_primitives_finger_thumb_error_j,
         );
-        for r in 0..200 {
-            net.e8_primitives_finger_thumb_error_j[r]
-                += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * net.lp3_x[42 + r];
+        {
+            let s = net.lp3_x[42];
+            for r in 0..200 {
+                net.e8_primitives_finger_thumb_error_j[r]
+                    += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * s;
+            }
         }
         E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF
             .step(
@@ -9802,13 +9805,13 @@ fn step_body(net: &mut Network) {
     {
         net.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[247 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[48 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[248 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[49 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[449 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[51 + r];
         }
         snnc_runtime::decode::encode(
             E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
@@ -9816,10 +9819,12 @@ fn step_body(net: &mut Network) {
             &net.e10_primitives_finger_thumb_opposition_error_in,
             &mut net.e10_primitives_finger_thumb_opposition_error_j,
         );
-        for r in 0..200 {
-            net.e10_primitives_finger_thumb_opposition_error_j[r]
-                += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r]
-                    * net.lp3_x[249 + r];
+        {
+            let s = net.lp3_x[50];
+            for r in 0..200 {
+                net.e10_primitives_finger_thumb_opposition_error_j[r]
+                    += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r] * s;
+            }
         }
         E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
             .step(
@@ -9867,7 +9872,7 @@ fn step_body(net: &mut Network) {
             &mut net.e11_primitives_finger_thumb_opposition_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[248 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
+            net.lp3_u[49 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[27 + r] = net
@@ -9881,13 +9886,13 @@ fn step_body(net: &mut Network) {
     {
         net.e12_primitives_finger_index_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[454 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[56 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[455 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[57 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[656 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[59 + r];
         }
         snnc_runtime::decode::encode(
             E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
@@ -9895,9 +9900,12 @@ fn step_body(net: &mut Network) {
             &net.e12_primitives_finger_index_error_in,
             &mut net.e12_primitives_finger_index_error_j,
         );
-        for r in 0..200 {
-            net.e12_primitives_finger_index_error_j[r]
-                += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * net.lp3_x[456 + r];
+        {
+            let s = net.lp3_x[58];
+            for r in 0..200 {
+                net.e12_primitives_finger_index_error_j[r]
+                    += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * s;
+            }
         }
         E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
             .step(
@@ -9945,7 +9953,7 @@ fn step_body(net: &mut Network) {
             &mut net.e13_primitives_finger_index_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[455 + r] = net.e13_primitives_finger_index_act_acc[r];
+            net.lp3_u[57 + r] = net.e13_primitives_finger_index_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[29 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
@@ -9961,13 +9969,13 @@ fn step_body(net: &mut Network) {
     {
         net.e14_primitives_finger_middle_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[661 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[64 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[662 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[65 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[863 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[67 + r];
         }
         snnc_runtime::decode::encode(
             E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
@@ -9975,9 +9983,12 @@ fn step_body(net: &mut Network) {
             &net.e14_primitives_finger_middle_error_in,
             &mut net.e14_primitives_finger_middle_error_j,
         );
-        for r in 0..200 {
-            net.e14_primitives_finger_middle_error_j[r]
-                += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * net.lp3_x[663 + r];
+        {
+            let s = net.lp3_x[66];
+            for r in 0..200 {
+                net.e14_primitives_finger_middle_error_j[r]
+                    += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * s;
+            }
         }
         E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
             .step(
@@ -10025,7 +10036,7 @@ fn step_body(net: &mut Network) {
             &mut net.e15_primitives_finger_middle_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[662 + r] = net.e15_primitives_finger_middle_act_acc[r];
+            net.lp3_u[65 + r] = net.e15_primitives_finger_middle_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[31 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
@@ -10041,13 +10052,13 @@ fn step_body(net: &mut Network) {
     {
         net.e16_primitives_finger_ring_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[868 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[72 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[869 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[73 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[1070 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[75 + r];
         }
         snnc_runtime::decode::encode(
             E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
@@ -10055,9 +10066,12 @@ fn step_body(net: &mut Network) {
             &net.e16_primitives_finger_ring_error_in,
             &mut net.e16_primitives_finger_ring_error_j,
         );
-        for r in 0..200 {
-            net.e16_primitives_finger_ring_error_j[r]
-                += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * net.lp3_x[870 + r];
+        {
+            let s = net.lp3_x[74];
+            for r in 0..200 {
+                net.e16_primitives_finger_ring_error_j[r]
+                    += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * s;
+            }
         }
         E16_PRIMITIVES_FINGER_RING_ERROR_LIF
             .step(
@@ -10105,7 +10119,7 @@ fn step_body(net: &mut Network) {
             &mut net.e17_primitives_finger_ring_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[869 + r] = net.e17_primitives_finger_ring_act_acc[r];
+            net.lp3_u[73 + r] = net.e17_primitives_finger_ring_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[33 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
@@ -10118,13 +10132,13 @@ fn step_body(net: &mut Network) {
     {
         net.e18_primitives_finger_pinky_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1075 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[80 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1076 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[81 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1277 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[83 + r];
         }
         snnc_runtime::decode::encode(
             E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
@@ -10132,9 +10146,12 @@ fn step_body(net: &mut Network) {
             &net.e18_primitives_finger_pinky_error_in,
             &mut net.e18_primitives_finger_pinky_error_j,
         );
-        for r in 0..200 {
-            net.e18_primitives_finger_pinky_error_j[r]
-                += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * net.lp3_x[1077 + r];
+        {
+            let s = net.lp3_x[82];
+            for r in 0..200 {
+                net.e18_primitives_finger_pinky_error_j[r]
+                    += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * s;
+            }
         }
         E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
             .step(
@@ -10182,7 +10199,7 @@ fn step_body(net: &mut Network) {
             &mut net.e19_primitives_finger_pinky_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1076 + r] = net.e19_primitives_finger_pinky_act_acc[r];
+            net.lp3_u[81 + r] = net.e19_primitives_finger_pinky_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[35 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
@@ -10195,13 +10212,13 @@ fn step_body(net: &mut Network) {
     {
         net.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1282 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[88 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1283 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[89 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1484 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[91 + r];
         }
         snnc_runtime::decode::encode(
             E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
@@ -10209,10 +10226,12 @@ fn step_body(net: &mut Network) {
             &net.e20_primitives_finger_finger_spread_error_in,
             &mut net.e20_primitives_finger_finger_spread_error_j,
         );
-        for r in 0..200 {
-            net.e20_primitives_finger_finger_spread_error_j[r]
-                += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r]
-                    * net.lp3_x[1284 + r];
+        {
+            let s = net.lp3_x[90];
+            for r in 0..200 {
+                net.e20_primitives_finger_finger_spread_error_j[r]
+                    += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r] * s;
+            }
         }
         E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
             .step(
@@ -10260,7 +10279,7 @@ fn step_body(net: &mut Network) {
             &mut net.e21_primitives_finger_finger_spread_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1283 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
+            net.lp3_u[89 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[37 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
@@ -10273,16 +10292,16 @@ fn step_body(net: &mut Network) {
     {
         net.e22_reflexes_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1489 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[96 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1490 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[97 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1491 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[98 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1492 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[99 + r];
         }
         snnc_runtime::decode::encode(
             E22_REFLEXES_OPENING_ENC,
@@ -10304,40 +10323,40 @@ fn step_body(net: &mut Network) {
             &mut net.e22_reflexes_opening_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1493 + r] = net.e22_reflexes_opening_acc[r];
+            net.lp3_u[100 + r] = net.e22_reflexes_opening_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[1494 + r] = net.e22_reflexes_opening_acc[1 + r];
+            net.lp3_u[101 + r] = net.e22_reflexes_opening_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1495 + r] = net.e22_reflexes_opening_acc[2 + r];
+            net.lp3_u[102 + r] = net.e22_reflexes_opening_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1496 + r] = net.e22_reflexes_opening_acc[3 + r];
+            net.lp3_u[103 + r] = net.e22_reflexes_opening_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1497 + r] = net.e22_reflexes_opening_acc[4 + r];
+            net.lp3_u[104 + r] = net.e22_reflexes_opening_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1498 + r] = net.e22_reflexes_opening_acc[5 + r];
+            net.lp3_u[105 + r] = net.e22_reflexes_opening_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1499 + r] = net.e22_reflexes_opening_acc[6 + r];
+            net.lp3_u[106 + r] = net.e22_reflexes_opening_acc[6 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1909 + r] = net.e22_reflexes_opening_acc[7 + r];
+            net.lp3_u[118 + r] = net.e22_reflexes_opening_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[5708 + r] = net.e22_reflexes_opening_acc[8 + r];
+            net.lp3_u[154 + r] = net.e22_reflexes_opening_acc[8 + r];
         }
         for r in 0..1 {
-            net.lp3_u[9507 + r] = net.e22_reflexes_opening_acc[9 + r];
+            net.lp3_u[190 + r] = net.e22_reflexes_opening_acc[9 + r];
         }
         for r in 0..1 {
-            net.lp3_u[13306 + r] = net.e22_reflexes_opening_acc[10 + r];
+            net.lp3_u[226 + r] = net.e22_reflexes_opening_acc[10 + r];
         }
         for r in 0..1 {
-            net.lp3_u[17105 + r] = net.e22_reflexes_opening_acc[11 + r];
+            net.lp3_u[262 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
@@ -10345,7 +10364,7 @@ fn step_body(net: &mut Network) {
         net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                += net.lp3_x[1500 + r];
+                += net.lp3_x[107 + r];
         }
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
@@ -10373,11 +10392,11 @@ fn step_body(net: &mut Network) {
             &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[1502 + r] = net
+            net.lp3_u[109 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[1505 + r] = net
+            net.lp3_u[112 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
         }
     }
@@ -10390,7 +10409,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[1504 + r];
+                += net.lp3_x[111 + r];
         }
         snnc_runtime::decode::encode(
             E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
@@ -10398,15 +10417,19 @@ fn step_body(net: &mut Network) {
             &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
         );
-        for r in 0..200 {
-            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1506 + r];
+        {
+            let s = net.lp3_x[113];
+            for r in 0..200 {
+                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
+            }
         }
-        for r in 0..200 {
-            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1706 + r];
+        {
+            let s = net.lp3_x[114];
+            for r in 0..200 {
+                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
+            }
         }
         E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
             .step(
@@ -10422,7 +10445,7 @@ fn step_body(net: &mut Network) {
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1906 + r] = net
+            net.lp3_u[115 + r] = net
                 .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
         }
     }
@@ -10431,7 +10454,7 @@ fn step_body(net: &mut Network) {
         net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
-                += net.lp3_x[1505 + r];
+                += net.lp3_x[112 + r];
         }
         snnc_runtime::decode::encode(
             E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
@@ -10452,8 +10475,8 @@ fn step_body(net: &mut Network) {
             &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[1506 + r] = net
+        for r in 0..1 {
+            net.lp3_u[113 + r] = net
                 .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
@@ -10462,7 +10485,7 @@ fn step_body(net: &mut Network) {
         net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[1911 + r];
+                += net.lp3_x[120 + r];
         }
         snnc_runtime::decode::encode(
             E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
@@ -10470,10 +10493,12 @@ fn step_body(net: &mut Network) {
             &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in,
             &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
         );
-        for r in 0..200 {
-            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
-                    * net.lp3_x[1912 + r];
+        {
+            let s = net.lp3_x[121];
+            for r in 0..200 {
+                net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                    += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
+            }
         }
         E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
             .step(
@@ -10489,7 +10514,7 @@ fn step_body(net: &mut Network) {
             &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[2112 + r] = net
+            net.lp3_u[122 + r] = net
                 .e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
         }
     }
@@ -10498,11 +10523,11 @@ fn step_body(net: &mut Network) {
         net.e27_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
         for r in 0..1 {
             net.e27_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[2114 + r];
+                += net.lp3_x[124 + r];
         }
         for r in 0..1 {
             net.e27_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[2115 + r];
+                += net.lp3_x[125 + r];
         }
         snnc_runtime::decode::encode(
             E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
@@ -10510,10 +10535,12 @@ fn step_body(net: &mut Network) {
             &net.e27_reflexes_control_right_hand_thumb_flexion_error_in,
             &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_j,
         );
-        for r in 0..500 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_error_j[r]
-                += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r]
-                    * net.lp3_x[4324 + r];
+        {
+            let s = net.lp3_x[136];
+            for r in 0..500 {
+                net.e27_reflexes_control_right_hand_thumb_flexion_error_j[r]
+                    += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r] * s;
+            }
         }
         E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF
             .step(
@@ -10529,15 +10556,15 @@ fn step_body(net: &mut Network) {
             &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3117 + r] = net
+            net.lp3_u[128 + r] = net
                 .e27_reflexes_control_right_hand_thumb_flexion_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[4319 + r] = net
+            net.lp3_u[131 + r] = net
                 .e27_reflexes_control_right_hand_thumb_flexion_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[4320 + r] = net
+            net.lp3_u[132 + r] = net
                 .e27_reflexes_control_right_hand_thumb_flexion_error_acc[2 + r];
         }
     }
@@ -10558,10 +10585,13 @@ fn step_body(net: &mut Network) {
             &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
             &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
         );
-        for r in 0..1000 {
-            net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
-                += E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[2116 + r];
+        {
+            let s = net.lp3_x[126];
+            for r in 0..1000 {
+                net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
+                    += E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
         }
         E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF
             .step(
@@ -10581,7 +10611,7 @@ fn step_body(net: &mut Network) {
                 .e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[3116 + r] = net
+            net.lp3_u[127 + r] = net
                 .e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[1 + r];
         }
     }
@@ -10602,10 +10632,13 @@ fn step_body(net: &mut Network) {
             &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
             &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
         );
-        for r in 0..1200 {
-            net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
-                += E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[3118 + r];
+        {
+            let s = net.lp3_x[129];
+            for r in 0..1200 {
+                net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
+                    += E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
         }
         E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF
             .step(
@@ -10625,7 +10658,7 @@ fn step_body(net: &mut Network) {
                 .e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[4318 + r] = net
+            net.lp3_u[130 + r] = net
                 .e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[1 + r];
         }
     }
@@ -10634,15 +10667,15 @@ fn step_body(net: &mut Network) {
         net.e30_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
         for r in 0..1 {
             net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[4320 + r];
+                += net.lp3_x[132 + r];
         }
         for r in 0..1 {
             net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[4321 + r];
+                += net.lp3_x[133 + r];
         }
         for r in 0..1 {
             net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[4322 + r];
+                += net.lp3_x[134 + r];
         }
         snnc_runtime::decode::encode(
             E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
@@ -10650,10 +10683,12 @@ fn step_body(net: &mut Network) {
             &net.e30_reflexes_control_right_hand_thumb_flexion_out_in,
             &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_j,
         );
-        for r in 0..470 {
-            net.e30_reflexes_control_right_hand_thumb_flexion_out_j[r]
-                += E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r]
-                    * net.lp3_x[4826 + r];
+        {
+            let s = net.lp3_x[139];
+            for r in 0..470 {
+                net.e30_reflexes_control_right_hand_thumb_flexion_out_j[r]
+                    += E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r] * s;
+            }
         }
         E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF
             .step(
@@ -10669,7 +10704,7 @@ fn step_body(net: &mut Network) {
             &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4323 + r] = net
+            net.lp3_u[135 + r] = net
                 .e30_reflexes_control_right_hand_thumb_flexion_out_acc[r];
         }
     }
@@ -10678,7 +10713,7 @@ fn step_body(net: &mut Network) {
         net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[5299 + r];
+                += net.lp3_x[143 + r];
         }
         for r in 0..2 {
             net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
@@ -10706,11 +10741,11 @@ fn step_body(net: &mut Network) {
             &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[5301 + r] = net
+            net.lp3_u[145 + r] = net
                 .e31_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[5304 + r] = net
+            net.lp3_u[148 + r] = net
                 .e31_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
@@ -10723,7 +10758,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[5303 + r];
+                += net.lp3_x[147 + r];
         }
         snnc_runtime::decode::encode(
             E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
@@ -10731,15 +10766,21 @@ fn step_body(net: &mut Network) {
             &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in,
             &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j,
         );
-        for r in 0..200 {
-            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[5305 + r];
+        {
+            let s = net.lp3_x[149];
+            for r in 0..200 {
+                net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[5505 + r];
+        {
+            let s = net.lp3_x[150];
+            for r in 0..200 {
+                net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
             .step(
@@ -10755,7 +10796,7 @@ fn step_body(net: &mut Network) {
             &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5705 + r] = net
+            net.lp3_u[151 + r] = net
                 .e32_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
         }
     }
@@ -10764,7 +10805,7 @@ fn step_body(net: &mut Network) {
         net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
-                += net.lp3_x[5304 + r];
+                += net.lp3_x[148 + r];
         }
         snnc_runtime::decode::encode(
             E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
@@ -10785,8 +10826,8 @@ fn step_body(net: &mut Network) {
             &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[5305 + r] = net
+        for r in 0..1 {
+            net.lp3_u[149 + r] = net
                 .e33_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
         }
     }
@@ -10795,7 +10836,7 @@ fn step_body(net: &mut Network) {
         net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                += net.lp3_x[5710 + r];
+                += net.lp3_x[156 + r];
         }
         snnc_runtime::decode::encode(
             E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
@@ -10803,10 +10844,13 @@ fn step_body(net: &mut Network) {
             &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in,
             &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j,
         );
-        for r in 0..200 {
-            net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                += E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[5711 + r];
+        {
+            let s = net.lp3_x[157];
+            for r in 0..200 {
+                net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                    += E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
             .step(
@@ -10822,7 +10866,7 @@ fn step_body(net: &mut Network) {
             &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5911 + r] = net
+            net.lp3_u[158 + r] = net
                 .e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
         }
     }
@@ -10831,11 +10875,11 @@ fn step_body(net: &mut Network) {
         net.e35_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e35_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[5913 + r];
+                += net.lp3_x[160 + r];
         }
         for r in 0..1 {
             net.e35_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[5914 + r];
+                += net.lp3_x[161 + r];
         }
         snnc_runtime::decode::encode(
             E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
@@ -10843,10 +10887,13 @@ fn step_body(net: &mut Network) {
             &net.e35_reflexes_control_right_hand_index_finger_distal_error_in,
             &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_j,
         );
-        for r in 0..500 {
-            net.e35_reflexes_control_right_hand_index_finger_distal_error_j[r]
-                += E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
-                    * net.lp3_x[8123 + r];
+        {
+            let s = net.lp3_x[172];
+            for r in 0..500 {
+                net.e35_reflexes_control_right_hand_index_finger_distal_error_j[r]
+                    += E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
+                        * s;
+            }
         }
         E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF
             .step(
@@ -10862,15 +10909,15 @@ fn step_body(net: &mut Network) {
             &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[6916 + r] = net
+            net.lp3_u[164 + r] = net
                 .e35_reflexes_control_right_hand_index_finger_distal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[8118 + r] = net
+            net.lp3_u[167 + r] = net
                 .e35_reflexes_control_right_hand_index_finger_distal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[8119 + r] = net
+            net.lp3_u[168 + r] = net
                 .e35_reflexes_control_right_hand_index_finger_distal_error_acc[2 + r];
         }
     }
@@ -10891,10 +10938,13 @@ fn step_body(net: &mut Network) {
             &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
             &mut net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
         );
-        for r in 0..1000 {
-            net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
-                += E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[5915 + r];
+        {
+            let s = net.lp3_x[162];
+            for r in 0..1000 {
+                net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
+                    += E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
         }
         E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF
             .step(
@@ -10918,7 +10968,7 @@ fn step_body(net: &mut Network) {
                 .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[6915 + r] = net
+            net.lp3_u[163 + r] = net
                 .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[1
                 + r];
         }
@@ -10940,10 +10990,13 @@ fn step_body(net: &mut Network) {
             &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
             &mut net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
         );
-        for r in 0..1200 {
-            net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
-                += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[6917 + r];
+        {
+            let s = net.lp3_x[165];
+            for r in 0..1200 {
+                net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
+                    += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
         }
         E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF
             .step(
@@ -10967,7 +11020,7 @@ fn step_body(net: &mut Network) {
                 .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[8117 + r] = net
+            net.lp3_u[166 + r] = net
                 .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[1
                 + r];
         }
@@ -10977,15 +11030,15 @@ fn step_body(net: &mut Network) {
         net.e38_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[8119 + r];
+                += net.lp3_x[168 + r];
         }
         for r in 0..1 {
             net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[8120 + r];
+                += net.lp3_x[169 + r];
         }
         for r in 0..1 {
             net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[8121 + r];
+                += net.lp3_x[170 + r];
         }
         snnc_runtime::decode::encode(
             E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
@@ -10993,10 +11046,13 @@ fn step_body(net: &mut Network) {
             &net.e38_reflexes_control_right_hand_index_finger_distal_out_in,
             &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_j,
         );
-        for r in 0..470 {
-            net.e38_reflexes_control_right_hand_index_finger_distal_out_j[r]
-                += E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
-                    * net.lp3_x[8625 + r];
+        {
+            let s = net.lp3_x[175];
+            for r in 0..470 {
+                net.e38_reflexes_control_right_hand_index_finger_distal_out_j[r]
+                    += E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
+                        * s;
+            }
         }
         E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF
             .step(
@@ -11012,7 +11068,7 @@ fn step_body(net: &mut Network) {
             &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[8122 + r] = net
+            net.lp3_u[171 + r] = net
                 .e38_reflexes_control_right_hand_index_finger_distal_out_acc[r];
         }
     }
@@ -11021,7 +11077,7 @@ fn step_body(net: &mut Network) {
         net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[9098 + r];
+                += net.lp3_x[179 + r];
         }
         for r in 0..2 {
             net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
@@ -11050,11 +11106,11 @@ fn step_body(net: &mut Network) {
             &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[9100 + r] = net
+            net.lp3_u[181 + r] = net
                 .e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[9103 + r] = net
+            net.lp3_u[184 + r] = net
                 .e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
         }
     }
@@ -11067,7 +11123,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[9102 + r];
+                += net.lp3_x[183 + r];
         }
         snnc_runtime::decode::encode(
             E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
@@ -11075,15 +11131,21 @@ fn step_body(net: &mut Network) {
             &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in,
             &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j,
         );
-        for r in 0..200 {
-            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[9104 + r];
+        {
+            let s = net.lp3_x[185];
+            for r in 0..200 {
+                net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[9304 + r];
+        {
+            let s = net.lp3_x[186];
+            for r in 0..200 {
+                net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
             .step(
@@ -11099,7 +11161,7 @@ fn step_body(net: &mut Network) {
             &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[9504 + r] = net
+            net.lp3_u[187 + r] = net
                 .e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
         }
     }
@@ -11108,7 +11170,7 @@ fn step_body(net: &mut Network) {
         net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
-                += net.lp3_x[9103 + r];
+                += net.lp3_x[184 + r];
         }
         snnc_runtime::decode::encode(
             E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
@@ -11129,8 +11191,8 @@ fn step_body(net: &mut Network) {
             &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[9104 + r] = net
+        for r in 0..1 {
+            net.lp3_u[185 + r] = net
                 .e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
@@ -11139,7 +11201,7 @@ fn step_body(net: &mut Network) {
         net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                += net.lp3_x[9509 + r];
+                += net.lp3_x[192 + r];
         }
         snnc_runtime::decode::encode(
             E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
@@ -11147,10 +11209,13 @@ fn step_body(net: &mut Network) {
             &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
             &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
         );
-        for r in 0..200 {
-            net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                += E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[9510 + r];
+        {
+            let s = net.lp3_x[193];
+            for r in 0..200 {
+                net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                    += E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
             .step(
@@ -11166,7 +11231,7 @@ fn step_body(net: &mut Network) {
             &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[9710 + r] = net
+            net.lp3_u[194 + r] = net
                 .e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
         }
     }
@@ -11175,11 +11240,11 @@ fn step_body(net: &mut Network) {
         net.e43_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e43_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[9712 + r];
+                += net.lp3_x[196 + r];
         }
         for r in 0..1 {
             net.e43_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[9713 + r];
+                += net.lp3_x[197 + r];
         }
         snnc_runtime::decode::encode(
             E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
@@ -11187,10 +11252,13 @@ fn step_body(net: &mut Network) {
             &net.e43_reflexes_control_right_hand_index_finger_proximal_error_in,
             &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_j,
         );
-        for r in 0..500 {
-            net.e43_reflexes_control_right_hand_index_finger_proximal_error_j[r]
-                += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
-                    * net.lp3_x[11922 + r];
+        {
+            let s = net.lp3_x[208];
+            for r in 0..500 {
+                net.e43_reflexes_control_right_hand_index_finger_proximal_error_j[r]
+                    += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
+                        * s;
+            }
         }
         E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF
             .step(
@@ -11206,15 +11274,15 @@ fn step_body(net: &mut Network) {
             &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[10715 + r] = net
+            net.lp3_u[200 + r] = net
                 .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[11917 + r] = net
+            net.lp3_u[203 + r] = net
                 .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[11918 + r] = net
+            net.lp3_u[204 + r] = net
                 .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[2 + r];
         }
     }
@@ -11235,10 +11303,14 @@ fn step_body(net: &mut Network) {
             &net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
             &mut net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
         );
-        for r in 0..1000 {
-            net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
-                += E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[9714 + r];
+        {
+            let s = net.lp3_x[198];
+            for r in 0..1000 {
+                net
+                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
+                    += E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
         }
         E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF
             .step(
@@ -11264,7 +11336,7 @@ fn step_body(net: &mut Network) {
                 .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[10714 + r] = net
+            net.lp3_u[199 + r] = net
                 .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[1
                 + r];
         }
@@ -11286,10 +11358,14 @@ fn step_body(net: &mut Network) {
             &net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
             &mut net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
         );
-        for r in 0..1200 {
-            net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
-                += E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[10716 + r];
+        {
+            let s = net.lp3_x[201];
+            for r in 0..1200 {
+                net
+                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
+                    += E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
         }
         E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF
             .step(
@@ -11315,7 +11391,7 @@ fn step_body(net: &mut Network) {
                 .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[11916 + r] = net
+            net.lp3_u[202 + r] = net
                 .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[1
                 + r];
         }
@@ -11325,15 +11401,15 @@ fn step_body(net: &mut Network) {
         net.e46_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[11918 + r];
+                += net.lp3_x[204 + r];
         }
         for r in 0..1 {
             net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[11919 + r];
+                += net.lp3_x[205 + r];
         }
         for r in 0..1 {
             net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[11920 + r];
+                += net.lp3_x[206 + r];
         }
         snnc_runtime::decode::encode(
             E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
@@ -11341,10 +11417,13 @@ fn step_body(net: &mut Network) {
             &net.e46_reflexes_control_right_hand_index_finger_proximal_out_in,
             &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_j,
         );
-        for r in 0..470 {
-            net.e46_reflexes_control_right_hand_index_finger_proximal_out_j[r]
-                += E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
-                    * net.lp3_x[12424 + r];
+        {
+            let s = net.lp3_x[211];
+            for r in 0..470 {
+                net.e46_reflexes_control_right_hand_index_finger_proximal_out_j[r]
+                    += E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
+                        * s;
+            }
         }
         E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF
             .step(
@@ -11360,7 +11439,7 @@ fn step_body(net: &mut Network) {
             &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[11921 + r] = net
+            net.lp3_u[207 + r] = net
                 .e46_reflexes_control_right_hand_index_finger_proximal_out_acc[r];
         }
     }
@@ -11369,7 +11448,7 @@ fn step_body(net: &mut Network) {
         net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net.lp3_x[12897 + r];
+                += net.lp3_x[215 + r];
         }
         for r in 0..2 {
             net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
@@ -11399,11 +11478,11 @@ fn step_body(net: &mut Network) {
             &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[12899 + r] = net
+            net.lp3_u[217 + r] = net
                 .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[12902 + r] = net
+            net.lp3_u[220 + r] = net
                 .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
                 + r];
         }
@@ -11417,7 +11496,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[12901 + r];
+                += net.lp3_x[219 + r];
         }
         snnc_runtime::decode::encode(
             E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
@@ -11425,15 +11504,21 @@ fn step_body(net: &mut Network) {
             &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
             &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
         );
-        for r in 0..200 {
-            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[12903 + r];
+        {
+            let s = net.lp3_x[221];
+            for r in 0..200 {
+                net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[13103 + r];
+        {
+            let s = net.lp3_x[222];
+            for r in 0..200 {
+                net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
             .step(
@@ -11450,7 +11535,7 @@ fn step_body(net: &mut Network) {
             &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[13303 + r] = net
+            net.lp3_u[223 + r] = net
                 .e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
         }
     }
@@ -11459,7 +11544,7 @@ fn step_body(net: &mut Network) {
         net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
-                += net.lp3_x[12902 + r];
+                += net.lp3_x[220 + r];
         }
         snnc_runtime::decode::encode(
             E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
@@ -11481,8 +11566,8 @@ fn step_body(net: &mut Network) {
             &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[12903 + r] = net
+        for r in 0..1 {
+            net.lp3_u[221 + r] = net
                 .e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
         }
     }
@@ -11491,7 +11576,7 @@ fn step_body(net: &mut Network) {
         net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[13308 + r];
+                += net.lp3_x[228 + r];
         }
         snnc_runtime::decode::encode(
             E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
@@ -11499,10 +11584,13 @@ fn step_body(net: &mut Network) {
             &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
             &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
         );
-        for r in 0..200 {
-            net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                += E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[13309 + r];
+        {
+            let s = net.lp3_x[229];
+            for r in 0..200 {
+                net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                    += E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
             .step(
@@ -11518,7 +11606,7 @@ fn step_body(net: &mut Network) {
             &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[13509 + r] = net
+            net.lp3_u[230 + r] = net
                 .e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
         }
     }
@@ -11527,11 +11615,11 @@ fn step_body(net: &mut Network) {
         net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[13511 + r];
+                += net.lp3_x[232 + r];
         }
         for r in 0..1 {
             net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[13512 + r];
+                += net.lp3_x[233 + r];
         }
         snnc_runtime::decode::encode(
             E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
@@ -11539,10 +11627,13 @@ fn step_body(net: &mut Network) {
             &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in,
             &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j,
         );
-        for r in 0..500 {
-            net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
-                += E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
-                    * net.lp3_x[15721 + r];
+        {
+            let s = net.lp3_x[244];
+            for r in 0..500 {
+                net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
+                    += E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
+                        * s;
+            }
         }
         E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF
             .step(
@@ -11559,15 +11650,15 @@ fn step_body(net: &mut Network) {
             &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[14514 + r] = net
+            net.lp3_u[236 + r] = net
                 .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[15716 + r] = net
+            net.lp3_u[239 + r] = net
                 .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[15717 + r] = net
+            net.lp3_u[240 + r] = net
                 .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[2 + r];
         }
     }
@@ -11589,10 +11680,14 @@ fn step_body(net: &mut Network) {
             &mut net
                 .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
         );
-        for r in 0..1000 {
-            net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
-                += E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[13513 + r];
+        {
+            let s = net.lp3_x[234];
+            for r in 0..1000 {
+                net
+                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
+                    += E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
         }
         E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF
             .step(
@@ -11618,7 +11713,7 @@ fn step_body(net: &mut Network) {
                 .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[14513 + r] = net
+            net.lp3_u[235 + r] = net
                 .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[1
                 + r];
         }
@@ -11641,10 +11736,14 @@ fn step_body(net: &mut Network) {
             &mut net
                 .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
         );
-        for r in 0..1200 {
-            net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
-                += E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[14515 + r];
+        {
+            let s = net.lp3_x[237];
+            for r in 0..1200 {
+                net
+                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
+                    += E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
         }
         E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF
             .step(
@@ -11670,7 +11769,7 @@ fn step_body(net: &mut Network) {
                 .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[15715 + r] = net
+            net.lp3_u[238 + r] = net
                 .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[1
                 + r];
         }
@@ -11680,15 +11779,15 @@ fn step_body(net: &mut Network) {
         net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[15717 + r];
+                += net.lp3_x[240 + r];
         }
         for r in 0..1 {
             net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[15718 + r];
+                += net.lp3_x[241 + r];
         }
         for r in 0..1 {
             net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[15719 + r];
+                += net.lp3_x[242 + r];
         }
         snnc_runtime::decode::encode(
             E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
@@ -11696,10 +11795,13 @@ fn step_body(net: &mut Network) {
             &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in,
             &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j,
         );
-        for r in 0..470 {
-            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
-                += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
-                    * net.lp3_x[16223 + r];
+        {
+            let s = net.lp3_x[247];
+            for r in 0..470 {
+                net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
+                    += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
+                        * s;
+            }
         }
         E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF
             .step(
@@ -11715,7 +11817,7 @@ fn step_body(net: &mut Network) {
             &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[15720 + r] = net
+            net.lp3_u[243 + r] = net
                 .e54_reflexes_control_right_hand_middle_finger_proximal_out_acc[r];
         }
     }
@@ -11724,7 +11826,7 @@ fn step_body(net: &mut Network) {
         net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[16696 + r];
+                += net.lp3_x[251 + r];
         }
         for r in 0..2 {
             net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
@@ -11752,11 +11854,11 @@ fn step_body(net: &mut Network) {
             &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[16698 + r] = net
+            net.lp3_u[253 + r] = net
                 .e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[16701 + r] = net
+            net.lp3_u[256 + r] = net
                 .e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
         }
     }
@@ -11769,7 +11871,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[16700 + r];
+                += net.lp3_x[255 + r];
         }
         snnc_runtime::decode::encode(
             E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
@@ -11777,15 +11879,21 @@ fn step_body(net: &mut Network) {
             &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in,
             &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j,
         );
-        for r in 0..200 {
-            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[16702 + r];
+        {
+            let s = net.lp3_x[257];
+            for r in 0..200 {
+                net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[16902 + r];
+        {
+            let s = net.lp3_x[258];
+            for r in 0..200 {
+                net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
             .step(
@@ -11801,7 +11909,7 @@ fn step_body(net: &mut Network) {
             &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[17102 + r] = net
+            net.lp3_u[259 + r] = net
                 .e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
         }
     }
@@ -11810,7 +11918,7 @@ fn step_body(net: &mut Network) {
         net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
-                += net.lp3_x[16701 + r];
+                += net.lp3_x[256 + r];
         }
         snnc_runtime::decode::encode(
             E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
@@ -11831,8 +11939,8 @@ fn step_body(net: &mut Network) {
             &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[16702 + r] = net
+        for r in 0..1 {
+            net.lp3_u[257 + r] = net
                 .e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
         }
     }
@@ -11841,7 +11949,7 @@ fn step_body(net: &mut Network) {
         net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[17107 + r];
+                += net.lp3_x[264 + r];
         }
         snnc_runtime::decode::encode(
             E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
@@ -11849,10 +11957,13 @@ fn step_body(net: &mut Network) {
             &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
             &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
         );
-        for r in 0..200 {
-            net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
-                += E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[17108 + r];
+        {
+            let s = net.lp3_x[265];
+            for r in 0..200 {
+                net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
+                    += E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
             .step(
@@ -11868,7 +11979,7 @@ fn step_body(net: &mut Network) {
             &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[17308 + r] = net
+            net.lp3_u[266 + r] = net
                 .e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
@@ -11877,11 +11988,11 @@ fn step_body(net: &mut Network) {
         net.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[17310 + r];
+                += net.lp3_x[268 + r];
         }
         for r in 0..1 {
             net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[17311 + r];
+                += net.lp3_x[269 + r];
         }
         snnc_runtime::decode::encode(
             E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC,
@@ -11889,10 +12000,13 @@ fn step_body(net: &mut Network) {
             &net.e59_reflexes_control_right_hand_middle_finger_distal_error_in,
             &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
         );
-        for r in 0..500 {
-            net.e59_reflexes_control_right_hand_middle_finger_distal_error_j[r]
-                += E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN[r]
-                    * net.lp3_x[19520 + r];
+        {
+            let s = net.lp3_x[280];
+            for r in 0..500 {
+                net.e59_reflexes_control_right_hand_middle_finger_distal_error_j[r]
+                    += E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN[r]
+                        * s;
+            }
         }
         E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF
             .step(
@@ -11908,15 +12022,15 @@ fn step_body(net: &mut Network) {
             &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[18313 + r] = net
+            net.lp3_u[272 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[19515 + r] = net
+            net.lp3_u[275 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[19516 + r] = net
+            net.lp3_u[276 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[2 + r];
         }
     }
@@ -11937,10 +12051,14 @@ fn step_body(net: &mut Network) {
             &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in,
             &mut net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
         );
-        for r in 0..1000 {
-            net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j[r]
-                += E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
-                    * net.lp3_x[17312 + r];
+        {
+            let s = net.lp3_x[270];
+            for r in 0..1000 {
+                net
+                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j[r]
+                    += E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
         }
         E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF
             .step(
@@ -11965,7 +12083,7 @@ fn step_body(net: &mut Network) {
                 .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[18312 + r] = net
+            net.lp3_u[271 + r] = net
                 .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[1
                 + r];
         }
@@ -11987,10 +12105,14 @@ fn step_body(net: &mut Network) {
             &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in,
             &mut net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
         );
-        for r in 0..1200 {
-            net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j[r]
-                += E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
-                    * net.lp3_x[18314 + r];
+        {
+            let s = net.lp3_x[273];
+            for r in 0..1200 {
+                net
+                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j[r]
+                    += E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
         }
         E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF
             .step(
@@ -12015,7 +12137,7 @@ fn step_body(net: &mut Network) {
                 .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[19514 + r] = net
+            net.lp3_u[274 + r] = net
                 .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[1
                 + r];
         }
@@ -12025,15 +12147,15 @@ fn step_body(net: &mut Network) {
         net.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[19516 + r];
+                += net.lp3_x[276 + r];
         }
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[19517 + r];
+                += net.lp3_x[277 + r];
         }
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[19518 + r];
+                += net.lp3_x[278 + r];
         }
         snnc_runtime::decode::encode(
             E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC,
@@ -12041,10 +12163,13 @@ fn step_body(net: &mut Network) {
             &net.e62_reflexes_control_right_hand_middle_finger_distal_out_in,
             &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
         );
-        for r in 0..470 {
-            net.e62_reflexes_control_right_hand_middle_finger_distal_out_j[r]
-                += E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN[r]
-                    * net.lp3_x[20022 + r];
+        {
+            let s = net.lp3_x[283];
+            for r in 0..470 {
+                net.e62_reflexes_control_right_hand_middle_finger_distal_out_j[r]
+                    += E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN[r]
+                        * s;
+            }
         }
         E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF
             .step(
@@ -12060,7 +12185,7 @@ fn step_body(net: &mut Network) {
             &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[19519 + r] = net
+            net.lp3_u[279 + r] = net
                 .e62_reflexes_control_right_hand_middle_finger_distal_out_acc[r];
         }
     }
@@ -12106,19 +12231,19 @@ fn step_body(net: &mut Network) {
         &mut net.lp0_x,
         &net.lp0_u,
     );
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[1502 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[109 + r]);
     net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[5301 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[145 + r]);
     net.c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[9100 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[181 + r]);
     net.c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[12899 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[217 + r]);
     net.c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[16698 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[253 + r]);
     net.c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
     // probe `contact[Right_Hand_Thumb_Flexion]`

@@ -33,7 +33,7 @@ pub const PROBE_COLUMNS: [&str; 24] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: snnc_runtime::blob::Aligned<[u8; 1509856]> = snnc_runtime::blob::Aligned(
+static BLOB: snnc_runtime::blob::Aligned<[u8; 668064]> = snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
@@ -137,696 +137,696 @@ static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] 
     &*(BLOB.0.as_ptr().add(180800) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].speed` (spike height folded in).
-static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(182400) as *const [[F; 200]; 100])
+static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(182400) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(342400) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(183232) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (spike height folded in).
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(344000) as *const [[F; 2]; 500])
+    &*(BLOB.0.as_ptr().add(184832) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(352000) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(192832) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(361600) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(202432) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(363200) as *const [[F; 200]; 100])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(204032) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
 static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(523200) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(204864) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (spike height folded in).
 static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(524800) as *const [[F; 2]; 500])
+    &*(BLOB.0.as_ptr().add(206464) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
 static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(532800) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(214464) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
 static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(542400) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(224064) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
-static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(544000) as *const [[F; 200]; 100])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(225664) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
 static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(704000) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(226496) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (spike height folded in).
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(705600) as *const [[F; 2]; 500])
+    &*(BLOB.0.as_ptr().add(228096) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
 static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(713600) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(236096) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
 static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(723200) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(245696) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(724800) as *const [[F; 200]; 100])
+static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(247296) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
 static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(884800) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(248128) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (spike height folded in).
 static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(886400) as *const [[F; 2]; 500])
+    &*(BLOB.0.as_ptr().add(249728) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
 static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(894400) as *const [[F; 3]; 400])
+    &*(BLOB.0.as_ptr().add(257728) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
 static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(904000) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(267328) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 200]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(905600) as *const [[F; 200]; 100])
+static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(268928) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1065600) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(269760) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (spike height folded in).
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1067200) as *const [[F; 2]; 500])
+    &*(BLOB.0.as_ptr().add(271360) as *const [[F; 2]; 500])
 };
 /// Weights of `activate[0] -> primitives.hand[cylinder].start` (by pre column).
 static C12_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075200) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279360) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[1] -> primitives.hand[pinch].start` (by pre column).
 static C25_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075264) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279424) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[2] -> primitives.hand[sphere].start` (by pre column).
 static C38_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075328) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279488) as *const [[F; 1]; 1])
 };
 /// Weights of `activate[3] -> primitives.hand[rest].start` (by pre column).
 static C51_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075392) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279552) as *const [[F; 1]; 1])
 };
 /// Weights of `position[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].position` (by pre column).
 static C150_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075456) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279616) as *const [[F; 1]; 1])
 };
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
 static C177_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075520) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279680) as *const [[F; 1]; 1])
 };
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
 static C204_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075584) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279744) as *const [[F; 1]; 1])
 };
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
 static C231_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075648) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279808) as *const [[F; 1]; 1])
 };
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
 static C258_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075712) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279872) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
 static C151_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075776) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(279936) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
 static C166_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075840) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280000) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
 static C178_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075904) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280064) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
 static C193_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1075968) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280128) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
 static C205_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076032) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280192) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
 static C220_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076096) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280256) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
 static C232_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076160) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280320) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
 static C247_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076224) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280384) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
 static C259_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076288) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280448) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
 static C274_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280512) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
 static C8_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280576) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].opening -> reflexes.opening` (by pre column).
 static C131_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076480) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280640) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick` (by pre column).
 static C2_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076544) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280704) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick #2` (by pre column).
 static C3_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076608) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280768) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.u -> primitives.hand[cylinder].state` (by pre column).
 static C9_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076672) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(280832) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.active -> primitives.hand[cylinder].state` (by pre column).
 static C10_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076736) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(280896) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.opening -> primitives.hand[cylinder].opening` (by pre column).
 static C11_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076800) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(280960) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].osc.kick -> primitives.hand[cylinder].osc.osc` (by pre column).
 static C4_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076864) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(281024) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].osc.start` (by pre column).
 static C21_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076928) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281088) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].opening -> reflexes.opening` (by pre column).
 static C132_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1076992) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281152) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick` (by pre column).
 static C15_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077056) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281216) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick #2` (by pre column).
 static C16_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077120) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281280) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.u -> primitives.hand[pinch].state` (by pre column).
 static C22_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077184) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(281344) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.active -> primitives.hand[pinch].state` (by pre column).
 static C23_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077248) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(281408) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.opening -> primitives.hand[pinch].opening` (by pre column).
 static C24_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077312) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281472) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[pinch].osc.kick -> primitives.hand[pinch].osc.osc` (by pre column).
 static C17_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077376) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(281536) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].osc.start` (by pre column).
 static C34_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077440) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281600) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].opening -> reflexes.opening` (by pre column).
 static C133_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077504) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281664) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick` (by pre column).
 static C28_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077568) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281728) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick #2` (by pre column).
 static C29_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077632) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281792) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.u -> primitives.hand[sphere].state` (by pre column).
 static C35_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077696) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(281856) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.active -> primitives.hand[sphere].state` (by pre column).
 static C36_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077760) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(281920) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.opening -> primitives.hand[sphere].opening` (by pre column).
 static C37_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077824) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(281984) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[sphere].osc.kick -> primitives.hand[sphere].osc.osc` (by pre column).
 static C30_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077888) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(282048) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].start -> primitives.hand[rest].osc.start` (by pre column).
 static C47_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077952) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282112) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].opening -> reflexes.opening` (by pre column).
 static C134_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078016) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282176) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick` (by pre column).
 static C41_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078080) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282240) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick #2` (by pre column).
 static C42_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078144) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282304) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.u -> primitives.hand[rest].state` (by pre column).
 static C48_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078208) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(282368) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.active -> primitives.hand[rest].state` (by pre column).
 static C49_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078272) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(282432) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.opening -> primitives.hand[rest].opening` (by pre column).
 static C50_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078336) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282496) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[rest].osc.kick -> primitives.hand[rest].osc.osc` (by pre column).
 static C43_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078400) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(282560) as *const [[F; 2]; 1])
 };
 /// Weights of `primitives.finger[thumb].u -> primitives.finger[thumb].error` (by pre column).
 static C52_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078464) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282624) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb].inhibit -> primitives.finger[thumb].error.neurons` (by pre column).
-static C56_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1078528) as *const [[F; 200]; 1])
+static C56_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(282688) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb].open -> primitives.finger[thumb].error` (by pre column).
 static C57_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1080128) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282752) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].u -> primitives.finger[thumb_opposition].error` (by pre column).
 static C62_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1080192) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282816) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].inhibit -> primitives.finger[thumb_opposition].error.neurons` (by pre column).
-static C66_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1080256) as *const [[F; 200]; 1])
+static C66_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(282880) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[thumb_opposition].open -> primitives.finger[thumb_opposition].error` (by pre column).
 static C67_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1081856) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(282944) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].u -> primitives.finger[index].error` (by pre column).
 static C72_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1081920) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283008) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].inhibit -> primitives.finger[index].error.neurons` (by pre column).
-static C76_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1081984) as *const [[F; 200]; 1])
+static C76_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(283072) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[index].open -> primitives.finger[index].error` (by pre column).
 static C77_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1083584) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283136) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].u -> primitives.finger[middle].error` (by pre column).
 static C82_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1083648) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283200) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].inhibit -> primitives.finger[middle].error.neurons` (by pre column).
-static C86_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1083712) as *const [[F; 200]; 1])
+static C86_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(283264) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[middle].open -> primitives.finger[middle].error` (by pre column).
 static C87_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1085312) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283328) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].u -> primitives.finger[ring].error` (by pre column).
 static C92_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1085376) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283392) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].inhibit -> primitives.finger[ring].error.neurons` (by pre column).
-static C96_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1085440) as *const [[F; 200]; 1])
+static C96_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(283456) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[ring].open -> primitives.finger[ring].error` (by pre column).
 static C97_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1087040) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283520) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].u -> primitives.finger[pinky].error` (by pre column).
 static C102_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1087104) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283584) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].inhibit -> primitives.finger[pinky].error.neurons` (by pre column).
-static C106_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1087168) as *const [[F; 200]; 1])
+static C106_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(283648) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[pinky].open -> primitives.finger[pinky].error` (by pre column).
 static C107_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1088768) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283712) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].u -> primitives.finger[finger_spread].error` (by pre column).
 static C112_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1088832) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283776) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].inhibit -> primitives.finger[finger_spread].error.neurons` (by pre column).
-static C116_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1088896) as *const [[F; 200]; 1])
+static C116_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(283840) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.finger[finger_spread].open -> primitives.finger[finger_spread].error` (by pre column).
 static C117_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1090496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(283904) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].position -> reflexes.contact[Right_Hand_Thumb_Flexion].motion` (by pre column).
 static C142_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1090560) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(283968) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].effort -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
 static C144_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1090624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284032) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].release -> reflexes.contact[Right_Hand_Thumb_Flexion].inter.neurons` (by pre column).
-static C148_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1090688) as *const [[F; 200]; 1])
+static C148_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284096) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> primitives.finger[thumb].inhibit` (by pre column).
 static C153_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1092288) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284160) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
 static C157_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1092352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284224) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
 static C145_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1092416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284288) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C155_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1092480) as *const [[F; 200]; 1])
+static C155_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
 static C167_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1094080) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
 static C154_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1094144) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284480) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
 static C159_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1094208) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284544) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
 static C158_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1094272) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284608) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].xi.neurons` (by pre column).
-static C160_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1094336) as *const [[F; 500]; 1])
+static C160_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284672) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y` (by pre column).
 static C164_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1098368) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284736) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
 static C168_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1098432) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284800) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
 static C165_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1098496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284864) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
 static C169_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1098560) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(284928) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
 static C171_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1098624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(284992) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C175_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1098688) as *const [[F; 200]; 1])
+static C175_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285056) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
 static C180_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1100288) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285120) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
 static C184_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1100352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285184) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
 static C172_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1100416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285248) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C182_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1100480) as *const [[F; 200]; 1])
+static C182_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285312) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
 static C194_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1102080) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285376) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
 static C181_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1102144) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285440) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
 static C186_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1102208) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285504) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
 static C185_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1102272) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285568) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].xi.neurons` (by pre column).
-static C187_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1102336) as *const [[F; 500]; 1])
+static C187_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285632) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y` (by pre column).
 static C191_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1106368) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285696) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
 static C195_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1106432) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285760) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
 static C192_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1106496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285824) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
 static C196_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1106560) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(285888) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
 static C198_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1106624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(285952) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C202_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1106688) as *const [[F; 200]; 1])
+static C202_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286016) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
 static C207_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1108288) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286080) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
 static C211_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1108352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286144) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
 static C199_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1108416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286208) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C209_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1108480) as *const [[F; 200]; 1])
+static C209_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286272) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
 static C221_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1110080) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286336) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
 static C208_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1110144) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286400) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
 static C213_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1110208) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286464) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
 static C212_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1110272) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286528) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi.neurons` (by pre column).
-static C214_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1110336) as *const [[F; 500]; 1])
+static C214_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286592) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y` (by pre column).
 static C218_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1114368) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286656) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
 static C222_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1114432) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286720) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
 static C219_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1114496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286784) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
 static C223_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1114560) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(286848) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
 static C225_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1114624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(286912) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C229_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1114688) as *const [[F; 200]; 1])
+static C229_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286976) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
 static C234_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1116288) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287040) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
 static C238_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1116352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287104) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
 static C226_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1116416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287168) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C236_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1116480) as *const [[F; 200]; 1])
+static C236_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(287232) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
 static C248_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1118080) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287296) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
 static C235_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1118144) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287360) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
 static C240_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1118208) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287424) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
 static C239_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1118272) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287488) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi.neurons` (by pre column).
-static C241_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1118336) as *const [[F; 500]; 1])
+static C241_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(287552) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y` (by pre column).
 static C245_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1122368) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287616) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
 static C249_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1122432) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287680) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
 static C246_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1122496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287744) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
 static C250_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1122560) as *const [[F; 2]; 1])
+    &*(BLOB.0.as_ptr().add(287808) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
 static C252_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1122624) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(287872) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C256_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1122688) as *const [[F; 200]; 1])
+static C256_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(287936) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
 static C261_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1124288) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288000) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
 static C265_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1124352) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288064) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
 static C253_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1124416) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288128) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C263_COLS: &[[F; 200]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1124480) as *const [[F; 200]; 1])
+static C263_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(288192) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
 static C275_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1126080) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288256) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
 static C262_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1126144) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288320) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
 static C267_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1126208) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288384) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
 static C266_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1126272) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288448) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi.neurons` (by pre column).
-static C268_COLS: &[[F; 500]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1126336) as *const [[F; 500]; 1])
+static C268_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(288512) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y` (by pre column).
 static C272_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1130368) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288576) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
 static C276_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1130432) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288640) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
 static C273_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(1130496) as *const [[F; 1]; 1])
+    &*(BLOB.0.as_ptr().add(288704) as *const [[F; 1]; 1])
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1130560) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(288768) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1133760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(291968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1135360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(293568) as *const [F; 200])
 };
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -838,15 +838,15 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1136960) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(295168) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1140160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(298368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1141760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(299968) as *const [F; 200])
 };
 const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -858,15 +858,15 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1143360) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(301568) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1146560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(304768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1148160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(306368) as *const [F; 200])
 };
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -878,15 +878,15 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1149760) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(307968) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1152960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(311168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1154560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(312768) as *const [F; 200])
 };
 const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -898,15 +898,15 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1156160) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(314368) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1159360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(317568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1160960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(319168) as *const [F; 200])
 };
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -918,15 +918,15 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1162560) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(320768) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1165760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(323968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1167360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(325568) as *const [F; 200])
 };
 const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -938,15 +938,15 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1168960) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(327168) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1172160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(330368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1173760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(331968) as *const [F; 200])
 };
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -958,15 +958,15 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1175360) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(333568) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1178560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(336768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1180160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(338368) as *const [F; 200])
 };
 const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -978,19 +978,19 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1181760) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(339968) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1183360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(341568) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1184960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(343168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1186560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(344768) as *const [F; 200])
 };
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1002,15 +1002,15 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1188160) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(346368) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1189760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(347968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1191360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(349568) as *const [F; 200])
 };
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1022,19 +1022,19 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1192960) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(351168) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1194560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(352768) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1196160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(354368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1197760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(355968) as *const [F; 200])
 };
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1046,15 +1046,15 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1199360) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(357568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1200960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(359168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1202560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(360768) as *const [F; 200])
 };
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1066,19 +1066,19 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1204160) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(362368) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1205760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(363968) as *const [F; 200])
 };
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1207360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(365568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1208960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(367168) as *const [F; 200])
 };
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1090,15 +1090,15 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1210560) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(368768) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1212160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(370368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1213760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(371968) as *const [F; 200])
 };
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1110,19 +1110,19 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1215360) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(373568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1216960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(375168) as *const [F; 200])
 };
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1218560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(376768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1220160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(378368) as *const [F; 200])
 };
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1134,15 +1134,15 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1221760) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(379968) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1223360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(381568) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1224960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(383168) as *const [F; 200])
 };
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1154,19 +1154,19 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1226560) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(384768) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1228160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(386368) as *const [F; 200])
 };
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1229760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(387968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1231360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(389568) as *const [F; 200])
 };
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1178,15 +1178,15 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1232960) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(391168) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1234560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(392768) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1236160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(394368) as *const [F; 200])
 };
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1198,19 +1198,19 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1237760) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(395968) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1239360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(397568) as *const [F; 200])
 };
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1240960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(399168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1242560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(400768) as *const [F; 200])
 };
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1222,15 +1222,15 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1244160) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(402368) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1245760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(403968) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1247360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(405568) as *const [F; 200])
 };
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1242,19 +1242,19 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1248960) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(407168) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1250560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(408768) as *const [F; 200])
 };
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1252160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(410368) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1253760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(411968) as *const [F; 200])
 };
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1266,15 +1266,15 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1255360) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(413568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1256960) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(415168) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1258560) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(416768) as *const [F; 200])
 };
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1286,15 +1286,15 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(1260160) as *const [[F; 1]; 350])
+    &*(BLOB.0.as_ptr().add(418368) as *const [[F; 1]; 350])
 };
 /// Bias currents of `reflexes.opening`.
 static E22_REFLEXES_OPENING_BIAS: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(1262976) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(421184) as *const [F; 350])
 };
 /// Initial voltages of `reflexes.opening`.
 static E22_REFLEXES_OPENING_V0: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(1265792) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(424000) as *const [F; 350])
 };
 const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1306,15 +1306,15 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1268608) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(426816) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1275008) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(433216) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1278208) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(436416) as *const [F; 400])
 };
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1328,19 +1328,19 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1281408) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(439616) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1283008) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(441216) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1284608) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(442816) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1286208) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(444416) as *const [F; 200])
 };
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1354,15 +1354,15 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1287808) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(446016) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1288640) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(446848) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1289472) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(447680) as *const [F; 100])
 };
 const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1376,19 +1376,19 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1290304) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(448512) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1291904) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(450112) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1293504) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(451712) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1295104) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(453312) as *const [F; 200])
 };
 const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1400,19 +1400,19 @@ const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1296704) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(454912) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1300736) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(458944) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (scale inputs into its neurons).
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1304768) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(462976) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1308800) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(467008) as *const [F; 500])
 };
 const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1424,19 +1424,19 @@ const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::L
 };
 /// Initial weights of `reflexes.control[Right_Hand_Thumb_Flexion].adapt` (by pre neuron).
 static C162_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1312832) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(471040) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1316864) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(475072) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1323264) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(481472) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1326464) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(484672) as *const [F; 400])
 };
 const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1450,19 +1450,19 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1329664) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(487872) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1331264) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(489472) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1332864) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(491072) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1334464) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(492672) as *const [F; 200])
 };
 const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1476,15 +1476,15 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1336064) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(494272) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1336896) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(495104) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1337728) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(495936) as *const [F; 100])
 };
 const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1498,19 +1498,19 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1338560) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(496768) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1340160) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(498368) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
 static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1341760) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(499968) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1343360) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(501568) as *const [F; 200])
 };
 const E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1524,19 +1524,19 @@ const E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1344960) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(503168) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1348992) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(507200) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (scale inputs into its neurons).
 static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1353024) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(511232) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1357056) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(515264) as *const [F; 500])
 };
 const E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1550,19 +1550,19 @@ const E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Distal].adapt` (by pre neuron).
 static C189_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1361088) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(519296) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1365120) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(523328) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1371520) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(529728) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1374720) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(532928) as *const [F; 400])
 };
 const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1576,19 +1576,19 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1377920) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(536128) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1379520) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(537728) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
 static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1381120) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(539328) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1382720) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(540928) as *const [F; 200])
 };
 const E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1602,15 +1602,15 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1384320) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(542528) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1385152) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(543360) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1385984) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(544192) as *const [F; 100])
 };
 const E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1624,19 +1624,19 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runt
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1386816) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(545024) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1388416) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(546624) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1390016) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(548224) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1391616) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(549824) as *const [F; 200])
 };
 const E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1650,19 +1650,19 @@ const E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1393216) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(551424) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1397248) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(555456) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (scale inputs into its neurons).
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1401280) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(559488) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1405312) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(563520) as *const [F; 500])
 };
 const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1676,19 +1676,19 @@ const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].adapt` (by pre neuron).
 static C216_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1409344) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(567552) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1413376) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(571584) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1419776) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(577984) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1422976) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(581184) as *const [F; 400])
 };
 const E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1702,19 +1702,19 @@ const E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1426176) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(584384) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1427776) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(585984) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
 static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1429376) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(587584) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1430976) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(589184) as *const [F; 200])
 };
 const E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1728,15 +1728,15 @@ const E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1432576) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(590784) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1433408) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(591616) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1434240) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(592448) as *const [F; 100])
 };
 const E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1750,19 +1750,19 @@ const E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_run
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1435072) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(593280) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1436672) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(594880) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1438272) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(596480) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1439872) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(598080) as *const [F; 200])
 };
 const E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1776,19 +1776,19 @@ const E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1441472) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(599680) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1445504) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(603712) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (scale inputs into its neurons).
 static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1449536) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(607744) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1453568) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(611776) as *const [F; 500])
 };
 const E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1802,19 +1802,19 @@ const E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtim
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt` (by pre neuron).
 static C243_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1457600) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(615808) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1461632) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(619840) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1468032) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(626240) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1471232) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(629440) as *const [F; 400])
 };
 const E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1828,19 +1828,19 @@ const E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1474432) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(632640) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1476032) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(634240) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
 static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1477632) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(635840) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1479232) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(637440) as *const [F; 200])
 };
 const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1854,15 +1854,15 @@ const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1480832) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(639040) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1481664) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(639872) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1482496) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(640704) as *const [F; 100])
 };
 const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1876,19 +1876,19 @@ const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1483328) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(641536) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1484928) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(643136) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1486528) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(644736) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1488128) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(646336) as *const [F; 200])
 };
 const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1902,19 +1902,19 @@ const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1489728) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(647936) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1493760) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(651968) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (scale inputs into its neurons).
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1497792) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(656000) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1501824) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(660032) as *const [F; 500])
 };
 const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1928,7 +1928,7 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime:
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].adapt` (by pre neuron).
 static C270_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1505856) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(664064) as *const [[F; 1]; 500])
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -2138,10 +2138,10 @@ pub struct Network {
     lp2_u: [F; 4],
     /// states (outputs) of lowpass group 2 (32 bytes)
     lp2_x: [F; 4],
-    /// inputs (`weighted`) of lowpass group 3 (56880 bytes)
-    lp3_u: [F; 7110],
-    /// states (outputs) of lowpass group 3 (56880 bytes)
-    lp3_x: [F; 7110],
+    /// inputs (`weighted`) of lowpass group 3 (1896 bytes)
+    lp3_u: [F; 237],
+    /// states (outputs) of lowpass group 3 (1896 bytes)
+    lp3_x: [F; 237],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
@@ -2200,8 +2200,8 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (1600 bytes)
-    e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].xi (16 bytes)
@@ -2210,8 +2210,8 @@ pub struct Network {
     e28_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
     e29_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (1600 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
+    e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
     e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].xi (16 bytes)
@@ -2220,8 +2220,8 @@ pub struct Network {
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
     e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (1600 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
+    e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
     e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (16 bytes)
@@ -2230,8 +2230,8 @@ pub struct Network {
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
     e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (1600 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
+    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
     e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (16 bytes)
@@ -2240,8 +2240,8 @@ pub struct Network {
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
     e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
-    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (1600 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 200],
+    /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
+    e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (16 bytes)
@@ -2734,7 +2734,7 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1008 bytes)
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
@@ -2746,7 +2746,7 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_r: [F; 200],
-    /// neurons of primitives.hand[cylinder].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[cylinder].state that spiked this step (1008 bytes)
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
@@ -2758,7 +2758,7 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1008 bytes)
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
@@ -2770,7 +2770,7 @@ pub struct Network {
     e3_primitives_hand_pinch_state_v: [F; 200],
     /// refractory times of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_r: [F; 200],
-    /// neurons of primitives.hand[pinch].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[pinch].state that spiked this step (1008 bytes)
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
@@ -2782,7 +2782,7 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1008 bytes)
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
@@ -2794,7 +2794,7 @@ pub struct Network {
     e5_primitives_hand_sphere_state_v: [F; 200],
     /// refractory times of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_r: [F; 200],
-    /// neurons of primitives.hand[sphere].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[sphere].state that spiked this step (1008 bytes)
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
@@ -2806,7 +2806,7 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_r: [F; 200],
-    /// neurons of primitives.hand[rest].osc.osc that spiked this step (808 bytes)
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (1008 bytes)
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
@@ -2818,7 +2818,7 @@ pub struct Network {
     e7_primitives_hand_rest_state_v: [F; 200],
     /// refractory times of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_r: [F; 200],
-    /// neurons of primitives.hand[rest].state that spiked this step (808 bytes)
+    /// neurons of primitives.hand[rest].state that spiked this step (1008 bytes)
     e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
@@ -2830,7 +2830,7 @@ pub struct Network {
     e8_primitives_finger_thumb_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_r: [F; 200],
-    /// neurons of primitives.finger[thumb].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb].error that spiked this step (1008 bytes)
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
@@ -2842,7 +2842,7 @@ pub struct Network {
     e9_primitives_finger_thumb_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_r: [F; 200],
-    /// neurons of primitives.finger[thumb].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb].act that spiked this step (1008 bytes)
     e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
@@ -2854,7 +2854,7 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_r: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1008 bytes)
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
@@ -2866,7 +2866,7 @@ pub struct Network {
     e11_primitives_finger_thumb_opposition_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_r: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1008 bytes)
     e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].error (8 bytes)
     e12_primitives_finger_index_error_in: [F; 1],
@@ -2878,7 +2878,7 @@ pub struct Network {
     e12_primitives_finger_index_error_v: [F; 200],
     /// refractory times of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_r: [F; 200],
-    /// neurons of primitives.finger[index].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[index].error that spiked this step (1008 bytes)
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
@@ -2890,7 +2890,7 @@ pub struct Network {
     e13_primitives_finger_index_act_v: [F; 200],
     /// refractory times of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_r: [F; 200],
-    /// neurons of primitives.finger[index].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[index].act that spiked this step (1008 bytes)
     e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].error (8 bytes)
     e14_primitives_finger_middle_error_in: [F; 1],
@@ -2902,7 +2902,7 @@ pub struct Network {
     e14_primitives_finger_middle_error_v: [F; 200],
     /// refractory times of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_r: [F; 200],
-    /// neurons of primitives.finger[middle].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[middle].error that spiked this step (1008 bytes)
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
@@ -2914,7 +2914,7 @@ pub struct Network {
     e15_primitives_finger_middle_act_v: [F; 200],
     /// refractory times of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_r: [F; 200],
-    /// neurons of primitives.finger[middle].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[middle].act that spiked this step (1008 bytes)
     e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].error (8 bytes)
     e16_primitives_finger_ring_error_in: [F; 1],
@@ -2926,7 +2926,7 @@ pub struct Network {
     e16_primitives_finger_ring_error_v: [F; 200],
     /// refractory times of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_r: [F; 200],
-    /// neurons of primitives.finger[ring].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[ring].error that spiked this step (1008 bytes)
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
@@ -2938,7 +2938,7 @@ pub struct Network {
     e17_primitives_finger_ring_act_v: [F; 200],
     /// refractory times of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_r: [F; 200],
-    /// neurons of primitives.finger[ring].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[ring].act that spiked this step (1008 bytes)
     e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].error (8 bytes)
     e18_primitives_finger_pinky_error_in: [F; 1],
@@ -2950,7 +2950,7 @@ pub struct Network {
     e18_primitives_finger_pinky_error_v: [F; 200],
     /// refractory times of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_r: [F; 200],
-    /// neurons of primitives.finger[pinky].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[pinky].error that spiked this step (1008 bytes)
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
@@ -2962,7 +2962,7 @@ pub struct Network {
     e19_primitives_finger_pinky_act_v: [F; 200],
     /// refractory times of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_r: [F; 200],
-    /// neurons of primitives.finger[pinky].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[pinky].act that spiked this step (1008 bytes)
     e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].error (8 bytes)
     e20_primitives_finger_finger_spread_error_in: [F; 1],
@@ -2974,7 +2974,7 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_r: [F; 200],
-    /// neurons of primitives.finger[finger_spread].error that spiked this step (808 bytes)
+    /// neurons of primitives.finger[finger_spread].error that spiked this step (1008 bytes)
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
@@ -2986,7 +2986,7 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_r: [F; 200],
-    /// neurons of primitives.finger[finger_spread].act that spiked this step (808 bytes)
+    /// neurons of primitives.finger[finger_spread].act that spiked this step (1008 bytes)
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
@@ -2998,7 +2998,7 @@ pub struct Network {
     e22_reflexes_opening_v: [F; 350],
     /// refractory times of reflexes.opening (2800 bytes)
     e22_reflexes_opening_r: [F; 350],
-    /// neurons of reflexes.opening that spiked this step (1408 bytes)
+    /// neurons of reflexes.opening that spiked this step (1758 bytes)
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
@@ -3010,7 +3010,7 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
@@ -3022,7 +3022,7 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1008 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
@@ -3034,7 +3034,7 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
@@ -3046,7 +3046,7 @@ pub struct Network {
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].xi (8 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_xi_in: [F; 1],
@@ -3058,7 +3058,7 @@ pub struct Network {
     e27_reflexes_control_right_hand_thumb_flexion_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2508 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes<500>,
     /// learned weights of reflexes.control[Right_Hand_Thumb_Flexion].adapt (by pre neuron) (4000 bytes)
     c162_wts: [[F; 1]; 500],
@@ -3074,7 +3074,7 @@ pub struct Network {
     e28_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3088,7 +3088,7 @@ pub struct Network {
     e29_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e29_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
     e29_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3102,7 +3102,7 @@ pub struct Network {
     e30_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e30_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
     e30_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3116,7 +3116,7 @@ pub struct Network {
     e31_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e31_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
     e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3130,7 +3130,7 @@ pub struct Network {
     e32_reflexes_control_right_hand_index_finger_distal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
     e32_reflexes_control_right_hand_index_finger_distal_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2508 bytes)
     e32_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3148,7 +3148,7 @@ pub struct Network {
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3162,7 +3162,7 @@ pub struct Network {
     e34_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e34_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
     e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3176,7 +3176,7 @@ pub struct Network {
     e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e35_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
     e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3190,7 +3190,7 @@ pub struct Network {
     e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3204,7 +3204,7 @@ pub struct Network {
     e37_reflexes_control_right_hand_index_finger_proximal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
     e37_reflexes_control_right_hand_index_finger_proximal_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2508 bytes)
     e37_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3222,7 +3222,7 @@ pub struct Network {
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3236,7 +3236,7 @@ pub struct Network {
     e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
     e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3250,7 +3250,7 @@ pub struct Network {
     e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
     e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3264,7 +3264,7 @@ pub struct Network {
     e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3278,7 +3278,7 @@ pub struct Network {
     e42_reflexes_control_right_hand_middle_finger_proximal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
     e42_reflexes_control_right_hand_middle_finger_proximal_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2508 bytes)
     e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3296,7 +3296,7 @@ pub struct Network {
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (1608 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3310,7 +3310,7 @@ pub struct Network {
     e44_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e44_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (808 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
     e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3324,7 +3324,7 @@ pub struct Network {
     e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e45_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (408 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
     e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3338,7 +3338,7 @@ pub struct Network {
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (808 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1008 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3352,7 +3352,7 @@ pub struct Network {
     e47_reflexes_control_right_hand_middle_finger_distal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].xi that spiked this step (2008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].xi that spiked this step (2508 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3457,8 +3457,8 @@ impl Network {
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 4],
             lp2_x: [0.0; 4],
-            lp3_u: [0.0; 7110],
-            lp3_x: [0.0; 7110],
+            lp3_u: [0.0; 237],
+            lp3_x: [0.0; 237],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
             lp5_u: [0.0; 5],
@@ -3488,27 +3488,27 @@ impl Network {
             e22_reflexes_opening_acc: [0.0; 12],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 3],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [0.0; 1],
-            e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 200],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 1],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
             e27_reflexes_control_right_hand_thumb_flexion_xi_acc: [0.0; 2],
             e28_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
             e29_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 1],
             e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
             e32_reflexes_control_right_hand_index_finger_distal_xi_acc: [0.0; 2],
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 200],
+            e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 1],
             e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
             e37_reflexes_control_right_hand_index_finger_proximal_xi_acc: [0.0; 2],
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 200],
+            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 1],
             e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
             e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [0.0; 2],
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 200],
+            e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 1],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_acc: [0.0; 2],
             n3_command_in: [0.0; 9],
@@ -4122,8 +4122,8 @@ impl Network {
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 4];
         self.lp2_x = [0.0; 4];
-        self.lp3_u = [0.0; 7110];
-        self.lp3_x = [0.0; 7110];
+        self.lp3_u = [0.0; 237];
+        self.lp3_x = [0.0; 237];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
         self.lp5_u = [0.0; 5];
@@ -4153,27 +4153,27 @@ impl Network {
         self.e22_reflexes_opening_acc = [0.0; 12];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 3];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc = [0.0; 1];
-        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 200];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 1];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
         self.e27_reflexes_control_right_hand_thumb_flexion_xi_acc = [0.0; 2];
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 1];
         self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
         self.e32_reflexes_control_right_hand_index_finger_distal_xi_acc = [0.0; 2];
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 200];
+        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 1];
         self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
         self.e37_reflexes_control_right_hand_index_finger_proximal_xi_acc = [0.0; 2];
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 200];
+        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 1];
         self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
         self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc = [0.0; 2];
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 200];
+        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 1];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_acc = [0.0; 2];
         self.n3_command_in = [0.0; 9];
@@ -4921,7 +4921,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1907 + r] = acc[r];
+                net.lp3_u[116 + r] = acc[r];
             }
         }
         {
@@ -4929,7 +4929,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3029 + r] = acc[r];
+                net.lp3_u[142 + r] = acc[r];
             }
         }
         {
@@ -4937,7 +4937,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4151 + r] = acc[r];
+                net.lp3_u[168 + r] = acc[r];
             }
         }
         {
@@ -4945,7 +4945,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5273 + r] = acc[r];
+                net.lp3_u[194 + r] = acc[r];
             }
         }
         {
@@ -4953,7 +4953,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6395 + r] = acc[r];
+                net.lp3_u[220 + r] = acc[r];
             }
         }
     }
@@ -4964,7 +4964,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1908 + r] = acc[r];
+                net.lp3_u[117 + r] = acc[r];
             }
         }
         {
@@ -4972,7 +4972,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2620 + r] = acc[r];
+                net.lp3_u[131 + r] = acc[r];
             }
         }
         {
@@ -4980,7 +4980,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3030 + r] = acc[r];
+                net.lp3_u[143 + r] = acc[r];
             }
         }
         {
@@ -4988,7 +4988,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3742 + r] = acc[r];
+                net.lp3_u[157 + r] = acc[r];
             }
         }
         {
@@ -4996,7 +4996,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4152 + r] = acc[r];
+                net.lp3_u[169 + r] = acc[r];
             }
         }
         {
@@ -5004,7 +5004,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4864 + r] = acc[r];
+                net.lp3_u[183 + r] = acc[r];
             }
         }
         {
@@ -5012,7 +5012,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5274 + r] = acc[r];
+                net.lp3_u[195 + r] = acc[r];
             }
         }
         {
@@ -5020,7 +5020,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5986 + r] = acc[r];
+                net.lp3_u[209 + r] = acc[r];
             }
         }
         {
@@ -5028,7 +5028,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6396 + r] = acc[r];
+                net.lp3_u[221 + r] = acc[r];
             }
         }
         {
@@ -5036,7 +5036,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[7108 + r] = acc[r];
+                net.lp3_u[235 + r] = acc[r];
             }
         }
     }
@@ -5093,7 +5093,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1489 + r] = acc[r];
+                net.lp3_u[96 + r] = acc[r];
             }
         }
     }
@@ -5242,7 +5242,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C132_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1490 + r] = acc[r];
+                net.lp3_u[97 + r] = acc[r];
             }
         }
     }
@@ -5391,7 +5391,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1491 + r] = acc[r];
+                net.lp3_u[98 + r] = acc[r];
             }
         }
     }
@@ -5540,7 +5540,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C134_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1492 + r] = acc[r];
+                net.lp3_u[99 + r] = acc[r];
             }
         }
     }
@@ -5659,16 +5659,16 @@ fn step_body(net: &mut Network) {
     {
         net.n32_primitives_finger_thumb_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[243 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[44 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[244 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[45 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[245 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[46 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[246 + r];
+            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[47 + r];
         }
         net.n32_primitives_finger_thumb_u_out = net.n32_primitives_finger_thumb_u_in;
         {
@@ -5686,7 +5686,7 @@ fn step_body(net: &mut Network) {
     {
         net.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[1910 + r];
+            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[119 + r];
         }
         net.n33_primitives_finger_thumb_inhibit_out = net
             .n33_primitives_finger_thumb_inhibit_in;
@@ -5694,9 +5694,9 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n33_primitives_finger_thumb_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
-            for r in 0..200 {
+            for r in 0..1 {
                 net.lp3_u[42 + r] = acc[r];
             }
         }
@@ -5705,7 +5705,7 @@ fn step_body(net: &mut Network) {
     {
         net.n34_primitives_finger_thumb_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[1493 + r];
+            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[100 + r];
         }
         net.n34_primitives_finger_thumb_open_out = net
             .n34_primitives_finger_thumb_open_in;
@@ -5716,7 +5716,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[242 + r] = acc[r];
+                net.lp3_u[43 + r] = acc[r];
             }
         }
     }
@@ -5724,16 +5724,16 @@ fn step_body(net: &mut Network) {
     {
         net.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[450 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[52 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[451 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[53 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[452 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[54 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[453 + r];
+            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[55 + r];
         }
         net.n35_primitives_finger_thumb_opposition_u_out = net
             .n35_primitives_finger_thumb_opposition_u_in;
@@ -5744,7 +5744,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C62_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[247 + r] = acc[r];
+                net.lp3_u[48 + r] = acc[r];
             }
         }
     }
@@ -5757,10 +5757,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n36_primitives_finger_thumb_opposition_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C66_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[249 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[50 + r] = acc[r];
             }
         }
     }
@@ -5768,7 +5768,7 @@ fn step_body(net: &mut Network) {
     {
         net.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[1494 + r];
+            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[101 + r];
         }
         net.n37_primitives_finger_thumb_opposition_open_out = net
             .n37_primitives_finger_thumb_opposition_open_in;
@@ -5779,7 +5779,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C67_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[449 + r] = acc[r];
+                net.lp3_u[51 + r] = acc[r];
             }
         }
     }
@@ -5787,16 +5787,16 @@ fn step_body(net: &mut Network) {
     {
         net.n38_primitives_finger_index_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[657 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[60 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[658 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[61 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[659 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[62 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[660 + r];
+            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[63 + r];
         }
         net.n38_primitives_finger_index_u_out = net.n38_primitives_finger_index_u_in;
         {
@@ -5806,7 +5806,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C72_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[454 + r] = acc[r];
+                net.lp3_u[56 + r] = acc[r];
             }
         }
     }
@@ -5814,10 +5814,10 @@ fn step_body(net: &mut Network) {
     {
         net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[3032 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[145 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[4154 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[171 + r];
         }
         net.n39_primitives_finger_index_inhibit_out = net
             .n39_primitives_finger_index_inhibit_in;
@@ -5825,10 +5825,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n39_primitives_finger_index_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C76_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[456 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[58 + r] = acc[r];
             }
         }
     }
@@ -5836,7 +5836,7 @@ fn step_body(net: &mut Network) {
     {
         net.n40_primitives_finger_index_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[1495 + r];
+            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[102 + r];
         }
         net.n40_primitives_finger_index_open_out = net
             .n40_primitives_finger_index_open_in;
@@ -5847,7 +5847,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C77_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[656 + r] = acc[r];
+                net.lp3_u[59 + r] = acc[r];
             }
         }
     }
@@ -5855,16 +5855,16 @@ fn step_body(net: &mut Network) {
     {
         net.n41_primitives_finger_middle_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[864 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[68 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[865 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[69 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[866 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[70 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[867 + r];
+            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[71 + r];
         }
         net.n41_primitives_finger_middle_u_out = net.n41_primitives_finger_middle_u_in;
         {
@@ -5874,7 +5874,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C82_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[661 + r] = acc[r];
+                net.lp3_u[64 + r] = acc[r];
             }
         }
     }
@@ -5882,10 +5882,10 @@ fn step_body(net: &mut Network) {
     {
         net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[5276 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[197 + r];
         }
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[6398 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[223 + r];
         }
         net.n42_primitives_finger_middle_inhibit_out = net
             .n42_primitives_finger_middle_inhibit_in;
@@ -5893,10 +5893,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n42_primitives_finger_middle_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C86_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[663 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[66 + r] = acc[r];
             }
         }
     }
@@ -5904,7 +5904,7 @@ fn step_body(net: &mut Network) {
     {
         net.n43_primitives_finger_middle_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[1496 + r];
+            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[103 + r];
         }
         net.n43_primitives_finger_middle_open_out = net
             .n43_primitives_finger_middle_open_in;
@@ -5915,7 +5915,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C87_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[863 + r] = acc[r];
+                net.lp3_u[67 + r] = acc[r];
             }
         }
     }
@@ -5923,16 +5923,16 @@ fn step_body(net: &mut Network) {
     {
         net.n44_primitives_finger_ring_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1071 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[76 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1072 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[77 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1073 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[78 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[1074 + r];
+            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[79 + r];
         }
         net.n44_primitives_finger_ring_u_out = net.n44_primitives_finger_ring_u_in;
         {
@@ -5942,7 +5942,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[868 + r] = acc[r];
+                net.lp3_u[72 + r] = acc[r];
             }
         }
     }
@@ -5955,10 +5955,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n45_primitives_finger_ring_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C96_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[870 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[74 + r] = acc[r];
             }
         }
     }
@@ -5966,7 +5966,7 @@ fn step_body(net: &mut Network) {
     {
         net.n46_primitives_finger_ring_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[1497 + r];
+            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[104 + r];
         }
         net.n46_primitives_finger_ring_open_out = net.n46_primitives_finger_ring_open_in;
         {
@@ -5976,7 +5976,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1070 + r] = acc[r];
+                net.lp3_u[75 + r] = acc[r];
             }
         }
     }
@@ -5984,16 +5984,16 @@ fn step_body(net: &mut Network) {
     {
         net.n47_primitives_finger_pinky_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1278 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[84 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1279 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[85 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1280 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[86 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[1281 + r];
+            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[87 + r];
         }
         net.n47_primitives_finger_pinky_u_out = net.n47_primitives_finger_pinky_u_in;
         {
@@ -6003,7 +6003,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C102_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1075 + r] = acc[r];
+                net.lp3_u[80 + r] = acc[r];
             }
         }
     }
@@ -6016,10 +6016,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n48_primitives_finger_pinky_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1077 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[82 + r] = acc[r];
             }
         }
     }
@@ -6027,7 +6027,7 @@ fn step_body(net: &mut Network) {
     {
         net.n49_primitives_finger_pinky_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[1498 + r];
+            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[105 + r];
         }
         net.n49_primitives_finger_pinky_open_out = net
             .n49_primitives_finger_pinky_open_in;
@@ -6038,7 +6038,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C107_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1277 + r] = acc[r];
+                net.lp3_u[83 + r] = acc[r];
             }
         }
     }
@@ -6046,16 +6046,16 @@ fn step_body(net: &mut Network) {
     {
         net.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1485 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[92 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1486 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[93 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1487 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[94 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[1488 + r];
+            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[95 + r];
         }
         net.n50_primitives_finger_finger_spread_u_out = net
             .n50_primitives_finger_finger_spread_u_in;
@@ -6066,7 +6066,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C112_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1282 + r] = acc[r];
+                net.lp3_u[88 + r] = acc[r];
             }
         }
     }
@@ -6079,10 +6079,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n51_primitives_finger_finger_spread_inhibit_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C116_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1284 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[90 + r] = acc[r];
             }
         }
     }
@@ -6090,7 +6090,7 @@ fn step_body(net: &mut Network) {
     {
         net.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[1499 + r];
+            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[106 + r];
         }
         net.n52_primitives_finger_finger_spread_open_out = net
             .n52_primitives_finger_finger_spread_open_in;
@@ -6101,7 +6101,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C117_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1484 + r] = acc[r];
+                net.lp3_u[91 + r] = acc[r];
             }
         }
     }
@@ -6110,7 +6110,7 @@ fn step_body(net: &mut Network) {
         net.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
         for r in 0..1 {
             net.n53_reflexes_contact_right_hand_thumb_flexion_position_in[r]
-                += net.lp3_x[1907 + r];
+                += net.lp3_x[116 + r];
         }
         net.n53_reflexes_contact_right_hand_thumb_flexion_position_out = net
             .n53_reflexes_contact_right_hand_thumb_flexion_position_in;
@@ -6121,7 +6121,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[1500 + r] = acc[r];
+                net.lp3_u[107 + r] = acc[r];
             }
         }
     }
@@ -6130,7 +6130,7 @@ fn step_body(net: &mut Network) {
         net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[1908 + r];
+                += net.lp3_x[117 + r];
         }
         net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = net
             .n54_reflexes_contact_right_hand_thumb_flexion_effort_in;
@@ -6150,7 +6150,7 @@ fn step_body(net: &mut Network) {
         net.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
         for r in 0..1 {
             net.n55_reflexes_contact_right_hand_thumb_flexion_release_in[r]
-                += net.lp3_x[1909 + r];
+                += net.lp3_x[118 + r];
         }
         net.n55_reflexes_contact_right_hand_thumb_flexion_release_out = net
             .n55_reflexes_contact_right_hand_thumb_flexion_release_in;
@@ -6158,10 +6158,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n55_reflexes_contact_right_hand_thumb_flexion_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C148_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1706 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[114 + r] = acc[r];
             }
         }
     }
@@ -6170,7 +6170,7 @@ fn step_body(net: &mut Network) {
         net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[1906 + r];
+                += net.lp3_x[115 + r];
         }
         net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = net
             .n56_reflexes_contact_right_hand_thumb_flexion_contact_in;
@@ -6181,7 +6181,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1910 + r] = acc[r];
+                net.lp3_u[119 + r] = acc[r];
             }
         }
         {
@@ -6191,7 +6191,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2113 + r] = acc[r];
+                net.lp3_u[123 + r] = acc[r];
             }
         }
     }
@@ -6211,7 +6211,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1504 + r] = acc[r];
+                net.lp3_u[111 + r] = acc[r];
             }
         }
     }
@@ -6220,7 +6220,7 @@ fn step_body(net: &mut Network) {
         net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[2113 + r];
+                += net.lp3_x[123 + r];
         }
         net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = net
             .n58_reflexes_gate_right_hand_thumb_flexion_contact_in;
@@ -6228,10 +6228,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C155_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[1912 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[121 + r] = acc[r];
             }
         }
     }
@@ -6240,7 +6240,7 @@ fn step_body(net: &mut Network) {
         net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[2112 + r];
+                += net.lp3_x[122 + r];
         }
         net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = net
             .n59_reflexes_gate_right_hand_thumb_flexion_gate_in;
@@ -6251,7 +6251,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2621 + r] = acc[r];
+                net.lp3_u[132 + r] = acc[r];
             }
         }
     }
@@ -6271,7 +6271,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[1911 + r] = acc[r];
+                net.lp3_u[120 + r] = acc[r];
             }
         }
     }
@@ -6280,7 +6280,7 @@ fn step_body(net: &mut Network) {
         net.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
         for r in 0..1 {
             net.n61_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[2619 + r];
+                += net.lp3_x[130 + r];
         }
         net.n61_reflexes_control_right_hand_thumb_flexion_target_out = net
             .n61_reflexes_control_right_hand_thumb_flexion_target_in;
@@ -6291,7 +6291,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2115 + r] = acc[r];
+                net.lp3_u[125 + r] = acc[r];
             }
         }
     }
@@ -6300,7 +6300,7 @@ fn step_body(net: &mut Network) {
         net.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n62_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[2620 + r];
+                += net.lp3_x[131 + r];
         }
         net.n62_reflexes_control_right_hand_thumb_flexion_effort_out = net
             .n62_reflexes_control_right_hand_thumb_flexion_effort_in;
@@ -6311,7 +6311,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2114 + r] = acc[r];
+                net.lp3_u[124 + r] = acc[r];
             }
         }
     }
@@ -6320,7 +6320,7 @@ fn step_body(net: &mut Network) {
         net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[2621 + r];
+                += net.lp3_x[132 + r];
         }
         net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
             .n63_reflexes_control_right_hand_thumb_flexion_inhibit_in;
@@ -6328,10 +6328,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[2116 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[126 + r] = acc[r];
             }
         }
     }
@@ -6340,7 +6340,7 @@ fn step_body(net: &mut Network) {
         net.n65_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
         for r in 0..1 {
             net.n65_reflexes_control_right_hand_thumb_flexion_correction_in[r]
-                += net.lp3_x[2617 + r];
+                += net.lp3_x[128 + r];
         }
         net.n65_reflexes_control_right_hand_thumb_flexion_correction_out = net
             .n65_reflexes_control_right_hand_thumb_flexion_correction_in;
@@ -6361,7 +6361,7 @@ fn step_body(net: &mut Network) {
         net.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
         for r in 0..1 {
             net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[2616 + r];
+                += net.lp3_x[127 + r];
         }
         for r in 0..1 {
             net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
@@ -6397,7 +6397,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2619 + r] = acc[r];
+                net.lp3_u[130 + r] = acc[r];
             }
         }
     }
@@ -6406,7 +6406,7 @@ fn step_body(net: &mut Network) {
         net.n67_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n67_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[3029 + r];
+                += net.lp3_x[142 + r];
         }
         net.n67_reflexes_contact_right_hand_index_finger_distal_position_out = net
             .n67_reflexes_contact_right_hand_index_finger_distal_position_in;
@@ -6417,7 +6417,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[2622 + r] = acc[r];
+                net.lp3_u[133 + r] = acc[r];
             }
         }
     }
@@ -6426,7 +6426,7 @@ fn step_body(net: &mut Network) {
         net.n68_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n68_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[3030 + r];
+                += net.lp3_x[143 + r];
         }
         net.n68_reflexes_contact_right_hand_index_finger_distal_effort_out = net
             .n68_reflexes_contact_right_hand_index_finger_distal_effort_in;
@@ -6446,7 +6446,7 @@ fn step_body(net: &mut Network) {
         net.n69_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n69_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[3031 + r];
+                += net.lp3_x[144 + r];
         }
         net.n69_reflexes_contact_right_hand_index_finger_distal_release_out = net
             .n69_reflexes_contact_right_hand_index_finger_distal_release_in;
@@ -6454,10 +6454,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n69_reflexes_contact_right_hand_index_finger_distal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[2828 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[140 + r] = acc[r];
             }
         }
     }
@@ -6466,7 +6466,7 @@ fn step_body(net: &mut Network) {
         net.n70_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n70_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[3028 + r];
+                += net.lp3_x[141 + r];
         }
         net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out = net
             .n70_reflexes_contact_right_hand_index_finger_distal_contact_in;
@@ -6477,7 +6477,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3032 + r] = acc[r];
+                net.lp3_u[145 + r] = acc[r];
             }
         }
         {
@@ -6487,7 +6487,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3235 + r] = acc[r];
+                net.lp3_u[149 + r] = acc[r];
             }
         }
     }
@@ -6507,7 +6507,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[2626 + r] = acc[r];
+                net.lp3_u[137 + r] = acc[r];
             }
         }
     }
@@ -6516,7 +6516,7 @@ fn step_body(net: &mut Network) {
         net.n72_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n72_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[3235 + r];
+                += net.lp3_x[149 + r];
         }
         net.n72_reflexes_gate_right_hand_index_finger_distal_contact_out = net
             .n72_reflexes_gate_right_hand_index_finger_distal_contact_in;
@@ -6524,10 +6524,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n72_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[3034 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[147 + r] = acc[r];
             }
         }
     }
@@ -6536,7 +6536,7 @@ fn step_body(net: &mut Network) {
         net.n73_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n73_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[3234 + r];
+                += net.lp3_x[148 + r];
         }
         net.n73_reflexes_gate_right_hand_index_finger_distal_gate_out = net
             .n73_reflexes_gate_right_hand_index_finger_distal_gate_in;
@@ -6547,7 +6547,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3743 + r] = acc[r];
+                net.lp3_u[158 + r] = acc[r];
             }
         }
     }
@@ -6567,7 +6567,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3033 + r] = acc[r];
+                net.lp3_u[146 + r] = acc[r];
             }
         }
     }
@@ -6576,7 +6576,7 @@ fn step_body(net: &mut Network) {
         net.n75_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n75_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[3741 + r];
+                += net.lp3_x[156 + r];
         }
         net.n75_reflexes_control_right_hand_index_finger_distal_target_out = net
             .n75_reflexes_control_right_hand_index_finger_distal_target_in;
@@ -6587,7 +6587,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3237 + r] = acc[r];
+                net.lp3_u[151 + r] = acc[r];
             }
         }
     }
@@ -6596,7 +6596,7 @@ fn step_body(net: &mut Network) {
         net.n76_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n76_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[3742 + r];
+                += net.lp3_x[157 + r];
         }
         net.n76_reflexes_control_right_hand_index_finger_distal_effort_out = net
             .n76_reflexes_control_right_hand_index_finger_distal_effort_in;
@@ -6607,7 +6607,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3236 + r] = acc[r];
+                net.lp3_u[150 + r] = acc[r];
             }
         }
     }
@@ -6616,7 +6616,7 @@ fn step_body(net: &mut Network) {
         net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[3743 + r];
+                += net.lp3_x[158 + r];
         }
         net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
             .n77_reflexes_control_right_hand_index_finger_distal_inhibit_in;
@@ -6624,10 +6624,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[3238 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[152 + r] = acc[r];
             }
         }
     }
@@ -6636,7 +6636,7 @@ fn step_body(net: &mut Network) {
         net.n79_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
         for r in 0..1 {
             net.n79_reflexes_control_right_hand_index_finger_distal_correction_in[r]
-                += net.lp3_x[3739 + r];
+                += net.lp3_x[154 + r];
         }
         net.n79_reflexes_control_right_hand_index_finger_distal_correction_out = net
             .n79_reflexes_control_right_hand_index_finger_distal_correction_in;
@@ -6657,7 +6657,7 @@ fn step_body(net: &mut Network) {
         net.n78_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n78_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[3738 + r];
+                += net.lp3_x[153 + r];
         }
         for r in 0..1 {
             net.n78_reflexes_control_right_hand_index_finger_distal_y_in[r]
@@ -6693,7 +6693,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3741 + r] = acc[r];
+                net.lp3_u[156 + r] = acc[r];
             }
         }
     }
@@ -6702,7 +6702,7 @@ fn step_body(net: &mut Network) {
         net.n81_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n81_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[4151 + r];
+                += net.lp3_x[168 + r];
         }
         net.n81_reflexes_contact_right_hand_index_finger_proximal_position_out = net
             .n81_reflexes_contact_right_hand_index_finger_proximal_position_in;
@@ -6713,7 +6713,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[3744 + r] = acc[r];
+                net.lp3_u[159 + r] = acc[r];
             }
         }
     }
@@ -6722,7 +6722,7 @@ fn step_body(net: &mut Network) {
         net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[4152 + r];
+                += net.lp3_x[169 + r];
         }
         net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
             .n82_reflexes_contact_right_hand_index_finger_proximal_effort_in;
@@ -6742,7 +6742,7 @@ fn step_body(net: &mut Network) {
         net.n83_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n83_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[4153 + r];
+                += net.lp3_x[170 + r];
         }
         net.n83_reflexes_contact_right_hand_index_finger_proximal_release_out = net
             .n83_reflexes_contact_right_hand_index_finger_proximal_release_in;
@@ -6750,10 +6750,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n83_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[3950 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[166 + r] = acc[r];
             }
         }
     }
@@ -6762,7 +6762,7 @@ fn step_body(net: &mut Network) {
         net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[4150 + r];
+                += net.lp3_x[167 + r];
         }
         net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
             .n84_reflexes_contact_right_hand_index_finger_proximal_contact_in;
@@ -6773,7 +6773,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4154 + r] = acc[r];
+                net.lp3_u[171 + r] = acc[r];
             }
         }
         {
@@ -6783,7 +6783,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4357 + r] = acc[r];
+                net.lp3_u[175 + r] = acc[r];
             }
         }
     }
@@ -6803,7 +6803,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3748 + r] = acc[r];
+                net.lp3_u[163 + r] = acc[r];
             }
         }
     }
@@ -6812,7 +6812,7 @@ fn step_body(net: &mut Network) {
         net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[4357 + r];
+                += net.lp3_x[175 + r];
         }
         net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
             .n86_reflexes_gate_right_hand_index_finger_proximal_contact_in;
@@ -6820,10 +6820,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[4156 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[173 + r] = acc[r];
             }
         }
     }
@@ -6832,7 +6832,7 @@ fn step_body(net: &mut Network) {
         net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[4356 + r];
+                += net.lp3_x[174 + r];
         }
         net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
             .n87_reflexes_gate_right_hand_index_finger_proximal_gate_in;
@@ -6843,7 +6843,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4865 + r] = acc[r];
+                net.lp3_u[184 + r] = acc[r];
             }
         }
     }
@@ -6863,7 +6863,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4155 + r] = acc[r];
+                net.lp3_u[172 + r] = acc[r];
             }
         }
     }
@@ -6872,7 +6872,7 @@ fn step_body(net: &mut Network) {
         net.n89_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n89_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[4863 + r];
+                += net.lp3_x[182 + r];
         }
         net.n89_reflexes_control_right_hand_index_finger_proximal_target_out = net
             .n89_reflexes_control_right_hand_index_finger_proximal_target_in;
@@ -6883,7 +6883,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4359 + r] = acc[r];
+                net.lp3_u[177 + r] = acc[r];
             }
         }
     }
@@ -6892,7 +6892,7 @@ fn step_body(net: &mut Network) {
         net.n90_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n90_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[4864 + r];
+                += net.lp3_x[183 + r];
         }
         net.n90_reflexes_control_right_hand_index_finger_proximal_effort_out = net
             .n90_reflexes_control_right_hand_index_finger_proximal_effort_in;
@@ -6903,7 +6903,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4358 + r] = acc[r];
+                net.lp3_u[176 + r] = acc[r];
             }
         }
     }
@@ -6912,7 +6912,7 @@ fn step_body(net: &mut Network) {
         net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[4865 + r];
+                += net.lp3_x[184 + r];
         }
         net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
             .n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
@@ -6920,10 +6920,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[4360 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[178 + r] = acc[r];
             }
         }
     }
@@ -6932,7 +6932,7 @@ fn step_body(net: &mut Network) {
         net.n93_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
         for r in 0..1 {
             net.n93_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
-                += net.lp3_x[4861 + r];
+                += net.lp3_x[180 + r];
         }
         net.n93_reflexes_control_right_hand_index_finger_proximal_correction_out = net
             .n93_reflexes_control_right_hand_index_finger_proximal_correction_in;
@@ -6954,7 +6954,7 @@ fn step_body(net: &mut Network) {
         net.n92_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n92_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[4860 + r];
+                += net.lp3_x[179 + r];
         }
         for r in 0..1 {
             net.n92_reflexes_control_right_hand_index_finger_proximal_y_in[r]
@@ -6990,7 +6990,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4863 + r] = acc[r];
+                net.lp3_u[182 + r] = acc[r];
             }
         }
     }
@@ -6999,7 +6999,7 @@ fn step_body(net: &mut Network) {
         net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[5273 + r];
+                += net.lp3_x[194 + r];
         }
         net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
             .n95_reflexes_contact_right_hand_middle_finger_proximal_position_in;
@@ -7011,7 +7011,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[4866 + r] = acc[r];
+                net.lp3_u[185 + r] = acc[r];
             }
         }
     }
@@ -7020,7 +7020,7 @@ fn step_body(net: &mut Network) {
         net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[5274 + r];
+                += net.lp3_x[195 + r];
         }
         net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
             .n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
@@ -7040,7 +7040,7 @@ fn step_body(net: &mut Network) {
         net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[5275 + r];
+                += net.lp3_x[196 + r];
         }
         net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
             .n97_reflexes_contact_right_hand_middle_finger_proximal_release_in;
@@ -7048,10 +7048,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[5072 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[192 + r] = acc[r];
             }
         }
     }
@@ -7060,7 +7060,7 @@ fn step_body(net: &mut Network) {
         net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[5272 + r];
+                += net.lp3_x[193 + r];
         }
         net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
             .n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
@@ -7071,7 +7071,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5276 + r] = acc[r];
+                net.lp3_u[197 + r] = acc[r];
             }
         }
         {
@@ -7081,7 +7081,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5479 + r] = acc[r];
+                net.lp3_u[201 + r] = acc[r];
             }
         }
     }
@@ -7101,7 +7101,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C226_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[4870 + r] = acc[r];
+                net.lp3_u[189 + r] = acc[r];
             }
         }
     }
@@ -7110,7 +7110,7 @@ fn step_body(net: &mut Network) {
         net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[5479 + r];
+                += net.lp3_x[201 + r];
         }
         net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
             .n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
@@ -7118,10 +7118,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[5278 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[199 + r] = acc[r];
             }
         }
     }
@@ -7130,7 +7130,7 @@ fn step_body(net: &mut Network) {
         net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[5478 + r];
+                += net.lp3_x[200 + r];
         }
         net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
             .n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
@@ -7141,7 +7141,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5987 + r] = acc[r];
+                net.lp3_u[210 + r] = acc[r];
             }
         }
     }
@@ -7161,7 +7161,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5277 + r] = acc[r];
+                net.lp3_u[198 + r] = acc[r];
             }
         }
     }
@@ -7170,7 +7170,7 @@ fn step_body(net: &mut Network) {
         net.n103_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n103_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[5985 + r];
+                += net.lp3_x[208 + r];
         }
         net.n103_reflexes_control_right_hand_middle_finger_proximal_target_out = net
             .n103_reflexes_control_right_hand_middle_finger_proximal_target_in;
@@ -7181,7 +7181,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5481 + r] = acc[r];
+                net.lp3_u[203 + r] = acc[r];
             }
         }
     }
@@ -7190,7 +7190,7 @@ fn step_body(net: &mut Network) {
         net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[5986 + r];
+                += net.lp3_x[209 + r];
         }
         net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
             .n104_reflexes_control_right_hand_middle_finger_proximal_effort_in;
@@ -7201,7 +7201,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5480 + r] = acc[r];
+                net.lp3_u[202 + r] = acc[r];
             }
         }
     }
@@ -7210,7 +7210,7 @@ fn step_body(net: &mut Network) {
         net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[5987 + r];
+                += net.lp3_x[210 + r];
         }
         net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
             .n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
@@ -7219,10 +7219,10 @@ fn step_body(net: &mut Network) {
                 net
                     .n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C241_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[5482 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[204 + r] = acc[r];
             }
         }
     }
@@ -7231,7 +7231,7 @@ fn step_body(net: &mut Network) {
         net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
         for r in 0..1 {
             net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
-                += net.lp3_x[5983 + r];
+                += net.lp3_x[206 + r];
         }
         net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
             .n107_reflexes_control_right_hand_middle_finger_proximal_correction_in;
@@ -7253,7 +7253,7 @@ fn step_body(net: &mut Network) {
         net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[5982 + r];
+                += net.lp3_x[205 + r];
         }
         for r in 0..1 {
             net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
@@ -7289,7 +7289,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5985 + r] = acc[r];
+                net.lp3_u[208 + r] = acc[r];
             }
         }
     }
@@ -7298,7 +7298,7 @@ fn step_body(net: &mut Network) {
         net.n109_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
             net.n109_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[6395 + r];
+                += net.lp3_x[220 + r];
         }
         net.n109_reflexes_contact_right_hand_middle_finger_distal_position_out = net
             .n109_reflexes_contact_right_hand_middle_finger_distal_position_in;
@@ -7309,7 +7309,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 2];
             snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[5988 + r] = acc[r];
+                net.lp3_u[211 + r] = acc[r];
             }
         }
     }
@@ -7318,7 +7318,7 @@ fn step_body(net: &mut Network) {
         net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[6396 + r];
+                += net.lp3_x[221 + r];
         }
         net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
             .n110_reflexes_contact_right_hand_middle_finger_distal_effort_in;
@@ -7338,7 +7338,7 @@ fn step_body(net: &mut Network) {
         net.n111_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
             net.n111_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[6397 + r];
+                += net.lp3_x[222 + r];
         }
         net.n111_reflexes_contact_right_hand_middle_finger_distal_release_out = net
             .n111_reflexes_contact_right_hand_middle_finger_distal_release_in;
@@ -7346,10 +7346,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n111_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[6194 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[218 + r] = acc[r];
             }
         }
     }
@@ -7358,7 +7358,7 @@ fn step_body(net: &mut Network) {
         net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[6394 + r];
+                += net.lp3_x[219 + r];
         }
         net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
             .n112_reflexes_contact_right_hand_middle_finger_distal_contact_in;
@@ -7369,7 +7369,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6398 + r] = acc[r];
+                net.lp3_u[223 + r] = acc[r];
             }
         }
         {
@@ -7379,7 +7379,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6601 + r] = acc[r];
+                net.lp3_u[227 + r] = acc[r];
             }
         }
     }
@@ -7399,7 +7399,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[5992 + r] = acc[r];
+                net.lp3_u[215 + r] = acc[r];
             }
         }
     }
@@ -7408,7 +7408,7 @@ fn step_body(net: &mut Network) {
         net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[6601 + r];
+                += net.lp3_x[227 + r];
         }
         net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
             .n114_reflexes_gate_right_hand_middle_finger_distal_contact_in;
@@ -7416,10 +7416,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
-            let mut acc = [0.0; 200];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
-            for r in 0..200 {
-                net.lp3_u[6400 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[225 + r] = acc[r];
             }
         }
     }
@@ -7428,7 +7428,7 @@ fn step_body(net: &mut Network) {
         net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[6600 + r];
+                += net.lp3_x[226 + r];
         }
         net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
             .n115_reflexes_gate_right_hand_middle_finger_distal_gate_in;
@@ -7439,7 +7439,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C275_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[7109 + r] = acc[r];
+                net.lp3_u[236 + r] = acc[r];
             }
         }
     }
@@ -7459,7 +7459,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6399 + r] = acc[r];
+                net.lp3_u[224 + r] = acc[r];
             }
         }
     }
@@ -7468,7 +7468,7 @@ fn step_body(net: &mut Network) {
         net.n117_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n117_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[7107 + r];
+                += net.lp3_x[234 + r];
         }
         net.n117_reflexes_control_right_hand_middle_finger_distal_target_out = net
             .n117_reflexes_control_right_hand_middle_finger_distal_target_in;
@@ -7479,7 +7479,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C267_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6603 + r] = acc[r];
+                net.lp3_u[229 + r] = acc[r];
             }
         }
     }
@@ -7488,7 +7488,7 @@ fn step_body(net: &mut Network) {
         net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[7108 + r];
+                += net.lp3_x[235 + r];
         }
         net.n118_reflexes_control_right_hand_middle_finger_distal_effort_out = net
             .n118_reflexes_control_right_hand_middle_finger_distal_effort_in;
@@ -7499,7 +7499,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[6602 + r] = acc[r];
+                net.lp3_u[228 + r] = acc[r];
             }
         }
     }
@@ -7508,7 +7508,7 @@ fn step_body(net: &mut Network) {
         net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[7109 + r];
+                += net.lp3_x[236 + r];
         }
         net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
             .n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
@@ -7516,10 +7516,10 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
-            let mut acc = [0.0; 500];
+            let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
-            for r in 0..500 {
-                net.lp3_u[6604 + r] = acc[r];
+            for r in 0..1 {
+                net.lp3_u[230 + r] = acc[r];
             }
         }
     }
@@ -7528,7 +7528,7 @@ fn step_body(net: &mut Network) {
         net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
         for r in 0..1 {
             net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
-                += net.lp3_x[7105 + r];
+                += net.lp3_x[232 + r];
         }
         net.n121_reflexes_control_right_hand_middle_finger_distal_correction_out = net
             .n121_reflexes_control_right_hand_middle_finger_distal_correction_in;
@@ -7550,7 +7550,7 @@ fn step_body(net: &mut Network) {
         net.n120_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[7104 + r];
+                += net.lp3_x[231 + r];
         }
         for r in 0..1 {
             net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
@@ -7586,7 +7586,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[7107 + r] = acc[r];
+                net.lp3_u[234 + r] = acc[r];
             }
         }
     }
@@ -7666,25 +7666,25 @@ fn step_body(net: &mut Network) {
             &mut net.e1_primitives_hand_cylinder_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[243 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
+            net.lp3_u[44 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[450 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
+            net.lp3_u[52 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[657 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
+            net.lp3_u[60 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[864 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
+            net.lp3_u[68 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1071 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
+            net.lp3_u[76 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1278 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
+            net.lp3_u[84 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1485 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
+            net.lp3_u[92 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
         }
     }
     // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
@@ -7763,25 +7763,25 @@ fn step_body(net: &mut Network) {
             &mut net.e3_primitives_hand_pinch_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[244 + r] = net.e3_primitives_hand_pinch_state_acc[r];
+            net.lp3_u[45 + r] = net.e3_primitives_hand_pinch_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[451 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
+            net.lp3_u[53 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[658 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
+            net.lp3_u[61 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[865 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
+            net.lp3_u[69 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1072 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
+            net.lp3_u[77 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1279 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
+            net.lp3_u[85 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1486 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
+            net.lp3_u[93 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
         }
     }
     // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
@@ -7860,25 +7860,25 @@ fn step_body(net: &mut Network) {
             &mut net.e5_primitives_hand_sphere_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[245 + r] = net.e5_primitives_hand_sphere_state_acc[r];
+            net.lp3_u[46 + r] = net.e5_primitives_hand_sphere_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[452 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
+            net.lp3_u[54 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[659 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
+            net.lp3_u[62 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[866 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
+            net.lp3_u[70 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1073 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
+            net.lp3_u[78 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1280 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
+            net.lp3_u[86 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1487 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
+            net.lp3_u[94 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
         }
     }
     // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
@@ -7957,25 +7957,25 @@ fn step_body(net: &mut Network) {
             &mut net.e7_primitives_hand_rest_state_acc,
         );
         for r in 0..1 {
-            net.lp3_u[246 + r] = net.e7_primitives_hand_rest_state_acc[r];
+            net.lp3_u[47 + r] = net.e7_primitives_hand_rest_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[453 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
+            net.lp3_u[55 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[660 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
+            net.lp3_u[63 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[867 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
+            net.lp3_u[71 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1074 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
+            net.lp3_u[79 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1281 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
+            net.lp3_u[87 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1488 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
+            net.lp3_u[95 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
         }
     }
     // primitives.finger[thumb].error (ensemble, 200 neurons)
@@ -7988,7 +7988,7 @@ fn step_body(net: &mut Network) {
             net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[41 + r];
         }
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[242 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[43 + r];
         }
         snnc_runtime::decode::encode(
             E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
@@ -7996,9 +7996,12 @@ fn step_body(net: &mut Network) {
             &net.e8_primitives_finger_thumb_error_in,
             &mut net.e8_primitives_finger_thumb_error_j,
         );
-        for r in 0..200 {
-            net.e8_primitives_finger_thumb_error_j[r]
-                += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * net.lp3_x[42 + r];
+        {
+            let s = net.lp3_x[42];
+            for r in 0..200 {
+                net.e8_primitives_finger_thumb_error_j[r]
+                    += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * s;
+            }
         }
         E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF
             .step(
@@ -8059,13 +8062,13 @@ fn step_body(net: &mut Network) {
     {
         net.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[247 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[48 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[248 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[49 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[449 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[51 + r];
         }
         snnc_runtime::decode::encode(
             E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
@@ -8073,10 +8076,12 @@ fn step_body(net: &mut Network) {
             &net.e10_primitives_finger_thumb_opposition_error_in,
             &mut net.e10_primitives_finger_thumb_opposition_error_j,
         );
-        for r in 0..200 {
-            net.e10_primitives_finger_thumb_opposition_error_j[r]
-                += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r]
-                    * net.lp3_x[249 + r];
+        {
+            let s = net.lp3_x[50];
+            for r in 0..200 {
+                net.e10_primitives_finger_thumb_opposition_error_j[r]
+                    += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r] * s;
+            }
         }
         E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
             .step(
@@ -8124,7 +8129,7 @@ fn step_body(net: &mut Network) {
             &mut net.e11_primitives_finger_thumb_opposition_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[248 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
+            net.lp3_u[49 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[27 + r] = net
@@ -8138,13 +8143,13 @@ fn step_body(net: &mut Network) {
     {
         net.e12_primitives_finger_index_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[454 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[56 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[455 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[57 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[656 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[59 + r];
         }
         snnc_runtime::decode::encode(
             E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
@@ -8152,9 +8157,12 @@ fn step_body(net: &mut Network) {
             &net.e12_primitives_finger_index_error_in,
             &mut net.e12_primitives_finger_index_error_j,
         );
-        for r in 0..200 {
-            net.e12_primitives_finger_index_error_j[r]
-                += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * net.lp3_x[456 + r];
+        {
+            let s = net.lp3_x[58];
+            for r in 0..200 {
+                net.e12_primitives_finger_index_error_j[r]
+                    += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * s;
+            }
         }
         E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
             .step(
@@ -8202,7 +8210,7 @@ fn step_body(net: &mut Network) {
             &mut net.e13_primitives_finger_index_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[455 + r] = net.e13_primitives_finger_index_act_acc[r];
+            net.lp3_u[57 + r] = net.e13_primitives_finger_index_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[29 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
@@ -8218,13 +8226,13 @@ fn step_body(net: &mut Network) {
     {
         net.e14_primitives_finger_middle_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[661 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[64 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[662 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[65 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[863 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[67 + r];
         }
         snnc_runtime::decode::encode(
             E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
@@ -8232,9 +8240,12 @@ fn step_body(net: &mut Network) {
             &net.e14_primitives_finger_middle_error_in,
             &mut net.e14_primitives_finger_middle_error_j,
         );
-        for r in 0..200 {
-            net.e14_primitives_finger_middle_error_j[r]
-                += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * net.lp3_x[663 + r];
+        {
+            let s = net.lp3_x[66];
+            for r in 0..200 {
+                net.e14_primitives_finger_middle_error_j[r]
+                    += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * s;
+            }
         }
         E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
             .step(
@@ -8282,7 +8293,7 @@ fn step_body(net: &mut Network) {
             &mut net.e15_primitives_finger_middle_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[662 + r] = net.e15_primitives_finger_middle_act_acc[r];
+            net.lp3_u[65 + r] = net.e15_primitives_finger_middle_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[31 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
@@ -8298,13 +8309,13 @@ fn step_body(net: &mut Network) {
     {
         net.e16_primitives_finger_ring_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[868 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[72 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[869 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[73 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[1070 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[75 + r];
         }
         snnc_runtime::decode::encode(
             E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
@@ -8312,9 +8323,12 @@ fn step_body(net: &mut Network) {
             &net.e16_primitives_finger_ring_error_in,
             &mut net.e16_primitives_finger_ring_error_j,
         );
-        for r in 0..200 {
-            net.e16_primitives_finger_ring_error_j[r]
-                += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * net.lp3_x[870 + r];
+        {
+            let s = net.lp3_x[74];
+            for r in 0..200 {
+                net.e16_primitives_finger_ring_error_j[r]
+                    += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * s;
+            }
         }
         E16_PRIMITIVES_FINGER_RING_ERROR_LIF
             .step(
@@ -8362,7 +8376,7 @@ fn step_body(net: &mut Network) {
             &mut net.e17_primitives_finger_ring_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[869 + r] = net.e17_primitives_finger_ring_act_acc[r];
+            net.lp3_u[73 + r] = net.e17_primitives_finger_ring_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[33 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
@@ -8375,13 +8389,13 @@ fn step_body(net: &mut Network) {
     {
         net.e18_primitives_finger_pinky_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1075 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[80 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1076 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[81 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[1277 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[83 + r];
         }
         snnc_runtime::decode::encode(
             E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
@@ -8389,9 +8403,12 @@ fn step_body(net: &mut Network) {
             &net.e18_primitives_finger_pinky_error_in,
             &mut net.e18_primitives_finger_pinky_error_j,
         );
-        for r in 0..200 {
-            net.e18_primitives_finger_pinky_error_j[r]
-                += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * net.lp3_x[1077 + r];
+        {
+            let s = net.lp3_x[82];
+            for r in 0..200 {
+                net.e18_primitives_finger_pinky_error_j[r]
+                    += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * s;
+            }
         }
         E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
             .step(
@@ -8439,7 +8456,7 @@ fn step_body(net: &mut Network) {
             &mut net.e19_primitives_finger_pinky_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1076 + r] = net.e19_primitives_finger_pinky_act_acc[r];
+            net.lp3_u[81 + r] = net.e19_primitives_finger_pinky_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[35 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
@@ -8452,13 +8469,13 @@ fn step_body(net: &mut Network) {
     {
         net.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1282 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[88 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1283 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[89 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[1484 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[91 + r];
         }
         snnc_runtime::decode::encode(
             E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
@@ -8466,10 +8483,12 @@ fn step_body(net: &mut Network) {
             &net.e20_primitives_finger_finger_spread_error_in,
             &mut net.e20_primitives_finger_finger_spread_error_j,
         );
-        for r in 0..200 {
-            net.e20_primitives_finger_finger_spread_error_j[r]
-                += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r]
-                    * net.lp3_x[1284 + r];
+        {
+            let s = net.lp3_x[90];
+            for r in 0..200 {
+                net.e20_primitives_finger_finger_spread_error_j[r]
+                    += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r] * s;
+            }
         }
         E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
             .step(
@@ -8517,7 +8536,7 @@ fn step_body(net: &mut Network) {
             &mut net.e21_primitives_finger_finger_spread_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1283 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
+            net.lp3_u[89 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
         }
         for r in 0..1 {
             net.lp0_u[37 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
@@ -8530,16 +8549,16 @@ fn step_body(net: &mut Network) {
     {
         net.e22_reflexes_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1489 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[96 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1490 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[97 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1491 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[98 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[1492 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[99 + r];
         }
         snnc_runtime::decode::encode(
             E22_REFLEXES_OPENING_ENC,
@@ -8561,40 +8580,40 @@ fn step_body(net: &mut Network) {
             &mut net.e22_reflexes_opening_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1493 + r] = net.e22_reflexes_opening_acc[r];
+            net.lp3_u[100 + r] = net.e22_reflexes_opening_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[1494 + r] = net.e22_reflexes_opening_acc[1 + r];
+            net.lp3_u[101 + r] = net.e22_reflexes_opening_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1495 + r] = net.e22_reflexes_opening_acc[2 + r];
+            net.lp3_u[102 + r] = net.e22_reflexes_opening_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1496 + r] = net.e22_reflexes_opening_acc[3 + r];
+            net.lp3_u[103 + r] = net.e22_reflexes_opening_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1497 + r] = net.e22_reflexes_opening_acc[4 + r];
+            net.lp3_u[104 + r] = net.e22_reflexes_opening_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1498 + r] = net.e22_reflexes_opening_acc[5 + r];
+            net.lp3_u[105 + r] = net.e22_reflexes_opening_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1499 + r] = net.e22_reflexes_opening_acc[6 + r];
+            net.lp3_u[106 + r] = net.e22_reflexes_opening_acc[6 + r];
         }
         for r in 0..1 {
-            net.lp3_u[1909 + r] = net.e22_reflexes_opening_acc[7 + r];
+            net.lp3_u[118 + r] = net.e22_reflexes_opening_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[3031 + r] = net.e22_reflexes_opening_acc[8 + r];
+            net.lp3_u[144 + r] = net.e22_reflexes_opening_acc[8 + r];
         }
         for r in 0..1 {
-            net.lp3_u[4153 + r] = net.e22_reflexes_opening_acc[9 + r];
+            net.lp3_u[170 + r] = net.e22_reflexes_opening_acc[9 + r];
         }
         for r in 0..1 {
-            net.lp3_u[5275 + r] = net.e22_reflexes_opening_acc[10 + r];
+            net.lp3_u[196 + r] = net.e22_reflexes_opening_acc[10 + r];
         }
         for r in 0..1 {
-            net.lp3_u[6397 + r] = net.e22_reflexes_opening_acc[11 + r];
+            net.lp3_u[222 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
@@ -8602,7 +8621,7 @@ fn step_body(net: &mut Network) {
         net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                += net.lp3_x[1500 + r];
+                += net.lp3_x[107 + r];
         }
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
@@ -8630,11 +8649,11 @@ fn step_body(net: &mut Network) {
             &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[1502 + r] = net
+            net.lp3_u[109 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[1505 + r] = net
+            net.lp3_u[112 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
         }
     }
@@ -8647,7 +8666,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[1504 + r];
+                += net.lp3_x[111 + r];
         }
         snnc_runtime::decode::encode(
             E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
@@ -8655,15 +8674,19 @@ fn step_body(net: &mut Network) {
             &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
         );
-        for r in 0..200 {
-            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1506 + r];
+        {
+            let s = net.lp3_x[113];
+            for r in 0..200 {
+                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
+            }
         }
-        for r in 0..200 {
-            net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r]
-                    * net.lp3_x[1706 + r];
+        {
+            let s = net.lp3_x[114];
+            for r in 0..200 {
+                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
+                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
+            }
         }
         E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
             .step(
@@ -8679,7 +8702,7 @@ fn step_body(net: &mut Network) {
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[1906 + r] = net
+            net.lp3_u[115 + r] = net
                 .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
         }
     }
@@ -8688,7 +8711,7 @@ fn step_body(net: &mut Network) {
         net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
-                += net.lp3_x[1505 + r];
+                += net.lp3_x[112 + r];
         }
         snnc_runtime::decode::encode(
             E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
@@ -8709,8 +8732,8 @@ fn step_body(net: &mut Network) {
             &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[1506 + r] = net
+        for r in 0..1 {
+            net.lp3_u[113 + r] = net
                 .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
@@ -8719,7 +8742,7 @@ fn step_body(net: &mut Network) {
         net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[1911 + r];
+                += net.lp3_x[120 + r];
         }
         snnc_runtime::decode::encode(
             E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
@@ -8727,10 +8750,12 @@ fn step_body(net: &mut Network) {
             &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in,
             &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
         );
-        for r in 0..200 {
-            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r]
-                    * net.lp3_x[1912 + r];
+        {
+            let s = net.lp3_x[121];
+            for r in 0..200 {
+                net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                    += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
+            }
         }
         E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
             .step(
@@ -8746,7 +8771,7 @@ fn step_body(net: &mut Network) {
             &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[2112 + r] = net
+            net.lp3_u[122 + r] = net
                 .e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
         }
     }
@@ -8755,11 +8780,11 @@ fn step_body(net: &mut Network) {
         net.e27_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e27_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[2114 + r];
+                += net.lp3_x[124 + r];
         }
         for r in 0..1 {
             net.e27_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[2115 + r];
+                += net.lp3_x[125 + r];
         }
         snnc_runtime::decode::encode(
             E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
@@ -8767,10 +8792,12 @@ fn step_body(net: &mut Network) {
             &net.e27_reflexes_control_right_hand_thumb_flexion_xi_in,
             &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_j,
         );
-        for r in 0..500 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_xi_j[r]
-                += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r]
-                    * net.lp3_x[2116 + r];
+        {
+            let s = net.lp3_x[126];
+            for r in 0..500 {
+                net.e27_reflexes_control_right_hand_thumb_flexion_xi_j[r]
+                    += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r] * s;
+            }
         }
         E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF
             .step(
@@ -8786,7 +8813,7 @@ fn step_body(net: &mut Network) {
             &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[2616 + r] = net
+            net.lp3_u[127 + r] = net
                 .e27_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
         }
         {
@@ -8798,11 +8825,11 @@ fn step_body(net: &mut Network) {
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[2617 + r] = acc[r];
+                net.lp3_u[128 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[2618 + r] = net
+            net.lp3_u[129 + r] = net
                 .e27_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
         }
     }
@@ -8811,7 +8838,7 @@ fn step_body(net: &mut Network) {
         net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[2622 + r];
+                += net.lp3_x[133 + r];
         }
         for r in 0..2 {
             net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
@@ -8839,11 +8866,11 @@ fn step_body(net: &mut Network) {
             &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[2624 + r] = net
+            net.lp3_u[135 + r] = net
                 .e28_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[2627 + r] = net
+            net.lp3_u[138 + r] = net
                 .e28_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
@@ -8856,7 +8883,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[2626 + r];
+                += net.lp3_x[137 + r];
         }
         snnc_runtime::decode::encode(
             E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
@@ -8864,15 +8891,21 @@ fn step_body(net: &mut Network) {
             &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in,
             &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j,
         );
-        for r in 0..200 {
-            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[2628 + r];
+        {
+            let s = net.lp3_x[139];
+            for r in 0..200 {
+                net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[2828 + r];
+        {
+            let s = net.lp3_x[140];
+            for r in 0..200 {
+                net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
             .step(
@@ -8888,7 +8921,7 @@ fn step_body(net: &mut Network) {
             &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3028 + r] = net
+            net.lp3_u[141 + r] = net
                 .e29_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
         }
     }
@@ -8897,7 +8930,7 @@ fn step_body(net: &mut Network) {
         net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
-                += net.lp3_x[2627 + r];
+                += net.lp3_x[138 + r];
         }
         snnc_runtime::decode::encode(
             E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
@@ -8918,8 +8951,8 @@ fn step_body(net: &mut Network) {
             &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[2628 + r] = net
+        for r in 0..1 {
+            net.lp3_u[139 + r] = net
                 .e30_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
         }
     }
@@ -8928,7 +8961,7 @@ fn step_body(net: &mut Network) {
         net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                += net.lp3_x[3033 + r];
+                += net.lp3_x[146 + r];
         }
         snnc_runtime::decode::encode(
             E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
@@ -8936,10 +8969,13 @@ fn step_body(net: &mut Network) {
             &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in,
             &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j,
         );
-        for r in 0..200 {
-            net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                += E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[3034 + r];
+        {
+            let s = net.lp3_x[147];
+            for r in 0..200 {
+                net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                    += E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
             .step(
@@ -8955,7 +8991,7 @@ fn step_body(net: &mut Network) {
             &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3234 + r] = net
+            net.lp3_u[148 + r] = net
                 .e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
         }
     }
@@ -8964,11 +9000,11 @@ fn step_body(net: &mut Network) {
         net.e32_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e32_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[3236 + r];
+                += net.lp3_x[150 + r];
         }
         for r in 0..1 {
             net.e32_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[3237 + r];
+                += net.lp3_x[151 + r];
         }
         snnc_runtime::decode::encode(
             E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
@@ -8976,10 +9012,13 @@ fn step_body(net: &mut Network) {
             &net.e32_reflexes_control_right_hand_index_finger_distal_xi_in,
             &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_j,
         );
-        for r in 0..500 {
-            net.e32_reflexes_control_right_hand_index_finger_distal_xi_j[r]
-                += E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
-                    * net.lp3_x[3238 + r];
+        {
+            let s = net.lp3_x[152];
+            for r in 0..500 {
+                net.e32_reflexes_control_right_hand_index_finger_distal_xi_j[r]
+                    += E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
+                        * s;
+            }
         }
         E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF
             .step(
@@ -8995,7 +9034,7 @@ fn step_body(net: &mut Network) {
             &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[3738 + r] = net
+            net.lp3_u[153 + r] = net
                 .e32_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
         }
         {
@@ -9007,11 +9046,11 @@ fn step_body(net: &mut Network) {
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[3739 + r] = acc[r];
+                net.lp3_u[154 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[3740 + r] = net
+            net.lp3_u[155 + r] = net
                 .e32_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
         }
     }
@@ -9020,7 +9059,7 @@ fn step_body(net: &mut Network) {
         net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[3744 + r];
+                += net.lp3_x[159 + r];
         }
         for r in 0..2 {
             net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
@@ -9049,11 +9088,11 @@ fn step_body(net: &mut Network) {
             &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[3746 + r] = net
+            net.lp3_u[161 + r] = net
                 .e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[3749 + r] = net
+            net.lp3_u[164 + r] = net
                 .e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
         }
     }
@@ -9066,7 +9105,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[3748 + r];
+                += net.lp3_x[163 + r];
         }
         snnc_runtime::decode::encode(
             E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
@@ -9074,15 +9113,21 @@ fn step_body(net: &mut Network) {
             &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in,
             &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j,
         );
-        for r in 0..200 {
-            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[3750 + r];
+        {
+            let s = net.lp3_x[165];
+            for r in 0..200 {
+                net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[3950 + r];
+        {
+            let s = net.lp3_x[166];
+            for r in 0..200 {
+                net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
             .step(
@@ -9098,7 +9143,7 @@ fn step_body(net: &mut Network) {
             &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4150 + r] = net
+            net.lp3_u[167 + r] = net
                 .e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
         }
     }
@@ -9107,7 +9152,7 @@ fn step_body(net: &mut Network) {
         net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
-                += net.lp3_x[3749 + r];
+                += net.lp3_x[164 + r];
         }
         snnc_runtime::decode::encode(
             E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
@@ -9128,8 +9173,8 @@ fn step_body(net: &mut Network) {
             &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[3750 + r] = net
+        for r in 0..1 {
+            net.lp3_u[165 + r] = net
                 .e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
@@ -9138,7 +9183,7 @@ fn step_body(net: &mut Network) {
         net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                += net.lp3_x[4155 + r];
+                += net.lp3_x[172 + r];
         }
         snnc_runtime::decode::encode(
             E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
@@ -9146,10 +9191,13 @@ fn step_body(net: &mut Network) {
             &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
             &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
         );
-        for r in 0..200 {
-            net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                += E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[4156 + r];
+        {
+            let s = net.lp3_x[173];
+            for r in 0..200 {
+                net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                    += E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
             .step(
@@ -9165,7 +9213,7 @@ fn step_body(net: &mut Network) {
             &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4356 + r] = net
+            net.lp3_u[174 + r] = net
                 .e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
         }
     }
@@ -9174,11 +9222,11 @@ fn step_body(net: &mut Network) {
         net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                += net.lp3_x[4358 + r];
+                += net.lp3_x[176 + r];
         }
         for r in 0..1 {
             net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                += net.lp3_x[4359 + r];
+                += net.lp3_x[177 + r];
         }
         snnc_runtime::decode::encode(
             E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
@@ -9186,10 +9234,13 @@ fn step_body(net: &mut Network) {
             &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in,
             &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j,
         );
-        for r in 0..500 {
-            net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
-                += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
-                    * net.lp3_x[4360 + r];
+        {
+            let s = net.lp3_x[178];
+            for r in 0..500 {
+                net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
+                    += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
+                        * s;
+            }
         }
         E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF
             .step(
@@ -9205,7 +9256,7 @@ fn step_body(net: &mut Network) {
             &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[4860 + r] = net
+            net.lp3_u[179 + r] = net
                 .e37_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
         }
         {
@@ -9217,11 +9268,11 @@ fn step_body(net: &mut Network) {
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[4861 + r] = acc[r];
+                net.lp3_u[180 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[4862 + r] = net
+            net.lp3_u[181 + r] = net
                 .e37_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
         }
     }
@@ -9230,7 +9281,7 @@ fn step_body(net: &mut Network) {
         net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net.lp3_x[4866 + r];
+                += net.lp3_x[185 + r];
         }
         for r in 0..2 {
             net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
@@ -9260,11 +9311,11 @@ fn step_body(net: &mut Network) {
             &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[4868 + r] = net
+            net.lp3_u[187 + r] = net
                 .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[4871 + r] = net
+            net.lp3_u[190 + r] = net
                 .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
                 + r];
         }
@@ -9278,7 +9329,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[4870 + r];
+                += net.lp3_x[189 + r];
         }
         snnc_runtime::decode::encode(
             E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
@@ -9286,15 +9337,21 @@ fn step_body(net: &mut Network) {
             &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
             &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
         );
-        for r in 0..200 {
-            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[4872 + r];
+        {
+            let s = net.lp3_x[191];
+            for r in 0..200 {
+                net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                    * net.lp3_x[5072 + r];
+        {
+            let s = net.lp3_x[192];
+            for r in 0..200 {
+                net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
             .step(
@@ -9311,7 +9368,7 @@ fn step_body(net: &mut Network) {
             &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5272 + r] = net
+            net.lp3_u[193 + r] = net
                 .e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
         }
     }
@@ -9320,7 +9377,7 @@ fn step_body(net: &mut Network) {
         net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
-                += net.lp3_x[4871 + r];
+                += net.lp3_x[190 + r];
         }
         snnc_runtime::decode::encode(
             E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
@@ -9342,8 +9399,8 @@ fn step_body(net: &mut Network) {
             &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[4872 + r] = net
+        for r in 0..1 {
+            net.lp3_u[191 + r] = net
                 .e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
         }
     }
@@ -9352,7 +9409,7 @@ fn step_body(net: &mut Network) {
         net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[5277 + r];
+                += net.lp3_x[198 + r];
         }
         snnc_runtime::decode::encode(
             E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
@@ -9360,10 +9417,13 @@ fn step_body(net: &mut Network) {
             &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
             &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
         );
-        for r in 0..200 {
-            net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                += E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                    * net.lp3_x[5278 + r];
+        {
+            let s = net.lp3_x[199];
+            for r in 0..200 {
+                net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                    += E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
             .step(
@@ -9379,7 +9439,7 @@ fn step_body(net: &mut Network) {
             &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5478 + r] = net
+            net.lp3_u[200 + r] = net
                 .e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
         }
     }
@@ -9388,11 +9448,11 @@ fn step_body(net: &mut Network) {
         net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[5480 + r];
+                += net.lp3_x[202 + r];
         }
         for r in 0..1 {
             net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[5481 + r];
+                += net.lp3_x[203 + r];
         }
         snnc_runtime::decode::encode(
             E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
@@ -9400,10 +9460,13 @@ fn step_body(net: &mut Network) {
             &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in,
             &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j,
         );
-        for r in 0..500 {
-            net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
-                += E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
-                    * net.lp3_x[5482 + r];
+        {
+            let s = net.lp3_x[204];
+            for r in 0..500 {
+                net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
+                    += E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
+                        * s;
+            }
         }
         E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF
             .step(
@@ -9419,7 +9482,7 @@ fn step_body(net: &mut Network) {
             &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[5982 + r] = net
+            net.lp3_u[205 + r] = net
                 .e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
         }
         {
@@ -9431,11 +9494,11 @@ fn step_body(net: &mut Network) {
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[5983 + r] = acc[r];
+                net.lp3_u[206 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[5984 + r] = net
+            net.lp3_u[207 + r] = net
                 .e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1 + r];
         }
     }
@@ -9444,7 +9507,7 @@ fn step_body(net: &mut Network) {
         net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[5988 + r];
+                += net.lp3_x[211 + r];
         }
         for r in 0..2 {
             net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
@@ -9472,11 +9535,11 @@ fn step_body(net: &mut Network) {
             &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[5990 + r] = net
+            net.lp3_u[213 + r] = net
                 .e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[5993 + r] = net
+            net.lp3_u[216 + r] = net
                 .e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
         }
     }
@@ -9489,7 +9552,7 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[5992 + r];
+                += net.lp3_x[215 + r];
         }
         snnc_runtime::decode::encode(
             E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
@@ -9497,15 +9560,21 @@ fn step_body(net: &mut Network) {
             &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in,
             &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j,
         );
-        for r in 0..200 {
-            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[5994 + r];
+        {
+            let s = net.lp3_x[217];
+            for r in 0..200 {
+                net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
-        for r in 0..200 {
-            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                    * net.lp3_x[6194 + r];
+        {
+            let s = net.lp3_x[218];
+            for r in 0..200 {
+                net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
         }
         E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
             .step(
@@ -9521,7 +9590,7 @@ fn step_body(net: &mut Network) {
             &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[6394 + r] = net
+            net.lp3_u[219 + r] = net
                 .e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
         }
     }
@@ -9530,7 +9599,7 @@ fn step_body(net: &mut Network) {
         net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
-                += net.lp3_x[5993 + r];
+                += net.lp3_x[216 + r];
         }
         snnc_runtime::decode::encode(
             E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
@@ -9551,8 +9620,8 @@ fn step_body(net: &mut Network) {
             &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
         );
-        for r in 0..200 {
-            net.lp3_u[5994 + r] = net
+        for r in 0..1 {
+            net.lp3_u[217 + r] = net
                 .e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
         }
     }
@@ -9561,7 +9630,7 @@ fn step_body(net: &mut Network) {
         net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[6399 + r];
+                += net.lp3_x[224 + r];
         }
         snnc_runtime::decode::encode(
             E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
@@ -9569,10 +9638,13 @@ fn step_body(net: &mut Network) {
             &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
             &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
         );
-        for r in 0..200 {
-            net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
-                += E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
-                    * net.lp3_x[6400 + r];
+        {
+            let s = net.lp3_x[225];
+            for r in 0..200 {
+                net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
+                    += E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
+                        * s;
+            }
         }
         E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
             .step(
@@ -9588,7 +9660,7 @@ fn step_body(net: &mut Network) {
             &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[6600 + r] = net
+            net.lp3_u[226 + r] = net
                 .e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
@@ -9597,11 +9669,11 @@ fn step_body(net: &mut Network) {
         net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[6602 + r];
+                += net.lp3_x[228 + r];
         }
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[6603 + r];
+                += net.lp3_x[229 + r];
         }
         snnc_runtime::decode::encode(
             E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
@@ -9609,10 +9681,13 @@ fn step_body(net: &mut Network) {
             &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in,
             &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j,
         );
-        for r in 0..500 {
-            net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
-                += E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
-                    * net.lp3_x[6604 + r];
+        {
+            let s = net.lp3_x[230];
+            for r in 0..500 {
+                net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
+                    += E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
+                        * s;
+            }
         }
         E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF
             .step(
@@ -9628,7 +9703,7 @@ fn step_body(net: &mut Network) {
             &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[7104 + r] = net
+            net.lp3_u[231 + r] = net
                 .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[r];
         }
         {
@@ -9640,11 +9715,11 @@ fn step_body(net: &mut Network) {
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[7105 + r] = acc[r];
+                net.lp3_u[232 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[7106 + r] = net
+            net.lp3_u[233 + r] = net
                 .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[1 + r];
         }
     }
@@ -9652,7 +9727,7 @@ fn step_body(net: &mut Network) {
     {
         net.c162_err = [0.0; 1];
         for r in 0..1 {
-            net.c162_err[r] += net.lp3_x[2618 + r];
+            net.c162_err[r] += net.lp3_x[129 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
@@ -9674,7 +9749,7 @@ fn step_body(net: &mut Network) {
     {
         net.c189_err = [0.0; 1];
         for r in 0..1 {
-            net.c189_err[r] += net.lp3_x[3740 + r];
+            net.c189_err[r] += net.lp3_x[155 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
@@ -9696,7 +9771,7 @@ fn step_body(net: &mut Network) {
     {
         net.c216_err = [0.0; 1];
         for r in 0..1 {
-            net.c216_err[r] += net.lp3_x[4862 + r];
+            net.c216_err[r] += net.lp3_x[181 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
@@ -9718,7 +9793,7 @@ fn step_body(net: &mut Network) {
     {
         net.c243_err = [0.0; 1];
         for r in 0..1 {
-            net.c243_err[r] += net.lp3_x[5984 + r];
+            net.c243_err[r] += net.lp3_x[207 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
@@ -9740,7 +9815,7 @@ fn step_body(net: &mut Network) {
     {
         net.c270_err = [0.0; 1];
         for r in 0..1 {
-            net.c270_err[r] += net.lp3_x[7106 + r];
+            net.c270_err[r] += net.lp3_x[233 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
@@ -9794,19 +9869,19 @@ fn step_body(net: &mut Network) {
         &mut net.lp0_x,
         &net.lp0_u,
     );
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[1502 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[109 + r]);
     net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[2624 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[135 + r]);
     net.c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[3746 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[161 + r]);
     net.c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[4868 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[187 + r]);
     net.c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[5990 + r]);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[213 + r]);
     net.c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
     // probe `contact[Right_Hand_Thumb_Flexion]`
