@@ -116,24 +116,64 @@ impl<F: Real> Lif<F> {
         out: &mut [F; N],
         spikes: &mut Spikes<N>,
     ) {
+        self.run(|i| j[i], v, r, out, spikes);
+    }
+
+    /// [`Self::step`] of an ensemble whose input currents are only its encoded input,
+    /// `J = bias + enc · x` (as `decode::encode`, the dot product first, from +0),
+    /// computed where it is used instead of through an array.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub fn step_encoded<const N: usize, const D: usize>(
+        &self,
+        enc: &[[F; D]; N],
+        bias: &[F; N],
+        x: &[F; D],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spikes: &mut Spikes<N>,
+    ) {
+        let current = |i: usize| {
+            let mut dot = F::ZERO;
+            for (w, x) in enc[i].iter().zip(x) {
+                dot += *w * *x;
+            }
+            bias[i] + dot
+        };
+        self.run(current, v, r, out, spikes);
+    }
+
+    /// The three passes, with neuron `i`'s input current `j(i)` (`i < N`).
+    #[inline(always)]
+    fn run<const N: usize>(
+        &self,
+        j: impl Fn(usize) -> F + Copy,
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spikes: &mut Spikes<N>,
+    ) {
         spikes.clear();
         let Spikes { idx, len, flags } = spikes;
         let mut any = self.body(j, v, r, out, flags);
+        // Plain loops, no closures: a closure would be compiled without the target
+        // features of the step version that inlines this kernel.
         if any & PARTIAL != 0 {
-            let mut batch = Batch::new();
-            for_each_flagged(flags, PARTIAL, |flags, i| {
+            let (mut batch, mut scan) = (Batch::new(), Scan::new(PARTIAL));
+            while let Some(i) = scan.next(flags) {
                 if batch.push(i) {
                     any |= self.partial(&batch, j, v, r, out, flags);
                     batch.len = 0;
                 }
-            });
+            }
             if batch.len > 0 {
                 any |= self.partial(&batch, j, v, r, out, flags);
             }
         }
         if any & FIRED != 0 {
-            let mut batch = Batch::new();
-            for_each_flagged(flags, FIRED, |_, i| {
+            let (mut batch, mut scan) = (Batch::new(), Scan::new(FIRED));
+            while let Some(i) = scan.next(flags) {
                 if let Some(slot) = idx.get_mut(*len) {
                     *slot = i as u32;
                     *len += 1;
@@ -142,7 +182,7 @@ impl<F: Real> Lif<F> {
                     self.spike_times(&batch, j, v, r);
                     batch.len = 0;
                 }
-            });
+            }
             if batch.len > 0 {
                 self.spike_times(&batch, j, v, r);
             }
@@ -155,7 +195,7 @@ impl<F: Real> Lif<F> {
     #[inline(always)]
     fn body<const N: usize>(
         &self,
-        j: &[F; N],
+        j: impl Fn(usize) -> F,
         v: &mut [F; N],
         r: &mut [F; N],
         out: &mut [F; N],
@@ -164,7 +204,7 @@ impl<F: Real> Lif<F> {
         let dt = self.dt;
         let mut any = 0u8;
         for i in 0..N {
-            let (jj, v0, r0) = (j[i], v[i], r[i]);
+            let (jj, v0, r0) = (j(i), v[i], r[i]);
             let rr = r0 - dt;
             let mut delta = dt - rr;
             delta = if delta < F::ZERO { F::ZERO } else { delta };
@@ -197,7 +237,7 @@ impl<F: Real> Lif<F> {
     fn partial<const N: usize>(
         &self,
         b: &Batch,
-        j: &[F; N],
+        j: impl Fn(usize) -> F,
         v: &mut [F; N],
         r: &mut [F; N],
         out: &mut [F; N],
@@ -219,7 +259,7 @@ impl<F: Real> Lif<F> {
         let mut fired = 0;
         for k in 0..b.len.min(LANES) {
             let i = b.at::<N>(k);
-            let vv = v[i] - (j[i] - v[i]) * e[k];
+            let vv = v[i] - (j(i) - v[i]) * e[k];
             if vv > F::ONE {
                 out[i] = self.spike;
                 v[i] = vv;
@@ -236,10 +276,10 @@ impl<F: Real> Lif<F> {
 
     /// Spike times of up to eight neurons that spiked; resets their voltage.
     #[inline(always)]
-    fn spike_times<const N: usize>(&self, b: &Batch, j: &[F; N], v: &mut [F; N], r: &mut [F; N]) {
+    fn spike_times<const N: usize>(&self, b: &Batch, j: impl Fn(usize) -> F, v: &mut [F; N], r: &mut [F; N]) {
         let x: [F; LANES] = core::array::from_fn(|k| {
             let i = b.at::<N>(k);
-            -(v[i] - F::ONE) / (j[i] - F::ONE)
+            -(v[i] - F::ONE) / (j(i) - F::ONE)
         });
         let l = F::log1p_lanes(x);
         for (k, &lk) in l.iter().enumerate().take(b.len) {
@@ -251,28 +291,46 @@ impl<F: Real> Lif<F> {
     }
 }
 
-/// Calls `f` with the index of every neuron whose flags have `bit`, in order (skipping
-/// eight clear neurons at a time); `f` may change flags of the neuron it is given.
-#[inline(always)]
-fn for_each_flagged<const N: usize>(flags: &mut [u8; N], bit: u8, mut f: impl FnMut(&mut [u8; N], usize)) {
-    let mask = u64::from_le_bytes([bit; 8]);
-    let words = N / 8;
-    for w in 0..words {
-        let mut word = [0u8; 8];
-        if let Some(b) = flags.get(w * 8..w * 8 + 8) {
-            word.copy_from_slice(b);
-        }
-        let mut m = u64::from_le_bytes(word) & mask;
-        while m != 0 {
-            let l = m.trailing_zeros() as usize / 8;
-            m &= m - 1;
-            f(flags, w * 8 + l);
-        }
+/// The neurons whose flags have one bit, in order, skipping eight clear neurons at a
+/// time. Flags of neurons already returned may change during the scan.
+struct Scan {
+    bit: u8,
+    /// Next word (of eight flags) to load.
+    word: usize,
+    /// Lanes of the loaded word still to return (the flag's bit in each byte).
+    pending: u64,
+    /// Index of the loaded word's first neuron.
+    base: usize,
+}
+
+impl Scan {
+    fn new(bit: u8) -> Scan {
+        Scan { bit, word: 0, pending: 0, base: 0 }
     }
-    for i in words * 8..N {
-        if flags[i] & bit != 0 {
-            f(flags, i);
+
+    #[inline(always)]
+    fn next<const N: usize>(&mut self, flags: &[u8; N]) -> Option<usize> {
+        while self.pending == 0 {
+            let start = self.word * 8;
+            if start >= N {
+                return None;
+            }
+            let mut w = [0u8; 8];
+            match flags.get(start..start + 8) {
+                Some(b) => w.copy_from_slice(b),
+                None => {
+                    for (k, x) in flags.get(start..).unwrap_or(&[]).iter().enumerate() {
+                        w[k] = *x;
+                    }
+                }
+            }
+            self.pending = u64::from_le_bytes(w) & u64::from_le_bytes([self.bit; 8]);
+            self.base = start;
+            self.word += 1;
         }
+        let lane = self.pending.trailing_zeros() as usize / 8;
+        self.pending &= self.pending - 1;
+        Some(self.base + lane)
     }
 }
 
@@ -287,7 +345,9 @@ mod tests {
         }
     }
 
-    fn run<F: Real + PartialEq>(seed: u64) {
+    /// The kernel against the reference for 2000 steps of random currents: given as an
+    /// array (`step`) or, if `encoded`, as random 2-d inputs through random encoders.
+    fn run<F: Real + PartialEq>(seed: u64, encoded: bool) {
         const N: usize = 203;
         let p = Lif::new(F::from_f64(0.001), F::from_f64(0.02), F::from_f64(0.002), F::ZERO, F::ONE);
         // A small LCG: the test needs varied currents, not good randomness.
@@ -297,6 +357,12 @@ mod tests {
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut j = [F::ZERO; N];
+        let mut enc = [[F::ZERO; 2]; N];
+        let mut bias = [F::ZERO; N];
+        for (e, b) in enc.iter_mut().zip(bias.iter_mut()) {
+            *e = [F::from_f64(next() * 4.0 - 2.0), F::from_f64(next() * 4.0 - 2.0)];
+            *b = F::from_f64(next() * 4.0 - 0.5);
+        }
         let (mut v1, mut r1, mut o1) = ([F::ZERO; N], [F::ZERO; N], [F::ZERO; N]);
         for x in v1.iter_mut() {
             *x = F::from_f64(next());
@@ -305,11 +371,20 @@ mod tests {
         let mut spikes = Spikes::<N>::new();
         let mut total = 0;
         for _ in 0..2000 {
-            for x in j.iter_mut() {
-                *x = F::from_f64(next() * 6.0 - 2.0);
+            let x = [F::from_f64(next() * 2.0 - 1.0), F::from_f64(next() * 2.0 - 1.0)];
+            if encoded {
+                crate::decode::encode(&enc, &bias, &x, &mut j);
+            } else {
+                for x in j.iter_mut() {
+                    *x = F::from_f64(next() * 6.0 - 2.0);
+                }
             }
             reference(&p, &j, &mut v1, &mut r1, &mut o1);
-            p.step(&j, &mut v2, &mut r2, &mut o2, &mut spikes);
+            if encoded {
+                p.step_encoded(&enc, &bias, &x, &mut v2, &mut r2, &mut o2, &mut spikes);
+            } else {
+                p.step(&j, &mut v2, &mut r2, &mut o2, &mut spikes);
+            }
             for i in 0..N {
                 assert_eq!(v1[i].to_f64().to_bits(), v2[i].to_f64().to_bits(), "voltage {i}");
                 assert_eq!(r1[i].to_f64().to_bits(), r2[i].to_f64().to_bits(), "refractory {i}");
@@ -324,9 +399,15 @@ mod tests {
 
     #[test]
     fn vector_body_matches_the_reference_bit_for_bit() {
-        run::<f64>(1);
-        run::<f64>(2);
-        run::<f32>(3);
+        run::<f64>(1, false);
+        run::<f64>(2, false);
+        run::<f32>(3, false);
+    }
+
+    #[test]
+    fn encoded_currents_match_the_reference_bit_for_bit() {
+        run::<f64>(4, true);
+        run::<f32>(5, true);
     }
 
     #[test]

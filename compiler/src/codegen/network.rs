@@ -11,6 +11,8 @@
 //!   inhibition such as `reset -> state.neurons`) carries one row: every post neuron's
 //!   row would hold the same sum and the same synapse state, so one is kept and read
 //!   by all (exact, not an approximation);
+//! - a LIF ensemble whose input currents are only its encoded input gets them computed
+//!   inside the LIF kernel (`Lif::step_encoded`), not through an array;
 //! - objects that reach no output or probe are dropped.
 
 use super::expr::{self, Vars};
@@ -128,6 +130,11 @@ struct Gen<'a, F: Emit> {
     reads: Vec<Option<Place>>,
     /// Per connection: whether it carries one row read by every post neuron.
     broadcast: Vec<bool>,
+    /// LIF ensembles whose input currents are only their encoded input: the kernel
+    /// computes them in place (no `j` array).
+    encoded_inline: std::collections::HashSet<ObjRef>,
+    /// Shared LIF kernels the step calls (`lif_step`, `lif_step_encoded`).
+    lif_kernels: std::collections::BTreeSet<&'static str>,
     /// Per connection taken from its pre's fused columns: offset and rows.
     fused: HashMap<usize, Fused>,
     /// Decoded probes taken from fused columns.
@@ -184,6 +191,8 @@ pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network 
         weighted: vec![None; m.connections.len()],
         reads: vec![None; m.connections.len()],
         broadcast: vec![false; m.connections.len()],
+        encoded_inline: Default::default(),
+        lif_kernels: Default::default(),
         fused: HashMap::new(),
         fused_probes: HashMap::new(),
         lowpass: Vec::new(),
@@ -649,6 +658,11 @@ impl<'a, F: Emit> Gen<'a, F> {
                 self.pool.matrix(&enc, &encs, d, &format!(" Scaled encoders (gain / radius) of `{}`.", e.path));
                 let biases: Vec<F> = be.bias.iter().map(|&x| F::from_f64(x)).collect();
                 self.pool.vector(&bias, &biases, &format!(" Bias currents of `{}`.", e.path));
+                let into_neurons = conns.iter().any(|&c| self.conn_post(c).is_some_and(|p| p.port == Port::Neurons));
+                if groups.is_empty() && !into_neurons && matches!(e.neuron, NeuronType::Lif { .. }) {
+                    self.encoded_inline.insert(obj);
+                    return quote!(#(#out)*);
+                }
                 self.zeros(&j, n, format!("input currents of {}", e.path));
                 out.push(quote!(snnc_runtime::decode::encode(#enc, #bias, &self.#input, &mut self.#j);));
                 for &g in &groups {
@@ -749,7 +763,21 @@ impl<'a, F: Emit> Gen<'a, F> {
                     format!("neurons of {path} that spiked this step"),
                 );
                 self.report.event_driven_objects += 1;
-                quote!(#lif.step(&self.#j, &mut self.#v, &mut self.#r, &mut self.#out, &mut self.#spk);)
+                if self.encoded_inline.contains(&obj) {
+                    let (enc, bias, input) =
+                        (self.static_name(obj, "ENC"), self.static_name(obj, "BIAS"), self.name(obj, "in"));
+                    self.lif_kernels.insert("lif_step_encoded");
+                    // SAFETY: the kernel has the target features of the step version
+                    // that calls it (`inherit_target`), which dispatch chose for this CPU.
+                    return quote! {
+                        unsafe {
+                            lif_step_encoded(&#lif, #enc, #bias, &self.#input, &mut self.#v, &mut self.#r, &mut self.#out, &mut self.#spk);
+                        }
+                    };
+                }
+                self.lif_kernels.insert("lif_step");
+                // SAFETY: as above.
+                quote!(unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, &mut self.#out, &mut self.#spk); })
             }
             NeuronType::LifRate { tau_rc, tau_ref, amplitude } => {
                 self.report.dense_objects += 1;
@@ -1397,8 +1425,45 @@ impl<'a, F: Emit> Gen<'a, F> {
         let n_probe = lit(probe_cols.len());
         let blob_file = &self.layout.blob_file;
         let boxed_gate = if self.layout.std_feature { quote!(#[cfg(feature = "std")]) } else { quote!() };
+        // One instance of the LIF kernel per ensemble size (and input width), compiled
+        // with the features of each step version, instead of a copy per ensemble: the
+        // step of a model with 1000 ensembles stays a size rustc builds quickly.
+        let kernels = self.lif_kernels.iter().map(|&k| match k {
+            "lif_step" => quote! {
+                #[multiversion::inherit_target]
+                #[inline(never)]
+                unsafe fn lif_step<const N: usize>(
+                    lif: &snnc_runtime::lif::Lif<F>,
+                    j: &[F; N],
+                    v: &mut [F; N],
+                    r: &mut [F; N],
+                    out: &mut [F; N],
+                    spk: &mut snnc_runtime::Spikes<N>,
+                ) {
+                    lif.step(j, v, r, out, spk)
+                }
+            },
+            _ => quote! {
+                #[multiversion::inherit_target]
+                #[inline(never)]
+                #[allow(clippy::too_many_arguments)]
+                unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+                    lif: &snnc_runtime::lif::Lif<F>,
+                    enc: &[[F; D]; N],
+                    bias: &[F; N],
+                    x: &[F; D],
+                    v: &mut [F; N],
+                    r: &mut [F; N],
+                    out: &mut [F; N],
+                    spk: &mut snnc_runtime::Spikes<N>,
+                ) {
+                    lif.step_encoded(enc, bias, x, v, r, out, spk)
+                }
+            },
+        });
         let step_body = self_to(
             quote! {
+                #(#kernels)*
                 self.steps += 1;
                 let t = self.steps as f64 * DT;
                 #(#pes_apply)*

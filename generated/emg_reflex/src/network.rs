@@ -760,8 +760,6 @@ pub struct Network {
     n28_reflexes_osc_pinky_kick_out: [F; 1],
     /// decoded input of classification.emg_in (64 bytes)
     e0_classification_emg_in_in: [F; 8],
-    /// input currents of classification.emg_in (6400 bytes)
-    e0_classification_emg_in_j: [F; 800],
     /// neuron outputs of classification.emg_in (6400 bytes)
     e0_classification_emg_in_out: [F; 800],
     /// voltages of classification.emg_in (6400 bytes)
@@ -772,8 +770,6 @@ pub struct Network {
     e0_classification_emg_in_spk: snnc_runtime::Spikes<800>,
     /// decoded input of classification.cls (40 bytes)
     e1_classification_cls_in: [F; 5],
-    /// input currents of classification.cls (4000 bytes)
-    e1_classification_cls_j: [F; 500],
     /// neuron outputs of classification.cls (4000 bytes)
     e1_classification_cls_out: [F; 500],
     /// voltages of classification.cls (4000 bytes)
@@ -784,8 +780,6 @@ pub struct Network {
     e1_classification_cls_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.refined (40 bytes)
     e2_classification_refined_in: [F; 5],
-    /// input currents of classification.refined (4000 bytes)
-    e2_classification_refined_j: [F; 500],
     /// neuron outputs of classification.refined (4000 bytes)
     e2_classification_refined_out: [F; 500],
     /// voltages of classification.refined (4000 bytes)
@@ -796,8 +790,6 @@ pub struct Network {
     e2_classification_refined_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.hand (40 bytes)
     e3_classification_hand_in: [F; 5],
-    /// input currents of classification.hand (4000 bytes)
-    e3_classification_hand_j: [F; 500],
     /// neuron outputs of classification.hand (4000 bytes)
     e3_classification_hand_out: [F; 500],
     /// voltages of classification.hand (4000 bytes)
@@ -808,8 +800,6 @@ pub struct Network {
     e3_classification_hand_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.finger[thumb] (8 bytes)
     e4_reflexes_finger_thumb_in: [F; 1],
-    /// input currents of reflexes.finger[thumb] (1600 bytes)
-    e4_reflexes_finger_thumb_j: [F; 200],
     /// neuron outputs of reflexes.finger[thumb] (1600 bytes)
     e4_reflexes_finger_thumb_out: [F; 200],
     /// voltages of reflexes.finger[thumb] (1600 bytes)
@@ -820,8 +810,6 @@ pub struct Network {
     e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[thumb].osc (16 bytes)
     e5_reflexes_osc_thumb_osc_in: [F; 2],
-    /// input currents of reflexes.osc[thumb].osc (1600 bytes)
-    e5_reflexes_osc_thumb_osc_j: [F; 200],
     /// neuron outputs of reflexes.osc[thumb].osc (1600 bytes)
     e5_reflexes_osc_thumb_osc_out: [F; 200],
     /// voltages of reflexes.osc[thumb].osc (1600 bytes)
@@ -832,8 +820,6 @@ pub struct Network {
     e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[thumb] (8 bytes)
     e6_reflexes_primitive_thumb_in: [F; 1],
-    /// input currents of reflexes.primitive[thumb] (1600 bytes)
-    e6_reflexes_primitive_thumb_j: [F; 200],
     /// neuron outputs of reflexes.primitive[thumb] (1600 bytes)
     e6_reflexes_primitive_thumb_out: [F; 200],
     /// voltages of reflexes.primitive[thumb] (1600 bytes)
@@ -844,8 +830,6 @@ pub struct Network {
     e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[index] (8 bytes)
     e7_reflexes_finger_index_in: [F; 1],
-    /// input currents of reflexes.finger[index] (1600 bytes)
-    e7_reflexes_finger_index_j: [F; 200],
     /// neuron outputs of reflexes.finger[index] (1600 bytes)
     e7_reflexes_finger_index_out: [F; 200],
     /// voltages of reflexes.finger[index] (1600 bytes)
@@ -856,8 +840,6 @@ pub struct Network {
     e7_reflexes_finger_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[index].osc (16 bytes)
     e8_reflexes_osc_index_osc_in: [F; 2],
-    /// input currents of reflexes.osc[index].osc (1600 bytes)
-    e8_reflexes_osc_index_osc_j: [F; 200],
     /// neuron outputs of reflexes.osc[index].osc (1600 bytes)
     e8_reflexes_osc_index_osc_out: [F; 200],
     /// voltages of reflexes.osc[index].osc (1600 bytes)
@@ -868,8 +850,6 @@ pub struct Network {
     e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[index] (8 bytes)
     e9_reflexes_primitive_index_in: [F; 1],
-    /// input currents of reflexes.primitive[index] (1600 bytes)
-    e9_reflexes_primitive_index_j: [F; 200],
     /// neuron outputs of reflexes.primitive[index] (1600 bytes)
     e9_reflexes_primitive_index_out: [F; 200],
     /// voltages of reflexes.primitive[index] (1600 bytes)
@@ -880,8 +860,6 @@ pub struct Network {
     e9_reflexes_primitive_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[middle] (8 bytes)
     e10_reflexes_finger_middle_in: [F; 1],
-    /// input currents of reflexes.finger[middle] (1600 bytes)
-    e10_reflexes_finger_middle_j: [F; 200],
     /// neuron outputs of reflexes.finger[middle] (1600 bytes)
     e10_reflexes_finger_middle_out: [F; 200],
     /// voltages of reflexes.finger[middle] (1600 bytes)
@@ -892,8 +870,6 @@ pub struct Network {
     e10_reflexes_finger_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[middle].osc (16 bytes)
     e11_reflexes_osc_middle_osc_in: [F; 2],
-    /// input currents of reflexes.osc[middle].osc (1600 bytes)
-    e11_reflexes_osc_middle_osc_j: [F; 200],
     /// neuron outputs of reflexes.osc[middle].osc (1600 bytes)
     e11_reflexes_osc_middle_osc_out: [F; 200],
     /// voltages of reflexes.osc[middle].osc (1600 bytes)
@@ -904,8 +880,6 @@ pub struct Network {
     e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[middle] (8 bytes)
     e12_reflexes_primitive_middle_in: [F; 1],
-    /// input currents of reflexes.primitive[middle] (1600 bytes)
-    e12_reflexes_primitive_middle_j: [F; 200],
     /// neuron outputs of reflexes.primitive[middle] (1600 bytes)
     e12_reflexes_primitive_middle_out: [F; 200],
     /// voltages of reflexes.primitive[middle] (1600 bytes)
@@ -916,8 +890,6 @@ pub struct Network {
     e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[ring] (8 bytes)
     e13_reflexes_finger_ring_in: [F; 1],
-    /// input currents of reflexes.finger[ring] (1600 bytes)
-    e13_reflexes_finger_ring_j: [F; 200],
     /// neuron outputs of reflexes.finger[ring] (1600 bytes)
     e13_reflexes_finger_ring_out: [F; 200],
     /// voltages of reflexes.finger[ring] (1600 bytes)
@@ -928,8 +900,6 @@ pub struct Network {
     e13_reflexes_finger_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[ring].osc (16 bytes)
     e14_reflexes_osc_ring_osc_in: [F; 2],
-    /// input currents of reflexes.osc[ring].osc (1600 bytes)
-    e14_reflexes_osc_ring_osc_j: [F; 200],
     /// neuron outputs of reflexes.osc[ring].osc (1600 bytes)
     e14_reflexes_osc_ring_osc_out: [F; 200],
     /// voltages of reflexes.osc[ring].osc (1600 bytes)
@@ -940,8 +910,6 @@ pub struct Network {
     e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[ring] (8 bytes)
     e15_reflexes_primitive_ring_in: [F; 1],
-    /// input currents of reflexes.primitive[ring] (1600 bytes)
-    e15_reflexes_primitive_ring_j: [F; 200],
     /// neuron outputs of reflexes.primitive[ring] (1600 bytes)
     e15_reflexes_primitive_ring_out: [F; 200],
     /// voltages of reflexes.primitive[ring] (1600 bytes)
@@ -952,8 +920,6 @@ pub struct Network {
     e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[pinky] (8 bytes)
     e16_reflexes_finger_pinky_in: [F; 1],
-    /// input currents of reflexes.finger[pinky] (1600 bytes)
-    e16_reflexes_finger_pinky_j: [F; 200],
     /// neuron outputs of reflexes.finger[pinky] (1600 bytes)
     e16_reflexes_finger_pinky_out: [F; 200],
     /// voltages of reflexes.finger[pinky] (1600 bytes)
@@ -964,8 +930,6 @@ pub struct Network {
     e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[pinky].osc (16 bytes)
     e17_reflexes_osc_pinky_osc_in: [F; 2],
-    /// input currents of reflexes.osc[pinky].osc (1600 bytes)
-    e17_reflexes_osc_pinky_osc_j: [F; 200],
     /// neuron outputs of reflexes.osc[pinky].osc (1600 bytes)
     e17_reflexes_osc_pinky_osc_out: [F; 200],
     /// voltages of reflexes.osc[pinky].osc (1600 bytes)
@@ -976,8 +940,6 @@ pub struct Network {
     e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[pinky] (8 bytes)
     e18_reflexes_primitive_pinky_in: [F; 1],
-    /// input currents of reflexes.primitive[pinky] (1600 bytes)
-    e18_reflexes_primitive_pinky_j: [F; 200],
     /// neuron outputs of reflexes.primitive[pinky] (1600 bytes)
     e18_reflexes_primitive_pinky_out: [F; 200],
     /// voltages of reflexes.primitive[pinky] (1600 bytes)
@@ -1068,115 +1030,96 @@ impl Network {
             n28_reflexes_osc_pinky_kick_in: [0.0; 1],
             n28_reflexes_osc_pinky_kick_out: [0.0; 1],
             e0_classification_emg_in_in: [0.0; 8],
-            e0_classification_emg_in_j: [0.0; 800],
             e0_classification_emg_in_out: [0.0; 800],
             e0_classification_emg_in_v: *E0_CLASSIFICATION_EMG_IN_V0,
             e0_classification_emg_in_r: [0.0; 800],
             e0_classification_emg_in_spk: snnc_runtime::Spikes::new(),
             e1_classification_cls_in: [0.0; 5],
-            e1_classification_cls_j: [0.0; 500],
             e1_classification_cls_out: [0.0; 500],
             e1_classification_cls_v: *E1_CLASSIFICATION_CLS_V0,
             e1_classification_cls_r: [0.0; 500],
             e1_classification_cls_spk: snnc_runtime::Spikes::new(),
             e2_classification_refined_in: [0.0; 5],
-            e2_classification_refined_j: [0.0; 500],
             e2_classification_refined_out: [0.0; 500],
             e2_classification_refined_v: *E2_CLASSIFICATION_REFINED_V0,
             e2_classification_refined_r: [0.0; 500],
             e2_classification_refined_spk: snnc_runtime::Spikes::new(),
             e3_classification_hand_in: [0.0; 5],
-            e3_classification_hand_j: [0.0; 500],
             e3_classification_hand_out: [0.0; 500],
             e3_classification_hand_v: *E3_CLASSIFICATION_HAND_V0,
             e3_classification_hand_r: [0.0; 500],
             e3_classification_hand_spk: snnc_runtime::Spikes::new(),
             e4_reflexes_finger_thumb_in: [0.0; 1],
-            e4_reflexes_finger_thumb_j: [0.0; 200],
             e4_reflexes_finger_thumb_out: [0.0; 200],
             e4_reflexes_finger_thumb_v: *E4_REFLEXES_FINGER_THUMB_V0,
             e4_reflexes_finger_thumb_r: [0.0; 200],
             e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes::new(),
             e5_reflexes_osc_thumb_osc_in: [0.0; 2],
-            e5_reflexes_osc_thumb_osc_j: [0.0; 200],
             e5_reflexes_osc_thumb_osc_out: [0.0; 200],
             e5_reflexes_osc_thumb_osc_v: *E5_REFLEXES_OSC_THUMB_OSC_V0,
             e5_reflexes_osc_thumb_osc_r: [0.0; 200],
             e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes::new(),
             e6_reflexes_primitive_thumb_in: [0.0; 1],
-            e6_reflexes_primitive_thumb_j: [0.0; 200],
             e6_reflexes_primitive_thumb_out: [0.0; 200],
             e6_reflexes_primitive_thumb_v: *E6_REFLEXES_PRIMITIVE_THUMB_V0,
             e6_reflexes_primitive_thumb_r: [0.0; 200],
             e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes::new(),
             e7_reflexes_finger_index_in: [0.0; 1],
-            e7_reflexes_finger_index_j: [0.0; 200],
             e7_reflexes_finger_index_out: [0.0; 200],
             e7_reflexes_finger_index_v: *E7_REFLEXES_FINGER_INDEX_V0,
             e7_reflexes_finger_index_r: [0.0; 200],
             e7_reflexes_finger_index_spk: snnc_runtime::Spikes::new(),
             e8_reflexes_osc_index_osc_in: [0.0; 2],
-            e8_reflexes_osc_index_osc_j: [0.0; 200],
             e8_reflexes_osc_index_osc_out: [0.0; 200],
             e8_reflexes_osc_index_osc_v: *E8_REFLEXES_OSC_INDEX_OSC_V0,
             e8_reflexes_osc_index_osc_r: [0.0; 200],
             e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes::new(),
             e9_reflexes_primitive_index_in: [0.0; 1],
-            e9_reflexes_primitive_index_j: [0.0; 200],
             e9_reflexes_primitive_index_out: [0.0; 200],
             e9_reflexes_primitive_index_v: *E9_REFLEXES_PRIMITIVE_INDEX_V0,
             e9_reflexes_primitive_index_r: [0.0; 200],
             e9_reflexes_primitive_index_spk: snnc_runtime::Spikes::new(),
             e10_reflexes_finger_middle_in: [0.0; 1],
-            e10_reflexes_finger_middle_j: [0.0; 200],
             e10_reflexes_finger_middle_out: [0.0; 200],
             e10_reflexes_finger_middle_v: *E10_REFLEXES_FINGER_MIDDLE_V0,
             e10_reflexes_finger_middle_r: [0.0; 200],
             e10_reflexes_finger_middle_spk: snnc_runtime::Spikes::new(),
             e11_reflexes_osc_middle_osc_in: [0.0; 2],
-            e11_reflexes_osc_middle_osc_j: [0.0; 200],
             e11_reflexes_osc_middle_osc_out: [0.0; 200],
             e11_reflexes_osc_middle_osc_v: *E11_REFLEXES_OSC_MIDDLE_OSC_V0,
             e11_reflexes_osc_middle_osc_r: [0.0; 200],
             e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes::new(),
             e12_reflexes_primitive_middle_in: [0.0; 1],
-            e12_reflexes_primitive_middle_j: [0.0; 200],
             e12_reflexes_primitive_middle_out: [0.0; 200],
             e12_reflexes_primitive_middle_v: *E12_REFLEXES_PRIMITIVE_MIDDLE_V0,
             e12_reflexes_primitive_middle_r: [0.0; 200],
             e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes::new(),
             e13_reflexes_finger_ring_in: [0.0; 1],
-            e13_reflexes_finger_ring_j: [0.0; 200],
             e13_reflexes_finger_ring_out: [0.0; 200],
             e13_reflexes_finger_ring_v: *E13_REFLEXES_FINGER_RING_V0,
             e13_reflexes_finger_ring_r: [0.0; 200],
             e13_reflexes_finger_ring_spk: snnc_runtime::Spikes::new(),
             e14_reflexes_osc_ring_osc_in: [0.0; 2],
-            e14_reflexes_osc_ring_osc_j: [0.0; 200],
             e14_reflexes_osc_ring_osc_out: [0.0; 200],
             e14_reflexes_osc_ring_osc_v: *E14_REFLEXES_OSC_RING_OSC_V0,
             e14_reflexes_osc_ring_osc_r: [0.0; 200],
             e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes::new(),
             e15_reflexes_primitive_ring_in: [0.0; 1],
-            e15_reflexes_primitive_ring_j: [0.0; 200],
             e15_reflexes_primitive_ring_out: [0.0; 200],
             e15_reflexes_primitive_ring_v: *E15_REFLEXES_PRIMITIVE_RING_V0,
             e15_reflexes_primitive_ring_r: [0.0; 200],
             e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes::new(),
             e16_reflexes_finger_pinky_in: [0.0; 1],
-            e16_reflexes_finger_pinky_j: [0.0; 200],
             e16_reflexes_finger_pinky_out: [0.0; 200],
             e16_reflexes_finger_pinky_v: *E16_REFLEXES_FINGER_PINKY_V0,
             e16_reflexes_finger_pinky_r: [0.0; 200],
             e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes::new(),
             e17_reflexes_osc_pinky_osc_in: [0.0; 2],
-            e17_reflexes_osc_pinky_osc_j: [0.0; 200],
             e17_reflexes_osc_pinky_osc_out: [0.0; 200],
             e17_reflexes_osc_pinky_osc_v: *E17_REFLEXES_OSC_PINKY_OSC_V0,
             e17_reflexes_osc_pinky_osc_r: [0.0; 200],
             e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes::new(),
             e18_reflexes_primitive_pinky_in: [0.0; 1],
-            e18_reflexes_primitive_pinky_j: [0.0; 200],
             e18_reflexes_primitive_pinky_out: [0.0; 200],
             e18_reflexes_primitive_pinky_v: *E18_REFLEXES_PRIMITIVE_PINKY_V0,
             e18_reflexes_primitive_pinky_r: [0.0; 200],
@@ -1260,115 +1203,96 @@ impl Network {
         self.n28_reflexes_osc_pinky_kick_in = [0.0; 1];
         self.n28_reflexes_osc_pinky_kick_out = [0.0; 1];
         self.e0_classification_emg_in_in = [0.0; 8];
-        self.e0_classification_emg_in_j = [0.0; 800];
         self.e0_classification_emg_in_out = [0.0; 800];
         self.e0_classification_emg_in_v = *E0_CLASSIFICATION_EMG_IN_V0;
         self.e0_classification_emg_in_r = [0.0; 800];
         self.e0_classification_emg_in_spk = snnc_runtime::Spikes::new();
         self.e1_classification_cls_in = [0.0; 5];
-        self.e1_classification_cls_j = [0.0; 500];
         self.e1_classification_cls_out = [0.0; 500];
         self.e1_classification_cls_v = *E1_CLASSIFICATION_CLS_V0;
         self.e1_classification_cls_r = [0.0; 500];
         self.e1_classification_cls_spk = snnc_runtime::Spikes::new();
         self.e2_classification_refined_in = [0.0; 5];
-        self.e2_classification_refined_j = [0.0; 500];
         self.e2_classification_refined_out = [0.0; 500];
         self.e2_classification_refined_v = *E2_CLASSIFICATION_REFINED_V0;
         self.e2_classification_refined_r = [0.0; 500];
         self.e2_classification_refined_spk = snnc_runtime::Spikes::new();
         self.e3_classification_hand_in = [0.0; 5];
-        self.e3_classification_hand_j = [0.0; 500];
         self.e3_classification_hand_out = [0.0; 500];
         self.e3_classification_hand_v = *E3_CLASSIFICATION_HAND_V0;
         self.e3_classification_hand_r = [0.0; 500];
         self.e3_classification_hand_spk = snnc_runtime::Spikes::new();
         self.e4_reflexes_finger_thumb_in = [0.0; 1];
-        self.e4_reflexes_finger_thumb_j = [0.0; 200];
         self.e4_reflexes_finger_thumb_out = [0.0; 200];
         self.e4_reflexes_finger_thumb_v = *E4_REFLEXES_FINGER_THUMB_V0;
         self.e4_reflexes_finger_thumb_r = [0.0; 200];
         self.e4_reflexes_finger_thumb_spk = snnc_runtime::Spikes::new();
         self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
-        self.e5_reflexes_osc_thumb_osc_j = [0.0; 200];
         self.e5_reflexes_osc_thumb_osc_out = [0.0; 200];
         self.e5_reflexes_osc_thumb_osc_v = *E5_REFLEXES_OSC_THUMB_OSC_V0;
         self.e5_reflexes_osc_thumb_osc_r = [0.0; 200];
         self.e5_reflexes_osc_thumb_osc_spk = snnc_runtime::Spikes::new();
         self.e6_reflexes_primitive_thumb_in = [0.0; 1];
-        self.e6_reflexes_primitive_thumb_j = [0.0; 200];
         self.e6_reflexes_primitive_thumb_out = [0.0; 200];
         self.e6_reflexes_primitive_thumb_v = *E6_REFLEXES_PRIMITIVE_THUMB_V0;
         self.e6_reflexes_primitive_thumb_r = [0.0; 200];
         self.e6_reflexes_primitive_thumb_spk = snnc_runtime::Spikes::new();
         self.e7_reflexes_finger_index_in = [0.0; 1];
-        self.e7_reflexes_finger_index_j = [0.0; 200];
         self.e7_reflexes_finger_index_out = [0.0; 200];
         self.e7_reflexes_finger_index_v = *E7_REFLEXES_FINGER_INDEX_V0;
         self.e7_reflexes_finger_index_r = [0.0; 200];
         self.e7_reflexes_finger_index_spk = snnc_runtime::Spikes::new();
         self.e8_reflexes_osc_index_osc_in = [0.0; 2];
-        self.e8_reflexes_osc_index_osc_j = [0.0; 200];
         self.e8_reflexes_osc_index_osc_out = [0.0; 200];
         self.e8_reflexes_osc_index_osc_v = *E8_REFLEXES_OSC_INDEX_OSC_V0;
         self.e8_reflexes_osc_index_osc_r = [0.0; 200];
         self.e8_reflexes_osc_index_osc_spk = snnc_runtime::Spikes::new();
         self.e9_reflexes_primitive_index_in = [0.0; 1];
-        self.e9_reflexes_primitive_index_j = [0.0; 200];
         self.e9_reflexes_primitive_index_out = [0.0; 200];
         self.e9_reflexes_primitive_index_v = *E9_REFLEXES_PRIMITIVE_INDEX_V0;
         self.e9_reflexes_primitive_index_r = [0.0; 200];
         self.e9_reflexes_primitive_index_spk = snnc_runtime::Spikes::new();
         self.e10_reflexes_finger_middle_in = [0.0; 1];
-        self.e10_reflexes_finger_middle_j = [0.0; 200];
         self.e10_reflexes_finger_middle_out = [0.0; 200];
         self.e10_reflexes_finger_middle_v = *E10_REFLEXES_FINGER_MIDDLE_V0;
         self.e10_reflexes_finger_middle_r = [0.0; 200];
         self.e10_reflexes_finger_middle_spk = snnc_runtime::Spikes::new();
         self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
-        self.e11_reflexes_osc_middle_osc_j = [0.0; 200];
         self.e11_reflexes_osc_middle_osc_out = [0.0; 200];
         self.e11_reflexes_osc_middle_osc_v = *E11_REFLEXES_OSC_MIDDLE_OSC_V0;
         self.e11_reflexes_osc_middle_osc_r = [0.0; 200];
         self.e11_reflexes_osc_middle_osc_spk = snnc_runtime::Spikes::new();
         self.e12_reflexes_primitive_middle_in = [0.0; 1];
-        self.e12_reflexes_primitive_middle_j = [0.0; 200];
         self.e12_reflexes_primitive_middle_out = [0.0; 200];
         self.e12_reflexes_primitive_middle_v = *E12_REFLEXES_PRIMITIVE_MIDDLE_V0;
         self.e12_reflexes_primitive_middle_r = [0.0; 200];
         self.e12_reflexes_primitive_middle_spk = snnc_runtime::Spikes::new();
         self.e13_reflexes_finger_ring_in = [0.0; 1];
-        self.e13_reflexes_finger_ring_j = [0.0; 200];
         self.e13_reflexes_finger_ring_out = [0.0; 200];
         self.e13_reflexes_finger_ring_v = *E13_REFLEXES_FINGER_RING_V0;
         self.e13_reflexes_finger_ring_r = [0.0; 200];
         self.e13_reflexes_finger_ring_spk = snnc_runtime::Spikes::new();
         self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
-        self.e14_reflexes_osc_ring_osc_j = [0.0; 200];
         self.e14_reflexes_osc_ring_osc_out = [0.0; 200];
         self.e14_reflexes_osc_ring_osc_v = *E14_REFLEXES_OSC_RING_OSC_V0;
         self.e14_reflexes_osc_ring_osc_r = [0.0; 200];
         self.e14_reflexes_osc_ring_osc_spk = snnc_runtime::Spikes::new();
         self.e15_reflexes_primitive_ring_in = [0.0; 1];
-        self.e15_reflexes_primitive_ring_j = [0.0; 200];
         self.e15_reflexes_primitive_ring_out = [0.0; 200];
         self.e15_reflexes_primitive_ring_v = *E15_REFLEXES_PRIMITIVE_RING_V0;
         self.e15_reflexes_primitive_ring_r = [0.0; 200];
         self.e15_reflexes_primitive_ring_spk = snnc_runtime::Spikes::new();
         self.e16_reflexes_finger_pinky_in = [0.0; 1];
-        self.e16_reflexes_finger_pinky_j = [0.0; 200];
         self.e16_reflexes_finger_pinky_out = [0.0; 200];
         self.e16_reflexes_finger_pinky_v = *E16_REFLEXES_FINGER_PINKY_V0;
         self.e16_reflexes_finger_pinky_r = [0.0; 200];
         self.e16_reflexes_finger_pinky_spk = snnc_runtime::Spikes::new();
         self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
-        self.e17_reflexes_osc_pinky_osc_j = [0.0; 200];
         self.e17_reflexes_osc_pinky_osc_out = [0.0; 200];
         self.e17_reflexes_osc_pinky_osc_v = *E17_REFLEXES_OSC_PINKY_OSC_V0;
         self.e17_reflexes_osc_pinky_osc_r = [0.0; 200];
         self.e17_reflexes_osc_pinky_osc_spk = snnc_runtime::Spikes::new();
         self.e18_reflexes_primitive_pinky_in = [0.0; 1];
-        self.e18_reflexes_primitive_pinky_j = [0.0; 200];
         self.e18_reflexes_primitive_pinky_out = [0.0; 200];
         self.e18_reflexes_primitive_pinky_v = *E18_REFLEXES_PRIMITIVE_PINKY_V0;
         self.e18_reflexes_primitive_pinky_r = [0.0; 200];
@@ -1429,6 +1353,21 @@ impl Network {
     )
 )]
 fn step_body(net: &mut Network) {
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+        lif: &snnc_runtime::lif::Lif<F>,
+        enc: &[[F; D]; N],
+        bias: &[F; N],
+        x: &[F; D],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spk: &mut snnc_runtime::Spikes<N>,
+    ) {
+        lif.step_encoded(enc, bias, x, v, r, out, spk)
+    }
     net.steps += 1;
     let t = net.steps as f64 * DT;
     // emg (node)
@@ -1820,20 +1759,18 @@ fn step_body(net: &mut Network) {
         for r in 0..8 {
             net.e0_classification_emg_in_in[r] += net.lp0_x[r];
         }
-        snnc_runtime::decode::encode(
-            E0_CLASSIFICATION_EMG_IN_ENC,
-            E0_CLASSIFICATION_EMG_IN_BIAS,
-            &net.e0_classification_emg_in_in,
-            &mut net.e0_classification_emg_in_j,
-        );
-        E0_CLASSIFICATION_EMG_IN_LIF
-            .step(
-                &net.e0_classification_emg_in_j,
+        unsafe {
+            lif_step_encoded(
+                &E0_CLASSIFICATION_EMG_IN_LIF,
+                E0_CLASSIFICATION_EMG_IN_ENC,
+                E0_CLASSIFICATION_EMG_IN_BIAS,
+                &net.e0_classification_emg_in_in,
                 &mut net.e0_classification_emg_in_v,
                 &mut net.e0_classification_emg_in_r,
                 &mut net.e0_classification_emg_in_out,
                 &mut net.e0_classification_emg_in_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E0_CLASSIFICATION_EMG_IN_COLS,
             &net.e0_classification_emg_in_spk,
@@ -1849,20 +1786,18 @@ fn step_body(net: &mut Network) {
         for r in 0..5 {
             net.e1_classification_cls_in[r] += net.lp0_x[18 + r];
         }
-        snnc_runtime::decode::encode(
-            E1_CLASSIFICATION_CLS_ENC,
-            E1_CLASSIFICATION_CLS_BIAS,
-            &net.e1_classification_cls_in,
-            &mut net.e1_classification_cls_j,
-        );
-        E1_CLASSIFICATION_CLS_LIF
-            .step(
-                &net.e1_classification_cls_j,
+        unsafe {
+            lif_step_encoded(
+                &E1_CLASSIFICATION_CLS_LIF,
+                E1_CLASSIFICATION_CLS_ENC,
+                E1_CLASSIFICATION_CLS_BIAS,
+                &net.e1_classification_cls_in,
                 &mut net.e1_classification_cls_v,
                 &mut net.e1_classification_cls_r,
                 &mut net.e1_classification_cls_out,
                 &mut net.e1_classification_cls_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E1_CLASSIFICATION_CLS_COLS,
             &net.e1_classification_cls_spk,
@@ -1878,20 +1813,18 @@ fn step_body(net: &mut Network) {
         for r in 0..5 {
             net.e2_classification_refined_in[r] += net.lp0_x[8 + r];
         }
-        snnc_runtime::decode::encode(
-            E2_CLASSIFICATION_REFINED_ENC,
-            E2_CLASSIFICATION_REFINED_BIAS,
-            &net.e2_classification_refined_in,
-            &mut net.e2_classification_refined_j,
-        );
-        E2_CLASSIFICATION_REFINED_LIF
-            .step(
-                &net.e2_classification_refined_j,
+        unsafe {
+            lif_step_encoded(
+                &E2_CLASSIFICATION_REFINED_LIF,
+                E2_CLASSIFICATION_REFINED_ENC,
+                E2_CLASSIFICATION_REFINED_BIAS,
+                &net.e2_classification_refined_in,
                 &mut net.e2_classification_refined_v,
                 &mut net.e2_classification_refined_r,
                 &mut net.e2_classification_refined_out,
                 &mut net.e2_classification_refined_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E2_CLASSIFICATION_REFINED_COLS,
             &net.e2_classification_refined_spk,
@@ -1907,20 +1840,18 @@ fn step_body(net: &mut Network) {
         for r in 0..5 {
             net.e3_classification_hand_in[r] += net.lp0_x[13 + r];
         }
-        snnc_runtime::decode::encode(
-            E3_CLASSIFICATION_HAND_ENC,
-            E3_CLASSIFICATION_HAND_BIAS,
-            &net.e3_classification_hand_in,
-            &mut net.e3_classification_hand_j,
-        );
-        E3_CLASSIFICATION_HAND_LIF
-            .step(
-                &net.e3_classification_hand_j,
+        unsafe {
+            lif_step_encoded(
+                &E3_CLASSIFICATION_HAND_LIF,
+                E3_CLASSIFICATION_HAND_ENC,
+                E3_CLASSIFICATION_HAND_BIAS,
+                &net.e3_classification_hand_in,
                 &mut net.e3_classification_hand_v,
                 &mut net.e3_classification_hand_r,
                 &mut net.e3_classification_hand_out,
                 &mut net.e3_classification_hand_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E3_CLASSIFICATION_HAND_COLS,
             &net.e3_classification_hand_spk,
@@ -1948,20 +1879,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e4_reflexes_finger_thumb_in[r] += net.lp0_x[23 + r];
         }
-        snnc_runtime::decode::encode(
-            E4_REFLEXES_FINGER_THUMB_ENC,
-            E4_REFLEXES_FINGER_THUMB_BIAS,
-            &net.e4_reflexes_finger_thumb_in,
-            &mut net.e4_reflexes_finger_thumb_j,
-        );
-        E4_REFLEXES_FINGER_THUMB_LIF
-            .step(
-                &net.e4_reflexes_finger_thumb_j,
+        unsafe {
+            lif_step_encoded(
+                &E4_REFLEXES_FINGER_THUMB_LIF,
+                E4_REFLEXES_FINGER_THUMB_ENC,
+                E4_REFLEXES_FINGER_THUMB_BIAS,
+                &net.e4_reflexes_finger_thumb_in,
                 &mut net.e4_reflexes_finger_thumb_v,
                 &mut net.e4_reflexes_finger_thumb_r,
                 &mut net.e4_reflexes_finger_thumb_out,
                 &mut net.e4_reflexes_finger_thumb_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E4_REFLEXES_FINGER_THUMB_COLS,
             &net.e4_reflexes_finger_thumb_spk,
@@ -1983,20 +1912,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e5_reflexes_osc_thumb_osc_in[r] += net.lp1_x[4 + r];
         }
-        snnc_runtime::decode::encode(
-            E5_REFLEXES_OSC_THUMB_OSC_ENC,
-            E5_REFLEXES_OSC_THUMB_OSC_BIAS,
-            &net.e5_reflexes_osc_thumb_osc_in,
-            &mut net.e5_reflexes_osc_thumb_osc_j,
-        );
-        E5_REFLEXES_OSC_THUMB_OSC_LIF
-            .step(
-                &net.e5_reflexes_osc_thumb_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E5_REFLEXES_OSC_THUMB_OSC_LIF,
+                E5_REFLEXES_OSC_THUMB_OSC_ENC,
+                E5_REFLEXES_OSC_THUMB_OSC_BIAS,
+                &net.e5_reflexes_osc_thumb_osc_in,
                 &mut net.e5_reflexes_osc_thumb_osc_v,
                 &mut net.e5_reflexes_osc_thumb_osc_r,
                 &mut net.e5_reflexes_osc_thumb_osc_out,
                 &mut net.e5_reflexes_osc_thumb_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E5_REFLEXES_OSC_THUMB_OSC_COLS,
             &net.e5_reflexes_osc_thumb_osc_spk,
@@ -2018,20 +1945,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e6_reflexes_primitive_thumb_in[r] += net.lp0_x[26 + r];
         }
-        snnc_runtime::decode::encode(
-            E6_REFLEXES_PRIMITIVE_THUMB_ENC,
-            E6_REFLEXES_PRIMITIVE_THUMB_BIAS,
-            &net.e6_reflexes_primitive_thumb_in,
-            &mut net.e6_reflexes_primitive_thumb_j,
-        );
-        E6_REFLEXES_PRIMITIVE_THUMB_LIF
-            .step(
-                &net.e6_reflexes_primitive_thumb_j,
+        unsafe {
+            lif_step_encoded(
+                &E6_REFLEXES_PRIMITIVE_THUMB_LIF,
+                E6_REFLEXES_PRIMITIVE_THUMB_ENC,
+                E6_REFLEXES_PRIMITIVE_THUMB_BIAS,
+                &net.e6_reflexes_primitive_thumb_in,
                 &mut net.e6_reflexes_primitive_thumb_v,
                 &mut net.e6_reflexes_primitive_thumb_r,
                 &mut net.e6_reflexes_primitive_thumb_out,
                 &mut net.e6_reflexes_primitive_thumb_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E6_REFLEXES_PRIMITIVE_THUMB_COLS,
             &net.e6_reflexes_primitive_thumb_spk,
@@ -2047,20 +1972,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e7_reflexes_finger_index_in[r] += net.lp0_x[27 + r];
         }
-        snnc_runtime::decode::encode(
-            E7_REFLEXES_FINGER_INDEX_ENC,
-            E7_REFLEXES_FINGER_INDEX_BIAS,
-            &net.e7_reflexes_finger_index_in,
-            &mut net.e7_reflexes_finger_index_j,
-        );
-        E7_REFLEXES_FINGER_INDEX_LIF
-            .step(
-                &net.e7_reflexes_finger_index_j,
+        unsafe {
+            lif_step_encoded(
+                &E7_REFLEXES_FINGER_INDEX_LIF,
+                E7_REFLEXES_FINGER_INDEX_ENC,
+                E7_REFLEXES_FINGER_INDEX_BIAS,
+                &net.e7_reflexes_finger_index_in,
                 &mut net.e7_reflexes_finger_index_v,
                 &mut net.e7_reflexes_finger_index_r,
                 &mut net.e7_reflexes_finger_index_out,
                 &mut net.e7_reflexes_finger_index_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E7_REFLEXES_FINGER_INDEX_COLS,
             &net.e7_reflexes_finger_index_spk,
@@ -2082,20 +2005,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e8_reflexes_osc_index_osc_in[r] += net.lp1_x[10 + r];
         }
-        snnc_runtime::decode::encode(
-            E8_REFLEXES_OSC_INDEX_OSC_ENC,
-            E8_REFLEXES_OSC_INDEX_OSC_BIAS,
-            &net.e8_reflexes_osc_index_osc_in,
-            &mut net.e8_reflexes_osc_index_osc_j,
-        );
-        E8_REFLEXES_OSC_INDEX_OSC_LIF
-            .step(
-                &net.e8_reflexes_osc_index_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E8_REFLEXES_OSC_INDEX_OSC_LIF,
+                E8_REFLEXES_OSC_INDEX_OSC_ENC,
+                E8_REFLEXES_OSC_INDEX_OSC_BIAS,
+                &net.e8_reflexes_osc_index_osc_in,
                 &mut net.e8_reflexes_osc_index_osc_v,
                 &mut net.e8_reflexes_osc_index_osc_r,
                 &mut net.e8_reflexes_osc_index_osc_out,
                 &mut net.e8_reflexes_osc_index_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E8_REFLEXES_OSC_INDEX_OSC_COLS,
             &net.e8_reflexes_osc_index_osc_spk,
@@ -2117,20 +2038,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e9_reflexes_primitive_index_in[r] += net.lp0_x[30 + r];
         }
-        snnc_runtime::decode::encode(
-            E9_REFLEXES_PRIMITIVE_INDEX_ENC,
-            E9_REFLEXES_PRIMITIVE_INDEX_BIAS,
-            &net.e9_reflexes_primitive_index_in,
-            &mut net.e9_reflexes_primitive_index_j,
-        );
-        E9_REFLEXES_PRIMITIVE_INDEX_LIF
-            .step(
-                &net.e9_reflexes_primitive_index_j,
+        unsafe {
+            lif_step_encoded(
+                &E9_REFLEXES_PRIMITIVE_INDEX_LIF,
+                E9_REFLEXES_PRIMITIVE_INDEX_ENC,
+                E9_REFLEXES_PRIMITIVE_INDEX_BIAS,
+                &net.e9_reflexes_primitive_index_in,
                 &mut net.e9_reflexes_primitive_index_v,
                 &mut net.e9_reflexes_primitive_index_r,
                 &mut net.e9_reflexes_primitive_index_out,
                 &mut net.e9_reflexes_primitive_index_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E9_REFLEXES_PRIMITIVE_INDEX_COLS,
             &net.e9_reflexes_primitive_index_spk,
@@ -2149,20 +2068,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e10_reflexes_finger_middle_in[r] += net.lp0_x[31 + r];
         }
-        snnc_runtime::decode::encode(
-            E10_REFLEXES_FINGER_MIDDLE_ENC,
-            E10_REFLEXES_FINGER_MIDDLE_BIAS,
-            &net.e10_reflexes_finger_middle_in,
-            &mut net.e10_reflexes_finger_middle_j,
-        );
-        E10_REFLEXES_FINGER_MIDDLE_LIF
-            .step(
-                &net.e10_reflexes_finger_middle_j,
+        unsafe {
+            lif_step_encoded(
+                &E10_REFLEXES_FINGER_MIDDLE_LIF,
+                E10_REFLEXES_FINGER_MIDDLE_ENC,
+                E10_REFLEXES_FINGER_MIDDLE_BIAS,
+                &net.e10_reflexes_finger_middle_in,
                 &mut net.e10_reflexes_finger_middle_v,
                 &mut net.e10_reflexes_finger_middle_r,
                 &mut net.e10_reflexes_finger_middle_out,
                 &mut net.e10_reflexes_finger_middle_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E10_REFLEXES_FINGER_MIDDLE_COLS,
             &net.e10_reflexes_finger_middle_spk,
@@ -2184,20 +2101,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e11_reflexes_osc_middle_osc_in[r] += net.lp1_x[16 + r];
         }
-        snnc_runtime::decode::encode(
-            E11_REFLEXES_OSC_MIDDLE_OSC_ENC,
-            E11_REFLEXES_OSC_MIDDLE_OSC_BIAS,
-            &net.e11_reflexes_osc_middle_osc_in,
-            &mut net.e11_reflexes_osc_middle_osc_j,
-        );
-        E11_REFLEXES_OSC_MIDDLE_OSC_LIF
-            .step(
-                &net.e11_reflexes_osc_middle_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E11_REFLEXES_OSC_MIDDLE_OSC_LIF,
+                E11_REFLEXES_OSC_MIDDLE_OSC_ENC,
+                E11_REFLEXES_OSC_MIDDLE_OSC_BIAS,
+                &net.e11_reflexes_osc_middle_osc_in,
                 &mut net.e11_reflexes_osc_middle_osc_v,
                 &mut net.e11_reflexes_osc_middle_osc_r,
                 &mut net.e11_reflexes_osc_middle_osc_out,
                 &mut net.e11_reflexes_osc_middle_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E11_REFLEXES_OSC_MIDDLE_OSC_COLS,
             &net.e11_reflexes_osc_middle_osc_spk,
@@ -2219,20 +2134,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e12_reflexes_primitive_middle_in[r] += net.lp0_x[34 + r];
         }
-        snnc_runtime::decode::encode(
-            E12_REFLEXES_PRIMITIVE_MIDDLE_ENC,
-            E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS,
-            &net.e12_reflexes_primitive_middle_in,
-            &mut net.e12_reflexes_primitive_middle_j,
-        );
-        E12_REFLEXES_PRIMITIVE_MIDDLE_LIF
-            .step(
-                &net.e12_reflexes_primitive_middle_j,
+        unsafe {
+            lif_step_encoded(
+                &E12_REFLEXES_PRIMITIVE_MIDDLE_LIF,
+                E12_REFLEXES_PRIMITIVE_MIDDLE_ENC,
+                E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS,
+                &net.e12_reflexes_primitive_middle_in,
                 &mut net.e12_reflexes_primitive_middle_v,
                 &mut net.e12_reflexes_primitive_middle_r,
                 &mut net.e12_reflexes_primitive_middle_out,
                 &mut net.e12_reflexes_primitive_middle_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E12_REFLEXES_PRIMITIVE_MIDDLE_COLS,
             &net.e12_reflexes_primitive_middle_spk,
@@ -2251,20 +2164,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e13_reflexes_finger_ring_in[r] += net.lp0_x[35 + r];
         }
-        snnc_runtime::decode::encode(
-            E13_REFLEXES_FINGER_RING_ENC,
-            E13_REFLEXES_FINGER_RING_BIAS,
-            &net.e13_reflexes_finger_ring_in,
-            &mut net.e13_reflexes_finger_ring_j,
-        );
-        E13_REFLEXES_FINGER_RING_LIF
-            .step(
-                &net.e13_reflexes_finger_ring_j,
+        unsafe {
+            lif_step_encoded(
+                &E13_REFLEXES_FINGER_RING_LIF,
+                E13_REFLEXES_FINGER_RING_ENC,
+                E13_REFLEXES_FINGER_RING_BIAS,
+                &net.e13_reflexes_finger_ring_in,
                 &mut net.e13_reflexes_finger_ring_v,
                 &mut net.e13_reflexes_finger_ring_r,
                 &mut net.e13_reflexes_finger_ring_out,
                 &mut net.e13_reflexes_finger_ring_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E13_REFLEXES_FINGER_RING_COLS,
             &net.e13_reflexes_finger_ring_spk,
@@ -2286,20 +2197,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e14_reflexes_osc_ring_osc_in[r] += net.lp1_x[22 + r];
         }
-        snnc_runtime::decode::encode(
-            E14_REFLEXES_OSC_RING_OSC_ENC,
-            E14_REFLEXES_OSC_RING_OSC_BIAS,
-            &net.e14_reflexes_osc_ring_osc_in,
-            &mut net.e14_reflexes_osc_ring_osc_j,
-        );
-        E14_REFLEXES_OSC_RING_OSC_LIF
-            .step(
-                &net.e14_reflexes_osc_ring_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E14_REFLEXES_OSC_RING_OSC_LIF,
+                E14_REFLEXES_OSC_RING_OSC_ENC,
+                E14_REFLEXES_OSC_RING_OSC_BIAS,
+                &net.e14_reflexes_osc_ring_osc_in,
                 &mut net.e14_reflexes_osc_ring_osc_v,
                 &mut net.e14_reflexes_osc_ring_osc_r,
                 &mut net.e14_reflexes_osc_ring_osc_out,
                 &mut net.e14_reflexes_osc_ring_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E14_REFLEXES_OSC_RING_OSC_COLS,
             &net.e14_reflexes_osc_ring_osc_spk,
@@ -2321,20 +2230,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e15_reflexes_primitive_ring_in[r] += net.lp0_x[38 + r];
         }
-        snnc_runtime::decode::encode(
-            E15_REFLEXES_PRIMITIVE_RING_ENC,
-            E15_REFLEXES_PRIMITIVE_RING_BIAS,
-            &net.e15_reflexes_primitive_ring_in,
-            &mut net.e15_reflexes_primitive_ring_j,
-        );
-        E15_REFLEXES_PRIMITIVE_RING_LIF
-            .step(
-                &net.e15_reflexes_primitive_ring_j,
+        unsafe {
+            lif_step_encoded(
+                &E15_REFLEXES_PRIMITIVE_RING_LIF,
+                E15_REFLEXES_PRIMITIVE_RING_ENC,
+                E15_REFLEXES_PRIMITIVE_RING_BIAS,
+                &net.e15_reflexes_primitive_ring_in,
                 &mut net.e15_reflexes_primitive_ring_v,
                 &mut net.e15_reflexes_primitive_ring_r,
                 &mut net.e15_reflexes_primitive_ring_out,
                 &mut net.e15_reflexes_primitive_ring_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E15_REFLEXES_PRIMITIVE_RING_COLS,
             &net.e15_reflexes_primitive_ring_spk,
@@ -2350,20 +2257,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e16_reflexes_finger_pinky_in[r] += net.lp0_x[39 + r];
         }
-        snnc_runtime::decode::encode(
-            E16_REFLEXES_FINGER_PINKY_ENC,
-            E16_REFLEXES_FINGER_PINKY_BIAS,
-            &net.e16_reflexes_finger_pinky_in,
-            &mut net.e16_reflexes_finger_pinky_j,
-        );
-        E16_REFLEXES_FINGER_PINKY_LIF
-            .step(
-                &net.e16_reflexes_finger_pinky_j,
+        unsafe {
+            lif_step_encoded(
+                &E16_REFLEXES_FINGER_PINKY_LIF,
+                E16_REFLEXES_FINGER_PINKY_ENC,
+                E16_REFLEXES_FINGER_PINKY_BIAS,
+                &net.e16_reflexes_finger_pinky_in,
                 &mut net.e16_reflexes_finger_pinky_v,
                 &mut net.e16_reflexes_finger_pinky_r,
                 &mut net.e16_reflexes_finger_pinky_out,
                 &mut net.e16_reflexes_finger_pinky_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E16_REFLEXES_FINGER_PINKY_COLS,
             &net.e16_reflexes_finger_pinky_spk,
@@ -2385,20 +2290,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e17_reflexes_osc_pinky_osc_in[r] += net.lp1_x[28 + r];
         }
-        snnc_runtime::decode::encode(
-            E17_REFLEXES_OSC_PINKY_OSC_ENC,
-            E17_REFLEXES_OSC_PINKY_OSC_BIAS,
-            &net.e17_reflexes_osc_pinky_osc_in,
-            &mut net.e17_reflexes_osc_pinky_osc_j,
-        );
-        E17_REFLEXES_OSC_PINKY_OSC_LIF
-            .step(
-                &net.e17_reflexes_osc_pinky_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E17_REFLEXES_OSC_PINKY_OSC_LIF,
+                E17_REFLEXES_OSC_PINKY_OSC_ENC,
+                E17_REFLEXES_OSC_PINKY_OSC_BIAS,
+                &net.e17_reflexes_osc_pinky_osc_in,
                 &mut net.e17_reflexes_osc_pinky_osc_v,
                 &mut net.e17_reflexes_osc_pinky_osc_r,
                 &mut net.e17_reflexes_osc_pinky_osc_out,
                 &mut net.e17_reflexes_osc_pinky_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E17_REFLEXES_OSC_PINKY_OSC_COLS,
             &net.e17_reflexes_osc_pinky_osc_spk,
@@ -2420,20 +2323,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e18_reflexes_primitive_pinky_in[r] += net.lp0_x[42 + r];
         }
-        snnc_runtime::decode::encode(
-            E18_REFLEXES_PRIMITIVE_PINKY_ENC,
-            E18_REFLEXES_PRIMITIVE_PINKY_BIAS,
-            &net.e18_reflexes_primitive_pinky_in,
-            &mut net.e18_reflexes_primitive_pinky_j,
-        );
-        E18_REFLEXES_PRIMITIVE_PINKY_LIF
-            .step(
-                &net.e18_reflexes_primitive_pinky_j,
+        unsafe {
+            lif_step_encoded(
+                &E18_REFLEXES_PRIMITIVE_PINKY_LIF,
+                E18_REFLEXES_PRIMITIVE_PINKY_ENC,
+                E18_REFLEXES_PRIMITIVE_PINKY_BIAS,
+                &net.e18_reflexes_primitive_pinky_in,
                 &mut net.e18_reflexes_primitive_pinky_v,
                 &mut net.e18_reflexes_primitive_pinky_r,
                 &mut net.e18_reflexes_primitive_pinky_out,
                 &mut net.e18_reflexes_primitive_pinky_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E18_REFLEXES_PRIMITIVE_PINKY_COLS,
             &net.e18_reflexes_primitive_pinky_spk,

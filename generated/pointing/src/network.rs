@@ -2062,6 +2062,18 @@ impl Network {
     )
 )]
 fn step_body(net: &mut Network) {
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    unsafe fn lif_step<const N: usize>(
+        lif: &snnc_runtime::lif::Lif<F>,
+        j: &[F; N],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spk: &mut snnc_runtime::Spikes<N>,
+    ) {
+        lif.step(j, v, r, out, spk)
+    }
     net.steps += 1;
     let t = net.steps as f64 * DT;
     // target (node)
@@ -2242,8 +2254,9 @@ fn step_body(net: &mut Network) {
             net.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j[r]
                 += net.g4_x[r];
         }
-        P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF,
                 &net.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j,
                 &mut net
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v,
@@ -2254,6 +2267,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
             &net.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
@@ -2280,8 +2294,9 @@ fn step_body(net: &mut Network) {
             net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
                 += net.g7_x[r];
         }
-        P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF,
                 &net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j,
                 &mut net
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v,
@@ -2292,6 +2307,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
             &net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
@@ -2318,8 +2334,9 @@ fn step_body(net: &mut Network) {
             net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
                 += net.g10_x[r];
         }
-        P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF,
                 &net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j,
                 &mut net
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v,
@@ -2330,6 +2347,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
             &net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
@@ -2357,8 +2375,9 @@ fn step_body(net: &mut Network) {
             net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
                 += net.g13_x[r];
         }
-        P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF,
                 &net
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j,
                 &mut net
@@ -2370,6 +2389,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
             &net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
@@ -2397,8 +2417,9 @@ fn step_body(net: &mut Network) {
             net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
                 += net.g16_x[r];
         }
-        P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF,
                 &net
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j,
                 &mut net
@@ -2410,6 +2431,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_COLS,
             &net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
@@ -2496,8 +2518,9 @@ fn step_body(net: &mut Network) {
             net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j[r]
                 += net.g5_x[r];
         }
-        P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF,
                 &net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j,
                 &mut net
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v,
@@ -2508,6 +2531,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
             &net.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
@@ -2533,8 +2557,9 @@ fn step_body(net: &mut Network) {
             net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
                 += net.g8_x[r];
         }
-        P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF,
                 &net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j,
                 &mut net
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v,
@@ -2545,6 +2570,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
             &net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
@@ -2570,8 +2596,9 @@ fn step_body(net: &mut Network) {
             net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
                 += net.g11_x[r];
         }
-        P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF,
                 &net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j,
                 &mut net
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v,
@@ -2582,6 +2609,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
             &net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
@@ -2608,8 +2636,9 @@ fn step_body(net: &mut Network) {
             net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
                 += net.g14_x[r];
         }
-        P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF,
                 &net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j,
                 &mut net
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v,
@@ -2620,6 +2649,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
             &net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
@@ -2647,8 +2677,9 @@ fn step_body(net: &mut Network) {
             net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
                 += net.g17_x[r];
         }
-        P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF,
                 &net
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j,
                 &mut net
@@ -2660,6 +2691,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_COLS,
             &net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
@@ -2746,14 +2778,16 @@ fn step_body(net: &mut Network) {
             net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j[r]
                 += net.g6_x[r];
         }
-        P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_LIF,
                 &net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_out,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_COLS,
             &net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
@@ -2778,14 +2812,16 @@ fn step_body(net: &mut Network) {
             net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
                 += net.g9_x[r];
         }
-        P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_LIF,
                 &net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_out,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_COLS,
             &net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
@@ -2810,14 +2846,16 @@ fn step_body(net: &mut Network) {
             net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
                 += net.g12_x[r];
         }
-        P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_LIF,
                 &net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_v,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_out,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_COLS,
             &net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
@@ -2842,14 +2880,16 @@ fn step_body(net: &mut Network) {
             net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
                 += net.g15_x[r];
         }
-        P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_LIF,
                 &net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_v,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_out,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_COLS,
             &net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
@@ -2874,14 +2914,16 @@ fn step_body(net: &mut Network) {
             net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
                 += net.g18_x[r];
         }
-        P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF,
                 &net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_v,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_out,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_COLS,
             &net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
@@ -3014,14 +3056,16 @@ fn step_body(net: &mut Network) {
         for r in 0..400 {
             net.p0_motion_generation_grid_j[r] += net.g3_x[r];
         }
-        P0_MOTION_GENERATION_GRID_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P0_MOTION_GENERATION_GRID_LIF,
                 &net.p0_motion_generation_grid_j,
                 &mut net.p0_motion_generation_grid_v,
                 &mut net.p0_motion_generation_grid_r,
                 &mut net.p0_motion_generation_grid_out,
                 &mut net.p0_motion_generation_grid_spk,
             );
+        }
         net.g0_arr
             .deliver(
                 net.steps,
@@ -3191,14 +3235,16 @@ fn step_body(net: &mut Network) {
         for r in 0..20 {
             net.p1_motion_generation_inh_j[r] += net.g2_x[r];
         }
-        P1_MOTION_GENERATION_INH_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &P1_MOTION_GENERATION_INH_LIF,
                 &net.p1_motion_generation_inh_j,
                 &mut net.p1_motion_generation_inh_v,
                 &mut net.p1_motion_generation_inh_r,
                 &mut net.p1_motion_generation_inh_out,
                 &mut net.p1_motion_generation_inh_spk,
             );
+        }
         net.g3_arr
             .deliver(
                 net.steps,

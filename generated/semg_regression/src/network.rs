@@ -415,8 +415,6 @@ pub struct Network {
     n9_regression_softdtw_out: [F; 1],
     /// decoded input of synergy.rho (8 bytes)
     e0_synergy_rho_in: [F; 1],
-    /// input currents of synergy.rho (4000 bytes)
-    e0_synergy_rho_j: [F; 500],
     /// neuron outputs of synergy.rho (4000 bytes)
     e0_synergy_rho_out: [F; 500],
     /// voltages of synergy.rho (4000 bytes)
@@ -427,8 +425,6 @@ pub struct Network {
     e0_synergy_rho_spk: snnc_runtime::Spikes<500>,
     /// decoded input of synergy.closure[power] (16 bytes)
     e1_synergy_closure_power_in: [F; 2],
-    /// input currents of synergy.closure[power] (3200 bytes)
-    e1_synergy_closure_power_j: [F; 400],
     /// neuron outputs of synergy.closure[power] (3200 bytes)
     e1_synergy_closure_power_out: [F; 400],
     /// voltages of synergy.closure[power] (3200 bytes)
@@ -439,8 +435,6 @@ pub struct Network {
     e1_synergy_closure_power_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[tripod] (16 bytes)
     e2_synergy_closure_tripod_in: [F; 2],
-    /// input currents of synergy.closure[tripod] (3200 bytes)
-    e2_synergy_closure_tripod_j: [F; 400],
     /// neuron outputs of synergy.closure[tripod] (3200 bytes)
     e2_synergy_closure_tripod_out: [F; 400],
     /// voltages of synergy.closure[tripod] (3200 bytes)
@@ -451,8 +445,6 @@ pub struct Network {
     e2_synergy_closure_tripod_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[ulnar] (16 bytes)
     e3_synergy_closure_ulnar_in: [F; 2],
-    /// input currents of synergy.closure[ulnar] (3200 bytes)
-    e3_synergy_closure_ulnar_j: [F; 400],
     /// neuron outputs of synergy.closure[ulnar] (3200 bytes)
     e3_synergy_closure_ulnar_out: [F; 400],
     /// voltages of synergy.closure[ulnar] (3200 bytes)
@@ -539,25 +531,21 @@ impl Network {
             n9_regression_softdtw_in: [0.0; 1],
             n9_regression_softdtw_out: [0.0; 1],
             e0_synergy_rho_in: [0.0; 1],
-            e0_synergy_rho_j: [0.0; 500],
             e0_synergy_rho_out: [0.0; 500],
             e0_synergy_rho_v: *E0_SYNERGY_RHO_V0,
             e0_synergy_rho_r: [0.0; 500],
             e0_synergy_rho_spk: snnc_runtime::Spikes::new(),
             e1_synergy_closure_power_in: [0.0; 2],
-            e1_synergy_closure_power_j: [0.0; 400],
             e1_synergy_closure_power_out: [0.0; 400],
             e1_synergy_closure_power_v: *E1_SYNERGY_CLOSURE_POWER_V0,
             e1_synergy_closure_power_r: [0.0; 400],
             e1_synergy_closure_power_spk: snnc_runtime::Spikes::new(),
             e2_synergy_closure_tripod_in: [0.0; 2],
-            e2_synergy_closure_tripod_j: [0.0; 400],
             e2_synergy_closure_tripod_out: [0.0; 400],
             e2_synergy_closure_tripod_v: *E2_SYNERGY_CLOSURE_TRIPOD_V0,
             e2_synergy_closure_tripod_r: [0.0; 400],
             e2_synergy_closure_tripod_spk: snnc_runtime::Spikes::new(),
             e3_synergy_closure_ulnar_in: [0.0; 2],
-            e3_synergy_closure_ulnar_j: [0.0; 400],
             e3_synergy_closure_ulnar_out: [0.0; 400],
             e3_synergy_closure_ulnar_v: *E3_SYNERGY_CLOSURE_ULNAR_V0,
             e3_synergy_closure_ulnar_r: [0.0; 400],
@@ -635,25 +623,21 @@ impl Network {
         self.n9_regression_softdtw_in = [0.0; 1];
         self.n9_regression_softdtw_out = [0.0; 1];
         self.e0_synergy_rho_in = [0.0; 1];
-        self.e0_synergy_rho_j = [0.0; 500];
         self.e0_synergy_rho_out = [0.0; 500];
         self.e0_synergy_rho_v = *E0_SYNERGY_RHO_V0;
         self.e0_synergy_rho_r = [0.0; 500];
         self.e0_synergy_rho_spk = snnc_runtime::Spikes::new();
         self.e1_synergy_closure_power_in = [0.0; 2];
-        self.e1_synergy_closure_power_j = [0.0; 400];
         self.e1_synergy_closure_power_out = [0.0; 400];
         self.e1_synergy_closure_power_v = *E1_SYNERGY_CLOSURE_POWER_V0;
         self.e1_synergy_closure_power_r = [0.0; 400];
         self.e1_synergy_closure_power_spk = snnc_runtime::Spikes::new();
         self.e2_synergy_closure_tripod_in = [0.0; 2];
-        self.e2_synergy_closure_tripod_j = [0.0; 400];
         self.e2_synergy_closure_tripod_out = [0.0; 400];
         self.e2_synergy_closure_tripod_v = *E2_SYNERGY_CLOSURE_TRIPOD_V0;
         self.e2_synergy_closure_tripod_r = [0.0; 400];
         self.e2_synergy_closure_tripod_spk = snnc_runtime::Spikes::new();
         self.e3_synergy_closure_ulnar_in = [0.0; 2];
-        self.e3_synergy_closure_ulnar_j = [0.0; 400];
         self.e3_synergy_closure_ulnar_out = [0.0; 400];
         self.e3_synergy_closure_ulnar_v = *E3_SYNERGY_CLOSURE_ULNAR_V0;
         self.e3_synergy_closure_ulnar_r = [0.0; 400];
@@ -726,6 +710,21 @@ impl Network {
     )
 )]
 fn step_body(net: &mut Network) {
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+        lif: &snnc_runtime::lif::Lif<F>,
+        enc: &[[F; D]; N],
+        bias: &[F; N],
+        x: &[F; D],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spk: &mut snnc_runtime::Spikes<N>,
+    ) {
+        lif.step_encoded(enc, bias, x, v, r, out, spk)
+    }
     net.steps += 1;
     let t = net.steps as f64 * DT;
     // emg (node)
@@ -1203,20 +1202,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e0_synergy_rho_in[r] += net.lp0_x[r];
         }
-        snnc_runtime::decode::encode(
-            E0_SYNERGY_RHO_ENC,
-            E0_SYNERGY_RHO_BIAS,
-            &net.e0_synergy_rho_in,
-            &mut net.e0_synergy_rho_j,
-        );
-        E0_SYNERGY_RHO_LIF
-            .step(
-                &net.e0_synergy_rho_j,
+        unsafe {
+            lif_step_encoded(
+                &E0_SYNERGY_RHO_LIF,
+                E0_SYNERGY_RHO_ENC,
+                E0_SYNERGY_RHO_BIAS,
+                &net.e0_synergy_rho_in,
                 &mut net.e0_synergy_rho_v,
                 &mut net.e0_synergy_rho_r,
                 &mut net.e0_synergy_rho_out,
                 &mut net.e0_synergy_rho_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E0_SYNERGY_RHO_COLS,
             &net.e0_synergy_rho_spk,
@@ -1241,20 +1238,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e1_synergy_closure_power_in[r] += net.lp0_x[3 + r];
         }
-        snnc_runtime::decode::encode(
-            E1_SYNERGY_CLOSURE_POWER_ENC,
-            E1_SYNERGY_CLOSURE_POWER_BIAS,
-            &net.e1_synergy_closure_power_in,
-            &mut net.e1_synergy_closure_power_j,
-        );
-        E1_SYNERGY_CLOSURE_POWER_LIF
-            .step(
-                &net.e1_synergy_closure_power_j,
+        unsafe {
+            lif_step_encoded(
+                &E1_SYNERGY_CLOSURE_POWER_LIF,
+                E1_SYNERGY_CLOSURE_POWER_ENC,
+                E1_SYNERGY_CLOSURE_POWER_BIAS,
+                &net.e1_synergy_closure_power_in,
                 &mut net.e1_synergy_closure_power_v,
                 &mut net.e1_synergy_closure_power_r,
                 &mut net.e1_synergy_closure_power_out,
                 &mut net.e1_synergy_closure_power_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E1_SYNERGY_CLOSURE_POWER_COLS,
             &net.e1_synergy_closure_power_spk,
@@ -1315,20 +1310,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e2_synergy_closure_tripod_in[r] += net.lp0_x[7 + r];
         }
-        snnc_runtime::decode::encode(
-            E2_SYNERGY_CLOSURE_TRIPOD_ENC,
-            E2_SYNERGY_CLOSURE_TRIPOD_BIAS,
-            &net.e2_synergy_closure_tripod_in,
-            &mut net.e2_synergy_closure_tripod_j,
-        );
-        E2_SYNERGY_CLOSURE_TRIPOD_LIF
-            .step(
-                &net.e2_synergy_closure_tripod_j,
+        unsafe {
+            lif_step_encoded(
+                &E2_SYNERGY_CLOSURE_TRIPOD_LIF,
+                E2_SYNERGY_CLOSURE_TRIPOD_ENC,
+                E2_SYNERGY_CLOSURE_TRIPOD_BIAS,
+                &net.e2_synergy_closure_tripod_in,
                 &mut net.e2_synergy_closure_tripod_v,
                 &mut net.e2_synergy_closure_tripod_r,
                 &mut net.e2_synergy_closure_tripod_out,
                 &mut net.e2_synergy_closure_tripod_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E2_SYNERGY_CLOSURE_TRIPOD_COLS,
             &net.e2_synergy_closure_tripod_spk,
@@ -1389,20 +1382,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e3_synergy_closure_ulnar_in[r] += net.lp0_x[11 + r];
         }
-        snnc_runtime::decode::encode(
-            E3_SYNERGY_CLOSURE_ULNAR_ENC,
-            E3_SYNERGY_CLOSURE_ULNAR_BIAS,
-            &net.e3_synergy_closure_ulnar_in,
-            &mut net.e3_synergy_closure_ulnar_j,
-        );
-        E3_SYNERGY_CLOSURE_ULNAR_LIF
-            .step(
-                &net.e3_synergy_closure_ulnar_j,
+        unsafe {
+            lif_step_encoded(
+                &E3_SYNERGY_CLOSURE_ULNAR_LIF,
+                E3_SYNERGY_CLOSURE_ULNAR_ENC,
+                E3_SYNERGY_CLOSURE_ULNAR_BIAS,
+                &net.e3_synergy_closure_ulnar_in,
                 &mut net.e3_synergy_closure_ulnar_v,
                 &mut net.e3_synergy_closure_ulnar_r,
                 &mut net.e3_synergy_closure_ulnar_out,
                 &mut net.e3_synergy_closure_ulnar_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E3_SYNERGY_CLOSURE_ULNAR_COLS,
             &net.e3_synergy_closure_ulnar_spk,

@@ -3424,8 +3424,6 @@ pub struct Network {
     n147_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
@@ -3436,8 +3434,6 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
-    /// input currents of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_j: [F; 200],
     /// neuron outputs of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_out: [F; 200],
     /// voltages of primitives.hand[cylinder].state (1600 bytes)
@@ -3448,8 +3444,6 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
@@ -3460,8 +3454,6 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
-    /// input currents of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_j: [F; 200],
     /// neuron outputs of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_out: [F; 200],
     /// voltages of primitives.hand[pinch].state (1600 bytes)
@@ -3472,8 +3464,6 @@ pub struct Network {
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
@@ -3484,8 +3474,6 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
-    /// input currents of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_j: [F; 200],
     /// neuron outputs of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_out: [F; 200],
     /// voltages of primitives.hand[sphere].state (1600 bytes)
@@ -3496,8 +3484,6 @@ pub struct Network {
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
@@ -3508,8 +3494,6 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
-    /// input currents of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_j: [F; 200],
     /// neuron outputs of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_out: [F; 200],
     /// voltages of primitives.hand[rest].state (1600 bytes)
@@ -3532,8 +3516,6 @@ pub struct Network {
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
-    /// input currents of primitives.finger[thumb].act (1600 bytes)
-    e9_primitives_finger_thumb_act_j: [F; 200],
     /// neuron outputs of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_out: [F; 200],
     /// voltages of primitives.finger[thumb].act (1600 bytes)
@@ -3556,8 +3538,6 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
-    /// input currents of primitives.finger[thumb_opposition].act (1600 bytes)
-    e11_primitives_finger_thumb_opposition_act_j: [F; 200],
     /// neuron outputs of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_out: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].act (1600 bytes)
@@ -3580,8 +3560,6 @@ pub struct Network {
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
-    /// input currents of primitives.finger[index].act (1600 bytes)
-    e13_primitives_finger_index_act_j: [F; 200],
     /// neuron outputs of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_out: [F; 200],
     /// voltages of primitives.finger[index].act (1600 bytes)
@@ -3604,8 +3582,6 @@ pub struct Network {
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
-    /// input currents of primitives.finger[middle].act (1600 bytes)
-    e15_primitives_finger_middle_act_j: [F; 200],
     /// neuron outputs of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_out: [F; 200],
     /// voltages of primitives.finger[middle].act (1600 bytes)
@@ -3628,8 +3604,6 @@ pub struct Network {
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
-    /// input currents of primitives.finger[ring].act (1600 bytes)
-    e17_primitives_finger_ring_act_j: [F; 200],
     /// neuron outputs of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_out: [F; 200],
     /// voltages of primitives.finger[ring].act (1600 bytes)
@@ -3652,8 +3626,6 @@ pub struct Network {
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
-    /// input currents of primitives.finger[pinky].act (1600 bytes)
-    e19_primitives_finger_pinky_act_j: [F; 200],
     /// neuron outputs of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_out: [F; 200],
     /// voltages of primitives.finger[pinky].act (1600 bytes)
@@ -3676,8 +3648,6 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
-    /// input currents of primitives.finger[finger_spread].act (1600 bytes)
-    e21_primitives_finger_finger_spread_act_j: [F; 200],
     /// neuron outputs of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_out: [F; 200],
     /// voltages of primitives.finger[finger_spread].act (1600 bytes)
@@ -3688,8 +3658,6 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
-    /// input currents of reflexes.opening (2800 bytes)
-    e22_reflexes_opening_j: [F; 350],
     /// neuron outputs of reflexes.opening (2800 bytes)
     e22_reflexes_opening_out: [F; 350],
     /// voltages of reflexes.opening (2800 bytes)
@@ -3700,8 +3668,6 @@ pub struct Network {
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
@@ -3724,8 +3690,6 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
-    e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
@@ -3800,8 +3764,6 @@ pub struct Network {
     e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e31_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
@@ -3828,8 +3790,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
     e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e33_reflexes_contact_right_hand_index_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
@@ -3912,8 +3872,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e39_reflexes_contact_right_hand_index_finger_proximal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
@@ -3940,8 +3898,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
     e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e41_reflexes_contact_right_hand_index_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
@@ -4024,8 +3980,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
@@ -4052,8 +4006,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
     e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
@@ -4136,8 +4088,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e55_reflexes_contact_right_hand_middle_finger_distal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
@@ -4164,8 +4114,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
     e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e57_reflexes_contact_right_hand_middle_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
@@ -4677,49 +4625,41 @@ impl Network {
             n147_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
             n147_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
-            e0_primitives_hand_cylinder_osc_osc_j: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_out: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
             e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
             e1_primitives_hand_cylinder_state_in: [0.0; 2],
-            e1_primitives_hand_cylinder_state_j: [0.0; 200],
             e1_primitives_hand_cylinder_state_out: [0.0; 200],
             e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
             e1_primitives_hand_cylinder_state_r: [0.0; 200],
             e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
-            e2_primitives_hand_pinch_osc_osc_j: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_out: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
             e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
             e3_primitives_hand_pinch_state_in: [0.0; 2],
-            e3_primitives_hand_pinch_state_j: [0.0; 200],
             e3_primitives_hand_pinch_state_out: [0.0; 200],
             e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
             e3_primitives_hand_pinch_state_r: [0.0; 200],
             e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
-            e4_primitives_hand_sphere_osc_osc_j: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_out: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
             e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
             e5_primitives_hand_sphere_state_in: [0.0; 2],
-            e5_primitives_hand_sphere_state_j: [0.0; 200],
             e5_primitives_hand_sphere_state_out: [0.0; 200],
             e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
             e5_primitives_hand_sphere_state_r: [0.0; 200],
             e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
-            e6_primitives_hand_rest_osc_osc_j: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_out: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
             e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
             e7_primitives_hand_rest_state_in: [0.0; 2],
-            e7_primitives_hand_rest_state_j: [0.0; 200],
             e7_primitives_hand_rest_state_out: [0.0; 200],
             e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
             e7_primitives_hand_rest_state_r: [0.0; 200],
@@ -4731,7 +4671,6 @@ impl Network {
             e8_primitives_finger_thumb_error_r: [0.0; 200],
             e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
             e9_primitives_finger_thumb_act_in: [0.0; 1],
-            e9_primitives_finger_thumb_act_j: [0.0; 200],
             e9_primitives_finger_thumb_act_out: [0.0; 200],
             e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
             e9_primitives_finger_thumb_act_r: [0.0; 200],
@@ -4743,7 +4682,6 @@ impl Network {
             e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
             e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
-            e11_primitives_finger_thumb_opposition_act_j: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_out: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
             e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
@@ -4755,7 +4693,6 @@ impl Network {
             e12_primitives_finger_index_error_r: [0.0; 200],
             e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
             e13_primitives_finger_index_act_in: [0.0; 1],
-            e13_primitives_finger_index_act_j: [0.0; 200],
             e13_primitives_finger_index_act_out: [0.0; 200],
             e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
             e13_primitives_finger_index_act_r: [0.0; 200],
@@ -4767,7 +4704,6 @@ impl Network {
             e14_primitives_finger_middle_error_r: [0.0; 200],
             e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
             e15_primitives_finger_middle_act_in: [0.0; 1],
-            e15_primitives_finger_middle_act_j: [0.0; 200],
             e15_primitives_finger_middle_act_out: [0.0; 200],
             e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
             e15_primitives_finger_middle_act_r: [0.0; 200],
@@ -4779,7 +4715,6 @@ impl Network {
             e16_primitives_finger_ring_error_r: [0.0; 200],
             e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
             e17_primitives_finger_ring_act_in: [0.0; 1],
-            e17_primitives_finger_ring_act_j: [0.0; 200],
             e17_primitives_finger_ring_act_out: [0.0; 200],
             e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
             e17_primitives_finger_ring_act_r: [0.0; 200],
@@ -4791,7 +4726,6 @@ impl Network {
             e18_primitives_finger_pinky_error_r: [0.0; 200],
             e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
             e19_primitives_finger_pinky_act_in: [0.0; 1],
-            e19_primitives_finger_pinky_act_j: [0.0; 200],
             e19_primitives_finger_pinky_act_out: [0.0; 200],
             e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
             e19_primitives_finger_pinky_act_r: [0.0; 200],
@@ -4803,19 +4737,16 @@ impl Network {
             e20_primitives_finger_finger_spread_error_r: [0.0; 200],
             e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
             e21_primitives_finger_finger_spread_act_in: [0.0; 1],
-            e21_primitives_finger_finger_spread_act_j: [0.0; 200],
             e21_primitives_finger_finger_spread_act_out: [0.0; 200],
             e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
             e21_primitives_finger_finger_spread_act_r: [0.0; 200],
             e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
             e22_reflexes_opening_in: [0.0; 1],
-            e22_reflexes_opening_j: [0.0; 350],
             e22_reflexes_opening_out: [0.0; 350],
             e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
             e22_reflexes_opening_r: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
             e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
@@ -4827,7 +4758,6 @@ impl Network {
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
             e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
-            e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
@@ -4863,7 +4793,6 @@ impl Network {
             e30_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
             e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
             e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e31_reflexes_contact_right_hand_index_finger_distal_motion_j: [0.0; 400],
             e31_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 400],
             e31_reflexes_contact_right_hand_index_finger_distal_motion_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
             e31_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
@@ -4875,7 +4804,6 @@ impl Network {
             e32_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
             e32_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_j: [0.0; 100],
             e33_reflexes_contact_right_hand_index_finger_distal_speed_out: [0.0; 100],
             e33_reflexes_contact_right_hand_index_finger_distal_speed_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
             e33_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
@@ -4911,7 +4839,6 @@ impl Network {
             e38_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
             e38_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e39_reflexes_contact_right_hand_index_finger_proximal_motion_j: [0.0; 400],
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 400],
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
@@ -4923,7 +4850,6 @@ impl Network {
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_j: [0.0; 100],
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_out: [0.0; 100],
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
@@ -4959,7 +4885,6 @@ impl Network {
             e46_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
             e46_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [0.0; 400],
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 400],
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
@@ -4971,7 +4896,6 @@ impl Network {
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [0.0; 100],
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [0.0; 100],
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
@@ -5007,7 +4931,6 @@ impl Network {
             e54_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
             e54_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e55_reflexes_contact_right_hand_middle_finger_distal_motion_j: [0.0; 400],
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 400],
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
@@ -5019,7 +4942,6 @@ impl Network {
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_j: [0.0; 100],
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_out: [0.0; 100],
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
@@ -5468,49 +5390,41 @@ impl Network {
         self.n147_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
         self.n147_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
-        self.e0_primitives_hand_cylinder_osc_osc_j = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_out = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
         self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
-        self.e1_primitives_hand_cylinder_state_j = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_out = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
         self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
-        self.e2_primitives_hand_pinch_osc_osc_j = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_out = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
         self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e3_primitives_hand_pinch_state_in = [0.0; 2];
-        self.e3_primitives_hand_pinch_state_j = [0.0; 200];
         self.e3_primitives_hand_pinch_state_out = [0.0; 200];
         self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
         self.e3_primitives_hand_pinch_state_r = [0.0; 200];
         self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
-        self.e4_primitives_hand_sphere_osc_osc_j = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_out = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
         self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e5_primitives_hand_sphere_state_in = [0.0; 2];
-        self.e5_primitives_hand_sphere_state_j = [0.0; 200];
         self.e5_primitives_hand_sphere_state_out = [0.0; 200];
         self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
         self.e5_primitives_hand_sphere_state_r = [0.0; 200];
         self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
-        self.e6_primitives_hand_rest_osc_osc_j = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_out = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
         self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e7_primitives_hand_rest_state_in = [0.0; 2];
-        self.e7_primitives_hand_rest_state_j = [0.0; 200];
         self.e7_primitives_hand_rest_state_out = [0.0; 200];
         self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
         self.e7_primitives_hand_rest_state_r = [0.0; 200];
@@ -5522,7 +5436,6 @@ impl Network {
         self.e8_primitives_finger_thumb_error_r = [0.0; 200];
         self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
         self.e9_primitives_finger_thumb_act_in = [0.0; 1];
-        self.e9_primitives_finger_thumb_act_j = [0.0; 200];
         self.e9_primitives_finger_thumb_act_out = [0.0; 200];
         self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
         self.e9_primitives_finger_thumb_act_r = [0.0; 200];
@@ -5534,7 +5447,6 @@ impl Network {
         self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
         self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
-        self.e11_primitives_finger_thumb_opposition_act_j = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_out = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
         self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
@@ -5546,7 +5458,6 @@ impl Network {
         self.e12_primitives_finger_index_error_r = [0.0; 200];
         self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
         self.e13_primitives_finger_index_act_in = [0.0; 1];
-        self.e13_primitives_finger_index_act_j = [0.0; 200];
         self.e13_primitives_finger_index_act_out = [0.0; 200];
         self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
         self.e13_primitives_finger_index_act_r = [0.0; 200];
@@ -5558,7 +5469,6 @@ impl Network {
         self.e14_primitives_finger_middle_error_r = [0.0; 200];
         self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
         self.e15_primitives_finger_middle_act_in = [0.0; 1];
-        self.e15_primitives_finger_middle_act_j = [0.0; 200];
         self.e15_primitives_finger_middle_act_out = [0.0; 200];
         self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
         self.e15_primitives_finger_middle_act_r = [0.0; 200];
@@ -5570,7 +5480,6 @@ impl Network {
         self.e16_primitives_finger_ring_error_r = [0.0; 200];
         self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
         self.e17_primitives_finger_ring_act_in = [0.0; 1];
-        self.e17_primitives_finger_ring_act_j = [0.0; 200];
         self.e17_primitives_finger_ring_act_out = [0.0; 200];
         self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
         self.e17_primitives_finger_ring_act_r = [0.0; 200];
@@ -5582,7 +5491,6 @@ impl Network {
         self.e18_primitives_finger_pinky_error_r = [0.0; 200];
         self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
         self.e19_primitives_finger_pinky_act_in = [0.0; 1];
-        self.e19_primitives_finger_pinky_act_j = [0.0; 200];
         self.e19_primitives_finger_pinky_act_out = [0.0; 200];
         self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
         self.e19_primitives_finger_pinky_act_r = [0.0; 200];
@@ -5594,19 +5502,16 @@ impl Network {
         self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
         self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
-        self.e21_primitives_finger_finger_spread_act_j = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_out = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
         self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
         self.e22_reflexes_opening_in = [0.0; 1];
-        self.e22_reflexes_opening_j = [0.0; 350];
         self.e22_reflexes_opening_out = [0.0; 350];
         self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
         self.e22_reflexes_opening_r = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
@@ -5618,7 +5523,6 @@ impl Network {
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
-        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_j = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_out = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
@@ -5654,7 +5558,6 @@ impl Network {
         self.e30_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
         self.e30_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_j = [0.0; 400];
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 400];
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
@@ -5666,7 +5569,6 @@ impl Network {
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_j = [0.0; 100];
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_out = [0.0; 100];
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
@@ -5702,7 +5604,6 @@ impl Network {
         self.e38_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
         self.e38_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_j = [0.0; 400];
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 400];
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
@@ -5714,7 +5615,6 @@ impl Network {
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_j = [0.0; 100];
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_out = [0.0; 100];
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
@@ -5750,7 +5650,6 @@ impl Network {
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j = [0.0; 400];
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 400];
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
@@ -5762,7 +5661,6 @@ impl Network {
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j = [0.0; 100];
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out = [0.0; 100];
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
@@ -5798,7 +5696,6 @@ impl Network {
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_j = [0.0; 400];
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 400];
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
@@ -5810,7 +5707,6 @@ impl Network {
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_j = [0.0; 100];
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_out = [0.0; 100];
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
@@ -5973,6 +5869,33 @@ impl Network {
     )
 )]
 fn step_body(net: &mut Network) {
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    unsafe fn lif_step<const N: usize>(
+        lif: &snnc_runtime::lif::Lif<F>,
+        j: &[F; N],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spk: &mut snnc_runtime::Spikes<N>,
+    ) {
+        lif.step(j, v, r, out, spk)
+    }
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+        lif: &snnc_runtime::lif::Lif<F>,
+        enc: &[[F; D]; N],
+        bias: &[F; N],
+        x: &[F; D],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spk: &mut snnc_runtime::Spikes<N>,
+    ) {
+        lif.step_encoded(enc, bias, x, v, r, out, spk)
+    }
     net.steps += 1;
     let t = net.steps as f64 * DT;
     // activate (node)
@@ -9345,20 +9268,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[4 + r];
         }
-        snnc_runtime::decode::encode(
-            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
-            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
-            &net.e0_primitives_hand_cylinder_osc_osc_in,
-            &mut net.e0_primitives_hand_cylinder_osc_osc_j,
-        );
-        E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF
-            .step(
-                &net.e0_primitives_hand_cylinder_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF,
+                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
+                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
+                &net.e0_primitives_hand_cylinder_osc_osc_in,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_v,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_r,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_out,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS,
             &net.e0_primitives_hand_cylinder_osc_osc_spk,
@@ -9389,20 +9310,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[6 + r];
         }
-        snnc_runtime::decode::encode(
-            E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
-            E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
-            &net.e1_primitives_hand_cylinder_state_in,
-            &mut net.e1_primitives_hand_cylinder_state_j,
-        );
-        E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF
-            .step(
-                &net.e1_primitives_hand_cylinder_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF,
+                E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
+                E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
+                &net.e1_primitives_hand_cylinder_state_in,
                 &mut net.e1_primitives_hand_cylinder_state_v,
                 &mut net.e1_primitives_hand_cylinder_state_r,
                 &mut net.e1_primitives_hand_cylinder_state_out,
                 &mut net.e1_primitives_hand_cylinder_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS,
             &net.e1_primitives_hand_cylinder_state_spk,
@@ -9442,20 +9361,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[10 + r];
         }
-        snnc_runtime::decode::encode(
-            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
-            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
-            &net.e2_primitives_hand_pinch_osc_osc_in,
-            &mut net.e2_primitives_hand_pinch_osc_osc_j,
-        );
-        E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF
-            .step(
-                &net.e2_primitives_hand_pinch_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF,
+                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
+                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
+                &net.e2_primitives_hand_pinch_osc_osc_in,
                 &mut net.e2_primitives_hand_pinch_osc_osc_v,
                 &mut net.e2_primitives_hand_pinch_osc_osc_r,
                 &mut net.e2_primitives_hand_pinch_osc_osc_out,
                 &mut net.e2_primitives_hand_pinch_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS,
             &net.e2_primitives_hand_pinch_osc_osc_spk,
@@ -9486,20 +9403,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[16 + r];
         }
-        snnc_runtime::decode::encode(
-            E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
-            E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
-            &net.e3_primitives_hand_pinch_state_in,
-            &mut net.e3_primitives_hand_pinch_state_j,
-        );
-        E3_PRIMITIVES_HAND_PINCH_STATE_LIF
-            .step(
-                &net.e3_primitives_hand_pinch_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E3_PRIMITIVES_HAND_PINCH_STATE_LIF,
+                E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
+                E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
+                &net.e3_primitives_hand_pinch_state_in,
                 &mut net.e3_primitives_hand_pinch_state_v,
                 &mut net.e3_primitives_hand_pinch_state_r,
                 &mut net.e3_primitives_hand_pinch_state_out,
                 &mut net.e3_primitives_hand_pinch_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E3_PRIMITIVES_HAND_PINCH_STATE_COLS,
             &net.e3_primitives_hand_pinch_state_spk,
@@ -9539,20 +9454,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[16 + r];
         }
-        snnc_runtime::decode::encode(
-            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
-            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
-            &net.e4_primitives_hand_sphere_osc_osc_in,
-            &mut net.e4_primitives_hand_sphere_osc_osc_j,
-        );
-        E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF
-            .step(
-                &net.e4_primitives_hand_sphere_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF,
+                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
+                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
+                &net.e4_primitives_hand_sphere_osc_osc_in,
                 &mut net.e4_primitives_hand_sphere_osc_osc_v,
                 &mut net.e4_primitives_hand_sphere_osc_osc_r,
                 &mut net.e4_primitives_hand_sphere_osc_osc_out,
                 &mut net.e4_primitives_hand_sphere_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS,
             &net.e4_primitives_hand_sphere_osc_osc_spk,
@@ -9583,20 +9496,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[26 + r];
         }
-        snnc_runtime::decode::encode(
-            E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
-            E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
-            &net.e5_primitives_hand_sphere_state_in,
-            &mut net.e5_primitives_hand_sphere_state_j,
-        );
-        E5_PRIMITIVES_HAND_SPHERE_STATE_LIF
-            .step(
-                &net.e5_primitives_hand_sphere_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E5_PRIMITIVES_HAND_SPHERE_STATE_LIF,
+                E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
+                E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
+                &net.e5_primitives_hand_sphere_state_in,
                 &mut net.e5_primitives_hand_sphere_state_v,
                 &mut net.e5_primitives_hand_sphere_state_r,
                 &mut net.e5_primitives_hand_sphere_state_out,
                 &mut net.e5_primitives_hand_sphere_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E5_PRIMITIVES_HAND_SPHERE_STATE_COLS,
             &net.e5_primitives_hand_sphere_state_spk,
@@ -9636,20 +9547,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[22 + r];
         }
-        snnc_runtime::decode::encode(
-            E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
-            E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
-            &net.e6_primitives_hand_rest_osc_osc_in,
-            &mut net.e6_primitives_hand_rest_osc_osc_j,
-        );
-        E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF
-            .step(
-                &net.e6_primitives_hand_rest_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF,
+                E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
+                E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
+                &net.e6_primitives_hand_rest_osc_osc_in,
                 &mut net.e6_primitives_hand_rest_osc_osc_v,
                 &mut net.e6_primitives_hand_rest_osc_osc_r,
                 &mut net.e6_primitives_hand_rest_osc_osc_out,
                 &mut net.e6_primitives_hand_rest_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS,
             &net.e6_primitives_hand_rest_osc_osc_spk,
@@ -9680,20 +9589,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[36 + r];
         }
-        snnc_runtime::decode::encode(
-            E7_PRIMITIVES_HAND_REST_STATE_ENC,
-            E7_PRIMITIVES_HAND_REST_STATE_BIAS,
-            &net.e7_primitives_hand_rest_state_in,
-            &mut net.e7_primitives_hand_rest_state_j,
-        );
-        E7_PRIMITIVES_HAND_REST_STATE_LIF
-            .step(
-                &net.e7_primitives_hand_rest_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E7_PRIMITIVES_HAND_REST_STATE_LIF,
+                E7_PRIMITIVES_HAND_REST_STATE_ENC,
+                E7_PRIMITIVES_HAND_REST_STATE_BIAS,
+                &net.e7_primitives_hand_rest_state_in,
                 &mut net.e7_primitives_hand_rest_state_v,
                 &mut net.e7_primitives_hand_rest_state_r,
                 &mut net.e7_primitives_hand_rest_state_out,
                 &mut net.e7_primitives_hand_rest_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E7_PRIMITIVES_HAND_REST_STATE_COLS,
             &net.e7_primitives_hand_rest_state_spk,
@@ -9746,14 +9653,16 @@ fn step_body(net: &mut Network) {
                     += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * s;
             }
         }
-        E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF,
                 &net.e8_primitives_finger_thumb_error_j,
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
                 &mut net.e8_primitives_finger_thumb_error_out,
                 &mut net.e8_primitives_finger_thumb_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS,
             &net.e8_primitives_finger_thumb_error_spk,
@@ -9772,20 +9681,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[25 + r];
         }
-        snnc_runtime::decode::encode(
-            E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
-            E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
-            &net.e9_primitives_finger_thumb_act_in,
-            &mut net.e9_primitives_finger_thumb_act_j,
-        );
-        E9_PRIMITIVES_FINGER_THUMB_ACT_LIF
-            .step(
-                &net.e9_primitives_finger_thumb_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E9_PRIMITIVES_FINGER_THUMB_ACT_LIF,
+                E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
+                E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
+                &net.e9_primitives_finger_thumb_act_in,
                 &mut net.e9_primitives_finger_thumb_act_v,
                 &mut net.e9_primitives_finger_thumb_act_r,
                 &mut net.e9_primitives_finger_thumb_act_out,
                 &mut net.e9_primitives_finger_thumb_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E9_PRIMITIVES_FINGER_THUMB_ACT_COLS,
             &net.e9_primitives_finger_thumb_act_spk,
@@ -9826,14 +9733,16 @@ fn step_body(net: &mut Network) {
                     += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r] * s;
             }
         }
-        E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF,
                 &net.e10_primitives_finger_thumb_opposition_error_j,
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
                 &mut net.e10_primitives_finger_thumb_opposition_error_out,
                 &mut net.e10_primitives_finger_thumb_opposition_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS,
             &net.e10_primitives_finger_thumb_opposition_error_spk,
@@ -9852,20 +9761,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[27 + r];
         }
-        snnc_runtime::decode::encode(
-            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
-            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
-            &net.e11_primitives_finger_thumb_opposition_act_in,
-            &mut net.e11_primitives_finger_thumb_opposition_act_j,
-        );
-        E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF
-            .step(
-                &net.e11_primitives_finger_thumb_opposition_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF,
+                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
+                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
+                &net.e11_primitives_finger_thumb_opposition_act_in,
                 &mut net.e11_primitives_finger_thumb_opposition_act_v,
                 &mut net.e11_primitives_finger_thumb_opposition_act_r,
                 &mut net.e11_primitives_finger_thumb_opposition_act_out,
                 &mut net.e11_primitives_finger_thumb_opposition_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS,
             &net.e11_primitives_finger_thumb_opposition_act_spk,
@@ -9907,14 +9814,16 @@ fn step_body(net: &mut Network) {
                     += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * s;
             }
         }
-        E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF,
                 &net.e12_primitives_finger_index_error_j,
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
                 &mut net.e12_primitives_finger_index_error_out,
                 &mut net.e12_primitives_finger_index_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS,
             &net.e12_primitives_finger_index_error_spk,
@@ -9933,20 +9842,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e13_primitives_finger_index_act_in[r] += net.lp0_x[29 + r];
         }
-        snnc_runtime::decode::encode(
-            E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
-            E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
-            &net.e13_primitives_finger_index_act_in,
-            &mut net.e13_primitives_finger_index_act_j,
-        );
-        E13_PRIMITIVES_FINGER_INDEX_ACT_LIF
-            .step(
-                &net.e13_primitives_finger_index_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E13_PRIMITIVES_FINGER_INDEX_ACT_LIF,
+                E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
+                E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
+                &net.e13_primitives_finger_index_act_in,
                 &mut net.e13_primitives_finger_index_act_v,
                 &mut net.e13_primitives_finger_index_act_r,
                 &mut net.e13_primitives_finger_index_act_out,
                 &mut net.e13_primitives_finger_index_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E13_PRIMITIVES_FINGER_INDEX_ACT_COLS,
             &net.e13_primitives_finger_index_act_spk,
@@ -9990,14 +9897,16 @@ fn step_body(net: &mut Network) {
                     += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * s;
             }
         }
-        E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF,
                 &net.e14_primitives_finger_middle_error_j,
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
                 &mut net.e14_primitives_finger_middle_error_out,
                 &mut net.e14_primitives_finger_middle_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS,
             &net.e14_primitives_finger_middle_error_spk,
@@ -10016,20 +9925,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[31 + r];
         }
-        snnc_runtime::decode::encode(
-            E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
-            E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
-            &net.e15_primitives_finger_middle_act_in,
-            &mut net.e15_primitives_finger_middle_act_j,
-        );
-        E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF
-            .step(
-                &net.e15_primitives_finger_middle_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF,
+                E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
+                E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
+                &net.e15_primitives_finger_middle_act_in,
                 &mut net.e15_primitives_finger_middle_act_v,
                 &mut net.e15_primitives_finger_middle_act_r,
                 &mut net.e15_primitives_finger_middle_act_out,
                 &mut net.e15_primitives_finger_middle_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS,
             &net.e15_primitives_finger_middle_act_spk,
@@ -10073,14 +9980,16 @@ fn step_body(net: &mut Network) {
                     += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * s;
             }
         }
-        E16_PRIMITIVES_FINGER_RING_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E16_PRIMITIVES_FINGER_RING_ERROR_LIF,
                 &net.e16_primitives_finger_ring_error_j,
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
                 &mut net.e16_primitives_finger_ring_error_out,
                 &mut net.e16_primitives_finger_ring_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E16_PRIMITIVES_FINGER_RING_ERROR_COLS,
             &net.e16_primitives_finger_ring_error_spk,
@@ -10099,20 +10008,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[33 + r];
         }
-        snnc_runtime::decode::encode(
-            E17_PRIMITIVES_FINGER_RING_ACT_ENC,
-            E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
-            &net.e17_primitives_finger_ring_act_in,
-            &mut net.e17_primitives_finger_ring_act_j,
-        );
-        E17_PRIMITIVES_FINGER_RING_ACT_LIF
-            .step(
-                &net.e17_primitives_finger_ring_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E17_PRIMITIVES_FINGER_RING_ACT_LIF,
+                E17_PRIMITIVES_FINGER_RING_ACT_ENC,
+                E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
+                &net.e17_primitives_finger_ring_act_in,
                 &mut net.e17_primitives_finger_ring_act_v,
                 &mut net.e17_primitives_finger_ring_act_r,
                 &mut net.e17_primitives_finger_ring_act_out,
                 &mut net.e17_primitives_finger_ring_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E17_PRIMITIVES_FINGER_RING_ACT_COLS,
             &net.e17_primitives_finger_ring_act_spk,
@@ -10153,14 +10060,16 @@ fn step_body(net: &mut Network) {
                     += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * s;
             }
         }
-        E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF,
                 &net.e18_primitives_finger_pinky_error_j,
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
                 &mut net.e18_primitives_finger_pinky_error_out,
                 &mut net.e18_primitives_finger_pinky_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS,
             &net.e18_primitives_finger_pinky_error_spk,
@@ -10179,20 +10088,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[35 + r];
         }
-        snnc_runtime::decode::encode(
-            E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
-            E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
-            &net.e19_primitives_finger_pinky_act_in,
-            &mut net.e19_primitives_finger_pinky_act_j,
-        );
-        E19_PRIMITIVES_FINGER_PINKY_ACT_LIF
-            .step(
-                &net.e19_primitives_finger_pinky_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E19_PRIMITIVES_FINGER_PINKY_ACT_LIF,
+                E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
+                E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
+                &net.e19_primitives_finger_pinky_act_in,
                 &mut net.e19_primitives_finger_pinky_act_v,
                 &mut net.e19_primitives_finger_pinky_act_r,
                 &mut net.e19_primitives_finger_pinky_act_out,
                 &mut net.e19_primitives_finger_pinky_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E19_PRIMITIVES_FINGER_PINKY_ACT_COLS,
             &net.e19_primitives_finger_pinky_act_spk,
@@ -10233,14 +10140,16 @@ fn step_body(net: &mut Network) {
                     += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r] * s;
             }
         }
-        E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF,
                 &net.e20_primitives_finger_finger_spread_error_j,
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
                 &mut net.e20_primitives_finger_finger_spread_error_out,
                 &mut net.e20_primitives_finger_finger_spread_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS,
             &net.e20_primitives_finger_finger_spread_error_spk,
@@ -10259,20 +10168,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[37 + r];
         }
-        snnc_runtime::decode::encode(
-            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
-            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
-            &net.e21_primitives_finger_finger_spread_act_in,
-            &mut net.e21_primitives_finger_finger_spread_act_j,
-        );
-        E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF
-            .step(
-                &net.e21_primitives_finger_finger_spread_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF,
+                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
+                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
+                &net.e21_primitives_finger_finger_spread_act_in,
                 &mut net.e21_primitives_finger_finger_spread_act_v,
                 &mut net.e21_primitives_finger_finger_spread_act_r,
                 &mut net.e21_primitives_finger_finger_spread_act_out,
                 &mut net.e21_primitives_finger_finger_spread_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS,
             &net.e21_primitives_finger_finger_spread_act_spk,
@@ -10303,20 +10210,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e22_reflexes_opening_in[r] += net.lp3_x[99 + r];
         }
-        snnc_runtime::decode::encode(
-            E22_REFLEXES_OPENING_ENC,
-            E22_REFLEXES_OPENING_BIAS,
-            &net.e22_reflexes_opening_in,
-            &mut net.e22_reflexes_opening_j,
-        );
-        E22_REFLEXES_OPENING_LIF
-            .step(
-                &net.e22_reflexes_opening_j,
+        unsafe {
+            lif_step_encoded(
+                &E22_REFLEXES_OPENING_LIF,
+                E22_REFLEXES_OPENING_ENC,
+                E22_REFLEXES_OPENING_BIAS,
+                &net.e22_reflexes_opening_in,
                 &mut net.e22_reflexes_opening_v,
                 &mut net.e22_reflexes_opening_r,
                 &mut net.e22_reflexes_opening_out,
                 &mut net.e22_reflexes_opening_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E22_REFLEXES_OPENING_COLS,
             &net.e22_reflexes_opening_spk,
@@ -10372,20 +10277,18 @@ fn step_body(net: &mut Network) {
                     .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
-            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
-            &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
-            &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
-        );
-        E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF
-            .step(
-                &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF,
+                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
+                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
+                &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_out,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS,
             &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
@@ -10431,14 +10334,16 @@ fn step_body(net: &mut Network) {
                     += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
             }
         }
-        E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF,
                 &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_out,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS,
             &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
@@ -10456,20 +10361,18 @@ fn step_body(net: &mut Network) {
             net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
                 += net.lp3_x[112 + r];
         }
-        snnc_runtime::decode::encode(
-            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
-            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
-            &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
-            &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
-        );
-        E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF
-            .step(
-                &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF,
+                E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
+                E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
+                &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_out,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS,
             &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
@@ -10500,14 +10403,16 @@ fn step_body(net: &mut Network) {
                     += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
             }
         }
-        E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
                 &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
             &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
@@ -10542,14 +10447,16 @@ fn step_body(net: &mut Network) {
                     += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r] * s;
             }
         }
-        E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF,
                 &net.e27_reflexes_control_right_hand_thumb_flexion_error_j,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_v,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_r,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_out,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS,
             &net.e27_reflexes_control_right_hand_thumb_flexion_error_spk,
@@ -10593,14 +10500,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF,
                 &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
                 &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
                 &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
                 &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out,
                 &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS,
             &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
@@ -10640,14 +10549,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF,
                 &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
                 &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
                 &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
                 &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out,
                 &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS,
             &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
@@ -10690,14 +10601,16 @@ fn step_body(net: &mut Network) {
                     += E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r] * s;
             }
         }
-        E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF,
                 &net.e30_reflexes_control_right_hand_thumb_flexion_out_j,
                 &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_v,
                 &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_r,
                 &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_out,
                 &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS,
             &net.e30_reflexes_control_right_hand_thumb_flexion_out_spk,
@@ -10721,20 +10634,18 @@ fn step_body(net: &mut Network) {
                     .c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
-            &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in,
-            &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_j,
-        );
-        E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
-            .step(
-                &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF,
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+                &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_v,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_r,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_out,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
             &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk,
@@ -10782,14 +10693,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
                 &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j,
                 &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_r,
                 &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_out,
                 &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
             &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk,
@@ -10807,20 +10720,18 @@ fn step_body(net: &mut Network) {
             net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
                 += net.lp3_x[148 + r];
         }
-        snnc_runtime::decode::encode(
-            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
-            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
-            &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in,
-            &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_j,
-        );
-        E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF
-            .step(
-                &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
+                &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_v,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_r,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_out,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
             &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
@@ -10852,14 +10763,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
                 &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j,
                 &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_r,
                 &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_out,
                 &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
             &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
@@ -10895,14 +10808,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF,
                 &net.e35_reflexes_control_right_hand_index_finger_distal_error_j,
                 &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_v,
                 &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_r,
                 &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_out,
                 &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS,
             &net.e35_reflexes_control_right_hand_index_finger_distal_error_spk,
@@ -10946,8 +10861,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF,
                 &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
                 &mut net
                     .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
@@ -10958,6 +10874,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS,
             &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
@@ -10998,8 +10915,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF,
                 &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
                 &mut net
                     .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
@@ -11010,6 +10928,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS,
             &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
@@ -11054,14 +10973,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF,
                 &net.e38_reflexes_control_right_hand_index_finger_distal_out_j,
                 &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_v,
                 &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_r,
                 &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_out,
                 &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS,
             &net.e38_reflexes_control_right_hand_index_finger_distal_out_spk,
@@ -11085,21 +11006,19 @@ fn step_body(net: &mut Network) {
                     .c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
-            E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in,
-            &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_j,
-        );
-        E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
-            .step(
-                &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF,
+                E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+                E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in,
                 &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v,
                 &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r,
                 &mut net
                     .e39_reflexes_contact_right_hand_index_finger_proximal_motion_out,
                 &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
             &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
@@ -11147,14 +11066,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
                 &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j,
                 &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r,
                 &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_out,
                 &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
             &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
@@ -11172,20 +11093,18 @@ fn step_body(net: &mut Network) {
             net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
                 += net.lp3_x[184 + r];
         }
-        snnc_runtime::decode::encode(
-            E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
-            E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
-            &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in,
-            &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_j,
-        );
-        E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF
-            .step(
-                &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF,
+                E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
+                E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in,
                 &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v,
                 &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r,
                 &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_out,
                 &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
             &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
@@ -11217,14 +11136,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
                 &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
             &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
@@ -11260,14 +11181,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF,
                 &net.e43_reflexes_control_right_hand_index_finger_proximal_error_j,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_v,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_r,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_out,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS,
             &net.e43_reflexes_control_right_hand_index_finger_proximal_error_spk,
@@ -11312,8 +11235,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF,
                 &net
                     .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
                 &mut net
@@ -11325,6 +11249,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS,
             &net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
@@ -11367,8 +11292,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
                 &net
                     .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
                 &mut net
@@ -11380,6 +11306,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
             &net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
@@ -11425,14 +11352,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF,
                 &net.e46_reflexes_control_right_hand_index_finger_proximal_out_j,
                 &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_v,
                 &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_r,
                 &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_out,
                 &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS,
             &net.e46_reflexes_control_right_hand_index_finger_proximal_out_spk,
@@ -11456,15 +11385,12 @@ fn step_body(net: &mut Network) {
                     .c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
-            E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
-            &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
-        );
-        E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
-            .step(
-                &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF,
+                E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+                E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
                 &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
                 &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
                 &mut net
@@ -11472,6 +11398,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
             &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
@@ -11520,8 +11447,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
                 &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
                 &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
@@ -11529,6 +11457,7 @@ fn step_body(net: &mut Network) {
                     .e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
                 &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
             &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
@@ -11546,21 +11475,19 @@ fn step_body(net: &mut Network) {
             net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
                 += net.lp3_x[220 + r];
         }
-        snnc_runtime::decode::encode(
-            E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
-            E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
-            &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
-            &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
-        );
-        E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF
-            .step(
-                &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF,
+                E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
+                E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
                 &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
                 &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
                 &mut net
                     .e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out,
                 &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
             &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
@@ -11592,14 +11519,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
                 &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
                 &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
                 &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
                 &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
             &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
@@ -11635,8 +11564,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF,
                 &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j,
                 &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_v,
                 &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_r,
@@ -11644,6 +11574,7 @@ fn step_body(net: &mut Network) {
                     .e51_reflexes_control_right_hand_middle_finger_proximal_error_out,
                 &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS,
             &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk,
@@ -11689,8 +11620,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF,
                 &net
                     .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
                 &mut net
@@ -11702,6 +11634,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS,
             &net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
@@ -11745,8 +11678,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
                 &net
                     .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
                 &mut net
@@ -11758,6 +11692,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
             &net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
@@ -11803,14 +11738,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF,
                 &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_v,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_r,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_out,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS,
             &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk,
@@ -11834,20 +11771,18 @@ fn step_body(net: &mut Network) {
                     .c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
-            E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
-            &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in,
-            &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_j,
-        );
-        E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
-            .step(
-                &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF,
+                E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+                E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+                &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in,
                 &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v,
                 &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r,
                 &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_out,
                 &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
             &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
@@ -11895,14 +11830,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
                 &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j,
                 &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r,
                 &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_out,
                 &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
             &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
@@ -11920,20 +11857,18 @@ fn step_body(net: &mut Network) {
             net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
                 += net.lp3_x[256 + r];
         }
-        snnc_runtime::decode::encode(
-            E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
-            E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
-            &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in,
-            &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_j,
-        );
-        E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF
-            .step(
-                &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF,
+                E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
+                E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
+                &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in,
                 &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v,
                 &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r,
                 &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_out,
                 &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
             &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
@@ -11965,14 +11900,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF,
                 &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
             &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
@@ -12008,14 +11945,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF,
                 &net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_v,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_r,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_out,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS,
             &net.e59_reflexes_control_right_hand_middle_finger_distal_error_spk,
@@ -12060,8 +11999,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF,
                 &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v,
@@ -12072,6 +12012,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS,
             &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
@@ -12114,8 +12055,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF,
                 &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v,
@@ -12126,6 +12068,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS,
             &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
@@ -12171,14 +12114,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF,
                 &net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_v,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_r,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_out,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS,
             &net.e62_reflexes_control_right_hand_middle_finger_distal_out_spk,

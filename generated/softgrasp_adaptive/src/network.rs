@@ -2726,8 +2726,6 @@ pub struct Network {
     n122_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
@@ -2738,8 +2736,6 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
-    /// input currents of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_j: [F; 200],
     /// neuron outputs of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_out: [F; 200],
     /// voltages of primitives.hand[cylinder].state (1600 bytes)
@@ -2750,8 +2746,6 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
@@ -2762,8 +2756,6 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
-    /// input currents of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_j: [F; 200],
     /// neuron outputs of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_out: [F; 200],
     /// voltages of primitives.hand[pinch].state (1600 bytes)
@@ -2774,8 +2766,6 @@ pub struct Network {
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
@@ -2786,8 +2776,6 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
-    /// input currents of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_j: [F; 200],
     /// neuron outputs of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_out: [F; 200],
     /// voltages of primitives.hand[sphere].state (1600 bytes)
@@ -2798,8 +2786,6 @@ pub struct Network {
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
-    /// input currents of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_j: [F; 200],
     /// neuron outputs of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
@@ -2810,8 +2796,6 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
-    /// input currents of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_j: [F; 200],
     /// neuron outputs of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_out: [F; 200],
     /// voltages of primitives.hand[rest].state (1600 bytes)
@@ -2834,8 +2818,6 @@ pub struct Network {
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
-    /// input currents of primitives.finger[thumb].act (1600 bytes)
-    e9_primitives_finger_thumb_act_j: [F; 200],
     /// neuron outputs of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_out: [F; 200],
     /// voltages of primitives.finger[thumb].act (1600 bytes)
@@ -2858,8 +2840,6 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
-    /// input currents of primitives.finger[thumb_opposition].act (1600 bytes)
-    e11_primitives_finger_thumb_opposition_act_j: [F; 200],
     /// neuron outputs of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_out: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].act (1600 bytes)
@@ -2882,8 +2862,6 @@ pub struct Network {
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
-    /// input currents of primitives.finger[index].act (1600 bytes)
-    e13_primitives_finger_index_act_j: [F; 200],
     /// neuron outputs of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_out: [F; 200],
     /// voltages of primitives.finger[index].act (1600 bytes)
@@ -2906,8 +2884,6 @@ pub struct Network {
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
-    /// input currents of primitives.finger[middle].act (1600 bytes)
-    e15_primitives_finger_middle_act_j: [F; 200],
     /// neuron outputs of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_out: [F; 200],
     /// voltages of primitives.finger[middle].act (1600 bytes)
@@ -2930,8 +2906,6 @@ pub struct Network {
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
-    /// input currents of primitives.finger[ring].act (1600 bytes)
-    e17_primitives_finger_ring_act_j: [F; 200],
     /// neuron outputs of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_out: [F; 200],
     /// voltages of primitives.finger[ring].act (1600 bytes)
@@ -2954,8 +2928,6 @@ pub struct Network {
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
-    /// input currents of primitives.finger[pinky].act (1600 bytes)
-    e19_primitives_finger_pinky_act_j: [F; 200],
     /// neuron outputs of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_out: [F; 200],
     /// voltages of primitives.finger[pinky].act (1600 bytes)
@@ -2978,8 +2950,6 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
-    /// input currents of primitives.finger[finger_spread].act (1600 bytes)
-    e21_primitives_finger_finger_spread_act_j: [F; 200],
     /// neuron outputs of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_out: [F; 200],
     /// voltages of primitives.finger[finger_spread].act (1600 bytes)
@@ -2990,8 +2960,6 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
-    /// input currents of reflexes.opening (2800 bytes)
-    e22_reflexes_opening_j: [F; 350],
     /// neuron outputs of reflexes.opening (2800 bytes)
     e22_reflexes_opening_out: [F; 350],
     /// voltages of reflexes.opening (2800 bytes)
@@ -3002,8 +2970,6 @@ pub struct Network {
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
@@ -3026,8 +2992,6 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
-    e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
@@ -3066,8 +3030,6 @@ pub struct Network {
     c162_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
@@ -3094,8 +3056,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
     e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e30_reflexes_contact_right_hand_index_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
@@ -3140,8 +3100,6 @@ pub struct Network {
     c189_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e33_reflexes_contact_right_hand_index_finger_proximal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
@@ -3168,8 +3126,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
     e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e35_reflexes_contact_right_hand_index_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
@@ -3214,8 +3170,6 @@ pub struct Network {
     c216_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
@@ -3242,8 +3196,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
     e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
@@ -3288,8 +3240,6 @@ pub struct Network {
     c243_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e43_reflexes_contact_right_hand_middle_finger_distal_motion_j: [F; 400],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
@@ -3316,8 +3266,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
     e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_j: [F; 100],
     /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e45_reflexes_contact_right_hand_middle_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
@@ -3751,49 +3699,41 @@ impl Network {
             n122_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
             n122_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
-            e0_primitives_hand_cylinder_osc_osc_j: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_out: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
             e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
             e1_primitives_hand_cylinder_state_in: [0.0; 2],
-            e1_primitives_hand_cylinder_state_j: [0.0; 200],
             e1_primitives_hand_cylinder_state_out: [0.0; 200],
             e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
             e1_primitives_hand_cylinder_state_r: [0.0; 200],
             e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
-            e2_primitives_hand_pinch_osc_osc_j: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_out: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
             e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
             e3_primitives_hand_pinch_state_in: [0.0; 2],
-            e3_primitives_hand_pinch_state_j: [0.0; 200],
             e3_primitives_hand_pinch_state_out: [0.0; 200],
             e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
             e3_primitives_hand_pinch_state_r: [0.0; 200],
             e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
-            e4_primitives_hand_sphere_osc_osc_j: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_out: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
             e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
             e5_primitives_hand_sphere_state_in: [0.0; 2],
-            e5_primitives_hand_sphere_state_j: [0.0; 200],
             e5_primitives_hand_sphere_state_out: [0.0; 200],
             e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
             e5_primitives_hand_sphere_state_r: [0.0; 200],
             e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
-            e6_primitives_hand_rest_osc_osc_j: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_out: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
             e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
             e7_primitives_hand_rest_state_in: [0.0; 2],
-            e7_primitives_hand_rest_state_j: [0.0; 200],
             e7_primitives_hand_rest_state_out: [0.0; 200],
             e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
             e7_primitives_hand_rest_state_r: [0.0; 200],
@@ -3805,7 +3745,6 @@ impl Network {
             e8_primitives_finger_thumb_error_r: [0.0; 200],
             e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
             e9_primitives_finger_thumb_act_in: [0.0; 1],
-            e9_primitives_finger_thumb_act_j: [0.0; 200],
             e9_primitives_finger_thumb_act_out: [0.0; 200],
             e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
             e9_primitives_finger_thumb_act_r: [0.0; 200],
@@ -3817,7 +3756,6 @@ impl Network {
             e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
             e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
-            e11_primitives_finger_thumb_opposition_act_j: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_out: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
             e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
@@ -3829,7 +3767,6 @@ impl Network {
             e12_primitives_finger_index_error_r: [0.0; 200],
             e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
             e13_primitives_finger_index_act_in: [0.0; 1],
-            e13_primitives_finger_index_act_j: [0.0; 200],
             e13_primitives_finger_index_act_out: [0.0; 200],
             e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
             e13_primitives_finger_index_act_r: [0.0; 200],
@@ -3841,7 +3778,6 @@ impl Network {
             e14_primitives_finger_middle_error_r: [0.0; 200],
             e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
             e15_primitives_finger_middle_act_in: [0.0; 1],
-            e15_primitives_finger_middle_act_j: [0.0; 200],
             e15_primitives_finger_middle_act_out: [0.0; 200],
             e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
             e15_primitives_finger_middle_act_r: [0.0; 200],
@@ -3853,7 +3789,6 @@ impl Network {
             e16_primitives_finger_ring_error_r: [0.0; 200],
             e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
             e17_primitives_finger_ring_act_in: [0.0; 1],
-            e17_primitives_finger_ring_act_j: [0.0; 200],
             e17_primitives_finger_ring_act_out: [0.0; 200],
             e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
             e17_primitives_finger_ring_act_r: [0.0; 200],
@@ -3865,7 +3800,6 @@ impl Network {
             e18_primitives_finger_pinky_error_r: [0.0; 200],
             e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
             e19_primitives_finger_pinky_act_in: [0.0; 1],
-            e19_primitives_finger_pinky_act_j: [0.0; 200],
             e19_primitives_finger_pinky_act_out: [0.0; 200],
             e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
             e19_primitives_finger_pinky_act_r: [0.0; 200],
@@ -3877,19 +3811,16 @@ impl Network {
             e20_primitives_finger_finger_spread_error_r: [0.0; 200],
             e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
             e21_primitives_finger_finger_spread_act_in: [0.0; 1],
-            e21_primitives_finger_finger_spread_act_j: [0.0; 200],
             e21_primitives_finger_finger_spread_act_out: [0.0; 200],
             e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
             e21_primitives_finger_finger_spread_act_r: [0.0; 200],
             e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
             e22_reflexes_opening_in: [0.0; 1],
-            e22_reflexes_opening_j: [0.0; 350],
             e22_reflexes_opening_out: [0.0; 350],
             e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
             e22_reflexes_opening_r: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_j: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
             e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
@@ -3901,7 +3832,6 @@ impl Network {
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
             e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
-            e25_reflexes_contact_right_hand_thumb_flexion_speed_j: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
@@ -3921,7 +3851,6 @@ impl Network {
             c162_wts: *C162_COLS,
             c162_delta: [[0.0; 1]; 500],
             e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e28_reflexes_contact_right_hand_index_finger_distal_motion_j: [0.0; 400],
             e28_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 400],
             e28_reflexes_contact_right_hand_index_finger_distal_motion_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
             e28_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
@@ -3933,7 +3862,6 @@ impl Network {
             e29_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
             e29_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_j: [0.0; 100],
             e30_reflexes_contact_right_hand_index_finger_distal_speed_out: [0.0; 100],
             e30_reflexes_contact_right_hand_index_finger_distal_speed_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
             e30_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
@@ -3953,7 +3881,6 @@ impl Network {
             c189_wts: *C189_COLS,
             c189_delta: [[0.0; 1]; 500],
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e33_reflexes_contact_right_hand_index_finger_proximal_motion_j: [0.0; 400],
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 400],
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
@@ -3965,7 +3892,6 @@ impl Network {
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_j: [0.0; 100],
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_out: [0.0; 100],
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
@@ -3985,7 +3911,6 @@ impl Network {
             c216_wts: *C216_COLS,
             c216_delta: [[0.0; 1]; 500],
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j: [0.0; 400],
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 400],
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
@@ -3997,7 +3922,6 @@ impl Network {
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j: [0.0; 100],
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [0.0; 100],
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
@@ -4017,7 +3941,6 @@ impl Network {
             c243_wts: *C243_COLS,
             c243_delta: [[0.0; 1]; 500],
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e43_reflexes_contact_right_hand_middle_finger_distal_motion_j: [0.0; 400],
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 400],
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
@@ -4029,7 +3952,6 @@ impl Network {
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_j: [0.0; 100],
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_out: [0.0; 100],
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
@@ -4416,49 +4338,41 @@ impl Network {
         self.n122_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
         self.n122_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
-        self.e0_primitives_hand_cylinder_osc_osc_j = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_out = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
         self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
-        self.e1_primitives_hand_cylinder_state_j = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_out = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
         self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
-        self.e2_primitives_hand_pinch_osc_osc_j = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_out = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
         self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e3_primitives_hand_pinch_state_in = [0.0; 2];
-        self.e3_primitives_hand_pinch_state_j = [0.0; 200];
         self.e3_primitives_hand_pinch_state_out = [0.0; 200];
         self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
         self.e3_primitives_hand_pinch_state_r = [0.0; 200];
         self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
-        self.e4_primitives_hand_sphere_osc_osc_j = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_out = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
         self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e5_primitives_hand_sphere_state_in = [0.0; 2];
-        self.e5_primitives_hand_sphere_state_j = [0.0; 200];
         self.e5_primitives_hand_sphere_state_out = [0.0; 200];
         self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
         self.e5_primitives_hand_sphere_state_r = [0.0; 200];
         self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
-        self.e6_primitives_hand_rest_osc_osc_j = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_out = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
         self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e7_primitives_hand_rest_state_in = [0.0; 2];
-        self.e7_primitives_hand_rest_state_j = [0.0; 200];
         self.e7_primitives_hand_rest_state_out = [0.0; 200];
         self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
         self.e7_primitives_hand_rest_state_r = [0.0; 200];
@@ -4470,7 +4384,6 @@ impl Network {
         self.e8_primitives_finger_thumb_error_r = [0.0; 200];
         self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
         self.e9_primitives_finger_thumb_act_in = [0.0; 1];
-        self.e9_primitives_finger_thumb_act_j = [0.0; 200];
         self.e9_primitives_finger_thumb_act_out = [0.0; 200];
         self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
         self.e9_primitives_finger_thumb_act_r = [0.0; 200];
@@ -4482,7 +4395,6 @@ impl Network {
         self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
         self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
-        self.e11_primitives_finger_thumb_opposition_act_j = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_out = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
         self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
@@ -4494,7 +4406,6 @@ impl Network {
         self.e12_primitives_finger_index_error_r = [0.0; 200];
         self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
         self.e13_primitives_finger_index_act_in = [0.0; 1];
-        self.e13_primitives_finger_index_act_j = [0.0; 200];
         self.e13_primitives_finger_index_act_out = [0.0; 200];
         self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
         self.e13_primitives_finger_index_act_r = [0.0; 200];
@@ -4506,7 +4417,6 @@ impl Network {
         self.e14_primitives_finger_middle_error_r = [0.0; 200];
         self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
         self.e15_primitives_finger_middle_act_in = [0.0; 1];
-        self.e15_primitives_finger_middle_act_j = [0.0; 200];
         self.e15_primitives_finger_middle_act_out = [0.0; 200];
         self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
         self.e15_primitives_finger_middle_act_r = [0.0; 200];
@@ -4518,7 +4428,6 @@ impl Network {
         self.e16_primitives_finger_ring_error_r = [0.0; 200];
         self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
         self.e17_primitives_finger_ring_act_in = [0.0; 1];
-        self.e17_primitives_finger_ring_act_j = [0.0; 200];
         self.e17_primitives_finger_ring_act_out = [0.0; 200];
         self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
         self.e17_primitives_finger_ring_act_r = [0.0; 200];
@@ -4530,7 +4439,6 @@ impl Network {
         self.e18_primitives_finger_pinky_error_r = [0.0; 200];
         self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
         self.e19_primitives_finger_pinky_act_in = [0.0; 1];
-        self.e19_primitives_finger_pinky_act_j = [0.0; 200];
         self.e19_primitives_finger_pinky_act_out = [0.0; 200];
         self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
         self.e19_primitives_finger_pinky_act_r = [0.0; 200];
@@ -4542,19 +4450,16 @@ impl Network {
         self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
         self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
-        self.e21_primitives_finger_finger_spread_act_j = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_out = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
         self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
         self.e22_reflexes_opening_in = [0.0; 1];
-        self.e22_reflexes_opening_j = [0.0; 350];
         self.e22_reflexes_opening_out = [0.0; 350];
         self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
         self.e22_reflexes_opening_r = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_j = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
@@ -4566,7 +4471,6 @@ impl Network {
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
-        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_j = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_out = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
@@ -4586,7 +4490,6 @@ impl Network {
         self.c162_wts = *C162_COLS;
         self.c162_delta = [[0.0; 1]; 500];
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_j = [0.0; 400];
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 400];
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
@@ -4598,7 +4501,6 @@ impl Network {
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_j = [0.0; 100];
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_out = [0.0; 100];
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
@@ -4618,7 +4520,6 @@ impl Network {
         self.c189_wts = *C189_COLS;
         self.c189_delta = [[0.0; 1]; 500];
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_j = [0.0; 400];
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 400];
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
@@ -4630,7 +4531,6 @@ impl Network {
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_j = [0.0; 100];
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_out = [0.0; 100];
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
@@ -4650,7 +4550,6 @@ impl Network {
         self.c216_wts = *C216_COLS;
         self.c216_delta = [[0.0; 1]; 500];
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j = [0.0; 400];
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 400];
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
@@ -4662,7 +4561,6 @@ impl Network {
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j = [0.0; 100];
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out = [0.0; 100];
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
@@ -4682,7 +4580,6 @@ impl Network {
         self.c243_wts = *C243_COLS;
         self.c243_delta = [[0.0; 1]; 500];
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_j = [0.0; 400];
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 400];
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
@@ -4694,7 +4591,6 @@ impl Network {
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_j = [0.0; 100];
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_out = [0.0; 100];
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
@@ -4857,6 +4753,33 @@ impl Network {
     )
 )]
 fn step_body(net: &mut Network) {
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    unsafe fn lif_step<const N: usize>(
+        lif: &snnc_runtime::lif::Lif<F>,
+        j: &[F; N],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spk: &mut snnc_runtime::Spikes<N>,
+    ) {
+        lif.step(j, v, r, out, spk)
+    }
+    #[multiversion::inherit_target]
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+        lif: &snnc_runtime::lif::Lif<F>,
+        enc: &[[F; D]; N],
+        bias: &[F; N],
+        x: &[F; D],
+        v: &mut [F; N],
+        r: &mut [F; N],
+        out: &mut [F; N],
+        spk: &mut snnc_runtime::Spikes<N>,
+    ) {
+        lif.step_encoded(enc, bias, x, v, r, out, spk)
+    }
     net.steps += 1;
     let t = net.steps as f64 * DT;
     for (w, d) in net.c162_wts.iter_mut().flatten().zip(net.c162_delta.iter().flatten())
@@ -7602,20 +7525,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[4 + r];
         }
-        snnc_runtime::decode::encode(
-            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
-            E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
-            &net.e0_primitives_hand_cylinder_osc_osc_in,
-            &mut net.e0_primitives_hand_cylinder_osc_osc_j,
-        );
-        E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF
-            .step(
-                &net.e0_primitives_hand_cylinder_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF,
+                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
+                E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
+                &net.e0_primitives_hand_cylinder_osc_osc_in,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_v,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_r,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_out,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS,
             &net.e0_primitives_hand_cylinder_osc_osc_spk,
@@ -7646,20 +7567,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[6 + r];
         }
-        snnc_runtime::decode::encode(
-            E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
-            E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
-            &net.e1_primitives_hand_cylinder_state_in,
-            &mut net.e1_primitives_hand_cylinder_state_j,
-        );
-        E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF
-            .step(
-                &net.e1_primitives_hand_cylinder_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF,
+                E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
+                E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
+                &net.e1_primitives_hand_cylinder_state_in,
                 &mut net.e1_primitives_hand_cylinder_state_v,
                 &mut net.e1_primitives_hand_cylinder_state_r,
                 &mut net.e1_primitives_hand_cylinder_state_out,
                 &mut net.e1_primitives_hand_cylinder_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS,
             &net.e1_primitives_hand_cylinder_state_spk,
@@ -7699,20 +7618,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[10 + r];
         }
-        snnc_runtime::decode::encode(
-            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
-            E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
-            &net.e2_primitives_hand_pinch_osc_osc_in,
-            &mut net.e2_primitives_hand_pinch_osc_osc_j,
-        );
-        E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF
-            .step(
-                &net.e2_primitives_hand_pinch_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF,
+                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
+                E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
+                &net.e2_primitives_hand_pinch_osc_osc_in,
                 &mut net.e2_primitives_hand_pinch_osc_osc_v,
                 &mut net.e2_primitives_hand_pinch_osc_osc_r,
                 &mut net.e2_primitives_hand_pinch_osc_osc_out,
                 &mut net.e2_primitives_hand_pinch_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS,
             &net.e2_primitives_hand_pinch_osc_osc_spk,
@@ -7743,20 +7660,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[16 + r];
         }
-        snnc_runtime::decode::encode(
-            E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
-            E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
-            &net.e3_primitives_hand_pinch_state_in,
-            &mut net.e3_primitives_hand_pinch_state_j,
-        );
-        E3_PRIMITIVES_HAND_PINCH_STATE_LIF
-            .step(
-                &net.e3_primitives_hand_pinch_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E3_PRIMITIVES_HAND_PINCH_STATE_LIF,
+                E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
+                E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
+                &net.e3_primitives_hand_pinch_state_in,
                 &mut net.e3_primitives_hand_pinch_state_v,
                 &mut net.e3_primitives_hand_pinch_state_r,
                 &mut net.e3_primitives_hand_pinch_state_out,
                 &mut net.e3_primitives_hand_pinch_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E3_PRIMITIVES_HAND_PINCH_STATE_COLS,
             &net.e3_primitives_hand_pinch_state_spk,
@@ -7796,20 +7711,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[16 + r];
         }
-        snnc_runtime::decode::encode(
-            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
-            E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
-            &net.e4_primitives_hand_sphere_osc_osc_in,
-            &mut net.e4_primitives_hand_sphere_osc_osc_j,
-        );
-        E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF
-            .step(
-                &net.e4_primitives_hand_sphere_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF,
+                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
+                E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
+                &net.e4_primitives_hand_sphere_osc_osc_in,
                 &mut net.e4_primitives_hand_sphere_osc_osc_v,
                 &mut net.e4_primitives_hand_sphere_osc_osc_r,
                 &mut net.e4_primitives_hand_sphere_osc_osc_out,
                 &mut net.e4_primitives_hand_sphere_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS,
             &net.e4_primitives_hand_sphere_osc_osc_spk,
@@ -7840,20 +7753,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[26 + r];
         }
-        snnc_runtime::decode::encode(
-            E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
-            E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
-            &net.e5_primitives_hand_sphere_state_in,
-            &mut net.e5_primitives_hand_sphere_state_j,
-        );
-        E5_PRIMITIVES_HAND_SPHERE_STATE_LIF
-            .step(
-                &net.e5_primitives_hand_sphere_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E5_PRIMITIVES_HAND_SPHERE_STATE_LIF,
+                E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
+                E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
+                &net.e5_primitives_hand_sphere_state_in,
                 &mut net.e5_primitives_hand_sphere_state_v,
                 &mut net.e5_primitives_hand_sphere_state_r,
                 &mut net.e5_primitives_hand_sphere_state_out,
                 &mut net.e5_primitives_hand_sphere_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E5_PRIMITIVES_HAND_SPHERE_STATE_COLS,
             &net.e5_primitives_hand_sphere_state_spk,
@@ -7893,20 +7804,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[22 + r];
         }
-        snnc_runtime::decode::encode(
-            E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
-            E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
-            &net.e6_primitives_hand_rest_osc_osc_in,
-            &mut net.e6_primitives_hand_rest_osc_osc_j,
-        );
-        E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF
-            .step(
-                &net.e6_primitives_hand_rest_osc_osc_j,
+        unsafe {
+            lif_step_encoded(
+                &E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF,
+                E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
+                E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
+                &net.e6_primitives_hand_rest_osc_osc_in,
                 &mut net.e6_primitives_hand_rest_osc_osc_v,
                 &mut net.e6_primitives_hand_rest_osc_osc_r,
                 &mut net.e6_primitives_hand_rest_osc_osc_out,
                 &mut net.e6_primitives_hand_rest_osc_osc_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS,
             &net.e6_primitives_hand_rest_osc_osc_spk,
@@ -7937,20 +7846,18 @@ fn step_body(net: &mut Network) {
         for r in 0..2 {
             net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[36 + r];
         }
-        snnc_runtime::decode::encode(
-            E7_PRIMITIVES_HAND_REST_STATE_ENC,
-            E7_PRIMITIVES_HAND_REST_STATE_BIAS,
-            &net.e7_primitives_hand_rest_state_in,
-            &mut net.e7_primitives_hand_rest_state_j,
-        );
-        E7_PRIMITIVES_HAND_REST_STATE_LIF
-            .step(
-                &net.e7_primitives_hand_rest_state_j,
+        unsafe {
+            lif_step_encoded(
+                &E7_PRIMITIVES_HAND_REST_STATE_LIF,
+                E7_PRIMITIVES_HAND_REST_STATE_ENC,
+                E7_PRIMITIVES_HAND_REST_STATE_BIAS,
+                &net.e7_primitives_hand_rest_state_in,
                 &mut net.e7_primitives_hand_rest_state_v,
                 &mut net.e7_primitives_hand_rest_state_r,
                 &mut net.e7_primitives_hand_rest_state_out,
                 &mut net.e7_primitives_hand_rest_state_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E7_PRIMITIVES_HAND_REST_STATE_COLS,
             &net.e7_primitives_hand_rest_state_spk,
@@ -8003,14 +7910,16 @@ fn step_body(net: &mut Network) {
                     += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * s;
             }
         }
-        E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF,
                 &net.e8_primitives_finger_thumb_error_j,
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
                 &mut net.e8_primitives_finger_thumb_error_out,
                 &mut net.e8_primitives_finger_thumb_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS,
             &net.e8_primitives_finger_thumb_error_spk,
@@ -8029,20 +7938,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[25 + r];
         }
-        snnc_runtime::decode::encode(
-            E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
-            E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
-            &net.e9_primitives_finger_thumb_act_in,
-            &mut net.e9_primitives_finger_thumb_act_j,
-        );
-        E9_PRIMITIVES_FINGER_THUMB_ACT_LIF
-            .step(
-                &net.e9_primitives_finger_thumb_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E9_PRIMITIVES_FINGER_THUMB_ACT_LIF,
+                E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
+                E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
+                &net.e9_primitives_finger_thumb_act_in,
                 &mut net.e9_primitives_finger_thumb_act_v,
                 &mut net.e9_primitives_finger_thumb_act_r,
                 &mut net.e9_primitives_finger_thumb_act_out,
                 &mut net.e9_primitives_finger_thumb_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E9_PRIMITIVES_FINGER_THUMB_ACT_COLS,
             &net.e9_primitives_finger_thumb_act_spk,
@@ -8083,14 +7990,16 @@ fn step_body(net: &mut Network) {
                     += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r] * s;
             }
         }
-        E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF,
                 &net.e10_primitives_finger_thumb_opposition_error_j,
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
                 &mut net.e10_primitives_finger_thumb_opposition_error_out,
                 &mut net.e10_primitives_finger_thumb_opposition_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS,
             &net.e10_primitives_finger_thumb_opposition_error_spk,
@@ -8109,20 +8018,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[27 + r];
         }
-        snnc_runtime::decode::encode(
-            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
-            E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
-            &net.e11_primitives_finger_thumb_opposition_act_in,
-            &mut net.e11_primitives_finger_thumb_opposition_act_j,
-        );
-        E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF
-            .step(
-                &net.e11_primitives_finger_thumb_opposition_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF,
+                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
+                E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
+                &net.e11_primitives_finger_thumb_opposition_act_in,
                 &mut net.e11_primitives_finger_thumb_opposition_act_v,
                 &mut net.e11_primitives_finger_thumb_opposition_act_r,
                 &mut net.e11_primitives_finger_thumb_opposition_act_out,
                 &mut net.e11_primitives_finger_thumb_opposition_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS,
             &net.e11_primitives_finger_thumb_opposition_act_spk,
@@ -8164,14 +8071,16 @@ fn step_body(net: &mut Network) {
                     += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * s;
             }
         }
-        E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF,
                 &net.e12_primitives_finger_index_error_j,
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
                 &mut net.e12_primitives_finger_index_error_out,
                 &mut net.e12_primitives_finger_index_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS,
             &net.e12_primitives_finger_index_error_spk,
@@ -8190,20 +8099,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e13_primitives_finger_index_act_in[r] += net.lp0_x[29 + r];
         }
-        snnc_runtime::decode::encode(
-            E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
-            E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
-            &net.e13_primitives_finger_index_act_in,
-            &mut net.e13_primitives_finger_index_act_j,
-        );
-        E13_PRIMITIVES_FINGER_INDEX_ACT_LIF
-            .step(
-                &net.e13_primitives_finger_index_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E13_PRIMITIVES_FINGER_INDEX_ACT_LIF,
+                E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
+                E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
+                &net.e13_primitives_finger_index_act_in,
                 &mut net.e13_primitives_finger_index_act_v,
                 &mut net.e13_primitives_finger_index_act_r,
                 &mut net.e13_primitives_finger_index_act_out,
                 &mut net.e13_primitives_finger_index_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E13_PRIMITIVES_FINGER_INDEX_ACT_COLS,
             &net.e13_primitives_finger_index_act_spk,
@@ -8247,14 +8154,16 @@ fn step_body(net: &mut Network) {
                     += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * s;
             }
         }
-        E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF,
                 &net.e14_primitives_finger_middle_error_j,
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
                 &mut net.e14_primitives_finger_middle_error_out,
                 &mut net.e14_primitives_finger_middle_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS,
             &net.e14_primitives_finger_middle_error_spk,
@@ -8273,20 +8182,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[31 + r];
         }
-        snnc_runtime::decode::encode(
-            E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
-            E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
-            &net.e15_primitives_finger_middle_act_in,
-            &mut net.e15_primitives_finger_middle_act_j,
-        );
-        E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF
-            .step(
-                &net.e15_primitives_finger_middle_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF,
+                E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
+                E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
+                &net.e15_primitives_finger_middle_act_in,
                 &mut net.e15_primitives_finger_middle_act_v,
                 &mut net.e15_primitives_finger_middle_act_r,
                 &mut net.e15_primitives_finger_middle_act_out,
                 &mut net.e15_primitives_finger_middle_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS,
             &net.e15_primitives_finger_middle_act_spk,
@@ -8330,14 +8237,16 @@ fn step_body(net: &mut Network) {
                     += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * s;
             }
         }
-        E16_PRIMITIVES_FINGER_RING_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E16_PRIMITIVES_FINGER_RING_ERROR_LIF,
                 &net.e16_primitives_finger_ring_error_j,
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
                 &mut net.e16_primitives_finger_ring_error_out,
                 &mut net.e16_primitives_finger_ring_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E16_PRIMITIVES_FINGER_RING_ERROR_COLS,
             &net.e16_primitives_finger_ring_error_spk,
@@ -8356,20 +8265,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[33 + r];
         }
-        snnc_runtime::decode::encode(
-            E17_PRIMITIVES_FINGER_RING_ACT_ENC,
-            E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
-            &net.e17_primitives_finger_ring_act_in,
-            &mut net.e17_primitives_finger_ring_act_j,
-        );
-        E17_PRIMITIVES_FINGER_RING_ACT_LIF
-            .step(
-                &net.e17_primitives_finger_ring_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E17_PRIMITIVES_FINGER_RING_ACT_LIF,
+                E17_PRIMITIVES_FINGER_RING_ACT_ENC,
+                E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
+                &net.e17_primitives_finger_ring_act_in,
                 &mut net.e17_primitives_finger_ring_act_v,
                 &mut net.e17_primitives_finger_ring_act_r,
                 &mut net.e17_primitives_finger_ring_act_out,
                 &mut net.e17_primitives_finger_ring_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E17_PRIMITIVES_FINGER_RING_ACT_COLS,
             &net.e17_primitives_finger_ring_act_spk,
@@ -8410,14 +8317,16 @@ fn step_body(net: &mut Network) {
                     += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * s;
             }
         }
-        E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF,
                 &net.e18_primitives_finger_pinky_error_j,
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
                 &mut net.e18_primitives_finger_pinky_error_out,
                 &mut net.e18_primitives_finger_pinky_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS,
             &net.e18_primitives_finger_pinky_error_spk,
@@ -8436,20 +8345,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[35 + r];
         }
-        snnc_runtime::decode::encode(
-            E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
-            E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
-            &net.e19_primitives_finger_pinky_act_in,
-            &mut net.e19_primitives_finger_pinky_act_j,
-        );
-        E19_PRIMITIVES_FINGER_PINKY_ACT_LIF
-            .step(
-                &net.e19_primitives_finger_pinky_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E19_PRIMITIVES_FINGER_PINKY_ACT_LIF,
+                E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
+                E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
+                &net.e19_primitives_finger_pinky_act_in,
                 &mut net.e19_primitives_finger_pinky_act_v,
                 &mut net.e19_primitives_finger_pinky_act_r,
                 &mut net.e19_primitives_finger_pinky_act_out,
                 &mut net.e19_primitives_finger_pinky_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E19_PRIMITIVES_FINGER_PINKY_ACT_COLS,
             &net.e19_primitives_finger_pinky_act_spk,
@@ -8490,14 +8397,16 @@ fn step_body(net: &mut Network) {
                     += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r] * s;
             }
         }
-        E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF,
                 &net.e20_primitives_finger_finger_spread_error_j,
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
                 &mut net.e20_primitives_finger_finger_spread_error_out,
                 &mut net.e20_primitives_finger_finger_spread_error_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS,
             &net.e20_primitives_finger_finger_spread_error_spk,
@@ -8516,20 +8425,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[37 + r];
         }
-        snnc_runtime::decode::encode(
-            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
-            E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
-            &net.e21_primitives_finger_finger_spread_act_in,
-            &mut net.e21_primitives_finger_finger_spread_act_j,
-        );
-        E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF
-            .step(
-                &net.e21_primitives_finger_finger_spread_act_j,
+        unsafe {
+            lif_step_encoded(
+                &E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF,
+                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
+                E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
+                &net.e21_primitives_finger_finger_spread_act_in,
                 &mut net.e21_primitives_finger_finger_spread_act_v,
                 &mut net.e21_primitives_finger_finger_spread_act_r,
                 &mut net.e21_primitives_finger_finger_spread_act_out,
                 &mut net.e21_primitives_finger_finger_spread_act_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS,
             &net.e21_primitives_finger_finger_spread_act_spk,
@@ -8560,20 +8467,18 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e22_reflexes_opening_in[r] += net.lp3_x[99 + r];
         }
-        snnc_runtime::decode::encode(
-            E22_REFLEXES_OPENING_ENC,
-            E22_REFLEXES_OPENING_BIAS,
-            &net.e22_reflexes_opening_in,
-            &mut net.e22_reflexes_opening_j,
-        );
-        E22_REFLEXES_OPENING_LIF
-            .step(
-                &net.e22_reflexes_opening_j,
+        unsafe {
+            lif_step_encoded(
+                &E22_REFLEXES_OPENING_LIF,
+                E22_REFLEXES_OPENING_ENC,
+                E22_REFLEXES_OPENING_BIAS,
+                &net.e22_reflexes_opening_in,
                 &mut net.e22_reflexes_opening_v,
                 &mut net.e22_reflexes_opening_r,
                 &mut net.e22_reflexes_opening_out,
                 &mut net.e22_reflexes_opening_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E22_REFLEXES_OPENING_COLS,
             &net.e22_reflexes_opening_spk,
@@ -8629,20 +8534,18 @@ fn step_body(net: &mut Network) {
                     .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
-            E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
-            &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
-            &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
-        );
-        E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF
-            .step(
-                &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF,
+                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
+                E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
+                &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_out,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS,
             &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
@@ -8688,14 +8591,16 @@ fn step_body(net: &mut Network) {
                     += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
             }
         }
-        E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF,
                 &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_out,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS,
             &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
@@ -8713,20 +8618,18 @@ fn step_body(net: &mut Network) {
             net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
                 += net.lp3_x[112 + r];
         }
-        snnc_runtime::decode::encode(
-            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
-            E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
-            &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
-            &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
-        );
-        E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF
-            .step(
-                &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF,
+                E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
+                E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
+                &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_out,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS,
             &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
@@ -8757,14 +8660,16 @@ fn step_body(net: &mut Network) {
                     += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
             }
         }
-        E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
                 &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
             &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
@@ -8799,14 +8704,16 @@ fn step_body(net: &mut Network) {
                     += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r] * s;
             }
         }
-        E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF,
                 &net.e27_reflexes_control_right_hand_thumb_flexion_xi_j,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_v,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_r,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_out,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS,
             &net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
@@ -8846,20 +8753,18 @@ fn step_body(net: &mut Network) {
                     .c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
-            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
-            &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in,
-            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_j,
-        );
-        E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF
-            .step(
-                &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF,
+                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+                &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_v,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_r,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_out,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
             &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk,
@@ -8907,14 +8812,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
                 &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_r,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_out,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
             &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk,
@@ -8932,20 +8839,18 @@ fn step_body(net: &mut Network) {
             net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
                 += net.lp3_x[138 + r];
         }
-        snnc_runtime::decode::encode(
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
-            &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in,
-            &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_j,
-        );
-        E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF
-            .step(
-                &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
+                &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_v,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_r,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_out,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
             &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
@@ -8977,14 +8882,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
                 &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j,
                 &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_r,
                 &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_out,
                 &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
             &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
@@ -9020,14 +8927,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF,
                 &net.e32_reflexes_control_right_hand_index_finger_distal_xi_j,
                 &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_v,
                 &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_r,
                 &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_out,
                 &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS,
             &net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
@@ -9067,21 +8976,19 @@ fn step_body(net: &mut Network) {
                     .c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
-            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in,
-            &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_j,
-        );
-        E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF
-            .step(
-                &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r,
                 &mut net
                     .e33_reflexes_contact_right_hand_index_finger_proximal_motion_out,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
             &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
@@ -9129,14 +9036,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
                 &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j,
                 &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r,
                 &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_out,
                 &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
             &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
@@ -9154,20 +9063,18 @@ fn step_body(net: &mut Network) {
             net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
                 += net.lp3_x[164 + r];
         }
-        snnc_runtime::decode::encode(
-            E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
-            E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
-            &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in,
-            &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_j,
-        );
-        E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF
-            .step(
-                &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF,
+                E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
+                E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in,
                 &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v,
                 &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r,
                 &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_out,
                 &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
             &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
@@ -9199,14 +9106,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
                 &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
                 &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
                 &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
                 &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
             &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
@@ -9242,14 +9151,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF,
                 &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j,
                 &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_v,
                 &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_r,
                 &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_out,
                 &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS,
             &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
@@ -9289,15 +9200,12 @@ fn step_body(net: &mut Network) {
                     .c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
-            E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
-            &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
-            &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
-        );
-        E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF
-            .step(
-                &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF,
+                E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+                E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
                 &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
                 &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
                 &mut net
@@ -9305,6 +9213,7 @@ fn step_body(net: &mut Network) {
                 &mut net
                     .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
             &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
@@ -9353,8 +9262,9 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
                 &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
                 &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
@@ -9362,6 +9272,7 @@ fn step_body(net: &mut Network) {
                     .e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
                 &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
             &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
@@ -9379,21 +9290,19 @@ fn step_body(net: &mut Network) {
             net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
                 += net.lp3_x[190 + r];
         }
-        snnc_runtime::decode::encode(
-            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
-            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
-            &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
-            &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
-        );
-        E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF
-            .step(
-                &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF,
+                E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
+                E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
                 &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
                 &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
                 &mut net
                     .e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out,
                 &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
             &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
@@ -9425,14 +9334,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
                 &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
                 &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
                 &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
                 &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
             &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
@@ -9468,14 +9379,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF,
                 &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j,
                 &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_v,
                 &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_r,
                 &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_out,
                 &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS,
             &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
@@ -9515,20 +9428,18 @@ fn step_body(net: &mut Network) {
                     .c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
                     .read()[r];
         }
-        snnc_runtime::decode::encode(
-            E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
-            E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
-            &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in,
-            &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_j,
-        );
-        E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF
-            .step(
-                &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_j,
+        unsafe {
+            lif_step_encoded(
+                &E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF,
+                E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+                E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+                &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in,
                 &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v,
                 &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r,
                 &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_out,
                 &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
             &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
@@ -9576,14 +9487,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
                 &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j,
                 &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r,
                 &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_out,
                 &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
             &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
@@ -9601,20 +9514,18 @@ fn step_body(net: &mut Network) {
             net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
                 += net.lp3_x[216 + r];
         }
-        snnc_runtime::decode::encode(
-            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
-            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
-            &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in,
-            &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_j,
-        );
-        E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF
-            .step(
-                &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_j,
+        unsafe {
+            lif_step_encoded(
+                &E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF,
+                E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
+                E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
+                &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in,
                 &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v,
                 &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r,
                 &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_out,
                 &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
             &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
@@ -9646,14 +9557,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF,
                 &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS,
             &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
@@ -9689,14 +9602,16 @@ fn step_body(net: &mut Network) {
                         * s;
             }
         }
-        E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF
-            .step(
+        unsafe {
+            lif_step(
+                &E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF,
                 &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_v,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_r,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_out,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
             );
+        }
         snnc_runtime::decode::spikes(
             E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS,
             &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
