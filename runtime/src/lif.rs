@@ -60,7 +60,10 @@ impl Batch {
     /// results are dropped). The clamp lets the optimiser drop bounds checks.
     #[inline(always)]
     fn at<const N: usize>(&self, k: usize) -> usize {
-        let i = if k < self.len { self.idx[k] } else { self.idx[0] };
+        let i = match self.idx.get(k) {
+            Some(&i) if k < self.len => i,
+            _ => self.idx[0],
+        };
         if i < N {
             i
         } else {
@@ -319,8 +322,8 @@ impl Scan {
             match flags.get(start..start + 8) {
                 Some(b) => w.copy_from_slice(b),
                 None => {
-                    for (k, x) in flags.get(start..).unwrap_or(&[]).iter().enumerate() {
-                        w[k] = *x;
+                    for (d, x) in w.iter_mut().zip(flags.get(start..).unwrap_or(&[])) {
+                        *d = *x;
                     }
                 }
             }

@@ -63,16 +63,17 @@ fn python_peer_available() -> bool {
     ok
 }
 
-/// The soft-grasping node binary, built (release, offline) before entering the namespace.
+/// The soft-grasping node binary, built before entering the namespace: in the test
+/// profile, which reuses the DDS stack the test build compiled (the workspace's
+/// Cargo.toml optimises softgrasp and snnc-ros2 there).
 fn node_binary() -> PathBuf {
     let target = std::env::var_os("CARGO_TARGET_DIR").map_or(workspace().join("target"), PathBuf::from);
-    let exe = target.join("release/softgrasp_node");
+    let exe = target.join("debug/softgrasp_node");
     if std::env::var_os(CHILD).is_none() {
         let status = Command::new(env!("CARGO"))
             .current_dir(workspace())
             .args([
                 "build",
-                "--release",
                 "--offline",
                 "--locked",
                 "-q",
