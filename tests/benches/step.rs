@@ -77,8 +77,8 @@ fn main() {
     }
     let _ = std::fs::remove_file(&export);
 
-    // Opt-in: the million-neuron crate takes about a minute to build (NEF) and about ten
-    // to compile (rustc on one step over 1000 ensembles); see docs/codegen.md.
+    // Opt-in: the million-neuron crate takes about a minute to build (NEF) and about
+    // three to compile (rustc); see docs/codegen.md.
     if std::env::var_os("SNNC_BENCH_1M").is_some() {
         million();
     } else {
