@@ -160,8 +160,9 @@ impl<F: Real> Lif<F> {
         spikes.clear();
         let Spikes { idx, len, flags } = spikes;
         let mut any = self.body(j, v, r, out, flags);
-        // Plain loops, no closures: a closure would be compiled without the target
-        // features of the step version that inlines this kernel.
+        // Plain loops rather than closures over the flags: a closure that is not inlined
+        // is compiled without the target features of the step version that inlines this
+        // kernel (`j` is a one-line closure, always inlined).
         if any & PARTIAL != 0 {
             let (mut batch, mut scan) = (Batch::new(), Scan::new(PARTIAL));
             while let Some(i) = scan.next(flags) {
@@ -247,7 +248,8 @@ impl<F: Real> Lif<F> {
         flags: &mut [u8; N],
     ) -> u8 {
         let dt = self.dt;
-        let rr: [F; LANES] = core::array::from_fn(|k| r[b.at::<N>(k)] - dt);
+        let ix: [usize; LANES] = core::array::from_fn(|k| b.at::<N>(k));
+        let rr: [F; LANES] = core::array::from_fn(|k| r[ix[k]] - dt);
         let arg: [F; LANES] = core::array::from_fn(|k| {
             let mut delta = dt - rr[k];
             if delta < F::ZERO {
@@ -260,8 +262,7 @@ impl<F: Real> Lif<F> {
         });
         let e = F::expm1_lanes(arg);
         let mut fired = 0;
-        for k in 0..b.len.min(LANES) {
-            let i = b.at::<N>(k);
+        for (k, &i) in ix.iter().enumerate().take(b.len) {
             let vv = v[i] - (j(i) - v[i]) * e[k];
             if vv > F::ONE {
                 out[i] = self.spike;
@@ -280,13 +281,10 @@ impl<F: Real> Lif<F> {
     /// Spike times of up to eight neurons that spiked; resets their voltage.
     #[inline(always)]
     fn spike_times<const N: usize>(&self, b: &Batch, j: impl Fn(usize) -> F, v: &mut [F; N], r: &mut [F; N]) {
-        let x: [F; LANES] = core::array::from_fn(|k| {
-            let i = b.at::<N>(k);
-            -(v[i] - F::ONE) / (j(i) - F::ONE)
-        });
+        let ix: [usize; LANES] = core::array::from_fn(|k| b.at::<N>(k));
+        let x: [F; LANES] = core::array::from_fn(|k| -(v[ix[k]] - F::ONE) / (j(ix[k]) - F::ONE));
         let l = F::log1p_lanes(x);
-        for (k, &lk) in l.iter().enumerate().take(b.len) {
-            let i = b.at::<N>(k);
+        for (&i, &lk) in ix.iter().zip(&l).take(b.len) {
             let t_spike = self.dt + self.tau_rc * lk;
             v[i] = F::ZERO;
             r[i] = self.tau_ref + t_spike;

@@ -1641,13 +1641,13 @@ impl<'a, F: Emit> Gen<'a, F> {
     }
 }
 
-/// `tokens` with every `self` renamed (the step body becomes a free function, which
-/// multiversion needs).
 /// Whether every row of `w` is bit-identical to the first.
 fn identical_rows(w: &crate::nef::Matrix) -> bool {
     (1..w.rows).all(|r| (0..w.cols).all(|j| w.at(r, j).to_bits() == w.at(0, j).to_bits()))
 }
 
+/// `tokens` with every `self` renamed (the step body becomes a free function, which
+/// multiversion needs).
 fn self_to(tokens: TokenStream, name: &str) -> TokenStream {
     use proc_macro2::{Group, TokenTree};
     tokens
@@ -1673,4 +1673,41 @@ fn alpha_tokens<F: Emit>(a: [[f64; 2]; 2], b: [f64; 2]) -> TokenStream {
 /// The field name of an input or output in `Inputs` / `Outputs`.
 fn io_field(m: &Model, id: ir::NodeId) -> String {
     ident_from(&m.nodes[id].path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn report(name: &str, text: &str) -> Report {
+        let dir = std::env::temp_dir().join(format!("snnc-network-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join(format!("{name}.snn"));
+        std::fs::write(&file, text).unwrap();
+        let (m, b, _) = crate::Compiler::new().load(&file).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        let layout = Layout { blob_file: format!("{name}.constants.bin"), std_feature: true };
+        generate::<f64>(&m, &b, &layout).report
+    }
+
+    #[test]
+    fn only_connections_with_identical_rows_into_neurons_are_broadcast() {
+        let r = report(
+            "broadcast",
+            "model broadcast { dt = 1 ms, seed = 3 }\n\
+             node u { function = t => sin(2 * pi * t / 1 s) }\n\
+             ensemble a { neurons = 20 }\n\
+             ensemble b { neurons = 30 }\n\
+             ensemble c { neurons = 3 }\n\
+             u -> a\n\
+             u -> b.neurons { transform = -2 }\n\
+             a -> b.neurons : x => x * x { transform = -3 }\n\
+             u -> c.neurons { transform = [[1], [2], [3]] }\n\
+             probe pb = b { synapse = 10 ms }\n\
+             probe pc = c { synapse = 10 ms }\n",
+        );
+        // u and a into b's 30 neurons (uniform); not u into c (three different rows).
+        assert_eq!(r.broadcast_connections, 2);
+        assert_eq!(r.broadcast_rows_saved, 2 * 29);
+    }
 }
