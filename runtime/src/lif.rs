@@ -107,16 +107,17 @@ impl<F: Real> Lif<F> {
         }
     }
 
-    /// Step N neurons with input currents `j`; `out` gets spike heights, `spikes` the
-    /// indices of the neurons that spiked, in order. Always inlined, so it is compiled
+    /// Step N neurons with input currents `j`; `out` gets spike heights (M = N), or is
+    /// empty (M = 0) when nothing reads them; `spikes` gets the indices of the neurons
+    /// that spiked, in order. Always inlined, so it is compiled
     /// with the target features of the caller (the multiversioned step).
     #[inline(always)]
-    pub fn step<const N: usize>(
+    pub fn step<const N: usize, const M: usize>(
         &self,
         j: &[F; N],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
         self.run(|i| j[i], v, r, out, spikes);
@@ -127,14 +128,14 @@ impl<F: Real> Lif<F> {
     /// computed where it is used instead of through an array.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    pub fn step_encoded<const N: usize, const D: usize>(
+    pub fn step_encoded<const N: usize, const D: usize, const M: usize>(
         &self,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
         let current = |i: usize| {
@@ -149,12 +150,12 @@ impl<F: Real> Lif<F> {
 
     /// The three passes, with neuron `i`'s input current `j(i)` (`i < N`).
     #[inline(always)]
-    fn run<const N: usize>(
+    fn run<const N: usize, const M: usize>(
         &self,
         j: impl Fn(usize) -> F + Copy,
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
         spikes.clear();
@@ -197,12 +198,12 @@ impl<F: Real> Lif<F> {
     /// untouched; neurons that spiked keep their pre-reset voltage. Returns the union of
     /// the flags.
     #[inline(always)]
-    fn body<const N: usize>(
+    fn body<const N: usize, const M: usize>(
         &self,
         j: impl Fn(usize) -> F,
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         flags: &mut [u8; N],
     ) -> u8 {
         let dt = self.dt;
@@ -227,7 +228,9 @@ impl<F: Real> Lif<F> {
                 kept
             };
             r[i] = if part { r0 } else { rr };
-            out[i] = if f { self.spike } else { F::ZERO };
+            if let Some(o) = out.get_mut(i) {
+                *o = if f { self.spike } else { F::ZERO };
+            }
             let flag = u8::from(f) | (u8::from(part) << 1);
             flags[i] = flag;
             any |= flag;
@@ -238,13 +241,13 @@ impl<F: Real> Lif<F> {
     /// Partial sub-steps of up to eight neurons by the reference formula; those that
     /// spike are flagged and keep their pre-reset voltage. Returns FIRED if one did.
     #[inline(always)]
-    fn partial<const N: usize>(
+    fn partial<const N: usize, const M: usize>(
         &self,
         b: &Batch,
         j: impl Fn(usize) -> F,
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         flags: &mut [u8; N],
     ) -> u8 {
         let dt = self.dt;
@@ -265,12 +268,16 @@ impl<F: Real> Lif<F> {
         for (k, &i) in ix.iter().enumerate().take(b.len) {
             let vv = v[i] - (j(i) - v[i]) * e[k];
             if vv > F::ONE {
-                out[i] = self.spike;
+                if let Some(o) = out.get_mut(i) {
+                    *o = self.spike;
+                }
                 v[i] = vv;
                 flags[i] |= FIRED;
                 fired = FIRED;
             } else {
-                out[i] = F::ZERO;
+                if let Some(o) = out.get_mut(i) {
+                    *o = F::ZERO;
+                }
                 v[i] = if vv < self.min_voltage { self.min_voltage } else { vv };
                 r[i] = rr[k];
             }
@@ -369,6 +376,7 @@ mod tests {
             *x = F::from_f64(next());
         }
         let (mut v2, mut r2, mut o2) = (v1, r1, o1);
+        let (mut v3, mut r3) = (v1, r1);
         let mut spikes = Spikes::<N>::new();
         let mut total = 0;
         for _ in 0..2000 {
@@ -383,13 +391,22 @@ mod tests {
             reference(&p, &j, &mut v1, &mut r1, &mut o1);
             if encoded {
                 p.step_encoded(&enc, &bias, &x, &mut v2, &mut r2, &mut o2, &mut spikes);
+                // Without the output array: the same state and spikes.
+                let mut spikes3 = Spikes::<N>::new();
+                p.step_encoded(&enc, &bias, &x, &mut v3, &mut r3, &mut [], &mut spikes3);
+                assert_eq!(spikes3.as_slice(), spikes.as_slice());
             } else {
                 p.step(&j, &mut v2, &mut r2, &mut o2, &mut spikes);
+                let mut spikes3 = Spikes::<N>::new();
+                p.step(&j, &mut v3, &mut r3, &mut [], &mut spikes3);
+                assert_eq!(spikes3.as_slice(), spikes.as_slice());
             }
             for i in 0..N {
                 assert_eq!(v1[i].to_f64().to_bits(), v2[i].to_f64().to_bits(), "voltage {i}");
                 assert_eq!(r1[i].to_f64().to_bits(), r2[i].to_f64().to_bits(), "refractory {i}");
                 assert_eq!(o1[i], o2[i]);
+                assert_eq!(v2[i].to_f64().to_bits(), v3[i].to_f64().to_bits(), "voltage without out {i}");
+                assert_eq!(r2[i].to_f64().to_bits(), r3[i].to_f64().to_bits(), "refractory without out {i}");
             }
             let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| o1[i as usize] != F::ZERO).collect();
             assert_eq!(spikes.as_slice(), &expected[..]);

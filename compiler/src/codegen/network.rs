@@ -12,7 +12,8 @@
 //!   row would hold the same sum and the same synapse state, so one is kept and read
 //!   by all (exact, not an approximation);
 //! - a LIF ensemble whose input currents are only its encoded input gets them computed
-//!   inside the LIF kernel (`Lif::step_encoded`), not through an array;
+//!   inside the LIF kernel (`Lif::step_encoded`), not through an array, and a spiking
+//!   object whose output array nothing reads has none;
 //! - objects that reach no output or probe are dropped.
 
 use super::expr::{self, Vars};
@@ -422,6 +423,22 @@ impl<'a, F: Emit> Gen<'a, F> {
         }
     }
 
+    /// Whether anything reads the output array of neuron object `obj`: a connection not
+    /// taken from its fused columns (neuron selections, functions of neurons, learned
+    /// connections and their PES rule), a synapse group, or a probe other than a fused
+    /// decoded value or the voltage.
+    fn reads_outputs(&self, obj: ObjRef) -> bool {
+        let m = self.m;
+        let conns = self.outgoing.get(&obj).is_some_and(|cs| cs.iter().any(|c| !self.fused.contains_key(c)));
+        let groups = self.outgoing_groups.get(&obj).is_some_and(|g| !g.is_empty());
+        let probes = m
+            .probes
+            .iter()
+            .enumerate()
+            .any(|(i, p)| p.obj == obj && p.what != ProbeWhat::Voltage && !self.fused_probes.contains_key(&i));
+        conns || groups || probes
+    }
+
     /// Rows connection `c` carries: one if it is broadcast.
     fn rows(&self, c: usize) -> usize {
         if self.broadcast[c] {
@@ -730,7 +747,12 @@ impl<'a, F: Emit> Gen<'a, F> {
         let n = m.neuron_count(obj);
         let path = m.obj_path(obj).to_string();
         let (j, out) = (self.name(obj, "j"), self.name(obj, "out"));
-        self.zeros(&out, n, format!("neuron outputs of {path}"));
+        let spiking = self.spike_height(obj).is_some();
+        if !spiking || self.reads_outputs(obj) {
+            self.zeros(&out, n, format!("neuron outputs of {path}"));
+        }
+        // Nothing reads a spiking object's output array: the kernel gets an empty one.
+        let out_arg = if !spiking || self.reads_outputs(obj) { quote!(&mut self.#out) } else { quote!(&mut []) };
         match self.neuron_type(obj) {
             NeuronType::Lif { tau_rc, tau_ref, min_voltage, amplitude } => {
                 let p = snnc_runtime::lif::Lif::<F>::new(
@@ -771,13 +793,13 @@ impl<'a, F: Emit> Gen<'a, F> {
                     // that calls it (`inherit_target`), which dispatch chose for this CPU.
                     return quote! {
                         unsafe {
-                            lif_step_encoded(&#lif, #enc, #bias, &self.#input, &mut self.#v, &mut self.#r, &mut self.#out, &mut self.#spk);
+                            lif_step_encoded(&#lif, #enc, #bias, &self.#input, &mut self.#v, &mut self.#r, #out_arg, &mut self.#spk);
                         }
                     };
                 }
                 self.lif_kernels.insert("lif_step");
                 // SAFETY: as above.
-                quote!(unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, &mut self.#out, &mut self.#spk); })
+                quote!(unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, #out_arg, &mut self.#spk); })
             }
             NeuronType::LifRate { tau_rc, tau_ref, amplitude } => {
                 self.report.dense_objects += 1;
@@ -1432,12 +1454,12 @@ impl<'a, F: Emit> Gen<'a, F> {
             "lif_step" => quote! {
                 #[multiversion::inherit_target]
                 #[inline(never)]
-                unsafe fn lif_step<const N: usize>(
+                unsafe fn lif_step<const N: usize, const M: usize>(
                     lif: &snnc_runtime::lif::Lif<F>,
                     j: &[F; N],
                     v: &mut [F; N],
                     r: &mut [F; N],
-                    out: &mut [F; N],
+                    out: &mut [F; M],
                     spk: &mut snnc_runtime::Spikes<N>,
                 ) {
                     lif.step(j, v, r, out, spk)
@@ -1447,14 +1469,14 @@ impl<'a, F: Emit> Gen<'a, F> {
                 #[multiversion::inherit_target]
                 #[inline(never)]
                 #[allow(clippy::too_many_arguments)]
-                unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+                unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
                     lif: &snnc_runtime::lif::Lif<F>,
                     enc: &[[F; D]; N],
                     bias: &[F; N],
                     x: &[F; D],
                     v: &mut [F; N],
                     r: &mut [F; N],
-                    out: &mut [F; N],
+                    out: &mut [F; M],
                     spk: &mut snnc_runtime::Spikes<N>,
                 ) {
                     lif.step_encoded(enc, bias, x, v, r, out, spk)

@@ -760,8 +760,6 @@ pub struct Network {
     n28_reflexes_osc_pinky_kick_out: [F; 1],
     /// decoded input of classification.emg_in (64 bytes)
     e0_classification_emg_in_in: [F; 8],
-    /// neuron outputs of classification.emg_in (6400 bytes)
-    e0_classification_emg_in_out: [F; 800],
     /// voltages of classification.emg_in (6400 bytes)
     e0_classification_emg_in_v: [F; 800],
     /// refractory times of classification.emg_in (6400 bytes)
@@ -770,8 +768,6 @@ pub struct Network {
     e0_classification_emg_in_spk: snnc_runtime::Spikes<800>,
     /// decoded input of classification.cls (40 bytes)
     e1_classification_cls_in: [F; 5],
-    /// neuron outputs of classification.cls (4000 bytes)
-    e1_classification_cls_out: [F; 500],
     /// voltages of classification.cls (4000 bytes)
     e1_classification_cls_v: [F; 500],
     /// refractory times of classification.cls (4000 bytes)
@@ -780,8 +776,6 @@ pub struct Network {
     e1_classification_cls_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.refined (40 bytes)
     e2_classification_refined_in: [F; 5],
-    /// neuron outputs of classification.refined (4000 bytes)
-    e2_classification_refined_out: [F; 500],
     /// voltages of classification.refined (4000 bytes)
     e2_classification_refined_v: [F; 500],
     /// refractory times of classification.refined (4000 bytes)
@@ -790,8 +784,6 @@ pub struct Network {
     e2_classification_refined_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.hand (40 bytes)
     e3_classification_hand_in: [F; 5],
-    /// neuron outputs of classification.hand (4000 bytes)
-    e3_classification_hand_out: [F; 500],
     /// voltages of classification.hand (4000 bytes)
     e3_classification_hand_v: [F; 500],
     /// refractory times of classification.hand (4000 bytes)
@@ -800,8 +792,6 @@ pub struct Network {
     e3_classification_hand_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.finger[thumb] (8 bytes)
     e4_reflexes_finger_thumb_in: [F; 1],
-    /// neuron outputs of reflexes.finger[thumb] (1600 bytes)
-    e4_reflexes_finger_thumb_out: [F; 200],
     /// voltages of reflexes.finger[thumb] (1600 bytes)
     e4_reflexes_finger_thumb_v: [F; 200],
     /// refractory times of reflexes.finger[thumb] (1600 bytes)
@@ -810,8 +800,6 @@ pub struct Network {
     e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[thumb].osc (16 bytes)
     e5_reflexes_osc_thumb_osc_in: [F; 2],
-    /// neuron outputs of reflexes.osc[thumb].osc (1600 bytes)
-    e5_reflexes_osc_thumb_osc_out: [F; 200],
     /// voltages of reflexes.osc[thumb].osc (1600 bytes)
     e5_reflexes_osc_thumb_osc_v: [F; 200],
     /// refractory times of reflexes.osc[thumb].osc (1600 bytes)
@@ -820,8 +808,6 @@ pub struct Network {
     e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[thumb] (8 bytes)
     e6_reflexes_primitive_thumb_in: [F; 1],
-    /// neuron outputs of reflexes.primitive[thumb] (1600 bytes)
-    e6_reflexes_primitive_thumb_out: [F; 200],
     /// voltages of reflexes.primitive[thumb] (1600 bytes)
     e6_reflexes_primitive_thumb_v: [F; 200],
     /// refractory times of reflexes.primitive[thumb] (1600 bytes)
@@ -830,8 +816,6 @@ pub struct Network {
     e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[index] (8 bytes)
     e7_reflexes_finger_index_in: [F; 1],
-    /// neuron outputs of reflexes.finger[index] (1600 bytes)
-    e7_reflexes_finger_index_out: [F; 200],
     /// voltages of reflexes.finger[index] (1600 bytes)
     e7_reflexes_finger_index_v: [F; 200],
     /// refractory times of reflexes.finger[index] (1600 bytes)
@@ -840,8 +824,6 @@ pub struct Network {
     e7_reflexes_finger_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[index].osc (16 bytes)
     e8_reflexes_osc_index_osc_in: [F; 2],
-    /// neuron outputs of reflexes.osc[index].osc (1600 bytes)
-    e8_reflexes_osc_index_osc_out: [F; 200],
     /// voltages of reflexes.osc[index].osc (1600 bytes)
     e8_reflexes_osc_index_osc_v: [F; 200],
     /// refractory times of reflexes.osc[index].osc (1600 bytes)
@@ -850,8 +832,6 @@ pub struct Network {
     e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[index] (8 bytes)
     e9_reflexes_primitive_index_in: [F; 1],
-    /// neuron outputs of reflexes.primitive[index] (1600 bytes)
-    e9_reflexes_primitive_index_out: [F; 200],
     /// voltages of reflexes.primitive[index] (1600 bytes)
     e9_reflexes_primitive_index_v: [F; 200],
     /// refractory times of reflexes.primitive[index] (1600 bytes)
@@ -860,8 +840,6 @@ pub struct Network {
     e9_reflexes_primitive_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[middle] (8 bytes)
     e10_reflexes_finger_middle_in: [F; 1],
-    /// neuron outputs of reflexes.finger[middle] (1600 bytes)
-    e10_reflexes_finger_middle_out: [F; 200],
     /// voltages of reflexes.finger[middle] (1600 bytes)
     e10_reflexes_finger_middle_v: [F; 200],
     /// refractory times of reflexes.finger[middle] (1600 bytes)
@@ -870,8 +848,6 @@ pub struct Network {
     e10_reflexes_finger_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[middle].osc (16 bytes)
     e11_reflexes_osc_middle_osc_in: [F; 2],
-    /// neuron outputs of reflexes.osc[middle].osc (1600 bytes)
-    e11_reflexes_osc_middle_osc_out: [F; 200],
     /// voltages of reflexes.osc[middle].osc (1600 bytes)
     e11_reflexes_osc_middle_osc_v: [F; 200],
     /// refractory times of reflexes.osc[middle].osc (1600 bytes)
@@ -880,8 +856,6 @@ pub struct Network {
     e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[middle] (8 bytes)
     e12_reflexes_primitive_middle_in: [F; 1],
-    /// neuron outputs of reflexes.primitive[middle] (1600 bytes)
-    e12_reflexes_primitive_middle_out: [F; 200],
     /// voltages of reflexes.primitive[middle] (1600 bytes)
     e12_reflexes_primitive_middle_v: [F; 200],
     /// refractory times of reflexes.primitive[middle] (1600 bytes)
@@ -890,8 +864,6 @@ pub struct Network {
     e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[ring] (8 bytes)
     e13_reflexes_finger_ring_in: [F; 1],
-    /// neuron outputs of reflexes.finger[ring] (1600 bytes)
-    e13_reflexes_finger_ring_out: [F; 200],
     /// voltages of reflexes.finger[ring] (1600 bytes)
     e13_reflexes_finger_ring_v: [F; 200],
     /// refractory times of reflexes.finger[ring] (1600 bytes)
@@ -900,8 +872,6 @@ pub struct Network {
     e13_reflexes_finger_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[ring].osc (16 bytes)
     e14_reflexes_osc_ring_osc_in: [F; 2],
-    /// neuron outputs of reflexes.osc[ring].osc (1600 bytes)
-    e14_reflexes_osc_ring_osc_out: [F; 200],
     /// voltages of reflexes.osc[ring].osc (1600 bytes)
     e14_reflexes_osc_ring_osc_v: [F; 200],
     /// refractory times of reflexes.osc[ring].osc (1600 bytes)
@@ -910,8 +880,6 @@ pub struct Network {
     e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[ring] (8 bytes)
     e15_reflexes_primitive_ring_in: [F; 1],
-    /// neuron outputs of reflexes.primitive[ring] (1600 bytes)
-    e15_reflexes_primitive_ring_out: [F; 200],
     /// voltages of reflexes.primitive[ring] (1600 bytes)
     e15_reflexes_primitive_ring_v: [F; 200],
     /// refractory times of reflexes.primitive[ring] (1600 bytes)
@@ -920,8 +888,6 @@ pub struct Network {
     e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[pinky] (8 bytes)
     e16_reflexes_finger_pinky_in: [F; 1],
-    /// neuron outputs of reflexes.finger[pinky] (1600 bytes)
-    e16_reflexes_finger_pinky_out: [F; 200],
     /// voltages of reflexes.finger[pinky] (1600 bytes)
     e16_reflexes_finger_pinky_v: [F; 200],
     /// refractory times of reflexes.finger[pinky] (1600 bytes)
@@ -930,8 +896,6 @@ pub struct Network {
     e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[pinky].osc (16 bytes)
     e17_reflexes_osc_pinky_osc_in: [F; 2],
-    /// neuron outputs of reflexes.osc[pinky].osc (1600 bytes)
-    e17_reflexes_osc_pinky_osc_out: [F; 200],
     /// voltages of reflexes.osc[pinky].osc (1600 bytes)
     e17_reflexes_osc_pinky_osc_v: [F; 200],
     /// refractory times of reflexes.osc[pinky].osc (1600 bytes)
@@ -940,8 +904,6 @@ pub struct Network {
     e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[pinky] (8 bytes)
     e18_reflexes_primitive_pinky_in: [F; 1],
-    /// neuron outputs of reflexes.primitive[pinky] (1600 bytes)
-    e18_reflexes_primitive_pinky_out: [F; 200],
     /// voltages of reflexes.primitive[pinky] (1600 bytes)
     e18_reflexes_primitive_pinky_v: [F; 200],
     /// refractory times of reflexes.primitive[pinky] (1600 bytes)
@@ -1030,97 +992,78 @@ impl Network {
             n28_reflexes_osc_pinky_kick_in: [0.0; 1],
             n28_reflexes_osc_pinky_kick_out: [0.0; 1],
             e0_classification_emg_in_in: [0.0; 8],
-            e0_classification_emg_in_out: [0.0; 800],
             e0_classification_emg_in_v: *E0_CLASSIFICATION_EMG_IN_V0,
             e0_classification_emg_in_r: [0.0; 800],
             e0_classification_emg_in_spk: snnc_runtime::Spikes::new(),
             e1_classification_cls_in: [0.0; 5],
-            e1_classification_cls_out: [0.0; 500],
             e1_classification_cls_v: *E1_CLASSIFICATION_CLS_V0,
             e1_classification_cls_r: [0.0; 500],
             e1_classification_cls_spk: snnc_runtime::Spikes::new(),
             e2_classification_refined_in: [0.0; 5],
-            e2_classification_refined_out: [0.0; 500],
             e2_classification_refined_v: *E2_CLASSIFICATION_REFINED_V0,
             e2_classification_refined_r: [0.0; 500],
             e2_classification_refined_spk: snnc_runtime::Spikes::new(),
             e3_classification_hand_in: [0.0; 5],
-            e3_classification_hand_out: [0.0; 500],
             e3_classification_hand_v: *E3_CLASSIFICATION_HAND_V0,
             e3_classification_hand_r: [0.0; 500],
             e3_classification_hand_spk: snnc_runtime::Spikes::new(),
             e4_reflexes_finger_thumb_in: [0.0; 1],
-            e4_reflexes_finger_thumb_out: [0.0; 200],
             e4_reflexes_finger_thumb_v: *E4_REFLEXES_FINGER_THUMB_V0,
             e4_reflexes_finger_thumb_r: [0.0; 200],
             e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes::new(),
             e5_reflexes_osc_thumb_osc_in: [0.0; 2],
-            e5_reflexes_osc_thumb_osc_out: [0.0; 200],
             e5_reflexes_osc_thumb_osc_v: *E5_REFLEXES_OSC_THUMB_OSC_V0,
             e5_reflexes_osc_thumb_osc_r: [0.0; 200],
             e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes::new(),
             e6_reflexes_primitive_thumb_in: [0.0; 1],
-            e6_reflexes_primitive_thumb_out: [0.0; 200],
             e6_reflexes_primitive_thumb_v: *E6_REFLEXES_PRIMITIVE_THUMB_V0,
             e6_reflexes_primitive_thumb_r: [0.0; 200],
             e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes::new(),
             e7_reflexes_finger_index_in: [0.0; 1],
-            e7_reflexes_finger_index_out: [0.0; 200],
             e7_reflexes_finger_index_v: *E7_REFLEXES_FINGER_INDEX_V0,
             e7_reflexes_finger_index_r: [0.0; 200],
             e7_reflexes_finger_index_spk: snnc_runtime::Spikes::new(),
             e8_reflexes_osc_index_osc_in: [0.0; 2],
-            e8_reflexes_osc_index_osc_out: [0.0; 200],
             e8_reflexes_osc_index_osc_v: *E8_REFLEXES_OSC_INDEX_OSC_V0,
             e8_reflexes_osc_index_osc_r: [0.0; 200],
             e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes::new(),
             e9_reflexes_primitive_index_in: [0.0; 1],
-            e9_reflexes_primitive_index_out: [0.0; 200],
             e9_reflexes_primitive_index_v: *E9_REFLEXES_PRIMITIVE_INDEX_V0,
             e9_reflexes_primitive_index_r: [0.0; 200],
             e9_reflexes_primitive_index_spk: snnc_runtime::Spikes::new(),
             e10_reflexes_finger_middle_in: [0.0; 1],
-            e10_reflexes_finger_middle_out: [0.0; 200],
             e10_reflexes_finger_middle_v: *E10_REFLEXES_FINGER_MIDDLE_V0,
             e10_reflexes_finger_middle_r: [0.0; 200],
             e10_reflexes_finger_middle_spk: snnc_runtime::Spikes::new(),
             e11_reflexes_osc_middle_osc_in: [0.0; 2],
-            e11_reflexes_osc_middle_osc_out: [0.0; 200],
             e11_reflexes_osc_middle_osc_v: *E11_REFLEXES_OSC_MIDDLE_OSC_V0,
             e11_reflexes_osc_middle_osc_r: [0.0; 200],
             e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes::new(),
             e12_reflexes_primitive_middle_in: [0.0; 1],
-            e12_reflexes_primitive_middle_out: [0.0; 200],
             e12_reflexes_primitive_middle_v: *E12_REFLEXES_PRIMITIVE_MIDDLE_V0,
             e12_reflexes_primitive_middle_r: [0.0; 200],
             e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes::new(),
             e13_reflexes_finger_ring_in: [0.0; 1],
-            e13_reflexes_finger_ring_out: [0.0; 200],
             e13_reflexes_finger_ring_v: *E13_REFLEXES_FINGER_RING_V0,
             e13_reflexes_finger_ring_r: [0.0; 200],
             e13_reflexes_finger_ring_spk: snnc_runtime::Spikes::new(),
             e14_reflexes_osc_ring_osc_in: [0.0; 2],
-            e14_reflexes_osc_ring_osc_out: [0.0; 200],
             e14_reflexes_osc_ring_osc_v: *E14_REFLEXES_OSC_RING_OSC_V0,
             e14_reflexes_osc_ring_osc_r: [0.0; 200],
             e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes::new(),
             e15_reflexes_primitive_ring_in: [0.0; 1],
-            e15_reflexes_primitive_ring_out: [0.0; 200],
             e15_reflexes_primitive_ring_v: *E15_REFLEXES_PRIMITIVE_RING_V0,
             e15_reflexes_primitive_ring_r: [0.0; 200],
             e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes::new(),
             e16_reflexes_finger_pinky_in: [0.0; 1],
-            e16_reflexes_finger_pinky_out: [0.0; 200],
             e16_reflexes_finger_pinky_v: *E16_REFLEXES_FINGER_PINKY_V0,
             e16_reflexes_finger_pinky_r: [0.0; 200],
             e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes::new(),
             e17_reflexes_osc_pinky_osc_in: [0.0; 2],
-            e17_reflexes_osc_pinky_osc_out: [0.0; 200],
             e17_reflexes_osc_pinky_osc_v: *E17_REFLEXES_OSC_PINKY_OSC_V0,
             e17_reflexes_osc_pinky_osc_r: [0.0; 200],
             e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes::new(),
             e18_reflexes_primitive_pinky_in: [0.0; 1],
-            e18_reflexes_primitive_pinky_out: [0.0; 200],
             e18_reflexes_primitive_pinky_v: *E18_REFLEXES_PRIMITIVE_PINKY_V0,
             e18_reflexes_primitive_pinky_r: [0.0; 200],
             e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes::new(),
@@ -1203,97 +1146,78 @@ impl Network {
         self.n28_reflexes_osc_pinky_kick_in = [0.0; 1];
         self.n28_reflexes_osc_pinky_kick_out = [0.0; 1];
         self.e0_classification_emg_in_in = [0.0; 8];
-        self.e0_classification_emg_in_out = [0.0; 800];
         self.e0_classification_emg_in_v = *E0_CLASSIFICATION_EMG_IN_V0;
         self.e0_classification_emg_in_r = [0.0; 800];
         self.e0_classification_emg_in_spk = snnc_runtime::Spikes::new();
         self.e1_classification_cls_in = [0.0; 5];
-        self.e1_classification_cls_out = [0.0; 500];
         self.e1_classification_cls_v = *E1_CLASSIFICATION_CLS_V0;
         self.e1_classification_cls_r = [0.0; 500];
         self.e1_classification_cls_spk = snnc_runtime::Spikes::new();
         self.e2_classification_refined_in = [0.0; 5];
-        self.e2_classification_refined_out = [0.0; 500];
         self.e2_classification_refined_v = *E2_CLASSIFICATION_REFINED_V0;
         self.e2_classification_refined_r = [0.0; 500];
         self.e2_classification_refined_spk = snnc_runtime::Spikes::new();
         self.e3_classification_hand_in = [0.0; 5];
-        self.e3_classification_hand_out = [0.0; 500];
         self.e3_classification_hand_v = *E3_CLASSIFICATION_HAND_V0;
         self.e3_classification_hand_r = [0.0; 500];
         self.e3_classification_hand_spk = snnc_runtime::Spikes::new();
         self.e4_reflexes_finger_thumb_in = [0.0; 1];
-        self.e4_reflexes_finger_thumb_out = [0.0; 200];
         self.e4_reflexes_finger_thumb_v = *E4_REFLEXES_FINGER_THUMB_V0;
         self.e4_reflexes_finger_thumb_r = [0.0; 200];
         self.e4_reflexes_finger_thumb_spk = snnc_runtime::Spikes::new();
         self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
-        self.e5_reflexes_osc_thumb_osc_out = [0.0; 200];
         self.e5_reflexes_osc_thumb_osc_v = *E5_REFLEXES_OSC_THUMB_OSC_V0;
         self.e5_reflexes_osc_thumb_osc_r = [0.0; 200];
         self.e5_reflexes_osc_thumb_osc_spk = snnc_runtime::Spikes::new();
         self.e6_reflexes_primitive_thumb_in = [0.0; 1];
-        self.e6_reflexes_primitive_thumb_out = [0.0; 200];
         self.e6_reflexes_primitive_thumb_v = *E6_REFLEXES_PRIMITIVE_THUMB_V0;
         self.e6_reflexes_primitive_thumb_r = [0.0; 200];
         self.e6_reflexes_primitive_thumb_spk = snnc_runtime::Spikes::new();
         self.e7_reflexes_finger_index_in = [0.0; 1];
-        self.e7_reflexes_finger_index_out = [0.0; 200];
         self.e7_reflexes_finger_index_v = *E7_REFLEXES_FINGER_INDEX_V0;
         self.e7_reflexes_finger_index_r = [0.0; 200];
         self.e7_reflexes_finger_index_spk = snnc_runtime::Spikes::new();
         self.e8_reflexes_osc_index_osc_in = [0.0; 2];
-        self.e8_reflexes_osc_index_osc_out = [0.0; 200];
         self.e8_reflexes_osc_index_osc_v = *E8_REFLEXES_OSC_INDEX_OSC_V0;
         self.e8_reflexes_osc_index_osc_r = [0.0; 200];
         self.e8_reflexes_osc_index_osc_spk = snnc_runtime::Spikes::new();
         self.e9_reflexes_primitive_index_in = [0.0; 1];
-        self.e9_reflexes_primitive_index_out = [0.0; 200];
         self.e9_reflexes_primitive_index_v = *E9_REFLEXES_PRIMITIVE_INDEX_V0;
         self.e9_reflexes_primitive_index_r = [0.0; 200];
         self.e9_reflexes_primitive_index_spk = snnc_runtime::Spikes::new();
         self.e10_reflexes_finger_middle_in = [0.0; 1];
-        self.e10_reflexes_finger_middle_out = [0.0; 200];
         self.e10_reflexes_finger_middle_v = *E10_REFLEXES_FINGER_MIDDLE_V0;
         self.e10_reflexes_finger_middle_r = [0.0; 200];
         self.e10_reflexes_finger_middle_spk = snnc_runtime::Spikes::new();
         self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
-        self.e11_reflexes_osc_middle_osc_out = [0.0; 200];
         self.e11_reflexes_osc_middle_osc_v = *E11_REFLEXES_OSC_MIDDLE_OSC_V0;
         self.e11_reflexes_osc_middle_osc_r = [0.0; 200];
         self.e11_reflexes_osc_middle_osc_spk = snnc_runtime::Spikes::new();
         self.e12_reflexes_primitive_middle_in = [0.0; 1];
-        self.e12_reflexes_primitive_middle_out = [0.0; 200];
         self.e12_reflexes_primitive_middle_v = *E12_REFLEXES_PRIMITIVE_MIDDLE_V0;
         self.e12_reflexes_primitive_middle_r = [0.0; 200];
         self.e12_reflexes_primitive_middle_spk = snnc_runtime::Spikes::new();
         self.e13_reflexes_finger_ring_in = [0.0; 1];
-        self.e13_reflexes_finger_ring_out = [0.0; 200];
         self.e13_reflexes_finger_ring_v = *E13_REFLEXES_FINGER_RING_V0;
         self.e13_reflexes_finger_ring_r = [0.0; 200];
         self.e13_reflexes_finger_ring_spk = snnc_runtime::Spikes::new();
         self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
-        self.e14_reflexes_osc_ring_osc_out = [0.0; 200];
         self.e14_reflexes_osc_ring_osc_v = *E14_REFLEXES_OSC_RING_OSC_V0;
         self.e14_reflexes_osc_ring_osc_r = [0.0; 200];
         self.e14_reflexes_osc_ring_osc_spk = snnc_runtime::Spikes::new();
         self.e15_reflexes_primitive_ring_in = [0.0; 1];
-        self.e15_reflexes_primitive_ring_out = [0.0; 200];
         self.e15_reflexes_primitive_ring_v = *E15_REFLEXES_PRIMITIVE_RING_V0;
         self.e15_reflexes_primitive_ring_r = [0.0; 200];
         self.e15_reflexes_primitive_ring_spk = snnc_runtime::Spikes::new();
         self.e16_reflexes_finger_pinky_in = [0.0; 1];
-        self.e16_reflexes_finger_pinky_out = [0.0; 200];
         self.e16_reflexes_finger_pinky_v = *E16_REFLEXES_FINGER_PINKY_V0;
         self.e16_reflexes_finger_pinky_r = [0.0; 200];
         self.e16_reflexes_finger_pinky_spk = snnc_runtime::Spikes::new();
         self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
-        self.e17_reflexes_osc_pinky_osc_out = [0.0; 200];
         self.e17_reflexes_osc_pinky_osc_v = *E17_REFLEXES_OSC_PINKY_OSC_V0;
         self.e17_reflexes_osc_pinky_osc_r = [0.0; 200];
         self.e17_reflexes_osc_pinky_osc_spk = snnc_runtime::Spikes::new();
         self.e18_reflexes_primitive_pinky_in = [0.0; 1];
-        self.e18_reflexes_primitive_pinky_out = [0.0; 200];
         self.e18_reflexes_primitive_pinky_v = *E18_REFLEXES_PRIMITIVE_PINKY_V0;
         self.e18_reflexes_primitive_pinky_r = [0.0; 200];
         self.e18_reflexes_primitive_pinky_spk = snnc_runtime::Spikes::new();
@@ -1356,14 +1280,14 @@ fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
         lif.step_encoded(enc, bias, x, v, r, out, spk)
@@ -1767,7 +1691,7 @@ fn step_body(net: &mut Network) {
                 &net.e0_classification_emg_in_in,
                 &mut net.e0_classification_emg_in_v,
                 &mut net.e0_classification_emg_in_r,
-                &mut net.e0_classification_emg_in_out,
+                &mut [],
                 &mut net.e0_classification_emg_in_spk,
             );
         }
@@ -1794,7 +1718,7 @@ fn step_body(net: &mut Network) {
                 &net.e1_classification_cls_in,
                 &mut net.e1_classification_cls_v,
                 &mut net.e1_classification_cls_r,
-                &mut net.e1_classification_cls_out,
+                &mut [],
                 &mut net.e1_classification_cls_spk,
             );
         }
@@ -1821,7 +1745,7 @@ fn step_body(net: &mut Network) {
                 &net.e2_classification_refined_in,
                 &mut net.e2_classification_refined_v,
                 &mut net.e2_classification_refined_r,
-                &mut net.e2_classification_refined_out,
+                &mut [],
                 &mut net.e2_classification_refined_spk,
             );
         }
@@ -1848,7 +1772,7 @@ fn step_body(net: &mut Network) {
                 &net.e3_classification_hand_in,
                 &mut net.e3_classification_hand_v,
                 &mut net.e3_classification_hand_r,
-                &mut net.e3_classification_hand_out,
+                &mut [],
                 &mut net.e3_classification_hand_spk,
             );
         }
@@ -1887,7 +1811,7 @@ fn step_body(net: &mut Network) {
                 &net.e4_reflexes_finger_thumb_in,
                 &mut net.e4_reflexes_finger_thumb_v,
                 &mut net.e4_reflexes_finger_thumb_r,
-                &mut net.e4_reflexes_finger_thumb_out,
+                &mut [],
                 &mut net.e4_reflexes_finger_thumb_spk,
             );
         }
@@ -1920,7 +1844,7 @@ fn step_body(net: &mut Network) {
                 &net.e5_reflexes_osc_thumb_osc_in,
                 &mut net.e5_reflexes_osc_thumb_osc_v,
                 &mut net.e5_reflexes_osc_thumb_osc_r,
-                &mut net.e5_reflexes_osc_thumb_osc_out,
+                &mut [],
                 &mut net.e5_reflexes_osc_thumb_osc_spk,
             );
         }
@@ -1953,7 +1877,7 @@ fn step_body(net: &mut Network) {
                 &net.e6_reflexes_primitive_thumb_in,
                 &mut net.e6_reflexes_primitive_thumb_v,
                 &mut net.e6_reflexes_primitive_thumb_r,
-                &mut net.e6_reflexes_primitive_thumb_out,
+                &mut [],
                 &mut net.e6_reflexes_primitive_thumb_spk,
             );
         }
@@ -1980,7 +1904,7 @@ fn step_body(net: &mut Network) {
                 &net.e7_reflexes_finger_index_in,
                 &mut net.e7_reflexes_finger_index_v,
                 &mut net.e7_reflexes_finger_index_r,
-                &mut net.e7_reflexes_finger_index_out,
+                &mut [],
                 &mut net.e7_reflexes_finger_index_spk,
             );
         }
@@ -2013,7 +1937,7 @@ fn step_body(net: &mut Network) {
                 &net.e8_reflexes_osc_index_osc_in,
                 &mut net.e8_reflexes_osc_index_osc_v,
                 &mut net.e8_reflexes_osc_index_osc_r,
-                &mut net.e8_reflexes_osc_index_osc_out,
+                &mut [],
                 &mut net.e8_reflexes_osc_index_osc_spk,
             );
         }
@@ -2046,7 +1970,7 @@ fn step_body(net: &mut Network) {
                 &net.e9_reflexes_primitive_index_in,
                 &mut net.e9_reflexes_primitive_index_v,
                 &mut net.e9_reflexes_primitive_index_r,
-                &mut net.e9_reflexes_primitive_index_out,
+                &mut [],
                 &mut net.e9_reflexes_primitive_index_spk,
             );
         }
@@ -2076,7 +2000,7 @@ fn step_body(net: &mut Network) {
                 &net.e10_reflexes_finger_middle_in,
                 &mut net.e10_reflexes_finger_middle_v,
                 &mut net.e10_reflexes_finger_middle_r,
-                &mut net.e10_reflexes_finger_middle_out,
+                &mut [],
                 &mut net.e10_reflexes_finger_middle_spk,
             );
         }
@@ -2109,7 +2033,7 @@ fn step_body(net: &mut Network) {
                 &net.e11_reflexes_osc_middle_osc_in,
                 &mut net.e11_reflexes_osc_middle_osc_v,
                 &mut net.e11_reflexes_osc_middle_osc_r,
-                &mut net.e11_reflexes_osc_middle_osc_out,
+                &mut [],
                 &mut net.e11_reflexes_osc_middle_osc_spk,
             );
         }
@@ -2142,7 +2066,7 @@ fn step_body(net: &mut Network) {
                 &net.e12_reflexes_primitive_middle_in,
                 &mut net.e12_reflexes_primitive_middle_v,
                 &mut net.e12_reflexes_primitive_middle_r,
-                &mut net.e12_reflexes_primitive_middle_out,
+                &mut [],
                 &mut net.e12_reflexes_primitive_middle_spk,
             );
         }
@@ -2172,7 +2096,7 @@ fn step_body(net: &mut Network) {
                 &net.e13_reflexes_finger_ring_in,
                 &mut net.e13_reflexes_finger_ring_v,
                 &mut net.e13_reflexes_finger_ring_r,
-                &mut net.e13_reflexes_finger_ring_out,
+                &mut [],
                 &mut net.e13_reflexes_finger_ring_spk,
             );
         }
@@ -2205,7 +2129,7 @@ fn step_body(net: &mut Network) {
                 &net.e14_reflexes_osc_ring_osc_in,
                 &mut net.e14_reflexes_osc_ring_osc_v,
                 &mut net.e14_reflexes_osc_ring_osc_r,
-                &mut net.e14_reflexes_osc_ring_osc_out,
+                &mut [],
                 &mut net.e14_reflexes_osc_ring_osc_spk,
             );
         }
@@ -2238,7 +2162,7 @@ fn step_body(net: &mut Network) {
                 &net.e15_reflexes_primitive_ring_in,
                 &mut net.e15_reflexes_primitive_ring_v,
                 &mut net.e15_reflexes_primitive_ring_r,
-                &mut net.e15_reflexes_primitive_ring_out,
+                &mut [],
                 &mut net.e15_reflexes_primitive_ring_spk,
             );
         }
@@ -2265,7 +2189,7 @@ fn step_body(net: &mut Network) {
                 &net.e16_reflexes_finger_pinky_in,
                 &mut net.e16_reflexes_finger_pinky_v,
                 &mut net.e16_reflexes_finger_pinky_r,
-                &mut net.e16_reflexes_finger_pinky_out,
+                &mut [],
                 &mut net.e16_reflexes_finger_pinky_spk,
             );
         }
@@ -2298,7 +2222,7 @@ fn step_body(net: &mut Network) {
                 &net.e17_reflexes_osc_pinky_osc_in,
                 &mut net.e17_reflexes_osc_pinky_osc_v,
                 &mut net.e17_reflexes_osc_pinky_osc_r,
-                &mut net.e17_reflexes_osc_pinky_osc_out,
+                &mut [],
                 &mut net.e17_reflexes_osc_pinky_osc_spk,
             );
         }
@@ -2331,7 +2255,7 @@ fn step_body(net: &mut Network) {
                 &net.e18_reflexes_primitive_pinky_in,
                 &mut net.e18_reflexes_primitive_pinky_v,
                 &mut net.e18_reflexes_primitive_pinky_r,
-                &mut net.e18_reflexes_primitive_pinky_out,
+                &mut [],
                 &mut net.e18_reflexes_primitive_pinky_spk,
             );
         }

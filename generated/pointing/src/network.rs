@@ -1293,8 +1293,6 @@ pub struct Network {
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc: [F; 1],
     /// input currents of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
-    p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_out: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
@@ -1305,8 +1303,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
-    p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_out: [F; 2],
     /// voltages of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
@@ -1317,8 +1313,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
-    p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_out: [F; 2],
     /// voltages of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
@@ -1329,8 +1323,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
-    p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_out: [F; 2],
     /// voltages of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
@@ -1341,8 +1333,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
-    p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_out: [F; 2],
     /// voltages of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
@@ -1363,8 +1353,6 @@ pub struct Network {
     n4_start_pose_right_arm_shoulder_pitch_out: [F; 1],
     /// input currents of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
-    p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_out: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
@@ -1375,8 +1363,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
-    p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_out: [F; 2],
     /// voltages of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
@@ -1387,8 +1373,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
-    p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_out: [F; 2],
     /// voltages of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
@@ -1399,8 +1383,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
-    p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_out: [F; 2],
     /// voltages of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
@@ -1411,8 +1393,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
-    p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_out: [F; 2],
     /// voltages of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
@@ -1433,8 +1413,6 @@ pub struct Network {
     n6_start_pose_right_arm_shoulder_roll_out: [F; 1],
     /// input currents of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
-    p4_motor_primitives_primitive_base_motor_right_arm_elbow_out: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
@@ -1445,8 +1423,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
-    p7_motor_primitives_primitive_up_motor_right_arm_elbow_out: [F; 2],
     /// voltages of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
@@ -1455,8 +1431,6 @@ pub struct Network {
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk: snnc_runtime::Spikes<2>,
     /// input currents of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
-    p10_motor_primitives_primitive_down_motor_right_arm_elbow_out: [F; 2],
     /// voltages of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
@@ -1467,8 +1441,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
-    p13_motor_primitives_primitive_left_motor_right_arm_elbow_out: [F; 2],
     /// voltages of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
@@ -1479,8 +1451,6 @@ pub struct Network {
     >,
     /// input currents of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_j: [F; 2],
-    /// neuron outputs of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
-    p16_motor_primitives_primitive_right_motor_right_arm_elbow_out: [F; 2],
     /// voltages of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
@@ -1660,27 +1630,22 @@ impl Network {
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_acc: [0.0; 1],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc: [0.0; 1],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j: [0.0; 2],
-            p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_out: [0.0; 2],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v: *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [0.0; 2],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j: [0.0; 2],
-            p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_out: [0.0; 2],
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v: *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [0.0; 2],
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j: [0.0; 2],
-            p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_out: [0.0; 2],
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v: *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [0.0; 2],
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j: [0.0; 2],
-            p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_out: [0.0; 2],
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v: *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [0.0; 2],
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j: [0.0; 2],
-            p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_out: [0.0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v: *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [0.0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
@@ -1690,27 +1655,22 @@ impl Network {
             n4_start_pose_right_arm_shoulder_pitch_in: [0.0; 0],
             n4_start_pose_right_arm_shoulder_pitch_out: [0.0; 1],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j: [0.0; 2],
-            p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_out: [0.0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [0.0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j: [0.0; 2],
-            p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_out: [0.0; 2],
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v: *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [0.0; 2],
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j: [0.0; 2],
-            p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_out: [0.0; 2],
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v: *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [0.0; 2],
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j: [0.0; 2],
-            p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_out: [0.0; 2],
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v: *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [0.0; 2],
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j: [0.0; 2],
-            p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_out: [0.0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v: *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [0.0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
@@ -1720,27 +1680,22 @@ impl Network {
             n6_start_pose_right_arm_shoulder_roll_in: [0.0; 0],
             n6_start_pose_right_arm_shoulder_roll_out: [0.0; 1],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_j: [0.0; 2],
-            p4_motor_primitives_primitive_base_motor_right_arm_elbow_out: [0.0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0,
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [0.0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_j: [0.0; 2],
-            p7_motor_primitives_primitive_up_motor_right_arm_elbow_out: [0.0; 2],
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_v: *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_V0,
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [0.0; 2],
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_j: [0.0; 2],
-            p10_motor_primitives_primitive_down_motor_right_arm_elbow_out: [0.0; 2],
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_v: *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_V0,
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [0.0; 2],
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_j: [0.0; 2],
-            p13_motor_primitives_primitive_left_motor_right_arm_elbow_out: [0.0; 2],
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_v: *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_V0,
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [0.0; 2],
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_j: [0.0; 2],
-            p16_motor_primitives_primitive_right_motor_right_arm_elbow_out: [0.0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_v: *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_V0,
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [0.0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
@@ -1872,27 +1827,22 @@ impl Network {
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_acc = [0.0; 1];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc = [0.0; 1];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j = [0.0; 2];
-        self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_out = [0.0; 2];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v = *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r = [0.0; 2];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j = [0.0; 2];
-        self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_out = [0.0; 2];
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v = *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r = [0.0; 2];
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j = [0.0; 2];
-        self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_out = [0.0; 2];
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v = *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r = [0.0; 2];
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j = [0.0; 2];
-        self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_out = [0.0; 2];
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v = *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r = [0.0; 2];
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j = [0.0; 2];
-        self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_out = [0.0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v = *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r = [0.0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
@@ -1902,27 +1852,22 @@ impl Network {
         self.n4_start_pose_right_arm_shoulder_pitch_in = [0.0; 0];
         self.n4_start_pose_right_arm_shoulder_pitch_out = [0.0; 1];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j = [0.0; 2];
-        self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_out = [0.0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v = *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r = [0.0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j = [0.0; 2];
-        self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_out = [0.0; 2];
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v = *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r = [0.0; 2];
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j = [0.0; 2];
-        self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_out = [0.0; 2];
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v = *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r = [0.0; 2];
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j = [0.0; 2];
-        self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_out = [0.0; 2];
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v = *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r = [0.0; 2];
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j = [0.0; 2];
-        self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_out = [0.0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v = *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r = [0.0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
@@ -1932,27 +1877,22 @@ impl Network {
         self.n6_start_pose_right_arm_shoulder_roll_in = [0.0; 0];
         self.n6_start_pose_right_arm_shoulder_roll_out = [0.0; 1];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j = [0.0; 2];
-        self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_out = [0.0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v = *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r = [0.0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j = [0.0; 2];
-        self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_out = [0.0; 2];
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v = *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r = [0.0; 2];
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j = [0.0; 2];
-        self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_out = [0.0; 2];
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_v = *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r = [0.0; 2];
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j = [0.0; 2];
-        self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_out = [0.0; 2];
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_v = *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r = [0.0; 2];
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j = [0.0; 2];
-        self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_out = [0.0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_v = *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r = [0.0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
@@ -2064,12 +2004,12 @@ impl Network {
 fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
-    unsafe fn lif_step<const N: usize>(
+    unsafe fn lif_step<const N: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         j: &[F; N],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
         lif.step(j, v, r, out, spk)
@@ -2262,8 +2202,7 @@ fn step_body(net: &mut Network) {
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r,
-                &mut net
-                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_out,
+                &mut [],
                 &mut net
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
             );
@@ -2302,8 +2241,7 @@ fn step_body(net: &mut Network) {
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r,
-                &mut net
-                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_out,
+                &mut [],
                 &mut net
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
             );
@@ -2342,8 +2280,7 @@ fn step_body(net: &mut Network) {
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r,
-                &mut net
-                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_out,
+                &mut [],
                 &mut net
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
             );
@@ -2384,8 +2321,7 @@ fn step_body(net: &mut Network) {
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r,
-                &mut net
-                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_out,
+                &mut [],
                 &mut net
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
             );
@@ -2426,8 +2362,7 @@ fn step_body(net: &mut Network) {
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r,
-                &mut net
-                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_out,
+                &mut [],
                 &mut net
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
             );
@@ -2526,8 +2461,7 @@ fn step_body(net: &mut Network) {
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r,
-                &mut net
-                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_out,
+                &mut [],
                 &mut net
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
             );
@@ -2565,8 +2499,7 @@ fn step_body(net: &mut Network) {
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r,
-                &mut net
-                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_out,
+                &mut [],
                 &mut net
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
             );
@@ -2604,8 +2537,7 @@ fn step_body(net: &mut Network) {
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r,
-                &mut net
-                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_out,
+                &mut [],
                 &mut net
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
             );
@@ -2644,8 +2576,7 @@ fn step_body(net: &mut Network) {
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r,
-                &mut net
-                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_out,
+                &mut [],
                 &mut net
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
             );
@@ -2686,8 +2617,7 @@ fn step_body(net: &mut Network) {
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r,
-                &mut net
-                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_out,
+                &mut [],
                 &mut net
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
             );
@@ -2784,7 +2714,7 @@ fn step_body(net: &mut Network) {
                 &net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r,
-                &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_out,
+                &mut [],
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
             );
         }
@@ -2818,7 +2748,7 @@ fn step_body(net: &mut Network) {
                 &net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r,
-                &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_out,
+                &mut [],
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
             );
         }
@@ -2852,7 +2782,7 @@ fn step_body(net: &mut Network) {
                 &net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_v,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r,
-                &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_out,
+                &mut [],
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
             );
         }
@@ -2886,7 +2816,7 @@ fn step_body(net: &mut Network) {
                 &net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_v,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r,
-                &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_out,
+                &mut [],
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
             );
         }
@@ -2920,7 +2850,7 @@ fn step_body(net: &mut Network) {
                 &net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_v,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r,
-                &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_out,
+                &mut [],
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
             );
         }

@@ -415,8 +415,6 @@ pub struct Network {
     n9_regression_softdtw_out: [F; 1],
     /// decoded input of synergy.rho (8 bytes)
     e0_synergy_rho_in: [F; 1],
-    /// neuron outputs of synergy.rho (4000 bytes)
-    e0_synergy_rho_out: [F; 500],
     /// voltages of synergy.rho (4000 bytes)
     e0_synergy_rho_v: [F; 500],
     /// refractory times of synergy.rho (4000 bytes)
@@ -425,8 +423,6 @@ pub struct Network {
     e0_synergy_rho_spk: snnc_runtime::Spikes<500>,
     /// decoded input of synergy.closure[power] (16 bytes)
     e1_synergy_closure_power_in: [F; 2],
-    /// neuron outputs of synergy.closure[power] (3200 bytes)
-    e1_synergy_closure_power_out: [F; 400],
     /// voltages of synergy.closure[power] (3200 bytes)
     e1_synergy_closure_power_v: [F; 400],
     /// refractory times of synergy.closure[power] (3200 bytes)
@@ -435,8 +431,6 @@ pub struct Network {
     e1_synergy_closure_power_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[tripod] (16 bytes)
     e2_synergy_closure_tripod_in: [F; 2],
-    /// neuron outputs of synergy.closure[tripod] (3200 bytes)
-    e2_synergy_closure_tripod_out: [F; 400],
     /// voltages of synergy.closure[tripod] (3200 bytes)
     e2_synergy_closure_tripod_v: [F; 400],
     /// refractory times of synergy.closure[tripod] (3200 bytes)
@@ -445,8 +439,6 @@ pub struct Network {
     e2_synergy_closure_tripod_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[ulnar] (16 bytes)
     e3_synergy_closure_ulnar_in: [F; 2],
-    /// neuron outputs of synergy.closure[ulnar] (3200 bytes)
-    e3_synergy_closure_ulnar_out: [F; 400],
     /// voltages of synergy.closure[ulnar] (3200 bytes)
     e3_synergy_closure_ulnar_v: [F; 400],
     /// refractory times of synergy.closure[ulnar] (3200 bytes)
@@ -531,22 +523,18 @@ impl Network {
             n9_regression_softdtw_in: [0.0; 1],
             n9_regression_softdtw_out: [0.0; 1],
             e0_synergy_rho_in: [0.0; 1],
-            e0_synergy_rho_out: [0.0; 500],
             e0_synergy_rho_v: *E0_SYNERGY_RHO_V0,
             e0_synergy_rho_r: [0.0; 500],
             e0_synergy_rho_spk: snnc_runtime::Spikes::new(),
             e1_synergy_closure_power_in: [0.0; 2],
-            e1_synergy_closure_power_out: [0.0; 400],
             e1_synergy_closure_power_v: *E1_SYNERGY_CLOSURE_POWER_V0,
             e1_synergy_closure_power_r: [0.0; 400],
             e1_synergy_closure_power_spk: snnc_runtime::Spikes::new(),
             e2_synergy_closure_tripod_in: [0.0; 2],
-            e2_synergy_closure_tripod_out: [0.0; 400],
             e2_synergy_closure_tripod_v: *E2_SYNERGY_CLOSURE_TRIPOD_V0,
             e2_synergy_closure_tripod_r: [0.0; 400],
             e2_synergy_closure_tripod_spk: snnc_runtime::Spikes::new(),
             e3_synergy_closure_ulnar_in: [0.0; 2],
-            e3_synergy_closure_ulnar_out: [0.0; 400],
             e3_synergy_closure_ulnar_v: *E3_SYNERGY_CLOSURE_ULNAR_V0,
             e3_synergy_closure_ulnar_r: [0.0; 400],
             e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes::new(),
@@ -623,22 +611,18 @@ impl Network {
         self.n9_regression_softdtw_in = [0.0; 1];
         self.n9_regression_softdtw_out = [0.0; 1];
         self.e0_synergy_rho_in = [0.0; 1];
-        self.e0_synergy_rho_out = [0.0; 500];
         self.e0_synergy_rho_v = *E0_SYNERGY_RHO_V0;
         self.e0_synergy_rho_r = [0.0; 500];
         self.e0_synergy_rho_spk = snnc_runtime::Spikes::new();
         self.e1_synergy_closure_power_in = [0.0; 2];
-        self.e1_synergy_closure_power_out = [0.0; 400];
         self.e1_synergy_closure_power_v = *E1_SYNERGY_CLOSURE_POWER_V0;
         self.e1_synergy_closure_power_r = [0.0; 400];
         self.e1_synergy_closure_power_spk = snnc_runtime::Spikes::new();
         self.e2_synergy_closure_tripod_in = [0.0; 2];
-        self.e2_synergy_closure_tripod_out = [0.0; 400];
         self.e2_synergy_closure_tripod_v = *E2_SYNERGY_CLOSURE_TRIPOD_V0;
         self.e2_synergy_closure_tripod_r = [0.0; 400];
         self.e2_synergy_closure_tripod_spk = snnc_runtime::Spikes::new();
         self.e3_synergy_closure_ulnar_in = [0.0; 2];
-        self.e3_synergy_closure_ulnar_out = [0.0; 400];
         self.e3_synergy_closure_ulnar_v = *E3_SYNERGY_CLOSURE_ULNAR_V0;
         self.e3_synergy_closure_ulnar_r = [0.0; 400];
         self.e3_synergy_closure_ulnar_spk = snnc_runtime::Spikes::new();
@@ -713,14 +697,14 @@ fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
         lif.step_encoded(enc, bias, x, v, r, out, spk)
@@ -1210,7 +1194,7 @@ fn step_body(net: &mut Network) {
                 &net.e0_synergy_rho_in,
                 &mut net.e0_synergy_rho_v,
                 &mut net.e0_synergy_rho_r,
-                &mut net.e0_synergy_rho_out,
+                &mut [],
                 &mut net.e0_synergy_rho_spk,
             );
         }
@@ -1246,7 +1230,7 @@ fn step_body(net: &mut Network) {
                 &net.e1_synergy_closure_power_in,
                 &mut net.e1_synergy_closure_power_v,
                 &mut net.e1_synergy_closure_power_r,
-                &mut net.e1_synergy_closure_power_out,
+                &mut [],
                 &mut net.e1_synergy_closure_power_spk,
             );
         }
@@ -1318,7 +1302,7 @@ fn step_body(net: &mut Network) {
                 &net.e2_synergy_closure_tripod_in,
                 &mut net.e2_synergy_closure_tripod_v,
                 &mut net.e2_synergy_closure_tripod_r,
-                &mut net.e2_synergy_closure_tripod_out,
+                &mut [],
                 &mut net.e2_synergy_closure_tripod_spk,
             );
         }
@@ -1390,7 +1374,7 @@ fn step_body(net: &mut Network) {
                 &net.e3_synergy_closure_ulnar_in,
                 &mut net.e3_synergy_closure_ulnar_v,
                 &mut net.e3_synergy_closure_ulnar_r,
-                &mut net.e3_synergy_closure_ulnar_out,
+                &mut [],
                 &mut net.e3_synergy_closure_ulnar_spk,
             );
         }

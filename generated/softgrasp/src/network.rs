@@ -3424,8 +3424,6 @@ pub struct Network {
     n147_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
@@ -3434,8 +3432,6 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_out: [F; 200],
     /// voltages of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].state (1600 bytes)
@@ -3444,8 +3440,6 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
@@ -3454,8 +3448,6 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_out: [F; 200],
     /// voltages of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_v: [F; 200],
     /// refractory times of primitives.hand[pinch].state (1600 bytes)
@@ -3464,8 +3456,6 @@ pub struct Network {
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
@@ -3474,8 +3464,6 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_out: [F; 200],
     /// voltages of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_v: [F; 200],
     /// refractory times of primitives.hand[sphere].state (1600 bytes)
@@ -3484,8 +3472,6 @@ pub struct Network {
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
@@ -3494,8 +3480,6 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_out: [F; 200],
     /// voltages of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_v: [F; 200],
     /// refractory times of primitives.hand[rest].state (1600 bytes)
@@ -3506,8 +3490,6 @@ pub struct Network {
     e8_primitives_finger_thumb_error_in: [F; 1],
     /// input currents of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[thumb].error (1600 bytes)
-    e8_primitives_finger_thumb_error_out: [F; 200],
     /// voltages of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb].error (1600 bytes)
@@ -3516,8 +3498,6 @@ pub struct Network {
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[thumb].act (1600 bytes)
-    e9_primitives_finger_thumb_act_out: [F; 200],
     /// voltages of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb].act (1600 bytes)
@@ -3528,8 +3508,6 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
     /// input currents of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[thumb_opposition].error (1600 bytes)
-    e10_primitives_finger_thumb_opposition_error_out: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
@@ -3538,8 +3516,6 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[thumb_opposition].act (1600 bytes)
-    e11_primitives_finger_thumb_opposition_act_out: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
@@ -3550,8 +3526,6 @@ pub struct Network {
     e12_primitives_finger_index_error_in: [F; 1],
     /// input currents of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[index].error (1600 bytes)
-    e12_primitives_finger_index_error_out: [F; 200],
     /// voltages of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_v: [F; 200],
     /// refractory times of primitives.finger[index].error (1600 bytes)
@@ -3560,8 +3534,6 @@ pub struct Network {
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[index].act (1600 bytes)
-    e13_primitives_finger_index_act_out: [F; 200],
     /// voltages of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_v: [F; 200],
     /// refractory times of primitives.finger[index].act (1600 bytes)
@@ -3572,8 +3544,6 @@ pub struct Network {
     e14_primitives_finger_middle_error_in: [F; 1],
     /// input currents of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[middle].error (1600 bytes)
-    e14_primitives_finger_middle_error_out: [F; 200],
     /// voltages of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_v: [F; 200],
     /// refractory times of primitives.finger[middle].error (1600 bytes)
@@ -3582,8 +3552,6 @@ pub struct Network {
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[middle].act (1600 bytes)
-    e15_primitives_finger_middle_act_out: [F; 200],
     /// voltages of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_v: [F; 200],
     /// refractory times of primitives.finger[middle].act (1600 bytes)
@@ -3594,8 +3562,6 @@ pub struct Network {
     e16_primitives_finger_ring_error_in: [F; 1],
     /// input currents of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[ring].error (1600 bytes)
-    e16_primitives_finger_ring_error_out: [F; 200],
     /// voltages of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_v: [F; 200],
     /// refractory times of primitives.finger[ring].error (1600 bytes)
@@ -3604,8 +3570,6 @@ pub struct Network {
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[ring].act (1600 bytes)
-    e17_primitives_finger_ring_act_out: [F; 200],
     /// voltages of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_v: [F; 200],
     /// refractory times of primitives.finger[ring].act (1600 bytes)
@@ -3616,8 +3580,6 @@ pub struct Network {
     e18_primitives_finger_pinky_error_in: [F; 1],
     /// input currents of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[pinky].error (1600 bytes)
-    e18_primitives_finger_pinky_error_out: [F; 200],
     /// voltages of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_v: [F; 200],
     /// refractory times of primitives.finger[pinky].error (1600 bytes)
@@ -3626,8 +3588,6 @@ pub struct Network {
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[pinky].act (1600 bytes)
-    e19_primitives_finger_pinky_act_out: [F; 200],
     /// voltages of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_v: [F; 200],
     /// refractory times of primitives.finger[pinky].act (1600 bytes)
@@ -3638,8 +3598,6 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_in: [F; 1],
     /// input currents of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[finger_spread].error (1600 bytes)
-    e20_primitives_finger_finger_spread_error_out: [F; 200],
     /// voltages of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
@@ -3648,8 +3606,6 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[finger_spread].act (1600 bytes)
-    e21_primitives_finger_finger_spread_act_out: [F; 200],
     /// voltages of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
@@ -3658,8 +3614,6 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
-    /// neuron outputs of reflexes.opening (2800 bytes)
-    e22_reflexes_opening_out: [F; 350],
     /// voltages of reflexes.opening (2800 bytes)
     e22_reflexes_opening_v: [F; 350],
     /// refractory times of reflexes.opening (2800 bytes)
@@ -3668,8 +3622,6 @@ pub struct Network {
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
@@ -3680,8 +3632,6 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
-    e24_reflexes_contact_right_hand_thumb_flexion_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
@@ -3690,8 +3640,6 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
-    e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
@@ -3702,8 +3650,6 @@ pub struct Network {
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
@@ -3714,8 +3660,6 @@ pub struct Network {
     e27_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_error_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e27_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
@@ -3726,8 +3670,6 @@ pub struct Network {
     e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [F; 1000],
-    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
@@ -3740,8 +3682,6 @@ pub struct Network {
     e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [F; 1200],
-    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
@@ -3754,8 +3694,6 @@ pub struct Network {
     e30_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e30_reflexes_control_right_hand_thumb_flexion_out_j: [F; 470],
-    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e30_reflexes_control_right_hand_thumb_flexion_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e30_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
@@ -3764,8 +3702,6 @@ pub struct Network {
     e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e31_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
@@ -3778,8 +3714,6 @@ pub struct Network {
     e32_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e32_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e32_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
@@ -3790,8 +3724,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
     e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e33_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
@@ -3804,8 +3736,6 @@ pub struct Network {
     e34_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e34_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e34_reflexes_gate_right_hand_index_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e34_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
@@ -3818,8 +3748,6 @@ pub struct Network {
     e35_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e35_reflexes_control_right_hand_index_finger_distal_error_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e35_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
@@ -3832,8 +3760,6 @@ pub struct Network {
     e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [F; 1000],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
@@ -3846,8 +3772,6 @@ pub struct Network {
     e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [F; 1200],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
@@ -3860,8 +3784,6 @@ pub struct Network {
     e38_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e38_reflexes_control_right_hand_index_finger_distal_out_j: [F; 470],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e38_reflexes_control_right_hand_index_finger_distal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e38_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
@@ -3872,8 +3794,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e39_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
@@ -3886,8 +3806,6 @@ pub struct Network {
     e40_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e40_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_index_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e40_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
@@ -3898,8 +3816,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
     e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
@@ -3912,8 +3828,6 @@ pub struct Network {
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
@@ -3926,8 +3840,6 @@ pub struct Network {
     e43_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_error_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
@@ -3940,8 +3852,6 @@ pub struct Network {
     e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [F; 1000],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
@@ -3954,8 +3864,6 @@ pub struct Network {
     e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [F; 1200],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
@@ -3968,8 +3876,6 @@ pub struct Network {
     e46_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e46_reflexes_control_right_hand_index_finger_proximal_out_j: [F; 470],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e46_reflexes_control_right_hand_index_finger_proximal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e46_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
@@ -3980,8 +3886,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
@@ -3994,8 +3898,6 @@ pub struct Network {
     e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
@@ -4006,8 +3908,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
     e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
@@ -4020,8 +3920,6 @@ pub struct Network {
     e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
@@ -4034,8 +3932,6 @@ pub struct Network {
     e51_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e51_reflexes_control_right_hand_middle_finger_proximal_error_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e51_reflexes_control_right_hand_middle_finger_proximal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e51_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
@@ -4048,8 +3944,6 @@ pub struct Network {
     e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [F; 1000],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
@@ -4062,8 +3956,6 @@ pub struct Network {
     e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [F; 1200],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
@@ -4076,8 +3968,6 @@ pub struct Network {
     e54_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_out_j: [F; 470],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
@@ -4088,8 +3978,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e55_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
@@ -4102,8 +3990,6 @@ pub struct Network {
     e56_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e56_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e56_reflexes_contact_right_hand_middle_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e56_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
@@ -4114,8 +4000,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
     e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
@@ -4128,8 +4012,6 @@ pub struct Network {
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
@@ -4142,8 +4024,6 @@ pub struct Network {
     e59_reflexes_control_right_hand_middle_finger_distal_error_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
-    e59_reflexes_control_right_hand_middle_finger_distal_error_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
@@ -4156,8 +4036,6 @@ pub struct Network {
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [F; 1000],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
-    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
@@ -4170,8 +4048,6 @@ pub struct Network {
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [F; 1200],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
-    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
@@ -4184,8 +4060,6 @@ pub struct Network {
     e62_reflexes_control_right_hand_middle_finger_distal_out_in: [F; 1],
     /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_j: [F; 470],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
-    e62_reflexes_control_right_hand_middle_finger_distal_out_out: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
@@ -4625,354 +4499,291 @@ impl Network {
             n147_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
             n147_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
-            e0_primitives_hand_cylinder_osc_osc_out: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
             e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
             e1_primitives_hand_cylinder_state_in: [0.0; 2],
-            e1_primitives_hand_cylinder_state_out: [0.0; 200],
             e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
             e1_primitives_hand_cylinder_state_r: [0.0; 200],
             e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
-            e2_primitives_hand_pinch_osc_osc_out: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
             e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
             e3_primitives_hand_pinch_state_in: [0.0; 2],
-            e3_primitives_hand_pinch_state_out: [0.0; 200],
             e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
             e3_primitives_hand_pinch_state_r: [0.0; 200],
             e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
-            e4_primitives_hand_sphere_osc_osc_out: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
             e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
             e5_primitives_hand_sphere_state_in: [0.0; 2],
-            e5_primitives_hand_sphere_state_out: [0.0; 200],
             e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
             e5_primitives_hand_sphere_state_r: [0.0; 200],
             e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
-            e6_primitives_hand_rest_osc_osc_out: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
             e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
             e7_primitives_hand_rest_state_in: [0.0; 2],
-            e7_primitives_hand_rest_state_out: [0.0; 200],
             e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
             e7_primitives_hand_rest_state_r: [0.0; 200],
             e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes::new(),
             e8_primitives_finger_thumb_error_in: [0.0; 1],
             e8_primitives_finger_thumb_error_j: [0.0; 200],
-            e8_primitives_finger_thumb_error_out: [0.0; 200],
             e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
             e8_primitives_finger_thumb_error_r: [0.0; 200],
             e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
             e9_primitives_finger_thumb_act_in: [0.0; 1],
-            e9_primitives_finger_thumb_act_out: [0.0; 200],
             e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
             e9_primitives_finger_thumb_act_r: [0.0; 200],
             e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes::new(),
             e10_primitives_finger_thumb_opposition_error_in: [0.0; 1],
             e10_primitives_finger_thumb_opposition_error_j: [0.0; 200],
-            e10_primitives_finger_thumb_opposition_error_out: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_v: *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0,
             e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
             e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
-            e11_primitives_finger_thumb_opposition_act_out: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
             e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes::new(),
             e12_primitives_finger_index_error_in: [0.0; 1],
             e12_primitives_finger_index_error_j: [0.0; 200],
-            e12_primitives_finger_index_error_out: [0.0; 200],
             e12_primitives_finger_index_error_v: *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0,
             e12_primitives_finger_index_error_r: [0.0; 200],
             e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
             e13_primitives_finger_index_act_in: [0.0; 1],
-            e13_primitives_finger_index_act_out: [0.0; 200],
             e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
             e13_primitives_finger_index_act_r: [0.0; 200],
             e13_primitives_finger_index_act_spk: snnc_runtime::Spikes::new(),
             e14_primitives_finger_middle_error_in: [0.0; 1],
             e14_primitives_finger_middle_error_j: [0.0; 200],
-            e14_primitives_finger_middle_error_out: [0.0; 200],
             e14_primitives_finger_middle_error_v: *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0,
             e14_primitives_finger_middle_error_r: [0.0; 200],
             e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
             e15_primitives_finger_middle_act_in: [0.0; 1],
-            e15_primitives_finger_middle_act_out: [0.0; 200],
             e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
             e15_primitives_finger_middle_act_r: [0.0; 200],
             e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes::new(),
             e16_primitives_finger_ring_error_in: [0.0; 1],
             e16_primitives_finger_ring_error_j: [0.0; 200],
-            e16_primitives_finger_ring_error_out: [0.0; 200],
             e16_primitives_finger_ring_error_v: *E16_PRIMITIVES_FINGER_RING_ERROR_V0,
             e16_primitives_finger_ring_error_r: [0.0; 200],
             e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
             e17_primitives_finger_ring_act_in: [0.0; 1],
-            e17_primitives_finger_ring_act_out: [0.0; 200],
             e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
             e17_primitives_finger_ring_act_r: [0.0; 200],
             e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes::new(),
             e18_primitives_finger_pinky_error_in: [0.0; 1],
             e18_primitives_finger_pinky_error_j: [0.0; 200],
-            e18_primitives_finger_pinky_error_out: [0.0; 200],
             e18_primitives_finger_pinky_error_v: *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0,
             e18_primitives_finger_pinky_error_r: [0.0; 200],
             e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
             e19_primitives_finger_pinky_act_in: [0.0; 1],
-            e19_primitives_finger_pinky_act_out: [0.0; 200],
             e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
             e19_primitives_finger_pinky_act_r: [0.0; 200],
             e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes::new(),
             e20_primitives_finger_finger_spread_error_in: [0.0; 1],
             e20_primitives_finger_finger_spread_error_j: [0.0; 200],
-            e20_primitives_finger_finger_spread_error_out: [0.0; 200],
             e20_primitives_finger_finger_spread_error_v: *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0,
             e20_primitives_finger_finger_spread_error_r: [0.0; 200],
             e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
             e21_primitives_finger_finger_spread_act_in: [0.0; 1],
-            e21_primitives_finger_finger_spread_act_out: [0.0; 200],
             e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
             e21_primitives_finger_finger_spread_act_r: [0.0; 200],
             e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
             e22_reflexes_opening_in: [0.0; 1],
-            e22_reflexes_opening_out: [0.0; 350],
             e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
             e22_reflexes_opening_r: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
             e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
             e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [0.0; 200],
-            e24_reflexes_contact_right_hand_thumb_flexion_inter_out: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
             e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
-            e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [0.0; 200],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
             e27_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
             e27_reflexes_control_right_hand_thumb_flexion_error_j: [0.0; 500],
-            e27_reflexes_control_right_hand_thumb_flexion_error_out: [0.0; 500],
             e27_reflexes_control_right_hand_thumb_flexion_error_v: *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
             e27_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
             e27_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
             e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
             e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [0.0; 1000],
-            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out: [0.0; 1000],
             e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
             e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
             e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
             e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [0.0; 1200],
-            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out: [0.0; 1200],
             e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
             e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
             e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e30_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
             e30_reflexes_control_right_hand_thumb_flexion_out_j: [0.0; 470],
-            e30_reflexes_control_right_hand_thumb_flexion_out_out: [0.0; 470],
             e30_reflexes_control_right_hand_thumb_flexion_out_v: *E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
             e30_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
             e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
             e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e31_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 400],
             e31_reflexes_contact_right_hand_index_finger_distal_motion_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
             e31_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
             e31_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e32_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
             e32_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
-            e32_reflexes_contact_right_hand_index_finger_distal_inter_out: [0.0; 200],
             e32_reflexes_contact_right_hand_index_finger_distal_inter_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
             e32_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
             e32_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_out: [0.0; 100],
             e33_reflexes_contact_right_hand_index_finger_distal_speed_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
             e33_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
             e33_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e34_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
             e34_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
-            e34_reflexes_gate_right_hand_index_finger_distal_inhib_out: [0.0; 200],
             e34_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
             e34_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
             e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e35_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
             e35_reflexes_control_right_hand_index_finger_distal_error_j: [0.0; 500],
-            e35_reflexes_control_right_hand_index_finger_distal_error_out: [0.0; 500],
             e35_reflexes_control_right_hand_index_finger_distal_error_v: *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
             e35_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
             e35_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
             e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
             e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [0.0; 1000],
-            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out: [0.0; 1000],
             e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
             e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
             e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
             e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [0.0; 1200],
-            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out: [0.0; 1200],
             e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
             e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
             e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e38_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
             e38_reflexes_control_right_hand_index_finger_distal_out_j: [0.0; 470],
-            e38_reflexes_control_right_hand_index_finger_distal_out_out: [0.0; 470],
             e38_reflexes_control_right_hand_index_finger_distal_out_v: *E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
             e38_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
             e38_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e39_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 400],
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
             e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
-            e40_reflexes_contact_right_hand_index_finger_proximal_inter_out: [0.0; 200],
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
             e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_out: [0.0; 100],
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
             e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [0.0; 200],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e43_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
             e43_reflexes_control_right_hand_index_finger_proximal_error_j: [0.0; 500],
-            e43_reflexes_control_right_hand_index_finger_proximal_error_out: [0.0; 500],
             e43_reflexes_control_right_hand_index_finger_proximal_error_v: *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
             e43_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
             e43_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
             e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
             e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [0.0; 1000],
-            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out: [0.0; 1000],
             e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
             e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
             e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
             e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [0.0; 1200],
-            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out: [0.0; 1200],
             e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
             e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
             e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e46_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
             e46_reflexes_control_right_hand_index_finger_proximal_out_j: [0.0; 470],
-            e46_reflexes_control_right_hand_index_finger_proximal_out_out: [0.0; 470],
             e46_reflexes_control_right_hand_index_finger_proximal_out_v: *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
             e46_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
             e46_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 400],
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
             e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
-            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [0.0; 200],
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
             e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [0.0; 100],
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
             e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
             e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
-            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [0.0; 200],
             e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
             e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
             e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e51_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
             e51_reflexes_control_right_hand_middle_finger_proximal_error_j: [0.0; 500],
-            e51_reflexes_control_right_hand_middle_finger_proximal_error_out: [0.0; 500],
             e51_reflexes_control_right_hand_middle_finger_proximal_error_v: *E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
             e51_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
             e51_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
             e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
             e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [0.0; 1000],
-            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out: [0.0; 1000],
             e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
             e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
             e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
             e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [0.0; 1200],
-            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out: [0.0; 1200],
             e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
             e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
             e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e54_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
             e54_reflexes_control_right_hand_middle_finger_proximal_out_j: [0.0; 470],
-            e54_reflexes_control_right_hand_middle_finger_proximal_out_out: [0.0; 470],
             e54_reflexes_control_right_hand_middle_finger_proximal_out_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
             e54_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
             e54_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e55_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 400],
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
             e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
-            e56_reflexes_contact_right_hand_middle_finger_distal_inter_out: [0.0; 200],
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
             e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_out: [0.0; 100],
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
             e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
-            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [0.0; 200],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e59_reflexes_control_right_hand_middle_finger_distal_error_in: [0.0; 1],
             e59_reflexes_control_right_hand_middle_finger_distal_error_j: [0.0; 500],
-            e59_reflexes_control_right_hand_middle_finger_distal_error_out: [0.0; 500],
             e59_reflexes_control_right_hand_middle_finger_distal_error_v: *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0,
             e59_reflexes_control_right_hand_middle_finger_distal_error_r: [0.0; 500],
             e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes::new(),
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [0.0; 1],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [0.0; 1000],
-            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out: [0.0; 1000],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0,
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [0.0; 1000],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [0.0; 1],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [0.0; 1200],
-            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out: [0.0; 1200],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0,
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [0.0; 1200],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e62_reflexes_control_right_hand_middle_finger_distal_out_in: [0.0; 1],
             e62_reflexes_control_right_hand_middle_finger_distal_out_j: [0.0; 470],
-            e62_reflexes_control_right_hand_middle_finger_distal_out_out: [0.0; 470],
             e62_reflexes_control_right_hand_middle_finger_distal_out_v: *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0,
             e62_reflexes_control_right_hand_middle_finger_distal_out_r: [0.0; 470],
             e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes::new(),
@@ -5390,354 +5201,291 @@ impl Network {
         self.n147_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
         self.n147_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
-        self.e0_primitives_hand_cylinder_osc_osc_out = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
         self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
-        self.e1_primitives_hand_cylinder_state_out = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
         self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
-        self.e2_primitives_hand_pinch_osc_osc_out = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
         self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e3_primitives_hand_pinch_state_in = [0.0; 2];
-        self.e3_primitives_hand_pinch_state_out = [0.0; 200];
         self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
         self.e3_primitives_hand_pinch_state_r = [0.0; 200];
         self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
-        self.e4_primitives_hand_sphere_osc_osc_out = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
         self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e5_primitives_hand_sphere_state_in = [0.0; 2];
-        self.e5_primitives_hand_sphere_state_out = [0.0; 200];
         self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
         self.e5_primitives_hand_sphere_state_r = [0.0; 200];
         self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
-        self.e6_primitives_hand_rest_osc_osc_out = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
         self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e7_primitives_hand_rest_state_in = [0.0; 2];
-        self.e7_primitives_hand_rest_state_out = [0.0; 200];
         self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
         self.e7_primitives_hand_rest_state_r = [0.0; 200];
         self.e7_primitives_hand_rest_state_spk = snnc_runtime::Spikes::new();
         self.e8_primitives_finger_thumb_error_in = [0.0; 1];
         self.e8_primitives_finger_thumb_error_j = [0.0; 200];
-        self.e8_primitives_finger_thumb_error_out = [0.0; 200];
         self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
         self.e8_primitives_finger_thumb_error_r = [0.0; 200];
         self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
         self.e9_primitives_finger_thumb_act_in = [0.0; 1];
-        self.e9_primitives_finger_thumb_act_out = [0.0; 200];
         self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
         self.e9_primitives_finger_thumb_act_r = [0.0; 200];
         self.e9_primitives_finger_thumb_act_spk = snnc_runtime::Spikes::new();
         self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         self.e10_primitives_finger_thumb_opposition_error_j = [0.0; 200];
-        self.e10_primitives_finger_thumb_opposition_error_out = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_v = *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0;
         self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
         self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
-        self.e11_primitives_finger_thumb_opposition_act_out = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
         self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_spk = snnc_runtime::Spikes::new();
         self.e12_primitives_finger_index_error_in = [0.0; 1];
         self.e12_primitives_finger_index_error_j = [0.0; 200];
-        self.e12_primitives_finger_index_error_out = [0.0; 200];
         self.e12_primitives_finger_index_error_v = *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0;
         self.e12_primitives_finger_index_error_r = [0.0; 200];
         self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
         self.e13_primitives_finger_index_act_in = [0.0; 1];
-        self.e13_primitives_finger_index_act_out = [0.0; 200];
         self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
         self.e13_primitives_finger_index_act_r = [0.0; 200];
         self.e13_primitives_finger_index_act_spk = snnc_runtime::Spikes::new();
         self.e14_primitives_finger_middle_error_in = [0.0; 1];
         self.e14_primitives_finger_middle_error_j = [0.0; 200];
-        self.e14_primitives_finger_middle_error_out = [0.0; 200];
         self.e14_primitives_finger_middle_error_v = *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0;
         self.e14_primitives_finger_middle_error_r = [0.0; 200];
         self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
         self.e15_primitives_finger_middle_act_in = [0.0; 1];
-        self.e15_primitives_finger_middle_act_out = [0.0; 200];
         self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
         self.e15_primitives_finger_middle_act_r = [0.0; 200];
         self.e15_primitives_finger_middle_act_spk = snnc_runtime::Spikes::new();
         self.e16_primitives_finger_ring_error_in = [0.0; 1];
         self.e16_primitives_finger_ring_error_j = [0.0; 200];
-        self.e16_primitives_finger_ring_error_out = [0.0; 200];
         self.e16_primitives_finger_ring_error_v = *E16_PRIMITIVES_FINGER_RING_ERROR_V0;
         self.e16_primitives_finger_ring_error_r = [0.0; 200];
         self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
         self.e17_primitives_finger_ring_act_in = [0.0; 1];
-        self.e17_primitives_finger_ring_act_out = [0.0; 200];
         self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
         self.e17_primitives_finger_ring_act_r = [0.0; 200];
         self.e17_primitives_finger_ring_act_spk = snnc_runtime::Spikes::new();
         self.e18_primitives_finger_pinky_error_in = [0.0; 1];
         self.e18_primitives_finger_pinky_error_j = [0.0; 200];
-        self.e18_primitives_finger_pinky_error_out = [0.0; 200];
         self.e18_primitives_finger_pinky_error_v = *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0;
         self.e18_primitives_finger_pinky_error_r = [0.0; 200];
         self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
         self.e19_primitives_finger_pinky_act_in = [0.0; 1];
-        self.e19_primitives_finger_pinky_act_out = [0.0; 200];
         self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
         self.e19_primitives_finger_pinky_act_r = [0.0; 200];
         self.e19_primitives_finger_pinky_act_spk = snnc_runtime::Spikes::new();
         self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         self.e20_primitives_finger_finger_spread_error_j = [0.0; 200];
-        self.e20_primitives_finger_finger_spread_error_out = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_v = *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0;
         self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
         self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
-        self.e21_primitives_finger_finger_spread_act_out = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
         self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
         self.e22_reflexes_opening_in = [0.0; 1];
-        self.e22_reflexes_opening_out = [0.0; 350];
         self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
         self.e22_reflexes_opening_r = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j = [0.0; 200];
-        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_out = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
-        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_out = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out = [0.0; 200];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
         self.e27_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
         self.e27_reflexes_control_right_hand_thumb_flexion_error_j = [0.0; 500];
-        self.e27_reflexes_control_right_hand_thumb_flexion_error_out = [0.0; 500];
         self.e27_reflexes_control_right_hand_thumb_flexion_error_v = *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
         self.e27_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
         self.e27_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
         self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
         self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j = [0.0; 1000];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out = [0.0; 1000];
         self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
         self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
         self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
         self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j = [0.0; 1200];
-        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out = [0.0; 1200];
         self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
         self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
         self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e30_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
         self.e30_reflexes_control_right_hand_thumb_flexion_out_j = [0.0; 470];
-        self.e30_reflexes_control_right_hand_thumb_flexion_out_out = [0.0; 470];
         self.e30_reflexes_control_right_hand_thumb_flexion_out_v = *E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
         self.e30_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
         self.e30_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 400];
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
         self.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
-        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_out = [0.0; 200];
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
         self.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_out = [0.0; 100];
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
         self.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
-        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_out = [0.0; 200];
         self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
         self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
         self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e35_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
         self.e35_reflexes_control_right_hand_index_finger_distal_error_j = [0.0; 500];
-        self.e35_reflexes_control_right_hand_index_finger_distal_error_out = [0.0; 500];
         self.e35_reflexes_control_right_hand_index_finger_distal_error_v = *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
         self.e35_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
         self.e35_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
         self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
         self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j = [0.0; 1000];
-        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out = [0.0; 1000];
         self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
         self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
         self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
         self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j = [0.0; 1200];
-        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out = [0.0; 1200];
         self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
         self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
         self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e38_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
         self.e38_reflexes_control_right_hand_index_finger_distal_out_j = [0.0; 470];
-        self.e38_reflexes_control_right_hand_index_finger_distal_out_out = [0.0; 470];
         self.e38_reflexes_control_right_hand_index_finger_distal_out_v = *E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
         self.e38_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
         self.e38_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 400];
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
         self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
-        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_out = [0.0; 200];
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
         self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_out = [0.0; 100];
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
         self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out = [0.0; 200];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e43_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
         self.e43_reflexes_control_right_hand_index_finger_proximal_error_j = [0.0; 500];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_error_out = [0.0; 500];
         self.e43_reflexes_control_right_hand_index_finger_proximal_error_v = *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
         self.e43_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
         self.e43_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
         self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
         self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j = [0.0; 1000];
-        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out = [0.0; 1000];
         self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
         self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
         self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
         self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j = [0.0; 1200];
-        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out = [0.0; 1200];
         self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
         self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
         self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_j = [0.0; 470];
-        self.e46_reflexes_control_right_hand_index_finger_proximal_out_out = [0.0; 470];
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_v = *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
         self.e46_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 400];
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
         self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
-        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out = [0.0; 200];
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
         self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out = [0.0; 100];
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
         self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
-        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out = [0.0; 200];
         self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
         self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
         self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e51_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
         self.e51_reflexes_control_right_hand_middle_finger_proximal_error_j = [0.0; 500];
-        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_out = [0.0; 500];
         self.e51_reflexes_control_right_hand_middle_finger_proximal_error_v = *E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
         self.e51_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
         self.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
         self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
         self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j = [0.0; 1000];
-        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out = [0.0; 1000];
         self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
         self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
         self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
         self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j = [0.0; 1200];
-        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out = [0.0; 1200];
         self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
         self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
         self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_j = [0.0; 470];
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_out = [0.0; 470];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 400];
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
         self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
-        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_out = [0.0; 200];
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
         self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_out = [0.0; 100];
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
         self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
-        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out = [0.0; 200];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_j = [0.0; 500];
-        self.e59_reflexes_control_right_hand_middle_finger_distal_error_out = [0.0; 500];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_v = *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0;
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_r = [0.0; 500];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_spk = snnc_runtime::Spikes::new();
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j = [0.0; 1000];
-        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out = [0.0; 1000];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v = *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0;
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r = [0.0; 1000];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j = [0.0; 1200];
-        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out = [0.0; 1200];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v = *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0;
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r = [0.0; 1200];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_j = [0.0; 470];
-        self.e62_reflexes_control_right_hand_middle_finger_distal_out_out = [0.0; 470];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_v = *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0;
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_r = [0.0; 470];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_spk = snnc_runtime::Spikes::new();
@@ -5871,12 +5619,12 @@ impl Network {
 fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
-    unsafe fn lif_step<const N: usize>(
+    unsafe fn lif_step<const N: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         j: &[F; N],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
         lif.step(j, v, r, out, spk)
@@ -5884,14 +5632,14 @@ fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
         lif.step_encoded(enc, bias, x, v, r, out, spk)
@@ -9276,7 +9024,7 @@ fn step_body(net: &mut Network) {
                 &net.e0_primitives_hand_cylinder_osc_osc_in,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_v,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_r,
-                &mut net.e0_primitives_hand_cylinder_osc_osc_out,
+                &mut [],
                 &mut net.e0_primitives_hand_cylinder_osc_osc_spk,
             );
         }
@@ -9318,7 +9066,7 @@ fn step_body(net: &mut Network) {
                 &net.e1_primitives_hand_cylinder_state_in,
                 &mut net.e1_primitives_hand_cylinder_state_v,
                 &mut net.e1_primitives_hand_cylinder_state_r,
-                &mut net.e1_primitives_hand_cylinder_state_out,
+                &mut [],
                 &mut net.e1_primitives_hand_cylinder_state_spk,
             );
         }
@@ -9369,7 +9117,7 @@ fn step_body(net: &mut Network) {
                 &net.e2_primitives_hand_pinch_osc_osc_in,
                 &mut net.e2_primitives_hand_pinch_osc_osc_v,
                 &mut net.e2_primitives_hand_pinch_osc_osc_r,
-                &mut net.e2_primitives_hand_pinch_osc_osc_out,
+                &mut [],
                 &mut net.e2_primitives_hand_pinch_osc_osc_spk,
             );
         }
@@ -9411,7 +9159,7 @@ fn step_body(net: &mut Network) {
                 &net.e3_primitives_hand_pinch_state_in,
                 &mut net.e3_primitives_hand_pinch_state_v,
                 &mut net.e3_primitives_hand_pinch_state_r,
-                &mut net.e3_primitives_hand_pinch_state_out,
+                &mut [],
                 &mut net.e3_primitives_hand_pinch_state_spk,
             );
         }
@@ -9462,7 +9210,7 @@ fn step_body(net: &mut Network) {
                 &net.e4_primitives_hand_sphere_osc_osc_in,
                 &mut net.e4_primitives_hand_sphere_osc_osc_v,
                 &mut net.e4_primitives_hand_sphere_osc_osc_r,
-                &mut net.e4_primitives_hand_sphere_osc_osc_out,
+                &mut [],
                 &mut net.e4_primitives_hand_sphere_osc_osc_spk,
             );
         }
@@ -9504,7 +9252,7 @@ fn step_body(net: &mut Network) {
                 &net.e5_primitives_hand_sphere_state_in,
                 &mut net.e5_primitives_hand_sphere_state_v,
                 &mut net.e5_primitives_hand_sphere_state_r,
-                &mut net.e5_primitives_hand_sphere_state_out,
+                &mut [],
                 &mut net.e5_primitives_hand_sphere_state_spk,
             );
         }
@@ -9555,7 +9303,7 @@ fn step_body(net: &mut Network) {
                 &net.e6_primitives_hand_rest_osc_osc_in,
                 &mut net.e6_primitives_hand_rest_osc_osc_v,
                 &mut net.e6_primitives_hand_rest_osc_osc_r,
-                &mut net.e6_primitives_hand_rest_osc_osc_out,
+                &mut [],
                 &mut net.e6_primitives_hand_rest_osc_osc_spk,
             );
         }
@@ -9597,7 +9345,7 @@ fn step_body(net: &mut Network) {
                 &net.e7_primitives_hand_rest_state_in,
                 &mut net.e7_primitives_hand_rest_state_v,
                 &mut net.e7_primitives_hand_rest_state_r,
-                &mut net.e7_primitives_hand_rest_state_out,
+                &mut [],
                 &mut net.e7_primitives_hand_rest_state_spk,
             );
         }
@@ -9659,7 +9407,7 @@ fn step_body(net: &mut Network) {
                 &net.e8_primitives_finger_thumb_error_j,
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
-                &mut net.e8_primitives_finger_thumb_error_out,
+                &mut [],
                 &mut net.e8_primitives_finger_thumb_error_spk,
             );
         }
@@ -9689,7 +9437,7 @@ fn step_body(net: &mut Network) {
                 &net.e9_primitives_finger_thumb_act_in,
                 &mut net.e9_primitives_finger_thumb_act_v,
                 &mut net.e9_primitives_finger_thumb_act_r,
-                &mut net.e9_primitives_finger_thumb_act_out,
+                &mut [],
                 &mut net.e9_primitives_finger_thumb_act_spk,
             );
         }
@@ -9739,7 +9487,7 @@ fn step_body(net: &mut Network) {
                 &net.e10_primitives_finger_thumb_opposition_error_j,
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
-                &mut net.e10_primitives_finger_thumb_opposition_error_out,
+                &mut [],
                 &mut net.e10_primitives_finger_thumb_opposition_error_spk,
             );
         }
@@ -9769,7 +9517,7 @@ fn step_body(net: &mut Network) {
                 &net.e11_primitives_finger_thumb_opposition_act_in,
                 &mut net.e11_primitives_finger_thumb_opposition_act_v,
                 &mut net.e11_primitives_finger_thumb_opposition_act_r,
-                &mut net.e11_primitives_finger_thumb_opposition_act_out,
+                &mut [],
                 &mut net.e11_primitives_finger_thumb_opposition_act_spk,
             );
         }
@@ -9820,7 +9568,7 @@ fn step_body(net: &mut Network) {
                 &net.e12_primitives_finger_index_error_j,
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
-                &mut net.e12_primitives_finger_index_error_out,
+                &mut [],
                 &mut net.e12_primitives_finger_index_error_spk,
             );
         }
@@ -9850,7 +9598,7 @@ fn step_body(net: &mut Network) {
                 &net.e13_primitives_finger_index_act_in,
                 &mut net.e13_primitives_finger_index_act_v,
                 &mut net.e13_primitives_finger_index_act_r,
-                &mut net.e13_primitives_finger_index_act_out,
+                &mut [],
                 &mut net.e13_primitives_finger_index_act_spk,
             );
         }
@@ -9903,7 +9651,7 @@ fn step_body(net: &mut Network) {
                 &net.e14_primitives_finger_middle_error_j,
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
-                &mut net.e14_primitives_finger_middle_error_out,
+                &mut [],
                 &mut net.e14_primitives_finger_middle_error_spk,
             );
         }
@@ -9933,7 +9681,7 @@ fn step_body(net: &mut Network) {
                 &net.e15_primitives_finger_middle_act_in,
                 &mut net.e15_primitives_finger_middle_act_v,
                 &mut net.e15_primitives_finger_middle_act_r,
-                &mut net.e15_primitives_finger_middle_act_out,
+                &mut [],
                 &mut net.e15_primitives_finger_middle_act_spk,
             );
         }
@@ -9986,7 +9734,7 @@ fn step_body(net: &mut Network) {
                 &net.e16_primitives_finger_ring_error_j,
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
-                &mut net.e16_primitives_finger_ring_error_out,
+                &mut [],
                 &mut net.e16_primitives_finger_ring_error_spk,
             );
         }
@@ -10016,7 +9764,7 @@ fn step_body(net: &mut Network) {
                 &net.e17_primitives_finger_ring_act_in,
                 &mut net.e17_primitives_finger_ring_act_v,
                 &mut net.e17_primitives_finger_ring_act_r,
-                &mut net.e17_primitives_finger_ring_act_out,
+                &mut [],
                 &mut net.e17_primitives_finger_ring_act_spk,
             );
         }
@@ -10066,7 +9814,7 @@ fn step_body(net: &mut Network) {
                 &net.e18_primitives_finger_pinky_error_j,
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
-                &mut net.e18_primitives_finger_pinky_error_out,
+                &mut [],
                 &mut net.e18_primitives_finger_pinky_error_spk,
             );
         }
@@ -10096,7 +9844,7 @@ fn step_body(net: &mut Network) {
                 &net.e19_primitives_finger_pinky_act_in,
                 &mut net.e19_primitives_finger_pinky_act_v,
                 &mut net.e19_primitives_finger_pinky_act_r,
-                &mut net.e19_primitives_finger_pinky_act_out,
+                &mut [],
                 &mut net.e19_primitives_finger_pinky_act_spk,
             );
         }
@@ -10146,7 +9894,7 @@ fn step_body(net: &mut Network) {
                 &net.e20_primitives_finger_finger_spread_error_j,
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
-                &mut net.e20_primitives_finger_finger_spread_error_out,
+                &mut [],
                 &mut net.e20_primitives_finger_finger_spread_error_spk,
             );
         }
@@ -10176,7 +9924,7 @@ fn step_body(net: &mut Network) {
                 &net.e21_primitives_finger_finger_spread_act_in,
                 &mut net.e21_primitives_finger_finger_spread_act_v,
                 &mut net.e21_primitives_finger_finger_spread_act_r,
-                &mut net.e21_primitives_finger_finger_spread_act_out,
+                &mut [],
                 &mut net.e21_primitives_finger_finger_spread_act_spk,
             );
         }
@@ -10218,7 +9966,7 @@ fn step_body(net: &mut Network) {
                 &net.e22_reflexes_opening_in,
                 &mut net.e22_reflexes_opening_v,
                 &mut net.e22_reflexes_opening_r,
-                &mut net.e22_reflexes_opening_out,
+                &mut [],
                 &mut net.e22_reflexes_opening_spk,
             );
         }
@@ -10285,7 +10033,7 @@ fn step_body(net: &mut Network) {
                 &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
-                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_out,
+                &mut [],
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
             );
         }
@@ -10340,7 +10088,7 @@ fn step_body(net: &mut Network) {
                 &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
-                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_out,
+                &mut [],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
             );
         }
@@ -10369,7 +10117,7 @@ fn step_body(net: &mut Network) {
                 &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
-                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_out,
+                &mut [],
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             );
         }
@@ -10409,7 +10157,7 @@ fn step_body(net: &mut Network) {
                 &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out,
+                &mut [],
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
         }
@@ -10453,7 +10201,7 @@ fn step_body(net: &mut Network) {
                 &net.e27_reflexes_control_right_hand_thumb_flexion_error_j,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_v,
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_r,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_out,
+                &mut [],
                 &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_spk,
             );
         }
@@ -10506,7 +10254,7 @@ fn step_body(net: &mut Network) {
                 &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
                 &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
                 &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_out,
+                &mut [],
                 &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
             );
         }
@@ -10555,7 +10303,7 @@ fn step_body(net: &mut Network) {
                 &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
                 &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
                 &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_out,
+                &mut [],
                 &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
             );
         }
@@ -10607,7 +10355,7 @@ fn step_body(net: &mut Network) {
                 &net.e30_reflexes_control_right_hand_thumb_flexion_out_j,
                 &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_v,
                 &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_r,
-                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_out,
+                &mut [],
                 &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_spk,
             );
         }
@@ -10642,7 +10390,7 @@ fn step_body(net: &mut Network) {
                 &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_v,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_r,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_out,
+                &mut [],
                 &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
         }
@@ -10699,7 +10447,7 @@ fn step_body(net: &mut Network) {
                 &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j,
                 &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_r,
-                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_out,
+                &mut [],
                 &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
         }
@@ -10728,7 +10476,7 @@ fn step_body(net: &mut Network) {
                 &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_v,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_r,
-                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_out,
+                &mut [],
                 &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             );
         }
@@ -10769,7 +10517,7 @@ fn step_body(net: &mut Network) {
                 &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j,
                 &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_r,
-                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_out,
+                &mut [],
                 &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
         }
@@ -10814,7 +10562,7 @@ fn step_body(net: &mut Network) {
                 &net.e35_reflexes_control_right_hand_index_finger_distal_error_j,
                 &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_v,
                 &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_r,
-                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_out,
+                &mut [],
                 &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_spk,
             );
         }
@@ -10869,8 +10617,7 @@ fn step_body(net: &mut Network) {
                     .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
                 &mut net
                     .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r,
-                &mut net
-                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_out,
+                &mut [],
                 &mut net
                     .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
             );
@@ -10923,8 +10670,7 @@ fn step_body(net: &mut Network) {
                     .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
                 &mut net
                     .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r,
-                &mut net
-                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_out,
+                &mut [],
                 &mut net
                     .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
             );
@@ -10979,7 +10725,7 @@ fn step_body(net: &mut Network) {
                 &net.e38_reflexes_control_right_hand_index_finger_distal_out_j,
                 &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_v,
                 &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_r,
-                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_out,
+                &mut [],
                 &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_spk,
             );
         }
@@ -11014,8 +10760,7 @@ fn step_body(net: &mut Network) {
                 &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in,
                 &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v,
                 &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r,
-                &mut net
-                    .e39_reflexes_contact_right_hand_index_finger_proximal_motion_out,
+                &mut [],
                 &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
         }
@@ -11072,7 +10817,7 @@ fn step_body(net: &mut Network) {
                 &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j,
                 &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r,
-                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_out,
+                &mut [],
                 &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
         }
@@ -11101,7 +10846,7 @@ fn step_body(net: &mut Network) {
                 &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in,
                 &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v,
                 &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r,
-                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_out,
+                &mut [],
                 &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
         }
@@ -11142,7 +10887,7 @@ fn step_body(net: &mut Network) {
                 &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
-                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
+                &mut [],
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
         }
@@ -11187,7 +10932,7 @@ fn step_body(net: &mut Network) {
                 &net.e43_reflexes_control_right_hand_index_finger_proximal_error_j,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_v,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_r,
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_out,
+                &mut [],
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_spk,
             );
         }
@@ -11244,8 +10989,7 @@ fn step_body(net: &mut Network) {
                     .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
                 &mut net
                     .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r,
-                &mut net
-                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_out,
+                &mut [],
                 &mut net
                     .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
             );
@@ -11301,8 +11045,7 @@ fn step_body(net: &mut Network) {
                     .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
                 &mut net
                     .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r,
-                &mut net
-                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_out,
+                &mut [],
                 &mut net
                     .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
             );
@@ -11358,7 +11101,7 @@ fn step_body(net: &mut Network) {
                 &net.e46_reflexes_control_right_hand_index_finger_proximal_out_j,
                 &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_v,
                 &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_r,
-                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_out,
+                &mut [],
                 &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_spk,
             );
         }
@@ -11393,8 +11136,7 @@ fn step_body(net: &mut Network) {
                 &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
                 &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
                 &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
-                &mut net
-                    .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
+                &mut [],
                 &mut net
                     .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
@@ -11453,8 +11195,7 @@ fn step_body(net: &mut Network) {
                 &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
                 &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
-                &mut net
-                    .e48_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
+                &mut [],
                 &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
         }
@@ -11483,8 +11224,7 @@ fn step_body(net: &mut Network) {
                 &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
                 &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
                 &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
-                &mut net
-                    .e49_reflexes_contact_right_hand_middle_finger_proximal_speed_out,
+                &mut [],
                 &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             );
         }
@@ -11525,7 +11265,7 @@ fn step_body(net: &mut Network) {
                 &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
                 &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
-                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
+                &mut [],
                 &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
         }
@@ -11570,8 +11310,7 @@ fn step_body(net: &mut Network) {
                 &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j,
                 &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_v,
                 &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_r,
-                &mut net
-                    .e51_reflexes_control_right_hand_middle_finger_proximal_error_out,
+                &mut [],
                 &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk,
             );
         }
@@ -11629,8 +11368,7 @@ fn step_body(net: &mut Network) {
                     .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
                 &mut net
                     .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r,
-                &mut net
-                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_out,
+                &mut [],
                 &mut net
                     .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
             );
@@ -11687,8 +11425,7 @@ fn step_body(net: &mut Network) {
                     .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
                 &mut net
                     .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r,
-                &mut net
-                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_out,
+                &mut [],
                 &mut net
                     .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
             );
@@ -11744,7 +11481,7 @@ fn step_body(net: &mut Network) {
                 &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_v,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_r,
-                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_out,
+                &mut [],
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk,
             );
         }
@@ -11779,7 +11516,7 @@ fn step_body(net: &mut Network) {
                 &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in,
                 &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v,
                 &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r,
-                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_out,
+                &mut [],
                 &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
         }
@@ -11836,7 +11573,7 @@ fn step_body(net: &mut Network) {
                 &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j,
                 &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r,
-                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_out,
+                &mut [],
                 &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
         }
@@ -11865,7 +11602,7 @@ fn step_body(net: &mut Network) {
                 &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in,
                 &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v,
                 &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r,
-                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_out,
+                &mut [],
                 &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             );
         }
@@ -11906,7 +11643,7 @@ fn step_body(net: &mut Network) {
                 &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
-                &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
+                &mut [],
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
         }
@@ -11951,7 +11688,7 @@ fn step_body(net: &mut Network) {
                 &net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_v,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_r,
-                &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_out,
+                &mut [],
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_spk,
             );
         }
@@ -12007,8 +11744,7 @@ fn step_body(net: &mut Network) {
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v,
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r,
-                &mut net
-                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_out,
+                &mut [],
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
             );
@@ -12063,8 +11799,7 @@ fn step_body(net: &mut Network) {
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v,
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r,
-                &mut net
-                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_out,
+                &mut [],
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
             );
@@ -12120,7 +11855,7 @@ fn step_body(net: &mut Network) {
                 &net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_v,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_r,
-                &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_out,
+                &mut [],
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_spk,
             );
         }

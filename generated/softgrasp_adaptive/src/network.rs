@@ -2726,8 +2726,6 @@ pub struct Network {
     n122_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
@@ -2736,8 +2734,6 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_out: [F; 200],
     /// voltages of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].state (1600 bytes)
@@ -2746,8 +2742,6 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
@@ -2756,8 +2750,6 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_out: [F; 200],
     /// voltages of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_v: [F; 200],
     /// refractory times of primitives.hand[pinch].state (1600 bytes)
@@ -2766,8 +2758,6 @@ pub struct Network {
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
@@ -2776,8 +2766,6 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_out: [F; 200],
     /// voltages of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_v: [F; 200],
     /// refractory times of primitives.hand[sphere].state (1600 bytes)
@@ -2786,8 +2774,6 @@ pub struct Network {
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
-    /// neuron outputs of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_out: [F; 200],
     /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
@@ -2796,8 +2782,6 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
-    /// neuron outputs of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_out: [F; 200],
     /// voltages of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_v: [F; 200],
     /// refractory times of primitives.hand[rest].state (1600 bytes)
@@ -2808,8 +2792,6 @@ pub struct Network {
     e8_primitives_finger_thumb_error_in: [F; 1],
     /// input currents of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[thumb].error (1600 bytes)
-    e8_primitives_finger_thumb_error_out: [F; 200],
     /// voltages of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb].error (1600 bytes)
@@ -2818,8 +2800,6 @@ pub struct Network {
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[thumb].act (1600 bytes)
-    e9_primitives_finger_thumb_act_out: [F; 200],
     /// voltages of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb].act (1600 bytes)
@@ -2830,8 +2810,6 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
     /// input currents of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[thumb_opposition].error (1600 bytes)
-    e10_primitives_finger_thumb_opposition_error_out: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
@@ -2840,8 +2818,6 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[thumb_opposition].act (1600 bytes)
-    e11_primitives_finger_thumb_opposition_act_out: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
@@ -2852,8 +2828,6 @@ pub struct Network {
     e12_primitives_finger_index_error_in: [F; 1],
     /// input currents of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[index].error (1600 bytes)
-    e12_primitives_finger_index_error_out: [F; 200],
     /// voltages of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_v: [F; 200],
     /// refractory times of primitives.finger[index].error (1600 bytes)
@@ -2862,8 +2836,6 @@ pub struct Network {
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[index].act (1600 bytes)
-    e13_primitives_finger_index_act_out: [F; 200],
     /// voltages of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_v: [F; 200],
     /// refractory times of primitives.finger[index].act (1600 bytes)
@@ -2874,8 +2846,6 @@ pub struct Network {
     e14_primitives_finger_middle_error_in: [F; 1],
     /// input currents of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[middle].error (1600 bytes)
-    e14_primitives_finger_middle_error_out: [F; 200],
     /// voltages of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_v: [F; 200],
     /// refractory times of primitives.finger[middle].error (1600 bytes)
@@ -2884,8 +2854,6 @@ pub struct Network {
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[middle].act (1600 bytes)
-    e15_primitives_finger_middle_act_out: [F; 200],
     /// voltages of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_v: [F; 200],
     /// refractory times of primitives.finger[middle].act (1600 bytes)
@@ -2896,8 +2864,6 @@ pub struct Network {
     e16_primitives_finger_ring_error_in: [F; 1],
     /// input currents of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[ring].error (1600 bytes)
-    e16_primitives_finger_ring_error_out: [F; 200],
     /// voltages of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_v: [F; 200],
     /// refractory times of primitives.finger[ring].error (1600 bytes)
@@ -2906,8 +2872,6 @@ pub struct Network {
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[ring].act (1600 bytes)
-    e17_primitives_finger_ring_act_out: [F; 200],
     /// voltages of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_v: [F; 200],
     /// refractory times of primitives.finger[ring].act (1600 bytes)
@@ -2918,8 +2882,6 @@ pub struct Network {
     e18_primitives_finger_pinky_error_in: [F; 1],
     /// input currents of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[pinky].error (1600 bytes)
-    e18_primitives_finger_pinky_error_out: [F; 200],
     /// voltages of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_v: [F; 200],
     /// refractory times of primitives.finger[pinky].error (1600 bytes)
@@ -2928,8 +2890,6 @@ pub struct Network {
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[pinky].act (1600 bytes)
-    e19_primitives_finger_pinky_act_out: [F; 200],
     /// voltages of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_v: [F; 200],
     /// refractory times of primitives.finger[pinky].act (1600 bytes)
@@ -2940,8 +2900,6 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_in: [F; 1],
     /// input currents of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_j: [F; 200],
-    /// neuron outputs of primitives.finger[finger_spread].error (1600 bytes)
-    e20_primitives_finger_finger_spread_error_out: [F; 200],
     /// voltages of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
@@ -2950,8 +2908,6 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
-    /// neuron outputs of primitives.finger[finger_spread].act (1600 bytes)
-    e21_primitives_finger_finger_spread_act_out: [F; 200],
     /// voltages of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
@@ -2960,8 +2916,6 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
-    /// neuron outputs of reflexes.opening (2800 bytes)
-    e22_reflexes_opening_out: [F; 350],
     /// voltages of reflexes.opening (2800 bytes)
     e22_reflexes_opening_v: [F; 350],
     /// refractory times of reflexes.opening (2800 bytes)
@@ -2970,8 +2924,6 @@ pub struct Network {
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
@@ -2982,8 +2934,6 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
-    e24_reflexes_contact_right_hand_thumb_flexion_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
@@ -2992,8 +2942,6 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
-    e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
@@ -3004,8 +2952,6 @@ pub struct Network {
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
@@ -3030,8 +2976,6 @@ pub struct Network {
     c162_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
@@ -3044,8 +2988,6 @@ pub struct Network {
     e29_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e29_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e29_reflexes_contact_right_hand_index_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e29_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
@@ -3056,8 +2998,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
     e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e30_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
@@ -3070,8 +3010,6 @@ pub struct Network {
     e31_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e31_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e31_reflexes_gate_right_hand_index_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e31_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
@@ -3100,8 +3038,6 @@ pub struct Network {
     c189_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e33_reflexes_contact_right_hand_index_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
@@ -3114,8 +3050,6 @@ pub struct Network {
     e34_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e34_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e34_reflexes_contact_right_hand_index_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e34_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
@@ -3126,8 +3060,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
     e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
@@ -3140,8 +3072,6 @@ pub struct Network {
     e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
@@ -3170,8 +3100,6 @@ pub struct Network {
     c216_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
@@ -3184,8 +3112,6 @@ pub struct Network {
     e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
@@ -3196,8 +3122,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
     e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
@@ -3210,8 +3134,6 @@ pub struct Network {
     e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
@@ -3240,8 +3162,6 @@ pub struct Network {
     c243_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e43_reflexes_contact_right_hand_middle_finger_distal_motion_out: [F; 400],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
@@ -3254,8 +3174,6 @@ pub struct Network {
     e44_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e44_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_distal_inter_out: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e44_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
@@ -3266,8 +3184,6 @@ pub struct Network {
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
     e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
-    /// neuron outputs of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_out: [F; 100],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
@@ -3280,8 +3196,6 @@ pub struct Network {
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
-    /// neuron outputs of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
@@ -3699,146 +3613,119 @@ impl Network {
             n122_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
             n122_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
-            e0_primitives_hand_cylinder_osc_osc_out: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
             e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
             e1_primitives_hand_cylinder_state_in: [0.0; 2],
-            e1_primitives_hand_cylinder_state_out: [0.0; 200],
             e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
             e1_primitives_hand_cylinder_state_r: [0.0; 200],
             e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
-            e2_primitives_hand_pinch_osc_osc_out: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
             e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
             e3_primitives_hand_pinch_state_in: [0.0; 2],
-            e3_primitives_hand_pinch_state_out: [0.0; 200],
             e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
             e3_primitives_hand_pinch_state_r: [0.0; 200],
             e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
-            e4_primitives_hand_sphere_osc_osc_out: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
             e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
             e5_primitives_hand_sphere_state_in: [0.0; 2],
-            e5_primitives_hand_sphere_state_out: [0.0; 200],
             e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
             e5_primitives_hand_sphere_state_r: [0.0; 200],
             e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
-            e6_primitives_hand_rest_osc_osc_out: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
             e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
             e7_primitives_hand_rest_state_in: [0.0; 2],
-            e7_primitives_hand_rest_state_out: [0.0; 200],
             e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
             e7_primitives_hand_rest_state_r: [0.0; 200],
             e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes::new(),
             e8_primitives_finger_thumb_error_in: [0.0; 1],
             e8_primitives_finger_thumb_error_j: [0.0; 200],
-            e8_primitives_finger_thumb_error_out: [0.0; 200],
             e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
             e8_primitives_finger_thumb_error_r: [0.0; 200],
             e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
             e9_primitives_finger_thumb_act_in: [0.0; 1],
-            e9_primitives_finger_thumb_act_out: [0.0; 200],
             e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
             e9_primitives_finger_thumb_act_r: [0.0; 200],
             e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes::new(),
             e10_primitives_finger_thumb_opposition_error_in: [0.0; 1],
             e10_primitives_finger_thumb_opposition_error_j: [0.0; 200],
-            e10_primitives_finger_thumb_opposition_error_out: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_v: *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0,
             e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
             e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
-            e11_primitives_finger_thumb_opposition_act_out: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
             e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes::new(),
             e12_primitives_finger_index_error_in: [0.0; 1],
             e12_primitives_finger_index_error_j: [0.0; 200],
-            e12_primitives_finger_index_error_out: [0.0; 200],
             e12_primitives_finger_index_error_v: *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0,
             e12_primitives_finger_index_error_r: [0.0; 200],
             e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
             e13_primitives_finger_index_act_in: [0.0; 1],
-            e13_primitives_finger_index_act_out: [0.0; 200],
             e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
             e13_primitives_finger_index_act_r: [0.0; 200],
             e13_primitives_finger_index_act_spk: snnc_runtime::Spikes::new(),
             e14_primitives_finger_middle_error_in: [0.0; 1],
             e14_primitives_finger_middle_error_j: [0.0; 200],
-            e14_primitives_finger_middle_error_out: [0.0; 200],
             e14_primitives_finger_middle_error_v: *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0,
             e14_primitives_finger_middle_error_r: [0.0; 200],
             e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
             e15_primitives_finger_middle_act_in: [0.0; 1],
-            e15_primitives_finger_middle_act_out: [0.0; 200],
             e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
             e15_primitives_finger_middle_act_r: [0.0; 200],
             e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes::new(),
             e16_primitives_finger_ring_error_in: [0.0; 1],
             e16_primitives_finger_ring_error_j: [0.0; 200],
-            e16_primitives_finger_ring_error_out: [0.0; 200],
             e16_primitives_finger_ring_error_v: *E16_PRIMITIVES_FINGER_RING_ERROR_V0,
             e16_primitives_finger_ring_error_r: [0.0; 200],
             e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
             e17_primitives_finger_ring_act_in: [0.0; 1],
-            e17_primitives_finger_ring_act_out: [0.0; 200],
             e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
             e17_primitives_finger_ring_act_r: [0.0; 200],
             e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes::new(),
             e18_primitives_finger_pinky_error_in: [0.0; 1],
             e18_primitives_finger_pinky_error_j: [0.0; 200],
-            e18_primitives_finger_pinky_error_out: [0.0; 200],
             e18_primitives_finger_pinky_error_v: *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0,
             e18_primitives_finger_pinky_error_r: [0.0; 200],
             e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
             e19_primitives_finger_pinky_act_in: [0.0; 1],
-            e19_primitives_finger_pinky_act_out: [0.0; 200],
             e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
             e19_primitives_finger_pinky_act_r: [0.0; 200],
             e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes::new(),
             e20_primitives_finger_finger_spread_error_in: [0.0; 1],
             e20_primitives_finger_finger_spread_error_j: [0.0; 200],
-            e20_primitives_finger_finger_spread_error_out: [0.0; 200],
             e20_primitives_finger_finger_spread_error_v: *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0,
             e20_primitives_finger_finger_spread_error_r: [0.0; 200],
             e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
             e21_primitives_finger_finger_spread_act_in: [0.0; 1],
-            e21_primitives_finger_finger_spread_act_out: [0.0; 200],
             e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
             e21_primitives_finger_finger_spread_act_r: [0.0; 200],
             e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
             e22_reflexes_opening_in: [0.0; 1],
-            e22_reflexes_opening_out: [0.0; 350],
             e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
             e22_reflexes_opening_r: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_out: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
             e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
             e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [0.0; 200],
-            e24_reflexes_contact_right_hand_thumb_flexion_inter_out: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
             e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
-            e25_reflexes_contact_right_hand_thumb_flexion_speed_out: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_out: [0.0; 200],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
             e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
@@ -3851,24 +3738,20 @@ impl Network {
             c162_wts: *C162_COLS,
             c162_delta: [[0.0; 1]; 500],
             e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e28_reflexes_contact_right_hand_index_finger_distal_motion_out: [0.0; 400],
             e28_reflexes_contact_right_hand_index_finger_distal_motion_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
             e28_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
             e28_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e29_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
             e29_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
-            e29_reflexes_contact_right_hand_index_finger_distal_inter_out: [0.0; 200],
             e29_reflexes_contact_right_hand_index_finger_distal_inter_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
             e29_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
             e29_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_out: [0.0; 100],
             e30_reflexes_contact_right_hand_index_finger_distal_speed_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
             e30_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
             e30_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e31_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
             e31_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
-            e31_reflexes_gate_right_hand_index_finger_distal_inhib_out: [0.0; 200],
             e31_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
             e31_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
             e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
@@ -3881,24 +3764,20 @@ impl Network {
             c189_wts: *C189_COLS,
             c189_delta: [[0.0; 1]; 500],
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e33_reflexes_contact_right_hand_index_finger_proximal_motion_out: [0.0; 400],
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
             e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
-            e34_reflexes_contact_right_hand_index_finger_proximal_inter_out: [0.0; 200],
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
             e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_out: [0.0; 100],
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
             e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
             e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
-            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out: [0.0; 200],
             e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
             e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
             e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
@@ -3911,24 +3790,20 @@ impl Network {
             c216_wts: *C216_COLS,
             c216_delta: [[0.0; 1]; 500],
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out: [0.0; 400],
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
             e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
-            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out: [0.0; 200],
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
             e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out: [0.0; 100],
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
             e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
             e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
-            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out: [0.0; 200],
             e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
             e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
             e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
@@ -3941,24 +3816,20 @@ impl Network {
             c243_wts: *C243_COLS,
             c243_delta: [[0.0; 1]; 500],
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e43_reflexes_contact_right_hand_middle_finger_distal_motion_out: [0.0; 400],
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
             e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
-            e44_reflexes_contact_right_hand_middle_finger_distal_inter_out: [0.0; 200],
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
             e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_out: [0.0; 100],
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
             e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
-            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out: [0.0; 200],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
@@ -4338,146 +4209,119 @@ impl Network {
         self.n122_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
         self.n122_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
-        self.e0_primitives_hand_cylinder_osc_osc_out = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
         self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
-        self.e1_primitives_hand_cylinder_state_out = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
         self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
-        self.e2_primitives_hand_pinch_osc_osc_out = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
         self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e3_primitives_hand_pinch_state_in = [0.0; 2];
-        self.e3_primitives_hand_pinch_state_out = [0.0; 200];
         self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
         self.e3_primitives_hand_pinch_state_r = [0.0; 200];
         self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
-        self.e4_primitives_hand_sphere_osc_osc_out = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
         self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e5_primitives_hand_sphere_state_in = [0.0; 2];
-        self.e5_primitives_hand_sphere_state_out = [0.0; 200];
         self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
         self.e5_primitives_hand_sphere_state_r = [0.0; 200];
         self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
-        self.e6_primitives_hand_rest_osc_osc_out = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
         self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e7_primitives_hand_rest_state_in = [0.0; 2];
-        self.e7_primitives_hand_rest_state_out = [0.0; 200];
         self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
         self.e7_primitives_hand_rest_state_r = [0.0; 200];
         self.e7_primitives_hand_rest_state_spk = snnc_runtime::Spikes::new();
         self.e8_primitives_finger_thumb_error_in = [0.0; 1];
         self.e8_primitives_finger_thumb_error_j = [0.0; 200];
-        self.e8_primitives_finger_thumb_error_out = [0.0; 200];
         self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
         self.e8_primitives_finger_thumb_error_r = [0.0; 200];
         self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
         self.e9_primitives_finger_thumb_act_in = [0.0; 1];
-        self.e9_primitives_finger_thumb_act_out = [0.0; 200];
         self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
         self.e9_primitives_finger_thumb_act_r = [0.0; 200];
         self.e9_primitives_finger_thumb_act_spk = snnc_runtime::Spikes::new();
         self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         self.e10_primitives_finger_thumb_opposition_error_j = [0.0; 200];
-        self.e10_primitives_finger_thumb_opposition_error_out = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_v = *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0;
         self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
         self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
-        self.e11_primitives_finger_thumb_opposition_act_out = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
         self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_spk = snnc_runtime::Spikes::new();
         self.e12_primitives_finger_index_error_in = [0.0; 1];
         self.e12_primitives_finger_index_error_j = [0.0; 200];
-        self.e12_primitives_finger_index_error_out = [0.0; 200];
         self.e12_primitives_finger_index_error_v = *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0;
         self.e12_primitives_finger_index_error_r = [0.0; 200];
         self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
         self.e13_primitives_finger_index_act_in = [0.0; 1];
-        self.e13_primitives_finger_index_act_out = [0.0; 200];
         self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
         self.e13_primitives_finger_index_act_r = [0.0; 200];
         self.e13_primitives_finger_index_act_spk = snnc_runtime::Spikes::new();
         self.e14_primitives_finger_middle_error_in = [0.0; 1];
         self.e14_primitives_finger_middle_error_j = [0.0; 200];
-        self.e14_primitives_finger_middle_error_out = [0.0; 200];
         self.e14_primitives_finger_middle_error_v = *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0;
         self.e14_primitives_finger_middle_error_r = [0.0; 200];
         self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
         self.e15_primitives_finger_middle_act_in = [0.0; 1];
-        self.e15_primitives_finger_middle_act_out = [0.0; 200];
         self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
         self.e15_primitives_finger_middle_act_r = [0.0; 200];
         self.e15_primitives_finger_middle_act_spk = snnc_runtime::Spikes::new();
         self.e16_primitives_finger_ring_error_in = [0.0; 1];
         self.e16_primitives_finger_ring_error_j = [0.0; 200];
-        self.e16_primitives_finger_ring_error_out = [0.0; 200];
         self.e16_primitives_finger_ring_error_v = *E16_PRIMITIVES_FINGER_RING_ERROR_V0;
         self.e16_primitives_finger_ring_error_r = [0.0; 200];
         self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
         self.e17_primitives_finger_ring_act_in = [0.0; 1];
-        self.e17_primitives_finger_ring_act_out = [0.0; 200];
         self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
         self.e17_primitives_finger_ring_act_r = [0.0; 200];
         self.e17_primitives_finger_ring_act_spk = snnc_runtime::Spikes::new();
         self.e18_primitives_finger_pinky_error_in = [0.0; 1];
         self.e18_primitives_finger_pinky_error_j = [0.0; 200];
-        self.e18_primitives_finger_pinky_error_out = [0.0; 200];
         self.e18_primitives_finger_pinky_error_v = *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0;
         self.e18_primitives_finger_pinky_error_r = [0.0; 200];
         self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
         self.e19_primitives_finger_pinky_act_in = [0.0; 1];
-        self.e19_primitives_finger_pinky_act_out = [0.0; 200];
         self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
         self.e19_primitives_finger_pinky_act_r = [0.0; 200];
         self.e19_primitives_finger_pinky_act_spk = snnc_runtime::Spikes::new();
         self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         self.e20_primitives_finger_finger_spread_error_j = [0.0; 200];
-        self.e20_primitives_finger_finger_spread_error_out = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_v = *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0;
         self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
         self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
-        self.e21_primitives_finger_finger_spread_act_out = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
         self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
         self.e22_reflexes_opening_in = [0.0; 1];
-        self.e22_reflexes_opening_out = [0.0; 350];
         self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
         self.e22_reflexes_opening_r = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_out = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j = [0.0; 200];
-        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_out = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
-        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_out = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out = [0.0; 200];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
         self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
@@ -4490,24 +4334,20 @@ impl Network {
         self.c162_wts = *C162_COLS;
         self.c162_delta = [[0.0; 1]; 500];
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_out = [0.0; 400];
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
         self.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
-        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_out = [0.0; 200];
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
         self.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_out = [0.0; 100];
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
         self.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
-        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_out = [0.0; 200];
         self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
         self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
         self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
@@ -4520,24 +4360,20 @@ impl Network {
         self.c189_wts = *C189_COLS;
         self.c189_delta = [[0.0; 1]; 500];
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_out = [0.0; 400];
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
         self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
-        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_out = [0.0; 200];
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
         self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_out = [0.0; 100];
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
         self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
-        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out = [0.0; 200];
         self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
         self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
         self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
@@ -4550,24 +4386,20 @@ impl Network {
         self.c216_wts = *C216_COLS;
         self.c216_delta = [[0.0; 1]; 500];
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out = [0.0; 400];
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
         self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
-        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out = [0.0; 200];
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
         self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out = [0.0; 100];
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
         self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
-        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out = [0.0; 200];
         self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
         self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
         self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
@@ -4580,24 +4412,20 @@ impl Network {
         self.c243_wts = *C243_COLS;
         self.c243_delta = [[0.0; 1]; 500];
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_out = [0.0; 400];
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
         self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
-        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_out = [0.0; 200];
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
         self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_out = [0.0; 100];
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
         self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
-        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out = [0.0; 200];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
@@ -4755,12 +4583,12 @@ impl Network {
 fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
-    unsafe fn lif_step<const N: usize>(
+    unsafe fn lif_step<const N: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         j: &[F; N],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
         lif.step(j, v, r, out, spk)
@@ -4768,14 +4596,14 @@ fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize>(
+    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; N],
+        out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
         lif.step_encoded(enc, bias, x, v, r, out, spk)
@@ -7533,7 +7361,7 @@ fn step_body(net: &mut Network) {
                 &net.e0_primitives_hand_cylinder_osc_osc_in,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_v,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_r,
-                &mut net.e0_primitives_hand_cylinder_osc_osc_out,
+                &mut [],
                 &mut net.e0_primitives_hand_cylinder_osc_osc_spk,
             );
         }
@@ -7575,7 +7403,7 @@ fn step_body(net: &mut Network) {
                 &net.e1_primitives_hand_cylinder_state_in,
                 &mut net.e1_primitives_hand_cylinder_state_v,
                 &mut net.e1_primitives_hand_cylinder_state_r,
-                &mut net.e1_primitives_hand_cylinder_state_out,
+                &mut [],
                 &mut net.e1_primitives_hand_cylinder_state_spk,
             );
         }
@@ -7626,7 +7454,7 @@ fn step_body(net: &mut Network) {
                 &net.e2_primitives_hand_pinch_osc_osc_in,
                 &mut net.e2_primitives_hand_pinch_osc_osc_v,
                 &mut net.e2_primitives_hand_pinch_osc_osc_r,
-                &mut net.e2_primitives_hand_pinch_osc_osc_out,
+                &mut [],
                 &mut net.e2_primitives_hand_pinch_osc_osc_spk,
             );
         }
@@ -7668,7 +7496,7 @@ fn step_body(net: &mut Network) {
                 &net.e3_primitives_hand_pinch_state_in,
                 &mut net.e3_primitives_hand_pinch_state_v,
                 &mut net.e3_primitives_hand_pinch_state_r,
-                &mut net.e3_primitives_hand_pinch_state_out,
+                &mut [],
                 &mut net.e3_primitives_hand_pinch_state_spk,
             );
         }
@@ -7719,7 +7547,7 @@ fn step_body(net: &mut Network) {
                 &net.e4_primitives_hand_sphere_osc_osc_in,
                 &mut net.e4_primitives_hand_sphere_osc_osc_v,
                 &mut net.e4_primitives_hand_sphere_osc_osc_r,
-                &mut net.e4_primitives_hand_sphere_osc_osc_out,
+                &mut [],
                 &mut net.e4_primitives_hand_sphere_osc_osc_spk,
             );
         }
@@ -7761,7 +7589,7 @@ fn step_body(net: &mut Network) {
                 &net.e5_primitives_hand_sphere_state_in,
                 &mut net.e5_primitives_hand_sphere_state_v,
                 &mut net.e5_primitives_hand_sphere_state_r,
-                &mut net.e5_primitives_hand_sphere_state_out,
+                &mut [],
                 &mut net.e5_primitives_hand_sphere_state_spk,
             );
         }
@@ -7812,7 +7640,7 @@ fn step_body(net: &mut Network) {
                 &net.e6_primitives_hand_rest_osc_osc_in,
                 &mut net.e6_primitives_hand_rest_osc_osc_v,
                 &mut net.e6_primitives_hand_rest_osc_osc_r,
-                &mut net.e6_primitives_hand_rest_osc_osc_out,
+                &mut [],
                 &mut net.e6_primitives_hand_rest_osc_osc_spk,
             );
         }
@@ -7854,7 +7682,7 @@ fn step_body(net: &mut Network) {
                 &net.e7_primitives_hand_rest_state_in,
                 &mut net.e7_primitives_hand_rest_state_v,
                 &mut net.e7_primitives_hand_rest_state_r,
-                &mut net.e7_primitives_hand_rest_state_out,
+                &mut [],
                 &mut net.e7_primitives_hand_rest_state_spk,
             );
         }
@@ -7916,7 +7744,7 @@ fn step_body(net: &mut Network) {
                 &net.e8_primitives_finger_thumb_error_j,
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
-                &mut net.e8_primitives_finger_thumb_error_out,
+                &mut [],
                 &mut net.e8_primitives_finger_thumb_error_spk,
             );
         }
@@ -7946,7 +7774,7 @@ fn step_body(net: &mut Network) {
                 &net.e9_primitives_finger_thumb_act_in,
                 &mut net.e9_primitives_finger_thumb_act_v,
                 &mut net.e9_primitives_finger_thumb_act_r,
-                &mut net.e9_primitives_finger_thumb_act_out,
+                &mut [],
                 &mut net.e9_primitives_finger_thumb_act_spk,
             );
         }
@@ -7996,7 +7824,7 @@ fn step_body(net: &mut Network) {
                 &net.e10_primitives_finger_thumb_opposition_error_j,
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
-                &mut net.e10_primitives_finger_thumb_opposition_error_out,
+                &mut [],
                 &mut net.e10_primitives_finger_thumb_opposition_error_spk,
             );
         }
@@ -8026,7 +7854,7 @@ fn step_body(net: &mut Network) {
                 &net.e11_primitives_finger_thumb_opposition_act_in,
                 &mut net.e11_primitives_finger_thumb_opposition_act_v,
                 &mut net.e11_primitives_finger_thumb_opposition_act_r,
-                &mut net.e11_primitives_finger_thumb_opposition_act_out,
+                &mut [],
                 &mut net.e11_primitives_finger_thumb_opposition_act_spk,
             );
         }
@@ -8077,7 +7905,7 @@ fn step_body(net: &mut Network) {
                 &net.e12_primitives_finger_index_error_j,
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
-                &mut net.e12_primitives_finger_index_error_out,
+                &mut [],
                 &mut net.e12_primitives_finger_index_error_spk,
             );
         }
@@ -8107,7 +7935,7 @@ fn step_body(net: &mut Network) {
                 &net.e13_primitives_finger_index_act_in,
                 &mut net.e13_primitives_finger_index_act_v,
                 &mut net.e13_primitives_finger_index_act_r,
-                &mut net.e13_primitives_finger_index_act_out,
+                &mut [],
                 &mut net.e13_primitives_finger_index_act_spk,
             );
         }
@@ -8160,7 +7988,7 @@ fn step_body(net: &mut Network) {
                 &net.e14_primitives_finger_middle_error_j,
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
-                &mut net.e14_primitives_finger_middle_error_out,
+                &mut [],
                 &mut net.e14_primitives_finger_middle_error_spk,
             );
         }
@@ -8190,7 +8018,7 @@ fn step_body(net: &mut Network) {
                 &net.e15_primitives_finger_middle_act_in,
                 &mut net.e15_primitives_finger_middle_act_v,
                 &mut net.e15_primitives_finger_middle_act_r,
-                &mut net.e15_primitives_finger_middle_act_out,
+                &mut [],
                 &mut net.e15_primitives_finger_middle_act_spk,
             );
         }
@@ -8243,7 +8071,7 @@ fn step_body(net: &mut Network) {
                 &net.e16_primitives_finger_ring_error_j,
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
-                &mut net.e16_primitives_finger_ring_error_out,
+                &mut [],
                 &mut net.e16_primitives_finger_ring_error_spk,
             );
         }
@@ -8273,7 +8101,7 @@ fn step_body(net: &mut Network) {
                 &net.e17_primitives_finger_ring_act_in,
                 &mut net.e17_primitives_finger_ring_act_v,
                 &mut net.e17_primitives_finger_ring_act_r,
-                &mut net.e17_primitives_finger_ring_act_out,
+                &mut [],
                 &mut net.e17_primitives_finger_ring_act_spk,
             );
         }
@@ -8323,7 +8151,7 @@ fn step_body(net: &mut Network) {
                 &net.e18_primitives_finger_pinky_error_j,
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
-                &mut net.e18_primitives_finger_pinky_error_out,
+                &mut [],
                 &mut net.e18_primitives_finger_pinky_error_spk,
             );
         }
@@ -8353,7 +8181,7 @@ fn step_body(net: &mut Network) {
                 &net.e19_primitives_finger_pinky_act_in,
                 &mut net.e19_primitives_finger_pinky_act_v,
                 &mut net.e19_primitives_finger_pinky_act_r,
-                &mut net.e19_primitives_finger_pinky_act_out,
+                &mut [],
                 &mut net.e19_primitives_finger_pinky_act_spk,
             );
         }
@@ -8403,7 +8231,7 @@ fn step_body(net: &mut Network) {
                 &net.e20_primitives_finger_finger_spread_error_j,
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
-                &mut net.e20_primitives_finger_finger_spread_error_out,
+                &mut [],
                 &mut net.e20_primitives_finger_finger_spread_error_spk,
             );
         }
@@ -8433,7 +8261,7 @@ fn step_body(net: &mut Network) {
                 &net.e21_primitives_finger_finger_spread_act_in,
                 &mut net.e21_primitives_finger_finger_spread_act_v,
                 &mut net.e21_primitives_finger_finger_spread_act_r,
-                &mut net.e21_primitives_finger_finger_spread_act_out,
+                &mut [],
                 &mut net.e21_primitives_finger_finger_spread_act_spk,
             );
         }
@@ -8475,7 +8303,7 @@ fn step_body(net: &mut Network) {
                 &net.e22_reflexes_opening_in,
                 &mut net.e22_reflexes_opening_v,
                 &mut net.e22_reflexes_opening_r,
-                &mut net.e22_reflexes_opening_out,
+                &mut [],
                 &mut net.e22_reflexes_opening_spk,
             );
         }
@@ -8542,7 +8370,7 @@ fn step_body(net: &mut Network) {
                 &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
-                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_out,
+                &mut [],
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
             );
         }
@@ -8597,7 +8425,7 @@ fn step_body(net: &mut Network) {
                 &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
-                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_out,
+                &mut [],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
             );
         }
@@ -8626,7 +8454,7 @@ fn step_body(net: &mut Network) {
                 &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
-                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_out,
+                &mut [],
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             );
         }
@@ -8666,7 +8494,7 @@ fn step_body(net: &mut Network) {
                 &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_out,
+                &mut [],
                 &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
         }
@@ -8761,7 +8589,7 @@ fn step_body(net: &mut Network) {
                 &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_v,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_r,
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_out,
+                &mut [],
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
         }
@@ -8818,7 +8646,7 @@ fn step_body(net: &mut Network) {
                 &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_r,
-                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_out,
+                &mut [],
                 &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
         }
@@ -8847,7 +8675,7 @@ fn step_body(net: &mut Network) {
                 &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_v,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_r,
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_out,
+                &mut [],
                 &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             );
         }
@@ -8888,7 +8716,7 @@ fn step_body(net: &mut Network) {
                 &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j,
                 &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_r,
-                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_out,
+                &mut [],
                 &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
         }
@@ -8984,8 +8812,7 @@ fn step_body(net: &mut Network) {
                 &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v,
                 &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r,
-                &mut net
-                    .e33_reflexes_contact_right_hand_index_finger_proximal_motion_out,
+                &mut [],
                 &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
         }
@@ -9042,7 +8869,7 @@ fn step_body(net: &mut Network) {
                 &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j,
                 &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r,
-                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_out,
+                &mut [],
                 &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
         }
@@ -9071,7 +8898,7 @@ fn step_body(net: &mut Network) {
                 &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in,
                 &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v,
                 &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r,
-                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_out,
+                &mut [],
                 &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
         }
@@ -9112,7 +8939,7 @@ fn step_body(net: &mut Network) {
                 &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
                 &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
-                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_out,
+                &mut [],
                 &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
         }
@@ -9208,8 +9035,7 @@ fn step_body(net: &mut Network) {
                 &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
                 &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
                 &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
-                &mut net
-                    .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_out,
+                &mut [],
                 &mut net
                     .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
@@ -9268,8 +9094,7 @@ fn step_body(net: &mut Network) {
                 &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
                 &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
-                &mut net
-                    .e39_reflexes_contact_right_hand_middle_finger_proximal_inter_out,
+                &mut [],
                 &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
         }
@@ -9298,8 +9123,7 @@ fn step_body(net: &mut Network) {
                 &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
                 &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
                 &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
-                &mut net
-                    .e40_reflexes_contact_right_hand_middle_finger_proximal_speed_out,
+                &mut [],
                 &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             );
         }
@@ -9340,7 +9164,7 @@ fn step_body(net: &mut Network) {
                 &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
                 &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_out,
+                &mut [],
                 &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
         }
@@ -9436,7 +9260,7 @@ fn step_body(net: &mut Network) {
                 &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in,
                 &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v,
                 &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r,
-                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_out,
+                &mut [],
                 &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
         }
@@ -9493,7 +9317,7 @@ fn step_body(net: &mut Network) {
                 &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j,
                 &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r,
-                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_out,
+                &mut [],
                 &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
         }
@@ -9522,7 +9346,7 @@ fn step_body(net: &mut Network) {
                 &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in,
                 &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v,
                 &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r,
-                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_out,
+                &mut [],
                 &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             );
         }
@@ -9563,7 +9387,7 @@ fn step_body(net: &mut Network) {
                 &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
-                &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_out,
+                &mut [],
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
         }
