@@ -6,12 +6,15 @@
 //! 1. free closing: each affordance's final joint values against the tables;
 //! 2. each object with its grasp: efforts held around the targets (seed 001: ±0.5);
 //! 3. the balloon: a high effort target crushes it, a low one holds it;
-//! 4. repeated grasps: time for the control error to stay within 0.05, PI and adaptive.
+//! 4. repeated grasps: time for the control error to stay within 0.05, and its bias and
+//!    ripple at the end of each hold, PI and adaptive;
+//! 5. the same with a longer affordance period (a table edit, rebuilt and run on the
+//!    reference simulator).
 
 use std::io::Write as _;
 use std::path::Path;
 use svh_sim::episode::{self, Controller, Run, Scenario};
-use svh_sim::{plot, report, Compiled, Hand};
+use svh_sim::{plot, reference, report, Compiled, Hand};
 
 /// `println!` that ends the program quietly when stdout is closed (`… | head`) instead of
 /// panicking.
@@ -25,6 +28,12 @@ macro_rules! say {
 
 const DT: f64 = 1e-3;
 const PERIOD: f64 = 8.0;
+/// Section 5: an affordance period long enough for the controllers to settle. One grasp
+/// only: slow one-shot oscillators (200 neurons) can stall just before the end of their
+/// cycle (u ~ 0.2, where the decoding drift beats the slow rotation) until the next start
+/// signal, which then only ends the stalled cycle; so every second grasp did not start
+/// (16 s, the adaptive model's cylinder primitive; 20 s in a test model).
+const LONG_PERIOD: f64 = 16.0;
 
 fn activation(u: f64) -> f64 {
     (u.clamp(0.0, 1.0) * std::f64::consts::PI - std::f64::consts::FRAC_PI_2).sin() / 2.0 + 0.5
@@ -140,18 +149,29 @@ fn main() -> Result<(), String> {
     }
 
     say!("\n## 3. The balloon: effort target vs crushing (sphere, PI)");
-    for target in [None, Some(1.0), Some(6.0)] {
+    for target in [Some(1.0), Some(1.5), None, Some(6.0)] {
         let mut ctl = pi();
         let mut hand = Hand::svh(Some("balloon"), 1).map_err(|e| e.to_string())?;
         let mut sc = Scenario::grasp("sphere", PERIOD);
         sc.effort_targets = targets(target)?;
         let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
         let label = target.map_or("table defaults (2-3)".to_string(), |t| format!("{t} on every joint"));
+        // Mean effort of the controlled joints over the late hold (3.1 s .. reopening).
+        let (from, to) = (((PERIOD / 2.0 - 0.9) / DT) as usize, ((0.1 + PERIOD / 2.0) / DT) as usize);
+        let mut held = 0.0;
+        for (j, _) in &sc.effort_targets {
+            let k = run.joint(j).ok_or("joint")?;
+            held += run.samples[from..to].iter().map(|s| s.effort[k]).sum::<f64>() / (to - from) as f64;
+        }
+        let held = held / sc.effort_targets.len() as f64;
         match run.crushed_at {
             Some(t) => say!("target {label:<22}: burst at {t:.2} s (peak finger force {:.1} N)", run.peak_force),
-            None => say!("target {label:<22}: intact, peak finger force {:.1} N", run.peak_force),
+            None => say!(
+                "target {label:<22}: intact, peak finger force {:.1} N, mean effort held {held:.2}",
+                run.peak_force
+            ),
         }
-        if target == Some(1.0) {
+        if target == Some(1.5) {
             draw(&run, &sc.effort_targets, &out.join("balloon_sphere_low_target.png"))?;
         }
     }
@@ -159,33 +179,79 @@ fn main() -> Result<(), String> {
     say!("\n## 4. Repeated grasps (sponge, cylinder): time from contact until the control");
     say!("##    error (100 ms mean) stays within 0.05 until the reopening; '-' = not within the hold");
     for (name, make) in [("PI", pi as fn() -> Box<dyn Controller>), ("adaptive", adaptive)] {
-        let mut ctl = make();
         let mut hand = Hand::svh(Some("sponge"), 1).map_err(|e| e.to_string())?;
-        let mut sc = Scenario::repeated("cylinder", 5, PERIOD);
-        sc.effort_targets = targets(None)?;
-        let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
-        let mut line = format!("{name:<9}");
-        for (j, target) in &sc.effort_targets {
-            let k = run.joint(j).ok_or("joint")?;
-            let err: Vec<f64> =
-                report::moving_mean(&run.samples.iter().map(|s| target - s.effort[k]).collect::<Vec<_>>(), 100);
-            let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
-            let mut cells = Vec::new();
-            for g in 0..5 {
-                let start = (g as f64 * PERIOD / DT) as usize;
-                let end = (((g as f64 + 0.5) * PERIOD + 0.1) / DT) as usize;
-                let cell = report::first_above(&contact[..end], start, 0.5)
-                    .and_then(|c| report::settles(&err, c, end, 0.05).map(|s| format!("{:.2}", (s - c) as f64 * DT)))
-                    .unwrap_or_else(|| "-".into());
-                cells.push(cell);
-            }
-            line += &format!(" {}: {}", j.trim_start_matches("Right_Hand_"), cells.join(" "));
-            line += " |";
-        }
-        say!("{line}");
-        draw(&run, &sc.effort_targets, &out.join(format!("sponge_cylinder_5x_{}.png", name.to_lowercase())))?;
+        let run = repeated(make().as_mut(), &mut hand, 5, PERIOD, name)?;
+        draw(&run, &targets(None)?, &out.join(format!("sponge_cylinder_5x_{}.png", name.to_lowercase())))?;
     }
+
+    // The affordance period is structure (the oscillator's recurrent weights), so a longer
+    // one is a table edit and a rebuild: copies of the shipped model and tables, built here
+    // and run on the reference simulator.
+    say!(
+        "\n## 5. A longer hold: one grasp with every affordance period {LONG_PERIOD} s (rebuilt, reference simulator)"
+    );
+    let dir = std::env::temp_dir().join(format!("snnc-report-{}", std::process::id()));
+    let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+    for sub in ["lib", "tables"] {
+        reference::copy_tree(&models.join(sub), &dir.join(sub)).map_err(|e| e.to_string())?;
+    }
+    let table = dir.join("tables/affordances.toml");
+    let text = std::fs::read_to_string(&table).map_err(|e| e.to_string())?;
+    let text: Vec<String> = text
+        .lines()
+        .map(|l| if l.starts_with("period =") { format!("period = {LONG_PERIOD:.1}") } else { l.to_string() })
+        .collect();
+    std::fs::write(&table, text.join("\n") + "\n").map_err(|e| e.to_string())?;
+    // One grasp: repeated slow cycles are not reliable (see LONG_PERIOD).
+    for (name, file) in [("PI", "softgrasp.snn"), ("adaptive", "softgrasp_adaptive.snn")] {
+        std::fs::copy(models.join(file), dir.join(file)).map_err(|e| e.to_string())?;
+        let (m, b, _) = snnc::Compiler::new().load(&dir.join(file)).map_err(|e| e.to_string())?;
+        let mut ctl = reference::SimController::new(&m, &b)?;
+        let mut hand =
+            Hand::from_tables(&dir.join("tables"), "schunk_svh.toml", Some("sponge"), 1).map_err(|e| e.to_string())?;
+        repeated(&mut ctl, &mut hand, 1, LONG_PERIOD, name)?;
+    }
+    std::fs::remove_dir_all(&dir).map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// `n` cylinder grasps `period` (the affordance period) apart with the table's effort
+/// targets. Prints, per joint and grasp, the time from contact until the control error
+/// (100 ms mean) stays within 0.05 until the reopening; and per grasp, over the last
+/// second of the hold and averaged over the joints, the bias |mean control error| that an
+/// I part removes and the ripple (standard deviation of the 100 ms mean) that it may add.
+fn repeated(ctl: &mut dyn Controller, hand: &mut Hand, n: usize, period: f64, name: &str) -> Result<Run, String> {
+    let mut sc = Scenario::repeated("cylinder", n, period);
+    sc.effort_targets = targets(None)?;
+    let run = episode::run(ctl, hand, &sc)?;
+    let mut line = format!("{name:<9}");
+    let (mut bias, mut ripple) = (vec![0.0; n], vec![0.0; n]);
+    let joints = sc.effort_targets.len() as f64;
+    for (j, target) in &sc.effort_targets {
+        let k = run.joint(j).ok_or("joint")?;
+        let err: Vec<f64> =
+            report::moving_mean(&run.samples.iter().map(|s| target - s.effort[k]).collect::<Vec<_>>(), 100);
+        let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
+        let mut cells = Vec::new();
+        for g in 0..n {
+            let start = (g as f64 * period / DT) as usize;
+            let end = (((g as f64 + 0.5) * period + 0.1) / DT) as usize;
+            let last = &err[end - 1000..end];
+            let mean = last.iter().sum::<f64>() / last.len() as f64;
+            bias[g] += mean.abs() / joints;
+            ripple[g] += (last.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / last.len() as f64).sqrt() / joints;
+            let cell = report::first_above(&contact[..end], start, 0.5)
+                .and_then(|c| report::settles(&err, c, end, 0.05).map(|s| format!("{:.2}", (s - c) as f64 * DT)))
+                .unwrap_or_else(|| "-".into());
+            cells.push(cell);
+        }
+        line += &format!(" {}: {}", j.trim_start_matches("Right_Hand_"), cells.join(" "));
+        line += " |";
+    }
+    say!("{line}");
+    let cells = |xs: &[f64]| xs.iter().map(|e| format!("{e:.3}")).collect::<Vec<_>>().join(" ");
+    say!("{:<9} last second of each hold, grasps 1-{n}: bias {} | ripple {}", "", cells(&bias), cells(&ripple));
+    Ok(run)
 }
 
 fn draw(run: &Run, targets: &[(String, f64)], path: &Path) -> Result<(), String> {

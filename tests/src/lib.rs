@@ -1,5 +1,4 @@
 //! Helpers shared by the workspace tests.
-pub mod closed_loop;
 pub mod random_model;
 
 /// The workspace root (the tests read models, tables and goldens from it).

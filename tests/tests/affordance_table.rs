@@ -3,24 +3,10 @@
 //! affordances.toml, rebuild the model without touching any .snn file, and close the
 //! simulated hand with the new grasp: every joint must come to its table value.
 
-use snnc_tests::closed_loop::SimController;
-use std::path::Path;
+use svh_sim::reference::{copy_tree, SimController};
 use svh_sim::{episode, Hand, Scenario};
 
 use snnc_tests::workspace;
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap() {
-        let e = e.unwrap();
-        let dest = to.join(e.file_name());
-        if e.file_type().unwrap().is_dir() {
-            copy_dir(&e.path(), &dest);
-        } else {
-            std::fs::copy(e.path(), dest).unwrap();
-        }
-    }
-}
 
 const TRIPOD: &str = r#"
 [[affordances]]
@@ -39,8 +25,8 @@ fn final_value(lo: f64, hi: f64, a: f64) -> f64 {
 fn a_new_affordance_row_is_a_new_grasp() {
     let dir = std::env::temp_dir().join(format!("snnc-tripod-{}", std::process::id()));
     let models = dir.join("models");
-    copy_dir(&workspace().join("models/lib"), &models.join("lib"));
-    copy_dir(&workspace().join("models/tables"), &models.join("tables"));
+    copy_tree(&workspace().join("models/lib"), &models.join("lib")).unwrap();
+    copy_tree(&workspace().join("models/tables"), &models.join("tables")).unwrap();
     std::fs::copy(workspace().join("models/softgrasp.snn"), models.join("softgrasp.snn")).unwrap();
     let table = models.join("tables/affordances.toml");
     let mut text = std::fs::read_to_string(&table).unwrap();

@@ -6,7 +6,7 @@
 //! Re-bless after an intended change of model, tables or hand:
 //!     SNNC_BLESS=1 cargo test -p snnc-tests --test softgrasp_golden
 
-use snnc_tests::closed_loop::SimController;
+use svh_sim::reference::SimController;
 use svh_sim::{episode, Compiled, Controller, Hand, Scenario};
 
 const OBJECT: &str = "balloon";

@@ -32,7 +32,7 @@ pub const PROBE_COLUMNS: [&str; 23] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: snnc_runtime::blob::Aligned<[u8; 1293040]> = snnc_runtime::blob::Aligned(
+static BLOB: snnc_runtime::blob::Aligned<[u8; 1293296]> = snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
@@ -139,133 +139,133 @@ static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] 
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 1]; 100] = unsafe {
     &*(BLOB.0.as_ptr().add(182400) as *const [[F; 1]; 100])
 };
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(183232) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].error` (spike height folded in).
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(184832) as *const [[F; 3]; 500])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (spike height folded in).
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(196864) as *const [[F; 2]; 1000])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (spike height folded in).
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(212864) as *const [[F; 2]; 1200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].out` (spike height folded in).
-static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(232064) as *const [[F; 1]; 470])
-};
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(235840) as *const [[F; 3]; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(183232) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(245440) as *const [[F; 1]; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(192832) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(247040) as *const [[F; 1]; 100])
-};
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
-static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(247872) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (spike height folded in).
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(249472) as *const [[F; 3]; 500])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (spike height folded in).
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(261504) as *const [[F; 2]; 1000])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (spike height folded in).
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(277504) as *const [[F; 2]; 1200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (spike height folded in).
-static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(296704) as *const [[F; 1]; 470])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(194432) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
-static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(300480) as *const [[F; 3]; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(195264) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
-static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(310080) as *const [[F; 1]; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(204864) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
-static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(311680) as *const [[F; 1]; 100])
-};
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
-static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(312512) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (spike height folded in).
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(314112) as *const [[F; 3]; 500])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (spike height folded in).
-static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(326144) as *const [[F; 2]; 1000])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (spike height folded in).
-static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(342144) as *const [[F; 2]; 1200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (spike height folded in).
-static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(361344) as *const [[F; 1]; 470])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(206464) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
-static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(365120) as *const [[F; 3]; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(207296) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
-static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(374720) as *const [[F; 1]; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(216896) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
-static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(376320) as *const [[F; 1]; 100])
-};
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
-static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(377152) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (spike height folded in).
-static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(378752) as *const [[F; 3]; 500])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (spike height folded in).
-static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(390784) as *const [[F; 2]; 1000])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (spike height folded in).
-static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(406784) as *const [[F; 2]; 1200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (spike height folded in).
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(425984) as *const [[F; 1]; 470])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(218496) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
-static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(429760) as *const [[F; 3]; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(219328) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
-static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(439360) as *const [[F; 1]; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(228928) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
-static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(440960) as *const [[F; 1]; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(230528) as *const [[F; 1]; 100])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(231360) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].error` (spike height folded in).
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(232960) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (spike height folded in).
+static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(244992) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (spike height folded in).
+static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(260992) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].out` (spike height folded in).
+static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(280192) as *const [[F; 1]; 470])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
+static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(283968) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (spike height folded in).
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(285568) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (spike height folded in).
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(297600) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (spike height folded in).
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(313600) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (spike height folded in).
+static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(332800) as *const [[F; 1]; 470])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
+static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(336576) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (spike height folded in).
+static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(338176) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (spike height folded in).
+static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(350208) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (spike height folded in).
+static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(366208) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (spike height folded in).
+static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(385408) as *const [[F; 1]; 470])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(389184) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (spike height folded in).
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(390784) as *const [[F; 3]; 500])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (spike height folded in).
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(402816) as *const [[F; 2]; 1000])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (spike height folded in).
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(418816) as *const [[F; 2]; 1200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (spike height folded in).
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(438016) as *const [[F; 1]; 470])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
@@ -308,59 +308,59 @@ static C150_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(494656) as *const [[F; 1]; 1])
 };
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
-static C190_COLS: &[[F; 1]; 1] = unsafe {
+static C162_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(494720) as *const [[F; 1]; 1])
 };
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
-static C230_COLS: &[[F; 1]; 1] = unsafe {
+static C174_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(494784) as *const [[F; 1]; 1])
 };
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
-static C270_COLS: &[[F; 1]; 1] = unsafe {
+static C186_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(494848) as *const [[F; 1]; 1])
 };
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
-static C310_COLS: &[[F; 1]; 1] = unsafe {
+static C198_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(494912) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
 static C151_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(494976) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C179_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
+static C163_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495040) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C191_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
+static C175_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495104) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C219_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
+static C187_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495168) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C231_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
+static C199_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495232) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C259_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
+static C227_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495296) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C271_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
+static C256_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495360) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C299_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
+static C285_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495424) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C311_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
+static C314_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495488) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C339_COLS: &[[F; 1]; 1] = unsafe {
+static C343_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(495552) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
@@ -592,460 +592,476 @@ static C153_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(499200) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
-static C157_COLS: &[[F; 1]; 1] = unsafe {
+static C205_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(499264) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
 static C145_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(499328) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C155_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499392) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
-static C180_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499456) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
-static C154_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499520) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
-static C158_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499584) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
-static C159_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499648) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].error.neurons` (by pre column).
-static C174_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499712) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset` (by pre column).
-static C175_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499776) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset` (by pre column).
-static C176_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499840) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].out.neurons` (by pre column).
-static C177_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499904) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
-static C181_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(499968) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (by pre column).
-static C160_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500032) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state.neurons` (by pre column).
-static C162_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500096) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
-static C171_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500160) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (by pre column).
-static C165_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500224) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state.neurons` (by pre column).
-static C167_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500288) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
-static C172_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500352) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
-static C178_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500416) as *const [[F; 1]; 1])
-};
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
-static C182_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500480) as *const [[F; 2]; 1])
+static C154_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499392) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C184_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500544) as *const [[F; 1]; 1])
+static C156_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499456) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C188_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500608) as *const [[F; 1]; 1])
+static C160_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499520) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C193_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500672) as *const [[F; 1]; 1])
+static C165_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499584) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C197_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500736) as *const [[F; 1]; 1])
+static C233_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499648) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
+static C262_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499712) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C185_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500800) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C195_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500864) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
-static C220_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500928) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
-static C194_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(500992) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
-static C198_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501056) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
-static C199_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501120) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].error.neurons` (by pre column).
-static C214_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501184) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset` (by pre column).
-static C215_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501248) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset` (by pre column).
-static C216_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501312) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].out.neurons` (by pre column).
-static C217_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501376) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
-static C221_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501440) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (by pre column).
-static C200_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501504) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C202_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501568) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
-static C211_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501632) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (by pre column).
-static C205_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501696) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C207_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501760) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
-static C212_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501824) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
-static C218_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501888) as *const [[F; 1]; 1])
+static C157_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499776) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
-static C222_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(501952) as *const [[F; 2]; 1])
+static C166_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499840) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C224_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502016) as *const [[F; 1]; 1])
+static C168_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499904) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C228_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502080) as *const [[F; 1]; 1])
+static C172_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(499968) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C233_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502144) as *const [[F; 1]; 1])
+static C177_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500032) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
+static C234_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500096) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C237_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502208) as *const [[F; 1]; 1])
+static C263_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500160) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C225_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502272) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C235_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502336) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
-static C260_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502400) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
-static C234_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502464) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
-static C238_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502528) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
-static C239_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502592) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].error.neurons` (by pre column).
-static C254_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502656) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset` (by pre column).
-static C255_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502720) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset` (by pre column).
-static C256_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502784) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].out.neurons` (by pre column).
-static C257_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502848) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
-static C261_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502912) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (by pre column).
-static C240_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(502976) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C242_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503040) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
-static C251_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503104) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (by pre column).
-static C245_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503168) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C247_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503232) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
-static C252_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503296) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
-static C258_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503360) as *const [[F; 1]; 1])
+static C169_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500224) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
-static C262_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503424) as *const [[F; 2]; 1])
+static C178_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500288) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C264_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503488) as *const [[F; 1]; 1])
+static C180_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500352) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C268_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503552) as *const [[F; 1]; 1])
+static C184_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C273_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503616) as *const [[F; 1]; 1])
+static C189_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500480) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C277_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503680) as *const [[F; 1]; 1])
+static C291_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500544) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
+static C320_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500608) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C265_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503744) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C275_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503808) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
-static C300_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503872) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
-static C274_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(503936) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
-static C278_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504000) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
-static C279_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504064) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error.neurons` (by pre column).
-static C294_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504128) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset` (by pre column).
-static C295_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504192) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset` (by pre column).
-static C296_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504256) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out.neurons` (by pre column).
-static C297_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504320) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
-static C301_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504384) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (by pre column).
-static C280_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504448) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C282_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504512) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
-static C291_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504576) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (by pre column).
-static C285_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504640) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C287_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504704) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
-static C292_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504768) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
-static C298_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504832) as *const [[F; 1]; 1])
+static C181_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500672) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
-static C302_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504896) as *const [[F; 2]; 1])
+static C190_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500736) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C304_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(504960) as *const [[F; 1]; 1])
+static C192_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500800) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C308_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(505024) as *const [[F; 1]; 1])
+static C196_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500864) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C313_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(505088) as *const [[F; 1]; 1])
+static C201_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500928) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
+static C292_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(500992) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C317_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(505152) as *const [[F; 1]; 1])
+static C321_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501056) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C305_COLS: &[[F; 1]; 1] = unsafe {
+static C193_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501120) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
+static C203_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501184) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
+static C228_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501248) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
+static C202_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501312) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
+static C206_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501376) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
+static C207_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501440) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].error.neurons` (by pre column).
+static C222_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501504) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset` (by pre column).
+static C223_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501568) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset` (by pre column).
+static C224_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501632) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].out.neurons` (by pre column).
+static C225_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501696) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
+static C229_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501760) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (by pre column).
+static C208_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501824) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state.neurons` (by pre column).
+static C210_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501888) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
+static C219_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(501952) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (by pre column).
+static C213_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502016) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state.neurons` (by pre column).
+static C215_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502080) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
+static C220_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502144) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
+static C226_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502208) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
+static C231_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502272) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
+static C257_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502336) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
+static C230_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502400) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
+static C235_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502464) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
+static C236_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502528) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].error.neurons` (by pre column).
+static C251_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502592) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset` (by pre column).
+static C252_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502656) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset` (by pre column).
+static C253_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502720) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].out.neurons` (by pre column).
+static C254_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502784) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
+static C258_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502848) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (by pre column).
+static C237_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502912) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state.neurons` (by pre column).
+static C239_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(502976) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
+static C248_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503040) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (by pre column).
+static C242_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503104) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state.neurons` (by pre column).
+static C244_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503168) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
+static C249_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503232) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
+static C255_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503296) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
+static C260_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503360) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
+static C286_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503424) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
+static C259_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503488) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
+static C264_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503552) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
+static C265_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503616) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].error.neurons` (by pre column).
+static C280_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503680) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset` (by pre column).
+static C281_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503744) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset` (by pre column).
+static C282_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503808) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].out.neurons` (by pre column).
+static C283_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503872) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
+static C287_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(503936) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (by pre column).
+static C266_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504000) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state.neurons` (by pre column).
+static C268_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504064) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
+static C277_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504128) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (by pre column).
+static C271_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504192) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state.neurons` (by pre column).
+static C273_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504256) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
+static C278_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504320) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
+static C284_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504384) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
+static C289_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504448) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
+static C315_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504512) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
+static C288_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504576) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
+static C293_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504640) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
+static C294_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504704) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error.neurons` (by pre column).
+static C309_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504768) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset` (by pre column).
+static C310_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504832) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset` (by pre column).
+static C311_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504896) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out.neurons` (by pre column).
+static C312_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(504960) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
+static C316_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505024) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (by pre column).
+static C295_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505088) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state.neurons` (by pre column).
+static C297_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(505152) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
+static C306_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505216) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C315_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (by pre column).
+static C300_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505280) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
-static C340_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state.neurons` (by pre column).
+static C302_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505344) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
-static C314_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
+static C307_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505408) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
-static C318_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
+static C313_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505472) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
-static C319_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
+static C318_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505536) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].error.neurons` (by pre column).
-static C334_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
+static C344_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505600) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset` (by pre column).
-static C335_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
+static C317_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505664) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset` (by pre column).
-static C336_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
+static C322_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505728) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].out.neurons` (by pre column).
-static C337_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
+static C323_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505792) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
-static C341_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].error.neurons` (by pre column).
+static C338_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505856) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (by pre column).
-static C320_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset` (by pre column).
+static C339_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505920) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C322_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset` (by pre column).
+static C340_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(505984) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
-static C331_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].out.neurons` (by pre column).
+static C341_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(506048) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (by pre column).
-static C325_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
+static C345_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(506112) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C327_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (by pre column).
+static C324_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(506176) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
-static C332_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state.neurons` (by pre column).
+static C326_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(506240) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
-static C338_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
+static C335_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(506304) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (by pre column).
+static C329_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(506368) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state.neurons` (by pre column).
+static C331_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(506432) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
+static C336_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(506496) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
+static C342_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(506560) as *const [[F; 1]; 1])
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(506368) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(506624) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(509568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(509824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(511168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(511424) as *const [F; 200])
 };
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1057,15 +1073,15 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(512768) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(513024) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(515968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(516224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(517568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(517824) as *const [F; 200])
 };
 const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1077,15 +1093,15 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(519168) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(519424) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(522368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(522624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(523968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(524224) as *const [F; 200])
 };
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1097,15 +1113,15 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(525568) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(525824) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(528768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(529024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(530368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(530624) as *const [F; 200])
 };
 const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1117,15 +1133,15 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(531968) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(532224) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(535168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(535424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(536768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(537024) as *const [F; 200])
 };
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1137,15 +1153,15 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(538368) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(538624) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(541568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(541824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(543168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(543424) as *const [F; 200])
 };
 const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1157,15 +1173,15 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(544768) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(545024) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(547968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(548224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(549568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(549824) as *const [F; 200])
 };
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1177,15 +1193,15 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(551168) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(551424) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(554368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(554624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(555968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(556224) as *const [F; 200])
 };
 const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1197,19 +1213,19 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(557568) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(557824) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(559168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(559424) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(560768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(561024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(562368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(562624) as *const [F; 200])
 };
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1221,15 +1237,15 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(563968) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(564224) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(565568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(565824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(567168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(567424) as *const [F; 200])
 };
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1241,19 +1257,19 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(568768) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(569024) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(570368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(570624) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(571968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(572224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(573568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(573824) as *const [F; 200])
 };
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1265,15 +1281,15 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(575168) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(575424) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(576768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(577024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(578368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(578624) as *const [F; 200])
 };
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1285,19 +1301,19 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(579968) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(580224) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(581568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(581824) as *const [F; 200])
 };
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(583168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(583424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(584768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(585024) as *const [F; 200])
 };
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1309,15 +1325,15 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(586368) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(586624) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(587968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(588224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(589568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(589824) as *const [F; 200])
 };
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1329,19 +1345,19 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(591168) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(591424) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(592768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(593024) as *const [F; 200])
 };
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(594368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(594624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(595968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(596224) as *const [F; 200])
 };
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1353,15 +1369,15 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(597568) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(597824) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(599168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(599424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(600768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(601024) as *const [F; 200])
 };
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1373,19 +1389,19 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(602368) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(602624) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(603968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(604224) as *const [F; 200])
 };
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(605568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(605824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(607168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(607424) as *const [F; 200])
 };
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1397,15 +1413,15 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(608768) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(609024) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(610368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(610624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(611968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(612224) as *const [F; 200])
 };
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1417,19 +1433,19 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(613568) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(613824) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(615168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(615424) as *const [F; 200])
 };
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(616768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(617024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(618368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(618624) as *const [F; 200])
 };
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1441,15 +1457,15 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(619968) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(620224) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(621568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(621824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(623168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(623424) as *const [F; 200])
 };
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1461,19 +1477,19 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(624768) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(625024) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(626368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(626624) as *const [F; 200])
 };
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(627968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(628224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(629568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(629824) as *const [F; 200])
 };
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1485,15 +1501,15 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(631168) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(631424) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(632768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(633024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(634368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(634624) as *const [F; 200])
 };
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1505,15 +1521,15 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(635968) as *const [[F; 1]; 350])
+    &*(BLOB.0.as_ptr().add(636224) as *const [[F; 1]; 350])
 };
 /// Bias currents of `reflexes.opening`.
 static E22_REFLEXES_OPENING_BIAS: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(638784) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(639040) as *const [F; 350])
 };
 /// Initial voltages of `reflexes.opening`.
 static E22_REFLEXES_OPENING_V0: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(641600) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(641856) as *const [F; 350])
 };
 const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1525,15 +1541,15 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(644416) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(644672) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(650816) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(651072) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(654016) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(654272) as *const [F; 400])
 };
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1547,19 +1563,19 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(657216) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(657472) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(658816) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(659072) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(660416) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(660672) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(662016) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(662272) as *const [F; 200])
 };
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1573,15 +1589,15 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(663616) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(663872) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(664448) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(664704) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(665280) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(665536) as *const [F; 100])
 };
 const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1593,145 +1609,19 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
 };
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(666112) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(667712) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(669312) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(670912) as *const [F; 200])
-};
-const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(672512) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(676544) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].error` (scale inputs into its neurons).
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(680576) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(684608) as *const [F; 500])
-};
-const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(688640) as *const [[F; 1]; 1000])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(696640) as *const [F; 1000])
-};
-/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (scale inputs into its neurons).
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(704640) as *const [F; 1000])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
-static E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(712640) as *const [F; 1000])
-};
-const E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(720640) as *const [[F; 1]; 1200])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(730240) as *const [F; 1200])
-};
-/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (scale inputs into its neurons).
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(739840) as *const [F; 1200])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
-static E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(749440) as *const [F; 1200])
-};
-const E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
-static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(759040) as *const [[F; 1]; 470])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
-static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(762816) as *const [F; 470])
-};
-/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].out` (scale inputs into its neurons).
-static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(766592) as *const [F; 470])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
-static E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(770368) as *const [F; 470])
-};
-const E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(774144) as *const [[F; 2]; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(666368) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(780544) as *const [F; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(672768) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(783744) as *const [F; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(675968) as *const [F; 400])
 };
-const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1742,22 +1632,22 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(786944) as *const [[F; 1]; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(679168) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(788544) as *const [F; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(680768) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(790144) as *const [F; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(682368) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(791744) as *const [F; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(683968) as *const [F; 200])
 };
-const E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1768,148 +1658,18 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(793344) as *const [[F; 1]; 100])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(685568) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(794176) as *const [F; 100])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(686400) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(795008) as *const [F; 100])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(687232) as *const [F; 100])
 };
-const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(795840) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(797440) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
-static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(799040) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(800640) as *const [F; 200])
-};
-const E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(802240) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(806272) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (scale inputs into its neurons).
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(810304) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
-static E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(814336) as *const [F; 500])
-};
-const E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(818368) as *const [[F; 1]; 1000])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(826368) as *const [F; 1000])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (scale inputs into its neurons).
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(834368) as *const [F; 1000])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
-static E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(842368) as *const [F; 1000])
-};
-const E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(850368) as *const [[F; 1]; 1200])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(859968) as *const [F; 1200])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (scale inputs into its neurons).
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(869568) as *const [F; 1200])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(879168) as *const [F; 1200])
-};
-const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
-static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(888768) as *const [[F; 1]; 470])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
-static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(892544) as *const [F; 470])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (scale inputs into its neurons).
-static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(896320) as *const [F; 470])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
-static E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(900096) as *const [F; 470])
-};
-const E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
+const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1920,18 +1680,18 @@ const E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime:
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(903872) as *const [[F; 2]; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(688064) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(910272) as *const [F; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(694464) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(913472) as *const [F; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(697664) as *const [F; 400])
 };
-const E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1942,22 +1702,22 @@ const E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(916672) as *const [[F; 1]; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(700864) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(918272) as *const [F; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(702464) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
-static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(919872) as *const [F; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(704064) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(921472) as *const [F; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(705664) as *const [F; 200])
 };
-const E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1968,148 +1728,18 @@ const E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
-static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(923072) as *const [[F; 1]; 100])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(707264) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
-static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(923904) as *const [F; 100])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(708096) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
-static E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(924736) as *const [F; 100])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(708928) as *const [F; 100])
 };
-const E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(925568) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(927168) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(928768) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(930368) as *const [F; 200])
-};
-const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(931968) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(936000) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (scale inputs into its neurons).
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(940032) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
-static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(944064) as *const [F; 500])
-};
-const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
-static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(948096) as *const [[F; 1]; 1000])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
-static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(956096) as *const [F; 1000])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
-static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(964096) as *const [F; 1000])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
-static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(972096) as *const [F; 1000])
-};
-const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
-static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(980096) as *const [[F; 1]; 1200])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
-static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(989696) as *const [F; 1200])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
-static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(999296) as *const [F; 1200])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
-static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1008896) as *const [F; 1200])
-};
-const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
-static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1018496) as *const [[F; 1]; 470])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
-static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1022272) as *const [F; 470])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (scale inputs into its neurons).
-static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1026048) as *const [F; 470])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
-static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1029824) as *const [F; 470])
-};
-const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
+const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2120,18 +1750,18 @@ const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1033600) as *const [[F; 2]; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(709760) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1040000) as *const [F; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(716160) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1043200) as *const [F; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(719360) as *const [F; 400])
 };
-const E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2142,22 +1772,22 @@ const E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1046400) as *const [[F; 1]; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(722560) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1048000) as *const [F; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(724160) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
-static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1049600) as *const [F; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(725760) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1051200) as *const [F; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(727360) as *const [F; 200])
 };
-const E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2168,148 +1798,18 @@ const E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
-static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1052800) as *const [[F; 1]; 100])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(728960) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
-static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1053632) as *const [F; 100])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(729792) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
-static E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1054464) as *const [F; 100])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(730624) as *const [F; 100])
 };
-const E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1055296) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1056896) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1058496) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1060096) as *const [F; 200])
-};
-const E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
-static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1061696) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
-static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1065728) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (scale inputs into its neurons).
-static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1069760) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
-static E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1073792) as *const [F; 500])
-};
-const E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
-static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1077824) as *const [[F; 1]; 1000])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
-static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1085824) as *const [F; 1000])
-};
-/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
-static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1093824) as *const [F; 1000])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
-static E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1101824) as *const [F; 1000])
-};
-const E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
-static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1109824) as *const [[F; 1]; 1200])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
-static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1119424) as *const [F; 1200])
-};
-/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
-static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1129024) as *const [F; 1200])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
-static E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1138624) as *const [F; 1200])
-};
-const E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1148224) as *const [[F; 1]; 470])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1152000) as *const [F; 470])
-};
-/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (scale inputs into its neurons).
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1155776) as *const [F; 470])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
-static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1159552) as *const [F; 470])
-};
-const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
+const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2320,18 +1820,18 @@ const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1163328) as *const [[F; 2]; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(731456) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1169728) as *const [F; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(737856) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(1172928) as *const [F; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(741056) as *const [F; 400])
 };
-const E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2342,22 +1842,22 @@ const E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1176128) as *const [[F; 1]; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(744256) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1177728) as *const [F; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(745856) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
-static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1179328) as *const [F; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(747456) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1180928) as *const [F; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(749056) as *const [F; 200])
 };
-const E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2368,18 +1868,534 @@ const E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
-static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1182528) as *const [[F; 1]; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(750656) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
-static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1183360) as *const [F; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(751488) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
-static E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(1184192) as *const [F; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(752320) as *const [F; 100])
 };
-const E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
+const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(753152) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(754752) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(756352) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(757952) as *const [F; 200])
+};
+const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(759552) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(763584) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].error` (scale inputs into its neurons).
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(767616) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(771648) as *const [F; 500])
+};
+const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
+static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(775680) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
+static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(783680) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (scale inputs into its neurons).
+static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(791680) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
+static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(799680) as *const [F; 1000])
+};
+const E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(807680) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(817280) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (scale inputs into its neurons).
+static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(826880) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(836480) as *const [F; 1200])
+};
+const E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
+static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(846080) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
+static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(849856) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].out` (scale inputs into its neurons).
+static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(853632) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
+static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(857408) as *const [F; 470])
+};
+const E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(861184) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(862784) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
+static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(864384) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(865984) as *const [F; 200])
+};
+const E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(867584) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(871616) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (scale inputs into its neurons).
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(875648) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
+static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(879680) as *const [F; 500])
+};
+const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(883712) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(891712) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (scale inputs into its neurons).
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(899712) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
+static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(907712) as *const [F; 1000])
+};
+const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(915712) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(925312) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (scale inputs into its neurons).
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(934912) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
+static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(944512) as *const [F; 1200])
+};
+const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
+static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(954112) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
+static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(957888) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (scale inputs into its neurons).
+static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(961664) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
+static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(965440) as *const [F; 470])
+};
+const E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(969216) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(970816) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
+static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(972416) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(974016) as *const [F; 200])
+};
+const E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
+static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(975616) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
+static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(979648) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (scale inputs into its neurons).
+static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(983680) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
+static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(987712) as *const [F; 500])
+};
+const E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
+static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(991744) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
+static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(999744) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
+static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1007744) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
+static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1015744) as *const [F; 1000])
+};
+const E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
+static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1023744) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
+static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1033344) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
+static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1042944) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
+static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1052544) as *const [F; 1200])
+};
+const E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
+static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1062144) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
+static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1065920) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (scale inputs into its neurons).
+static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1069696) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
+static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1073472) as *const [F; 470])
+};
+const E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1077248) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1078848) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1080448) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1082048) as *const [F; 200])
+};
+const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1083648) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1087680) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (scale inputs into its neurons).
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1091712) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
+static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(1095744) as *const [F; 500])
+};
+const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1099776) as *const [[F; 1]; 1000])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1107776) as *const [F; 1000])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1115776) as *const [F; 1000])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
+static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
+    &*(BLOB.0.as_ptr().add(1123776) as *const [F; 1000])
+};
+const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1131776) as *const [[F; 1]; 1200])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1141376) as *const [F; 1200])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1150976) as *const [F; 1200])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
+static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
+    &*(BLOB.0.as_ptr().add(1160576) as *const [F; 1200])
+};
+const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1170176) as *const [[F; 1]; 470])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1173952) as *const [F; 470])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (scale inputs into its neurons).
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1177728) as *const [F; 470])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
+static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0: &[F; 470] = unsafe {
+    &*(BLOB.0.as_ptr().add(1181504) as *const [F; 470])
+};
+const E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -2391,19 +2407,19 @@ const E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1185024) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(1185280) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1186624) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1186880) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1188224) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1188480) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1189824) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(1190080) as *const [F; 200])
 };
 const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2417,19 +2433,19 @@ const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1191424) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(1191680) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1195456) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1195712) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (scale inputs into its neurons).
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1199488) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1199744) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(1203520) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(1203776) as *const [F; 500])
 };
 const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2443,19 +2459,19 @@ const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runti
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1207552) as *const [[F; 1]; 1000])
+    &*(BLOB.0.as_ptr().add(1207808) as *const [[F; 1]; 1000])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1215552) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1215808) as *const [F; 1000])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (scale inputs into its neurons).
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1223552) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1223808) as *const [F; 1000])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = unsafe {
-    &*(BLOB.0.as_ptr().add(1231552) as *const [F; 1000])
+    &*(BLOB.0.as_ptr().add(1231808) as *const [F; 1000])
 };
 const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2469,19 +2485,19 @@ const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snn
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1239552) as *const [[F; 1]; 1200])
+    &*(BLOB.0.as_ptr().add(1239808) as *const [[F; 1]; 1200])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1249152) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1249408) as *const [F; 1200])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (scale inputs into its neurons).
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1258752) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1259008) as *const [F; 1200])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = unsafe {
-    &*(BLOB.0.as_ptr().add(1268352) as *const [F; 1200])
+    &*(BLOB.0.as_ptr().add(1268608) as *const [F; 1200])
 };
 const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2495,19 +2511,19 @@ const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snn
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1277952) as *const [[F; 1]; 470])
+    &*(BLOB.0.as_ptr().add(1278208) as *const [[F; 1]; 470])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1281728) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1281984) as *const [F; 470])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (scale inputs into its neurons).
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1285504) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1285760) as *const [F; 470])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0: &[F; 470] = unsafe {
-    &*(BLOB.0.as_ptr().add(1289280) as *const [F; 470])
+    &*(BLOB.0.as_ptr().add(1289536) as *const [F; 470])
 };
 const E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: snnc_runtime::lif::Lif<
     F,
@@ -2667,25 +2683,25 @@ pub struct Network {
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Distal].motion -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3224 bytes)
-    c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3224 bytes)
-    c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3224 bytes)
-    c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3224 bytes)
-    c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
@@ -2702,10 +2718,10 @@ pub struct Network {
     lp2_u: [F; 14],
     /// states (outputs) of lowpass group 2 (112 bytes)
     lp2_x: [F; 14],
-    /// inputs (`weighted`) of lowpass group 3 (2296 bytes)
-    lp3_u: [F; 287],
-    /// states (outputs) of lowpass group 3 (2296 bytes)
-    lp3_x: [F; 287],
+    /// inputs (`weighted`) of lowpass group 3 (2328 bytes)
+    lp3_u: [F; 291],
+    /// states (outputs) of lowpass group 3 (2328 bytes)
+    lp3_x: [F; 291],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
@@ -2770,70 +2786,70 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].error (24 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_error_acc: [F; 3],
-    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (16 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (16 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
-    e30_reflexes_control_right_hand_thumb_flexion_out_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (24 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e32_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].error (24 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_error_acc: [F; 3],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (16 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (16 bytes)
-    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
-    e38_reflexes_control_right_hand_index_finger_distal_out_acc: [F; 1],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (24 bytes)
-    e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].error (24 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_error_acc: [F; 3],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (16 bytes)
-    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (16 bytes)
-    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
-    e46_reflexes_control_right_hand_index_finger_proximal_out_acc: [F; 1],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (24 bytes)
-    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (24 bytes)
-    e51_reflexes_control_right_hand_middle_finger_proximal_error_acc: [F; 3],
-    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (16 bytes)
-    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (16 bytes)
-    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [F; 2],
-    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_out_acc: [F; 1],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (24 bytes)
-    e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 1],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].error (24 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (16 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (16 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].error (24 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (16 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (16 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].error (24 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (16 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (16 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (24 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_acc: [F; 3],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (16 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (16 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [F; 2],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_acc: [F; 1],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].error (24 bytes)
@@ -3062,310 +3078,310 @@ pub struct Network {
     n57_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].one (8 bytes)
     n57_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
-    n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
-    n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n61_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n61_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n62_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n62_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n64_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n64_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
-    n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
-    n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
-    n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
-    n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
-    n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
-    n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
-    n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
-    n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
-    n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
-    n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
-    n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
-    n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
-    n71_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
-    n71_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n72_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
+    n58_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n72_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
+    n58_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n73_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
+    n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n73_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
+    n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n74_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
+    n60_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n74_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
+    n60_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n75_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
+    n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n75_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
+    n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].one (0 bytes)
-    n76_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
+    n62_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].one (8 bytes)
-    n76_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n77_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n77_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n78_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n78_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
-    n79_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
-    n79_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n80_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n80_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n81_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n81_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n82_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n82_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n83_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n83_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
-    n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
-    n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
-    n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
-    n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
-    n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
-    n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
-    n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
-    n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
-    n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
-    n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
-    n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
-    n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
-    n90_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
-    n90_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    n62_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n91_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n91_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n92_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n92_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n93_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n93_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n94_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n94_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (0 bytes)
-    n95_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
+    n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (8 bytes)
-    n95_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
-    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
-    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n102_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n102_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
-    n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
-    n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
-    n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
-    n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
-    n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
-    n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
-    n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
-    n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
-    n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
-    n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
-    n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
-    n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
-    n109_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
-    n109_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n110_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
+    n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n110_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
+    n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n112_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
+    n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n112_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
+    n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (0 bytes)
-    n114_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (8 bytes)
-    n114_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
-    n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
-    n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n118_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n118_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n119_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n119_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n121_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n121_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
-    n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
-    n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
-    n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
-    n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
-    n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
-    n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
-    n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
-    n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
-    n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
-    n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
-    n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
-    n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
-    n128_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
-    n128_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n129_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n129_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n130_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n130_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n131_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n131_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n132_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n132_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (0 bytes)
-    n133_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
+    n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (8 bytes)
-    n133_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
+    n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
+    n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
+    n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
+    n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
+    n81_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
+    n81_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n82_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n82_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
+    n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
+    n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
+    n84_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
+    n84_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
+    n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
+    n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
+    n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
+    n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
+    n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
+    n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
+    n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
+    n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
+    n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
+    n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
+    n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
+    n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
+    n91_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
+    n91_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n92_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n92_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
+    n93_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
+    n93_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
+    n94_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
+    n94_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
+    n95_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
+    n95_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n96_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n96_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
+    n97_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
+    n97_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
+    n98_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
+    n98_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
+    n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
+    n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
+    n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
+    n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
+    n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
+    n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
+    n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
+    n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
+    n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
+    n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
+    n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
+    n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
+    n105_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
+    n105_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n106_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n106_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
+    n107_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
+    n107_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
+    n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
+    n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
+    n109_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
+    n109_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n110_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n110_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
+    n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
+    n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
+    n112_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
+    n112_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
+    n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
+    n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
+    n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
+    n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
+    n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
+    n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
+    n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
+    n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
+    n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
+    n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
+    n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
+    n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
+    n119_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
+    n119_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
+    n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
+    n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
+    n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
+    n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
+    n123_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
+    n123_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n124_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n124_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
+    n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
+    n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
+    n126_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
+    n126_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
+    n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
+    n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
+    n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
+    n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
+    n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
+    n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
+    n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
+    n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
+    n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
+    n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
+    n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
+    n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
+    n133_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
+    n133_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
     n134_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
@@ -3646,367 +3662,367 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
-    /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
-    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_error_j: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2508 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
-    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [F; 1000],
-    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (5008 bytes)
-    e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
-        1000,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (8 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [F; 1200],
-    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (6008 bytes)
-    e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
-        1200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
-    e30_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e30_reflexes_control_right_hand_thumb_flexion_out_j: [F; 470],
-    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e30_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e30_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (2358 bytes)
-    e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
-    e31_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e32_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e32_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
-    e32_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
-    e33_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
-    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e34_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e34_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e34_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e34_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
-    e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
-        200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].error (8 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_error_j: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2508 bytes)
-    e35_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
-        500,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [F; 1000],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
-    e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
-        1000,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (8 bytes)
-    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [F; 1200],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
-    e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
-        1200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
-    e38_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e38_reflexes_control_right_hand_index_finger_distal_out_j: [F; 470],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e38_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e38_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (2358 bytes)
-    e38_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
-        470,
-    >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
-    e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e39_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e40_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e40_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
-    e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
-    e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
-    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
-        200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].error (8 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_error_j: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2508 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
-        500,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8 bytes)
-    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [F; 1000],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
-    e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
-        1000,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (8 bytes)
-    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [F; 1200],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
-    e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
-        1200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
-    e46_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e46_reflexes_control_right_hand_index_finger_proximal_out_j: [F; 470],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e46_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e46_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (2358 bytes)
-    e46_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
-        470,
-    >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
-    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
-    e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
-    e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
-    /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
-    e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
-        200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (8 bytes)
-    e51_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e51_reflexes_control_right_hand_middle_finger_proximal_error_j: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e51_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e51_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2508 bytes)
-    e51_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
-        500,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8 bytes)
-    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [F; 1000],
-    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
-    e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
-        1000,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (8 bytes)
-    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [F; 1200],
-    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
-    e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
-        1200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_out_j: [F; 470],
-    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (2358 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
-        470,
-    >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
-    e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e55_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
-    e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e56_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e56_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e56_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e56_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
-    e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
-    e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
+    >,
+    /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_j: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2508 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (5008 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (8 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (6008 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_j: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (2358 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
+    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].error (8 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_j: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2508 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (8 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_j: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (2358 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
+        470,
+    >,
+    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].error (8 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_j: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2508 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (8 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_j: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (2358 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
+        470,
+    >,
+    /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (8 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_j: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2508 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [F; 1000],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
+        1000,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (8 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [F; 1200],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
+        1200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_j: [F; 470],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (2358 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
+        470,
     >,
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
@@ -4128,18 +4144,18 @@ impl Network {
             params: Params::DEFAULT,
             steps: 0,
             c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay::new(),
-            c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
             lp0_u: [0.0; 38],
             lp0_x: [0.0; 38],
             lp1_u: [0.0; 4],
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 14],
             lp2_x: [0.0; 14],
-            lp3_u: [0.0; 287],
-            lp3_x: [0.0; 287],
+            lp3_u: [0.0; 291],
+            lp3_x: [0.0; 291],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
             lp5_u: [0.0; 5],
@@ -4172,38 +4188,38 @@ impl Network {
             e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 3],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [0.0; 1],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 1],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
-            e27_reflexes_control_right_hand_thumb_flexion_error_acc: [0.0; 3],
-            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [0.0; 2],
-            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [0.0; 2],
-            e30_reflexes_control_right_hand_thumb_flexion_out_acc: [0.0; 1],
-            e31_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
-            e32_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 1],
-            e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
-            e35_reflexes_control_right_hand_index_finger_distal_error_acc: [0.0; 3],
-            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [0.0; 2],
-            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [0.0; 2],
-            e38_reflexes_control_right_hand_index_finger_distal_out_acc: [0.0; 1],
-            e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
-            e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 1],
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
-            e43_reflexes_control_right_hand_index_finger_proximal_error_acc: [0.0; 3],
-            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [0.0; 2],
-            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [0.0; 2],
-            e46_reflexes_control_right_hand_index_finger_proximal_out_acc: [0.0; 1],
-            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
-            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 1],
-            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
-            e51_reflexes_control_right_hand_middle_finger_proximal_error_acc: [0.0; 3],
-            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [0.0; 2],
-            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [0.0; 2],
-            e54_reflexes_control_right_hand_middle_finger_proximal_out_acc: [0.0; 1],
-            e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
-            e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 1],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 1],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 1],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 1],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 1],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
+            e39_reflexes_control_right_hand_thumb_flexion_error_acc: [0.0; 3],
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc: [0.0; 2],
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc: [0.0; 2],
+            e42_reflexes_control_right_hand_thumb_flexion_out_acc: [0.0; 1],
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
+            e44_reflexes_control_right_hand_index_finger_distal_error_acc: [0.0; 3],
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc: [0.0; 2],
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc: [0.0; 2],
+            e47_reflexes_control_right_hand_index_finger_distal_out_acc: [0.0; 1],
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
+            e49_reflexes_control_right_hand_index_finger_proximal_error_acc: [0.0; 3],
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc: [0.0; 2],
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc: [0.0; 2],
+            e52_reflexes_control_right_hand_index_finger_proximal_out_acc: [0.0; 1],
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_acc: [0.0; 3],
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc: [0.0; 2],
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc: [0.0; 2],
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_acc: [0.0; 1],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
             e59_reflexes_control_right_hand_middle_finger_distal_error_acc: [0.0; 3],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc: [0.0; 2],
@@ -4318,158 +4334,158 @@ impl Network {
             n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
             n57_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
             n57_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
-            n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
-            n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
-            n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
-            n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
-            n61_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
-            n61_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
-            n62_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n62_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
-            n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
-            n64_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
-            n64_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
-            n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [0.0; 1],
-            n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [0.0; 1],
-            n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [0.0; 1],
-            n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [0.0; 1],
-            n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [0.0; 1],
-            n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [0.0; 1],
-            n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [0.0; 1],
-            n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [0.0; 1],
-            n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [0.0; 1],
-            n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [0.0; 1],
-            n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [0.0; 1],
-            n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [0.0; 1],
-            n71_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
-            n71_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
-            n72_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
-            n72_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
-            n73_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n73_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n74_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
-            n74_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
-            n75_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n75_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n76_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
-            n76_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
-            n77_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n77_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n78_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
-            n78_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
-            n79_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
-            n79_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
-            n80_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
-            n80_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
-            n81_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n81_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n82_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
-            n82_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
-            n83_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
-            n83_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
-            n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [0.0; 1],
-            n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [0.0; 1],
-            n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [0.0; 1],
-            n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [0.0; 1],
-            n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [0.0; 1],
-            n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [0.0; 1],
-            n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [0.0; 1],
-            n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [0.0; 1],
-            n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [0.0; 1],
-            n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [0.0; 1],
-            n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [0.0; 1],
-            n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [0.0; 1],
-            n90_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
-            n90_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
-            n91_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
-            n91_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
-            n92_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n92_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n93_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
-            n93_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
-            n94_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n94_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n95_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
-            n95_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
-            n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
-            n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
-            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
-            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
-            n102_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
-            n102_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
-            n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [0.0; 1],
-            n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [0.0; 1],
-            n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [0.0; 1],
-            n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [0.0; 1],
-            n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [0.0; 1],
-            n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [0.0; 1],
-            n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [0.0; 1],
-            n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [0.0; 1],
-            n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [0.0; 1],
-            n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [0.0; 1],
-            n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [0.0; 1],
-            n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [0.0; 1],
-            n109_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
-            n109_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
-            n110_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
-            n110_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
-            n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n112_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
-            n112_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
-            n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n114_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
-            n114_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
-            n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
-            n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
-            n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
-            n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
-            n118_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
-            n118_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
-            n119_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n119_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
-            n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
-            n121_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
-            n121_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
-            n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [0.0; 1],
-            n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [0.0; 1],
-            n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [0.0; 1],
-            n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [0.0; 1],
-            n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [0.0; 1],
-            n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [0.0; 1],
-            n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [0.0; 1],
-            n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [0.0; 1],
-            n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [0.0; 1],
-            n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [0.0; 1],
-            n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [0.0; 1],
-            n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [0.0; 1],
-            n128_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
-            n128_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
-            n129_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
-            n129_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
-            n130_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n130_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n131_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
-            n131_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
-            n132_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n132_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n133_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
-            n133_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n58_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
+            n58_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
+            n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n60_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
+            n60_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
+            n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n62_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
+            n62_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
+            n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
+            n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
+            n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
+            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
+            n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
+            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
+            n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
+            n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
+            n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
+            n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
+            n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
+            n81_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
+            n81_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
+            n82_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n82_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
+            n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
+            n84_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
+            n84_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [0.0; 1],
+            n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [0.0; 1],
+            n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [0.0; 1],
+            n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [0.0; 1],
+            n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [0.0; 1],
+            n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [0.0; 1],
+            n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [0.0; 1],
+            n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [0.0; 1],
+            n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [0.0; 1],
+            n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [0.0; 1],
+            n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [0.0; 1],
+            n91_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
+            n91_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
+            n92_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n92_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n93_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
+            n93_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
+            n94_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
+            n94_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
+            n95_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
+            n95_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
+            n96_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n96_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n97_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
+            n97_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
+            n98_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
+            n98_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [0.0; 1],
+            n105_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
+            n105_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
+            n106_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n106_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n107_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
+            n107_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
+            n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
+            n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
+            n109_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
+            n109_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
+            n110_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n110_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
+            n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
+            n112_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
+            n112_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
+            n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [0.0; 1],
+            n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [0.0; 1],
+            n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [0.0; 1],
+            n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [0.0; 1],
+            n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [0.0; 1],
+            n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [0.0; 1],
+            n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [0.0; 1],
+            n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [0.0; 1],
+            n119_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
+            n119_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
+            n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
+            n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
+            n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
+            n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
+            n123_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
+            n123_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
+            n124_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n124_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
+            n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
+            n126_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
+            n126_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
+            n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [0.0; 1],
+            n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [0.0; 1],
+            n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [0.0; 1],
+            n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [0.0; 1],
+            n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [0.0; 1],
+            n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [0.0; 1],
+            n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [0.0; 1],
+            n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [0.0; 1],
+            n133_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
+            n133_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
             n134_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
             n134_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
             n135_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
@@ -4610,158 +4626,158 @@ impl Network {
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
-            e27_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
-            e27_reflexes_control_right_hand_thumb_flexion_error_j: [0.0; 500],
-            e27_reflexes_control_right_hand_thumb_flexion_error_v: *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
-            e27_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
-            e27_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
-            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
-            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [0.0; 1000],
-            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
-            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
-            e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
-            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [0.0; 1200],
-            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
-            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
-            e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e30_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
-            e30_reflexes_control_right_hand_thumb_flexion_out_j: [0.0; 470],
-            e30_reflexes_control_right_hand_thumb_flexion_out_v: *E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
-            e30_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
-            e30_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
-            e31_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e31_reflexes_contact_right_hand_index_finger_distal_motion_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
-            e31_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
-            e31_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e32_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
-            e32_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
-            e32_reflexes_contact_right_hand_index_finger_distal_inter_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
-            e32_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
-            e32_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
-            e33_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
-            e34_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
-            e34_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
-            e34_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
-            e34_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
-            e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
-            e35_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
-            e35_reflexes_control_right_hand_index_finger_distal_error_j: [0.0; 500],
-            e35_reflexes_control_right_hand_index_finger_distal_error_v: *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
-            e35_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
-            e35_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
-            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
-            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [0.0; 1000],
-            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
-            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
-            e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
-            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [0.0; 1200],
-            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
-            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
-            e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e38_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
-            e38_reflexes_control_right_hand_index_finger_distal_out_j: [0.0; 470],
-            e38_reflexes_control_right_hand_index_finger_distal_out_v: *E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
-            e38_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
-            e38_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
-            e39_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e39_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
-            e39_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
-            e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e40_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
-            e40_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
-            e40_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
-            e40_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
-            e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
-            e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e43_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
-            e43_reflexes_control_right_hand_index_finger_proximal_error_j: [0.0; 500],
-            e43_reflexes_control_right_hand_index_finger_proximal_error_v: *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
-            e43_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
-            e43_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
-            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
-            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [0.0; 1000],
-            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
-            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
-            e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
-            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [0.0; 1200],
-            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
-            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
-            e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e46_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
-            e46_reflexes_control_right_hand_index_finger_proximal_out_j: [0.0; 470],
-            e46_reflexes_control_right_hand_index_finger_proximal_out_v: *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
-            e46_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
-            e46_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
-            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
-            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
-            e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
-            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
-            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
-            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
-            e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
-            e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
-            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
-            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
-            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
-            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
-            e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e51_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
-            e51_reflexes_control_right_hand_middle_finger_proximal_error_j: [0.0; 500],
-            e51_reflexes_control_right_hand_middle_finger_proximal_error_v: *E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
-            e51_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
-            e51_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
-            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
-            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [0.0; 1000],
-            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
-            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
-            e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
-            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
-            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [0.0; 1200],
-            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
-            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
-            e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
-            e54_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
-            e54_reflexes_control_right_hand_middle_finger_proximal_out_j: [0.0; 470],
-            e54_reflexes_control_right_hand_middle_finger_proximal_out_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
-            e54_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
-            e54_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
-            e55_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e55_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
-            e55_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
-            e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e56_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
-            e56_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
-            e56_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
-            e56_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
-            e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
-            e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_v: *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_v: *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
+            e39_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
+            e39_reflexes_control_right_hand_thumb_flexion_error_j: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_error_v: *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
+            e39_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [0.0; 1000],
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [0.0; 1200],
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e42_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
+            e42_reflexes_control_right_hand_thumb_flexion_out_j: [0.0; 470],
+            e42_reflexes_control_right_hand_thumb_flexion_out_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
+            e42_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
+            e42_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e44_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
+            e44_reflexes_control_right_hand_index_finger_distal_error_j: [0.0; 500],
+            e44_reflexes_control_right_hand_index_finger_distal_error_v: *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
+            e44_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
+            e44_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [0.0; 1000],
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [0.0; 1200],
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e47_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
+            e47_reflexes_control_right_hand_index_finger_distal_out_j: [0.0; 470],
+            e47_reflexes_control_right_hand_index_finger_distal_out_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
+            e47_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
+            e47_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e49_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
+            e49_reflexes_control_right_hand_index_finger_proximal_error_j: [0.0; 500],
+            e49_reflexes_control_right_hand_index_finger_proximal_error_v: *E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
+            e49_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
+            e49_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [0.0; 1000],
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [0.0; 1200],
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e52_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
+            e52_reflexes_control_right_hand_index_finger_proximal_out_j: [0.0; 470],
+            e52_reflexes_control_right_hand_index_finger_proximal_out_v: *E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
+            e52_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
+            e52_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_j: [0.0; 500],
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [0.0; 1000],
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [0.0; 1200],
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_j: [0.0; 470],
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_v: *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
@@ -4827,21 +4843,21 @@ impl Network {
         self
             .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self.lp0_u = [0.0; 38];
         self.lp0_x = [0.0; 38];
         self.lp1_u = [0.0; 4];
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 14];
         self.lp2_x = [0.0; 14];
-        self.lp3_u = [0.0; 287];
-        self.lp3_x = [0.0; 287];
+        self.lp3_u = [0.0; 291];
+        self.lp3_x = [0.0; 291];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
         self.lp5_u = [0.0; 5];
@@ -4874,38 +4890,38 @@ impl Network {
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 3];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc = [0.0; 1];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 1];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
-        self.e27_reflexes_control_right_hand_thumb_flexion_error_acc = [0.0; 3];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc = [0.0; 2];
-        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc = [0.0; 2];
-        self.e30_reflexes_control_right_hand_thumb_flexion_out_acc = [0.0; 1];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
-        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 1];
-        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
-        self.e35_reflexes_control_right_hand_index_finger_distal_error_acc = [0.0; 3];
-        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc = [0.0; 2];
-        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc = [0.0; 2];
-        self.e38_reflexes_control_right_hand_index_finger_distal_out_acc = [0.0; 1];
-        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
-        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 1];
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_error_acc = [0.0; 3];
-        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc = [0.0; 2];
-        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc = [0.0; 2];
-        self.e46_reflexes_control_right_hand_index_finger_proximal_out_acc = [0.0; 1];
-        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
-        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 1];
-        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
-        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_acc = [0.0; 3];
-        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc = [0.0; 2];
-        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc = [0.0; 2];
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_acc = [0.0; 1];
-        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
-        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 1];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 1];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 1];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 1];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 1];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_acc = [0.0; 3];
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc = [0.0; 2];
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc = [0.0; 2];
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_acc = [0.0; 1];
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_acc = [0.0; 3];
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc = [0.0; 2];
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc = [0.0; 2];
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_acc = [0.0; 1];
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_acc = [0.0; 3];
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc = [0.0; 2];
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc = [0.0; 2];
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_acc = [0.0; 1];
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_acc = [0.0; 3];
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc = [0.0; 2];
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc = [0.0; 2];
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_acc = [0.0; 1];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_acc = [0.0; 3];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc = [0.0; 2];
@@ -5020,158 +5036,158 @@ impl Network {
         self.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
         self.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
         self.n57_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
-        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
-        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
-        self.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        self.n61_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
-        self.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n62_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
-        self.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        self.n64_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
-        self.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
-        self.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = [0.0; 1];
-        self.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
-        self.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = [0.0; 1];
-        self.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
-        self.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = [0.0; 1];
-        self.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
-        self.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = [0.0; 1];
-        self.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
-        self.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = [0.0; 1];
-        self.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
-        self.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = [0.0; 1];
-        self.n71_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        self.n71_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
-        self.n72_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        self.n72_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
-        self.n73_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n73_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n76_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        self.n76_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
-        self.n77_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n77_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n78_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        self.n78_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
-        self.n79_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        self.n79_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
-        self.n80_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        self.n80_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
-        self.n81_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n81_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        self.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
-        self.n83_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        self.n83_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
-        self.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
-        self.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = [0.0; 1];
-        self.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
-        self.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = [0.0; 1];
-        self.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
-        self.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = [0.0; 1];
-        self.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
-        self.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = [0.0; 1];
-        self.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
-        self.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = [0.0; 1];
-        self.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
-        self.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = [0.0; 1];
-        self.n90_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        self.n90_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
-        self.n91_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        self.n91_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
-        self.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n92_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n93_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        self.n93_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
-        self.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n95_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        self.n95_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
-        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
-        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
-        self.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        self.n102_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
-        self.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
-        self.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = [0.0; 1];
-        self.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
-        self.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = [0.0; 1];
-        self.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
-        self.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = [0.0; 1];
-        self.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
-        self.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = [0.0; 1];
-        self.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
-        self.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = [0.0; 1];
-        self.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
-        self.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = [0.0; 1];
-        self.n109_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        self.n109_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
-        self.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        self.n110_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
-        self.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        self.n112_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
-        self.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n114_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        self.n114_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
-        self.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        self.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
-        self.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        self.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
-        self.n118_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        self.n118_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
-        self.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n119_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        self.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
-        self.n121_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        self.n121_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
-        self.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
-        self.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = [0.0; 1];
-        self.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
-        self.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = [0.0; 1];
-        self.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
-        self.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = [0.0; 1];
-        self.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
-        self.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = [0.0; 1];
-        self.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
-        self.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = [0.0; 1];
-        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
-        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = [0.0; 1];
-        self.n128_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        self.n128_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
-        self.n129_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        self.n129_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
-        self.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n130_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n131_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        self.n131_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
-        self.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n133_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        self.n133_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
+        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
+        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
+        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
+        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
+        self.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        self.n81_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
+        self.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n82_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
+        self.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        self.n84_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = [0.0; 1];
+        self.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+        self.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = [0.0; 1];
+        self.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+        self.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = [0.0; 1];
+        self.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+        self.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = [0.0; 1];
+        self.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+        self.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = [0.0; 1];
+        self.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+        self.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = [0.0; 1];
+        self.n91_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        self.n91_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
+        self.n92_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n92_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n93_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        self.n93_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
+        self.n94_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        self.n94_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
+        self.n95_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        self.n95_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
+        self.n96_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n96_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n97_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        self.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
+        self.n98_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        self.n98_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = [0.0; 1];
+        self.n105_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        self.n105_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
+        self.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n106_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n107_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        self.n107_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
+        self.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        self.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
+        self.n109_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        self.n109_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
+        self.n110_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n110_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        self.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
+        self.n112_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        self.n112_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
+        self.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n119_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        self.n119_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
+        self.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        self.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
+        self.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        self.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
+        self.n123_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        self.n123_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
+        self.n124_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n124_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        self.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
+        self.n126_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        self.n126_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
+        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n133_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        self.n133_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
         self.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         self.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
         self.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
@@ -5312,158 +5328,158 @@ impl Network {
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
-        self.e27_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
-        self.e27_reflexes_control_right_hand_thumb_flexion_error_j = [0.0; 500];
-        self.e27_reflexes_control_right_hand_thumb_flexion_error_v = *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
-        self.e27_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
-        self.e27_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j = [0.0; 1000];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
-        self.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
-        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j = [0.0; 1200];
-        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
-        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
-        self.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e30_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
-        self.e30_reflexes_control_right_hand_thumb_flexion_out_j = [0.0; 470];
-        self.e30_reflexes_control_right_hand_thumb_flexion_out_v = *E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
-        self.e30_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
-        self.e30_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
-        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
-        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
-        self.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
-        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
-        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
-        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
-        self.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
-        self.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
-        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
-        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
-        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
-        self.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e35_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
-        self.e35_reflexes_control_right_hand_index_finger_distal_error_j = [0.0; 500];
-        self.e35_reflexes_control_right_hand_index_finger_distal_error_v = *E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
-        self.e35_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
-        self.e35_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
-        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
-        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j = [0.0; 1000];
-        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
-        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
-        self.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
-        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j = [0.0; 1200];
-        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
-        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
-        self.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e38_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
-        self.e38_reflexes_control_right_hand_index_finger_distal_out_j = [0.0; 470];
-        self.e38_reflexes_control_right_hand_index_finger_distal_out_v = *E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
-        self.e38_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
-        self.e38_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
-        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
-        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
-        self.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
-        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
-        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
-        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
-        self.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
-        self.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e43_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_error_j = [0.0; 500];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_error_v = *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
-        self.e43_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
-        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
-        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j = [0.0; 1000];
-        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
-        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
-        self.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
-        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j = [0.0; 1200];
-        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
-        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
-        self.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e46_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
-        self.e46_reflexes_control_right_hand_index_finger_proximal_out_j = [0.0; 470];
-        self.e46_reflexes_control_right_hand_index_finger_proximal_out_v = *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
-        self.e46_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
-        self.e46_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
-        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
-        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
-        self.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
-        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
-        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
-        self.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
-        self.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
-        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
-        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
-        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
-        self.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
-        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_j = [0.0; 500];
-        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_v = *E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
-        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
-        self.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
-        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
-        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j = [0.0; 1000];
-        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
-        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
-        self.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
-        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
-        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j = [0.0; 1200];
-        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
-        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
-        self.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_j = [0.0; 470];
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
-        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
-        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
-        self.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
-        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
-        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
-        self.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
-        self.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_v = *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_v = *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_j = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_v = *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j = [0.0; 1000];
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j = [0.0; 1200];
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_j = [0.0; 470];
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_j = [0.0; 500];
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_v = *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j = [0.0; 1000];
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j = [0.0; 1200];
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_j = [0.0; 470];
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_j = [0.0; 500];
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_v = *E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j = [0.0; 1000];
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j = [0.0; 1200];
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_j = [0.0; 470];
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_v = *E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_j = [0.0; 500];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j = [0.0; 1000];
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j = [0.0; 1200];
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_j = [0.0; 470];
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_v = *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
@@ -5694,33 +5710,33 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.position[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[152 + r] = acc[r];
+                net.lp3_u[129 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[188 + r] = acc[r];
+                net.lp3_u[142 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C270_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[224 + r] = acc[r];
+                net.lp3_u[155 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C310_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[260 + r] = acc[r];
+                net.lp3_u[168 + r] = acc[r];
             }
         }
     }
@@ -5735,75 +5751,75 @@ fn step_body(net: &mut Network) {
             }
         }
         {
+            let pre: [F; 1] = [net.inputs.effort[2]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C163_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[130 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[3]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[143 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[5]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[156 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[4]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[169 + r] = acc[r];
+            }
+        }
+        {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C179_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C227_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[141 + r] = acc[r];
+                net.lp3_u[193 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[153 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = [net.inputs.effort[2]];
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[177 + r] = acc[r];
+                net.lp3_u[217 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C285_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[189 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = [net.inputs.effort[3]];
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[213 + r] = acc[r];
+                net.lp3_u[241 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C314_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[225 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = [net.inputs.effort[5]];
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C299_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[249 + r] = acc[r];
+                net.lp3_u[265 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C311_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C343_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[261 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = [net.inputs.effort[4]];
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C339_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[285 + r] = acc[r];
+                net.lp3_u[289 + r] = acc[r];
             }
         }
     }
@@ -6581,10 +6597,10 @@ fn step_body(net: &mut Network) {
     {
         net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[155 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[132 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[191 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[145 + r];
         }
         net.n39_primitives_finger_index_inhibit_out = net
             .n39_primitives_finger_index_inhibit_in;
@@ -6649,10 +6665,10 @@ fn step_body(net: &mut Network) {
     {
         net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[227 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[158 + r];
         }
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[263 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[171 + r];
         }
         net.n42_primitives_finger_middle_inhibit_out = net
             .n42_primitives_finger_middle_inhibit_in;
@@ -6956,9 +6972,9 @@ fn step_body(net: &mut Network) {
                 net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[123 + r] = acc[r];
+                net.lp3_u[175 + r] = acc[r];
             }
         }
     }
@@ -6982,351 +6998,41 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
-    {
-        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[123 + r];
-        }
-        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = net
-            .n58_reflexes_gate_right_hand_thumb_flexion_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C155_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[121 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
-    {
-        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[122 + r];
-        }
-        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = net
-            .n59_reflexes_gate_right_hand_thumb_flexion_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[142 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
-    {
-        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
-        ));
-        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[120 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
-    {
-        net.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n61_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[140 + r];
-        }
-        net.n61_reflexes_control_right_hand_thumb_flexion_target_out = net
-            .n61_reflexes_control_right_hand_thumb_flexion_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_control_right_hand_thumb_flexion_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[124 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
-    {
-        net.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n62_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[141 + r];
-        }
-        net.n62_reflexes_control_right_hand_thumb_flexion_effort_out = net
-            .n62_reflexes_control_right_hand_thumb_flexion_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n62_reflexes_control_right_hand_thumb_flexion_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[125 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
-    {
-        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[142 + r];
-        }
-        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
-            .n63_reflexes_control_right_hand_thumb_flexion_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[136 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[137 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[138 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[139 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
-    {
-        net.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[135 + r];
-        }
-        net.n64_reflexes_control_right_hand_thumb_flexion_y_out = net
-            .n64_reflexes_control_right_hand_thumb_flexion_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[9 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (node)
-    {
-        net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
-                += net.lp3_x[128 + r];
-        }
-        net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = net
-            .n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n65_reflexes_control_right_hand_thumb_flexion_i_fast_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp2_u[4 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (node)
-    {
-        net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
-                += net.lp3_x[137 + r];
-        }
-        net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = net
-            .n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[126 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (node)
-    {
-        net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
-        for r in 0..1 {
-            net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
-                += net.lp3_x[127 + r];
-        }
-        net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = net
-            .n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n67_reflexes_control_right_hand_thumb_flexion_i_fast_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[133 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (node)
-    {
-        net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
-                += net.lp3_x[131 + r];
-        }
-        net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = net
-            .n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n68_reflexes_control_right_hand_thumb_flexion_i_slow_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp6_u[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (node)
-    {
-        net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
-                += net.lp3_x[138 + r];
-        }
-        net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = net
-            .n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n69_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[129 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (node)
-    {
-        net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
-        for r in 0..1 {
-            net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
-                += net.lp3_x[130 + r];
-        }
-        net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = net
-            .n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n70_reflexes_control_right_hand_thumb_flexion_i_slow_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[134 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Thumb_Flexion] (node)
-    {
-        net.n71_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n71_reflexes_target_right_hand_thumb_flexion_in[i],
-        ));
-        net.n71_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_thumb_flexion,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_target_right_hand_thumb_flexion_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[140 + r] = acc[r];
-            }
-        }
-    }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
     {
-        net.n72_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        net.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n72_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[152 + r];
+            net.n58_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                += net.lp3_x[129 + r];
         }
-        net.n72_reflexes_contact_right_hand_index_finger_distal_position_out = net
-            .n72_reflexes_contact_right_hand_index_finger_distal_position_in;
+        net.n58_reflexes_contact_right_hand_index_finger_distal_position_out = net
+            .n58_reflexes_contact_right_hand_index_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n72_reflexes_contact_right_hand_index_finger_distal_position_out[r]
+                net.n58_reflexes_contact_right_hand_index_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[143 + r] = acc[r];
+                net.lp3_u[120 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n73_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n73_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[153 + r];
+            net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[130 + r];
         }
-        net.n73_reflexes_contact_right_hand_index_finger_distal_effort_out = net
-            .n73_reflexes_contact_right_hand_index_finger_distal_effort_in;
+        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = net
+            .n59_reflexes_contact_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n73_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
+                net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[1 + r] = acc[r];
             }
@@ -7334,423 +7040,119 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
     {
-        net.n74_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        net.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n74_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[154 + r];
+            net.n60_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                += net.lp3_x[131 + r];
         }
-        net.n74_reflexes_contact_right_hand_index_finger_distal_release_out = net
-            .n74_reflexes_contact_right_hand_index_finger_distal_release_in;
+        net.n60_reflexes_contact_right_hand_index_finger_distal_release_out = net
+            .n60_reflexes_contact_right_hand_index_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n74_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+                net.n60_reflexes_contact_right_hand_index_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[150 + r] = acc[r];
+                net.lp3_u[127 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
     {
-        net.n75_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n75_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[151 + r];
+            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[128 + r];
         }
-        net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out = net
-            .n75_reflexes_contact_right_hand_index_finger_distal_contact_in;
+        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = net
+            .n61_reflexes_contact_right_hand_index_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[155 + r] = acc[r];
+                net.lp3_u[132 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[159 + r] = acc[r];
+                net.lp3_u[198 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[222 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
     {
-        net.n76_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        net.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n76_reflexes_contact_right_hand_index_finger_distal_one_in[i],
+            net.n62_reflexes_contact_right_hand_index_finger_distal_one_in[i],
         ));
-        net.n76_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+                net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[147 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
-    {
-        net.n77_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n77_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[159 + r];
-        }
-        net.n77_reflexes_gate_right_hand_index_finger_distal_contact_out = net
-            .n77_reflexes_gate_right_hand_index_finger_distal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n77_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[157 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
-    {
-        net.n78_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n78_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[158 + r];
-        }
-        net.n78_reflexes_gate_right_hand_index_finger_distal_gate_out = net
-            .n78_reflexes_gate_right_hand_index_finger_distal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n78_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[178 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
-    {
-        net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
-        ));
-        net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n79_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[156 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
-    {
-        net.n80_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n80_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[176 + r];
-        }
-        net.n80_reflexes_control_right_hand_index_finger_distal_target_out = net
-            .n80_reflexes_control_right_hand_index_finger_distal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n80_reflexes_control_right_hand_index_finger_distal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[160 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
-    {
-        net.n81_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n81_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[177 + r];
-        }
-        net.n81_reflexes_control_right_hand_index_finger_distal_effort_out = net
-            .n81_reflexes_control_right_hand_index_finger_distal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n81_reflexes_control_right_hand_index_finger_distal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[161 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
-    {
-        net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[178 + r];
-        }
-        net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
-            .n82_reflexes_control_right_hand_index_finger_distal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[172 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[173 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[174 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[175 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
-    {
-        net.n83_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n83_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[171 + r];
-        }
-        net.n83_reflexes_control_right_hand_index_finger_distal_y_out = net
-            .n83_reflexes_control_right_hand_index_finger_distal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_control_right_hand_index_finger_distal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[10 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (node)
-    {
-        net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[164 + r];
-        }
-        net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = net
-            .n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n84_reflexes_control_right_hand_index_finger_distal_i_fast_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C200_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp2_u[6 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (node)
-    {
-        net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[173 + r];
-        }
-        net.n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = net
-            .n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n85_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[162 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (node)
-    {
-        net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
-        for r in 0..1 {
-            net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[163 + r];
-        }
-        net.n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = net
-            .n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n86_reflexes_control_right_hand_index_finger_distal_i_fast_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[169 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (node)
-    {
-        net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[167 + r];
-        }
-        net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = net
-            .n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n87_reflexes_control_right_hand_index_finger_distal_i_slow_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp6_u[2 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (node)
-    {
-        net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[174 + r];
-        }
-        net.n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = net
-            .n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n88_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[165 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (node)
-    {
-        net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
-        for r in 0..1 {
-            net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[166 + r];
-        }
-        net.n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = net
-            .n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n89_reflexes_control_right_hand_index_finger_distal_i_slow_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[170 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
-    {
-        net.n90_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n90_reflexes_target_right_hand_index_finger_distal_in[i],
-        ));
-        net.n90_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_index_finger_distal,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n90_reflexes_target_right_hand_index_finger_distal_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[176 + r] = acc[r];
+                net.lp3_u[124 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
     {
-        net.n91_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n91_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[188 + r];
+            net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                += net.lp3_x[142 + r];
         }
-        net.n91_reflexes_contact_right_hand_index_finger_proximal_position_out = net
-            .n91_reflexes_contact_right_hand_index_finger_proximal_position_in;
+        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = net
+            .n63_reflexes_contact_right_hand_index_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n91_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+                net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[179 + r] = acc[r];
+                net.lp3_u[133 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
     {
-        net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[189 + r];
+            net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[143 + r];
         }
-        net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
-            .n92_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
+            .n64_reflexes_contact_right_hand_index_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n92_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+                net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C224_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[2 + r] = acc[r];
             }
@@ -7758,426 +7160,120 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
     {
-        net.n93_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n93_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[190 + r];
+            net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                += net.lp3_x[144 + r];
         }
-        net.n93_reflexes_contact_right_hand_index_finger_proximal_release_out = net
-            .n93_reflexes_contact_right_hand_index_finger_proximal_release_in;
+        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = net
+            .n65_reflexes_contact_right_hand_index_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n93_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+                net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[186 + r] = acc[r];
+                net.lp3_u[140 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
     {
-        net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[187 + r];
+            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[141 + r];
         }
-        net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
-            .n94_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
+            .n66_reflexes_contact_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[191 + r] = acc[r];
+                net.lp3_u[145 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[195 + r] = acc[r];
+                net.lp3_u[199 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[223 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
     {
-        net.n95_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n95_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
+            net.n67_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
         ));
-        net.n95_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n95_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
+                net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[183 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
-    {
-        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[195 + r];
-        }
-        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
-            .n96_reflexes_gate_right_hand_index_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[193 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
-    {
-        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[194 + r];
-        }
-        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
-            .n97_reflexes_gate_right_hand_index_finger_proximal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[214 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
-    {
-        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
-        ));
-        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[192 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
-    {
-        net.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n99_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[212 + r];
-        }
-        net.n99_reflexes_control_right_hand_index_finger_proximal_target_out = net
-            .n99_reflexes_control_right_hand_index_finger_proximal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n99_reflexes_control_right_hand_index_finger_proximal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[196 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
-    {
-        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[213 + r];
-        }
-        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = net
-            .n100_reflexes_control_right_hand_index_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[197 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
-    {
-        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[214 + r];
-        }
-        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
-            .n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[208 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[209 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[210 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[211 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
-    {
-        net.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n102_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[207 + r];
-        }
-        net.n102_reflexes_control_right_hand_index_finger_proximal_y_out = net
-            .n102_reflexes_control_right_hand_index_finger_proximal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[11 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (node)
-    {
-        net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[200 + r];
-        }
-        net.n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = net
-            .n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n103_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp2_u[8 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (node)
-    {
-        net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[209 + r];
-        }
-        net.n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = net
-            .n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n104_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[198 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (node)
-    {
-        net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
-        for r in 0..1 {
-            net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[199 + r];
-        }
-        net.n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = net
-            .n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n105_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C251_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[205 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (node)
-    {
-        net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[203 + r];
-        }
-        net.n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = net
-            .n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n106_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp6_u[4 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (node)
-    {
-        net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[210 + r];
-        }
-        net.n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = net
-            .n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n107_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[201 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (node)
-    {
-        net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
-        for r in 0..1 {
-            net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[202 + r];
-        }
-        net.n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = net
-            .n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n108_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[206 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
-    {
-        net.n109_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n109_reflexes_target_right_hand_index_finger_proximal_in[i],
-        ));
-        net.n109_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_index_finger_proximal,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n109_reflexes_target_right_hand_index_finger_proximal_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[212 + r] = acc[r];
+                net.lp3_u[137 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
     {
-        net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[224 + r];
+            net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                += net.lp3_x[155 + r];
         }
-        net.n110_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
-            .n110_reflexes_contact_right_hand_middle_finger_proximal_position_in;
+        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
+            .n68_reflexes_contact_right_hand_middle_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n110_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
+                    .n68_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[215 + r] = acc[r];
+                net.lp3_u[146 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[225 + r];
+            net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[156 + r];
         }
-        net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
-            .n111_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
+        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
+            .n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
+                net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[3 + r] = acc[r];
             }
@@ -8185,436 +7281,119 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
     {
-        net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[226 + r];
+            net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                += net.lp3_x[157 + r];
         }
-        net.n112_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
-            .n112_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
+            .n70_reflexes_contact_right_hand_middle_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n112_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+                net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[222 + r] = acc[r];
+                net.lp3_u[153 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
     {
-        net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[223 + r];
+            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[154 + r];
         }
-        net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
-            .n113_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
+            .n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[227 + r] = acc[r];
+                net.lp3_u[158 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[231 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
-    {
-        net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
-        ));
-        net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n114_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[219 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
-    {
-        net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[231 + r];
-        }
-        net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
-            .n115_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n115_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C275_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[229 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
-    {
-        net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[230 + r];
-        }
-        net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
-            .n116_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n116_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[250 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
-    {
-        net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
-        ));
-        net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n117_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[228 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
-    {
-        net.n118_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n118_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[248 + r];
-        }
-        net.n118_reflexes_control_right_hand_middle_finger_proximal_target_out = net
-            .n118_reflexes_control_right_hand_middle_finger_proximal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n118_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[232 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
-    {
-        net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[249 + r];
-        }
-        net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
-            .n119_reflexes_control_right_hand_middle_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n119_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[233 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
-    {
-        net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[250 + r];
-        }
-        net.n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
-            .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[244 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[245 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C296_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[246 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n120_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C297_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C320_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[247 + r] = acc[r];
+                net.lp3_u[270 + r] = acc[r];
             }
         }
     }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
     {
-        net.n121_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n121_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[243 + r];
-        }
-        net.n121_reflexes_control_right_hand_middle_finger_proximal_y_out = net
-            .n121_reflexes_control_right_hand_middle_finger_proximal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n121_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C301_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[12 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (node)
-    {
-        net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[236 + r];
-        }
-        net.n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = net
-            .n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n122_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp2_u[10 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (node)
-    {
-        net.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net
-                .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[245 + r];
-        }
-        net.n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = net
-            .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n123_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C282_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[234 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (node)
-    {
-        net.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
-        for r in 0..1 {
-            net
-                .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[235 + r];
-        }
-        net.n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = net
-            .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n124_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[241 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (node)
-    {
-        net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[239 + r];
-        }
-        net.n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = net
-            .n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n125_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C285_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp6_u[6 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (node)
-    {
-        net.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
-        for r in 0..1 {
-            net
-                .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[246 + r];
-        }
-        net.n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = net
-            .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n126_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[237 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (node)
-    {
-        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
-        for r in 0..1 {
-            net
-                .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[238 + r];
-        }
-        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = net
-            .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n127_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[242 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
-    {
-        net.n128_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n128_reflexes_target_right_hand_middle_finger_proximal_in[i],
+            net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
         ));
-        net.n128_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_middle_finger_proximal,
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n128_reflexes_target_right_hand_middle_finger_proximal_out[r]
+                net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C298_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[248 + r] = acc[r];
+                net.lp3_u[150 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
     {
-        net.n129_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n129_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[260 + r];
+            net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                += net.lp3_x[168 + r];
         }
-        net.n129_reflexes_contact_right_hand_middle_finger_distal_position_out = net
-            .n129_reflexes_contact_right_hand_middle_finger_distal_position_in;
+        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = net
+            .n73_reflexes_contact_right_hand_middle_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n129_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+                net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C302_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[251 + r] = acc[r];
+                net.lp3_u[159 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[261 + r];
+            net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[169 + r];
         }
-        net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
-            .n130_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
+            .n74_reflexes_contact_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n130_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+                net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C304_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[4 + r] = acc[r];
             }
@@ -8622,71 +7401,1357 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
     {
-        net.n131_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n131_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[262 + r];
+            net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                += net.lp3_x[170 + r];
         }
-        net.n131_reflexes_contact_right_hand_middle_finger_distal_release_out = net
-            .n131_reflexes_contact_right_hand_middle_finger_distal_release_in;
+        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = net
+            .n75_reflexes_contact_right_hand_middle_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n131_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+                net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C308_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[258 + r] = acc[r];
+                net.lp3_u[166 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[259 + r];
+            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[167 + r];
         }
-        net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
-            .n132_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
+            .n76_reflexes_contact_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C313_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[263 + r] = acc[r];
+                net.lp3_u[171 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[267 + r] = acc[r];
+                net.lp3_u[247 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C321_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[271 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
     {
-        net.n133_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n133_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
+            net.n77_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
         ));
-        net.n133_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n133_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+                net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C305_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[255 + r] = acc[r];
+                net.lp3_u[163 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+    {
+        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[175 + r];
+        }
+        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = net
+            .n78_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[173 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
+    {
+        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                += net.lp3_x[174 + r];
+        }
+        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = net
+            .n79_reflexes_gate_right_hand_thumb_flexion_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[194 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
+    {
+        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
+        ));
+        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[172 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
+    {
+        net.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n81_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                += net.lp3_x[192 + r];
+        }
+        net.n81_reflexes_control_right_hand_thumb_flexion_target_out = net
+            .n81_reflexes_control_right_hand_thumb_flexion_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n81_reflexes_control_right_hand_thumb_flexion_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[176 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
+    {
+        net.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n82_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[193 + r];
+        }
+        net.n82_reflexes_control_right_hand_thumb_flexion_effort_out = net
+            .n82_reflexes_control_right_hand_thumb_flexion_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n82_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[177 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
+    {
+        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                += net.lp3_x[194 + r];
+        }
+        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
+            .n83_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[188 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[189 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C224_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[190 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[191 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
+    {
+        net.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n84_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net.lp3_x[187 + r];
+        }
+        net.n84_reflexes_control_right_hand_thumb_flexion_y_out = net
+            .n84_reflexes_control_right_hand_thumb_flexion_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[9 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (node)
+    {
+        net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
+                += net.lp3_x[180 + r];
+        }
+        net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = net
+            .n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (node)
+    {
+        net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
+                += net.lp3_x[189 + r];
+        }
+        net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = net
+            .n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C210_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[178 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (node)
+    {
+        net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+        for r in 0..1 {
+            net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
+                += net.lp3_x[179 + r];
+        }
+        net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = net
+            .n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[185 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (node)
+    {
+        net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
+                += net.lp3_x[183 + r];
+        }
+        net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = net
+            .n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (node)
+    {
+        net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
+                += net.lp3_x[190 + r];
+        }
+        net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = net
+            .n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[181 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (node)
+    {
+        net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+        for r in 0..1 {
+            net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
+                += net.lp3_x[182 + r];
+        }
+        net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = net
+            .n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[186 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Thumb_Flexion] (node)
+    {
+        net.n91_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n91_reflexes_target_right_hand_thumb_flexion_in[i],
+        ));
+        net.n91_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_thumb_flexion,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n91_reflexes_target_right_hand_thumb_flexion_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C226_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[192 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
+    {
+        net.n92_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n92_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[198 + r];
+        }
+        for r in 0..1 {
+            net.n92_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[199 + r];
+        }
+        net.n92_reflexes_gate_right_hand_index_finger_distal_contact_out = net
+            .n92_reflexes_gate_right_hand_index_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n92_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[196 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
+    {
+        net.n93_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n93_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                += net.lp3_x[197 + r];
+        }
+        net.n93_reflexes_gate_right_hand_index_finger_distal_gate_out = net
+            .n93_reflexes_gate_right_hand_index_finger_distal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n93_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[218 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
+    {
+        net.n94_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n94_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
+        ));
+        net.n94_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n94_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[195 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
+    {
+        net.n95_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n95_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                += net.lp3_x[216 + r];
+        }
+        net.n95_reflexes_control_right_hand_index_finger_distal_target_out = net
+            .n95_reflexes_control_right_hand_index_finger_distal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n95_reflexes_control_right_hand_index_finger_distal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[200 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
+    {
+        net.n96_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n96_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[217 + r];
+        }
+        net.n96_reflexes_control_right_hand_index_finger_distal_effort_out = net
+            .n96_reflexes_control_right_hand_index_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n96_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[201 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
+    {
+        net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                += net.lp3_x[218 + r];
+        }
+        net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
+            .n97_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C251_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[212 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[213 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[214 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[215 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
+    {
+        net.n98_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n98_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net.lp3_x[211 + r];
+        }
+        net.n98_reflexes_control_right_hand_index_finger_distal_y_out = net
+            .n98_reflexes_control_right_hand_index_finger_distal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n98_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[10 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (node)
+    {
+        net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
+                += net.lp3_x[204 + r];
+        }
+        net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = net
+            .n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[6 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (node)
+    {
+        net.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
+                += net.lp3_x[213 + r];
+        }
+        net.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = net
+            .n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[202 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (node)
+    {
+        net.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+        for r in 0..1 {
+            net.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
+                += net.lp3_x[203 + r];
+        }
+        net.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = net
+            .n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[209 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (node)
+    {
+        net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
+                += net.lp3_x[207 + r];
+        }
+        net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = net
+            .n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[2 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (node)
+    {
+        net.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
+                += net.lp3_x[214 + r];
+        }
+        net.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = net
+            .n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[205 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (node)
+    {
+        net.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+        for r in 0..1 {
+            net.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
+                += net.lp3_x[206 + r];
+        }
+        net.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = net
+            .n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[210 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
+    {
+        net.n105_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n105_reflexes_target_right_hand_index_finger_distal_in[i],
+        ));
+        net.n105_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_distal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n105_reflexes_target_right_hand_index_finger_distal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[216 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
+    {
+        net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[222 + r];
+        }
+        for r in 0..1 {
+            net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[223 + r];
+        }
+        net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
+            .n106_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[220 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
+    {
+        net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                += net.lp3_x[221 + r];
+        }
+        net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
+            .n107_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C286_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[242 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
+    {
+        net.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
+        ));
+        net.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[219 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
+    {
+        net.n109_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n109_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                += net.lp3_x[240 + r];
+        }
+        net.n109_reflexes_control_right_hand_index_finger_proximal_target_out = net
+            .n109_reflexes_control_right_hand_index_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n109_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[224 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
+    {
+        net.n110_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n110_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[241 + r];
+        }
+        net.n110_reflexes_control_right_hand_index_finger_proximal_effort_out = net
+            .n110_reflexes_control_right_hand_index_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n110_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[225 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
+    {
+        net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                += net.lp3_x[242 + r];
+        }
+        net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
+            .n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[236 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C281_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[237 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C282_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[238 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C283_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[239 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
+    {
+        net.n112_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n112_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net.lp3_x[235 + r];
+        }
+        net.n112_reflexes_control_right_hand_index_finger_proximal_y_out = net
+            .n112_reflexes_control_right_hand_index_finger_proximal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n112_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[11 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (node)
+    {
+        net.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
+                += net.lp3_x[228 + r];
+        }
+        net.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = net
+            .n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[8 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (node)
+    {
+        net.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
+                += net.lp3_x[237 + r];
+        }
+        net.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = net
+            .n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[226 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (node)
+    {
+        net.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+        for r in 0..1 {
+            net.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
+                += net.lp3_x[227 + r];
+        }
+        net.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = net
+            .n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[233 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (node)
+    {
+        net.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
+                += net.lp3_x[231 + r];
+        }
+        net.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = net
+            .n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (node)
+    {
+        net.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
+                += net.lp3_x[238 + r];
+        }
+        net.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = net
+            .n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[229 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (node)
+    {
+        net.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+        for r in 0..1 {
+            net.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
+                += net.lp3_x[230 + r];
+        }
+        net.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = net
+            .n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[234 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
+    {
+        net.n119_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n119_reflexes_target_right_hand_index_finger_proximal_in[i],
+        ));
+        net.n119_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_proximal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n119_reflexes_target_right_hand_index_finger_proximal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C284_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[240 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
+    {
+        net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[246 + r];
+        }
+        for r in 0..1 {
+            net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[247 + r];
+        }
+        net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
+            .n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C289_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[244 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
+    {
+        net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                += net.lp3_x[245 + r];
+        }
+        net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
+            .n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[266 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
+    {
+        net.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
+        ));
+        net.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C288_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[243 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
+    {
+        net.n123_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n123_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                += net.lp3_x[264 + r];
+        }
+        net.n123_reflexes_control_right_hand_middle_finger_proximal_target_out = net
+            .n123_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n123_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C293_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[248 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
+    {
+        net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[265 + r];
+        }
+        net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
+            .n124_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[249 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
+    {
+        net.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                += net.lp3_x[266 + r];
+        }
+        net.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
+            .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C309_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[260 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C310_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[261 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C311_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[262 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C312_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[263 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
+    {
+        net.n126_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n126_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net.lp3_x[259 + r];
+        }
+        net.n126_reflexes_control_right_hand_middle_finger_proximal_y_out = net
+            .n126_reflexes_control_right_hand_middle_finger_proximal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n126_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C316_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[12 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (node)
+    {
+        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
+                += net.lp3_x[252 + r];
+        }
+        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = net
+            .n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp2_u[10 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (node)
+    {
+        net.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net
+                .n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
+                += net.lp3_x[261 + r];
+        }
+        net.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = net
+            .n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C297_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[250 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (node)
+    {
+        net.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+        for r in 0..1 {
+            net
+                .n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
+                += net.lp3_x[251 + r];
+        }
+        net.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = net
+            .n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C306_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[257 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (node)
+    {
+        net.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+        for r in 0..1 {
+            net.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
+                += net.lp3_x[255 + r];
+        }
+        net.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = net
+            .n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[6 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (node)
+    {
+        net.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+        for r in 0..1 {
+            net
+                .n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
+                += net.lp3_x[262 + r];
+        }
+        net.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = net
+            .n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C302_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[253 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (node)
+    {
+        net.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+        for r in 0..1 {
+            net
+                .n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
+                += net.lp3_x[254 + r];
+        }
+        net.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = net
+            .n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C307_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[258 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
+    {
+        net.n133_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n133_reflexes_target_right_hand_middle_finger_proximal_in[i],
+        ));
+        net.n133_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_middle_finger_proximal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n133_reflexes_target_right_hand_middle_finger_proximal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C313_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[264 + r] = acc[r];
             }
         }
     }
@@ -8695,7 +8760,11 @@ fn step_body(net: &mut Network) {
         net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[267 + r];
+                += net.lp3_x[270 + r];
+        }
+        for r in 0..1 {
+            net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[271 + r];
         }
         net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
             .n134_reflexes_gate_right_hand_middle_finger_distal_contact_in;
@@ -8704,9 +8773,9 @@ fn step_body(net: &mut Network) {
                 net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[265 + r] = acc[r];
+                net.lp3_u[268 + r] = acc[r];
             }
         }
     }
@@ -8715,7 +8784,7 @@ fn step_body(net: &mut Network) {
         net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[266 + r];
+                += net.lp3_x[269 + r];
         }
         net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
             .n135_reflexes_gate_right_hand_middle_finger_distal_gate_in;
@@ -8724,9 +8793,9 @@ fn step_body(net: &mut Network) {
                 net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C340_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C344_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[286 + r] = acc[r];
+                net.lp3_u[290 + r] = acc[r];
             }
         }
     }
@@ -8744,9 +8813,9 @@ fn step_body(net: &mut Network) {
                 net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C314_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[264 + r] = acc[r];
+                net.lp3_u[267 + r] = acc[r];
             }
         }
     }
@@ -8755,7 +8824,7 @@ fn step_body(net: &mut Network) {
         net.n137_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n137_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[284 + r];
+                += net.lp3_x[288 + r];
         }
         net.n137_reflexes_control_right_hand_middle_finger_distal_target_out = net
             .n137_reflexes_control_right_hand_middle_finger_distal_target_in;
@@ -8764,9 +8833,9 @@ fn step_body(net: &mut Network) {
                 net.n137_reflexes_control_right_hand_middle_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[268 + r] = acc[r];
+                net.lp3_u[272 + r] = acc[r];
             }
         }
     }
@@ -8775,7 +8844,7 @@ fn step_body(net: &mut Network) {
         net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[285 + r];
+                += net.lp3_x[289 + r];
         }
         net.n138_reflexes_control_right_hand_middle_finger_distal_effort_out = net
             .n138_reflexes_control_right_hand_middle_finger_distal_effort_in;
@@ -8784,9 +8853,9 @@ fn step_body(net: &mut Network) {
                 net.n138_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C319_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C323_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[269 + r] = acc[r];
+                net.lp3_u[273 + r] = acc[r];
             }
         }
     }
@@ -8795,7 +8864,7 @@ fn step_body(net: &mut Network) {
         net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[286 + r];
+                += net.lp3_x[290 + r];
         }
         net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
             .n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
@@ -8804,9 +8873,9 @@ fn step_body(net: &mut Network) {
                 net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C334_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C338_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[280 + r] = acc[r];
+                net.lp3_u[284 + r] = acc[r];
             }
         }
         {
@@ -8814,9 +8883,9 @@ fn step_body(net: &mut Network) {
                 net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C335_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C339_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[281 + r] = acc[r];
+                net.lp3_u[285 + r] = acc[r];
             }
         }
         {
@@ -8824,9 +8893,9 @@ fn step_body(net: &mut Network) {
                 net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C336_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C340_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[282 + r] = acc[r];
+                net.lp3_u[286 + r] = acc[r];
             }
         }
         {
@@ -8834,9 +8903,9 @@ fn step_body(net: &mut Network) {
                 net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C337_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C341_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[283 + r] = acc[r];
+                net.lp3_u[287 + r] = acc[r];
             }
         }
     }
@@ -8845,7 +8914,7 @@ fn step_body(net: &mut Network) {
         net.n140_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n140_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[279 + r];
+                += net.lp3_x[283 + r];
         }
         net.n140_reflexes_control_right_hand_middle_finger_distal_y_out = net
             .n140_reflexes_control_right_hand_middle_finger_distal_y_in;
@@ -8854,7 +8923,7 @@ fn step_body(net: &mut Network) {
                 net.n140_reflexes_control_right_hand_middle_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C341_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C345_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[13 + r] = acc[r];
             }
@@ -8865,7 +8934,7 @@ fn step_body(net: &mut Network) {
         net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
             net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[272 + r];
+                += net.lp3_x[276 + r];
         }
         net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = net
             .n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in;
@@ -8874,7 +8943,7 @@ fn step_body(net: &mut Network) {
                 net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C320_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C324_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[12 + r] = acc[r];
             }
@@ -8885,7 +8954,7 @@ fn step_body(net: &mut Network) {
         net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[281 + r];
+                += net.lp3_x[285 + r];
         }
         net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = net
             .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in;
@@ -8895,9 +8964,9 @@ fn step_body(net: &mut Network) {
                     .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C326_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[270 + r] = acc[r];
+                net.lp3_u[274 + r] = acc[r];
             }
         }
     }
@@ -8906,7 +8975,7 @@ fn step_body(net: &mut Network) {
         net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
             net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[271 + r];
+                += net.lp3_x[275 + r];
         }
         net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = net
             .n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in;
@@ -8916,9 +8985,9 @@ fn step_body(net: &mut Network) {
                     .n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C331_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C335_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[277 + r] = acc[r];
+                net.lp3_u[281 + r] = acc[r];
             }
         }
     }
@@ -8927,7 +8996,7 @@ fn step_body(net: &mut Network) {
         net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
             net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[275 + r];
+                += net.lp3_x[279 + r];
         }
         net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = net
             .n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in;
@@ -8936,7 +9005,7 @@ fn step_body(net: &mut Network) {
                 net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C325_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C329_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp6_u[8 + r] = acc[r];
             }
@@ -8947,7 +9016,7 @@ fn step_body(net: &mut Network) {
         net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
             net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[282 + r];
+                += net.lp3_x[286 + r];
         }
         net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = net
             .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in;
@@ -8957,9 +9026,9 @@ fn step_body(net: &mut Network) {
                     .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C327_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C331_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[273 + r] = acc[r];
+                net.lp3_u[277 + r] = acc[r];
             }
         }
     }
@@ -8968,7 +9037,7 @@ fn step_body(net: &mut Network) {
         net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
             net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[274 + r];
+                += net.lp3_x[278 + r];
         }
         net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = net
             .n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in;
@@ -8978,9 +9047,9 @@ fn step_body(net: &mut Network) {
                     .n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C332_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C336_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[278 + r] = acc[r];
+                net.lp3_u[282 + r] = acc[r];
             }
         }
     }
@@ -8998,9 +9067,9 @@ fn step_body(net: &mut Network) {
                 net.n147_reflexes_target_right_hand_middle_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C338_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C342_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[284 + r] = acc[r];
+                net.lp3_u[288 + r] = acc[r];
             }
         }
     }
@@ -10000,16 +10069,16 @@ fn step_body(net: &mut Network) {
             net.lp3_u[118 + r] = net.e22_reflexes_opening_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[154 + r] = net.e22_reflexes_opening_acc[8 + r];
+            net.lp3_u[131 + r] = net.e22_reflexes_opening_acc[8 + r];
         }
         for r in 0..1 {
-            net.lp3_u[190 + r] = net.e22_reflexes_opening_acc[9 + r];
+            net.lp3_u[144 + r] = net.e22_reflexes_opening_acc[9 + r];
         }
         for r in 0..1 {
-            net.lp3_u[226 + r] = net.e22_reflexes_opening_acc[10 + r];
+            net.lp3_u[157 + r] = net.e22_reflexes_opening_acc[10 + r];
         }
         for r in 0..1 {
-            net.lp3_u[262 + r] = net.e22_reflexes_opening_acc[11 + r];
+            net.lp3_u[170 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
@@ -10131,1489 +10200,1489 @@ fn step_body(net: &mut Network) {
                 .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
-    {
-        net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        for r in 0..1 {
-            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[120 + r];
-        }
-        snnc_runtime::decode::encode(
-            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
-            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
-            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in,
-            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-        );
-        {
-            let s = net.lp3_x[121];
-            for r in 0..200 {
-                net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                    += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
-                &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
-                &mut [],
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
-            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[122 + r] = net
-                .e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].error (ensemble, 500 neurons)
-    {
-        net.e27_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
-        for r in 0..1 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[124 + r];
-        }
-        for r in 0..1 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[125 + r];
-        }
-        snnc_runtime::decode::encode(
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
-            &net.e27_reflexes_control_right_hand_thumb_flexion_error_in,
-            &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_j,
-        );
-        {
-            let s = net.lp3_x[136];
-            for r in 0..500 {
-                net.e27_reflexes_control_right_hand_thumb_flexion_error_j[r]
-                    += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r] * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF,
-                &net.e27_reflexes_control_right_hand_thumb_flexion_error_j,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_v,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_r,
-                &mut [],
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS,
-            &net.e27_reflexes_control_right_hand_thumb_flexion_error_spk,
-            &mut net.e27_reflexes_control_right_hand_thumb_flexion_error_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[128 + r] = net
-                .e27_reflexes_control_right_hand_thumb_flexion_error_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[131 + r] = net
-                .e27_reflexes_control_right_hand_thumb_flexion_error_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[132 + r] = net
-                .e27_reflexes_control_right_hand_thumb_flexion_error_acc[2 + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (ensemble, 1000 neurons)
-    {
-        net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
-        for r in 0..1 {
-            net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
-                += net.lp2_x[4 + r];
-        }
-        for r in 0..1 {
-            net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
-                += net.lp2_x[5 + r];
-        }
-        snnc_runtime::decode::encode(
-            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC,
-            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
-            &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
-            &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[126];
-            for r in 0..1000 {
-                net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
-                    += E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF,
-                &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
-                &mut [],
-                &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E28_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS,
-            &net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
-            &mut net.e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc,
-        );
-        for r in 0..1 {
-            net.lp2_u[5 + r] = net
-                .e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[127 + r] = net
-                .e28_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[1 + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (ensemble, 1200 neurons)
-    {
-        net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
-        for r in 0..1 {
-            net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
-                += net.lp6_x[r];
-        }
-        for r in 0..1 {
-            net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
-                += net.lp6_x[1 + r];
-        }
-        snnc_runtime::decode::encode(
-            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC,
-            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
-            &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
-            &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[129];
-            for r in 0..1200 {
-                net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
-                    += E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF,
-                &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
-                &mut [],
-                &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E29_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS,
-            &net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
-            &mut net.e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc,
-        );
-        for r in 0..1 {
-            net.lp6_u[1 + r] = net
-                .e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[130 + r] = net
-                .e29_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[1 + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].out (ensemble, 470 neurons)
-    {
-        net.e30_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
-        for r in 0..1 {
-            net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[132 + r];
-        }
-        for r in 0..1 {
-            net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[133 + r];
-        }
-        for r in 0..1 {
-            net.e30_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[134 + r];
-        }
-        snnc_runtime::decode::encode(
-            E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
-            E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
-            &net.e30_reflexes_control_right_hand_thumb_flexion_out_in,
-            &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_j,
-        );
-        {
-            let s = net.lp3_x[139];
-            for r in 0..470 {
-                net.e30_reflexes_control_right_hand_thumb_flexion_out_j[r]
-                    += E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r] * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF,
-                &net.e30_reflexes_control_right_hand_thumb_flexion_out_j,
-                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_v,
-                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_r,
-                &mut [],
-                &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E30_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS,
-            &net.e30_reflexes_control_right_hand_thumb_flexion_out_spk,
-            &mut net.e30_reflexes_control_right_hand_thumb_flexion_out_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[135 + r] = net
-                .e30_reflexes_control_right_hand_thumb_flexion_out_acc[r];
-        }
-    }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 400 neurons)
     {
-        net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[143 + r];
+            net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                += net.lp3_x[120 + r];
         }
         for r in 0..2 {
-            net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+            net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
                 += net
-                    .c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                    .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
         unsafe {
             lif_step_encoded(
-                &E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF,
-                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
-                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
-                &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_in,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_v,
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                &E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF,
+                E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+                E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+                &net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_v,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_r,
                 &mut [],
-                &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
-            &net.e31_reflexes_contact_right_hand_index_finger_distal_motion_spk,
-            &mut net.e31_reflexes_contact_right_hand_index_finger_distal_motion_acc,
+            E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
+            &net.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+            &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[145 + r] = net
-                .e31_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
+            net.lp3_u[122 + r] = net
+                .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[148 + r] = net
-                .e31_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
+            net.lp3_u[125 + r] = net
+                .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].inter (ensemble, 200 neurons)
     {
-        net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+            net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
                 += net.lp5_x[1 + r];
         }
         for r in 0..1 {
-            net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[147 + r];
+            net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp3_x[124 + r];
         }
         snnc_runtime::decode::encode(
-            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
-            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
-            &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_in,
-            &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j,
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+            &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
+            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
         );
         {
-            let s = net.lp3_x[149];
+            let s = net.lp3_x[126];
             for r in 0..200 {
-                net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
                         * s;
             }
         }
         {
-            let s = net.lp3_x[150];
+            let s = net.lp3_x[127];
             for r in 0..200 {
-                net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
-                &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_j,
-                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_v,
-                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
+                &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_v,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_r,
                 &mut [],
-                &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E32_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
-            &net.e32_reflexes_contact_right_hand_index_finger_distal_inter_spk,
-            &mut net.e32_reflexes_contact_right_hand_index_finger_distal_inter_acc,
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
+            &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[151 + r] = net
-                .e32_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+            net.lp3_u[128 + r] = net
+                .e27_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].speed (ensemble, 100 neurons)
     {
-        net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
-            net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
-                += net.lp3_x[148 + r];
+            net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
+                += net.lp3_x[125 + r];
         }
         unsafe {
             lif_step_encoded(
-                &E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF,
-                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
-                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
-                &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_in,
-                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_v,
-                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_r,
+                &E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF,
+                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
+                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
+                &net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_v,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_r,
                 &mut [],
-                &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
-            &net.e33_reflexes_contact_right_hand_index_finger_distal_speed_spk,
-            &mut net.e33_reflexes_contact_right_hand_index_finger_distal_speed_acc,
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
+            &net.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[149 + r] = net
-                .e33_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
-    {
-        net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        for r in 0..1 {
-            net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                += net.lp3_x[156 + r];
-        }
-        snnc_runtime::decode::encode(
-            E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
-            E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
-            &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_in,
-            &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[157];
-            for r in 0..200 {
-                net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                    += E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
-                &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_v,
-                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_r,
-                &mut [],
-                &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E34_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
-            &net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-            &mut net.e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[158 + r] = net
-                .e34_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].error (ensemble, 500 neurons)
-    {
-        net.e35_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
-        for r in 0..1 {
-            net.e35_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[160 + r];
-        }
-        for r in 0..1 {
-            net.e35_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[161 + r];
-        }
-        snnc_runtime::decode::encode(
-            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
-            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
-            &net.e35_reflexes_control_right_hand_index_finger_distal_error_in,
-            &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_j,
-        );
-        {
-            let s = net.lp3_x[172];
-            for r in 0..500 {
-                net.e35_reflexes_control_right_hand_index_finger_distal_error_j[r]
-                    += E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF,
-                &net.e35_reflexes_control_right_hand_index_finger_distal_error_j,
-                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_v,
-                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_r,
-                &mut [],
-                &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E35_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS,
-            &net.e35_reflexes_control_right_hand_index_finger_distal_error_spk,
-            &mut net.e35_reflexes_control_right_hand_index_finger_distal_error_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[164 + r] = net
-                .e35_reflexes_control_right_hand_index_finger_distal_error_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[167 + r] = net
-                .e35_reflexes_control_right_hand_index_finger_distal_error_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[168 + r] = net
-                .e35_reflexes_control_right_hand_index_finger_distal_error_acc[2 + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (ensemble, 1000 neurons)
-    {
-        net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
-        for r in 0..1 {
-            net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
-                += net.lp2_x[6 + r];
-        }
-        for r in 0..1 {
-            net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
-                += net.lp2_x[7 + r];
-        }
-        snnc_runtime::decode::encode(
-            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC,
-            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
-            &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
-            &mut net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[162];
-            for r in 0..1000 {
-                net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
-                    += E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF,
-                &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
-                &mut net
-                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
-                &mut net
-                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_r,
-                &mut [],
-                &mut net
-                    .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E36_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS,
-            &net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
-            &mut net.e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc,
-        );
-        for r in 0..1 {
-            net.lp2_u[7 + r] = net
-                .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[163 + r] = net
-                .e36_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[1
-                + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (ensemble, 1200 neurons)
-    {
-        net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
-        for r in 0..1 {
-            net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
-                += net.lp6_x[2 + r];
-        }
-        for r in 0..1 {
-            net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
-                += net.lp6_x[3 + r];
-        }
-        snnc_runtime::decode::encode(
-            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC,
-            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
-            &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
-            &mut net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[165];
-            for r in 0..1200 {
-                net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
-                    += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF,
-                &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
-                &mut net
-                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
-                &mut net
-                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_r,
-                &mut [],
-                &mut net
-                    .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS,
-            &net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
-            &mut net.e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc,
-        );
-        for r in 0..1 {
-            net.lp6_u[3 + r] = net
-                .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[166 + r] = net
-                .e37_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[1
-                + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].out (ensemble, 470 neurons)
-    {
-        net.e38_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
-        for r in 0..1 {
-            net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[168 + r];
-        }
-        for r in 0..1 {
-            net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[169 + r];
-        }
-        for r in 0..1 {
-            net.e38_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[170 + r];
-        }
-        snnc_runtime::decode::encode(
-            E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
-            E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
-            &net.e38_reflexes_control_right_hand_index_finger_distal_out_in,
-            &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_j,
-        );
-        {
-            let s = net.lp3_x[175];
-            for r in 0..470 {
-                net.e38_reflexes_control_right_hand_index_finger_distal_out_j[r]
-                    += E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF,
-                &net.e38_reflexes_control_right_hand_index_finger_distal_out_j,
-                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_v,
-                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_r,
-                &mut [],
-                &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E38_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS,
-            &net.e38_reflexes_control_right_hand_index_finger_distal_out_spk,
-            &mut net.e38_reflexes_control_right_hand_index_finger_distal_out_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[171 + r] = net
-                .e38_reflexes_control_right_hand_index_finger_distal_out_acc[r];
+            net.lp3_u[126 + r] = net
+                .e28_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 400 neurons)
     {
-        net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[179 + r];
+            net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                += net.lp3_x[133 + r];
         }
         for r in 0..2 {
-            net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+            net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
                 += net
-                    .c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
                     .read()[r];
         }
         unsafe {
             lif_step_encoded(
-                &E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF,
-                E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
-                E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
-                &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_in,
-                &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_v,
-                &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF,
+                E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+                E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r,
                 &mut [],
-                &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E39_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
-            &mut net.e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
+            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+            &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[181 + r] = net
-                .e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
+            net.lp3_u[135 + r] = net
+                .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[184 + r] = net
-                .e39_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
+            net.lp3_u[138 + r] = net
+                .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
     {
-        net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+            net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
                 += net.lp5_x[2 + r];
         }
         for r in 0..1 {
-            net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[183 + r];
+            net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp3_x[137 + r];
         }
         snnc_runtime::decode::encode(
-            E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
-            E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_in,
-            &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+            &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
         );
         {
-            let s = net.lp3_x[185];
+            let s = net.lp3_x[139];
             for r in 0..200 {
-                net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
                         * s;
             }
         }
         {
-            let s = net.lp3_x[186];
+            let s = net.lp3_x[140];
             for r in 0..200 {
-                net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
-                &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_v,
-                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                &E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
+                &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r,
                 &mut [],
-                &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E40_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
-            &net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
-            &mut net.e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
+            &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+            &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[187 + r] = net
-                .e40_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+            net.lp3_u[141 + r] = net
+                .e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (ensemble, 100 neurons)
     {
-        net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
-            net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
-                += net.lp3_x[184 + r];
+            net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
+                += net.lp3_x[138 + r];
         }
         unsafe {
             lif_step_encoded(
-                &E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF,
-                E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
-                E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
-                &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_in,
-                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_v,
-                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_r,
+                &E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF,
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r,
                 &mut [],
-                &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E41_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
-            &net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
-            &mut net.e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+            &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[185 + r] = net
-                .e41_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
-    {
-        net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-        for r in 0..1 {
-            net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                += net.lp3_x[192 + r];
-        }
-        snnc_runtime::decode::encode(
-            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
-            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
-            &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[193];
-            for r in 0..200 {
-                net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                    += E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
-                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
-                &mut [],
-                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
-            &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[194 + r] = net
-                .e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].error (ensemble, 500 neurons)
-    {
-        net.e43_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
-        for r in 0..1 {
-            net.e43_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[196 + r];
-        }
-        for r in 0..1 {
-            net.e43_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[197 + r];
-        }
-        snnc_runtime::decode::encode(
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
-            &net.e43_reflexes_control_right_hand_index_finger_proximal_error_in,
-            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_j,
-        );
-        {
-            let s = net.lp3_x[208];
-            for r in 0..500 {
-                net.e43_reflexes_control_right_hand_index_finger_proximal_error_j[r]
-                    += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF,
-                &net.e43_reflexes_control_right_hand_index_finger_proximal_error_j,
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_v,
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_r,
-                &mut [],
-                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS,
-            &net.e43_reflexes_control_right_hand_index_finger_proximal_error_spk,
-            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_error_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[200 + r] = net
-                .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[203 + r] = net
-                .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[204 + r] = net
-                .e43_reflexes_control_right_hand_index_finger_proximal_error_acc[2 + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (ensemble, 1000 neurons)
-    {
-        net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
-        for r in 0..1 {
-            net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
-                += net.lp2_x[8 + r];
-        }
-        for r in 0..1 {
-            net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
-                += net.lp2_x[9 + r];
-        }
-        snnc_runtime::decode::encode(
-            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC,
-            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
-            &net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
-            &mut net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[198];
-            for r in 0..1000 {
-                net
-                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
-                    += E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF,
-                &net
-                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
-                &mut net
-                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
-                &mut net
-                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r,
-                &mut [],
-                &mut net
-                    .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS,
-            &net.e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
-            &mut net
-                .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc,
-        );
-        for r in 0..1 {
-            net.lp2_u[9 + r] = net
-                .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[199 + r] = net
-                .e44_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[1
-                + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (ensemble, 1200 neurons)
-    {
-        net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
-        for r in 0..1 {
-            net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
-                += net.lp6_x[4 + r];
-        }
-        for r in 0..1 {
-            net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
-                += net.lp6_x[5 + r];
-        }
-        snnc_runtime::decode::encode(
-            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
-            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
-            &net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
-            &mut net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[201];
-            for r in 0..1200 {
-                net
-                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
-                    += E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
-                &net
-                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
-                &mut net
-                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
-                &mut net
-                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r,
-                &mut [],
-                &mut net
-                    .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
-            &net.e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
-            &mut net
-                .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc,
-        );
-        for r in 0..1 {
-            net.lp6_u[5 + r] = net
-                .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[202 + r] = net
-                .e45_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[1
-                + r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].out (ensemble, 470 neurons)
-    {
-        net.e46_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
-        for r in 0..1 {
-            net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[204 + r];
-        }
-        for r in 0..1 {
-            net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[205 + r];
-        }
-        for r in 0..1 {
-            net.e46_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[206 + r];
-        }
-        snnc_runtime::decode::encode(
-            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
-            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
-            &net.e46_reflexes_control_right_hand_index_finger_proximal_out_in,
-            &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_j,
-        );
-        {
-            let s = net.lp3_x[211];
-            for r in 0..470 {
-                net.e46_reflexes_control_right_hand_index_finger_proximal_out_j[r]
-                    += E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF,
-                &net.e46_reflexes_control_right_hand_index_finger_proximal_out_j,
-                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_v,
-                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_r,
-                &mut [],
-                &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS,
-            &net.e46_reflexes_control_right_hand_index_finger_proximal_out_spk,
-            &mut net.e46_reflexes_control_right_hand_index_finger_proximal_out_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[207 + r] = net
-                .e46_reflexes_control_right_hand_index_finger_proximal_out_acc[r];
+            net.lp3_u[139 + r] = net
+                .e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 400 neurons)
     {
-        net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net.lp3_x[215 + r];
+            net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+                += net.lp3_x[146 + r];
         }
         for r in 0..2 {
-            net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+            net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
                 += net
-                    .c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+                    .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
         unsafe {
             lif_step_encoded(
-                &E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF,
-                E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
-                E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
-                &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
-                &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
-                &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
+                &E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF,
+                E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+                E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+                &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
+                &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
                 &mut [],
                 &mut net
-                    .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+                    .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E47_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
-            &mut net.e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
+            E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+            &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[217 + r] = net
-                .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
+            net.lp3_u[148 + r] = net
+                .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[220 + r] = net
-                .e47_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
+            net.lp3_u[151 + r] = net
+                .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
                 + r];
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
     {
-        net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+            net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
                 += net.lp5_x[3 + r];
         }
         for r in 0..1 {
-            net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[219 + r];
+            net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp3_x[150 + r];
         }
         snnc_runtime::decode::encode(
-            E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
-            E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
-            &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+            &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
         );
         {
-            let s = net.lp3_x[221];
+            let s = net.lp3_x[152];
             for r in 0..200 {
-                net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
                         * s;
             }
         }
         {
-            let s = net.lp3_x[222];
+            let s = net.lp3_x[153];
             for r in 0..200 {
-                net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
-                &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-                &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
-                &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
+                &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
                 &mut [],
-                &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E48_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
-            &net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
-            &mut net.e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
+            &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+            &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[223 + r] = net
-                .e48_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+            net.lp3_u[154 + r] = net
+                .e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (ensemble, 100 neurons)
     {
-        net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
-            net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
-                += net.lp3_x[220 + r];
+            net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
+                += net.lp3_x[151 + r];
         }
         unsafe {
             lif_step_encoded(
-                &E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF,
-                E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
-                E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
-                &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
-                &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
-                &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
+                &E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF,
+                E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
+                E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
                 &mut [],
-                &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E49_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
-            &net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
-            &mut net.e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
+            E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+            &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[152 + r] = net
+                .e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 400 neurons)
+    {
+        net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net.lp3_x[159 + r];
+        }
+        for r in 0..2 {
+            net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net
+                    .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                    .read()[r];
+        }
+        unsafe {
+            lif_step_encoded(
+                &E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF,
+                E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+                E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+                &net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                &mut [],
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
+            &net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[161 + r] = net
+                .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[164 + r] = net
+                .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
+    {
+        net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp5_x[4 + r];
+        }
+        for r in 0..1 {
+            net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp3_x[163 + r];
+        }
+        snnc_runtime::decode::encode(
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+            &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+            &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+        );
+        {
+            let s = net.lp3_x[165];
+            for r in 0..200 {
+                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
+        }
+        {
+            let s = net.lp3_x[166];
+            for r in 0..200 {
+                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
+                &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                &mut [],
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
+            &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+            &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[167 + r] = net
+                .e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (ensemble, 100 neurons)
+    {
+        net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
+                += net.lp3_x[164 + r];
+        }
+        unsafe {
+            lif_step_encoded(
+                &E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF,
+                E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
+                E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
+                &net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in,
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v,
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r,
+                &mut [],
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
+            &net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[165 + r] = net
+                .e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
+    {
+        net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
+                += net.lp3_x[172 + r];
+        }
+        snnc_runtime::decode::encode(
+            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+            &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+            &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+        );
+        {
+            let s = net.lp3_x[173];
+            for r in 0..200 {
+                net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                    += E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
+                &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v,
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r,
+                &mut [],
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
+            &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+            &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[174 + r] = net
+                .e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].error (ensemble, 500 neurons)
+    {
+        net.e39_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e39_reflexes_control_right_hand_thumb_flexion_error_in[r]
+                += net.lp3_x[176 + r];
+        }
+        for r in 0..1 {
+            net.e39_reflexes_control_right_hand_thumb_flexion_error_in[r]
+                += net.lp3_x[177 + r];
+        }
+        snnc_runtime::decode::encode(
+            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
+            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
+            &net.e39_reflexes_control_right_hand_thumb_flexion_error_in,
+            &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_j,
+        );
+        {
+            let s = net.lp3_x[188];
+            for r in 0..500 {
+                net.e39_reflexes_control_right_hand_thumb_flexion_error_j[r]
+                    += E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r] * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF,
+                &net.e39_reflexes_control_right_hand_thumb_flexion_error_j,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_v,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_r,
+                &mut [],
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS,
+            &net.e39_reflexes_control_right_hand_thumb_flexion_error_spk,
+            &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[180 + r] = net
+                .e39_reflexes_control_right_hand_thumb_flexion_error_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[183 + r] = net
+                .e39_reflexes_control_right_hand_thumb_flexion_error_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[184 + r] = net
+                .e39_reflexes_control_right_hand_thumb_flexion_error_acc[2 + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (ensemble, 1000 neurons)
+    {
+        net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
+        for r in 0..1 {
+            net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
+                += net.lp2_x[4 + r];
+        }
+        for r in 0..1 {
+            net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
+                += net.lp2_x[5 + r];
+        }
+        snnc_runtime::decode::encode(
+            E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC,
+            E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
+            &net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
+            &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
+        );
+        {
+            let s = net.lp3_x[178];
+            for r in 0..1000 {
+                net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
+                    += E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF,
+                &net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
+                &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
+                &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
+                &mut [],
+                &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS,
+            &net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
+            &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc,
+        );
+        for r in 0..1 {
+            net.lp2_u[5 + r] = net
+                .e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[179 + r] = net
+                .e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[1 + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (ensemble, 1200 neurons)
+    {
+        net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
+        for r in 0..1 {
+            net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
+                += net.lp6_x[r];
+        }
+        for r in 0..1 {
+            net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
+                += net.lp6_x[1 + r];
+        }
+        snnc_runtime::decode::encode(
+            E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC,
+            E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
+            &net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
+            &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
+        );
+        {
+            let s = net.lp3_x[181];
+            for r in 0..1200 {
+                net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
+                    += E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF,
+                &net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
+                &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
+                &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
+                &mut [],
+                &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS,
+            &net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
+            &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc,
+        );
+        for r in 0..1 {
+            net.lp6_u[1 + r] = net
+                .e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[182 + r] = net
+                .e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[1 + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].out (ensemble, 470 neurons)
+    {
+        net.e42_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
+        for r in 0..1 {
+            net.e42_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                += net.lp3_x[184 + r];
+        }
+        for r in 0..1 {
+            net.e42_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                += net.lp3_x[185 + r];
+        }
+        for r in 0..1 {
+            net.e42_reflexes_control_right_hand_thumb_flexion_out_in[r]
+                += net.lp3_x[186 + r];
+        }
+        snnc_runtime::decode::encode(
+            E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
+            E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
+            &net.e42_reflexes_control_right_hand_thumb_flexion_out_in,
+            &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_j,
+        );
+        {
+            let s = net.lp3_x[191];
+            for r in 0..470 {
+                net.e42_reflexes_control_right_hand_thumb_flexion_out_j[r]
+                    += E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r] * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF,
+                &net.e42_reflexes_control_right_hand_thumb_flexion_out_j,
+                &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_v,
+                &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_r,
+                &mut [],
+                &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS,
+            &net.e42_reflexes_control_right_hand_thumb_flexion_out_spk,
+            &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[187 + r] = net
+                .e42_reflexes_control_right_hand_thumb_flexion_out_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
+    {
+        net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
+                += net.lp3_x[195 + r];
+        }
+        snnc_runtime::decode::encode(
+            E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+            E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+            &net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+            &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+        );
+        {
+            let s = net.lp3_x[196];
+            for r in 0..200 {
+                net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                    += E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
+                &net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_v,
+                &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_r,
+                &mut [],
+                &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
+            &net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+            &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[197 + r] = net
+                .e43_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].error (ensemble, 500 neurons)
+    {
+        net.e44_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e44_reflexes_control_right_hand_index_finger_distal_error_in[r]
+                += net.lp3_x[200 + r];
+        }
+        for r in 0..1 {
+            net.e44_reflexes_control_right_hand_index_finger_distal_error_in[r]
+                += net.lp3_x[201 + r];
+        }
+        snnc_runtime::decode::encode(
+            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
+            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
+            &net.e44_reflexes_control_right_hand_index_finger_distal_error_in,
+            &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_j,
+        );
+        {
+            let s = net.lp3_x[212];
+            for r in 0..500 {
+                net.e44_reflexes_control_right_hand_index_finger_distal_error_j[r]
+                    += E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF,
+                &net.e44_reflexes_control_right_hand_index_finger_distal_error_j,
+                &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_v,
+                &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_r,
+                &mut [],
+                &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS,
+            &net.e44_reflexes_control_right_hand_index_finger_distal_error_spk,
+            &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[204 + r] = net
+                .e44_reflexes_control_right_hand_index_finger_distal_error_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[207 + r] = net
+                .e44_reflexes_control_right_hand_index_finger_distal_error_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[208 + r] = net
+                .e44_reflexes_control_right_hand_index_finger_distal_error_acc[2 + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (ensemble, 1000 neurons)
+    {
+        net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
+        for r in 0..1 {
+            net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
+                += net.lp2_x[6 + r];
+        }
+        for r in 0..1 {
+            net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
+                += net.lp2_x[7 + r];
+        }
+        snnc_runtime::decode::encode(
+            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC,
+            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
+            &net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
+            &mut net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
+        );
+        {
+            let s = net.lp3_x[202];
+            for r in 0..1000 {
+                net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
+                    += E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF,
+                &net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
+                &mut net
+                    .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
+                &mut net
+                    .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r,
+                &mut [],
+                &mut net
+                    .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS,
+            &net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
+            &mut net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc,
+        );
+        for r in 0..1 {
+            net.lp2_u[7 + r] = net
+                .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[203 + r] = net
+                .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[1
+                + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (ensemble, 1200 neurons)
+    {
+        net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
+        for r in 0..1 {
+            net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
+                += net.lp6_x[2 + r];
+        }
+        for r in 0..1 {
+            net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
+                += net.lp6_x[3 + r];
+        }
+        snnc_runtime::decode::encode(
+            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC,
+            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
+            &net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
+            &mut net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
+        );
+        {
+            let s = net.lp3_x[205];
+            for r in 0..1200 {
+                net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
+                    += E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF,
+                &net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
+                &mut net
+                    .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
+                &mut net
+                    .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r,
+                &mut [],
+                &mut net
+                    .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS,
+            &net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
+            &mut net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc,
+        );
+        for r in 0..1 {
+            net.lp6_u[3 + r] = net
+                .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[206 + r] = net
+                .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[1
+                + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].out (ensemble, 470 neurons)
+    {
+        net.e47_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
+        for r in 0..1 {
+            net.e47_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                += net.lp3_x[208 + r];
+        }
+        for r in 0..1 {
+            net.e47_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                += net.lp3_x[209 + r];
+        }
+        for r in 0..1 {
+            net.e47_reflexes_control_right_hand_index_finger_distal_out_in[r]
+                += net.lp3_x[210 + r];
+        }
+        snnc_runtime::decode::encode(
+            E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
+            E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
+            &net.e47_reflexes_control_right_hand_index_finger_distal_out_in,
+            &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_j,
+        );
+        {
+            let s = net.lp3_x[215];
+            for r in 0..470 {
+                net.e47_reflexes_control_right_hand_index_finger_distal_out_j[r]
+                    += E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF,
+                &net.e47_reflexes_control_right_hand_index_finger_distal_out_j,
+                &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_v,
+                &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_r,
+                &mut [],
+                &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS,
+            &net.e47_reflexes_control_right_hand_index_finger_distal_out_spk,
+            &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[211 + r] = net
+                .e47_reflexes_control_right_hand_index_finger_distal_out_acc[r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
+    {
+        net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
+                += net.lp3_x[219 + r];
+        }
+        snnc_runtime::decode::encode(
+            E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+            E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+            &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+        );
+        {
+            let s = net.lp3_x[220];
+            for r in 0..200 {
+                net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                    += E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
+                &net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
+                &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                &mut [],
+                &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+            &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
             net.lp3_u[221 + r] = net
-                .e49_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
+                .e48_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].error (ensemble, 500 neurons)
+    {
+        net.e49_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
+        for r in 0..1 {
+            net.e49_reflexes_control_right_hand_index_finger_proximal_error_in[r]
+                += net.lp3_x[224 + r];
+        }
+        for r in 0..1 {
+            net.e49_reflexes_control_right_hand_index_finger_proximal_error_in[r]
+                += net.lp3_x[225 + r];
+        }
+        snnc_runtime::decode::encode(
+            E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
+            E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
+            &net.e49_reflexes_control_right_hand_index_finger_proximal_error_in,
+            &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_j,
+        );
+        {
+            let s = net.lp3_x[236];
+            for r in 0..500 {
+                net.e49_reflexes_control_right_hand_index_finger_proximal_error_j[r]
+                    += E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF,
+                &net.e49_reflexes_control_right_hand_index_finger_proximal_error_j,
+                &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_v,
+                &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_r,
+                &mut [],
+                &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS,
+            &net.e49_reflexes_control_right_hand_index_finger_proximal_error_spk,
+            &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[228 + r] = net
+                .e49_reflexes_control_right_hand_index_finger_proximal_error_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[231 + r] = net
+                .e49_reflexes_control_right_hand_index_finger_proximal_error_acc[1 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[232 + r] = net
+                .e49_reflexes_control_right_hand_index_finger_proximal_error_acc[2 + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (ensemble, 1000 neurons)
+    {
+        net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
+        for r in 0..1 {
+            net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
+                += net.lp2_x[8 + r];
+        }
+        for r in 0..1 {
+            net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
+                += net.lp2_x[9 + r];
+        }
+        snnc_runtime::decode::encode(
+            E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+            E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
+            &net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
+            &mut net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
+        );
+        {
+            let s = net.lp3_x[226];
+            for r in 0..1000 {
+                net
+                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
+                    += E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF,
+                &net
+                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
+                &mut net
+                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
+                &mut net
+                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r,
+                &mut [],
+                &mut net
+                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS,
+            &net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
+            &mut net
+                .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc,
+        );
+        for r in 0..1 {
+            net.lp2_u[9 + r] = net
+                .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[227 + r] = net
+                .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[1
+                + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (ensemble, 1200 neurons)
+    {
+        net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
+        for r in 0..1 {
+            net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
+                += net.lp6_x[4 + r];
+        }
+        for r in 0..1 {
+            net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
+                += net.lp6_x[5 + r];
+        }
+        snnc_runtime::decode::encode(
+            E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+            E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
+            &net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
+            &mut net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
+        );
+        {
+            let s = net.lp3_x[229];
+            for r in 0..1200 {
+                net
+                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
+                    += E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
+                &net
+                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
+                &mut net
+                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
+                &mut net
+                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r,
+                &mut [],
+                &mut net
+                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
+            &net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
+            &mut net
+                .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc,
+        );
+        for r in 0..1 {
+            net.lp6_u[5 + r] = net
+                .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[230 + r] = net
+                .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[1
+                + r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].out (ensemble, 470 neurons)
+    {
+        net.e52_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
+        for r in 0..1 {
+            net.e52_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                += net.lp3_x[232 + r];
+        }
+        for r in 0..1 {
+            net.e52_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                += net.lp3_x[233 + r];
+        }
+        for r in 0..1 {
+            net.e52_reflexes_control_right_hand_index_finger_proximal_out_in[r]
+                += net.lp3_x[234 + r];
+        }
+        snnc_runtime::decode::encode(
+            E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
+            E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
+            &net.e52_reflexes_control_right_hand_index_finger_proximal_out_in,
+            &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_j,
+        );
+        {
+            let s = net.lp3_x[239];
+            for r in 0..470 {
+                net.e52_reflexes_control_right_hand_index_finger_proximal_out_j[r]
+                    += E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF,
+                &net.e52_reflexes_control_right_hand_index_finger_proximal_out_j,
+                &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_v,
+                &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_r,
+                &mut [],
+                &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS,
+            &net.e52_reflexes_control_right_hand_index_finger_proximal_out_spk,
+            &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[235 + r] = net
+                .e52_reflexes_control_right_hand_index_finger_proximal_out_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
     {
-        net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[228 + r];
+            net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
+                += net.lp3_x[243 + r];
         }
         snnc_runtime::decode::encode(
-            E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
-            E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
-            &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+            &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
         );
         {
-            let s = net.lp3_x[229];
+            let s = net.lp3_x[244];
             for r in 0..200 {
-                net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                    += E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                    += E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
-                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                &E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
+                &net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
+                &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
                 &mut [],
-                &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+                &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E50_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
-            &mut net.e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
+            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+            &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[230 + r] = net
-                .e50_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
+            net.lp3_u[245 + r] = net
+                .e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].error (ensemble, 500 neurons)
     {
-        net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
+        net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[232 + r];
+            net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
+                += net.lp3_x[248 + r];
         }
         for r in 0..1 {
-            net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[233 + r];
+            net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
+                += net.lp3_x[249 + r];
         }
         snnc_runtime::decode::encode(
-            E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
-            E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
-            &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_in,
-            &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j,
+            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
+            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
+            &net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in,
+            &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_j,
         );
         {
-            let s = net.lp3_x[244];
+            let s = net.lp3_x[260];
             for r in 0..500 {
-                net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
-                    += E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
+                net.e54_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
+                    += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF,
-                &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_j,
-                &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_v,
-                &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_r,
+                &E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF,
+                &net.e54_reflexes_control_right_hand_middle_finger_proximal_error_j,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_v,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_r,
                 &mut [],
-                &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E51_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS,
-            &net.e51_reflexes_control_right_hand_middle_finger_proximal_error_spk,
-            &mut net.e51_reflexes_control_right_hand_middle_finger_proximal_error_acc,
+            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS,
+            &net.e54_reflexes_control_right_hand_middle_finger_proximal_error_spk,
+            &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[236 + r] = net
-                .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[r];
+            net.lp3_u[252 + r] = net
+                .e54_reflexes_control_right_hand_middle_finger_proximal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[239 + r] = net
-                .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[1 + r];
+            net.lp3_u[255 + r] = net
+                .e54_reflexes_control_right_hand_middle_finger_proximal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[240 + r] = net
-                .e51_reflexes_control_right_hand_middle_finger_proximal_error_acc[2 + r];
+            net.lp3_u[256 + r] = net
+                .e54_reflexes_control_right_hand_middle_finger_proximal_error_acc[2 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (ensemble, 1000 neurons)
     {
-        net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
+        net.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
+            net.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[10 + r];
         }
         for r in 0..1 {
-            net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
+            net.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[11 + r];
         }
         snnc_runtime::decode::encode(
-            E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC,
-            E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
-            &net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
+            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
+            &net.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
             &mut net
-                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
+                .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
         );
         {
-            let s = net.lp3_x[234];
+            let s = net.lp3_x[250];
             for r in 0..1000 {
                 net
-                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
-                    += E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
+                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
+                    += E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF,
+                &E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF,
                 &net
-                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
+                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
                 &mut net
-                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
+                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
                 &mut net
-                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r,
+                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r,
                 &mut [],
                 &mut net
-                    .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
+                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E52_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS,
-            &net.e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
+            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS,
+            &net.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
             &mut net
-                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc,
+                .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc,
         );
         for r in 0..1 {
             net.lp2_u[11 + r] = net
-                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[r];
+                .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[235 + r] = net
-                .e52_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[1
+            net.lp3_u[251 + r] = net
+                .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (ensemble, 1200 neurons)
     {
-        net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
+        net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
-            net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
+            net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
                 += net.lp6_x[6 + r];
         }
         for r in 0..1 {
-            net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
+            net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
                 += net.lp6_x[7 + r];
         }
         snnc_runtime::decode::encode(
-            E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
-            E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
-            &net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
+            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
+            &net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
             &mut net
-                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
+                .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
         );
         {
-            let s = net.lp3_x[237];
+            let s = net.lp3_x[253];
             for r in 0..1200 {
                 net
-                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
-                    += E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
+                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
+                    += E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
+                &E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
                 &net
-                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
+                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
                 &mut net
-                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
+                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
                 &mut net
-                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r,
+                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r,
                 &mut [],
                 &mut net
-                    .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
+                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E53_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
-            &net.e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
+            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS,
+            &net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
             &mut net
-                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc,
+                .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc,
         );
         for r in 0..1 {
             net.lp6_u[7 + r] = net
-                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[r];
+                .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[238 + r] = net
-                .e53_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[1
+            net.lp3_u[254 + r] = net
+                .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[1
                 + r];
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].out (ensemble, 470 neurons)
     {
-        net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
+        net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
         for r in 0..1 {
-            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[240 + r];
+            net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                += net.lp3_x[256 + r];
         }
         for r in 0..1 {
-            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[241 + r];
+            net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                += net.lp3_x[257 + r];
         }
         for r in 0..1 {
-            net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[242 + r];
+            net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
+                += net.lp3_x[258 + r];
         }
         snnc_runtime::decode::encode(
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
-            &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_in,
-            &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j,
+            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
+            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
+            &net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in,
+            &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_j,
         );
         {
-            let s = net.lp3_x[247];
+            let s = net.lp3_x[263];
             for r in 0..470 {
-                net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
-                    += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
+                net.e57_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
+                    += E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF,
-                &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_j,
-                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_v,
-                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_r,
+                &E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF,
+                &net.e57_reflexes_control_right_hand_middle_finger_proximal_out_j,
+                &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_v,
+                &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_r,
                 &mut [],
-                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk,
+                &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS,
-            &net.e54_reflexes_control_right_hand_middle_finger_proximal_out_spk,
-            &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_out_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[243 + r] = net
-                .e54_reflexes_control_right_hand_middle_finger_proximal_out_acc[r];
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 400 neurons)
-    {
-        net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        for r in 0..2 {
-            net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[251 + r];
-        }
-        for r in 0..2 {
-            net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net
-                    .c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
-                    .read()[r];
-        }
-        unsafe {
-            lif_step_encoded(
-                &E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF,
-                E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
-                E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
-                &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_in,
-                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_v,
-                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_r,
-                &mut [],
-                &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E55_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
-            &net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-            &mut net.e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
-        );
-        for r in 0..2 {
-            net.lp3_u[253 + r] = net
-                .e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[256 + r] = net
-                .e55_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
-    {
-        net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        for r in 0..1 {
-            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp5_x[4 + r];
-        }
-        for r in 0..1 {
-            net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[255 + r];
-        }
-        snnc_runtime::decode::encode(
-            E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
-            E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
-            &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_in,
-            &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-        );
-        {
-            let s = net.lp3_x[257];
-            for r in 0..200 {
-                net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[258];
-            for r in 0..200 {
-                net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
-                &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_v,
-                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_r,
-                &mut [],
-                &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E56_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
-            &net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
-            &mut net.e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
+            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS,
+            &net.e57_reflexes_control_right_hand_middle_finger_proximal_out_spk,
+            &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_acc,
         );
         for r in 0..1 {
             net.lp3_u[259 + r] = net
-                .e56_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (ensemble, 100 neurons)
-    {
-        net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
-        for r in 0..1 {
-            net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
-                += net.lp3_x[256 + r];
-        }
-        unsafe {
-            lif_step_encoded(
-                &E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF,
-                E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
-                E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
-                &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_in,
-                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_v,
-                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_r,
-                &mut [],
-                &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E57_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
-            &net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
-            &mut net.e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[257 + r] = net
-                .e57_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
+                .e57_reflexes_control_right_hand_middle_finger_proximal_out_acc[r];
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (ensemble, 200 neurons)
@@ -11621,7 +11690,7 @@ fn step_body(net: &mut Network) {
         net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[264 + r];
+                += net.lp3_x[267 + r];
         }
         snnc_runtime::decode::encode(
             E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
@@ -11630,7 +11699,7 @@ fn step_body(net: &mut Network) {
             &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
         );
         {
-            let s = net.lp3_x[265];
+            let s = net.lp3_x[268];
             for r in 0..200 {
                 net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
                     += E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
@@ -11653,7 +11722,7 @@ fn step_body(net: &mut Network) {
             &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[266 + r] = net
+            net.lp3_u[269 + r] = net
                 .e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
@@ -11662,11 +11731,11 @@ fn step_body(net: &mut Network) {
         net.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[268 + r];
+                += net.lp3_x[272 + r];
         }
         for r in 0..1 {
             net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[269 + r];
+                += net.lp3_x[273 + r];
         }
         snnc_runtime::decode::encode(
             E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC,
@@ -11675,7 +11744,7 @@ fn step_body(net: &mut Network) {
             &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
         );
         {
-            let s = net.lp3_x[280];
+            let s = net.lp3_x[284];
             for r in 0..500 {
                 net.e59_reflexes_control_right_hand_middle_finger_distal_error_j[r]
                     += E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN[r]
@@ -11698,15 +11767,15 @@ fn step_body(net: &mut Network) {
             &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[272 + r] = net
+            net.lp3_u[276 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[275 + r] = net
+            net.lp3_u[279 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[276 + r] = net
+            net.lp3_u[280 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[2 + r];
         }
     }
@@ -11728,7 +11797,7 @@ fn step_body(net: &mut Network) {
             &mut net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
         );
         {
-            let s = net.lp3_x[270];
+            let s = net.lp3_x[274];
             for r in 0..1000 {
                 net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j[r]
@@ -11760,7 +11829,7 @@ fn step_body(net: &mut Network) {
                 .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[271 + r] = net
+            net.lp3_u[275 + r] = net
                 .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[1
                 + r];
         }
@@ -11783,7 +11852,7 @@ fn step_body(net: &mut Network) {
             &mut net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
         );
         {
-            let s = net.lp3_x[273];
+            let s = net.lp3_x[277];
             for r in 0..1200 {
                 net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j[r]
@@ -11815,7 +11884,7 @@ fn step_body(net: &mut Network) {
                 .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[274 + r] = net
+            net.lp3_u[278 + r] = net
                 .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[1
                 + r];
         }
@@ -11825,15 +11894,15 @@ fn step_body(net: &mut Network) {
         net.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[276 + r];
+                += net.lp3_x[280 + r];
         }
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[277 + r];
+                += net.lp3_x[281 + r];
         }
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[278 + r];
+                += net.lp3_x[282 + r];
         }
         snnc_runtime::decode::encode(
             E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC,
@@ -11842,7 +11911,7 @@ fn step_body(net: &mut Network) {
             &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
         );
         {
-            let s = net.lp3_x[283];
+            let s = net.lp3_x[287];
             for r in 0..470 {
                 net.e62_reflexes_control_right_hand_middle_finger_distal_out_j[r]
                     += E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN[r]
@@ -11865,7 +11934,7 @@ fn step_body(net: &mut Network) {
             &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[279 + r] = net
+            net.lp3_u[283 + r] = net
                 .e62_reflexes_control_right_hand_middle_finger_distal_out_acc[r];
         }
     }
@@ -11914,17 +11983,17 @@ fn step_body(net: &mut Network) {
     let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[109 + r]);
     net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[145 + r]);
-    net.c183_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[122 + r]);
+    net.c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[181 + r]);
-    net.c223_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[135 + r]);
+    net.c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[217 + r]);
-    net.c263_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[148 + r]);
+    net.c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[253 + r]);
-    net.c303_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[161 + r]);
+    net.c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
     // probe `contact[Right_Hand_Thumb_Flexion]`
     {
@@ -11942,7 +12011,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Thumb_Flexion]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
         });
         net.probe1_correction_y_right_hand_thumb_flexion = net.probe1_x;
         snnc_runtime::synapse::lowpass(
@@ -11955,7 +12024,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n75_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
         });
         net.probe2_contact_right_hand_index_finger_distal = net.probe2_x;
         snnc_runtime::synapse::lowpass(
@@ -11968,7 +12037,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n83_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            net.n98_reflexes_control_right_hand_index_finger_distal_y_out[r]
         });
         net.probe3_correction_y_right_hand_index_finger_distal = net.probe3_x;
         snnc_runtime::synapse::lowpass(
@@ -11981,7 +12050,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n94_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
         });
         net.probe4_contact_right_hand_index_finger_proximal = net.probe4_x;
         snnc_runtime::synapse::lowpass(
@@ -11994,7 +12063,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+            net.n112_reflexes_control_right_hand_index_finger_proximal_y_out[r]
         });
         net.probe5_correction_y_right_hand_index_finger_proximal = net.probe5_x;
         snnc_runtime::synapse::lowpass(
@@ -12007,7 +12076,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n113_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
         });
         net.probe6_contact_right_hand_middle_finger_proximal = net.probe6_x;
         snnc_runtime::synapse::lowpass(
@@ -12020,7 +12089,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n121_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+            net.n126_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
         });
         net.probe7_correction_y_right_hand_middle_finger_proximal = net.probe7_x;
         snnc_runtime::synapse::lowpass(
@@ -12033,7 +12102,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n132_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
         });
         net.probe8_contact_right_hand_middle_finger_distal = net.probe8_x;
         snnc_runtime::synapse::lowpass(

@@ -33,7 +33,7 @@ pub const PROBE_COLUMNS: [&str; 24] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: snnc_runtime::blob::Aligned<[u8; 668064]> = snnc_runtime::blob::Aligned(
+static BLOB: snnc_runtime::blob::Aligned<[u8; 668320]> = snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
@@ -140,85 +140,85 @@ static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] 
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 1]; 100] = unsafe {
     &*(BLOB.0.as_ptr().add(182400) as *const [[F; 1]; 100])
 };
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(183232) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (spike height folded in).
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(184832) as *const [[F; 2]; 500])
-};
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(192832) as *const [[F; 3]; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(183232) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
-static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(202432) as *const [[F; 1]; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(192832) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(204032) as *const [[F; 1]; 100])
-};
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
-static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(204864) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (spike height folded in).
-static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(206464) as *const [[F; 2]; 500])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(194432) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(214464) as *const [[F; 3]; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(195264) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
-static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(224064) as *const [[F; 1]; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(204864) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
-static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(225664) as *const [[F; 1]; 100])
-};
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
-static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(226496) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (spike height folded in).
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(228096) as *const [[F; 2]; 500])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(206464) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
-static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(236096) as *const [[F; 3]; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(207296) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(245696) as *const [[F; 1]; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(216896) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(247296) as *const [[F; 1]; 100])
-};
-/// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(248128) as *const [[F; 1]; 200])
-};
-/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (spike height folded in).
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(249728) as *const [[F; 2]; 500])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(218496) as *const [[F; 1]; 100])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
-static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(257728) as *const [[F; 3]; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(219328) as *const [[F; 3]; 400])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(267328) as *const [[F; 1]; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(228928) as *const [[F; 1]; 200])
 };
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(268928) as *const [[F; 1]; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(230528) as *const [[F; 1]; 100])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(231360) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (spike height folded in).
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(232960) as *const [[F; 2]; 500])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
+static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(240960) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (spike height folded in).
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(242560) as *const [[F; 2]; 500])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(250560) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (spike height folded in).
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(252160) as *const [[F; 2]; 500])
+};
+/// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
+static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(260160) as *const [[F; 1]; 200])
+};
+/// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (spike height folded in).
+static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(261760) as *const [[F; 2]; 500])
 };
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = unsafe {
@@ -249,59 +249,59 @@ static C150_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(279616) as *const [[F; 1]; 1])
 };
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
-static C177_COLS: &[[F; 1]; 1] = unsafe {
+static C162_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(279680) as *const [[F; 1]; 1])
 };
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
-static C204_COLS: &[[F; 1]; 1] = unsafe {
+static C174_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(279744) as *const [[F; 1]; 1])
 };
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
-static C231_COLS: &[[F; 1]; 1] = unsafe {
+static C186_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(279808) as *const [[F; 1]; 1])
 };
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
-static C258_COLS: &[[F; 1]; 1] = unsafe {
+static C198_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(279872) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
 static C151_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(279936) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C166_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
+static C163_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280000) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C178_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
+static C175_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280064) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C193_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
+static C187_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280128) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C205_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
+static C199_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280192) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C220_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
+static C214_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280256) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C232_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
+static C230_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280320) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C247_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
+static C246_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280384) as *const [[F; 1]; 1])
 };
-/// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C259_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
+static C262_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280448) as *const [[F; 1]; 1])
 };
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C274_COLS: &[[F; 1]; 1] = unsafe {
+static C278_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(280512) as *const [[F; 1]; 1])
 };
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
@@ -533,300 +533,316 @@ static C153_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(284160) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
-static C157_COLS: &[[F; 1]; 1] = unsafe {
+static C205_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(284224) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
 static C145_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(284288) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C155_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284352) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
-static C167_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284416) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
-static C154_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284480) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
-static C159_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284544) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
-static C158_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284608) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].xi.neurons` (by pre column).
-static C160_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284672) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y` (by pre column).
-static C164_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284736) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
-static C168_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284800) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
-static C165_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284864) as *const [[F; 1]; 1])
-};
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
-static C169_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284928) as *const [[F; 2]; 1])
+static C154_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284352) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C171_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(284992) as *const [[F; 1]; 1])
+static C156_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284416) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C175_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285056) as *const [[F; 1]; 1])
+static C160_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284480) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C180_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285120) as *const [[F; 1]; 1])
+static C165_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284544) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C184_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285184) as *const [[F; 1]; 1])
+static C220_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284608) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
+static C236_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284672) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C172_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285248) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C182_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285312) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
-static C194_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285376) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
-static C181_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285440) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
-static C186_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285504) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
-static C185_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285568) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].xi.neurons` (by pre column).
-static C187_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285632) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y` (by pre column).
-static C191_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285696) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
-static C195_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285760) as *const [[F; 1]; 1])
-};
-/// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
-static C192_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285824) as *const [[F; 1]; 1])
+static C157_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284736) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
-static C196_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285888) as *const [[F; 2]; 1])
+static C166_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284800) as *const [[F; 2]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C198_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(285952) as *const [[F; 1]; 1])
+static C168_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284864) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C202_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(286016) as *const [[F; 1]; 1])
+static C172_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284928) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C207_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(286080) as *const [[F; 1]; 1])
+static C177_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(284992) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
+static C221_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285056) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C211_COLS: &[[F; 1]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(286144) as *const [[F; 1]; 1])
+static C237_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285120) as *const [[F; 1]; 1])
 };
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C199_COLS: &[[F; 1]; 1] = unsafe {
+static C169_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285184) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
+static C178_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285248) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
+static C180_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285312) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
+static C184_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285376) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
+static C189_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285440) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
+static C252_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285504) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
+static C268_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285568) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
+static C181_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285632) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
+static C190_COLS: &[[F; 2]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285696) as *const [[F; 2]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
+static C192_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285760) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
+static C196_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285824) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
+static C201_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285888) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
+static C253_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(285952) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
+static C269_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286016) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
+static C193_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286080) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
+static C203_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286144) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
+static C215_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286208) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C209_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
+static C202_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286272) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
-static C221_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
+static C207_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286336) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
-static C208_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
+static C206_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286400) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
-static C213_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].xi.neurons` (by pre column).
+static C208_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286464) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y` (by pre column).
 static C212_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286528) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi.neurons` (by pre column).
-static C214_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
+static C216_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286592) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y` (by pre column).
-static C218_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
+static C213_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286656) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
-static C222_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
+static C218_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286720) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
-static C219_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
+static C231_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286784) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
-static C223_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(286848) as *const [[F; 2]; 1])
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
+static C217_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(286848) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C225_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
+static C223_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286912) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C229_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
+static C222_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(286976) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C234_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].xi.neurons` (by pre column).
+static C224_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287040) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C238_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y` (by pre column).
+static C228_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287104) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C226_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
+static C232_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287168) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C236_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
+static C229_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287232) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
-static C248_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
+static C234_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287296) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
-static C235_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
+static C247_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287360) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
-static C240_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
+static C233_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287424) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
 static C239_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287488) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi.neurons` (by pre column).
-static C241_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
+static C238_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287552) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y` (by pre column).
-static C245_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi.neurons` (by pre column).
+static C240_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287616) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
-static C249_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y` (by pre column).
+static C244_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287680) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
-static C246_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
+static C248_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287744) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
-static C250_COLS: &[[F; 2]; 1] = unsafe {
-    &*(BLOB.0.as_ptr().add(287808) as *const [[F; 2]; 1])
+/// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
+static C245_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(287808) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C252_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
+static C250_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287872) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C256_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
+static C263_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(287936) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C261_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
+static C249_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288000) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C265_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
+static C255_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288064) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C253_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
+static C254_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288128) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C263_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi.neurons` (by pre column).
+static C256_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288192) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
-static C275_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y` (by pre column).
+static C260_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288256) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
-static C262_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
+static C264_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288320) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
-static C267_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
+static C261_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288384) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
 static C266_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288448) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi.neurons` (by pre column).
-static C268_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
+static C279_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288512) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y` (by pre column).
-static C272_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
+static C265_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288576) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
-static C276_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
+static C271_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288640) as *const [[F; 1]; 1])
 };
-/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
-static C273_COLS: &[[F; 1]; 1] = unsafe {
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
+static C270_COLS: &[[F; 1]; 1] = unsafe {
     &*(BLOB.0.as_ptr().add(288704) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi.neurons` (by pre column).
+static C272_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(288768) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y` (by pre column).
+static C276_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(288832) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
+static C280_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(288896) as *const [[F; 1]; 1])
+};
+/// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
+static C277_COLS: &[[F; 1]; 1] = unsafe {
+    &*(BLOB.0.as_ptr().add(288960) as *const [[F; 1]; 1])
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(288768) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(289024) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(291968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(292224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
 static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(293568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(293824) as *const [F; 200])
 };
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -838,15 +854,15 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(295168) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(295424) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(298368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(298624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(299968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(300224) as *const [F; 200])
 };
 const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -858,15 +874,15 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(301568) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(301824) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(304768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(305024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(306368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(306624) as *const [F; 200])
 };
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -878,15 +894,15 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(307968) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(308224) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(311168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(311424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(312768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(313024) as *const [F; 200])
 };
 const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -898,15 +914,15 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(314368) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(314624) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(317568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(317824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(319168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(319424) as *const [F; 200])
 };
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -918,15 +934,15 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(320768) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(321024) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(323968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(324224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(325568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(325824) as *const [F; 200])
 };
 const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -938,15 +954,15 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(327168) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(327424) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(330368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(330624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(331968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(332224) as *const [F; 200])
 };
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -958,15 +974,15 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(333568) as *const [[F; 2]; 200])
+    &*(BLOB.0.as_ptr().add(333824) as *const [[F; 2]; 200])
 };
 /// Bias currents of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(336768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(337024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(338368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(338624) as *const [F; 200])
 };
 const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -978,19 +994,19 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(339968) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(340224) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(341568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(341824) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(343168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(343424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(344768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(345024) as *const [F; 200])
 };
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1002,15 +1018,15 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(346368) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(346624) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(347968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(348224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(349568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(349824) as *const [F; 200])
 };
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1022,19 +1038,19 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(351168) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(351424) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(352768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(353024) as *const [F; 200])
 };
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(354368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(354624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(355968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(356224) as *const [F; 200])
 };
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1046,15 +1062,15 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(357568) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(357824) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(359168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(359424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(360768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(361024) as *const [F; 200])
 };
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1066,19 +1082,19 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(362368) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(362624) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(363968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(364224) as *const [F; 200])
 };
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(365568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(365824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(367168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(367424) as *const [F; 200])
 };
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1090,15 +1106,15 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(368768) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(369024) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(370368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(370624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(371968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(372224) as *const [F; 200])
 };
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1110,19 +1126,19 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(373568) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(373824) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(375168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(375424) as *const [F; 200])
 };
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(376768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(377024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(378368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(378624) as *const [F; 200])
 };
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1134,15 +1150,15 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(379968) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(380224) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(381568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(381824) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(383168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(383424) as *const [F; 200])
 };
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1154,19 +1170,19 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(384768) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(385024) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(386368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(386624) as *const [F; 200])
 };
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(387968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(388224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(389568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(389824) as *const [F; 200])
 };
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1178,15 +1194,15 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(391168) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(391424) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(392768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(393024) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(394368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(394624) as *const [F; 200])
 };
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1198,19 +1214,19 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(395968) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(396224) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(397568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(397824) as *const [F; 200])
 };
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(399168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(399424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(400768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(401024) as *const [F; 200])
 };
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1222,15 +1238,15 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(402368) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(402624) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(403968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(404224) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(405568) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(405824) as *const [F; 200])
 };
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1242,19 +1258,19 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(407168) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(407424) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(408768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(409024) as *const [F; 200])
 };
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(410368) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(410624) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(411968) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(412224) as *const [F; 200])
 };
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1266,15 +1282,15 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(413568) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(413824) as *const [[F; 1]; 200])
 };
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(415168) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(415424) as *const [F; 200])
 };
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(416768) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(417024) as *const [F; 200])
 };
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1286,15 +1302,15 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(418368) as *const [[F; 1]; 350])
+    &*(BLOB.0.as_ptr().add(418624) as *const [[F; 1]; 350])
 };
 /// Bias currents of `reflexes.opening`.
 static E22_REFLEXES_OPENING_BIAS: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(421184) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(421440) as *const [F; 350])
 };
 /// Initial voltages of `reflexes.opening`.
 static E22_REFLEXES_OPENING_V0: &[F; 350] = unsafe {
-    &*(BLOB.0.as_ptr().add(424000) as *const [F; 350])
+    &*(BLOB.0.as_ptr().add(424256) as *const [F; 350])
 };
 const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1306,15 +1322,15 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(426816) as *const [[F; 2]; 400])
+    &*(BLOB.0.as_ptr().add(427072) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(433216) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(433472) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(436416) as *const [F; 400])
+    &*(BLOB.0.as_ptr().add(436672) as *const [F; 400])
 };
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1328,19 +1344,19 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(439616) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(439872) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(441216) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(441472) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(442816) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(443072) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(444416) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(444672) as *const [F; 200])
 };
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1354,15 +1370,15 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(446016) as *const [[F; 1]; 100])
+    &*(BLOB.0.as_ptr().add(446272) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(446848) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(447104) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(447680) as *const [F; 100])
+    &*(BLOB.0.as_ptr().add(447936) as *const [F; 100])
 };
 const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1374,71 +1390,19 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
 };
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(448512) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(450112) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(451712) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
-static E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(453312) as *const [F; 200])
-};
-const E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(454912) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(458944) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (scale inputs into its neurons).
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(462976) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
-static E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(467008) as *const [F; 500])
-};
-const E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Initial weights of `reflexes.control[Right_Hand_Thumb_Flexion].adapt` (by pre neuron).
-static C162_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(471040) as *const [[F; 1]; 500])
-};
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(475072) as *const [[F; 2]; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(448768) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(481472) as *const [F; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(455168) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
-static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(484672) as *const [F; 400])
+static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(458368) as *const [F; 400])
 };
-const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1449,22 +1413,22 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(487872) as *const [[F; 1]; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(461568) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(489472) as *const [F; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(463168) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
-static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(491072) as *const [F; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(464768) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
-static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(492672) as *const [F; 200])
+static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(466368) as *const [F; 200])
 };
-const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1475,18 +1439,18 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(494272) as *const [[F; 1]; 100])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(467968) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(495104) as *const [F; 100])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(468800) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
-static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(495936) as *const [F; 100])
+static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(469632) as *const [F; 100])
 };
-const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
+const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1495,76 +1459,20 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(496768) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(498368) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
-static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(499968) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
-static E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(501568) as *const [F; 200])
-};
-const E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
-static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(503168) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
-static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(507200) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (scale inputs into its neurons).
-static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(511232) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
-static E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(515264) as *const [F; 500])
-};
-const E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Distal].adapt` (by pre neuron).
-static C189_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(519296) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(523328) as *const [[F; 2]; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(470464) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(529728) as *const [F; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(476864) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
-static E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(532928) as *const [F; 400])
+static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(480064) as *const [F; 400])
 };
-const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1575,22 +1483,22 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(536128) as *const [[F; 1]; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(483264) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(537728) as *const [F; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(484864) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
-static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(539328) as *const [F; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(486464) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
-static E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(540928) as *const [F; 200])
+static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(488064) as *const [F; 200])
 };
-const E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1601,18 +1509,18 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
-static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(542528) as *const [[F; 1]; 100])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(489664) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
-static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(543360) as *const [F; 100])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(490496) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
-static E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(544192) as *const [F; 100])
+static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(491328) as *const [F; 100])
 };
-const E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
+const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1621,76 +1529,20 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(545024) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(546624) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(548224) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
-static E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(549824) as *const [F; 200])
-};
-const E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(551424) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(555456) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (scale inputs into its neurons).
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(559488) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
-static E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(563520) as *const [F; 500])
-};
-const E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].adapt` (by pre neuron).
-static C216_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(567552) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(571584) as *const [[F; 2]; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(492160) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(577984) as *const [F; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(498560) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
-static E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(581184) as *const [F; 400])
+static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(501760) as *const [F; 400])
 };
-const E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1701,22 +1553,22 @@ const E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(584384) as *const [[F; 1]; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(504960) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(585984) as *const [F; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(506560) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(587584) as *const [F; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(508160) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
-static E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(589184) as *const [F; 200])
+static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(509760) as *const [F; 200])
 };
-const E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1727,18 +1579,18 @@ const E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(590784) as *const [[F; 1]; 100])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(511360) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(591616) as *const [F; 100])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(512192) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
-static E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(592448) as *const [F; 100])
+static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(513024) as *const [F; 100])
 };
-const E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
+const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1747,76 +1599,20 @@ const E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(593280) as *const [[F; 1]; 200])
-};
-/// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(594880) as *const [F; 200])
-};
-/// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(596480) as *const [F; 200])
-};
-/// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
-static E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(598080) as *const [F; 200])
-};
-const E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(599680) as *const [[F; 1]; 500])
-};
-/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(603712) as *const [F; 500])
-};
-/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (scale inputs into its neurons).
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(607744) as *const [F; 500])
-};
-/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
-static E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(611776) as *const [F; 500])
-};
-const E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
-    F,
-> = snnc_runtime::lif::Lif {
-    dt: 0.001f64,
-    tau_rc: 0.02f64,
-    tau_ref: 0.002f64,
-    min_voltage: 0.0f64,
-    spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
-};
-/// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt` (by pre neuron).
-static C243_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(615808) as *const [[F; 1]; 500])
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(619840) as *const [[F; 2]; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(513856) as *const [[F; 2]; 400])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(626240) as *const [F; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(520256) as *const [F; 400])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
-static E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
-    &*(BLOB.0.as_ptr().add(629440) as *const [F; 400])
+static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = unsafe {
+    &*(BLOB.0.as_ptr().add(523456) as *const [F; 400])
 };
-const E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
+const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1827,22 +1623,22 @@ const E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(632640) as *const [[F; 1]; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(526656) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(634240) as *const [F; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(528256) as *const [F; 200])
 };
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(635840) as *const [F; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(529856) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
-static E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(637440) as *const [F; 200])
+static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(531456) as *const [F; 200])
 };
-const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
+const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1853,18 +1649,18 @@ const E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     decay: (-0.04877057549928599f64),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(639040) as *const [[F; 1]; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(533056) as *const [[F; 1]; 100])
 };
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(639872) as *const [F; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(533888) as *const [F; 100])
 };
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
-static E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
-    &*(BLOB.0.as_ptr().add(640704) as *const [F; 100])
+static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = unsafe {
+    &*(BLOB.0.as_ptr().add(534720) as *const [F; 100])
 };
-const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
+const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runtime::lif::Lif<
     F,
 > = snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1874,21 +1670,241 @@ const E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
 };
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(535552) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(537152) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(538752) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
+static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(540352) as *const [F; 200])
+};
+const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(541952) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(545984) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (scale inputs into its neurons).
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(550016) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
+static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(554048) as *const [F; 500])
+};
+const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Initial weights of `reflexes.control[Right_Hand_Thumb_Flexion].adapt` (by pre neuron).
+static C210_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(558080) as *const [[F; 1]; 500])
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(562112) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(563712) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
+static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(565312) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
+static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(566912) as *const [F; 200])
+};
+const E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(568512) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(572544) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (scale inputs into its neurons).
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(576576) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
+static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(580608) as *const [F; 500])
+};
+const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Distal].adapt` (by pre neuron).
+static C226_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(584640) as *const [[F; 1]; 500])
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(588672) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(590272) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(591872) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
+static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(593472) as *const [F; 200])
+};
+const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(595072) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(599104) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (scale inputs into its neurons).
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(603136) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
+static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(607168) as *const [F; 500])
+};
+const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].adapt` (by pre neuron).
+static C242_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(611200) as *const [[F; 1]; 500])
+};
+/// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(615232) as *const [[F; 1]; 200])
+};
+/// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(616832) as *const [F; 200])
+};
+/// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
+static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(618432) as *const [F; 200])
+};
+/// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
+static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = unsafe {
+    &*(BLOB.0.as_ptr().add(620032) as *const [F; 200])
+};
+const E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
+static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(621632) as *const [[F; 1]; 500])
+};
+/// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
+static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(625664) as *const [F; 500])
+};
+/// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (scale inputs into its neurons).
+static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(629696) as *const [F; 500])
+};
+/// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
+static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0: &[F; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(633728) as *const [F; 500])
+};
+const E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtime::lif::Lif<
+    F,
+> = snnc_runtime::lif::Lif {
+    dt: 0.001f64,
+    tau_rc: 0.02f64,
+    tau_ref: 0.002f64,
+    min_voltage: 0.0f64,
+    spike: 1000.0f64,
+    decay: (-0.04877057549928599f64),
+};
+/// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt` (by pre neuron).
+static C258_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(637760) as *const [[F; 1]; 500])
+};
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(641536) as *const [[F; 1]; 200])
+    &*(BLOB.0.as_ptr().add(641792) as *const [[F; 1]; 200])
 };
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(643136) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(643392) as *const [F; 200])
 };
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(644736) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(644992) as *const [F; 200])
 };
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = unsafe {
-    &*(BLOB.0.as_ptr().add(646336) as *const [F; 200])
+    &*(BLOB.0.as_ptr().add(646592) as *const [F; 200])
 };
 const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1902,19 +1918,19 @@ const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(647936) as *const [[F; 1]; 500])
+    &*(BLOB.0.as_ptr().add(648192) as *const [[F; 1]; 500])
 };
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(651968) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(652224) as *const [F; 500])
 };
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (scale inputs into its neurons).
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(656000) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(656256) as *const [F; 500])
 };
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0: &[F; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(660032) as *const [F; 500])
+    &*(BLOB.0.as_ptr().add(660288) as *const [F; 500])
 };
 const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime::lif::Lif<
     F,
@@ -1927,8 +1943,8 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime:
     decay: (-0.04877057549928599f64),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].adapt` (by pre neuron).
-static C270_COLS: &[[F; 1]; 500] = unsafe {
-    &*(BLOB.0.as_ptr().add(664064) as *const [[F; 1]; 500])
+static C274_COLS: &[[F; 1]; 500] = unsafe {
+    &*(BLOB.0.as_ptr().add(664320) as *const [[F; 1]; 500])
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -2092,40 +2108,40 @@ pub struct Network {
         201,
         2,
     >,
-    /// `weighted` of reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Distal].motion -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3224 bytes)
-    c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
-    /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3224 bytes)
-    c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
-    /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3224 bytes)
-    c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
+    c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
-    /// `weighted` of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3224 bytes)
-    c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
+    c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
+    /// `weighted` of reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
+    c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [F; 1],
+    /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
+    c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [F; 1],
+    /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
+    c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [F; 1],
+    /// `weighted` of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
+    c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [F; 1],
     /// `weighted` of reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [F; 1],
+    c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [F; 1],
     /// inputs (`weighted`) of lowpass group 0 (304 bytes)
     lp0_u: [F; 38],
     /// states (outputs) of lowpass group 0 (304 bytes)
@@ -2138,10 +2154,10 @@ pub struct Network {
     lp2_u: [F; 4],
     /// states (outputs) of lowpass group 2 (32 bytes)
     lp2_x: [F; 4],
-    /// inputs (`weighted`) of lowpass group 3 (1896 bytes)
-    lp3_u: [F; 237],
-    /// states (outputs) of lowpass group 3 (1896 bytes)
-    lp3_x: [F; 237],
+    /// inputs (`weighted`) of lowpass group 3 (1928 bytes)
+    lp3_u: [F; 241],
+    /// states (outputs) of lowpass group 3 (1928 bytes)
+    lp3_x: [F; 241],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
@@ -2202,46 +2218,46 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].xi (16 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_xi_acc: [F; 2],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (24 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e29_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].xi (16 bytes)
-    e32_reflexes_control_right_hand_index_finger_distal_xi_acc: [F; 2],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (24 bytes)
-    e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (16 bytes)
-    e37_reflexes_control_right_hand_index_finger_proximal_xi_acc: [F; 2],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (24 bytes)
-    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 1],
-    /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
-    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (16 bytes)
-    e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [F; 2],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (24 bytes)
-    e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [F; 3],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [F; 1],
     /// fused weighted sums of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 1],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [F; 1],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Thumb_Flexion].xi (16 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_acc: [F; 2],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
+    e40_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Distal].xi (16 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_acc: [F; 2],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (16 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_acc: [F; 2],
+    /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
+    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [F; 1],
+    /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (16 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [F; 2],
     /// fused weighted sums of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [F; 1],
     /// fused weighted sums of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (16 bytes)
@@ -2464,230 +2480,230 @@ pub struct Network {
     n57_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].one (8 bytes)
     n57_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
-    n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
-    n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n61_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n61_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n62_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n62_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
-    n65_reflexes_control_right_hand_thumb_flexion_correction_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
-    n65_reflexes_control_right_hand_thumb_flexion_correction_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n64_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n64_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
-    n66_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
-    n66_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n67_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
+    n58_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n67_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
+    n58_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n68_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
+    n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n68_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
+    n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n69_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
+    n60_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n69_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
+    n60_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n70_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
+    n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n70_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
+    n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].one (0 bytes)
-    n71_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
+    n62_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].one (8 bytes)
-    n71_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n72_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n72_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n73_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n73_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
-    n74_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
-    n74_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n75_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n75_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n76_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n76_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n77_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n77_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
-    n79_reflexes_control_right_hand_index_finger_distal_correction_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
-    n79_reflexes_control_right_hand_index_finger_distal_correction_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n78_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n78_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
-    n80_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
-    n80_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    n62_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n81_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n81_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n82_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n82_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n83_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n83_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n84_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n84_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (0 bytes)
-    n85_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
+    n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (8 bytes)
-    n85_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n86_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n86_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n87_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n87_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
-    n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
-    n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n89_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n89_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n90_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n90_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
-    n93_reflexes_control_right_hand_index_finger_proximal_correction_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
-    n93_reflexes_control_right_hand_index_finger_proximal_correction_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n92_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n92_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
-    n94_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
-    n94_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n95_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
+    n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n95_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
+    n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n97_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
+    n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n97_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
+    n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (0 bytes)
-    n99_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (8 bytes)
-    n99_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
-    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
-    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
-    n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
-    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
-    n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n103_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n103_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n104_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n104_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
-    n107_reflexes_control_right_hand_middle_finger_proximal_correction_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
-    n107_reflexes_control_right_hand_middle_finger_proximal_correction_out: [F; 1],
-    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n106_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
-    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n106_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
-    /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
-    n108_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
-    /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
-    n108_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n109_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n109_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n110_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n110_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n111_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n111_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n112_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n112_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (0 bytes)
-    n113_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
+    n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (8 bytes)
-    n113_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
+    n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
+    n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
+    n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
+    n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
+    n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
+    n81_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
+    n81_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n82_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
+    n82_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
+    n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
+    n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
+    n85_reflexes_control_right_hand_thumb_flexion_correction_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
+    n85_reflexes_control_right_hand_thumb_flexion_correction_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
+    n84_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
+    n84_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
+    n86_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
+    n86_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n87_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
+    n87_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
+    n88_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
+    n88_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
+    n89_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
+    n89_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
+    n90_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
+    n90_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n91_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
+    n91_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
+    n92_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
+    n92_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
+    n94_reflexes_control_right_hand_index_finger_distal_correction_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
+    n94_reflexes_control_right_hand_index_finger_distal_correction_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
+    n93_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
+    n93_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
+    n95_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
+    n95_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
+    n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
+    n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
+    n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
+    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
+    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
+    n99_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
+    n99_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
+    n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
+    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
+    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
+    n103_reflexes_control_right_hand_index_finger_proximal_correction_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
+    n103_reflexes_control_right_hand_index_finger_proximal_correction_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
+    n102_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
+    n102_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
+    n104_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
+    n104_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
+    n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
+    n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
+    n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
+    /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
+    n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
+    /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
+    n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
+    n108_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
+    n108_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n109_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
+    n109_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
+    n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
+    n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
+    n112_reflexes_control_right_hand_middle_finger_proximal_correction_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
+    n112_reflexes_control_right_hand_middle_finger_proximal_correction_out: [F; 1],
+    /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
+    n111_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
+    /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
+    n111_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
+    /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
+    n113_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
+    /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
+    n113_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
     n114_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
@@ -2948,250 +2964,250 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
-    /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
-    e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
-    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].xi (8 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_xi_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_xi_out: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_xi_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2508 bytes)
-    e27_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes<500>,
-    /// learned weights of reflexes.control[Right_Hand_Thumb_Flexion].adapt (by pre neuron) (4000 bytes)
-    c162_wts: [[F; 1]; 500],
-    /// PES update of reflexes.control[Right_Hand_Thumb_Flexion].adapt for the next step (4000 bytes)
-    c162_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
-    e29_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e29_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e29_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e29_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
-    e29_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (8 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
-    e30_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
-    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
-    e31_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e31_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e31_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e31_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
-    e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
-        200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].xi (8 bytes)
-    e32_reflexes_control_right_hand_index_finger_distal_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e32_reflexes_control_right_hand_index_finger_distal_xi_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e32_reflexes_control_right_hand_index_finger_distal_xi_out: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e32_reflexes_control_right_hand_index_finger_distal_xi_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e32_reflexes_control_right_hand_index_finger_distal_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2508 bytes)
-    e32_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes<
-        500,
-    >,
-    /// learned weights of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (by pre neuron) (4000 bytes)
-    c189_wts: [[F; 1]; 500],
-    /// PES update of reflexes.control[Right_Hand_Index_Finger_Distal].adapt for the next step (4000 bytes)
-    c189_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (16 bytes)
-    e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e33_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
-    e34_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e34_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e34_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e34_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
-    e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (8 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
-    e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
-    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
-    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
-    e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
-        200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (8 bytes)
-    e37_reflexes_control_right_hand_index_finger_proximal_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e37_reflexes_control_right_hand_index_finger_proximal_xi_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e37_reflexes_control_right_hand_index_finger_proximal_xi_out: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e37_reflexes_control_right_hand_index_finger_proximal_xi_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e37_reflexes_control_right_hand_index_finger_proximal_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2508 bytes)
-    e37_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes<
-        500,
-    >,
-    /// learned weights of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
-    c216_wts: [[F; 1]; 500],
-    /// PES update of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt for the next step (4000 bytes)
-    c216_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (16 bytes)
-    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
-    e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
-    e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (8 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
-    e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
-    /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
-    /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
-    e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
-        200,
-    >,
-    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (8 bytes)
-    e42_reflexes_control_right_hand_middle_finger_proximal_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_proximal_xi_j: [F; 500],
-    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_proximal_xi_out: [F; 500],
-    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_proximal_xi_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e42_reflexes_control_right_hand_middle_finger_proximal_xi_r: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2508 bytes)
-    e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes<
-        500,
-    >,
-    /// learned weights of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
-    c243_wts: [[F; 1]; 500],
-    /// PES update of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt for the next step (4000 bytes)
-    c243_delta: [[F; 1]; 500],
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (16 bytes)
-    e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e43_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
-    e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
     /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
-    e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (8 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
-    e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
+    /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
+    /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].xi (8 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2508 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes<500>,
+    /// learned weights of reflexes.control[Right_Hand_Thumb_Flexion].adapt (by pre neuron) (4000 bytes)
+    c210_wts: [[F; 1]; 500],
+    /// PES update of reflexes.control[Right_Hand_Thumb_Flexion].adapt for the next step (4000 bytes)
+    c210_delta: [[F; 1]; 500],
+    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
+    e40_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e40_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e40_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e40_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
+    e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].xi (8 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2508 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// learned weights of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (by pre neuron) (4000 bytes)
+    c226_wts: [[F; 1]; 500],
+    /// PES update of reflexes.control[Right_Hand_Index_Finger_Distal].adapt for the next step (4000 bytes)
+    c226_delta: [[F; 1]; 500],
+    /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (8 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2508 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// learned weights of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
+    c242_wts: [[F; 1]; 500],
+    /// PES update of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt for the next step (4000 bytes)
+    c242_delta: [[F; 1]; 500],
+    /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
+    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
+    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
+    /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
+    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
+        200,
+    >,
+    /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (8 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_in: [F; 1],
+    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_j: [F; 500],
+    /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_out: [F; 500],
+    /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_v: [F; 500],
+    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_r: [F; 500],
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2508 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes<
+        500,
+    >,
+    /// learned weights of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
+    c258_wts: [[F; 1]; 500],
+    /// PES update of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt for the next step (4000 bytes)
+    c258_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
     /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
@@ -3219,29 +3235,29 @@ pub struct Network {
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (by pre neuron) (4000 bytes)
-    c270_wts: [[F; 1]; 500],
+    c274_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt for the next step (4000 bytes)
-    c270_delta: [[F; 1]; 500],
+    c274_delta: [[F; 1]; 500],
     /// PES error of reflexes.control[Right_Hand_Thumb_Flexion].adapt (8 bytes)
-    c162_err: [F; 1],
+    c210_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Thumb_Flexion].adapt (PES) (4000 bytes)
-    c162_acts: [F; 500],
+    c210_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (8 bytes)
-    c189_err: [F; 1],
+    c226_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (PES) (4000 bytes)
-    c189_acts: [F; 500],
+    c226_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (8 bytes)
-    c216_err: [F; 1],
+    c242_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (PES) (4000 bytes)
-    c216_acts: [F; 500],
+    c242_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (8 bytes)
-    c243_err: [F; 1],
+    c258_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (PES) (4000 bytes)
-    c243_acts: [F; 500],
+    c258_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (8 bytes)
-    c270_err: [F; 1],
+    c274_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (PES) (4000 bytes)
-    c270_acts: [F; 500],
+    c274_acts: [F; 500],
     /// value of probe `contact[Right_Hand_Thumb_Flexion]` this step (8 bytes)
     probe0_contact_right_hand_thumb_flexion: [F; 1],
     /// synapse of probe `contact[Right_Hand_Thumb_Flexion]` (8 bytes)
@@ -3304,23 +3320,23 @@ impl Network {
             params: Params::DEFAULT,
             steps: 0,
             c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: snnc_runtime::synapse::Delay::new(),
-            c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [0.0; 1],
-            c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [0.0; 1],
-            c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [0.0; 1],
-            c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [0.0; 1],
-            c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
-            c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [0.0; 1],
+            c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: snnc_runtime::synapse::Delay::new(),
+            c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [0.0; 1],
+            c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [0.0; 1],
+            c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [0.0; 1],
+            c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [0.0; 1],
+            c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [0.0; 1],
             lp0_u: [0.0; 38],
             lp0_x: [0.0; 38],
             lp1_u: [0.0; 4],
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 4],
             lp2_x: [0.0; 4],
-            lp3_u: [0.0; 237],
-            lp3_x: [0.0; 237],
+            lp3_u: [0.0; 241],
+            lp3_x: [0.0; 241],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
             lp5_u: [0.0; 5],
@@ -3351,26 +3367,26 @@ impl Network {
             e23_reflexes_contact_right_hand_thumb_flexion_motion_acc: [0.0; 3],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_acc: [0.0; 1],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_acc: [0.0; 1],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
-            e27_reflexes_control_right_hand_thumb_flexion_xi_acc: [0.0; 2],
-            e28_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
-            e29_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 1],
-            e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
-            e32_reflexes_control_right_hand_index_finger_distal_xi_acc: [0.0; 2],
-            e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
-            e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 1],
-            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
-            e37_reflexes_control_right_hand_index_finger_proximal_xi_acc: [0.0; 2],
-            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
-            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 1],
-            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
-            e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [0.0; 2],
-            e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
-            e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 1],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_acc: [0.0; 3],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_acc: [0.0; 1],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_acc: [0.0; 1],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc: [0.0; 3],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc: [0.0; 1],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc: [0.0; 1],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc: [0.0; 3],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc: [0.0; 1],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc: [0.0; 1],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc: [0.0; 3],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc: [0.0; 1],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc: [0.0; 1],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc: [0.0; 1],
+            e39_reflexes_control_right_hand_thumb_flexion_xi_acc: [0.0; 2],
+            e40_reflexes_gate_right_hand_index_finger_distal_inhib_acc: [0.0; 1],
+            e41_reflexes_control_right_hand_index_finger_distal_xi_acc: [0.0; 2],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc: [0.0; 1],
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_acc: [0.0; 2],
+            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc: [0.0; 1],
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc: [0.0; 2],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc: [0.0; 1],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_acc: [0.0; 2],
             n3_command_in: [0.0; 9],
@@ -3482,118 +3498,118 @@ impl Network {
             n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
             n57_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
             n57_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
-            n58_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n58_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n59_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
-            n59_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
-            n60_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
-            n60_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
-            n61_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
-            n61_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
-            n62_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n62_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n63_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
-            n63_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
-            n65_reflexes_control_right_hand_thumb_flexion_correction_in: [0.0; 1],
-            n65_reflexes_control_right_hand_thumb_flexion_correction_out: [0.0; 1],
-            n64_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
-            n64_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
-            n66_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
-            n66_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
-            n67_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
-            n67_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
-            n68_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n68_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n69_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
-            n69_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
-            n70_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n70_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n71_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
-            n71_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
-            n72_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n72_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n73_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
-            n73_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
-            n74_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
-            n74_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
-            n75_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
-            n75_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
-            n76_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n76_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n77_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
-            n77_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
-            n79_reflexes_control_right_hand_index_finger_distal_correction_in: [0.0; 1],
-            n79_reflexes_control_right_hand_index_finger_distal_correction_out: [0.0; 1],
-            n78_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
-            n78_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
-            n80_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
-            n80_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
-            n81_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
-            n81_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
-            n82_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n82_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n83_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
-            n83_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
-            n84_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n84_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n85_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
-            n85_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
-            n86_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n86_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n87_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
-            n87_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
-            n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
-            n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
-            n89_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
-            n89_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
-            n90_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n90_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
-            n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
-            n93_reflexes_control_right_hand_index_finger_proximal_correction_in: [0.0; 1],
-            n93_reflexes_control_right_hand_index_finger_proximal_correction_out: [0.0; 1],
-            n92_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
-            n92_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
-            n94_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
-            n94_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
-            n95_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
-            n95_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
-            n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n97_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
-            n97_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
-            n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n99_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
-            n99_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
-            n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
-            n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
-            n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
-            n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
-            n103_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
-            n103_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
-            n104_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n104_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
-            n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
-            n107_reflexes_control_right_hand_middle_finger_proximal_correction_in: [0.0; 1],
-            n107_reflexes_control_right_hand_middle_finger_proximal_correction_out: [0.0; 1],
-            n106_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
-            n106_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
-            n108_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
-            n108_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
-            n109_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
-            n109_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
-            n110_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n110_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n111_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
-            n111_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
-            n112_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n112_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n113_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
-            n113_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n58_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
+            n58_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
+            n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n60_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
+            n60_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
+            n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n62_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
+            n62_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
+            n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
+            n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
+            n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
+            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
+            n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
+            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
+            n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
+            n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
+            n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
+            n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
+            n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
+            n81_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
+            n81_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
+            n82_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n82_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
+            n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_correction_in: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_correction_out: [0.0; 1],
+            n84_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
+            n84_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
+            n86_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
+            n86_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
+            n87_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n87_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n88_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
+            n88_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
+            n89_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
+            n89_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
+            n90_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
+            n90_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
+            n91_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n91_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n92_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
+            n92_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
+            n94_reflexes_control_right_hand_index_finger_distal_correction_in: [0.0; 1],
+            n94_reflexes_control_right_hand_index_finger_distal_correction_out: [0.0; 1],
+            n93_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
+            n93_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
+            n95_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
+            n95_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
+            n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
+            n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
+            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
+            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_proximal_correction_in: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_proximal_correction_out: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
+            n104_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
+            n104_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
+            n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
+            n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
+            n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
+            n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
+            n108_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
+            n108_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
+            n109_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n109_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
+            n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
+            n112_reflexes_control_right_hand_middle_finger_proximal_correction_in: [0.0; 1],
+            n112_reflexes_control_right_hand_middle_finger_proximal_correction_out: [0.0; 1],
+            n111_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
+            n111_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
+            n113_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
+            n113_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
             n114_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
             n114_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
             n115_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
@@ -3724,110 +3740,110 @@ impl Network {
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
-            e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
-            e27_reflexes_control_right_hand_thumb_flexion_xi_in: [0.0; 1],
-            e27_reflexes_control_right_hand_thumb_flexion_xi_j: [0.0; 500],
-            e27_reflexes_control_right_hand_thumb_flexion_xi_out: [0.0; 500],
-            e27_reflexes_control_right_hand_thumb_flexion_xi_v: *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0,
-            e27_reflexes_control_right_hand_thumb_flexion_xi_r: [0.0; 500],
-            e27_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes::new(),
-            c162_wts: *C162_COLS,
-            c162_delta: [[0.0; 1]; 500],
-            e28_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
-            e28_reflexes_contact_right_hand_index_finger_distal_motion_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
-            e28_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
-            e28_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e29_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
-            e29_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
-            e29_reflexes_contact_right_hand_index_finger_distal_inter_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
-            e29_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
-            e29_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
-            e30_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
-            e31_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
-            e31_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
-            e31_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
-            e31_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
-            e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
-            e32_reflexes_control_right_hand_index_finger_distal_xi_in: [0.0; 1],
-            e32_reflexes_control_right_hand_index_finger_distal_xi_j: [0.0; 500],
-            e32_reflexes_control_right_hand_index_finger_distal_xi_out: [0.0; 500],
-            e32_reflexes_control_right_hand_index_finger_distal_xi_v: *E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0,
-            e32_reflexes_control_right_hand_index_finger_distal_xi_r: [0.0; 500],
-            e32_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
-            c189_wts: *C189_COLS,
-            c189_delta: [[0.0; 1]; 500],
-            e33_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
-            e33_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
-            e33_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
-            e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e34_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
-            e34_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
-            e34_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
-            e34_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
-            e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
-            e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
-            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
-            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
-            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
-            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
-            e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e37_reflexes_control_right_hand_index_finger_proximal_xi_in: [0.0; 1],
-            e37_reflexes_control_right_hand_index_finger_proximal_xi_j: [0.0; 500],
-            e37_reflexes_control_right_hand_index_finger_proximal_xi_out: [0.0; 500],
-            e37_reflexes_control_right_hand_index_finger_proximal_xi_v: *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0,
-            e37_reflexes_control_right_hand_index_finger_proximal_xi_r: [0.0; 500],
-            e37_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
-            c216_wts: *C216_COLS,
-            c216_delta: [[0.0; 1]; 500],
-            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
-            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
-            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
-            e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
-            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
-            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
-            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
-            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
-            e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
-            e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
-            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
-            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
-            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
-            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
-            e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
-            e42_reflexes_control_right_hand_middle_finger_proximal_xi_in: [0.0; 1],
-            e42_reflexes_control_right_hand_middle_finger_proximal_xi_j: [0.0; 500],
-            e42_reflexes_control_right_hand_middle_finger_proximal_xi_out: [0.0; 500],
-            e42_reflexes_control_right_hand_middle_finger_proximal_xi_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0,
-            e42_reflexes_control_right_hand_middle_finger_proximal_xi_r: [0.0; 500],
-            e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
-            c243_wts: *C243_COLS,
-            c243_delta: [[0.0; 1]; 500],
-            e43_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
-            e43_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
-            e43_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
-            e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
-            e44_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
-            e44_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
-            e44_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
-            e44_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
-            e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
-            e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_v: *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_v: *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
+            e39_reflexes_control_right_hand_thumb_flexion_xi_in: [0.0; 1],
+            e39_reflexes_control_right_hand_thumb_flexion_xi_j: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_xi_out: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_xi_v: *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0,
+            e39_reflexes_control_right_hand_thumb_flexion_xi_r: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes::new(),
+            c210_wts: *C210_COLS,
+            c210_delta: [[0.0; 1]; 500],
+            e40_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
+            e40_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
+            e40_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
+            e40_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
+            e41_reflexes_control_right_hand_index_finger_distal_xi_in: [0.0; 1],
+            e41_reflexes_control_right_hand_index_finger_distal_xi_j: [0.0; 500],
+            e41_reflexes_control_right_hand_index_finger_distal_xi_out: [0.0; 500],
+            e41_reflexes_control_right_hand_index_finger_distal_xi_v: *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0,
+            e41_reflexes_control_right_hand_index_finger_distal_xi_r: [0.0; 500],
+            e41_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
+            c226_wts: *C226_COLS,
+            c226_delta: [[0.0; 1]; 500],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_in: [0.0; 1],
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_j: [0.0; 500],
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_out: [0.0; 500],
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_v: *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0,
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_r: [0.0; 500],
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
+            c242_wts: *C242_COLS,
+            c242_delta: [[0.0; 1]; 500],
+            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
+            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
+            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
+            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_in: [0.0; 1],
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_j: [0.0; 500],
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_out: [0.0; 500],
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0,
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_r: [0.0; 500],
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
+            c258_wts: *C258_COLS,
+            c258_delta: [[0.0; 1]; 500],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
@@ -3839,18 +3855,18 @@ impl Network {
             e47_reflexes_control_right_hand_middle_finger_distal_xi_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0,
             e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [0.0; 500],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
-            c270_wts: *C270_COLS,
-            c270_delta: [[0.0; 1]; 500],
-            c162_err: [0.0; 1],
-            c162_acts: [0.0; 500],
-            c189_err: [0.0; 1],
-            c189_acts: [0.0; 500],
-            c216_err: [0.0; 1],
-            c216_acts: [0.0; 500],
-            c243_err: [0.0; 1],
-            c243_acts: [0.0; 500],
-            c270_err: [0.0; 1],
-            c270_acts: [0.0; 500],
+            c274_wts: *C274_COLS,
+            c274_delta: [[0.0; 1]; 500],
+            c210_err: [0.0; 1],
+            c210_acts: [0.0; 500],
+            c226_err: [0.0; 1],
+            c226_acts: [0.0; 500],
+            c242_err: [0.0; 1],
+            c242_acts: [0.0; 500],
+            c258_err: [0.0; 1],
+            c258_acts: [0.0; 500],
+            c274_err: [0.0; 1],
+            c274_acts: [0.0; 500],
             probe0_contact_right_hand_thumb_flexion: [0.0; 1],
             probe0_x: [0.0; 1],
             probe1_correction_y_right_hand_thumb_flexion: [0.0; 1],
@@ -3892,31 +3908,31 @@ impl Network {
         self
             .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w = [0.0; 1];
+            .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w = [0.0; 1];
+            .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
         self
-            .c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w = [0.0; 1];
+            .c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w = [0.0; 1];
         self
-            .c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w = [0.0; 1];
         self
-            .c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w = [0.0; 1];
+            .c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w = [0.0; 1];
         self
-            .c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = snnc_runtime::synapse::Delay::new();
+            .c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w = [0.0; 1];
         self
-            .c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w = [0.0; 1];
+            .c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w = [0.0; 1];
         self.lp0_u = [0.0; 38];
         self.lp0_x = [0.0; 38];
         self.lp1_u = [0.0; 4];
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 4];
         self.lp2_x = [0.0; 4];
-        self.lp3_u = [0.0; 237];
-        self.lp3_x = [0.0; 237];
+        self.lp3_u = [0.0; 241];
+        self.lp3_x = [0.0; 241];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
         self.lp5_u = [0.0; 5];
@@ -3947,26 +3963,26 @@ impl Network {
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc = [0.0; 3];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc = [0.0; 1];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc = [0.0; 1];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
-        self.e27_reflexes_control_right_hand_thumb_flexion_xi_acc = [0.0; 2];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
-        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 1];
-        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
-        self.e32_reflexes_control_right_hand_index_finger_distal_xi_acc = [0.0; 2];
-        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
-        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 1];
-        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
-        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_acc = [0.0; 2];
-        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
-        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 1];
-        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
-        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc = [0.0; 2];
-        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
-        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 1];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_acc = [0.0; 3];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_acc = [0.0; 1];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_acc = [0.0; 1];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc = [0.0; 3];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc = [0.0; 1];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc = [0.0; 1];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc = [0.0; 3];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc = [0.0; 1];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc = [0.0; 1];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc = [0.0; 3];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc = [0.0; 1];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc = [0.0; 1];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc = [0.0; 1];
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_acc = [0.0; 2];
+        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_acc = [0.0; 1];
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_acc = [0.0; 2];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc = [0.0; 1];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_acc = [0.0; 2];
+        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc = [0.0; 1];
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc = [0.0; 2];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc = [0.0; 1];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_acc = [0.0; 2];
         self.n3_command_in = [0.0; 9];
@@ -4078,118 +4094,118 @@ impl Network {
         self.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
         self.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
         self.n57_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
-        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        self.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
-        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        self.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
-        self.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        self.n61_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
-        self.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n62_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        self.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
-        self.n65_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
-        self.n65_reflexes_control_right_hand_thumb_flexion_correction_out = [0.0; 1];
-        self.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        self.n64_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
-        self.n66_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        self.n66_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
-        self.n67_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        self.n67_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n69_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        self.n69_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
-        self.n70_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n70_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n71_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        self.n71_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
-        self.n72_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n72_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n73_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        self.n73_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
-        self.n74_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        self.n74_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
-        self.n75_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        self.n75_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
-        self.n76_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n76_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        self.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
-        self.n79_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
-        self.n79_reflexes_control_right_hand_index_finger_distal_correction_out = [0.0; 1];
-        self.n78_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        self.n78_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
-        self.n80_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        self.n80_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
-        self.n81_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        self.n81_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
-        self.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n82_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n83_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        self.n83_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
-        self.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n85_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        self.n85_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
-        self.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        self.n87_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
-        self.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        self.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
-        self.n89_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        self.n89_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
-        self.n90_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n90_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        self.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
-        self.n93_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
-        self.n93_reflexes_control_right_hand_index_finger_proximal_correction_out = [0.0; 1];
-        self.n92_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        self.n92_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
-        self.n94_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        self.n94_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
-        self.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        self.n95_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
-        self.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        self.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
-        self.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n99_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        self.n99_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
-        self.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        self.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
-        self.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        self.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
-        self.n103_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        self.n103_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
-        self.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n104_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        self.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
-        self.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
-        self.n107_reflexes_control_right_hand_middle_finger_proximal_correction_out = [0.0; 1];
-        self.n106_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        self.n106_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
-        self.n108_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        self.n108_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
-        self.n109_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        self.n109_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
-        self.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n110_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n111_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        self.n111_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
-        self.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n113_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        self.n113_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
+        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
+        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
+        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
+        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
+        self.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        self.n81_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
+        self.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n82_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_correction_out = [0.0; 1];
+        self.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        self.n84_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
+        self.n86_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        self.n86_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
+        self.n87_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n87_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n88_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        self.n88_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
+        self.n89_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        self.n89_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
+        self.n90_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        self.n90_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
+        self.n91_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n91_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n92_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        self.n92_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
+        self.n94_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
+        self.n94_reflexes_control_right_hand_index_finger_distal_correction_out = [0.0; 1];
+        self.n93_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        self.n93_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
+        self.n95_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        self.n95_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
+        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
+        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_proximal_correction_out = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
+        self.n104_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        self.n104_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
+        self.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        self.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
+        self.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        self.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
+        self.n108_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        self.n108_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
+        self.n109_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n109_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        self.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
+        self.n112_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
+        self.n112_reflexes_control_right_hand_middle_finger_proximal_correction_out = [0.0; 1];
+        self.n111_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        self.n111_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
+        self.n113_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        self.n113_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
         self.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         self.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
         self.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
@@ -4320,110 +4336,110 @@ impl Network {
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
-        self.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
-        self.e27_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
-        self.e27_reflexes_control_right_hand_thumb_flexion_xi_j = [0.0; 500];
-        self.e27_reflexes_control_right_hand_thumb_flexion_xi_out = [0.0; 500];
-        self.e27_reflexes_control_right_hand_thumb_flexion_xi_v = *E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0;
-        self.e27_reflexes_control_right_hand_thumb_flexion_xi_r = [0.0; 500];
-        self.e27_reflexes_control_right_hand_thumb_flexion_xi_spk = snnc_runtime::Spikes::new();
-        self.c162_wts = *C162_COLS;
-        self.c162_delta = [[0.0; 1]; 500];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
-        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
-        self.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
-        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
-        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
-        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
-        self.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
-        self.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
-        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
-        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
-        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
-        self.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e32_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
-        self.e32_reflexes_control_right_hand_index_finger_distal_xi_j = [0.0; 500];
-        self.e32_reflexes_control_right_hand_index_finger_distal_xi_out = [0.0; 500];
-        self.e32_reflexes_control_right_hand_index_finger_distal_xi_v = *E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0;
-        self.e32_reflexes_control_right_hand_index_finger_distal_xi_r = [0.0; 500];
-        self.e32_reflexes_control_right_hand_index_finger_distal_xi_spk = snnc_runtime::Spikes::new();
-        self.c189_wts = *C189_COLS;
-        self.c189_delta = [[0.0; 1]; 500];
-        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
-        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
-        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
-        self.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
-        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
-        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
-        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
-        self.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
-        self.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
-        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
-        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
-        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
-        self.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
-        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_j = [0.0; 500];
-        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_out = [0.0; 500];
-        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_v = *E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0;
-        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_r = [0.0; 500];
-        self.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
-        self.c216_wts = *C216_COLS;
-        self.c216_delta = [[0.0; 1]; 500];
-        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
-        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
-        self.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
-        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
-        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
-        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
-        self.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
-        self.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
-        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
-        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
-        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
-        self.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
-        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
-        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j = [0.0; 500];
-        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_out = [0.0; 500];
-        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0;
-        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_r = [0.0; 500];
-        self.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
-        self.c243_wts = *C243_COLS;
-        self.c243_delta = [[0.0; 1]; 500];
-        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
-        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
-        self.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
-        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
-        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
-        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
-        self.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
-        self.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_v = *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_v = *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_j = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_out = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_v = *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0;
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_r = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_spk = snnc_runtime::Spikes::new();
+        self.c210_wts = *C210_COLS;
+        self.c210_delta = [[0.0; 1]; 500];
+        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
+        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
+        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_j = [0.0; 500];
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_out = [0.0; 500];
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_v = *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0;
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_r = [0.0; 500];
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_spk = snnc_runtime::Spikes::new();
+        self.c226_wts = *C226_COLS;
+        self.c226_delta = [[0.0; 1]; 500];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_j = [0.0; 500];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_out = [0.0; 500];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_v = *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0;
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_r = [0.0; 500];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
+        self.c242_wts = *C242_COLS;
+        self.c242_delta = [[0.0; 1]; 500];
+        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
+        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
+        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j = [0.0; 500];
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_out = [0.0; 500];
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0;
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_r = [0.0; 500];
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
+        self.c258_wts = *C258_COLS;
+        self.c258_delta = [[0.0; 1]; 500];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
@@ -4435,18 +4451,18 @@ impl Network {
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0;
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_r = [0.0; 500];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk = snnc_runtime::Spikes::new();
-        self.c270_wts = *C270_COLS;
-        self.c270_delta = [[0.0; 1]; 500];
-        self.c162_err = [0.0; 1];
-        self.c162_acts = [0.0; 500];
-        self.c189_err = [0.0; 1];
-        self.c189_acts = [0.0; 500];
-        self.c216_err = [0.0; 1];
-        self.c216_acts = [0.0; 500];
-        self.c243_err = [0.0; 1];
-        self.c243_acts = [0.0; 500];
-        self.c270_err = [0.0; 1];
-        self.c270_acts = [0.0; 500];
+        self.c274_wts = *C274_COLS;
+        self.c274_delta = [[0.0; 1]; 500];
+        self.c210_err = [0.0; 1];
+        self.c210_acts = [0.0; 500];
+        self.c226_err = [0.0; 1];
+        self.c226_acts = [0.0; 500];
+        self.c242_err = [0.0; 1];
+        self.c242_acts = [0.0; 500];
+        self.c258_err = [0.0; 1];
+        self.c258_acts = [0.0; 500];
+        self.c274_err = [0.0; 1];
+        self.c274_acts = [0.0; 500];
         self.probe0_contact_right_hand_thumb_flexion = [0.0; 1];
         self.probe0_x = [0.0; 1];
         self.probe1_correction_y_right_hand_thumb_flexion = [0.0; 1];
@@ -4610,23 +4626,23 @@ fn step_body(net: &mut Network) {
     }
     net.steps += 1;
     let t = net.steps as f64 * DT;
-    for (w, d) in net.c162_wts.iter_mut().flatten().zip(net.c162_delta.iter().flatten())
+    for (w, d) in net.c210_wts.iter_mut().flatten().zip(net.c210_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c189_wts.iter_mut().flatten().zip(net.c189_delta.iter().flatten())
+    for (w, d) in net.c226_wts.iter_mut().flatten().zip(net.c226_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c216_wts.iter_mut().flatten().zip(net.c216_delta.iter().flatten())
+    for (w, d) in net.c242_wts.iter_mut().flatten().zip(net.c242_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c243_wts.iter_mut().flatten().zip(net.c243_delta.iter().flatten())
+    for (w, d) in net.c258_wts.iter_mut().flatten().zip(net.c258_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c270_wts.iter_mut().flatten().zip(net.c270_delta.iter().flatten())
+    for (w, d) in net.c274_wts.iter_mut().flatten().zip(net.c274_delta.iter().flatten())
     {
         *w += *d;
     }
@@ -4678,33 +4694,33 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.position[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[142 + r] = acc[r];
+                net.lp3_u[129 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[168 + r] = acc[r];
+                net.lp3_u[142 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[194 + r] = acc[r];
+                net.lp3_u[155 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[220 + r] = acc[r];
+                net.lp3_u[168 + r] = acc[r];
             }
         }
     }
@@ -4719,75 +4735,75 @@ fn step_body(net: &mut Network) {
             }
         }
         {
-            let pre: [F; 1] = [net.inputs.effort[0]];
+            let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C163_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[131 + r] = acc[r];
+                net.lp3_u[130 + r] = acc[r];
             }
         }
         {
-            let pre: [F; 1] = [net.inputs.effort[2]];
+            let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[143 + r] = acc[r];
             }
         }
         {
-            let pre: [F; 1] = [net.inputs.effort[2]];
+            let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[157 + r] = acc[r];
+                net.lp3_u[156 + r] = acc[r];
             }
         }
         {
-            let pre: [F; 1] = [net.inputs.effort[3]];
+            let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[169 + r] = acc[r];
             }
         }
         {
-            let pre: [F; 1] = [net.inputs.effort[3]];
+            let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[183 + r] = acc[r];
             }
         }
         {
-            let pre: [F; 1] = [net.inputs.effort[5]];
+            let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[195 + r] = acc[r];
+                net.lp3_u[197 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = [net.inputs.effort[3]];
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[211 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[209 + r] = acc[r];
+                net.lp3_u[225 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[221 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = [net.inputs.effort[4]];
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[235 + r] = acc[r];
+                net.lp3_u[239 + r] = acc[r];
             }
         }
     }
@@ -5565,10 +5581,10 @@ fn step_body(net: &mut Network) {
     {
         net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[145 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[132 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[171 + r];
+            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[145 + r];
         }
         net.n39_primitives_finger_index_inhibit_out = net
             .n39_primitives_finger_index_inhibit_in;
@@ -5633,10 +5649,10 @@ fn step_body(net: &mut Network) {
     {
         net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[197 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[158 + r];
         }
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[223 + r];
+            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[171 + r];
         }
         net.n42_primitives_finger_middle_inhibit_out = net
             .n42_primitives_finger_middle_inhibit_in;
@@ -5940,9 +5956,9 @@ fn step_body(net: &mut Network) {
                 net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[123 + r] = acc[r];
+                net.lp3_u[175 + r] = acc[r];
             }
         }
     }
@@ -5966,227 +5982,41 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
-    {
-        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n58_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[123 + r];
-        }
-        net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out = net
-            .n58_reflexes_gate_right_hand_thumb_flexion_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n58_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C155_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[121 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
-    {
-        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n59_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[122 + r];
-        }
-        net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out = net
-            .n59_reflexes_gate_right_hand_thumb_flexion_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n59_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C167_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[132 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
-    {
-        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
-        ));
-        net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n60_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[120 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
-    {
-        net.n61_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n61_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[130 + r];
-        }
-        net.n61_reflexes_control_right_hand_thumb_flexion_target_out = net
-            .n61_reflexes_control_right_hand_thumb_flexion_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_control_right_hand_thumb_flexion_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[125 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
-    {
-        net.n62_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n62_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[131 + r];
-        }
-        net.n62_reflexes_control_right_hand_thumb_flexion_effort_out = net
-            .n62_reflexes_control_right_hand_thumb_flexion_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n62_reflexes_control_right_hand_thumb_flexion_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[124 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
-    {
-        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[132 + r];
-        }
-        net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
-            .n63_reflexes_control_right_hand_thumb_flexion_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[126 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].correction (node)
-    {
-        net.n65_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
-        for r in 0..1 {
-            net.n65_reflexes_control_right_hand_thumb_flexion_correction_in[r]
-                += net.lp3_x[128 + r];
-        }
-        net.n65_reflexes_control_right_hand_thumb_flexion_correction_out = net
-            .n65_reflexes_control_right_hand_thumb_flexion_correction_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n65_reflexes_control_right_hand_thumb_flexion_correction_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net
-                    .c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
-    {
-        net.n64_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[127 + r];
-        }
-        for r in 0..1 {
-            net.n64_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net
-                    .c164_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
-        }
-        net.n64_reflexes_control_right_hand_thumb_flexion_y_out = net
-            .n64_reflexes_control_right_hand_thumb_flexion_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[9 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Thumb_Flexion] (node)
-    {
-        net.n66_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n66_reflexes_target_right_hand_thumb_flexion_in[i],
-        ));
-        net.n66_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_thumb_flexion,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_target_right_hand_thumb_flexion_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[130 + r] = acc[r];
-            }
-        }
-    }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
     {
-        net.n67_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        net.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n67_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[142 + r];
+            net.n58_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                += net.lp3_x[129 + r];
         }
-        net.n67_reflexes_contact_right_hand_index_finger_distal_position_out = net
-            .n67_reflexes_contact_right_hand_index_finger_distal_position_in;
+        net.n58_reflexes_contact_right_hand_index_finger_distal_position_out = net
+            .n58_reflexes_contact_right_hand_index_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n67_reflexes_contact_right_hand_index_finger_distal_position_out[r]
+                net.n58_reflexes_contact_right_hand_index_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[133 + r] = acc[r];
+                net.lp3_u[120 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n68_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n68_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[143 + r];
+            net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[130 + r];
         }
-        net.n68_reflexes_contact_right_hand_index_finger_distal_effort_out = net
-            .n68_reflexes_contact_right_hand_index_finger_distal_effort_in;
+        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = net
+            .n59_reflexes_contact_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n68_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
+                net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[1 + r] = acc[r];
             }
@@ -6194,295 +6024,119 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
     {
-        net.n69_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        net.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n69_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[144 + r];
+            net.n60_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                += net.lp3_x[131 + r];
         }
-        net.n69_reflexes_contact_right_hand_index_finger_distal_release_out = net
-            .n69_reflexes_contact_right_hand_index_finger_distal_release_in;
+        net.n60_reflexes_contact_right_hand_index_finger_distal_release_out = net
+            .n60_reflexes_contact_right_hand_index_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n69_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+                net.n60_reflexes_contact_right_hand_index_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[140 + r] = acc[r];
+                net.lp3_u[127 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
     {
-        net.n70_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n70_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[141 + r];
+            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[128 + r];
         }
-        net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out = net
-            .n70_reflexes_contact_right_hand_index_finger_distal_contact_in;
+        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = net
+            .n61_reflexes_contact_right_hand_index_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[145 + r] = acc[r];
+                net.lp3_u[132 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[149 + r] = acc[r];
+                net.lp3_u[188 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[202 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
     {
-        net.n71_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        net.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n71_reflexes_contact_right_hand_index_finger_distal_one_in[i],
+            net.n62_reflexes_contact_right_hand_index_finger_distal_one_in[i],
         ));
-        net.n71_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+                net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[137 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
-    {
-        net.n72_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n72_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[149 + r];
-        }
-        net.n72_reflexes_gate_right_hand_index_finger_distal_contact_out = net
-            .n72_reflexes_gate_right_hand_index_finger_distal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n72_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[147 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
-    {
-        net.n73_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n73_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[148 + r];
-        }
-        net.n73_reflexes_gate_right_hand_index_finger_distal_gate_out = net
-            .n73_reflexes_gate_right_hand_index_finger_distal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n73_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[158 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
-    {
-        net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
-        ));
-        net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n74_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[146 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
-    {
-        net.n75_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n75_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[156 + r];
-        }
-        net.n75_reflexes_control_right_hand_index_finger_distal_target_out = net
-            .n75_reflexes_control_right_hand_index_finger_distal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_control_right_hand_index_finger_distal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[151 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
-    {
-        net.n76_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n76_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[157 + r];
-        }
-        net.n76_reflexes_control_right_hand_index_finger_distal_effort_out = net
-            .n76_reflexes_control_right_hand_index_finger_distal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_control_right_hand_index_finger_distal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[150 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
-    {
-        net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[158 + r];
-        }
-        net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
-            .n77_reflexes_control_right_hand_index_finger_distal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n77_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[152 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].correction (node)
-    {
-        net.n79_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
-        for r in 0..1 {
-            net.n79_reflexes_control_right_hand_index_finger_distal_correction_in[r]
-                += net.lp3_x[154 + r];
-        }
-        net.n79_reflexes_control_right_hand_index_finger_distal_correction_out = net
-            .n79_reflexes_control_right_hand_index_finger_distal_correction_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n79_reflexes_control_right_hand_index_finger_distal_correction_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C191_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net
-                    .c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
-    {
-        net.n78_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n78_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[153 + r];
-        }
-        for r in 0..1 {
-            net.n78_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net
-                    .c191_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
-        }
-        net.n78_reflexes_control_right_hand_index_finger_distal_y_out = net
-            .n78_reflexes_control_right_hand_index_finger_distal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n78_reflexes_control_right_hand_index_finger_distal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[10 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
-    {
-        net.n80_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n80_reflexes_target_right_hand_index_finger_distal_in[i],
-        ));
-        net.n80_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_index_finger_distal,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n80_reflexes_target_right_hand_index_finger_distal_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[156 + r] = acc[r];
+                net.lp3_u[124 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
     {
-        net.n81_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n81_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[168 + r];
+            net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                += net.lp3_x[142 + r];
         }
-        net.n81_reflexes_contact_right_hand_index_finger_proximal_position_out = net
-            .n81_reflexes_contact_right_hand_index_finger_proximal_position_in;
+        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = net
+            .n63_reflexes_contact_right_hand_index_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n81_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+                net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[159 + r] = acc[r];
+                net.lp3_u[133 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
     {
-        net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[169 + r];
+            net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[143 + r];
         }
-        net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
-            .n82_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
+            .n64_reflexes_contact_right_hand_index_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+                net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[2 + r] = acc[r];
             }
@@ -6490,297 +6144,120 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
     {
-        net.n83_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n83_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[170 + r];
+            net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                += net.lp3_x[144 + r];
         }
-        net.n83_reflexes_contact_right_hand_index_finger_proximal_release_out = net
-            .n83_reflexes_contact_right_hand_index_finger_proximal_release_in;
+        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = net
+            .n65_reflexes_contact_right_hand_index_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+                net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[166 + r] = acc[r];
+                net.lp3_u[140 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
     {
-        net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[167 + r];
+            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[141 + r];
         }
-        net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
-            .n84_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
+            .n66_reflexes_contact_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[171 + r] = acc[r];
+                net.lp3_u[145 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[175 + r] = acc[r];
+                net.lp3_u[189 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[203 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
     {
-        net.n85_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n85_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
+            net.n67_reflexes_contact_right_hand_index_finger_proximal_one_in[i],
         ));
-        net.n85_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n85_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
+                net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[163 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
-    {
-        net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[175 + r];
-        }
-        net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
-            .n86_reflexes_gate_right_hand_index_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n86_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[173 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
-    {
-        net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[174 + r];
-        }
-        net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
-            .n87_reflexes_gate_right_hand_index_finger_proximal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n87_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[184 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
-    {
-        net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
-        ));
-        net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n88_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[172 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
-    {
-        net.n89_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n89_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[182 + r];
-        }
-        net.n89_reflexes_control_right_hand_index_finger_proximal_target_out = net
-            .n89_reflexes_control_right_hand_index_finger_proximal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n89_reflexes_control_right_hand_index_finger_proximal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[177 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
-    {
-        net.n90_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n90_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[183 + r];
-        }
-        net.n90_reflexes_control_right_hand_index_finger_proximal_effort_out = net
-            .n90_reflexes_control_right_hand_index_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n90_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[176 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
-    {
-        net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[184 + r];
-        }
-        net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
-            .n91_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n91_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[178 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].correction (node)
-    {
-        net.n93_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
-        for r in 0..1 {
-            net.n93_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
-                += net.lp3_x[180 + r];
-        }
-        net.n93_reflexes_control_right_hand_index_finger_proximal_correction_out = net
-            .n93_reflexes_control_right_hand_index_finger_proximal_correction_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n93_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net
-                    .c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
-    {
-        net.n92_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n92_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[179 + r];
-        }
-        for r in 0..1 {
-            net.n92_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net
-                    .c218_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
-        }
-        net.n92_reflexes_control_right_hand_index_finger_proximal_y_out = net
-            .n92_reflexes_control_right_hand_index_finger_proximal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n92_reflexes_control_right_hand_index_finger_proximal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[11 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
-    {
-        net.n94_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n94_reflexes_target_right_hand_index_finger_proximal_in[i],
-        ));
-        net.n94_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_index_finger_proximal,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_target_right_hand_index_finger_proximal_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[182 + r] = acc[r];
+                net.lp3_u[137 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
     {
-        net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[194 + r];
+            net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                += net.lp3_x[155 + r];
         }
-        net.n95_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
-            .n95_reflexes_contact_right_hand_middle_finger_proximal_position_in;
+        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
+            .n68_reflexes_contact_right_hand_middle_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n95_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
+                    .n68_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[185 + r] = acc[r];
+                net.lp3_u[146 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[195 + r];
+            net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[156 + r];
         }
-        net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
-            .n96_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
+        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
+            .n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n96_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
+                net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[3 + r] = acc[r];
             }
@@ -6788,297 +6265,119 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
     {
-        net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[196 + r];
+            net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                += net.lp3_x[157 + r];
         }
-        net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
-            .n97_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
+            .n70_reflexes_contact_right_hand_middle_finger_proximal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+                net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[192 + r] = acc[r];
+                net.lp3_u[153 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
     {
-        net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[193 + r];
+            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[154 + r];
         }
-        net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
-            .n98_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
+            .n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[197 + r] = acc[r];
+                net.lp3_u[158 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[201 + r] = acc[r];
+                net.lp3_u[216 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[230 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
     {
-        net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
+            net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in[i],
         ));
-        net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n99_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
+                net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C226_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[189 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
-    {
-        net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[201 + r];
-        }
-        net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
-            .n100_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n100_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[199 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
-    {
-        net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[200 + r];
-        }
-        net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
-            .n101_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n101_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[210 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
-    {
-        net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
-        ));
-        net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n102_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[198 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
-    {
-        net.n103_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n103_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[208 + r];
-        }
-        net.n103_reflexes_control_right_hand_middle_finger_proximal_target_out = net
-            .n103_reflexes_control_right_hand_middle_finger_proximal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n103_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[203 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
-    {
-        net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[209 + r];
-        }
-        net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
-            .n104_reflexes_control_right_hand_middle_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n104_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[202 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
-    {
-        net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[210 + r];
-        }
-        net.n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
-            .n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n105_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C241_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[204 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (node)
-    {
-        net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
-        for r in 0..1 {
-            net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
-                += net.lp3_x[206 + r];
-        }
-        net.n107_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
-            .n107_reflexes_control_right_hand_middle_finger_proximal_correction_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n107_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net
-                    .c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
-    {
-        net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[205 + r];
-        }
-        for r in 0..1 {
-            net.n106_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net
-                    .c245_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
-        }
-        net.n106_reflexes_control_right_hand_middle_finger_proximal_y_out = net
-            .n106_reflexes_control_right_hand_middle_finger_proximal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n106_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[12 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
-    {
-        net.n108_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n108_reflexes_target_right_hand_middle_finger_proximal_in[i],
-        ));
-        net.n108_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_middle_finger_proximal,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n108_reflexes_target_right_hand_middle_finger_proximal_out[r]
-            });
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[208 + r] = acc[r];
+                net.lp3_u[150 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
     {
-        net.n109_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n109_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[220 + r];
+            net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                += net.lp3_x[168 + r];
         }
-        net.n109_reflexes_contact_right_hand_middle_finger_distal_position_out = net
-            .n109_reflexes_contact_right_hand_middle_finger_distal_position_in;
+        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = net
+            .n73_reflexes_contact_right_hand_middle_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n109_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+                net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
             });
             let mut acc = [0.0; 2];
-            snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[211 + r] = acc[r];
+                net.lp3_u[159 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[221 + r];
+            net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[169 + r];
         }
-        net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
-            .n110_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
+            .n74_reflexes_contact_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n110_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+                net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp5_u[4 + r] = acc[r];
             }
@@ -7086,71 +6385,840 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
     {
-        net.n111_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n111_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[222 + r];
+            net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                += net.lp3_x[170 + r];
         }
-        net.n111_reflexes_contact_right_hand_middle_finger_distal_release_out = net
-            .n111_reflexes_contact_right_hand_middle_finger_distal_release_in;
+        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = net
+            .n75_reflexes_contact_right_hand_middle_finger_distal_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+                net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[218 + r] = acc[r];
+                net.lp3_u[166 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[219 + r];
+            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[167 + r];
         }
-        net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
-            .n112_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
+            .n76_reflexes_contact_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[223 + r] = acc[r];
+                net.lp3_u[171 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[227 + r] = acc[r];
+                net.lp3_u[217 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C269_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[231 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
     {
-        net.n113_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
         let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
-            net.n113_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
+            net.n77_reflexes_contact_right_hand_middle_finger_distal_one_in[i],
         ));
-        net.n113_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n113_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+                net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[215 + r] = acc[r];
+                net.lp3_u[163 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+    {
+        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[175 + r];
+        }
+        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = net
+            .n78_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[173 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
+    {
+        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                += net.lp3_x[174 + r];
+        }
+        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = net
+            .n79_reflexes_gate_right_hand_thumb_flexion_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[184 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
+    {
+        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in[i],
+        ));
+        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[172 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
+    {
+        net.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n81_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                += net.lp3_x[182 + r];
+        }
+        net.n81_reflexes_control_right_hand_thumb_flexion_target_out = net
+            .n81_reflexes_control_right_hand_thumb_flexion_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n81_reflexes_control_right_hand_thumb_flexion_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[177 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
+    {
+        net.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n82_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[183 + r];
+        }
+        net.n82_reflexes_control_right_hand_thumb_flexion_effort_out = net
+            .n82_reflexes_control_right_hand_thumb_flexion_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n82_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[176 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
+    {
+        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                += net.lp3_x[184 + r];
+        }
+        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
+            .n83_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[178 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].correction (node)
+    {
+        net.n85_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n85_reflexes_control_right_hand_thumb_flexion_correction_in[r]
+                += net.lp3_x[180 + r];
+        }
+        net.n85_reflexes_control_right_hand_thumb_flexion_correction_out = net
+            .n85_reflexes_control_right_hand_thumb_flexion_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n85_reflexes_control_right_hand_thumb_flexion_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
+    {
+        net.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n84_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net.lp3_x[179 + r];
+        }
+        for r in 0..1 {
+            net.n84_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net
+                    .c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
+        }
+        net.n84_reflexes_control_right_hand_thumb_flexion_y_out = net
+            .n84_reflexes_control_right_hand_thumb_flexion_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[9 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Thumb_Flexion] (node)
+    {
+        net.n86_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n86_reflexes_target_right_hand_thumb_flexion_in[i],
+        ));
+        net.n86_reflexes_target_right_hand_thumb_flexion_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_thumb_flexion,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n86_reflexes_target_right_hand_thumb_flexion_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[182 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
+    {
+        net.n87_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n87_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[188 + r];
+        }
+        for r in 0..1 {
+            net.n87_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[189 + r];
+        }
+        net.n87_reflexes_gate_right_hand_index_finger_distal_contact_out = net
+            .n87_reflexes_gate_right_hand_index_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n87_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[186 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
+    {
+        net.n88_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n88_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                += net.lp3_x[187 + r];
+        }
+        net.n88_reflexes_gate_right_hand_index_finger_distal_gate_out = net
+            .n88_reflexes_gate_right_hand_index_finger_distal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n88_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[198 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
+    {
+        net.n89_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n89_reflexes_gate_right_hand_index_finger_distal_tonic_in[i],
+        ));
+        net.n89_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n89_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[185 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
+    {
+        net.n90_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n90_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                += net.lp3_x[196 + r];
+        }
+        net.n90_reflexes_control_right_hand_index_finger_distal_target_out = net
+            .n90_reflexes_control_right_hand_index_finger_distal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n90_reflexes_control_right_hand_index_finger_distal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[191 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
+    {
+        net.n91_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n91_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[197 + r];
+        }
+        net.n91_reflexes_control_right_hand_index_finger_distal_effort_out = net
+            .n91_reflexes_control_right_hand_index_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n91_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[190 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
+    {
+        net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                += net.lp3_x[198 + r];
+        }
+        net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
+            .n92_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C224_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[192 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].correction (node)
+    {
+        net.n94_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n94_reflexes_control_right_hand_index_finger_distal_correction_in[r]
+                += net.lp3_x[194 + r];
+        }
+        net.n94_reflexes_control_right_hand_index_finger_distal_correction_out = net
+            .n94_reflexes_control_right_hand_index_finger_distal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n94_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
+    {
+        net.n93_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n93_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net.lp3_x[193 + r];
+        }
+        for r in 0..1 {
+            net.n93_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net
+                    .c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
+        }
+        net.n93_reflexes_control_right_hand_index_finger_distal_y_out = net
+            .n93_reflexes_control_right_hand_index_finger_distal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n93_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[10 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
+    {
+        net.n95_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n95_reflexes_target_right_hand_index_finger_distal_in[i],
+        ));
+        net.n95_reflexes_target_right_hand_index_finger_distal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_distal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n95_reflexes_target_right_hand_index_finger_distal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[196 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
+    {
+        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[202 + r];
+        }
+        for r in 0..1 {
+            net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[203 + r];
+        }
+        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
+            .n96_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[200 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
+    {
+        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                += net.lp3_x[201 + r];
+        }
+        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
+            .n97_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[212 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
+    {
+        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in[i],
+        ));
+        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[199 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
+    {
+        net.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n99_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                += net.lp3_x[210 + r];
+        }
+        net.n99_reflexes_control_right_hand_index_finger_proximal_target_out = net
+            .n99_reflexes_control_right_hand_index_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n99_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[205 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
+    {
+        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[211 + r];
+        }
+        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = net
+            .n100_reflexes_control_right_hand_index_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[204 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
+    {
+        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                += net.lp3_x[212 + r];
+        }
+        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
+            .n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[206 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].correction (node)
+    {
+        net.n103_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n103_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
+                += net.lp3_x[208 + r];
+        }
+        net.n103_reflexes_control_right_hand_index_finger_proximal_correction_out = net
+            .n103_reflexes_control_right_hand_index_finger_proximal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n103_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
+    {
+        net.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n102_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net.lp3_x[207 + r];
+        }
+        for r in 0..1 {
+            net.n102_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net
+                    .c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
+        }
+        net.n102_reflexes_control_right_hand_index_finger_proximal_y_out = net
+            .n102_reflexes_control_right_hand_index_finger_proximal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[11 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
+    {
+        net.n104_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n104_reflexes_target_right_hand_index_finger_proximal_in[i],
+        ));
+        net.n104_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_proximal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n104_reflexes_target_right_hand_index_finger_proximal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[210 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
+    {
+        net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[216 + r];
+        }
+        for r in 0..1 {
+            net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[217 + r];
+        }
+        net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
+            .n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[214 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
+    {
+        net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                += net.lp3_x[215 + r];
+        }
+        net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
+            .n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[226 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
+    {
+        net.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in[i],
+        ));
+        net.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[213 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
+    {
+        net.n108_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n108_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                += net.lp3_x[224 + r];
+        }
+        net.n108_reflexes_control_right_hand_middle_finger_proximal_target_out = net
+            .n108_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n108_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[219 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
+    {
+        net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[225 + r];
+        }
+        net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
+            .n109_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[218 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
+    {
+        net.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                += net.lp3_x[226 + r];
+        }
+        net.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
+            .n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[220 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (node)
+    {
+        net.n112_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n112_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
+                += net.lp3_x[222 + r];
+        }
+        net.n112_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
+            .n112_reflexes_control_right_hand_middle_finger_proximal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n112_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
+    {
+        net.n111_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n111_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net.lp3_x[221 + r];
+        }
+        for r in 0..1 {
+            net.n111_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net
+                    .c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
+        }
+        net.n111_reflexes_control_right_hand_middle_finger_proximal_y_out = net
+            .n111_reflexes_control_right_hand_middle_finger_proximal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n111_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp4_u[12 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
+    {
+        net.n113_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        let x: [f64; 0] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(
+            net.n113_reflexes_target_right_hand_middle_finger_proximal_in[i],
+        ));
+        net.n113_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_middle_finger_proximal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n113_reflexes_target_right_hand_middle_finger_proximal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[224 + r] = acc[r];
             }
         }
     }
@@ -7159,7 +7227,11 @@ fn step_body(net: &mut Network) {
         net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
             net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[227 + r];
+                += net.lp3_x[230 + r];
+        }
+        for r in 0..1 {
+            net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[231 + r];
         }
         net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
             .n114_reflexes_gate_right_hand_middle_finger_distal_contact_in;
@@ -7168,9 +7240,9 @@ fn step_body(net: &mut Network) {
                 net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[225 + r] = acc[r];
+                net.lp3_u[228 + r] = acc[r];
             }
         }
     }
@@ -7179,7 +7251,7 @@ fn step_body(net: &mut Network) {
         net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
             net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[226 + r];
+                += net.lp3_x[229 + r];
         }
         net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
             .n115_reflexes_gate_right_hand_middle_finger_distal_gate_in;
@@ -7188,9 +7260,9 @@ fn step_body(net: &mut Network) {
                 net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C275_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[236 + r] = acc[r];
+                net.lp3_u[240 + r] = acc[r];
             }
         }
     }
@@ -7208,9 +7280,9 @@ fn step_body(net: &mut Network) {
                 net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[224 + r] = acc[r];
+                net.lp3_u[227 + r] = acc[r];
             }
         }
     }
@@ -7219,7 +7291,7 @@ fn step_body(net: &mut Network) {
         net.n117_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
             net.n117_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[234 + r];
+                += net.lp3_x[238 + r];
         }
         net.n117_reflexes_control_right_hand_middle_finger_distal_target_out = net
             .n117_reflexes_control_right_hand_middle_finger_distal_target_in;
@@ -7228,9 +7300,9 @@ fn step_body(net: &mut Network) {
                 net.n117_reflexes_control_right_hand_middle_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C267_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[229 + r] = acc[r];
+                net.lp3_u[233 + r] = acc[r];
             }
         }
     }
@@ -7239,7 +7311,7 @@ fn step_body(net: &mut Network) {
         net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
             net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[235 + r];
+                += net.lp3_x[239 + r];
         }
         net.n118_reflexes_control_right_hand_middle_finger_distal_effort_out = net
             .n118_reflexes_control_right_hand_middle_finger_distal_effort_in;
@@ -7248,9 +7320,9 @@ fn step_body(net: &mut Network) {
                 net.n118_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C270_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[228 + r] = acc[r];
+                net.lp3_u[232 + r] = acc[r];
             }
         }
     }
@@ -7259,7 +7331,7 @@ fn step_body(net: &mut Network) {
         net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
             net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[236 + r];
+                += net.lp3_x[240 + r];
         }
         net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
             .n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
@@ -7268,9 +7340,9 @@ fn step_body(net: &mut Network) {
                 net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C272_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[230 + r] = acc[r];
+                net.lp3_u[234 + r] = acc[r];
             }
         }
     }
@@ -7279,7 +7351,7 @@ fn step_body(net: &mut Network) {
         net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
         for r in 0..1 {
             net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
-                += net.lp3_x[232 + r];
+                += net.lp3_x[236 + r];
         }
         net.n121_reflexes_control_right_hand_middle_finger_distal_correction_out = net
             .n121_reflexes_control_right_hand_middle_finger_distal_correction_in;
@@ -7289,10 +7361,10 @@ fn step_body(net: &mut Network) {
                     .n121_reflexes_control_right_hand_middle_finger_distal_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C272_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
+                    .c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
             }
         }
     }
@@ -7301,12 +7373,12 @@ fn step_body(net: &mut Network) {
         net.n120_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
             net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[231 + r];
+                += net.lp3_x[235 + r];
         }
         for r in 0..1 {
             net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
                 += net
-                    .c272_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
+                    .c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
         }
         net.n120_reflexes_control_right_hand_middle_finger_distal_y_out = net
             .n120_reflexes_control_right_hand_middle_finger_distal_y_in;
@@ -7315,7 +7387,7 @@ fn step_body(net: &mut Network) {
                 net.n120_reflexes_control_right_hand_middle_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp4_u[13 + r] = acc[r];
             }
@@ -7335,9 +7407,9 @@ fn step_body(net: &mut Network) {
                 net.n122_reflexes_target_right_hand_middle_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
+            snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[234 + r] = acc[r];
+                net.lp3_u[238 + r] = acc[r];
             }
         }
     }
@@ -8337,16 +8409,16 @@ fn step_body(net: &mut Network) {
             net.lp3_u[118 + r] = net.e22_reflexes_opening_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[144 + r] = net.e22_reflexes_opening_acc[8 + r];
+            net.lp3_u[131 + r] = net.e22_reflexes_opening_acc[8 + r];
         }
         for r in 0..1 {
-            net.lp3_u[170 + r] = net.e22_reflexes_opening_acc[9 + r];
+            net.lp3_u[144 + r] = net.e22_reflexes_opening_acc[9 + r];
         }
         for r in 0..1 {
-            net.lp3_u[196 + r] = net.e22_reflexes_opening_acc[10 + r];
+            net.lp3_u[157 + r] = net.e22_reflexes_opening_acc[10 + r];
         }
         for r in 0..1 {
-            net.lp3_u[222 + r] = net.e22_reflexes_opening_acc[11 + r];
+            net.lp3_u[170 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
@@ -8468,540 +8540,580 @@ fn step_body(net: &mut Network) {
                 .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
-    {
-        net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        for r in 0..1 {
-            net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[120 + r];
-        }
-        snnc_runtime::decode::encode(
-            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
-            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
-            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_in,
-            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-        );
-        {
-            let s = net.lp3_x[121];
-            for r in 0..200 {
-                net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                    += E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
-                &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_v,
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_r,
-                &mut [],
-                &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E26_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
-            &net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
-            &mut net.e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[122 + r] = net
-                .e26_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].xi (ensemble, 500 neurons)
-    {
-        net.e27_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
-        for r in 0..1 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[124 + r];
-        }
-        for r in 0..1 {
-            net.e27_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[125 + r];
-        }
-        snnc_runtime::decode::encode(
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
-            &net.e27_reflexes_control_right_hand_thumb_flexion_xi_in,
-            &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_j,
-        );
-        {
-            let s = net.lp3_x[126];
-            for r in 0..500 {
-                net.e27_reflexes_control_right_hand_thumb_flexion_xi_j[r]
-                    += E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r] * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF,
-                &net.e27_reflexes_control_right_hand_thumb_flexion_xi_j,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_v,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_r,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_out,
-                &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E27_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS,
-            &net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
-            &mut net.e27_reflexes_control_right_hand_thumb_flexion_xi_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[127 + r] = net
-                .e27_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
-        }
-        {
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::spikes_scaled(
-                &net.c162_wts,
-                &net.e27_reflexes_control_right_hand_thumb_flexion_xi_spk,
-                1000.0f64,
-                &mut acc,
-            );
-            for r in 0..1 {
-                net.lp3_u[128 + r] = acc[r];
-            }
-        }
-        for r in 0..1 {
-            net.lp3_u[129 + r] = net
-                .e27_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
-        }
-    }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].motion (ensemble, 400 neurons)
     {
-        net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
+        net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[133 + r];
+            net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+                += net.lp3_x[120 + r];
         }
         for r in 0..2 {
-            net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
+            net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
                 += net
-                    .c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                    .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
         unsafe {
             lif_step_encoded(
-                &E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF,
-                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
-                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
-                &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_in,
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_v,
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                &E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF,
+                E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
+                E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
+                &net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_v,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_r,
                 &mut [],
-                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
-            &net.e28_reflexes_contact_right_hand_index_finger_distal_motion_spk,
-            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_motion_acc,
+            E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS,
+            &net.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk,
+            &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[135 + r] = net
-                .e28_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
+            net.lp3_u[122 + r] = net
+                .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[138 + r] = net
-                .e28_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
+            net.lp3_u[125 + r] = net
+                .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
     // reflexes.contact[Right_Hand_Index_Finger_Distal].inter (ensemble, 200 neurons)
     {
-        net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
+        net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+            net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
                 += net.lp5_x[1 + r];
         }
         for r in 0..1 {
-            net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+            net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
+                += net.lp3_x[124 + r];
+        }
+        snnc_runtime::decode::encode(
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+            &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
+            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
+        );
+        {
+            let s = net.lp3_x[126];
+            for r in 0..200 {
+                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
+        }
+        {
+            let s = net.lp3_x[127];
+            for r in 0..200 {
+                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
+                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
+                &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_v,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &mut [],
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
+            &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[128 + r] = net
+                .e27_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].speed (ensemble, 100 neurons)
+    {
+        net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
+                += net.lp3_x[125 + r];
+        }
+        unsafe {
+            lif_step_encoded(
+                &E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF,
+                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
+                E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
+                &net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_v,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_r,
+                &mut [],
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
+            &net.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+            &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[126 + r] = net
+                .e28_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 400 neurons)
+    {
+        net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                += net.lp3_x[133 + r];
+        }
+        for r in 0..2 {
+            net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+                += net
+                    .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .read()[r];
+        }
+        unsafe {
+            lif_step_encoded(
+                &E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF,
+                E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
+                E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &mut [],
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+            &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[135 + r] = net
+                .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[138 + r] = net
+                .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
+    {
+        net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+                += net.lp5_x[2 + r];
+        }
+        for r in 0..1 {
+            net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
                 += net.lp3_x[137 + r];
         }
         snnc_runtime::decode::encode(
-            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
-            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
-            &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_in,
-            &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j,
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+            &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
         );
         {
             let s = net.lp3_x[139];
             for r in 0..200 {
-                net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
                         * s;
             }
         }
         {
             let s = net.lp3_x[140];
             for r in 0..200 {
-                net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
+                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
+                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
-                &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_j,
-                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_v,
-                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
+                &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r,
                 &mut [],
-                &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS,
-            &net.e29_reflexes_contact_right_hand_index_finger_distal_inter_spk,
-            &mut net.e29_reflexes_contact_right_hand_index_finger_distal_inter_acc,
+            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
+            &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+            &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
             net.lp3_u[141 + r] = net
-                .e29_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
+                .e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
         }
     }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].speed (ensemble, 100 neurons)
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (ensemble, 100 neurons)
     {
-        net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
+        net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
-            net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
+            net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
                 += net.lp3_x[138 + r];
         }
         unsafe {
             lif_step_encoded(
-                &E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF,
-                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
-                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
-                &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_in,
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_v,
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_r,
+                &E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF,
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
+                E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r,
                 &mut [],
-                &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS,
-            &net.e30_reflexes_contact_right_hand_index_finger_distal_speed_spk,
-            &mut net.e30_reflexes_contact_right_hand_index_finger_distal_speed_acc,
+            E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+            &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
         );
         for r in 0..1 {
             net.lp3_u[139 + r] = net
-                .e30_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
+                .e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 400 neurons)
     {
-        net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        for r in 0..1 {
-            net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
+        net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
                 += net.lp3_x[146 + r];
         }
-        snnc_runtime::decode::encode(
-            E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
-            E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
-            &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_in,
-            &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[147];
-            for r in 0..200 {
-                net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                    += E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
-                &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_v,
-                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_r,
-                &mut [],
-                &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E31_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
-            &net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
-            &mut net.e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[148 + r] = net
-                .e31_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].xi (ensemble, 500 neurons)
-    {
-        net.e32_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
-        for r in 0..1 {
-            net.e32_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[150 + r];
-        }
-        for r in 0..1 {
-            net.e32_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[151 + r];
-        }
-        snnc_runtime::decode::encode(
-            E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
-            E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
-            &net.e32_reflexes_control_right_hand_index_finger_distal_xi_in,
-            &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_j,
-        );
-        {
-            let s = net.lp3_x[152];
-            for r in 0..500 {
-                net.e32_reflexes_control_right_hand_index_finger_distal_xi_j[r]
-                    += E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF,
-                &net.e32_reflexes_control_right_hand_index_finger_distal_xi_j,
-                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_v,
-                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_r,
-                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_out,
-                &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E32_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS,
-            &net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
-            &mut net.e32_reflexes_control_right_hand_index_finger_distal_xi_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[153 + r] = net
-                .e32_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
-        }
-        {
-            let mut acc = [0.0; 1];
-            snnc_runtime::decode::spikes_scaled(
-                &net.c189_wts,
-                &net.e32_reflexes_control_right_hand_index_finger_distal_xi_spk,
-                1000.0f64,
-                &mut acc,
-            );
-            for r in 0..1 {
-                net.lp3_u[154 + r] = acc[r];
-            }
-        }
-        for r in 0..1 {
-            net.lp3_u[155 + r] = net
-                .e32_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (ensemble, 400 neurons)
-    {
-        net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
-            net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[159 + r];
-        }
-        for r in 0..2 {
-            net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
+            net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
                 += net
-                    .c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
         unsafe {
             lif_step_encoded(
-                &E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF,
-                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
-                E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
-                &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_in,
-                &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_v,
-                &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF,
+                E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
+                E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
+                &net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+                &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
+                &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
                 &mut [],
-                &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
+                &mut net
+                    .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E33_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
-            &mut net.e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
+            E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
+            &net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
+            &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
+        );
+        for r in 0..2 {
+            net.lp3_u[148 + r] = net
+                .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
+        }
+        for r in 0..1 {
+            net.lp3_u[151 + r] = net
+                .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
+                + r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
+    {
+        net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
+        for r in 0..1 {
+            net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp5_x[3 + r];
+        }
+        for r in 0..1 {
+            net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
+                += net.lp3_x[150 + r];
+        }
+        snnc_runtime::decode::encode(
+            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+            &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+            &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+        );
+        {
+            let s = net.lp3_x[152];
+            for r in 0..200 {
+                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
+        }
+        {
+            let s = net.lp3_x[153];
+            for r in 0..200 {
+                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
+                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
+                &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &mut [],
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
+            &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+            &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[154 + r] = net
+                .e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (ensemble, 100 neurons)
+    {
+        net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
+        for r in 0..1 {
+            net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
+                += net.lp3_x[151 + r];
+        }
+        unsafe {
+            lif_step_encoded(
+                &E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF,
+                E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
+                E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
+                &net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
+                &mut [],
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
+            &net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
+            &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[152 + r] = net
+                .e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 400 neurons)
+    {
+        net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
+        for r in 0..2 {
+            net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net.lp3_x[159 + r];
+        }
+        for r in 0..2 {
+            net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
+                += net
+                    .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                    .read()[r];
+        }
+        unsafe {
+            lif_step_encoded(
+                &E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF,
+                E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
+                E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
+                &net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                &mut [],
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
+            &net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
+            &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
         );
         for r in 0..2 {
             net.lp3_u[161 + r] = net
-                .e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
+                .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
             net.lp3_u[164 + r] = net
-                .e33_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
+                .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (ensemble, 200 neurons)
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
     {
-        net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
+        net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
-            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp5_x[2 + r];
+            net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
+                += net.lp5_x[4 + r];
         }
         for r in 0..1 {
-            net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
+            net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
                 += net.lp3_x[163 + r];
         }
         snnc_runtime::decode::encode(
-            E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
-            E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_in,
-            &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+            &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+            &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
         );
         {
             let s = net.lp3_x[165];
             for r in 0..200 {
-                net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
                         * s;
             }
         }
         {
             let s = net.lp3_x[166];
             for r in 0..200 {
-                net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
+                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
+                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
-                &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_v,
-                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                &E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
+                &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r,
                 &mut [],
-                &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E34_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS,
-            &net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
-            &mut net.e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
+            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
+            &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+            &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
         );
         for r in 0..1 {
             net.lp3_u[167 + r] = net
-                .e34_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
+                .e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
         }
     }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (ensemble, 100 neurons)
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (ensemble, 100 neurons)
     {
-        net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
+        net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
-            net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
+            net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
                 += net.lp3_x[164 + r];
         }
         unsafe {
             lif_step_encoded(
-                &E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF,
-                E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
-                E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
-                &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_in,
-                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_v,
-                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_r,
+                &E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF,
+                E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
+                E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
+                &net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in,
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v,
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r,
                 &mut [],
-                &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E35_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS,
-            &net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
-            &mut net.e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
+            E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
+            &net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
         );
         for r in 0..1 {
             net.lp3_u[165 + r] = net
-                .e35_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
+                .e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
         }
     }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
+    // reflexes.gate[Right_Hand_Thumb_Flexion].inhib (ensemble, 200 neurons)
     {
-        net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
+        net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
+            net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
                 += net.lp3_x[172 + r];
         }
         snnc_runtime::decode::encode(
-            E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
-            E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
-            &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+            &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+            &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
         );
         {
             let s = net.lp3_x[173];
             for r in 0..200 {
-                net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                    += E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * s;
+                net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
+                    += E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
             }
         }
         unsafe {
             lif_step(
-                &E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
-                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                &E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
+                &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v,
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r,
                 &mut [],
-                &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E36_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
-            &mut net.e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
+            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS,
+            &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
+            &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
         );
         for r in 0..1 {
             net.lp3_u[174 + r] = net
-                .e36_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
+                .e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
         }
     }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].xi (ensemble, 500 neurons)
+    // reflexes.control[Right_Hand_Thumb_Flexion].xi (ensemble, 500 neurons)
     {
-        net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
+        net.e39_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
         for r in 0..1 {
-            net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+            net.e39_reflexes_control_right_hand_thumb_flexion_xi_in[r]
                 += net.lp3_x[176 + r];
         }
         for r in 0..1 {
-            net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+            net.e39_reflexes_control_right_hand_thumb_flexion_xi_in[r]
                 += net.lp3_x[177 + r];
         }
         snnc_runtime::decode::encode(
-            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
-            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
-            &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_in,
-            &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j,
+            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
+            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
+            &net.e39_reflexes_control_right_hand_thumb_flexion_xi_in,
+            &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_j,
         );
         {
             let s = net.lp3_x[178];
             for r in 0..500 {
-                net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
-                    += E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
-                        * s;
+                net.e39_reflexes_control_right_hand_thumb_flexion_xi_j[r]
+                    += E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r] * s;
             }
         }
         unsafe {
             lif_step(
-                &E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF,
-                &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_j,
-                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_v,
-                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_r,
-                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_out,
-                &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+                &E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF,
+                &net.e39_reflexes_control_right_hand_thumb_flexion_xi_j,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_v,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_r,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_out,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E37_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS,
-            &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
-            &mut net.e37_reflexes_control_right_hand_index_finger_proximal_xi_acc,
+            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS,
+            &net.e39_reflexes_control_right_hand_thumb_flexion_xi_spk,
+            &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_acc,
         );
         for r in 0..1 {
             net.lp3_u[179 + r] = net
-                .e37_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
+                .e39_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c216_wts,
-                &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+                &net.c210_wts,
+                &net.e39_reflexes_control_right_hand_thumb_flexion_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
@@ -9011,353 +9123,313 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..1 {
             net.lp3_u[181 + r] = net
-                .e37_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
+                .e39_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (ensemble, 400 neurons)
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (ensemble, 200 neurons)
     {
-        net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
-        for r in 0..2 {
-            net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
+        net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
                 += net.lp3_x[185 + r];
         }
-        for r in 0..2 {
-            net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net
-                    .c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
-                    .read()[r];
-        }
-        unsafe {
-            lif_step_encoded(
-                &E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF,
-                E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
-                E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
-                &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
-                &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
-                &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
-                &mut [],
-                &mut net
-                    .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E38_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS,
-            &net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
-            &mut net.e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
-        );
-        for r in 0..2 {
-            net.lp3_u[187 + r] = net
-                .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[190 + r] = net
-                .e38_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
-                + r];
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (ensemble, 200 neurons)
-    {
-        net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-        for r in 0..1 {
-            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp5_x[3 + r];
-        }
-        for r in 0..1 {
-            net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[189 + r];
-        }
         snnc_runtime::decode::encode(
-            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
-            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
-            &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+            E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+            E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+            &net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+            &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j,
         );
         {
-            let s = net.lp3_x[191];
+            let s = net.lp3_x[186];
             for r in 0..200 {
-                net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[192];
-            for r in 0..200 {
-                net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
+                net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
+                    += E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
-                &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-                &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
-                &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
+                &net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_v,
+                &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_r,
                 &mut [],
-                &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
+                &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E39_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS,
-            &net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
-            &mut net.e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
+            E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS,
+            &net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
+            &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[187 + r] = net
+                .e40_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].xi (ensemble, 500 neurons)
+    {
+        net.e41_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
+        for r in 0..1 {
+            net.e41_reflexes_control_right_hand_index_finger_distal_xi_in[r]
+                += net.lp3_x[190 + r];
+        }
+        for r in 0..1 {
+            net.e41_reflexes_control_right_hand_index_finger_distal_xi_in[r]
+                += net.lp3_x[191 + r];
+        }
+        snnc_runtime::decode::encode(
+            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
+            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
+            &net.e41_reflexes_control_right_hand_index_finger_distal_xi_in,
+            &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_j,
+        );
+        {
+            let s = net.lp3_x[192];
+            for r in 0..500 {
+                net.e41_reflexes_control_right_hand_index_finger_distal_xi_j[r]
+                    += E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF,
+                &net.e41_reflexes_control_right_hand_index_finger_distal_xi_j,
+                &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_v,
+                &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_r,
+                &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_out,
+                &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS,
+            &net.e41_reflexes_control_right_hand_index_finger_distal_xi_spk,
+            &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_acc,
         );
         for r in 0..1 {
             net.lp3_u[193 + r] = net
-                .e39_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (ensemble, 100 neurons)
-    {
-        net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
-        for r in 0..1 {
-            net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
-                += net.lp3_x[190 + r];
-        }
-        unsafe {
-            lif_step_encoded(
-                &E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF,
-                E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
-                E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
-                &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
-                &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
-                &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
-                &mut [],
-                &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E40_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS,
-            &net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
-            &mut net.e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[191 + r] = net
-                .e40_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
-    {
-        net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-        for r in 0..1 {
-            net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[198 + r];
-        }
-        snnc_runtime::decode::encode(
-            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
-            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
-            &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[199];
-            for r in 0..200 {
-                net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                    += E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
-                &mut [],
-                &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E41_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
-            &net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
-            &mut net.e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[200 + r] = net
-                .e41_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
-        }
-    }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (ensemble, 500 neurons)
-    {
-        net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
-        for r in 0..1 {
-            net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[202 + r];
-        }
-        for r in 0..1 {
-            net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[203 + r];
-        }
-        snnc_runtime::decode::encode(
-            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
-            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
-            &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_in,
-            &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j,
-        );
-        {
-            let s = net.lp3_x[204];
-            for r in 0..500 {
-                net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
-                    += E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
-                        * s;
-            }
-        }
-        unsafe {
-            lif_step(
-                &E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF,
-                &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_j,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_v,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_r,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_out,
-                &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E42_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS,
-            &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
-            &mut net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
-        );
-        for r in 0..1 {
-            net.lp3_u[205 + r] = net
-                .e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
+                .e41_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c243_wts,
-                &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+                &net.c226_wts,
+                &net.e41_reflexes_control_right_hand_index_finger_distal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[206 + r] = acc[r];
+                net.lp3_u[194 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[207 + r] = net
-                .e42_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1 + r];
+            net.lp3_u[195 + r] = net
+                .e41_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
         }
     }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (ensemble, 400 neurons)
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (ensemble, 200 neurons)
     {
-        net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
-        for r in 0..2 {
-            net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[211 + r];
-        }
-        for r in 0..2 {
-            net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net
-                    .c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
-                    .read()[r];
-        }
-        unsafe {
-            lif_step_encoded(
-                &E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF,
-                E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
-                E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
-                &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_in,
-                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_v,
-                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_r,
-                &mut [],
-                &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-            );
-        }
-        snnc_runtime::decode::spikes(
-            E43_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS,
-            &net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
-            &mut net.e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
-        );
-        for r in 0..2 {
-            net.lp3_u[213 + r] = net
-                .e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
-        }
+        net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
-            net.lp3_u[216 + r] = net
-                .e43_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (ensemble, 200 neurons)
-    {
-        net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        for r in 0..1 {
-            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp5_x[4 + r];
-        }
-        for r in 0..1 {
-            net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[215 + r];
+            net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
+                += net.lp3_x[199 + r];
         }
         snnc_runtime::decode::encode(
-            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
-            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
-            &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_in,
-            &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+            &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
         );
         {
-            let s = net.lp3_x[217];
+            let s = net.lp3_x[200];
             for r in 0..200 {
-                net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[218];
-            for r in 0..200 {
-                net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
+                net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
+                    += E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
                         * s;
             }
         }
         unsafe {
             lif_step(
-                &E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
-                &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_v,
-                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                &E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
+                &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
                 &mut [],
-                &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E44_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS,
-            &net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
-            &mut net.e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
+            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
+            &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[219 + r] = net
-                .e44_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
+            net.lp3_u[201 + r] = net
+                .e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
         }
     }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (ensemble, 100 neurons)
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].xi (ensemble, 500 neurons)
     {
-        net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
+        net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
         for r in 0..1 {
-            net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
-                += net.lp3_x[216 + r];
+            net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+                += net.lp3_x[204 + r];
+        }
+        for r in 0..1 {
+            net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
+                += net.lp3_x[205 + r];
+        }
+        snnc_runtime::decode::encode(
+            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
+            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
+            &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in,
+            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_j,
+        );
+        {
+            let s = net.lp3_x[206];
+            for r in 0..500 {
+                net.e43_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
+                    += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
+                        * s;
+            }
         }
         unsafe {
-            lif_step_encoded(
-                &E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF,
-                E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
-                E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
-                &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_in,
-                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_v,
-                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_r,
-                &mut [],
-                &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
+            lif_step(
+                &E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF,
+                &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_j,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_v,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_r,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_out,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk,
             );
         }
         snnc_runtime::decode::spikes(
-            E45_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS,
-            &net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
-            &mut net.e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
+            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS,
+            &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[217 + r] = net
-                .e45_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
+            net.lp3_u[207 + r] = net
+                .e43_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
+        }
+        {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::spikes_scaled(
+                &net.c242_wts,
+                &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk,
+                1000.0f64,
+                &mut acc,
+            );
+            for r in 0..1 {
+                net.lp3_u[208 + r] = acc[r];
+            }
+        }
+        for r in 0..1 {
+            net.lp3_u[209 + r] = net
+                .e43_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (ensemble, 200 neurons)
+    {
+        net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
+        for r in 0..1 {
+            net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
+                += net.lp3_x[213 + r];
+        }
+        snnc_runtime::decode::encode(
+            E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+            E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+            &net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+            &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+        );
+        {
+            let s = net.lp3_x[214];
+            for r in 0..200 {
+                net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
+                    += E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
+                &net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
+                &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                &mut [],
+                &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS,
+            &net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
+            &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[215 + r] = net
+                .e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (ensemble, 500 neurons)
+    {
+        net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
+        for r in 0..1 {
+            net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
+                += net.lp3_x[218 + r];
+        }
+        for r in 0..1 {
+            net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
+                += net.lp3_x[219 + r];
+        }
+        snnc_runtime::decode::encode(
+            E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
+            E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
+            &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in,
+            &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j,
+        );
+        {
+            let s = net.lp3_x[220];
+            for r in 0..500 {
+                net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
+                    += E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
+                        * s;
+            }
+        }
+        unsafe {
+            lif_step(
+                &E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF,
+                &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j,
+                &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_v,
+                &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_r,
+                &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_out,
+                &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+            );
+        }
+        snnc_runtime::decode::spikes(
+            E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS,
+            &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+            &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
+        );
+        for r in 0..1 {
+            net.lp3_u[221 + r] = net
+                .e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
+        }
+        {
+            let mut acc = [0.0; 1];
+            snnc_runtime::decode::spikes_scaled(
+                &net.c258_wts,
+                &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
+                1000.0f64,
+                &mut acc,
+            );
+            for r in 0..1 {
+                net.lp3_u[222 + r] = acc[r];
+            }
+        }
+        for r in 0..1 {
+            net.lp3_u[223 + r] = net
+                .e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1 + r];
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (ensemble, 200 neurons)
@@ -9365,7 +9437,7 @@ fn step_body(net: &mut Network) {
         net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[224 + r];
+                += net.lp3_x[227 + r];
         }
         snnc_runtime::decode::encode(
             E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
@@ -9374,7 +9446,7 @@ fn step_body(net: &mut Network) {
             &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
         );
         {
-            let s = net.lp3_x[225];
+            let s = net.lp3_x[228];
             for r in 0..200 {
                 net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
                     += E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
@@ -9397,7 +9469,7 @@ fn step_body(net: &mut Network) {
             &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[226 + r] = net
+            net.lp3_u[229 + r] = net
                 .e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
@@ -9406,11 +9478,11 @@ fn step_body(net: &mut Network) {
         net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[228 + r];
+                += net.lp3_x[232 + r];
         }
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[229 + r];
+                += net.lp3_x[233 + r];
         }
         snnc_runtime::decode::encode(
             E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
@@ -9419,7 +9491,7 @@ fn step_body(net: &mut Network) {
             &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j,
         );
         {
-            let s = net.lp3_x[230];
+            let s = net.lp3_x[234];
             for r in 0..500 {
                 net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
                     += E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
@@ -9442,132 +9514,132 @@ fn step_body(net: &mut Network) {
             &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[231 + r] = net
+            net.lp3_u[235 + r] = net
                 .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             snnc_runtime::decode::spikes_scaled(
-                &net.c270_wts,
+                &net.c274_wts,
                 &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[232 + r] = acc[r];
+                net.lp3_u[236 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[233 + r] = net
+            net.lp3_u[237 + r] = net
                 .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[1 + r];
         }
     }
     // PES of reflexes.control[Right_Hand_Thumb_Flexion].adapt
     {
-        net.c162_err = [0.0; 1];
+        net.c210_err = [0.0; 1];
         for r in 0..1 {
-            net.c162_err[r] += net.lp3_x[129 + r];
+            net.c210_err[r] += net.lp3_x[181 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c162_acts,
-            &net.e27_reflexes_control_right_hand_thumb_flexion_xi_out,
+            &mut net.c210_acts,
+            &net.e39_reflexes_control_right_hand_thumb_flexion_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_thumb_flexion_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c162_delta.iter_mut().zip(&net.c162_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c162_err) {
+        for (col, a) in net.c210_delta.iter_mut().zip(&net.c210_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c210_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Index_Finger_Distal].adapt
     {
-        net.c189_err = [0.0; 1];
+        net.c226_err = [0.0; 1];
         for r in 0..1 {
-            net.c189_err[r] += net.lp3_x[155 + r];
+            net.c226_err[r] += net.lp3_x[195 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c189_acts,
-            &net.e32_reflexes_control_right_hand_index_finger_distal_xi_out,
+            &mut net.c226_acts,
+            &net.e41_reflexes_control_right_hand_index_finger_distal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_index_finger_distal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c189_delta.iter_mut().zip(&net.c189_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c189_err) {
+        for (col, a) in net.c226_delta.iter_mut().zip(&net.c226_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c226_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt
     {
-        net.c216_err = [0.0; 1];
+        net.c242_err = [0.0; 1];
         for r in 0..1 {
-            net.c216_err[r] += net.lp3_x[181 + r];
+            net.c242_err[r] += net.lp3_x[209 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c216_acts,
-            &net.e37_reflexes_control_right_hand_index_finger_proximal_xi_out,
+            &mut net.c242_acts,
+            &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_index_finger_proximal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c216_delta.iter_mut().zip(&net.c216_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c216_err) {
+        for (col, a) in net.c242_delta.iter_mut().zip(&net.c242_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c242_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt
     {
-        net.c243_err = [0.0; 1];
+        net.c258_err = [0.0; 1];
         for r in 0..1 {
-            net.c243_err[r] += net.lp3_x[207 + r];
+            net.c258_err[r] += net.lp3_x[223 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c243_acts,
-            &net.e42_reflexes_control_right_hand_middle_finger_proximal_xi_out,
+            &mut net.c258_acts,
+            &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_middle_finger_proximal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c243_delta.iter_mut().zip(&net.c243_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c243_err) {
+        for (col, a) in net.c258_delta.iter_mut().zip(&net.c258_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c258_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt
     {
-        net.c270_err = [0.0; 1];
+        net.c274_err = [0.0; 1];
         for r in 0..1 {
-            net.c270_err[r] += net.lp3_x[233 + r];
+            net.c274_err[r] += net.lp3_x[237 + r];
         }
         snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c270_acts,
+            &mut net.c274_acts,
             &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_out,
         );
         let alpha = <F as snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_middle_finger_distal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c270_delta.iter_mut().zip(&net.c270_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c270_err) {
+        for (col, a) in net.c274_delta.iter_mut().zip(&net.c274_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c274_err) {
                 *d = alpha * *e * *a;
             }
         }
@@ -9611,17 +9683,17 @@ fn step_body(net: &mut Network) {
     let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[109 + r]);
     net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[122 + r]);
+    net.c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+        .write(&v);
     let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[135 + r]);
-    net.c170_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+    net.c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+        .write(&v);
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[148 + r]);
+    net.c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
     let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[161 + r]);
-    net.c197_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
-        .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[187 + r]);
-    net.c224_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
-        .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[213 + r]);
-    net.c251_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+    net.c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
     // probe `contact[Right_Hand_Thumb_Flexion]`
     {
@@ -9639,7 +9711,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Thumb_Flexion]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n64_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
         });
         net.probe1_correction_y_right_hand_thumb_flexion = net.probe1_x;
         snnc_runtime::synapse::lowpass(
@@ -9652,7 +9724,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n70_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
         });
         net.probe2_contact_right_hand_index_finger_distal = net.probe2_x;
         snnc_runtime::synapse::lowpass(
@@ -9665,7 +9737,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n78_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            net.n93_reflexes_control_right_hand_index_finger_distal_y_out[r]
         });
         net.probe3_correction_y_right_hand_index_finger_distal = net.probe3_x;
         snnc_runtime::synapse::lowpass(
@@ -9678,7 +9750,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n84_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
         });
         net.probe4_contact_right_hand_index_finger_proximal = net.probe4_x;
         snnc_runtime::synapse::lowpass(
@@ -9691,7 +9763,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n92_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+            net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
         });
         net.probe5_correction_y_right_hand_index_finger_proximal = net.probe5_x;
         snnc_runtime::synapse::lowpass(
@@ -9704,7 +9776,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n98_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
         });
         net.probe6_contact_right_hand_middle_finger_proximal = net.probe6_x;
         snnc_runtime::synapse::lowpass(
@@ -9717,7 +9789,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n106_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+            net.n111_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
         });
         net.probe7_correction_y_right_hand_middle_finger_proximal = net.probe7_x;
         snnc_runtime::synapse::lowpass(
@@ -9730,7 +9802,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n112_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
         });
         net.probe8_contact_right_hand_middle_finger_distal = net.probe8_x;
         snnc_runtime::synapse::lowpass(
@@ -9766,7 +9838,7 @@ fn step_body(net: &mut Network) {
     // probe `correction`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n79_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+            net.n94_reflexes_control_right_hand_index_finger_distal_correction_out[r]
         });
         net.probe12_correction = raw;
     }

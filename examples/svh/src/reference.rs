@@ -1,10 +1,10 @@
-//! The reference simulator as a grasp controller of the simulated SVH hand, so closed-loop
-//! runs of a model can be checked against the generated crate step for step.
+//! The reference simulator as a grasp controller of the simulated SVH hand: closed-loop
+//! runs of a model built at run time, and a check of the generated crate step for step.
 
+use crate::Controller;
 use snnc::ir::{Model, NodeKind};
 use snnc::nef::BuiltModel;
 use snnc::sim::Simulator;
-use svh_sim::Controller;
 
 pub struct SimController<'m> {
     model: &'m Model,
@@ -103,4 +103,21 @@ impl Controller for SimController<'_> {
             }
         }
     }
+}
+
+/// Copy the directory tree `from` to `to` (a model with its `lib/` and `tables/`), so an
+/// experiment or a test can edit a table and rebuild the model without touching the
+/// shipped files.
+pub fn copy_tree(from: &std::path::Path, to: &std::path::Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(to)?;
+    for e in std::fs::read_dir(from)? {
+        let e = e?;
+        let dest = to.join(e.file_name());
+        if e.file_type()?.is_dir() {
+            copy_tree(&e.path(), &dest)?;
+        } else {
+            std::fs::copy(e.path(), dest)?;
+        }
+    }
+    Ok(())
 }
