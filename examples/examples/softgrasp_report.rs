@@ -1,11 +1,12 @@
 //! Reproduces the soft-grasping experiments of seed 001 (Sec. III) on the simulated SVH
-//! hand with the compiled controllers, prints the figures and writes plots to docs/softgrasp/:
+//! hand with the compiled controllers (section 5: models rebuilt at run time, on the
+//! reference simulator), prints the figures and writes plots to docs/softgrasp/:
 //!
 //!     cargo run --release -p snnc-examples --example softgrasp_report
 //!
 //! 1. free closing: each affordance's final joint values against the tables;
 //! 2. each object with its grasp: efforts held around the targets (seed 001: ±0.5);
-//! 3. the balloon: a high effort target crushes it, a low one holds it;
+//! 3. the balloon: peak finger force and mean effort held per effort target;
 //! 4. repeated grasps: time for the control error to stay within 0.05, and its bias and
 //!    ripple at the end of each hold, PI and adaptive;
 //! 5. the same with a longer affordance period (a table edit, rebuilt and run on the
@@ -60,6 +61,38 @@ struct Affordance {
     max: std::collections::BTreeMap<String, f64>,
 }
 
+#[derive(serde::Deserialize)]
+struct Gains {
+    joints: Vec<GJoint>,
+}
+#[derive(serde::Deserialize)]
+struct GJoint {
+    name: String,
+    primitive: String,
+}
+
+/// When `joint`'s effort controller is released: the reflex gate opens on contact at any
+/// controlled joint of the same finger, so the largest of their contact signals.
+fn released(run: &Run, joint: &str) -> Result<Vec<f64>, String> {
+    let gains: Gains =
+        svh_sim::table::read(&svh_sim::table::tables_dir().join("pi_gains.toml")).map_err(|e| e.to_string())?;
+    let finger = &gains.joints.iter().find(|g| g.name == joint).ok_or_else(|| format!("{joint}: no gains"))?.primitive;
+    let mut out = vec![0.0_f64; run.samples.len()];
+    for g in gains.joints.iter().filter(|g| &g.primitive == finger) {
+        let contact =
+            run.probe(&format!("contact[{}]", g.name)).ok_or_else(|| format!("no probe contact[{}]", g.name))?;
+        for (o, c) in out.iter_mut().zip(contact) {
+            *o = o.max(c);
+        }
+    }
+    Ok(out)
+}
+
+/// The step that ends at time `t`.
+fn step(t: f64) -> usize {
+    (t / DT).round() as usize
+}
+
 /// Final joint values of an affordance: eq. (2) of the finger primitive at the hand
 /// primitive's closed activation.
 fn table_final(robot: &Robot, a: &Affordance) -> Vec<(String, f64)> {
@@ -98,7 +131,7 @@ fn main() -> Result<(), String> {
         let run = episode::run(pi().as_mut(), &mut hand, &Scenario::grasp(&a.name, PERIOD))?;
         let want = table_final(&robot, a);
         // The top of the cycle: u = 1 at 0.1 s + T/2; mean over ±0.2 s.
-        let (from, to) = (((0.1 + PERIOD / 2.0 - 0.2) / DT) as usize, ((0.1 + PERIOD / 2.0 + 0.2) / DT) as usize);
+        let (from, to) = (step(0.1 + PERIOD / 2.0 - 0.2), step(0.1 + PERIOD / 2.0 + 0.2));
         let mut worst = (0.0, String::new());
         let mut sum = 0.0;
         for (j, v) in &want {
@@ -119,7 +152,7 @@ fn main() -> Result<(), String> {
         }
     }
 
-    say!("\n## 2. Objects: effort during the hold (contact + 0.5 s .. reopening), PI controller");
+    say!("\n## 2. Objects: effort during the hold (finger's contact + 0.5 s .. reopening), PI controller");
     say!(
         "{:<12} {:<9} {:<34} {:>7} {:>7} {:>7} {:>9}",
         "object",
@@ -142,7 +175,7 @@ fn main() -> Result<(), String> {
         let mut sc = Scenario::grasp(grasp, PERIOD);
         sc.effort_targets = targets(None)?;
         let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
-        hold_table(&run, &sc.effort_targets, object, grasp);
+        hold_table(&run, &sc.effort_targets, object, grasp)?;
         if object == "tennis_ball" || object == "sponge" {
             draw(&run, &sc.effort_targets, &out.join(format!("{object}_{grasp}_pi.png")))?;
         }
@@ -157,7 +190,7 @@ fn main() -> Result<(), String> {
         let run = episode::run(ctl.as_mut(), &mut hand, &sc)?;
         let label = target.map_or("table defaults (2-3)".to_string(), |t| format!("{t} on every joint"));
         // Mean effort of the controlled joints over the late hold (3.1 s .. reopening).
-        let (from, to) = (((PERIOD / 2.0 - 0.9) / DT) as usize, ((0.1 + PERIOD / 2.0) / DT) as usize);
+        let (from, to) = (step(PERIOD / 2.0 - 0.9), step(0.1 + PERIOD / 2.0));
         let mut held = 0.0;
         for (j, _) in &sc.effort_targets {
             let k = run.joint(j).ok_or("joint")?;
@@ -176,7 +209,7 @@ fn main() -> Result<(), String> {
         }
     }
 
-    say!("\n## 4. Repeated grasps (sponge, cylinder): time from contact until the control");
+    say!("\n## 4. Repeated grasps (sponge, cylinder): time from the finger's contact until the control");
     say!("##    error (100 ms mean) stays within 0.05 until the reopening; '-' = not within the hold");
     for (name, make) in [("PI", pi as fn() -> Box<dyn Controller>), ("adaptive", adaptive)] {
         let mut hand = Hand::svh(Some("sponge"), 1).map_err(|e| e.to_string())?;
@@ -216,10 +249,11 @@ fn main() -> Result<(), String> {
 }
 
 /// `n` cylinder grasps `period` (the affordance period) apart with the table's effort
-/// targets. Prints, per joint and grasp, the time from contact until the control error
-/// (100 ms mean) stays within 0.05 until the reopening; and per grasp, over the last
-/// second of the hold and averaged over the joints, the bias |mean control error| that an
-/// I part removes and the ripple (standard deviation of the 100 ms mean) that it may add.
+/// targets. Prints, per joint and grasp, the time from the finger's contact (the
+/// controller's release) until the control error (100 ms mean) stays within 0.05 until
+/// the reopening; and per grasp, over the last second of the hold and averaged over the
+/// joints, the bias |mean control error| that an I part removes and the ripple (standard
+/// deviation of the 100 ms mean) that it may add.
 fn repeated(ctl: &mut dyn Controller, hand: &mut Hand, n: usize, period: f64, name: &str) -> Result<Run, String> {
     let mut sc = Scenario::repeated("cylinder", n, period);
     sc.effort_targets = targets(None)?;
@@ -231,12 +265,12 @@ fn repeated(ctl: &mut dyn Controller, hand: &mut Hand, n: usize, period: f64, na
         let k = run.joint(j).ok_or("joint")?;
         let err: Vec<f64> =
             report::moving_mean(&run.samples.iter().map(|s| target - s.effort[k]).collect::<Vec<_>>(), 100);
-        let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
+        let contact = released(&run, j)?;
         let mut cells = Vec::new();
         for g in 0..n {
-            let start = (g as f64 * period / DT) as usize;
-            let end = (((g as f64 + 0.5) * period + 0.1) / DT) as usize;
-            let last = &err[end - 1000..end];
+            let start = step(g as f64 * period);
+            let end = step((g as f64 + 0.5) * period + 0.1);
+            let last = &err[end.saturating_sub(1000).max(start)..end];
             let mean = last.iter().sum::<f64>() / last.len() as f64;
             bias[g] += mean.abs() / joints;
             ripple[g] += (last.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / last.len() as f64).sqrt() / joints;
@@ -260,13 +294,13 @@ fn draw(run: &Run, targets: &[(String, f64)], path: &Path) -> Result<(), String>
     plot::draw(&plot::grasp_panels(run, &names, &values), DT, path)
 }
 
-fn hold_table(run: &Run, targets: &[(String, f64)], object: &str, grasp: &str) {
-    let end = ((0.1 + PERIOD / 2.0) / DT) as usize;
+fn hold_table(run: &Run, targets: &[(String, f64)], object: &str, grasp: &str) -> Result<(), String> {
+    let end = step(0.1 + PERIOD / 2.0);
     for (j, target) in targets {
         let Some(k) = run.joint(j) else { continue };
-        let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
+        let contact = released(run, j)?;
         let Some(c) = report::first_above(&contact[..end], 0, 0.5) else {
-            say!("{object:<12} {grasp:<9} {j:<34} {target:>7.2}   no contact");
+            say!("{object:<12} {grasp:<9} {j:<34} {target:>7.2}   not released");
             continue;
         };
         let from = (c + 500).min(end);
@@ -277,4 +311,5 @@ fn hold_table(run: &Run, targets: &[(String, f64)], object: &str, grasp: &str) {
         let inside = hold.iter().filter(|e| (*e - target).abs() <= 0.5).count() as f64 / hold.len().max(1) as f64;
         say!("{object:<12} {grasp:<9} {j:<34} {target:>7.2} {avg:>7.2} {maxe:>7.2} {:>8.0}%", inside * 100.0);
     }
+    Ok(())
 }

@@ -60,7 +60,7 @@ fn a_new_affordance_row_is_a_new_grasp() {
         report += &format!("\n  {j}: {got:.3} (table {v:.3})");
     }
     std::fs::remove_dir_all(&dir).unwrap();
-    // The shipped grasps close to within 0.08-0.20 rad of their table values (worst joint,
+    // The shipped grasps close to within 0.08-0.21 rad of their table values (worst joint,
     // docs/softgrasp.md); the new one must do as well.
     assert!(worst < 0.25, "tripod closes off its table values by {worst:.3} rad:{report}");
     // And the grasp is the tripod's, not another one's: the ring finger stays open while

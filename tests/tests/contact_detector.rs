@@ -8,8 +8,9 @@ use snnc::sim::Simulator;
 use snnc_tests::workspace;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Contact signal and the interneuron's |d theta| inhibition over the second second of a
-/// 2 s run, joint index finger distal (effort limit 4.1, threshold 0.25).
+/// Contact signal and the speed ensemble's decoded |d theta| (0 exactly when all its
+/// neurons are silent, i.e. no motion inhibition) over the second second of a 2 s run,
+/// joint index finger distal (effort limit 4.1, threshold 0.25).
 struct Trace {
     contact: Vec<f64>,
     speed: Vec<f64>,
@@ -60,7 +61,8 @@ fn max(xs: &[f64]) -> f64 {
 
 #[test]
 fn a_still_joint_pressing_gives_a_steady_contact() {
-    // 1.6 of 4.1 is 0.14 of the limit above threshold: a held grasp's margin.
+    // 1.6 of 4.1 is 0.14 of the limit above threshold: a weak hold (the table's targets
+    // give 0.24-0.30).
     let t = run("0.35", 1.6, 0.0);
     assert!(min(&t.contact) > 0.6, "contact dips to {:.3} while the joint presses still", min(&t.contact));
     let mean = t.contact.iter().sum::<f64>() / t.contact.len() as f64;
