@@ -58,12 +58,19 @@ pub fn dense<F: Real, const N: usize, const R: usize>(cols: &[[F; R]; N], x: &[F
 #[inline]
 pub fn encode<F: Real, const N: usize, const D: usize>(enc: &[[F; D]; N], bias: &[F; N], x: &[F; D], j: &mut [F; N]) {
     for ((j, e), b) in j.iter_mut().zip(enc).zip(bias) {
-        let mut dot = F::ZERO;
-        for (w, x) in e.iter().zip(x) {
-            dot += *w * *x;
-        }
-        *j = *b + dot;
+        *j = encoded_current(e, *b, x);
     }
+}
+
+/// One neuron's current `bias + e · x`, the dot product first, from +0 (the simulator's
+/// order, so results are bit-identical).
+#[inline(always)]
+pub fn encoded_current<F: Real, const D: usize>(e: &[F; D], bias: F, x: &[F; D]) -> F {
+    let mut dot = F::ZERO;
+    for (w, x) in e.iter().zip(x) {
+        dot += *w * *x;
+    }
+    bias + dot
 }
 
 /// `a[i]`, or zero past the end: for indices the compiler has checked, without a panic path.

@@ -124,7 +124,7 @@ impl<F: Real> Lif<F> {
     }
 
     /// [`Self::step`] of an ensemble whose input currents are only its encoded input,
-    /// `J = bias + enc · x` (as `decode::encode`, the dot product first, from +0),
+    /// `J = bias + enc · x` (`decode::encoded_current`, as `decode::encode` computes it),
     /// computed where it is used instead of through an array.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
@@ -138,14 +138,7 @@ impl<F: Real> Lif<F> {
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
-        let current = |i: usize| {
-            let mut dot = F::ZERO;
-            for (w, x) in enc[i].iter().zip(x) {
-                dot += *w * *x;
-            }
-            bias[i] + dot
-        };
-        self.run(current, v, r, out, spikes);
+        self.run(|i| crate::decode::encoded_current(&enc[i], bias[i], x), v, r, out, spikes);
     }
 
     /// The three passes, with neuron `i`'s input current `j(i)` (`i < N`).
