@@ -134,8 +134,9 @@ struct Gen<'a, F: Emit> {
     /// LIF ensembles whose input currents are only their encoded input: the kernel
     /// computes them in place (no `j` array).
     encoded_inline: std::collections::HashSet<ObjRef>,
-    /// Shared LIF kernels the step calls (`lif_step`, `lif_step_encoded`).
-    lif_kernels: std::collections::BTreeSet<&'static str>,
+    /// Whether the step calls the shared LIF kernels `lif_step`, `lif_step_encoded`.
+    uses_lif_step: bool,
+    uses_lif_step_encoded: bool,
     /// Per connection taken from its pre's fused columns: offset and rows.
     fused: HashMap<usize, Fused>,
     /// Decoded probes taken from fused columns.
@@ -193,7 +194,8 @@ pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network 
         reads: vec![None; m.connections.len()],
         broadcast: vec![false; m.connections.len()],
         encoded_inline: Default::default(),
-        lif_kernels: Default::default(),
+        uses_lif_step: false,
+        uses_lif_step_encoded: false,
         fused: HashMap::new(),
         fused_probes: HashMap::new(),
         lowpass: Vec::new(),
@@ -747,12 +749,12 @@ impl<'a, F: Emit> Gen<'a, F> {
         let n = m.neuron_count(obj);
         let path = m.obj_path(obj).to_string();
         let (j, out) = (self.name(obj, "j"), self.name(obj, "out"));
-        let spiking = self.spike_height(obj).is_some();
-        if !spiking || self.reads_outputs(obj) {
+        let has_out = self.spike_height(obj).is_none() || self.reads_outputs(obj);
+        if has_out {
             self.zeros(&out, n, format!("neuron outputs of {path}"));
         }
         // Nothing reads a spiking object's output array: the kernel gets an empty one.
-        let out_arg = if !spiking || self.reads_outputs(obj) { quote!(&mut self.#out) } else { quote!(&mut []) };
+        let out_arg = if has_out { quote!(&mut self.#out) } else { quote!(&mut []) };
         match self.neuron_type(obj) {
             NeuronType::Lif { tau_rc, tau_ref, min_voltage, amplitude } => {
                 let p = snnc_runtime::lif::Lif::<F>::new(
@@ -788,7 +790,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                 if self.encoded_inline.contains(&obj) {
                     let (enc, bias, input) =
                         (self.static_name(obj, "ENC"), self.static_name(obj, "BIAS"), self.name(obj, "in"));
-                    self.lif_kernels.insert("lif_step_encoded");
+                    self.uses_lif_step_encoded = true;
                     // SAFETY: the kernel has the target features of the step version
                     // that calls it (`inherit_target`), which dispatch chose for this CPU.
                     return quote! {
@@ -797,7 +799,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                         }
                     };
                 }
-                self.lif_kernels.insert("lif_step");
+                self.uses_lif_step = true;
                 // SAFETY: as above.
                 quote!(unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, #out_arg, &mut self.#spk); })
             }
@@ -1450,8 +1452,8 @@ impl<'a, F: Emit> Gen<'a, F> {
         // One instance of the LIF kernel per ensemble size (and input width), compiled
         // with the features of each step version, instead of a copy per ensemble: the
         // step of a model with 1000 ensembles stays a size rustc builds quickly.
-        let kernels = self.lif_kernels.iter().map(|&k| match k {
-            "lif_step" => quote! {
+        let lif_step = self.uses_lif_step.then(|| {
+            quote! {
                 #[multiversion::inherit_target]
                 #[inline(never)]
                 unsafe fn lif_step<const N: usize, const M: usize>(
@@ -1464,8 +1466,10 @@ impl<'a, F: Emit> Gen<'a, F> {
                 ) {
                     lif.step(j, v, r, out, spk)
                 }
-            },
-            _ => quote! {
+            }
+        });
+        let lif_step_encoded = self.uses_lif_step_encoded.then(|| {
+            quote! {
                 #[multiversion::inherit_target]
                 #[inline(never)]
                 #[allow(clippy::too_many_arguments)]
@@ -1481,11 +1485,12 @@ impl<'a, F: Emit> Gen<'a, F> {
                 ) {
                     lif.step_encoded(enc, bias, x, v, r, out, spk)
                 }
-            },
+            }
         });
         let step_body = self_to(
             quote! {
-                #(#kernels)*
+                #lif_step
+                #lif_step_encoded
                 self.steps += 1;
                 let t = self.steps as f64 * DT;
                 #(#pes_apply)*
