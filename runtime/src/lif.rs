@@ -7,23 +7,25 @@
 //! else:   v ← max(v, v_min)
 //! ```
 //!
-//! in three passes: a branch-free loop over all neurons the optimiser vectorises (with
-//! δ = dt the factor is the constant `decay`, with δ = 0 it is expm1(−0) = −0), which
-//! flags the neurons whose refractory period ends inside the step (a partial sub-step:
-//! expm1 of a run-time value) and those that spiked; then the partial sub-steps, and the
-//! spike times (log1p), each eight neurons at a time through [`Real::expm1_lanes`] and
-//! [`Real::log1p_lanes`] (for f64 vectorised, [`crate::lanes`]).
+//! in two passes: a branch-free loop over all neurons that the optimiser vectorises,
+//! which flags the neurons that spiked; then their spike times (log1p), eight neurons at
+//! a time through [`Real::log1p_lanes`] (for f64 vectorised, [`crate::lanes`]).
+//!
+//! The factor expm1(−δ/τ_rc) of a step is the constant `decay` when δ = dt and
+//! expm1(−0) = −0 when δ = 0. The one step in between, where the refractory period ends
+//! inside the step, needs expm1 of a run-time δ; but δ follows from the spike time alone
+//! (the refractory time only counts down by dt), so the spike pass computes that
+//! step's factor ahead, in the same lanes (`partial`, per neuron), and the body only
+//! selects it. A spike thus costs one gathered batch, not two.
 
 use crate::real::Real;
 use crate::spikes::Spikes;
 
-/// Lanes per batch of the partial and spike passes.
+/// Lanes per batch of the spike pass.
 pub const LANES: usize = 8;
 
 /// Flag: the neuron spiked (its voltage is the pre-reset one until the spike pass).
 pub(crate) const FIRED: u8 = 1;
-/// Flag: the neuron's refractory period ends inside this step (untouched by the body).
-pub(crate) const PARTIAL: u8 = 2;
 
 #[derive(Debug, Clone, Copy)]
 pub struct Lif<F> {
@@ -35,46 +37,35 @@ pub struct Lif<F> {
     pub spike: F,
     /// expm1(−dt/τ_rc).
     pub decay: F,
-}
-
-/// Up to eight neuron indices gathered for one lane call.
-struct Batch {
-    idx: [usize; LANES],
-    len: usize,
-}
-
-impl Batch {
-    fn new() -> Batch {
-        Batch { idx: [0; LANES], len: 0 }
-    }
-    /// Adds `i`; true when the batch is full.
-    #[inline(always)]
-    fn push(&mut self, i: usize) -> bool {
-        if let Some(slot) = self.idx.get_mut(self.len) {
-            *slot = i;
-            self.len += 1;
-        }
-        self.len == LANES
-    }
-    /// The neuron of lane `k`, below `N` (unused lanes repeat the first neuron; their
-    /// results are dropped). The clamp lets the optimiser drop bounds checks.
-    #[inline(always)]
-    fn at<const N: usize>(&self, k: usize) -> usize {
-        let i = match self.idx.get(k) {
-            Some(&i) if k < self.len => i,
-            _ => self.idx[0],
-        };
-        if i < N {
-            i
-        } else {
-            0
-        }
-    }
+    /// Steps the spike pass counts the refractory time down to find the step where it
+    /// ends: enough for τ_ref + dt (the largest time it starts from), plus two.
+    pub countdown: u32,
+    /// `step_encoded`: an input x with every |x_d| below `quiet_x` cannot change any
+    /// neuron's current, nor then inputs s with every |s_k| below `quiet_s` (the compiler
+    /// sets them so that |enc·x| and Σ|gain·s| each stay far below half an ulp of the
+    /// smallest |bias|, and to 0 when a bias is 0 or tiny), so the kernel uses exact zeros
+    /// instead: the same bits, without subnormal arithmetic. A decaying state can stop at a subnormal fixed point (such as
+    /// 1e-323 ← 0.82 · 1e-323, rounded), and every product with it costs a microcode assist.
+    pub quiet_x: F,
+    pub quiet_s: F,
 }
 
 impl<F: Real> Lif<F> {
     pub fn new(dt: F, tau_rc: F, tau_ref: F, min_voltage: F, amplitude: F) -> Lif<F> {
-        Lif { dt, tau_rc, tau_ref, min_voltage, spike: amplitude / dt, decay: (-dt / tau_rc).expm1() }
+        // Saturating: a refractory period of 2³² steps never ends in practice.
+        let steps = libm::ceil(((tau_ref + dt) / dt).to_f64());
+        let countdown = if (0.0..4e9).contains(&steps) { steps as u32 + 2 } else { u32::MAX };
+        Lif {
+            dt,
+            tau_rc,
+            tau_ref,
+            min_voltage,
+            spike: amplitude / dt,
+            decay: (-dt / tau_rc).expm1(),
+            countdown,
+            quiet_x: F::ZERO,
+            quiet_s: F::ZERO,
+        }
     }
 
     /// One neuron by the reference formula; returns whether it spiked.
@@ -107,9 +98,10 @@ impl<F: Real> Lif<F> {
         }
     }
 
-    /// Step N neurons with input currents `j`; `out` gets spike heights (M = N), or is
-    /// empty (M = 0) when nothing reads them; `spikes` gets the indices of the neurons
-    /// that spiked, in order. Always inlined, so it is compiled
+    /// Step N neurons with input currents `j`; `partial` is the kernel's own state (the
+    /// factor of each neuron's step that ends its refractory period); `out` gets spike
+    /// heights (M = N), or is empty (M = 0) when nothing reads them; `spikes` gets the
+    /// indices of the neurons that spiked, in order. Always inlined, so it is compiled
     /// with the target features of the caller (the multiversioned step).
     #[inline(always)]
     pub fn step<const N: usize, const M: usize>(
@@ -117,177 +109,171 @@ impl<F: Real> Lif<F> {
         j: &[F; N],
         v: &mut [F; N],
         r: &mut [F; N],
+        partial: &mut [F; N],
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
-        self.run(|i| j[i], v, r, out, spikes);
+        self.run(|i| j[i], v, r, partial, out, spikes);
     }
 
-    /// [`Self::step`] of an ensemble whose input currents are only its encoded input,
-    /// `J = bias + enc · x` (`decode::encoded_current`, as `decode::encode` computes it),
-    /// computed where it is used instead of through an array.
+    /// [`Self::step`] of an ensemble whose input currents are its encoded input plus K
+    /// inputs that are the same for every neuron, scaled by the neuron's gain: `J = (bias
+    /// + enc · x) + gain · s₀ + gain · s₁ …` (`decode::encoded_current`, then the inputs
+    /// in order, as the reference adds them), computed where it is used instead of
+    /// through an array. `gain` is empty (G = 0) when K = 0.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    pub fn step_encoded<const N: usize, const D: usize, const M: usize>(
+    pub fn step_encoded<const N: usize, const D: usize, const G: usize, const K: usize, const M: usize>(
         &self,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
+        gain: &[F; G],
+        s: &[F; K],
         v: &mut [F; N],
         r: &mut [F; N],
+        partial: &mut [F; N],
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
-        self.run(|i| crate::decode::encoded_current(&enc[i], bias[i], x), v, r, out, spikes);
+        let below = |a: &[F], t: F| a.iter().all(|&a| a < t && -a < t);
+        // Zero x alone: bias + enc·x is the bias either way. Zero s only with x: only
+        // then is the current it is added to known (the bias). Copies, not references:
+        // a reference chosen at run time keeps the optimiser from vectorising the body.
+        let quiet = below(x, self.quiet_x);
+        let x: [F; D] = if quiet { [F::ZERO; D] } else { *x };
+        let s: [F; K] = if quiet && below(s, self.quiet_s) { [F::ZERO; K] } else { *s };
+        let (x, s) = (&x, &s);
+        let j = |i: usize| {
+            let mut j = crate::decode::encoded_current(&enc[i], bias[i], x);
+            if let Some(&g) = gain.get(i) {
+                for &sk in s {
+                    j += g * sk;
+                }
+            }
+            j
+        };
+        self.run(j, v, r, partial, out, spikes);
     }
 
-    /// The three passes, with neuron `i`'s input current `j(i)` (`i < N`).
+    /// The two passes, with neuron `i`'s input current `j(i)` (`i < N`).
     #[inline(always)]
     fn run<const N: usize, const M: usize>(
         &self,
         j: impl Fn(usize) -> F + Copy,
         v: &mut [F; N],
         r: &mut [F; N],
+        partial: &mut [F; N],
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
         spikes.clear();
         let Spikes { idx, len, flags } = spikes;
-        let mut any = self.body(j, v, r, out, flags);
-        // Plain loops rather than closures over the flags: a closure that is not inlined
-        // is compiled without the target features of the step version that inlines this
-        // kernel (`j` is a one-line closure, always inlined).
-        if any & PARTIAL != 0 {
-            let (mut batch, mut scan) = (Batch::new(), Scan::new(PARTIAL));
-            while let Some(i) = scan.next(flags) {
-                if batch.push(i) {
-                    any |= self.partial(&batch, j, v, r, out, flags);
-                    batch.len = 0;
-                }
-            }
-            if batch.len > 0 {
-                any |= self.partial(&batch, j, v, r, out, flags);
+        if self.body(j, v, r, partial, out, flags) & FIRED == 0 {
+            return;
+        }
+        let mut scan = Scan::new(FIRED);
+        while let Some(i) = scan.next(flags) {
+            if let Some(slot) = idx.get_mut(*len) {
+                *slot = i as u32;
+                *len += 1;
             }
         }
-        if any & FIRED != 0 {
-            let (mut batch, mut scan) = (Batch::new(), Scan::new(FIRED));
-            while let Some(i) = scan.next(flags) {
-                if let Some(slot) = idx.get_mut(*len) {
-                    *slot = i as u32;
-                    *len += 1;
-                }
-                if batch.push(i) {
-                    self.spike_times(&batch, j, v, r);
-                    batch.len = 0;
-                }
-            }
-            if batch.len > 0 {
-                self.spike_times(&batch, j, v, r);
-            }
+        // The spike times in a loop of its own, after the scan: batches are independent,
+        // and a loop without the scan's branches lets the CPU overlap their latencies.
+        for batch in idx.get(..*len).unwrap_or(&[]).chunks(LANES) {
+            self.spike_times(batch, j, v, r, partial);
         }
     }
 
-    /// The branch-free pass over every neuron. Neurons with a partial sub-step are left
-    /// untouched; neurons that spiked keep their pre-reset voltage. Returns the union of
-    /// the flags.
+    /// The branch-free pass over every neuron; neurons that spiked keep their pre-reset
+    /// voltage. Returns the union of the flags.
     #[inline(always)]
     fn body<const N: usize, const M: usize>(
         &self,
         j: impl Fn(usize) -> F,
         v: &mut [F; N],
         r: &mut [F; N],
+        partial: &[F; N],
         out: &mut [F; M],
         flags: &mut [u8; N],
     ) -> u8 {
         let dt = self.dt;
         let mut any = 0u8;
         for i in 0..N {
-            let (jj, v0, r0) = (j(i), v[i], r[i]);
-            let rr = r0 - dt;
+            let (jj, v0, rr) = (j(i), v[i], r[i] - dt);
             let mut delta = dt - rr;
             delta = if delta < F::ZERO { F::ZERO } else { delta };
             delta = if delta > dt { dt } else { delta };
-            let full = delta == dt;
-            let part = !full & (delta != F::ZERO);
-            let e = if full { self.decay } else { F::NEG_ZERO };
-            let vn = v0 - (jj - v0) * e;
-            let f = (vn > F::ONE) & !part;
-            let kept = if vn < self.min_voltage { self.min_voltage } else { vn };
-            v[i] = if part {
-                v0
-            } else if f {
-                vn
+            let e = if delta == dt {
+                self.decay
+            } else if delta != F::ZERO {
+                partial[i]
             } else {
-                kept
+                F::NEG_ZERO
             };
-            r[i] = if part { r0 } else { rr };
+            let vn = v0 - (jj - v0) * e;
+            let f = vn > F::ONE;
+            let kept = if vn < self.min_voltage { self.min_voltage } else { vn };
+            v[i] = if f { vn } else { kept };
+            r[i] = rr;
             if let Some(o) = out.get_mut(i) {
                 *o = if f { self.spike } else { F::ZERO };
             }
-            let flag = u8::from(f) | (u8::from(part) << 1);
+            let flag = u8::from(f);
             flags[i] = flag;
             any |= flag;
         }
         any
     }
 
-    /// Partial sub-steps of up to eight neurons by the reference formula; those that
-    /// spike are flagged and keep their pre-reset voltage. Returns FIRED if one did.
+    /// Spike times of up to eight neurons that spiked; resets their voltage, and finds
+    /// the step their refractory period ends in and its factor expm1(−δ/τ_rc): the
+    /// refractory time counts down by dt exactly as the body will count it.
     #[inline(always)]
-    fn partial<const N: usize, const M: usize>(
+    fn spike_times<const N: usize>(
         &self,
-        b: &Batch,
+        batch: &[u32],
         j: impl Fn(usize) -> F,
         v: &mut [F; N],
         r: &mut [F; N],
-        out: &mut [F; M],
-        flags: &mut [u8; N],
-    ) -> u8 {
+        partial: &mut [F; N],
+    ) {
         let dt = self.dt;
-        let ix: [usize; LANES] = core::array::from_fn(|k| b.at::<N>(k));
-        let rr: [F; LANES] = core::array::from_fn(|k| r[ix[k]] - dt);
-        let arg: [F; LANES] = core::array::from_fn(|k| {
-            let mut delta = dt - rr[k];
-            if delta < F::ZERO {
-                delta = F::ZERO;
-            }
-            if delta > dt {
-                delta = dt;
-            }
-            -delta / self.tau_rc
-        });
-        let e = F::expm1_lanes(arg);
-        let mut fired = 0;
-        for (k, &i) in ix.iter().enumerate().take(b.len) {
-            let vv = v[i] - (j(i) - v[i]) * e[k];
-            if vv > F::ONE {
-                if let Some(o) = out.get_mut(i) {
-                    *o = self.spike;
-                }
-                v[i] = vv;
-                flags[i] |= FIRED;
-                fired = FIRED;
+        // Lanes past the end repeat the last neuron; their results are dropped. The clamp
+        // to N lets the optimiser drop bounds checks.
+        let last = batch.len().saturating_sub(1);
+        let ix: [usize; LANES] = core::array::from_fn(|k| {
+            let i = batch.get(k.min(last)).map_or(0, |&i| i as usize);
+            if i < N {
+                i
             } else {
-                if let Some(o) = out.get_mut(i) {
-                    *o = F::ZERO;
-                }
-                v[i] = if vv < self.min_voltage { self.min_voltage } else { vv };
-                r[i] = rr[k];
+                0
             }
-        }
-        fired
-    }
-
-    /// Spike times of up to eight neurons that spiked; resets their voltage.
-    #[inline(always)]
-    fn spike_times<const N: usize>(&self, b: &Batch, j: impl Fn(usize) -> F, v: &mut [F; N], r: &mut [F; N]) {
-        let ix: [usize; LANES] = core::array::from_fn(|k| b.at::<N>(k));
+        });
         let x: [F; LANES] = core::array::from_fn(|k| -(v[ix[k]] - F::ONE) / (j(ix[k]) - F::ONE));
         let l = F::log1p_lanes(x);
-        for (&i, &lk) in ix.iter().zip(&l).take(b.len) {
-            let t_spike = self.dt + self.tau_rc * lk;
+        let r0: [F; LANES] = core::array::from_fn(|k| self.tau_ref + (dt + self.tau_rc * l[k]));
+        // The first step whose δ is not 0 (while refractory δ = 0; if it is dt, the
+        // body uses `decay`, which is the same number).
+        let (mut rk, mut delta) = (r0, [F::ZERO; LANES]);
+        for _ in 0..self.countdown {
+            for k in 0..LANES {
+                rk[k] -= dt;
+                let mut d = dt - rk[k];
+                d = if d < F::ZERO { F::ZERO } else { d };
+                d = if d > dt { dt } else { d };
+                delta[k] = if delta[k] == F::ZERO { d } else { delta[k] };
+            }
+            if delta.iter().all(|&d| d != F::ZERO) {
+                break;
+            }
+        }
+        let e = F::expm1_lanes(core::array::from_fn(|k| -delta[k] / self.tau_rc));
+        for (k, &i) in ix.iter().enumerate().take(batch.len()) {
             v[i] = F::ZERO;
-            r[i] = self.tau_ref + t_spike;
+            r[i] = r0[k];
+            partial[i] = e[k];
         }
     }
 }
@@ -347,8 +333,9 @@ mod tests {
     }
 
     /// The kernel against the reference for 2000 steps of random currents: given as an
-    /// array (`step`) or, if `encoded`, as random 2-d inputs through random encoders.
-    fn run<F: Real + PartialEq>(seed: u64, encoded: bool) {
+    /// array (`step`) or, if `encoded`, as random 2-d inputs through random encoders
+    /// (`with_gain`: plus two inputs shared by every neuron, scaled by random gains).
+    fn run<F: Real + PartialEq>(seed: u64, encoded: bool, with_gain: bool) {
         const N: usize = 203;
         let p = Lif::new(F::from_f64(0.001), F::from_f64(0.02), F::from_f64(0.002), F::ZERO, F::ONE);
         // A small LCG: the test needs varied currents, not good randomness.
@@ -368,32 +355,46 @@ mod tests {
         for x in v1.iter_mut() {
             *x = F::from_f64(next());
         }
-        let (mut v2, mut r2, mut o2) = (v1, r1, o1);
-        let (mut v3, mut r3) = (v1, r1);
+        let (mut v2, mut r2, mut o2, mut p2) = (v1, r1, o1, [F::ZERO; N]);
+        let (mut v3, mut r3, mut p3) = (v1, r1, p2);
+        let mut gain = [F::ZERO; N];
+        for g in gain.iter_mut() {
+            *g = F::from_f64(next() * 3.0);
+        }
         let mut spikes = Spikes::<N>::new();
         let mut total = 0;
         for _ in 0..2000 {
             let x = [F::from_f64(next() * 2.0 - 1.0), F::from_f64(next() * 2.0 - 1.0)];
+            // Two inputs the same for every neuron (such as a uniform inhibition).
+            let inh = [F::from_f64(next() * 0.6 - 0.3), F::from_f64(-next() * 0.5)];
             if encoded {
                 crate::decode::encode(&enc, &bias, &x, &mut j);
+                if with_gain {
+                    for s in inh {
+                        for (jk, g) in j.iter_mut().zip(&gain) {
+                            *jk += *g * s;
+                        }
+                    }
+                }
             } else {
                 for x in j.iter_mut() {
                     *x = F::from_f64(next() * 6.0 - 2.0);
                 }
             }
             reference(&p, &j, &mut v1, &mut r1, &mut o1);
-            if encoded {
-                p.step_encoded(&enc, &bias, &x, &mut v2, &mut r2, &mut o2, &mut spikes);
+            let mut spikes3 = Spikes::<N>::new();
+            if encoded && with_gain {
+                p.step_encoded(&enc, &bias, &x, &gain, &inh, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
                 // Without the output array: the same state and spikes.
-                let mut spikes3 = Spikes::<N>::new();
-                p.step_encoded(&enc, &bias, &x, &mut v3, &mut r3, &mut [], &mut spikes3);
-                assert_eq!(spikes3.as_slice(), spikes.as_slice());
+                p.step_encoded(&enc, &bias, &x, &gain, &inh, &mut v3, &mut r3, &mut p3, &mut [], &mut spikes3);
+            } else if encoded {
+                p.step_encoded(&enc, &bias, &x, &[], &[], &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
+                p.step_encoded(&enc, &bias, &x, &[], &[], &mut v3, &mut r3, &mut p3, &mut [], &mut spikes3);
             } else {
-                p.step(&j, &mut v2, &mut r2, &mut o2, &mut spikes);
-                let mut spikes3 = Spikes::<N>::new();
-                p.step(&j, &mut v3, &mut r3, &mut [], &mut spikes3);
-                assert_eq!(spikes3.as_slice(), spikes.as_slice());
+                p.step(&j, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
+                p.step(&j, &mut v3, &mut r3, &mut p3, &mut [], &mut spikes3);
             }
+            assert_eq!(spikes3.as_slice(), spikes.as_slice());
             for i in 0..N {
                 assert_eq!(v1[i].to_f64().to_bits(), v2[i].to_f64().to_bits(), "voltage {i}");
                 assert_eq!(r1[i].to_f64().to_bits(), r2[i].to_f64().to_bits(), "refractory {i}");
@@ -410,15 +411,93 @@ mod tests {
 
     #[test]
     fn vector_body_matches_the_reference_bit_for_bit() {
-        run::<f64>(1, false);
-        run::<f64>(2, false);
-        run::<f32>(3, false);
+        run::<f64>(1, false, false);
+        run::<f64>(2, false, false);
+        run::<f32>(3, false, false);
     }
 
     #[test]
     fn encoded_currents_match_the_reference_bit_for_bit() {
-        run::<f64>(4, true);
-        run::<f32>(5, true);
+        run::<f64>(4, true, false);
+        run::<f32>(5, true, false);
+    }
+
+    #[test]
+    fn shared_gained_inputs_match_the_reference_bit_for_bit() {
+        run::<f64>(6, true, true);
+        run::<f32>(7, true, true);
+    }
+
+    #[test]
+    fn quiet_inputs_give_the_reference_bits() {
+        // Subnormal and tiny inputs, replaced by zeros inside the kernel, against the
+        // reference that computes with them; thresholds as the compiler sets them.
+        const N: usize = 96;
+        let mut p = Lif::new(0.001f64, 0.02, 0.002, 0.0, 1.0);
+        let mut s = 11u64;
+        let mut next = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let enc: [[f64; 2]; N] = core::array::from_fn(|_| [next() * 4.0 - 2.0, next() * 4.0 - 2.0]);
+        let bias: [f64; N] = core::array::from_fn(|_| (0.2 + next() * 2.0) * if next() < 0.3 { -1.0 } else { 1.0 });
+        let gain: [f64; N] = core::array::from_fn(|_| 0.5 + next() * 3.0);
+        let min_bias = bias.iter().fold(f64::INFINITY, |m, b| m.min(b.abs()));
+        let e_max = enc.iter().fold(0.0f64, |m, e| m.max(e[0].abs() + e[1].abs()));
+        p.quiet_x = min_bias * 2f64.powi(-62) / e_max;
+        p.quiet_s = min_bias * 2f64.powi(-62) / (2.0 * 3.5);
+        let (mut v1, mut r1, mut o1) = ([0.0f64; N], [0.0f64; N], [0.0f64; N]);
+        let (mut v2, mut r2, mut p2, mut o2) = (v1, r1, r1, o1);
+        let mut spikes = Spikes::<N>::new();
+        let tiny = [0.0, -0.0, 5e-324, -1e-323, 2.2e-308, 1e-30];
+        let mut j = [0.0f64; N];
+        for step in 0..3000 {
+            let pick = |k: usize| tiny[(step * 7 + k * 3) % tiny.len()];
+            let x = if step % 3 == 0 { [next() - 0.5, next() - 0.5] } else { [pick(0), pick(1)] };
+            let inh = if step % 4 == 0 { [next() - 0.5, pick(2)] } else { [pick(3), pick(4)] };
+            crate::decode::encode(&enc, &bias, &x, &mut j);
+            for sk in inh {
+                for (jk, g) in j.iter_mut().zip(&gain) {
+                    *jk += *g * sk;
+                }
+            }
+            reference(&p, &j, &mut v1, &mut r1, &mut o1);
+            p.step_encoded(&enc, &bias, &x, &gain, &inh, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
+            for i in 0..N {
+                assert_eq!(v1[i].to_bits(), v2[i].to_bits(), "voltage {i}, step {step}");
+                assert_eq!(r1[i].to_bits(), r2[i].to_bits(), "refractory {i}, step {step}");
+            }
+        }
+    }
+
+    #[test]
+    fn refractory_periods_of_several_steps_match_the_reference() {
+        // τ_ref of 3.5 steps and of less than one step: the countdown to the partial
+        // step must agree with the body's.
+        for (tau_ref, seed) in [(0.0035, 8u64), (0.0004, 9), (0.0, 10)] {
+            let p = Lif::new(0.001f64, 0.02, tau_ref, 0.0, 1.0);
+            const N: usize = 64;
+            let mut s = seed;
+            let mut next = || {
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                (s >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let (mut v1, mut r1, mut o1) = ([0.0f64; N], [0.0f64; N], [0.0f64; N]);
+            let (mut v2, mut r2, mut p2, mut o2) = ([0.0f64; N], [0.0f64; N], [0.0f64; N], [0.0f64; N]);
+            let mut spikes = Spikes::<N>::new();
+            let mut total = 0;
+            for _ in 0..3000 {
+                let j: [f64; N] = core::array::from_fn(|_| next() * 8.0 - 1.0);
+                reference(&p, &j, &mut v1, &mut r1, &mut o1);
+                p.step(&j, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
+                for i in 0..N {
+                    assert_eq!(v1[i].to_bits(), v2[i].to_bits(), "voltage {i}, tau_ref {tau_ref}");
+                    assert_eq!(r1[i].to_bits(), r2[i].to_bits(), "refractory {i}, tau_ref {tau_ref}");
+                }
+                total += spikes.len();
+            }
+            assert!(total > 10_000, "{total}");
+        }
     }
 
     #[test]

@@ -11,9 +11,10 @@
 //!   inhibition such as `reset -> state.neurons`) carries one row: every post neuron's
 //!   row would hold the same sum and the same synapse state, so one is kept and read
 //!   by all (exact, not an approximation);
-//! - a LIF ensemble whose input currents are only its encoded input gets them computed
-//!   inside the LIF kernel (`Lif::step_encoded`), not through an array, and a spiking
-//!   object whose output array nothing reads has none;
+//! - a LIF ensemble whose input currents are its encoded input plus inputs into its
+//!   neurons that carry one row (broadcast) gets them computed inside the LIF kernel
+//!   (`Lif::step_encoded`: `bias + enc·x + gain·s…`), not through an array, and a
+//!   spiking object whose output array nothing reads has none;
 //! - objects that reach no output or probe are dropped.
 
 use super::expr::{self, Vars};
@@ -131,9 +132,10 @@ struct Gen<'a, F: Emit> {
     reads: Vec<Option<Place>>,
     /// Per connection: whether it carries one row read by every post neuron.
     broadcast: Vec<bool>,
-    /// LIF ensembles whose input currents are only their encoded input: the kernel
-    /// computes them in place (no `j` array).
-    encoded_inline: std::collections::HashSet<ObjRef>,
+    /// LIF ensembles whose input currents are their encoded input plus broadcast inputs
+    /// into their neurons (the one value each, in the order the reference adds them):
+    /// the kernel computes them in place (no `j` array).
+    encoded_inline: HashMap<ObjRef, Vec<TokenStream>>,
     /// Whether the step calls the shared LIF kernels `lif_step`, `lif_step_encoded`.
     uses_lif_step: bool,
     uses_lif_step_encoded: bool,
@@ -677,9 +679,31 @@ impl<'a, F: Emit> Gen<'a, F> {
                 self.pool.matrix(&enc, &encs, d, &format!(" Scaled encoders (gain / radius) of `{}`.", e.path));
                 let biases: Vec<F> = be.bias.iter().map(|&x| F::from_f64(x)).collect();
                 self.pool.vector(&bias, &biases, &format!(" Bias currents of `{}`.", e.path));
-                let into_neurons = conns.iter().any(|&c| self.conn_post(c).is_some_and(|p| p.port == Port::Neurons));
-                if groups.is_empty() && !into_neurons && matches!(e.neuron, NeuronType::Lif { .. }) {
-                    self.encoded_inline.insert(obj);
+                let neuron_conns: Vec<usize> = conns
+                    .iter()
+                    .copied()
+                    .filter(|&c| self.conn_post(c).is_some_and(|p| p.port == Port::Neurons))
+                    .collect();
+                let gain = self.static_name(obj, "GAIN");
+                if !neuron_conns.is_empty() {
+                    let gains: Vec<F> = be.gain.iter().map(|&x| F::from_f64(x)).collect();
+                    self.pool.vector(
+                        &gain,
+                        &gains,
+                        &format!(" Gains of `{}` (scale inputs into its neurons).", e.path),
+                    );
+                }
+                // One value per neuron input, if every one is broadcast to all neurons.
+                let shared: Option<Vec<TokenStream>> = neuron_conns
+                    .iter()
+                    .map(|&c| {
+                        let src = self.reads[c].as_ref().expect("live connection");
+                        let whole = self.conn_post(c).is_some_and(|p| p.select.is_none());
+                        (whole && src.broadcast).then(|| src.at_lit(0))
+                    })
+                    .collect();
+                if let (true, Some(shared), NeuronType::Lif { .. }) = (groups.is_empty(), shared, e.neuron) {
+                    self.encoded_inline.insert(obj, shared);
                     return quote!(#(#out)*);
                 }
                 self.zeros(&j, n, format!("input currents of {}", e.path));
@@ -688,19 +712,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     let src = self.group_read(g);
                     out.push(self.add_into(&Place::field(&j, n), &src, None, None));
                 }
-                let neuron_conns: Vec<usize> = conns
-                    .iter()
-                    .copied()
-                    .filter(|&c| self.conn_post(c).is_some_and(|p| p.port == Port::Neurons))
-                    .collect();
                 if !neuron_conns.is_empty() {
-                    let gain = self.static_name(obj, "GAIN");
-                    let gains: Vec<F> = be.gain.iter().map(|&x| F::from_f64(x)).collect();
-                    self.pool.vector(
-                        &gain,
-                        &gains,
-                        &format!(" Gains of `{}` (scale inputs into its neurons).", e.path),
-                    );
                     for c in neuron_conns {
                         let post = self.conn_post(c).expect("object target");
                         let src = self.reads[c].clone().expect("live connection");
@@ -766,19 +778,29 @@ impl<'a, F: Emit> Gen<'a, F> {
                 );
                 let (dt, trc, tref, vmin, spike, decay) =
                     (p.dt.lit(), p.tau_rc.lit(), p.tau_ref.lit(), p.min_voltage.lit(), p.spike.lit(), p.decay.lit());
+                let countdown = Literal::u32_unsuffixed(p.countdown);
+                let (quiet_x, quiet_s) = self.quiet_inputs(obj);
+                let (quiet_x, quiet_s) = (quiet_x.lit(), quiet_s.lit());
                 let lif = self.static_name(obj, "LIF");
-                let (v, r, spk, v0n) =
-                    (self.name(obj, "v"), self.name(obj, "r"), self.name(obj, "spk"), self.static_name(obj, "V0"));
+                let (v, r, pf, spk, v0n) = (
+                    self.name(obj, "v"),
+                    self.name(obj, "r"),
+                    self.name(obj, "p"),
+                    self.name(obj, "spk"),
+                    self.static_name(obj, "V0"),
+                );
                 let v0s: Vec<F> = v0.iter().map(|&x| F::from_f64(x)).collect();
                 self.pool.vector(&v0n, &v0s, &format!(" Initial voltages of `{path}`."));
                 self.pool.statics.push(quote! {
                     const #lif: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
                         dt: #dt, tau_rc: #trc, tau_ref: #tref, min_voltage: #vmin, spike: #spike, decay: #decay,
+                        countdown: #countdown, quiet_x: #quiet_x, quiet_s: #quiet_s,
                     };
                 });
                 let nl = lit(n);
                 self.field(&v, quote!([F; #nl]), quote!(*#v0n), n * Self::fsize(), format!("voltages of {path}"));
                 self.zeros(&r, n, format!("refractory times of {path}"));
+                self.zeros(&pf, n, format!("factors of the steps that end the refractory periods of {path}"));
                 self.field(
                     &spk,
                     quote!(snnc_runtime::Spikes<#nl>),
@@ -787,21 +809,30 @@ impl<'a, F: Emit> Gen<'a, F> {
                     format!("neurons of {path} that spiked this step"),
                 );
                 self.report.event_driven_objects += 1;
-                if self.encoded_inline.contains(&obj) {
+                if let Some(shared) = self.encoded_inline.get(&obj) {
                     let (enc, bias, input) =
                         (self.static_name(obj, "ENC"), self.static_name(obj, "BIAS"), self.name(obj, "in"));
+                    let gain = if shared.is_empty() {
+                        quote!(&[])
+                    } else {
+                        let g = self.static_name(obj, "GAIN");
+                        quote!(#g)
+                    };
                     self.uses_lif_step_encoded = true;
                     // SAFETY: the kernel has the target features of the step version
                     // that calls it (`inherit_target`), which dispatch chose for this CPU.
                     return quote! {
                         unsafe {
-                            lif_step_encoded(&#lif, #enc, #bias, &self.#input, &mut self.#v, &mut self.#r, #out_arg, &mut self.#spk);
+                            lif_step_encoded(
+                                &#lif, #enc, #bias, &self.#input, #gain, &[#(#shared),*],
+                                &mut self.#v, &mut self.#r, &mut self.#pf, #out_arg, &mut self.#spk,
+                            );
                         }
                     };
                 }
                 self.uses_lif_step = true;
                 // SAFETY: as above.
-                quote!(unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, #out_arg, &mut self.#spk); })
+                quote!(unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, &mut self.#pf, #out_arg, &mut self.#spk); })
             }
             NeuronType::LifRate { tau_rc, tau_ref, amplitude } => {
                 self.report.dense_objects += 1;
@@ -823,6 +854,30 @@ impl<'a, F: Emit> Gen<'a, F> {
                 }
             }
         }
+    }
+
+    /// Thresholds below which the inputs of an ensemble whose kernel computes its currents
+    /// (`Lif::quiet_x`, `quiet_s`) cannot change them: each of |enc·x| and Σ|gain·s| below
+    /// 2⁻⁶² (f64; 2⁻³⁴ for f32) of the smallest |bias|, far below half an ulp of any bias.
+    /// Zero (never quiet) for other objects and when a bias is below 2⁻⁶⁰, so that the
+    /// rounding of subnormal products stays negligible too.
+    fn quiet_inputs(&self, obj: ObjRef) -> (F, F) {
+        let (ObjRef::Ensemble(id), Some(shared)) = (obj, self.encoded_inline.get(&obj)) else {
+            return (F::ZERO, F::ZERO);
+        };
+        let be = &self.b.ensembles[id.index()];
+        let f = |x: f64| F::from_f64(x).to_f64().abs();
+        let min_bias = be.bias.iter().map(|&b| f(b)).fold(f64::INFINITY, f64::min);
+        if !(min_bias >= 2f64.powi(-60) && min_bias.is_finite()) {
+            return (F::ZERO, F::ZERO);
+        }
+        let margin = min_bias * if F::RUST == "f32" { 2f64.powi(-34) } else { 2f64.powi(-62) };
+        let d = be.scaled_encoders.cols;
+        let enc = be.scaled_encoders.data.chunks(d.max(1)).map(|row| row.iter().map(|&e| f(e)).sum::<f64>());
+        let enc = enc.fold(0.0, f64::max);
+        let gain = be.gain.iter().map(|&g| f(g)).fold(0.0, f64::max) * shared.len() as f64;
+        let t = |scale: f64| if scale > 0.0 { F::from_f64(margin / scale) } else { F::from_f64(margin) };
+        (t(enc), t(gain))
     }
 
     fn compute(&mut self, obj: ObjRef) -> TokenStream {
@@ -1461,10 +1516,11 @@ impl<'a, F: Emit> Gen<'a, F> {
                     j: &[F; N],
                     v: &mut [F; N],
                     r: &mut [F; N],
+                    p: &mut [F; N],
                     out: &mut [F; M],
                     spk: &mut snnc_runtime::Spikes<N>,
                 ) {
-                    lif.step(j, v, r, out, spk)
+                    lif.step(j, v, r, p, out, spk)
                 }
             }
         });
@@ -1473,17 +1529,26 @@ impl<'a, F: Emit> Gen<'a, F> {
                 #[multiversion::inherit_target]
                 #[inline(never)]
                 #[allow(clippy::too_many_arguments)]
-                unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
+                unsafe fn lif_step_encoded<
+                    const N: usize,
+                    const D: usize,
+                    const G: usize,
+                    const K: usize,
+                    const M: usize,
+                >(
                     lif: &snnc_runtime::lif::Lif<F>,
                     enc: &[[F; D]; N],
                     bias: &[F; N],
                     x: &[F; D],
+                    gain: &[F; G],
+                    s: &[F; K],
                     v: &mut [F; N],
                     r: &mut [F; N],
+                    p: &mut [F; N],
                     out: &mut [F; M],
                     spk: &mut snnc_runtime::Spikes<N>,
                 ) {
-                    lif.step_encoded(enc, bias, x, v, r, out, spk)
+                    lif.step_encoded(enc, bias, x, gain, s, v, r, p, out, spk)
                 }
             }
         });

@@ -208,6 +208,9 @@ const E0_CLASSIFICATION_EMG_IN_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.2563765694682846e-23f64,
+    quiet_s: 1.526628769582658e-20f64,
 };
 /// Scaled encoders (gain / radius) of `classification.cls`.
 static E1_CLASSIFICATION_CLS_ENC: &[[F; 5]; 500] = unsafe {
@@ -228,6 +231,9 @@ const E1_CLASSIFICATION_CLS_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.3443771857086136e-23f64,
+    quiet_s: 1.499542773662134e-20f64,
 };
 /// Scaled encoders (gain / radius) of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_ENC: &[[F; 5]; 500] = unsafe {
@@ -248,6 +254,9 @@ const E2_CLASSIFICATION_REFINED_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.097525271080746e-25f64,
+    quiet_s: 4.807505983372034e-22f64,
 };
 /// Scaled encoders (gain / radius) of `classification.hand`.
 static E3_CLASSIFICATION_HAND_ENC: &[[F; 5]; 500] = unsafe {
@@ -268,6 +277,9 @@ const E3_CLASSIFICATION_HAND_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.323569056643329e-23f64,
+    quiet_s: 5.907645101518684e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_ENC: &[[F; 1]; 200] = unsafe {
@@ -288,6 +300,9 @@ const E4_REFLEXES_FINGER_THUMB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.3358339844059208e-22f64,
+    quiet_s: 3.4066081197312345e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[thumb].osc`.
 static E5_REFLEXES_OSC_THUMB_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -308,6 +323,9 @@ const E5_REFLEXES_OSC_THUMB_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.453979811178759e-22f64,
+    quiet_s: 2.7380984369512217e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_ENC: &[[F; 1]; 200] = unsafe {
@@ -328,6 +346,9 @@ const E6_REFLEXES_PRIMITIVE_THUMB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.722886178031889e-23f64,
+    quiet_s: 2.227016743609381e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_ENC: &[[F; 1]; 200] = unsafe {
@@ -348,6 +369,9 @@ const E7_REFLEXES_FINGER_INDEX_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.22395153641396e-23f64,
+    quiet_s: 6.2278303429421686e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[index].osc`.
 static E8_REFLEXES_OSC_INDEX_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -368,6 +392,9 @@ const E8_REFLEXES_OSC_INDEX_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.721434827149288e-23f64,
+    quiet_s: 1.668933131148825e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_ENC: &[[F; 1]; 200] = unsafe {
@@ -388,6 +415,9 @@ const E9_REFLEXES_PRIMITIVE_INDEX_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.666243812382118e-23f64,
+    quiet_s: 1.6289488329884447e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_ENC: &[[F; 1]; 200] = unsafe {
@@ -408,6 +438,9 @@ const E10_REFLEXES_FINGER_MIDDLE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.508979327759439e-23f64,
+    quiet_s: 1.2523978480409831e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[middle].osc`.
 static E11_REFLEXES_OSC_MIDDLE_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -428,6 +461,9 @@ const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.326934733471559e-22f64,
+    quiet_s: 5.3372304033444074e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_ENC: &[[F; 1]; 200] = unsafe {
@@ -448,6 +484,9 @@ const E12_REFLEXES_PRIMITIVE_MIDDLE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.700005233918766e-23f64,
+    quiet_s: 2.0376344870428567e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_ENC: &[[F; 1]; 200] = unsafe {
@@ -468,6 +507,9 @@ const E13_REFLEXES_FINGER_RING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.539745500871088e-22f64,
+    quiet_s: 3.577465371791823e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[ring].osc`.
 static E14_REFLEXES_OSC_RING_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -488,6 +530,9 @@ const E14_REFLEXES_OSC_RING_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.4026493868198462e-23f64,
+    quiet_s: 7.467087710061289e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_ENC: &[[F; 1]; 200] = unsafe {
@@ -508,6 +553,9 @@ const E15_REFLEXES_PRIMITIVE_RING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.132374810425782e-24f64,
+    quiet_s: 1.991373102707759e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_ENC: &[[F; 1]; 200] = unsafe {
@@ -528,6 +576,9 @@ const E16_REFLEXES_FINGER_PINKY_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.480913925723757e-23f64,
+    quiet_s: 5.737668234283011e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[pinky].osc`.
 static E17_REFLEXES_OSC_PINKY_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -548,6 +599,9 @@ const E17_REFLEXES_OSC_PINKY_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.0938905045878494e-23f64,
+    quiet_s: 6.083959148051952e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_ENC: &[[F; 1]; 200] = unsafe {
@@ -568,6 +622,9 @@ const E18_REFLEXES_PRIMITIVE_PINKY_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.994813073303883e-23f64,
+    quiet_s: 8.251319611677905e-21f64,
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -764,6 +821,8 @@ pub struct Network {
     e0_classification_emg_in_v: [F; 800],
     /// refractory times of classification.emg_in (6400 bytes)
     e0_classification_emg_in_r: [F; 800],
+    /// factors of the steps that end the refractory periods of classification.emg_in (6400 bytes)
+    e0_classification_emg_in_p: [F; 800],
     /// neurons of classification.emg_in that spiked this step (4008 bytes)
     e0_classification_emg_in_spk: snnc_runtime::Spikes<800>,
     /// decoded input of classification.cls (40 bytes)
@@ -772,6 +831,8 @@ pub struct Network {
     e1_classification_cls_v: [F; 500],
     /// refractory times of classification.cls (4000 bytes)
     e1_classification_cls_r: [F; 500],
+    /// factors of the steps that end the refractory periods of classification.cls (4000 bytes)
+    e1_classification_cls_p: [F; 500],
     /// neurons of classification.cls that spiked this step (2508 bytes)
     e1_classification_cls_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.refined (40 bytes)
@@ -780,6 +841,8 @@ pub struct Network {
     e2_classification_refined_v: [F; 500],
     /// refractory times of classification.refined (4000 bytes)
     e2_classification_refined_r: [F; 500],
+    /// factors of the steps that end the refractory periods of classification.refined (4000 bytes)
+    e2_classification_refined_p: [F; 500],
     /// neurons of classification.refined that spiked this step (2508 bytes)
     e2_classification_refined_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.hand (40 bytes)
@@ -788,6 +851,8 @@ pub struct Network {
     e3_classification_hand_v: [F; 500],
     /// refractory times of classification.hand (4000 bytes)
     e3_classification_hand_r: [F; 500],
+    /// factors of the steps that end the refractory periods of classification.hand (4000 bytes)
+    e3_classification_hand_p: [F; 500],
     /// neurons of classification.hand that spiked this step (2508 bytes)
     e3_classification_hand_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.finger[thumb] (8 bytes)
@@ -796,6 +861,8 @@ pub struct Network {
     e4_reflexes_finger_thumb_v: [F; 200],
     /// refractory times of reflexes.finger[thumb] (1600 bytes)
     e4_reflexes_finger_thumb_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.finger[thumb] (1600 bytes)
+    e4_reflexes_finger_thumb_p: [F; 200],
     /// neurons of reflexes.finger[thumb] that spiked this step (1008 bytes)
     e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[thumb].osc (16 bytes)
@@ -804,6 +871,8 @@ pub struct Network {
     e5_reflexes_osc_thumb_osc_v: [F; 200],
     /// refractory times of reflexes.osc[thumb].osc (1600 bytes)
     e5_reflexes_osc_thumb_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.osc[thumb].osc (1600 bytes)
+    e5_reflexes_osc_thumb_osc_p: [F; 200],
     /// neurons of reflexes.osc[thumb].osc that spiked this step (1008 bytes)
     e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[thumb] (8 bytes)
@@ -812,6 +881,8 @@ pub struct Network {
     e6_reflexes_primitive_thumb_v: [F; 200],
     /// refractory times of reflexes.primitive[thumb] (1600 bytes)
     e6_reflexes_primitive_thumb_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.primitive[thumb] (1600 bytes)
+    e6_reflexes_primitive_thumb_p: [F; 200],
     /// neurons of reflexes.primitive[thumb] that spiked this step (1008 bytes)
     e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[index] (8 bytes)
@@ -820,6 +891,8 @@ pub struct Network {
     e7_reflexes_finger_index_v: [F; 200],
     /// refractory times of reflexes.finger[index] (1600 bytes)
     e7_reflexes_finger_index_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.finger[index] (1600 bytes)
+    e7_reflexes_finger_index_p: [F; 200],
     /// neurons of reflexes.finger[index] that spiked this step (1008 bytes)
     e7_reflexes_finger_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[index].osc (16 bytes)
@@ -828,6 +901,8 @@ pub struct Network {
     e8_reflexes_osc_index_osc_v: [F; 200],
     /// refractory times of reflexes.osc[index].osc (1600 bytes)
     e8_reflexes_osc_index_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.osc[index].osc (1600 bytes)
+    e8_reflexes_osc_index_osc_p: [F; 200],
     /// neurons of reflexes.osc[index].osc that spiked this step (1008 bytes)
     e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[index] (8 bytes)
@@ -836,6 +911,8 @@ pub struct Network {
     e9_reflexes_primitive_index_v: [F; 200],
     /// refractory times of reflexes.primitive[index] (1600 bytes)
     e9_reflexes_primitive_index_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.primitive[index] (1600 bytes)
+    e9_reflexes_primitive_index_p: [F; 200],
     /// neurons of reflexes.primitive[index] that spiked this step (1008 bytes)
     e9_reflexes_primitive_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[middle] (8 bytes)
@@ -844,6 +921,8 @@ pub struct Network {
     e10_reflexes_finger_middle_v: [F; 200],
     /// refractory times of reflexes.finger[middle] (1600 bytes)
     e10_reflexes_finger_middle_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.finger[middle] (1600 bytes)
+    e10_reflexes_finger_middle_p: [F; 200],
     /// neurons of reflexes.finger[middle] that spiked this step (1008 bytes)
     e10_reflexes_finger_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[middle].osc (16 bytes)
@@ -852,6 +931,8 @@ pub struct Network {
     e11_reflexes_osc_middle_osc_v: [F; 200],
     /// refractory times of reflexes.osc[middle].osc (1600 bytes)
     e11_reflexes_osc_middle_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.osc[middle].osc (1600 bytes)
+    e11_reflexes_osc_middle_osc_p: [F; 200],
     /// neurons of reflexes.osc[middle].osc that spiked this step (1008 bytes)
     e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[middle] (8 bytes)
@@ -860,6 +941,8 @@ pub struct Network {
     e12_reflexes_primitive_middle_v: [F; 200],
     /// refractory times of reflexes.primitive[middle] (1600 bytes)
     e12_reflexes_primitive_middle_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.primitive[middle] (1600 bytes)
+    e12_reflexes_primitive_middle_p: [F; 200],
     /// neurons of reflexes.primitive[middle] that spiked this step (1008 bytes)
     e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[ring] (8 bytes)
@@ -868,6 +951,8 @@ pub struct Network {
     e13_reflexes_finger_ring_v: [F; 200],
     /// refractory times of reflexes.finger[ring] (1600 bytes)
     e13_reflexes_finger_ring_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.finger[ring] (1600 bytes)
+    e13_reflexes_finger_ring_p: [F; 200],
     /// neurons of reflexes.finger[ring] that spiked this step (1008 bytes)
     e13_reflexes_finger_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[ring].osc (16 bytes)
@@ -876,6 +961,8 @@ pub struct Network {
     e14_reflexes_osc_ring_osc_v: [F; 200],
     /// refractory times of reflexes.osc[ring].osc (1600 bytes)
     e14_reflexes_osc_ring_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.osc[ring].osc (1600 bytes)
+    e14_reflexes_osc_ring_osc_p: [F; 200],
     /// neurons of reflexes.osc[ring].osc that spiked this step (1008 bytes)
     e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[ring] (8 bytes)
@@ -884,6 +971,8 @@ pub struct Network {
     e15_reflexes_primitive_ring_v: [F; 200],
     /// refractory times of reflexes.primitive[ring] (1600 bytes)
     e15_reflexes_primitive_ring_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.primitive[ring] (1600 bytes)
+    e15_reflexes_primitive_ring_p: [F; 200],
     /// neurons of reflexes.primitive[ring] that spiked this step (1008 bytes)
     e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[pinky] (8 bytes)
@@ -892,6 +981,8 @@ pub struct Network {
     e16_reflexes_finger_pinky_v: [F; 200],
     /// refractory times of reflexes.finger[pinky] (1600 bytes)
     e16_reflexes_finger_pinky_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.finger[pinky] (1600 bytes)
+    e16_reflexes_finger_pinky_p: [F; 200],
     /// neurons of reflexes.finger[pinky] that spiked this step (1008 bytes)
     e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[pinky].osc (16 bytes)
@@ -900,6 +991,8 @@ pub struct Network {
     e17_reflexes_osc_pinky_osc_v: [F; 200],
     /// refractory times of reflexes.osc[pinky].osc (1600 bytes)
     e17_reflexes_osc_pinky_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.osc[pinky].osc (1600 bytes)
+    e17_reflexes_osc_pinky_osc_p: [F; 200],
     /// neurons of reflexes.osc[pinky].osc that spiked this step (1008 bytes)
     e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[pinky] (8 bytes)
@@ -908,6 +1001,8 @@ pub struct Network {
     e18_reflexes_primitive_pinky_v: [F; 200],
     /// refractory times of reflexes.primitive[pinky] (1600 bytes)
     e18_reflexes_primitive_pinky_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.primitive[pinky] (1600 bytes)
+    e18_reflexes_primitive_pinky_p: [F; 200],
     /// neurons of reflexes.primitive[pinky] that spiked this step (1008 bytes)
     e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes<200>,
     /// value of probe `classification.cls` this step (40 bytes)
@@ -994,78 +1089,97 @@ impl Network {
             e0_classification_emg_in_in: [0.0; 8],
             e0_classification_emg_in_v: *E0_CLASSIFICATION_EMG_IN_V0,
             e0_classification_emg_in_r: [0.0; 800],
+            e0_classification_emg_in_p: [0.0; 800],
             e0_classification_emg_in_spk: snnc_runtime::Spikes::new(),
             e1_classification_cls_in: [0.0; 5],
             e1_classification_cls_v: *E1_CLASSIFICATION_CLS_V0,
             e1_classification_cls_r: [0.0; 500],
+            e1_classification_cls_p: [0.0; 500],
             e1_classification_cls_spk: snnc_runtime::Spikes::new(),
             e2_classification_refined_in: [0.0; 5],
             e2_classification_refined_v: *E2_CLASSIFICATION_REFINED_V0,
             e2_classification_refined_r: [0.0; 500],
+            e2_classification_refined_p: [0.0; 500],
             e2_classification_refined_spk: snnc_runtime::Spikes::new(),
             e3_classification_hand_in: [0.0; 5],
             e3_classification_hand_v: *E3_CLASSIFICATION_HAND_V0,
             e3_classification_hand_r: [0.0; 500],
+            e3_classification_hand_p: [0.0; 500],
             e3_classification_hand_spk: snnc_runtime::Spikes::new(),
             e4_reflexes_finger_thumb_in: [0.0; 1],
             e4_reflexes_finger_thumb_v: *E4_REFLEXES_FINGER_THUMB_V0,
             e4_reflexes_finger_thumb_r: [0.0; 200],
+            e4_reflexes_finger_thumb_p: [0.0; 200],
             e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes::new(),
             e5_reflexes_osc_thumb_osc_in: [0.0; 2],
             e5_reflexes_osc_thumb_osc_v: *E5_REFLEXES_OSC_THUMB_OSC_V0,
             e5_reflexes_osc_thumb_osc_r: [0.0; 200],
+            e5_reflexes_osc_thumb_osc_p: [0.0; 200],
             e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes::new(),
             e6_reflexes_primitive_thumb_in: [0.0; 1],
             e6_reflexes_primitive_thumb_v: *E6_REFLEXES_PRIMITIVE_THUMB_V0,
             e6_reflexes_primitive_thumb_r: [0.0; 200],
+            e6_reflexes_primitive_thumb_p: [0.0; 200],
             e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes::new(),
             e7_reflexes_finger_index_in: [0.0; 1],
             e7_reflexes_finger_index_v: *E7_REFLEXES_FINGER_INDEX_V0,
             e7_reflexes_finger_index_r: [0.0; 200],
+            e7_reflexes_finger_index_p: [0.0; 200],
             e7_reflexes_finger_index_spk: snnc_runtime::Spikes::new(),
             e8_reflexes_osc_index_osc_in: [0.0; 2],
             e8_reflexes_osc_index_osc_v: *E8_REFLEXES_OSC_INDEX_OSC_V0,
             e8_reflexes_osc_index_osc_r: [0.0; 200],
+            e8_reflexes_osc_index_osc_p: [0.0; 200],
             e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes::new(),
             e9_reflexes_primitive_index_in: [0.0; 1],
             e9_reflexes_primitive_index_v: *E9_REFLEXES_PRIMITIVE_INDEX_V0,
             e9_reflexes_primitive_index_r: [0.0; 200],
+            e9_reflexes_primitive_index_p: [0.0; 200],
             e9_reflexes_primitive_index_spk: snnc_runtime::Spikes::new(),
             e10_reflexes_finger_middle_in: [0.0; 1],
             e10_reflexes_finger_middle_v: *E10_REFLEXES_FINGER_MIDDLE_V0,
             e10_reflexes_finger_middle_r: [0.0; 200],
+            e10_reflexes_finger_middle_p: [0.0; 200],
             e10_reflexes_finger_middle_spk: snnc_runtime::Spikes::new(),
             e11_reflexes_osc_middle_osc_in: [0.0; 2],
             e11_reflexes_osc_middle_osc_v: *E11_REFLEXES_OSC_MIDDLE_OSC_V0,
             e11_reflexes_osc_middle_osc_r: [0.0; 200],
+            e11_reflexes_osc_middle_osc_p: [0.0; 200],
             e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes::new(),
             e12_reflexes_primitive_middle_in: [0.0; 1],
             e12_reflexes_primitive_middle_v: *E12_REFLEXES_PRIMITIVE_MIDDLE_V0,
             e12_reflexes_primitive_middle_r: [0.0; 200],
+            e12_reflexes_primitive_middle_p: [0.0; 200],
             e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes::new(),
             e13_reflexes_finger_ring_in: [0.0; 1],
             e13_reflexes_finger_ring_v: *E13_REFLEXES_FINGER_RING_V0,
             e13_reflexes_finger_ring_r: [0.0; 200],
+            e13_reflexes_finger_ring_p: [0.0; 200],
             e13_reflexes_finger_ring_spk: snnc_runtime::Spikes::new(),
             e14_reflexes_osc_ring_osc_in: [0.0; 2],
             e14_reflexes_osc_ring_osc_v: *E14_REFLEXES_OSC_RING_OSC_V0,
             e14_reflexes_osc_ring_osc_r: [0.0; 200],
+            e14_reflexes_osc_ring_osc_p: [0.0; 200],
             e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes::new(),
             e15_reflexes_primitive_ring_in: [0.0; 1],
             e15_reflexes_primitive_ring_v: *E15_REFLEXES_PRIMITIVE_RING_V0,
             e15_reflexes_primitive_ring_r: [0.0; 200],
+            e15_reflexes_primitive_ring_p: [0.0; 200],
             e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes::new(),
             e16_reflexes_finger_pinky_in: [0.0; 1],
             e16_reflexes_finger_pinky_v: *E16_REFLEXES_FINGER_PINKY_V0,
             e16_reflexes_finger_pinky_r: [0.0; 200],
+            e16_reflexes_finger_pinky_p: [0.0; 200],
             e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes::new(),
             e17_reflexes_osc_pinky_osc_in: [0.0; 2],
             e17_reflexes_osc_pinky_osc_v: *E17_REFLEXES_OSC_PINKY_OSC_V0,
             e17_reflexes_osc_pinky_osc_r: [0.0; 200],
+            e17_reflexes_osc_pinky_osc_p: [0.0; 200],
             e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes::new(),
             e18_reflexes_primitive_pinky_in: [0.0; 1],
             e18_reflexes_primitive_pinky_v: *E18_REFLEXES_PRIMITIVE_PINKY_V0,
             e18_reflexes_primitive_pinky_r: [0.0; 200],
+            e18_reflexes_primitive_pinky_p: [0.0; 200],
             e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes::new(),
             probe0_classification_cls: [0.0; 5],
             probe1_hand_activation: [0.0; 5],
@@ -1148,78 +1262,97 @@ impl Network {
         self.e0_classification_emg_in_in = [0.0; 8];
         self.e0_classification_emg_in_v = *E0_CLASSIFICATION_EMG_IN_V0;
         self.e0_classification_emg_in_r = [0.0; 800];
+        self.e0_classification_emg_in_p = [0.0; 800];
         self.e0_classification_emg_in_spk = snnc_runtime::Spikes::new();
         self.e1_classification_cls_in = [0.0; 5];
         self.e1_classification_cls_v = *E1_CLASSIFICATION_CLS_V0;
         self.e1_classification_cls_r = [0.0; 500];
+        self.e1_classification_cls_p = [0.0; 500];
         self.e1_classification_cls_spk = snnc_runtime::Spikes::new();
         self.e2_classification_refined_in = [0.0; 5];
         self.e2_classification_refined_v = *E2_CLASSIFICATION_REFINED_V0;
         self.e2_classification_refined_r = [0.0; 500];
+        self.e2_classification_refined_p = [0.0; 500];
         self.e2_classification_refined_spk = snnc_runtime::Spikes::new();
         self.e3_classification_hand_in = [0.0; 5];
         self.e3_classification_hand_v = *E3_CLASSIFICATION_HAND_V0;
         self.e3_classification_hand_r = [0.0; 500];
+        self.e3_classification_hand_p = [0.0; 500];
         self.e3_classification_hand_spk = snnc_runtime::Spikes::new();
         self.e4_reflexes_finger_thumb_in = [0.0; 1];
         self.e4_reflexes_finger_thumb_v = *E4_REFLEXES_FINGER_THUMB_V0;
         self.e4_reflexes_finger_thumb_r = [0.0; 200];
+        self.e4_reflexes_finger_thumb_p = [0.0; 200];
         self.e4_reflexes_finger_thumb_spk = snnc_runtime::Spikes::new();
         self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
         self.e5_reflexes_osc_thumb_osc_v = *E5_REFLEXES_OSC_THUMB_OSC_V0;
         self.e5_reflexes_osc_thumb_osc_r = [0.0; 200];
+        self.e5_reflexes_osc_thumb_osc_p = [0.0; 200];
         self.e5_reflexes_osc_thumb_osc_spk = snnc_runtime::Spikes::new();
         self.e6_reflexes_primitive_thumb_in = [0.0; 1];
         self.e6_reflexes_primitive_thumb_v = *E6_REFLEXES_PRIMITIVE_THUMB_V0;
         self.e6_reflexes_primitive_thumb_r = [0.0; 200];
+        self.e6_reflexes_primitive_thumb_p = [0.0; 200];
         self.e6_reflexes_primitive_thumb_spk = snnc_runtime::Spikes::new();
         self.e7_reflexes_finger_index_in = [0.0; 1];
         self.e7_reflexes_finger_index_v = *E7_REFLEXES_FINGER_INDEX_V0;
         self.e7_reflexes_finger_index_r = [0.0; 200];
+        self.e7_reflexes_finger_index_p = [0.0; 200];
         self.e7_reflexes_finger_index_spk = snnc_runtime::Spikes::new();
         self.e8_reflexes_osc_index_osc_in = [0.0; 2];
         self.e8_reflexes_osc_index_osc_v = *E8_REFLEXES_OSC_INDEX_OSC_V0;
         self.e8_reflexes_osc_index_osc_r = [0.0; 200];
+        self.e8_reflexes_osc_index_osc_p = [0.0; 200];
         self.e8_reflexes_osc_index_osc_spk = snnc_runtime::Spikes::new();
         self.e9_reflexes_primitive_index_in = [0.0; 1];
         self.e9_reflexes_primitive_index_v = *E9_REFLEXES_PRIMITIVE_INDEX_V0;
         self.e9_reflexes_primitive_index_r = [0.0; 200];
+        self.e9_reflexes_primitive_index_p = [0.0; 200];
         self.e9_reflexes_primitive_index_spk = snnc_runtime::Spikes::new();
         self.e10_reflexes_finger_middle_in = [0.0; 1];
         self.e10_reflexes_finger_middle_v = *E10_REFLEXES_FINGER_MIDDLE_V0;
         self.e10_reflexes_finger_middle_r = [0.0; 200];
+        self.e10_reflexes_finger_middle_p = [0.0; 200];
         self.e10_reflexes_finger_middle_spk = snnc_runtime::Spikes::new();
         self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
         self.e11_reflexes_osc_middle_osc_v = *E11_REFLEXES_OSC_MIDDLE_OSC_V0;
         self.e11_reflexes_osc_middle_osc_r = [0.0; 200];
+        self.e11_reflexes_osc_middle_osc_p = [0.0; 200];
         self.e11_reflexes_osc_middle_osc_spk = snnc_runtime::Spikes::new();
         self.e12_reflexes_primitive_middle_in = [0.0; 1];
         self.e12_reflexes_primitive_middle_v = *E12_REFLEXES_PRIMITIVE_MIDDLE_V0;
         self.e12_reflexes_primitive_middle_r = [0.0; 200];
+        self.e12_reflexes_primitive_middle_p = [0.0; 200];
         self.e12_reflexes_primitive_middle_spk = snnc_runtime::Spikes::new();
         self.e13_reflexes_finger_ring_in = [0.0; 1];
         self.e13_reflexes_finger_ring_v = *E13_REFLEXES_FINGER_RING_V0;
         self.e13_reflexes_finger_ring_r = [0.0; 200];
+        self.e13_reflexes_finger_ring_p = [0.0; 200];
         self.e13_reflexes_finger_ring_spk = snnc_runtime::Spikes::new();
         self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
         self.e14_reflexes_osc_ring_osc_v = *E14_REFLEXES_OSC_RING_OSC_V0;
         self.e14_reflexes_osc_ring_osc_r = [0.0; 200];
+        self.e14_reflexes_osc_ring_osc_p = [0.0; 200];
         self.e14_reflexes_osc_ring_osc_spk = snnc_runtime::Spikes::new();
         self.e15_reflexes_primitive_ring_in = [0.0; 1];
         self.e15_reflexes_primitive_ring_v = *E15_REFLEXES_PRIMITIVE_RING_V0;
         self.e15_reflexes_primitive_ring_r = [0.0; 200];
+        self.e15_reflexes_primitive_ring_p = [0.0; 200];
         self.e15_reflexes_primitive_ring_spk = snnc_runtime::Spikes::new();
         self.e16_reflexes_finger_pinky_in = [0.0; 1];
         self.e16_reflexes_finger_pinky_v = *E16_REFLEXES_FINGER_PINKY_V0;
         self.e16_reflexes_finger_pinky_r = [0.0; 200];
+        self.e16_reflexes_finger_pinky_p = [0.0; 200];
         self.e16_reflexes_finger_pinky_spk = snnc_runtime::Spikes::new();
         self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
         self.e17_reflexes_osc_pinky_osc_v = *E17_REFLEXES_OSC_PINKY_OSC_V0;
         self.e17_reflexes_osc_pinky_osc_r = [0.0; 200];
+        self.e17_reflexes_osc_pinky_osc_p = [0.0; 200];
         self.e17_reflexes_osc_pinky_osc_spk = snnc_runtime::Spikes::new();
         self.e18_reflexes_primitive_pinky_in = [0.0; 1];
         self.e18_reflexes_primitive_pinky_v = *E18_REFLEXES_PRIMITIVE_PINKY_V0;
         self.e18_reflexes_primitive_pinky_r = [0.0; 200];
+        self.e18_reflexes_primitive_pinky_p = [0.0; 200];
         self.e18_reflexes_primitive_pinky_spk = snnc_runtime::Spikes::new();
         self.probe0_classification_cls = [0.0; 5];
         self.probe1_hand_activation = [0.0; 5];
@@ -1280,17 +1413,26 @@ fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
+    unsafe fn lif_step_encoded<
+        const N: usize,
+        const D: usize,
+        const G: usize,
+        const K: usize,
+        const M: usize,
+    >(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
+        gain: &[F; G],
+        s: &[F; K],
         v: &mut [F; N],
         r: &mut [F; N],
+        p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
-        lif.step_encoded(enc, bias, x, v, r, out, spk)
+        lif.step_encoded(enc, bias, x, gain, s, v, r, p, out, spk)
     }
     net.steps += 1;
     let t = net.steps as f64 * DT;
@@ -1689,8 +1831,11 @@ fn step_body(net: &mut Network) {
                 E0_CLASSIFICATION_EMG_IN_ENC,
                 E0_CLASSIFICATION_EMG_IN_BIAS,
                 &net.e0_classification_emg_in_in,
+                &[],
+                &[],
                 &mut net.e0_classification_emg_in_v,
                 &mut net.e0_classification_emg_in_r,
+                &mut net.e0_classification_emg_in_p,
                 &mut [],
                 &mut net.e0_classification_emg_in_spk,
             );
@@ -1716,8 +1861,11 @@ fn step_body(net: &mut Network) {
                 E1_CLASSIFICATION_CLS_ENC,
                 E1_CLASSIFICATION_CLS_BIAS,
                 &net.e1_classification_cls_in,
+                &[],
+                &[],
                 &mut net.e1_classification_cls_v,
                 &mut net.e1_classification_cls_r,
+                &mut net.e1_classification_cls_p,
                 &mut [],
                 &mut net.e1_classification_cls_spk,
             );
@@ -1743,8 +1891,11 @@ fn step_body(net: &mut Network) {
                 E2_CLASSIFICATION_REFINED_ENC,
                 E2_CLASSIFICATION_REFINED_BIAS,
                 &net.e2_classification_refined_in,
+                &[],
+                &[],
                 &mut net.e2_classification_refined_v,
                 &mut net.e2_classification_refined_r,
+                &mut net.e2_classification_refined_p,
                 &mut [],
                 &mut net.e2_classification_refined_spk,
             );
@@ -1770,8 +1921,11 @@ fn step_body(net: &mut Network) {
                 E3_CLASSIFICATION_HAND_ENC,
                 E3_CLASSIFICATION_HAND_BIAS,
                 &net.e3_classification_hand_in,
+                &[],
+                &[],
                 &mut net.e3_classification_hand_v,
                 &mut net.e3_classification_hand_r,
+                &mut net.e3_classification_hand_p,
                 &mut [],
                 &mut net.e3_classification_hand_spk,
             );
@@ -1809,8 +1963,11 @@ fn step_body(net: &mut Network) {
                 E4_REFLEXES_FINGER_THUMB_ENC,
                 E4_REFLEXES_FINGER_THUMB_BIAS,
                 &net.e4_reflexes_finger_thumb_in,
+                &[],
+                &[],
                 &mut net.e4_reflexes_finger_thumb_v,
                 &mut net.e4_reflexes_finger_thumb_r,
+                &mut net.e4_reflexes_finger_thumb_p,
                 &mut [],
                 &mut net.e4_reflexes_finger_thumb_spk,
             );
@@ -1842,8 +1999,11 @@ fn step_body(net: &mut Network) {
                 E5_REFLEXES_OSC_THUMB_OSC_ENC,
                 E5_REFLEXES_OSC_THUMB_OSC_BIAS,
                 &net.e5_reflexes_osc_thumb_osc_in,
+                &[],
+                &[],
                 &mut net.e5_reflexes_osc_thumb_osc_v,
                 &mut net.e5_reflexes_osc_thumb_osc_r,
+                &mut net.e5_reflexes_osc_thumb_osc_p,
                 &mut [],
                 &mut net.e5_reflexes_osc_thumb_osc_spk,
             );
@@ -1875,8 +2035,11 @@ fn step_body(net: &mut Network) {
                 E6_REFLEXES_PRIMITIVE_THUMB_ENC,
                 E6_REFLEXES_PRIMITIVE_THUMB_BIAS,
                 &net.e6_reflexes_primitive_thumb_in,
+                &[],
+                &[],
                 &mut net.e6_reflexes_primitive_thumb_v,
                 &mut net.e6_reflexes_primitive_thumb_r,
+                &mut net.e6_reflexes_primitive_thumb_p,
                 &mut [],
                 &mut net.e6_reflexes_primitive_thumb_spk,
             );
@@ -1902,8 +2065,11 @@ fn step_body(net: &mut Network) {
                 E7_REFLEXES_FINGER_INDEX_ENC,
                 E7_REFLEXES_FINGER_INDEX_BIAS,
                 &net.e7_reflexes_finger_index_in,
+                &[],
+                &[],
                 &mut net.e7_reflexes_finger_index_v,
                 &mut net.e7_reflexes_finger_index_r,
+                &mut net.e7_reflexes_finger_index_p,
                 &mut [],
                 &mut net.e7_reflexes_finger_index_spk,
             );
@@ -1935,8 +2101,11 @@ fn step_body(net: &mut Network) {
                 E8_REFLEXES_OSC_INDEX_OSC_ENC,
                 E8_REFLEXES_OSC_INDEX_OSC_BIAS,
                 &net.e8_reflexes_osc_index_osc_in,
+                &[],
+                &[],
                 &mut net.e8_reflexes_osc_index_osc_v,
                 &mut net.e8_reflexes_osc_index_osc_r,
+                &mut net.e8_reflexes_osc_index_osc_p,
                 &mut [],
                 &mut net.e8_reflexes_osc_index_osc_spk,
             );
@@ -1968,8 +2137,11 @@ fn step_body(net: &mut Network) {
                 E9_REFLEXES_PRIMITIVE_INDEX_ENC,
                 E9_REFLEXES_PRIMITIVE_INDEX_BIAS,
                 &net.e9_reflexes_primitive_index_in,
+                &[],
+                &[],
                 &mut net.e9_reflexes_primitive_index_v,
                 &mut net.e9_reflexes_primitive_index_r,
+                &mut net.e9_reflexes_primitive_index_p,
                 &mut [],
                 &mut net.e9_reflexes_primitive_index_spk,
             );
@@ -1998,8 +2170,11 @@ fn step_body(net: &mut Network) {
                 E10_REFLEXES_FINGER_MIDDLE_ENC,
                 E10_REFLEXES_FINGER_MIDDLE_BIAS,
                 &net.e10_reflexes_finger_middle_in,
+                &[],
+                &[],
                 &mut net.e10_reflexes_finger_middle_v,
                 &mut net.e10_reflexes_finger_middle_r,
+                &mut net.e10_reflexes_finger_middle_p,
                 &mut [],
                 &mut net.e10_reflexes_finger_middle_spk,
             );
@@ -2031,8 +2206,11 @@ fn step_body(net: &mut Network) {
                 E11_REFLEXES_OSC_MIDDLE_OSC_ENC,
                 E11_REFLEXES_OSC_MIDDLE_OSC_BIAS,
                 &net.e11_reflexes_osc_middle_osc_in,
+                &[],
+                &[],
                 &mut net.e11_reflexes_osc_middle_osc_v,
                 &mut net.e11_reflexes_osc_middle_osc_r,
+                &mut net.e11_reflexes_osc_middle_osc_p,
                 &mut [],
                 &mut net.e11_reflexes_osc_middle_osc_spk,
             );
@@ -2064,8 +2242,11 @@ fn step_body(net: &mut Network) {
                 E12_REFLEXES_PRIMITIVE_MIDDLE_ENC,
                 E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS,
                 &net.e12_reflexes_primitive_middle_in,
+                &[],
+                &[],
                 &mut net.e12_reflexes_primitive_middle_v,
                 &mut net.e12_reflexes_primitive_middle_r,
+                &mut net.e12_reflexes_primitive_middle_p,
                 &mut [],
                 &mut net.e12_reflexes_primitive_middle_spk,
             );
@@ -2094,8 +2275,11 @@ fn step_body(net: &mut Network) {
                 E13_REFLEXES_FINGER_RING_ENC,
                 E13_REFLEXES_FINGER_RING_BIAS,
                 &net.e13_reflexes_finger_ring_in,
+                &[],
+                &[],
                 &mut net.e13_reflexes_finger_ring_v,
                 &mut net.e13_reflexes_finger_ring_r,
+                &mut net.e13_reflexes_finger_ring_p,
                 &mut [],
                 &mut net.e13_reflexes_finger_ring_spk,
             );
@@ -2127,8 +2311,11 @@ fn step_body(net: &mut Network) {
                 E14_REFLEXES_OSC_RING_OSC_ENC,
                 E14_REFLEXES_OSC_RING_OSC_BIAS,
                 &net.e14_reflexes_osc_ring_osc_in,
+                &[],
+                &[],
                 &mut net.e14_reflexes_osc_ring_osc_v,
                 &mut net.e14_reflexes_osc_ring_osc_r,
+                &mut net.e14_reflexes_osc_ring_osc_p,
                 &mut [],
                 &mut net.e14_reflexes_osc_ring_osc_spk,
             );
@@ -2160,8 +2347,11 @@ fn step_body(net: &mut Network) {
                 E15_REFLEXES_PRIMITIVE_RING_ENC,
                 E15_REFLEXES_PRIMITIVE_RING_BIAS,
                 &net.e15_reflexes_primitive_ring_in,
+                &[],
+                &[],
                 &mut net.e15_reflexes_primitive_ring_v,
                 &mut net.e15_reflexes_primitive_ring_r,
+                &mut net.e15_reflexes_primitive_ring_p,
                 &mut [],
                 &mut net.e15_reflexes_primitive_ring_spk,
             );
@@ -2187,8 +2377,11 @@ fn step_body(net: &mut Network) {
                 E16_REFLEXES_FINGER_PINKY_ENC,
                 E16_REFLEXES_FINGER_PINKY_BIAS,
                 &net.e16_reflexes_finger_pinky_in,
+                &[],
+                &[],
                 &mut net.e16_reflexes_finger_pinky_v,
                 &mut net.e16_reflexes_finger_pinky_r,
+                &mut net.e16_reflexes_finger_pinky_p,
                 &mut [],
                 &mut net.e16_reflexes_finger_pinky_spk,
             );
@@ -2220,8 +2413,11 @@ fn step_body(net: &mut Network) {
                 E17_REFLEXES_OSC_PINKY_OSC_ENC,
                 E17_REFLEXES_OSC_PINKY_OSC_BIAS,
                 &net.e17_reflexes_osc_pinky_osc_in,
+                &[],
+                &[],
                 &mut net.e17_reflexes_osc_pinky_osc_v,
                 &mut net.e17_reflexes_osc_pinky_osc_r,
+                &mut net.e17_reflexes_osc_pinky_osc_p,
                 &mut [],
                 &mut net.e17_reflexes_osc_pinky_osc_spk,
             );
@@ -2253,8 +2449,11 @@ fn step_body(net: &mut Network) {
                 E18_REFLEXES_PRIMITIVE_PINKY_ENC,
                 E18_REFLEXES_PRIMITIVE_PINKY_BIAS,
                 &net.e18_reflexes_primitive_pinky_in,
+                &[],
+                &[],
                 &mut net.e18_reflexes_primitive_pinky_v,
                 &mut net.e18_reflexes_primitive_pinky_r,
+                &mut net.e18_reflexes_primitive_pinky_p,
                 &mut [],
                 &mut net.e18_reflexes_primitive_pinky_spk,
             );

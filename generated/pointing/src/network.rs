@@ -540,6 +540,9 @@ const P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: snn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[up].motor[right_arm_shoulder_pitch]`.
 static P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -558,6 +561,9 @@ const P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: snnc_
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[down].motor[right_arm_shoulder_pitch]`.
 static P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -576,6 +582,9 @@ const P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: snn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[left].motor[right_arm_shoulder_pitch]`.
 static P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -594,6 +603,9 @@ const P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: sn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[right].motor[right_arm_shoulder_pitch]`.
 static P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -612,6 +624,9 @@ const P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: s
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Weights of `displacement[right_arm_shoulder_pitch] -> command[0]` (by pre column).
 static C18_COLS: &[[F; 1]; 1] = unsafe {
@@ -638,6 +653,9 @@ const P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snnc
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[up].motor[right_arm_shoulder_roll]`.
 static P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -656,6 +674,9 @@ const P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snnc_r
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[down].motor[right_arm_shoulder_roll]`.
 static P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -674,6 +695,9 @@ const P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snnc
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[left].motor[right_arm_shoulder_roll]`.
 static P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -692,6 +716,9 @@ const P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[right].motor[right_arm_shoulder_roll]`.
 static P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -710,6 +737,9 @@ const P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: sn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Weights of `displacement[right_arm_shoulder_roll] -> command[1]` (by pre column).
 static C25_COLS: &[[F; 1]; 1] = unsafe {
@@ -736,6 +766,9 @@ const P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtime
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[up].motor[right_arm_elbow]`.
 static P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -754,6 +787,9 @@ const P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtime::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[down].motor[right_arm_elbow]`.
 static P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -772,6 +808,9 @@ const P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[left].motor[right_arm_elbow]`.
 static P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -790,6 +829,9 @@ const P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Bias currents of `motor_primitives.primitive[right].motor[right_arm_elbow]`.
 static P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -808,6 +850,9 @@ const P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Weights of `displacement[right_arm_elbow] -> command[2]` (by pre column).
 static C32_COLS: &[[F; 1]; 1] = unsafe {
@@ -836,6 +881,9 @@ const P0_MOTION_GENERATION_GRID_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Synapses of `motion_generation.grid_exc` by pre neuron (CSR offsets).
 static G0_OFFSETS: &[u32; 401] = unsafe {
@@ -1140,6 +1188,9 @@ const P1_MOTION_GENERATION_INH_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 0.0f64,
+    quiet_s: 0.0f64,
 };
 /// Synapses of `motion_generation.from_inh` by pre neuron (CSR offsets).
 static G3_OFFSETS: &[u32; 21] = unsafe {
@@ -1297,6 +1348,8 @@ pub struct Network {
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
+    p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
@@ -1307,6 +1360,8 @@ pub struct Network {
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
+    p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
@@ -1317,6 +1372,8 @@ pub struct Network {
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
+    p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
@@ -1327,6 +1384,8 @@ pub struct Network {
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
+    p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
@@ -1337,6 +1396,8 @@ pub struct Network {
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
+    p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
@@ -1357,6 +1418,8 @@ pub struct Network {
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
+    p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
@@ -1367,6 +1430,8 @@ pub struct Network {
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
+    p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
@@ -1377,6 +1442,8 @@ pub struct Network {
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
+    p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
@@ -1387,6 +1454,8 @@ pub struct Network {
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
+    p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
@@ -1397,6 +1466,8 @@ pub struct Network {
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
+    p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
@@ -1417,6 +1488,8 @@ pub struct Network {
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
+    p4_motor_primitives_primitive_base_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[base].motor[right_arm_elbow] that spiked this step (18 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
@@ -1427,6 +1500,8 @@ pub struct Network {
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
+    p7_motor_primitives_primitive_up_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[up].motor[right_arm_elbow] that spiked this step (18 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk: snnc_runtime::Spikes<2>,
     /// input currents of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
@@ -1435,6 +1510,8 @@ pub struct Network {
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
+    p10_motor_primitives_primitive_down_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[down].motor[right_arm_elbow] that spiked this step (18 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
@@ -1445,6 +1522,8 @@ pub struct Network {
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
+    p13_motor_primitives_primitive_left_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[left].motor[right_arm_elbow] that spiked this step (18 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
@@ -1455,6 +1534,8 @@ pub struct Network {
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_v: [F; 2],
     /// refractory times of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [F; 2],
+    /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
+    p16_motor_primitives_primitive_right_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[right].motor[right_arm_elbow] that spiked this step (18 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
@@ -1483,6 +1564,8 @@ pub struct Network {
     p0_motion_generation_grid_v: [F; 400],
     /// refractory times of motion_generation.grid (3200 bytes)
     p0_motion_generation_grid_r: [F; 400],
+    /// factors of the steps that end the refractory periods of motion_generation.grid (3200 bytes)
+    p0_motion_generation_grid_p: [F; 400],
     /// neurons of motion_generation.grid that spiked this step (2008 bytes)
     p0_motion_generation_grid_spk: snnc_runtime::Spikes<400>,
     /// arrivals of motion_generation.grid_exc per coming step (6400 bytes)
@@ -1565,6 +1648,8 @@ pub struct Network {
     p1_motion_generation_inh_v: [F; 20],
     /// refractory times of motion_generation.inh (160 bytes)
     p1_motion_generation_inh_r: [F; 20],
+    /// factors of the steps that end the refractory periods of motion_generation.inh (160 bytes)
+    p1_motion_generation_inh_p: [F; 20],
     /// neurons of motion_generation.inh that spiked this step (108 bytes)
     p1_motion_generation_inh_spk: snnc_runtime::Spikes<20>,
     /// arrivals of motion_generation.from_inh per coming step (3200 bytes)
@@ -1632,22 +1717,27 @@ impl Network {
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v: *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v: *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v: *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v: *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v: *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             n3_displacement_right_arm_shoulder_pitch_in: [0.0; 1],
             n3_displacement_right_arm_shoulder_pitch_out: [0.0; 1],
@@ -1657,22 +1747,27 @@ impl Network {
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v: *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v: *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v: *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v: *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             n5_displacement_right_arm_shoulder_roll_in: [0.0; 1],
             n5_displacement_right_arm_shoulder_roll_out: [0.0; 1],
@@ -1682,22 +1777,27 @@ impl Network {
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_j: [0.0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0,
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [0.0; 2],
+            p4_motor_primitives_primitive_base_motor_right_arm_elbow_p: [0.0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_j: [0.0; 2],
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_v: *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_V0,
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [0.0; 2],
+            p7_motor_primitives_primitive_up_motor_right_arm_elbow_p: [0.0; 2],
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_j: [0.0; 2],
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_v: *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_V0,
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [0.0; 2],
+            p10_motor_primitives_primitive_down_motor_right_arm_elbow_p: [0.0; 2],
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_j: [0.0; 2],
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_v: *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_V0,
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [0.0; 2],
+            p13_motor_primitives_primitive_left_motor_right_arm_elbow_p: [0.0; 2],
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_j: [0.0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_v: *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_V0,
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [0.0; 2],
+            p16_motor_primitives_primitive_right_motor_right_arm_elbow_p: [0.0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             n7_displacement_right_arm_elbow_in: [0.0; 1],
             n7_displacement_right_arm_elbow_out: [0.0; 1],
@@ -1711,6 +1811,7 @@ impl Network {
             p0_motion_generation_grid_out: [0.0; 400],
             p0_motion_generation_grid_v: *P0_MOTION_GENERATION_GRID_V0,
             p0_motion_generation_grid_r: [0.0; 400],
+            p0_motion_generation_grid_p: [0.0; 400],
             p0_motion_generation_grid_spk: snnc_runtime::Spikes::new(),
             g0_arr: snnc_runtime::synapse::Arrivals::new(),
             g0_x: [0.0; 400],
@@ -1752,6 +1853,7 @@ impl Network {
             p1_motion_generation_inh_out: [0.0; 20],
             p1_motion_generation_inh_v: *P1_MOTION_GENERATION_INH_V0,
             p1_motion_generation_inh_r: [0.0; 20],
+            p1_motion_generation_inh_p: [0.0; 20],
             p1_motion_generation_inh_spk: snnc_runtime::Spikes::new(),
             g3_arr: snnc_runtime::synapse::Arrivals::new(),
             g3_x: [0.0; 400],
@@ -1829,22 +1931,27 @@ impl Network {
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v = *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v = *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v = *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v = *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v = *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.n3_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
         self.n3_displacement_right_arm_shoulder_pitch_out = [0.0; 1];
@@ -1854,22 +1961,27 @@ impl Network {
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v = *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v = *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v = *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v = *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v = *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.n5_displacement_right_arm_shoulder_roll_in = [0.0; 1];
         self.n5_displacement_right_arm_shoulder_roll_out = [0.0; 1];
@@ -1879,22 +1991,27 @@ impl Network {
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j = [0.0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v = *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r = [0.0; 2];
+        self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_p = [0.0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j = [0.0; 2];
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v = *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r = [0.0; 2];
+        self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_p = [0.0; 2];
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j = [0.0; 2];
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_v = *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r = [0.0; 2];
+        self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_p = [0.0; 2];
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j = [0.0; 2];
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_v = *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r = [0.0; 2];
+        self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_p = [0.0; 2];
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j = [0.0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_v = *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r = [0.0; 2];
+        self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_p = [0.0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.n7_displacement_right_arm_elbow_in = [0.0; 1];
         self.n7_displacement_right_arm_elbow_out = [0.0; 1];
@@ -1908,6 +2025,7 @@ impl Network {
         self.p0_motion_generation_grid_out = [0.0; 400];
         self.p0_motion_generation_grid_v = *P0_MOTION_GENERATION_GRID_V0;
         self.p0_motion_generation_grid_r = [0.0; 400];
+        self.p0_motion_generation_grid_p = [0.0; 400];
         self.p0_motion_generation_grid_spk = snnc_runtime::Spikes::new();
         self.g0_arr = snnc_runtime::synapse::Arrivals::new();
         self.g0_x = [0.0; 400];
@@ -1949,6 +2067,7 @@ impl Network {
         self.p1_motion_generation_inh_out = [0.0; 20];
         self.p1_motion_generation_inh_v = *P1_MOTION_GENERATION_INH_V0;
         self.p1_motion_generation_inh_r = [0.0; 20];
+        self.p1_motion_generation_inh_p = [0.0; 20];
         self.p1_motion_generation_inh_spk = snnc_runtime::Spikes::new();
         self.g3_arr = snnc_runtime::synapse::Arrivals::new();
         self.g3_x = [0.0; 400];
@@ -2009,10 +2128,11 @@ fn step_body(net: &mut Network) {
         j: &[F; N],
         v: &mut [F; N],
         r: &mut [F; N],
+        p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
-        lif.step(j, v, r, out, spk)
+        lif.step(j, v, r, p, out, spk)
     }
     net.steps += 1;
     let t = net.steps as f64 * DT;
@@ -2202,6 +2322,8 @@ fn step_body(net: &mut Network) {
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p,
                 &mut [],
                 &mut net
                     .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk,
@@ -2241,6 +2363,8 @@ fn step_body(net: &mut Network) {
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p,
                 &mut [],
                 &mut net
                     .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk,
@@ -2280,6 +2404,8 @@ fn step_body(net: &mut Network) {
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p,
                 &mut [],
                 &mut net
                     .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk,
@@ -2321,6 +2447,8 @@ fn step_body(net: &mut Network) {
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p,
                 &mut [],
                 &mut net
                     .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk,
@@ -2362,6 +2490,8 @@ fn step_body(net: &mut Network) {
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v,
                 &mut net
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r,
+                &mut net
+                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p,
                 &mut [],
                 &mut net
                     .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk,
@@ -2461,6 +2591,8 @@ fn step_body(net: &mut Network) {
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p,
                 &mut [],
                 &mut net
                     .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk,
@@ -2499,6 +2631,8 @@ fn step_body(net: &mut Network) {
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p,
                 &mut [],
                 &mut net
                     .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk,
@@ -2537,6 +2671,8 @@ fn step_body(net: &mut Network) {
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p,
                 &mut [],
                 &mut net
                     .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk,
@@ -2576,6 +2712,8 @@ fn step_body(net: &mut Network) {
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p,
                 &mut [],
                 &mut net
                     .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk,
@@ -2617,6 +2755,8 @@ fn step_body(net: &mut Network) {
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v,
                 &mut net
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r,
+                &mut net
+                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p,
                 &mut [],
                 &mut net
                     .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk,
@@ -2714,6 +2854,7 @@ fn step_body(net: &mut Network) {
                 &net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v,
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r,
+                &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_p,
                 &mut [],
                 &mut net.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk,
             );
@@ -2748,6 +2889,7 @@ fn step_body(net: &mut Network) {
                 &net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v,
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r,
+                &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_p,
                 &mut [],
                 &mut net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk,
             );
@@ -2782,6 +2924,7 @@ fn step_body(net: &mut Network) {
                 &net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_v,
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r,
+                &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_p,
                 &mut [],
                 &mut net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk,
             );
@@ -2816,6 +2959,7 @@ fn step_body(net: &mut Network) {
                 &net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_v,
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r,
+                &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_p,
                 &mut [],
                 &mut net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk,
             );
@@ -2850,6 +2994,7 @@ fn step_body(net: &mut Network) {
                 &net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_v,
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r,
+                &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_p,
                 &mut [],
                 &mut net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk,
             );
@@ -2992,6 +3137,7 @@ fn step_body(net: &mut Network) {
                 &net.p0_motion_generation_grid_j,
                 &mut net.p0_motion_generation_grid_v,
                 &mut net.p0_motion_generation_grid_r,
+                &mut net.p0_motion_generation_grid_p,
                 &mut net.p0_motion_generation_grid_out,
                 &mut net.p0_motion_generation_grid_spk,
             );
@@ -3171,6 +3317,7 @@ fn step_body(net: &mut Network) {
                 &net.p1_motion_generation_inh_j,
                 &mut net.p1_motion_generation_inh_v,
                 &mut net.p1_motion_generation_inh_r,
+                &mut net.p1_motion_generation_inh_p,
                 &mut net.p1_motion_generation_inh_out,
                 &mut net.p1_motion_generation_inh_spk,
             );

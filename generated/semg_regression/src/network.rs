@@ -158,6 +158,9 @@ const E0_SYNERGY_RHO_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.103059815705716e-23f64,
+    quiet_s: 3.579823502962388e-21f64,
 };
 /// Scaled encoders (gain / radius) of `synergy.closure[power]`.
 static E1_SYNERGY_CLOSURE_POWER_ENC: &[[F; 2]; 400] = unsafe {
@@ -178,6 +181,9 @@ const E1_SYNERGY_CLOSURE_POWER_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.5774929403946706e-23f64,
+    quiet_s: 4.972033111195035e-21f64,
 };
 /// Scaled encoders (gain / radius) of `synergy.closure[tripod]`.
 static E2_SYNERGY_CLOSURE_TRIPOD_ENC: &[[F; 2]; 400] = unsafe {
@@ -198,6 +204,9 @@ const E2_SYNERGY_CLOSURE_TRIPOD_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.8995068078212243e-24f64,
+    quiet_s: 5.227742543580134e-22f64,
 };
 /// Scaled encoders (gain / radius) of `synergy.closure[ulnar]`.
 static E3_SYNERGY_CLOSURE_ULNAR_ENC: &[[F; 2]; 400] = unsafe {
@@ -218,6 +227,9 @@ const E3_SYNERGY_CLOSURE_ULNAR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.521556533044138e-24f64,
+    quiet_s: 1.4214435445939448e-21f64,
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -419,6 +431,8 @@ pub struct Network {
     e0_synergy_rho_v: [F; 500],
     /// refractory times of synergy.rho (4000 bytes)
     e0_synergy_rho_r: [F; 500],
+    /// factors of the steps that end the refractory periods of synergy.rho (4000 bytes)
+    e0_synergy_rho_p: [F; 500],
     /// neurons of synergy.rho that spiked this step (2508 bytes)
     e0_synergy_rho_spk: snnc_runtime::Spikes<500>,
     /// decoded input of synergy.closure[power] (16 bytes)
@@ -427,6 +441,8 @@ pub struct Network {
     e1_synergy_closure_power_v: [F; 400],
     /// refractory times of synergy.closure[power] (3200 bytes)
     e1_synergy_closure_power_r: [F; 400],
+    /// factors of the steps that end the refractory periods of synergy.closure[power] (3200 bytes)
+    e1_synergy_closure_power_p: [F; 400],
     /// neurons of synergy.closure[power] that spiked this step (2008 bytes)
     e1_synergy_closure_power_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[tripod] (16 bytes)
@@ -435,6 +451,8 @@ pub struct Network {
     e2_synergy_closure_tripod_v: [F; 400],
     /// refractory times of synergy.closure[tripod] (3200 bytes)
     e2_synergy_closure_tripod_r: [F; 400],
+    /// factors of the steps that end the refractory periods of synergy.closure[tripod] (3200 bytes)
+    e2_synergy_closure_tripod_p: [F; 400],
     /// neurons of synergy.closure[tripod] that spiked this step (2008 bytes)
     e2_synergy_closure_tripod_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[ulnar] (16 bytes)
@@ -443,6 +461,8 @@ pub struct Network {
     e3_synergy_closure_ulnar_v: [F; 400],
     /// refractory times of synergy.closure[ulnar] (3200 bytes)
     e3_synergy_closure_ulnar_r: [F; 400],
+    /// factors of the steps that end the refractory periods of synergy.closure[ulnar] (3200 bytes)
+    e3_synergy_closure_ulnar_p: [F; 400],
     /// neurons of synergy.closure[ulnar] that spiked this step (2008 bytes)
     e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes<400>,
     /// value of probe `nmf` this step (8 bytes)
@@ -525,18 +545,22 @@ impl Network {
             e0_synergy_rho_in: [0.0; 1],
             e0_synergy_rho_v: *E0_SYNERGY_RHO_V0,
             e0_synergy_rho_r: [0.0; 500],
+            e0_synergy_rho_p: [0.0; 500],
             e0_synergy_rho_spk: snnc_runtime::Spikes::new(),
             e1_synergy_closure_power_in: [0.0; 2],
             e1_synergy_closure_power_v: *E1_SYNERGY_CLOSURE_POWER_V0,
             e1_synergy_closure_power_r: [0.0; 400],
+            e1_synergy_closure_power_p: [0.0; 400],
             e1_synergy_closure_power_spk: snnc_runtime::Spikes::new(),
             e2_synergy_closure_tripod_in: [0.0; 2],
             e2_synergy_closure_tripod_v: *E2_SYNERGY_CLOSURE_TRIPOD_V0,
             e2_synergy_closure_tripod_r: [0.0; 400],
+            e2_synergy_closure_tripod_p: [0.0; 400],
             e2_synergy_closure_tripod_spk: snnc_runtime::Spikes::new(),
             e3_synergy_closure_ulnar_in: [0.0; 2],
             e3_synergy_closure_ulnar_v: *E3_SYNERGY_CLOSURE_ULNAR_V0,
             e3_synergy_closure_ulnar_r: [0.0; 400],
+            e3_synergy_closure_ulnar_p: [0.0; 400],
             e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes::new(),
             probe0_nmf: [0.0; 1],
             probe1_ae: [0.0; 1],
@@ -613,18 +637,22 @@ impl Network {
         self.e0_synergy_rho_in = [0.0; 1];
         self.e0_synergy_rho_v = *E0_SYNERGY_RHO_V0;
         self.e0_synergy_rho_r = [0.0; 500];
+        self.e0_synergy_rho_p = [0.0; 500];
         self.e0_synergy_rho_spk = snnc_runtime::Spikes::new();
         self.e1_synergy_closure_power_in = [0.0; 2];
         self.e1_synergy_closure_power_v = *E1_SYNERGY_CLOSURE_POWER_V0;
         self.e1_synergy_closure_power_r = [0.0; 400];
+        self.e1_synergy_closure_power_p = [0.0; 400];
         self.e1_synergy_closure_power_spk = snnc_runtime::Spikes::new();
         self.e2_synergy_closure_tripod_in = [0.0; 2];
         self.e2_synergy_closure_tripod_v = *E2_SYNERGY_CLOSURE_TRIPOD_V0;
         self.e2_synergy_closure_tripod_r = [0.0; 400];
+        self.e2_synergy_closure_tripod_p = [0.0; 400];
         self.e2_synergy_closure_tripod_spk = snnc_runtime::Spikes::new();
         self.e3_synergy_closure_ulnar_in = [0.0; 2];
         self.e3_synergy_closure_ulnar_v = *E3_SYNERGY_CLOSURE_ULNAR_V0;
         self.e3_synergy_closure_ulnar_r = [0.0; 400];
+        self.e3_synergy_closure_ulnar_p = [0.0; 400];
         self.e3_synergy_closure_ulnar_spk = snnc_runtime::Spikes::new();
         self.probe0_nmf = [0.0; 1];
         self.probe1_ae = [0.0; 1];
@@ -697,17 +725,26 @@ fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
+    unsafe fn lif_step_encoded<
+        const N: usize,
+        const D: usize,
+        const G: usize,
+        const K: usize,
+        const M: usize,
+    >(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
+        gain: &[F; G],
+        s: &[F; K],
         v: &mut [F; N],
         r: &mut [F; N],
+        p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
-        lif.step_encoded(enc, bias, x, v, r, out, spk)
+        lif.step_encoded(enc, bias, x, gain, s, v, r, p, out, spk)
     }
     net.steps += 1;
     let t = net.steps as f64 * DT;
@@ -1192,8 +1229,11 @@ fn step_body(net: &mut Network) {
                 E0_SYNERGY_RHO_ENC,
                 E0_SYNERGY_RHO_BIAS,
                 &net.e0_synergy_rho_in,
+                &[],
+                &[],
                 &mut net.e0_synergy_rho_v,
                 &mut net.e0_synergy_rho_r,
+                &mut net.e0_synergy_rho_p,
                 &mut [],
                 &mut net.e0_synergy_rho_spk,
             );
@@ -1228,8 +1268,11 @@ fn step_body(net: &mut Network) {
                 E1_SYNERGY_CLOSURE_POWER_ENC,
                 E1_SYNERGY_CLOSURE_POWER_BIAS,
                 &net.e1_synergy_closure_power_in,
+                &[],
+                &[],
                 &mut net.e1_synergy_closure_power_v,
                 &mut net.e1_synergy_closure_power_r,
+                &mut net.e1_synergy_closure_power_p,
                 &mut [],
                 &mut net.e1_synergy_closure_power_spk,
             );
@@ -1300,8 +1343,11 @@ fn step_body(net: &mut Network) {
                 E2_SYNERGY_CLOSURE_TRIPOD_ENC,
                 E2_SYNERGY_CLOSURE_TRIPOD_BIAS,
                 &net.e2_synergy_closure_tripod_in,
+                &[],
+                &[],
                 &mut net.e2_synergy_closure_tripod_v,
                 &mut net.e2_synergy_closure_tripod_r,
+                &mut net.e2_synergy_closure_tripod_p,
                 &mut [],
                 &mut net.e2_synergy_closure_tripod_spk,
             );
@@ -1372,8 +1418,11 @@ fn step_body(net: &mut Network) {
                 E3_SYNERGY_CLOSURE_ULNAR_ENC,
                 E3_SYNERGY_CLOSURE_ULNAR_BIAS,
                 &net.e3_synergy_closure_ulnar_in,
+                &[],
+                &[],
                 &mut net.e3_synergy_closure_ulnar_v,
                 &mut net.e3_synergy_closure_ulnar_r,
+                &mut net.e3_synergy_closure_ulnar_p,
                 &mut [],
                 &mut net.e3_synergy_closure_ulnar_spk,
             );

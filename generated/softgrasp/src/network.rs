@@ -1070,6 +1070,9 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.729512967610949e-23f64,
+    quiet_s: 4.470765760734921e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1090,6 +1093,9 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 5.343559128618296e-23f64,
+    quiet_s: 1.186038481097434e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -1110,6 +1116,9 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.893277881903067e-23f64,
+    quiet_s: 7.757378987515247e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1130,6 +1139,9 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.523058107282716e-23f64,
+    quiet_s: 2.3207842799980237e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -1150,6 +1162,9 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.269953772115644e-24f64,
+    quiet_s: 2.702710757061122e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1170,6 +1185,9 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.3082976046205287e-23f64,
+    quiet_s: 1.230291584231663e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -1190,6 +1208,9 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.939993297608984e-23f64,
+    quiet_s: 2.647206569421435e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1210,6 +1231,9 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0130526831009097e-22f64,
+    quiet_s: 2.796321772736954e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1234,6 +1258,9 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0796280581692297e-23f64,
+    quiet_s: 1.0796280581692297e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1254,6 +1281,9 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0222183597924104e-22f64,
+    quiet_s: 1.9620959700555375e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1278,6 +1308,9 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.899832922435769e-23f64,
+    quiet_s: 8.899832922435769e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1298,6 +1331,9 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.196256232082336e-23f64,
+    quiet_s: 9.049953856018354e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1322,6 +1358,9 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.006165540437886e-22f64,
+    quiet_s: 1.006165540437886e-22f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1342,6 +1381,9 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.6163599785459657e-23f64,
+    quiet_s: 3.9364021142039696e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1366,6 +1408,9 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.2329539965029288e-23f64,
+    quiet_s: 1.2329539965029288e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1386,6 +1431,9 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.254467404584471e-22f64,
+    quiet_s: 2.4265765731080865e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1410,6 +1458,9 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.215728910819638e-23f64,
+    quiet_s: 6.215728910819638e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1430,6 +1481,9 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.4804105933704445e-22f64,
+    quiet_s: 2.511630791852071e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1454,6 +1508,9 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.247106068269021e-23f64,
+    quiet_s: 4.247106068269021e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1474,6 +1531,9 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.3121570348903366e-22f64,
+    quiet_s: 5.0000289140125896e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1498,6 +1558,9 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.9117286459502826e-24f64,
+    quiet_s: 2.9117286459502826e-24f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1518,6 +1581,9 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 9.714521390372518e-24f64,
+    quiet_s: 1.9357925881563077e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
@@ -1538,6 +1604,9 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.791423467167746e-24f64,
+    quiet_s: 1.5237290864429746e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1560,6 +1629,9 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.386770695539868e-23f64,
+    quiet_s: 2.4103351397481406e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1586,6 +1658,9 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.243029270675201e-23f64,
+    quiet_s: 3.1215146353376005e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1608,6 +1683,9 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.408660955892185e-23f64,
+    quiet_s: 1.9259055407585187e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1630,6 +1708,9 @@ const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.4922923789794514e-23f64,
+    quiet_s: 5.547642153944854e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1656,6 +1737,9 @@ const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.928739402214024e-23f64,
+    quiet_s: 1.464369701107012e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1678,6 +1762,9 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.6630456285251157e-23f64,
+    quiet_s: 1.1390452437627088e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1700,6 +1787,9 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0563216224881938e-22f64,
+    quiet_s: 1.7116014009686055e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1726,6 +1816,9 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.1724790498567e-23f64,
+    quiet_s: 3.08623952492835e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1748,6 +1841,9 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.865048705573286e-23f64,
+    quiet_s: 1.0887538242005412e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1770,6 +1866,9 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0730955168675027e-22f64,
+    quiet_s: 1.5837749886489427e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1796,6 +1895,9 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.850993772505302e-23f64,
+    quiet_s: 1.425496886252651e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1818,6 +1920,9 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.1298705225775538e-23f64,
+    quiet_s: 1.1662660249247778e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1840,6 +1945,9 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 5.211919346012252e-23f64,
+    quiet_s: 1.1557926028189258e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1866,6 +1974,9 @@ const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.859757118068468e-23f64,
+    quiet_s: 1.429878559034234e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1888,6 +1999,9 @@ const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.528900477554691e-24f64,
+    quiet_s: 2.8616722951193305e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -1912,6 +2026,9 @@ const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0627950408006355e-22f64,
+    quiet_s: 1.0627950408006355e-22f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -1938,6 +2055,9 @@ const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.456215307415031e-23f64,
+    quiet_s: 1.2427025512358386e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -1964,6 +2084,9 @@ const E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.593077840399716e-24f64,
+    quiet_s: 2.296538920199858e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -1990,6 +2113,9 @@ const E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.3772949205271674e-24f64,
+    quiet_s: 6.886474602635837e-25f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2014,6 +2140,9 @@ const E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.1113277242173876e-23f64,
+    quiet_s: 2.0556638621086938e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2040,6 +2169,9 @@ const E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.0147093396942097e-22f64,
+    quiet_s: 2.0147093396942097e-22f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2066,6 +2198,9 @@ const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.975530243147329e-24f64,
+    quiet_s: 2.189153717840812e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2092,6 +2227,9 @@ const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.3868198535425417e-23f64,
+    quiet_s: 6.934099267712708e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2118,6 +2256,9 @@ const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.593855381076194e-24f64,
+    quiet_s: 3.796927690538097e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2144,6 +2285,9 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.518453106113316e-24f64,
+    quiet_s: 4.259226553056658e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2170,6 +2314,9 @@ const E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.1729565510265082e-23f64,
+    quiet_s: 2.1729565510265082e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2196,6 +2343,9 @@ const E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.920296101491956e-22f64,
+    quiet_s: 8.945992911803555e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2222,6 +2372,9 @@ const E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: sn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.459133364208267e-24f64,
+    quiet_s: 3.729566682104133e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2248,6 +2401,9 @@ const E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: sn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.5486803765471002e-23f64,
+    quiet_s: 7.743401882735501e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2274,6 +2430,9 @@ const E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.9848650262826742e-23f64,
+    quiet_s: 9.924325131413371e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2300,6 +2459,9 @@ const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.977771600215879e-23f64,
+    quiet_s: 7.977771600215879e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2326,6 +2488,9 @@ const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.526726272506512e-22f64,
+    quiet_s: 2.77586595001184e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2352,6 +2517,9 @@ const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: s
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.2978850596214838e-23f64,
+    quiet_s: 1.1489425298107419e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2378,6 +2546,9 @@ const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: s
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.2269579484632626e-24f64,
+    quiet_s: 6.134789742316313e-25f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2404,6 +2575,9 @@ const E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.107196107941578e-23f64,
+    quiet_s: 5.53598053970789e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2430,6 +2604,9 @@ const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.7643087594068913e-23f64,
+    quiet_s: 2.7643087594068913e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2456,6 +2633,9 @@ const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 5.0022524049871704e-23f64,
+    quiet_s: 1.2200615621919929e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2482,6 +2662,9 @@ const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.9856695165483355e-23f64,
+    quiet_s: 9.928347582741678e-24f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2508,6 +2691,9 @@ const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snn
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.8039536749417517e-24f64,
+    quiet_s: 9.019768374708758e-25f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2534,6 +2720,9 @@ const E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: snnc_runtime
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.895305540445892e-23f64,
+    quiet_s: 3.447652770222946e-23f64,
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -3444,6 +3633,8 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (1600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1008 bytes)
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
@@ -3452,6 +3643,8 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].state (1600 bytes)
+    e1_primitives_hand_cylinder_state_p: [F; 200],
     /// neurons of primitives.hand[cylinder].state that spiked this step (1008 bytes)
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
@@ -3460,6 +3653,8 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (1600 bytes)
+    e2_primitives_hand_pinch_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1008 bytes)
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
@@ -3468,6 +3663,8 @@ pub struct Network {
     e3_primitives_hand_pinch_state_v: [F; 200],
     /// refractory times of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].state (1600 bytes)
+    e3_primitives_hand_pinch_state_p: [F; 200],
     /// neurons of primitives.hand[pinch].state that spiked this step (1008 bytes)
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
@@ -3476,6 +3673,8 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (1600 bytes)
+    e4_primitives_hand_sphere_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1008 bytes)
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
@@ -3484,6 +3683,8 @@ pub struct Network {
     e5_primitives_hand_sphere_state_v: [F; 200],
     /// refractory times of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].state (1600 bytes)
+    e5_primitives_hand_sphere_state_p: [F; 200],
     /// neurons of primitives.hand[sphere].state that spiked this step (1008 bytes)
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
@@ -3492,6 +3693,8 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (1600 bytes)
+    e6_primitives_hand_rest_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[rest].osc.osc that spiked this step (1008 bytes)
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
@@ -3500,16 +3703,18 @@ pub struct Network {
     e7_primitives_hand_rest_state_v: [F; 200],
     /// refractory times of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].state (1600 bytes)
+    e7_primitives_hand_rest_state_p: [F; 200],
     /// neurons of primitives.hand[rest].state that spiked this step (1008 bytes)
     e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
-    /// input currents of primitives.finger[thumb].error (1600 bytes)
-    e8_primitives_finger_thumb_error_j: [F; 200],
     /// voltages of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb].error (1600 bytes)
+    e8_primitives_finger_thumb_error_p: [F; 200],
     /// neurons of primitives.finger[thumb].error that spiked this step (1008 bytes)
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
@@ -3518,16 +3723,18 @@ pub struct Network {
     e9_primitives_finger_thumb_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb].act (1600 bytes)
+    e9_primitives_finger_thumb_act_p: [F; 200],
     /// neurons of primitives.finger[thumb].act that spiked this step (1008 bytes)
     e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
-    /// input currents of primitives.finger[thumb_opposition].error (1600 bytes)
-    e10_primitives_finger_thumb_opposition_error_j: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].error (1600 bytes)
+    e10_primitives_finger_thumb_opposition_error_p: [F; 200],
     /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1008 bytes)
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
@@ -3536,16 +3743,18 @@ pub struct Network {
     e11_primitives_finger_thumb_opposition_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].act (1600 bytes)
+    e11_primitives_finger_thumb_opposition_act_p: [F; 200],
     /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1008 bytes)
     e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].error (8 bytes)
     e12_primitives_finger_index_error_in: [F; 1],
-    /// input currents of primitives.finger[index].error (1600 bytes)
-    e12_primitives_finger_index_error_j: [F; 200],
     /// voltages of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_v: [F; 200],
     /// refractory times of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[index].error (1600 bytes)
+    e12_primitives_finger_index_error_p: [F; 200],
     /// neurons of primitives.finger[index].error that spiked this step (1008 bytes)
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
@@ -3554,16 +3763,18 @@ pub struct Network {
     e13_primitives_finger_index_act_v: [F; 200],
     /// refractory times of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[index].act (1600 bytes)
+    e13_primitives_finger_index_act_p: [F; 200],
     /// neurons of primitives.finger[index].act that spiked this step (1008 bytes)
     e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].error (8 bytes)
     e14_primitives_finger_middle_error_in: [F; 1],
-    /// input currents of primitives.finger[middle].error (1600 bytes)
-    e14_primitives_finger_middle_error_j: [F; 200],
     /// voltages of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_v: [F; 200],
     /// refractory times of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[middle].error (1600 bytes)
+    e14_primitives_finger_middle_error_p: [F; 200],
     /// neurons of primitives.finger[middle].error that spiked this step (1008 bytes)
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
@@ -3572,16 +3783,18 @@ pub struct Network {
     e15_primitives_finger_middle_act_v: [F; 200],
     /// refractory times of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[middle].act (1600 bytes)
+    e15_primitives_finger_middle_act_p: [F; 200],
     /// neurons of primitives.finger[middle].act that spiked this step (1008 bytes)
     e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].error (8 bytes)
     e16_primitives_finger_ring_error_in: [F; 1],
-    /// input currents of primitives.finger[ring].error (1600 bytes)
-    e16_primitives_finger_ring_error_j: [F; 200],
     /// voltages of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_v: [F; 200],
     /// refractory times of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[ring].error (1600 bytes)
+    e16_primitives_finger_ring_error_p: [F; 200],
     /// neurons of primitives.finger[ring].error that spiked this step (1008 bytes)
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
@@ -3590,16 +3803,18 @@ pub struct Network {
     e17_primitives_finger_ring_act_v: [F; 200],
     /// refractory times of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[ring].act (1600 bytes)
+    e17_primitives_finger_ring_act_p: [F; 200],
     /// neurons of primitives.finger[ring].act that spiked this step (1008 bytes)
     e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].error (8 bytes)
     e18_primitives_finger_pinky_error_in: [F; 1],
-    /// input currents of primitives.finger[pinky].error (1600 bytes)
-    e18_primitives_finger_pinky_error_j: [F; 200],
     /// voltages of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_v: [F; 200],
     /// refractory times of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[pinky].error (1600 bytes)
+    e18_primitives_finger_pinky_error_p: [F; 200],
     /// neurons of primitives.finger[pinky].error that spiked this step (1008 bytes)
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
@@ -3608,16 +3823,18 @@ pub struct Network {
     e19_primitives_finger_pinky_act_v: [F; 200],
     /// refractory times of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[pinky].act (1600 bytes)
+    e19_primitives_finger_pinky_act_p: [F; 200],
     /// neurons of primitives.finger[pinky].act that spiked this step (1008 bytes)
     e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].error (8 bytes)
     e20_primitives_finger_finger_spread_error_in: [F; 1],
-    /// input currents of primitives.finger[finger_spread].error (1600 bytes)
-    e20_primitives_finger_finger_spread_error_j: [F; 200],
     /// voltages of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].error (1600 bytes)
+    e20_primitives_finger_finger_spread_error_p: [F; 200],
     /// neurons of primitives.finger[finger_spread].error that spiked this step (1008 bytes)
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
@@ -3626,6 +3843,8 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].act (1600 bytes)
+    e21_primitives_finger_finger_spread_act_p: [F; 200],
     /// neurons of primitives.finger[finger_spread].act that spiked this step (1008 bytes)
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
@@ -3634,6 +3853,8 @@ pub struct Network {
     e22_reflexes_opening_v: [F; 350],
     /// refractory times of reflexes.opening (2800 bytes)
     e22_reflexes_opening_r: [F; 350],
+    /// factors of the steps that end the refractory periods of reflexes.opening (2800 bytes)
+    e22_reflexes_opening_p: [F; 350],
     /// neurons of reflexes.opening that spiked this step (1758 bytes)
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
@@ -3642,16 +3863,18 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
-    e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1008 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
@@ -3660,6 +3883,8 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
@@ -3668,18 +3893,20 @@ pub struct Network {
     e26_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -3690,6 +3917,8 @@ pub struct Network {
     e28_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
@@ -3700,18 +3929,20 @@ pub struct Network {
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -3722,6 +3953,8 @@ pub struct Network {
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
@@ -3732,18 +3965,20 @@ pub struct Network {
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -3754,6 +3989,8 @@ pub struct Network {
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
@@ -3764,18 +4001,20 @@ pub struct Network {
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -3786,300 +4025,302 @@ pub struct Network {
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
     /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e39_reflexes_control_right_hand_thumb_flexion_error_j: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2508 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (5008 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (8 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (6008 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].out (8 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e42_reflexes_control_right_hand_thumb_flexion_out_j: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_p: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (2358 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e43_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].error (8 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e44_reflexes_control_right_hand_index_finger_distal_error_j: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2508 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (8 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].out (8 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e47_reflexes_control_right_hand_index_finger_distal_out_j: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_p: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (2358 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].error (8 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e49_reflexes_control_right_hand_index_finger_proximal_error_j: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2508 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (8 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].out (8 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e52_reflexes_control_right_hand_index_finger_proximal_out_j: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_p: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (2358 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (8 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_error_j: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2508 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (8 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (8 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e57_reflexes_control_right_hand_middle_finger_proximal_out_j: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_p: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (2358 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1008 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].error (8 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
-    e59_reflexes_control_right_hand_middle_finger_distal_error_j: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
+    e59_reflexes_control_right_hand_middle_finger_distal_error_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2508 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
-    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [F; 1000],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: [F; 1000],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [F; 1000],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p: [F; 1000],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (8 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
-    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [F; 1200],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: [F; 1200],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [F; 1200],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p: [F; 1200],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].out (8 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
-    e62_reflexes_control_right_hand_middle_finger_distal_out_j: [F; 470],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_v: [F; 470],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_r: [F; 470],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
+    e62_reflexes_control_right_hand_middle_finger_distal_out_p: [F; 470],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (2358 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
@@ -4517,291 +4758,317 @@ impl Network {
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
             e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_p: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
             e1_primitives_hand_cylinder_state_in: [0.0; 2],
             e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
             e1_primitives_hand_cylinder_state_r: [0.0; 200],
+            e1_primitives_hand_cylinder_state_p: [0.0; 200],
             e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
             e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_p: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
             e3_primitives_hand_pinch_state_in: [0.0; 2],
             e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
             e3_primitives_hand_pinch_state_r: [0.0; 200],
+            e3_primitives_hand_pinch_state_p: [0.0; 200],
             e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
             e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_p: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
             e5_primitives_hand_sphere_state_in: [0.0; 2],
             e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
             e5_primitives_hand_sphere_state_r: [0.0; 200],
+            e5_primitives_hand_sphere_state_p: [0.0; 200],
             e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
             e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_p: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
             e7_primitives_hand_rest_state_in: [0.0; 2],
             e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
             e7_primitives_hand_rest_state_r: [0.0; 200],
+            e7_primitives_hand_rest_state_p: [0.0; 200],
             e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes::new(),
             e8_primitives_finger_thumb_error_in: [0.0; 1],
-            e8_primitives_finger_thumb_error_j: [0.0; 200],
             e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
             e8_primitives_finger_thumb_error_r: [0.0; 200],
+            e8_primitives_finger_thumb_error_p: [0.0; 200],
             e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
             e9_primitives_finger_thumb_act_in: [0.0; 1],
             e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
             e9_primitives_finger_thumb_act_r: [0.0; 200],
+            e9_primitives_finger_thumb_act_p: [0.0; 200],
             e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes::new(),
             e10_primitives_finger_thumb_opposition_error_in: [0.0; 1],
-            e10_primitives_finger_thumb_opposition_error_j: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_v: *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0,
             e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
+            e10_primitives_finger_thumb_opposition_error_p: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
             e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
             e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
             e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
+            e11_primitives_finger_thumb_opposition_act_p: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes::new(),
             e12_primitives_finger_index_error_in: [0.0; 1],
-            e12_primitives_finger_index_error_j: [0.0; 200],
             e12_primitives_finger_index_error_v: *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0,
             e12_primitives_finger_index_error_r: [0.0; 200],
+            e12_primitives_finger_index_error_p: [0.0; 200],
             e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
             e13_primitives_finger_index_act_in: [0.0; 1],
             e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
             e13_primitives_finger_index_act_r: [0.0; 200],
+            e13_primitives_finger_index_act_p: [0.0; 200],
             e13_primitives_finger_index_act_spk: snnc_runtime::Spikes::new(),
             e14_primitives_finger_middle_error_in: [0.0; 1],
-            e14_primitives_finger_middle_error_j: [0.0; 200],
             e14_primitives_finger_middle_error_v: *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0,
             e14_primitives_finger_middle_error_r: [0.0; 200],
+            e14_primitives_finger_middle_error_p: [0.0; 200],
             e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
             e15_primitives_finger_middle_act_in: [0.0; 1],
             e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
             e15_primitives_finger_middle_act_r: [0.0; 200],
+            e15_primitives_finger_middle_act_p: [0.0; 200],
             e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes::new(),
             e16_primitives_finger_ring_error_in: [0.0; 1],
-            e16_primitives_finger_ring_error_j: [0.0; 200],
             e16_primitives_finger_ring_error_v: *E16_PRIMITIVES_FINGER_RING_ERROR_V0,
             e16_primitives_finger_ring_error_r: [0.0; 200],
+            e16_primitives_finger_ring_error_p: [0.0; 200],
             e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
             e17_primitives_finger_ring_act_in: [0.0; 1],
             e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
             e17_primitives_finger_ring_act_r: [0.0; 200],
+            e17_primitives_finger_ring_act_p: [0.0; 200],
             e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes::new(),
             e18_primitives_finger_pinky_error_in: [0.0; 1],
-            e18_primitives_finger_pinky_error_j: [0.0; 200],
             e18_primitives_finger_pinky_error_v: *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0,
             e18_primitives_finger_pinky_error_r: [0.0; 200],
+            e18_primitives_finger_pinky_error_p: [0.0; 200],
             e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
             e19_primitives_finger_pinky_act_in: [0.0; 1],
             e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
             e19_primitives_finger_pinky_act_r: [0.0; 200],
+            e19_primitives_finger_pinky_act_p: [0.0; 200],
             e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes::new(),
             e20_primitives_finger_finger_spread_error_in: [0.0; 1],
-            e20_primitives_finger_finger_spread_error_j: [0.0; 200],
             e20_primitives_finger_finger_spread_error_v: *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0,
             e20_primitives_finger_finger_spread_error_r: [0.0; 200],
+            e20_primitives_finger_finger_spread_error_p: [0.0; 200],
             e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
             e21_primitives_finger_finger_spread_act_in: [0.0; 1],
             e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
             e21_primitives_finger_finger_spread_act_r: [0.0; 200],
+            e21_primitives_finger_finger_spread_act_p: [0.0; 200],
             e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
             e22_reflexes_opening_in: [0.0; 1],
             e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
             e22_reflexes_opening_r: [0.0; 350],
+            e22_reflexes_opening_p: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
             e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
             e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
-            e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
             e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
             e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
             e26_reflexes_contact_right_hand_index_finger_distal_motion_v: *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
             e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [0.0; 400],
             e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
-            e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
             e27_reflexes_contact_right_hand_index_finger_distal_inter_v: *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
             e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [0.0; 200],
             e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
             e28_reflexes_contact_right_hand_index_finger_distal_speed_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
             e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [0.0; 100],
             e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [0.0; 400],
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [0.0; 200],
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [0.0; 100],
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [0.0; 400],
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
-            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [0.0; 200],
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [0.0; 100],
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [0.0; 400],
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
-            e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [0.0; 200],
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [0.0; 100],
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
-            e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [0.0; 200],
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
             e39_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
-            e39_reflexes_control_right_hand_thumb_flexion_error_j: [0.0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_error_v: *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
             e39_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_error_p: [0.0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
-            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j: [0.0; 1000],
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p: [0.0; 1000],
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
-            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j: [0.0; 1200],
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p: [0.0; 1200],
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e42_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
-            e42_reflexes_control_right_hand_thumb_flexion_out_j: [0.0; 470],
             e42_reflexes_control_right_hand_thumb_flexion_out_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
             e42_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
+            e42_reflexes_control_right_hand_thumb_flexion_out_p: [0.0; 470],
             e42_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
-            e43_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_p: [0.0; 200],
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e44_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
-            e44_reflexes_control_right_hand_index_finger_distal_error_j: [0.0; 500],
             e44_reflexes_control_right_hand_index_finger_distal_error_v: *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
             e44_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
+            e44_reflexes_control_right_hand_index_finger_distal_error_p: [0.0; 500],
             e44_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
-            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j: [0.0; 1000],
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p: [0.0; 1000],
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
-            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j: [0.0; 1200],
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p: [0.0; 1200],
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e47_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
-            e47_reflexes_control_right_hand_index_finger_distal_out_j: [0.0; 470],
             e47_reflexes_control_right_hand_index_finger_distal_out_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
             e47_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
+            e47_reflexes_control_right_hand_index_finger_distal_out_p: [0.0; 470],
             e47_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
-            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [0.0; 200],
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e49_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
-            e49_reflexes_control_right_hand_index_finger_proximal_error_j: [0.0; 500],
             e49_reflexes_control_right_hand_index_finger_proximal_error_v: *E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
             e49_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
+            e49_reflexes_control_right_hand_index_finger_proximal_error_p: [0.0; 500],
             e49_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
-            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j: [0.0; 1000],
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p: [0.0; 1000],
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
-            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j: [0.0; 1200],
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p: [0.0; 1200],
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e52_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
-            e52_reflexes_control_right_hand_index_finger_proximal_out_j: [0.0; 470],
             e52_reflexes_control_right_hand_index_finger_proximal_out_v: *E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
             e52_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
+            e52_reflexes_control_right_hand_index_finger_proximal_out_p: [0.0; 470],
             e52_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
-            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [0.0; 200],
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e54_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
-            e54_reflexes_control_right_hand_middle_finger_proximal_error_j: [0.0; 500],
             e54_reflexes_control_right_hand_middle_finger_proximal_error_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
             e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_p: [0.0; 500],
             e54_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
-            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j: [0.0; 1000],
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p: [0.0; 1000],
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
-            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j: [0.0; 1200],
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p: [0.0; 1200],
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e57_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
-            e57_reflexes_control_right_hand_middle_finger_proximal_out_j: [0.0; 470],
             e57_reflexes_control_right_hand_middle_finger_proximal_out_v: *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
             e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_p: [0.0; 470],
             e57_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
-            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [0.0; 200],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e59_reflexes_control_right_hand_middle_finger_distal_error_in: [0.0; 1],
-            e59_reflexes_control_right_hand_middle_finger_distal_error_j: [0.0; 500],
             e59_reflexes_control_right_hand_middle_finger_distal_error_v: *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0,
             e59_reflexes_control_right_hand_middle_finger_distal_error_r: [0.0; 500],
+            e59_reflexes_control_right_hand_middle_finger_distal_error_p: [0.0; 500],
             e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes::new(),
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [0.0; 1],
-            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j: [0.0; 1000],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0,
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [0.0; 1000],
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p: [0.0; 1000],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [0.0; 1],
-            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j: [0.0; 1200],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0,
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [0.0; 1200],
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p: [0.0; 1200],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e62_reflexes_control_right_hand_middle_finger_distal_out_in: [0.0; 1],
-            e62_reflexes_control_right_hand_middle_finger_distal_out_j: [0.0; 470],
             e62_reflexes_control_right_hand_middle_finger_distal_out_v: *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0,
             e62_reflexes_control_right_hand_middle_finger_distal_out_r: [0.0; 470],
+            e62_reflexes_control_right_hand_middle_finger_distal_out_p: [0.0; 470],
             e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes::new(),
             probe0_contact_right_hand_thumb_flexion: [0.0; 1],
             probe0_x: [0.0; 1],
@@ -5219,291 +5486,317 @@ impl Network {
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
         self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_p = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
         self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
         self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
+        self.e1_primitives_hand_cylinder_state_p = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
         self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_p = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e3_primitives_hand_pinch_state_in = [0.0; 2];
         self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
         self.e3_primitives_hand_pinch_state_r = [0.0; 200];
+        self.e3_primitives_hand_pinch_state_p = [0.0; 200];
         self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
         self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_p = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e5_primitives_hand_sphere_state_in = [0.0; 2];
         self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
         self.e5_primitives_hand_sphere_state_r = [0.0; 200];
+        self.e5_primitives_hand_sphere_state_p = [0.0; 200];
         self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
         self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_p = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e7_primitives_hand_rest_state_in = [0.0; 2];
         self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
         self.e7_primitives_hand_rest_state_r = [0.0; 200];
+        self.e7_primitives_hand_rest_state_p = [0.0; 200];
         self.e7_primitives_hand_rest_state_spk = snnc_runtime::Spikes::new();
         self.e8_primitives_finger_thumb_error_in = [0.0; 1];
-        self.e8_primitives_finger_thumb_error_j = [0.0; 200];
         self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
         self.e8_primitives_finger_thumb_error_r = [0.0; 200];
+        self.e8_primitives_finger_thumb_error_p = [0.0; 200];
         self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
         self.e9_primitives_finger_thumb_act_in = [0.0; 1];
         self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
         self.e9_primitives_finger_thumb_act_r = [0.0; 200];
+        self.e9_primitives_finger_thumb_act_p = [0.0; 200];
         self.e9_primitives_finger_thumb_act_spk = snnc_runtime::Spikes::new();
         self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
-        self.e10_primitives_finger_thumb_opposition_error_j = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_v = *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0;
         self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
+        self.e10_primitives_finger_thumb_opposition_error_p = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
         self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
         self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
         self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
+        self.e11_primitives_finger_thumb_opposition_act_p = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_spk = snnc_runtime::Spikes::new();
         self.e12_primitives_finger_index_error_in = [0.0; 1];
-        self.e12_primitives_finger_index_error_j = [0.0; 200];
         self.e12_primitives_finger_index_error_v = *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0;
         self.e12_primitives_finger_index_error_r = [0.0; 200];
+        self.e12_primitives_finger_index_error_p = [0.0; 200];
         self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
         self.e13_primitives_finger_index_act_in = [0.0; 1];
         self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
         self.e13_primitives_finger_index_act_r = [0.0; 200];
+        self.e13_primitives_finger_index_act_p = [0.0; 200];
         self.e13_primitives_finger_index_act_spk = snnc_runtime::Spikes::new();
         self.e14_primitives_finger_middle_error_in = [0.0; 1];
-        self.e14_primitives_finger_middle_error_j = [0.0; 200];
         self.e14_primitives_finger_middle_error_v = *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0;
         self.e14_primitives_finger_middle_error_r = [0.0; 200];
+        self.e14_primitives_finger_middle_error_p = [0.0; 200];
         self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
         self.e15_primitives_finger_middle_act_in = [0.0; 1];
         self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
         self.e15_primitives_finger_middle_act_r = [0.0; 200];
+        self.e15_primitives_finger_middle_act_p = [0.0; 200];
         self.e15_primitives_finger_middle_act_spk = snnc_runtime::Spikes::new();
         self.e16_primitives_finger_ring_error_in = [0.0; 1];
-        self.e16_primitives_finger_ring_error_j = [0.0; 200];
         self.e16_primitives_finger_ring_error_v = *E16_PRIMITIVES_FINGER_RING_ERROR_V0;
         self.e16_primitives_finger_ring_error_r = [0.0; 200];
+        self.e16_primitives_finger_ring_error_p = [0.0; 200];
         self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
         self.e17_primitives_finger_ring_act_in = [0.0; 1];
         self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
         self.e17_primitives_finger_ring_act_r = [0.0; 200];
+        self.e17_primitives_finger_ring_act_p = [0.0; 200];
         self.e17_primitives_finger_ring_act_spk = snnc_runtime::Spikes::new();
         self.e18_primitives_finger_pinky_error_in = [0.0; 1];
-        self.e18_primitives_finger_pinky_error_j = [0.0; 200];
         self.e18_primitives_finger_pinky_error_v = *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0;
         self.e18_primitives_finger_pinky_error_r = [0.0; 200];
+        self.e18_primitives_finger_pinky_error_p = [0.0; 200];
         self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
         self.e19_primitives_finger_pinky_act_in = [0.0; 1];
         self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
         self.e19_primitives_finger_pinky_act_r = [0.0; 200];
+        self.e19_primitives_finger_pinky_act_p = [0.0; 200];
         self.e19_primitives_finger_pinky_act_spk = snnc_runtime::Spikes::new();
         self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
-        self.e20_primitives_finger_finger_spread_error_j = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_v = *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0;
         self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
+        self.e20_primitives_finger_finger_spread_error_p = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
         self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
         self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
         self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
+        self.e21_primitives_finger_finger_spread_act_p = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
         self.e22_reflexes_opening_in = [0.0; 1];
         self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
         self.e22_reflexes_opening_r = [0.0; 350];
+        self.e22_reflexes_opening_p = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_p = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
-        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_p = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_p = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_v = *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_p = [0.0; 400];
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_v = *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_p = [0.0; 200];
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_p = [0.0; 100];
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_p = [0.0; 400];
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_p = [0.0; 200];
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_p = [0.0; 100];
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p = [0.0; 400];
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p = [0.0; 200];
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p = [0.0; 100];
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_p = [0.0; 400];
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_p = [0.0; 200];
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_p = [0.0; 100];
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_p = [0.0; 200];
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
         self.e39_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
-        self.e39_reflexes_control_right_hand_thumb_flexion_error_j = [0.0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_error_v = *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
         self.e39_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_p = [0.0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
-        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j = [0.0; 1000];
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p = [0.0; 1000];
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
-        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j = [0.0; 1200];
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p = [0.0; 1200];
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e42_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
-        self.e42_reflexes_control_right_hand_thumb_flexion_out_j = [0.0; 470];
         self.e42_reflexes_control_right_hand_thumb_flexion_out_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
         self.e42_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_p = [0.0; 470];
         self.e42_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_p = [0.0; 200];
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e44_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
-        self.e44_reflexes_control_right_hand_index_finger_distal_error_j = [0.0; 500];
         self.e44_reflexes_control_right_hand_index_finger_distal_error_v = *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
         self.e44_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_p = [0.0; 500];
         self.e44_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
-        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j = [0.0; 1000];
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p = [0.0; 1000];
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
-        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j = [0.0; 1200];
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p = [0.0; 1200];
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e47_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
-        self.e47_reflexes_control_right_hand_index_finger_distal_out_j = [0.0; 470];
         self.e47_reflexes_control_right_hand_index_finger_distal_out_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
         self.e47_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_p = [0.0; 470];
         self.e47_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p = [0.0; 200];
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
-        self.e49_reflexes_control_right_hand_index_finger_proximal_error_j = [0.0; 500];
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_v = *E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_p = [0.0; 500];
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
-        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j = [0.0; 1000];
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p = [0.0; 1000];
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
-        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j = [0.0; 1200];
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p = [0.0; 1200];
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
-        self.e52_reflexes_control_right_hand_index_finger_proximal_out_j = [0.0; 470];
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_v = *E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_p = [0.0; 470];
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p = [0.0; 200];
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_j = [0.0; 500];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_p = [0.0; 500];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
-        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j = [0.0; 1000];
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p = [0.0; 1000];
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
-        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j = [0.0; 1200];
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p = [0.0; 1200];
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
-        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_j = [0.0; 470];
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_v = *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_p = [0.0; 470];
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
-        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p = [0.0; 200];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
-        self.e59_reflexes_control_right_hand_middle_finger_distal_error_j = [0.0; 500];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_v = *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0;
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_r = [0.0; 500];
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_p = [0.0; 500];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_spk = snnc_runtime::Spikes::new();
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
-        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j = [0.0; 1000];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v = *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0;
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p = [0.0; 1000];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
-        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j = [0.0; 1200];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v = *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0;
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p = [0.0; 1200];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
-        self.e62_reflexes_control_right_hand_middle_finger_distal_out_j = [0.0; 470];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_v = *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0;
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_r = [0.0; 470];
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_p = [0.0; 470];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_spk = snnc_runtime::Spikes::new();
         self.probe0_contact_right_hand_thumb_flexion = [0.0; 1];
         self.probe0_x = [0.0; 1];
@@ -5635,30 +5928,27 @@ impl Network {
 fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
-    unsafe fn lif_step<const N: usize, const M: usize>(
-        lif: &snnc_runtime::lif::Lif<F>,
-        j: &[F; N],
-        v: &mut [F; N],
-        r: &mut [F; N],
-        out: &mut [F; M],
-        spk: &mut snnc_runtime::Spikes<N>,
-    ) {
-        lif.step(j, v, r, out, spk)
-    }
-    #[multiversion::inherit_target]
-    #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
+    unsafe fn lif_step_encoded<
+        const N: usize,
+        const D: usize,
+        const G: usize,
+        const K: usize,
+        const M: usize,
+    >(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
+        gain: &[F; G],
+        s: &[F; K],
         v: &mut [F; N],
         r: &mut [F; N],
+        p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
-        lif.step_encoded(enc, bias, x, v, r, out, spk)
+        lif.step_encoded(enc, bias, x, gain, s, v, r, p, out, spk)
     }
     net.steps += 1;
     let t = net.steps as f64 * DT;
@@ -9091,8 +9381,11 @@ fn step_body(net: &mut Network) {
                 E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
                 E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
                 &net.e0_primitives_hand_cylinder_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e0_primitives_hand_cylinder_osc_osc_v,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_r,
+                &mut net.e0_primitives_hand_cylinder_osc_osc_p,
                 &mut [],
                 &mut net.e0_primitives_hand_cylinder_osc_osc_spk,
             );
@@ -9133,8 +9426,11 @@ fn step_body(net: &mut Network) {
                 E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
                 E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
                 &net.e1_primitives_hand_cylinder_state_in,
+                &[],
+                &[],
                 &mut net.e1_primitives_hand_cylinder_state_v,
                 &mut net.e1_primitives_hand_cylinder_state_r,
+                &mut net.e1_primitives_hand_cylinder_state_p,
                 &mut [],
                 &mut net.e1_primitives_hand_cylinder_state_spk,
             );
@@ -9184,8 +9480,11 @@ fn step_body(net: &mut Network) {
                 E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
                 E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
                 &net.e2_primitives_hand_pinch_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e2_primitives_hand_pinch_osc_osc_v,
                 &mut net.e2_primitives_hand_pinch_osc_osc_r,
+                &mut net.e2_primitives_hand_pinch_osc_osc_p,
                 &mut [],
                 &mut net.e2_primitives_hand_pinch_osc_osc_spk,
             );
@@ -9226,8 +9525,11 @@ fn step_body(net: &mut Network) {
                 E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
                 E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
                 &net.e3_primitives_hand_pinch_state_in,
+                &[],
+                &[],
                 &mut net.e3_primitives_hand_pinch_state_v,
                 &mut net.e3_primitives_hand_pinch_state_r,
+                &mut net.e3_primitives_hand_pinch_state_p,
                 &mut [],
                 &mut net.e3_primitives_hand_pinch_state_spk,
             );
@@ -9277,8 +9579,11 @@ fn step_body(net: &mut Network) {
                 E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
                 E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
                 &net.e4_primitives_hand_sphere_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e4_primitives_hand_sphere_osc_osc_v,
                 &mut net.e4_primitives_hand_sphere_osc_osc_r,
+                &mut net.e4_primitives_hand_sphere_osc_osc_p,
                 &mut [],
                 &mut net.e4_primitives_hand_sphere_osc_osc_spk,
             );
@@ -9319,8 +9624,11 @@ fn step_body(net: &mut Network) {
                 E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
                 E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
                 &net.e5_primitives_hand_sphere_state_in,
+                &[],
+                &[],
                 &mut net.e5_primitives_hand_sphere_state_v,
                 &mut net.e5_primitives_hand_sphere_state_r,
+                &mut net.e5_primitives_hand_sphere_state_p,
                 &mut [],
                 &mut net.e5_primitives_hand_sphere_state_spk,
             );
@@ -9370,8 +9678,11 @@ fn step_body(net: &mut Network) {
                 E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
                 E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
                 &net.e6_primitives_hand_rest_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e6_primitives_hand_rest_osc_osc_v,
                 &mut net.e6_primitives_hand_rest_osc_osc_r,
+                &mut net.e6_primitives_hand_rest_osc_osc_p,
                 &mut [],
                 &mut net.e6_primitives_hand_rest_osc_osc_spk,
             );
@@ -9412,8 +9723,11 @@ fn step_body(net: &mut Network) {
                 E7_PRIMITIVES_HAND_REST_STATE_ENC,
                 E7_PRIMITIVES_HAND_REST_STATE_BIAS,
                 &net.e7_primitives_hand_rest_state_in,
+                &[],
+                &[],
                 &mut net.e7_primitives_hand_rest_state_v,
                 &mut net.e7_primitives_hand_rest_state_r,
+                &mut net.e7_primitives_hand_rest_state_p,
                 &mut [],
                 &mut net.e7_primitives_hand_rest_state_spk,
             );
@@ -9457,25 +9771,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[43 + r];
         }
-        snnc_runtime::decode::encode(
-            E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
-            E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
-            &net.e8_primitives_finger_thumb_error_in,
-            &mut net.e8_primitives_finger_thumb_error_j,
-        );
-        {
-            let s = net.lp3_x[42];
-            for r in 0..200 {
-                net.e8_primitives_finger_thumb_error_j[r]
-                    += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF,
-                &net.e8_primitives_finger_thumb_error_j,
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
+                &net.e8_primitives_finger_thumb_error_in,
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN,
+                &[net.lp3_x[42]],
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
+                &mut net.e8_primitives_finger_thumb_error_p,
                 &mut [],
                 &mut net.e8_primitives_finger_thumb_error_spk,
             );
@@ -9504,8 +9810,11 @@ fn step_body(net: &mut Network) {
                 E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
                 E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
                 &net.e9_primitives_finger_thumb_act_in,
+                &[],
+                &[],
                 &mut net.e9_primitives_finger_thumb_act_v,
                 &mut net.e9_primitives_finger_thumb_act_r,
+                &mut net.e9_primitives_finger_thumb_act_p,
                 &mut [],
                 &mut net.e9_primitives_finger_thumb_act_spk,
             );
@@ -9537,25 +9846,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[51 + r];
         }
-        snnc_runtime::decode::encode(
-            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
-            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
-            &net.e10_primitives_finger_thumb_opposition_error_in,
-            &mut net.e10_primitives_finger_thumb_opposition_error_j,
-        );
-        {
-            let s = net.lp3_x[50];
-            for r in 0..200 {
-                net.e10_primitives_finger_thumb_opposition_error_j[r]
-                    += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF,
-                &net.e10_primitives_finger_thumb_opposition_error_j,
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
+                &net.e10_primitives_finger_thumb_opposition_error_in,
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN,
+                &[net.lp3_x[50]],
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
+                &mut net.e10_primitives_finger_thumb_opposition_error_p,
                 &mut [],
                 &mut net.e10_primitives_finger_thumb_opposition_error_spk,
             );
@@ -9584,8 +9885,11 @@ fn step_body(net: &mut Network) {
                 E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
                 E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
                 &net.e11_primitives_finger_thumb_opposition_act_in,
+                &[],
+                &[],
                 &mut net.e11_primitives_finger_thumb_opposition_act_v,
                 &mut net.e11_primitives_finger_thumb_opposition_act_r,
+                &mut net.e11_primitives_finger_thumb_opposition_act_p,
                 &mut [],
                 &mut net.e11_primitives_finger_thumb_opposition_act_spk,
             );
@@ -9618,25 +9922,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e12_primitives_finger_index_error_in[r] += net.lp3_x[59 + r];
         }
-        snnc_runtime::decode::encode(
-            E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
-            E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
-            &net.e12_primitives_finger_index_error_in,
-            &mut net.e12_primitives_finger_index_error_j,
-        );
-        {
-            let s = net.lp3_x[58];
-            for r in 0..200 {
-                net.e12_primitives_finger_index_error_j[r]
-                    += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF,
-                &net.e12_primitives_finger_index_error_j,
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
+                &net.e12_primitives_finger_index_error_in,
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN,
+                &[net.lp3_x[58]],
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
+                &mut net.e12_primitives_finger_index_error_p,
                 &mut [],
                 &mut net.e12_primitives_finger_index_error_spk,
             );
@@ -9665,8 +9961,11 @@ fn step_body(net: &mut Network) {
                 E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
                 E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
                 &net.e13_primitives_finger_index_act_in,
+                &[],
+                &[],
                 &mut net.e13_primitives_finger_index_act_v,
                 &mut net.e13_primitives_finger_index_act_r,
+                &mut net.e13_primitives_finger_index_act_p,
                 &mut [],
                 &mut net.e13_primitives_finger_index_act_spk,
             );
@@ -9701,25 +10000,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[67 + r];
         }
-        snnc_runtime::decode::encode(
-            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
-            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
-            &net.e14_primitives_finger_middle_error_in,
-            &mut net.e14_primitives_finger_middle_error_j,
-        );
-        {
-            let s = net.lp3_x[66];
-            for r in 0..200 {
-                net.e14_primitives_finger_middle_error_j[r]
-                    += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF,
-                &net.e14_primitives_finger_middle_error_j,
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
+                &net.e14_primitives_finger_middle_error_in,
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN,
+                &[net.lp3_x[66]],
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
+                &mut net.e14_primitives_finger_middle_error_p,
                 &mut [],
                 &mut net.e14_primitives_finger_middle_error_spk,
             );
@@ -9748,8 +10039,11 @@ fn step_body(net: &mut Network) {
                 E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
                 E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
                 &net.e15_primitives_finger_middle_act_in,
+                &[],
+                &[],
                 &mut net.e15_primitives_finger_middle_act_v,
                 &mut net.e15_primitives_finger_middle_act_r,
+                &mut net.e15_primitives_finger_middle_act_p,
                 &mut [],
                 &mut net.e15_primitives_finger_middle_act_spk,
             );
@@ -9784,25 +10078,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[75 + r];
         }
-        snnc_runtime::decode::encode(
-            E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
-            E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
-            &net.e16_primitives_finger_ring_error_in,
-            &mut net.e16_primitives_finger_ring_error_j,
-        );
-        {
-            let s = net.lp3_x[74];
-            for r in 0..200 {
-                net.e16_primitives_finger_ring_error_j[r]
-                    += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E16_PRIMITIVES_FINGER_RING_ERROR_LIF,
-                &net.e16_primitives_finger_ring_error_j,
+                E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
+                E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
+                &net.e16_primitives_finger_ring_error_in,
+                E16_PRIMITIVES_FINGER_RING_ERROR_GAIN,
+                &[net.lp3_x[74]],
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
+                &mut net.e16_primitives_finger_ring_error_p,
                 &mut [],
                 &mut net.e16_primitives_finger_ring_error_spk,
             );
@@ -9831,8 +10117,11 @@ fn step_body(net: &mut Network) {
                 E17_PRIMITIVES_FINGER_RING_ACT_ENC,
                 E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
                 &net.e17_primitives_finger_ring_act_in,
+                &[],
+                &[],
                 &mut net.e17_primitives_finger_ring_act_v,
                 &mut net.e17_primitives_finger_ring_act_r,
+                &mut net.e17_primitives_finger_ring_act_p,
                 &mut [],
                 &mut net.e17_primitives_finger_ring_act_spk,
             );
@@ -9864,25 +10153,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[83 + r];
         }
-        snnc_runtime::decode::encode(
-            E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
-            E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
-            &net.e18_primitives_finger_pinky_error_in,
-            &mut net.e18_primitives_finger_pinky_error_j,
-        );
-        {
-            let s = net.lp3_x[82];
-            for r in 0..200 {
-                net.e18_primitives_finger_pinky_error_j[r]
-                    += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF,
-                &net.e18_primitives_finger_pinky_error_j,
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
+                &net.e18_primitives_finger_pinky_error_in,
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN,
+                &[net.lp3_x[82]],
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
+                &mut net.e18_primitives_finger_pinky_error_p,
                 &mut [],
                 &mut net.e18_primitives_finger_pinky_error_spk,
             );
@@ -9911,8 +10192,11 @@ fn step_body(net: &mut Network) {
                 E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
                 E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
                 &net.e19_primitives_finger_pinky_act_in,
+                &[],
+                &[],
                 &mut net.e19_primitives_finger_pinky_act_v,
                 &mut net.e19_primitives_finger_pinky_act_r,
+                &mut net.e19_primitives_finger_pinky_act_p,
                 &mut [],
                 &mut net.e19_primitives_finger_pinky_act_spk,
             );
@@ -9944,25 +10228,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[91 + r];
         }
-        snnc_runtime::decode::encode(
-            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
-            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
-            &net.e20_primitives_finger_finger_spread_error_in,
-            &mut net.e20_primitives_finger_finger_spread_error_j,
-        );
-        {
-            let s = net.lp3_x[90];
-            for r in 0..200 {
-                net.e20_primitives_finger_finger_spread_error_j[r]
-                    += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF,
-                &net.e20_primitives_finger_finger_spread_error_j,
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
+                &net.e20_primitives_finger_finger_spread_error_in,
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN,
+                &[net.lp3_x[90]],
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
+                &mut net.e20_primitives_finger_finger_spread_error_p,
                 &mut [],
                 &mut net.e20_primitives_finger_finger_spread_error_spk,
             );
@@ -9991,8 +10267,11 @@ fn step_body(net: &mut Network) {
                 E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
                 E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
                 &net.e21_primitives_finger_finger_spread_act_in,
+                &[],
+                &[],
                 &mut net.e21_primitives_finger_finger_spread_act_v,
                 &mut net.e21_primitives_finger_finger_spread_act_r,
+                &mut net.e21_primitives_finger_finger_spread_act_p,
                 &mut [],
                 &mut net.e21_primitives_finger_finger_spread_act_spk,
             );
@@ -10033,8 +10312,11 @@ fn step_body(net: &mut Network) {
                 E22_REFLEXES_OPENING_ENC,
                 E22_REFLEXES_OPENING_BIAS,
                 &net.e22_reflexes_opening_in,
+                &[],
+                &[],
                 &mut net.e22_reflexes_opening_v,
                 &mut net.e22_reflexes_opening_r,
+                &mut net.e22_reflexes_opening_p,
                 &mut [],
                 &mut net.e22_reflexes_opening_spk,
             );
@@ -10100,8 +10382,11 @@ fn step_body(net: &mut Network) {
                 E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
                 E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
                 &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
+                &[],
+                &[],
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
+                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_p,
                 &mut [],
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
             );
@@ -10131,32 +10416,17 @@ fn step_body(net: &mut Network) {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
                 += net.lp3_x[111 + r];
         }
-        snnc_runtime::decode::encode(
-            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
-            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
-            &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
-            &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
-        );
-        {
-            let s = net.lp3_x[113];
-            for r in 0..200 {
-                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
-            }
-        }
-        {
-            let s = net.lp3_x[114];
-            for r in 0..200 {
-                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF,
-                &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
+                &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN,
+                &[net.lp3_x[113], net.lp3_x[114]],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
+                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_p,
                 &mut [],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
             );
@@ -10184,8 +10454,11 @@ fn step_body(net: &mut Network) {
                 E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
                 E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
                 &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
+                &[],
+                &[],
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_p,
                 &mut [],
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             );
@@ -10219,8 +10492,11 @@ fn step_body(net: &mut Network) {
                 E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
                 E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
                 &net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in,
+                &[],
+                &[],
                 &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_v,
                 &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_p,
                 &mut [],
                 &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
@@ -10250,34 +10526,17 @@ fn step_body(net: &mut Network) {
             net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
                 += net.lp3_x[124 + r];
         }
-        snnc_runtime::decode::encode(
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
-            &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
-            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
-        );
-        {
-            let s = net.lp3_x[126];
-            for r in 0..200 {
-                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[127];
-            for r in 0..200 {
-                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
-                &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+                &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
+                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN,
+                &[net.lp3_x[126], net.lp3_x[127]],
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_p,
                 &mut [],
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
@@ -10305,8 +10564,11 @@ fn step_body(net: &mut Network) {
                 E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
                 E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
                 &net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in,
+                &[],
+                &[],
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_v,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_r,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_p,
                 &mut [],
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             );
@@ -10340,8 +10602,11 @@ fn step_body(net: &mut Network) {
                 E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
                 E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
                 &net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+                &[],
+                &[],
                 &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_p,
                 &mut [],
                 &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
@@ -10371,34 +10636,17 @@ fn step_body(net: &mut Network) {
             net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
                 += net.lp3_x[137 + r];
         }
-        snnc_runtime::decode::encode(
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
-            &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-        );
-        {
-            let s = net.lp3_x[139];
-            for r in 0..200 {
-                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[140];
-            for r in 0..200 {
-                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
-                &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+                &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN,
+                &[net.lp3_x[139], net.lp3_x[140]],
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_p,
                 &mut [],
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
@@ -10426,8 +10674,11 @@ fn step_body(net: &mut Network) {
                 E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
                 E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
                 &net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in,
+                &[],
+                &[],
                 &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_p,
                 &mut [],
                 &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
@@ -10461,8 +10712,11 @@ fn step_body(net: &mut Network) {
                 E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
                 E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
                 &net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+                &[],
+                &[],
                 &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
                 &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
+                &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p,
                 &mut [],
                 &mut net
                     .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
@@ -10494,34 +10748,17 @@ fn step_body(net: &mut Network) {
             net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
                 += net.lp3_x[150 + r];
         }
-        snnc_runtime::decode::encode(
-            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
-            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
-            &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-        );
-        {
-            let s = net.lp3_x[152];
-            for r in 0..200 {
-                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[153];
-            for r in 0..200 {
-                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
-                &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+                &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN,
+                &[net.lp3_x[152], net.lp3_x[153]],
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p,
                 &mut [],
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
@@ -10549,8 +10786,11 @@ fn step_body(net: &mut Network) {
                 E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
                 E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
                 &net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
+                &[],
+                &[],
                 &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
                 &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p,
                 &mut [],
                 &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             );
@@ -10584,8 +10824,11 @@ fn step_body(net: &mut Network) {
                 E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
                 E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
                 &net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+                &[],
+                &[],
                 &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v,
                 &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_p,
                 &mut [],
                 &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
@@ -10615,34 +10858,17 @@ fn step_body(net: &mut Network) {
             net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
                 += net.lp3_x[163 + r];
         }
-        snnc_runtime::decode::encode(
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
-            &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
-            &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-        );
-        {
-            let s = net.lp3_x[165];
-            for r in 0..200 {
-                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[166];
-            for r in 0..200 {
-                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
-                &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+                &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN,
+                &[net.lp3_x[165], net.lp3_x[166]],
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_p,
                 &mut [],
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
@@ -10670,8 +10896,11 @@ fn step_body(net: &mut Network) {
                 E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
                 E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
                 &net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in,
+                &[],
+                &[],
                 &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v,
                 &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r,
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_p,
                 &mut [],
                 &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             );
@@ -10693,25 +10922,17 @@ fn step_body(net: &mut Network) {
             net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
                 += net.lp3_x[172 + r];
         }
-        snnc_runtime::decode::encode(
-            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
-            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
-            &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
-            &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-        );
-        {
-            let s = net.lp3_x[173];
-            for r in 0..200 {
-                net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                    += E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
-                &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+                E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+                &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+                E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN,
+                &[net.lp3_x[173]],
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r,
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_p,
                 &mut [],
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
@@ -10737,25 +10958,17 @@ fn step_body(net: &mut Network) {
             net.e39_reflexes_control_right_hand_thumb_flexion_error_in[r]
                 += net.lp3_x[177 + r];
         }
-        snnc_runtime::decode::encode(
-            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
-            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
-            &net.e39_reflexes_control_right_hand_thumb_flexion_error_in,
-            &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_j,
-        );
-        {
-            let s = net.lp3_x[188];
-            for r in 0..500 {
-                net.e39_reflexes_control_right_hand_thumb_flexion_error_j[r]
-                    += E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF,
-                &net.e39_reflexes_control_right_hand_thumb_flexion_error_j,
+                E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC,
+                E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
+                &net.e39_reflexes_control_right_hand_thumb_flexion_error_in,
+                E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN,
+                &[net.lp3_x[188]],
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_v,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_r,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_p,
                 &mut [],
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_spk,
             );
@@ -10789,26 +11002,17 @@ fn step_body(net: &mut Network) {
             net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in[r]
                 += net.lp2_x[5 + r];
         }
-        snnc_runtime::decode::encode(
-            E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC,
-            E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
-            &net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
-            &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[178];
-            for r in 0..1000 {
-                net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j[r]
-                    += E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF,
-                &net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_j,
+                E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC,
+                E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
+                &net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
+                E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN,
+                &[net.lp3_x[178]],
                 &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
                 &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
+                &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p,
                 &mut [],
                 &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk,
             );
@@ -10838,26 +11042,17 @@ fn step_body(net: &mut Network) {
             net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
                 += net.lp6_x[1 + r];
         }
-        snnc_runtime::decode::encode(
-            E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC,
-            E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
-            &net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
-            &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[181];
-            for r in 0..1200 {
-                net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j[r]
-                    += E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF,
-                &net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_j,
+                E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC,
+                E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
+                &net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
+                E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN,
+                &[net.lp3_x[181]],
                 &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
                 &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
+                &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p,
                 &mut [],
                 &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk,
             );
@@ -10891,25 +11086,17 @@ fn step_body(net: &mut Network) {
             net.e42_reflexes_control_right_hand_thumb_flexion_out_in[r]
                 += net.lp3_x[186 + r];
         }
-        snnc_runtime::decode::encode(
-            E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
-            E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
-            &net.e42_reflexes_control_right_hand_thumb_flexion_out_in,
-            &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_j,
-        );
-        {
-            let s = net.lp3_x[191];
-            for r in 0..470 {
-                net.e42_reflexes_control_right_hand_thumb_flexion_out_j[r]
-                    += E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF,
-                &net.e42_reflexes_control_right_hand_thumb_flexion_out_j,
+                E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC,
+                E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
+                &net.e42_reflexes_control_right_hand_thumb_flexion_out_in,
+                E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN,
+                &[net.lp3_x[191]],
                 &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_v,
                 &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_r,
+                &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_p,
                 &mut [],
                 &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_spk,
             );
@@ -10931,26 +11118,17 @@ fn step_body(net: &mut Network) {
             net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
                 += net.lp3_x[195 + r];
         }
-        snnc_runtime::decode::encode(
-            E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
-            E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
-            &net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in,
-            &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[196];
-            for r in 0..200 {
-                net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                    += E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
-                &net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+                E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+                &net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+                E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN,
+                &[net.lp3_x[196]],
                 &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_r,
+                &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_p,
                 &mut [],
                 &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
@@ -10976,26 +11154,17 @@ fn step_body(net: &mut Network) {
             net.e44_reflexes_control_right_hand_index_finger_distal_error_in[r]
                 += net.lp3_x[201 + r];
         }
-        snnc_runtime::decode::encode(
-            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
-            E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
-            &net.e44_reflexes_control_right_hand_index_finger_distal_error_in,
-            &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_j,
-        );
-        {
-            let s = net.lp3_x[212];
-            for r in 0..500 {
-                net.e44_reflexes_control_right_hand_index_finger_distal_error_j[r]
-                    += E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF,
-                &net.e44_reflexes_control_right_hand_index_finger_distal_error_j,
+                E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC,
+                E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
+                &net.e44_reflexes_control_right_hand_index_finger_distal_error_in,
+                E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN,
+                &[net.lp3_x[212]],
                 &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_v,
                 &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_r,
+                &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_p,
                 &mut [],
                 &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_spk,
             );
@@ -11029,28 +11198,20 @@ fn step_body(net: &mut Network) {
             net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in[r]
                 += net.lp2_x[7 + r];
         }
-        snnc_runtime::decode::encode(
-            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC,
-            E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
-            &net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
-            &mut net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[202];
-            for r in 0..1000 {
-                net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j[r]
-                    += E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF,
-                &net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_j,
+                E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC,
+                E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
+                &net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
+                E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN,
+                &[net.lp3_x[202]],
                 &mut net
                     .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
                 &mut net
                     .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r,
+                &mut net
+                    .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p,
                 &mut [],
                 &mut net
                     .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk,
@@ -11082,28 +11243,20 @@ fn step_body(net: &mut Network) {
             net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
                 += net.lp6_x[3 + r];
         }
-        snnc_runtime::decode::encode(
-            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC,
-            E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
-            &net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
-            &mut net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[205];
-            for r in 0..1200 {
-                net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j[r]
-                    += E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF,
-                &net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_j,
+                E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC,
+                E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
+                &net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
+                E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN,
+                &[net.lp3_x[205]],
                 &mut net
                     .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
                 &mut net
                     .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r,
+                &mut net
+                    .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p,
                 &mut [],
                 &mut net
                     .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk,
@@ -11139,26 +11292,17 @@ fn step_body(net: &mut Network) {
             net.e47_reflexes_control_right_hand_index_finger_distal_out_in[r]
                 += net.lp3_x[210 + r];
         }
-        snnc_runtime::decode::encode(
-            E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
-            E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
-            &net.e47_reflexes_control_right_hand_index_finger_distal_out_in,
-            &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_j,
-        );
-        {
-            let s = net.lp3_x[215];
-            for r in 0..470 {
-                net.e47_reflexes_control_right_hand_index_finger_distal_out_j[r]
-                    += E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF,
-                &net.e47_reflexes_control_right_hand_index_finger_distal_out_j,
+                E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC,
+                E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
+                &net.e47_reflexes_control_right_hand_index_finger_distal_out_in,
+                E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN,
+                &[net.lp3_x[215]],
                 &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_v,
                 &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_r,
+                &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_p,
                 &mut [],
                 &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_spk,
             );
@@ -11180,26 +11324,17 @@ fn step_body(net: &mut Network) {
             net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
                 += net.lp3_x[219 + r];
         }
-        snnc_runtime::decode::encode(
-            E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
-            E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
-            &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[220];
-            for r in 0..200 {
-                net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                    += E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+                E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+                &net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+                E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN,
+                &[net.lp3_x[220]],
                 &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p,
                 &mut [],
                 &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
@@ -11225,26 +11360,17 @@ fn step_body(net: &mut Network) {
             net.e49_reflexes_control_right_hand_index_finger_proximal_error_in[r]
                 += net.lp3_x[225 + r];
         }
-        snnc_runtime::decode::encode(
-            E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
-            E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
-            &net.e49_reflexes_control_right_hand_index_finger_proximal_error_in,
-            &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_j,
-        );
-        {
-            let s = net.lp3_x[236];
-            for r in 0..500 {
-                net.e49_reflexes_control_right_hand_index_finger_proximal_error_j[r]
-                    += E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF,
-                &net.e49_reflexes_control_right_hand_index_finger_proximal_error_j,
+                E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC,
+                E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
+                &net.e49_reflexes_control_right_hand_index_finger_proximal_error_in,
+                E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN,
+                &[net.lp3_x[236]],
                 &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_v,
                 &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_r,
+                &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_p,
                 &mut [],
                 &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_spk,
             );
@@ -11278,30 +11404,21 @@ fn step_body(net: &mut Network) {
             net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[9 + r];
         }
-        snnc_runtime::decode::encode(
-            E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC,
-            E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
-            &net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
-            &mut net.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[226];
-            for r in 0..1000 {
-                net
-                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j[r]
-                    += E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF,
+                E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+                E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
                 &net
-                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_j,
+                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
+                E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN,
+                &[net.lp3_x[226]],
                 &mut net
                     .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
                 &mut net
                     .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r,
+                &mut net
+                    .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p,
                 &mut [],
                 &mut net
                     .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk,
@@ -11334,30 +11451,21 @@ fn step_body(net: &mut Network) {
             net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
                 += net.lp6_x[5 + r];
         }
-        snnc_runtime::decode::encode(
-            E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
-            E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
-            &net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
-            &mut net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[229];
-            for r in 0..1200 {
-                net
-                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j[r]
-                    += E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
+                E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+                E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
                 &net
-                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_j,
+                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
+                E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN,
+                &[net.lp3_x[229]],
                 &mut net
                     .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
                 &mut net
                     .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r,
+                &mut net
+                    .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p,
                 &mut [],
                 &mut net
                     .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk,
@@ -11394,26 +11502,17 @@ fn step_body(net: &mut Network) {
             net.e52_reflexes_control_right_hand_index_finger_proximal_out_in[r]
                 += net.lp3_x[234 + r];
         }
-        snnc_runtime::decode::encode(
-            E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
-            E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
-            &net.e52_reflexes_control_right_hand_index_finger_proximal_out_in,
-            &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_j,
-        );
-        {
-            let s = net.lp3_x[239];
-            for r in 0..470 {
-                net.e52_reflexes_control_right_hand_index_finger_proximal_out_j[r]
-                    += E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF,
-                &net.e52_reflexes_control_right_hand_index_finger_proximal_out_j,
+                E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC,
+                E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
+                &net.e52_reflexes_control_right_hand_index_finger_proximal_out_in,
+                E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN,
+                &[net.lp3_x[239]],
                 &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_v,
                 &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_r,
+                &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_p,
                 &mut [],
                 &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_spk,
             );
@@ -11435,26 +11534,17 @@ fn step_body(net: &mut Network) {
             net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
                 += net.lp3_x[243 + r];
         }
-        snnc_runtime::decode::encode(
-            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
-            E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
-            &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[244];
-            for r in 0..200 {
-                net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                    += E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+                E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+                &net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+                E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN,
+                &[net.lp3_x[244]],
                 &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p,
                 &mut [],
                 &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
@@ -11480,26 +11570,17 @@ fn step_body(net: &mut Network) {
             net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
                 += net.lp3_x[249 + r];
         }
-        snnc_runtime::decode::encode(
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
-            E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
-            &net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in,
-            &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_j,
-        );
-        {
-            let s = net.lp3_x[260];
-            for r in 0..500 {
-                net.e54_reflexes_control_right_hand_middle_finger_proximal_error_j[r]
-                    += E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF,
-                &net.e54_reflexes_control_right_hand_middle_finger_proximal_error_j,
+                E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC,
+                E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
+                &net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in,
+                E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN,
+                &[net.lp3_x[260]],
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_v,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_r,
+                &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_p,
                 &mut [],
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_spk,
             );
@@ -11533,31 +11614,21 @@ fn step_body(net: &mut Network) {
             net.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in[r]
                 += net.lp2_x[11 + r];
         }
-        snnc_runtime::decode::encode(
-            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC,
-            E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
-            &net.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
-            &mut net
-                .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[250];
-            for r in 0..1000 {
-                net
-                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j[r]
-                    += E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF,
+                E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC,
+                E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS,
                 &net
-                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_j,
+                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
+                E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN,
+                &[net.lp3_x[250]],
                 &mut net
                     .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
                 &mut net
                     .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r,
+                &mut net
+                    .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p,
                 &mut [],
                 &mut net
                     .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk,
@@ -11590,31 +11661,21 @@ fn step_body(net: &mut Network) {
             net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
                 += net.lp6_x[7 + r];
         }
-        snnc_runtime::decode::encode(
-            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
-            E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
-            &net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
-            &mut net
-                .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[253];
-            for r in 0..1200 {
-                net
-                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j[r]
-                    += E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF,
+                E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC,
+                E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS,
                 &net
-                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_j,
+                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
+                E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN,
+                &[net.lp3_x[253]],
                 &mut net
                     .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
                 &mut net
                     .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r,
+                &mut net
+                    .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p,
                 &mut [],
                 &mut net
                     .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk,
@@ -11651,26 +11712,17 @@ fn step_body(net: &mut Network) {
             net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
                 += net.lp3_x[258 + r];
         }
-        snnc_runtime::decode::encode(
-            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
-            E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
-            &net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in,
-            &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_j,
-        );
-        {
-            let s = net.lp3_x[263];
-            for r in 0..470 {
-                net.e57_reflexes_control_right_hand_middle_finger_proximal_out_j[r]
-                    += E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF,
-                &net.e57_reflexes_control_right_hand_middle_finger_proximal_out_j,
+                E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC,
+                E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
+                &net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in,
+                E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN,
+                &[net.lp3_x[263]],
                 &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_v,
                 &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_r,
+                &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_p,
                 &mut [],
                 &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_spk,
             );
@@ -11692,26 +11744,17 @@ fn step_body(net: &mut Network) {
             net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
                 += net.lp3_x[267 + r];
         }
-        snnc_runtime::decode::encode(
-            E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
-            E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
-            &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
-            &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[268];
-            for r in 0..200 {
-                net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
-                    += E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF,
-                &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+                E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
+                E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
+                &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
+                E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN,
+                &[net.lp3_x[268]],
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
+                &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p,
                 &mut [],
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
@@ -11737,26 +11780,17 @@ fn step_body(net: &mut Network) {
             net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
                 += net.lp3_x[273 + r];
         }
-        snnc_runtime::decode::encode(
-            E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC,
-            E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS,
-            &net.e59_reflexes_control_right_hand_middle_finger_distal_error_in,
-            &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
-        );
-        {
-            let s = net.lp3_x[284];
-            for r in 0..500 {
-                net.e59_reflexes_control_right_hand_middle_finger_distal_error_j[r]
-                    += E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF,
-                &net.e59_reflexes_control_right_hand_middle_finger_distal_error_j,
+                E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC,
+                E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS,
+                &net.e59_reflexes_control_right_hand_middle_finger_distal_error_in,
+                E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN,
+                &[net.lp3_x[284]],
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_v,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_r,
+                &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_p,
                 &mut [],
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_spk,
             );
@@ -11790,29 +11824,21 @@ fn step_body(net: &mut Network) {
             net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in[r]
                 += net.lp2_x[13 + r];
         }
-        snnc_runtime::decode::encode(
-            E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC,
-            E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS,
-            &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in,
-            &mut net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
-        );
-        {
-            let s = net.lp3_x[274];
-            for r in 0..1000 {
-                net
-                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j[r]
-                    += E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF,
-                &net.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_j,
+                E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC,
+                E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS,
+                &net
+                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in,
+                E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN,
+                &[net.lp3_x[274]],
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v,
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r,
+                &mut net
+                    .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p,
                 &mut [],
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk,
@@ -11845,29 +11871,21 @@ fn step_body(net: &mut Network) {
             net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
                 += net.lp6_x[9 + r];
         }
-        snnc_runtime::decode::encode(
-            E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC,
-            E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS,
-            &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in,
-            &mut net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
-        );
-        {
-            let s = net.lp3_x[277];
-            for r in 0..1200 {
-                net
-                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j[r]
-                    += E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF,
-                &net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_j,
+                E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC,
+                E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS,
+                &net
+                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in,
+                E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN,
+                &[net.lp3_x[277]],
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v,
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r,
+                &mut net
+                    .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p,
                 &mut [],
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk,
@@ -11904,26 +11922,17 @@ fn step_body(net: &mut Network) {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
                 += net.lp3_x[282 + r];
         }
-        snnc_runtime::decode::encode(
-            E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC,
-            E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS,
-            &net.e62_reflexes_control_right_hand_middle_finger_distal_out_in,
-            &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
-        );
-        {
-            let s = net.lp3_x[287];
-            for r in 0..470 {
-                net.e62_reflexes_control_right_hand_middle_finger_distal_out_j[r]
-                    += E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF,
-                &net.e62_reflexes_control_right_hand_middle_finger_distal_out_j,
+                E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC,
+                E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS,
+                &net.e62_reflexes_control_right_hand_middle_finger_distal_out_in,
+                E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN,
+                &[net.lp3_x[287]],
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_v,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_r,
+                &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_p,
                 &mut [],
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_spk,
             );

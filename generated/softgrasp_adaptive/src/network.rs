@@ -851,6 +851,9 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.729512967610949e-23f64,
+    quiet_s: 4.470765760734921e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -871,6 +874,9 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 5.343559128618296e-23f64,
+    quiet_s: 1.186038481097434e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -891,6 +897,9 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.893277881903067e-23f64,
+    quiet_s: 7.757378987515247e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -911,6 +920,9 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.523058107282716e-23f64,
+    quiet_s: 2.3207842799980237e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -931,6 +943,9 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.269953772115644e-24f64,
+    quiet_s: 2.702710757061122e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -951,6 +966,9 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.3082976046205287e-23f64,
+    quiet_s: 1.230291584231663e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -971,6 +989,9 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.939993297608984e-23f64,
+    quiet_s: 2.647206569421435e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -991,6 +1012,9 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0130526831009097e-22f64,
+    quiet_s: 2.796321772736954e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1015,6 +1039,9 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0796280581692297e-23f64,
+    quiet_s: 1.0796280581692297e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1035,6 +1062,9 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0222183597924104e-22f64,
+    quiet_s: 1.9620959700555375e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1059,6 +1089,9 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.899832922435769e-23f64,
+    quiet_s: 8.899832922435769e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1079,6 +1112,9 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.196256232082336e-23f64,
+    quiet_s: 9.049953856018354e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1103,6 +1139,9 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.006165540437886e-22f64,
+    quiet_s: 1.006165540437886e-22f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1123,6 +1162,9 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.6163599785459657e-23f64,
+    quiet_s: 3.9364021142039696e-21f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1147,6 +1189,9 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.2329539965029288e-23f64,
+    quiet_s: 1.2329539965029288e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1167,6 +1212,9 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.254467404584471e-22f64,
+    quiet_s: 2.4265765731080865e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1191,6 +1239,9 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.215728910819638e-23f64,
+    quiet_s: 6.215728910819638e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1211,6 +1262,9 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.4804105933704445e-22f64,
+    quiet_s: 2.511630791852071e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1235,6 +1289,9 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.247106068269021e-23f64,
+    quiet_s: 4.247106068269021e-23f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1255,6 +1312,9 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.3121570348903366e-22f64,
+    quiet_s: 5.0000289140125896e-20f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1279,6 +1339,9 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.9117286459502826e-24f64,
+    quiet_s: 2.9117286459502826e-24f64,
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1299,6 +1362,9 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 9.714521390372518e-24f64,
+    quiet_s: 1.9357925881563077e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
@@ -1319,6 +1385,9 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.791423467167746e-24f64,
+    quiet_s: 1.5237290864429746e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1341,6 +1410,9 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.386770695539868e-23f64,
+    quiet_s: 2.4103351397481406e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1367,6 +1439,9 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.243029270675201e-23f64,
+    quiet_s: 3.1215146353376005e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1389,6 +1464,9 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.408660955892185e-23f64,
+    quiet_s: 1.9259055407585187e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1411,6 +1489,9 @@ const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.4922923789794514e-23f64,
+    quiet_s: 5.547642153944854e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1437,6 +1518,9 @@ const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.928739402214024e-23f64,
+    quiet_s: 1.464369701107012e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1459,6 +1543,9 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.6630456285251157e-23f64,
+    quiet_s: 1.1390452437627088e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1481,6 +1568,9 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0563216224881938e-22f64,
+    quiet_s: 1.7116014009686055e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1507,6 +1597,9 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 6.1724790498567e-23f64,
+    quiet_s: 3.08623952492835e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1529,6 +1622,9 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.865048705573286e-23f64,
+    quiet_s: 1.0887538242005412e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1551,6 +1647,9 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0730955168675027e-22f64,
+    quiet_s: 1.5837749886489427e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1577,6 +1676,9 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.850993772505302e-23f64,
+    quiet_s: 1.425496886252651e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1599,6 +1701,9 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_run
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.1298705225775538e-23f64,
+    quiet_s: 1.1662660249247778e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1621,6 +1726,9 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 5.211919346012252e-23f64,
+    quiet_s: 1.1557926028189258e-20f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1647,6 +1755,9 @@ const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.859757118068468e-23f64,
+    quiet_s: 1.429878559034234e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1669,6 +1780,9 @@ const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 4.528900477554691e-24f64,
+    quiet_s: 2.8616722951193305e-21f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -1693,6 +1807,9 @@ const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.0627950408006355e-22f64,
+    quiet_s: 1.0627950408006355e-22f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1717,6 +1834,9 @@ const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::L
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.866088870436552e-23f64,
+    quiet_s: 1.477681478406092e-23f64,
 };
 /// Initial weights of `reflexes.control[Right_Hand_Thumb_Flexion].adapt` (by pre neuron).
 static C210_COLS: &[[F; 1]; 500] = unsafe {
@@ -1747,6 +1867,9 @@ const E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.0147093396942097e-22f64,
+    quiet_s: 2.0147093396942097e-22f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1773,6 +1896,9 @@ const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 1.7010500250874109e-22f64,
+    quiet_s: 4.1489025002131974e-23f64,
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Distal].adapt` (by pre neuron).
 static C226_COLS: &[[F; 1]; 500] = unsafe {
@@ -1803,6 +1929,9 @@ const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.1729565510265082e-23f64,
+    quiet_s: 2.1729565510265082e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1829,6 +1958,9 @@ const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 8.833296487170883e-23f64,
+    quiet_s: 1.6060539067583422e-23f64,
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].adapt` (by pre neuron).
 static C242_COLS: &[[F; 1]; 500] = unsafe {
@@ -1859,6 +1991,9 @@ const E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 7.977771600215879e-23f64,
+    quiet_s: 7.977771600215879e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1885,6 +2020,9 @@ const E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtim
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.729774132226393e-23f64,
+    quiet_s: 6.781407513138897e-24f64,
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt` (by pre neuron).
 static C258_COLS: &[[F; 1]; 500] = unsafe {
@@ -1915,6 +2053,9 @@ const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 2.7643087594068913e-23f64,
+    quiet_s: 2.7643087594068913e-23f64,
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1941,6 +2082,9 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime:
     min_voltage: 0.0f64,
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
+    countdown: 5,
+    quiet_x: 3.344193168932635e-24f64,
+    quiet_s: 8.156568704713743e-25f64,
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].adapt` (by pre neuron).
 static C274_COLS: &[[F; 1]; 500] = unsafe {
@@ -2746,6 +2890,8 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (1600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1008 bytes)
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
@@ -2754,6 +2900,8 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_v: [F; 200],
     /// refractory times of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].state (1600 bytes)
+    e1_primitives_hand_cylinder_state_p: [F; 200],
     /// neurons of primitives.hand[cylinder].state that spiked this step (1008 bytes)
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
@@ -2762,6 +2910,8 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (1600 bytes)
+    e2_primitives_hand_pinch_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1008 bytes)
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
@@ -2770,6 +2920,8 @@ pub struct Network {
     e3_primitives_hand_pinch_state_v: [F; 200],
     /// refractory times of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].state (1600 bytes)
+    e3_primitives_hand_pinch_state_p: [F; 200],
     /// neurons of primitives.hand[pinch].state that spiked this step (1008 bytes)
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
@@ -2778,6 +2930,8 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (1600 bytes)
+    e4_primitives_hand_sphere_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1008 bytes)
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
@@ -2786,6 +2940,8 @@ pub struct Network {
     e5_primitives_hand_sphere_state_v: [F; 200],
     /// refractory times of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].state (1600 bytes)
+    e5_primitives_hand_sphere_state_p: [F; 200],
     /// neurons of primitives.hand[sphere].state that spiked this step (1008 bytes)
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
@@ -2794,6 +2950,8 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_v: [F; 200],
     /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (1600 bytes)
+    e6_primitives_hand_rest_osc_osc_p: [F; 200],
     /// neurons of primitives.hand[rest].osc.osc that spiked this step (1008 bytes)
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
@@ -2802,16 +2960,18 @@ pub struct Network {
     e7_primitives_hand_rest_state_v: [F; 200],
     /// refractory times of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].state (1600 bytes)
+    e7_primitives_hand_rest_state_p: [F; 200],
     /// neurons of primitives.hand[rest].state that spiked this step (1008 bytes)
     e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
-    /// input currents of primitives.finger[thumb].error (1600 bytes)
-    e8_primitives_finger_thumb_error_j: [F; 200],
     /// voltages of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb].error (1600 bytes)
+    e8_primitives_finger_thumb_error_p: [F; 200],
     /// neurons of primitives.finger[thumb].error that spiked this step (1008 bytes)
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
@@ -2820,16 +2980,18 @@ pub struct Network {
     e9_primitives_finger_thumb_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb].act (1600 bytes)
+    e9_primitives_finger_thumb_act_p: [F; 200],
     /// neurons of primitives.finger[thumb].act that spiked this step (1008 bytes)
     e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
-    /// input currents of primitives.finger[thumb_opposition].error (1600 bytes)
-    e10_primitives_finger_thumb_opposition_error_j: [F; 200],
     /// voltages of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].error (1600 bytes)
+    e10_primitives_finger_thumb_opposition_error_p: [F; 200],
     /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1008 bytes)
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
@@ -2838,16 +3000,18 @@ pub struct Network {
     e11_primitives_finger_thumb_opposition_act_v: [F; 200],
     /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].act (1600 bytes)
+    e11_primitives_finger_thumb_opposition_act_p: [F; 200],
     /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1008 bytes)
     e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].error (8 bytes)
     e12_primitives_finger_index_error_in: [F; 1],
-    /// input currents of primitives.finger[index].error (1600 bytes)
-    e12_primitives_finger_index_error_j: [F; 200],
     /// voltages of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_v: [F; 200],
     /// refractory times of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[index].error (1600 bytes)
+    e12_primitives_finger_index_error_p: [F; 200],
     /// neurons of primitives.finger[index].error that spiked this step (1008 bytes)
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
@@ -2856,16 +3020,18 @@ pub struct Network {
     e13_primitives_finger_index_act_v: [F; 200],
     /// refractory times of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[index].act (1600 bytes)
+    e13_primitives_finger_index_act_p: [F; 200],
     /// neurons of primitives.finger[index].act that spiked this step (1008 bytes)
     e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].error (8 bytes)
     e14_primitives_finger_middle_error_in: [F; 1],
-    /// input currents of primitives.finger[middle].error (1600 bytes)
-    e14_primitives_finger_middle_error_j: [F; 200],
     /// voltages of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_v: [F; 200],
     /// refractory times of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[middle].error (1600 bytes)
+    e14_primitives_finger_middle_error_p: [F; 200],
     /// neurons of primitives.finger[middle].error that spiked this step (1008 bytes)
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
@@ -2874,16 +3040,18 @@ pub struct Network {
     e15_primitives_finger_middle_act_v: [F; 200],
     /// refractory times of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[middle].act (1600 bytes)
+    e15_primitives_finger_middle_act_p: [F; 200],
     /// neurons of primitives.finger[middle].act that spiked this step (1008 bytes)
     e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].error (8 bytes)
     e16_primitives_finger_ring_error_in: [F; 1],
-    /// input currents of primitives.finger[ring].error (1600 bytes)
-    e16_primitives_finger_ring_error_j: [F; 200],
     /// voltages of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_v: [F; 200],
     /// refractory times of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[ring].error (1600 bytes)
+    e16_primitives_finger_ring_error_p: [F; 200],
     /// neurons of primitives.finger[ring].error that spiked this step (1008 bytes)
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
@@ -2892,16 +3060,18 @@ pub struct Network {
     e17_primitives_finger_ring_act_v: [F; 200],
     /// refractory times of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[ring].act (1600 bytes)
+    e17_primitives_finger_ring_act_p: [F; 200],
     /// neurons of primitives.finger[ring].act that spiked this step (1008 bytes)
     e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].error (8 bytes)
     e18_primitives_finger_pinky_error_in: [F; 1],
-    /// input currents of primitives.finger[pinky].error (1600 bytes)
-    e18_primitives_finger_pinky_error_j: [F; 200],
     /// voltages of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_v: [F; 200],
     /// refractory times of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[pinky].error (1600 bytes)
+    e18_primitives_finger_pinky_error_p: [F; 200],
     /// neurons of primitives.finger[pinky].error that spiked this step (1008 bytes)
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
@@ -2910,16 +3080,18 @@ pub struct Network {
     e19_primitives_finger_pinky_act_v: [F; 200],
     /// refractory times of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[pinky].act (1600 bytes)
+    e19_primitives_finger_pinky_act_p: [F; 200],
     /// neurons of primitives.finger[pinky].act that spiked this step (1008 bytes)
     e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].error (8 bytes)
     e20_primitives_finger_finger_spread_error_in: [F; 1],
-    /// input currents of primitives.finger[finger_spread].error (1600 bytes)
-    e20_primitives_finger_finger_spread_error_j: [F; 200],
     /// voltages of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].error (1600 bytes)
+    e20_primitives_finger_finger_spread_error_p: [F; 200],
     /// neurons of primitives.finger[finger_spread].error that spiked this step (1008 bytes)
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
@@ -2928,6 +3100,8 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_v: [F; 200],
     /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_r: [F; 200],
+    /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].act (1600 bytes)
+    e21_primitives_finger_finger_spread_act_p: [F; 200],
     /// neurons of primitives.finger[finger_spread].act that spiked this step (1008 bytes)
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
@@ -2936,6 +3110,8 @@ pub struct Network {
     e22_reflexes_opening_v: [F; 350],
     /// refractory times of reflexes.opening (2800 bytes)
     e22_reflexes_opening_r: [F; 350],
+    /// factors of the steps that end the refractory periods of reflexes.opening (2800 bytes)
+    e22_reflexes_opening_p: [F; 350],
     /// neurons of reflexes.opening that spiked this step (1758 bytes)
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
@@ -2944,16 +3120,18 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
-    e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1008 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
@@ -2962,6 +3140,8 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
@@ -2970,18 +3150,20 @@ pub struct Network {
     e26_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (8 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -2992,6 +3174,8 @@ pub struct Network {
     e28_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
@@ -3002,18 +3186,20 @@ pub struct Network {
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (8 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -3024,6 +3210,8 @@ pub struct Network {
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
@@ -3034,18 +3222,20 @@ pub struct Network {
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (8 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -3056,6 +3246,8 @@ pub struct Network {
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
@@ -3066,18 +3258,20 @@ pub struct Network {
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [F; 400],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
     /// decoded input of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (8 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
-    /// input currents of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [F; 200],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [F; 200],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
@@ -3088,30 +3282,32 @@ pub struct Network {
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
     /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
+    /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [F; 100],
     /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
     /// decoded input of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (8 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].xi (8 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
-    e39_reflexes_control_right_hand_thumb_flexion_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_xi_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2508 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes<500>,
     /// learned weights of reflexes.control[Right_Hand_Thumb_Flexion].adapt (by pre neuron) (4000 bytes)
@@ -3120,26 +3316,26 @@ pub struct Network {
     c210_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e40_reflexes_gate_right_hand_index_finger_distal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
+    e40_reflexes_gate_right_hand_index_finger_distal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Distal].xi (8 bytes)
     e41_reflexes_control_right_hand_index_finger_distal_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
-    e41_reflexes_control_right_hand_index_finger_distal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
     e41_reflexes_control_right_hand_index_finger_distal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
     e41_reflexes_control_right_hand_index_finger_distal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
     e41_reflexes_control_right_hand_index_finger_distal_xi_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
+    e41_reflexes_control_right_hand_index_finger_distal_xi_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2508 bytes)
     e41_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
@@ -3150,26 +3346,26 @@ pub struct Network {
     c226_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
+    e42_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (8 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
-    e43_reflexes_control_right_hand_index_finger_proximal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_xi_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
+    e43_reflexes_control_right_hand_index_finger_proximal_xi_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2508 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
@@ -3180,26 +3376,26 @@ pub struct Network {
     c242_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
+    e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (8 bytes)
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
-    e45_reflexes_control_right_hand_middle_finger_proximal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
+    e45_reflexes_control_right_hand_middle_finger_proximal_xi_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2508 bytes)
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
@@ -3210,26 +3406,26 @@ pub struct Network {
     c258_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
-    /// input currents of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [F; 200],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
     /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
+    /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
+    e46_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [F; 200],
     /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1008 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
     /// decoded input of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (8 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_in: [F; 1],
-    /// input currents of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
-    e47_reflexes_control_right_hand_middle_finger_distal_xi_j: [F; 500],
     /// neuron outputs of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_out: [F; 500],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_v: [F; 500],
     /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [F; 500],
+    /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
+    e47_reflexes_control_right_hand_middle_finger_distal_xi_p: [F; 500],
     /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].xi that spiked this step (2508 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
@@ -3631,229 +3827,255 @@ impl Network {
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
             e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_p: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
             e1_primitives_hand_cylinder_state_in: [0.0; 2],
             e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
             e1_primitives_hand_cylinder_state_r: [0.0; 200],
+            e1_primitives_hand_cylinder_state_p: [0.0; 200],
             e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
             e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_p: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
             e3_primitives_hand_pinch_state_in: [0.0; 2],
             e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
             e3_primitives_hand_pinch_state_r: [0.0; 200],
+            e3_primitives_hand_pinch_state_p: [0.0; 200],
             e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
             e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_p: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
             e5_primitives_hand_sphere_state_in: [0.0; 2],
             e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
             e5_primitives_hand_sphere_state_r: [0.0; 200],
+            e5_primitives_hand_sphere_state_p: [0.0; 200],
             e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
             e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_p: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
             e7_primitives_hand_rest_state_in: [0.0; 2],
             e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
             e7_primitives_hand_rest_state_r: [0.0; 200],
+            e7_primitives_hand_rest_state_p: [0.0; 200],
             e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes::new(),
             e8_primitives_finger_thumb_error_in: [0.0; 1],
-            e8_primitives_finger_thumb_error_j: [0.0; 200],
             e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
             e8_primitives_finger_thumb_error_r: [0.0; 200],
+            e8_primitives_finger_thumb_error_p: [0.0; 200],
             e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
             e9_primitives_finger_thumb_act_in: [0.0; 1],
             e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
             e9_primitives_finger_thumb_act_r: [0.0; 200],
+            e9_primitives_finger_thumb_act_p: [0.0; 200],
             e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes::new(),
             e10_primitives_finger_thumb_opposition_error_in: [0.0; 1],
-            e10_primitives_finger_thumb_opposition_error_j: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_v: *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0,
             e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
+            e10_primitives_finger_thumb_opposition_error_p: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
             e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
             e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
             e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
+            e11_primitives_finger_thumb_opposition_act_p: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes::new(),
             e12_primitives_finger_index_error_in: [0.0; 1],
-            e12_primitives_finger_index_error_j: [0.0; 200],
             e12_primitives_finger_index_error_v: *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0,
             e12_primitives_finger_index_error_r: [0.0; 200],
+            e12_primitives_finger_index_error_p: [0.0; 200],
             e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
             e13_primitives_finger_index_act_in: [0.0; 1],
             e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
             e13_primitives_finger_index_act_r: [0.0; 200],
+            e13_primitives_finger_index_act_p: [0.0; 200],
             e13_primitives_finger_index_act_spk: snnc_runtime::Spikes::new(),
             e14_primitives_finger_middle_error_in: [0.0; 1],
-            e14_primitives_finger_middle_error_j: [0.0; 200],
             e14_primitives_finger_middle_error_v: *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0,
             e14_primitives_finger_middle_error_r: [0.0; 200],
+            e14_primitives_finger_middle_error_p: [0.0; 200],
             e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
             e15_primitives_finger_middle_act_in: [0.0; 1],
             e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
             e15_primitives_finger_middle_act_r: [0.0; 200],
+            e15_primitives_finger_middle_act_p: [0.0; 200],
             e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes::new(),
             e16_primitives_finger_ring_error_in: [0.0; 1],
-            e16_primitives_finger_ring_error_j: [0.0; 200],
             e16_primitives_finger_ring_error_v: *E16_PRIMITIVES_FINGER_RING_ERROR_V0,
             e16_primitives_finger_ring_error_r: [0.0; 200],
+            e16_primitives_finger_ring_error_p: [0.0; 200],
             e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
             e17_primitives_finger_ring_act_in: [0.0; 1],
             e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
             e17_primitives_finger_ring_act_r: [0.0; 200],
+            e17_primitives_finger_ring_act_p: [0.0; 200],
             e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes::new(),
             e18_primitives_finger_pinky_error_in: [0.0; 1],
-            e18_primitives_finger_pinky_error_j: [0.0; 200],
             e18_primitives_finger_pinky_error_v: *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0,
             e18_primitives_finger_pinky_error_r: [0.0; 200],
+            e18_primitives_finger_pinky_error_p: [0.0; 200],
             e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
             e19_primitives_finger_pinky_act_in: [0.0; 1],
             e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
             e19_primitives_finger_pinky_act_r: [0.0; 200],
+            e19_primitives_finger_pinky_act_p: [0.0; 200],
             e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes::new(),
             e20_primitives_finger_finger_spread_error_in: [0.0; 1],
-            e20_primitives_finger_finger_spread_error_j: [0.0; 200],
             e20_primitives_finger_finger_spread_error_v: *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0,
             e20_primitives_finger_finger_spread_error_r: [0.0; 200],
+            e20_primitives_finger_finger_spread_error_p: [0.0; 200],
             e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
             e21_primitives_finger_finger_spread_act_in: [0.0; 1],
             e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
             e21_primitives_finger_finger_spread_act_r: [0.0; 200],
+            e21_primitives_finger_finger_spread_act_p: [0.0; 200],
             e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
             e22_reflexes_opening_in: [0.0; 1],
             e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
             e22_reflexes_opening_r: [0.0; 350],
+            e22_reflexes_opening_p: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
             e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
             e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
-            e24_reflexes_contact_right_hand_thumb_flexion_inter_j: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
             e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
             e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
             e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
             e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
             e26_reflexes_contact_right_hand_index_finger_distal_motion_v: *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
             e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [0.0; 400],
             e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
-            e27_reflexes_contact_right_hand_index_finger_distal_inter_j: [0.0; 200],
             e27_reflexes_contact_right_hand_index_finger_distal_inter_v: *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
             e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [0.0; 200],
             e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
             e28_reflexes_contact_right_hand_index_finger_distal_speed_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
             e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [0.0; 100],
             e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [0.0; 400],
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
-            e30_reflexes_contact_right_hand_index_finger_proximal_inter_j: [0.0; 200],
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [0.0; 200],
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [0.0; 100],
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [0.0; 400],
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
-            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j: [0.0; 200],
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [0.0; 200],
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [0.0; 100],
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [0.0; 400],
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
-            e36_reflexes_contact_right_hand_middle_finger_distal_inter_j: [0.0; 200],
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [0.0; 200],
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [0.0; 100],
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
-            e38_reflexes_gate_right_hand_thumb_flexion_inhib_j: [0.0; 200],
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [0.0; 200],
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
             e39_reflexes_control_right_hand_thumb_flexion_xi_in: [0.0; 1],
-            e39_reflexes_control_right_hand_thumb_flexion_xi_j: [0.0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_xi_out: [0.0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_xi_v: *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0,
             e39_reflexes_control_right_hand_thumb_flexion_xi_r: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_xi_p: [0.0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes::new(),
             c210_wts: *C210_COLS,
             c210_delta: [[0.0; 1]; 500],
             e40_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
-            e40_reflexes_gate_right_hand_index_finger_distal_inhib_j: [0.0; 200],
             e40_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
             e40_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e40_reflexes_gate_right_hand_index_finger_distal_inhib_p: [0.0; 200],
             e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e41_reflexes_control_right_hand_index_finger_distal_xi_in: [0.0; 1],
-            e41_reflexes_control_right_hand_index_finger_distal_xi_j: [0.0; 500],
             e41_reflexes_control_right_hand_index_finger_distal_xi_out: [0.0; 500],
             e41_reflexes_control_right_hand_index_finger_distal_xi_v: *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0,
             e41_reflexes_control_right_hand_index_finger_distal_xi_r: [0.0; 500],
+            e41_reflexes_control_right_hand_index_finger_distal_xi_p: [0.0; 500],
             e41_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
             c226_wts: *C226_COLS,
             c226_delta: [[0.0; 1]; 500],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
-            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j: [0.0; 200],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e42_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [0.0; 200],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e43_reflexes_control_right_hand_index_finger_proximal_xi_in: [0.0; 1],
-            e43_reflexes_control_right_hand_index_finger_proximal_xi_j: [0.0; 500],
             e43_reflexes_control_right_hand_index_finger_proximal_xi_out: [0.0; 500],
             e43_reflexes_control_right_hand_index_finger_proximal_xi_v: *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0,
             e43_reflexes_control_right_hand_index_finger_proximal_xi_r: [0.0; 500],
+            e43_reflexes_control_right_hand_index_finger_proximal_xi_p: [0.0; 500],
             e43_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
             c242_wts: *C242_COLS,
             c242_delta: [[0.0; 1]; 500],
             e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
-            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j: [0.0; 200],
             e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
             e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [0.0; 200],
             e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_in: [0.0; 1],
-            e45_reflexes_control_right_hand_middle_finger_proximal_xi_j: [0.0; 500],
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_out: [0.0; 500],
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0,
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_r: [0.0; 500],
+            e45_reflexes_control_right_hand_middle_finger_proximal_xi_p: [0.0; 500],
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes::new(),
             c258_wts: *C258_COLS,
             c258_delta: [[0.0; 1]; 500],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
-            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j: [0.0; 200],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
+            e46_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [0.0; 200],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e47_reflexes_control_right_hand_middle_finger_distal_xi_in: [0.0; 1],
-            e47_reflexes_control_right_hand_middle_finger_distal_xi_j: [0.0; 500],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_out: [0.0; 500],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0,
             e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [0.0; 500],
+            e47_reflexes_control_right_hand_middle_finger_distal_xi_p: [0.0; 500],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes::new(),
             c274_wts: *C274_COLS,
             c274_delta: [[0.0; 1]; 500],
@@ -4227,229 +4449,255 @@ impl Network {
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
         self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_p = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
         self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
         self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
+        self.e1_primitives_hand_cylinder_state_p = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
         self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_p = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e3_primitives_hand_pinch_state_in = [0.0; 2];
         self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
         self.e3_primitives_hand_pinch_state_r = [0.0; 200];
+        self.e3_primitives_hand_pinch_state_p = [0.0; 200];
         self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
         self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_p = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e5_primitives_hand_sphere_state_in = [0.0; 2];
         self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
         self.e5_primitives_hand_sphere_state_r = [0.0; 200];
+        self.e5_primitives_hand_sphere_state_p = [0.0; 200];
         self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
         self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_p = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e7_primitives_hand_rest_state_in = [0.0; 2];
         self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
         self.e7_primitives_hand_rest_state_r = [0.0; 200];
+        self.e7_primitives_hand_rest_state_p = [0.0; 200];
         self.e7_primitives_hand_rest_state_spk = snnc_runtime::Spikes::new();
         self.e8_primitives_finger_thumb_error_in = [0.0; 1];
-        self.e8_primitives_finger_thumb_error_j = [0.0; 200];
         self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
         self.e8_primitives_finger_thumb_error_r = [0.0; 200];
+        self.e8_primitives_finger_thumb_error_p = [0.0; 200];
         self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
         self.e9_primitives_finger_thumb_act_in = [0.0; 1];
         self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
         self.e9_primitives_finger_thumb_act_r = [0.0; 200];
+        self.e9_primitives_finger_thumb_act_p = [0.0; 200];
         self.e9_primitives_finger_thumb_act_spk = snnc_runtime::Spikes::new();
         self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
-        self.e10_primitives_finger_thumb_opposition_error_j = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_v = *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0;
         self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
+        self.e10_primitives_finger_thumb_opposition_error_p = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
         self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
         self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
         self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
+        self.e11_primitives_finger_thumb_opposition_act_p = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_spk = snnc_runtime::Spikes::new();
         self.e12_primitives_finger_index_error_in = [0.0; 1];
-        self.e12_primitives_finger_index_error_j = [0.0; 200];
         self.e12_primitives_finger_index_error_v = *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0;
         self.e12_primitives_finger_index_error_r = [0.0; 200];
+        self.e12_primitives_finger_index_error_p = [0.0; 200];
         self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
         self.e13_primitives_finger_index_act_in = [0.0; 1];
         self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
         self.e13_primitives_finger_index_act_r = [0.0; 200];
+        self.e13_primitives_finger_index_act_p = [0.0; 200];
         self.e13_primitives_finger_index_act_spk = snnc_runtime::Spikes::new();
         self.e14_primitives_finger_middle_error_in = [0.0; 1];
-        self.e14_primitives_finger_middle_error_j = [0.0; 200];
         self.e14_primitives_finger_middle_error_v = *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0;
         self.e14_primitives_finger_middle_error_r = [0.0; 200];
+        self.e14_primitives_finger_middle_error_p = [0.0; 200];
         self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
         self.e15_primitives_finger_middle_act_in = [0.0; 1];
         self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
         self.e15_primitives_finger_middle_act_r = [0.0; 200];
+        self.e15_primitives_finger_middle_act_p = [0.0; 200];
         self.e15_primitives_finger_middle_act_spk = snnc_runtime::Spikes::new();
         self.e16_primitives_finger_ring_error_in = [0.0; 1];
-        self.e16_primitives_finger_ring_error_j = [0.0; 200];
         self.e16_primitives_finger_ring_error_v = *E16_PRIMITIVES_FINGER_RING_ERROR_V0;
         self.e16_primitives_finger_ring_error_r = [0.0; 200];
+        self.e16_primitives_finger_ring_error_p = [0.0; 200];
         self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
         self.e17_primitives_finger_ring_act_in = [0.0; 1];
         self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
         self.e17_primitives_finger_ring_act_r = [0.0; 200];
+        self.e17_primitives_finger_ring_act_p = [0.0; 200];
         self.e17_primitives_finger_ring_act_spk = snnc_runtime::Spikes::new();
         self.e18_primitives_finger_pinky_error_in = [0.0; 1];
-        self.e18_primitives_finger_pinky_error_j = [0.0; 200];
         self.e18_primitives_finger_pinky_error_v = *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0;
         self.e18_primitives_finger_pinky_error_r = [0.0; 200];
+        self.e18_primitives_finger_pinky_error_p = [0.0; 200];
         self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
         self.e19_primitives_finger_pinky_act_in = [0.0; 1];
         self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
         self.e19_primitives_finger_pinky_act_r = [0.0; 200];
+        self.e19_primitives_finger_pinky_act_p = [0.0; 200];
         self.e19_primitives_finger_pinky_act_spk = snnc_runtime::Spikes::new();
         self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
-        self.e20_primitives_finger_finger_spread_error_j = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_v = *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0;
         self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
+        self.e20_primitives_finger_finger_spread_error_p = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
         self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
         self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
         self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
+        self.e21_primitives_finger_finger_spread_act_p = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
         self.e22_reflexes_opening_in = [0.0; 1];
         self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
         self.e22_reflexes_opening_r = [0.0; 350];
+        self.e22_reflexes_opening_p = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_p = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
-        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_j = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_p = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_p = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_v = *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_p = [0.0; 400];
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
-        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_j = [0.0; 200];
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_v = *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_p = [0.0; 200];
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_p = [0.0; 100];
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_p = [0.0; 400];
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
-        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j = [0.0; 200];
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_p = [0.0; 200];
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_p = [0.0; 100];
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p = [0.0; 400];
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
-        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j = [0.0; 200];
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p = [0.0; 200];
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p = [0.0; 100];
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_p = [0.0; 400];
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
-        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j = [0.0; 200];
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_p = [0.0; 200];
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_p = [0.0; 100];
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
-        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j = [0.0; 200];
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_p = [0.0; 200];
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
-        self.e39_reflexes_control_right_hand_thumb_flexion_xi_j = [0.0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_out = [0.0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_v = *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0;
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_r = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_xi_p = [0.0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_spk = snnc_runtime::Spikes::new();
         self.c210_wts = *C210_COLS;
         self.c210_delta = [[0.0; 1]; 500];
         self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
-        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j = [0.0; 200];
         self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
         self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_p = [0.0; 200];
         self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
-        self.e41_reflexes_control_right_hand_index_finger_distal_xi_j = [0.0; 500];
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_out = [0.0; 500];
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_v = *E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0;
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_r = [0.0; 500];
+        self.e41_reflexes_control_right_hand_index_finger_distal_xi_p = [0.0; 500];
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_spk = snnc_runtime::Spikes::new();
         self.c226_wts = *C226_COLS;
         self.c226_delta = [[0.0; 1]; 500];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
-        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j = [0.0; 200];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_p = [0.0; 200];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
-        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_j = [0.0; 500];
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_out = [0.0; 500];
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_v = *E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0;
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_r = [0.0; 500];
+        self.e43_reflexes_control_right_hand_index_finger_proximal_xi_p = [0.0; 500];
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
         self.c242_wts = *C242_COLS;
         self.c242_delta = [[0.0; 1]; 500];
         self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
-        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j = [0.0; 200];
         self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
         self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_p = [0.0; 200];
         self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
-        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j = [0.0; 500];
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_out = [0.0; 500];
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0;
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_r = [0.0; 500];
+        self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_p = [0.0; 500];
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk = snnc_runtime::Spikes::new();
         self.c258_wts = *C258_COLS;
         self.c258_delta = [[0.0; 1]; 500];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
-        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j = [0.0; 200];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
+        self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_p = [0.0; 200];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
-        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_j = [0.0; 500];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_out = [0.0; 500];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0;
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_r = [0.0; 500];
+        self.e47_reflexes_control_right_hand_middle_finger_distal_xi_p = [0.0; 500];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk = snnc_runtime::Spikes::new();
         self.c274_wts = *C274_COLS;
         self.c274_delta = [[0.0; 1]; 500];
@@ -4599,30 +4847,27 @@ impl Network {
 fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
-    unsafe fn lif_step<const N: usize, const M: usize>(
-        lif: &snnc_runtime::lif::Lif<F>,
-        j: &[F; N],
-        v: &mut [F; N],
-        r: &mut [F; N],
-        out: &mut [F; M],
-        spk: &mut snnc_runtime::Spikes<N>,
-    ) {
-        lif.step(j, v, r, out, spk)
-    }
-    #[multiversion::inherit_target]
-    #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    unsafe fn lif_step_encoded<const N: usize, const D: usize, const M: usize>(
+    unsafe fn lif_step_encoded<
+        const N: usize,
+        const D: usize,
+        const G: usize,
+        const K: usize,
+        const M: usize,
+    >(
         lif: &snnc_runtime::lif::Lif<F>,
         enc: &[[F; D]; N],
         bias: &[F; N],
         x: &[F; D],
+        gain: &[F; G],
+        s: &[F; K],
         v: &mut [F; N],
         r: &mut [F; N],
+        p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
     ) {
-        lif.step_encoded(enc, bias, x, v, r, out, spk)
+        lif.step_encoded(enc, bias, x, gain, s, v, r, p, out, spk)
     }
     net.steps += 1;
     let t = net.steps as f64 * DT;
@@ -7431,8 +7676,11 @@ fn step_body(net: &mut Network) {
                 E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC,
                 E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS,
                 &net.e0_primitives_hand_cylinder_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e0_primitives_hand_cylinder_osc_osc_v,
                 &mut net.e0_primitives_hand_cylinder_osc_osc_r,
+                &mut net.e0_primitives_hand_cylinder_osc_osc_p,
                 &mut [],
                 &mut net.e0_primitives_hand_cylinder_osc_osc_spk,
             );
@@ -7473,8 +7721,11 @@ fn step_body(net: &mut Network) {
                 E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
                 E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
                 &net.e1_primitives_hand_cylinder_state_in,
+                &[],
+                &[],
                 &mut net.e1_primitives_hand_cylinder_state_v,
                 &mut net.e1_primitives_hand_cylinder_state_r,
+                &mut net.e1_primitives_hand_cylinder_state_p,
                 &mut [],
                 &mut net.e1_primitives_hand_cylinder_state_spk,
             );
@@ -7524,8 +7775,11 @@ fn step_body(net: &mut Network) {
                 E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC,
                 E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS,
                 &net.e2_primitives_hand_pinch_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e2_primitives_hand_pinch_osc_osc_v,
                 &mut net.e2_primitives_hand_pinch_osc_osc_r,
+                &mut net.e2_primitives_hand_pinch_osc_osc_p,
                 &mut [],
                 &mut net.e2_primitives_hand_pinch_osc_osc_spk,
             );
@@ -7566,8 +7820,11 @@ fn step_body(net: &mut Network) {
                 E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
                 E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
                 &net.e3_primitives_hand_pinch_state_in,
+                &[],
+                &[],
                 &mut net.e3_primitives_hand_pinch_state_v,
                 &mut net.e3_primitives_hand_pinch_state_r,
+                &mut net.e3_primitives_hand_pinch_state_p,
                 &mut [],
                 &mut net.e3_primitives_hand_pinch_state_spk,
             );
@@ -7617,8 +7874,11 @@ fn step_body(net: &mut Network) {
                 E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC,
                 E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS,
                 &net.e4_primitives_hand_sphere_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e4_primitives_hand_sphere_osc_osc_v,
                 &mut net.e4_primitives_hand_sphere_osc_osc_r,
+                &mut net.e4_primitives_hand_sphere_osc_osc_p,
                 &mut [],
                 &mut net.e4_primitives_hand_sphere_osc_osc_spk,
             );
@@ -7659,8 +7919,11 @@ fn step_body(net: &mut Network) {
                 E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
                 E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
                 &net.e5_primitives_hand_sphere_state_in,
+                &[],
+                &[],
                 &mut net.e5_primitives_hand_sphere_state_v,
                 &mut net.e5_primitives_hand_sphere_state_r,
+                &mut net.e5_primitives_hand_sphere_state_p,
                 &mut [],
                 &mut net.e5_primitives_hand_sphere_state_spk,
             );
@@ -7710,8 +7973,11 @@ fn step_body(net: &mut Network) {
                 E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC,
                 E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS,
                 &net.e6_primitives_hand_rest_osc_osc_in,
+                &[],
+                &[],
                 &mut net.e6_primitives_hand_rest_osc_osc_v,
                 &mut net.e6_primitives_hand_rest_osc_osc_r,
+                &mut net.e6_primitives_hand_rest_osc_osc_p,
                 &mut [],
                 &mut net.e6_primitives_hand_rest_osc_osc_spk,
             );
@@ -7752,8 +8018,11 @@ fn step_body(net: &mut Network) {
                 E7_PRIMITIVES_HAND_REST_STATE_ENC,
                 E7_PRIMITIVES_HAND_REST_STATE_BIAS,
                 &net.e7_primitives_hand_rest_state_in,
+                &[],
+                &[],
                 &mut net.e7_primitives_hand_rest_state_v,
                 &mut net.e7_primitives_hand_rest_state_r,
+                &mut net.e7_primitives_hand_rest_state_p,
                 &mut [],
                 &mut net.e7_primitives_hand_rest_state_spk,
             );
@@ -7797,25 +8066,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[43 + r];
         }
-        snnc_runtime::decode::encode(
-            E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
-            E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
-            &net.e8_primitives_finger_thumb_error_in,
-            &mut net.e8_primitives_finger_thumb_error_j,
-        );
-        {
-            let s = net.lp3_x[42];
-            for r in 0..200 {
-                net.e8_primitives_finger_thumb_error_j[r]
-                    += E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF,
-                &net.e8_primitives_finger_thumb_error_j,
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC,
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
+                &net.e8_primitives_finger_thumb_error_in,
+                E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN,
+                &[net.lp3_x[42]],
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
+                &mut net.e8_primitives_finger_thumb_error_p,
                 &mut [],
                 &mut net.e8_primitives_finger_thumb_error_spk,
             );
@@ -7844,8 +8105,11 @@ fn step_body(net: &mut Network) {
                 E9_PRIMITIVES_FINGER_THUMB_ACT_ENC,
                 E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS,
                 &net.e9_primitives_finger_thumb_act_in,
+                &[],
+                &[],
                 &mut net.e9_primitives_finger_thumb_act_v,
                 &mut net.e9_primitives_finger_thumb_act_r,
+                &mut net.e9_primitives_finger_thumb_act_p,
                 &mut [],
                 &mut net.e9_primitives_finger_thumb_act_spk,
             );
@@ -7877,25 +8141,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[51 + r];
         }
-        snnc_runtime::decode::encode(
-            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
-            E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
-            &net.e10_primitives_finger_thumb_opposition_error_in,
-            &mut net.e10_primitives_finger_thumb_opposition_error_j,
-        );
-        {
-            let s = net.lp3_x[50];
-            for r in 0..200 {
-                net.e10_primitives_finger_thumb_opposition_error_j[r]
-                    += E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF,
-                &net.e10_primitives_finger_thumb_opposition_error_j,
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC,
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
+                &net.e10_primitives_finger_thumb_opposition_error_in,
+                E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN,
+                &[net.lp3_x[50]],
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
+                &mut net.e10_primitives_finger_thumb_opposition_error_p,
                 &mut [],
                 &mut net.e10_primitives_finger_thumb_opposition_error_spk,
             );
@@ -7924,8 +8180,11 @@ fn step_body(net: &mut Network) {
                 E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC,
                 E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS,
                 &net.e11_primitives_finger_thumb_opposition_act_in,
+                &[],
+                &[],
                 &mut net.e11_primitives_finger_thumb_opposition_act_v,
                 &mut net.e11_primitives_finger_thumb_opposition_act_r,
+                &mut net.e11_primitives_finger_thumb_opposition_act_p,
                 &mut [],
                 &mut net.e11_primitives_finger_thumb_opposition_act_spk,
             );
@@ -7958,25 +8217,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e12_primitives_finger_index_error_in[r] += net.lp3_x[59 + r];
         }
-        snnc_runtime::decode::encode(
-            E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
-            E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
-            &net.e12_primitives_finger_index_error_in,
-            &mut net.e12_primitives_finger_index_error_j,
-        );
-        {
-            let s = net.lp3_x[58];
-            for r in 0..200 {
-                net.e12_primitives_finger_index_error_j[r]
-                    += E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF,
-                &net.e12_primitives_finger_index_error_j,
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC,
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
+                &net.e12_primitives_finger_index_error_in,
+                E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN,
+                &[net.lp3_x[58]],
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
+                &mut net.e12_primitives_finger_index_error_p,
                 &mut [],
                 &mut net.e12_primitives_finger_index_error_spk,
             );
@@ -8005,8 +8256,11 @@ fn step_body(net: &mut Network) {
                 E13_PRIMITIVES_FINGER_INDEX_ACT_ENC,
                 E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS,
                 &net.e13_primitives_finger_index_act_in,
+                &[],
+                &[],
                 &mut net.e13_primitives_finger_index_act_v,
                 &mut net.e13_primitives_finger_index_act_r,
+                &mut net.e13_primitives_finger_index_act_p,
                 &mut [],
                 &mut net.e13_primitives_finger_index_act_spk,
             );
@@ -8041,25 +8295,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[67 + r];
         }
-        snnc_runtime::decode::encode(
-            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
-            E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
-            &net.e14_primitives_finger_middle_error_in,
-            &mut net.e14_primitives_finger_middle_error_j,
-        );
-        {
-            let s = net.lp3_x[66];
-            for r in 0..200 {
-                net.e14_primitives_finger_middle_error_j[r]
-                    += E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF,
-                &net.e14_primitives_finger_middle_error_j,
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC,
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
+                &net.e14_primitives_finger_middle_error_in,
+                E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN,
+                &[net.lp3_x[66]],
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
+                &mut net.e14_primitives_finger_middle_error_p,
                 &mut [],
                 &mut net.e14_primitives_finger_middle_error_spk,
             );
@@ -8088,8 +8334,11 @@ fn step_body(net: &mut Network) {
                 E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC,
                 E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS,
                 &net.e15_primitives_finger_middle_act_in,
+                &[],
+                &[],
                 &mut net.e15_primitives_finger_middle_act_v,
                 &mut net.e15_primitives_finger_middle_act_r,
+                &mut net.e15_primitives_finger_middle_act_p,
                 &mut [],
                 &mut net.e15_primitives_finger_middle_act_spk,
             );
@@ -8124,25 +8373,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[75 + r];
         }
-        snnc_runtime::decode::encode(
-            E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
-            E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
-            &net.e16_primitives_finger_ring_error_in,
-            &mut net.e16_primitives_finger_ring_error_j,
-        );
-        {
-            let s = net.lp3_x[74];
-            for r in 0..200 {
-                net.e16_primitives_finger_ring_error_j[r]
-                    += E16_PRIMITIVES_FINGER_RING_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E16_PRIMITIVES_FINGER_RING_ERROR_LIF,
-                &net.e16_primitives_finger_ring_error_j,
+                E16_PRIMITIVES_FINGER_RING_ERROR_ENC,
+                E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
+                &net.e16_primitives_finger_ring_error_in,
+                E16_PRIMITIVES_FINGER_RING_ERROR_GAIN,
+                &[net.lp3_x[74]],
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
+                &mut net.e16_primitives_finger_ring_error_p,
                 &mut [],
                 &mut net.e16_primitives_finger_ring_error_spk,
             );
@@ -8171,8 +8412,11 @@ fn step_body(net: &mut Network) {
                 E17_PRIMITIVES_FINGER_RING_ACT_ENC,
                 E17_PRIMITIVES_FINGER_RING_ACT_BIAS,
                 &net.e17_primitives_finger_ring_act_in,
+                &[],
+                &[],
                 &mut net.e17_primitives_finger_ring_act_v,
                 &mut net.e17_primitives_finger_ring_act_r,
+                &mut net.e17_primitives_finger_ring_act_p,
                 &mut [],
                 &mut net.e17_primitives_finger_ring_act_spk,
             );
@@ -8204,25 +8448,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[83 + r];
         }
-        snnc_runtime::decode::encode(
-            E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
-            E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
-            &net.e18_primitives_finger_pinky_error_in,
-            &mut net.e18_primitives_finger_pinky_error_j,
-        );
-        {
-            let s = net.lp3_x[82];
-            for r in 0..200 {
-                net.e18_primitives_finger_pinky_error_j[r]
-                    += E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF,
-                &net.e18_primitives_finger_pinky_error_j,
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC,
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
+                &net.e18_primitives_finger_pinky_error_in,
+                E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN,
+                &[net.lp3_x[82]],
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
+                &mut net.e18_primitives_finger_pinky_error_p,
                 &mut [],
                 &mut net.e18_primitives_finger_pinky_error_spk,
             );
@@ -8251,8 +8487,11 @@ fn step_body(net: &mut Network) {
                 E19_PRIMITIVES_FINGER_PINKY_ACT_ENC,
                 E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS,
                 &net.e19_primitives_finger_pinky_act_in,
+                &[],
+                &[],
                 &mut net.e19_primitives_finger_pinky_act_v,
                 &mut net.e19_primitives_finger_pinky_act_r,
+                &mut net.e19_primitives_finger_pinky_act_p,
                 &mut [],
                 &mut net.e19_primitives_finger_pinky_act_spk,
             );
@@ -8284,25 +8523,17 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[91 + r];
         }
-        snnc_runtime::decode::encode(
-            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
-            E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
-            &net.e20_primitives_finger_finger_spread_error_in,
-            &mut net.e20_primitives_finger_finger_spread_error_j,
-        );
-        {
-            let s = net.lp3_x[90];
-            for r in 0..200 {
-                net.e20_primitives_finger_finger_spread_error_j[r]
-                    += E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF,
-                &net.e20_primitives_finger_finger_spread_error_j,
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC,
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
+                &net.e20_primitives_finger_finger_spread_error_in,
+                E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN,
+                &[net.lp3_x[90]],
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
+                &mut net.e20_primitives_finger_finger_spread_error_p,
                 &mut [],
                 &mut net.e20_primitives_finger_finger_spread_error_spk,
             );
@@ -8331,8 +8562,11 @@ fn step_body(net: &mut Network) {
                 E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC,
                 E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS,
                 &net.e21_primitives_finger_finger_spread_act_in,
+                &[],
+                &[],
                 &mut net.e21_primitives_finger_finger_spread_act_v,
                 &mut net.e21_primitives_finger_finger_spread_act_r,
+                &mut net.e21_primitives_finger_finger_spread_act_p,
                 &mut [],
                 &mut net.e21_primitives_finger_finger_spread_act_spk,
             );
@@ -8373,8 +8607,11 @@ fn step_body(net: &mut Network) {
                 E22_REFLEXES_OPENING_ENC,
                 E22_REFLEXES_OPENING_BIAS,
                 &net.e22_reflexes_opening_in,
+                &[],
+                &[],
                 &mut net.e22_reflexes_opening_v,
                 &mut net.e22_reflexes_opening_r,
+                &mut net.e22_reflexes_opening_p,
                 &mut [],
                 &mut net.e22_reflexes_opening_spk,
             );
@@ -8440,8 +8677,11 @@ fn step_body(net: &mut Network) {
                 E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC,
                 E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS,
                 &net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in,
+                &[],
+                &[],
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_v,
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_r,
+                &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_p,
                 &mut [],
                 &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk,
             );
@@ -8471,32 +8711,17 @@ fn step_body(net: &mut Network) {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
                 += net.lp3_x[111 + r];
         }
-        snnc_runtime::decode::encode(
-            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
-            E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
-            &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
-            &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
-        );
-        {
-            let s = net.lp3_x[113];
-            for r in 0..200 {
-                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
-            }
-        }
-        {
-            let s = net.lp3_x[114];
-            for r in 0..200 {
-                net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j[r]
-                    += E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF,
-                &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_j,
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC,
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
+                &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
+                E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN,
+                &[net.lp3_x[113], net.lp3_x[114]],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
+                &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_p,
                 &mut [],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk,
             );
@@ -8524,8 +8749,11 @@ fn step_body(net: &mut Network) {
                 E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC,
                 E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS,
                 &net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in,
+                &[],
+                &[],
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_v,
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_r,
+                &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_p,
                 &mut [],
                 &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk,
             );
@@ -8559,8 +8787,11 @@ fn step_body(net: &mut Network) {
                 E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC,
                 E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS,
                 &net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in,
+                &[],
+                &[],
                 &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_v,
                 &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_r,
+                &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_p,
                 &mut [],
                 &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk,
             );
@@ -8590,34 +8821,17 @@ fn step_body(net: &mut Network) {
             net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
                 += net.lp3_x[124 + r];
         }
-        snnc_runtime::decode::encode(
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
-            E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
-            &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
-            &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
-        );
-        {
-            let s = net.lp3_x[126];
-            for r in 0..200 {
-                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[127];
-            for r in 0..200 {
-                net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j[r]
-                    += E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF,
-                &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_j,
+                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC,
+                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
+                &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
+                E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN,
+                &[net.lp3_x[126], net.lp3_x[127]],
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_r,
+                &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_p,
                 &mut [],
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk,
             );
@@ -8645,8 +8859,11 @@ fn step_body(net: &mut Network) {
                 E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC,
                 E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS,
                 &net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in,
+                &[],
+                &[],
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_v,
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_r,
+                &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_p,
                 &mut [],
                 &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk,
             );
@@ -8680,8 +8897,11 @@ fn step_body(net: &mut Network) {
                 E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC,
                 E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS,
                 &net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in,
+                &[],
+                &[],
                 &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v,
                 &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r,
+                &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_p,
                 &mut [],
                 &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk,
             );
@@ -8711,34 +8931,17 @@ fn step_body(net: &mut Network) {
             net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
                 += net.lp3_x[137 + r];
         }
-        snnc_runtime::decode::encode(
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
-            E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
-            &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
-        );
-        {
-            let s = net.lp3_x[139];
-            for r in 0..200 {
-                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[140];
-            for r in 0..200 {
-                net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j[r]
-                    += E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF,
-                &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_j,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
+                &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
+                E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN,
+                &[net.lp3_x[139], net.lp3_x[140]],
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r,
+                &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_p,
                 &mut [],
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk,
             );
@@ -8766,8 +8969,11 @@ fn step_body(net: &mut Network) {
                 E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC,
                 E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS,
                 &net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in,
+                &[],
+                &[],
                 &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v,
                 &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r,
+                &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_p,
                 &mut [],
                 &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk,
             );
@@ -8801,8 +9007,11 @@ fn step_body(net: &mut Network) {
                 E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC,
                 E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS,
                 &net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in,
+                &[],
+                &[],
                 &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v,
                 &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r,
+                &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p,
                 &mut [],
                 &mut net
                     .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk,
@@ -8834,34 +9043,17 @@ fn step_body(net: &mut Network) {
             net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
                 += net.lp3_x[150 + r];
         }
-        snnc_runtime::decode::encode(
-            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
-            E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
-            &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
-            &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
-        );
-        {
-            let s = net.lp3_x[152];
-            for r in 0..200 {
-                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[153];
-            for r in 0..200 {
-                net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j[r]
-                    += E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF,
-                &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_j,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
+                &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
+                E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN,
+                &[net.lp3_x[152], net.lp3_x[153]],
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
+                &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p,
                 &mut [],
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk,
             );
@@ -8889,8 +9081,11 @@ fn step_body(net: &mut Network) {
                 E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC,
                 E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS,
                 &net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in,
+                &[],
+                &[],
                 &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v,
                 &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r,
+                &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p,
                 &mut [],
                 &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk,
             );
@@ -8924,8 +9119,11 @@ fn step_body(net: &mut Network) {
                 E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC,
                 E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS,
                 &net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in,
+                &[],
+                &[],
                 &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v,
                 &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r,
+                &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_p,
                 &mut [],
                 &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk,
             );
@@ -8955,34 +9153,17 @@ fn step_body(net: &mut Network) {
             net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
                 += net.lp3_x[163 + r];
         }
-        snnc_runtime::decode::encode(
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
-            E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
-            &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
-            &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
-        );
-        {
-            let s = net.lp3_x[165];
-            for r in 0..200 {
-                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
-        {
-            let s = net.lp3_x[166];
-            for r in 0..200 {
-                net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j[r]
-                    += E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF,
-                &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_j,
+                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC,
+                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
+                &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
+                E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN,
+                &[net.lp3_x[165], net.lp3_x[166]],
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r,
+                &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_p,
                 &mut [],
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk,
             );
@@ -9010,8 +9191,11 @@ fn step_body(net: &mut Network) {
                 E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC,
                 E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS,
                 &net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in,
+                &[],
+                &[],
                 &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v,
                 &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r,
+                &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_p,
                 &mut [],
                 &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk,
             );
@@ -9033,25 +9217,17 @@ fn step_body(net: &mut Network) {
             net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
                 += net.lp3_x[172 + r];
         }
-        snnc_runtime::decode::encode(
-            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
-            E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
-            &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
-            &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
-        );
-        {
-            let s = net.lp3_x[173];
-            for r in 0..200 {
-                net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j[r]
-                    += E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF,
-                &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_j,
+                E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC,
+                E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
+                &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
+                E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN,
+                &[net.lp3_x[173]],
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r,
+                &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_p,
                 &mut [],
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk,
             );
@@ -9077,25 +9253,17 @@ fn step_body(net: &mut Network) {
             net.e39_reflexes_control_right_hand_thumb_flexion_xi_in[r]
                 += net.lp3_x[177 + r];
         }
-        snnc_runtime::decode::encode(
-            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
-            E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
-            &net.e39_reflexes_control_right_hand_thumb_flexion_xi_in,
-            &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_j,
-        );
-        {
-            let s = net.lp3_x[178];
-            for r in 0..500 {
-                net.e39_reflexes_control_right_hand_thumb_flexion_xi_j[r]
-                    += E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN[r] * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF,
-                &net.e39_reflexes_control_right_hand_thumb_flexion_xi_j,
+                E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC,
+                E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
+                &net.e39_reflexes_control_right_hand_thumb_flexion_xi_in,
+                E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN,
+                &[net.lp3_x[178]],
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_v,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_r,
+                &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_p,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_out,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_spk,
             );
@@ -9133,26 +9301,17 @@ fn step_body(net: &mut Network) {
             net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
                 += net.lp3_x[185 + r];
         }
-        snnc_runtime::decode::encode(
-            E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
-            E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
-            &net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in,
-            &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[186];
-            for r in 0..200 {
-                net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j[r]
-                    += E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF,
-                &net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_j,
+                E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC,
+                E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
+                &net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in,
+                E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN,
+                &[net.lp3_x[186]],
                 &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_r,
+                &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_p,
                 &mut [],
                 &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk,
             );
@@ -9178,26 +9337,17 @@ fn step_body(net: &mut Network) {
             net.e41_reflexes_control_right_hand_index_finger_distal_xi_in[r]
                 += net.lp3_x[191 + r];
         }
-        snnc_runtime::decode::encode(
-            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
-            E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
-            &net.e41_reflexes_control_right_hand_index_finger_distal_xi_in,
-            &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_j,
-        );
-        {
-            let s = net.lp3_x[192];
-            for r in 0..500 {
-                net.e41_reflexes_control_right_hand_index_finger_distal_xi_j[r]
-                    += E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF,
-                &net.e41_reflexes_control_right_hand_index_finger_distal_xi_j,
+                E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC,
+                E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
+                &net.e41_reflexes_control_right_hand_index_finger_distal_xi_in,
+                E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN,
+                &[net.lp3_x[192]],
                 &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_v,
                 &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_r,
+                &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_p,
                 &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_out,
                 &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_spk,
             );
@@ -9235,26 +9385,17 @@ fn step_body(net: &mut Network) {
             net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
                 += net.lp3_x[199 + r];
         }
-        snnc_runtime::decode::encode(
-            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
-            E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
-            &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[200];
-            for r in 0..200 {
-                net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j[r]
-                    += E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_j,
+                E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC,
+                E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
+                &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
+                E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN,
+                &[net.lp3_x[200]],
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
+                &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_p,
                 &mut [],
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk,
             );
@@ -9280,26 +9421,17 @@ fn step_body(net: &mut Network) {
             net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
                 += net.lp3_x[205 + r];
         }
-        snnc_runtime::decode::encode(
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
-            E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
-            &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in,
-            &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_j,
-        );
-        {
-            let s = net.lp3_x[206];
-            for r in 0..500 {
-                net.e43_reflexes_control_right_hand_index_finger_proximal_xi_j[r]
-                    += E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF,
-                &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_j,
+                E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC,
+                E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
+                &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in,
+                E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN,
+                &[net.lp3_x[206]],
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_v,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_r,
+                &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_p,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_out,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk,
             );
@@ -9337,26 +9469,17 @@ fn step_body(net: &mut Network) {
             net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
                 += net.lp3_x[213 + r];
         }
-        snnc_runtime::decode::encode(
-            E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
-            E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
-            &net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
-            &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[214];
-            for r in 0..200 {
-                net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j[r]
-                    += E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF,
-                &net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_j,
+                E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC,
+                E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
+                &net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
+                E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN,
+                &[net.lp3_x[214]],
                 &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
+                &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_p,
                 &mut [],
                 &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk,
             );
@@ -9382,26 +9505,17 @@ fn step_body(net: &mut Network) {
             net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
                 += net.lp3_x[219 + r];
         }
-        snnc_runtime::decode::encode(
-            E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
-            E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
-            &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in,
-            &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j,
-        );
-        {
-            let s = net.lp3_x[220];
-            for r in 0..500 {
-                net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j[r]
-                    += E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF,
-                &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_j,
+                E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC,
+                E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
+                &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in,
+                E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN,
+                &[net.lp3_x[220]],
                 &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_v,
                 &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_r,
+                &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_p,
                 &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_out,
                 &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
             );
@@ -9439,26 +9553,17 @@ fn step_body(net: &mut Network) {
             net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
                 += net.lp3_x[227 + r];
         }
-        snnc_runtime::decode::encode(
-            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
-            E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
-            &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
-            &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
-        );
-        {
-            let s = net.lp3_x[228];
-            for r in 0..200 {
-                net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j[r]
-                    += E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF,
-                &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_j,
+                E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC,
+                E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
+                &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
+                E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN,
+                &[net.lp3_x[228]],
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
+                &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_p,
                 &mut [],
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk,
             );
@@ -9484,26 +9589,17 @@ fn step_body(net: &mut Network) {
             net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
                 += net.lp3_x[233 + r];
         }
-        snnc_runtime::decode::encode(
-            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
-            E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS,
-            &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in,
-            &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j,
-        );
-        {
-            let s = net.lp3_x[234];
-            for r in 0..500 {
-                net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j[r]
-                    += E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN[r]
-                        * s;
-            }
-        }
         unsafe {
-            lif_step(
+            lif_step_encoded(
                 &E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF,
-                &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_j,
+                E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC,
+                E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS,
+                &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in,
+                E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN,
+                &[net.lp3_x[234]],
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_v,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_r,
+                &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_p,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_out,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
             );
