@@ -43,13 +43,7 @@ pub fn expm1(x: [f64; W]) -> [f64; W] {
         let e = hxs * ((r1 - t) / (6.0 - x * t));
         y[l] = x - (x * e - hxs);
     }
-    for l in 0..W {
-        let hx = ((x[l].to_bits() >> 32) & 0x7fff_ffff) as u32;
-        if !(0x3c90_0000..=0x3fd6_2e42).contains(&hx) {
-            y[l] = libm::expm1(x[l]);
-        }
-    }
-    y
+    redo(x, y, libm::expm1, |x| !(0x3c90_0000..=0x3fd6_2e42).contains(&(((x.to_bits() >> 32) & 0x7fff_ffff) as u32)))
 }
 
 /// `libm::log1p` of each lane. The lane path covers −1 < x < +inf except
@@ -81,15 +75,12 @@ pub fn log1p(x: [f64; W]) -> [f64; W] {
         let dk = k as f64;
         y[l] = s * (hfsq + r) + (dk * LN2_LO + c) - hfsq + f + dk * LN2_HI;
     }
-    for l in 0..W {
-        let hx = (x[l].to_bits() >> 32) as u32;
+    // x ≤ −1 (or a negative NaN), |x| < 2⁻⁵³, +inf or NaN.
+    redo(x, y, libm::log1p, |x| {
+        let hx = (x.to_bits() >> 32) as u32;
         let negative = hx >> 31 > 0;
-        // x ≤ −1 (or a negative NaN), |x| < 2⁻⁵³, +inf or NaN.
-        if (negative && hx >= 0xbff0_0000) || hx << 1 < 0x3ca0_0000 << 1 || (!negative && hx >= 0x7ff0_0000) {
-            y[l] = libm::log1p(x[l]);
-        }
-    }
-    y
+        (negative && hx >= 0xbff0_0000) || hx << 1 < 0x3ca0_0000 << 1 || (!negative && hx >= 0x7ff0_0000)
+    })
 }
 
 const Q1F: f32 = -3.3333212137e-2;
@@ -114,13 +105,7 @@ pub fn expm1f(x: [f32; W]) -> [f32; W] {
         let e = hxs * ((r1 - t) / (6. - x * t));
         y[l] = x - (x * e - hxs);
     }
-    for l in 0..W {
-        let hx = x[l].to_bits() & 0x7fff_ffff;
-        if !(0x3300_0000..=0x3eb1_7218).contains(&hx) {
-            y[l] = libm::expm1f(x[l]);
-        }
-    }
-    y
+    redo(x, y, libm::expm1f, |x| !(0x3300_0000..=0x3eb1_7218).contains(&(x.to_bits() & 0x7fff_ffff)))
 }
 
 /// `libm::log1pf` of each lane; the lane path is −1 < x < +inf except |x| < 2⁻²⁴.
@@ -149,11 +134,27 @@ pub fn log1pf(x: [f32; W]) -> [f32; W] {
         let dk = k as f32;
         y[l] = s * (hfsq + r) + (dk * LN2_LO_F + c) - hfsq + f + dk * LN2_HI_F;
     }
-    for l in 0..W {
-        let ix = x[l].to_bits();
+    redo(x, y, libm::log1pf, |x| {
+        let ix = x.to_bits();
         let negative = ix >> 31 > 0;
-        if (negative && ix >= 0xbf80_0000) || ix << 1 < 0x3380_0000 << 1 || (!negative && ix >= 0x7f80_0000) {
-            y[l] = libm::log1pf(x[l]);
+        (negative && ix >= 0xbf80_0000) || ix << 1 < 0x3380_0000 << 1 || (!negative && ix >= 0x7f80_0000)
+    })
+}
+
+/// `y`, the lane path's results, with the lanes whose argument is `outside` it recomputed
+/// by the scalar function. One branch on all lanes together: tested lane by lane, the
+/// optimiser moves the lane path into each lane's branch and no longer vectorises it.
+#[inline(always)]
+fn redo<T: Copy>(x: [T; W], mut y: [T; W], scalar: fn(T) -> T, outside: impl Fn(T) -> bool) -> [T; W] {
+    let mut any = 0u8;
+    for (l, &x) in x.iter().enumerate() {
+        any |= u8::from(outside(x)) << l;
+    }
+    if any != 0 {
+        for (l, (y, &x)) in y.iter_mut().zip(&x).enumerate() {
+            if any >> l & 1 != 0 {
+                *y = scalar(x);
+            }
         }
     }
     y
