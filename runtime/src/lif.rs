@@ -172,15 +172,9 @@ impl<F: Real> Lif<F> {
         if self.body(j, v, r, partial, out, flags) & FIRED == 0 {
             return;
         }
-        let mut scan = Scan::new(FIRED);
-        while let Some(i) = scan.next(flags) {
-            if let Some(slot) = idx.get_mut(*len) {
-                *slot = i as u32;
-                *len += 1;
-            }
-        }
-        // The spike times in a loop of its own, after the scan: batches are independent,
-        // and a loop without the scan's branches lets the CPU overlap their latencies.
+        *len = compact(flags, idx);
+        // The spike times in a loop of their own: the batches are independent, and the
+        // CPU overlaps their latencies.
         for batch in idx.get(..*len).unwrap_or(&[]).chunks(LANES) {
             self.spike_times(batch, j, v, r, partial);
         }
@@ -278,48 +272,61 @@ impl<F: Real> Lif<F> {
     }
 }
 
-/// The neurons whose flags have one bit, in order, skipping eight clear neurons at a
-/// time. Flags of neurons already returned may change during the scan.
-struct Scan {
-    bit: u8,
-    /// Next word (of eight flags) to load.
-    word: usize,
-    /// Lanes of the loaded word still to return (the flag's bit in each byte).
-    pending: u64,
-    /// Index of the loaded word's first neuron.
-    base: usize,
-}
-
-impl Scan {
-    fn new(bit: u8) -> Scan {
-        Scan { bit, word: 0, pending: 0, base: 0 }
-    }
-
-    #[inline(always)]
-    fn next<const N: usize>(&mut self, flags: &[u8; N]) -> Option<usize> {
-        while self.pending == 0 {
-            let start = self.word * 8;
-            if start >= N {
-                return None;
+/// Writes the indices of the neurons whose flag is set (flags are 0 or 1) to `idx`, in
+/// order; returns how many. No branch per neuron: eight flags at a time become an 8-bit
+/// mask, a table gives the positions of its set bits, all eight candidates are stored and
+/// the count advances by the mask's popcount (a spike costs no mispredicted branch).
+#[inline(always)]
+fn compact<const N: usize>(flags: &[u8; N], idx: &mut [u32; N]) -> usize {
+    let mut len = 0;
+    let words = flags.chunks_exact(8);
+    let tail = words.remainder();
+    for (w, chunk) in words.enumerate() {
+        let mut b = [0u8; 8];
+        b.copy_from_slice(chunk);
+        // Byte k (0 or 1) of the word moves to bit 56 + k; no two partial products
+        // share a bit, so nothing carries.
+        let mask = (u64::from_le_bytes(b).wrapping_mul(0x0102_0408_1020_4080) >> 56) as usize;
+        let pos = SET_BITS[mask & 0xff].to_le_bytes();
+        let base = (w * 8) as u32;
+        // len ≤ 8w, so the eight slots lie inside `idx`.
+        if let Some(out) = idx.get_mut(len..len + 8) {
+            for (o, p) in out.iter_mut().zip(pos) {
+                *o = base + u32::from(p);
             }
-            let mut w = [0u8; 8];
-            match flags.get(start..start + 8) {
-                Some(b) => w.copy_from_slice(b),
-                None => {
-                    for (d, x) in w.iter_mut().zip(flags.get(start..).unwrap_or(&[])) {
-                        *d = *x;
-                    }
-                }
-            }
-            self.pending = u64::from_le_bytes(w) & u64::from_le_bytes([self.bit; 8]);
-            self.base = start;
-            self.word += 1;
         }
-        let lane = self.pending.trailing_zeros() as usize / 8;
-        self.pending &= self.pending - 1;
-        Some(self.base + lane)
+        len += mask.count_ones() as usize;
     }
+    let start = N - tail.len();
+    for (k, &f) in tail.iter().enumerate() {
+        if f != 0 {
+            if let Some(slot) = idx.get_mut(len) {
+                *slot = (start + k) as u32;
+            }
+            len += 1;
+        }
+    }
+    len
 }
+
+/// For each 8-bit mask, the positions of its set bits in increasing order, one per byte
+/// (the rest zero).
+static SET_BITS: [u64; 256] = {
+    let mut t = [0u64; 256];
+    let mut m = 0;
+    while m < 256 {
+        let (mut bit, mut n) = (0, 0);
+        while bit < 8 {
+            if m >> bit & 1 != 0 {
+                t[m] |= (bit as u64) << (8 * n);
+                n += 1;
+            }
+            bit += 1;
+        }
+        m += 1;
+    }
+    t
+};
 
 #[cfg(test)]
 mod tests {
@@ -497,6 +504,30 @@ mod tests {
                 total += spikes.len();
             }
             assert!(total > 10_000, "{total}");
+        }
+    }
+
+    fn compacts<const N: usize>(seed: u64, density: f64) {
+        let mut s = seed;
+        let mut flags = [0u8; N];
+        for f in flags.iter_mut() {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            *f = u8::from(((s >> 11) as f64 / (1u64 << 53) as f64) < density);
+        }
+        let mut idx = [0u32; N];
+        let len = compact(&flags, &mut idx);
+        let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| flags[i as usize] != 0).collect();
+        assert_eq!(&idx[..len], &expected[..], "N = {N}, density {density}");
+    }
+
+    #[test]
+    fn compaction_lists_the_flagged_neurons_in_order() {
+        for (k, d) in [0.0, 0.03, 0.5, 1.0].into_iter().enumerate() {
+            compacts::<1>(k as u64, d);
+            compacts::<7>(k as u64, d);
+            compacts::<8>(k as u64, d);
+            compacts::<203>(k as u64, d);
+            compacts::<1000>(k as u64, d);
         }
     }
 

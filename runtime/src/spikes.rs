@@ -5,7 +5,7 @@
 pub struct Spikes<const N: usize> {
     pub(crate) idx: [u32; N],
     pub(crate) len: usize,
-    /// Per neuron, scratch of the LIF kernel within one step (`lif::FIRED`, `lif::PARTIAL`).
+    /// Per neuron, scratch of the LIF kernel within one step (`lif::FIRED` or 0).
     pub(crate) flags: [u8; N],
 }
 
