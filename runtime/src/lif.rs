@@ -44,8 +44,9 @@ pub struct Lif<F> {
     /// neuron's current, nor then inputs s with every |s_k| below `quiet_s` (the compiler
     /// sets them so that |enc·x| and Σ|gain·s| each stay far below half an ulp of the
     /// smallest |bias|, and to 0 when a bias is 0 or tiny), so the kernel uses exact zeros
-    /// instead: the same bits, without subnormal arithmetic. A decaying state can stop at a subnormal fixed point (such as
-    /// 1e-323 ← 0.82 · 1e-323, rounded), and every product with it costs a microcode assist.
+    /// instead: the same bits, without subnormal arithmetic. A decaying state can stop at
+    /// a subnormal fixed point (such as 1e-323 ← 0.82 · 1e-323, rounded), and every
+    /// product with it costs a microcode assist.
     pub quiet_x: F,
     pub quiet_s: F,
 }

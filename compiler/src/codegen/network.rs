@@ -712,12 +712,10 @@ impl<'a, F: Emit> Gen<'a, F> {
                     let src = self.group_read(g);
                     out.push(self.add_into(&Place::field(&j, n), &src, None, None));
                 }
-                if !neuron_conns.is_empty() {
-                    for c in neuron_conns {
-                        let post = self.conn_post(c).expect("object target");
-                        let src = self.reads[c].clone().expect("live connection");
-                        out.push(self.add_into(&Place::field(&j, n), &src, post.select.as_deref(), Some(&gain)));
-                    }
+                for c in neuron_conns {
+                    let post = self.conn_post(c).expect("object target");
+                    let src = self.reads[c].clone().expect("live connection");
+                    out.push(self.add_into(&Place::field(&j, n), &src, post.select.as_deref(), Some(&gain)));
                 }
             }
             ObjRef::Population(id) => {
@@ -832,7 +830,9 @@ impl<'a, F: Emit> Gen<'a, F> {
                 }
                 self.uses_lif_step = true;
                 // SAFETY: as above.
-                quote!(unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, &mut self.#pf, #out_arg, &mut self.#spk); })
+                quote! {
+                    unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, &mut self.#pf, #out_arg, &mut self.#spk); }
+                }
             }
             NeuronType::LifRate { tau_rc, tau_ref, amplitude } => {
                 self.report.dense_objects += 1;
