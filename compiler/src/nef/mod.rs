@@ -184,23 +184,31 @@ fn sample_scalar(d: &Dist, n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
 
 /// Activities of an ensemble's neurons at points (`m × d`): `m × n`, row-major.
 pub fn activities(e: &ir::Ensemble, b: &BuiltEnsemble, points: &Matrix) -> Matrix {
-    let (n, d) = (e.n_neurons, e.dims);
-    // Nengo: x·(encoders/radius), then gain·x + bias.
-    let enc: Vec<f64> = b.encoders.data.iter().map(|v| v / e.radius).collect();
-    let mut a = Matrix::zeros(points.rows, n);
-    for p in 0..points.rows {
-        let x = points.row(p);
-        let row = &mut a.data[p * n..(p + 1) * n];
-        for i in 0..n {
-            let enc = &enc[i * d..(i + 1) * d];
-            let mut dot = 0.0;
-            for k in 0..d {
-                dot += x[k] * enc[k];
-            }
-            row[i] = neurons::rate(&e.neuron, b.gain[i] * dot + b.bias[i]);
+    let a = activity_columns(e, b, points);
+    let mut m = Matrix::zeros(points.rows, e.n_neurons);
+    for (p, row) in m.data.chunks_mut(e.n_neurons.max(1)).enumerate() {
+        for (i, x) in row.iter_mut().enumerate() {
+            *x = a[(p, i)];
         }
     }
-    a
+    m
+}
+
+/// [`activities`] in the solver's layout (faer, column-major), filled in place: no
+/// transposing copy of a row-major matrix (that copy and its page faults were a tenth of
+/// building softgrasp). The same values: each is computed on its own.
+pub fn activity_columns(e: &ir::Ensemble, b: &BuiltEnsemble, points: &Matrix) -> faer::Mat<f64> {
+    let d = e.dims;
+    // Nengo: x·(encoders/radius), then gain·x + bias.
+    let enc: Vec<f64> = b.encoders.data.iter().map(|v| v / e.radius).collect();
+    faer::Mat::from_fn(points.rows, e.n_neurons, |p, i| {
+        let (x, enc) = (points.row(p), &enc[i * d..(i + 1) * d]);
+        let mut dot = 0.0;
+        for k in 0..d {
+            dot += x[k] * enc[k];
+        }
+        neurons::rate(&e.neuron, b.gain[i] * dot + b.bias[i])
+    })
 }
 
 /// Build the whole model. Errors carry the span of the offending object.
@@ -367,13 +375,13 @@ fn decode(
     };
     let key = (eid.index(), job.reg.to_bits());
     if job.points.is_some() {
-        let f = solve::Factored::new(activities(e, be, pts), job.reg).map_err(fail)?;
+        let f = solve::Factored::from_columns(activity_columns(e, be, pts), job.reg).map_err(fail)?;
         return Ok(f.solve(&targets));
     }
     let f = match cache.entry(key) {
         std::collections::hash_map::Entry::Occupied(o) => o.into_mut(),
         std::collections::hash_map::Entry::Vacant(v) => {
-            v.insert(solve::Factored::new(activities(e, be, pts), job.reg).map_err(fail)?)
+            v.insert(solve::Factored::from_columns(activity_columns(e, be, pts), job.reg).map_err(fail)?)
         }
     };
     Ok(f.solve(&targets))
@@ -429,8 +437,8 @@ fn factorise_shared(model: &Model, ens: &[BuiltEnsemble], only: &std::collection
                         .step_by(threads)
                         .filter_map(|&(e, reg)| {
                             let id = ir::Id::new(e);
-                            let a = activities(&model.ensembles[id], &ens[e], &ens[e].eval_points);
-                            solve::Factored::new(a, f64::from_bits(reg)).ok().map(|f| ((e, reg), f))
+                            let a = activity_columns(&model.ensembles[id], &ens[e], &ens[e].eval_points);
+                            solve::Factored::from_columns(a, f64::from_bits(reg)).ok().map(|f| ((e, reg), f))
                         })
                         .collect()
                 })

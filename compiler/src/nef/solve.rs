@@ -18,13 +18,25 @@ pub struct Factored {
 }
 
 impl Factored {
+    /// From row-major activities (the tests' form).
+    #[cfg(test)]
     pub fn new(a: Matrix, reg: f64) -> Result<Factored, String> {
-        let (m, n) = (a.rows, a.cols);
-        let max = a.data.iter().copied().fold(0.0f64, f64::max);
+        let n = a.cols;
+        Factored::from_columns(Mat::from_fn(a.rows, n, |i, j| a.data[i * n + j]), reg)
+    }
+
+    /// [`Factored::new`] of activities already in faer's layout.
+    pub fn from_columns(a: Mat<f64>, reg: f64) -> Result<Factored, String> {
+        let (m, n) = (a.nrows(), a.ncols());
+        let mut max = 0.0f64;
+        for j in 0..n {
+            for &x in a.col(j).iter() {
+                max = max.max(x);
+            }
+        }
         if max <= 0.0 {
             return Err("no neuron is active at any evaluation point".into());
         }
-        let a = Mat::from_fn(m, n, |i, j| a.data[i * n + j]);
         let sigma = reg * max;
         let lambda = m as f64 * sigma * sigma;
         let dual = m < n;
