@@ -120,6 +120,8 @@ fn million() {
     let _ = std::fs::copy(root().join("Cargo.lock"), out.join("Cargo.lock"));
     let status = Command::new(env!("CARGO"))
         .args(["build", "--release", "--offline", "-q"])
+        // Its binary is looked for in its own target/, wherever the caller's builds go.
+        .env_remove("CARGO_TARGET_DIR")
         .current_dir(&out)
         .status()
         .expect("cargo runs");
