@@ -181,6 +181,21 @@ impl<F: Real> Lif<F> {
         }
     }
 
+    /// δ = clip(dt − r, 0, dt) of a step whose refractory time, counted down, is `rr`:
+    /// the time the neuron integrates. One definition for the body and for the spike
+    /// pass's countdown, which must agree bit for bit.
+    #[inline(always)]
+    fn sub_step(&self, rr: F) -> F {
+        let dt = self.dt;
+        let delta = dt - rr;
+        let delta = if delta < F::ZERO { F::ZERO } else { delta };
+        if delta > dt {
+            dt
+        } else {
+            delta
+        }
+    }
+
     /// The branch-free pass over every neuron; neurons that spiked keep their pre-reset
     /// voltage. Returns the union of the flags.
     #[inline(always)]
@@ -197,9 +212,7 @@ impl<F: Real> Lif<F> {
         let mut any = 0u8;
         for i in 0..N {
             let (jj, v0, rr) = (j(i), v[i], r[i] - dt);
-            let mut delta = dt - rr;
-            delta = if delta < F::ZERO { F::ZERO } else { delta };
-            delta = if delta > dt { dt } else { delta };
+            let delta = self.sub_step(rr);
             let e = if delta == dt {
                 self.decay
             } else if delta != F::ZERO {
@@ -255,9 +268,7 @@ impl<F: Real> Lif<F> {
         for _ in 0..self.countdown {
             for k in 0..LANES {
                 rk[k] -= dt;
-                let mut d = dt - rk[k];
-                d = if d < F::ZERO { F::ZERO } else { d };
-                d = if d > dt { dt } else { d };
+                let d = self.sub_step(rk[k]);
                 delta[k] = if delta[k] == F::ZERO { d } else { delta[k] };
             }
             if delta.iter().all(|&d| d != F::ZERO) {
