@@ -49,6 +49,87 @@ pub struct Lif<F> {
     /// product with it costs a microcode assist.
     pub quiet_x: F,
     pub quiet_s: F,
+    /// `step_encoded`: when an ensemble rests and its inputs keep every current at or
+    /// below 0, the step changes nothing and is skipped ([`Rest`]); `None` where the
+    /// compiler cannot bound the currents.
+    pub rest: Option<Rest<F>>,
+}
+
+/// An ensemble rests when every voltage is +0, no neuron is refractory and none spiked
+/// (`Spikes::rest`, set by the step that found it so). A resting neuron whose current J
+/// is at most 0 stays at +0 (v − (J − v)·decay ≤ 0, clipped to min_voltage = +0) and
+/// does not spike, so a step in which no current can exceed 0 leaves every voltage,
+/// output and spike as it was; only the refractory times, all ≤ 0 and so all meaning "not
+/// refractory", are not counted down. Inhibited ensembles (the reflex gates) spend most
+/// of a grasp there.
+///
+/// The test bounds every neuron's current from the inputs alone: with X = Σ|x_d|,
+/// |enc_i · x| ≤ ρ·gain_i·X, so J_i ≤ bias_i + gain_i·(ρX + Σ s_k). Rounding adds at
+/// most `slack`·(|bias_i| + gain_i·(ρX + Σ|s_k|)) to the computed current, so
+/// `ρX + Σ s_k + slack·(ρX + Σ|s_k|) ≤ level`, with level = min over i of
+/// −(bias_i + slack·|bias_i|)/gain_i, proves that every computed current is ≤ 0. The
+/// compiler rounds ρ up and `level` down, and enables it only for positive gains, biases
+/// of at least 2⁻⁶⁰ in magnitude, min_voltage = +0 and no initial voltage of −0 (so a
+/// resting voltage is +0 bit for bit). A NaN or infinite input fails the test.
+#[derive(Debug, Clone, Copy)]
+pub struct Rest<F> {
+    pub rho: F,
+    pub level: F,
+    /// Twice the relative rounding bound of the currents, so that it also covers the
+    /// rounding of the test itself.
+    pub slack: F,
+}
+
+impl<F: Real> Rest<F> {
+    /// The test for an ensemble with `d`-dimensional encoders `enc` (row-major), biases
+    /// and gains as the kernel has them, `k` inputs shared by all neurons, and its LIF
+    /// `min_voltage` and initial voltages; `None` where it does not apply (see above).
+    pub fn new(enc: &[F], d: usize, bias: &[F], gain: &[F], k: usize, min_voltage: F, v0: &[F]) -> Option<Rest<F>> {
+        let neg_zero = |x: F| x == F::ZERO && x.to_f64().is_sign_negative();
+        let n = bias.len();
+        if n == 0 || gain.len() != n || enc.len() != n * d || neg_zero(min_voltage) || min_voltage != F::ZERO {
+            return None;
+        }
+        if v0.iter().any(|&v| neg_zero(v)) {
+            return None;
+        }
+        // Rounding bound of a current (d + k + 1 terms) and of the test (about as many
+        // operations again), with room to spare.
+        let slack = 4.0 * (d + k + 8) as f64 * F::UNIT_ROUNDOFF;
+        // Offline arithmetic in f64, then ρ rounded up and the level down by far more
+        // than the conversion to F can move them.
+        let down = 1.0 / (1u64 << 20) as f64;
+        let up = 1.0 + down;
+        let (mut rho, mut level) = (0.0f64, f64::INFINITY);
+        for i in 0..n {
+            let (b, g) = (bias[i].to_f64(), gain[i].to_f64());
+            if !(g > 0.0 && g.is_finite() && b.is_finite() && b.abs() >= 1.0 / (1u64 << 60) as f64) {
+                return None;
+            }
+            let e = enc.get(i * d..(i + 1) * d)?.iter().fold(0.0f64, |m, &e| m.max(e.to_f64().abs()));
+            if !e.is_finite() {
+                return None;
+            }
+            rho = rho.max(e / g);
+            level = level.min(-(b + slack * b.abs()) / g);
+        }
+        let level = level - level.abs() * down;
+        if !(level.is_finite() && rho.is_finite()) {
+            return None;
+        }
+        Some(Rest { rho: F::from_f64(rho * up), level: F::from_f64(level), slack: F::from_f64(slack) })
+    }
+
+    /// Whether inputs `x` and `s` keep every current of a resting ensemble at or below 0.
+    #[inline(always)]
+    fn holds(&self, x: &[F], s: &[F]) -> bool {
+        // `if a < 0` keeps a NaN, so it reaches the sums and fails the comparison.
+        let abs = |a: F| if a < F::ZERO { -a } else { a };
+        let xs = x.iter().fold(F::ZERO, |acc, &a| acc + abs(a));
+        let (sum, mag) = s.iter().fold((F::ZERO, F::ZERO), |(t, m), &a| (t + a, m + abs(a)));
+        let ex = self.rho * xs;
+        ex + sum + self.slack * (ex + mag) <= self.level
+    }
 }
 
 impl<F: Real> Lif<F> {
@@ -66,6 +147,7 @@ impl<F: Real> Lif<F> {
             countdown,
             quiet_x: F::ZERO,
             quiet_s: F::ZERO,
+            rest: None,
         }
     }
 
@@ -137,6 +219,12 @@ impl<F: Real> Lif<F> {
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
+        if let Some(rest) = &self.rest {
+            if spikes.rest && rest.holds(x, s) {
+                spikes.clear();
+                return;
+            }
+        }
         let below = |a: &[F], t: F| a.iter().all(|&a| a < t && -a < t);
         // Zero x alone: bias + enc·x is the bias either way. Zero s only with x: only
         // then is the current it is added to known (the bias). Copies, not references:
@@ -169,10 +257,14 @@ impl<F: Real> Lif<F> {
         spikes: &mut Spikes<N>,
     ) {
         spikes.clear();
-        let Spikes { idx, len, flags } = spikes;
+        let Spikes { idx, len, flags, rest } = spikes;
         if self.body(j, v, r, partial, out, flags) & FIRED == 0 {
+            // A scan, not a term of the body: it runs only on steps without spikes and
+            // stops at the first neuron awake.
+            *rest = self.rest.is_some() && v.iter().all(|&v| v == F::ZERO) && r.iter().all(|&r| r <= F::ZERO);
             return;
         }
+        *rest = false;
         *len = compact(flags, idx);
         // The spike times in a loop of their own: the batches are independent, and the
         // CPU overlaps their latencies.
@@ -517,6 +609,102 @@ mod tests {
             }
             assert!(total > 10_000, "{total}");
         }
+    }
+
+    /// An ensemble inhibited on and off, with inhibitions around the strength at which
+    /// its currents cross 0: the skipped steps (resting, currents bounded ≤ 0) against the
+    /// reference. Refractory times agree wherever they matter (> 0); otherwise both are
+    /// ≤ 0, as resting steps do not count them down.
+    fn rests<F: Real + PartialEq>(seed: u64, spoil: f64) -> (usize, usize) {
+        const N: usize = 203;
+        let lif = Lif::new(F::from_f64(0.001), F::from_f64(0.02), F::from_f64(0.002), F::ZERO, F::ONE);
+        let mut s = seed;
+        let mut next = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        // Nengo's parametrisation: gain g, intercept c, bias 1 − g·c, encoder g·u, |u| = 1.
+        let mut enc = [[F::ZERO; 2]; N];
+        let (mut bias, mut gain) = ([F::ZERO; N], [F::ZERO; N]);
+        for i in 0..N {
+            let (g, c, a) = (0.5 + next() * 20.0, next() * 1.8 - 0.9, next() * core::f64::consts::TAU);
+            gain[i] = F::from_f64(g);
+            bias[i] = F::from_f64(1.0 - g * c);
+            enc[i] = [F::from_f64(g * libm::cos(a)), F::from_f64(g * libm::sin(a))];
+        }
+        let flat: std::vec::Vec<F> = enc.iter().flatten().copied().collect();
+        let v0 = [F::ZERO; N];
+        let mut rest = Rest::new(&flat, 2, &bias, &gain, 2, F::ZERO, &v0).expect("applies");
+        rest.level = F::from_f64(rest.level.to_f64() + spoil);
+        let lif = Lif { rest: Some(rest), ..lif };
+        let (mut v1, mut r1, mut o1) = (v0, [F::ZERO; N], [F::ZERO; N]);
+        let (mut v2, mut r2, mut p2, mut o2) = (v0, [F::ZERO; N], [F::ZERO; N], [F::ZERO; N]);
+        let mut spikes = Spikes::<N>::new();
+        let mut j = [F::ZERO; N];
+        let (mut skipped, mut total) = (0, 0);
+        for step in 0..6000 {
+            let x = [F::from_f64(next() * 1.6 - 0.8), F::from_f64(next() * 1.6 - 0.8)];
+            // Phases of 200 steps: released, then inhibited at a strength that sweeps
+            // across the point where the last current reaches 0.
+            let inh = if step / 200 % 2 == 0 {
+                [F::from_f64(next() * 0.2 - 0.1), F::ZERO]
+            } else {
+                [F::from_f64(-1.0 - next() * 7.0), F::from_f64(-next() * 0.5)]
+            };
+            crate::decode::encode(&enc, &bias, &x, &mut j);
+            for sk in inh {
+                for (jk, g) in j.iter_mut().zip(&gain) {
+                    *jk += *g * sk;
+                }
+            }
+            reference(&lif, &j, &mut v1, &mut r1, &mut o1);
+            skipped += usize::from(spikes.rest && rest.holds(&x, &inh));
+            lif.step_encoded(&enc, &bias, &x, &gain, &inh, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
+            for i in 0..N {
+                assert_eq!(v1[i].to_f64().to_bits(), v2[i].to_f64().to_bits(), "voltage {i}, step {step}");
+                assert_eq!(o1[i], o2[i], "output {i}, step {step}");
+                if r1[i] > F::ZERO || r2[i] > F::ZERO {
+                    assert_eq!(r1[i].to_f64().to_bits(), r2[i].to_f64().to_bits(), "refractory {i}, step {step}");
+                }
+            }
+            let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| o1[i as usize] != F::ZERO).collect();
+            assert_eq!(spikes.as_slice(), &expected[..], "step {step}");
+            total += expected.len();
+        }
+        (skipped, total)
+    }
+
+    #[test]
+    fn resting_inhibited_ensembles_skip_steps_with_the_reference_bits() {
+        for (seed, (skipped, spikes)) in [(12, rests::<f64>(12, 0.0)), (13, rests::<f32>(13, 0.0))] {
+            // Both kinds of step must occur often.
+            assert!(skipped > 1000 && spikes > 20_000, "seed {seed}: {skipped} skipped, {spikes} spikes");
+        }
+    }
+
+    #[test]
+    #[should_panic(expected = "voltage")]
+    fn a_rest_level_too_high_is_caught() {
+        // The test above can fail: a level raised by 0.1 skips steps whose currents are
+        // positive.
+        rests::<f64>(12, 0.1);
+    }
+
+    #[test]
+    fn rest_applies_only_where_a_resting_voltage_is_plus_zero() {
+        let (enc, bias, gain) = ([1.0f64, -1.0], [0.5, -0.5], [1.0, 1.0]);
+        assert!(Rest::new(&enc, 1, &bias, &gain, 1, 0.0, &[0.0, 0.0]).is_some());
+        assert!(Rest::new(&enc, 1, &bias, &gain, 1, -0.0, &[0.0, 0.0]).is_none());
+        assert!(Rest::new(&enc, 1, &bias, &gain, 1, -1.0, &[0.0, 0.0]).is_none());
+        assert!(Rest::new(&enc, 1, &bias, &gain, 1, 0.0, &[0.0, -0.0]).is_none());
+        assert!(Rest::new(&enc, 1, &bias, &[1.0, 0.0], 1, 0.0, &[0.0, 0.0]).is_none());
+        assert!(Rest::new(&enc, 1, &[0.5, 0.0], &gain, 1, 0.0, &[0.0, 0.0]).is_none());
+        let rest = Rest::new(&enc, 1, &bias, &gain, 1, 0.0, &[0.0, 0.0]).expect("applies");
+        // J = 0.5 + x + s at most: needs s ≤ −0.5 − |x|, with a little slack.
+        assert!(rest.holds(&[0.25], &[-0.76]));
+        assert!(!rest.holds(&[0.25], &[-0.75]));
+        assert!(!rest.holds(&[f64::NAN], &[-10.0]));
+        assert!(!rest.holds(&[0.0], &[f64::NEG_INFINITY]));
     }
 
     fn compacts<const N: usize>(seed: u64, density: f64) {

@@ -25,6 +25,8 @@ pub trait Real:
     const ZERO: Self;
     const NEG_ZERO: Self;
     const ONE: Self;
+    /// Half an ulp of 1: the relative error bound of one rounded operation.
+    const UNIT_ROUNDOFF: f64;
     fn from_f64(x: f64) -> Self;
     fn to_f64(self) -> f64;
     fn expm1(self) -> Self;
@@ -46,6 +48,7 @@ impl Real for f64 {
     const ZERO: f64 = 0.0;
     const NEG_ZERO: f64 = -0.0;
     const ONE: f64 = 1.0;
+    const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
     #[inline(always)]
     fn from_f64(x: f64) -> f64 {
         x
@@ -80,6 +83,7 @@ impl Real for f32 {
     const ZERO: f32 = 0.0;
     const NEG_ZERO: f32 = -0.0;
     const ONE: f32 = 1.0;
+    const UNIT_ROUNDOFF: f64 = f32::EPSILON as f64 / 2.0;
     #[inline(always)]
     fn from_f64(x: f64) -> f32 {
         x as f32

@@ -779,6 +779,14 @@ impl<'a, F: Emit> Gen<'a, F> {
                 let countdown = Literal::u32_unsuffixed(p.countdown);
                 let (quiet_x, quiet_s) = self.quiet_inputs(obj);
                 let (quiet_x, quiet_s) = (quiet_x.lit(), quiet_s.lit());
+                let v0s: Vec<F> = v0.iter().map(|&x| F::from_f64(x)).collect();
+                let rest = match self.rest(obj, p.min_voltage, &v0s) {
+                    Some(snnc_runtime::lif::Rest { rho, level, slack }) => {
+                        let (rho, level, slack) = (rho.lit(), level.lit(), slack.lit());
+                        quote!(Some(snnc_runtime::lif::Rest { rho: #rho, level: #level, slack: #slack }))
+                    }
+                    None => quote!(None),
+                };
                 let lif = self.static_name(obj, "LIF");
                 let (v, r, pf, spk, v0n) = (
                     self.name(obj, "v"),
@@ -787,12 +795,11 @@ impl<'a, F: Emit> Gen<'a, F> {
                     self.name(obj, "spk"),
                     self.static_name(obj, "V0"),
                 );
-                let v0s: Vec<F> = v0.iter().map(|&x| F::from_f64(x)).collect();
                 self.pool.vector(&v0n, &v0s, &format!(" Initial voltages of `{path}`."));
                 self.pool.statics.push(quote! {
                     const #lif: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
                         dt: #dt, tau_rc: #trc, tau_ref: #tref, min_voltage: #vmin, spike: #spike, decay: #decay,
-                        countdown: #countdown, quiet_x: #quiet_x, quiet_s: #quiet_s,
+                        countdown: #countdown, quiet_x: #quiet_x, quiet_s: #quiet_s, rest: #rest,
                     };
                 });
                 let nl = lit(n);
@@ -803,7 +810,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     &spk,
                     quote!(snnc_runtime::Spikes<#nl>),
                     quote!(snnc_runtime::Spikes::new()),
-                    n * 5 + 8,
+                    (n * 5 + 9).div_ceil(8) * 8, // indices, flags, length, rest flag
                     format!("neurons of {path} that spiked this step"),
                 );
                 self.report.event_driven_objects += 1;
@@ -878,6 +885,19 @@ impl<'a, F: Emit> Gen<'a, F> {
         let gain = be.gain.iter().map(|&g| f(g)).fold(0.0, f64::max) * shared.len() as f64;
         let t = |scale: f64| if scale > 0.0 { F::from_f64(margin / scale) } else { F::from_f64(margin) };
         (t(enc), t(gain))
+    }
+
+    /// The test by which a resting ensemble whose kernel computes its currents skips the
+    /// steps that cannot wake it (`Lif::rest`), from the constants as the kernel has them.
+    fn rest(&self, obj: ObjRef, min_voltage: F, v0: &[F]) -> Option<snnc_runtime::lif::Rest<F>> {
+        let (ObjRef::Ensemble(id), Some(shared)) = (obj, self.encoded_inline.get(&obj)) else {
+            return None;
+        };
+        let be = &self.b.ensembles[id.index()];
+        let f = |x: &[f64]| x.iter().map(|&x| F::from_f64(x)).collect::<Vec<F>>();
+        let (enc, bias, gain) = (f(&be.scaled_encoders.data), f(&be.bias), f(&be.gain));
+        let d = be.scaled_encoders.cols;
+        snnc_runtime::lif::Rest::new(&enc, d, &bias, &gain, shared.len(), min_voltage, v0)
     }
 
     fn compute(&mut self, obj: ObjRef) -> TokenStream {

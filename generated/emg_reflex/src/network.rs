@@ -211,6 +211,11 @@ const E0_CLASSIFICATION_EMG_IN_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     countdown: 5,
     quiet_x: 2.2563765694682846e-23f64,
     quiet_s: 1.526628769582658e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.9572791736126999f64,
+        level: (-1.2987853607039097f64),
+        slack: 7.105427357601002e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `classification.cls`.
 static E1_CLASSIFICATION_CLS_ENC: &[[F; 5]; 500] = unsafe {
@@ -234,6 +239,11 @@ const E1_CLASSIFICATION_CLS_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::
     countdown: 5,
     quiet_x: 3.3443771857086136e-23f64,
     quiet_s: 1.499542773662134e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.9872019681688642f64,
+        level: (-1.2572060881938447f64),
+        slack: 5.773159728050814e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_ENC: &[[F; 5]; 500] = unsafe {
@@ -257,6 +267,11 @@ const E2_CLASSIFICATION_REFINED_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     countdown: 5,
     quiet_x: 8.097525271080746e-25f64,
     quiet_s: 4.807505983372034e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.9964854913179398f64,
+        level: (-1.250354140889476f64),
+        slack: 5.773159728050814e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `classification.hand`.
 static E3_CLASSIFICATION_HAND_ENC: &[[F; 5]; 500] = unsafe {
@@ -280,6 +295,11 @@ const E3_CLASSIFICATION_HAND_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif:
     countdown: 5,
     quiet_x: 1.323569056643329e-23f64,
     quiet_s: 5.907645101518684e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.9870755088345893f64,
+        level: (-1.286807028610193f64),
+        slack: 5.773159728050814e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_ENC: &[[F; 1]; 200] = unsafe {
@@ -303,6 +323,11 @@ const E4_REFLEXES_FINGER_THUMB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     countdown: 5,
     quiet_x: 1.3358339844059208e-22f64,
     quiet_s: 3.4066081197312345e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2719739882908918f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[thumb].osc`.
 static E5_REFLEXES_OSC_THUMB_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -326,6 +351,11 @@ const E5_REFLEXES_OSC_THUMB_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     countdown: 5,
     quiet_x: 1.453979811178759e-22f64,
     quiet_s: 2.7380984369512217e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8332400774752375f64,
+        level: (-1.1907271747151251f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_ENC: &[[F; 1]; 200] = unsafe {
@@ -349,6 +379,11 @@ const E6_REFLEXES_PRIMITIVE_THUMB_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     countdown: 5,
     quiet_x: 6.722886178031889e-23f64,
     quiet_s: 2.227016743609381e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.197494969708023f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_ENC: &[[F; 1]; 200] = unsafe {
@@ -372,6 +407,11 @@ const E7_REFLEXES_FINGER_INDEX_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     countdown: 5,
     quiet_x: 3.22395153641396e-23f64,
     quiet_s: 6.2278303429421686e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.279391392625599f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[index].osc`.
 static E8_REFLEXES_OSC_INDEX_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -395,6 +435,11 @@ const E8_REFLEXES_OSC_INDEX_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     countdown: 5,
     quiet_x: 7.721434827149288e-23f64,
     quiet_s: 1.668933131148825e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333197021495456f64,
+        level: (-1.2853672491411454f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_ENC: &[[F; 1]; 200] = unsafe {
@@ -418,6 +463,11 @@ const E9_REFLEXES_PRIMITIVE_INDEX_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     countdown: 5,
     quiet_x: 7.666243812382118e-23f64,
     quiet_s: 1.6289488329884447e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1975445184917306f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_ENC: &[[F; 1]; 200] = unsafe {
@@ -441,6 +491,11 @@ const E10_REFLEXES_FINGER_MIDDLE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::
     countdown: 5,
     quiet_x: 8.508979327759439e-23f64,
     quiet_s: 1.2523978480409831e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1829808611241892f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[middle].osc`.
 static E11_REFLEXES_OSC_MIDDLE_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -464,6 +519,11 @@ const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     countdown: 5,
     quiet_x: 2.326934733471559e-22f64,
     quiet_s: 5.3372304033444074e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333187616562074f64,
+        level: (-1.2397982761829025f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_ENC: &[[F; 1]; 200] = unsafe {
@@ -487,6 +547,11 @@ const E12_REFLEXES_PRIMITIVE_MIDDLE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
     countdown: 5,
     quiet_x: 6.700005233918766e-23f64,
     quiet_s: 2.0376344870428567e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.31173679087615f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_ENC: &[[F; 1]; 200] = unsafe {
@@ -510,6 +575,11 @@ const E13_REFLEXES_FINGER_RING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     countdown: 5,
     quiet_x: 2.539745500871088e-22f64,
     quiet_s: 3.577465371791823e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.210372778005449f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[ring].osc`.
 static E14_REFLEXES_OSC_RING_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -533,6 +603,11 @@ const E14_REFLEXES_OSC_RING_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     countdown: 5,
     quiet_x: 2.4026493868198462e-23f64,
     quiet_s: 7.467087710061289e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.833244055772313f64,
+        level: (-1.2361410201923473f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_ENC: &[[F; 1]; 200] = unsafe {
@@ -556,6 +631,11 @@ const E15_REFLEXES_PRIMITIVE_RING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime:
     countdown: 5,
     quiet_x: 7.132374810425782e-24f64,
     quiet_s: 1.991373102707759e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2707674989385878f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_ENC: &[[F; 1]; 200] = unsafe {
@@ -579,6 +659,11 @@ const E16_REFLEXES_FINGER_PINKY_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     countdown: 5,
     quiet_x: 2.480913925723757e-23f64,
     quiet_s: 5.737668234283011e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2693657185244605f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[pinky].osc`.
 static E17_REFLEXES_OSC_PINKY_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -602,6 +687,11 @@ const E17_REFLEXES_OSC_PINKY_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::
     countdown: 5,
     quiet_x: 3.0938905045878494e-23f64,
     quiet_s: 6.083959148051952e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333260590623531f64,
+        level: (-1.3142463372075714f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_ENC: &[[F; 1]; 200] = unsafe {
@@ -625,6 +715,11 @@ const E18_REFLEXES_PRIMITIVE_PINKY_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime
     countdown: 5,
     quiet_x: 3.994813073303883e-23f64,
     quiet_s: 8.251319611677905e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2843128701201387f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -823,7 +918,7 @@ pub struct Network {
     e0_classification_emg_in_r: [F; 800],
     /// factors of the steps that end the refractory periods of classification.emg_in (6400 bytes)
     e0_classification_emg_in_p: [F; 800],
-    /// neurons of classification.emg_in that spiked this step (4008 bytes)
+    /// neurons of classification.emg_in that spiked this step (4016 bytes)
     e0_classification_emg_in_spk: snnc_runtime::Spikes<800>,
     /// decoded input of classification.cls (40 bytes)
     e1_classification_cls_in: [F; 5],
@@ -833,7 +928,7 @@ pub struct Network {
     e1_classification_cls_r: [F; 500],
     /// factors of the steps that end the refractory periods of classification.cls (4000 bytes)
     e1_classification_cls_p: [F; 500],
-    /// neurons of classification.cls that spiked this step (2508 bytes)
+    /// neurons of classification.cls that spiked this step (2512 bytes)
     e1_classification_cls_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.refined (40 bytes)
     e2_classification_refined_in: [F; 5],
@@ -843,7 +938,7 @@ pub struct Network {
     e2_classification_refined_r: [F; 500],
     /// factors of the steps that end the refractory periods of classification.refined (4000 bytes)
     e2_classification_refined_p: [F; 500],
-    /// neurons of classification.refined that spiked this step (2508 bytes)
+    /// neurons of classification.refined that spiked this step (2512 bytes)
     e2_classification_refined_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.hand (40 bytes)
     e3_classification_hand_in: [F; 5],
@@ -853,7 +948,7 @@ pub struct Network {
     e3_classification_hand_r: [F; 500],
     /// factors of the steps that end the refractory periods of classification.hand (4000 bytes)
     e3_classification_hand_p: [F; 500],
-    /// neurons of classification.hand that spiked this step (2508 bytes)
+    /// neurons of classification.hand that spiked this step (2512 bytes)
     e3_classification_hand_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.finger[thumb] (8 bytes)
     e4_reflexes_finger_thumb_in: [F; 1],
@@ -863,7 +958,7 @@ pub struct Network {
     e4_reflexes_finger_thumb_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[thumb] (1600 bytes)
     e4_reflexes_finger_thumb_p: [F; 200],
-    /// neurons of reflexes.finger[thumb] that spiked this step (1008 bytes)
+    /// neurons of reflexes.finger[thumb] that spiked this step (1016 bytes)
     e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[thumb].osc (16 bytes)
     e5_reflexes_osc_thumb_osc_in: [F; 2],
@@ -873,7 +968,7 @@ pub struct Network {
     e5_reflexes_osc_thumb_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[thumb].osc (1600 bytes)
     e5_reflexes_osc_thumb_osc_p: [F; 200],
-    /// neurons of reflexes.osc[thumb].osc that spiked this step (1008 bytes)
+    /// neurons of reflexes.osc[thumb].osc that spiked this step (1016 bytes)
     e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[thumb] (8 bytes)
     e6_reflexes_primitive_thumb_in: [F; 1],
@@ -883,7 +978,7 @@ pub struct Network {
     e6_reflexes_primitive_thumb_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[thumb] (1600 bytes)
     e6_reflexes_primitive_thumb_p: [F; 200],
-    /// neurons of reflexes.primitive[thumb] that spiked this step (1008 bytes)
+    /// neurons of reflexes.primitive[thumb] that spiked this step (1016 bytes)
     e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[index] (8 bytes)
     e7_reflexes_finger_index_in: [F; 1],
@@ -893,7 +988,7 @@ pub struct Network {
     e7_reflexes_finger_index_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[index] (1600 bytes)
     e7_reflexes_finger_index_p: [F; 200],
-    /// neurons of reflexes.finger[index] that spiked this step (1008 bytes)
+    /// neurons of reflexes.finger[index] that spiked this step (1016 bytes)
     e7_reflexes_finger_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[index].osc (16 bytes)
     e8_reflexes_osc_index_osc_in: [F; 2],
@@ -903,7 +998,7 @@ pub struct Network {
     e8_reflexes_osc_index_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[index].osc (1600 bytes)
     e8_reflexes_osc_index_osc_p: [F; 200],
-    /// neurons of reflexes.osc[index].osc that spiked this step (1008 bytes)
+    /// neurons of reflexes.osc[index].osc that spiked this step (1016 bytes)
     e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[index] (8 bytes)
     e9_reflexes_primitive_index_in: [F; 1],
@@ -913,7 +1008,7 @@ pub struct Network {
     e9_reflexes_primitive_index_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[index] (1600 bytes)
     e9_reflexes_primitive_index_p: [F; 200],
-    /// neurons of reflexes.primitive[index] that spiked this step (1008 bytes)
+    /// neurons of reflexes.primitive[index] that spiked this step (1016 bytes)
     e9_reflexes_primitive_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[middle] (8 bytes)
     e10_reflexes_finger_middle_in: [F; 1],
@@ -923,7 +1018,7 @@ pub struct Network {
     e10_reflexes_finger_middle_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[middle] (1600 bytes)
     e10_reflexes_finger_middle_p: [F; 200],
-    /// neurons of reflexes.finger[middle] that spiked this step (1008 bytes)
+    /// neurons of reflexes.finger[middle] that spiked this step (1016 bytes)
     e10_reflexes_finger_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[middle].osc (16 bytes)
     e11_reflexes_osc_middle_osc_in: [F; 2],
@@ -933,7 +1028,7 @@ pub struct Network {
     e11_reflexes_osc_middle_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[middle].osc (1600 bytes)
     e11_reflexes_osc_middle_osc_p: [F; 200],
-    /// neurons of reflexes.osc[middle].osc that spiked this step (1008 bytes)
+    /// neurons of reflexes.osc[middle].osc that spiked this step (1016 bytes)
     e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[middle] (8 bytes)
     e12_reflexes_primitive_middle_in: [F; 1],
@@ -943,7 +1038,7 @@ pub struct Network {
     e12_reflexes_primitive_middle_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[middle] (1600 bytes)
     e12_reflexes_primitive_middle_p: [F; 200],
-    /// neurons of reflexes.primitive[middle] that spiked this step (1008 bytes)
+    /// neurons of reflexes.primitive[middle] that spiked this step (1016 bytes)
     e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[ring] (8 bytes)
     e13_reflexes_finger_ring_in: [F; 1],
@@ -953,7 +1048,7 @@ pub struct Network {
     e13_reflexes_finger_ring_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[ring] (1600 bytes)
     e13_reflexes_finger_ring_p: [F; 200],
-    /// neurons of reflexes.finger[ring] that spiked this step (1008 bytes)
+    /// neurons of reflexes.finger[ring] that spiked this step (1016 bytes)
     e13_reflexes_finger_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[ring].osc (16 bytes)
     e14_reflexes_osc_ring_osc_in: [F; 2],
@@ -963,7 +1058,7 @@ pub struct Network {
     e14_reflexes_osc_ring_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[ring].osc (1600 bytes)
     e14_reflexes_osc_ring_osc_p: [F; 200],
-    /// neurons of reflexes.osc[ring].osc that spiked this step (1008 bytes)
+    /// neurons of reflexes.osc[ring].osc that spiked this step (1016 bytes)
     e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[ring] (8 bytes)
     e15_reflexes_primitive_ring_in: [F; 1],
@@ -973,7 +1068,7 @@ pub struct Network {
     e15_reflexes_primitive_ring_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[ring] (1600 bytes)
     e15_reflexes_primitive_ring_p: [F; 200],
-    /// neurons of reflexes.primitive[ring] that spiked this step (1008 bytes)
+    /// neurons of reflexes.primitive[ring] that spiked this step (1016 bytes)
     e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[pinky] (8 bytes)
     e16_reflexes_finger_pinky_in: [F; 1],
@@ -983,7 +1078,7 @@ pub struct Network {
     e16_reflexes_finger_pinky_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[pinky] (1600 bytes)
     e16_reflexes_finger_pinky_p: [F; 200],
-    /// neurons of reflexes.finger[pinky] that spiked this step (1008 bytes)
+    /// neurons of reflexes.finger[pinky] that spiked this step (1016 bytes)
     e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[pinky].osc (16 bytes)
     e17_reflexes_osc_pinky_osc_in: [F; 2],
@@ -993,7 +1088,7 @@ pub struct Network {
     e17_reflexes_osc_pinky_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[pinky].osc (1600 bytes)
     e17_reflexes_osc_pinky_osc_p: [F; 200],
-    /// neurons of reflexes.osc[pinky].osc that spiked this step (1008 bytes)
+    /// neurons of reflexes.osc[pinky].osc that spiked this step (1016 bytes)
     e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[pinky] (8 bytes)
     e18_reflexes_primitive_pinky_in: [F; 1],
@@ -1003,7 +1098,7 @@ pub struct Network {
     e18_reflexes_primitive_pinky_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[pinky] (1600 bytes)
     e18_reflexes_primitive_pinky_p: [F; 200],
-    /// neurons of reflexes.primitive[pinky] that spiked this step (1008 bytes)
+    /// neurons of reflexes.primitive[pinky] that spiked this step (1016 bytes)
     e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes<200>,
     /// value of probe `classification.cls` this step (40 bytes)
     probe0_classification_cls: [F; 5],

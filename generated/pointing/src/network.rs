@@ -543,6 +543,7 @@ const P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: snn
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[up].motor[right_arm_shoulder_pitch]`.
 static P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -564,6 +565,7 @@ const P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: snnc_
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[down].motor[right_arm_shoulder_pitch]`.
 static P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -585,6 +587,7 @@ const P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: snn
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[left].motor[right_arm_shoulder_pitch]`.
 static P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -606,6 +609,7 @@ const P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: sn
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[right].motor[right_arm_shoulder_pitch]`.
 static P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = unsafe {
@@ -627,6 +631,7 @@ const P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: s
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Weights of `displacement[right_arm_shoulder_pitch] -> command[0]` (by pre column).
 static C18_COLS: &[[F; 1]; 1] = unsafe {
@@ -656,6 +661,7 @@ const P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snnc
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[up].motor[right_arm_shoulder_roll]`.
 static P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -677,6 +683,7 @@ const P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snnc_r
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[down].motor[right_arm_shoulder_roll]`.
 static P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -698,6 +705,7 @@ const P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snnc
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[left].motor[right_arm_shoulder_roll]`.
 static P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -719,6 +727,7 @@ const P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: snn
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[right].motor[right_arm_shoulder_roll]`.
 static P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS: &[F; 2] = unsafe {
@@ -740,6 +749,7 @@ const P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: sn
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Weights of `displacement[right_arm_shoulder_roll] -> command[1]` (by pre column).
 static C25_COLS: &[[F; 1]; 1] = unsafe {
@@ -769,6 +779,7 @@ const P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtime
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[up].motor[right_arm_elbow]`.
 static P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -790,6 +801,7 @@ const P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtime::
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[down].motor[right_arm_elbow]`.
 static P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -811,6 +823,7 @@ const P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[left].motor[right_arm_elbow]`.
 static P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -832,6 +845,7 @@ const P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Bias currents of `motor_primitives.primitive[right].motor[right_arm_elbow]`.
 static P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_BIAS: &[F; 2] = unsafe {
@@ -853,6 +867,7 @@ const P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF: snnc_runti
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Weights of `displacement[right_arm_elbow] -> command[2]` (by pre column).
 static C32_COLS: &[[F; 1]; 1] = unsafe {
@@ -884,6 +899,7 @@ const P0_MOTION_GENERATION_GRID_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Synapses of `motion_generation.grid_exc` by pre neuron (CSR offsets).
 static G0_OFFSETS: &[u32; 401] = unsafe {
@@ -1191,6 +1207,7 @@ const P1_MOTION_GENERATION_INH_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
+    rest: None,
 };
 /// Synapses of `motion_generation.from_inh` by pre neuron (CSR offsets).
 static G3_OFFSETS: &[u32; 21] = unsafe {
@@ -1350,7 +1367,7 @@ pub struct Network {
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p: [F; 2],
-    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1362,7 +1379,7 @@ pub struct Network {
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p: [F; 2],
-    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1374,7 +1391,7 @@ pub struct Network {
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p: [F; 2],
-    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1386,7 +1403,7 @@ pub struct Network {
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p: [F; 2],
-    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1398,7 +1415,7 @@ pub struct Network {
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p: [F; 2],
-    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1420,7 +1437,7 @@ pub struct Network {
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p: [F; 2],
-    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1432,7 +1449,7 @@ pub struct Network {
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p: [F; 2],
-    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1444,7 +1461,7 @@ pub struct Network {
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p: [F; 2],
-    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1456,7 +1473,7 @@ pub struct Network {
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p: [F; 2],
-    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1468,7 +1485,7 @@ pub struct Network {
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p: [F; 2],
-    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1490,7 +1507,7 @@ pub struct Network {
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_p: [F; 2],
-    /// neurons of motor_primitives.primitive[base].motor[right_arm_elbow] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[base].motor[right_arm_elbow] that spiked this step (24 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1502,7 +1519,7 @@ pub struct Network {
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_p: [F; 2],
-    /// neurons of motor_primitives.primitive[up].motor[right_arm_elbow] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[up].motor[right_arm_elbow] that spiked this step (24 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk: snnc_runtime::Spikes<2>,
     /// input currents of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_j: [F; 2],
@@ -1512,7 +1529,7 @@ pub struct Network {
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_p: [F; 2],
-    /// neurons of motor_primitives.primitive[down].motor[right_arm_elbow] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[down].motor[right_arm_elbow] that spiked this step (24 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1524,7 +1541,7 @@ pub struct Network {
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_p: [F; 2],
-    /// neurons of motor_primitives.primitive[left].motor[right_arm_elbow] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[left].motor[right_arm_elbow] that spiked this step (24 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1536,7 +1553,7 @@ pub struct Network {
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [F; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_p: [F; 2],
-    /// neurons of motor_primitives.primitive[right].motor[right_arm_elbow] that spiked this step (18 bytes)
+    /// neurons of motor_primitives.primitive[right].motor[right_arm_elbow] that spiked this step (24 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk: snnc_runtime::Spikes<
         2,
     >,
@@ -1566,7 +1583,7 @@ pub struct Network {
     p0_motion_generation_grid_r: [F; 400],
     /// factors of the steps that end the refractory periods of motion_generation.grid (3200 bytes)
     p0_motion_generation_grid_p: [F; 400],
-    /// neurons of motion_generation.grid that spiked this step (2008 bytes)
+    /// neurons of motion_generation.grid that spiked this step (2016 bytes)
     p0_motion_generation_grid_spk: snnc_runtime::Spikes<400>,
     /// arrivals of motion_generation.grid_exc per coming step (6400 bytes)
     g0_arr: snnc_runtime::synapse::Arrivals<F, 400, 2>,
@@ -1650,7 +1667,7 @@ pub struct Network {
     p1_motion_generation_inh_r: [F; 20],
     /// factors of the steps that end the refractory periods of motion_generation.inh (160 bytes)
     p1_motion_generation_inh_p: [F; 20],
-    /// neurons of motion_generation.inh that spiked this step (108 bytes)
+    /// neurons of motion_generation.inh that spiked this step (112 bytes)
     p1_motion_generation_inh_spk: snnc_runtime::Spikes<20>,
     /// arrivals of motion_generation.from_inh per coming step (3200 bytes)
     g3_arr: snnc_runtime::synapse::Arrivals<F, 400, 1>,

@@ -161,6 +161,11 @@ const E0_SYNERGY_RHO_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
     countdown: 5,
     quiet_x: 1.103059815705716e-23f64,
     quiet_s: 3.579823502962388e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2387879097296957f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `synergy.closure[power]`.
 static E1_SYNERGY_CLOSURE_POWER_ENC: &[[F; 2]; 400] = unsafe {
@@ -184,6 +189,11 @@ const E1_SYNERGY_CLOSURE_POWER_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     countdown: 5,
     quiet_x: 1.5774929403946706e-23f64,
     quiet_s: 4.972033111195035e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.9999923007263641f64,
+        level: (-1.2696415335682771f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `synergy.closure[tripod]`.
 static E2_SYNERGY_CLOSURE_TRIPOD_ENC: &[[F; 2]; 400] = unsafe {
@@ -207,6 +217,11 @@ const E2_SYNERGY_CLOSURE_TRIPOD_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::l
     countdown: 5,
     quiet_x: 1.8995068078212243e-24f64,
     quiet_s: 5.227742543580134e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.9999892737689196f64,
+        level: (-1.290769006582168f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `synergy.closure[ulnar]`.
 static E3_SYNERGY_CLOSURE_ULNAR_ENC: &[[F; 2]; 400] = unsafe {
@@ -230,6 +245,11 @@ const E3_SYNERGY_CLOSURE_ULNAR_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::li
     countdown: 5,
     quiet_x: 4.521556533044138e-24f64,
     quiet_s: 1.4214435445939448e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.9999856068659932f64,
+        level: (-1.2844740254463067f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -433,7 +453,7 @@ pub struct Network {
     e0_synergy_rho_r: [F; 500],
     /// factors of the steps that end the refractory periods of synergy.rho (4000 bytes)
     e0_synergy_rho_p: [F; 500],
-    /// neurons of synergy.rho that spiked this step (2508 bytes)
+    /// neurons of synergy.rho that spiked this step (2512 bytes)
     e0_synergy_rho_spk: snnc_runtime::Spikes<500>,
     /// decoded input of synergy.closure[power] (16 bytes)
     e1_synergy_closure_power_in: [F; 2],
@@ -443,7 +463,7 @@ pub struct Network {
     e1_synergy_closure_power_r: [F; 400],
     /// factors of the steps that end the refractory periods of synergy.closure[power] (3200 bytes)
     e1_synergy_closure_power_p: [F; 400],
-    /// neurons of synergy.closure[power] that spiked this step (2008 bytes)
+    /// neurons of synergy.closure[power] that spiked this step (2016 bytes)
     e1_synergy_closure_power_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[tripod] (16 bytes)
     e2_synergy_closure_tripod_in: [F; 2],
@@ -453,7 +473,7 @@ pub struct Network {
     e2_synergy_closure_tripod_r: [F; 400],
     /// factors of the steps that end the refractory periods of synergy.closure[tripod] (3200 bytes)
     e2_synergy_closure_tripod_p: [F; 400],
-    /// neurons of synergy.closure[tripod] that spiked this step (2008 bytes)
+    /// neurons of synergy.closure[tripod] that spiked this step (2016 bytes)
     e2_synergy_closure_tripod_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[ulnar] (16 bytes)
     e3_synergy_closure_ulnar_in: [F; 2],
@@ -463,7 +483,7 @@ pub struct Network {
     e3_synergy_closure_ulnar_r: [F; 400],
     /// factors of the steps that end the refractory periods of synergy.closure[ulnar] (3200 bytes)
     e3_synergy_closure_ulnar_p: [F; 400],
-    /// neurons of synergy.closure[ulnar] that spiked this step (2008 bytes)
+    /// neurons of synergy.closure[ulnar] that spiked this step (2016 bytes)
     e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes<400>,
     /// value of probe `nmf` this step (8 bytes)
     probe0_nmf: [F; 1],

@@ -1073,6 +1073,11 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
     countdown: 5,
     quiet_x: 1.729512967610949e-23f64,
     quiet_s: 4.470765760734921e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333338728466329f64,
+        level: (-1.203452211616482f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1096,6 +1101,11 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 5.343559128618296e-23f64,
     quiet_s: 1.186038481097434e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896273538230075f64,
+        level: (-1.193259212715312f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -1119,6 +1129,11 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 2.893277881903067e-23f64,
     quiet_s: 7.757378987515247e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8332686072712819f64,
+        level: (-1.2878033604731682f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1142,6 +1157,11 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     countdown: 5,
     quiet_x: 1.523058107282716e-23f64,
     quiet_s: 2.3207842799980237e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896322238776464f64,
+        level: (-1.2519355657633977f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -1165,6 +1185,11 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 6.269953772115644e-24f64,
     quiet_s: 2.702710757061122e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333021557297795f64,
+        level: (-1.2052335006618022f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1188,6 +1213,11 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 4.3082976046205287e-23f64,
     quiet_s: 1.230291584231663e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896409672568823f64,
+        level: (-1.2456191413031568f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -1211,6 +1241,11 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 7.939993297608984e-23f64,
     quiet_s: 2.647206569421435e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333297078436165f64,
+        level: (-1.246291030500727f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1234,6 +1269,11 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
     countdown: 5,
     quiet_x: 1.0130526831009097e-22f64,
     quiet_s: 2.796321772736954e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896114282117713f64,
+        level: (-1.1882295034628458f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1261,6 +1301,11 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 1.0796280581692297e-23f64,
     quiet_s: 1.0796280581692297e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2653759983600923f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1284,6 +1329,11 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     countdown: 5,
     quiet_x: 1.0222183597924104e-22f64,
     quiet_s: 1.9620959700555375e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1595530455515537f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1311,6 +1361,11 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
     countdown: 5,
     quiet_x: 8.899832922435769e-23f64,
     quiet_s: 8.899832922435769e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2362312684704544f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1334,6 +1389,11 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
     countdown: 5,
     quiet_x: 3.196256232082336e-23f64,
     quiet_s: 9.049953856018354e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2406764217767814f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1361,6 +1421,11 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 1.006165540437886e-22f64,
     quiet_s: 1.006165540437886e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2846978155604307f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1384,6 +1449,11 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 2.6163599785459657e-23f64,
     quiet_s: 3.9364021142039696e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.237064235678307f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1411,6 +1481,11 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
     countdown: 5,
     quiet_x: 1.2329539965029288e-23f64,
     quiet_s: 1.2329539965029288e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2668710705941841f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1434,6 +1509,11 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 1.254467404584471e-22f64,
     quiet_s: 2.4265765731080865e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2803173118113338f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1461,6 +1541,11 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 6.215728910819638e-23f64,
     quiet_s: 6.215728910819638e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2366806679020557f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1484,6 +1569,11 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     countdown: 5,
     quiet_x: 1.4804105933704445e-22f64,
     quiet_s: 2.511630791852071e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2274125020648057f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1511,6 +1601,11 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 4.247106068269021e-23f64,
     quiet_s: 4.247106068269021e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2164857099761996f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1534,6 +1629,11 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 1.3121570348903366e-22f64,
     quiet_s: 5.0000289140125896e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2282763608354923f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1561,6 +1661,11 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
     countdown: 5,
     quiet_x: 2.9117286459502826e-24f64,
     quiet_s: 2.9117286459502826e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2624906950799801f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1584,6 +1689,11 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
     countdown: 5,
     quiet_x: 9.714521390372518e-24f64,
     quiet_s: 1.9357925881563077e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.291797147550799f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
@@ -1607,6 +1717,11 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
     countdown: 5,
     quiet_x: 4.791423467167746e-24f64,
     quiet_s: 1.5237290864429746e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2527007807248554f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1632,6 +1747,11 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
     countdown: 5,
     quiet_x: 1.386770695539868e-23f64,
     quiet_s: 2.4103351397481406e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.499997724422017f64,
+        level: (-1.2028587520481413f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1661,6 +1781,11 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
     countdown: 5,
     quiet_x: 6.243029270675201e-23f64,
     quiet_s: 3.1215146353376005e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.11341218529775669f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1686,6 +1811,11 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
     countdown: 5,
     quiet_x: 3.408660955892185e-23f64,
     quiet_s: 1.9259055407585187e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.02929010177167415f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1711,6 +1841,11 @@ const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     countdown: 5,
     quiet_x: 2.4922923789794514e-23f64,
     quiet_s: 5.547642153944854e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.4999981680943916f64,
+        level: (-1.262579270103623f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1740,6 +1875,11 @@ const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 2.928739402214024e-23f64,
     quiet_s: 1.464369701107012e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.1402285206050113f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1765,6 +1905,11 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 2.6630456285251157e-23f64,
     quiet_s: 1.1390452437627088e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.011482715464393618f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1790,6 +1935,11 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     countdown: 5,
     quiet_x: 1.0563216224881938e-22f64,
     quiet_s: 1.7116014009686055e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.4999854201438531f64,
+        level: (-1.3015969918228927f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1819,6 +1969,11 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     countdown: 5,
     quiet_x: 6.1724790498567e-23f64,
     quiet_s: 3.08623952492835e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.13414827073038177f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1844,6 +1999,11 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runt
     countdown: 5,
     quiet_x: 3.865048705573286e-23f64,
     quiet_s: 1.0887538242005412e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.0180138040521273f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1869,6 +2029,11 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     countdown: 5,
     quiet_x: 1.0730955168675027e-22f64,
     quiet_s: 1.5837749886489427e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.49999063745234706f64,
+        level: (-1.2684931601908187f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1898,6 +2063,11 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     countdown: 5,
     quiet_x: 2.850993772505302e-23f64,
     quiet_s: 1.425496886252651e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.13760038296732374f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1923,6 +2093,11 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_run
     countdown: 5,
     quiet_x: 2.1298705225775538e-23f64,
     quiet_s: 1.1662660249247778e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.024929684678366905f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1948,6 +2123,11 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     countdown: 5,
     quiet_x: 5.211919346012252e-23f64,
     quiet_s: 1.1557926028189258e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.49998993656550045f64,
+        level: (-1.1957332502202798f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1977,6 +2157,11 @@ const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     countdown: 5,
     quiet_x: 2.859757118068468e-23f64,
     quiet_s: 1.429878559034234e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.1271651581764643f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -2002,6 +2187,11 @@ const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
     countdown: 5,
     quiet_x: 4.528900477554691e-24f64,
     quiet_s: 2.8616722951193305e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.05229238946733493f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2029,6 +2219,11 @@ const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
     countdown: 5,
     quiet_x: 1.0627950408006355e-22f64,
     quiet_s: 1.0627950408006355e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1839879543181822f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2058,6 +2253,11 @@ const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: snnc_runtime::lif
     countdown: 5,
     quiet_x: 7.456215307415031e-23f64,
     quiet_s: 1.2427025512358386e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.16666682561238608f64,
+        level: (-1.2717279849625995f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2087,6 +2287,11 @@ const E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: snnc_runti
     countdown: 5,
     quiet_x: 4.593077840399716e-24f64,
     quiet_s: 2.296538920199858e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.3122706093281737f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2116,6 +2321,11 @@ const E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: snnc_runti
     countdown: 5,
     quiet_x: 1.3772949205271674e-24f64,
     quiet_s: 6.886474602635837e-25f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2711039157875814f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2143,6 +2353,11 @@ const E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: snnc_runtime::lif::
     countdown: 5,
     quiet_x: 4.1113277242173876e-23f64,
     quiet_s: 2.0556638621086938e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.237740436439633f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2172,6 +2387,11 @@ const E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
     countdown: 5,
     quiet_x: 2.0147093396942097e-22f64,
     quiet_s: 2.0147093396942097e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2250449857900267f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2201,6 +2421,11 @@ const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 8.975530243147329e-24f64,
     quiet_s: 2.189153717840812e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.2439026716278821f64,
+        level: (-1.278857217815143f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2230,6 +2455,11 @@ const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: snnc
     countdown: 5,
     quiet_x: 1.3868198535425417e-23f64,
     quiet_s: 6.934099267712708e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.257342853853755f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2259,6 +2489,11 @@ const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: snnc
     countdown: 5,
     quiet_x: 7.593855381076194e-24f64,
     quiet_s: 3.796927690538097e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.307906837612425f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2288,6 +2523,11 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: snnc_runtime:
     countdown: 5,
     quiet_x: 8.518453106113316e-24f64,
     quiet_s: 4.259226553056658e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2525367182080833f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2317,6 +2557,11 @@ const E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
     countdown: 5,
     quiet_x: 2.1729565510265082e-23f64,
     quiet_s: 2.1729565510265082e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2239578437204601f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2346,6 +2591,11 @@ const E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: snnc_runt
     countdown: 5,
     quiet_x: 4.920296101491956e-22f64,
     quiet_s: 8.945992911803555e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.18181835521351208f64,
+        level: (-1.2907259383936327f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2375,6 +2625,11 @@ const E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: sn
     countdown: 5,
     quiet_x: 7.459133364208267e-24f64,
     quiet_s: 3.729566682104133e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2783692015719301f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2404,6 +2659,11 @@ const E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: sn
     countdown: 5,
     quiet_x: 1.5486803765471002e-23f64,
     quiet_s: 7.743401882735501e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.3083848580387514f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2433,6 +2693,11 @@ const E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 1.9848650262826742e-23f64,
     quiet_s: 9.924325131413371e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2874171667485748f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2462,6 +2727,11 @@ const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 7.977771600215879e-23f64,
     quiet_s: 7.977771600215879e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.192132926928385f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2491,6 +2761,11 @@ const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: snnc_run
     countdown: 5,
     quiet_x: 1.526726272506512e-22f64,
     quiet_s: 2.77586595001184e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.18181835521351208f64,
+        level: (-1.2931308984014702f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2520,6 +2795,11 @@ const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: s
     countdown: 5,
     quiet_x: 2.2978850596214838e-23f64,
     quiet_s: 1.1489425298107419e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.3076549898288419f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2549,6 +2829,11 @@ const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: s
     countdown: 5,
     quiet_x: 1.2269579484632626e-24f64,
     quiet_s: 6.134789742316313e-25f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2728677199495457f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2578,6 +2863,11 @@ const E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: snnc_runti
     countdown: 5,
     quiet_x: 1.107196107941578e-23f64,
     quiet_s: 5.53598053970789e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.3032862860150118f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -2607,6 +2897,11 @@ const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
     countdown: 5,
     quiet_x: 2.7643087594068913e-23f64,
     quiet_s: 2.7643087594068913e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1932742115305592f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = unsafe {
@@ -2636,6 +2931,11 @@ const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: snnc_runti
     countdown: 5,
     quiet_x: 5.0022524049871704e-23f64,
     quiet_s: 1.2200615621919929e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.2439026716278821f64,
+        level: (-1.2463118984101125f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = unsafe {
@@ -2665,6 +2965,11 @@ const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: snn
     countdown: 5,
     quiet_x: 1.9856695165483355e-23f64,
     quiet_s: 9.928347582741678e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2282252583124873f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = unsafe {
@@ -2694,6 +2999,11 @@ const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: snn
     countdown: 5,
     quiet_x: 1.8039536749417517e-24f64,
     quiet_s: 9.019768374708758e-25f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2688929395200832f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = unsafe {
@@ -2723,6 +3033,11 @@ const E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: snnc_runtime
     countdown: 5,
     quiet_x: 6.895305540445892e-23f64,
     quiet_s: 3.447652770222946e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.5000004768371582f64,
+        level: (-1.2141657222878934f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -3635,7 +3950,7 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1016 bytes)
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
@@ -3645,7 +3960,7 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[cylinder].state that spiked this step (1016 bytes)
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
@@ -3655,7 +3970,7 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1016 bytes)
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
@@ -3665,7 +3980,7 @@ pub struct Network {
     e3_primitives_hand_pinch_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_p: [F; 200],
-    /// neurons of primitives.hand[pinch].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[pinch].state that spiked this step (1016 bytes)
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
@@ -3675,7 +3990,7 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1016 bytes)
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
@@ -3685,7 +4000,7 @@ pub struct Network {
     e5_primitives_hand_sphere_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_p: [F; 200],
-    /// neurons of primitives.hand[sphere].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[sphere].state that spiked this step (1016 bytes)
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
@@ -3695,7 +4010,7 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[rest].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (1016 bytes)
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
@@ -3705,7 +4020,7 @@ pub struct Network {
     e7_primitives_hand_rest_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_p: [F; 200],
-    /// neurons of primitives.hand[rest].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[rest].state that spiked this step (1016 bytes)
     e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
@@ -3715,7 +4030,7 @@ pub struct Network {
     e8_primitives_finger_thumb_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_p: [F; 200],
-    /// neurons of primitives.finger[thumb].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb].error that spiked this step (1016 bytes)
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
@@ -3725,7 +4040,7 @@ pub struct Network {
     e9_primitives_finger_thumb_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_p: [F; 200],
-    /// neurons of primitives.finger[thumb].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb].act that spiked this step (1016 bytes)
     e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
@@ -3735,7 +4050,7 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_p: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1016 bytes)
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
@@ -3745,7 +4060,7 @@ pub struct Network {
     e11_primitives_finger_thumb_opposition_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_p: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1016 bytes)
     e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].error (8 bytes)
     e12_primitives_finger_index_error_in: [F; 1],
@@ -3755,7 +4070,7 @@ pub struct Network {
     e12_primitives_finger_index_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_p: [F; 200],
-    /// neurons of primitives.finger[index].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[index].error that spiked this step (1016 bytes)
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
@@ -3765,7 +4080,7 @@ pub struct Network {
     e13_primitives_finger_index_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_p: [F; 200],
-    /// neurons of primitives.finger[index].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[index].act that spiked this step (1016 bytes)
     e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].error (8 bytes)
     e14_primitives_finger_middle_error_in: [F; 1],
@@ -3775,7 +4090,7 @@ pub struct Network {
     e14_primitives_finger_middle_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_p: [F; 200],
-    /// neurons of primitives.finger[middle].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[middle].error that spiked this step (1016 bytes)
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
@@ -3785,7 +4100,7 @@ pub struct Network {
     e15_primitives_finger_middle_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_p: [F; 200],
-    /// neurons of primitives.finger[middle].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[middle].act that spiked this step (1016 bytes)
     e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].error (8 bytes)
     e16_primitives_finger_ring_error_in: [F; 1],
@@ -3795,7 +4110,7 @@ pub struct Network {
     e16_primitives_finger_ring_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_p: [F; 200],
-    /// neurons of primitives.finger[ring].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[ring].error that spiked this step (1016 bytes)
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
@@ -3805,7 +4120,7 @@ pub struct Network {
     e17_primitives_finger_ring_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_p: [F; 200],
-    /// neurons of primitives.finger[ring].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[ring].act that spiked this step (1016 bytes)
     e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].error (8 bytes)
     e18_primitives_finger_pinky_error_in: [F; 1],
@@ -3815,7 +4130,7 @@ pub struct Network {
     e18_primitives_finger_pinky_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_p: [F; 200],
-    /// neurons of primitives.finger[pinky].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[pinky].error that spiked this step (1016 bytes)
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
@@ -3825,7 +4140,7 @@ pub struct Network {
     e19_primitives_finger_pinky_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_p: [F; 200],
-    /// neurons of primitives.finger[pinky].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[pinky].act that spiked this step (1016 bytes)
     e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].error (8 bytes)
     e20_primitives_finger_finger_spread_error_in: [F; 1],
@@ -3835,7 +4150,7 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_p: [F; 200],
-    /// neurons of primitives.finger[finger_spread].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[finger_spread].error that spiked this step (1016 bytes)
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
@@ -3845,7 +4160,7 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_p: [F; 200],
-    /// neurons of primitives.finger[finger_spread].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[finger_spread].act that spiked this step (1016 bytes)
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
@@ -3855,7 +4170,7 @@ pub struct Network {
     e22_reflexes_opening_r: [F; 350],
     /// factors of the steps that end the refractory periods of reflexes.opening (2800 bytes)
     e22_reflexes_opening_p: [F; 350],
-    /// neurons of reflexes.opening that spiked this step (1758 bytes)
+    /// neurons of reflexes.opening that spiked this step (1760 bytes)
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
@@ -3865,7 +4180,7 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2016 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
@@ -3875,7 +4190,7 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1016 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
@@ -3885,7 +4200,7 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (512 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
@@ -3895,7 +4210,7 @@ pub struct Network {
     e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2016 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3907,7 +4222,7 @@ pub struct Network {
     e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1016 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3919,7 +4234,7 @@ pub struct Network {
     e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (512 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3931,7 +4246,7 @@ pub struct Network {
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2016 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3943,7 +4258,7 @@ pub struct Network {
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1016 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3955,7 +4270,7 @@ pub struct Network {
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (512 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3967,7 +4282,7 @@ pub struct Network {
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2016 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3979,7 +4294,7 @@ pub struct Network {
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1016 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3991,7 +4306,7 @@ pub struct Network {
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (512 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4003,7 +4318,7 @@ pub struct Network {
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2016 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -4015,7 +4330,7 @@ pub struct Network {
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1016 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4027,7 +4342,7 @@ pub struct Network {
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (512 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4039,7 +4354,7 @@ pub struct Network {
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1016 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
@@ -4049,7 +4364,7 @@ pub struct Network {
     e39_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2512 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
@@ -4059,7 +4374,7 @@ pub struct Network {
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (5008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (5016 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4071,7 +4386,7 @@ pub struct Network {
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (6008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (6016 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4083,7 +4398,7 @@ pub struct Network {
     e42_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (2358 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (2360 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
@@ -4093,7 +4408,7 @@ pub struct Network {
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1016 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4105,7 +4420,7 @@ pub struct Network {
     e44_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2512 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4117,7 +4432,7 @@ pub struct Network {
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (5016 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4129,7 +4444,7 @@ pub struct Network {
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (6016 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4141,7 +4456,7 @@ pub struct Network {
     e47_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (2358 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (2360 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4153,7 +4468,7 @@ pub struct Network {
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1016 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4165,7 +4480,7 @@ pub struct Network {
     e49_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2512 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4177,7 +4492,7 @@ pub struct Network {
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (5016 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4189,7 +4504,7 @@ pub struct Network {
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (6016 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4201,7 +4516,7 @@ pub struct Network {
     e52_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (2358 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (2360 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4213,7 +4528,7 @@ pub struct Network {
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1016 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4225,7 +4540,7 @@ pub struct Network {
     e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2512 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4237,7 +4552,7 @@ pub struct Network {
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (5008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (5016 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4249,7 +4564,7 @@ pub struct Network {
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (6008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (6016 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4261,7 +4576,7 @@ pub struct Network {
     e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (2358 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (2360 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4273,7 +4588,7 @@ pub struct Network {
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1016 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4285,7 +4600,7 @@ pub struct Network {
     e59_reflexes_control_right_hand_middle_finger_distal_error_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2512 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4297,7 +4612,7 @@ pub struct Network {
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [F; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (5008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (5016 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4309,7 +4624,7 @@ pub struct Network {
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [F; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (6008 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (6016 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4321,7 +4636,7 @@ pub struct Network {
     e62_reflexes_control_right_hand_middle_finger_distal_out_r: [F; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (2358 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (2360 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,

@@ -854,6 +854,11 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_
     countdown: 5,
     quiet_x: 1.729512967610949e-23f64,
     quiet_s: 4.470765760734921e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333338728466329f64,
+        level: (-1.203452211616482f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
 static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -877,6 +882,11 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 5.343559128618296e-23f64,
     quiet_s: 1.186038481097434e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896273538230075f64,
+        level: (-1.193259212715312f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
 static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -900,6 +910,11 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 2.893277881903067e-23f64,
     quiet_s: 7.757378987515247e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8332686072712819f64,
+        level: (-1.2878033604731682f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
 static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -923,6 +938,11 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     countdown: 5,
     quiet_x: 1.523058107282716e-23f64,
     quiet_s: 2.3207842799980237e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896322238776464f64,
+        level: (-1.2519355657633977f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
 static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -946,6 +966,11 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 6.269953772115644e-24f64,
     quiet_s: 2.702710757061122e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333021557297795f64,
+        level: (-1.2052335006618022f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
 static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -969,6 +994,11 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 4.3082976046205287e-23f64,
     quiet_s: 1.230291584231663e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896409672568823f64,
+        level: (-1.2456191413031568f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
 static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = unsafe {
@@ -992,6 +1022,11 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 7.939993297608984e-23f64,
     quiet_s: 2.647206569421435e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.8333297078436165f64,
+        level: (-1.246291030500727f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
 static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = unsafe {
@@ -1015,6 +1050,11 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: snnc_runtime::lif::Lif<F> = snnc_runtim
     countdown: 5,
     quiet_x: 1.0130526831009097e-22f64,
     quiet_s: 2.796321772736954e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.6896114282117713f64,
+        level: (-1.1882295034628458f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1042,6 +1082,11 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 1.0796280581692297e-23f64,
     quiet_s: 1.0796280581692297e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2653759983600923f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1065,6 +1110,11 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     countdown: 5,
     quiet_x: 1.0222183597924104e-22f64,
     quiet_s: 1.9620959700555375e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1595530455515537f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1092,6 +1142,11 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: snnc_runtime::lif::Lif<F
     countdown: 5,
     quiet_x: 8.899832922435769e-23f64,
     quiet_s: 8.899832922435769e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2362312684704544f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1115,6 +1170,11 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: snnc_runtime::lif::Lif<F> 
     countdown: 5,
     quiet_x: 3.196256232082336e-23f64,
     quiet_s: 9.049953856018354e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2406764217767814f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1142,6 +1202,11 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 1.006165540437886e-22f64,
     quiet_s: 1.006165540437886e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2846978155604307f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1165,6 +1230,11 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 2.6163599785459657e-23f64,
     quiet_s: 3.9364021142039696e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.237064235678307f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1192,6 +1262,11 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_r
     countdown: 5,
     quiet_x: 1.2329539965029288e-23f64,
     quiet_s: 1.2329539965029288e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2668710705941841f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1215,6 +1290,11 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 1.254467404584471e-22f64,
     quiet_s: 2.4265765731080865e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2803173118113338f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1242,6 +1322,11 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_run
     countdown: 5,
     quiet_x: 6.215728910819638e-23f64,
     quiet_s: 6.215728910819638e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2366806679020557f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1265,6 +1350,11 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runti
     countdown: 5,
     quiet_x: 1.4804105933704445e-22f64,
     quiet_s: 2.511630791852071e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2274125020648057f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1292,6 +1382,11 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: snnc_runtime::lif::Lif<F> = snnc_ru
     countdown: 5,
     quiet_x: 4.247106068269021e-23f64,
     quiet_s: 4.247106068269021e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2164857099761996f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1315,6 +1410,11 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: snnc_runtime::lif::Lif<F> = snnc_runt
     countdown: 5,
     quiet_x: 1.3121570348903366e-22f64,
     quiet_s: 5.0000289140125896e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2282763608354923f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = unsafe {
@@ -1342,6 +1442,11 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: snnc_runtime::lif::Lif<F> =
     countdown: 5,
     quiet_x: 2.9117286459502826e-24f64,
     quiet_s: 2.9117286459502826e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2624906950799801f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = unsafe {
@@ -1365,6 +1470,11 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: snnc_runtime::lif::Lif<F> = s
     countdown: 5,
     quiet_x: 9.714521390372518e-24f64,
     quiet_s: 1.9357925881563077e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.291797147550799f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = unsafe {
@@ -1388,6 +1498,11 @@ const E22_REFLEXES_OPENING_LIF: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::L
     countdown: 5,
     quiet_x: 4.791423467167746e-24f64,
     quiet_s: 1.5237290864429746e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2527007807248554f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1413,6 +1528,11 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: snnc_runtime::li
     countdown: 5,
     quiet_x: 1.386770695539868e-23f64,
     quiet_s: 2.4103351397481406e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.499997724422017f64,
+        level: (-1.2028587520481413f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1442,6 +1562,11 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: snnc_runtime::lif
     countdown: 5,
     quiet_x: 6.243029270675201e-23f64,
     quiet_s: 3.1215146353376005e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.11341218529775669f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1467,6 +1592,11 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: snnc_runtime::lif
     countdown: 5,
     quiet_x: 3.408660955892185e-23f64,
     quiet_s: 1.9259055407585187e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.02929010177167415f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1492,6 +1622,11 @@ const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: snnc_runti
     countdown: 5,
     quiet_x: 2.4922923789794514e-23f64,
     quiet_s: 5.547642153944854e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.4999981680943916f64,
+        level: (-1.262579270103623f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1521,6 +1656,11 @@ const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 2.928739402214024e-23f64,
     quiet_s: 1.464369701107012e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.1402285206050113f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1546,6 +1686,11 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 2.6630456285251157e-23f64,
     quiet_s: 1.1390452437627088e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.011482715464393618f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1571,6 +1716,11 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: snnc_run
     countdown: 5,
     quiet_x: 1.0563216224881938e-22f64,
     quiet_s: 1.7116014009686055e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.4999854201438531f64,
+        level: (-1.3015969918228927f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1600,6 +1750,11 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: snnc_runt
     countdown: 5,
     quiet_x: 6.1724790498567e-23f64,
     quiet_s: 3.08623952492835e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.13414827073038177f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1625,6 +1780,11 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: snnc_runt
     countdown: 5,
     quiet_x: 3.865048705573286e-23f64,
     quiet_s: 1.0887538242005412e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.0180138040521273f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1650,6 +1810,11 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: snnc_ru
     countdown: 5,
     quiet_x: 1.0730955168675027e-22f64,
     quiet_s: 1.5837749886489427e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.49999063745234706f64,
+        level: (-1.2684931601908187f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1679,6 +1844,11 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: snnc_run
     countdown: 5,
     quiet_x: 2.850993772505302e-23f64,
     quiet_s: 1.425496886252651e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.13760038296732374f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1704,6 +1874,11 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: snnc_run
     countdown: 5,
     quiet_x: 2.1298705225775538e-23f64,
     quiet_s: 1.1662660249247778e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.024929684678366905f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = unsafe {
@@ -1729,6 +1904,11 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: snnc_runt
     countdown: 5,
     quiet_x: 5.211919346012252e-23f64,
     quiet_s: 1.1557926028189258e-20f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.49998993656550045f64,
+        level: (-1.1957332502202798f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = unsafe {
@@ -1758,6 +1938,11 @@ const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: snnc_runti
     countdown: 5,
     quiet_x: 2.859757118068468e-23f64,
     quiet_s: 1.429878559034234e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-0.1271651581764643f64),
+        slack: 4.884981308350689e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = unsafe {
@@ -1783,6 +1968,11 @@ const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: snnc_runti
     countdown: 5,
     quiet_x: 4.528900477554691e-24f64,
     quiet_s: 2.8616722951193305e-21f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 2.000001907348633f64,
+        level: (-0.05229238946733493f64),
+        slack: 3.9968028886505635e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = unsafe {
@@ -1810,6 +2000,11 @@ const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: snnc_runtime::lif::L
     countdown: 5,
     quiet_x: 1.0627950408006355e-22f64,
     quiet_s: 1.0627950408006355e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1839879543181822f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1837,6 +2032,11 @@ const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: snnc_runtime::lif::L
     countdown: 5,
     quiet_x: 8.866088870436552e-23f64,
     quiet_s: 1.477681478406092e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.16666682561238608f64,
+        level: (-1.2985689370032096f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Thumb_Flexion].adapt` (by pre neuron).
 static C210_COLS: &[[F; 1]; 500] = unsafe {
@@ -1870,6 +2070,11 @@ const E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: snnc_runtime::
     countdown: 5,
     quiet_x: 2.0147093396942097e-22f64,
     quiet_s: 2.0147093396942097e-22f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2250449857900267f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1899,6 +2104,11 @@ const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: snnc_runtime::
     countdown: 5,
     quiet_x: 1.7010500250874109e-22f64,
     quiet_s: 4.1489025002131974e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.2439026716278821f64,
+        level: (-1.2683806949333236f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Distal].adapt` (by pre neuron).
 static C226_COLS: &[[F; 1]; 500] = unsafe {
@@ -1932,6 +2142,11 @@ const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: snnc_runtime
     countdown: 5,
     quiet_x: 2.1729565510265082e-23f64,
     quiet_s: 2.1729565510265082e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.2239578437204601f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -1961,6 +2176,11 @@ const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: snnc_runtime
     countdown: 5,
     quiet_x: 8.833296487170883e-23f64,
     quiet_s: 1.6060539067583422e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.18181835521351208f64,
+        level: (-1.2525873430992167f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].adapt` (by pre neuron).
 static C242_COLS: &[[F; 1]; 500] = unsafe {
@@ -1994,6 +2214,11 @@ const E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 7.977771600215879e-23f64,
     quiet_s: 7.977771600215879e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.192132926928385f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -2023,6 +2248,11 @@ const E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: snnc_runtim
     countdown: 5,
     quiet_x: 3.729774132226393e-23f64,
     quiet_s: 6.781407513138897e-24f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.18181835521351208f64,
+        level: (-1.2916957782994187f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt` (by pre neuron).
 static C258_COLS: &[[F; 1]; 500] = unsafe {
@@ -2056,6 +2286,11 @@ const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: snnc_runtime:
     countdown: 5,
     quiet_x: 2.7643087594068913e-23f64,
     quiet_s: 2.7643087594068913e-23f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 1.0000009536743164f64,
+        level: (-1.1932742115305592f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = unsafe {
@@ -2085,6 +2320,11 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: snnc_runtime:
     countdown: 5,
     quiet_x: 3.344193168932635e-24f64,
     quiet_s: 8.156568704713743e-25f64,
+    rest: Some(snnc_runtime::lif::Rest {
+        rho: 0.2439026716278821f64,
+        level: (-1.2432189150359279f64),
+        slack: 4.440892098500626e-15f64,
+    }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].adapt` (by pre neuron).
 static C274_COLS: &[[F; 1]; 500] = unsafe {
@@ -2892,7 +3132,7 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1016 bytes)
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
@@ -2902,7 +3142,7 @@ pub struct Network {
     e1_primitives_hand_cylinder_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[cylinder].state that spiked this step (1016 bytes)
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
@@ -2912,7 +3152,7 @@ pub struct Network {
     e2_primitives_hand_pinch_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1016 bytes)
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
@@ -2922,7 +3162,7 @@ pub struct Network {
     e3_primitives_hand_pinch_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_p: [F; 200],
-    /// neurons of primitives.hand[pinch].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[pinch].state that spiked this step (1016 bytes)
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
@@ -2932,7 +3172,7 @@ pub struct Network {
     e4_primitives_hand_sphere_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1016 bytes)
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
@@ -2942,7 +3182,7 @@ pub struct Network {
     e5_primitives_hand_sphere_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_p: [F; 200],
-    /// neurons of primitives.hand[sphere].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[sphere].state that spiked this step (1016 bytes)
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
@@ -2952,7 +3192,7 @@ pub struct Network {
     e6_primitives_hand_rest_osc_osc_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[rest].osc.osc that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (1016 bytes)
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
@@ -2962,7 +3202,7 @@ pub struct Network {
     e7_primitives_hand_rest_state_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_p: [F; 200],
-    /// neurons of primitives.hand[rest].state that spiked this step (1008 bytes)
+    /// neurons of primitives.hand[rest].state that spiked this step (1016 bytes)
     e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
@@ -2972,7 +3212,7 @@ pub struct Network {
     e8_primitives_finger_thumb_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_p: [F; 200],
-    /// neurons of primitives.finger[thumb].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb].error that spiked this step (1016 bytes)
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
@@ -2982,7 +3222,7 @@ pub struct Network {
     e9_primitives_finger_thumb_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_p: [F; 200],
-    /// neurons of primitives.finger[thumb].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb].act that spiked this step (1016 bytes)
     e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
@@ -2992,7 +3232,7 @@ pub struct Network {
     e10_primitives_finger_thumb_opposition_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_p: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1016 bytes)
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
@@ -3002,7 +3242,7 @@ pub struct Network {
     e11_primitives_finger_thumb_opposition_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_p: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1016 bytes)
     e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].error (8 bytes)
     e12_primitives_finger_index_error_in: [F; 1],
@@ -3012,7 +3252,7 @@ pub struct Network {
     e12_primitives_finger_index_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_p: [F; 200],
-    /// neurons of primitives.finger[index].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[index].error that spiked this step (1016 bytes)
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
@@ -3022,7 +3262,7 @@ pub struct Network {
     e13_primitives_finger_index_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_p: [F; 200],
-    /// neurons of primitives.finger[index].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[index].act that spiked this step (1016 bytes)
     e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].error (8 bytes)
     e14_primitives_finger_middle_error_in: [F; 1],
@@ -3032,7 +3272,7 @@ pub struct Network {
     e14_primitives_finger_middle_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_p: [F; 200],
-    /// neurons of primitives.finger[middle].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[middle].error that spiked this step (1016 bytes)
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
@@ -3042,7 +3282,7 @@ pub struct Network {
     e15_primitives_finger_middle_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_p: [F; 200],
-    /// neurons of primitives.finger[middle].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[middle].act that spiked this step (1016 bytes)
     e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].error (8 bytes)
     e16_primitives_finger_ring_error_in: [F; 1],
@@ -3052,7 +3292,7 @@ pub struct Network {
     e16_primitives_finger_ring_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_p: [F; 200],
-    /// neurons of primitives.finger[ring].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[ring].error that spiked this step (1016 bytes)
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
@@ -3062,7 +3302,7 @@ pub struct Network {
     e17_primitives_finger_ring_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_p: [F; 200],
-    /// neurons of primitives.finger[ring].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[ring].act that spiked this step (1016 bytes)
     e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].error (8 bytes)
     e18_primitives_finger_pinky_error_in: [F; 1],
@@ -3072,7 +3312,7 @@ pub struct Network {
     e18_primitives_finger_pinky_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_p: [F; 200],
-    /// neurons of primitives.finger[pinky].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[pinky].error that spiked this step (1016 bytes)
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
@@ -3082,7 +3322,7 @@ pub struct Network {
     e19_primitives_finger_pinky_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_p: [F; 200],
-    /// neurons of primitives.finger[pinky].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[pinky].act that spiked this step (1016 bytes)
     e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].error (8 bytes)
     e20_primitives_finger_finger_spread_error_in: [F; 1],
@@ -3092,7 +3332,7 @@ pub struct Network {
     e20_primitives_finger_finger_spread_error_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_p: [F; 200],
-    /// neurons of primitives.finger[finger_spread].error that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[finger_spread].error that spiked this step (1016 bytes)
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
@@ -3102,7 +3342,7 @@ pub struct Network {
     e21_primitives_finger_finger_spread_act_r: [F; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_p: [F; 200],
-    /// neurons of primitives.finger[finger_spread].act that spiked this step (1008 bytes)
+    /// neurons of primitives.finger[finger_spread].act that spiked this step (1016 bytes)
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
@@ -3112,7 +3352,7 @@ pub struct Network {
     e22_reflexes_opening_r: [F; 350],
     /// factors of the steps that end the refractory periods of reflexes.opening (2800 bytes)
     e22_reflexes_opening_p: [F; 350],
-    /// neurons of reflexes.opening that spiked this step (1758 bytes)
+    /// neurons of reflexes.opening that spiked this step (1760 bytes)
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
@@ -3122,7 +3362,7 @@ pub struct Network {
     e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2016 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
@@ -3132,7 +3372,7 @@ pub struct Network {
     e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1016 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
@@ -3142,7 +3382,7 @@ pub struct Network {
     e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (512 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
@@ -3152,7 +3392,7 @@ pub struct Network {
     e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2016 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3164,7 +3404,7 @@ pub struct Network {
     e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1016 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3176,7 +3416,7 @@ pub struct Network {
     e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (512 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3188,7 +3428,7 @@ pub struct Network {
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2016 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3200,7 +3440,7 @@ pub struct Network {
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1016 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3212,7 +3452,7 @@ pub struct Network {
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (512 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3224,7 +3464,7 @@ pub struct Network {
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2016 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3236,7 +3476,7 @@ pub struct Network {
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1016 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3248,7 +3488,7 @@ pub struct Network {
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (512 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3260,7 +3500,7 @@ pub struct Network {
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2016 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -3272,7 +3512,7 @@ pub struct Network {
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1008 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1016 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3284,7 +3524,7 @@ pub struct Network {
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (508 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (512 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -3296,7 +3536,7 @@ pub struct Network {
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1016 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].xi (8 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_in: [F; 1],
@@ -3308,7 +3548,7 @@ pub struct Network {
     e39_reflexes_control_right_hand_thumb_flexion_xi_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].xi (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2512 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_spk: snnc_runtime::Spikes<500>,
     /// learned weights of reflexes.control[Right_Hand_Thumb_Flexion].adapt (by pre neuron) (4000 bytes)
     c210_wts: [[F; 1]; 500],
@@ -3322,7 +3562,7 @@ pub struct Network {
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1016 bytes)
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3336,7 +3576,7 @@ pub struct Network {
     e41_reflexes_control_right_hand_index_finger_distal_xi_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].xi (4000 bytes)
     e41_reflexes_control_right_hand_index_finger_distal_xi_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].xi that spiked this step (2512 bytes)
     e41_reflexes_control_right_hand_index_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3352,7 +3592,7 @@ pub struct Network {
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1016 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3366,7 +3606,7 @@ pub struct Network {
     e43_reflexes_control_right_hand_index_finger_proximal_xi_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].xi (4000 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_xi_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].xi that spiked this step (2512 bytes)
     e43_reflexes_control_right_hand_index_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3382,7 +3622,7 @@ pub struct Network {
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1016 bytes)
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3396,7 +3636,7 @@ pub struct Network {
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi (4000 bytes)
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].xi that spiked this step (2512 bytes)
     e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -3412,7 +3652,7 @@ pub struct Network {
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1008 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1016 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -3426,7 +3666,7 @@ pub struct Network {
     e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [F; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].xi (4000 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].xi that spiked this step (2508 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].xi that spiked this step (2512 bytes)
     e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: snnc_runtime::Spikes<
         500,
     >,
