@@ -50,10 +50,34 @@ pub fn expm1(x: [f64; W]) -> [f64; W] {
 /// |x| < 2⁻⁵³ (the LIF kernel's −(v − 1)/(J − 1) lies in (−1, 0)).
 #[inline(always)]
 pub fn log1p(x: [f64; W]) -> [f64; W] {
+    // sqrt(2)/2 ≤ 1 + x < sqrt(2): k = 0, f = x exactly.
+    let small = |x: f64| {
+        let hx = (x.to_bits() >> 32) as u32;
+        hx < 0x3fda_827a || (hx >> 31 > 0 && hx <= 0xbfd2_bec4)
+    };
     let mut y = [0.0; W];
+    // Spike times mostly take the k = 0 case in every lane: then without the scaled
+    // argument and its correction (a division).
+    if lanes_all(x, small) {
+        for l in 0..W {
+            y[l] = log1p_reduced(0.0, 0.0, x[l]);
+        }
+    } else {
+        log1p_any(x, &mut y, small);
+    }
+    // x ≤ −1 (or a negative NaN), |x| < 2⁻⁵³, +inf or NaN.
+    redo(x, y, libm::log1p, |x| {
+        let hx = (x.to_bits() >> 32) as u32;
+        let negative = hx >> 31 > 0;
+        (negative && hx >= 0xbff0_0000) || hx << 1 < 0x3ca0_0000 << 1 || (!negative && hx >= 0x7ff0_0000)
+    })
+}
+
+/// The lane path of [`log1p`] for lanes that may need the scaling by 2^k.
+#[inline(always)]
+fn log1p_any(x: [f64; W], y: &mut [f64; W], small: impl Fn(f64) -> bool) {
     for l in 0..W {
         let x = x[l];
-        let hx = (x.to_bits() >> 32) as u32;
         // 1 + x = 2^k (1 + f) with a correction c, as libm's `k > 0` branch.
         let u = 1. + x;
         let ui = u.to_bits();
@@ -62,25 +86,22 @@ pub fn log1p(x: [f64; W]) -> [f64; W] {
         let cu = if ku >= 2 { 1. - (u - x) } else { x - (u - 1.) };
         let cu = if ku < 54 { cu / u } else { 0. };
         let fu = f64::from_bits((u64::from((hu & 0x000f_ffff) + 0x3fe6_a09e) << 32) | (ui & 0xffff_ffff)) - 1.;
-        // sqrt(2)/2 ≤ 1 + x < sqrt(2): k = 0, f = x exactly.
-        let small = hx < 0x3fda_827a || (hx >> 31 > 0 && hx <= 0xbfd2_bec4);
-        let (k, c, f) = if small { (0, 0., x) } else { (ku, cu, fu) };
-        let hfsq = 0.5 * f * f;
-        let s = f / (2.0 + f);
-        let z = s * s;
-        let w = z * z;
-        let t1 = w * (LG2 + w * (LG4 + w * LG6));
-        let t2 = z * (LG1 + w * (LG3 + w * (LG5 + w * LG7)));
-        let r = t2 + t1;
-        let dk = k as f64;
-        y[l] = s * (hfsq + r) + (dk * LN2_LO + c) - hfsq + f + dk * LN2_HI;
+        let (k, c, f) = if small(x) { (0, 0., x) } else { (ku, cu, fu) };
+        y[l] = log1p_reduced(f64::from(k), c, f);
     }
-    // x ≤ −1 (or a negative NaN), |x| < 2⁻⁵³, +inf or NaN.
-    redo(x, y, libm::log1p, |x| {
-        let hx = (x.to_bits() >> 32) as u32;
-        let negative = hx >> 31 > 0;
-        (negative && hx >= 0xbff0_0000) || hx << 1 < 0x3ca0_0000 << 1 || (!negative && hx >= 0x7ff0_0000)
-    })
+}
+
+/// log1p(x) from 1 + x = 2^k (1 + f) and the correction c, as libm ends it.
+#[inline(always)]
+fn log1p_reduced(dk: f64, c: f64, f: f64) -> f64 {
+    let hfsq = 0.5 * f * f;
+    let s = f / (2.0 + f);
+    let z = s * s;
+    let w = z * z;
+    let t1 = w * (LG2 + w * (LG4 + w * LG6));
+    let t2 = z * (LG1 + w * (LG3 + w * (LG5 + w * LG7)));
+    let r = t2 + t1;
+    s * (hfsq + r) + (dk * LN2_LO + c) - hfsq + f + dk * LN2_HI
 }
 
 const Q1F: f32 = -3.3333212137e-2;
@@ -111,34 +132,57 @@ pub fn expm1f(x: [f32; W]) -> [f32; W] {
 /// `libm::log1pf` of each lane; the lane path is −1 < x < +inf except |x| < 2⁻²⁴.
 #[inline(always)]
 pub fn log1pf(x: [f32; W]) -> [f32; W] {
-    let mut y = [0.0; W];
-    for l in 0..W {
-        let x = x[l];
+    let small = |x: f32| {
         let ix = x.to_bits();
-        let u = 1. + x;
-        let ui = u.to_bits();
-        let iu = ui.wrapping_add(0x3f80_0000 - 0x3f35_04f3);
-        let ku = (iu >> 23) as i32 - 0x7f;
-        let cu = if ku >= 2 { 1. - (u - x) } else { x - (u - 1.) };
-        let cu = if ku < 25 { cu / u } else { 0. };
-        let fu = f32::from_bits((iu & 0x007f_ffff) + 0x3f35_04f3) - 1.;
-        let small = ix < 0x3ed4_13d0 || (ix >> 31 > 0 && ix <= 0xbe95_f619);
-        let (k, c, f) = if small { (0, 0., x) } else { (ku, cu, fu) };
-        let s = f / (2.0 + f);
-        let z = s * s;
-        let w = z * z;
-        let t1 = w * (LG2F + w * LG4F);
-        let t2 = z * (LG1F + w * LG3F);
-        let r = t2 + t1;
-        let hfsq = 0.5 * f * f;
-        let dk = k as f32;
-        y[l] = s * (hfsq + r) + (dk * LN2_LO_F + c) - hfsq + f + dk * LN2_HI_F;
+        ix < 0x3ed4_13d0 || (ix >> 31 > 0 && ix <= 0xbe95_f619)
+    };
+    let mut y = [0.0; W];
+    if lanes_all(x, small) {
+        for l in 0..W {
+            y[l] = log1pf_reduced(0.0, 0.0, x[l]);
+        }
+    } else {
+        for l in 0..W {
+            let x = x[l];
+            let u = 1. + x;
+            let ui = u.to_bits();
+            let iu = ui.wrapping_add(0x3f80_0000 - 0x3f35_04f3);
+            let ku = (iu >> 23) as i32 - 0x7f;
+            let cu = if ku >= 2 { 1. - (u - x) } else { x - (u - 1.) };
+            let cu = if ku < 25 { cu / u } else { 0. };
+            let fu = f32::from_bits((iu & 0x007f_ffff) + 0x3f35_04f3) - 1.;
+            let (k, c, f) = if small(x) { (0, 0., x) } else { (ku, cu, fu) };
+            y[l] = log1pf_reduced(k as f32, c, f);
+        }
     }
     redo(x, y, libm::log1pf, |x| {
         let ix = x.to_bits();
         let negative = ix >> 31 > 0;
         (negative && ix >= 0xbf80_0000) || ix << 1 < 0x3380_0000 << 1 || (!negative && ix >= 0x7f80_0000)
     })
+}
+
+/// [`log1p_reduced`] in f32, as libm's `log1pf` ends.
+#[inline(always)]
+fn log1pf_reduced(dk: f32, c: f32, f: f32) -> f32 {
+    let s = f / (2.0 + f);
+    let z = s * s;
+    let w = z * z;
+    let t1 = w * (LG2F + w * LG4F);
+    let t2 = z * (LG1F + w * LG3F);
+    let r = t2 + t1;
+    let hfsq = 0.5 * f * f;
+    s * (hfsq + r) + (dk * LN2_LO_F + c) - hfsq + f + dk * LN2_HI_F
+}
+
+/// Whether every lane satisfies `p`: one branch for all lanes (see [`redo`]).
+#[inline(always)]
+fn lanes_all<T: Copy>(x: [T; W], p: impl Fn(T) -> bool) -> bool {
+    let mut all = 1u8;
+    for &x in &x {
+        all &= u8::from(p(x));
+    }
+    all != 0
 }
 
 /// `y`, the lane path's results, with the lanes whose argument is `outside` it recomputed
@@ -212,6 +256,16 @@ mod tests {
             xs.push(-u);
             xs.push(-u * 0.05);
             xs.push(if i % 2 == 0 { u * 4.0 - 2.0 } else { (u - 0.5) * 1e-12 });
+        }
+        // Whole batches inside log1p's k = 0 case (its own path), a few tiny ones among them.
+        for i in 0..100_000 {
+            let u = (next() >> 11) as f64 / (1u64 << 53) as f64;
+            xs.push(match i % 3 {
+                0 => -u * 0.29,
+                1 => u * 0.41,
+                _ if i % 1000 == 2 => u * 1e-17,
+                _ => -u * 0.01,
+            });
         }
         xs
     }
