@@ -581,13 +581,11 @@ mod tests {
         }
     }
 
-    #[test]
-    fn refractory_periods_of_several_steps_match_the_reference() {
-        // τ_ref of 3.5 steps and of less than one step: the countdown to the partial
-        // step must agree with the body's.
+    /// τ_ref of 3.5 steps and of less than one step: the countdown to the partial step
+    /// must agree with the body's. Strong currents, so that most neurons spike at once.
+    fn refractory<const N: usize>() {
         for (tau_ref, seed) in [(0.0035, 8u64), (0.0004, 9), (0.0, 10)] {
             let p = Lif::new(0.001f64, 0.02, tau_ref, 0.0, 1.0);
-            const N: usize = 64;
             let mut s = seed;
             let mut next = || {
                 s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -598,17 +596,25 @@ mod tests {
             let mut spikes = Spikes::<N>::new();
             let mut total = 0;
             for _ in 0..3000 {
-                let j: [f64; N] = core::array::from_fn(|_| next() * 8.0 - 1.0);
+                let j: [f64; N] = core::array::from_fn(|_| next() * 80.0 - 1.0);
                 reference(&p, &j, &mut v1, &mut r1, &mut o1);
                 p.step(&j, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
                 for i in 0..N {
-                    assert_eq!(v1[i].to_bits(), v2[i].to_bits(), "voltage {i}, tau_ref {tau_ref}");
-                    assert_eq!(r1[i].to_bits(), r2[i].to_bits(), "refractory {i}, tau_ref {tau_ref}");
+                    assert_eq!(v1[i].to_bits(), v2[i].to_bits(), "voltage {i}, tau_ref {tau_ref}, N {N}");
+                    assert_eq!(r1[i].to_bits(), r2[i].to_bits(), "refractory {i}, tau_ref {tau_ref}, N {N}");
                 }
                 total += spikes.len();
             }
-            assert!(total > 10_000, "{total}");
+            assert!(total > 3000 * N / 5, "{total}");
         }
+    }
+
+    #[test]
+    fn refractory_periods_of_several_steps_match_the_reference() {
+        // Whole batches only, a last batch gathered lane by lane, and only that.
+        refractory::<64>();
+        refractory::<13>();
+        refractory::<5>();
     }
 
     /// An ensemble inhibited on and off, with inhibitions around the strength at which
