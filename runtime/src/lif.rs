@@ -17,6 +17,9 @@
 //! (the refractory time only counts down by dt), so the spike pass computes that
 //! step's factor ahead, in the same lanes (`partial`, per neuron), and the body only
 //! selects it. A spike thus costs one gathered batch, not two.
+//!
+//! An ensemble at rest (every voltage +0, none refractory) skips the steps whose inputs
+//! provably keep every current at or below 0 ([`Rest`]).
 
 use crate::real::Real;
 use crate::spikes::Spikes;
