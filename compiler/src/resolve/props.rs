@@ -355,7 +355,18 @@ impl<'a> Resolver<'a> {
                 let tau_rc = num(self, a[0], Dim::TIME, "tau_rc", 0.02, false)?;
                 let tau_ref = num(self, a[1], Dim::TIME, "tau_ref", 0.002, true)?;
                 let min_voltage = match a[2] {
-                    Some(x) => self.eval_quantity(x, scope, Dim::NONE, "min_voltage")?,
+                    Some(x) => {
+                        let v = self.eval_quantity(x, scope, Dim::NONE, "min_voltage")?;
+                        // Nengo's LIF takes min_voltage ≤ 0 (its parameter's bound); NaN too
+                        // is no floor.
+                        if v > 0.0 || v.is_nan() {
+                            return self.fail(
+                                Diagnostic::error("E0404", "`min_voltage` must be zero or less (a floor below the reset voltage 0, as in Nengo)")
+                                    .at(x.span, format!("= {v}")),
+                            );
+                        }
+                        v
+                    }
                     None => 0.0,
                 };
                 let amplitude = num(self, a[3], Dim::NONE, "amplitude", 1.0, false)?;
