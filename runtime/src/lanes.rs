@@ -142,24 +142,30 @@ pub fn log1pf(x: [f32; W]) -> [f32; W] {
             y[l] = log1pf_reduced(0.0, 0.0, x[l]);
         }
     } else {
-        for l in 0..W {
-            let x = x[l];
-            let u = 1. + x;
-            let ui = u.to_bits();
-            let iu = ui.wrapping_add(0x3f80_0000 - 0x3f35_04f3);
-            let ku = (iu >> 23) as i32 - 0x7f;
-            let cu = if ku >= 2 { 1. - (u - x) } else { x - (u - 1.) };
-            let cu = if ku < 25 { cu / u } else { 0. };
-            let fu = f32::from_bits((iu & 0x007f_ffff) + 0x3f35_04f3) - 1.;
-            let (k, c, f) = if small(x) { (0, 0., x) } else { (ku, cu, fu) };
-            y[l] = log1pf_reduced(k as f32, c, f);
-        }
+        log1pf_any(x, &mut y, small);
     }
     redo(x, y, libm::log1pf, |x| {
         let ix = x.to_bits();
         let negative = ix >> 31 > 0;
         (negative && ix >= 0xbf80_0000) || ix << 1 < 0x3380_0000 << 1 || (!negative && ix >= 0x7f80_0000)
     })
+}
+
+/// [`log1p_any`] in f32.
+#[inline(always)]
+fn log1pf_any(x: [f32; W], y: &mut [f32; W], small: impl Fn(f32) -> bool) {
+    for l in 0..W {
+        let x = x[l];
+        let u = 1. + x;
+        let ui = u.to_bits();
+        let iu = ui.wrapping_add(0x3f80_0000 - 0x3f35_04f3);
+        let ku = (iu >> 23) as i32 - 0x7f;
+        let cu = if ku >= 2 { 1. - (u - x) } else { x - (u - 1.) };
+        let cu = if ku < 25 { cu / u } else { 0. };
+        let fu = f32::from_bits((iu & 0x007f_ffff) + 0x3f35_04f3) - 1.;
+        let (k, c, f) = if small(x) { (0, 0., x) } else { (ku, cu, fu) };
+        y[l] = log1pf_reduced(k as f32, c, f);
+    }
 }
 
 /// [`log1p_reduced`] in f32, as libm's `log1pf` ends.

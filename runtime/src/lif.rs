@@ -439,6 +439,16 @@ static SET_BITS: [u64; 256] = {
 mod tests {
     use super::*;
 
+    /// Uniform numbers in [0, 1) from a small LCG: the tests need varied inputs, not good
+    /// randomness.
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     /// The reference loop, neuron by neuron.
     fn reference<F: Real, const N: usize>(p: &Lif<F>, j: &[F; N], v: &mut [F; N], r: &mut [F; N], out: &mut [F; N]) {
         for i in 0..N {
@@ -452,12 +462,7 @@ mod tests {
     fn run<F: Real + PartialEq>(seed: u64, encoded: bool, with_gain: bool) {
         const N: usize = 203;
         let p = Lif::new(F::from_f64(0.001), F::from_f64(0.02), F::from_f64(0.002), F::ZERO, F::ONE);
-        // A small LCG: the test needs varied currents, not good randomness.
-        let mut s = seed;
-        let mut next = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(seed);
         let mut j = [F::ZERO; N];
         let mut enc = [[F::ZERO; 2]; N];
         let mut bias = [F::ZERO; N];
@@ -548,11 +553,7 @@ mod tests {
         // reference that computes with them; thresholds as the compiler sets them.
         const N: usize = 96;
         let mut p = Lif::new(0.001f64, 0.02, 0.002, 0.0, 1.0);
-        let mut s = 11u64;
-        let mut next = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(11u64);
         let enc: [[f64; 2]; N] = core::array::from_fn(|_| [next() * 4.0 - 2.0, next() * 4.0 - 2.0]);
         let bias: [f64; N] = core::array::from_fn(|_| (0.2 + next() * 2.0) * if next() < 0.3 { -1.0 } else { 1.0 });
         let gain: [f64; N] = core::array::from_fn(|_| 0.5 + next() * 3.0);
@@ -589,11 +590,7 @@ mod tests {
     fn refractory<const N: usize>() {
         for (tau_ref, seed) in [(0.0035, 8u64), (0.0004, 9), (0.0, 10)] {
             let p = Lif::new(0.001f64, 0.02, tau_ref, 0.0, 1.0);
-            let mut s = seed;
-            let mut next = || {
-                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                (s >> 11) as f64 / (1u64 << 53) as f64
-            };
+            let mut next = uniform(seed);
             let (mut v1, mut r1, mut o1) = ([0.0f64; N], [0.0f64; N], [0.0f64; N]);
             let (mut v2, mut r2, mut p2, mut o2) = ([0.0f64; N], [0.0f64; N], [0.0f64; N], [0.0f64; N]);
             let mut spikes = Spikes::<N>::new();
@@ -614,7 +611,7 @@ mod tests {
 
     #[test]
     fn refractory_periods_of_several_steps_match_the_reference() {
-        // Whole batches only, a last batch gathered lane by lane, and only that.
+        // Batches of eight only, a short last batch too, and only a short one.
         refractory::<64>();
         refractory::<13>();
         refractory::<5>();
@@ -627,11 +624,7 @@ mod tests {
     fn rests<F: Real + PartialEq>(seed: u64, spoil: f64) -> (usize, usize) {
         const N: usize = 203;
         let lif = Lif::new(F::from_f64(0.001), F::from_f64(0.02), F::from_f64(0.002), F::ZERO, F::ONE);
-        let mut s = seed;
-        let mut next = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(seed);
         // Nengo's parametrisation: gain g, intercept c, bias 1 − g·c, encoder g·u, |u| = 1.
         let mut enc = [[F::ZERO; 2]; N];
         let (mut bias, mut gain) = ([F::ZERO; N], [F::ZERO; N]);
@@ -717,11 +710,10 @@ mod tests {
     }
 
     fn compacts<const N: usize>(seed: u64, density: f64) {
-        let mut s = seed;
+        let mut next = uniform(seed);
         let mut flags = [0u8; N];
         for f in flags.iter_mut() {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            *f = u8::from(((s >> 11) as f64 / (1u64 << 53) as f64) < density);
+            *f = u8::from(next() < density);
         }
         let mut idx = [0u32; N];
         let len = compact(&flags, &mut idx);
