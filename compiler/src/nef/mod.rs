@@ -198,17 +198,24 @@ pub fn activities(e: &ir::Ensemble, b: &BuiltEnsemble, points: &Matrix) -> Matri
 /// transposing copy of a row-major matrix (that copy and its page faults were a tenth of
 /// building softgrasp). The same values: each is computed on its own.
 pub fn activity_columns(e: &ir::Ensemble, b: &BuiltEnsemble, points: &Matrix) -> faer::Mat<f64> {
-    let d = e.dims;
-    // Nengo: x·(encoders/radius), then gain·x + bias.
+    let (m, d) = (points.rows, e.dims);
+    // Nengo: x·(encoders/radius), then gain·x + bias. One column (neuron) at a time,
+    // each pass over all points, from the points held dimension by dimension: the same
+    // operations in the same order on every element as a dot product per element.
     let enc: Vec<f64> = b.encoders.data.iter().map(|v| v / e.radius).collect();
-    faer::Mat::from_fn(points.rows, e.n_neurons, |p, i| {
-        let (x, enc) = (points.row(p), &enc[i * d..(i + 1) * d]);
-        let mut dot = 0.0;
-        for k in 0..d {
-            dot += x[k] * enc[k];
+    let by_dim: Vec<f64> = (0..d).flat_map(|k| (0..m).map(move |p| points.data[p * d + k])).collect();
+    let mut a = faer::Mat::<f64>::zeros(m, e.n_neurons);
+    for i in 0..e.n_neurons {
+        let col = a.col_mut(i).try_as_col_major_mut().expect("faer columns are contiguous").as_slice_mut();
+        for (k, x) in by_dim.chunks_exact(m.max(1)).enumerate().take(d) {
+            let w = enc[i * d + k];
+            col.iter_mut().zip(x).for_each(|(c, x)| *c += x * w);
         }
-        neurons::rate(&e.neuron, b.gain[i] * dot + b.bias[i])
-    })
+        let (gain, bias) = (b.gain[i], b.bias[i]);
+        col.iter_mut().for_each(|c| *c = gain * *c + bias);
+        neurons::rates_in_place(&e.neuron, col);
+    }
+    a
 }
 
 /// Build the whole model. Errors carry the span of the offending object.
@@ -234,52 +241,100 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
             }
         })
         .collect();
-    // Factorisations are held only for a batch of ensembles at a time (each holds its
-    // activity matrix and Cholesky factor: a million neurons at once would need tens of
-    // gigabytes); results do not depend on the batching.
-    let mut conn_out: Vec<Option<Result<BuiltConnection, Diagnostic>>> = vec![None; model.connections.len()];
-    let mut probe_out: Vec<Option<Option<Matrix>>> = vec![None; model.probes.len()];
-    for batch in batches(&ensembles, 1 << 30) {
-        let mut cache = factorise_shared(model, &ensembles, &batch);
-        for (i, c) in model.connections.values().enumerate() {
-            if matches!(c.pre.obj, ObjRef::Ensemble(e) if batch.contains(&e.index())) {
-                conn_out[i] = Some(build_connection(model, &ensembles, c, &mut cache));
-            }
-        }
-        for (i, p) in model.probes.iter().enumerate() {
-            if let (ObjRef::Ensemble(eid), ir::ProbeWhat::Value) = (p.obj, p.what) {
-                if !batch.contains(&eid.index()) {
-                    continue;
-                }
-                let job = Decode {
-                    ens: eid,
-                    select: p.select.as_deref(),
-                    function: None,
-                    size_out: p.size,
-                    points: None,
-                    reg: 0.1,
-                    span: p.span,
-                    what: &p.name,
-                };
-                probe_out[i] = Some(match decode(model, &ensembles, job, &mut cache) {
-                    Ok((d, _)) => Some(d),
-                    Err(d) => {
-                        errors.push(d);
-                        None
-                    }
-                });
-            }
+    // One task per shared factorisation (an ensemble's activities at its own points and
+    // a regularisation): factorise, decode every connection and probe that uses it, drop
+    // it. Tasks run on all cores, largest first; only one factorisation per thread is
+    // alive at a time (a million neurons' at once would need tens of gigabytes), and
+    // freed matrices are reused rather than faulted in afresh. Results do not depend on
+    // the thread count: each task runs on one thread.
+    let mut jobs = Vec::new();
+    for (i, c) in model.connections.values().enumerate() {
+        let key = match (c.pre.obj, c.pre.port, &c.eval_points, c.solver) {
+            (ObjRef::Ensemble(e), Port::Value, None, Solver::LstsqL2 { reg }) => Some((e.index(), reg.to_bits())),
+            _ => None,
+        };
+        jobs.push((key, Job::Conn(i, c)));
+    }
+    for (i, p) in model.probes.iter().enumerate() {
+        if let (ObjRef::Ensemble(eid), ir::ProbeWhat::Value) = (p.obj, p.what) {
+            let job = Decode {
+                ens: eid,
+                select: p.select.as_deref(),
+                function: None,
+                size_out: p.size,
+                points: None,
+                reg: 0.1,
+                span: p.span,
+                what: &p.name,
+            };
+            jobs.push((Some((eid.index(), job.reg.to_bits())), Job::Probe(i, job)));
         }
     }
-    let mut none = Cache::new();
+    let mut tasks: Vec<(Option<Key>, Vec<Job>)> = Vec::new();
+    let mut task_of: HashMap<Key, usize> = HashMap::new();
+    for (key, job) in jobs {
+        match key {
+            Some(k) => {
+                let t = *task_of.entry(k).or_insert_with(|| {
+                    tasks.push((Some(k), Vec::new()));
+                    tasks.len() - 1
+                });
+                tasks[t].1.push(job);
+            }
+            None => tasks.push((None, vec![job])),
+        }
+    }
+    // About m·n², the Gram product's work: of the ensemble factorised (for points of a
+    // connection's own, as if they were the ensemble's), 0 for the rest.
+    let cost = |(key, jobs): &(Option<Key>, Vec<Job>)| {
+        let e = key.map(|(e, _)| e).or_else(|| match jobs.first() {
+            Some(Job::Conn(_, c)) if c.pre.port == Port::Value => match c.pre.obj {
+                ObjRef::Ensemble(e) => Some(e.index()),
+                _ => None,
+            },
+            _ => None,
+        });
+        e.map_or(0, |e| ensembles[e].eval_points.rows * ensembles[e].gain.len().pow(2))
+    };
+    tasks.sort_by_key(|t| std::cmp::Reverse(cost(t)));
+    let done = par_map(tasks, |(key, jobs)| {
+        let factored = key.map(|(e, reg)| {
+            let a = activity_columns(&model.ensembles[ir::Id::new(e)], &ensembles[e], &ensembles[e].eval_points);
+            solve::Factored::from_columns(a, f64::from_bits(reg))
+        });
+        let shared = factored.as_ref();
+        jobs.into_iter()
+            .map(|job| match job {
+                Job::Conn(i, c) => (i, Ok(build_connection(model, &ensembles, c, shared))),
+                Job::Probe(i, job) => (i, Err(decode(model, &ensembles, job, shared).map(|(d, _)| d))),
+            })
+            .collect::<Vec<_>>()
+    });
+    let mut conn_out: Vec<Option<Result<BuiltConnection, Diagnostic>>> = vec![None; model.connections.len()];
+    let mut probe_out: Vec<Option<Result<Matrix, Diagnostic>>> = vec![None; model.probes.len()];
+    for (i, r) in done.into_iter().flatten() {
+        match r {
+            Ok(conn) => conn_out[i] = Some(conn),
+            Err(probe) => probe_out[i] = Some(probe),
+        }
+    }
+    let probes: Vec<Option<Matrix>> = probe_out
+        .into_iter()
+        .map(|slot| match slot {
+            Some(Err(d)) => {
+                errors.push(d);
+                None
+            }
+            slot => slot.and_then(Result::ok),
+        })
+        .collect();
     let mut connections = Vec::with_capacity(model.connections.len());
-    for (c, slot) in model.connections.values().zip(conn_out) {
-        match slot.unwrap_or_else(|| build_connection(model, &ensembles, c, &mut none)) {
+    for r in conn_out.into_iter().flatten() {
+        match r {
             Ok(b) => connections.push(b),
             Err(d) => errors.push(d),
         }
     }
-    let probes: Vec<Option<Matrix>> = probe_out.into_iter().map(Option::flatten).collect();
     if errors.is_empty() {
         let synapse_weights =
             model.synapse_groups.values().map(|g| g.synapses.iter().map(|s| s.weight).collect()).collect();
@@ -306,8 +361,18 @@ fn dense_transform(t: &Transform, cols: usize) -> Matrix {
     }
 }
 
-/// Shared factorisations: (ensemble, regularisation) → Cholesky of its Gram matrix.
-type Cache = HashMap<(usize, u64), solve::Factored>;
+/// A shared factorisation's ensemble (index) and regularisation (bits).
+type Key = (usize, u64);
+
+/// The factorisation of an ensemble's activities at its own points that a decode shares
+/// with others, or why there is none.
+type Shared<'a> = Option<&'a Result<solve::Factored, String>>;
+
+/// A connection or a probe to build, with its index in the model.
+enum Job<'m> {
+    Conn(usize, &'m ir::Connection),
+    Probe(usize, Decode<'m>),
+}
 
 /// What to decode from an ensemble: the components `select` (all if `None`) through
 /// `function`, at the ensemble's evaluation points or at `points`.
@@ -322,12 +387,7 @@ struct Decode<'m> {
     what: &'m str,
 }
 
-fn decode(
-    model: &Model,
-    ens: &[BuiltEnsemble],
-    job: Decode,
-    cache: &mut Cache,
-) -> Result<(Matrix, Vec<f64>), Diagnostic> {
+fn decode(model: &Model, ens: &[BuiltEnsemble], job: Decode, shared: Shared) -> Result<(Matrix, Vec<f64>), Diagnostic> {
     let eid = job.ens;
     let e = &model.ensembles[eid];
     let be = &ens[eid.index()];
@@ -373,87 +433,42 @@ fn decode(
         Diagnostic::error("E0804", format!("cannot solve decoders for `{}`: {m}", job.what))
             .at(job.span, "decoded here")
     };
-    let key = (eid.index(), job.reg.to_bits());
-    if job.points.is_some() {
-        let f = solve::Factored::from_columns(activity_columns(e, be, pts), job.reg).map_err(fail)?;
-        return Ok(f.solve(&targets));
+    match (job.points, shared) {
+        (None, Some(Ok(f))) => Ok(f.solve(&targets)),
+        (None, Some(Err(m))) => Err(fail(m.clone())),
+        _ => Ok(solve::Factored::from_columns(activity_columns(e, be, pts), job.reg).map_err(fail)?.solve(&targets)),
     }
-    let f = match cache.entry(key) {
-        std::collections::hash_map::Entry::Occupied(o) => o.into_mut(),
-        std::collections::hash_map::Entry::Vacant(v) => {
-            v.insert(solve::Factored::from_columns(activity_columns(e, be, pts), job.reg).map_err(fail)?)
-        }
-    };
-    Ok(f.solve(&targets))
 }
 
-/// Factorise, in parallel, every (ensemble, regularisation) pair that connections and
-/// probes decode at the ensemble's own points. Each factorisation is computed by one
-/// thread alone, so the result does not depend on the thread count.
-/// Ensembles in index order, cut into batches whose factorisations need at most about
-/// `budget` bytes (at least one ensemble per batch).
-fn batches(ens: &[BuiltEnsemble], budget: usize) -> Vec<std::collections::HashSet<usize>> {
-    let mut out = vec![std::collections::HashSet::new()];
-    let mut used = 0;
-    for (i, e) in ens.iter().enumerate() {
-        let n = e.gain.len();
-        let bytes = (e.eval_points.rows * n + n * n) * 8;
-        if used + bytes > budget && !out.last().is_some_and(|b| b.is_empty()) {
-            out.push(std::collections::HashSet::new());
-            used = 0;
-        }
-        used += bytes;
-        out.last_mut().expect("one batch").insert(i);
-    }
-    out
-}
-
-fn factorise_shared(model: &Model, ens: &[BuiltEnsemble], only: &std::collections::HashSet<usize>) -> Cache {
-    let mut keys: Vec<(usize, u64)> = Vec::new();
-    for c in model.connections.values() {
-        if let (ObjRef::Ensemble(e), Port::Value, None) = (c.pre.obj, c.pre.port, &c.eval_points) {
-            let Solver::LstsqL2 { reg } = c.solver;
-            keys.push((e.index(), reg.to_bits()));
-        }
-    }
-    for p in &model.probes {
-        if let (ObjRef::Ensemble(e), ir::ProbeWhat::Value) = (p.obj, p.what) {
-            keys.push((e.index(), 0.1f64.to_bits()));
-        }
-    }
-    keys.retain(|(e, _)| only.contains(e));
-    keys.sort_unstable();
-    keys.dedup();
-    // Largest first, dealt round-robin, to balance the threads.
-    keys.sort_by_key(|&(e, _)| std::cmp::Reverse(ens[e].eval_points.rows * ens[e].gain.len() * ens[e].gain.len()));
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(keys.len().max(1));
-    let results: Vec<Vec<((usize, u64), solve::Factored)>> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let keys = &keys;
-                s.spawn(move || {
-                    keys.iter()
-                        .skip(t)
-                        .step_by(threads)
-                        .filter_map(|&(e, reg)| {
-                            let id = ir::Id::new(e);
-                            let a = activity_columns(&model.ensembles[id], &ens[e], &ens[e].eval_points);
-                            solve::Factored::from_columns(a, f64::from_bits(reg)).ok().map(|f| ((e, reg), f))
-                        })
-                        .collect()
+/// `f` of every item, on all cores (each item on one thread, taken in order as threads
+/// come free), results in item order: the same results for any thread count.
+fn par_map<T: Send, R: Send>(items: Vec<T>, f: impl Fn(T) -> R + Sync) -> Vec<R> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(items.len().max(1));
+    let queue = std::sync::Mutex::new(items.into_iter().enumerate());
+    let mut out: Vec<(usize, R)> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let next = queue.lock().unwrap_or_else(|p| p.into_inner()).next();
+                        let Some((i, item)) = next else { break mine };
+                        mine.push((i, f(item)));
+                    }
                 })
             })
             .collect();
-        handles.into_iter().map(|h| h.join().expect("factorisation thread")).collect()
+        workers.into_iter().flat_map(|w| w.join().expect("build thread")).collect()
     });
-    results.into_iter().flatten().collect()
+    out.sort_unstable_by_key(|&(i, _)| i);
+    out.into_iter().map(|(_, r)| r).collect()
 }
 
 fn build_connection(
     model: &Model,
     ens: &[BuiltEnsemble],
     c: &ir::Connection,
-    cache: &mut Cache,
+    shared: Shared,
 ) -> Result<BuiltConnection, Diagnostic> {
     let transform = dense_transform(&c.transform, c.size_mid);
     let ObjRef::Ensemble(eid) = c.pre.obj else {
@@ -473,7 +488,7 @@ fn build_connection(
         span: c.span,
         what: &c.path,
     };
-    let (decoders, rmse) = decode(model, ens, job, cache)?;
+    let (decoders, rmse) = decode(model, ens, job, shared)?;
     // weights = transform · decoders: (rows × size_mid) · (size_mid × n).
     let n = model.ensembles[eid].n_neurons;
     let mut weights = Matrix::zeros(transform.rows, n);
@@ -503,5 +518,22 @@ pub fn neuron_kind(n: &NeuronType) -> &'static str {
         NeuronType::Lif { .. } => "lif",
         NeuronType::LifRate { .. } => "lif_rate",
         NeuronType::Relu { .. } => "relu",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::par_map;
+
+    #[test]
+    fn par_map_keeps_item_order_whatever_thread_finishes_first() {
+        // Early items are the slow ones, so later ones finish first on another thread.
+        let items: Vec<u64> = (0..200).collect();
+        let out = par_map(items, |i| {
+            let spin = if i < 4 { 2_000_000 } else { 10 };
+            (0..spin).fold(i, |a, k| std::hint::black_box(a.wrapping_add(k) ^ k)) & 0 | i * i
+        });
+        assert_eq!(out, (0..200).map(|i| i * i).collect::<Vec<_>>());
+        assert!(par_map(Vec::<u8>::new(), |x| x).is_empty());
     }
 }

@@ -39,9 +39,60 @@ pub fn rate(n: &NeuronType, j: f64) -> f64 {
     }
 }
 
+/// [`rate`] of every current in `j`, in place, with the same operations on each element
+/// (so the same bits), arranged in passes the compiler vectorises: only LIF's `ln_1p`
+/// stays a scalar call. Filling activity matrices is a third of `snnc compile`.
+pub fn rates_in_place(n: &NeuronType, j: &mut [f64]) {
+    match *n {
+        NeuronType::Lif { tau_rc, tau_ref, amplitude, .. } | NeuronType::LifRate { tau_rc, tau_ref, amplitude } => {
+            // 1/(J − 1) where J − 1 > 0 (≥ 0: +0 at J = ∞), else −1 for "silent"; then
+            // its ln_1p, ≥ 0 exactly where the neuron fires.
+            for v in j.iter_mut() {
+                let x = *v - 1.0;
+                *v = if x > 0.0 { 1.0 / x } else { -1.0 };
+            }
+            for v in j.iter_mut() {
+                if *v >= 0.0 {
+                    *v = v.ln_1p();
+                }
+            }
+            for v in j.iter_mut() {
+                *v = if *v >= 0.0 { amplitude / (tau_ref + tau_rc * *v) } else { 0.0 };
+            }
+        }
+        NeuronType::Relu { .. } => j.iter_mut().for_each(|v| *v = rate(n, *v)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rates_in_place_are_rate_bit_for_bit() {
+        // Currents around the threshold J = 1 (J − 1 = ±0, subnormal, tiny), large ones,
+        // and a sweep; for each neuron kind.
+        let mut js = vec![1.0, 1.0 + f64::EPSILON, 1.0 - f64::EPSILON / 2.0, 0.0, -0.0, -3.0, 1e300, f64::MAX];
+        js.extend([f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+        js.extend([f64::MIN_POSITIVE, 5e-324].map(|t| 1.0 + t));
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..20_000 {
+            s = s.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            js.push(((s >> 11) as f64 / (1u64 << 53) as f64) * 40.0 - 10.0);
+        }
+        let kinds = [
+            NeuronType::NENGO_LIF,
+            NeuronType::LifRate { tau_rc: 0.05, tau_ref: 0.0, amplitude: 0.3 },
+            NeuronType::Relu { amplitude: 2.0 },
+        ];
+        for n in &kinds {
+            let mut out = js.clone();
+            rates_in_place(n, &mut out);
+            for (&j, &r) in js.iter().zip(&out) {
+                assert_eq!(r.to_bits(), rate(n, j).to_bits(), "{n:?} at J = {j:e}");
+            }
+        }
+    }
 
     #[test]
     fn lif_reaches_its_max_rate_at_one_and_is_silent_below_the_intercept() {
