@@ -8,7 +8,7 @@
 //! ```
 //!
 //! in two passes: a branch-free loop over all neurons that the optimiser vectorises,
-//! which flags the neurons that spiked; then their spike times (log1p), eight neurons at
+//! which leaves the neurons that spiked above 1; then their spike times (log1p), eight neurons at
 //! a time through [`Real::log1p_lanes`] (for f64 vectorised, [`crate::lanes`]).
 //!
 //! The factor expm1(−δ/τ_rc) of a step is the constant `decay` when δ = dt and
@@ -17,6 +17,11 @@
 //! (the refractory time only counts down by dt), so the spike pass computes that
 //! step's factor ahead, in the same lanes (`partial`, per neuron), and the body only
 //! selects it. A spike thus costs one gathered batch, not two.
+//!
+//! So the refractory time itself is never needed again after the spike pass: all the
+//! body must know is how many steps are left before that partial step. The kernel keeps
+//! that count ([`Count`], a byte for any τ_ref under 250 steps) instead of the time r:
+//! 0 — integrating (δ = dt), 1 — the partial step next, c ≥ 2 — refractory (δ = 0).
 //!
 //! An ensemble at rest (every voltage +0, none refractory) skips the steps whose inputs
 //! provably keep every current at or below 0 ([`Rest`]).
@@ -27,8 +32,34 @@ use crate::spikes::Spikes;
 /// Lanes per batch of the spike pass.
 pub const LANES: usize = 8;
 
-/// Flag: the neuron spiked (its voltage is the pre-reset one until the spike pass).
-pub(crate) const FIRED: u8 = 1;
+/// The kernel's refractory state of a neuron: steps until the one that ends its
+/// refractory period (see the module's documentation). The compiler picks the smallest
+/// type that holds [`Lif::countdown`]; larger counts saturate.
+pub trait Count: Copy + PartialEq {
+    const ZERO: Self;
+    const ONE: Self;
+    fn from_steps(n: u32) -> Self;
+    /// One step less, stopping at 0.
+    fn down(self) -> Self;
+}
+
+macro_rules! count {
+    ($($t:ty),*) => {$(
+        impl Count for $t {
+            const ZERO: Self = 0;
+            const ONE: Self = 1;
+            #[inline(always)]
+            fn from_steps(n: u32) -> Self {
+                <$t>::try_from(n).unwrap_or(<$t>::MAX)
+            }
+            #[inline(always)]
+            fn down(self) -> Self {
+                self.saturating_sub(1)
+            }
+        }
+    )*};
+}
+count!(u8, u16, u32);
 
 #[derive(Debug, Clone, Copy)]
 pub struct Lif<F> {
@@ -41,7 +72,8 @@ pub struct Lif<F> {
     /// expm1(−dt/τ_rc).
     pub decay: F,
     /// Steps the spike pass counts the refractory time down to find the step where it
-    /// ends: enough for τ_ref + dt (the largest time it starts from), plus two.
+    /// ends: enough for τ_ref + dt (the largest time it starts from), plus two; the
+    /// largest [`Count`] the kernel stores.
     pub countdown: u32,
     /// `step_encoded`: an input x with every |x_d| below `quiet_x` cannot change any
     /// neuron's current, nor then inputs s with every |s_k| below `quiet_s` (the compiler
@@ -184,17 +216,18 @@ impl<F: Real> Lif<F> {
         }
     }
 
-    /// Step N neurons with input currents `j`; `partial` is the kernel's own state (the
-    /// factor of each neuron's step that ends its refractory period); `out` gets spike
+    /// Step N neurons with input currents `j`; `r` and `partial` are the kernel's own
+    /// state (the steps left of each neuron's refractory period, [`Count`], and the factor
+    /// of the step that ends it); `out` gets spike
     /// heights (M = N), or is empty (M = 0) when nothing reads them; `spikes` gets the
     /// indices of the neurons that spiked, in order. Always inlined, so it is compiled
     /// with the target features of the caller (the multiversioned step).
     #[inline(always)]
-    pub fn step<const N: usize, const M: usize>(
+    pub fn step<C: Count, const N: usize, const M: usize>(
         &self,
         j: &[F; N],
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         partial: &mut [F; N],
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
@@ -209,7 +242,7 @@ impl<F: Real> Lif<F> {
     /// through an array. `gain` is empty (G = 0) when K = 0.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    pub fn step_encoded<const N: usize, const D: usize, const G: usize, const K: usize, const M: usize>(
+    pub fn step_encoded<C: Count, const N: usize, const D: usize, const G: usize, const K: usize, const M: usize>(
         &self,
         enc: &[[F; D]; N],
         bias: &[F; N],
@@ -217,7 +250,7 @@ impl<F: Real> Lif<F> {
         gain: &[F; G],
         s: &[F; K],
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         partial: &mut [F; N],
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
@@ -250,25 +283,25 @@ impl<F: Real> Lif<F> {
 
     /// The two passes, with neuron `i`'s input current `j(i)` (`i < N`).
     #[inline(always)]
-    fn run<const N: usize, const M: usize>(
+    fn run<C: Count, const N: usize, const M: usize>(
         &self,
         j: impl Fn(usize) -> F + Copy,
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         partial: &mut [F; N],
         out: &mut [F; M],
         spikes: &mut Spikes<N>,
     ) {
         spikes.clear();
-        let Spikes { idx, len, flags, rest } = spikes;
-        if self.body(j, v, r, partial, out, flags) & FIRED == 0 {
+        let Spikes { idx, len, rest } = spikes;
+        if !self.body(j, v, r, partial, out) {
             // A scan, not a term of the body: it runs only on steps without spikes and
             // stops at the first neuron awake.
-            *rest = self.rest.is_some() && v.iter().all(|&v| v == F::ZERO) && r.iter().all(|&r| r <= F::ZERO);
+            *rest = self.rest.is_some() && v.iter().all(|&v| v == F::ZERO) && r.iter().all(|&c| c == C::ZERO);
             return;
         }
         *rest = false;
-        *len = compact(flags, idx);
+        *len = compact(v, idx);
         // The spike times in a loop of their own: the batches are independent, and the
         // CPU overlaps their latencies.
         for batch in idx.get(..*len).unwrap_or(&[]).chunks(LANES) {
@@ -277,8 +310,8 @@ impl<F: Real> Lif<F> {
     }
 
     /// δ = clip(dt − r, 0, dt) of a step whose refractory time, counted down, is `rr`:
-    /// the time the neuron integrates. One definition for the body and for the spike
-    /// pass's countdown, which must agree bit for bit.
+    /// the time the neuron integrates (the reference's, which the spike pass's countdown
+    /// repeats bit for bit).
     #[inline(always)]
     fn sub_step(&self, rr: F) -> F {
         let dt = self.dt;
@@ -292,25 +325,23 @@ impl<F: Real> Lif<F> {
     }
 
     /// The branch-free pass over every neuron; neurons that spiked keep their pre-reset
-    /// voltage. Returns the union of the flags.
+    /// voltage, so they are the ones with v > 1 (every other voltage is ≤ 1 or NaN, as
+    /// min_voltage ≤ 0), which [`compact`] lists. Returns whether any neuron spiked.
     #[inline(always)]
-    fn body<const N: usize, const M: usize>(
+    fn body<C: Count, const N: usize, const M: usize>(
         &self,
         j: impl Fn(usize) -> F,
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         partial: &[F; N],
         out: &mut [F; M],
-        flags: &mut [u8; N],
-    ) -> u8 {
-        let dt = self.dt;
-        let mut any = 0u8;
+    ) -> bool {
+        let mut any = false;
         for i in 0..N {
-            let (jj, v0, rr) = (j(i), v[i], r[i] - dt);
-            let delta = self.sub_step(rr);
-            let e = if delta == dt {
+            let (jj, v0, c) = (j(i), v[i], r[i]);
+            let e = if c == C::ZERO {
                 self.decay
-            } else if delta != F::ZERO {
+            } else if c == C::ONE {
                 partial[i]
             } else {
                 F::NEG_ZERO
@@ -319,27 +350,25 @@ impl<F: Real> Lif<F> {
             let f = vn > F::ONE;
             let kept = if vn < self.min_voltage { self.min_voltage } else { vn };
             v[i] = if f { vn } else { kept };
-            r[i] = rr;
+            r[i] = c.down();
             if let Some(o) = out.get_mut(i) {
                 *o = if f { self.spike } else { F::ZERO };
             }
-            let flag = u8::from(f);
-            flags[i] = flag;
-            any |= flag;
+            any |= f;
         }
         any
     }
 
     /// Spike times of up to eight neurons that spiked; resets their voltage, and finds
     /// the step their refractory period ends in and its factor expm1(−δ/τ_rc): the
-    /// refractory time counts down by dt exactly as the body will count it.
+    /// refractory time counts down by dt exactly as the reference counts it.
     #[inline(always)]
-    fn spike_times<const N: usize>(
+    fn spike_times<C: Count, const N: usize>(
         &self,
         batch: &[u32],
         j: impl Fn(usize) -> F,
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         partial: &mut [F; N],
     ) {
         let dt = self.dt;
@@ -359,12 +388,14 @@ impl<F: Real> Lif<F> {
         let r0: [F; LANES] = core::array::from_fn(|k| self.tau_ref + (dt + self.tau_rc * l[k]));
         // The first step whose δ is not 0 (while refractory δ = 0; if it is dt, the
         // body uses `decay`, which is the same number).
-        let (mut rk, mut delta) = (r0, [F::ZERO; LANES]);
-        for _ in 0..self.countdown {
+        let (mut rk, mut delta, mut steps) = (r0, [F::ZERO; LANES], [0u32; LANES]);
+        for n in 1..=self.countdown {
             for k in 0..LANES {
                 rk[k] -= dt;
                 let d = self.sub_step(rk[k]);
-                delta[k] = if delta[k] == F::ZERO { d } else { delta[k] };
+                let first = delta[k] == F::ZERO;
+                steps[k] = if first { n } else { steps[k] };
+                delta[k] = if first { d } else { delta[k] };
             }
             if delta.iter().all(|&d| d != F::ZERO) {
                 break;
@@ -373,27 +404,27 @@ impl<F: Real> Lif<F> {
         let e = F::expm1_lanes(core::array::from_fn(|k| -delta[k] / self.tau_rc));
         for (k, &i) in ix.iter().enumerate().take(batch.len()) {
             v[i] = F::ZERO;
-            r[i] = r0[k];
+            r[i] = C::from_steps(steps[k]);
             partial[i] = e[k];
         }
     }
 }
 
-/// Writes the indices of the neurons whose flag is set (flags are 0 or 1) to `idx`, in
-/// order; returns how many. No branch per neuron: eight flags at a time become an 8-bit
-/// mask, a table gives the positions of its set bits, all eight candidates are stored and
-/// the count advances by the mask's popcount (a spike costs no mispredicted branch).
+/// Writes the indices of the neurons that spiked (v > 1 after the body) to `idx`, in
+/// order; returns how many. No branch per neuron: eight comparisons at a time become an
+/// 8-bit mask, a table gives the positions of its set bits, all eight candidates are
+/// stored and the count advances by the mask's popcount (a spike costs no mispredicted
+/// branch).
 #[inline(always)]
-fn compact<const N: usize>(flags: &[u8; N], idx: &mut [u32; N]) -> usize {
+fn compact<F: Real, const N: usize>(v: &[F; N], idx: &mut [u32; N]) -> usize {
     let mut len = 0;
-    let words = flags.chunks_exact(8);
+    let words = v.chunks_exact(8);
     let tail = words.remainder();
     for (w, chunk) in words.enumerate() {
-        let mut b = [0u8; 8];
-        b.copy_from_slice(chunk);
-        // Byte k (0 or 1) of the word moves to bit 56 + k; no two partial products
-        // share a bit, so nothing carries.
-        let mask = (u64::from_le_bytes(b).wrapping_mul(0x0102_0408_1020_4080) >> 56) as usize;
+        let mut mask = 0usize;
+        for (k, &x) in chunk.iter().enumerate() {
+            mask |= usize::from(x > F::ONE) << k;
+        }
         let pos = SET_BITS[mask & 0xff].to_le_bytes();
         let base = (w * 8) as u32;
         // len ≤ 8w, so the eight slots lie inside `idx`.
@@ -405,8 +436,8 @@ fn compact<const N: usize>(flags: &[u8; N], idx: &mut [u32; N]) -> usize {
         len += mask.count_ones() as usize;
     }
     let start = N - tail.len();
-    for (k, &f) in tail.iter().enumerate() {
-        if f != 0 {
+    for (k, &x) in tail.iter().enumerate() {
+        if x > F::ONE {
             if let Some(slot) = idx.get_mut(len) {
                 *slot = (start + k) as u32;
             }
@@ -449,6 +480,25 @@ mod tests {
         }
     }
 
+    /// Whether the kernel's count `c` and end factor `p` of a neuron say what the
+    /// reference's refractory time `r` does of the steps ahead: `c` is the number of the
+    /// first step whose δ is not 0, and `p` that step's factor, unless that step is the
+    /// next and a whole one (then `c` may be 0, which uses `decay`).
+    fn agrees<F: Real>(lif: &Lif<F>, r: F, c: impl Into<u32>, p: F) -> bool {
+        let (mut rk, mut n, mut delta) = (r, 0, F::ZERO);
+        while delta == F::ZERO && n <= lif.countdown {
+            rk -= lif.dt;
+            delta = lif.sub_step(rk);
+            n += 1;
+        }
+        let factor = (-delta / lif.tau_rc).expm1();
+        let same = |a: F, b: F| a.to_f64().to_bits() == b.to_f64().to_bits();
+        match c.into() {
+            0 => n == 1 && delta == lif.dt,
+            c => c == n && same(p, factor),
+        }
+    }
+
     /// The reference loop, neuron by neuron.
     fn reference<F: Real, const N: usize>(p: &Lif<F>, j: &[F; N], v: &mut [F; N], r: &mut [F; N], out: &mut [F; N]) {
         for i in 0..N {
@@ -474,8 +524,8 @@ mod tests {
         for x in v1.iter_mut() {
             *x = F::from_f64(next());
         }
-        let (mut v2, mut r2, mut o2, mut p2) = (v1, r1, o1, [F::ZERO; N]);
-        let (mut v3, mut r3, mut p3) = (v1, r1, p2);
+        let (mut v2, mut r2, mut o2, mut p2) = (v1, [0u8; N], o1, [F::ZERO; N]);
+        let (mut v3, mut r3, mut p3) = (v1, r2, p2);
         let mut gain = [F::ZERO; N];
         for g in gain.iter_mut() {
             *g = F::from_f64(next() * 3.0);
@@ -516,10 +566,10 @@ mod tests {
             assert_eq!(spikes3.as_slice(), spikes.as_slice());
             for i in 0..N {
                 assert_eq!(v1[i].to_f64().to_bits(), v2[i].to_f64().to_bits(), "voltage {i}");
-                assert_eq!(r1[i].to_f64().to_bits(), r2[i].to_f64().to_bits(), "refractory {i}");
+                assert!(agrees(&p, r1[i], r2[i], p2[i]), "refractory {i}: {} vs {}", r1[i].to_f64(), r2[i]);
                 assert_eq!(o1[i], o2[i]);
                 assert_eq!(v2[i].to_f64().to_bits(), v3[i].to_f64().to_bits(), "voltage without out {i}");
-                assert_eq!(r2[i].to_f64().to_bits(), r3[i].to_f64().to_bits(), "refractory without out {i}");
+                assert_eq!(r2[i], r3[i], "refractory without out {i}");
             }
             let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| o1[i as usize] != F::ZERO).collect();
             assert_eq!(spikes.as_slice(), &expected[..]);
@@ -562,7 +612,7 @@ mod tests {
         p.quiet_x = min_bias * 2f64.powi(-62) / e_max;
         p.quiet_s = min_bias * 2f64.powi(-62) / (2.0 * 3.5);
         let (mut v1, mut r1, mut o1) = ([0.0f64; N], [0.0f64; N], [0.0f64; N]);
-        let (mut v2, mut r2, mut p2, mut o2) = (v1, r1, r1, o1);
+        let (mut v2, mut r2, mut p2, mut o2) = (v1, [0u8; N], r1, o1);
         let mut spikes = Spikes::<N>::new();
         let tiny = [0.0, -0.0, 5e-324, -1e-323, 2.2e-308, 1e-30];
         let mut j = [0.0f64; N];
@@ -580,47 +630,54 @@ mod tests {
             p.step_encoded(&enc, &bias, &x, &gain, &inh, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
             for i in 0..N {
                 assert_eq!(v1[i].to_bits(), v2[i].to_bits(), "voltage {i}, step {step}");
-                assert_eq!(r1[i].to_bits(), r2[i].to_bits(), "refractory {i}, step {step}");
+                assert!(agrees(&p, r1[i], r2[i], p2[i]), "refractory {i}, step {step}");
             }
         }
     }
 
-    /// τ_ref of 3.5 steps and of less than one step: the countdown to the partial step
-    /// must agree with the body's. Strong currents, so that most neurons spike at once.
-    fn refractory<const N: usize>() {
-        for (tau_ref, seed) in [(0.0035, 8u64), (0.0004, 9), (0.0, 10)] {
+    /// τ_ref of 3.5 steps, of less than one step and of 0: the countdown to the partial
+    /// step must agree with the reference's. Strong currents, so that most neurons spike
+    /// at once. Counts of type C.
+    fn refractory<C: Count + Into<u32> + core::fmt::Debug, const N: usize>(periods: &[(f64, u64)]) {
+        for &(tau_ref, seed) in periods {
             let p = Lif::new(0.001f64, 0.02, tau_ref, 0.0, 1.0);
             let mut next = uniform(seed);
             let (mut v1, mut r1, mut o1) = ([0.0f64; N], [0.0f64; N], [0.0f64; N]);
-            let (mut v2, mut r2, mut p2, mut o2) = ([0.0f64; N], [0.0f64; N], [0.0f64; N], [0.0f64; N]);
+            let (mut v2, mut r2, mut p2, mut o2) = ([0.0f64; N], [C::ZERO; N], [0.0f64; N], [0.0f64; N]);
             let mut spikes = Spikes::<N>::new();
             let mut total = 0;
-            for _ in 0..3000 {
+            let steps = 3000;
+            for _ in 0..steps {
                 let j: [f64; N] = core::array::from_fn(|_| next() * 80.0 - 1.0);
                 reference(&p, &j, &mut v1, &mut r1, &mut o1);
                 p.step(&j, &mut v2, &mut r2, &mut p2, &mut o2, &mut spikes);
                 for i in 0..N {
                     assert_eq!(v1[i].to_bits(), v2[i].to_bits(), "voltage {i}, tau_ref {tau_ref}, N {N}");
-                    assert_eq!(r1[i].to_bits(), r2[i].to_bits(), "refractory {i}, tau_ref {tau_ref}, N {N}");
+                    assert!(agrees(&p, r1[i], r2[i], p2[i]), "refractory {i}, tau_ref {tau_ref}, N {N}: {:?}", r2[i]);
                 }
                 total += spikes.len();
             }
-            assert!(total > 3000 * N / 5, "{total}");
+            // Each neuron spikes about once per refractory period and a step or two.
+            let per_neuron = steps as f64 / (tau_ref * 1000.0 + 2.0);
+            assert!(total as f64 > 0.7 * per_neuron * N as f64, "{total}");
         }
     }
 
     #[test]
     fn refractory_periods_of_several_steps_match_the_reference() {
         // Batches of eight only, a short last batch too, and only a short one.
-        refractory::<64>();
-        refractory::<13>();
-        refractory::<5>();
+        let periods = [(0.0035, 8u64), (0.0004, 9), (0.0, 10)];
+        refractory::<u8, 64>(&periods);
+        refractory::<u8, 13>(&periods);
+        refractory::<u8, 5>(&periods);
+        // A period a byte cannot count (260 steps): the wider counts.
+        refractory::<u16, 16>(&[(0.26, 11)]);
+        refractory::<u32, 16>(&[(0.26, 12)]);
     }
 
     /// An ensemble inhibited on and off, with inhibitions around the strength at which
     /// its currents cross 0: the skipped steps (resting, currents bounded ≤ 0) against the
-    /// reference. Refractory times agree wherever they matter (> 0); otherwise both are
-    /// ≤ 0, as resting steps do not count them down.
+    /// reference.
     fn rests<F: Real + PartialEq>(seed: u64, spoil: f64) -> (usize, usize) {
         const N: usize = 203;
         let lif = Lif::new(F::from_f64(0.001), F::from_f64(0.02), F::from_f64(0.002), F::ZERO, F::ONE);
@@ -640,7 +697,7 @@ mod tests {
         rest.level = F::from_f64(rest.level.to_f64() + spoil);
         let lif = Lif { rest: Some(rest), ..lif };
         let (mut v1, mut r1, mut o1) = (v0, [F::ZERO; N], [F::ZERO; N]);
-        let (mut v2, mut r2, mut p2, mut o2) = (v0, [F::ZERO; N], [F::ZERO; N], [F::ZERO; N]);
+        let (mut v2, mut r2, mut p2, mut o2) = (v0, [0u8; N], [F::ZERO; N], [F::ZERO; N]);
         let mut spikes = Spikes::<N>::new();
         let mut j = [F::ZERO; N];
         let (mut skipped, mut total) = (0, 0);
@@ -665,9 +722,7 @@ mod tests {
             for i in 0..N {
                 assert_eq!(v1[i].to_f64().to_bits(), v2[i].to_f64().to_bits(), "voltage {i}, step {step}");
                 assert_eq!(o1[i], o2[i], "output {i}, step {step}");
-                if r1[i] > F::ZERO || r2[i] > F::ZERO {
-                    assert_eq!(r1[i].to_f64().to_bits(), r2[i].to_f64().to_bits(), "refractory {i}, step {step}");
-                }
+                assert!(agrees(&lif, r1[i], r2[i], p2[i]), "refractory {i}, step {step}");
             }
             let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| o1[i as usize] != F::ZERO).collect();
             assert_eq!(spikes.as_slice(), &expected[..], "step {step}");
@@ -710,15 +765,19 @@ mod tests {
     }
 
     fn compacts<const N: usize>(seed: u64, density: f64) {
+        // Voltages after the body: above 1 where spiking, else at most 1 (1 itself, NaN).
         let mut next = uniform(seed);
-        let mut flags = [0u8; N];
-        for f in flags.iter_mut() {
-            *f = u8::from(next() < density);
-        }
+        let kept = [1.0, 0.0, -0.0, 0.5, f64::NAN, f64::NEG_INFINITY];
+        let v: [f64; N] =
+            core::array::from_fn(|i| if next() < density { 1.0 + f64::EPSILON + next() } else { kept[i % kept.len()] });
         let mut idx = [0u32; N];
-        let len = compact(&flags, &mut idx);
-        let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| flags[i as usize] != 0).collect();
+        let len = compact(&v, &mut idx);
+        let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| v[i as usize] > 1.0).collect();
         assert_eq!(&idx[..len], &expected[..], "N = {N}, density {density}");
+        let v32: [f32; N] = core::array::from_fn(|i| v[i] as f32);
+        let len = compact(&v32, &mut idx);
+        let expected: std::vec::Vec<u32> = (0..N as u32).filter(|&i| v32[i as usize] > 1.0).collect();
+        assert_eq!(&idx[..len], &expected[..], "f32, N = {N}, density {density}");
     }
 
     #[test]

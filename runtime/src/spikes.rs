@@ -5,15 +5,13 @@
 pub struct Spikes<const N: usize> {
     pub(crate) idx: [u32; N],
     pub(crate) len: usize,
-    /// Per neuron, scratch of the LIF kernel within one step (`lif::FIRED` or 0).
-    pub(crate) flags: [u8; N],
     /// Whether every neuron rests after this step (`lif::Rest`): state of the kernel.
     pub(crate) rest: bool,
 }
 
 impl<const N: usize> Spikes<N> {
     pub const fn new() -> Self {
-        Spikes { idx: [0; N], len: 0, flags: [0; N], rest: false }
+        Spikes { idx: [0; N], len: 0, rest: false }
     }
 
     #[inline]

@@ -804,13 +804,25 @@ impl<'a, F: Emit> Gen<'a, F> {
                 });
                 let nl = lit(n);
                 self.field(&v, quote!([F; #nl]), quote!(*#v0n), n * Self::fsize(), format!("voltages of {path}"));
-                self.zeros(&r, n, format!("refractory times of {path}"));
+                // The smallest count that holds the refractory period's steps.
+                let (count, count_bytes) = match p.countdown {
+                    0..=0xff => (quote!(u8), 1),
+                    0x100..=0xffff => (quote!(u16), 2),
+                    _ => (quote!(u32), 4),
+                };
+                self.field(
+                    &r,
+                    quote!([#count; #nl]),
+                    quote!([0; #nl]),
+                    n * count_bytes,
+                    format!("steps left of the refractory periods of {path}"),
+                );
                 self.zeros(&pf, n, format!("factors of the steps that end the refractory periods of {path}"));
                 self.field(
                     &spk,
                     quote!(snnc_runtime::Spikes<#nl>),
                     quote!(snnc_runtime::Spikes::new()),
-                    (n * 5 + 9).div_ceil(8) * 8, // indices, flags, length, rest flag
+                    (n * 4 + 9).div_ceil(8) * 8, // indices, length, rest flag
                     format!("neurons of {path} that spiked this step"),
                 );
                 self.report.event_driven_objects += 1;
@@ -1531,11 +1543,11 @@ impl<'a, F: Emit> Gen<'a, F> {
             quote! {
                 #[multiversion::inherit_target]
                 #[inline(never)]
-                unsafe fn lif_step<const N: usize, const M: usize>(
+                unsafe fn lif_step<C: snnc_runtime::lif::Count, const N: usize, const M: usize>(
                     lif: &snnc_runtime::lif::Lif<F>,
                     j: &[F; N],
                     v: &mut [F; N],
-                    r: &mut [F; N],
+                    r: &mut [C; N],
                     p: &mut [F; N],
                     out: &mut [F; M],
                     spk: &mut snnc_runtime::Spikes<N>,
@@ -1550,6 +1562,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                 #[inline(never)]
                 #[allow(clippy::too_many_arguments)]
                 unsafe fn lif_step_encoded<
+                    C: snnc_runtime::lif::Count,
                     const N: usize,
                     const D: usize,
                     const G: usize,
@@ -1563,7 +1576,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     gain: &[F; G],
                     s: &[F; K],
                     v: &mut [F; N],
-                    r: &mut [F; N],
+                    r: &mut [C; N],
                     p: &mut [F; N],
                     out: &mut [F; M],
                     spk: &mut snnc_runtime::Spikes<N>,
@@ -1791,7 +1804,7 @@ fn io_field(m: &Model, id: ir::NodeId) -> String {
 mod tests {
     use super::*;
 
-    fn report(name: &str, text: &str) -> Report {
+    fn network(name: &str, text: &str) -> Network {
         let dir = std::env::temp_dir().join(format!("snnc-network-{name}-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let file = dir.join(format!("{name}.snn"));
@@ -1799,7 +1812,28 @@ mod tests {
         let (m, b, _) = crate::Compiler::new().load(&file).unwrap();
         let _ = std::fs::remove_dir_all(&dir);
         let layout = Layout { blob_file: format!("{name}.constants.bin"), std_feature: true };
-        generate::<f64>(&m, &b, &layout).report
+        generate::<f64>(&m, &b, &layout)
+    }
+
+    fn report(name: &str, text: &str) -> Report {
+        network(name, text).report
+    }
+
+    #[test]
+    fn refractory_counts_are_the_narrowest_type_that_holds_the_period() {
+        let state = |tau_rc: &str, tau_ref: &str, rates: &str| {
+            let text = format!(
+                "model counts {{ dt = 1 ms, seed = 3 }}\n\
+                 node u {{ function = t => sin(2 * pi * t / 1 s) }}\n\
+                 ensemble a {{ neurons = 20, neuron = lif(tau_rc = {tau_rc}, tau_ref = {tau_ref}), max_rates = {rates} }}\n\
+                 u -> a\nprobe pa = a {{ synapse = 10 ms }}\n"
+            );
+            network("counts", &text).items.to_string()
+        };
+        // 2 ms: 5 steps; 260 ms: 263; 70 s: 70 003 (countdown = steps of τ_ref + dt, + 2).
+        assert!(state("20 ms", "2 ms", "uniform(200 Hz, 400 Hz)").contains("a_r : [u8 ; 20]"));
+        assert!(state("20 ms", "260 ms", "uniform(1 Hz, 3 Hz)").contains("a_r : [u16 ; 20]"));
+        assert!(state("20 s", "70 s", "uniform(0.0125 Hz, 0.013 Hz)").contains("a_r : [u32 ; 20]"));
     }
 
     #[test]

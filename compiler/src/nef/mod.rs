@@ -530,8 +530,11 @@ mod tests {
         // Early items are the slow ones, so later ones finish first on another thread.
         let items: Vec<u64> = (0..200).collect();
         let out = par_map(items, |i| {
-            let spin = if i < 4 { 2_000_000 } else { 10 };
-            (0..spin).fold(i, |a, k| std::hint::black_box(a.wrapping_add(k) ^ k)) & 0 | i * i
+            if i < 4 {
+                let busy = (0..2_000_000u64).fold(0u64, |a, k| std::hint::black_box(a.wrapping_add(k)));
+                std::hint::black_box(busy);
+            }
+            i * i
         });
         assert_eq!(out, (0..200).map(|i| i * i).collect::<Vec<_>>());
         assert!(par_map(Vec::<u8>::new(), |x| x).is_empty());

@@ -914,191 +914,191 @@ pub struct Network {
     e0_classification_emg_in_in: [F; 8],
     /// voltages of classification.emg_in (6400 bytes)
     e0_classification_emg_in_v: [F; 800],
-    /// refractory times of classification.emg_in (6400 bytes)
-    e0_classification_emg_in_r: [F; 800],
+    /// steps left of the refractory periods of classification.emg_in (800 bytes)
+    e0_classification_emg_in_r: [u8; 800],
     /// factors of the steps that end the refractory periods of classification.emg_in (6400 bytes)
     e0_classification_emg_in_p: [F; 800],
-    /// neurons of classification.emg_in that spiked this step (4016 bytes)
+    /// neurons of classification.emg_in that spiked this step (3216 bytes)
     e0_classification_emg_in_spk: snnc_runtime::Spikes<800>,
     /// decoded input of classification.cls (40 bytes)
     e1_classification_cls_in: [F; 5],
     /// voltages of classification.cls (4000 bytes)
     e1_classification_cls_v: [F; 500],
-    /// refractory times of classification.cls (4000 bytes)
-    e1_classification_cls_r: [F; 500],
+    /// steps left of the refractory periods of classification.cls (500 bytes)
+    e1_classification_cls_r: [u8; 500],
     /// factors of the steps that end the refractory periods of classification.cls (4000 bytes)
     e1_classification_cls_p: [F; 500],
-    /// neurons of classification.cls that spiked this step (2512 bytes)
+    /// neurons of classification.cls that spiked this step (2016 bytes)
     e1_classification_cls_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.refined (40 bytes)
     e2_classification_refined_in: [F; 5],
     /// voltages of classification.refined (4000 bytes)
     e2_classification_refined_v: [F; 500],
-    /// refractory times of classification.refined (4000 bytes)
-    e2_classification_refined_r: [F; 500],
+    /// steps left of the refractory periods of classification.refined (500 bytes)
+    e2_classification_refined_r: [u8; 500],
     /// factors of the steps that end the refractory periods of classification.refined (4000 bytes)
     e2_classification_refined_p: [F; 500],
-    /// neurons of classification.refined that spiked this step (2512 bytes)
+    /// neurons of classification.refined that spiked this step (2016 bytes)
     e2_classification_refined_spk: snnc_runtime::Spikes<500>,
     /// decoded input of classification.hand (40 bytes)
     e3_classification_hand_in: [F; 5],
     /// voltages of classification.hand (4000 bytes)
     e3_classification_hand_v: [F; 500],
-    /// refractory times of classification.hand (4000 bytes)
-    e3_classification_hand_r: [F; 500],
+    /// steps left of the refractory periods of classification.hand (500 bytes)
+    e3_classification_hand_r: [u8; 500],
     /// factors of the steps that end the refractory periods of classification.hand (4000 bytes)
     e3_classification_hand_p: [F; 500],
-    /// neurons of classification.hand that spiked this step (2512 bytes)
+    /// neurons of classification.hand that spiked this step (2016 bytes)
     e3_classification_hand_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.finger[thumb] (8 bytes)
     e4_reflexes_finger_thumb_in: [F; 1],
     /// voltages of reflexes.finger[thumb] (1600 bytes)
     e4_reflexes_finger_thumb_v: [F; 200],
-    /// refractory times of reflexes.finger[thumb] (1600 bytes)
-    e4_reflexes_finger_thumb_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.finger[thumb] (200 bytes)
+    e4_reflexes_finger_thumb_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[thumb] (1600 bytes)
     e4_reflexes_finger_thumb_p: [F; 200],
-    /// neurons of reflexes.finger[thumb] that spiked this step (1016 bytes)
+    /// neurons of reflexes.finger[thumb] that spiked this step (816 bytes)
     e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[thumb].osc (16 bytes)
     e5_reflexes_osc_thumb_osc_in: [F; 2],
     /// voltages of reflexes.osc[thumb].osc (1600 bytes)
     e5_reflexes_osc_thumb_osc_v: [F; 200],
-    /// refractory times of reflexes.osc[thumb].osc (1600 bytes)
-    e5_reflexes_osc_thumb_osc_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.osc[thumb].osc (200 bytes)
+    e5_reflexes_osc_thumb_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[thumb].osc (1600 bytes)
     e5_reflexes_osc_thumb_osc_p: [F; 200],
-    /// neurons of reflexes.osc[thumb].osc that spiked this step (1016 bytes)
+    /// neurons of reflexes.osc[thumb].osc that spiked this step (816 bytes)
     e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[thumb] (8 bytes)
     e6_reflexes_primitive_thumb_in: [F; 1],
     /// voltages of reflexes.primitive[thumb] (1600 bytes)
     e6_reflexes_primitive_thumb_v: [F; 200],
-    /// refractory times of reflexes.primitive[thumb] (1600 bytes)
-    e6_reflexes_primitive_thumb_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.primitive[thumb] (200 bytes)
+    e6_reflexes_primitive_thumb_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[thumb] (1600 bytes)
     e6_reflexes_primitive_thumb_p: [F; 200],
-    /// neurons of reflexes.primitive[thumb] that spiked this step (1016 bytes)
+    /// neurons of reflexes.primitive[thumb] that spiked this step (816 bytes)
     e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[index] (8 bytes)
     e7_reflexes_finger_index_in: [F; 1],
     /// voltages of reflexes.finger[index] (1600 bytes)
     e7_reflexes_finger_index_v: [F; 200],
-    /// refractory times of reflexes.finger[index] (1600 bytes)
-    e7_reflexes_finger_index_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.finger[index] (200 bytes)
+    e7_reflexes_finger_index_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[index] (1600 bytes)
     e7_reflexes_finger_index_p: [F; 200],
-    /// neurons of reflexes.finger[index] that spiked this step (1016 bytes)
+    /// neurons of reflexes.finger[index] that spiked this step (816 bytes)
     e7_reflexes_finger_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[index].osc (16 bytes)
     e8_reflexes_osc_index_osc_in: [F; 2],
     /// voltages of reflexes.osc[index].osc (1600 bytes)
     e8_reflexes_osc_index_osc_v: [F; 200],
-    /// refractory times of reflexes.osc[index].osc (1600 bytes)
-    e8_reflexes_osc_index_osc_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.osc[index].osc (200 bytes)
+    e8_reflexes_osc_index_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[index].osc (1600 bytes)
     e8_reflexes_osc_index_osc_p: [F; 200],
-    /// neurons of reflexes.osc[index].osc that spiked this step (1016 bytes)
+    /// neurons of reflexes.osc[index].osc that spiked this step (816 bytes)
     e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[index] (8 bytes)
     e9_reflexes_primitive_index_in: [F; 1],
     /// voltages of reflexes.primitive[index] (1600 bytes)
     e9_reflexes_primitive_index_v: [F; 200],
-    /// refractory times of reflexes.primitive[index] (1600 bytes)
-    e9_reflexes_primitive_index_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.primitive[index] (200 bytes)
+    e9_reflexes_primitive_index_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[index] (1600 bytes)
     e9_reflexes_primitive_index_p: [F; 200],
-    /// neurons of reflexes.primitive[index] that spiked this step (1016 bytes)
+    /// neurons of reflexes.primitive[index] that spiked this step (816 bytes)
     e9_reflexes_primitive_index_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[middle] (8 bytes)
     e10_reflexes_finger_middle_in: [F; 1],
     /// voltages of reflexes.finger[middle] (1600 bytes)
     e10_reflexes_finger_middle_v: [F; 200],
-    /// refractory times of reflexes.finger[middle] (1600 bytes)
-    e10_reflexes_finger_middle_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.finger[middle] (200 bytes)
+    e10_reflexes_finger_middle_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[middle] (1600 bytes)
     e10_reflexes_finger_middle_p: [F; 200],
-    /// neurons of reflexes.finger[middle] that spiked this step (1016 bytes)
+    /// neurons of reflexes.finger[middle] that spiked this step (816 bytes)
     e10_reflexes_finger_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[middle].osc (16 bytes)
     e11_reflexes_osc_middle_osc_in: [F; 2],
     /// voltages of reflexes.osc[middle].osc (1600 bytes)
     e11_reflexes_osc_middle_osc_v: [F; 200],
-    /// refractory times of reflexes.osc[middle].osc (1600 bytes)
-    e11_reflexes_osc_middle_osc_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.osc[middle].osc (200 bytes)
+    e11_reflexes_osc_middle_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[middle].osc (1600 bytes)
     e11_reflexes_osc_middle_osc_p: [F; 200],
-    /// neurons of reflexes.osc[middle].osc that spiked this step (1016 bytes)
+    /// neurons of reflexes.osc[middle].osc that spiked this step (816 bytes)
     e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[middle] (8 bytes)
     e12_reflexes_primitive_middle_in: [F; 1],
     /// voltages of reflexes.primitive[middle] (1600 bytes)
     e12_reflexes_primitive_middle_v: [F; 200],
-    /// refractory times of reflexes.primitive[middle] (1600 bytes)
-    e12_reflexes_primitive_middle_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.primitive[middle] (200 bytes)
+    e12_reflexes_primitive_middle_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[middle] (1600 bytes)
     e12_reflexes_primitive_middle_p: [F; 200],
-    /// neurons of reflexes.primitive[middle] that spiked this step (1016 bytes)
+    /// neurons of reflexes.primitive[middle] that spiked this step (816 bytes)
     e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[ring] (8 bytes)
     e13_reflexes_finger_ring_in: [F; 1],
     /// voltages of reflexes.finger[ring] (1600 bytes)
     e13_reflexes_finger_ring_v: [F; 200],
-    /// refractory times of reflexes.finger[ring] (1600 bytes)
-    e13_reflexes_finger_ring_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.finger[ring] (200 bytes)
+    e13_reflexes_finger_ring_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[ring] (1600 bytes)
     e13_reflexes_finger_ring_p: [F; 200],
-    /// neurons of reflexes.finger[ring] that spiked this step (1016 bytes)
+    /// neurons of reflexes.finger[ring] that spiked this step (816 bytes)
     e13_reflexes_finger_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[ring].osc (16 bytes)
     e14_reflexes_osc_ring_osc_in: [F; 2],
     /// voltages of reflexes.osc[ring].osc (1600 bytes)
     e14_reflexes_osc_ring_osc_v: [F; 200],
-    /// refractory times of reflexes.osc[ring].osc (1600 bytes)
-    e14_reflexes_osc_ring_osc_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.osc[ring].osc (200 bytes)
+    e14_reflexes_osc_ring_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[ring].osc (1600 bytes)
     e14_reflexes_osc_ring_osc_p: [F; 200],
-    /// neurons of reflexes.osc[ring].osc that spiked this step (1016 bytes)
+    /// neurons of reflexes.osc[ring].osc that spiked this step (816 bytes)
     e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[ring] (8 bytes)
     e15_reflexes_primitive_ring_in: [F; 1],
     /// voltages of reflexes.primitive[ring] (1600 bytes)
     e15_reflexes_primitive_ring_v: [F; 200],
-    /// refractory times of reflexes.primitive[ring] (1600 bytes)
-    e15_reflexes_primitive_ring_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.primitive[ring] (200 bytes)
+    e15_reflexes_primitive_ring_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[ring] (1600 bytes)
     e15_reflexes_primitive_ring_p: [F; 200],
-    /// neurons of reflexes.primitive[ring] that spiked this step (1016 bytes)
+    /// neurons of reflexes.primitive[ring] that spiked this step (816 bytes)
     e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.finger[pinky] (8 bytes)
     e16_reflexes_finger_pinky_in: [F; 1],
     /// voltages of reflexes.finger[pinky] (1600 bytes)
     e16_reflexes_finger_pinky_v: [F; 200],
-    /// refractory times of reflexes.finger[pinky] (1600 bytes)
-    e16_reflexes_finger_pinky_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.finger[pinky] (200 bytes)
+    e16_reflexes_finger_pinky_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.finger[pinky] (1600 bytes)
     e16_reflexes_finger_pinky_p: [F; 200],
-    /// neurons of reflexes.finger[pinky] that spiked this step (1016 bytes)
+    /// neurons of reflexes.finger[pinky] that spiked this step (816 bytes)
     e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[pinky].osc (16 bytes)
     e17_reflexes_osc_pinky_osc_in: [F; 2],
     /// voltages of reflexes.osc[pinky].osc (1600 bytes)
     e17_reflexes_osc_pinky_osc_v: [F; 200],
-    /// refractory times of reflexes.osc[pinky].osc (1600 bytes)
-    e17_reflexes_osc_pinky_osc_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.osc[pinky].osc (200 bytes)
+    e17_reflexes_osc_pinky_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.osc[pinky].osc (1600 bytes)
     e17_reflexes_osc_pinky_osc_p: [F; 200],
-    /// neurons of reflexes.osc[pinky].osc that spiked this step (1016 bytes)
+    /// neurons of reflexes.osc[pinky].osc that spiked this step (816 bytes)
     e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.primitive[pinky] (8 bytes)
     e18_reflexes_primitive_pinky_in: [F; 1],
     /// voltages of reflexes.primitive[pinky] (1600 bytes)
     e18_reflexes_primitive_pinky_v: [F; 200],
-    /// refractory times of reflexes.primitive[pinky] (1600 bytes)
-    e18_reflexes_primitive_pinky_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.primitive[pinky] (200 bytes)
+    e18_reflexes_primitive_pinky_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.primitive[pinky] (1600 bytes)
     e18_reflexes_primitive_pinky_p: [F; 200],
-    /// neurons of reflexes.primitive[pinky] that spiked this step (1016 bytes)
+    /// neurons of reflexes.primitive[pinky] that spiked this step (816 bytes)
     e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes<200>,
     /// value of probe `classification.cls` this step (40 bytes)
     probe0_classification_cls: [F; 5],
@@ -1183,97 +1183,97 @@ impl Network {
             n28_reflexes_osc_pinky_kick_out: [0.0; 1],
             e0_classification_emg_in_in: [0.0; 8],
             e0_classification_emg_in_v: *E0_CLASSIFICATION_EMG_IN_V0,
-            e0_classification_emg_in_r: [0.0; 800],
+            e0_classification_emg_in_r: [0; 800],
             e0_classification_emg_in_p: [0.0; 800],
             e0_classification_emg_in_spk: snnc_runtime::Spikes::new(),
             e1_classification_cls_in: [0.0; 5],
             e1_classification_cls_v: *E1_CLASSIFICATION_CLS_V0,
-            e1_classification_cls_r: [0.0; 500],
+            e1_classification_cls_r: [0; 500],
             e1_classification_cls_p: [0.0; 500],
             e1_classification_cls_spk: snnc_runtime::Spikes::new(),
             e2_classification_refined_in: [0.0; 5],
             e2_classification_refined_v: *E2_CLASSIFICATION_REFINED_V0,
-            e2_classification_refined_r: [0.0; 500],
+            e2_classification_refined_r: [0; 500],
             e2_classification_refined_p: [0.0; 500],
             e2_classification_refined_spk: snnc_runtime::Spikes::new(),
             e3_classification_hand_in: [0.0; 5],
             e3_classification_hand_v: *E3_CLASSIFICATION_HAND_V0,
-            e3_classification_hand_r: [0.0; 500],
+            e3_classification_hand_r: [0; 500],
             e3_classification_hand_p: [0.0; 500],
             e3_classification_hand_spk: snnc_runtime::Spikes::new(),
             e4_reflexes_finger_thumb_in: [0.0; 1],
             e4_reflexes_finger_thumb_v: *E4_REFLEXES_FINGER_THUMB_V0,
-            e4_reflexes_finger_thumb_r: [0.0; 200],
+            e4_reflexes_finger_thumb_r: [0; 200],
             e4_reflexes_finger_thumb_p: [0.0; 200],
             e4_reflexes_finger_thumb_spk: snnc_runtime::Spikes::new(),
             e5_reflexes_osc_thumb_osc_in: [0.0; 2],
             e5_reflexes_osc_thumb_osc_v: *E5_REFLEXES_OSC_THUMB_OSC_V0,
-            e5_reflexes_osc_thumb_osc_r: [0.0; 200],
+            e5_reflexes_osc_thumb_osc_r: [0; 200],
             e5_reflexes_osc_thumb_osc_p: [0.0; 200],
             e5_reflexes_osc_thumb_osc_spk: snnc_runtime::Spikes::new(),
             e6_reflexes_primitive_thumb_in: [0.0; 1],
             e6_reflexes_primitive_thumb_v: *E6_REFLEXES_PRIMITIVE_THUMB_V0,
-            e6_reflexes_primitive_thumb_r: [0.0; 200],
+            e6_reflexes_primitive_thumb_r: [0; 200],
             e6_reflexes_primitive_thumb_p: [0.0; 200],
             e6_reflexes_primitive_thumb_spk: snnc_runtime::Spikes::new(),
             e7_reflexes_finger_index_in: [0.0; 1],
             e7_reflexes_finger_index_v: *E7_REFLEXES_FINGER_INDEX_V0,
-            e7_reflexes_finger_index_r: [0.0; 200],
+            e7_reflexes_finger_index_r: [0; 200],
             e7_reflexes_finger_index_p: [0.0; 200],
             e7_reflexes_finger_index_spk: snnc_runtime::Spikes::new(),
             e8_reflexes_osc_index_osc_in: [0.0; 2],
             e8_reflexes_osc_index_osc_v: *E8_REFLEXES_OSC_INDEX_OSC_V0,
-            e8_reflexes_osc_index_osc_r: [0.0; 200],
+            e8_reflexes_osc_index_osc_r: [0; 200],
             e8_reflexes_osc_index_osc_p: [0.0; 200],
             e8_reflexes_osc_index_osc_spk: snnc_runtime::Spikes::new(),
             e9_reflexes_primitive_index_in: [0.0; 1],
             e9_reflexes_primitive_index_v: *E9_REFLEXES_PRIMITIVE_INDEX_V0,
-            e9_reflexes_primitive_index_r: [0.0; 200],
+            e9_reflexes_primitive_index_r: [0; 200],
             e9_reflexes_primitive_index_p: [0.0; 200],
             e9_reflexes_primitive_index_spk: snnc_runtime::Spikes::new(),
             e10_reflexes_finger_middle_in: [0.0; 1],
             e10_reflexes_finger_middle_v: *E10_REFLEXES_FINGER_MIDDLE_V0,
-            e10_reflexes_finger_middle_r: [0.0; 200],
+            e10_reflexes_finger_middle_r: [0; 200],
             e10_reflexes_finger_middle_p: [0.0; 200],
             e10_reflexes_finger_middle_spk: snnc_runtime::Spikes::new(),
             e11_reflexes_osc_middle_osc_in: [0.0; 2],
             e11_reflexes_osc_middle_osc_v: *E11_REFLEXES_OSC_MIDDLE_OSC_V0,
-            e11_reflexes_osc_middle_osc_r: [0.0; 200],
+            e11_reflexes_osc_middle_osc_r: [0; 200],
             e11_reflexes_osc_middle_osc_p: [0.0; 200],
             e11_reflexes_osc_middle_osc_spk: snnc_runtime::Spikes::new(),
             e12_reflexes_primitive_middle_in: [0.0; 1],
             e12_reflexes_primitive_middle_v: *E12_REFLEXES_PRIMITIVE_MIDDLE_V0,
-            e12_reflexes_primitive_middle_r: [0.0; 200],
+            e12_reflexes_primitive_middle_r: [0; 200],
             e12_reflexes_primitive_middle_p: [0.0; 200],
             e12_reflexes_primitive_middle_spk: snnc_runtime::Spikes::new(),
             e13_reflexes_finger_ring_in: [0.0; 1],
             e13_reflexes_finger_ring_v: *E13_REFLEXES_FINGER_RING_V0,
-            e13_reflexes_finger_ring_r: [0.0; 200],
+            e13_reflexes_finger_ring_r: [0; 200],
             e13_reflexes_finger_ring_p: [0.0; 200],
             e13_reflexes_finger_ring_spk: snnc_runtime::Spikes::new(),
             e14_reflexes_osc_ring_osc_in: [0.0; 2],
             e14_reflexes_osc_ring_osc_v: *E14_REFLEXES_OSC_RING_OSC_V0,
-            e14_reflexes_osc_ring_osc_r: [0.0; 200],
+            e14_reflexes_osc_ring_osc_r: [0; 200],
             e14_reflexes_osc_ring_osc_p: [0.0; 200],
             e14_reflexes_osc_ring_osc_spk: snnc_runtime::Spikes::new(),
             e15_reflexes_primitive_ring_in: [0.0; 1],
             e15_reflexes_primitive_ring_v: *E15_REFLEXES_PRIMITIVE_RING_V0,
-            e15_reflexes_primitive_ring_r: [0.0; 200],
+            e15_reflexes_primitive_ring_r: [0; 200],
             e15_reflexes_primitive_ring_p: [0.0; 200],
             e15_reflexes_primitive_ring_spk: snnc_runtime::Spikes::new(),
             e16_reflexes_finger_pinky_in: [0.0; 1],
             e16_reflexes_finger_pinky_v: *E16_REFLEXES_FINGER_PINKY_V0,
-            e16_reflexes_finger_pinky_r: [0.0; 200],
+            e16_reflexes_finger_pinky_r: [0; 200],
             e16_reflexes_finger_pinky_p: [0.0; 200],
             e16_reflexes_finger_pinky_spk: snnc_runtime::Spikes::new(),
             e17_reflexes_osc_pinky_osc_in: [0.0; 2],
             e17_reflexes_osc_pinky_osc_v: *E17_REFLEXES_OSC_PINKY_OSC_V0,
-            e17_reflexes_osc_pinky_osc_r: [0.0; 200],
+            e17_reflexes_osc_pinky_osc_r: [0; 200],
             e17_reflexes_osc_pinky_osc_p: [0.0; 200],
             e17_reflexes_osc_pinky_osc_spk: snnc_runtime::Spikes::new(),
             e18_reflexes_primitive_pinky_in: [0.0; 1],
             e18_reflexes_primitive_pinky_v: *E18_REFLEXES_PRIMITIVE_PINKY_V0,
-            e18_reflexes_primitive_pinky_r: [0.0; 200],
+            e18_reflexes_primitive_pinky_r: [0; 200],
             e18_reflexes_primitive_pinky_p: [0.0; 200],
             e18_reflexes_primitive_pinky_spk: snnc_runtime::Spikes::new(),
             probe0_classification_cls: [0.0; 5],
@@ -1356,97 +1356,97 @@ impl Network {
         self.n28_reflexes_osc_pinky_kick_out = [0.0; 1];
         self.e0_classification_emg_in_in = [0.0; 8];
         self.e0_classification_emg_in_v = *E0_CLASSIFICATION_EMG_IN_V0;
-        self.e0_classification_emg_in_r = [0.0; 800];
+        self.e0_classification_emg_in_r = [0; 800];
         self.e0_classification_emg_in_p = [0.0; 800];
         self.e0_classification_emg_in_spk = snnc_runtime::Spikes::new();
         self.e1_classification_cls_in = [0.0; 5];
         self.e1_classification_cls_v = *E1_CLASSIFICATION_CLS_V0;
-        self.e1_classification_cls_r = [0.0; 500];
+        self.e1_classification_cls_r = [0; 500];
         self.e1_classification_cls_p = [0.0; 500];
         self.e1_classification_cls_spk = snnc_runtime::Spikes::new();
         self.e2_classification_refined_in = [0.0; 5];
         self.e2_classification_refined_v = *E2_CLASSIFICATION_REFINED_V0;
-        self.e2_classification_refined_r = [0.0; 500];
+        self.e2_classification_refined_r = [0; 500];
         self.e2_classification_refined_p = [0.0; 500];
         self.e2_classification_refined_spk = snnc_runtime::Spikes::new();
         self.e3_classification_hand_in = [0.0; 5];
         self.e3_classification_hand_v = *E3_CLASSIFICATION_HAND_V0;
-        self.e3_classification_hand_r = [0.0; 500];
+        self.e3_classification_hand_r = [0; 500];
         self.e3_classification_hand_p = [0.0; 500];
         self.e3_classification_hand_spk = snnc_runtime::Spikes::new();
         self.e4_reflexes_finger_thumb_in = [0.0; 1];
         self.e4_reflexes_finger_thumb_v = *E4_REFLEXES_FINGER_THUMB_V0;
-        self.e4_reflexes_finger_thumb_r = [0.0; 200];
+        self.e4_reflexes_finger_thumb_r = [0; 200];
         self.e4_reflexes_finger_thumb_p = [0.0; 200];
         self.e4_reflexes_finger_thumb_spk = snnc_runtime::Spikes::new();
         self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
         self.e5_reflexes_osc_thumb_osc_v = *E5_REFLEXES_OSC_THUMB_OSC_V0;
-        self.e5_reflexes_osc_thumb_osc_r = [0.0; 200];
+        self.e5_reflexes_osc_thumb_osc_r = [0; 200];
         self.e5_reflexes_osc_thumb_osc_p = [0.0; 200];
         self.e5_reflexes_osc_thumb_osc_spk = snnc_runtime::Spikes::new();
         self.e6_reflexes_primitive_thumb_in = [0.0; 1];
         self.e6_reflexes_primitive_thumb_v = *E6_REFLEXES_PRIMITIVE_THUMB_V0;
-        self.e6_reflexes_primitive_thumb_r = [0.0; 200];
+        self.e6_reflexes_primitive_thumb_r = [0; 200];
         self.e6_reflexes_primitive_thumb_p = [0.0; 200];
         self.e6_reflexes_primitive_thumb_spk = snnc_runtime::Spikes::new();
         self.e7_reflexes_finger_index_in = [0.0; 1];
         self.e7_reflexes_finger_index_v = *E7_REFLEXES_FINGER_INDEX_V0;
-        self.e7_reflexes_finger_index_r = [0.0; 200];
+        self.e7_reflexes_finger_index_r = [0; 200];
         self.e7_reflexes_finger_index_p = [0.0; 200];
         self.e7_reflexes_finger_index_spk = snnc_runtime::Spikes::new();
         self.e8_reflexes_osc_index_osc_in = [0.0; 2];
         self.e8_reflexes_osc_index_osc_v = *E8_REFLEXES_OSC_INDEX_OSC_V0;
-        self.e8_reflexes_osc_index_osc_r = [0.0; 200];
+        self.e8_reflexes_osc_index_osc_r = [0; 200];
         self.e8_reflexes_osc_index_osc_p = [0.0; 200];
         self.e8_reflexes_osc_index_osc_spk = snnc_runtime::Spikes::new();
         self.e9_reflexes_primitive_index_in = [0.0; 1];
         self.e9_reflexes_primitive_index_v = *E9_REFLEXES_PRIMITIVE_INDEX_V0;
-        self.e9_reflexes_primitive_index_r = [0.0; 200];
+        self.e9_reflexes_primitive_index_r = [0; 200];
         self.e9_reflexes_primitive_index_p = [0.0; 200];
         self.e9_reflexes_primitive_index_spk = snnc_runtime::Spikes::new();
         self.e10_reflexes_finger_middle_in = [0.0; 1];
         self.e10_reflexes_finger_middle_v = *E10_REFLEXES_FINGER_MIDDLE_V0;
-        self.e10_reflexes_finger_middle_r = [0.0; 200];
+        self.e10_reflexes_finger_middle_r = [0; 200];
         self.e10_reflexes_finger_middle_p = [0.0; 200];
         self.e10_reflexes_finger_middle_spk = snnc_runtime::Spikes::new();
         self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
         self.e11_reflexes_osc_middle_osc_v = *E11_REFLEXES_OSC_MIDDLE_OSC_V0;
-        self.e11_reflexes_osc_middle_osc_r = [0.0; 200];
+        self.e11_reflexes_osc_middle_osc_r = [0; 200];
         self.e11_reflexes_osc_middle_osc_p = [0.0; 200];
         self.e11_reflexes_osc_middle_osc_spk = snnc_runtime::Spikes::new();
         self.e12_reflexes_primitive_middle_in = [0.0; 1];
         self.e12_reflexes_primitive_middle_v = *E12_REFLEXES_PRIMITIVE_MIDDLE_V0;
-        self.e12_reflexes_primitive_middle_r = [0.0; 200];
+        self.e12_reflexes_primitive_middle_r = [0; 200];
         self.e12_reflexes_primitive_middle_p = [0.0; 200];
         self.e12_reflexes_primitive_middle_spk = snnc_runtime::Spikes::new();
         self.e13_reflexes_finger_ring_in = [0.0; 1];
         self.e13_reflexes_finger_ring_v = *E13_REFLEXES_FINGER_RING_V0;
-        self.e13_reflexes_finger_ring_r = [0.0; 200];
+        self.e13_reflexes_finger_ring_r = [0; 200];
         self.e13_reflexes_finger_ring_p = [0.0; 200];
         self.e13_reflexes_finger_ring_spk = snnc_runtime::Spikes::new();
         self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
         self.e14_reflexes_osc_ring_osc_v = *E14_REFLEXES_OSC_RING_OSC_V0;
-        self.e14_reflexes_osc_ring_osc_r = [0.0; 200];
+        self.e14_reflexes_osc_ring_osc_r = [0; 200];
         self.e14_reflexes_osc_ring_osc_p = [0.0; 200];
         self.e14_reflexes_osc_ring_osc_spk = snnc_runtime::Spikes::new();
         self.e15_reflexes_primitive_ring_in = [0.0; 1];
         self.e15_reflexes_primitive_ring_v = *E15_REFLEXES_PRIMITIVE_RING_V0;
-        self.e15_reflexes_primitive_ring_r = [0.0; 200];
+        self.e15_reflexes_primitive_ring_r = [0; 200];
         self.e15_reflexes_primitive_ring_p = [0.0; 200];
         self.e15_reflexes_primitive_ring_spk = snnc_runtime::Spikes::new();
         self.e16_reflexes_finger_pinky_in = [0.0; 1];
         self.e16_reflexes_finger_pinky_v = *E16_REFLEXES_FINGER_PINKY_V0;
-        self.e16_reflexes_finger_pinky_r = [0.0; 200];
+        self.e16_reflexes_finger_pinky_r = [0; 200];
         self.e16_reflexes_finger_pinky_p = [0.0; 200];
         self.e16_reflexes_finger_pinky_spk = snnc_runtime::Spikes::new();
         self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
         self.e17_reflexes_osc_pinky_osc_v = *E17_REFLEXES_OSC_PINKY_OSC_V0;
-        self.e17_reflexes_osc_pinky_osc_r = [0.0; 200];
+        self.e17_reflexes_osc_pinky_osc_r = [0; 200];
         self.e17_reflexes_osc_pinky_osc_p = [0.0; 200];
         self.e17_reflexes_osc_pinky_osc_spk = snnc_runtime::Spikes::new();
         self.e18_reflexes_primitive_pinky_in = [0.0; 1];
         self.e18_reflexes_primitive_pinky_v = *E18_REFLEXES_PRIMITIVE_PINKY_V0;
-        self.e18_reflexes_primitive_pinky_r = [0.0; 200];
+        self.e18_reflexes_primitive_pinky_r = [0; 200];
         self.e18_reflexes_primitive_pinky_p = [0.0; 200];
         self.e18_reflexes_primitive_pinky_spk = snnc_runtime::Spikes::new();
         self.probe0_classification_cls = [0.0; 5];
@@ -1509,6 +1509,7 @@ fn step_body(net: &mut Network) {
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
     unsafe fn lif_step_encoded<
+        C: snnc_runtime::lif::Count,
         const N: usize,
         const D: usize,
         const G: usize,
@@ -1522,7 +1523,7 @@ fn step_body(net: &mut Network) {
         gain: &[F; G],
         s: &[F; K],
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,

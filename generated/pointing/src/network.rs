@@ -1363,8 +1363,8 @@ pub struct Network {
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
-    p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (2 bytes)
+    p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (16 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
@@ -1375,8 +1375,8 @@ pub struct Network {
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j: [F; 2],
     /// voltages of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
-    p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (2 bytes)
+    p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (16 bytes)
     p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
@@ -1387,8 +1387,8 @@ pub struct Network {
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j: [F; 2],
     /// voltages of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
-    p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (2 bytes)
+    p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (16 bytes)
     p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
@@ -1399,8 +1399,8 @@ pub struct Network {
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j: [F; 2],
     /// voltages of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
-    p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (2 bytes)
+    p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (16 bytes)
     p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
@@ -1411,8 +1411,8 @@ pub struct Network {
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j: [F; 2],
     /// voltages of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
-    p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (2 bytes)
+    p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (16 bytes)
     p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p: [F; 2],
     /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] that spiked this step (24 bytes)
@@ -1433,8 +1433,8 @@ pub struct Network {
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
-    p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (2 bytes)
+    p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
@@ -1445,8 +1445,8 @@ pub struct Network {
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j: [F; 2],
     /// voltages of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
-    p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (2 bytes)
+    p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (16 bytes)
     p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[up].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
@@ -1457,8 +1457,8 @@ pub struct Network {
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j: [F; 2],
     /// voltages of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
-    p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (2 bytes)
+    p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (16 bytes)
     p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[down].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
@@ -1469,8 +1469,8 @@ pub struct Network {
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j: [F; 2],
     /// voltages of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
-    p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (2 bytes)
+    p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (16 bytes)
     p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[left].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
@@ -1481,8 +1481,8 @@ pub struct Network {
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j: [F; 2],
     /// voltages of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
-    p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (2 bytes)
+    p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (16 bytes)
     p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p: [F; 2],
     /// neurons of motor_primitives.primitive[right].motor[right_arm_shoulder_roll] that spiked this step (24 bytes)
@@ -1503,8 +1503,8 @@ pub struct Network {
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_j: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
-    p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[base].motor[right_arm_elbow] (2 bytes)
+    p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[base].motor[right_arm_elbow] that spiked this step (24 bytes)
@@ -1515,8 +1515,8 @@ pub struct Network {
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_j: [F; 2],
     /// voltages of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
-    p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[up].motor[right_arm_elbow] (2 bytes)
+    p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[up].motor[right_arm_elbow] (16 bytes)
     p7_motor_primitives_primitive_up_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[up].motor[right_arm_elbow] that spiked this step (24 bytes)
@@ -1525,8 +1525,8 @@ pub struct Network {
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_j: [F; 2],
     /// voltages of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
-    p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[down].motor[right_arm_elbow] (2 bytes)
+    p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[down].motor[right_arm_elbow] (16 bytes)
     p10_motor_primitives_primitive_down_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[down].motor[right_arm_elbow] that spiked this step (24 bytes)
@@ -1537,8 +1537,8 @@ pub struct Network {
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_j: [F; 2],
     /// voltages of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
-    p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[left].motor[right_arm_elbow] (2 bytes)
+    p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[left].motor[right_arm_elbow] (16 bytes)
     p13_motor_primitives_primitive_left_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[left].motor[right_arm_elbow] that spiked this step (24 bytes)
@@ -1549,8 +1549,8 @@ pub struct Network {
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_j: [F; 2],
     /// voltages of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_v: [F; 2],
-    /// refractory times of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
-    p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [F; 2],
+    /// steps left of the refractory periods of motor_primitives.primitive[right].motor[right_arm_elbow] (2 bytes)
+    p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [u8; 2],
     /// factors of the steps that end the refractory periods of motor_primitives.primitive[right].motor[right_arm_elbow] (16 bytes)
     p16_motor_primitives_primitive_right_motor_right_arm_elbow_p: [F; 2],
     /// neurons of motor_primitives.primitive[right].motor[right_arm_elbow] that spiked this step (24 bytes)
@@ -1579,11 +1579,11 @@ pub struct Network {
     p0_motion_generation_grid_out: [F; 400],
     /// voltages of motion_generation.grid (3200 bytes)
     p0_motion_generation_grid_v: [F; 400],
-    /// refractory times of motion_generation.grid (3200 bytes)
-    p0_motion_generation_grid_r: [F; 400],
+    /// steps left of the refractory periods of motion_generation.grid (400 bytes)
+    p0_motion_generation_grid_r: [u8; 400],
     /// factors of the steps that end the refractory periods of motion_generation.grid (3200 bytes)
     p0_motion_generation_grid_p: [F; 400],
-    /// neurons of motion_generation.grid that spiked this step (2016 bytes)
+    /// neurons of motion_generation.grid that spiked this step (1616 bytes)
     p0_motion_generation_grid_spk: snnc_runtime::Spikes<400>,
     /// arrivals of motion_generation.grid_exc per coming step (6400 bytes)
     g0_arr: snnc_runtime::synapse::Arrivals<F, 400, 2>,
@@ -1663,11 +1663,11 @@ pub struct Network {
     p1_motion_generation_inh_out: [F; 20],
     /// voltages of motion_generation.inh (160 bytes)
     p1_motion_generation_inh_v: [F; 20],
-    /// refractory times of motion_generation.inh (160 bytes)
-    p1_motion_generation_inh_r: [F; 20],
+    /// steps left of the refractory periods of motion_generation.inh (20 bytes)
+    p1_motion_generation_inh_r: [u8; 20],
     /// factors of the steps that end the refractory periods of motion_generation.inh (160 bytes)
     p1_motion_generation_inh_p: [F; 20],
-    /// neurons of motion_generation.inh that spiked this step (112 bytes)
+    /// neurons of motion_generation.inh that spiked this step (96 bytes)
     p1_motion_generation_inh_spk: snnc_runtime::Spikes<20>,
     /// arrivals of motion_generation.from_inh per coming step (3200 bytes)
     g3_arr: snnc_runtime::synapse::Arrivals<F, 400, 1>,
@@ -1733,27 +1733,27 @@ impl Network {
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc: [0.0; 1],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v: *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
-            p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r: [0; 2],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v: *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
-            p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r: [0; 2],
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v: *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
-            p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r: [0; 2],
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v: *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
-            p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r: [0; 2],
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j: [0.0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v: *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0,
-            p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [0.0; 2],
+            p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk: snnc_runtime::Spikes::new(),
             n3_displacement_right_arm_shoulder_pitch_in: [0.0; 1],
@@ -1763,27 +1763,27 @@ impl Network {
             n4_start_pose_right_arm_shoulder_pitch_out: [0.0; 1],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
-            p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v: *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
-            p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r: [0; 2],
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v: *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
-            p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r: [0; 2],
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v: *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
-            p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r: [0; 2],
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v: *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
-            p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [0.0; 2],
+            p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk: snnc_runtime::Spikes::new(),
             n5_displacement_right_arm_shoulder_roll_in: [0.0; 1],
@@ -1793,27 +1793,27 @@ impl Network {
             n6_start_pose_right_arm_shoulder_roll_out: [0.0; 1],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_j: [0.0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0,
-            p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [0.0; 2],
+            p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_p: [0.0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_j: [0.0; 2],
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_v: *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_V0,
-            p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [0.0; 2],
+            p7_motor_primitives_primitive_up_motor_right_arm_elbow_r: [0; 2],
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_p: [0.0; 2],
             p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_j: [0.0; 2],
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_v: *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_V0,
-            p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [0.0; 2],
+            p10_motor_primitives_primitive_down_motor_right_arm_elbow_r: [0; 2],
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_p: [0.0; 2],
             p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_j: [0.0; 2],
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_v: *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_V0,
-            p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [0.0; 2],
+            p13_motor_primitives_primitive_left_motor_right_arm_elbow_r: [0; 2],
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_p: [0.0; 2],
             p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_j: [0.0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_v: *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_V0,
-            p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [0.0; 2],
+            p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_p: [0.0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk: snnc_runtime::Spikes::new(),
             n7_displacement_right_arm_elbow_in: [0.0; 1],
@@ -1827,7 +1827,7 @@ impl Network {
             p0_motion_generation_grid_j: [0.0; 400],
             p0_motion_generation_grid_out: [0.0; 400],
             p0_motion_generation_grid_v: *P0_MOTION_GENERATION_GRID_V0,
-            p0_motion_generation_grid_r: [0.0; 400],
+            p0_motion_generation_grid_r: [0; 400],
             p0_motion_generation_grid_p: [0.0; 400],
             p0_motion_generation_grid_spk: snnc_runtime::Spikes::new(),
             g0_arr: snnc_runtime::synapse::Arrivals::new(),
@@ -1869,7 +1869,7 @@ impl Network {
             p1_motion_generation_inh_j: [0.0; 20],
             p1_motion_generation_inh_out: [0.0; 20],
             p1_motion_generation_inh_v: *P1_MOTION_GENERATION_INH_V0,
-            p1_motion_generation_inh_r: [0.0; 20],
+            p1_motion_generation_inh_r: [0; 20],
             p1_motion_generation_inh_p: [0.0; 20],
             p1_motion_generation_inh_spk: snnc_runtime::Spikes::new(),
             g3_arr: snnc_runtime::synapse::Arrivals::new(),
@@ -1947,27 +1947,27 @@ impl Network {
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_acc = [0.0; 1];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_v = *P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
-        self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_r = [0; 2];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_v = *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
-        self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_r = [0; 2];
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_v = *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
-        self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_r = [0; 2];
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_v = *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
-        self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_r = [0; 2];
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j = [0.0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_v = *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_V0;
-        self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r = [0.0; 2];
+        self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r = [0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk = snnc_runtime::Spikes::new();
         self.n3_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
@@ -1977,27 +1977,27 @@ impl Network {
         self.n4_start_pose_right_arm_shoulder_pitch_out = [0.0; 1];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v = *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
-        self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r = [0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_v = *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
-        self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_r = [0; 2];
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_v = *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
-        self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_r = [0; 2];
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_v = *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
-        self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_r = [0; 2];
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_v = *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
-        self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r = [0.0; 2];
+        self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r = [0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk = snnc_runtime::Spikes::new();
         self.n5_displacement_right_arm_shoulder_roll_in = [0.0; 1];
@@ -2007,27 +2007,27 @@ impl Network {
         self.n6_start_pose_right_arm_shoulder_roll_out = [0.0; 1];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j = [0.0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v = *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0;
-        self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r = [0.0; 2];
+        self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r = [0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_p = [0.0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j = [0.0; 2];
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_v = *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_V0;
-        self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r = [0.0; 2];
+        self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_r = [0; 2];
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_p = [0.0; 2];
         self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j = [0.0; 2];
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_v = *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_V0;
-        self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r = [0.0; 2];
+        self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_r = [0; 2];
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_p = [0.0; 2];
         self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j = [0.0; 2];
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_v = *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_V0;
-        self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r = [0.0; 2];
+        self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_r = [0; 2];
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_p = [0.0; 2];
         self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j = [0.0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_v = *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_V0;
-        self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r = [0.0; 2];
+        self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r = [0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_p = [0.0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk = snnc_runtime::Spikes::new();
         self.n7_displacement_right_arm_elbow_in = [0.0; 1];
@@ -2041,7 +2041,7 @@ impl Network {
         self.p0_motion_generation_grid_j = [0.0; 400];
         self.p0_motion_generation_grid_out = [0.0; 400];
         self.p0_motion_generation_grid_v = *P0_MOTION_GENERATION_GRID_V0;
-        self.p0_motion_generation_grid_r = [0.0; 400];
+        self.p0_motion_generation_grid_r = [0; 400];
         self.p0_motion_generation_grid_p = [0.0; 400];
         self.p0_motion_generation_grid_spk = snnc_runtime::Spikes::new();
         self.g0_arr = snnc_runtime::synapse::Arrivals::new();
@@ -2083,7 +2083,7 @@ impl Network {
         self.p1_motion_generation_inh_j = [0.0; 20];
         self.p1_motion_generation_inh_out = [0.0; 20];
         self.p1_motion_generation_inh_v = *P1_MOTION_GENERATION_INH_V0;
-        self.p1_motion_generation_inh_r = [0.0; 20];
+        self.p1_motion_generation_inh_r = [0; 20];
         self.p1_motion_generation_inh_p = [0.0; 20];
         self.p1_motion_generation_inh_spk = snnc_runtime::Spikes::new();
         self.g3_arr = snnc_runtime::synapse::Arrivals::new();
@@ -2140,11 +2140,11 @@ impl Network {
 fn step_body(net: &mut Network) {
     #[multiversion::inherit_target]
     #[inline(never)]
-    unsafe fn lif_step<const N: usize, const M: usize>(
+    unsafe fn lif_step<C: snnc_runtime::lif::Count, const N: usize, const M: usize>(
         lif: &snnc_runtime::lif::Lif<F>,
         j: &[F; N],
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,

@@ -449,41 +449,41 @@ pub struct Network {
     e0_synergy_rho_in: [F; 1],
     /// voltages of synergy.rho (4000 bytes)
     e0_synergy_rho_v: [F; 500],
-    /// refractory times of synergy.rho (4000 bytes)
-    e0_synergy_rho_r: [F; 500],
+    /// steps left of the refractory periods of synergy.rho (500 bytes)
+    e0_synergy_rho_r: [u8; 500],
     /// factors of the steps that end the refractory periods of synergy.rho (4000 bytes)
     e0_synergy_rho_p: [F; 500],
-    /// neurons of synergy.rho that spiked this step (2512 bytes)
+    /// neurons of synergy.rho that spiked this step (2016 bytes)
     e0_synergy_rho_spk: snnc_runtime::Spikes<500>,
     /// decoded input of synergy.closure[power] (16 bytes)
     e1_synergy_closure_power_in: [F; 2],
     /// voltages of synergy.closure[power] (3200 bytes)
     e1_synergy_closure_power_v: [F; 400],
-    /// refractory times of synergy.closure[power] (3200 bytes)
-    e1_synergy_closure_power_r: [F; 400],
+    /// steps left of the refractory periods of synergy.closure[power] (400 bytes)
+    e1_synergy_closure_power_r: [u8; 400],
     /// factors of the steps that end the refractory periods of synergy.closure[power] (3200 bytes)
     e1_synergy_closure_power_p: [F; 400],
-    /// neurons of synergy.closure[power] that spiked this step (2016 bytes)
+    /// neurons of synergy.closure[power] that spiked this step (1616 bytes)
     e1_synergy_closure_power_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[tripod] (16 bytes)
     e2_synergy_closure_tripod_in: [F; 2],
     /// voltages of synergy.closure[tripod] (3200 bytes)
     e2_synergy_closure_tripod_v: [F; 400],
-    /// refractory times of synergy.closure[tripod] (3200 bytes)
-    e2_synergy_closure_tripod_r: [F; 400],
+    /// steps left of the refractory periods of synergy.closure[tripod] (400 bytes)
+    e2_synergy_closure_tripod_r: [u8; 400],
     /// factors of the steps that end the refractory periods of synergy.closure[tripod] (3200 bytes)
     e2_synergy_closure_tripod_p: [F; 400],
-    /// neurons of synergy.closure[tripod] that spiked this step (2016 bytes)
+    /// neurons of synergy.closure[tripod] that spiked this step (1616 bytes)
     e2_synergy_closure_tripod_spk: snnc_runtime::Spikes<400>,
     /// decoded input of synergy.closure[ulnar] (16 bytes)
     e3_synergy_closure_ulnar_in: [F; 2],
     /// voltages of synergy.closure[ulnar] (3200 bytes)
     e3_synergy_closure_ulnar_v: [F; 400],
-    /// refractory times of synergy.closure[ulnar] (3200 bytes)
-    e3_synergy_closure_ulnar_r: [F; 400],
+    /// steps left of the refractory periods of synergy.closure[ulnar] (400 bytes)
+    e3_synergy_closure_ulnar_r: [u8; 400],
     /// factors of the steps that end the refractory periods of synergy.closure[ulnar] (3200 bytes)
     e3_synergy_closure_ulnar_p: [F; 400],
-    /// neurons of synergy.closure[ulnar] that spiked this step (2016 bytes)
+    /// neurons of synergy.closure[ulnar] that spiked this step (1616 bytes)
     e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes<400>,
     /// value of probe `nmf` this step (8 bytes)
     probe0_nmf: [F; 1],
@@ -564,22 +564,22 @@ impl Network {
             n9_regression_softdtw_out: [0.0; 1],
             e0_synergy_rho_in: [0.0; 1],
             e0_synergy_rho_v: *E0_SYNERGY_RHO_V0,
-            e0_synergy_rho_r: [0.0; 500],
+            e0_synergy_rho_r: [0; 500],
             e0_synergy_rho_p: [0.0; 500],
             e0_synergy_rho_spk: snnc_runtime::Spikes::new(),
             e1_synergy_closure_power_in: [0.0; 2],
             e1_synergy_closure_power_v: *E1_SYNERGY_CLOSURE_POWER_V0,
-            e1_synergy_closure_power_r: [0.0; 400],
+            e1_synergy_closure_power_r: [0; 400],
             e1_synergy_closure_power_p: [0.0; 400],
             e1_synergy_closure_power_spk: snnc_runtime::Spikes::new(),
             e2_synergy_closure_tripod_in: [0.0; 2],
             e2_synergy_closure_tripod_v: *E2_SYNERGY_CLOSURE_TRIPOD_V0,
-            e2_synergy_closure_tripod_r: [0.0; 400],
+            e2_synergy_closure_tripod_r: [0; 400],
             e2_synergy_closure_tripod_p: [0.0; 400],
             e2_synergy_closure_tripod_spk: snnc_runtime::Spikes::new(),
             e3_synergy_closure_ulnar_in: [0.0; 2],
             e3_synergy_closure_ulnar_v: *E3_SYNERGY_CLOSURE_ULNAR_V0,
-            e3_synergy_closure_ulnar_r: [0.0; 400],
+            e3_synergy_closure_ulnar_r: [0; 400],
             e3_synergy_closure_ulnar_p: [0.0; 400],
             e3_synergy_closure_ulnar_spk: snnc_runtime::Spikes::new(),
             probe0_nmf: [0.0; 1],
@@ -656,22 +656,22 @@ impl Network {
         self.n9_regression_softdtw_out = [0.0; 1];
         self.e0_synergy_rho_in = [0.0; 1];
         self.e0_synergy_rho_v = *E0_SYNERGY_RHO_V0;
-        self.e0_synergy_rho_r = [0.0; 500];
+        self.e0_synergy_rho_r = [0; 500];
         self.e0_synergy_rho_p = [0.0; 500];
         self.e0_synergy_rho_spk = snnc_runtime::Spikes::new();
         self.e1_synergy_closure_power_in = [0.0; 2];
         self.e1_synergy_closure_power_v = *E1_SYNERGY_CLOSURE_POWER_V0;
-        self.e1_synergy_closure_power_r = [0.0; 400];
+        self.e1_synergy_closure_power_r = [0; 400];
         self.e1_synergy_closure_power_p = [0.0; 400];
         self.e1_synergy_closure_power_spk = snnc_runtime::Spikes::new();
         self.e2_synergy_closure_tripod_in = [0.0; 2];
         self.e2_synergy_closure_tripod_v = *E2_SYNERGY_CLOSURE_TRIPOD_V0;
-        self.e2_synergy_closure_tripod_r = [0.0; 400];
+        self.e2_synergy_closure_tripod_r = [0; 400];
         self.e2_synergy_closure_tripod_p = [0.0; 400];
         self.e2_synergy_closure_tripod_spk = snnc_runtime::Spikes::new();
         self.e3_synergy_closure_ulnar_in = [0.0; 2];
         self.e3_synergy_closure_ulnar_v = *E3_SYNERGY_CLOSURE_ULNAR_V0;
-        self.e3_synergy_closure_ulnar_r = [0.0; 400];
+        self.e3_synergy_closure_ulnar_r = [0; 400];
         self.e3_synergy_closure_ulnar_p = [0.0; 400];
         self.e3_synergy_closure_ulnar_spk = snnc_runtime::Spikes::new();
         self.probe0_nmf = [0.0; 1];
@@ -746,6 +746,7 @@ fn step_body(net: &mut Network) {
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
     unsafe fn lif_step_encoded<
+        C: snnc_runtime::lif::Count,
         const N: usize,
         const D: usize,
         const G: usize,
@@ -759,7 +760,7 @@ fn step_body(net: &mut Network) {
         gain: &[F; G],
         s: &[F; K],
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,

@@ -3946,271 +3946,271 @@ pub struct Network {
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
     /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
-    /// refractory times of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[cylinder].osc.osc (200 bytes)
+    e0_primitives_hand_cylinder_osc_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (1600 bytes)
     e0_primitives_hand_cylinder_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (816 bytes)
     e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[cylinder].state (16 bytes)
     e1_primitives_hand_cylinder_state_in: [F; 2],
     /// voltages of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_v: [F; 200],
-    /// refractory times of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[cylinder].state (200 bytes)
+    e1_primitives_hand_cylinder_state_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[cylinder].state (1600 bytes)
     e1_primitives_hand_cylinder_state_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].state that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[cylinder].state that spiked this step (816 bytes)
     e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
     /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_v: [F; 200],
-    /// refractory times of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[pinch].osc.osc (200 bytes)
+    e2_primitives_hand_pinch_osc_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (1600 bytes)
     e2_primitives_hand_pinch_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (816 bytes)
     e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[pinch].state (16 bytes)
     e3_primitives_hand_pinch_state_in: [F; 2],
     /// voltages of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_v: [F; 200],
-    /// refractory times of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[pinch].state (200 bytes)
+    e3_primitives_hand_pinch_state_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[pinch].state (1600 bytes)
     e3_primitives_hand_pinch_state_p: [F; 200],
-    /// neurons of primitives.hand[pinch].state that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[pinch].state that spiked this step (816 bytes)
     e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
     /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_v: [F; 200],
-    /// refractory times of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[sphere].osc.osc (200 bytes)
+    e4_primitives_hand_sphere_osc_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (1600 bytes)
     e4_primitives_hand_sphere_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (816 bytes)
     e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[sphere].state (16 bytes)
     e5_primitives_hand_sphere_state_in: [F; 2],
     /// voltages of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_v: [F; 200],
-    /// refractory times of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[sphere].state (200 bytes)
+    e5_primitives_hand_sphere_state_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[sphere].state (1600 bytes)
     e5_primitives_hand_sphere_state_p: [F; 200],
-    /// neurons of primitives.hand[sphere].state that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[sphere].state that spiked this step (816 bytes)
     e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
     /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_v: [F; 200],
-    /// refractory times of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[rest].osc.osc (200 bytes)
+    e6_primitives_hand_rest_osc_osc_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (1600 bytes)
     e6_primitives_hand_rest_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[rest].osc.osc that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (816 bytes)
     e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.hand[rest].state (16 bytes)
     e7_primitives_hand_rest_state_in: [F; 2],
     /// voltages of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_v: [F; 200],
-    /// refractory times of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_r: [F; 200],
+    /// steps left of the refractory periods of primitives.hand[rest].state (200 bytes)
+    e7_primitives_hand_rest_state_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.hand[rest].state (1600 bytes)
     e7_primitives_hand_rest_state_p: [F; 200],
-    /// neurons of primitives.hand[rest].state that spiked this step (1016 bytes)
+    /// neurons of primitives.hand[rest].state that spiked this step (816 bytes)
     e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
     /// voltages of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_v: [F; 200],
-    /// refractory times of primitives.finger[thumb].error (1600 bytes)
-    e8_primitives_finger_thumb_error_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[thumb].error (200 bytes)
+    e8_primitives_finger_thumb_error_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb].error (1600 bytes)
     e8_primitives_finger_thumb_error_p: [F; 200],
-    /// neurons of primitives.finger[thumb].error that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[thumb].error that spiked this step (816 bytes)
     e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb].act (8 bytes)
     e9_primitives_finger_thumb_act_in: [F; 1],
     /// voltages of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_v: [F; 200],
-    /// refractory times of primitives.finger[thumb].act (1600 bytes)
-    e9_primitives_finger_thumb_act_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[thumb].act (200 bytes)
+    e9_primitives_finger_thumb_act_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb].act (1600 bytes)
     e9_primitives_finger_thumb_act_p: [F; 200],
-    /// neurons of primitives.finger[thumb].act that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[thumb].act that spiked this step (816 bytes)
     e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].error (8 bytes)
     e10_primitives_finger_thumb_opposition_error_in: [F; 1],
     /// voltages of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_v: [F; 200],
-    /// refractory times of primitives.finger[thumb_opposition].error (1600 bytes)
-    e10_primitives_finger_thumb_opposition_error_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[thumb_opposition].error (200 bytes)
+    e10_primitives_finger_thumb_opposition_error_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].error (1600 bytes)
     e10_primitives_finger_thumb_opposition_error_p: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[thumb_opposition].error that spiked this step (816 bytes)
     e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[thumb_opposition].act (8 bytes)
     e11_primitives_finger_thumb_opposition_act_in: [F; 1],
     /// voltages of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_v: [F; 200],
-    /// refractory times of primitives.finger[thumb_opposition].act (1600 bytes)
-    e11_primitives_finger_thumb_opposition_act_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[thumb_opposition].act (200 bytes)
+    e11_primitives_finger_thumb_opposition_act_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[thumb_opposition].act (1600 bytes)
     e11_primitives_finger_thumb_opposition_act_p: [F; 200],
-    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[thumb_opposition].act that spiked this step (816 bytes)
     e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].error (8 bytes)
     e12_primitives_finger_index_error_in: [F; 1],
     /// voltages of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_v: [F; 200],
-    /// refractory times of primitives.finger[index].error (1600 bytes)
-    e12_primitives_finger_index_error_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[index].error (200 bytes)
+    e12_primitives_finger_index_error_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[index].error (1600 bytes)
     e12_primitives_finger_index_error_p: [F; 200],
-    /// neurons of primitives.finger[index].error that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[index].error that spiked this step (816 bytes)
     e12_primitives_finger_index_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[index].act (8 bytes)
     e13_primitives_finger_index_act_in: [F; 1],
     /// voltages of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_v: [F; 200],
-    /// refractory times of primitives.finger[index].act (1600 bytes)
-    e13_primitives_finger_index_act_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[index].act (200 bytes)
+    e13_primitives_finger_index_act_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[index].act (1600 bytes)
     e13_primitives_finger_index_act_p: [F; 200],
-    /// neurons of primitives.finger[index].act that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[index].act that spiked this step (816 bytes)
     e13_primitives_finger_index_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].error (8 bytes)
     e14_primitives_finger_middle_error_in: [F; 1],
     /// voltages of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_v: [F; 200],
-    /// refractory times of primitives.finger[middle].error (1600 bytes)
-    e14_primitives_finger_middle_error_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[middle].error (200 bytes)
+    e14_primitives_finger_middle_error_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[middle].error (1600 bytes)
     e14_primitives_finger_middle_error_p: [F; 200],
-    /// neurons of primitives.finger[middle].error that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[middle].error that spiked this step (816 bytes)
     e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[middle].act (8 bytes)
     e15_primitives_finger_middle_act_in: [F; 1],
     /// voltages of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_v: [F; 200],
-    /// refractory times of primitives.finger[middle].act (1600 bytes)
-    e15_primitives_finger_middle_act_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[middle].act (200 bytes)
+    e15_primitives_finger_middle_act_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[middle].act (1600 bytes)
     e15_primitives_finger_middle_act_p: [F; 200],
-    /// neurons of primitives.finger[middle].act that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[middle].act that spiked this step (816 bytes)
     e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].error (8 bytes)
     e16_primitives_finger_ring_error_in: [F; 1],
     /// voltages of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_v: [F; 200],
-    /// refractory times of primitives.finger[ring].error (1600 bytes)
-    e16_primitives_finger_ring_error_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[ring].error (200 bytes)
+    e16_primitives_finger_ring_error_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[ring].error (1600 bytes)
     e16_primitives_finger_ring_error_p: [F; 200],
-    /// neurons of primitives.finger[ring].error that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[ring].error that spiked this step (816 bytes)
     e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[ring].act (8 bytes)
     e17_primitives_finger_ring_act_in: [F; 1],
     /// voltages of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_v: [F; 200],
-    /// refractory times of primitives.finger[ring].act (1600 bytes)
-    e17_primitives_finger_ring_act_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[ring].act (200 bytes)
+    e17_primitives_finger_ring_act_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[ring].act (1600 bytes)
     e17_primitives_finger_ring_act_p: [F; 200],
-    /// neurons of primitives.finger[ring].act that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[ring].act that spiked this step (816 bytes)
     e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].error (8 bytes)
     e18_primitives_finger_pinky_error_in: [F; 1],
     /// voltages of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_v: [F; 200],
-    /// refractory times of primitives.finger[pinky].error (1600 bytes)
-    e18_primitives_finger_pinky_error_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[pinky].error (200 bytes)
+    e18_primitives_finger_pinky_error_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[pinky].error (1600 bytes)
     e18_primitives_finger_pinky_error_p: [F; 200],
-    /// neurons of primitives.finger[pinky].error that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[pinky].error that spiked this step (816 bytes)
     e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[pinky].act (8 bytes)
     e19_primitives_finger_pinky_act_in: [F; 1],
     /// voltages of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_v: [F; 200],
-    /// refractory times of primitives.finger[pinky].act (1600 bytes)
-    e19_primitives_finger_pinky_act_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[pinky].act (200 bytes)
+    e19_primitives_finger_pinky_act_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[pinky].act (1600 bytes)
     e19_primitives_finger_pinky_act_p: [F; 200],
-    /// neurons of primitives.finger[pinky].act that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[pinky].act that spiked this step (816 bytes)
     e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].error (8 bytes)
     e20_primitives_finger_finger_spread_error_in: [F; 1],
     /// voltages of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_v: [F; 200],
-    /// refractory times of primitives.finger[finger_spread].error (1600 bytes)
-    e20_primitives_finger_finger_spread_error_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[finger_spread].error (200 bytes)
+    e20_primitives_finger_finger_spread_error_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].error (1600 bytes)
     e20_primitives_finger_finger_spread_error_p: [F; 200],
-    /// neurons of primitives.finger[finger_spread].error that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[finger_spread].error that spiked this step (816 bytes)
     e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes<200>,
     /// decoded input of primitives.finger[finger_spread].act (8 bytes)
     e21_primitives_finger_finger_spread_act_in: [F; 1],
     /// voltages of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_v: [F; 200],
-    /// refractory times of primitives.finger[finger_spread].act (1600 bytes)
-    e21_primitives_finger_finger_spread_act_r: [F; 200],
+    /// steps left of the refractory periods of primitives.finger[finger_spread].act (200 bytes)
+    e21_primitives_finger_finger_spread_act_r: [u8; 200],
     /// factors of the steps that end the refractory periods of primitives.finger[finger_spread].act (1600 bytes)
     e21_primitives_finger_finger_spread_act_p: [F; 200],
-    /// neurons of primitives.finger[finger_spread].act that spiked this step (1016 bytes)
+    /// neurons of primitives.finger[finger_spread].act that spiked this step (816 bytes)
     e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.opening (8 bytes)
     e22_reflexes_opening_in: [F; 1],
     /// voltages of reflexes.opening (2800 bytes)
     e22_reflexes_opening_v: [F; 350],
-    /// refractory times of reflexes.opening (2800 bytes)
-    e22_reflexes_opening_r: [F; 350],
+    /// steps left of the refractory periods of reflexes.opening (350 bytes)
+    e22_reflexes_opening_r: [u8; 350],
     /// factors of the steps that end the refractory periods of reflexes.opening (2800 bytes)
     e22_reflexes_opening_p: [F; 350],
-    /// neurons of reflexes.opening that spiked this step (1760 bytes)
+    /// neurons of reflexes.opening that spiked this step (1416 bytes)
     e22_reflexes_opening_spk: snnc_runtime::Spikes<350>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].motion (16 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_v: [F; 400],
-    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
-    e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [F; 400],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].motion (400 bytes)
+    e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [u8; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].motion (3200 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (2016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].motion that spiked this step (1616 bytes)
     e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes<400>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].inter (8 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_v: [F; 200],
-    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
-    e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].inter (200 bytes)
+    e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].inter (1600 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (1016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].inter that spiked this step (816 bytes)
     e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.contact[Right_Hand_Thumb_Flexion].speed (8 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_v: [F; 100],
-    /// refractory times of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
-    e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [F; 100],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].speed (100 bytes)
+    e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [u8; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Thumb_Flexion].speed (800 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (512 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Thumb_Flexion].speed that spiked this step (416 bytes)
     e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes<100>,
     /// decoded input of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (16 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_v: [F; 400],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
-    e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [F; 400],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (400 bytes)
+    e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [u8; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3200 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (2016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].motion that spiked this step (1616 bytes)
     e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -4218,11 +4218,11 @@ pub struct Network {
     e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_v: [F; 200],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
-    e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (200 bytes)
+    e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].inter (1600 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (1016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].inter that spiked this step (816 bytes)
     e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4230,11 +4230,11 @@ pub struct Network {
     e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_v: [F; 100],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
-    e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [F; 100],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (100 bytes)
+    e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [u8; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Distal].speed (800 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (512 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Distal].speed that spiked this step (416 bytes)
     e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4242,11 +4242,11 @@ pub struct Network {
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: [F; 400],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
-    e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [F; 400],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (400 bytes)
+    e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [u8; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3200 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (2016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion that spiked this step (1616 bytes)
     e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -4254,11 +4254,11 @@ pub struct Network {
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: [F; 200],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
-    e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (200 bytes)
+    e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter (1600 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (1016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].inter that spiked this step (816 bytes)
     e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4266,11 +4266,11 @@ pub struct Network {
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: [F; 100],
-    /// refractory times of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
-    e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [F; 100],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (100 bytes)
+    e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [u8; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed (800 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (512 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Index_Finger_Proximal].speed that spiked this step (416 bytes)
     e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4278,11 +4278,11 @@ pub struct Network {
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: [F; 400],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
-    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [F; 400],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (400 bytes)
+    e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [u8; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3200 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (2016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion that spiked this step (1616 bytes)
     e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -4290,11 +4290,11 @@ pub struct Network {
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: [F; 200],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
-    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (200 bytes)
+    e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter (1600 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (1016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter that spiked this step (816 bytes)
     e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4302,11 +4302,11 @@ pub struct Network {
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: [F; 100],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
-    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [F; 100],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (100 bytes)
+    e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [u8; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed (800 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (512 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed that spiked this step (416 bytes)
     e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4314,11 +4314,11 @@ pub struct Network {
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [F; 2],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: [F; 400],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
-    e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [F; 400],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (400 bytes)
+    e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [u8; 400],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3200 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [F; 400],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (2016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion that spiked this step (1616 bytes)
     e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes<
         400,
     >,
@@ -4326,11 +4326,11 @@ pub struct Network {
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: [F; 200],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
-    e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (200 bytes)
+    e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter (1600 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [F; 200],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (1016 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].inter that spiked this step (816 bytes)
     e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4338,11 +4338,11 @@ pub struct Network {
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [F; 1],
     /// voltages of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: [F; 100],
-    /// refractory times of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
-    e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [F; 100],
+    /// steps left of the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (100 bytes)
+    e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [u8; 100],
     /// factors of the steps that end the refractory periods of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed (800 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [F; 100],
-    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (512 bytes)
+    /// neurons of reflexes.contact[Right_Hand_Middle_Finger_Distal].speed that spiked this step (416 bytes)
     e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes<
         100,
     >,
@@ -4350,31 +4350,31 @@ pub struct Network {
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
-    e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (200 bytes)
+    e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Thumb_Flexion].inhib (1600 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (1016 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Thumb_Flexion].inhib that spiked this step (816 bytes)
     e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].error (8 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
-    e39_reflexes_control_right_hand_thumb_flexion_error_r: [F; 500],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].error (500 bytes)
+    e39_reflexes_control_right_hand_thumb_flexion_error_r: [u8; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].error (4000 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2512 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].error that spiked this step (2016 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes<500>,
     /// decoded input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
-    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [F; 1000],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (1000 bytes)
+    e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [u8; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state (8000 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (5016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state that spiked this step (4016 bytes)
     e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4382,11 +4382,11 @@ pub struct Network {
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
-    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [F; 1200],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (1200 bytes)
+    e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [u8; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state (9600 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (6016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state that spiked this step (4816 bytes)
     e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4394,21 +4394,21 @@ pub struct Network {
     e42_reflexes_control_right_hand_thumb_flexion_out_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
-    e42_reflexes_control_right_hand_thumb_flexion_out_r: [F; 470],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].out (470 bytes)
+    e42_reflexes_control_right_hand_thumb_flexion_out_r: [u8; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Thumb_Flexion].out (3760 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (2360 bytes)
+    /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].out that spiked this step (1896 bytes)
     e42_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes<470>,
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
-    e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (200 bytes)
+    e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (1016 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib that spiked this step (816 bytes)
     e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4416,11 +4416,11 @@ pub struct Network {
     e44_reflexes_control_right_hand_index_finger_distal_error_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
-    e44_reflexes_control_right_hand_index_finger_distal_error_r: [F; 500],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].error (500 bytes)
+    e44_reflexes_control_right_hand_index_finger_distal_error_r: [u8; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].error (4000 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2512 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].error that spiked this step (2016 bytes)
     e44_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4428,11 +4428,11 @@ pub struct Network {
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
-    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [F; 1000],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (1000 bytes)
+    e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [u8; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state (8000 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (5016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state that spiked this step (4016 bytes)
     e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4440,11 +4440,11 @@ pub struct Network {
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
-    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [F; 1200],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (1200 bytes)
+    e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [u8; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state (9600 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (6016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state that spiked this step (4816 bytes)
     e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4452,11 +4452,11 @@ pub struct Network {
     e47_reflexes_control_right_hand_index_finger_distal_out_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
-    e47_reflexes_control_right_hand_index_finger_distal_out_r: [F; 470],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].out (470 bytes)
+    e47_reflexes_control_right_hand_index_finger_distal_out_r: [u8; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Distal].out (3760 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (2360 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Distal].out that spiked this step (1896 bytes)
     e47_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4464,11 +4464,11 @@ pub struct Network {
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
-    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (200 bytes)
+    e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (1016 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib that spiked this step (816 bytes)
     e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4476,11 +4476,11 @@ pub struct Network {
     e49_reflexes_control_right_hand_index_finger_proximal_error_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
-    e49_reflexes_control_right_hand_index_finger_proximal_error_r: [F; 500],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].error (500 bytes)
+    e49_reflexes_control_right_hand_index_finger_proximal_error_r: [u8; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].error (4000 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2512 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].error that spiked this step (2016 bytes)
     e49_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4488,11 +4488,11 @@ pub struct Network {
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
-    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [F; 1000],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (1000 bytes)
+    e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [u8; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state (8000 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (5016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state that spiked this step (4016 bytes)
     e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4500,11 +4500,11 @@ pub struct Network {
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
-    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [F; 1200],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (1200 bytes)
+    e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [u8; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state (9600 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (6016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state that spiked this step (4816 bytes)
     e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4512,11 +4512,11 @@ pub struct Network {
     e52_reflexes_control_right_hand_index_finger_proximal_out_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
-    e52_reflexes_control_right_hand_index_finger_proximal_out_r: [F; 470],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].out (470 bytes)
+    e52_reflexes_control_right_hand_index_finger_proximal_out_r: [u8; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Index_Finger_Proximal].out (3760 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (2360 bytes)
+    /// neurons of reflexes.control[Right_Hand_Index_Finger_Proximal].out that spiked this step (1896 bytes)
     e52_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4524,11 +4524,11 @@ pub struct Network {
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
-    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (200 bytes)
+    e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (1016 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib that spiked this step (816 bytes)
     e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4536,11 +4536,11 @@ pub struct Network {
     e54_reflexes_control_right_hand_middle_finger_proximal_error_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
-    e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [F; 500],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (500 bytes)
+    e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [u8; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].error (4000 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2512 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].error that spiked this step (2016 bytes)
     e54_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4548,11 +4548,11 @@ pub struct Network {
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
-    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [F; 1000],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (1000 bytes)
+    e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [u8; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state (8000 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (5016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state that spiked this step (4016 bytes)
     e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4560,11 +4560,11 @@ pub struct Network {
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
-    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [F; 1200],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (1200 bytes)
+    e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [u8; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state (9600 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (6016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state that spiked this step (4816 bytes)
     e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4572,11 +4572,11 @@ pub struct Network {
     e57_reflexes_control_right_hand_middle_finger_proximal_out_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
-    e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [F; 470],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (470 bytes)
+    e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [u8; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Proximal].out (3760 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (2360 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Proximal].out that spiked this step (1896 bytes)
     e57_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -4584,11 +4584,11 @@ pub struct Network {
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: [F; 200],
-    /// refractory times of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
-    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [F; 200],
+    /// steps left of the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (200 bytes)
+    e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [u8; 200],
     /// factors of the steps that end the refractory periods of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [F; 200],
-    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (1016 bytes)
+    /// neurons of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib that spiked this step (816 bytes)
     e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes<
         200,
     >,
@@ -4596,11 +4596,11 @@ pub struct Network {
     e59_reflexes_control_right_hand_middle_finger_distal_error_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_v: [F; 500],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
-    e59_reflexes_control_right_hand_middle_finger_distal_error_r: [F; 500],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].error (500 bytes)
+    e59_reflexes_control_right_hand_middle_finger_distal_error_r: [u8; 500],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].error (4000 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_p: [F; 500],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2512 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].error that spiked this step (2016 bytes)
     e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes<
         500,
     >,
@@ -4608,11 +4608,11 @@ pub struct Network {
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: [F; 1000],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
-    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [F; 1000],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (1000 bytes)
+    e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [u8; 1000],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state (8000 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p: [F; 1000],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (5016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state that spiked this step (4016 bytes)
     e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes<
         1000,
     >,
@@ -4620,11 +4620,11 @@ pub struct Network {
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: [F; 1200],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
-    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [F; 1200],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (1200 bytes)
+    e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [u8; 1200],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state (9600 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p: [F; 1200],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (6016 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state that spiked this step (4816 bytes)
     e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes<
         1200,
     >,
@@ -4632,11 +4632,11 @@ pub struct Network {
     e62_reflexes_control_right_hand_middle_finger_distal_out_in: [F; 1],
     /// voltages of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_v: [F; 470],
-    /// refractory times of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
-    e62_reflexes_control_right_hand_middle_finger_distal_out_r: [F; 470],
+    /// steps left of the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].out (470 bytes)
+    e62_reflexes_control_right_hand_middle_finger_distal_out_r: [u8; 470],
     /// factors of the steps that end the refractory periods of reflexes.control[Right_Hand_Middle_Finger_Distal].out (3760 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_p: [F; 470],
-    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (2360 bytes)
+    /// neurons of reflexes.control[Right_Hand_Middle_Finger_Distal].out that spiked this step (1896 bytes)
     e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes<
         470,
     >,
@@ -5072,317 +5072,317 @@ impl Network {
             n147_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
-            e0_primitives_hand_cylinder_osc_osc_r: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_r: [0; 200],
             e0_primitives_hand_cylinder_osc_osc_p: [0.0; 200],
             e0_primitives_hand_cylinder_osc_osc_spk: snnc_runtime::Spikes::new(),
             e1_primitives_hand_cylinder_state_in: [0.0; 2],
             e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
-            e1_primitives_hand_cylinder_state_r: [0.0; 200],
+            e1_primitives_hand_cylinder_state_r: [0; 200],
             e1_primitives_hand_cylinder_state_p: [0.0; 200],
             e1_primitives_hand_cylinder_state_spk: snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
-            e2_primitives_hand_pinch_osc_osc_r: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_r: [0; 200],
             e2_primitives_hand_pinch_osc_osc_p: [0.0; 200],
             e2_primitives_hand_pinch_osc_osc_spk: snnc_runtime::Spikes::new(),
             e3_primitives_hand_pinch_state_in: [0.0; 2],
             e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
-            e3_primitives_hand_pinch_state_r: [0.0; 200],
+            e3_primitives_hand_pinch_state_r: [0; 200],
             e3_primitives_hand_pinch_state_p: [0.0; 200],
             e3_primitives_hand_pinch_state_spk: snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
-            e4_primitives_hand_sphere_osc_osc_r: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_r: [0; 200],
             e4_primitives_hand_sphere_osc_osc_p: [0.0; 200],
             e4_primitives_hand_sphere_osc_osc_spk: snnc_runtime::Spikes::new(),
             e5_primitives_hand_sphere_state_in: [0.0; 2],
             e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
-            e5_primitives_hand_sphere_state_r: [0.0; 200],
+            e5_primitives_hand_sphere_state_r: [0; 200],
             e5_primitives_hand_sphere_state_p: [0.0; 200],
             e5_primitives_hand_sphere_state_spk: snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
-            e6_primitives_hand_rest_osc_osc_r: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_r: [0; 200],
             e6_primitives_hand_rest_osc_osc_p: [0.0; 200],
             e6_primitives_hand_rest_osc_osc_spk: snnc_runtime::Spikes::new(),
             e7_primitives_hand_rest_state_in: [0.0; 2],
             e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
-            e7_primitives_hand_rest_state_r: [0.0; 200],
+            e7_primitives_hand_rest_state_r: [0; 200],
             e7_primitives_hand_rest_state_p: [0.0; 200],
             e7_primitives_hand_rest_state_spk: snnc_runtime::Spikes::new(),
             e8_primitives_finger_thumb_error_in: [0.0; 1],
             e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
-            e8_primitives_finger_thumb_error_r: [0.0; 200],
+            e8_primitives_finger_thumb_error_r: [0; 200],
             e8_primitives_finger_thumb_error_p: [0.0; 200],
             e8_primitives_finger_thumb_error_spk: snnc_runtime::Spikes::new(),
             e9_primitives_finger_thumb_act_in: [0.0; 1],
             e9_primitives_finger_thumb_act_v: *E9_PRIMITIVES_FINGER_THUMB_ACT_V0,
-            e9_primitives_finger_thumb_act_r: [0.0; 200],
+            e9_primitives_finger_thumb_act_r: [0; 200],
             e9_primitives_finger_thumb_act_p: [0.0; 200],
             e9_primitives_finger_thumb_act_spk: snnc_runtime::Spikes::new(),
             e10_primitives_finger_thumb_opposition_error_in: [0.0; 1],
             e10_primitives_finger_thumb_opposition_error_v: *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0,
-            e10_primitives_finger_thumb_opposition_error_r: [0.0; 200],
+            e10_primitives_finger_thumb_opposition_error_r: [0; 200],
             e10_primitives_finger_thumb_opposition_error_p: [0.0; 200],
             e10_primitives_finger_thumb_opposition_error_spk: snnc_runtime::Spikes::new(),
             e11_primitives_finger_thumb_opposition_act_in: [0.0; 1],
             e11_primitives_finger_thumb_opposition_act_v: *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0,
-            e11_primitives_finger_thumb_opposition_act_r: [0.0; 200],
+            e11_primitives_finger_thumb_opposition_act_r: [0; 200],
             e11_primitives_finger_thumb_opposition_act_p: [0.0; 200],
             e11_primitives_finger_thumb_opposition_act_spk: snnc_runtime::Spikes::new(),
             e12_primitives_finger_index_error_in: [0.0; 1],
             e12_primitives_finger_index_error_v: *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0,
-            e12_primitives_finger_index_error_r: [0.0; 200],
+            e12_primitives_finger_index_error_r: [0; 200],
             e12_primitives_finger_index_error_p: [0.0; 200],
             e12_primitives_finger_index_error_spk: snnc_runtime::Spikes::new(),
             e13_primitives_finger_index_act_in: [0.0; 1],
             e13_primitives_finger_index_act_v: *E13_PRIMITIVES_FINGER_INDEX_ACT_V0,
-            e13_primitives_finger_index_act_r: [0.0; 200],
+            e13_primitives_finger_index_act_r: [0; 200],
             e13_primitives_finger_index_act_p: [0.0; 200],
             e13_primitives_finger_index_act_spk: snnc_runtime::Spikes::new(),
             e14_primitives_finger_middle_error_in: [0.0; 1],
             e14_primitives_finger_middle_error_v: *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0,
-            e14_primitives_finger_middle_error_r: [0.0; 200],
+            e14_primitives_finger_middle_error_r: [0; 200],
             e14_primitives_finger_middle_error_p: [0.0; 200],
             e14_primitives_finger_middle_error_spk: snnc_runtime::Spikes::new(),
             e15_primitives_finger_middle_act_in: [0.0; 1],
             e15_primitives_finger_middle_act_v: *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0,
-            e15_primitives_finger_middle_act_r: [0.0; 200],
+            e15_primitives_finger_middle_act_r: [0; 200],
             e15_primitives_finger_middle_act_p: [0.0; 200],
             e15_primitives_finger_middle_act_spk: snnc_runtime::Spikes::new(),
             e16_primitives_finger_ring_error_in: [0.0; 1],
             e16_primitives_finger_ring_error_v: *E16_PRIMITIVES_FINGER_RING_ERROR_V0,
-            e16_primitives_finger_ring_error_r: [0.0; 200],
+            e16_primitives_finger_ring_error_r: [0; 200],
             e16_primitives_finger_ring_error_p: [0.0; 200],
             e16_primitives_finger_ring_error_spk: snnc_runtime::Spikes::new(),
             e17_primitives_finger_ring_act_in: [0.0; 1],
             e17_primitives_finger_ring_act_v: *E17_PRIMITIVES_FINGER_RING_ACT_V0,
-            e17_primitives_finger_ring_act_r: [0.0; 200],
+            e17_primitives_finger_ring_act_r: [0; 200],
             e17_primitives_finger_ring_act_p: [0.0; 200],
             e17_primitives_finger_ring_act_spk: snnc_runtime::Spikes::new(),
             e18_primitives_finger_pinky_error_in: [0.0; 1],
             e18_primitives_finger_pinky_error_v: *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0,
-            e18_primitives_finger_pinky_error_r: [0.0; 200],
+            e18_primitives_finger_pinky_error_r: [0; 200],
             e18_primitives_finger_pinky_error_p: [0.0; 200],
             e18_primitives_finger_pinky_error_spk: snnc_runtime::Spikes::new(),
             e19_primitives_finger_pinky_act_in: [0.0; 1],
             e19_primitives_finger_pinky_act_v: *E19_PRIMITIVES_FINGER_PINKY_ACT_V0,
-            e19_primitives_finger_pinky_act_r: [0.0; 200],
+            e19_primitives_finger_pinky_act_r: [0; 200],
             e19_primitives_finger_pinky_act_p: [0.0; 200],
             e19_primitives_finger_pinky_act_spk: snnc_runtime::Spikes::new(),
             e20_primitives_finger_finger_spread_error_in: [0.0; 1],
             e20_primitives_finger_finger_spread_error_v: *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0,
-            e20_primitives_finger_finger_spread_error_r: [0.0; 200],
+            e20_primitives_finger_finger_spread_error_r: [0; 200],
             e20_primitives_finger_finger_spread_error_p: [0.0; 200],
             e20_primitives_finger_finger_spread_error_spk: snnc_runtime::Spikes::new(),
             e21_primitives_finger_finger_spread_act_in: [0.0; 1],
             e21_primitives_finger_finger_spread_act_v: *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0,
-            e21_primitives_finger_finger_spread_act_r: [0.0; 200],
+            e21_primitives_finger_finger_spread_act_r: [0; 200],
             e21_primitives_finger_finger_spread_act_p: [0.0; 200],
             e21_primitives_finger_finger_spread_act_spk: snnc_runtime::Spikes::new(),
             e22_reflexes_opening_in: [0.0; 1],
             e22_reflexes_opening_v: *E22_REFLEXES_OPENING_V0,
-            e22_reflexes_opening_r: [0.0; 350],
+            e22_reflexes_opening_r: [0; 350],
             e22_reflexes_opening_p: [0.0; 350],
             e22_reflexes_opening_spk: snnc_runtime::Spikes::new(),
             e23_reflexes_contact_right_hand_thumb_flexion_motion_in: [0.0; 2],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_v: *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0,
-            e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0.0; 400],
+            e23_reflexes_contact_right_hand_thumb_flexion_motion_r: [0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_p: [0.0; 400],
             e23_reflexes_contact_right_hand_thumb_flexion_motion_spk: snnc_runtime::Spikes::new(),
             e24_reflexes_contact_right_hand_thumb_flexion_inter_in: [0.0; 1],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_v: *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0,
-            e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0.0; 200],
+            e24_reflexes_contact_right_hand_thumb_flexion_inter_r: [0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_p: [0.0; 200],
             e24_reflexes_contact_right_hand_thumb_flexion_inter_spk: snnc_runtime::Spikes::new(),
             e25_reflexes_contact_right_hand_thumb_flexion_speed_in: [0.0; 1],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_v: *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0,
-            e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0.0; 100],
+            e25_reflexes_contact_right_hand_thumb_flexion_speed_r: [0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_p: [0.0; 100],
             e25_reflexes_contact_right_hand_thumb_flexion_speed_spk: snnc_runtime::Spikes::new(),
             e26_reflexes_contact_right_hand_index_finger_distal_motion_in: [0.0; 2],
             e26_reflexes_contact_right_hand_index_finger_distal_motion_v: *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0,
-            e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [0.0; 400],
+            e26_reflexes_contact_right_hand_index_finger_distal_motion_r: [0; 400],
             e26_reflexes_contact_right_hand_index_finger_distal_motion_p: [0.0; 400],
             e26_reflexes_contact_right_hand_index_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e27_reflexes_contact_right_hand_index_finger_distal_inter_in: [0.0; 1],
             e27_reflexes_contact_right_hand_index_finger_distal_inter_v: *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0,
-            e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [0.0; 200],
+            e27_reflexes_contact_right_hand_index_finger_distal_inter_r: [0; 200],
             e27_reflexes_contact_right_hand_index_finger_distal_inter_p: [0.0; 200],
             e27_reflexes_contact_right_hand_index_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e28_reflexes_contact_right_hand_index_finger_distal_speed_in: [0.0; 1],
             e28_reflexes_contact_right_hand_index_finger_distal_speed_v: *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0,
-            e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [0.0; 100],
+            e28_reflexes_contact_right_hand_index_finger_distal_speed_r: [0; 100],
             e28_reflexes_contact_right_hand_index_finger_distal_speed_p: [0.0; 100],
             e28_reflexes_contact_right_hand_index_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_in: [0.0; 2],
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_v: *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0,
-            e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0.0; 400],
+            e29_reflexes_contact_right_hand_index_finger_proximal_motion_r: [0; 400],
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_p: [0.0; 400],
             e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_in: [0.0; 1],
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_v: *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0,
-            e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0.0; 200],
+            e30_reflexes_contact_right_hand_index_finger_proximal_inter_r: [0; 200],
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_p: [0.0; 200],
             e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_in: [0.0; 1],
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_v: *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0,
-            e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0.0; 100],
+            e31_reflexes_contact_right_hand_index_finger_proximal_speed_r: [0; 100],
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_p: [0.0; 100],
             e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in: [0.0; 2],
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v: *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0,
-            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0.0; 400],
+            e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r: [0; 400],
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p: [0.0; 400],
             e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk: snnc_runtime::Spikes::new(),
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in: [0.0; 1],
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v: *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0,
-            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0.0; 200],
+            e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r: [0; 200],
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p: [0.0; 200],
             e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk: snnc_runtime::Spikes::new(),
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in: [0.0; 1],
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v: *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0,
-            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0.0; 100],
+            e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r: [0; 100],
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p: [0.0; 100],
             e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk: snnc_runtime::Spikes::new(),
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_in: [0.0; 2],
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_v: *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0,
-            e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0.0; 400],
+            e35_reflexes_contact_right_hand_middle_finger_distal_motion_r: [0; 400],
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_p: [0.0; 400],
             e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk: snnc_runtime::Spikes::new(),
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_in: [0.0; 1],
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_v: *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0,
-            e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0.0; 200],
+            e36_reflexes_contact_right_hand_middle_finger_distal_inter_r: [0; 200],
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_p: [0.0; 200],
             e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk: snnc_runtime::Spikes::new(),
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_in: [0.0; 1],
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_v: *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0,
-            e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0.0; 100],
+            e37_reflexes_contact_right_hand_middle_finger_distal_speed_r: [0; 100],
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_p: [0.0; 100],
             e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk: snnc_runtime::Spikes::new(),
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_in: [0.0; 1],
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_v: *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0,
-            e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0.0; 200],
+            e38_reflexes_gate_right_hand_thumb_flexion_inhib_r: [0; 200],
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_p: [0.0; 200],
             e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk: snnc_runtime::Spikes::new(),
             e39_reflexes_control_right_hand_thumb_flexion_error_in: [0.0; 1],
             e39_reflexes_control_right_hand_thumb_flexion_error_v: *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0,
-            e39_reflexes_control_right_hand_thumb_flexion_error_r: [0.0; 500],
+            e39_reflexes_control_right_hand_thumb_flexion_error_r: [0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_error_p: [0.0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_error_spk: snnc_runtime::Spikes::new(),
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in: [0.0; 1],
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v: *E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0,
-            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0.0; 1000],
+            e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r: [0; 1000],
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p: [0.0; 1000],
             e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in: [0.0; 1],
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v: *E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0,
-            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0.0; 1200],
+            e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r: [0; 1200],
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p: [0.0; 1200],
             e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e42_reflexes_control_right_hand_thumb_flexion_out_in: [0.0; 1],
             e42_reflexes_control_right_hand_thumb_flexion_out_v: *E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0,
-            e42_reflexes_control_right_hand_thumb_flexion_out_r: [0.0; 470],
+            e42_reflexes_control_right_hand_thumb_flexion_out_r: [0; 470],
             e42_reflexes_control_right_hand_thumb_flexion_out_p: [0.0; 470],
             e42_reflexes_control_right_hand_thumb_flexion_out_spk: snnc_runtime::Spikes::new(),
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
-            e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0.0; 200],
+            e43_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0; 200],
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_p: [0.0; 200],
             e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e44_reflexes_control_right_hand_index_finger_distal_error_in: [0.0; 1],
             e44_reflexes_control_right_hand_index_finger_distal_error_v: *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0,
-            e44_reflexes_control_right_hand_index_finger_distal_error_r: [0.0; 500],
+            e44_reflexes_control_right_hand_index_finger_distal_error_r: [0; 500],
             e44_reflexes_control_right_hand_index_finger_distal_error_p: [0.0; 500],
             e44_reflexes_control_right_hand_index_finger_distal_error_spk: snnc_runtime::Spikes::new(),
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in: [0.0; 1],
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v: *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0,
-            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0.0; 1000],
+            e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r: [0; 1000],
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p: [0.0; 1000],
             e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in: [0.0; 1],
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v: *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0,
-            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0.0; 1200],
+            e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r: [0; 1200],
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p: [0.0; 1200],
             e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e47_reflexes_control_right_hand_index_finger_distal_out_in: [0.0; 1],
             e47_reflexes_control_right_hand_index_finger_distal_out_v: *E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0,
-            e47_reflexes_control_right_hand_index_finger_distal_out_r: [0.0; 470],
+            e47_reflexes_control_right_hand_index_finger_distal_out_r: [0; 470],
             e47_reflexes_control_right_hand_index_finger_distal_out_p: [0.0; 470],
             e47_reflexes_control_right_hand_index_finger_distal_out_spk: snnc_runtime::Spikes::new(),
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
-            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0.0; 200],
+            e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0; 200],
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p: [0.0; 200],
             e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e49_reflexes_control_right_hand_index_finger_proximal_error_in: [0.0; 1],
             e49_reflexes_control_right_hand_index_finger_proximal_error_v: *E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0,
-            e49_reflexes_control_right_hand_index_finger_proximal_error_r: [0.0; 500],
+            e49_reflexes_control_right_hand_index_finger_proximal_error_r: [0; 500],
             e49_reflexes_control_right_hand_index_finger_proximal_error_p: [0.0; 500],
             e49_reflexes_control_right_hand_index_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in: [0.0; 1],
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v: *E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0,
-            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r: [0; 1000],
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p: [0.0; 1000],
             e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in: [0.0; 1],
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v: *E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0,
-            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r: [0; 1200],
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p: [0.0; 1200],
             e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e52_reflexes_control_right_hand_index_finger_proximal_out_in: [0.0; 1],
             e52_reflexes_control_right_hand_index_finger_proximal_out_v: *E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0,
-            e52_reflexes_control_right_hand_index_finger_proximal_out_r: [0.0; 470],
+            e52_reflexes_control_right_hand_index_finger_proximal_out_r: [0; 470],
             e52_reflexes_control_right_hand_index_finger_proximal_out_p: [0.0; 470],
             e52_reflexes_control_right_hand_index_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
-            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0.0; 200],
+            e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0; 200],
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p: [0.0; 200],
             e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk: snnc_runtime::Spikes::new(),
             e54_reflexes_control_right_hand_middle_finger_proximal_error_in: [0.0; 1],
             e54_reflexes_control_right_hand_middle_finger_proximal_error_v: *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0,
-            e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [0.0; 500],
+            e54_reflexes_control_right_hand_middle_finger_proximal_error_r: [0; 500],
             e54_reflexes_control_right_hand_middle_finger_proximal_error_p: [0.0; 500],
             e54_reflexes_control_right_hand_middle_finger_proximal_error_spk: snnc_runtime::Spikes::new(),
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in: [0.0; 1],
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v: *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0,
-            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0.0; 1000],
+            e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r: [0; 1000],
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p: [0.0; 1000],
             e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in: [0.0; 1],
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v: *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0,
-            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0.0; 1200],
+            e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r: [0; 1200],
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p: [0.0; 1200],
             e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e57_reflexes_control_right_hand_middle_finger_proximal_out_in: [0.0; 1],
             e57_reflexes_control_right_hand_middle_finger_proximal_out_v: *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0,
-            e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [0.0; 470],
+            e57_reflexes_control_right_hand_middle_finger_proximal_out_r: [0; 470],
             e57_reflexes_control_right_hand_middle_finger_proximal_out_p: [0.0; 470],
             e57_reflexes_control_right_hand_middle_finger_proximal_out_spk: snnc_runtime::Spikes::new(),
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
-            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0.0; 200],
+            e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0; 200],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p: [0.0; 200],
             e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk: snnc_runtime::Spikes::new(),
             e59_reflexes_control_right_hand_middle_finger_distal_error_in: [0.0; 1],
             e59_reflexes_control_right_hand_middle_finger_distal_error_v: *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0,
-            e59_reflexes_control_right_hand_middle_finger_distal_error_r: [0.0; 500],
+            e59_reflexes_control_right_hand_middle_finger_distal_error_r: [0; 500],
             e59_reflexes_control_right_hand_middle_finger_distal_error_p: [0.0; 500],
             e59_reflexes_control_right_hand_middle_finger_distal_error_spk: snnc_runtime::Spikes::new(),
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in: [0.0; 1],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v: *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0,
-            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [0.0; 1000],
+            e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r: [0; 1000],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p: [0.0; 1000],
             e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk: snnc_runtime::Spikes::new(),
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in: [0.0; 1],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v: *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0,
-            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [0.0; 1200],
+            e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r: [0; 1200],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p: [0.0; 1200],
             e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk: snnc_runtime::Spikes::new(),
             e62_reflexes_control_right_hand_middle_finger_distal_out_in: [0.0; 1],
             e62_reflexes_control_right_hand_middle_finger_distal_out_v: *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0,
-            e62_reflexes_control_right_hand_middle_finger_distal_out_r: [0.0; 470],
+            e62_reflexes_control_right_hand_middle_finger_distal_out_r: [0; 470],
             e62_reflexes_control_right_hand_middle_finger_distal_out_p: [0.0; 470],
             e62_reflexes_control_right_hand_middle_finger_distal_out_spk: snnc_runtime::Spikes::new(),
             probe0_contact_right_hand_thumb_flexion: [0.0; 1],
@@ -5800,317 +5800,317 @@ impl Network {
         self.n147_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
-        self.e0_primitives_hand_cylinder_osc_osc_r = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_r = [0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_p = [0.0; 200];
         self.e0_primitives_hand_cylinder_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
         self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
-        self.e1_primitives_hand_cylinder_state_r = [0.0; 200];
+        self.e1_primitives_hand_cylinder_state_r = [0; 200];
         self.e1_primitives_hand_cylinder_state_p = [0.0; 200];
         self.e1_primitives_hand_cylinder_state_spk = snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
-        self.e2_primitives_hand_pinch_osc_osc_r = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_r = [0; 200];
         self.e2_primitives_hand_pinch_osc_osc_p = [0.0; 200];
         self.e2_primitives_hand_pinch_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e3_primitives_hand_pinch_state_in = [0.0; 2];
         self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
-        self.e3_primitives_hand_pinch_state_r = [0.0; 200];
+        self.e3_primitives_hand_pinch_state_r = [0; 200];
         self.e3_primitives_hand_pinch_state_p = [0.0; 200];
         self.e3_primitives_hand_pinch_state_spk = snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
-        self.e4_primitives_hand_sphere_osc_osc_r = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_r = [0; 200];
         self.e4_primitives_hand_sphere_osc_osc_p = [0.0; 200];
         self.e4_primitives_hand_sphere_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e5_primitives_hand_sphere_state_in = [0.0; 2];
         self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
-        self.e5_primitives_hand_sphere_state_r = [0.0; 200];
+        self.e5_primitives_hand_sphere_state_r = [0; 200];
         self.e5_primitives_hand_sphere_state_p = [0.0; 200];
         self.e5_primitives_hand_sphere_state_spk = snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
-        self.e6_primitives_hand_rest_osc_osc_r = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_r = [0; 200];
         self.e6_primitives_hand_rest_osc_osc_p = [0.0; 200];
         self.e6_primitives_hand_rest_osc_osc_spk = snnc_runtime::Spikes::new();
         self.e7_primitives_hand_rest_state_in = [0.0; 2];
         self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
-        self.e7_primitives_hand_rest_state_r = [0.0; 200];
+        self.e7_primitives_hand_rest_state_r = [0; 200];
         self.e7_primitives_hand_rest_state_p = [0.0; 200];
         self.e7_primitives_hand_rest_state_spk = snnc_runtime::Spikes::new();
         self.e8_primitives_finger_thumb_error_in = [0.0; 1];
         self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
-        self.e8_primitives_finger_thumb_error_r = [0.0; 200];
+        self.e8_primitives_finger_thumb_error_r = [0; 200];
         self.e8_primitives_finger_thumb_error_p = [0.0; 200];
         self.e8_primitives_finger_thumb_error_spk = snnc_runtime::Spikes::new();
         self.e9_primitives_finger_thumb_act_in = [0.0; 1];
         self.e9_primitives_finger_thumb_act_v = *E9_PRIMITIVES_FINGER_THUMB_ACT_V0;
-        self.e9_primitives_finger_thumb_act_r = [0.0; 200];
+        self.e9_primitives_finger_thumb_act_r = [0; 200];
         self.e9_primitives_finger_thumb_act_p = [0.0; 200];
         self.e9_primitives_finger_thumb_act_spk = snnc_runtime::Spikes::new();
         self.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         self.e10_primitives_finger_thumb_opposition_error_v = *E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0;
-        self.e10_primitives_finger_thumb_opposition_error_r = [0.0; 200];
+        self.e10_primitives_finger_thumb_opposition_error_r = [0; 200];
         self.e10_primitives_finger_thumb_opposition_error_p = [0.0; 200];
         self.e10_primitives_finger_thumb_opposition_error_spk = snnc_runtime::Spikes::new();
         self.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
         self.e11_primitives_finger_thumb_opposition_act_v = *E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0;
-        self.e11_primitives_finger_thumb_opposition_act_r = [0.0; 200];
+        self.e11_primitives_finger_thumb_opposition_act_r = [0; 200];
         self.e11_primitives_finger_thumb_opposition_act_p = [0.0; 200];
         self.e11_primitives_finger_thumb_opposition_act_spk = snnc_runtime::Spikes::new();
         self.e12_primitives_finger_index_error_in = [0.0; 1];
         self.e12_primitives_finger_index_error_v = *E12_PRIMITIVES_FINGER_INDEX_ERROR_V0;
-        self.e12_primitives_finger_index_error_r = [0.0; 200];
+        self.e12_primitives_finger_index_error_r = [0; 200];
         self.e12_primitives_finger_index_error_p = [0.0; 200];
         self.e12_primitives_finger_index_error_spk = snnc_runtime::Spikes::new();
         self.e13_primitives_finger_index_act_in = [0.0; 1];
         self.e13_primitives_finger_index_act_v = *E13_PRIMITIVES_FINGER_INDEX_ACT_V0;
-        self.e13_primitives_finger_index_act_r = [0.0; 200];
+        self.e13_primitives_finger_index_act_r = [0; 200];
         self.e13_primitives_finger_index_act_p = [0.0; 200];
         self.e13_primitives_finger_index_act_spk = snnc_runtime::Spikes::new();
         self.e14_primitives_finger_middle_error_in = [0.0; 1];
         self.e14_primitives_finger_middle_error_v = *E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0;
-        self.e14_primitives_finger_middle_error_r = [0.0; 200];
+        self.e14_primitives_finger_middle_error_r = [0; 200];
         self.e14_primitives_finger_middle_error_p = [0.0; 200];
         self.e14_primitives_finger_middle_error_spk = snnc_runtime::Spikes::new();
         self.e15_primitives_finger_middle_act_in = [0.0; 1];
         self.e15_primitives_finger_middle_act_v = *E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0;
-        self.e15_primitives_finger_middle_act_r = [0.0; 200];
+        self.e15_primitives_finger_middle_act_r = [0; 200];
         self.e15_primitives_finger_middle_act_p = [0.0; 200];
         self.e15_primitives_finger_middle_act_spk = snnc_runtime::Spikes::new();
         self.e16_primitives_finger_ring_error_in = [0.0; 1];
         self.e16_primitives_finger_ring_error_v = *E16_PRIMITIVES_FINGER_RING_ERROR_V0;
-        self.e16_primitives_finger_ring_error_r = [0.0; 200];
+        self.e16_primitives_finger_ring_error_r = [0; 200];
         self.e16_primitives_finger_ring_error_p = [0.0; 200];
         self.e16_primitives_finger_ring_error_spk = snnc_runtime::Spikes::new();
         self.e17_primitives_finger_ring_act_in = [0.0; 1];
         self.e17_primitives_finger_ring_act_v = *E17_PRIMITIVES_FINGER_RING_ACT_V0;
-        self.e17_primitives_finger_ring_act_r = [0.0; 200];
+        self.e17_primitives_finger_ring_act_r = [0; 200];
         self.e17_primitives_finger_ring_act_p = [0.0; 200];
         self.e17_primitives_finger_ring_act_spk = snnc_runtime::Spikes::new();
         self.e18_primitives_finger_pinky_error_in = [0.0; 1];
         self.e18_primitives_finger_pinky_error_v = *E18_PRIMITIVES_FINGER_PINKY_ERROR_V0;
-        self.e18_primitives_finger_pinky_error_r = [0.0; 200];
+        self.e18_primitives_finger_pinky_error_r = [0; 200];
         self.e18_primitives_finger_pinky_error_p = [0.0; 200];
         self.e18_primitives_finger_pinky_error_spk = snnc_runtime::Spikes::new();
         self.e19_primitives_finger_pinky_act_in = [0.0; 1];
         self.e19_primitives_finger_pinky_act_v = *E19_PRIMITIVES_FINGER_PINKY_ACT_V0;
-        self.e19_primitives_finger_pinky_act_r = [0.0; 200];
+        self.e19_primitives_finger_pinky_act_r = [0; 200];
         self.e19_primitives_finger_pinky_act_p = [0.0; 200];
         self.e19_primitives_finger_pinky_act_spk = snnc_runtime::Spikes::new();
         self.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         self.e20_primitives_finger_finger_spread_error_v = *E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0;
-        self.e20_primitives_finger_finger_spread_error_r = [0.0; 200];
+        self.e20_primitives_finger_finger_spread_error_r = [0; 200];
         self.e20_primitives_finger_finger_spread_error_p = [0.0; 200];
         self.e20_primitives_finger_finger_spread_error_spk = snnc_runtime::Spikes::new();
         self.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
         self.e21_primitives_finger_finger_spread_act_v = *E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0;
-        self.e21_primitives_finger_finger_spread_act_r = [0.0; 200];
+        self.e21_primitives_finger_finger_spread_act_r = [0; 200];
         self.e21_primitives_finger_finger_spread_act_p = [0.0; 200];
         self.e21_primitives_finger_finger_spread_act_spk = snnc_runtime::Spikes::new();
         self.e22_reflexes_opening_in = [0.0; 1];
         self.e22_reflexes_opening_v = *E22_REFLEXES_OPENING_V0;
-        self.e22_reflexes_opening_r = [0.0; 350];
+        self.e22_reflexes_opening_r = [0; 350];
         self.e22_reflexes_opening_p = [0.0; 350];
         self.e22_reflexes_opening_spk = snnc_runtime::Spikes::new();
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_v = *E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0;
-        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0.0; 400];
+        self.e23_reflexes_contact_right_hand_thumb_flexion_motion_r = [0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_p = [0.0; 400];
         self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk = snnc_runtime::Spikes::new();
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_v = *E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0;
-        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0.0; 200];
+        self.e24_reflexes_contact_right_hand_thumb_flexion_inter_r = [0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_p = [0.0; 200];
         self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk = snnc_runtime::Spikes::new();
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_v = *E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0;
-        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0.0; 100];
+        self.e25_reflexes_contact_right_hand_thumb_flexion_speed_r = [0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_p = [0.0; 100];
         self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk = snnc_runtime::Spikes::new();
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_v = *E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0;
-        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_r = [0.0; 400];
+        self.e26_reflexes_contact_right_hand_index_finger_distal_motion_r = [0; 400];
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_p = [0.0; 400];
         self.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_v = *E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0;
-        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_r = [0.0; 200];
+        self.e27_reflexes_contact_right_hand_index_finger_distal_inter_r = [0; 200];
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_p = [0.0; 200];
         self.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_v = *E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0;
-        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_r = [0.0; 100];
+        self.e28_reflexes_contact_right_hand_index_finger_distal_speed_r = [0; 100];
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_p = [0.0; 100];
         self.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_v = *E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0;
-        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0.0; 400];
+        self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_r = [0; 400];
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_p = [0.0; 400];
         self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v = *E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0;
-        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0.0; 200];
+        self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r = [0; 200];
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_p = [0.0; 200];
         self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_v = *E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0;
-        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0.0; 100];
+        self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_r = [0; 100];
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_p = [0.0; 100];
         self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_v = *E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0;
-        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0.0; 400];
+        self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_r = [0; 400];
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_p = [0.0; 400];
         self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk = snnc_runtime::Spikes::new();
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v = *E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0;
-        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0.0; 200];
+        self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r = [0; 200];
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p = [0.0; 200];
         self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk = snnc_runtime::Spikes::new();
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_v = *E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0;
-        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0.0; 100];
+        self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_r = [0; 100];
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_p = [0.0; 100];
         self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk = snnc_runtime::Spikes::new();
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_v = *E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0;
-        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0.0; 400];
+        self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_r = [0; 400];
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_p = [0.0; 400];
         self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk = snnc_runtime::Spikes::new();
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v = *E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0;
-        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0.0; 200];
+        self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r = [0; 200];
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_p = [0.0; 200];
         self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk = snnc_runtime::Spikes::new();
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_v = *E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0;
-        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0.0; 100];
+        self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_r = [0; 100];
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_p = [0.0; 100];
         self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk = snnc_runtime::Spikes::new();
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v = *E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0;
-        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0.0; 200];
+        self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r = [0; 200];
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_p = [0.0; 200];
         self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk = snnc_runtime::Spikes::new();
         self.e39_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
         self.e39_reflexes_control_right_hand_thumb_flexion_error_v = *E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0;
-        self.e39_reflexes_control_right_hand_thumb_flexion_error_r = [0.0; 500];
+        self.e39_reflexes_control_right_hand_thumb_flexion_error_r = [0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_error_p = [0.0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_error_spk = snnc_runtime::Spikes::new();
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in = [0.0; 1];
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v = *E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0;
-        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0.0; 1000];
+        self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r = [0; 1000];
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p = [0.0; 1000];
         self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v = *E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0;
-        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0.0; 1200];
+        self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r = [0; 1200];
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p = [0.0; 1200];
         self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e42_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
         self.e42_reflexes_control_right_hand_thumb_flexion_out_v = *E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0;
-        self.e42_reflexes_control_right_hand_thumb_flexion_out_r = [0.0; 470];
+        self.e42_reflexes_control_right_hand_thumb_flexion_out_r = [0; 470];
         self.e42_reflexes_control_right_hand_thumb_flexion_out_p = [0.0; 470];
         self.e42_reflexes_control_right_hand_thumb_flexion_out_spk = snnc_runtime::Spikes::new();
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
-        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0.0; 200];
+        self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0; 200];
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_p = [0.0; 200];
         self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e44_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
         self.e44_reflexes_control_right_hand_index_finger_distal_error_v = *E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0;
-        self.e44_reflexes_control_right_hand_index_finger_distal_error_r = [0.0; 500];
+        self.e44_reflexes_control_right_hand_index_finger_distal_error_r = [0; 500];
         self.e44_reflexes_control_right_hand_index_finger_distal_error_p = [0.0; 500];
         self.e44_reflexes_control_right_hand_index_finger_distal_error_spk = snnc_runtime::Spikes::new();
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in = [0.0; 1];
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v = *E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0;
-        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_r = [0; 1000];
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_p = [0.0; 1000];
         self.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v = *E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0;
-        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_r = [0; 1200];
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_p = [0.0; 1200];
         self.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e47_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
         self.e47_reflexes_control_right_hand_index_finger_distal_out_v = *E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0;
-        self.e47_reflexes_control_right_hand_index_finger_distal_out_r = [0.0; 470];
+        self.e47_reflexes_control_right_hand_index_finger_distal_out_r = [0; 470];
         self.e47_reflexes_control_right_hand_index_finger_distal_out_p = [0.0; 470];
         self.e47_reflexes_control_right_hand_index_finger_distal_out_spk = snnc_runtime::Spikes::new();
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
-        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0.0; 200];
+        self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0; 200];
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p = [0.0; 200];
         self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_v = *E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0;
-        self.e49_reflexes_control_right_hand_index_finger_proximal_error_r = [0.0; 500];
+        self.e49_reflexes_control_right_hand_index_finger_proximal_error_r = [0; 500];
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_p = [0.0; 500];
         self.e49_reflexes_control_right_hand_index_finger_proximal_error_spk = snnc_runtime::Spikes::new();
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in = [0.0; 1];
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v = *E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0;
-        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_r = [0; 1000];
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_p = [0.0; 1000];
         self.e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v = *E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0;
-        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_r = [0; 1200];
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_p = [0.0; 1200];
         self.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_v = *E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0;
-        self.e52_reflexes_control_right_hand_index_finger_proximal_out_r = [0.0; 470];
+        self.e52_reflexes_control_right_hand_index_finger_proximal_out_r = [0; 470];
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_p = [0.0; 470];
         self.e52_reflexes_control_right_hand_index_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
-        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0.0; 200];
+        self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0; 200];
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p = [0.0; 200];
         self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk = snnc_runtime::Spikes::new();
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_v = *E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0;
-        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_r = [0.0; 500];
+        self.e54_reflexes_control_right_hand_middle_finger_proximal_error_r = [0; 500];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_p = [0.0; 500];
         self.e54_reflexes_control_right_hand_middle_finger_proximal_error_spk = snnc_runtime::Spikes::new();
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in = [0.0; 1];
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v = *E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0;
-        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0.0; 1000];
+        self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_r = [0; 1000];
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_p = [0.0; 1000];
         self.e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v = *E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0;
-        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0.0; 1200];
+        self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_r = [0; 1200];
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_p = [0.0; 1200];
         self.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_v = *E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0;
-        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_r = [0.0; 470];
+        self.e57_reflexes_control_right_hand_middle_finger_proximal_out_r = [0; 470];
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_p = [0.0; 470];
         self.e57_reflexes_control_right_hand_middle_finger_proximal_out_spk = snnc_runtime::Spikes::new();
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
-        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0.0; 200];
+        self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0; 200];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p = [0.0; 200];
         self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk = snnc_runtime::Spikes::new();
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_v = *E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0;
-        self.e59_reflexes_control_right_hand_middle_finger_distal_error_r = [0.0; 500];
+        self.e59_reflexes_control_right_hand_middle_finger_distal_error_r = [0; 500];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_p = [0.0; 500];
         self.e59_reflexes_control_right_hand_middle_finger_distal_error_spk = snnc_runtime::Spikes::new();
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in = [0.0; 1];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v = *E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0;
-        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r = [0.0; 1000];
+        self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_r = [0; 1000];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_p = [0.0; 1000];
         self.e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk = snnc_runtime::Spikes::new();
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v = *E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0;
-        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r = [0.0; 1200];
+        self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_r = [0; 1200];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_p = [0.0; 1200];
         self.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk = snnc_runtime::Spikes::new();
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_v = *E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0;
-        self.e62_reflexes_control_right_hand_middle_finger_distal_out_r = [0.0; 470];
+        self.e62_reflexes_control_right_hand_middle_finger_distal_out_r = [0; 470];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_p = [0.0; 470];
         self.e62_reflexes_control_right_hand_middle_finger_distal_out_spk = snnc_runtime::Spikes::new();
         self.probe0_contact_right_hand_thumb_flexion = [0.0; 1];
@@ -6245,6 +6245,7 @@ fn step_body(net: &mut Network) {
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
     unsafe fn lif_step_encoded<
+        C: snnc_runtime::lif::Count,
         const N: usize,
         const D: usize,
         const G: usize,
@@ -6258,7 +6259,7 @@ fn step_body(net: &mut Network) {
         gain: &[F; G],
         s: &[F; K],
         v: &mut [F; N],
-        r: &mut [F; N],
+        r: &mut [C; N],
         p: &mut [F; N],
         out: &mut [F; M],
         spk: &mut snnc_runtime::Spikes<N>,
