@@ -372,20 +372,26 @@ impl<F: Real> Lif<F> {
         partial: &mut [F; N],
     ) {
         let dt = self.dt;
-        // Lanes past the end repeat the last neuron; their results are dropped. The clamp
-        // to N lets the optimiser drop bounds checks.
+        // Lanes past the end repeat the last neuron; their results are dropped. Indices
+        // are clamped to N − 1 where they are used and lanes run over 0..LANES, so the
+        // optimiser can drop every bounds check: each would be a panicking path in
+        // `step` (tests/no_panic.rs finds them in the optimised code).
+        let top = N.saturating_sub(1);
         let last = batch.len().saturating_sub(1);
-        let ix: [usize; LANES] = core::array::from_fn(|k| {
-            let i = batch.get(k.min(last)).map_or(0, |&i| i as usize);
-            if i < N {
-                i
-            } else {
-                0
-            }
-        });
-        let x: [F; LANES] = core::array::from_fn(|k| -(v[ix[k]] - F::ONE) / (j(ix[k]) - F::ONE));
+        let mut ix = [0usize; LANES];
+        for (k, i) in ix.iter_mut().enumerate() {
+            *i = batch.get(k.min(last)).map_or(0, |&i| i as usize);
+        }
+        let mut x = [F::ZERO; LANES];
+        for k in 0..LANES {
+            let i = ix[k].min(top);
+            x[k] = -(v[i] - F::ONE) / (j(i) - F::ONE);
+        }
         let l = F::log1p_lanes(x);
-        let r0: [F; LANES] = core::array::from_fn(|k| self.tau_ref + (dt + self.tau_rc * l[k]));
+        let mut r0 = [F::ZERO; LANES];
+        for k in 0..LANES {
+            r0[k] = self.tau_ref + (dt + self.tau_rc * l[k]);
+        }
         // The first step whose δ is not 0 (while refractory δ = 0; if it is dt, the
         // body uses `decay`, which is the same number).
         let (mut rk, mut delta, mut steps) = (r0, [F::ZERO; LANES], [0u32; LANES]);
@@ -401,8 +407,13 @@ impl<F: Real> Lif<F> {
                 break;
             }
         }
-        let e = F::expm1_lanes(core::array::from_fn(|k| -delta[k] / self.tau_rc));
-        for (k, &i) in ix.iter().enumerate().take(batch.len()) {
+        let mut arg = [F::ZERO; LANES];
+        for k in 0..LANES {
+            arg[k] = -delta[k] / self.tau_rc;
+        }
+        let e = F::expm1_lanes(arg);
+        for k in 0..batch.len().min(LANES) {
+            let i = ix[k].min(top);
             v[i] = F::ZERO;
             r[i] = C::from_steps(steps[k]);
             partial[i] = e[k];

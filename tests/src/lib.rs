@@ -1,4 +1,5 @@
 //! Helpers shared by the workspace tests.
+pub mod llvm_ir;
 pub mod random_model;
 
 /// The workspace root (the tests read models, tables and goldens from it).

@@ -1700,7 +1700,9 @@ impl<'a, F: Emit> Gen<'a, F> {
                 /// version compiled for the best SIMD extension this CPU has (AVX-512,
                 /// AVX2, NEON), chosen once at run time; every version computes the
                 /// same bits (no FMA contraction, no reassociation).
-                #[inline]
+                // Not inlined: one call per step costs nothing, and the function stays
+                // a symbol (profiles, and the no-panic check of the optimised code).
+                #[inline(never)]
                 pub fn step(&mut self) -> &Outputs {
                     step_body(self);
                     &self.outputs

@@ -6148,7 +6148,7 @@ impl Network {
     /// version compiled for the best SIMD extension this CPU has (AVX-512,
     /// AVX2, NEON), chosen once at run time; every version computes the
     /// same bits (no FMA contraction, no reassociation).
-    #[inline]
+    #[inline(never)]
     pub fn step(&mut self) -> &Outputs {
         step_body(self);
         &self.outputs

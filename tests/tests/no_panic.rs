@@ -1,0 +1,74 @@
+//! `step` has no panicking path: in every shipped model's crate, built as a controller
+//! would build it (release, here with fat LTO so that the runtime, libm and std are in
+//! one module), no function that `step` can reach — its SIMD versions, the kernels, the
+//! libm functions, the CPU-feature dispatch — calls a `noreturn` function (a panic, an
+//! abort, a trap), and none reaches a function outside the program (the C library).
+//! The analysis is `snnc_tests::llvm_ir`; the check is on the optimised IR, so it holds
+//! for the code that runs, whatever the source looks like.
+
+use snnc_tests::llvm_ir::{Finding, Module};
+use snnc_tests::workspace;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const SHIPPED: [&str; 5] = ["softgrasp", "softgrasp_adaptive", "emg_reflex", "pointing", "semg_regression"];
+
+/// The newest `.ll` file of `stem` (a crate or binary name with `_`) in `deps`.
+fn newest_ir(deps: &Path, stem: &str) -> PathBuf {
+    let prefix = format!("{stem}-");
+    std::fs::read_dir(deps)
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| {
+            let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            name.starts_with(&prefix) && name.ends_with(".ll")
+        })
+        .max_by_key(|p| p.metadata().and_then(|m| m.modified()).ok())
+        .unwrap_or_else(|| panic!("no IR of {stem} in {}", deps.display()))
+}
+
+#[test]
+fn step_reaches_no_panic_abort_or_external_function() {
+    let target = workspace().join("target/no-panic");
+    let mut args: Vec<String> = ["build", "--release", "--offline", "-q", "--bins"].map(String::from).to_vec();
+    for model in SHIPPED {
+        let krate = model.replace('_', "-");
+        args.extend(["-p".into(), krate.clone(), "--features".into(), format!("{krate}/replay")]);
+    }
+    let status = Command::new(env!("CARGO"))
+        .args(&args)
+        .current_dir(workspace())
+        .env("CARGO_TARGET_DIR", &target)
+        .env("CARGO_PROFILE_RELEASE_LTO", "fat")
+        .env("CARGO_PROFILE_RELEASE_CODEGEN_UNITS", "1")
+        .env("CARGO_PROFILE_RELEASE_DEBUG", "false")
+        .env("RUSTFLAGS", "--emit=llvm-ir,link")
+        .status()
+        .expect("cargo runs");
+    assert!(status.success(), "the replay binaries build");
+    let mut report = String::new();
+    for model in SHIPPED {
+        let ir = newest_ir(&target.join("release/deps"), &format!("{model}_replay"));
+        let m = Module::parse(&std::fs::read_to_string(&ir).unwrap());
+        // `Network::step` (never inlined: it holds the dispatch to the SIMD versions) and
+        // the body's versions and resolver.
+        let mut roots = m.defined_matching("7Network4step17h");
+        assert_eq!(roots.len(), 1, "{model}: Network::step");
+        // The dispatch is followed: the SIMD versions are reached from `step` itself.
+        let from_step = m.reachable(&roots);
+        let versions = m.defined_matching("_version17h");
+        let missed: Vec<&String> = versions.iter().filter(|v| !from_step.contains(*v)).collect();
+        assert!(versions.len() >= 2 && missed.is_empty(), "{model}: versions {versions:?}, not reached {missed:?}");
+        roots.extend(m.defined_matching("step_body"));
+        assert!(roots.len() >= 4, "{model}: step_body's SIMD versions, found {roots:?}");
+        for f in m.findings(&roots, &[]) {
+            let (what, path) = match f {
+                Finding::NoReturn { path } => ("panics or aborts", path),
+                Finding::External { path } => ("calls outside the program", path),
+            };
+            report += &format!("{model}: step {what}:\n    {}\n", path.join("\n    → "));
+        }
+    }
+    assert!(report.is_empty(), "{report}");
+}
