@@ -8,8 +8,9 @@
 //! ```
 //!
 //! in two passes: a branch-free loop over all neurons that the optimiser vectorises,
-//! which leaves the neurons that spiked above 1; then their spike times (log1p), eight neurons at
-//! a time through [`Real::log1p_lanes`] (for f64 vectorised, [`crate::lanes`]).
+//! which leaves the neurons that spiked above v = 1; then their spike times (log1p),
+//! eight neurons at a time through [`Real::log1p_lanes`] (for f64 vectorised,
+//! [`crate::lanes`]).
 //!
 //! The factor expm1(−δ/τ_rc) of a step is the constant `decay` when δ = dt and
 //! expm1(−0) = −0 when δ = 0. The one step in between, where the refractory period ends
@@ -66,6 +67,8 @@ pub struct Lif<F> {
     pub dt: F,
     pub tau_rc: F,
     pub tau_ref: F,
+    /// At most 0 (as in Nengo; the compiler rejects more): the kernel tells the neurons
+    /// that spiked by v > 1, which no clipped voltage may reach.
     pub min_voltage: F,
     /// Output of a spiking neuron: amplitude / dt.
     pub spike: F,
@@ -217,10 +220,10 @@ impl<F: Real> Lif<F> {
     }
 
     /// Step N neurons with input currents `j`; `r` and `partial` are the kernel's own
-    /// state (the steps left of each neuron's refractory period, [`Count`], and the factor
-    /// of the step that ends it); `out` gets spike
-    /// heights (M = N), or is empty (M = 0) when nothing reads them; `spikes` gets the
-    /// indices of the neurons that spiked, in order. Always inlined, so it is compiled
+    /// state (the steps left of each neuron's refractory period, [`Count`], and the
+    /// factor of the step that ends it); `out` gets spike heights (M = N), or is empty
+    /// (M = 0) when nothing reads them; `spikes` gets the indices of the neurons that
+    /// spiked, in order. Always inlined, so it is compiled
     /// with the target features of the caller (the multiversioned step).
     #[inline(always)]
     pub fn step<C: Count, const N: usize, const M: usize>(
@@ -646,9 +649,9 @@ mod tests {
         }
     }
 
-    /// τ_ref of 3.5 steps, of less than one step and of 0: the countdown to the partial
-    /// step must agree with the reference's. Strong currents, so that most neurons spike
-    /// at once. Counts of type C.
+    /// Refractory periods (τ_ref, with a seed each) against the reference: the countdown
+    /// to the partial step must agree with the reference's. Strong currents, so that most
+    /// neurons spike at once. Counts of type C.
     fn refractory<C: Count + Into<u32> + core::fmt::Debug, const N: usize>(periods: &[(f64, u64)]) {
         for &(tau_ref, seed) in periods {
             let p = Lif::new(0.001f64, 0.02, tau_ref, 0.0, 1.0);
