@@ -305,17 +305,17 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
         let shared = factored.as_ref();
         jobs.into_iter()
             .map(|job| match job {
-                Job::Conn(i, c) => (i, Ok(build_connection(model, &ensembles, c, shared))),
-                Job::Probe(i, job) => (i, Err(decode(model, &ensembles, job, shared).map(|(d, _)| d))),
+                Job::Conn(i, c) => Done::Conn(i, build_connection(model, &ensembles, c, shared)),
+                Job::Probe(i, job) => Done::Probe(i, decode(model, &ensembles, job, shared).map(|(d, _)| d)),
             })
             .collect::<Vec<_>>()
     });
     let mut conn_out: Vec<Option<Result<BuiltConnection, Diagnostic>>> = vec![None; model.connections.len()];
     let mut probe_out: Vec<Option<Result<Matrix, Diagnostic>>> = vec![None; model.probes.len()];
-    for (i, r) in done.into_iter().flatten() {
-        match r {
-            Ok(conn) => conn_out[i] = Some(conn),
-            Err(probe) => probe_out[i] = Some(probe),
+    for d in done.into_iter().flatten() {
+        match d {
+            Done::Conn(i, r) => conn_out[i] = Some(r),
+            Done::Probe(i, r) => probe_out[i] = Some(r),
         }
     }
     let probes: Vec<Option<Matrix>> = probe_out
@@ -372,6 +372,12 @@ type Shared<'a> = Option<&'a Result<solve::Factored, String>>;
 enum Job<'m> {
     Conn(usize, &'m ir::Connection),
     Probe(usize, Decode<'m>),
+}
+
+/// A built [`Job`]: a connection, or a probe's decoders.
+enum Done {
+    Conn(usize, Result<BuiltConnection, Diagnostic>),
+    Probe(usize, Result<Matrix, Diagnostic>),
 }
 
 /// What to decode from an ensemble: the components `select` (all if `None`) through
