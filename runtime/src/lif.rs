@@ -350,10 +350,10 @@ impl<F: Real> Lif<F> {
                 F::NEG_ZERO
             };
             let vn = v0 - (jj - v0) * e;
-            let f = vn > F::ONE;
-            let kept = if vn < self.min_voltage { self.min_voltage } else { vn };
-            v[i] = if f { vn } else { kept };
+            // The clip leaves a spiking voltage (> 1 ≥ min_voltage) as it is.
+            v[i] = if vn < self.min_voltage { self.min_voltage } else { vn };
             r[i] = c.down();
+            let f = vn > F::ONE;
             if let Some(o) = out.get_mut(i) {
                 *o = if f { self.spike } else { F::ZERO };
             }

@@ -172,12 +172,13 @@ pub fn main<M: Model>() -> ExitCode {
     net.init();
     if args.bench {
         let mut batches = Vec::new();
-        let mut done = 0;
+        let (mut done, mut spikes) = (0, 0);
         while done < steps.max(100) {
             let start = std::time::Instant::now();
             for k in done + 1..=done + 100 {
                 apply(&mut *net, inputs.as_ref(), k);
                 net.advance();
+                spikes += net.spikes();
             }
             batches.push(start.elapsed().as_secs_f64() / 100.0);
             done += 100;
@@ -185,12 +186,13 @@ pub fn main<M: Model>() -> ExitCode {
         batches.sort_by(f64::total_cmp);
         let median = batches[batches.len() / 2];
         println!(
-            "{}: {:.2} µs/step median over {} batches of 100 steps ({:.3} ns per neuron-step, {} neurons)",
+            "{}: {:.2} µs/step median over {} batches of 100 steps ({:.3} ns per neuron-step, {} neurons, {:.1} spikes per step)",
             M::NAME,
             median * 1e6,
             batches.len(),
             median * 1e9 / M::NEURONS.max(1) as f64,
-            M::NEURONS
+            M::NEURONS,
+            spikes as f64 / done as f64
         );
         return ExitCode::SUCCESS;
     }

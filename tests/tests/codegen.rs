@@ -34,8 +34,17 @@ fn drive(k: u64, ch: usize) -> f64 {
     }
 }
 
+/// Neurons of spiking objects that spiked in the simulator's last step (every shipped
+/// model's spike height is nonzero).
+fn sim_spikes(m: &Model, sim: &Simulator<f64>) -> usize {
+    use snnc::ir::ObjRef;
+    let ens = m.ensembles.iter().filter(|(_, e)| e.neuron.is_spiking()).map(|(id, _)| ObjRef::Ensemble(id));
+    let pops = m.populations.iter().filter(|(_, p)| p.neuron.is_spiking()).map(|(id, _)| ObjRef::Population(id));
+    ens.chain(pops).map(|obj| sim.spikes(obj).iter().filter(|&&x| x != 0.0).count()).sum()
+}
+
 /// Step the simulator and the generated network side by side; every probe value of every
-/// step must have the same bits.
+/// step must have the same bits, and the network must count the simulator's spikes.
 fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
     let path = workspace().join(format!("models/{model}.snn"));
     let (m, b) = load(&path);
@@ -46,6 +55,7 @@ fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
     assert_eq!(N::INPUT_CHANNELS.len(), inputs.iter().map(|x| x.1).sum::<usize>());
     let cols = N::PROBE_COLUMNS.len();
     let mut got = vec![0.0; cols];
+    let mut total_spikes = 0;
     for k in 1..=steps {
         let mut ch = 0;
         for &(id, size) in &inputs {
@@ -58,6 +68,8 @@ fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
         }
         sim.step();
         net.advance();
+        assert_eq!(net.spikes(), sim_spikes(&m, &sim), "{model}: spikes of step {k}");
+        total_spikes += net.spikes();
         net.probe_values(&mut got);
         let mut c = 0;
         for (p, probe) in m.probes.iter().enumerate() {
@@ -76,6 +88,7 @@ fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
         }
         assert_eq!(c, cols);
     }
+    assert!(total_spikes > 0, "{model}: no spikes in {steps} steps");
 }
 
 #[test]

@@ -139,6 +139,8 @@ struct Gen<'a, F: Emit> {
     /// Whether the step calls the shared LIF kernels `lif_step`, `lif_step_encoded`.
     uses_lif_step: bool,
     uses_lif_step_encoded: bool,
+    /// The spike lists of the LIF objects, for `Model::spikes`.
+    spike_lists: Vec<Ident>,
     /// Per connection taken from its pre's fused columns: offset and rows.
     fused: HashMap<usize, Fused>,
     /// Decoded probes taken from fused columns.
@@ -198,6 +200,7 @@ pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network 
         encoded_inline: Default::default(),
         uses_lif_step: false,
         uses_lif_step_encoded: false,
+        spike_lists: Vec::new(),
         fused: HashMap::new(),
         fused_probes: HashMap::new(),
         lowpass: Vec::new(),
@@ -826,6 +829,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     format!("neurons of {path} that spiked this step"),
                 );
                 self.report.event_driven_objects += 1;
+                self.spike_lists.push(spk.clone());
                 if let Some(shared) = self.encoded_inline.get(&obj) {
                     let (enc, bias, input) =
                         (self.static_name(obj, "ENC"), self.static_name(obj, "BIAS"), self.name(obj, "in"));
@@ -1495,6 +1499,8 @@ impl<'a, F: Emit> Gen<'a, F> {
             })
             .collect();
         let probe_chain = probe_vals.iter().fold(quote!(core::iter::empty::<&F>()), |acc, p| quote!(#acc.chain(#p)));
+        let spike_lists = &self.spike_lists;
+        let spike_count = lit(spike_lists.len());
         // One getter per probe name (two probes whose names map to one identifier: the first).
         let mut getter_names = std::collections::HashSet::new();
         let probe_getters: Vec<TokenStream> = m
@@ -1756,6 +1762,10 @@ impl<'a, F: Emit> Gen<'a, F> {
                     }
                 }
                 fn advance(&mut self) { self.step(); }
+                fn spikes(&self) -> usize {
+                    let lists: [usize; #spike_count] = [#(self.#spike_lists.len()),*];
+                    lists.into_iter().sum()
+                }
                 fn output_values(&self, out: &mut [f64]) {
                     for (o, v) in out.iter_mut().zip(#out_chain) {
                         *o = snnc_runtime::Real::to_f64(*v);

@@ -2819,6 +2819,30 @@ impl snnc_runtime::Model for Network {
     fn advance(&mut self) {
         self.step();
     }
+    fn spikes(&self) -> usize {
+        let lists: [usize; 19] = [
+            self.e0_classification_emg_in_spk.len(),
+            self.e1_classification_cls_spk.len(),
+            self.e2_classification_refined_spk.len(),
+            self.e3_classification_hand_spk.len(),
+            self.e4_reflexes_finger_thumb_spk.len(),
+            self.e5_reflexes_osc_thumb_osc_spk.len(),
+            self.e6_reflexes_primitive_thumb_spk.len(),
+            self.e7_reflexes_finger_index_spk.len(),
+            self.e8_reflexes_osc_index_osc_spk.len(),
+            self.e9_reflexes_primitive_index_spk.len(),
+            self.e10_reflexes_finger_middle_spk.len(),
+            self.e11_reflexes_osc_middle_osc_spk.len(),
+            self.e12_reflexes_primitive_middle_spk.len(),
+            self.e13_reflexes_finger_ring_spk.len(),
+            self.e14_reflexes_osc_ring_osc_spk.len(),
+            self.e15_reflexes_primitive_ring_spk.len(),
+            self.e16_reflexes_finger_pinky_spk.len(),
+            self.e17_reflexes_osc_pinky_osc_spk.len(),
+            self.e18_reflexes_primitive_pinky_spk.len(),
+        ];
+        lists.into_iter().sum()
+    }
     fn output_values(&self, out: &mut [f64]) {
         for (o, v) in out
             .iter_mut()

@@ -3599,6 +3599,48 @@ impl snnc_runtime::Model for Network {
     fn advance(&mut self) {
         self.step();
     }
+    fn spikes(&self) -> usize {
+        let lists: [usize; 17] = [
+            self
+                .p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_spk
+                .len(),
+            self
+                .p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_spk
+                .len(),
+            self
+                .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_spk
+                .len(),
+            self
+                .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_spk
+                .len(),
+            self
+                .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk
+                .len(),
+            self
+                .p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_spk
+                .len(),
+            self
+                .p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_spk
+                .len(),
+            self
+                .p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_spk
+                .len(),
+            self
+                .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_spk
+                .len(),
+            self
+                .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk
+                .len(),
+            self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_spk.len(),
+            self.p7_motor_primitives_primitive_up_motor_right_arm_elbow_spk.len(),
+            self.p10_motor_primitives_primitive_down_motor_right_arm_elbow_spk.len(),
+            self.p13_motor_primitives_primitive_left_motor_right_arm_elbow_spk.len(),
+            self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk.len(),
+            self.p0_motion_generation_grid_spk.len(),
+            self.p1_motion_generation_inh_spk.len(),
+        ];
+        lists.into_iter().sum()
+    }
     fn output_values(&self, out: &mut [f64]) {
         for (o, v) in out
             .iter_mut()

@@ -1789,6 +1789,15 @@ impl snnc_runtime::Model for Network {
     fn advance(&mut self) {
         self.step();
     }
+    fn spikes(&self) -> usize {
+        let lists: [usize; 4] = [
+            self.e0_synergy_rho_spk.len(),
+            self.e1_synergy_closure_power_spk.len(),
+            self.e2_synergy_closure_tripod_spk.len(),
+            self.e3_synergy_closure_ulnar_spk.len(),
+        ];
+        lists.into_iter().sum()
+    }
     fn output_values(&self, out: &mut [f64]) {
         for (o, v) in out
             .iter_mut()

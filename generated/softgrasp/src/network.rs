@@ -12807,6 +12807,90 @@ impl snnc_runtime::Model for Network {
     fn advance(&mut self) {
         self.step();
     }
+    fn spikes(&self) -> usize {
+        let lists: [usize; 63] = [
+            self.e0_primitives_hand_cylinder_osc_osc_spk.len(),
+            self.e1_primitives_hand_cylinder_state_spk.len(),
+            self.e2_primitives_hand_pinch_osc_osc_spk.len(),
+            self.e3_primitives_hand_pinch_state_spk.len(),
+            self.e4_primitives_hand_sphere_osc_osc_spk.len(),
+            self.e5_primitives_hand_sphere_state_spk.len(),
+            self.e6_primitives_hand_rest_osc_osc_spk.len(),
+            self.e7_primitives_hand_rest_state_spk.len(),
+            self.e8_primitives_finger_thumb_error_spk.len(),
+            self.e9_primitives_finger_thumb_act_spk.len(),
+            self.e10_primitives_finger_thumb_opposition_error_spk.len(),
+            self.e11_primitives_finger_thumb_opposition_act_spk.len(),
+            self.e12_primitives_finger_index_error_spk.len(),
+            self.e13_primitives_finger_index_act_spk.len(),
+            self.e14_primitives_finger_middle_error_spk.len(),
+            self.e15_primitives_finger_middle_act_spk.len(),
+            self.e16_primitives_finger_ring_error_spk.len(),
+            self.e17_primitives_finger_ring_act_spk.len(),
+            self.e18_primitives_finger_pinky_error_spk.len(),
+            self.e19_primitives_finger_pinky_act_spk.len(),
+            self.e20_primitives_finger_finger_spread_error_spk.len(),
+            self.e21_primitives_finger_finger_spread_act_spk.len(),
+            self.e22_reflexes_opening_spk.len(),
+            self.e23_reflexes_contact_right_hand_thumb_flexion_motion_spk.len(),
+            self.e24_reflexes_contact_right_hand_thumb_flexion_inter_spk.len(),
+            self.e25_reflexes_contact_right_hand_thumb_flexion_speed_spk.len(),
+            self.e26_reflexes_contact_right_hand_index_finger_distal_motion_spk.len(),
+            self.e27_reflexes_contact_right_hand_index_finger_distal_inter_spk.len(),
+            self.e28_reflexes_contact_right_hand_index_finger_distal_speed_spk.len(),
+            self.e29_reflexes_contact_right_hand_index_finger_proximal_motion_spk.len(),
+            self.e30_reflexes_contact_right_hand_index_finger_proximal_inter_spk.len(),
+            self.e31_reflexes_contact_right_hand_index_finger_proximal_speed_spk.len(),
+            self.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_spk.len(),
+            self.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_spk.len(),
+            self.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_spk.len(),
+            self.e35_reflexes_contact_right_hand_middle_finger_distal_motion_spk.len(),
+            self.e36_reflexes_contact_right_hand_middle_finger_distal_inter_spk.len(),
+            self.e37_reflexes_contact_right_hand_middle_finger_distal_speed_spk.len(),
+            self.e38_reflexes_gate_right_hand_thumb_flexion_inhib_spk.len(),
+            self.e39_reflexes_control_right_hand_thumb_flexion_error_spk.len(),
+            self.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_spk.len(),
+            self.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_spk.len(),
+            self.e42_reflexes_control_right_hand_thumb_flexion_out_spk.len(),
+            self.e43_reflexes_gate_right_hand_index_finger_distal_inhib_spk.len(),
+            self.e44_reflexes_control_right_hand_index_finger_distal_error_spk.len(),
+            self
+                .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_spk
+                .len(),
+            self
+                .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_spk
+                .len(),
+            self.e47_reflexes_control_right_hand_index_finger_distal_out_spk.len(),
+            self.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_spk.len(),
+            self.e49_reflexes_control_right_hand_index_finger_proximal_error_spk.len(),
+            self
+                .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_spk
+                .len(),
+            self
+                .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_spk
+                .len(),
+            self.e52_reflexes_control_right_hand_index_finger_proximal_out_spk.len(),
+            self.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_spk.len(),
+            self.e54_reflexes_control_right_hand_middle_finger_proximal_error_spk.len(),
+            self
+                .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_spk
+                .len(),
+            self
+                .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_spk
+                .len(),
+            self.e57_reflexes_control_right_hand_middle_finger_proximal_out_spk.len(),
+            self.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_spk.len(),
+            self.e59_reflexes_control_right_hand_middle_finger_distal_error_spk.len(),
+            self
+                .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_spk
+                .len(),
+            self
+                .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_spk
+                .len(),
+            self.e62_reflexes_control_right_hand_middle_finger_distal_out_spk.len(),
+        ];
+        lists.into_iter().sum()
+    }
     fn output_values(&self, out: &mut [f64]) {
         for (o, v) in out
             .iter_mut()
