@@ -86,9 +86,7 @@ pub trait Model: Zeroable {
     fn probe_values(&self, out: &mut [f64]);
     /// How many neurons spiked in the last step (LIF objects; 0 for a model without
     /// any): what the spike pass and event-driven decoding cost, reported by `--bench`.
-    fn spikes(&self) -> usize {
-        0
-    }
+    fn spikes(&self) -> usize;
 }
 
 /// The channel a CSV column names: `name` (size-1 input), `name[i]` or `name[row]`.

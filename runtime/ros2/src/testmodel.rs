@@ -73,6 +73,10 @@ impl Model for Toy {
         self.gain = 1.0;
         self.effort = 0.5;
     }
+    /// No neurons.
+    fn spikes(&self) -> usize {
+        0
+    }
     fn set_channel(&mut self, ch: usize, value: f64) {
         if ch < 2 {
             self.pos[ch] = value;
