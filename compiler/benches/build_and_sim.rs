@@ -16,8 +16,8 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
     let file = root.join("models/softgrasp.snn");
-    let checked = snnc::load::check_file(&file);
-    let model = checked.model.expect("softgrasp checks");
+    let checked = snnc::front::check_file(&file);
+    let (model, graph) = (checked.model.expect("softgrasp checks"), checked.graph.expect("softgrasp checks"));
     let n = model.total_neurons();
     println!(
         "model: softgrasp, {} ensembles, {n} neurons, {} connections",
@@ -26,13 +26,13 @@ fn main() {
     );
 
     let start = Instant::now();
-    let _ = snnc::load::check_file(&file);
+    let _ = snnc::front::check_file(&file);
     println!("check:            {:>9.1} ms", start.elapsed().as_secs_f64() * 1e3);
 
     let runs: Vec<f64> = (0..5)
         .map(|_| {
             let t = Instant::now();
-            let b = snnc::nef::build(&model).expect("builds");
+            let b = snnc::build::build(&model, &mut Default::default()).expect("builds");
             std::hint::black_box(&b);
             t.elapsed().as_secs_f64()
         })
@@ -44,13 +44,13 @@ fn main() {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
 
-    let built = snnc::nef::build(&model).expect("builds");
+    let built = snnc::build::build(&model, &mut Default::default()).expect("builds");
     for precision in ["f64", "f32"] {
         let steps = 500;
         let per_step = if precision == "f64" {
-            time_sim::<f64>(&model, &built, steps)
+            time_sim::<f64>(&model, &graph, &built, steps)
         } else {
-            time_sim::<f32>(&model, &built, steps)
+            time_sim::<f32>(&model, &graph, &built, steps)
         };
         println!(
             "simulate ({precision}):   {:>9.1} µs/step ({:.2} ns per neuron-step)",
@@ -78,8 +78,13 @@ fn main() {
     let _ = std::fs::remove_file(&export);
 }
 
-fn time_sim<F: snnc::sim::Real>(m: &snnc::ir::Model, b: &snnc::nef::BuiltModel, steps: usize) -> f64 {
-    let mut sim = snnc::sim::Simulator::<F>::new(m, b);
+fn time_sim<F: snnc::sim::Real>(
+    m: &snnc::ir::Model,
+    g: &snnc::ir::Graph,
+    b: &snnc::build::BuiltModel,
+    steps: usize,
+) -> f64 {
+    let mut sim = snnc::sim::Simulator::<F>::new(m, g, b);
     for _ in 0..50 {
         sim.step();
     }

@@ -42,10 +42,10 @@
 //! parsed tree never needs one, because its own parentheses are kept).
 
 use crate::diag::Diagnostic;
+use crate::front::syntax::ast::*;
+use crate::front::syntax::comments::{self, Comment};
+use crate::front::syntax::parse;
 use crate::source::{FileId, Span};
-use crate::syntax::ast::*;
-use crate::syntax::comments::{self, Comment};
-use crate::syntax::parse;
 use unicode_width::UnicodeWidthStr;
 
 const INDENT: &str = "    ";
@@ -1118,7 +1118,7 @@ fn string_text(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::syntax::parse_expr;
+    use crate::front::syntax::parse_expr;
 
     fn fmt(src: &str) -> String {
         format_source(FileId(0), src).unwrap_or_else(|d| panic!("{}", d.message))

@@ -19,9 +19,9 @@
 
 use proptest::prelude::*;
 use snnc::fmt::format_source;
+use snnc::front::syntax::ast::{Else, File, Item, ItemKind};
+use snnc::front::syntax::{comments, parse};
 use snnc::source::FileId;
-use snnc::syntax::ast::{Else, File, Item, ItemKind};
-use snnc::syntax::{comments, parse};
 use std::ops::RangeInclusive;
 
 type S = BoxedStrategy<String>;

@@ -11,7 +11,7 @@ fn main() -> ExitCode {
         eprintln!("usage: check_model FILE.snn");
         return ExitCode::from(2);
     };
-    let checked = snnc::load::check_file(path.as_ref());
+    let checked = snnc::front::check_file(path.as_ref());
     for d in &checked.diagnostics.list {
         eprint!("{}", snnc::diag::render(d, &checked.sources));
     }

@@ -238,8 +238,8 @@ fn main() -> Result<(), String> {
     // One grasp: repeated slow cycles are not reliable (see LONG_PERIOD).
     for (name, file) in [("PI", "softgrasp.snn"), ("adaptive", "softgrasp_adaptive.snn")] {
         std::fs::copy(models.join(file), dir.join(file)).map_err(|e| e.to_string())?;
-        let (m, b, _) = snnc::Compiler::new().load(&dir.join(file)).map_err(|e| e.to_string())?;
-        let mut ctl = reference::SimController::new(&m, &b)?;
+        let loaded = snnc::Compiler::new().load(&dir.join(file)).map_err(|e| e.to_string())?;
+        let mut ctl = reference::SimController::new(&loaded)?;
         let mut hand =
             Hand::from_tables(&dir.join("tables"), "schunk_svh.toml", Some("sponge"), 1).map_err(|e| e.to_string())?;
         repeated(&mut ctl, &mut hand, 1, LONG_PERIOD, name)?;

@@ -21,7 +21,7 @@ use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let checked = snnc::load::check_text(Path::new("fuzz.snn"), text);
+    let checked = snnc::front::check_text(Path::new("fuzz.snn"), text);
     for d in &checked.diagnostics.list {
         let rendered = snnc::diag::render(d, &checked.sources);
         assert!(!rendered.is_empty());

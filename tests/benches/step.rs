@@ -31,7 +31,8 @@ fn median(mut step: impl FnMut(), batches: usize, per_batch: usize) -> f64 {
 
 fn main() {
     let file = root().join("models/softgrasp.snn");
-    let (model, built, _) = snnc::Compiler::new().load(&file).expect("softgrasp builds");
+    let loaded = snnc::Compiler::new().load(&file).expect("softgrasp builds");
+    let model = &loaded.model;
     let n = model.total_neurons();
 
     let mut net = softgrasp::Network::boxed();
@@ -49,7 +50,7 @@ fn main() {
         generated * 1e6,
         generated * 1e9 / n as f64
     );
-    let mut sim = snnc::sim::Simulator::<f64>::new(&model, &built);
+    let mut sim = snnc::sim::Simulator::<f64>::new(model, &loaded.graph, &loaded.built);
     let (id, _) = model.inputs().next().expect("an input");
     sim.set_input(id, &[1.0, 0.0, 0.0, 0.0]);
     let reference = median(|| sim.step(), 5, 20);
@@ -60,7 +61,7 @@ fn main() {
     );
 
     let export = std::env::temp_dir().join(format!("snnc-step-bench-{}.json", std::process::id()));
-    let json = serde_json::json!({ "model": model, "built": built, "steps": 0, "ours": {} });
+    let json = serde_json::json!({ "model": model, "built": loaded.built, "steps": 0, "ours": {} });
     std::fs::write(&export, serde_json::to_vec(&json).unwrap()).unwrap();
     match Command::new("python3").arg(root().join("tests/nengo/time_sim.py")).arg(&export).arg("200").output() {
         Ok(out) if out.status.success() => {

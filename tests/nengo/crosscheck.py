@@ -208,7 +208,8 @@ def build(case, mode):
             else:
                 conns[ci] = nengo.Connection(pre, post, synapse=syn, **kw)
         probes = []
-        for p, dec in zip(m["probes"], b["probes"]):
+        for p, bp in zip(m["probes"], b["probes"]):
+            dec = bp["decoders"]
             o = obj_ref(objs, p["obj"])
             syn = synapse(p["synapse"], dt)
             what = p["what"]

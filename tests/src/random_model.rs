@@ -132,7 +132,7 @@ mod tests {
             let text = super::random_model(seed);
             let path = std::env::temp_dir().join(format!("snnc-random-{seed}.snn"));
             std::fs::write(&path, &text).unwrap();
-            let c = snnc::load::check_file(&path);
+            let c = snnc::front::check_file(&path);
             let errs: Vec<String> =
                 c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| d.message.clone()).collect();
             assert!(c.model.is_some() && errs.is_empty(), "seed {seed}: {errs:?}\n{text}");

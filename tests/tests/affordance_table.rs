@@ -33,8 +33,8 @@ fn a_new_affordance_row_is_a_new_grasp() {
     text += TRIPOD;
     std::fs::write(&table, text).unwrap();
 
-    let (m, b, _) = snnc::Compiler::new().load(&models.join("softgrasp.snn")).unwrap();
-    let mut ctl = SimController::new(&m, &b).unwrap();
+    let loaded = snnc::Compiler::new().load(&models.join("softgrasp.snn")).unwrap();
+    let mut ctl = SimController::new(&loaded).unwrap();
     let mut hand = Hand::from_tables(&models.join("tables"), "schunk_svh.toml", None, 1).unwrap();
     // The top of the cycle (u = 1) is at 0.1 s + T/2 = 4.1 s.
     let run = episode::run(&mut ctl, &mut hand, &Scenario::grasp("tripod", 4.3)).unwrap();

@@ -9,8 +9,8 @@
 
 use snnc::codegen::{Precision, Runtime};
 use snnc::ir::{Id, Model};
-use snnc::nef::BuiltModel;
 use snnc::sim::{Real, Simulator};
+use snnc::Loaded;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -18,9 +18,8 @@ use snnc_tests::workspace;
 
 const SHIPPED: [&str; 5] = ["softgrasp", "softgrasp_adaptive", "emg_reflex", "pointing", "semg_regression"];
 
-fn load(path: &Path) -> (Model, BuiltModel) {
-    let (m, b, _) = snnc::Compiler::new().load(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    (m, b)
+fn load(path: &Path) -> Loaded {
+    snnc::Compiler::new().load(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// A deterministic input for channel `ch` at step `k`: steps, ramps and a sine, so
@@ -47,8 +46,9 @@ fn sim_spikes(m: &Model, sim: &Simulator<f64>) -> usize {
 /// step must have the same bits, and the network must count the simulator's spikes.
 fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
     let path = workspace().join(format!("models/{model}.snn"));
-    let (m, b) = load(&path);
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let l = load(&path);
+    let m = &l.model;
+    let mut sim = Simulator::<f64>::new(m, &l.graph, &l.built);
     let mut net = snnc_runtime::zeroed::boxed_zeroed::<N>();
     net.init();
     let inputs: Vec<(Id<snnc::ir::Node>, usize)> = m.inputs().map(|(id, n)| (id, n.size_out)).collect();
@@ -68,7 +68,7 @@ fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
         }
         sim.step();
         net.advance();
-        assert_eq!(net.spikes(), sim_spikes(&m, &sim), "{model}: spikes of step {k}");
+        assert_eq!(net.spikes(), sim_spikes(m, &sim), "{model}: spikes of step {k}");
         total_spikes += net.spikes();
         net.probe_values(&mut got);
         let mut c = 0;
@@ -140,7 +140,7 @@ fn generated_crates_are_fresh_and_compiling_is_deterministic() {
         for ((name, a), (_, b)) in fresh.iter().zip(&shipped) {
             assert!(
                 a == b,
-                "generated/{model}/{name} is stale: run `cargo run --release -p snnc -- compile models/{model}.snn`"
+                "generated/{model}/{name} is stale: run `cargo run --release -p snnc-cli -- compile models/{model}.snn`"
             );
         }
         if model == "softgrasp" {
@@ -153,15 +153,16 @@ fn generated_crates_are_fresh_and_compiling_is_deterministic() {
 }
 
 /// Reference probe CSV from the simulator at precision `F`.
-fn simulate<F: Real>(m: &Model, b: &BuiltModel, steps: u64) -> Vec<u8> {
-    let mut sim = Simulator::<F>::new(m, b);
+fn simulate<F: Real>(l: &Loaded, steps: u64) -> Vec<u8> {
+    let m = &l.model;
+    let mut sim = Simulator::<F>::new(m, &l.graph, &l.built);
     for _ in 0..steps {
         sim.step();
     }
     let data: Vec<Vec<f64>> = (0..m.probes.len()).map(|i| sim.probe_data(i).to_vec()).collect();
     let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
     let mut out = Vec::new();
-    snnc::sim::io::write_probes(m, &refs, steps as usize, &mut out).unwrap();
+    snnc::io::write_probes(m, &refs, steps as usize, &mut out).unwrap();
     out
 }
 
@@ -180,11 +181,11 @@ fn fifty_random_networks_replay_bit_identical_to_simulate() {
         let name = format!("r{seed}");
         let file = dir.join("nets").join(format!("{name}.snn"));
         std::fs::write(&file, &text).unwrap();
-        let (m, b) = load(&file);
+        let l = load(&file);
         let precision = if seed % 2 == 0 { Precision::F64 } else { Precision::F32 };
         let want = match precision {
-            Precision::F64 => simulate::<f64>(&m, &b, STEPS),
-            Precision::F32 => simulate::<f32>(&m, &b, STEPS),
+            Precision::F64 => simulate::<f64>(&l, STEPS),
+            Precision::F32 => simulate::<f32>(&l, STEPS),
         };
         snnc::Compiler::new()
             .precision(precision)

@@ -38,9 +38,10 @@ probe speed = c.speed
     );
     let file = dir.join("contact_hold.snn");
     std::fs::write(&file, model).unwrap();
-    let (m, b, _) = snnc::Compiler::new().load(&file).unwrap();
+    let l = snnc::Compiler::new().load(&file).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let m = &l.model;
+    let mut sim = Simulator::<f64>::new(m, &l.graph, &l.built);
     for _ in 0..2000 {
         sim.step();
     }

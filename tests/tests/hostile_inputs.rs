@@ -11,7 +11,7 @@
 //! aborting the suite.
 
 use snnc::diag::render;
-use snnc::load::{check_file, check_text, Checked};
+use snnc::front::{check_file, check_text, Checked};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -197,7 +197,7 @@ fn many_const_lines() {
 #[test]
 fn file_over_the_size_limit() {
     isolated("file_over_the_size_limit", || {
-        let mut text = vec![b' '; snnc::load::MAX_FILE_BYTES + 1];
+        let mut text = vec![b' '; snnc::front::MAX_FILE_BYTES + 1];
         text[0] = b'\n';
         let path = scratch("huge.snn", &text);
         let c = check_file(&path);

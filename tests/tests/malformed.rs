@@ -1,7 +1,7 @@
 //! The malformed-model corpus: every `tests/malformed/*.snn` must be rejected with a clear,
 //! correctly located diagnostic, without panicking.
 //!
-//! Each case is checked with [`snnc::load::check_file`]; all its diagnostics are rendered
+//! Each case is checked with [`snnc::front::check_file`]; all its diagnostics are rendered
 //! (paths relative to the workspace root, so snapshots do not depend on the checkout's
 //! location), followed by the exit code, and compared with the snapshot in
 //! `tests/tests/snapshots/malformed__malformed@NAME.snn.snap`.
@@ -23,7 +23,7 @@
 //! writes a `.snap.new` file next to the snapshots for review.
 
 use snnc::diag::{render, Severity};
-use snnc::load::{check_file, check_text};
+use snnc::front::{check_file, check_text};
 use std::path::{Path, PathBuf};
 
 /// Stack for the front end: it recurses over expressions. The CLI uses 256 MiB; the

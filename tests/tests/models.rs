@@ -8,7 +8,7 @@ fn models() -> PathBuf {
 }
 
 fn report(name: &str) -> snnc::inspect::Report {
-    let c = snnc::load::check_file(&models().join(name));
+    let c = snnc::front::check_file(&models().join(name));
     let errors: Vec<String> = c.diagnostics.list.iter().map(|d| snnc::diag::render(d, &c.sources)).collect();
     assert!(errors.is_empty(), "{name}:\n{}", errors.join("\n"));
     snnc::inspect::report(c.model.as_ref().unwrap())

@@ -25,10 +25,9 @@ fn nengo_available() -> bool {
 
 /// Build and simulate one network with snnc; write the case file for the script.
 fn case(path: &Path, out: &Path) -> PathBuf {
-    let checked = snnc::load::check_file(path);
-    let model = checked.model.unwrap_or_else(|| panic!("{} does not check", path.display()));
-    let built = snnc::nef::build(&model).unwrap_or_else(|e| panic!("{}", e[0].message));
-    let mut sim = snnc::sim::Simulator::<f64>::new(&model, &built);
+    let l = snnc::Compiler::new().load(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let (model, built) = (&l.model, &l.built);
+    let mut sim = snnc::sim::Simulator::<f64>::new(model, &l.graph, built);
     let mut spikes: Vec<Vec<f64>> = vec![Vec::new(); model.ensembles.len()];
     for _ in 0..STEPS {
         sim.step();
@@ -96,11 +95,11 @@ fn snnc_rmse(n: usize, seeds: u64, grid: &[f64]) -> f64 {
         let src = format!(
             "model m {{ seed = {seed} }}\nfn f(u) = sin(u*pi - pi/2)/2 + 1/2\nensemble a {{ neurons = {n} }}\nnode b {{ size_in = 1 }}\na -> b : x => f(x)"
         );
-        let m = snnc::load::check_text(Path::new("stats.snn"), &src).model.expect("valid");
-        let b = snnc::nef::build(&m).expect("builds");
+        let m = snnc::front::check_text(Path::new("stats.snn"), &src).model.expect("valid");
+        let b = snnc::build::build(&m, &mut Default::default()).expect("builds");
         let e = &m.ensembles[snnc::ir::Id::new(0)];
-        let points = snnc::nef::Matrix { rows: grid.len(), cols: 1, data: grid.to_vec() };
-        let acts = snnc::nef::activities(e, &b.ensembles[0], &points);
+        let points = snnc::build::Matrix { rows: grid.len(), cols: 1, data: grid.to_vec() };
+        let acts = snnc::build::activities(e, &b.ensembles[0], &points);
         let dec = &b.connections[0].weights;
         let mut se = 0.0;
         for (p, &u) in grid.iter().enumerate() {
@@ -120,9 +119,10 @@ fn snnc_oscillator(seeds: u64, hz: f64, tau: f64, seconds: f64) -> f64 {
         let src = format!(
             "model m {{ seed = {seed} }}\nconst w = 2*pi * {hz} Hz\nconst tau = {tau} s\nnode kick {{ function = t => if t < 100 ms then [1, 0] else [0, 0] }}\nensemble osc {{ neurons = 200, dims = 2 }}\nkick -> osc\nosc -> osc : x => [x[0] - w*tau*x[1], x[1] + w*tau*x[0]] {{ synapse = tau }}\nprobe xy = osc {{ synapse = 10 ms }}"
         );
-        let m = snnc::load::check_text(Path::new("osc.snn"), &src).model.expect("valid");
-        let b = snnc::nef::build(&m).expect("builds");
-        let mut sim = snnc::sim::Simulator::<f64>::new(&m, &b);
+        let c = snnc::front::check_text(Path::new("osc.snn"), &src);
+        let (m, g) = (c.model.expect("valid"), c.graph.expect("valid"));
+        let b = snnc::build::build(&m, &mut Default::default()).expect("builds");
+        let mut sim = snnc::sim::Simulator::<f64>::new(&m, &g, &b);
         let steps = (seconds / m.dt).round() as usize;
         for _ in 0..steps {
             sim.step();

@@ -50,8 +50,8 @@ fn golden<M: snnc_runtime::Model>(model: &str) {
     let generated = trace(&mut Compiled::<M>::new());
     check(model, "generated", &generated);
     let path = workspace().join(format!("models/{model}.snn"));
-    let (m, b, _) = snnc::Compiler::new().load(&path).unwrap();
-    let simulated = trace(&mut SimController::new(&m, &b).unwrap());
+    let loaded = snnc::Compiler::new().load(&path).unwrap();
+    let simulated = trace(&mut SimController::new(&loaded).unwrap());
     check(model, "simulator", &simulated);
 }
 

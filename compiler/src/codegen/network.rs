@@ -20,9 +20,9 @@
 use super::expr::{self, Vars};
 use super::live::{self, Live};
 use super::pool::{usize_lit, Emit, Pool};
-use crate::ir::{self, Model, NeuronType, NodeKind, ObjRef, Port, ProbeWhat, Synapse, Target};
-use crate::nef::BuiltModel;
-use crate::sim::filters::{design, Design};
+use crate::build::filters::Design;
+use crate::build::{BuiltModel, DiscreteSynapse};
+use crate::ir::{self, Graph, Model, NeuronType, NodeKind, ObjRef, Port, ProbeWhat, Target};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::HashMap;
@@ -120,6 +120,7 @@ struct Fused {
 
 struct Gen<'a, F: Emit> {
     m: &'a Model,
+    graph: &'a Graph,
     b: &'a BuiltModel,
     live: Live,
     layout: &'a Layout,
@@ -183,10 +184,11 @@ fn lit(n: usize) -> Literal {
     usize_lit(n)
 }
 
-pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network {
+pub fn generate<F: Emit>(m: &Model, graph: &Graph, b: &BuiltModel, layout: &Layout) -> Network {
     let live = live::analyse(m);
     let mut g = Gen::<F> {
         m,
+        graph,
         b,
         live,
         layout,
@@ -222,7 +224,7 @@ pub fn generate<F: Emit>(m: &Model, b: &BuiltModel, layout: &Layout) -> Network 
     g.plan_broadcast();
     g.plan_connections();
     g.plan_fused();
-    for obj in crate::sim::dependency_order(m) {
+    for &obj in &graph.order {
         if g.live.objects.contains(&obj) {
             g.object(obj);
         } else if !matches!(obj, ObjRef::Node(id) if matches!(m.nodes[id].kind, NodeKind::Input { .. })) {
@@ -264,22 +266,33 @@ impl<'a, F: Emit> Gen<'a, F> {
         for (id, n) in m.nodes.iter() {
             self.obj_names.insert(ObjRef::Node(id), format!("n{}_{}", id.index(), ident_from(&n.path)));
         }
-        for (i, (_, c)) in m.connections.iter().enumerate() {
-            if !self.live.connections[i] {
-                continue;
+        let graph = self.graph;
+        let live = |ids: &[ir::ConnectionId]| -> Vec<usize> {
+            ids.iter().map(|c| c.index()).filter(|&c| self.live.connections[c]).collect()
+        };
+        let live_groups = |ids: &[ir::SynapseGroupId]| -> Vec<usize> {
+            ids.iter().map(|g| g.index()).filter(|&g| self.live.groups[g]).collect()
+        };
+        let mut maps = (HashMap::new(), HashMap::new(), HashMap::new(), HashMap::new());
+        for slot in 0..graph.objects() {
+            let obj = graph.object(slot);
+            for (map, list) in [(&mut maps.0, live(graph.outgoing(obj))), (&mut maps.1, live(graph.incoming(obj)))] {
+                if !list.is_empty() {
+                    map.insert(obj, list);
+                }
             }
-            self.outgoing.entry(c.pre.obj).or_default().push(i);
-            match &c.post {
-                Target::Object(e) => self.incoming.entry(e.obj).or_default().push(i),
-                Target::Learning { connection, .. } => self.errors[connection.index()].push(i),
+            for (map, list) in [
+                (&mut maps.2, live_groups(graph.outgoing_groups(obj))),
+                (&mut maps.3, live_groups(graph.incoming_groups(obj))),
+            ] {
+                if !list.is_empty() {
+                    map.insert(obj, list);
+                }
             }
         }
-        for (i, (_, gr)) in m.synapse_groups.iter().enumerate() {
-            if self.live.groups[i] {
-                self.outgoing_groups.entry(gr.pre).or_default().push(i);
-                self.incoming_groups.entry(gr.post).or_default().push(i);
-            }
-        }
+        let errors = m.connections.iter().map(|(id, _)| live(graph.errors(id))).collect();
+        (self.outgoing, self.incoming, self.outgoing_groups, self.incoming_groups) = maps;
+        self.errors = errors;
     }
 
     fn name(&self, obj: ObjRef, suffix: &str) -> Ident {
@@ -337,14 +350,13 @@ impl<'a, F: Emit> Gen<'a, F> {
             let r = lit(rows);
             let base = format!("c{}_{}", i, ident_from(&c.path));
             let line = format_ident!("{}_line", base);
-            let (weighted, out) = match c.synapse {
-                Synapse::None => {
+            let (weighted, out) = match self.b.connections[i].synapse {
+                DiscreteSynapse::None => {
                     let w = format_ident!("{}_w", base);
                     self.zeros(&w, rows, format!("`weighted` of {}", c.path));
                     (Place::field(&w, rows), Place::field(&w, rows))
                 }
-                Synapse::Lowpass { tau } => {
-                    let (a, b) = crate::sim::lowpass_coefficients(tau, m.dt);
+                DiscreteSynapse::Lowpass { a, b } => {
                     let (a, b) = (F::from_f64(a), F::from_f64(b));
                     let k = match self
                         .lowpass
@@ -363,7 +375,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     let (u, x) = (format_ident!("lp{}_u", k), format_ident!("lp{}_x", k));
                     (Place::new(quote!(self.#u), off, rows), Place::new(quote!(self.#x), off, rows))
                 }
-                Synapse::Alpha { .. } => {
+                DiscreteSynapse::Alpha { .. } => {
                     let (u, x1, x2) =
                         (format_ident!("{}_u", base), format_ident!("{}_x1", base), format_ident!("{}_x2", base));
                     self.zeros(&u, rows, format!("`weighted` of {}", c.path));
@@ -375,7 +387,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             let reads = if c.delay_steps == 0 {
                 out
             } else {
-                let slots = c.delay_steps + usize::from(c.synapse != Synapse::None);
+                let slots = c.delay_steps + self.b.connections[i].synapse.states().min(1);
                 let s = lit(slots);
                 self.field(
                     &line,
@@ -496,7 +508,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             let height = self.spike_height(obj);
             let mut columns: Vec<Vec<F>> = vec![Vec::new(); n];
             let mut rows_total = 0;
-            let push = |w: &crate::nef::Matrix, cols: &mut Vec<Vec<F>>| {
+            let push = |w: &crate::build::Matrix, cols: &mut Vec<Vec<F>>| {
                 for (j, col) in cols.iter_mut().enumerate() {
                     for r in 0..w.rows {
                         let x = F::from_f64(w.at(r, j));
@@ -512,7 +524,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     let w = &self.b.connections[c].weights;
                     let first;
                     let w = if self.broadcast[c] {
-                        first = crate::nef::Matrix { rows: 1, cols: w.cols, data: w.row(0).to_vec() };
+                        first = crate::build::Matrix { rows: 1, cols: w.cols, data: w.row(0).to_vec() };
                         &first
                     } else {
                         w
@@ -524,7 +536,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             }
             for (i, p) in m.probes.iter().enumerate() {
                 if p.obj == obj && p.what == ProbeWhat::Value {
-                    if let Some(d) = &self.b.probes[i] {
+                    if let Some(d) = &self.b.probes[i].decoders {
                         self.fused_probes.insert(i, Fused { offset: rows_total, rows: d.rows });
                         push(d, &mut columns);
                         rows_total += d.rows;
@@ -646,13 +658,13 @@ impl<'a, F: Emit> Gen<'a, F> {
         let m = self.m;
         let gr = &m.synapse_groups[ir::Id::new(g)];
         let rows = m.neuron_count(gr.post);
-        match gr.synapse {
-            Synapse::None => {
+        match self.b.synapse_groups[g].synapse {
+            DiscreteSynapse::None => {
                 let a = format_ident!("g{}_arr", g);
                 Place::new(quote!(self.#a.now(self.steps)), 0, rows)
             }
-            Synapse::Lowpass { .. } => Place::field(&format_ident!("g{}_x", g), rows),
-            Synapse::Alpha { .. } => Place::field(&format_ident!("g{}_x2", g), rows),
+            DiscreteSynapse::Lowpass { .. } => Place::field(&format_ident!("g{}_x", g), rows),
+            DiscreteSynapse::Alpha { .. } => Place::field(&format_ident!("g{}_x2", g), rows),
         }
     }
 
@@ -956,13 +968,13 @@ impl<'a, F: Emit> Gen<'a, F> {
                             #(#stmts)*
                         }
                     }
-                    NodeKind::Filters { chain } => self.filter_node(obj, chain),
+                    NodeKind::Filters { .. } => self.filter_node(obj),
                 }
             }
         }
     }
 
-    fn filter_node(&mut self, obj: ObjRef, chain: &[ir::Filter]) -> TokenStream {
+    fn filter_node(&mut self, obj: ObjRef) -> TokenStream {
         let m = self.m;
         let ObjRef::Node(id) = obj else { unreachable!() };
         let node = &m.nodes[id];
@@ -972,9 +984,9 @@ impl<'a, F: Emit> Gen<'a, F> {
         self.zeros(&out, node.size_out, format!("output of {}", node.path));
         // Per filter: its state field (and coefficients), and its step on channel `c`.
         let mut body = Vec::new();
-        for (k, f) in chain.iter().enumerate() {
-            match design(f, m.dt) {
-                Design::Sections(s) => {
+        for (k, d) in self.b.nodes[id.index()].filters.iter().enumerate() {
+            match d {
+                Design::Sections { sections: s } => {
                     let name = self.static_name(obj, &format!("BQ{k}"));
                     let z = self.name(obj, &format!("z{k}"));
                     let secs = s.iter().map(|q| {
@@ -1001,7 +1013,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                         }
                     });
                 }
-                Design::Window { len, rms } => {
+                &Design::Window { len, rms } => {
                     let w = self.name(obj, &format!("w{k}"));
                     let l = lit(len);
                     self.field(
@@ -1160,7 +1172,7 @@ impl<'a, F: Emit> Gen<'a, F> {
         let gr = &m.synapse_groups[ir::Id::new(g)];
         let n_pre = m.neuron_count(gr.pre);
         let rows = m.neuron_count(gr.post);
-        let weights = &self.b.synapse_weights[g];
+        let weights = &self.b.synapse_groups[g].weights;
         let mut lists: Vec<Vec<(u32, F, u32)>> = vec![Vec::new(); n_pre];
         let mut max_delay = 0;
         for (s, &w) in gr.synapses.iter().zip(weights) {
@@ -1199,10 +1211,9 @@ impl<'a, F: Emit> Gen<'a, F> {
             format!("arrivals of {} per coming step", gr.path),
         );
         let (xa, xb) = (format_ident!("g{}_x", g), format_ident!("g{}_x2", g));
-        match gr.synapse {
-            Synapse::None => self.update.push(quote!(let _ = self.#arr.take(self.steps);)),
-            Synapse::Lowpass { tau } => {
-                let (a, b) = crate::sim::lowpass_coefficients(tau, m.dt);
+        match self.b.synapse_groups[g].synapse {
+            DiscreteSynapse::None => self.update.push(quote!(let _ = self.#arr.take(self.steps);)),
+            DiscreteSynapse::Lowpass { a, b } => {
                 let (a, b) = (F::from_f64(a).lit(), F::from_f64(b).lit());
                 self.zeros(&xa, rows, format!("synapse state of {}", gr.path));
                 self.update.push(quote! {
@@ -1210,8 +1221,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                     snnc_runtime::synapse::lowpass(#a, #b, &mut self.#xa, &w);
                 });
             }
-            Synapse::Alpha { tau } => {
-                let (a, b) = crate::sim::alpha_coefficients(tau, m.dt);
+            DiscreteSynapse::Alpha { a, b } => {
                 let a = alpha_tokens::<F>(a, b);
                 let x1 = format_ident!("g{}_x1", g);
                 self.zeros(&x1, rows, format!("synapse state 1 of {}", gr.path));
@@ -1246,18 +1256,16 @@ impl<'a, F: Emit> Gen<'a, F> {
                 code.push(self.add_into(&Place::field(&err, rows), &src, None, None));
             }
             let out = self.name(pre, "out");
-            let acts = match l.pre_synapse {
-                Synapse::None => quote!(self.#out),
-                Synapse::Lowpass { tau } => {
-                    let (a, b) = crate::sim::lowpass_coefficients(tau, m.dt);
+            let acts = match self.b.connections[i].pes_synapse.expect("a learned connection's PES filter") {
+                DiscreteSynapse::None => quote!(self.#out),
+                DiscreteSynapse::Lowpass { a, b } => {
                     let (a, b) = (F::from_f64(a).lit(), F::from_f64(b).lit());
                     let x = format_ident!("c{}_acts", i);
                     self.zeros(&x, n, format!("filtered pre activities of {} (PES)", c.path));
                     code.push(quote!(snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &self.#out);));
                     quote!(self.#x)
                 }
-                Synapse::Alpha { tau } => {
-                    let (a, b) = crate::sim::alpha_coefficients(tau, m.dt);
+                DiscreteSynapse::Alpha { a, b } => {
                     let ab = alpha_tokens::<F>(a, b);
                     let (x1, x2) = (format_ident!("c{}_acts1", i), format_ident!("c{}_acts", i));
                     self.zeros(&x1, n, format!("PES pre filter state 1 of {}", c.path));
@@ -1299,8 +1307,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             if !self.live.connections[i] {
                 continue;
             }
-            if let Synapse::Alpha { tau } = c.synapse {
-                let (a, b) = crate::sim::alpha_coefficients(tau, m.dt);
+            if let DiscreteSynapse::Alpha { a, b } = self.b.connections[i].synapse {
                 let ab = alpha_tokens::<F>(a, b);
                 let base = format!("c{}_{}", i, ident_from(&c.path));
                 let (u, x1, x2) =
@@ -1334,10 +1341,9 @@ impl<'a, F: Emit> Gen<'a, F> {
                 };
                 code.push(self.selected(&raw, &src, &p.select));
             }
-            match p.synapse {
-                Synapse::None => code.push(quote!(self.#val = raw;)),
-                Synapse::Lowpass { tau } => {
-                    let (a, b) = crate::sim::lowpass_coefficients(tau, m.dt);
+            match self.b.probes[i].synapse {
+                DiscreteSynapse::None => code.push(quote!(self.#val = raw;)),
+                DiscreteSynapse::Lowpass { a, b } => {
                     let (a, b) = (F::from_f64(a).lit(), F::from_f64(b).lit());
                     let x = format_ident!("probe{}_x", i);
                     self.zeros(&x, p.size, format!("synapse of probe `{}`", p.name));
@@ -1347,8 +1353,7 @@ impl<'a, F: Emit> Gen<'a, F> {
                         snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &raw);
                     });
                 }
-                Synapse::Alpha { tau } => {
-                    let (a, b) = crate::sim::alpha_coefficients(tau, m.dt);
+                DiscreteSynapse::Alpha { a, b } => {
                     let ab = alpha_tokens::<F>(a, b);
                     let (x1, x2) = (format_ident!("probe{}_x1", i), format_ident!("probe{}_x2", i));
                     self.zeros(&x1, p.size, format!("synapse state 1 of probe `{}`", p.name));
@@ -1488,7 +1493,7 @@ impl<'a, F: Emit> Gen<'a, F> {
             let i = lit(i);
             quote!(#i => self.params.#id = v,)
         });
-        let probe_cols: Vec<String> = crate::sim::io::probe_columns(m).into_iter().skip(1).collect();
+        let probe_cols: Vec<String> = crate::io::probe_columns(m).into_iter().skip(1).collect();
         let probe_vals: Vec<TokenStream> = m
             .probes
             .iter()
@@ -1779,7 +1784,7 @@ impl<'a, F: Emit> Gen<'a, F> {
 }
 
 /// Whether every row of `w` is bit-identical to the first.
-fn identical_rows(w: &crate::nef::Matrix) -> bool {
+fn identical_rows(w: &crate::build::Matrix) -> bool {
     (1..w.rows).all(|r| (0..w.cols).all(|j| w.at(r, j).to_bits() == w.at(0, j).to_bits()))
 }
 
@@ -1821,10 +1826,10 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let file = dir.join(format!("{name}.snn"));
         std::fs::write(&file, text).unwrap();
-        let (m, b, _) = crate::Compiler::new().load(&file).unwrap();
+        let l = crate::Compiler::new().load(&file).unwrap();
         let _ = std::fs::remove_dir_all(&dir);
         let layout = Layout { blob_file: format!("{name}.constants.bin"), std_feature: true };
-        generate::<f64>(&m, &b, &layout)
+        generate::<f64>(&l.model, &l.graph, &l.built, &layout)
     }
 
     fn report(name: &str, text: &str) -> Report {

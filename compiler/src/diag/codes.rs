@@ -5,6 +5,7 @@ pub const CODES: &[(&str, &str)] = &[
     ("E0001", "a file cannot be read (missing, a directory, no permission)"),
     ("E0002", "a file is not UTF-8 text"),
     ("E0003", "a file is too large or contains NUL bytes"),
+    ("E0009", "internal error: snnc generated code it cannot format (a bug; please report it)"),
     ("E0101", "syntax error: the text does not follow the grammar"),
     ("E0102", "brackets or expressions nested too deeply, or an expression too long"),
     ("E0103", "an unterminated string or block comment"),

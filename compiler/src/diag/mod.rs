@@ -1,5 +1,12 @@
 //! Diagnostics: what went wrong, where, and how to fix it.
 //!
+//! The library's one error convention: every error is a [`Diagnostic`] (a code, a
+//! message, a primary span, labels, notes, help). A function that stops at its first
+//! error returns `Result<T, Diagnostic>` and its caller reports it; a stage that goes on
+//! to find more pushes each into a [`Diagnostics`] sink and returns [`Result`], whose
+//! [`Reported`] says at least one error is in the sink. The driver hands the sink and the
+//! sources it points into to the caller (`driver::Failed`).
+//!
 //! Rendered as `FILE:LINE:COL: error[CODE]: message` (the form editors and `grep` know),
 //! followed by the source line with a label and optional help, in the layout rustc uses.
 //! Error codes are listed with an explanation in [`codes`].
@@ -9,7 +16,20 @@ mod render;
 
 pub use render::render;
 
-use crate::source::Span;
+use crate::source::{SourceMap, Span};
+
+/// Proof that an error was pushed into the [`Diagnostics`] sink; the caller skips what
+/// failed (errors caused by it would only repeat it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Reported;
+
+/// The result of a stage that reports into a [`Diagnostics`] sink.
+pub type Result<T> = std::result::Result<T, Reported>;
+
+/// Every diagnostic rendered, in order.
+pub fn render_all(diags: &Diagnostics, sources: &SourceMap) -> String {
+    diags.list.iter().map(|d| render(d, sources)).collect()
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Severity {
@@ -112,6 +132,12 @@ impl Diagnostics {
         for d in other.list {
             self.push(d);
         }
+    }
+
+    /// Push an error and return the proof of it.
+    pub fn error(&mut self, d: Diagnostic) -> Reported {
+        self.push(d);
+        Reported
     }
 }
 

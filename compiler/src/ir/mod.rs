@@ -3,10 +3,13 @@
 //! refer to each other by typed ids; each keeps its source span and its path (the dotted
 //! name a user sees, e.g. `reflexes.contact[thumb].inter`).
 //!
-//! The NEF builder, the reference simulator and the code generator read only this.
+//! The NEF build, training, the reference simulator and the code generator read only
+//! this and its [`Graph`] (from [`validate`]).
 
 pub mod expr;
+pub mod graph;
 mod validate;
+pub use graph::Graph;
 pub use validate::validate;
 
 pub use expr::{Builtin, Function, ScalarExpr};

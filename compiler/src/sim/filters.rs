@@ -1,79 +1,8 @@
-//! Streaming filters for filter nodes: biquad sections (RBJ cookbook, bilinear
-//! transform with pre-warping), running RMS and mean over a window, and an integrator.
+//! Streaming filters for filter nodes: the state of each designed filter
+//! ([`crate::build::filters`]) on one channel, and its step.
 
 use super::Real;
-use crate::ir::Filter;
-use std::f64::consts::PI;
-
-/// One second-order section, normalised so a0 = 1.
-#[derive(Debug, Clone, Copy)]
-pub struct Biquad {
-    pub b: [f64; 3],
-    pub a: [f64; 2],
-}
-
-/// What a filter is made of at step `dt`: the code generator emits the same pieces.
-#[derive(Debug, Clone)]
-pub enum Design {
-    Sections(Vec<Biquad>),
-    /// A window of `len` samples, averaging squares (RMS) or values.
-    Window {
-        len: usize,
-        rms: bool,
-    },
-    Integrate,
-}
-
-pub fn design(f: &Filter, dt: f64) -> Design {
-    let fs = 1.0 / dt;
-    match *f {
-        Filter::Notch { freq, q } => Design::Sections(vec![notch(freq, q, fs)]),
-        Filter::Highpass { cutoff, order } => Design::Sections(butterworth(cutoff, order, fs, true)),
-        Filter::Lowpass { cutoff, order } => Design::Sections(butterworth(cutoff, order, fs, false)),
-        Filter::Rms { window } | Filter::MovingAverage { window } => {
-            Design::Window { len: ((window / dt).round() as usize).max(1), rms: matches!(f, Filter::Rms { .. }) }
-        }
-        Filter::Integrate => Design::Integrate,
-    }
-}
-
-fn notch(f0: f64, q: f64, fs: f64) -> Biquad {
-    let w = 2.0 * PI * f0 / fs;
-    let alpha = w.sin() / (2.0 * q);
-    let a0 = 1.0 + alpha;
-    let c = -2.0 * w.cos();
-    Biquad { b: [1.0 / a0, c / a0, 1.0 / a0], a: [c / a0, (1.0 - alpha) / a0] }
-}
-
-/// Butterworth sections of the given order: pole pairs with Q = 1 / (2 cos θ_k), and a
-/// first-order section when the order is odd.
-fn butterworth(fc: f64, order: usize, fs: f64, high: bool) -> Vec<Biquad> {
-    let w = 2.0 * PI * fc / fs;
-    let (sw, cw) = (w.sin(), w.cos());
-    let mut out = Vec::new();
-    for k in 0..order / 2 {
-        // Pole angles from the negative real axis: (2k+1)π/2N for even orders, (k+1)π/N
-        // for odd ones (whose remaining pole is real).
-        let theta = if order.is_multiple_of(2) {
-            PI * (2 * k + 1) as f64 / (2 * order) as f64
-        } else {
-            PI * (k + 1) as f64 / order as f64
-        };
-        let q = 1.0 / (2.0 * theta.cos());
-        let alpha = sw / (2.0 * q);
-        let a0 = 1.0 + alpha;
-        let (b0, b1) = if high { ((1.0 + cw) / 2.0, -(1.0 + cw)) } else { ((1.0 - cw) / 2.0, 1.0 - cw) };
-        out.push(Biquad { b: [b0 / a0, b1 / a0, b0 / a0], a: [-2.0 * cw / a0, (1.0 - alpha) / a0] });
-    }
-    if order % 2 == 1 {
-        // Bilinear first-order section: K = tan(w/2).
-        let k = (w / 2.0).tan();
-        let a0 = k + 1.0;
-        let (b0, b1) = if high { (1.0 / a0, -1.0 / a0) } else { (k / a0, k / a0) };
-        out.push(Biquad { b: [b0, b1, 0.0], a: [(k - 1.0) / a0, 0.0] });
-    }
-    out
-}
+use crate::build::filters::{Biquad, Design};
 
 /// The state of one filter on one channel.
 #[derive(Debug, Clone)]
@@ -84,10 +13,10 @@ pub enum FilterState<F: Real> {
 }
 
 impl<F: Real> FilterState<F> {
-    pub fn new(f: &Filter, dt: f64) -> FilterState<F> {
-        match design(f, dt) {
-            Design::Sections(sections) => {
-                FilterState::Sections { sections: sections.into_iter().map(|s| (s, [F::ZERO; 2])).collect() }
+    pub fn new(d: &Design) -> FilterState<F> {
+        match *d {
+            Design::Sections { ref sections } => {
+                FilterState::Sections { sections: sections.iter().map(|s| (*s, [F::ZERO; 2])).collect() }
             }
             Design::Window { len, rms } => FilterState::Window { buf: vec![F::ZERO; len], pos: 0, filled: 0, rms },
             Design::Integrate => FilterState::Integrate { acc: F::ZERO },
@@ -135,10 +64,13 @@ impl<F: Real> FilterState<F> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::build::filters::design;
+    use crate::ir::Filter;
+    use std::f64::consts::PI;
 
     fn gain(f: &Filter, freq: f64) -> f64 {
         let dt = 1e-3;
-        let mut s = FilterState::<f64>::new(f, dt);
+        let mut s = FilterState::<f64>::new(&design(f, dt));
         let n = 4000;
         let mut peak: f64 = 0.0;
         for k in 0..n {
@@ -170,7 +102,7 @@ mod tests {
 
     #[test]
     fn rms_of_a_sine_is_its_amplitude_over_root_two() {
-        let mut s = FilterState::<f64>::new(&Filter::Rms { window: 0.2 }, 1e-3);
+        let mut s = FilterState::<f64>::new(&design(&Filter::Rms { window: 0.2 }, 1e-3));
         let mut y = 0.0;
         for k in 0..1000 {
             y = s.step(2.0 * (2.0 * PI * 10.0 * k as f64 * 1e-3).sin(), 1e-3);

@@ -23,17 +23,16 @@
 //! spike-time interpolation); initial voltages come from the build.
 
 pub mod filters;
-pub mod io;
-pub mod train;
 
-use crate::ir::{self, Model, NeuronType, NodeKind, ObjRef, Port, ProbeWhat, Synapse, Target};
-use crate::nef::BuiltModel;
+use crate::build::{BuiltModel, DiscreteSynapse};
+use crate::io::InputTable;
+use crate::ir::{self, Graph, Model, NeuronType, NodeKind, ObjRef, Port, ProbeWhat, Target};
 use filters::FilterState;
 /// The precisions (f64, Nengo-exact; f32): the runtime's trait, so the simulator and
 /// generated code share one libm-backed definition.
 pub use snnc_runtime::Real;
 
-/// Coefficients of a synapse at step `dt`.
+/// A discretised synapse in the simulator's precision.
 #[derive(Debug, Clone, Copy)]
 enum Filter<F: Real> {
     None,
@@ -42,7 +41,7 @@ enum Filter<F: Real> {
         a: F,
         b: F,
     },
-    /// Nengo's `NoD` form of 1/(τs + 1)²: `x ← A·x + B·u`, output x₂.
+    /// `x ← A·x + B·u`, output x₂.
     Alpha {
         a: [[F; 2]; 2],
         b: [F; 2],
@@ -50,15 +49,11 @@ enum Filter<F: Real> {
 }
 
 impl<F: Real> Filter<F> {
-    fn new(s: Synapse, dt: f64) -> Filter<F> {
-        match s {
-            Synapse::None => Filter::None,
-            Synapse::Lowpass { tau } => {
-                let (a, b) = lowpass_coefficients(tau, dt);
-                Filter::Lowpass { a: F::from_f64(a), b: F::from_f64(b) }
-            }
-            Synapse::Alpha { tau } => {
-                let (a, b) = alpha_coefficients(tau, dt);
+    fn new(s: &DiscreteSynapse) -> Filter<F> {
+        match *s {
+            DiscreteSynapse::None => Filter::None,
+            DiscreteSynapse::Lowpass { a, b } => Filter::Lowpass { a: F::from_f64(a), b: F::from_f64(b) },
+            DiscreteSynapse::Alpha { a, b } => {
                 Filter::Alpha { a: a.map(|row| row.map(F::from_f64)), b: b.map(F::from_f64) }
             }
         }
@@ -91,18 +86,6 @@ impl<F: Real> Filter<F> {
             }
         }
     }
-}
-
-/// `x ← a·x + b·u` of a lowpass synapse at step `dt` (zero-order hold).
-pub fn lowpass_coefficients(tau: f64, dt: f64) -> (f64, f64) {
-    ((-dt / tau).exp(), -(-dt / tau).exp_m1())
-}
-
-/// `x ← A·x + B·u` of an alpha synapse (Nengo's `NoD` form); the output is `x₂`.
-pub fn alpha_coefficients(tau: f64, dt: f64) -> ([[f64; 2]; 2], [f64; 2]) {
-    let e = (-dt / tau).exp();
-    let h = dt / tau;
-    ([[e, 0.0], [h * e, e]], [1.0 - e, 1.0 - e * (1.0 + h)])
 }
 
 /// State of one set of neurons (an ensemble's or a population's).
@@ -292,14 +275,8 @@ pub struct Simulator<'m, F: Real> {
     conns: Vec<ConnState<F>>,
     groups: Vec<GroupState<F>>,
     probes: Vec<ProbeState<F>>,
-    order: Vec<ObjRef>,
-    /// Incoming connections of each object, in declaration order.
-    incoming: std::collections::HashMap<ObjRef, Vec<usize>>,
-    incoming_groups: std::collections::HashMap<ObjRef, Vec<usize>>,
-    outgoing: std::collections::HashMap<ObjRef, Vec<usize>>,
-    outgoing_groups: std::collections::HashMap<ObjRef, Vec<usize>>,
-    /// Error connections of each learned connection.
-    errors: Vec<Vec<usize>>,
+    /// Step order and adjacency, from validation.
+    graph: &'m Graph,
     /// Decoded input of each ensemble (scratch, refilled every step).
     ens_input: Vec<Vec<F>>,
     /// Scaled encoders (n × d) and gains of each ensemble.
@@ -307,12 +284,8 @@ pub struct Simulator<'m, F: Real> {
     gain: Vec<Vec<F>>,
 }
 
-fn is_instant(s: Synapse, delay: usize) -> bool {
-    s == Synapse::None && delay == 0
-}
-
 impl<'m, F: Real> Simulator<'m, F> {
-    pub fn new(model: &'m Model, built: &BuiltModel) -> Simulator<'m, F> {
+    pub fn new(model: &'m Model, graph: &'m Graph, built: &BuiltModel) -> Simulator<'m, F> {
         let dt = model.dt;
         let ens: Vec<Neurons<F>> = model
             .ensembles
@@ -329,12 +302,13 @@ impl<'m, F: Real> Simulator<'m, F> {
         let nodes = model
             .nodes
             .values()
-            .map(|n| NodeState {
+            .zip(&built.nodes)
+            .map(|(n, b)| NodeState {
                 input: vec![F::ZERO; n.size_in],
                 output: vec![F::ZERO; n.size_out],
                 chains: match &n.kind {
-                    NodeKind::Filters { chain } => {
-                        (0..n.size_in).map(|_| chain.iter().map(|f| FilterState::new(f, dt)).collect()).collect()
+                    NodeKind::Filters { .. } => {
+                        (0..n.size_in).map(|_| b.filters.iter().map(FilterState::new).collect()).collect()
                     }
                     _ => Vec::new(),
                 },
@@ -346,17 +320,17 @@ impl<'m, F: Real> Simulator<'m, F> {
             .zip(&built.connections)
             .map(|(c, b)| {
                 let rows = b.weights.rows;
-                let filter = Filter::new(c.synapse, dt);
-                let line = if is_instant(c.synapse, c.delay_steps) {
+                let filter = Filter::new(&b.synapse);
+                let line = if ir::graph::is_instant(c) {
                     None
-                } else if c.synapse == Synapse::None {
+                } else if filter.states() == 0 {
                     Some(DelayLine::new(c.delay_steps, rows))
                 } else {
                     Some(DelayLine::new(c.delay_steps + 1, rows))
                 };
                 let pes = c.learning.as_ref().map(|l| {
                     let n = b.weights.cols;
-                    let f = Filter::new(l.pre_synapse, dt);
+                    let f = Filter::new(b.pes_synapse.as_ref().expect("a learned connection's PES filter"));
                     Pes {
                         rate: l.rate,
                         rate_param: l.rate_param,
@@ -383,18 +357,18 @@ impl<'m, F: Real> Simulator<'m, F> {
         let groups = model
             .synapse_groups
             .values()
-            .zip(&built.synapse_weights)
-            .map(|(g, weights)| {
+            .zip(&built.synapse_groups)
+            .map(|(g, b)| {
                 let n_pre = model.neuron_count(g.pre);
                 let rows = model.neuron_count(g.post);
                 let mut fanout = vec![Vec::new(); n_pre];
                 let mut max_delay = 0;
-                for (s, &w) in g.synapses.iter().zip(weights) {
+                for (s, &w) in g.synapses.iter().zip(&b.weights) {
                     fanout[s.pre as usize].push((s.post, F::from_f64(w), s.delay_steps));
                     max_delay = max_delay.max(s.delay_steps as usize);
                 }
-                let filter = Filter::new(g.synapse, dt);
-                let line = if g.synapse == Synapse::None { None } else { Some(DelayLine::new(1, rows)) };
+                let filter = Filter::new(&b.synapse);
+                let line = if filter.states() == 0 { None } else { Some(DelayLine::new(1, rows)) };
                 GroupState {
                     fanout,
                     arrivals: vec![F::ZERO; (max_delay + 1) * rows],
@@ -410,10 +384,10 @@ impl<'m, F: Real> Simulator<'m, F> {
             .probes
             .iter()
             .zip(&built.probes)
-            .map(|(p, d)| {
-                let filter = Filter::new(p.synapse, dt);
+            .map(|(p, b)| {
+                let filter = Filter::new(&b.synapse);
                 ProbeState {
-                    decoders: d.as_ref().map(|m| m.data.iter().map(|&w| F::from_f64(w)).collect()),
+                    decoders: b.decoders.as_ref().map(|m| m.data.iter().map(|&w| F::from_f64(w)).collect()),
                     state: vec![F::ZERO; p.size * filter.states()],
                     filter,
                     value: vec![F::ZERO; p.size],
@@ -421,23 +395,6 @@ impl<'m, F: Real> Simulator<'m, F> {
                 }
             })
             .collect();
-        let mut incoming: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
-        let mut outgoing: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
-        let mut errors = vec![Vec::new(); model.connections.len()];
-        for (id, c) in model.connections.iter() {
-            outgoing.entry(c.pre.obj).or_default().push(id.index());
-            match &c.post {
-                Target::Object(e) => incoming.entry(e.obj).or_default().push(id.index()),
-                Target::Learning { connection, .. } => errors[connection.index()].push(id.index()),
-            }
-        }
-        let mut incoming_groups: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
-        let mut outgoing_groups: std::collections::HashMap<ObjRef, Vec<usize>> = Default::default();
-        for (id, g) in model.synapse_groups.iter() {
-            outgoing_groups.entry(g.pre).or_default().push(id.index());
-            incoming_groups.entry(g.post).or_default().push(id.index());
-        }
-        let order = dependency_order(model);
         Simulator {
             model,
             dt: F::from_f64(dt),
@@ -449,12 +406,7 @@ impl<'m, F: Real> Simulator<'m, F> {
             conns,
             groups,
             probes,
-            order,
-            incoming,
-            incoming_groups,
-            outgoing,
-            outgoing_groups,
-            errors,
+            graph,
             ens_input: model.ensembles.values().map(|e| vec![F::ZERO; e.dims]).collect(),
             enc: built
                 .ensembles
@@ -477,6 +429,19 @@ impl<'m, F: Real> Simulator<'m, F> {
     pub fn set_input(&mut self, node: ir::NodeId, values: &[f64]) {
         for (o, v) in self.nodes[node.index()].output.iter_mut().zip(values) {
             *o = F::from_f64(*v);
+        }
+    }
+
+    /// Set the inputs a table holds at step `k` (1-based), as `replay` does.
+    pub fn feed(&mut self, table: &InputTable, k: u64) {
+        let Some(row) = table.row_at(k, self.model.dt) else { return };
+        let mut per_node: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
+        for (&(node, ch), &v) in table.columns.iter().zip(row) {
+            let size = self.model.nodes[node].size_out;
+            per_node.entry(node.index()).or_insert_with(|| vec![0.0; size])[ch] = v;
+        }
+        for (n, vals) in per_node {
+            self.set_input(ir::Id::new(n), &vals);
         }
     }
 
@@ -530,8 +495,8 @@ impl<'m, F: Real> Simulator<'m, F> {
             }
         }
         // 2. Objects in dependency order.
-        for k in 0..self.order.len() {
-            let obj = self.order[k];
+        let graph = self.graph;
+        for &obj in &graph.order {
             self.gather(obj);
             self.compute(obj, t, dt);
             self.emit(obj);
@@ -569,11 +534,11 @@ impl<'m, F: Real> Simulator<'m, F> {
     /// input (ensembles: decoded input, then currents; populations: currents; nodes:
     /// input), in declaration order. Fields are borrowed one by one so nothing is copied.
     fn gather(&mut self, obj: ObjRef) {
-        let empty: Vec<usize> = Vec::new();
-        let conns = self.incoming.get(&obj).unwrap_or(&empty);
-        let groups = self.incoming_groups.get(&obj).unwrap_or(&empty);
+        let graph = self.graph;
+        let conns = graph.incoming(obj);
+        let groups = graph.incoming_groups(obj);
         let model = self.model;
-        let post_of = |c: usize| match &model.connections[ir::Id::new(c)].post {
+        let post_of = |c: ir::ConnectionId| match &model.connections[c].post {
             Target::Object(e) => Some(e),
             Target::Learning { .. } => None,
         };
@@ -585,7 +550,7 @@ impl<'m, F: Real> Simulator<'m, F> {
                 input.iter_mut().for_each(|x| *x = F::ZERO);
                 for &c in conns {
                     if let Some(post) = post_of(c).filter(|p| p.port == Port::Value) {
-                        add_selected(input, &post.select, self.conns[c].output());
+                        add_selected(input, &post.select, self.conns[c.index()].output());
                     }
                 }
                 let enc = &self.enc[i];
@@ -599,14 +564,14 @@ impl<'m, F: Real> Simulator<'m, F> {
                 }
                 // Explicit synapse weights are currents: not scaled by gain.
                 for &g in groups {
-                    for (c, x) in ens.current.iter_mut().zip(self.groups[g].output(self.steps)) {
+                    for (c, x) in ens.current.iter_mut().zip(self.groups[g.index()].output(self.steps)) {
                         *c += *x;
                     }
                 }
                 let gain = &self.gain[i];
                 for &c in conns {
                     let Some(post) = post_of(c).filter(|p| p.port == Port::Neurons) else { continue };
-                    let v = self.conns[c].output();
+                    let v = self.conns[c.index()].output();
                     match &post.select {
                         None => ens.current.iter_mut().zip(gain).zip(v).for_each(|((j, g), x)| *j += *g * *x),
                         Some(sel) => sel.iter().zip(v).for_each(|(&k, x)| ens.current[k] += gain[k] * *x),
@@ -618,11 +583,11 @@ impl<'m, F: Real> Simulator<'m, F> {
                 pop.current.copy_from_slice(&pop.bias);
                 for &c in conns {
                     if let Some(post) = post_of(c) {
-                        add_selected(&mut pop.current, &post.select, self.conns[c].output());
+                        add_selected(&mut pop.current, &post.select, self.conns[c.index()].output());
                     }
                 }
                 for &g in groups {
-                    for (c, x) in pop.current.iter_mut().zip(self.groups[g].output(self.steps)) {
+                    for (c, x) in pop.current.iter_mut().zip(self.groups[g.index()].output(self.steps)) {
                         *c += *x;
                     }
                 }
@@ -635,7 +600,7 @@ impl<'m, F: Real> Simulator<'m, F> {
                 input.iter_mut().for_each(|x| *x = F::ZERO);
                 for &c in conns {
                     if let Some(post) = post_of(c) {
-                        add_selected(input, &post.select, self.conns[c].output());
+                        add_selected(input, &post.select, self.conns[c.index()].output());
                     }
                 }
             }
@@ -677,15 +642,15 @@ impl<'m, F: Real> Simulator<'m, F> {
     /// are (decoded connections), or the selected output — passed through a function for
     /// connections from nodes — built in the connection's scratch.
     fn emit(&mut self, obj: ObjRef) {
-        let empty: Vec<usize> = Vec::new();
+        let graph = self.graph;
         let full: &[F] = match obj {
             ObjRef::Ensemble(id) => &self.ens[id.index()].out,
             ObjRef::Population(id) => &self.pops[id.index()].out,
             ObjRef::Node(id) => &self.nodes[id.index()].output,
         };
-        for &c in self.outgoing.get(&obj).unwrap_or(&empty) {
-            let conn = &self.model.connections[ir::Id::new(c)];
-            let s = &mut self.conns[c];
+        for &c in graph.outgoing(obj) {
+            let conn = &self.model.connections[c];
+            let s = &mut self.conns[c.index()];
             let decoded = matches!(obj, ObjRef::Ensemble(_)) && conn.pre.port == Port::Value;
             if !decoded {
                 s.pre.clear();
@@ -714,8 +679,8 @@ impl<'m, F: Real> Simulator<'m, F> {
                 };
             }
         }
-        for &g in self.outgoing_groups.get(&obj).unwrap_or(&empty) {
-            let st = &mut self.groups[g];
+        for &g in graph.outgoing_groups(obj) {
+            let st = &mut self.groups[g.index()];
             let slots = st.arrivals.len() / st.rows;
             let now = (self.steps as usize) % slots;
             for (i, s) in full.iter().enumerate() {
@@ -735,8 +700,8 @@ impl<'m, F: Real> Simulator<'m, F> {
             let Some(mut p) = self.conns[c].pes.take() else { continue };
             // The error as delivered this step, summed over the error connections.
             p.error.iter_mut().for_each(|e| *e = F::ZERO);
-            for &e in &self.errors[c] {
-                for (a, b) in p.error.iter_mut().zip(self.conns[e].output()) {
+            for &e in self.graph.errors(ir::Id::new(c)) {
+                for (a, b) in p.error.iter_mut().zip(self.conns[e.index()].output()) {
                     *a += *b;
                 }
             }
@@ -819,56 +784,6 @@ fn add_selected<F: Real>(into: &mut [F], select: &Option<Vec<usize>>, v: &[F]) {
         None => into.iter_mut().zip(v).for_each(|(a, b)| *a += *b),
         Some(sel) => sel.iter().zip(v).for_each(|(&k, b)| into[k] += *b),
     }
-}
-
-/// Objects in an order where the pre of every connection without synapse or delay comes
-/// before its post (validation has rejected cycles of such connections). Otherwise
-/// declaration order: inputs and nodes, ensembles, populations.
-pub fn dependency_order(m: &Model) -> Vec<ObjRef> {
-    let mut all: Vec<ObjRef> = Vec::new();
-    all.extend(m.nodes.iter().map(|(id, _)| ObjRef::Node(id)));
-    all.extend(m.ensembles.iter().map(|(id, _)| ObjRef::Ensemble(id)));
-    all.extend(m.populations.iter().map(|(id, _)| ObjRef::Population(id)));
-    let index: std::collections::HashMap<ObjRef, usize> = all.iter().enumerate().map(|(i, o)| (*o, i)).collect();
-    let mut deps: Vec<Vec<usize>> = vec![Vec::new(); all.len()];
-    for c in m.connections.values() {
-        if let Target::Object(post) = &c.post {
-            if is_instant(c.synapse, c.delay_steps) && post.obj != c.pre.obj {
-                deps[index[&post.obj]].push(index[&c.pre.obj]);
-            }
-        }
-    }
-    for g in m.synapse_groups.values() {
-        let instant = g.synapse == Synapse::None && g.synapses.iter().all(|s| s.delay_steps == 0);
-        if instant && g.post != g.pre {
-            deps[index[&g.post]].push(index[&g.pre]);
-        }
-    }
-    // Depth-first post-order, iteratively.
-    let mut done = vec![false; all.len()];
-    let mut out = Vec::with_capacity(all.len());
-    for start in 0..all.len() {
-        if done[start] {
-            continue;
-        }
-        let mut stack = vec![(start, 0usize)];
-        while let Some(&mut (n, ref mut next)) = stack.last_mut() {
-            if *next < deps[n].len() {
-                let d = deps[n][*next];
-                *next += 1;
-                if !done[d] && !stack.iter().any(|(s, _)| *s == d) {
-                    stack.push((d, 0));
-                }
-            } else {
-                stack.pop();
-                if !done[n] {
-                    done[n] = true;
-                    out.push(all[n]);
-                }
-            }
-        }
-    }
-    out
 }
 
 #[cfg(test)]

@@ -2,18 +2,8 @@
 //! checked by the cross-check suite (tests/nengo); these tests pin the semantics.
 
 use super::Simulator;
-use crate::ir::{Model, ObjRef};
-use crate::nef::{self, BuiltModel};
-
-fn build(src: &str) -> (Model, BuiltModel) {
-    let c = crate::load::check_text(std::path::Path::new("test.snn"), src);
-    let msgs: Vec<String> =
-        c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| crate::diag::render(d, &c.sources)).collect();
-    assert!(msgs.is_empty(), "{}", msgs.join("\n"));
-    let m = c.model.unwrap();
-    let b = nef::build(&m).unwrap_or_else(|e| panic!("{}", e[0].message));
-    (m, b)
-}
+use crate::ir::ObjRef;
+use crate::testing::built as build;
 
 fn probe(sim: &Simulator<'_, f64>, i: usize, size: usize) -> Vec<Vec<f64>> {
     sim.probe_data(i).chunks(size).map(<[f64]>::to_vec).collect()
@@ -22,8 +12,8 @@ fn probe(sim: &Simulator<'_, f64>, i: usize, size: usize) -> Vec<Vec<f64>> {
 #[test]
 fn a_lif_neuron_at_j_10_fires_at_its_analytic_rate() {
     // gain 9, bias 1 at input 1 gives J = 10; rate = 1/(τref + τrc·ln(1 + 1/9)) = 243.47 Hz.
-    let (m, b) = build("node one { function = t => 1 }\nensemble e { neurons = 1, gain = [9], bias = [1], encoders = [1] }\none -> e { synapse = none }\nprobe e.spikes");
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let (m, g, b) = build("node one { function = t => 1 }\nensemble e { neurons = 1, gain = [9], bias = [1], encoders = [1] }\none -> e { synapse = none }\nprobe e.spikes");
+    let mut sim = Simulator::<f64>::new(&m, &g, &b);
     for _ in 0..10_000 {
         sim.step();
     }
@@ -35,10 +25,10 @@ fn a_lif_neuron_at_j_10_fires_at_its_analytic_rate() {
 
 #[test]
 fn an_ensemble_decodes_a_function_of_its_input() {
-    let (m, b) = build(
+    let (m, g, b) = build(
         "fn f(u) = sin(u*pi - pi/2)/2 + 1/2\nnode u { function = t => 0.5 }\nensemble a { neurons = 200 }\nensemble out { neurons = 200 }\nu -> a\na -> out : x => f(x)\nprobe y = out { synapse = 20 ms }",
     );
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let mut sim = Simulator::<f64>::new(&m, &g, &b);
     for _ in 0..500 {
         sim.step();
     }
@@ -50,10 +40,10 @@ fn an_ensemble_decodes_a_function_of_its_input() {
 #[test]
 fn synapses_delay_by_one_step_and_delays_add_whole_steps() {
     // Node → node: a step input seen through a lowpass (one step late) and a delay.
-    let (m, b) = build(
+    let (m, g, b) = build(
         "node u { function = t => if t > 1.5 ms then 1 else 0 }\nnode direct { size_in = 1 }\nnode filt { size_in = 1 }\nnode late { size_in = 1 }\nu -> direct { synapse = none }\nu -> filt { synapse = 1 ms }\nu -> late { synapse = none, delay = 3 ms }\nprobe direct\nprobe filt\nprobe late",
     );
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let mut sim = Simulator::<f64>::new(&m, &g, &b);
     for _ in 0..8 {
         sim.step();
     }
@@ -70,9 +60,9 @@ fn synapses_delay_by_one_step_and_delays_add_whole_steps() {
 #[test]
 fn f32_tracks_f64() {
     let src = "node u { function = t => sin(2*pi*t / 1 s) }\nensemble a { neurons = 100 }\nu -> a\nprobe a { synapse = 10 ms }";
-    let (m, b) = build(src);
-    let mut s64 = Simulator::<f64>::new(&m, &b);
-    let mut s32 = Simulator::<f32>::new(&m, &b);
+    let (m, g, b) = build(src);
+    let mut s64 = Simulator::<f64>::new(&m, &g, &b);
+    let mut s32 = Simulator::<f32>::new(&m, &g, &b);
     for _ in 0..300 {
         s64.step();
         s32.step();
@@ -83,10 +73,10 @@ fn f32_tracks_f64() {
 
 #[test]
 fn inhibiting_neurons_silences_an_ensemble() {
-    let (m, b) = build(
+    let (m, g, b) = build(
         "node on { function = t => 1 }\nensemble a { neurons = 50 }\nensemble c { neurons = 20, intercepts = uniform(0.1, 0.5) }\non -> c\nc -> a.neurons { transform = -5 }\nprobe a.spikes",
     );
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let mut sim = Simulator::<f64>::new(&m, &g, &b);
     for _ in 0..200 {
         sim.step();
     }
@@ -97,7 +87,7 @@ fn inhibiting_neurons_silences_an_ensemble() {
 
 #[test]
 fn pes_learns_a_channel() {
-    let (m, b) = build(
+    let (m, g, b) = build(
         r#"
         node u { function = t => sin(2*pi*t / 1 s) }
         ensemble pre { neurons = 100 }
@@ -110,7 +100,7 @@ fn pes_learns_a_channel() {
         probe e = err { synapse = 10 ms }
         "#,
     );
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let mut sim = Simulator::<f64>::new(&m, &g, &b);
     for _ in 0..4000 {
         sim.step();
     }
@@ -122,92 +112,14 @@ fn pes_learns_a_channel() {
 }
 
 #[test]
-fn offline_pes_training_bakes_learned_weights() {
-    // Learn a channel from a recording: input u and target y = u in the dataset; the
-    // error ensemble gets post − y.
-    let dir = std::env::temp_dir().join(format!("snnc-train-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let mut csv = String::from("t,u,y\n");
-    for k in 0..2000 {
-        let t = k as f64 * 1e-3;
-        let u = (2.0 * std::f64::consts::PI * t / 0.5).sin();
-        csv.push_str(&format!("{t},{u},{u}\n"));
-    }
-    std::fs::write(dir.join("rec.csv"), csv).unwrap();
-    std::fs::write(
-        dir.join("m.snn"),
-        r#"
-        dataset rec = "rec.csv"
-        input u
-        input y
-        ensemble pre { neurons = 100 }
-        ensemble post { neurons = 100 }
-        ensemble err { neurons = 100 }
-        u -> pre
-        conn learned = pre -> post : x => 0 { learn = pes(rate = 1e-3, error = err) }
-        post -> err
-        y -> err { transform = -1 }
-        train fit { data = rec, learn = [learned], epochs = 2 }
-        "#,
-    )
-    .unwrap();
-    let mut c = crate::load::check_file(&dir.join("m.snn"));
-    let m = c.model.clone().expect("valid");
-    let mut b = nef::build(&m).unwrap();
-    let li = m.connections.iter().position(|(_, c)| c.path == "learned").unwrap();
-    let before = b.connections[li].weights.data.clone();
-    assert!(before.iter().all(|w| *w == 0.0), "x => 0 starts from zero weights");
-    let mut epochs = Vec::new();
-    super::train::run(&m, &mut b, &mut c.sources, &mut |_, done, _| epochs.push(done)).unwrap();
-    assert_eq!(epochs, [1, 2]);
-    // The baked connection now decodes u from pre: check at the evaluation points.
-    let e = &m.ensembles[crate::ir::Id::new(0)];
-    let pts = &b.ensembles[0].eval_points;
-    let acts = nef::activities(e, &b.ensembles[0], pts);
-    let w = &b.connections[li].weights;
-    let rms = ((0..pts.rows)
-        .map(|p| {
-            let y: f64 = (0..100).map(|i| acts.at(p, i) * w.at(0, i)).sum();
-            (y - pts.at(p, 0)).powi(2)
-        })
-        .sum::<f64>()
-        / pts.rows as f64)
-        .sqrt();
-    assert!(rms < 0.3, "trained channel rms error {rms}");
-    // Frozen after training: no online learning in the built model.
-    assert!(!m.connections[crate::ir::Id::new(li)].learning.as_ref().unwrap().online);
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
-#[test]
-fn activity_normalisation_tunes_inhibition() {
-    let (m, mut b) = build(
-        r#"
-        node cue { function = t => if t < 10 ms then 1 else 0 }
-        population grid { shape = [5, 5], bias = 0.95 }
-        cue -> grid.neurons[0] { transform = 30, synapse = none }
-        synapses exc: grid -> grid { where = (i, j) => abs(i.x - j.x) + abs(i.y - j.y) == 1, weight = 40, synapse = 2 ms }
-        synapses inh: grid -> grid { where = (i, j) => i.i != j.i, weight = -0.5, synapse = 2 ms }
-        train normalise { kind = normalise_activity, adjust = inh, cue = cue, target = 30, window = 50 ms, step = 0.2, iterations = 5 }
-        "#,
-    );
-    let before: f64 = b.synapse_weights[1].iter().sum();
-    let mut sources = crate::source::SourceMap::new();
-    super::train::run(&m, &mut b, &mut sources, &mut |_, _, _| {}).unwrap();
-    let after: f64 = b.synapse_weights[1].iter().sum();
-    assert_ne!(before, after, "weights were adjusted");
-    assert!(b.synapse_weights[1].iter().all(|w| *w <= 0.0), "inhibition stays inhibitory");
-}
-
-#[test]
 fn builds_are_deterministic_and_objects_keep_their_samples_when_others_change() {
     let base = "model m { seed = 4 }\nensemble a { neurons = 30, dims = 2 }\nensemble b { neurons = 20 }\na -> b : x => x[0] * x[1]";
-    let (m1, b1) = build(base);
-    let (_, b2) = build(base);
+    let (m1, _, b1) = build(base);
+    let (_, _, b2) = build(base);
     assert_eq!(serde_json::to_string(&b1).unwrap(), serde_json::to_string(&b2).unwrap());
     // Add an ensemble and a connection before the others: `a` and `b` draw the same samples.
     let edited = format!("ensemble extra {{ neurons = 10 }}\nextra -> extra\n{base}");
-    let (m3, b3) = build(&edited);
+    let (m3, _, b3) = build(&edited);
     let idx = |m: &crate::ir::Model, p: &str| m.ensembles.iter().position(|(_, e)| e.path == p).unwrap();
     for p in ["a", "b"] {
         let (x, y) = (&b1.ensembles[idx(&m1, p)], &b3.ensembles[idx(&m3, p)]);
@@ -216,16 +128,16 @@ fn builds_are_deterministic_and_objects_keep_their_samples_when_others_change() 
         assert_eq!(x.initial_voltage, y.initial_voltage);
     }
     // A different model seed changes them.
-    let (m4, b4) = build(&base.replace("seed = 4", "seed = 5"));
+    let (m4, _, b4) = build(&base.replace("seed = 4", "seed = 5"));
     assert_ne!(b1.ensembles[idx(&m1, "a")].gain, b4.ensembles[idx(&m4, "a")].gain);
 }
 
 #[test]
 fn connection_eval_points_live_in_the_pre_space_even_with_a_selection() {
-    let (m, b) = build(
+    let (m, g, b) = build(
         "ensemble a { neurons = 50, dims = 2 }\nensemble b { neurons = 50 }\na[1] -> b { eval_points = [[0, -0.9], [0, -0.5], [0, 0], [0, 0.5], [0, 0.9], [0.3, 0.2]] }",
     );
-    let mut sim = Simulator::<f64>::new(&m, &b);
+    let mut sim = Simulator::<f64>::new(&m, &g, &b);
     sim.step();
     assert_eq!(b.connections[0].weights.rows, 1);
 }
@@ -246,8 +158,8 @@ fn synapse_rules_deliver_after_their_delay_whatever_the_declaration_order() {
             decl(order[0]),
             decl(order[1])
         );
-        let (m, b) = build(&src);
-        let mut sim = Simulator::<f64>::new(&m, &b);
+        let (m, g, b) = build(&src);
+        let mut sim = Simulator::<f64>::new(&m, &g, &b);
         for _ in 0..40 {
             sim.step();
         }
@@ -265,8 +177,8 @@ fn synapse_rules_into_ensemble_neurons_reach_them() {
         )
     };
     let run = |w: f64| {
-        let (m, b) = build(&src(w));
-        let mut sim = Simulator::<f64>::new(&m, &b);
+        let (m, g, b) = build(&src(w));
+        let mut sim = Simulator::<f64>::new(&m, &g, &b);
         for _ in 0..100 {
             sim.step();
         }
@@ -277,12 +189,12 @@ fn synapse_rules_into_ensemble_neurons_reach_them() {
 
 #[test]
 fn instant_loops_through_ensembles_are_rejected() {
-    let c = crate::load::check_text(
+    let c = crate::front::check_text(
         std::path::Path::new("t.snn"),
         "ensemble a { neurons = 10 }\nensemble b { neurons = 10 }\na -> b { synapse = none }\nb -> a { synapse = none }",
     );
     assert_eq!(c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| d.code).collect::<Vec<_>>(), ["E0701"]);
-    let c = crate::load::check_text(
+    let c = crate::front::check_text(
         std::path::Path::new("t.snn"),
         "ensemble a { neurons = 10 }\na -> a { synapse = none }",
     );
@@ -291,7 +203,7 @@ fn instant_loops_through_ensembles_are_rejected() {
 
 #[test]
 fn activity_normalisation_only_tunes_inhibition() {
-    let c = crate::load::check_text(
+    let c = crate::front::check_text(
         std::path::Path::new("t.snn"),
         "node cue { function = t => 1 }\npopulation g { size = 4 }\ncue -> g.neurons[0] { synapse = none }\nsynapses e: g -> g { rule = all_to_all, weight = 0.5 }\ntrain n { kind = normalise_activity, adjust = e, cue = cue, target = 10, window = 50 ms, step = 0.1, iterations = 2 }",
     );

@@ -1,9 +1,9 @@
 //! Plots of a closed-loop run: joint positions and commands, efforts and their targets,
 //! contact signals, and the control error, for the effort-controlled joints. Drawn by
-//! the compiler's plotter (`snnc::plot::panels`).
+//! the compiler's plotter (`snnc_cli::plot::panels`).
 
 use crate::episode::Run;
-pub use snnc::plot::{panels as draw, Line, Panel};
+pub use snnc_cli::plot::{panels as draw, Line, Panel};
 
 /// The standard panels of a grasp: per joint in `joints`, position and command, effort
 /// and target, contact, control error (target − effort, filtered as the controller sees it).

@@ -3,8 +3,8 @@
 
 use crate::Controller;
 use snnc::ir::{Model, NodeKind};
-use snnc::nef::BuiltModel;
 use snnc::sim::Simulator;
+use snnc::Loaded;
 
 pub struct SimController<'m> {
     model: &'m Model,
@@ -19,7 +19,8 @@ pub struct SimController<'m> {
 
 impl<'m> SimController<'m> {
     /// `model` must probe its `command` output raw (the soft-grasping models' `commands`).
-    pub fn new(model: &'m Model, built: &BuiltModel) -> Result<SimController<'m>, String> {
+    pub fn new(loaded: &'m Loaded) -> Result<SimController<'m>, String> {
+        let model = &loaded.model;
         let mut inputs = Vec::new();
         let mut width = 0;
         for (id, n) in model.inputs() {
@@ -32,10 +33,10 @@ impl<'m> SimController<'m> {
             .iter()
             .position(|p| p.obj == snnc::ir::ObjRef::Node(command.0) && p.synapse == snnc::ir::Synapse::None)
             .ok_or("the model does not probe `command` unfiltered")?;
-        let columns = snnc::sim::io::probe_columns(model).into_iter().skip(1).collect();
+        let columns = snnc::io::probe_columns(model).into_iter().skip(1).collect();
         Ok(SimController {
             model,
-            sim: Simulator::new(model, built),
+            sim: Simulator::new(model, &loaded.graph, &loaded.built),
             inputs,
             values: vec![0.0; width],
             command_probe,

@@ -6,12 +6,12 @@ use super::scope::{Entity, Entry, ScopeRef};
 use super::value::{FnVal, Value};
 use super::{Resolver, MAX_RULE_PAIRS, MAX_SYNAPSES, R};
 use crate::diag::{suggest, Diagnostic};
+use crate::front::syntax::ast::{self, Expr, ExprKind, Item, ItemKind};
 use crate::ir::{
     self, Connection, Endpoint, Filter, Function, NodeKind, ObjRef, Pes, Port, Probe, ProbeWhat, ScalarExpr, Solver,
     SubnetId, Synapse, Synapse1, SynapseGroup, Target, Training, TrainingKind, Transform,
 };
 use crate::source::Span;
-use crate::syntax::ast::{self, Expr, ExprKind, Item, ItemKind};
 use crate::units::Dim;
 use rand::seq::index::sample;
 use rand::Rng;

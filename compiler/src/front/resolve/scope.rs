@@ -6,9 +6,9 @@
 //! `group` sees the objects around it.
 
 use super::value::Value;
+use crate::front::syntax::ast;
 use crate::ir::{ConnectionId, EnsembleId, NodeId, ParamId, PopulationId, SubnetId, SynapseGroupId};
 use crate::source::Span;
-use crate::syntax::ast;
 use indexmap::IndexMap;
 use std::cell::RefCell;
 use std::collections::HashMap;

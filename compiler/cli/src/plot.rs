@@ -3,9 +3,9 @@
 //! Labels need a TrueType font (DejaVu Sans or Liberation Sans from the usual system
 //! paths); without one, SVG plots are drawn without labels and PNG plots are refused.
 
-use crate::ir::Model;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use snnc::ir::Model;
 use std::path::Path;
 
 const FONTS: &[&str] = &[

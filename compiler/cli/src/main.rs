@@ -1,3 +1,3 @@
 fn main() -> std::process::ExitCode {
-    snnc::cli::main()
+    snnc_cli::main()
 }

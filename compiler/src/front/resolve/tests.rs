@@ -1,8 +1,8 @@
 //! Resolver tests on small models written inline. Tables and libraries go in a fresh
 //! temporary directory per test.
 
+use crate::front::{check_file, Checked};
 use crate::ir::{Model, NodeKind, ObjRef, Port, ScalarExpr, Synapse, Target, Transform};
-use crate::load::{check_file, Checked};
 use std::path::PathBuf;
 
 struct Dir(PathBuf);

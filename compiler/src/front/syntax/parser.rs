@@ -12,7 +12,7 @@ use std::collections::HashMap;
 use std::sync::OnceLock;
 
 #[derive(pest_derive::Parser)]
-#[grammar = "syntax/snn.pest"]
+#[grammar = "front/syntax/snn.pest"]
 struct SnnParser;
 
 /// Brackets nested deeper than this are refused before pest sees them: the parser is
@@ -23,7 +23,7 @@ pub const MAX_NESTING: usize = 128;
 /// depth must stay small; real models use a few dozen.
 pub const MAX_EXPR_TERMS: usize = 1024;
 
-/// Parse one file. `text` must already be valid UTF-8 (see [`crate::load`]).
+/// Parse one file. `text` must already be valid UTF-8 (see [`crate::front::load`]).
 pub fn parse(file: FileId, text: &str) -> Result<File, Diagnostic> {
     check_nesting(file, text)?;
     let mut pairs = SnnParser::parse(Rule::file, text).map_err(|e| syntax_error(file, e))?;

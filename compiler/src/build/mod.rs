@@ -1,4 +1,7 @@
-//! The NEF build: every random choice and every solved weight of a model.
+//! The build: every number of a model — each random choice, each solved weight, each
+//! discretised synapse and filter — in a [`BuiltModel`], as Nengo's builder writes its
+//! built parameters. Later stages (training, the simulator, the code generator) read
+//! numbers only from here; training writes its results back here.
 //!
 //! For each ensemble (Nengo 4.1's `build_ensemble`): encoders (spread on the sphere,
 //! normalised), max rates and intercepts → gain and bias, evaluation points (Nengo's count
@@ -16,14 +19,22 @@
 //! explicit `seed` replaces the model seed for that object); each purpose (encoders,
 //! rates, intercepts, points, voltages) has its own stream, so changing the number of
 //! evaluation points does not change the encoders.
+//!
+//! Synapses (of connections, synapse groups, probes and PES activity filters) are
+//! discretised at the model's step ([`synapse`]); filter nodes get their designs
+//! ([`filters`]).
 
 pub mod dists;
+pub mod filters;
 pub mod neurons;
 pub mod report;
 mod solve;
+pub mod synapse;
 
-use crate::diag::Diagnostic;
-use crate::ir::{self, Dist, Model, NeuronType, ObjRef, Points, Port, Solver, Transform};
+pub use synapse::DiscreteSynapse;
+
+use crate::diag::{self, Diagnostic, Diagnostics};
+use crate::ir::{self, Dist, Model, NeuronType, NodeKind, ObjRef, Points, Port, Solver, Transform};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -77,19 +88,40 @@ pub struct BuiltConnection {
     pub decoders: Option<Matrix>,
     /// Solver RMSE per decoded dimension at the evaluation points.
     pub rmse: Option<Vec<f64>>,
+    pub synapse: DiscreteSynapse,
+    /// The PES rule's filter of the pre activities, for learned connections.
+    pub pes_synapse: Option<DiscreteSynapse>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuiltNode {
+    /// Designs of a filter node's chain, in order (empty for other nodes).
+    pub filters: Vec<filters::Design>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuiltProbe {
+    /// Decoders (`size × n`) of a probe on an ensemble's value, as Nengo solves them for
+    /// a probe (identity at the ensemble's points, default regularisation).
+    pub decoders: Option<Matrix>,
+    pub synapse: DiscreteSynapse,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuiltSynapseGroup {
+    /// Weight of each synapse, in the IR's order; training may change them.
+    pub weights: Vec<f64>,
+    pub synapse: DiscreteSynapse,
 }
 
 #[derive(Debug, Clone, Serialize)]
 pub struct BuiltModel {
     pub ensembles: Vec<BuiltEnsemble>,
     pub populations: Vec<BuiltPopulation>,
+    pub nodes: Vec<BuiltNode>,
     pub connections: Vec<BuiltConnection>,
-    /// Decoders (`size × n`) of probes on an ensemble's value, as Nengo solves them for a
-    /// probe (identity at the ensemble's points, default regularisation); `None` otherwise.
-    pub probes: Vec<Option<Matrix>>,
-    /// Weights of each synapse group's synapses, in the IR's order; training steps may
-    /// change them.
-    pub synapse_weights: Vec<Vec<f64>>,
+    pub probes: Vec<BuiltProbe>,
+    pub synapse_groups: Vec<BuiltSynapseGroup>,
 }
 
 /// Streams of one object for one purpose.
@@ -218,8 +250,8 @@ pub fn activity_columns(e: &ir::Ensemble, b: &BuiltEnsemble, points: &Matrix) ->
     a
 }
 
-/// Build the whole model. Errors carry the span of the offending object.
-pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
+/// Build the whole model. Errors (each at the offending object) go to `diags`.
+pub fn build(model: &Model, diags: &mut Diagnostics) -> diag::Result<BuiltModel> {
     let mut errors = Vec::new();
     let mut ensembles = Vec::with_capacity(model.ensembles.len());
     for e in model.ensembles.values() {
@@ -229,7 +261,7 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
         }
     }
     if !errors.is_empty() {
-        return Err(errors);
+        return Err(report(errors, diags));
     }
     let populations = model
         .populations
@@ -336,12 +368,40 @@ pub fn build(model: &Model) -> Result<BuiltModel, Vec<Diagnostic>> {
         }
     }
     if errors.is_empty() {
-        let synapse_weights =
-            model.synapse_groups.values().map(|g| g.synapses.iter().map(|s| s.weight).collect()).collect();
-        Ok(BuiltModel { ensembles, populations, connections, probes, synapse_weights })
+        let dt = model.dt;
+        let probes = model
+            .probes
+            .iter()
+            .zip(probes)
+            .map(|(p, decoders)| BuiltProbe { decoders, synapse: DiscreteSynapse::new(p.synapse, dt) })
+            .collect();
+        let nodes = model
+            .nodes
+            .values()
+            .map(|n| BuiltNode {
+                filters: match &n.kind {
+                    NodeKind::Filters { chain } => chain.iter().map(|f| filters::design(f, dt)).collect(),
+                    _ => Vec::new(),
+                },
+            })
+            .collect();
+        let synapse_groups = model
+            .synapse_groups
+            .values()
+            .map(|g| BuiltSynapseGroup {
+                weights: g.synapses.iter().map(|s| s.weight).collect(),
+                synapse: DiscreteSynapse::new(g.synapse, dt),
+            })
+            .collect();
+        Ok(BuiltModel { ensembles, populations, nodes, connections, probes, synapse_groups })
     } else {
-        Err(errors)
+        Err(report(errors, diags))
     }
+}
+
+fn report(errors: Vec<Diagnostic>, diags: &mut Diagnostics) -> diag::Reported {
+    errors.into_iter().for_each(|d| diags.push(d));
+    diag::Reported
 }
 
 fn dense_transform(t: &Transform, cols: usize) -> Matrix {
@@ -477,12 +537,11 @@ fn build_connection(
     shared: Shared,
 ) -> Result<BuiltConnection, Diagnostic> {
     let transform = dense_transform(&c.transform, c.size_mid);
-    let ObjRef::Ensemble(eid) = c.pre.obj else {
-        return Ok(BuiltConnection { weights: transform, decoders: None, rmse: None });
+    let synapse = DiscreteSynapse::new(c.synapse, model.dt);
+    let pes_synapse = c.learning.as_ref().map(|l| DiscreteSynapse::new(l.pre_synapse, model.dt));
+    let (ObjRef::Ensemble(eid), Port::Value) = (c.pre.obj, c.pre.port) else {
+        return Ok(BuiltConnection { weights: transform, decoders: None, rmse: None, synapse, pes_synapse });
     };
-    if c.pre.port != Port::Value {
-        return Ok(BuiltConnection { weights: transform, decoders: None, rmse: None });
-    }
     let Solver::LstsqL2 { reg } = c.solver;
     let job = Decode {
         ens: eid,
@@ -511,7 +570,7 @@ fn build_connection(
             }
         }
     }
-    Ok(BuiltConnection { weights, decoders: Some(decoders), rmse: Some(rmse) })
+    Ok(BuiltConnection { weights, decoders: Some(decoders), rmse: Some(rmse), synapse, pes_synapse })
 }
 
 /// Parameter defaults, for evaluating functions at build time.

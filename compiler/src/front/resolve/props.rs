@@ -5,9 +5,9 @@ use super::scope::ScopeRef;
 use super::value::{Ctor, Value};
 use super::{Resolver, R};
 use crate::diag::{suggest, Diagnostic};
+use crate::front::syntax::ast::{Expr, Prop, Props};
 use crate::ir::{Dist, NeuronType, Synapse};
 use crate::source::Span;
-use crate::syntax::ast::{Expr, Prop, Props};
 use crate::units::Dim;
 use std::rc::Rc;
 
@@ -88,9 +88,9 @@ impl<'a> Resolver<'a> {
                     .at(span, label),
                 )
             }
-            Value::Toml(t) if matches!(t.kind, crate::tables::TKind::Array(_)) => {
+            Value::Toml(t) if matches!(t.kind, crate::front::tables::TKind::Array(_)) => {
                 let n = match &t.kind {
-                    crate::tables::TKind::Array(a) => a.len(),
+                    crate::front::tables::TKind::Array(a) => a.len(),
                     _ => 0,
                 };
                 if n < min || n > max {

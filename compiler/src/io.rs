@@ -1,4 +1,6 @@
-//! CSV in and out of simulations.
+//! CSV in and out of simulations and generated networks: input tables (and datasets)
+//! mapped onto model inputs, and the probe CSV whose column names the generated crates
+//! share.
 //!
 //! **Input**: a header naming model input channels — `name` (a size-1 input), `name[i]`,
 //! or `name[row]` for inputs sized by a table — then one row of numbers per step. If the
@@ -48,7 +50,7 @@ pub fn channel(model: &Model, name: &str) -> Option<(NodeId, usize)> {
 
 /// Read an input CSV. Errors point into the file (registered in `sources`).
 pub fn read_inputs(model: &Model, path: &Path, sources: &mut SourceMap) -> Result<InputTable, Diagnostic> {
-    let id = crate::load::read_source(sources, path, None)?;
+    let id = crate::front::read_source(sources, path, None)?;
     parse_inputs(model, id, &sources.get(id).text.clone())
 }
 
@@ -146,6 +148,17 @@ impl InputTable {
         let r = snnc_runtime::model::row_at(self.times.as_deref(), self.rows, k, dt)?;
         let w = self.columns.len();
         Some(&self.values[r * w..(r + 1) * w])
+    }
+}
+
+impl InputTable {
+    /// Steps needed to play the table: one per row, or up to the step that starts at the
+    /// last row's time.
+    pub fn steps(&self, dt: f64) -> usize {
+        match &self.times {
+            Some(ts) => ts.last().map_or(0, |&t| (t / dt).round() as usize + 1),
+            None => self.rows,
+        }
     }
 }
 

@@ -2,10 +2,10 @@
 //! are pieces of a function being lowered to [`ScalarExpr`] (they mention `x` or `t`).
 
 use super::scope::ScopeRef;
+use crate::front::syntax::ast;
+use crate::front::tables::TVal;
 use crate::ir::{ParamId, ScalarExpr, SubnetId};
 use crate::source::Span;
-use crate::syntax::ast;
-use crate::tables::TVal;
 use crate::units::Dim;
 use std::rc::Rc;
 
@@ -120,7 +120,7 @@ impl<'a> Value<'a> {
     pub fn row_tval(&self) -> Option<&Rc<TVal>> {
         match self {
             Value::Row { array, index } => match &array.kind {
-                crate::tables::TKind::Array(rows) => rows.get(*index),
+                crate::front::tables::TKind::Array(rows) => rows.get(*index),
                 _ => None,
             },
             _ => None,

@@ -1,92 +1,18 @@
-//! The front end's driver: read the root file and every file it `use`s, every table it
-//! declares, parse them, then resolve to IR. Files are read once each (by canonical path)
-//! and a `use` cycle is an error. I/O problems on the root file are usage errors (exit
-//! code 2); everything else is a diagnostic about the model (exit code 1).
+//! Loading: read the root file and, depth first, every file it `use`s, every table and
+//! dataset header it declares, and parse them into a [`Program`]. Files are read once
+//! each (by canonical path) and a `use` cycle is an error.
 
+use super::program::{LoadedFile, Program};
+use super::syntax::ast::{self, ItemKind};
+use super::tables::{self, TVal};
 use crate::diag::{Diagnostic, Diagnostics};
 use crate::source::{FileId, SourceMap, Span};
-use crate::syntax::ast::{self, ItemKind};
-use crate::tables::{self, TVal};
-use crate::{ir, resolve};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
 /// Source files larger than this are refused before parsing.
 pub const MAX_FILE_BYTES: usize = 64 << 20;
-
-pub struct LoadedFile {
-    pub id: FileId,
-    pub path: PathBuf,
-    pub ast: ast::File,
-    /// Indices (into [`Program::files`]) of the files this one `use`s, in order.
-    pub uses: Vec<usize>,
-}
-
-/// Everything the resolver reads: parsed files (index 0 is the root) and tables.
-pub struct Program {
-    pub files: Vec<LoadedFile>,
-    /// Parsed tables by the span of the `table` declaration's path string (file, start).
-    pub tables: HashMap<(FileId, u32), Rc<TVal>>,
-    /// Column names of each dataset's header, by the `dataset` path string's position;
-    /// the header line is in the source map so columns can be pointed at.
-    pub datasets: HashMap<(FileId, u32), Vec<(String, Span)>>,
-}
-
-pub struct Checked {
-    pub sources: SourceMap,
-    pub diagnostics: Diagnostics,
-    pub model: Option<ir::Model>,
-    /// The root file could not be read at all (exit code 2).
-    pub io_error: bool,
-}
-
-impl Checked {
-    pub fn exit_code(&self) -> u8 {
-        if self.io_error {
-            2
-        } else if self.diagnostics.has_errors() {
-            1
-        } else {
-            0
-        }
-    }
-}
-
-/// Parse, resolve and validate one model file.
-pub fn check_file(path: &Path) -> Checked {
-    let mut sources = SourceMap::new();
-    let mut diags = Diagnostics::default();
-    let root = match read_source(&mut sources, path, None) {
-        Ok(id) => id,
-        Err(d) => {
-            // Unreadable is an I/O error (exit 2); readable but not text is a bad model (1).
-            let io_error = d.code == "E0001";
-            diags.push(d);
-            return Checked { sources, diagnostics: diags, model: None, io_error };
-        }
-    };
-    check_source(sources, root, diags)
-}
-
-/// Like [`check_file`], for text that is already in memory (tests, fuzzing, editors).
-/// `use` and `table` paths are relative to `path`'s directory.
-pub fn check_text(path: &Path, text: &str) -> Checked {
-    let mut sources = SourceMap::new();
-    let root = sources.add(path, text.to_string());
-    check_source(sources, root, Diagnostics::default())
-}
-
-fn check_source(mut sources: SourceMap, root: FileId, mut diags: Diagnostics) -> Checked {
-    let program = load_program(&mut sources, root, &mut diags);
-    // Resolving after a file failed to load would only report its consequences.
-    let model = match program {
-        Some(p) if !diags.has_errors() => resolve::resolve(&p, &sources, &mut diags),
-        _ => None,
-    };
-    let model = if diags.has_errors() { None } else { model };
-    Checked { sources, diagnostics: diags, model, io_error: false }
-}
 
 /// Read a file as UTF-8 text into the source map. `from` is the span that named it (a
 /// `use` or `table` path), for the error.
@@ -177,7 +103,7 @@ fn io_reason(e: &std::io::Error) -> String {
 }
 
 /// Parse the root and, depth first, every used file; load every declared table.
-fn load_program(sources: &mut SourceMap, root: FileId, diags: &mut Diagnostics) -> Option<Program> {
+pub fn load_program(sources: &mut SourceMap, root: FileId, diags: &mut Diagnostics) -> Option<Program> {
     let mut loader = Loader {
         files: Vec::new(),
         by_path: HashMap::new(),
@@ -212,7 +138,7 @@ impl Loader {
         stack: &mut Vec<(PathBuf, Span)>,
         diags: &mut Diagnostics,
     ) -> Option<usize> {
-        let ast = match crate::syntax::parse(id, &sources.get(id).text) {
+        let ast = match super::syntax::parse(id, &sources.get(id).text) {
             Ok(ast) => ast,
             Err(d) => {
                 diags.push(d);

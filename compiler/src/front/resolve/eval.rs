@@ -10,11 +10,11 @@ use super::scope::{Binding, ConstState, Entity, Entry, ScopeRef};
 use super::value::{Ctor, CtorArg, FnVal, Value, CTORS, SPECIALS, SYMBOLS};
 use super::{Reported, Resolver, R};
 use crate::diag::{suggest, Diagnostic};
+use crate::front::syntax::ast::{BinOp, Expr, ExprKind, UnOp};
+use crate::front::tables::{TKind, TVal};
 use crate::ir::expr::{binary, ScalarOp};
 use crate::ir::{Builtin, ScalarExpr};
 use crate::source::Span;
-use crate::syntax::ast::{BinOp, Expr, ExprKind, UnOp};
-use crate::tables::{TKind, TVal};
 use crate::units::Dim;
 use std::rc::Rc;
 
@@ -549,7 +549,7 @@ impl<'a> Resolver<'a> {
     fn call(
         &mut self,
         callee: &'a Expr,
-        args: &'a [crate::syntax::ast::Arg],
+        args: &'a [crate::front::syntax::ast::Arg],
         scope: &ScopeRef<'a>,
         span: Span,
     ) -> R<Value<'a>> {
@@ -608,7 +608,7 @@ impl<'a> Resolver<'a> {
 
     fn bind_and_eval(
         &mut self,
-        params: &'a [crate::syntax::ast::Ident],
+        params: &'a [crate::front::syntax::ast::Ident],
         body: &'a Expr,
         home: &ScopeRef<'a>,
         args: Vec<(Value<'a>, Span)>,

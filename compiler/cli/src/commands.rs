@@ -1,9 +1,11 @@
-//! The `snnc` command line.
+//! The `snnc` commands, each a thin layer over the library's driver
+//! ([`snnc::Compiler`]).
 
-use crate::diag::{render, Diagnostic};
-use crate::load::{self, Checked};
-use crate::source::SourceMap;
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
+use snnc::diag::{render, render_all, Diagnostic};
+use snnc::front::{self, Checked};
+use snnc::source::SourceMap;
+use snnc::{Compiler, Failed, Loaded};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -122,7 +124,7 @@ fn run() -> u8 {
             simulate(&file, &opts)
         }
         Command::Compile { file, out, precision, no_train } => compile(&file, out.as_deref(), precision, !no_train),
-        Command::Explain { code } => match crate::diag::codes::explain(&code) {
+        Command::Explain { code } => match snnc::diag::codes::explain(&code) {
             Some(text) => {
                 println!("{}: {text}", code.to_ascii_uppercase());
                 0
@@ -135,7 +137,21 @@ fn run() -> u8 {
     }
 }
 
-pub use crate::codegen::Precision;
+/// `--precision`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Precision {
+    F32,
+    F64,
+}
+
+impl From<Precision> for snnc::codegen::Precision {
+    fn from(p: Precision) -> Self {
+        match p {
+            Precision::F32 => snnc::codegen::Precision::F32,
+            Precision::F64 => snnc::codegen::Precision::F64,
+        }
+    }
+}
 
 struct SimOptions {
     steps: Option<u64>,
@@ -162,7 +178,7 @@ fn check(files: &[PathBuf], time: bool) -> u8 {
     let mut worst = 0;
     for f in files {
         let start = Instant::now();
-        let c = load::check_file(f);
+        let c = front::check_file(f);
         let elapsed = start.elapsed();
         print_diagnostics(&c);
         if let Some(m) = &c.model {
@@ -181,14 +197,14 @@ fn check(files: &[PathBuf], time: bool) -> u8 {
 }
 
 fn inspect(file: &Path, json: bool) -> u8 {
-    let c = load::check_file(file);
+    let c = front::check_file(file);
     print_diagnostics(&c);
     let Some(m) = &c.model else { return c.exit_code() };
-    let r = crate::inspect::report(m);
+    let r = snnc::inspect::report(m);
     if json {
         println!("{}", serde_json::to_string_pretty(&r).expect("report serialises"));
     } else {
-        print!("{}", crate::inspect::render_text(&r));
+        print!("{}", snnc::inspect::render_text(&r));
     }
     0
 }
@@ -197,7 +213,7 @@ fn fmt(files: &[PathBuf], check: bool, stdout: bool) -> u8 {
     let mut worst = 0u8;
     for f in files {
         let mut sources = SourceMap::new();
-        let id = match load::read_source(&mut sources, f, None) {
+        let id = match front::read_source(&mut sources, f, None) {
             Ok(id) => id,
             Err(d) => {
                 eprint!("{}", render(&d, &sources));
@@ -206,7 +222,7 @@ fn fmt(files: &[PathBuf], check: bool, stdout: bool) -> u8 {
             }
         };
         let text = sources.get(id).text.clone();
-        let formatted = match crate::fmt::format_source(id, &text) {
+        let formatted = match snnc::fmt::format_source(id, &text) {
             Ok(t) => t,
             Err(d) => {
                 eprint!("{}", render(&d, &sources));
@@ -243,48 +259,45 @@ fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
     bar
 }
 
-/// Check, build and train a model; diagnostics are printed. `Err` is the exit code.
-fn built(file: &Path, train: bool) -> Result<(Checked, crate::nef::BuiltModel), u8> {
-    let mut c = load::check_file(file);
-    print_diagnostics(&c);
-    let Some(model) = &c.model else { return Err(c.exit_code()) };
-    let mut b = match crate::nef::build(model) {
-        Ok(b) => b,
-        Err(ds) => {
-            for d in &ds {
-                eprint!("{}", render(d, &c.sources));
-            }
-            return Err(1);
+/// Check, build and train a model with progress bars for long training steps;
+/// diagnostics are printed. `Err` is the exit code.
+fn load(compiler: &Compiler, file: &Path) -> Result<Loaded, u8> {
+    let mut bars: Option<indicatif::ProgressBar> = None;
+    let mut progress = |name: &str, done: usize, total: usize| {
+        let bar = bars.get_or_insert_with(|| progress_bar(total as u64, &format!("training {name}")));
+        bar.set_position(done as u64);
+        if done == total {
+            bar.finish_and_clear();
+            bars = None;
         }
     };
-    if train && !model.trainings.is_empty() {
-        let mut bars: Option<indicatif::ProgressBar> = None;
-        let mut progress = |name: &str, done: usize, total: usize| {
-            let bar = bars.get_or_insert_with(|| progress_bar(total as u64, &format!("training {name}")));
-            bar.set_position(done as u64);
-            if done == total {
-                bar.finish_and_clear();
-                bars = None;
-            }
-        };
-        let model = c.model.clone().expect("checked");
-        if let Err(d) = crate::sim::train::run(&model, &mut b, &mut c.sources, &mut progress) {
-            eprint!("{}", render(&d, &c.sources));
-            return Err(1);
+    match compiler.load_reporting(file, &mut progress) {
+        Ok(l) => {
+            eprint!("{}", render_all(&l.warnings, &l.sources));
+            Ok(l)
         }
+        Err(f) => Err(print_failure(&f)),
     }
-    Ok((c, b))
+}
+
+fn print_failure(f: &Failed) -> u8 {
+    eprint!("{f}");
+    let n = f.diagnostics.error_count();
+    if n > 1 {
+        eprintln!("{n} errors");
+    }
+    f.exit_code()
 }
 
 fn build(file: &Path, export: Option<&Path>, train: bool) -> u8 {
     let start = Instant::now();
-    let (c, b) = match built(file, train) {
-        Ok(x) => x,
+    let l = match load(&Compiler::new().train(train), file) {
+        Ok(l) => l,
         Err(code) => return code,
     };
-    let m = c.model.as_ref().expect("built");
+    let (m, b) = (&l.model, &l.built);
     let elapsed = start.elapsed();
-    print!("{}", crate::nef::report::render(m, &b));
+    print!("{}", snnc::build::report::render(m, b));
     println!("built in {:.1} ms", elapsed.as_secs_f64() * 1e3);
     if let Some(path) = export {
         let json = serde_json::json!({ "model": m, "built": b });
@@ -298,24 +311,17 @@ fn build(file: &Path, export: Option<&Path>, train: bool) -> u8 {
 
 fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool) -> u8 {
     let start = Instant::now();
-    let compiler = crate::Compiler::new().precision(precision).train(train);
+    let compiler = Compiler::new().precision(precision.into()).train(train);
+    let loaded = match load(&compiler, file) {
+        Ok(l) => l,
+        Err(code) => return code,
+    };
     let dir = match out {
         Some(d) => d.to_path_buf(),
-        None => {
-            // The model's name is only known after checking; peek at it cheaply.
-            let c = load::check_file(file);
-            match &c.model {
-                Some(m) => Path::new("generated").join(crate::codegen::network::ident_from(&m.name)),
-                None => {
-                    print_diagnostics(&c);
-                    return c.exit_code();
-                }
-            }
-        }
+        None => Path::new("generated").join(snnc::codegen::network::ident_from(&loaded.model.name)),
     };
-    match compiler.compile_crate(file, &dir) {
+    match compiler.write_crate(loaded, file, &dir) {
         Ok(c) => {
-            eprint!("{}", c.warnings);
             let mut out = String::new();
             let r = &c.report;
             out.push_str(&format!("compiled {} into {}\n", c.name, dir.display()));
@@ -355,29 +361,26 @@ fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool) -
             let _ = std::io::stdout().write_all(out.as_bytes());
             0
         }
-        Err(e) => {
-            eprint!("{}", e.message);
-            e.exit_code
-        }
+        Err(f) => print_failure(&f),
     }
 }
 
 fn simulate(file: &Path, o: &SimOptions) -> u8 {
-    let (mut c, b) = match built(file, true) {
-        Ok(x) => x,
+    let mut l = match load(&Compiler::new(), file) {
+        Ok(l) => l,
         Err(code) => return code,
     };
-    let m = c.model.clone().expect("built");
     let table = match &o.input {
-        Some(p) => match crate::sim::io::read_inputs(&m, p, &mut c.sources) {
+        Some(p) => match snnc::io::read_inputs(&l.model, p, &mut l.sources) {
             Ok(t) => Some(t),
             Err(d) => {
-                eprint!("{}", render(&d, &c.sources));
+                eprint!("{}", render(&d, &l.sources));
                 return if d.code == "E0001" { 2 } else { 1 };
             }
         },
         None => None,
     };
+    let (m, g, b) = (&l.model, &l.graph, &l.built);
     let steps = match (o.steps, o.duration) {
         (Some(s), _) => s,
         (None, Some(d)) if d.is_finite() && d >= 0.0 => (d / m.dt).round() as u64,
@@ -387,20 +390,20 @@ fn simulate(file: &Path, o: &SimOptions) -> u8 {
         }
     };
     let data = match o.precision {
-        Precision::F64 => run_sim::<f64>(&m, &b, table.as_ref(), steps),
-        Precision::F32 => run_sim::<f32>(&m, &b, table.as_ref(), steps),
+        Precision::F64 => run_sim::<f64>(m, g, b, table.as_ref(), steps),
+        Precision::F32 => run_sim::<f32>(m, g, b, table.as_ref(), steps),
     };
     let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
     if let Some(path) = &o.probe_out {
         let mut out = Vec::new();
-        crate::sim::io::write_probes(&m, &refs, steps as usize, &mut out).expect("writing to memory");
+        snnc::io::write_probes(m, &refs, steps as usize, &mut out).expect("writing to memory");
         if let Err(e) = write_atomically(path, &String::from_utf8(out).expect("CSV is UTF-8")) {
             eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
             return 2;
         }
     }
     if let Some(path) = &o.plot {
-        if let Err(e) = crate::plot::probes(&m, &refs, steps as usize, path) {
+        if let Err(e) = crate::plot::probes(m, &refs, steps as usize, path) {
             eprintln!("error[E0001]: cannot plot to `{}`: {e}", path.display());
             return 2;
         }
@@ -409,17 +412,18 @@ fn simulate(file: &Path, o: &SimOptions) -> u8 {
     0
 }
 
-fn run_sim<F: crate::sim::Real>(
-    m: &crate::ir::Model,
-    b: &crate::nef::BuiltModel,
-    table: Option<&crate::sim::io::InputTable>,
+fn run_sim<F: snnc::sim::Real>(
+    m: &snnc::ir::Model,
+    g: &snnc::ir::Graph,
+    b: &snnc::build::BuiltModel,
+    table: Option<&snnc::io::InputTable>,
     steps: u64,
 ) -> Vec<Vec<f64>> {
-    let mut sim = crate::sim::Simulator::<F>::new(m, b);
+    let mut sim = snnc::sim::Simulator::<F>::new(m, g, b);
     let bar = progress_bar(steps, "simulating");
     for k in 1..=steps {
         if let Some(t) = table {
-            crate::sim::train::feed(&mut sim, t, k);
+            sim.feed(t, k);
         }
         sim.step();
         if k % 1000 == 0 {

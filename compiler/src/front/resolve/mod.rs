@@ -17,17 +17,16 @@ mod props;
 mod scope;
 mod value;
 
+use super::program::Program;
 use crate::diag::Diagnostics;
 use crate::ir::{self, Arena, NodeId, Subnet, SubnetId};
-use crate::load::Program;
 use crate::source::{FileId, SourceMap, Span};
 use scope::{Namespace, ScopeRef};
 use std::collections::HashMap;
 
-/// Marker for "a diagnostic has been pushed"; the caller skips the failed item.
-#[derive(Debug)]
-pub struct Reported;
-pub type R<T> = Result<T, Reported>;
+pub use crate::diag::Reported;
+/// What resolving one item gives: its value, or [`Reported`] (the item is skipped).
+pub type R<T> = crate::diag::Result<T>;
 
 /// Neurons in one ensemble or population.
 pub const MAX_NEURONS: usize = 10_000_000;
@@ -126,9 +125,6 @@ pub fn resolve(prog: &Program, sources: &SourceMap, diags: &mut Diagnostics) -> 
     };
     r.declare_program(root);
     r.connect_all();
-    if r.diags.error_count() == errors_before {
-        ir::validate(&r.model, r.diags);
-    }
     let ok = r.diags.error_count() == errors_before;
     for s in r.scopes.borrow().iter() {
         s.vars.borrow_mut().clear();
