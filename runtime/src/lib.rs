@@ -5,6 +5,7 @@
 //! `no_std` and allocation-free; the `std` feature adds heap allocation of networks and
 //! the `replay` feature the CSV replay binary's main.
 #![no_std]
+#![deny(clippy::undocumented_unsafe_blocks)]
 
 #[cfg(any(test, feature = "std"))]
 extern crate std;
@@ -24,7 +25,7 @@ pub mod zeroed;
 
 /// Node functions call libm directly, as the compiler's evaluator does.
 pub use libm;
-pub use model::{Channel, Model, Param, Port};
+pub use model::{Channel, Model, OutOfRange, Param, Port};
 pub use real::Real;
 pub use spikes::Spikes;
 pub use zeroed::Zeroable;

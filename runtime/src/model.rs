@@ -52,6 +52,20 @@ impl Port {
     }
 }
 
+/// An index past the end of `Model::INPUT_CHANNELS` or `Model::PARAMS`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OutOfRange {
+    pub index: usize,
+    /// How many there are.
+    pub len: usize,
+}
+
+impl core::fmt::Display for OutOfRange {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "index {} is out of range (there are {})", self.index, self.len)
+    }
+}
+
 pub trait Model: Zeroable {
     const NAME: &'static str;
     /// Step in seconds.
@@ -73,11 +87,13 @@ pub trait Model: Zeroable {
     fn reset(&mut self);
     /// The initial state with default parameters, from any value (also all zeros).
     fn init(&mut self);
-    /// Set channel `ch` of `INPUT_CHANNELS`; it holds until set again.
-    fn set_channel(&mut self, ch: usize, value: f64);
-    /// Set parameter `i` of `PARAMS`, limited to its range (NaN is ignored); it holds
-    /// until set again (`reset` keeps it).
-    fn set_param(&mut self, i: usize, value: f64);
+    /// Set channel `ch` of `INPUT_CHANNELS`; it holds until set again. An index past the
+    /// end changes nothing and is reported.
+    fn set_channel(&mut self, ch: usize, value: f64) -> Result<(), OutOfRange>;
+    /// Set parameter `i` of `PARAMS`, limited to its range (a NaN value leaves it as it
+    /// was); it holds until set again (`reset` keeps it). An index past the end changes
+    /// nothing and is reported.
+    fn set_param(&mut self, i: usize, value: f64) -> Result<(), OutOfRange>;
     /// Advance one step.
     fn advance(&mut self);
     /// The outputs after the last step, `OUTPUT_CHANNELS.len()` of them.

@@ -109,7 +109,9 @@ fn apply<M: Model>(net: &mut M, inputs: Option<&Inputs>, k: u64) {
     if let Some(t) = inputs {
         if let Some(row) = t.row_at(k, M::DT) {
             for (&ch, &v) in t.columns.iter().zip(row) {
-                net.set_channel(ch, v);
+                // Every column was matched to one of `M`'s channels when the file was read.
+                let in_range = net.set_channel(ch, v);
+                debug_assert!(in_range.is_ok());
             }
         }
     }

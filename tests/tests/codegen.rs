@@ -62,7 +62,7 @@ fn compare<N: snnc_runtime::Model>(model: &str, steps: u64) {
             let v: Vec<f64> = (ch..ch + size).map(|c| drive(k, c)).collect();
             sim.set_input(id, &v);
             for (i, x) in v.iter().enumerate() {
-                net.set_channel(ch + i, *x);
+                net.set_channel(ch + i, *x).unwrap();
             }
             ch += size;
         }
@@ -209,9 +209,11 @@ fn fifty_random_networks_replay_bit_identical_to_simulate() {
         .args(["build", "--release", "--offline", "--bins", "-q"])
         .current_dir(&dir)
         .env("CARGO_TARGET_DIR", dir.join("target"))
+        // Generated code compiles without a warning (registry crates' lints are capped).
+        .env("RUSTFLAGS", "-D warnings")
         .status()
         .expect("cargo runs");
-    assert!(status.success(), "the generated crates must build");
+    assert!(status.success(), "the generated crates must build without warnings");
     for (name, want, text) in expected {
         let csv = dir.join(format!("{name}.csv"));
         let out = Command::new(dir.join(format!("target/release/{name}-replay")))

@@ -47,7 +47,7 @@ pub fn emit(e: &ScalarExpr, v: &Vars) -> TokenStream {
                 ScalarOp::Mul => quote!((#a * #b)),
                 ScalarOp::Div => quote!((#a / #b)),
                 ScalarOp::Rem => quote!((#a % #b)),
-                ScalarOp::Pow => quote!(libm::pow(#a, #b)),
+                ScalarOp::Pow => quote!(::snnc_runtime::libm::pow(#a, #b)),
                 ScalarOp::Lt => quote!(f64::from(#a < #b)),
                 ScalarOp::Le => quote!(f64::from(#a <= #b)),
                 ScalarOp::Gt => quote!(f64::from(#a > #b)),
@@ -59,13 +59,26 @@ pub fn emit(e: &ScalarExpr, v: &Vars) -> TokenStream {
             }
         }
         Call { builtin, args } => {
-            let a: Vec<TokenStream> = args.iter().map(|x| emit(x, v)).collect();
+            let a: Vec<TokenStream> = args.iter().map(|x| emit_value(x, v)).collect();
             call(*builtin, &a)
         }
         Select { cond, then, otherwise } => {
-            let (c, a, b) = (emit(cond, v), emit(then, v), emit(otherwise, v));
+            let (c, a, b) = (emit(cond, v), emit_value(then, v), emit_value(otherwise, v));
             quote!((if #c != 0.0 { #a } else { #b }))
         }
+    }
+}
+
+/// [`emit`] for a place that needs no parentheses around the whole expression (a
+/// function argument, a block's value): the same tree, without the outermost pair.
+pub fn emit_value(e: &ScalarExpr, v: &Vars) -> TokenStream {
+    let tokens = emit(e, v);
+    let mut it = tokens.clone().into_iter();
+    match (it.next(), it.next()) {
+        (Some(proc_macro2::TokenTree::Group(g)), None) if g.delimiter() == proc_macro2::Delimiter::Parenthesis => {
+            g.stream()
+        }
+        _ => tokens,
     }
 }
 
@@ -74,7 +87,7 @@ fn call(b: Builtin, a: &[TokenStream]) -> TokenStream {
     let libm1 = |name: &str| {
         let f = format_ident!("{}", name);
         let x = &a[0];
-        quote!(libm::#f(#x))
+        quote!(::snnc_runtime::libm::#f(#x))
     };
     match b {
         Sin => libm1("sin"),
@@ -95,7 +108,7 @@ fn call(b: Builtin, a: &[TokenStream]) -> TokenStream {
         Round => libm1("round"),
         Atan2 => {
             let (y, x) = (&a[0], &a[1]);
-            quote!(libm::atan2(#y, #x))
+            quote!(::snnc_runtime::libm::atan2(#y, #x))
         }
         Abs => {
             let x = &a[0];

@@ -1,11 +1,12 @@
 //! The constant pool: every table of a generated network (encoders, biases, decoder
 //! columns, initial voltages, synapse lists) in one little-endian blob, each table at a
-//! multiple of 64 bytes, and the typed `static` view the generated code reads it through.
+//! multiple of 64 bytes, and the typed `static` view the generated code reads it through
+//! (`snnc_runtime::blob::view`, checked at compile time).
 
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 
-use snnc_runtime::Real;
+use ::snnc_runtime::Real;
 
 /// A float type the generator can emit.
 pub trait Emit: Real {
@@ -72,11 +73,13 @@ impl Pool {
         self.bytes.len()
     }
 
+    /// A typed view of the table at `offset`, through the runtime's checked `blob::view`
+    /// (no `unsafe` in generated code).
     fn view(&mut self, name: &Ident, ty: TokenStream, offset: usize, doc: &str) {
         let off = usize_lit(offset);
         self.statics.push(quote! {
             #[doc = #doc]
-            static #name: &#ty = unsafe { &*(BLOB.0.as_ptr().add(#off) as *const #ty) };
+            static #name: &#ty = ::snnc_runtime::blob::view(&BLOB, #off);
         });
     }
 

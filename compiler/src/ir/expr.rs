@@ -306,6 +306,10 @@ impl Function {
     pub fn uses_time(&self) -> bool {
         self.outputs.iter().any(|e| e.uses().0)
     }
+
+    pub fn uses_input(&self) -> bool {
+        self.outputs.iter().any(|e| e.uses().1)
+    }
 }
 
 #[cfg(test)]

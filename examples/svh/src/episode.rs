@@ -67,15 +67,14 @@ impl<M: Model> Controller for Compiled<M> {
     }
 
     fn set_input(&mut self, channel: usize, value: f64) {
-        self.net.set_channel(channel, value);
+        // Channels come from `input`, which found them in `M::INPUT_CHANNELS`.
+        let in_range = self.net.set_channel(channel, value);
+        debug_assert!(in_range.is_ok());
     }
 
     fn set_param(&mut self, path: &str, value: f64) -> bool {
         match M::PARAMS.iter().position(|p| p.path == path) {
-            Some(i) => {
-                self.net.set_param(i, value);
-                true
-            }
+            Some(i) => self.net.set_param(i, value).is_ok(),
             None => false,
         }
     }

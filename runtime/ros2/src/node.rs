@@ -217,8 +217,16 @@ impl<M: Model> Core<M> {
             self.count("param_clamped");
             self.reports.push(format!("parameter `{name}` = {value} limited to {v} (range {lo}..{hi})"));
         }
-        self.net.set_param(i, v);
-        Ok(())
+        self.net.set_param(i, v).map_err(|e| format!("parameter `{name}`: {e}"))
+    }
+
+    /// Set an input channel. The plan matched every channel to the model, so an index out
+    /// of range is a bug in the binding: counted and reported, never dropped silently.
+    fn set_channel(&mut self, ch: usize, v: f64) {
+        if let Err(e) = self.net.set_channel(ch, v) {
+            self.count("channel_out_of_range");
+            self.reports.push(format!("input channel {e}"));
+        }
     }
 
     /// A sensor message on input topic `i`, arrived at `now` (monotonic), `wall` by the
@@ -233,7 +241,7 @@ impl<M: Model> Core<M> {
         match result {
             Ok(()) => {
                 for &(ch, v) in &scratch {
-                    self.net.set_channel(ch, v);
+                    self.set_channel(ch, v);
                 }
                 let s = &mut self.sensors[i];
                 s.last_ok = Some(now);
@@ -280,7 +288,11 @@ impl<M: Model> Core<M> {
     ) {
         let mut scratch = std::mem::take(&mut self.scratch);
         match check(&self.plan.inputs[i].ports[0], &mut scratch) {
-            Ok(()) => scratch.iter().for_each(|&(ch, v)| self.net.set_channel(ch, v)),
+            Ok(()) => {
+                for &(ch, v) in &scratch {
+                    self.set_channel(ch, v);
+                }
+            }
             Err(c) => self.refuse(i, c, Instant::now()),
         }
         self.scratch = scratch;
@@ -288,7 +300,7 @@ impl<M: Model> Core<M> {
 
     pub fn receive_bool(&mut self, i: usize, m: &msg::Bool) {
         let ch = self.plan.inputs[i].ports[0].first_channel;
-        self.net.set_channel(ch, if m.data { 1.0 } else { 0.0 });
+        self.set_channel(ch, if m.data { 1.0 } else { 0.0 });
     }
 
     /// A sample on input topic `i` that DDS could not decode.

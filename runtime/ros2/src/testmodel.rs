@@ -1,7 +1,7 @@
 //! A hand-written two-joint model for the node's unit tests: it commands twice the
 //! position it reads.
 
-use snnc_runtime::{Channel, Model, Param, Port, Zeroable};
+use snnc_runtime::{Channel, Model, OutOfRange, Param, Port, Zeroable};
 
 use crate::robot::{Joint, Robot};
 
@@ -77,17 +77,19 @@ impl Model for Toy {
     fn spikes(&self) -> usize {
         0
     }
-    fn set_channel(&mut self, ch: usize, value: f64) {
-        if ch < 2 {
-            self.pos[ch] = value;
-        }
+    fn set_channel(&mut self, ch: usize, value: f64) -> Result<(), OutOfRange> {
+        let x = self.pos.get_mut(ch).ok_or(OutOfRange { index: ch, len: 2 })?;
+        *x = value;
+        Ok(())
     }
-    fn set_param(&mut self, i: usize, value: f64) {
-        match (i, Self::PARAMS.get(i).and_then(|p| p.clamp(value))) {
+    fn set_param(&mut self, i: usize, value: f64) -> Result<(), OutOfRange> {
+        let p = Self::PARAMS.get(i).ok_or(OutOfRange { index: i, len: Self::PARAMS.len() })?;
+        match (i, p.clamp(value)) {
             (0, Some(v)) => self.gain = v,
-            (1, Some(v)) => self.effort = v,
-            _ => {}
+            (_, Some(v)) => self.effort = v,
+            (_, None) => {}
         }
+        Ok(())
     }
     fn advance(&mut self) {
         self.cmd = self.pos.map(|p| 2.0 * p);

@@ -1,7 +1,7 @@
 //! The generated network's public items around its step: `F`, `DT`, the constant pool
 //! and its views, `Inputs`, `Outputs`, `Params`, the `Network` state struct with `new`,
 //! `boxed`, `reset`, `step` (dispatched to the best SIMD version), and its
-//! `snnc_runtime::Model` implementation for tools that drive any model.
+//! `::snnc_runtime::Model` implementation for tools that drive any model.
 
 use super::emitter::{lit, Emitter};
 use super::ports::{self, Boundary, IoStruct, ParamItems, ProbeItems};
@@ -51,8 +51,8 @@ impl<F: Emit> Emitter<'_, '_, F> {
             #[cfg(target_endian = "big")]
             compile_error!("the constant pool is little-endian");
 
-            static BLOB: snnc_runtime::blob::Aligned<[u8; #blob_len]> =
-                snnc_runtime::blob::Aligned(*include_bytes!(#blob_file));
+            static BLOB: ::snnc_runtime::blob::Aligned<[u8; #blob_len]> =
+                ::snnc_runtime::blob::Aligned(*include_bytes!(#blob_file));
 
             #(#statics)*
         }
@@ -74,6 +74,13 @@ impl<F: Emit> Emitter<'_, '_, F> {
         });
         let boxed_gate = if self.p.layout.std_feature { quote!(#[cfg(feature = "std")]) } else { quote!() };
         let (probe_chain, probe_getters) = (&probes.chain, &probes.getters);
+        // No `Default`: it would put the whole state on the caller's stack unasked.
+        let new_doc = format!(
+            " A network in its initial state, returned by value: about {} KiB of state, which the \
+             caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or \
+             `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).",
+            self.report.state_bytes.div_ceil(1024)
+        );
         quote! {
             /// The network's state. Every size is a constant and every table a `static`:
             /// `step` allocates nothing and has no panicking path.
@@ -85,13 +92,11 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 #(#state_fields)*
             }
 
-            // SAFETY: every field is a float, an integer, or an array or plain struct of them.
-            unsafe impl snnc_runtime::Zeroable for Network {}
-
-            impl Default for Network { fn default() -> Self { Self::new() } }
+            #[doc = "@ SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value."]
+            unsafe impl ::snnc_runtime::Zeroable for Network {}
 
             impl Network {
-                /// A network in its initial state. It is large for big models: see [`Network::boxed`].
+                #[doc = #new_doc]
                 pub fn new() -> Network {
                     Network {
                         inputs: Inputs::ZERO,
@@ -105,7 +110,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 /// A network in its initial state, built on the heap.
                 #boxed_gate
                 pub fn boxed() -> std::boxed::Box<Network> {
-                    let mut n = snnc_runtime::zeroed::boxed_zeroed::<Network>();
+                    let mut n = ::snnc_runtime::zeroed::boxed_zeroed::<Network>();
                     n.reset();
                     n.params = Params::DEFAULT;
                     n
@@ -140,7 +145,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 /// This step's probe values as f64, in [`PROBE_COLUMNS`] order.
                 pub fn probe_values(&self, out: &mut [f64]) {
                     for (o, v) in out.iter_mut().zip(#probe_chain) {
-                        *o = snnc_runtime::Real::to_f64(*v);
+                        *o = ::snnc_runtime::Real::to_f64(*v);
                     }
                 }
 
@@ -156,12 +161,13 @@ impl<F: Emit> Emitter<'_, '_, F> {
         let (pes_apply, objects, learn, update, lines, record) =
             (&c.pes_apply, &c.objects, &c.learn, &c.update, &c.update_lines, &c.record);
         let (lif_step, lif_step_encoded) = lif_kernels(self.uses_lif_step, self.uses_lif_step_encoded);
+        let t = self.uses_time.then(|| quote!(let t = self.steps as f64 * DT;));
         let step_body = self_to(
             quote! {
                 #lif_step
                 #lif_step_encoded
                 self.steps += 1;
-                let t = self.steps as f64 * DT;
+                #t
                 #(#pes_apply)*
                 #(#objects)*
                 #(#learn)*
@@ -172,7 +178,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
             "net",
         );
         quote! {
-            #[multiversion::multiversion(targets(
+            #[::multiversion::multiversion(targets(
                 "x86_64+avx512f+avx512vl+avx512bw+avx512dq",
                 "x86_64+avx2+fma",
                 "aarch64+neon",
@@ -183,42 +189,57 @@ impl<F: Emit> Emitter<'_, '_, F> {
         }
     }
 
-    /// `impl snnc_runtime::Model for Network`.
+    /// `impl ::snnc_runtime::Model for Network`.
     fn model_impl(&self, b: &Boundary, params: &ParamItems) -> TokenStream {
         let neurons = lit(self.m.total_neurons());
         let (channels, out_channels, in_ports, out_ports) = (&b.channels, &b.out_channels, &b.in_ports, &b.out_ports);
         let (set_arms, out_chain) = (&b.set_arms, &b.out_chain);
-        let (param_items, param_arms) = (&params.items, &params.arms);
+        let param_items = &params.items;
+        let param_arms = &params.arms;
+        let value = if param_arms.is_empty() { quote!(_value) } else { quote!(value) };
+        let set_param = if param_arms.is_empty() {
+            quote!(Err(::snnc_runtime::OutOfRange { index: i, len: 0 }))
+        } else {
+            quote! {
+                let p = Self::PARAMS.get(i).ok_or(::snnc_runtime::OutOfRange { index: i, len: Self::PARAMS.len() })?;
+                if let Some(v) = p.clamp(value) {
+                    match i {
+                        #(#param_arms)*
+                        _ => {}
+                    }
+                }
+                Ok(())
+            }
+        };
         let spike_lists = &self.spike_lists;
         let spike_count = lit(spike_lists.len());
         quote! {
-            impl snnc_runtime::Model for Network {
+            impl ::snnc_runtime::Model for Network {
                 const NAME: &'static str = NAME;
                 const DT: f64 = DT;
                 const NEURONS: usize = #neurons;
-                const INPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[#(#channels),*];
-                const OUTPUT_CHANNELS: &'static [snnc_runtime::Channel] = &[#(#out_channels),*];
-                const INPUTS: &'static [snnc_runtime::Port] = &[#(#in_ports),*];
-                const OUTPUTS: &'static [snnc_runtime::Port] = &[#(#out_ports),*];
-                const PARAMS: &'static [snnc_runtime::Param] = &[#(#param_items),*];
+                const INPUT_CHANNELS: &'static [::snnc_runtime::Channel] = &[#(#channels),*];
+                const OUTPUT_CHANNELS: &'static [::snnc_runtime::Channel] = &[#(#out_channels),*];
+                const INPUTS: &'static [::snnc_runtime::Port] = &[#(#in_ports),*];
+                const OUTPUTS: &'static [::snnc_runtime::Port] = &[#(#out_ports),*];
+                const PARAMS: &'static [::snnc_runtime::Param] = &[#(#param_items),*];
                 const PROBE_COLUMNS: &'static [&'static str] = &PROBE_COLUMNS;
                 fn reset(&mut self) { Network::reset(self) }
                 fn init(&mut self) {
                     Network::reset(self);
                     self.params = Params::DEFAULT;
                 }
-                fn set_channel(&mut self, ch: usize, value: f64) {
-                    match ch {
+                fn set_channel(&mut self, ch: usize, value: f64) -> Result<(), ::snnc_runtime::OutOfRange> {
+                    let x: Option<&mut F> = match ch {
                         #(#set_arms)*
-                        _ => {}
-                    }
+                        _ => None,
+                    };
+                    let x = x.ok_or(::snnc_runtime::OutOfRange { index: ch, len: Self::INPUT_CHANNELS.len() })?;
+                    *x = <F as ::snnc_runtime::Real>::from_f64(value);
+                    Ok(())
                 }
-                fn set_param(&mut self, i: usize, value: f64) {
-                    let Some(v) = Self::PARAMS.get(i).and_then(|p| p.clamp(value)) else { return };
-                    match i {
-                        #(#param_arms)*
-                        _ => {}
-                    }
+                fn set_param(&mut self, i: usize, #value: f64) -> Result<(), ::snnc_runtime::OutOfRange> {
+                    #set_param
                 }
                 fn advance(&mut self) { self.step(); }
                 fn spikes(&self) -> usize {
@@ -227,7 +248,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 }
                 fn output_values(&self, out: &mut [f64]) {
                     for (o, v) in out.iter_mut().zip(#out_chain) {
-                        *o = snnc_runtime::Real::to_f64(*v);
+                        *o = ::snnc_runtime::Real::to_f64(*v);
                     }
                 }
                 fn probe_values(&self, out: &mut [f64]) { Network::probe_values(self, out) }
@@ -273,20 +294,22 @@ fn io_types(inputs: &IoStruct, outputs: &IoStruct, params: &ParamItems) -> Token
 
 /// One instance of the LIF kernel per ensemble size (and input width), compiled with the
 /// features of each step version, instead of a copy per ensemble: the step of a model
-/// with 1000 ensembles stays a size rustc builds quickly.
+/// with 1000 ensembles stays a size rustc builds quickly. They are safe functions (target
+/// features on safe functions, Rust ≥ 1.86); a call needs `unsafe` only because
+/// multiversion nests the body it compiles per target in a function without the features.
 fn lif_kernels(step: bool, encoded: bool) -> (Option<TokenStream>, Option<TokenStream>) {
     let lif_step = step.then(|| {
         quote! {
-            #[multiversion::inherit_target]
+            #[::multiversion::inherit_target]
             #[inline(never)]
-            unsafe fn lif_step<C: snnc_runtime::lif::Count, const N: usize, const M: usize>(
-                lif: &snnc_runtime::lif::Lif<F>,
+            fn lif_step<C: ::snnc_runtime::lif::Count, const N: usize, const M: usize>(
+                lif: &::snnc_runtime::lif::Lif<F>,
                 j: &[F; N],
                 v: &mut [F; N],
                 r: &mut [C; N],
                 p: &mut [F; N],
                 out: &mut [F; M],
-                spk: &mut snnc_runtime::Spikes<N>,
+                spk: &mut ::snnc_runtime::Spikes<N>,
             ) {
                 lif.step(j, v, r, p, out, spk)
             }
@@ -294,18 +317,18 @@ fn lif_kernels(step: bool, encoded: bool) -> (Option<TokenStream>, Option<TokenS
     });
     let lif_step_encoded = encoded.then(|| {
         quote! {
-            #[multiversion::inherit_target]
+            #[::multiversion::inherit_target]
             #[inline(never)]
             #[allow(clippy::too_many_arguments)]
-            unsafe fn lif_step_encoded<
-                C: snnc_runtime::lif::Count,
+            fn lif_step_encoded<
+                C: ::snnc_runtime::lif::Count,
                 const N: usize,
                 const D: usize,
                 const G: usize,
                 const K: usize,
                 const M: usize,
             >(
-                lif: &snnc_runtime::lif::Lif<F>,
+                lif: &::snnc_runtime::lif::Lif<F>,
                 enc: &[[F; D]; N],
                 bias: &[F; N],
                 x: &[F; D],
@@ -315,7 +338,7 @@ fn lif_kernels(step: bool, encoded: bool) -> (Option<TokenStream>, Option<TokenS
                 r: &mut [C; N],
                 p: &mut [F; N],
                 out: &mut [F; M],
-                spk: &mut snnc_runtime::Spikes<N>,
+                spk: &mut ::snnc_runtime::Spikes<N>,
             ) {
                 lif.step_encoded(enc, bias, x, gain, s, v, r, p, out, spk)
             }

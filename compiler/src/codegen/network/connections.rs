@@ -43,8 +43,8 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 let (s, r) = (lit(slots), lit(rows));
                 self.field(
                     &format_ident!("{}_line", base),
-                    quote!(snnc_runtime::synapse::Delay<F, #s, #r>),
-                    quote!(snnc_runtime::synapse::Delay::new()),
+                    quote!(::snnc_runtime::synapse::Delay<F, #s, #r>),
+                    quote!(::snnc_runtime::synapse::Delay::new()),
                     slots * rows * Self::fsize() + 8,
                     format!("delay line ({} steps) of {}", c.delay_steps, c.path),
                 );
@@ -103,9 +103,9 @@ impl<F: Emit> Emitter<'_, '_, F> {
             let fb = &full.base;
             if self.p.spike_height(obj).is_some() {
                 let spk = self.p.name(obj, "spk");
-                out.push(quote!(snnc_runtime::decode::spikes(#cols, &self.#spk, &mut self.#acc);));
+                out.push(quote!(::snnc_runtime::decode::spikes(#cols, &self.#spk, &mut self.#acc);));
             } else {
-                out.push(quote!(snnc_runtime::decode::dense(#cols, &#fb, &mut self.#acc);));
+                out.push(quote!(::snnc_runtime::decode::dense(#cols, &#fb, &mut self.#acc);));
             }
         }
         for &c in self.p.outgoing(obj) {
@@ -154,10 +154,10 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 let src = if let Some(h) = self.p.spike_height(obj) {
                     let spk = self.p.name(obj, "spk");
                     let h = h.lit();
-                    quote!(snnc_runtime::decode::spikes_scaled(&self.#wts, &self.#spk, #h, &mut acc);)
+                    quote!(::snnc_runtime::decode::spikes_scaled(&self.#wts, &self.#spk, #h, &mut acc);)
                 } else {
                     let fb = &full.base;
-                    quote!(snnc_runtime::decode::dense(&self.#wts, &#fb, &mut acc);)
+                    quote!(::snnc_runtime::decode::dense(&self.#wts, &#fb, &mut acc);)
                 };
                 let d = self.deliver(c, &Place::new(quote!(acc), 0, rows));
                 out.push(quote!({ let mut acc = [0.0; #rl]; #src #d }));
@@ -165,26 +165,29 @@ impl<F: Emit> Emitter<'_, '_, F> {
             }
             self.pool.matrix(&cname, &colmajor, rows, &format!(" Weights of `{}` (by pre column).", conn.path));
             let pre = format_ident!("pre");
-            let mut stmts = vec![self.selected(&pre, &full, &conn.pre.select)];
+            let mut stmts = Vec::new();
+            if conn.function.as_ref().is_none_or(|f| f.uses_input()) {
+                stmts.push(self.selected(&pre, &full, &conn.pre.select));
+            }
             if let Some(f) = &conn.function {
                 // A function of a node's output, computed directly (at t = 0, as the
                 // simulator evaluates connection functions).
                 let vars = Vars { input: quote!(xf), time: quote!(0.0), params: &self.p.params };
                 let items = f.outputs.iter().map(|e| {
-                    let e = expr::emit(e, &vars);
-                    quote!(<F as snnc_runtime::Real>::from_f64(#e))
+                    let e = expr::emit_value(e, &vars);
+                    quote!(<F as ::snnc_runtime::Real>::from_f64(#e))
                 });
                 let nin = lit(conn.pre.size);
-                stmts.push(quote! {
-                    let xf: [f64; #nin] = pre.map(snnc_runtime::Real::to_f64);
-                    let pre: [F; #cl] = [#(#items),*];
-                });
+                if f.uses_input() {
+                    stmts.push(quote!(let xf: [f64; #nin] = pre.map(::snnc_runtime::Real::to_f64);));
+                }
+                stmts.push(quote!(let pre: [F; #cl] = [#(#items),*];));
             }
             let d = self.deliver(c, &Place::new(quote!(acc), 0, rows));
             out.push(quote!({
                 #(#stmts)*
                 let mut acc = [0.0; #rl];
-                snnc_runtime::decode::dense(#cname, &pre, &mut acc);
+                ::snnc_runtime::decode::dense(#cname, &pre, &mut acc);
                 #d
             }));
         }
@@ -233,8 +236,8 @@ impl<F: Emit> Emitter<'_, '_, F> {
         let arr = format_ident!("g{}_arr", g);
         self.field(
             &arr,
-            quote!(snnc_runtime::synapse::Arrivals<F, #rl, #sl>),
-            quote!(snnc_runtime::synapse::Arrivals::new()),
+            quote!(::snnc_runtime::synapse::Arrivals<F, #rl, #sl>),
+            quote!(::snnc_runtime::synapse::Arrivals::new()),
             rows * slots * Self::fsize(),
             format!("arrivals of {} per coming step", gr.path),
         );
@@ -246,7 +249,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 self.zeros(&xa, rows, format!("synapse state of {}", gr.path));
                 self.code.update.push(quote! {
                     let w = self.#arr.take(self.steps);
-                    snnc_runtime::synapse::lowpass(#a, #b, &mut self.#xa, &w);
+                    ::snnc_runtime::synapse::lowpass(#a, #b, &mut self.#xa, &w);
                 });
             }
             DiscreteSynapse::Alpha { a, b } => {
@@ -257,7 +260,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 self.code.update.push(quote! {
                     let w = self.#arr.take(self.steps);
                     let (a, b) = #a;
-                    snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#xb, &w);
+                    ::snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#xb, &w);
                 });
             }
         }
@@ -271,7 +274,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
         for (k, g) in self.p.lowpass.iter().enumerate() {
             let (u, x) = (format_ident!("lp{}_u", k), format_ident!("lp{}_x", k));
             let (a, b) = (g.a.lit(), g.b.lit());
-            self.code.update.insert(0, quote!(snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &self.#u);));
+            self.code.update.insert(0, quote!(::snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &self.#u);));
         }
         let m = self.m;
         for i in 0..m.connections.len() {
@@ -285,7 +288,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     (format_ident!("{}_u", base), format_ident!("{}_x1", base), format_ident!("{}_x2", base));
                 self.code.update.push(quote! {
                     let (a, b) = #ab;
-                    snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#x2, &self.#u);
+                    ::snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#x2, &self.#u);
                 });
             }
         }

@@ -48,6 +48,8 @@ pub(super) struct Emitter<'p, 'a, F: Emit> {
     /// Whether the step calls the shared LIF kernels `lif_step`, `lif_step_encoded`.
     pub uses_lif_step: bool,
     pub uses_lif_step_encoded: bool,
+    /// Whether a node function reads the time (`t` in the step).
+    pub uses_time: bool,
     /// The spike lists of the LIF objects, for `Model::spikes`.
     pub spike_lists: Vec<Ident>,
 }
@@ -68,6 +70,7 @@ impl<'p, 'a, F: Emit> Emitter<'p, 'a, F> {
             report: Report { neurons: p.m.total_neurons(), ..Report::default() },
             uses_lif_step: false,
             uses_lif_step_encoded: false,
+            uses_time: false,
             spike_lists: Vec::new(),
         }
     }
@@ -127,7 +130,7 @@ impl<'p, 'a, F: Emit> Emitter<'p, 'a, F> {
                 let db = &dst.base;
                 let scaled = match scale {
                     None => quote!(#s),
-                    Some(g) => quote!(snnc_runtime::decode::at(#g, k) * #s),
+                    Some(g) => quote!(::snnc_runtime::decode::at(#g, k) * #s),
                 };
                 quote! {
                     for (r, &k) in #name.iter().enumerate() {
@@ -165,7 +168,7 @@ impl<'p, 'a, F: Emit> Emitter<'p, 'a, F> {
             Some(p) => {
                 let p = &self.p.params[p.index()];
                 quote! {
-                    let g = <F as snnc_runtime::Real>::from_f64(self.params.#p);
+                    let g = <F as ::snnc_runtime::Real>::from_f64(self.params.#p);
                     for r in 0..#n { #d = g * #s; }
                 }
             }

@@ -38,7 +38,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     let (a, b) = (F::from_f64(a).lit(), F::from_f64(b).lit());
                     let x = format_ident!("c{}_acts", i);
                     self.zeros(&x, n, format!("filtered pre activities of {} (PES)", c.path));
-                    code.push(quote!(snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &self.#out);));
+                    code.push(quote!(::snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &self.#out);));
                     quote!(self.#x)
                 }
                 DiscreteSynapse::Alpha { a, b } => {
@@ -48,7 +48,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     self.zeros(&x2, n, format!("filtered pre activities of {} (PES)", c.path));
                     code.push(quote! {
                         let (a, b) = #ab;
-                        snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#x2, &self.#out);
+                        ::snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#x2, &self.#out);
                     });
                     quote!(self.#x2)
                 }
@@ -62,7 +62,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
             };
             let (dt, nf) = (float_lit(m.dt, "f64"), float_lit(n as f64, "f64"));
             code.push(quote! {
-                let alpha = <F as snnc_runtime::Real>::from_f64(-#rate * #dt / #nf);
+                let alpha = <F as ::snnc_runtime::Real>::from_f64(-#rate * #dt / #nf);
                 for (col, a) in self.#delta.iter_mut().zip(&#acts) {
                     for (d, e) in col.iter_mut().zip(&self.#err) { *d = alpha * *e * *a; }
                 }

@@ -11,6 +11,9 @@ use crate::ir::{NeuronType, ObjRef, Port};
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
+/// Why a kernel call is sound, written above each one in the generated code.
+const SAFETY_KERNEL: &str = "@ SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).";
+
 impl<F: Emit> Emitter<'_, '_, F> {
     /// Sum what an ensemble's incoming connections and synapse groups deliver into its
     /// decoded input and its currents, in the order the reference adds them.
@@ -49,7 +52,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
             return quote!(#(#out)*);
         }
         self.zeros(&j, n, format!("input currents of {}", e.path));
-        out.push(quote!(snnc_runtime::decode::encode(#enc, #bias, &self.#input, &mut self.#j);));
+        out.push(quote!(::snnc_runtime::decode::encode(#enc, #bias, &self.#input, &mut self.#j);));
         for &g in groups {
             let src = p.group_read(g);
             out.push(self.add_into(&Place::field(&j, n), &src, None, None));
@@ -105,7 +108,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
         let out_arg = if has_out { quote!(&mut self.#out) } else { quote!(&mut []) };
         match p.neuron_type(obj) {
             NeuronType::Lif { tau_rc, tau_ref, min_voltage, amplitude } => {
-                let l = snnc_runtime::lif::Lif::<F>::new(
+                let l = ::snnc_runtime::lif::Lif::<F>::new(
                     p.dt,
                     F::from_f64(tau_rc),
                     F::from_f64(tau_ref),
@@ -119,9 +122,9 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 let (quiet_x, quiet_s) = (quiet_x.lit(), quiet_s.lit());
                 let v0s: Vec<F> = v0.iter().map(|&x| F::from_f64(x)).collect();
                 let rest = match self.rest(obj, l.min_voltage, &v0s) {
-                    Some(snnc_runtime::lif::Rest { rho, level, slack }) => {
+                    Some(::snnc_runtime::lif::Rest { rho, level, slack }) => {
                         let (rho, level, slack) = (rho.lit(), level.lit(), slack.lit());
-                        quote!(Some(snnc_runtime::lif::Rest { rho: #rho, level: #level, slack: #slack }))
+                        quote!(Some(::snnc_runtime::lif::Rest { rho: #rho, level: #level, slack: #slack }))
                     }
                     None => quote!(None),
                 };
@@ -135,7 +138,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 );
                 self.pool.vector(&v0n, &v0s, &format!(" Initial voltages of `{path}`."));
                 self.pool.statics.push(quote! {
-                    const #lif: snnc_runtime::lif::Lif<F> = snnc_runtime::lif::Lif {
+                    const #lif: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
                         dt: #dt, tau_rc: #trc, tau_ref: #tref, min_voltage: #vmin, spike: #spike, decay: #decay,
                         countdown: #countdown, quiet_x: #quiet_x, quiet_s: #quiet_s, rest: #rest,
                     };
@@ -158,8 +161,8 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 self.zeros(&pf, n, format!("factors of the steps that end the refractory periods of {path}"));
                 self.field(
                     &spk,
-                    quote!(snnc_runtime::Spikes<#nl>),
-                    quote!(snnc_runtime::Spikes::new()),
+                    quote!(::snnc_runtime::Spikes<#nl>),
+                    quote!(::snnc_runtime::Spikes::new()),
                     (n * 4 + 9).div_ceil(8) * 8, // indices, length, rest flag
                     format!("neurons of {path} that spiked this step"),
                 );
@@ -174,9 +177,9 @@ impl<F: Emit> Emitter<'_, '_, F> {
                         quote!(#g)
                     };
                     self.uses_lif_step_encoded = true;
-                    // SAFETY: the kernel has the target features of the step version
-                    // that calls it (`inherit_target`), which dispatch chose for this CPU.
                     return quote! {
+                        #[doc = #SAFETY_KERNEL]
+                        #[allow(unused_unsafe)]
                         unsafe {
                             lif_step_encoded(
                                 &#lif, #enc, #bias, &self.#input, #gain, &[#(#shared),*],
@@ -186,8 +189,9 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     };
                 }
                 self.uses_lif_step = true;
-                // SAFETY: as above.
                 quote! {
+                    #[doc = #SAFETY_KERNEL]
+                    #[allow(unused_unsafe)]
                     unsafe { lif_step(&#lif, &self.#j, &mut self.#v, &mut self.#r, &mut self.#pf, #out_arg, &mut self.#spk); }
                 }
             }
@@ -197,7 +201,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 quote! {
                     for (o, j) in self.#out.iter_mut().zip(&self.#j) {
                         let x = *j - 1.0;
-                        *o = if x > 0.0 { #a / (#tr + #tc * snnc_runtime::Real::log1p(1.0 / x)) } else { 0.0 };
+                        *o = if x > 0.0 { #a / (#tr + #tc * ::snnc_runtime::Real::log1p(1.0 / x)) } else { 0.0 };
                     }
                 }
             }
@@ -239,7 +243,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
 
     /// The test by which a resting ensemble whose kernel computes its currents skips the
     /// steps that cannot wake it (`Lif::rest`), from the constants as the kernel has them.
-    fn rest(&self, obj: ObjRef, min_voltage: F, v0: &[F]) -> Option<snnc_runtime::lif::Rest<F>> {
+    fn rest(&self, obj: ObjRef, min_voltage: F, v0: &[F]) -> Option<::snnc_runtime::lif::Rest<F>> {
         let (ObjRef::Ensemble(id), Some(shared)) = (obj, self.p.encoded_inline.get(&obj)) else {
             return None;
         };
@@ -247,6 +251,6 @@ impl<F: Emit> Emitter<'_, '_, F> {
         let f = |x: &[f64]| x.iter().map(|&x| F::from_f64(x)).collect::<Vec<F>>();
         let (enc, bias, gain) = (f(&be.scaled_encoders.data), f(&be.bias), f(&be.gain));
         let d = be.scaled_encoders.cols;
-        snnc_runtime::lif::Rest::new(&enc, d, &bias, &gain, shared.len(), min_voltage, v0)
+        ::snnc_runtime::lif::Rest::new(&enc, d, &bias, &gain, shared.len(), min_voltage, v0)
     }
 }

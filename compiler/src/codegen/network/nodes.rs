@@ -57,12 +57,16 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 let vars = Vars { input: quote!(x), time: quote!(t), params: &p.params };
                 let stmts = function.outputs.iter().enumerate().map(|(k, e)| {
                     let k = lit(k);
-                    let e = expr::emit(e, &vars);
-                    quote!(self.#out[#k] = <F as snnc_runtime::Real>::from_f64(#e);)
+                    let e = expr::emit_value(e, &vars);
+                    quote!(self.#out[#k] = <F as ::snnc_runtime::Real>::from_f64(#e);)
                 });
                 let n = lit(node.size_in);
+                self.uses_time |= function.uses_time();
+                let x = function.uses_input().then(|| {
+                    quote!(let x: [f64; #n] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(self.#input[i]));)
+                });
                 quote! {
-                    let x: [f64; #n] = core::array::from_fn(|i| snnc_runtime::Real::to_f64(self.#input[i]));
+                    #x
                     #(#stmts)*
                 }
             }
@@ -92,11 +96,11 @@ impl<F: Emit> Emitter<'_, '_, F> {
                         let a = q.a.map(|x| F::from_f64(x).lit());
                         let [b0, b1, b2] = b;
                         let [a0, a1] = a;
-                        quote!(snnc_runtime::filters::Biquad { b: [#b0, #b1, #b2], a: [#a0, #a1] })
+                        quote!(::snnc_runtime::filters::Biquad { b: [#b0, #b1, #b2], a: [#a0, #a1] })
                     });
                     let ns = lit(s.len());
                     self.pool.statics.push(quote! {
-                        const #name: [snnc_runtime::filters::Biquad<F>; #ns] = [#(#secs),*];
+                        const #name: [::snnc_runtime::filters::Biquad<F>; #ns] = [#(#secs),*];
                     });
                     self.field(
                         &z,
@@ -116,8 +120,8 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     let l = lit(len);
                     self.field(
                         &w,
-                        quote!([snnc_runtime::filters::Window<F, #l>; #chl]),
-                        quote!([snnc_runtime::filters::Window::new(); #chl]),
+                        quote!([::snnc_runtime::filters::Window<F, #l>; #chl]),
+                        quote!([::snnc_runtime::filters::Window::new(); #chl]),
                         ch * (len * Self::fsize() + 8),
                         format!("window of {} (filter {k})", node.path),
                     );
@@ -130,7 +134,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     self.zeros(&a, ch, format!("integrator of {} (filter {k})", node.path));
                     let dt = p.dt.lit();
                     body.push(quote! {
-                        if let Some(a) = self.#a.get_mut(c) { v = snnc_runtime::filters::integrate(a, #dt, v); }
+                        if let Some(a) = self.#a.get_mut(c) { v = ::snnc_runtime::filters::integrate(a, #dt, v); }
                     });
                 }
             }

@@ -1,6 +1,6 @@
 //! The model's boundary as token lists for the public items: the fields of `Inputs` and
 //! `Outputs` (with table-row constants), the `Params` fields, the channel and port tables
-//! of `snnc_runtime::Model`, and the probe columns and getters.
+//! of `::snnc_runtime::Model`, and the probe columns and getters.
 
 use super::emitter::lit;
 use super::ident_from;
@@ -97,7 +97,7 @@ pub(super) fn params(m: &Model, ids: &[Ident]) -> ParamItems {
             let (path, default) = (p.path.as_str(), float_lit(p.default, "f64"));
             let min = bound(p.min, quote!(f64::NEG_INFINITY));
             let max = bound(p.max, quote!(f64::INFINITY));
-            quote!(snnc_runtime::Param { path: #path, default: #default, min: #min, max: #max })
+            quote!(::snnc_runtime::Param { path: #path, default: #default, min: #min, max: #max })
         })
         .collect();
     let arms = ids
@@ -111,7 +111,7 @@ pub(super) fn params(m: &Model, ids: &[Ident]) -> ParamItems {
     ParamItems { fields, defaults, items, arms }
 }
 
-/// Channels and ports of inputs and outputs (`snnc_runtime::Channel`, `Port`), for tools
+/// Channels and ports of inputs and outputs (`::snnc_runtime::Channel`, `Port`), for tools
 /// that drive any model by name: replay, the closed loop, ROS; and the `set_channel`
 /// arms and the chain of output values.
 pub(super) struct Boundary {
@@ -136,7 +136,7 @@ pub(super) fn boundary(m: &Model) -> Boundary {
                     Some(l) => quote!(Some(#l)),
                     None => quote!(None),
                 };
-                quote!(snnc_runtime::Channel { input: #name, size: #size, index: #index, label: #label })
+                quote!(::snnc_runtime::Channel { input: #name, size: #size, index: #index, label: #label })
             })
             .collect()
     };
@@ -149,7 +149,7 @@ pub(super) fn boundary(m: &Model) -> Boundary {
         };
         let (name, size) = (&n.path, lit(n.size_out));
         let meta = meta.iter().map(|(k, v)| quote!((#k, #v)));
-        quote!(snnc_runtime::Port { name: #name, size: #size, labels: &[#(#labels),*], meta: &[#(#meta),*] })
+        quote!(::snnc_runtime::Port { name: #name, size: #size, labels: &[#(#labels),*], meta: &[#(#meta),*] })
     };
     let in_ports = m.inputs().map(|(_, n)| port_item(n)).collect();
     let out_ports = m.outputs().map(|(_, n)| port_item(n)).collect();
@@ -160,11 +160,7 @@ pub(super) fn boundary(m: &Model) -> Boundary {
         channels.extend(channel_items(n));
         let f = format_ident!("{}", io_field(m, id));
         let (s, e) = (lit(start), lit(start + n.size_out));
-        set_arms.push(quote! {
-            c if c < #e => if let Some(x) = self.inputs.#f.get_mut(c - #s) {
-                *x = <F as snnc_runtime::Real>::from_f64(value);
-            },
-        });
+        set_arms.push(quote!(c if c < #e => self.inputs.#f.get_mut(c - #s),));
         start += n.size_out;
     }
     let mut out_channels = Vec::new();

@@ -42,7 +42,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     // As Nengo: the filter's previous output, then the update.
                     code.push(quote! {
                         self.#val = self.#x;
-                        snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &raw);
+                        ::snnc_runtime::synapse::lowpass(#a, #b, &mut self.#x, &raw);
                     });
                 }
                 DiscreteSynapse::Alpha { a, b } => {
@@ -53,7 +53,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
                     code.push(quote! {
                         self.#val = self.#x2;
                         let (a, b) = #ab;
-                        snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#x2, &raw);
+                        ::snnc_runtime::synapse::alpha(a, b, &mut self.#x1, &mut self.#x2, &raw);
                     });
                 }
             }
