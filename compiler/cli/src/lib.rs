@@ -2,6 +2,8 @@
 //! (indicatif) and plots (plotters) live here, so the library that build scripts depend
 //! on pulls in none of them.
 
+#![forbid(unsafe_code)]
+
 mod commands;
 pub mod plot;
 
