@@ -3,13 +3,9 @@
 //! model, Nengo 4.1's simulator on the same network (if python3 has nengo), and a
 //! generated network of 1 000 000 neurons (built into `target/bench-1m`). One core.
 
-use std::path::{Path, PathBuf};
+use snnc_tests::workspace;
 use std::process::Command;
 use std::time::Instant;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
 
 /// Median seconds per step over batches.
 fn median(mut step: impl FnMut(), batches: usize, per_batch: usize) -> f64 {
@@ -30,7 +26,7 @@ fn median(mut step: impl FnMut(), batches: usize, per_batch: usize) -> f64 {
 }
 
 fn main() {
-    let file = root().join("models/softgrasp.snn");
+    let file = workspace().join("models/softgrasp.snn");
     let loaded = snnc::Compiler::new().load(&file).expect("softgrasp builds");
     let model = &loaded.model;
     let n = model.total_neurons();
@@ -60,10 +56,11 @@ fn main() {
         reference / generated
     );
 
-    let export = std::env::temp_dir().join(format!("snnc-step-bench-{}.json", std::process::id()));
+    let tmp = snnc_tests::temp_dir("step-bench");
+    let export = tmp.path().join("softgrasp.json");
     let json = serde_json::json!({ "model": model, "built": loaded.built, "steps": 0, "ours": {} });
     std::fs::write(&export, serde_json::to_vec(&json).unwrap()).unwrap();
-    match Command::new("python3").arg(root().join("tests/nengo/time_sim.py")).arg(&export).arg("200").output() {
+    match Command::new("python3").arg(workspace().join("tests/nengo/time_sim.py")).arg(&export).arg("200").output() {
         Ok(out) if out.status.success() => {
             let us: f64 = String::from_utf8_lossy(&out.stdout).trim().parse().unwrap_or(f64::NAN);
             println!(
@@ -76,7 +73,7 @@ fn main() {
         }
         Err(e) => println!("Nengo timing skipped: {e}"),
     }
-    let _ = std::fs::remove_file(&export);
+    drop(tmp);
 
     // Opt-in: the million-neuron crate takes about a minute to build (NEF) and about
     // three to compile (rustc); see docs/codegen.md.
@@ -89,7 +86,7 @@ fn main() {
 
 /// 1000 ensembles of 1000 LIF neurons in a ring of decoded connections.
 fn million() {
-    let dir = root().join("target/bench-1m");
+    let dir = workspace().join("target/bench-1m");
     std::fs::create_dir_all(&dir).unwrap();
     let mut text =
         String::from("model million { dt = 1 ms, seed = 1 }\nnode u { function = t => sin(2 * pi * t / 1 s) }\n");
@@ -109,7 +106,7 @@ fn million() {
     let start = Instant::now();
     snnc::Compiler::new()
         .precision(precision)
-        .runtime(snnc::codegen::Runtime::Path(root().join("runtime")))
+        .runtime(snnc::codegen::Runtime::Path(workspace().join("runtime")))
         .compile_crate(&file, &out)
         .expect("the million-neuron model compiles");
     let compile = start.elapsed().as_secs_f64();
@@ -118,7 +115,7 @@ fn million() {
     if !manifest.contains("[workspace]") {
         std::fs::write(out.join("Cargo.toml"), manifest + "\n[workspace]\n").unwrap();
     }
-    let _ = std::fs::copy(root().join("Cargo.lock"), out.join("Cargo.lock"));
+    let _ = std::fs::copy(workspace().join("Cargo.lock"), out.join("Cargo.lock"));
     let status = Command::new(env!("CARGO"))
         .args(["build", "--release", "--offline", "-q"])
         // Its binary is looked for in its own target/, wherever the caller's builds go.

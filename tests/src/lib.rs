@@ -1,8 +1,16 @@
-//! Helpers shared by the workspace tests.
+//! Helpers shared by the workspace tests (tests/tests/*.rs and tests/benches/*.rs): where
+//! the workspace and its shipped models are, temporary directories, a big-stack runner,
+//! rendered diagnostics and visible skips; and the larger tools some tests are built on.
+pub mod diagnostics;
+pub mod layout;
 pub mod llvm_ir;
 pub mod random_model;
+pub mod skip;
+pub mod stack;
+pub mod temp;
 
-/// The workspace root (the tests read models, tables and goldens from it).
-pub fn workspace() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
+pub use diagnostics::rendered;
+pub use layout::{workspace, SHIPPED_MODELS};
+pub use skip::skip;
+pub use stack::{on_stack, CLI_STACK, STACK};
+pub use temp::{temp_dir, TempDir};

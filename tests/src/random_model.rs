@@ -128,9 +128,10 @@ pub fn random_model(seed: u64) -> String {
 mod tests {
     #[test]
     fn random_models_check() {
+        let dir = crate::temp_dir("random");
         for seed in 0..60 {
             let text = super::random_model(seed);
-            let path = std::env::temp_dir().join(format!("snnc-random-{seed}.snn"));
+            let path = dir.path().join(format!("r{seed}.snn"));
             std::fs::write(&path, &text).unwrap();
             let c = snnc::front::check_file(&path);
             let errs: Vec<String> =

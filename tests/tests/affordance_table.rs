@@ -23,8 +23,8 @@ fn final_value(lo: f64, hi: f64, a: f64) -> f64 {
 
 #[test]
 fn a_new_affordance_row_is_a_new_grasp() {
-    let dir = std::env::temp_dir().join(format!("snnc-tripod-{}", std::process::id()));
-    let models = dir.join("models");
+    let dir = snnc_tests::temp_dir("tripod");
+    let models = dir.path().join("models");
     copy_tree(&workspace().join("models/lib"), &models.join("lib")).unwrap();
     copy_tree(&workspace().join("models/tables"), &models.join("tables")).unwrap();
     std::fs::copy(workspace().join("models/softgrasp.snn"), models.join("softgrasp.snn")).unwrap();
@@ -59,7 +59,7 @@ fn a_new_affordance_row_is_a_new_grasp() {
         worst = worst.max((got - v).abs());
         report += &format!("\n  {j}: {got:.3} (table {v:.3})");
     }
-    std::fs::remove_dir_all(&dir).unwrap();
+    drop(dir);
     // The shipped grasps close to within 0.08-0.21 rad of their table values (worst joint,
     // docs/softgrasp.md); the new one must do as well.
     assert!(worst < 0.25, "tripod closes off its table values by {worst:.3} rad:{report}");

@@ -6,7 +6,6 @@
 
 use snnc::sim::Simulator;
 use snnc_tests::workspace;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Contact signal and the speed ensemble's decoded |d theta| (0 exactly when all its
 /// neurons are silent, i.e. no motion inhibition) over the second second of a 2 s run,
@@ -17,9 +16,8 @@ struct Trace {
 }
 
 fn run(position: &str, effort: f64, release: f64) -> Trace {
-    static RUNS: AtomicUsize = AtomicUsize::new(0);
-    let n = RUNS.fetch_add(1, Ordering::Relaxed);
-    let dir = std::env::temp_dir().join(format!("snnc-contact-{}-{n}", std::process::id()));
+    let tmp = snnc_tests::temp_dir("contact");
+    let dir = tmp.path();
     std::fs::create_dir_all(dir.join("lib")).unwrap();
     std::fs::copy(workspace().join("models/lib/contact.snn"), dir.join("lib/contact.snn")).unwrap();
     let model = format!(
@@ -39,7 +37,7 @@ probe speed = c.speed
     let file = dir.join("contact_hold.snn");
     std::fs::write(&file, model).unwrap();
     let l = snnc::Compiler::new().load(&file).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
+    drop(tmp);
     let m = &l.model;
     let mut sim = Simulator::<f64>::new(m, &l.graph, &l.built);
     for _ in 0..2000 {

@@ -10,14 +10,11 @@
 //! Every case runs in a child process, so a stack overflow fails its test instead of
 //! aborting the suite.
 
-use snnc::diag::render;
 use snnc::front::{check_file, check_text, Checked};
+use snnc_tests::{on_stack, rendered, workspace, CLI_STACK, STACK};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const STACK: usize = 64 << 20;
-/// The stack the `snnc` binary runs the front end on.
-const CLI_STACK: usize = 256 << 20;
 const CHILD_ENV: &str = "SNNC_HOSTILE_CASE";
 
 /// Run `case` isolated in a child process (see the module docs). `name` must be the name
@@ -28,8 +25,7 @@ fn isolated(name: &str, case: fn()) {
 
 fn isolated_with_stack(name: &str, stack: usize, case: fn()) {
     if std::env::var(CHILD_ENV).as_deref() == Ok(name) {
-        let worker = std::thread::Builder::new().name(name.to_string()).stack_size(stack).spawn(case).unwrap();
-        if worker.join().is_err() {
+        if on_stack(name, stack, case).is_err() {
             panic!("{name} failed (see the panic above)");
         }
         return;
@@ -73,11 +69,6 @@ fn scratch(name: &str, bytes: &[u8]) -> PathBuf {
     let path = dir.join(name);
     std::fs::write(&path, bytes).unwrap();
     path
-}
-
-/// Render every diagnostic (rendering must not panic either) and return the text.
-fn rendered(c: &Checked) -> String {
-    c.diagnostics.list.iter().map(|d| render(d, &c.sources)).collect()
 }
 
 fn expect_valid(what: &str, c: &Checked) {
@@ -395,18 +386,21 @@ fn missing_file() {
 }
 
 /// A few cases through the real `snnc` binary, if it has been built (`cargo build -p
-/// snnc`); `cargo test -p snnc-tests` does not build it, so a stale binary is possible.
+/// snnc-cli`; `cargo test --workspace` builds it for the CLI's tests), else skipped
+/// (failed under CI); `cargo test -p snnc-tests` does not build it, so a stale binary is
+/// possible.
 #[test]
 fn through_the_binary() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+    let root = workspace();
     let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
     let bin = target.join("debug").join(if cfg!(windows) { "snnc.exe" } else { "snnc" });
     if !bin.exists() {
-        eprintln!("skipped: {} not built", bin.display());
+        let reason = format!("{} not built (cargo build -p snnc-cli)", bin.display());
+        snnc_tests::skip("through_the_binary", &reason);
         return;
     }
     let run = |file: &Path| {
-        let out = Command::new(&bin).arg("check").arg(file).current_dir(root).output().unwrap();
+        let out = Command::new(&bin).arg("check").arg(file).current_dir(&root).output().unwrap();
         (out.status.code(), String::from_utf8_lossy(&out.stderr).into_owned())
     };
     let (code, err) = run(Path::new("definitely/not/here.snn"));

@@ -24,15 +24,8 @@
 
 use snnc::diag::{render, Severity};
 use snnc::front::{check_file, check_text};
-use std::path::{Path, PathBuf};
-
-/// Stack for the front end: it recurses over expressions. The CLI uses 256 MiB; the
-/// corpus needs far less, but a default 2 MiB test thread is too tight in debug builds.
-const STACK: usize = 64 << 20;
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("tests/ is inside the workspace").to_path_buf()
-}
+use snnc_tests::{on_stack, rendered, workspace, STACK};
+use std::path::Path;
 
 /// What the check of one case produced.
 struct Outcome {
@@ -46,39 +39,27 @@ struct Outcome {
 
 /// Check `path` on a big-stack thread; `Err` carries the panic message.
 fn check_case(path: &Path) -> Result<Outcome, String> {
-    let path = path.to_path_buf();
-    let root = workspace_root();
-    let worker = std::thread::Builder::new()
-        .name(format!("check {}", path.display()))
-        .stack_size(STACK)
-        .spawn(move || {
-            let checked = check_file(&path);
-            let mut report = String::new();
-            let mut unlocated = Vec::new();
-            for d in &checked.diagnostics.list {
-                let text = render(d, &checked.sources);
-                if d.primary.is_none() {
-                    unlocated.push(text.clone());
-                }
-                report.push_str(&text);
-            }
-            let exit_code = checked.exit_code();
-            report.push_str(&format!("exit code: {exit_code}\n"));
-            let prefix = format!("{}{}", root.display(), std::path::MAIN_SEPARATOR);
-            Outcome {
-                report: report.replace(&prefix, ""),
-                exit_code,
-                errors: checked.diagnostics.list.iter().filter(|d| d.severity == Severity::Error).count(),
-                unlocated,
-                has_model: checked.model.is_some(),
-            }
-        })
-        .expect("spawn checker thread");
-    worker.join().map_err(|e| {
-        e.downcast_ref::<String>()
-            .cloned()
-            .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_else(|| "panic with a non-string payload".to_string())
+    let root = workspace();
+    on_stack(&format!("check {}", path.display()), STACK, || {
+        let checked = check_file(path);
+        let mut report = rendered(&checked);
+        let unlocated: Vec<String> = checked
+            .diagnostics
+            .list
+            .iter()
+            .filter(|d| d.primary.is_none())
+            .map(|d| render(d, &checked.sources))
+            .collect();
+        let exit_code = checked.exit_code();
+        report.push_str(&format!("exit code: {exit_code}\n"));
+        let prefix = format!("{}{}", root.display(), std::path::MAIN_SEPARATOR);
+        Outcome {
+            report: report.replace(&prefix, ""),
+            exit_code,
+            errors: checked.diagnostics.list.iter().filter(|d| d.severity == Severity::Error).count(),
+            unlocated,
+            has_model: checked.model.is_some(),
+        }
     })
 }
 
@@ -112,7 +93,7 @@ fn malformed() {
 /// enough of them for the corpus to mean something.
 #[test]
 fn corpus_is_documented() {
-    let dir = workspace_root().join("tests/malformed");
+    let dir = workspace().join("tests/malformed");
     let mut count = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
@@ -148,14 +129,12 @@ fn valid_edge_cases() {
         ("empty group", "group g {}\n"),
     ];
     for (what, text) in cases {
-        let text = text.to_string();
-        let path = workspace_root().join("tests/malformed/valid_edge_case.snn");
-        let worker = std::thread::Builder::new().stack_size(STACK).spawn(move || {
-            let c = check_text(&path, &text);
-            let rendered: String = c.diagnostics.list.iter().map(|d| render(d, &c.sources)).collect();
-            (c.exit_code(), c.model.is_some(), rendered)
-        });
-        let (code, model, rendered) = worker.unwrap().join().unwrap_or_else(|_| panic!("{what}: panicked"));
+        let path = workspace().join("tests/malformed/valid_edge_case.snn");
+        let (code, model, rendered) = on_stack(what, STACK, || {
+            let c = check_text(&path, text);
+            (c.exit_code(), c.model.is_some(), rendered(&c))
+        })
+        .unwrap_or_else(|_| panic!("{what}: panicked"));
         assert_eq!(code, 0, "{what}: expected a valid model, got:\n{rendered}");
         assert!(model, "{what}: a valid model must produce IR");
     }

@@ -1,16 +1,16 @@
 //! The shipped models: they check cleanly, their sizes are the papers', they are laid out
 //! as `snnc fmt` lays them out, and they build.
 
-use std::path::{Path, PathBuf};
+use snnc_tests::{rendered, workspace};
+use std::path::PathBuf;
 
 fn models() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("models")
+    workspace().join("models")
 }
 
 fn report(name: &str) -> snnc::inspect::Report {
     let c = snnc::front::check_file(&models().join(name));
-    let errors: Vec<String> = c.diagnostics.list.iter().map(|d| snnc::diag::render(d, &c.sources)).collect();
-    assert!(errors.is_empty(), "{name}:\n{}", errors.join("\n"));
+    assert!(c.diagnostics.list.is_empty(), "{name}:\n{}", rendered(&c));
     snnc::inspect::report(c.model.as_ref().unwrap())
 }
 

@@ -1,26 +1,30 @@
 //! Cross-check against Nengo 4.1 (the NEF reference). For each network in `tests/nengo/`,
 //! snnc builds and simulates it; `tests/nengo/crosscheck.py` rebuilds it in Nengo with the
 //! same parameters and compares (see that script's header). Needs `python3` with
-//! `nengo==4.1.0`; `.ci/run` installs it. Without Nengo the test is skipped locally and
-//! fails in CI (`CI` set).
+//! `nengo==4.1.0`; `.ci/run` installs it. Without Nengo the tests are skipped locally (a
+//! `SKIPPED` line in the output) and fail in CI (`CI` set).
 
 use snnc::ir::ObjRef;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
 
 const STEPS: u64 = 1000;
 
 use snnc_tests::workspace;
 
-fn nengo_available() -> bool {
-    let ok = Command::new("python3")
+/// Why the cross-check cannot run here, if it cannot: python3 with nengo 4.1.0 is missing.
+fn nengo_missing() -> Option<String> {
+    let hint = "python3 -m pip install nengo==4.1.0 numpy==2.4.6";
+    match Command::new("python3")
         .args(["-c", "import nengo; assert nengo.__version__ == '4.1.0'"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
         .status()
-        .is_ok_and(|s| s.success());
-    if !ok && std::env::var_os("CI").is_some() {
-        panic!("CI needs python3 with nengo==4.1.0 (pip install nengo==4.1.0)");
+    {
+        Err(e) => Some(format!("python3 not found ({e}); it needs nengo 4.1.0: {hint}")),
+        Ok(s) if !s.success() => Some(format!("python3 has no nengo 4.1.0: {hint}")),
+        Ok(_) => None,
     }
-    ok
 }
 
 /// Build and simulate one network with snnc; write the case file for the script.
@@ -47,14 +51,15 @@ fn case(path: &Path, out: &Path) -> PathBuf {
 
 #[test]
 fn nengo_reproduces_snnc_builds_and_spikes() {
-    if !nengo_available() {
-        eprintln!("skipped: python3 with nengo 4.1.0 not found");
+    if let Some(reason) = nengo_missing() {
+        snnc_tests::skip("nengo_reproduces_snnc_builds_and_spikes", &reason);
         return;
     }
     let dir = workspace().join("tests/nengo");
     // SNNC_NENGO_KEEP=DIR keeps the case files for running crosscheck.py by hand.
     let keep = std::env::var_os("SNNC_NENGO_KEEP").map(PathBuf::from);
-    let out = keep.clone().unwrap_or_else(|| std::env::temp_dir().join(format!("snnc-nengo-{}", std::process::id())));
+    let tmp = keep.is_none().then(|| snnc_tests::temp_dir("nengo"));
+    let out = keep.unwrap_or_else(|| tmp.as_ref().unwrap().path().to_path_buf());
     std::fs::create_dir_all(&out).unwrap();
     let mut nets: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap()
@@ -65,9 +70,7 @@ fn nengo_reproduces_snnc_builds_and_spikes() {
     assert!(nets.len() >= 9, "the cross-check covers at least 9 networks");
     let cases: Vec<PathBuf> = nets.iter().map(|n| case(n, &out)).collect();
     let result = Command::new("python3").arg(dir.join("crosscheck.py")).args(&cases).output().expect("python3 runs");
-    if keep.is_none() {
-        let _ = std::fs::remove_dir_all(&out);
-    }
+    drop(tmp);
     assert!(result.status.success(), "crosscheck.py failed:\n{}", String::from_utf8_lossy(&result.stderr));
     let report: serde_json::Value = serde_json::from_slice(&result.stdout).expect("JSON from crosscheck.py");
     let mut failures = Vec::new();
@@ -146,8 +149,8 @@ fn snnc_oscillator(seeds: u64, hz: f64, tau: f64, seconds: f64) -> f64 {
 
 #[test]
 fn statistics_with_own_sampling_match_nengo() {
-    if !nengo_available() {
-        eprintln!("skipped: python3 with nengo 4.1.0 not found");
+    if let Some(reason) = nengo_missing() {
+        snnc_tests::skip("statistics_with_own_sampling_match_nengo", &reason);
         return;
     }
     let ns = [50usize, 100, 200, 400, 800];

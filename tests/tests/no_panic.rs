@@ -9,11 +9,9 @@
 
 use snnc::codegen::{Precision, Runtime};
 use snnc_tests::llvm_ir::{Finding, Module};
-use snnc_tests::workspace;
+use snnc_tests::{workspace, SHIPPED_MODELS};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-const SHIPPED: [&str; 5] = ["softgrasp", "softgrasp_adaptive", "emg_reflex", "pointing", "semg_regression"];
 
 /// The newest `.ll` file of `stem` (a crate or binary name with `_`) in `deps`.
 fn newest_ir(deps: &Path, stem: &str) -> PathBuf {
@@ -76,13 +74,13 @@ fn check(model: &str, ir: &Path) -> String {
 fn step_reaches_no_panic_abort_or_external_function() {
     let target = workspace().join("target/no-panic");
     let mut args = Vec::new();
-    for model in SHIPPED {
+    for model in SHIPPED_MODELS {
         let krate = model.replace('_', "-");
         args.extend(["-p".into(), krate.clone(), "--features".into(), format!("{krate}/replay")]);
     }
     build_with_ir(&workspace(), &target, &args);
     let mut report = String::new();
-    for model in SHIPPED {
+    for model in SHIPPED_MODELS {
         report += &check(model, &newest_ir(&target.join("release/deps"), &format!("{model}_replay")));
     }
     assert!(report.is_empty(), "{report}");

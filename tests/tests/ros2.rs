@@ -30,7 +30,8 @@ fn in_private_network(name: &str, body: impl FnOnce()) {
         return;
     }
     let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    if !python_peer_available() {
+    if let Some(reason) = dds_test_prerequisite_missing() {
+        snnc_tests::skip(name, &reason);
         return;
     }
     node_binary();
@@ -49,18 +50,32 @@ fn in_private_network(name: &str, body: impl FnOnce()) {
     assert!(out.status.success() && text.contains("1 passed"), "{name} in the private network namespace failed");
 }
 
-/// The Cyclone DDS peer is installed: required in CI (`CI` set), else the test is
-/// skipped with a note, as the Nengo cross-check is.
-fn python_peer_available() -> bool {
-    let ok = Command::new("python3").args(["-c", "import cyclonedds"]).status().is_ok_and(|s| s.success());
-    let hint = "the Cyclone DDS peer is missing: python3 -m pip install -r tests/ros2/requirements.txt";
-    if !ok && std::env::var_os("CI").is_some() {
-        panic!("CI needs {hint}");
+/// What a DDS test needs and this machine lacks, if anything: the Cyclone DDS peer
+/// (python3 with cyclonedds), `ip`, and a private network namespace (`unshare`, as root
+/// or with CAP_SYS_ADMIN). Required in CI (`CI` set), else the test is skipped with a
+/// note, as the Nengo cross-check is.
+fn dds_test_prerequisite_missing() -> Option<String> {
+    let runs = |program: &str, args: &[&str]| {
+        Command::new(program).args(args).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::null()).status()
+    };
+    let peer = "the Cyclone DDS peer: python3 -m pip install -r tests/ros2/requirements.txt";
+    match runs("python3", &["-c", "import cyclonedds"]) {
+        Err(e) => return Some(format!("python3 not found ({e}); it runs {peer}")),
+        Ok(s) if !s.success() => return Some(format!("python3 has no cyclonedds; install {peer}")),
+        Ok(_) => {}
     }
-    if !ok {
-        eprintln!("SKIPPED: {hint}");
+    if let Err(e) = runs("ip", &["-V"]) {
+        return Some(format!("`ip` not found ({e}): tests/ros2/netns_run.sh sets up loopback with it (iproute2)"));
     }
-    ok
+    match runs("unshare", &["--net", "--mount", "--propagation", "private", "true"]) {
+        Err(e) => {
+            Some(format!("`unshare` not found ({e}): the DDS tests run in a private network namespace (util-linux)"))
+        }
+        Ok(s) if !s.success() => Some(
+            "`unshare --net --mount` failed: a private network namespace needs root (or CAP_SYS_ADMIN)".to_string(),
+        ),
+        Ok(_) => None,
+    }
 }
 
 /// The soft-grasping node binary, built before entering the namespace: in the test
@@ -601,9 +616,8 @@ fn without_the_feature_nothing_depends_on_rustdds() {
         assert!(out.status.success(), "cargo tree {args:?}: {}", String::from_utf8_lossy(&out.stderr));
         String::from_utf8_lossy(&out.stdout).into_owned()
     };
-    for package in
-        ["snnc", "snnc-runtime", "softgrasp", "softgrasp-adaptive", "emg-reflex", "pointing", "semg-regression"]
-    {
+    let generated = snnc_tests::SHIPPED_MODELS.map(|model| model.replace('_', "-"));
+    for package in ["snnc", "snnc-runtime"].into_iter().chain(generated.iter().map(String::as_str)) {
         let t = tree(&["-p", package]);
         assert!(
             t.contains(package) && !t.contains("rustdds") && !t.contains("ros2-client"),
