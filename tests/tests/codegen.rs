@@ -4,19 +4,18 @@
 //! - 50 random networks (`snnc_tests::random_model`), half in f32, compiled into a
 //!   temporary workspace, whose `replay` binaries must write the very probe CSV that
 //!   `snnc simulate` writes;
-//! - `generated/` is what the compiler emits today (a stale crate fails), and compiling
-//!   twice gives the same bytes.
+//! - `generated/` is what the compiler emits today, file for file (a stale, missing or
+//!   extra file fails), and compiling twice gives the same files, byte for byte.
 
 use snnc::codegen::{Precision, Runtime};
 use snnc::ir::{Id, Model};
 use snnc::sim::{Real, Simulator};
 use snnc::Loaded;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use snnc_tests::workspace;
-
-const SHIPPED: [&str; 5] = ["softgrasp", "softgrasp_adaptive", "emg_reflex", "pointing", "semg_regression"];
+use snnc_tests::{workspace, SHIPPED_MODELS};
 
 fn load(path: &Path) -> Loaded {
     snnc::Compiler::new().load(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
@@ -116,40 +115,101 @@ fn generated_semg_regression_matches_the_simulator() {
     compare::<semg_regression::Network>("semg_regression", 400);
 }
 
-fn read_tree(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut out = Vec::new();
-    for rel in ["Cargo.toml", "src/lib.rs", "src/network.rs", "src/constants.bin", "src/bin/replay.rs"] {
-        out.push((rel.to_string(), std::fs::read(dir.join(rel)).unwrap_or_default()));
+/// Every file under `dir` (build output, a top-level `target/`, aside), by its path
+/// relative to `dir` with `/` between components; nothing if `dir` does not exist.
+fn read_tree(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    fn walk(dir: &Path, rel: &str, out: &mut BTreeMap<String, Vec<u8>>) {
+        let entries = std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        for entry in entries {
+            let entry = entry.unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+            let name = entry.file_name().to_string_lossy().into_owned();
+            let path = if rel.is_empty() { name.clone() } else { format!("{rel}/{name}") };
+            if entry.file_type().unwrap().is_dir() {
+                if !(rel.is_empty() && name == "target") {
+                    walk(&entry.path(), &path, out);
+                }
+            } else {
+                let bytes = std::fs::read(entry.path()).unwrap_or_else(|e| panic!("{}: {e}", entry.path().display()));
+                out.insert(path, bytes);
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    if dir.exists() {
+        walk(dir, "", &mut out);
     }
     out
 }
 
+/// How two file trees differ at one path.
+enum Difference {
+    /// In both, with different bytes.
+    Bytes,
+    /// Only in the first tree.
+    OnlyFirst,
+    /// Only in the second tree.
+    OnlySecond,
+}
+
+/// Every path at which `first` and `second` differ, in order.
+fn differences(first: &BTreeMap<String, Vec<u8>>, second: &BTreeMap<String, Vec<u8>>) -> Vec<(String, Difference)> {
+    let paths: BTreeSet<&String> = first.keys().chain(second.keys()).collect();
+    paths
+        .into_iter()
+        .filter_map(|path| {
+            let d = match (first.get(path), second.get(path)) {
+                (Some(a), Some(b)) if a == b => return None,
+                (Some(_), Some(_)) => Difference::Bytes,
+                (Some(_), None) => Difference::OnlyFirst,
+                (None, _) => Difference::OnlySecond,
+            };
+            Some((path.clone(), d))
+        })
+        .collect()
+}
+
 #[test]
 fn generated_crates_are_fresh_and_compiling_is_deterministic() {
-    let tmp = std::env::temp_dir().join(format!("snnc-fresh-{}", std::process::id()));
+    let tmp = snnc_tests::temp_dir("fresh");
     // The crate records the model path as given (`snnc compile models/x.snn` at the
     // workspace root); the other tests use absolute paths.
     std::env::set_current_dir(workspace()).unwrap();
-    for model in SHIPPED {
+    let mut stale = String::new();
+    for model in SHIPPED_MODELS {
         let src = PathBuf::from(format!("models/{model}.snn"));
-        let out = tmp.join(model);
+        let out = tmp.path().join(model);
         let c = snnc::Compiler::new().runtime(Runtime::Path("../../runtime".into()));
         c.compile_crate(&src, &out).unwrap_or_else(|e| panic!("{model}: {e}"));
         let fresh = read_tree(&out);
+        assert!(fresh.contains_key("Cargo.toml"), "{model}: the compiler wrote no Cargo.toml: {:?}", fresh.keys());
         let shipped = read_tree(&workspace().join("generated").join(model));
-        for ((name, a), (_, b)) in fresh.iter().zip(&shipped) {
-            assert!(
-                a == b,
-                "generated/{model}/{name} is stale: run `cargo run --release -p snnc-cli -- compile models/{model}.snn`"
-            );
+        let diffs = differences(&fresh, &shipped);
+        for (path, d) in &diffs {
+            let what = match d {
+                Difference::Bytes => "is stale (differs from what the compiler writes)",
+                Difference::OnlyFirst => "is missing (the compiler writes it)",
+                Difference::OnlySecond => "is extra (the compiler does not write it: delete it)",
+            };
+            stale += &format!("  generated/{model}/{path} {what}\n");
+        }
+        if !diffs.is_empty() {
+            stale += &format!("  → run `cargo run --release -p snnc-cli -- compile models/{model}.snn`\n");
         }
         if model == "softgrasp" {
-            let again = tmp.join("again");
+            let again = tmp.path().join("again");
             c.compile_crate(&src, &again).unwrap();
-            assert!(read_tree(&again) == fresh, "compiling twice gave different bytes");
+            let report: Vec<String> = differences(&fresh, &read_tree(&again))
+                .into_iter()
+                .map(|(path, d)| match d {
+                    Difference::Bytes => format!("{path}: different bytes"),
+                    Difference::OnlyFirst => format!("{path}: written the first time only"),
+                    Difference::OnlySecond => format!("{path}: written the second time only"),
+                })
+                .collect();
+            assert!(report.is_empty(), "compiling {model} twice gave different files:\n  {}", report.join("\n  "));
         }
     }
-    let _ = std::fs::remove_dir_all(&tmp);
+    assert!(stale.is_empty(), "generated/ is not what the compiler writes today:\n{stale}");
 }
 
 /// Reference probe CSV from the simulator at precision `F`.
