@@ -269,8 +269,10 @@ fn fifty_random_networks_replay_bit_identical_to_simulate() {
         .args(["build", "--release", "--offline", "--bins", "-q"])
         .current_dir(&dir)
         .env("CARGO_TARGET_DIR", dir.join("target"))
-        // Generated code compiles without a warning (registry crates' lints are capped).
+        // Generated code compiles without a warning (registry crates' lints are capped);
+        // by rustc itself, not the lint wrapper CI builds the workspace with.
         .env("RUSTFLAGS", "-D warnings")
+        .env_remove("RUSTC_WORKSPACE_WRAPPER")
         .status()
         .expect("cargo runs");
     assert!(status.success(), "the generated crates must build without warnings");

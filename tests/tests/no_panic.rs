@@ -40,6 +40,8 @@ fn build_with_ir(dir: &Path, target: &Path, args: &[String]) {
         .env("CARGO_PROFILE_RELEASE_CODEGEN_UNITS", "1")
         .env("CARGO_PROFILE_RELEASE_DEBUG", "false")
         .env("RUSTFLAGS", "--emit=llvm-ir,link")
+        // As a controller builds it: rustc itself, not CI's lint wrapper.
+        .env_remove("RUSTC_WORKSPACE_WRAPPER")
         .status()
         .expect("cargo runs");
     assert!(status.success(), "the replay binaries build: {args:?}");

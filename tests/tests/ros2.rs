@@ -34,7 +34,6 @@ fn in_private_network(name: &str, body: impl FnOnce()) {
         snnc_tests::skip(name, &reason);
         return;
     }
-    node_binary();
     let exe = std::env::current_exe().unwrap();
     let child = Command::new(workspace().join("tests/ros2/netns_run.sh"))
         .arg(exe)
@@ -78,32 +77,26 @@ fn dds_test_prerequisite_missing() -> Option<String> {
     }
 }
 
-/// The soft-grasping node binary, built before entering the namespace: in the test
-/// profile, which reuses the DDS stack the test build compiled (the workspace's
-/// Cargo.toml optimises softgrasp and snnc-ros2 there).
-fn node_binary() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR").map_or(workspace().join("target"), PathBuf::from);
-    let exe = target.join("debug/softgrasp_node");
-    if std::env::var_os(CHILD).is_none() {
-        let status = Command::new(env!("CARGO"))
-            .current_dir(workspace())
-            .args([
-                "build",
-                "--offline",
-                "--locked",
-                "-q",
-                "-p",
-                "softgrasp",
-                "--features",
-                "ros2",
-                "--bin",
-                "softgrasp_node",
-            ])
-            .status()
-            .unwrap();
-        assert!(status.success(), "building softgrasp_node failed");
+/// Set (to the node's arguments, one per line) when this test binary is started as the
+/// soft-grasping node: `softgrasp_node` below runs what the generated `softgrasp_node`
+/// binary runs, `snnc_ros2::main::<softgrasp::Network>`, linked into this binary. No
+/// second build of the DDS stack with other features.
+const NODE_ARGS: &str = "SNNC_ROS2_NODE_ARGS";
+
+/// Not a test of its own: the node, when a DDS test starts this binary as one (see
+/// `node_with`); otherwise it does nothing.
+#[test]
+fn softgrasp_node() {
+    let Some(args) = std::env::var_os(NODE_ARGS) else { return };
+    let args: Vec<String> = args.to_string_lossy().lines().map(str::to_string).collect();
+    let argv = std::iter::once("softgrasp_node".to_string()).chain(args);
+    match snnc_ros2::run_args::<softgrasp::Network>(argv) {
+        Ok(()) => std::process::exit(0),
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2)
+        }
     }
-    exe
 }
 
 /// Wait for `child` at most `secs`, killing it after.
@@ -142,10 +135,11 @@ fn node(extra: &[&str]) -> Child {
 }
 
 fn node_with(config: &Path, extra: &[&str]) -> Child {
-    Command::new(node_binary())
-        .arg("--config")
-        .arg(config)
-        .args(extra)
+    let mut args = vec!["--config".to_string(), config.display().to_string()];
+    args.extend(extra.iter().map(|a| a.to_string()));
+    Command::new(std::env::current_exe().unwrap())
+        .args(["softgrasp_node", "--exact", "--nocapture", "--quiet", "--test-threads=1"])
+        .env(NODE_ARGS, args.join("\n"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

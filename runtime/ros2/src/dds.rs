@@ -63,15 +63,21 @@ pub struct Options {
     pub print_plan: bool,
 }
 
+/// The `<model>_node` binary's `main` (`src/bin/node.rs` of a generated crate).
 pub fn main<M: Model>() -> ExitCode {
-    let opts = Options::parse();
-    match run::<M>(&opts) {
+    match run_args::<M>(std::env::args_os()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
         }
     }
+}
+
+/// The node with command-line arguments given (the first is the program name); a usage
+/// error or `--help` prints and exits, as `main` does.
+pub fn run_args<M: Model>(args: impl IntoIterator<Item = impl Into<std::ffi::OsString> + Clone>) -> Result<(), String> {
+    run::<M>(&Options::parse_from(args))
 }
 
 fn settings(opts: &Options) -> Result<(Config, Option<Robot>), String> {
@@ -359,5 +365,19 @@ fn send(p: &Pub, m: Outgoing) -> Result<(), String> {
         (Pub::Array(p), Outgoing::Array(_, m)) => p.publish(m).map_err(|e| e.to_string()),
         (Pub::Bool(p), Outgoing::Bool(_, m)) => p.publish(m).map_err(|e| e.to_string()),
         _ => Err("message type does not match the topic".into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::testmodel::Toy;
+
+    #[test]
+    fn a_generated_node_binary_compiles_against_this_api() {
+        // `src/bin/node.rs` of every generated crate is `fn main() -> ExitCode {
+        // ::snnc_ros2::main::<model::Network>() }`: this is its type.
+        let main: fn() -> std::process::ExitCode = crate::main::<Toy>;
+        let run = |args: Vec<String>| crate::run_args::<Toy>(args);
+        let _ = (main, run);
     }
 }

@@ -17,4 +17,4 @@ mod stats;
 #[cfg(test)]
 mod testmodel;
 
-pub use dds::{main, run, Options};
+pub use dds::{main, run, run_args, Options};
