@@ -2,8 +2,8 @@
 //! ([`snnc::Compiler`]).
 
 use clap::{Parser, Subcommand, ValueEnum};
-use snnc::diag::{render, render_all, Diagnostic};
-use snnc::front::{self, Checked};
+use snnc::diag::{render, render_all, Diagnostic, Diagnostics};
+use snnc::front;
 use snnc::source::SourceMap;
 use snnc::{Compiler, Failed, Loaded};
 use std::io::Write;
@@ -162,13 +162,12 @@ struct SimOptions {
     precision: Precision,
 }
 
-fn print_diagnostics(c: &Checked) {
+/// Every diagnostic as rustc prints them, then the number of errors if more than one.
+fn print_diagnostics(diags: &Diagnostics, sources: &SourceMap) {
     let stderr = std::io::stderr();
     let mut err = stderr.lock();
-    for d in &c.diagnostics.list {
-        let _ = write!(err, "{}", render(d, &c.sources));
-    }
-    let n = c.diagnostics.error_count();
+    let _ = write!(err, "{}", render_all(diags, sources));
+    let n = diags.error_count();
     if n > 1 {
         let _ = writeln!(err, "{n} errors");
     }
@@ -180,7 +179,7 @@ fn check(files: &[PathBuf], time: bool) -> u8 {
         let start = Instant::now();
         let c = front::check_file(f);
         let elapsed = start.elapsed();
-        print_diagnostics(&c);
+        print_diagnostics(&c.diagnostics, &c.sources);
         if let Some(m) = &c.model {
             let t = if time { format!(" in {:.1} ms", elapsed.as_secs_f64() * 1e3) } else { String::new() };
             eprintln!(
@@ -198,7 +197,7 @@ fn check(files: &[PathBuf], time: bool) -> u8 {
 
 fn inspect(file: &Path, json: bool) -> u8 {
     let c = front::check_file(file);
-    print_diagnostics(&c);
+    print_diagnostics(&c.diagnostics, &c.sources);
     let Some(m) = &c.model else { return c.exit_code() };
     let r = snnc::inspect::report(m);
     if json {
@@ -273,7 +272,7 @@ fn load(compiler: &Compiler, file: &Path) -> Result<Loaded, u8> {
     };
     match compiler.load_reporting(file, &mut progress) {
         Ok(l) => {
-            eprint!("{}", render_all(&l.warnings, &l.sources));
+            print_diagnostics(&l.warnings, &l.sources);
             Ok(l)
         }
         Err(f) => Err(print_failure(&f)),
@@ -281,11 +280,7 @@ fn load(compiler: &Compiler, file: &Path) -> Result<Loaded, u8> {
 }
 
 fn print_failure(f: &Failed) -> u8 {
-    eprint!("{f}");
-    let n = f.diagnostics.error_count();
-    if n > 1 {
-        eprintln!("{n} errors");
-    }
+    print_diagnostics(&f.diagnostics, &f.sources);
     f.exit_code()
 }
 
