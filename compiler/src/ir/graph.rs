@@ -204,3 +204,42 @@ impl Graph {
         None
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::ir::ObjRef;
+    use crate::testing::built;
+
+    fn order(src: &str) -> Vec<String> {
+        let (m, g, _) = built(src);
+        g.order.iter().map(|&o| m.obj_path(o).to_string()).collect()
+    }
+
+    #[test]
+    fn an_instant_edge_orders_its_pre_first_and_a_synapse_does_not() {
+        let instant =
+            "node late { size_in = 1 }\nnode early { function = t => 1 }\nearly -> late { synapse = none }\nprobe late";
+        assert_eq!(order(instant), ["early", "late"]);
+        let filtered =
+            "node late { size_in = 1 }\nnode early { function = t => 1 }\nearly -> late { synapse = 5 ms }\nprobe late";
+        assert_eq!(order(filtered), ["late", "early"], "declaration order");
+        let delayed = "node late { size_in = 1 }\nnode early { function = t => 1 }\nearly -> late { synapse = none, delay = 2 ms }\nprobe late";
+        assert_eq!(order(delayed), ["late", "early"]);
+    }
+
+    #[test]
+    fn adjacency_lists_follow_declaration_order() {
+        let (m, g, _) = built(
+            "node u { function = t => 1 }\nnode v { function = t => 2 }\nnode w { size_in = 1 }\nv -> w\nu -> w\nu -> w { transform = 2 }\nprobe w",
+        );
+        let id = |p: &str| ObjRef::Node(m.nodes.iter().find(|(_, n)| n.path == p).unwrap().0);
+        let pre = |c: &crate::ir::ConnectionId| m.obj_path(m.connections[*c].pre.obj).to_string();
+        let into_w: Vec<String> = g.incoming(id("w")).iter().map(pre).collect();
+        assert_eq!(into_w, ["v", "u", "u"]);
+        assert_eq!(g.outgoing(id("u")).len(), 2);
+        assert!(g.incoming(id("u")).is_empty());
+        for slot in 0..g.objects() {
+            assert_eq!(g.slot(g.object(slot)), slot);
+        }
+    }
+}

@@ -16,7 +16,6 @@
 //!   (`Lif::step_encoded`: `bias + enc·x + gain·s…`), not through an array, and a
 //!   spiking object whose output array nothing reads has none;
 //! - objects that reach no output or probe are dropped.
-
 //!
 //! It is built in two steps: a [`plan::Plan`] makes every decision (liveness, names,
 //! broadcast rows, fused columns, lowpass groups, where each connection's values live),
