@@ -17,7 +17,10 @@ use std::time::Instant;
 /// ```no_run
 /// // build.rs
 /// let out = std::env::var("OUT_DIR").unwrap();
-/// snnc::Compiler::new().compile("models/softgrasp.snn", &out).unwrap();
+/// let compiled = snnc::Compiler::new().compile("models/softgrasp.snn", &out).unwrap();
+/// for file in &compiled.inputs {
+///     println!("cargo:rerun-if-changed={}", file.display());
+/// }
 /// // lib.rs: include!(concat!(env!("OUT_DIR"), "/softgrasp.rs"));
 /// ```
 #[derive(Debug, Clone)]
@@ -81,6 +84,10 @@ impl std::error::Error for Failed {}
 pub struct Compiled {
     pub name: String,
     pub files: Vec<std::path::PathBuf>,
+    /// Every file read from disk: the model, the files it `use`s, its tables and
+    /// datasets (not the built-in standard templates). A build script prints
+    /// `cargo:rerun-if-changed` for each.
+    pub inputs: Vec<std::path::PathBuf>,
     pub report: network::Report,
     /// Warnings, rendered.
     pub warnings: String,
@@ -176,6 +183,7 @@ impl Compiler {
             Ok((files, report)) => Ok(Compiled {
                 name: network::ident_from(&loaded.model.name),
                 files,
+                inputs: loaded.sources.files_read(),
                 report,
                 warnings: diag::render_all(&loaded.warnings, &loaded.sources),
                 build_ms: loaded.load_ms,

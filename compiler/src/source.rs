@@ -43,6 +43,8 @@ pub struct SourceFile {
     /// The path as the user named it (or as `use` resolved it), for messages.
     pub path: PathBuf,
     pub text: String,
+    /// Shipped inside the compiler (a standard template), not read from disk.
+    pub embedded: bool,
     line_starts: Vec<usize>,
 }
 
@@ -50,7 +52,7 @@ impl SourceFile {
     pub fn new(path: PathBuf, text: String) -> SourceFile {
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-        SourceFile { path, text, line_starts }
+        SourceFile { path, text, embedded: false, line_starts }
     }
 
     /// 1-based line and column (in characters) of a byte offset.
@@ -102,6 +104,20 @@ impl SourceMap {
     pub fn add(&mut self, path: impl Into<PathBuf>, text: String) -> FileId {
         self.files.push(SourceFile::new(path.into(), text));
         FileId(self.files.len() as u32 - 1)
+    }
+
+    /// Add a file shipped inside the compiler (see [`SourceFile::embedded`]).
+    pub fn add_embedded(&mut self, path: impl Into<PathBuf>, text: String) -> FileId {
+        let id = self.add(path, text);
+        self.files[id.0 as usize].embedded = true;
+        id
+    }
+
+    /// Every file read from disk (the model, the files it `use`s, its tables and
+    /// datasets), once each in the order first read: what a build script reruns on.
+    pub fn files_read(&self) -> Vec<PathBuf> {
+        let mut seen = std::collections::HashSet::new();
+        self.files.iter().filter(|f| !f.embedded && seen.insert(f.path.clone())).map(|f| f.path.clone()).collect()
     }
 
     pub fn get(&self, id: FileId) -> &SourceFile {

@@ -25,7 +25,6 @@ fn final_value(lo: f64, hi: f64, a: f64) -> f64 {
 fn a_new_affordance_row_is_a_new_grasp() {
     let dir = snnc_tests::temp_dir("tripod");
     let models = dir.path().join("models");
-    copy_tree(&workspace().join("models/lib"), &models.join("lib")).unwrap();
     copy_tree(&workspace().join("models/tables"), &models.join("tables")).unwrap();
     std::fs::copy(workspace().join("models/softgrasp.snn"), models.join("softgrasp.snn")).unwrap();
     let table = models.join("tables/affordances.toml");

@@ -1,11 +1,10 @@
-//! The soft-grasping contact detector (models/lib/contact.snn, seed 001 Sec. II-D) on the
+//! The soft-grasping contact detector (`std/contact.snn`, seed 001 Sec. II-D) on the
 //! reference simulator with a constant or ramping joint: it must hold a steady contact
 //! signal while a still joint presses (a flickering one switched the effort controller on
 //! and off during every hold), stay silent below the effort threshold, while the joint
 //! moves, and while the hand reopens.
 
 use snnc::sim::Simulator;
-use snnc_tests::workspace;
 
 /// Contact signal and the speed ensemble's decoded |d theta| (0 exactly when all its
 /// neurons are silent, i.e. no motion inhibition) over the second second of a 2 s run,
@@ -18,11 +17,9 @@ struct Trace {
 fn run(position: &str, effort: f64, release: f64) -> Trace {
     let tmp = snnc_tests::temp_dir("contact");
     let dir = tmp.path();
-    std::fs::create_dir_all(dir.join("lib")).unwrap();
-    std::fs::copy(workspace().join("models/lib/contact.snn"), dir.join("lib/contact.snn")).unwrap();
     let model = format!(
         r#"model contact_hold {{ dt = 1 ms, seed = 7 }}
-use "lib/contact.snn"
+use "std/contact.snn"
 node position {{ function = t => {position} }}
 node effort {{ function = t => {effort} / 4.1 }}
 node release {{ function = t => {release} }}

@@ -23,7 +23,7 @@ fn softgrasp_has_the_papers_sizes() {
     // Seed 001, Sec. III-D: primitives 22 ensembles / 4 400 neurons; reflexes with the
     // classical PI controller 36 / 20 700. Here 41 ensembles: each of the five contact
     // detectors has a 100-neuron joint-speed ensemble taken from its motion ensemble
-    // (lib/contact.snn), so the neuron total stays the paper's.
+    // (std/contact.snn), so the neuron total stays the paper's.
     let r = report("softgrasp.snn");
     let p = group(&r, "primitives");
     assert_eq!((p.ensembles, p.neurons), (22, 4400));
@@ -69,7 +69,8 @@ fn semg_regression_checks() {
 #[test]
 fn shipped_models_are_formatted() {
     let mut unformatted = Vec::new();
-    for entry in std::fs::read_dir(models()).unwrap().chain(std::fs::read_dir(models().join("lib")).unwrap()) {
+    let std_templates = workspace().join("compiler/std");
+    for entry in std::fs::read_dir(models()).unwrap().chain(std::fs::read_dir(std_templates).unwrap()) {
         let p = entry.unwrap().path();
         if p.extension().is_some_and(|e| e == "snn") {
             let text = std::fs::read_to_string(&p).unwrap();

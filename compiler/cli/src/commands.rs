@@ -2,6 +2,7 @@
 //! ([`snnc::Compiler`]).
 
 use clap::{Parser, Subcommand, ValueEnum};
+use snnc::codegen::Runtime;
 use snnc::diag::{render, render_all, Diagnostic, Diagnostics};
 use snnc::front;
 use snnc::source::SourceMap;
@@ -89,6 +90,12 @@ enum Command {
         /// Skip the model's offline training steps.
         #[arg(long)]
         no_train: bool,
+        /// How the crate depends on the runtime crates: `vendored` (copies inside the
+        /// crate, builds anywhere), `path=DIR` (a `runtime/` folder of an snnc checkout),
+        /// `version=X` (a registry), or `auto`: the path inside an snnc checkout, else
+        /// vendored.
+        #[arg(long, default_value = "auto", value_parser = runtime_option)]
+        runtime: Runtime,
     },
     /// Explain a diagnostic code, e.g. `snnc explain E0401`.
     Explain { code: String },
@@ -123,7 +130,9 @@ fn run() -> u8 {
             let opts = SimOptions { steps, duration, input, probe_out, plot, precision };
             simulate(&file, &opts)
         }
-        Command::Compile { file, out, precision, no_train } => compile(&file, out.as_deref(), precision, !no_train),
+        Command::Compile { file, out, precision, no_train, runtime } => {
+            compile(&file, out.as_deref(), precision, !no_train, runtime)
+        }
         Command::Explain { code } => match snnc::diag::codes::explain(&code) {
             Some(text) => {
                 println!("{}: {text}", code.to_ascii_uppercase());
@@ -304,9 +313,21 @@ fn build(file: &Path, export: Option<&Path>, train: bool) -> u8 {
     0
 }
 
-fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool) -> u8 {
+/// `--runtime`; a relative `path=DIR` is taken from the working directory, as every
+/// other path on the command line (cargo would read it from the crate's directory).
+fn runtime_option(s: &str) -> Result<Runtime, String> {
+    match s.parse()? {
+        Runtime::Path(dir) if dir.is_relative() => {
+            let cwd = std::env::current_dir().map_err(|e| format!("no working directory: {e}"))?;
+            Ok(Runtime::Path(cwd.join(dir)))
+        }
+        r => Ok(r),
+    }
+}
+
+fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool, runtime: Runtime) -> u8 {
     let start = Instant::now();
-    let compiler = Compiler::new().precision(precision.into()).train(train);
+    let compiler = Compiler::new().precision(precision.into()).train(train).runtime(runtime);
     let loaded = match load(&compiler, file) {
         Ok(l) => l,
         Err(code) => return code,

@@ -124,3 +124,43 @@ fn explain_knows_every_code() {
     assert!(text(&out.stdout).starts_with("E0401: units do not match"));
     assert_eq!(snnc(&["explain", "E9999"]).status.code(), Some(2));
 }
+
+/// The installed binary, not the checkout: `cargo install` copies the built `snnc` into
+/// a `bin/` folder; here it is copied into a fresh directory, and a model there uses the
+/// standard templates (built into the binary) and compiles with the runtime vendored.
+#[test]
+fn an_installed_snnc_works_in_any_directory() {
+    let home = std::env::temp_dir().join(format!("snnc-installed-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&home);
+    std::fs::create_dir_all(home.join("bin")).unwrap();
+    let exe = home.join("bin/snnc");
+    std::fs::copy(env!("CARGO_BIN_EXE_snnc"), &exe).unwrap();
+    let project = home.join("project");
+    std::fs::create_dir_all(&project).unwrap();
+    std::fs::write(
+        project.join("reach.snn"),
+        "model reach { dt = 1 ms }\nuse \"std/primitives.snn\"\ninput go\noutput u\n\
+         net h = hand_primitive(period = 2 s, neurons = 50, osc_neurons = 50)\ngo -> h.start\nh.state -> u : x => x[0]\n",
+    )
+    .unwrap();
+    let run = |args: &[&str]| Command::new(&exe).args(args).current_dir(&project).output().unwrap();
+    let out = run(&["check", "reach.snn"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let out = run(&["compile", "reach.snn", "--out", "net", "--no-train"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let manifest = std::fs::read_to_string(project.join("net/Cargo.toml")).unwrap();
+    assert!(manifest.contains("snnc-runtime = { path = \"vendor/snnc-runtime\""), "{manifest}");
+    assert!(project.join("net/vendor/snnc-runtime/src/lif.rs").is_file());
+    // `--runtime path=DIR` is read from the working directory, like every other path.
+    let out = run(&["compile", "reach.snn", "--out", "net2", "--runtime", "path=../rt"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let manifest = std::fs::read_to_string(project.join("net2/Cargo.toml")).unwrap();
+    assert!(manifest.contains(&format!("path = \"{}/../rt\"", project.display())), "{manifest}");
+    assert!(!project.join("net2/vendor").exists());
+    let out = run(&["compile", "reach.snn", "--runtime", "git"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("expected `auto`, `vendored`, `path=DIR` or `version=X`"));
+    let out = run(&["check", "missing_std.snn"]);
+    assert_eq!(out.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&home);
+}

@@ -3,6 +3,7 @@
 //! each (by canonical path) and a `use` cycle is an error.
 
 use super::program::{LoadedFile, Program};
+use super::stdlib;
 use super::syntax::ast::{self, ItemKind};
 use super::tables::{self, TVal};
 use crate::diag::{Diagnostic, Diagnostics};
@@ -124,6 +125,30 @@ struct Loader {
     datasets: HashMap<(FileId, u32), Vec<(String, Span)>>,
 }
 
+/// The loader's key for the standard templates (never a real path: `<` cannot start
+/// a canonical path).
+const STD_KEY: &str = "<std>";
+
+/// The standard template a `use` names: `std/x.snn` anywhere, or a relative `x.snn`
+/// inside a standard template (which `use` each other by file name).
+fn std_name(path: &str, from_std: bool) -> Option<&str> {
+    match path.strip_prefix(stdlib::PREFIX) {
+        Some(name) => Some(name),
+        None if from_std => Some(path),
+        None => None,
+    }
+}
+
+/// Register a standard template in the source map, shown as `std/<name>`.
+fn std_source(sources: &mut SourceMap, name: &str, from: Span) -> Result<FileId, Diagnostic> {
+    match stdlib::get(name) {
+        Some(text) => Ok(sources.add_embedded(Path::new(stdlib::PREFIX).join(name), text.to_string())),
+        None => Err(Diagnostic::error("E0001", format!("there is no standard template `{}{name}`", stdlib::PREFIX))
+            .at(from, "named here")
+            .help(format!("the standard templates are {}", stdlib::names()))),
+    }
+}
+
 fn canonical(p: &Path) -> PathBuf {
     std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
 }
@@ -154,7 +179,12 @@ impl Loader {
         for item in &ast.items {
             match &item.kind {
                 ItemKind::Use { path: lit } => {
-                    let target = canonical(&dir.join(&lit.value));
+                    let from_std = path.starts_with(STD_KEY);
+                    let std_name = std_name(&lit.value, from_std);
+                    let target = match std_name {
+                        Some(name) => Path::new(STD_KEY).join(name),
+                        None => canonical(&dir.join(&lit.value)),
+                    };
                     if let Some(pos) =
                         stack.iter().position(|(p, _)| *p == target).or((target == path).then_some(usize::MAX))
                     {
@@ -176,8 +206,11 @@ impl Loader {
                         uses.push(done);
                         continue;
                     }
-                    let shown = shown_dir.join(&lit.value);
-                    let fid = match read_source(sources, &shown, Some(lit.span)) {
+                    let read = match std_name {
+                        Some(name) => std_source(sources, name, lit.span),
+                        None => read_source(sources, &shown_dir.join(&lit.value), Some(lit.span)),
+                    };
+                    let fid = match read {
                         Ok(f) => f,
                         Err(d) => {
                             diags.push(d);

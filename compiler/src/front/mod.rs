@@ -10,6 +10,7 @@
 pub mod load;
 pub mod program;
 pub mod resolve;
+pub mod stdlib;
 pub mod syntax;
 pub mod tables;
 

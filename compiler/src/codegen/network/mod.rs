@@ -25,6 +25,7 @@
 
 mod api;
 mod connections;
+pub mod docs;
 mod emitter;
 mod learning;
 mod neurons;

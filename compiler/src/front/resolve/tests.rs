@@ -301,3 +301,24 @@ fn groups_nest_and_see_outer_objects() {
     assert_eq!(m.ensembles.values().nth(1).unwrap().path, "g.inner");
     assert_eq!(m.connections.len(), 2);
 }
+
+#[test]
+fn standard_templates_come_with_the_compiler() {
+    // No file on disk but the model: `std/…` is built in, and a standard template's own
+    // relative `use` (primitives.snn uses oscillator.snn) stays inside the set.
+    let d = Dir::new("stdlib");
+    let c = d.check(
+        "use \"std/primitives.snn\"\nuse \"std/integrator.snn\"\ninput go\nnet h = hand_primitive(period = 2 s)\n\
+         go -> h.start\nnet i = integrator()\ngo -> i.u\n",
+    );
+    assert!(c.model.is_some(), "{:?}", c.diagnostics.list.iter().map(|d| &d.message).collect::<Vec<_>>());
+    // Only the model is a file read from disk; the templates are shown as `std/…`.
+    assert_eq!(c.sources.files_read(), [d.0.join("m.snn")]);
+    let c = d.check("use \"std/oscilator.snn\"\n");
+    let e = &c.diagnostics.list[0];
+    assert_eq!(e.code, "E0001");
+    assert!(crate::diag::render(e, &c.sources).contains("`std/oscillator.snn`"));
+    // A folder of the user's own called `std` is reached with `./`.
+    d.file("std/mine.snn", "const k = 2\n");
+    assert!(d.check("use \"./std/mine.snn\"\nensemble e { neurons = k }\n").model.is_some());
+}

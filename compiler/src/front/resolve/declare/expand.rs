@@ -169,7 +169,7 @@ impl<'a> Resolver<'a> {
                 if let Some(s) = suggest(&template.name, names.iter().map(String::as_str)) {
                     d = d.help(format!("did you mean `{s}`?"));
                 } else {
-                    d = d.help("templates come from `use \"lib/….snn\"` or a `template` in this file");
+                    d = d.help("templates come from `use \"std/….snn\"` (the standard templates), a library file of your own, or a `template` in this file");
                 }
                 return self.fail(d);
             }
