@@ -9,8 +9,8 @@
 //! Each module imports only from the layers below it (checked by `tests/layers.rs`):
 //! [`diag`], [`source`], [`units`], [`rng`] (shared) ← [`ir`] ← [`front`]; [`ir`] ←
 //! [`build`] ← [`io`] ← [`sim`] ← [`train`]; [`build`], [`io`] ← [`codegen`], which never
-//! imports the simulator it is checked against. [`inspect`] and [`fmt`] are tools over
-//! the IR and the syntax tree. The `snnc` command lives in the `snnc-cli` crate, so this
+//! imports the simulator it is checked against. [`inspect`], [`graph`] and [`fmt`] are tools
+//! over the IR and the syntax tree. The `snnc` command lives in the `snnc-cli` crate, so this
 //! library pulls in no command-line crates.
 
 // Diagnostics are large on purpose (labels, notes, help) and only travel the error path.
@@ -23,6 +23,7 @@ pub mod diag;
 pub mod driver;
 pub mod fmt;
 pub mod front;
+pub mod graph;
 pub mod inspect;
 pub mod io;
 pub mod ir;

@@ -29,6 +29,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("train", &["diag", "source", "ir", "build", "io", "sim"]),
     ("codegen", &["diag", "source", "ir", "build", "io"]),
     ("inspect", &["ir"]),
+    ("graph", &["ir"]),
     ("fmt", &["diag", "source", "front::syntax"]),
     ("driver", &["diag", "source", "ir", "front", "build", "train", "codegen"]),
 ];

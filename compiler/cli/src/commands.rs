@@ -35,6 +35,17 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Draw the model as a Graphviz diagram (DOT on stdout; docs/graph.md).
+    Graph {
+        file: PathBuf,
+        /// Draw every instance of a table-driven repetition instead of one marked `×N`.
+        #[arg(long)]
+        expand: bool,
+        /// Write to a file instead: `.dot`/`.gv` as DOT, `.svg` rendered by Graphviz's
+        /// `dot` program.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Lay out .snn files canonically (in place).
     Fmt {
         #[arg(required = true)]
@@ -117,6 +128,7 @@ fn run() -> u8 {
     match cli.command {
         Command::Check { files, time } => check(&files, time),
         Command::Inspect { file, json } => inspect(&file, json),
+        Command::Graph { file, expand, out } => graph(&file, expand, out.as_deref()),
         Command::Fmt { files, check, stdout } => fmt(&files, check, stdout),
         Command::Build { file, export, no_train } => build(&file, export.as_deref(), !no_train),
         Command::Simulate { file, steps, duration, input, probe_out, plot, precision } => {
@@ -206,6 +218,81 @@ fn inspect(file: &Path, json: bool) -> u8 {
         print!("{}", snnc::inspect::render_text(&r));
     }
     0
+}
+
+fn graph(file: &Path, expand: bool, out: Option<&Path>) -> u8 {
+    let c = front::check_file(file);
+    print_diagnostics(&c.diagnostics, &c.sources);
+    let (Some(m), Some(g)) = (&c.model, &c.graph) else { return c.exit_code() };
+    let dot = snnc::graph::dot(m, g, snnc::graph::Options { expand });
+    let Some(path) = out else {
+        // A closed stdout (`| head`) is not an error.
+        let _ = std::io::stdout().write_all(dot.as_bytes());
+        return 0;
+    };
+    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let written = match ext.as_deref() {
+        Some("dot" | "gv") => write_atomically(path, &dot),
+        Some("svg") => return render_svg(&dot, path),
+        _ => {
+            eprintln!("error: `--out {}`: give a `.dot`, `.gv` or `.svg` file", path.display());
+            return 2;
+        }
+    };
+    match written {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
+            2
+        }
+    }
+}
+
+/// SVG through Graphviz's `dot` program, when it is installed. The pure-Rust renderer on
+/// crates.io (layout-rs 0.1) parses `subgraph`s but flattens them, so it draws none of
+/// the clusters (groups, template instances) that this diagram is about, and it knows no
+/// `arrowhead=tee`; `dot` draws both. Without `dot` this is a usage error (exit 2), and
+/// the DOT text is still available through `--out x.dot` or stdout.
+fn render_svg(dot: &str, path: &Path) -> u8 {
+    use std::process::{Command as Process, Stdio};
+    let child = Process::new("dot")
+        .arg("-Tsvg")
+        .arg("-o")
+        .arg(path)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn();
+    let mut child = match child {
+        Ok(c) => c,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            eprintln!(
+                "error: `--out {}` needs Graphviz's `dot` program, which is not on PATH; install Graphviz \
+                 (e.g. `apt-get install graphviz`), or write DOT with `--out {}` and render it elsewhere",
+                path.display(),
+                path.with_extension("dot").display()
+            );
+            return 2;
+        }
+        Err(e) => {
+            eprintln!("error: cannot run `dot`: {e}");
+            return 2;
+        }
+    };
+    if let Some(mut stdin) = child.stdin.take() {
+        let _ = stdin.write_all(dot.as_bytes());
+    }
+    match child.wait_with_output() {
+        Ok(o) if o.status.success() => 0,
+        Ok(o) => {
+            eprintln!("error: `dot -Tsvg` failed ({}): {}", o.status, String::from_utf8_lossy(&o.stderr).trim());
+            2
+        }
+        Err(e) => {
+            eprintln!("error: cannot run `dot`: {e}");
+            2
+        }
+    }
 }
 
 fn fmt(files: &[PathBuf], check: bool, stdout: bool) -> u8 {
