@@ -247,7 +247,7 @@ impl<'a> Drawing<'a> {
         for s in self.m.synapse_groups.values() {
             let from = self.box_of[self.g.slot(s.pre)];
             let to = self.box_of[self.g.slot(s.post)];
-            let kind = if !s.synapses.is_empty() && s.synapses.iter().all(|y| y.weight <= 0.0) {
+            let kind = if s.synapses.iter().all(|y| y.weight <= 0.0) && s.synapses.iter().any(|y| y.weight < 0.0) {
                 EdgeKind::Inhibitory
             } else {
                 EdgeKind::Synapses
@@ -260,33 +260,37 @@ impl<'a> Drawing<'a> {
         self.edges = edges;
     }
 
-    /// Function or transform on the first line, synapse and delay on the second.
+    /// The function, then the transform (and the neurons it reaches), then the synapse
+    /// and delay: one line each, where there is something to say.
     fn connection_label(&self, c: &Connection) -> Vec<String> {
+        let mut lines = Vec::new();
+        // Populations have only neurons; `.neurons` says something of ensembles and nodes.
+        let neurons_of = |obj: ObjRef, port: Port| port == Port::Neurons && !matches!(obj, ObjRef::Population(_));
         let mut first = String::new();
-        if c.pre.port == Port::Neurons {
-            first.push_str(".neurons ");
+        if neurons_of(c.pre.obj, c.pre.port) {
+            first.push_str(".neurons");
         }
         if let Some(f) = &c.function {
-            first.push_str(&self.function_label("x", f));
-        }
-        if let Some(t) = transform_label(&c.transform) {
-            if !first.is_empty() && c.function.is_some() {
+            if !first.is_empty() {
                 first.push(' ');
             }
-            first.push_str(&t);
+            first.push_str(&self.function_label("x", f));
         }
-        if let Some(p) = c.gain_param {
-            let _ = write!(first, " ·{}", last_segment(&self.key(&self.m.params[p].path)));
-        }
-        if let Target::Object(e) = &c.post {
-            if e.port == Port::Neurons {
-                first.push_str(" → .neurons");
-            }
-        }
-        let mut lines = Vec::new();
-        let first = first.trim().to_string();
         if !first.is_empty() {
             lines.push(first);
+        }
+        let mut second = transform_label(&c.transform).unwrap_or_default();
+        if let Some(p) = c.gain_param {
+            let _ = write!(second, " · {}", last_segment(&self.key(&self.m.params[p].path)));
+        }
+        if let Target::Object(e) = &c.post {
+            if neurons_of(e.obj, e.port) {
+                second.push_str(" → .neurons");
+            }
+        }
+        let second = second.trim();
+        if !second.is_empty() {
+            lines.push(second.to_string());
         }
         lines.extend(synapse_label(c.synapse, c.delay_steps, self.m.dt));
         lines
@@ -399,14 +403,12 @@ impl<'a> Drawing<'a> {
         s.push_str("    edge [fontname=\"Helvetica\", fontsize=9];\n");
         self.render_cluster(&mut s, 0, 1);
         for e in &self.edges {
-            let _ = writeln!(
-                s,
-                "    {} -> {} [label={}{}];",
-                quote(&self.boxes[e.from].key),
-                quote(&self.boxes[e.to].key),
-                quote_lines(&edge_label(e)),
-                edge_style(e.kind)
-            );
+            let label = edge_label(e);
+            let mut attrs = if label.is_empty() { String::new() } else { format!("label={}", quote_lines(&label)) };
+            let style = edge_style(e.kind);
+            attrs.push_str(if attrs.is_empty() { style.trim_start_matches(", ") } else { style });
+            let attrs = if attrs.is_empty() { String::new() } else { format!(" [{attrs}]") };
+            let _ = writeln!(s, "    {} -> {}{attrs};", quote(&self.boxes[e.from].key), quote(&self.boxes[e.to].key));
         }
         s.push_str("}\n");
         s
@@ -539,7 +541,8 @@ const HOLE: char = '\u{1}';
 
 /// A label with every number replaced by [`HOLE`], and the numbers in order. A number
 /// starts with a digit not preceded by a letter, digit or `_` (so `log10` and `x2` are
-/// names), and may have a fraction and an exponent.
+/// names), or with a sign that cannot be an operator, and may have a fraction and an
+/// exponent.
 fn mask(s: &str) -> (String, Vec<String>) {
     let chars: Vec<char> = s.chars().collect();
     let mut shape = String::with_capacity(s.len());
@@ -548,8 +551,15 @@ fn mask(s: &str) -> (String, Vec<String>) {
     while i < chars.len() {
         let c = chars[i];
         let after_name = i > 0 && (chars[i - 1].is_alphanumeric() || chars[i - 1] == '_');
-        if c.is_ascii_digit() && !after_name {
+        // A sign belongs to the number where it cannot be an operator: `-0.5`, `(-2`, `×-4`.
+        let signed = c == '-'
+            && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())
+            && (i == 0 || matches!(chars[i - 1], ' ' | '(' | '[' | ',' | '×'));
+        if (c.is_ascii_digit() && !after_name) || signed {
             let start = i;
+            if signed {
+                i += 1;
+            }
             while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
                 i += 1;
             }
@@ -947,7 +957,7 @@ group g {{
             collapsed.contains("\"g.r[…].e\" [label=\"e\\n20–22 neurons, 1-D\""),
             "sizes that differ:\n{collapsed}"
         );
-        assert!(collapsed.contains("\"u\" -> \"g.stage[…]\" [label=\"x => 2 * x ×3\"];"), "{collapsed}");
+        assert!(collapsed.contains("\"u\" -> \"g.stage[…]\" [label=\"x => 2 * x\\nτ=5ms ×3\"];"), "{collapsed}");
         assert_eq!(edges(&collapsed).len(), 4, "{collapsed}");
 
         let expanded = draw(&src, true);
@@ -956,7 +966,8 @@ group g {{
             assert!(expanded.contains(&format!("subgraph \"cluster_g.r[{i}]\" {{")), "{expanded}");
             assert!(expanded.contains(&format!("\"g.stage[{i}]\" [label=\"stage[{i}]\\n40 neurons, 1-D\"")));
         }
-        assert!(!expanded.contains('…') && !expanded.contains("×3"), "{expanded}");
+        let body = &expanded[expanded.find("digraph").unwrap()..];
+        assert!(!body.contains('…') && !body.contains("×3"), "{expanded}");
         assert_eq!(edges(&expanded).len(), 12, "{expanded}");
     }
 
@@ -986,10 +997,10 @@ target -> err { transform = -1 }
         assert_eq!(inhib.len(), 1, "{d}");
         assert!(inhib[0].contains("arrowhead=tee") && inhib[0].contains("×-2 → .neurons"), "{}", inhib[0]);
         let into_c = line("a", "c");
-        assert_eq!(into_c.len(), 2, "excitation into neurons and subtraction are plain arrows, merged:\n{d}");
-        assert!(into_c.iter().all(|l| !l.contains("tee")), "{d}");
-        let plain = into_c.iter().find(|l| !l.contains("PES")).unwrap();
-        assert!(plain.contains("(differs per instance)") && plain.contains("×2"), "{plain}");
+        assert_eq!(into_c.len(), 3, "excitation into neurons, subtraction, learning:\n{d}");
+        assert!(into_c.iter().all(|l| !l.contains("tee")), "excitation and subtraction are not inhibition:\n{d}");
+        assert!(into_c.iter().any(|l| l.contains("[label=\"×2 → .neurons\\nτ=5ms\"]")), "{d}");
+        assert!(into_c.iter().any(|l| l.contains("[label=\"×-1\\nτ=5ms\"]")), "{d}");
         let pes = into_c.iter().find(|l| l.contains("PES")).unwrap();
         assert!(pes.contains("PES η=1e-4 (1 error input)\\nx => 0") && pes.contains("penwidth=2"), "{pes}");
         let error = line("err", "c");
@@ -1008,7 +1019,7 @@ u -> a : x => clamp(sin(x) * 0.25 + cos(x) * 0.5 - tanh(x) / 3 + exp(x) ^ 2, 0, 
         let d = draw(src, false);
         assert!(d.contains(r#"tooltip="say \"hi\" \\ bye""#), "{d}");
         let e = edges(&d)[0];
-        let label = e.split("label=\"").nth(1).unwrap().split('"').next().unwrap();
+        let label = e.split("label=\"").nth(1).unwrap().split("\\n").next().unwrap();
         assert_eq!(label.chars().count(), MAX_LABEL, "{label}");
         assert!(label.starts_with("x => clamp(sin(x) * 0.25 + cos(x)") && label.ends_with('…'), "{label}");
         assert_eq!(quote("a\"b\\c\nd"), r#""a\"b\\c\nd""#);

@@ -124,3 +124,76 @@ fn explain_knows_every_code() {
     assert!(text(&out.stdout).starts_with("E0401: units do not match"));
     assert_eq!(snnc(&["explain", "E9999"]).status.code(), Some(2));
 }
+
+#[test]
+fn graph_prints_dot_and_reports_invalid_models() {
+    let out = snnc(&["graph", "models/softgrasp.snn"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let dot = text(&out.stdout);
+    assert!(dot.starts_with("// snnc graph: model softgrasp"), "{dot}");
+    let body = dot.lines().find(|l| !l.starts_with("//")).unwrap();
+    assert!(body.starts_with("digraph"), "{body}");
+    assert!(dot.contains("subgraph \"cluster_reflexes.contact[…]\""), "clusters nest as in the model");
+    assert!(!dot.contains(&root().display().to_string()), "no absolute paths");
+    let expanded = text(&snnc(&["graph", "--expand", "models/softgrasp.snn"]).stdout);
+    assert!(expanded.contains("subgraph \"cluster_reflexes.contact[Right_Hand_Thumb_Flexion]\""), "{expanded}");
+    assert!(expanded.lines().count() > dot.lines().count());
+
+    let bad = scratch("bad_graph.snn", "ensemble a { neurons = 10 }\na -> missing\n");
+    let out = snnc(&["graph", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("error[E0301]: unknown object `missing`"), "{}", text(&out.stderr));
+    assert!(out.stdout.is_empty());
+    assert_eq!(snnc(&["graph", "no/such/file.snn"]).status.code(), Some(2));
+}
+
+#[test]
+fn graph_out_writes_dot_and_needs_dot_for_svg() {
+    let model = scratch("g.snn", "model g\ninput u\nensemble a { neurons = 20 }\nu -> a\n");
+    let dir = model.parent().unwrap().to_path_buf();
+    let dot_path = dir.join("g.dot");
+    let out = snnc(&["graph", model.to_str().unwrap(), "--out", dot_path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&snnc(&["graph", model.to_str().unwrap()]).stdout);
+    assert_eq!(std::fs::read_to_string(&dot_path).unwrap(), stdout);
+    let png = dir.join("g.png");
+    assert_eq!(snnc(&["graph", model.to_str().unwrap(), "--out", png.to_str().unwrap()]).status.code(), Some(2));
+
+    // Without Graphviz on PATH, an SVG is a usage error that says what is missing.
+    let svg = dir.join("g.svg");
+    let out = Command::new(env!("CARGO_BIN_EXE_snnc"))
+        .args(["graph", model.to_str().unwrap(), "--out", svg.to_str().unwrap()])
+        .env("PATH", dir.join("no-such-bin"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("needs Graphviz's `dot` program"), "{}", text(&out.stderr));
+    assert!(!svg.exists());
+    // With it, a real SVG.
+    if Command::new("dot").arg("-V").output().is_ok_and(|o| o.status.success()) {
+        let out = snnc(&["graph", model.to_str().unwrap(), "--out", svg.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    }
+}
+
+/// The diagrams under docs/graphs/ are what `snnc graph` prints for the shipped models.
+#[test]
+fn committed_graphs_are_current() {
+    let models = ["softgrasp", "softgrasp_adaptive", "emg_reflex", "pointing", "semg_regression"];
+    let mut stale = Vec::new();
+    for m in models {
+        let out = snnc(&["graph", &format!("models/{m}.snn")]);
+        assert_eq!(out.status.code(), Some(0), "{m}: {}", text(&out.stderr));
+        let committed = std::fs::read_to_string(root().join(format!("docs/graphs/{m}.dot"))).unwrap_or_default();
+        if committed != text(&out.stdout) {
+            stale.push(m);
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "docs/graphs/ is stale for {stale:?}; regenerate with\n  for m in {}; do cargo run -q -p snnc-cli -- graph \
+         models/$m.snn --out docs/graphs/$m.dot && dot -Tsvg docs/graphs/$m.dot -o docs/graphs/$m.svg; done",
+        models.join(" ")
+    );
+}
