@@ -49,7 +49,8 @@ const LEGEND: &str = "\
 //   arrow                     connection: function (x => …) and/or transform (× gain),
 //                             synapse (τ = lowpass time constant, α = alpha synapse)
 //   red arrow, tee head       inhibition: negative transform into neurons (.neurons)
-//   blue bold arrow           PES-learned connection (η = learning rate)
+//   blue bold arrow           PES-learned connection (η = learning rate; online, or
+//                             trained offline by a `train` step)
 //   blue dashed, diamond      error signal of a PES connection, drawn into its post object
 //   purple arrow              synapse rule between populations (count of synapses)
 //   ×N                        N instances of a table-driven repetition drawn as one
@@ -223,10 +224,16 @@ impl<'a> Drawing<'a> {
                     };
                     let mut label = self.connection_label(c);
                     if let Some(p) = &c.learning {
+                        let mut pes = format!("PES η={}", num(p.rate));
+                        if let Some(r) = p.rate_param {
+                            let _ = write!(pes, " ({})", last_segment(&self.key(&self.m.params[r].path)));
+                        }
+                        pes.push_str(if p.online { ", online" } else { ", trained" });
                         let errors = self.g.errors(id).len();
-                        let what =
-                            if errors == 1 { "1 error input".to_string() } else { format!("{errors} error inputs") };
-                        label.insert(0, format!("PES η={} ({what})", num(p.rate)));
+                        if errors != 1 {
+                            let _ = write!(pes, ", {errors} errors");
+                        }
+                        label.insert(0, pes);
                     }
                     (self.box_of[self.g.slot(e.obj)], kind, label)
                 }
@@ -703,10 +710,10 @@ impl<K: Fn(&str) -> String> Printer<'_, K> {
             ScalarExpr::Param { id } => (last_segment(&(self.key)(&self.m.params[*id].path)).to_string(), 9),
             ScalarExpr::Neg { arg } => (format!("-{}", self.expr(arg, 7)), 6),
             ScalarExpr::Not { arg } => (format!("!{}", self.expr(arg, 7)), 6),
-            // `x + -c` reads `x - c`.
-            ScalarExpr::Binary { kind: ScalarOp::Add, lhs, rhs } if rhs.as_const().is_some_and(|c| c < 0.0) => {
-                let c = -rhs.as_const().unwrap_or(0.0);
-                (format!("{} - {}", self.expr(lhs, 4), num(c)), 4)
+            // `x + -c` and `x + -c * y` read `x - c` and `x - c * y`.
+            ScalarExpr::Binary { kind: ScalarOp::Add, lhs, rhs } if negated(rhs).is_some() => {
+                let n = negated(rhs).unwrap_or(ScalarExpr::constant(0.0));
+                (format!("{} - {}", self.expr(lhs, 4), self.expr(&n, 5)), 4)
             }
             ScalarExpr::Binary { kind, lhs, rhs } => {
                 let (op, s) = op(*kind);
@@ -727,6 +734,22 @@ impl<K: Fn(&str) -> String> Printer<'_, K> {
         } else {
             text
         }
+    }
+}
+
+/// `-e` without a sign, for a negative constant or a product starting with one.
+fn negated(e: &ScalarExpr) -> Option<ScalarExpr> {
+    match e {
+        ScalarExpr::Const { value } if *value < 0.0 => Some(ScalarExpr::constant(-value)),
+        ScalarExpr::Binary { kind: ScalarOp::Mul, lhs, rhs } => match lhs.as_const() {
+            Some(c) if c < 0.0 => Some(ScalarExpr::Binary {
+                kind: ScalarOp::Mul,
+                lhs: Box::new(ScalarExpr::constant(-c)),
+                rhs: rhs.clone(),
+            }),
+            _ => None,
+        },
+        _ => None,
     }
 }
 
@@ -1002,7 +1025,7 @@ target -> err { transform = -1 }
         assert!(into_c.iter().any(|l| l.contains("[label=\"×2 → .neurons\\nτ=5ms\"]")), "{d}");
         assert!(into_c.iter().any(|l| l.contains("[label=\"×-1\\nτ=5ms\"]")), "{d}");
         let pes = into_c.iter().find(|l| l.contains("PES")).unwrap();
-        assert!(pes.contains("PES η=1e-4 (1 error input)\\nx => 0") && pes.contains("penwidth=2"), "{pes}");
+        assert!(pes.contains("PES η=1e-4, online\\nx => 0") && pes.contains("penwidth=2"), "{pes}");
         let error = line("err", "c");
         assert_eq!(error.len(), 1, "the error is drawn into the learned connection's post:\n{d}");
         assert!(error[0].contains("style=dashed") && error[0].contains("error of learned"), "{}", error[0]);
@@ -1028,6 +1051,10 @@ u -> a : x => clamp(sin(x) * 0.25 + cos(x) * 0.5 - tanh(x) / 3 + exp(x) ^ 2, 0, 
         assert_eq!(num(0.17600000000000002), "0.176");
         assert_eq!(num(-3.0), "-3");
         assert_eq!(num(0.0001), "1e-4");
+        let (m, _) = checked("model p\ninput u\nensemble a { neurons = 10 }\nu -> a : x => 1 + -2 * x + -0.5\n");
+        let f = m.connections.values().next().unwrap().function.as_ref().unwrap();
+        let p = Printer { m: &m, var: "x", size_in: 1, key: |s: &str| s.to_string() };
+        assert_eq!(p.expr(&f.outputs[0], 0), "1 - 2 * x - 0.5");
     }
 
     #[test]
