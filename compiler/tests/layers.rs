@@ -71,7 +71,7 @@ fn module_of(file: &Path) -> Vec<String> {
 }
 
 /// The front end's submodules, each a unit of its own.
-const FRONT: &[&str] = &["syntax", "tables", "program", "load", "resolve"];
+const FRONT: &[&str] = &["syntax", "tables", "program", "stdlib", "load", "resolve"];
 
 /// The unit a module (or item) belongs to.
 fn unit_of(module: &[String]) -> String {
