@@ -3,7 +3,8 @@
 //! [`Model`] trait that tools use to drive any generated network.
 //!
 //! `no_std` and allocation-free; the `std` feature adds heap allocation of networks and
-//! the `replay` feature the CSV replay binary's main.
+//! [`files`] (the bounded reads and non-clobbering writes of snnc and the replay), the
+//! `replay` feature the CSV replay binary's main.
 #![no_std]
 #![deny(clippy::undocumented_unsafe_blocks)]
 
@@ -12,6 +13,8 @@ extern crate std;
 
 pub mod blob;
 pub mod decode;
+#[cfg(feature = "std")]
+pub mod files;
 pub mod filters;
 pub mod lanes;
 pub mod lif;

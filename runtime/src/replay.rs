@@ -13,6 +13,9 @@ use std::vec;
 use std::vec::Vec;
 use std::{eprintln, println};
 
+/// Input CSVs larger than this are refused before reading (as `snnc simulate` does).
+const MAX_INPUT_BYTES: u64 = 64 << 20;
+
 #[derive(Parser)]
 #[command(about = "Run the generated network on an input CSV and write its probes as CSV")]
 struct Args {
@@ -154,8 +157,14 @@ pub fn main<M: Model>() -> ExitCode {
     let inputs = match &args.input {
         None => None,
         Some(p) => {
-            let text = match std::fs::read_to_string(p) {
-                Ok(t) => t,
+            let text = match crate::files::read_bounded(p, MAX_INPUT_BYTES) {
+                Ok(bytes) => match String::from_utf8(bytes) {
+                    Ok(t) => t,
+                    Err(_) => {
+                        eprintln!("error: cannot read `{}`: it is not UTF-8 text", p.display());
+                        return ExitCode::from(2);
+                    }
+                },
                 Err(e) => {
                     eprintln!("error: cannot read `{}`: {e}", p.display());
                     return ExitCode::from(2);
@@ -213,13 +222,8 @@ pub fn main<M: Model>() -> ExitCode {
     ExitCode::SUCCESS
 }
 
-/// Through a temporary file and a rename, so an interrupted run leaves the old file.
+/// Through `files::write_file`: an interrupted run leaves the old file, a device such as
+/// `/dev/null` is written, not replaced.
 fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.replay.tmp"));
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path).inspect_err(|_| {
-        let _ = std::fs::remove_file(&tmp);
-    })
+    crate::files::write_file(path, text.as_bytes())
 }

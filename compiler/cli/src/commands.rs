@@ -239,9 +239,12 @@ fn graph(file: &Path, expand: bool, out: Option<&Path>) -> u8 {
         let _ = std::io::stdout().write_all(dot.as_bytes());
         return 0;
     };
+    if let Err(code) = not_an_input("--out", path, &c.sources.files_read()) {
+        return code;
+    }
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     let written = match ext.as_deref() {
-        Some("dot" | "gv") => write_atomically(path, &dot),
+        Some("dot" | "gv") => write_output(path, &dot),
         Some("svg") => return render_svg(&dot, path),
         _ => {
             eprintln!("error: `--out {}`: give a `.dot`, `.gv` or `.svg` file", path.display());
@@ -266,10 +269,9 @@ fn render_svg(dot: &str, path: &Path) -> u8 {
     use std::process::{Command as Process, Stdio};
     let child = Process::new("dot")
         .arg("-Tsvg")
-        .arg("-o")
-        .arg(path)
         .stdin(Stdio::piped())
-        .stdout(Stdio::null())
+        // The SVG comes back here and is written like every other output (write_output).
+        .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn();
     let mut child = match child {
@@ -289,10 +291,17 @@ fn render_svg(dot: &str, path: &Path) -> u8 {
         }
     };
     if let Some(mut stdin) = child.stdin.take() {
+        // `dot` reads all of its input before it writes, so this cannot deadlock.
         let _ = stdin.write_all(dot.as_bytes());
     }
     match child.wait_with_output() {
-        Ok(o) if o.status.success() => 0,
+        Ok(o) if o.status.success() => match snnc_runtime::files::write_file(path, &o.stdout) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
+                2
+            }
+        },
         Ok(o) => {
             eprintln!("error: `dot -Tsvg` failed ({}): {}", o.status, String::from_utf8_lossy(&o.stderr).trim());
             2
@@ -333,7 +342,7 @@ fn fmt(files: &[PathBuf], check: bool, stdout: bool) -> u8 {
                 worst = worst.max(1);
             }
         } else if formatted != text {
-            if let Err(e) = write_atomically(f, &formatted) {
+            if let Err(e) = write_output(f, &formatted) {
                 let d = Diagnostic::error("E0001", format!("cannot write `{}`: {e}", f.display()));
                 eprint!("{}", render(&d, &sources));
                 worst = worst.max(2);
@@ -392,7 +401,10 @@ fn build(file: &Path, export: Option<&Path>, train: bool) -> u8 {
     println!("built in {:.1} ms", elapsed.as_secs_f64() * 1e3);
     if let Some(path) = export {
         let json = serde_json::json!({ "model": m, "built": b });
-        if let Err(e) = std::fs::write(path, serde_json::to_string(&json).expect("serialisable")) {
+        if let Err(code) = not_an_input("--export", path, &l.sources.files_read()) {
+            return code;
+        }
+        if let Err(e) = write_output(path, &serde_json::to_string(&json).expect("serialisable")) {
             eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
             return 2;
         }
@@ -483,6 +495,21 @@ fn simulate(file: &Path, o: &SimOptions) -> u8 {
         },
         None => None,
     };
+    // Every output checked before the run, which may be long.
+    let inputs = l.sources.files_read();
+    for (what, out) in [("--probe-out", &o.probe_out), ("--plot", &o.plot)] {
+        if let Some(path) = out {
+            if let Err(code) = not_an_input(what, path, &inputs) {
+                return code;
+            }
+        }
+    }
+    if let Some(path) = &o.plot {
+        if let Err(e) = crate::plot::check_path(path) {
+            eprintln!("error[E0001]: cannot plot to `{}`: {e}", path.display());
+            return 2;
+        }
+    }
     let (m, g, b) = (&l.model, &l.graph, &l.built);
     let steps = match (o.steps, o.duration) {
         (Some(s), _) => s,
@@ -500,7 +527,7 @@ fn simulate(file: &Path, o: &SimOptions) -> u8 {
     if let Some(path) = &o.probe_out {
         let mut out = Vec::new();
         snnc::io::write_probes(m, &refs, steps as usize, &mut out).expect("writing to memory");
-        if let Err(e) = write_atomically(path, &String::from_utf8(out).expect("CSV is UTF-8")) {
+        if let Err(e) = write_output(path, &String::from_utf8(out).expect("CSV is UTF-8")) {
             eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
             return 2;
         }
@@ -537,17 +564,25 @@ fn run_sim<F: snnc::sim::Real>(
     (0..m.probes.len()).map(|i| sim.probe_data(i).to_vec()).collect()
 }
 
-/// Write through a temporary file and rename, so an interrupted write never leaves a
-/// half-written model behind.
-fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.snnc-fmt.tmp"));
-    std::fs::write(&tmp, text)?;
-    if let Ok(meta) = std::fs::metadata(path) {
-        let _ = std::fs::set_permissions(&tmp, meta.permissions());
+/// Every file the command line writes goes through `snnc_runtime::files::write_file`:
+/// atomic for a regular file (an interrupted write leaves the old one), through symlinks,
+/// a device or FIFO written in place (never replaced), a read-only file left alone.
+fn write_output(path: &Path, text: &str) -> std::io::Result<()> {
+    snnc_runtime::files::write_file(path, text.as_bytes())
+}
+
+/// Refuse an output path that names one of the inputs (`inputs`: the files the model was
+/// read from, tables, datasets, `--input`).
+fn not_an_input(what: &str, out: &Path, inputs: &[PathBuf]) -> Result<(), u8> {
+    match inputs.iter().find(|i| snnc_runtime::files::same_file(out, i)) {
+        Some(i) => {
+            eprintln!(
+                "error[E0001]: `{what} {}` would overwrite `{}`, an input of this run; write somewhere else",
+                out.display(),
+                i.display()
+            );
+            Err(2)
+        }
+        None => Ok(()),
     }
-    std::fs::rename(&tmp, path).inspect_err(|_| {
-        let _ = std::fs::remove_file(&tmp);
-    })
 }

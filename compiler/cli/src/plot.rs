@@ -52,18 +52,34 @@ pub struct Line {
     pub secondary: bool,
 }
 
-/// Draw `panels` stacked, over `dt`-spaced samples, to an .svg or .png file.
-pub fn panels(panels: &[Panel], dt: f64, path: &Path) -> Result<(), String> {
-    let size = (1100, (240 * panels.len().max(1) as u32).clamp(300, 4000));
-    let labels = register_font();
+/// Whether `path` can take a plot: it ends in .svg, or in .png with a font at hand.
+/// Checked before a long run, so that the run is not lost to a bad name.
+pub fn check_path(path: &Path) -> Result<(), String> {
     match path.extension().and_then(|e| e.to_str()) {
-        Some("svg") => draw(&SVGBackend::new(path, size).into_drawing_area(), panels, dt, labels),
-        Some("png") if labels => draw(&BitMapBackend::new(path, size).into_drawing_area(), panels, dt, labels),
+        Some("svg") => Ok(()),
+        Some("png") if register_font() => Ok(()),
         Some("png") => {
             Err("PNG plots need a TrueType font (DejaVu Sans or Liberation Sans); write .svg instead".into())
         }
         _ => Err(format!("{}: the plot file must end in .svg or .png", path.display())),
     }
+}
+
+/// Draw `panels` stacked, over `dt`-spaced samples, to an .svg or .png file. The plot is
+/// drawn in a private temporary directory and then written by
+/// `snnc_runtime::files::write_file` (plotters would replace a device or a symlink).
+pub fn panels(panels: &[Panel], dt: f64, path: &Path) -> Result<(), String> {
+    check_path(path)?;
+    let size = (1100, (240 * panels.len().max(1) as u32).clamp(300, 4000));
+    let labels = register_font();
+    let scratch = tempfile::tempdir().map_err(|e| format!("no temporary directory: {e}"))?;
+    let drawn = scratch.path().join(path.file_name().unwrap_or("plot".as_ref()));
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("svg") => draw(&SVGBackend::new(&drawn, size).into_drawing_area(), panels, dt, labels)?,
+        _ => draw(&BitMapBackend::new(&drawn, size).into_drawing_area(), panels, dt, labels)?,
+    }
+    let bytes = std::fs::read(&drawn).map_err(|e| e.to_string())?;
+    snnc_runtime::files::write_file(path, &bytes).map_err(|e| e.to_string())
 }
 
 /// Register the first system font found, once; false if there is none.

@@ -243,3 +243,78 @@ fn committed_graphs_are_current() {
         models.join(" ")
     );
 }
+
+/// Paths a hostile or careless user names: special files are refused when read and
+/// written in place (never replaced) when written; an output never overwrites an input;
+/// `fmt` leaves read-only files alone and formats through symlinks.
+#[cfg(unix)]
+#[test]
+fn special_and_input_paths_are_never_clobbered() {
+    use std::os::unix::fs::{FileTypeExt, PermissionsExt};
+    let dir = std::env::temp_dir().join(format!("snnc-paths-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("m.snn");
+    std::fs::write(&model, "model m\nnode n { function = t => t / 1 s }\nprobe p = n\n").unwrap();
+    let m = model.to_str().unwrap();
+    let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_snnc")).args(args).current_dir(&dir).output().unwrap();
+
+    // Reads: a device or a FIFO ends at once with an error, not 10 GB or a hang.
+    let t = std::time::Instant::now();
+    let out = run(&["check", "/dev/zero"]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("it is a character device, not a regular file"), "{}", text(&out.stderr));
+    let fifo = dir.join("fifo.snn");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let out = run(&["check", fifo.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("it is a FIFO or pipe"), "{}", text(&out.stderr));
+    assert!(t.elapsed().as_secs() < 5, "special files are refused without reading them");
+
+    // Writes: a FIFO given as --probe-out is written through, and stays a FIFO.
+    let pipe = dir.join("probes.fifo");
+    assert!(Command::new("mkfifo").arg(&pipe).status().unwrap().success());
+    let reader = {
+        let pipe = pipe.clone();
+        std::thread::spawn(move || std::fs::read_to_string(pipe).unwrap())
+    };
+    let out = run(&["simulate", m, "--steps", "3", "--probe-out", pipe.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(reader.join().unwrap().starts_with("t,p\n0.001,0.001\n"));
+    assert!(std::fs::metadata(&pipe).unwrap().file_type().is_fifo());
+
+    // An output naming an input is refused before anything runs or is written.
+    let before = std::fs::read(&model).unwrap();
+    for args in [
+        vec!["simulate", m, "--steps", "3", "--probe-out", m],
+        vec!["simulate", m, "--steps", "3", "--plot", "./m.snn"],
+        vec!["build", m, "--export", m],
+        vec!["graph", m, "--out", m],
+    ] {
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", text(&out.stderr));
+        assert!(text(&out.stderr).contains("an input of this run"), "{args:?}: {}", text(&out.stderr));
+    }
+    assert_eq!(std::fs::read(&model).unwrap(), before);
+
+    // `fmt` through a symlink formats the target and keeps the link; a read-only file is
+    // reported, not rewritten.
+    std::fs::write(&model, "model m\nnode n {function = t => t / 1 s}\nprobe p = n\n").unwrap();
+    std::os::unix::fs::symlink("m.snn", dir.join("link.snn")).unwrap();
+    let out = run(&["fmt", "link.snn"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(std::fs::symlink_metadata(dir.join("link.snn")).unwrap().file_type().is_symlink());
+    assert!(std::fs::read_to_string(&model).unwrap().contains("node n { function = t => t / 1 s }"));
+    let ro = dir.join("ro.snn");
+    std::fs::write(&ro, "model m\nnode n {function = t => t / 1 s}\n").unwrap();
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o444)).unwrap();
+    let out = run(&["fmt", "ro.snn"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("is read-only"), "{}", text(&out.stderr));
+    assert!(std::fs::read_to_string(&ro).unwrap().contains("{function"));
+    // No temporary files are left anywhere.
+    let names: Vec<String> =
+        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    assert!(names.iter().all(|n| !n.ends_with(".tmp")), "{names:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

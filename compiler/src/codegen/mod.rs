@@ -17,6 +17,7 @@ use crate::diag::Diagnostic;
 use crate::ir::{Graph, Model};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
+use snnc_runtime::files;
 use std::path::{Path, PathBuf};
 
 pub use network::Report;
@@ -268,19 +269,16 @@ fn io_err(path: &Path) -> impl Fn(std::io::Error) -> Diagnostic + '_ {
     move |e| Diagnostic::error("E0001", format!("cannot write `{}`: {e}", path.display()))
 }
 
-/// Write only when the bytes differ (so cargo does not rebuild an unchanged crate), via
-/// a temporary file and a rename.
+/// Write only when the bytes differ (so cargo does not rebuild an unchanged crate), by
+/// `snnc_runtime::files::write_file`: atomic for a regular file, through a symlink, never
+/// replacing a device.
 fn write_if_changed(path: &Path, bytes: &[u8]) -> Result<(), Diagnostic> {
-    if std::fs::read(path).is_ok_and(|old| old == bytes) {
+    // Bounded: an output path that is a device (`/dev/zero`) is not read without end.
+    if files::read_bounded(path, bytes.len() as u64).is_ok_and(|old| old == bytes) {
         return Ok(());
     }
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(io_err(dir))?;
     }
-    let tmp = path.with_extension("snnc-tmp");
-    std::fs::write(&tmp, bytes).map_err(io_err(path))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        io_err(path)(e)
-    })
+    files::write_file(path, bytes).map_err(io_err(path))
 }

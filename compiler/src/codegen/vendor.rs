@@ -33,7 +33,7 @@ pub const CRATES: &[Vendored] = &[
         name: "snnc-runtime",
         manifest: include_str!("../../../runtime/Cargo.toml"),
         files: sources!("runtime":
-            "src/blob.rs", "src/decode.rs", "src/filters.rs", "src/lanes.rs", "src/lib.rs", "src/lif.rs",
+            "src/blob.rs", "src/decode.rs", "src/files.rs", "src/filters.rs", "src/lanes.rs", "src/lib.rs", "src/lif.rs",
             "src/model.rs", "src/real.rs", "src/replay.rs", "src/spikes.rs", "src/synapse.rs", "src/zeroed.rs",
         ),
     },

@@ -8,6 +8,7 @@ use super::syntax::ast::{self, ItemKind};
 use super::tables::{self, TVal};
 use crate::diag::{Diagnostic, Diagnostics};
 use crate::source::{FileId, SourceMap, Span};
+use snnc_runtime::files::{self, ReadError};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
@@ -22,20 +23,7 @@ pub fn read_source(sources: &mut SourceMap, path: &Path, from: Option<Span>) -> 
         Some(s) => d.at(s, "named here"),
         None => d,
     };
-    let bytes = std::fs::read(path).map_err(|e| {
-        located(Diagnostic::error("E0001", format!("cannot read `{}`: {}", path.display(), io_reason(&e))))
-    })?;
-    if bytes.len() > MAX_FILE_BYTES {
-        return Err(located(Diagnostic::error(
-            "E0003",
-            format!(
-                "`{}` is {} MiB; source files are limited to {} MiB",
-                path.display(),
-                bytes.len() >> 20,
-                MAX_FILE_BYTES >> 20
-            ),
-        )));
-    }
+    let bytes = files::read_bounded(path, MAX_FILE_BYTES as u64).map_err(|e| located(read_error(path, &e)))?;
     let text = match String::from_utf8(bytes) {
         Ok(t) => t,
         Err(e) => {
@@ -67,12 +55,15 @@ pub fn read_source(sources: &mut SourceMap, path: &Path, from: Option<Span>) -> 
 /// The header line of a CSV file, registered in the source map, split into columns.
 fn read_header(sources: &mut SourceMap, path: &Path, from: Span) -> Result<Vec<(String, Span)>, Diagnostic> {
     use std::io::{BufRead, Read};
-    let file = std::fs::File::open(path).map_err(|e| {
-        Diagnostic::error("E0213", format!("cannot read dataset `{}`: {}", path.display(), io_reason(&e)))
-            .at(from, "named here")
+    let file = files::open_bounded(path, MAX_FILE_BYTES as u64).map_err(|e| {
+        let reason = match &e {
+            ReadError::Io(io) => io_reason(io),
+            e => e.to_string(),
+        };
+        Diagnostic::error("E0213", format!("cannot read dataset `{}`: {reason}", path.display())).at(from, "named here")
     })?;
     let mut line = String::new();
-    std::io::BufReader::new(file.take(1 << 20)).read_line(&mut line).map_err(|e| {
+    std::io::BufReader::new(file.into_inner().take(1 << 20)).read_line(&mut line).map_err(|e| {
         Diagnostic::error("E0213", format!("cannot read the header of `{}`: {e}", path.display()))
             .at(from, "named here")
     })?;
@@ -92,6 +83,22 @@ fn read_header(sources: &mut SourceMap, path: &Path, from: Span) -> Result<Vec<(
         start += part.len() + 1;
     }
     Ok(cols)
+}
+
+/// The diagnostic for a file that could not be read (E0003 for one over the limit).
+pub fn read_error(path: &Path, e: &ReadError) -> Diagnostic {
+    match e {
+        ReadError::TooLarge { .. } => Diagnostic::error(
+            "E0003",
+            format!(
+                "`{}` is larger than {} MiB, the limit for source and data files",
+                path.display(),
+                MAX_FILE_BYTES >> 20
+            ),
+        ),
+        ReadError::Io(io) => Diagnostic::error("E0001", format!("cannot read `{}`: {}", path.display(), io_reason(io))),
+        ReadError::NotRegular(_) => Diagnostic::error("E0001", format!("cannot read `{}`: {e}", path.display())),
+    }
 }
 
 fn io_reason(e: &std::io::Error) -> String {
