@@ -177,19 +177,43 @@ pub fn probe_columns(model: &Model) -> Vec<String> {
 
 /// Write probe data (`data[p]` is `steps × size` of probe p) as CSV.
 pub fn write_probes(model: &Model, data: &[&[f64]], steps: usize, out: &mut impl Write) -> std::io::Result<()> {
-    let cols = probe_columns(model);
-    writeln!(out, "{}", cols.join(","))?;
-    let mut line = String::new();
-    for k in 0..steps {
-        line.clear();
-        line.push_str(&format!("{}", (k + 1) as f64 * model.dt));
-        for (p, d) in model.probes.iter().zip(data) {
-            for v in &d[k * p.size..(k + 1) * p.size] {
-                line.push(',');
-                line.push_str(&format!("{v:?}"));
-            }
-        }
-        writeln!(out, "{line}")?;
+    let mut rows = ProbeRows::new(model);
+    out.write_all(rows.header().as_bytes())?;
+    out.write_all(rows.rows(data, steps).as_bytes())
+}
+
+/// The probe CSV in pieces, for a run that streams its rows (`snnc simulate`): the
+/// header once, then each chunk of steps as whole rows; the same bytes as
+/// [`write_probes`] for the same data.
+pub struct ProbeRows<'m> {
+    model: &'m Model,
+    /// Steps written so far (the next row's time is `(written + 1) · dt`).
+    written: usize,
+}
+
+impl<'m> ProbeRows<'m> {
+    pub fn new(model: &'m Model) -> ProbeRows<'m> {
+        ProbeRows { model, written: 0 }
     }
-    Ok(())
+
+    pub fn header(&self) -> String {
+        format!("{}\n", probe_columns(self.model).join(","))
+    }
+
+    /// The rows of the next `steps` steps; `data[i]` holds probe `i`'s values for them.
+    pub fn rows(&mut self, data: &[&[f64]], steps: usize) -> String {
+        let mut out = String::new();
+        for k in 0..steps {
+            out.push_str(&format!("{}", (self.written + k + 1) as f64 * self.model.dt));
+            for (p, d) in self.model.probes.iter().zip(data) {
+                for v in &d[k * p.size..(k + 1) * p.size] {
+                    out.push(',');
+                    out.push_str(&format!("{v:?}"));
+                }
+            }
+            out.push('\n');
+        }
+        self.written += steps;
+        out
+    }
 }

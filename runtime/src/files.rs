@@ -122,29 +122,87 @@ fn refuse(path: &Path, why: &str) -> io::Error {
 
 /// Write `bytes` to `path` by the rules of the module documentation.
 pub fn write_file(path: &Path, bytes: &[u8]) -> io::Result<()> {
-    let target = resolve_symlinks(path)?;
-    match std::fs::metadata(&target) {
-        Ok(md) if md.is_file() => {
-            if md.permissions().readonly() {
-                return Err(refuse(&target, "is read-only; not rewritten"));
+    let mut out = Output::create(path)?;
+    out.write_all(bytes)?;
+    out.finish()
+}
+
+/// A file being written by the rules of the module documentation, in pieces (a long
+/// simulation streams its rows): a regular file is written beside the target and renamed
+/// over it by [`Output::finish`]; dropped unfinished, the temporary file is removed and
+/// the target is as it was. A device or FIFO is written in place as the pieces come.
+pub struct Output {
+    file: File,
+    /// `(temporary, target)` for a regular file.
+    rename: Option<(PathBuf, PathBuf)>,
+}
+
+impl Output {
+    /// Check `path` and open what will be written.
+    pub fn create(path: &Path) -> io::Result<Output> {
+        let target = resolve_symlinks(path)?;
+        let permissions = match std::fs::metadata(&target) {
+            Ok(md) if md.is_file() => {
+                if md.permissions().readonly() {
+                    return Err(refuse(&target, "is read-only; not rewritten"));
+                }
+                Some(md.permissions())
             }
-            replace(&target, bytes, Some(md.permissions()))
+            Ok(md) => {
+                return match special_kind(&md) {
+                    Some(kind @ ("a FIFO or pipe" | "a character device")) => {
+                        let file = OpenOptions::new().write(true).open(&target).map_err(|e| {
+                            io::Error::new(e.kind(), format!("cannot open `{}` ({kind}): {e}", target.display()))
+                        })?;
+                        Ok(Output { file, rename: None })
+                    }
+                    Some(kind) => Err(refuse(
+                        &target,
+                        &format!("is {kind}; snnc writes regular files, FIFOs and character devices only"),
+                    )),
+                    None => unreachable!("a regular file is handled above"),
+                };
+            }
+            Err(e) if e.kind() == io::ErrorKind::NotFound => None,
+            Err(e) => return Err(e),
+        };
+        let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let (tmp, file) = temporary(dir, &name)?;
+        let out = Output { file, rename: Some((tmp, target)) };
+        if let Some(p) = permissions {
+            out.file.set_permissions(p)?;
         }
-        Ok(md) => match special_kind(&md) {
-            Some(kind @ ("a FIFO or pipe" | "a character device")) => {
-                let mut f = OpenOptions::new().write(true).open(&target).map_err(|e| {
-                    io::Error::new(e.kind(), format!("cannot open `{}` ({kind}): {e}", target.display()))
-                })?;
-                f.write_all(bytes)?;
-                f.flush()
+        Ok(out)
+    }
+
+    /// Write a piece (callers write whole records, so an interrupted run that still
+    /// finishes keeps whole records only).
+    pub fn write_all(&mut self, bytes: &[u8]) -> io::Result<()> {
+        self.file.write_all(bytes)
+    }
+
+    /// Complete the write: a regular file replaces the target now.
+    pub fn finish(mut self) -> io::Result<()> {
+        self.file.flush()?;
+        match self.rename.take() {
+            Some((tmp, target)) => {
+                let done = self.file.sync_all().and_then(|()| std::fs::rename(&tmp, &target));
+                if done.is_err() {
+                    let _ = std::fs::remove_file(&tmp);
+                }
+                done
             }
-            Some(kind) => {
-                Err(refuse(&target, &format!("is {kind}; snnc writes regular files, FIFOs and character devices only")))
-            }
-            None => unreachable!("a regular file is handled above"),
-        },
-        Err(e) if e.kind() == io::ErrorKind::NotFound => replace(&target, bytes, None),
-        Err(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for Output {
+    fn drop(&mut self) {
+        if let Some((tmp, _)) = self.rename.take() {
+            let _ = std::fs::remove_file(tmp);
+        }
     }
 }
 
@@ -165,27 +223,6 @@ fn resolve_symlinks(path: &Path) -> io::Result<PathBuf> {
         }
     }
     Err(refuse(path, "is a loop of symbolic links"))
-}
-
-/// Write a new file beside `target` and rename it over `target`; on any failure the
-/// temporary file is removed and `target` is as it was.
-fn replace(target: &Path, bytes: &[u8], permissions: Option<std::fs::Permissions>) -> io::Result<()> {
-    let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let (tmp, mut file) = temporary(dir, &name)?;
-    let written = (|| {
-        file.write_all(bytes)?;
-        if let Some(p) = permissions {
-            file.set_permissions(p)?;
-        }
-        file.sync_all()?;
-        drop(file);
-        std::fs::rename(&tmp, target)
-    })();
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    written
 }
 
 /// A new file `.<name>.<pid>-<n>.tmp` in `dir`, created exclusively (never an existing
@@ -301,6 +338,24 @@ mod tests {
         let e = write_file(&f, b"new").unwrap_err();
         assert!(e.to_string().contains("read-only"), "{e}");
         assert_eq!(std::fs::read(&f).unwrap(), b"old");
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn an_unfinished_output_leaves_the_old_file_and_no_temporary() {
+        let d = scratch("unfinished");
+        let f = d.join("probes.csv");
+        std::fs::write(&f, "old").unwrap();
+        let mut out = Output::create(&f).unwrap();
+        out.write_all(b"new rows").unwrap();
+        drop(out);
+        assert_eq!(std::fs::read(&f).unwrap(), b"old");
+        assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1, "only the old file");
+        let mut out = Output::create(&f).unwrap();
+        out.write_all(b"a,").unwrap();
+        out.write_all(b"b\n").unwrap();
+        out.finish().unwrap();
+        assert_eq!(std::fs::read(&f).unwrap(), b"a,b\n");
         let _ = std::fs::remove_dir_all(&d);
     }
 

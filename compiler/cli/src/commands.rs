@@ -513,55 +513,152 @@ fn simulate(file: &Path, o: &SimOptions) -> u8 {
     let (m, g, b) = (&l.model, &l.graph, &l.built);
     let steps = match (o.steps, o.duration) {
         (Some(s), _) => s,
-        (None, Some(d)) if d.is_finite() && d >= 0.0 => (d / m.dt).round() as u64,
+        (None, Some(d)) if d.is_finite() && d >= 0.0 => (d / m.dt).round().min(u64::MAX as f64) as u64,
         _ => {
             eprintln!("error: give --steps N or --duration SECONDS (a finite, non-negative number)");
             return 2;
         }
     };
-    let data = match o.precision {
-        Precision::F64 => run_sim::<f64>(m, g, b, table.as_ref(), steps),
-        Precision::F32 => run_sim::<f32>(m, g, b, table.as_ref(), steps),
+    if steps > MAX_STEPS {
+        eprintln!(
+            "error: {steps} steps ({:.3e} s of network time) is more than `simulate` runs: the limit is {MAX_STEPS} steps",
+            steps as f64 * m.dt
+        );
+        return 2;
+    }
+    // The output is opened (and its path checked) before the run, and written as the run
+    // goes: memory stays bounded whatever the number of steps.
+    let mut out = match &o.probe_out {
+        Some(path) => match snnc_runtime::files::Output::create(path) {
+            Ok(out) => Some(out),
+            Err(e) => {
+                eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
+                return 2;
+            }
+        },
+        None => None,
     };
-    let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
-    if let Some(path) = &o.probe_out {
-        let mut out = Vec::new();
-        snnc::io::write_probes(m, &refs, steps as usize, &mut out).expect("writing to memory");
-        if let Err(e) = write_output(path, &String::from_utf8(out).expect("CSV is UTF-8")) {
+    let run = Run { table: table.as_ref(), steps, out: out.as_mut(), plot: o.plot.is_some() };
+    let ran = match o.precision {
+        Precision::F64 => run_sim::<f64>(m, g, b, run),
+        Precision::F32 => run_sim::<f32>(m, g, b, run),
+    };
+    let ran = match ran {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error[E0001]: cannot write the probes: {e}");
+            return 2;
+        }
+    };
+    if let (Some(out), Some(path)) = (out, &o.probe_out) {
+        if let Err(e) = out.finish() {
             eprintln!("error[E0001]: cannot write `{}`: {e}", path.display());
             return 2;
         }
     }
     if let Some(path) = &o.plot {
-        if let Err(e) = crate::plot::probes(m, &refs, steps as usize, path) {
+        let refs: Vec<&[f64]> = ran.plot.iter().map(Vec::as_slice).collect();
+        let dt = m.dt * ran.plot_stride as f64;
+        if let Err(e) = crate::plot::probes(m, &refs, ran.steps as usize / ran.plot_stride as usize, dt, path) {
             eprintln!("error[E0001]: cannot plot to `{}`: {e}", path.display());
             return 2;
         }
     }
+    if ran.steps < steps {
+        eprintln!(
+            "interrupted after {} of {steps} steps; the outputs hold those {} steps (whole rows)",
+            ran.steps, ran.steps
+        );
+        return 130;
+    }
     eprintln!("simulated {} steps ({:.3} s) of {}", steps, steps as f64 * m.dt, m.name);
     0
+}
+
+/// The most steps `simulate` runs: 10⁹ (11.6 days of network time at 1 ms).
+const MAX_STEPS: u64 = 1_000_000_000;
+/// Steps simulated between two writes of probe rows.
+const CHUNK: u64 = 1000;
+/// The most samples per line a plot keeps; longer runs are plotted every `stride` steps.
+const PLOT_POINTS: u64 = 20_000;
+
+struct Run<'a> {
+    table: Option<&'a snnc::io::InputTable>,
+    steps: u64,
+    out: Option<&'a mut snnc_runtime::files::Output>,
+    plot: bool,
+}
+
+/// What a run did: the steps it completed (fewer when interrupted) and the plot's samples.
+struct Ran {
+    steps: u64,
+    plot: Vec<Vec<f64>>,
+    plot_stride: u64,
 }
 
 fn run_sim<F: snnc::sim::Real>(
     m: &snnc::ir::Model,
     g: &snnc::ir::Graph,
     b: &snnc::build::BuiltModel,
-    table: Option<&snnc::io::InputTable>,
-    steps: u64,
-) -> Vec<Vec<f64>> {
+    mut run: Run<'_>,
+) -> std::io::Result<Ran> {
+    let interrupted = interrupt_flag();
     let mut sim = snnc::sim::Simulator::<F>::new(m, g, b);
-    let bar = progress_bar(steps, "simulating");
-    for k in 1..=steps {
-        if let Some(t) = table {
+    let mut rows = snnc::io::ProbeRows::new(m);
+    if let Some(out) = run.out.as_deref_mut() {
+        out.write_all(rows.header().as_bytes())?;
+    }
+    let stride = run.steps.div_ceil(PLOT_POINTS).max(1);
+    let mut plot: Vec<Vec<f64>> = vec![Vec::new(); m.probes.len()];
+    let bar = progress_bar(run.steps, "simulating");
+    let (mut done, mut pending) = (0u64, 0u64);
+    for k in 1..=run.steps {
+        if let Some(t) = run.table {
             sim.feed(t, k);
         }
         sim.step();
-        if k % 1000 == 0 {
+        pending += 1;
+        let stop = interrupted.load(std::sync::atomic::Ordering::Relaxed);
+        if k % CHUNK == 0 || k == run.steps || stop {
+            let data = sim.take_probe_data();
+            if let Some(out) = run.out.as_deref_mut() {
+                let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
+                out.write_all(rows.rows(&refs, pending as usize).as_bytes())?;
+            }
+            if run.plot {
+                for ((p, d), kept) in m.probes.iter().zip(&data).zip(&mut plot) {
+                    for (j, row) in d.chunks(p.size.max(1)).enumerate() {
+                        if (done + j as u64 + 1) % stride == 0 {
+                            kept.extend_from_slice(row);
+                        }
+                    }
+                }
+            }
+            done = k;
+            pending = 0;
             bar.set_position(k);
+        }
+        if stop {
+            break;
         }
     }
     bar.finish_and_clear();
-    (0..m.probes.len()).map(|i| sim.probe_data(i).to_vec()).collect()
+    Ok(Ran { steps: done, plot, plot_stride: stride })
+}
+
+/// Set by Ctrl-C (SIGINT) or SIGTERM while a simulation runs: the run stops after the
+/// current step and keeps what it wrote. Installed once per process.
+fn interrupt_flag() -> std::sync::Arc<std::sync::atomic::AtomicBool> {
+    use std::sync::{atomic::AtomicBool, Arc, OnceLock};
+    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let set = flag.clone();
+        // Without a handler (another one is installed) Ctrl-C ends the process as usual.
+        let _ = ctrlc::set_handler(move || set.store(true, std::sync::atomic::Ordering::Relaxed));
+        flag
+    })
+    .clone()
 }
 
 /// Every file the command line writes goes through `snnc_runtime::files::write_file`:

@@ -16,7 +16,8 @@ const FONTS: &[&str] = &[
 ];
 
 /// Plot `data[p]` (`steps × size` of probe p) to an .svg or .png file.
-pub fn probes(model: &Model, data: &[&[f64]], steps: usize, path: &Path) -> Result<(), String> {
+/// Plot every probe; `data` holds `steps` samples each, `dt` apart.
+pub fn probes(model: &Model, data: &[&[f64]], steps: usize, dt: f64, path: &Path) -> Result<(), String> {
     let list: Vec<Panel> = model
         .probes
         .iter()
@@ -33,7 +34,7 @@ pub fn probes(model: &Model, data: &[&[f64]], steps: usize, path: &Path) -> Resu
             legend: false,
         })
         .collect();
-    panels(&list, model.dt, path)
+    panels(&list, dt, path)
 }
 
 /// One panel: a title and named lines over time.

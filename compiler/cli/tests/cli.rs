@@ -318,3 +318,35 @@ fn special_and_input_paths_are_never_clobbered() {
     assert!(names.iter().all(|n| !n.ends_with(".tmp")), "{names:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `simulate` streams its rows: an interrupted run (Ctrl-C) stops, keeps the rows of the
+/// steps it completed (whole rows only) and exits 130; an absurd step count is refused.
+#[cfg(unix)]
+#[test]
+fn simulate_streams_rows_and_keeps_them_when_interrupted() {
+    let model = scratch("stream.snn", "model stream\nnode n { function = t => t / 1 s }\nprobe p = n\n");
+    let out_csv = model.with_file_name("stream.csv");
+    let _ = std::fs::remove_file(&out_csv);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_snnc"))
+        .args(["simulate", model.to_str().unwrap(), "--steps", "900000000", "--probe-out", out_csv.to_str().unwrap()])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
+    let out = child.wait_with_output().unwrap();
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    let done: usize =
+        err.split("interrupted after ").nth(1).and_then(|s| s.split(' ').next()).unwrap().parse().unwrap();
+    let csv = std::fs::read_to_string(&out_csv).unwrap();
+    assert!(csv.ends_with('\n'), "whole rows only");
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows.len(), done + 1, "the header and one row per completed step");
+    assert!(done > 0 && rows.iter().all(|r| r.split(',').count() == 2));
+    assert_eq!(rows[done], format!("{},{}", done as f64 * 0.001, done as f64 * 0.001).as_str());
+
+    let out = snnc(&["simulate", model.to_str().unwrap(), "--steps", "18446744073709551615"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("the limit is 1000000000 steps"), "{}", text(&out.stderr));
+}

@@ -244,6 +244,12 @@ impl<'m, F: Real> Simulator<'m, F> {
         &self.probes[i].data
     }
 
+    /// Hand over the probe data recorded since the last call (per probe, `steps × size`,
+    /// row-major) and start afresh: a long run streams it out in bounded memory.
+    pub fn take_probe_data(&mut self) -> Vec<Vec<f64>> {
+        self.probes.iter_mut().map(|p| std::mem::take(&mut p.data)).collect()
+    }
+
     pub fn spikes(&self, obj: ObjRef) -> Vec<f64> {
         let n = match obj {
             ObjRef::Ensemble(id) => &self.ens[id.index()],
