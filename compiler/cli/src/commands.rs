@@ -619,7 +619,7 @@ fn run_sim<F: snnc::sim::Real>(
         sim.step();
         pending += 1;
         let stop = interrupted.load(std::sync::atomic::Ordering::Relaxed);
-        if k % CHUNK == 0 || k == run.steps || stop {
+        if k.is_multiple_of(CHUNK) || k == run.steps || stop {
             let data = sim.take_probe_data();
             if let Some(out) = run.out.as_deref_mut() {
                 let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
@@ -628,7 +628,7 @@ fn run_sim<F: snnc::sim::Real>(
             if run.plot {
                 for ((p, d), kept) in m.probes.iter().zip(&data).zip(&mut plot) {
                     for (j, row) in d.chunks(p.size.max(1)).enumerate() {
-                        if (done + j as u64 + 1) % stride == 0 {
+                        if (done + j as u64 + 1).is_multiple_of(stride) {
                             kept.extend_from_slice(row);
                         }
                     }
