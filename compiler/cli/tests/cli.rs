@@ -327,7 +327,7 @@ fn simulate_streams_rows_and_keeps_them_when_interrupted() {
     let model = scratch("stream.snn", "model stream\nnode n { function = t => t / 1 s }\nprobe p = n\n");
     let out_csv = model.with_file_name("stream.csv");
     let _ = std::fs::remove_file(&out_csv);
-    let mut child = Command::new(env!("CARGO_BIN_EXE_snnc"))
+    let child = Command::new(env!("CARGO_BIN_EXE_snnc"))
         .args(["simulate", model.to_str().unwrap(), "--steps", "900000000", "--probe-out", out_csv.to_str().unwrap()])
         .stderr(std::process::Stdio::piped())
         .spawn()
