@@ -255,6 +255,28 @@ fn fifty_random_networks_replay_bit_identical_to_simulate() {
         members.push(format!("\"nets/{name}\""));
         expected.push((name, want, text));
     }
+    // Names that are hard on the generated Rust: keywords, leading digits, spaces and
+    // case. What `check` accepts must build (the collisions it refuses are in the
+    // malformed corpus: input_names_same_identifier, table_rows_same_identifier).
+    std::fs::write(
+        dir.join("nets/tricky.toml"),
+        "[[rows]]\nname = \"fn\"\n[[rows]]\nname = \"2nd\"\n[[rows]]\nname = \"A b\"\n[[rows]]\nname = \"self\"\n",
+    )
+    .unwrap();
+    let text = "model tricky_names { dt = 1 ms, seed = 5 }\ntable t = \"tricky.toml\"\n\
+                input type[t.rows]\noutput Self[t.rows]\nensemble e { neurons = 30, dims = 4 }\ntype -> e\ne -> Self\n\
+                param loop = 1 { min = 0, max = 2 }\nnode gain { function = t => loop }\noutput match\ngain -> match\n\
+                probe p = e { synapse = 10 ms }\nprobe P = e\nprobe p_ = gain\n";
+    let file = dir.join("nets/tricky_names.snn");
+    std::fs::write(&file, text).unwrap();
+    let l = load(&file);
+    let want = simulate::<f64>(&l, STEPS);
+    snnc::Compiler::new()
+        .runtime(Runtime::Path(runtime.clone()))
+        .compile_crate(&file, &dir.join("nets/tricky_names"))
+        .unwrap_or_else(|e| panic!("tricky_names: {e}"));
+    members.push("\"nets/tricky_names\"".to_string());
+    expected.push(("tricky-names".to_string(), want, text.to_string()));
     std::fs::write(
         dir.join("Cargo.toml"),
         format!(

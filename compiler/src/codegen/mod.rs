@@ -220,7 +220,8 @@ fn resolve_runtime(runtime: &Runtime, out_dir: &Path) -> Runtime {
     let Ok(out) = out_dir.canonicalize() else { return Runtime::Vendored };
     for dir in out.ancestors().skip(1) {
         let manifest = dir.join("runtime/Cargo.toml");
-        if std::fs::read_to_string(&manifest).is_ok_and(|t| t.contains("name = \"snnc-runtime\"")) {
+        let text = files::read_bounded(&manifest, 1 << 20).map(|b| String::from_utf8_lossy(&b).into_owned());
+        if text.is_ok_and(|t| t.contains("name = \"snnc-runtime\"")) {
             let depth = out.strip_prefix(dir).map(|r| r.components().count()).unwrap_or(0);
             return Runtime::Path(PathBuf::from(format!("{}runtime", "../".repeat(depth))));
         }

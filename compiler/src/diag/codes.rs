@@ -14,6 +14,7 @@ pub const CODES: &[(&str, &str)] = &[
     ("E0212", "a table row or table has no such field"),
     ("E0213", "a dataset file is missing or has no header"),
     ("E0214", "a dataset column names no model input"),
+    ("E0215", "a table number is not finite (nan, inf), or two rows have the same name"),
     ("E0301", "unknown name, object, function or template"),
     ("E0302", "a name is declared twice, or is reserved"),
     ("E0303", "a name refers to the wrong kind of thing"),

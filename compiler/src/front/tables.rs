@@ -8,6 +8,7 @@
 use crate::diag::Diagnostic;
 use crate::source::{FileId, Span};
 use indexmap::IndexMap;
+use std::collections::HashMap;
 use std::rc::Rc;
 use toml::de::{DeTable, DeValue};
 
@@ -73,10 +74,40 @@ pub fn parse_table(file: FileId, text: &str) -> Result<Rc<TVal>, Diagnostic> {
         Diagnostic::error("E0211", format!("invalid TOML: {msg}")).at(Span::new(file, span.start, end), "here")
     })?;
     let span = root.span();
-    Ok(Rc::new(TVal {
+    let table = Rc::new(TVal {
         kind: TKind::Table(convert_table(file, root.get_ref())),
         span: Span::new(file, span.start, span.end),
-    }))
+    });
+    check_values(&table)?;
+    Ok(table)
+}
+
+/// What TOML allows but a model cannot use: `nan` and `inf` (refused in `.snn` constants
+/// too; an integer too large for a float ends up here as well), and two rows of one array
+/// with the same `name` (rows are reached and labelled by name).
+fn check_values(v: &TVal) -> Result<(), Diagnostic> {
+    match &v.kind {
+        TKind::Num(x) if !x.is_finite() => Err(Diagnostic::error("E0215", "a table number must be finite")
+            .at(v.span, "not a finite number")
+            .help("`nan` and `inf` (or an integer beyond 64-bit floats) are not values a model can use")),
+        TKind::Array(items) => {
+            let mut names: HashMap<&str, &TVal> = HashMap::new();
+            for item in items {
+                check_values(item)?;
+                if let (Some(name), Some(at)) = (item.row_name(), item.get("name")) {
+                    if let Some(first) = names.insert(name, at) {
+                        return Err(Diagnostic::error("E0215", format!("two rows are named `{name}`"))
+                            .at(at.span, "second")
+                            .also(first.span, "first")
+                            .help("rows are reached and labelled by name; give each its own"));
+                    }
+                }
+            }
+            Ok(())
+        }
+        TKind::Table(t) => t.values().try_for_each(|x| check_values(x)),
+        _ => Ok(()),
+    }
 }
 
 fn convert_table(file: FileId, t: &DeTable) -> IndexMap<String, Rc<TVal>> {

@@ -8,6 +8,7 @@
 
 pub mod expr;
 pub mod graph;
+pub mod names;
 mod validate;
 pub use graph::Graph;
 pub use validate::validate;

@@ -10,7 +10,38 @@ pub fn validate(m: &Model, diags: &mut Diagnostics) -> Graph {
     let graph = Graph::new(m);
     zero_delay_cycles(m, &graph, diags);
     unconnected_ports(m, &graph, diags);
+    rust_field_names(m, diags);
     graph
+}
+
+/// Inputs (and outputs) become fields of the generated `Inputs` (`Outputs`) struct: two
+/// whose names give one identifier (`Go` and `go`) would make a crate rustc rejects.
+fn rust_field_names(m: &Model, diags: &mut Diagnostics) {
+    for outputs in [false, true] {
+        let mut fields: std::collections::HashMap<String, &super::Node> = std::collections::HashMap::new();
+        for (_, n) in m.nodes.iter() {
+            if !matches!((&n.kind, outputs), (NodeKind::Input { .. }, false) | (NodeKind::Output { .. }, true)) {
+                continue;
+            }
+            let field = super::names::rust_ident(&n.path);
+            if let Some(first) = fields.insert(field.clone(), n) {
+                let kind = if outputs { "output" } else { "input" };
+                diags.push(
+                    Diagnostic::error(
+                        "E0302",
+                        format!(
+                            "{kind}s `{}` and `{}` both become the field `{field}` of the generated crate",
+                            first.path, n.path
+                        ),
+                    )
+                    .at(n.span, "second")
+                    .also(first.span, "first")
+                    .help("rename one of them"),
+                );
+                fields.insert(field, first);
+            }
+        }
+    }
 }
 
 /// A connection without synapse or delay passes its value on within the step, so a cycle

@@ -80,21 +80,9 @@ pub struct Network {
     pub report: Report,
 }
 
-pub fn ident_from(path: &str) -> String {
-    let mut s: String =
-        path.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect();
-    while s.contains("__") {
-        s = s.replace("__", "_");
-    }
-    let s = s.trim_matches('_').to_string();
-    if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
-        format!("x_{s}")
-    } else if syn::parse_str::<Ident>(&s).is_err() {
-        format!("{s}_")
-    } else {
-        s
-    }
-}
+/// See [`crate::ir::names::rust_ident`]: the checks of `check` use the same function.
+pub use crate::ir::names::rust_ident as ident_from;
+
 pub(super) fn unique_idents<'p>(paths: impl Iterator<Item = &'p str>) -> Vec<Ident> {
     let mut seen: HashMap<String, usize> = HashMap::new();
     paths

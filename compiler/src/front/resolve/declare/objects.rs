@@ -9,9 +9,11 @@ use super::super::{MAX_DIMS, MAX_NEURONS};
 use super::Place;
 use crate::diag::Diagnostic;
 use crate::front::syntax::ast::{self, Item, ItemKind};
-use crate::front::tables::TKind;
+use crate::front::tables::{TKind, TVal};
 use crate::ir::{self, Dist, Ensemble, Node, NodeKind, Param, Points, Population, SubnetId};
+use crate::source::Span;
 use crate::units::Dim;
+use std::collections::HashMap;
 use std::rc::Rc;
 
 impl<'a> Resolver<'a> {
@@ -365,6 +367,9 @@ impl<'a> Resolver<'a> {
                                 return self
                                     .fail(Diagnostic::error("E0404", "the table array is empty").at(e.span, "size 0"));
                             }
+                            if !in_template {
+                                self.row_constants(&name.name, rows, &labels, e.span)?;
+                            }
                             (rows.len(), Some(labels), Some((t.span.file, t.span.start)))
                         }
                         _ => return self.type_error("a size or a table array", &v, e.span),
@@ -407,5 +412,37 @@ impl<'a> Resolver<'a> {
             self.sized_by.insert(id, k);
         }
         self.register(ns, &name.name, Vec::new(), Entity::Node(id), name.span)
+    }
+
+    /// The generated crate names each channel row of a model input or output as a
+    /// constant `<FIELD>_<ROW>` beside the list `<FIELD>_ROWS`: rows whose names give one
+    /// identifier (`a-b` and `a_b`), or the identifier `rows`, would make a crate rustc
+    /// rejects, so they are errors here, at the row.
+    fn row_constants(&mut self, io: &str, rows: &[Rc<TVal>], labels: &[String], size: Span) -> R<()> {
+        let field = crate::ir::names::rust_ident(io).to_uppercase();
+        let mut seen: HashMap<String, usize> = HashMap::new();
+        for (i, (row, label)) in rows.iter().zip(labels).enumerate() {
+            let at = row.get("name").map_or(row.span, |n| n.span);
+            let id = crate::ir::names::rust_ident(label).to_uppercase();
+            let clash = if id == "ROWS" {
+                Some(format!("row `{label}` would become `{field}_ROWS`, the name of the list of rows"))
+            } else {
+                seen.insert(id.clone(), i).map(|first| {
+                    format!(
+                        "rows `{}` and `{label}` both become the constant `{field}_{id}` of the generated crate",
+                        labels[first]
+                    )
+                })
+            };
+            if let Some(message) = clash {
+                return self.fail(
+                    Diagnostic::error("E0302", message)
+                        .at(at, "this row")
+                        .also(size, format!("the rows name the channels of `{io}`"))
+                        .help("give the rows names that differ in more than case and punctuation"),
+                );
+            }
+        }
+        Ok(())
     }
 }
