@@ -225,9 +225,8 @@ fn main() -> Result<(), String> {
     );
     let dir = std::env::temp_dir().join(format!("snnc-report-{}", std::process::id()));
     let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
-    for sub in ["lib", "tables"] {
-        reference::copy_tree(&models.join(sub), &dir.join(sub)).map_err(|e| e.to_string())?;
-    }
+    // The templates it uses are the built-in `std/…`; the tables are copied.
+    reference::copy_tree(&models.join("tables"), &dir.join("tables")).map_err(|e| e.to_string())?;
     let table = dir.join("tables/affordances.toml");
     let text = std::fs::read_to_string(&table).map_err(|e| e.to_string())?;
     let text: Vec<String> = text

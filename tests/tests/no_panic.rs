@@ -93,14 +93,13 @@ fn step_in_f32_reaches_no_panic_abort_or_external_function() {
     // softgrasp compiled in f32 (the kernels' other instantiation), renamed so that its
     // artifacts are told apart, in a workspace of its own under target/.
     let dir = workspace().join("target/no-panic/f32");
-    // Beside it, the sub-networks and tables it reads, as in models/.
-    for sub in ["lib", "tables"] {
-        std::fs::create_dir_all(dir.join(sub)).unwrap();
-        for entry in std::fs::read_dir(workspace().join("models").join(sub)).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_file() {
-                std::fs::copy(&path, dir.join(sub).join(path.file_name().unwrap())).unwrap();
-            }
+    // Beside it, the tables it reads, as in models/ (its templates are the built-in std/…).
+    let tables = dir.join("tables");
+    std::fs::create_dir_all(&tables).unwrap();
+    for entry in std::fs::read_dir(workspace().join("models/tables")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_file() {
+            std::fs::copy(&path, tables.join(path.file_name().unwrap())).unwrap();
         }
     }
     let text = std::fs::read_to_string(workspace().join("models/softgrasp.snn")).unwrap();

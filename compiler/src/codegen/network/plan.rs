@@ -112,6 +112,9 @@ impl<'a, F: Emit> Plan<'a, F> {
 
     fn names_and_adjacency(&mut self) {
         let m = self.m;
+        // Behind a prefix (`e3_`) a name is never a keyword: no `_` for one (`self_`),
+        // which before a suffix (`_in`) would make a non-snake-case `n1_self__in`.
+        let ident_from = |path: &str| ident_from(path).trim_end_matches('_').to_string();
         for (id, e) in m.ensembles.iter() {
             self.obj_names.insert(ObjRef::Ensemble(id), format!("e{}_{}", id.index(), ident_from(&e.path)));
         }
