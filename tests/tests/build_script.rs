@@ -9,11 +9,14 @@ use std::process::Command;
 /// Build the example with its build script on `model`; the generated module's text.
 fn build(model: &Path) -> String {
     let out = Command::new(env!("CARGO"))
-        .args(["build", "--offline", "--locked", "-p", "snnc-examples", "--example", "oscillator_build_rs"])
+        // Exactly the build `cargo test --workspace` made (the same packages, so the same
+        // unified features; the same flags and wrapper, which CI sets to clippy-driver):
+        // everything is fresh but the example's build script and what depends on it. A
+        // build of `-p snnc-examples` alone would unify other features and rebuild much of
+        // the workspace (minutes in CI).
+        .args(["test", "--workspace", "--all-targets", "--no-run", "--offline", "--locked"])
         .args(["--message-format", "json", "-q"])
         .current_dir(workspace())
-        // The same flags and wrapper as the test build (CI lints through clippy-driver):
-        // the workspace's artifacts are reused, only the example is rebuilt.
         .env("SNNC_EXAMPLE_MODEL", model)
         .output()
         .expect("cargo runs");
