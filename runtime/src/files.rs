@@ -314,6 +314,13 @@ mod tests {
         if std::process::Command::new("mknod").arg(&null).args(["c", "1", "3"]).status().is_ok_and(|s| s.success()) {
             write_file(&null, b"discarded").unwrap();
             assert_eq!(special_kind(&std::fs::metadata(&null).unwrap()), Some("a character device"));
+        } else {
+            // Visible past libtest's capture; CI runs as root, so there it fails.
+            assert!(std::env::var_os("CI").is_none(), "devices_and_fifos_are_written_in_place: mknod needs root");
+            let _ = writeln!(
+                std::io::stderr(),
+                "SKIPPED devices_and_fifos_are_written_in_place (device part): mknod needs root"
+            );
         }
         let fifo = d.join("p");
         assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());

@@ -6,7 +6,7 @@ use crate::model::{channel_of, Model};
 use clap::Parser;
 use std::format;
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 use std::string::String;
 use std::vec;
@@ -211,7 +211,8 @@ pub fn main<M: Model>() -> ExitCode {
     let csv = run(&mut *net, inputs.as_ref(), steps);
     let elapsed = start.elapsed();
     let written = match &args.probe_out {
-        Some(p) => write_atomically(p, &csv),
+        // An interrupted run leaves the old file; `/dev/null` is written, not replaced.
+        Some(p) => crate::files::write_file(p, csv.as_bytes()),
         None => std::io::stdout().write_all(csv.as_bytes()),
     };
     if let Err(e) = written {
@@ -220,10 +221,4 @@ pub fn main<M: Model>() -> ExitCode {
     }
     eprintln!("replayed {steps} steps of {} in {:.3} s (including CSV formatting)", M::NAME, elapsed.as_secs_f64());
     ExitCode::SUCCESS
-}
-
-/// Through `files::write_file`: an interrupted run leaves the old file, a device such as
-/// `/dev/null` is written, not replaced.
-fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
-    crate::files::write_file(path, text.as_bytes())
 }

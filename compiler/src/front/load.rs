@@ -54,16 +54,14 @@ pub fn read_source(sources: &mut SourceMap, path: &Path, from: Option<Span>) -> 
 
 /// The header line of a CSV file, registered in the source map, split into columns.
 fn read_header(sources: &mut SourceMap, path: &Path, from: Span) -> Result<Vec<(String, Span)>, Diagnostic> {
-    use std::io::{BufRead, Read};
-    let file = files::open_bounded(path, MAX_FILE_BYTES as u64).map_err(|e| {
-        let reason = match &e {
-            ReadError::Io(io) => io_reason(io),
-            e => e.to_string(),
-        };
-        Diagnostic::error("E0213", format!("cannot read dataset `{}`: {reason}", path.display())).at(from, "named here")
+    use std::io::BufRead;
+    let mut file = files::open_bounded(path, MAX_FILE_BYTES as u64).map_err(|e| {
+        Diagnostic::error("E0213", format!("cannot read dataset `{}`: {e}", path.display())).at(from, "named here")
     })?;
+    // Only the header line is read here (the rows are read by training, through read_source).
+    file.set_limit(1 << 20);
     let mut line = String::new();
-    std::io::BufReader::new(file.into_inner().take(1 << 20)).read_line(&mut line).map_err(|e| {
+    std::io::BufReader::new(file).read_line(&mut line).map_err(|e| {
         Diagnostic::error("E0213", format!("cannot read the header of `{}`: {e}", path.display()))
             .at(from, "named here")
     })?;
@@ -96,17 +94,10 @@ pub fn read_error(path: &Path, e: &ReadError) -> Diagnostic {
                 MAX_FILE_BYTES >> 20
             ),
         ),
-        ReadError::Io(io) => Diagnostic::error("E0001", format!("cannot read `{}`: {}", path.display(), io_reason(io))),
-        ReadError::NotRegular(_) => Diagnostic::error("E0001", format!("cannot read `{}`: {e}", path.display())),
-    }
-}
-
-fn io_reason(e: &std::io::Error) -> String {
-    match e.kind() {
-        std::io::ErrorKind::NotFound => "no such file".to_string(),
-        std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
-        _ if e.raw_os_error() == Some(21) => "it is a directory".to_string(),
-        _ => e.to_string(),
+        // `ReadError` says why in the user's words ("no such file", "it is a FIFO…").
+        ReadError::Io(_) | ReadError::NotRegular(_) => {
+            Diagnostic::error("E0001", format!("cannot read `{}`: {e}", path.display()))
+        }
     }
 }
 
