@@ -28,6 +28,7 @@ pub struct Compiler {
     precision: Precision,
     train: bool,
     runtime: Runtime,
+    datasets: Vec<(String, std::path::PathBuf)>,
 }
 
 /// A model through the front end, the build and training: what the back ends read.
@@ -40,6 +41,8 @@ pub struct Loaded {
     pub model: Model,
     pub graph: Graph,
     pub built: BuiltModel,
+    /// What each training step reported, in order.
+    pub training: Vec<crate::train::Report>,
     /// Milliseconds spent from reading the file to the end of training.
     pub load_ms: f64,
 }
@@ -103,7 +106,7 @@ impl Default for Compiler {
 
 impl Compiler {
     pub fn new() -> Compiler {
-        Compiler { precision: Precision::F64, train: true, runtime: Runtime::Auto }
+        Compiler { precision: Precision::F64, train: true, runtime: Runtime::Auto, datasets: Vec::new() }
     }
 
     pub fn precision(mut self, p: Precision) -> Compiler {
@@ -122,9 +125,16 @@ impl Compiler {
         self
     }
 
+    /// Read the dataset `name` from `path` instead of the file the model declares (a
+    /// user's own recording, without editing the model).
+    pub fn dataset(mut self, name: impl Into<String>, path: impl Into<std::path::PathBuf>) -> Compiler {
+        self.datasets.push((name.into(), path.into()));
+        self
+    }
+
     /// The front end alone: parse, resolve and validate.
     pub fn check(&self, file: &Path) -> Checked {
-        front::check_file(file)
+        front::check_file_with(file, &self.datasets)
     }
 
     /// Check, build and train a model.
@@ -144,12 +154,14 @@ impl Compiler {
         let Ok(mut built) = crate::build::build(&model, &mut diagnostics) else {
             return Err(fail(sources, diagnostics));
         };
-        if self.train
-            && crate::train::run(&model, &graph, &mut built, &mut sources, progress, &mut diagnostics).is_err()
-        {
-            return Err(fail(sources, diagnostics));
+        let mut training = Vec::new();
+        if self.train {
+            match crate::train::run(&model, &graph, &mut built, &mut sources, progress, &mut diagnostics) {
+                Ok(r) => training = r,
+                Err(_) => return Err(fail(sources, diagnostics)),
+            }
         }
-        Ok(Loaded { sources, warnings: diagnostics, model, graph, built, load_ms: ms(start) })
+        Ok(Loaded { sources, warnings: diagnostics, model, graph, built, training, load_ms: ms(start) })
     }
 
     /// For build scripts: write `<out_dir>/<model>.rs` (one `pub mod <model>`) and its

@@ -58,6 +58,15 @@ pub struct ParamReport {
 }
 
 #[derive(Debug, Clone, Serialize)]
+pub struct DatasetReport {
+    pub name: String,
+    /// The file read (after any `--dataset NAME=PATH`).
+    pub path: String,
+    /// Header columns, in order.
+    pub columns: Vec<String>,
+}
+
+#[derive(Debug, Clone, Serialize)]
 pub struct Report {
     pub model: String,
     pub dt: f64,
@@ -68,6 +77,7 @@ pub struct Report {
     pub probes: Vec<String>,
     pub params: Vec<ParamReport>,
     pub trainings: Vec<String>,
+    pub datasets: Vec<DatasetReport>,
     pub subnets: Vec<SubnetReport>,
     pub ensembles: Vec<EnsembleReport>,
 }
@@ -161,6 +171,15 @@ pub fn report(m: &Model) -> Report {
             .map(|p| ParamReport { path: p.path.clone(), default: p.default, min: p.min, max: p.max })
             .collect(),
         trainings: m.trainings.iter().map(|t| t.name.clone()).collect(),
+        datasets: m
+            .datasets
+            .iter()
+            .map(|d| DatasetReport {
+                name: d.name.clone(),
+                path: d.path.display().to_string(),
+                columns: d.columns.iter().map(|(c, _)| c.clone()).collect(),
+            })
+            .collect(),
         subnets,
         ensembles: m
             .ensembles

@@ -37,7 +37,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("build", &["diag", "source", "rng", "ir"]),
     ("io", &["diag", "source", "ir", "front"]),
     ("sim", &["diag", "source", "ir", "build", "io"]),
-    ("train", &["diag", "source", "ir", "build", "io", "sim"]),
+    ("train", &["diag", "source", "rng", "ir", "build", "io", "sim"]),
     ("codegen", &["diag", "source", "ir", "build", "io"]),
     ("inspect", &["ir"]),
     ("graph", &["ir"]),

@@ -4,7 +4,10 @@
 Subscribes JointTrajectory commands, moves 9 simulated joints toward the
 latest commanded positions (rate-limited, optionally blocked by an "object"),
 publishes JointState like the real driver (velocity all NaN), and from
---activate-at on publishes the activation vector as Float64MultiArray.
+--activate-at on publishes the activation vector as Float64MultiArray. With --emg
+it also plays a recorded Myo stream (a CSV with t and emg[0..7] columns, as
+snnc simulate reads) as Int8MultiArray at the recording's times from --emg-at on,
+as the Myo's ROS driver publishes /myo_raw/emg at 200 Hz.
 Writes a summary JSON at the end.  Exit 0 normally, 3 outside an isolated
 network namespace.
 """
@@ -76,6 +79,19 @@ class Hand:
         )
 
 
+def read_emg(path):
+    """(t, [8 int8]) rows of a CSV whose header is t, emg[0], ..., emg[7]."""
+    with open(path, encoding="utf-8") as f:
+        header = f.readline().strip().split(",")
+        cols = [header.index(f"emg[{c}]") for c in range(8)]
+        rows = []
+        for line in f:
+            v = line.strip().split(",")
+            if len(v) == len(header):
+                rows.append((float(v[0]), [max(-128, min(127, int(float(v[c])))) for c in cols]))
+        return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--duration", type=float, default=8.0, help="seconds to run")
@@ -87,6 +103,9 @@ def main():
     ap.add_argument("--activate", default="1,0,0,0", help="comma-separated activation vector ('' = none)")
     ap.add_argument("--activate-at", type=float, default=1.0, help="s from start; < 0 never")
     ap.add_argument("--object-stop", type=float, default=0.55, help="flexion limit, rad; <= 0 disables")
+    ap.add_argument("--emg", default="", help="CSV of Myo samples to play (t, emg[0..7])")
+    ap.add_argument("--emg-topic", default="/myo_raw/emg")
+    ap.add_argument("--emg-at", type=float, default=1.0, help="s from start the recording begins")
     ap.add_argument("--out", default="summary.json")
     ap.add_argument("--domain", type=int, default=0)
     args = ap.parse_args()
@@ -97,6 +116,9 @@ def main():
     state_w = m.make_writer(dp, args.state_topic, m.JointState)
     act_w = m.make_writer(dp, args.activate_topic, m.Float64MultiArray)
     cmd_r = m.make_reader(dp, args.command_topic, m.JointTrajectory)
+    emg = read_emg(args.emg) if args.emg else []
+    emg_w = m.make_writer(dp, args.emg_topic, m.Int8MultiArray) if emg else None
+    emg_sent = 0
 
     commands = 0
     ignored = 0
@@ -131,6 +153,10 @@ def main():
         if activation and args.activate_at >= 0 and now >= next_act:
             act_w.write(m.Float64MultiArray(data=list(activation)))
             next_act += ACTIVATE_PERIOD
+        # Every sample whose time has come, in order (a late tick sends the ones it owes).
+        while emg_sent < len(emg) and now - t0 >= args.emg_at + emg[emg_sent][0]:
+            emg_w.write(m.Int8MultiArray(data=emg[emg_sent][1]))
+            emg_sent += 1
         if now >= next_trace:
             trace.append([round(now - t0, 4), dict(hand.pos)])
             next_trace += TRACE_PERIOD
@@ -147,6 +173,7 @@ def main():
         "final_position": dict(hand.pos),
         "final_command": {n: hand.cmd.get(n) for n in hand.names},
         "max_effort": hand.max_effort,
+        "emg_sent": emg_sent,
         "trace": trace,
     }
     with open(args.out, "w", encoding="utf-8") as f:

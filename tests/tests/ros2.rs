@@ -99,6 +99,25 @@ fn softgrasp_node() {
     }
 }
 
+/// Set when this test binary is started as the sEMG reflex node (as `NODE_ARGS` for the
+/// soft-grasping node).
+const EMG_NODE_ARGS: &str = "SNNC_ROS2_EMG_NODE_ARGS";
+
+/// Not a test of its own: the `emg_reflex_node`, when a DDS test starts this binary as one.
+#[test]
+fn emg_reflex_node() {
+    let Some(args) = std::env::var_os(EMG_NODE_ARGS) else { return };
+    let args: Vec<String> = args.to_string_lossy().lines().map(str::to_string).collect();
+    let argv = std::iter::once("emg_reflex_node".to_string()).chain(args);
+    match snnc_ros2::run_args::<emg_reflex::Network>(argv) {
+        Ok(()) => std::process::exit(0),
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2)
+        }
+    }
+}
+
 /// Wait for `child` at most `secs`, killing it after.
 fn wait(mut child: Child, secs: u64, what: &str) -> Output {
     let deadline = Instant::now() + Duration::from_secs(secs);
@@ -135,11 +154,17 @@ fn node(extra: &[&str]) -> Child {
 }
 
 fn node_with(config: &Path, extra: &[&str]) -> Child {
+    start_node("softgrasp_node", NODE_ARGS, config, extra)
+}
+
+/// This binary as the node `name` (a test function above that runs it when `env` holds
+/// its arguments).
+fn start_node(name: &str, env: &str, config: &Path, extra: &[&str]) -> Child {
     let mut args = vec!["--config".to_string(), config.display().to_string()];
     args.extend(extra.iter().map(|a| a.to_string()));
     Command::new(std::env::current_exe().unwrap())
-        .args(["softgrasp_node", "--exact", "--nocapture", "--quiet", "--test-threads=1"])
-        .env(NODE_ARGS, args.join("\n"))
+        .args([name, "--exact", "--nocapture", "--quiet", "--test-threads=1"])
+        .env(env, args.join("\n"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -415,6 +440,105 @@ fn a_fake_svh_driver_closes_the_loop_and_the_hand_grasps() {
             Value::Null,
             "velocity is NaN on the SVH; it is not bound, so not refused: {summary}"
         );
+    });
+}
+
+/// Real Myo samples for the sEMG node: from the shipped training recording (libemg's,
+/// repetition 2), 1 s of rest, then each of its four gesture classes pressed for 1.5 s
+/// with 1.5 s of rest after each, as `t,emg[…]` rows; and when each press starts (s)
+/// with its finger.
+fn emg_presses() -> (String, Vec<(f64, usize)>) {
+    let text = std::fs::read_to_string(workspace().join("models/data/myo_train.csv")).unwrap();
+    let rows: Vec<Vec<i8>> =
+        text.lines().skip(1).map(|l| l.split(',').skip(1).map(|v| v.parse().unwrap()).collect()).collect();
+    // Repetition 2 is rows 6000..9000; a class lasts ~600 rows, rest is the third.
+    let rep2 = &rows[6000..9000];
+    let of = |finger: Option<usize>| -> Vec<&Vec<i8>> {
+        rep2.iter().filter(|r| (0..5).find(|&f| r[8 + f] == 1) == finger).collect()
+    };
+    let rest = of(None);
+    let mut samples: Vec<&Vec<i8>> = rest[..200].to_vec();
+    let mut presses = Vec::new();
+    for f in 0..4 {
+        presses.push((samples.len() as f64 / 200.0, f));
+        samples.extend(of(Some(f)).into_iter().skip(100).take(300));
+        samples.extend(rest.iter().skip(200 + 50 * f).take(300));
+    }
+    let mut csv = String::from("t,emg[0],emg[1],emg[2],emg[3],emg[4],emg[5],emg[6],emg[7]\n");
+    for (i, r) in samples.iter().enumerate() {
+        let v: Vec<String> = r[..8].iter().map(i8::to_string).collect();
+        csv.push_str(&format!("{}.{:03},{}\n", i / 200, (i % 200) * 5, v.join(",")));
+    }
+    (csv, presses)
+}
+
+#[test]
+fn recorded_emg_over_dds_triggers_one_reflex_per_press_on_the_right_finger() {
+    in_private_network("recorded_emg_over_dds_triggers_one_reflex_per_press_on_the_right_finger", || {
+        let (csv, presses) = emg_presses();
+        let samples = csv.lines().count() as u64 - 1;
+        let emg = scratch("emg_presses.csv");
+        std::fs::write(&emg, csv).unwrap();
+        let out = scratch("fake_svh_emg.json");
+        let config = workspace().join("models/ros2/emg_reflex_node.toml");
+        let n = start_node("emg_reflex_node", EMG_NODE_ARGS, &config, &["--duration", "17"]);
+        const AT: f64 = 1.0;
+        let driver = python(
+            "fake_svh.py",
+            &[
+                "--duration",
+                "16.5",
+                "--rate",
+                "200",
+                "--activate",
+                "",
+                "--object-stop",
+                "0",
+                "--emg",
+                emg.to_str().unwrap(),
+                "--emg-at",
+                &AT.to_string(),
+                "--out",
+                out.to_str().unwrap(),
+            ],
+        );
+        succeeded(driver, 60, "fake_svh.py");
+        let (summary, reports) = finished(n, 60, "emg_reflex_node");
+        eprintln!("{reports}\n{summary}");
+        let s = read_json(&out);
+        assert_eq!(s["emg_sent"].as_u64().unwrap(), samples, "every recorded sample was sent");
+        // Each finger's first reflex joint (range from the robot table's reflex rows).
+        let joints =
+            [("Thumb_Flexion", 0.3), ("Index_Finger_Distal", 0.9), ("Middle_Finger_Distal", 0.9), ("Ring_Finger", 0.7)];
+        let trace = s["trace"].as_array().unwrap();
+        for (f, (j, hi)) in joints.iter().enumerate() {
+            let name = format!("Right_Hand_{j}");
+            let q: Vec<(f64, f64)> =
+                trace.iter().map(|r| (r[0].as_f64().unwrap(), r[1][&name].as_f64().unwrap_or(0.0))).collect();
+            // Flexes: rises past half the range, then back below a quarter.
+            let mut flexes = Vec::new();
+            let mut up = false;
+            for &(t, x) in &q {
+                if !up && x > 0.5 * hi {
+                    up = true;
+                    flexes.push(t);
+                } else if up && x < 0.25 * hi {
+                    up = false;
+                }
+            }
+            let press = AT + presses.iter().find(|p| p.1 == f).unwrap().0;
+            assert_eq!(flexes.len(), 1, "{name}: flexes at {flexes:?} for one press at {press:.2} s");
+            assert!(
+                flexes[0] > press && flexes[0] < press + 2.0,
+                "{name}: flex at {:.2} s, press at {press:.2} s",
+                flexes[0]
+            );
+            let peak = q.iter().filter(|(t, _)| *t > press && *t < press + 2.5).map(|p| p.1).fold(0.0, f64::max);
+            assert!(peak >= 0.9 * hi, "{name}: peak {peak} of {hi}");
+        }
+        // The pinky is never pressed: it never flexes.
+        let pinky = trace.iter().map(|r| r[1]["Right_Hand_Pinky"].as_f64().unwrap_or(0.0)).fold(0.0, f64::max);
+        assert!(pinky < 0.35, "the pinky flexed to {pinky}");
     });
 }
 

@@ -68,6 +68,10 @@ enum Command {
         /// Skip the model's offline training steps.
         #[arg(long)]
         no_train: bool,
+        /// Read the model's dataset NAME from PATH instead of the file the model names
+        /// (repeatable; format in docs/simulate.md).
+        #[arg(long = "dataset", value_name = "NAME=PATH", value_parser = dataset_option)]
+        datasets: Vec<(String, PathBuf)>,
     },
     /// Run the reference simulator.
     Simulate {
@@ -89,6 +93,10 @@ enum Command {
         plot: Option<PathBuf>,
         #[arg(long, value_enum, default_value = "f64")]
         precision: Precision,
+        /// Read the model's dataset NAME from PATH instead of the file the model names
+        /// (repeatable; format in docs/simulate.md).
+        #[arg(long = "dataset", value_name = "NAME=PATH", value_parser = dataset_option)]
+        datasets: Vec<(String, PathBuf)>,
     },
     /// Compile a model to a Rust crate (network, typed inputs/outputs, `replay` binary).
     Compile {
@@ -107,6 +115,10 @@ enum Command {
         /// vendored.
         #[arg(long, default_value = "auto", value_parser = runtime_option)]
         runtime: Runtime,
+        /// Read the model's dataset NAME from PATH instead of the file the model names
+        /// (repeatable; format in docs/simulate.md).
+        #[arg(long = "dataset", value_name = "NAME=PATH", value_parser = dataset_option)]
+        datasets: Vec<(String, PathBuf)>,
     },
     /// Explain a diagnostic code, e.g. `snnc explain E0401`.
     Explain { code: String },
@@ -137,13 +149,16 @@ fn run() -> u8 {
         Command::Inspect { file, json } => inspect(&file, json),
         Command::Graph { file, expand, out } => graph(&file, expand, out.as_deref()),
         Command::Fmt { files, check, stdout } => fmt(&files, check, stdout),
-        Command::Build { file, export, no_train } => build(&file, export.as_deref(), !no_train),
-        Command::Simulate { file, steps, duration, input, probe_out, plot, precision } => {
-            let opts = SimOptions { steps, duration, input, probe_out, plot, precision };
-            simulate(&file, &opts)
+        Command::Build { file, export, no_train, datasets } => {
+            build(&file, export.as_deref(), with_datasets(Compiler::new().train(!no_train), datasets))
         }
-        Command::Compile { file, out, precision, no_train, runtime } => {
-            compile(&file, out.as_deref(), precision, !no_train, runtime)
+        Command::Simulate { file, steps, duration, input, probe_out, plot, precision, datasets } => {
+            let opts = SimOptions { steps, duration, input, probe_out, plot, precision };
+            simulate(&file, &opts, with_datasets(Compiler::new(), datasets))
+        }
+        Command::Compile { file, out, precision, no_train, runtime, datasets } => {
+            let compiler = Compiler::new().precision(precision.into()).train(!no_train).runtime(runtime);
+            compile(&file, out.as_deref(), with_datasets(compiler, datasets))
         }
         Command::Explain { code } => match snnc::diag::codes::explain(&code) {
             Some(text) => {
@@ -389,14 +404,38 @@ fn print_failure(f: &Failed) -> u8 {
     f.exit_code()
 }
 
-fn build(file: &Path, export: Option<&Path>, train: bool) -> u8 {
+fn with_datasets(compiler: Compiler, datasets: Vec<(String, PathBuf)>) -> Compiler {
+    datasets.into_iter().fold(compiler, |c, (name, path)| c.dataset(name, path))
+}
+
+/// `--dataset NAME=PATH`.
+fn dataset_option(s: &str) -> Result<(String, PathBuf), String> {
+    match s.split_once('=') {
+        Some((name, path)) if !name.is_empty() && !path.is_empty() => Ok((name.to_string(), PathBuf::from(path))),
+        _ => Err(format!("expected NAME=PATH, found `{s}`")),
+    }
+}
+
+/// What the training steps reported, a line each.
+fn training_report(l: &Loaded) -> String {
+    let mut out = String::new();
+    for r in &l.training {
+        for line in &r.lines {
+            out.push_str(&format!("training {}: {line}\n", r.step));
+        }
+    }
+    out
+}
+
+fn build(file: &Path, export: Option<&Path>, compiler: Compiler) -> u8 {
     let start = Instant::now();
-    let l = match load(&Compiler::new().train(train), file) {
+    let l = match load(&compiler, file) {
         Ok(l) => l,
         Err(code) => return code,
     };
     let (m, b) = (&l.model, &l.built);
     let elapsed = start.elapsed();
+    print!("{}", training_report(&l));
     print!("{}", snnc::build::report::render(m, b));
     println!("built in {:.1} ms", elapsed.as_secs_f64() * 1e3);
     if let Some(path) = export {
@@ -424,20 +463,20 @@ fn runtime_option(s: &str) -> Result<Runtime, String> {
     }
 }
 
-fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool, runtime: Runtime) -> u8 {
+fn compile(file: &Path, out: Option<&Path>, compiler: Compiler) -> u8 {
     let start = Instant::now();
-    let compiler = Compiler::new().precision(precision.into()).train(train).runtime(runtime);
     let loaded = match load(&compiler, file) {
         Ok(l) => l,
         Err(code) => return code,
     };
+    let trained = training_report(&loaded);
     let dir = match out {
         Some(d) => d.to_path_buf(),
         None => Path::new("generated").join(snnc::codegen::network::ident_from(&loaded.model.name)),
     };
     match compiler.write_crate(loaded, file, &dir) {
         Ok(c) => {
-            let mut out = String::new();
+            let mut out = trained;
             let r = &c.report;
             out.push_str(&format!("compiled {} into {}\n", c.name, dir.display()));
             out.push_str(&format!("  neurons            {}\n", r.neurons));
@@ -480,8 +519,8 @@ fn compile(file: &Path, out: Option<&Path>, precision: Precision, train: bool, r
     }
 }
 
-fn simulate(file: &Path, o: &SimOptions) -> u8 {
-    let mut l = match load(&Compiler::new(), file) {
+fn simulate(file: &Path, o: &SimOptions, compiler: Compiler) -> u8 {
+    let mut l = match load(&compiler, file) {
         Ok(l) => l,
         Err(code) => return code,
     };

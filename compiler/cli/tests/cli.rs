@@ -46,12 +46,99 @@ fn inspect_json_has_the_documented_keys() {
     let out = snnc(&["inspect", "--json", "models/pointing.snn"]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for key in
-        ["model", "dt", "seed", "totals", "inputs", "outputs", "probes", "params", "trainings", "subnets", "ensembles"]
-    {
+    for key in [
+        "model",
+        "dt",
+        "seed",
+        "totals",
+        "inputs",
+        "outputs",
+        "probes",
+        "params",
+        "trainings",
+        "datasets",
+        "subnets",
+        "ensembles",
+    ] {
         assert!(v.get(key).is_some(), "missing key {key}");
     }
     assert_eq!(v["totals"]["population_neurons"], 450);
+}
+
+#[test]
+fn a_dataset_is_replaced_from_the_command_line_and_a_bad_one_writes_nothing() {
+    // A small model that fits decoders to a dataset; its own file and a user's.
+    let model = r#"
+        dataset rec = "own.csv"
+        input u
+        input y
+        ensemble a { neurons = 50 }
+        node out { size_in = 1, function = x => x }
+        u -> a
+        conn fit = a -> out : x => 0
+        train t { kind = decoders, data = rec, learn = [fit], targets = y }
+        probe out
+    "#;
+    let rows = |f: &dyn Fn(f64) -> f64| {
+        let mut s = String::from("t,u,y\n");
+        (0..500).for_each(|k| {
+            s.push_str(&format!("{},{},{}\n", k as f64 * 1e-3, (k as f64 / 80.0).sin(), f((k as f64 / 80.0).sin())))
+        });
+        s
+    };
+    let m = scratch("ds_model.snn", model);
+    scratch("own.csv", &rows(&|u| u));
+    let mine = scratch("mine.csv", &rows(&|u| -u));
+    let json = snnc(&["inspect", "--json", m.to_str().unwrap()]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(v["datasets"][0]["name"], "rec");
+    assert_eq!(v["datasets"][0]["columns"], serde_json::json!(["t", "u", "y"]));
+    assert!(v["datasets"][0]["path"].as_str().unwrap().ends_with("own.csv"));
+    // The decoders follow the dataset given: y = u, then y = −u.
+    let export = |extra: &[&str], name: &str| {
+        let out_path = m.with_file_name(name);
+        let mut args = vec!["build", m.to_str().unwrap(), "--export", out_path.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let out = snnc(&args);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        assert!(text(&out.stdout).contains("training t: fit: 500 samples"), "{}", text(&out.stdout));
+        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out_path).unwrap()).unwrap();
+        let w: Vec<f64> = v["built"]["connections"][1]["weights"]["data"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        w
+    };
+    let own = export(&[], "own.json");
+    let swapped = export(&["--dataset", &format!("rec={}", mine.display())], "mine.json");
+    assert!(
+        own.iter().zip(&swapped).all(|(a, b)| (a + b).abs() < 1e-9 * (1.0 + a.abs())),
+        "y = −u negates every decoder"
+    );
+    // A malformed row: its file:line:col, exit 1, and no crate directory.
+    let bad = scratch("bad_ds.csv", "t,u,y\n0,0.1,0.2\n0.001,x,0.3\n");
+    let crate_dir = m.with_file_name("never_written");
+    let out = snnc(&[
+        "compile",
+        m.to_str().unwrap(),
+        "--out",
+        crate_dir.to_str().unwrap(),
+        "--dataset",
+        &format!("rec={}", bad.display()),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(err.contains("bad_ds.csv:3:7: error[E0903]: `x` is not a finite number"), "{err}");
+    assert!(!crate_dir.exists(), "nothing written");
+    // A name the model does not declare.
+    let out = snnc(&["build", m.to_str().unwrap(), "--dataset", "nosuch=x.csv"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(err.contains("error[E0216]") && err.contains("the model's datasets: rec"), "{err}");
+    let out = snnc(&["build", m.to_str().unwrap(), "--dataset", "rec"]);
+    assert_eq!(out.status.code(), Some(2), "NAME=PATH is required");
 }
 
 #[test]

@@ -536,10 +536,10 @@ fn build_connection(
     c: &ir::Connection,
     shared: Shared,
 ) -> Result<BuiltConnection, Diagnostic> {
-    let transform = dense_transform(&c.transform, c.size_mid);
     let synapse = DiscreteSynapse::new(c.synapse, model.dt);
     let pes_synapse = c.learning.as_ref().map(|l| DiscreteSynapse::new(l.pre_synapse, model.dt));
     let (ObjRef::Ensemble(eid), Port::Value) = (c.pre.obj, c.pre.port) else {
+        let transform = dense_transform(&c.transform, c.size_mid);
         return Ok(BuiltConnection { weights: transform, decoders: None, rmse: None, synapse, pes_synapse });
     };
     let Solver::LstsqL2 { reg } = c.solver;
@@ -554,8 +554,15 @@ fn build_connection(
         what: &c.path,
     };
     let (decoders, rmse) = decode(model, ens, job, shared)?;
-    // weights = transform · decoders: (rows × size_mid) · (size_mid × n).
-    let n = model.ensembles[eid].n_neurons;
+    let weights = fold_transform(c, &decoders);
+    Ok(BuiltConnection { weights, decoders: Some(decoders), rmse: Some(rmse), synapse, pes_synapse })
+}
+
+/// A decoded connection's weights from its decoders (`size_mid × n`):
+/// transform · decoders, `rows × n`.
+pub fn fold_transform(c: &ir::Connection, decoders: &Matrix) -> Matrix {
+    let transform = dense_transform(&c.transform, c.size_mid);
+    let n = decoders.cols;
     let mut weights = Matrix::zeros(transform.rows, n);
     for r in 0..transform.rows {
         for k in 0..c.size_mid {
@@ -570,7 +577,13 @@ fn build_connection(
             }
         }
     }
-    Ok(BuiltConnection { weights, decoders: Some(decoders), rmse: Some(rmse), synapse, pes_synapse })
+    weights
+}
+
+/// Decoders (`d × n`) and their RMSE per dimension by Nengo's LstsqL2 from activities
+/// (`m × n`, faer's layout) and targets (`m × d`), as for a function's decoders.
+pub fn solve_decoders(activities: faer::Mat<f64>, targets: &Matrix, reg: f64) -> Result<(Matrix, Vec<f64>), String> {
+    Ok(solve::Factored::from_columns(activities, reg)?.solve(targets))
 }
 
 /// Parameter defaults, for evaluating functions at build time.

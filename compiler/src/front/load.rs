@@ -2,7 +2,7 @@
 //! dataset header it declares, and parse them into a [`Program`]. Files are read once
 //! each (by canonical path) and a `use` cycle is an error.
 
-use super::program::{LoadedFile, Program};
+use super::program::{DatasetHeader, LoadedFile, Program};
 use super::stdlib;
 use super::syntax::ast::{self, ItemKind};
 use super::tables::{self, TVal};
@@ -102,25 +102,50 @@ pub fn read_error(path: &Path, e: &ReadError) -> Diagnostic {
 }
 
 /// Parse the root and, depth first, every used file; load every declared table.
-pub fn load_program(sources: &mut SourceMap, root: FileId, diags: &mut Diagnostics) -> Option<Program> {
+/// `datasets` replaces the files of datasets by name (`--dataset NAME=PATH`); a name the
+/// model does not declare is an error.
+pub fn load_program(
+    sources: &mut SourceMap,
+    root: FileId,
+    datasets: &[(String, PathBuf)],
+    diags: &mut Diagnostics,
+) -> Option<Program> {
     let mut loader = Loader {
         files: Vec::new(),
         by_path: HashMap::new(),
         tables: HashMap::new(),
         table_cache: HashMap::new(),
         datasets: HashMap::new(),
+        replace: datasets,
+        declared: Vec::new(),
     };
     let root_path = canonical(&sources.get(root).path);
     loader.parse_file(sources, root, root_path, &mut Vec::new(), diags)?;
+    for (name, path) in datasets {
+        if !loader.declared.contains(name) {
+            let known = if loader.declared.is_empty() { "none".to_string() } else { loader.declared.join(", ") };
+            diags.push(
+                Diagnostic::error(
+                    "E0216",
+                    format!("`--dataset {name}={}`: the model has no dataset `{name}`", path.display()),
+                )
+                .note(format!("the model's datasets: {known}")),
+            );
+        }
+    }
     Some(Program { files: loader.files, tables: loader.tables, datasets: loader.datasets })
 }
 
-struct Loader {
+struct Loader<'r> {
     files: Vec<LoadedFile>,
     by_path: HashMap<PathBuf, usize>,
     tables: HashMap<(FileId, u32), Rc<TVal>>,
     table_cache: HashMap<PathBuf, Option<Rc<TVal>>>,
-    datasets: HashMap<(FileId, u32), Vec<(String, Span)>>,
+    datasets: HashMap<(FileId, u32), DatasetHeader>,
+    /// Dataset files replaced by name.
+    replace: &'r [(String, PathBuf)],
+    /// Names of the datasets declared so far.
+    declared: Vec<String>,
 }
 
 /// The loader's key for the standard templates (never a real path: `<` cannot start
@@ -151,7 +176,7 @@ fn canonical(p: &Path) -> PathBuf {
     std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
 }
 
-impl Loader {
+impl Loader<'_> {
     /// Returns the index of the parsed file, or `None` if it does not parse.
     fn parse_file(
         &mut self,
@@ -221,10 +246,15 @@ impl Loader {
                     }
                     stack.pop();
                 }
-                ItemKind::Dataset { path: lit, .. } => {
-                    match read_header(sources, &shown_dir.join(&lit.value), lit.span) {
-                        Ok(cols) => {
-                            self.datasets.insert((lit.span.file, lit.span.start), cols);
+                ItemKind::Dataset { name, path: lit, .. } => {
+                    self.declared.push(name.name.clone());
+                    let path = match self.replace.iter().find(|(n, _)| *n == name.name) {
+                        Some((_, p)) => p.clone(),
+                        None => shown_dir.join(&lit.value),
+                    };
+                    match read_header(sources, &path, lit.span) {
+                        Ok(columns) => {
+                            self.datasets.insert((lit.span.file, lit.span.start), DatasetHeader { path, columns });
                         }
                         Err(d) => diags.push(d),
                     }

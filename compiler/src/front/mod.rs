@@ -20,7 +20,7 @@ pub use program::Program;
 use crate::diag::Diagnostics;
 use crate::ir;
 use crate::source::{FileId, SourceMap};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The front end's result: the model and its graph when there were no errors.
 pub struct Checked {
@@ -48,6 +48,11 @@ impl Checked {
 
 /// Parse, resolve and validate one model file.
 pub fn check_file(path: &Path) -> Checked {
+    check_file_with(path, &[])
+}
+
+/// [`check_file`] with dataset files replaced by name (`--dataset NAME=PATH`).
+pub fn check_file_with(path: &Path, datasets: &[(String, PathBuf)]) -> Checked {
     let mut sources = SourceMap::new();
     let mut diags = Diagnostics::default();
     let root = match read_source(&mut sources, path, None) {
@@ -59,7 +64,7 @@ pub fn check_file(path: &Path) -> Checked {
             return Checked { sources, diagnostics: diags, model: None, graph: None, io_error };
         }
     };
-    check_source(sources, root, diags)
+    check_source(sources, root, datasets, diags)
 }
 
 /// Like [`check_file`], for text that is already in memory (tests, fuzzing, editors).
@@ -67,11 +72,16 @@ pub fn check_file(path: &Path) -> Checked {
 pub fn check_text(path: &Path, text: &str) -> Checked {
     let mut sources = SourceMap::new();
     let root = sources.add(path, text.to_string());
-    check_source(sources, root, Diagnostics::default())
+    check_source(sources, root, &[], Diagnostics::default())
 }
 
-fn check_source(mut sources: SourceMap, root: FileId, mut diags: Diagnostics) -> Checked {
-    let program = load::load_program(&mut sources, root, &mut diags);
+fn check_source(
+    mut sources: SourceMap,
+    root: FileId,
+    datasets: &[(String, PathBuf)],
+    mut diags: Diagnostics,
+) -> Checked {
+    let program = load::load_program(&mut sources, root, datasets, &mut diags);
     // Resolving after a file failed to load would only report its consequences, and
     // validating after a failed resolve the same.
     let model = match program {

@@ -21,7 +21,16 @@ pub struct Program {
     pub files: Vec<LoadedFile>,
     /// Parsed tables by the span of the `table` declaration's path string (file, start).
     pub tables: HashMap<(FileId, u32), Rc<TVal>>,
-    /// Column names of each dataset's header, by the `dataset` path string's position;
-    /// the header line is in the source map so columns can be pointed at.
-    pub datasets: HashMap<(FileId, u32), Vec<(String, Span)>>,
+    /// Each dataset's file and header, by the `dataset` path string's position.
+    pub datasets: HashMap<(FileId, u32), DatasetHeader>,
+}
+
+/// A dataset as the loader found it.
+#[derive(Debug, Clone)]
+pub struct DatasetHeader {
+    /// The file read: the declared path, or the one `--dataset NAME=PATH` put in its place.
+    pub path: PathBuf,
+    /// Column names of the header line, which is in the source map so columns can be
+    /// pointed at.
+    pub columns: Vec<(String, Span)>,
 }

@@ -484,10 +484,47 @@ pub struct Dataset {
 pub enum TrainingKind {
     /// Replay a dataset into the model's inputs (columns matched by name) with PES on,
     /// then keep the learned decoders of `learn`.
-    Pes { dataset: usize, learn: Vec<ConnectionId>, epochs: usize },
+    Pes {
+        dataset: usize,
+        learn: Vec<ConnectionId>,
+        epochs: usize,
+        /// Replay the dataset cut into windows of this length (seconds), in a new random
+        /// order every epoch, instead of in one pass from start to end.
+        window: Option<f64>,
+        /// The learning rate of epoch `e` (from 0) is the rule's rate × `decay`^e.
+        decay: f64,
+    },
+    /// Solve the decoders of `learn` by regularised least squares over the dataset's
+    /// samples: the pre ensemble's activities while the dataset drives `inputs`, against
+    /// the dataset's columns of the input `targets` (Nengo's
+    /// `Connection(eval_points=X, function=Y)`).
+    Decoders {
+        dataset: usize,
+        learn: Vec<ConnectionId>,
+        /// The model inputs the dataset drives; the other inputs stay 0.
+        inputs: Vec<NodeId>,
+        /// The input whose dataset columns are the targets.
+        targets: NodeId,
+        activities: FitActivities,
+        /// Regularisation (Nengo's LstsqL2 `reg`); `None`: each connection's solver's.
+        reg: Option<f64>,
+        /// Take a sample every this many steps.
+        every: usize,
+    },
     /// Seed 002: adjust the weights of `synapses` until a go-cue produces `target` spikes
     /// per `window` in their post population.
     NormaliseActivity { synapses: SynapseGroupId, cue: NodeId, target: f64, window: f64, step: f64, iterations: usize },
+}
+
+/// Which activities of the pre ensemble a dataset fit solves over.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FitActivities {
+    /// The rate (LIF tuning-curve) activities at the value the ensemble is driven with at
+    /// each sample: the dataset's points become evaluation points.
+    Rates,
+    /// The spikes filtered by the connection's synapse, as the post object receives them.
+    Filtered,
 }
 
 #[derive(Debug, Clone, Serialize)]

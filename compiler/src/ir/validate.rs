@@ -61,13 +61,26 @@ fn zero_delay_cycles(m: &Model, graph: &Graph, diags: &mut Diagnostics) {
 
 fn unconnected_ports(m: &Model, graph: &Graph, diags: &mut Diagnostics) {
     let probed: std::collections::HashSet<ObjRef> = m.probes.iter().map(|p| p.obj).collect();
+    // An input that only holds a training step's targets is read by that step.
+    let targets: Vec<ObjRef> = m
+        .trainings
+        .iter()
+        .filter_map(|t| match t.kind {
+            crate::ir::TrainingKind::Decoders { targets, .. } => Some(ObjRef::Node(targets)),
+            _ => None,
+        })
+        .collect();
     for (id, n) in m.nodes.iter() {
         let obj = ObjRef::Node(id);
         match n.kind {
-            NodeKind::Input { .. } if graph.outgoing(obj).is_empty() && !probed.contains(&obj) => diags.push(
-                Diagnostic::warning("W0001", format!("input `{}` is never used", n.path))
-                    .at(n.span, "nothing reads it"),
-            ),
+            NodeKind::Input { .. }
+                if graph.outgoing(obj).is_empty() && !probed.contains(&obj) && !targets.contains(&obj) =>
+            {
+                diags.push(
+                    Diagnostic::warning("W0001", format!("input `{}` is never used", n.path))
+                        .at(n.span, "nothing reads it"),
+                )
+            }
             NodeKind::Output { .. } if graph.incoming(obj).is_empty() => diags.push(
                 Diagnostic::warning("W0002", format!("output `{}` is never driven", n.path))
                     .at(n.span, "it will always be 0"),

@@ -35,6 +35,31 @@ use filters::FilterState;
 pub use snnc_runtime::Real;
 use state::{ConnState, DelayLine, Filter, GroupState, Neurons, NodeState, Pes, ProbeState};
 
+/// A synapse filter over a vector (spike trains, say), as the simulator runs it: what a
+/// post object receives through that synapse, before Nengo's one-step delay.
+pub struct SynapseFilter {
+    filter: Filter<f64>,
+    state: Vec<f64>,
+    len: usize,
+}
+
+impl SynapseFilter {
+    pub fn new(synapse: &crate::build::DiscreteSynapse, len: usize) -> SynapseFilter {
+        let filter = Filter::new(synapse);
+        SynapseFilter { state: vec![0.0; len * filter.states().max(1)], filter, len }
+    }
+
+    /// Advance by one step with input `u`; the filtered value.
+    pub fn update(&mut self, u: &[f64]) -> &[f64] {
+        if self.filter.states() == 0 {
+            self.state.copy_from_slice(u);
+        } else {
+            self.filter.update(&mut self.state, u);
+        }
+        &self.state[self.state.len() - self.len..]
+    }
+}
+
 pub struct Simulator<'m, F: Real> {
     pub model: &'m Model,
     dt: F,
@@ -232,6 +257,26 @@ impl<'m, F: Real> Simulator<'m, F> {
         if let Some(p) = &mut self.conns[c.index()].pes {
             p.enabled = on;
         }
+    }
+
+    /// Set the PES learning rate of a connection (a training schedule's rate); a
+    /// `param` bound to the rate is overridden too.
+    pub fn set_learning_rate(&mut self, c: ir::ConnectionId, rate: f64) {
+        if let Some(p) = &mut self.conns[c.index()].pes {
+            p.rate = rate;
+            p.rate_param = None;
+        }
+    }
+
+    /// The error a PES connection read in the last step.
+    pub fn learning_error(&self, c: ir::ConnectionId) -> Vec<f64> {
+        self.conns[c.index()].pes.as_ref().map_or_else(Vec::new, |p| p.error.iter().map(|e| e.to_f64()).collect())
+    }
+
+    /// The decoded input an ensemble was driven with in the last step (what it
+    /// represents), before the encoders.
+    pub fn ensemble_input(&self, e: ir::EnsembleId) -> Vec<f64> {
+        self.ens_input[e.index()].iter().map(|x| x.to_f64()).collect()
     }
 
     /// Current weights of a connection (`rows × cols`, row-major).

@@ -4,6 +4,8 @@
 //! the [`BuiltModel`], which the simulator and the code generator then read like any other
 //! built number.
 
+mod dataset;
+mod decoders;
 mod normalise;
 mod pes;
 
@@ -15,6 +17,22 @@ use crate::source::SourceMap;
 /// Progress of a long training step: (step name, done, total).
 pub type Progress<'p> = &'p mut dyn FnMut(&str, usize, usize);
 
+/// What a training step reports: a line per epoch or per fitted connection, and the
+/// error each gives (PES: the rms of the error signal over an epoch; decoders: the fit's
+/// worst rms error over the samples).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Report {
+    pub step: String,
+    pub lines: Vec<String>,
+    pub errors: Vec<f64>,
+}
+
+impl Report {
+    fn new(step: &str) -> Report {
+        Report { step: step.to_string(), lines: Vec::new(), errors: Vec::new() }
+    }
+}
+
 /// Run every training step of the model, in declaration order. Datasets are read into
 /// `sources`, so errors (pushed into `diags`) can point into them.
 pub fn run(
@@ -24,13 +42,34 @@ pub fn run(
     sources: &mut SourceMap,
     progress: Progress,
     diags: &mut Diagnostics,
-) -> diag::Result<()> {
+) -> diag::Result<Vec<Report>> {
+    let mut reports = Vec::new();
     for t in &model.trainings {
         let mut report = |done: usize, total: usize| progress(&t.name, done, total);
-        match &t.kind {
-            TrainingKind::Pes { dataset, learn, epochs } => {
-                let ds = &model.datasets[*dataset];
-                pes::run(model, graph, built, sources, ds, learn, *epochs, &mut report).map_err(|d| diags.error(d))?
+        let r = match &t.kind {
+            TrainingKind::Pes { dataset, learn, epochs, window, decay } => {
+                let p = pes::Pes {
+                    name: &t.name,
+                    dataset: &model.datasets[*dataset],
+                    learn,
+                    epochs: *epochs,
+                    window: *window,
+                    decay: *decay,
+                };
+                p.run(model, graph, built, sources, &mut report).map_err(|d| diags.error(d))?
+            }
+            TrainingKind::Decoders { dataset, learn, inputs, targets, activities, reg, every } => {
+                let d = decoders::Decoders {
+                    name: &t.name,
+                    dataset: &model.datasets[*dataset],
+                    learn,
+                    inputs,
+                    targets: *targets,
+                    activities: *activities,
+                    reg: *reg,
+                    every: *every,
+                };
+                d.run(model, graph, built, sources, &mut report).map_err(|d| diags.error(d))?
             }
             TrainingKind::NormaliseActivity { synapses, cue: _, target, window, step, iterations } => {
                 let n = normalise::Normalise {
@@ -40,11 +79,13 @@ pub fn run(
                     step: *step,
                     iterations: *iterations,
                 };
-                n.run(model, graph, built, &mut report)
+                n.run(model, graph, built, &mut report);
+                Report::new(&t.name)
             }
-        }
+        };
+        reports.push(r);
     }
-    Ok(())
+    Ok(reports)
 }
 
 #[cfg(test)]

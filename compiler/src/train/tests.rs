@@ -1,65 +1,215 @@
 //! Training steps on small networks whose answer is known.
 
+use crate::build::BuiltModel;
+use crate::ir::{Graph, Model};
 use crate::testing::built;
+use std::path::PathBuf;
+
+/// A model and its dataset in a fresh directory, checked and built.
+struct Case {
+    dir: PathBuf,
+    model: Model,
+    graph: Graph,
+    built: BuiltModel,
+    sources: crate::source::SourceMap,
+}
+
+impl Case {
+    fn new(name: &str, model: &str, csv: &str) -> Case {
+        let dir = std::env::temp_dir().join(format!("snnc-train-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("rec.csv"), csv).unwrap();
+        std::fs::write(dir.join("m.snn"), model).unwrap();
+        let c = crate::front::check_file(&dir.join("m.snn"));
+        assert!(!c.diagnostics.has_errors(), "{}", crate::diag::render_all(&c.diagnostics, &c.sources));
+        let (model, graph) = (c.model.unwrap(), c.graph.unwrap());
+        let built = crate::build::build(&model, &mut Default::default()).unwrap();
+        Case { dir, model, graph, built, sources: c.sources }
+    }
+
+    fn train(&mut self) -> Vec<super::Report> {
+        let mut diags = crate::diag::Diagnostics::default();
+        let r = super::run(&self.model, &self.graph, &mut self.built, &mut self.sources, &mut |_, _, _| {}, &mut diags);
+        assert!(!diags.has_errors(), "{}", crate::diag::render_all(&diags, &self.sources));
+        r.unwrap()
+    }
+
+    fn conn(&self, path: &str) -> usize {
+        self.model.connections.iter().position(|(_, c)| c.path == path).unwrap()
+    }
+
+    /// What connection `path` (from ensemble 0, size 1) decodes at the 1-d points `x`
+    /// (rate activities).
+    fn decode(&self, path: &str, x: &[f64]) -> Vec<f64> {
+        let e = &self.model.ensembles[crate::ir::Id::new(0)];
+        let pts = crate::build::Matrix { rows: x.len(), cols: 1, data: x.to_vec() };
+        let a = crate::build::activities(e, &self.built.ensembles[0], &pts);
+        let w = &self.built.connections[self.conn(path)].weights;
+        (0..x.len()).map(|p| (0..e.n_neurons).map(|i| a.at(p, i) * w.at(0, i)).sum()).collect()
+    }
+}
+
+impl Drop for Case {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+/// A recording at 1 kHz: `t,u,y` rows from a function of time.
+fn recording(seconds: f64, f: impl Fn(f64) -> (f64, f64)) -> String {
+    let mut csv = String::from("t,u,y\n");
+    for k in 0..(seconds * 1000.0) as usize {
+        let t = k as f64 * 1e-3;
+        let (u, y) = f(t);
+        csv.push_str(&format!("{t},{u},{y}\n"));
+    }
+    csv
+}
+
+/// PES learns `y` from `u` through an error ensemble (post − y); `training` completes the
+/// `train` step.
+fn pes_model(training: &str) -> String {
+    format!(
+        r#"
+        model m {{ seed = 3 }}
+        dataset rec = "rec.csv"
+        input u
+        input y
+        ensemble pre {{ neurons = 100 }}
+        ensemble post {{ neurons = 100 }}
+        ensemble err {{ neurons = 100 }}
+        u -> pre
+        conn learned = pre -> post : x => 0 {{ learn = pes(rate = 1e-3, error = err) }}
+        post -> err
+        y -> err {{ transform = -1 }}
+        train fit {{ data = rec, learn = [learned], {training} }}
+        "#
+    )
+}
+
+fn rms(a: &[f64], b: &[f64]) -> f64 {
+    (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
+}
+
+#[test]
+fn decoders_fitted_to_a_dataset_compute_its_mapping() {
+    // The dataset holds y = u² for u sweeping [-1, 1]: the fit must find the square,
+    // from examples only (the connection's own function is 0), in both activity modes.
+    let csv = recording(4.0, |t| {
+        let u = (2.0 * std::f64::consts::PI * t / 2.0).sin();
+        (u, u * u)
+    });
+    for activities in ["rates", "filtered"] {
+        let mut c = Case::new(
+            activities,
+            &format!(
+                r#"
+                dataset rec = "rec.csv"
+                input u
+                input y
+                ensemble pre {{ neurons = 200 }}
+                node post {{ size_in = 1, function = x => x }}
+                u -> pre
+                conn fit = pre -> post : x => 0
+                train square {{ kind = decoders, data = rec, learn = [fit], targets = y, activities = {activities}, every = 2 ms }}
+                "#
+            ),
+            &csv,
+        );
+        let reports = c.train();
+        assert_eq!(reports[0].lines.len(), 1, "{:?}", reports[0]);
+        assert!(reports[0].lines[0].contains("2000 samples"), "{:?}", reports[0]);
+        let x: Vec<f64> = (0..41).map(|i| -0.9 + 0.045 * i as f64).collect();
+        let want: Vec<f64> = x.iter().map(|u| u * u).collect();
+        let err = rms(&c.decode("fit", &x), &want);
+        // Rates fit at exactly these kinds of points; filtered spikes carry noise and lag.
+        let bound = if activities == "rates" { 0.03 } else { 0.1 };
+        assert!(err < bound, "{activities}: decoded u² with rms error {err}");
+        assert!(reports[0].errors[0] < bound, "{activities}: fit error {:?}", reports[0].errors);
+    }
+}
+
+#[test]
+fn decoders_fold_in_the_transform_and_only_the_declared_inputs_are_driven() {
+    // Two inputs drive `pre`, but only `u` is declared: `v`'s column (a constant 0.8
+    // that would shift every point) must stay out. Transform 2 doubles the weights.
+    let csv = {
+        let mut s = String::from("t,u,v,y\n");
+        for k in 0..3000 {
+            let t = k as f64 * 1e-3;
+            let u = (2.0 * std::f64::consts::PI * t / 1.5).sin();
+            s.push_str(&format!("{t},{u},0.8,{}\n", 0.5 * u));
+        }
+        s
+    };
+    let mut c = Case::new(
+        "inputs",
+        r#"
+        dataset rec = "rec.csv"
+        input u
+        input v
+        input y
+        ensemble pre { neurons = 200 }
+        node post { size_in = 1, function = x => x }
+        u -> pre
+        v -> pre
+        conn fit = pre -> post : x => 0 { transform = 2 }
+        train half { kind = decoders, data = rec, learn = [fit], inputs = [u], targets = y }
+        "#,
+        &csv,
+    );
+    c.train();
+    let x: Vec<f64> = (0..21).map(|i| -0.8 + 0.08 * i as f64).collect();
+    let want: Vec<f64> = x.iter().map(|u| 2.0 * 0.5 * u).collect();
+    let err = rms(&c.decode("fit", &x), &want);
+    assert!(err < 0.03, "decoded 2 · u/2 with rms error {err}");
+    let d = c.built.connections[c.conn("fit")].decoders.as_ref().unwrap();
+    let w = &c.built.connections[c.conn("fit")].weights;
+    assert!(d.data.iter().zip(&w.data).all(|(d, w)| (2.0 * d - w).abs() < 1e-12), "weights = 2 · decoders");
+}
+
+#[test]
+fn shuffled_pes_learns_a_mapping_from_blocks_of_one_label() {
+    // Blocks of one label, as a recording of one class after another: u = +0.3 → y = 1
+    // for 2 s, then u = −0.3 → y = 0. Windows in a random order each epoch, with a
+    // decaying rate, must learn both; the error reported per epoch falls.
+    let csv = recording(4.0, |t| if t < 2.0 { (0.3, 1.0) } else { (-0.3, 0.0) });
+    let mut c = Case::new("pes-shuffled", &pes_model("epochs = 4, window = 100 ms, decay = 0.7"), &csv);
+    let reports = c.train();
+    let v = c.decode("learned", &[0.3, -0.3]);
+    assert!((v[0] - 1.0).abs() < 0.2 && v[1].abs() < 0.2, "shuffled PES decodes {v:?} for targets [1, 0]");
+    let e = &reports[0].errors;
+    assert_eq!(e.len(), 4);
+    assert!(e[3] < e[0], "training error per epoch {e:?}");
+    assert!(reports[0].lines[0].starts_with("epoch 1: error rms"), "{:?}", reports[0].lines);
+    // Deterministic: the same model and seed train the same weights.
+    let mut again = Case::new("pes-shuffled-again", &std::fs::read_to_string(c.dir.join("m.snn")).unwrap(), &csv);
+    again.train();
+    assert_eq!(again.built.connections[again.conn("learned")].weights, c.built.connections[c.conn("learned")].weights);
+}
 
 #[test]
 fn offline_pes_training_bakes_learned_weights() {
     // Learn a channel from a recording: input u and target y = u in the dataset; the
-    // error ensemble gets post − y.
-    let dir = std::env::temp_dir().join(format!("snnc-train-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let mut csv = String::from("t,u,y\n");
-    for k in 0..2000 {
-        let t = k as f64 * 1e-3;
+    // error ensemble gets post − y. One pass per epoch, start to end.
+    let csv = recording(2.0, |t| {
         let u = (2.0 * std::f64::consts::PI * t / 0.5).sin();
-        csv.push_str(&format!("{t},{u},{u}\n"));
-    }
-    std::fs::write(dir.join("rec.csv"), csv).unwrap();
-    std::fs::write(
-        dir.join("m.snn"),
-        r#"
-        dataset rec = "rec.csv"
-        input u
-        input y
-        ensemble pre { neurons = 100 }
-        ensemble post { neurons = 100 }
-        ensemble err { neurons = 100 }
-        u -> pre
-        conn learned = pre -> post : x => 0 { learn = pes(rate = 1e-3, error = err) }
-        post -> err
-        y -> err { transform = -1 }
-        train fit { data = rec, learn = [learned], epochs = 2 }
-        "#,
-    )
-    .unwrap();
-    let c = crate::front::check_file(&dir.join("m.snn"));
-    let (m, g) = (c.model.expect("valid"), c.graph.expect("valid"));
-    let mut sources = c.sources;
-    let mut diags = crate::diag::Diagnostics::default();
-    let mut b = crate::build::build(&m, &mut diags).unwrap();
-    let li = m.connections.iter().position(|(_, c)| c.path == "learned").unwrap();
-    let before = b.connections[li].weights.data.clone();
-    assert!(before.iter().all(|w| *w == 0.0), "x => 0 starts from zero weights");
+        (u, u)
+    });
+    let mut c = Case::new("pes", &pes_model("epochs = 2"), &csv);
+    let li = c.conn("learned");
+    assert!(c.built.connections[li].weights.data.iter().all(|w| *w == 0.0), "x => 0 starts from zero weights");
     let mut epochs = Vec::new();
-    super::run(&m, &g, &mut b, &mut sources, &mut |_, done, _| epochs.push(done), &mut diags).unwrap();
+    let mut diags = crate::diag::Diagnostics::default();
+    super::run(&c.model, &c.graph, &mut c.built, &mut c.sources, &mut |_, done, _| epochs.push(done), &mut diags)
+        .unwrap();
     assert_eq!(epochs, [1, 2]);
     // The baked connection now decodes u from pre: check at the evaluation points.
-    let e = &m.ensembles[crate::ir::Id::new(0)];
-    let pts = &b.ensembles[0].eval_points;
-    let acts = crate::build::activities(e, &b.ensembles[0], pts);
-    let w = &b.connections[li].weights;
-    let rms = ((0..pts.rows)
-        .map(|p| {
-            let y: f64 = (0..100).map(|i| acts.at(p, i) * w.at(0, i)).sum();
-            (y - pts.at(p, 0)).powi(2)
-        })
-        .sum::<f64>()
-        / pts.rows as f64)
-        .sqrt();
-    assert!(rms < 0.3, "trained channel rms error {rms}");
+    let pts: Vec<f64> = c.built.ensembles[0].eval_points.data.clone();
+    let err = rms(&c.decode("learned", &pts), &pts);
+    assert!(err < 0.3, "trained channel rms error {err}");
     // Frozen after training: no online learning in the built model.
-    assert!(!m.connections[crate::ir::Id::new(li)].learning.as_ref().unwrap().online);
-    let _ = std::fs::remove_dir_all(&dir);
+    assert!(!c.model.connections[crate::ir::Id::new(li)].learning.as_ref().unwrap().online);
 }
 
 #[test]

@@ -213,6 +213,54 @@ pub fn run(ctl: &mut dyn Controller, hand: &mut Hand, scenario: &Scenario) -> Re
     Ok(Run { joints, probe_columns, samples, crushed_at: hand.crushed(), peak_force: hand.peak_force() })
 }
 
+/// Drive one input port of `ctl` with a signal (row `k` holds during step `k + 1`;
+/// after the last row the last values hold) for `steps` steps, its `command` output
+/// driving `hand`: the open loop of a controller that reads no feedback, such as the sEMG
+/// reflexes (port `emg`).
+pub fn drive(
+    ctl: &mut dyn Controller,
+    hand: &mut Hand,
+    port: &str,
+    signal: &[Vec<f64>],
+    steps: u64,
+) -> Result<Run, String> {
+    let joints = hand.names();
+    let dt = ctl.dt();
+    let cmd_rows = ctl.rows("command");
+    let cmd_map = match_names(&cmd_rows, &joints, "controller output `command`")?;
+    let width = signal.first().map_or(0, Vec::len);
+    let channels: Vec<usize> = (0..width)
+        .map(|r| ctl.input(port, r).ok_or_else(|| format!("controller input `{port}` has no row {r}")))
+        .collect::<Result<_, _>>()?;
+    let probe_columns = ctl.probe_columns();
+    let mut probes = vec![0.0; probe_columns.len()];
+    let mut raw = vec![0.0; cmd_rows.len()];
+    let mut command: Vec<f64> = hand.joints.iter().map(|j| j.q).collect();
+    let mut samples = Vec::with_capacity(steps as usize);
+    for k in 1..=steps {
+        if let Some(row) = signal.get(k as usize - 1) {
+            for (&ch, &v) in channels.iter().zip(row) {
+                ctl.set_input(ch, v);
+            }
+        }
+        ctl.step(&mut raw);
+        for (row, &j) in cmd_map.iter().enumerate() {
+            command[j] = raw[row];
+        }
+        hand.step(&command, dt);
+        let fb = hand.feedback();
+        ctl.probe_values(&mut probes);
+        samples.push(Sample {
+            t: k as f64 * dt,
+            position: fb.position,
+            effort: fb.effort,
+            command: command.clone(),
+            probes: probes.clone(),
+        });
+    }
+    Ok(Run { joints, probe_columns, samples, crushed_at: hand.crushed(), peak_force: hand.peak_force() })
+}
+
 impl Run {
     /// The run as CSV: `t`, then per joint `position[j]`, `effort[j]`, `command[j]`, then
     /// the probes. Values in Rust's shortest round-trip form, so the file is exact.

@@ -12,22 +12,22 @@ pub const PROBE_COLUMNS: [&str; 17] = [
     "classification.cls[2]",
     "classification.cls[3]",
     "classification.cls[4]",
-    "hand_activation[0]",
-    "hand_activation[1]",
-    "hand_activation[2]",
-    "hand_activation[3]",
-    "hand_activation[4]",
-    "commands[0]",
-    "commands[1]",
-    "commands[2]",
-    "commands[3]",
-    "commands[4]",
-    "commands[5]",
-    "commands[6]",
+    "activation[0]",
+    "activation[1]",
+    "activation[2]",
+    "activation[3]",
+    "activation[4]",
+    "command[0]",
+    "command[1]",
+    "command[2]",
+    "command[3]",
+    "command[4]",
+    "command[5]",
+    "command[6]",
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: ::snnc_runtime::blob::Aligned<[u8; 421312]> = ::snnc_runtime::blob::Aligned(
+static BLOB: ::snnc_runtime::blob::Aligned<[u8; 421824]> = ::snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `classification.emg_in` (spike height folded in).
@@ -125,62 +125,64 @@ static E18_REFLEXES_PRIMITIVE_PINKY_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob:
     &BLOB,
     189632,
 );
-/// Weights of `emg -> classification.emg_in` (by pre column).
+/// Weights of `emg -> classification.envelope` (by pre column).
 static C0_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 191232);
+/// Weights of `classification.envelope -> classification.emg_in` (by pre column).
+static C1_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 191744);
 /// Weights of `reflexes.osc[thumb].start -> reflexes.osc[thumb].kick` (by pre column).
-static C10_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 191744);
+static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192256);
 /// Weights of `reflexes.osc[thumb].start -> reflexes.osc[thumb].kick #2` (by pre column).
-static C11_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 191808);
+static C9_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192320);
 /// Weights of `reflexes.osc[thumb].u -> reflexes.primitive[thumb]` (by pre column).
-static C17_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 191872);
+static C15_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192384);
 /// Weights of `reflexes.osc[thumb].kick -> reflexes.osc[thumb].osc` (by pre column).
-static C12_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 191936);
+static C10_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192448);
 /// Weights of `reflexes.osc[index].start -> reflexes.osc[index].kick` (by pre column).
-static C21_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192000);
+static C19_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192512);
 /// Weights of `reflexes.osc[index].start -> reflexes.osc[index].kick #2` (by pre column).
-static C22_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192064);
+static C20_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192576);
 /// Weights of `reflexes.osc[index].u -> reflexes.primitive[index]` (by pre column).
-static C28_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192128);
+static C26_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192640);
 /// Weights of `reflexes.osc[index].kick -> reflexes.osc[index].osc` (by pre column).
-static C23_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192192);
+static C21_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192704);
 /// Weights of `reflexes.osc[middle].start -> reflexes.osc[middle].kick` (by pre column).
-static C32_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192256);
+static C30_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192768);
 /// Weights of `reflexes.osc[middle].start -> reflexes.osc[middle].kick #2` (by pre column).
-static C33_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192320);
+static C31_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192832);
 /// Weights of `reflexes.osc[middle].u -> reflexes.primitive[middle]` (by pre column).
-static C39_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192384);
+static C37_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192896);
 /// Weights of `reflexes.osc[middle].kick -> reflexes.osc[middle].osc` (by pre column).
-static C34_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192448);
+static C32_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192960);
 /// Weights of `reflexes.osc[ring].start -> reflexes.osc[ring].kick` (by pre column).
-static C43_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192512);
+static C41_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193024);
 /// Weights of `reflexes.osc[ring].start -> reflexes.osc[ring].kick #2` (by pre column).
-static C44_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192576);
+static C42_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193088);
 /// Weights of `reflexes.osc[ring].u -> reflexes.primitive[ring]` (by pre column).
-static C50_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192640);
+static C48_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193152);
 /// Weights of `reflexes.osc[ring].kick -> reflexes.osc[ring].osc` (by pre column).
-static C45_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192704);
+static C43_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 193216);
 /// Weights of `reflexes.osc[pinky].start -> reflexes.osc[pinky].kick` (by pre column).
-static C54_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192768);
+static C52_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193280);
 /// Weights of `reflexes.osc[pinky].start -> reflexes.osc[pinky].kick #2` (by pre column).
-static C55_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192832);
+static C53_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193344);
 /// Weights of `reflexes.osc[pinky].u -> reflexes.primitive[pinky]` (by pre column).
-static C61_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192896);
+static C59_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193408);
 /// Weights of `reflexes.osc[pinky].kick -> reflexes.osc[pinky].osc` (by pre column).
-static C56_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192960);
+static C54_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 193472);
 /// Scaled encoders (gain / radius) of `classification.emg_in`.
 static E0_CLASSIFICATION_EMG_IN_ENC: &[[F; 8]; 800] = ::snnc_runtime::blob::view(
     &BLOB,
-    193024,
+    193536,
 );
 /// Bias currents of `classification.emg_in`.
 static E0_CLASSIFICATION_EMG_IN_BIAS: &[F; 800] = ::snnc_runtime::blob::view(
     &BLOB,
-    244224,
+    244736,
 );
 /// Initial voltages of `classification.emg_in`.
 static E0_CLASSIFICATION_EMG_IN_V0: &[F; 800] = ::snnc_runtime::blob::view(
     &BLOB,
-    250624,
+    251136,
 );
 const E0_CLASSIFICATION_EMG_IN_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -201,12 +203,12 @@ const E0_CLASSIFICATION_EMG_IN_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
 /// Scaled encoders (gain / radius) of `classification.cls`.
 static E1_CLASSIFICATION_CLS_ENC: &[[F; 5]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    257024,
+    257536,
 );
 /// Bias currents of `classification.cls`.
-static E1_CLASSIFICATION_CLS_BIAS: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 277056);
+static E1_CLASSIFICATION_CLS_BIAS: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 277568);
 /// Initial voltages of `classification.cls`.
-static E1_CLASSIFICATION_CLS_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 281088);
+static E1_CLASSIFICATION_CLS_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 281600);
 const E1_CLASSIFICATION_CLS_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -226,17 +228,17 @@ const E1_CLASSIFICATION_CLS_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::l
 /// Scaled encoders (gain / radius) of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_ENC: &[[F; 5]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    285120,
+    285632,
 );
 /// Bias currents of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    305152,
+    305664,
 );
 /// Initial voltages of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    309184,
+    309696,
 );
 const E2_CLASSIFICATION_REFINED_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -257,15 +259,15 @@ const E2_CLASSIFICATION_REFINED_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `classification.hand`.
 static E3_CLASSIFICATION_HAND_ENC: &[[F; 5]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    313216,
+    313728,
 );
 /// Bias currents of `classification.hand`.
 static E3_CLASSIFICATION_HAND_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    333248,
+    333760,
 );
 /// Initial voltages of `classification.hand`.
-static E3_CLASSIFICATION_HAND_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 337280);
+static E3_CLASSIFICATION_HAND_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 337792);
 const E3_CLASSIFICATION_HAND_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -285,17 +287,17 @@ const E3_CLASSIFICATION_HAND_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::
 /// Scaled encoders (gain / radius) of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    341312,
+    341824,
 );
 /// Bias currents of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    342912,
+    343424,
 );
 /// Initial voltages of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    344512,
+    345024,
 );
 const E4_REFLEXES_FINGER_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -316,17 +318,17 @@ const E4_REFLEXES_FINGER_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
 /// Scaled encoders (gain / radius) of `reflexes.osc[thumb].osc`.
 static E5_REFLEXES_OSC_THUMB_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    346112,
+    346624,
 );
 /// Bias currents of `reflexes.osc[thumb].osc`.
 static E5_REFLEXES_OSC_THUMB_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    349312,
+    349824,
 );
 /// Initial voltages of `reflexes.osc[thumb].osc`.
 static E5_REFLEXES_OSC_THUMB_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    350912,
+    351424,
 );
 const E5_REFLEXES_OSC_THUMB_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -347,17 +349,17 @@ const E5_REFLEXES_OSC_THUMB_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    352512,
+    353024,
 );
 /// Bias currents of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    354112,
+    354624,
 );
 /// Initial voltages of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    355712,
+    356224,
 );
 const E6_REFLEXES_PRIMITIVE_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -378,17 +380,17 @@ const E6_REFLEXES_PRIMITIVE_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    357312,
+    357824,
 );
 /// Bias currents of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    358912,
+    359424,
 );
 /// Initial voltages of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    360512,
+    361024,
 );
 const E7_REFLEXES_FINGER_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -409,17 +411,17 @@ const E7_REFLEXES_FINGER_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
 /// Scaled encoders (gain / radius) of `reflexes.osc[index].osc`.
 static E8_REFLEXES_OSC_INDEX_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    362112,
+    362624,
 );
 /// Bias currents of `reflexes.osc[index].osc`.
 static E8_REFLEXES_OSC_INDEX_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    365312,
+    365824,
 );
 /// Initial voltages of `reflexes.osc[index].osc`.
 static E8_REFLEXES_OSC_INDEX_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    366912,
+    367424,
 );
 const E8_REFLEXES_OSC_INDEX_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -440,17 +442,17 @@ const E8_REFLEXES_OSC_INDEX_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    368512,
+    369024,
 );
 /// Bias currents of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    370112,
+    370624,
 );
 /// Initial voltages of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    371712,
+    372224,
 );
 const E9_REFLEXES_PRIMITIVE_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -471,17 +473,17 @@ const E9_REFLEXES_PRIMITIVE_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    373312,
+    373824,
 );
 /// Bias currents of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    374912,
+    375424,
 );
 /// Initial voltages of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    376512,
+    377024,
 );
 const E10_REFLEXES_FINGER_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -502,17 +504,17 @@ const E10_REFLEXES_FINGER_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runti
 /// Scaled encoders (gain / radius) of `reflexes.osc[middle].osc`.
 static E11_REFLEXES_OSC_MIDDLE_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    378112,
+    378624,
 );
 /// Bias currents of `reflexes.osc[middle].osc`.
 static E11_REFLEXES_OSC_MIDDLE_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    381312,
+    381824,
 );
 /// Initial voltages of `reflexes.osc[middle].osc`.
 static E11_REFLEXES_OSC_MIDDLE_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    382912,
+    383424,
 );
 const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -533,17 +535,17 @@ const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    384512,
+    385024,
 );
 /// Bias currents of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    386112,
+    386624,
 );
 /// Initial voltages of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    387712,
+    388224,
 );
 const E12_REFLEXES_PRIMITIVE_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -564,17 +566,17 @@ const E12_REFLEXES_PRIMITIVE_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    389312,
+    389824,
 );
 /// Bias currents of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    390912,
+    391424,
 );
 /// Initial voltages of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    392512,
+    393024,
 );
 const E13_REFLEXES_FINGER_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -595,17 +597,17 @@ const E13_REFLEXES_FINGER_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
 /// Scaled encoders (gain / radius) of `reflexes.osc[ring].osc`.
 static E14_REFLEXES_OSC_RING_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    394112,
+    394624,
 );
 /// Bias currents of `reflexes.osc[ring].osc`.
 static E14_REFLEXES_OSC_RING_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    397312,
+    397824,
 );
 /// Initial voltages of `reflexes.osc[ring].osc`.
 static E14_REFLEXES_OSC_RING_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    398912,
+    399424,
 );
 const E14_REFLEXES_OSC_RING_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -626,17 +628,17 @@ const E14_REFLEXES_OSC_RING_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    400512,
+    401024,
 );
 /// Bias currents of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    402112,
+    402624,
 );
 /// Initial voltages of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    403712,
+    404224,
 );
 const E15_REFLEXES_PRIMITIVE_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -657,17 +659,17 @@ const E15_REFLEXES_PRIMITIVE_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    405312,
+    405824,
 );
 /// Bias currents of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    406912,
+    407424,
 );
 /// Initial voltages of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    408512,
+    409024,
 );
 const E16_REFLEXES_FINGER_PINKY_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -688,17 +690,17 @@ const E16_REFLEXES_FINGER_PINKY_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.osc[pinky].osc`.
 static E17_REFLEXES_OSC_PINKY_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    410112,
+    410624,
 );
 /// Bias currents of `reflexes.osc[pinky].osc`.
 static E17_REFLEXES_OSC_PINKY_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    413312,
+    413824,
 );
 /// Initial voltages of `reflexes.osc[pinky].osc`.
 static E17_REFLEXES_OSC_PINKY_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    414912,
+    415424,
 );
 const E17_REFLEXES_OSC_PINKY_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -719,17 +721,17 @@ const E17_REFLEXES_OSC_PINKY_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runti
 /// Scaled encoders (gain / radius) of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    416512,
+    417024,
 );
 /// Bias currents of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    418112,
+    418624,
 );
 /// Initial voltages of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    419712,
+    420224,
 );
 const E18_REFLEXES_PRIMITIVE_PINKY_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -752,7 +754,7 @@ const E18_REFLEXES_PRIMITIVE_PINKY_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_run
 pub struct Inputs {
     /// `emg` (8 channels); ros_topic = "/myo_raw/emg", ros_field = "data", ros_type = "std_msgs/Int8MultiArray", description = "raw sEMG of the Myo armband's 8 channels (int8), held between its 200 Hz samples"
     pub emg: [F; 8],
-    /// `label` (5 channels); description = "training labels (thumb, index, middle, ring, pinky); only the dataset replay drives them"
+    /// `label` (5 channels); description = "training targets (thumb, index, middle, ring, pinky pressed); only training reads them"
     pub label: [F; 5],
 }
 impl Inputs {
@@ -816,6 +818,8 @@ pub struct Network {
     pub outputs: Outputs,
     pub params: Params,
     steps: u64,
+    /// `weighted` of emg -> classification.envelope (64 bytes)
+    c0_emg_classification_envelope_w: [F; 8],
     /// inputs (`weighted`) of lowpass group 0 (344 bytes)
     lp0_u: [F; 43],
     /// states (outputs) of lowpass group 0 (344 bytes)
@@ -876,6 +880,12 @@ pub struct Network {
     e18_reflexes_primitive_pinky_acc: [F; 1],
     /// input of command (56 bytes)
     n2_command_in: [F; 7],
+    /// input of classification.envelope (64 bytes)
+    n3_classification_envelope_in: [F; 8],
+    /// output of classification.envelope (64 bytes)
+    n3_classification_envelope_out: [F; 8],
+    /// window of classification.envelope (filter 0) (3264 bytes)
+    n3_classification_envelope_w0: [::snnc_runtime::filters::Window<F, 50>; 8],
     /// input of reflexes.osc[thumb].start (8 bytes)
     n4_reflexes_osc_thumb_start_in: [F; 1],
     /// output of reflexes.osc[thumb].start (8 bytes)
@@ -1128,21 +1138,26 @@ pub struct Network {
     e18_reflexes_primitive_pinky_spk: ::snnc_runtime::Spikes<200>,
     /// value of probe `classification.cls` this step (40 bytes)
     probe0_classification_cls: [F; 5],
-    /// value of probe `hand_activation` this step (40 bytes)
-    probe1_hand_activation: [F; 5],
-    /// value of probe `commands` this step (56 bytes)
-    probe2_commands: [F; 7],
+    /// synapse of probe `classification.cls` (40 bytes)
+    probe0_x: [F; 5],
+    /// value of probe `activation` this step (40 bytes)
+    probe1_activation: [F; 5],
+    /// synapse of probe `activation` (40 bytes)
+    probe1_x: [F; 5],
+    /// value of probe `command` this step (56 bytes)
+    probe2_command: [F; 7],
 }
 // SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value.
 unsafe impl ::snnc_runtime::Zeroable for Network {}
 impl Network {
-    /// A network in its initial state, returned by value: about 112 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
+    /// A network in its initial state, returned by value: about 116 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
     pub fn new() -> Network {
         Network {
             inputs: Inputs::ZERO,
             outputs: Outputs::ZERO,
             params: Params::DEFAULT,
             steps: 0,
+            c0_emg_classification_envelope_w: [0.0; 8],
             lp0_u: [0.0; 43],
             lp0_x: [0.0; 43],
             lp1_u: [0.0; 30],
@@ -1173,6 +1188,9 @@ impl Network {
             e17_reflexes_osc_pinky_osc_acc: [0.0; 5],
             e18_reflexes_primitive_pinky_acc: [0.0; 1],
             n2_command_in: [0.0; 7],
+            n3_classification_envelope_in: [0.0; 8],
+            n3_classification_envelope_out: [0.0; 8],
+            n3_classification_envelope_w0: [::snnc_runtime::filters::Window::new(); 8],
             n4_reflexes_osc_thumb_start_in: [0.0; 1],
             n4_reflexes_osc_thumb_start_out: [0.0; 1],
             n5_reflexes_osc_thumb_u_in: [0.0; 1],
@@ -1299,8 +1317,10 @@ impl Network {
             e18_reflexes_primitive_pinky_p: [0.0; 200],
             e18_reflexes_primitive_pinky_spk: ::snnc_runtime::Spikes::new(),
             probe0_classification_cls: [0.0; 5],
-            probe1_hand_activation: [0.0; 5],
-            probe2_commands: [0.0; 7],
+            probe0_x: [0.0; 5],
+            probe1_activation: [0.0; 5],
+            probe1_x: [0.0; 5],
+            probe2_command: [0.0; 7],
         }
     }
     /// A network in its initial state, built on the heap.
@@ -1316,6 +1336,7 @@ impl Network {
         self.inputs = Inputs::ZERO;
         self.outputs = Outputs::ZERO;
         self.steps = 0;
+        self.c0_emg_classification_envelope_w = [0.0; 8];
         self.lp0_u = [0.0; 43];
         self.lp0_x = [0.0; 43];
         self.lp1_u = [0.0; 30];
@@ -1346,6 +1367,9 @@ impl Network {
         self.e17_reflexes_osc_pinky_osc_acc = [0.0; 5];
         self.e18_reflexes_primitive_pinky_acc = [0.0; 1];
         self.n2_command_in = [0.0; 7];
+        self.n3_classification_envelope_in = [0.0; 8];
+        self.n3_classification_envelope_out = [0.0; 8];
+        self.n3_classification_envelope_w0 = [::snnc_runtime::filters::Window::new(); 8];
         self.n4_reflexes_osc_thumb_start_in = [0.0; 1];
         self.n4_reflexes_osc_thumb_start_out = [0.0; 1];
         self.n5_reflexes_osc_thumb_u_in = [0.0; 1];
@@ -1472,8 +1496,10 @@ impl Network {
         self.e18_reflexes_primitive_pinky_p = [0.0; 200];
         self.e18_reflexes_primitive_pinky_spk = ::snnc_runtime::Spikes::new();
         self.probe0_classification_cls = [0.0; 5];
-        self.probe1_hand_activation = [0.0; 5];
-        self.probe2_commands = [0.0; 7];
+        self.probe0_x = [0.0; 5];
+        self.probe1_activation = [0.0; 5];
+        self.probe1_x = [0.0; 5];
+        self.probe2_command = [0.0; 7];
     }
     /// Steps taken since the start.
     pub fn steps(&self) -> u64 {
@@ -1499,8 +1525,8 @@ impl Network {
             .zip(
                 core::iter::empty::<&F>()
                     .chain(self.probe0_classification_cls.iter())
-                    .chain(self.probe1_hand_activation.iter())
-                    .chain(self.probe2_commands.iter()),
+                    .chain(self.probe1_activation.iter())
+                    .chain(self.probe2_command.iter()),
             )
         {
             *o = ::snnc_runtime::Real::to_f64(*v);
@@ -1510,13 +1536,13 @@ impl Network {
     pub fn probe_classification_cls(&self) -> &[F; 5] {
         &self.probe0_classification_cls
     }
-    /// Probe `hand_activation` (Value of `classification.hand`) this step.
-    pub fn probe_hand_activation(&self) -> &[F; 5] {
-        &self.probe1_hand_activation
+    /// Probe `activation` (Value of `classification.hand`) this step.
+    pub fn probe_activation(&self) -> &[F; 5] {
+        &self.probe1_activation
     }
-    /// Probe `commands` (Value of `command`) this step.
-    pub fn probe_commands(&self) -> &[F; 7] {
-        &self.probe2_commands
+    /// Probe `command` (Value of `command`) this step.
+    pub fn probe_command(&self) -> &[F; 7] {
+        &self.probe2_command
     }
 }
 #[::multiversion::multiversion(
@@ -1560,7 +1586,7 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 8];
             ::snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
             for r in 0..8 {
-                net.lp0_u[r] = acc[r];
+                net.c0_emg_classification_envelope_w[r] = acc[r];
             }
         }
     }
@@ -1576,6 +1602,66 @@ fn step_body(net: &mut Network) {
         net.n2_command_in[6] += net.lp4_x[6];
         net.outputs.command = net.n2_command_in;
     }
+    // classification.envelope (node)
+    {
+        net.n3_classification_envelope_in = [0.0; 8];
+        for r in 0..8 {
+            net.n3_classification_envelope_in[r]
+                += net.c0_emg_classification_envelope_w[r];
+        }
+        for c in 0..8 {
+            let mut v = net.n3_classification_envelope_in[c];
+            if let Some(w) = net.n3_classification_envelope_w0.get_mut(c) {
+                v = w.step(v, true);
+            }
+            net.n3_classification_envelope_out[c] = v;
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| {
+                net.n3_classification_envelope_out[r]
+            });
+            let xf: [f64; 8] = pre.map(::snnc_runtime::Real::to_f64);
+            let pre: [F; 8] = [
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[0] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[1] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[2] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[3] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[4] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[5] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[6] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+                <F as ::snnc_runtime::Real>::from_f64(
+                    ::snnc_runtime::libm::log((xf[7] + 0.01f64) / 0.01f64)
+                        / 3.6888794541139363f64,
+                ),
+            ];
+            let mut acc = [0.0; 8];
+            ::snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.lp0_u[r] = acc[r];
+            }
+        }
+    }
     // reflexes.osc[thumb].start (node)
     {
         net.n4_reflexes_osc_thumb_start_in = [0.0; 1];
@@ -1588,7 +1674,7 @@ fn step_body(net: &mut Network) {
                 net.n4_reflexes_osc_thumb_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[r] = acc[r];
             }
@@ -1598,7 +1684,7 @@ fn step_body(net: &mut Network) {
                 net.n4_reflexes_osc_thumb_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[r] = acc[r];
             }
@@ -1616,7 +1702,7 @@ fn step_body(net: &mut Network) {
                 net.n5_reflexes_osc_thumb_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp0_u[26 + r] = acc[r];
             }
@@ -1642,7 +1728,7 @@ fn step_body(net: &mut Network) {
                 net.n8_reflexes_osc_thumb_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp1_u[4 + r] = acc[r];
             }
@@ -1660,7 +1746,7 @@ fn step_body(net: &mut Network) {
                 net.n9_reflexes_osc_index_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C19_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[1 + r] = acc[r];
             }
@@ -1670,7 +1756,7 @@ fn step_body(net: &mut Network) {
                 net.n9_reflexes_osc_index_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C20_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[1 + r] = acc[r];
             }
@@ -1688,7 +1774,7 @@ fn step_body(net: &mut Network) {
                 net.n10_reflexes_osc_index_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C26_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp0_u[30 + r] = acc[r];
             }
@@ -1714,7 +1800,7 @@ fn step_body(net: &mut Network) {
                 net.n13_reflexes_osc_index_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp1_u[10 + r] = acc[r];
             }
@@ -1732,7 +1818,7 @@ fn step_body(net: &mut Network) {
                 net.n14_reflexes_osc_middle_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C30_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[2 + r] = acc[r];
             }
@@ -1742,7 +1828,7 @@ fn step_body(net: &mut Network) {
                 net.n14_reflexes_osc_middle_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C31_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[2 + r] = acc[r];
             }
@@ -1760,7 +1846,7 @@ fn step_body(net: &mut Network) {
                 net.n15_reflexes_osc_middle_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C39_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C37_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp0_u[34 + r] = acc[r];
             }
@@ -1786,7 +1872,7 @@ fn step_body(net: &mut Network) {
                 net.n18_reflexes_osc_middle_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp1_u[16 + r] = acc[r];
             }
@@ -1804,7 +1890,7 @@ fn step_body(net: &mut Network) {
                 net.n19_reflexes_osc_ring_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[3 + r] = acc[r];
             }
@@ -1814,7 +1900,7 @@ fn step_body(net: &mut Network) {
                 net.n19_reflexes_osc_ring_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C44_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[3 + r] = acc[r];
             }
@@ -1832,7 +1918,7 @@ fn step_body(net: &mut Network) {
                 net.n20_reflexes_osc_ring_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp0_u[38 + r] = acc[r];
             }
@@ -1858,7 +1944,7 @@ fn step_body(net: &mut Network) {
                 net.n23_reflexes_osc_ring_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C45_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp1_u[22 + r] = acc[r];
             }
@@ -1876,7 +1962,7 @@ fn step_body(net: &mut Network) {
                 net.n24_reflexes_osc_pinky_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C54_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[4 + r] = acc[r];
             }
@@ -1886,7 +1972,7 @@ fn step_body(net: &mut Network) {
                 net.n24_reflexes_osc_pinky_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C55_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C53_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[4 + r] = acc[r];
             }
@@ -1904,7 +1990,7 @@ fn step_body(net: &mut Network) {
                 net.n25_reflexes_osc_pinky_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C61_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C59_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp0_u[42 + r] = acc[r];
             }
@@ -1930,7 +2016,7 @@ fn step_body(net: &mut Network) {
                 net.n28_reflexes_osc_pinky_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C54_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp1_u[28 + r] = acc[r];
             }
@@ -2655,19 +2741,31 @@ fn step_body(net: &mut Network) {
     // probe `classification.cls`
     {
         let raw: [F; 5] = core::array::from_fn(|r| net.e1_classification_cls_acc[5 + r]);
-        net.probe0_classification_cls = raw;
+        net.probe0_classification_cls = net.probe0_x;
+        ::snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe0_x,
+            &raw,
+        );
     }
-    // probe `hand_activation`
+    // probe `activation`
     {
         let raw: [F; 5] = core::array::from_fn(|r| {
             net.e3_classification_hand_acc[5 + r]
         });
-        net.probe1_hand_activation = raw;
+        net.probe1_activation = net.probe1_x;
+        ::snnc_runtime::synapse::lowpass(
+            0.9048374180359595f64,
+            0.09516258196404043f64,
+            &mut net.probe1_x,
+            &raw,
+        );
     }
-    // probe `commands`
+    // probe `command`
     {
         let raw: [F; 7] = core::array::from_fn(|r| net.outputs.command[r]);
-        net.probe2_commands = raw;
+        net.probe2_command = raw;
     }
 }
 impl ::snnc_runtime::Model for Network {
@@ -2820,7 +2918,7 @@ impl ::snnc_runtime::Model for Network {
             meta: &[
                 (
                     "description",
-                    "training labels (thumb, index, middle, ring, pinky); only the dataset replay drives them",
+                    "training targets (thumb, index, middle, ring, pinky pressed); only training reads them",
                 ),
             ],
         },

@@ -69,8 +69,21 @@ pub struct Ctor<'a> {
 }
 
 /// Words with a meaning as property values.
-pub const SYMBOLS: &[&str] =
-    &["sphere", "ball", "none", "all_to_all", "one_to_one", "lif", "lif_rate", "relu", "normalise_activity", "pes"];
+pub const SYMBOLS: &[&str] = &[
+    "sphere",
+    "ball",
+    "none",
+    "all_to_all",
+    "one_to_one",
+    "lif",
+    "lif_rate",
+    "relu",
+    "normalise_activity",
+    "pes",
+    "decoders",
+    "rates",
+    "filtered",
+];
 
 /// Constructors: called like functions, interpreted by the property that receives them.
 pub const CTORS: &[&str] = &[

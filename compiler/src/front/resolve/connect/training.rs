@@ -1,14 +1,27 @@
-//! Training steps (`train`): PES on a recorded dataset, or tuning inhibitory weights to a
-//! target activity (`normalise_activity`).
+//! Training steps (`train`): PES on a recorded dataset, decoders solved over a dataset's
+//! samples (`decoders`), or tuning inhibitory weights to a target activity
+//! (`normalise_activity`).
 
 use super::super::props::PropReader;
 use super::super::scope::{Entity, ScopeRef};
 use super::super::value::Value;
 use super::super::{Reported, Resolver, R};
 use crate::diag::{suggest, Diagnostic};
+use crate::front::syntax::ast::Ident;
 use crate::front::syntax::ast::{Expr, ExprKind, Item, ItemKind};
-use crate::ir::{NodeKind, Training, TrainingKind};
+use crate::ir::{ConnectionId, FitActivities, NodeId, NodeKind, ObjRef, Port, Training, TrainingKind};
 use crate::units::Dim;
+
+/// The training kinds, for `kind = …`.
+const KINDS: [&str; 3] = ["pes", "decoders", "normalise_activity"];
+
+/// The items of `learn = a` or `learn = [a, b]`.
+fn learn_items(e: Option<&Expr>) -> Vec<&Expr> {
+    match e.map(|e| &e.kind) {
+        Some(ExprKind::Vector(v)) => v.iter().collect(),
+        _ => e.into_iter().collect(),
+    }
+}
 
 impl<'a> Resolver<'a> {
     pub(super) fn training(&mut self, item: &'a Item, scope: &ScopeRef<'a>) -> R<()> {
@@ -17,108 +30,15 @@ impl<'a> Resolver<'a> {
         let kind_e = p.expr("kind");
         let kind = match kind_e {
             Some(e) => match self.eval(e, scope)? {
-                Value::Symbol(s) if &*s == "pes" || &*s == "normalise_activity" => s,
-                other => return self.type_error("`pes` or `normalise_activity`", &other, e.span),
+                Value::Symbol(s) if KINDS.contains(&&*s) => s,
+                other => return self.type_error("`pes`, `decoders` or `normalise_activity`", &other, e.span),
             },
             None => "pes".into(),
         };
-        let kind = if &*kind == "pes" {
-            let data_e = p.expr("data");
-            let learn_e = p.expr("learn");
-            let epochs = match p.expr("epochs") {
-                Some(e) => self.eval_count(e, scope, "epochs", 1, 10_000)?,
-                None => 1,
-            };
-            p.finish(self, &["kind", "data", "learn", "epochs"]);
-            let Some(data_e) = data_e else {
-                return self.fail(
-                    Diagnostic::error("E0502", "a PES training step needs `data`").at(name.span, "which recording?"),
-                );
-            };
-            let dataset = match self.eval(data_e, scope)? {
-                Value::Dataset(i) => i,
-                other => return self.type_error("a dataset", &other, data_e.span),
-            };
-            let Some(learn_e) = learn_e else {
-                return self.fail(
-                    Diagnostic::error("E0502", "a PES training step needs `learn = [connections]`")
-                        .at(name.span, "what to train?"),
-                );
-            };
-            let items: Vec<&'a Expr> = match &learn_e.kind {
-                ExprKind::Vector(v) => v.iter().collect(),
-                _ => vec![learn_e],
-            };
-            let mut learn = Vec::new();
-            for e in items {
-                let r = self.resolve_expr_object(e, scope)?;
-                let Entity::Conn(id) = r.ent else {
-                    let kind = r.ent.kind_name();
-                    return self.fail(
-                        Diagnostic::error("E0303", format!("expected a connection, found {kind}"))
-                            .at(e.span, "not a connection")
-                            .help("name the connection: `conn cls = a -> b : … { learn = pes(…) }`"),
-                    );
-                };
-                let conn = &mut self.model.connections[id];
-                match &mut conn.learning {
-                    Some(pes) => pes.online = false,
-                    None => {
-                        let path = conn.path.clone();
-                        return self.fail(
-                            Diagnostic::error("E0503", format!("connection `{path}` has no learning rule to train"))
-                                .at(e.span, "not learned")
-                                .help("give it `learn = pes(rate = …, error = …)`"),
-                        );
-                    }
-                }
-                learn.push(id);
-            }
-            self.check_columns(dataset)?;
-            TrainingKind::Pes { dataset, learn, epochs }
-        } else {
-            let mut need = |r: &mut Self, k: &str| -> R<&'a Expr> {
-                match p.expr(k) {
-                    Some(e) => Ok(e),
-                    None => r.fail(
-                        Diagnostic::error("E0502", format!("`normalise_activity` needs `{k}`"))
-                            .at(name.span, format!("`{k}` missing")),
-                    ),
-                }
-            };
-            let syn_e = need(self, "adjust")?;
-            let cue_e = need(self, "cue")?;
-            let target_e = need(self, "target")?;
-            let window_e = need(self, "window")?;
-            let step_e = need(self, "step")?;
-            let iter_e = need(self, "iterations")?;
-            p.finish(self, &["kind", "adjust", "cue", "target", "window", "step", "iterations"]);
-            let syn = self.resolve_expr_object(syn_e, scope)?;
-            let Entity::Synapses(synapses) = syn.ent else {
-                return self.type_error("a synapse rule", &Value::Symbol(syn.ent.kind_name().into()), syn_e.span);
-            };
-            if self.model.synapse_groups[synapses].synapses.iter().any(|s| s.weight > 0.0) {
-                return self.fail(
-                    Diagnostic::error(
-                        "E0503",
-                        "`normalise_activity` tunes inhibition: the adjusted weights must be ≤ 0",
-                    )
-                    .at(syn_e.span, "has excitatory weights")
-                    .also(self.model.synapse_groups[synapses].span, "declared here"),
-                );
-            }
-            let cue = self.resolve_expr_object(cue_e, scope)?;
-            let Entity::Node(cue) = cue.ent else {
-                return self.type_error("a node (the go-cue)", &Value::Symbol(cue.ent.kind_name().into()), cue_e.span);
-            };
-            TrainingKind::NormaliseActivity {
-                synapses,
-                cue,
-                target: self.eval_positive(target_e, scope, Dim::NONE, "target", false)?,
-                window: self.eval_positive(window_e, scope, Dim::TIME, "window", false)?,
-                step: self.eval_positive(step_e, scope, Dim::NONE, "step", false)?,
-                iterations: self.eval_count(iter_e, scope, "iterations", 1, 1_000_000)?,
-            }
+        let kind = match &*kind {
+            "pes" => self.pes_training(name, p, scope)?,
+            "decoders" => self.decoders_training(name, p, scope)?,
+            _ => self.normalise_training(name, p, scope)?,
         };
         if let Some(prev) = self.model.trainings.iter().find(|t| t.name == name.name) {
             let prev = prev.span;
@@ -130,6 +50,270 @@ impl<'a> Resolver<'a> {
         }
         self.model.trainings.push(Training { name: name.name.clone(), kind, span: name.span });
         Ok(())
+    }
+
+    /// `kind = pes`: PES over the dataset, in one pass or in shuffled windows.
+    fn pes_training(&mut self, name: &'a Ident, mut p: PropReader<'a>, scope: &ScopeRef<'a>) -> R<TrainingKind> {
+        let data_e = p.expr("data");
+        let learn_e = p.expr("learn");
+        let epochs = match p.expr("epochs") {
+            Some(e) => self.eval_count(e, scope, "epochs", 1, 10_000)?,
+            None => 1,
+        };
+        let window = match p.expr("window") {
+            Some(e) => Some(self.eval_positive(e, scope, Dim::TIME, "window", false)?),
+            None => None,
+        };
+        let decay = match p.expr("decay") {
+            Some(e) => {
+                let d = self.eval_positive(e, scope, Dim::NONE, "decay", false)?;
+                if d > 1.0 {
+                    return self.fail(
+                        Diagnostic::error("E0404", "`decay` must be at most 1 (the rate shrinks each epoch)")
+                            .at(e.span, format!("= {d}")),
+                    );
+                }
+                d
+            }
+            None => 1.0,
+        };
+        p.finish(self, &["kind", "data", "learn", "epochs", "window", "decay"]);
+        let dataset = self.training_dataset(name, data_e, scope)?;
+        let learn = self.training_connections(name, learn_e, scope, true)?;
+        self.check_columns(dataset)?;
+        Ok(TrainingKind::Pes { dataset, learn, epochs, window, decay })
+    }
+
+    /// `kind = decoders`: least squares over the dataset's samples.
+    fn decoders_training(&mut self, name: &'a Ident, mut p: PropReader<'a>, scope: &ScopeRef<'a>) -> R<TrainingKind> {
+        let data_e = p.expr("data");
+        let learn_e = p.expr("learn");
+        let inputs_e = p.expr("inputs");
+        let targets_e = p.expr("targets");
+        let activities = match p.expr("activities") {
+            Some(e) => match self.eval(e, scope)? {
+                Value::Symbol(s) if &*s == "rates" => FitActivities::Rates,
+                Value::Symbol(s) if &*s == "filtered" => FitActivities::Filtered,
+                other => return self.type_error("`rates` or `filtered`", &other, e.span),
+            },
+            None => FitActivities::Rates,
+        };
+        let reg = match p.expr("reg") {
+            Some(e) => Some(self.eval_positive(e, scope, Dim::NONE, "reg", false)?),
+            None => None,
+        };
+        let every = match p.expr("every") {
+            Some(e) => {
+                let t = self.eval_positive(e, scope, Dim::TIME, "every", false)?;
+                let k = (t / self.model.dt).round();
+                if !(1.0..=1e6).contains(&k) || ((k * self.model.dt - t).abs() > 1e-9 * t.max(self.model.dt)) {
+                    return self.fail(
+                        Diagnostic::error("E0404", "`every` must be a whole number of steps (at most 10⁶)")
+                            .at(e.span, format!("= {t} s with dt = {} s", self.model.dt)),
+                    );
+                }
+                k as usize
+            }
+            None => 1,
+        };
+        p.finish(self, &["kind", "data", "learn", "inputs", "targets", "activities", "reg", "every"]);
+        let dataset = self.training_dataset(name, data_e, scope)?;
+        let learn = self.training_connections(name, learn_e, scope, false)?;
+        let Some(targets_e) = targets_e else {
+            return self.fail(
+                Diagnostic::error("E0502", "a `decoders` training step needs `targets = input`")
+                    .at(name.span, "which dataset columns are the targets?"),
+            );
+        };
+        let targets = self.training_input(targets_e, scope)?;
+        let inputs = match inputs_e {
+            Some(e) => {
+                let items: Vec<&'a Expr> = match &e.kind {
+                    ExprKind::Vector(v) => v.iter().collect(),
+                    _ => vec![e],
+                };
+                let mut ids = Vec::new();
+                for e in items {
+                    let id = self.training_input(e, scope)?;
+                    if id == targets {
+                        return self.fail(
+                            Diagnostic::error("E0503", "the targets cannot also be an input")
+                                .at(e.span, "also `targets`"),
+                        );
+                    }
+                    ids.push(id);
+                }
+                ids
+            }
+            None => Vec::new(),
+        };
+        self.check_columns(dataset)?;
+        // The targets must all be in the dataset, and fit every connection's output.
+        let t = &self.model.nodes[targets];
+        let (tpath, tsize) = (t.path.clone(), t.size_out);
+        let ds = &self.model.datasets[dataset];
+        let labels = match &t.kind {
+            NodeKind::Input { labels, .. } => labels.clone(),
+            _ => None,
+        };
+        // The names a column of channel k may have (as `check_columns` accepts them).
+        let have = |k: usize| {
+            ds.columns.iter().any(|(c, _)| {
+                (tsize == 1 && *c == tpath)
+                    || *c == format!("{tpath}[{k}]")
+                    || labels.as_ref().is_some_and(|l| *c == format!("{tpath}[{}]", l[k]))
+            })
+        };
+        if let Some(k) = (0..tsize).find(|&k| !have(k)) {
+            let ds_span = ds.span;
+            return self.fail(
+                Diagnostic::error("E0214", format!("dataset `{}` has no column for `{tpath}[{k}]`", ds.name))
+                    .at(targets_e.span, "the targets")
+                    .also(ds_span, "the dataset"),
+            );
+        }
+        for (&c, e) in learn.iter().zip(learn_items(learn_e)) {
+            let conn = &self.model.connections[c];
+            if !matches!((conn.pre.obj, conn.pre.port), (ObjRef::Ensemble(_), Port::Value)) {
+                let path = conn.path.clone();
+                return self.fail(
+                    Diagnostic::error("E0503", format!("`{path}` is not decoded from an ensemble"))
+                        .at(e.span, "no decoders to solve")
+                        .help("`decoders` solves the decoders of a connection from an ensemble's value"),
+                );
+            }
+            if conn.size_mid != tsize {
+                let (path, mid) = (conn.path.clone(), conn.size_mid);
+                return self.fail(
+                    Diagnostic::error(
+                        "E0201",
+                        format!("`{path}` decodes {mid} values, the targets `{tpath}` have {tsize}"),
+                    )
+                    .at(e.span, format!("size {mid}"))
+                    .also(targets_e.span, format!("size {tsize}")),
+                );
+            }
+        }
+        Ok(TrainingKind::Decoders { dataset, learn, inputs, targets, activities, reg, every })
+    }
+
+    /// `kind = normalise_activity`: tune inhibitory weights to a target activity.
+    fn normalise_training(&mut self, name: &'a Ident, mut p: PropReader<'a>, scope: &ScopeRef<'a>) -> R<TrainingKind> {
+        let need = |r: &mut Self, p: &mut PropReader<'a>, k: &str| -> R<&'a Expr> {
+            match p.expr(k) {
+                Some(e) => Ok(e),
+                None => r.fail(
+                    Diagnostic::error("E0502", format!("`normalise_activity` needs `{k}`"))
+                        .at(name.span, format!("`{k}` missing")),
+                ),
+            }
+        };
+        let syn_e = need(self, &mut p, "adjust")?;
+        let cue_e = need(self, &mut p, "cue")?;
+        let target_e = need(self, &mut p, "target")?;
+        let window_e = need(self, &mut p, "window")?;
+        let step_e = need(self, &mut p, "step")?;
+        let iter_e = need(self, &mut p, "iterations")?;
+        p.finish(self, &["kind", "adjust", "cue", "target", "window", "step", "iterations"]);
+        let syn = self.resolve_expr_object(syn_e, scope)?;
+        let Entity::Synapses(synapses) = syn.ent else {
+            return self.type_error("a synapse rule", &Value::Symbol(syn.ent.kind_name().into()), syn_e.span);
+        };
+        if self.model.synapse_groups[synapses].synapses.iter().any(|s| s.weight > 0.0) {
+            return self.fail(
+                Diagnostic::error("E0503", "`normalise_activity` tunes inhibition: the adjusted weights must be ≤ 0")
+                    .at(syn_e.span, "has excitatory weights")
+                    .also(self.model.synapse_groups[synapses].span, "declared here"),
+            );
+        }
+        let cue = self.resolve_expr_object(cue_e, scope)?;
+        let Entity::Node(cue) = cue.ent else {
+            return self.type_error("a node (the go-cue)", &Value::Symbol(cue.ent.kind_name().into()), cue_e.span);
+        };
+        Ok(TrainingKind::NormaliseActivity {
+            synapses,
+            cue,
+            target: self.eval_positive(target_e, scope, Dim::NONE, "target", false)?,
+            window: self.eval_positive(window_e, scope, Dim::TIME, "window", false)?,
+            step: self.eval_positive(step_e, scope, Dim::NONE, "step", false)?,
+            iterations: self.eval_count(iter_e, scope, "iterations", 1, 1_000_000)?,
+        })
+    }
+
+    /// `data = dataset`.
+    fn training_dataset(&mut self, name: &'a Ident, e: Option<&'a Expr>, scope: &ScopeRef<'a>) -> R<usize> {
+        let Some(e) = e else {
+            return self
+                .fail(Diagnostic::error("E0502", "a training step needs `data`").at(name.span, "which recording?"));
+        };
+        match self.eval(e, scope)? {
+            Value::Dataset(i) => Ok(i),
+            other => self.type_error("a dataset", &other, e.span),
+        }
+    }
+
+    /// `learn = [connections]`; a PES step freezes their learning rule (`pes`: they must
+    /// have one).
+    fn training_connections(
+        &mut self,
+        name: &'a Ident,
+        e: Option<&'a Expr>,
+        scope: &ScopeRef<'a>,
+        pes: bool,
+    ) -> R<Vec<ConnectionId>> {
+        let Some(learn_e) = e else {
+            return self.fail(
+                Diagnostic::error("E0502", "a training step needs `learn = [connections]`")
+                    .at(name.span, "what to train?"),
+            );
+        };
+        let mut learn = Vec::new();
+        for e in learn_items(Some(learn_e)) {
+            let r = self.resolve_expr_object(e, scope)?;
+            let Entity::Conn(id) = r.ent else {
+                let kind = r.ent.kind_name();
+                return self.fail(
+                    Diagnostic::error("E0303", format!("expected a connection, found {kind}"))
+                        .at(e.span, "not a connection")
+                        .help("name the connection: `conn cls = a -> b : … { learn = pes(…) }`"),
+                );
+            };
+            if pes {
+                let conn = &mut self.model.connections[id];
+                match &mut conn.learning {
+                    Some(rule) => rule.online = false,
+                    None => {
+                        let path = conn.path.clone();
+                        return self.fail(
+                            Diagnostic::error("E0503", format!("connection `{path}` has no learning rule to train"))
+                                .at(e.span, "not learned")
+                                .help("give it `learn = pes(rate = …, error = …)`"),
+                        );
+                    }
+                }
+            }
+            if learn.contains(&id) {
+                return self.fail(Diagnostic::error("E0502", "a connection is named twice").at(e.span, "again"));
+            }
+            learn.push(id);
+        }
+        Ok(learn)
+    }
+
+    /// A model input named in a training step.
+    fn training_input(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<NodeId> {
+        let r = self.resolve_expr_object(e, scope)?;
+        match r.ent {
+            Entity::Node(id) if matches!(self.model.nodes[id].kind, NodeKind::Input { .. }) => Ok(id),
+            other => {
+                let kind = other.kind_name();
+                self.fail(
+                    Diagnostic::error("E0303", format!("expected a model input, found {kind}"))
+                        .at(e.span, "not an `input`")
+                        .help("datasets drive the model's `input`s; name one"),
+                )
+            }
+        }
     }
 
     /// Every dataset column must be `t` or a model input channel: `name` (size 1),

@@ -58,8 +58,10 @@ impl<'a> Resolver<'a> {
         scope: &ScopeRef<'a>,
     ) -> R<()> {
         let dir = self.sources.get(path.span.file).path.parent().map(|p| p.to_path_buf()).unwrap_or_default();
-        let full = dir.join(&path.value);
-        let columns = self.prog.datasets.get(&(path.span.file, path.span.start)).cloned().unwrap_or_default();
+        let (full, columns) = match self.prog.datasets.get(&(path.span.file, path.span.start)) {
+            Some(h) => (h.path.clone(), h.columns.clone()),
+            None => (dir.join(&path.value), Vec::new()),
+        };
         let mut p = PropReader::new(self, props, "dataset");
         let rate = match p.expr("rate") {
             Some(e) => Some(self.eval_positive(e, scope, Dim::FREQ, "rate", false)?),

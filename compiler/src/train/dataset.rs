@@ -1,0 +1,44 @@
+//! A training step's dataset, read in full: the input table it plays into the model.
+
+use crate::diag::Diagnostic;
+use crate::io::{read_inputs, InputTable};
+use crate::ir::{self, Model, NodeId};
+use crate::source::SourceMap;
+
+pub struct Dataset {
+    pub table: InputTable,
+}
+
+impl Dataset {
+    /// Read the CSV (errors point into it); a file without a `t` column is timed by the
+    /// dataset's `rate`.
+    pub fn read(model: &Model, ds: &ir::Dataset, sources: &mut SourceMap) -> Result<Dataset, Diagnostic> {
+        let mut table = read_inputs(model, &ds.path, sources)?;
+        if let (None, Some(rate)) = (&table.times, ds.rate) {
+            table.times = Some((0..table.rows).map(|i| i as f64 / rate).collect());
+        }
+        Ok(Dataset { table })
+    }
+
+    pub fn steps(&self, dt: f64) -> usize {
+        self.table.steps(dt)
+    }
+
+    /// The column of each channel of `node`, if the dataset has them all.
+    pub fn columns_of(&self, model: &Model, node: NodeId) -> Option<Vec<usize>> {
+        (0..model.nodes[node].size_out).map(|k| self.table.columns.iter().position(|&c| c == (node, k))).collect()
+    }
+
+    /// The same table with only the columns of `keep` (the others' channels stay 0).
+    pub fn only(&self, keep: impl Fn(NodeId) -> bool) -> InputTable {
+        let t = &self.table;
+        let cols: Vec<usize> = (0..t.columns.len()).filter(|&i| keep(t.columns[i].0)).collect();
+        let values = (0..t.rows).flat_map(|r| cols.iter().map(move |&c| t.values[r * t.columns.len() + c])).collect();
+        InputTable {
+            columns: cols.iter().map(|&c| t.columns[c]).collect(),
+            times: t.times.clone(),
+            values,
+            rows: t.rows,
+        }
+    }
+}
