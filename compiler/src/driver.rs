@@ -29,6 +29,7 @@ pub struct Compiler {
     train: bool,
     runtime: Runtime,
     datasets: Vec<(String, std::path::PathBuf)>,
+    force: bool,
 }
 
 /// A model through the front end, the build and training: what the back ends read.
@@ -106,7 +107,7 @@ impl Default for Compiler {
 
 impl Compiler {
     pub fn new() -> Compiler {
-        Compiler { precision: Precision::F64, train: true, runtime: Runtime::Auto, datasets: Vec::new() }
+        Compiler { precision: Precision::F64, train: true, runtime: Runtime::Auto, datasets: Vec::new(), force: false }
     }
 
     pub fn precision(mut self, p: Precision) -> Compiler {
@@ -129,6 +130,13 @@ impl Compiler {
     /// user's own recording, without editing the model).
     pub fn dataset(mut self, name: impl Into<String>, path: impl Into<std::path::PathBuf>) -> Compiler {
         self.datasets.push((name.into(), path.into()));
+        self
+    }
+
+    /// Write a crate into a directory that holds files snnc did not write (default: such
+    /// a directory is refused, E0004).
+    pub fn force(mut self, on: bool) -> Compiler {
+        self.force = on;
         self
     }
 
@@ -186,7 +194,7 @@ impl Compiler {
     pub fn write_crate(&self, loaded: Loaded, file: &Path, out_dir: &Path) -> Result<Compiled, Failed> {
         let t = Instant::now();
         let (m, g, b) = (&loaded.model, &loaded.graph, &loaded.built);
-        let written = codegen::write_crate(m, g, b, self.precision, &self.runtime, file, out_dir);
+        let written = codegen::write_crate(m, g, b, self.precision, &self.runtime, file, out_dir, self.force);
         self.compiled(loaded, written, t)
     }
 

@@ -197,7 +197,9 @@ impl<'m> ProbeRows<'m> {
     }
 
     pub fn header(&self) -> String {
-        format!("{}\n", probe_columns(self.model).join(","))
+        let cols: Vec<String> =
+            probe_columns(self.model).iter().map(|c| snnc_runtime::files::csv_field(c).into_owned()).collect();
+        format!("{}\n", cols.join(","))
     }
 
     /// The rows of the next `steps` steps; `data[i]` holds probe `i`'s values for them.

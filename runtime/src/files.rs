@@ -376,3 +376,27 @@ mod tests {
         let _ = std::fs::remove_dir_all(&d);
     }
 }
+
+/// A CSV field as RFC 4180 writes it: as it is, or in double quotes (inner quotes
+/// doubled) when it holds a comma, a quote or a line break. Probe column names come from
+/// table rows, which may hold any of them; the CSV readers (`snnc`'s and the replay's)
+/// read such a header back to the same names.
+pub fn csv_field(s: &str) -> std::borrow::Cow<'_, str> {
+    if s.contains([',', '"', '\n', '\r']) {
+        std::borrow::Cow::Owned(format!("\"{}\"", s.replace('"', "\"\"")))
+    } else {
+        std::borrow::Cow::Borrowed(s)
+    }
+}
+
+#[cfg(test)]
+mod csv_tests {
+    use super::csv_field;
+
+    #[test]
+    fn fields_are_quoted_only_when_they_must_be() {
+        assert_eq!(csv_field("position[Right_Hand_Pinky]"), "position[Right_Hand_Pinky]");
+        assert_eq!(csv_field("a[x,y]"), "\"a[x,y]\"");
+        assert_eq!(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+    }
+}

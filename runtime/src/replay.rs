@@ -125,7 +125,7 @@ pub fn run<M: Model>(net: &mut M, inputs: Option<&Inputs>, steps: u64) -> String
     let mut out = String::from("t");
     for c in M::PROBE_COLUMNS {
         out.push(',');
-        out.push_str(c);
+        out.push_str(&crate::files::csv_field(c));
     }
     out.push('\n');
     let mut probes = vec![0.0; M::PROBE_COLUMNS.len()];

@@ -115,6 +115,9 @@ enum Command {
         /// vendored.
         #[arg(long, default_value = "auto", value_parser = runtime_option)]
         runtime: Runtime,
+        /// Write into `--out` even if it holds files snnc did not write.
+        #[arg(long)]
+        force: bool,
         /// Read the model's dataset NAME from PATH instead of the file the model names
         /// (repeatable; format in docs/simulate.md).
         #[arg(long = "dataset", value_name = "NAME=PATH", value_parser = dataset_option)]
@@ -156,8 +159,8 @@ fn run() -> u8 {
             let opts = SimOptions { steps, duration, input, probe_out, plot, precision };
             simulate(&file, &opts, with_datasets(Compiler::new(), datasets))
         }
-        Command::Compile { file, out, precision, no_train, runtime, datasets } => {
-            let compiler = Compiler::new().precision(precision.into()).train(!no_train).runtime(runtime);
+        Command::Compile { file, out, precision, no_train, runtime, force, datasets } => {
+            let compiler = Compiler::new().precision(precision.into()).train(!no_train).runtime(runtime).force(force);
             compile(&file, out.as_deref(), with_datasets(compiler, datasets))
         }
         Command::Explain { code } => match snnc::diag::codes::explain(&code) {
@@ -635,6 +638,26 @@ struct Ran {
     plot_stride: u64,
 }
 
+/// Warn (once per run) at the first probe value that is NaN or infinite, with its step
+/// and probe: an input far out of range drove the network there, and the probe CSV will
+/// hold a value an input reader refuses. Whether it warned.
+fn warn_non_finite(m: &snnc::ir::Model, data: &[Vec<f64>], before: u64, bar: &indicatif::ProgressBar) -> bool {
+    let first = m
+        .probes
+        .iter()
+        .zip(data)
+        .filter_map(|(p, d)| d.iter().position(|v| !v.is_finite()).map(|i| (i / p.size.max(1), &p.name, d[i])));
+    let Some((step, name, v)) = first.min_by_key(|f| f.0) else { return false };
+    bar.suspend(|| {
+        eprintln!(
+            "warning[W0003]: probe `{name}` is {v} at step {} (t = {} s): an input far out of range drove the network there; the probe CSV holds it as `{v}`",
+            before + step as u64 + 1,
+            (before + step as u64 + 1) as f64 * m.dt
+        )
+    });
+    true
+}
+
 fn run_sim<F: snnc::sim::Real>(
     m: &snnc::ir::Model,
     g: &snnc::ir::Graph,
@@ -651,6 +674,7 @@ fn run_sim<F: snnc::sim::Real>(
     let mut plot: Vec<Vec<f64>> = vec![Vec::new(); m.probes.len()];
     let bar = progress_bar(run.steps, "simulating");
     let (mut done, mut pending) = (0u64, 0u64);
+    let mut warned_non_finite = false;
     for k in 1..=run.steps {
         if let Some(t) = run.table {
             sim.feed(t, k);
@@ -660,6 +684,9 @@ fn run_sim<F: snnc::sim::Real>(
         let stop = interrupted.load(std::sync::atomic::Ordering::Relaxed);
         if k.is_multiple_of(CHUNK) || k == run.steps || stop {
             let data = sim.take_probe_data();
+            if !warned_non_finite {
+                warned_non_finite = warn_non_finite(m, &data, done, &bar);
+            }
             if let Some(out) = run.out.as_deref_mut() {
                 let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
                 out.write_all(rows.rows(&refs, pending as usize).as_bytes())?;

@@ -139,6 +139,91 @@ fn a_dataset_is_replaced_from_the_command_line_and_a_bad_one_writes_nothing() {
     assert!(err.contains("error[E0216]") && err.contains("the model's datasets: rec"), "{err}");
     let out = snnc(&["build", m.to_str().unwrap(), "--dataset", "rec"]);
     assert_eq!(out.status.code(), Some(2), "NAME=PATH is required");
+    // A `t` column that jumps to 10⁹ s is refused, not replayed for years.
+    let long = scratch("long_ds.csv", "t,u,y\n0,0.1,0.1\n1e9,0.2,0.2\n");
+    let t = std::time::Instant::now();
+    let out = snnc(&["build", m.to_str().unwrap(), "--dataset", &format!("rec={}", long.display())]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("error[E0504]: dataset `rec` lasts"), "{}", text(&out.stderr));
+    assert!(t.elapsed().as_secs() < 10);
+}
+
+#[test]
+fn compile_writes_a_whole_crate_or_nothing_and_only_where_it_may() {
+    let model = scratch("tiny.snn", "input u\nensemble a { neurons = 20 }\nu -> a\nprobe a\n");
+    let dir = model.with_file_name("tiny_crate");
+    let _ = std::fs::remove_dir_all(&dir);
+    let compile = |extra: &[&str]| {
+        let mut args = vec!["compile", model.to_str().unwrap(), "--out", dir.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        snnc(&args)
+    };
+    // A directory of someone else's files is refused, untouched; --force writes into it.
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+    let out = compile(&[]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("error[E0004]") && text(&out.stderr).contains("--force"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "nothing written");
+    assert_eq!(compile(&["--force"]).status.code(), Some(0));
+    // Its own crate it rewrites without --force.
+    let out = compile(&[]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    // A file that cannot be written (here a directory in its place) fails the compile
+    // before any file is replaced: no new Cargo.toml, no temporary files.
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("src/lib.rs")).unwrap();
+    let out = compile(&["--force"]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(!dir.join("Cargo.toml").exists(), "no file of a failed compile");
+    let mut left = Vec::new();
+    for e in std::fs::read_dir(&dir).unwrap().chain(std::fs::read_dir(dir.join("src")).unwrap()) {
+        left.push(e.unwrap().file_name().to_string_lossy().into_owned());
+    }
+    left.sort();
+    assert_eq!(left, ["lib.rs", "src"], "only what was there before");
+    // A compile that fails before writing creates no directory.
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = snnc(&["compile", "models/does_not_exist.snn", "--out", dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!dir.exists());
+    // A file where the directory should be.
+    std::fs::write(&dir, "x").unwrap();
+    assert!(text(&compile(&[]).stderr).contains("is not a directory"));
+    let _ = std::fs::remove_file(&dir);
+}
+
+#[test]
+fn an_ensemble_too_large_to_build_is_refused_before_allocating() {
+    // `check` accepts it; its activities at 200 000 evaluation points (149 GiB) and the
+    // solver's Gram matrix (75 GiB) would not fit.
+    let m = scratch("huge.snn", "ensemble big { neurons = 100000 }\n");
+    assert_eq!(snnc(&["check", m.to_str().unwrap()]).status.code(), Some(0));
+    let t = std::time::Instant::now();
+    let out = snnc(&["build", m.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("error[E0805]: ensemble `big`: 100000 neurons × 200000 evaluation points need 223.5 GiB"),
+        "{err}"
+    );
+    assert!(t.elapsed().as_secs() < 10, "refused up front, not after sampling");
+}
+
+#[test]
+fn a_value_that_drives_the_network_to_infinity_is_reported() {
+    // One finite row of 1e308 (readable) through a transform of 10 overflows to inf.
+    let m = scratch("overflow.snn", "input u\nnode n { size_in = 1, function = x => x[0] * 10 }\nu -> n\nprobe n\n");
+    let input = scratch("overflow.csv", "u\n0\n1e308\n0\n");
+    let out = snnc(&["simulate", m.to_str().unwrap(), "--steps", "5", "--input", input.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(err.contains("warning[W0003]: probe `n` is inf at step"), "{err}");
+    assert_eq!(err.matches("W0003").count(), 1, "once per run: {err}");
 }
 
 #[test]

@@ -146,8 +146,41 @@ fn points(p: &Points, n: usize, d: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
     }
 }
 
+/// Most bytes the build of one ensemble may need (its points, their activities, the
+/// solver's Gram matrix, encoders): a larger ensemble is refused up front, by a
+/// diagnostic naming the figure, instead of failing an allocation.
+const MAX_BUILD_BYTES: f64 = 8.0 * (1u64 << 30) as f64;
+
+/// What building `e` with `m` evaluation points needs, refused above [`MAX_BUILD_BYTES`].
+fn check_memory(e: &ir::Ensemble, m: usize) -> Result<(), Diagnostic> {
+    let (n, d, m) = (e.n_neurons as f64, e.dims as f64, m as f64);
+    let bytes = 8.0 * (m * d + m * n + n.min(m).powi(2) + 2.0 * n * d);
+    if bytes <= MAX_BUILD_BYTES {
+        return Ok(());
+    }
+    let gib = |b: f64| format!("{:.1} GiB", b / (1u64 << 30) as f64);
+    Err(Diagnostic::error(
+        "E0805",
+        format!(
+            "ensemble `{}`: {} neurons × {} evaluation points need {} to build (at most {})",
+            e.path,
+            e.n_neurons,
+            m,
+            gib(bytes),
+            gib(MAX_BUILD_BYTES)
+        ),
+    )
+    .at(e.span, "too large to build")
+    .help("split it into smaller ensembles, or give fewer evaluation points (`eval_count`)"))
+}
+
 fn build_ensemble(model: &Model, e: &ir::Ensemble) -> Result<BuiltEnsemble, Diagnostic> {
     let (n, d) = (e.n_neurons, e.dims);
+    let m = match &e.eval_points {
+        Points::Given { rows, .. } => *rows,
+        _ => e.eval_count.unwrap_or_else(|| default_eval_count(n, d)),
+    };
+    check_memory(e, m)?;
     let mut enc = points(&e.encoders, n, d, &mut stream(model, &e.path, e.seed, "encoders"));
     if e.normalize_encoders {
         for row in enc.chunks_mut(d) {
@@ -190,10 +223,6 @@ fn build_ensemble(model: &Model, e: &ir::Ensemble) -> Result<BuiltEnsemble, Diag
         let s = gain[i] / e.radius;
         row.iter_mut().for_each(|x| *x *= s);
     }
-    let m = match &e.eval_points {
-        Points::Given { rows, .. } => *rows,
-        _ => e.eval_count.unwrap_or_else(|| default_eval_count(n, d)),
-    };
     let mut ep = points(&e.eval_points, m, d, &mut stream(model, &e.path, e.seed, "eval_points"));
     ep.iter_mut().for_each(|x| *x *= e.radius);
     let mut vrng = stream(model, &e.path, e.seed, "voltage");

@@ -53,7 +53,7 @@ pub const DIR: &str = "vendor";
 /// Write every vendored crate into `<crate_dir>/vendor/<name>/`; returns the files.
 pub fn write(
     crate_dir: &Path,
-    write: impl Fn(&Path, &[u8]) -> Result<(), Diagnostic>,
+    mut write: impl FnMut(&Path, &[u8]) -> Result<(), Diagnostic>,
 ) -> Result<Vec<PathBuf>, Diagnostic> {
     let mut files = Vec::new();
     for krate in CRATES {

@@ -9,6 +9,10 @@ pub struct Dataset {
     pub table: InputTable,
 }
 
+/// Most steps one replay of a dataset may take (28 hours at 1 ms): a `t` column that
+/// jumps to 10⁹ s is refused, not replayed for years.
+pub const MAX_STEPS: usize = 100_000_000;
+
 impl Dataset {
     /// Read the CSV (errors point into it); a file without a `t` column is timed by the
     /// dataset's `rate`.
@@ -16,6 +20,19 @@ impl Dataset {
         let mut table = read_inputs(model, &ds.path, sources)?;
         if let (None, Some(rate)) = (&table.times, ds.rate) {
             table.times = Some((0..table.rows).map(|i| i as f64 / rate).collect());
+        }
+        let steps = table.steps(model.dt);
+        if steps > MAX_STEPS {
+            return Err(Diagnostic::error(
+                "E0504",
+                format!(
+                    "dataset `{}` lasts {} s, {steps} steps: more than the {MAX_STEPS} steps a training replay may take",
+                    ds.name,
+                    steps as f64 * model.dt
+                ),
+            )
+            .at(ds.span, "this dataset")
+            .help("check the `t` column (seconds), or the dataset's `rate`"));
         }
         Ok(Dataset { table })
     }

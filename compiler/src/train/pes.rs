@@ -36,6 +36,18 @@ impl Pes<'_> {
     ) -> Result<Report, Diagnostic> {
         let data = Dataset::read(model, self.dataset, sources)?;
         let steps = data.steps(model.dt);
+        if steps.saturating_mul(self.epochs) > 10 * super::dataset::MAX_STEPS {
+            return Err(Diagnostic::error(
+                "E0504",
+                format!(
+                    "{} epochs × {steps} steps is more than the {} steps a training step may take",
+                    self.epochs,
+                    10 * super::dataset::MAX_STEPS
+                ),
+            )
+            .at(self.dataset.span, "this dataset")
+            .help("fewer epochs, or a shorter dataset"));
+        }
         let order = Order::new(steps, self.window.map(|w| ((w / model.dt).round() as usize).max(1)));
         let mut report = Report::new(self.name);
         for epoch in 0..self.epochs {

@@ -19,7 +19,22 @@ pub(super) fn check_nesting(file: FileId, text: &str) -> Result<(), Diagnostic> 
                 let start = i;
                 i += 1;
                 while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
-                    i += if bytes[i] == b'\\' { 2 } else { 1 };
+                    if bytes[i] == b'\\' {
+                        // Only the escapes `fmt` writes back the same: an unknown one would
+                        // silently lose its backslash.
+                        match text[i + 1..].chars().next() {
+                            Some('n' | 't' | '"' | '\\') => {}
+                            Some(c) if c != '\n' => {
+                                return Err(Diagnostic::error("E0104", format!("unknown escape `\\{c}` in a string"))
+                                    .at(Span::new(file, i, i + 1 + c.len_utf8()), "not an escape")
+                                    .help("the escapes are \\n, \\t, \\\" and \\\\ (a backslash itself)"));
+                            }
+                            _ => {}
+                        }
+                        i += 2;
+                    } else {
+                        i += 1;
+                    }
                 }
                 if i >= bytes.len() || bytes[i] != b'"' {
                     return Err(Diagnostic::error("E0103", "unterminated string")
