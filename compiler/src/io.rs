@@ -175,6 +175,27 @@ pub fn probe_columns(model: &Model) -> Vec<String> {
     out
 }
 
+/// W0003 at the first probe value that is NaN or infinite in a chunk of probe data
+/// (`data[p]` is `steps × size` of probe p, the chunk starting after step `before`): an
+/// input far out of range drove the network there, and the probe CSV holds a value an
+/// input reader refuses.
+pub fn non_finite(model: &Model, data: &[Vec<f64>], before: u64) -> Option<Diagnostic> {
+    let (step, name, v) = model
+        .probes
+        .iter()
+        .zip(data)
+        .filter_map(|(p, d)| d.iter().position(|v| !v.is_finite()).map(|i| (i / p.size.max(1), &p.name, d[i])))
+        .min_by_key(|f| f.0)?;
+    let k = before + step as u64 + 1;
+    Some(Diagnostic::warning(
+        "W0003",
+        format!(
+            "probe `{name}` is {v} at step {k} (t = {} s): an input far out of range drove the network there; the probe CSV holds it as `{v}`",
+            k as f64 * model.dt
+        ),
+    ))
+}
+
 /// Write probe data (`data[p]` is `steps × size` of probe p) as CSV.
 pub fn write_probes(model: &Model, data: &[&[f64]], steps: usize, out: &mut impl Write) -> std::io::Result<()> {
     let mut rows = ProbeRows::new(model);

@@ -638,23 +638,11 @@ struct Ran {
     plot_stride: u64,
 }
 
-/// Warn (once per run) at the first probe value that is NaN or infinite, with its step
-/// and probe: an input far out of range drove the network there, and the probe CSV will
-/// hold a value an input reader refuses. Whether it warned.
+/// Warn (once per run) at the first probe value that is NaN or infinite. Whether it
+/// warned.
 fn warn_non_finite(m: &snnc::ir::Model, data: &[Vec<f64>], before: u64, bar: &indicatif::ProgressBar) -> bool {
-    let first = m
-        .probes
-        .iter()
-        .zip(data)
-        .filter_map(|(p, d)| d.iter().position(|v| !v.is_finite()).map(|i| (i / p.size.max(1), &p.name, d[i])));
-    let Some((step, name, v)) = first.min_by_key(|f| f.0) else { return false };
-    bar.suspend(|| {
-        eprintln!(
-            "warning[W0003]: probe `{name}` is {v} at step {} (t = {} s): an input far out of range drove the network there; the probe CSV holds it as `{v}`",
-            before + step as u64 + 1,
-            (before + step as u64 + 1) as f64 * m.dt
-        )
-    });
+    let Some(d) = snnc::io::non_finite(m, data, before) else { return false };
+    bar.suspend(|| eprint!("{}", render(&d, &SourceMap::new())));
     true
 }
 
