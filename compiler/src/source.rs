@@ -48,8 +48,24 @@ pub struct SourceFile {
     line_starts: Vec<usize>,
 }
 
+/// Lone carriage returns (old Mac line ends) become line feeds, one byte for one, so
+/// every offset stays and comments, line numbers and snippets all see the line ends.
+fn lone_cr_to_lf(text: String) -> String {
+    if !text.contains('\r') {
+        return text;
+    }
+    let mut bytes = text.into_bytes();
+    for i in 0..bytes.len() {
+        if bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n') {
+            bytes[i] = b'\n';
+        }
+    }
+    String::from_utf8(bytes).expect("an ASCII byte for an ASCII byte keeps UTF-8")
+}
+
 impl SourceFile {
     pub fn new(path: PathBuf, text: String) -> SourceFile {
+        let text = lone_cr_to_lf(text);
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
         SourceFile { path, text, embedded: false, line_starts }

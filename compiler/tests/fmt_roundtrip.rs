@@ -115,7 +115,8 @@ cached!(
         r#""tab\there""#,
         r#""nl\nx""#,
         "\"ü ∑\"",
-        r#""\q""#
+        // An unknown escape (`\q`) is a syntax error (E0104), so the generator writes none.
+        r#""\\q""#
     ])
 );
 

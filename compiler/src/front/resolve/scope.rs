@@ -23,6 +23,9 @@ pub enum Binding<'a> {
         expr: &'a ast::Expr,
         state: RefCell<ConstState<'a>>,
         span: Span,
+        /// Where it is defined: its value is computed there (with that file's `use`s),
+        /// wherever it is read from.
+        scope: ScopeRef<'a>,
     },
 }
 

@@ -322,3 +322,51 @@ fn standard_templates_come_with_the_compiler() {
     d.file("std/mine.snn", "const k = 2\n");
     assert!(d.check("use \"./std/mine.snn\"\nensemble e { neurons = k }\n").model.is_some());
 }
+
+/// The rendered errors of a check.
+fn errors(c: &Checked) -> Vec<String> {
+    c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| crate::diag::render(d, &c.sources)).collect()
+}
+
+#[test]
+fn a_library_constant_is_computed_with_its_own_uses() {
+    // `y` reads `x` from the file its library uses; the model does not use that file.
+    let d = Dir::new("libuse");
+    d.file("lib/d.snn", "const x = 4\n").file("lib/b.snn", "use \"d.snn\"\nconst y = x * 2\n");
+    let c = d.check("use \"lib/b.snn\"\nensemble e { neurons = 10 * y }\n");
+    assert!(errors(&c).is_empty(), "{:?}", errors(&c));
+    assert_eq!(c.model.unwrap().ensembles.values().next().unwrap().n_neurons, 80);
+    // `use` is not transitive: the model itself cannot read `x`.
+    let c = d.check("use \"lib/b.snn\"\nensemble e { neurons = x }\n");
+    assert!(errors(&c).iter().any(|e| e.contains("unknown name `x`")), "{:?}", errors(&c));
+}
+
+#[test]
+fn a_diamond_of_uses_is_one_definition_and_a_clash_names_both() {
+    let d = Dir::new("diamond");
+    d.file("d.snn", "const x = 4\n")
+        .file("b.snn", "use \"d.snn\"\nconst y = x\n")
+        .file("c.snn", "use \"d.snn\"\nconst z = x\n");
+    let c = d.check("use \"b.snn\"\nuse \"c.snn\"\nuse \"d.snn\"\nensemble e { neurons = x * y * z }\n");
+    assert!(errors(&c).is_empty(), "{:?}", errors(&c));
+    // Two used files that define one name differently: an error at both, not "first wins".
+    d.file("c.snn", "const y = 3\n");
+    let c = d.check("use \"b.snn\"\nuse \"c.snn\"\nensemble e { neurons = 10 * y }\n");
+    let e = errors(&c);
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert!(e[0].contains("`y` is defined by two of the files this one uses"), "{e:?}");
+    assert!(e[0].contains("b.snn:2:7") || e[0].contains("c.snn:1:7"), "{e:?}");
+    assert!(e[0].contains("b.snn") && e[0].contains("c.snn"), "names both files: {e:?}");
+    // The model's own definition shadows an imported one.
+    let c = d.check("use \"c.snn\"\nconst y = 5\nensemble e { neurons = 10 * y }\n");
+    assert!(errors(&c).is_empty(), "{:?}", errors(&c));
+}
+
+#[test]
+fn carriage_returns_alone_end_lines() {
+    // Old Mac line ends: the comment ends at its line, and errors name line 3.
+    let c = Dir::new("cr").check("// a comment\rensemble e { neurons = 10 }\re -> g\r");
+    let e = errors(&c);
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert!(e[0].contains("m.snn:3:6: error[E0301]: unknown object `g`"), "{e:?}");
+}

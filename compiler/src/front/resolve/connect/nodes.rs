@@ -165,6 +165,30 @@ impl<'a> Resolver<'a> {
             Value::Fn(_) => self.apply(f.clone(), vec![(if size_in == 0 { t } else { x }, span)], span, span)?,
             other => other.clone(),
         };
+        // `x => …` in a node without `size_in` reads time: say so when that gives a time.
+        let time_param = match &f {
+            Value::Fn(FnVal::Lambda { params, .. }) | Value::Fn(FnVal::User { params, .. })
+                if params.len() == 1 && size_in == 0 && params[0].name != "t" =>
+            {
+                Some(params[0].name.clone())
+            }
+            _ => None,
+        };
+        let items: Vec<Value<'a>> = match &out {
+            Value::List(l) => l.iter().cloned().collect(),
+            other => vec![other.clone()],
+        };
+        let gives_time = items.iter().any(|v| matches!(v, Value::Sym(_, d) | Value::Num(_, d) if *d != Dim::NONE));
+        if let (Some(p), true) = (time_param, gives_time) {
+            return self.fail(
+                Diagnostic::error(
+                    "E0401",
+                    format!("this node has no `size_in`, so `{p} => …` is a function of time and gives a time"),
+                )
+                .at(span, format!("`{p}` is the time t here"))
+                .help("for a function of the node's input, give its size (`size_in = 1`); for one of time, write `t => …` and divide by a unit (`t / 1 s`)"),
+            );
+        }
         let outputs = self.outputs(&out, span)?;
         Ok(Function { size_in, outputs })
     }

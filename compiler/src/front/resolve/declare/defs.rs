@@ -11,6 +11,13 @@ use crate::source::Span;
 use std::cell::RefCell;
 use std::rc::Rc;
 
+/// Where a binding is defined.
+pub(super) fn span_of(b: &Binding) -> Span {
+    match b {
+        Binding::Const { span, .. } | Binding::Value(_, span) => *span,
+    }
+}
+
 impl<'a> Resolver<'a> {
     /// Evaluate the constants of a scope nobody has used yet, so that their errors are
     /// reported too (constants are otherwise computed on first use).
@@ -20,7 +27,7 @@ impl<'a> Resolver<'a> {
             .borrow()
             .iter()
             .filter(|(_, b)| matches!(&***b, Binding::Const { state, .. } if matches!(*state.borrow(), ConstState::Pending)))
-            .map(|(k, b)| (k.clone(), match &**b { Binding::Const { span, .. } | Binding::Value(_, span) => *span }))
+            .map(|(k, b)| (k.clone(), span_of(b)))
             .collect();
         let mut pending = pending;
         pending.sort_by_key(|(_, s)| s.start);
@@ -29,15 +36,39 @@ impl<'a> Resolver<'a> {
         }
     }
 
-    /// Make the definitions of file `from` visible in file `into` (unless shadowed there).
-    pub(super) fn import(&mut self, from: usize, into: usize) {
-        let src = self.file_scopes[from].clone();
+    /// Make the definitions of file `from` (`defined`: its own, not what it imports in
+    /// turn) visible in file `into`. A file's own definition shadows an imported one; the
+    /// same definition reached twice (two used files that both use a third) is one; two
+    /// different definitions of one name from two used files are an error naming both.
+    pub(super) fn import(
+        &mut self,
+        defined: &[(String, Rc<Binding<'a>>)],
+        into: usize,
+        own: &[(String, Rc<Binding<'a>>)],
+    ) {
         let dst = self.file_scopes[into].clone();
-        let defined: Vec<(String, Rc<Binding<'a>>)> =
-            src.vars.borrow().iter().map(|(k, v)| (k.clone(), v.clone())).collect();
-        let mut vars = dst.vars.borrow_mut();
-        for (k, b) in defined {
-            vars.entry(k).or_insert(b);
+        let mut clashes = Vec::new();
+        {
+            let mut vars = dst.vars.borrow_mut();
+            for (k, b) in defined {
+                match vars.get(k) {
+                    None => {
+                        vars.insert(k.clone(), b.clone());
+                    }
+                    Some(have) if Rc::ptr_eq(have, b) => {}
+                    Some(have) if own.iter().any(|(_, o)| Rc::ptr_eq(o, have)) => {}
+                    Some(have) => clashes.push((k.clone(), span_of(have), span_of(b))),
+                }
+            }
+        }
+        clashes.sort_by_key(|c| (c.1.file, c.1.start));
+        for (name, first, second) in clashes {
+            self.diags.push(
+                Diagnostic::error("E0302", format!("`{name}` is defined by two of the files this one uses"))
+                    .at(second, "defined here")
+                    .also(first, "and here")
+                    .help("rename one, or define it in one file that both use"),
+            );
         }
     }
 
@@ -68,7 +99,8 @@ impl<'a> Resolver<'a> {
         for item in items {
             let (name, binding): (&ast::Ident, Binding<'a>) = match &item.kind {
                 ItemKind::Const { name, value } => {
-                    (name, Binding::Const { expr: value, state: RefCell::new(ConstState::Pending), span: name.span })
+                    let state = RefCell::new(ConstState::Pending);
+                    (name, Binding::Const { expr: value, state, span: name.span, scope: scope.clone() })
                 }
                 ItemKind::Fn { name, params, body } => {
                     let f = FnVal::User { params, body, scope: scope.clone(), name: &name.name };

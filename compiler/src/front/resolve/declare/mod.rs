@@ -57,10 +57,21 @@ impl<'a> Resolver<'a> {
             let items = &self.prog.files[i].ast.items;
             self.hoist(items, &scope, if i == 0 { Place::Root } else { Place::Library });
         }
+        // Each file's own definitions, before any import: `use` is not transitive.
+        type Defs<'b> = Vec<(String, std::rc::Rc<super::scope::Binding<'b>>)>;
+        let own: Vec<Defs<'a>> = self
+            .file_scopes
+            .iter()
+            .map(|s| {
+                let mut d: Defs<'a> = s.vars.borrow().iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+                d.sort_by(|a, b| a.0.cmp(&b.0));
+                d
+            })
+            .collect();
         for i in 0..self.prog.files.len() {
             let uses = self.prog.files[i].uses.clone();
             for u in uses {
-                self.import(u, i);
+                self.import(&own[u], i, &own[i]);
             }
         }
         for i in 1..self.prog.files.len() {

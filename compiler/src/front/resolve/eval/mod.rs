@@ -110,10 +110,10 @@ impl<'a> Resolver<'a> {
     }
 
     pub(super) fn lookup_value(&mut self, name: &str, span: Span, scope: &ScopeRef<'a>) -> R<Value<'a>> {
-        if let Some((b, home)) = scope.lookup(name) {
+        if let Some((b, _)) = scope.lookup(name) {
             return match &*b {
                 Binding::Value(v, _) => Ok(v.clone()),
-                Binding::Const { expr, state, span: decl } => {
+                Binding::Const { expr, state, span: decl, scope: home } => {
                     let current = std::mem::replace(&mut *state.borrow_mut(), ConstState::Evaluating);
                     match current {
                         ConstState::Done(v) => {
@@ -133,7 +133,7 @@ impl<'a> Resolver<'a> {
                             )
                         }
                         ConstState::Pending => {
-                            let r = self.eval(expr, &home);
+                            let r = self.eval(expr, home);
                             *state.borrow_mut() = match &r {
                                 Ok(v) => ConstState::Done(v.clone()),
                                 Err(_) => ConstState::Failed,

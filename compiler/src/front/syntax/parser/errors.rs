@@ -161,6 +161,12 @@ fn found_at(line: &str, lc: pest::error::LineColLocation) -> String {
             let word: String = line.chars().skip(col - 1).take_while(|c| c.is_alphanumeric() || *c == '_').collect();
             format!("`{word}`")
         }
+        // Invisible or look-alike characters (a zero-width space pasted from a web page, a
+        // no-break space, a control character) are named by their code point.
+        Some(c) if c.is_control() || c.is_whitespace() || unicode_width::UnicodeWidthChar::width(c) == Some(0) => {
+            format!("the invisible character U+{:04X}", c as u32)
+        }
+        Some(c) if !c.is_ascii() => format!("`{c}` (U+{:04X})", c as u32),
         Some(c) => format!("`{c}`"),
     }
 }
