@@ -69,7 +69,9 @@ fn at(file: FileId, text: &str, line: usize, col: usize) -> Span {
 }
 
 pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTable, Diagnostic> {
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+    // Flexible: a row of the wrong length is reported once, by the check below.
+    let mut reader =
+        csv::ReaderBuilder::new().has_headers(true).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
     let headers = reader
         .headers()
         .map_err(|e| {
@@ -98,7 +100,7 @@ pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTabl
                         },
                     )
                     .collect();
-                return Err(Diagnostic::error("E0902", format!("column `{h}` is not a model input channel"))
+                return Err(Diagnostic::error("E0902", snnc_runtime::files::unknown_column(h, i))
                     .at(at(file, text, 1, i + 1), "unknown column")
                     .note(format!("inputs: {}", if names.is_empty() { "none".into() } else { names.join(", ") })));
             }
@@ -123,7 +125,7 @@ pub fn parse_inputs(model: &Model, file: FileId, text: &str) -> Result<InputTabl
         }
         for (c, field) in rec.iter().enumerate() {
             let v: f64 = field.parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| {
-                Diagnostic::error("E0903", format!("`{field}` is not a finite number"))
+                Diagnostic::error("E0903", snnc_runtime::files::not_a_number(field))
                     .at(at(file, text, line, c + 1), "here")
             })?;
             if timed && c == 0 {
@@ -173,6 +175,24 @@ pub fn probe_columns(model: &Model) -> Vec<String> {
         }
     }
     out
+}
+
+/// W0004 at the first input value that is finite in f64 but beyond f32's range: an
+/// `f32` run reads it as an infinity.
+pub fn f32_overflow(model: &Model, table: &InputTable) -> Option<Diagnostic> {
+    let w = table.columns.len().max(1);
+    let i = table.values.iter().position(|v| v.abs() > f64::from(f32::MAX))?;
+    let (node, ch) = table.columns[i % w];
+    let n = &model.nodes[node];
+    let name = if n.size_out == 1 { n.path.clone() } else { format!("{}[{ch}]", n.path) };
+    Some(Diagnostic::warning(
+        "W0004",
+        format!(
+            "input `{name}` is {:?} in data row {}: beyond f32's range, so the f32 run reads it as infinite",
+            table.values[i],
+            i / w + 1
+        ),
+    ))
 }
 
 /// W0003 at the first probe value that is NaN or infinite in a chunk of probe data

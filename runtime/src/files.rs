@@ -17,6 +17,7 @@ use std::format;
 use std::fs::{File, Metadata, OpenOptions};
 use std::io::{self, Read, Write};
 use std::path::{Path, PathBuf};
+use std::string::String;
 use std::vec::Vec;
 
 /// Why a file could not be read.
@@ -398,5 +399,25 @@ mod csv_tests {
         assert_eq!(csv_field("position[Right_Hand_Pinky]"), "position[Right_Hand_Pinky]");
         assert_eq!(csv_field("a[x,y]"), "\"a[x,y]\"");
         assert_eq!(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+    }
+}
+
+/// The message for a CSV value that does not read as a finite number (shared by `snnc`'s
+/// input reader and the replay's, so both say the same).
+pub fn not_a_number(field: &str) -> String {
+    if field.is_empty() {
+        "an empty value: every column of a row needs a number".into()
+    } else {
+        format!("`{field}` is not a finite number")
+    }
+}
+
+/// The message for a header column that names no model input channel; `index` is its
+/// position (a `t` is only a time in the first).
+pub fn unknown_column(name: &str, index: usize) -> String {
+    if name == "t" && index > 0 {
+        "`t` must be the first column (each row's time in seconds)".into()
+    } else {
+        format!("column `{name}` is not a model input channel")
     }
 }

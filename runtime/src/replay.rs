@@ -56,7 +56,12 @@ pub struct DataError {
 impl Inputs {
     pub fn parse<M: Model>(text: &str) -> Result<Inputs, DataError> {
         let err = |line: usize, col: usize, message: String| DataError { line, col, message };
-        let mut reader = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+        // Flexible: a row of the wrong length is reported once, by the check below.
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .flexible(true)
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes());
         let headers = reader.headers().map_err(|e| err(1, 1, format!("cannot read the CSV header: {e}")))?.clone();
         let timed = headers.get(0) == Some("t");
         let mut columns = Vec::new();
@@ -66,7 +71,7 @@ impl Inputs {
                     return Err(err(1, i + 1, format!("column `{h}` drives a channel another column drives")))
                 }
                 Some(c) => columns.push(c),
-                None => return Err(err(1, i + 1, format!("column `{h}` is not a model input channel"))),
+                None => return Err(err(1, i + 1, crate::files::unknown_column(h, i))),
             }
         }
         let (mut values, mut times, mut rows) = (Vec::new(), Vec::new(), 0);
@@ -84,7 +89,7 @@ impl Inputs {
                     .parse()
                     .ok()
                     .filter(|v: &f64| v.is_finite())
-                    .ok_or_else(|| err(line, c + 1, format!("`{field}` is not a finite number")))?;
+                    .ok_or_else(|| err(line, c + 1, crate::files::not_a_number(field)))?;
                 if timed && c == 0 {
                     if times.last().is_some_and(|&p| v < p) {
                         return Err(err(line, 1, "times must not decrease".into()));

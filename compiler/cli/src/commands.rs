@@ -537,6 +537,11 @@ fn simulate(file: &Path, o: &SimOptions, compiler: Compiler) -> u8 {
         },
         None => None,
     };
+    if let (Some(t), Precision::F32) = (&table, o.precision) {
+        if let Some(d) = snnc::io::f32_overflow(&l.model, t) {
+            eprint!("{}", render(&d, &l.sources));
+        }
+    }
     // Every output checked before the run, which may be long.
     let inputs = l.sources.files_read();
     for (what, out) in [("--probe-out", &o.probe_out), ("--plot", &o.plot)] {

@@ -224,6 +224,38 @@ fn a_value_that_drives_the_network_to_infinity_is_reported() {
     let err = text(&out.stderr);
     assert!(err.contains("warning[W0003]: probe `n` is inf at step"), "{err}");
     assert_eq!(err.matches("W0003").count(), 1, "once per run: {err}");
+    // In f32, 1e39 is already beyond the range of the type: said before the run.
+    let big = scratch("f32.csv", "u\n0\n1e39\n");
+    let out = snnc(&[
+        "simulate",
+        m.to_str().unwrap(),
+        "--steps",
+        "3",
+        "--input",
+        big.to_str().unwrap(),
+        "--precision",
+        "f32",
+    ]);
+    let err = text(&out.stderr);
+    assert!(err.contains("warning[W0004]: input `u` is 1e39 in data row 2"), "{err}");
+}
+
+#[test]
+fn input_csv_errors_say_what_is_wrong_once() {
+    let m = scratch("csvmsg.snn", "input u\ninput v\nensemble a { neurons = 10 }\nu -> a\nv -> a\nprobe a\n");
+    let run = |csv: &str| {
+        let input = scratch("csvmsg.csv", csv);
+        let out = snnc(&["simulate", m.to_str().unwrap(), "--steps", "3", "--input", input.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(1));
+        text(&out.stderr)
+    };
+    let e = run("u,v\n1,\n");
+    assert!(e.contains("csvmsg.csv:2:3: error[E0903]: an empty value"), "{e}");
+    let e = run("u,t\n1,0\n");
+    assert!(e.contains("csvmsg.csv:1:3: error[E0902]: `t` must be the first column"), "{e}");
+    let e = run("u,v\n1,2\n1,2,3\n");
+    assert!(e.contains("csvmsg.csv:3:1: error[E0901]: row has 3 fields, the header has 2"), "{e}");
+    assert_eq!(e.matches("fields").count(), 1, "said once: {e}");
 }
 
 #[test]

@@ -49,6 +49,7 @@ pub const CODES: &[(&str, &str)] = &[
     ("W0001", "an input is never used"),
     ("W0002", "an output is never driven"),
     ("W0003", "a simulation produced a NaN or infinite value (an input far out of range)"),
+    ("W0004", "an input value is beyond f32's range (an f32 run reads it as infinite)"),
 ];
 
 pub fn explain(code: &str) -> Option<&'static str> {

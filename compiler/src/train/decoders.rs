@@ -53,7 +53,8 @@ impl Decoders<'_> {
                 .at(self.dataset.span, "this dataset")
         })?;
         let steps = data.steps(model.dt);
-        let m = steps / self.every;
+        // At most this many samples (fewer when the dataset's first row comes late).
+        let most = steps / self.every;
         let pre = |c: ConnectionId| match model.connections[c].pre.obj {
             ObjRef::Ensemble(e) => e,
             _ => unreachable!("checked at resolve: decoded from an ensemble"),
@@ -61,21 +62,15 @@ impl Decoders<'_> {
         for &c in self.learn {
             let e = &model.ensembles[pre(c)];
             let width = e.n_neurons;
-            if m.saturating_mul(width) > MAX_VALUES {
+            if most.saturating_mul(width) > MAX_VALUES {
+                let every = (most * width / MAX_VALUES + 1) * self.every;
                 return Err(Diagnostic::error(
                     "E0504",
-                    format!("{m} samples × {width} neurons of `{}` is too much to hold", e.path),
+                    format!("{most} samples × {width} neurons of `{}` is too much to hold", e.path),
                 )
                 .at(self.dataset.span, format!("{steps} steps"))
-                .help(format!(
-                    "sample less often: `every = {} ms` or more",
-                    (m * width / MAX_VALUES + 1) * self.every
-                )));
+                .help(format!("sample less often: `every = {} ms` or more", every as f64 * model.dt * 1e3)));
             }
-        }
-        if m == 0 {
-            return Err(Diagnostic::error("E0504", format!("dataset `{}` holds no sample", self.dataset.name))
-                .at(self.dataset.span, "empty"));
         }
         // Only the declared inputs are driven (all but the targets by default).
         let driven = data.only(|n| n != self.targets && (self.inputs.is_empty() || self.inputs.contains(&n)));
@@ -90,11 +85,14 @@ impl Decoders<'_> {
                 }),
             })
             .collect();
-        let mut targets = Vec::with_capacity(m * target_cols.len());
+        let mut targets = Vec::with_capacity(most * target_cols.len());
         for k in 1..=steps as u64 {
             sim.feed(&driven, k);
             sim.step();
-            let take = k % self.every as u64 == 0;
+            // A sample needs a target: none before the dataset's first row (a `t` that
+            // starts late).
+            let row = if k % self.every as u64 == 0 { data.table.row_at(k, model.dt) } else { None };
+            let take = row.is_some();
             for (s, &c) in samples.iter_mut().zip(self.learn) {
                 match &mut s.filter {
                     Some(f) => {
@@ -107,8 +105,7 @@ impl Decoders<'_> {
                     None => {}
                 }
             }
-            if take {
-                let row = data.table.row_at(k, model.dt).expect("k is within the table's steps");
+            if let Some(row) = row {
                 targets.extend(target_cols.iter().map(|&i| row[i]));
             }
             if k % 1000 == 0 {
@@ -116,6 +113,11 @@ impl Decoders<'_> {
             }
         }
         progress(steps, steps);
+        let m = targets.len() / target_cols.len().max(1);
+        if m == 0 {
+            return Err(Diagnostic::error("E0504", format!("dataset `{}` holds no sample", self.dataset.name))
+                .at(self.dataset.span, "no row falls within its steps"));
+        }
         let targets = Matrix { rows: m, cols: target_cols.len(), data: targets };
         let mut report = Report::new(self.name);
         for (s, &c) in samples.into_iter().zip(self.learn) {

@@ -130,6 +130,27 @@ fn decoders_fitted_to_a_dataset_compute_its_mapping() {
 }
 
 #[test]
+fn a_dataset_that_starts_late_is_sampled_from_its_first_row() {
+    // Its `t` starts at 1 s: the steps before have no row and give no sample (before,
+    // this panicked); one that never starts within the replay is an error, not a panic.
+    let model = r#"
+        dataset rec = "rec.csv"
+        input u
+        input y
+        ensemble pre { neurons = 50 }
+        node post { size_in = 1, function = x => x }
+        u -> pre
+        conn fit = pre -> post : x => 0
+        train t { kind = decoders, data = rec, learn = [fit], targets = y }
+        "#;
+    let mut csv = String::from("t,u,y\n");
+    (0..1000).for_each(|k| csv.push_str(&format!("{},{},{}\n", 1.0 + k as f64 * 1e-3, (k as f64 / 100.0).sin(), 0.5)));
+    let mut c = Case::new("late", model, &csv);
+    let r = c.train();
+    assert!(r[0].lines[0].contains("1000 samples"), "{:?}", r[0].lines);
+}
+
+#[test]
 fn decoders_fold_in_the_transform_and_only_the_declared_inputs_are_driven() {
     // Two inputs drive `pre`, but only `u` is declared: `v`'s column (a constant 0.8
     // that would shift every point) must stay out. Transform 2 doubles the weights.
