@@ -87,10 +87,16 @@ const NODE_ARGS: &str = "SNNC_ROS2_NODE_ARGS";
 /// `node_with`); otherwise it does nothing.
 #[test]
 fn softgrasp_node() {
-    let Some(args) = std::env::var_os(NODE_ARGS) else { return };
+    run_as_node::<softgrasp::Network>(NODE_ARGS, "softgrasp_node");
+}
+
+/// Run `M`'s node (what its generated `<name>` binary runs) and exit, when `env` holds
+/// the node's arguments; otherwise do nothing.
+fn run_as_node<M: snnc_runtime::Model>(env: &str, name: &str) {
+    let Some(args) = std::env::var_os(env) else { return };
     let args: Vec<String> = args.to_string_lossy().lines().map(str::to_string).collect();
-    let argv = std::iter::once("softgrasp_node".to_string()).chain(args);
-    match snnc_ros2::run_args::<softgrasp::Network>(argv) {
+    let argv = std::iter::once(name.to_string()).chain(args);
+    match snnc_ros2::run_args::<M>(argv) {
         Ok(()) => std::process::exit(0),
         Err(e) => {
             eprintln!("error: {e}");
@@ -106,16 +112,7 @@ const EMG_NODE_ARGS: &str = "SNNC_ROS2_EMG_NODE_ARGS";
 /// Not a test of its own: the `emg_reflex_node`, when a DDS test starts this binary as one.
 #[test]
 fn emg_reflex_node() {
-    let Some(args) = std::env::var_os(EMG_NODE_ARGS) else { return };
-    let args: Vec<String> = args.to_string_lossy().lines().map(str::to_string).collect();
-    let argv = std::iter::once("emg_reflex_node".to_string()).chain(args);
-    match snnc_ros2::run_args::<emg_reflex::Network>(argv) {
-        Ok(()) => std::process::exit(0),
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::exit(2)
-        }
-    }
+    run_as_node::<emg_reflex::Network>(EMG_NODE_ARGS, "emg_reflex_node");
 }
 
 /// Wait for `child` at most `secs`, killing it after.

@@ -130,19 +130,13 @@ pub fn replay(loaded: &Loaded, input_csv: &str, steps: u64) -> Result<String, St
     let id = sources.add(std::path::Path::new("input.csv"), input_csv.to_string());
     let table = snnc::io::parse_inputs(&loaded.model, id, input_csv).map_err(|d| snnc::diag::render(&d, &sources))?;
     let mut sim = Simulator::<f64>::new(&loaded.model, &loaded.graph, &loaded.built);
-    let mut out = Vec::new();
-    let mut rows = snnc::io::ProbeRows::new(&loaded.model);
-    out.extend_from_slice(rows.header().as_bytes());
-    let mut done = 0;
     for k in 1..=steps {
         sim.feed(&table, k);
         sim.step();
-        if k % 1000 == 0 || k == steps {
-            let data = sim.take_probe_data();
-            let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
-            out.extend_from_slice(rows.rows(&refs, (k - done) as usize).as_bytes());
-            done = k;
-        }
     }
+    let data = sim.take_probe_data();
+    let refs: Vec<&[f64]> = data.iter().map(Vec::as_slice).collect();
+    let mut out = Vec::new();
+    snnc::io::write_probes(&loaded.model, &refs, steps as usize, &mut out).map_err(|e| e.to_string())?;
     String::from_utf8(out).map_err(|e| e.to_string())
 }

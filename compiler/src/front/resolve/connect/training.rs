@@ -152,17 +152,9 @@ impl<'a> Resolver<'a> {
         let t = &self.model.nodes[targets];
         let (tpath, tsize) = (t.path.clone(), t.size_out);
         let ds = &self.model.datasets[dataset];
-        let labels = match &t.kind {
-            NodeKind::Input { labels, .. } => labels.clone(),
-            _ => None,
-        };
-        // The names a column of channel k may have (as `check_columns` accepts them).
+        let names = self.input_channels();
         let have = |k: usize| {
-            ds.columns.iter().any(|(c, _)| {
-                (tsize == 1 && *c == tpath)
-                    || *c == format!("{tpath}[{k}]")
-                    || labels.as_ref().is_some_and(|l| *c == format!("{tpath}[{}]", l[k]))
-            })
+            ds.columns.iter().any(|(c, _)| names.iter().any(|(n, id, i)| n == c && *id == targets && *i == k))
         };
         if let Some(k) = (0..tsize).find(|&k| !have(k)) {
             let ds_span = ds.span;
@@ -316,25 +308,33 @@ impl<'a> Resolver<'a> {
         }
     }
 
-    /// Every dataset column must be `t` or a model input channel: `name` (size 1),
-    /// `name[i]`, or `name[row]` for inputs sized by a table.
-    fn check_columns(&mut self, dataset: usize) -> R<()> {
-        let mut channels: Vec<String> = vec!["t".to_string()];
-        for (_, n) in self.model.inputs() {
+    /// Every name a dataset column may give a model input channel, with the channel:
+    /// `name` (size 1), `name[i]`, or `name[row]` for inputs sized by a table.
+    fn input_channels(&self) -> Vec<(String, NodeId, usize)> {
+        let mut out = Vec::new();
+        for (id, n) in self.model.inputs() {
             let labels = match &n.kind {
                 NodeKind::Input { labels, .. } => labels.clone(),
                 _ => None,
             };
             if n.size_out == 1 {
-                channels.push(n.path.clone());
+                out.push((n.path.clone(), id, 0));
             }
             for i in 0..n.size_out {
-                channels.push(format!("{}[{i}]", n.path));
+                out.push((format!("{}[{i}]", n.path), id, i));
                 if let Some(l) = &labels {
-                    channels.push(format!("{}[{}]", n.path, l[i]));
+                    out.push((format!("{}[{}]", n.path, l[i]), id, i));
                 }
             }
         }
+        out
+    }
+
+    /// Every dataset column must be `t` or a model input channel: `name` (size 1),
+    /// `name[i]`, or `name[row]` for inputs sized by a table.
+    fn check_columns(&mut self, dataset: usize) -> R<()> {
+        let mut channels: Vec<String> = vec!["t".to_string()];
+        channels.extend(self.input_channels().into_iter().map(|(name, _, _)| name));
         let columns = self.model.datasets[dataset].columns.clone();
         let mut bad = false;
         for (name, span) in &columns {
