@@ -382,9 +382,13 @@ impl<'a> Drawing<'a> {
                         lines.push(format!("{size_in} → {size_out}"));
                         return lines;
                     }
-                    NodeKind::Filters { chain } => {
+                    NodeKind::Filters { chain, stride } => {
                         let names: Vec<&str> = chain.iter().map(filter_name).collect();
-                        return vec![name, names.join(", "), format!("{size_in} → {size_out}")];
+                        let mut lines = vec![name, names.join(", "), format!("{size_in} → {size_out}")];
+                        if *stride > 1 {
+                            lines.push(format!("every {stride} steps"));
+                        }
+                        return lines;
                     }
                 }
             }

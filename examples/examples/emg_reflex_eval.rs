@@ -182,7 +182,7 @@ fn recall_line(c: &Confusion) -> String {
     c.recall().iter().zip(names).filter_map(|(r, n)| r.map(|r| format!("{n} {r:.2}"))).collect::<Vec<_>>().join(", ")
 }
 
-/// Compile the crate, build its replay binary and run it on the stream.
+/// The stream through the generated crate's replay binary.
 fn through_crate(
     compiler: &snnc::Compiler,
     workspace: &Path,
@@ -190,33 +190,19 @@ fn through_crate(
     stream: &Stream,
     scratch: &Path,
 ) -> Result<String, String> {
-    let dir = scratch.join("emg_reflex");
-    let compiler = compiler.clone().runtime(snnc::codegen::Runtime::Path(workspace.join("runtime")));
-    compiler.compile_crate(model, &dir).map_err(|f| f.to_string())?;
-    let target = workspace.join("target/emg-eval");
     let t = std::time::Instant::now();
-    let status = std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .args(["build", "--release", "--quiet", "--bin", "emg-reflex-replay", "--manifest-path"])
-        .arg(dir.join("Cargo.toml"))
-        .env("CARGO_TARGET_DIR", &target)
-        .status()
-        .map_err(|e| format!("cargo: {e}"))?;
-    if !status.success() {
-        return Err("the generated crate did not build".into());
-    }
-    say!("generated crate built in {:.0} s", t.elapsed().as_secs_f64());
-    let input = scratch.join("stream.csv");
-    std::fs::write(&input, stream.input_csv()).map_err(|e| e.to_string())?;
-    let out = std::process::Command::new(target.join("release/emg-reflex-replay"))
-        .arg("--input")
-        .arg(&input)
-        .args(["--steps", &eval::steps(stream).to_string()])
-        .output()
-        .map_err(|e| format!("replay: {e}"))?;
-    if !out.status.success() {
-        return Err(format!("replay failed: {}", String::from_utf8_lossy(&out.stderr)));
-    }
-    String::from_utf8(out.stdout).map_err(|e| e.to_string())
+    let target = workspace.join("target/emg-eval");
+    let csv = svh_sim::reference::replay_crate(
+        compiler,
+        workspace,
+        model,
+        scratch,
+        &target,
+        &stream.input_csv(),
+        eval::steps(stream),
+    )?;
+    say!("generated crate built and run in {:.0} s", t.elapsed().as_secs_f64());
+    Ok(csv)
 }
 
 /// Seed 000 Fig. 11's panels: the 8 channels, the classifier output, the activation

@@ -1,6 +1,6 @@
-//! Filter designs for filter nodes at the model's step: biquad sections (RBJ cookbook,
-//! bilinear transform with pre-warping), windows for running RMS and mean, and an
-//! integrator. The simulator and the code generator run what is designed here.
+//! Filter designs for filter nodes at their sample rate: biquad sections (the notch of
+//! SciPy's `iirnotch`, Butterworth by the bilinear transform with pre-warping, as SciPy's
+//! `butter`), windows for running RMS and mean, and an integrator. The simulator and the code generator run what is designed here.
 
 use crate::ir::Filter;
 use serde::Serialize;
@@ -42,12 +42,13 @@ pub fn design(f: &Filter, dt: f64) -> Design {
     }
 }
 
+/// The second-order IIR notch of SciPy's `iirnotch` (bandwidth f0/Q at −3 dB):
+/// β = tan(bw/2), gain 1/(1+β), b = gain·[1, −2cos ω0, 1], a = [1, −2·gain·cos ω0, 2·gain − 1].
 fn notch(f0: f64, q: f64, fs: f64) -> Biquad {
     let w = 2.0 * PI * f0 / fs;
-    let alpha = w.sin() / (2.0 * q);
-    let a0 = 1.0 + alpha;
+    let gain = 1.0 / (1.0 + (w / q / 2.0).tan());
     let c = -2.0 * w.cos();
-    Biquad { b: [1.0 / a0, c / a0, 1.0 / a0], a: [c / a0, (1.0 - alpha) / a0] }
+    Biquad { b: [gain, gain * c, gain], a: [gain * c, 2.0 * gain - 1.0] }
 }
 
 /// Butterworth sections of the given order: pole pairs with Q = 1 / (2 cos θ_k), and a

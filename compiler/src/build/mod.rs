@@ -409,7 +409,9 @@ pub fn build(model: &Model, diags: &mut Diagnostics) -> diag::Result<BuiltModel>
             .values()
             .map(|n| BuiltNode {
                 filters: match &n.kind {
-                    NodeKind::Filters { chain } => chain.iter().map(|f| filters::design(f, dt)).collect(),
+                    NodeKind::Filters { chain, stride } => {
+                        chain.iter().map(|f| filters::design(f, dt * *stride as f64)).collect()
+                    }
                     _ => Vec::new(),
                 },
             })

@@ -6,6 +6,7 @@
 //! The NEF build, training, the reference simulator and the code generator read only
 //! this and its [`Graph`] (from [`validate`]).
 
+pub mod dual;
 pub mod expr;
 pub mod graph;
 pub mod names;
@@ -267,8 +268,9 @@ pub enum NodeKind {
     Passthrough,
     /// Computes `function(t, x)`.
     Function { function: Function },
-    /// Runs the filters in order on each channel.
-    Filters { chain: Vec<Filter> },
+    /// Runs the filters in order on each channel, one sample every `stride` steps (the
+    /// node's `rate`); the output is held between samples.
+    Filters { chain: Vec<Filter>, stride: usize },
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -511,9 +513,50 @@ pub enum TrainingKind {
         /// Take a sample every this many steps.
         every: usize,
     },
+    /// Fit the transforms of `learn` (connections between nodes) from samples of the
+    /// model's nodes while the dataset drives `inputs` (seed 003's training kinds).
+    Fit {
+        dataset: usize,
+        learn: Vec<ConnectionId>,
+        /// The model inputs the dataset drives; the other inputs stay 0.
+        inputs: Vec<NodeId>,
+        /// Take a sample every this many steps.
+        every: usize,
+        method: FitMethod,
+    },
     /// Seed 002: adjust the weights of `synapses` until a go-cue produces `target` spikes
     /// per `window` in their post population.
     NormaliseActivity { synapses: SynapseGroupId, cue: NodeId, target: f64, window: f64, step: f64, iterations: usize },
+}
+
+/// What a [`TrainingKind::Fit`] fits.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "method", rename_all = "snake_case")]
+pub enum FitMethod {
+    /// Each connection's transform becomes diag(1 / the largest value of each pre
+    /// channel over the samples): normalisation by the maximum voluntary contraction.
+    Scale,
+    /// One connection `E → U`: NMF of its pre's samples, E ≈ S_M U with as many synergies
+    /// as the post has channels; the transform becomes the pseudo-inverse of S_M.
+    Nmf { iterations: usize, tol: f64 },
+    /// The connections into one node (the code layer), fitted together with a linear
+    /// decoder of the step's own to reconstruct the first connection's pre; the best of
+    /// `restarts` random starts is kept.
+    Autoencoder { iterations: usize, restarts: usize },
+    /// The network of nodes from the learned connections to `output`, fitted so that
+    /// `output` follows the dataset's columns of the input `targets`; `reg` is the weight
+    /// decay (`reg · Σ w²` added to the loss).
+    Regression { targets: NodeId, output: NodeId, loss: FitLoss, iterations: usize, warm_start: bool, reg: f64 },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "loss", rename_all = "snake_case")]
+pub enum FitLoss {
+    /// Mean squared error, sample by sample.
+    Mse,
+    /// The soft-DTW divergence between the output and target sequences (seed 003,
+    /// eq. 7): no instant-by-instant alignment.
+    SoftDtw { gamma: f64 },
 }
 
 /// Which activities of the pre ensemble a dataset fit solves over.

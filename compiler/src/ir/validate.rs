@@ -66,7 +66,10 @@ fn unconnected_ports(m: &Model, graph: &Graph, diags: &mut Diagnostics) {
         .trainings
         .iter()
         .filter_map(|t| match t.kind {
-            crate::ir::TrainingKind::Decoders { targets, .. } => Some(ObjRef::Node(targets)),
+            crate::ir::TrainingKind::Decoders { targets, .. }
+            | crate::ir::TrainingKind::Fit { method: crate::ir::FitMethod::Regression { targets, .. }, .. } => {
+                Some(ObjRef::Node(targets))
+            }
             _ => None,
         })
         .collect();

@@ -279,6 +279,11 @@ impl<'m, F: Real> Simulator<'m, F> {
         self.ens_input[e.index()].iter().map(|x| x.to_f64()).collect()
     }
 
+    /// A node's output after the last step.
+    pub fn node_output(&self, n: ir::NodeId) -> Vec<f64> {
+        self.nodes[n.index()].output.iter().map(|x| x.to_f64()).collect()
+    }
+
     /// Current weights of a connection (`rows × cols`, row-major).
     pub fn weights(&self, c: ir::ConnectionId) -> Vec<f64> {
         self.conns[c.index()].weights.iter().map(|w| w.to_f64()).collect()

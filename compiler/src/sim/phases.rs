@@ -98,7 +98,9 @@ impl<F: Real> Simulator<'_, F> {
                             *o = F::from_f64(e.eval(t, &x, &self.params));
                         }
                     }
-                    NodeKind::Filters { .. } => {
+                    // One sample every `stride` steps, the first at step 1; held between.
+                    NodeKind::Filters { stride, .. } if (self.steps - 1).is_multiple_of(*stride as u64) => {
+                        let dt = F::from_f64(self.model.dt * *stride as f64);
                         for (k, chain) in st.chains.iter_mut().enumerate() {
                             let mut v = st.input[k];
                             for f in chain.iter_mut() {
@@ -107,6 +109,7 @@ impl<F: Real> Simulator<'_, F> {
                             st.output[k] = v;
                         }
                     }
+                    NodeKind::Filters { .. } => {}
                 }
             }
         }

@@ -6,8 +6,14 @@
 
 mod dataset;
 mod decoders;
+mod fit;
+mod network;
+pub mod nmf;
 mod normalise;
+mod optimise;
 mod pes;
+mod samples;
+pub mod softdtw;
 
 use crate::build::BuiltModel;
 use crate::diag::{self, Diagnostics};
@@ -70,6 +76,18 @@ pub fn run(
                     every: *every,
                 };
                 d.run(model, graph, built, sources, &mut report).map_err(|d| diags.error(d))?
+            }
+            TrainingKind::Fit { dataset, learn, inputs, every, method } => {
+                let f = fit::Fit {
+                    name: &t.name,
+                    dataset: &model.datasets[*dataset],
+                    learn,
+                    inputs,
+                    every: *every,
+                    method,
+                    span: t.span,
+                };
+                f.run(model, graph, built, sources, &mut report).map_err(|d| diags.error(d))?
             }
             TrainingKind::NormaliseActivity { synapses, cue: _, target, window, step, iterations } => {
                 let n = normalise::Normalise {

@@ -252,3 +252,103 @@ fn activity_normalisation_tunes_inhibition() {
     assert_ne!(before, after, "weights were adjusted");
     assert!(b.synapse_groups[1].weights.iter().all(|w| *w <= 0.0), "inhibition stays inhibitory");
 }
+
+/// Two inputs, a target that is a known function of them.
+fn two_inputs(seconds: f64, f: impl Fn(f64, f64) -> f64) -> String {
+    let mut csv = String::from("t,u[0],u[1],y\n");
+    let n = (seconds * 100.0) as usize;
+    for k in 0..n {
+        let t = k as f64 / 100.0;
+        let (a, b) = ((t * 1.3).sin().abs(), (t * 0.7).cos().abs());
+        csv += &format!("{t},{a},{b},{}\n", f(a, b));
+    }
+    csv
+}
+
+#[test]
+fn scale_divides_each_channel_by_its_largest_value() {
+    let model = r#"model m { dt = 1 ms }
+dataset rec = "rec.csv"
+input u[2]
+input y
+node e { size_in = 2 }
+conn norm = u -> e { synapse = none }
+train s { kind = scale, data = rec, learn = [norm] }
+probe e = e
+"#;
+    let csv = "t,u[0],u[1],y\n0,1,2,0\n0.01,4,0.5,0\n0.02,2,1,0\n";
+    let mut c = Case::new("scale", model, csv);
+    c.train();
+    let w = &c.built.connections[c.conn("norm")].weights;
+    assert_eq!((w.rows, w.cols), (2, 2));
+    assert_eq!(w.data, vec![0.25, 0.0, 0.0, 0.5]);
+}
+
+#[test]
+fn regression_fits_an_affine_readout_and_a_tanh_layer() {
+    // y = clamp(0.6 u0 − 0.3 u1 + 0.2, 0, 1): an affine readout fits it exactly.
+    let model = r#"model m { dt = 1 ms, seed = 2 }
+dataset rec = "rec.csv"
+input u[2]
+input y
+node one { function = t => 1 }
+node out { size_in = 1, function = x => clamp(x, 0, 1) }
+conn w = u -> out { transform = zeros(1, 2), synapse = none }
+conn b = one -> out { transform = 0, synapse = none }
+node hidden { size_in = 4, function = x => tanh(x) }
+conn w1 = u -> hidden { transform = zeros(4, 2), synapse = none }
+conn b1 = one -> hidden { transform = zeros(4, 1), synapse = none }
+node mlp_out { size_in = 1 }
+conn w2 = hidden -> mlp_out { transform = zeros(1, 4), synapse = none }
+conn b2 = one -> mlp_out { transform = 0, synapse = none }
+train affine { kind = regression, data = rec, learn = [w, b], inputs = [u], targets = y, predict = out, every = 10 ms }
+train mlp {
+    kind = regression, data = rec, learn = [w1, b1, w2, b2], inputs = [u], targets = y, predict = mlp_out
+    loss = soft_dtw(gamma = 0.1), every = 10 ms, iterations = 100
+}
+probe out = out
+"#;
+    let mut c = Case::new("regression", model, &two_inputs(6.0, |a, b| (0.6 * a - 0.3 * b + 0.2).clamp(0.0, 1.0)));
+    let reports = c.train();
+    let w = &c.built.connections[c.conn("w")].weights.data;
+    let b = &c.built.connections[c.conn("b")].weights.data;
+    assert!((w[0] - 0.6).abs() < 1e-3 && (w[1] + 0.3).abs() < 1e-3 && (b[0] - 0.2).abs() < 1e-3, "{w:?} {b:?}");
+    // The tanh network follows the same target closely, fitted by soft-DTW after a
+    // mean-squared start.
+    assert!(reports[1].errors[0] < 0.03, "{:?}", reports[1].lines);
+}
+
+#[test]
+fn nmf_and_autoencoder_find_the_two_sources_of_a_mixture() {
+    // u = mixture of two non-negative drives: NMF reconstructs it (VAF ≈ 1), and the
+    // drives' pseudo-inverse applied to u gives back a rank-2 code.
+    let model = r#"model m { dt = 1 ms, seed = 4 }
+dataset rec = "rec.csv"
+input u[4]
+node one { function = t => 1 }
+node drives { size_in = 2 }
+conn syn = u -> drives { transform = zeros(2, 4), synapse = none }
+node code { size_in = 2, function = x => 1 / (1 + exp(-x)) }
+conn enc = u -> code { transform = zeros(2, 4), synapse = none }
+conn enc_b = one -> code { transform = zeros(2, 1), synapse = none }
+train nmf { kind = nmf, data = rec, learn = [syn], every = 10 ms }
+train ae { kind = autoencoder, data = rec, learn = [enc, enc_b], every = 10 ms, restarts = 3 }
+probe d = drives
+probe c = code
+"#;
+    let mut csv = String::from("t,u[0],u[1],u[2],u[3]\n");
+    for k in 0..600 {
+        let t = k as f64 / 100.0;
+        let (p, q) = ((t * 1.1).sin().abs(), (t * 0.45).cos().abs());
+        let u = [0.9 * p + 0.1 * q, 0.7 * p + 0.2 * q, 0.1 * p + 0.8 * q, 0.2 * p + 0.9 * q];
+        csv += &format!("{t},{},{},{},{}\n", u[0], u[1], u[2], u[3]);
+    }
+    let mut c = Case::new("nmf", model, &csv);
+    let reports = c.train();
+    assert!(
+        reports[0].lines[0].contains("VAF 0.99") || reports[0].lines[0].contains("VAF 1.0"),
+        "{:?}",
+        reports[0].lines
+    );
+    assert!(reports[1].errors[0] < 0.02, "autoencoder: {:?}", reports[1].lines);
+}

@@ -8,10 +8,12 @@
 //!   between them), as the model's dataset CSV or input CSV;
 //! - [`score`]: decisions per 250 ms window, confusion matrix (seed 000 Fig. 8) and
 //!   balanced accuracy;
+//! - [`cycles`]: open/close cycles with a closure reference for seed 003 (real Myo splices and synthetic);
 //! - [`eval`]: one fold of the evaluation (training recording, test stream, scores);
 //! - [`lda`]: the reference a network must match, a linear discriminant on the log-RMS
 //!   of the same windows.
 
+pub mod cycles;
 pub mod eval;
 pub mod lda;
 pub mod myo;

@@ -140,3 +140,44 @@ pub fn replay(loaded: &Loaded, input_csv: &str, steps: u64) -> Result<String, St
     snnc::io::write_probes(&loaded.model, &refs, steps as usize, &mut out).map_err(|e| e.to_string())?;
     String::from_utf8(out).map_err(|e| e.to_string())
 }
+
+/// The probe CSV the generated crate's replay binary writes for `input_csv` over `steps`
+/// steps: compile `model` into `scratch/<crate>` (with `compiler`'s dataset overrides
+/// and the workspace's runtime), build its `<crate>-replay` binary in release mode under
+/// `target` (cached between runs) and run it.
+pub fn replay_crate(
+    compiler: &snnc::Compiler,
+    workspace: &std::path::Path,
+    model: &std::path::Path,
+    scratch: &std::path::Path,
+    target: &std::path::Path,
+    input_csv: &str,
+    steps: u64,
+) -> Result<String, String> {
+    let compiler = compiler.clone().runtime(snnc::codegen::Runtime::Path(workspace.join("runtime")));
+    let stem = model.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let dir = scratch.join(&stem);
+    compiler.compile_crate(model, &dir).map_err(|f| f.to_string())?;
+    let bin = format!("{}-replay", stem.replace('_', "-"));
+    let status = std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .args(["build", "--release", "--quiet", "--bin", &bin, "--manifest-path"])
+        .arg(dir.join("Cargo.toml"))
+        .env("CARGO_TARGET_DIR", target)
+        .status()
+        .map_err(|e| format!("cargo: {e}"))?;
+    if !status.success() {
+        return Err("the generated crate did not build".into());
+    }
+    let input = scratch.join("replay-input.csv");
+    std::fs::write(&input, input_csv).map_err(|e| format!("{}: {e}", input.display()))?;
+    let out = std::process::Command::new(target.join("release").join(&bin))
+        .arg("--input")
+        .arg(&input)
+        .args(["--steps", &steps.to_string()])
+        .output()
+        .map_err(|e| format!("replay: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("replay failed: {}", String::from_utf8_lossy(&out.stderr)));
+    }
+    String::from_utf8(out.stdout).map_err(|e| e.to_string())
+}

@@ -6,30 +6,38 @@ pub const DT: f64 = 0.001f64;
 /// The model's name.
 pub const NAME: &str = "semg_regression";
 /// Probe CSV columns after `t`, in the order of [`Network::probe_values`].
-pub const PROBE_COLUMNS: [&str; 19] = [
-    "nmf",
-    "ae",
-    "softdtw",
+pub const PROBE_COLUMNS: [&str; 27] = [
+    "envelope[0]",
+    "envelope[1]",
+    "envelope[2]",
+    "envelope[3]",
+    "envelope[4]",
+    "envelope[5]",
+    "envelope[6]",
+    "envelope[7]",
+    "closure_nmf",
+    "closure_ae",
+    "closure_sdtw",
     "closure",
-    "commands[0]",
-    "commands[1]",
-    "commands[2]",
-    "commands[3]",
-    "commands[4]",
-    "commands[5]",
-    "commands[6]",
-    "commands[7]",
-    "commands[8]",
-    "commands[9]",
-    "commands[10]",
-    "commands[11]",
-    "commands[12]",
-    "commands[13]",
-    "commands[14]",
+    "command[0]",
+    "command[1]",
+    "command[2]",
+    "command[3]",
+    "command[4]",
+    "command[5]",
+    "command[6]",
+    "command[7]",
+    "command[8]",
+    "command[9]",
+    "command[10]",
+    "command[11]",
+    "command[12]",
+    "command[13]",
+    "command[14]",
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: ::snnc_runtime::blob::Aligned<[u8; 227456]> = ::snnc_runtime::blob::Aligned(
+static BLOB: ::snnc_runtime::blob::Aligned<[u8; 225088]> = ::snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `synergy.rho` (spike height folded in).
@@ -52,61 +60,59 @@ static E3_SYNERGY_CLOSURE_ULNAR_COLS: &[[F; 15]; 400] = ::snnc_runtime::blob::vi
 /// Weights of `emg -> features.filtered` (by pre column).
 static C0_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 172032);
 /// Weights of `grasp[0] -> synergy.closure[power]` (by pre column).
-static C18_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 172544);
+static C15_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 172544);
 /// Weights of `grasp[1] -> synergy.closure[tripod]` (by pre column).
-static C35_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 172608);
+static C32_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 172608);
 /// Weights of `grasp[2] -> synergy.closure[ulnar]` (by pre column).
-static C52_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 172672);
-const N3_FEATURES_FILTERED_BQ0: [::snnc_runtime::filters::Biquad<F>; 1] = [
+static C49_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 172672);
+/// Weights of `methods.nmf_b` (by pre column).
+static C4_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 172736);
+/// Weights of `methods.ae_b` (by pre column).
+static C6_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 172800);
+/// Weights of `methods.ae_read_b` (by pre column).
+static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 172864);
+/// Weights of `methods.b1` (by pre column).
+static C10_COLS: &[[F; 8]; 1] = ::snnc_runtime::blob::view(&BLOB, 172928);
+/// Weights of `methods.b2` (by pre column).
+static C12_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 172992);
+const N5_FEATURES_FILTERED_BQ0: [::snnc_runtime::filters::Biquad<F>; 1] = [
     ::snnc_runtime::filters::Biquad {
-        b: [0.9948761062644452f64, (-1.8923668075383004f64), 0.9948761062644452f64],
-        a: [(-1.8923668075383004f64), 0.9897522125288903f64],
+        b: [0.9744822833574399f64, (-1.193396609139493e-16f64), 0.9744822833574399f64],
+        a: [(-1.193396609139493e-16f64), 0.9489645667148798f64],
     },
 ];
-const N3_FEATURES_FILTERED_BQ1: [::snnc_runtime::filters::Biquad<F>; 1] = [
+const N5_FEATURES_FILTERED_BQ1: [::snnc_runtime::filters::Biquad<F>; 2] = [
     ::snnc_runtime::filters::Biquad {
-        b: [0.9149691441130826f64, (-1.8299382882261652f64), 0.9149691441130826f64],
-        a: [(-1.822694925196308f64), 0.8371816512560225f64],
+        b: [0.5861849834810703f64, (-1.1723699669621406f64), 0.5861849834810703f64],
+        a: [(-1.0485995763626117f64), 0.29614035756166956f64],
+    },
+    ::snnc_runtime::filters::Biquad {
+        b: [0.7384130559261756f64, (-1.4768261118523511f64), 0.7384130559261756f64],
+        a: [(-1.3209134308194261f64), 0.6327387928852765f64],
     },
 ];
-/// Weights of `features.filtered -> features.e` (by pre column).
-static C1_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 172736);
-/// Weights of `features.e -> regression.nmf_drives` (by pre column).
-static C2_COLS: &[[F; 2]; 8] = ::snnc_runtime::blob::view(&BLOB, 173248);
-/// Weights of `features.e -> regression.ae_latent` (by pre column).
-static C4_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 173376);
-/// Weights of `features.e -> regression.hidden[0]` (by pre column).
-static C6_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 173888);
-/// Weights of `features.e -> regression.hidden[1]` (by pre column).
-static C8_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 174400);
-/// Weights of `features.e -> regression.hidden[2]` (by pre column).
-static C10_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 174912);
-/// Weights of `features.e -> regression.hidden[3]` (by pre column).
-static C12_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 175424);
-/// Weights of `features.e -> regression.hidden[4]` (by pre column).
-static C14_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 175936);
-/// Weights of `regression.nmf_drives -> regression.nmf` (by pre column).
-static C3_COLS: &[[F; 2]; 2] = ::snnc_runtime::blob::view(&BLOB, 176448);
-/// Weights of `regression.ae_latent -> regression.ae` (by pre column).
-static C5_COLS: &[[F; 2]; 2] = ::snnc_runtime::blob::view(&BLOB, 176512);
-/// Weights of `regression.hidden[0] -> regression.softdtw` (by pre column).
-static C7_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 176576);
-/// Weights of `regression.hidden[1] -> regression.softdtw` (by pre column).
-static C9_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 176640);
-/// Weights of `regression.hidden[2] -> regression.softdtw` (by pre column).
-static C11_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 176704);
-/// Weights of `regression.hidden[3] -> regression.softdtw` (by pre column).
-static C13_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 176768);
-/// Weights of `regression.hidden[4] -> regression.softdtw` (by pre column).
-static C15_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 176832);
-/// Weights of `regression.softdtw -> synergy.rho` (by pre column).
-static C16_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 176896);
+/// Weights of `features.mvc` (by pre column).
+static C1_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 173056);
+/// Weights of `methods.synergies` (by pre column).
+static C2_COLS: &[[F; 2]; 8] = ::snnc_runtime::blob::view(&BLOB, 173568);
+/// Weights of `methods.ae_w` (by pre column).
+static C5_COLS: &[[F; 2]; 8] = ::snnc_runtime::blob::view(&BLOB, 173696);
+/// Weights of `methods.w1` (by pre column).
+static C9_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 173824);
+/// Weights of `methods.nmf_w` (by pre column).
+static C3_COLS: &[[F; 1]; 2] = ::snnc_runtime::blob::view(&BLOB, 174336);
+/// Weights of `methods.ae_read` (by pre column).
+static C7_COLS: &[[F; 1]; 2] = ::snnc_runtime::blob::view(&BLOB, 174400);
+/// Weights of `methods.w2` (by pre column).
+static C11_COLS: &[[F; 1]; 8] = ::snnc_runtime::blob::view(&BLOB, 174464);
+/// Weights of `methods.softdtw -> synergy.rho` (by pre column).
+static C13_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 174528);
 /// Scaled encoders (gain / radius) of `synergy.rho`.
-static E0_SYNERGY_RHO_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 176960);
+static E0_SYNERGY_RHO_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 174592);
 /// Bias currents of `synergy.rho`.
-static E0_SYNERGY_RHO_BIAS: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 180992);
+static E0_SYNERGY_RHO_BIAS: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 178624);
 /// Initial voltages of `synergy.rho`.
-static E0_SYNERGY_RHO_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 185024);
+static E0_SYNERGY_RHO_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 182656);
 const E0_SYNERGY_RHO_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -126,17 +132,17 @@ const E0_SYNERGY_RHO_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif
 /// Scaled encoders (gain / radius) of `synergy.closure[power]`.
 static E1_SYNERGY_CLOSURE_POWER_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    189056,
+    186688,
 );
 /// Bias currents of `synergy.closure[power]`.
 static E1_SYNERGY_CLOSURE_POWER_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    195456,
+    193088,
 );
 /// Initial voltages of `synergy.closure[power]`.
 static E1_SYNERGY_CLOSURE_POWER_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    198656,
+    196288,
 );
 const E1_SYNERGY_CLOSURE_POWER_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -157,17 +163,17 @@ const E1_SYNERGY_CLOSURE_POWER_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
 /// Scaled encoders (gain / radius) of `synergy.closure[tripod]`.
 static E2_SYNERGY_CLOSURE_TRIPOD_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    201856,
+    199488,
 );
 /// Bias currents of `synergy.closure[tripod]`.
 static E2_SYNERGY_CLOSURE_TRIPOD_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    208256,
+    205888,
 );
 /// Initial voltages of `synergy.closure[tripod]`.
 static E2_SYNERGY_CLOSURE_TRIPOD_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    211456,
+    209088,
 );
 const E2_SYNERGY_CLOSURE_TRIPOD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -188,17 +194,17 @@ const E2_SYNERGY_CLOSURE_TRIPOD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `synergy.closure[ulnar]`.
 static E3_SYNERGY_CLOSURE_ULNAR_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    214656,
+    212288,
 );
 /// Bias currents of `synergy.closure[ulnar]`.
 static E3_SYNERGY_CLOSURE_ULNAR_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    221056,
+    218688,
 );
 /// Initial voltages of `synergy.closure[ulnar]`.
 static E3_SYNERGY_CLOSURE_ULNAR_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    224256,
+    221888,
 );
 const E3_SYNERGY_CLOSURE_ULNAR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -219,14 +225,17 @@ const E3_SYNERGY_CLOSURE_ULNAR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inputs {
-    /// `emg` (8 channels); ros_topic = "/gforce/emg", ros_field = "data", ros_type = "std_msgs/Float64MultiArray", description = "raw 8-channel sEMG of the gForcePro armband at 1 kHz"
+    /// `emg` (8 channels); ros_topic = "/gforce/emg", ros_field = "data", ros_type = "std_msgs/Float64MultiArray", description = "raw 8-channel sEMG of the armband, one message per sample"
     pub emg: [F; 8],
+    /// `closure` (1 channel); description = "the closure reference of a training recording (read by training only)"
+    pub closure: [F; 1],
     /// `grasp` (3 channels); ros_topic = "/semg_regression/grasp", ros_field = "data", ros_type = "std_msgs/Float64MultiArray", description = "one-hot: which grasp's synergy maps the closure to the joints"
     pub grasp: [F; 3],
 }
 impl Inputs {
     pub const ZERO: Inputs = Inputs {
         emg: [0.0; 8],
+        closure: [0.0; 1],
         grasp: [0.0; 3],
     };
     /// Table rows of `grasp`, in channel order.
@@ -308,36 +317,30 @@ pub struct Network {
     steps: u64,
     /// `weighted` of emg -> features.filtered (64 bytes)
     c0_emg_features_filtered_w: [F; 8],
-    /// `weighted` of features.filtered -> features.e (64 bytes)
-    c1_features_filtered_features_e_w: [F; 8],
-    /// `weighted` of features.e -> regression.nmf_drives (16 bytes)
-    c2_features_e_regression_nmf_drives_w: [F; 2],
-    /// `weighted` of regression.nmf_drives -> regression.nmf (16 bytes)
-    c3_regression_nmf_drives_regression_nmf_w: [F; 2],
-    /// `weighted` of features.e -> regression.ae_latent (64 bytes)
-    c4_features_e_regression_ae_latent_w: [F; 8],
-    /// `weighted` of regression.ae_latent -> regression.ae (16 bytes)
-    c5_regression_ae_latent_regression_ae_w: [F; 2],
-    /// `weighted` of features.e -> regression.hidden[0] (64 bytes)
-    c6_features_e_regression_hidden_0_w: [F; 8],
-    /// `weighted` of regression.hidden[0] -> regression.softdtw (8 bytes)
-    c7_regression_hidden_0_regression_softdtw_w: [F; 1],
-    /// `weighted` of features.e -> regression.hidden[1] (64 bytes)
-    c8_features_e_regression_hidden_1_w: [F; 8],
-    /// `weighted` of regression.hidden[1] -> regression.softdtw (8 bytes)
-    c9_regression_hidden_1_regression_softdtw_w: [F; 1],
-    /// `weighted` of features.e -> regression.hidden[2] (64 bytes)
-    c10_features_e_regression_hidden_2_w: [F; 8],
-    /// `weighted` of regression.hidden[2] -> regression.softdtw (8 bytes)
-    c11_regression_hidden_2_regression_softdtw_w: [F; 1],
-    /// `weighted` of features.e -> regression.hidden[3] (64 bytes)
-    c12_features_e_regression_hidden_3_w: [F; 8],
-    /// `weighted` of regression.hidden[3] -> regression.softdtw (8 bytes)
-    c13_regression_hidden_3_regression_softdtw_w: [F; 1],
-    /// `weighted` of features.e -> regression.hidden[4] (64 bytes)
-    c14_features_e_regression_hidden_4_w: [F; 8],
-    /// `weighted` of regression.hidden[4] -> regression.softdtw (8 bytes)
-    c15_regression_hidden_4_regression_softdtw_w: [F; 1],
+    /// `weighted` of features.mvc (64 bytes)
+    c1_features_mvc_w: [F; 8],
+    /// `weighted` of methods.synergies (16 bytes)
+    c2_methods_synergies_w: [F; 2],
+    /// `weighted` of methods.nmf_w (8 bytes)
+    c3_methods_nmf_w_w: [F; 1],
+    /// `weighted` of methods.nmf_b (8 bytes)
+    c4_methods_nmf_b_w: [F; 1],
+    /// `weighted` of methods.ae_w (16 bytes)
+    c5_methods_ae_w_w: [F; 2],
+    /// `weighted` of methods.ae_b (16 bytes)
+    c6_methods_ae_b_w: [F; 2],
+    /// `weighted` of methods.ae_read (8 bytes)
+    c7_methods_ae_read_w: [F; 1],
+    /// `weighted` of methods.ae_read_b (8 bytes)
+    c8_methods_ae_read_b_w: [F; 1],
+    /// `weighted` of methods.w1 (64 bytes)
+    c9_methods_w1_w: [F; 8],
+    /// `weighted` of methods.b1 (64 bytes)
+    c10_methods_b1_w: [F; 8],
+    /// `weighted` of methods.w2 (8 bytes)
+    c11_methods_w2_w: [F; 1],
+    /// `weighted` of methods.b2 (8 bytes)
+    c12_methods_b2_w: [F; 1],
     /// inputs (`weighted`) of lowpass group 0 (104 bytes)
     lp0_u: [F; 13],
     /// states (outputs) of lowpass group 0 (104 bytes)
@@ -355,61 +358,49 @@ pub struct Network {
     /// fused weighted sums of synergy.closure[ulnar] (120 bytes)
     e3_synergy_closure_ulnar_acc: [F; 15],
     /// input of command (120 bytes)
-    n2_command_in: [F; 15],
+    n3_command_in: [F; 15],
+    /// input of one (0 bytes)
+    n4_one_in: [F; 0],
+    /// output of one (8 bytes)
+    n4_one_out: [F; 1],
     /// input of features.filtered (64 bytes)
-    n3_features_filtered_in: [F; 8],
+    n5_features_filtered_in: [F; 8],
     /// output of features.filtered (64 bytes)
-    n3_features_filtered_out: [F; 8],
+    n5_features_filtered_out: [F; 8],
     /// biquad states of features.filtered (filter 0) (128 bytes)
-    n3_features_filtered_z0: [[[F; 2]; 1]; 8],
-    /// biquad states of features.filtered (filter 1) (128 bytes)
-    n3_features_filtered_z1: [[[F; 2]; 1]; 8],
-    /// window of features.filtered (filter 2) (12864 bytes)
-    n3_features_filtered_w2: [::snnc_runtime::filters::Window<F, 200>; 8],
+    n5_features_filtered_z0: [[[F; 2]; 1]; 8],
+    /// biquad states of features.filtered (filter 1) (256 bytes)
+    n5_features_filtered_z1: [[[F; 2]; 2]; 8],
+    /// window of features.filtered (filter 2) (2624 bytes)
+    n5_features_filtered_w2: [::snnc_runtime::filters::Window<F, 40>; 8],
     /// input of features.e (64 bytes)
-    n4_features_e_in: [F; 8],
+    n6_features_e_in: [F; 8],
     /// output of features.e (64 bytes)
-    n4_features_e_out: [F; 8],
-    /// input of regression.nmf_drives (16 bytes)
-    n5_regression_nmf_drives_in: [F; 2],
-    /// output of regression.nmf_drives (16 bytes)
-    n5_regression_nmf_drives_out: [F; 2],
-    /// input of regression.nmf (16 bytes)
-    n6_regression_nmf_in: [F; 2],
-    /// output of regression.nmf (8 bytes)
-    n6_regression_nmf_out: [F; 1],
-    /// input of regression.ae_latent (64 bytes)
-    n7_regression_ae_latent_in: [F; 8],
-    /// output of regression.ae_latent (16 bytes)
-    n7_regression_ae_latent_out: [F; 2],
-    /// input of regression.ae (16 bytes)
-    n8_regression_ae_in: [F; 2],
-    /// output of regression.ae (8 bytes)
-    n8_regression_ae_out: [F; 1],
-    /// input of regression.hidden[0] (64 bytes)
-    n10_regression_hidden_0_in: [F; 8],
-    /// output of regression.hidden[0] (8 bytes)
-    n10_regression_hidden_0_out: [F; 1],
-    /// input of regression.hidden[1] (64 bytes)
-    n11_regression_hidden_1_in: [F; 8],
-    /// output of regression.hidden[1] (8 bytes)
-    n11_regression_hidden_1_out: [F; 1],
-    /// input of regression.hidden[2] (64 bytes)
-    n12_regression_hidden_2_in: [F; 8],
-    /// output of regression.hidden[2] (8 bytes)
-    n12_regression_hidden_2_out: [F; 1],
-    /// input of regression.hidden[3] (64 bytes)
-    n13_regression_hidden_3_in: [F; 8],
-    /// output of regression.hidden[3] (8 bytes)
-    n13_regression_hidden_3_out: [F; 1],
-    /// input of regression.hidden[4] (64 bytes)
-    n14_regression_hidden_4_in: [F; 8],
-    /// output of regression.hidden[4] (8 bytes)
-    n14_regression_hidden_4_out: [F; 1],
-    /// input of regression.softdtw (8 bytes)
-    n9_regression_softdtw_in: [F; 1],
-    /// output of regression.softdtw (8 bytes)
-    n9_regression_softdtw_out: [F; 1],
+    n6_features_e_out: [F; 8],
+    /// input of methods.drives (16 bytes)
+    n7_methods_drives_in: [F; 2],
+    /// output of methods.drives (16 bytes)
+    n7_methods_drives_out: [F; 2],
+    /// input of methods.nmf (8 bytes)
+    n8_methods_nmf_in: [F; 1],
+    /// output of methods.nmf (8 bytes)
+    n8_methods_nmf_out: [F; 1],
+    /// input of methods.code (16 bytes)
+    n9_methods_code_in: [F; 2],
+    /// output of methods.code (16 bytes)
+    n9_methods_code_out: [F; 2],
+    /// input of methods.ae (8 bytes)
+    n10_methods_ae_in: [F; 1],
+    /// output of methods.ae (8 bytes)
+    n10_methods_ae_out: [F; 1],
+    /// input of methods.hidden (64 bytes)
+    n11_methods_hidden_in: [F; 8],
+    /// output of methods.hidden (64 bytes)
+    n11_methods_hidden_out: [F; 8],
+    /// input of methods.softdtw (8 bytes)
+    n12_methods_softdtw_in: [F; 1],
+    /// output of methods.softdtw (8 bytes)
+    n12_methods_softdtw_out: [F; 1],
     /// decoded input of synergy.rho (8 bytes)
     e0_synergy_rho_in: [F; 1],
     /// voltages of synergy.rho (4000 bytes)
@@ -450,21 +441,23 @@ pub struct Network {
     e3_synergy_closure_ulnar_p: [F; 400],
     /// neurons of synergy.closure[ulnar] that spiked this step (1616 bytes)
     e3_synergy_closure_ulnar_spk: ::snnc_runtime::Spikes<400>,
-    /// value of probe `nmf` this step (8 bytes)
-    probe0_nmf: [F; 1],
-    /// value of probe `ae` this step (8 bytes)
-    probe1_ae: [F; 1],
-    /// value of probe `softdtw` this step (8 bytes)
-    probe2_softdtw: [F; 1],
+    /// value of probe `envelope` this step (64 bytes)
+    probe0_envelope: [F; 8],
+    /// value of probe `closure_nmf` this step (8 bytes)
+    probe1_closure_nmf: [F; 1],
+    /// value of probe `closure_ae` this step (8 bytes)
+    probe2_closure_ae: [F; 1],
+    /// value of probe `closure_sdtw` this step (8 bytes)
+    probe3_closure_sdtw: [F; 1],
     /// value of probe `closure` this step (8 bytes)
-    probe3_closure: [F; 1],
-    /// value of probe `commands` this step (120 bytes)
-    probe4_commands: [F; 15],
+    probe4_closure: [F; 1],
+    /// value of probe `command` this step (120 bytes)
+    probe5_command: [F; 15],
 }
 // SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value.
 unsafe impl ::snnc_runtime::Zeroable for Network {}
 impl Network {
-    /// A network in its initial state, returned by value: about 51 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
+    /// A network in its initial state, returned by value: about 41 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
     pub fn new() -> Network {
         Network {
             inputs: Inputs::ZERO,
@@ -472,21 +465,18 @@ impl Network {
             params: Params::DEFAULT,
             steps: 0,
             c0_emg_features_filtered_w: [0.0; 8],
-            c1_features_filtered_features_e_w: [0.0; 8],
-            c2_features_e_regression_nmf_drives_w: [0.0; 2],
-            c3_regression_nmf_drives_regression_nmf_w: [0.0; 2],
-            c4_features_e_regression_ae_latent_w: [0.0; 8],
-            c5_regression_ae_latent_regression_ae_w: [0.0; 2],
-            c6_features_e_regression_hidden_0_w: [0.0; 8],
-            c7_regression_hidden_0_regression_softdtw_w: [0.0; 1],
-            c8_features_e_regression_hidden_1_w: [0.0; 8],
-            c9_regression_hidden_1_regression_softdtw_w: [0.0; 1],
-            c10_features_e_regression_hidden_2_w: [0.0; 8],
-            c11_regression_hidden_2_regression_softdtw_w: [0.0; 1],
-            c12_features_e_regression_hidden_3_w: [0.0; 8],
-            c13_regression_hidden_3_regression_softdtw_w: [0.0; 1],
-            c14_features_e_regression_hidden_4_w: [0.0; 8],
-            c15_regression_hidden_4_regression_softdtw_w: [0.0; 1],
+            c1_features_mvc_w: [0.0; 8],
+            c2_methods_synergies_w: [0.0; 2],
+            c3_methods_nmf_w_w: [0.0; 1],
+            c4_methods_nmf_b_w: [0.0; 1],
+            c5_methods_ae_w_w: [0.0; 2],
+            c6_methods_ae_b_w: [0.0; 2],
+            c7_methods_ae_read_w: [0.0; 1],
+            c8_methods_ae_read_b_w: [0.0; 1],
+            c9_methods_w1_w: [0.0; 8],
+            c10_methods_b1_w: [0.0; 8],
+            c11_methods_w2_w: [0.0; 1],
+            c12_methods_b2_w: [0.0; 1],
             lp0_u: [0.0; 13],
             lp0_x: [0.0; 13],
             lp1_u: [0.0; 45],
@@ -495,34 +485,28 @@ impl Network {
             e1_synergy_closure_power_acc: [0.0; 15],
             e2_synergy_closure_tripod_acc: [0.0; 15],
             e3_synergy_closure_ulnar_acc: [0.0; 15],
-            n2_command_in: [0.0; 15],
-            n3_features_filtered_in: [0.0; 8],
-            n3_features_filtered_out: [0.0; 8],
-            n3_features_filtered_z0: [[[0.0; 2]; 1]; 8],
-            n3_features_filtered_z1: [[[0.0; 2]; 1]; 8],
-            n3_features_filtered_w2: [::snnc_runtime::filters::Window::new(); 8],
-            n4_features_e_in: [0.0; 8],
-            n4_features_e_out: [0.0; 8],
-            n5_regression_nmf_drives_in: [0.0; 2],
-            n5_regression_nmf_drives_out: [0.0; 2],
-            n6_regression_nmf_in: [0.0; 2],
-            n6_regression_nmf_out: [0.0; 1],
-            n7_regression_ae_latent_in: [0.0; 8],
-            n7_regression_ae_latent_out: [0.0; 2],
-            n8_regression_ae_in: [0.0; 2],
-            n8_regression_ae_out: [0.0; 1],
-            n10_regression_hidden_0_in: [0.0; 8],
-            n10_regression_hidden_0_out: [0.0; 1],
-            n11_regression_hidden_1_in: [0.0; 8],
-            n11_regression_hidden_1_out: [0.0; 1],
-            n12_regression_hidden_2_in: [0.0; 8],
-            n12_regression_hidden_2_out: [0.0; 1],
-            n13_regression_hidden_3_in: [0.0; 8],
-            n13_regression_hidden_3_out: [0.0; 1],
-            n14_regression_hidden_4_in: [0.0; 8],
-            n14_regression_hidden_4_out: [0.0; 1],
-            n9_regression_softdtw_in: [0.0; 1],
-            n9_regression_softdtw_out: [0.0; 1],
+            n3_command_in: [0.0; 15],
+            n4_one_in: [0.0; 0],
+            n4_one_out: [0.0; 1],
+            n5_features_filtered_in: [0.0; 8],
+            n5_features_filtered_out: [0.0; 8],
+            n5_features_filtered_z0: [[[0.0; 2]; 1]; 8],
+            n5_features_filtered_z1: [[[0.0; 2]; 2]; 8],
+            n5_features_filtered_w2: [::snnc_runtime::filters::Window::new(); 8],
+            n6_features_e_in: [0.0; 8],
+            n6_features_e_out: [0.0; 8],
+            n7_methods_drives_in: [0.0; 2],
+            n7_methods_drives_out: [0.0; 2],
+            n8_methods_nmf_in: [0.0; 1],
+            n8_methods_nmf_out: [0.0; 1],
+            n9_methods_code_in: [0.0; 2],
+            n9_methods_code_out: [0.0; 2],
+            n10_methods_ae_in: [0.0; 1],
+            n10_methods_ae_out: [0.0; 1],
+            n11_methods_hidden_in: [0.0; 8],
+            n11_methods_hidden_out: [0.0; 8],
+            n12_methods_softdtw_in: [0.0; 1],
+            n12_methods_softdtw_out: [0.0; 1],
             e0_synergy_rho_in: [0.0; 1],
             e0_synergy_rho_v: *E0_SYNERGY_RHO_V0,
             e0_synergy_rho_r: [0; 500],
@@ -543,11 +527,12 @@ impl Network {
             e3_synergy_closure_ulnar_r: [0; 400],
             e3_synergy_closure_ulnar_p: [0.0; 400],
             e3_synergy_closure_ulnar_spk: ::snnc_runtime::Spikes::new(),
-            probe0_nmf: [0.0; 1],
-            probe1_ae: [0.0; 1],
-            probe2_softdtw: [0.0; 1],
-            probe3_closure: [0.0; 1],
-            probe4_commands: [0.0; 15],
+            probe0_envelope: [0.0; 8],
+            probe1_closure_nmf: [0.0; 1],
+            probe2_closure_ae: [0.0; 1],
+            probe3_closure_sdtw: [0.0; 1],
+            probe4_closure: [0.0; 1],
+            probe5_command: [0.0; 15],
         }
     }
     /// A network in its initial state, built on the heap.
@@ -564,21 +549,18 @@ impl Network {
         self.outputs = Outputs::ZERO;
         self.steps = 0;
         self.c0_emg_features_filtered_w = [0.0; 8];
-        self.c1_features_filtered_features_e_w = [0.0; 8];
-        self.c2_features_e_regression_nmf_drives_w = [0.0; 2];
-        self.c3_regression_nmf_drives_regression_nmf_w = [0.0; 2];
-        self.c4_features_e_regression_ae_latent_w = [0.0; 8];
-        self.c5_regression_ae_latent_regression_ae_w = [0.0; 2];
-        self.c6_features_e_regression_hidden_0_w = [0.0; 8];
-        self.c7_regression_hidden_0_regression_softdtw_w = [0.0; 1];
-        self.c8_features_e_regression_hidden_1_w = [0.0; 8];
-        self.c9_regression_hidden_1_regression_softdtw_w = [0.0; 1];
-        self.c10_features_e_regression_hidden_2_w = [0.0; 8];
-        self.c11_regression_hidden_2_regression_softdtw_w = [0.0; 1];
-        self.c12_features_e_regression_hidden_3_w = [0.0; 8];
-        self.c13_regression_hidden_3_regression_softdtw_w = [0.0; 1];
-        self.c14_features_e_regression_hidden_4_w = [0.0; 8];
-        self.c15_regression_hidden_4_regression_softdtw_w = [0.0; 1];
+        self.c1_features_mvc_w = [0.0; 8];
+        self.c2_methods_synergies_w = [0.0; 2];
+        self.c3_methods_nmf_w_w = [0.0; 1];
+        self.c4_methods_nmf_b_w = [0.0; 1];
+        self.c5_methods_ae_w_w = [0.0; 2];
+        self.c6_methods_ae_b_w = [0.0; 2];
+        self.c7_methods_ae_read_w = [0.0; 1];
+        self.c8_methods_ae_read_b_w = [0.0; 1];
+        self.c9_methods_w1_w = [0.0; 8];
+        self.c10_methods_b1_w = [0.0; 8];
+        self.c11_methods_w2_w = [0.0; 1];
+        self.c12_methods_b2_w = [0.0; 1];
         self.lp0_u = [0.0; 13];
         self.lp0_x = [0.0; 13];
         self.lp1_u = [0.0; 45];
@@ -587,34 +569,28 @@ impl Network {
         self.e1_synergy_closure_power_acc = [0.0; 15];
         self.e2_synergy_closure_tripod_acc = [0.0; 15];
         self.e3_synergy_closure_ulnar_acc = [0.0; 15];
-        self.n2_command_in = [0.0; 15];
-        self.n3_features_filtered_in = [0.0; 8];
-        self.n3_features_filtered_out = [0.0; 8];
-        self.n3_features_filtered_z0 = [[[0.0; 2]; 1]; 8];
-        self.n3_features_filtered_z1 = [[[0.0; 2]; 1]; 8];
-        self.n3_features_filtered_w2 = [::snnc_runtime::filters::Window::new(); 8];
-        self.n4_features_e_in = [0.0; 8];
-        self.n4_features_e_out = [0.0; 8];
-        self.n5_regression_nmf_drives_in = [0.0; 2];
-        self.n5_regression_nmf_drives_out = [0.0; 2];
-        self.n6_regression_nmf_in = [0.0; 2];
-        self.n6_regression_nmf_out = [0.0; 1];
-        self.n7_regression_ae_latent_in = [0.0; 8];
-        self.n7_regression_ae_latent_out = [0.0; 2];
-        self.n8_regression_ae_in = [0.0; 2];
-        self.n8_regression_ae_out = [0.0; 1];
-        self.n10_regression_hidden_0_in = [0.0; 8];
-        self.n10_regression_hidden_0_out = [0.0; 1];
-        self.n11_regression_hidden_1_in = [0.0; 8];
-        self.n11_regression_hidden_1_out = [0.0; 1];
-        self.n12_regression_hidden_2_in = [0.0; 8];
-        self.n12_regression_hidden_2_out = [0.0; 1];
-        self.n13_regression_hidden_3_in = [0.0; 8];
-        self.n13_regression_hidden_3_out = [0.0; 1];
-        self.n14_regression_hidden_4_in = [0.0; 8];
-        self.n14_regression_hidden_4_out = [0.0; 1];
-        self.n9_regression_softdtw_in = [0.0; 1];
-        self.n9_regression_softdtw_out = [0.0; 1];
+        self.n3_command_in = [0.0; 15];
+        self.n4_one_in = [0.0; 0];
+        self.n4_one_out = [0.0; 1];
+        self.n5_features_filtered_in = [0.0; 8];
+        self.n5_features_filtered_out = [0.0; 8];
+        self.n5_features_filtered_z0 = [[[0.0; 2]; 1]; 8];
+        self.n5_features_filtered_z1 = [[[0.0; 2]; 2]; 8];
+        self.n5_features_filtered_w2 = [::snnc_runtime::filters::Window::new(); 8];
+        self.n6_features_e_in = [0.0; 8];
+        self.n6_features_e_out = [0.0; 8];
+        self.n7_methods_drives_in = [0.0; 2];
+        self.n7_methods_drives_out = [0.0; 2];
+        self.n8_methods_nmf_in = [0.0; 1];
+        self.n8_methods_nmf_out = [0.0; 1];
+        self.n9_methods_code_in = [0.0; 2];
+        self.n9_methods_code_out = [0.0; 2];
+        self.n10_methods_ae_in = [0.0; 1];
+        self.n10_methods_ae_out = [0.0; 1];
+        self.n11_methods_hidden_in = [0.0; 8];
+        self.n11_methods_hidden_out = [0.0; 8];
+        self.n12_methods_softdtw_in = [0.0; 1];
+        self.n12_methods_softdtw_out = [0.0; 1];
         self.e0_synergy_rho_in = [0.0; 1];
         self.e0_synergy_rho_v = *E0_SYNERGY_RHO_V0;
         self.e0_synergy_rho_r = [0; 500];
@@ -635,11 +611,12 @@ impl Network {
         self.e3_synergy_closure_ulnar_r = [0; 400];
         self.e3_synergy_closure_ulnar_p = [0.0; 400];
         self.e3_synergy_closure_ulnar_spk = ::snnc_runtime::Spikes::new();
-        self.probe0_nmf = [0.0; 1];
-        self.probe1_ae = [0.0; 1];
-        self.probe2_softdtw = [0.0; 1];
-        self.probe3_closure = [0.0; 1];
-        self.probe4_commands = [0.0; 15];
+        self.probe0_envelope = [0.0; 8];
+        self.probe1_closure_nmf = [0.0; 1];
+        self.probe2_closure_ae = [0.0; 1];
+        self.probe3_closure_sdtw = [0.0; 1];
+        self.probe4_closure = [0.0; 1];
+        self.probe5_command = [0.0; 15];
     }
     /// Steps taken since the start.
     pub fn steps(&self) -> u64 {
@@ -664,35 +641,40 @@ impl Network {
             .iter_mut()
             .zip(
                 core::iter::empty::<&F>()
-                    .chain(self.probe0_nmf.iter())
-                    .chain(self.probe1_ae.iter())
-                    .chain(self.probe2_softdtw.iter())
-                    .chain(self.probe3_closure.iter())
-                    .chain(self.probe4_commands.iter()),
+                    .chain(self.probe0_envelope.iter())
+                    .chain(self.probe1_closure_nmf.iter())
+                    .chain(self.probe2_closure_ae.iter())
+                    .chain(self.probe3_closure_sdtw.iter())
+                    .chain(self.probe4_closure.iter())
+                    .chain(self.probe5_command.iter()),
             )
         {
             *o = ::snnc_runtime::Real::to_f64(*v);
         }
     }
-    /// Probe `nmf` (Value of `regression.nmf`) this step.
-    pub fn probe_nmf(&self) -> &[F; 1] {
-        &self.probe0_nmf
+    /// Probe `envelope` (Value of `features.e`) this step.
+    pub fn probe_envelope(&self) -> &[F; 8] {
+        &self.probe0_envelope
     }
-    /// Probe `ae` (Value of `regression.ae`) this step.
-    pub fn probe_ae(&self) -> &[F; 1] {
-        &self.probe1_ae
+    /// Probe `closure_nmf` (Value of `methods.nmf`) this step.
+    pub fn probe_closure_nmf(&self) -> &[F; 1] {
+        &self.probe1_closure_nmf
     }
-    /// Probe `softdtw` (Value of `regression.softdtw`) this step.
-    pub fn probe_softdtw(&self) -> &[F; 1] {
-        &self.probe2_softdtw
+    /// Probe `closure_ae` (Value of `methods.ae`) this step.
+    pub fn probe_closure_ae(&self) -> &[F; 1] {
+        &self.probe2_closure_ae
+    }
+    /// Probe `closure_sdtw` (Value of `methods.softdtw`) this step.
+    pub fn probe_closure_sdtw(&self) -> &[F; 1] {
+        &self.probe3_closure_sdtw
     }
     /// Probe `closure` (Value of `synergy.rho`) this step.
     pub fn probe_closure(&self) -> &[F; 1] {
-        &self.probe3_closure
+        &self.probe4_closure
     }
-    /// Probe `commands` (Value of `command`) this step.
-    pub fn probe_commands(&self) -> &[F; 15] {
-        &self.probe4_commands
+    /// Probe `command` (Value of `command`) this step.
+    pub fn probe_command(&self) -> &[F; 15] {
+        &self.probe5_command
     }
 }
 #[::multiversion::multiversion(
@@ -745,7 +727,7 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.grasp[0]];
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp0_u[3 + r] = acc[r];
             }
@@ -753,7 +735,7 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.grasp[1]];
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp0_u[7 + r] = acc[r];
             }
@@ -761,7 +743,7 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.grasp[2]];
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
             for r in 0..2 {
                 net.lp0_u[11 + r] = acc[r];
             }
@@ -769,433 +751,304 @@ fn step_body(net: &mut Network) {
     }
     // command (node)
     {
-        net.n2_command_in = [0.0; 15];
-        net.n2_command_in[0] += net.lp1_x[0];
-        net.n2_command_in[1] += net.lp1_x[1];
-        net.n2_command_in[2] += net.lp1_x[2];
-        net.n2_command_in[3] += net.lp1_x[3];
-        net.n2_command_in[4] += net.lp1_x[4];
-        net.n2_command_in[5] += net.lp1_x[5];
-        net.n2_command_in[6] += net.lp1_x[6];
-        net.n2_command_in[7] += net.lp1_x[7];
-        net.n2_command_in[8] += net.lp1_x[8];
-        net.n2_command_in[9] += net.lp1_x[9];
-        net.n2_command_in[10] += net.lp1_x[10];
-        net.n2_command_in[11] += net.lp1_x[11];
-        net.n2_command_in[12] += net.lp1_x[12];
-        net.n2_command_in[13] += net.lp1_x[13];
-        net.n2_command_in[14] += net.lp1_x[14];
-        net.n2_command_in[0] += net.lp1_x[15];
-        net.n2_command_in[1] += net.lp1_x[16];
-        net.n2_command_in[2] += net.lp1_x[17];
-        net.n2_command_in[3] += net.lp1_x[18];
-        net.n2_command_in[4] += net.lp1_x[19];
-        net.n2_command_in[5] += net.lp1_x[20];
-        net.n2_command_in[6] += net.lp1_x[21];
-        net.n2_command_in[7] += net.lp1_x[22];
-        net.n2_command_in[8] += net.lp1_x[23];
-        net.n2_command_in[9] += net.lp1_x[24];
-        net.n2_command_in[10] += net.lp1_x[25];
-        net.n2_command_in[11] += net.lp1_x[26];
-        net.n2_command_in[12] += net.lp1_x[27];
-        net.n2_command_in[13] += net.lp1_x[28];
-        net.n2_command_in[14] += net.lp1_x[29];
-        net.n2_command_in[0] += net.lp1_x[30];
-        net.n2_command_in[1] += net.lp1_x[31];
-        net.n2_command_in[2] += net.lp1_x[32];
-        net.n2_command_in[3] += net.lp1_x[33];
-        net.n2_command_in[4] += net.lp1_x[34];
-        net.n2_command_in[5] += net.lp1_x[35];
-        net.n2_command_in[6] += net.lp1_x[36];
-        net.n2_command_in[7] += net.lp1_x[37];
-        net.n2_command_in[8] += net.lp1_x[38];
-        net.n2_command_in[9] += net.lp1_x[39];
-        net.n2_command_in[10] += net.lp1_x[40];
-        net.n2_command_in[11] += net.lp1_x[41];
-        net.n2_command_in[12] += net.lp1_x[42];
-        net.n2_command_in[13] += net.lp1_x[43];
-        net.n2_command_in[14] += net.lp1_x[44];
-        net.outputs.command = net.n2_command_in;
+        net.n3_command_in = [0.0; 15];
+        net.n3_command_in[0] += net.lp1_x[0];
+        net.n3_command_in[1] += net.lp1_x[1];
+        net.n3_command_in[2] += net.lp1_x[2];
+        net.n3_command_in[3] += net.lp1_x[3];
+        net.n3_command_in[4] += net.lp1_x[4];
+        net.n3_command_in[5] += net.lp1_x[5];
+        net.n3_command_in[6] += net.lp1_x[6];
+        net.n3_command_in[7] += net.lp1_x[7];
+        net.n3_command_in[8] += net.lp1_x[8];
+        net.n3_command_in[9] += net.lp1_x[9];
+        net.n3_command_in[10] += net.lp1_x[10];
+        net.n3_command_in[11] += net.lp1_x[11];
+        net.n3_command_in[12] += net.lp1_x[12];
+        net.n3_command_in[13] += net.lp1_x[13];
+        net.n3_command_in[14] += net.lp1_x[14];
+        net.n3_command_in[0] += net.lp1_x[15];
+        net.n3_command_in[1] += net.lp1_x[16];
+        net.n3_command_in[2] += net.lp1_x[17];
+        net.n3_command_in[3] += net.lp1_x[18];
+        net.n3_command_in[4] += net.lp1_x[19];
+        net.n3_command_in[5] += net.lp1_x[20];
+        net.n3_command_in[6] += net.lp1_x[21];
+        net.n3_command_in[7] += net.lp1_x[22];
+        net.n3_command_in[8] += net.lp1_x[23];
+        net.n3_command_in[9] += net.lp1_x[24];
+        net.n3_command_in[10] += net.lp1_x[25];
+        net.n3_command_in[11] += net.lp1_x[26];
+        net.n3_command_in[12] += net.lp1_x[27];
+        net.n3_command_in[13] += net.lp1_x[28];
+        net.n3_command_in[14] += net.lp1_x[29];
+        net.n3_command_in[0] += net.lp1_x[30];
+        net.n3_command_in[1] += net.lp1_x[31];
+        net.n3_command_in[2] += net.lp1_x[32];
+        net.n3_command_in[3] += net.lp1_x[33];
+        net.n3_command_in[4] += net.lp1_x[34];
+        net.n3_command_in[5] += net.lp1_x[35];
+        net.n3_command_in[6] += net.lp1_x[36];
+        net.n3_command_in[7] += net.lp1_x[37];
+        net.n3_command_in[8] += net.lp1_x[38];
+        net.n3_command_in[9] += net.lp1_x[39];
+        net.n3_command_in[10] += net.lp1_x[40];
+        net.n3_command_in[11] += net.lp1_x[41];
+        net.n3_command_in[12] += net.lp1_x[42];
+        net.n3_command_in[13] += net.lp1_x[43];
+        net.n3_command_in[14] += net.lp1_x[44];
+        net.outputs.command = net.n3_command_in;
+    }
+    // one (node)
+    {
+        net.n4_one_in = [0.0; 0];
+        net.n4_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(1.0f64);
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| net.n4_one_out[r]);
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c4_methods_nmf_b_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| net.n4_one_out[r]);
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.c6_methods_ae_b_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| net.n4_one_out[r]);
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c8_methods_ae_read_b_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| net.n4_one_out[r]);
+            let mut acc = [0.0; 8];
+            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c10_methods_b1_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| net.n4_one_out[r]);
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c12_methods_b2_w[r] = acc[r];
+            }
+        }
     }
     // features.filtered (node)
     {
-        net.n3_features_filtered_in = [0.0; 8];
+        net.n5_features_filtered_in = [0.0; 8];
         for r in 0..8 {
-            net.n3_features_filtered_in[r] += net.c0_emg_features_filtered_w[r];
+            net.n5_features_filtered_in[r] += net.c0_emg_features_filtered_w[r];
         }
-        for c in 0..8 {
-            let mut v = net.n3_features_filtered_in[c];
-            if let Some(zs) = net.n3_features_filtered_z0.get_mut(c) {
-                for (s, z) in N3_FEATURES_FILTERED_BQ0.iter().zip(zs.iter_mut()) {
-                    v = s.step(z, v);
+        if (net.steps - 1).is_multiple_of(5u64) {
+            for c in 0..8 {
+                let mut v = net.n5_features_filtered_in[c];
+                if let Some(zs) = net.n5_features_filtered_z0.get_mut(c) {
+                    for (s, z) in N5_FEATURES_FILTERED_BQ0.iter().zip(zs.iter_mut()) {
+                        v = s.step(z, v);
+                    }
                 }
-            }
-            if let Some(zs) = net.n3_features_filtered_z1.get_mut(c) {
-                for (s, z) in N3_FEATURES_FILTERED_BQ1.iter().zip(zs.iter_mut()) {
-                    v = s.step(z, v);
+                if let Some(zs) = net.n5_features_filtered_z1.get_mut(c) {
+                    for (s, z) in N5_FEATURES_FILTERED_BQ1.iter().zip(zs.iter_mut()) {
+                        v = s.step(z, v);
+                    }
                 }
+                if let Some(w) = net.n5_features_filtered_w2.get_mut(c) {
+                    v = w.step(v, true);
+                }
+                net.n5_features_filtered_out[c] = v;
             }
-            if let Some(w) = net.n3_features_filtered_w2.get_mut(c) {
-                v = w.step(v, true);
-            }
-            net.n3_features_filtered_out[c] = v;
         }
         {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n3_features_filtered_out[r]);
+            let pre: [F; 8] = core::array::from_fn(|r| net.n5_features_filtered_out[r]);
             let mut acc = [0.0; 8];
             ::snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
             for r in 0..8 {
-                net.c1_features_filtered_features_e_w[r] = acc[r];
+                net.c1_features_mvc_w[r] = acc[r];
             }
         }
     }
     // features.e (node)
     {
-        net.n4_features_e_in = [0.0; 8];
+        net.n6_features_e_in = [0.0; 8];
         for r in 0..8 {
-            net.n4_features_e_in[r] += net.c1_features_filtered_features_e_w[r];
+            net.n6_features_e_in[r] += net.c1_features_mvc_w[r];
         }
-        let x: [f64; 8] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n4_features_e_in[i],
-        ));
-        net.n4_features_e_out[0] = <F as ::snnc_runtime::Real>::from_f64(x[0]);
-        net.n4_features_e_out[1] = <F as ::snnc_runtime::Real>::from_f64(x[1]);
-        net.n4_features_e_out[2] = <F as ::snnc_runtime::Real>::from_f64(x[2]);
-        net.n4_features_e_out[3] = <F as ::snnc_runtime::Real>::from_f64(x[3]);
-        net.n4_features_e_out[4] = <F as ::snnc_runtime::Real>::from_f64(x[4]);
-        net.n4_features_e_out[5] = <F as ::snnc_runtime::Real>::from_f64(x[5]);
-        net.n4_features_e_out[6] = <F as ::snnc_runtime::Real>::from_f64(x[6]);
-        net.n4_features_e_out[7] = <F as ::snnc_runtime::Real>::from_f64(x[7]);
+        net.n6_features_e_out = net.n6_features_e_in;
         {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
+            let pre: [F; 8] = core::array::from_fn(|r| net.n6_features_e_out[r]);
             let mut acc = [0.0; 2];
             ::snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.c2_features_e_regression_nmf_drives_w[r] = acc[r];
+                net.c2_methods_synergies_w[r] = acc[r];
             }
         }
         {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
-            let mut acc = [0.0; 8];
-            ::snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
-            for r in 0..8 {
-                net.c4_features_e_regression_ae_latent_w[r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
-            let mut acc = [0.0; 8];
-            ::snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
-            for r in 0..8 {
-                net.c6_features_e_regression_hidden_0_w[r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
-            let mut acc = [0.0; 8];
-            ::snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
-            for r in 0..8 {
-                net.c8_features_e_regression_hidden_1_w[r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
-            let mut acc = [0.0; 8];
-            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-            for r in 0..8 {
-                net.c10_features_e_regression_hidden_2_w[r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
-            let mut acc = [0.0; 8];
-            ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
-            for r in 0..8 {
-                net.c12_features_e_regression_hidden_3_w[r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 8] = core::array::from_fn(|r| net.n4_features_e_out[r]);
-            let mut acc = [0.0; 8];
-            ::snnc_runtime::decode::dense(C14_COLS, &pre, &mut acc);
-            for r in 0..8 {
-                net.c14_features_e_regression_hidden_4_w[r] = acc[r];
-            }
-        }
-    }
-    // regression.nmf_drives (node)
-    {
-        net.n5_regression_nmf_drives_in = [0.0; 2];
-        for r in 0..2 {
-            net.n5_regression_nmf_drives_in[r]
-                += net.c2_features_e_regression_nmf_drives_w[r];
-        }
-        let x: [f64; 2] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n5_regression_nmf_drives_in[i],
-        ));
-        net.n5_regression_nmf_drives_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            x[0],
-        );
-        net.n5_regression_nmf_drives_out[1] = <F as ::snnc_runtime::Real>::from_f64(
-            x[1],
-        );
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| {
-                net.n5_regression_nmf_drives_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.c3_regression_nmf_drives_regression_nmf_w[r] = acc[r];
-            }
-        }
-    }
-    // regression.nmf (node)
-    {
-        net.n6_regression_nmf_in = [0.0; 2];
-        for r in 0..2 {
-            net.n6_regression_nmf_in[r]
-                += net.c3_regression_nmf_drives_regression_nmf_w[r];
-        }
-        let x: [f64; 2] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n6_regression_nmf_in[i],
-        ));
-        net.n6_regression_nmf_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            f64::min(f64::max((1.0f64 * x[1]) - (0.5f64 * x[0]), 0.0f64), 1.0f64),
-        );
-    }
-    // regression.ae_latent (node)
-    {
-        net.n7_regression_ae_latent_in = [0.0; 8];
-        for r in 0..8 {
-            net.n7_regression_ae_latent_in[r]
-                += net.c4_features_e_regression_ae_latent_w[r];
-        }
-        let x: [f64; 8] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n7_regression_ae_latent_in[i],
-        ));
-        net.n7_regression_ae_latent_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64
-                / (1.0f64
-                    + ::snnc_runtime::libm::exp(
-                        -(((((((((1.5694f64 * x[0]) + (1.8818f64 * x[1]))
-                            + (1.5262f64 * x[2])) + (0.5818f64 * x[3]))
-                            + ((-0.7292f64) * x[4])) + ((-1.1453f64) * x[5]))
-                            + ((-0.837f64) * x[6])) + (0.2165f64 * x[7])) + (-1.0392f64)),
-                    )),
-        );
-        net.n7_regression_ae_latent_out[1] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64
-                / (1.0f64
-                    + ::snnc_runtime::libm::exp(
-                        -((((((((((-0.5629f64) * x[0]) + ((-0.8406f64) * x[1]))
-                            + ((-0.7217f64) * x[2])) + (0.0573f64 * x[3]))
-                            + (1.6643f64 * x[4])) + (2.1662f64 * x[5]))
-                            + (1.8013f64 * x[6])) + (0.7094f64 * x[7])) + (-0.9729f64)),
-                    )),
-        );
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| {
-                net.n7_regression_ae_latent_out[r]
-            });
+            let pre: [F; 8] = core::array::from_fn(|r| net.n6_features_e_out[r]);
             let mut acc = [0.0; 2];
             ::snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.c5_regression_ae_latent_regression_ae_w[r] = acc[r];
+                net.c5_methods_ae_w_w[r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 8] = core::array::from_fn(|r| net.n6_features_e_out[r]);
+            let mut acc = [0.0; 8];
+            ::snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+            for r in 0..8 {
+                net.c9_methods_w1_w[r] = acc[r];
             }
         }
     }
-    // regression.ae (node)
+    // methods.drives (node)
     {
-        net.n8_regression_ae_in = [0.0; 2];
+        net.n7_methods_drives_in = [0.0; 2];
         for r in 0..2 {
-            net.n8_regression_ae_in[r] += net.c5_regression_ae_latent_regression_ae_w[r];
+            net.n7_methods_drives_in[r] += net.c2_methods_synergies_w[r];
         }
-        let x: [f64; 2] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n8_regression_ae_in[i],
+        net.n7_methods_drives_out = net.n7_methods_drives_in;
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.n7_methods_drives_out[r]);
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c3_methods_nmf_w_w[r] = acc[r];
+            }
+        }
+    }
+    // methods.nmf (node)
+    {
+        net.n8_methods_nmf_in = [0.0; 1];
+        for r in 0..1 {
+            net.n8_methods_nmf_in[r] += net.c3_methods_nmf_w_w[r];
+        }
+        for r in 0..1 {
+            net.n8_methods_nmf_in[r] += net.c4_methods_nmf_b_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n8_methods_nmf_in[i],
         ));
-        net.n8_regression_ae_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            f64::min(f64::max((1.6f64 * (x[1] - x[0])) + 0.1f64, 0.0f64), 1.0f64),
+        net.n8_methods_nmf_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            f64::min(f64::max(x[0], 0.0f64), 1.0f64),
         );
     }
-    // regression.hidden[0] (node)
+    // methods.code (node)
     {
-        net.n10_regression_hidden_0_in = [0.0; 8];
-        for r in 0..8 {
-            net.n10_regression_hidden_0_in[r]
-                += net.c6_features_e_regression_hidden_0_w[r];
+        net.n9_methods_code_in = [0.0; 2];
+        for r in 0..2 {
+            net.n9_methods_code_in[r] += net.c5_methods_ae_w_w[r];
         }
-        let x: [f64; 8] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n10_regression_hidden_0_in[i],
+        for r in 0..2 {
+            net.n9_methods_code_in[r] += net.c6_methods_ae_b_w[r];
+        }
+        let x: [f64; 2] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n9_methods_code_in[i],
         ));
-        net.n10_regression_hidden_0_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            ::snnc_runtime::libm::tanh(
-                (((((((((-0.2887f64) * x[0]) + ((-0.4507f64) * x[1]))
-                    + ((-0.3899f64) * x[2])) + (0.1596f64 * x[3])) + (1.1345f64 * x[4]))
-                    + (1.3994f64 * x[5])) + (1.2404f64 * x[6])) + (0.495f64 * x[7]))
-                    + 0.0395f64,
-            ),
+        net.n9_methods_code_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 / (1.0f64 + ::snnc_runtime::libm::exp(-x[0])),
+        );
+        net.n9_methods_code_out[1] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 / (1.0f64 + ::snnc_runtime::libm::exp(-x[1])),
         );
         {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n10_regression_hidden_0_out[r]
-            });
+            let pre: [F; 2] = core::array::from_fn(|r| net.n9_methods_code_out[r]);
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.c7_regression_hidden_0_regression_softdtw_w[r] = acc[r];
+                net.c7_methods_ae_read_w[r] = acc[r];
             }
         }
     }
-    // regression.hidden[1] (node)
+    // methods.ae (node)
     {
-        net.n11_regression_hidden_1_in = [0.0; 8];
-        for r in 0..8 {
-            net.n11_regression_hidden_1_in[r]
-                += net.c8_features_e_regression_hidden_1_w[r];
+        net.n10_methods_ae_in = [0.0; 1];
+        for r in 0..1 {
+            net.n10_methods_ae_in[r] += net.c7_methods_ae_read_w[r];
         }
-        let x: [f64; 8] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n11_regression_hidden_1_in[i],
+        for r in 0..1 {
+            net.n10_methods_ae_in[r] += net.c8_methods_ae_read_b_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n10_methods_ae_in[i],
         ));
-        net.n11_regression_hidden_1_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            ::snnc_runtime::libm::tanh(
-                ((((((((1.1034f64 * x[0]) + (1.2585f64 * x[1])) + (1.0541f64 * x[2]))
-                    + (0.4042f64 * x[3])) + ((-0.3664f64) * x[4]))
-                    + ((-0.5593f64) * x[5])) + ((-0.3576f64) * x[6]))
-                    + (0.1619f64 * x[7])) + (-0.0679f64),
-            ),
+        net.n10_methods_ae_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            f64::min(f64::max(x[0], 0.0f64), 1.0f64),
         );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n11_regression_hidden_1_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.c9_regression_hidden_1_regression_softdtw_w[r] = acc[r];
-            }
-        }
     }
-    // regression.hidden[2] (node)
+    // methods.hidden (node)
     {
-        net.n12_regression_hidden_2_in = [0.0; 8];
+        net.n11_methods_hidden_in = [0.0; 8];
         for r in 0..8 {
-            net.n12_regression_hidden_2_in[r]
-                += net.c10_features_e_regression_hidden_2_w[r];
+            net.n11_methods_hidden_in[r] += net.c9_methods_w1_w[r];
+        }
+        for r in 0..8 {
+            net.n11_methods_hidden_in[r] += net.c10_methods_b1_w[r];
         }
         let x: [f64; 8] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n12_regression_hidden_2_in[i],
+            net.n11_methods_hidden_in[i],
         ));
-        net.n12_regression_hidden_2_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            ::snnc_runtime::libm::tanh(
-                (((((((((-0.3485f64) * x[0]) + ((-0.0377f64) * x[1]))
-                    + ((-0.5524f64) * x[2])) + ((-0.3657f64) * x[3]))
-                    + (0.5594f64 * x[4])) + (0.2442f64 * x[5])) + (0.5645f64 * x[6]))
-                    + (0.0299f64 * x[7])) + 0.0037f64,
-            ),
+        net.n11_methods_hidden_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[0]),
+        );
+        net.n11_methods_hidden_out[1] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[1]),
+        );
+        net.n11_methods_hidden_out[2] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[2]),
+        );
+        net.n11_methods_hidden_out[3] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[3]),
+        );
+        net.n11_methods_hidden_out[4] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[4]),
+        );
+        net.n11_methods_hidden_out[5] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[5]),
+        );
+        net.n11_methods_hidden_out[6] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[6]),
+        );
+        net.n11_methods_hidden_out[7] = <F as ::snnc_runtime::Real>::from_f64(
+            ::snnc_runtime::libm::tanh(x[7]),
         );
         {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n12_regression_hidden_2_out[r]
-            });
+            let pre: [F; 8] = core::array::from_fn(|r| net.n11_methods_hidden_out[r]);
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.c11_regression_hidden_2_regression_softdtw_w[r] = acc[r];
+                net.c11_methods_w2_w[r] = acc[r];
             }
         }
     }
-    // regression.hidden[3] (node)
+    // methods.softdtw (node)
     {
-        net.n13_regression_hidden_3_in = [0.0; 8];
-        for r in 0..8 {
-            net.n13_regression_hidden_3_in[r]
-                += net.c12_features_e_regression_hidden_3_w[r];
-        }
-        let x: [f64; 8] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n13_regression_hidden_3_in[i],
-        ));
-        net.n13_regression_hidden_3_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            ::snnc_runtime::libm::tanh(
-                (((((((((-0.1518f64) * x[0]) + ((-0.1984f64) * x[1]))
-                    + (0.1147f64 * x[2])) + (0.1916f64 * x[3])) + (0.3139f64 * x[4]))
-                    + (0.0221f64 * x[5])) + (0.0217f64 * x[6])) + (0.5182f64 * x[7]))
-                    + 0.1368f64,
-            ),
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n13_regression_hidden_3_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C13_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.c13_regression_hidden_3_regression_softdtw_w[r] = acc[r];
-            }
-        }
-    }
-    // regression.hidden[4] (node)
-    {
-        net.n14_regression_hidden_4_in = [0.0; 8];
-        for r in 0..8 {
-            net.n14_regression_hidden_4_in[r]
-                += net.c14_features_e_regression_hidden_4_w[r];
-        }
-        let x: [f64; 8] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n14_regression_hidden_4_in[i],
-        ));
-        net.n14_regression_hidden_4_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            ::snnc_runtime::libm::tanh(
-                ((((((((0.2197f64 * x[0]) + ((-0.5355f64) * x[1]))
-                    + ((-0.0934f64) * x[2])) + ((-0.419f64) * x[3]))
-                    + ((-0.1722f64) * x[4])) + ((-0.1648f64) * x[5]))
-                    + (0.1893f64 * x[6])) + ((-0.3979f64) * x[7])) + (-0.0201f64),
-            ),
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n14_regression_hidden_4_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.c15_regression_hidden_4_regression_softdtw_w[r] = acc[r];
-            }
-        }
-    }
-    // regression.softdtw (node)
-    {
-        net.n9_regression_softdtw_in = [0.0; 1];
+        net.n12_methods_softdtw_in = [0.0; 1];
         for r in 0..1 {
-            net.n9_regression_softdtw_in[r]
-                += net.c7_regression_hidden_0_regression_softdtw_w[r];
+            net.n12_methods_softdtw_in[r] += net.c11_methods_w2_w[r];
         }
         for r in 0..1 {
-            net.n9_regression_softdtw_in[r]
-                += net.c9_regression_hidden_1_regression_softdtw_w[r];
-        }
-        for r in 0..1 {
-            net.n9_regression_softdtw_in[r]
-                += net.c11_regression_hidden_2_regression_softdtw_w[r];
-        }
-        for r in 0..1 {
-            net.n9_regression_softdtw_in[r]
-                += net.c13_regression_hidden_3_regression_softdtw_w[r];
-        }
-        for r in 0..1 {
-            net.n9_regression_softdtw_in[r]
-                += net.c15_regression_hidden_4_regression_softdtw_w[r];
+            net.n12_methods_softdtw_in[r] += net.c12_methods_b2_w[r];
         }
         let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n9_regression_softdtw_in[i],
+            net.n12_methods_softdtw_in[i],
         ));
-        net.n9_regression_softdtw_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            f64::min(f64::max(x[0] + 0.3f64, 0.0f64), 1.0f64),
+        net.n12_methods_softdtw_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            f64::min(f64::max(x[0], 0.0f64), 1.0f64),
         );
         {
-            let pre: [F; 1] = core::array::from_fn(|r| net.n9_regression_softdtw_out[r]);
+            let pre: [F; 1] = core::array::from_fn(|r| net.n12_methods_softdtw_out[r]);
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C13_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp0_u[r] = acc[r];
             }
@@ -1482,30 +1335,35 @@ fn step_body(net: &mut Network) {
         &mut net.lp0_x,
         &net.lp0_u,
     );
-    // probe `nmf`
+    // probe `envelope`
     {
-        let raw: [F; 1] = core::array::from_fn(|r| net.n6_regression_nmf_out[r]);
-        net.probe0_nmf = raw;
+        let raw: [F; 8] = core::array::from_fn(|r| net.n6_features_e_out[r]);
+        net.probe0_envelope = raw;
     }
-    // probe `ae`
+    // probe `closure_nmf`
     {
-        let raw: [F; 1] = core::array::from_fn(|r| net.n8_regression_ae_out[r]);
-        net.probe1_ae = raw;
+        let raw: [F; 1] = core::array::from_fn(|r| net.n8_methods_nmf_out[r]);
+        net.probe1_closure_nmf = raw;
     }
-    // probe `softdtw`
+    // probe `closure_ae`
     {
-        let raw: [F; 1] = core::array::from_fn(|r| net.n9_regression_softdtw_out[r]);
-        net.probe2_softdtw = raw;
+        let raw: [F; 1] = core::array::from_fn(|r| net.n10_methods_ae_out[r]);
+        net.probe2_closure_ae = raw;
+    }
+    // probe `closure_sdtw`
+    {
+        let raw: [F; 1] = core::array::from_fn(|r| net.n12_methods_softdtw_out[r]);
+        net.probe3_closure_sdtw = raw;
     }
     // probe `closure`
     {
         let raw: [F; 1] = core::array::from_fn(|r| net.e0_synergy_rho_acc[6 + r]);
-        net.probe3_closure = raw;
+        net.probe4_closure = raw;
     }
-    // probe `commands`
+    // probe `command`
     {
         let raw: [F; 15] = core::array::from_fn(|r| net.outputs.command[r]);
-        net.probe4_commands = raw;
+        net.probe5_command = raw;
     }
 }
 impl ::snnc_runtime::Model for Network {
@@ -1559,6 +1417,12 @@ impl ::snnc_runtime::Model for Network {
             input: "emg",
             size: 8,
             index: 7,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "closure",
+            size: 1,
+            index: 0,
             label: None,
         },
         ::snnc_runtime::Channel {
@@ -1681,7 +1545,21 @@ impl ::snnc_runtime::Model for Network {
                 ("ros_topic", "/gforce/emg"),
                 ("ros_field", "data"),
                 ("ros_type", "std_msgs/Float64MultiArray"),
-                ("description", "raw 8-channel sEMG of the gForcePro armband at 1 kHz"),
+                (
+                    "description",
+                    "raw 8-channel sEMG of the armband, one message per sample",
+                ),
+            ],
+        },
+        ::snnc_runtime::Port {
+            name: "closure",
+            size: 1,
+            labels: &[],
+            meta: &[
+                (
+                    "description",
+                    "the closure reference of a training recording (read by training only)",
+                ),
             ],
         },
         ::snnc_runtime::Port {
@@ -1743,7 +1621,8 @@ impl ::snnc_runtime::Model for Network {
     ) -> Result<(), ::snnc_runtime::OutOfRange> {
         let x: Option<&mut F> = match ch {
             c if c < 8 => self.inputs.emg.get_mut(c - 0),
-            c if c < 11 => self.inputs.grasp.get_mut(c - 8),
+            c if c < 9 => self.inputs.closure.get_mut(c - 8),
+            c if c < 12 => self.inputs.grasp.get_mut(c - 9),
             _ => None,
         };
         let x = x

@@ -80,6 +80,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
         let (m, p) = (self.m, self.p);
         let ObjRef::Node(id) = obj else { unreachable!("a node") };
         let node = &m.nodes[id];
+        let NodeKind::Filters { stride, .. } = node.kind else { unreachable!("a filter node") };
         let ch = node.size_in;
         let chl = lit(ch);
         let (input, out) = (p.name(obj, "in"), p.name(obj, "out"));
@@ -132,18 +133,29 @@ impl<F: Emit> Emitter<'_, '_, F> {
                 Design::Integrate => {
                     let a = p.name(obj, &format!("acc{k}"));
                     self.zeros(&a, ch, format!("integrator of {} (filter {k})", node.path));
-                    let dt = p.dt.lit();
+                    let dt = F::from_f64(m.dt * stride as f64).lit();
                     body.push(quote! {
                         if let Some(a) = self.#a.get_mut(c) { v = ::snnc_runtime::filters::integrate(a, #dt, v); }
                     });
                 }
             }
         }
-        quote! {
+        let chain = quote! {
             for c in 0..#chl {
                 let mut v = self.#input[c];
                 #(#body)*
                 self.#out[c] = v;
+            }
+        };
+        if stride == 1 {
+            return chain;
+        }
+        // One sample every `stride` steps, the first at step 1 (`steps` is already
+        // counted); the output is held between samples.
+        let stride = stride as u64;
+        quote! {
+            if (self.steps - 1).is_multiple_of(#stride) {
+                #chain
             }
         }
     }

@@ -83,6 +83,11 @@ pub const SYMBOLS: &[&str] = &[
     "decoders",
     "rates",
     "filtered",
+    "scale",
+    "nmf",
+    "autoencoder",
+    "regression",
+    "mse",
 ];
 
 /// Constructors: called like functions, interpreted by the property that receives them.
@@ -105,9 +110,10 @@ pub const CTORS: &[&str] = &[
     "fixed_fanout",
     "fixed_fanin",
     "fixed_probability",
+    "soft_dtw",
 ];
 
-pub const SPECIALS: &[&str] = &["sum", "norm", "dot", "len", "piecewise"];
+pub const SPECIALS: &[&str] = &["sum", "norm", "dot", "len", "piecewise", "zeros"];
 
 impl<'a> Value<'a> {
     pub fn kind_name(&self) -> String {

@@ -22,7 +22,14 @@ impl<'a> Resolver<'a> {
         };
         let function = p.expr("function");
         let filter = p.expr("filter");
-        p.finish(self, &["size_in", "function", "filter"]);
+        let rate = p.expr("rate");
+        p.finish(self, &["size_in", "function", "filter", "rate"]);
+        if let (Some(r), None) = (rate, filter) {
+            return self.fail(
+                Diagnostic::error("E0502", "`rate` is the sample rate of a filter chain")
+                    .at(r.span, "this node has no `filter`"),
+            );
+        }
         let (kind, size_out) = match (function, filter) {
             (Some(f), None) => {
                 let v = self.eval(f, scope)?;
@@ -38,8 +45,12 @@ impl<'a> Resolver<'a> {
                             .help("e.g. `size_in = 8`"),
                     );
                 }
-                let chain = self.filters(e, scope)?;
-                (NodeKind::Filters { chain }, size_in)
+                let stride = match rate {
+                    Some(r) => self.filter_stride(r, scope)?,
+                    None => 1,
+                };
+                let chain = self.filters(e, scope, stride)?;
+                (NodeKind::Filters { chain, stride }, size_in)
             }
             (Some(f), Some(_)) => {
                 return self.fail(
@@ -62,7 +73,24 @@ impl<'a> Resolver<'a> {
         Ok(())
     }
 
-    fn filters(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<Vec<Filter>> {
+    /// Steps per sample of a filter node sampling at `rate`: a whole number, so that a
+    /// 200 Hz recording is filtered at 200 Hz in a 1 ms model (every 5th step).
+    fn filter_stride(&mut self, r: &'a Expr, scope: &ScopeRef<'a>) -> R<usize> {
+        let rate = self.eval_positive(r, scope, Dim::FREQ, "rate", false)?;
+        let steps = 1.0 / (rate * self.model.dt);
+        let whole = steps.round();
+        if whole < 1.0 || (steps - whole).abs() > 1e-6 * whole || whole > 1e6 {
+            let step_rate = 1.0 / self.model.dt;
+            return self.fail(
+                Diagnostic::error("E0404", format!("a filter node's `rate` must divide the model's {step_rate} Hz"))
+                    .at(r.span, format!("= {rate} Hz: one sample every {steps} steps"))
+                    .help("the node takes one sample every whole number of steps (200 Hz at dt = 1 ms: every 5)"),
+            );
+        }
+        Ok(whole as usize)
+    }
+
+    fn filters(&mut self, e: &'a Expr, scope: &ScopeRef<'a>, stride: usize) -> R<Vec<Filter>> {
         let v = self.eval(e, scope)?;
         let items: Vec<Value<'a>> = match &v {
             Value::List(l) => l.iter().cloned().collect(),
@@ -117,8 +145,8 @@ impl<'a> Resolver<'a> {
                     Filter::Integrate
                 }
             };
-            // A cut-off at or above Nyquist cannot be realised at this step.
-            let nyquist = 0.5 / self.model.dt;
+            // A cut-off at or above Nyquist cannot be realised at this sample rate.
+            let nyquist = 0.5 / (self.model.dt * stride as f64);
             if let Filter::Notch { freq: f, .. }
             | Filter::Highpass { cutoff: f, .. }
             | Filter::Lowpass { cutoff: f, .. } = f
@@ -129,7 +157,7 @@ impl<'a> Resolver<'a> {
                             "E0404",
                             format!("filter frequency {f} Hz is at or above the Nyquist frequency {nyquist} Hz"),
                         )
-                        .at(c.span, "cannot be realised at this dt"),
+                        .at(c.span, "cannot be realised at this sample rate"),
                     );
                 }
             }

@@ -1,6 +1,7 @@
 //! Training steps (`train`): PES on a recorded dataset, decoders solved over a dataset's
-//! samples (`decoders`), or tuning inhibitory weights to a target activity
-//! (`normalise_activity`).
+//! samples (`decoders`), tuning inhibitory weights to a target activity
+//! (`normalise_activity`), or transforms between nodes fitted from a dataset (`scale`,
+//! `nmf`, `autoencoder`, `regression`).
 
 use super::super::props::PropReader;
 use super::super::scope::{Entity, ScopeRef};
@@ -9,11 +10,19 @@ use super::super::{Reported, Resolver, R};
 use crate::diag::{suggest, Diagnostic};
 use crate::front::syntax::ast::Ident;
 use crate::front::syntax::ast::{Expr, ExprKind, Item, ItemKind};
-use crate::ir::{ConnectionId, FitActivities, NodeId, NodeKind, ObjRef, Port, Training, TrainingKind};
+use crate::ir::{
+    ConnectionId, FitActivities, FitLoss, FitMethod, NodeId, NodeKind, ObjRef, Port, Target, Training, TrainingKind,
+};
 use crate::units::Dim;
 
 /// The training kinds, for `kind = …`.
-const KINDS: [&str; 3] = ["pes", "decoders", "normalise_activity"];
+const KINDS: [&str; 7] = ["pes", "decoders", "normalise_activity", "scale", "nmf", "autoencoder", "regression"];
+
+/// "`pes`, `decoders`, … or `regression`".
+fn kinds_list() -> String {
+    let (last, rest) = KINDS.split_last().expect("kinds");
+    format!("{} or `{last}`", rest.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", "))
+}
 
 /// The items of `learn = a` or `learn = [a, b]`.
 fn learn_items(e: Option<&Expr>) -> Vec<&Expr> {
@@ -31,14 +40,15 @@ impl<'a> Resolver<'a> {
         let kind = match kind_e {
             Some(e) => match self.eval(e, scope)? {
                 Value::Symbol(s) if KINDS.contains(&&*s) => s,
-                other => return self.type_error("`pes`, `decoders` or `normalise_activity`", &other, e.span),
+                other => return self.type_error(&kinds_list(), &other, e.span),
             },
             None => "pes".into(),
         };
         let kind = match &*kind {
             "pes" => self.pes_training(name, p, scope)?,
             "decoders" => self.decoders_training(name, p, scope)?,
-            _ => self.normalise_training(name, p, scope)?,
+            "normalise_activity" => self.normalise_training(name, p, scope)?,
+            fit => self.fit_training(fit, name, p, scope)?,
         };
         if let Some(prev) = self.model.trainings.iter().find(|t| t.name == name.name) {
             let prev = prev.span;
@@ -102,20 +112,7 @@ impl<'a> Resolver<'a> {
             Some(e) => Some(self.eval_positive(e, scope, Dim::NONE, "reg", false)?),
             None => None,
         };
-        let every = match p.expr("every") {
-            Some(e) => {
-                let t = self.eval_positive(e, scope, Dim::TIME, "every", false)?;
-                let k = (t / self.model.dt).round();
-                if !(1.0..=1e6).contains(&k) || ((k * self.model.dt - t).abs() > 1e-9 * t.max(self.model.dt)) {
-                    return self.fail(
-                        Diagnostic::error("E0404", "`every` must be a whole number of steps (at most 10⁶)")
-                            .at(e.span, format!("= {t} s with dt = {} s", self.model.dt)),
-                    );
-                }
-                k as usize
-            }
-            None => 1,
-        };
+        let every = self.training_every(p.expr("every"), scope)?;
         p.finish(self, &["kind", "data", "learn", "inputs", "targets", "activities", "reg", "every"]);
         let dataset = self.training_dataset(name, data_e, scope)?;
         let learn = self.training_connections(name, learn_e, scope, false)?;
@@ -126,44 +123,12 @@ impl<'a> Resolver<'a> {
             );
         };
         let targets = self.training_input(targets_e, scope)?;
-        let inputs = match inputs_e {
-            Some(e) => {
-                let items: Vec<&'a Expr> = match &e.kind {
-                    ExprKind::Vector(v) => v.iter().collect(),
-                    _ => vec![e],
-                };
-                let mut ids = Vec::new();
-                for e in items {
-                    let id = self.training_input(e, scope)?;
-                    if id == targets {
-                        return self.fail(
-                            Diagnostic::error("E0503", "the targets cannot also be an input")
-                                .at(e.span, "also `targets`"),
-                        );
-                    }
-                    ids.push(id);
-                }
-                ids
-            }
-            None => Vec::new(),
-        };
+        let inputs = self.training_inputs(inputs_e, scope, Some(targets))?;
         self.check_columns(dataset)?;
         // The targets must all be in the dataset, and fit every connection's output.
+        self.check_targets(dataset, targets, targets_e)?;
         let t = &self.model.nodes[targets];
         let (tpath, tsize) = (t.path.clone(), t.size_out);
-        let ds = &self.model.datasets[dataset];
-        let names = self.input_channels();
-        let have = |k: usize| {
-            ds.columns.iter().any(|(c, _)| names.iter().any(|(n, id, i)| n == c && *id == targets && *i == k))
-        };
-        if let Some(k) = (0..tsize).find(|&k| !have(k)) {
-            let ds_span = ds.span;
-            return self.fail(
-                Diagnostic::error("E0214", format!("dataset `{}` has no column for `{tpath}[{k}]`", ds.name))
-                    .at(targets_e.span, "the targets")
-                    .also(ds_span, "the dataset"),
-            );
-        }
         for (&c, e) in learn.iter().zip(learn_items(learn_e)) {
             let conn = &self.model.connections[c];
             if !matches!((conn.pre.obj, conn.pre.port), (ObjRef::Ensemble(_), Port::Value)) {
@@ -230,6 +195,222 @@ impl<'a> Resolver<'a> {
             step: self.eval_positive(step_e, scope, Dim::NONE, "step", false)?,
             iterations: self.eval_count(iter_e, scope, "iterations", 1, 1_000_000)?,
         })
+    }
+
+    /// `every = T`: a whole number of steps.
+    fn training_every(&mut self, e: Option<&'a Expr>, scope: &ScopeRef<'a>) -> R<usize> {
+        let Some(e) = e else { return Ok(1) };
+        let t = self.eval_positive(e, scope, Dim::TIME, "every", false)?;
+        let k = (t / self.model.dt).round();
+        if !(1.0..=1e6).contains(&k) || ((k * self.model.dt - t).abs() > 1e-9 * t.max(self.model.dt)) {
+            return self.fail(
+                Diagnostic::error("E0404", "`every` must be a whole number of steps (at most 10⁶)")
+                    .at(e.span, format!("= {t} s with dt = {} s", self.model.dt)),
+            );
+        }
+        Ok(k as usize)
+    }
+
+    /// `inputs = [a, b]`: the model inputs a dataset drives (none of them the targets).
+    fn training_inputs(
+        &mut self,
+        e: Option<&'a Expr>,
+        scope: &ScopeRef<'a>,
+        targets: Option<NodeId>,
+    ) -> R<Vec<NodeId>> {
+        let Some(e) = e else { return Ok(Vec::new()) };
+        let items: Vec<&'a Expr> = match &e.kind {
+            ExprKind::Vector(v) => v.iter().collect(),
+            _ => vec![e],
+        };
+        let mut ids = Vec::new();
+        for e in items {
+            let id = self.training_input(e, scope)?;
+            if Some(id) == targets {
+                return self.fail(
+                    Diagnostic::error("E0503", "the targets cannot also be an input").at(e.span, "also `targets`"),
+                );
+            }
+            ids.push(id);
+        }
+        Ok(ids)
+    }
+
+    /// Every channel of the input `targets` must have a column in the dataset.
+    fn check_targets(&mut self, dataset: usize, targets: NodeId, targets_e: &'a Expr) -> R<()> {
+        let t = &self.model.nodes[targets];
+        let (tpath, tsize) = (t.path.clone(), t.size_out);
+        let ds = &self.model.datasets[dataset];
+        let names = self.input_channels();
+        let have = |k: usize| {
+            ds.columns.iter().any(|(c, _)| names.iter().any(|(n, id, i)| n == c && *id == targets && *i == k))
+        };
+        if let Some(k) = (0..tsize).find(|&k| !have(k)) {
+            let ds_span = ds.span;
+            return self.fail(
+                Diagnostic::error("E0214", format!("dataset `{}` has no column for `{tpath}[{k}]`", ds.name))
+                    .at(targets_e.span, "the targets")
+                    .also(ds_span, "the dataset"),
+            );
+        }
+        Ok(())
+    }
+
+    /// `kind = scale | nmf | autoencoder | regression`: transforms between nodes fitted
+    /// from samples of a dataset replay.
+    fn fit_training(
+        &mut self,
+        kind: &str,
+        name: &'a Ident,
+        mut p: PropReader<'a>,
+        scope: &ScopeRef<'a>,
+    ) -> R<TrainingKind> {
+        let data_e = p.expr("data");
+        let learn_e = p.expr("learn");
+        let inputs_e = p.expr("inputs");
+        let every = self.training_every(p.expr("every"), scope)?;
+        let count = |r: &mut Self, p: &mut PropReader<'a>, key: &str, default: usize, max: usize| -> R<usize> {
+            match p.expr(key) {
+                Some(e) => r.eval_count(e, scope, key, 1, max),
+                None => Ok(default),
+            }
+        };
+        let mut allowed = vec!["kind", "data", "learn", "inputs", "every"];
+        let (method, targets_e) = match kind {
+            "scale" => (FitMethod::Scale, None),
+            "nmf" => {
+                let iterations = count(self, &mut p, "iterations", 1000, 1_000_000)?;
+                let tol = match p.expr("tol") {
+                    Some(e) => self.eval_positive(e, scope, Dim::NONE, "tol", true)?,
+                    None => 1e-4,
+                };
+                allowed.extend(["iterations", "tol"]);
+                (FitMethod::Nmf { iterations, tol }, None)
+            }
+            "autoencoder" => {
+                let iterations = count(self, &mut p, "iterations", 200, 100_000)?;
+                let restarts = count(self, &mut p, "restarts", 10, 1000)?;
+                allowed.extend(["iterations", "restarts"]);
+                (FitMethod::Autoencoder { iterations, restarts }, None)
+            }
+            _ => {
+                let iterations = count(self, &mut p, "iterations", 200, 100_000)?;
+                let loss = match p.expr("loss") {
+                    None => FitLoss::Mse,
+                    Some(e) => match self.eval(e, scope)? {
+                        Value::Symbol(s) if &*s == "mse" => FitLoss::Mse,
+                        Value::Ctor(c) if c.name == "soft_dtw" => {
+                            let a = self.ctor_args(&c, &["gamma"])?;
+                            let gamma = match a[0] {
+                                Some(g) => self.eval_positive(g, &c.scope, Dim::NONE, "gamma", false)?,
+                                None => 0.1,
+                            };
+                            FitLoss::SoftDtw { gamma }
+                        }
+                        other => return self.type_error("`mse` or `soft_dtw(gamma = …)`", &other, e.span),
+                    },
+                };
+                let warm_start = match p.expr("warm_start") {
+                    Some(e) => match self.eval(e, scope)? {
+                        Value::Bool(b) => b,
+                        other => return self.type_error("`true` or `false`", &other, e.span),
+                    },
+                    None => true,
+                };
+                let Some(output_e) = p.expr("predict") else {
+                    return self.fail(
+                        Diagnostic::error("E0502", "a `regression` training step needs `predict = node`")
+                            .at(name.span, "which node follows the targets?"),
+                    );
+                };
+                let Some(targets_e) = p.expr("targets") else {
+                    return self.fail(
+                        Diagnostic::error("E0502", "a `regression` training step needs `targets = input`")
+                            .at(name.span, "which dataset columns are the targets?"),
+                    );
+                };
+                let out = self.resolve_expr_object(output_e, scope)?;
+                let Entity::Node(output) = out.ent else {
+                    return self.type_error("a node", &Value::Symbol(out.ent.kind_name().into()), output_e.span);
+                };
+                let targets = self.training_input(targets_e, scope)?;
+                let (osize, tsize) = (self.model.nodes[output].size_out, self.model.nodes[targets].size_out);
+                if osize != tsize {
+                    return self.fail(
+                        Diagnostic::error("E0201", format!("the output has {osize} values, the targets {tsize}"))
+                            .at(output_e.span, format!("size {osize}"))
+                            .also(targets_e.span, format!("size {tsize}")),
+                    );
+                }
+                let reg = match p.expr("reg") {
+                    Some(e) => self.eval_positive(e, scope, Dim::NONE, "reg", true)?,
+                    None => 0.0,
+                };
+                allowed.extend(["iterations", "loss", "warm_start", "predict", "targets", "reg"]);
+                (FitMethod::Regression { targets, output, loss, iterations, warm_start, reg }, Some(targets_e))
+            }
+        };
+        p.finish(self, &allowed);
+        let dataset = self.training_dataset(name, data_e, scope)?;
+        let learn = self.training_connections(name, learn_e, scope, false)?;
+        let targets = match &method {
+            FitMethod::Regression { targets, .. } => Some(*targets),
+            _ => None,
+        };
+        let inputs = self.training_inputs(inputs_e, scope, targets)?;
+        self.check_columns(dataset)?;
+        if let (Some(t), Some(e)) = (targets, targets_e) {
+            self.check_targets(dataset, t, e)?;
+        }
+        // Every learned connection runs between the values of two nodes.
+        let mut posts = Vec::new();
+        for (&c, e) in learn.iter().zip(learn_items(learn_e)) {
+            let conn = &self.model.connections[c];
+            let post = match &conn.post {
+                Target::Object(ep) if ep.port == Port::Value => match ep.obj {
+                    ObjRef::Node(n) => Some(n),
+                    _ => None,
+                },
+                _ => None,
+            };
+            let from_node = matches!((conn.pre.obj, conn.pre.port), (ObjRef::Node(_), Port::Value));
+            let (Some(post), true) = (post, from_node) else {
+                let path = conn.path.clone();
+                return self.fail(
+                    Diagnostic::error("E0503", format!("`{path}` does not run between two nodes"))
+                        .at(e.span, "not from a node to a node")
+                        .help(format!("`{kind}` fits the transforms of connections from a node's value to a node")),
+                );
+            };
+            if kind == "scale" && conn.size_mid != conn.post_size() {
+                let (path, a, b) = (conn.path.clone(), conn.size_mid, conn.post_size());
+                return self.fail(
+                    Diagnostic::error("E0201", format!("`{path}` maps {a} channels onto {b}"))
+                        .at(e.span, "`scale` scales each channel")
+                        .help("give the post as many channels as the pre"),
+                );
+            }
+            posts.push((post, e.span));
+        }
+        match kind {
+            "nmf" if learn.len() != 1 => {
+                return self.fail(
+                    Diagnostic::error("E0502", "`nmf` fits one connection (the data to the drives)")
+                        .at(name.span, format!("{} given", learn.len())),
+                )
+            }
+            "autoencoder" => {
+                if let Some((_, span)) = posts.iter().find(|(p, _)| *p != posts[0].0) {
+                    return self.fail(
+                        Diagnostic::error("E0503", "an autoencoder's learned connections all feed its code layer")
+                            .at(*span, "into another node")
+                            .also(posts[0].1, "the code layer is this connection's post"),
+                    );
+                }
+            }
+            _ => {}
+        }
+        Ok(TrainingKind::Fit { dataset, learn, inputs, every, method })
     }
 
     /// `data = dataset`.

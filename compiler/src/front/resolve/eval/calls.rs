@@ -1,9 +1,9 @@
 //! Calls: constructors recognised by name, user functions and lambdas inlined, built-in
-//! functions folded or lowered, and the special functions (`len`, `sum`, `norm`, `dot`, `piecewise`).
+//! functions folded or lowered, and the special functions (`len`, `sum`, `norm`, `dot`, `piecewise`, `zeros`).
 
 use super::super::scope::{Binding, ScopeRef};
 use super::super::value::{Ctor, CtorArg, FnVal, Value, CTORS, SPECIALS};
-use super::super::{Resolver, R};
+use super::super::{Resolver, MAX_DIMS, R};
 use crate::diag::{suggest, Diagnostic};
 use crate::front::syntax::ast::{BinOp, Expr, ExprKind};
 use crate::front::tables::TKind;
@@ -199,6 +199,47 @@ impl<'a> Resolver<'a> {
                     other => return self.type_error("a vector or table", &other.clone(), args[0].1),
                 };
                 Ok(Value::Num(n as f64, Dim::NONE))
+            }
+            // `zeros(n)` a vector, `zeros(rows, cols)` a matrix: the starting transform of
+            // a connection a `train` step fits.
+            "zeros" => {
+                if !(1..=2).contains(&args.len()) {
+                    return self.fail(
+                        Diagnostic::error("E0408", "`zeros` takes a length, or rows and columns")
+                            .at(span, format!("{} argument(s) given", args.len())),
+                    );
+                }
+                let mut sizes = Vec::new();
+                for (v, s) in &args {
+                    match v {
+                        Value::Num(n, d)
+                            if *d == Dim::NONE && n.fract() == 0.0 && (1.0..=MAX_DIMS as f64).contains(n) =>
+                        {
+                            sizes.push(*n as usize)
+                        }
+                        other => {
+                            return self.fail(
+                                Diagnostic::error(
+                                    "E0401",
+                                    format!("a size of `zeros` is a whole number from 1 to {MAX_DIMS}"),
+                                )
+                                .at(*s, format!("this is {}", other.kind_name())),
+                            )
+                        }
+                    }
+                }
+                if sizes.iter().product::<usize>() > MAX_DIMS * 256 {
+                    return self.fail(
+                        Diagnostic::error("E0401", format!("`zeros` holds at most {} values", MAX_DIMS * 256))
+                            .at(span, format!("{} asked for", sizes.iter().product::<usize>())),
+                    );
+                }
+                let row = |n: usize| Value::List(Rc::new(vec![Value::Num(0.0, Dim::NONE); n]));
+                Ok(match sizes[..] {
+                    [n] => row(n),
+                    [r, c] => Value::List(Rc::new(vec![row(c); r])),
+                    _ => unreachable!("one or two sizes"),
+                })
             }
             "sum" | "norm" => {
                 arity(1, self)?;
