@@ -115,6 +115,16 @@ fn emg_reflex_node() {
     run_as_node::<emg_reflex::Network>(EMG_NODE_ARGS, "emg_reflex_node");
 }
 
+/// Set when this test binary is started as the sEMG regression node.
+const SEMG_NODE_ARGS: &str = "SNNC_ROS2_SEMG_NODE_ARGS";
+
+/// Not a test of its own: the `semg_regression_node`, when a DDS test starts this binary
+/// as one.
+#[test]
+fn semg_regression_node() {
+    run_as_node::<semg_regression::Network>(SEMG_NODE_ARGS, "semg_regression_node");
+}
+
 /// Wait for `child` at most `secs`, killing it after.
 fn wait(mut child: Child, secs: u64, what: &str) -> Output {
     let deadline = Instant::now() + Duration::from_secs(secs);
@@ -539,6 +549,68 @@ fn recorded_emg_over_dds_triggers_one_reflex_per_press_on_the_right_finger() {
     });
 }
 
+/// The shipped model's third training cycle (real Myo sEMG: rest 1 s, close 1.4 s, rest
+/// 0.4 s, open 1.4 s) as `t,emg[…]` rows, and when the close starts (s).
+fn semg_cycle() -> (String, f64) {
+    let text = std::fs::read_to_string(workspace().join("models/data/semg_cycles.csv")).unwrap();
+    let mut csv = String::from("t,emg[0],emg[1],emg[2],emg[3],emg[4],emg[5],emg[6],emg[7]\n");
+    for (i, l) in text.lines().skip(1 + 2 * 840).take(840).enumerate() {
+        let emg: Vec<&str> = l.split(',').skip(1).take(8).collect();
+        csv.push_str(&format!("{}.{:03},{}\n", i / 200, (i % 200) * 5, emg.join(",")));
+    }
+    (csv, 1.0)
+}
+
+#[test]
+fn recorded_emg_over_dds_closes_the_ub_hand_during_the_close_and_opens_it_after() {
+    in_private_network("recorded_emg_over_dds_closes_the_ub_hand_during_the_close_and_opens_it_after", || {
+        let (csv, close) = semg_cycle();
+        let samples = csv.lines().count() as u64 - 1;
+        let emg = scratch("semg_cycle.csv");
+        std::fs::write(&emg, csv).unwrap();
+        let out = scratch("emg_streamer.json");
+        let config = workspace().join("models/ros2/semg_regression_node.toml");
+        let n = start_node("semg_regression_node", SEMG_NODE_ARGS, &config, &["--duration", "7"]);
+        const AT: f64 = 1.0;
+        let streamer = python(
+            "emg_streamer.py",
+            &[
+                "--duration",
+                "6.5",
+                "--emg",
+                emg.to_str().unwrap(),
+                "--emg-at",
+                &AT.to_string(),
+                "--grasp",
+                "1,0,0",
+                "--out",
+                out.to_str().unwrap(),
+            ],
+        );
+        succeeded(streamer, 60, "emg_streamer.py");
+        let (summary, reports) = finished(n, 60, "semg_regression_node");
+        eprintln!("{reports}\n{summary}");
+        let s = read_json(&out);
+        assert_eq!(s["emg_sent"].as_u64().unwrap(), samples, "every recorded sample was sent");
+        // The power grasp's index MCP (synergy weight 1.2 at full closure, ub_hand.toml).
+        let q: Vec<(f64, f64)> = s["trace"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| (r[0].as_f64().unwrap(), r[1]["index_mcp"].as_f64().unwrap_or(0.0)))
+            .collect();
+        assert!(!q.is_empty(), "no command arrived");
+        let peak =
+            |from: f64, to: f64| q.iter().filter(|(t, _)| *t >= from && *t < to).map(|p| p.1).fold(0.0, f64::max);
+        let start = AT + close;
+        // Before the close: open; during it: closed to most of the synergy; after the
+        // rest and during the open: open again.
+        assert!(peak(AT + 0.3, start) < 0.3, "before the close: {}", peak(AT + 0.3, start));
+        assert!(peak(start + 0.5, start + 1.4) > 0.8, "during the close: {}", peak(start + 0.5, start + 1.4));
+        assert!(peak(start + 2.3, start + 3.2) < 0.3, "during the open: {}", peak(start + 2.3, start + 3.2));
+    });
+}
+
 #[test]
 fn malformed_and_stale_joint_states_hold_the_last_safe_command() {
     in_private_network("malformed_and_stale_joint_states_hold_the_last_safe_command", || {
@@ -765,4 +837,6 @@ fn shipped_node_configurations_bind_their_models() {
     assert_eq!(plan::<softgrasp_adaptive::Network>("softgrasp_node.toml"), p);
     let p = plan::<emg_reflex::Network>("emg_reflex_node.toml");
     assert!(p.contains("/myo_raw/emg") && p.contains("Int8MultiArray"), "{p}");
+    let p = plan::<semg_regression::Network>("semg_regression_node.toml");
+    assert!(p.contains("/gforce/emg") && p.contains("/ub_hand/joint_trajectory"), "{p}");
 }

@@ -75,3 +75,60 @@ fn fitted_on_synthetic_cycles_every_method_tracks_held_out_ones() {
     assert!(s.rmse[2] <= 0.13, "soft-DTW {}", s.rmse[2]);
     assert!(s.rmse.iter().all(|r| *r < 0.35 * s.constant), "{:?} vs constant {}", s.rmse, s.constant);
 }
+
+/// Every 10th row of a probe CSV, parsed.
+fn every_tenth(csv: &str) -> (String, Vec<Vec<f64>>) {
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap().to_string();
+    let rows = lines.skip(9).step_by(10).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    (header, rows)
+}
+
+#[test]
+fn golden_trace_of_the_shipped_model() {
+    // The shipped model (fitted on its real default cycles) on the first 3 s of those
+    // cycles (rest, the close, the rest after it) with the power grasp selected: the
+    // generated crate and the reference simulator must reproduce the stored trace (every
+    // 10th step, every probe) bit for bit. Re-bless after an intended change of model,
+    // tables or training data:
+    //     SNNC_BLESS=1 cargo test -p snnc-tests --test semg_regression golden
+    let text = std::fs::read_to_string(workspace().join("models/data/semg_cycles.csv")).unwrap();
+    let mut input = String::from("t,emg[0],emg[1],emg[2],emg[3],emg[4],emg[5],emg[6],emg[7],grasp[power]\n");
+    for l in text.lines().skip(1).take(600) {
+        input.push_str(l.rsplit_once(',').unwrap().0);
+        input.push_str(",1\n");
+    }
+    let steps = 3000;
+    type Net = semg_regression::Network;
+    let table = snnc_runtime::replay::Inputs::parse::<Net>(&input).unwrap();
+    let generated = snnc_runtime::replay::run(&mut *Net::boxed(), Some(&table), steps);
+    let loaded = snnc::Compiler::new().load(&model()).unwrap();
+    let simulated = svh_sim::reference::replay(&loaded, &input, steps).unwrap();
+    let path = workspace().join("tests/golden/semg_regression_cycles.csv");
+    if std::env::var_os("SNNC_BLESS").is_some() {
+        let (header, rows) = every_tenth(&generated);
+        let mut out = header + "\n";
+        for r in rows {
+            out += &r.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(",");
+            out.push('\n');
+        }
+        std::fs::write(&path, out).unwrap();
+    }
+    let want =
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e} (bless with SNNC_BLESS=1)", path.display()));
+    let mut lines = want.lines();
+    let want_header = lines.next().unwrap().to_string();
+    let want_rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    for (who, csv) in [("generated", &generated), ("simulator", &simulated)] {
+        let (header, rows) = every_tenth(csv);
+        assert_eq!(header, want_header, "{who}: probe columns");
+        assert_eq!(rows.len(), want_rows.len(), "{who}: rows");
+        for (k, (got, want)) in rows.iter().zip(&want_rows).enumerate() {
+            let same = got.len() == want.len() && got.iter().zip(want).all(|(a, b)| a.to_bits() == b.to_bits());
+            assert!(same, "{who}: row {k} differs from the golden trace\n got {got:?}\nwant {want:?}");
+        }
+    }
+    // The trace is not trivial: the closure rises during the close.
+    let col = want_header.split(',').position(|c| c == "closure_nmf").unwrap();
+    assert!(want_rows.iter().map(|r| r[col]).fold(0.0, f64::max) > 0.8);
+}
