@@ -1,9 +1,8 @@
 //! Seed 003 on data: `models/semg_regression.snn`'s three regressions, fitted by the
 //! compiler's train stage, scored on held-out open/close cycles: real Myo cycles
 //! (libemg 2.0.3's, fetched by `.ci/run`; skipped visibly without them, a failure under
-//! CI) and synthetic ones. The thresholds are the targets where they are met and
-//! the measured value with a margin where they are not (soft-DTW on the synthetic set,
-//! stated in the note). Scores come from the reference simulator, which the generated
+//! CI) and synthetic ones (whose reference is not synchronised with the muscles). The
+//! thresholds are the targets. Scores come from the reference simulator, which the generated
 //! crate reproduces bit for bit (tests/tests/codegen.rs); the evaluation example runs the
 //! same splits through the generated crate.
 
@@ -70,10 +69,10 @@ fn fitted_on_synthetic_cycles_every_method_tracks_held_out_ones() {
     let synth = cycles::synthetic(5, 3);
     let (train, test): (Vec<&Cycle>, Vec<&Cycle>) = (synth[..3].iter().collect(), synth[3..].iter().collect());
     let s = split(&train, &test, true);
-    assert!(s.rmse[0] <= 0.11 && s.rmse[1] <= 0.11, "NMF {} AE {}", s.rmse[0], s.rmse[1]);
-    // Measured 0.116: above the 0.11 (the note says why).
-    assert!(s.rmse[2] <= 0.13, "soft-DTW {}", s.rmse[2]);
-    assert!(s.rmse.iter().all(|r| *r < 0.35 * s.constant), "{:?} vs constant {}", s.rmse, s.constant);
+    assert!(s.rmse.iter().all(|r| *r <= 0.11), "{:?}", s.rmse);
+    // The reference is not synchronised with the muscles: soft-DTW's alignment wins.
+    assert!(s.rmse[2] <= s.rmse[0].min(s.rmse[1]), "soft-DTW {} vs NMF {} AE {}", s.rmse[2], s.rmse[0], s.rmse[1]);
+    assert!(s.rmse.iter().all(|r| *r < 0.3 * s.constant), "{:?} vs constant {}", s.rmse, s.constant);
 }
 
 /// Every 10th row of a probe CSV, parsed.

@@ -9,10 +9,11 @@
 //!   the close (a raised cosine), holds 1, and falls back over the first 0.3 s of the
 //!   rest after it: the hand closes while the flexors hold the fist and relaxes after.
 //! - [`synthetic`]: the paper's protocol in miniature: continuous cycles of rest,
-//!   closing, holding and opening, with per-cycle timing jitter and a lag between the
-//!   reference (the cue the subject followed) and the muscles' drive, so that an
-//!   instant-by-instant fit is misled and soft-DTW's alignment matters. Two antagonistic
-//!   synergies over 8 channels: flexion (channels 4–7 mostly), extension (0–3 mostly).
+//!   closing, holding and opening, with per-phase timing jitter and a lag between the
+//!   reference (the protocol's profile, given a posteriori) and the muscles' drive, so
+//!   that an instant-by-instant fit is misled and soft-DTW's alignment matters. Two
+//!   antagonistic synergies over 8 channels: flexion (channels 4–7 mostly), extension
+//!   (0–3 mostly).
 
 use crate::myo::Recordings;
 use crate::{Sample, CHANNELS, RATE};
@@ -20,11 +21,14 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
-/// One cycle: samples at 200 Hz and the reference closure at each.
+/// One cycle: samples at 200 Hz, the reference closure the dataset carries at each, and
+/// the closure the hand should follow, which a replay is scored on (the same for the
+/// real cycles; for the synthetic ones the reference is not synchronised with it).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cycle {
     pub samples: Vec<Sample>,
     pub closure: Vec<f64>,
+    pub performed: Vec<f64>,
 }
 
 /// Samples per piece of a recording in a real cycle (1.4 s).
@@ -59,7 +63,7 @@ pub fn real(rec: &Recordings) -> Result<Vec<Cycle>, String> {
                     .ok_or_else(|| format!("repetition {r} class {class}: {} samples, need {}", s.len(), 2 * PIECE))
             };
             let (rest, close, open) = (piece(REST)?, piece(CLOSE)?, piece(OPEN)?);
-            let mut c = Cycle { samples: Vec::new(), closure: Vec::new() };
+            let mut c = Cycle { samples: Vec::new(), closure: Vec::new(), performed: Vec::new() };
             c.samples.extend_from_slice(&rest[..REST_BEFORE]);
             c.closure.extend(std::iter::repeat_n(0.0, REST_BEFORE));
             c.samples.extend_from_slice(close);
@@ -68,6 +72,7 @@ pub fn real(rec: &Recordings) -> Result<Vec<Cycle>, String> {
             c.closure.extend((0..PIECE - REST_BEFORE).map(|k| 1.0 - rise(k, RAMP)));
             c.samples.extend_from_slice(open);
             c.closure.extend(std::iter::repeat_n(0.0, PIECE));
+            c.performed = c.closure.clone();
             out.push(c);
         }
     }
@@ -78,39 +83,47 @@ pub fn real(rec: &Recordings) -> Result<Vec<Cycle>, String> {
 const FLEXION: [f64; CHANNELS] = [0.15, 0.10, 0.20, 0.35, 0.80, 0.95, 0.85, 0.50];
 const EXTENSION: [f64; CHANNELS] = [0.80, 0.90, 0.70, 0.40, 0.15, 0.10, 0.20, 0.35];
 
-/// `n` synthetic cycles of about 5 s, seeded.
+/// The nominal phases of a synthetic cycle (s): rest, closing, holding, opening.
+const PHASES: [f64; 4] = [1.0, 1.2, 1.5, 1.2];
+
+/// A cycle's closure profile over phases of `len` samples each, at sample `k`.
+fn profile(len: [usize; 4], k: usize) -> f64 {
+    let [rest, closing, hold, opening] = len;
+    if k < rest {
+        0.0
+    } else if k < rest + closing {
+        rise(k - rest, closing)
+    } else if k < rest + closing + hold {
+        1.0
+    } else {
+        1.0 - rise(k - rest - closing - hold, opening)
+    }
+}
+
+/// `n` synthetic cycles of about 5 s, seeded. The subject performs each phase 25 % longer
+/// or shorter than the protocol says, and the muscles act `lag` behind; the reference
+/// the dataset carries is the protocol's profile stretched to the cycle's length (given
+/// a posteriori, as seed 003 Sec. 2.3 says: not synchronised with the muscles), while
+/// `performed` is the closure the hand should really follow, what a replay is scored on.
 pub fn synthetic(n: usize, seed: u64) -> Vec<Cycle> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let noise = Normal::new(0.0, 1.0).expect("unit normal");
     let mut out = Vec::new();
     for _ in 0..n {
-        // Phase lengths (s), each jittered by up to ±25 %.
-        let mut len = |s: f64| ((s * rng.random_range(0.75..1.25)) * RATE).round() as usize;
-        let (rest, closing, hold, opening) = (len(1.0), len(1.2), len(1.5), len(1.2));
+        let len: [usize; 4] = PHASES.map(|s| ((s * rng.random_range(0.75..1.25)) * RATE).round() as usize);
         let lag = (rng.random_range(0.04..0.12) * RATE).round() as usize;
-        let total = rest + closing + hold + opening;
-        // The reference the subject followed.
-        let closure: Vec<f64> = (0..total)
-            .map(|k| {
-                if k < rest {
-                    0.0
-                } else if k < rest + closing {
-                    rise(k - rest, closing)
-                } else if k < rest + closing + hold {
-                    1.0
-                } else {
-                    1.0 - rise(k - rest - closing - hold, opening)
-                }
-            })
-            .collect();
-        // The drives, `lag` samples behind: flexion holds the closure (with a nonlinear
-        // recruitment, stronger than linear near full closure), extension is active while
-        // the hand opens and a little at rest.
-        let at = |k: usize| if k >= lag { closure[k - lag] } else { 0.0 };
+        let total: usize = len.iter().sum();
+        let nominal = PHASES.map(|s| (s * RATE).round() as usize);
+        let stretch = nominal.iter().sum::<usize>() as f64 / total as f64;
+        let closure: Vec<f64> = (0..total).map(|k| profile(nominal, (k as f64 * stretch) as usize)).collect();
+        let performed: Vec<f64> = (0..total).map(|k| if k >= lag { profile(len, k - lag) } else { 0.0 }).collect();
+        // The drives: flexion holds the closure (with a nonlinear recruitment, stronger
+        // than linear near full closure), extension is active while the hand opens and a
+        // little at rest.
         let mut samples = Vec::with_capacity(total);
         for k in 0..total {
-            let c = at(k);
-            let prev = if k >= 1 { at(k - 1) } else { 0.0 };
+            let c = performed[k];
+            let prev = if k >= 1 { performed[k - 1] } else { 0.0 };
             let opening_now = (prev - c).max(0.0) * RATE;
             let flex = 0.1 + 0.9 * c.powf(1.5);
             let ext = 0.15 + 0.6 * opening_now.min(1.0) + 0.2 * (1.0 - c);
@@ -121,7 +134,7 @@ pub fn synthetic(n: usize, seed: u64) -> Vec<Cycle> {
             });
             samples.push(s);
         }
-        out.push(Cycle { samples, closure });
+        out.push(Cycle { samples, closure, performed });
     }
     out
 }
@@ -175,9 +188,9 @@ pub fn steps(test: &[&Cycle]) -> u64 {
     (test.iter().map(|c| c.samples.len()).sum::<usize>() * STEPS_PER_SAMPLE) as u64
 }
 
-/// Score a replay of `test` (its probe CSV) against the reference the cycles carry.
+/// Score a replay of `test` (its probe CSV) against the closure its cycles performed.
 pub fn score(train: &[&Cycle], test: &[&Cycle], probes: &crate::eval::Probes) -> Result<Scores, String> {
-    let reference: Vec<f64> = test.iter().flat_map(|c| c.closure.iter().copied()).collect();
+    let reference: Vec<f64> = test.iter().flat_map(|c| c.performed.iter().copied()).collect();
     // The reference of the sample each step holds.
     let per_step: Vec<f64> = (0..steps(test) as usize).map(|k| reference[k / STEPS_PER_SAMPLE]).collect();
     let mut rmse = [0.0; 3];
@@ -209,13 +222,15 @@ mod tests {
         assert_eq!(a, synthetic(3, 7));
         for c in &a {
             assert_eq!(c.samples.len(), c.closure.len());
+            assert_eq!(c.samples.len(), c.performed.len());
+            assert_ne!(c.closure, c.performed, "the reference is not synchronised with the motion");
             assert!(c.closure.iter().all(|v| (0.0..=1.0).contains(v)));
             assert!(c.closure.contains(&1.0) && c.closure[0] == 0.0);
         }
         // The flexor channels are louder when the hand is closed.
         let c = &a[0];
         let power = |closed: bool| {
-            let k: Vec<usize> = (0..c.closure.len()).filter(|&k| (c.closure[k] > 0.9) == closed).collect();
+            let k: Vec<usize> = (0..c.performed.len()).filter(|&k| (c.performed[k] > 0.9) == closed).collect();
             k.iter().map(|&k| f64::from(c.samples[k][5]).powi(2)).sum::<f64>() / k.len() as f64
         };
         assert!(power(true) > 4.0 * power(false));
