@@ -16,8 +16,16 @@ use crate::source::{SourceMap, Span};
 use rand::Rng;
 use rand_distr::StandardNormal;
 
-/// Most samples a soft-DTW fit compares (its cost grows with their square).
-const MAX_SOFT_DTW: usize = 5_000;
+/// Most samples a soft-DTW fit compares (its cost and memory grow with their square:
+/// 3 000 samples are three tables of 72 MB and about 0.2 s per evaluation).
+const MAX_SOFT_DTW: usize = 3_000;
+
+/// Most sample pairs a soft-DTW fit may compare over all its iterations (about 100 s).
+const MAX_PAIRS: f64 = 1e11;
+
+/// Most sample evaluations a fit may make (samples × iterations × starts): a model that
+/// asks for days of optimisation is refused, not run.
+const MAX_EVALUATIONS: f64 = 2e9;
 
 pub struct Fit<'a> {
     pub name: &'a str,
@@ -107,6 +115,7 @@ impl Fit<'_> {
                     Diagnostic::error("E0804", format!("cannot factor the samples of `{}`: {why}", conn.path))
                         .at(conn.span, "this connection")
                 };
+                self.bound(s.m, iterations)?;
                 let f = nmf::factor(&x, s.m, n, k, iterations, tol).map_err(fail)?;
                 // H (k × n) is S_Mᵀ; the transform is pinv(S_M) (k × n).
                 let s_m: Vec<f64> = (0..n * k).map(|ij| f.h[(ij % k) * n + ij / k]).collect();
@@ -138,6 +147,7 @@ impl Fit<'_> {
                 let input = pre_node(model, self.learn[0]);
                 let at = net.sources.iter().position(|&n| n == input).expect("the first pre is a source");
                 let (x, n) = taken(model, self.learn[0], &s.values[at], s.m);
+                self.bound(s.m, iterations.saturating_mul(restarts))?;
                 let ae = Autoencoder { net: &net, s: &s, x: &x, n, k: model.nodes[code].size_out };
                 let mut rng = crate::rng::stream(model.seed, &format!("train/{}", self.name));
                 let mut best: Option<(Vec<f64>, f64)> = None;
@@ -170,7 +180,18 @@ impl Fit<'_> {
                     .help("sample less often (`every`)"));
                 }
                 let mut rng = crate::rng::stream(model.seed, &format!("train/{}", self.name));
-                let mut p = start(&net, model, &mut rng);
+                let passes = if warm_start && loss != FitLoss::Mse { 2 } else { 1 };
+                self.bound(s.m, iterations * passes)?;
+                // Soft-DTW compares every pair of samples at every evaluation.
+                if matches!(loss, FitLoss::SoftDtw { .. }) && (s.m as f64).powi(2) * iterations as f64 > MAX_PAIRS {
+                    return Err(Diagnostic::error(
+                        "E0504",
+                        format!("soft-DTW over {} samples × {iterations} iterations is too long", s.m),
+                    )
+                    .at(self.span, "this step")
+                    .help(format!("samples² × iterations may be at most {MAX_PAIRS:e}: sample less often (`every`)")));
+                }
+                let mut p = start(&net, &mut rng);
                 let fit = Regression { net: &net, s: &s, width, loss: FitLoss::Mse, reg };
                 if warm_start || loss == FitLoss::Mse {
                     p = optimise::minimise(&fit, p, iterations).0;
@@ -194,6 +215,23 @@ impl Fit<'_> {
     }
 }
 
+impl Fit<'_> {
+    /// Refuse a fit of `m` samples over `iterations` (all starts) above [`MAX_EVALUATIONS`]
+    /// (L-BFGS evaluates the loss about once or twice an iteration).
+    fn bound(&self, m: usize, iterations: usize) -> Result<(), Diagnostic> {
+        let work = m as f64 * iterations as f64;
+        if work <= MAX_EVALUATIONS {
+            return Ok(());
+        }
+        Err(Diagnostic::error(
+            "E0504",
+            format!("{m} samples × {iterations} iterations is more than the {MAX_EVALUATIONS:e} a fit may take"),
+        )
+        .at(self.span, "this step")
+        .help("sample less often (`every`), or lower `iterations` or `restarts`"))
+    }
+}
+
 fn list(v: &[f64]) -> String {
     format!("[{}]", v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", "))
 }
@@ -213,7 +251,7 @@ fn sources_at<'s>(net: &Net, s: &'s Samples, i: usize) -> Vec<&'s [f64]> {
 /// A starting point: the model's own transforms, except that an all-zero transform into
 /// a hidden unit (a saddle: its units would stay identical) starts at random weights of
 /// variance 1/fan-in, seeded by the model seed and the step name.
-fn start(net: &Net, _model: &Model, rng: &mut impl Rng) -> Vec<f64> {
+fn start(net: &Net, rng: &mut impl Rng) -> Vec<f64> {
     let mut p = net.initial();
     for (k, u) in net.units.iter().enumerate() {
         if k == net.output {

@@ -83,7 +83,7 @@ impl<'a> Resolver<'a> {
             let step_rate = 1.0 / self.model.dt;
             return self.fail(
                 Diagnostic::error("E0404", format!("a filter node's `rate` must divide the model's {step_rate} Hz"))
-                    .at(r.span, format!("= {rate} Hz: one sample every {steps} steps"))
+                    .at(r.span, format!("= {rate} Hz: one sample every {steps:.3} steps"))
                     .help("the node takes one sample every whole number of steps (200 Hz at dt = 1 ms: every 5)"),
             );
         }
