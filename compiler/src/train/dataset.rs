@@ -46,6 +46,20 @@ impl Dataset {
         (0..model.nodes[node].size_out).map(|k| self.table.columns.iter().position(|&c| c == (node, k))).collect()
     }
 
+    /// The columns of the input `targets`, or E0214 at the dataset if one is missing.
+    pub fn target_columns(&self, model: &Model, targets: NodeId, ds: &ir::Dataset) -> Result<Vec<usize>, Diagnostic> {
+        self.columns_of(model, targets).ok_or_else(|| {
+            Diagnostic::error("E0214", format!("dataset `{}` lacks a target column", ds.name))
+                .at(ds.span, "this dataset")
+        })
+    }
+
+    /// What a training step plays into the model: the declared `inputs` (all inputs when
+    /// empty), never the `targets`.
+    pub fn driven(&self, inputs: &[NodeId], targets: Option<NodeId>) -> InputTable {
+        self.only(|n| Some(n) != targets && (inputs.is_empty() || inputs.contains(&n)))
+    }
+
     /// The same table with only the columns of `keep` (the others' channels stay 0).
     pub fn only(&self, keep: impl Fn(NodeId) -> bool) -> InputTable {
         let t = &self.table;

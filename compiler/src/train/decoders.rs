@@ -48,10 +48,7 @@ impl Decoders<'_> {
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Report, Diagnostic> {
         let data = Dataset::read(model, self.dataset, sources)?;
-        let target_cols = data.columns_of(model, self.targets).ok_or_else(|| {
-            Diagnostic::error("E0214", format!("dataset `{}` lacks a target column", self.dataset.name))
-                .at(self.dataset.span, "this dataset")
-        })?;
+        let target_cols = data.target_columns(model, self.targets, self.dataset)?;
         let steps = data.steps(model.dt);
         // At most this many samples (fewer when the dataset's first row comes late).
         let most = steps / self.every;
@@ -73,7 +70,7 @@ impl Decoders<'_> {
             }
         }
         // Only the declared inputs are driven (all but the targets by default).
-        let driven = data.only(|n| n != self.targets && (self.inputs.is_empty() || self.inputs.contains(&n)));
+        let driven = data.driven(self.inputs, Some(self.targets));
         let mut sim = Simulator::<f64>::new(model, graph, built);
         let mut samples: Vec<Samples> = self
             .learn

@@ -69,12 +69,9 @@ impl Fit<'_> {
             FitMethod::Regression { targets, .. } => Some(*targets),
             _ => None,
         };
-        let driven = data.only(|n| Some(n) != targets && (self.inputs.is_empty() || self.inputs.contains(&n)));
+        let driven = data.driven(self.inputs, targets);
         let target_cols = match targets {
-            Some(t) => data.columns_of(model, t).ok_or_else(|| {
-                Diagnostic::error("E0214", format!("dataset `{}` lacks a target column", self.dataset.name))
-                    .at(self.dataset.span, "this dataset")
-            })?,
+            Some(t) => data.target_columns(model, t, self.dataset)?,
             None => Vec::new(),
         };
         let mut report = Report::new(self.name);
@@ -236,14 +233,13 @@ fn list(v: &[f64]) -> String {
     format!("[{}]", v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", "))
 }
 
-/// The recorded sources of sample `i`.
-fn sources_at<'s>(net: &Net, s: &'s Samples, i: usize) -> Vec<&'s [f64]> {
-    net.sources
+/// The recorded sources of sample `i` (recorded in the order of [`Net::sources`]).
+fn sources_at(s: &Samples, i: usize) -> Vec<&[f64]> {
+    s.values
         .iter()
-        .enumerate()
-        .map(|(k, _)| {
-            let w = s.values[k].len() / s.m;
-            &s.values[k][i * w..(i + 1) * w]
+        .map(|v| {
+            let w = v.len() / s.m;
+            &v[i * w..(i + 1) * w]
         })
         .collect()
 }
@@ -300,7 +296,7 @@ impl Loss for Autoencoder<'_> {
         let mut grad = vec![0.0; p.len()];
         let mut loss = 0.0;
         for i in 0..self.s.m {
-            let src = sources_at(self.net, self.s, i);
+            let src = sources_at(self.s, i);
             let pass = self.net.forward(&p[..len], &src);
             let a = &pass.output[self.net.output];
             let x = &self.x[i * n..(i + 1) * n];
@@ -338,7 +334,7 @@ impl Regression<'_> {
     fn outputs(&self, p: &[f64]) -> Vec<(Vec<f64>, super::network::Pass)> {
         (0..self.s.m)
             .map(|i| {
-                let pass = self.net.forward(p, &sources_at(self.net, self.s, i));
+                let pass = self.net.forward(p, &sources_at(self.s, i));
                 (pass.output[self.net.output].clone(), pass)
             })
             .collect()
@@ -396,7 +392,7 @@ impl Loss for Regression<'_> {
             }
         };
         for (i, (_, pass)) in outs.iter().enumerate() {
-            self.net.backward(p, &sources_at(self.net, self.s, i), pass, &d[i * w..(i + 1) * w], &mut grad);
+            self.net.backward(p, &sources_at(self.s, i), pass, &d[i * w..(i + 1) * w], &mut grad);
         }
         let decay: f64 = p.iter().map(|v| v * v).sum::<f64>() * self.reg;
         for (g, v) in grad.iter_mut().zip(p) {

@@ -332,7 +332,7 @@ impl Net {
                 None => d_y[k].clone(),
             };
             for e in &u.edges {
-                let pre = Self::pre_value(e, sources, &pass.output).to_vec();
+                let pre = Self::pre_value(e, sources, &pass.output);
                 let w = Self::weights(e, p);
                 let get = |c: usize| match &e.select {
                     Some(sel) => sel[c],
