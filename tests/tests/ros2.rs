@@ -615,7 +615,9 @@ fn recorded_emg_over_dds_closes_the_ub_hand_during_the_close_and_opens_it_after(
 fn malformed_and_stale_joint_states_hold_the_last_safe_command() {
     in_private_network("malformed_and_stale_joint_states_hold_the_last_safe_command", || {
         let out = scratch("bad_peer.json");
-        let n = node(&["--duration", "9.5", "--timeout-ms", "100"]);
+        // The node outlasts the peer's 9 s schedule by 2 s: a peer slow to start on a
+        // loaded machine (a second of Python imports) still has every phase answered.
+        let n = node(&["--duration", "11", "--timeout-ms", "100"]);
         let peer = python("bad_peer.py", &["--out", out.to_str().unwrap()]);
         succeeded(peer, 60, "bad_peer.py");
         let (summary, reports) = finished(n, 60, "softgrasp_node");

@@ -10,7 +10,7 @@ mod fit;
 mod network;
 pub mod nmf;
 mod normalise;
-mod optimise;
+pub mod optimise;
 mod pes;
 mod samples;
 pub mod softdtw;
