@@ -36,6 +36,10 @@ pub const CODES: &[(&str, &str)] = &[
     ("E0502", "a property is missing, repeated, or conflicts with another"),
     ("E0503", "a property value is not valid in this place"),
     ("E0504", "a training step's dataset holds no sample, more than can be held, or lasts too long"),
+    (
+        "E0505",
+        "a training step cannot do its job on this network (a go-cue that never starts, activity that never ends)",
+    ),
     ("E0602", "a declaration stands where it is not allowed"),
     ("E0701", "connections form a loop with no synapse or delay"),
     ("E0801", "an ensemble has a zero-length encoder"),

@@ -524,9 +524,31 @@ pub enum TrainingKind {
         every: usize,
         method: FitMethod,
     },
-    /// Seed 002: adjust the weights of `synapses` until a go-cue produces `target` spikes
-    /// per `window` in their post population.
-    NormaliseActivity { synapses: SynapseGroupId, cue: NodeId, target: f64, window: f64, step: f64, iterations: usize },
+    /// Seed 002 Sec. 2.1: go-cues through `cue` into random neurons of the post
+    /// population, the activity run on in windows, and after each window the weights of
+    /// `synapses` out of the neurons active in it moved by `step` towards `target` spikes
+    /// per window, with the groups `without` switched off.
+    NormaliseActivity {
+        synapses: SynapseGroupId,
+        /// The go-cue: a connection from a node into a population's `.neurons`, whose
+        /// transform column is set to one neuron per go-cue.
+        cue: ConnectionId,
+        without: Vec<SynapseGroupId>,
+        target: f64,
+        /// Stop once `settle` windows in a row are within `target · (1 ± tolerance)`.
+        tolerance: f64,
+        /// Window length and the longest run of one go-cue (s).
+        window: f64,
+        episode: f64,
+        step: f64,
+        /// Windows at most.
+        iterations: usize,
+        settle: usize,
+    },
+    /// Seed 002 Sec. 2.1: a go-cue through `cue` into every neuron of its population in
+    /// turn, the time until the activity ends (no spike for `silence`) or `limit`
+    /// measured, and the neuron whose time is closest to `duration` made the go-neuron.
+    SelectGoNeuron { cue: ConnectionId, duration: f64, limit: f64, silence: f64 },
 }
 
 /// What a [`TrainingKind::Fit`] fits.

@@ -78,6 +78,8 @@ pub struct Simulator<'m, F: Real> {
     /// Scaled encoders (n × d) and gains of each ensemble.
     enc: Vec<Vec<F>>,
     gain: Vec<Vec<F>>,
+    /// Probes record (off in training runs that read the state directly).
+    recording: bool,
 }
 
 impl<'m, F: Real> Simulator<'m, F> {
@@ -210,7 +212,15 @@ impl<'m, F: Real> Simulator<'m, F> {
                 .map(|b| b.scaled_encoders.data.iter().map(|&x| F::from_f64(x)).collect())
                 .collect(),
             gain: built.ensembles.iter().map(|b| b.gain.iter().map(|&x| F::from_f64(x)).collect()).collect(),
+            recording: true,
         }
+    }
+
+    /// The same simulation without probe recording: a long training run that reads the
+    /// spikes itself holds no probe data.
+    pub fn without_probes(mut self) -> Self {
+        self.recording = false;
+        self
     }
 
     pub fn time(&self) -> f64 {
@@ -300,6 +310,41 @@ impl<'m, F: Real> Simulator<'m, F> {
         self.probes.iter_mut().map(|p| std::mem::take(&mut p.data)).collect()
     }
 
+    /// Replace a connection's weights (`rows × cols`, row-major), as training does
+    /// between runs of one simulation.
+    pub fn set_weights(&mut self, c: ir::ConnectionId, weights: &[f64]) {
+        for (w, &v) in self.conns[c.index()].weights.iter_mut().zip(weights) {
+            *w = F::from_f64(v);
+        }
+    }
+
+    /// Replace the weights of a synapse rule (in the rule's synapse order), as activity
+    /// normalisation does while the activity runs on.
+    pub fn set_synapse_weights(&mut self, g: ir::SynapseGroupId, weights: &[f64]) {
+        let state = &mut self.groups[g.index()];
+        let mut next = vec![0usize; state.fanout.len()];
+        for (s, &w) in self.model.synapse_groups[g].synapses.iter().zip(weights) {
+            let k = &mut next[s.pre as usize];
+            state.fanout[s.pre as usize][*k].1 = F::from_f64(w);
+            *k += 1;
+        }
+    }
+
+    /// Call `f` with the index of every neuron of `obj` that spiked in the last step
+    /// (without the allocation of [`Simulator::spikes`]).
+    pub fn for_each_spike(&self, obj: ObjRef, mut f: impl FnMut(usize)) {
+        let n = match obj {
+            ObjRef::Ensemble(id) => &self.ens[id.index()],
+            ObjRef::Population(id) => &self.pops[id.index()],
+            ObjRef::Node(_) => return,
+        };
+        for (i, x) in n.out.iter().enumerate() {
+            if *x > F::ZERO {
+                f(i);
+            }
+        }
+    }
+
     pub fn spikes(&self, obj: ObjRef) -> Vec<f64> {
         let n = match obj {
             ObjRef::Ensemble(id) => &self.ens[id.index()],
@@ -354,7 +399,9 @@ impl<'m, F: Real> Simulator<'m, F> {
             }
         }
         // 5. Probes.
-        self.record();
+        if self.recording {
+            self.record();
+        }
     }
 }
 

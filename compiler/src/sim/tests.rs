@@ -205,7 +205,19 @@ fn instant_loops_through_ensembles_are_rejected() {
 fn activity_normalisation_only_tunes_inhibition() {
     let c = crate::front::check_text(
         std::path::Path::new("t.snn"),
-        "node cue { function = t => 1 }\npopulation g { size = 4 }\ncue -> g.neurons[0] { synapse = none }\nsynapses e: g -> g { rule = all_to_all, weight = 0.5 }\ntrain n { kind = normalise_activity, adjust = e, cue = cue, target = 10, window = 50 ms, step = 0.1, iterations = 2 }",
+        "node cue { function = t => 1 }\npopulation g { size = 4 }\nconn go = cue -> g.neurons { transform = zeros(4, 1), synapse = none }\nsynapses e: g -> g { rule = all_to_all, weight = 0.5 }\ntrain n { kind = normalise_activity, adjust = e, cue = go, target = 10, window = 50 ms, step = 0.1, iterations = 2 }",
     );
     assert_eq!(c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| d.code).collect::<Vec<_>>(), ["E0503"]);
+    // The go-cue is a connection into all of the population's neurons, not a node.
+    for (cue, code) in [("cue", "E0303"), ("one", "E0503")] {
+        let c = crate::front::check_text(
+            std::path::Path::new("t.snn"),
+            &format!("node cue {{ function = t => 1 }}\npopulation g {{ size = 4 }}\nconn one = cue -> g.neurons[0] {{ synapse = none }}\nsynapses i: g -> g {{ rule = all_to_all, weight = -0.5 }}\ntrain n {{ kind = normalise_activity, adjust = i, cue = {cue}, target = 10, window = 50 ms, step = 0.1, iterations = 2 }}"),
+        );
+        assert_eq!(
+            c.diagnostics.list.iter().filter(|d| d.is_error()).map(|d| d.code).collect::<Vec<_>>(),
+            [code],
+            "{cue}"
+        );
+    }
 }

@@ -7,6 +7,7 @@
 mod dataset;
 mod decoders;
 mod fit;
+mod go_neuron;
 mod network;
 pub mod nmf;
 mod normalise;
@@ -89,16 +90,44 @@ pub fn run(
                 };
                 f.run(model, graph, built, sources, &mut report).map_err(|d| diags.error(d))?
             }
-            TrainingKind::NormaliseActivity { synapses, cue: _, target, window, step, iterations } => {
+            TrainingKind::NormaliseActivity {
+                synapses,
+                cue,
+                without,
+                target,
+                tolerance,
+                window,
+                episode,
+                step,
+                iterations,
+                settle,
+            } => {
                 let n = normalise::Normalise {
+                    name: &t.name,
                     synapses: *synapses,
+                    cue: *cue,
+                    without,
                     target: *target,
+                    tolerance: *tolerance,
                     window: *window,
+                    episode: *episode,
                     step: *step,
                     iterations: *iterations,
+                    settle: *settle,
+                    span: t.span,
                 };
-                n.run(model, graph, built, &mut report);
-                Report::new(&t.name)
+                n.run(model, graph, built, &mut report).map_err(|d| diags.error(d))?
+            }
+            TrainingKind::SelectGoNeuron { cue, duration, limit, silence } => {
+                let s = go_neuron::SelectGo {
+                    name: &t.name,
+                    cue: *cue,
+                    duration: *duration,
+                    limit: *limit,
+                    silence: *silence,
+                    span: t.span,
+                };
+                s.run(model, graph, built, &mut report).map_err(|d| diags.error(d))?
             }
         };
         reports.push(r);

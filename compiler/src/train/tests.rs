@@ -233,24 +233,100 @@ fn offline_pes_training_bakes_learned_weights() {
     assert!(!c.model.connections[crate::ir::Id::new(li)].learning.as_ref().unwrap().online);
 }
 
+/// A ring of 40 neurons where each spike fires the next two (seed 002's grid in one
+/// dimension), with weak local inhibition: a go-cue's wave grows to hundreds of spikes
+/// per 100 ms; normalised, it is one wave of about the target.
+const RING: &str = r#"
+    model ring { dt = 1 ms, seed = 1 }
+    fn fwd(i, j) = j.i - i.i == 1 || j.i - i.i == 2 || i.i - j.i == 38 || i.i - j.i == 39
+    fn near(i, j) = abs(j.i - i.i) >= 1 && abs(j.i - i.i) <= 2
+    node cue { function = t => if t >= 10 ms && t < 20 ms then 20 else 0 }
+    population ring { size = 40 }
+    conn go = cue -> ring.neurons { transform = zeros(40, 1), synapse = none }
+    synapses exc: ring -> ring { where = fwd, weight = 0.03, delay = 1 ms, synapse = 2 ms }
+    synapses inh: ring -> ring { where = near, weight = -0.0005, synapse = 5 ms }
+    train norm {
+        kind = normalise_activity, adjust = inh, cue = go, target = 40, window = 100 ms,
+        episode = 1 s, step = 0.0005, iterations = 400, settle = 20
+    }
+"#;
+
+/// Spikes of population 0 per 100 ms window after a go-cue at `neuron`.
+fn windows_after_cue(m: &Model, g: &Graph, b: &BuiltModel, neuron: usize, windows: usize) -> Vec<usize> {
+    let mut b = b.clone();
+    b.connections[0].weights.data = super::normalise::one_hot(40, neuron);
+    let mut sim = crate::sim::Simulator::<f64>::new(m, g, &b);
+    let pop = crate::ir::ObjRef::Population(crate::ir::Id::new(0));
+    (0..windows)
+        .map(|_| {
+            let mut n = 0;
+            for _ in 0..100 {
+                sim.step();
+                sim.for_each_spike(pop, |_| n += 1);
+            }
+            n
+        })
+        .collect()
+}
+
 #[test]
-fn activity_normalisation_tunes_inhibition() {
+fn activity_normalisation_brings_a_runaway_wave_to_the_target() {
+    let (m, g, mut b) = built(RING);
+    let before = windows_after_cue(&m, &g, &b, 7, 10);
+    assert!(before[3..].iter().all(|&c| c > 150), "a runaway wave before: {before:?}");
+    let mut sources = crate::source::SourceMap::new();
+    let r = super::run(&m, &g, &mut b, &mut sources, &mut |_, _, _| {}, &mut Default::default()).unwrap();
+    assert!(r[0].lines[0].contains("20 windows in a row within 40 ± 25 %"), "{:?}", r[0].lines);
+    assert!(b.synapse_groups[1].weights.iter().all(|w| *w <= 0.0), "inhibition stays inhibitory");
+    assert!(b.synapse_groups[1].weights.iter().sum::<f64>() < -0.0005 * 160.0, "and got stronger");
+    // A go-cue at any neuron now runs on as one wave of about 40 spikes per window.
+    for neuron in [0, 7, 23, 39] {
+        let after = windows_after_cue(&m, &g, &b, neuron, 10);
+        assert!(after[1..].iter().all(|&c| (30..=50).contains(&c)), "cue at {neuron}: {after:?}");
+    }
+}
+
+#[test]
+fn the_go_neuron_is_the_one_whose_activity_lasts_closest_to_the_motion_time() {
+    // A chain: each spike fires the next neuron 10 ms later, so a go-cue at neuron k runs
+    // for (29 − k) hops.
     let (m, g, mut b) = built(
         r#"
-        node cue { function = t => if t < 10 ms then 1 else 0 }
-        population grid { shape = [5, 5], bias = 0.95 }
-        cue -> grid.neurons[0] { transform = 30, synapse = none }
-        synapses exc: grid -> grid { where = (i, j) => abs(i.x - j.x) + abs(i.y - j.y) == 1, weight = 40, synapse = 2 ms }
-        synapses inh: grid -> grid { where = (i, j) => i.i != j.i, weight = -0.5, synapse = 2 ms }
-        train normalise { kind = normalise_activity, adjust = inh, cue = cue, target = 30, window = 50 ms, step = 0.2, iterations = 5 }
+        node cue { function = t => if t >= 10 ms && t < 20 ms then 20 else 0 }
+        population chain { size = 30 }
+        conn go = cue -> chain.neurons { transform = zeros(30, 1), synapse = none }
+        synapses next: chain -> chain { where = (i, j) => j.i - i.i == 1, weight = 0.05, delay = 9 ms, synapse = 2 ms }
+        train go { kind = select_go_neuron, cue = go, duration = 100 ms, limit = 1 s, silence = 50 ms }
         "#,
     );
-    let before: f64 = b.synapse_groups[1].weights.iter().sum();
     let mut sources = crate::source::SourceMap::new();
-    super::run(&m, &g, &mut b, &mut sources, &mut |_, _, _| {}, &mut Default::default()).unwrap();
-    let after: f64 = b.synapse_groups[1].weights.iter().sum();
-    assert_ne!(before, after, "weights were adjusted");
-    assert!(b.synapse_groups[1].weights.iter().all(|w| *w <= 0.0), "inhibition stays inhibitory");
+    let r = super::run(&m, &g, &mut b, &mut sources, &mut |_, _, _| {}, &mut Default::default()).unwrap();
+    let table: Vec<f64> = r[0].lines[3].split_whitespace().map(|x| x.parse().unwrap()).collect();
+    assert_eq!(table.len(), 30, "{:?}", r[0].lines);
+    assert!(table.windows(2).all(|w| w[0] > w[1]), "shorter from further down the chain: {table:?}");
+    let hop = (table[0] - table[29]) / 29.0;
+    assert!((0.009..0.012).contains(&hop), "{hop} s per hop");
+    let pick = b.connections[0].weights.data.iter().position(|&w| w == 1.0).unwrap();
+    assert_eq!(b.connections[0].weights.data.iter().sum::<f64>(), 1.0, "the cue drives one neuron");
+    let best = (0..30).min_by(|&a, &c| (table[a] - 0.1).abs().total_cmp(&(table[c] - 0.1).abs())).unwrap();
+    assert_eq!(pick, best, "{:?}", r[0].lines);
+    assert!(r[0].lines[0].starts_with(&format!("go-neuron: neuron {pick}, ")), "{:?}", r[0].lines);
+}
+
+#[test]
+fn a_go_cue_whose_activity_never_ends_is_an_error() {
+    let (m, g, mut b) = built(
+        &RING
+            .replace(
+                "train norm {",
+                "train go { kind = select_go_neuron, cue = go, duration = 50 ms, limit = 200 ms }\ntrain norm_unused {",
+            )
+            .replace("iterations = 400", "iterations = 1"),
+    );
+    let mut diags = crate::diag::Diagnostics::default();
+    let mut sources = crate::source::SourceMap::new();
+    assert!(super::run(&m, &g, &mut b, &mut sources, &mut |_, _, _| {}, &mut diags).is_err());
+    assert_eq!(diags.list.iter().map(|d| d.code).collect::<Vec<_>>(), ["E0505"], "the ring runs for ever");
 }
 
 /// Two inputs, a target that is a known function of them.

@@ -413,7 +413,7 @@ pub const PROBE_COLUMNS: [&str; 403] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: ::snnc_runtime::blob::Aligned<[u8; 359872]> = ::snnc_runtime::blob::Aligned(
+static BLOB: ::snnc_runtime::blob::Aligned<[u8; 338688]> = ::snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `motor_primitives.primitive[base].motor[right_arm_shoulder_pitch]` (spike height folded in).
@@ -887,15 +887,18 @@ const P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF: ::snnc_run
 static C32_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 3904);
 /// Weights of `start_pose[right_arm_elbow] -> command[2]` (by pre column).
 static C33_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 3968);
-/// Weights of `motion_generation.go_cue -> motion_generation.grid[215]` (by pre column).
-static C0_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 4032);
+/// Weights of `motion_generation.go` (by pre column).
+static C0_COLS: &[[F; 400]; 1] = ::snnc_runtime::blob::view(&BLOB, 4032);
 /// Bias currents of `motion_generation.grid`.
 static P0_MOTION_GENERATION_GRID_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    4096,
+    7232,
 );
 /// Initial voltages of `motion_generation.grid`.
-static P0_MOTION_GENERATION_GRID_V0: &[F; 400] = ::snnc_runtime::blob::view(&BLOB, 7296);
+static P0_MOTION_GENERATION_GRID_V0: &[F; 400] = ::snnc_runtime::blob::view(
+    &BLOB,
+    10432,
+);
 const P0_MOTION_GENERATION_GRID_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -909,156 +912,156 @@ const P0_MOTION_GENERATION_GRID_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
     rest: None,
 };
 /// Synapses of `motion_generation.grid_exc` by pre neuron (CSR offsets).
-static G0_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 10496);
+static G0_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 13632);
 /// Post neuron of each synapse.
-static G0_POST: &[u32; 2320] = ::snnc_runtime::blob::view(&BLOB, 12160);
+static G0_POST: &[u32; 796] = ::snnc_runtime::blob::view(&BLOB, 15296);
 /// Weight of each synapse.
-static G0_WEIGHT: &[F; 2320] = ::snnc_runtime::blob::view(&BLOB, 21440);
+static G0_WEIGHT: &[F; 796] = ::snnc_runtime::blob::view(&BLOB, 18496);
 /// Extra delay (steps) of each synapse.
-static G0_DELAY: &[u32; 2320] = ::snnc_runtime::blob::view(&BLOB, 40000);
+static G0_DELAY: &[u32; 796] = ::snnc_runtime::blob::view(&BLOB, 24896);
 /// Synapses of `motion_generation.grid_inh` by pre neuron (CSR offsets).
-static G1_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 49280);
+static G1_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 28096);
 /// Post neuron of each synapse.
-static G1_POST: &[u32; 4404] = ::snnc_runtime::blob::view(&BLOB, 50944);
+static G1_POST: &[u32; 4404] = ::snnc_runtime::blob::view(&BLOB, 29760);
 /// Weight of each synapse.
-static G1_WEIGHT: &[F; 4404] = ::snnc_runtime::blob::view(&BLOB, 68608);
+static G1_WEIGHT: &[F; 4404] = ::snnc_runtime::blob::view(&BLOB, 47424);
 /// Extra delay (steps) of each synapse.
-static G1_DELAY: &[u32; 4404] = ::snnc_runtime::blob::view(&BLOB, 103872);
+static G1_DELAY: &[u32; 4404] = ::snnc_runtime::blob::view(&BLOB, 82688);
 /// Synapses of `motion_generation.to_inh` by pre neuron (CSR offsets).
-static G2_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 121536);
+static G2_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 100352);
 /// Post neuron of each synapse.
-static G2_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 123200);
+static G2_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 102016);
 /// Weight of each synapse.
-static G2_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 126400);
+static G2_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 105216);
 /// Extra delay (steps) of each synapse.
-static G2_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 132800);
+static G2_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 111616);
 /// Synapses of `motor_primitives.primitive[base].drive[right_arm_shoulder_pitch]` by pre neuron (CSR offsets).
-static G4_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 136000);
+static G4_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 114816);
 /// Post neuron of each synapse.
-static G4_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 137664);
+static G4_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 116480);
 /// Weight of each synapse.
-static G4_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 140864);
+static G4_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 119680);
 /// Extra delay (steps) of each synapse.
-static G4_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 147264);
+static G4_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 126080);
 /// Synapses of `motor_primitives.primitive[base].drive[right_arm_shoulder_roll]` by pre neuron (CSR offsets).
-static G5_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 150464);
+static G5_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 129280);
 /// Post neuron of each synapse.
-static G5_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 152128);
+static G5_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 130944);
 /// Weight of each synapse.
-static G5_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 155328);
+static G5_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 134144);
 /// Extra delay (steps) of each synapse.
-static G5_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 161728);
+static G5_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 140544);
 /// Synapses of `motor_primitives.primitive[base].drive[right_arm_elbow]` by pre neuron (CSR offsets).
-static G6_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 164928);
+static G6_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 143744);
 /// Post neuron of each synapse.
-static G6_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 166592);
+static G6_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 145408);
 /// Weight of each synapse.
-static G6_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 169792);
+static G6_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 148608);
 /// Extra delay (steps) of each synapse.
-static G6_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 176192);
+static G6_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 155008);
 /// Synapses of `motor_primitives.primitive[up].drive[right_arm_shoulder_pitch]` by pre neuron (CSR offsets).
-static G7_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 179392);
+static G7_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 158208);
 /// Post neuron of each synapse.
-static G7_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 181056);
+static G7_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 159872);
 /// Weight of each synapse.
-static G7_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 184256);
+static G7_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 163072);
 /// Extra delay (steps) of each synapse.
-static G7_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 190656);
+static G7_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 169472);
 /// Synapses of `motor_primitives.primitive[up].drive[right_arm_shoulder_roll]` by pre neuron (CSR offsets).
-static G8_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 193856);
+static G8_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 172672);
 /// Post neuron of each synapse.
-static G8_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 195520);
+static G8_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 174336);
 /// Weight of each synapse.
-static G8_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 198720);
+static G8_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 177536);
 /// Extra delay (steps) of each synapse.
-static G8_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 205120);
+static G8_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 183936);
 /// Synapses of `motor_primitives.primitive[up].drive[right_arm_elbow]` by pre neuron (CSR offsets).
-static G9_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 208320);
+static G9_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 187136);
 /// Post neuron of each synapse.
-static G9_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 209984);
+static G9_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 188800);
 /// Weight of each synapse.
-static G9_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 213184);
+static G9_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 192000);
 /// Extra delay (steps) of each synapse.
-static G9_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 219584);
+static G9_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 198400);
 /// Synapses of `motor_primitives.primitive[down].drive[right_arm_shoulder_pitch]` by pre neuron (CSR offsets).
-static G10_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 222784);
+static G10_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 201600);
 /// Post neuron of each synapse.
-static G10_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 224448);
+static G10_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 203264);
 /// Weight of each synapse.
-static G10_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 227648);
+static G10_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 206464);
 /// Extra delay (steps) of each synapse.
-static G10_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 234048);
+static G10_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 212864);
 /// Synapses of `motor_primitives.primitive[down].drive[right_arm_shoulder_roll]` by pre neuron (CSR offsets).
-static G11_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 237248);
+static G11_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 216064);
 /// Post neuron of each synapse.
-static G11_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 238912);
+static G11_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 217728);
 /// Weight of each synapse.
-static G11_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 242112);
+static G11_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 220928);
 /// Extra delay (steps) of each synapse.
-static G11_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 248512);
+static G11_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 227328);
 /// Synapses of `motor_primitives.primitive[down].drive[right_arm_elbow]` by pre neuron (CSR offsets).
-static G12_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 251712);
+static G12_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 230528);
 /// Post neuron of each synapse.
-static G12_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 253376);
+static G12_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 232192);
 /// Weight of each synapse.
-static G12_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 256576);
+static G12_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 235392);
 /// Extra delay (steps) of each synapse.
-static G12_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 262976);
+static G12_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 241792);
 /// Synapses of `motor_primitives.primitive[left].drive[right_arm_shoulder_pitch]` by pre neuron (CSR offsets).
-static G13_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 266176);
+static G13_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 244992);
 /// Post neuron of each synapse.
-static G13_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 267840);
+static G13_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 246656);
 /// Weight of each synapse.
-static G13_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 271040);
+static G13_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 249856);
 /// Extra delay (steps) of each synapse.
-static G13_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 277440);
+static G13_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 256256);
 /// Synapses of `motor_primitives.primitive[left].drive[right_arm_shoulder_roll]` by pre neuron (CSR offsets).
-static G14_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 280640);
+static G14_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 259456);
 /// Post neuron of each synapse.
-static G14_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 282304);
+static G14_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 261120);
 /// Weight of each synapse.
-static G14_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 285504);
+static G14_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 264320);
 /// Extra delay (steps) of each synapse.
-static G14_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 291904);
+static G14_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 270720);
 /// Synapses of `motor_primitives.primitive[left].drive[right_arm_elbow]` by pre neuron (CSR offsets).
-static G15_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 295104);
+static G15_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 273920);
 /// Post neuron of each synapse.
-static G15_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 296768);
+static G15_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 275584);
 /// Weight of each synapse.
-static G15_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 299968);
+static G15_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 278784);
 /// Extra delay (steps) of each synapse.
-static G15_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 306368);
+static G15_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 285184);
 /// Synapses of `motor_primitives.primitive[right].drive[right_arm_shoulder_pitch]` by pre neuron (CSR offsets).
-static G16_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 309568);
+static G16_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 288384);
 /// Post neuron of each synapse.
-static G16_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 311232);
+static G16_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 290048);
 /// Weight of each synapse.
-static G16_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 314432);
+static G16_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 293248);
 /// Extra delay (steps) of each synapse.
-static G16_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 320832);
+static G16_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 299648);
 /// Synapses of `motor_primitives.primitive[right].drive[right_arm_shoulder_roll]` by pre neuron (CSR offsets).
-static G17_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 324032);
+static G17_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 302848);
 /// Post neuron of each synapse.
-static G17_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 325696);
+static G17_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 304512);
 /// Weight of each synapse.
-static G17_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 328896);
+static G17_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 307712);
 /// Extra delay (steps) of each synapse.
-static G17_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 335296);
+static G17_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 314112);
 /// Synapses of `motor_primitives.primitive[right].drive[right_arm_elbow]` by pre neuron (CSR offsets).
-static G18_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 338496);
+static G18_OFFSETS: &[u32; 401] = ::snnc_runtime::blob::view(&BLOB, 317312);
 /// Post neuron of each synapse.
-static G18_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 340160);
+static G18_POST: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 318976);
 /// Weight of each synapse.
-static G18_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 343360);
+static G18_WEIGHT: &[F; 800] = ::snnc_runtime::blob::view(&BLOB, 322176);
 /// Extra delay (steps) of each synapse.
-static G18_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 349760);
+static G18_DELAY: &[u32; 800] = ::snnc_runtime::blob::view(&BLOB, 328576);
 /// Bias currents of `motion_generation.inh`.
 static P1_MOTION_GENERATION_INH_BIAS: &[F; 20] = ::snnc_runtime::blob::view(
     &BLOB,
-    352960,
+    331776,
 );
 /// Initial voltages of `motion_generation.inh`.
-static P1_MOTION_GENERATION_INH_V0: &[F; 20] = ::snnc_runtime::blob::view(&BLOB, 353152);
+static P1_MOTION_GENERATION_INH_V0: &[F; 20] = ::snnc_runtime::blob::view(&BLOB, 331968);
 const P1_MOTION_GENERATION_INH_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -1072,13 +1075,13 @@ const P1_MOTION_GENERATION_INH_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
     rest: None,
 };
 /// Synapses of `motion_generation.from_inh` by pre neuron (CSR offsets).
-static G3_OFFSETS: &[u32; 21] = ::snnc_runtime::blob::view(&BLOB, 353344);
+static G3_OFFSETS: &[u32; 21] = ::snnc_runtime::blob::view(&BLOB, 332160);
 /// Post neuron of each synapse.
-static G3_POST: &[u32; 400] = ::snnc_runtime::blob::view(&BLOB, 353472);
+static G3_POST: &[u32; 400] = ::snnc_runtime::blob::view(&BLOB, 332288);
 /// Weight of each synapse.
-static G3_WEIGHT: &[F; 400] = ::snnc_runtime::blob::view(&BLOB, 355072);
+static G3_WEIGHT: &[F; 400] = ::snnc_runtime::blob::view(&BLOB, 333888);
 /// Extra delay (steps) of each synapse.
-static G3_DELAY: &[u32; 400] = ::snnc_runtime::blob::view(&BLOB, 358272);
+static G3_DELAY: &[u32; 400] = ::snnc_runtime::blob::view(&BLOB, 337088);
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inputs {
@@ -1135,8 +1138,8 @@ pub struct Network {
     pub outputs: Outputs,
     pub params: Params,
     steps: u64,
-    /// `weighted` of motion_generation.go_cue -> motion_generation.grid[215] (8 bytes)
-    c0_motion_generation_go_cue_motion_generation_grid_215_w: [F; 1],
+    /// `weighted` of motion_generation.go (3200 bytes)
+    c0_motion_generation_go_w: [F; 400],
     /// `weighted` of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] -> displacement[right_arm_shoulder_pitch] (8 bytes)
     c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w: [F; 1],
     /// `weighted` of motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] -> displacement[right_arm_shoulder_pitch] (8 bytes)
@@ -1537,14 +1540,14 @@ pub struct Network {
 // SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value.
 unsafe impl ::snnc_runtime::Zeroable for Network {}
 impl Network {
-    /// A network in its initial state, returned by value: about 43 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
+    /// A network in its initial state, returned by value: about 46 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
     pub fn new() -> Network {
         Network {
             inputs: Inputs::ZERO,
             outputs: Outputs::ZERO,
             params: Params::DEFAULT,
             steps: 0,
-            c0_motion_generation_go_cue_motion_generation_grid_215_w: [0.0; 1],
+            c0_motion_generation_go_w: [0.0; 400],
             c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w: [0.0; 1],
             c14_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w: [0.0; 1],
             c15_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w: [0.0; 1],
@@ -1743,7 +1746,7 @@ impl Network {
         self.inputs = Inputs::ZERO;
         self.outputs = Outputs::ZERO;
         self.steps = 0;
-        self.c0_motion_generation_go_cue_motion_generation_grid_215_w = [0.0; 1];
+        self.c0_motion_generation_go_w = [0.0; 400];
         self
             .c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w = [0.0; 1];
         self
@@ -2988,7 +2991,7 @@ fn step_body(net: &mut Network) {
             if f64::from(f64::from(t >= 0.1f64) != 0.0 && f64::from(t < 0.11f64) != 0.0)
                 != 0.0
             {
-                1.0f64
+                20.0f64
             } else {
                 0.0f64
             },
@@ -2997,18 +3000,19 @@ fn step_body(net: &mut Network) {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net.n2_motion_generation_go_cue_out[r]
             });
-            let mut acc = [0.0; 1];
+            let mut acc = [0.0; 400];
             ::snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.c0_motion_generation_go_cue_motion_generation_grid_215_w[r] = acc[r];
+            for r in 0..400 {
+                net.c0_motion_generation_go_w[r] = acc[r];
             }
         }
     }
     // motion_generation.grid (population, 400 neurons)
     {
         net.p0_motion_generation_grid_j = *P0_MOTION_GENERATION_GRID_BIAS;
-        net.p0_motion_generation_grid_j[215]
-            += net.c0_motion_generation_go_cue_motion_generation_grid_215_w[0];
+        for r in 0..400 {
+            net.p0_motion_generation_grid_j[r] += net.c0_motion_generation_go_w[r];
+        }
         for r in 0..400 {
             net.p0_motion_generation_grid_j[r] += net.g0_x[r];
         }
@@ -3245,8 +3249,8 @@ fn step_body(net: &mut Network) {
     );
     let w = net.g2_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.9998000199986667f64,
+        0.0001999800013332667f64,
         &mut net.g2_x,
         &w,
     );

@@ -79,6 +79,7 @@ pub const SYMBOLS: &[&str] = &[
     "lif_rate",
     "relu",
     "normalise_activity",
+    "select_go_neuron",
     "pes",
     "decoders",
     "rates",

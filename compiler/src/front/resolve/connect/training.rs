@@ -1,6 +1,6 @@
 //! Training steps (`train`): PES on a recorded dataset, decoders solved over a dataset's
 //! samples (`decoders`), tuning inhibitory weights to a target activity
-//! (`normalise_activity`), or transforms between nodes fitted from a dataset (`scale`,
+//! (`normalise_activity`) and picking the go-neuron (`select_go_neuron`), or transforms between nodes fitted from a dataset (`scale`,
 //! `nmf`, `autoencoder`, `regression`).
 
 use super::super::props::PropReader;
@@ -16,7 +16,8 @@ use crate::ir::{
 use crate::units::Dim;
 
 /// The training kinds, for `kind = …`.
-const KINDS: [&str; 7] = ["pes", "decoders", "normalise_activity", "scale", "nmf", "autoencoder", "regression"];
+const KINDS: [&str; 8] =
+    ["pes", "decoders", "normalise_activity", "select_go_neuron", "scale", "nmf", "autoencoder", "regression"];
 
 /// "`pes`, `decoders`, … or `regression`".
 fn kinds_list() -> String {
@@ -48,6 +49,7 @@ impl<'a> Resolver<'a> {
             "pes" => self.pes_training(name, p, scope)?,
             "decoders" => self.decoders_training(name, p, scope)?,
             "normalise_activity" => self.normalise_training(name, p, scope)?,
+            "select_go_neuron" => self.select_go_training(name, p, scope)?,
             fit => self.fit_training(fit, name, p, scope)?,
         };
         if let Some(prev) = self.model.trainings.iter().find(|t| t.name == name.name) {
@@ -156,26 +158,33 @@ impl<'a> Resolver<'a> {
 
     /// `kind = normalise_activity`: tune inhibitory weights to a target activity.
     fn normalise_training(&mut self, name: &'a Ident, mut p: PropReader<'a>, scope: &ScopeRef<'a>) -> R<TrainingKind> {
-        let need = |r: &mut Self, p: &mut PropReader<'a>, k: &str| -> R<&'a Expr> {
-            match p.expr(k) {
-                Some(e) => Ok(e),
-                None => r.fail(
-                    Diagnostic::error("E0502", format!("`normalise_activity` needs `{k}`"))
-                        .at(name.span, format!("`{k}` missing")),
-                ),
-            }
-        };
-        let syn_e = need(self, &mut p, "adjust")?;
-        let cue_e = need(self, &mut p, "cue")?;
-        let target_e = need(self, &mut p, "target")?;
-        let window_e = need(self, &mut p, "window")?;
-        let step_e = need(self, &mut p, "step")?;
-        let iter_e = need(self, &mut p, "iterations")?;
-        p.finish(self, &["kind", "adjust", "cue", "target", "window", "step", "iterations"]);
-        let syn = self.resolve_expr_object(syn_e, scope)?;
-        let Entity::Synapses(synapses) = syn.ent else {
-            return self.type_error("a synapse rule", &Value::Symbol(syn.ent.kind_name().into()), syn_e.span);
-        };
+        let syn_e = self.needed(name, "normalise_activity", &mut p, "adjust")?;
+        let cue_e = self.needed(name, "normalise_activity", &mut p, "cue")?;
+        let target_e = self.needed(name, "normalise_activity", &mut p, "target")?;
+        let window_e = self.needed(name, "normalise_activity", &mut p, "window")?;
+        let step_e = self.needed(name, "normalise_activity", &mut p, "step")?;
+        let iter_e = self.needed(name, "normalise_activity", &mut p, "iterations")?;
+        let without_e = p.expr("without");
+        let tolerance_e = p.expr("tolerance");
+        let episode_e = p.expr("episode");
+        let settle_e = p.expr("settle");
+        p.finish(
+            self,
+            &[
+                "kind",
+                "adjust",
+                "cue",
+                "without",
+                "target",
+                "tolerance",
+                "window",
+                "episode",
+                "step",
+                "iterations",
+                "settle",
+            ],
+        );
+        let synapses = self.synapse_rule(syn_e, scope)?;
         if self.model.synapse_groups[synapses].synapses.iter().any(|s| s.weight > 0.0) {
             return self.fail(
                 Diagnostic::error("E0503", "`normalise_activity` tunes inhibition: the adjusted weights must be ≤ 0")
@@ -183,18 +192,152 @@ impl<'a> Resolver<'a> {
                     .also(self.model.synapse_groups[synapses].span, "declared here"),
             );
         }
-        let cue = self.resolve_expr_object(cue_e, scope)?;
-        let Entity::Node(cue) = cue.ent else {
-            return self.type_error("a node (the go-cue)", &Value::Symbol(cue.ent.kind_name().into()), cue_e.span);
+        let cue = self.go_cue(cue_e, scope)?;
+        let grid = self.model.synapse_groups[synapses].post;
+        if self.cue_population(cue) != grid || self.model.synapse_groups[synapses].pre != grid {
+            return self.fail(
+                Diagnostic::error("E0503", "the go-cue and the adjusted synapses must be in one population")
+                    .at(cue_e.span, "cues another population")
+                    .help("`adjust` is a recurrent rule of the population the go-cue drives"),
+            );
+        }
+        let mut without = Vec::new();
+        for e in learn_items(without_e) {
+            let g = self.synapse_rule(e, scope)?;
+            if g == synapses {
+                return self
+                    .fail(Diagnostic::error("E0502", "the adjusted rule cannot be switched off").at(e.span, "here"));
+            }
+            without.push(g);
+        }
+        let window = self.eval_positive(window_e, scope, Dim::TIME, "window", false)?;
+        let episode = match episode_e {
+            Some(e) => self.eval_positive(e, scope, Dim::TIME, "episode", false)?,
+            None => 2.0,
         };
+        let tolerance = match tolerance_e {
+            Some(e) => self.eval_positive(e, scope, Dim::NONE, "tolerance", false)?,
+            None => 0.25,
+        };
+        let dt = self.model.dt;
+        let steps = |t: f64| (t / dt).round();
+        if steps(window) < 1.0 || episode < window || steps(episode) > 1e6 {
+            let at = episode_e.map_or(window_e.span, |e| e.span);
+            return self.fail(
+                Diagnostic::error(
+                    "E0404",
+                    "`window` must be at least a step, and `episode` (at most 10⁶ steps) at least a window",
+                )
+                .at(at, format!("window {window} s, episode {episode} s")),
+            );
+        }
+        let iterations = self.eval_count(iter_e, scope, "iterations", 1, 1_000_000)?;
+        // Every window is simulated: bound the whole training.
+        if iterations as f64 * steps(window) > 2e7 {
+            return self.fail(
+                Diagnostic::error("E0504", "`iterations` × `window` must be at most 2·10⁷ steps")
+                    .at(iter_e.span, format!("{iterations} windows of {} steps", steps(window))),
+            );
+        }
         Ok(TrainingKind::NormaliseActivity {
             synapses,
             cue,
+            without,
             target: self.eval_positive(target_e, scope, Dim::NONE, "target", false)?,
-            window: self.eval_positive(window_e, scope, Dim::TIME, "window", false)?,
+            tolerance,
+            window,
+            episode,
             step: self.eval_positive(step_e, scope, Dim::NONE, "step", false)?,
-            iterations: self.eval_count(iter_e, scope, "iterations", 1, 1_000_000)?,
+            iterations,
+            settle: match settle_e {
+                Some(e) => self.eval_count(e, scope, "settle", 1, 1_000_000)?,
+                None => 30,
+            },
         })
+    }
+
+    /// `kind = select_go_neuron`: the go-neuron whose activity lasts closest to `duration`.
+    fn select_go_training(&mut self, name: &'a Ident, mut p: PropReader<'a>, scope: &ScopeRef<'a>) -> R<TrainingKind> {
+        let cue_e = self.needed(name, "select_go_neuron", &mut p, "cue")?;
+        let duration_e = self.needed(name, "select_go_neuron", &mut p, "duration")?;
+        let limit_e = p.expr("limit");
+        let silence_e = p.expr("silence");
+        p.finish(self, &["kind", "cue", "duration", "limit", "silence"]);
+        let cue = self.go_cue(cue_e, scope)?;
+        let duration = self.eval_positive(duration_e, scope, Dim::TIME, "duration", false)?;
+        let limit = match limit_e {
+            Some(e) => self.eval_positive(e, scope, Dim::TIME, "limit", false)?,
+            None => 1.5 * duration,
+        };
+        let silence = match silence_e {
+            Some(e) => self.eval_positive(e, scope, Dim::TIME, "silence", false)?,
+            None => 0.1,
+        };
+        let n = self.model.neuron_count(self.cue_population(cue)) as f64;
+        // Every neuron is run for up to `limit`: bound the whole scan.
+        if limit < duration || n * (limit / self.model.dt) > 2e7 {
+            return self.fail(
+                Diagnostic::error(
+                    "E0504",
+                    "`limit` must be at least `duration`, and neurons × limit at most 2·10⁷ steps",
+                )
+                .at(limit_e.map_or(duration_e.span, |e| e.span), format!("{n} neurons × {limit} s")),
+            );
+        }
+        Ok(TrainingKind::SelectGoNeuron { cue, duration, limit, silence })
+    }
+
+    /// A required property of a training step.
+    fn needed(&mut self, name: &'a Ident, kind: &str, p: &mut PropReader<'a>, k: &str) -> R<&'a Expr> {
+        match p.expr(k) {
+            Some(e) => Ok(e),
+            None => self.fail(
+                Diagnostic::error("E0502", format!("`{kind}` needs `{k}`")).at(name.span, format!("`{k}` missing")),
+            ),
+        }
+    }
+
+    fn synapse_rule(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<crate::ir::SynapseGroupId> {
+        let r = self.resolve_expr_object(e, scope)?;
+        match r.ent {
+            Entity::Synapses(g) => Ok(g),
+            other => self.type_error("a synapse rule", &Value::Symbol(other.kind_name().into()), e.span),
+        }
+    }
+
+    /// The go-cue: a connection from a one-channel node into all of a population's
+    /// `.neurons` (`conn go = cue -> grid.neurons { transform = zeros(400, 1) }`), whose
+    /// transform column the training points at one neuron.
+    fn go_cue(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<ConnectionId> {
+        let r = self.resolve_expr_object(e, scope)?;
+        let Entity::Conn(id) = r.ent else {
+            return self.fail(
+                Diagnostic::error("E0303", format!("expected the go-cue connection, found {}", r.ent.kind_name()))
+                    .at(e.span, "not a connection")
+                    .help("name it: `conn go = go_cue -> grid.neurons { transform = zeros(400, 1), synapse = none }`"),
+            );
+        };
+        let c = &self.model.connections[id];
+        let from_node =
+            matches!(c.pre.obj, ObjRef::Node(n) if self.model.nodes[n].size_out == 1) && c.pre.select.is_none();
+        let into_all = matches!(&c.post, Target::Object(p) if matches!(p.obj, ObjRef::Population(_)) && p.port == Port::Neurons && p.select.is_none());
+        if !from_node || !into_all || c.function.is_some() {
+            let span = c.span;
+            return self.fail(
+                Diagnostic::error("E0503", "a go-cue connects a one-channel node to all of a population's `.neurons`")
+                    .at(e.span, "not such a connection")
+                    .also(span, "declared here")
+                    .help("`conn go = go_cue -> grid.neurons { transform = zeros(400, 1), synapse = none }`"),
+            );
+        }
+        Ok(id)
+    }
+
+    fn cue_population(&self, cue: ConnectionId) -> ObjRef {
+        match &self.model.connections[cue].post {
+            Target::Object(p) => p.obj,
+            Target::Learning { .. } => unreachable!("checked by go_cue"),
+        }
     }
 
     /// `every = T`: a whole number of steps.
