@@ -84,7 +84,7 @@ pub fn panels(panels: &[Panel], dt: f64, path: &Path) -> Result<(), String> {
 }
 
 /// Register the first system font found, once; false if there is none.
-fn register_font() -> bool {
+pub fn register_font() -> bool {
     static FONT: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     *FONT.get_or_init(|| {
         let Some(bytes) = FONTS.iter().find_map(|p| std::fs::read(p).ok()) else { return false };

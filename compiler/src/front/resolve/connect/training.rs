@@ -1,7 +1,7 @@
 //! Training steps (`train`): PES on a recorded dataset, decoders solved over a dataset's
 //! samples (`decoders`), tuning inhibitory weights to a target activity
-//! (`normalise_activity`) and picking the go-neuron (`select_go_neuron`), or transforms between nodes fitted from a dataset (`scale`,
-//! `nmf`, `autoencoder`, `regression`).
+//! (`normalise_activity`) and picking the go-neuron (`select_go_neuron`), or transforms
+//! between nodes fitted from a dataset (`scale`, `nmf`, `autoencoder`, `regression`).
 
 use super::super::props::PropReader;
 use super::super::scope::{Entity, ScopeRef};
