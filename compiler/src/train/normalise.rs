@@ -180,7 +180,7 @@ impl Normalise<'_> {
             }
         ));
         let tail = &last[last.len().saturating_sub(self.settle)..];
-        report.lines.push(format!("last windows: {tail:?} spikes"));
+        report.lines.push(format!("last windows: {:?} spikes", &last[last.len().saturating_sub(SHOWN_WINDOWS)..]));
         for (&i, b) in shown.iter().zip(&before) {
             let after = self.trace(model, graph, built, &cue, i, window)?;
             report.lines.push(format!("go-cue at neuron {i}: spikes per window before {b:?}, after {after:?}"));
@@ -205,14 +205,20 @@ impl Normalise<'_> {
             good += usize::from(off <= self.tolerance);
         }
         report.lines.push(format!(
-            "{CHECKED} fresh go-cues: {good} within {} ± {:.0} % in every window until the activity ends, {died} died \
-             within their first window; worst window {:.0} % off",
+            "{CHECKED} fresh go-cues ({} off): {good} within {} ± {:.0} % in every window until the activity ends, \
+             {died} died within their first window; worst window {:.0} % off",
+            if self.without.is_empty() { "nothing".to_string() } else { self.without_names(model) },
             self.target,
             self.tolerance * 100.0,
             worst * 100.0
         ));
         report.errors = tail.iter().map(|&c| (c as f64 - self.target).abs() / self.target).collect();
         Ok(report)
+    }
+
+    /// The rules switched off while training, by path.
+    fn without_names(&self, model: &Model) -> String {
+        self.without.iter().map(|&g| model.synapse_groups[g].path.as_str()).collect::<Vec<_>>().join(", ")
     }
 
     /// Spikes per window after a go-cue at `neuron` (groups `without` off), until a
