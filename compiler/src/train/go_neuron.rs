@@ -60,12 +60,14 @@ impl SelectGo<'_> {
         built.connections[self.cue.index()].weights.data = one_hot(cue.n, pick);
 
         let mut report = Report::new(self.name);
-        let at = |i: usize| match cue.pop {
-            ObjRef::Population(p) if model.populations[p].shape.len() == 2 => {
-                let cols = model.populations[p].shape[1];
-                format!("neuron {i} (x {}, y {})", i % cols, i / cols)
-            }
-            _ => format!("neuron {i}"),
+        // A grid's rows, for the coordinates and the table; a plain list is one row.
+        let grid_cols = match cue.pop {
+            ObjRef::Population(p) if model.populations[p].shape.len() == 2 => Some(model.populations[p].shape[1]),
+            _ => None,
+        };
+        let at = |i: usize| match grid_cols {
+            Some(cols) => format!("neuron {i} (x {}, y {})", i % cols, i / cols),
+            None => format!("neuron {i}"),
         };
         report.lines.push(format!(
             "go-neuron: {}, activity for {:.2} s (wanted {} s)",
@@ -86,10 +88,7 @@ impl SelectGo<'_> {
             q(1.0),
             self.limit
         ));
-        let cols = match cue.pop {
-            ObjRef::Population(p) => *model.populations[p].shape.last().unwrap_or(&cue.n),
-            _ => cue.n,
-        };
+        let cols = grid_cols.unwrap_or(cue.n);
         report.lines.push("propagation time per go-neuron (s; `>` still active at the limit):".to_string());
         for row in durations.chunks(cols.max(1)) {
             let cells: Vec<String> = row

@@ -134,6 +134,7 @@ impl Normalise<'_> {
         let mut last = Vec::new();
         'training: while windows < self.iterations {
             let go = rng.random_range(0..cue.n);
+            // Each go-cue starts from the weights the last one left.
             let mut sim = cue.simulation(model, graph, built, go, self.without);
             sim.set_synapse_weights(self.synapses, &weights);
             cue.run_to_onset(&mut sim, onset_within, self.span)?;
@@ -164,8 +165,6 @@ impl Normalise<'_> {
                     break;
                 }
             }
-            // Each go-cue starts from the weights the last one left.
-            built.synapse_groups[self.synapses.index()].weights.clone_from(&weights);
         }
         built.synapse_groups[self.synapses.index()].weights = weights;
 
