@@ -19,7 +19,7 @@
 //! weights are still the model's placeholder rule, not trained to the demonstrations: the
 //! errors measure that rule.
 
-use arm_sim::{Arm, Servos};
+use arm_sim::{motion, motion::Motion, Arm};
 use clap::Parser;
 use plotters::prelude::*;
 use pointing::Network;
@@ -65,10 +65,9 @@ fn board_point(s: &str) -> Result<[f64; 2], String> {
     }
 }
 
-/// A closed-loop run: per step the command, the joint angles and the grid's spikes.
+/// A closed-loop run: the motion and the grid's spikes (time, neuron).
 struct Trace {
-    command: Vec<[f64; 3]>,
-    q: Vec<Vec<f64>>,
+    motion: Motion,
     spikes: Vec<(f64, usize)>,
 }
 
@@ -93,8 +92,8 @@ fn run(args: &Args) -> Result<(), String> {
         return Ok(());
     }
     let trace = closed_loop(&arm, target, args.seconds);
-    let o = outcome(&arm, target, &trace);
-    let q = trace.q.last().expect("at least one step");
+    let o = trace.motion.outcome(&arm, target, pointing::DT);
+    let q = trace.motion.q.last().expect("at least one step");
     let goal = arm.board.point(target[0], target[1]);
     let ray = arm.ray(q);
     println!(
@@ -130,77 +129,37 @@ fn run(args: &Args) -> Result<(), String> {
     Ok(())
 }
 
-/// What one motion gave: the pointing error (m; `None`: not at the board), the motion
-/// time (s), and how far the command moved over the last second (rad).
-struct Outcome {
-    error: Option<f64>,
-    time: f64,
-    still: f64,
-}
-
-fn outcome(arm: &Arm, target: [f64; 2], trace: &Trace) -> Outcome {
-    let dt = pointing::DT;
-    let steps = trace.command.len();
-    let moved: Vec<usize> = (1..steps).filter(|&k| trace.command[k] != trace.command[k - 1]).collect();
-    let (start, end) = (moved.first().copied().unwrap_or(0), moved.last().copied().unwrap_or(0));
-    let from = steps.saturating_sub((1.0 / dt) as usize);
-    let still = (from..steps)
-        .flat_map(|k| (0..3).map(move |j| (trace.command[k][j] - trace.command[from][j]).abs()))
-        .fold(0.0, f64::max);
-    let q = trace.q.last().expect("at least one step");
-    let error = arm.board.error(&arm.ray(q), &arm.board.point(target[0], target[1]));
-    Outcome { error, time: (end - start) as f64 * dt, still }
-}
-
 /// Seed 002's experiments (Fig. 7), target by target.
 fn report(arm: &Arm, seconds: f64) {
-    let h = std::f64::consts::FRAC_1_SQRT_2;
-    let groups: [(&str, Vec<[f64; 2]>); 5] = [
-        ("red: base and full corrections (Fig. 9)", vec![[0.0, 0.0], [1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]]),
-        (
-            "black: one partial correction (Fig. 10)",
-            vec![
-                [0.5, 0.0],
-                [-0.5, 0.0],
-                [0.0, 0.5],
-                [0.0, -0.5],
-                [0.25, 0.0],
-                [-0.75, 0.0],
-                [0.0, 0.75],
-                [0.0, -0.25],
-            ],
-        ),
-        (
-            "green: two corrections inside the circle (Fig. 11)",
-            vec![[0.5, 0.5], [-0.5, 0.5], [0.5, -0.5], [-0.5, -0.5], [h, h], [-h, h], [h, -h], [-h, -h], [0.3, 0.6]],
-        ),
-        ("upper right, both corrections full (paper: 14 mm, own errors 12 mm)", vec![[1.0, 1.0]]),
-        ("yellow: outside the circle (reported only)", vec![[1.5, 0.0], [0.0, 1.5], [1.2, -0.8]]),
-    ];
+    let demos = arm_sim::demos::demonstrate(arm, arm_sim::demos::TIME).expect("the shipped demonstrations solve");
     let mut inside = Vec::new();
-    let mut own = std::collections::HashMap::new();
-    for (g, (title, targets)) in groups.iter().enumerate() {
-        println!("{title}");
-        for &t in targets {
-            let o = outcome(arm, t, &closed_loop(arm, t, seconds));
+    let mut own = Vec::new();
+    for (set, targets) in motion::experiments() {
+        println!("{}", set.title());
+        for t in targets {
+            let o = closed_loop(arm, t, seconds).motion.outcome(arm, t, pointing::DT);
             let mm = o.error.map_or(f64::NAN, |e| e * 1e3);
+            let ideal = motion::combined(arm, &demos, t).map_or(f64::NAN, |e| e * 1e3);
             println!(
-                "  target=({:+.3}, {:+.3}) error_mm={mm:.1} time_s={:.2} still_rad={:.1e}",
+                "  target=({:+.3}, {:+.3}) error_mm={mm:.1} combined_mm={ideal:.1} time_s={:.2} still_rad={:.1e}",
                 t[0], t[1], o.time, o.still
             );
-            if g < 3 {
+            if set.inside() {
                 inside.push(mm);
             }
-            if g == 0 {
-                own.insert(format!("{:?}", t), mm);
+            if set == motion::Set::Learned {
+                own.push((t, mm));
             }
-            if g == 3 {
-                let sum = own["[1.0, 0.0]"] + own["[0.0, 1.0]"];
+            if set == motion::Set::Corner {
+                // The corrections this corner combines: those its target needs.
+                let sum: f64 =
+                    own.iter().filter(|(p, _)| p != &[0.0, 0.0] && p[0] * t[0] + p[1] * t[1] > 0.0).map(|x| x.1).sum();
                 println!("  both corrections' own errors summed: {sum:.1} mm; combined {mm:.1} mm");
             }
         }
     }
     inside.sort_by(f64::total_cmp);
+    println!("combined_mm: the demonstrations combined exactly by the same shares (no spikes)");
     let median = inside[inside.len() / 2];
     let max = inside.last().copied().unwrap_or(f64::NAN);
     println!(
@@ -212,19 +171,15 @@ fn report(arm: &Arm, seconds: f64) {
 fn closed_loop(arm: &Arm, target: [f64; 2], seconds: f64) -> Trace {
     let mut net = Network::boxed();
     net.inputs.target = target;
-    let mut servos = Servos::new(arm);
     let steps = (seconds / pointing::DT).round() as usize;
-    let mut trace = Trace { command: Vec::with_capacity(steps), q: Vec::with_capacity(steps), spikes: Vec::new() };
-    for k in 0..steps {
-        let out = net.step();
-        let command = out.command;
-        servos.step(&command, pointing::DT);
+    let mut spikes = Vec::new();
+    let motion = motion::run(arm, steps, pointing::DT, |k| {
+        let command = net.step().command.to_vec();
         let t = (k + 1) as f64 * pointing::DT;
-        trace.spikes.extend(net.probe_grid_spikes().iter().enumerate().filter(|(_, &s)| s != 0.0).map(|(i, _)| (t, i)));
-        trace.command.push(command);
-        trace.q.push(servos.q.clone());
-    }
-    trace
+        spikes.extend(net.probe_grid_spikes().iter().enumerate().filter(|(_, &s)| s != 0.0).map(|(i, _)| (t, i)));
+        command
+    });
+    Trace { motion, spikes }
 }
 
 fn plot_joints(trace: &Trace, arm: &Arm, path: &Path) -> Result<(), String> {
@@ -232,10 +187,14 @@ fn plot_joints(trace: &Trace, arm: &Arm, path: &Path) -> Result<(), String> {
     let mut p = Panel { title: "joint angle (solid) and command [rad]".into(), lines: Vec::new(), legend: true };
     for (j, name) in arm.names().iter().enumerate() {
         let short = name.trim_start_matches("right_arm_").to_string();
-        p.lines.push(Line { name: short.clone(), values: trace.q.iter().map(|q| q[j]).collect(), secondary: false });
+        p.lines.push(Line {
+            name: short.clone(),
+            values: trace.motion.q.iter().map(|q| q[j]).collect(),
+            secondary: false,
+        });
         p.lines.push(Line {
             name: format!("{short} cmd"),
-            values: trace.command.iter().map(|c| c[j]).collect(),
+            values: trace.motion.command.iter().map(|c| c[j]).collect(),
             secondary: true,
         });
     }

@@ -10,7 +10,7 @@
 //! Run it after editing either table; `arm-sim`'s tests fail while the shipped dataset is
 //! stale.
 
-use arm_sim::demos::{self, PRIMITIVES};
+use arm_sim::demos;
 use arm_sim::Arm;
 use clap::Parser;
 use std::path::PathBuf;
@@ -46,12 +46,13 @@ fn run(args: &Args) -> Result<(), String> {
     snnc_runtime::files::write_file(&out, &csv).map_err(|e| format!("{}: {e}", out.display()))?;
     println!("{} ({} joints: {})", arm.name, arm.dof(), arm.names().join(", "));
     println!("start pose {:?}", d.start);
-    for (k, (name, [x, y])) in PRIMITIVES.iter().enumerate() {
+    for (k, p) in arm.primitives.iter().enumerate() {
+        let (name, [x, y]) = (&p.name, p.target);
         let goal = &d.goals[k];
-        let from = if k == 0 { &d.start } else { &d.goals[0] };
+        let from = if k == d.base { &d.start } else { &d.goals[d.base] };
         let change: Vec<String> = goal.iter().zip(from).map(|(g, f)| format!("{:+.4}", g - f)).collect();
         let ray = arm.ray(goal);
-        let err = arm.board.error(&ray, &arm.board.point(*x, *y)).unwrap_or(f64::NAN);
+        let err = arm.board.error(&ray, &arm.board.point(x, y)).unwrap_or(f64::NAN);
         println!(
             "{name:>5} ({x:+}, {y:+}): pose [{}]  change [{}] rad  tip {:.3?} m  error {:.4} mm",
             goal.iter().map(|v| format!("{v:.4}")).collect::<Vec<_>>().join(", "),

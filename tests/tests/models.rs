@@ -48,7 +48,7 @@ fn pointing_has_450_neurons_and_about_20000_synapses() {
     let r = report("pointing.snn");
     assert_eq!(r.totals.population_neurons, 450);
     assert!((18_000..=22_000).contains(&r.totals.synapses), "{} synapses", r.totals.synapses);
-    assert_eq!(r.trainings.len(), 2, "activity normalisation, then the go-neuron (Sec. 2.1)");
+    assert_eq!(r.trainings.len(), 3, "activity normalisation, the go-neuron (Sec. 2.1), the primitives (Sec. 2.2)");
 }
 
 #[test]

@@ -549,6 +549,28 @@ pub enum TrainingKind {
     /// turn, the time until the activity ends (no spike for `silence`) or `limit`
     /// measured, and the neuron whose time is closest to `duration` made the go-neuron.
     SelectGoNeuron { cue: ConnectionId, duration: f64, limit: f64, silence: f64 },
+    /// Seed 002 Sec. 2.2: the weights of `learn` (from the cue's population into
+    /// two-neuron populations, neuron 0 moving its joint by +`step` per spike and neuron
+    /// 1 by −`step`) fitted so that, after the go-cue, each rule's post reproduces its
+    /// column of `targets` in the dataset (a demonstrated trajectory, time-scaled to the
+    /// activity): a ridge regression of the currents the target rates need on the
+    /// filtered activity, then each neuron's spike count calibrated in `calibrate` runs.
+    MotorPrimitives {
+        cue: ConnectionId,
+        dataset: usize,
+        learn: Vec<SynapseGroupId>,
+        targets: NodeId,
+        step: f64,
+        reg: f64,
+        calibrate: usize,
+        /// The activity ends after `silence` without a spike, at most `limit` after the cue.
+        limit: f64,
+        silence: f64,
+        /// The input whose connections into the motor neurons inhibit them (their output
+        /// 1 for full inhibition, 0 for none): their transforms are set so that partial
+        /// inhibition scales a neuron's rate in proportion.
+        disinhibit: Option<NodeId>,
+    },
 }
 
 /// What a [`TrainingKind::Fit`] fits.

@@ -67,6 +67,7 @@ fn unconnected_ports(m: &Model, graph: &Graph, diags: &mut Diagnostics) {
         .iter()
         .filter_map(|t| match t.kind {
             crate::ir::TrainingKind::Decoders { targets, .. }
+            | crate::ir::TrainingKind::MotorPrimitives { targets, .. }
             | crate::ir::TrainingKind::Fit { method: crate::ir::FitMethod::Regression { targets, .. }, .. } => {
                 Some(ObjRef::Node(targets))
             }

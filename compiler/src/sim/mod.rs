@@ -318,6 +318,14 @@ impl<'m, F: Real> Simulator<'m, F> {
         }
     }
 
+    /// Replace a population's constant input currents, as a training step probes how its
+    /// neurons respond to an extra current.
+    pub fn set_population_bias(&mut self, p: ir::PopulationId, bias: &[f64]) {
+        for (b, &v) in self.pops[p.index()].bias.iter_mut().zip(bias) {
+            *b = F::from_f64(v);
+        }
+    }
+
     /// Replace the weights of a synapse rule (in the rule's synapse order), as activity
     /// normalisation does while the activity runs on.
     pub fn set_synapse_weights(&mut self, g: ir::SynapseGroupId, weights: &[f64]) {

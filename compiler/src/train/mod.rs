@@ -13,6 +13,7 @@ pub mod nmf;
 mod normalise;
 pub mod optimise;
 mod pes;
+mod primitives;
 mod samples;
 pub mod softdtw;
 
@@ -128,6 +129,34 @@ pub fn run(
                     span: t.span,
                 };
                 s.run(model, graph, built, &mut report).map_err(|d| diags.error(d))?
+            }
+            TrainingKind::MotorPrimitives {
+                cue,
+                dataset,
+                learn,
+                targets,
+                step,
+                reg,
+                calibrate,
+                limit,
+                silence,
+                disinhibit,
+            } => {
+                let p = primitives::Primitives {
+                    name: &t.name,
+                    cue: *cue,
+                    dataset: &model.datasets[*dataset],
+                    learn,
+                    targets: *targets,
+                    step: *step,
+                    reg: *reg,
+                    calibrate: *calibrate,
+                    limit: *limit,
+                    silence: *silence,
+                    disinhibit: *disinhibit,
+                    span: t.span,
+                };
+                p.run(model, graph, built, sources, &mut report).map_err(|d| diags.error(d))?
             }
         };
         reports.push(r);

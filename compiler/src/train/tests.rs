@@ -428,3 +428,110 @@ probe c = code
     );
     assert!(reports[1].errors[0] < 0.02, "autoencoder: {:?}", reports[1].lines);
 }
+
+/// A chain of 40 neurons, each firing the next 10 ms later (activity that lasts 390 ms
+/// from neuron 0), and two motor pairs trained to demonstrations: `a` a minimum-jerk
+/// rise of 0.2 (20 steps up), `b` a ramp down by 0.1 (10 steps down), inhibited by the
+/// input `target` (1 − x: fully at x = 0).
+fn primitives_case(training: &str) -> Case {
+    let mut csv = String::from("t,demo[0],demo[1]\n");
+    for k in 0..=40 {
+        let s = k as f64 / 40.0;
+        let mj = s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+        csv.push_str(&format!("{},{},{}\n", k as f64 * 0.01, 0.2 * mj, -0.1 * s));
+    }
+    let model = format!(
+        r#"
+        model chain {{ dt = 1 ms, seed = 1 }}
+        dataset demos = "rec.csv"
+        input demo[2] {{ description = "training only" }}
+        input target
+        node cue {{ function = t => if t >= 10 ms && t < 20 ms then 20 else 0 }}
+        population chain {{ size = 40 }}
+        conn go = cue -> chain.neurons {{ transform = zeros(40, 1), synapse = none }}
+        synapses next: chain -> chain {{ where = (i, j) => j.i - i.i == 1, weight = 0.05, delay = 9 ms, synapse = 2 ms }}
+        group motors {{
+            population a {{ size = 2, neuron = lif(tau_rc = 1 s, tau_ref = 2 ms) }}
+            population b {{ size = 2, neuron = lif(tau_rc = 1 s, tau_ref = 2 ms) }}
+            synapses drive_a: chain -> a {{ rule = all_to_all, weight = 0, synapse = 20 ms }}
+            synapses drive_b: chain -> b {{ rule = all_to_all, weight = 0, synapse = 20 ms }}
+        }}
+        conn inhibit = target -> motors.b.neurons : x => 1 - x {{ transform = -1 }}
+        train go_neuron {{ kind = select_go_neuron, cue = go, duration = 390 ms, limit = 1 s, silence = 50 ms }}
+        {training}
+        "#
+    );
+    Case::new("primitives", &model, &csv)
+}
+
+#[test]
+fn primitives_fire_their_demonstrations_spikes_and_follow_its_course() {
+    let mut case = primitives_case(
+        "train prim { kind = fit_primitives, cue = go, data = demos, learn = motors, targets = demo, step = 0.01, disinhibit = target }",
+    );
+    let r = case.train();
+    let lines = &r[1].lines;
+    assert!(lines[2].contains("+20/−0, +20/−0, "), "{lines:?}");
+    assert!(lines[3].contains("+0/−10, +0/−10, "), "{lines:?}");
+    // The chain is a basis of distinct times: the rise follows its minimum-jerk course
+    // (0.2 rad in all), not just its end.
+    assert!(r[1].errors[0] < 0.02 && r[1].errors[1] < 0.02, "rms {:?}", r[1].errors);
+    // Inhibition in proportion: half of it leaves about half of `b`'s ten spikes.
+    let half = lines.iter().find(|l| l.contains("inhibited by 0.5:")).unwrap();
+    let off: f64 = half.split("worst neuron ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!(off <= 1.0, "{half}");
+    let w = &case.built.connections[case.conn("inhibit")].weights.data;
+    assert!(w[0] == 0.0 && w[1] < -0.5, "only the firing neuron is inhibited: {w:?}");
+
+    // Closed loop in the simulator: free (target 1), `b` fires its 10; inhibited, none.
+    for (x, want) in [(1.0, 10), (0.0, 0)] {
+        let mut sim = crate::sim::Simulator::<f64>::new(&case.model, &case.graph, &case.built);
+        let target = case.model.inputs().find(|(_, n)| n.path == "target").unwrap().0;
+        sim.set_input(target, &[x]);
+        let b = case.model.populations.iter().find(|(_, p)| p.path == "motors.b").unwrap().0;
+        let mut n = 0;
+        for _ in 0..600 {
+            sim.step();
+            sim.for_each_spike(crate::ir::ObjRef::Population(b), |_| n += 1);
+        }
+        assert_eq!(n, want, "target {x}");
+    }
+}
+
+#[test]
+fn primitives_need_one_demonstration_per_rule_and_a_go_neuron() {
+    let dir = std::env::temp_dir().join(format!("snnc-train-primitives-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("rec.csv"), "t,demo[0],demo[1]\n0,0,0\n1,1,1\n").unwrap();
+    let model = |size: usize| {
+        format!(
+            r#"
+            model m {{ dt = 1 ms }}
+            dataset demos = "rec.csv"
+            input demo[{size}]
+            node cue {{ function = t => if t < 10 ms then 20 else 0 }}
+            population grid {{ size = 4 }}
+            conn go = cue -> grid.neurons {{ transform = zeros(4, 1), synapse = none }}
+            population a {{ size = 2 }}
+            synapses d: grid -> a {{ rule = all_to_all, weight = 0 }}
+            train p {{ kind = fit_primitives, cue = go, data = demos, learn = [d], targets = demo, step = 0.01 }}
+            "#
+        )
+    };
+    let codes = |c: &crate::front::Checked| c.diagnostics.list.iter().map(|d| d.code).collect::<Vec<_>>();
+    std::fs::write(dir.join("m.snn"), model(2)).unwrap();
+    let c = crate::front::check_file(&dir.join("m.snn"));
+    assert_eq!(codes(&c), ["E0201"], "two demonstrations for one rule");
+
+    // One demonstration, but no go-neuron chosen: the cue's transform is all zeros.
+    std::fs::write(dir.join("rec.csv"), "t,demo\n0,0\n1,1\n").unwrap();
+    std::fs::write(dir.join("m.snn"), model(1).replace("input demo[1]", "input demo")).unwrap();
+    let c = crate::front::check_file(&dir.join("m.snn"));
+    assert!(!c.diagnostics.has_errors(), "{:?}", codes(&c));
+    let (model, graph, mut sources) = (c.model.unwrap(), c.graph.unwrap(), c.sources);
+    let mut built = crate::build::build(&model, &mut Default::default()).unwrap();
+    let mut diags = crate::diag::Diagnostics::default();
+    assert!(super::run(&model, &graph, &mut built, &mut sources, &mut |_, _, _| {}, &mut diags).is_err());
+    assert_eq!(diags.list.iter().map(|d| d.code).collect::<Vec<_>>(), ["E0505"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}

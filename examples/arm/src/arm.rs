@@ -2,7 +2,7 @@
 //! (fingertip and pointing ray) and the Jacobian of both.
 
 use crate::board::Board;
-use crate::table::{self, RobotTable, SimTable, TableError};
+use crate::table::{self, RobotPrimitive, RobotTable, SimTable, TableError};
 use nalgebra::{Point3, Rotation3, Unit, Vector3};
 use std::path::Path;
 
@@ -27,6 +27,10 @@ pub struct Arm {
     tool: Vector3<f64>,
     pointing: Unit<Vector3<f64>>,
     pub board: Board,
+    /// The primitives in the table's order (the dataset's and the model's), and which
+    /// one is the base.
+    pub primitives: Vec<RobotPrimitive>,
+    pub base: usize,
 }
 
 /// Where the finger is and where it points, in the shoulder frame.
@@ -106,6 +110,16 @@ impl Arm {
                 format!("joint `{}` is not a joint of {}", s.name, robot_path.display()),
             ));
         }
+        let bases: Vec<usize> = (0..robot.primitives.len()).filter(|&k| !robot.primitives[k].correction).collect();
+        let [base] = bases[..] else {
+            return Err(TableError::new(
+                robot_path,
+                format!("needs one base primitive (`correction = false`), has {}", bases.len()),
+            ));
+        };
+        for p in &robot.primitives {
+            table::finite(robot_path, &format!("primitive `{}`: target", p.name), &p.target)?;
+        }
         table::finite(sim_path, "tool offset", &sim.tool.offset)?;
         let pointing = table::direction(sim_path, "tool pointing", sim.tool.pointing)?;
         Ok(Arm {
@@ -114,6 +128,8 @@ impl Arm {
             tool: Vector3::from(sim.tool.offset),
             pointing: Unit::new_unchecked(Vector3::from(pointing)),
             board: Board::new(&sim.board, sim_path)?,
+            primitives: robot.primitives.clone(),
+            base,
         })
     }
 
@@ -231,5 +247,24 @@ mod tests {
         let mut bad = table::read::<RobotTable>(&d.join("hollie_arm.toml")).unwrap();
         bad.joints[2].start = 5.0;
         assert!(Arm::new(&bad, p, &good, p).unwrap_err().message.contains("start within"));
+        let mut bad = table::read::<RobotTable>(&d.join("hollie_arm.toml")).unwrap();
+        bad.primitives[2].correction = false;
+        assert!(Arm::new(&bad, p, &good, p).unwrap_err().message.contains("one base primitive"));
+        let mut bad = table::read::<RobotTable>(&d.join("hollie_arm.toml")).unwrap();
+        bad.primitives[1].target[0] = f64::INFINITY;
+        assert!(Arm::new(&bad, p, &good, p).unwrap_err().message.contains("finite"));
+    }
+
+    #[test]
+    fn the_primitives_keep_the_table_order_and_the_base_is_found_in_it() {
+        let d = table::tables_dir();
+        let mut robot: RobotTable = table::read(&d.join("hollie_arm.toml")).unwrap();
+        robot.primitives.rotate_left(2);
+        let sim_path = d.join("arm_sim.toml");
+        let arm = Arm::new(&robot, Path::new("x.toml"), &table::read(&sim_path).unwrap(), &sim_path).unwrap();
+        assert_eq!(arm.primitives[arm.base].name, "base");
+        assert_eq!(arm.base, 3);
+        let names: Vec<&str> = arm.primitives.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["down", "left", "right", "base", "up"]);
     }
 }

@@ -7,7 +7,9 @@
 //! - [`ik`]: inverse kinematics for pointing, closest to a reference pose;
 //! - [`servo`]: position servos following the network's joint command;
 //! - [`demos`]: the demonstrated motions (base and the four adaptations) the motor
-//!   primitives are trained to, from inverse kinematics, as a CSV dataset.
+//!   primitives are trained to, from inverse kinematics, as a CSV dataset;
+//! - [`motion`]: closed-loop motions, their outcome (error, time, stillness) and seed
+//!   002's target sets.
 //!
 //! HoLLiE's kinematics are not public: `arm_sim.toml` is an anthropomorphic stand-in.
 
@@ -15,6 +17,7 @@ pub mod arm;
 pub mod board;
 pub mod demos;
 pub mod ik;
+pub mod motion;
 pub mod servo;
 pub mod table;
 

@@ -43,6 +43,17 @@ pub fn read<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, TableError> 
 pub struct RobotTable {
     pub name: String,
     pub joints: Vec<RobotJoint>,
+    pub primitives: Vec<RobotPrimitive>,
+}
+
+/// A motor primitive: the base motion (`correction = false`) or a correction, with the
+/// board point its demonstration ends at.
+#[derive(Debug, Clone, Deserialize)]
+pub struct RobotPrimitive {
+    pub name: String,
+    pub correction: bool,
+    /// Board coordinates (x right, y up; 1 = the correction distance).
+    pub target: [f64; 2],
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -50,7 +61,10 @@ pub struct RobotJoint {
     pub name: String,
     /// The pose a motion starts from (rad).
     pub start: f64,
+    /// Limits (rad), named as the ROS 2 node reads them.
+    #[serde(rename = "lower")]
     pub min: f64,
+    #[serde(rename = "upper")]
     pub max: f64,
 }
 

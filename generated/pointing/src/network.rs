@@ -492,29 +492,29 @@ static P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_COLS: &[[F; 1]
     896,
 );
 /// Weights of `target -> motor_primitives.primitive[up].motor[right_arm_shoulder_pitch]` (by pre column).
-static C1_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 960);
+static C1_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 960);
 /// Weights of `target -> motor_primitives.primitive[up].motor[right_arm_shoulder_roll]` (by pre column).
-static C2_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1024);
+static C2_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1024);
 /// Weights of `target -> motor_primitives.primitive[up].motor[right_arm_elbow]` (by pre column).
-static C3_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1088);
+static C3_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1088);
 /// Weights of `target -> motor_primitives.primitive[down].motor[right_arm_shoulder_pitch]` (by pre column).
-static C4_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1152);
+static C4_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1152);
 /// Weights of `target -> motor_primitives.primitive[down].motor[right_arm_shoulder_roll]` (by pre column).
-static C5_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1216);
+static C5_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1216);
 /// Weights of `target -> motor_primitives.primitive[down].motor[right_arm_elbow]` (by pre column).
-static C6_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1280);
+static C6_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1280);
 /// Weights of `target -> motor_primitives.primitive[left].motor[right_arm_shoulder_pitch]` (by pre column).
-static C7_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1344);
+static C7_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1344);
 /// Weights of `target -> motor_primitives.primitive[left].motor[right_arm_shoulder_roll]` (by pre column).
-static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1408);
+static C8_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1408);
 /// Weights of `target -> motor_primitives.primitive[left].motor[right_arm_elbow]` (by pre column).
-static C9_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1472);
+static C9_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1472);
 /// Weights of `target -> motor_primitives.primitive[right].motor[right_arm_shoulder_pitch]` (by pre column).
-static C10_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1536);
+static C10_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1536);
 /// Weights of `target -> motor_primitives.primitive[right].motor[right_arm_shoulder_roll]` (by pre column).
-static C11_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1600);
+static C11_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1600);
 /// Weights of `target -> motor_primitives.primitive[right].motor[right_arm_elbow]` (by pre column).
-static C12_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 1664);
+static C12_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 1664);
 /// Bias currents of `motor_primitives.primitive[base].motor[right_arm_shoulder_pitch]`.
 static P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS: &[F; 2] = ::snnc_runtime::blob::view(
     &BLOB,
@@ -529,11 +529,11 @@ const P2_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: ::s
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -553,11 +553,11 @@ const P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: ::snn
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -577,11 +577,11 @@ const P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: ::s
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -601,11 +601,11 @@ const P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: ::
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -625,11 +625,11 @@ const P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_LIF: :
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -653,11 +653,11 @@ const P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: ::sn
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -677,11 +677,11 @@ const P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: ::snnc
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -701,11 +701,11 @@ const P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: ::sn
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -725,11 +725,11 @@ const P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: ::s
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -749,11 +749,11 @@ const P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_LIF: ::
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -777,11 +777,11 @@ const P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_LIF: ::snnc_runti
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -801,11 +801,11 @@ const P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_LIF: ::snnc_runtime
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -825,11 +825,11 @@ const P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_LIF: ::snnc_runt
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -849,11 +849,11 @@ const P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_LIF: ::snnc_runt
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -873,11 +873,11 @@ const P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_LIF: ::snnc_run
     F,
 > = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
-    tau_rc: 0.02f64,
+    tau_rc: 1.0f64,
     tau_ref: 0.002f64,
     min_voltage: 0.0f64,
     spike: 1000.0f64,
-    decay: (-0.04877057549928599f64),
+    decay: (-0.0009995001666250085f64),
     countdown: 5,
     quiet_x: 0.0f64,
     quiet_s: 0.0f64,
@@ -1085,11 +1085,16 @@ static G3_DELAY: &[u32; 400] = ::snnc_runtime::blob::view(&BLOB, 337088);
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inputs {
+    /// `demo` (15 channels); description = "demonstrated motions (rad): primitive k, joint j at k * joints + j; only training reads them"
+    pub demo: [F; 15],
     /// `target` (2 channels); ros_topic = "/pointing/target", ros_field = "data", ros_type = "std_msgs/Float64MultiArray", description = "target relative to the base target, x right and y up, 1 = one correction (25 cm)"
     pub target: [F; 2],
 }
 impl Inputs {
-    pub const ZERO: Inputs = Inputs { target: [0.0; 2] };
+    pub const ZERO: Inputs = Inputs {
+        demo: [0.0; 15],
+        target: [0.0; 2],
+    };
 }
 impl Default for Inputs {
     fn default() -> Self {
@@ -1182,10 +1187,10 @@ pub struct Network {
     c32_displacement_right_arm_elbow_command_2_w: [F; 1],
     /// `weighted` of start_pose[right_arm_elbow] -> command[2] (8 bytes)
     c33_start_pose_right_arm_elbow_command_2_w: [F; 1],
-    /// inputs (`weighted`) of lowpass group 0 (96 bytes)
-    lp0_u: [F; 12],
-    /// states (outputs) of lowpass group 0 (96 bytes)
-    lp0_x: [F; 12],
+    /// inputs (`weighted`) of lowpass group 0 (192 bytes)
+    lp0_u: [F; 24],
+    /// states (outputs) of lowpass group 0 (192 bytes)
+    lp0_x: [F; 24],
     /// fused weighted sums of motor_primitives.primitive[base].motor[right_arm_shoulder_pitch] (8 bytes)
     p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc: [F; 1],
     /// fused weighted sums of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (8 bytes)
@@ -1277,15 +1282,15 @@ pub struct Network {
         2,
     >,
     /// input of displacement[right_arm_shoulder_pitch] (8 bytes)
-    n3_displacement_right_arm_shoulder_pitch_in: [F; 1],
+    n4_displacement_right_arm_shoulder_pitch_in: [F; 1],
     /// output of displacement[right_arm_shoulder_pitch] (8 bytes)
-    n3_displacement_right_arm_shoulder_pitch_out: [F; 1],
+    n4_displacement_right_arm_shoulder_pitch_out: [F; 1],
     /// integrator of displacement[right_arm_shoulder_pitch] (filter 0) (8 bytes)
-    n3_displacement_right_arm_shoulder_pitch_acc0: [F; 1],
+    n4_displacement_right_arm_shoulder_pitch_acc0: [F; 1],
     /// input of start_pose[right_arm_shoulder_pitch] (0 bytes)
-    n4_start_pose_right_arm_shoulder_pitch_in: [F; 0],
+    n5_start_pose_right_arm_shoulder_pitch_in: [F; 0],
     /// output of start_pose[right_arm_shoulder_pitch] (8 bytes)
-    n4_start_pose_right_arm_shoulder_pitch_out: [F; 1],
+    n5_start_pose_right_arm_shoulder_pitch_out: [F; 1],
     /// input currents of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
     p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_shoulder_roll] (16 bytes)
@@ -1347,15 +1352,15 @@ pub struct Network {
         2,
     >,
     /// input of displacement[right_arm_shoulder_roll] (8 bytes)
-    n5_displacement_right_arm_shoulder_roll_in: [F; 1],
+    n6_displacement_right_arm_shoulder_roll_in: [F; 1],
     /// output of displacement[right_arm_shoulder_roll] (8 bytes)
-    n5_displacement_right_arm_shoulder_roll_out: [F; 1],
+    n6_displacement_right_arm_shoulder_roll_out: [F; 1],
     /// integrator of displacement[right_arm_shoulder_roll] (filter 0) (8 bytes)
-    n5_displacement_right_arm_shoulder_roll_acc0: [F; 1],
+    n6_displacement_right_arm_shoulder_roll_acc0: [F; 1],
     /// input of start_pose[right_arm_shoulder_roll] (0 bytes)
-    n6_start_pose_right_arm_shoulder_roll_in: [F; 0],
+    n7_start_pose_right_arm_shoulder_roll_in: [F; 0],
     /// output of start_pose[right_arm_shoulder_roll] (8 bytes)
-    n6_start_pose_right_arm_shoulder_roll_out: [F; 1],
+    n7_start_pose_right_arm_shoulder_roll_out: [F; 1],
     /// input currents of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
     p4_motor_primitives_primitive_base_motor_right_arm_elbow_j: [F; 2],
     /// voltages of motor_primitives.primitive[base].motor[right_arm_elbow] (16 bytes)
@@ -1417,21 +1422,21 @@ pub struct Network {
         2,
     >,
     /// input of displacement[right_arm_elbow] (8 bytes)
-    n7_displacement_right_arm_elbow_in: [F; 1],
+    n8_displacement_right_arm_elbow_in: [F; 1],
     /// output of displacement[right_arm_elbow] (8 bytes)
-    n7_displacement_right_arm_elbow_out: [F; 1],
+    n8_displacement_right_arm_elbow_out: [F; 1],
     /// integrator of displacement[right_arm_elbow] (filter 0) (8 bytes)
-    n7_displacement_right_arm_elbow_acc0: [F; 1],
+    n8_displacement_right_arm_elbow_acc0: [F; 1],
     /// input of start_pose[right_arm_elbow] (0 bytes)
-    n8_start_pose_right_arm_elbow_in: [F; 0],
+    n9_start_pose_right_arm_elbow_in: [F; 0],
     /// output of start_pose[right_arm_elbow] (8 bytes)
-    n8_start_pose_right_arm_elbow_out: [F; 1],
+    n9_start_pose_right_arm_elbow_out: [F; 1],
     /// input of command (24 bytes)
-    n1_command_in: [F; 3],
+    n2_command_in: [F; 3],
     /// input of motion_generation.go_cue (0 bytes)
-    n2_motion_generation_go_cue_in: [F; 0],
+    n3_motion_generation_go_cue_in: [F; 0],
     /// output of motion_generation.go_cue (8 bytes)
-    n2_motion_generation_go_cue_out: [F; 1],
+    n3_motion_generation_go_cue_out: [F; 1],
     /// input currents of motion_generation.grid (3200 bytes)
     p0_motion_generation_grid_j: [F; 400],
     /// neuron outputs of motion_generation.grid (3200 bytes)
@@ -1540,7 +1545,7 @@ pub struct Network {
 // SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value.
 unsafe impl ::snnc_runtime::Zeroable for Network {}
 impl Network {
-    /// A network in its initial state, returned by value: about 46 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
+    /// A network in its initial state, returned by value: about 47 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
     pub fn new() -> Network {
         Network {
             inputs: Inputs::ZERO,
@@ -1569,8 +1574,8 @@ impl Network {
             c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w: [0.0; 1],
             c32_displacement_right_arm_elbow_command_2_w: [0.0; 1],
             c33_start_pose_right_arm_elbow_command_2_w: [0.0; 1],
-            lp0_u: [0.0; 12],
-            lp0_x: [0.0; 12],
+            lp0_u: [0.0; 24],
+            lp0_x: [0.0; 24],
             p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc: [0.0; 1],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc: [0.0; 1],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc: [0.0; 1],
@@ -1611,11 +1616,11 @@ impl Network {
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r: [0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p: [0.0; 2],
             p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk: ::snnc_runtime::Spikes::new(),
-            n3_displacement_right_arm_shoulder_pitch_in: [0.0; 1],
-            n3_displacement_right_arm_shoulder_pitch_out: [0.0; 1],
-            n3_displacement_right_arm_shoulder_pitch_acc0: [0.0; 1],
-            n4_start_pose_right_arm_shoulder_pitch_in: [0.0; 0],
-            n4_start_pose_right_arm_shoulder_pitch_out: [0.0; 1],
+            n4_displacement_right_arm_shoulder_pitch_in: [0.0; 1],
+            n4_displacement_right_arm_shoulder_pitch_out: [0.0; 1],
+            n4_displacement_right_arm_shoulder_pitch_acc0: [0.0; 1],
+            n5_start_pose_right_arm_shoulder_pitch_in: [0.0; 0],
+            n5_start_pose_right_arm_shoulder_pitch_out: [0.0; 1],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j: [0.0; 2],
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v: *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0,
             p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r: [0; 2],
@@ -1641,11 +1646,11 @@ impl Network {
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r: [0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p: [0.0; 2],
             p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk: ::snnc_runtime::Spikes::new(),
-            n5_displacement_right_arm_shoulder_roll_in: [0.0; 1],
-            n5_displacement_right_arm_shoulder_roll_out: [0.0; 1],
-            n5_displacement_right_arm_shoulder_roll_acc0: [0.0; 1],
-            n6_start_pose_right_arm_shoulder_roll_in: [0.0; 0],
-            n6_start_pose_right_arm_shoulder_roll_out: [0.0; 1],
+            n6_displacement_right_arm_shoulder_roll_in: [0.0; 1],
+            n6_displacement_right_arm_shoulder_roll_out: [0.0; 1],
+            n6_displacement_right_arm_shoulder_roll_acc0: [0.0; 1],
+            n7_start_pose_right_arm_shoulder_roll_in: [0.0; 0],
+            n7_start_pose_right_arm_shoulder_roll_out: [0.0; 1],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_j: [0.0; 2],
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_v: *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0,
             p4_motor_primitives_primitive_base_motor_right_arm_elbow_r: [0; 2],
@@ -1671,14 +1676,14 @@ impl Network {
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_r: [0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_p: [0.0; 2],
             p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk: ::snnc_runtime::Spikes::new(),
-            n7_displacement_right_arm_elbow_in: [0.0; 1],
-            n7_displacement_right_arm_elbow_out: [0.0; 1],
-            n7_displacement_right_arm_elbow_acc0: [0.0; 1],
-            n8_start_pose_right_arm_elbow_in: [0.0; 0],
-            n8_start_pose_right_arm_elbow_out: [0.0; 1],
-            n1_command_in: [0.0; 3],
-            n2_motion_generation_go_cue_in: [0.0; 0],
-            n2_motion_generation_go_cue_out: [0.0; 1],
+            n8_displacement_right_arm_elbow_in: [0.0; 1],
+            n8_displacement_right_arm_elbow_out: [0.0; 1],
+            n8_displacement_right_arm_elbow_acc0: [0.0; 1],
+            n9_start_pose_right_arm_elbow_in: [0.0; 0],
+            n9_start_pose_right_arm_elbow_out: [0.0; 1],
+            n2_command_in: [0.0; 3],
+            n3_motion_generation_go_cue_in: [0.0; 0],
+            n3_motion_generation_go_cue_out: [0.0; 1],
             p0_motion_generation_grid_j: [0.0; 400],
             p0_motion_generation_grid_out: [0.0; 400],
             p0_motion_generation_grid_v: *P0_MOTION_GENERATION_GRID_V0,
@@ -1783,8 +1788,8 @@ impl Network {
             .c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w = [0.0; 1];
         self.c32_displacement_right_arm_elbow_command_2_w = [0.0; 1];
         self.c33_start_pose_right_arm_elbow_command_2_w = [0.0; 1];
-        self.lp0_u = [0.0; 12];
-        self.lp0_x = [0.0; 12];
+        self.lp0_u = [0.0; 24];
+        self.lp0_x = [0.0; 24];
         self.p2_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_acc = [0.0; 1];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_acc = [0.0; 1];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_acc = [0.0; 1];
@@ -1825,11 +1830,11 @@ impl Network {
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_r = [0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_p = [0.0; 2];
         self.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_spk = ::snnc_runtime::Spikes::new();
-        self.n3_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
-        self.n3_displacement_right_arm_shoulder_pitch_out = [0.0; 1];
-        self.n3_displacement_right_arm_shoulder_pitch_acc0 = [0.0; 1];
-        self.n4_start_pose_right_arm_shoulder_pitch_in = [0.0; 0];
-        self.n4_start_pose_right_arm_shoulder_pitch_out = [0.0; 1];
+        self.n4_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
+        self.n4_displacement_right_arm_shoulder_pitch_out = [0.0; 1];
+        self.n4_displacement_right_arm_shoulder_pitch_acc0 = [0.0; 1];
+        self.n5_start_pose_right_arm_shoulder_pitch_in = [0.0; 0];
+        self.n5_start_pose_right_arm_shoulder_pitch_out = [0.0; 1];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_j = [0.0; 2];
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_v = *P3_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_SHOULDER_ROLL_V0;
         self.p3_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_r = [0; 2];
@@ -1855,11 +1860,11 @@ impl Network {
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_r = [0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_p = [0.0; 2];
         self.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_spk = ::snnc_runtime::Spikes::new();
-        self.n5_displacement_right_arm_shoulder_roll_in = [0.0; 1];
-        self.n5_displacement_right_arm_shoulder_roll_out = [0.0; 1];
-        self.n5_displacement_right_arm_shoulder_roll_acc0 = [0.0; 1];
-        self.n6_start_pose_right_arm_shoulder_roll_in = [0.0; 0];
-        self.n6_start_pose_right_arm_shoulder_roll_out = [0.0; 1];
+        self.n6_displacement_right_arm_shoulder_roll_in = [0.0; 1];
+        self.n6_displacement_right_arm_shoulder_roll_out = [0.0; 1];
+        self.n6_displacement_right_arm_shoulder_roll_acc0 = [0.0; 1];
+        self.n7_start_pose_right_arm_shoulder_roll_in = [0.0; 0];
+        self.n7_start_pose_right_arm_shoulder_roll_out = [0.0; 1];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_j = [0.0; 2];
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_v = *P4_MOTOR_PRIMITIVES_PRIMITIVE_BASE_MOTOR_RIGHT_ARM_ELBOW_V0;
         self.p4_motor_primitives_primitive_base_motor_right_arm_elbow_r = [0; 2];
@@ -1885,14 +1890,14 @@ impl Network {
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_r = [0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_p = [0.0; 2];
         self.p16_motor_primitives_primitive_right_motor_right_arm_elbow_spk = ::snnc_runtime::Spikes::new();
-        self.n7_displacement_right_arm_elbow_in = [0.0; 1];
-        self.n7_displacement_right_arm_elbow_out = [0.0; 1];
-        self.n7_displacement_right_arm_elbow_acc0 = [0.0; 1];
-        self.n8_start_pose_right_arm_elbow_in = [0.0; 0];
-        self.n8_start_pose_right_arm_elbow_out = [0.0; 1];
-        self.n1_command_in = [0.0; 3];
-        self.n2_motion_generation_go_cue_in = [0.0; 0];
-        self.n2_motion_generation_go_cue_out = [0.0; 1];
+        self.n8_displacement_right_arm_elbow_in = [0.0; 1];
+        self.n8_displacement_right_arm_elbow_out = [0.0; 1];
+        self.n8_displacement_right_arm_elbow_acc0 = [0.0; 1];
+        self.n9_start_pose_right_arm_elbow_in = [0.0; 0];
+        self.n9_start_pose_right_arm_elbow_out = [0.0; 1];
+        self.n2_command_in = [0.0; 3];
+        self.n3_motion_generation_go_cue_in = [0.0; 0];
+        self.n3_motion_generation_go_cue_out = [0.0; 1];
         self.p0_motion_generation_grid_j = [0.0; 400];
         self.p0_motion_generation_grid_out = [0.0; 400];
         self.p0_motion_generation_grid_v = *P0_MOTION_GENERATION_GRID_V0;
@@ -2015,12 +2020,16 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64),
+                    1.0f64
+                        - f64::min(
+                            f64::max((0.0f64 * xf[0]) + (1.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
                 ),
             ];
-            let mut acc = [0.0; 1];
+            let mut acc = [0.0; 2];
             ::snnc_runtime::decode::dense(C1_COLS, &pre, &mut acc);
-            for r in 0..1 {
+            for r in 0..2 {
                 net.lp0_u[r] = acc[r];
             }
         }
@@ -2029,26 +2038,16 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64),
+                    1.0f64
+                        - f64::min(
+                            f64::max((0.0f64 * xf[0]) + (1.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
                 ),
             ];
-            let mut acc = [0.0; 1];
+            let mut acc = [0.0; 2];
             ::snnc_runtime::decode::dense(C2_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp0_u[1 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(xf[1], 0.0f64), 1.0f64),
-                ),
-            ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
-            for r in 0..1 {
+            for r in 0..2 {
                 net.lp0_u[2 + r] = acc[r];
             }
         }
@@ -2057,26 +2056,16 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(-xf[1], 0.0f64), 1.0f64),
+                    1.0f64
+                        - f64::min(
+                            f64::max((0.0f64 * xf[0]) + (1.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
                 ),
             ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp0_u[3 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(-xf[1], 0.0f64), 1.0f64),
-                ),
-            ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
-            for r in 0..1 {
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C3_COLS, &pre, &mut acc);
+            for r in 0..2 {
                 net.lp0_u[4 + r] = acc[r];
             }
         }
@@ -2085,26 +2074,16 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(-xf[1], 0.0f64), 1.0f64),
+                    1.0f64
+                        - f64::min(
+                            f64::max((0.0f64 * xf[0]) + ((-1.0f64) * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
                 ),
             ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp0_u[5 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(-xf[0], 0.0f64), 1.0f64),
-                ),
-            ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
-            for r in 0..1 {
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C4_COLS, &pre, &mut acc);
+            for r in 0..2 {
                 net.lp0_u[6 + r] = acc[r];
             }
         }
@@ -2113,26 +2092,16 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(-xf[0], 0.0f64), 1.0f64),
+                    1.0f64
+                        - f64::min(
+                            f64::max((0.0f64 * xf[0]) + ((-1.0f64) * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
                 ),
             ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp0_u[7 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(-xf[0], 0.0f64), 1.0f64),
-                ),
-            ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-            for r in 0..1 {
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C5_COLS, &pre, &mut acc);
+            for r in 0..2 {
                 net.lp0_u[8 + r] = acc[r];
             }
         }
@@ -2141,26 +2110,16 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64),
+                    1.0f64
+                        - f64::min(
+                            f64::max((0.0f64 * xf[0]) + ((-1.0f64) * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
                 ),
             ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp0_u[9 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
-            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
-            let pre: [F; 1] = [
-                <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64),
-                ),
-            ];
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
-            for r in 0..1 {
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C6_COLS, &pre, &mut acc);
+            for r in 0..2 {
                 net.lp0_u[10 + r] = acc[r];
             }
         }
@@ -2169,13 +2128,107 @@ fn step_body(net: &mut Network) {
             let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
             let pre: [F; 1] = [
                 <F as ::snnc_runtime::Real>::from_f64(
-                    1.0f64 - f64::min(f64::max(xf[0], 0.0f64), 1.0f64),
+                    1.0f64
+                        - f64::min(
+                            f64::max(((-1.0f64) * xf[0]) + (0.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
                 ),
             ];
-            let mut acc = [0.0; 1];
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C7_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[12 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as ::snnc_runtime::Real>::from_f64(
+                    1.0f64
+                        - f64::min(
+                            f64::max(((-1.0f64) * xf[0]) + (0.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[14 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as ::snnc_runtime::Real>::from_f64(
+                    1.0f64
+                        - f64::min(
+                            f64::max(((-1.0f64) * xf[0]) + (0.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[16 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as ::snnc_runtime::Real>::from_f64(
+                    1.0f64
+                        - f64::min(
+                            f64::max((1.0f64 * xf[0]) + (0.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[18 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as ::snnc_runtime::Real>::from_f64(
+                    1.0f64
+                        - f64::min(
+                            f64::max((1.0f64 * xf[0]) + (0.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
+                ),
+            ];
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp0_u[20 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 2] = core::array::from_fn(|r| net.inputs.target[r]);
+            let xf: [f64; 2] = pre.map(::snnc_runtime::Real::to_f64);
+            let pre: [F; 1] = [
+                <F as ::snnc_runtime::Real>::from_f64(
+                    1.0f64
+                        - f64::min(
+                            f64::max((1.0f64 * xf[0]) + (0.0f64 * xf[1]), 0.0f64),
+                            1.0f64,
+                        ),
+                ),
+            ];
+            let mut acc = [0.0; 2];
             ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp0_u[11 + r] = acc[r];
+            for r in 0..2 {
+                net.lp0_u[22 + r] = acc[r];
             }
         }
     }
@@ -2218,12 +2271,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[up].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j = *P5_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        {
-            let s = net.lp0_x[0];
-            for r in 0..2 {
-                net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[r];
         }
         for r in 0..2 {
             net.p5_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_j[r]
@@ -2260,13 +2310,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[down].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j = *P8_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        {
-            let s = net.lp0_x[3];
-            for r in 0..2 {
-                net
-                    .p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[6 + r];
         }
         for r in 0..2 {
             net.p8_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_j[r]
@@ -2304,13 +2350,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[left].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j = *P11_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        {
-            let s = net.lp0_x[6];
-            for r in 0..2 {
-                net
-                    .p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[12 + r];
         }
         for r in 0..2 {
             net.p11_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_j[r]
@@ -2349,13 +2391,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[right].motor[right_arm_shoulder_pitch] (population, 2 neurons)
     {
         net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j = *P14_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_PITCH_BIAS;
-        {
-            let s = net.lp0_x[9];
-            for r in 0..2 {
-                net
-                    .p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
+                += net.lp0_x[18 + r];
         }
         for r in 0..2 {
             net.p14_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_j[r]
@@ -2393,43 +2431,43 @@ fn step_body(net: &mut Network) {
     }
     // displacement[right_arm_shoulder_pitch] (node)
     {
-        net.n3_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
+        net.n4_displacement_right_arm_shoulder_pitch_in = [0.0; 1];
         for r in 0..1 {
-            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+            net.n4_displacement_right_arm_shoulder_pitch_in[r]
                 += net
                     .c13_motor_primitives_primitive_base_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
         }
         for r in 0..1 {
-            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+            net.n4_displacement_right_arm_shoulder_pitch_in[r]
                 += net
                     .c14_motor_primitives_primitive_up_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
         }
         for r in 0..1 {
-            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+            net.n4_displacement_right_arm_shoulder_pitch_in[r]
                 += net
                     .c15_motor_primitives_primitive_down_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
         }
         for r in 0..1 {
-            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+            net.n4_displacement_right_arm_shoulder_pitch_in[r]
                 += net
                     .c16_motor_primitives_primitive_left_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
         }
         for r in 0..1 {
-            net.n3_displacement_right_arm_shoulder_pitch_in[r]
+            net.n4_displacement_right_arm_shoulder_pitch_in[r]
                 += net
                     .c17_motor_primitives_primitive_right_motor_right_arm_shoulder_pitch_displacement_right_arm_shoulder_pitch_w[r];
         }
         for c in 0..1 {
-            let mut v = net.n3_displacement_right_arm_shoulder_pitch_in[c];
-            if let Some(a) = net.n3_displacement_right_arm_shoulder_pitch_acc0.get_mut(c)
+            let mut v = net.n4_displacement_right_arm_shoulder_pitch_in[c];
+            if let Some(a) = net.n4_displacement_right_arm_shoulder_pitch_acc0.get_mut(c)
             {
                 v = ::snnc_runtime::filters::integrate(a, 0.001f64, v);
             }
-            net.n3_displacement_right_arm_shoulder_pitch_out[c] = v;
+            net.n4_displacement_right_arm_shoulder_pitch_out[c] = v;
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n3_displacement_right_arm_shoulder_pitch_out[r]
+                net.n4_displacement_right_arm_shoulder_pitch_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
@@ -2440,13 +2478,13 @@ fn step_body(net: &mut Network) {
     }
     // start_pose[right_arm_shoulder_pitch] (node)
     {
-        net.n4_start_pose_right_arm_shoulder_pitch_in = [0.0; 0];
-        net.n4_start_pose_right_arm_shoulder_pitch_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n5_start_pose_right_arm_shoulder_pitch_in = [0.0; 0];
+        net.n5_start_pose_right_arm_shoulder_pitch_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             0.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n4_start_pose_right_arm_shoulder_pitch_out[r]
+                net.n5_start_pose_right_arm_shoulder_pitch_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C19_COLS, &pre, &mut acc);
@@ -2493,12 +2531,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[up].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j = *P6_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        {
-            let s = net.lp0_x[1];
-            for r in 0..2 {
-                net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[2 + r];
         }
         for r in 0..2 {
             net.p6_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_j[r]
@@ -2535,12 +2570,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[down].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j = *P9_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        {
-            let s = net.lp0_x[4];
-            for r in 0..2 {
-                net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[8 + r];
         }
         for r in 0..2 {
             net.p9_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_j[r]
@@ -2577,13 +2609,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[left].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j = *P12_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        {
-            let s = net.lp0_x[7];
-            for r in 0..2 {
-                net
-                    .p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[14 + r];
         }
         for r in 0..2 {
             net.p12_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_j[r]
@@ -2621,13 +2649,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[right].motor[right_arm_shoulder_roll] (population, 2 neurons)
     {
         net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j = *P15_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_SHOULDER_ROLL_BIAS;
-        {
-            let s = net.lp0_x[10];
-            for r in 0..2 {
-                net
-                    .p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
-                    += s;
-            }
+        for r in 0..2 {
+            net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
+                += net.lp0_x[20 + r];
         }
         for r in 0..2 {
             net.p15_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_j[r]
@@ -2665,43 +2689,43 @@ fn step_body(net: &mut Network) {
     }
     // displacement[right_arm_shoulder_roll] (node)
     {
-        net.n5_displacement_right_arm_shoulder_roll_in = [0.0; 1];
+        net.n6_displacement_right_arm_shoulder_roll_in = [0.0; 1];
         for r in 0..1 {
-            net.n5_displacement_right_arm_shoulder_roll_in[r]
+            net.n6_displacement_right_arm_shoulder_roll_in[r]
                 += net
                     .c20_motor_primitives_primitive_base_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
         }
         for r in 0..1 {
-            net.n5_displacement_right_arm_shoulder_roll_in[r]
+            net.n6_displacement_right_arm_shoulder_roll_in[r]
                 += net
                     .c21_motor_primitives_primitive_up_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
         }
         for r in 0..1 {
-            net.n5_displacement_right_arm_shoulder_roll_in[r]
+            net.n6_displacement_right_arm_shoulder_roll_in[r]
                 += net
                     .c22_motor_primitives_primitive_down_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
         }
         for r in 0..1 {
-            net.n5_displacement_right_arm_shoulder_roll_in[r]
+            net.n6_displacement_right_arm_shoulder_roll_in[r]
                 += net
                     .c23_motor_primitives_primitive_left_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
         }
         for r in 0..1 {
-            net.n5_displacement_right_arm_shoulder_roll_in[r]
+            net.n6_displacement_right_arm_shoulder_roll_in[r]
                 += net
                     .c24_motor_primitives_primitive_right_motor_right_arm_shoulder_roll_displacement_right_arm_shoulder_roll_w[r];
         }
         for c in 0..1 {
-            let mut v = net.n5_displacement_right_arm_shoulder_roll_in[c];
-            if let Some(a) = net.n5_displacement_right_arm_shoulder_roll_acc0.get_mut(c)
+            let mut v = net.n6_displacement_right_arm_shoulder_roll_in[c];
+            if let Some(a) = net.n6_displacement_right_arm_shoulder_roll_acc0.get_mut(c)
             {
                 v = ::snnc_runtime::filters::integrate(a, 0.001f64, v);
             }
-            net.n5_displacement_right_arm_shoulder_roll_out[c] = v;
+            net.n6_displacement_right_arm_shoulder_roll_out[c] = v;
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n5_displacement_right_arm_shoulder_roll_out[r]
+                net.n6_displacement_right_arm_shoulder_roll_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
@@ -2712,13 +2736,13 @@ fn step_body(net: &mut Network) {
     }
     // start_pose[right_arm_shoulder_roll] (node)
     {
-        net.n6_start_pose_right_arm_shoulder_roll_in = [0.0; 0];
-        net.n6_start_pose_right_arm_shoulder_roll_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n7_start_pose_right_arm_shoulder_roll_in = [0.0; 0];
+        net.n7_start_pose_right_arm_shoulder_roll_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             0.1f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n6_start_pose_right_arm_shoulder_roll_out[r]
+                net.n7_start_pose_right_arm_shoulder_roll_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C26_COLS, &pre, &mut acc);
@@ -2761,11 +2785,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[up].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j = *P7_MOTOR_PRIMITIVES_PRIMITIVE_UP_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        {
-            let s = net.lp0_x[2];
-            for r in 0..2 {
-                net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r] += s;
-            }
+        for r in 0..2 {
+            net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
+                += net.lp0_x[4 + r];
         }
         for r in 0..2 {
             net.p7_motor_primitives_primitive_up_motor_right_arm_elbow_j[r]
@@ -2798,11 +2820,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[down].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j = *P10_MOTOR_PRIMITIVES_PRIMITIVE_DOWN_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        {
-            let s = net.lp0_x[5];
-            for r in 0..2 {
-                net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r] += s;
-            }
+        for r in 0..2 {
+            net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
+                += net.lp0_x[10 + r];
         }
         for r in 0..2 {
             net.p10_motor_primitives_primitive_down_motor_right_arm_elbow_j[r]
@@ -2835,11 +2855,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[left].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j = *P13_MOTOR_PRIMITIVES_PRIMITIVE_LEFT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        {
-            let s = net.lp0_x[8];
-            for r in 0..2 {
-                net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r] += s;
-            }
+        for r in 0..2 {
+            net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
+                += net.lp0_x[16 + r];
         }
         for r in 0..2 {
             net.p13_motor_primitives_primitive_left_motor_right_arm_elbow_j[r]
@@ -2872,11 +2890,9 @@ fn step_body(net: &mut Network) {
     // motor_primitives.primitive[right].motor[right_arm_elbow] (population, 2 neurons)
     {
         net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j = *P16_MOTOR_PRIMITIVES_PRIMITIVE_RIGHT_MOTOR_RIGHT_ARM_ELBOW_BIAS;
-        {
-            let s = net.lp0_x[11];
-            for r in 0..2 {
-                net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r] += s;
-            }
+        for r in 0..2 {
+            net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
+                += net.lp0_x[22 + r];
         }
         for r in 0..2 {
             net.p16_motor_primitives_primitive_right_motor_right_arm_elbow_j[r]
@@ -2908,42 +2924,42 @@ fn step_body(net: &mut Network) {
     }
     // displacement[right_arm_elbow] (node)
     {
-        net.n7_displacement_right_arm_elbow_in = [0.0; 1];
+        net.n8_displacement_right_arm_elbow_in = [0.0; 1];
         for r in 0..1 {
-            net.n7_displacement_right_arm_elbow_in[r]
+            net.n8_displacement_right_arm_elbow_in[r]
                 += net
                     .c27_motor_primitives_primitive_base_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
         }
         for r in 0..1 {
-            net.n7_displacement_right_arm_elbow_in[r]
+            net.n8_displacement_right_arm_elbow_in[r]
                 += net
                     .c28_motor_primitives_primitive_up_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
         }
         for r in 0..1 {
-            net.n7_displacement_right_arm_elbow_in[r]
+            net.n8_displacement_right_arm_elbow_in[r]
                 += net
                     .c29_motor_primitives_primitive_down_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
         }
         for r in 0..1 {
-            net.n7_displacement_right_arm_elbow_in[r]
+            net.n8_displacement_right_arm_elbow_in[r]
                 += net
                     .c30_motor_primitives_primitive_left_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
         }
         for r in 0..1 {
-            net.n7_displacement_right_arm_elbow_in[r]
+            net.n8_displacement_right_arm_elbow_in[r]
                 += net
                     .c31_motor_primitives_primitive_right_motor_right_arm_elbow_displacement_right_arm_elbow_w[r];
         }
         for c in 0..1 {
-            let mut v = net.n7_displacement_right_arm_elbow_in[c];
-            if let Some(a) = net.n7_displacement_right_arm_elbow_acc0.get_mut(c) {
+            let mut v = net.n8_displacement_right_arm_elbow_in[c];
+            if let Some(a) = net.n8_displacement_right_arm_elbow_acc0.get_mut(c) {
                 v = ::snnc_runtime::filters::integrate(a, 0.001f64, v);
             }
-            net.n7_displacement_right_arm_elbow_out[c] = v;
+            net.n8_displacement_right_arm_elbow_out[c] = v;
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n7_displacement_right_arm_elbow_out[r]
+                net.n8_displacement_right_arm_elbow_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
@@ -2954,13 +2970,13 @@ fn step_body(net: &mut Network) {
     }
     // start_pose[right_arm_elbow] (node)
     {
-        net.n8_start_pose_right_arm_elbow_in = [0.0; 0];
-        net.n8_start_pose_right_arm_elbow_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n9_start_pose_right_arm_elbow_in = [0.0; 0];
+        net.n9_start_pose_right_arm_elbow_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             0.3f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n8_start_pose_right_arm_elbow_out[r]
+                net.n9_start_pose_right_arm_elbow_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
@@ -2971,23 +2987,23 @@ fn step_body(net: &mut Network) {
     }
     // command (node)
     {
-        net.n1_command_in = [0.0; 3];
-        net.n1_command_in[0]
+        net.n2_command_in = [0.0; 3];
+        net.n2_command_in[0]
             += net.c18_displacement_right_arm_shoulder_pitch_command_0_w[0];
-        net.n1_command_in[0]
+        net.n2_command_in[0]
             += net.c19_start_pose_right_arm_shoulder_pitch_command_0_w[0];
-        net.n1_command_in[1]
+        net.n2_command_in[1]
             += net.c25_displacement_right_arm_shoulder_roll_command_1_w[0];
-        net.n1_command_in[1]
+        net.n2_command_in[1]
             += net.c26_start_pose_right_arm_shoulder_roll_command_1_w[0];
-        net.n1_command_in[2] += net.c32_displacement_right_arm_elbow_command_2_w[0];
-        net.n1_command_in[2] += net.c33_start_pose_right_arm_elbow_command_2_w[0];
-        net.outputs.command = net.n1_command_in;
+        net.n2_command_in[2] += net.c32_displacement_right_arm_elbow_command_2_w[0];
+        net.n2_command_in[2] += net.c33_start_pose_right_arm_elbow_command_2_w[0];
+        net.outputs.command = net.n2_command_in;
     }
     // motion_generation.go_cue (node)
     {
-        net.n2_motion_generation_go_cue_in = [0.0; 0];
-        net.n2_motion_generation_go_cue_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n3_motion_generation_go_cue_in = [0.0; 0];
+        net.n3_motion_generation_go_cue_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             if f64::from(f64::from(t >= 0.1f64) != 0.0 && f64::from(t < 0.11f64) != 0.0)
                 != 0.0
             {
@@ -2998,7 +3014,7 @@ fn step_body(net: &mut Network) {
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n2_motion_generation_go_cue_out[r]
+                net.n3_motion_generation_go_cue_out[r]
             });
             let mut acc = [0.0; 400];
             ::snnc_runtime::decode::dense(C0_COLS, &pre, &mut acc);
@@ -3256,106 +3272,106 @@ fn step_body(net: &mut Network) {
     );
     let w = net.g4_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g4_x,
         &w,
     );
     let w = net.g5_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g5_x,
         &w,
     );
     let w = net.g6_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g6_x,
         &w,
     );
     let w = net.g7_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g7_x,
         &w,
     );
     let w = net.g8_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g8_x,
         &w,
     );
     let w = net.g9_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g9_x,
         &w,
     );
     let w = net.g10_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g10_x,
         &w,
     );
     let w = net.g11_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g11_x,
         &w,
     );
     let w = net.g12_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g12_x,
         &w,
     );
     let w = net.g13_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g13_x,
         &w,
     );
     let w = net.g14_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g14_x,
         &w,
     );
     let w = net.g15_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g15_x,
         &w,
     );
     let w = net.g16_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g16_x,
         &w,
     );
     let w = net.g17_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g17_x,
         &w,
     );
     let w = net.g18_arr.take(net.steps);
     ::snnc_runtime::synapse::lowpass(
-        0.8187307530779818f64,
-        0.18126924692201815f64,
+        0.951229424500714f64,
+        0.04877057549928599f64,
         &mut net.g18_x,
         &w,
     );
@@ -3384,6 +3400,96 @@ impl ::snnc_runtime::Model for Network {
     const DT: f64 = DT;
     const NEURONS: usize = 450;
     const INPUT_CHANNELS: &'static [::snnc_runtime::Channel] = &[
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 0,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 1,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 2,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 3,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 4,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 5,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 6,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 7,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 8,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 9,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 10,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 11,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 12,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 13,
+            label: None,
+        },
+        ::snnc_runtime::Channel {
+            input: "demo",
+            size: 15,
+            index: 14,
+            label: None,
+        },
         ::snnc_runtime::Channel {
             input: "target",
             size: 2,
@@ -3418,6 +3524,17 @@ impl ::snnc_runtime::Model for Network {
         },
     ];
     const INPUTS: &'static [::snnc_runtime::Port] = &[
+        ::snnc_runtime::Port {
+            name: "demo",
+            size: 15,
+            labels: &[],
+            meta: &[
+                (
+                    "description",
+                    "demonstrated motions (rad): primitive k, joint j at k * joints + j; only training reads them",
+                ),
+            ],
+        },
         ::snnc_runtime::Port {
             name: "target",
             size: 2,
@@ -3464,7 +3581,8 @@ impl ::snnc_runtime::Model for Network {
         value: f64,
     ) -> Result<(), ::snnc_runtime::OutOfRange> {
         let x: Option<&mut F> = match ch {
-            c if c < 2 => self.inputs.target.get_mut(c - 0),
+            c if c < 15 => self.inputs.demo.get_mut(c - 0),
+            c if c < 17 => self.inputs.target.get_mut(c - 15),
             _ => None,
         };
         let x = x

@@ -80,6 +80,7 @@ pub const SYMBOLS: &[&str] = &[
     "relu",
     "normalise_activity",
     "select_go_neuron",
+    "fit_primitives",
     "pes",
     "decoders",
     "rates",

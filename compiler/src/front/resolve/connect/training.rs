@@ -1,6 +1,7 @@
 //! Training steps (`train`): PES on a recorded dataset, decoders solved over a dataset's
 //! samples (`decoders`), tuning inhibitory weights to a target activity
-//! (`normalise_activity`) and picking the go-neuron (`select_go_neuron`), or transforms
+//! (`normalise_activity`), picking the go-neuron (`select_go_neuron`) and fitting motor
+//! primitives to demonstrations (`fit_primitives`), or transforms
 //! between nodes fitted from a dataset (`scale`, `nmf`, `autoencoder`, `regression`).
 
 use super::super::props::PropReader;
@@ -16,8 +17,17 @@ use crate::ir::{
 use crate::units::Dim;
 
 /// The training kinds, for `kind = …`.
-const KINDS: [&str; 8] =
-    ["pes", "decoders", "normalise_activity", "select_go_neuron", "scale", "nmf", "autoencoder", "regression"];
+const KINDS: [&str; 9] = [
+    "pes",
+    "decoders",
+    "normalise_activity",
+    "select_go_neuron",
+    "fit_primitives",
+    "scale",
+    "nmf",
+    "autoencoder",
+    "regression",
+];
 
 /// "`pes`, `decoders`, … or `regression`".
 fn kinds_list() -> String {
@@ -50,6 +60,7 @@ impl<'a> Resolver<'a> {
             "decoders" => self.decoders_training(name, p, scope)?,
             "normalise_activity" => self.normalise_training(name, p, scope)?,
             "select_go_neuron" => self.select_go_training(name, p, scope)?,
+            "fit_primitives" => self.primitives_training(name, p, scope)?,
             fit => self.fit_training(fit, name, p, scope)?,
         };
         if let Some(prev) = self.model.trainings.iter().find(|t| t.name == name.name) {
@@ -285,6 +296,166 @@ impl<'a> Resolver<'a> {
             );
         }
         Ok(TrainingKind::SelectGoNeuron { cue, duration, limit, silence })
+    }
+
+    /// `kind = fit_primitives`: rules from the cued population into two-neuron motor
+    /// populations, fitted to a dataset's demonstrated trajectories.
+    fn primitives_training(&mut self, name: &'a Ident, mut p: PropReader<'a>, scope: &ScopeRef<'a>) -> R<TrainingKind> {
+        let cue_e = self.needed(name, "fit_primitives", &mut p, "cue")?;
+        let data_e = p.expr("data");
+        let learn_e = self.needed(name, "fit_primitives", &mut p, "learn")?;
+        let targets_e = self.needed(name, "fit_primitives", &mut p, "targets")?;
+        let step_e = self.needed(name, "fit_primitives", &mut p, "step")?;
+        let reg_e = p.expr("reg");
+        let calibrate_e = p.expr("calibrate");
+        let limit_e = p.expr("limit");
+        let silence_e = p.expr("silence");
+        let disinhibit_e = p.expr("disinhibit");
+        p.finish(
+            self,
+            &["kind", "cue", "data", "learn", "targets", "step", "reg", "calibrate", "limit", "silence", "disinhibit"],
+        );
+        let cue = self.go_cue(cue_e, scope)?;
+        let dataset = self.training_dataset(name, data_e, scope)?;
+        let grid = self.cue_population(cue);
+        let mut learn = Vec::new();
+        for e in learn_items(Some(learn_e)) {
+            for g in self.rules_in(e, scope)? {
+                let rule = &self.model.synapse_groups[g];
+                let post_ok = matches!(rule.post, ObjRef::Population(q) if self.model.populations[q].size == 2
+                    && self.model.populations[q].neuron.is_spiking());
+                if rule.pre != grid || !post_ok {
+                    let (path, span) = (rule.path.clone(), rule.span);
+                    return self.fail(
+                        Diagnostic::error(
+                            "E0503",
+                            format!("`{path}` is not a rule from the cued population into a pair of LIF motor neurons"),
+                        )
+                        .at(e.span, "learned here")
+                        .also(span, "declared here")
+                        .help("each learned rule drives one joint: neuron 0 moves it up, neuron 1 down"),
+                    );
+                }
+                if learn.contains(&g) {
+                    return self.fail(Diagnostic::error("E0502", "a synapse rule is named twice").at(e.span, "again"));
+                }
+                learn.push(g);
+            }
+        }
+        let targets = self.training_input(targets_e, scope)?;
+        self.check_columns(dataset)?;
+        self.check_targets(dataset, targets, targets_e)?;
+        let columns = self.model.nodes[targets].size_out;
+        if columns != learn.len() {
+            let path = self.model.nodes[targets].path.clone();
+            return self.fail(
+                Diagnostic::error(
+                    "E0201",
+                    format!("{} learned rules, but `{path}` has {columns} demonstrated trajectories", learn.len()),
+                )
+                .at(learn_e.span, format!("{} rules", learn.len()))
+                .also(targets_e.span, format!("size {columns}"))
+                .help("one target column per learned rule, in the rules' declaration order"),
+            );
+        }
+        let step = self.eval_positive(step_e, scope, Dim::NONE, "step", false)?;
+        let reg = match reg_e {
+            Some(e) => self.eval_positive(e, scope, Dim::NONE, "reg", true)?,
+            None => 0.01,
+        };
+        let calibrate = match calibrate_e {
+            Some(e) => self.eval_count(e, scope, "calibrate", 0, 1000)?,
+            None => 30,
+        };
+        let limit = match limit_e {
+            Some(e) => self.eval_positive(e, scope, Dim::TIME, "limit", false)?,
+            None => 30.0,
+        };
+        let silence = match silence_e {
+            Some(e) => self.eval_positive(e, scope, Dim::TIME, "silence", false)?,
+            None => 0.1,
+        };
+        // One reference run and one per calibration round, each up to `limit`.
+        if (calibrate as f64 + 1.0) * (limit / self.model.dt) > 2e7 {
+            return self.fail(
+                Diagnostic::error("E0504", "(`calibrate` + 1) × `limit` must be at most 2·10⁷ steps")
+                    .at(limit_e.map_or(name.span, |e| e.span), format!("{} runs of {limit} s", calibrate + 1)),
+            );
+        }
+        let disinhibit = match disinhibit_e {
+            Some(e) => Some(self.disinhibition(e, scope, &learn)?),
+            None => None,
+        };
+        Ok(TrainingKind::MotorPrimitives {
+            cue,
+            dataset,
+            learn,
+            targets,
+            step,
+            reg,
+            calibrate,
+            limit,
+            silence,
+            disinhibit,
+        })
+    }
+
+    /// `disinhibit = input`: an input whose connections into the learned motor neurons
+    /// each carry one channel (the inhibition) into all of a pair.
+    fn disinhibition(&mut self, e: &'a Expr, scope: &ScopeRef<'a>, learn: &[crate::ir::SynapseGroupId]) -> R<NodeId> {
+        let input = self.training_input(e, scope)?;
+        let posts: Vec<ObjRef> = learn.iter().map(|&g| self.model.synapse_groups[g].post).collect();
+        let bad = self.model.connections.iter().map(|(_, c)| c).find(|c| {
+            let Target::Object(p) = &c.post else { return false };
+            c.pre.obj == ObjRef::Node(input)
+                && posts.contains(&p.obj)
+                && (c.size_mid != 1 || p.select.is_some() || p.port != Port::Neurons)
+        });
+        if let Some(c) = bad {
+            let (path, span) = (c.path.clone(), c.span);
+            return self.fail(
+                Diagnostic::error("E0503", format!("`{path}` is not one inhibition channel into a pair's `.neurons`"))
+                    .at(e.span, "disinhibited here")
+                    .also(span, "declared here")
+                    .help("`target -> motor.neurons : x => 1 - need(x)`: 1 inhibits fully, 0 not at all"),
+            );
+        }
+        Ok(input)
+    }
+
+    /// A synapse rule, or every rule declared inside a group (in declaration order).
+    fn rules_in(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<Vec<crate::ir::SynapseGroupId>> {
+        let r = self.resolve_expr_object(e, scope)?;
+        match r.ent {
+            Entity::Synapses(g) => Ok(vec![g]),
+            Entity::Subnet(s) => {
+                let inside = |mut at: Option<crate::ir::SubnetId>| {
+                    while let Some(x) = at {
+                        if x == s {
+                            return true;
+                        }
+                        at = self.model.subnets[x].parent;
+                    }
+                    false
+                };
+                let rules: Vec<_> = self
+                    .model
+                    .synapse_groups
+                    .iter()
+                    .filter(|(_, g)| inside(Some(g.subnet)))
+                    .map(|(id, _)| id)
+                    .collect();
+                if rules.is_empty() {
+                    return self.fail(
+                        Diagnostic::error("E0503", "no synapse rules in this group").at(e.span, "nothing to learn"),
+                    );
+                }
+                Ok(rules)
+            }
+            other => {
+                self.type_error("a synapse rule or a group of them", &Value::Symbol(other.kind_name().into()), e.span)
+            }
+        }
     }
 
     /// A required property of a training step.
