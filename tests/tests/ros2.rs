@@ -125,6 +125,15 @@ fn semg_regression_node() {
     run_as_node::<semg_regression::Network>(SEMG_NODE_ARGS, "semg_regression_node");
 }
 
+/// Set when this test binary is started as the pointing node.
+const POINTING_NODE_ARGS: &str = "SNNC_ROS2_POINTING_NODE_ARGS";
+
+/// Not a test of its own: the `pointing_node`, when a DDS test starts this binary as one.
+#[test]
+fn pointing_node() {
+    run_as_node::<pointing::Network>(POINTING_NODE_ARGS, "pointing_node");
+}
+
 /// Wait for `child` at most `secs`, killing it after.
 fn wait(mut child: Child, secs: u64, what: &str) -> Output {
     let deadline = Instant::now() + Duration::from_secs(secs);
@@ -841,4 +850,55 @@ fn shipped_node_configurations_bind_their_models() {
     assert!(p.contains("/myo_raw/emg") && p.contains("Int8MultiArray"), "{p}");
     let p = plan::<semg_regression::Network>("semg_regression_node.toml");
     assert!(p.contains("/gforce/emg") && p.contains("/ub_hand/joint_trajectory"), "{p}");
+}
+
+#[test]
+fn a_fake_arm_over_dds_points_where_the_generated_crate_points_offline() {
+    in_private_network("a_fake_arm_over_dds_points_where_the_generated_crate_points_offline", || {
+        // Seed 002 on the wire: a peer that plays the arm publishes the target (0.5, 0.5)
+        // and follows the node's joint trajectories. The node steps while the target is
+        // fresh (`gate_topics`), so its motion is the offline one step for step: the last
+        // command must be the generated crate's own, and point within the offline error.
+        let arm = arm_sim::Arm::shipped().unwrap();
+        let target = [0.5, 0.5];
+        let mut net = pointing::Network::boxed();
+        net.inputs.target = target;
+        let offline = (0..13_000).map(|_| net.step().command).last().unwrap();
+        let start: Vec<String> = arm.start().iter().map(f64::to_string).collect();
+        let out = scratch("fake_arm.json");
+        let config = workspace().join("models/ros2/pointing_node.toml");
+        let n = start_node("pointing_node", POINTING_NODE_ARGS, &config, &["--duration", "16"]);
+        let peer = python(
+            "fake_arm.py",
+            &[
+                "--duration",
+                "15.5",
+                "--target",
+                "0.5,0.5",
+                "--joints",
+                &arm.names().join(","),
+                "--start",
+                &start.join(","),
+                "--out",
+                out.to_str().unwrap(),
+            ],
+        );
+        succeeded(peer, 60, "fake_arm.py");
+        let (summary, reports) = finished(n, 60, "pointing_node");
+        eprintln!("{reports}\n{summary}");
+        let s = read_json(&out);
+        assert_eq!(s["unknown_joints"], 0, "the node commands the arm table's joints by name");
+        let steps = summary["steps"].as_f64().unwrap();
+        assert!(steps > 11_500.0, "{steps} steps: the motion (about 11 s) must have ended");
+        let last: Vec<f64> = arm.names().iter().map(|j| s["final_command"][j].as_f64().unwrap()).collect();
+        // Equal to the last digit JSON carries (serde_json's parser may round the last
+        // bit; a spike is 0.005 rad).
+        for (j, (got, want)) in arm.names().iter().zip(last.iter().zip(offline)) {
+            assert!((got - want).abs() < 1e-12, "{j}: {got} over DDS, {want} offline");
+        }
+        let mm = arm.board.error(&arm.ray(&last), &arm.board.point(target[0], target[1])).unwrap() * 1e3;
+        assert!(mm < 30.0, "points {mm:.1} mm from the target");
+        let pos: Vec<f64> = arm.names().iter().map(|j| s["final_position"][j].as_f64().unwrap()).collect();
+        assert!(pos.iter().zip(&last).all(|(p, c)| (p - c).abs() < 1e-3), "the arm arrived: {pos:?} for {last:?}");
+    });
 }

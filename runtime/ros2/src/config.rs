@@ -18,6 +18,11 @@ pub struct Config {
     pub publish_rate_hz: Option<f64>,
     /// Stop after this many seconds (default: run until SIGINT/SIGTERM).
     pub duration_s: Option<f64>,
+    /// Input topics (as on the wire) that gate stepping as JointState inputs do: the
+    /// network waits for their first valid message and holds while one is stale or
+    /// refused (a pointing target, say, that must be there before a motion starts).
+    #[serde(default)]
+    pub gate_topics: Vec<String>,
     /// No valid sensor (JointState) message received for this long holds the outputs.
     #[serde(default = "default_timeout_ms")]
     pub timeout_ms: f64,

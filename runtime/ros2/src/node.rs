@@ -1,7 +1,8 @@
 //! The node without DDS: messages in, one step per tick, messages out, and the safety
-//! rules. Holding: while a sensor topic (JointState) is missing, stale or refused, the
-//! network does not step (its integrators would wind up on stale feedback) and the
-//! outputs repeat the last safe command, or the configured safe pose.
+//! rules. Holding: while a sensor topic (JointState, or one of `gate_topics`) is
+//! missing, stale or refused, the network does not step (its integrators would wind up
+//! on stale feedback) and the outputs repeat the last safe command, or the configured
+//! safe pose.
 
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
@@ -55,6 +56,8 @@ pub struct Core<M: Model> {
     /// The last outputs published while healthy: what holding repeats.
     last_safe: Vec<Option<f64>>,
     sensors: Vec<Sensor>,
+    /// Per input topic: whether it gates stepping (JointState inputs, and `gate_topics`).
+    gated: Vec<bool>,
     timeout: Duration,
     max_stamp_age_ns: Option<i64>,
     time_from_start: msg::Duration,
@@ -152,11 +155,20 @@ impl<M: Model> Core<M> {
                 return Err(format!("effort_params: the model has no parameter `{base}[<joint>]`"));
             }
         }
+        if let Some(t) = config.gate_topics.iter().find(|t| !plan.inputs.iter().any(|i| &i.topic == *t)) {
+            return Err(format!("gate_topics: `{t}` is not an input topic of this node"));
+        }
+        let gated = plan
+            .inputs
+            .iter()
+            .map(|t| t.kind == MsgKind::JointState || config.gate_topics.contains(&t.topic))
+            .collect();
         let mut net = snnc_runtime::zeroed::boxed_zeroed::<M>();
         net.init();
         let mut core = Core {
             net,
             sensors: plan.inputs.iter().map(|_| Sensor::default()).collect(),
+            gated,
             plan,
             outputs: vec![0.0; n_out],
             limits,
@@ -243,18 +255,24 @@ impl<M: Model> Core<M> {
                 for &(ch, v) in &scratch {
                     self.set_channel(ch, v);
                 }
-                let s = &mut self.sensors[i];
-                s.last_ok = Some(now);
-                if let Some(c) = s.condition.take() {
-                    if !matches!(c, Condition::Waiting) {
-                        let text = format!("{}: valid again (was: {c})", self.plan.inputs[i].topic);
-                        self.sensor_report(i, "valid".into(), now, text);
-                    }
-                }
+                self.sensor_valid(i, now);
             }
             Err(c) => self.refuse(i, c, now),
         }
         self.scratch = scratch;
+    }
+
+    /// A valid message on gating topic `i`: fresh again, and reported when it ends a
+    /// condition other than the initial wait.
+    fn sensor_valid(&mut self, i: usize, now: Instant) {
+        let s = &mut self.sensors[i];
+        s.last_ok = Some(now);
+        if let Some(c) = s.condition.take() {
+            if !matches!(c, Condition::Waiting) {
+                let text = format!("{}: valid again (was: {c})", self.plan.inputs[i].topic);
+                self.sensor_report(i, "valid".into(), now, text);
+            }
+        }
     }
 
     /// Report `text` for sensor topic `i`, each `kind` (a report key) at most once per `REPORT_EVERY`.
@@ -287,13 +305,17 @@ impl<M: Model> Core<M> {
         check: impl FnOnce(&crate::binding::PortBinding, &mut Vec<(usize, f64)>) -> Result<(), Condition>,
     ) {
         let mut scratch = std::mem::take(&mut self.scratch);
+        let now = Instant::now();
         match check(&self.plan.inputs[i].ports[0], &mut scratch) {
             Ok(()) => {
                 for &(ch, v) in &scratch {
                     self.set_channel(ch, v);
                 }
+                if self.gated[i] {
+                    self.sensor_valid(i, now);
+                }
             }
-            Err(c) => self.refuse(i, c, Instant::now()),
+            Err(c) => self.refuse(i, c, now),
         }
         self.scratch = scratch;
     }
@@ -335,7 +357,7 @@ impl<M: Model> Core<M> {
     fn refuse(&mut self, i: usize, c: Condition, now: Instant) {
         self.count(c.kind());
         let t = &self.plan.inputs[i];
-        let sensor = t.kind == MsgKind::JointState;
+        let sensor = self.gated[i];
         let text = format!(
             "{}: refused {} ({c}); {}",
             t.topic,
@@ -357,7 +379,7 @@ impl<M: Model> Core<M> {
     /// One tick of the step loop: staleness, then a step unless holding.
     pub fn tick(&mut self, now: Instant) {
         for (i, t) in self.plan.inputs.iter().enumerate() {
-            if t.kind != MsgKind::JointState {
+            if !self.gated[i] {
                 continue;
             }
             let s = &mut self.sensors[i];
@@ -545,6 +567,31 @@ mod tests {
         core.tick(t0 + Duration::from_millis(250));
         assert_eq!(core.counters["stale"], 1, "one stale episode");
         assert_eq!(command(&mut core).unwrap(), vec![0.6, 0.6]);
+    }
+
+    #[test]
+    fn a_gate_topic_is_waited_for_and_holds_when_stale_as_a_sensor_does() {
+        let robot = toy_robot();
+        let bad = Config { gate_topics: vec!["/nope".into()], ..Config::default() };
+        let e = Core::<Toy>::new(&bad, Some(&robot), 0.008).err().unwrap();
+        assert!(e.contains("`/nope` is not an input topic"), "{e}");
+        let c = Config { gate_topics: vec!["/go".into()], timeout_ms: 100.0, ..Config::default() };
+        let mut core = Core::<Toy>::new(&c, Some(&robot), 0.008).unwrap();
+        let go = core.plan.inputs.iter().position(|t| t.topic == "/go").unwrap();
+        let t0 = Instant::now();
+        core.receive_joint_state(0, &state([0.1, 0.2]), t0, Time::default());
+        core.tick(t0);
+        assert!(core.holding(), "no /go yet");
+        assert!(core.reports.iter().any(|r| r.contains("/go: waiting")), "{:?}", core.reports);
+        core.receive_array(go, &Float64MultiArray { data: vec![1.0], ..Default::default() });
+        core.tick(Instant::now());
+        assert!(!core.holding(), "both fresh: stepping");
+        // Joint states keep coming, /go stops: stale after the timeout.
+        let later = Instant::now() + Duration::from_millis(150);
+        core.receive_joint_state(0, &state([0.1, 0.2]), later, Time::default());
+        core.tick(later);
+        assert!(core.holding());
+        assert_eq!(core.counters["stale"], 1);
     }
 
     #[test]
