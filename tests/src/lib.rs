@@ -1,7 +1,8 @@
 //! Helpers shared by the workspace tests (tests/tests/*.rs and tests/benches/*.rs): where
 //! the workspace and its shipped models are, temporary directories, a big-stack runner,
-//! rendered diagnostics and visible skips; and the larger tools some tests are built on.
+//! rendered diagnostics, visible skips and golden traces; and the larger tools some tests are built on.
 pub mod diagnostics;
+pub mod golden;
 pub mod layout;
 pub mod llvm_ir;
 pub mod random_model;

@@ -9,7 +9,7 @@
 use emg_data::cycles::{self, Cycle};
 use emg_data::eval::Probes;
 use emg_data::myo::{self, Recordings};
-use snnc_tests::{temp_dir, workspace};
+use snnc_tests::{golden, temp_dir, workspace};
 
 fn model() -> std::path::PathBuf {
     workspace().join("models/semg_regression.snn")
@@ -76,11 +76,11 @@ fn fitted_on_synthetic_cycles_every_method_tracks_held_out_ones() {
 }
 
 /// Every 10th row of a probe CSV, parsed.
-fn every_tenth(csv: &str) -> (String, Vec<Vec<f64>>) {
+fn every_tenth(csv: &str) -> golden::Trace {
     let mut lines = csv.lines();
     let header = lines.next().unwrap().to_string();
     let rows = lines.skip(9).step_by(10).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
-    (header, rows)
+    golden::Trace { header, rows }
 }
 
 #[test]
@@ -104,30 +104,10 @@ fn golden_trace_of_the_shipped_model() {
     let loaded = snnc::Compiler::new().load(&model()).unwrap();
     let simulated = svh_sim::reference::replay(&loaded, &input, steps).unwrap();
     let path = workspace().join("tests/golden/semg_regression_cycles.csv");
-    if std::env::var_os("SNNC_BLESS").is_some() {
-        let (header, rows) = every_tenth(&generated);
-        let mut out = header + "\n";
-        for r in rows {
-            out += &r.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(",");
-            out.push('\n');
-        }
-        std::fs::write(&path, out).unwrap();
-    }
-    let want =
-        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e} (bless with SNNC_BLESS=1)", path.display()));
-    let mut lines = want.lines();
-    let want_header = lines.next().unwrap().to_string();
-    let want_rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
-    for (who, csv) in [("generated", &generated), ("simulator", &simulated)] {
-        let (header, rows) = every_tenth(csv);
-        assert_eq!(header, want_header, "{who}: probe columns");
-        assert_eq!(rows.len(), want_rows.len(), "{who}: rows");
-        for (k, (got, want)) in rows.iter().zip(&want_rows).enumerate() {
-            let same = got.len() == want.len() && got.iter().zip(want).all(|(a, b)| a.to_bits() == b.to_bits());
-            assert!(same, "{who}: row {k} differs from the golden trace\n got {got:?}\nwant {want:?}");
-        }
-    }
+    let want = golden::stored(&path, &every_tenth(&generated));
+    golden::assert_same("generated", &every_tenth(&generated), &want);
+    golden::assert_same("simulator", &every_tenth(&simulated), &want);
     // The trace is not trivial: the closure rises during the close.
-    let col = want_header.split(',').position(|c| c == "closure_nmf").unwrap();
-    assert!(want_rows.iter().map(|r| r[col]).fold(0.0, f64::max) > 0.8);
+    let col = want.header.split(',').position(|c| c == "closure_nmf").unwrap();
+    assert!(want.rows.iter().map(|r| r[col]).fold(0.0, f64::max) > 0.8);
 }

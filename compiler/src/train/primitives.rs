@@ -204,7 +204,7 @@ impl Primitives<'_> {
         let demos = self.demonstrations(model, sources)?;
         let cue = Cue::new(model, self.cue);
         let go = self.go_neuron(built, &cue)?;
-        let total = 2 * self.calibrate + 6;
+        let total = 3 * self.calibrate + 6;
         let every = ((SAMPLE / model.dt).round() as u64).max(1);
 
         // The activity the motor neurons see, recorded once.
@@ -290,6 +290,7 @@ impl Primitives<'_> {
                 .zip(&demos)
                 .map(|((d, o), demo)| [0, 1].map(|j| if demo.counts[j] == 0 { 0.0 } else { (d[j] - o[j]).max(0.0) }))
                 .collect();
+            let full = self.silence(&full, &run)?;
             let checked = self.check_inhibition(&demos, &full, &run)?;
             self.set_inhibition(model, built, &full, &mut report);
             report.lines.extend(checked);
@@ -375,6 +376,45 @@ impl Primitives<'_> {
             "disinhibition: {set} connections from `{}`, full inhibition J̄ − J₀ per neuron (J₀ calibrated at half)",
             model.nodes[src].path
         ));
+    }
+
+    /// Full inhibition must silence a neuron (a correction the target does not need may
+    /// not move its joint), but a drive shaped in time keeps firing at its peaks when
+    /// only J̄ − J₀ is taken off: such neurons' inhibition grows (by a quarter until
+    /// silent, then bisected) to the least that silences them, at the cost of
+    /// proportionality at partial shares.
+    fn silence(&self, full: &[[f64; 2]], run: &Runner) -> Result<Vec<[f64; 2]>, Diagnostic> {
+        let mut full = full.to_vec();
+        // Per neuron: the largest inhibition seen firing and the smallest seen silent.
+        let mut bracket: Vec<[(f64, Option<f64>); 2]> = vec![[(0.0, None); 2]; full.len()];
+        for _ in 0..self.calibrate {
+            let extra: Vec<[f64; 2]> = full.iter().map(|f| [-f[0], -f[1]]).collect();
+            let r = run(&extra)?;
+            let mut open = false;
+            for ((f, b), spikes) in full.iter_mut().zip(bracket.iter_mut()).zip(&r.spikes) {
+                for ((f, b), fired) in f.iter_mut().zip(b.iter_mut()).zip(spikes) {
+                    if *f == 0.0 {
+                        continue;
+                    }
+                    if fired.is_empty() {
+                        b.1 = Some(*f);
+                    } else {
+                        b.0 = *f;
+                    }
+                    let next = match b.1 {
+                        None => *f * 1.25,
+                        Some(hi) if b.0 > 0.0 && hi - b.0 > 0.01 * hi => 0.5 * (b.0 + hi),
+                        Some(hi) => hi,
+                    };
+                    open |= next != *f;
+                    *f = next;
+                }
+            }
+            if !open {
+                break;
+            }
+        }
+        Ok(full)
     }
 
     /// How far the spikes under partial inhibition are from proportional: at each share,

@@ -476,10 +476,14 @@ fn primitives_fire_their_demonstrations_spikes_and_follow_its_course() {
     // The chain is a basis of distinct times: the rise follows its minimum-jerk course
     // (0.2 rad in all), not just its end.
     assert!(r[1].errors[0] < 0.02 && r[1].errors[1] < 0.02, "rms {:?}", r[1].errors);
-    // Inhibition in proportion: half of it leaves about half of `b`'s ten spikes.
-    let half = lines.iter().find(|l| l.contains("inhibited by 0.5:")).unwrap();
-    let off: f64 = half.split("worst neuron ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
-    assert!(off <= 1.0, "{half}");
+    // Full inhibition silences every neuron, even `a`'s peaked drive (its inhibition
+    // grows past J̄ − J₀ for that); half of it leaves about half of each one's spikes.
+    let worst = |share: &str| -> f64 {
+        let l = lines.iter().find(|l| l.contains(&format!("inhibited by {share}:"))).unwrap();
+        l.split("worst neuron ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap()
+    };
+    assert_eq!(worst("1"), 0.0, "{lines:?}");
+    assert!(worst("0.5") <= 2.0, "{lines:?}");
     let w = &case.built.connections[case.conn("inhibit")].weights.data;
     assert!(w[0] == 0.0 && w[1] < -0.5, "only the firing neuron is inhibited: {w:?}");
 

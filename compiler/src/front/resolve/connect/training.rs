@@ -375,11 +375,12 @@ impl<'a> Resolver<'a> {
             Some(e) => self.eval_positive(e, scope, Dim::TIME, "silence", false)?,
             None => 0.1,
         };
-        // One reference run and one per calibration round, each up to `limit`.
-        if (calibrate as f64 + 1.0) * (limit / self.model.dt) > 2e7 {
+        // A reference run, three searches of up to `calibrate` runs, and a few checks,
+        // each up to `limit`.
+        if (3.0 * calibrate as f64 + 6.0) * (limit / self.model.dt) > 2e7 {
             return self.fail(
-                Diagnostic::error("E0504", "(`calibrate` + 1) × `limit` must be at most 2·10⁷ steps")
-                    .at(limit_e.map_or(name.span, |e| e.span), format!("{} runs of {limit} s", calibrate + 1)),
+                Diagnostic::error("E0504", "(3 × `calibrate` + 6) × `limit` must be at most 2·10⁷ steps")
+                    .at(limit_e.map_or(name.span, |e| e.span), format!("{} runs of {limit} s", 3 * calibrate + 6)),
             );
         }
         let disinhibit = match disinhibit_e {
