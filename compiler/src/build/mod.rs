@@ -539,7 +539,7 @@ fn decode(model: &Model, ens: &[BuiltEnsemble], job: Decode, shared: Shared) -> 
 
 /// `f` of every item, on all cores (each item on one thread, taken in order as threads
 /// come free), results in item order: the same results for any thread count.
-fn par_map<T: Send, R: Send>(items: Vec<T>, f: impl Fn(T) -> R + Sync) -> Vec<R> {
+pub(crate) fn par_map<T: Send, R: Send>(items: Vec<T>, f: impl Fn(T) -> R + Sync) -> Vec<R> {
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(items.len().max(1));
     let queue = std::sync::Mutex::new(items.into_iter().enumerate());
     let mut out: Vec<(usize, R)> = std::thread::scope(|s| {

@@ -10,6 +10,9 @@ use crate::diag::Diagnostic;
 use crate::ir::{ConnectionId, Graph, Model, ObjRef};
 use crate::source::Span;
 
+/// Go-cues per progress update.
+const PROGRESS_EVERY: usize = 20;
+
 pub struct SelectGo<'a> {
     pub name: &'a str,
     pub cue: ConnectionId,
@@ -36,13 +39,15 @@ impl SelectGo<'_> {
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Report, Diagnostic> {
         let cue = Cue::new(model, self.cue);
-        let durations: Vec<Propagation> = (0..cue.n)
-            .map(|i| {
-                let d = self.propagation(model, graph, built, &cue, i);
-                progress(i + 1, cue.n);
-                d
-            })
-            .collect::<Result<_, _>>()?;
+        // Every go-cue is its own simulation: they run on all cores, a batch at a time
+        // for the progress bar (the order of the results is the neurons').
+        let mut durations: Vec<Propagation> = Vec::with_capacity(cue.n);
+        let all: Vec<usize> = (0..cue.n).collect();
+        for batch in all.chunks(PROGRESS_EVERY) {
+            let done = crate::build::par_map(batch.to_vec(), |i| self.propagation(model, graph, built, &cue, i));
+            durations.extend(done.into_iter().collect::<Result<Vec<_>, _>>()?);
+            progress(durations.len(), cue.n);
+        }
         // Closest to the wanted time among the cues whose activity ended (a motion that
         // never stops is no motion); the lowest index on a tie.
         let pick = (0..cue.n)
