@@ -52,8 +52,9 @@ struct Run {
     active_steps: u64,
     /// Per learned rule, per post neuron (0 up, 1 down).
     spikes: Vec<[Vec<u64>; 2]>,
-    /// The cued population's spikes filtered by each rule's synapse, every `every` steps
-    /// (row-major, `samples × n`), when asked for.
+    /// The cued population's spikes filtered by each of the rules' distinct synapses
+    /// ([`Primitives::synapse_of`]), every `every` steps (row-major, `samples × n`), when
+    /// asked for.
     features: Vec<Vec<f64>>,
 }
 
@@ -221,6 +222,7 @@ impl Primitives<'_> {
 
         // Regression of the currents the demonstration's rates need.
         let samples = (reference.active_steps / every) as usize;
+        let synapse_of = self.synapse_of(model).0;
         let mut base: Vec<Vec<f64>> = Vec::with_capacity(self.learn.len());
         for (r, &g) in self.learn.iter().enumerate() {
             let demo = &demos[r];
@@ -245,7 +247,7 @@ impl Primitives<'_> {
                     .collect();
                 let pres: Vec<usize> =
                     rule.synapses.iter().filter(|s| s.post as usize == j).map(|s| s.pre as usize).collect();
-                let weights = self.solve(&reference.features[r], samples, cue.n, &pres, &currents)?;
+                let weights = self.solve(&reference.features[synapse_of[r]], samples, cue.n, &pres, &currents)?;
                 let mut k = 0;
                 for (s, wi) in rule.synapses.iter().zip(w.iter_mut()) {
                     if s.post as usize == j {
@@ -311,12 +313,13 @@ impl Primitives<'_> {
         n: usize,
         weights: &[Vec<f64>],
     ) -> Vec<[f64; 2]> {
+        let synapse_of = self.synapse_of(model).0;
         self.learn
             .iter()
             .enumerate()
             .map(|(r, &g)| {
                 let mut mean = vec![0.0; n];
-                for row in features[r].chunks(n).take(samples) {
+                for row in features[synapse_of[r]].chunks(n).take(samples) {
                     mean.iter_mut().zip(row).for_each(|(m, x)| *m += x / samples as f64);
                 }
                 let rule = &model.synapse_groups[g];
@@ -464,6 +467,28 @@ impl Primitives<'_> {
             .collect())
     }
 
+    /// For each learned rule, which of the rules' distinct synapses it filters the
+    /// activity by; and a rule with each distinct synapse. Rules that share a synapse
+    /// share one recording.
+    fn synapse_of(&self, model: &Model) -> (Vec<usize>, Vec<SynapseGroupId>) {
+        let mut distinct: Vec<SynapseGroupId> = Vec::new();
+        let of = self
+            .learn
+            .iter()
+            .map(|&g| {
+                let syn = model.synapse_groups[g].synapse;
+                match distinct.iter().position(|&d| model.synapse_groups[d].synapse == syn) {
+                    Some(i) => i,
+                    None => {
+                        distinct.push(g);
+                        distinct.len() - 1
+                    }
+                }
+            })
+            .collect();
+        (of, distinct)
+    }
+
     /// The neuron the go-cue points at (the go-neuron a `select_go_neuron` step chose).
     fn go_neuron(&self, built: &BuiltModel, cue: &Cue) -> Result<usize, Diagnostic> {
         let w = &built.connections[self.cue.index()].weights.data;
@@ -514,20 +539,23 @@ impl Primitives<'_> {
         let onset = cue.run_to_onset(&mut sim, (10.0 / model.dt) as usize, self.span)?;
         let (limit, silence) = ((self.limit / model.dt).round() as u64, (self.silence / model.dt).round() as u64);
         let mut filters: Vec<SynapseFilter> = match features {
-            Some(_) => {
-                let rows = (limit / features.unwrap_or(1)) as usize * cue.n;
-                if rows > MAX_VALUES {
+            Some(every) => {
+                let distinct = self.synapse_of(model).1;
+                let values = (limit / every) as usize * cue.n * distinct.len();
+                if values > MAX_VALUES {
                     return Err(Diagnostic::error(
                         "E0504",
-                        format!("the activity of {} neurons over {} s is too much to hold", cue.n, self.limit),
+                        format!(
+                            "the activity of {} neurons over {} s through {} synapses is too much to hold",
+                            cue.n,
+                            self.limit,
+                            distinct.len()
+                        ),
                     )
-                    .at(self.span, format!("{rows} values, at most {MAX_VALUES}"))
-                    .help("a shorter `limit`"));
+                    .at(self.span, format!("{values} values, at most {MAX_VALUES}"))
+                    .help("a shorter `limit`, or one synapse for every learned rule"));
                 }
-                self.learn
-                    .iter()
-                    .map(|&g| SynapseFilter::new(&built.synapse_groups[g.index()].synapse, cue.n))
-                    .collect()
+                distinct.iter().map(|&g| SynapseFilter::new(&built.synapse_groups[g.index()].synapse, cue.n)).collect()
             }
             None => Vec::new(),
         };
