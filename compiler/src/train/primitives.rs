@@ -280,7 +280,6 @@ impl Primitives<'_> {
         }
         let weights = scaled(&scales, Search::best);
         let last = self.simulate(model, graph, built, &cue, go, &weights, None, None)?;
-        progress(total, total);
         let mut report = self.report(model, &demos, &last, active, rounds);
         if self.disinhibit.is_some() {
             let drive = self.mean_drive(model, &reference.features, samples, cue.n, &weights);
@@ -300,6 +299,7 @@ impl Primitives<'_> {
         for (&g, w) in self.learn.iter().zip(weights) {
             built.synapse_groups[g.index()].weights = w;
         }
+        progress(total, total);
         Ok(report)
     }
 
@@ -415,6 +415,14 @@ impl Primitives<'_> {
             }
             if !open {
                 break;
+            }
+        }
+        // Out of rounds mid-bisection: the least inhibition seen silent, not the probe.
+        for (f, b) in full.iter_mut().zip(&bracket) {
+            for (f, b) in f.iter_mut().zip(b) {
+                if let Some(hi) = b.1 {
+                    *f = hi;
+                }
             }
         }
         Ok(full)
