@@ -67,6 +67,9 @@ impl core::fmt::Display for OutOfRange {
 }
 
 pub trait Model: Zeroable {
+    /// What the network computes in: `f64`, or `f32` for a crate compiled with
+    /// `--precision f32` (which reads inputs beyond f32's range as infinite).
+    type Real: crate::Real;
     const NAME: &'static str;
     /// Step in seconds.
     const DT: f64;

@@ -3,6 +3,7 @@
 //! can be compared byte for byte. Format: docs/simulate.md.
 
 use crate::model::{channel_of, Model};
+use crate::real::Real;
 use clap::Parser;
 use std::format;
 use std::io::Write;
@@ -43,6 +44,9 @@ pub struct Inputs {
     pub times: Option<Vec<f64>>,
     pub values: Vec<f64>,
     pub rows: usize,
+    /// The first value the model's precision reads as infinite (finite in f64, beyond
+    /// f32's range in an f32 crate): a warning, W0004 as `snnc simulate` gives it.
+    pub beyond_range: Option<DataError>,
 }
 
 /// An error in a data file, located at `line:col` (1-based; columns count fields).
@@ -75,6 +79,7 @@ impl Inputs {
             }
         }
         let (mut values, mut times, mut rows) = (Vec::new(), Vec::new(), 0);
+        let mut beyond_range = None;
         for (r, rec) in reader.records().enumerate() {
             let rec = rec.map_err(|e| {
                 let line = e.position().map_or(r + 2, |p| p.line() as usize);
@@ -96,12 +101,20 @@ impl Inputs {
                     }
                     times.push(v);
                 } else {
+                    if beyond_range.is_none() && !<M::Real as Real>::from_f64(v).to_f64().is_finite() {
+                        let message = format!(
+                            "column `{}` is {v:?}: beyond the range of {}, the precision this crate computes in, so it reads it as infinite",
+                            &headers[c],
+                            core::any::type_name::<M::Real>()
+                        );
+                        beyond_range = Some(err(line, c + 1, message));
+                    }
                     values.push(v);
                 }
             }
             rows += 1;
         }
-        Ok(Inputs { columns, times: timed.then_some(times), values, rows })
+        Ok(Inputs { columns, times: timed.then_some(times), values, rows, beyond_range })
     }
 
     /// The row in force during step `k` (1-based), by [`crate::model::row_at`].
@@ -125,8 +138,35 @@ fn apply<M: Model>(net: &mut M, inputs: Option<&Inputs>, k: u64) {
     }
 }
 
-/// Run `M` as `snnc simulate` would and collect the probe CSV.
-pub fn run<M: Model>(net: &mut M, inputs: Option<&Inputs>, steps: u64) -> String {
+/// Steps between two writes of probe rows.
+const CHUNK: u64 = 1000;
+/// The most steps a replay runs, as `snnc simulate`: 10⁹.
+const MAX_STEPS: u64 = 1_000_000_000;
+
+/// The first probe value that was NaN or infinite: its step, column and value.
+pub struct NonFinite {
+    pub step: u64,
+    pub column: &'static str,
+    pub value: f64,
+}
+
+/// How a replay went: the steps it ran (fewer when `stop` was raised) and the first
+/// probe value that was not finite.
+pub struct Replayed {
+    pub steps: u64,
+    pub non_finite: Option<NonFinite>,
+}
+
+/// Run `M` as `snnc simulate` would and hand the probe CSV to `sink` in whole rows, a
+/// chunk of steps at a time (memory stays bounded whatever the steps); checks `stop`
+/// between chunks.
+pub fn stream<M: Model>(
+    net: &mut M,
+    inputs: Option<&Inputs>,
+    steps: u64,
+    stop: &dyn Fn() -> bool,
+    sink: &mut dyn FnMut(&str) -> std::io::Result<()>,
+) -> std::io::Result<Replayed> {
     let mut out = String::from("t");
     for c in M::PROBE_COLUMNS {
         out.push(',');
@@ -134,17 +174,42 @@ pub fn run<M: Model>(net: &mut M, inputs: Option<&Inputs>, steps: u64) -> String
     }
     out.push('\n');
     let mut probes = vec![0.0; M::PROBE_COLUMNS.len()];
+    let mut non_finite = None;
     for k in 1..=steps {
         apply(net, inputs, k);
         net.advance();
         net.probe_values(&mut probes);
         out.push_str(&format!("{}", k as f64 * M::DT));
-        for v in &probes {
+        for (i, v) in probes.iter().enumerate() {
             out.push_str(&format!(",{v:?}"));
+            if !v.is_finite() && non_finite.is_none() {
+                non_finite = Some(NonFinite { step: k, column: M::PROBE_COLUMNS[i], value: *v });
+            }
         }
         out.push('\n');
+        if k.is_multiple_of(CHUNK) || k == steps {
+            sink(&out)?;
+            out.clear();
+            if stop() {
+                return Ok(Replayed { steps: k, non_finite });
+            }
+        }
     }
-    out
+    if steps == 0 {
+        sink(&out)?;
+    }
+    Ok(Replayed { steps, non_finite })
+}
+
+/// Run `M` as `snnc simulate` would and collect the probe CSV.
+pub fn run<M: Model>(net: &mut M, inputs: Option<&Inputs>, steps: u64) -> String {
+    let mut csv = String::new();
+    let ran = stream(net, inputs, steps, &|| false, &mut |rows| {
+        csv.push_str(rows);
+        Ok(())
+    });
+    ran.expect("a String takes every row");
+    csv
 }
 
 /// `main` of the replay binary. Exit codes as `snnc`: 1 for a bad data file, 2 for usage
@@ -153,12 +218,19 @@ pub fn main<M: Model>() -> ExitCode {
     let args = Args::parse();
     let steps = match (args.steps, args.duration) {
         (Some(s), _) => s,
-        (None, Some(d)) if d.is_finite() && d >= 0.0 => (d / M::DT).round() as u64,
+        (None, Some(d)) if d.is_finite() && d >= 0.0 => (d / M::DT).round().min(u64::MAX as f64) as u64,
         _ => {
             eprintln!("error: give --steps N or --duration SECONDS (a finite, non-negative number)");
             return ExitCode::from(2);
         }
     };
+    if steps > MAX_STEPS {
+        eprintln!(
+            "error: {steps} steps ({:.3e} s of network time) is more than a replay runs: the limit is {MAX_STEPS} steps",
+            steps as f64 * M::DT
+        );
+        return ExitCode::from(2);
+    }
     let inputs = match &args.input {
         None => None,
         Some(p) => {
@@ -176,7 +248,12 @@ pub fn main<M: Model>() -> ExitCode {
                 }
             };
             match Inputs::parse::<M>(&text) {
-                Ok(t) => Some(t),
+                Ok(t) => {
+                    if let Some(w) = &t.beyond_range {
+                        eprintln!("{}:{}:{}: warning[W0004]: {}", p.display(), w.line, w.col, w.message);
+                    }
+                    Some(t)
+                }
                 Err(e) => {
                     eprintln!("{}:{}:{}: error: {}", p.display(), e.line, e.col, e.message);
                     return ExitCode::from(1);
@@ -212,18 +289,59 @@ pub fn main<M: Model>() -> ExitCode {
         );
         return ExitCode::SUCCESS;
     }
-    let start = std::time::Instant::now();
-    let csv = run(&mut *net, inputs.as_ref(), steps);
-    let elapsed = start.elapsed();
-    let written = match &args.probe_out {
-        // An interrupted run leaves the old file; `/dev/null` is written, not replaced.
-        Some(p) => crate::files::write_file(p, csv.as_bytes()),
-        None => std::io::stdout().write_all(csv.as_bytes()),
+    // The output is opened (its path checked) before the run and written as it goes; on
+    // Ctrl-C the rows so far are kept, whole (a regular file is replaced only then).
+    let mut file = match &args.probe_out {
+        Some(p) => match crate::files::Output::create(p) {
+            Ok(f) => Some(f),
+            Err(e) => {
+                eprintln!("error: cannot write `{}`: {e}", p.display());
+                return ExitCode::from(2);
+            }
+        },
+        None => None,
     };
-    if let Err(e) = written {
-        eprintln!("error: cannot write the probes: {e}");
-        return ExitCode::from(2);
+    let stdout = std::io::stdout();
+    let mut sink = |rows: &str| match file.as_mut() {
+        Some(f) => f.write_all(rows.as_bytes()),
+        None => stdout.lock().write_all(rows.as_bytes()),
+    };
+    let interrupted = interrupt_flag();
+    let stop = || interrupted.load(std::sync::atomic::Ordering::Relaxed);
+    let start = std::time::Instant::now();
+    let ran = stream(&mut *net, inputs.as_ref(), steps, &stop, &mut sink);
+    let elapsed = start.elapsed();
+    let written = ran.and_then(|r| file.take().map_or(Ok(()), crate::files::Output::finish).map(|()| r));
+    let ran = match written {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: cannot write the probes: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if let Some(n) = &ran.non_finite {
+        eprintln!(
+            "warning[W0003]: probe column `{}` is {} at step {} (t = {} s): an input far out of range drove the network there; the probe CSV holds it as `{}`",
+            n.column,
+            n.value,
+            n.step,
+            n.step as f64 * M::DT,
+            n.value
+        );
+    }
+    if ran.steps < steps {
+        eprintln!("interrupted after {} of {steps} steps; the output holds those steps (whole rows)", ran.steps);
+        return ExitCode::from(130);
     }
     eprintln!("replayed {steps} steps of {} in {:.3} s (including CSV formatting)", M::NAME, elapsed.as_secs_f64());
     ExitCode::SUCCESS
+}
+
+/// Raised by Ctrl-C (or SIGTERM); without a handler (another one is installed) the
+/// signal ends the process as usual.
+fn interrupt_flag() -> std::sync::Arc<std::sync::atomic::AtomicBool> {
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let set = flag.clone();
+    let _ = ctrlc::set_handler(move || set.store(true, std::sync::atomic::Ordering::Relaxed));
+    flag
 }

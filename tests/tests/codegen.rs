@@ -277,6 +277,17 @@ fn fifty_random_networks_replay_bit_identical_to_simulate() {
         .unwrap_or_else(|e| panic!("tricky_names: {e}"));
     members.push("\"nets/tricky_names\"".to_string());
     expected.push(("tricky-names".to_string(), want, text.to_string()));
+    // An f32 crate: its replay warns at an input beyond f32's range (W0004, file:line:col)
+    // and at the infinite probe value it leads to (W0003), as `snnc simulate` does.
+    let file = dir.join("nets/overflow_f32.snn");
+    std::fs::write(&file, "model overflow_f32 { dt = 1 ms }\ninput u\nnode n { size_in = 1, function = (t, x) => x * 10 }\nu -> n\nprobe n\n")
+        .unwrap();
+    snnc::Compiler::new()
+        .precision(Precision::F32)
+        .runtime(Runtime::Path(runtime.clone()))
+        .compile_crate(&file, &dir.join("nets/overflow_f32"))
+        .unwrap_or_else(|e| panic!("overflow_f32: {e}"));
+    members.push("\"nets/overflow_f32\"".to_string());
     std::fs::write(
         dir.join("Cargo.toml"),
         format!(
@@ -298,6 +309,25 @@ fn fifty_random_networks_replay_bit_identical_to_simulate() {
         .status()
         .expect("cargo runs");
     assert!(status.success(), "the generated crates must build without warnings");
+    let input = dir.join("overflow.csv");
+    std::fs::write(&input, "u\n0\n1e39\n0\n").unwrap();
+    let replay = |args: &[&str]| {
+        Command::new(dir.join("target/release/overflow-f32-replay"))
+            .args(args)
+            .arg("--input")
+            .arg(&input)
+            .output()
+            .unwrap()
+    };
+    let out = replay(&["--steps", "3"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("overflow.csv:3:1: warning[W0004]: column `u` is 1e39: beyond the range of f32"), "{err}");
+    assert!(err.contains("warning[W0003]: probe column `n` is inf at step 3"), "{err}");
+    assert_eq!(String::from_utf8_lossy(&out.stdout).lines().nth(3), Some("0.003,inf"));
+    let out = replay(&["--steps", "18446744073709551615"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("the limit is 1000000000 steps"));
     for (name, want, text) in expected {
         let csv = dir.join(format!("{name}.csv"));
         let out = Command::new(dir.join(format!("target/release/{name}-replay")))

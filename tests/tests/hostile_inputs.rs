@@ -318,6 +318,93 @@ fn nested_loops_hit_the_iteration_limit() {
     });
 }
 
+/// Inlining that doubles per level: `fn f(x) = g(x) + g(x)` nested 60 deep is 2⁶⁰ steps
+/// (it reached 8 GB), an argument used twice builds a tree of 2⁴⁰ nodes, and constant
+/// folding alone does 2⁶⁰ calls; each stops at the evaluation budget, reported once.
+#[test]
+fn inlining_that_doubles_per_level_is_bounded() {
+    isolated("inlining_that_doubles_per_level_is_bounded", || {
+        let mut fns = String::from("fn f0(x) = x + x\n");
+        for i in 1..=60 {
+            fns += &format!("fn f{i}(x) = f{}(x) + f{}(x)\n", i - 1, i - 1);
+        }
+        let node = format!("{fns}input a\nnode n {{ size_in = 1, function = (t, x) => f60(x) }}\na -> n\n");
+        let text = expect_error("calls doubling per level", &check_text(text_path(), &node), 1, "E0404");
+        assert!(text.contains("steps to evaluate"), "{}", head(&text));
+        assert_eq!(text.matches("error[").count(), 1, "reported once:\n{}", head(&text));
+        let folded = format!("{fns}ensemble e {{ neurons = 10, radius = f60(1) }}\n");
+        expect_error("constant folding doubling per level", &check_text(text_path(), &folded), 1, "E0404");
+        let arg = format!(
+            "fn h(y) = y + y\ninput a\nnode n {{ size_in = 1, function = (t, x) => {}x{} }}\na -> n\n",
+            "h(".repeat(40),
+            ")".repeat(40)
+        );
+        expect_error("an argument used twice per level", &check_text(text_path(), &arg), 1, "E0404");
+        // Under the budget but too large to evaluate every step: 2¹⁷ operations.
+        let big = format!(
+            "fn h(y) = y + y\ninput a\nnode n {{ size_in = 1, function = (t, x) => {}x{} }}\na -> n\n",
+            "h(".repeat(17),
+            ")".repeat(17)
+        );
+        let text = expect_error("a function of 2^17 operations", &check_text(text_path(), &big), 1, "E0404");
+        assert!(text.contains("lowers to 262143 operations"), "{}", head(&text));
+    });
+}
+
+/// A binary tree of empty template instances, 30 deep (2³⁰ instances; it reached 6.6 GB):
+/// instances count as objects.
+#[test]
+fn a_tree_of_empty_template_instances_is_bounded() {
+    isolated("a_tree_of_empty_template_instances_is_bounded", || {
+        let mut m = String::from("template t0() { }\n");
+        for i in 1..=30 {
+            m += &format!("template t{i}() {{ net l = t{}()  net r = t{}() }}\n", i - 1, i - 1);
+        }
+        m += "net root = t30()\n";
+        let text = expect_error("template tree", &check_text(text_path(), &m), 1, "E0404");
+        assert!(text.contains("more than 1000000 objects"), "{}", head(&text));
+        assert_eq!(text.matches("error[").count(), 1, "reported once:\n{}", head(&text));
+    });
+}
+
+/// A `where` rule is evaluated for every pair: pairs × its size is bounded for the model.
+#[test]
+fn a_huge_where_rule_is_refused_before_it_runs() {
+    isolated("a_huge_where_rule_is_refused_before_it_runs", || {
+        let m = format!(
+            "fn h(y) = y + y\npopulation p {{ size = 3000, neuron = lif() }}\n\
+             synapses s: p -> p {{ where = (i, j) => {}i.x - j.x{} > 1 }}\n",
+            "h(".repeat(8),
+            ")".repeat(8)
+        );
+        let text = expect_error("9·10⁶ pairs × 1 000 operations", &check_text(text_path(), &m), 1, "E0404");
+        assert!(text.contains("synapse rules would evaluate more than"), "{}", head(&text));
+    });
+}
+
+/// Checking is linear in the number of objects (the neuron total was summed over every
+/// ensemble for each new one: 200 000 one-neuron ensembles took 55 s). A ratio of times,
+/// not a time: four times the ensembles take about four times as long, quadratic sixteen.
+#[test]
+fn checking_is_linear_in_the_number_of_ensembles() {
+    isolated("checking_is_linear_in_the_number_of_ensembles", || {
+        let model = |n: usize| (0..n).map(|i| format!("ensemble e{i} {{ neurons = 1 }}\n")).collect::<String>();
+        let (small, big) = (model(25_000), model(100_000));
+        let time = |text: &str| {
+            let t = std::time::Instant::now();
+            expect_valid("one-neuron ensembles", &check_text(text_path(), text));
+            t.elapsed().as_secs_f64()
+        };
+        let t_small = time(&small).min(time(&small));
+        let t_big = time(&big);
+        assert!(
+            t_big < 10.0 * t_small,
+            "4× the ensembles took {:.1}× as long ({t_small:.2} s, {t_big:.2} s)",
+            t_big / t_small
+        );
+    });
+}
+
 #[test]
 fn long_identifier_and_line() {
     isolated("long_identifier_and_line", || {

@@ -99,7 +99,8 @@ fn corpus_is_documented() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "snn") {
             count += 1;
-            let text = std::fs::read_to_string(&path).unwrap();
+            // Lossy: one case is deliberately not UTF-8.
+            let text = String::from_utf8_lossy(&std::fs::read(&path).unwrap()).into_owned();
             let explained = text.lines().any(|l| l.trim_start().starts_with("//") || l.trim_start().starts_with("/*"));
             assert!(explained, "{}: add a comment saying what is wrong", path.display());
         }

@@ -339,7 +339,8 @@ fn fmt(files: &[PathBuf], check: bool, stdout: bool) -> u8 {
             Ok(id) => id,
             Err(d) => {
                 eprint!("{}", render(&d, &sources));
-                worst = worst.max(2);
+                // As `check`: 2 for a file that cannot be read, 1 for one that is not a model.
+                worst = worst.max(if d.code == "E0001" { 2 } else { 1 });
                 continue;
             }
         };

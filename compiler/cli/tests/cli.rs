@@ -215,6 +215,54 @@ fn an_ensemble_too_large_to_build_is_refused_before_allocating() {
 }
 
 #[test]
+fn a_file_that_is_not_utf8_is_located_and_check_and_fmt_agree_on_the_exit_code() {
+    let dir = std::env::temp_dir().join(format!("snnc-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("latin1.snn");
+    std::fs::write(&model, b"input u\nprobe u // caf\xe9\n").unwrap();
+    for cmd in ["check", "fmt"] {
+        let out = snnc(&[cmd, model.to_str().unwrap()]);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{cmd}: {err}");
+        assert!(err.contains("latin1.snn:2:15: error[E0002]") && err.contains("invalid byte 0xe9"), "{cmd}: {err}");
+    }
+    // A CSV says so in its help.
+    std::fs::write(&model, "input u\nprobe u\n").unwrap();
+    let csv = dir.join("latin1.csv");
+    std::fs::write(&csv, b"u\n1\n\xe9\n").unwrap();
+    let out = snnc(&["simulate", model.to_str().unwrap(), "--steps", "2", "--input", csv.to_str().unwrap()]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("latin1.csv:3:1: error[E0002]") && err.contains("data files must be saved as UTF-8"), "{err}");
+}
+
+#[test]
+fn an_ensemble_too_costly_to_sample_or_solve_is_refused_up_front() {
+    // 1 024 dimensions build in seconds (the rotation of the sampled points runs along
+    // contiguous rows; it took 19 s); 4 096 would take minutes and are refused, as is a
+    // solve that fits in memory but would run for hours.
+    let m = scratch("dims1024.snn", "ensemble a { neurons = 100, dims = 1024 }\n");
+    let out = snnc(&["build", m.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    for (name, model, says) in [
+        ("dims4096.snn", "ensemble a { neurons = 100, dims = 4096 }\n", "in 4096 dimensions takes 3.2e11 operations"),
+        (
+            "solve.snn",
+            "ensemble big { neurons = 14000, eval_count = 28000 }\n",
+            "14000 neurons × 28000 evaluation points take 5.5e12 operations",
+        ),
+    ] {
+        let m = scratch(name, model);
+        let t = std::time::Instant::now();
+        let out = snnc(&["build", m.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+        let err = text(&out.stderr);
+        assert!(err.contains("error[E0805]") && err.contains(says), "{err}");
+        assert!(t.elapsed().as_secs() < 10, "refused up front, not after sampling");
+    }
+}
+
+#[test]
 fn a_value_that_drives_the_network_to_infinity_is_reported() {
     // One finite row of 1e308 (readable) through a transform of 10 overflows to inf.
     let m = scratch("overflow.snn", "input u\nnode n { size_in = 1, function = x => x[0] * 10 }\nu -> n\nprobe n\n");

@@ -144,16 +144,15 @@ pub fn scattered(n: usize, d: usize, surface: bool, rng: &mut impl Rng) -> Vec<f
     }
     let cube = quasirandom(n, if surface { d - 1 } else { d }, rng);
     let rot = random_rotation(d, rng);
-    let mut out = Vec::with_capacity(n * d);
-    for c in cube {
+    let mut out = vec![0.0; n * d];
+    for (c, row) in cube.iter().zip(out.chunks_exact_mut(d)) {
         let (dirs, radius) = if surface { (&c[..], 1.0) } else { (&c[..d - 1], c[d - 1].powf(1.0 / d as f64)) };
         let p = tfww(dirs, d);
-        for j in 0..d {
-            let mut acc = 0.0;
-            for k in 0..d {
-                acc += p[k] * radius * rot[k * d + j];
-            }
-            out.push(acc);
+        // row = p · radius · rot, accumulated over k in order as a dot product per column
+        // would (same bits), but along rot's rows: contiguous, so it vectorises.
+        for (k, r) in rot.chunks_exact(d).enumerate() {
+            let s = p[k] * radius;
+            row.iter_mut().zip(r).for_each(|(acc, x)| *acc += s * x);
         }
     }
     out

@@ -174,6 +174,48 @@ fn check_memory(e: &ir::Ensemble, m: usize) -> Result<(), Diagnostic> {
     .help("split it into smaller ensembles, or give fewer evaluation points (`eval_count`)"))
 }
 
+/// Arithmetic the scalar point sampling may do for one ensemble: about 6 s on this kind of
+/// machine. Spreading n points over the sphere in d dimensions rotates them by a random
+/// orthogonal matrix (Gram–Schmidt, 2d³) and multiplies (n·d²).
+const MAX_SAMPLING_OPS: f64 = 2e10;
+/// Arithmetic the decoder solve may do for one ensemble (the activities, m·n·d, and the
+/// Gram matrix, m·n·min(n, m), in faer's blocked kernels): minutes at most.
+const MAX_SOLVE_OPS: f64 = 5e12;
+
+/// What building `e` with `m` evaluation points costs in time, refused above the limits.
+fn check_work(e: &ir::Ensemble, m: usize) -> Result<(), Diagnostic> {
+    let (n, d, mf) = (e.n_neurons as f64, e.dims as f64, m as f64);
+    let sampling = |p: &Points, count: f64| match p {
+        Points::Sphere | Points::Ball if e.dims > 1 => 2.0 * d.powi(3) + count * d * d,
+        _ => 0.0,
+    };
+    let ops = sampling(&e.encoders, n) + sampling(&e.eval_points, mf);
+    if ops > MAX_SAMPLING_OPS {
+        return Err(Diagnostic::error(
+            "E0805",
+            format!(
+                "ensemble `{}`: spreading {} encoders and {m} evaluation points in {} dimensions takes {ops:.1e} operations (at most {MAX_SAMPLING_OPS:.0e})",
+                e.path, e.n_neurons, e.dims
+            ),
+        )
+        .at(e.span, "too many dimensions to sample")
+        .help("use fewer dimensions (several ensembles of a few each), or give `encoders` and `eval_points` as matrices"));
+    }
+    let solve = mf * n * d + mf * n * n.min(mf);
+    if solve > MAX_SOLVE_OPS {
+        return Err(Diagnostic::error(
+            "E0805",
+            format!(
+                "ensemble `{}`: {} neurons × {m} evaluation points take {solve:.1e} operations to solve for decoders (at most {MAX_SOLVE_OPS:.0e})",
+                e.path, e.n_neurons
+            ),
+        )
+        .at(e.span, "too large to build")
+        .help("split it into smaller ensembles, or give fewer evaluation points (`eval_count`)"));
+    }
+    Ok(())
+}
+
 fn build_ensemble(model: &Model, e: &ir::Ensemble) -> Result<BuiltEnsemble, Diagnostic> {
     let (n, d) = (e.n_neurons, e.dims);
     let m = match &e.eval_points {
@@ -181,6 +223,7 @@ fn build_ensemble(model: &Model, e: &ir::Ensemble) -> Result<BuiltEnsemble, Diag
         _ => e.eval_count.unwrap_or_else(|| default_eval_count(n, d)),
     };
     check_memory(e, m)?;
+    check_work(e, m)?;
     let mut enc = points(&e.encoders, n, d, &mut stream(model, &e.path, e.seed, "encoders"));
     if e.normalize_encoders {
         for row in enc.chunks_mut(d) {

@@ -37,6 +37,13 @@ impl Factored {
         if max <= 0.0 {
             return Err("no neuron is active at any evaluation point".into());
         }
+        // Squares of activities this large overflow the Gram matrix (f64 holds up to 1.8e308).
+        if !(max * max * m as f64).is_finite() {
+            return Err(format!(
+                "the neurons' activities reach {max:.3e}, so their squares summed over {m} points overflow; \
+                 check the gains and biases (a rate of a few hundred Hz is usual)"
+            ));
+        }
         let sigma = reg * max;
         let lambda = m as f64 * sigma * sigma;
         let dual = m < n;
@@ -100,5 +107,12 @@ mod tests {
         let wide = Matrix { rows: 1, cols: 2, data: vec![1.0, 1.0] };
         let (x, _) = Factored::new(wide, 0.0).map(|f| f.solve(&Matrix { rows: 1, cols: 1, data: vec![2.0] })).unwrap();
         assert!((x.data[0] - 1.0).abs() < 1e-12 && (x.data[1] - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn activities_whose_squares_overflow_are_named_not_a_failed_factorisation() {
+        let a = Matrix { rows: 2, cols: 1, data: vec![1e200, 2e200] };
+        let e = Factored::new(a, 0.1).err().expect("refused");
+        assert!(e.contains("activities reach 2.000e200") && e.contains("overflow"), "{e}");
     }
 }

@@ -46,7 +46,7 @@ pub const CODES: &[(&str, &str)] = &[
     ("E0802", "a neuron's max rate and intercept admit no gain and bias"),
     ("E0803", "a decoded function is not finite at some evaluation points"),
     ("E0804", "decoders cannot be solved (no activity, or a singular system)"),
-    ("E0805", "an ensemble is too large to build in the memory snnc allows itself"),
+    ("E0805", "an ensemble is too large to build in the memory or time snnc allows itself"),
     ("E0901", "a CSV file is malformed"),
     ("E0902", "a CSV column names no model input"),
     ("E0903", "a CSV value is not a finite number, or times decrease"),

@@ -27,21 +27,25 @@ pub fn read_source(sources: &mut SourceMap, path: &Path, from: Option<Span>) -> 
     let text = match String::from_utf8(bytes) {
         Ok(t) => t,
         Err(e) => {
+            // Shown with the file's text (invalid bytes as U+FFFD, which leaves the valid
+            // prefix and so the position unchanged), so the error has its file:line:col.
             let bad = e.utf8_error().valid_up_to();
-            let bytes = e.into_bytes();
-            let line = bytes[..bad].iter().filter(|&&b| b == b'\n').count() + 1;
-            let col = bad - bytes[..bad].iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1) + 1;
-            return Err(located(
-                Diagnostic::error(
-                    "E0002",
-                    format!(
-                        "`{}` is not UTF-8 text: invalid byte 0x{:02x} at {line}:{col}",
-                        path.display(),
-                        bytes[bad]
-                    ),
-                )
-                .help("models and tables must be saved as UTF-8"),
-            ));
+            let byte = e.as_bytes()[bad];
+            let lossy = String::from_utf8_lossy(e.as_bytes()).into_owned();
+            let id = sources.add(path, lossy);
+            let data = path.extension().is_some_and(|x| x.eq_ignore_ascii_case("csv"));
+            let help = if data {
+                "data files must be saved as UTF-8; e.g. `iconv -f latin1 -t utf-8 old.csv > new.csv` converts one"
+            } else {
+                "models and tables must be saved as UTF-8"
+            };
+            let mut d = Diagnostic::error("E0002", format!("`{}` is not UTF-8 text", path.display()))
+                .at(Span::new(id, bad, bad + '\u{fffd}'.len_utf8()), format!("invalid byte 0x{byte:02x}"))
+                .help(help);
+            if let Some(s) = from {
+                d = d.also(s, "named here");
+            }
+            return Err(d);
         }
     };
     if let Some(nul) = text.find('\0') {

@@ -247,6 +247,13 @@ impl ScalarExpr {
         (time, input)
     }
 
+    /// Nodes in the tree: what evaluating it once costs.
+    pub fn size(&self) -> usize {
+        let mut n = 0;
+        self.visit(&mut |_| n += 1);
+        n
+    }
+
     pub fn visit(&self, f: &mut impl FnMut(&ScalarExpr)) {
         f(self);
         match self {

@@ -2769,6 +2769,7 @@ fn step_body(net: &mut Network) {
     }
 }
 impl ::snnc_runtime::Model for Network {
+    type Real = F;
     const NAME: &'static str = NAME;
     const DT: f64 = DT;
     const NEURONS: usize = 5300;

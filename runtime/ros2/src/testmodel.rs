@@ -22,6 +22,7 @@ const fn ch(input: &'static str, size: usize, index: usize, label: Option<&'stat
 }
 
 impl Model for Toy {
+    type Real = f64;
     const NAME: &'static str = "toy";
     const DT: f64 = 0.001;
     const NEURONS: usize = 0;

@@ -215,6 +215,7 @@ impl<F: Emit> Emitter<'_, '_, F> {
         let spike_count = lit(spike_lists.len());
         quote! {
             impl ::snnc_runtime::Model for Network {
+                type Real = F;
                 const NAME: &'static str = NAME;
                 const DT: f64 = DT;
                 const NEURONS: usize = #neurons;

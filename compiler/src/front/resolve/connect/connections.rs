@@ -4,7 +4,7 @@
 use super::super::props::PropReader;
 use super::super::scope::{Entity, ScopeRef};
 use super::super::value::{FnVal, Value};
-use super::super::{Resolver, R};
+use super::super::{Resolver, MAX_DELAY_STEPS, R};
 use super::endpoints::Role;
 use super::nodes::input_symbol;
 use crate::diag::Diagnostic;
@@ -286,7 +286,20 @@ impl<'a> Resolver<'a> {
         let d = self.eval_positive(e, scope, Dim::TIME, "delay", true)?;
         let steps = d / self.model.dt;
         let whole = steps.round();
-        if (steps - whole).abs() > 1e-6 * whole.max(1.0) || whole > 1e6 {
+        if whole > MAX_DELAY_STEPS as f64 {
+            return self.fail(
+                Diagnostic::error(
+                    "E0404",
+                    format!(
+                        "delay {d} s is too large: at most {MAX_DELAY_STEPS} steps ({} s at dt = {} s)",
+                        MAX_DELAY_STEPS as f64 * self.model.dt,
+                        self.model.dt
+                    ),
+                )
+                .at(e.span, format!("{steps:.3e} steps")),
+            );
+        }
+        if (steps - whole).abs() > 1e-6 * whole.max(1.0) {
             return self.fail(
                 Diagnostic::error(
                     "E0404",

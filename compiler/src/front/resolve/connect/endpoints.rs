@@ -95,6 +95,9 @@ impl<'a> Resolver<'a> {
         let mut candidates: Vec<String> = Vec::new();
         let mut cur = Some(ns);
         while let Some(n) = cur {
+            if self.failed_decls.contains(&(n, name.to_string())) {
+                return Err(Reported);
+            }
             candidates.extend(self.ns[n.index()].entries.keys().cloned());
             cur = self.ns[n.index()].lexical_parent;
         }
@@ -163,6 +166,9 @@ impl<'a> Resolver<'a> {
                                 Some(s) => d.help(format!("did you mean `{base}[{s}]`?")),
                                 None => d.note(format!("members: {}", truncate_list(&keys))),
                             };
+                            if let Some(h) = sized_by_mistake(base, &keys) {
+                                d = d.help(h);
+                            }
                             return self.fail(d);
                         }
                     }
@@ -185,6 +191,7 @@ impl<'a> Resolver<'a> {
                             text = format!("{text}.{m}");
                             cur = c;
                         }
+                        None if self.failed_decls.contains(&(sub, m.to_string())) => return Err(Reported),
                         None => {
                             let keys: Vec<String> = self.ns[sub.index()].entries.keys().cloned().collect();
                             let mut d = Diagnostic::error("E0304", format!("`{text}` has no member `{m}`"))
@@ -275,11 +282,18 @@ impl<'a> Resolver<'a> {
         }
         match cur {
             Cur::Ent(ent) => Ok(Resolved { ent, port, select, span }),
-            Cur::Family(_, base, _) => self.fail(
-                Diagnostic::error("E0304", format!("`{base}` is a family of objects; name one member"))
-                    .at(span, "needs an index")
-                    .help(format!("e.g. `{base}[…]`")),
-            ),
+            Cur::Family(ns, base, _) => {
+                let keys: Vec<String> = match &self.ns[ns.index()].entries[base.as_str()].entry {
+                    Entry::Family(m) => m.keys().cloned().collect(),
+                    Entry::Single(_) => Vec::new(),
+                };
+                let help = sized_by_mistake(&base, &keys).unwrap_or_else(|| format!("e.g. `{base}[…]`"));
+                self.fail(
+                    Diagnostic::error("E0304", format!("`{base}` is a family of objects; name one member"))
+                        .at(span, "needs an index")
+                        .help(help),
+                )
+            }
         }
     }
 
@@ -418,4 +432,15 @@ fn truncate_list(items: &[String]) -> String {
     } else {
         format!("{}, … ({} in all)", items[..12].join(", "), items.len())
     }
+}
+
+/// A family whose only member is `b[n]` (n ≥ 2) was most likely meant as n objects:
+/// `ensemble b[3]` outside a loop declares one ensemble, named `b[3]`.
+fn sized_by_mistake(base: &str, keys: &[String]) -> Option<String> {
+    let [only] = keys else { return None };
+    let n: usize = only.parse().ok().filter(|&n| n >= 2)?;
+    Some(format!(
+        "`{base}[{n}]` is one object, not {n}: outside a loop the brackets name a member; \
+         for {n} of them write `for i in 0..{n} {{ … {base}[i] … }}`"
+    ))
 }

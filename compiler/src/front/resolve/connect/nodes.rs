@@ -253,6 +253,7 @@ impl<'a> Resolver<'a> {
             }
             out.push(e);
         }
+        self.check_function_size(&out, span)?;
         Ok(out)
     }
 }

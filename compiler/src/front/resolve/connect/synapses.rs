@@ -75,6 +75,7 @@ impl<'a> Resolver<'a> {
                 }
                 let v = self.eval(w, scope)?;
                 let cond = self.lower_pair_fn(v, w.span)?;
+                self.charge_rule(pairs, &cond, w.span)?;
                 let mut out = Vec::new();
                 let mut x = [0.0; 6];
                 for i in 0..n_pre {
@@ -109,7 +110,11 @@ impl<'a> Resolver<'a> {
                 let v = self.eval(w, scope)?;
                 match v {
                     Value::Num(x, Dim::NONE) => Err(x),
-                    v => Ok(self.lower_pair_fn(v, w.span)?),
+                    v => {
+                        let f = self.lower_pair_fn(v, w.span)?;
+                        self.charge_rule(pairs.len(), &f, w.span)?;
+                        Ok(f)
+                    }
                 }
             }
             None => Err(1.0),

@@ -3,7 +3,7 @@
 
 use super::super::scope::{Binding, Entity, ScopeRef};
 use super::super::value::Value;
-use super::super::{member_path, Reported, Resolver, R};
+use super::super::{member_path, Resolver, R};
 use super::super::{MAX_ITERATIONS, MAX_TEMPLATE_DEPTH};
 use super::{describe, head_span, Pending, Place};
 use crate::diag::{suggest, Diagnostic};
@@ -24,7 +24,13 @@ impl<'a> Resolver<'a> {
             if self.diags.error_count() >= crate::diag::MAX_ERRORS {
                 return;
             }
-            let _ = self.expand_item(item, scope, ns, place);
+            if self.expand_item(item, scope, ns, place).is_err() {
+                // Its error is reported; uses of the name stay quiet instead of adding
+                // "unknown object" or "has no member" after it.
+                if let Some(name) = declared_name(item) {
+                    self.failed_decls.insert((ns, name.to_string()));
+                }
+            }
         }
         self.force_consts(scope);
     }
@@ -60,6 +66,7 @@ impl<'a> Resolver<'a> {
             ItemKind::Param { name, value, props } => self.param(name, value, props.as_ref(), scope, ns),
             ItemKind::Group { name, body } => {
                 let (base, keys, _) = self.decl_name(name, scope, ns)?;
+                self.count_object(name.span)?;
                 let local = member_path("", &base, &keys);
                 let sub = self.new_subnet(ns, &local, None, true, name.span);
                 self.register(ns, &base, keys, Entity::Subnet(sub), name.span)?;
@@ -185,6 +192,8 @@ impl<'a> Resolver<'a> {
             );
         }
         let (base, keys, _) = self.decl_name(name, scope, ns)?;
+        // An instance counts as an object even when empty: a template tree doubles per level.
+        self.count_object(name.span)?;
         let local = member_path("", &base, &keys);
         let sub = self.new_subnet(ns, &local, Some(template.name.clone()), false, name.span);
         self.register(ns, &base, keys, Entity::Subnet(sub), name.span)?;
@@ -310,17 +319,7 @@ impl<'a> Resolver<'a> {
             },
         };
         for v in values {
-            self.iterations += 1;
-            if self.iterations > MAX_ITERATIONS {
-                if std::mem::replace(&mut self.iteration_limit_reported, true) {
-                    return Err(Reported);
-                }
-                return self.fail(
-                    Diagnostic::error("E0404", format!("the loops run more than {MAX_ITERATIONS} iterations in all"))
-                        .at(var.span, "limit reached in this loop")
-                        .help("check the loop bounds and table sizes"),
-                );
-            }
+            self.count_iteration(var.span)?;
             let inner = self.child_scope(scope, ns);
             inner.vars.borrow_mut().insert(var.name.clone(), Rc::new(Binding::Value(v, var.span)));
             if let Some(f) = filter {
@@ -334,5 +333,19 @@ impl<'a> Resolver<'a> {
             }
         }
         Ok(())
+    }
+}
+
+/// The name an item declares in its namespace, if it declares one.
+fn declared_name(item: &Item) -> Option<&str> {
+    match &item.kind {
+        ItemKind::Param { name, .. }
+        | ItemKind::Group { name, .. }
+        | ItemKind::Ensemble { name, .. }
+        | ItemKind::Node { name, .. }
+        | ItemKind::Population { name, .. }
+        | ItemKind::Net { name, .. } => Some(&name.ident.name),
+        ItemKind::Input { name, .. } | ItemKind::Output { name, .. } => Some(&name.name),
+        _ => None,
     }
 }

@@ -3,7 +3,6 @@
 
 use super::super::scope::{Entity, Entry, NsEntry, ScopeRef};
 use super::super::{member_path, Resolver, R};
-use super::super::{MAX_OBJECTS, MAX_TOTAL_NEURONS};
 use crate::diag::Diagnostic;
 use crate::front::syntax::ast;
 use crate::ir::SubnetId;
@@ -75,29 +74,6 @@ impl<'a> Resolver<'a> {
                 self.fail(d)
             }
         }
-    }
-
-    pub(super) fn count_object(&mut self, span: Span) -> R<()> {
-        self.objects += 1;
-        if self.objects > MAX_OBJECTS {
-            return self.fail(
-                Diagnostic::error("E0404", format!("the model expands to more than {MAX_OBJECTS} objects"))
-                    .at(span, "limit reached here")
-                    .help("check the loop bounds and table sizes"),
-            );
-        }
-        Ok(())
-    }
-
-    pub(super) fn count_neurons(&mut self, n: usize, span: Span) -> R<()> {
-        let total = self.model.total_neurons() + n;
-        if total > MAX_TOTAL_NEURONS {
-            return self.fail(
-                Diagnostic::error("E0404", format!("the model has more than {MAX_TOTAL_NEURONS} neurons"))
-                    .at(span, "limit reached here"),
-            );
-        }
-        Ok(())
     }
 }
 

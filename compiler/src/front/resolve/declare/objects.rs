@@ -366,8 +366,13 @@ impl<'a> Resolver<'a> {
                                 .map(|(i, r)| r.row_name().map(str::to_string).unwrap_or_else(|| i.to_string()))
                                 .collect();
                             if rows.is_empty() {
-                                return self
-                                    .fail(Diagnostic::error("E0404", "the table array is empty").at(e.span, "size 0"));
+                                return self.fail(
+                                    Diagnostic::error(
+                                        "E0404",
+                                        format!("the table array is empty: `{}` would have no channels", name.name),
+                                    )
+                                    .at(e.span, "size 0"),
+                                );
                             }
                             if !in_template {
                                 self.row_constants(&name.name, rows, &labels, e.span)?;
@@ -376,6 +381,16 @@ impl<'a> Resolver<'a> {
                         }
                         _ => return self.type_error("a size or a table array", &v, e.span),
                     },
+                    // `joints = []` reads as an empty list (TOML cannot tell its kind).
+                    Value::List(l) if l.is_empty() => {
+                        return self.fail(
+                            Diagnostic::error(
+                                "E0404",
+                                format!("the table array is empty: `{}` would have no channels", name.name),
+                            )
+                            .at(e.span, "size 0"),
+                        )
+                    }
                     _ => (self.as_count(&v, "size", 1, MAX_DIMS, e.span)?, None, None),
                 }
             }

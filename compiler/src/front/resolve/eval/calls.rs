@@ -99,7 +99,10 @@ impl<'a> Resolver<'a> {
                     .help("functions are inlined at compile time, so they cannot call themselves"),
             );
         }
-        let scope = self.child_scope(home, home.ns);
+        // Not recorded for clearing at the end, unlike declaration scopes: its bindings are
+        // older than it, so a cycle of `Rc`s through it passes through a const's state in a
+        // recorded scope. (Recording every call kept each inlined call's scope alive.)
+        let scope = super::super::scope::Scope::child(home, home.ns);
         for (p, (v, s)) in params.iter().zip(args) {
             scope.vars.borrow_mut().insert(p.name.clone(), Rc::new(Binding::Value(v, s)));
         }
@@ -172,7 +175,7 @@ impl<'a> Resolver<'a> {
             }
             return Ok(Value::Num(r, out_dim));
         }
-        Ok(Value::Sym(Rc::new(ScalarExpr::Call { builtin: b, args: exprs }), out_dim))
+        self.tree(ScalarExpr::Call { builtin: b, args: exprs }, out_dim, span)
     }
 
     fn special(&mut self, name: &str, args: Vec<(Value<'a>, Span)>, span: Span) -> R<Value<'a>> {

@@ -23,6 +23,7 @@ use std::rc::Rc;
 
 impl<'a> Resolver<'a> {
     pub fn eval(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<Value<'a>> {
+        self.charge(1, e.span)?;
         match &e.kind {
             ExprKind::Number { value, .. } => self.finite(*value, Dim::NONE, e.span),
             ExprKind::Quantity { value, unit, .. } => {

@@ -16,12 +16,10 @@ impl<'a> Resolver<'a> {
         match (op, v) {
             (UnOp::Neg, Value::Num(x, d)) => Ok(Value::Num(-x, d)),
             (UnOp::Neg, Value::Param(id, x)) => Ok(Value::Num(-x, Dim(self.model.params[id].unit))),
-            (UnOp::Neg, Value::Sym(s, d)) => {
-                Ok(Value::Sym(Rc::new(ScalarExpr::Neg { arg: Box::new((*s).clone()) }), d))
-            }
+            (UnOp::Neg, Value::Sym(s, d)) => self.tree(ScalarExpr::Neg { arg: Box::new((*s).clone()) }, d, span),
             (UnOp::Not, Value::Bool(b)) => Ok(Value::Bool(!b)),
             (UnOp::Not, Value::Sym(s, _)) => {
-                Ok(Value::Sym(Rc::new(ScalarExpr::Not { arg: Box::new((*s).clone()) }), Dim::NONE))
+                self.tree(ScalarExpr::Not { arg: Box::new((*s).clone()) }, Dim::NONE, span)
             }
             (op, Value::List(items)) => {
                 let mut out = Vec::with_capacity(items.len());
@@ -33,6 +31,12 @@ impl<'a> Resolver<'a> {
             (UnOp::Neg, other) => self.type_error("a number", &other, span),
             (UnOp::Not, other) => self.type_error("a boolean", &other, span),
         }
+    }
+
+    /// A value that depends on the input, charged by its size: building it cloned its operands.
+    pub(super) fn tree(&mut self, e: ScalarExpr, d: Dim, span: Span) -> R<Value<'a>> {
+        self.charge_tree(&e, span)?;
+        Ok(Value::Sym(Rc::new(e), d))
     }
 
     /// A scalar operand as an expression tree and its unit; `None` if not numeric.
@@ -68,10 +72,11 @@ impl<'a> Resolver<'a> {
                 if da != db {
                     return self.unit_mismatch("both branches of `if`", da, db, span);
                 }
-                Ok(Value::Sym(
-                    Rc::new(ScalarExpr::Select { cond: Box::new(c), then: Box::new(ea), otherwise: Box::new(eb) }),
+                self.tree(
+                    ScalarExpr::Select { cond: Box::new(c), then: Box::new(ea), otherwise: Box::new(eb) },
                     da,
-                ))
+                    span,
+                )
             }
         }
     }
@@ -196,7 +201,7 @@ impl<'a> Resolver<'a> {
             }
             return Ok(Value::Num(r, dim));
         }
-        Ok(Value::Sym(Rc::new(ScalarExpr::Binary { kind, lhs: Box::new(ea), rhs: Box::new(eb) }), dim))
+        self.tree(ScalarExpr::Binary { kind, lhs: Box::new(ea), rhs: Box::new(eb) }, dim, span)
     }
 }
 

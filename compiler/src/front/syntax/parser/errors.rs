@@ -59,6 +59,11 @@ pub(super) fn check_nesting(file: FileId, text: &str) -> Result<(), Diagnostic> 
                         .help("close it with `*/`"));
                 }
                 i += 1;
+                if splits_quantity(text, start, i + 1) {
+                    return Err(Diagnostic::error("E0101", "a comment stands between a number and its unit")
+                        .at(Span::new(file, start, i + 1), "the unit must follow the number directly")
+                        .help("write the unit right after the number (`2 s`) and the comment before or after both"));
+                }
             }
             c @ (b'(' | b'[' | b'{') => {
                 open.push((c, i));
@@ -99,6 +104,28 @@ pub(super) fn check_nesting(file: FileId, text: &str) -> Result<(), Diagnostic> 
             .at(at(pos), format!("opened here; expected `{}` before the end of the file", closer(o) as char)));
     }
     Ok(())
+}
+
+/// Does the block comment `text[start..end]` stand between a number and a unit on one
+/// line (`2 /* c */ s`)? Without this, `2` ends the expression and `s` starts a new
+/// statement, and the error comes a line later. `3 /* c */ s = 1` (a property `s`) is fine.
+fn splits_quantity(text: &str, start: usize, end: usize) -> bool {
+    let before = text[..start].trim_end_matches([' ', '\t']);
+    let token_start = before.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.')).map_or(0, |p| p + 1);
+    let token = &before[token_start..];
+    let is_number = token.starts_with(|c: char| c.is_ascii_digit())
+        && token.replace('_', "").parse::<f64>().is_ok()
+        && !text[..token_start].ends_with(|c: char| c.is_alphanumeric() || c == '_');
+    if !is_number || text[start..end].contains('\n') {
+        return false;
+    }
+    let after = text[end..].trim_start_matches([' ', '\t']);
+    let Some(unit) = ["kHz", "Hz", "ms", "us", "s"].into_iter().find(|u| after.starts_with(u)) else { return false };
+    let rest = &after[unit.len()..];
+    let ident_follows = rest.starts_with(|c: char| c.is_alphanumeric() || c == '_');
+    let rest = rest.trim_start_matches([' ', '\t']);
+    let property = rest.starts_with('=') && !rest.starts_with("==") && !rest.starts_with("=>");
+    !ident_follows && !property
 }
 
 fn closer(open: u8) -> u8 {

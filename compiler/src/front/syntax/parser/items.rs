@@ -3,6 +3,7 @@
 
 use super::super::ast::*;
 use super::{is_keyword, Builder, Rule, MAX_NESTING};
+use crate::diag::Diagnostic;
 use pest::iterators::Pair;
 
 impl Builder<'_> {
@@ -90,7 +91,21 @@ impl Builder<'_> {
                 let name = self.ident(next().unwrap());
                 let mut rest: Vec<Pair<Rule>> = std::iter::from_fn(&mut next).collect();
                 let body = self.expr(rest.pop().unwrap());
-                ItemKind::Fn { name, params: rest.into_iter().map(|p| self.ident(p)).collect(), body }
+                let params = rest
+                    .into_iter()
+                    .map(|tp| {
+                        let mut t = tp.into_inner();
+                        let param = self.ident(t.next().unwrap());
+                        if let Some(default) = t.next() {
+                            let d = Diagnostic::error("E0101", "function parameters take no default value")
+                                .at(self.span(&default), "a default")
+                                .help("pass every argument; templates take defaults (`template t(n = 100)`)");
+                            self.error.borrow_mut().get_or_insert(d);
+                        }
+                        param
+                    })
+                    .collect();
+                ItemKind::Fn { name, params, body }
             }
             Rule::template_decl => {
                 let name = self.ident(next().unwrap());
