@@ -216,6 +216,19 @@ pub fn non_finite(model: &Model, data: &[Vec<f64>], before: u64) -> Option<Diagn
     ))
 }
 
+/// W0003 at a neuron whose state became NaN or infinite in step `step`
+/// ([`crate::sim::Simulator::non_finite_neuron`]): it is silent from then on, whether or
+/// not a probe shows it.
+pub fn non_finite_neuron(model: &Model, object: &str, neuron: usize, step: u64) -> Diagnostic {
+    Diagnostic::warning(
+        "W0003",
+        format!(
+            "neuron {neuron} of `{object}` is NaN or infinite after step {step} (t = {} s): an input far out of range drove it there, and it will not fire again",
+            step as f64 * model.dt
+        ),
+    )
+}
+
 /// Write probe data (`data[p]` is `steps × size` of probe p) as CSV.
 pub fn write_probes(model: &Model, data: &[&[f64]], steps: usize, out: &mut impl Write) -> std::io::Result<()> {
     let mut rows = ProbeRows::new(model);

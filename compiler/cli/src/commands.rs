@@ -668,13 +668,22 @@ fn run_sim<F: snnc::sim::Real>(
     let mut plot: Vec<Vec<f64>> = vec![Vec::new(); m.probes.len()];
     let bar = progress_bar(run.steps, "simulating");
     let (mut done, mut pending) = (0u64, 0u64);
-    let mut warned_non_finite = false;
+    let (mut warned_non_finite, mut warned_neuron) = (false, false);
     for k in 1..=run.steps {
         if let Some(t) = run.table {
             sim.feed(t, k);
         }
         sim.step();
         pending += 1;
+        // Every step until the first: the step it names is exact (a scan of the neurons'
+        // state, small beside the step itself).
+        if !warned_neuron {
+            if let Some((object, neuron)) = sim.non_finite_neuron() {
+                let d = snnc::io::non_finite_neuron(m, object, neuron, k);
+                bar.suspend(|| eprint!("{}", render(&d, &SourceMap::new())));
+                warned_neuron = true;
+            }
+        }
         let stop = interrupted.load(std::sync::atomic::Ordering::Relaxed);
         if k.is_multiple_of(CHUNK) || k == run.steps || stop {
             let data = sim.take_probe_data();

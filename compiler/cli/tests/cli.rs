@@ -286,6 +286,14 @@ fn a_value_that_drives_the_network_to_infinity_is_reported() {
     ]);
     let err = text(&out.stderr);
     assert!(err.contains("warning[W0004]: input `u` is 1e39 in data row 2"), "{err}");
+    // Into an ensemble whose voltages nothing probes: its decoded value stays finite, but
+    // the neurons it drove to NaN never fire again; said with the step and the object.
+    let m = scratch("silenced.snn", "input u\nensemble e { neurons = 20 }\nu -> e\nprobe e\n");
+    let out = snnc(&["simulate", m.to_str().unwrap(), "--steps", "5", "--input", input.to_str().unwrap()]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert!(err.contains("of `e` is NaN or infinite after step 3 (t = 0.003 s)"), "{err}");
+    assert_eq!(err.matches("W0003").count(), 1, "once per run: {err}");
 }
 
 #[test]

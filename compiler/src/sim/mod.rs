@@ -299,6 +299,15 @@ impl<'m, F: Real> Simulator<'m, F> {
         self.conns[c.index()].weights.iter().map(|w| w.to_f64()).collect()
     }
 
+    /// The first ensemble or population neuron whose state is NaN or infinite, as the
+    /// object's path and the neuron's index: an input far out of range drove it there,
+    /// silently when nothing probes it.
+    pub fn non_finite_neuron(&self) -> Option<(&'m str, usize)> {
+        let ens = self.model.ensembles.values().map(|e| e.path.as_str()).zip(&self.ens);
+        let pops = self.model.populations.values().map(|p| p.path.as_str()).zip(&self.pops);
+        ens.chain(pops).find_map(|(path, n)| n.first_non_finite().map(|i| (path, i)))
+    }
+
     /// Recorded probe data, `steps × size`, row-major.
     pub fn probe_data(&self, i: usize) -> &[f64] {
         &self.probes[i].data

@@ -86,6 +86,12 @@ impl<F: Real> Neurons<F> {
         }
     }
 
+    /// The first neuron whose voltage or refractory time is NaN or infinite: a LIF
+    /// neuron there never fires again (its comparisons are all false).
+    pub(super) fn first_non_finite(&self) -> Option<usize> {
+        self.voltage.iter().zip(&self.refractory).position(|(v, r)| !(v.to_f64().is_finite() && r.to_f64().is_finite()))
+    }
+
     /// One step of the neuron model on `current`.
     pub(super) fn step(&mut self, dt: F) {
         match self.kind {
