@@ -22,6 +22,8 @@ pub const MAX_WORK: u64 = 4_000_000;
 
 /// Steps of one delay (its ring buffer holds a value per step).
 pub const MAX_DELAY_STEPS: usize = 1_000_000;
+/// Values all delay lines hold together (steps + 1 per row): 400 MB in f64.
+pub const MAX_DELAY_VALUES: usize = 50_000_000;
 /// Operations in one lowered function (all its outputs).
 pub const MAX_FUNCTION_OPS: usize = 100_000;
 /// Pairs examined by the `where` rules of a model, times the size of each rule's function.
@@ -44,6 +46,7 @@ pub struct Spent {
     iterations: usize,
     work: u64,
     rule_ops: usize,
+    delay_values: usize,
     reported: Vec<Limit>,
 }
 
@@ -114,6 +117,24 @@ impl<'a> Resolver<'a> {
     /// A new expression tree, charged by its size: building it cloned its operands.
     pub(super) fn charge_tree(&mut self, e: &ScalarExpr, span: Span) -> R<()> {
         self.charge(e.size() as u64, span)
+    }
+
+    /// A delay line of `steps` steps on a signal `rows` wide: its ring buffer, in the
+    /// simulator and in the generated crate, counted for the whole model.
+    pub(super) fn charge_delay(&mut self, steps: usize, rows: usize, span: Span) -> R<()> {
+        let values = steps.saturating_add(1).saturating_mul(rows);
+        self.spent.delay_values = self.spent.delay_values.saturating_add(values);
+        if steps > 0 && self.spent.delay_values > MAX_DELAY_VALUES {
+            return self.fail(
+                Diagnostic::error(
+                    "E0404",
+                    format!("the model's delays would hold more than {MAX_DELAY_VALUES} values in all"),
+                )
+                .at(span, format!("{} steps × {rows} values", steps + 1))
+                .help("a shorter delay, or a delay on a narrower signal"),
+            );
+        }
+        Ok(())
     }
 
     /// A rule's function evaluated for `pairs` neuron pairs: bounded by pairs × its size,

@@ -90,7 +90,7 @@ impl<'a> Resolver<'a> {
             None => Synapse::Lowpass { tau: 0.005 },
         };
         let delay_steps = match p.expr("delay") {
-            Some(e) => self.delay_steps(e, scope)?,
+            Some(e) => self.delay_steps(e, scope, post_ep.size)?,
             None => 0,
         };
         let solver = match p.expr("solver") {
@@ -282,7 +282,8 @@ impl<'a> Resolver<'a> {
         }
     }
 
-    pub(super) fn delay_steps(&mut self, e: &'a Expr, scope: &ScopeRef<'a>) -> R<usize> {
+    /// A delay in whole steps, of a signal `rows` wide (what its ring buffer holds).
+    pub(super) fn delay_steps(&mut self, e: &'a Expr, scope: &ScopeRef<'a>, rows: usize) -> R<usize> {
         let d = self.eval_positive(e, scope, Dim::TIME, "delay", true)?;
         let steps = d / self.model.dt;
         let whole = steps.round();
@@ -308,6 +309,7 @@ impl<'a> Resolver<'a> {
                 .at(e.span, format!("{steps} steps")),
             );
         }
+        self.charge_delay(whole as usize, rows, e.span)?;
         Ok(whole as usize)
     }
 

@@ -41,7 +41,7 @@ impl<'a> Resolver<'a> {
             None => Synapse::Lowpass { tau: 0.005 },
         };
         let delay = match p.expr("delay") {
-            Some(e) => self.delay_steps(e, scope)?,
+            Some(e) => self.delay_steps(e, scope, post_ep.size)?,
             None => 0,
         };
         let seed = match self.seed_prop(&mut p, scope)? {
