@@ -373,12 +373,14 @@ fn a_huge_where_rule_is_refused_before_it_runs() {
     isolated("a_huge_where_rule_is_refused_before_it_runs", || {
         let m = format!(
             "fn h(y) = y + y\npopulation p {{ size = 3000, neuron = lif() }}\n\
-             synapses s: p -> p {{ where = (i, j) => {}i.x - j.x{} > 1 }}\n",
+             synapses s: p -> p {{ where = (i, j) => {0}i.x - j.x{1} > 1 }}\n\
+             synapses r: p -> p {{ where = (i, j) => {0}i.x - j.x{1} > 2 }}\n",
             "h(".repeat(8),
             ")".repeat(8)
         );
         let text = expect_error("9·10⁶ pairs × 1 000 operations", &check_text(text_path(), &m), 1, "E0404");
         assert!(text.contains("synapse rules would evaluate more than"), "{}", head(&text));
+        assert_eq!(text.matches("error[").count(), 1, "reported once:\n{}", head(&text));
     });
 }
 

@@ -36,6 +36,8 @@ pub enum Limit {
     Neurons,
     Iterations,
     Work,
+    Delays,
+    RuleOps,
 }
 
 /// Running totals of what the expansion has spent.
@@ -125,14 +127,14 @@ impl<'a> Resolver<'a> {
         let values = steps.saturating_add(1).saturating_mul(rows);
         self.spent.delay_values = self.spent.delay_values.saturating_add(values);
         if steps > 0 && self.spent.delay_values > MAX_DELAY_VALUES {
-            return self.fail(
+            return self.exceeded(Limit::Delays, || {
                 Diagnostic::error(
                     "E0404",
                     format!("the model's delays would hold more than {MAX_DELAY_VALUES} values in all"),
                 )
                 .at(span, format!("{} steps × {rows} values", steps + 1))
-                .help("a shorter delay, or a delay on a narrower signal"),
-            );
+                .help("a shorter delay, or a delay on a narrower signal")
+            });
         }
         Ok(())
     }
@@ -140,16 +142,17 @@ impl<'a> Resolver<'a> {
     /// A rule's function evaluated for `pairs` neuron pairs: bounded by pairs × its size,
     /// for the whole model, so many rules or one huge function cannot add up to hours.
     pub(super) fn charge_rule(&mut self, pairs: usize, f: &ScalarExpr, span: Span) -> R<()> {
-        self.spent.rule_ops = self.spent.rule_ops.saturating_add(pairs.saturating_mul(f.size()));
+        let size = f.size();
+        self.spent.rule_ops = self.spent.rule_ops.saturating_add(pairs.saturating_mul(size));
         if self.spent.rule_ops > MAX_RULE_OPS {
-            return self.fail(
+            return self.exceeded(Limit::RuleOps, || {
                 Diagnostic::error(
                     "E0404",
                     format!("synapse rules would evaluate more than {MAX_RULE_OPS} operations in all"),
                 )
-                .at(span, format!("{pairs} pairs × {} operations each", f.size()))
-                .help("a simpler rule, or a random `rule` such as `fixed_fanout(n)`"),
-            );
+                .at(span, format!("{pairs} pairs × {size} operations each"))
+                .help("a simpler rule, or a random `rule` such as `fixed_fanout(n)`")
+            });
         }
         Ok(())
     }
