@@ -158,6 +158,25 @@ pub fn scattered(n: usize, d: usize, surface: bool, rng: &mut impl Rng) -> Vec<f
     out
 }
 
+/// `n` points evenly spread in the shell `inner ≤ |x| ≤ outer` of the unit ball: the
+/// ball's points with each radius r mapped to (inner^d + r^d (outer^d − inner^d))^(1/d),
+/// which keeps them uniform in volume.
+pub fn shell(n: usize, d: usize, inner: f64, outer: f64, rng: &mut impl Rng) -> Vec<f64> {
+    let mut out = scattered(n, d, false, rng);
+    let (lo, hi) = (inner.powi(d as i32), outer.powi(d as i32));
+    for p in out.chunks_exact_mut(d) {
+        let r = p.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let to = (lo + r.powi(d as i32) * (hi - lo)).powf(1.0 / d as f64);
+        if r > 0.0 {
+            p.iter_mut().for_each(|x| *x *= to / r);
+        } else {
+            // The centre has no direction: put it on the first axis.
+            p[0] = to;
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -196,6 +215,30 @@ mod tests {
         let one = scattered(1001, 1, false, &mut rng());
         assert_eq!(one.iter().filter(|&&x| x > 0.0).count(), 500);
         assert!(scattered(10, 1, true, &mut rng()).iter().all(|x| x.abs() == 1.0));
+    }
+
+    #[test]
+    fn shell_points_fill_the_shell_uniformly() {
+        for d in [1, 2, 3] {
+            let n = 4000;
+            let p = shell(n, d, 0.6, 0.9, &mut rng());
+            let r: Vec<f64> = p.chunks(d).map(|row| row.iter().map(|x| x * x).sum::<f64>().sqrt()).collect();
+            assert!(r.iter().all(|&x| (0.6 - 1e-12..=0.9 + 1e-12).contains(&x)), "d={d}");
+            // Uniform in volume: the share inside radius 0.75 is (0.75^d - 0.6^d) / (0.9^d - 0.6^d).
+            let want =
+                (0.75f64.powi(d as i32) - 0.6f64.powi(d as i32)) / (0.9f64.powi(d as i32) - 0.6f64.powi(d as i32));
+            let got = r.iter().filter(|&&x| x < 0.75).count() as f64 / n as f64;
+            assert!((got - want).abs() < 0.02, "d={d}: {got} inside 0.75, want {want}");
+            // Both halves of every axis, as the ball's points.
+            for k in 0..d {
+                let pos = p.chunks(d).filter(|row| row[k] > 0.0).count() as f64 / n as f64;
+                assert!((pos - 0.5).abs() < 0.03, "d={d} axis {k}: {pos}");
+            }
+        }
+        // The same stream gives the same points; a full shell is the ball.
+        assert_eq!(shell(50, 2, 0.2, 0.8, &mut rng()), shell(50, 2, 0.2, 0.8, &mut rng()));
+        let full = shell(50, 3, 0.0, 1.0, &mut rng());
+        assert!(full.iter().zip(scattered(50, 3, false, &mut rng())).all(|(a, b)| (a - b).abs() < 1e-12));
     }
 
     #[test]

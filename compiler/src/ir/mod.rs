@@ -201,6 +201,10 @@ pub enum Points {
     Sphere,
     /// Evenly spread in the unit ball.
     Ball,
+    /// A share of the points evenly spread in the shell `inner ≤ |x| ≤ outer` of the unit
+    /// ball, the rest in the whole ball: evaluation points dense where a function matters
+    /// most (an oscillator's limit cycle) without leaving the rest of the space empty.
+    Shell { inner: f64, outer: f64, share: f64 },
     /// Each component from a distribution.
     Each { dist: Dist },
     /// Given points, row-major `rows × dims`.

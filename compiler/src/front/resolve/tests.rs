@@ -2,7 +2,7 @@
 //! temporary directory per test.
 
 use crate::front::{check_file, Checked};
-use crate::ir::{Model, NodeKind, ObjRef, Port, ScalarExpr, Synapse, Target, Transform};
+use crate::ir::{Model, NodeKind, ObjRef, Points, Port, ScalarExpr, Synapse, Target, Transform};
 use std::path::PathBuf;
 
 struct Dir(PathBuf);
@@ -369,4 +369,22 @@ fn carriage_returns_alone_end_lines() {
     let e = errors(&c);
     assert_eq!(e.len(), 1, "{e:?}");
     assert!(e[0].contains("m.snn:3:6: error[E0301]: unknown object `g`"), "{e:?}");
+}
+
+#[test]
+fn shell_eval_points_for_ensembles_and_connections() {
+    let m = ok(
+        "sh1",
+        "ensemble a { neurons = 10, dims = 2, eval_points = shell(0.5, 1) }\nensemble b { neurons = 10, dims = 2 }\na -> b : x => x { eval_points = shell(0.8, 0.95, share = 0.6) }",
+    );
+    assert_eq!(m.ensembles.values().next().unwrap().eval_points, Points::Shell { inner: 0.5, outer: 1.0, share: 1.0 });
+    assert_eq!(
+        m.connections.values().next().unwrap().eval_points,
+        Some(Points::Shell { inner: 0.8, outer: 0.95, share: 0.6 })
+    );
+    assert_eq!(errs("sh2", "ensemble a { neurons = 10, eval_points = shell(0.9, 0.5) }"), ["E0404"]);
+    assert_eq!(errs("sh3", "ensemble a { neurons = 10, eval_points = shell(0.5, 1.5) }"), ["E0404"]);
+    assert_eq!(errs("sh5", "ensemble a { neurons = 10, eval_points = shell(0.5, 1, share = 0) }"), ["E0404"]);
+    // Encoders lie on the sphere: a shell is not one of their distributions.
+    assert_eq!(errs("sh4", "ensemble a { neurons = 10, encoders = shell(0.5, 1) }"), ["E0503"]);
 }

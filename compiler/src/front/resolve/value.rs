@@ -96,6 +96,7 @@ pub const SYMBOLS: &[&str] = &[
 pub const CTORS: &[&str] = &[
     "uniform",
     "gaussian",
+    "shell",
     "choice",
     "lif",
     "lif_rate",

@@ -3,7 +3,7 @@
 
 use super::super::props::PropReader;
 use super::super::scope::{Binding, Entity, ScopeRef};
-use super::super::value::Value;
+use super::super::value::{Ctor, Value};
 use super::super::{Resolver, R};
 use super::super::{MAX_DIMS, MAX_NEURONS};
 use super::Place;
@@ -240,6 +240,7 @@ impl<'a> Resolver<'a> {
         match &v {
             Value::Symbol(s) if &**s == "sphere" => Ok(Points::Sphere),
             Value::Symbol(s) if &**s == "ball" => Ok(Points::Ball),
+            Value::Ctor(c) if c.name == "shell" && what == "eval_points" => self.shell(c, scope),
             Value::Ctor(_) => Ok(Points::Each { dist: self.dist(e, scope, Dim::NONE, what, dims)? }),
             Value::List(items) => {
                 // A vector is a one-column matrix when dims = 1.
@@ -262,6 +263,34 @@ impl<'a> Resolver<'a> {
             }
             other => self.type_error("`sphere`, `ball`, a distribution or a matrix", other, e.span),
         }
+    }
+
+    /// `shell(inner, outer, share = 1)`: radii as fractions of the ensemble's radius, 0 ≤
+    /// inner < outer ≤ 1; `share` of the points in the shell (0 < share ≤ 1), the rest in
+    /// the ball.
+    fn shell(&mut self, c: &Rc<Ctor<'a>>, scope: &ScopeRef<'a>) -> R<Points> {
+        let a = self.ctor_args(c, &["inner", "outer", "share"])?;
+        let i = self.require_arg(c, a[0], "inner")?;
+        let o = self.require_arg(c, a[1], "outer")?;
+        let inner = self.eval_quantity(i, scope, Dim::NONE, "inner")?;
+        let outer = self.eval_quantity(o, scope, Dim::NONE, "outer")?;
+        let share = match a[2] {
+            Some(s) => self.eval_quantity(s, scope, Dim::NONE, "share")?,
+            None => 1.0,
+        };
+        if !(0.0 <= inner && inner < outer && outer <= 1.0) {
+            return self.fail(
+                Diagnostic::error("E0404", format!("`shell` needs 0 ≤ inner < outer ≤ 1, found {inner} and {outer}"))
+                    .at(c.span, "radii are fractions of the ensemble's radius"),
+            );
+        }
+        if !(share > 0.0 && share <= 1.0) {
+            return self.fail(
+                Diagnostic::error("E0404", format!("`shell` needs 0 < share ≤ 1, found {share}"))
+                    .at(c.span, "the share of the points in the shell"),
+            );
+        }
+        Ok(Points::Shell { inner, outer, share })
     }
 
     pub(super) fn population(
