@@ -158,11 +158,13 @@ pub fn scattered(n: usize, d: usize, surface: bool, rng: &mut impl Rng) -> Vec<f
     out
 }
 
-/// `n` points evenly spread in the shell `inner ≤ |x| ≤ outer` of the unit ball: the
-/// ball's points with each radius r mapped to (inner^d + r^d (outer^d − inner^d))^(1/d),
-/// which keeps them uniform in volume.
-pub fn shell(n: usize, d: usize, inner: f64, outer: f64, rng: &mut impl Rng) -> Vec<f64> {
-    let mut out = scattered(n, d, false, rng);
+/// `n` points: the first `share` of them evenly spread in the shell `inner ≤ |x| ≤ outer`
+/// of the unit ball (the ball's points with each radius r mapped to
+/// (inner^d + r^d (outer^d − inner^d))^(1/d), which keeps them uniform in volume), the
+/// rest in the whole ball, each part from the same stream in turn.
+pub fn shell(n: usize, d: usize, inner: f64, outer: f64, share: f64, rng: &mut impl Rng) -> Vec<f64> {
+    let k = ((n as f64 * share).round() as usize).min(n);
+    let mut out = scattered(k, d, false, rng);
     let (lo, hi) = (inner.powi(d as i32), outer.powi(d as i32));
     for p in out.chunks_exact_mut(d) {
         let r = p.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -174,6 +176,7 @@ pub fn shell(n: usize, d: usize, inner: f64, outer: f64, rng: &mut impl Rng) -> 
             p[0] = to;
         }
     }
+    out.extend(scattered(n - k, d, false, rng));
     out
 }
 
@@ -221,7 +224,7 @@ mod tests {
     fn shell_points_fill_the_shell_uniformly() {
         for d in [1, 2, 3] {
             let n = 4000;
-            let p = shell(n, d, 0.6, 0.9, &mut rng());
+            let p = shell(n, d, 0.6, 0.9, 1.0, &mut rng());
             let r: Vec<f64> = p.chunks(d).map(|row| row.iter().map(|x| x * x).sum::<f64>().sqrt()).collect();
             assert!(r.iter().all(|&x| (0.6 - 1e-12..=0.9 + 1e-12).contains(&x)), "d={d}");
             // Uniform in volume: the share inside radius 0.75 is (0.75^d - 0.6^d) / (0.9^d - 0.6^d).
@@ -236,9 +239,19 @@ mod tests {
             }
         }
         // The same stream gives the same points; a full shell is the ball.
-        assert_eq!(shell(50, 2, 0.2, 0.8, &mut rng()), shell(50, 2, 0.2, 0.8, &mut rng()));
-        let full = shell(50, 3, 0.0, 1.0, &mut rng());
+        assert_eq!(shell(50, 2, 0.2, 0.8, 1.0, &mut rng()), shell(50, 2, 0.2, 0.8, 1.0, &mut rng()));
+        let full = shell(50, 3, 0.0, 1.0, 1.0, &mut rng());
         assert!(full.iter().zip(scattered(50, 3, false, &mut rng())).all(|(a, b)| (a - b).abs() < 1e-12));
+    }
+
+    #[test]
+    fn a_shell_share_puts_that_many_points_in_the_shell_and_the_rest_in_the_ball() {
+        let p = shell(1000, 2, 0.7, 0.9, 0.6, &mut rng());
+        let r: Vec<f64> = p.chunks(2).map(|x| x[0].hypot(x[1])).collect();
+        assert!(r[..600].iter().all(|&r| (0.7 - 1e-12..=0.9 + 1e-12).contains(&r)));
+        // The ball's 400: a quarter of them within radius 0.5, as in any uniform disc.
+        let inside = r[600..].iter().filter(|&&r| r < 0.5).count();
+        assert!((80..=120).contains(&inside), "{inside} of the ball's points within 0.5");
     }
 
     #[test]

@@ -141,13 +141,7 @@ fn points(p: &Points, n: usize, d: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
     match p {
         Points::Sphere => dists::scattered(n, d, true, rng),
         Points::Ball => dists::scattered(n, d, false, rng),
-        Points::Shell { inner, outer, share } => {
-            // The shell's points first, then the ball's, each from the same stream.
-            let k = ((n as f64 * share).round() as usize).min(n);
-            let mut p = dists::shell(k, d, *inner, *outer, rng);
-            p.extend(dists::scattered(n - k, d, false, rng));
-            p
-        }
+        Points::Shell { inner, outer, share } => dists::shell(n, d, *inner, *outer, *share, rng),
         Points::Each { dist } => dists::sample_dist(dist, n * d, rng),
         Points::Given { values, .. } => values.clone(),
     }
@@ -682,19 +676,7 @@ pub fn neuron_kind(n: &NeuronType) -> &'static str {
 
 #[cfg(test)]
 mod tests {
-    use super::{par_map, points, Points};
-    use rand::SeedableRng;
-
-    #[test]
-    fn a_shell_share_puts_that_many_points_in_the_shell_and_the_rest_in_the_ball() {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let p = points(&Points::Shell { inner: 0.7, outer: 0.9, share: 0.6 }, 1000, 2, &mut rng);
-        let r: Vec<f64> = p.chunks(2).map(|x| x[0].hypot(x[1])).collect();
-        assert!(r[..600].iter().all(|&r| (0.7 - 1e-12..=0.9 + 1e-12).contains(&r)));
-        // The ball's 400: a quarter of them within radius 0.5, as in any uniform disc.
-        let inside = r[600..].iter().filter(|&&r| r < 0.5).count();
-        assert!((80..=120).contains(&inside), "{inside} of the ball's points within 0.5");
-    }
+    use super::par_map;
 
     #[test]
     fn par_map_keeps_item_order_whatever_thread_finishes_first() {
