@@ -3,14 +3,15 @@
 //!
 //!     cargo run --release -p snnc-examples --example softgrasp_demo -- --object balloon --grasp sphere
 //!
-//! prints a summary per effort-controlled joint (contact, effort held, control error)
-//! and writes a plot of positions, efforts, contact signals and control error.
+//! grasps (held `--hold` seconds at the top, then released), prints a summary per
+//! effort-controlled joint (contact, effort held, control error) and writes a plot of
+//! positions, efforts, contact signals and control error.
 
 use clap::{Parser, ValueEnum};
 use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use svh_sim::episode::{self, Controller, Run, Scenario};
+use svh_sim::episode::{self, Controller, Run, Scenario, Timing};
 use svh_sim::{plot, report, Compiled, Hand};
 
 /// `println!` that ends the program quietly when stdout is closed (`… | head`) instead of
@@ -43,12 +44,13 @@ struct Args {
     /// Controller variant.
     #[arg(long, value_enum, default_value_t = Variant::Pi)]
     controller: Variant,
-    /// Number of grasps (one activation per affordance period).
+    /// Number of grasps, each held and released, 1 s at rest between them.
     #[arg(long, default_value_t = 1)]
     grasps: usize,
-    /// Seconds per grasp (the shipped affordances' period is 8 s).
-    #[arg(long, default_value_t = 8.0)]
-    period: f64,
+    /// Seconds the hand holds at the top of the cycle before the activation goes off
+    /// (0: the paper's plain cycle, reopening at once).
+    #[arg(long, default_value_t = 5.0)]
+    hold: f64,
     /// Effort target for every controlled joint (default: the table's per joint).
     #[arg(long)]
     effort_target: Option<f64>,
@@ -84,7 +86,13 @@ fn demo(args: &Args) -> Result<(), String> {
     // The effort-controlled joints and their targets (pi_gains.toml, or --effort-target).
     let defaults = svh_sim::table::effort_targets(&svh_sim::table::tables_dir()).map_err(|e| e.to_string())?;
     let targets: Vec<(String, f64)> = defaults.into_iter().map(|(j, v)| (j, args.effort_target.unwrap_or(v))).collect();
-    let mut scenario = Scenario::repeated(&args.grasp, args.grasps.max(1), args.period);
+    if !(args.hold.is_finite() && (0.0..=3600.0).contains(&args.hold)) {
+        return Err(format!("--hold {}: give seconds from 0 to 3600", args.hold));
+    }
+    let period =
+        svh_sim::table::affordance_period(&svh_sim::table::tables_dir(), &args.grasp).map_err(|e| e.to_string())?;
+    let timing = Timing { period, hold: args.hold };
+    let mut scenario = Scenario::held_repeated(&args.grasp, args.grasps.max(1), timing);
     scenario.effort_targets = targets.clone();
     let wall = std::time::Instant::now();
     let run = episode::run(ctl.as_mut(), &mut hand, &scenario)?;
@@ -98,7 +106,7 @@ fn demo(args: &Args) -> Result<(), String> {
         run.samples.len(),
         secs * 1e6 / run.samples.len() as f64
     );
-    summary(&run, &targets, args.period, args.grasps.max(1));
+    summary(&run, &targets, timing, args.grasps.max(1));
     let names: Vec<String> = targets.iter().map(|t| t.0.clone()).collect();
     let values: Vec<f64> = targets.iter().map(|t| t.1).collect();
     let panels = plot::grasp_panels(&run, &names, &values);
@@ -111,7 +119,7 @@ fn demo(args: &Args) -> Result<(), String> {
     Ok(())
 }
 
-fn summary(run: &Run, targets: &[(String, f64)], period: f64, grasps: usize) {
+fn summary(run: &Run, targets: &[(String, f64)], timing: Timing, grasps: usize) {
     let dt = 1e-3;
     say!(
         "{:<34} {:>5} {:>9} {:>9} {:>9} {:>9} {:>10}",
@@ -130,25 +138,28 @@ fn summary(run: &Run, targets: &[(String, f64)], period: f64, grasps: usize) {
         let mean = report::moving_mean(&effort, 100);
         let contact = run.probe(&format!("contact[{j}]")).unwrap_or_default();
         for g in 0..grasps {
-            let start = ((g as f64 * period) / dt) as usize;
-            let end = (((g as f64 + 0.5) * period + 0.1) / dt) as usize;
+            let at = g as f64 * timing.every();
+            let start = (at / dt) as usize;
+            // The hold ends when the activation goes off.
+            let end = ((at + timing.release()) / dt) as usize;
             let end = end.min(effort.len());
             match report::first_above(&contact[..end.min(contact.len())], start, 0.5) {
                 Some(c) if c + 500 >= end => {
                     // Contact too late for a hold window (0.5 s after contact until reopening).
-                    say!("{:<34} {:>5} {:>9.2} {:>9}", j, g + 1, c as f64 * dt - g as f64 * period, "no hold")
+                    say!("{:<34} {:>5} {:>9.2} {:>9}", j, g + 1, c as f64 * dt - at, "no hold")
                 }
                 Some(c) => {
                     let hold = &mean[c + 500..end];
                     let (lo, hi) =
                         hold.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
                     let avg = hold.iter().sum::<f64>() / hold.len().max(1) as f64;
-                    let settle = report::settles(&err, c, end, 0.05).map(|i| (i - c) as f64 * dt);
+                    // Settled: within 0.05 until the release, for 0.5 s at least.
+                    let settle = report::settles(&err, c, end, 0.05, 500).map(|i| (i - c) as f64 * dt);
                     say!(
                         "{:<34} {:>5} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>10}",
                         j,
                         g + 1,
-                        c as f64 * dt - g as f64 * period,
+                        c as f64 * dt - at,
                         avg,
                         lo,
                         hi,

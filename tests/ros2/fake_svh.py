@@ -4,7 +4,8 @@
 Subscribes JointTrajectory commands, moves 9 simulated joints toward the
 latest commanded positions (rate-limited, optionally blocked by an "object"),
 publishes JointState like the real driver (velocity all NaN), and from
---activate-at on publishes the activation vector as Float64MultiArray. With --emg
+--activate-at on publishes the activation vector as Float64MultiArray (zeros from
+--activate-until on: the grasp is held while the activation stays on). With --emg
 it also plays a recorded Myo stream (a CSV with t and emg[0..7] columns, as
 snnc simulate reads) as Int8MultiArray at the recording's times from --emg-at on,
 as the Myo's ROS driver publishes /myo_raw/emg at 200 Hz.
@@ -102,6 +103,8 @@ def main():
     ap.add_argument("--activate-topic", default="/softgrasp/affordance")
     ap.add_argument("--activate", default="1,0,0,0", help="comma-separated activation vector ('' = none)")
     ap.add_argument("--activate-at", type=float, default=1.0, help="s from start; < 0 never")
+    ap.add_argument("--activate-until", type=float, default=math.inf,
+                    help="s from start the activation goes off (zeros are published): the hand reopens")
     ap.add_argument("--object-stop", type=float, default=0.55, help="flexion limit, rad; <= 0 disables")
     ap.add_argument("--emg", default="", help="CSV of Myo samples to play (t, emg[0..7])")
     ap.add_argument("--emg-topic", default="/myo_raw/emg")
@@ -151,7 +154,8 @@ def main():
         state_w.write(hand.state_msg())
 
         if activation and args.activate_at >= 0 and now >= next_act:
-            act_w.write(m.Float64MultiArray(data=list(activation)))
+            on = now - t0 < args.activate_until
+            act_w.write(m.Float64MultiArray(data=[v if on else 0.0 for v in activation]))
             next_act += ACTIVATE_PERIOD
         # Every sample whose time has come, in order (a late tick sends the ones it owes).
         while emg_sent < len(emg) and now - t0 >= args.emg_at + emg[emg_sent][0]:

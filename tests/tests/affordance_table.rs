@@ -3,6 +3,7 @@
 //! affordances.toml, rebuild the model without touching any .snn file, and close the
 //! simulated hand with the new grasp: every joint must come to its table value.
 
+use svh_sim::episode::Timing;
 use svh_sim::reference::{copy_tree, SimController};
 use svh_sim::{episode, Hand, Scenario};
 
@@ -35,8 +36,12 @@ fn a_new_affordance_row_is_a_new_grasp() {
     let loaded = snnc::Compiler::new().load(&models.join("softgrasp.snn")).unwrap();
     let mut ctl = SimController::new(&loaded).unwrap();
     let mut hand = Hand::from_tables(&models.join("tables"), "schunk_svh.toml", None, 1).unwrap();
-    // The top of the cycle (u = 1) is at 0.1 s + T/2 = 4.1 s.
-    let run = episode::run(&mut ctl, &mut hand, &Scenario::grasp("tripod", 4.3)).unwrap();
+    // Held 1 s at the top of the cycle (u = 1 at 0.1 s + T/2 = 4.1 s), measured over the
+    // last half second of the hold.
+    let timing = Timing { period: 8.0, hold: 1.0 };
+    let mut scenario = Scenario::held("tripod", timing);
+    scenario.duration = timing.release();
+    let run = episode::run(&mut ctl, &mut hand, &scenario).unwrap();
 
     let want = [
         ("Right_Hand_Thumb_Flexion", final_value(0.1, 0.9, 0.5)),
@@ -49,7 +54,7 @@ fn a_new_affordance_row_is_a_new_grasp() {
         ("Right_Hand_Pinky", final_value(0.1, 0.9, 0.0)),
         ("Right_Hand_Finger_Spread", final_value(0.2, 0.5, 0.2)),
     ];
-    let window = &run.samples[3900..4300];
+    let window = &run.samples[4600..5100];
     let mut report = String::new();
     let mut worst: f64 = 0.0;
     for (j, v) in want {
@@ -59,9 +64,11 @@ fn a_new_affordance_row_is_a_new_grasp() {
         report += &format!("\n  {j}: {got:.3} (table {v:.3})");
     }
     drop(dir);
-    // The shipped grasps close to within 0.08-0.21 rad of their table values (worst joint,
-    // docs/softgrasp.md); the new one must do as well.
-    assert!(worst < 0.25, "tripod closes off its table values by {worst:.3} rad:{report}");
+    // The shipped grasps close to within 0.016-0.028 rad of their table values (worst
+    // joint after a 5 s hold, docs/softgrasp.md). The tripod's activations of 0.5-0.7 sit
+    // where eq. (1) is steep, so the finger primitives' tracking error of a few
+    // hundredths shows at 1.3x: measured 0.084 rad (index distal) after 1 s.
+    assert!(worst < 0.1, "tripod closes off its table values by {worst:.3} rad:{report}");
     // And the grasp is the tripod's, not another one's: the ring finger stays open while
     // the index closes.
     let (ring, index) =

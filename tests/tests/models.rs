@@ -23,10 +23,14 @@ fn softgrasp_has_the_papers_sizes() {
     // Seed 001, Sec. III-D: primitives 22 ensembles / 4 400 neurons; reflexes with the
     // classical PI controller 36 / 20 700. Here 41 ensembles: each of the five contact
     // detectors has a 100-neuron joint-speed ensemble taken from its motion ensemble
-    // (std/contact.snn), so the neuron total stays the paper's.
+    // (std/contact.snn), so the neuron total stays the paper's. Primitives 22 / 5 600:
+    // each of the four hand primitives has a 600-neuron oscillator (with 200, slow
+    // cycles stalled) that the fingers decode from directly, and a 100-neuron ensemble
+    // that holds the grasp until it is released, instead of a 200-neuron [u, active]
+    // ensemble (std/oscillator.snn, std/primitives.snn).
     let r = report("softgrasp.snn");
     let p = group(&r, "primitives");
-    assert_eq!((p.ensembles, p.neurons), (22, 4400));
+    assert_eq!((p.ensembles, p.neurons), (22, 5600));
     let x = group(&r, "reflexes");
     assert_eq!((x.ensembles, x.neurons), (41, 20700));
     assert_eq!(r.outputs[0].labels.as_ref().unwrap().len(), 9, "the SVH's nine joints");
@@ -40,7 +44,7 @@ fn adaptive_softgrasp_has_the_papers_sizes() {
     let x = group(&r, "reflexes");
     assert_eq!((x.ensembles, x.neurons), (26, 7350));
     assert!(x.learning_connections > 0);
-    assert_eq!(group(&r, "primitives").neurons, 4400);
+    assert_eq!(group(&r, "primitives").neurons, 5600);
 }
 
 #[test]

@@ -427,6 +427,9 @@ fn a_fake_svh_driver_closes_the_loop_and_the_hand_grasps() {
                 "1,0,0,0",
                 "--activate-at",
                 "1.0",
+                // Off before the top (5 s): the plain cycle, not a grasp held until released.
+                "--activate-until",
+                "3.0",
                 "--object-stop",
                 "0.55",
                 "--out",

@@ -1,11 +1,12 @@
 //! Golden closed-loop traces of the soft-grasping models (seed 001): a sphere grasp of the
-//! balloon on the simulated SVH hand, 4.5 s (closing, contact, effort control, the start
-//! of the reopening). Both the generated crate and the reference simulator drive the hand
+//! balloon on the simulated SVH hand, held (the activation stays on), 4.5 s (closing,
+//! contact, effort control, the top of the cycle where the hold takes over). Both the generated crate and the reference simulator drive the hand
 //! and must reproduce the stored trace (every 10th step, every value) bit for bit.
 //!
 //! Re-bless after an intended change of model, tables or hand:
 //!     SNNC_BLESS=1 cargo test -p snnc-tests --test softgrasp_golden
 
+use svh_sim::episode::Timing;
 use svh_sim::reference::SimController;
 use svh_sim::{episode, Compiled, Controller, Hand, Scenario};
 
@@ -19,7 +20,10 @@ use snnc_tests::workspace;
 
 fn trace(ctl: &mut dyn Controller) -> String {
     let mut hand = Hand::svh(Some(OBJECT), SEED).unwrap();
-    let run = episode::run(ctl, &mut hand, &Scenario::grasp(GRASP, SECONDS)).unwrap();
+    let period = svh_sim::table::affordance_period(&svh_sim::table::tables_dir(), GRASP).unwrap();
+    let mut scenario = Scenario::held(GRASP, Timing { period, hold: 5.0 });
+    scenario.duration = SECONDS;
+    let run = episode::run(ctl, &mut hand, &scenario).unwrap();
     let csv = run.to_csv();
     let mut lines = csv.lines();
     let mut out = String::from(lines.next().unwrap());

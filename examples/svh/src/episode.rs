@@ -106,16 +106,69 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// One grasp: the affordance's signal on from 0.1 s to 1.1 s (a rising edge starts
-    /// one cycle of its oscillator), run for `duration` seconds.
+    /// One grasp: the affordance's signal on from 0.1 s to 1.1 s, run for `duration`
+    /// seconds. A pulse that ends before the top of the cycle gives the paper's plain
+    /// cycle: the hand closes over T/2 and reopens at once.
     pub fn grasp(affordance: &str, duration: f64) -> Scenario {
         Scenario { activations: vec![(affordance.to_string(), 0.1, 1.1)], effort_targets: vec![], duration }
     }
 
-    /// `n` grasps of the same affordance, `period` seconds apart.
+    /// `n` plain cycles of the same affordance, `period` seconds apart.
     pub fn repeated(affordance: &str, n: usize, period: f64) -> Scenario {
         let activations = (0..n).map(|k| (affordance.to_string(), 0.1 + k as f64 * period, 1.1 + k as f64 * period));
         Scenario { activations: activations.collect(), effort_targets: vec![], duration: n as f64 * period }
+    }
+
+    /// One grasp held until released: the signal on from `Timing::START` until
+    /// `timing.release()`, run until the hand has reopened and rested 1 s.
+    pub fn held(affordance: &str, timing: Timing) -> Scenario {
+        Scenario::held_repeated(affordance, 1, timing)
+    }
+
+    /// `n` held grasps of the same affordance, `timing.every()` apart.
+    pub fn held_repeated(affordance: &str, n: usize, timing: Timing) -> Scenario {
+        let every = timing.every();
+        let activations = (0..n).map(|k| {
+            let at = k as f64 * every;
+            (affordance.to_string(), at + Timing::START, at + timing.release())
+        });
+        Scenario { activations: activations.collect(), effort_targets: vec![], duration: n as f64 * every }
+    }
+}
+
+/// When a held grasp's phases happen (s from the grasp's start), from the affordance's
+/// period T and the hold time (std/primitives.snn: `hand_primitive`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    pub period: f64,
+    /// How long the hand holds at the top of the cycle before the signal goes off.
+    pub hold: f64,
+}
+
+impl Timing {
+    /// The activation signal goes on.
+    pub const START: f64 = 0.1;
+    /// The oscillator's slowest reopening half-cycle (`slowest` / 2, std/oscillator.snn).
+    pub const LONGEST_REOPENING: f64 = 4.0;
+
+    /// The top of the cycle (u = 1), T/2 after the start.
+    pub fn top(&self) -> f64 {
+        Timing::START + self.period / 2.0
+    }
+
+    /// The signal goes off and the hand starts to reopen.
+    pub fn release(&self) -> f64 {
+        self.top() + self.hold
+    }
+
+    /// The hand is open again: the second half-cycle after the release.
+    pub fn reopened(&self) -> f64 {
+        self.release() + (self.period / 2.0).min(Timing::LONGEST_REOPENING)
+    }
+
+    /// From one grasp's start to the next: reopened and 1 s at rest.
+    pub fn every(&self) -> f64 {
+        self.reopened() + 1.0
     }
 }
 
@@ -293,5 +346,21 @@ impl Run {
 
     pub fn joint(&self, name: &str) -> Option<usize> {
         self.joints.iter().position(|j| j == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn held_grasps_keep_the_signal_on_until_the_release() {
+        let t = Timing { period: 8.0, hold: 5.0 };
+        assert_eq!((t.top(), t.release(), t.reopened(), t.every()), (4.1, 9.1, 13.1, 14.1));
+        // A slow cycle reopens at the oscillator's slowest speed, not over T/2.
+        assert_eq!(Timing { period: 16.0, hold: 5.0 }.reopened(), 8.1 + 5.0 + 4.0);
+        let sc = Scenario::held_repeated("cylinder", 2, t);
+        assert_eq!(sc.activations, vec![("cylinder".into(), 0.1, 9.1), ("cylinder".into(), 14.2, 23.2)]);
+        assert_eq!(sc.duration, 28.2);
     }
 }

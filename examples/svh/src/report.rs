@@ -20,18 +20,19 @@ pub fn first_above(xs: &[f64], from: usize, level: f64) -> Option<usize> {
     xs.iter().skip(from).position(|&x| x > level).map(|i| i + from)
 }
 
-/// The first index in `from..to` after which |xs| stays within `band` until `to`.
-pub fn settles(xs: &[f64], from: usize, to: usize, band: f64) -> Option<usize> {
+/// The first index in `from..to` after which |xs| stays within `band` until `to`, for at
+/// least `at_least` samples: an error that ripples across the band and happens to be inside
+/// over the last few samples has not settled.
+pub fn settles(xs: &[f64], from: usize, to: usize, band: f64, at_least: usize) -> Option<usize> {
     let to = to.min(xs.len());
     if from >= to {
         return None;
     }
-    let last_out = (from..to).rev().find(|&i| xs[i].abs() > band);
-    match last_out {
-        None => Some(from),
-        Some(i) if i + 1 < to => Some(i + 1),
-        Some(_) => None,
-    }
+    let start = match (from..to).rev().find(|&i| xs[i].abs() > band) {
+        None => from,
+        Some(i) => i + 1,
+    };
+    (to - start >= at_least.max(1)).then_some(start)
 }
 
 /// Largest |xs[i]| for i in `from..to`.
@@ -47,8 +48,11 @@ mod tests {
     fn moving_mean_and_settling() {
         assert_eq!(moving_mean(&[2.0, 4.0, 6.0, 8.0], 2), vec![2.0, 3.0, 5.0, 7.0]);
         let e = [1.0, 0.5, 0.01, 0.2, 0.01, 0.0];
-        assert_eq!(settles(&e, 0, 6, 0.05), Some(4));
-        assert_eq!(settles(&e, 0, 4, 0.05), None);
+        assert_eq!(settles(&e, 0, 6, 0.05, 1), Some(4));
+        assert_eq!(settles(&e, 0, 6, 0.05, 2), Some(4));
+        assert_eq!(settles(&e, 0, 6, 0.05, 3), None, "inside for only the last two samples");
+        assert_eq!(settles(&e, 0, 4, 0.05, 1), None);
+        assert_eq!(settles(&e[2..3], 0, 1, 0.05, 1), Some(0));
         assert_eq!(first_above(&e, 1, 0.1), Some(1));
         assert_eq!(max_abs(&e, 2, 6), 0.2);
     }

@@ -183,6 +183,28 @@ pub fn effort_targets(dir: &Path) -> Result<Vec<(String, f64)>, TableError> {
     Ok(t.joints.into_iter().map(|j| (j.name, j.effort_target)).collect())
 }
 
+#[derive(Debug, Deserialize)]
+struct AffordanceTable {
+    affordances: Vec<AffordanceRow>,
+}
+
+#[derive(Debug, Deserialize)]
+struct AffordanceRow {
+    name: String,
+    period: f64,
+}
+
+/// The period (s) of affordance `name`'s hand primitive, `dir/affordances.toml`.
+pub fn affordance_period(dir: &Path, name: &str) -> Result<f64, TableError> {
+    let path = dir.join("affordances.toml");
+    let t: AffordanceTable = read(&path)?;
+    t.affordances
+        .into_iter()
+        .find(|a| a.name == name)
+        .map(|a| a.period)
+        .ok_or_else(|| TableError::new(&path, format!("no affordance `{name}`")))
+}
+
 /// Where the shipped tables are.
 pub fn tables_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/tables")
@@ -219,6 +241,8 @@ mod tests {
         read::<RobotTable>(&d.join("schunk_svh.toml")).unwrap();
         read::<SimTable>(&d.join("svh_sim.toml")).unwrap();
         assert_eq!(effort_targets(&d).unwrap().len(), 5, "five effort-controlled joints");
+        assert!(affordance_period(&d, "cylinder").unwrap() > 0.0);
+        assert!(affordance_period(&d, "no such grasp").unwrap_err().to_string().contains("no affordance"));
         let o = read::<ObjectTable>(&d.join("objects.toml")).unwrap();
         for name in ["tennis_ball", "balloon", "bottle", "pen", "sponge"] {
             assert!(o.get(name).is_some(), "{name}");

@@ -27,7 +27,7 @@ pub const PROBE_COLUMNS: [&str; 17] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: ::snnc_runtime::blob::Aligned<[u8; 421824]> = ::snnc_runtime::blob::Aligned(
+static BLOB: ::snnc_runtime::blob::Aligned<[u8; 565824]> = ::snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `classification.emg_in` (spike height folded in).
@@ -56,133 +56,133 @@ static E4_REFLEXES_FINGER_THUMB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::vie
     132032,
 );
 /// Fused outgoing columns of `reflexes.osc[thumb].osc` (spike height folded in).
-static E5_REFLEXES_OSC_THUMB_OSC_COLS: &[[F; 5]; 200] = ::snnc_runtime::blob::view(
+static E5_REFLEXES_OSC_THUMB_OSC_COLS: &[[F; 5]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
     133632,
 );
 /// Fused outgoing columns of `reflexes.primitive[thumb]` (spike height folded in).
 static E6_REFLEXES_PRIMITIVE_THUMB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    141632,
+    157632,
 );
 /// Fused outgoing columns of `reflexes.finger[index]` (spike height folded in).
 static E7_REFLEXES_FINGER_INDEX_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    143232,
+    159232,
 );
 /// Fused outgoing columns of `reflexes.osc[index].osc` (spike height folded in).
-static E8_REFLEXES_OSC_INDEX_OSC_COLS: &[[F; 5]; 200] = ::snnc_runtime::blob::view(
+static E8_REFLEXES_OSC_INDEX_OSC_COLS: &[[F; 5]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    144832,
+    160832,
 );
 /// Fused outgoing columns of `reflexes.primitive[index]` (spike height folded in).
 static E9_REFLEXES_PRIMITIVE_INDEX_COLS: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    152832,
+    184832,
 );
 /// Fused outgoing columns of `reflexes.finger[middle]` (spike height folded in).
 static E10_REFLEXES_FINGER_MIDDLE_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    156032,
+    188032,
 );
 /// Fused outgoing columns of `reflexes.osc[middle].osc` (spike height folded in).
-static E11_REFLEXES_OSC_MIDDLE_OSC_COLS: &[[F; 5]; 200] = ::snnc_runtime::blob::view(
+static E11_REFLEXES_OSC_MIDDLE_OSC_COLS: &[[F; 5]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    157632,
+    189632,
 );
 /// Fused outgoing columns of `reflexes.primitive[middle]` (spike height folded in).
 static E12_REFLEXES_PRIMITIVE_MIDDLE_COLS: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    165632,
+    213632,
 );
 /// Fused outgoing columns of `reflexes.finger[ring]` (spike height folded in).
 static E13_REFLEXES_FINGER_RING_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    168832,
+    216832,
 );
 /// Fused outgoing columns of `reflexes.osc[ring].osc` (spike height folded in).
-static E14_REFLEXES_OSC_RING_OSC_COLS: &[[F; 5]; 200] = ::snnc_runtime::blob::view(
+static E14_REFLEXES_OSC_RING_OSC_COLS: &[[F; 5]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    170432,
+    218432,
 );
 /// Fused outgoing columns of `reflexes.primitive[ring]` (spike height folded in).
 static E15_REFLEXES_PRIMITIVE_RING_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    178432,
+    242432,
 );
 /// Fused outgoing columns of `reflexes.finger[pinky]` (spike height folded in).
 static E16_REFLEXES_FINGER_PINKY_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    180032,
+    244032,
 );
 /// Fused outgoing columns of `reflexes.osc[pinky].osc` (spike height folded in).
-static E17_REFLEXES_OSC_PINKY_OSC_COLS: &[[F; 5]; 200] = ::snnc_runtime::blob::view(
+static E17_REFLEXES_OSC_PINKY_OSC_COLS: &[[F; 5]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    181632,
+    245632,
 );
 /// Fused outgoing columns of `reflexes.primitive[pinky]` (spike height folded in).
 static E18_REFLEXES_PRIMITIVE_PINKY_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    189632,
+    269632,
 );
 /// Weights of `emg -> classification.envelope` (by pre column).
-static C0_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 191232);
+static C0_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 271232);
 /// Weights of `classification.envelope -> classification.emg_in` (by pre column).
-static C1_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 191744);
+static C1_COLS: &[[F; 8]; 8] = ::snnc_runtime::blob::view(&BLOB, 271744);
 /// Weights of `reflexes.osc[thumb].start -> reflexes.osc[thumb].kick` (by pre column).
-static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192256);
+static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272256);
 /// Weights of `reflexes.osc[thumb].start -> reflexes.osc[thumb].kick #2` (by pre column).
-static C9_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192320);
+static C9_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272320);
 /// Weights of `reflexes.osc[thumb].u -> reflexes.primitive[thumb]` (by pre column).
-static C15_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192384);
+static C15_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272384);
 /// Weights of `reflexes.osc[thumb].kick -> reflexes.osc[thumb].osc` (by pre column).
-static C10_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192448);
+static C10_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 272448);
 /// Weights of `reflexes.osc[index].start -> reflexes.osc[index].kick` (by pre column).
-static C19_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192512);
+static C19_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272512);
 /// Weights of `reflexes.osc[index].start -> reflexes.osc[index].kick #2` (by pre column).
-static C20_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192576);
+static C20_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272576);
 /// Weights of `reflexes.osc[index].u -> reflexes.primitive[index]` (by pre column).
-static C26_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192640);
+static C26_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272640);
 /// Weights of `reflexes.osc[index].kick -> reflexes.osc[index].osc` (by pre column).
-static C21_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192704);
+static C21_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 272704);
 /// Weights of `reflexes.osc[middle].start -> reflexes.osc[middle].kick` (by pre column).
-static C30_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192768);
+static C30_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272768);
 /// Weights of `reflexes.osc[middle].start -> reflexes.osc[middle].kick #2` (by pre column).
-static C31_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192832);
+static C31_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272832);
 /// Weights of `reflexes.osc[middle].u -> reflexes.primitive[middle]` (by pre column).
-static C37_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 192896);
+static C37_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 272896);
 /// Weights of `reflexes.osc[middle].kick -> reflexes.osc[middle].osc` (by pre column).
-static C32_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 192960);
+static C32_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 272960);
 /// Weights of `reflexes.osc[ring].start -> reflexes.osc[ring].kick` (by pre column).
-static C41_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193024);
+static C41_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 273024);
 /// Weights of `reflexes.osc[ring].start -> reflexes.osc[ring].kick #2` (by pre column).
-static C42_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193088);
+static C42_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 273088);
 /// Weights of `reflexes.osc[ring].u -> reflexes.primitive[ring]` (by pre column).
-static C48_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193152);
+static C48_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 273152);
 /// Weights of `reflexes.osc[ring].kick -> reflexes.osc[ring].osc` (by pre column).
-static C43_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 193216);
+static C43_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 273216);
 /// Weights of `reflexes.osc[pinky].start -> reflexes.osc[pinky].kick` (by pre column).
-static C52_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193280);
+static C52_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 273280);
 /// Weights of `reflexes.osc[pinky].start -> reflexes.osc[pinky].kick #2` (by pre column).
-static C53_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193344);
+static C53_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 273344);
 /// Weights of `reflexes.osc[pinky].u -> reflexes.primitive[pinky]` (by pre column).
-static C59_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 193408);
+static C59_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 273408);
 /// Weights of `reflexes.osc[pinky].kick -> reflexes.osc[pinky].osc` (by pre column).
-static C54_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 193472);
+static C54_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 273472);
 /// Scaled encoders (gain / radius) of `classification.emg_in`.
 static E0_CLASSIFICATION_EMG_IN_ENC: &[[F; 8]; 800] = ::snnc_runtime::blob::view(
     &BLOB,
-    193536,
+    273536,
 );
 /// Bias currents of `classification.emg_in`.
 static E0_CLASSIFICATION_EMG_IN_BIAS: &[F; 800] = ::snnc_runtime::blob::view(
     &BLOB,
-    244736,
+    324736,
 );
 /// Initial voltages of `classification.emg_in`.
 static E0_CLASSIFICATION_EMG_IN_V0: &[F; 800] = ::snnc_runtime::blob::view(
     &BLOB,
-    251136,
+    331136,
 );
 const E0_CLASSIFICATION_EMG_IN_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -203,12 +203,12 @@ const E0_CLASSIFICATION_EMG_IN_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
 /// Scaled encoders (gain / radius) of `classification.cls`.
 static E1_CLASSIFICATION_CLS_ENC: &[[F; 5]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    257536,
+    337536,
 );
 /// Bias currents of `classification.cls`.
-static E1_CLASSIFICATION_CLS_BIAS: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 277568);
+static E1_CLASSIFICATION_CLS_BIAS: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 357568);
 /// Initial voltages of `classification.cls`.
-static E1_CLASSIFICATION_CLS_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 281600);
+static E1_CLASSIFICATION_CLS_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 361600);
 const E1_CLASSIFICATION_CLS_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -228,17 +228,17 @@ const E1_CLASSIFICATION_CLS_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::l
 /// Scaled encoders (gain / radius) of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_ENC: &[[F; 5]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    285632,
+    365632,
 );
 /// Bias currents of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    305664,
+    385664,
 );
 /// Initial voltages of `classification.refined`.
 static E2_CLASSIFICATION_REFINED_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    309696,
+    389696,
 );
 const E2_CLASSIFICATION_REFINED_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -259,15 +259,15 @@ const E2_CLASSIFICATION_REFINED_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `classification.hand`.
 static E3_CLASSIFICATION_HAND_ENC: &[[F; 5]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    313728,
+    393728,
 );
 /// Bias currents of `classification.hand`.
 static E3_CLASSIFICATION_HAND_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    333760,
+    413760,
 );
 /// Initial voltages of `classification.hand`.
-static E3_CLASSIFICATION_HAND_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 337792);
+static E3_CLASSIFICATION_HAND_V0: &[F; 500] = ::snnc_runtime::blob::view(&BLOB, 417792);
 const E3_CLASSIFICATION_HAND_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -287,17 +287,17 @@ const E3_CLASSIFICATION_HAND_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::
 /// Scaled encoders (gain / radius) of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    341824,
+    421824,
 );
 /// Bias currents of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    343424,
+    423424,
 );
 /// Initial voltages of `reflexes.finger[thumb]`.
 static E4_REFLEXES_FINGER_THUMB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    345024,
+    425024,
 );
 const E4_REFLEXES_FINGER_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -316,19 +316,19 @@ const E4_REFLEXES_FINGER_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
     }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[thumb].osc`.
-static E5_REFLEXES_OSC_THUMB_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E5_REFLEXES_OSC_THUMB_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    346624,
+    426624,
 );
 /// Bias currents of `reflexes.osc[thumb].osc`.
-static E5_REFLEXES_OSC_THUMB_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E5_REFLEXES_OSC_THUMB_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    349824,
+    436224,
 );
 /// Initial voltages of `reflexes.osc[thumb].osc`.
-static E5_REFLEXES_OSC_THUMB_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E5_REFLEXES_OSC_THUMB_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    351424,
+    441024,
 );
 const E5_REFLEXES_OSC_THUMB_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -338,28 +338,28 @@ const E5_REFLEXES_OSC_THUMB_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 1.453979811178759e-22f64,
-    quiet_s: 2.7380984369512217e-20f64,
+    quiet_x: 2.6494198438183305e-23f64,
+    quiet_s: 6.192029542251922e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8332400774752375f64,
-        level: (-1.1907271747151251f64),
+        rho: 0.8333332472310204f64,
+        level: (-1.2307942630597701f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    353024,
+    445824,
 );
 /// Bias currents of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    354624,
+    447424,
 );
 /// Initial voltages of `reflexes.primitive[thumb]`.
 static E6_REFLEXES_PRIMITIVE_THUMB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    356224,
+    449024,
 );
 const E6_REFLEXES_PRIMITIVE_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -380,17 +380,17 @@ const E6_REFLEXES_PRIMITIVE_THUMB_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    357824,
+    450624,
 );
 /// Bias currents of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    359424,
+    452224,
 );
 /// Initial voltages of `reflexes.finger[index]`.
 static E7_REFLEXES_FINGER_INDEX_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    361024,
+    453824,
 );
 const E7_REFLEXES_FINGER_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -409,19 +409,19 @@ const E7_REFLEXES_FINGER_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
     }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[index].osc`.
-static E8_REFLEXES_OSC_INDEX_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E8_REFLEXES_OSC_INDEX_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    362624,
+    455424,
 );
 /// Bias currents of `reflexes.osc[index].osc`.
-static E8_REFLEXES_OSC_INDEX_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E8_REFLEXES_OSC_INDEX_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    365824,
+    465024,
 );
 /// Initial voltages of `reflexes.osc[index].osc`.
-static E8_REFLEXES_OSC_INDEX_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E8_REFLEXES_OSC_INDEX_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    367424,
+    469824,
 );
 const E8_REFLEXES_OSC_INDEX_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -431,10 +431,10 @@ const E8_REFLEXES_OSC_INDEX_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 7.721434827149288e-23f64,
-    quiet_s: 1.668933131148825e-20f64,
+    quiet_x: 2.286066443509233e-23f64,
+    quiet_s: 5.9043754480666246e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333197021495456f64,
+        rho: 0.8333292963719188f64,
         level: (-1.2853672491411454f64),
         slack: 4.440892098500626e-15f64,
     }),
@@ -442,17 +442,17 @@ const E8_REFLEXES_OSC_INDEX_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    369024,
+    474624,
 );
 /// Bias currents of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    370624,
+    476224,
 );
 /// Initial voltages of `reflexes.primitive[index]`.
 static E9_REFLEXES_PRIMITIVE_INDEX_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    372224,
+    477824,
 );
 const E9_REFLEXES_PRIMITIVE_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -473,17 +473,17 @@ const E9_REFLEXES_PRIMITIVE_INDEX_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    373824,
+    479424,
 );
 /// Bias currents of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    375424,
+    481024,
 );
 /// Initial voltages of `reflexes.finger[middle]`.
 static E10_REFLEXES_FINGER_MIDDLE_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    377024,
+    482624,
 );
 const E10_REFLEXES_FINGER_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -502,19 +502,19 @@ const E10_REFLEXES_FINGER_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runti
     }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[middle].osc`.
-static E11_REFLEXES_OSC_MIDDLE_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E11_REFLEXES_OSC_MIDDLE_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    378624,
+    484224,
 );
 /// Bias currents of `reflexes.osc[middle].osc`.
-static E11_REFLEXES_OSC_MIDDLE_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E11_REFLEXES_OSC_MIDDLE_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    381824,
+    493824,
 );
 /// Initial voltages of `reflexes.osc[middle].osc`.
-static E11_REFLEXES_OSC_MIDDLE_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E11_REFLEXES_OSC_MIDDLE_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    383424,
+    498624,
 );
 const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -524,10 +524,10 @@ const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 2.326934733471559e-22f64,
-    quiet_s: 5.3372304033444074e-20f64,
+    quiet_x: 1.2793958505548032e-23f64,
+    quiet_s: 2.9742121313278943e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333187616562074f64,
+        rho: 0.8333326683434035f64,
         level: (-1.2397982761829025f64),
         slack: 4.440892098500626e-15f64,
     }),
@@ -535,17 +535,17 @@ const E11_REFLEXES_OSC_MIDDLE_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    385024,
+    503424,
 );
 /// Bias currents of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    386624,
+    505024,
 );
 /// Initial voltages of `reflexes.primitive[middle]`.
 static E12_REFLEXES_PRIMITIVE_MIDDLE_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    388224,
+    506624,
 );
 const E12_REFLEXES_PRIMITIVE_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -566,17 +566,17 @@ const E12_REFLEXES_PRIMITIVE_MIDDLE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    389824,
+    508224,
 );
 /// Bias currents of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    391424,
+    509824,
 );
 /// Initial voltages of `reflexes.finger[ring]`.
 static E13_REFLEXES_FINGER_RING_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    393024,
+    511424,
 );
 const E13_REFLEXES_FINGER_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -595,19 +595,19 @@ const E13_REFLEXES_FINGER_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime
     }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[ring].osc`.
-static E14_REFLEXES_OSC_RING_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E14_REFLEXES_OSC_RING_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    394624,
+    513024,
 );
 /// Bias currents of `reflexes.osc[ring].osc`.
-static E14_REFLEXES_OSC_RING_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E14_REFLEXES_OSC_RING_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    397824,
+    522624,
 );
 /// Initial voltages of `reflexes.osc[ring].osc`.
-static E14_REFLEXES_OSC_RING_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E14_REFLEXES_OSC_RING_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    399424,
+    527424,
 );
 const E14_REFLEXES_OSC_RING_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -617,28 +617,28 @@ const E14_REFLEXES_OSC_RING_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 2.4026493868198462e-23f64,
-    quiet_s: 7.467087710061289e-21f64,
+    quiet_x: 4.69709092232783e-24f64,
+    quiet_s: 1.514150269196158e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.833244055772313f64,
-        level: (-1.2361410201923473f64),
+        rho: 0.8333242363707983f64,
+        level: (-1.2433841136501966f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    401024,
+    532224,
 );
 /// Bias currents of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    402624,
+    533824,
 );
 /// Initial voltages of `reflexes.primitive[ring]`.
 static E15_REFLEXES_PRIMITIVE_RING_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    404224,
+    535424,
 );
 const E15_REFLEXES_PRIMITIVE_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -659,17 +659,17 @@ const E15_REFLEXES_PRIMITIVE_RING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    405824,
+    537024,
 );
 /// Bias currents of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    407424,
+    538624,
 );
 /// Initial voltages of `reflexes.finger[pinky]`.
 static E16_REFLEXES_FINGER_PINKY_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    409024,
+    540224,
 );
 const E16_REFLEXES_FINGER_PINKY_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -688,19 +688,19 @@ const E16_REFLEXES_FINGER_PINKY_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtim
     }),
 };
 /// Scaled encoders (gain / radius) of `reflexes.osc[pinky].osc`.
-static E17_REFLEXES_OSC_PINKY_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E17_REFLEXES_OSC_PINKY_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    410624,
+    541824,
 );
 /// Bias currents of `reflexes.osc[pinky].osc`.
-static E17_REFLEXES_OSC_PINKY_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E17_REFLEXES_OSC_PINKY_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    413824,
+    551424,
 );
 /// Initial voltages of `reflexes.osc[pinky].osc`.
-static E17_REFLEXES_OSC_PINKY_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E17_REFLEXES_OSC_PINKY_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    415424,
+    556224,
 );
 const E17_REFLEXES_OSC_PINKY_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -710,10 +710,10 @@ const E17_REFLEXES_OSC_PINKY_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runti
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 3.0938905045878494e-23f64,
+    quiet_x: 1.6092072047471984e-23f64,
     quiet_s: 6.083959148051952e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333260590623531f64,
+        rho: 0.8333340280966539f64,
         level: (-1.3142463372075714f64),
         slack: 4.440892098500626e-15f64,
     }),
@@ -721,17 +721,17 @@ const E17_REFLEXES_OSC_PINKY_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runti
 /// Scaled encoders (gain / radius) of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    417024,
+    561024,
 );
 /// Bias currents of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    418624,
+    562624,
 );
 /// Initial voltages of `reflexes.primitive[pinky]`.
 static E18_REFLEXES_PRIMITIVE_PINKY_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    420224,
+    564224,
 );
 const E18_REFLEXES_PRIMITIVE_PINKY_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -998,14 +998,14 @@ pub struct Network {
     e4_reflexes_finger_thumb_spk: ::snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[thumb].osc (16 bytes)
     e5_reflexes_osc_thumb_osc_in: [F; 2],
-    /// voltages of reflexes.osc[thumb].osc (1600 bytes)
-    e5_reflexes_osc_thumb_osc_v: [F; 200],
-    /// steps left of the refractory periods of reflexes.osc[thumb].osc (200 bytes)
-    e5_reflexes_osc_thumb_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of reflexes.osc[thumb].osc (1600 bytes)
-    e5_reflexes_osc_thumb_osc_p: [F; 200],
-    /// neurons of reflexes.osc[thumb].osc that spiked this step (816 bytes)
-    e5_reflexes_osc_thumb_osc_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of reflexes.osc[thumb].osc (4800 bytes)
+    e5_reflexes_osc_thumb_osc_v: [F; 600],
+    /// steps left of the refractory periods of reflexes.osc[thumb].osc (600 bytes)
+    e5_reflexes_osc_thumb_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of reflexes.osc[thumb].osc (4800 bytes)
+    e5_reflexes_osc_thumb_osc_p: [F; 600],
+    /// neurons of reflexes.osc[thumb].osc that spiked this step (2416 bytes)
+    e5_reflexes_osc_thumb_osc_spk: ::snnc_runtime::Spikes<600>,
     /// decoded input of reflexes.primitive[thumb] (8 bytes)
     e6_reflexes_primitive_thumb_in: [F; 1],
     /// voltages of reflexes.primitive[thumb] (1600 bytes)
@@ -1028,14 +1028,14 @@ pub struct Network {
     e7_reflexes_finger_index_spk: ::snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[index].osc (16 bytes)
     e8_reflexes_osc_index_osc_in: [F; 2],
-    /// voltages of reflexes.osc[index].osc (1600 bytes)
-    e8_reflexes_osc_index_osc_v: [F; 200],
-    /// steps left of the refractory periods of reflexes.osc[index].osc (200 bytes)
-    e8_reflexes_osc_index_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of reflexes.osc[index].osc (1600 bytes)
-    e8_reflexes_osc_index_osc_p: [F; 200],
-    /// neurons of reflexes.osc[index].osc that spiked this step (816 bytes)
-    e8_reflexes_osc_index_osc_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of reflexes.osc[index].osc (4800 bytes)
+    e8_reflexes_osc_index_osc_v: [F; 600],
+    /// steps left of the refractory periods of reflexes.osc[index].osc (600 bytes)
+    e8_reflexes_osc_index_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of reflexes.osc[index].osc (4800 bytes)
+    e8_reflexes_osc_index_osc_p: [F; 600],
+    /// neurons of reflexes.osc[index].osc that spiked this step (2416 bytes)
+    e8_reflexes_osc_index_osc_spk: ::snnc_runtime::Spikes<600>,
     /// decoded input of reflexes.primitive[index] (8 bytes)
     e9_reflexes_primitive_index_in: [F; 1],
     /// voltages of reflexes.primitive[index] (1600 bytes)
@@ -1058,14 +1058,14 @@ pub struct Network {
     e10_reflexes_finger_middle_spk: ::snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[middle].osc (16 bytes)
     e11_reflexes_osc_middle_osc_in: [F; 2],
-    /// voltages of reflexes.osc[middle].osc (1600 bytes)
-    e11_reflexes_osc_middle_osc_v: [F; 200],
-    /// steps left of the refractory periods of reflexes.osc[middle].osc (200 bytes)
-    e11_reflexes_osc_middle_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of reflexes.osc[middle].osc (1600 bytes)
-    e11_reflexes_osc_middle_osc_p: [F; 200],
-    /// neurons of reflexes.osc[middle].osc that spiked this step (816 bytes)
-    e11_reflexes_osc_middle_osc_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of reflexes.osc[middle].osc (4800 bytes)
+    e11_reflexes_osc_middle_osc_v: [F; 600],
+    /// steps left of the refractory periods of reflexes.osc[middle].osc (600 bytes)
+    e11_reflexes_osc_middle_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of reflexes.osc[middle].osc (4800 bytes)
+    e11_reflexes_osc_middle_osc_p: [F; 600],
+    /// neurons of reflexes.osc[middle].osc that spiked this step (2416 bytes)
+    e11_reflexes_osc_middle_osc_spk: ::snnc_runtime::Spikes<600>,
     /// decoded input of reflexes.primitive[middle] (8 bytes)
     e12_reflexes_primitive_middle_in: [F; 1],
     /// voltages of reflexes.primitive[middle] (1600 bytes)
@@ -1088,14 +1088,14 @@ pub struct Network {
     e13_reflexes_finger_ring_spk: ::snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[ring].osc (16 bytes)
     e14_reflexes_osc_ring_osc_in: [F; 2],
-    /// voltages of reflexes.osc[ring].osc (1600 bytes)
-    e14_reflexes_osc_ring_osc_v: [F; 200],
-    /// steps left of the refractory periods of reflexes.osc[ring].osc (200 bytes)
-    e14_reflexes_osc_ring_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of reflexes.osc[ring].osc (1600 bytes)
-    e14_reflexes_osc_ring_osc_p: [F; 200],
-    /// neurons of reflexes.osc[ring].osc that spiked this step (816 bytes)
-    e14_reflexes_osc_ring_osc_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of reflexes.osc[ring].osc (4800 bytes)
+    e14_reflexes_osc_ring_osc_v: [F; 600],
+    /// steps left of the refractory periods of reflexes.osc[ring].osc (600 bytes)
+    e14_reflexes_osc_ring_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of reflexes.osc[ring].osc (4800 bytes)
+    e14_reflexes_osc_ring_osc_p: [F; 600],
+    /// neurons of reflexes.osc[ring].osc that spiked this step (2416 bytes)
+    e14_reflexes_osc_ring_osc_spk: ::snnc_runtime::Spikes<600>,
     /// decoded input of reflexes.primitive[ring] (8 bytes)
     e15_reflexes_primitive_ring_in: [F; 1],
     /// voltages of reflexes.primitive[ring] (1600 bytes)
@@ -1118,14 +1118,14 @@ pub struct Network {
     e16_reflexes_finger_pinky_spk: ::snnc_runtime::Spikes<200>,
     /// decoded input of reflexes.osc[pinky].osc (16 bytes)
     e17_reflexes_osc_pinky_osc_in: [F; 2],
-    /// voltages of reflexes.osc[pinky].osc (1600 bytes)
-    e17_reflexes_osc_pinky_osc_v: [F; 200],
-    /// steps left of the refractory periods of reflexes.osc[pinky].osc (200 bytes)
-    e17_reflexes_osc_pinky_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of reflexes.osc[pinky].osc (1600 bytes)
-    e17_reflexes_osc_pinky_osc_p: [F; 200],
-    /// neurons of reflexes.osc[pinky].osc that spiked this step (816 bytes)
-    e17_reflexes_osc_pinky_osc_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of reflexes.osc[pinky].osc (4800 bytes)
+    e17_reflexes_osc_pinky_osc_v: [F; 600],
+    /// steps left of the refractory periods of reflexes.osc[pinky].osc (600 bytes)
+    e17_reflexes_osc_pinky_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of reflexes.osc[pinky].osc (4800 bytes)
+    e17_reflexes_osc_pinky_osc_p: [F; 600],
+    /// neurons of reflexes.osc[pinky].osc that spiked this step (2416 bytes)
+    e17_reflexes_osc_pinky_osc_spk: ::snnc_runtime::Spikes<600>,
     /// decoded input of reflexes.primitive[pinky] (8 bytes)
     e18_reflexes_primitive_pinky_in: [F; 1],
     /// voltages of reflexes.primitive[pinky] (1600 bytes)
@@ -1150,7 +1150,7 @@ pub struct Network {
 // SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value.
 unsafe impl ::snnc_runtime::Zeroable for Network {}
 impl Network {
-    /// A network in its initial state, returned by value: about 116 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
+    /// A network in its initial state, returned by value: about 157 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
     pub fn new() -> Network {
         Network {
             inputs: Inputs::ZERO,
@@ -1248,8 +1248,8 @@ impl Network {
             e4_reflexes_finger_thumb_spk: ::snnc_runtime::Spikes::new(),
             e5_reflexes_osc_thumb_osc_in: [0.0; 2],
             e5_reflexes_osc_thumb_osc_v: *E5_REFLEXES_OSC_THUMB_OSC_V0,
-            e5_reflexes_osc_thumb_osc_r: [0; 200],
-            e5_reflexes_osc_thumb_osc_p: [0.0; 200],
+            e5_reflexes_osc_thumb_osc_r: [0; 600],
+            e5_reflexes_osc_thumb_osc_p: [0.0; 600],
             e5_reflexes_osc_thumb_osc_spk: ::snnc_runtime::Spikes::new(),
             e6_reflexes_primitive_thumb_in: [0.0; 1],
             e6_reflexes_primitive_thumb_v: *E6_REFLEXES_PRIMITIVE_THUMB_V0,
@@ -1263,8 +1263,8 @@ impl Network {
             e7_reflexes_finger_index_spk: ::snnc_runtime::Spikes::new(),
             e8_reflexes_osc_index_osc_in: [0.0; 2],
             e8_reflexes_osc_index_osc_v: *E8_REFLEXES_OSC_INDEX_OSC_V0,
-            e8_reflexes_osc_index_osc_r: [0; 200],
-            e8_reflexes_osc_index_osc_p: [0.0; 200],
+            e8_reflexes_osc_index_osc_r: [0; 600],
+            e8_reflexes_osc_index_osc_p: [0.0; 600],
             e8_reflexes_osc_index_osc_spk: ::snnc_runtime::Spikes::new(),
             e9_reflexes_primitive_index_in: [0.0; 1],
             e9_reflexes_primitive_index_v: *E9_REFLEXES_PRIMITIVE_INDEX_V0,
@@ -1278,8 +1278,8 @@ impl Network {
             e10_reflexes_finger_middle_spk: ::snnc_runtime::Spikes::new(),
             e11_reflexes_osc_middle_osc_in: [0.0; 2],
             e11_reflexes_osc_middle_osc_v: *E11_REFLEXES_OSC_MIDDLE_OSC_V0,
-            e11_reflexes_osc_middle_osc_r: [0; 200],
-            e11_reflexes_osc_middle_osc_p: [0.0; 200],
+            e11_reflexes_osc_middle_osc_r: [0; 600],
+            e11_reflexes_osc_middle_osc_p: [0.0; 600],
             e11_reflexes_osc_middle_osc_spk: ::snnc_runtime::Spikes::new(),
             e12_reflexes_primitive_middle_in: [0.0; 1],
             e12_reflexes_primitive_middle_v: *E12_REFLEXES_PRIMITIVE_MIDDLE_V0,
@@ -1293,8 +1293,8 @@ impl Network {
             e13_reflexes_finger_ring_spk: ::snnc_runtime::Spikes::new(),
             e14_reflexes_osc_ring_osc_in: [0.0; 2],
             e14_reflexes_osc_ring_osc_v: *E14_REFLEXES_OSC_RING_OSC_V0,
-            e14_reflexes_osc_ring_osc_r: [0; 200],
-            e14_reflexes_osc_ring_osc_p: [0.0; 200],
+            e14_reflexes_osc_ring_osc_r: [0; 600],
+            e14_reflexes_osc_ring_osc_p: [0.0; 600],
             e14_reflexes_osc_ring_osc_spk: ::snnc_runtime::Spikes::new(),
             e15_reflexes_primitive_ring_in: [0.0; 1],
             e15_reflexes_primitive_ring_v: *E15_REFLEXES_PRIMITIVE_RING_V0,
@@ -1308,8 +1308,8 @@ impl Network {
             e16_reflexes_finger_pinky_spk: ::snnc_runtime::Spikes::new(),
             e17_reflexes_osc_pinky_osc_in: [0.0; 2],
             e17_reflexes_osc_pinky_osc_v: *E17_REFLEXES_OSC_PINKY_OSC_V0,
-            e17_reflexes_osc_pinky_osc_r: [0; 200],
-            e17_reflexes_osc_pinky_osc_p: [0.0; 200],
+            e17_reflexes_osc_pinky_osc_r: [0; 600],
+            e17_reflexes_osc_pinky_osc_p: [0.0; 600],
             e17_reflexes_osc_pinky_osc_spk: ::snnc_runtime::Spikes::new(),
             e18_reflexes_primitive_pinky_in: [0.0; 1],
             e18_reflexes_primitive_pinky_v: *E18_REFLEXES_PRIMITIVE_PINKY_V0,
@@ -1427,8 +1427,8 @@ impl Network {
         self.e4_reflexes_finger_thumb_spk = ::snnc_runtime::Spikes::new();
         self.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
         self.e5_reflexes_osc_thumb_osc_v = *E5_REFLEXES_OSC_THUMB_OSC_V0;
-        self.e5_reflexes_osc_thumb_osc_r = [0; 200];
-        self.e5_reflexes_osc_thumb_osc_p = [0.0; 200];
+        self.e5_reflexes_osc_thumb_osc_r = [0; 600];
+        self.e5_reflexes_osc_thumb_osc_p = [0.0; 600];
         self.e5_reflexes_osc_thumb_osc_spk = ::snnc_runtime::Spikes::new();
         self.e6_reflexes_primitive_thumb_in = [0.0; 1];
         self.e6_reflexes_primitive_thumb_v = *E6_REFLEXES_PRIMITIVE_THUMB_V0;
@@ -1442,8 +1442,8 @@ impl Network {
         self.e7_reflexes_finger_index_spk = ::snnc_runtime::Spikes::new();
         self.e8_reflexes_osc_index_osc_in = [0.0; 2];
         self.e8_reflexes_osc_index_osc_v = *E8_REFLEXES_OSC_INDEX_OSC_V0;
-        self.e8_reflexes_osc_index_osc_r = [0; 200];
-        self.e8_reflexes_osc_index_osc_p = [0.0; 200];
+        self.e8_reflexes_osc_index_osc_r = [0; 600];
+        self.e8_reflexes_osc_index_osc_p = [0.0; 600];
         self.e8_reflexes_osc_index_osc_spk = ::snnc_runtime::Spikes::new();
         self.e9_reflexes_primitive_index_in = [0.0; 1];
         self.e9_reflexes_primitive_index_v = *E9_REFLEXES_PRIMITIVE_INDEX_V0;
@@ -1457,8 +1457,8 @@ impl Network {
         self.e10_reflexes_finger_middle_spk = ::snnc_runtime::Spikes::new();
         self.e11_reflexes_osc_middle_osc_in = [0.0; 2];
         self.e11_reflexes_osc_middle_osc_v = *E11_REFLEXES_OSC_MIDDLE_OSC_V0;
-        self.e11_reflexes_osc_middle_osc_r = [0; 200];
-        self.e11_reflexes_osc_middle_osc_p = [0.0; 200];
+        self.e11_reflexes_osc_middle_osc_r = [0; 600];
+        self.e11_reflexes_osc_middle_osc_p = [0.0; 600];
         self.e11_reflexes_osc_middle_osc_spk = ::snnc_runtime::Spikes::new();
         self.e12_reflexes_primitive_middle_in = [0.0; 1];
         self.e12_reflexes_primitive_middle_v = *E12_REFLEXES_PRIMITIVE_MIDDLE_V0;
@@ -1472,8 +1472,8 @@ impl Network {
         self.e13_reflexes_finger_ring_spk = ::snnc_runtime::Spikes::new();
         self.e14_reflexes_osc_ring_osc_in = [0.0; 2];
         self.e14_reflexes_osc_ring_osc_v = *E14_REFLEXES_OSC_RING_OSC_V0;
-        self.e14_reflexes_osc_ring_osc_r = [0; 200];
-        self.e14_reflexes_osc_ring_osc_p = [0.0; 200];
+        self.e14_reflexes_osc_ring_osc_r = [0; 600];
+        self.e14_reflexes_osc_ring_osc_p = [0.0; 600];
         self.e14_reflexes_osc_ring_osc_spk = ::snnc_runtime::Spikes::new();
         self.e15_reflexes_primitive_ring_in = [0.0; 1];
         self.e15_reflexes_primitive_ring_v = *E15_REFLEXES_PRIMITIVE_RING_V0;
@@ -1487,8 +1487,8 @@ impl Network {
         self.e16_reflexes_finger_pinky_spk = ::snnc_runtime::Spikes::new();
         self.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
         self.e17_reflexes_osc_pinky_osc_v = *E17_REFLEXES_OSC_PINKY_OSC_V0;
-        self.e17_reflexes_osc_pinky_osc_r = [0; 200];
-        self.e17_reflexes_osc_pinky_osc_p = [0.0; 200];
+        self.e17_reflexes_osc_pinky_osc_r = [0; 600];
+        self.e17_reflexes_osc_pinky_osc_p = [0.0; 600];
         self.e17_reflexes_osc_pinky_osc_spk = ::snnc_runtime::Spikes::new();
         self.e18_reflexes_primitive_pinky_in = [0.0; 1];
         self.e18_reflexes_primitive_pinky_v = *E18_REFLEXES_PRIMITIVE_PINKY_V0;
@@ -2194,7 +2194,7 @@ fn step_body(net: &mut Network) {
             net.lp0_u[25 + r] = net.e4_reflexes_finger_thumb_acc[r];
         }
     }
-    // reflexes.osc[thumb].osc (ensemble, 200 neurons)
+    // reflexes.osc[thumb].osc (ensemble, 600 neurons)
     {
         net.e5_reflexes_osc_thumb_osc_in = [0.0; 2];
         for r in 0..2 {
@@ -2302,7 +2302,7 @@ fn step_body(net: &mut Network) {
             net.lp0_u[29 + r] = net.e7_reflexes_finger_index_acc[r];
         }
     }
-    // reflexes.osc[index].osc (ensemble, 200 neurons)
+    // reflexes.osc[index].osc (ensemble, 600 neurons)
     {
         net.e8_reflexes_osc_index_osc_in = [0.0; 2];
         for r in 0..2 {
@@ -2413,7 +2413,7 @@ fn step_body(net: &mut Network) {
             net.lp0_u[33 + r] = net.e10_reflexes_finger_middle_acc[r];
         }
     }
-    // reflexes.osc[middle].osc (ensemble, 200 neurons)
+    // reflexes.osc[middle].osc (ensemble, 600 neurons)
     {
         net.e11_reflexes_osc_middle_osc_in = [0.0; 2];
         for r in 0..2 {
@@ -2524,7 +2524,7 @@ fn step_body(net: &mut Network) {
             net.lp0_u[37 + r] = net.e13_reflexes_finger_ring_acc[r];
         }
     }
-    // reflexes.osc[ring].osc (ensemble, 200 neurons)
+    // reflexes.osc[ring].osc (ensemble, 600 neurons)
     {
         net.e14_reflexes_osc_ring_osc_in = [0.0; 2];
         for r in 0..2 {
@@ -2632,7 +2632,7 @@ fn step_body(net: &mut Network) {
             net.lp0_u[41 + r] = net.e16_reflexes_finger_pinky_acc[r];
         }
     }
-    // reflexes.osc[pinky].osc (ensemble, 200 neurons)
+    // reflexes.osc[pinky].osc (ensemble, 600 neurons)
     {
         net.e17_reflexes_osc_pinky_osc_in = [0.0; 2];
         for r in 0..2 {
@@ -2727,8 +2727,8 @@ fn step_body(net: &mut Network) {
         &net.lp2_u,
     );
     ::snnc_runtime::synapse::lowpass(
-        0.9900498337491681f64,
-        0.009950166250831947f64,
+        0.9950124791926823f64,
+        0.004987520807317687f64,
         &mut net.lp1_x,
         &net.lp1_u,
     );
@@ -2772,7 +2772,7 @@ impl ::snnc_runtime::Model for Network {
     type Real = F;
     const NAME: &'static str = NAME;
     const DT: f64 = DT;
-    const NEURONS: usize = 5300;
+    const NEURONS: usize = 7300;
     const INPUT_CHANNELS: &'static [::snnc_runtime::Channel] = &[
         ::snnc_runtime::Channel {
             input: "emg",

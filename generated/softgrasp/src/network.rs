@@ -33,720 +33,720 @@ pub const PROBE_COLUMNS: [&str; 23] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: ::snnc_runtime::blob::Aligned<[u8; 1293296]> = ::snnc_runtime::blob::Aligned(
+static BLOB: ::snnc_runtime::blob::Aligned<[u8; 1520880]> = ::snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
     0,
 );
-/// Fused outgoing columns of `primitives.hand[cylinder].state` (spike height folded in).
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    11200,
-);
-/// Fused outgoing columns of `primitives.hand[pinch].osc.osc` (spike height folded in).
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    22400,
-);
-/// Fused outgoing columns of `primitives.hand[pinch].state` (spike height folded in).
-static E3_PRIMITIVES_HAND_PINCH_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    33600,
-);
-/// Fused outgoing columns of `primitives.hand[sphere].osc.osc` (spike height folded in).
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    44800,
-);
-/// Fused outgoing columns of `primitives.hand[sphere].state` (spike height folded in).
-static E5_PRIMITIVES_HAND_SPHERE_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    56000,
-);
-/// Fused outgoing columns of `primitives.hand[rest].osc.osc` (spike height folded in).
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
+/// Fused outgoing columns of `primitives.hand[cylinder].hold` (spike height folded in).
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
     67200,
 );
-/// Fused outgoing columns of `primitives.hand[rest].state` (spike height folded in).
-static E7_PRIMITIVES_HAND_REST_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
+/// Fused outgoing columns of `primitives.hand[pinch].osc.osc` (spike height folded in).
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    78400,
+    68800,
+);
+/// Fused outgoing columns of `primitives.hand[pinch].hold` (spike height folded in).
+static E3_PRIMITIVES_HAND_PINCH_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    136000,
+);
+/// Fused outgoing columns of `primitives.hand[sphere].osc.osc` (spike height folded in).
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
+    &BLOB,
+    137600,
+);
+/// Fused outgoing columns of `primitives.hand[sphere].hold` (spike height folded in).
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    204800,
+);
+/// Fused outgoing columns of `primitives.hand[rest].osc.osc` (spike height folded in).
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
+    &BLOB,
+    206400,
+);
+/// Fused outgoing columns of `primitives.hand[rest].hold` (spike height folded in).
+static E7_PRIMITIVES_HAND_REST_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    273600,
 );
 /// Fused outgoing columns of `primitives.finger[thumb].error` (spike height folded in).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    89600,
+    275200,
 );
 /// Fused outgoing columns of `primitives.finger[thumb].act` (spike height folded in).
 static E9_PRIMITIVES_FINGER_THUMB_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    91200,
+    276800,
 );
 /// Fused outgoing columns of `primitives.finger[thumb_opposition].error` (spike height folded in).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    96000,
+    281600,
 );
 /// Fused outgoing columns of `primitives.finger[thumb_opposition].act` (spike height folded in).
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    97600,
+    283200,
 );
 /// Fused outgoing columns of `primitives.finger[index].error` (spike height folded in).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    102400,
+    288000,
 );
 /// Fused outgoing columns of `primitives.finger[index].act` (spike height folded in).
 static E13_PRIMITIVES_FINGER_INDEX_ACT_COLS: &[[F; 4]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    104000,
+    289600,
 );
 /// Fused outgoing columns of `primitives.finger[middle].error` (spike height folded in).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    110400,
+    296000,
 );
 /// Fused outgoing columns of `primitives.finger[middle].act` (spike height folded in).
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS: &[[F; 4]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    112000,
+    297600,
 );
 /// Fused outgoing columns of `primitives.finger[ring].error` (spike height folded in).
 static E16_PRIMITIVES_FINGER_RING_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    118400,
+    304000,
 );
 /// Fused outgoing columns of `primitives.finger[ring].act` (spike height folded in).
 static E17_PRIMITIVES_FINGER_RING_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    120000,
+    305600,
 );
 /// Fused outgoing columns of `primitives.finger[pinky].error` (spike height folded in).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    124800,
+    310400,
 );
 /// Fused outgoing columns of `primitives.finger[pinky].act` (spike height folded in).
 static E19_PRIMITIVES_FINGER_PINKY_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    126400,
+    312000,
 );
 /// Fused outgoing columns of `primitives.finger[finger_spread].error` (spike height folded in).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    131200,
+    316800,
 );
 /// Fused outgoing columns of `primitives.finger[finger_spread].act` (spike height folded in).
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    132800,
+    318400,
 );
 /// Fused outgoing columns of `reflexes.opening` (spike height folded in).
 static E22_REFLEXES_OPENING_COLS: &[[F; 12]; 350] = ::snnc_runtime::blob::view(
     &BLOB,
-    137600,
+    323200,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].motion` (spike height folded in).
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    171200,
+    356800,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (spike height folded in).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    180800,
+    366400,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].speed` (spike height folded in).
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    182400,
+    368000,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    183232,
+    368832,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    192832,
+    378432,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    194432,
+    380032,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    195264,
+    380864,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    204864,
+    390464,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    206464,
+    392064,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    207296,
+    392896,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    216896,
+    402496,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    218496,
+    404096,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    219328,
+    404928,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    228928,
+    414528,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    230528,
+    416128,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    231360,
+    416960,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].error` (spike height folded in).
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_COLS: &[[F; 3]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    232960,
+    418560,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (spike height folded in).
 static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_COLS: &[[F; 2]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    244992,
+    430592,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (spike height folded in).
 static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    260992,
+    446592,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].out` (spike height folded in).
 static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_COLS: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    280192,
+    465792,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
 static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    283968,
+    469568,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (spike height folded in).
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    285568,
+    471168,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (spike height folded in).
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    297600,
+    483200,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (spike height folded in).
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    313600,
+    499200,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (spike height folded in).
 static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    332800,
+    518400,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
 static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    336576,
+    522176,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (spike height folded in).
 static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    338176,
+    523776,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (spike height folded in).
 static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    350208,
+    535808,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (spike height folded in).
 static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    366208,
+    551808,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (spike height folded in).
 static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    385408,
+    571008,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
 static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    389184,
+    574784,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (spike height folded in).
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_COLS: &[[F; 3]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    390784,
+    576384,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (spike height folded in).
 static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    402816,
+    588416,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (spike height folded in).
 static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    418816,
+    604416,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (spike height folded in).
 static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_COLS: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    438016,
+    623616,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    441792,
+    627392,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (spike height folded in).
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_COLS: &[[F; 3]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    443392,
+    628992,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (spike height folded in).
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_COLS: &[[F; 2]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    455424,
+    641024,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (spike height folded in).
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_COLS: &[[F; 2]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    471424,
+    657024,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (spike height folded in).
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_COLS: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    490624,
+    676224,
 );
 /// Weights of `activate[0] -> primitives.hand[cylinder].start` (by pre column).
-static C12_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494400);
+static C14_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680000);
 /// Weights of `activate[1] -> primitives.hand[pinch].start` (by pre column).
-static C25_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494464);
+static C29_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680064);
 /// Weights of `activate[2] -> primitives.hand[sphere].start` (by pre column).
-static C38_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494528);
+static C44_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680128);
 /// Weights of `activate[3] -> primitives.hand[rest].start` (by pre column).
-static C51_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494592);
+static C59_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680192);
 /// Weights of `position[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].position` (by pre column).
-static C150_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494656);
+static C158_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680256);
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
-static C162_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494720);
+static C170_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680320);
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
-static C174_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494784);
+static C182_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680384);
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
-static C186_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494848);
+static C194_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680448);
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
-static C198_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494912);
+static C206_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680512);
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C151_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 494976);
+static C159_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680576);
 /// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C163_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495040);
+static C171_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680640);
 /// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C175_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495104);
+static C183_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680704);
 /// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C187_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495168);
+static C195_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680768);
 /// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C199_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495232);
+static C207_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680832);
 /// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C227_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495296);
+static C235_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680896);
 /// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C256_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495360);
+static C264_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 680960);
 /// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C285_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495424);
+static C293_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681024);
 /// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C314_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495488);
+static C322_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681088);
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C343_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495552);
+static C351_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681152);
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
-static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495616);
+static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681216);
+/// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].released` (by pre column).
+static C11_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681280);
 /// Weights of `primitives.hand[cylinder].opening -> reflexes.opening` (by pre column).
-static C131_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495680);
+static C139_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681344);
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick` (by pre column).
-static C2_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495744);
+static C2_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681408);
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick #2` (by pre column).
-static C3_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 495808);
-/// Weights of `primitives.hand[cylinder].osc.u -> primitives.hand[cylinder].state` (by pre column).
-static C9_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 495872);
-/// Weights of `primitives.hand[cylinder].osc.active -> primitives.hand[cylinder].state` (by pre column).
-static C10_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 495936);
+static C3_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681472);
 /// Weights of `primitives.hand[cylinder].osc.opening -> primitives.hand[cylinder].opening` (by pre column).
-static C11_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496000);
+static C13_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681536);
 /// Weights of `primitives.hand[cylinder].osc.kick -> primitives.hand[cylinder].osc.osc` (by pre column).
-static C4_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 496064);
+static C4_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 681600);
+/// Weights of `primitives.hand[cylinder].released -> primitives.hand[cylinder].hold.neurons` (by pre column).
+static C12_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681664);
 /// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].osc.start` (by pre column).
-static C21_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496128);
+static C23_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681728);
+/// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].released` (by pre column).
+static C26_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681792);
 /// Weights of `primitives.hand[pinch].opening -> reflexes.opening` (by pre column).
-static C132_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496192);
+static C140_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681856);
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick` (by pre column).
-static C15_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496256);
+static C17_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681920);
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick #2` (by pre column).
-static C16_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496320);
-/// Weights of `primitives.hand[pinch].osc.u -> primitives.hand[pinch].state` (by pre column).
-static C22_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 496384);
-/// Weights of `primitives.hand[pinch].osc.active -> primitives.hand[pinch].state` (by pre column).
-static C23_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 496448);
+static C18_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 681984);
 /// Weights of `primitives.hand[pinch].osc.opening -> primitives.hand[pinch].opening` (by pre column).
-static C24_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496512);
+static C28_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682048);
 /// Weights of `primitives.hand[pinch].osc.kick -> primitives.hand[pinch].osc.osc` (by pre column).
-static C17_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 496576);
+static C19_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 682112);
+/// Weights of `primitives.hand[pinch].released -> primitives.hand[pinch].hold.neurons` (by pre column).
+static C27_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682176);
 /// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].osc.start` (by pre column).
-static C34_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496640);
+static C38_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682240);
+/// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].released` (by pre column).
+static C41_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682304);
 /// Weights of `primitives.hand[sphere].opening -> reflexes.opening` (by pre column).
-static C133_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496704);
+static C141_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682368);
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick` (by pre column).
-static C28_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496768);
+static C32_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682432);
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick #2` (by pre column).
-static C29_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 496832);
-/// Weights of `primitives.hand[sphere].osc.u -> primitives.hand[sphere].state` (by pre column).
-static C35_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 496896);
-/// Weights of `primitives.hand[sphere].osc.active -> primitives.hand[sphere].state` (by pre column).
-static C36_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 496960);
+static C33_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682496);
 /// Weights of `primitives.hand[sphere].osc.opening -> primitives.hand[sphere].opening` (by pre column).
-static C37_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497024);
+static C43_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682560);
 /// Weights of `primitives.hand[sphere].osc.kick -> primitives.hand[sphere].osc.osc` (by pre column).
-static C30_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 497088);
+static C34_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 682624);
+/// Weights of `primitives.hand[sphere].released -> primitives.hand[sphere].hold.neurons` (by pre column).
+static C42_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682688);
 /// Weights of `primitives.hand[rest].start -> primitives.hand[rest].osc.start` (by pre column).
-static C47_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497152);
+static C53_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682752);
+/// Weights of `primitives.hand[rest].start -> primitives.hand[rest].released` (by pre column).
+static C56_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682816);
 /// Weights of `primitives.hand[rest].opening -> reflexes.opening` (by pre column).
-static C134_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497216);
+static C142_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682880);
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick` (by pre column).
-static C41_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497280);
+static C47_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 682944);
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick #2` (by pre column).
-static C42_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497344);
-/// Weights of `primitives.hand[rest].osc.u -> primitives.hand[rest].state` (by pre column).
-static C48_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 497408);
-/// Weights of `primitives.hand[rest].osc.active -> primitives.hand[rest].state` (by pre column).
-static C49_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 497472);
+static C48_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683008);
 /// Weights of `primitives.hand[rest].osc.opening -> primitives.hand[rest].opening` (by pre column).
-static C50_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497536);
+static C58_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683072);
 /// Weights of `primitives.hand[rest].osc.kick -> primitives.hand[rest].osc.osc` (by pre column).
-static C43_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 497600);
+static C49_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 683136);
+/// Weights of `primitives.hand[rest].released -> primitives.hand[rest].hold.neurons` (by pre column).
+static C57_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683200);
 /// Weights of `primitives.finger[thumb].u -> primitives.finger[thumb].error` (by pre column).
-static C52_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497664);
+static C60_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683264);
 /// Weights of `primitives.finger[thumb].inhibit -> primitives.finger[thumb].error.neurons` (by pre column).
-static C56_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497728);
+static C64_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683328);
 /// Weights of `primitives.finger[thumb].open -> primitives.finger[thumb].error` (by pre column).
-static C57_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497792);
+static C65_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683392);
 /// Weights of `primitives.finger[thumb_opposition].u -> primitives.finger[thumb_opposition].error` (by pre column).
-static C62_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497856);
+static C70_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683456);
 /// Weights of `primitives.finger[thumb_opposition].inhibit -> primitives.finger[thumb_opposition].error.neurons` (by pre column).
-static C66_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497920);
+static C74_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683520);
 /// Weights of `primitives.finger[thumb_opposition].open -> primitives.finger[thumb_opposition].error` (by pre column).
-static C67_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 497984);
+static C75_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683584);
 /// Weights of `primitives.finger[index].u -> primitives.finger[index].error` (by pre column).
-static C72_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498048);
+static C80_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683648);
 /// Weights of `primitives.finger[index].inhibit -> primitives.finger[index].error.neurons` (by pre column).
-static C76_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498112);
+static C84_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683712);
 /// Weights of `primitives.finger[index].open -> primitives.finger[index].error` (by pre column).
-static C77_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498176);
+static C85_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683776);
 /// Weights of `primitives.finger[middle].u -> primitives.finger[middle].error` (by pre column).
-static C82_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498240);
+static C90_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683840);
 /// Weights of `primitives.finger[middle].inhibit -> primitives.finger[middle].error.neurons` (by pre column).
-static C86_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498304);
+static C94_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683904);
 /// Weights of `primitives.finger[middle].open -> primitives.finger[middle].error` (by pre column).
-static C87_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498368);
+static C95_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 683968);
 /// Weights of `primitives.finger[ring].u -> primitives.finger[ring].error` (by pre column).
-static C92_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498432);
+static C100_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684032);
 /// Weights of `primitives.finger[ring].inhibit -> primitives.finger[ring].error.neurons` (by pre column).
-static C96_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498496);
+static C104_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684096);
 /// Weights of `primitives.finger[ring].open -> primitives.finger[ring].error` (by pre column).
-static C97_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498560);
+static C105_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684160);
 /// Weights of `primitives.finger[pinky].u -> primitives.finger[pinky].error` (by pre column).
-static C102_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498624);
+static C110_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684224);
 /// Weights of `primitives.finger[pinky].inhibit -> primitives.finger[pinky].error.neurons` (by pre column).
-static C106_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498688);
+static C114_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684288);
 /// Weights of `primitives.finger[pinky].open -> primitives.finger[pinky].error` (by pre column).
-static C107_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498752);
+static C115_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684352);
 /// Weights of `primitives.finger[finger_spread].u -> primitives.finger[finger_spread].error` (by pre column).
-static C112_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498816);
+static C120_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684416);
 /// Weights of `primitives.finger[finger_spread].inhibit -> primitives.finger[finger_spread].error.neurons` (by pre column).
-static C116_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498880);
+static C124_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684480);
 /// Weights of `primitives.finger[finger_spread].open -> primitives.finger[finger_spread].error` (by pre column).
-static C117_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 498944);
+static C125_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684544);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].position -> reflexes.contact[Right_Hand_Thumb_Flexion].motion` (by pre column).
-static C142_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 499008);
+static C150_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 684608);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].effort -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C144_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499072);
+static C152_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684672);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].release -> reflexes.contact[Right_Hand_Thumb_Flexion].inter.neurons` (by pre column).
-static C148_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499136);
+static C156_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684736);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> primitives.finger[thumb].inhibit` (by pre column).
-static C153_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499200);
+static C161_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684800);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
-static C205_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499264);
+static C213_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684864);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C145_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499328);
+static C153_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 684928);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
-static C154_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 499392);
+static C162_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 684992);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C156_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499456);
+static C164_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685056);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C160_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499520);
+static C168_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685120);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C165_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499584);
+static C173_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685184);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C233_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499648);
+static C241_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685248);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C262_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499712);
+static C270_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685312);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C157_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499776);
+static C165_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685376);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
-static C166_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 499840);
+static C174_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 685440);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C168_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499904);
+static C176_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685504);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C172_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 499968);
+static C180_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685568);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C177_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500032);
+static C185_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685632);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C234_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500096);
+static C242_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685696);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C263_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500160);
+static C271_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685760);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C169_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500224);
+static C177_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685824);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
-static C178_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 500288);
+static C186_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 685888);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C180_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500352);
+static C188_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 685952);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C184_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500416);
+static C192_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686016);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C189_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500480);
+static C197_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686080);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C291_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500544);
+static C299_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686144);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C320_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500608);
+static C328_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686208);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C181_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500672);
+static C189_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686272);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
-static C190_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 500736);
+static C198_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 686336);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C192_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500800);
+static C200_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686400);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C196_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500864);
+static C204_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686464);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C201_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500928);
+static C209_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686528);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C292_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 500992);
+static C300_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686592);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C321_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501056);
+static C329_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686656);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C193_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501120);
+static C201_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686720);
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C203_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501184);
+static C211_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686784);
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
-static C228_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501248);
+static C236_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686848);
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
-static C202_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501312);
+static C210_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686912);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
-static C206_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501376);
+static C214_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 686976);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].error` (by pre column).
-static C207_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501440);
+static C215_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687040);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].error.neurons` (by pre column).
-static C222_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501504);
+static C230_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687104);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset` (by pre column).
-static C223_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501568);
+static C231_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687168);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset` (by pre column).
-static C224_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501632);
+static C232_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687232);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].out.neurons` (by pre column).
-static C225_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501696);
+static C233_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687296);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
-static C229_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501760);
+static C237_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687360);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (by pre column).
-static C208_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501824);
+static C216_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687424);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state.neurons` (by pre column).
-static C210_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501888);
+static C218_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687488);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
-static C219_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 501952);
+static C227_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687552);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (by pre column).
-static C213_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502016);
+static C221_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687616);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset -> reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state.neurons` (by pre column).
-static C215_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502080);
+static C223_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687680);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value -> reflexes.control[Right_Hand_Thumb_Flexion].out` (by pre column).
-static C220_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502144);
+static C228_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687744);
 /// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
-static C226_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502208);
+static C234_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687808);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C231_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502272);
+static C239_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687872);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
-static C257_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502336);
+static C265_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 687936);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
-static C230_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502400);
+static C238_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688000);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
-static C235_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502464);
+static C243_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688064);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].error` (by pre column).
-static C236_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502528);
+static C244_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688128);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].error.neurons` (by pre column).
-static C251_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502592);
+static C259_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688192);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset` (by pre column).
-static C252_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502656);
+static C260_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688256);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset` (by pre column).
-static C253_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502720);
+static C261_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688320);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].out.neurons` (by pre column).
-static C254_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502784);
+static C262_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688384);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
-static C258_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502848);
+static C266_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688448);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (by pre column).
-static C237_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502912);
+static C245_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688512);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C239_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 502976);
+static C247_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688576);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
-static C248_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503040);
+static C256_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688640);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (by pre column).
-static C242_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503104);
+static C250_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688704);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C244_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503168);
+static C252_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688768);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Distal].out` (by pre column).
-static C249_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503232);
+static C257_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688832);
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
-static C255_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503296);
+static C263_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688896);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C260_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503360);
+static C268_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 688960);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
-static C286_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503424);
+static C294_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689024);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
-static C259_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503488);
+static C267_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689088);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
-static C264_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503552);
+static C272_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689152);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].error` (by pre column).
-static C265_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503616);
+static C273_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689216);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].error.neurons` (by pre column).
-static C280_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503680);
+static C288_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689280);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset` (by pre column).
-static C281_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503744);
+static C289_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689344);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset` (by pre column).
-static C282_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503808);
+static C290_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689408);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].out.neurons` (by pre column).
-static C283_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503872);
+static C291_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689472);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
-static C287_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 503936);
+static C295_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689536);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (by pre column).
-static C266_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504000);
+static C274_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689600);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C268_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504064);
+static C276_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689664);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
-static C277_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504128);
+static C285_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689728);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (by pre column).
-static C271_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504192);
+static C279_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689792);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C273_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504256);
+static C281_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689856);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Index_Finger_Proximal].out` (by pre column).
-static C278_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504320);
+static C286_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689920);
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
-static C284_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504384);
+static C292_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 689984);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C289_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504448);
+static C297_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690048);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
-static C315_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504512);
+static C323_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690112);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
-static C288_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504576);
+static C296_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690176);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
-static C293_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504640);
+static C301_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690240);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (by pre column).
-static C294_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504704);
+static C302_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690304);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].error.neurons` (by pre column).
-static C309_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504768);
+static C317_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690368);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset` (by pre column).
-static C310_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504832);
+static C318_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690432);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset` (by pre column).
-static C311_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504896);
+static C319_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690496);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out.neurons` (by pre column).
-static C312_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 504960);
+static C320_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690560);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
-static C316_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505024);
+static C324_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690624);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (by pre column).
-static C295_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505088);
+static C303_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690688);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state.neurons` (by pre column).
-static C297_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505152);
+static C305_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690752);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
-static C306_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505216);
+static C314_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690816);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (by pre column).
-static C300_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505280);
+static C308_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690880);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state.neurons` (by pre column).
-static C302_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505344);
+static C310_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 690944);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (by pre column).
-static C307_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505408);
+static C315_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691008);
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
-static C313_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505472);
+static C321_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691072);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C318_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505536);
+static C326_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691136);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
-static C344_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505600);
+static C352_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691200);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
-static C317_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505664);
+static C325_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691264);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
-static C322_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505728);
+static C330_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691328);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].error` (by pre column).
-static C323_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505792);
+static C331_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691392);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].error.neurons` (by pre column).
-static C338_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505856);
+static C346_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691456);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset` (by pre column).
-static C339_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505920);
+static C347_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691520);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset` (by pre column).
-static C340_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 505984);
+static C348_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691584);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].out.neurons` (by pre column).
-static C341_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506048);
+static C349_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691648);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
-static C345_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506112);
+static C353_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691712);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (by pre column).
-static C324_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506176);
+static C332_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691776);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state.neurons` (by pre column).
-static C326_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506240);
+static C334_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691840);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
-static C335_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506304);
+static C343_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691904);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (by pre column).
-static C329_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506368);
+static C337_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 691968);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset -> reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state.neurons` (by pre column).
-static C331_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506432);
+static C339_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 692032);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value -> reflexes.control[Right_Hand_Middle_Finger_Distal].out` (by pre column).
-static C336_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506496);
+static C344_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 692096);
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
-static C342_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 506560);
+static C350_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 692160);
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    506624,
+    692224,
 );
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    509824,
+    701824,
 );
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    511424,
+    706624,
 );
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -756,30 +756,35 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::s
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 1.729512967610949e-23f64,
-    quiet_s: 4.470765760734921e-21f64,
+    quiet_x: 4.0692955797436e-25f64,
+    quiet_s: 1.2422972350703923e-22f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333338728466329f64,
-        level: (-1.203452211616482f64),
+        rho: 0.8333337192219099f64,
+        level: (-1.2705266586014206f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[cylinder].hold`.
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    513024,
+    711424,
 );
-/// Bias currents of `primitives.hand[cylinder].state`.
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[cylinder].hold`.
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    516224,
+    713024,
 );
-/// Initial voltages of `primitives.hand[cylinder].state`.
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[cylinder].hold` (scale inputs into its neurons).
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    517824,
+    713856,
 );
-const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[cylinder].hold`.
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    714688,
+);
+const E1_PRIMITIVES_HAND_CYLINDER_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -787,28 +792,28 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 5.343559128618296e-23f64,
-    quiet_s: 1.186038481097434e-20f64,
+    quiet_x: 1.0642633070088996e-22f64,
+    quiet_s: 1.0498480373995038e-22f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896273538230075f64,
-        level: (-1.193259212715312f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8333241356664778f64,
+        level: (-1.18282526420169f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    519424,
+    715520,
 );
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    522624,
+    725120,
 );
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    524224,
+    729920,
 );
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -818,30 +823,35 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 2.893277881903067e-23f64,
+    quiet_x: 2.991442686956952e-23f64,
     quiet_s: 7.757378987515247e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8332686072712819f64,
-        level: (-1.2878033604731682f64),
+        rho: 0.8333314118907545f64,
+        level: (-1.301376621826381f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
-static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[pinch].hold`.
+static E3_PRIMITIVES_HAND_PINCH_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    525824,
+    734720,
 );
-/// Bias currents of `primitives.hand[pinch].state`.
-static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[pinch].hold`.
+static E3_PRIMITIVES_HAND_PINCH_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    529024,
+    736320,
 );
-/// Initial voltages of `primitives.hand[pinch].state`.
-static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[pinch].hold` (scale inputs into its neurons).
+static E3_PRIMITIVES_HAND_PINCH_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    530624,
+    737152,
 );
-const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[pinch].hold`.
+static E3_PRIMITIVES_HAND_PINCH_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    737984,
+);
+const E3_PRIMITIVES_HAND_PINCH_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -849,28 +859,28 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_r
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 1.523058107282716e-23f64,
-    quiet_s: 2.3207842799980237e-21f64,
+    quiet_x: 9.834269185445275e-22f64,
+    quiet_s: 9.285857483783998e-22f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896322238776464f64,
-        level: (-1.2519355657633977f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8331953230823453f64,
+        level: (-1.1923162881983616f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    532224,
+    738816,
 );
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    535424,
+    748416,
 );
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    537024,
+    753216,
 );
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -880,30 +890,35 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 6.269953772115644e-24f64,
+    quiet_x: 7.523170842718622e-24f64,
     quiet_s: 2.702710757061122e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333021557297795f64,
-        level: (-1.2052335006618022f64),
+        rho: 0.8333341222439957f64,
+        level: (-1.2985862986110885f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
-static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[sphere].hold`.
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    538624,
+    758016,
 );
-/// Bias currents of `primitives.hand[sphere].state`.
-static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[sphere].hold`.
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    541824,
+    759616,
 );
-/// Initial voltages of `primitives.hand[sphere].state`.
-static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[sphere].hold` (scale inputs into its neurons).
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    543424,
+    760448,
 );
-const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[sphere].hold`.
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    761280,
+);
+const E5_PRIMITIVES_HAND_SPHERE_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -911,28 +926,28 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 4.3082976046205287e-23f64,
-    quiet_s: 1.230291584231663e-20f64,
+    quiet_x: 6.54798659152815e-23f64,
+    quiet_s: 7.227393561662463e-23f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896409672568823f64,
-        level: (-1.2456191413031568f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8332689264674219f64,
+        level: (-1.0890872446067723f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    545024,
+    762112,
 );
 /// Bias currents of `primitives.hand[rest].osc.osc`.
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    548224,
+    771712,
 );
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    549824,
+    776512,
 );
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -942,30 +957,35 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 7.939993297608984e-23f64,
-    quiet_s: 2.647206569421435e-20f64,
+    quiet_x: 2.018833072559957e-26f64,
+    quiet_s: 7.207584939718827e-24f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333297078436165f64,
-        level: (-1.246291030500727f64),
+        rho: 0.8333320293896278f64,
+        level: (-1.2688814761590734f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
-static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[rest].hold`.
+static E7_PRIMITIVES_HAND_REST_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    551424,
+    781312,
 );
-/// Bias currents of `primitives.hand[rest].state`.
-static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[rest].hold`.
+static E7_PRIMITIVES_HAND_REST_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    554624,
+    782912,
 );
-/// Initial voltages of `primitives.hand[rest].state`.
-static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[rest].hold` (scale inputs into its neurons).
+static E7_PRIMITIVES_HAND_REST_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    556224,
+    783744,
 );
-const E7_PRIMITIVES_HAND_REST_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[rest].hold`.
+static E7_PRIMITIVES_HAND_REST_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    784576,
+);
+const E7_PRIMITIVES_HAND_REST_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -973,33 +993,33 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_ru
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 1.0130526831009097e-22f64,
-    quiet_s: 2.796321772736954e-20f64,
+    quiet_x: 5.229143549119812e-23f64,
+    quiet_s: 4.863523131396764e-23f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896114282117713f64,
-        level: (-1.1882295034628458f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8333331169053658f64,
+        level: (-1.2305966772119337f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    557824,
+    785408,
 );
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    559424,
+    787008,
 );
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    561024,
+    788608,
 );
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    562624,
+    790208,
 );
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1020,17 +1040,17 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    564224,
+    791808,
 );
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    565824,
+    793408,
 );
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    567424,
+    795008,
 );
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1051,22 +1071,22 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_r
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    569024,
+    796608,
 );
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    570624,
+    798208,
 );
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    572224,
+    799808,
 );
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    573824,
+    801408,
 );
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1087,17 +1107,17 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: ::snnc_runtime::lif::Lif
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    575424,
+    803008,
 );
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    577024,
+    804608,
 );
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    578624,
+    806208,
 );
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1118,22 +1138,22 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: ::snnc_runtime::lif::Lif<F
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    580224,
+    807808,
 );
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    581824,
+    809408,
 );
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    583424,
+    811008,
 );
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    585024,
+    812608,
 );
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1154,17 +1174,17 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    586624,
+    814208,
 );
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    588224,
+    815808,
 );
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    589824,
+    817408,
 );
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1185,22 +1205,22 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    591424,
+    819008,
 );
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    593024,
+    820608,
 );
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    594624,
+    822208,
 );
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    596224,
+    823808,
 );
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1221,17 +1241,17 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::sn
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    597824,
+    825408,
 );
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    599424,
+    827008,
 );
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    601024,
+    828608,
 );
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1252,22 +1272,22 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    602624,
+    830208,
 );
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    604224,
+    831808,
 );
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    605824,
+    833408,
 );
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    607424,
+    835008,
 );
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1288,17 +1308,17 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    609024,
+    836608,
 );
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    610624,
+    838208,
 );
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    612224,
+    839808,
 );
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1319,22 +1339,22 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_r
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    613824,
+    841408,
 );
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    615424,
+    843008,
 );
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    617024,
+    844608,
 );
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    618624,
+    846208,
 );
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1355,17 +1375,17 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    620224,
+    847808,
 );
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    621824,
+    849408,
 );
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    623424,
+    851008,
 );
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1386,22 +1406,22 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    625024,
+    852608,
 );
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    626624,
+    854208,
 );
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    628224,
+    855808,
 );
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    629824,
+    857408,
 );
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1422,17 +1442,17 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: ::snnc_runtime::lif::Lif<F>
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    631424,
+    859008,
 );
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    633024,
+    860608,
 );
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    634624,
+    862208,
 );
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1453,12 +1473,12 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: ::snnc_runtime::lif::Lif<F> =
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = ::snnc_runtime::blob::view(
     &BLOB,
-    636224,
+    863808,
 );
 /// Bias currents of `reflexes.opening`.
-static E22_REFLEXES_OPENING_BIAS: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 639040);
+static E22_REFLEXES_OPENING_BIAS: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 866624);
 /// Initial voltages of `reflexes.opening`.
-static E22_REFLEXES_OPENING_V0: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 641856);
+static E22_REFLEXES_OPENING_V0: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 869440);
 const E22_REFLEXES_OPENING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -1478,17 +1498,17 @@ const E22_REFLEXES_OPENING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::li
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    644672,
+    872256,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    651072,
+    878656,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    654272,
+    881856,
 );
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1511,22 +1531,22 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: ::snnc_runtime::
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    657472,
+    885056,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    659072,
+    886656,
 );
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    660672,
+    888256,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    662272,
+    889856,
 );
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1549,17 +1569,17 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: ::snnc_runtime::l
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    663872,
+    891456,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    664704,
+    892288,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    665536,
+    893120,
 );
 const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1582,17 +1602,17 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: ::snnc_runtime::l
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    666368,
+    893952,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    672768,
+    900352,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    675968,
+    903552,
 );
 const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1615,22 +1635,22 @@ const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    679168,
+    906752,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    680768,
+    908352,
 );
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    682368,
+    909952,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    683968,
+    911552,
 );
 const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1653,17 +1673,17 @@ const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    685568,
+    913152,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    686400,
+    913984,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    687232,
+    914816,
 );
 const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1686,17 +1706,17 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    688064,
+    915648,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    694464,
+    922048,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    697664,
+    925248,
 );
 const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1719,22 +1739,22 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: ::snnc_r
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    700864,
+    928448,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    702464,
+    930048,
 );
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    704064,
+    931648,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    705664,
+    933248,
 );
 const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1757,17 +1777,17 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    707264,
+    934848,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    708096,
+    935680,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    708928,
+    936512,
 );
 const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1790,17 +1810,17 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    709760,
+    937344,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    716160,
+    943744,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    719360,
+    946944,
 );
 const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1823,22 +1843,22 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: ::snnc_
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    722560,
+    950144,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    724160,
+    951744,
 );
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    725760,
+    953344,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    727360,
+    954944,
 );
 const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1861,17 +1881,17 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: ::snnc_r
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    728960,
+    956544,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    729792,
+    957376,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    730624,
+    958208,
 );
 const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1894,17 +1914,17 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: ::snnc_r
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    731456,
+    959040,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    737856,
+    965440,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    741056,
+    968640,
 );
 const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1927,22 +1947,22 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    744256,
+    971840,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    745856,
+    973440,
 );
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    747456,
+    975040,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    749056,
+    976640,
 );
 const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1965,17 +1985,17 @@ const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    750656,
+    978240,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    751488,
+    979072,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    752320,
+    979904,
 );
 const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1998,22 +2018,22 @@ const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    753152,
+    980736,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    754752,
+    982336,
 );
 /// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    756352,
+    983936,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    757952,
+    985536,
 );
 const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2036,22 +2056,22 @@ const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: ::snnc_runtime::lif:
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    759552,
+    987136,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    763584,
+    991168,
 );
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].error` (scale inputs into its neurons).
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    767616,
+    995200,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].error`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    771648,
+    999232,
 );
 const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2074,22 +2094,22 @@ const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_LIF: ::snnc_runtime::l
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_ENC: &[[F; 1]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    775680,
+    1003264,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    783680,
+    1011264,
 );
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state` (scale inputs into its neurons).
 static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    791680,
+    1019264,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_fast.state`.
 static E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_V0: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    799680,
+    1027264,
 );
 const E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2112,22 +2132,22 @@ const E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    807680,
+    1035264,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    817280,
+    1044864,
 );
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state` (scale inputs into its neurons).
 static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    826880,
+    1054464,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].i_slow.state`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_V0: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    836480,
+    1064064,
 );
 const E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2150,22 +2170,22 @@ const E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_ENC: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    846080,
+    1073664,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    849856,
+    1077440,
 );
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].out` (scale inputs into its neurons).
 static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    853632,
+    1081216,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].out`.
 static E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_V0: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    857408,
+    1084992,
 );
 const E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2188,22 +2208,22 @@ const E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_LIF: ::snnc_runtime::lif
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    861184,
+    1088768,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    862784,
+    1090368,
 );
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
 static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    864384,
+    1091968,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    865984,
+    1093568,
 );
 const E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2226,22 +2246,22 @@ const E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: ::snnc_runtime
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    867584,
+    1095168,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    871616,
+    1099200,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].error` (scale inputs into its neurons).
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    875648,
+    1103232,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].error`.
 static E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    879680,
+    1107264,
 );
 const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2264,22 +2284,22 @@ const E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    883712,
+    1111296,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    891712,
+    1119296,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state` (scale inputs into its neurons).
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    899712,
+    1127296,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.state`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    907712,
+    1135296,
 );
 const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2302,22 +2322,22 @@ const E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_LIF: ::sn
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    915712,
+    1143296,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    925312,
+    1152896,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state` (scale inputs into its neurons).
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    934912,
+    1162496,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.state`.
 static E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    944512,
+    1172096,
 );
 const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2340,22 +2360,22 @@ const E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_LIF: ::sn
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    954112,
+    1181696,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    957888,
+    1185472,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].out` (scale inputs into its neurons).
 static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    961664,
+    1189248,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].out`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_V0: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    965440,
+    1193024,
 );
 const E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2378,22 +2398,22 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_LIF: ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    969216,
+    1196800,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    970816,
+    1198400,
 );
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    972416,
+    1200000,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    974016,
+    1201600,
 );
 const E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2416,22 +2436,22 @@ const E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runti
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    975616,
+    1203200,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    979648,
+    1207232,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].error` (scale inputs into its neurons).
 static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    983680,
+    1211264,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].error`.
 static E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    987712,
+    1215296,
 );
 const E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2454,22 +2474,22 @@ const E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_LIF: ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    991744,
+    1219328,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    999744,
+    1227328,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
 static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1007744,
+    1235328,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.state`.
 static E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1015744,
+    1243328,
 );
 const E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2492,22 +2512,22 @@ const E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_LIF: ::
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1023744,
+    1251328,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1033344,
+    1260928,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
 static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1042944,
+    1270528,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.state`.
 static E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1052544,
+    1280128,
 );
 const E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2530,22 +2550,22 @@ const E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_LIF: ::
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1062144,
+    1289728,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1065920,
+    1293504,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].out` (scale inputs into its neurons).
 static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1069696,
+    1297280,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].out`.
 static E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_V0: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1073472,
+    1301056,
 );
 const E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2568,22 +2588,22 @@ const E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1077248,
+    1304832,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1078848,
+    1306432,
 );
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1080448,
+    1308032,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1082048,
+    1309632,
 );
 const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2606,22 +2626,22 @@ const E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1083648,
+    1311232,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1087680,
+    1315264,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error` (scale inputs into its neurons).
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1091712,
+    1319296,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].error`.
 static E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1095744,
+    1323328,
 );
 const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2644,22 +2664,22 @@ const E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_LIF: ::snnc_r
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1099776,
+    1327360,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_BIAS: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1107776,
+    1335360,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state` (scale inputs into its neurons).
 static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1115776,
+    1343360,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.state`.
 static E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_V0: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1123776,
+    1351360,
 );
 const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2682,22 +2702,22 @@ const E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_LIF: :
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1131776,
+    1359360,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_BIAS: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1141376,
+    1368960,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state` (scale inputs into its neurons).
 static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1150976,
+    1378560,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.state`.
 static E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_V0: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1160576,
+    1388160,
 );
 const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2720,22 +2740,22 @@ const E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_LIF: :
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_ENC: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1170176,
+    1397760,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1173952,
+    1401536,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out` (scale inputs into its neurons).
 static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1177728,
+    1405312,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].out`.
 static E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_V0: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1181504,
+    1409088,
 );
 const E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2758,22 +2778,22 @@ const E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1185280,
+    1412864,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1186880,
+    1414464,
 );
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1188480,
+    1416064,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1190080,
+    1417664,
 );
 const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2796,22 +2816,22 @@ const E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1191680,
+    1419264,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1195712,
+    1423296,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].error` (scale inputs into its neurons).
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1199744,
+    1427328,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].error`.
 static E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    1203776,
+    1431360,
 );
 const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2834,22 +2854,22 @@ const E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_ENC: &[[F; 1]; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1207808,
+    1435392,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_BIAS: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1215808,
+    1443392,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state` (scale inputs into its neurons).
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1223808,
+    1451392,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.state`.
 static E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_V0: &[F; 1000] = ::snnc_runtime::blob::view(
     &BLOB,
-    1231808,
+    1459392,
 );
 const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2872,22 +2892,22 @@ const E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_LIF: ::s
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_ENC: &[[F; 1]; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1239808,
+    1467392,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_BIAS: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1249408,
+    1476992,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state` (scale inputs into its neurons).
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1259008,
+    1486592,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.state`.
 static E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_V0: &[F; 1200] = ::snnc_runtime::blob::view(
     &BLOB,
-    1268608,
+    1496192,
 );
 const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2910,22 +2930,22 @@ const E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_LIF: ::s
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_ENC: &[[F; 1]; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1278208,
+    1505792,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1281984,
+    1509568,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].out` (scale inputs into its neurons).
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1285760,
+    1513344,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].out`.
 static E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_V0: &[F; 470] = ::snnc_runtime::blob::view(
     &BLOB,
-    1289536,
+    1517120,
 );
 const E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -3086,40 +3106,48 @@ pub struct Network {
     pub outputs: Outputs,
     pub params: Params,
     steps: u64,
+    /// `weighted` of primitives.hand[cylinder].start -> primitives.hand[cylinder].released (8 bytes)
+    c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w: [F; 1],
+    /// `weighted` of primitives.hand[pinch].start -> primitives.hand[pinch].released (8 bytes)
+    c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w: [F; 1],
+    /// `weighted` of primitives.hand[sphere].start -> primitives.hand[sphere].released (8 bytes)
+    c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w: [F; 1],
+    /// `weighted` of primitives.hand[rest].start -> primitives.hand[rest].released (8 bytes)
+    c56_primitives_hand_rest_start_primitives_hand_rest_released_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Thumb_Flexion].motion -> reflexes.contact[Right_Hand_Thumb_Flexion].motion (3224 bytes)
-    c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay<
+    c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Distal].motion -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3224 bytes)
-    c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
+    c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3224 bytes)
-    c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
+    c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3224 bytes)
-    c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
+    c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3224 bytes)
-    c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
+    c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
-    /// inputs (`weighted`) of lowpass group 0 (304 bytes)
-    lp0_u: [F; 38],
-    /// states (outputs) of lowpass group 0 (304 bytes)
-    lp0_x: [F; 38],
+    /// inputs (`weighted`) of lowpass group 0 (256 bytes)
+    lp0_u: [F; 32],
+    /// states (outputs) of lowpass group 0 (256 bytes)
+    lp0_x: [F; 32],
     /// inputs (`weighted`) of lowpass group 1 (32 bytes)
     lp1_u: [F; 4],
     /// states (outputs) of lowpass group 1 (32 bytes)
@@ -3128,38 +3156,42 @@ pub struct Network {
     lp2_u: [F; 14],
     /// states (outputs) of lowpass group 2 (112 bytes)
     lp2_x: [F; 14],
-    /// inputs (`weighted`) of lowpass group 3 (2328 bytes)
-    lp3_u: [F; 291],
-    /// states (outputs) of lowpass group 3 (2328 bytes)
-    lp3_x: [F; 291],
+    /// inputs (`weighted`) of lowpass group 3 (2232 bytes)
+    lp3_u: [F; 279],
+    /// states (outputs) of lowpass group 3 (2232 bytes)
+    lp3_x: [F; 279],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
     lp4_x: [F; 14],
-    /// inputs (`weighted`) of lowpass group 5 (40 bytes)
-    lp5_u: [F; 5],
-    /// states (outputs) of lowpass group 5 (40 bytes)
-    lp5_x: [F; 5],
-    /// inputs (`weighted`) of lowpass group 6 (80 bytes)
-    lp6_u: [F; 10],
-    /// states (outputs) of lowpass group 6 (80 bytes)
-    lp6_x: [F; 10],
-    /// fused weighted sums of primitives.hand[cylinder].osc.osc (56 bytes)
-    e0_primitives_hand_cylinder_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[cylinder].state (56 bytes)
-    e1_primitives_hand_cylinder_state_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[pinch].osc.osc (56 bytes)
-    e2_primitives_hand_pinch_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[pinch].state (56 bytes)
-    e3_primitives_hand_pinch_state_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[sphere].osc.osc (56 bytes)
-    e4_primitives_hand_sphere_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[sphere].state (56 bytes)
-    e5_primitives_hand_sphere_state_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[rest].osc.osc (56 bytes)
-    e6_primitives_hand_rest_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[rest].state (56 bytes)
-    e7_primitives_hand_rest_state_acc: [F; 7],
+    /// inputs (`weighted`) of lowpass group 5 (112 bytes)
+    lp5_u: [F; 14],
+    /// states (outputs) of lowpass group 5 (112 bytes)
+    lp5_x: [F; 14],
+    /// inputs (`weighted`) of lowpass group 6 (40 bytes)
+    lp6_u: [F; 5],
+    /// states (outputs) of lowpass group 6 (40 bytes)
+    lp6_x: [F; 5],
+    /// inputs (`weighted`) of lowpass group 7 (80 bytes)
+    lp7_u: [F; 10],
+    /// states (outputs) of lowpass group 7 (80 bytes)
+    lp7_x: [F; 10],
+    /// fused weighted sums of primitives.hand[cylinder].osc.osc (112 bytes)
+    e0_primitives_hand_cylinder_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[cylinder].hold (16 bytes)
+    e1_primitives_hand_cylinder_hold_acc: [F; 2],
+    /// fused weighted sums of primitives.hand[pinch].osc.osc (112 bytes)
+    e2_primitives_hand_pinch_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[pinch].hold (16 bytes)
+    e3_primitives_hand_pinch_hold_acc: [F; 2],
+    /// fused weighted sums of primitives.hand[sphere].osc.osc (112 bytes)
+    e4_primitives_hand_sphere_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[sphere].hold (16 bytes)
+    e5_primitives_hand_sphere_hold_acc: [F; 2],
+    /// fused weighted sums of primitives.hand[rest].osc.osc (112 bytes)
+    e6_primitives_hand_rest_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[rest].hold (16 bytes)
+    e7_primitives_hand_rest_hold_acc: [F; 2],
     /// fused weighted sums of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_acc: [F; 1],
     /// fused weighted sums of primitives.finger[thumb].act (24 bytes)
@@ -3284,14 +3316,6 @@ pub struct Network {
     n6_primitives_hand_cylinder_osc_start_in: [F; 1],
     /// output of primitives.hand[cylinder].osc.start (8 bytes)
     n6_primitives_hand_cylinder_osc_start_out: [F; 1],
-    /// input of primitives.hand[cylinder].osc.u (8 bytes)
-    n7_primitives_hand_cylinder_osc_u_in: [F; 1],
-    /// output of primitives.hand[cylinder].osc.u (8 bytes)
-    n7_primitives_hand_cylinder_osc_u_out: [F; 1],
-    /// input of primitives.hand[cylinder].osc.active (8 bytes)
-    n8_primitives_hand_cylinder_osc_active_in: [F; 1],
-    /// output of primitives.hand[cylinder].osc.active (8 bytes)
-    n8_primitives_hand_cylinder_osc_active_out: [F; 1],
     /// input of primitives.hand[cylinder].osc.opening (8 bytes)
     n9_primitives_hand_cylinder_osc_opening_in: [F; 1],
     /// output of primitives.hand[cylinder].osc.opening (8 bytes)
@@ -3300,634 +3324,626 @@ pub struct Network {
     n10_primitives_hand_cylinder_osc_kick_in: [F; 1],
     /// output of primitives.hand[cylinder].osc.kick (8 bytes)
     n10_primitives_hand_cylinder_osc_kick_out: [F; 1],
+    /// input of primitives.hand[cylinder].released (8 bytes)
+    n11_primitives_hand_cylinder_released_in: [F; 1],
+    /// output of primitives.hand[cylinder].released (8 bytes)
+    n11_primitives_hand_cylinder_released_out: [F; 1],
     /// input of primitives.hand[pinch].start (8 bytes)
-    n11_primitives_hand_pinch_start_in: [F; 1],
+    n12_primitives_hand_pinch_start_in: [F; 1],
     /// output of primitives.hand[pinch].start (8 bytes)
-    n11_primitives_hand_pinch_start_out: [F; 1],
+    n12_primitives_hand_pinch_start_out: [F; 1],
     /// input of primitives.hand[pinch].opening (8 bytes)
-    n12_primitives_hand_pinch_opening_in: [F; 1],
+    n13_primitives_hand_pinch_opening_in: [F; 1],
     /// output of primitives.hand[pinch].opening (8 bytes)
-    n12_primitives_hand_pinch_opening_out: [F; 1],
+    n13_primitives_hand_pinch_opening_out: [F; 1],
     /// input of primitives.hand[pinch].osc.start (8 bytes)
-    n13_primitives_hand_pinch_osc_start_in: [F; 1],
+    n14_primitives_hand_pinch_osc_start_in: [F; 1],
     /// output of primitives.hand[pinch].osc.start (8 bytes)
-    n13_primitives_hand_pinch_osc_start_out: [F; 1],
-    /// input of primitives.hand[pinch].osc.u (8 bytes)
-    n14_primitives_hand_pinch_osc_u_in: [F; 1],
-    /// output of primitives.hand[pinch].osc.u (8 bytes)
-    n14_primitives_hand_pinch_osc_u_out: [F; 1],
-    /// input of primitives.hand[pinch].osc.active (8 bytes)
-    n15_primitives_hand_pinch_osc_active_in: [F; 1],
-    /// output of primitives.hand[pinch].osc.active (8 bytes)
-    n15_primitives_hand_pinch_osc_active_out: [F; 1],
+    n14_primitives_hand_pinch_osc_start_out: [F; 1],
     /// input of primitives.hand[pinch].osc.opening (8 bytes)
-    n16_primitives_hand_pinch_osc_opening_in: [F; 1],
+    n17_primitives_hand_pinch_osc_opening_in: [F; 1],
     /// output of primitives.hand[pinch].osc.opening (8 bytes)
-    n16_primitives_hand_pinch_osc_opening_out: [F; 1],
+    n17_primitives_hand_pinch_osc_opening_out: [F; 1],
     /// input of primitives.hand[pinch].osc.kick (8 bytes)
-    n17_primitives_hand_pinch_osc_kick_in: [F; 1],
+    n18_primitives_hand_pinch_osc_kick_in: [F; 1],
     /// output of primitives.hand[pinch].osc.kick (8 bytes)
-    n17_primitives_hand_pinch_osc_kick_out: [F; 1],
+    n18_primitives_hand_pinch_osc_kick_out: [F; 1],
+    /// input of primitives.hand[pinch].released (8 bytes)
+    n19_primitives_hand_pinch_released_in: [F; 1],
+    /// output of primitives.hand[pinch].released (8 bytes)
+    n19_primitives_hand_pinch_released_out: [F; 1],
     /// input of primitives.hand[sphere].start (8 bytes)
-    n18_primitives_hand_sphere_start_in: [F; 1],
+    n20_primitives_hand_sphere_start_in: [F; 1],
     /// output of primitives.hand[sphere].start (8 bytes)
-    n18_primitives_hand_sphere_start_out: [F; 1],
+    n20_primitives_hand_sphere_start_out: [F; 1],
     /// input of primitives.hand[sphere].opening (8 bytes)
-    n19_primitives_hand_sphere_opening_in: [F; 1],
+    n21_primitives_hand_sphere_opening_in: [F; 1],
     /// output of primitives.hand[sphere].opening (8 bytes)
-    n19_primitives_hand_sphere_opening_out: [F; 1],
+    n21_primitives_hand_sphere_opening_out: [F; 1],
     /// input of primitives.hand[sphere].osc.start (8 bytes)
-    n20_primitives_hand_sphere_osc_start_in: [F; 1],
+    n22_primitives_hand_sphere_osc_start_in: [F; 1],
     /// output of primitives.hand[sphere].osc.start (8 bytes)
-    n20_primitives_hand_sphere_osc_start_out: [F; 1],
-    /// input of primitives.hand[sphere].osc.u (8 bytes)
-    n21_primitives_hand_sphere_osc_u_in: [F; 1],
-    /// output of primitives.hand[sphere].osc.u (8 bytes)
-    n21_primitives_hand_sphere_osc_u_out: [F; 1],
-    /// input of primitives.hand[sphere].osc.active (8 bytes)
-    n22_primitives_hand_sphere_osc_active_in: [F; 1],
-    /// output of primitives.hand[sphere].osc.active (8 bytes)
-    n22_primitives_hand_sphere_osc_active_out: [F; 1],
+    n22_primitives_hand_sphere_osc_start_out: [F; 1],
     /// input of primitives.hand[sphere].osc.opening (8 bytes)
-    n23_primitives_hand_sphere_osc_opening_in: [F; 1],
+    n25_primitives_hand_sphere_osc_opening_in: [F; 1],
     /// output of primitives.hand[sphere].osc.opening (8 bytes)
-    n23_primitives_hand_sphere_osc_opening_out: [F; 1],
+    n25_primitives_hand_sphere_osc_opening_out: [F; 1],
     /// input of primitives.hand[sphere].osc.kick (8 bytes)
-    n24_primitives_hand_sphere_osc_kick_in: [F; 1],
+    n26_primitives_hand_sphere_osc_kick_in: [F; 1],
     /// output of primitives.hand[sphere].osc.kick (8 bytes)
-    n24_primitives_hand_sphere_osc_kick_out: [F; 1],
+    n26_primitives_hand_sphere_osc_kick_out: [F; 1],
+    /// input of primitives.hand[sphere].released (8 bytes)
+    n27_primitives_hand_sphere_released_in: [F; 1],
+    /// output of primitives.hand[sphere].released (8 bytes)
+    n27_primitives_hand_sphere_released_out: [F; 1],
     /// input of primitives.hand[rest].start (8 bytes)
-    n25_primitives_hand_rest_start_in: [F; 1],
+    n28_primitives_hand_rest_start_in: [F; 1],
     /// output of primitives.hand[rest].start (8 bytes)
-    n25_primitives_hand_rest_start_out: [F; 1],
+    n28_primitives_hand_rest_start_out: [F; 1],
     /// input of primitives.hand[rest].opening (8 bytes)
-    n26_primitives_hand_rest_opening_in: [F; 1],
+    n29_primitives_hand_rest_opening_in: [F; 1],
     /// output of primitives.hand[rest].opening (8 bytes)
-    n26_primitives_hand_rest_opening_out: [F; 1],
+    n29_primitives_hand_rest_opening_out: [F; 1],
     /// input of primitives.hand[rest].osc.start (8 bytes)
-    n27_primitives_hand_rest_osc_start_in: [F; 1],
+    n30_primitives_hand_rest_osc_start_in: [F; 1],
     /// output of primitives.hand[rest].osc.start (8 bytes)
-    n27_primitives_hand_rest_osc_start_out: [F; 1],
-    /// input of primitives.hand[rest].osc.u (8 bytes)
-    n28_primitives_hand_rest_osc_u_in: [F; 1],
-    /// output of primitives.hand[rest].osc.u (8 bytes)
-    n28_primitives_hand_rest_osc_u_out: [F; 1],
-    /// input of primitives.hand[rest].osc.active (8 bytes)
-    n29_primitives_hand_rest_osc_active_in: [F; 1],
-    /// output of primitives.hand[rest].osc.active (8 bytes)
-    n29_primitives_hand_rest_osc_active_out: [F; 1],
+    n30_primitives_hand_rest_osc_start_out: [F; 1],
     /// input of primitives.hand[rest].osc.opening (8 bytes)
-    n30_primitives_hand_rest_osc_opening_in: [F; 1],
+    n33_primitives_hand_rest_osc_opening_in: [F; 1],
     /// output of primitives.hand[rest].osc.opening (8 bytes)
-    n30_primitives_hand_rest_osc_opening_out: [F; 1],
+    n33_primitives_hand_rest_osc_opening_out: [F; 1],
     /// input of primitives.hand[rest].osc.kick (8 bytes)
-    n31_primitives_hand_rest_osc_kick_in: [F; 1],
+    n34_primitives_hand_rest_osc_kick_in: [F; 1],
     /// output of primitives.hand[rest].osc.kick (8 bytes)
-    n31_primitives_hand_rest_osc_kick_out: [F; 1],
+    n34_primitives_hand_rest_osc_kick_out: [F; 1],
+    /// input of primitives.hand[rest].released (8 bytes)
+    n35_primitives_hand_rest_released_in: [F; 1],
+    /// output of primitives.hand[rest].released (8 bytes)
+    n35_primitives_hand_rest_released_out: [F; 1],
     /// input of primitives.finger[thumb].u (8 bytes)
-    n32_primitives_finger_thumb_u_in: [F; 1],
+    n36_primitives_finger_thumb_u_in: [F; 1],
     /// output of primitives.finger[thumb].u (8 bytes)
-    n32_primitives_finger_thumb_u_out: [F; 1],
+    n36_primitives_finger_thumb_u_out: [F; 1],
     /// input of primitives.finger[thumb].inhibit (8 bytes)
-    n33_primitives_finger_thumb_inhibit_in: [F; 1],
+    n37_primitives_finger_thumb_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb].inhibit (8 bytes)
-    n33_primitives_finger_thumb_inhibit_out: [F; 1],
+    n37_primitives_finger_thumb_inhibit_out: [F; 1],
     /// input of primitives.finger[thumb].open (8 bytes)
-    n34_primitives_finger_thumb_open_in: [F; 1],
+    n38_primitives_finger_thumb_open_in: [F; 1],
     /// output of primitives.finger[thumb].open (8 bytes)
-    n34_primitives_finger_thumb_open_out: [F; 1],
+    n38_primitives_finger_thumb_open_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].u (8 bytes)
-    n35_primitives_finger_thumb_opposition_u_in: [F; 1],
+    n39_primitives_finger_thumb_opposition_u_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].u (8 bytes)
-    n35_primitives_finger_thumb_opposition_u_out: [F; 1],
+    n39_primitives_finger_thumb_opposition_u_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n36_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
+    n40_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n36_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
+    n40_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].open (8 bytes)
-    n37_primitives_finger_thumb_opposition_open_in: [F; 1],
+    n41_primitives_finger_thumb_opposition_open_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].open (8 bytes)
-    n37_primitives_finger_thumb_opposition_open_out: [F; 1],
+    n41_primitives_finger_thumb_opposition_open_out: [F; 1],
     /// input of primitives.finger[index].u (8 bytes)
-    n38_primitives_finger_index_u_in: [F; 1],
+    n42_primitives_finger_index_u_in: [F; 1],
     /// output of primitives.finger[index].u (8 bytes)
-    n38_primitives_finger_index_u_out: [F; 1],
+    n42_primitives_finger_index_u_out: [F; 1],
     /// input of primitives.finger[index].inhibit (8 bytes)
-    n39_primitives_finger_index_inhibit_in: [F; 1],
+    n43_primitives_finger_index_inhibit_in: [F; 1],
     /// output of primitives.finger[index].inhibit (8 bytes)
-    n39_primitives_finger_index_inhibit_out: [F; 1],
+    n43_primitives_finger_index_inhibit_out: [F; 1],
     /// input of primitives.finger[index].open (8 bytes)
-    n40_primitives_finger_index_open_in: [F; 1],
+    n44_primitives_finger_index_open_in: [F; 1],
     /// output of primitives.finger[index].open (8 bytes)
-    n40_primitives_finger_index_open_out: [F; 1],
+    n44_primitives_finger_index_open_out: [F; 1],
     /// input of primitives.finger[middle].u (8 bytes)
-    n41_primitives_finger_middle_u_in: [F; 1],
+    n45_primitives_finger_middle_u_in: [F; 1],
     /// output of primitives.finger[middle].u (8 bytes)
-    n41_primitives_finger_middle_u_out: [F; 1],
+    n45_primitives_finger_middle_u_out: [F; 1],
     /// input of primitives.finger[middle].inhibit (8 bytes)
-    n42_primitives_finger_middle_inhibit_in: [F; 1],
+    n46_primitives_finger_middle_inhibit_in: [F; 1],
     /// output of primitives.finger[middle].inhibit (8 bytes)
-    n42_primitives_finger_middle_inhibit_out: [F; 1],
+    n46_primitives_finger_middle_inhibit_out: [F; 1],
     /// input of primitives.finger[middle].open (8 bytes)
-    n43_primitives_finger_middle_open_in: [F; 1],
+    n47_primitives_finger_middle_open_in: [F; 1],
     /// output of primitives.finger[middle].open (8 bytes)
-    n43_primitives_finger_middle_open_out: [F; 1],
+    n47_primitives_finger_middle_open_out: [F; 1],
     /// input of primitives.finger[ring].u (8 bytes)
-    n44_primitives_finger_ring_u_in: [F; 1],
+    n48_primitives_finger_ring_u_in: [F; 1],
     /// output of primitives.finger[ring].u (8 bytes)
-    n44_primitives_finger_ring_u_out: [F; 1],
+    n48_primitives_finger_ring_u_out: [F; 1],
     /// input of primitives.finger[ring].inhibit (8 bytes)
-    n45_primitives_finger_ring_inhibit_in: [F; 1],
+    n49_primitives_finger_ring_inhibit_in: [F; 1],
     /// output of primitives.finger[ring].inhibit (8 bytes)
-    n45_primitives_finger_ring_inhibit_out: [F; 1],
+    n49_primitives_finger_ring_inhibit_out: [F; 1],
     /// input of primitives.finger[ring].open (8 bytes)
-    n46_primitives_finger_ring_open_in: [F; 1],
+    n50_primitives_finger_ring_open_in: [F; 1],
     /// output of primitives.finger[ring].open (8 bytes)
-    n46_primitives_finger_ring_open_out: [F; 1],
+    n50_primitives_finger_ring_open_out: [F; 1],
     /// input of primitives.finger[pinky].u (8 bytes)
-    n47_primitives_finger_pinky_u_in: [F; 1],
+    n51_primitives_finger_pinky_u_in: [F; 1],
     /// output of primitives.finger[pinky].u (8 bytes)
-    n47_primitives_finger_pinky_u_out: [F; 1],
+    n51_primitives_finger_pinky_u_out: [F; 1],
     /// input of primitives.finger[pinky].inhibit (8 bytes)
-    n48_primitives_finger_pinky_inhibit_in: [F; 1],
+    n52_primitives_finger_pinky_inhibit_in: [F; 1],
     /// output of primitives.finger[pinky].inhibit (8 bytes)
-    n48_primitives_finger_pinky_inhibit_out: [F; 1],
+    n52_primitives_finger_pinky_inhibit_out: [F; 1],
     /// input of primitives.finger[pinky].open (8 bytes)
-    n49_primitives_finger_pinky_open_in: [F; 1],
+    n53_primitives_finger_pinky_open_in: [F; 1],
     /// output of primitives.finger[pinky].open (8 bytes)
-    n49_primitives_finger_pinky_open_out: [F; 1],
+    n53_primitives_finger_pinky_open_out: [F; 1],
     /// input of primitives.finger[finger_spread].u (8 bytes)
-    n50_primitives_finger_finger_spread_u_in: [F; 1],
+    n54_primitives_finger_finger_spread_u_in: [F; 1],
     /// output of primitives.finger[finger_spread].u (8 bytes)
-    n50_primitives_finger_finger_spread_u_out: [F; 1],
+    n54_primitives_finger_finger_spread_u_out: [F; 1],
     /// input of primitives.finger[finger_spread].inhibit (8 bytes)
-    n51_primitives_finger_finger_spread_inhibit_in: [F; 1],
+    n55_primitives_finger_finger_spread_inhibit_in: [F; 1],
     /// output of primitives.finger[finger_spread].inhibit (8 bytes)
-    n51_primitives_finger_finger_spread_inhibit_out: [F; 1],
+    n55_primitives_finger_finger_spread_inhibit_out: [F; 1],
     /// input of primitives.finger[finger_spread].open (8 bytes)
-    n52_primitives_finger_finger_spread_open_in: [F; 1],
+    n56_primitives_finger_finger_spread_open_in: [F; 1],
     /// output of primitives.finger[finger_spread].open (8 bytes)
-    n52_primitives_finger_finger_spread_open_out: [F; 1],
+    n56_primitives_finger_finger_spread_open_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n53_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
+    n57_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n53_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
+    n57_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
+    n58_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
+    n58_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n55_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
+    n59_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n55_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
+    n59_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
+    n60_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
+    n60_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].one (0 bytes)
-    n57_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
+    n61_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].one (8 bytes)
-    n57_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
+    n61_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n58_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
+    n62_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n58_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
+    n62_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n60_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n60_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].one (0 bytes)
-    n62_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
+    n66_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].one (8 bytes)
-    n62_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
+    n66_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n68_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n68_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
+    n69_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
+    n69_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n70_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n70_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (0 bytes)
-    n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
+    n71_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (8 bytes)
-    n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
+    n71_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (0 bytes)
-    n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
+    n76_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (8 bytes)
-    n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
+    n76_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
+    n77_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
+    n77_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n78_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n78_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
+    n79_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
+    n79_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n80_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n80_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (0 bytes)
-    n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
+    n81_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (8 bytes)
-    n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    n81_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
+    n82_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
+    n82_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
+    n83_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
+    n83_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
-    n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
+    n84_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
-    n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
+    n84_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n81_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
+    n85_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n81_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
+    n85_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n82_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
+    n86_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n82_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
+    n86_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
+    n87_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
+    n87_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n84_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
+    n88_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n84_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
+    n88_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
-    n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [F; 1],
+    n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (8 bytes)
-    n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [F; 1],
+    n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
-    n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [F; 1],
+    n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (8 bytes)
-    n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [F; 1],
+    n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
-    n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [F; 1],
+    n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (8 bytes)
-    n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [F; 1],
+    n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
-    n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [F; 1],
+    n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (8 bytes)
-    n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [F; 1],
+    n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
-    n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [F; 1],
+    n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (8 bytes)
-    n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [F; 1],
+    n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
-    n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [F; 1],
+    n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (8 bytes)
-    n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [F; 1],
+    n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
-    n91_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
+    n95_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
-    n91_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
+    n95_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n92_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
+    n96_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n92_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
+    n96_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n93_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
+    n97_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n93_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
+    n97_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
-    n94_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
+    n98_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
-    n94_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
+    n98_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n95_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
+    n99_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n95_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
+    n99_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n96_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
+    n100_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n96_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
+    n100_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n97_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
+    n101_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n97_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
+    n101_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n98_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
+    n102_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n98_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
+    n102_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [F; 1],
+    n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [F; 1],
+    n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [F; 1],
+    n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [F; 1],
+    n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [F; 1],
+    n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [F; 1],
+    n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
-    n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [F; 1],
+    n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (8 bytes)
-    n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [F; 1],
+    n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
-    n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [F; 1],
+    n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (8 bytes)
-    n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [F; 1],
+    n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
-    n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [F; 1],
+    n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (8 bytes)
-    n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [F; 1],
+    n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
-    n105_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
+    n109_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
-    n105_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    n109_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n106_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n110_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n106_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n110_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n107_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
+    n111_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n107_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
+    n111_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
-    n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
+    n112_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
-    n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
+    n112_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n109_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
+    n113_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n109_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
+    n113_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n110_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n114_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n110_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n114_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
+    n115_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
+    n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n112_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
+    n116_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n112_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
+    n116_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
-    n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [F; 1],
+    n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (8 bytes)
-    n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [F; 1],
+    n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
-    n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [F; 1],
+    n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (8 bytes)
-    n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [F; 1],
+    n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
-    n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [F; 1],
+    n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (8 bytes)
-    n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [F; 1],
+    n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
-    n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [F; 1],
+    n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (8 bytes)
-    n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [F; 1],
+    n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
-    n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [F; 1],
+    n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (8 bytes)
-    n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [F; 1],
+    n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
-    n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [F; 1],
+    n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (8 bytes)
-    n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [F; 1],
+    n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
-    n119_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
+    n123_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
-    n119_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    n123_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n124_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n124_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
+    n125_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
+    n125_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
-    n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
+    n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
-    n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
+    n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n123_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
+    n127_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n123_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
+    n127_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n124_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n128_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n124_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n128_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
+    n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
+    n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n126_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
+    n130_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n126_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
+    n130_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
-    n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [F; 1],
+    n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (8 bytes)
-    n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [F; 1],
+    n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
-    n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [F; 1],
+    n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (8 bytes)
-    n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [F; 1],
+    n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
-    n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [F; 1],
+    n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (8 bytes)
-    n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [F; 1],
+    n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
-    n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [F; 1],
+    n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (8 bytes)
-    n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [F; 1],
+    n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
-    n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [F; 1],
+    n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (8 bytes)
-    n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [F; 1],
+    n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
-    n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [F; 1],
+    n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (8 bytes)
-    n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [F; 1],
+    n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
-    n133_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
+    n137_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
-    n133_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
+    n137_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n134_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n138_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n134_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n138_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n135_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
+    n139_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n135_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
+    n139_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (0 bytes)
-    n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
+    n140_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (8 bytes)
-    n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
+    n140_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n137_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
+    n141_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n137_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
+    n141_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n138_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n142_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n138_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n142_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
+    n143_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
+    n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n140_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
+    n144_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n140_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
+    n144_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (8 bytes)
-    n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [F; 1],
+    n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (8 bytes)
-    n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [F; 1],
+    n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (8 bytes)
-    n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [F; 1],
+    n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (8 bytes)
-    n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [F; 1],
+    n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (8 bytes)
-    n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [F; 1],
+    n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (8 bytes)
-    n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [F; 1],
+    n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (8 bytes)
-    n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [F; 1],
+    n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (8 bytes)
-    n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [F; 1],
+    n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (8 bytes)
-    n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [F; 1],
+    n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (8 bytes)
-    n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [F; 1],
+    n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (8 bytes)
-    n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [F; 1],
+    n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (8 bytes)
-    n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [F; 1],
+    n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Distal] (0 bytes)
-    n147_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
+    n151_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Distal] (8 bytes)
-    n147_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
+    n151_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[cylinder].osc.osc (200 bytes)
-    e0_primitives_hand_cylinder_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (816 bytes)
-    e0_primitives_hand_cylinder_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[cylinder].state (16 bytes)
-    e1_primitives_hand_cylinder_state_in: [F; 2],
-    /// voltages of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[cylinder].state (200 bytes)
-    e1_primitives_hand_cylinder_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].state that spiked this step (816 bytes)
-    e1_primitives_hand_cylinder_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[cylinder].osc.osc (4800 bytes)
+    e0_primitives_hand_cylinder_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[cylinder].osc.osc (600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (4800 bytes)
+    e0_primitives_hand_cylinder_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (2416 bytes)
+    e0_primitives_hand_cylinder_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[cylinder].hold (16 bytes)
+    e1_primitives_hand_cylinder_hold_in: [F; 2],
+    /// voltages of primitives.hand[cylinder].hold (800 bytes)
+    e1_primitives_hand_cylinder_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[cylinder].hold (100 bytes)
+    e1_primitives_hand_cylinder_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].hold (800 bytes)
+    e1_primitives_hand_cylinder_hold_p: [F; 100],
+    /// neurons of primitives.hand[cylinder].hold that spiked this step (416 bytes)
+    e1_primitives_hand_cylinder_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[pinch].osc.osc (200 bytes)
-    e2_primitives_hand_pinch_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (816 bytes)
-    e2_primitives_hand_pinch_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[pinch].state (16 bytes)
-    e3_primitives_hand_pinch_state_in: [F; 2],
-    /// voltages of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[pinch].state (200 bytes)
-    e3_primitives_hand_pinch_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_p: [F; 200],
-    /// neurons of primitives.hand[pinch].state that spiked this step (816 bytes)
-    e3_primitives_hand_pinch_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[pinch].osc.osc (4800 bytes)
+    e2_primitives_hand_pinch_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[pinch].osc.osc (600 bytes)
+    e2_primitives_hand_pinch_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (4800 bytes)
+    e2_primitives_hand_pinch_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (2416 bytes)
+    e2_primitives_hand_pinch_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[pinch].hold (16 bytes)
+    e3_primitives_hand_pinch_hold_in: [F; 2],
+    /// voltages of primitives.hand[pinch].hold (800 bytes)
+    e3_primitives_hand_pinch_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[pinch].hold (100 bytes)
+    e3_primitives_hand_pinch_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].hold (800 bytes)
+    e3_primitives_hand_pinch_hold_p: [F; 100],
+    /// neurons of primitives.hand[pinch].hold that spiked this step (416 bytes)
+    e3_primitives_hand_pinch_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[sphere].osc.osc (200 bytes)
-    e4_primitives_hand_sphere_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (816 bytes)
-    e4_primitives_hand_sphere_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[sphere].state (16 bytes)
-    e5_primitives_hand_sphere_state_in: [F; 2],
-    /// voltages of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[sphere].state (200 bytes)
-    e5_primitives_hand_sphere_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_p: [F; 200],
-    /// neurons of primitives.hand[sphere].state that spiked this step (816 bytes)
-    e5_primitives_hand_sphere_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[sphere].osc.osc (4800 bytes)
+    e4_primitives_hand_sphere_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[sphere].osc.osc (600 bytes)
+    e4_primitives_hand_sphere_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (4800 bytes)
+    e4_primitives_hand_sphere_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (2416 bytes)
+    e4_primitives_hand_sphere_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[sphere].hold (16 bytes)
+    e5_primitives_hand_sphere_hold_in: [F; 2],
+    /// voltages of primitives.hand[sphere].hold (800 bytes)
+    e5_primitives_hand_sphere_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[sphere].hold (100 bytes)
+    e5_primitives_hand_sphere_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].hold (800 bytes)
+    e5_primitives_hand_sphere_hold_p: [F; 100],
+    /// neurons of primitives.hand[sphere].hold that spiked this step (416 bytes)
+    e5_primitives_hand_sphere_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[rest].osc.osc (200 bytes)
-    e6_primitives_hand_rest_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[rest].osc.osc that spiked this step (816 bytes)
-    e6_primitives_hand_rest_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[rest].state (16 bytes)
-    e7_primitives_hand_rest_state_in: [F; 2],
-    /// voltages of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[rest].state (200 bytes)
-    e7_primitives_hand_rest_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_p: [F; 200],
-    /// neurons of primitives.hand[rest].state that spiked this step (816 bytes)
-    e7_primitives_hand_rest_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[rest].osc.osc (4800 bytes)
+    e6_primitives_hand_rest_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[rest].osc.osc (600 bytes)
+    e6_primitives_hand_rest_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (4800 bytes)
+    e6_primitives_hand_rest_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (2416 bytes)
+    e6_primitives_hand_rest_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[rest].hold (16 bytes)
+    e7_primitives_hand_rest_hold_in: [F; 2],
+    /// voltages of primitives.hand[rest].hold (800 bytes)
+    e7_primitives_hand_rest_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[rest].hold (100 bytes)
+    e7_primitives_hand_rest_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].hold (800 bytes)
+    e7_primitives_hand_rest_hold_p: [F; 100],
+    /// neurons of primitives.hand[rest].hold that spiked this step (416 bytes)
+    e7_primitives_hand_rest_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
     /// voltages of primitives.finger[thumb].error (1600 bytes)
@@ -4596,40 +4612,46 @@ pub struct Network {
 // SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value.
 unsafe impl ::snnc_runtime::Zeroable for Network {}
 impl Network {
-    /// A network in its initial state, returned by value: about 542 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
+    /// A network in its initial state, returned by value: about 567 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
     pub fn new() -> Network {
         Network {
             inputs: Inputs::ZERO,
             outputs: Outputs::ZERO,
             params: Params::DEFAULT,
             steps: 0,
-            c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            lp0_u: [0.0; 38],
-            lp0_x: [0.0; 38],
+            c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w: [0.0; 1],
+            c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w: [0.0; 1],
+            c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w: [0.0; 1],
+            c56_primitives_hand_rest_start_primitives_hand_rest_released_w: [0.0; 1],
+            c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            lp0_u: [0.0; 32],
+            lp0_x: [0.0; 32],
             lp1_u: [0.0; 4],
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 14],
             lp2_x: [0.0; 14],
-            lp3_u: [0.0; 291],
-            lp3_x: [0.0; 291],
+            lp3_u: [0.0; 279],
+            lp3_x: [0.0; 279],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
-            lp5_u: [0.0; 5],
-            lp5_x: [0.0; 5],
-            lp6_u: [0.0; 10],
-            lp6_x: [0.0; 10],
-            e0_primitives_hand_cylinder_osc_osc_acc: [0.0; 7],
-            e1_primitives_hand_cylinder_state_acc: [0.0; 7],
-            e2_primitives_hand_pinch_osc_osc_acc: [0.0; 7],
-            e3_primitives_hand_pinch_state_acc: [0.0; 7],
-            e4_primitives_hand_sphere_osc_osc_acc: [0.0; 7],
-            e5_primitives_hand_sphere_state_acc: [0.0; 7],
-            e6_primitives_hand_rest_osc_osc_acc: [0.0; 7],
-            e7_primitives_hand_rest_state_acc: [0.0; 7],
+            lp5_u: [0.0; 14],
+            lp5_x: [0.0; 14],
+            lp6_u: [0.0; 5],
+            lp6_x: [0.0; 5],
+            lp7_u: [0.0; 10],
+            lp7_x: [0.0; 10],
+            e0_primitives_hand_cylinder_osc_osc_acc: [0.0; 14],
+            e1_primitives_hand_cylinder_hold_acc: [0.0; 2],
+            e2_primitives_hand_pinch_osc_osc_acc: [0.0; 14],
+            e3_primitives_hand_pinch_hold_acc: [0.0; 2],
+            e4_primitives_hand_sphere_osc_osc_acc: [0.0; 14],
+            e5_primitives_hand_sphere_hold_acc: [0.0; 2],
+            e6_primitives_hand_rest_osc_osc_acc: [0.0; 14],
+            e7_primitives_hand_rest_hold_acc: [0.0; 2],
             e8_primitives_finger_thumb_error_acc: [0.0; 1],
             e9_primitives_finger_thumb_act_acc: [0.0; 3],
             e10_primitives_finger_thumb_opposition_error_acc: [0.0; 1],
@@ -4692,328 +4714,320 @@ impl Network {
             n5_primitives_hand_cylinder_opening_out: [0.0; 1],
             n6_primitives_hand_cylinder_osc_start_in: [0.0; 1],
             n6_primitives_hand_cylinder_osc_start_out: [0.0; 1],
-            n7_primitives_hand_cylinder_osc_u_in: [0.0; 1],
-            n7_primitives_hand_cylinder_osc_u_out: [0.0; 1],
-            n8_primitives_hand_cylinder_osc_active_in: [0.0; 1],
-            n8_primitives_hand_cylinder_osc_active_out: [0.0; 1],
             n9_primitives_hand_cylinder_osc_opening_in: [0.0; 1],
             n9_primitives_hand_cylinder_osc_opening_out: [0.0; 1],
             n10_primitives_hand_cylinder_osc_kick_in: [0.0; 1],
             n10_primitives_hand_cylinder_osc_kick_out: [0.0; 1],
-            n11_primitives_hand_pinch_start_in: [0.0; 1],
-            n11_primitives_hand_pinch_start_out: [0.0; 1],
-            n12_primitives_hand_pinch_opening_in: [0.0; 1],
-            n12_primitives_hand_pinch_opening_out: [0.0; 1],
-            n13_primitives_hand_pinch_osc_start_in: [0.0; 1],
-            n13_primitives_hand_pinch_osc_start_out: [0.0; 1],
-            n14_primitives_hand_pinch_osc_u_in: [0.0; 1],
-            n14_primitives_hand_pinch_osc_u_out: [0.0; 1],
-            n15_primitives_hand_pinch_osc_active_in: [0.0; 1],
-            n15_primitives_hand_pinch_osc_active_out: [0.0; 1],
-            n16_primitives_hand_pinch_osc_opening_in: [0.0; 1],
-            n16_primitives_hand_pinch_osc_opening_out: [0.0; 1],
-            n17_primitives_hand_pinch_osc_kick_in: [0.0; 1],
-            n17_primitives_hand_pinch_osc_kick_out: [0.0; 1],
-            n18_primitives_hand_sphere_start_in: [0.0; 1],
-            n18_primitives_hand_sphere_start_out: [0.0; 1],
-            n19_primitives_hand_sphere_opening_in: [0.0; 1],
-            n19_primitives_hand_sphere_opening_out: [0.0; 1],
-            n20_primitives_hand_sphere_osc_start_in: [0.0; 1],
-            n20_primitives_hand_sphere_osc_start_out: [0.0; 1],
-            n21_primitives_hand_sphere_osc_u_in: [0.0; 1],
-            n21_primitives_hand_sphere_osc_u_out: [0.0; 1],
-            n22_primitives_hand_sphere_osc_active_in: [0.0; 1],
-            n22_primitives_hand_sphere_osc_active_out: [0.0; 1],
-            n23_primitives_hand_sphere_osc_opening_in: [0.0; 1],
-            n23_primitives_hand_sphere_osc_opening_out: [0.0; 1],
-            n24_primitives_hand_sphere_osc_kick_in: [0.0; 1],
-            n24_primitives_hand_sphere_osc_kick_out: [0.0; 1],
-            n25_primitives_hand_rest_start_in: [0.0; 1],
-            n25_primitives_hand_rest_start_out: [0.0; 1],
-            n26_primitives_hand_rest_opening_in: [0.0; 1],
-            n26_primitives_hand_rest_opening_out: [0.0; 1],
-            n27_primitives_hand_rest_osc_start_in: [0.0; 1],
-            n27_primitives_hand_rest_osc_start_out: [0.0; 1],
-            n28_primitives_hand_rest_osc_u_in: [0.0; 1],
-            n28_primitives_hand_rest_osc_u_out: [0.0; 1],
-            n29_primitives_hand_rest_osc_active_in: [0.0; 1],
-            n29_primitives_hand_rest_osc_active_out: [0.0; 1],
-            n30_primitives_hand_rest_osc_opening_in: [0.0; 1],
-            n30_primitives_hand_rest_osc_opening_out: [0.0; 1],
-            n31_primitives_hand_rest_osc_kick_in: [0.0; 1],
-            n31_primitives_hand_rest_osc_kick_out: [0.0; 1],
-            n32_primitives_finger_thumb_u_in: [0.0; 1],
-            n32_primitives_finger_thumb_u_out: [0.0; 1],
-            n33_primitives_finger_thumb_inhibit_in: [0.0; 1],
-            n33_primitives_finger_thumb_inhibit_out: [0.0; 1],
-            n34_primitives_finger_thumb_open_in: [0.0; 1],
-            n34_primitives_finger_thumb_open_out: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_u_in: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_u_out: [0.0; 1],
-            n36_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
-            n36_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
-            n37_primitives_finger_thumb_opposition_open_in: [0.0; 1],
-            n37_primitives_finger_thumb_opposition_open_out: [0.0; 1],
-            n38_primitives_finger_index_u_in: [0.0; 1],
-            n38_primitives_finger_index_u_out: [0.0; 1],
-            n39_primitives_finger_index_inhibit_in: [0.0; 1],
-            n39_primitives_finger_index_inhibit_out: [0.0; 1],
-            n40_primitives_finger_index_open_in: [0.0; 1],
-            n40_primitives_finger_index_open_out: [0.0; 1],
-            n41_primitives_finger_middle_u_in: [0.0; 1],
-            n41_primitives_finger_middle_u_out: [0.0; 1],
-            n42_primitives_finger_middle_inhibit_in: [0.0; 1],
-            n42_primitives_finger_middle_inhibit_out: [0.0; 1],
-            n43_primitives_finger_middle_open_in: [0.0; 1],
-            n43_primitives_finger_middle_open_out: [0.0; 1],
-            n44_primitives_finger_ring_u_in: [0.0; 1],
-            n44_primitives_finger_ring_u_out: [0.0; 1],
-            n45_primitives_finger_ring_inhibit_in: [0.0; 1],
-            n45_primitives_finger_ring_inhibit_out: [0.0; 1],
-            n46_primitives_finger_ring_open_in: [0.0; 1],
-            n46_primitives_finger_ring_open_out: [0.0; 1],
-            n47_primitives_finger_pinky_u_in: [0.0; 1],
-            n47_primitives_finger_pinky_u_out: [0.0; 1],
-            n48_primitives_finger_pinky_inhibit_in: [0.0; 1],
-            n48_primitives_finger_pinky_inhibit_out: [0.0; 1],
-            n49_primitives_finger_pinky_open_in: [0.0; 1],
-            n49_primitives_finger_pinky_open_out: [0.0; 1],
-            n50_primitives_finger_finger_spread_u_in: [0.0; 1],
-            n50_primitives_finger_finger_spread_u_out: [0.0; 1],
-            n51_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
-            n51_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
-            n52_primitives_finger_finger_spread_open_in: [0.0; 1],
-            n52_primitives_finger_finger_spread_open_out: [0.0; 1],
-            n53_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
-            n53_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
-            n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n55_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
-            n55_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
-            n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n57_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
-            n57_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
-            n58_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
-            n58_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
-            n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n60_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
-            n60_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
-            n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n62_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
-            n62_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
-            n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
-            n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
-            n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
-            n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
-            n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
-            n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
-            n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
-            n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
-            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
-            n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
-            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
-            n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
-            n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
-            n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
-            n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
-            n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
-            n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
-            n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
-            n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
-            n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
-            n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
-            n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
-            n81_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
-            n81_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
-            n82_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n82_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
-            n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
-            n84_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
-            n84_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
-            n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [0.0; 1],
-            n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [0.0; 1],
-            n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [0.0; 1],
-            n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [0.0; 1],
-            n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [0.0; 1],
-            n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [0.0; 1],
-            n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [0.0; 1],
-            n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [0.0; 1],
-            n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [0.0; 1],
-            n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [0.0; 1],
-            n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [0.0; 1],
-            n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [0.0; 1],
-            n91_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
-            n91_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
-            n92_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n92_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n93_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
-            n93_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
-            n94_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
-            n94_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
-            n95_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
-            n95_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
-            n96_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n96_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n97_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
-            n97_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
-            n98_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
-            n98_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [0.0; 1],
-            n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [0.0; 1],
-            n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [0.0; 1],
-            n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [0.0; 1],
-            n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [0.0; 1],
-            n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [0.0; 1],
-            n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [0.0; 1],
-            n105_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
-            n105_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
-            n106_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n106_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n107_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
-            n107_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
-            n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
-            n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
-            n109_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
-            n109_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
-            n110_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n110_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
-            n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
-            n112_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
-            n112_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
-            n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [0.0; 1],
-            n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [0.0; 1],
-            n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [0.0; 1],
-            n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [0.0; 1],
-            n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [0.0; 1],
-            n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [0.0; 1],
-            n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [0.0; 1],
-            n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [0.0; 1],
-            n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [0.0; 1],
-            n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [0.0; 1],
-            n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [0.0; 1],
-            n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [0.0; 1],
-            n119_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
-            n119_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
-            n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
-            n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
-            n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
-            n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
-            n123_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
-            n123_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
-            n124_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n124_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
-            n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
-            n126_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
-            n126_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
-            n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [0.0; 1],
-            n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [0.0; 1],
-            n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [0.0; 1],
-            n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [0.0; 1],
-            n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [0.0; 1],
-            n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [0.0; 1],
-            n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [0.0; 1],
-            n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [0.0; 1],
-            n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [0.0; 1],
-            n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [0.0; 1],
-            n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [0.0; 1],
-            n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [0.0; 1],
-            n133_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
-            n133_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
-            n134_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n134_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n135_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
-            n135_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
-            n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
-            n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
-            n137_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
-            n137_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
-            n138_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n138_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
-            n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
-            n140_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
-            n140_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
-            n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [0.0; 1],
-            n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [0.0; 1],
-            n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [0.0; 1],
-            n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [0.0; 1],
-            n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [0.0; 1],
-            n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [0.0; 1],
-            n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [0.0; 1],
-            n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [0.0; 1],
-            n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [0.0; 1],
-            n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [0.0; 1],
-            n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [0.0; 1],
-            n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [0.0; 1],
-            n147_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
-            n147_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
+            n11_primitives_hand_cylinder_released_in: [0.0; 1],
+            n11_primitives_hand_cylinder_released_out: [0.0; 1],
+            n12_primitives_hand_pinch_start_in: [0.0; 1],
+            n12_primitives_hand_pinch_start_out: [0.0; 1],
+            n13_primitives_hand_pinch_opening_in: [0.0; 1],
+            n13_primitives_hand_pinch_opening_out: [0.0; 1],
+            n14_primitives_hand_pinch_osc_start_in: [0.0; 1],
+            n14_primitives_hand_pinch_osc_start_out: [0.0; 1],
+            n17_primitives_hand_pinch_osc_opening_in: [0.0; 1],
+            n17_primitives_hand_pinch_osc_opening_out: [0.0; 1],
+            n18_primitives_hand_pinch_osc_kick_in: [0.0; 1],
+            n18_primitives_hand_pinch_osc_kick_out: [0.0; 1],
+            n19_primitives_hand_pinch_released_in: [0.0; 1],
+            n19_primitives_hand_pinch_released_out: [0.0; 1],
+            n20_primitives_hand_sphere_start_in: [0.0; 1],
+            n20_primitives_hand_sphere_start_out: [0.0; 1],
+            n21_primitives_hand_sphere_opening_in: [0.0; 1],
+            n21_primitives_hand_sphere_opening_out: [0.0; 1],
+            n22_primitives_hand_sphere_osc_start_in: [0.0; 1],
+            n22_primitives_hand_sphere_osc_start_out: [0.0; 1],
+            n25_primitives_hand_sphere_osc_opening_in: [0.0; 1],
+            n25_primitives_hand_sphere_osc_opening_out: [0.0; 1],
+            n26_primitives_hand_sphere_osc_kick_in: [0.0; 1],
+            n26_primitives_hand_sphere_osc_kick_out: [0.0; 1],
+            n27_primitives_hand_sphere_released_in: [0.0; 1],
+            n27_primitives_hand_sphere_released_out: [0.0; 1],
+            n28_primitives_hand_rest_start_in: [0.0; 1],
+            n28_primitives_hand_rest_start_out: [0.0; 1],
+            n29_primitives_hand_rest_opening_in: [0.0; 1],
+            n29_primitives_hand_rest_opening_out: [0.0; 1],
+            n30_primitives_hand_rest_osc_start_in: [0.0; 1],
+            n30_primitives_hand_rest_osc_start_out: [0.0; 1],
+            n33_primitives_hand_rest_osc_opening_in: [0.0; 1],
+            n33_primitives_hand_rest_osc_opening_out: [0.0; 1],
+            n34_primitives_hand_rest_osc_kick_in: [0.0; 1],
+            n34_primitives_hand_rest_osc_kick_out: [0.0; 1],
+            n35_primitives_hand_rest_released_in: [0.0; 1],
+            n35_primitives_hand_rest_released_out: [0.0; 1],
+            n36_primitives_finger_thumb_u_in: [0.0; 1],
+            n36_primitives_finger_thumb_u_out: [0.0; 1],
+            n37_primitives_finger_thumb_inhibit_in: [0.0; 1],
+            n37_primitives_finger_thumb_inhibit_out: [0.0; 1],
+            n38_primitives_finger_thumb_open_in: [0.0; 1],
+            n38_primitives_finger_thumb_open_out: [0.0; 1],
+            n39_primitives_finger_thumb_opposition_u_in: [0.0; 1],
+            n39_primitives_finger_thumb_opposition_u_out: [0.0; 1],
+            n40_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
+            n40_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
+            n41_primitives_finger_thumb_opposition_open_in: [0.0; 1],
+            n41_primitives_finger_thumb_opposition_open_out: [0.0; 1],
+            n42_primitives_finger_index_u_in: [0.0; 1],
+            n42_primitives_finger_index_u_out: [0.0; 1],
+            n43_primitives_finger_index_inhibit_in: [0.0; 1],
+            n43_primitives_finger_index_inhibit_out: [0.0; 1],
+            n44_primitives_finger_index_open_in: [0.0; 1],
+            n44_primitives_finger_index_open_out: [0.0; 1],
+            n45_primitives_finger_middle_u_in: [0.0; 1],
+            n45_primitives_finger_middle_u_out: [0.0; 1],
+            n46_primitives_finger_middle_inhibit_in: [0.0; 1],
+            n46_primitives_finger_middle_inhibit_out: [0.0; 1],
+            n47_primitives_finger_middle_open_in: [0.0; 1],
+            n47_primitives_finger_middle_open_out: [0.0; 1],
+            n48_primitives_finger_ring_u_in: [0.0; 1],
+            n48_primitives_finger_ring_u_out: [0.0; 1],
+            n49_primitives_finger_ring_inhibit_in: [0.0; 1],
+            n49_primitives_finger_ring_inhibit_out: [0.0; 1],
+            n50_primitives_finger_ring_open_in: [0.0; 1],
+            n50_primitives_finger_ring_open_out: [0.0; 1],
+            n51_primitives_finger_pinky_u_in: [0.0; 1],
+            n51_primitives_finger_pinky_u_out: [0.0; 1],
+            n52_primitives_finger_pinky_inhibit_in: [0.0; 1],
+            n52_primitives_finger_pinky_inhibit_out: [0.0; 1],
+            n53_primitives_finger_pinky_open_in: [0.0; 1],
+            n53_primitives_finger_pinky_open_out: [0.0; 1],
+            n54_primitives_finger_finger_spread_u_in: [0.0; 1],
+            n54_primitives_finger_finger_spread_u_out: [0.0; 1],
+            n55_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
+            n55_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
+            n56_primitives_finger_finger_spread_open_in: [0.0; 1],
+            n56_primitives_finger_finger_spread_open_out: [0.0; 1],
+            n57_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
+            n57_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
+            n58_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n58_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n59_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
+            n59_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
+            n60_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n60_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n61_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
+            n61_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
+            n62_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
+            n62_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
+            n66_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n69_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
+            n69_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
+            n70_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n70_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n71_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
+            n71_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n76_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
+            n76_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
+            n77_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
+            n77_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
+            n78_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n78_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n79_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
+            n79_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
+            n80_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n80_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n81_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
+            n81_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n82_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n82_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n83_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
+            n83_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
+            n84_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
+            n84_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
+            n86_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n86_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n87_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
+            n87_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
+            n88_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
+            n88_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
+            n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_in: [0.0; 1],
+            n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_out: [0.0; 1],
+            n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in: [0.0; 1],
+            n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out: [0.0; 1],
+            n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_in: [0.0; 1],
+            n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_out: [0.0; 1],
+            n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_in: [0.0; 1],
+            n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_out: [0.0; 1],
+            n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in: [0.0; 1],
+            n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out: [0.0; 1],
+            n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_in: [0.0; 1],
+            n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_out: [0.0; 1],
+            n95_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
+            n95_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
+            n96_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n96_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n97_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
+            n97_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
+            n98_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
+            n98_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
+            n99_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n100_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
+            n101_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
+            n102_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_in: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_out: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out: [0.0; 1],
+            n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_in: [0.0; 1],
+            n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_out: [0.0; 1],
+            n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_in: [0.0; 1],
+            n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_out: [0.0; 1],
+            n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in: [0.0; 1],
+            n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out: [0.0; 1],
+            n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_in: [0.0; 1],
+            n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_out: [0.0; 1],
+            n109_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
+            n109_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
+            n110_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n110_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n111_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
+            n111_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
+            n112_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
+            n112_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
+            n113_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
+            n113_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
+            n114_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n114_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n115_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
+            n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
+            n116_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
+            n116_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
+            n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in: [0.0; 1],
+            n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out: [0.0; 1],
+            n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in: [0.0; 1],
+            n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out: [0.0; 1],
+            n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in: [0.0; 1],
+            n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out: [0.0; 1],
+            n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in: [0.0; 1],
+            n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out: [0.0; 1],
+            n123_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
+            n123_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
+            n124_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n124_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n125_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
+            n125_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
+            n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
+            n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
+            n127_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
+            n127_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
+            n128_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n128_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
+            n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
+            n130_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
+            n130_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
+            n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in: [0.0; 1],
+            n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out: [0.0; 1],
+            n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in: [0.0; 1],
+            n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out: [0.0; 1],
+            n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in: [0.0; 1],
+            n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out: [0.0; 1],
+            n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in: [0.0; 1],
+            n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out: [0.0; 1],
+            n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in: [0.0; 1],
+            n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out: [0.0; 1],
+            n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in: [0.0; 1],
+            n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out: [0.0; 1],
+            n137_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
+            n137_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
+            n138_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n138_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n139_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
+            n139_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
+            n140_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
+            n140_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
+            n141_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
+            n141_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
+            n142_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n142_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n143_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
+            n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
+            n144_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
+            n144_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
+            n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in: [0.0; 1],
+            n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out: [0.0; 1],
+            n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in: [0.0; 1],
+            n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out: [0.0; 1],
+            n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in: [0.0; 1],
+            n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out: [0.0; 1],
+            n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in: [0.0; 1],
+            n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out: [0.0; 1],
+            n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in: [0.0; 1],
+            n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out: [0.0; 1],
+            n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in: [0.0; 1],
+            n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out: [0.0; 1],
+            n151_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
+            n151_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
-            e0_primitives_hand_cylinder_osc_osc_r: [0; 200],
-            e0_primitives_hand_cylinder_osc_osc_p: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_r: [0; 600],
+            e0_primitives_hand_cylinder_osc_osc_p: [0.0; 600],
             e0_primitives_hand_cylinder_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e1_primitives_hand_cylinder_state_in: [0.0; 2],
-            e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
-            e1_primitives_hand_cylinder_state_r: [0; 200],
-            e1_primitives_hand_cylinder_state_p: [0.0; 200],
-            e1_primitives_hand_cylinder_state_spk: ::snnc_runtime::Spikes::new(),
+            e1_primitives_hand_cylinder_hold_in: [0.0; 2],
+            e1_primitives_hand_cylinder_hold_v: *E1_PRIMITIVES_HAND_CYLINDER_HOLD_V0,
+            e1_primitives_hand_cylinder_hold_r: [0; 100],
+            e1_primitives_hand_cylinder_hold_p: [0.0; 100],
+            e1_primitives_hand_cylinder_hold_spk: ::snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
-            e2_primitives_hand_pinch_osc_osc_r: [0; 200],
-            e2_primitives_hand_pinch_osc_osc_p: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_r: [0; 600],
+            e2_primitives_hand_pinch_osc_osc_p: [0.0; 600],
             e2_primitives_hand_pinch_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e3_primitives_hand_pinch_state_in: [0.0; 2],
-            e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
-            e3_primitives_hand_pinch_state_r: [0; 200],
-            e3_primitives_hand_pinch_state_p: [0.0; 200],
-            e3_primitives_hand_pinch_state_spk: ::snnc_runtime::Spikes::new(),
+            e3_primitives_hand_pinch_hold_in: [0.0; 2],
+            e3_primitives_hand_pinch_hold_v: *E3_PRIMITIVES_HAND_PINCH_HOLD_V0,
+            e3_primitives_hand_pinch_hold_r: [0; 100],
+            e3_primitives_hand_pinch_hold_p: [0.0; 100],
+            e3_primitives_hand_pinch_hold_spk: ::snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
-            e4_primitives_hand_sphere_osc_osc_r: [0; 200],
-            e4_primitives_hand_sphere_osc_osc_p: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_r: [0; 600],
+            e4_primitives_hand_sphere_osc_osc_p: [0.0; 600],
             e4_primitives_hand_sphere_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e5_primitives_hand_sphere_state_in: [0.0; 2],
-            e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
-            e5_primitives_hand_sphere_state_r: [0; 200],
-            e5_primitives_hand_sphere_state_p: [0.0; 200],
-            e5_primitives_hand_sphere_state_spk: ::snnc_runtime::Spikes::new(),
+            e5_primitives_hand_sphere_hold_in: [0.0; 2],
+            e5_primitives_hand_sphere_hold_v: *E5_PRIMITIVES_HAND_SPHERE_HOLD_V0,
+            e5_primitives_hand_sphere_hold_r: [0; 100],
+            e5_primitives_hand_sphere_hold_p: [0.0; 100],
+            e5_primitives_hand_sphere_hold_spk: ::snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
-            e6_primitives_hand_rest_osc_osc_r: [0; 200],
-            e6_primitives_hand_rest_osc_osc_p: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_r: [0; 600],
+            e6_primitives_hand_rest_osc_osc_p: [0.0; 600],
             e6_primitives_hand_rest_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e7_primitives_hand_rest_state_in: [0.0; 2],
-            e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
-            e7_primitives_hand_rest_state_r: [0; 200],
-            e7_primitives_hand_rest_state_p: [0.0; 200],
-            e7_primitives_hand_rest_state_spk: ::snnc_runtime::Spikes::new(),
+            e7_primitives_hand_rest_hold_in: [0.0; 2],
+            e7_primitives_hand_rest_hold_v: *E7_PRIMITIVES_HAND_REST_HOLD_V0,
+            e7_primitives_hand_rest_hold_r: [0; 100],
+            e7_primitives_hand_rest_hold_p: [0.0; 100],
+            e7_primitives_hand_rest_hold_spk: ::snnc_runtime::Spikes::new(),
             e8_primitives_finger_thumb_error_in: [0.0; 1],
             e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
             e8_primitives_finger_thumb_error_r: [0; 200],
@@ -5326,38 +5340,44 @@ impl Network {
         self.inputs = Inputs::ZERO;
         self.outputs = Outputs::ZERO;
         self.steps = 0;
+        self.c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w = [0.0; 1];
+        self.c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w = [0.0; 1];
+        self.c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w = [0.0; 1];
+        self.c56_primitives_hand_rest_start_primitives_hand_rest_released_w = [0.0; 1];
         self
-            .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
-        self.lp0_u = [0.0; 38];
-        self.lp0_x = [0.0; 38];
+            .c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
+        self.lp0_u = [0.0; 32];
+        self.lp0_x = [0.0; 32];
         self.lp1_u = [0.0; 4];
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 14];
         self.lp2_x = [0.0; 14];
-        self.lp3_u = [0.0; 291];
-        self.lp3_x = [0.0; 291];
+        self.lp3_u = [0.0; 279];
+        self.lp3_x = [0.0; 279];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
-        self.lp5_u = [0.0; 5];
-        self.lp5_x = [0.0; 5];
-        self.lp6_u = [0.0; 10];
-        self.lp6_x = [0.0; 10];
-        self.e0_primitives_hand_cylinder_osc_osc_acc = [0.0; 7];
-        self.e1_primitives_hand_cylinder_state_acc = [0.0; 7];
-        self.e2_primitives_hand_pinch_osc_osc_acc = [0.0; 7];
-        self.e3_primitives_hand_pinch_state_acc = [0.0; 7];
-        self.e4_primitives_hand_sphere_osc_osc_acc = [0.0; 7];
-        self.e5_primitives_hand_sphere_state_acc = [0.0; 7];
-        self.e6_primitives_hand_rest_osc_osc_acc = [0.0; 7];
-        self.e7_primitives_hand_rest_state_acc = [0.0; 7];
+        self.lp5_u = [0.0; 14];
+        self.lp5_x = [0.0; 14];
+        self.lp6_u = [0.0; 5];
+        self.lp6_x = [0.0; 5];
+        self.lp7_u = [0.0; 10];
+        self.lp7_x = [0.0; 10];
+        self.e0_primitives_hand_cylinder_osc_osc_acc = [0.0; 14];
+        self.e1_primitives_hand_cylinder_hold_acc = [0.0; 2];
+        self.e2_primitives_hand_pinch_osc_osc_acc = [0.0; 14];
+        self.e3_primitives_hand_pinch_hold_acc = [0.0; 2];
+        self.e4_primitives_hand_sphere_osc_osc_acc = [0.0; 14];
+        self.e5_primitives_hand_sphere_hold_acc = [0.0; 2];
+        self.e6_primitives_hand_rest_osc_osc_acc = [0.0; 14];
+        self.e7_primitives_hand_rest_hold_acc = [0.0; 2];
         self.e8_primitives_finger_thumb_error_acc = [0.0; 1];
         self.e9_primitives_finger_thumb_act_acc = [0.0; 3];
         self.e10_primitives_finger_thumb_opposition_error_acc = [0.0; 1];
@@ -5420,328 +5440,320 @@ impl Network {
         self.n5_primitives_hand_cylinder_opening_out = [0.0; 1];
         self.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
         self.n6_primitives_hand_cylinder_osc_start_out = [0.0; 1];
-        self.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
-        self.n7_primitives_hand_cylinder_osc_u_out = [0.0; 1];
-        self.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
-        self.n8_primitives_hand_cylinder_osc_active_out = [0.0; 1];
         self.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
         self.n9_primitives_hand_cylinder_osc_opening_out = [0.0; 1];
         self.n10_primitives_hand_cylinder_osc_kick_in = [0.0; 1];
         self.n10_primitives_hand_cylinder_osc_kick_out = [0.0; 1];
-        self.n11_primitives_hand_pinch_start_in = [0.0; 1];
-        self.n11_primitives_hand_pinch_start_out = [0.0; 1];
-        self.n12_primitives_hand_pinch_opening_in = [0.0; 1];
-        self.n12_primitives_hand_pinch_opening_out = [0.0; 1];
-        self.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
-        self.n13_primitives_hand_pinch_osc_start_out = [0.0; 1];
-        self.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
-        self.n14_primitives_hand_pinch_osc_u_out = [0.0; 1];
-        self.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
-        self.n15_primitives_hand_pinch_osc_active_out = [0.0; 1];
-        self.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
-        self.n16_primitives_hand_pinch_osc_opening_out = [0.0; 1];
-        self.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
-        self.n17_primitives_hand_pinch_osc_kick_out = [0.0; 1];
-        self.n18_primitives_hand_sphere_start_in = [0.0; 1];
-        self.n18_primitives_hand_sphere_start_out = [0.0; 1];
-        self.n19_primitives_hand_sphere_opening_in = [0.0; 1];
-        self.n19_primitives_hand_sphere_opening_out = [0.0; 1];
-        self.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
-        self.n20_primitives_hand_sphere_osc_start_out = [0.0; 1];
-        self.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
-        self.n21_primitives_hand_sphere_osc_u_out = [0.0; 1];
-        self.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
-        self.n22_primitives_hand_sphere_osc_active_out = [0.0; 1];
-        self.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
-        self.n23_primitives_hand_sphere_osc_opening_out = [0.0; 1];
-        self.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
-        self.n24_primitives_hand_sphere_osc_kick_out = [0.0; 1];
-        self.n25_primitives_hand_rest_start_in = [0.0; 1];
-        self.n25_primitives_hand_rest_start_out = [0.0; 1];
-        self.n26_primitives_hand_rest_opening_in = [0.0; 1];
-        self.n26_primitives_hand_rest_opening_out = [0.0; 1];
-        self.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
-        self.n27_primitives_hand_rest_osc_start_out = [0.0; 1];
-        self.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
-        self.n28_primitives_hand_rest_osc_u_out = [0.0; 1];
-        self.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
-        self.n29_primitives_hand_rest_osc_active_out = [0.0; 1];
-        self.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
-        self.n30_primitives_hand_rest_osc_opening_out = [0.0; 1];
-        self.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
-        self.n31_primitives_hand_rest_osc_kick_out = [0.0; 1];
-        self.n32_primitives_finger_thumb_u_in = [0.0; 1];
-        self.n32_primitives_finger_thumb_u_out = [0.0; 1];
-        self.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
-        self.n33_primitives_finger_thumb_inhibit_out = [0.0; 1];
-        self.n34_primitives_finger_thumb_open_in = [0.0; 1];
-        self.n34_primitives_finger_thumb_open_out = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_u_out = [0.0; 1];
-        self.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        self.n36_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
-        self.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
-        self.n37_primitives_finger_thumb_opposition_open_out = [0.0; 1];
-        self.n38_primitives_finger_index_u_in = [0.0; 1];
-        self.n38_primitives_finger_index_u_out = [0.0; 1];
-        self.n39_primitives_finger_index_inhibit_in = [0.0; 1];
-        self.n39_primitives_finger_index_inhibit_out = [0.0; 1];
-        self.n40_primitives_finger_index_open_in = [0.0; 1];
-        self.n40_primitives_finger_index_open_out = [0.0; 1];
-        self.n41_primitives_finger_middle_u_in = [0.0; 1];
-        self.n41_primitives_finger_middle_u_out = [0.0; 1];
-        self.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
-        self.n42_primitives_finger_middle_inhibit_out = [0.0; 1];
-        self.n43_primitives_finger_middle_open_in = [0.0; 1];
-        self.n43_primitives_finger_middle_open_out = [0.0; 1];
-        self.n44_primitives_finger_ring_u_in = [0.0; 1];
-        self.n44_primitives_finger_ring_u_out = [0.0; 1];
-        self.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
-        self.n45_primitives_finger_ring_inhibit_out = [0.0; 1];
-        self.n46_primitives_finger_ring_open_in = [0.0; 1];
-        self.n46_primitives_finger_ring_open_out = [0.0; 1];
-        self.n47_primitives_finger_pinky_u_in = [0.0; 1];
-        self.n47_primitives_finger_pinky_u_out = [0.0; 1];
-        self.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        self.n48_primitives_finger_pinky_inhibit_out = [0.0; 1];
-        self.n49_primitives_finger_pinky_open_in = [0.0; 1];
-        self.n49_primitives_finger_pinky_open_out = [0.0; 1];
-        self.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
-        self.n50_primitives_finger_finger_spread_u_out = [0.0; 1];
-        self.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        self.n51_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
-        self.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
-        self.n52_primitives_finger_finger_spread_open_out = [0.0; 1];
-        self.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
-        self.n53_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
-        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
-        self.n55_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
-        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
-        self.n57_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
-        self.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        self.n58_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
-        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        self.n60_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
-        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        self.n62_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
-        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
-        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
-        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
-        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
-        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
-        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
-        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
-        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
-        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
-        self.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        self.n81_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
-        self.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n82_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
-        self.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        self.n84_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
-        self.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
-        self.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = [0.0; 1];
-        self.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
-        self.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = [0.0; 1];
-        self.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
-        self.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = [0.0; 1];
-        self.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
-        self.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = [0.0; 1];
-        self.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
-        self.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = [0.0; 1];
-        self.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
-        self.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = [0.0; 1];
-        self.n91_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        self.n91_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
-        self.n92_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n92_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n93_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        self.n93_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
-        self.n94_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        self.n94_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
-        self.n95_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        self.n95_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
-        self.n96_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n96_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n97_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        self.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
-        self.n98_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        self.n98_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = [0.0; 1];
-        self.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
-        self.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = [0.0; 1];
-        self.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
-        self.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = [0.0; 1];
-        self.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
-        self.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = [0.0; 1];
-        self.n105_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        self.n105_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
-        self.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n106_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n107_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        self.n107_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
-        self.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        self.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
-        self.n109_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        self.n109_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
-        self.n110_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n110_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        self.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
-        self.n112_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        self.n112_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
-        self.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
-        self.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = [0.0; 1];
-        self.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
-        self.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = [0.0; 1];
-        self.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
-        self.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = [0.0; 1];
-        self.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
-        self.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = [0.0; 1];
-        self.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
-        self.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = [0.0; 1];
-        self.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
-        self.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = [0.0; 1];
-        self.n119_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        self.n119_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
-        self.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        self.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
-        self.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        self.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
-        self.n123_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        self.n123_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
-        self.n124_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n124_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        self.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
-        self.n126_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        self.n126_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
-        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
-        self.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = [0.0; 1];
-        self.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
-        self.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = [0.0; 1];
-        self.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
-        self.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = [0.0; 1];
-        self.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
-        self.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = [0.0; 1];
-        self.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
-        self.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = [0.0; 1];
-        self.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
-        self.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = [0.0; 1];
-        self.n133_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        self.n133_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
-        self.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
-        self.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
-        self.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
-        self.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
-        self.n137_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
-        self.n137_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
-        self.n138_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n138_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
-        self.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
-        self.n140_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
-        self.n140_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
-        self.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
-        self.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = [0.0; 1];
-        self.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
-        self.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = [0.0; 1];
-        self.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
-        self.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = [0.0; 1];
-        self.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
-        self.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = [0.0; 1];
-        self.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
-        self.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = [0.0; 1];
-        self.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
-        self.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = [0.0; 1];
-        self.n147_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
-        self.n147_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
+        self.n11_primitives_hand_cylinder_released_in = [0.0; 1];
+        self.n11_primitives_hand_cylinder_released_out = [0.0; 1];
+        self.n12_primitives_hand_pinch_start_in = [0.0; 1];
+        self.n12_primitives_hand_pinch_start_out = [0.0; 1];
+        self.n13_primitives_hand_pinch_opening_in = [0.0; 1];
+        self.n13_primitives_hand_pinch_opening_out = [0.0; 1];
+        self.n14_primitives_hand_pinch_osc_start_in = [0.0; 1];
+        self.n14_primitives_hand_pinch_osc_start_out = [0.0; 1];
+        self.n17_primitives_hand_pinch_osc_opening_in = [0.0; 1];
+        self.n17_primitives_hand_pinch_osc_opening_out = [0.0; 1];
+        self.n18_primitives_hand_pinch_osc_kick_in = [0.0; 1];
+        self.n18_primitives_hand_pinch_osc_kick_out = [0.0; 1];
+        self.n19_primitives_hand_pinch_released_in = [0.0; 1];
+        self.n19_primitives_hand_pinch_released_out = [0.0; 1];
+        self.n20_primitives_hand_sphere_start_in = [0.0; 1];
+        self.n20_primitives_hand_sphere_start_out = [0.0; 1];
+        self.n21_primitives_hand_sphere_opening_in = [0.0; 1];
+        self.n21_primitives_hand_sphere_opening_out = [0.0; 1];
+        self.n22_primitives_hand_sphere_osc_start_in = [0.0; 1];
+        self.n22_primitives_hand_sphere_osc_start_out = [0.0; 1];
+        self.n25_primitives_hand_sphere_osc_opening_in = [0.0; 1];
+        self.n25_primitives_hand_sphere_osc_opening_out = [0.0; 1];
+        self.n26_primitives_hand_sphere_osc_kick_in = [0.0; 1];
+        self.n26_primitives_hand_sphere_osc_kick_out = [0.0; 1];
+        self.n27_primitives_hand_sphere_released_in = [0.0; 1];
+        self.n27_primitives_hand_sphere_released_out = [0.0; 1];
+        self.n28_primitives_hand_rest_start_in = [0.0; 1];
+        self.n28_primitives_hand_rest_start_out = [0.0; 1];
+        self.n29_primitives_hand_rest_opening_in = [0.0; 1];
+        self.n29_primitives_hand_rest_opening_out = [0.0; 1];
+        self.n30_primitives_hand_rest_osc_start_in = [0.0; 1];
+        self.n30_primitives_hand_rest_osc_start_out = [0.0; 1];
+        self.n33_primitives_hand_rest_osc_opening_in = [0.0; 1];
+        self.n33_primitives_hand_rest_osc_opening_out = [0.0; 1];
+        self.n34_primitives_hand_rest_osc_kick_in = [0.0; 1];
+        self.n34_primitives_hand_rest_osc_kick_out = [0.0; 1];
+        self.n35_primitives_hand_rest_released_in = [0.0; 1];
+        self.n35_primitives_hand_rest_released_out = [0.0; 1];
+        self.n36_primitives_finger_thumb_u_in = [0.0; 1];
+        self.n36_primitives_finger_thumb_u_out = [0.0; 1];
+        self.n37_primitives_finger_thumb_inhibit_in = [0.0; 1];
+        self.n37_primitives_finger_thumb_inhibit_out = [0.0; 1];
+        self.n38_primitives_finger_thumb_open_in = [0.0; 1];
+        self.n38_primitives_finger_thumb_open_out = [0.0; 1];
+        self.n39_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        self.n39_primitives_finger_thumb_opposition_u_out = [0.0; 1];
+        self.n40_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        self.n40_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
+        self.n41_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        self.n41_primitives_finger_thumb_opposition_open_out = [0.0; 1];
+        self.n42_primitives_finger_index_u_in = [0.0; 1];
+        self.n42_primitives_finger_index_u_out = [0.0; 1];
+        self.n43_primitives_finger_index_inhibit_in = [0.0; 1];
+        self.n43_primitives_finger_index_inhibit_out = [0.0; 1];
+        self.n44_primitives_finger_index_open_in = [0.0; 1];
+        self.n44_primitives_finger_index_open_out = [0.0; 1];
+        self.n45_primitives_finger_middle_u_in = [0.0; 1];
+        self.n45_primitives_finger_middle_u_out = [0.0; 1];
+        self.n46_primitives_finger_middle_inhibit_in = [0.0; 1];
+        self.n46_primitives_finger_middle_inhibit_out = [0.0; 1];
+        self.n47_primitives_finger_middle_open_in = [0.0; 1];
+        self.n47_primitives_finger_middle_open_out = [0.0; 1];
+        self.n48_primitives_finger_ring_u_in = [0.0; 1];
+        self.n48_primitives_finger_ring_u_out = [0.0; 1];
+        self.n49_primitives_finger_ring_inhibit_in = [0.0; 1];
+        self.n49_primitives_finger_ring_inhibit_out = [0.0; 1];
+        self.n50_primitives_finger_ring_open_in = [0.0; 1];
+        self.n50_primitives_finger_ring_open_out = [0.0; 1];
+        self.n51_primitives_finger_pinky_u_in = [0.0; 1];
+        self.n51_primitives_finger_pinky_u_out = [0.0; 1];
+        self.n52_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        self.n52_primitives_finger_pinky_inhibit_out = [0.0; 1];
+        self.n53_primitives_finger_pinky_open_in = [0.0; 1];
+        self.n53_primitives_finger_pinky_open_out = [0.0; 1];
+        self.n54_primitives_finger_finger_spread_u_in = [0.0; 1];
+        self.n54_primitives_finger_finger_spread_u_out = [0.0; 1];
+        self.n55_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        self.n55_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
+        self.n56_primitives_finger_finger_spread_open_in = [0.0; 1];
+        self.n56_primitives_finger_finger_spread_open_out = [0.0; 1];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n61_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        self.n61_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        self.n66_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n71_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        self.n71_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n76_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        self.n76_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
+        self.n78_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n78_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n79_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        self.n79_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
+        self.n80_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n81_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        self.n81_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n82_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n82_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n83_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        self.n83_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
+        self.n84_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        self.n84_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
+        self.n86_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n86_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n87_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        self.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
+        self.n88_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        self.n88_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
+        self.n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+        self.n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = [0.0; 1];
+        self.n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+        self.n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = [0.0; 1];
+        self.n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+        self.n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = [0.0; 1];
+        self.n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+        self.n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = [0.0; 1];
+        self.n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+        self.n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = [0.0; 1];
+        self.n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+        self.n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = [0.0; 1];
+        self.n95_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        self.n95_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
+        self.n96_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n96_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n97_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        self.n97_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
+        self.n98_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        self.n98_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        self.n99_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n100_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        self.n101_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        self.n102_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = [0.0; 1];
+        self.n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+        self.n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = [0.0; 1];
+        self.n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+        self.n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = [0.0; 1];
+        self.n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+        self.n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = [0.0; 1];
+        self.n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+        self.n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = [0.0; 1];
+        self.n109_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        self.n109_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
+        self.n110_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n110_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n111_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        self.n111_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
+        self.n112_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        self.n112_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
+        self.n113_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        self.n113_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
+        self.n114_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n114_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        self.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
+        self.n116_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        self.n116_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
+        self.n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n123_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        self.n123_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
+        self.n124_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n124_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n125_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        self.n125_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
+        self.n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        self.n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
+        self.n127_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        self.n127_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
+        self.n128_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n128_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        self.n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
+        self.n130_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        self.n130_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
+        self.n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+        self.n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = [0.0; 1];
+        self.n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+        self.n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = [0.0; 1];
+        self.n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+        self.n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = [0.0; 1];
+        self.n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+        self.n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = [0.0; 1];
+        self.n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+        self.n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = [0.0; 1];
+        self.n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+        self.n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = [0.0; 1];
+        self.n137_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        self.n137_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
+        self.n138_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n138_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n139_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        self.n139_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
+        self.n140_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        self.n140_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
+        self.n141_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        self.n141_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
+        self.n142_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n142_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        self.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
+        self.n144_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        self.n144_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
+        self.n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
+        self.n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = [0.0; 1];
+        self.n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
+        self.n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = [0.0; 1];
+        self.n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
+        self.n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = [0.0; 1];
+        self.n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
+        self.n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = [0.0; 1];
+        self.n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
+        self.n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = [0.0; 1];
+        self.n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
+        self.n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = [0.0; 1];
+        self.n151_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        self.n151_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
-        self.e0_primitives_hand_cylinder_osc_osc_r = [0; 200];
-        self.e0_primitives_hand_cylinder_osc_osc_p = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_r = [0; 600];
+        self.e0_primitives_hand_cylinder_osc_osc_p = [0.0; 600];
         self.e0_primitives_hand_cylinder_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
-        self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
-        self.e1_primitives_hand_cylinder_state_r = [0; 200];
-        self.e1_primitives_hand_cylinder_state_p = [0.0; 200];
-        self.e1_primitives_hand_cylinder_state_spk = ::snnc_runtime::Spikes::new();
+        self.e1_primitives_hand_cylinder_hold_in = [0.0; 2];
+        self.e1_primitives_hand_cylinder_hold_v = *E1_PRIMITIVES_HAND_CYLINDER_HOLD_V0;
+        self.e1_primitives_hand_cylinder_hold_r = [0; 100];
+        self.e1_primitives_hand_cylinder_hold_p = [0.0; 100];
+        self.e1_primitives_hand_cylinder_hold_spk = ::snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
-        self.e2_primitives_hand_pinch_osc_osc_r = [0; 200];
-        self.e2_primitives_hand_pinch_osc_osc_p = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_r = [0; 600];
+        self.e2_primitives_hand_pinch_osc_osc_p = [0.0; 600];
         self.e2_primitives_hand_pinch_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e3_primitives_hand_pinch_state_in = [0.0; 2];
-        self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
-        self.e3_primitives_hand_pinch_state_r = [0; 200];
-        self.e3_primitives_hand_pinch_state_p = [0.0; 200];
-        self.e3_primitives_hand_pinch_state_spk = ::snnc_runtime::Spikes::new();
+        self.e3_primitives_hand_pinch_hold_in = [0.0; 2];
+        self.e3_primitives_hand_pinch_hold_v = *E3_PRIMITIVES_HAND_PINCH_HOLD_V0;
+        self.e3_primitives_hand_pinch_hold_r = [0; 100];
+        self.e3_primitives_hand_pinch_hold_p = [0.0; 100];
+        self.e3_primitives_hand_pinch_hold_spk = ::snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
-        self.e4_primitives_hand_sphere_osc_osc_r = [0; 200];
-        self.e4_primitives_hand_sphere_osc_osc_p = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_r = [0; 600];
+        self.e4_primitives_hand_sphere_osc_osc_p = [0.0; 600];
         self.e4_primitives_hand_sphere_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e5_primitives_hand_sphere_state_in = [0.0; 2];
-        self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
-        self.e5_primitives_hand_sphere_state_r = [0; 200];
-        self.e5_primitives_hand_sphere_state_p = [0.0; 200];
-        self.e5_primitives_hand_sphere_state_spk = ::snnc_runtime::Spikes::new();
+        self.e5_primitives_hand_sphere_hold_in = [0.0; 2];
+        self.e5_primitives_hand_sphere_hold_v = *E5_PRIMITIVES_HAND_SPHERE_HOLD_V0;
+        self.e5_primitives_hand_sphere_hold_r = [0; 100];
+        self.e5_primitives_hand_sphere_hold_p = [0.0; 100];
+        self.e5_primitives_hand_sphere_hold_spk = ::snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
-        self.e6_primitives_hand_rest_osc_osc_r = [0; 200];
-        self.e6_primitives_hand_rest_osc_osc_p = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_r = [0; 600];
+        self.e6_primitives_hand_rest_osc_osc_p = [0.0; 600];
         self.e6_primitives_hand_rest_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e7_primitives_hand_rest_state_in = [0.0; 2];
-        self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
-        self.e7_primitives_hand_rest_state_r = [0; 200];
-        self.e7_primitives_hand_rest_state_p = [0.0; 200];
-        self.e7_primitives_hand_rest_state_spk = ::snnc_runtime::Spikes::new();
+        self.e7_primitives_hand_rest_hold_in = [0.0; 2];
+        self.e7_primitives_hand_rest_hold_v = *E7_PRIMITIVES_HAND_REST_HOLD_V0;
+        self.e7_primitives_hand_rest_hold_r = [0; 100];
+        self.e7_primitives_hand_rest_hold_p = [0.0; 100];
+        self.e7_primitives_hand_rest_hold_spk = ::snnc_runtime::Spikes::new();
         self.e8_primitives_finger_thumb_error_in = [0.0; 1];
         self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
         self.e8_primitives_finger_thumb_error_r = [0; 200];
@@ -6176,33 +6188,33 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.activate[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C14_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9 + r] = acc[r];
+                net.lp3_u[6 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.activate[1]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C29_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[19 + r] = acc[r];
+                net.lp3_u[13 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.activate[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C38_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C44_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[29 + r] = acc[r];
+                net.lp3_u[20 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.activate[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C51_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C59_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[39 + r] = acc[r];
+                net.lp3_u[27 + r] = acc[r];
             }
         }
     }
@@ -6211,41 +6223,41 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.position[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[116 + r] = acc[r];
+                net.lp3_u[104 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C170_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[129 + r] = acc[r];
+                net.lp3_u[117 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[142 + r] = acc[r];
+                net.lp3_u[130 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[5]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[155 + r] = acc[r];
+                net.lp3_u[143 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[4]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[168 + r] = acc[r];
+                net.lp3_u[156 + r] = acc[r];
             }
         }
     }
@@ -6254,108 +6266,108 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[117 + r] = acc[r];
+                net.lp3_u[105 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C163_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[130 + r] = acc[r];
+                net.lp3_u[118 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C183_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[143 + r] = acc[r];
+                net.lp3_u[131 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[156 + r] = acc[r];
+                net.lp3_u[144 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[169 + r] = acc[r];
+                net.lp3_u[157 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C227_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[193 + r] = acc[r];
+                net.lp3_u[181 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[217 + r] = acc[r];
+                net.lp3_u[205 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C285_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C293_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[241 + r] = acc[r];
+                net.lp3_u[229 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C314_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[265 + r] = acc[r];
+                net.lp3_u[253 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C343_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C351_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[289 + r] = acc[r];
+                net.lp3_u[277 + r] = acc[r];
             }
         }
     }
     // command (node)
     {
         net.n3_command_in = [0.0; 9];
-        net.n3_command_in[0] += net.lp4_x[0];
-        net.n3_command_in[1] += net.lp4_x[1];
-        net.n3_command_in[2] += net.lp4_x[2];
-        net.n3_command_in[3] += net.lp4_x[3];
-        net.n3_command_in[4] += net.lp4_x[4];
-        net.n3_command_in[5] += net.lp4_x[5];
-        net.n3_command_in[6] += net.lp4_x[6];
-        net.n3_command_in[7] += net.lp4_x[7];
-        net.n3_command_in[8] += net.lp4_x[8];
-        net.n3_command_in[0] += net.lp4_x[9];
-        net.n3_command_in[2] += net.lp4_x[10];
-        net.n3_command_in[3] += net.lp4_x[11];
-        net.n3_command_in[5] += net.lp4_x[12];
-        net.n3_command_in[4] += net.lp4_x[13];
+        net.n3_command_in[0] += net.lp5_x[0];
+        net.n3_command_in[1] += net.lp5_x[1];
+        net.n3_command_in[2] += net.lp5_x[2];
+        net.n3_command_in[3] += net.lp5_x[3];
+        net.n3_command_in[4] += net.lp5_x[4];
+        net.n3_command_in[5] += net.lp5_x[5];
+        net.n3_command_in[6] += net.lp5_x[6];
+        net.n3_command_in[7] += net.lp5_x[7];
+        net.n3_command_in[8] += net.lp5_x[8];
+        net.n3_command_in[0] += net.lp5_x[9];
+        net.n3_command_in[2] += net.lp5_x[10];
+        net.n3_command_in[3] += net.lp5_x[11];
+        net.n3_command_in[5] += net.lp5_x[12];
+        net.n3_command_in[4] += net.lp5_x[13];
         net.outputs.command = net.n3_command_in;
     }
     // primitives.hand[cylinder].start (node)
     {
         net.n4_primitives_hand_cylinder_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n4_primitives_hand_cylinder_start_in[r] += net.lp3_x[9 + r];
+            net.n4_primitives_hand_cylinder_start_in[r] += net.lp3_x[6 + r];
         }
         net.n4_primitives_hand_cylinder_start_out = net
             .n4_primitives_hand_cylinder_start_in;
@@ -6366,7 +6378,18 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3 + r] = acc[r];
+                net.lp3_u[1 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n4_primitives_hand_cylinder_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w[r] = acc[r];
             }
         }
     }
@@ -6374,7 +6397,7 @@ fn step_body(net: &mut Network) {
     {
         net.n5_primitives_hand_cylinder_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n5_primitives_hand_cylinder_opening_in[r] += net.lp3_x[8 + r];
+            net.n5_primitives_hand_cylinder_opening_in[r] += net.lp3_x[5 + r];
         }
         net.n5_primitives_hand_cylinder_opening_out = net
             .n5_primitives_hand_cylinder_opening_in;
@@ -6383,9 +6406,9 @@ fn step_body(net: &mut Network) {
                 net.n5_primitives_hand_cylinder_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C139_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[96 + r] = acc[r];
+                net.lp3_u[84 + r] = acc[r];
             }
         }
     }
@@ -6393,7 +6416,7 @@ fn step_body(net: &mut Network) {
     {
         net.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n6_primitives_hand_cylinder_osc_start_in[r] += net.lp3_x[3 + r];
+            net.n6_primitives_hand_cylinder_osc_start_in[r] += net.lp3_x[1 + r];
         }
         net.n6_primitives_hand_cylinder_osc_start_out = net
             .n6_primitives_hand_cylinder_osc_start_in;
@@ -6418,49 +6441,11 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.hand[cylinder].osc.u (node)
-    {
-        net.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n7_primitives_hand_cylinder_osc_u_in[r] += net.lp3_x[r];
-        }
-        net.n7_primitives_hand_cylinder_osc_u_out = net
-            .n7_primitives_hand_cylinder_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n7_primitives_hand_cylinder_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[4 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[cylinder].osc.active (node)
-    {
-        net.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n8_primitives_hand_cylinder_osc_active_in[r] += net.lp3_x[1 + r];
-        }
-        net.n8_primitives_hand_cylinder_osc_active_out = net
-            .n8_primitives_hand_cylinder_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n8_primitives_hand_cylinder_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[6 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[cylinder].osc.opening (node)
     {
         net.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n9_primitives_hand_cylinder_osc_opening_in[r] += net.lp3_x[2 + r];
+            net.n9_primitives_hand_cylinder_osc_opening_in[r] += net.lp3_x[r];
         }
         net.n9_primitives_hand_cylinder_osc_opening_out = net
             .n9_primitives_hand_cylinder_osc_opening_in;
@@ -6469,9 +6454,9 @@ fn step_body(net: &mut Network) {
                 net.n9_primitives_hand_cylinder_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C13_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8 + r] = acc[r];
+                net.lp3_u[5 + r] = acc[r];
             }
         }
     }
@@ -6501,1660 +6486,1679 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.hand[pinch].start (node)
+    // primitives.hand[cylinder].released (node)
     {
-        net.n11_primitives_hand_pinch_start_in = [0.0; 1];
+        net.n11_primitives_hand_cylinder_released_in = [0.0; 1];
         for r in 0..1 {
-            net.n11_primitives_hand_pinch_start_in[r] += net.lp3_x[19 + r];
+            net.n11_primitives_hand_cylinder_released_in[r]
+                += net
+                    .c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w[r];
         }
-        net.n11_primitives_hand_pinch_start_out = net.n11_primitives_hand_pinch_start_in;
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n11_primitives_hand_cylinder_released_in[i],
+        ));
+        net.n11_primitives_hand_cylinder_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n11_primitives_hand_pinch_start_out[r]
+                net.n11_primitives_hand_cylinder_released_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13 + r] = acc[r];
+                net.lp3_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].start (node)
+    {
+        net.n12_primitives_hand_pinch_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n12_primitives_hand_pinch_start_in[r] += net.lp3_x[13 + r];
+        }
+        net.n12_primitives_hand_pinch_start_out = net.n12_primitives_hand_pinch_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n12_primitives_hand_pinch_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[8 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n12_primitives_hand_pinch_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C26_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w[r] = acc[r];
             }
         }
     }
     // primitives.hand[pinch].opening (node)
     {
-        net.n12_primitives_hand_pinch_opening_in = [0.0; 1];
+        net.n13_primitives_hand_pinch_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n12_primitives_hand_pinch_opening_in[r] += net.lp3_x[18 + r];
+            net.n13_primitives_hand_pinch_opening_in[r] += net.lp3_x[12 + r];
         }
-        net.n12_primitives_hand_pinch_opening_out = net
-            .n12_primitives_hand_pinch_opening_in;
+        net.n13_primitives_hand_pinch_opening_out = net
+            .n13_primitives_hand_pinch_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n12_primitives_hand_pinch_opening_out[r]
+                net.n13_primitives_hand_pinch_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C132_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C140_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[97 + r] = acc[r];
+                net.lp3_u[85 + r] = acc[r];
             }
         }
     }
     // primitives.hand[pinch].osc.start (node)
     {
-        net.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
+        net.n14_primitives_hand_pinch_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n13_primitives_hand_pinch_osc_start_in[r] += net.lp3_x[13 + r];
+            net.n14_primitives_hand_pinch_osc_start_in[r] += net.lp3_x[8 + r];
         }
-        net.n13_primitives_hand_pinch_osc_start_out = net
-            .n13_primitives_hand_pinch_osc_start_in;
+        net.n14_primitives_hand_pinch_osc_start_out = net
+            .n14_primitives_hand_pinch_osc_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n13_primitives_hand_pinch_osc_start_out[r]
+                net.n14_primitives_hand_pinch_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp1_u[1 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n13_primitives_hand_pinch_osc_start_out[r]
+                net.n14_primitives_hand_pinch_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[1 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[pinch].osc.u (node)
-    {
-        net.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n14_primitives_hand_pinch_osc_u_in[r] += net.lp3_x[10 + r];
-        }
-        net.n14_primitives_hand_pinch_osc_u_out = net.n14_primitives_hand_pinch_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n14_primitives_hand_pinch_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[14 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[pinch].osc.active (node)
-    {
-        net.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n15_primitives_hand_pinch_osc_active_in[r] += net.lp3_x[11 + r];
-        }
-        net.n15_primitives_hand_pinch_osc_active_out = net
-            .n15_primitives_hand_pinch_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n15_primitives_hand_pinch_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[16 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[pinch].osc.opening (node)
     {
-        net.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
+        net.n17_primitives_hand_pinch_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n16_primitives_hand_pinch_osc_opening_in[r] += net.lp3_x[12 + r];
+            net.n17_primitives_hand_pinch_osc_opening_in[r] += net.lp3_x[7 + r];
         }
-        net.n16_primitives_hand_pinch_osc_opening_out = net
-            .n16_primitives_hand_pinch_osc_opening_in;
+        net.n17_primitives_hand_pinch_osc_opening_out = net
+            .n17_primitives_hand_pinch_osc_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n16_primitives_hand_pinch_osc_opening_out[r]
+                net.n17_primitives_hand_pinch_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C24_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[18 + r] = acc[r];
+                net.lp3_u[12 + r] = acc[r];
             }
         }
     }
     // primitives.hand[pinch].osc.kick (node)
     {
-        net.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
+        net.n18_primitives_hand_pinch_osc_kick_in = [0.0; 1];
         for r in 0..1 {
-            net.n17_primitives_hand_pinch_osc_kick_in[r] += net.lp1_x[1 + r];
+            net.n18_primitives_hand_pinch_osc_kick_in[r] += net.lp1_x[1 + r];
         }
         for r in 0..1 {
-            net.n17_primitives_hand_pinch_osc_kick_in[r] += net.lp2_x[1 + r];
+            net.n18_primitives_hand_pinch_osc_kick_in[r] += net.lp2_x[1 + r];
         }
         let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n17_primitives_hand_pinch_osc_kick_in[i],
+            net.n18_primitives_hand_pinch_osc_kick_in[i],
         ));
-        net.n17_primitives_hand_pinch_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n18_primitives_hand_pinch_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n17_primitives_hand_pinch_osc_kick_out[r]
+                net.n18_primitives_hand_pinch_osc_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C19_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp0_u[10 + r] = acc[r];
+                net.lp0_u[12 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].released (node)
+    {
+        net.n19_primitives_hand_pinch_released_in = [0.0; 1];
+        for r in 0..1 {
+            net.n19_primitives_hand_pinch_released_in[r]
+                += net
+                    .c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n19_primitives_hand_pinch_released_in[i],
+        ));
+        net.n19_primitives_hand_pinch_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n19_primitives_hand_pinch_released_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C27_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[11 + r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].start (node)
     {
-        net.n18_primitives_hand_sphere_start_in = [0.0; 1];
+        net.n20_primitives_hand_sphere_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n18_primitives_hand_sphere_start_in[r] += net.lp3_x[29 + r];
+            net.n20_primitives_hand_sphere_start_in[r] += net.lp3_x[20 + r];
         }
-        net.n18_primitives_hand_sphere_start_out = net
-            .n18_primitives_hand_sphere_start_in;
+        net.n20_primitives_hand_sphere_start_out = net
+            .n20_primitives_hand_sphere_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n18_primitives_hand_sphere_start_out[r]
+                net.n20_primitives_hand_sphere_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C38_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[23 + r] = acc[r];
+                net.lp3_u[15 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n20_primitives_hand_sphere_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w[r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].opening (node)
     {
-        net.n19_primitives_hand_sphere_opening_in = [0.0; 1];
+        net.n21_primitives_hand_sphere_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n19_primitives_hand_sphere_opening_in[r] += net.lp3_x[28 + r];
+            net.n21_primitives_hand_sphere_opening_in[r] += net.lp3_x[19 + r];
         }
-        net.n19_primitives_hand_sphere_opening_out = net
-            .n19_primitives_hand_sphere_opening_in;
+        net.n21_primitives_hand_sphere_opening_out = net
+            .n21_primitives_hand_sphere_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n19_primitives_hand_sphere_opening_out[r]
+                net.n21_primitives_hand_sphere_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C141_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[98 + r] = acc[r];
+                net.lp3_u[86 + r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].osc.start (node)
     {
-        net.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
+        net.n22_primitives_hand_sphere_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n20_primitives_hand_sphere_osc_start_in[r] += net.lp3_x[23 + r];
+            net.n22_primitives_hand_sphere_osc_start_in[r] += net.lp3_x[15 + r];
         }
-        net.n20_primitives_hand_sphere_osc_start_out = net
-            .n20_primitives_hand_sphere_osc_start_in;
+        net.n22_primitives_hand_sphere_osc_start_out = net
+            .n22_primitives_hand_sphere_osc_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n20_primitives_hand_sphere_osc_start_out[r]
+                net.n22_primitives_hand_sphere_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp1_u[2 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n20_primitives_hand_sphere_osc_start_out[r]
+                net.n22_primitives_hand_sphere_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C29_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[2 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[sphere].osc.u (node)
-    {
-        net.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n21_primitives_hand_sphere_osc_u_in[r] += net.lp3_x[20 + r];
-        }
-        net.n21_primitives_hand_sphere_osc_u_out = net
-            .n21_primitives_hand_sphere_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n21_primitives_hand_sphere_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[24 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[sphere].osc.active (node)
-    {
-        net.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n22_primitives_hand_sphere_osc_active_in[r] += net.lp3_x[21 + r];
-        }
-        net.n22_primitives_hand_sphere_osc_active_out = net
-            .n22_primitives_hand_sphere_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n22_primitives_hand_sphere_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C36_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[26 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[sphere].osc.opening (node)
     {
-        net.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
+        net.n25_primitives_hand_sphere_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n23_primitives_hand_sphere_osc_opening_in[r] += net.lp3_x[22 + r];
+            net.n25_primitives_hand_sphere_osc_opening_in[r] += net.lp3_x[14 + r];
         }
-        net.n23_primitives_hand_sphere_osc_opening_out = net
-            .n23_primitives_hand_sphere_osc_opening_in;
+        net.n25_primitives_hand_sphere_osc_opening_out = net
+            .n25_primitives_hand_sphere_osc_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n23_primitives_hand_sphere_osc_opening_out[r]
+                net.n25_primitives_hand_sphere_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C37_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[28 + r] = acc[r];
+                net.lp3_u[19 + r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].osc.kick (node)
     {
-        net.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
+        net.n26_primitives_hand_sphere_osc_kick_in = [0.0; 1];
         for r in 0..1 {
-            net.n24_primitives_hand_sphere_osc_kick_in[r] += net.lp1_x[2 + r];
+            net.n26_primitives_hand_sphere_osc_kick_in[r] += net.lp1_x[2 + r];
         }
         for r in 0..1 {
-            net.n24_primitives_hand_sphere_osc_kick_in[r] += net.lp2_x[2 + r];
+            net.n26_primitives_hand_sphere_osc_kick_in[r] += net.lp2_x[2 + r];
         }
         let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n24_primitives_hand_sphere_osc_kick_in[i],
+            net.n26_primitives_hand_sphere_osc_kick_in[i],
         ));
-        net.n24_primitives_hand_sphere_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n26_primitives_hand_sphere_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n24_primitives_hand_sphere_osc_kick_out[r]
+                net.n26_primitives_hand_sphere_osc_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C30_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp0_u[16 + r] = acc[r];
+                net.lp0_u[20 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].released (node)
+    {
+        net.n27_primitives_hand_sphere_released_in = [0.0; 1];
+        for r in 0..1 {
+            net.n27_primitives_hand_sphere_released_in[r]
+                += net
+                    .c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n27_primitives_hand_sphere_released_in[i],
+        ));
+        net.n27_primitives_hand_sphere_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n27_primitives_hand_sphere_released_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[18 + r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].start (node)
     {
-        net.n25_primitives_hand_rest_start_in = [0.0; 1];
+        net.n28_primitives_hand_rest_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n25_primitives_hand_rest_start_in[r] += net.lp3_x[39 + r];
+            net.n28_primitives_hand_rest_start_in[r] += net.lp3_x[27 + r];
         }
-        net.n25_primitives_hand_rest_start_out = net.n25_primitives_hand_rest_start_in;
+        net.n28_primitives_hand_rest_start_out = net.n28_primitives_hand_rest_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n25_primitives_hand_rest_start_out[r]
+                net.n28_primitives_hand_rest_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C47_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C53_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[33 + r] = acc[r];
+                net.lp3_u[22 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n28_primitives_hand_rest_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c56_primitives_hand_rest_start_primitives_hand_rest_released_w[r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].opening (node)
     {
-        net.n26_primitives_hand_rest_opening_in = [0.0; 1];
+        net.n29_primitives_hand_rest_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n26_primitives_hand_rest_opening_in[r] += net.lp3_x[38 + r];
+            net.n29_primitives_hand_rest_opening_in[r] += net.lp3_x[26 + r];
         }
-        net.n26_primitives_hand_rest_opening_out = net
-            .n26_primitives_hand_rest_opening_in;
+        net.n29_primitives_hand_rest_opening_out = net
+            .n29_primitives_hand_rest_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n26_primitives_hand_rest_opening_out[r]
+                net.n29_primitives_hand_rest_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C134_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[99 + r] = acc[r];
+                net.lp3_u[87 + r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].osc.start (node)
     {
-        net.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
+        net.n30_primitives_hand_rest_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n27_primitives_hand_rest_osc_start_in[r] += net.lp3_x[33 + r];
+            net.n30_primitives_hand_rest_osc_start_in[r] += net.lp3_x[22 + r];
         }
-        net.n27_primitives_hand_rest_osc_start_out = net
-            .n27_primitives_hand_rest_osc_start_in;
+        net.n30_primitives_hand_rest_osc_start_out = net
+            .n30_primitives_hand_rest_osc_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n27_primitives_hand_rest_osc_start_out[r]
+                net.n30_primitives_hand_rest_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C47_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp1_u[3 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n27_primitives_hand_rest_osc_start_out[r]
+                net.n30_primitives_hand_rest_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[3 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[rest].osc.u (node)
-    {
-        net.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n28_primitives_hand_rest_osc_u_in[r] += net.lp3_x[30 + r];
-        }
-        net.n28_primitives_hand_rest_osc_u_out = net.n28_primitives_hand_rest_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n28_primitives_hand_rest_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[34 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[rest].osc.active (node)
-    {
-        net.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n29_primitives_hand_rest_osc_active_in[r] += net.lp3_x[31 + r];
-        }
-        net.n29_primitives_hand_rest_osc_active_out = net
-            .n29_primitives_hand_rest_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n29_primitives_hand_rest_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[36 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[rest].osc.opening (node)
     {
-        net.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
+        net.n33_primitives_hand_rest_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n30_primitives_hand_rest_osc_opening_in[r] += net.lp3_x[32 + r];
+            net.n33_primitives_hand_rest_osc_opening_in[r] += net.lp3_x[21 + r];
         }
-        net.n30_primitives_hand_rest_osc_opening_out = net
-            .n30_primitives_hand_rest_osc_opening_in;
+        net.n33_primitives_hand_rest_osc_opening_out = net
+            .n33_primitives_hand_rest_osc_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n30_primitives_hand_rest_osc_opening_out[r]
+                net.n33_primitives_hand_rest_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C58_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[38 + r] = acc[r];
+                net.lp3_u[26 + r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].osc.kick (node)
     {
-        net.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
+        net.n34_primitives_hand_rest_osc_kick_in = [0.0; 1];
         for r in 0..1 {
-            net.n31_primitives_hand_rest_osc_kick_in[r] += net.lp1_x[3 + r];
+            net.n34_primitives_hand_rest_osc_kick_in[r] += net.lp1_x[3 + r];
         }
         for r in 0..1 {
-            net.n31_primitives_hand_rest_osc_kick_in[r] += net.lp2_x[3 + r];
+            net.n34_primitives_hand_rest_osc_kick_in[r] += net.lp2_x[3 + r];
         }
         let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n31_primitives_hand_rest_osc_kick_in[i],
+            net.n34_primitives_hand_rest_osc_kick_in[i],
         ));
-        net.n31_primitives_hand_rest_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n34_primitives_hand_rest_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n31_primitives_hand_rest_osc_kick_out[r]
+                net.n34_primitives_hand_rest_osc_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp0_u[22 + r] = acc[r];
+                net.lp0_u[28 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].released (node)
+    {
+        net.n35_primitives_hand_rest_released_in = [0.0; 1];
+        for r in 0..1 {
+            net.n35_primitives_hand_rest_released_in[r]
+                += net.c56_primitives_hand_rest_start_primitives_hand_rest_released_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n35_primitives_hand_rest_released_in[i],
+        ));
+        net.n35_primitives_hand_rest_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n35_primitives_hand_rest_released_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[25 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb].u (node)
     {
-        net.n32_primitives_finger_thumb_u_in = [0.0; 1];
+        net.n36_primitives_finger_thumb_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[44 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[32 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[45 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[33 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[46 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[34 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[47 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[35 + r];
         }
-        net.n32_primitives_finger_thumb_u_out = net.n32_primitives_finger_thumb_u_in;
+        net.n36_primitives_finger_thumb_u_out = net.n36_primitives_finger_thumb_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n32_primitives_finger_thumb_u_out[r]
+                net.n36_primitives_finger_thumb_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C60_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[40 + r] = acc[r];
+                net.lp3_u[28 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb].inhibit (node)
     {
-        net.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
+        net.n37_primitives_finger_thumb_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[119 + r];
+            net.n37_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[107 + r];
         }
-        net.n33_primitives_finger_thumb_inhibit_out = net
-            .n33_primitives_finger_thumb_inhibit_in;
+        net.n37_primitives_finger_thumb_inhibit_out = net
+            .n37_primitives_finger_thumb_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n33_primitives_finger_thumb_inhibit_out[r]
+                net.n37_primitives_finger_thumb_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C64_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[42 + r] = acc[r];
+                net.lp3_u[30 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb].open (node)
     {
-        net.n34_primitives_finger_thumb_open_in = [0.0; 1];
+        net.n38_primitives_finger_thumb_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[100 + r];
+            net.n38_primitives_finger_thumb_open_in[r] += net.lp3_x[88 + r];
         }
-        net.n34_primitives_finger_thumb_open_out = net
-            .n34_primitives_finger_thumb_open_in;
+        net.n38_primitives_finger_thumb_open_out = net
+            .n38_primitives_finger_thumb_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n34_primitives_finger_thumb_open_out[r]
+                net.n38_primitives_finger_thumb_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C65_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[43 + r] = acc[r];
+                net.lp3_u[31 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].u (node)
     {
-        net.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        net.n39_primitives_finger_thumb_opposition_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[52 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[40 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[53 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[41 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[54 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[42 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[55 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[43 + r];
         }
-        net.n35_primitives_finger_thumb_opposition_u_out = net
-            .n35_primitives_finger_thumb_opposition_u_in;
+        net.n39_primitives_finger_thumb_opposition_u_out = net
+            .n39_primitives_finger_thumb_opposition_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n35_primitives_finger_thumb_opposition_u_out[r]
+                net.n39_primitives_finger_thumb_opposition_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C62_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C70_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[48 + r] = acc[r];
+                net.lp3_u[36 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].inhibit (node)
     {
-        net.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        net.n36_primitives_finger_thumb_opposition_inhibit_out = net
-            .n36_primitives_finger_thumb_opposition_inhibit_in;
+        net.n40_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        net.n40_primitives_finger_thumb_opposition_inhibit_out = net
+            .n40_primitives_finger_thumb_opposition_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n36_primitives_finger_thumb_opposition_inhibit_out[r]
+                net.n40_primitives_finger_thumb_opposition_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C66_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C74_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[50 + r] = acc[r];
+                net.lp3_u[38 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].open (node)
     {
-        net.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        net.n41_primitives_finger_thumb_opposition_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[101 + r];
+            net.n41_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[89 + r];
         }
-        net.n37_primitives_finger_thumb_opposition_open_out = net
-            .n37_primitives_finger_thumb_opposition_open_in;
+        net.n41_primitives_finger_thumb_opposition_open_out = net
+            .n41_primitives_finger_thumb_opposition_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n37_primitives_finger_thumb_opposition_open_out[r]
+                net.n41_primitives_finger_thumb_opposition_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C67_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C75_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[51 + r] = acc[r];
+                net.lp3_u[39 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].u (node)
     {
-        net.n38_primitives_finger_index_u_in = [0.0; 1];
+        net.n42_primitives_finger_index_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[60 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[48 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[61 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[49 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[62 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[50 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[63 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[51 + r];
         }
-        net.n38_primitives_finger_index_u_out = net.n38_primitives_finger_index_u_in;
+        net.n42_primitives_finger_index_u_out = net.n42_primitives_finger_index_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n38_primitives_finger_index_u_out[r]
+                net.n42_primitives_finger_index_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C72_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C80_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[56 + r] = acc[r];
+                net.lp3_u[44 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].inhibit (node)
     {
-        net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
+        net.n43_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[132 + r];
+            net.n43_primitives_finger_index_inhibit_in[r] += net.lp3_x[120 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[145 + r];
+            net.n43_primitives_finger_index_inhibit_in[r] += net.lp3_x[133 + r];
         }
-        net.n39_primitives_finger_index_inhibit_out = net
-            .n39_primitives_finger_index_inhibit_in;
+        net.n43_primitives_finger_index_inhibit_out = net
+            .n43_primitives_finger_index_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n39_primitives_finger_index_inhibit_out[r]
+                net.n43_primitives_finger_index_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C76_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C84_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[58 + r] = acc[r];
+                net.lp3_u[46 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].open (node)
     {
-        net.n40_primitives_finger_index_open_in = [0.0; 1];
+        net.n44_primitives_finger_index_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[102 + r];
+            net.n44_primitives_finger_index_open_in[r] += net.lp3_x[90 + r];
         }
-        net.n40_primitives_finger_index_open_out = net
-            .n40_primitives_finger_index_open_in;
+        net.n44_primitives_finger_index_open_out = net
+            .n44_primitives_finger_index_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n40_primitives_finger_index_open_out[r]
+                net.n44_primitives_finger_index_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C77_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C85_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[59 + r] = acc[r];
+                net.lp3_u[47 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].u (node)
     {
-        net.n41_primitives_finger_middle_u_in = [0.0; 1];
+        net.n45_primitives_finger_middle_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[68 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[56 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[69 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[57 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[70 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[58 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[71 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[59 + r];
         }
-        net.n41_primitives_finger_middle_u_out = net.n41_primitives_finger_middle_u_in;
+        net.n45_primitives_finger_middle_u_out = net.n45_primitives_finger_middle_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n41_primitives_finger_middle_u_out[r]
+                net.n45_primitives_finger_middle_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C82_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C90_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[64 + r] = acc[r];
+                net.lp3_u[52 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].inhibit (node)
     {
-        net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
+        net.n46_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[158 + r];
+            net.n46_primitives_finger_middle_inhibit_in[r] += net.lp3_x[146 + r];
         }
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[171 + r];
+            net.n46_primitives_finger_middle_inhibit_in[r] += net.lp3_x[159 + r];
         }
-        net.n42_primitives_finger_middle_inhibit_out = net
-            .n42_primitives_finger_middle_inhibit_in;
+        net.n46_primitives_finger_middle_inhibit_out = net
+            .n46_primitives_finger_middle_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n42_primitives_finger_middle_inhibit_out[r]
+                net.n46_primitives_finger_middle_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C86_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C94_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[66 + r] = acc[r];
+                net.lp3_u[54 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].open (node)
     {
-        net.n43_primitives_finger_middle_open_in = [0.0; 1];
+        net.n47_primitives_finger_middle_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[103 + r];
+            net.n47_primitives_finger_middle_open_in[r] += net.lp3_x[91 + r];
         }
-        net.n43_primitives_finger_middle_open_out = net
-            .n43_primitives_finger_middle_open_in;
+        net.n47_primitives_finger_middle_open_out = net
+            .n47_primitives_finger_middle_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n43_primitives_finger_middle_open_out[r]
+                net.n47_primitives_finger_middle_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C87_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C95_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[67 + r] = acc[r];
+                net.lp3_u[55 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].u (node)
     {
-        net.n44_primitives_finger_ring_u_in = [0.0; 1];
+        net.n48_primitives_finger_ring_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[76 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[64 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[77 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[65 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[78 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[66 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[79 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[67 + r];
         }
-        net.n44_primitives_finger_ring_u_out = net.n44_primitives_finger_ring_u_in;
+        net.n48_primitives_finger_ring_u_out = net.n48_primitives_finger_ring_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n44_primitives_finger_ring_u_out[r]
+                net.n48_primitives_finger_ring_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C100_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[72 + r] = acc[r];
+                net.lp3_u[60 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].inhibit (node)
     {
-        net.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
-        net.n45_primitives_finger_ring_inhibit_out = net
-            .n45_primitives_finger_ring_inhibit_in;
+        net.n49_primitives_finger_ring_inhibit_in = [0.0; 1];
+        net.n49_primitives_finger_ring_inhibit_out = net
+            .n49_primitives_finger_ring_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n45_primitives_finger_ring_inhibit_out[r]
+                net.n49_primitives_finger_ring_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C96_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C104_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[74 + r] = acc[r];
+                net.lp3_u[62 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].open (node)
     {
-        net.n46_primitives_finger_ring_open_in = [0.0; 1];
+        net.n50_primitives_finger_ring_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[104 + r];
+            net.n50_primitives_finger_ring_open_in[r] += net.lp3_x[92 + r];
         }
-        net.n46_primitives_finger_ring_open_out = net.n46_primitives_finger_ring_open_in;
+        net.n50_primitives_finger_ring_open_out = net.n50_primitives_finger_ring_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n46_primitives_finger_ring_open_out[r]
+                net.n50_primitives_finger_ring_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C105_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[75 + r] = acc[r];
+                net.lp3_u[63 + r] = acc[r];
             }
         }
     }
     // primitives.finger[pinky].u (node)
     {
-        net.n47_primitives_finger_pinky_u_in = [0.0; 1];
+        net.n51_primitives_finger_pinky_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[84 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[72 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[85 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[73 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[86 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[74 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[87 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[75 + r];
         }
-        net.n47_primitives_finger_pinky_u_out = net.n47_primitives_finger_pinky_u_in;
+        net.n51_primitives_finger_pinky_u_out = net.n51_primitives_finger_pinky_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n47_primitives_finger_pinky_u_out[r]
+                net.n51_primitives_finger_pinky_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C102_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C110_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[80 + r] = acc[r];
+                net.lp3_u[68 + r] = acc[r];
             }
         }
     }
     // primitives.finger[pinky].inhibit (node)
     {
-        net.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        net.n48_primitives_finger_pinky_inhibit_out = net
-            .n48_primitives_finger_pinky_inhibit_in;
+        net.n52_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        net.n52_primitives_finger_pinky_inhibit_out = net
+            .n52_primitives_finger_pinky_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n48_primitives_finger_pinky_inhibit_out[r]
+                net.n52_primitives_finger_pinky_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C114_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[82 + r] = acc[r];
+                net.lp3_u[70 + r] = acc[r];
             }
         }
     }
     // primitives.finger[pinky].open (node)
     {
-        net.n49_primitives_finger_pinky_open_in = [0.0; 1];
+        net.n53_primitives_finger_pinky_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[105 + r];
+            net.n53_primitives_finger_pinky_open_in[r] += net.lp3_x[93 + r];
         }
-        net.n49_primitives_finger_pinky_open_out = net
-            .n49_primitives_finger_pinky_open_in;
+        net.n53_primitives_finger_pinky_open_out = net
+            .n53_primitives_finger_pinky_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n49_primitives_finger_pinky_open_out[r]
+                net.n53_primitives_finger_pinky_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C107_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C115_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[83 + r] = acc[r];
+                net.lp3_u[71 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].u (node)
     {
-        net.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
+        net.n54_primitives_finger_finger_spread_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[92 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[80 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[93 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[81 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[94 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[82 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[95 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[83 + r];
         }
-        net.n50_primitives_finger_finger_spread_u_out = net
-            .n50_primitives_finger_finger_spread_u_in;
+        net.n54_primitives_finger_finger_spread_u_out = net
+            .n54_primitives_finger_finger_spread_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n50_primitives_finger_finger_spread_u_out[r]
+                net.n54_primitives_finger_finger_spread_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C112_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C120_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[88 + r] = acc[r];
+                net.lp3_u[76 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].inhibit (node)
     {
-        net.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        net.n51_primitives_finger_finger_spread_inhibit_out = net
-            .n51_primitives_finger_finger_spread_inhibit_in;
+        net.n55_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        net.n55_primitives_finger_finger_spread_inhibit_out = net
+            .n55_primitives_finger_finger_spread_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n51_primitives_finger_finger_spread_inhibit_out[r]
+                net.n55_primitives_finger_finger_spread_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C116_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C124_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[90 + r] = acc[r];
+                net.lp3_u[78 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].open (node)
     {
-        net.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
+        net.n56_primitives_finger_finger_spread_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[106 + r];
+            net.n56_primitives_finger_finger_spread_open_in[r] += net.lp3_x[94 + r];
         }
-        net.n52_primitives_finger_finger_spread_open_out = net
-            .n52_primitives_finger_finger_spread_open_in;
+        net.n56_primitives_finger_finger_spread_open_out = net
+            .n56_primitives_finger_finger_spread_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n52_primitives_finger_finger_spread_open_out[r]
+                net.n56_primitives_finger_finger_spread_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C117_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C125_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[91 + r] = acc[r];
+                net.lp3_u[79 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].position (node)
     {
-        net.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        net.n57_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n53_reflexes_contact_right_hand_thumb_flexion_position_in[r]
-                += net.lp3_x[116 + r];
+            net.n57_reflexes_contact_right_hand_thumb_flexion_position_in[r]
+                += net.lp3_x[104 + r];
         }
-        net.n53_reflexes_contact_right_hand_thumb_flexion_position_out = net
-            .n53_reflexes_contact_right_hand_thumb_flexion_position_in;
+        net.n57_reflexes_contact_right_hand_thumb_flexion_position_out = net
+            .n57_reflexes_contact_right_hand_thumb_flexion_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n53_reflexes_contact_right_hand_thumb_flexion_position_out[r]
+                net.n57_reflexes_contact_right_hand_thumb_flexion_position_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[107 + r] = acc[r];
+                net.lp3_u[95 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].effort (node)
     {
-        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n58_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[117 + r];
+            net.n58_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[105 + r];
         }
-        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = net
-            .n54_reflexes_contact_right_hand_thumb_flexion_effort_in;
+        net.n58_reflexes_contact_right_hand_thumb_flexion_effort_out = net
+            .n58_reflexes_contact_right_hand_thumb_flexion_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
+                net.n58_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C152_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp5_u[r] = acc[r];
+                net.lp6_u[r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].release (node)
     {
-        net.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        net.n59_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n55_reflexes_contact_right_hand_thumb_flexion_release_in[r]
-                += net.lp3_x[118 + r];
+            net.n59_reflexes_contact_right_hand_thumb_flexion_release_in[r]
+                += net.lp3_x[106 + r];
         }
-        net.n55_reflexes_contact_right_hand_thumb_flexion_release_out = net
-            .n55_reflexes_contact_right_hand_thumb_flexion_release_in;
+        net.n59_reflexes_contact_right_hand_thumb_flexion_release_out = net
+            .n59_reflexes_contact_right_hand_thumb_flexion_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n55_reflexes_contact_right_hand_thumb_flexion_release_out[r]
+                net.n59_reflexes_contact_right_hand_thumb_flexion_release_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C148_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[114 + r] = acc[r];
+                net.lp3_u[102 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].contact (node)
     {
-        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        net.n60_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[115 + r];
+            net.n60_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[103 + r];
         }
-        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = net
-            .n56_reflexes_contact_right_hand_thumb_flexion_contact_in;
+        net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out = net
+            .n60_reflexes_contact_right_hand_thumb_flexion_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C161_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[119 + r] = acc[r];
+                net.lp3_u[107 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[175 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
-    {
-        net.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
-        net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[111 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
-    {
-        net.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n58_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[129 + r];
-        }
-        net.n58_reflexes_contact_right_hand_index_finger_distal_position_out = net
-            .n58_reflexes_contact_right_hand_index_finger_distal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n58_reflexes_contact_right_hand_index_finger_distal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[120 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
-    {
-        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[130 + r];
-        }
-        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = net
-            .n59_reflexes_contact_right_hand_index_finger_distal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[1 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
-    {
-        net.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n60_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[131 + r];
-        }
-        net.n60_reflexes_contact_right_hand_index_finger_distal_release_out = net
-            .n60_reflexes_contact_right_hand_index_finger_distal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n60_reflexes_contact_right_hand_index_finger_distal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[127 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
-    {
-        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[128 + r];
-        }
-        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = net
-            .n61_reflexes_contact_right_hand_index_finger_distal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[132 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[198 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[222 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
-    {
-        net.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[124 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
-    {
-        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[142 + r];
-        }
-        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = net
-            .n63_reflexes_contact_right_hand_index_finger_proximal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[133 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
-    {
-        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[143 + r];
-        }
-        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
-            .n64_reflexes_contact_right_hand_index_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[2 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
-    {
-        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[144 + r];
-        }
-        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = net
-            .n65_reflexes_contact_right_hand_index_finger_proximal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[140 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
-    {
-        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[141 + r];
-        }
-        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
-            .n66_reflexes_contact_right_hand_index_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[145 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[199 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[223 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
-    {
-        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[137 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
-    {
-        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[155 + r];
-        }
-        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
-            .n68_reflexes_contact_right_hand_middle_finger_proximal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n68_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[146 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
-    {
-        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[156 + r];
-        }
-        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
-            .n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[3 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
-    {
-        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[157 + r];
-        }
-        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
-            .n70_reflexes_contact_right_hand_middle_finger_proximal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[153 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
-    {
-        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[154 + r];
-        }
-        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
-            .n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[158 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[246 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C320_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[270 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
-    {
-        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[150 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
-    {
-        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[168 + r];
-        }
-        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = net
-            .n73_reflexes_contact_right_hand_middle_finger_distal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[159 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
-    {
-        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[169 + r];
-        }
-        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
-            .n74_reflexes_contact_right_hand_middle_finger_distal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[4 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
-    {
-        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[170 + r];
-        }
-        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = net
-            .n75_reflexes_contact_right_hand_middle_finger_distal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[166 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
-    {
-        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[167 + r];
-        }
-        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
-            .n76_reflexes_contact_right_hand_middle_finger_distal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[171 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[247 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C321_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[271 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
-    {
-        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[163 + r] = acc[r];
             }
         }
     }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+    // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
     {
-        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[175 + r];
-        }
-        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = net
-            .n78_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        net.n61_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        net.n61_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+                net.n61_reflexes_contact_right_hand_thumb_flexion_one_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[173 + r] = acc[r];
+                net.lp3_u[99 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
+    {
+        net.n62_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n62_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                += net.lp3_x[117 + r];
+        }
+        net.n62_reflexes_contact_right_hand_index_finger_distal_position_out = net
+            .n62_reflexes_contact_right_hand_index_finger_distal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n62_reflexes_contact_right_hand_index_finger_distal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[108 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
+    {
+        net.n63_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n63_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[118 + r];
+        }
+        net.n63_reflexes_contact_right_hand_index_finger_distal_effort_out = net
+            .n63_reflexes_contact_right_hand_index_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n63_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[1 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
+    {
+        net.n64_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n64_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                += net.lp3_x[119 + r];
+        }
+        net.n64_reflexes_contact_right_hand_index_finger_distal_release_out = net
+            .n64_reflexes_contact_right_hand_index_finger_distal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n64_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[115 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
+    {
+        net.n65_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n65_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[116 + r];
+        }
+        net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out = net
+            .n65_reflexes_contact_right_hand_index_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C173_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[120 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C241_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[186 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C270_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[210 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
+    {
+        net.n66_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        net.n66_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n66_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[112 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
+    {
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n67_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                += net.lp3_x[130 + r];
+        }
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_position_out = net
+            .n67_reflexes_contact_right_hand_index_finger_proximal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n67_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[121 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
+    {
+        net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[131 + r];
+        }
+        net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
+            .n68_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[2 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
+    {
+        net.n69_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n69_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                += net.lp3_x[132 + r];
+        }
+        net.n69_reflexes_contact_right_hand_index_finger_proximal_release_out = net
+            .n69_reflexes_contact_right_hand_index_finger_proximal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n69_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[128 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
+    {
+        net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[129 + r];
+        }
+        net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
+            .n70_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[133 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[187 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[211 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
+    {
+        net.n71_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        net.n71_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n71_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[125 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
+    {
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n72_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                += net.lp3_x[143 + r];
+        }
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
+            .n72_reflexes_contact_right_hand_middle_finger_proximal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n72_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[134 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
+    {
+        net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[144 + r];
+        }
+        net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
+            .n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[3 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
+    {
+        net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                += net.lp3_x[145 + r];
+        }
+        net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
+            .n74_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[141 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
+    {
+        net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[142 + r];
+        }
+        net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
+            .n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[146 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C299_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[234 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C328_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[258 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
+    {
+        net.n76_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        net.n76_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n76_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[138 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
+    {
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n77_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                += net.lp3_x[156 + r];
+        }
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_position_out = net
+            .n77_reflexes_contact_right_hand_middle_finger_distal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n77_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[147 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
+    {
+        net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[157 + r];
+        }
+        net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
+            .n78_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C200_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
+    {
+        net.n79_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n79_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                += net.lp3_x[158 + r];
+        }
+        net.n79_reflexes_contact_right_hand_middle_finger_distal_release_out = net
+            .n79_reflexes_contact_right_hand_middle_finger_distal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n79_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[154 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
+    {
+        net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[155 + r];
+        }
+        net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
+            .n80_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[159 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[235 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C329_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[259 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
+    {
+        net.n81_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        net.n81_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n81_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[151 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+    {
+        net.n82_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n82_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[163 + r];
+        }
+        net.n82_reflexes_gate_right_hand_thumb_flexion_contact_out = net
+            .n82_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n82_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[161 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
     {
-        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        net.n83_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[174 + r];
+            net.n83_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                += net.lp3_x[162 + r];
         }
-        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = net
-            .n79_reflexes_gate_right_hand_thumb_flexion_gate_in;
+        net.n83_reflexes_gate_right_hand_thumb_flexion_gate_out = net
+            .n83_reflexes_gate_right_hand_thumb_flexion_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+                net.n83_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[194 + r] = acc[r];
+                net.lp3_u[182 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
     {
-        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n84_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        net.n84_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+                net.n84_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C210_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[172 + r] = acc[r];
+                net.lp3_u[160 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
     {
-        net.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        net.n85_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n81_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[192 + r];
+            net.n85_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                += net.lp3_x[180 + r];
         }
-        net.n81_reflexes_control_right_hand_thumb_flexion_target_out = net
-            .n81_reflexes_control_right_hand_thumb_flexion_target_in;
+        net.n85_reflexes_control_right_hand_thumb_flexion_target_out = net
+            .n85_reflexes_control_right_hand_thumb_flexion_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n81_reflexes_control_right_hand_thumb_flexion_target_out[r]
+                net.n85_reflexes_control_right_hand_thumb_flexion_target_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[176 + r] = acc[r];
+                net.lp3_u[164 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
     {
-        net.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n86_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n82_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[193 + r];
+            net.n86_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[181 + r];
         }
-        net.n82_reflexes_control_right_hand_thumb_flexion_effort_out = net
-            .n82_reflexes_control_right_hand_thumb_flexion_effort_in;
+        net.n86_reflexes_control_right_hand_thumb_flexion_effort_out = net
+            .n86_reflexes_control_right_hand_thumb_flexion_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+                net.n86_reflexes_control_right_hand_thumb_flexion_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[177 + r] = acc[r];
+                net.lp3_u[165 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
     {
-        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[194 + r];
+            net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                += net.lp3_x[182 + r];
         }
-        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
-            .n83_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+        net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
+            .n87_reflexes_control_right_hand_thumb_flexion_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[188 + r] = acc[r];
+                net.lp3_u[176 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[189 + r] = acc[r];
+                net.lp3_u[177 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C224_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[190 + r] = acc[r];
+                net.lp3_u[178 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[191 + r] = acc[r];
+                net.lp3_u[179 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
     {
-        net.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        net.n88_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n84_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[187 + r];
+            net.n88_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net.lp3_x[175 + r];
         }
-        net.n84_reflexes_control_right_hand_thumb_flexion_y_out = net
-            .n84_reflexes_control_right_hand_thumb_flexion_y_in;
+        net.n88_reflexes_control_right_hand_thumb_flexion_y_out = net
+            .n88_reflexes_control_right_hand_thumb_flexion_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
+                net.n88_reflexes_control_right_hand_thumb_flexion_y_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp4_u[9 + r] = acc[r];
+                net.lp5_u[9 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.u (node)
     {
-        net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
+        net.n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
-                += net.lp3_x[180 + r];
+            net.n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_in[r]
+                += net.lp3_x[168 + r];
         }
-        net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = net
-            .n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
+        net.n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_out = net
+            .n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n85_reflexes_control_right_hand_thumb_flexion_i_fast_u_out[r]
+                net.n89_reflexes_control_right_hand_thumb_flexion_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[4 + r] = acc[r];
             }
@@ -8162,307 +8166,307 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.reset (node)
     {
-        net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
+        net.n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
-                += net.lp3_x[189 + r];
+            net.n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in[r]
+                += net.lp3_x[177 + r];
         }
-        net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = net
-            .n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
+        net.n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out = net
+            .n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n86_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
+                net.n90_reflexes_control_right_hand_thumb_flexion_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C210_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[178 + r] = acc[r];
+                net.lp3_u[166 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_fast.value (node)
     {
-        net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
+        net.n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
-                += net.lp3_x[179 + r];
+            net.n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_in[r]
+                += net.lp3_x[167 + r];
         }
-        net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = net
-            .n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
+        net.n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_out = net
+            .n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n87_reflexes_control_right_hand_thumb_flexion_i_fast_value_out[r]
+                net.n91_reflexes_control_right_hand_thumb_flexion_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C219_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C227_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[185 + r] = acc[r];
+                net.lp3_u[173 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.u (node)
     {
-        net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
+        net.n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
-                += net.lp3_x[183 + r];
+            net.n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_in[r]
+                += net.lp3_x[171 + r];
         }
-        net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = net
-            .n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
+        net.n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_out = net
+            .n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n88_reflexes_control_right_hand_thumb_flexion_i_slow_u_out[r]
+                net.n92_reflexes_control_right_hand_thumb_flexion_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp6_u[r] = acc[r];
+                net.lp7_u[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.reset (node)
     {
-        net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
+        net.n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
-                += net.lp3_x[190 + r];
+            net.n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in[r]
+                += net.lp3_x[178 + r];
         }
-        net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = net
-            .n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
+        net.n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out = net
+            .n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n89_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
+                net.n93_reflexes_control_right_hand_thumb_flexion_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[181 + r] = acc[r];
+                net.lp3_u[169 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Thumb_Flexion].i_slow.value (node)
     {
-        net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
+        net.n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
-                += net.lp3_x[182 + r];
+            net.n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_in[r]
+                += net.lp3_x[170 + r];
         }
-        net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = net
-            .n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
+        net.n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_out = net
+            .n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n90_reflexes_control_right_hand_thumb_flexion_i_slow_value_out[r]
+                net.n94_reflexes_control_right_hand_thumb_flexion_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[186 + r] = acc[r];
+                net.lp3_u[174 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Thumb_Flexion] (node)
     {
-        net.n91_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        net.n91_reflexes_target_right_hand_thumb_flexion_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n95_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        net.n95_reflexes_target_right_hand_thumb_flexion_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_thumb_flexion,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n91_reflexes_target_right_hand_thumb_flexion_out[r]
+                net.n95_reflexes_target_right_hand_thumb_flexion_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C226_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[192 + r] = acc[r];
+                net.lp3_u[180 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
     {
-        net.n92_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        net.n96_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n92_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[198 + r];
+            net.n96_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[186 + r];
         }
         for r in 0..1 {
-            net.n92_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[199 + r];
+            net.n96_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[187 + r];
         }
-        net.n92_reflexes_gate_right_hand_index_finger_distal_contact_out = net
-            .n92_reflexes_gate_right_hand_index_finger_distal_contact_in;
+        net.n96_reflexes_gate_right_hand_index_finger_distal_contact_out = net
+            .n96_reflexes_gate_right_hand_index_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n92_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+                net.n96_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[196 + r] = acc[r];
+                net.lp3_u[184 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
     {
-        net.n93_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        net.n97_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n93_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[197 + r];
+            net.n97_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                += net.lp3_x[185 + r];
         }
-        net.n93_reflexes_gate_right_hand_index_finger_distal_gate_out = net
-            .n93_reflexes_gate_right_hand_index_finger_distal_gate_in;
+        net.n97_reflexes_gate_right_hand_index_finger_distal_gate_out = net
+            .n97_reflexes_gate_right_hand_index_finger_distal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n93_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+                net.n97_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[218 + r] = acc[r];
+                net.lp3_u[206 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
     {
-        net.n94_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        net.n94_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n98_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        net.n98_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+                net.n98_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[195 + r] = acc[r];
+                net.lp3_u[183 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
     {
-        net.n95_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        net.n99_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n95_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[216 + r];
+            net.n99_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                += net.lp3_x[204 + r];
         }
-        net.n95_reflexes_control_right_hand_index_finger_distal_target_out = net
-            .n95_reflexes_control_right_hand_index_finger_distal_target_in;
+        net.n99_reflexes_control_right_hand_index_finger_distal_target_out = net
+            .n99_reflexes_control_right_hand_index_finger_distal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n95_reflexes_control_right_hand_index_finger_distal_target_out[r]
+                net.n99_reflexes_control_right_hand_index_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C235_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C243_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[200 + r] = acc[r];
+                net.lp3_u[188 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n96_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        net.n100_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n96_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[217 + r];
+            net.n100_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[205 + r];
         }
-        net.n96_reflexes_control_right_hand_index_finger_distal_effort_out = net
-            .n96_reflexes_control_right_hand_index_finger_distal_effort_in;
+        net.n100_reflexes_control_right_hand_index_finger_distal_effort_out = net
+            .n100_reflexes_control_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n96_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+                net.n100_reflexes_control_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[201 + r] = acc[r];
+                net.lp3_u[189 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
     {
-        net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        net.n101_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[218 + r];
+            net.n101_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                += net.lp3_x[206 + r];
         }
-        net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
-            .n97_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+        net.n101_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
+            .n101_reflexes_control_right_hand_index_finger_distal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C251_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[212 + r] = acc[r];
+                net.lp3_u[200 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[213 + r] = acc[r];
+                net.lp3_u[201 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[214 + r] = acc[r];
+                net.lp3_u[202 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+                net.n101_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[215 + r] = acc[r];
+                net.lp3_u[203 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
     {
-        net.n98_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        net.n102_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n98_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[211 + r];
+            net.n102_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net.lp3_x[199 + r];
         }
-        net.n98_reflexes_control_right_hand_index_finger_distal_y_out = net
-            .n98_reflexes_control_right_hand_index_finger_distal_y_in;
+        net.n102_reflexes_control_right_hand_index_finger_distal_y_out = net
+            .n102_reflexes_control_right_hand_index_finger_distal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n98_reflexes_control_right_hand_index_finger_distal_y_out[r]
+                net.n102_reflexes_control_right_hand_index_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp4_u[10 + r] = acc[r];
+                net.lp5_u[10 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.u (node)
     {
-        net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
+        net.n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[204 + r];
+            net.n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_in[r]
+                += net.lp3_x[192 + r];
         }
-        net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = net
-            .n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
+        net.n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_out = net
+            .n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n99_reflexes_control_right_hand_index_finger_distal_i_fast_u_out[r]
+                net.n103_reflexes_control_right_hand_index_finger_distal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[6 + r] = acc[r];
             }
@@ -8470,312 +8474,312 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.reset (node)
     {
-        net.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
+        net.n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[213 + r];
+            net.n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in[r]
+                += net.lp3_x[201 + r];
         }
-        net.n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = net
-            .n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
+        net.n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out = net
+            .n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n100_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
+                    .n104_reflexes_control_right_hand_index_finger_distal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[202 + r] = acc[r];
+                net.lp3_u[190 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_fast.value (node)
     {
-        net.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
+        net.n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[203 + r];
+            net.n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_in[r]
+                += net.lp3_x[191 + r];
         }
-        net.n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = net
-            .n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
+        net.n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_out = net
+            .n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n101_reflexes_control_right_hand_index_finger_distal_i_fast_value_out[r]
+                    .n105_reflexes_control_right_hand_index_finger_distal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[209 + r] = acc[r];
+                net.lp3_u[197 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.u (node)
     {
-        net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
+        net.n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[207 + r];
+            net.n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_in[r]
+                += net.lp3_x[195 + r];
         }
-        net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = net
-            .n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
+        net.n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_out = net
+            .n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n102_reflexes_control_right_hand_index_finger_distal_i_slow_u_out[r]
+                net.n106_reflexes_control_right_hand_index_finger_distal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp6_u[2 + r] = acc[r];
+                net.lp7_u[2 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.reset (node)
     {
-        net.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
+        net.n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[214 + r];
+            net.n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in[r]
+                += net.lp3_x[202 + r];
         }
-        net.n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = net
-            .n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
+        net.n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out = net
+            .n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n103_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
+                    .n107_reflexes_control_right_hand_index_finger_distal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[205 + r] = acc[r];
+                net.lp3_u[193 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Distal].i_slow.value (node)
     {
-        net.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
+        net.n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[206 + r];
+            net.n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_in[r]
+                += net.lp3_x[194 + r];
         }
-        net.n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = net
-            .n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
+        net.n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_out = net
+            .n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n104_reflexes_control_right_hand_index_finger_distal_i_slow_value_out[r]
+                    .n108_reflexes_control_right_hand_index_finger_distal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[210 + r] = acc[r];
+                net.lp3_u[198 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
     {
-        net.n105_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        net.n105_reflexes_target_right_hand_index_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n109_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        net.n109_reflexes_target_right_hand_index_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_distal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n105_reflexes_target_right_hand_index_finger_distal_out[r]
+                net.n109_reflexes_target_right_hand_index_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[216 + r] = acc[r];
+                net.lp3_u[204 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
     {
-        net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        net.n110_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[222 + r];
+            net.n110_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[210 + r];
         }
         for r in 0..1 {
-            net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[223 + r];
+            net.n110_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[211 + r];
         }
-        net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
-            .n106_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+        net.n110_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
+            .n110_reflexes_gate_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n106_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+                net.n110_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[220 + r] = acc[r];
+                net.lp3_u[208 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
     {
-        net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        net.n111_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[221 + r];
+            net.n111_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                += net.lp3_x[209 + r];
         }
-        net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
-            .n107_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+        net.n111_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
+            .n111_reflexes_gate_right_hand_index_finger_proximal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n107_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+                net.n111_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C286_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[242 + r] = acc[r];
+                net.lp3_u[230 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
     {
-        net.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        net.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n112_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        net.n112_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n108_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+                net.n112_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C259_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C267_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[219 + r] = acc[r];
+                net.lp3_u[207 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
     {
-        net.n109_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        net.n113_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n109_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[240 + r];
+            net.n113_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                += net.lp3_x[228 + r];
         }
-        net.n109_reflexes_control_right_hand_index_finger_proximal_target_out = net
-            .n109_reflexes_control_right_hand_index_finger_proximal_target_in;
+        net.n113_reflexes_control_right_hand_index_finger_proximal_target_out = net
+            .n113_reflexes_control_right_hand_index_finger_proximal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n109_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+                net.n113_reflexes_control_right_hand_index_finger_proximal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C272_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[224 + r] = acc[r];
+                net.lp3_u[212 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
     {
-        net.n110_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        net.n114_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n110_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[241 + r];
+            net.n114_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[229 + r];
         }
-        net.n110_reflexes_control_right_hand_index_finger_proximal_effort_out = net
-            .n110_reflexes_control_right_hand_index_finger_proximal_effort_in;
+        net.n114_reflexes_control_right_hand_index_finger_proximal_effort_out = net
+            .n114_reflexes_control_right_hand_index_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n110_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+                net.n114_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[225 + r] = acc[r];
+                net.lp3_u[213 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
     {
-        net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        net.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[242 + r];
+            net.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                += net.lp3_x[230 + r];
         }
-        net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
-            .n111_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+        net.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
+            .n115_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C288_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[236 + r] = acc[r];
+                net.lp3_u[224 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C281_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C289_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[237 + r] = acc[r];
+                net.lp3_u[225 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C282_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C290_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[238 + r] = acc[r];
+                net.lp3_u[226 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+                net.n115_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C283_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C291_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[239 + r] = acc[r];
+                net.lp3_u[227 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
     {
-        net.n112_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        net.n116_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n112_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[235 + r];
+            net.n116_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net.lp3_x[223 + r];
         }
-        net.n112_reflexes_control_right_hand_index_finger_proximal_y_out = net
-            .n112_reflexes_control_right_hand_index_finger_proximal_y_in;
+        net.n116_reflexes_control_right_hand_index_finger_proximal_y_out = net
+            .n116_reflexes_control_right_hand_index_finger_proximal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n112_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+                net.n116_reflexes_control_right_hand_index_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp4_u[11 + r] = acc[r];
+                net.lp5_u[11 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.u (node)
     {
-        net.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
+        net.n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[228 + r];
+            net.n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in[r]
+                += net.lp3_x[216 + r];
         }
-        net.n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = net
-            .n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
+        net.n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out = net
+            .n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n113_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out[r]
+                    .n117_reflexes_control_right_hand_index_finger_proximal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[8 + r] = acc[r];
             }
@@ -8783,317 +8787,317 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.reset (node)
     {
-        net.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
+        net.n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[237 + r];
+            net.n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in[r]
+                += net.lp3_x[225 + r];
         }
-        net.n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = net
-            .n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
+        net.n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out = net
+            .n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n114_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
+                    .n118_reflexes_control_right_hand_index_finger_proximal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[226 + r] = acc[r];
+                net.lp3_u[214 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_fast.value (node)
     {
-        net.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
+        net.n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[227 + r];
+            net.n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in[r]
+                += net.lp3_x[215 + r];
         }
-        net.n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = net
-            .n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
+        net.n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out = net
+            .n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n115_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out[r]
+                    .n119_reflexes_control_right_hand_index_finger_proximal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C285_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[233 + r] = acc[r];
+                net.lp3_u[221 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.u (node)
     {
-        net.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
+        net.n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[231 + r];
+            net.n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in[r]
+                += net.lp3_x[219 + r];
         }
-        net.n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = net
-            .n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
+        net.n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out = net
+            .n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n116_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out[r]
+                    .n120_reflexes_control_right_hand_index_finger_proximal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp6_u[4 + r] = acc[r];
+                net.lp7_u[4 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.reset (node)
     {
-        net.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
+        net.n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[238 + r];
+            net.n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in[r]
+                += net.lp3_x[226 + r];
         }
-        net.n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = net
-            .n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
+        net.n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out = net
+            .n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n117_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
+                    .n121_reflexes_control_right_hand_index_finger_proximal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C281_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[229 + r] = acc[r];
+                net.lp3_u[217 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Index_Finger_Proximal].i_slow.value (node)
     {
-        net.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
+        net.n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[230 + r];
+            net.n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in[r]
+                += net.lp3_x[218 + r];
         }
-        net.n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = net
-            .n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
+        net.n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out = net
+            .n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n118_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out[r]
+                    .n122_reflexes_control_right_hand_index_finger_proximal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C286_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[234 + r] = acc[r];
+                net.lp3_u[222 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
     {
-        net.n119_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        net.n119_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n123_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        net.n123_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_index_finger_proximal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n119_reflexes_target_right_hand_index_finger_proximal_out[r]
+                net.n123_reflexes_target_right_hand_index_finger_proximal_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C284_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C292_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[240 + r] = acc[r];
+                net.lp3_u[228 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
     {
-        net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        net.n124_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[246 + r];
+            net.n124_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[234 + r];
         }
         for r in 0..1 {
-            net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[247 + r];
+            net.n124_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[235 + r];
         }
-        net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
-            .n120_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+        net.n124_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
+            .n124_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n120_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+                net.n124_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C289_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C297_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[244 + r] = acc[r];
+                net.lp3_u[232 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
     {
-        net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        net.n125_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[245 + r];
+            net.n125_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                += net.lp3_x[233 + r];
         }
-        net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
-            .n121_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+        net.n125_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
+            .n125_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n121_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+                net.n125_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C323_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[266 + r] = acc[r];
+                net.lp3_u[254 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
     {
-        net.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        net.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        net.n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n122_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+                net.n126_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C288_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C296_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[243 + r] = acc[r];
+                net.lp3_u[231 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
     {
-        net.n123_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        net.n127_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n123_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[264 + r];
+            net.n127_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                += net.lp3_x[252 + r];
         }
-        net.n123_reflexes_control_right_hand_middle_finger_proximal_target_out = net
-            .n123_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        net.n127_reflexes_control_right_hand_middle_finger_proximal_target_out = net
+            .n127_reflexes_control_right_hand_middle_finger_proximal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n123_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+                net.n127_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C293_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C301_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[248 + r] = acc[r];
+                net.lp3_u[236 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n128_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[265 + r];
+            net.n128_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[253 + r];
         }
-        net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
-            .n124_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        net.n128_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
+            .n128_reflexes_control_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n124_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+                net.n128_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C294_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C302_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[249 + r] = acc[r];
+                net.lp3_u[237 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
     {
-        net.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        net.n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[266 + r];
+            net.n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                += net.lp3_x[254 + r];
         }
-        net.n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
-            .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+        net.n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
+            .n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C309_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[260 + r] = acc[r];
+                net.lp3_u[248 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C310_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[261 + r] = acc[r];
+                net.lp3_u[249 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C311_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C319_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[262 + r] = acc[r];
+                net.lp3_u[250 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n125_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n129_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C312_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C320_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[263 + r] = acc[r];
+                net.lp3_u[251 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
     {
-        net.n126_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        net.n130_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n126_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[259 + r];
+            net.n130_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net.lp3_x[247 + r];
         }
-        net.n126_reflexes_control_right_hand_middle_finger_proximal_y_out = net
-            .n126_reflexes_control_right_hand_middle_finger_proximal_y_in;
+        net.n130_reflexes_control_right_hand_middle_finger_proximal_y_out = net
+            .n130_reflexes_control_right_hand_middle_finger_proximal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n126_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+                net.n130_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C316_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C324_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp4_u[12 + r] = acc[r];
+                net.lp5_u[12 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.u (node)
     {
-        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
+        net.n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
-                += net.lp3_x[252 + r];
+            net.n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in[r]
+                += net.lp3_x[240 + r];
         }
-        net.n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = net
-            .n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
+        net.n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out = net
+            .n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n127_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out[r]
+                    .n131_reflexes_control_right_hand_middle_finger_proximal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C295_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C303_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[10 + r] = acc[r];
             }
@@ -9101,316 +9105,316 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.reset (node)
     {
-        net.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
+        net.n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
-                += net.lp3_x[261 + r];
+                .n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in[r]
+                += net.lp3_x[249 + r];
         }
-        net.n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = net
-            .n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
+        net.n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out = net
+            .n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n128_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
+                    .n132_reflexes_control_right_hand_middle_finger_proximal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C297_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C305_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[250 + r] = acc[r];
+                net.lp3_u[238 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_fast.value (node)
     {
-        net.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
+        net.n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
-                += net.lp3_x[251 + r];
+                .n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in[r]
+                += net.lp3_x[239 + r];
         }
-        net.n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = net
-            .n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
+        net.n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out = net
+            .n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n129_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out[r]
+                    .n133_reflexes_control_right_hand_middle_finger_proximal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C306_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C314_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[257 + r] = acc[r];
+                net.lp3_u[245 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.u (node)
     {
-        net.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
+        net.n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
-                += net.lp3_x[255 + r];
+            net.n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in[r]
+                += net.lp3_x[243 + r];
         }
-        net.n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = net
-            .n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
+        net.n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out = net
+            .n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n130_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out[r]
+                    .n134_reflexes_control_right_hand_middle_finger_proximal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C300_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C308_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp6_u[6 + r] = acc[r];
+                net.lp7_u[6 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.reset (node)
     {
-        net.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
+        net.n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
-                += net.lp3_x[262 + r];
+                .n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in[r]
+                += net.lp3_x[250 + r];
         }
-        net.n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = net
-            .n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
+        net.n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out = net
+            .n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n131_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
+                    .n135_reflexes_control_right_hand_middle_finger_proximal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C302_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C310_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[253 + r] = acc[r];
+                net.lp3_u[241 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].i_slow.value (node)
     {
-        net.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
+        net.n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
             net
-                .n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
-                += net.lp3_x[254 + r];
+                .n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in[r]
+                += net.lp3_x[242 + r];
         }
-        net.n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = net
-            .n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
+        net.n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out = net
+            .n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n132_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out[r]
+                    .n136_reflexes_control_right_hand_middle_finger_proximal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C307_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C315_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[258 + r] = acc[r];
+                net.lp3_u[246 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
     {
-        net.n133_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        net.n133_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n137_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        net.n137_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_proximal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n133_reflexes_target_right_hand_middle_finger_proximal_out[r]
+                net.n137_reflexes_target_right_hand_middle_finger_proximal_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C313_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C321_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[264 + r] = acc[r];
+                net.lp3_u[252 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n138_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[270 + r];
+            net.n138_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[258 + r];
         }
         for r in 0..1 {
-            net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[271 + r];
+            net.n138_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[259 + r];
         }
-        net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
-            .n134_reflexes_gate_right_hand_middle_finger_distal_contact_in;
+        net.n138_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
+            .n138_reflexes_gate_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n134_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
+                net.n138_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C318_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C326_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[268 + r] = acc[r];
+                net.lp3_u[256 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (node)
     {
-        net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        net.n139_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[269 + r];
+            net.n139_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
+                += net.lp3_x[257 + r];
         }
-        net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
-            .n135_reflexes_gate_right_hand_middle_finger_distal_gate_in;
+        net.n139_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
+            .n139_reflexes_gate_right_hand_middle_finger_distal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n135_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
+                net.n139_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C344_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C352_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[290 + r] = acc[r];
+                net.lp3_u[278 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (node)
     {
-        net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
-        net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n140_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        net.n140_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n136_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
+                net.n140_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C317_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C325_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[267 + r] = acc[r];
+                net.lp3_u[255 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].target (node)
     {
-        net.n137_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        net.n141_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n137_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[288 + r];
+            net.n141_reflexes_control_right_hand_middle_finger_distal_target_in[r]
+                += net.lp3_x[276 + r];
         }
-        net.n137_reflexes_control_right_hand_middle_finger_distal_target_out = net
-            .n137_reflexes_control_right_hand_middle_finger_distal_target_in;
+        net.n141_reflexes_control_right_hand_middle_finger_distal_target_out = net
+            .n141_reflexes_control_right_hand_middle_finger_distal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n137_reflexes_control_right_hand_middle_finger_distal_target_out[r]
+                net.n141_reflexes_control_right_hand_middle_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C322_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C330_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[272 + r] = acc[r];
+                net.lp3_u[260 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n142_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n138_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[289 + r];
+            net.n142_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[277 + r];
         }
-        net.n138_reflexes_control_right_hand_middle_finger_distal_effort_out = net
-            .n138_reflexes_control_right_hand_middle_finger_distal_effort_in;
+        net.n142_reflexes_control_right_hand_middle_finger_distal_effort_out = net
+            .n142_reflexes_control_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n138_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
+                net.n142_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C323_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C331_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[273 + r] = acc[r];
+                net.lp3_u[261 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (node)
     {
-        net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        net.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[290 + r];
+            net.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
+                += net.lp3_x[278 + r];
         }
-        net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
-            .n139_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
+        net.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
+            .n143_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C338_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C346_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[284 + r] = acc[r];
+                net.lp3_u[272 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C339_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C347_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[285 + r] = acc[r];
+                net.lp3_u[273 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C340_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C348_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[286 + r] = acc[r];
+                net.lp3_u[274 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n139_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n143_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C341_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C349_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[287 + r] = acc[r];
+                net.lp3_u[275 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].y (node)
     {
-        net.n140_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        net.n144_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n140_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[283 + r];
+            net.n144_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+                += net.lp3_x[271 + r];
         }
-        net.n140_reflexes_control_right_hand_middle_finger_distal_y_out = net
-            .n140_reflexes_control_right_hand_middle_finger_distal_y_in;
+        net.n144_reflexes_control_right_hand_middle_finger_distal_y_out = net
+            .n144_reflexes_control_right_hand_middle_finger_distal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n140_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+                net.n144_reflexes_control_right_hand_middle_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C345_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C353_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp4_u[13 + r] = acc[r];
+                net.lp5_u[13 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.u (node)
     {
-        net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
+        net.n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in[r]
-                += net.lp3_x[276 + r];
+            net.n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in[r]
+                += net.lp3_x[264 + r];
         }
-        net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = net
-            .n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in;
+        net.n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out = net
+            .n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n141_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out[r]
+                net.n145_reflexes_control_right_hand_middle_finger_distal_i_fast_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C324_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C332_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[12 + r] = acc[r];
             }
@@ -9418,126 +9422,126 @@ fn step_body(net: &mut Network) {
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.reset (node)
     {
-        net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
+        net.n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in[r]
-                += net.lp3_x[285 + r];
+            net.n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in[r]
+                += net.lp3_x[273 + r];
         }
-        net.n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = net
-            .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in;
+        net.n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out = net
+            .n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n142_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out[r]
+                    .n146_reflexes_control_right_hand_middle_finger_distal_i_fast_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C326_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C334_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[274 + r] = acc[r];
+                net.lp3_u[262 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_fast.value (node)
     {
-        net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
+        net.n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in[r]
-                += net.lp3_x[275 + r];
+            net.n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in[r]
+                += net.lp3_x[263 + r];
         }
-        net.n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = net
-            .n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in;
+        net.n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out = net
+            .n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n143_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out[r]
+                    .n147_reflexes_control_right_hand_middle_finger_distal_i_fast_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C335_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C343_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[281 + r] = acc[r];
+                net.lp3_u[269 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.u (node)
     {
-        net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
+        net.n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in[r]
-                += net.lp3_x[279 + r];
+            net.n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in[r]
+                += net.lp3_x[267 + r];
         }
-        net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = net
-            .n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in;
+        net.n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out = net
+            .n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n144_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out[r]
+                net.n148_reflexes_control_right_hand_middle_finger_distal_i_slow_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C329_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C337_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp6_u[8 + r] = acc[r];
+                net.lp7_u[8 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.reset (node)
     {
-        net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
+        net.n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in = [0.0; 1];
         for r in 0..1 {
-            net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in[r]
-                += net.lp3_x[286 + r];
+            net.n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in[r]
+                += net.lp3_x[274 + r];
         }
-        net.n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = net
-            .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in;
+        net.n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out = net
+            .n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n145_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out[r]
+                    .n149_reflexes_control_right_hand_middle_finger_distal_i_slow_reset_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C331_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C339_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[277 + r] = acc[r];
+                net.lp3_u[265 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].i_slow.value (node)
     {
-        net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
+        net.n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in = [0.0; 1];
         for r in 0..1 {
-            net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in[r]
-                += net.lp3_x[278 + r];
+            net.n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in[r]
+                += net.lp3_x[266 + r];
         }
-        net.n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = net
-            .n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in;
+        net.n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out = net
+            .n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n146_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out[r]
+                    .n150_reflexes_control_right_hand_middle_finger_distal_i_slow_value_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C336_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C344_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[282 + r] = acc[r];
+                net.lp3_u[270 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Middle_Finger_Distal] (node)
     {
-        net.n147_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
-        net.n147_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n151_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        net.n151_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_distal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n147_reflexes_target_right_hand_middle_finger_distal_out[r]
+                net.n151_reflexes_target_right_hand_middle_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C342_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C350_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[288 + r] = acc[r];
+                net.lp3_u[276 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[cylinder].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[cylinder].osc.osc (ensemble, 600 neurons)
     {
         net.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         for r in 0..2 {
@@ -9548,6 +9552,9 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..2 {
             net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[4 + r];
+        }
+        for r in 0..2 {
+            net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[6 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9580,77 +9587,77 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.lp3_u[r] = net.e0_primitives_hand_cylinder_osc_osc_acc[4 + r];
         }
-        for r in 0..1 {
-            net.lp3_u[1 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[5 + r];
+        for r in 0..2 {
+            net.lp3_u[2 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[2 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[6 + r];
+            net.lp3_u[32 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[7 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[40 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[48 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[56 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[64 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[72 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[80 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[cylinder].state (ensemble, 200 neurons)
+    // primitives.hand[cylinder].hold (ensemble, 100 neurons)
     {
-        net.e1_primitives_hand_cylinder_state_in = [0.0; 2];
+        net.e1_primitives_hand_cylinder_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[4 + r];
-        }
-        for r in 0..2 {
-            net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[6 + r];
+            net.e1_primitives_hand_cylinder_hold_in[r] += net.lp3_x[2 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF,
-                E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
-                E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
-                &net.e1_primitives_hand_cylinder_state_in,
-                &[],
-                &[],
-                &mut net.e1_primitives_hand_cylinder_state_v,
-                &mut net.e1_primitives_hand_cylinder_state_r,
-                &mut net.e1_primitives_hand_cylinder_state_p,
+                &E1_PRIMITIVES_HAND_CYLINDER_HOLD_LIF,
+                E1_PRIMITIVES_HAND_CYLINDER_HOLD_ENC,
+                E1_PRIMITIVES_HAND_CYLINDER_HOLD_BIAS,
+                &net.e1_primitives_hand_cylinder_hold_in,
+                E1_PRIMITIVES_HAND_CYLINDER_HOLD_GAIN,
+                &[net.lp3_x[4]],
+                &mut net.e1_primitives_hand_cylinder_hold_v,
+                &mut net.e1_primitives_hand_cylinder_hold_r,
+                &mut net.e1_primitives_hand_cylinder_hold_p,
                 &mut [],
-                &mut net.e1_primitives_hand_cylinder_state_spk,
+                &mut net.e1_primitives_hand_cylinder_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS,
-            &net.e1_primitives_hand_cylinder_state_spk,
-            &mut net.e1_primitives_hand_cylinder_state_acc,
+            E1_PRIMITIVES_HAND_CYLINDER_HOLD_COLS,
+            &net.e1_primitives_hand_cylinder_hold_spk,
+            &mut net.e1_primitives_hand_cylinder_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[44 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[52 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[60 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[68 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[76 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[84 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[92 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[6 + r] = net.e1_primitives_hand_cylinder_hold_acc[r];
         }
     }
-    // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[pinch].osc.osc (ensemble, 600 neurons)
     {
         net.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
-        for r in 0..2 {
-            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[6 + r];
-        }
         for r in 0..2 {
             net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[8 + r];
         }
         for r in 0..2 {
             net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[10 + r];
+        }
+        for r in 0..2 {
+            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[12 + r];
+        }
+        for r in 0..2 {
+            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[14 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9675,85 +9682,85 @@ fn step_body(net: &mut Network) {
             &mut net.e2_primitives_hand_pinch_osc_osc_acc,
         );
         for r in 0..2 {
-            net.lp0_u[6 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[r];
+            net.lp0_u[8 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[r];
         }
         for r in 0..2 {
-            net.lp0_u[8 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[2 + r];
+            net.lp0_u[10 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[10 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[4 + r];
+            net.lp3_u[7 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[4 + r];
+        }
+        for r in 0..2 {
+            net.lp3_u[9 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[11 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[5 + r];
+            net.lp3_u[33 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[12 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[6 + r];
+            net.lp3_u[41 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[49 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[57 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[65 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[73 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[81 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[pinch].state (ensemble, 200 neurons)
+    // primitives.hand[pinch].hold (ensemble, 100 neurons)
     {
-        net.e3_primitives_hand_pinch_state_in = [0.0; 2];
+        net.e3_primitives_hand_pinch_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[14 + r];
-        }
-        for r in 0..2 {
-            net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[16 + r];
+            net.e3_primitives_hand_pinch_hold_in[r] += net.lp3_x[9 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E3_PRIMITIVES_HAND_PINCH_STATE_LIF,
-                E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
-                E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
-                &net.e3_primitives_hand_pinch_state_in,
-                &[],
-                &[],
-                &mut net.e3_primitives_hand_pinch_state_v,
-                &mut net.e3_primitives_hand_pinch_state_r,
-                &mut net.e3_primitives_hand_pinch_state_p,
+                &E3_PRIMITIVES_HAND_PINCH_HOLD_LIF,
+                E3_PRIMITIVES_HAND_PINCH_HOLD_ENC,
+                E3_PRIMITIVES_HAND_PINCH_HOLD_BIAS,
+                &net.e3_primitives_hand_pinch_hold_in,
+                E3_PRIMITIVES_HAND_PINCH_HOLD_GAIN,
+                &[net.lp3_x[11]],
+                &mut net.e3_primitives_hand_pinch_hold_v,
+                &mut net.e3_primitives_hand_pinch_hold_r,
+                &mut net.e3_primitives_hand_pinch_hold_p,
                 &mut [],
-                &mut net.e3_primitives_hand_pinch_state_spk,
+                &mut net.e3_primitives_hand_pinch_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E3_PRIMITIVES_HAND_PINCH_STATE_COLS,
-            &net.e3_primitives_hand_pinch_state_spk,
-            &mut net.e3_primitives_hand_pinch_state_acc,
+            E3_PRIMITIVES_HAND_PINCH_HOLD_COLS,
+            &net.e3_primitives_hand_pinch_hold_spk,
+            &mut net.e3_primitives_hand_pinch_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[45 + r] = net.e3_primitives_hand_pinch_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[53 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[61 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[69 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[77 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[85 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[93 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[14 + r] = net.e3_primitives_hand_pinch_hold_acc[r];
         }
     }
-    // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[sphere].osc.osc (ensemble, 600 neurons)
     {
         net.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
         for r in 0..2 {
-            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[12 + r];
-        }
-        for r in 0..2 {
-            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[14 + r];
-        }
-        for r in 0..2 {
             net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[16 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[18 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[20 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[22 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9778,85 +9785,85 @@ fn step_body(net: &mut Network) {
             &mut net.e4_primitives_hand_sphere_osc_osc_acc,
         );
         for r in 0..2 {
-            net.lp0_u[12 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[r];
+            net.lp0_u[16 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[r];
         }
         for r in 0..2 {
-            net.lp0_u[14 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[2 + r];
+            net.lp0_u[18 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[20 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[4 + r];
+            net.lp3_u[14 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[4 + r];
+        }
+        for r in 0..2 {
+            net.lp3_u[16 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[21 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[5 + r];
+            net.lp3_u[34 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[22 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[6 + r];
+            net.lp3_u[42 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[50 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[58 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[66 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[74 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[82 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[sphere].state (ensemble, 200 neurons)
+    // primitives.hand[sphere].hold (ensemble, 100 neurons)
     {
-        net.e5_primitives_hand_sphere_state_in = [0.0; 2];
+        net.e5_primitives_hand_sphere_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[24 + r];
-        }
-        for r in 0..2 {
-            net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[26 + r];
+            net.e5_primitives_hand_sphere_hold_in[r] += net.lp3_x[16 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E5_PRIMITIVES_HAND_SPHERE_STATE_LIF,
-                E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
-                E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
-                &net.e5_primitives_hand_sphere_state_in,
-                &[],
-                &[],
-                &mut net.e5_primitives_hand_sphere_state_v,
-                &mut net.e5_primitives_hand_sphere_state_r,
-                &mut net.e5_primitives_hand_sphere_state_p,
+                &E5_PRIMITIVES_HAND_SPHERE_HOLD_LIF,
+                E5_PRIMITIVES_HAND_SPHERE_HOLD_ENC,
+                E5_PRIMITIVES_HAND_SPHERE_HOLD_BIAS,
+                &net.e5_primitives_hand_sphere_hold_in,
+                E5_PRIMITIVES_HAND_SPHERE_HOLD_GAIN,
+                &[net.lp3_x[18]],
+                &mut net.e5_primitives_hand_sphere_hold_v,
+                &mut net.e5_primitives_hand_sphere_hold_r,
+                &mut net.e5_primitives_hand_sphere_hold_p,
                 &mut [],
-                &mut net.e5_primitives_hand_sphere_state_spk,
+                &mut net.e5_primitives_hand_sphere_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E5_PRIMITIVES_HAND_SPHERE_STATE_COLS,
-            &net.e5_primitives_hand_sphere_state_spk,
-            &mut net.e5_primitives_hand_sphere_state_acc,
+            E5_PRIMITIVES_HAND_SPHERE_HOLD_COLS,
+            &net.e5_primitives_hand_sphere_hold_spk,
+            &mut net.e5_primitives_hand_sphere_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[46 + r] = net.e5_primitives_hand_sphere_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[54 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[62 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[70 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[78 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[86 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[94 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[22 + r] = net.e5_primitives_hand_sphere_hold_acc[r];
         }
     }
-    // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[rest].osc.osc (ensemble, 600 neurons)
     {
         net.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
         for r in 0..2 {
-            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[18 + r];
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[24 + r];
         }
         for r in 0..2 {
-            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[20 + r];
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[26 + r];
         }
         for r in 0..2 {
-            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[22 + r];
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[28 + r];
+        }
+        for r in 0..2 {
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[30 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9881,85 +9888,82 @@ fn step_body(net: &mut Network) {
             &mut net.e6_primitives_hand_rest_osc_osc_acc,
         );
         for r in 0..2 {
-            net.lp0_u[18 + r] = net.e6_primitives_hand_rest_osc_osc_acc[r];
+            net.lp0_u[24 + r] = net.e6_primitives_hand_rest_osc_osc_acc[r];
         }
         for r in 0..2 {
-            net.lp0_u[20 + r] = net.e6_primitives_hand_rest_osc_osc_acc[2 + r];
+            net.lp0_u[26 + r] = net.e6_primitives_hand_rest_osc_osc_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[30 + r] = net.e6_primitives_hand_rest_osc_osc_acc[4 + r];
+            net.lp3_u[21 + r] = net.e6_primitives_hand_rest_osc_osc_acc[4 + r];
+        }
+        for r in 0..2 {
+            net.lp3_u[23 + r] = net.e6_primitives_hand_rest_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[31 + r] = net.e6_primitives_hand_rest_osc_osc_acc[5 + r];
+            net.lp3_u[35 + r] = net.e6_primitives_hand_rest_osc_osc_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[32 + r] = net.e6_primitives_hand_rest_osc_osc_acc[6 + r];
+            net.lp3_u[43 + r] = net.e6_primitives_hand_rest_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[51 + r] = net.e6_primitives_hand_rest_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[59 + r] = net.e6_primitives_hand_rest_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[67 + r] = net.e6_primitives_hand_rest_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[75 + r] = net.e6_primitives_hand_rest_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[83 + r] = net.e6_primitives_hand_rest_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[rest].state (ensemble, 200 neurons)
+    // primitives.hand[rest].hold (ensemble, 100 neurons)
     {
-        net.e7_primitives_hand_rest_state_in = [0.0; 2];
+        net.e7_primitives_hand_rest_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[34 + r];
-        }
-        for r in 0..2 {
-            net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[36 + r];
+            net.e7_primitives_hand_rest_hold_in[r] += net.lp3_x[23 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E7_PRIMITIVES_HAND_REST_STATE_LIF,
-                E7_PRIMITIVES_HAND_REST_STATE_ENC,
-                E7_PRIMITIVES_HAND_REST_STATE_BIAS,
-                &net.e7_primitives_hand_rest_state_in,
-                &[],
-                &[],
-                &mut net.e7_primitives_hand_rest_state_v,
-                &mut net.e7_primitives_hand_rest_state_r,
-                &mut net.e7_primitives_hand_rest_state_p,
+                &E7_PRIMITIVES_HAND_REST_HOLD_LIF,
+                E7_PRIMITIVES_HAND_REST_HOLD_ENC,
+                E7_PRIMITIVES_HAND_REST_HOLD_BIAS,
+                &net.e7_primitives_hand_rest_hold_in,
+                E7_PRIMITIVES_HAND_REST_HOLD_GAIN,
+                &[net.lp3_x[25]],
+                &mut net.e7_primitives_hand_rest_hold_v,
+                &mut net.e7_primitives_hand_rest_hold_r,
+                &mut net.e7_primitives_hand_rest_hold_p,
                 &mut [],
-                &mut net.e7_primitives_hand_rest_state_spk,
+                &mut net.e7_primitives_hand_rest_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E7_PRIMITIVES_HAND_REST_STATE_COLS,
-            &net.e7_primitives_hand_rest_state_spk,
-            &mut net.e7_primitives_hand_rest_state_acc,
+            E7_PRIMITIVES_HAND_REST_HOLD_COLS,
+            &net.e7_primitives_hand_rest_hold_spk,
+            &mut net.e7_primitives_hand_rest_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[47 + r] = net.e7_primitives_hand_rest_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[55 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[63 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[71 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[79 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[87 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[95 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[30 + r] = net.e7_primitives_hand_rest_hold_acc[r];
         }
     }
     // primitives.finger[thumb].error (ensemble, 200 neurons)
     {
         net.e8_primitives_finger_thumb_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[40 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[28 + r];
         }
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[41 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[29 + r];
         }
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[43 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[31 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9970,7 +9974,7 @@ fn step_body(net: &mut Network) {
                 E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
                 &net.e8_primitives_finger_thumb_error_in,
                 E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN,
-                &[net.lp3_x[42]],
+                &[net.lp3_x[30]],
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
                 &mut net.e8_primitives_finger_thumb_error_p,
@@ -9984,17 +9988,17 @@ fn step_body(net: &mut Network) {
             &mut net.e8_primitives_finger_thumb_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[24 + r] = net.e8_primitives_finger_thumb_error_acc[r];
+            net.lp4_u[r] = net.e8_primitives_finger_thumb_error_acc[r];
         }
     }
     // primitives.finger[thumb].act (ensemble, 200 neurons)
     {
         net.e9_primitives_finger_thumb_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[24 + r];
+            net.e9_primitives_finger_thumb_act_in[r] += net.lp4_x[r];
         }
         for r in 0..1 {
-            net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[25 + r];
+            net.e9_primitives_finger_thumb_act_in[r] += net.lp4_x[1 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10019,26 +10023,26 @@ fn step_body(net: &mut Network) {
             &mut net.e9_primitives_finger_thumb_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[41 + r] = net.e9_primitives_finger_thumb_act_acc[r];
+            net.lp3_u[29 + r] = net.e9_primitives_finger_thumb_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[25 + r] = net.e9_primitives_finger_thumb_act_acc[1 + r];
+            net.lp4_u[1 + r] = net.e9_primitives_finger_thumb_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[r] = net.e9_primitives_finger_thumb_act_acc[2 + r];
+            net.lp5_u[r] = net.e9_primitives_finger_thumb_act_acc[2 + r];
         }
     }
     // primitives.finger[thumb_opposition].error (ensemble, 200 neurons)
     {
         net.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[48 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[36 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[49 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[37 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[51 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[39 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10049,7 +10053,7 @@ fn step_body(net: &mut Network) {
                 E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
                 &net.e10_primitives_finger_thumb_opposition_error_in,
                 E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN,
-                &[net.lp3_x[50]],
+                &[net.lp3_x[38]],
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
                 &mut net.e10_primitives_finger_thumb_opposition_error_p,
@@ -10063,17 +10067,17 @@ fn step_body(net: &mut Network) {
             &mut net.e10_primitives_finger_thumb_opposition_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[26 + r] = net.e10_primitives_finger_thumb_opposition_error_acc[r];
+            net.lp4_u[2 + r] = net.e10_primitives_finger_thumb_opposition_error_acc[r];
         }
     }
     // primitives.finger[thumb_opposition].act (ensemble, 200 neurons)
     {
         net.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[26 + r];
+            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp4_x[2 + r];
         }
         for r in 0..1 {
-            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[27 + r];
+            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp4_x[3 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10098,27 +10102,26 @@ fn step_body(net: &mut Network) {
             &mut net.e11_primitives_finger_thumb_opposition_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[49 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
+            net.lp3_u[37 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[27 + r] = net
-                .e11_primitives_finger_thumb_opposition_act_acc[1 + r];
+            net.lp4_u[3 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[1 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[2 + r];
+            net.lp5_u[1 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[2 + r];
         }
     }
     // primitives.finger[index].error (ensemble, 200 neurons)
     {
         net.e12_primitives_finger_index_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[56 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[44 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[57 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[45 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[59 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[47 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10129,7 +10132,7 @@ fn step_body(net: &mut Network) {
                 E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
                 &net.e12_primitives_finger_index_error_in,
                 E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN,
-                &[net.lp3_x[58]],
+                &[net.lp3_x[46]],
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
                 &mut net.e12_primitives_finger_index_error_p,
@@ -10143,17 +10146,17 @@ fn step_body(net: &mut Network) {
             &mut net.e12_primitives_finger_index_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[28 + r] = net.e12_primitives_finger_index_error_acc[r];
+            net.lp4_u[4 + r] = net.e12_primitives_finger_index_error_acc[r];
         }
     }
     // primitives.finger[index].act (ensemble, 200 neurons)
     {
         net.e13_primitives_finger_index_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e13_primitives_finger_index_act_in[r] += net.lp0_x[28 + r];
+            net.e13_primitives_finger_index_act_in[r] += net.lp4_x[4 + r];
         }
         for r in 0..1 {
-            net.e13_primitives_finger_index_act_in[r] += net.lp0_x[29 + r];
+            net.e13_primitives_finger_index_act_in[r] += net.lp4_x[5 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10178,29 +10181,29 @@ fn step_body(net: &mut Network) {
             &mut net.e13_primitives_finger_index_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[57 + r] = net.e13_primitives_finger_index_act_acc[r];
+            net.lp3_u[45 + r] = net.e13_primitives_finger_index_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[29 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
+            net.lp4_u[5 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[2 + r] = net.e13_primitives_finger_index_act_acc[2 + r];
+            net.lp5_u[2 + r] = net.e13_primitives_finger_index_act_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp4_u[3 + r] = net.e13_primitives_finger_index_act_acc[3 + r];
+            net.lp5_u[3 + r] = net.e13_primitives_finger_index_act_acc[3 + r];
         }
     }
     // primitives.finger[middle].error (ensemble, 200 neurons)
     {
         net.e14_primitives_finger_middle_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[64 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[52 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[65 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[53 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[67 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[55 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10211,7 +10214,7 @@ fn step_body(net: &mut Network) {
                 E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
                 &net.e14_primitives_finger_middle_error_in,
                 E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN,
-                &[net.lp3_x[66]],
+                &[net.lp3_x[54]],
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
                 &mut net.e14_primitives_finger_middle_error_p,
@@ -10225,17 +10228,17 @@ fn step_body(net: &mut Network) {
             &mut net.e14_primitives_finger_middle_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[30 + r] = net.e14_primitives_finger_middle_error_acc[r];
+            net.lp4_u[6 + r] = net.e14_primitives_finger_middle_error_acc[r];
         }
     }
     // primitives.finger[middle].act (ensemble, 200 neurons)
     {
         net.e15_primitives_finger_middle_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[30 + r];
+            net.e15_primitives_finger_middle_act_in[r] += net.lp4_x[6 + r];
         }
         for r in 0..1 {
-            net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[31 + r];
+            net.e15_primitives_finger_middle_act_in[r] += net.lp4_x[7 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10260,29 +10263,29 @@ fn step_body(net: &mut Network) {
             &mut net.e15_primitives_finger_middle_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[65 + r] = net.e15_primitives_finger_middle_act_acc[r];
+            net.lp3_u[53 + r] = net.e15_primitives_finger_middle_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[31 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
+            net.lp4_u[7 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[4 + r] = net.e15_primitives_finger_middle_act_acc[2 + r];
+            net.lp5_u[4 + r] = net.e15_primitives_finger_middle_act_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp4_u[5 + r] = net.e15_primitives_finger_middle_act_acc[3 + r];
+            net.lp5_u[5 + r] = net.e15_primitives_finger_middle_act_acc[3 + r];
         }
     }
     // primitives.finger[ring].error (ensemble, 200 neurons)
     {
         net.e16_primitives_finger_ring_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[72 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[60 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[73 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[61 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[75 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[63 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10293,7 +10296,7 @@ fn step_body(net: &mut Network) {
                 E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
                 &net.e16_primitives_finger_ring_error_in,
                 E16_PRIMITIVES_FINGER_RING_ERROR_GAIN,
-                &[net.lp3_x[74]],
+                &[net.lp3_x[62]],
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
                 &mut net.e16_primitives_finger_ring_error_p,
@@ -10307,17 +10310,17 @@ fn step_body(net: &mut Network) {
             &mut net.e16_primitives_finger_ring_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[32 + r] = net.e16_primitives_finger_ring_error_acc[r];
+            net.lp4_u[8 + r] = net.e16_primitives_finger_ring_error_acc[r];
         }
     }
     // primitives.finger[ring].act (ensemble, 200 neurons)
     {
         net.e17_primitives_finger_ring_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[32 + r];
+            net.e17_primitives_finger_ring_act_in[r] += net.lp4_x[8 + r];
         }
         for r in 0..1 {
-            net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[33 + r];
+            net.e17_primitives_finger_ring_act_in[r] += net.lp4_x[9 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10342,26 +10345,26 @@ fn step_body(net: &mut Network) {
             &mut net.e17_primitives_finger_ring_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[73 + r] = net.e17_primitives_finger_ring_act_acc[r];
+            net.lp3_u[61 + r] = net.e17_primitives_finger_ring_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[33 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
+            net.lp4_u[9 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[6 + r] = net.e17_primitives_finger_ring_act_acc[2 + r];
+            net.lp5_u[6 + r] = net.e17_primitives_finger_ring_act_acc[2 + r];
         }
     }
     // primitives.finger[pinky].error (ensemble, 200 neurons)
     {
         net.e18_primitives_finger_pinky_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[80 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[68 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[81 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[69 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[83 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[71 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10372,7 +10375,7 @@ fn step_body(net: &mut Network) {
                 E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
                 &net.e18_primitives_finger_pinky_error_in,
                 E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN,
-                &[net.lp3_x[82]],
+                &[net.lp3_x[70]],
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
                 &mut net.e18_primitives_finger_pinky_error_p,
@@ -10386,17 +10389,17 @@ fn step_body(net: &mut Network) {
             &mut net.e18_primitives_finger_pinky_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[34 + r] = net.e18_primitives_finger_pinky_error_acc[r];
+            net.lp4_u[10 + r] = net.e18_primitives_finger_pinky_error_acc[r];
         }
     }
     // primitives.finger[pinky].act (ensemble, 200 neurons)
     {
         net.e19_primitives_finger_pinky_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[34 + r];
+            net.e19_primitives_finger_pinky_act_in[r] += net.lp4_x[10 + r];
         }
         for r in 0..1 {
-            net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[35 + r];
+            net.e19_primitives_finger_pinky_act_in[r] += net.lp4_x[11 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10421,26 +10424,26 @@ fn step_body(net: &mut Network) {
             &mut net.e19_primitives_finger_pinky_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[81 + r] = net.e19_primitives_finger_pinky_act_acc[r];
+            net.lp3_u[69 + r] = net.e19_primitives_finger_pinky_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[35 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
+            net.lp4_u[11 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[7 + r] = net.e19_primitives_finger_pinky_act_acc[2 + r];
+            net.lp5_u[7 + r] = net.e19_primitives_finger_pinky_act_acc[2 + r];
         }
     }
     // primitives.finger[finger_spread].error (ensemble, 200 neurons)
     {
         net.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[88 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[76 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[89 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[77 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[91 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[79 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10451,7 +10454,7 @@ fn step_body(net: &mut Network) {
                 E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
                 &net.e20_primitives_finger_finger_spread_error_in,
                 E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN,
-                &[net.lp3_x[90]],
+                &[net.lp3_x[78]],
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
                 &mut net.e20_primitives_finger_finger_spread_error_p,
@@ -10465,17 +10468,17 @@ fn step_body(net: &mut Network) {
             &mut net.e20_primitives_finger_finger_spread_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[36 + r] = net.e20_primitives_finger_finger_spread_error_acc[r];
+            net.lp4_u[12 + r] = net.e20_primitives_finger_finger_spread_error_acc[r];
         }
     }
     // primitives.finger[finger_spread].act (ensemble, 200 neurons)
     {
         net.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[36 + r];
+            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp4_x[12 + r];
         }
         for r in 0..1 {
-            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[37 + r];
+            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp4_x[13 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10500,29 +10503,29 @@ fn step_body(net: &mut Network) {
             &mut net.e21_primitives_finger_finger_spread_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[89 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
+            net.lp3_u[77 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[37 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
+            net.lp4_u[13 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[8 + r] = net.e21_primitives_finger_finger_spread_act_acc[2 + r];
+            net.lp5_u[8 + r] = net.e21_primitives_finger_finger_spread_act_acc[2 + r];
         }
     }
     // reflexes.opening (ensemble, 350 neurons)
     {
         net.e22_reflexes_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[96 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[84 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[97 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[85 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[98 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[86 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[99 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[87 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10547,40 +10550,40 @@ fn step_body(net: &mut Network) {
             &mut net.e22_reflexes_opening_acc,
         );
         for r in 0..1 {
-            net.lp3_u[100 + r] = net.e22_reflexes_opening_acc[r];
+            net.lp3_u[88 + r] = net.e22_reflexes_opening_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[101 + r] = net.e22_reflexes_opening_acc[1 + r];
+            net.lp3_u[89 + r] = net.e22_reflexes_opening_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[102 + r] = net.e22_reflexes_opening_acc[2 + r];
+            net.lp3_u[90 + r] = net.e22_reflexes_opening_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[103 + r] = net.e22_reflexes_opening_acc[3 + r];
+            net.lp3_u[91 + r] = net.e22_reflexes_opening_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[104 + r] = net.e22_reflexes_opening_acc[4 + r];
+            net.lp3_u[92 + r] = net.e22_reflexes_opening_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[105 + r] = net.e22_reflexes_opening_acc[5 + r];
+            net.lp3_u[93 + r] = net.e22_reflexes_opening_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[106 + r] = net.e22_reflexes_opening_acc[6 + r];
+            net.lp3_u[94 + r] = net.e22_reflexes_opening_acc[6 + r];
         }
         for r in 0..1 {
-            net.lp3_u[118 + r] = net.e22_reflexes_opening_acc[7 + r];
+            net.lp3_u[106 + r] = net.e22_reflexes_opening_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[131 + r] = net.e22_reflexes_opening_acc[8 + r];
+            net.lp3_u[119 + r] = net.e22_reflexes_opening_acc[8 + r];
         }
         for r in 0..1 {
-            net.lp3_u[144 + r] = net.e22_reflexes_opening_acc[9 + r];
+            net.lp3_u[132 + r] = net.e22_reflexes_opening_acc[9 + r];
         }
         for r in 0..1 {
-            net.lp3_u[157 + r] = net.e22_reflexes_opening_acc[10 + r];
+            net.lp3_u[145 + r] = net.e22_reflexes_opening_acc[10 + r];
         }
         for r in 0..1 {
-            net.lp3_u[170 + r] = net.e22_reflexes_opening_acc[11 + r];
+            net.lp3_u[158 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
@@ -10588,12 +10591,12 @@ fn step_body(net: &mut Network) {
         net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                += net.lp3_x[107 + r];
+                += net.lp3_x[95 + r];
         }
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
                 += net
-                    .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+                    .c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -10619,11 +10622,11 @@ fn step_body(net: &mut Network) {
             &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[109 + r] = net
+            net.lp3_u[97 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[112 + r] = net
+            net.lp3_u[100 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
         }
     }
@@ -10632,11 +10635,11 @@ fn step_body(net: &mut Network) {
         net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp5_x[r];
+                += net.lp6_x[r];
         }
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[111 + r];
+                += net.lp3_x[99 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10647,7 +10650,7 @@ fn step_body(net: &mut Network) {
                 E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
                 &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
                 E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN,
-                &[net.lp3_x[113], net.lp3_x[114]],
+                &[net.lp3_x[101], net.lp3_x[102]],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_p,
@@ -10661,7 +10664,7 @@ fn step_body(net: &mut Network) {
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[115 + r] = net
+            net.lp3_u[103 + r] = net
                 .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
         }
     }
@@ -10670,7 +10673,7 @@ fn step_body(net: &mut Network) {
         net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
-                += net.lp3_x[112 + r];
+                += net.lp3_x[100 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10695,7 +10698,7 @@ fn step_body(net: &mut Network) {
             &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[113 + r] = net
+            net.lp3_u[101 + r] = net
                 .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
@@ -10704,12 +10707,12 @@ fn step_body(net: &mut Network) {
         net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[120 + r];
+                += net.lp3_x[108 + r];
         }
         for r in 0..2 {
             net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
                 += net
-                    .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                    .c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -10735,11 +10738,11 @@ fn step_body(net: &mut Network) {
             &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[122 + r] = net
+            net.lp3_u[110 + r] = net
                 .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[125 + r] = net
+            net.lp3_u[113 + r] = net
                 .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
@@ -10748,11 +10751,11 @@ fn step_body(net: &mut Network) {
         net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp5_x[1 + r];
+                += net.lp6_x[1 + r];
         }
         for r in 0..1 {
             net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[124 + r];
+                += net.lp3_x[112 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10763,7 +10766,7 @@ fn step_body(net: &mut Network) {
                 E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
                 &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
                 E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN,
-                &[net.lp3_x[126], net.lp3_x[127]],
+                &[net.lp3_x[114], net.lp3_x[115]],
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_r,
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_p,
@@ -10777,7 +10780,7 @@ fn step_body(net: &mut Network) {
             &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[128 + r] = net
+            net.lp3_u[116 + r] = net
                 .e27_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
         }
     }
@@ -10786,7 +10789,7 @@ fn step_body(net: &mut Network) {
         net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
-                += net.lp3_x[125 + r];
+                += net.lp3_x[113 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10811,7 +10814,7 @@ fn step_body(net: &mut Network) {
             &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[126 + r] = net
+            net.lp3_u[114 + r] = net
                 .e28_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
         }
     }
@@ -10820,12 +10823,12 @@ fn step_body(net: &mut Network) {
         net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[133 + r];
+                += net.lp3_x[121 + r];
         }
         for r in 0..2 {
             net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
                 += net
-                    .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -10851,11 +10854,11 @@ fn step_body(net: &mut Network) {
             &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[135 + r] = net
+            net.lp3_u[123 + r] = net
                 .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[138 + r] = net
+            net.lp3_u[126 + r] = net
                 .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
         }
     }
@@ -10864,11 +10867,11 @@ fn step_body(net: &mut Network) {
         net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp5_x[2 + r];
+                += net.lp6_x[2 + r];
         }
         for r in 0..1 {
             net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[137 + r];
+                += net.lp3_x[125 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10879,7 +10882,7 @@ fn step_body(net: &mut Network) {
                 E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
                 &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
                 E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN,
-                &[net.lp3_x[139], net.lp3_x[140]],
+                &[net.lp3_x[127], net.lp3_x[128]],
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_p,
@@ -10893,7 +10896,7 @@ fn step_body(net: &mut Network) {
             &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[141 + r] = net
+            net.lp3_u[129 + r] = net
                 .e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
         }
     }
@@ -10902,7 +10905,7 @@ fn step_body(net: &mut Network) {
         net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
-                += net.lp3_x[138 + r];
+                += net.lp3_x[126 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10927,7 +10930,7 @@ fn step_body(net: &mut Network) {
             &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[139 + r] = net
+            net.lp3_u[127 + r] = net
                 .e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
@@ -10936,12 +10939,12 @@ fn step_body(net: &mut Network) {
         net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net.lp3_x[146 + r];
+                += net.lp3_x[134 + r];
         }
         for r in 0..2 {
             net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
                 += net
-                    .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+                    .c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -10968,11 +10971,11 @@ fn step_body(net: &mut Network) {
             &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[148 + r] = net
+            net.lp3_u[136 + r] = net
                 .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[151 + r] = net
+            net.lp3_u[139 + r] = net
                 .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
                 + r];
         }
@@ -10982,11 +10985,11 @@ fn step_body(net: &mut Network) {
         net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp5_x[3 + r];
+                += net.lp6_x[3 + r];
         }
         for r in 0..1 {
             net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[150 + r];
+                += net.lp3_x[138 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -10997,7 +11000,7 @@ fn step_body(net: &mut Network) {
                 E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
                 &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
                 E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN,
-                &[net.lp3_x[152], net.lp3_x[153]],
+                &[net.lp3_x[140], net.lp3_x[141]],
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p,
@@ -11011,7 +11014,7 @@ fn step_body(net: &mut Network) {
             &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[154 + r] = net
+            net.lp3_u[142 + r] = net
                 .e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
         }
     }
@@ -11020,7 +11023,7 @@ fn step_body(net: &mut Network) {
         net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
-                += net.lp3_x[151 + r];
+                += net.lp3_x[139 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11045,7 +11048,7 @@ fn step_body(net: &mut Network) {
             &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[152 + r] = net
+            net.lp3_u[140 + r] = net
                 .e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
         }
     }
@@ -11054,12 +11057,12 @@ fn step_body(net: &mut Network) {
         net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[159 + r];
+                += net.lp3_x[147 + r];
         }
         for r in 0..2 {
             net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
                 += net
-                    .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                    .c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -11085,11 +11088,11 @@ fn step_body(net: &mut Network) {
             &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[161 + r] = net
+            net.lp3_u[149 + r] = net
                 .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[164 + r] = net
+            net.lp3_u[152 + r] = net
                 .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
         }
     }
@@ -11098,11 +11101,11 @@ fn step_body(net: &mut Network) {
         net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp5_x[4 + r];
+                += net.lp6_x[4 + r];
         }
         for r in 0..1 {
             net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[163 + r];
+                += net.lp3_x[151 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11113,7 +11116,7 @@ fn step_body(net: &mut Network) {
                 E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
                 &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
                 E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN,
-                &[net.lp3_x[165], net.lp3_x[166]],
+                &[net.lp3_x[153], net.lp3_x[154]],
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r,
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_p,
@@ -11127,7 +11130,7 @@ fn step_body(net: &mut Network) {
             &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[167 + r] = net
+            net.lp3_u[155 + r] = net
                 .e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
         }
     }
@@ -11136,7 +11139,7 @@ fn step_body(net: &mut Network) {
         net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
-                += net.lp3_x[164 + r];
+                += net.lp3_x[152 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11161,7 +11164,7 @@ fn step_body(net: &mut Network) {
             &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[165 + r] = net
+            net.lp3_u[153 + r] = net
                 .e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
         }
     }
@@ -11170,7 +11173,7 @@ fn step_body(net: &mut Network) {
         net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[172 + r];
+                += net.lp3_x[160 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11181,7 +11184,7 @@ fn step_body(net: &mut Network) {
                 E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
                 &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
                 E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN,
-                &[net.lp3_x[173]],
+                &[net.lp3_x[161]],
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r,
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_p,
@@ -11195,7 +11198,7 @@ fn step_body(net: &mut Network) {
             &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[174 + r] = net
+            net.lp3_u[162 + r] = net
                 .e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
         }
     }
@@ -11204,11 +11207,11 @@ fn step_body(net: &mut Network) {
         net.e39_reflexes_control_right_hand_thumb_flexion_error_in = [0.0; 1];
         for r in 0..1 {
             net.e39_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[176 + r];
+                += net.lp3_x[164 + r];
         }
         for r in 0..1 {
             net.e39_reflexes_control_right_hand_thumb_flexion_error_in[r]
-                += net.lp3_x[177 + r];
+                += net.lp3_x[165 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11219,7 +11222,7 @@ fn step_body(net: &mut Network) {
                 E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_BIAS,
                 &net.e39_reflexes_control_right_hand_thumb_flexion_error_in,
                 E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_ERROR_GAIN,
-                &[net.lp3_x[188]],
+                &[net.lp3_x[176]],
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_v,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_r,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_p,
@@ -11233,15 +11236,15 @@ fn step_body(net: &mut Network) {
             &mut net.e39_reflexes_control_right_hand_thumb_flexion_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[180 + r] = net
+            net.lp3_u[168 + r] = net
                 .e39_reflexes_control_right_hand_thumb_flexion_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[183 + r] = net
+            net.lp3_u[171 + r] = net
                 .e39_reflexes_control_right_hand_thumb_flexion_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[184 + r] = net
+            net.lp3_u[172 + r] = net
                 .e39_reflexes_control_right_hand_thumb_flexion_error_acc[2 + r];
         }
     }
@@ -11265,7 +11268,7 @@ fn step_body(net: &mut Network) {
                 E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_BIAS,
                 &net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_in,
                 E40_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_FAST_STATE_GAIN,
-                &[net.lp3_x[178]],
+                &[net.lp3_x[166]],
                 &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_v,
                 &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_r,
                 &mut net.e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_p,
@@ -11283,7 +11286,7 @@ fn step_body(net: &mut Network) {
                 .e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[179 + r] = net
+            net.lp3_u[167 + r] = net
                 .e40_reflexes_control_right_hand_thumb_flexion_i_fast_state_acc[1 + r];
         }
     }
@@ -11292,11 +11295,11 @@ fn step_body(net: &mut Network) {
         net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
             net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
-                += net.lp6_x[r];
+                += net.lp7_x[r];
         }
         for r in 0..1 {
             net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in[r]
-                += net.lp6_x[1 + r];
+                += net.lp7_x[1 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11307,7 +11310,7 @@ fn step_body(net: &mut Network) {
                 E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_BIAS,
                 &net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_in,
                 E41_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_I_SLOW_STATE_GAIN,
-                &[net.lp3_x[181]],
+                &[net.lp3_x[169]],
                 &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_v,
                 &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_r,
                 &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_p,
@@ -11321,11 +11324,11 @@ fn step_body(net: &mut Network) {
             &mut net.e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp6_u[1 + r] = net
+            net.lp7_u[1 + r] = net
                 .e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[182 + r] = net
+            net.lp3_u[170 + r] = net
                 .e41_reflexes_control_right_hand_thumb_flexion_i_slow_state_acc[1 + r];
         }
     }
@@ -11334,15 +11337,15 @@ fn step_body(net: &mut Network) {
         net.e42_reflexes_control_right_hand_thumb_flexion_out_in = [0.0; 1];
         for r in 0..1 {
             net.e42_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[184 + r];
+                += net.lp3_x[172 + r];
         }
         for r in 0..1 {
             net.e42_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[185 + r];
+                += net.lp3_x[173 + r];
         }
         for r in 0..1 {
             net.e42_reflexes_control_right_hand_thumb_flexion_out_in[r]
-                += net.lp3_x[186 + r];
+                += net.lp3_x[174 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11353,7 +11356,7 @@ fn step_body(net: &mut Network) {
                 E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_BIAS,
                 &net.e42_reflexes_control_right_hand_thumb_flexion_out_in,
                 E42_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_OUT_GAIN,
-                &[net.lp3_x[191]],
+                &[net.lp3_x[179]],
                 &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_v,
                 &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_r,
                 &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_p,
@@ -11367,7 +11370,7 @@ fn step_body(net: &mut Network) {
             &mut net.e42_reflexes_control_right_hand_thumb_flexion_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[187 + r] = net
+            net.lp3_u[175 + r] = net
                 .e42_reflexes_control_right_hand_thumb_flexion_out_acc[r];
         }
     }
@@ -11376,7 +11379,7 @@ fn step_body(net: &mut Network) {
         net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                += net.lp3_x[195 + r];
+                += net.lp3_x[183 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11387,7 +11390,7 @@ fn step_body(net: &mut Network) {
                 E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
                 &net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_in,
                 E43_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN,
-                &[net.lp3_x[196]],
+                &[net.lp3_x[184]],
                 &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_r,
                 &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_p,
@@ -11401,7 +11404,7 @@ fn step_body(net: &mut Network) {
             &mut net.e43_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[197 + r] = net
+            net.lp3_u[185 + r] = net
                 .e43_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
         }
     }
@@ -11410,11 +11413,11 @@ fn step_body(net: &mut Network) {
         net.e44_reflexes_control_right_hand_index_finger_distal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e44_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[200 + r];
+                += net.lp3_x[188 + r];
         }
         for r in 0..1 {
             net.e44_reflexes_control_right_hand_index_finger_distal_error_in[r]
-                += net.lp3_x[201 + r];
+                += net.lp3_x[189 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11425,7 +11428,7 @@ fn step_body(net: &mut Network) {
                 E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_BIAS,
                 &net.e44_reflexes_control_right_hand_index_finger_distal_error_in,
                 E44_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_ERROR_GAIN,
-                &[net.lp3_x[212]],
+                &[net.lp3_x[200]],
                 &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_v,
                 &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_r,
                 &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_p,
@@ -11439,15 +11442,15 @@ fn step_body(net: &mut Network) {
             &mut net.e44_reflexes_control_right_hand_index_finger_distal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[204 + r] = net
+            net.lp3_u[192 + r] = net
                 .e44_reflexes_control_right_hand_index_finger_distal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[207 + r] = net
+            net.lp3_u[195 + r] = net
                 .e44_reflexes_control_right_hand_index_finger_distal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[208 + r] = net
+            net.lp3_u[196 + r] = net
                 .e44_reflexes_control_right_hand_index_finger_distal_error_acc[2 + r];
         }
     }
@@ -11471,7 +11474,7 @@ fn step_body(net: &mut Network) {
                 E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_BIAS,
                 &net.e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_in,
                 E45_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_FAST_STATE_GAIN,
-                &[net.lp3_x[202]],
+                &[net.lp3_x[190]],
                 &mut net
                     .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_v,
                 &mut net
@@ -11493,7 +11496,7 @@ fn step_body(net: &mut Network) {
                 .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[203 + r] = net
+            net.lp3_u[191 + r] = net
                 .e45_reflexes_control_right_hand_index_finger_distal_i_fast_state_acc[1
                 + r];
         }
@@ -11503,11 +11506,11 @@ fn step_body(net: &mut Network) {
         net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
             net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
-                += net.lp6_x[2 + r];
+                += net.lp7_x[2 + r];
         }
         for r in 0..1 {
             net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in[r]
-                += net.lp6_x[3 + r];
+                += net.lp7_x[3 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11518,7 +11521,7 @@ fn step_body(net: &mut Network) {
                 E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_BIAS,
                 &net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_in,
                 E46_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_I_SLOW_STATE_GAIN,
-                &[net.lp3_x[205]],
+                &[net.lp3_x[193]],
                 &mut net
                     .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_v,
                 &mut net
@@ -11536,11 +11539,11 @@ fn step_body(net: &mut Network) {
             &mut net.e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp6_u[3 + r] = net
+            net.lp7_u[3 + r] = net
                 .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[206 + r] = net
+            net.lp3_u[194 + r] = net
                 .e46_reflexes_control_right_hand_index_finger_distal_i_slow_state_acc[1
                 + r];
         }
@@ -11550,15 +11553,15 @@ fn step_body(net: &mut Network) {
         net.e47_reflexes_control_right_hand_index_finger_distal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[208 + r];
+                += net.lp3_x[196 + r];
         }
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[209 + r];
+                += net.lp3_x[197 + r];
         }
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_index_finger_distal_out_in[r]
-                += net.lp3_x[210 + r];
+                += net.lp3_x[198 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11569,7 +11572,7 @@ fn step_body(net: &mut Network) {
                 E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_BIAS,
                 &net.e47_reflexes_control_right_hand_index_finger_distal_out_in,
                 E47_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_OUT_GAIN,
-                &[net.lp3_x[215]],
+                &[net.lp3_x[203]],
                 &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_v,
                 &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_r,
                 &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_p,
@@ -11583,7 +11586,7 @@ fn step_body(net: &mut Network) {
             &mut net.e47_reflexes_control_right_hand_index_finger_distal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[211 + r] = net
+            net.lp3_u[199 + r] = net
                 .e47_reflexes_control_right_hand_index_finger_distal_out_acc[r];
         }
     }
@@ -11592,7 +11595,7 @@ fn step_body(net: &mut Network) {
         net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                += net.lp3_x[219 + r];
+                += net.lp3_x[207 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11603,7 +11606,7 @@ fn step_body(net: &mut Network) {
                 E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
                 &net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
                 E48_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN,
-                &[net.lp3_x[220]],
+                &[net.lp3_x[208]],
                 &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
                 &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_p,
@@ -11617,7 +11620,7 @@ fn step_body(net: &mut Network) {
             &mut net.e48_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[221 + r] = net
+            net.lp3_u[209 + r] = net
                 .e48_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
         }
     }
@@ -11626,11 +11629,11 @@ fn step_body(net: &mut Network) {
         net.e49_reflexes_control_right_hand_index_finger_proximal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e49_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[224 + r];
+                += net.lp3_x[212 + r];
         }
         for r in 0..1 {
             net.e49_reflexes_control_right_hand_index_finger_proximal_error_in[r]
-                += net.lp3_x[225 + r];
+                += net.lp3_x[213 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11641,7 +11644,7 @@ fn step_body(net: &mut Network) {
                 E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_BIAS,
                 &net.e49_reflexes_control_right_hand_index_finger_proximal_error_in,
                 E49_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_ERROR_GAIN,
-                &[net.lp3_x[236]],
+                &[net.lp3_x[224]],
                 &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_v,
                 &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_r,
                 &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_p,
@@ -11655,15 +11658,15 @@ fn step_body(net: &mut Network) {
             &mut net.e49_reflexes_control_right_hand_index_finger_proximal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[228 + r] = net
+            net.lp3_u[216 + r] = net
                 .e49_reflexes_control_right_hand_index_finger_proximal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[231 + r] = net
+            net.lp3_u[219 + r] = net
                 .e49_reflexes_control_right_hand_index_finger_proximal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[232 + r] = net
+            net.lp3_u[220 + r] = net
                 .e49_reflexes_control_right_hand_index_finger_proximal_error_acc[2 + r];
         }
     }
@@ -11688,7 +11691,7 @@ fn step_body(net: &mut Network) {
                 &net
                     .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_in,
                 E50_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_FAST_STATE_GAIN,
-                &[net.lp3_x[226]],
+                &[net.lp3_x[214]],
                 &mut net
                     .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_v,
                 &mut net
@@ -11711,7 +11714,7 @@ fn step_body(net: &mut Network) {
                 .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[227 + r] = net
+            net.lp3_u[215 + r] = net
                 .e50_reflexes_control_right_hand_index_finger_proximal_i_fast_state_acc[1
                 + r];
         }
@@ -11721,11 +11724,11 @@ fn step_body(net: &mut Network) {
         net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
             net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
-                += net.lp6_x[4 + r];
+                += net.lp7_x[4 + r];
         }
         for r in 0..1 {
             net.e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in[r]
-                += net.lp6_x[5 + r];
+                += net.lp7_x[5 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11737,7 +11740,7 @@ fn step_body(net: &mut Network) {
                 &net
                     .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_in,
                 E51_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_I_SLOW_STATE_GAIN,
-                &[net.lp3_x[229]],
+                &[net.lp3_x[217]],
                 &mut net
                     .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_v,
                 &mut net
@@ -11756,11 +11759,11 @@ fn step_body(net: &mut Network) {
                 .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp6_u[5 + r] = net
+            net.lp7_u[5 + r] = net
                 .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[230 + r] = net
+            net.lp3_u[218 + r] = net
                 .e51_reflexes_control_right_hand_index_finger_proximal_i_slow_state_acc[1
                 + r];
         }
@@ -11770,15 +11773,15 @@ fn step_body(net: &mut Network) {
         net.e52_reflexes_control_right_hand_index_finger_proximal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e52_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[232 + r];
+                += net.lp3_x[220 + r];
         }
         for r in 0..1 {
             net.e52_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[233 + r];
+                += net.lp3_x[221 + r];
         }
         for r in 0..1 {
             net.e52_reflexes_control_right_hand_index_finger_proximal_out_in[r]
-                += net.lp3_x[234 + r];
+                += net.lp3_x[222 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11789,7 +11792,7 @@ fn step_body(net: &mut Network) {
                 E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_BIAS,
                 &net.e52_reflexes_control_right_hand_index_finger_proximal_out_in,
                 E52_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_OUT_GAIN,
-                &[net.lp3_x[239]],
+                &[net.lp3_x[227]],
                 &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_v,
                 &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_r,
                 &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_p,
@@ -11803,7 +11806,7 @@ fn step_body(net: &mut Network) {
             &mut net.e52_reflexes_control_right_hand_index_finger_proximal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[235 + r] = net
+            net.lp3_u[223 + r] = net
                 .e52_reflexes_control_right_hand_index_finger_proximal_out_acc[r];
         }
     }
@@ -11812,7 +11815,7 @@ fn step_body(net: &mut Network) {
         net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[243 + r];
+                += net.lp3_x[231 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11823,7 +11826,7 @@ fn step_body(net: &mut Network) {
                 E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
                 &net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
                 E53_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN,
-                &[net.lp3_x[244]],
+                &[net.lp3_x[232]],
                 &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
                 &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_p,
@@ -11837,7 +11840,7 @@ fn step_body(net: &mut Network) {
             &mut net.e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[245 + r] = net
+            net.lp3_u[233 + r] = net
                 .e53_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
         }
     }
@@ -11846,11 +11849,11 @@ fn step_body(net: &mut Network) {
         net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[248 + r];
+                += net.lp3_x[236 + r];
         }
         for r in 0..1 {
             net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in[r]
-                += net.lp3_x[249 + r];
+                += net.lp3_x[237 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11861,7 +11864,7 @@ fn step_body(net: &mut Network) {
                 E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_BIAS,
                 &net.e54_reflexes_control_right_hand_middle_finger_proximal_error_in,
                 E54_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_ERROR_GAIN,
-                &[net.lp3_x[260]],
+                &[net.lp3_x[248]],
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_v,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_r,
                 &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_p,
@@ -11875,15 +11878,15 @@ fn step_body(net: &mut Network) {
             &mut net.e54_reflexes_control_right_hand_middle_finger_proximal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[252 + r] = net
+            net.lp3_u[240 + r] = net
                 .e54_reflexes_control_right_hand_middle_finger_proximal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[255 + r] = net
+            net.lp3_u[243 + r] = net
                 .e54_reflexes_control_right_hand_middle_finger_proximal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[256 + r] = net
+            net.lp3_u[244 + r] = net
                 .e54_reflexes_control_right_hand_middle_finger_proximal_error_acc[2 + r];
         }
     }
@@ -11908,7 +11911,7 @@ fn step_body(net: &mut Network) {
                 &net
                     .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_in,
                 E55_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_FAST_STATE_GAIN,
-                &[net.lp3_x[250]],
+                &[net.lp3_x[238]],
                 &mut net
                     .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_v,
                 &mut net
@@ -11931,7 +11934,7 @@ fn step_body(net: &mut Network) {
                 .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[251 + r] = net
+            net.lp3_u[239 + r] = net
                 .e55_reflexes_control_right_hand_middle_finger_proximal_i_fast_state_acc[1
                 + r];
         }
@@ -11941,11 +11944,11 @@ fn step_body(net: &mut Network) {
         net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
             net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
-                += net.lp6_x[6 + r];
+                += net.lp7_x[6 + r];
         }
         for r in 0..1 {
             net.e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in[r]
-                += net.lp6_x[7 + r];
+                += net.lp7_x[7 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -11957,7 +11960,7 @@ fn step_body(net: &mut Network) {
                 &net
                     .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_in,
                 E56_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_I_SLOW_STATE_GAIN,
-                &[net.lp3_x[253]],
+                &[net.lp3_x[241]],
                 &mut net
                     .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_v,
                 &mut net
@@ -11976,11 +11979,11 @@ fn step_body(net: &mut Network) {
                 .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp6_u[7 + r] = net
+            net.lp7_u[7 + r] = net
                 .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[254 + r] = net
+            net.lp3_u[242 + r] = net
                 .e56_reflexes_control_right_hand_middle_finger_proximal_i_slow_state_acc[1
                 + r];
         }
@@ -11990,15 +11993,15 @@ fn step_body(net: &mut Network) {
         net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[256 + r];
+                += net.lp3_x[244 + r];
         }
         for r in 0..1 {
             net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[257 + r];
+                += net.lp3_x[245 + r];
         }
         for r in 0..1 {
             net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in[r]
-                += net.lp3_x[258 + r];
+                += net.lp3_x[246 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -12009,7 +12012,7 @@ fn step_body(net: &mut Network) {
                 E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_BIAS,
                 &net.e57_reflexes_control_right_hand_middle_finger_proximal_out_in,
                 E57_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_OUT_GAIN,
-                &[net.lp3_x[263]],
+                &[net.lp3_x[251]],
                 &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_v,
                 &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_r,
                 &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_p,
@@ -12023,7 +12026,7 @@ fn step_body(net: &mut Network) {
             &mut net.e57_reflexes_control_right_hand_middle_finger_proximal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[259 + r] = net
+            net.lp3_u[247 + r] = net
                 .e57_reflexes_control_right_hand_middle_finger_proximal_out_acc[r];
         }
     }
@@ -12032,7 +12035,7 @@ fn step_body(net: &mut Network) {
         net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[267 + r];
+                += net.lp3_x[255 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -12043,7 +12046,7 @@ fn step_body(net: &mut Network) {
                 E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
                 &net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
                 E58_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN,
-                &[net.lp3_x[268]],
+                &[net.lp3_x[256]],
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
                 &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_p,
@@ -12057,7 +12060,7 @@ fn step_body(net: &mut Network) {
             &mut net.e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[269 + r] = net
+            net.lp3_u[257 + r] = net
                 .e58_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
@@ -12066,11 +12069,11 @@ fn step_body(net: &mut Network) {
         net.e59_reflexes_control_right_hand_middle_finger_distal_error_in = [0.0; 1];
         for r in 0..1 {
             net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[272 + r];
+                += net.lp3_x[260 + r];
         }
         for r in 0..1 {
             net.e59_reflexes_control_right_hand_middle_finger_distal_error_in[r]
-                += net.lp3_x[273 + r];
+                += net.lp3_x[261 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -12081,7 +12084,7 @@ fn step_body(net: &mut Network) {
                 E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_BIAS,
                 &net.e59_reflexes_control_right_hand_middle_finger_distal_error_in,
                 E59_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_ERROR_GAIN,
-                &[net.lp3_x[284]],
+                &[net.lp3_x[272]],
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_v,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_r,
                 &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_p,
@@ -12095,15 +12098,15 @@ fn step_body(net: &mut Network) {
             &mut net.e59_reflexes_control_right_hand_middle_finger_distal_error_acc,
         );
         for r in 0..1 {
-            net.lp3_u[276 + r] = net
+            net.lp3_u[264 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[279 + r] = net
+            net.lp3_u[267 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[280 + r] = net
+            net.lp3_u[268 + r] = net
                 .e59_reflexes_control_right_hand_middle_finger_distal_error_acc[2 + r];
         }
     }
@@ -12128,7 +12131,7 @@ fn step_body(net: &mut Network) {
                 &net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_in,
                 E60_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_FAST_STATE_GAIN,
-                &[net.lp3_x[274]],
+                &[net.lp3_x[262]],
                 &mut net
                     .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_v,
                 &mut net
@@ -12151,7 +12154,7 @@ fn step_body(net: &mut Network) {
                 .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[275 + r] = net
+            net.lp3_u[263 + r] = net
                 .e60_reflexes_control_right_hand_middle_finger_distal_i_fast_state_acc[1
                 + r];
         }
@@ -12161,11 +12164,11 @@ fn step_body(net: &mut Network) {
         net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in = [0.0; 1];
         for r in 0..1 {
             net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
-                += net.lp6_x[8 + r];
+                += net.lp7_x[8 + r];
         }
         for r in 0..1 {
             net.e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in[r]
-                += net.lp6_x[9 + r];
+                += net.lp7_x[9 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -12177,7 +12180,7 @@ fn step_body(net: &mut Network) {
                 &net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_in,
                 E61_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_I_SLOW_STATE_GAIN,
-                &[net.lp3_x[277]],
+                &[net.lp3_x[265]],
                 &mut net
                     .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_v,
                 &mut net
@@ -12196,11 +12199,11 @@ fn step_body(net: &mut Network) {
                 .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc,
         );
         for r in 0..1 {
-            net.lp6_u[9 + r] = net
+            net.lp7_u[9 + r] = net
                 .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[278 + r] = net
+            net.lp3_u[266 + r] = net
                 .e61_reflexes_control_right_hand_middle_finger_distal_i_slow_state_acc[1
                 + r];
         }
@@ -12210,15 +12213,15 @@ fn step_body(net: &mut Network) {
         net.e62_reflexes_control_right_hand_middle_finger_distal_out_in = [0.0; 1];
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[280 + r];
+                += net.lp3_x[268 + r];
         }
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[281 + r];
+                += net.lp3_x[269 + r];
         }
         for r in 0..1 {
             net.e62_reflexes_control_right_hand_middle_finger_distal_out_in[r]
-                += net.lp3_x[282 + r];
+                += net.lp3_x[270 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -12229,7 +12232,7 @@ fn step_body(net: &mut Network) {
                 E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_BIAS,
                 &net.e62_reflexes_control_right_hand_middle_finger_distal_out_in,
                 E62_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_OUT_GAIN,
-                &[net.lp3_x[287]],
+                &[net.lp3_x[275]],
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_v,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_r,
                 &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_p,
@@ -12243,25 +12246,31 @@ fn step_body(net: &mut Network) {
             &mut net.e62_reflexes_control_right_hand_middle_finger_distal_out_acc,
         );
         for r in 0..1 {
-            net.lp3_u[283 + r] = net
+            net.lp3_u[271 + r] = net
                 .e62_reflexes_control_right_hand_middle_finger_distal_out_acc[r];
         }
     }
     ::snnc_runtime::synapse::lowpass(
         0.9966722160545233f64,
         0.0033277839454766787f64,
-        &mut net.lp6_x,
-        &net.lp6_u,
+        &mut net.lp7_x,
+        &net.lp7_u,
     );
     ::snnc_runtime::synapse::lowpass(
         0.9672161004820059f64,
         0.0327838995179941f64,
-        &mut net.lp5_x,
-        &net.lp5_u,
+        &mut net.lp6_x,
+        &net.lp6_u,
     );
     ::snnc_runtime::synapse::lowpass(
         0.951229424500714f64,
         0.04877057549928599f64,
+        &mut net.lp5_x,
+        &net.lp5_u,
+    );
+    ::snnc_runtime::synapse::lowpass(
+        0.9900498337491681f64,
+        0.009950166250831947f64,
         &mut net.lp4_x,
         &net.lp4_u,
     );
@@ -12284,30 +12293,30 @@ fn step_body(net: &mut Network) {
         &net.lp1_u,
     );
     ::snnc_runtime::synapse::lowpass(
-        0.9900498337491681f64,
-        0.009950166250831947f64,
+        0.9950124791926823f64,
+        0.004987520807317687f64,
         &mut net.lp0_x,
         &net.lp0_u,
     );
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[109 + r]);
-    net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[97 + r]);
+    net.c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[122 + r]);
-    net.c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[110 + r]);
+    net.c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[135 + r]);
-    net.c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[123 + r]);
+    net.c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[148 + r]);
-    net.c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[136 + r]);
+    net.c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[161 + r]);
-    net.c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[149 + r]);
+    net.c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
     // probe `contact[Right_Hand_Thumb_Flexion]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+            net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
         });
         net.probe0_contact_right_hand_thumb_flexion = net.probe0_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12320,7 +12329,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Thumb_Flexion]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            net.n88_reflexes_control_right_hand_thumb_flexion_y_out[r]
         });
         net.probe1_correction_y_right_hand_thumb_flexion = net.probe1_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12333,7 +12342,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
         });
         net.probe2_contact_right_hand_index_finger_distal = net.probe2_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12346,7 +12355,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n98_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            net.n102_reflexes_control_right_hand_index_finger_distal_y_out[r]
         });
         net.probe3_correction_y_right_hand_index_finger_distal = net.probe3_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12359,7 +12368,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
         });
         net.probe4_contact_right_hand_index_finger_proximal = net.probe4_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12372,7 +12381,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n112_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+            net.n116_reflexes_control_right_hand_index_finger_proximal_y_out[r]
         });
         net.probe5_correction_y_right_hand_index_finger_proximal = net.probe5_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12385,7 +12394,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
         });
         net.probe6_contact_right_hand_middle_finger_proximal = net.probe6_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12398,7 +12407,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n126_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+            net.n130_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
         });
         net.probe7_correction_y_right_hand_middle_finger_proximal = net.probe7_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12411,7 +12420,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
         });
         net.probe8_contact_right_hand_middle_finger_distal = net.probe8_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12424,7 +12433,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Middle_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n140_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+            net.n144_reflexes_control_right_hand_middle_finger_distal_y_out[r]
         });
         net.probe9_correction_y_right_hand_middle_finger_distal = net.probe9_x;
         ::snnc_runtime::synapse::lowpass(
@@ -12449,7 +12458,7 @@ impl ::snnc_runtime::Model for Network {
     type Real = F;
     const NAME: &'static str = NAME;
     const DT: f64 = DT;
-    const NEURONS: usize = 25100;
+    const NEURONS: usize = 26300;
     const INPUT_CHANNELS: &'static [::snnc_runtime::Channel] = &[
         ::snnc_runtime::Channel {
             input: "activate",
@@ -12806,13 +12815,13 @@ impl ::snnc_runtime::Model for Network {
     fn spikes(&self) -> usize {
         let lists: [usize; 63] = [
             self.e0_primitives_hand_cylinder_osc_osc_spk.len(),
-            self.e1_primitives_hand_cylinder_state_spk.len(),
+            self.e1_primitives_hand_cylinder_hold_spk.len(),
             self.e2_primitives_hand_pinch_osc_osc_spk.len(),
-            self.e3_primitives_hand_pinch_state_spk.len(),
+            self.e3_primitives_hand_pinch_hold_spk.len(),
             self.e4_primitives_hand_sphere_osc_osc_spk.len(),
-            self.e5_primitives_hand_sphere_state_spk.len(),
+            self.e5_primitives_hand_sphere_hold_spk.len(),
             self.e6_primitives_hand_rest_osc_osc_spk.len(),
-            self.e7_primitives_hand_rest_state_spk.len(),
+            self.e7_primitives_hand_rest_hold_spk.len(),
             self.e8_primitives_finger_thumb_error_spk.len(),
             self.e9_primitives_finger_thumb_act_spk.len(),
             self.e10_primitives_finger_thumb_opposition_error_spk.len(),

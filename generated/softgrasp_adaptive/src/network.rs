@@ -34,565 +34,565 @@ pub const PROBE_COLUMNS: [&str; 24] = [
 ];
 #[cfg(target_endian = "big")]
 compile_error!("the constant pool is little-endian");
-static BLOB: ::snnc_runtime::blob::Aligned<[u8; 668320]> = ::snnc_runtime::blob::Aligned(
+static BLOB: ::snnc_runtime::blob::Aligned<[u8; 895904]> = ::snnc_runtime::blob::Aligned(
     *include_bytes!("constants.bin"),
 );
 /// Fused outgoing columns of `primitives.hand[cylinder].osc.osc` (spike height folded in).
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
     0,
 );
-/// Fused outgoing columns of `primitives.hand[cylinder].state` (spike height folded in).
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    11200,
-);
-/// Fused outgoing columns of `primitives.hand[pinch].osc.osc` (spike height folded in).
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    22400,
-);
-/// Fused outgoing columns of `primitives.hand[pinch].state` (spike height folded in).
-static E3_PRIMITIVES_HAND_PINCH_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    33600,
-);
-/// Fused outgoing columns of `primitives.hand[sphere].osc.osc` (spike height folded in).
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    44800,
-);
-/// Fused outgoing columns of `primitives.hand[sphere].state` (spike height folded in).
-static E5_PRIMITIVES_HAND_SPHERE_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
-    &BLOB,
-    56000,
-);
-/// Fused outgoing columns of `primitives.hand[rest].osc.osc` (spike height folded in).
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
+/// Fused outgoing columns of `primitives.hand[cylinder].hold` (spike height folded in).
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
     67200,
 );
-/// Fused outgoing columns of `primitives.hand[rest].state` (spike height folded in).
-static E7_PRIMITIVES_HAND_REST_STATE_COLS: &[[F; 7]; 200] = ::snnc_runtime::blob::view(
+/// Fused outgoing columns of `primitives.hand[pinch].osc.osc` (spike height folded in).
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    78400,
+    68800,
+);
+/// Fused outgoing columns of `primitives.hand[pinch].hold` (spike height folded in).
+static E3_PRIMITIVES_HAND_PINCH_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    136000,
+);
+/// Fused outgoing columns of `primitives.hand[sphere].osc.osc` (spike height folded in).
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
+    &BLOB,
+    137600,
+);
+/// Fused outgoing columns of `primitives.hand[sphere].hold` (spike height folded in).
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    204800,
+);
+/// Fused outgoing columns of `primitives.hand[rest].osc.osc` (spike height folded in).
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_COLS: &[[F; 14]; 600] = ::snnc_runtime::blob::view(
+    &BLOB,
+    206400,
+);
+/// Fused outgoing columns of `primitives.hand[rest].hold` (spike height folded in).
+static E7_PRIMITIVES_HAND_REST_HOLD_COLS: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    273600,
 );
 /// Fused outgoing columns of `primitives.finger[thumb].error` (spike height folded in).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    89600,
+    275200,
 );
 /// Fused outgoing columns of `primitives.finger[thumb].act` (spike height folded in).
 static E9_PRIMITIVES_FINGER_THUMB_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    91200,
+    276800,
 );
 /// Fused outgoing columns of `primitives.finger[thumb_opposition].error` (spike height folded in).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    96000,
+    281600,
 );
 /// Fused outgoing columns of `primitives.finger[thumb_opposition].act` (spike height folded in).
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    97600,
+    283200,
 );
 /// Fused outgoing columns of `primitives.finger[index].error` (spike height folded in).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    102400,
+    288000,
 );
 /// Fused outgoing columns of `primitives.finger[index].act` (spike height folded in).
 static E13_PRIMITIVES_FINGER_INDEX_ACT_COLS: &[[F; 4]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    104000,
+    289600,
 );
 /// Fused outgoing columns of `primitives.finger[middle].error` (spike height folded in).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    110400,
+    296000,
 );
 /// Fused outgoing columns of `primitives.finger[middle].act` (spike height folded in).
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_COLS: &[[F; 4]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    112000,
+    297600,
 );
 /// Fused outgoing columns of `primitives.finger[ring].error` (spike height folded in).
 static E16_PRIMITIVES_FINGER_RING_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    118400,
+    304000,
 );
 /// Fused outgoing columns of `primitives.finger[ring].act` (spike height folded in).
 static E17_PRIMITIVES_FINGER_RING_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    120000,
+    305600,
 );
 /// Fused outgoing columns of `primitives.finger[pinky].error` (spike height folded in).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    124800,
+    310400,
 );
 /// Fused outgoing columns of `primitives.finger[pinky].act` (spike height folded in).
 static E19_PRIMITIVES_FINGER_PINKY_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    126400,
+    312000,
 );
 /// Fused outgoing columns of `primitives.finger[finger_spread].error` (spike height folded in).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    131200,
+    316800,
 );
 /// Fused outgoing columns of `primitives.finger[finger_spread].act` (spike height folded in).
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_COLS: &[[F; 3]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    132800,
+    318400,
 );
 /// Fused outgoing columns of `reflexes.opening` (spike height folded in).
 static E22_REFLEXES_OPENING_COLS: &[[F; 12]; 350] = ::snnc_runtime::blob::view(
     &BLOB,
-    137600,
+    323200,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].motion` (spike height folded in).
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    171200,
+    356800,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (spike height folded in).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    180800,
+    366400,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Thumb_Flexion].speed` (spike height folded in).
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    182400,
+    368000,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (spike height folded in).
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    183232,
+    368832,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (spike height folded in).
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    192832,
+    378432,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed` (spike height folded in).
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    194432,
+    380032,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (spike height folded in).
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    195264,
+    380864,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (spike height folded in).
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    204864,
+    390464,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed` (spike height folded in).
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    206464,
+    392064,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (spike height folded in).
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    207296,
+    392896,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (spike height folded in).
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    216896,
+    402496,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed` (spike height folded in).
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    218496,
+    404096,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (spike height folded in).
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_COLS: &[[F; 3]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    219328,
+    404928,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (spike height folded in).
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    228928,
+    414528,
 );
 /// Fused outgoing columns of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed` (spike height folded in).
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_COLS: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    230528,
+    416128,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (spike height folded in).
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    231360,
+    416960,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (spike height folded in).
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_COLS: &[[F; 2]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    232960,
+    418560,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (spike height folded in).
 static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    240960,
+    426560,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (spike height folded in).
 static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    242560,
+    428160,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (spike height folded in).
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    250560,
+    436160,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (spike height folded in).
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    252160,
+    437760,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (spike height folded in).
 static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    260160,
+    445760,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (spike height folded in).
 static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_COLS: &[[F; 2]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    261760,
+    447360,
 );
 /// Fused outgoing columns of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (spike height folded in).
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_COLS: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    269760,
+    455360,
 );
 /// Fused outgoing columns of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (spike height folded in).
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_COLS: &[[F; 2]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    271360,
+    456960,
 );
 /// Weights of `activate[0] -> primitives.hand[cylinder].start` (by pre column).
-static C12_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279360);
+static C14_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 464960);
 /// Weights of `activate[1] -> primitives.hand[pinch].start` (by pre column).
-static C25_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279424);
+static C29_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465024);
 /// Weights of `activate[2] -> primitives.hand[sphere].start` (by pre column).
-static C38_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279488);
+static C44_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465088);
 /// Weights of `activate[3] -> primitives.hand[rest].start` (by pre column).
-static C51_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279552);
+static C59_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465152);
 /// Weights of `position[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].position` (by pre column).
-static C150_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279616);
+static C158_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465216);
 /// Weights of `position[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].position` (by pre column).
-static C162_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279680);
+static C170_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465280);
 /// Weights of `position[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].position` (by pre column).
-static C174_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279744);
+static C182_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465344);
 /// Weights of `position[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].position` (by pre column).
-static C186_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279808);
+static C194_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465408);
 /// Weights of `position[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].position` (by pre column).
-static C198_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279872);
+static C206_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465472);
 /// Weights of `effort[0] -> reflexes.contact[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C151_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 279936);
+static C159_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465536);
 /// Weights of `effort[2] -> reflexes.contact[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C163_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280000);
+static C171_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465600);
 /// Weights of `effort[3] -> reflexes.contact[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C175_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280064);
+static C183_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465664);
 /// Weights of `effort[5] -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C187_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280128);
+static C195_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465728);
 /// Weights of `effort[4] -> reflexes.contact[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C199_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280192);
+static C207_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465792);
 /// Weights of `effort[0] -> reflexes.control[Right_Hand_Thumb_Flexion].effort` (by pre column).
-static C214_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280256);
+static C222_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465856);
 /// Weights of `effort[2] -> reflexes.control[Right_Hand_Index_Finger_Distal].effort` (by pre column).
-static C230_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280320);
+static C238_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465920);
 /// Weights of `effort[3] -> reflexes.control[Right_Hand_Index_Finger_Proximal].effort` (by pre column).
-static C246_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280384);
+static C254_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 465984);
 /// Weights of `effort[5] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].effort` (by pre column).
-static C262_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280448);
+static C270_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466048);
 /// Weights of `effort[4] -> reflexes.control[Right_Hand_Middle_Finger_Distal].effort` (by pre column).
-static C278_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280512);
+static C286_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466112);
 /// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].osc.start` (by pre column).
-static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280576);
+static C8_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466176);
+/// Weights of `primitives.hand[cylinder].start -> primitives.hand[cylinder].released` (by pre column).
+static C11_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466240);
 /// Weights of `primitives.hand[cylinder].opening -> reflexes.opening` (by pre column).
-static C131_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280640);
+static C139_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466304);
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick` (by pre column).
-static C2_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280704);
+static C2_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466368);
 /// Weights of `primitives.hand[cylinder].osc.start -> primitives.hand[cylinder].osc.kick #2` (by pre column).
-static C3_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280768);
-/// Weights of `primitives.hand[cylinder].osc.u -> primitives.hand[cylinder].state` (by pre column).
-static C9_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 280832);
-/// Weights of `primitives.hand[cylinder].osc.active -> primitives.hand[cylinder].state` (by pre column).
-static C10_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 280896);
+static C3_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466432);
 /// Weights of `primitives.hand[cylinder].osc.opening -> primitives.hand[cylinder].opening` (by pre column).
-static C11_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 280960);
+static C13_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466496);
 /// Weights of `primitives.hand[cylinder].osc.kick -> primitives.hand[cylinder].osc.osc` (by pre column).
-static C4_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 281024);
+static C4_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 466560);
+/// Weights of `primitives.hand[cylinder].released -> primitives.hand[cylinder].hold.neurons` (by pre column).
+static C12_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466624);
 /// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].osc.start` (by pre column).
-static C21_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281088);
+static C23_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466688);
+/// Weights of `primitives.hand[pinch].start -> primitives.hand[pinch].released` (by pre column).
+static C26_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466752);
 /// Weights of `primitives.hand[pinch].opening -> reflexes.opening` (by pre column).
-static C132_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281152);
+static C140_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466816);
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick` (by pre column).
-static C15_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281216);
+static C17_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466880);
 /// Weights of `primitives.hand[pinch].osc.start -> primitives.hand[pinch].osc.kick #2` (by pre column).
-static C16_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281280);
-/// Weights of `primitives.hand[pinch].osc.u -> primitives.hand[pinch].state` (by pre column).
-static C22_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 281344);
-/// Weights of `primitives.hand[pinch].osc.active -> primitives.hand[pinch].state` (by pre column).
-static C23_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 281408);
+static C18_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 466944);
 /// Weights of `primitives.hand[pinch].osc.opening -> primitives.hand[pinch].opening` (by pre column).
-static C24_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281472);
+static C28_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467008);
 /// Weights of `primitives.hand[pinch].osc.kick -> primitives.hand[pinch].osc.osc` (by pre column).
-static C17_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 281536);
+static C19_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 467072);
+/// Weights of `primitives.hand[pinch].released -> primitives.hand[pinch].hold.neurons` (by pre column).
+static C27_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467136);
 /// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].osc.start` (by pre column).
-static C34_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281600);
+static C38_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467200);
+/// Weights of `primitives.hand[sphere].start -> primitives.hand[sphere].released` (by pre column).
+static C41_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467264);
 /// Weights of `primitives.hand[sphere].opening -> reflexes.opening` (by pre column).
-static C133_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281664);
+static C141_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467328);
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick` (by pre column).
-static C28_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281728);
+static C32_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467392);
 /// Weights of `primitives.hand[sphere].osc.start -> primitives.hand[sphere].osc.kick #2` (by pre column).
-static C29_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281792);
-/// Weights of `primitives.hand[sphere].osc.u -> primitives.hand[sphere].state` (by pre column).
-static C35_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 281856);
-/// Weights of `primitives.hand[sphere].osc.active -> primitives.hand[sphere].state` (by pre column).
-static C36_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 281920);
+static C33_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467456);
 /// Weights of `primitives.hand[sphere].osc.opening -> primitives.hand[sphere].opening` (by pre column).
-static C37_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 281984);
+static C43_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467520);
 /// Weights of `primitives.hand[sphere].osc.kick -> primitives.hand[sphere].osc.osc` (by pre column).
-static C30_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 282048);
+static C34_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 467584);
+/// Weights of `primitives.hand[sphere].released -> primitives.hand[sphere].hold.neurons` (by pre column).
+static C42_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467648);
 /// Weights of `primitives.hand[rest].start -> primitives.hand[rest].osc.start` (by pre column).
-static C47_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282112);
+static C53_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467712);
+/// Weights of `primitives.hand[rest].start -> primitives.hand[rest].released` (by pre column).
+static C56_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467776);
 /// Weights of `primitives.hand[rest].opening -> reflexes.opening` (by pre column).
-static C134_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282176);
+static C142_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467840);
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick` (by pre column).
-static C41_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282240);
+static C47_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467904);
 /// Weights of `primitives.hand[rest].osc.start -> primitives.hand[rest].osc.kick #2` (by pre column).
-static C42_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282304);
-/// Weights of `primitives.hand[rest].osc.u -> primitives.hand[rest].state` (by pre column).
-static C48_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 282368);
-/// Weights of `primitives.hand[rest].osc.active -> primitives.hand[rest].state` (by pre column).
-static C49_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 282432);
+static C48_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 467968);
 /// Weights of `primitives.hand[rest].osc.opening -> primitives.hand[rest].opening` (by pre column).
-static C50_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282496);
+static C58_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468032);
 /// Weights of `primitives.hand[rest].osc.kick -> primitives.hand[rest].osc.osc` (by pre column).
-static C43_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 282560);
+static C49_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 468096);
+/// Weights of `primitives.hand[rest].released -> primitives.hand[rest].hold.neurons` (by pre column).
+static C57_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468160);
 /// Weights of `primitives.finger[thumb].u -> primitives.finger[thumb].error` (by pre column).
-static C52_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282624);
+static C60_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468224);
 /// Weights of `primitives.finger[thumb].inhibit -> primitives.finger[thumb].error.neurons` (by pre column).
-static C56_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282688);
+static C64_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468288);
 /// Weights of `primitives.finger[thumb].open -> primitives.finger[thumb].error` (by pre column).
-static C57_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282752);
+static C65_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468352);
 /// Weights of `primitives.finger[thumb_opposition].u -> primitives.finger[thumb_opposition].error` (by pre column).
-static C62_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282816);
+static C70_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468416);
 /// Weights of `primitives.finger[thumb_opposition].inhibit -> primitives.finger[thumb_opposition].error.neurons` (by pre column).
-static C66_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282880);
+static C74_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468480);
 /// Weights of `primitives.finger[thumb_opposition].open -> primitives.finger[thumb_opposition].error` (by pre column).
-static C67_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 282944);
+static C75_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468544);
 /// Weights of `primitives.finger[index].u -> primitives.finger[index].error` (by pre column).
-static C72_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283008);
+static C80_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468608);
 /// Weights of `primitives.finger[index].inhibit -> primitives.finger[index].error.neurons` (by pre column).
-static C76_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283072);
+static C84_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468672);
 /// Weights of `primitives.finger[index].open -> primitives.finger[index].error` (by pre column).
-static C77_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283136);
+static C85_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468736);
 /// Weights of `primitives.finger[middle].u -> primitives.finger[middle].error` (by pre column).
-static C82_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283200);
+static C90_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468800);
 /// Weights of `primitives.finger[middle].inhibit -> primitives.finger[middle].error.neurons` (by pre column).
-static C86_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283264);
+static C94_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468864);
 /// Weights of `primitives.finger[middle].open -> primitives.finger[middle].error` (by pre column).
-static C87_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283328);
+static C95_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468928);
 /// Weights of `primitives.finger[ring].u -> primitives.finger[ring].error` (by pre column).
-static C92_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283392);
+static C100_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 468992);
 /// Weights of `primitives.finger[ring].inhibit -> primitives.finger[ring].error.neurons` (by pre column).
-static C96_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283456);
+static C104_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469056);
 /// Weights of `primitives.finger[ring].open -> primitives.finger[ring].error` (by pre column).
-static C97_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283520);
+static C105_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469120);
 /// Weights of `primitives.finger[pinky].u -> primitives.finger[pinky].error` (by pre column).
-static C102_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283584);
+static C110_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469184);
 /// Weights of `primitives.finger[pinky].inhibit -> primitives.finger[pinky].error.neurons` (by pre column).
-static C106_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283648);
+static C114_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469248);
 /// Weights of `primitives.finger[pinky].open -> primitives.finger[pinky].error` (by pre column).
-static C107_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283712);
+static C115_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469312);
 /// Weights of `primitives.finger[finger_spread].u -> primitives.finger[finger_spread].error` (by pre column).
-static C112_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283776);
+static C120_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469376);
 /// Weights of `primitives.finger[finger_spread].inhibit -> primitives.finger[finger_spread].error.neurons` (by pre column).
-static C116_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283840);
+static C124_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469440);
 /// Weights of `primitives.finger[finger_spread].open -> primitives.finger[finger_spread].error` (by pre column).
-static C117_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 283904);
+static C125_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469504);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].position -> reflexes.contact[Right_Hand_Thumb_Flexion].motion` (by pre column).
-static C142_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 283968);
+static C150_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 469568);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].effort -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C144_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284032);
+static C152_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469632);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].release -> reflexes.contact[Right_Hand_Thumb_Flexion].inter.neurons` (by pre column).
-static C148_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284096);
+static C156_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469696);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> primitives.finger[thumb].inhibit` (by pre column).
-static C153_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284160);
+static C161_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469760);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].contact` (by pre column).
-static C205_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284224);
+static C213_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469824);
 /// Weights of `reflexes.contact[Right_Hand_Thumb_Flexion].one -> reflexes.contact[Right_Hand_Thumb_Flexion].inter` (by pre column).
-static C145_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284288);
+static C153_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 469888);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].position -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion` (by pre column).
-static C154_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 284352);
+static C162_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 469952);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].effort -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C156_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284416);
+static C164_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470016);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].release -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter.neurons` (by pre column).
-static C160_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284480);
+static C168_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470080);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C165_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284544);
+static C173_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470144);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C220_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284608);
+static C228_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470208);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C236_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284672);
+static C244_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470272);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Distal].one -> reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (by pre column).
-static C157_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284736);
+static C165_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470336);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].position -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion` (by pre column).
-static C166_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 284800);
+static C174_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 470400);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C168_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284864);
+static C176_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470464);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].release -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter.neurons` (by pre column).
-static C172_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284928);
+static C180_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470528);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> primitives.finger[index].inhibit` (by pre column).
-static C177_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 284992);
+static C185_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470592);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].contact` (by pre column).
-static C221_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285056);
+static C229_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470656);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].contact` (by pre column).
-static C237_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285120);
+static C245_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470720);
 /// Weights of `reflexes.contact[Right_Hand_Index_Finger_Proximal].one -> reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (by pre column).
-static C169_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285184);
+static C177_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470784);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].position -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion` (by pre column).
-static C178_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 285248);
+static C186_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 470848);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C180_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285312);
+static C188_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470912);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].release -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter.neurons` (by pre column).
-static C184_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285376);
+static C192_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 470976);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C189_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285440);
+static C197_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471040);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C252_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285504);
+static C260_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471104);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C268_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285568);
+static C276_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471168);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].one -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (by pre column).
-static C181_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285632);
+static C189_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471232);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].position -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion` (by pre column).
-static C190_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 285696);
+static C198_COLS: &[[F; 2]; 1] = ::snnc_runtime::blob::view(&BLOB, 471296);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].effort -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C192_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285760);
+static C200_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471360);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].release -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter.neurons` (by pre column).
-static C196_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285824);
+static C204_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471424);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> primitives.finger[middle].inhibit` (by pre column).
-static C201_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285888);
+static C209_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471488);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact` (by pre column).
-static C253_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 285952);
+static C261_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471552);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].contact` (by pre column).
-static C269_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286016);
+static C277_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471616);
 /// Weights of `reflexes.contact[Right_Hand_Middle_Finger_Distal].one -> reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (by pre column).
-static C193_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286080);
+static C201_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471680);
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].contact -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib.neurons` (by pre column).
-static C203_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286144);
+static C211_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471744);
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].gate -> reflexes.control[Right_Hand_Thumb_Flexion].inhibit` (by pre column).
-static C215_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286208);
+static C223_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471808);
 /// Weights of `reflexes.gate[Right_Hand_Thumb_Flexion].tonic -> reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (by pre column).
-static C202_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286272);
+static C210_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471872);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].target -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
-static C207_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286336);
+static C215_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 471936);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].effort -> reflexes.control[Right_Hand_Thumb_Flexion].xi` (by pre column).
-static C206_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286400);
+static C214_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472000);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].inhibit -> reflexes.control[Right_Hand_Thumb_Flexion].xi.neurons` (by pre column).
-static C208_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286464);
+static C216_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472064);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y` (by pre column).
-static C212_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286528);
+static C220_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472128);
 /// Weights of `reflexes.control[Right_Hand_Thumb_Flexion].y -> command[0]` (by pre column).
-static C216_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286592);
+static C224_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472192);
 /// Weights of `reflexes.target[Right_Hand_Thumb_Flexion] -> reflexes.control[Right_Hand_Thumb_Flexion].target` (by pre column).
-static C213_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286656);
+static C221_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472256);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].contact -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib.neurons` (by pre column).
-static C218_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286720);
+static C226_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472320);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].gate -> reflexes.control[Right_Hand_Index_Finger_Distal].inhibit` (by pre column).
-static C231_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286784);
+static C239_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472384);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (by pre column).
-static C217_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286848);
+static C225_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472448);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].target -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
-static C223_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286912);
+static C231_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472512);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].effort -> reflexes.control[Right_Hand_Index_Finger_Distal].xi` (by pre column).
-static C222_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 286976);
+static C230_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472576);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Distal].xi.neurons` (by pre column).
-static C224_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287040);
+static C232_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472640);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y` (by pre column).
-static C228_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287104);
+static C236_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472704);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Distal].y -> command[2]` (by pre column).
-static C232_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287168);
+static C240_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472768);
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Distal] -> reflexes.control[Right_Hand_Index_Finger_Distal].target` (by pre column).
-static C229_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287232);
+static C237_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472832);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib.neurons` (by pre column).
-static C234_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287296);
+static C242_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472896);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].gate -> reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit` (by pre column).
-static C247_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287360);
+static C255_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 472960);
 /// Weights of `reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (by pre column).
-static C233_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287424);
+static C241_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473024);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].target -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
-static C239_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287488);
+static C247_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473088);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].effort -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (by pre column).
-static C238_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287552);
+static C246_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473152);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Index_Finger_Proximal].xi.neurons` (by pre column).
-static C240_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287616);
+static C248_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473216);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y` (by pre column).
-static C244_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287680);
+static C252_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473280);
 /// Weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].y -> command[3]` (by pre column).
-static C248_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287744);
+static C256_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473344);
 /// Weights of `reflexes.target[Right_Hand_Index_Finger_Proximal] -> reflexes.control[Right_Hand_Index_Finger_Proximal].target` (by pre column).
-static C245_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287808);
+static C253_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473408);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib.neurons` (by pre column).
-static C250_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287872);
+static C258_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473472);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate -> reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit` (by pre column).
-static C263_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 287936);
+static C271_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473536);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (by pre column).
-static C249_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288000);
+static C257_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473600);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].target -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
-static C255_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288064);
+static C263_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473664);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].effort -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (by pre column).
-static C254_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288128);
+static C262_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473728);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Proximal].xi.neurons` (by pre column).
-static C256_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288192);
+static C264_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473792);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y` (by pre column).
-static C260_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288256);
+static C268_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473856);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].y -> command[5]` (by pre column).
-static C264_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288320);
+static C272_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473920);
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Proximal] -> reflexes.control[Right_Hand_Middle_Finger_Proximal].target` (by pre column).
-static C261_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288384);
+static C269_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 473984);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].contact -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib.neurons` (by pre column).
-static C266_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288448);
+static C274_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474048);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].gate -> reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit` (by pre column).
-static C279_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288512);
+static C287_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474112);
 /// Weights of `reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic -> reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (by pre column).
-static C265_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288576);
+static C273_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474176);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].target -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
-static C271_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288640);
+static C279_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474240);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].effort -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (by pre column).
-static C270_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288704);
+static C278_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474304);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit -> reflexes.control[Right_Hand_Middle_Finger_Distal].xi.neurons` (by pre column).
-static C272_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288768);
+static C280_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474368);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y` (by pre column).
-static C276_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288832);
+static C284_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474432);
 /// Weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].y -> command[4]` (by pre column).
-static C280_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288896);
+static C288_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474496);
 /// Weights of `reflexes.target[Right_Hand_Middle_Finger_Distal] -> reflexes.control[Right_Hand_Middle_Finger_Distal].target` (by pre column).
-static C277_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 288960);
+static C285_COLS: &[[F; 1]; 1] = ::snnc_runtime::blob::view(&BLOB, 474560);
 /// Scaled encoders (gain / radius) of `primitives.hand[cylinder].osc.osc`.
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    289024,
+    474624,
 );
 /// Bias currents of `primitives.hand[cylinder].osc.osc`.
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    292224,
+    484224,
 );
 /// Initial voltages of `primitives.hand[cylinder].osc.osc`.
-static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    293824,
+    489024,
 );
 const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -602,30 +602,35 @@ const E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::s
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 1.729512967610949e-23f64,
-    quiet_s: 4.470765760734921e-21f64,
+    quiet_x: 4.0692955797436e-25f64,
+    quiet_s: 1.2422972350703923e-22f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333338728466329f64,
-        level: (-1.203452211616482f64),
+        rho: 0.8333337192219099f64,
+        level: (-1.2705266586014206f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[cylinder].state`.
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[cylinder].hold`.
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    295424,
+    493824,
 );
-/// Bias currents of `primitives.hand[cylinder].state`.
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[cylinder].hold`.
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    298624,
+    495424,
 );
-/// Initial voltages of `primitives.hand[cylinder].state`.
-static E1_PRIMITIVES_HAND_CYLINDER_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[cylinder].hold` (scale inputs into its neurons).
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    300224,
+    496256,
 );
-const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[cylinder].hold`.
+static E1_PRIMITIVES_HAND_CYLINDER_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    497088,
+);
+const E1_PRIMITIVES_HAND_CYLINDER_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -633,28 +638,28 @@ const E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 5.343559128618296e-23f64,
-    quiet_s: 1.186038481097434e-20f64,
+    quiet_x: 1.0642633070088996e-22f64,
+    quiet_s: 1.0498480373995038e-22f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896273538230075f64,
-        level: (-1.193259212715312f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8333241356664778f64,
+        level: (-1.18282526420169f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[pinch].osc.osc`.
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    301824,
+    497920,
 );
 /// Bias currents of `primitives.hand[pinch].osc.osc`.
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    305024,
+    507520,
 );
 /// Initial voltages of `primitives.hand[pinch].osc.osc`.
-static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    306624,
+    512320,
 );
 const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -664,30 +669,35 @@ const E2_PRIMITIVES_HAND_PINCH_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 2.893277881903067e-23f64,
+    quiet_x: 2.991442686956952e-23f64,
     quiet_s: 7.757378987515247e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8332686072712819f64,
-        level: (-1.2878033604731682f64),
+        rho: 0.8333314118907545f64,
+        level: (-1.301376621826381f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[pinch].state`.
-static E3_PRIMITIVES_HAND_PINCH_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[pinch].hold`.
+static E3_PRIMITIVES_HAND_PINCH_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    308224,
+    517120,
 );
-/// Bias currents of `primitives.hand[pinch].state`.
-static E3_PRIMITIVES_HAND_PINCH_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[pinch].hold`.
+static E3_PRIMITIVES_HAND_PINCH_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    311424,
+    518720,
 );
-/// Initial voltages of `primitives.hand[pinch].state`.
-static E3_PRIMITIVES_HAND_PINCH_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[pinch].hold` (scale inputs into its neurons).
+static E3_PRIMITIVES_HAND_PINCH_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    313024,
+    519552,
 );
-const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[pinch].hold`.
+static E3_PRIMITIVES_HAND_PINCH_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    520384,
+);
+const E3_PRIMITIVES_HAND_PINCH_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -695,28 +705,28 @@ const E3_PRIMITIVES_HAND_PINCH_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_r
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 1.523058107282716e-23f64,
-    quiet_s: 2.3207842799980237e-21f64,
+    quiet_x: 9.834269185445275e-22f64,
+    quiet_s: 9.285857483783998e-22f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896322238776464f64,
-        level: (-1.2519355657633977f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8331953230823453f64,
+        level: (-1.1923162881983616f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[sphere].osc.osc`.
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    314624,
+    521216,
 );
 /// Bias currents of `primitives.hand[sphere].osc.osc`.
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    317824,
+    530816,
 );
 /// Initial voltages of `primitives.hand[sphere].osc.osc`.
-static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    319424,
+    535616,
 );
 const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -726,30 +736,35 @@ const E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 6.269953772115644e-24f64,
+    quiet_x: 7.523170842718622e-24f64,
     quiet_s: 2.702710757061122e-21f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333021557297795f64,
-        level: (-1.2052335006618022f64),
+        rho: 0.8333341222439957f64,
+        level: (-1.2985862986110885f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[sphere].state`.
-static E5_PRIMITIVES_HAND_SPHERE_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[sphere].hold`.
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    321024,
+    540416,
 );
-/// Bias currents of `primitives.hand[sphere].state`.
-static E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[sphere].hold`.
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    324224,
+    542016,
 );
-/// Initial voltages of `primitives.hand[sphere].state`.
-static E5_PRIMITIVES_HAND_SPHERE_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[sphere].hold` (scale inputs into its neurons).
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    325824,
+    542848,
 );
-const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[sphere].hold`.
+static E5_PRIMITIVES_HAND_SPHERE_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    543680,
+);
+const E5_PRIMITIVES_HAND_SPHERE_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -757,28 +772,28 @@ const E5_PRIMITIVES_HAND_SPHERE_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 4.3082976046205287e-23f64,
-    quiet_s: 1.230291584231663e-20f64,
+    quiet_x: 6.54798659152815e-23f64,
+    quiet_s: 7.227393561662463e-23f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896409672568823f64,
-        level: (-1.2456191413031568f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8332689264674219f64,
+        level: (-1.0890872446067723f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.hand[rest].osc.osc`.
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_ENC: &[[F; 2]; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    327424,
+    544512,
 );
 /// Bias currents of `primitives.hand[rest].osc.osc`.
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_BIAS: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    330624,
+    554112,
 );
 /// Initial voltages of `primitives.hand[rest].osc.osc`.
-static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 200] = ::snnc_runtime::blob::view(
+static E6_PRIMITIVES_HAND_REST_OSC_OSC_V0: &[F; 600] = ::snnc_runtime::blob::view(
     &BLOB,
-    332224,
+    558912,
 );
 const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -788,30 +803,35 @@ const E6_PRIMITIVES_HAND_REST_OSC_OSC_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 7.939993297608984e-23f64,
-    quiet_s: 2.647206569421435e-20f64,
+    quiet_x: 2.018833072559957e-26f64,
+    quiet_s: 7.207584939718827e-24f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.8333297078436165f64,
-        level: (-1.246291030500727f64),
+        rho: 0.8333320293896278f64,
+        level: (-1.2688814761590734f64),
         slack: 4.440892098500626e-15f64,
     }),
 };
-/// Scaled encoders (gain / radius) of `primitives.hand[rest].state`.
-static E7_PRIMITIVES_HAND_REST_STATE_ENC: &[[F; 2]; 200] = ::snnc_runtime::blob::view(
+/// Scaled encoders (gain / radius) of `primitives.hand[rest].hold`.
+static E7_PRIMITIVES_HAND_REST_HOLD_ENC: &[[F; 2]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    333824,
+    563712,
 );
-/// Bias currents of `primitives.hand[rest].state`.
-static E7_PRIMITIVES_HAND_REST_STATE_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
+/// Bias currents of `primitives.hand[rest].hold`.
+static E7_PRIMITIVES_HAND_REST_HOLD_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    337024,
+    565312,
 );
-/// Initial voltages of `primitives.hand[rest].state`.
-static E7_PRIMITIVES_HAND_REST_STATE_V0: &[F; 200] = ::snnc_runtime::blob::view(
+/// Gains of `primitives.hand[rest].hold` (scale inputs into its neurons).
+static E7_PRIMITIVES_HAND_REST_HOLD_GAIN: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    338624,
+    566144,
 );
-const E7_PRIMITIVES_HAND_REST_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
+/// Initial voltages of `primitives.hand[rest].hold`.
+static E7_PRIMITIVES_HAND_REST_HOLD_V0: &[F; 100] = ::snnc_runtime::blob::view(
+    &BLOB,
+    566976,
+);
+const E7_PRIMITIVES_HAND_REST_HOLD_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
     tau_ref: 0.002f64,
@@ -819,33 +839,33 @@ const E7_PRIMITIVES_HAND_REST_STATE_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_ru
     spike: 1000.0f64,
     decay: (-0.04877057549928599f64),
     countdown: 5,
-    quiet_x: 1.0130526831009097e-22f64,
-    quiet_s: 2.796321772736954e-20f64,
+    quiet_x: 5.229143549119812e-23f64,
+    quiet_s: 4.863523131396764e-23f64,
     rest: Some(::snnc_runtime::lif::Rest {
-        rho: 0.6896114282117713f64,
-        level: (-1.1882295034628458f64),
-        slack: 4.440892098500626e-15f64,
+        rho: 0.8333331169053658f64,
+        level: (-1.2305966772119337f64),
+        slack: 4.884981308350689e-15f64,
     }),
 };
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    340224,
+    567808,
 );
 /// Bias currents of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    341824,
+    569408,
 );
 /// Gains of `primitives.finger[thumb].error` (scale inputs into its neurons).
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    343424,
+    571008,
 );
 /// Initial voltages of `primitives.finger[thumb].error`.
 static E8_PRIMITIVES_FINGER_THUMB_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    345024,
+    572608,
 );
 const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -866,17 +886,17 @@ const E8_PRIMITIVES_FINGER_THUMB_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    346624,
+    574208,
 );
 /// Bias currents of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    348224,
+    575808,
 );
 /// Initial voltages of `primitives.finger[thumb].act`.
 static E9_PRIMITIVES_FINGER_THUMB_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    349824,
+    577408,
 );
 const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -897,22 +917,22 @@ const E9_PRIMITIVES_FINGER_THUMB_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_r
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    351424,
+    579008,
 );
 /// Bias currents of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    353024,
+    580608,
 );
 /// Gains of `primitives.finger[thumb_opposition].error` (scale inputs into its neurons).
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    354624,
+    582208,
 );
 /// Initial voltages of `primitives.finger[thumb_opposition].error`.
 static E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    356224,
+    583808,
 );
 const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -933,17 +953,17 @@ const E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_LIF: ::snnc_runtime::lif::Lif
 /// Scaled encoders (gain / radius) of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    357824,
+    585408,
 );
 /// Bias currents of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    359424,
+    587008,
 );
 /// Initial voltages of `primitives.finger[thumb_opposition].act`.
 static E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    361024,
+    588608,
 );
 const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -964,22 +984,22 @@ const E11_PRIMITIVES_FINGER_THUMB_OPPOSITION_ACT_LIF: ::snnc_runtime::lif::Lif<F
 /// Scaled encoders (gain / radius) of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    362624,
+    590208,
 );
 /// Bias currents of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    364224,
+    591808,
 );
 /// Gains of `primitives.finger[index].error` (scale inputs into its neurons).
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    365824,
+    593408,
 );
 /// Initial voltages of `primitives.finger[index].error`.
 static E12_PRIMITIVES_FINGER_INDEX_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    367424,
+    595008,
 );
 const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1000,17 +1020,17 @@ const E12_PRIMITIVES_FINGER_INDEX_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
 /// Scaled encoders (gain / radius) of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    369024,
+    596608,
 );
 /// Bias currents of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    370624,
+    598208,
 );
 /// Initial voltages of `primitives.finger[index].act`.
 static E13_PRIMITIVES_FINGER_INDEX_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    372224,
+    599808,
 );
 const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1031,22 +1051,22 @@ const E13_PRIMITIVES_FINGER_INDEX_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    373824,
+    601408,
 );
 /// Bias currents of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    375424,
+    603008,
 );
 /// Gains of `primitives.finger[middle].error` (scale inputs into its neurons).
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    377024,
+    604608,
 );
 /// Initial voltages of `primitives.finger[middle].error`.
 static E14_PRIMITIVES_FINGER_MIDDLE_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    378624,
+    606208,
 );
 const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1067,17 +1087,17 @@ const E14_PRIMITIVES_FINGER_MIDDLE_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::sn
 /// Scaled encoders (gain / radius) of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    380224,
+    607808,
 );
 /// Bias currents of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    381824,
+    609408,
 );
 /// Initial voltages of `primitives.finger[middle].act`.
 static E15_PRIMITIVES_FINGER_MIDDLE_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    383424,
+    611008,
 );
 const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1098,22 +1118,22 @@ const E15_PRIMITIVES_FINGER_MIDDLE_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    385024,
+    612608,
 );
 /// Bias currents of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    386624,
+    614208,
 );
 /// Gains of `primitives.finger[ring].error` (scale inputs into its neurons).
 static E16_PRIMITIVES_FINGER_RING_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    388224,
+    615808,
 );
 /// Initial voltages of `primitives.finger[ring].error`.
 static E16_PRIMITIVES_FINGER_RING_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    389824,
+    617408,
 );
 const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1134,17 +1154,17 @@ const E16_PRIMITIVES_FINGER_RING_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc
 /// Scaled encoders (gain / radius) of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    391424,
+    619008,
 );
 /// Bias currents of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    393024,
+    620608,
 );
 /// Initial voltages of `primitives.finger[ring].act`.
 static E17_PRIMITIVES_FINGER_RING_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    394624,
+    622208,
 );
 const E17_PRIMITIVES_FINGER_RING_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1165,22 +1185,22 @@ const E17_PRIMITIVES_FINGER_RING_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_r
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    396224,
+    623808,
 );
 /// Bias currents of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    397824,
+    625408,
 );
 /// Gains of `primitives.finger[pinky].error` (scale inputs into its neurons).
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    399424,
+    627008,
 );
 /// Initial voltages of `primitives.finger[pinky].error`.
 static E18_PRIMITIVES_FINGER_PINKY_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    401024,
+    628608,
 );
 const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1201,17 +1221,17 @@ const E18_PRIMITIVES_FINGER_PINKY_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snn
 /// Scaled encoders (gain / radius) of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    402624,
+    630208,
 );
 /// Bias currents of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    404224,
+    631808,
 );
 /// Initial voltages of `primitives.finger[pinky].act`.
 static E19_PRIMITIVES_FINGER_PINKY_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    405824,
+    633408,
 );
 const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1232,22 +1252,22 @@ const E19_PRIMITIVES_FINGER_PINKY_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    407424,
+    635008,
 );
 /// Bias currents of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    409024,
+    636608,
 );
 /// Gains of `primitives.finger[finger_spread].error` (scale inputs into its neurons).
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    410624,
+    638208,
 );
 /// Initial voltages of `primitives.finger[finger_spread].error`.
 static E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    412224,
+    639808,
 );
 const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1268,17 +1288,17 @@ const E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_LIF: ::snnc_runtime::lif::Lif<F>
 /// Scaled encoders (gain / radius) of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    413824,
+    641408,
 );
 /// Bias currents of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    415424,
+    643008,
 );
 /// Initial voltages of `primitives.finger[finger_spread].act`.
 static E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    417024,
+    644608,
 );
 const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
@@ -1299,12 +1319,12 @@ const E21_PRIMITIVES_FINGER_FINGER_SPREAD_ACT_LIF: ::snnc_runtime::lif::Lif<F> =
 /// Scaled encoders (gain / radius) of `reflexes.opening`.
 static E22_REFLEXES_OPENING_ENC: &[[F; 1]; 350] = ::snnc_runtime::blob::view(
     &BLOB,
-    418624,
+    646208,
 );
 /// Bias currents of `reflexes.opening`.
-static E22_REFLEXES_OPENING_BIAS: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 421440);
+static E22_REFLEXES_OPENING_BIAS: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 649024);
 /// Initial voltages of `reflexes.opening`.
-static E22_REFLEXES_OPENING_V0: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 424256);
+static E22_REFLEXES_OPENING_V0: &[F; 350] = ::snnc_runtime::blob::view(&BLOB, 651840);
 const E22_REFLEXES_OPENING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::lif::Lif {
     dt: 0.001f64,
     tau_rc: 0.02f64,
@@ -1324,17 +1344,17 @@ const E22_REFLEXES_OPENING_LIF: ::snnc_runtime::lif::Lif<F> = ::snnc_runtime::li
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    427072,
+    654656,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    433472,
+    661056,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].motion`.
 static E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    436672,
+    664256,
 );
 const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1357,22 +1377,22 @@ const E23_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_MOTION_LIF: ::snnc_runtime::
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    439872,
+    667456,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    441472,
+    669056,
 );
 /// Gains of `reflexes.contact[Right_Hand_Thumb_Flexion].inter` (scale inputs into its neurons).
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    443072,
+    670656,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].inter`.
 static E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    444672,
+    672256,
 );
 const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1395,17 +1415,17 @@ const E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_LIF: ::snnc_runtime::l
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    446272,
+    673856,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    447104,
+    674688,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Thumb_Flexion].speed`.
 static E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    447936,
+    675520,
 );
 const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1428,17 +1448,17 @@ const E25_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_SPEED_LIF: ::snnc_runtime::l
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    448768,
+    676352,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    455168,
+    682752,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].motion`.
 static E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    458368,
+    685952,
 );
 const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1461,22 +1481,22 @@ const E26_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_MOTION_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    461568,
+    689152,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    463168,
+    690752,
 );
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter` (scale inputs into its neurons).
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    464768,
+    692352,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].inter`.
 static E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    466368,
+    693952,
 );
 const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1499,17 +1519,17 @@ const E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    467968,
+    695552,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    468800,
+    696384,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Distal].speed`.
 static E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    469632,
+    697216,
 );
 const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1532,17 +1552,17 @@ const E28_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_SPEED_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    470464,
+    698048,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    476864,
+    704448,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].motion`.
 static E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    480064,
+    707648,
 );
 const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1565,22 +1585,22 @@ const E29_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_MOTION_LIF: ::snnc_r
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    483264,
+    710848,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    484864,
+    712448,
 );
 /// Gains of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter` (scale inputs into its neurons).
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    486464,
+    714048,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].inter`.
 static E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    488064,
+    715648,
 );
 const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1603,17 +1623,17 @@ const E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_LIF: ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    489664,
+    717248,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    490496,
+    718080,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Index_Finger_Proximal].speed`.
 static E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    491328,
+    718912,
 );
 const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1636,17 +1656,17 @@ const E31_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_SPEED_LIF: ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    492160,
+    719744,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    498560,
+    726144,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion`.
 static E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    501760,
+    729344,
 );
 const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1669,22 +1689,22 @@ const E32_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_MOTION_LIF: ::snnc_
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    504960,
+    732544,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    506560,
+    734144,
 );
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter` (scale inputs into its neurons).
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    508160,
+    735744,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].inter`.
 static E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    509760,
+    737344,
 );
 const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1707,17 +1727,17 @@ const E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_LIF: ::snnc_r
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    511360,
+    738944,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    512192,
+    739776,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Proximal].speed`.
 static E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    513024,
+    740608,
 );
 const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1740,17 +1760,17 @@ const E34_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_SPEED_LIF: ::snnc_r
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_ENC: &[[F; 2]; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    513856,
+    741440,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_BIAS: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    520256,
+    747840,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].motion`.
 static E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_V0: &[F; 400] = ::snnc_runtime::blob::view(
     &BLOB,
-    523456,
+    751040,
 );
 const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1773,22 +1793,22 @@ const E35_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_MOTION_LIF: ::snnc_ru
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    526656,
+    754240,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    528256,
+    755840,
 );
 /// Gains of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter` (scale inputs into its neurons).
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    529856,
+    757440,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].inter`.
 static E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    531456,
+    759040,
 );
 const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1811,17 +1831,17 @@ const E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_ENC: &[[F; 1]; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    533056,
+    760640,
 );
 /// Bias currents of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_BIAS: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    533888,
+    761472,
 );
 /// Initial voltages of `reflexes.contact[Right_Hand_Middle_Finger_Distal].speed`.
 static E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_V0: &[F; 100] = ::snnc_runtime::blob::view(
     &BLOB,
-    534720,
+    762304,
 );
 const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1844,22 +1864,22 @@ const E37_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_SPEED_LIF: ::snnc_run
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    535552,
+    763136,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    537152,
+    764736,
 );
 /// Gains of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib` (scale inputs into its neurons).
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    538752,
+    766336,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Thumb_Flexion].inhib`.
 static E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    540352,
+    767936,
 );
 const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1882,22 +1902,22 @@ const E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_LIF: ::snnc_runtime::lif:
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    541952,
+    769536,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    545984,
+    773568,
 );
 /// Gains of `reflexes.control[Right_Hand_Thumb_Flexion].xi` (scale inputs into its neurons).
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    550016,
+    777600,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Thumb_Flexion].xi`.
 static E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    554048,
+    781632,
 );
 const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1918,26 +1938,26 @@ const E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_LIF: ::snnc_runtime::lif:
     }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Thumb_Flexion].adapt` (by pre neuron).
-static C210_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 558080);
+static C218_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 785664);
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    562112,
+    789696,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    563712,
+    791296,
 );
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib` (scale inputs into its neurons).
 static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    565312,
+    792896,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Distal].inhib`.
 static E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    566912,
+    794496,
 );
 const E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1960,22 +1980,22 @@ const E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_LIF: ::snnc_runtime
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    568512,
+    796096,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    572544,
+    800128,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Distal].xi` (scale inputs into its neurons).
 static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    576576,
+    804160,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Distal].xi`.
 static E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    580608,
+    808192,
 );
 const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -1996,26 +2016,26 @@ const E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_LIF: ::snnc_runtime
     }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Distal].adapt` (by pre neuron).
-static C226_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 584640);
+static C234_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 812224);
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    588672,
+    816256,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    590272,
+    817856,
 );
 /// Gains of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    591872,
+    819456,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib`.
 static E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    593472,
+    821056,
 );
 const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2038,22 +2058,22 @@ const E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runti
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    595072,
+    822656,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    599104,
+    826688,
 );
 /// Gains of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi` (scale inputs into its neurons).
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    603136,
+    830720,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Index_Finger_Proximal].xi`.
 static E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    607168,
+    834752,
 );
 const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2074,26 +2094,26 @@ const E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_LIF: ::snnc_runti
     }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Index_Finger_Proximal].adapt` (by pre neuron).
-static C242_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 611200);
+static C250_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 838784);
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    615232,
+    842816,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    616832,
+    844416,
 );
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib` (scale inputs into its neurons).
 static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    618432,
+    846016,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib`.
 static E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    620032,
+    847616,
 );
 const E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2116,22 +2136,22 @@ const E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_LIF: ::snnc_runt
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    621632,
+    849216,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    625664,
+    853248,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi` (scale inputs into its neurons).
 static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    629696,
+    857280,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Proximal].xi`.
 static E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    633728,
+    861312,
 );
 const E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2152,26 +2172,26 @@ const E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_LIF: ::snnc_runt
     }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt` (by pre neuron).
-static C258_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 637760);
+static C266_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 865344);
 /// Scaled encoders (gain / radius) of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_ENC: &[[F; 1]; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    641792,
+    869376,
 );
 /// Bias currents of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    643392,
+    870976,
 );
 /// Gains of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib` (scale inputs into its neurons).
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    644992,
+    872576,
 );
 /// Initial voltages of `reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib`.
 static E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0: &[F; 200] = ::snnc_runtime::blob::view(
     &BLOB,
-    646592,
+    874176,
 );
 const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2194,22 +2214,22 @@ const E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_LIF: ::snnc_runtim
 /// Scaled encoders (gain / radius) of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_ENC: &[[F; 1]; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    648192,
+    875776,
 );
 /// Bias currents of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    652224,
+    879808,
 );
 /// Gains of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi` (scale inputs into its neurons).
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    656256,
+    883840,
 );
 /// Initial voltages of `reflexes.control[Right_Hand_Middle_Finger_Distal].xi`.
 static E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_V0: &[F; 500] = ::snnc_runtime::blob::view(
     &BLOB,
-    660288,
+    887872,
 );
 const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: ::snnc_runtime::lif::Lif<
     F,
@@ -2230,7 +2250,7 @@ const E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_LIF: ::snnc_runtim
     }),
 };
 /// Initial weights of `reflexes.control[Right_Hand_Middle_Finger_Distal].adapt` (by pre neuron).
-static C274_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 664320);
+static C282_COLS: &[[F; 1]; 500] = ::snnc_runtime::blob::view(&BLOB, 891904);
 /// The model's inputs: set them, then call [`Network::step`]; they hold until changed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inputs {
@@ -2387,50 +2407,58 @@ pub struct Network {
     pub outputs: Outputs,
     pub params: Params,
     steps: u64,
+    /// `weighted` of primitives.hand[cylinder].start -> primitives.hand[cylinder].released (8 bytes)
+    c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w: [F; 1],
+    /// `weighted` of primitives.hand[pinch].start -> primitives.hand[pinch].released (8 bytes)
+    c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w: [F; 1],
+    /// `weighted` of primitives.hand[sphere].start -> primitives.hand[sphere].released (8 bytes)
+    c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w: [F; 1],
+    /// `weighted` of primitives.hand[rest].start -> primitives.hand[rest].released (8 bytes)
+    c56_primitives_hand_rest_start_primitives_hand_rest_released_w: [F; 1],
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Thumb_Flexion].motion -> reflexes.contact[Right_Hand_Thumb_Flexion].motion (3224 bytes)
-    c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay<
+    c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Distal].motion -> reflexes.contact[Right_Hand_Index_Finger_Distal].motion (3224 bytes)
-    c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
+    c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Index_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Index_Finger_Proximal].motion (3224 bytes)
-    c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
+    c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Proximal].motion (3224 bytes)
-    c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
+    c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// delay line (200 steps) of reflexes.contact[Right_Hand_Middle_Finger_Distal].motion -> reflexes.contact[Right_Hand_Middle_Finger_Distal].motion (3224 bytes)
-    c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
+    c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay<
         F,
         201,
         2,
     >,
     /// `weighted` of reflexes.control[Right_Hand_Thumb_Flexion].correction -> reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [F; 1],
+    c220_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [F; 1],
     /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Distal].correction -> reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [F; 1],
+    c236_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [F; 1],
     /// `weighted` of reflexes.control[Right_Hand_Index_Finger_Proximal].correction -> reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [F; 1],
+    c252_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [F; 1],
     /// `weighted` of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction -> reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [F; 1],
+    c268_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [F; 1],
     /// `weighted` of reflexes.control[Right_Hand_Middle_Finger_Distal].correction -> reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [F; 1],
-    /// inputs (`weighted`) of lowpass group 0 (304 bytes)
-    lp0_u: [F; 38],
-    /// states (outputs) of lowpass group 0 (304 bytes)
-    lp0_x: [F; 38],
+    c284_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [F; 1],
+    /// inputs (`weighted`) of lowpass group 0 (256 bytes)
+    lp0_u: [F; 32],
+    /// states (outputs) of lowpass group 0 (256 bytes)
+    lp0_x: [F; 32],
     /// inputs (`weighted`) of lowpass group 1 (32 bytes)
     lp1_u: [F; 4],
     /// states (outputs) of lowpass group 1 (32 bytes)
@@ -2439,34 +2467,38 @@ pub struct Network {
     lp2_u: [F; 4],
     /// states (outputs) of lowpass group 2 (32 bytes)
     lp2_x: [F; 4],
-    /// inputs (`weighted`) of lowpass group 3 (1928 bytes)
-    lp3_u: [F; 241],
-    /// states (outputs) of lowpass group 3 (1928 bytes)
-    lp3_x: [F; 241],
+    /// inputs (`weighted`) of lowpass group 3 (1832 bytes)
+    lp3_u: [F; 229],
+    /// states (outputs) of lowpass group 3 (1832 bytes)
+    lp3_x: [F; 229],
     /// inputs (`weighted`) of lowpass group 4 (112 bytes)
     lp4_u: [F; 14],
     /// states (outputs) of lowpass group 4 (112 bytes)
     lp4_x: [F; 14],
-    /// inputs (`weighted`) of lowpass group 5 (40 bytes)
-    lp5_u: [F; 5],
-    /// states (outputs) of lowpass group 5 (40 bytes)
-    lp5_x: [F; 5],
-    /// fused weighted sums of primitives.hand[cylinder].osc.osc (56 bytes)
-    e0_primitives_hand_cylinder_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[cylinder].state (56 bytes)
-    e1_primitives_hand_cylinder_state_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[pinch].osc.osc (56 bytes)
-    e2_primitives_hand_pinch_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[pinch].state (56 bytes)
-    e3_primitives_hand_pinch_state_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[sphere].osc.osc (56 bytes)
-    e4_primitives_hand_sphere_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[sphere].state (56 bytes)
-    e5_primitives_hand_sphere_state_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[rest].osc.osc (56 bytes)
-    e6_primitives_hand_rest_osc_osc_acc: [F; 7],
-    /// fused weighted sums of primitives.hand[rest].state (56 bytes)
-    e7_primitives_hand_rest_state_acc: [F; 7],
+    /// inputs (`weighted`) of lowpass group 5 (112 bytes)
+    lp5_u: [F; 14],
+    /// states (outputs) of lowpass group 5 (112 bytes)
+    lp5_x: [F; 14],
+    /// inputs (`weighted`) of lowpass group 6 (40 bytes)
+    lp6_u: [F; 5],
+    /// states (outputs) of lowpass group 6 (40 bytes)
+    lp6_x: [F; 5],
+    /// fused weighted sums of primitives.hand[cylinder].osc.osc (112 bytes)
+    e0_primitives_hand_cylinder_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[cylinder].hold (16 bytes)
+    e1_primitives_hand_cylinder_hold_acc: [F; 2],
+    /// fused weighted sums of primitives.hand[pinch].osc.osc (112 bytes)
+    e2_primitives_hand_pinch_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[pinch].hold (16 bytes)
+    e3_primitives_hand_pinch_hold_acc: [F; 2],
+    /// fused weighted sums of primitives.hand[sphere].osc.osc (112 bytes)
+    e4_primitives_hand_sphere_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[sphere].hold (16 bytes)
+    e5_primitives_hand_sphere_hold_acc: [F; 2],
+    /// fused weighted sums of primitives.hand[rest].osc.osc (112 bytes)
+    e6_primitives_hand_rest_osc_osc_acc: [F; 14],
+    /// fused weighted sums of primitives.hand[rest].hold (16 bytes)
+    e7_primitives_hand_rest_hold_acc: [F; 2],
     /// fused weighted sums of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_acc: [F; 1],
     /// fused weighted sums of primitives.finger[thumb].act (24 bytes)
@@ -2561,14 +2593,6 @@ pub struct Network {
     n6_primitives_hand_cylinder_osc_start_in: [F; 1],
     /// output of primitives.hand[cylinder].osc.start (8 bytes)
     n6_primitives_hand_cylinder_osc_start_out: [F; 1],
-    /// input of primitives.hand[cylinder].osc.u (8 bytes)
-    n7_primitives_hand_cylinder_osc_u_in: [F; 1],
-    /// output of primitives.hand[cylinder].osc.u (8 bytes)
-    n7_primitives_hand_cylinder_osc_u_out: [F; 1],
-    /// input of primitives.hand[cylinder].osc.active (8 bytes)
-    n8_primitives_hand_cylinder_osc_active_in: [F; 1],
-    /// output of primitives.hand[cylinder].osc.active (8 bytes)
-    n8_primitives_hand_cylinder_osc_active_out: [F; 1],
     /// input of primitives.hand[cylinder].osc.opening (8 bytes)
     n9_primitives_hand_cylinder_osc_opening_in: [F; 1],
     /// output of primitives.hand[cylinder].osc.opening (8 bytes)
@@ -2577,534 +2601,526 @@ pub struct Network {
     n10_primitives_hand_cylinder_osc_kick_in: [F; 1],
     /// output of primitives.hand[cylinder].osc.kick (8 bytes)
     n10_primitives_hand_cylinder_osc_kick_out: [F; 1],
+    /// input of primitives.hand[cylinder].released (8 bytes)
+    n11_primitives_hand_cylinder_released_in: [F; 1],
+    /// output of primitives.hand[cylinder].released (8 bytes)
+    n11_primitives_hand_cylinder_released_out: [F; 1],
     /// input of primitives.hand[pinch].start (8 bytes)
-    n11_primitives_hand_pinch_start_in: [F; 1],
+    n12_primitives_hand_pinch_start_in: [F; 1],
     /// output of primitives.hand[pinch].start (8 bytes)
-    n11_primitives_hand_pinch_start_out: [F; 1],
+    n12_primitives_hand_pinch_start_out: [F; 1],
     /// input of primitives.hand[pinch].opening (8 bytes)
-    n12_primitives_hand_pinch_opening_in: [F; 1],
+    n13_primitives_hand_pinch_opening_in: [F; 1],
     /// output of primitives.hand[pinch].opening (8 bytes)
-    n12_primitives_hand_pinch_opening_out: [F; 1],
+    n13_primitives_hand_pinch_opening_out: [F; 1],
     /// input of primitives.hand[pinch].osc.start (8 bytes)
-    n13_primitives_hand_pinch_osc_start_in: [F; 1],
+    n14_primitives_hand_pinch_osc_start_in: [F; 1],
     /// output of primitives.hand[pinch].osc.start (8 bytes)
-    n13_primitives_hand_pinch_osc_start_out: [F; 1],
-    /// input of primitives.hand[pinch].osc.u (8 bytes)
-    n14_primitives_hand_pinch_osc_u_in: [F; 1],
-    /// output of primitives.hand[pinch].osc.u (8 bytes)
-    n14_primitives_hand_pinch_osc_u_out: [F; 1],
-    /// input of primitives.hand[pinch].osc.active (8 bytes)
-    n15_primitives_hand_pinch_osc_active_in: [F; 1],
-    /// output of primitives.hand[pinch].osc.active (8 bytes)
-    n15_primitives_hand_pinch_osc_active_out: [F; 1],
+    n14_primitives_hand_pinch_osc_start_out: [F; 1],
     /// input of primitives.hand[pinch].osc.opening (8 bytes)
-    n16_primitives_hand_pinch_osc_opening_in: [F; 1],
+    n17_primitives_hand_pinch_osc_opening_in: [F; 1],
     /// output of primitives.hand[pinch].osc.opening (8 bytes)
-    n16_primitives_hand_pinch_osc_opening_out: [F; 1],
+    n17_primitives_hand_pinch_osc_opening_out: [F; 1],
     /// input of primitives.hand[pinch].osc.kick (8 bytes)
-    n17_primitives_hand_pinch_osc_kick_in: [F; 1],
+    n18_primitives_hand_pinch_osc_kick_in: [F; 1],
     /// output of primitives.hand[pinch].osc.kick (8 bytes)
-    n17_primitives_hand_pinch_osc_kick_out: [F; 1],
+    n18_primitives_hand_pinch_osc_kick_out: [F; 1],
+    /// input of primitives.hand[pinch].released (8 bytes)
+    n19_primitives_hand_pinch_released_in: [F; 1],
+    /// output of primitives.hand[pinch].released (8 bytes)
+    n19_primitives_hand_pinch_released_out: [F; 1],
     /// input of primitives.hand[sphere].start (8 bytes)
-    n18_primitives_hand_sphere_start_in: [F; 1],
+    n20_primitives_hand_sphere_start_in: [F; 1],
     /// output of primitives.hand[sphere].start (8 bytes)
-    n18_primitives_hand_sphere_start_out: [F; 1],
+    n20_primitives_hand_sphere_start_out: [F; 1],
     /// input of primitives.hand[sphere].opening (8 bytes)
-    n19_primitives_hand_sphere_opening_in: [F; 1],
+    n21_primitives_hand_sphere_opening_in: [F; 1],
     /// output of primitives.hand[sphere].opening (8 bytes)
-    n19_primitives_hand_sphere_opening_out: [F; 1],
+    n21_primitives_hand_sphere_opening_out: [F; 1],
     /// input of primitives.hand[sphere].osc.start (8 bytes)
-    n20_primitives_hand_sphere_osc_start_in: [F; 1],
+    n22_primitives_hand_sphere_osc_start_in: [F; 1],
     /// output of primitives.hand[sphere].osc.start (8 bytes)
-    n20_primitives_hand_sphere_osc_start_out: [F; 1],
-    /// input of primitives.hand[sphere].osc.u (8 bytes)
-    n21_primitives_hand_sphere_osc_u_in: [F; 1],
-    /// output of primitives.hand[sphere].osc.u (8 bytes)
-    n21_primitives_hand_sphere_osc_u_out: [F; 1],
-    /// input of primitives.hand[sphere].osc.active (8 bytes)
-    n22_primitives_hand_sphere_osc_active_in: [F; 1],
-    /// output of primitives.hand[sphere].osc.active (8 bytes)
-    n22_primitives_hand_sphere_osc_active_out: [F; 1],
+    n22_primitives_hand_sphere_osc_start_out: [F; 1],
     /// input of primitives.hand[sphere].osc.opening (8 bytes)
-    n23_primitives_hand_sphere_osc_opening_in: [F; 1],
+    n25_primitives_hand_sphere_osc_opening_in: [F; 1],
     /// output of primitives.hand[sphere].osc.opening (8 bytes)
-    n23_primitives_hand_sphere_osc_opening_out: [F; 1],
+    n25_primitives_hand_sphere_osc_opening_out: [F; 1],
     /// input of primitives.hand[sphere].osc.kick (8 bytes)
-    n24_primitives_hand_sphere_osc_kick_in: [F; 1],
+    n26_primitives_hand_sphere_osc_kick_in: [F; 1],
     /// output of primitives.hand[sphere].osc.kick (8 bytes)
-    n24_primitives_hand_sphere_osc_kick_out: [F; 1],
+    n26_primitives_hand_sphere_osc_kick_out: [F; 1],
+    /// input of primitives.hand[sphere].released (8 bytes)
+    n27_primitives_hand_sphere_released_in: [F; 1],
+    /// output of primitives.hand[sphere].released (8 bytes)
+    n27_primitives_hand_sphere_released_out: [F; 1],
     /// input of primitives.hand[rest].start (8 bytes)
-    n25_primitives_hand_rest_start_in: [F; 1],
+    n28_primitives_hand_rest_start_in: [F; 1],
     /// output of primitives.hand[rest].start (8 bytes)
-    n25_primitives_hand_rest_start_out: [F; 1],
+    n28_primitives_hand_rest_start_out: [F; 1],
     /// input of primitives.hand[rest].opening (8 bytes)
-    n26_primitives_hand_rest_opening_in: [F; 1],
+    n29_primitives_hand_rest_opening_in: [F; 1],
     /// output of primitives.hand[rest].opening (8 bytes)
-    n26_primitives_hand_rest_opening_out: [F; 1],
+    n29_primitives_hand_rest_opening_out: [F; 1],
     /// input of primitives.hand[rest].osc.start (8 bytes)
-    n27_primitives_hand_rest_osc_start_in: [F; 1],
+    n30_primitives_hand_rest_osc_start_in: [F; 1],
     /// output of primitives.hand[rest].osc.start (8 bytes)
-    n27_primitives_hand_rest_osc_start_out: [F; 1],
-    /// input of primitives.hand[rest].osc.u (8 bytes)
-    n28_primitives_hand_rest_osc_u_in: [F; 1],
-    /// output of primitives.hand[rest].osc.u (8 bytes)
-    n28_primitives_hand_rest_osc_u_out: [F; 1],
-    /// input of primitives.hand[rest].osc.active (8 bytes)
-    n29_primitives_hand_rest_osc_active_in: [F; 1],
-    /// output of primitives.hand[rest].osc.active (8 bytes)
-    n29_primitives_hand_rest_osc_active_out: [F; 1],
+    n30_primitives_hand_rest_osc_start_out: [F; 1],
     /// input of primitives.hand[rest].osc.opening (8 bytes)
-    n30_primitives_hand_rest_osc_opening_in: [F; 1],
+    n33_primitives_hand_rest_osc_opening_in: [F; 1],
     /// output of primitives.hand[rest].osc.opening (8 bytes)
-    n30_primitives_hand_rest_osc_opening_out: [F; 1],
+    n33_primitives_hand_rest_osc_opening_out: [F; 1],
     /// input of primitives.hand[rest].osc.kick (8 bytes)
-    n31_primitives_hand_rest_osc_kick_in: [F; 1],
+    n34_primitives_hand_rest_osc_kick_in: [F; 1],
     /// output of primitives.hand[rest].osc.kick (8 bytes)
-    n31_primitives_hand_rest_osc_kick_out: [F; 1],
+    n34_primitives_hand_rest_osc_kick_out: [F; 1],
+    /// input of primitives.hand[rest].released (8 bytes)
+    n35_primitives_hand_rest_released_in: [F; 1],
+    /// output of primitives.hand[rest].released (8 bytes)
+    n35_primitives_hand_rest_released_out: [F; 1],
     /// input of primitives.finger[thumb].u (8 bytes)
-    n32_primitives_finger_thumb_u_in: [F; 1],
+    n36_primitives_finger_thumb_u_in: [F; 1],
     /// output of primitives.finger[thumb].u (8 bytes)
-    n32_primitives_finger_thumb_u_out: [F; 1],
+    n36_primitives_finger_thumb_u_out: [F; 1],
     /// input of primitives.finger[thumb].inhibit (8 bytes)
-    n33_primitives_finger_thumb_inhibit_in: [F; 1],
+    n37_primitives_finger_thumb_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb].inhibit (8 bytes)
-    n33_primitives_finger_thumb_inhibit_out: [F; 1],
+    n37_primitives_finger_thumb_inhibit_out: [F; 1],
     /// input of primitives.finger[thumb].open (8 bytes)
-    n34_primitives_finger_thumb_open_in: [F; 1],
+    n38_primitives_finger_thumb_open_in: [F; 1],
     /// output of primitives.finger[thumb].open (8 bytes)
-    n34_primitives_finger_thumb_open_out: [F; 1],
+    n38_primitives_finger_thumb_open_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].u (8 bytes)
-    n35_primitives_finger_thumb_opposition_u_in: [F; 1],
+    n39_primitives_finger_thumb_opposition_u_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].u (8 bytes)
-    n35_primitives_finger_thumb_opposition_u_out: [F; 1],
+    n39_primitives_finger_thumb_opposition_u_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n36_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
+    n40_primitives_finger_thumb_opposition_inhibit_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].inhibit (8 bytes)
-    n36_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
+    n40_primitives_finger_thumb_opposition_inhibit_out: [F; 1],
     /// input of primitives.finger[thumb_opposition].open (8 bytes)
-    n37_primitives_finger_thumb_opposition_open_in: [F; 1],
+    n41_primitives_finger_thumb_opposition_open_in: [F; 1],
     /// output of primitives.finger[thumb_opposition].open (8 bytes)
-    n37_primitives_finger_thumb_opposition_open_out: [F; 1],
+    n41_primitives_finger_thumb_opposition_open_out: [F; 1],
     /// input of primitives.finger[index].u (8 bytes)
-    n38_primitives_finger_index_u_in: [F; 1],
+    n42_primitives_finger_index_u_in: [F; 1],
     /// output of primitives.finger[index].u (8 bytes)
-    n38_primitives_finger_index_u_out: [F; 1],
+    n42_primitives_finger_index_u_out: [F; 1],
     /// input of primitives.finger[index].inhibit (8 bytes)
-    n39_primitives_finger_index_inhibit_in: [F; 1],
+    n43_primitives_finger_index_inhibit_in: [F; 1],
     /// output of primitives.finger[index].inhibit (8 bytes)
-    n39_primitives_finger_index_inhibit_out: [F; 1],
+    n43_primitives_finger_index_inhibit_out: [F; 1],
     /// input of primitives.finger[index].open (8 bytes)
-    n40_primitives_finger_index_open_in: [F; 1],
+    n44_primitives_finger_index_open_in: [F; 1],
     /// output of primitives.finger[index].open (8 bytes)
-    n40_primitives_finger_index_open_out: [F; 1],
+    n44_primitives_finger_index_open_out: [F; 1],
     /// input of primitives.finger[middle].u (8 bytes)
-    n41_primitives_finger_middle_u_in: [F; 1],
+    n45_primitives_finger_middle_u_in: [F; 1],
     /// output of primitives.finger[middle].u (8 bytes)
-    n41_primitives_finger_middle_u_out: [F; 1],
+    n45_primitives_finger_middle_u_out: [F; 1],
     /// input of primitives.finger[middle].inhibit (8 bytes)
-    n42_primitives_finger_middle_inhibit_in: [F; 1],
+    n46_primitives_finger_middle_inhibit_in: [F; 1],
     /// output of primitives.finger[middle].inhibit (8 bytes)
-    n42_primitives_finger_middle_inhibit_out: [F; 1],
+    n46_primitives_finger_middle_inhibit_out: [F; 1],
     /// input of primitives.finger[middle].open (8 bytes)
-    n43_primitives_finger_middle_open_in: [F; 1],
+    n47_primitives_finger_middle_open_in: [F; 1],
     /// output of primitives.finger[middle].open (8 bytes)
-    n43_primitives_finger_middle_open_out: [F; 1],
+    n47_primitives_finger_middle_open_out: [F; 1],
     /// input of primitives.finger[ring].u (8 bytes)
-    n44_primitives_finger_ring_u_in: [F; 1],
+    n48_primitives_finger_ring_u_in: [F; 1],
     /// output of primitives.finger[ring].u (8 bytes)
-    n44_primitives_finger_ring_u_out: [F; 1],
+    n48_primitives_finger_ring_u_out: [F; 1],
     /// input of primitives.finger[ring].inhibit (8 bytes)
-    n45_primitives_finger_ring_inhibit_in: [F; 1],
+    n49_primitives_finger_ring_inhibit_in: [F; 1],
     /// output of primitives.finger[ring].inhibit (8 bytes)
-    n45_primitives_finger_ring_inhibit_out: [F; 1],
+    n49_primitives_finger_ring_inhibit_out: [F; 1],
     /// input of primitives.finger[ring].open (8 bytes)
-    n46_primitives_finger_ring_open_in: [F; 1],
+    n50_primitives_finger_ring_open_in: [F; 1],
     /// output of primitives.finger[ring].open (8 bytes)
-    n46_primitives_finger_ring_open_out: [F; 1],
+    n50_primitives_finger_ring_open_out: [F; 1],
     /// input of primitives.finger[pinky].u (8 bytes)
-    n47_primitives_finger_pinky_u_in: [F; 1],
+    n51_primitives_finger_pinky_u_in: [F; 1],
     /// output of primitives.finger[pinky].u (8 bytes)
-    n47_primitives_finger_pinky_u_out: [F; 1],
+    n51_primitives_finger_pinky_u_out: [F; 1],
     /// input of primitives.finger[pinky].inhibit (8 bytes)
-    n48_primitives_finger_pinky_inhibit_in: [F; 1],
+    n52_primitives_finger_pinky_inhibit_in: [F; 1],
     /// output of primitives.finger[pinky].inhibit (8 bytes)
-    n48_primitives_finger_pinky_inhibit_out: [F; 1],
+    n52_primitives_finger_pinky_inhibit_out: [F; 1],
     /// input of primitives.finger[pinky].open (8 bytes)
-    n49_primitives_finger_pinky_open_in: [F; 1],
+    n53_primitives_finger_pinky_open_in: [F; 1],
     /// output of primitives.finger[pinky].open (8 bytes)
-    n49_primitives_finger_pinky_open_out: [F; 1],
+    n53_primitives_finger_pinky_open_out: [F; 1],
     /// input of primitives.finger[finger_spread].u (8 bytes)
-    n50_primitives_finger_finger_spread_u_in: [F; 1],
+    n54_primitives_finger_finger_spread_u_in: [F; 1],
     /// output of primitives.finger[finger_spread].u (8 bytes)
-    n50_primitives_finger_finger_spread_u_out: [F; 1],
+    n54_primitives_finger_finger_spread_u_out: [F; 1],
     /// input of primitives.finger[finger_spread].inhibit (8 bytes)
-    n51_primitives_finger_finger_spread_inhibit_in: [F; 1],
+    n55_primitives_finger_finger_spread_inhibit_in: [F; 1],
     /// output of primitives.finger[finger_spread].inhibit (8 bytes)
-    n51_primitives_finger_finger_spread_inhibit_out: [F; 1],
+    n55_primitives_finger_finger_spread_inhibit_out: [F; 1],
     /// input of primitives.finger[finger_spread].open (8 bytes)
-    n52_primitives_finger_finger_spread_open_in: [F; 1],
+    n56_primitives_finger_finger_spread_open_in: [F; 1],
     /// output of primitives.finger[finger_spread].open (8 bytes)
-    n52_primitives_finger_finger_spread_open_out: [F; 1],
+    n56_primitives_finger_finger_spread_open_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n53_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
+    n57_reflexes_contact_right_hand_thumb_flexion_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].position (8 bytes)
-    n53_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
+    n57_reflexes_contact_right_hand_thumb_flexion_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
+    n58_reflexes_contact_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
+    n58_reflexes_contact_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n55_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
+    n59_reflexes_contact_right_hand_thumb_flexion_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].release (8 bytes)
-    n55_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
+    n59_reflexes_contact_right_hand_thumb_flexion_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
+    n60_reflexes_contact_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
+    n60_reflexes_contact_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Thumb_Flexion].one (0 bytes)
-    n57_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
+    n61_reflexes_contact_right_hand_thumb_flexion_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Thumb_Flexion].one (8 bytes)
-    n57_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
+    n61_reflexes_contact_right_hand_thumb_flexion_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n58_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
+    n62_reflexes_contact_right_hand_index_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].position (8 bytes)
-    n58_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
+    n62_reflexes_contact_right_hand_index_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
+    n63_reflexes_contact_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n60_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].release (8 bytes)
-    n60_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
+    n64_reflexes_contact_right_hand_index_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
+    n65_reflexes_contact_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Distal].one (0 bytes)
-    n62_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
+    n66_reflexes_contact_right_hand_index_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Distal].one (8 bytes)
-    n62_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
+    n66_reflexes_contact_right_hand_index_finger_distal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].position (8 bytes)
-    n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
+    n67_reflexes_contact_right_hand_index_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n68_reflexes_contact_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n68_reflexes_contact_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
+    n69_reflexes_contact_right_hand_index_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].release (8 bytes)
-    n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
+    n69_reflexes_contact_right_hand_index_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n70_reflexes_contact_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n70_reflexes_contact_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (0 bytes)
-    n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
+    n71_reflexes_contact_right_hand_index_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Index_Finger_Proximal].one (8 bytes)
-    n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
+    n71_reflexes_contact_right_hand_index_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (8 bytes)
-    n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
+    n72_reflexes_contact_right_hand_middle_finger_proximal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_proximal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (8 bytes)
-    n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
+    n74_reflexes_contact_right_hand_middle_finger_proximal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (0 bytes)
-    n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
+    n76_reflexes_contact_right_hand_middle_finger_proximal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (8 bytes)
-    n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
+    n76_reflexes_contact_right_hand_middle_finger_proximal_one_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
+    n77_reflexes_contact_right_hand_middle_finger_distal_position_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].position (8 bytes)
-    n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
+    n77_reflexes_contact_right_hand_middle_finger_distal_position_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n78_reflexes_contact_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n78_reflexes_contact_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
+    n79_reflexes_contact_right_hand_middle_finger_distal_release_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].release (8 bytes)
-    n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
+    n79_reflexes_contact_right_hand_middle_finger_distal_release_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n80_reflexes_contact_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n80_reflexes_contact_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (0 bytes)
-    n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
+    n81_reflexes_contact_right_hand_middle_finger_distal_one_in: [F; 0],
     /// output of reflexes.contact[Right_Hand_Middle_Finger_Distal].one (8 bytes)
-    n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
+    n81_reflexes_contact_right_hand_middle_finger_distal_one_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
+    n82_reflexes_gate_right_hand_thumb_flexion_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].contact (8 bytes)
-    n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
+    n82_reflexes_gate_right_hand_thumb_flexion_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
+    n83_reflexes_gate_right_hand_thumb_flexion_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].gate (8 bytes)
-    n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
+    n83_reflexes_gate_right_hand_thumb_flexion_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (0 bytes)
-    n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
+    n84_reflexes_gate_right_hand_thumb_flexion_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Thumb_Flexion].tonic (8 bytes)
-    n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
+    n84_reflexes_gate_right_hand_thumb_flexion_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n81_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
+    n85_reflexes_control_right_hand_thumb_flexion_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].target (8 bytes)
-    n81_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
+    n85_reflexes_control_right_hand_thumb_flexion_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n82_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
+    n86_reflexes_control_right_hand_thumb_flexion_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].effort (8 bytes)
-    n82_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
+    n86_reflexes_control_right_hand_thumb_flexion_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
+    n87_reflexes_control_right_hand_thumb_flexion_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].inhibit (8 bytes)
-    n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
+    n87_reflexes_control_right_hand_thumb_flexion_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
-    n85_reflexes_control_right_hand_thumb_flexion_correction_in: [F; 1],
+    n89_reflexes_control_right_hand_thumb_flexion_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].correction (8 bytes)
-    n85_reflexes_control_right_hand_thumb_flexion_correction_out: [F; 1],
+    n89_reflexes_control_right_hand_thumb_flexion_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n84_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
+    n88_reflexes_control_right_hand_thumb_flexion_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Thumb_Flexion].y (8 bytes)
-    n84_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
+    n88_reflexes_control_right_hand_thumb_flexion_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Thumb_Flexion] (0 bytes)
-    n86_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
+    n90_reflexes_target_right_hand_thumb_flexion_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Thumb_Flexion] (8 bytes)
-    n86_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
+    n90_reflexes_target_right_hand_thumb_flexion_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n87_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
+    n91_reflexes_gate_right_hand_index_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].contact (8 bytes)
-    n87_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
+    n91_reflexes_gate_right_hand_index_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n88_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
+    n92_reflexes_gate_right_hand_index_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].gate (8 bytes)
-    n88_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
+    n92_reflexes_gate_right_hand_index_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (0 bytes)
-    n89_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
+    n93_reflexes_gate_right_hand_index_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (8 bytes)
-    n89_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
+    n93_reflexes_gate_right_hand_index_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n90_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
+    n94_reflexes_control_right_hand_index_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].target (8 bytes)
-    n90_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
+    n94_reflexes_control_right_hand_index_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n91_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
+    n95_reflexes_control_right_hand_index_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].effort (8 bytes)
-    n91_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
+    n95_reflexes_control_right_hand_index_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n92_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
+    n96_reflexes_control_right_hand_index_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (8 bytes)
-    n92_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
+    n96_reflexes_control_right_hand_index_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
-    n94_reflexes_control_right_hand_index_finger_distal_correction_in: [F; 1],
+    n98_reflexes_control_right_hand_index_finger_distal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].correction (8 bytes)
-    n94_reflexes_control_right_hand_index_finger_distal_correction_out: [F; 1],
+    n98_reflexes_control_right_hand_index_finger_distal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n93_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
+    n97_reflexes_control_right_hand_index_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Distal].y (8 bytes)
-    n93_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
+    n97_reflexes_control_right_hand_index_finger_distal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Distal] (0 bytes)
-    n95_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
+    n99_reflexes_target_right_hand_index_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Distal] (8 bytes)
-    n95_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
+    n99_reflexes_target_right_hand_index_finger_distal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
+    n100_reflexes_gate_right_hand_index_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (8 bytes)
-    n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
+    n100_reflexes_gate_right_hand_index_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
+    n101_reflexes_gate_right_hand_index_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (8 bytes)
-    n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
+    n101_reflexes_gate_right_hand_index_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (0 bytes)
-    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
+    n102_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (8 bytes)
-    n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
+    n102_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
+    n103_reflexes_control_right_hand_index_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].target (8 bytes)
-    n99_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
+    n103_reflexes_control_right_hand_index_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
+    n104_reflexes_control_right_hand_index_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].effort (8 bytes)
-    n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
+    n104_reflexes_control_right_hand_index_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
+    n105_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (8 bytes)
-    n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
+    n105_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
-    n103_reflexes_control_right_hand_index_finger_proximal_correction_in: [F; 1],
+    n107_reflexes_control_right_hand_index_finger_proximal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].correction (8 bytes)
-    n103_reflexes_control_right_hand_index_finger_proximal_correction_out: [F; 1],
+    n107_reflexes_control_right_hand_index_finger_proximal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n102_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
+    n106_reflexes_control_right_hand_index_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Index_Finger_Proximal].y (8 bytes)
-    n102_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
+    n106_reflexes_control_right_hand_index_finger_proximal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Index_Finger_Proximal] (0 bytes)
-    n104_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
+    n108_reflexes_target_right_hand_index_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Index_Finger_Proximal] (8 bytes)
-    n104_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
+    n108_reflexes_target_right_hand_index_finger_proximal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
+    n109_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (8 bytes)
-    n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
+    n109_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
+    n110_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (8 bytes)
-    n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
+    n110_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (0 bytes)
-    n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
+    n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (8 bytes)
-    n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
+    n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n108_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
+    n112_reflexes_control_right_hand_middle_finger_proximal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].target (8 bytes)
-    n108_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
+    n112_reflexes_control_right_hand_middle_finger_proximal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n109_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
+    n113_reflexes_control_right_hand_middle_finger_proximal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (8 bytes)
-    n109_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
+    n113_reflexes_control_right_hand_middle_finger_proximal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
+    n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (8 bytes)
-    n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
+    n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
-    n112_reflexes_control_right_hand_middle_finger_proximal_correction_in: [F; 1],
+    n116_reflexes_control_right_hand_middle_finger_proximal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (8 bytes)
-    n112_reflexes_control_right_hand_middle_finger_proximal_correction_out: [F; 1],
+    n116_reflexes_control_right_hand_middle_finger_proximal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n111_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
+    n115_reflexes_control_right_hand_middle_finger_proximal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Proximal].y (8 bytes)
-    n111_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
+    n115_reflexes_control_right_hand_middle_finger_proximal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Proximal] (0 bytes)
-    n113_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
+    n117_reflexes_target_right_hand_middle_finger_proximal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Proximal] (8 bytes)
-    n113_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
+    n117_reflexes_target_right_hand_middle_finger_proximal_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n114_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
+    n118_reflexes_gate_right_hand_middle_finger_distal_contact_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (8 bytes)
-    n114_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
+    n118_reflexes_gate_right_hand_middle_finger_distal_contact_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n115_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
+    n119_reflexes_gate_right_hand_middle_finger_distal_gate_in: [F; 1],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (8 bytes)
-    n115_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
+    n119_reflexes_gate_right_hand_middle_finger_distal_gate_out: [F; 1],
     /// input of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (0 bytes)
-    n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
+    n120_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [F; 0],
     /// output of reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (8 bytes)
-    n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
+    n120_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n117_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
+    n121_reflexes_control_right_hand_middle_finger_distal_target_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].target (8 bytes)
-    n117_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
+    n121_reflexes_control_right_hand_middle_finger_distal_target_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n118_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
+    n122_reflexes_control_right_hand_middle_finger_distal_effort_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].effort (8 bytes)
-    n118_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
+    n122_reflexes_control_right_hand_middle_finger_distal_effort_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
+    n123_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (8 bytes)
-    n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
+    n123_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].correction (8 bytes)
-    n121_reflexes_control_right_hand_middle_finger_distal_correction_in: [F; 1],
+    n125_reflexes_control_right_hand_middle_finger_distal_correction_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].correction (8 bytes)
-    n121_reflexes_control_right_hand_middle_finger_distal_correction_out: [F; 1],
+    n125_reflexes_control_right_hand_middle_finger_distal_correction_out: [F; 1],
     /// input of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n120_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
+    n124_reflexes_control_right_hand_middle_finger_distal_y_in: [F; 1],
     /// output of reflexes.control[Right_Hand_Middle_Finger_Distal].y (8 bytes)
-    n120_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
+    n124_reflexes_control_right_hand_middle_finger_distal_y_out: [F; 1],
     /// input of reflexes.target[Right_Hand_Middle_Finger_Distal] (0 bytes)
-    n122_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
+    n126_reflexes_target_right_hand_middle_finger_distal_in: [F; 0],
     /// output of reflexes.target[Right_Hand_Middle_Finger_Distal] (8 bytes)
-    n122_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
+    n126_reflexes_target_right_hand_middle_finger_distal_out: [F; 1],
     /// decoded input of primitives.hand[cylinder].osc.osc (16 bytes)
     e0_primitives_hand_cylinder_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[cylinder].osc.osc (200 bytes)
-    e0_primitives_hand_cylinder_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (1600 bytes)
-    e0_primitives_hand_cylinder_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (816 bytes)
-    e0_primitives_hand_cylinder_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[cylinder].state (16 bytes)
-    e1_primitives_hand_cylinder_state_in: [F; 2],
-    /// voltages of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[cylinder].state (200 bytes)
-    e1_primitives_hand_cylinder_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].state (1600 bytes)
-    e1_primitives_hand_cylinder_state_p: [F; 200],
-    /// neurons of primitives.hand[cylinder].state that spiked this step (816 bytes)
-    e1_primitives_hand_cylinder_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[cylinder].osc.osc (4800 bytes)
+    e0_primitives_hand_cylinder_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[cylinder].osc.osc (600 bytes)
+    e0_primitives_hand_cylinder_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].osc.osc (4800 bytes)
+    e0_primitives_hand_cylinder_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[cylinder].osc.osc that spiked this step (2416 bytes)
+    e0_primitives_hand_cylinder_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[cylinder].hold (16 bytes)
+    e1_primitives_hand_cylinder_hold_in: [F; 2],
+    /// voltages of primitives.hand[cylinder].hold (800 bytes)
+    e1_primitives_hand_cylinder_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[cylinder].hold (100 bytes)
+    e1_primitives_hand_cylinder_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[cylinder].hold (800 bytes)
+    e1_primitives_hand_cylinder_hold_p: [F; 100],
+    /// neurons of primitives.hand[cylinder].hold that spiked this step (416 bytes)
+    e1_primitives_hand_cylinder_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.hand[pinch].osc.osc (16 bytes)
     e2_primitives_hand_pinch_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[pinch].osc.osc (200 bytes)
-    e2_primitives_hand_pinch_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (1600 bytes)
-    e2_primitives_hand_pinch_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (816 bytes)
-    e2_primitives_hand_pinch_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[pinch].state (16 bytes)
-    e3_primitives_hand_pinch_state_in: [F; 2],
-    /// voltages of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[pinch].state (200 bytes)
-    e3_primitives_hand_pinch_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[pinch].state (1600 bytes)
-    e3_primitives_hand_pinch_state_p: [F; 200],
-    /// neurons of primitives.hand[pinch].state that spiked this step (816 bytes)
-    e3_primitives_hand_pinch_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[pinch].osc.osc (4800 bytes)
+    e2_primitives_hand_pinch_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[pinch].osc.osc (600 bytes)
+    e2_primitives_hand_pinch_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].osc.osc (4800 bytes)
+    e2_primitives_hand_pinch_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[pinch].osc.osc that spiked this step (2416 bytes)
+    e2_primitives_hand_pinch_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[pinch].hold (16 bytes)
+    e3_primitives_hand_pinch_hold_in: [F; 2],
+    /// voltages of primitives.hand[pinch].hold (800 bytes)
+    e3_primitives_hand_pinch_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[pinch].hold (100 bytes)
+    e3_primitives_hand_pinch_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[pinch].hold (800 bytes)
+    e3_primitives_hand_pinch_hold_p: [F; 100],
+    /// neurons of primitives.hand[pinch].hold that spiked this step (416 bytes)
+    e3_primitives_hand_pinch_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.hand[sphere].osc.osc (16 bytes)
     e4_primitives_hand_sphere_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[sphere].osc.osc (200 bytes)
-    e4_primitives_hand_sphere_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (1600 bytes)
-    e4_primitives_hand_sphere_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (816 bytes)
-    e4_primitives_hand_sphere_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[sphere].state (16 bytes)
-    e5_primitives_hand_sphere_state_in: [F; 2],
-    /// voltages of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[sphere].state (200 bytes)
-    e5_primitives_hand_sphere_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[sphere].state (1600 bytes)
-    e5_primitives_hand_sphere_state_p: [F; 200],
-    /// neurons of primitives.hand[sphere].state that spiked this step (816 bytes)
-    e5_primitives_hand_sphere_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[sphere].osc.osc (4800 bytes)
+    e4_primitives_hand_sphere_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[sphere].osc.osc (600 bytes)
+    e4_primitives_hand_sphere_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].osc.osc (4800 bytes)
+    e4_primitives_hand_sphere_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[sphere].osc.osc that spiked this step (2416 bytes)
+    e4_primitives_hand_sphere_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[sphere].hold (16 bytes)
+    e5_primitives_hand_sphere_hold_in: [F; 2],
+    /// voltages of primitives.hand[sphere].hold (800 bytes)
+    e5_primitives_hand_sphere_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[sphere].hold (100 bytes)
+    e5_primitives_hand_sphere_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[sphere].hold (800 bytes)
+    e5_primitives_hand_sphere_hold_p: [F; 100],
+    /// neurons of primitives.hand[sphere].hold that spiked this step (416 bytes)
+    e5_primitives_hand_sphere_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.hand[rest].osc.osc (16 bytes)
     e6_primitives_hand_rest_osc_osc_in: [F; 2],
-    /// voltages of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[rest].osc.osc (200 bytes)
-    e6_primitives_hand_rest_osc_osc_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (1600 bytes)
-    e6_primitives_hand_rest_osc_osc_p: [F; 200],
-    /// neurons of primitives.hand[rest].osc.osc that spiked this step (816 bytes)
-    e6_primitives_hand_rest_osc_osc_spk: ::snnc_runtime::Spikes<200>,
-    /// decoded input of primitives.hand[rest].state (16 bytes)
-    e7_primitives_hand_rest_state_in: [F; 2],
-    /// voltages of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_v: [F; 200],
-    /// steps left of the refractory periods of primitives.hand[rest].state (200 bytes)
-    e7_primitives_hand_rest_state_r: [u8; 200],
-    /// factors of the steps that end the refractory periods of primitives.hand[rest].state (1600 bytes)
-    e7_primitives_hand_rest_state_p: [F; 200],
-    /// neurons of primitives.hand[rest].state that spiked this step (816 bytes)
-    e7_primitives_hand_rest_state_spk: ::snnc_runtime::Spikes<200>,
+    /// voltages of primitives.hand[rest].osc.osc (4800 bytes)
+    e6_primitives_hand_rest_osc_osc_v: [F; 600],
+    /// steps left of the refractory periods of primitives.hand[rest].osc.osc (600 bytes)
+    e6_primitives_hand_rest_osc_osc_r: [u8; 600],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].osc.osc (4800 bytes)
+    e6_primitives_hand_rest_osc_osc_p: [F; 600],
+    /// neurons of primitives.hand[rest].osc.osc that spiked this step (2416 bytes)
+    e6_primitives_hand_rest_osc_osc_spk: ::snnc_runtime::Spikes<600>,
+    /// decoded input of primitives.hand[rest].hold (16 bytes)
+    e7_primitives_hand_rest_hold_in: [F; 2],
+    /// voltages of primitives.hand[rest].hold (800 bytes)
+    e7_primitives_hand_rest_hold_v: [F; 100],
+    /// steps left of the refractory periods of primitives.hand[rest].hold (100 bytes)
+    e7_primitives_hand_rest_hold_r: [u8; 100],
+    /// factors of the steps that end the refractory periods of primitives.hand[rest].hold (800 bytes)
+    e7_primitives_hand_rest_hold_p: [F; 100],
+    /// neurons of primitives.hand[rest].hold that spiked this step (416 bytes)
+    e7_primitives_hand_rest_hold_spk: ::snnc_runtime::Spikes<100>,
     /// decoded input of primitives.finger[thumb].error (8 bytes)
     e8_primitives_finger_thumb_error_in: [F; 1],
     /// voltages of primitives.finger[thumb].error (1600 bytes)
@@ -3454,9 +3470,9 @@ pub struct Network {
     /// neurons of reflexes.control[Right_Hand_Thumb_Flexion].xi that spiked this step (2016 bytes)
     e39_reflexes_control_right_hand_thumb_flexion_xi_spk: ::snnc_runtime::Spikes<500>,
     /// learned weights of reflexes.control[Right_Hand_Thumb_Flexion].adapt (by pre neuron) (4000 bytes)
-    c210_wts: [[F; 1]; 500],
+    c218_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Thumb_Flexion].adapt for the next step (4000 bytes)
-    c210_delta: [[F; 1]; 500],
+    c218_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (8 bytes)
     e40_reflexes_gate_right_hand_index_finger_distal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Distal].inhib (1600 bytes)
@@ -3484,9 +3500,9 @@ pub struct Network {
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (by pre neuron) (4000 bytes)
-    c226_wts: [[F; 1]; 500],
+    c234_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Index_Finger_Distal].adapt for the next step (4000 bytes)
-    c226_delta: [[F; 1]; 500],
+    c234_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (8 bytes)
     e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Index_Finger_Proximal].inhib (1600 bytes)
@@ -3514,9 +3530,9 @@ pub struct Network {
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
-    c242_wts: [[F; 1]; 500],
+    c250_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt for the next step (4000 bytes)
-    c242_delta: [[F; 1]; 500],
+    c250_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (8 bytes)
     e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Proximal].inhib (1600 bytes)
@@ -3544,9 +3560,9 @@ pub struct Network {
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (by pre neuron) (4000 bytes)
-    c258_wts: [[F; 1]; 500],
+    c266_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt for the next step (4000 bytes)
-    c258_delta: [[F; 1]; 500],
+    c266_delta: [[F; 1]; 500],
     /// decoded input of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (8 bytes)
     e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [F; 1],
     /// voltages of reflexes.gate[Right_Hand_Middle_Finger_Distal].inhib (1600 bytes)
@@ -3574,29 +3590,29 @@ pub struct Network {
         500,
     >,
     /// learned weights of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (by pre neuron) (4000 bytes)
-    c274_wts: [[F; 1]; 500],
+    c282_wts: [[F; 1]; 500],
     /// PES update of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt for the next step (4000 bytes)
-    c274_delta: [[F; 1]; 500],
+    c282_delta: [[F; 1]; 500],
     /// PES error of reflexes.control[Right_Hand_Thumb_Flexion].adapt (8 bytes)
-    c210_err: [F; 1],
+    c218_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Thumb_Flexion].adapt (PES) (4000 bytes)
-    c210_acts: [F; 500],
+    c218_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (8 bytes)
-    c226_err: [F; 1],
+    c234_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Index_Finger_Distal].adapt (PES) (4000 bytes)
-    c226_acts: [F; 500],
+    c234_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (8 bytes)
-    c242_err: [F; 1],
+    c250_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt (PES) (4000 bytes)
-    c242_acts: [F; 500],
+    c250_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (8 bytes)
-    c258_err: [F; 1],
+    c266_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt (PES) (4000 bytes)
-    c258_acts: [F; 500],
+    c266_acts: [F; 500],
     /// PES error of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (8 bytes)
-    c274_err: [F; 1],
+    c282_err: [F; 1],
     /// filtered pre activities of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt (PES) (4000 bytes)
-    c274_acts: [F; 500],
+    c282_acts: [F; 500],
     /// value of probe `contact[Right_Hand_Thumb_Flexion]` this step (8 bytes)
     probe0_contact_right_hand_thumb_flexion: [F; 1],
     /// synapse of probe `contact[Right_Hand_Thumb_Flexion]` (8 bytes)
@@ -3647,43 +3663,49 @@ pub struct Network {
 // SAFETY: every field is a float, an integer, or an array or plain struct of them, so all zeros is a valid value.
 unsafe impl ::snnc_runtime::Zeroable for Network {}
 impl Network {
-    /// A network in its initial state, returned by value: about 345 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
+    /// A network in its initial state, returned by value: about 369 KiB of state, which the caller's stack must hold. For large networks use [`Network::boxed`] (on the heap), or `snnc_runtime::Model::init` on memory of your own (for example a zeroed `static`).
     pub fn new() -> Network {
         Network {
             inputs: Inputs::ZERO,
             outputs: Outputs::ZERO,
             params: Params::DEFAULT,
             steps: 0,
-            c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
-            c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [0.0; 1],
-            c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [0.0; 1],
-            c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [0.0; 1],
-            c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [0.0; 1],
-            c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [0.0; 1],
-            lp0_u: [0.0; 38],
-            lp0_x: [0.0; 38],
+            c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w: [0.0; 1],
+            c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w: [0.0; 1],
+            c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w: [0.0; 1],
+            c56_primitives_hand_rest_start_primitives_hand_rest_released_w: [0.0; 1],
+            c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line: ::snnc_runtime::synapse::Delay::new(),
+            c220_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w: [0.0; 1],
+            c236_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w: [0.0; 1],
+            c252_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w: [0.0; 1],
+            c268_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w: [0.0; 1],
+            c284_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w: [0.0; 1],
+            lp0_u: [0.0; 32],
+            lp0_x: [0.0; 32],
             lp1_u: [0.0; 4],
             lp1_x: [0.0; 4],
             lp2_u: [0.0; 4],
             lp2_x: [0.0; 4],
-            lp3_u: [0.0; 241],
-            lp3_x: [0.0; 241],
+            lp3_u: [0.0; 229],
+            lp3_x: [0.0; 229],
             lp4_u: [0.0; 14],
             lp4_x: [0.0; 14],
-            lp5_u: [0.0; 5],
-            lp5_x: [0.0; 5],
-            e0_primitives_hand_cylinder_osc_osc_acc: [0.0; 7],
-            e1_primitives_hand_cylinder_state_acc: [0.0; 7],
-            e2_primitives_hand_pinch_osc_osc_acc: [0.0; 7],
-            e3_primitives_hand_pinch_state_acc: [0.0; 7],
-            e4_primitives_hand_sphere_osc_osc_acc: [0.0; 7],
-            e5_primitives_hand_sphere_state_acc: [0.0; 7],
-            e6_primitives_hand_rest_osc_osc_acc: [0.0; 7],
-            e7_primitives_hand_rest_state_acc: [0.0; 7],
+            lp5_u: [0.0; 14],
+            lp5_x: [0.0; 14],
+            lp6_u: [0.0; 5],
+            lp6_x: [0.0; 5],
+            e0_primitives_hand_cylinder_osc_osc_acc: [0.0; 14],
+            e1_primitives_hand_cylinder_hold_acc: [0.0; 2],
+            e2_primitives_hand_pinch_osc_osc_acc: [0.0; 14],
+            e3_primitives_hand_pinch_hold_acc: [0.0; 2],
+            e4_primitives_hand_sphere_osc_osc_acc: [0.0; 14],
+            e5_primitives_hand_sphere_hold_acc: [0.0; 2],
+            e6_primitives_hand_rest_osc_osc_acc: [0.0; 14],
+            e7_primitives_hand_rest_hold_acc: [0.0; 2],
             e8_primitives_finger_thumb_error_acc: [0.0; 1],
             e9_primitives_finger_thumb_act_acc: [0.0; 3],
             e10_primitives_finger_thumb_opposition_error_acc: [0.0; 1],
@@ -3731,278 +3753,270 @@ impl Network {
             n5_primitives_hand_cylinder_opening_out: [0.0; 1],
             n6_primitives_hand_cylinder_osc_start_in: [0.0; 1],
             n6_primitives_hand_cylinder_osc_start_out: [0.0; 1],
-            n7_primitives_hand_cylinder_osc_u_in: [0.0; 1],
-            n7_primitives_hand_cylinder_osc_u_out: [0.0; 1],
-            n8_primitives_hand_cylinder_osc_active_in: [0.0; 1],
-            n8_primitives_hand_cylinder_osc_active_out: [0.0; 1],
             n9_primitives_hand_cylinder_osc_opening_in: [0.0; 1],
             n9_primitives_hand_cylinder_osc_opening_out: [0.0; 1],
             n10_primitives_hand_cylinder_osc_kick_in: [0.0; 1],
             n10_primitives_hand_cylinder_osc_kick_out: [0.0; 1],
-            n11_primitives_hand_pinch_start_in: [0.0; 1],
-            n11_primitives_hand_pinch_start_out: [0.0; 1],
-            n12_primitives_hand_pinch_opening_in: [0.0; 1],
-            n12_primitives_hand_pinch_opening_out: [0.0; 1],
-            n13_primitives_hand_pinch_osc_start_in: [0.0; 1],
-            n13_primitives_hand_pinch_osc_start_out: [0.0; 1],
-            n14_primitives_hand_pinch_osc_u_in: [0.0; 1],
-            n14_primitives_hand_pinch_osc_u_out: [0.0; 1],
-            n15_primitives_hand_pinch_osc_active_in: [0.0; 1],
-            n15_primitives_hand_pinch_osc_active_out: [0.0; 1],
-            n16_primitives_hand_pinch_osc_opening_in: [0.0; 1],
-            n16_primitives_hand_pinch_osc_opening_out: [0.0; 1],
-            n17_primitives_hand_pinch_osc_kick_in: [0.0; 1],
-            n17_primitives_hand_pinch_osc_kick_out: [0.0; 1],
-            n18_primitives_hand_sphere_start_in: [0.0; 1],
-            n18_primitives_hand_sphere_start_out: [0.0; 1],
-            n19_primitives_hand_sphere_opening_in: [0.0; 1],
-            n19_primitives_hand_sphere_opening_out: [0.0; 1],
-            n20_primitives_hand_sphere_osc_start_in: [0.0; 1],
-            n20_primitives_hand_sphere_osc_start_out: [0.0; 1],
-            n21_primitives_hand_sphere_osc_u_in: [0.0; 1],
-            n21_primitives_hand_sphere_osc_u_out: [0.0; 1],
-            n22_primitives_hand_sphere_osc_active_in: [0.0; 1],
-            n22_primitives_hand_sphere_osc_active_out: [0.0; 1],
-            n23_primitives_hand_sphere_osc_opening_in: [0.0; 1],
-            n23_primitives_hand_sphere_osc_opening_out: [0.0; 1],
-            n24_primitives_hand_sphere_osc_kick_in: [0.0; 1],
-            n24_primitives_hand_sphere_osc_kick_out: [0.0; 1],
-            n25_primitives_hand_rest_start_in: [0.0; 1],
-            n25_primitives_hand_rest_start_out: [0.0; 1],
-            n26_primitives_hand_rest_opening_in: [0.0; 1],
-            n26_primitives_hand_rest_opening_out: [0.0; 1],
-            n27_primitives_hand_rest_osc_start_in: [0.0; 1],
-            n27_primitives_hand_rest_osc_start_out: [0.0; 1],
-            n28_primitives_hand_rest_osc_u_in: [0.0; 1],
-            n28_primitives_hand_rest_osc_u_out: [0.0; 1],
-            n29_primitives_hand_rest_osc_active_in: [0.0; 1],
-            n29_primitives_hand_rest_osc_active_out: [0.0; 1],
-            n30_primitives_hand_rest_osc_opening_in: [0.0; 1],
-            n30_primitives_hand_rest_osc_opening_out: [0.0; 1],
-            n31_primitives_hand_rest_osc_kick_in: [0.0; 1],
-            n31_primitives_hand_rest_osc_kick_out: [0.0; 1],
-            n32_primitives_finger_thumb_u_in: [0.0; 1],
-            n32_primitives_finger_thumb_u_out: [0.0; 1],
-            n33_primitives_finger_thumb_inhibit_in: [0.0; 1],
-            n33_primitives_finger_thumb_inhibit_out: [0.0; 1],
-            n34_primitives_finger_thumb_open_in: [0.0; 1],
-            n34_primitives_finger_thumb_open_out: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_u_in: [0.0; 1],
-            n35_primitives_finger_thumb_opposition_u_out: [0.0; 1],
-            n36_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
-            n36_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
-            n37_primitives_finger_thumb_opposition_open_in: [0.0; 1],
-            n37_primitives_finger_thumb_opposition_open_out: [0.0; 1],
-            n38_primitives_finger_index_u_in: [0.0; 1],
-            n38_primitives_finger_index_u_out: [0.0; 1],
-            n39_primitives_finger_index_inhibit_in: [0.0; 1],
-            n39_primitives_finger_index_inhibit_out: [0.0; 1],
-            n40_primitives_finger_index_open_in: [0.0; 1],
-            n40_primitives_finger_index_open_out: [0.0; 1],
-            n41_primitives_finger_middle_u_in: [0.0; 1],
-            n41_primitives_finger_middle_u_out: [0.0; 1],
-            n42_primitives_finger_middle_inhibit_in: [0.0; 1],
-            n42_primitives_finger_middle_inhibit_out: [0.0; 1],
-            n43_primitives_finger_middle_open_in: [0.0; 1],
-            n43_primitives_finger_middle_open_out: [0.0; 1],
-            n44_primitives_finger_ring_u_in: [0.0; 1],
-            n44_primitives_finger_ring_u_out: [0.0; 1],
-            n45_primitives_finger_ring_inhibit_in: [0.0; 1],
-            n45_primitives_finger_ring_inhibit_out: [0.0; 1],
-            n46_primitives_finger_ring_open_in: [0.0; 1],
-            n46_primitives_finger_ring_open_out: [0.0; 1],
-            n47_primitives_finger_pinky_u_in: [0.0; 1],
-            n47_primitives_finger_pinky_u_out: [0.0; 1],
-            n48_primitives_finger_pinky_inhibit_in: [0.0; 1],
-            n48_primitives_finger_pinky_inhibit_out: [0.0; 1],
-            n49_primitives_finger_pinky_open_in: [0.0; 1],
-            n49_primitives_finger_pinky_open_out: [0.0; 1],
-            n50_primitives_finger_finger_spread_u_in: [0.0; 1],
-            n50_primitives_finger_finger_spread_u_out: [0.0; 1],
-            n51_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
-            n51_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
-            n52_primitives_finger_finger_spread_open_in: [0.0; 1],
-            n52_primitives_finger_finger_spread_open_out: [0.0; 1],
-            n53_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
-            n53_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
-            n54_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n54_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n55_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
-            n55_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
-            n56_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n56_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n57_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
-            n57_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
-            n58_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
-            n58_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
-            n59_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n59_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n60_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
-            n60_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
-            n61_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n61_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n62_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
-            n62_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
-            n63_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
-            n63_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
-            n64_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n64_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n65_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
-            n65_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
-            n66_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n66_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n67_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
-            n67_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
-            n68_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
-            n68_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
-            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n70_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
-            n70_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
-            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n72_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
-            n72_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
-            n73_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
-            n73_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
-            n74_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n74_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n75_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
-            n75_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
-            n76_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n76_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n77_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
-            n77_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
-            n78_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
-            n78_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
-            n79_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
-            n79_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
-            n80_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
-            n80_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
-            n81_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
-            n81_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
-            n82_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
-            n82_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
-            n83_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
-            n83_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
-            n85_reflexes_control_right_hand_thumb_flexion_correction_in: [0.0; 1],
-            n85_reflexes_control_right_hand_thumb_flexion_correction_out: [0.0; 1],
-            n84_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
-            n84_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
-            n86_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
-            n86_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
-            n87_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
-            n87_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
-            n88_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
-            n88_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
-            n89_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
-            n89_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
-            n90_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
-            n90_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
-            n91_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
-            n91_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
-            n92_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
-            n92_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
-            n94_reflexes_control_right_hand_index_finger_distal_correction_in: [0.0; 1],
-            n94_reflexes_control_right_hand_index_finger_distal_correction_out: [0.0; 1],
-            n93_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
-            n93_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
-            n95_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
-            n95_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
-            n96_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
-            n96_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
-            n97_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
-            n97_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
-            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
-            n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
-            n99_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
-            n100_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
-            n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
-            n103_reflexes_control_right_hand_index_finger_proximal_correction_in: [0.0; 1],
-            n103_reflexes_control_right_hand_index_finger_proximal_correction_out: [0.0; 1],
-            n102_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
-            n102_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
-            n104_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
-            n104_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
-            n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
-            n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
-            n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
-            n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
-            n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
-            n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
-            n108_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
-            n108_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
-            n109_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
-            n109_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
-            n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
-            n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
-            n112_reflexes_control_right_hand_middle_finger_proximal_correction_in: [0.0; 1],
-            n112_reflexes_control_right_hand_middle_finger_proximal_correction_out: [0.0; 1],
-            n111_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
-            n111_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
-            n113_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
-            n113_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
-            n114_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
-            n114_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
-            n115_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
-            n115_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
-            n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
-            n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
-            n117_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
-            n117_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
-            n118_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
-            n118_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
-            n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
-            n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
-            n121_reflexes_control_right_hand_middle_finger_distal_correction_in: [0.0; 1],
-            n121_reflexes_control_right_hand_middle_finger_distal_correction_out: [0.0; 1],
-            n120_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
-            n120_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
-            n122_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
-            n122_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
+            n11_primitives_hand_cylinder_released_in: [0.0; 1],
+            n11_primitives_hand_cylinder_released_out: [0.0; 1],
+            n12_primitives_hand_pinch_start_in: [0.0; 1],
+            n12_primitives_hand_pinch_start_out: [0.0; 1],
+            n13_primitives_hand_pinch_opening_in: [0.0; 1],
+            n13_primitives_hand_pinch_opening_out: [0.0; 1],
+            n14_primitives_hand_pinch_osc_start_in: [0.0; 1],
+            n14_primitives_hand_pinch_osc_start_out: [0.0; 1],
+            n17_primitives_hand_pinch_osc_opening_in: [0.0; 1],
+            n17_primitives_hand_pinch_osc_opening_out: [0.0; 1],
+            n18_primitives_hand_pinch_osc_kick_in: [0.0; 1],
+            n18_primitives_hand_pinch_osc_kick_out: [0.0; 1],
+            n19_primitives_hand_pinch_released_in: [0.0; 1],
+            n19_primitives_hand_pinch_released_out: [0.0; 1],
+            n20_primitives_hand_sphere_start_in: [0.0; 1],
+            n20_primitives_hand_sphere_start_out: [0.0; 1],
+            n21_primitives_hand_sphere_opening_in: [0.0; 1],
+            n21_primitives_hand_sphere_opening_out: [0.0; 1],
+            n22_primitives_hand_sphere_osc_start_in: [0.0; 1],
+            n22_primitives_hand_sphere_osc_start_out: [0.0; 1],
+            n25_primitives_hand_sphere_osc_opening_in: [0.0; 1],
+            n25_primitives_hand_sphere_osc_opening_out: [0.0; 1],
+            n26_primitives_hand_sphere_osc_kick_in: [0.0; 1],
+            n26_primitives_hand_sphere_osc_kick_out: [0.0; 1],
+            n27_primitives_hand_sphere_released_in: [0.0; 1],
+            n27_primitives_hand_sphere_released_out: [0.0; 1],
+            n28_primitives_hand_rest_start_in: [0.0; 1],
+            n28_primitives_hand_rest_start_out: [0.0; 1],
+            n29_primitives_hand_rest_opening_in: [0.0; 1],
+            n29_primitives_hand_rest_opening_out: [0.0; 1],
+            n30_primitives_hand_rest_osc_start_in: [0.0; 1],
+            n30_primitives_hand_rest_osc_start_out: [0.0; 1],
+            n33_primitives_hand_rest_osc_opening_in: [0.0; 1],
+            n33_primitives_hand_rest_osc_opening_out: [0.0; 1],
+            n34_primitives_hand_rest_osc_kick_in: [0.0; 1],
+            n34_primitives_hand_rest_osc_kick_out: [0.0; 1],
+            n35_primitives_hand_rest_released_in: [0.0; 1],
+            n35_primitives_hand_rest_released_out: [0.0; 1],
+            n36_primitives_finger_thumb_u_in: [0.0; 1],
+            n36_primitives_finger_thumb_u_out: [0.0; 1],
+            n37_primitives_finger_thumb_inhibit_in: [0.0; 1],
+            n37_primitives_finger_thumb_inhibit_out: [0.0; 1],
+            n38_primitives_finger_thumb_open_in: [0.0; 1],
+            n38_primitives_finger_thumb_open_out: [0.0; 1],
+            n39_primitives_finger_thumb_opposition_u_in: [0.0; 1],
+            n39_primitives_finger_thumb_opposition_u_out: [0.0; 1],
+            n40_primitives_finger_thumb_opposition_inhibit_in: [0.0; 1],
+            n40_primitives_finger_thumb_opposition_inhibit_out: [0.0; 1],
+            n41_primitives_finger_thumb_opposition_open_in: [0.0; 1],
+            n41_primitives_finger_thumb_opposition_open_out: [0.0; 1],
+            n42_primitives_finger_index_u_in: [0.0; 1],
+            n42_primitives_finger_index_u_out: [0.0; 1],
+            n43_primitives_finger_index_inhibit_in: [0.0; 1],
+            n43_primitives_finger_index_inhibit_out: [0.0; 1],
+            n44_primitives_finger_index_open_in: [0.0; 1],
+            n44_primitives_finger_index_open_out: [0.0; 1],
+            n45_primitives_finger_middle_u_in: [0.0; 1],
+            n45_primitives_finger_middle_u_out: [0.0; 1],
+            n46_primitives_finger_middle_inhibit_in: [0.0; 1],
+            n46_primitives_finger_middle_inhibit_out: [0.0; 1],
+            n47_primitives_finger_middle_open_in: [0.0; 1],
+            n47_primitives_finger_middle_open_out: [0.0; 1],
+            n48_primitives_finger_ring_u_in: [0.0; 1],
+            n48_primitives_finger_ring_u_out: [0.0; 1],
+            n49_primitives_finger_ring_inhibit_in: [0.0; 1],
+            n49_primitives_finger_ring_inhibit_out: [0.0; 1],
+            n50_primitives_finger_ring_open_in: [0.0; 1],
+            n50_primitives_finger_ring_open_out: [0.0; 1],
+            n51_primitives_finger_pinky_u_in: [0.0; 1],
+            n51_primitives_finger_pinky_u_out: [0.0; 1],
+            n52_primitives_finger_pinky_inhibit_in: [0.0; 1],
+            n52_primitives_finger_pinky_inhibit_out: [0.0; 1],
+            n53_primitives_finger_pinky_open_in: [0.0; 1],
+            n53_primitives_finger_pinky_open_out: [0.0; 1],
+            n54_primitives_finger_finger_spread_u_in: [0.0; 1],
+            n54_primitives_finger_finger_spread_u_out: [0.0; 1],
+            n55_primitives_finger_finger_spread_inhibit_in: [0.0; 1],
+            n55_primitives_finger_finger_spread_inhibit_out: [0.0; 1],
+            n56_primitives_finger_finger_spread_open_in: [0.0; 1],
+            n56_primitives_finger_finger_spread_open_out: [0.0; 1],
+            n57_reflexes_contact_right_hand_thumb_flexion_position_in: [0.0; 1],
+            n57_reflexes_contact_right_hand_thumb_flexion_position_out: [0.0; 1],
+            n58_reflexes_contact_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n58_reflexes_contact_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n59_reflexes_contact_right_hand_thumb_flexion_release_in: [0.0; 1],
+            n59_reflexes_contact_right_hand_thumb_flexion_release_out: [0.0; 1],
+            n60_reflexes_contact_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n60_reflexes_contact_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n61_reflexes_contact_right_hand_thumb_flexion_one_in: [0.0; 0],
+            n61_reflexes_contact_right_hand_thumb_flexion_one_out: [0.0; 1],
+            n62_reflexes_contact_right_hand_index_finger_distal_position_in: [0.0; 1],
+            n62_reflexes_contact_right_hand_index_finger_distal_position_out: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n63_reflexes_contact_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_distal_release_in: [0.0; 1],
+            n64_reflexes_contact_right_hand_index_finger_distal_release_out: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n65_reflexes_contact_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n66_reflexes_contact_right_hand_index_finger_distal_one_in: [0.0; 0],
+            n66_reflexes_contact_right_hand_index_finger_distal_one_out: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_proximal_position_in: [0.0; 1],
+            n67_reflexes_contact_right_hand_index_finger_proximal_position_out: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n68_reflexes_contact_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n69_reflexes_contact_right_hand_index_finger_proximal_release_in: [0.0; 1],
+            n69_reflexes_contact_right_hand_index_finger_proximal_release_out: [0.0; 1],
+            n70_reflexes_contact_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n70_reflexes_contact_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n71_reflexes_contact_right_hand_index_finger_proximal_one_in: [0.0; 0],
+            n71_reflexes_contact_right_hand_index_finger_proximal_one_out: [0.0; 1],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_position_in: [0.0; 1],
+            n72_reflexes_contact_right_hand_middle_finger_proximal_position_out: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_proximal_release_in: [0.0; 1],
+            n74_reflexes_contact_right_hand_middle_finger_proximal_release_out: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n76_reflexes_contact_right_hand_middle_finger_proximal_one_in: [0.0; 0],
+            n76_reflexes_contact_right_hand_middle_finger_proximal_one_out: [0.0; 1],
+            n77_reflexes_contact_right_hand_middle_finger_distal_position_in: [0.0; 1],
+            n77_reflexes_contact_right_hand_middle_finger_distal_position_out: [0.0; 1],
+            n78_reflexes_contact_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n78_reflexes_contact_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n79_reflexes_contact_right_hand_middle_finger_distal_release_in: [0.0; 1],
+            n79_reflexes_contact_right_hand_middle_finger_distal_release_out: [0.0; 1],
+            n80_reflexes_contact_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n80_reflexes_contact_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n81_reflexes_contact_right_hand_middle_finger_distal_one_in: [0.0; 0],
+            n81_reflexes_contact_right_hand_middle_finger_distal_one_out: [0.0; 1],
+            n82_reflexes_gate_right_hand_thumb_flexion_contact_in: [0.0; 1],
+            n82_reflexes_gate_right_hand_thumb_flexion_contact_out: [0.0; 1],
+            n83_reflexes_gate_right_hand_thumb_flexion_gate_in: [0.0; 1],
+            n83_reflexes_gate_right_hand_thumb_flexion_gate_out: [0.0; 1],
+            n84_reflexes_gate_right_hand_thumb_flexion_tonic_in: [0.0; 0],
+            n84_reflexes_gate_right_hand_thumb_flexion_tonic_out: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_target_in: [0.0; 1],
+            n85_reflexes_control_right_hand_thumb_flexion_target_out: [0.0; 1],
+            n86_reflexes_control_right_hand_thumb_flexion_effort_in: [0.0; 1],
+            n86_reflexes_control_right_hand_thumb_flexion_effort_out: [0.0; 1],
+            n87_reflexes_control_right_hand_thumb_flexion_inhibit_in: [0.0; 1],
+            n87_reflexes_control_right_hand_thumb_flexion_inhibit_out: [0.0; 1],
+            n89_reflexes_control_right_hand_thumb_flexion_correction_in: [0.0; 1],
+            n89_reflexes_control_right_hand_thumb_flexion_correction_out: [0.0; 1],
+            n88_reflexes_control_right_hand_thumb_flexion_y_in: [0.0; 1],
+            n88_reflexes_control_right_hand_thumb_flexion_y_out: [0.0; 1],
+            n90_reflexes_target_right_hand_thumb_flexion_in: [0.0; 0],
+            n90_reflexes_target_right_hand_thumb_flexion_out: [0.0; 1],
+            n91_reflexes_gate_right_hand_index_finger_distal_contact_in: [0.0; 1],
+            n91_reflexes_gate_right_hand_index_finger_distal_contact_out: [0.0; 1],
+            n92_reflexes_gate_right_hand_index_finger_distal_gate_in: [0.0; 1],
+            n92_reflexes_gate_right_hand_index_finger_distal_gate_out: [0.0; 1],
+            n93_reflexes_gate_right_hand_index_finger_distal_tonic_in: [0.0; 0],
+            n93_reflexes_gate_right_hand_index_finger_distal_tonic_out: [0.0; 1],
+            n94_reflexes_control_right_hand_index_finger_distal_target_in: [0.0; 1],
+            n94_reflexes_control_right_hand_index_finger_distal_target_out: [0.0; 1],
+            n95_reflexes_control_right_hand_index_finger_distal_effort_in: [0.0; 1],
+            n95_reflexes_control_right_hand_index_finger_distal_effort_out: [0.0; 1],
+            n96_reflexes_control_right_hand_index_finger_distal_inhibit_in: [0.0; 1],
+            n96_reflexes_control_right_hand_index_finger_distal_inhibit_out: [0.0; 1],
+            n98_reflexes_control_right_hand_index_finger_distal_correction_in: [0.0; 1],
+            n98_reflexes_control_right_hand_index_finger_distal_correction_out: [0.0; 1],
+            n97_reflexes_control_right_hand_index_finger_distal_y_in: [0.0; 1],
+            n97_reflexes_control_right_hand_index_finger_distal_y_out: [0.0; 1],
+            n99_reflexes_target_right_hand_index_finger_distal_in: [0.0; 0],
+            n99_reflexes_target_right_hand_index_finger_distal_out: [0.0; 1],
+            n100_reflexes_gate_right_hand_index_finger_proximal_contact_in: [0.0; 1],
+            n100_reflexes_gate_right_hand_index_finger_proximal_contact_out: [0.0; 1],
+            n101_reflexes_gate_right_hand_index_finger_proximal_gate_in: [0.0; 1],
+            n101_reflexes_gate_right_hand_index_finger_proximal_gate_out: [0.0; 1],
+            n102_reflexes_gate_right_hand_index_finger_proximal_tonic_in: [0.0; 0],
+            n102_reflexes_gate_right_hand_index_finger_proximal_tonic_out: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_proximal_target_in: [0.0; 1],
+            n103_reflexes_control_right_hand_index_finger_proximal_target_out: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_proximal_effort_in: [0.0; 1],
+            n104_reflexes_control_right_hand_index_finger_proximal_effort_out: [0.0; 1],
+            n105_reflexes_control_right_hand_index_finger_proximal_inhibit_in: [0.0; 1],
+            n105_reflexes_control_right_hand_index_finger_proximal_inhibit_out: [0.0; 1],
+            n107_reflexes_control_right_hand_index_finger_proximal_correction_in: [0.0; 1],
+            n107_reflexes_control_right_hand_index_finger_proximal_correction_out: [0.0; 1],
+            n106_reflexes_control_right_hand_index_finger_proximal_y_in: [0.0; 1],
+            n106_reflexes_control_right_hand_index_finger_proximal_y_out: [0.0; 1],
+            n108_reflexes_target_right_hand_index_finger_proximal_in: [0.0; 0],
+            n108_reflexes_target_right_hand_index_finger_proximal_out: [0.0; 1],
+            n109_reflexes_gate_right_hand_middle_finger_proximal_contact_in: [0.0; 1],
+            n109_reflexes_gate_right_hand_middle_finger_proximal_contact_out: [0.0; 1],
+            n110_reflexes_gate_right_hand_middle_finger_proximal_gate_in: [0.0; 1],
+            n110_reflexes_gate_right_hand_middle_finger_proximal_gate_out: [0.0; 1],
+            n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_in: [0.0; 0],
+            n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_out: [0.0; 1],
+            n112_reflexes_control_right_hand_middle_finger_proximal_target_in: [0.0; 1],
+            n112_reflexes_control_right_hand_middle_finger_proximal_target_out: [0.0; 1],
+            n113_reflexes_control_right_hand_middle_finger_proximal_effort_in: [0.0; 1],
+            n113_reflexes_control_right_hand_middle_finger_proximal_effort_out: [0.0; 1],
+            n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_in: [0.0; 1],
+            n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_out: [0.0; 1],
+            n116_reflexes_control_right_hand_middle_finger_proximal_correction_in: [0.0; 1],
+            n116_reflexes_control_right_hand_middle_finger_proximal_correction_out: [0.0; 1],
+            n115_reflexes_control_right_hand_middle_finger_proximal_y_in: [0.0; 1],
+            n115_reflexes_control_right_hand_middle_finger_proximal_y_out: [0.0; 1],
+            n117_reflexes_target_right_hand_middle_finger_proximal_in: [0.0; 0],
+            n117_reflexes_target_right_hand_middle_finger_proximal_out: [0.0; 1],
+            n118_reflexes_gate_right_hand_middle_finger_distal_contact_in: [0.0; 1],
+            n118_reflexes_gate_right_hand_middle_finger_distal_contact_out: [0.0; 1],
+            n119_reflexes_gate_right_hand_middle_finger_distal_gate_in: [0.0; 1],
+            n119_reflexes_gate_right_hand_middle_finger_distal_gate_out: [0.0; 1],
+            n120_reflexes_gate_right_hand_middle_finger_distal_tonic_in: [0.0; 0],
+            n120_reflexes_gate_right_hand_middle_finger_distal_tonic_out: [0.0; 1],
+            n121_reflexes_control_right_hand_middle_finger_distal_target_in: [0.0; 1],
+            n121_reflexes_control_right_hand_middle_finger_distal_target_out: [0.0; 1],
+            n122_reflexes_control_right_hand_middle_finger_distal_effort_in: [0.0; 1],
+            n122_reflexes_control_right_hand_middle_finger_distal_effort_out: [0.0; 1],
+            n123_reflexes_control_right_hand_middle_finger_distal_inhibit_in: [0.0; 1],
+            n123_reflexes_control_right_hand_middle_finger_distal_inhibit_out: [0.0; 1],
+            n125_reflexes_control_right_hand_middle_finger_distal_correction_in: [0.0; 1],
+            n125_reflexes_control_right_hand_middle_finger_distal_correction_out: [0.0; 1],
+            n124_reflexes_control_right_hand_middle_finger_distal_y_in: [0.0; 1],
+            n124_reflexes_control_right_hand_middle_finger_distal_y_out: [0.0; 1],
+            n126_reflexes_target_right_hand_middle_finger_distal_in: [0.0; 0],
+            n126_reflexes_target_right_hand_middle_finger_distal_out: [0.0; 1],
             e0_primitives_hand_cylinder_osc_osc_in: [0.0; 2],
             e0_primitives_hand_cylinder_osc_osc_v: *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0,
-            e0_primitives_hand_cylinder_osc_osc_r: [0; 200],
-            e0_primitives_hand_cylinder_osc_osc_p: [0.0; 200],
+            e0_primitives_hand_cylinder_osc_osc_r: [0; 600],
+            e0_primitives_hand_cylinder_osc_osc_p: [0.0; 600],
             e0_primitives_hand_cylinder_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e1_primitives_hand_cylinder_state_in: [0.0; 2],
-            e1_primitives_hand_cylinder_state_v: *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0,
-            e1_primitives_hand_cylinder_state_r: [0; 200],
-            e1_primitives_hand_cylinder_state_p: [0.0; 200],
-            e1_primitives_hand_cylinder_state_spk: ::snnc_runtime::Spikes::new(),
+            e1_primitives_hand_cylinder_hold_in: [0.0; 2],
+            e1_primitives_hand_cylinder_hold_v: *E1_PRIMITIVES_HAND_CYLINDER_HOLD_V0,
+            e1_primitives_hand_cylinder_hold_r: [0; 100],
+            e1_primitives_hand_cylinder_hold_p: [0.0; 100],
+            e1_primitives_hand_cylinder_hold_spk: ::snnc_runtime::Spikes::new(),
             e2_primitives_hand_pinch_osc_osc_in: [0.0; 2],
             e2_primitives_hand_pinch_osc_osc_v: *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0,
-            e2_primitives_hand_pinch_osc_osc_r: [0; 200],
-            e2_primitives_hand_pinch_osc_osc_p: [0.0; 200],
+            e2_primitives_hand_pinch_osc_osc_r: [0; 600],
+            e2_primitives_hand_pinch_osc_osc_p: [0.0; 600],
             e2_primitives_hand_pinch_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e3_primitives_hand_pinch_state_in: [0.0; 2],
-            e3_primitives_hand_pinch_state_v: *E3_PRIMITIVES_HAND_PINCH_STATE_V0,
-            e3_primitives_hand_pinch_state_r: [0; 200],
-            e3_primitives_hand_pinch_state_p: [0.0; 200],
-            e3_primitives_hand_pinch_state_spk: ::snnc_runtime::Spikes::new(),
+            e3_primitives_hand_pinch_hold_in: [0.0; 2],
+            e3_primitives_hand_pinch_hold_v: *E3_PRIMITIVES_HAND_PINCH_HOLD_V0,
+            e3_primitives_hand_pinch_hold_r: [0; 100],
+            e3_primitives_hand_pinch_hold_p: [0.0; 100],
+            e3_primitives_hand_pinch_hold_spk: ::snnc_runtime::Spikes::new(),
             e4_primitives_hand_sphere_osc_osc_in: [0.0; 2],
             e4_primitives_hand_sphere_osc_osc_v: *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0,
-            e4_primitives_hand_sphere_osc_osc_r: [0; 200],
-            e4_primitives_hand_sphere_osc_osc_p: [0.0; 200],
+            e4_primitives_hand_sphere_osc_osc_r: [0; 600],
+            e4_primitives_hand_sphere_osc_osc_p: [0.0; 600],
             e4_primitives_hand_sphere_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e5_primitives_hand_sphere_state_in: [0.0; 2],
-            e5_primitives_hand_sphere_state_v: *E5_PRIMITIVES_HAND_SPHERE_STATE_V0,
-            e5_primitives_hand_sphere_state_r: [0; 200],
-            e5_primitives_hand_sphere_state_p: [0.0; 200],
-            e5_primitives_hand_sphere_state_spk: ::snnc_runtime::Spikes::new(),
+            e5_primitives_hand_sphere_hold_in: [0.0; 2],
+            e5_primitives_hand_sphere_hold_v: *E5_PRIMITIVES_HAND_SPHERE_HOLD_V0,
+            e5_primitives_hand_sphere_hold_r: [0; 100],
+            e5_primitives_hand_sphere_hold_p: [0.0; 100],
+            e5_primitives_hand_sphere_hold_spk: ::snnc_runtime::Spikes::new(),
             e6_primitives_hand_rest_osc_osc_in: [0.0; 2],
             e6_primitives_hand_rest_osc_osc_v: *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0,
-            e6_primitives_hand_rest_osc_osc_r: [0; 200],
-            e6_primitives_hand_rest_osc_osc_p: [0.0; 200],
+            e6_primitives_hand_rest_osc_osc_r: [0; 600],
+            e6_primitives_hand_rest_osc_osc_p: [0.0; 600],
             e6_primitives_hand_rest_osc_osc_spk: ::snnc_runtime::Spikes::new(),
-            e7_primitives_hand_rest_state_in: [0.0; 2],
-            e7_primitives_hand_rest_state_v: *E7_PRIMITIVES_HAND_REST_STATE_V0,
-            e7_primitives_hand_rest_state_r: [0; 200],
-            e7_primitives_hand_rest_state_p: [0.0; 200],
-            e7_primitives_hand_rest_state_spk: ::snnc_runtime::Spikes::new(),
+            e7_primitives_hand_rest_hold_in: [0.0; 2],
+            e7_primitives_hand_rest_hold_v: *E7_PRIMITIVES_HAND_REST_HOLD_V0,
+            e7_primitives_hand_rest_hold_r: [0; 100],
+            e7_primitives_hand_rest_hold_p: [0.0; 100],
+            e7_primitives_hand_rest_hold_spk: ::snnc_runtime::Spikes::new(),
             e8_primitives_finger_thumb_error_in: [0.0; 1],
             e8_primitives_finger_thumb_error_v: *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0,
             e8_primitives_finger_thumb_error_r: [0; 200],
@@ -4164,8 +4178,8 @@ impl Network {
             e39_reflexes_control_right_hand_thumb_flexion_xi_r: [0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_xi_p: [0.0; 500],
             e39_reflexes_control_right_hand_thumb_flexion_xi_spk: ::snnc_runtime::Spikes::new(),
-            c210_wts: *C210_COLS,
-            c210_delta: [[0.0; 1]; 500],
+            c218_wts: *C218_COLS,
+            c218_delta: [[0.0; 1]; 500],
             e40_reflexes_gate_right_hand_index_finger_distal_inhib_in: [0.0; 1],
             e40_reflexes_gate_right_hand_index_finger_distal_inhib_v: *E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0,
             e40_reflexes_gate_right_hand_index_finger_distal_inhib_r: [0; 200],
@@ -4177,8 +4191,8 @@ impl Network {
             e41_reflexes_control_right_hand_index_finger_distal_xi_r: [0; 500],
             e41_reflexes_control_right_hand_index_finger_distal_xi_p: [0.0; 500],
             e41_reflexes_control_right_hand_index_finger_distal_xi_spk: ::snnc_runtime::Spikes::new(),
-            c226_wts: *C226_COLS,
-            c226_delta: [[0.0; 1]; 500],
+            c234_wts: *C234_COLS,
+            c234_delta: [[0.0; 1]; 500],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in: [0.0; 1],
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v: *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0,
             e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r: [0; 200],
@@ -4190,8 +4204,8 @@ impl Network {
             e43_reflexes_control_right_hand_index_finger_proximal_xi_r: [0; 500],
             e43_reflexes_control_right_hand_index_finger_proximal_xi_p: [0.0; 500],
             e43_reflexes_control_right_hand_index_finger_proximal_xi_spk: ::snnc_runtime::Spikes::new(),
-            c242_wts: *C242_COLS,
-            c242_delta: [[0.0; 1]; 500],
+            c250_wts: *C250_COLS,
+            c250_delta: [[0.0; 1]; 500],
             e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in: [0.0; 1],
             e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v: *E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0,
             e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r: [0; 200],
@@ -4203,8 +4217,8 @@ impl Network {
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_r: [0; 500],
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_p: [0.0; 500],
             e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk: ::snnc_runtime::Spikes::new(),
-            c258_wts: *C258_COLS,
-            c258_delta: [[0.0; 1]; 500],
+            c266_wts: *C266_COLS,
+            c266_delta: [[0.0; 1]; 500],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in: [0.0; 1],
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v: *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0,
             e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r: [0; 200],
@@ -4216,18 +4230,18 @@ impl Network {
             e47_reflexes_control_right_hand_middle_finger_distal_xi_r: [0; 500],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_p: [0.0; 500],
             e47_reflexes_control_right_hand_middle_finger_distal_xi_spk: ::snnc_runtime::Spikes::new(),
-            c274_wts: *C274_COLS,
-            c274_delta: [[0.0; 1]; 500],
-            c210_err: [0.0; 1],
-            c210_acts: [0.0; 500],
-            c226_err: [0.0; 1],
-            c226_acts: [0.0; 500],
-            c242_err: [0.0; 1],
-            c242_acts: [0.0; 500],
-            c258_err: [0.0; 1],
-            c258_acts: [0.0; 500],
-            c274_err: [0.0; 1],
-            c274_acts: [0.0; 500],
+            c282_wts: *C282_COLS,
+            c282_delta: [[0.0; 1]; 500],
+            c218_err: [0.0; 1],
+            c218_acts: [0.0; 500],
+            c234_err: [0.0; 1],
+            c234_acts: [0.0; 500],
+            c250_err: [0.0; 1],
+            c250_acts: [0.0; 500],
+            c266_err: [0.0; 1],
+            c266_acts: [0.0; 500],
+            c282_err: [0.0; 1],
+            c282_acts: [0.0; 500],
             probe0_contact_right_hand_thumb_flexion: [0.0; 1],
             probe0_x: [0.0; 1],
             probe1_correction_y_right_hand_thumb_flexion: [0.0; 1],
@@ -4266,46 +4280,52 @@ impl Network {
         self.inputs = Inputs::ZERO;
         self.outputs = Outputs::ZERO;
         self.steps = 0;
+        self.c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w = [0.0; 1];
+        self.c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w = [0.0; 1];
+        self.c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w = [0.0; 1];
+        self.c56_primitives_hand_rest_start_primitives_hand_rest_released_w = [0.0; 1];
         self
-            .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
+            .c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line = ::snnc_runtime::synapse::Delay::new();
         self
-            .c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w = [0.0; 1];
+            .c220_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w = [0.0; 1];
         self
-            .c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w = [0.0; 1];
+            .c236_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w = [0.0; 1];
         self
-            .c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w = [0.0; 1];
+            .c252_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w = [0.0; 1];
         self
-            .c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w = [0.0; 1];
+            .c268_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w = [0.0; 1];
         self
-            .c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w = [0.0; 1];
-        self.lp0_u = [0.0; 38];
-        self.lp0_x = [0.0; 38];
+            .c284_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w = [0.0; 1];
+        self.lp0_u = [0.0; 32];
+        self.lp0_x = [0.0; 32];
         self.lp1_u = [0.0; 4];
         self.lp1_x = [0.0; 4];
         self.lp2_u = [0.0; 4];
         self.lp2_x = [0.0; 4];
-        self.lp3_u = [0.0; 241];
-        self.lp3_x = [0.0; 241];
+        self.lp3_u = [0.0; 229];
+        self.lp3_x = [0.0; 229];
         self.lp4_u = [0.0; 14];
         self.lp4_x = [0.0; 14];
-        self.lp5_u = [0.0; 5];
-        self.lp5_x = [0.0; 5];
-        self.e0_primitives_hand_cylinder_osc_osc_acc = [0.0; 7];
-        self.e1_primitives_hand_cylinder_state_acc = [0.0; 7];
-        self.e2_primitives_hand_pinch_osc_osc_acc = [0.0; 7];
-        self.e3_primitives_hand_pinch_state_acc = [0.0; 7];
-        self.e4_primitives_hand_sphere_osc_osc_acc = [0.0; 7];
-        self.e5_primitives_hand_sphere_state_acc = [0.0; 7];
-        self.e6_primitives_hand_rest_osc_osc_acc = [0.0; 7];
-        self.e7_primitives_hand_rest_state_acc = [0.0; 7];
+        self.lp5_u = [0.0; 14];
+        self.lp5_x = [0.0; 14];
+        self.lp6_u = [0.0; 5];
+        self.lp6_x = [0.0; 5];
+        self.e0_primitives_hand_cylinder_osc_osc_acc = [0.0; 14];
+        self.e1_primitives_hand_cylinder_hold_acc = [0.0; 2];
+        self.e2_primitives_hand_pinch_osc_osc_acc = [0.0; 14];
+        self.e3_primitives_hand_pinch_hold_acc = [0.0; 2];
+        self.e4_primitives_hand_sphere_osc_osc_acc = [0.0; 14];
+        self.e5_primitives_hand_sphere_hold_acc = [0.0; 2];
+        self.e6_primitives_hand_rest_osc_osc_acc = [0.0; 14];
+        self.e7_primitives_hand_rest_hold_acc = [0.0; 2];
         self.e8_primitives_finger_thumb_error_acc = [0.0; 1];
         self.e9_primitives_finger_thumb_act_acc = [0.0; 3];
         self.e10_primitives_finger_thumb_opposition_error_acc = [0.0; 1];
@@ -4353,278 +4373,270 @@ impl Network {
         self.n5_primitives_hand_cylinder_opening_out = [0.0; 1];
         self.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
         self.n6_primitives_hand_cylinder_osc_start_out = [0.0; 1];
-        self.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
-        self.n7_primitives_hand_cylinder_osc_u_out = [0.0; 1];
-        self.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
-        self.n8_primitives_hand_cylinder_osc_active_out = [0.0; 1];
         self.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
         self.n9_primitives_hand_cylinder_osc_opening_out = [0.0; 1];
         self.n10_primitives_hand_cylinder_osc_kick_in = [0.0; 1];
         self.n10_primitives_hand_cylinder_osc_kick_out = [0.0; 1];
-        self.n11_primitives_hand_pinch_start_in = [0.0; 1];
-        self.n11_primitives_hand_pinch_start_out = [0.0; 1];
-        self.n12_primitives_hand_pinch_opening_in = [0.0; 1];
-        self.n12_primitives_hand_pinch_opening_out = [0.0; 1];
-        self.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
-        self.n13_primitives_hand_pinch_osc_start_out = [0.0; 1];
-        self.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
-        self.n14_primitives_hand_pinch_osc_u_out = [0.0; 1];
-        self.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
-        self.n15_primitives_hand_pinch_osc_active_out = [0.0; 1];
-        self.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
-        self.n16_primitives_hand_pinch_osc_opening_out = [0.0; 1];
-        self.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
-        self.n17_primitives_hand_pinch_osc_kick_out = [0.0; 1];
-        self.n18_primitives_hand_sphere_start_in = [0.0; 1];
-        self.n18_primitives_hand_sphere_start_out = [0.0; 1];
-        self.n19_primitives_hand_sphere_opening_in = [0.0; 1];
-        self.n19_primitives_hand_sphere_opening_out = [0.0; 1];
-        self.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
-        self.n20_primitives_hand_sphere_osc_start_out = [0.0; 1];
-        self.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
-        self.n21_primitives_hand_sphere_osc_u_out = [0.0; 1];
-        self.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
-        self.n22_primitives_hand_sphere_osc_active_out = [0.0; 1];
-        self.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
-        self.n23_primitives_hand_sphere_osc_opening_out = [0.0; 1];
-        self.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
-        self.n24_primitives_hand_sphere_osc_kick_out = [0.0; 1];
-        self.n25_primitives_hand_rest_start_in = [0.0; 1];
-        self.n25_primitives_hand_rest_start_out = [0.0; 1];
-        self.n26_primitives_hand_rest_opening_in = [0.0; 1];
-        self.n26_primitives_hand_rest_opening_out = [0.0; 1];
-        self.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
-        self.n27_primitives_hand_rest_osc_start_out = [0.0; 1];
-        self.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
-        self.n28_primitives_hand_rest_osc_u_out = [0.0; 1];
-        self.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
-        self.n29_primitives_hand_rest_osc_active_out = [0.0; 1];
-        self.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
-        self.n30_primitives_hand_rest_osc_opening_out = [0.0; 1];
-        self.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
-        self.n31_primitives_hand_rest_osc_kick_out = [0.0; 1];
-        self.n32_primitives_finger_thumb_u_in = [0.0; 1];
-        self.n32_primitives_finger_thumb_u_out = [0.0; 1];
-        self.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
-        self.n33_primitives_finger_thumb_inhibit_out = [0.0; 1];
-        self.n34_primitives_finger_thumb_open_in = [0.0; 1];
-        self.n34_primitives_finger_thumb_open_out = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
-        self.n35_primitives_finger_thumb_opposition_u_out = [0.0; 1];
-        self.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        self.n36_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
-        self.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
-        self.n37_primitives_finger_thumb_opposition_open_out = [0.0; 1];
-        self.n38_primitives_finger_index_u_in = [0.0; 1];
-        self.n38_primitives_finger_index_u_out = [0.0; 1];
-        self.n39_primitives_finger_index_inhibit_in = [0.0; 1];
-        self.n39_primitives_finger_index_inhibit_out = [0.0; 1];
-        self.n40_primitives_finger_index_open_in = [0.0; 1];
-        self.n40_primitives_finger_index_open_out = [0.0; 1];
-        self.n41_primitives_finger_middle_u_in = [0.0; 1];
-        self.n41_primitives_finger_middle_u_out = [0.0; 1];
-        self.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
-        self.n42_primitives_finger_middle_inhibit_out = [0.0; 1];
-        self.n43_primitives_finger_middle_open_in = [0.0; 1];
-        self.n43_primitives_finger_middle_open_out = [0.0; 1];
-        self.n44_primitives_finger_ring_u_in = [0.0; 1];
-        self.n44_primitives_finger_ring_u_out = [0.0; 1];
-        self.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
-        self.n45_primitives_finger_ring_inhibit_out = [0.0; 1];
-        self.n46_primitives_finger_ring_open_in = [0.0; 1];
-        self.n46_primitives_finger_ring_open_out = [0.0; 1];
-        self.n47_primitives_finger_pinky_u_in = [0.0; 1];
-        self.n47_primitives_finger_pinky_u_out = [0.0; 1];
-        self.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        self.n48_primitives_finger_pinky_inhibit_out = [0.0; 1];
-        self.n49_primitives_finger_pinky_open_in = [0.0; 1];
-        self.n49_primitives_finger_pinky_open_out = [0.0; 1];
-        self.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
-        self.n50_primitives_finger_finger_spread_u_out = [0.0; 1];
-        self.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        self.n51_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
-        self.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
-        self.n52_primitives_finger_finger_spread_open_out = [0.0; 1];
-        self.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
-        self.n53_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
-        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
-        self.n55_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
-        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
-        self.n57_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
-        self.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        self.n58_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
-        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        self.n60_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
-        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        self.n62_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
-        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        self.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
-        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        self.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
-        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        self.n67_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        self.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
-        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        self.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
-        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        self.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
-        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        self.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        self.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
-        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        self.n77_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
-        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        self.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
-        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        self.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
-        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        self.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
-        self.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
-        self.n81_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
-        self.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
-        self.n82_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
-        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        self.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
-        self.n85_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
-        self.n85_reflexes_control_right_hand_thumb_flexion_correction_out = [0.0; 1];
-        self.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        self.n84_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
-        self.n86_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        self.n86_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
-        self.n87_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        self.n87_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
-        self.n88_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        self.n88_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
-        self.n89_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        self.n89_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
-        self.n90_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        self.n90_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
-        self.n91_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        self.n91_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
-        self.n92_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        self.n92_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
-        self.n94_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
-        self.n94_reflexes_control_right_hand_index_finger_distal_correction_out = [0.0; 1];
-        self.n93_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        self.n93_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
-        self.n95_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        self.n95_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
-        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        self.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
-        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        self.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
-        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        self.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        self.n99_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        self.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        self.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
-        self.n103_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
-        self.n103_reflexes_control_right_hand_index_finger_proximal_correction_out = [0.0; 1];
-        self.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        self.n102_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
-        self.n104_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        self.n104_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
-        self.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        self.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
-        self.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        self.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
-        self.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        self.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
-        self.n108_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
-        self.n108_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
-        self.n109_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        self.n109_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
-        self.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        self.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
-        self.n112_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
-        self.n112_reflexes_control_right_hand_middle_finger_proximal_correction_out = [0.0; 1];
-        self.n111_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
-        self.n111_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
-        self.n113_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        self.n113_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
-        self.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        self.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
-        self.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
-        self.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
-        self.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
-        self.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
-        self.n117_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
-        self.n117_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
-        self.n118_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        self.n118_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
-        self.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
-        self.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
-        self.n121_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
-        self.n121_reflexes_control_right_hand_middle_finger_distal_correction_out = [0.0; 1];
-        self.n120_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
-        self.n120_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
-        self.n122_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
-        self.n122_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
+        self.n11_primitives_hand_cylinder_released_in = [0.0; 1];
+        self.n11_primitives_hand_cylinder_released_out = [0.0; 1];
+        self.n12_primitives_hand_pinch_start_in = [0.0; 1];
+        self.n12_primitives_hand_pinch_start_out = [0.0; 1];
+        self.n13_primitives_hand_pinch_opening_in = [0.0; 1];
+        self.n13_primitives_hand_pinch_opening_out = [0.0; 1];
+        self.n14_primitives_hand_pinch_osc_start_in = [0.0; 1];
+        self.n14_primitives_hand_pinch_osc_start_out = [0.0; 1];
+        self.n17_primitives_hand_pinch_osc_opening_in = [0.0; 1];
+        self.n17_primitives_hand_pinch_osc_opening_out = [0.0; 1];
+        self.n18_primitives_hand_pinch_osc_kick_in = [0.0; 1];
+        self.n18_primitives_hand_pinch_osc_kick_out = [0.0; 1];
+        self.n19_primitives_hand_pinch_released_in = [0.0; 1];
+        self.n19_primitives_hand_pinch_released_out = [0.0; 1];
+        self.n20_primitives_hand_sphere_start_in = [0.0; 1];
+        self.n20_primitives_hand_sphere_start_out = [0.0; 1];
+        self.n21_primitives_hand_sphere_opening_in = [0.0; 1];
+        self.n21_primitives_hand_sphere_opening_out = [0.0; 1];
+        self.n22_primitives_hand_sphere_osc_start_in = [0.0; 1];
+        self.n22_primitives_hand_sphere_osc_start_out = [0.0; 1];
+        self.n25_primitives_hand_sphere_osc_opening_in = [0.0; 1];
+        self.n25_primitives_hand_sphere_osc_opening_out = [0.0; 1];
+        self.n26_primitives_hand_sphere_osc_kick_in = [0.0; 1];
+        self.n26_primitives_hand_sphere_osc_kick_out = [0.0; 1];
+        self.n27_primitives_hand_sphere_released_in = [0.0; 1];
+        self.n27_primitives_hand_sphere_released_out = [0.0; 1];
+        self.n28_primitives_hand_rest_start_in = [0.0; 1];
+        self.n28_primitives_hand_rest_start_out = [0.0; 1];
+        self.n29_primitives_hand_rest_opening_in = [0.0; 1];
+        self.n29_primitives_hand_rest_opening_out = [0.0; 1];
+        self.n30_primitives_hand_rest_osc_start_in = [0.0; 1];
+        self.n30_primitives_hand_rest_osc_start_out = [0.0; 1];
+        self.n33_primitives_hand_rest_osc_opening_in = [0.0; 1];
+        self.n33_primitives_hand_rest_osc_opening_out = [0.0; 1];
+        self.n34_primitives_hand_rest_osc_kick_in = [0.0; 1];
+        self.n34_primitives_hand_rest_osc_kick_out = [0.0; 1];
+        self.n35_primitives_hand_rest_released_in = [0.0; 1];
+        self.n35_primitives_hand_rest_released_out = [0.0; 1];
+        self.n36_primitives_finger_thumb_u_in = [0.0; 1];
+        self.n36_primitives_finger_thumb_u_out = [0.0; 1];
+        self.n37_primitives_finger_thumb_inhibit_in = [0.0; 1];
+        self.n37_primitives_finger_thumb_inhibit_out = [0.0; 1];
+        self.n38_primitives_finger_thumb_open_in = [0.0; 1];
+        self.n38_primitives_finger_thumb_open_out = [0.0; 1];
+        self.n39_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        self.n39_primitives_finger_thumb_opposition_u_out = [0.0; 1];
+        self.n40_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        self.n40_primitives_finger_thumb_opposition_inhibit_out = [0.0; 1];
+        self.n41_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        self.n41_primitives_finger_thumb_opposition_open_out = [0.0; 1];
+        self.n42_primitives_finger_index_u_in = [0.0; 1];
+        self.n42_primitives_finger_index_u_out = [0.0; 1];
+        self.n43_primitives_finger_index_inhibit_in = [0.0; 1];
+        self.n43_primitives_finger_index_inhibit_out = [0.0; 1];
+        self.n44_primitives_finger_index_open_in = [0.0; 1];
+        self.n44_primitives_finger_index_open_out = [0.0; 1];
+        self.n45_primitives_finger_middle_u_in = [0.0; 1];
+        self.n45_primitives_finger_middle_u_out = [0.0; 1];
+        self.n46_primitives_finger_middle_inhibit_in = [0.0; 1];
+        self.n46_primitives_finger_middle_inhibit_out = [0.0; 1];
+        self.n47_primitives_finger_middle_open_in = [0.0; 1];
+        self.n47_primitives_finger_middle_open_out = [0.0; 1];
+        self.n48_primitives_finger_ring_u_in = [0.0; 1];
+        self.n48_primitives_finger_ring_u_out = [0.0; 1];
+        self.n49_primitives_finger_ring_inhibit_in = [0.0; 1];
+        self.n49_primitives_finger_ring_inhibit_out = [0.0; 1];
+        self.n50_primitives_finger_ring_open_in = [0.0; 1];
+        self.n50_primitives_finger_ring_open_out = [0.0; 1];
+        self.n51_primitives_finger_pinky_u_in = [0.0; 1];
+        self.n51_primitives_finger_pinky_u_out = [0.0; 1];
+        self.n52_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        self.n52_primitives_finger_pinky_inhibit_out = [0.0; 1];
+        self.n53_primitives_finger_pinky_open_in = [0.0; 1];
+        self.n53_primitives_finger_pinky_open_out = [0.0; 1];
+        self.n54_primitives_finger_finger_spread_u_in = [0.0; 1];
+        self.n54_primitives_finger_finger_spread_u_out = [0.0; 1];
+        self.n55_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        self.n55_primitives_finger_finger_spread_inhibit_out = [0.0; 1];
+        self.n56_primitives_finger_finger_spread_open_in = [0.0; 1];
+        self.n56_primitives_finger_finger_spread_open_out = [0.0; 1];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        self.n57_reflexes_contact_right_hand_thumb_flexion_position_out = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n58_reflexes_contact_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        self.n59_reflexes_contact_right_hand_thumb_flexion_release_out = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n60_reflexes_contact_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n61_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        self.n61_reflexes_contact_right_hand_thumb_flexion_one_out = [0.0; 1];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
+        self.n62_reflexes_contact_right_hand_index_finger_distal_position_out = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n63_reflexes_contact_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        self.n64_reflexes_contact_right_hand_index_finger_distal_release_out = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n65_reflexes_contact_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n66_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        self.n66_reflexes_contact_right_hand_index_finger_distal_one_out = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        self.n67_reflexes_contact_right_hand_index_finger_proximal_position_out = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n68_reflexes_contact_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        self.n69_reflexes_contact_right_hand_index_finger_proximal_release_out = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n71_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        self.n71_reflexes_contact_right_hand_index_finger_proximal_one_out = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
+        self.n72_reflexes_contact_right_hand_middle_finger_proximal_position_out = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        self.n74_reflexes_contact_right_hand_middle_finger_proximal_release_out = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n76_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        self.n76_reflexes_contact_right_hand_middle_finger_proximal_one_out = [0.0; 1];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        self.n77_reflexes_contact_right_hand_middle_finger_distal_position_out = [0.0; 1];
+        self.n78_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n78_reflexes_contact_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n79_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        self.n79_reflexes_contact_right_hand_middle_finger_distal_release_out = [0.0; 1];
+        self.n80_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n81_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        self.n81_reflexes_contact_right_hand_middle_finger_distal_one_out = [0.0; 1];
+        self.n82_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        self.n82_reflexes_gate_right_hand_thumb_flexion_contact_out = [0.0; 1];
+        self.n83_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        self.n83_reflexes_gate_right_hand_thumb_flexion_gate_out = [0.0; 1];
+        self.n84_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        self.n84_reflexes_gate_right_hand_thumb_flexion_tonic_out = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        self.n85_reflexes_control_right_hand_thumb_flexion_target_out = [0.0; 1];
+        self.n86_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        self.n86_reflexes_control_right_hand_thumb_flexion_effort_out = [0.0; 1];
+        self.n87_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        self.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out = [0.0; 1];
+        self.n89_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
+        self.n89_reflexes_control_right_hand_thumb_flexion_correction_out = [0.0; 1];
+        self.n88_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        self.n88_reflexes_control_right_hand_thumb_flexion_y_out = [0.0; 1];
+        self.n90_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        self.n90_reflexes_target_right_hand_thumb_flexion_out = [0.0; 1];
+        self.n91_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        self.n91_reflexes_gate_right_hand_index_finger_distal_contact_out = [0.0; 1];
+        self.n92_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        self.n92_reflexes_gate_right_hand_index_finger_distal_gate_out = [0.0; 1];
+        self.n93_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        self.n93_reflexes_gate_right_hand_index_finger_distal_tonic_out = [0.0; 1];
+        self.n94_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        self.n94_reflexes_control_right_hand_index_finger_distal_target_out = [0.0; 1];
+        self.n95_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        self.n95_reflexes_control_right_hand_index_finger_distal_effort_out = [0.0; 1];
+        self.n96_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        self.n96_reflexes_control_right_hand_index_finger_distal_inhibit_out = [0.0; 1];
+        self.n98_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
+        self.n98_reflexes_control_right_hand_index_finger_distal_correction_out = [0.0; 1];
+        self.n97_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        self.n97_reflexes_control_right_hand_index_finger_distal_y_out = [0.0; 1];
+        self.n99_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        self.n99_reflexes_target_right_hand_index_finger_distal_out = [0.0; 1];
+        self.n100_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        self.n100_reflexes_gate_right_hand_index_finger_proximal_contact_out = [0.0; 1];
+        self.n101_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        self.n101_reflexes_gate_right_hand_index_finger_proximal_gate_out = [0.0; 1];
+        self.n102_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        self.n102_reflexes_gate_right_hand_index_finger_proximal_tonic_out = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        self.n103_reflexes_control_right_hand_index_finger_proximal_target_out = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        self.n104_reflexes_control_right_hand_index_finger_proximal_effort_out = [0.0; 1];
+        self.n105_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        self.n105_reflexes_control_right_hand_index_finger_proximal_inhibit_out = [0.0; 1];
+        self.n107_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
+        self.n107_reflexes_control_right_hand_index_finger_proximal_correction_out = [0.0; 1];
+        self.n106_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        self.n106_reflexes_control_right_hand_index_finger_proximal_y_out = [0.0; 1];
+        self.n108_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        self.n108_reflexes_target_right_hand_index_finger_proximal_out = [0.0; 1];
+        self.n109_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        self.n109_reflexes_gate_right_hand_middle_finger_proximal_contact_out = [0.0; 1];
+        self.n110_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        self.n110_reflexes_gate_right_hand_middle_finger_proximal_gate_out = [0.0; 1];
+        self.n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        self.n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_out = [0.0; 1];
+        self.n112_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        self.n112_reflexes_control_right_hand_middle_finger_proximal_target_out = [0.0; 1];
+        self.n113_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        self.n113_reflexes_control_right_hand_middle_finger_proximal_effort_out = [0.0; 1];
+        self.n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        self.n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = [0.0; 1];
+        self.n116_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
+        self.n116_reflexes_control_right_hand_middle_finger_proximal_correction_out = [0.0; 1];
+        self.n115_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        self.n115_reflexes_control_right_hand_middle_finger_proximal_y_out = [0.0; 1];
+        self.n117_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        self.n117_reflexes_target_right_hand_middle_finger_proximal_out = [0.0; 1];
+        self.n118_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        self.n118_reflexes_gate_right_hand_middle_finger_distal_contact_out = [0.0; 1];
+        self.n119_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        self.n119_reflexes_gate_right_hand_middle_finger_distal_gate_out = [0.0; 1];
+        self.n120_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        self.n120_reflexes_gate_right_hand_middle_finger_distal_tonic_out = [0.0; 1];
+        self.n121_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        self.n121_reflexes_control_right_hand_middle_finger_distal_target_out = [0.0; 1];
+        self.n122_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        self.n122_reflexes_control_right_hand_middle_finger_distal_effort_out = [0.0; 1];
+        self.n123_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        self.n123_reflexes_control_right_hand_middle_finger_distal_inhibit_out = [0.0; 1];
+        self.n125_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
+        self.n125_reflexes_control_right_hand_middle_finger_distal_correction_out = [0.0; 1];
+        self.n124_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        self.n124_reflexes_control_right_hand_middle_finger_distal_y_out = [0.0; 1];
+        self.n126_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        self.n126_reflexes_target_right_hand_middle_finger_distal_out = [0.0; 1];
         self.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         self.e0_primitives_hand_cylinder_osc_osc_v = *E0_PRIMITIVES_HAND_CYLINDER_OSC_OSC_V0;
-        self.e0_primitives_hand_cylinder_osc_osc_r = [0; 200];
-        self.e0_primitives_hand_cylinder_osc_osc_p = [0.0; 200];
+        self.e0_primitives_hand_cylinder_osc_osc_r = [0; 600];
+        self.e0_primitives_hand_cylinder_osc_osc_p = [0.0; 600];
         self.e0_primitives_hand_cylinder_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e1_primitives_hand_cylinder_state_in = [0.0; 2];
-        self.e1_primitives_hand_cylinder_state_v = *E1_PRIMITIVES_HAND_CYLINDER_STATE_V0;
-        self.e1_primitives_hand_cylinder_state_r = [0; 200];
-        self.e1_primitives_hand_cylinder_state_p = [0.0; 200];
-        self.e1_primitives_hand_cylinder_state_spk = ::snnc_runtime::Spikes::new();
+        self.e1_primitives_hand_cylinder_hold_in = [0.0; 2];
+        self.e1_primitives_hand_cylinder_hold_v = *E1_PRIMITIVES_HAND_CYLINDER_HOLD_V0;
+        self.e1_primitives_hand_cylinder_hold_r = [0; 100];
+        self.e1_primitives_hand_cylinder_hold_p = [0.0; 100];
+        self.e1_primitives_hand_cylinder_hold_spk = ::snnc_runtime::Spikes::new();
         self.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
         self.e2_primitives_hand_pinch_osc_osc_v = *E2_PRIMITIVES_HAND_PINCH_OSC_OSC_V0;
-        self.e2_primitives_hand_pinch_osc_osc_r = [0; 200];
-        self.e2_primitives_hand_pinch_osc_osc_p = [0.0; 200];
+        self.e2_primitives_hand_pinch_osc_osc_r = [0; 600];
+        self.e2_primitives_hand_pinch_osc_osc_p = [0.0; 600];
         self.e2_primitives_hand_pinch_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e3_primitives_hand_pinch_state_in = [0.0; 2];
-        self.e3_primitives_hand_pinch_state_v = *E3_PRIMITIVES_HAND_PINCH_STATE_V0;
-        self.e3_primitives_hand_pinch_state_r = [0; 200];
-        self.e3_primitives_hand_pinch_state_p = [0.0; 200];
-        self.e3_primitives_hand_pinch_state_spk = ::snnc_runtime::Spikes::new();
+        self.e3_primitives_hand_pinch_hold_in = [0.0; 2];
+        self.e3_primitives_hand_pinch_hold_v = *E3_PRIMITIVES_HAND_PINCH_HOLD_V0;
+        self.e3_primitives_hand_pinch_hold_r = [0; 100];
+        self.e3_primitives_hand_pinch_hold_p = [0.0; 100];
+        self.e3_primitives_hand_pinch_hold_spk = ::snnc_runtime::Spikes::new();
         self.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
         self.e4_primitives_hand_sphere_osc_osc_v = *E4_PRIMITIVES_HAND_SPHERE_OSC_OSC_V0;
-        self.e4_primitives_hand_sphere_osc_osc_r = [0; 200];
-        self.e4_primitives_hand_sphere_osc_osc_p = [0.0; 200];
+        self.e4_primitives_hand_sphere_osc_osc_r = [0; 600];
+        self.e4_primitives_hand_sphere_osc_osc_p = [0.0; 600];
         self.e4_primitives_hand_sphere_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e5_primitives_hand_sphere_state_in = [0.0; 2];
-        self.e5_primitives_hand_sphere_state_v = *E5_PRIMITIVES_HAND_SPHERE_STATE_V0;
-        self.e5_primitives_hand_sphere_state_r = [0; 200];
-        self.e5_primitives_hand_sphere_state_p = [0.0; 200];
-        self.e5_primitives_hand_sphere_state_spk = ::snnc_runtime::Spikes::new();
+        self.e5_primitives_hand_sphere_hold_in = [0.0; 2];
+        self.e5_primitives_hand_sphere_hold_v = *E5_PRIMITIVES_HAND_SPHERE_HOLD_V0;
+        self.e5_primitives_hand_sphere_hold_r = [0; 100];
+        self.e5_primitives_hand_sphere_hold_p = [0.0; 100];
+        self.e5_primitives_hand_sphere_hold_spk = ::snnc_runtime::Spikes::new();
         self.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
         self.e6_primitives_hand_rest_osc_osc_v = *E6_PRIMITIVES_HAND_REST_OSC_OSC_V0;
-        self.e6_primitives_hand_rest_osc_osc_r = [0; 200];
-        self.e6_primitives_hand_rest_osc_osc_p = [0.0; 200];
+        self.e6_primitives_hand_rest_osc_osc_r = [0; 600];
+        self.e6_primitives_hand_rest_osc_osc_p = [0.0; 600];
         self.e6_primitives_hand_rest_osc_osc_spk = ::snnc_runtime::Spikes::new();
-        self.e7_primitives_hand_rest_state_in = [0.0; 2];
-        self.e7_primitives_hand_rest_state_v = *E7_PRIMITIVES_HAND_REST_STATE_V0;
-        self.e7_primitives_hand_rest_state_r = [0; 200];
-        self.e7_primitives_hand_rest_state_p = [0.0; 200];
-        self.e7_primitives_hand_rest_state_spk = ::snnc_runtime::Spikes::new();
+        self.e7_primitives_hand_rest_hold_in = [0.0; 2];
+        self.e7_primitives_hand_rest_hold_v = *E7_PRIMITIVES_HAND_REST_HOLD_V0;
+        self.e7_primitives_hand_rest_hold_r = [0; 100];
+        self.e7_primitives_hand_rest_hold_p = [0.0; 100];
+        self.e7_primitives_hand_rest_hold_spk = ::snnc_runtime::Spikes::new();
         self.e8_primitives_finger_thumb_error_in = [0.0; 1];
         self.e8_primitives_finger_thumb_error_v = *E8_PRIMITIVES_FINGER_THUMB_ERROR_V0;
         self.e8_primitives_finger_thumb_error_r = [0; 200];
@@ -4786,8 +4798,8 @@ impl Network {
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_r = [0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_p = [0.0; 500];
         self.e39_reflexes_control_right_hand_thumb_flexion_xi_spk = ::snnc_runtime::Spikes::new();
-        self.c210_wts = *C210_COLS;
-        self.c210_delta = [[0.0; 1]; 500];
+        self.c218_wts = *C218_COLS;
+        self.c218_delta = [[0.0; 1]; 500];
         self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_v = *E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_V0;
         self.e40_reflexes_gate_right_hand_index_finger_distal_inhib_r = [0; 200];
@@ -4799,8 +4811,8 @@ impl Network {
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_r = [0; 500];
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_p = [0.0; 500];
         self.e41_reflexes_control_right_hand_index_finger_distal_xi_spk = ::snnc_runtime::Spikes::new();
-        self.c226_wts = *C226_COLS;
-        self.c226_delta = [[0.0; 1]; 500];
+        self.c234_wts = *C234_COLS;
+        self.c234_delta = [[0.0; 1]; 500];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v = *E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_V0;
         self.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r = [0; 200];
@@ -4812,8 +4824,8 @@ impl Network {
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_r = [0; 500];
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_p = [0.0; 500];
         self.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk = ::snnc_runtime::Spikes::new();
-        self.c242_wts = *C242_COLS;
-        self.c242_delta = [[0.0; 1]; 500];
+        self.c250_wts = *C250_COLS;
+        self.c250_delta = [[0.0; 1]; 500];
         self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v = *E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_V0;
         self.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r = [0; 200];
@@ -4825,8 +4837,8 @@ impl Network {
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_r = [0; 500];
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_p = [0.0; 500];
         self.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk = ::snnc_runtime::Spikes::new();
-        self.c258_wts = *C258_COLS;
-        self.c258_delta = [[0.0; 1]; 500];
+        self.c266_wts = *C266_COLS;
+        self.c266_delta = [[0.0; 1]; 500];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v = *E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_V0;
         self.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r = [0; 200];
@@ -4838,18 +4850,18 @@ impl Network {
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_r = [0; 500];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_p = [0.0; 500];
         self.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk = ::snnc_runtime::Spikes::new();
-        self.c274_wts = *C274_COLS;
-        self.c274_delta = [[0.0; 1]; 500];
-        self.c210_err = [0.0; 1];
-        self.c210_acts = [0.0; 500];
-        self.c226_err = [0.0; 1];
-        self.c226_acts = [0.0; 500];
-        self.c242_err = [0.0; 1];
-        self.c242_acts = [0.0; 500];
-        self.c258_err = [0.0; 1];
-        self.c258_acts = [0.0; 500];
-        self.c274_err = [0.0; 1];
-        self.c274_acts = [0.0; 500];
+        self.c282_wts = *C282_COLS;
+        self.c282_delta = [[0.0; 1]; 500];
+        self.c218_err = [0.0; 1];
+        self.c218_acts = [0.0; 500];
+        self.c234_err = [0.0; 1];
+        self.c234_acts = [0.0; 500];
+        self.c250_err = [0.0; 1];
+        self.c250_acts = [0.0; 500];
+        self.c266_err = [0.0; 1];
+        self.c266_acts = [0.0; 500];
+        self.c282_err = [0.0; 1];
+        self.c282_acts = [0.0; 500];
         self.probe0_contact_right_hand_thumb_flexion = [0.0; 1];
         self.probe0_x = [0.0; 1];
         self.probe1_correction_y_right_hand_thumb_flexion = [0.0; 1];
@@ -5010,23 +5022,23 @@ fn step_body(net: &mut Network) {
         lif.step_encoded(enc, bias, x, gain, s, v, r, p, out, spk)
     }
     net.steps += 1;
-    for (w, d) in net.c210_wts.iter_mut().flatten().zip(net.c210_delta.iter().flatten())
+    for (w, d) in net.c218_wts.iter_mut().flatten().zip(net.c218_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c226_wts.iter_mut().flatten().zip(net.c226_delta.iter().flatten())
+    for (w, d) in net.c234_wts.iter_mut().flatten().zip(net.c234_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c242_wts.iter_mut().flatten().zip(net.c242_delta.iter().flatten())
+    for (w, d) in net.c250_wts.iter_mut().flatten().zip(net.c250_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c258_wts.iter_mut().flatten().zip(net.c258_delta.iter().flatten())
+    for (w, d) in net.c266_wts.iter_mut().flatten().zip(net.c266_delta.iter().flatten())
     {
         *w += *d;
     }
-    for (w, d) in net.c274_wts.iter_mut().flatten().zip(net.c274_delta.iter().flatten())
+    for (w, d) in net.c282_wts.iter_mut().flatten().zip(net.c282_delta.iter().flatten())
     {
         *w += *d;
     }
@@ -5035,33 +5047,33 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.activate[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C14_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[9 + r] = acc[r];
+                net.lp3_u[6 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.activate[1]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C25_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C29_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[19 + r] = acc[r];
+                net.lp3_u[13 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.activate[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C38_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C44_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[29 + r] = acc[r];
+                net.lp3_u[20 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.activate[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C51_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C59_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[39 + r] = acc[r];
+                net.lp3_u[27 + r] = acc[r];
             }
         }
     }
@@ -5070,41 +5082,41 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.position[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C158_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[116 + r] = acc[r];
+                net.lp3_u[104 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C170_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[129 + r] = acc[r];
+                net.lp3_u[117 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C182_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[142 + r] = acc[r];
+                net.lp3_u[130 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[5]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C194_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[155 + r] = acc[r];
+                net.lp3_u[143 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.position[4]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[168 + r] = acc[r];
+                net.lp3_u[156 + r] = acc[r];
             }
         }
     }
@@ -5113,108 +5125,108 @@ fn step_body(net: &mut Network) {
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C151_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C159_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[117 + r] = acc[r];
+                net.lp3_u[105 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C163_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C171_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[130 + r] = acc[r];
+                net.lp3_u[118 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C175_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C183_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[143 + r] = acc[r];
+                net.lp3_u[131 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C187_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C195_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[156 + r] = acc[r];
+                net.lp3_u[144 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C199_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[169 + r] = acc[r];
+                net.lp3_u[157 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[0]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[183 + r] = acc[r];
+                net.lp3_u[171 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[2]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[197 + r] = acc[r];
+                net.lp3_u[185 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[3]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[211 + r] = acc[r];
+                net.lp3_u[199 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[5]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C270_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[225 + r] = acc[r];
+                net.lp3_u[213 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = [net.inputs.effort[4]];
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C286_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[239 + r] = acc[r];
+                net.lp3_u[227 + r] = acc[r];
             }
         }
     }
     // command (node)
     {
         net.n3_command_in = [0.0; 9];
-        net.n3_command_in[0] += net.lp4_x[0];
-        net.n3_command_in[1] += net.lp4_x[1];
-        net.n3_command_in[2] += net.lp4_x[2];
-        net.n3_command_in[3] += net.lp4_x[3];
-        net.n3_command_in[4] += net.lp4_x[4];
-        net.n3_command_in[5] += net.lp4_x[5];
-        net.n3_command_in[6] += net.lp4_x[6];
-        net.n3_command_in[7] += net.lp4_x[7];
-        net.n3_command_in[8] += net.lp4_x[8];
-        net.n3_command_in[0] += net.lp4_x[9];
-        net.n3_command_in[2] += net.lp4_x[10];
-        net.n3_command_in[3] += net.lp4_x[11];
-        net.n3_command_in[5] += net.lp4_x[12];
-        net.n3_command_in[4] += net.lp4_x[13];
+        net.n3_command_in[0] += net.lp5_x[0];
+        net.n3_command_in[1] += net.lp5_x[1];
+        net.n3_command_in[2] += net.lp5_x[2];
+        net.n3_command_in[3] += net.lp5_x[3];
+        net.n3_command_in[4] += net.lp5_x[4];
+        net.n3_command_in[5] += net.lp5_x[5];
+        net.n3_command_in[6] += net.lp5_x[6];
+        net.n3_command_in[7] += net.lp5_x[7];
+        net.n3_command_in[8] += net.lp5_x[8];
+        net.n3_command_in[0] += net.lp5_x[9];
+        net.n3_command_in[2] += net.lp5_x[10];
+        net.n3_command_in[3] += net.lp5_x[11];
+        net.n3_command_in[5] += net.lp5_x[12];
+        net.n3_command_in[4] += net.lp5_x[13];
         net.outputs.command = net.n3_command_in;
     }
     // primitives.hand[cylinder].start (node)
     {
         net.n4_primitives_hand_cylinder_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n4_primitives_hand_cylinder_start_in[r] += net.lp3_x[9 + r];
+            net.n4_primitives_hand_cylinder_start_in[r] += net.lp3_x[6 + r];
         }
         net.n4_primitives_hand_cylinder_start_out = net
             .n4_primitives_hand_cylinder_start_in;
@@ -5225,7 +5237,18 @@ fn step_body(net: &mut Network) {
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C8_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[3 + r] = acc[r];
+                net.lp3_u[1 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n4_primitives_hand_cylinder_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w[r] = acc[r];
             }
         }
     }
@@ -5233,7 +5256,7 @@ fn step_body(net: &mut Network) {
     {
         net.n5_primitives_hand_cylinder_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n5_primitives_hand_cylinder_opening_in[r] += net.lp3_x[8 + r];
+            net.n5_primitives_hand_cylinder_opening_in[r] += net.lp3_x[5 + r];
         }
         net.n5_primitives_hand_cylinder_opening_out = net
             .n5_primitives_hand_cylinder_opening_in;
@@ -5242,9 +5265,9 @@ fn step_body(net: &mut Network) {
                 net.n5_primitives_hand_cylinder_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C131_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C139_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[96 + r] = acc[r];
+                net.lp3_u[84 + r] = acc[r];
             }
         }
     }
@@ -5252,7 +5275,7 @@ fn step_body(net: &mut Network) {
     {
         net.n6_primitives_hand_cylinder_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n6_primitives_hand_cylinder_osc_start_in[r] += net.lp3_x[3 + r];
+            net.n6_primitives_hand_cylinder_osc_start_in[r] += net.lp3_x[1 + r];
         }
         net.n6_primitives_hand_cylinder_osc_start_out = net
             .n6_primitives_hand_cylinder_osc_start_in;
@@ -5277,49 +5300,11 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.hand[cylinder].osc.u (node)
-    {
-        net.n7_primitives_hand_cylinder_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n7_primitives_hand_cylinder_osc_u_in[r] += net.lp3_x[r];
-        }
-        net.n7_primitives_hand_cylinder_osc_u_out = net
-            .n7_primitives_hand_cylinder_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n7_primitives_hand_cylinder_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C9_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[4 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[cylinder].osc.active (node)
-    {
-        net.n8_primitives_hand_cylinder_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n8_primitives_hand_cylinder_osc_active_in[r] += net.lp3_x[1 + r];
-        }
-        net.n8_primitives_hand_cylinder_osc_active_out = net
-            .n8_primitives_hand_cylinder_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n8_primitives_hand_cylinder_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C10_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[6 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[cylinder].osc.opening (node)
     {
         net.n9_primitives_hand_cylinder_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n9_primitives_hand_cylinder_osc_opening_in[r] += net.lp3_x[2 + r];
+            net.n9_primitives_hand_cylinder_osc_opening_in[r] += net.lp3_x[r];
         }
         net.n9_primitives_hand_cylinder_osc_opening_out = net
             .n9_primitives_hand_cylinder_osc_opening_in;
@@ -5328,9 +5313,9 @@ fn step_body(net: &mut Network) {
                 net.n9_primitives_hand_cylinder_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C11_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C13_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[8 + r] = acc[r];
+                net.lp3_u[5 + r] = acc[r];
             }
         }
     }
@@ -5360,2399 +5345,2418 @@ fn step_body(net: &mut Network) {
             }
         }
     }
-    // primitives.hand[pinch].start (node)
+    // primitives.hand[cylinder].released (node)
     {
-        net.n11_primitives_hand_pinch_start_in = [0.0; 1];
+        net.n11_primitives_hand_cylinder_released_in = [0.0; 1];
         for r in 0..1 {
-            net.n11_primitives_hand_pinch_start_in[r] += net.lp3_x[19 + r];
+            net.n11_primitives_hand_cylinder_released_in[r]
+                += net
+                    .c11_primitives_hand_cylinder_start_primitives_hand_cylinder_released_w[r];
         }
-        net.n11_primitives_hand_pinch_start_out = net.n11_primitives_hand_pinch_start_in;
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n11_primitives_hand_cylinder_released_in[i],
+        ));
+        net.n11_primitives_hand_cylinder_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n11_primitives_hand_pinch_start_out[r]
+                net.n11_primitives_hand_cylinder_released_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C21_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C12_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[13 + r] = acc[r];
+                net.lp3_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].start (node)
+    {
+        net.n12_primitives_hand_pinch_start_in = [0.0; 1];
+        for r in 0..1 {
+            net.n12_primitives_hand_pinch_start_in[r] += net.lp3_x[13 + r];
+        }
+        net.n12_primitives_hand_pinch_start_out = net.n12_primitives_hand_pinch_start_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n12_primitives_hand_pinch_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[8 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n12_primitives_hand_pinch_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C26_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w[r] = acc[r];
             }
         }
     }
     // primitives.hand[pinch].opening (node)
     {
-        net.n12_primitives_hand_pinch_opening_in = [0.0; 1];
+        net.n13_primitives_hand_pinch_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n12_primitives_hand_pinch_opening_in[r] += net.lp3_x[18 + r];
+            net.n13_primitives_hand_pinch_opening_in[r] += net.lp3_x[12 + r];
         }
-        net.n12_primitives_hand_pinch_opening_out = net
-            .n12_primitives_hand_pinch_opening_in;
+        net.n13_primitives_hand_pinch_opening_out = net
+            .n13_primitives_hand_pinch_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n12_primitives_hand_pinch_opening_out[r]
+                net.n13_primitives_hand_pinch_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C132_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C140_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[97 + r] = acc[r];
+                net.lp3_u[85 + r] = acc[r];
             }
         }
     }
     // primitives.hand[pinch].osc.start (node)
     {
-        net.n13_primitives_hand_pinch_osc_start_in = [0.0; 1];
+        net.n14_primitives_hand_pinch_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n13_primitives_hand_pinch_osc_start_in[r] += net.lp3_x[13 + r];
+            net.n14_primitives_hand_pinch_osc_start_in[r] += net.lp3_x[8 + r];
         }
-        net.n13_primitives_hand_pinch_osc_start_out = net
-            .n13_primitives_hand_pinch_osc_start_in;
+        net.n14_primitives_hand_pinch_osc_start_out = net
+            .n14_primitives_hand_pinch_osc_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n13_primitives_hand_pinch_osc_start_out[r]
+                net.n14_primitives_hand_pinch_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C15_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp1_u[1 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n13_primitives_hand_pinch_osc_start_out[r]
+                net.n14_primitives_hand_pinch_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C16_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C18_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[1 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[pinch].osc.u (node)
-    {
-        net.n14_primitives_hand_pinch_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n14_primitives_hand_pinch_osc_u_in[r] += net.lp3_x[10 + r];
-        }
-        net.n14_primitives_hand_pinch_osc_u_out = net.n14_primitives_hand_pinch_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n14_primitives_hand_pinch_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C22_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[14 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[pinch].osc.active (node)
-    {
-        net.n15_primitives_hand_pinch_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n15_primitives_hand_pinch_osc_active_in[r] += net.lp3_x[11 + r];
-        }
-        net.n15_primitives_hand_pinch_osc_active_out = net
-            .n15_primitives_hand_pinch_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n15_primitives_hand_pinch_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C23_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[16 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[pinch].osc.opening (node)
     {
-        net.n16_primitives_hand_pinch_osc_opening_in = [0.0; 1];
+        net.n17_primitives_hand_pinch_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n16_primitives_hand_pinch_osc_opening_in[r] += net.lp3_x[12 + r];
+            net.n17_primitives_hand_pinch_osc_opening_in[r] += net.lp3_x[7 + r];
         }
-        net.n16_primitives_hand_pinch_osc_opening_out = net
-            .n16_primitives_hand_pinch_osc_opening_in;
+        net.n17_primitives_hand_pinch_osc_opening_out = net
+            .n17_primitives_hand_pinch_osc_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n16_primitives_hand_pinch_osc_opening_out[r]
+                net.n17_primitives_hand_pinch_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C24_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[18 + r] = acc[r];
+                net.lp3_u[12 + r] = acc[r];
             }
         }
     }
     // primitives.hand[pinch].osc.kick (node)
     {
-        net.n17_primitives_hand_pinch_osc_kick_in = [0.0; 1];
+        net.n18_primitives_hand_pinch_osc_kick_in = [0.0; 1];
         for r in 0..1 {
-            net.n17_primitives_hand_pinch_osc_kick_in[r] += net.lp1_x[1 + r];
+            net.n18_primitives_hand_pinch_osc_kick_in[r] += net.lp1_x[1 + r];
         }
         for r in 0..1 {
-            net.n17_primitives_hand_pinch_osc_kick_in[r] += net.lp2_x[1 + r];
+            net.n18_primitives_hand_pinch_osc_kick_in[r] += net.lp2_x[1 + r];
         }
         let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n17_primitives_hand_pinch_osc_kick_in[i],
+            net.n18_primitives_hand_pinch_osc_kick_in[i],
         ));
-        net.n17_primitives_hand_pinch_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n18_primitives_hand_pinch_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n17_primitives_hand_pinch_osc_kick_out[r]
+                net.n18_primitives_hand_pinch_osc_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C17_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C19_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp0_u[10 + r] = acc[r];
+                net.lp0_u[12 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[pinch].released (node)
+    {
+        net.n19_primitives_hand_pinch_released_in = [0.0; 1];
+        for r in 0..1 {
+            net.n19_primitives_hand_pinch_released_in[r]
+                += net
+                    .c26_primitives_hand_pinch_start_primitives_hand_pinch_released_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n19_primitives_hand_pinch_released_in[i],
+        ));
+        net.n19_primitives_hand_pinch_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n19_primitives_hand_pinch_released_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C27_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[11 + r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].start (node)
     {
-        net.n18_primitives_hand_sphere_start_in = [0.0; 1];
+        net.n20_primitives_hand_sphere_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n18_primitives_hand_sphere_start_in[r] += net.lp3_x[29 + r];
+            net.n20_primitives_hand_sphere_start_in[r] += net.lp3_x[20 + r];
         }
-        net.n18_primitives_hand_sphere_start_out = net
-            .n18_primitives_hand_sphere_start_in;
+        net.n20_primitives_hand_sphere_start_out = net
+            .n20_primitives_hand_sphere_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n18_primitives_hand_sphere_start_out[r]
+                net.n20_primitives_hand_sphere_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C38_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[23 + r] = acc[r];
+                net.lp3_u[15 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n20_primitives_hand_sphere_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w[r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].opening (node)
     {
-        net.n19_primitives_hand_sphere_opening_in = [0.0; 1];
+        net.n21_primitives_hand_sphere_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n19_primitives_hand_sphere_opening_in[r] += net.lp3_x[28 + r];
+            net.n21_primitives_hand_sphere_opening_in[r] += net.lp3_x[19 + r];
         }
-        net.n19_primitives_hand_sphere_opening_out = net
-            .n19_primitives_hand_sphere_opening_in;
+        net.n21_primitives_hand_sphere_opening_out = net
+            .n21_primitives_hand_sphere_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n19_primitives_hand_sphere_opening_out[r]
+                net.n21_primitives_hand_sphere_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C133_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C141_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[98 + r] = acc[r];
+                net.lp3_u[86 + r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].osc.start (node)
     {
-        net.n20_primitives_hand_sphere_osc_start_in = [0.0; 1];
+        net.n22_primitives_hand_sphere_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n20_primitives_hand_sphere_osc_start_in[r] += net.lp3_x[23 + r];
+            net.n22_primitives_hand_sphere_osc_start_in[r] += net.lp3_x[15 + r];
         }
-        net.n20_primitives_hand_sphere_osc_start_out = net
-            .n20_primitives_hand_sphere_osc_start_in;
+        net.n22_primitives_hand_sphere_osc_start_out = net
+            .n22_primitives_hand_sphere_osc_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n20_primitives_hand_sphere_osc_start_out[r]
+                net.n22_primitives_hand_sphere_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C28_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C32_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp1_u[2 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n20_primitives_hand_sphere_osc_start_out[r]
+                net.n22_primitives_hand_sphere_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C29_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C33_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[2 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[sphere].osc.u (node)
-    {
-        net.n21_primitives_hand_sphere_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n21_primitives_hand_sphere_osc_u_in[r] += net.lp3_x[20 + r];
-        }
-        net.n21_primitives_hand_sphere_osc_u_out = net
-            .n21_primitives_hand_sphere_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n21_primitives_hand_sphere_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C35_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[24 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[sphere].osc.active (node)
-    {
-        net.n22_primitives_hand_sphere_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n22_primitives_hand_sphere_osc_active_in[r] += net.lp3_x[21 + r];
-        }
-        net.n22_primitives_hand_sphere_osc_active_out = net
-            .n22_primitives_hand_sphere_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n22_primitives_hand_sphere_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C36_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[26 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[sphere].osc.opening (node)
     {
-        net.n23_primitives_hand_sphere_osc_opening_in = [0.0; 1];
+        net.n25_primitives_hand_sphere_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n23_primitives_hand_sphere_osc_opening_in[r] += net.lp3_x[22 + r];
+            net.n25_primitives_hand_sphere_osc_opening_in[r] += net.lp3_x[14 + r];
         }
-        net.n23_primitives_hand_sphere_osc_opening_out = net
-            .n23_primitives_hand_sphere_osc_opening_in;
+        net.n25_primitives_hand_sphere_osc_opening_out = net
+            .n25_primitives_hand_sphere_osc_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n23_primitives_hand_sphere_osc_opening_out[r]
+                net.n25_primitives_hand_sphere_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C37_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[28 + r] = acc[r];
+                net.lp3_u[19 + r] = acc[r];
             }
         }
     }
     // primitives.hand[sphere].osc.kick (node)
     {
-        net.n24_primitives_hand_sphere_osc_kick_in = [0.0; 1];
+        net.n26_primitives_hand_sphere_osc_kick_in = [0.0; 1];
         for r in 0..1 {
-            net.n24_primitives_hand_sphere_osc_kick_in[r] += net.lp1_x[2 + r];
+            net.n26_primitives_hand_sphere_osc_kick_in[r] += net.lp1_x[2 + r];
         }
         for r in 0..1 {
-            net.n24_primitives_hand_sphere_osc_kick_in[r] += net.lp2_x[2 + r];
+            net.n26_primitives_hand_sphere_osc_kick_in[r] += net.lp2_x[2 + r];
         }
         let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n24_primitives_hand_sphere_osc_kick_in[i],
+            net.n26_primitives_hand_sphere_osc_kick_in[i],
         ));
-        net.n24_primitives_hand_sphere_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n26_primitives_hand_sphere_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n24_primitives_hand_sphere_osc_kick_out[r]
+                net.n26_primitives_hand_sphere_osc_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C30_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C34_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp0_u[16 + r] = acc[r];
+                net.lp0_u[20 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[sphere].released (node)
+    {
+        net.n27_primitives_hand_sphere_released_in = [0.0; 1];
+        for r in 0..1 {
+            net.n27_primitives_hand_sphere_released_in[r]
+                += net
+                    .c41_primitives_hand_sphere_start_primitives_hand_sphere_released_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n27_primitives_hand_sphere_released_in[i],
+        ));
+        net.n27_primitives_hand_sphere_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n27_primitives_hand_sphere_released_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[18 + r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].start (node)
     {
-        net.n25_primitives_hand_rest_start_in = [0.0; 1];
+        net.n28_primitives_hand_rest_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n25_primitives_hand_rest_start_in[r] += net.lp3_x[39 + r];
+            net.n28_primitives_hand_rest_start_in[r] += net.lp3_x[27 + r];
         }
-        net.n25_primitives_hand_rest_start_out = net.n25_primitives_hand_rest_start_in;
+        net.n28_primitives_hand_rest_start_out = net.n28_primitives_hand_rest_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n25_primitives_hand_rest_start_out[r]
+                net.n28_primitives_hand_rest_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C47_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C53_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[33 + r] = acc[r];
+                net.lp3_u[22 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n28_primitives_hand_rest_start_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.c56_primitives_hand_rest_start_primitives_hand_rest_released_w[r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].opening (node)
     {
-        net.n26_primitives_hand_rest_opening_in = [0.0; 1];
+        net.n29_primitives_hand_rest_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n26_primitives_hand_rest_opening_in[r] += net.lp3_x[38 + r];
+            net.n29_primitives_hand_rest_opening_in[r] += net.lp3_x[26 + r];
         }
-        net.n26_primitives_hand_rest_opening_out = net
-            .n26_primitives_hand_rest_opening_in;
+        net.n29_primitives_hand_rest_opening_out = net
+            .n29_primitives_hand_rest_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n26_primitives_hand_rest_opening_out[r]
+                net.n29_primitives_hand_rest_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C134_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[99 + r] = acc[r];
+                net.lp3_u[87 + r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].osc.start (node)
     {
-        net.n27_primitives_hand_rest_osc_start_in = [0.0; 1];
+        net.n30_primitives_hand_rest_osc_start_in = [0.0; 1];
         for r in 0..1 {
-            net.n27_primitives_hand_rest_osc_start_in[r] += net.lp3_x[33 + r];
+            net.n30_primitives_hand_rest_osc_start_in[r] += net.lp3_x[22 + r];
         }
-        net.n27_primitives_hand_rest_osc_start_out = net
-            .n27_primitives_hand_rest_osc_start_in;
+        net.n30_primitives_hand_rest_osc_start_out = net
+            .n30_primitives_hand_rest_osc_start_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n27_primitives_hand_rest_osc_start_out[r]
+                net.n30_primitives_hand_rest_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C41_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C47_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp1_u[3 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n27_primitives_hand_rest_osc_start_out[r]
+                net.n30_primitives_hand_rest_osc_start_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C42_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp2_u[3 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[rest].osc.u (node)
-    {
-        net.n28_primitives_hand_rest_osc_u_in = [0.0; 1];
-        for r in 0..1 {
-            net.n28_primitives_hand_rest_osc_u_in[r] += net.lp3_x[30 + r];
-        }
-        net.n28_primitives_hand_rest_osc_u_out = net.n28_primitives_hand_rest_osc_u_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n28_primitives_hand_rest_osc_u_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C48_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[34 + r] = acc[r];
-            }
-        }
-    }
-    // primitives.hand[rest].osc.active (node)
-    {
-        net.n29_primitives_hand_rest_osc_active_in = [0.0; 1];
-        for r in 0..1 {
-            net.n29_primitives_hand_rest_osc_active_in[r] += net.lp3_x[31 + r];
-        }
-        net.n29_primitives_hand_rest_osc_active_out = net
-            .n29_primitives_hand_rest_osc_active_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n29_primitives_hand_rest_osc_active_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[36 + r] = acc[r];
-            }
-        }
-    }
     // primitives.hand[rest].osc.opening (node)
     {
-        net.n30_primitives_hand_rest_osc_opening_in = [0.0; 1];
+        net.n33_primitives_hand_rest_osc_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.n30_primitives_hand_rest_osc_opening_in[r] += net.lp3_x[32 + r];
+            net.n33_primitives_hand_rest_osc_opening_in[r] += net.lp3_x[21 + r];
         }
-        net.n30_primitives_hand_rest_osc_opening_out = net
-            .n30_primitives_hand_rest_osc_opening_in;
+        net.n33_primitives_hand_rest_osc_opening_out = net
+            .n33_primitives_hand_rest_osc_opening_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n30_primitives_hand_rest_osc_opening_out[r]
+                net.n33_primitives_hand_rest_osc_opening_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C50_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C58_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[38 + r] = acc[r];
+                net.lp3_u[26 + r] = acc[r];
             }
         }
     }
     // primitives.hand[rest].osc.kick (node)
     {
-        net.n31_primitives_hand_rest_osc_kick_in = [0.0; 1];
+        net.n34_primitives_hand_rest_osc_kick_in = [0.0; 1];
         for r in 0..1 {
-            net.n31_primitives_hand_rest_osc_kick_in[r] += net.lp1_x[3 + r];
+            net.n34_primitives_hand_rest_osc_kick_in[r] += net.lp1_x[3 + r];
         }
         for r in 0..1 {
-            net.n31_primitives_hand_rest_osc_kick_in[r] += net.lp2_x[3 + r];
+            net.n34_primitives_hand_rest_osc_kick_in[r] += net.lp2_x[3 + r];
         }
         let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
-            net.n31_primitives_hand_rest_osc_kick_in[i],
+            net.n34_primitives_hand_rest_osc_kick_in[i],
         ));
-        net.n31_primitives_hand_rest_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n34_primitives_hand_rest_osc_kick_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             f64::max(f64::max(f64::NEG_INFINITY, x[0]), 0.0f64),
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n31_primitives_hand_rest_osc_kick_out[r]
+                net.n34_primitives_hand_rest_osc_kick_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C43_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C49_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp0_u[22 + r] = acc[r];
+                net.lp0_u[28 + r] = acc[r];
+            }
+        }
+    }
+    // primitives.hand[rest].released (node)
+    {
+        net.n35_primitives_hand_rest_released_in = [0.0; 1];
+        for r in 0..1 {
+            net.n35_primitives_hand_rest_released_in[r]
+                += net.c56_primitives_hand_rest_start_primitives_hand_rest_released_w[r];
+        }
+        let x: [f64; 1] = core::array::from_fn(|i| ::snnc_runtime::Real::to_f64(
+            net.n35_primitives_hand_rest_released_in[i],
+        ));
+        net.n35_primitives_hand_rest_released_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64 - f64::min(f64::max(x[0], 0.0f64), 1.0f64),
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n35_primitives_hand_rest_released_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[25 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb].u (node)
     {
-        net.n32_primitives_finger_thumb_u_in = [0.0; 1];
+        net.n36_primitives_finger_thumb_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[44 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[32 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[45 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[33 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[46 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[34 + r];
         }
         for r in 0..1 {
-            net.n32_primitives_finger_thumb_u_in[r] += net.lp3_x[47 + r];
+            net.n36_primitives_finger_thumb_u_in[r] += net.lp3_x[35 + r];
         }
-        net.n32_primitives_finger_thumb_u_out = net.n32_primitives_finger_thumb_u_in;
+        net.n36_primitives_finger_thumb_u_out = net.n36_primitives_finger_thumb_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n32_primitives_finger_thumb_u_out[r]
+                net.n36_primitives_finger_thumb_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C52_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C60_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[40 + r] = acc[r];
+                net.lp3_u[28 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb].inhibit (node)
     {
-        net.n33_primitives_finger_thumb_inhibit_in = [0.0; 1];
+        net.n37_primitives_finger_thumb_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n33_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[119 + r];
+            net.n37_primitives_finger_thumb_inhibit_in[r] += net.lp3_x[107 + r];
         }
-        net.n33_primitives_finger_thumb_inhibit_out = net
-            .n33_primitives_finger_thumb_inhibit_in;
+        net.n37_primitives_finger_thumb_inhibit_out = net
+            .n37_primitives_finger_thumb_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n33_primitives_finger_thumb_inhibit_out[r]
+                net.n37_primitives_finger_thumb_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C56_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C64_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[42 + r] = acc[r];
+                net.lp3_u[30 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb].open (node)
     {
-        net.n34_primitives_finger_thumb_open_in = [0.0; 1];
+        net.n38_primitives_finger_thumb_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n34_primitives_finger_thumb_open_in[r] += net.lp3_x[100 + r];
+            net.n38_primitives_finger_thumb_open_in[r] += net.lp3_x[88 + r];
         }
-        net.n34_primitives_finger_thumb_open_out = net
-            .n34_primitives_finger_thumb_open_in;
+        net.n38_primitives_finger_thumb_open_out = net
+            .n38_primitives_finger_thumb_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n34_primitives_finger_thumb_open_out[r]
+                net.n38_primitives_finger_thumb_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C57_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C65_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[43 + r] = acc[r];
+                net.lp3_u[31 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].u (node)
     {
-        net.n35_primitives_finger_thumb_opposition_u_in = [0.0; 1];
+        net.n39_primitives_finger_thumb_opposition_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[52 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[40 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[53 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[41 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[54 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[42 + r];
         }
         for r in 0..1 {
-            net.n35_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[55 + r];
+            net.n39_primitives_finger_thumb_opposition_u_in[r] += net.lp3_x[43 + r];
         }
-        net.n35_primitives_finger_thumb_opposition_u_out = net
-            .n35_primitives_finger_thumb_opposition_u_in;
+        net.n39_primitives_finger_thumb_opposition_u_out = net
+            .n39_primitives_finger_thumb_opposition_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n35_primitives_finger_thumb_opposition_u_out[r]
+                net.n39_primitives_finger_thumb_opposition_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C62_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C70_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[48 + r] = acc[r];
+                net.lp3_u[36 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].inhibit (node)
     {
-        net.n36_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
-        net.n36_primitives_finger_thumb_opposition_inhibit_out = net
-            .n36_primitives_finger_thumb_opposition_inhibit_in;
+        net.n40_primitives_finger_thumb_opposition_inhibit_in = [0.0; 1];
+        net.n40_primitives_finger_thumb_opposition_inhibit_out = net
+            .n40_primitives_finger_thumb_opposition_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n36_primitives_finger_thumb_opposition_inhibit_out[r]
+                net.n40_primitives_finger_thumb_opposition_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C66_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C74_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[50 + r] = acc[r];
+                net.lp3_u[38 + r] = acc[r];
             }
         }
     }
     // primitives.finger[thumb_opposition].open (node)
     {
-        net.n37_primitives_finger_thumb_opposition_open_in = [0.0; 1];
+        net.n41_primitives_finger_thumb_opposition_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n37_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[101 + r];
+            net.n41_primitives_finger_thumb_opposition_open_in[r] += net.lp3_x[89 + r];
         }
-        net.n37_primitives_finger_thumb_opposition_open_out = net
-            .n37_primitives_finger_thumb_opposition_open_in;
+        net.n41_primitives_finger_thumb_opposition_open_out = net
+            .n41_primitives_finger_thumb_opposition_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n37_primitives_finger_thumb_opposition_open_out[r]
+                net.n41_primitives_finger_thumb_opposition_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C67_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C75_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[51 + r] = acc[r];
+                net.lp3_u[39 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].u (node)
     {
-        net.n38_primitives_finger_index_u_in = [0.0; 1];
+        net.n42_primitives_finger_index_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[60 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[48 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[61 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[49 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[62 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[50 + r];
         }
         for r in 0..1 {
-            net.n38_primitives_finger_index_u_in[r] += net.lp3_x[63 + r];
+            net.n42_primitives_finger_index_u_in[r] += net.lp3_x[51 + r];
         }
-        net.n38_primitives_finger_index_u_out = net.n38_primitives_finger_index_u_in;
+        net.n42_primitives_finger_index_u_out = net.n42_primitives_finger_index_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n38_primitives_finger_index_u_out[r]
+                net.n42_primitives_finger_index_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C72_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C80_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[56 + r] = acc[r];
+                net.lp3_u[44 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].inhibit (node)
     {
-        net.n39_primitives_finger_index_inhibit_in = [0.0; 1];
+        net.n43_primitives_finger_index_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[132 + r];
+            net.n43_primitives_finger_index_inhibit_in[r] += net.lp3_x[120 + r];
         }
         for r in 0..1 {
-            net.n39_primitives_finger_index_inhibit_in[r] += net.lp3_x[145 + r];
+            net.n43_primitives_finger_index_inhibit_in[r] += net.lp3_x[133 + r];
         }
-        net.n39_primitives_finger_index_inhibit_out = net
-            .n39_primitives_finger_index_inhibit_in;
+        net.n43_primitives_finger_index_inhibit_out = net
+            .n43_primitives_finger_index_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n39_primitives_finger_index_inhibit_out[r]
+                net.n43_primitives_finger_index_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C76_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C84_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[58 + r] = acc[r];
+                net.lp3_u[46 + r] = acc[r];
             }
         }
     }
     // primitives.finger[index].open (node)
     {
-        net.n40_primitives_finger_index_open_in = [0.0; 1];
+        net.n44_primitives_finger_index_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n40_primitives_finger_index_open_in[r] += net.lp3_x[102 + r];
+            net.n44_primitives_finger_index_open_in[r] += net.lp3_x[90 + r];
         }
-        net.n40_primitives_finger_index_open_out = net
-            .n40_primitives_finger_index_open_in;
+        net.n44_primitives_finger_index_open_out = net
+            .n44_primitives_finger_index_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n40_primitives_finger_index_open_out[r]
+                net.n44_primitives_finger_index_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C77_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C85_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[59 + r] = acc[r];
+                net.lp3_u[47 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].u (node)
     {
-        net.n41_primitives_finger_middle_u_in = [0.0; 1];
+        net.n45_primitives_finger_middle_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[68 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[56 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[69 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[57 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[70 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[58 + r];
         }
         for r in 0..1 {
-            net.n41_primitives_finger_middle_u_in[r] += net.lp3_x[71 + r];
+            net.n45_primitives_finger_middle_u_in[r] += net.lp3_x[59 + r];
         }
-        net.n41_primitives_finger_middle_u_out = net.n41_primitives_finger_middle_u_in;
+        net.n45_primitives_finger_middle_u_out = net.n45_primitives_finger_middle_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n41_primitives_finger_middle_u_out[r]
+                net.n45_primitives_finger_middle_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C82_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C90_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[64 + r] = acc[r];
+                net.lp3_u[52 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].inhibit (node)
     {
-        net.n42_primitives_finger_middle_inhibit_in = [0.0; 1];
+        net.n46_primitives_finger_middle_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[158 + r];
+            net.n46_primitives_finger_middle_inhibit_in[r] += net.lp3_x[146 + r];
         }
         for r in 0..1 {
-            net.n42_primitives_finger_middle_inhibit_in[r] += net.lp3_x[171 + r];
+            net.n46_primitives_finger_middle_inhibit_in[r] += net.lp3_x[159 + r];
         }
-        net.n42_primitives_finger_middle_inhibit_out = net
-            .n42_primitives_finger_middle_inhibit_in;
+        net.n46_primitives_finger_middle_inhibit_out = net
+            .n46_primitives_finger_middle_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n42_primitives_finger_middle_inhibit_out[r]
+                net.n46_primitives_finger_middle_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C86_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C94_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[66 + r] = acc[r];
+                net.lp3_u[54 + r] = acc[r];
             }
         }
     }
     // primitives.finger[middle].open (node)
     {
-        net.n43_primitives_finger_middle_open_in = [0.0; 1];
+        net.n47_primitives_finger_middle_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n43_primitives_finger_middle_open_in[r] += net.lp3_x[103 + r];
+            net.n47_primitives_finger_middle_open_in[r] += net.lp3_x[91 + r];
         }
-        net.n43_primitives_finger_middle_open_out = net
-            .n43_primitives_finger_middle_open_in;
+        net.n47_primitives_finger_middle_open_out = net
+            .n47_primitives_finger_middle_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n43_primitives_finger_middle_open_out[r]
+                net.n47_primitives_finger_middle_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C87_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C95_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[67 + r] = acc[r];
+                net.lp3_u[55 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].u (node)
     {
-        net.n44_primitives_finger_ring_u_in = [0.0; 1];
+        net.n48_primitives_finger_ring_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[76 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[64 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[77 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[65 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[78 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[66 + r];
         }
         for r in 0..1 {
-            net.n44_primitives_finger_ring_u_in[r] += net.lp3_x[79 + r];
+            net.n48_primitives_finger_ring_u_in[r] += net.lp3_x[67 + r];
         }
-        net.n44_primitives_finger_ring_u_out = net.n44_primitives_finger_ring_u_in;
+        net.n48_primitives_finger_ring_u_out = net.n48_primitives_finger_ring_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n44_primitives_finger_ring_u_out[r]
+                net.n48_primitives_finger_ring_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C92_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C100_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[72 + r] = acc[r];
+                net.lp3_u[60 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].inhibit (node)
     {
-        net.n45_primitives_finger_ring_inhibit_in = [0.0; 1];
-        net.n45_primitives_finger_ring_inhibit_out = net
-            .n45_primitives_finger_ring_inhibit_in;
+        net.n49_primitives_finger_ring_inhibit_in = [0.0; 1];
+        net.n49_primitives_finger_ring_inhibit_out = net
+            .n49_primitives_finger_ring_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n45_primitives_finger_ring_inhibit_out[r]
+                net.n49_primitives_finger_ring_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C96_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C104_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[74 + r] = acc[r];
+                net.lp3_u[62 + r] = acc[r];
             }
         }
     }
     // primitives.finger[ring].open (node)
     {
-        net.n46_primitives_finger_ring_open_in = [0.0; 1];
+        net.n50_primitives_finger_ring_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n46_primitives_finger_ring_open_in[r] += net.lp3_x[104 + r];
+            net.n50_primitives_finger_ring_open_in[r] += net.lp3_x[92 + r];
         }
-        net.n46_primitives_finger_ring_open_out = net.n46_primitives_finger_ring_open_in;
+        net.n50_primitives_finger_ring_open_out = net.n50_primitives_finger_ring_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n46_primitives_finger_ring_open_out[r]
+                net.n50_primitives_finger_ring_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C97_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C105_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[75 + r] = acc[r];
+                net.lp3_u[63 + r] = acc[r];
             }
         }
     }
     // primitives.finger[pinky].u (node)
     {
-        net.n47_primitives_finger_pinky_u_in = [0.0; 1];
+        net.n51_primitives_finger_pinky_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[84 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[72 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[85 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[73 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[86 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[74 + r];
         }
         for r in 0..1 {
-            net.n47_primitives_finger_pinky_u_in[r] += net.lp3_x[87 + r];
+            net.n51_primitives_finger_pinky_u_in[r] += net.lp3_x[75 + r];
         }
-        net.n47_primitives_finger_pinky_u_out = net.n47_primitives_finger_pinky_u_in;
+        net.n51_primitives_finger_pinky_u_out = net.n51_primitives_finger_pinky_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n47_primitives_finger_pinky_u_out[r]
+                net.n51_primitives_finger_pinky_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C102_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C110_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[80 + r] = acc[r];
+                net.lp3_u[68 + r] = acc[r];
             }
         }
     }
     // primitives.finger[pinky].inhibit (node)
     {
-        net.n48_primitives_finger_pinky_inhibit_in = [0.0; 1];
-        net.n48_primitives_finger_pinky_inhibit_out = net
-            .n48_primitives_finger_pinky_inhibit_in;
+        net.n52_primitives_finger_pinky_inhibit_in = [0.0; 1];
+        net.n52_primitives_finger_pinky_inhibit_out = net
+            .n52_primitives_finger_pinky_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n48_primitives_finger_pinky_inhibit_out[r]
+                net.n52_primitives_finger_pinky_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C106_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C114_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[82 + r] = acc[r];
+                net.lp3_u[70 + r] = acc[r];
             }
         }
     }
     // primitives.finger[pinky].open (node)
     {
-        net.n49_primitives_finger_pinky_open_in = [0.0; 1];
+        net.n53_primitives_finger_pinky_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n49_primitives_finger_pinky_open_in[r] += net.lp3_x[105 + r];
+            net.n53_primitives_finger_pinky_open_in[r] += net.lp3_x[93 + r];
         }
-        net.n49_primitives_finger_pinky_open_out = net
-            .n49_primitives_finger_pinky_open_in;
+        net.n53_primitives_finger_pinky_open_out = net
+            .n53_primitives_finger_pinky_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n49_primitives_finger_pinky_open_out[r]
+                net.n53_primitives_finger_pinky_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C107_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C115_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[83 + r] = acc[r];
+                net.lp3_u[71 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].u (node)
     {
-        net.n50_primitives_finger_finger_spread_u_in = [0.0; 1];
+        net.n54_primitives_finger_finger_spread_u_in = [0.0; 1];
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[92 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[80 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[93 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[81 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[94 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[82 + r];
         }
         for r in 0..1 {
-            net.n50_primitives_finger_finger_spread_u_in[r] += net.lp3_x[95 + r];
+            net.n54_primitives_finger_finger_spread_u_in[r] += net.lp3_x[83 + r];
         }
-        net.n50_primitives_finger_finger_spread_u_out = net
-            .n50_primitives_finger_finger_spread_u_in;
+        net.n54_primitives_finger_finger_spread_u_out = net
+            .n54_primitives_finger_finger_spread_u_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n50_primitives_finger_finger_spread_u_out[r]
+                net.n54_primitives_finger_finger_spread_u_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C112_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C120_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[88 + r] = acc[r];
+                net.lp3_u[76 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].inhibit (node)
     {
-        net.n51_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
-        net.n51_primitives_finger_finger_spread_inhibit_out = net
-            .n51_primitives_finger_finger_spread_inhibit_in;
+        net.n55_primitives_finger_finger_spread_inhibit_in = [0.0; 1];
+        net.n55_primitives_finger_finger_spread_inhibit_out = net
+            .n55_primitives_finger_finger_spread_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n51_primitives_finger_finger_spread_inhibit_out[r]
+                net.n55_primitives_finger_finger_spread_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C116_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C124_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[90 + r] = acc[r];
+                net.lp3_u[78 + r] = acc[r];
             }
         }
     }
     // primitives.finger[finger_spread].open (node)
     {
-        net.n52_primitives_finger_finger_spread_open_in = [0.0; 1];
+        net.n56_primitives_finger_finger_spread_open_in = [0.0; 1];
         for r in 0..1 {
-            net.n52_primitives_finger_finger_spread_open_in[r] += net.lp3_x[106 + r];
+            net.n56_primitives_finger_finger_spread_open_in[r] += net.lp3_x[94 + r];
         }
-        net.n52_primitives_finger_finger_spread_open_out = net
-            .n52_primitives_finger_finger_spread_open_in;
+        net.n56_primitives_finger_finger_spread_open_out = net
+            .n56_primitives_finger_finger_spread_open_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n52_primitives_finger_finger_spread_open_out[r]
+                net.n56_primitives_finger_finger_spread_open_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C117_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C125_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[91 + r] = acc[r];
+                net.lp3_u[79 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].position (node)
     {
-        net.n53_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
+        net.n57_reflexes_contact_right_hand_thumb_flexion_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n53_reflexes_contact_right_hand_thumb_flexion_position_in[r]
-                += net.lp3_x[116 + r];
+            net.n57_reflexes_contact_right_hand_thumb_flexion_position_in[r]
+                += net.lp3_x[104 + r];
         }
-        net.n53_reflexes_contact_right_hand_thumb_flexion_position_out = net
-            .n53_reflexes_contact_right_hand_thumb_flexion_position_in;
+        net.n57_reflexes_contact_right_hand_thumb_flexion_position_out = net
+            .n57_reflexes_contact_right_hand_thumb_flexion_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n53_reflexes_contact_right_hand_thumb_flexion_position_out[r]
+                net.n57_reflexes_contact_right_hand_thumb_flexion_position_out[r]
             });
             let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C142_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C150_COLS, &pre, &mut acc);
             for r in 0..2 {
-                net.lp3_u[107 + r] = acc[r];
+                net.lp3_u[95 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].effort (node)
     {
-        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n58_reflexes_contact_right_hand_thumb_flexion_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n54_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[117 + r];
+            net.n58_reflexes_contact_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[105 + r];
         }
-        net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out = net
-            .n54_reflexes_contact_right_hand_thumb_flexion_effort_in;
+        net.n58_reflexes_contact_right_hand_thumb_flexion_effort_out = net
+            .n58_reflexes_contact_right_hand_thumb_flexion_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n54_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
+                net.n58_reflexes_contact_right_hand_thumb_flexion_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C144_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C152_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp5_u[r] = acc[r];
+                net.lp6_u[r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].release (node)
     {
-        net.n55_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
+        net.n59_reflexes_contact_right_hand_thumb_flexion_release_in = [0.0; 1];
         for r in 0..1 {
-            net.n55_reflexes_contact_right_hand_thumb_flexion_release_in[r]
-                += net.lp3_x[118 + r];
+            net.n59_reflexes_contact_right_hand_thumb_flexion_release_in[r]
+                += net.lp3_x[106 + r];
         }
-        net.n55_reflexes_contact_right_hand_thumb_flexion_release_out = net
-            .n55_reflexes_contact_right_hand_thumb_flexion_release_in;
+        net.n59_reflexes_contact_right_hand_thumb_flexion_release_out = net
+            .n59_reflexes_contact_right_hand_thumb_flexion_release_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n55_reflexes_contact_right_hand_thumb_flexion_release_out[r]
+                net.n59_reflexes_contact_right_hand_thumb_flexion_release_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C148_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[114 + r] = acc[r];
+                net.lp3_u[102 + r] = acc[r];
             }
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].contact (node)
     {
-        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        net.n60_reflexes_contact_right_hand_thumb_flexion_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[115 + r];
+            net.n60_reflexes_contact_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[103 + r];
         }
-        net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out = net
-            .n56_reflexes_contact_right_hand_thumb_flexion_contact_in;
+        net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out = net
+            .n60_reflexes_contact_right_hand_thumb_flexion_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C161_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[119 + r] = acc[r];
+                net.lp3_u[107 + r] = acc[r];
             }
         }
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+                net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C205_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[175 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
-    {
-        net.n57_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
-        net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n57_reflexes_contact_right_hand_thumb_flexion_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C145_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[111 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
-    {
-        net.n58_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n58_reflexes_contact_right_hand_index_finger_distal_position_in[r]
-                += net.lp3_x[129 + r];
-        }
-        net.n58_reflexes_contact_right_hand_index_finger_distal_position_out = net
-            .n58_reflexes_contact_right_hand_index_finger_distal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n58_reflexes_contact_right_hand_index_finger_distal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C154_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[120 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
-    {
-        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n59_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[130 + r];
-        }
-        net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out = net
-            .n59_reflexes_contact_right_hand_index_finger_distal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n59_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C156_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[1 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
-    {
-        net.n60_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n60_reflexes_contact_right_hand_index_finger_distal_release_in[r]
-                += net.lp3_x[131 + r];
-        }
-        net.n60_reflexes_contact_right_hand_index_finger_distal_release_out = net
-            .n60_reflexes_contact_right_hand_index_finger_distal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n60_reflexes_contact_right_hand_index_finger_distal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C160_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[127 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
-    {
-        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[128 + r];
-        }
-        net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out = net
-            .n61_reflexes_contact_right_hand_index_finger_distal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[132 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[188 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[202 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
-    {
-        net.n62_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
-        net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n62_reflexes_contact_right_hand_index_finger_distal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C157_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[124 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
-    {
-        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n63_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
-                += net.lp3_x[142 + r];
-        }
-        net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out = net
-            .n63_reflexes_contact_right_hand_index_finger_proximal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n63_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C166_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[133 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
-    {
-        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[143 + r];
-        }
-        net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
-            .n64_reflexes_contact_right_hand_index_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n64_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[2 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
-    {
-        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n65_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
-                += net.lp3_x[144 + r];
-        }
-        net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out = net
-            .n65_reflexes_contact_right_hand_index_finger_proximal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n65_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C172_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[140 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
-    {
-        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[141 + r];
-        }
-        net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
-            .n66_reflexes_contact_right_hand_index_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[145 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[189 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[203 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
-    {
-        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
-        net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n67_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C169_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[137 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
-    {
-        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
-                += net.lp3_x[155 + r];
-        }
-        net.n68_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
-            .n68_reflexes_contact_right_hand_middle_finger_proximal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n68_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C178_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[146 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
-    {
-        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[156 + r];
-        }
-        net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
-            .n69_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n69_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[3 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
-    {
-        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
-                += net.lp3_x[157 + r];
-        }
-        net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
-            .n70_reflexes_contact_right_hand_middle_finger_proximal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n70_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C184_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[153 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
-    {
-        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[154 + r];
-        }
-        net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
-            .n71_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[158 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[216 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[230 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
-    {
-        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
-        net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n72_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C181_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[150 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
-    {
-        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
-        for r in 0..1 {
-            net.n73_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
-                += net.lp3_x[168 + r];
-        }
-        net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out = net
-            .n73_reflexes_contact_right_hand_middle_finger_distal_position_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n73_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
-            });
-            let mut acc = [0.0; 2];
-            ::snnc_runtime::decode::dense(C190_COLS, &pre, &mut acc);
-            for r in 0..2 {
-                net.lp3_u[159 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
-    {
-        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[169 + r];
-        }
-        net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
-            .n74_reflexes_contact_right_hand_middle_finger_distal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n74_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp5_u[4 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
-    {
-        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
-        for r in 0..1 {
-            net.n75_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
-                += net.lp3_x[170 + r];
-        }
-        net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out = net
-            .n75_reflexes_contact_right_hand_middle_finger_distal_release_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n75_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C196_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[166 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
-    {
-        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[167 + r];
-        }
-        net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
-            .n76_reflexes_contact_right_hand_middle_finger_distal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[171 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[217 + r] = acc[r];
-            }
-        }
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C269_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[231 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
-    {
-        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
-        net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n77_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C193_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[163 + r] = acc[r];
             }
         }
     }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+    // reflexes.contact[Right_Hand_Thumb_Flexion].one (node)
     {
-        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n78_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
-                += net.lp3_x[175 + r];
-        }
-        net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out = net
-            .n78_reflexes_gate_right_hand_thumb_flexion_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n78_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C203_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[173 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
-    {
-        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n79_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
-                += net.lp3_x[174 + r];
-        }
-        net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out = net
-            .n79_reflexes_gate_right_hand_thumb_flexion_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n79_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[184 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
-    {
-        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
-        net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n61_reflexes_contact_right_hand_thumb_flexion_one_in = [0.0; 0];
+        net.n61_reflexes_contact_right_hand_thumb_flexion_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n80_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+                net.n61_reflexes_contact_right_hand_thumb_flexion_one_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C202_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C153_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[172 + r] = acc[r];
+                net.lp3_u[99 + r] = acc[r];
             }
         }
     }
-    // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].position (node)
     {
-        net.n81_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        net.n62_reflexes_contact_right_hand_index_finger_distal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n81_reflexes_control_right_hand_thumb_flexion_target_in[r]
-                += net.lp3_x[182 + r];
+            net.n62_reflexes_contact_right_hand_index_finger_distal_position_in[r]
+                += net.lp3_x[117 + r];
         }
-        net.n81_reflexes_control_right_hand_thumb_flexion_target_out = net
-            .n81_reflexes_control_right_hand_thumb_flexion_target_in;
+        net.n62_reflexes_contact_right_hand_index_finger_distal_position_out = net
+            .n62_reflexes_contact_right_hand_index_finger_distal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n81_reflexes_control_right_hand_thumb_flexion_target_out[r]
+                net.n62_reflexes_contact_right_hand_index_finger_distal_position_out[r]
             });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C207_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[177 + r] = acc[r];
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C162_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[108 + r] = acc[r];
             }
         }
     }
-    // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].effort (node)
     {
-        net.n82_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        net.n63_reflexes_contact_right_hand_index_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n82_reflexes_control_right_hand_thumb_flexion_effort_in[r]
-                += net.lp3_x[183 + r];
+            net.n63_reflexes_contact_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[118 + r];
         }
-        net.n82_reflexes_control_right_hand_thumb_flexion_effort_out = net
-            .n82_reflexes_control_right_hand_thumb_flexion_effort_in;
+        net.n63_reflexes_contact_right_hand_index_finger_distal_effort_out = net
+            .n63_reflexes_contact_right_hand_index_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n82_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+                net.n63_reflexes_contact_right_hand_index_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C206_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C164_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[1 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].release (node)
+    {
+        net.n64_reflexes_contact_right_hand_index_finger_distal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n64_reflexes_contact_right_hand_index_finger_distal_release_in[r]
+                += net.lp3_x[119 + r];
+        }
+        net.n64_reflexes_contact_right_hand_index_finger_distal_release_out = net
+            .n64_reflexes_contact_right_hand_index_finger_distal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n64_reflexes_contact_right_hand_index_finger_distal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C168_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[115 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].contact (node)
+    {
+        net.n65_reflexes_contact_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n65_reflexes_contact_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[116 + r];
+        }
+        net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out = net
+            .n65_reflexes_contact_right_hand_index_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C173_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[120 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[176 + r] = acc[r];
             }
         }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
-    {
-        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
-                += net.lp3_x[184 + r];
-        }
-        net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
-            .n83_reflexes_control_right_hand_thumb_flexion_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n83_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+                net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C208_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[178 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].correction (node)
-    {
-        net.n85_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
-        for r in 0..1 {
-            net.n85_reflexes_control_right_hand_thumb_flexion_correction_in[r]
-                += net.lp3_x[180 + r];
-        }
-        net.n85_reflexes_control_right_hand_thumb_flexion_correction_out = net
-            .n85_reflexes_control_right_hand_thumb_flexion_correction_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n85_reflexes_control_right_hand_thumb_flexion_correction_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C212_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net
-                    .c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
-    {
-        net.n84_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n84_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net.lp3_x[179 + r];
-        }
-        for r in 0..1 {
-            net.n84_reflexes_control_right_hand_thumb_flexion_y_in[r]
-                += net
-                    .c212_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
-        }
-        net.n84_reflexes_control_right_hand_thumb_flexion_y_out = net
-            .n84_reflexes_control_right_hand_thumb_flexion_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[9 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Thumb_Flexion] (node)
-    {
-        net.n86_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
-        net.n86_reflexes_target_right_hand_thumb_flexion_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_thumb_flexion,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n86_reflexes_target_right_hand_thumb_flexion_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C213_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[182 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
-    {
-        net.n87_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n87_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[188 + r];
-        }
-        for r in 0..1 {
-            net.n87_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
-                += net.lp3_x[189 + r];
-        }
-        net.n87_reflexes_gate_right_hand_index_finger_distal_contact_out = net
-            .n87_reflexes_gate_right_hand_index_finger_distal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n87_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C218_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[186 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
-    {
-        net.n88_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n88_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
-                += net.lp3_x[187 + r];
-        }
-        net.n88_reflexes_gate_right_hand_index_finger_distal_gate_out = net
-            .n88_reflexes_gate_right_hand_index_finger_distal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n88_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[198 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
-    {
-        net.n89_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
-        net.n89_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n89_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C217_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[185 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
-    {
-        net.n90_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n90_reflexes_control_right_hand_index_finger_distal_target_in[r]
-                += net.lp3_x[196 + r];
-        }
-        net.n90_reflexes_control_right_hand_index_finger_distal_target_out = net
-            .n90_reflexes_control_right_hand_index_finger_distal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n90_reflexes_control_right_hand_index_finger_distal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[191 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
-    {
-        net.n91_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n91_reflexes_control_right_hand_index_finger_distal_effort_in[r]
-                += net.lp3_x[197 + r];
-        }
-        net.n91_reflexes_control_right_hand_index_finger_distal_effort_out = net
-            .n91_reflexes_control_right_hand_index_finger_distal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n91_reflexes_control_right_hand_index_finger_distal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C222_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[190 + r] = acc[r];
             }
         }
     }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
+    // reflexes.contact[Right_Hand_Index_Finger_Distal].one (node)
     {
-        net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
-                += net.lp3_x[198 + r];
-        }
-        net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
-            .n92_reflexes_control_right_hand_index_finger_distal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n92_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C224_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[192 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].correction (node)
-    {
-        net.n94_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
-        for r in 0..1 {
-            net.n94_reflexes_control_right_hand_index_finger_distal_correction_in[r]
-                += net.lp3_x[194 + r];
-        }
-        net.n94_reflexes_control_right_hand_index_finger_distal_correction_out = net
-            .n94_reflexes_control_right_hand_index_finger_distal_correction_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n94_reflexes_control_right_hand_index_finger_distal_correction_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C228_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net
-                    .c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
-    {
-        net.n93_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n93_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net.lp3_x[193 + r];
-        }
-        for r in 0..1 {
-            net.n93_reflexes_control_right_hand_index_finger_distal_y_in[r]
-                += net
-                    .c228_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
-        }
-        net.n93_reflexes_control_right_hand_index_finger_distal_y_out = net
-            .n93_reflexes_control_right_hand_index_finger_distal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n93_reflexes_control_right_hand_index_finger_distal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[10 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
-    {
-        net.n95_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
-        net.n95_reflexes_target_right_hand_index_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_index_finger_distal,
+        net.n66_reflexes_contact_right_hand_index_finger_distal_one_in = [0.0; 0];
+        net.n66_reflexes_contact_right_hand_index_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n95_reflexes_target_right_hand_index_finger_distal_out[r]
+                net.n66_reflexes_contact_right_hand_index_finger_distal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C165_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[112 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].position (node)
+    {
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n67_reflexes_contact_right_hand_index_finger_proximal_position_in[r]
+                += net.lp3_x[130 + r];
+        }
+        net.n67_reflexes_contact_right_hand_index_finger_proximal_position_out = net
+            .n67_reflexes_contact_right_hand_index_finger_proximal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n67_reflexes_contact_right_hand_index_finger_proximal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C174_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[121 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].effort (node)
+    {
+        net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[131 + r];
+        }
+        net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_out = net
+            .n68_reflexes_contact_right_hand_index_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n68_reflexes_contact_right_hand_index_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C176_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[2 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].release (node)
+    {
+        net.n69_reflexes_contact_right_hand_index_finger_proximal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n69_reflexes_contact_right_hand_index_finger_proximal_release_in[r]
+                += net.lp3_x[132 + r];
+        }
+        net.n69_reflexes_contact_right_hand_index_finger_proximal_release_out = net
+            .n69_reflexes_contact_right_hand_index_finger_proximal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n69_reflexes_contact_right_hand_index_finger_proximal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C180_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[128 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].contact (node)
+    {
+        net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[129 + r];
+        }
+        net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out = net
+            .n70_reflexes_contact_right_hand_index_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C185_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[133 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C229_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[196 + r] = acc[r];
+                net.lp3_u[177 + r] = acc[r];
             }
         }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
-    {
-        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[202 + r];
-        }
-        for r in 0..1 {
-            net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
-                += net.lp3_x[203 + r];
-        }
-        net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
-            .n96_reflexes_gate_right_hand_index_finger_proximal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n96_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C234_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[200 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
-    {
-        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
-                += net.lp3_x[201 + r];
-        }
-        net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
-            .n97_reflexes_gate_right_hand_index_finger_proximal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n97_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[212 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
-    {
-        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
-        net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            1.0f64,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n98_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C233_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[199 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
-    {
-        net.n99_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
-        for r in 0..1 {
-            net.n99_reflexes_control_right_hand_index_finger_proximal_target_in[r]
-                += net.lp3_x[210 + r];
-        }
-        net.n99_reflexes_control_right_hand_index_finger_proximal_target_out = net
-            .n99_reflexes_control_right_hand_index_finger_proximal_target_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n99_reflexes_control_right_hand_index_finger_proximal_target_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[205 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
-    {
-        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
-        for r in 0..1 {
-            net.n100_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
-                += net.lp3_x[211 + r];
-        }
-        net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out = net
-            .n100_reflexes_control_right_hand_index_finger_proximal_effort_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n100_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C238_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[204 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
-    {
-        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
-                += net.lp3_x[212 + r];
-        }
-        net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
-            .n101_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n101_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[206 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].correction (node)
-    {
-        net.n103_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
-        for r in 0..1 {
-            net.n103_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
-                += net.lp3_x[208 + r];
-        }
-        net.n103_reflexes_control_right_hand_index_finger_proximal_correction_out = net
-            .n103_reflexes_control_right_hand_index_finger_proximal_correction_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net
-                    .n103_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C244_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net
-                    .c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
-            }
-        }
-    }
-    // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
-    {
-        net.n102_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
-        for r in 0..1 {
-            net.n102_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net.lp3_x[207 + r];
-        }
-        for r in 0..1 {
-            net.n102_reflexes_control_right_hand_index_finger_proximal_y_in[r]
-                += net
-                    .c244_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
-        }
-        net.n102_reflexes_control_right_hand_index_finger_proximal_y_out = net
-            .n102_reflexes_control_right_hand_index_finger_proximal_y_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp4_u[11 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
-    {
-        net.n104_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
-        net.n104_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
-            net.params.effort_target_right_hand_index_finger_proximal,
-        );
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n104_reflexes_target_right_hand_index_finger_proximal_out[r]
+                net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C245_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[210 + r] = acc[r];
+                net.lp3_u[191 + r] = acc[r];
             }
         }
     }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
+    // reflexes.contact[Right_Hand_Index_Finger_Proximal].one (node)
     {
-        net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
-        for r in 0..1 {
-            net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[216 + r];
-        }
-        for r in 0..1 {
-            net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
-                += net.lp3_x[217 + r];
-        }
-        net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
-            .n105_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n105_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C250_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[214 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
-    {
-        net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
-        for r in 0..1 {
-            net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
-                += net.lp3_x[215 + r];
-        }
-        net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
-            .n106_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
-        {
-            let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n106_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
-            });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[226 + r] = acc[r];
-            }
-        }
-    }
-    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
-    {
-        net.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
-        net.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n71_reflexes_contact_right_hand_index_finger_proximal_one_in = [0.0; 0];
+        net.n71_reflexes_contact_right_hand_index_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n107_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+                net.n71_reflexes_contact_right_hand_index_finger_proximal_one_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C249_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C177_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[213 + r] = acc[r];
+                net.lp3_u[125 + r] = acc[r];
             }
         }
     }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].position (node)
     {
-        net.n108_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_position_in = [0.0; 1];
         for r in 0..1 {
-            net.n108_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
-                += net.lp3_x[224 + r];
+            net.n72_reflexes_contact_right_hand_middle_finger_proximal_position_in[r]
+                += net.lp3_x[143 + r];
         }
-        net.n108_reflexes_control_right_hand_middle_finger_proximal_target_out = net
-            .n108_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        net.n72_reflexes_contact_right_hand_middle_finger_proximal_position_out = net
+            .n72_reflexes_contact_right_hand_middle_finger_proximal_position_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n108_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+                net
+                    .n72_reflexes_contact_right_hand_middle_finger_proximal_position_out[r]
             });
-            let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
-            for r in 0..1 {
-                net.lp3_u[219 + r] = acc[r];
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C186_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[134 + r] = acc[r];
             }
         }
     }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].effort (node)
     {
-        net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
-                += net.lp3_x[225 + r];
+            net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[144 + r];
         }
-        net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
-            .n109_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out = net
+            .n73_reflexes_contact_right_hand_middle_finger_proximal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n109_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+                net.n73_reflexes_contact_right_hand_middle_finger_proximal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C254_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C188_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[3 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].release (node)
+    {
+        net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_in[r]
+                += net.lp3_x[145 + r];
+        }
+        net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_out = net
+            .n74_reflexes_contact_right_hand_middle_finger_proximal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n74_reflexes_contact_right_hand_middle_finger_proximal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C192_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[141 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].contact (node)
+    {
+        net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[142 + r];
+        }
+        net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out = net
+            .n75_reflexes_contact_right_hand_middle_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C197_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[146 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[204 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net.lp3_u[218 + r] = acc[r];
             }
         }
     }
-    // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
+    // reflexes.contact[Right_Hand_Middle_Finger_Proximal].one (node)
     {
-        net.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
-        for r in 0..1 {
-            net.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
-                += net.lp3_x[226 + r];
+        net.n76_reflexes_contact_right_hand_middle_finger_proximal_one_in = [0.0; 0];
+        net.n76_reflexes_contact_right_hand_middle_finger_proximal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n76_reflexes_contact_right_hand_middle_finger_proximal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C189_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[138 + r] = acc[r];
+            }
         }
-        net.n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
-            .n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].position (node)
+    {
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_position_in = [0.0; 1];
+        for r in 0..1 {
+            net.n77_reflexes_contact_right_hand_middle_finger_distal_position_in[r]
+                += net.lp3_x[156 + r];
+        }
+        net.n77_reflexes_contact_right_hand_middle_finger_distal_position_out = net
+            .n77_reflexes_contact_right_hand_middle_finger_distal_position_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n77_reflexes_contact_right_hand_middle_finger_distal_position_out[r]
+            });
+            let mut acc = [0.0; 2];
+            ::snnc_runtime::decode::dense(C198_COLS, &pre, &mut acc);
+            for r in 0..2 {
+                net.lp3_u[147 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].effort (node)
+    {
+        net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[157 + r];
+        }
+        net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_out = net
+            .n78_reflexes_contact_right_hand_middle_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n78_reflexes_contact_right_hand_middle_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C200_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp6_u[4 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].release (node)
+    {
+        net.n79_reflexes_contact_right_hand_middle_finger_distal_release_in = [0.0; 1];
+        for r in 0..1 {
+            net.n79_reflexes_contact_right_hand_middle_finger_distal_release_in[r]
+                += net.lp3_x[158 + r];
+        }
+        net.n79_reflexes_contact_right_hand_middle_finger_distal_release_out = net
+            .n79_reflexes_contact_right_hand_middle_finger_distal_release_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n79_reflexes_contact_right_hand_middle_finger_distal_release_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C204_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[154 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].contact (node)
+    {
+        net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[155 + r];
+        }
+        net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out = net
+            .n80_reflexes_contact_right_hand_middle_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C209_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[159 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[205 + r] = acc[r];
+            }
+        }
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[219 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.contact[Right_Hand_Middle_Finger_Distal].one (node)
+    {
+        net.n81_reflexes_contact_right_hand_middle_finger_distal_one_in = [0.0; 0];
+        net.n81_reflexes_contact_right_hand_middle_finger_distal_one_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n81_reflexes_contact_right_hand_middle_finger_distal_one_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C201_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[151 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].contact (node)
+    {
+        net.n82_reflexes_gate_right_hand_thumb_flexion_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n82_reflexes_gate_right_hand_thumb_flexion_contact_in[r]
+                += net.lp3_x[163 + r];
+        }
+        net.n82_reflexes_gate_right_hand_thumb_flexion_contact_out = net
+            .n82_reflexes_gate_right_hand_thumb_flexion_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n82_reflexes_gate_right_hand_thumb_flexion_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C211_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[161 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].gate (node)
+    {
+        net.n83_reflexes_gate_right_hand_thumb_flexion_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n83_reflexes_gate_right_hand_thumb_flexion_gate_in[r]
+                += net.lp3_x[162 + r];
+        }
+        net.n83_reflexes_gate_right_hand_thumb_flexion_gate_out = net
+            .n83_reflexes_gate_right_hand_thumb_flexion_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n83_reflexes_gate_right_hand_thumb_flexion_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C223_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[172 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Thumb_Flexion].tonic (node)
+    {
+        net.n84_reflexes_gate_right_hand_thumb_flexion_tonic_in = [0.0; 0];
+        net.n84_reflexes_gate_right_hand_thumb_flexion_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n84_reflexes_gate_right_hand_thumb_flexion_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C210_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[160 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].target (node)
+    {
+        net.n85_reflexes_control_right_hand_thumb_flexion_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n85_reflexes_control_right_hand_thumb_flexion_target_in[r]
+                += net.lp3_x[170 + r];
+        }
+        net.n85_reflexes_control_right_hand_thumb_flexion_target_out = net
+            .n85_reflexes_control_right_hand_thumb_flexion_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n85_reflexes_control_right_hand_thumb_flexion_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C215_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[165 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].effort (node)
+    {
+        net.n86_reflexes_control_right_hand_thumb_flexion_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n86_reflexes_control_right_hand_thumb_flexion_effort_in[r]
+                += net.lp3_x[171 + r];
+        }
+        net.n86_reflexes_control_right_hand_thumb_flexion_effort_out = net
+            .n86_reflexes_control_right_hand_thumb_flexion_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n86_reflexes_control_right_hand_thumb_flexion_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C214_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[164 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].inhibit (node)
+    {
+        net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_in[r]
+                += net.lp3_x[172 + r];
+        }
+        net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out = net
+            .n87_reflexes_control_right_hand_thumb_flexion_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n87_reflexes_control_right_hand_thumb_flexion_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C216_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[166 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].correction (node)
+    {
+        net.n89_reflexes_control_right_hand_thumb_flexion_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n89_reflexes_control_right_hand_thumb_flexion_correction_in[r]
+                += net.lp3_x[168 + r];
+        }
+        net.n89_reflexes_control_right_hand_thumb_flexion_correction_out = net
+            .n89_reflexes_control_right_hand_thumb_flexion_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n89_reflexes_control_right_hand_thumb_flexion_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C220_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c220_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Thumb_Flexion].y (node)
+    {
+        net.n88_reflexes_control_right_hand_thumb_flexion_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n88_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net.lp3_x[167 + r];
+        }
+        for r in 0..1 {
+            net.n88_reflexes_control_right_hand_thumb_flexion_y_in[r]
+                += net
+                    .c220_reflexes_control_right_hand_thumb_flexion_correction_reflexes_control_right_hand_thumb_flexion_y_w[r];
+        }
+        net.n88_reflexes_control_right_hand_thumb_flexion_y_out = net
+            .n88_reflexes_control_right_hand_thumb_flexion_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n88_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C224_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp5_u[9 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Thumb_Flexion] (node)
+    {
+        net.n90_reflexes_target_right_hand_thumb_flexion_in = [0.0; 0];
+        net.n90_reflexes_target_right_hand_thumb_flexion_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_thumb_flexion,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n90_reflexes_target_right_hand_thumb_flexion_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C221_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[170 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].contact (node)
+    {
+        net.n91_reflexes_gate_right_hand_index_finger_distal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n91_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[176 + r];
+        }
+        for r in 0..1 {
+            net.n91_reflexes_gate_right_hand_index_finger_distal_contact_in[r]
+                += net.lp3_x[177 + r];
+        }
+        net.n91_reflexes_gate_right_hand_index_finger_distal_contact_out = net
+            .n91_reflexes_gate_right_hand_index_finger_distal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n91_reflexes_gate_right_hand_index_finger_distal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C226_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[174 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].gate (node)
+    {
+        net.n92_reflexes_gate_right_hand_index_finger_distal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n92_reflexes_gate_right_hand_index_finger_distal_gate_in[r]
+                += net.lp3_x[175 + r];
+        }
+        net.n92_reflexes_gate_right_hand_index_finger_distal_gate_out = net
+            .n92_reflexes_gate_right_hand_index_finger_distal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n92_reflexes_gate_right_hand_index_finger_distal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C239_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[186 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Distal].tonic (node)
+    {
+        net.n93_reflexes_gate_right_hand_index_finger_distal_tonic_in = [0.0; 0];
+        net.n93_reflexes_gate_right_hand_index_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n93_reflexes_gate_right_hand_index_finger_distal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C225_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[173 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].target (node)
+    {
+        net.n94_reflexes_control_right_hand_index_finger_distal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n94_reflexes_control_right_hand_index_finger_distal_target_in[r]
+                += net.lp3_x[184 + r];
+        }
+        net.n94_reflexes_control_right_hand_index_finger_distal_target_out = net
+            .n94_reflexes_control_right_hand_index_finger_distal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n94_reflexes_control_right_hand_index_finger_distal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C231_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[179 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].effort (node)
+    {
+        net.n95_reflexes_control_right_hand_index_finger_distal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n95_reflexes_control_right_hand_index_finger_distal_effort_in[r]
+                += net.lp3_x[185 + r];
+        }
+        net.n95_reflexes_control_right_hand_index_finger_distal_effort_out = net
+            .n95_reflexes_control_right_hand_index_finger_distal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n95_reflexes_control_right_hand_index_finger_distal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C230_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[178 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].inhibit (node)
+    {
+        net.n96_reflexes_control_right_hand_index_finger_distal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n96_reflexes_control_right_hand_index_finger_distal_inhibit_in[r]
+                += net.lp3_x[186 + r];
+        }
+        net.n96_reflexes_control_right_hand_index_finger_distal_inhibit_out = net
+            .n96_reflexes_control_right_hand_index_finger_distal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n96_reflexes_control_right_hand_index_finger_distal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C232_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[180 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].correction (node)
+    {
+        net.n98_reflexes_control_right_hand_index_finger_distal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n98_reflexes_control_right_hand_index_finger_distal_correction_in[r]
+                += net.lp3_x[182 + r];
+        }
+        net.n98_reflexes_control_right_hand_index_finger_distal_correction_out = net
+            .n98_reflexes_control_right_hand_index_finger_distal_correction_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n98_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C236_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c236_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Distal].y (node)
+    {
+        net.n97_reflexes_control_right_hand_index_finger_distal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n97_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net.lp3_x[181 + r];
+        }
+        for r in 0..1 {
+            net.n97_reflexes_control_right_hand_index_finger_distal_y_in[r]
+                += net
+                    .c236_reflexes_control_right_hand_index_finger_distal_correction_reflexes_control_right_hand_index_finger_distal_y_w[r];
+        }
+        net.n97_reflexes_control_right_hand_index_finger_distal_y_out = net
+            .n97_reflexes_control_right_hand_index_finger_distal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n97_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C240_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp5_u[10 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Distal] (node)
+    {
+        net.n99_reflexes_target_right_hand_index_finger_distal_in = [0.0; 0];
+        net.n99_reflexes_target_right_hand_index_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_distal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n99_reflexes_target_right_hand_index_finger_distal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C237_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[184 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].contact (node)
+    {
+        net.n100_reflexes_gate_right_hand_index_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n100_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[190 + r];
+        }
+        for r in 0..1 {
+            net.n100_reflexes_gate_right_hand_index_finger_proximal_contact_in[r]
+                += net.lp3_x[191 + r];
+        }
+        net.n100_reflexes_gate_right_hand_index_finger_proximal_contact_out = net
+            .n100_reflexes_gate_right_hand_index_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n100_reflexes_gate_right_hand_index_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C242_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[188 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].gate (node)
+    {
+        net.n101_reflexes_gate_right_hand_index_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n101_reflexes_gate_right_hand_index_finger_proximal_gate_in[r]
+                += net.lp3_x[189 + r];
+        }
+        net.n101_reflexes_gate_right_hand_index_finger_proximal_gate_out = net
+            .n101_reflexes_gate_right_hand_index_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n101_reflexes_gate_right_hand_index_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C255_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[200 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Index_Finger_Proximal].tonic (node)
+    {
+        net.n102_reflexes_gate_right_hand_index_finger_proximal_tonic_in = [0.0; 0];
+        net.n102_reflexes_gate_right_hand_index_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n102_reflexes_gate_right_hand_index_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C241_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[187 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].target (node)
+    {
+        net.n103_reflexes_control_right_hand_index_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n103_reflexes_control_right_hand_index_finger_proximal_target_in[r]
+                += net.lp3_x[198 + r];
+        }
+        net.n103_reflexes_control_right_hand_index_finger_proximal_target_out = net
+            .n103_reflexes_control_right_hand_index_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n103_reflexes_control_right_hand_index_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C247_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[193 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].effort (node)
+    {
+        net.n104_reflexes_control_right_hand_index_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n104_reflexes_control_right_hand_index_finger_proximal_effort_in[r]
+                += net.lp3_x[199 + r];
+        }
+        net.n104_reflexes_control_right_hand_index_finger_proximal_effort_out = net
+            .n104_reflexes_control_right_hand_index_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n104_reflexes_control_right_hand_index_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C246_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[192 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].inhibit (node)
+    {
+        net.n105_reflexes_control_right_hand_index_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n105_reflexes_control_right_hand_index_finger_proximal_inhibit_in[r]
+                += net.lp3_x[200 + r];
+        }
+        net.n105_reflexes_control_right_hand_index_finger_proximal_inhibit_out = net
+            .n105_reflexes_control_right_hand_index_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n105_reflexes_control_right_hand_index_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C248_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[194 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].correction (node)
+    {
+        net.n107_reflexes_control_right_hand_index_finger_proximal_correction_in = [0.0; 1];
+        for r in 0..1 {
+            net.n107_reflexes_control_right_hand_index_finger_proximal_correction_in[r]
+                += net.lp3_x[196 + r];
+        }
+        net.n107_reflexes_control_right_hand_index_finger_proximal_correction_out = net
+            .n107_reflexes_control_right_hand_index_finger_proximal_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n110_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+                    .n107_reflexes_control_right_hand_index_finger_proximal_correction_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C252_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net
+                    .c252_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Index_Finger_Proximal].y (node)
+    {
+        net.n106_reflexes_control_right_hand_index_finger_proximal_y_in = [0.0; 1];
+        for r in 0..1 {
+            net.n106_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net.lp3_x[195 + r];
+        }
+        for r in 0..1 {
+            net.n106_reflexes_control_right_hand_index_finger_proximal_y_in[r]
+                += net
+                    .c252_reflexes_control_right_hand_index_finger_proximal_correction_reflexes_control_right_hand_index_finger_proximal_y_w[r];
+        }
+        net.n106_reflexes_control_right_hand_index_finger_proximal_y_out = net
+            .n106_reflexes_control_right_hand_index_finger_proximal_y_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n106_reflexes_control_right_hand_index_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::dense(C256_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[220 + r] = acc[r];
+                net.lp5_u[11 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.target[Right_Hand_Index_Finger_Proximal] (node)
+    {
+        net.n108_reflexes_target_right_hand_index_finger_proximal_in = [0.0; 0];
+        net.n108_reflexes_target_right_hand_index_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            net.params.effort_target_right_hand_index_finger_proximal,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n108_reflexes_target_right_hand_index_finger_proximal_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C253_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[198 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].contact (node)
+    {
+        net.n109_reflexes_gate_right_hand_middle_finger_proximal_contact_in = [0.0; 1];
+        for r in 0..1 {
+            net.n109_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[204 + r];
+        }
+        for r in 0..1 {
+            net.n109_reflexes_gate_right_hand_middle_finger_proximal_contact_in[r]
+                += net.lp3_x[205 + r];
+        }
+        net.n109_reflexes_gate_right_hand_middle_finger_proximal_contact_out = net
+            .n109_reflexes_gate_right_hand_middle_finger_proximal_contact_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n109_reflexes_gate_right_hand_middle_finger_proximal_contact_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C258_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[202 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].gate (node)
+    {
+        net.n110_reflexes_gate_right_hand_middle_finger_proximal_gate_in = [0.0; 1];
+        for r in 0..1 {
+            net.n110_reflexes_gate_right_hand_middle_finger_proximal_gate_in[r]
+                += net.lp3_x[203 + r];
+        }
+        net.n110_reflexes_gate_right_hand_middle_finger_proximal_gate_out = net
+            .n110_reflexes_gate_right_hand_middle_finger_proximal_gate_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n110_reflexes_gate_right_hand_middle_finger_proximal_gate_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[214 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.gate[Right_Hand_Middle_Finger_Proximal].tonic (node)
+    {
+        net.n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_in = [0.0; 0];
+        net.n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+            1.0f64,
+        );
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n111_reflexes_gate_right_hand_middle_finger_proximal_tonic_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C257_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[201 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].target (node)
+    {
+        net.n112_reflexes_control_right_hand_middle_finger_proximal_target_in = [0.0; 1];
+        for r in 0..1 {
+            net.n112_reflexes_control_right_hand_middle_finger_proximal_target_in[r]
+                += net.lp3_x[212 + r];
+        }
+        net.n112_reflexes_control_right_hand_middle_finger_proximal_target_out = net
+            .n112_reflexes_control_right_hand_middle_finger_proximal_target_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n112_reflexes_control_right_hand_middle_finger_proximal_target_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C263_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[207 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].effort (node)
+    {
+        net.n113_reflexes_control_right_hand_middle_finger_proximal_effort_in = [0.0; 1];
+        for r in 0..1 {
+            net.n113_reflexes_control_right_hand_middle_finger_proximal_effort_in[r]
+                += net.lp3_x[213 + r];
+        }
+        net.n113_reflexes_control_right_hand_middle_finger_proximal_effort_out = net
+            .n113_reflexes_control_right_hand_middle_finger_proximal_effort_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net.n113_reflexes_control_right_hand_middle_finger_proximal_effort_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C262_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[206 + r] = acc[r];
+            }
+        }
+    }
+    // reflexes.control[Right_Hand_Middle_Finger_Proximal].inhibit (node)
+    {
+        net.n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_in = [0.0; 1];
+        for r in 0..1 {
+            net.n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_in[r]
+                += net.lp3_x[214 + r];
+        }
+        net.n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_out = net
+            .n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_in;
+        {
+            let pre: [F; 1] = core::array::from_fn(|r| {
+                net
+                    .n114_reflexes_control_right_hand_middle_finger_proximal_inhibit_out[r]
+            });
+            let mut acc = [0.0; 1];
+            ::snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+            for r in 0..1 {
+                net.lp3_u[208 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].correction (node)
     {
-        net.n112_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
+        net.n116_reflexes_control_right_hand_middle_finger_proximal_correction_in = [0.0; 1];
         for r in 0..1 {
-            net.n112_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
-                += net.lp3_x[222 + r];
+            net.n116_reflexes_control_right_hand_middle_finger_proximal_correction_in[r]
+                += net.lp3_x[210 + r];
         }
-        net.n112_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
-            .n112_reflexes_control_right_hand_middle_finger_proximal_correction_in;
+        net.n116_reflexes_control_right_hand_middle_finger_proximal_correction_out = net
+            .n116_reflexes_control_right_hand_middle_finger_proximal_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n112_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
+                    .n116_reflexes_control_right_hand_middle_finger_proximal_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C260_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C268_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
+                    .c268_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Proximal].y (node)
     {
-        net.n111_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
+        net.n115_reflexes_control_right_hand_middle_finger_proximal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n111_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
-                += net.lp3_x[221 + r];
+            net.n115_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+                += net.lp3_x[209 + r];
         }
         for r in 0..1 {
-            net.n111_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
+            net.n115_reflexes_control_right_hand_middle_finger_proximal_y_in[r]
                 += net
-                    .c260_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
+                    .c268_reflexes_control_right_hand_middle_finger_proximal_correction_reflexes_control_right_hand_middle_finger_proximal_y_w[r];
         }
-        net.n111_reflexes_control_right_hand_middle_finger_proximal_y_out = net
-            .n111_reflexes_control_right_hand_middle_finger_proximal_y_in;
+        net.n115_reflexes_control_right_hand_middle_finger_proximal_y_out = net
+            .n115_reflexes_control_right_hand_middle_finger_proximal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n111_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+                net.n115_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C264_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C272_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp4_u[12 + r] = acc[r];
+                net.lp5_u[12 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Middle_Finger_Proximal] (node)
     {
-        net.n113_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
-        net.n113_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n117_reflexes_target_right_hand_middle_finger_proximal_in = [0.0; 0];
+        net.n117_reflexes_target_right_hand_middle_finger_proximal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_proximal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n113_reflexes_target_right_hand_middle_finger_proximal_out[r]
+                net.n117_reflexes_target_right_hand_middle_finger_proximal_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C261_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C269_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[224 + r] = acc[r];
+                net.lp3_u[212 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].contact (node)
     {
-        net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
+        net.n118_reflexes_gate_right_hand_middle_finger_distal_contact_in = [0.0; 1];
         for r in 0..1 {
-            net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[230 + r];
+            net.n118_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[218 + r];
         }
         for r in 0..1 {
-            net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
-                += net.lp3_x[231 + r];
+            net.n118_reflexes_gate_right_hand_middle_finger_distal_contact_in[r]
+                += net.lp3_x[219 + r];
         }
-        net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
-            .n114_reflexes_gate_right_hand_middle_finger_distal_contact_in;
+        net.n118_reflexes_gate_right_hand_middle_finger_distal_contact_out = net
+            .n118_reflexes_gate_right_hand_middle_finger_distal_contact_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n114_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
+                net.n118_reflexes_gate_right_hand_middle_finger_distal_contact_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C266_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C274_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[228 + r] = acc[r];
+                net.lp3_u[216 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].gate (node)
     {
-        net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
+        net.n119_reflexes_gate_right_hand_middle_finger_distal_gate_in = [0.0; 1];
         for r in 0..1 {
-            net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
-                += net.lp3_x[229 + r];
+            net.n119_reflexes_gate_right_hand_middle_finger_distal_gate_in[r]
+                += net.lp3_x[217 + r];
         }
-        net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
-            .n115_reflexes_gate_right_hand_middle_finger_distal_gate_in;
+        net.n119_reflexes_gate_right_hand_middle_finger_distal_gate_out = net
+            .n119_reflexes_gate_right_hand_middle_finger_distal_gate_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n115_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
+                net.n119_reflexes_gate_right_hand_middle_finger_distal_gate_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C287_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[240 + r] = acc[r];
+                net.lp3_u[228 + r] = acc[r];
             }
         }
     }
     // reflexes.gate[Right_Hand_Middle_Finger_Distal].tonic (node)
     {
-        net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
-        net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n120_reflexes_gate_right_hand_middle_finger_distal_tonic_in = [0.0; 0];
+        net.n120_reflexes_gate_right_hand_middle_finger_distal_tonic_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             1.0f64,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n116_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
+                net.n120_reflexes_gate_right_hand_middle_finger_distal_tonic_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C265_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C273_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[227 + r] = acc[r];
+                net.lp3_u[215 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].target (node)
     {
-        net.n117_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
+        net.n121_reflexes_control_right_hand_middle_finger_distal_target_in = [0.0; 1];
         for r in 0..1 {
-            net.n117_reflexes_control_right_hand_middle_finger_distal_target_in[r]
-                += net.lp3_x[238 + r];
+            net.n121_reflexes_control_right_hand_middle_finger_distal_target_in[r]
+                += net.lp3_x[226 + r];
         }
-        net.n117_reflexes_control_right_hand_middle_finger_distal_target_out = net
-            .n117_reflexes_control_right_hand_middle_finger_distal_target_in;
+        net.n121_reflexes_control_right_hand_middle_finger_distal_target_out = net
+            .n121_reflexes_control_right_hand_middle_finger_distal_target_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n117_reflexes_control_right_hand_middle_finger_distal_target_out[r]
+                net.n121_reflexes_control_right_hand_middle_finger_distal_target_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C271_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C279_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[233 + r] = acc[r];
+                net.lp3_u[221 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].effort (node)
     {
-        net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
+        net.n122_reflexes_control_right_hand_middle_finger_distal_effort_in = [0.0; 1];
         for r in 0..1 {
-            net.n118_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
-                += net.lp3_x[239 + r];
+            net.n122_reflexes_control_right_hand_middle_finger_distal_effort_in[r]
+                += net.lp3_x[227 + r];
         }
-        net.n118_reflexes_control_right_hand_middle_finger_distal_effort_out = net
-            .n118_reflexes_control_right_hand_middle_finger_distal_effort_in;
+        net.n122_reflexes_control_right_hand_middle_finger_distal_effort_out = net
+            .n122_reflexes_control_right_hand_middle_finger_distal_effort_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n118_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
+                net.n122_reflexes_control_right_hand_middle_finger_distal_effort_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C270_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C278_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[232 + r] = acc[r];
+                net.lp3_u[220 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].inhibit (node)
     {
-        net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
+        net.n123_reflexes_control_right_hand_middle_finger_distal_inhibit_in = [0.0; 1];
         for r in 0..1 {
-            net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
-                += net.lp3_x[240 + r];
+            net.n123_reflexes_control_right_hand_middle_finger_distal_inhibit_in[r]
+                += net.lp3_x[228 + r];
         }
-        net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
-            .n119_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
+        net.n123_reflexes_control_right_hand_middle_finger_distal_inhibit_out = net
+            .n123_reflexes_control_right_hand_middle_finger_distal_inhibit_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n119_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
+                net.n123_reflexes_control_right_hand_middle_finger_distal_inhibit_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C272_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[234 + r] = acc[r];
+                net.lp3_u[222 + r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].correction (node)
     {
-        net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
+        net.n125_reflexes_control_right_hand_middle_finger_distal_correction_in = [0.0; 1];
         for r in 0..1 {
-            net.n121_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
-                += net.lp3_x[236 + r];
+            net.n125_reflexes_control_right_hand_middle_finger_distal_correction_in[r]
+                += net.lp3_x[224 + r];
         }
-        net.n121_reflexes_control_right_hand_middle_finger_distal_correction_out = net
-            .n121_reflexes_control_right_hand_middle_finger_distal_correction_in;
+        net.n125_reflexes_control_right_hand_middle_finger_distal_correction_out = net
+            .n125_reflexes_control_right_hand_middle_finger_distal_correction_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
                 net
-                    .n121_reflexes_control_right_hand_middle_finger_distal_correction_out[r]
+                    .n125_reflexes_control_right_hand_middle_finger_distal_correction_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C276_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C284_COLS, &pre, &mut acc);
             for r in 0..1 {
                 net
-                    .c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
+                    .c284_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r] = acc[r];
             }
         }
     }
     // reflexes.control[Right_Hand_Middle_Finger_Distal].y (node)
     {
-        net.n120_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
+        net.n124_reflexes_control_right_hand_middle_finger_distal_y_in = [0.0; 1];
         for r in 0..1 {
-            net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
-                += net.lp3_x[235 + r];
+            net.n124_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+                += net.lp3_x[223 + r];
         }
         for r in 0..1 {
-            net.n120_reflexes_control_right_hand_middle_finger_distal_y_in[r]
+            net.n124_reflexes_control_right_hand_middle_finger_distal_y_in[r]
                 += net
-                    .c276_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
+                    .c284_reflexes_control_right_hand_middle_finger_distal_correction_reflexes_control_right_hand_middle_finger_distal_y_w[r];
         }
-        net.n120_reflexes_control_right_hand_middle_finger_distal_y_out = net
-            .n120_reflexes_control_right_hand_middle_finger_distal_y_in;
+        net.n124_reflexes_control_right_hand_middle_finger_distal_y_out = net
+            .n124_reflexes_control_right_hand_middle_finger_distal_y_in;
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n120_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+                net.n124_reflexes_control_right_hand_middle_finger_distal_y_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C280_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C288_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp4_u[13 + r] = acc[r];
+                net.lp5_u[13 + r] = acc[r];
             }
         }
     }
     // reflexes.target[Right_Hand_Middle_Finger_Distal] (node)
     {
-        net.n122_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
-        net.n122_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
+        net.n126_reflexes_target_right_hand_middle_finger_distal_in = [0.0; 0];
+        net.n126_reflexes_target_right_hand_middle_finger_distal_out[0] = <F as ::snnc_runtime::Real>::from_f64(
             net.params.effort_target_right_hand_middle_finger_distal,
         );
         {
             let pre: [F; 1] = core::array::from_fn(|r| {
-                net.n122_reflexes_target_right_hand_middle_finger_distal_out[r]
+                net.n126_reflexes_target_right_hand_middle_finger_distal_out[r]
             });
             let mut acc = [0.0; 1];
-            ::snnc_runtime::decode::dense(C277_COLS, &pre, &mut acc);
+            ::snnc_runtime::decode::dense(C285_COLS, &pre, &mut acc);
             for r in 0..1 {
-                net.lp3_u[238 + r] = acc[r];
+                net.lp3_u[226 + r] = acc[r];
             }
         }
     }
-    // primitives.hand[cylinder].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[cylinder].osc.osc (ensemble, 600 neurons)
     {
         net.e0_primitives_hand_cylinder_osc_osc_in = [0.0; 2];
         for r in 0..2 {
@@ -7763,6 +7767,9 @@ fn step_body(net: &mut Network) {
         }
         for r in 0..2 {
             net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[4 + r];
+        }
+        for r in 0..2 {
+            net.e0_primitives_hand_cylinder_osc_osc_in[r] += net.lp0_x[6 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -7795,77 +7802,77 @@ fn step_body(net: &mut Network) {
         for r in 0..1 {
             net.lp3_u[r] = net.e0_primitives_hand_cylinder_osc_osc_acc[4 + r];
         }
-        for r in 0..1 {
-            net.lp3_u[1 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[5 + r];
+        for r in 0..2 {
+            net.lp3_u[2 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[2 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[6 + r];
+            net.lp3_u[32 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[7 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[40 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[48 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[56 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[64 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[72 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[80 + r] = net.e0_primitives_hand_cylinder_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[cylinder].state (ensemble, 200 neurons)
+    // primitives.hand[cylinder].hold (ensemble, 100 neurons)
     {
-        net.e1_primitives_hand_cylinder_state_in = [0.0; 2];
+        net.e1_primitives_hand_cylinder_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[4 + r];
-        }
-        for r in 0..2 {
-            net.e1_primitives_hand_cylinder_state_in[r] += net.lp3_x[6 + r];
+            net.e1_primitives_hand_cylinder_hold_in[r] += net.lp3_x[2 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E1_PRIMITIVES_HAND_CYLINDER_STATE_LIF,
-                E1_PRIMITIVES_HAND_CYLINDER_STATE_ENC,
-                E1_PRIMITIVES_HAND_CYLINDER_STATE_BIAS,
-                &net.e1_primitives_hand_cylinder_state_in,
-                &[],
-                &[],
-                &mut net.e1_primitives_hand_cylinder_state_v,
-                &mut net.e1_primitives_hand_cylinder_state_r,
-                &mut net.e1_primitives_hand_cylinder_state_p,
+                &E1_PRIMITIVES_HAND_CYLINDER_HOLD_LIF,
+                E1_PRIMITIVES_HAND_CYLINDER_HOLD_ENC,
+                E1_PRIMITIVES_HAND_CYLINDER_HOLD_BIAS,
+                &net.e1_primitives_hand_cylinder_hold_in,
+                E1_PRIMITIVES_HAND_CYLINDER_HOLD_GAIN,
+                &[net.lp3_x[4]],
+                &mut net.e1_primitives_hand_cylinder_hold_v,
+                &mut net.e1_primitives_hand_cylinder_hold_r,
+                &mut net.e1_primitives_hand_cylinder_hold_p,
                 &mut [],
-                &mut net.e1_primitives_hand_cylinder_state_spk,
+                &mut net.e1_primitives_hand_cylinder_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E1_PRIMITIVES_HAND_CYLINDER_STATE_COLS,
-            &net.e1_primitives_hand_cylinder_state_spk,
-            &mut net.e1_primitives_hand_cylinder_state_acc,
+            E1_PRIMITIVES_HAND_CYLINDER_HOLD_COLS,
+            &net.e1_primitives_hand_cylinder_hold_spk,
+            &mut net.e1_primitives_hand_cylinder_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[44 + r] = net.e1_primitives_hand_cylinder_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[52 + r] = net.e1_primitives_hand_cylinder_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[60 + r] = net.e1_primitives_hand_cylinder_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[68 + r] = net.e1_primitives_hand_cylinder_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[76 + r] = net.e1_primitives_hand_cylinder_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[84 + r] = net.e1_primitives_hand_cylinder_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[92 + r] = net.e1_primitives_hand_cylinder_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[6 + r] = net.e1_primitives_hand_cylinder_hold_acc[r];
         }
     }
-    // primitives.hand[pinch].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[pinch].osc.osc (ensemble, 600 neurons)
     {
         net.e2_primitives_hand_pinch_osc_osc_in = [0.0; 2];
-        for r in 0..2 {
-            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[6 + r];
-        }
         for r in 0..2 {
             net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[8 + r];
         }
         for r in 0..2 {
             net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[10 + r];
+        }
+        for r in 0..2 {
+            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[12 + r];
+        }
+        for r in 0..2 {
+            net.e2_primitives_hand_pinch_osc_osc_in[r] += net.lp0_x[14 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -7890,85 +7897,85 @@ fn step_body(net: &mut Network) {
             &mut net.e2_primitives_hand_pinch_osc_osc_acc,
         );
         for r in 0..2 {
-            net.lp0_u[6 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[r];
+            net.lp0_u[8 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[r];
         }
         for r in 0..2 {
-            net.lp0_u[8 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[2 + r];
+            net.lp0_u[10 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[10 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[4 + r];
+            net.lp3_u[7 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[4 + r];
+        }
+        for r in 0..2 {
+            net.lp3_u[9 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[11 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[5 + r];
+            net.lp3_u[33 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[12 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[6 + r];
+            net.lp3_u[41 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[49 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[57 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[65 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[73 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[81 + r] = net.e2_primitives_hand_pinch_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[pinch].state (ensemble, 200 neurons)
+    // primitives.hand[pinch].hold (ensemble, 100 neurons)
     {
-        net.e3_primitives_hand_pinch_state_in = [0.0; 2];
+        net.e3_primitives_hand_pinch_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[14 + r];
-        }
-        for r in 0..2 {
-            net.e3_primitives_hand_pinch_state_in[r] += net.lp3_x[16 + r];
+            net.e3_primitives_hand_pinch_hold_in[r] += net.lp3_x[9 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E3_PRIMITIVES_HAND_PINCH_STATE_LIF,
-                E3_PRIMITIVES_HAND_PINCH_STATE_ENC,
-                E3_PRIMITIVES_HAND_PINCH_STATE_BIAS,
-                &net.e3_primitives_hand_pinch_state_in,
-                &[],
-                &[],
-                &mut net.e3_primitives_hand_pinch_state_v,
-                &mut net.e3_primitives_hand_pinch_state_r,
-                &mut net.e3_primitives_hand_pinch_state_p,
+                &E3_PRIMITIVES_HAND_PINCH_HOLD_LIF,
+                E3_PRIMITIVES_HAND_PINCH_HOLD_ENC,
+                E3_PRIMITIVES_HAND_PINCH_HOLD_BIAS,
+                &net.e3_primitives_hand_pinch_hold_in,
+                E3_PRIMITIVES_HAND_PINCH_HOLD_GAIN,
+                &[net.lp3_x[11]],
+                &mut net.e3_primitives_hand_pinch_hold_v,
+                &mut net.e3_primitives_hand_pinch_hold_r,
+                &mut net.e3_primitives_hand_pinch_hold_p,
                 &mut [],
-                &mut net.e3_primitives_hand_pinch_state_spk,
+                &mut net.e3_primitives_hand_pinch_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E3_PRIMITIVES_HAND_PINCH_STATE_COLS,
-            &net.e3_primitives_hand_pinch_state_spk,
-            &mut net.e3_primitives_hand_pinch_state_acc,
+            E3_PRIMITIVES_HAND_PINCH_HOLD_COLS,
+            &net.e3_primitives_hand_pinch_hold_spk,
+            &mut net.e3_primitives_hand_pinch_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[45 + r] = net.e3_primitives_hand_pinch_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[53 + r] = net.e3_primitives_hand_pinch_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[61 + r] = net.e3_primitives_hand_pinch_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[69 + r] = net.e3_primitives_hand_pinch_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[77 + r] = net.e3_primitives_hand_pinch_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[85 + r] = net.e3_primitives_hand_pinch_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[93 + r] = net.e3_primitives_hand_pinch_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[14 + r] = net.e3_primitives_hand_pinch_hold_acc[r];
         }
     }
-    // primitives.hand[sphere].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[sphere].osc.osc (ensemble, 600 neurons)
     {
         net.e4_primitives_hand_sphere_osc_osc_in = [0.0; 2];
         for r in 0..2 {
-            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[12 + r];
-        }
-        for r in 0..2 {
-            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[14 + r];
-        }
-        for r in 0..2 {
             net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[16 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[18 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[20 + r];
+        }
+        for r in 0..2 {
+            net.e4_primitives_hand_sphere_osc_osc_in[r] += net.lp0_x[22 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -7993,85 +8000,85 @@ fn step_body(net: &mut Network) {
             &mut net.e4_primitives_hand_sphere_osc_osc_acc,
         );
         for r in 0..2 {
-            net.lp0_u[12 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[r];
+            net.lp0_u[16 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[r];
         }
         for r in 0..2 {
-            net.lp0_u[14 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[2 + r];
+            net.lp0_u[18 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[20 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[4 + r];
+            net.lp3_u[14 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[4 + r];
+        }
+        for r in 0..2 {
+            net.lp3_u[16 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[21 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[5 + r];
+            net.lp3_u[34 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[22 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[6 + r];
+            net.lp3_u[42 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[50 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[58 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[66 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[74 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[82 + r] = net.e4_primitives_hand_sphere_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[sphere].state (ensemble, 200 neurons)
+    // primitives.hand[sphere].hold (ensemble, 100 neurons)
     {
-        net.e5_primitives_hand_sphere_state_in = [0.0; 2];
+        net.e5_primitives_hand_sphere_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[24 + r];
-        }
-        for r in 0..2 {
-            net.e5_primitives_hand_sphere_state_in[r] += net.lp3_x[26 + r];
+            net.e5_primitives_hand_sphere_hold_in[r] += net.lp3_x[16 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E5_PRIMITIVES_HAND_SPHERE_STATE_LIF,
-                E5_PRIMITIVES_HAND_SPHERE_STATE_ENC,
-                E5_PRIMITIVES_HAND_SPHERE_STATE_BIAS,
-                &net.e5_primitives_hand_sphere_state_in,
-                &[],
-                &[],
-                &mut net.e5_primitives_hand_sphere_state_v,
-                &mut net.e5_primitives_hand_sphere_state_r,
-                &mut net.e5_primitives_hand_sphere_state_p,
+                &E5_PRIMITIVES_HAND_SPHERE_HOLD_LIF,
+                E5_PRIMITIVES_HAND_SPHERE_HOLD_ENC,
+                E5_PRIMITIVES_HAND_SPHERE_HOLD_BIAS,
+                &net.e5_primitives_hand_sphere_hold_in,
+                E5_PRIMITIVES_HAND_SPHERE_HOLD_GAIN,
+                &[net.lp3_x[18]],
+                &mut net.e5_primitives_hand_sphere_hold_v,
+                &mut net.e5_primitives_hand_sphere_hold_r,
+                &mut net.e5_primitives_hand_sphere_hold_p,
                 &mut [],
-                &mut net.e5_primitives_hand_sphere_state_spk,
+                &mut net.e5_primitives_hand_sphere_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E5_PRIMITIVES_HAND_SPHERE_STATE_COLS,
-            &net.e5_primitives_hand_sphere_state_spk,
-            &mut net.e5_primitives_hand_sphere_state_acc,
+            E5_PRIMITIVES_HAND_SPHERE_HOLD_COLS,
+            &net.e5_primitives_hand_sphere_hold_spk,
+            &mut net.e5_primitives_hand_sphere_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[46 + r] = net.e5_primitives_hand_sphere_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[54 + r] = net.e5_primitives_hand_sphere_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[62 + r] = net.e5_primitives_hand_sphere_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[70 + r] = net.e5_primitives_hand_sphere_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[78 + r] = net.e5_primitives_hand_sphere_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[86 + r] = net.e5_primitives_hand_sphere_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[94 + r] = net.e5_primitives_hand_sphere_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[22 + r] = net.e5_primitives_hand_sphere_hold_acc[r];
         }
     }
-    // primitives.hand[rest].osc.osc (ensemble, 200 neurons)
+    // primitives.hand[rest].osc.osc (ensemble, 600 neurons)
     {
         net.e6_primitives_hand_rest_osc_osc_in = [0.0; 2];
         for r in 0..2 {
-            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[18 + r];
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[24 + r];
         }
         for r in 0..2 {
-            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[20 + r];
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[26 + r];
         }
         for r in 0..2 {
-            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[22 + r];
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[28 + r];
+        }
+        for r in 0..2 {
+            net.e6_primitives_hand_rest_osc_osc_in[r] += net.lp0_x[30 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8096,85 +8103,82 @@ fn step_body(net: &mut Network) {
             &mut net.e6_primitives_hand_rest_osc_osc_acc,
         );
         for r in 0..2 {
-            net.lp0_u[18 + r] = net.e6_primitives_hand_rest_osc_osc_acc[r];
+            net.lp0_u[24 + r] = net.e6_primitives_hand_rest_osc_osc_acc[r];
         }
         for r in 0..2 {
-            net.lp0_u[20 + r] = net.e6_primitives_hand_rest_osc_osc_acc[2 + r];
+            net.lp0_u[26 + r] = net.e6_primitives_hand_rest_osc_osc_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[30 + r] = net.e6_primitives_hand_rest_osc_osc_acc[4 + r];
+            net.lp3_u[21 + r] = net.e6_primitives_hand_rest_osc_osc_acc[4 + r];
+        }
+        for r in 0..2 {
+            net.lp3_u[23 + r] = net.e6_primitives_hand_rest_osc_osc_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[31 + r] = net.e6_primitives_hand_rest_osc_osc_acc[5 + r];
+            net.lp3_u[35 + r] = net.e6_primitives_hand_rest_osc_osc_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[32 + r] = net.e6_primitives_hand_rest_osc_osc_acc[6 + r];
+            net.lp3_u[43 + r] = net.e6_primitives_hand_rest_osc_osc_acc[8 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[51 + r] = net.e6_primitives_hand_rest_osc_osc_acc[9 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[59 + r] = net.e6_primitives_hand_rest_osc_osc_acc[10 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[67 + r] = net.e6_primitives_hand_rest_osc_osc_acc[11 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[75 + r] = net.e6_primitives_hand_rest_osc_osc_acc[12 + r];
+        }
+        for r in 0..1 {
+            net.lp3_u[83 + r] = net.e6_primitives_hand_rest_osc_osc_acc[13 + r];
         }
     }
-    // primitives.hand[rest].state (ensemble, 200 neurons)
+    // primitives.hand[rest].hold (ensemble, 100 neurons)
     {
-        net.e7_primitives_hand_rest_state_in = [0.0; 2];
+        net.e7_primitives_hand_rest_hold_in = [0.0; 2];
         for r in 0..2 {
-            net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[34 + r];
-        }
-        for r in 0..2 {
-            net.e7_primitives_hand_rest_state_in[r] += net.lp3_x[36 + r];
+            net.e7_primitives_hand_rest_hold_in[r] += net.lp3_x[23 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
         unsafe {
             lif_step_encoded(
-                &E7_PRIMITIVES_HAND_REST_STATE_LIF,
-                E7_PRIMITIVES_HAND_REST_STATE_ENC,
-                E7_PRIMITIVES_HAND_REST_STATE_BIAS,
-                &net.e7_primitives_hand_rest_state_in,
-                &[],
-                &[],
-                &mut net.e7_primitives_hand_rest_state_v,
-                &mut net.e7_primitives_hand_rest_state_r,
-                &mut net.e7_primitives_hand_rest_state_p,
+                &E7_PRIMITIVES_HAND_REST_HOLD_LIF,
+                E7_PRIMITIVES_HAND_REST_HOLD_ENC,
+                E7_PRIMITIVES_HAND_REST_HOLD_BIAS,
+                &net.e7_primitives_hand_rest_hold_in,
+                E7_PRIMITIVES_HAND_REST_HOLD_GAIN,
+                &[net.lp3_x[25]],
+                &mut net.e7_primitives_hand_rest_hold_v,
+                &mut net.e7_primitives_hand_rest_hold_r,
+                &mut net.e7_primitives_hand_rest_hold_p,
                 &mut [],
-                &mut net.e7_primitives_hand_rest_state_spk,
+                &mut net.e7_primitives_hand_rest_hold_spk,
             );
         }
         ::snnc_runtime::decode::spikes(
-            E7_PRIMITIVES_HAND_REST_STATE_COLS,
-            &net.e7_primitives_hand_rest_state_spk,
-            &mut net.e7_primitives_hand_rest_state_acc,
+            E7_PRIMITIVES_HAND_REST_HOLD_COLS,
+            &net.e7_primitives_hand_rest_hold_spk,
+            &mut net.e7_primitives_hand_rest_hold_acc,
         );
-        for r in 0..1 {
-            net.lp3_u[47 + r] = net.e7_primitives_hand_rest_state_acc[r];
-        }
-        for r in 0..1 {
-            net.lp3_u[55 + r] = net.e7_primitives_hand_rest_state_acc[1 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[63 + r] = net.e7_primitives_hand_rest_state_acc[2 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[71 + r] = net.e7_primitives_hand_rest_state_acc[3 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[79 + r] = net.e7_primitives_hand_rest_state_acc[4 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[87 + r] = net.e7_primitives_hand_rest_state_acc[5 + r];
-        }
-        for r in 0..1 {
-            net.lp3_u[95 + r] = net.e7_primitives_hand_rest_state_acc[6 + r];
+        for r in 0..2 {
+            net.lp0_u[30 + r] = net.e7_primitives_hand_rest_hold_acc[r];
         }
     }
     // primitives.finger[thumb].error (ensemble, 200 neurons)
     {
         net.e8_primitives_finger_thumb_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[40 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[28 + r];
         }
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[41 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[29 + r];
         }
         for r in 0..1 {
-            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[43 + r];
+            net.e8_primitives_finger_thumb_error_in[r] += net.lp3_x[31 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8185,7 +8189,7 @@ fn step_body(net: &mut Network) {
                 E8_PRIMITIVES_FINGER_THUMB_ERROR_BIAS,
                 &net.e8_primitives_finger_thumb_error_in,
                 E8_PRIMITIVES_FINGER_THUMB_ERROR_GAIN,
-                &[net.lp3_x[42]],
+                &[net.lp3_x[30]],
                 &mut net.e8_primitives_finger_thumb_error_v,
                 &mut net.e8_primitives_finger_thumb_error_r,
                 &mut net.e8_primitives_finger_thumb_error_p,
@@ -8199,17 +8203,17 @@ fn step_body(net: &mut Network) {
             &mut net.e8_primitives_finger_thumb_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[24 + r] = net.e8_primitives_finger_thumb_error_acc[r];
+            net.lp4_u[r] = net.e8_primitives_finger_thumb_error_acc[r];
         }
     }
     // primitives.finger[thumb].act (ensemble, 200 neurons)
     {
         net.e9_primitives_finger_thumb_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[24 + r];
+            net.e9_primitives_finger_thumb_act_in[r] += net.lp4_x[r];
         }
         for r in 0..1 {
-            net.e9_primitives_finger_thumb_act_in[r] += net.lp0_x[25 + r];
+            net.e9_primitives_finger_thumb_act_in[r] += net.lp4_x[1 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8234,26 +8238,26 @@ fn step_body(net: &mut Network) {
             &mut net.e9_primitives_finger_thumb_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[41 + r] = net.e9_primitives_finger_thumb_act_acc[r];
+            net.lp3_u[29 + r] = net.e9_primitives_finger_thumb_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[25 + r] = net.e9_primitives_finger_thumb_act_acc[1 + r];
+            net.lp4_u[1 + r] = net.e9_primitives_finger_thumb_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[r] = net.e9_primitives_finger_thumb_act_acc[2 + r];
+            net.lp5_u[r] = net.e9_primitives_finger_thumb_act_acc[2 + r];
         }
     }
     // primitives.finger[thumb_opposition].error (ensemble, 200 neurons)
     {
         net.e10_primitives_finger_thumb_opposition_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[48 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[36 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[49 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[37 + r];
         }
         for r in 0..1 {
-            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[51 + r];
+            net.e10_primitives_finger_thumb_opposition_error_in[r] += net.lp3_x[39 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8264,7 +8268,7 @@ fn step_body(net: &mut Network) {
                 E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_BIAS,
                 &net.e10_primitives_finger_thumb_opposition_error_in,
                 E10_PRIMITIVES_FINGER_THUMB_OPPOSITION_ERROR_GAIN,
-                &[net.lp3_x[50]],
+                &[net.lp3_x[38]],
                 &mut net.e10_primitives_finger_thumb_opposition_error_v,
                 &mut net.e10_primitives_finger_thumb_opposition_error_r,
                 &mut net.e10_primitives_finger_thumb_opposition_error_p,
@@ -8278,17 +8282,17 @@ fn step_body(net: &mut Network) {
             &mut net.e10_primitives_finger_thumb_opposition_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[26 + r] = net.e10_primitives_finger_thumb_opposition_error_acc[r];
+            net.lp4_u[2 + r] = net.e10_primitives_finger_thumb_opposition_error_acc[r];
         }
     }
     // primitives.finger[thumb_opposition].act (ensemble, 200 neurons)
     {
         net.e11_primitives_finger_thumb_opposition_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[26 + r];
+            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp4_x[2 + r];
         }
         for r in 0..1 {
-            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp0_x[27 + r];
+            net.e11_primitives_finger_thumb_opposition_act_in[r] += net.lp4_x[3 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8313,27 +8317,26 @@ fn step_body(net: &mut Network) {
             &mut net.e11_primitives_finger_thumb_opposition_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[49 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
+            net.lp3_u[37 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[27 + r] = net
-                .e11_primitives_finger_thumb_opposition_act_acc[1 + r];
+            net.lp4_u[3 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[1 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[2 + r];
+            net.lp5_u[1 + r] = net.e11_primitives_finger_thumb_opposition_act_acc[2 + r];
         }
     }
     // primitives.finger[index].error (ensemble, 200 neurons)
     {
         net.e12_primitives_finger_index_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[56 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[44 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[57 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[45 + r];
         }
         for r in 0..1 {
-            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[59 + r];
+            net.e12_primitives_finger_index_error_in[r] += net.lp3_x[47 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8344,7 +8347,7 @@ fn step_body(net: &mut Network) {
                 E12_PRIMITIVES_FINGER_INDEX_ERROR_BIAS,
                 &net.e12_primitives_finger_index_error_in,
                 E12_PRIMITIVES_FINGER_INDEX_ERROR_GAIN,
-                &[net.lp3_x[58]],
+                &[net.lp3_x[46]],
                 &mut net.e12_primitives_finger_index_error_v,
                 &mut net.e12_primitives_finger_index_error_r,
                 &mut net.e12_primitives_finger_index_error_p,
@@ -8358,17 +8361,17 @@ fn step_body(net: &mut Network) {
             &mut net.e12_primitives_finger_index_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[28 + r] = net.e12_primitives_finger_index_error_acc[r];
+            net.lp4_u[4 + r] = net.e12_primitives_finger_index_error_acc[r];
         }
     }
     // primitives.finger[index].act (ensemble, 200 neurons)
     {
         net.e13_primitives_finger_index_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e13_primitives_finger_index_act_in[r] += net.lp0_x[28 + r];
+            net.e13_primitives_finger_index_act_in[r] += net.lp4_x[4 + r];
         }
         for r in 0..1 {
-            net.e13_primitives_finger_index_act_in[r] += net.lp0_x[29 + r];
+            net.e13_primitives_finger_index_act_in[r] += net.lp4_x[5 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8393,29 +8396,29 @@ fn step_body(net: &mut Network) {
             &mut net.e13_primitives_finger_index_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[57 + r] = net.e13_primitives_finger_index_act_acc[r];
+            net.lp3_u[45 + r] = net.e13_primitives_finger_index_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[29 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
+            net.lp4_u[5 + r] = net.e13_primitives_finger_index_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[2 + r] = net.e13_primitives_finger_index_act_acc[2 + r];
+            net.lp5_u[2 + r] = net.e13_primitives_finger_index_act_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp4_u[3 + r] = net.e13_primitives_finger_index_act_acc[3 + r];
+            net.lp5_u[3 + r] = net.e13_primitives_finger_index_act_acc[3 + r];
         }
     }
     // primitives.finger[middle].error (ensemble, 200 neurons)
     {
         net.e14_primitives_finger_middle_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[64 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[52 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[65 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[53 + r];
         }
         for r in 0..1 {
-            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[67 + r];
+            net.e14_primitives_finger_middle_error_in[r] += net.lp3_x[55 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8426,7 +8429,7 @@ fn step_body(net: &mut Network) {
                 E14_PRIMITIVES_FINGER_MIDDLE_ERROR_BIAS,
                 &net.e14_primitives_finger_middle_error_in,
                 E14_PRIMITIVES_FINGER_MIDDLE_ERROR_GAIN,
-                &[net.lp3_x[66]],
+                &[net.lp3_x[54]],
                 &mut net.e14_primitives_finger_middle_error_v,
                 &mut net.e14_primitives_finger_middle_error_r,
                 &mut net.e14_primitives_finger_middle_error_p,
@@ -8440,17 +8443,17 @@ fn step_body(net: &mut Network) {
             &mut net.e14_primitives_finger_middle_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[30 + r] = net.e14_primitives_finger_middle_error_acc[r];
+            net.lp4_u[6 + r] = net.e14_primitives_finger_middle_error_acc[r];
         }
     }
     // primitives.finger[middle].act (ensemble, 200 neurons)
     {
         net.e15_primitives_finger_middle_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[30 + r];
+            net.e15_primitives_finger_middle_act_in[r] += net.lp4_x[6 + r];
         }
         for r in 0..1 {
-            net.e15_primitives_finger_middle_act_in[r] += net.lp0_x[31 + r];
+            net.e15_primitives_finger_middle_act_in[r] += net.lp4_x[7 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8475,29 +8478,29 @@ fn step_body(net: &mut Network) {
             &mut net.e15_primitives_finger_middle_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[65 + r] = net.e15_primitives_finger_middle_act_acc[r];
+            net.lp3_u[53 + r] = net.e15_primitives_finger_middle_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[31 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
+            net.lp4_u[7 + r] = net.e15_primitives_finger_middle_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[4 + r] = net.e15_primitives_finger_middle_act_acc[2 + r];
+            net.lp5_u[4 + r] = net.e15_primitives_finger_middle_act_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp4_u[5 + r] = net.e15_primitives_finger_middle_act_acc[3 + r];
+            net.lp5_u[5 + r] = net.e15_primitives_finger_middle_act_acc[3 + r];
         }
     }
     // primitives.finger[ring].error (ensemble, 200 neurons)
     {
         net.e16_primitives_finger_ring_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[72 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[60 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[73 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[61 + r];
         }
         for r in 0..1 {
-            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[75 + r];
+            net.e16_primitives_finger_ring_error_in[r] += net.lp3_x[63 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8508,7 +8511,7 @@ fn step_body(net: &mut Network) {
                 E16_PRIMITIVES_FINGER_RING_ERROR_BIAS,
                 &net.e16_primitives_finger_ring_error_in,
                 E16_PRIMITIVES_FINGER_RING_ERROR_GAIN,
-                &[net.lp3_x[74]],
+                &[net.lp3_x[62]],
                 &mut net.e16_primitives_finger_ring_error_v,
                 &mut net.e16_primitives_finger_ring_error_r,
                 &mut net.e16_primitives_finger_ring_error_p,
@@ -8522,17 +8525,17 @@ fn step_body(net: &mut Network) {
             &mut net.e16_primitives_finger_ring_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[32 + r] = net.e16_primitives_finger_ring_error_acc[r];
+            net.lp4_u[8 + r] = net.e16_primitives_finger_ring_error_acc[r];
         }
     }
     // primitives.finger[ring].act (ensemble, 200 neurons)
     {
         net.e17_primitives_finger_ring_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[32 + r];
+            net.e17_primitives_finger_ring_act_in[r] += net.lp4_x[8 + r];
         }
         for r in 0..1 {
-            net.e17_primitives_finger_ring_act_in[r] += net.lp0_x[33 + r];
+            net.e17_primitives_finger_ring_act_in[r] += net.lp4_x[9 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8557,26 +8560,26 @@ fn step_body(net: &mut Network) {
             &mut net.e17_primitives_finger_ring_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[73 + r] = net.e17_primitives_finger_ring_act_acc[r];
+            net.lp3_u[61 + r] = net.e17_primitives_finger_ring_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[33 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
+            net.lp4_u[9 + r] = net.e17_primitives_finger_ring_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[6 + r] = net.e17_primitives_finger_ring_act_acc[2 + r];
+            net.lp5_u[6 + r] = net.e17_primitives_finger_ring_act_acc[2 + r];
         }
     }
     // primitives.finger[pinky].error (ensemble, 200 neurons)
     {
         net.e18_primitives_finger_pinky_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[80 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[68 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[81 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[69 + r];
         }
         for r in 0..1 {
-            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[83 + r];
+            net.e18_primitives_finger_pinky_error_in[r] += net.lp3_x[71 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8587,7 +8590,7 @@ fn step_body(net: &mut Network) {
                 E18_PRIMITIVES_FINGER_PINKY_ERROR_BIAS,
                 &net.e18_primitives_finger_pinky_error_in,
                 E18_PRIMITIVES_FINGER_PINKY_ERROR_GAIN,
-                &[net.lp3_x[82]],
+                &[net.lp3_x[70]],
                 &mut net.e18_primitives_finger_pinky_error_v,
                 &mut net.e18_primitives_finger_pinky_error_r,
                 &mut net.e18_primitives_finger_pinky_error_p,
@@ -8601,17 +8604,17 @@ fn step_body(net: &mut Network) {
             &mut net.e18_primitives_finger_pinky_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[34 + r] = net.e18_primitives_finger_pinky_error_acc[r];
+            net.lp4_u[10 + r] = net.e18_primitives_finger_pinky_error_acc[r];
         }
     }
     // primitives.finger[pinky].act (ensemble, 200 neurons)
     {
         net.e19_primitives_finger_pinky_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[34 + r];
+            net.e19_primitives_finger_pinky_act_in[r] += net.lp4_x[10 + r];
         }
         for r in 0..1 {
-            net.e19_primitives_finger_pinky_act_in[r] += net.lp0_x[35 + r];
+            net.e19_primitives_finger_pinky_act_in[r] += net.lp4_x[11 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8636,26 +8639,26 @@ fn step_body(net: &mut Network) {
             &mut net.e19_primitives_finger_pinky_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[81 + r] = net.e19_primitives_finger_pinky_act_acc[r];
+            net.lp3_u[69 + r] = net.e19_primitives_finger_pinky_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[35 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
+            net.lp4_u[11 + r] = net.e19_primitives_finger_pinky_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[7 + r] = net.e19_primitives_finger_pinky_act_acc[2 + r];
+            net.lp5_u[7 + r] = net.e19_primitives_finger_pinky_act_acc[2 + r];
         }
     }
     // primitives.finger[finger_spread].error (ensemble, 200 neurons)
     {
         net.e20_primitives_finger_finger_spread_error_in = [0.0; 1];
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[88 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[76 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[89 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[77 + r];
         }
         for r in 0..1 {
-            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[91 + r];
+            net.e20_primitives_finger_finger_spread_error_in[r] += net.lp3_x[79 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8666,7 +8669,7 @@ fn step_body(net: &mut Network) {
                 E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_BIAS,
                 &net.e20_primitives_finger_finger_spread_error_in,
                 E20_PRIMITIVES_FINGER_FINGER_SPREAD_ERROR_GAIN,
-                &[net.lp3_x[90]],
+                &[net.lp3_x[78]],
                 &mut net.e20_primitives_finger_finger_spread_error_v,
                 &mut net.e20_primitives_finger_finger_spread_error_r,
                 &mut net.e20_primitives_finger_finger_spread_error_p,
@@ -8680,17 +8683,17 @@ fn step_body(net: &mut Network) {
             &mut net.e20_primitives_finger_finger_spread_error_acc,
         );
         for r in 0..1 {
-            net.lp0_u[36 + r] = net.e20_primitives_finger_finger_spread_error_acc[r];
+            net.lp4_u[12 + r] = net.e20_primitives_finger_finger_spread_error_acc[r];
         }
     }
     // primitives.finger[finger_spread].act (ensemble, 200 neurons)
     {
         net.e21_primitives_finger_finger_spread_act_in = [0.0; 1];
         for r in 0..1 {
-            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[36 + r];
+            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp4_x[12 + r];
         }
         for r in 0..1 {
-            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp0_x[37 + r];
+            net.e21_primitives_finger_finger_spread_act_in[r] += net.lp4_x[13 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8715,29 +8718,29 @@ fn step_body(net: &mut Network) {
             &mut net.e21_primitives_finger_finger_spread_act_acc,
         );
         for r in 0..1 {
-            net.lp3_u[89 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
+            net.lp3_u[77 + r] = net.e21_primitives_finger_finger_spread_act_acc[r];
         }
         for r in 0..1 {
-            net.lp0_u[37 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
+            net.lp4_u[13 + r] = net.e21_primitives_finger_finger_spread_act_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp4_u[8 + r] = net.e21_primitives_finger_finger_spread_act_acc[2 + r];
+            net.lp5_u[8 + r] = net.e21_primitives_finger_finger_spread_act_acc[2 + r];
         }
     }
     // reflexes.opening (ensemble, 350 neurons)
     {
         net.e22_reflexes_opening_in = [0.0; 1];
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[96 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[84 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[97 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[85 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[98 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[86 + r];
         }
         for r in 0..1 {
-            net.e22_reflexes_opening_in[r] += net.lp3_x[99 + r];
+            net.e22_reflexes_opening_in[r] += net.lp3_x[87 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8762,40 +8765,40 @@ fn step_body(net: &mut Network) {
             &mut net.e22_reflexes_opening_acc,
         );
         for r in 0..1 {
-            net.lp3_u[100 + r] = net.e22_reflexes_opening_acc[r];
+            net.lp3_u[88 + r] = net.e22_reflexes_opening_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[101 + r] = net.e22_reflexes_opening_acc[1 + r];
+            net.lp3_u[89 + r] = net.e22_reflexes_opening_acc[1 + r];
         }
         for r in 0..1 {
-            net.lp3_u[102 + r] = net.e22_reflexes_opening_acc[2 + r];
+            net.lp3_u[90 + r] = net.e22_reflexes_opening_acc[2 + r];
         }
         for r in 0..1 {
-            net.lp3_u[103 + r] = net.e22_reflexes_opening_acc[3 + r];
+            net.lp3_u[91 + r] = net.e22_reflexes_opening_acc[3 + r];
         }
         for r in 0..1 {
-            net.lp3_u[104 + r] = net.e22_reflexes_opening_acc[4 + r];
+            net.lp3_u[92 + r] = net.e22_reflexes_opening_acc[4 + r];
         }
         for r in 0..1 {
-            net.lp3_u[105 + r] = net.e22_reflexes_opening_acc[5 + r];
+            net.lp3_u[93 + r] = net.e22_reflexes_opening_acc[5 + r];
         }
         for r in 0..1 {
-            net.lp3_u[106 + r] = net.e22_reflexes_opening_acc[6 + r];
+            net.lp3_u[94 + r] = net.e22_reflexes_opening_acc[6 + r];
         }
         for r in 0..1 {
-            net.lp3_u[118 + r] = net.e22_reflexes_opening_acc[7 + r];
+            net.lp3_u[106 + r] = net.e22_reflexes_opening_acc[7 + r];
         }
         for r in 0..1 {
-            net.lp3_u[131 + r] = net.e22_reflexes_opening_acc[8 + r];
+            net.lp3_u[119 + r] = net.e22_reflexes_opening_acc[8 + r];
         }
         for r in 0..1 {
-            net.lp3_u[144 + r] = net.e22_reflexes_opening_acc[9 + r];
+            net.lp3_u[132 + r] = net.e22_reflexes_opening_acc[9 + r];
         }
         for r in 0..1 {
-            net.lp3_u[157 + r] = net.e22_reflexes_opening_acc[10 + r];
+            net.lp3_u[145 + r] = net.e22_reflexes_opening_acc[10 + r];
         }
         for r in 0..1 {
-            net.lp3_u[170 + r] = net.e22_reflexes_opening_acc[11 + r];
+            net.lp3_u[158 + r] = net.e22_reflexes_opening_acc[11 + r];
         }
     }
     // reflexes.contact[Right_Hand_Thumb_Flexion].motion (ensemble, 400 neurons)
@@ -8803,12 +8806,12 @@ fn step_body(net: &mut Network) {
         net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
-                += net.lp3_x[107 + r];
+                += net.lp3_x[95 + r];
         }
         for r in 0..2 {
             net.e23_reflexes_contact_right_hand_thumb_flexion_motion_in[r]
                 += net
-                    .c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+                    .c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -8834,11 +8837,11 @@ fn step_body(net: &mut Network) {
             &mut net.e23_reflexes_contact_right_hand_thumb_flexion_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[109 + r] = net
+            net.lp3_u[97 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[112 + r] = net
+            net.lp3_u[100 + r] = net
                 .e23_reflexes_contact_right_hand_thumb_flexion_motion_acc[2 + r];
         }
     }
@@ -8847,11 +8850,11 @@ fn step_body(net: &mut Network) {
         net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp5_x[r];
+                += net.lp6_x[r];
         }
         for r in 0..1 {
             net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in[r]
-                += net.lp3_x[111 + r];
+                += net.lp3_x[99 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8862,7 +8865,7 @@ fn step_body(net: &mut Network) {
                 E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_BIAS,
                 &net.e24_reflexes_contact_right_hand_thumb_flexion_inter_in,
                 E24_REFLEXES_CONTACT_RIGHT_HAND_THUMB_FLEXION_INTER_GAIN,
-                &[net.lp3_x[113], net.lp3_x[114]],
+                &[net.lp3_x[101], net.lp3_x[102]],
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_v,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_r,
                 &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_p,
@@ -8876,7 +8879,7 @@ fn step_body(net: &mut Network) {
             &mut net.e24_reflexes_contact_right_hand_thumb_flexion_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[115 + r] = net
+            net.lp3_u[103 + r] = net
                 .e24_reflexes_contact_right_hand_thumb_flexion_inter_acc[r];
         }
     }
@@ -8885,7 +8888,7 @@ fn step_body(net: &mut Network) {
         net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e25_reflexes_contact_right_hand_thumb_flexion_speed_in[r]
-                += net.lp3_x[112 + r];
+                += net.lp3_x[100 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8910,7 +8913,7 @@ fn step_body(net: &mut Network) {
             &mut net.e25_reflexes_contact_right_hand_thumb_flexion_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[113 + r] = net
+            net.lp3_u[101 + r] = net
                 .e25_reflexes_contact_right_hand_thumb_flexion_speed_acc[r];
         }
     }
@@ -8919,12 +8922,12 @@ fn step_body(net: &mut Network) {
         net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
-                += net.lp3_x[120 + r];
+                += net.lp3_x[108 + r];
         }
         for r in 0..2 {
             net.e26_reflexes_contact_right_hand_index_finger_distal_motion_in[r]
                 += net
-                    .c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+                    .c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -8950,11 +8953,11 @@ fn step_body(net: &mut Network) {
             &mut net.e26_reflexes_contact_right_hand_index_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[122 + r] = net
+            net.lp3_u[110 + r] = net
                 .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[125 + r] = net
+            net.lp3_u[113 + r] = net
                 .e26_reflexes_contact_right_hand_index_finger_distal_motion_acc[2 + r];
         }
     }
@@ -8963,11 +8966,11 @@ fn step_body(net: &mut Network) {
         net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp5_x[1 + r];
+                += net.lp6_x[1 + r];
         }
         for r in 0..1 {
             net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in[r]
-                += net.lp3_x[124 + r];
+                += net.lp3_x[112 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -8978,7 +8981,7 @@ fn step_body(net: &mut Network) {
                 E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_BIAS,
                 &net.e27_reflexes_contact_right_hand_index_finger_distal_inter_in,
                 E27_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_DISTAL_INTER_GAIN,
-                &[net.lp3_x[126], net.lp3_x[127]],
+                &[net.lp3_x[114], net.lp3_x[115]],
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_v,
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_r,
                 &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_p,
@@ -8992,7 +8995,7 @@ fn step_body(net: &mut Network) {
             &mut net.e27_reflexes_contact_right_hand_index_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[128 + r] = net
+            net.lp3_u[116 + r] = net
                 .e27_reflexes_contact_right_hand_index_finger_distal_inter_acc[r];
         }
     }
@@ -9001,7 +9004,7 @@ fn step_body(net: &mut Network) {
         net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e28_reflexes_contact_right_hand_index_finger_distal_speed_in[r]
-                += net.lp3_x[125 + r];
+                += net.lp3_x[113 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9026,7 +9029,7 @@ fn step_body(net: &mut Network) {
             &mut net.e28_reflexes_contact_right_hand_index_finger_distal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[126 + r] = net
+            net.lp3_u[114 + r] = net
                 .e28_reflexes_contact_right_hand_index_finger_distal_speed_acc[r];
         }
     }
@@ -9035,12 +9038,12 @@ fn step_body(net: &mut Network) {
         net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
-                += net.lp3_x[133 + r];
+                += net.lp3_x[121 + r];
         }
         for r in 0..2 {
             net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_in[r]
                 += net
-                    .c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+                    .c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -9066,11 +9069,11 @@ fn step_body(net: &mut Network) {
             &mut net.e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[135 + r] = net
+            net.lp3_u[123 + r] = net
                 .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[138 + r] = net
+            net.lp3_u[126 + r] = net
                 .e29_reflexes_contact_right_hand_index_finger_proximal_motion_acc[2 + r];
         }
     }
@@ -9079,11 +9082,11 @@ fn step_body(net: &mut Network) {
         net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp5_x[2 + r];
+                += net.lp6_x[2 + r];
         }
         for r in 0..1 {
             net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in[r]
-                += net.lp3_x[137 + r];
+                += net.lp3_x[125 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9094,7 +9097,7 @@ fn step_body(net: &mut Network) {
                 E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_BIAS,
                 &net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_in,
                 E30_REFLEXES_CONTACT_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INTER_GAIN,
-                &[net.lp3_x[139], net.lp3_x[140]],
+                &[net.lp3_x[127], net.lp3_x[128]],
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_v,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_r,
                 &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_p,
@@ -9108,7 +9111,7 @@ fn step_body(net: &mut Network) {
             &mut net.e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[141 + r] = net
+            net.lp3_u[129 + r] = net
                 .e30_reflexes_contact_right_hand_index_finger_proximal_inter_acc[r];
         }
     }
@@ -9117,7 +9120,7 @@ fn step_body(net: &mut Network) {
         net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_in[r]
-                += net.lp3_x[138 + r];
+                += net.lp3_x[126 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9142,7 +9145,7 @@ fn step_body(net: &mut Network) {
             &mut net.e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[139 + r] = net
+            net.lp3_u[127 + r] = net
                 .e31_reflexes_contact_right_hand_index_finger_proximal_speed_acc[r];
         }
     }
@@ -9151,12 +9154,12 @@ fn step_body(net: &mut Network) {
         net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
-                += net.lp3_x[146 + r];
+                += net.lp3_x[134 + r];
         }
         for r in 0..2 {
             net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_in[r]
                 += net
-                    .c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+                    .c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -9183,11 +9186,11 @@ fn step_body(net: &mut Network) {
             &mut net.e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[148 + r] = net
+            net.lp3_u[136 + r] = net
                 .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[151 + r] = net
+            net.lp3_u[139 + r] = net
                 .e32_reflexes_contact_right_hand_middle_finger_proximal_motion_acc[2
                 + r];
         }
@@ -9197,11 +9200,11 @@ fn step_body(net: &mut Network) {
         net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp5_x[3 + r];
+                += net.lp6_x[3 + r];
         }
         for r in 0..1 {
             net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in[r]
-                += net.lp3_x[150 + r];
+                += net.lp3_x[138 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9212,7 +9215,7 @@ fn step_body(net: &mut Network) {
                 E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_BIAS,
                 &net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_in,
                 E33_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INTER_GAIN,
-                &[net.lp3_x[152], net.lp3_x[153]],
+                &[net.lp3_x[140], net.lp3_x[141]],
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_v,
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_r,
                 &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_p,
@@ -9226,7 +9229,7 @@ fn step_body(net: &mut Network) {
             &mut net.e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[154 + r] = net
+            net.lp3_u[142 + r] = net
                 .e33_reflexes_contact_right_hand_middle_finger_proximal_inter_acc[r];
         }
     }
@@ -9235,7 +9238,7 @@ fn step_body(net: &mut Network) {
         net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_in[r]
-                += net.lp3_x[151 + r];
+                += net.lp3_x[139 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9260,7 +9263,7 @@ fn step_body(net: &mut Network) {
             &mut net.e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[152 + r] = net
+            net.lp3_u[140 + r] = net
                 .e34_reflexes_contact_right_hand_middle_finger_proximal_speed_acc[r];
         }
     }
@@ -9269,12 +9272,12 @@ fn step_body(net: &mut Network) {
         net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in = [0.0; 2];
         for r in 0..2 {
             net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
-                += net.lp3_x[159 + r];
+                += net.lp3_x[147 + r];
         }
         for r in 0..2 {
             net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_in[r]
                 += net
-                    .c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+                    .c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
                     .read()[r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
@@ -9300,11 +9303,11 @@ fn step_body(net: &mut Network) {
             &mut net.e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc,
         );
         for r in 0..2 {
-            net.lp3_u[161 + r] = net
+            net.lp3_u[149 + r] = net
                 .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[r];
         }
         for r in 0..1 {
-            net.lp3_u[164 + r] = net
+            net.lp3_u[152 + r] = net
                 .e35_reflexes_contact_right_hand_middle_finger_distal_motion_acc[2 + r];
         }
     }
@@ -9313,11 +9316,11 @@ fn step_body(net: &mut Network) {
         net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in = [0.0; 1];
         for r in 0..1 {
             net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp5_x[4 + r];
+                += net.lp6_x[4 + r];
         }
         for r in 0..1 {
             net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in[r]
-                += net.lp3_x[163 + r];
+                += net.lp3_x[151 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9328,7 +9331,7 @@ fn step_body(net: &mut Network) {
                 E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_BIAS,
                 &net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_in,
                 E36_REFLEXES_CONTACT_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INTER_GAIN,
-                &[net.lp3_x[165], net.lp3_x[166]],
+                &[net.lp3_x[153], net.lp3_x[154]],
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_v,
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_r,
                 &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_p,
@@ -9342,7 +9345,7 @@ fn step_body(net: &mut Network) {
             &mut net.e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc,
         );
         for r in 0..1 {
-            net.lp3_u[167 + r] = net
+            net.lp3_u[155 + r] = net
                 .e36_reflexes_contact_right_hand_middle_finger_distal_inter_acc[r];
         }
     }
@@ -9351,7 +9354,7 @@ fn step_body(net: &mut Network) {
         net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in = [0.0; 1];
         for r in 0..1 {
             net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_in[r]
-                += net.lp3_x[164 + r];
+                += net.lp3_x[152 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9376,7 +9379,7 @@ fn step_body(net: &mut Network) {
             &mut net.e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc,
         );
         for r in 0..1 {
-            net.lp3_u[165 + r] = net
+            net.lp3_u[153 + r] = net
                 .e37_reflexes_contact_right_hand_middle_finger_distal_speed_acc[r];
         }
     }
@@ -9385,7 +9388,7 @@ fn step_body(net: &mut Network) {
         net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in[r]
-                += net.lp3_x[172 + r];
+                += net.lp3_x[160 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9396,7 +9399,7 @@ fn step_body(net: &mut Network) {
                 E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_BIAS,
                 &net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_in,
                 E38_REFLEXES_GATE_RIGHT_HAND_THUMB_FLEXION_INHIB_GAIN,
-                &[net.lp3_x[173]],
+                &[net.lp3_x[161]],
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_v,
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_r,
                 &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_p,
@@ -9410,7 +9413,7 @@ fn step_body(net: &mut Network) {
             &mut net.e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[174 + r] = net
+            net.lp3_u[162 + r] = net
                 .e38_reflexes_gate_right_hand_thumb_flexion_inhib_acc[r];
         }
     }
@@ -9419,11 +9422,11 @@ fn step_body(net: &mut Network) {
         net.e39_reflexes_control_right_hand_thumb_flexion_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e39_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[176 + r];
+                += net.lp3_x[164 + r];
         }
         for r in 0..1 {
             net.e39_reflexes_control_right_hand_thumb_flexion_xi_in[r]
-                += net.lp3_x[177 + r];
+                += net.lp3_x[165 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9434,7 +9437,7 @@ fn step_body(net: &mut Network) {
                 E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_BIAS,
                 &net.e39_reflexes_control_right_hand_thumb_flexion_xi_in,
                 E39_REFLEXES_CONTROL_RIGHT_HAND_THUMB_FLEXION_XI_GAIN,
-                &[net.lp3_x[178]],
+                &[net.lp3_x[166]],
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_v,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_r,
                 &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_p,
@@ -9448,23 +9451,23 @@ fn step_body(net: &mut Network) {
             &mut net.e39_reflexes_control_right_hand_thumb_flexion_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[179 + r] = net
+            net.lp3_u[167 + r] = net
                 .e39_reflexes_control_right_hand_thumb_flexion_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::spikes_scaled(
-                &net.c210_wts,
+                &net.c218_wts,
                 &net.e39_reflexes_control_right_hand_thumb_flexion_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[180 + r] = acc[r];
+                net.lp3_u[168 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[181 + r] = net
+            net.lp3_u[169 + r] = net
                 .e39_reflexes_control_right_hand_thumb_flexion_xi_acc[1 + r];
         }
     }
@@ -9473,7 +9476,7 @@ fn step_body(net: &mut Network) {
         net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in[r]
-                += net.lp3_x[185 + r];
+                += net.lp3_x[173 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9484,7 +9487,7 @@ fn step_body(net: &mut Network) {
                 E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_BIAS,
                 &net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_in,
                 E40_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_DISTAL_INHIB_GAIN,
-                &[net.lp3_x[186]],
+                &[net.lp3_x[174]],
                 &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_v,
                 &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_r,
                 &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_p,
@@ -9498,7 +9501,7 @@ fn step_body(net: &mut Network) {
             &mut net.e40_reflexes_gate_right_hand_index_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[187 + r] = net
+            net.lp3_u[175 + r] = net
                 .e40_reflexes_gate_right_hand_index_finger_distal_inhib_acc[r];
         }
     }
@@ -9507,11 +9510,11 @@ fn step_body(net: &mut Network) {
         net.e41_reflexes_control_right_hand_index_finger_distal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e41_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[190 + r];
+                += net.lp3_x[178 + r];
         }
         for r in 0..1 {
             net.e41_reflexes_control_right_hand_index_finger_distal_xi_in[r]
-                += net.lp3_x[191 + r];
+                += net.lp3_x[179 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9522,7 +9525,7 @@ fn step_body(net: &mut Network) {
                 E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_BIAS,
                 &net.e41_reflexes_control_right_hand_index_finger_distal_xi_in,
                 E41_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_DISTAL_XI_GAIN,
-                &[net.lp3_x[192]],
+                &[net.lp3_x[180]],
                 &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_v,
                 &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_r,
                 &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_p,
@@ -9536,23 +9539,23 @@ fn step_body(net: &mut Network) {
             &mut net.e41_reflexes_control_right_hand_index_finger_distal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[193 + r] = net
+            net.lp3_u[181 + r] = net
                 .e41_reflexes_control_right_hand_index_finger_distal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::spikes_scaled(
-                &net.c226_wts,
+                &net.c234_wts,
                 &net.e41_reflexes_control_right_hand_index_finger_distal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[194 + r] = acc[r];
+                net.lp3_u[182 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[195 + r] = net
+            net.lp3_u[183 + r] = net
                 .e41_reflexes_control_right_hand_index_finger_distal_xi_acc[1 + r];
         }
     }
@@ -9561,7 +9564,7 @@ fn step_body(net: &mut Network) {
         net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in[r]
-                += net.lp3_x[199 + r];
+                += net.lp3_x[187 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9572,7 +9575,7 @@ fn step_body(net: &mut Network) {
                 E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_BIAS,
                 &net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_in,
                 E42_REFLEXES_GATE_RIGHT_HAND_INDEX_FINGER_PROXIMAL_INHIB_GAIN,
-                &[net.lp3_x[200]],
+                &[net.lp3_x[188]],
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_v,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_r,
                 &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_p,
@@ -9586,7 +9589,7 @@ fn step_body(net: &mut Network) {
             &mut net.e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[201 + r] = net
+            net.lp3_u[189 + r] = net
                 .e42_reflexes_gate_right_hand_index_finger_proximal_inhib_acc[r];
         }
     }
@@ -9595,11 +9598,11 @@ fn step_body(net: &mut Network) {
         net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                += net.lp3_x[204 + r];
+                += net.lp3_x[192 + r];
         }
         for r in 0..1 {
             net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in[r]
-                += net.lp3_x[205 + r];
+                += net.lp3_x[193 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9610,7 +9613,7 @@ fn step_body(net: &mut Network) {
                 E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_BIAS,
                 &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_in,
                 E43_REFLEXES_CONTROL_RIGHT_HAND_INDEX_FINGER_PROXIMAL_XI_GAIN,
-                &[net.lp3_x[206]],
+                &[net.lp3_x[194]],
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_v,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_r,
                 &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_p,
@@ -9624,23 +9627,23 @@ fn step_body(net: &mut Network) {
             &mut net.e43_reflexes_control_right_hand_index_finger_proximal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[207 + r] = net
+            net.lp3_u[195 + r] = net
                 .e43_reflexes_control_right_hand_index_finger_proximal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::spikes_scaled(
-                &net.c242_wts,
+                &net.c250_wts,
                 &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[208 + r] = acc[r];
+                net.lp3_u[196 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[209 + r] = net
+            net.lp3_u[197 + r] = net
                 .e43_reflexes_control_right_hand_index_finger_proximal_xi_acc[1 + r];
         }
     }
@@ -9649,7 +9652,7 @@ fn step_body(net: &mut Network) {
         net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in[r]
-                += net.lp3_x[213 + r];
+                += net.lp3_x[201 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9660,7 +9663,7 @@ fn step_body(net: &mut Network) {
                 E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_BIAS,
                 &net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_in,
                 E44_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_INHIB_GAIN,
-                &[net.lp3_x[214]],
+                &[net.lp3_x[202]],
                 &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_v,
                 &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_r,
                 &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_p,
@@ -9674,7 +9677,7 @@ fn step_body(net: &mut Network) {
             &mut net.e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[215 + r] = net
+            net.lp3_u[203 + r] = net
                 .e44_reflexes_gate_right_hand_middle_finger_proximal_inhib_acc[r];
         }
     }
@@ -9683,11 +9686,11 @@ fn step_body(net: &mut Network) {
         net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[218 + r];
+                += net.lp3_x[206 + r];
         }
         for r in 0..1 {
             net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in[r]
-                += net.lp3_x[219 + r];
+                += net.lp3_x[207 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9698,7 +9701,7 @@ fn step_body(net: &mut Network) {
                 E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_BIAS,
                 &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_in,
                 E45_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_PROXIMAL_XI_GAIN,
-                &[net.lp3_x[220]],
+                &[net.lp3_x[208]],
                 &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_v,
                 &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_r,
                 &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_p,
@@ -9712,23 +9715,23 @@ fn step_body(net: &mut Network) {
             &mut net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[221 + r] = net
+            net.lp3_u[209 + r] = net
                 .e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::spikes_scaled(
-                &net.c258_wts,
+                &net.c266_wts,
                 &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[222 + r] = acc[r];
+                net.lp3_u[210 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[223 + r] = net
+            net.lp3_u[211 + r] = net
                 .e45_reflexes_control_right_hand_middle_finger_proximal_xi_acc[1 + r];
         }
     }
@@ -9737,7 +9740,7 @@ fn step_body(net: &mut Network) {
         net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in = [0.0; 1];
         for r in 0..1 {
             net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in[r]
-                += net.lp3_x[227 + r];
+                += net.lp3_x[215 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9748,7 +9751,7 @@ fn step_body(net: &mut Network) {
                 E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_BIAS,
                 &net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_in,
                 E46_REFLEXES_GATE_RIGHT_HAND_MIDDLE_FINGER_DISTAL_INHIB_GAIN,
-                &[net.lp3_x[228]],
+                &[net.lp3_x[216]],
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_v,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_r,
                 &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_p,
@@ -9762,7 +9765,7 @@ fn step_body(net: &mut Network) {
             &mut net.e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc,
         );
         for r in 0..1 {
-            net.lp3_u[229 + r] = net
+            net.lp3_u[217 + r] = net
                 .e46_reflexes_gate_right_hand_middle_finger_distal_inhib_acc[r];
         }
     }
@@ -9771,11 +9774,11 @@ fn step_body(net: &mut Network) {
         net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in = [0.0; 1];
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[232 + r];
+                += net.lp3_x[220 + r];
         }
         for r in 0..1 {
             net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in[r]
-                += net.lp3_x[233 + r];
+                += net.lp3_x[221 + r];
         }
         // SAFETY: the kernel has the target features of this step version (`inherit_target`), which run-time detection chose for this CPU (no features in the default version, where the call is safe).
         #[allow(unused_unsafe)]
@@ -9786,7 +9789,7 @@ fn step_body(net: &mut Network) {
                 E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_BIAS,
                 &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_in,
                 E47_REFLEXES_CONTROL_RIGHT_HAND_MIDDLE_FINGER_DISTAL_XI_GAIN,
-                &[net.lp3_x[234]],
+                &[net.lp3_x[222]],
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_v,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_r,
                 &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_p,
@@ -9800,132 +9803,132 @@ fn step_body(net: &mut Network) {
             &mut net.e47_reflexes_control_right_hand_middle_finger_distal_xi_acc,
         );
         for r in 0..1 {
-            net.lp3_u[235 + r] = net
+            net.lp3_u[223 + r] = net
                 .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[r];
         }
         {
             let mut acc = [0.0; 1];
             ::snnc_runtime::decode::spikes_scaled(
-                &net.c274_wts,
+                &net.c282_wts,
                 &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_spk,
                 1000.0f64,
                 &mut acc,
             );
             for r in 0..1 {
-                net.lp3_u[236 + r] = acc[r];
+                net.lp3_u[224 + r] = acc[r];
             }
         }
         for r in 0..1 {
-            net.lp3_u[237 + r] = net
+            net.lp3_u[225 + r] = net
                 .e47_reflexes_control_right_hand_middle_finger_distal_xi_acc[1 + r];
         }
     }
     // PES of reflexes.control[Right_Hand_Thumb_Flexion].adapt
     {
-        net.c210_err = [0.0; 1];
+        net.c218_err = [0.0; 1];
         for r in 0..1 {
-            net.c210_err[r] += net.lp3_x[181 + r];
+            net.c218_err[r] += net.lp3_x[169 + r];
         }
         ::snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c210_acts,
+            &mut net.c218_acts,
             &net.e39_reflexes_control_right_hand_thumb_flexion_xi_out,
         );
         let alpha = <F as ::snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_thumb_flexion_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c210_delta.iter_mut().zip(&net.c210_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c210_err) {
+        for (col, a) in net.c218_delta.iter_mut().zip(&net.c218_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c218_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Index_Finger_Distal].adapt
     {
-        net.c226_err = [0.0; 1];
+        net.c234_err = [0.0; 1];
         for r in 0..1 {
-            net.c226_err[r] += net.lp3_x[195 + r];
+            net.c234_err[r] += net.lp3_x[183 + r];
         }
         ::snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c226_acts,
+            &mut net.c234_acts,
             &net.e41_reflexes_control_right_hand_index_finger_distal_xi_out,
         );
         let alpha = <F as ::snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_index_finger_distal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c226_delta.iter_mut().zip(&net.c226_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c226_err) {
+        for (col, a) in net.c234_delta.iter_mut().zip(&net.c234_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c234_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Index_Finger_Proximal].adapt
     {
-        net.c242_err = [0.0; 1];
+        net.c250_err = [0.0; 1];
         for r in 0..1 {
-            net.c242_err[r] += net.lp3_x[209 + r];
+            net.c250_err[r] += net.lp3_x[197 + r];
         }
         ::snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c242_acts,
+            &mut net.c250_acts,
             &net.e43_reflexes_control_right_hand_index_finger_proximal_xi_out,
         );
         let alpha = <F as ::snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_index_finger_proximal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c242_delta.iter_mut().zip(&net.c242_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c242_err) {
+        for (col, a) in net.c250_delta.iter_mut().zip(&net.c250_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c250_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Middle_Finger_Proximal].adapt
     {
-        net.c258_err = [0.0; 1];
+        net.c266_err = [0.0; 1];
         for r in 0..1 {
-            net.c258_err[r] += net.lp3_x[223 + r];
+            net.c266_err[r] += net.lp3_x[211 + r];
         }
         ::snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c258_acts,
+            &mut net.c266_acts,
             &net.e45_reflexes_control_right_hand_middle_finger_proximal_xi_out,
         );
         let alpha = <F as ::snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_middle_finger_proximal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c258_delta.iter_mut().zip(&net.c258_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c258_err) {
+        for (col, a) in net.c266_delta.iter_mut().zip(&net.c266_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c266_err) {
                 *d = alpha * *e * *a;
             }
         }
     }
     // PES of reflexes.control[Right_Hand_Middle_Finger_Distal].adapt
     {
-        net.c274_err = [0.0; 1];
+        net.c282_err = [0.0; 1];
         for r in 0..1 {
-            net.c274_err[r] += net.lp3_x[237 + r];
+            net.c282_err[r] += net.lp3_x[225 + r];
         }
         ::snnc_runtime::synapse::lowpass(
             0.8187307530779818f64,
             0.18126924692201815f64,
-            &mut net.c274_acts,
+            &mut net.c282_acts,
             &net.e47_reflexes_control_right_hand_middle_finger_distal_xi_out,
         );
         let alpha = <F as ::snnc_runtime::Real>::from_f64(
             -net.params.reflexes_control_right_hand_middle_finger_distal_learning_rate
                 * 0.001f64 / 500.0f64,
         );
-        for (col, a) in net.c274_delta.iter_mut().zip(&net.c274_acts) {
-            for (d, e) in col.iter_mut().zip(&net.c274_err) {
+        for (col, a) in net.c282_delta.iter_mut().zip(&net.c282_acts) {
+            for (d, e) in col.iter_mut().zip(&net.c282_err) {
                 *d = alpha * *e * *a;
             }
         }
@@ -9933,12 +9936,18 @@ fn step_body(net: &mut Network) {
     ::snnc_runtime::synapse::lowpass(
         0.9672161004820059f64,
         0.0327838995179941f64,
-        &mut net.lp5_x,
-        &net.lp5_u,
+        &mut net.lp6_x,
+        &net.lp6_u,
     );
     ::snnc_runtime::synapse::lowpass(
         0.951229424500714f64,
         0.04877057549928599f64,
+        &mut net.lp5_x,
+        &net.lp5_u,
+    );
+    ::snnc_runtime::synapse::lowpass(
+        0.9900498337491681f64,
+        0.009950166250831947f64,
         &mut net.lp4_x,
         &net.lp4_u,
     );
@@ -9961,30 +9970,30 @@ fn step_body(net: &mut Network) {
         &net.lp1_u,
     );
     ::snnc_runtime::synapse::lowpass(
-        0.9900498337491681f64,
-        0.009950166250831947f64,
+        0.9950124791926823f64,
+        0.004987520807317687f64,
         &mut net.lp0_x,
         &net.lp0_u,
     );
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[109 + r]);
-    net.c143_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[97 + r]);
+    net.c151_reflexes_contact_right_hand_thumb_flexion_motion_reflexes_contact_right_hand_thumb_flexion_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[122 + r]);
-    net.c155_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[110 + r]);
+    net.c163_reflexes_contact_right_hand_index_finger_distal_motion_reflexes_contact_right_hand_index_finger_distal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[135 + r]);
-    net.c167_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[123 + r]);
+    net.c175_reflexes_contact_right_hand_index_finger_proximal_motion_reflexes_contact_right_hand_index_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[148 + r]);
-    net.c179_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[136 + r]);
+    net.c187_reflexes_contact_right_hand_middle_finger_proximal_motion_reflexes_contact_right_hand_middle_finger_proximal_motion_line
         .write(&v);
-    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[161 + r]);
-    net.c191_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
+    let v: [F; 2] = core::array::from_fn(|r| net.lp3_x[149 + r]);
+    net.c199_reflexes_contact_right_hand_middle_finger_distal_motion_reflexes_contact_right_hand_middle_finger_distal_motion_line
         .write(&v);
     // probe `contact[Right_Hand_Thumb_Flexion]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n56_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
+            net.n60_reflexes_contact_right_hand_thumb_flexion_contact_out[r]
         });
         net.probe0_contact_right_hand_thumb_flexion = net.probe0_x;
         ::snnc_runtime::synapse::lowpass(
@@ -9997,7 +10006,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Thumb_Flexion]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n84_reflexes_control_right_hand_thumb_flexion_y_out[r]
+            net.n88_reflexes_control_right_hand_thumb_flexion_y_out[r]
         });
         net.probe1_correction_y_right_hand_thumb_flexion = net.probe1_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10010,7 +10019,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n61_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
+            net.n65_reflexes_contact_right_hand_index_finger_distal_contact_out[r]
         });
         net.probe2_contact_right_hand_index_finger_distal = net.probe2_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10023,7 +10032,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n93_reflexes_control_right_hand_index_finger_distal_y_out[r]
+            net.n97_reflexes_control_right_hand_index_finger_distal_y_out[r]
         });
         net.probe3_correction_y_right_hand_index_finger_distal = net.probe3_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10036,7 +10045,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n66_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
+            net.n70_reflexes_contact_right_hand_index_finger_proximal_contact_out[r]
         });
         net.probe4_contact_right_hand_index_finger_proximal = net.probe4_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10049,7 +10058,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Index_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n102_reflexes_control_right_hand_index_finger_proximal_y_out[r]
+            net.n106_reflexes_control_right_hand_index_finger_proximal_y_out[r]
         });
         net.probe5_correction_y_right_hand_index_finger_proximal = net.probe5_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10062,7 +10071,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n71_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
+            net.n75_reflexes_contact_right_hand_middle_finger_proximal_contact_out[r]
         });
         net.probe6_contact_right_hand_middle_finger_proximal = net.probe6_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10075,7 +10084,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Middle_Finger_Proximal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n111_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
+            net.n115_reflexes_control_right_hand_middle_finger_proximal_y_out[r]
         });
         net.probe7_correction_y_right_hand_middle_finger_proximal = net.probe7_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10088,7 +10097,7 @@ fn step_body(net: &mut Network) {
     // probe `contact[Right_Hand_Middle_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n76_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
+            net.n80_reflexes_contact_right_hand_middle_finger_distal_contact_out[r]
         });
         net.probe8_contact_right_hand_middle_finger_distal = net.probe8_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10101,7 +10110,7 @@ fn step_body(net: &mut Network) {
     // probe `correction_y[Right_Hand_Middle_Finger_Distal]`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n120_reflexes_control_right_hand_middle_finger_distal_y_out[r]
+            net.n124_reflexes_control_right_hand_middle_finger_distal_y_out[r]
         });
         net.probe9_correction_y_right_hand_middle_finger_distal = net.probe9_x;
         ::snnc_runtime::synapse::lowpass(
@@ -10124,7 +10133,7 @@ fn step_body(net: &mut Network) {
     // probe `correction`
     {
         let raw: [F; 1] = core::array::from_fn(|r| {
-            net.n94_reflexes_control_right_hand_index_finger_distal_correction_out[r]
+            net.n98_reflexes_control_right_hand_index_finger_distal_correction_out[r]
         });
         net.probe12_correction = raw;
     }
@@ -10133,7 +10142,7 @@ impl ::snnc_runtime::Model for Network {
     type Real = F;
     const NAME: &'static str = NAME;
     const DT: f64 = DT;
-    const NEURONS: usize = 11750;
+    const NEURONS: usize = 12950;
     const INPUT_CHANNELS: &'static [::snnc_runtime::Channel] = &[
         ::snnc_runtime::Channel {
             input: "activate",
@@ -10545,13 +10554,13 @@ impl ::snnc_runtime::Model for Network {
     fn spikes(&self) -> usize {
         let lists: [usize; 48] = [
             self.e0_primitives_hand_cylinder_osc_osc_spk.len(),
-            self.e1_primitives_hand_cylinder_state_spk.len(),
+            self.e1_primitives_hand_cylinder_hold_spk.len(),
             self.e2_primitives_hand_pinch_osc_osc_spk.len(),
-            self.e3_primitives_hand_pinch_state_spk.len(),
+            self.e3_primitives_hand_pinch_hold_spk.len(),
             self.e4_primitives_hand_sphere_osc_osc_spk.len(),
-            self.e5_primitives_hand_sphere_state_spk.len(),
+            self.e5_primitives_hand_sphere_hold_spk.len(),
             self.e6_primitives_hand_rest_osc_osc_spk.len(),
-            self.e7_primitives_hand_rest_state_spk.len(),
+            self.e7_primitives_hand_rest_hold_spk.len(),
             self.e8_primitives_finger_thumb_error_spk.len(),
             self.e9_primitives_finger_thumb_act_spk.len(),
             self.e10_primitives_finger_thumb_opposition_error_spk.len(),
