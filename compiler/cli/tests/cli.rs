@@ -401,7 +401,7 @@ fn an_installed_snnc_works_in_any_directory() {
     std::fs::write(
         project.join("reach.snn"),
         "model reach { dt = 1 ms }\nuse \"std/primitives.snn\"\ninput go\noutput u\n\
-         net h = hand_primitive(period = 2 s, neurons = 50, osc_neurons = 50)\ngo -> h.start\nh.state -> u : x => x[0]\n",
+         net h = hand_primitive(period = 2 s, osc_neurons = 50, hold_neurons = 20)\ngo -> h.start\nh.osc.osc -> u : x => hand_activation(x, 0, 1)\n",
     )
     .unwrap();
     let run = |args: &[&str]| Command::new(&exe).args(args).current_dir(&project).output().unwrap();
