@@ -20,6 +20,7 @@
 use std::io::Write as _;
 use std::path::Path;
 use svh_sim::episode::{self, Controller, Run, Scenario, Timing};
+use svh_sim::table::{Affordance, AffordanceTable};
 use svh_sim::{plot, report, Compiled, Hand};
 
 /// `println!` that ends the program quietly when stdout is closed (`… | head`) instead of
@@ -68,15 +69,6 @@ struct RJoint {
     primitive: String,
     theta_min: f64,
     theta_max: f64,
-}
-#[derive(serde::Deserialize)]
-struct Grasps {
-    affordances: Vec<Affordance>,
-}
-#[derive(serde::Deserialize)]
-struct Affordance {
-    name: String,
-    max: std::collections::BTreeMap<String, f64>,
 }
 
 #[derive(serde::Deserialize)]
@@ -140,14 +132,14 @@ fn main() -> Result<(), String> {
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let tables = svh_sim::table::tables_dir();
     let robot: Robot = svh_sim::table::read(&tables.join("schunk_svh.toml")).map_err(|e| e.to_string())?;
-    let grasps: Grasps = svh_sim::table::read(&tables.join("affordances.toml")).map_err(|e| e.to_string())?;
+    let grasps: AffordanceTable = svh_sim::table::read(&tables.join("affordances.toml")).map_err(|e| e.to_string())?;
 
     say!("## 1. Free closing (no object): joint position over the last second of the hold vs the table");
     say!("{:<10} {:>10} {:>12}  worst joint", "affordance", "max |err|", "mean |err|");
     let mut worst_all = 0.0_f64;
     for a in &grasps.affordances {
         let mut hand = Hand::svh(None, 1).map_err(|e| e.to_string())?;
-        let t = timing(&a.name)?;
+        let t = Timing { period: a.period, hold: HOLD };
         let run = episode::run(pi().as_mut(), &mut hand, &Scenario::held(&a.name, t))?;
         let want = table_final(&robot, a);
         let (from, to) = (step(t.release() - 1.0), step(t.release()));

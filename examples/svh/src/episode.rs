@@ -106,21 +106,9 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// One grasp: the affordance's signal on from 0.1 s to 1.1 s, run for `duration`
-    /// seconds. A pulse that ends before the top of the cycle gives the paper's plain
-    /// cycle: the hand closes over T/2 and reopens at once.
-    pub fn grasp(affordance: &str, duration: f64) -> Scenario {
-        Scenario { activations: vec![(affordance.to_string(), 0.1, 1.1)], effort_targets: vec![], duration }
-    }
-
-    /// `n` plain cycles of the same affordance, `period` seconds apart.
-    pub fn repeated(affordance: &str, n: usize, period: f64) -> Scenario {
-        let activations = (0..n).map(|k| (affordance.to_string(), 0.1 + k as f64 * period, 1.1 + k as f64 * period));
-        Scenario { activations: activations.collect(), effort_targets: vec![], duration: n as f64 * period }
-    }
-
     /// One grasp held until released: the signal on from `Timing::START` until
-    /// `timing.release()`, run until the hand has reopened and rested 1 s.
+    /// `timing.release()`, run until the hand has reopened and rested 1 s. A hold of 0
+    /// ends the signal at the top: the paper's plain cycle.
     pub fn held(affordance: &str, timing: Timing) -> Scenario {
         Scenario::held_repeated(affordance, 1, timing)
     }

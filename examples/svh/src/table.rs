@@ -183,15 +183,19 @@ pub fn effort_targets(dir: &Path) -> Result<Vec<(String, f64)>, TableError> {
     Ok(t.joints.into_iter().map(|j| (j.name, j.effort_target)).collect())
 }
 
+/// `affordances.toml`: the hand primitives.
 #[derive(Debug, Deserialize)]
-struct AffordanceTable {
-    affordances: Vec<AffordanceRow>,
+pub struct AffordanceTable {
+    pub affordances: Vec<Affordance>,
 }
 
 #[derive(Debug, Deserialize)]
-struct AffordanceRow {
-    name: String,
-    period: f64,
+pub struct Affordance {
+    pub name: String,
+    /// The one-shot oscillator's period (s).
+    pub period: f64,
+    /// Each finger primitive's activation at the top of the cycle.
+    pub max: std::collections::BTreeMap<String, f64>,
 }
 
 /// The period (s) of affordance `name`'s hand primitive, `dir/affordances.toml`.
